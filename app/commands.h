@@ -1,0 +1,18 @@
+#pragma once
+// Subcommands of the `lipbench` program. Each `add_*_command` adds one CLI11 subcommand to the
+// program and owns its options; the callback runs the command and throws on a user error
+// (main prints the message as one line and exits with status 2).
+
+#include <CLI/CLI.hpp>
+
+namespace lipbench::app {
+
+/// Thrown by a command's callback to exit with a specific status and no further message.
+struct ExitStatus {
+  int code;
+};
+
+/// `lipbench execute`: runs a plan file in the simulator (harness).
+void add_execute_command(CLI::App& program);
+
+}  // namespace lipbench::app

@@ -1,0 +1,23 @@
+// The `lipbench` command-line program: parses the subcommand and reports errors as one line.
+
+#include <exception>
+#include <iostream>
+
+#include "app/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App program{"lipbench: a discrete-event benchmark of LLM-based multi-robot task planners"};
+  program.require_subcommand(1);
+  lipbench::app::add_execute_command(program);
+  try {
+    program.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return program.exit(e);
+  } catch (const lipbench::app::ExitStatus& status) {
+    return status.code;
+  } catch (const std::exception& e) {
+    std::cerr << "lipbench: error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,6 @@
+# One Google Benchmark executable for the whole suite: `make bench` runs it.
+# Each component adds its own source file here.
+add_executable(lipbench_bench
+  harness_bench.cpp
+)
+target_link_libraries(lipbench_bench PRIVATE lipbench::harness benchmark::benchmark_main)

@@ -1,0 +1,17 @@
+add_library(lipbench_harness
+  world.cpp
+  skill.cpp
+  event_queue.cpp
+  motion.cpp
+  rules.cpp
+  simulator.cpp
+  environments.cpp
+  observation.cpp
+  plan.cpp
+)
+add_library(lipbench::harness ALIAS lipbench_harness)
+target_include_directories(lipbench_harness PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/lipbench>)
+target_link_libraries(lipbench_harness
+  PUBLIC lipbench::util Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunnonlinsolfixedpoint_shared)

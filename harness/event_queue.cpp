@@ -1,0 +1,93 @@
+#include "harness/event_queue.h"
+
+#include <stdexcept>
+
+namespace lipbench {
+
+EventId EventQueue::schedule(double time, std::uint64_t payload) {
+  if (!(time >= now_)) throw std::logic_error("EventQueue::schedule: time is in the past or NaN");
+  std::uint32_t slot;
+  if (!free_slots_.empty()) {
+    slot = free_slots_.back();
+    free_slots_.pop_back();
+  } else {
+    slot = static_cast<std::uint32_t>(slots_.size());
+    slots_.emplace_back();
+  }
+  Slot& s = slots_[slot];
+  s.payload = payload;
+  s.cancelled = false;
+  heap_.push_back({time, next_sequence_++, slot});
+  sift_up(heap_.size() - 1);
+  ++live_;
+  return {slot, s.generation};
+}
+
+bool EventQueue::cancel(EventId id) {
+  if (id.slot >= slots_.size()) return false;
+  Slot& s = slots_[id.slot];
+  if (s.generation != id.generation || s.cancelled) return false;
+  s.cancelled = true;
+  --live_;
+  return true;
+}
+
+void EventQueue::remove_top() {
+  std::uint32_t slot = heap_.front().slot;
+  ++slots_[slot].generation;
+  free_slots_.push_back(slot);
+  heap_.front() = heap_.back();
+  heap_.pop_back();
+  if (!heap_.empty()) sift_down(0);
+}
+
+void EventQueue::drop_cancelled_top() {
+  while (!heap_.empty() && slots_[heap_.front().slot].cancelled) remove_top();
+}
+
+std::optional<FiredEvent> EventQueue::pop() {
+  drop_cancelled_top();
+  if (heap_.empty()) return std::nullopt;
+  const Entry top = heap_.front();
+  FiredEvent fired{top.time, slots_[top.slot].payload};
+  remove_top();
+  --live_;
+  now_ = fired.time;
+  return fired;
+}
+
+double EventQueue::next_time() {
+  drop_cancelled_top();
+  return heap_.empty() ? std::numeric_limits<double>::infinity() : heap_.front().time;
+}
+
+void EventQueue::sift_up(std::size_t index) {
+  Entry moving = heap_[index];
+  while (index > 0) {
+    std::size_t parent = (index - 1) / 4;
+    if (!earlier(moving, heap_[parent])) break;
+    heap_[index] = heap_[parent];
+    index = parent;
+  }
+  heap_[index] = moving;
+}
+
+void EventQueue::sift_down(std::size_t index) {
+  const std::size_t n = heap_.size();
+  Entry moving = heap_[index];
+  while (true) {
+    std::size_t first = 4 * index + 1;
+    if (first >= n) break;
+    std::size_t best = first;
+    std::size_t last = first + 4 < n ? first + 4 : n;
+    for (std::size_t c = first + 1; c < last; ++c) {
+      if (earlier(heap_[c], heap_[best])) best = c;
+    }
+    if (!earlier(heap_[best], moving)) break;
+    heap_[index] = heap_[best];
+    index = best;
+  }
+  heap_[index] = moving;
+}
+
+}  // namespace lipbench

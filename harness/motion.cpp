@@ -1,0 +1,254 @@
+#include "harness/motion.h"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace lipbench {
+
+double trapezoid_duration(double distance, MotionLimits limits) {
+  const double v = limits.max_speed, a = limits.max_acceleration;
+  if (distance <= 0) return 0;
+  if (distance >= v * v / a) return distance / v + v / a;
+  return 2.0 * std::sqrt(distance / a);
+}
+
+double trapezoid_progress(double distance, MotionLimits limits, double t) {
+  const double a = limits.max_acceleration;
+  const double total = trapezoid_duration(distance, limits);
+  if (t <= 0) return 0;
+  if (t >= total) return distance;
+  const double peak = std::min(limits.max_speed, std::sqrt(distance * a));
+  const double ramp = peak / a;  // duration of the acceleration and of the braking phase
+  if (t <= ramp) return 0.5 * a * t * t;
+  const double ramp_distance = 0.5 * a * ramp * ramp;
+  const double cruise_end = total - ramp;
+  if (t <= cruise_end) return ramp_distance + peak * (t - ramp);
+  const double left = total - t;
+  return distance - 0.5 * a * left * left;
+}
+
+Eigen::Vector3d Mover::position() const {
+  const double len = length();
+  if (len <= 0) return to;
+  return from + (to - from) * (progress / len);
+}
+
+namespace {
+
+struct SystemData {
+  std::vector<Mover>* movers;
+  const std::vector<ProximityWatch>* watches;
+};
+
+void write_positions(const SystemData& data, const double* y, std::size_t index,
+                     Eigen::Vector3d& out, bool use_a) {
+  const ProximityWatch& w = (*data.watches)[index];
+  int mover = use_a ? w.mover_a : w.mover_b;
+  if (mover < 0) {
+    out = use_a ? w.fixed_a : w.fixed_b;
+    return;
+  }
+  const Mover& m = (*data.movers)[static_cast<std::size_t>(mover)];
+  const double len = m.length();
+  out = len <= 0 ? m.to : Eigen::Vector3d(m.from + (m.to - m.from) * (y[2 * mover] / len));
+}
+
+int right_hand_side(realtype, N_Vector y, N_Vector ydot, void* user) {
+  auto* data = static_cast<SystemData*>(user);
+  const double* state = N_VGetArrayPointer(y);
+  double* rate = N_VGetArrayPointer(ydot);
+  for (std::size_t i = 0; i < data->movers->size(); ++i) {
+    const Mover& m = (*data->movers)[i];
+    rate[2 * i] = state[2 * i + 1];
+    switch (m.phase) {
+      case Mover::Phase::accelerating:
+        rate[2 * i + 1] = m.limits.max_acceleration;
+        break;
+      case Mover::Phase::cruising:
+        rate[2 * i + 1] = 0;
+        break;
+      case Mover::Phase::braking:
+        rate[2 * i + 1] = -m.limits.max_acceleration;
+        break;
+    }
+  }
+  return 0;
+}
+
+int root_functions(realtype, N_Vector y, realtype* g, void* user) {
+  auto* data = static_cast<SystemData*>(user);
+  const double* state = N_VGetArrayPointer(y);
+  const std::size_t n = data->movers->size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Mover& m = (*data->movers)[i];
+    const double s = state[2 * i], v = state[2 * i + 1];
+    const double braking_room = (m.length() - s) - v * v / (2 * m.limits.max_acceleration);
+    switch (m.phase) {
+      case Mover::Phase::accelerating:
+        g[2 * i] = m.limits.max_speed - v;  // cruise speed reached
+        g[2 * i + 1] = braking_room;        // must start braking
+        break;
+      case Mover::Phase::cruising:
+        g[2 * i] = 1.0;
+        g[2 * i + 1] = braking_room;
+        break;
+      case Mover::Phase::braking:
+        g[2 * i] = 1.0;
+        g[2 * i + 1] = v;  // at rest: arrived
+        break;
+    }
+  }
+  for (std::size_t k = 0; k < data->watches->size(); ++k) {
+    Eigen::Vector3d a, b;
+    write_positions(*data, state, k, a, true);
+    write_positions(*data, state, k, b, false);
+    const double d = (*data->watches)[k].distance;
+    g[2 * n + k] = (a - b).squaredNorm() - d * d;
+  }
+  return 0;
+}
+
+void check(int flag, const char* what) {
+  if (flag < 0)
+    throw std::runtime_error(std::string("CVODE failed in ") + what + " (flag " +
+                             std::to_string(flag) + ")");
+}
+
+double watch_distance_sq(const ProximityWatch& w, const std::vector<Mover>& movers) {
+  Eigen::Vector3d a =
+      w.mover_a < 0 ? w.fixed_a : movers[static_cast<std::size_t>(w.mover_a)].position();
+  Eigen::Vector3d b =
+      w.mover_b < 0 ? w.fixed_b : movers[static_cast<std::size_t>(w.mover_b)].position();
+  return (a - b).squaredNorm();
+}
+
+}  // namespace
+
+struct MotionIntegrator::Impl {
+  SUNContext context = nullptr;
+  Impl() { check(SUNContext_Create(nullptr, &context), "SUNContext_Create"); }
+  ~Impl() { SUNContext_Free(&context); }
+};
+
+MotionIntegrator::MotionIntegrator() : impl_(std::make_unique<Impl>()) {}
+MotionIntegrator::~MotionIntegrator() = default;
+
+MotionStop MotionIntegrator::advance(double t0, double t_stop, std::vector<Mover>& movers,
+                                     const std::vector<ProximityWatch>& watches) {
+  MotionStop stop;
+  stop.time = t0;
+  for (std::size_t k = 0; k < watches.size(); ++k) {
+    if (watch_distance_sq(watches[k], movers) < watches[k].distance * watches[k].distance) {
+      stop.too_close = static_cast<int>(k);
+      return stop;
+    }
+  }
+  for (std::size_t i = 0; i < movers.size(); ++i) {
+    if (movers[i].length() - movers[i].progress <= 1e-12 && movers[i].speed <= 1e-12) {
+      stop.arrived.push_back(static_cast<int>(i));
+    }
+  }
+  if (!stop.arrived.empty() || movers.empty()) {
+    if (movers.empty()) stop.time = t_stop;
+    return stop;
+  }
+
+  const std::size_t n = movers.size();
+  const int nroots = static_cast<int>(2 * n + watches.size());
+  SystemData data{&movers, &watches};
+  N_Vector y = N_VNew_Serial(static_cast<sunindextype>(2 * n), impl_->context);
+  void* mem = CVodeCreate(CV_ADAMS, impl_->context);
+  SUNNonlinearSolver solver = nullptr;
+  struct Cleanup {
+    N_Vector& y;
+    void*& mem;
+    SUNNonlinearSolver& solver;
+    ~Cleanup() {
+      if (solver) SUNNonlinSolFree(solver);
+      if (mem) CVodeFree(&mem);
+      if (y) N_VDestroy(y);
+    }
+  } cleanup{y, mem, solver};
+
+  auto load_state = [&] {
+    double* state = N_VGetArrayPointer(y);
+    for (std::size_t i = 0; i < n; ++i) {
+      state[2 * i] = movers[i].progress;
+      state[2 * i + 1] = movers[i].speed;
+    }
+  };
+  load_state();
+  check(CVodeInit(mem, right_hand_side, t0, y), "CVodeInit");
+  check(CVodeSStolerances(mem, 1e-10, 1e-10), "CVodeSStolerances");
+  solver = SUNNonlinSol_FixedPoint(y, 0, impl_->context);
+  check(CVodeSetNonlinearSolver(mem, solver), "CVodeSetNonlinearSolver");
+  check(CVodeSetUserData(mem, &data), "CVodeSetUserData");
+  check(CVodeRootInit(mem, nroots, root_functions), "CVodeRootInit");
+  std::vector<int> directions(static_cast<std::size_t>(nroots), -1);
+  check(CVodeSetRootDirection(mem, directions.data()), "CVodeSetRootDirection");
+  check(CVodeSetMaxStep(mem, 0.01), "CVodeSetMaxStep");
+  check(CVodeSetMaxNumSteps(mem, 1000000), "CVodeSetMaxNumSteps");
+  check(CVodeSetNoInactiveRootWarn(mem), "CVodeSetNoInactiveRootWarn");
+
+  const bool bounded = std::isfinite(t_stop);
+  const double horizon = bounded ? t_stop : t0 + 1e6;
+  if (bounded) check(CVodeSetStopTime(mem, horizon), "CVodeSetStopTime");
+  std::vector<int> found(static_cast<std::size_t>(nroots));
+  double t = t0;
+  while (true) {
+    int flag = CVode(mem, horizon, y, &t, CV_NORMAL);
+    check(flag, "CVode");
+    long nsteps = 0;
+    CVodeGetNumSteps(mem, &nsteps);
+    const double* state = N_VGetArrayPointer(y);
+    for (std::size_t i = 0; i < n; ++i) {
+      movers[i].progress = std::clamp(state[2 * i], 0.0, movers[i].length());
+      movers[i].speed = std::max(0.0, state[2 * i + 1]);
+    }
+    stop.time = t;
+    if (flag != CV_ROOT_RETURN) {
+      steps_ += nsteps;
+      return stop;  // reached t_stop
+    }
+    check(CVodeGetRootInfo(mem, found.data()), "CVodeGetRootInfo");
+    for (std::size_t i = 0; i < n; ++i) {
+      Mover& m = movers[i];
+      if (found[2 * i] != 0 && m.phase == Mover::Phase::accelerating) {
+        m.phase = Mover::Phase::cruising;
+        m.speed = m.limits.max_speed;
+      }
+      if (found[2 * i + 1] != 0) {
+        if (m.phase == Mover::Phase::braking) {
+          m.progress = m.length();
+          m.speed = 0;
+          stop.arrived.push_back(static_cast<int>(i));
+        } else {
+          m.phase = Mover::Phase::braking;
+        }
+      }
+    }
+    for (std::size_t k = 0; k < watches.size(); ++k) {
+      if (found[2 * n + k] != 0) {
+        stop.too_close = static_cast<int>(k);
+        break;
+      }
+    }
+    if (!stop.arrived.empty() || stop.too_close) {
+      steps_ += nsteps;
+      return stop;
+    }
+    load_state();
+    check(CVodeReInit(mem, t, y), "CVodeReInit");
+    steps_ += nsteps;
+  }
+}
+
+}  // namespace lipbench

@@ -1,0 +1,31 @@
+#pragma once
+// The rules of the world shared by the simulator and by planning-time searches: the preconditions
+// of a skill in a state, and where an arm's end effector goes to grasp and to place.
+
+#include <Eigen/Core>
+#include <string>
+
+#include "harness/skill.h"
+#include "harness/world.h"
+#include "util/result.h"
+
+namespace lipbench {
+
+/// Checks the start preconditions of `skill` for `robot` in `state`: the robot kind can do it;
+/// the object is reachable, clear, of an allowed colour and not held by another robot or on a
+/// tray; the target is reachable and free (a spot), clear (a block) or not full (a bowl); a mobile
+/// robot holds the object or can fetch it from a handover spot and has room. The error is a
+/// readable reason. stay() and done() always pass. Throws std::logic_error for an unknown robot.
+Status<> check_skill_preconditions(const Environment& env, const WorldState& state,
+                                   const std::string& robot, const Skill& skill);
+
+/// End-effector positions of a pick_and_place [m]: the object's top (grasp) and where the
+/// object's top will be once placed (place). Requires the skill's preconditions to hold.
+struct ArmWaypoints {
+  Eigen::Vector3d grasp;
+  Eigen::Vector3d place;
+};
+ArmWaypoints arm_waypoints(const Environment& env, const WorldState& state, const ArmSpec& arm,
+                           const Skill& skill);
+
+}  // namespace lipbench

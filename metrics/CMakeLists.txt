@@ -1,0 +1,7 @@
+add_library(lipbench_metrics
+  metrics.cpp
+)
+add_library(lipbench::metrics ALIAS lipbench_metrics)
+target_include_directories(lipbench_metrics PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/lipbench>)
+target_link_libraries(lipbench_metrics PUBLIC lipbench::util)
