@@ -18,7 +18,7 @@ test: build
 	@cd $(BUILD) && ctest --output-on-failure -j2 --timeout 600
 
 reproduce: build
-	@$(LIPBENCH) reproduce
+	@bash scripts/demo.sh $(LIPBENCH)
 
 bench: build
 	@$(BUILD)/bench/lipbench_bench

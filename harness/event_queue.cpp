@@ -11,13 +11,15 @@ EventId EventQueue::schedule(double time, std::uint64_t payload) {
     slot = free_slots_.back();
     free_slots_.pop_back();
   } else {
+    if (slots_.size() > kSlotMask) throw std::length_error("EventQueue: too many pending events");
     slot = static_cast<std::uint32_t>(slots_.size());
     slots_.emplace_back();
   }
   Slot& s = slots_[slot];
   s.payload = payload;
   s.cancelled = false;
-  heap_.push_back({time, next_sequence_++, slot});
+  if (next_sequence_ >> (64 - kSlotBits)) throw std::length_error("EventQueue: sequence exhausted");
+  heap_.push_back({time, (next_sequence_++ << kSlotBits) | slot});
   sift_up(heap_.size() - 1);
   ++live_;
   return {slot, s.generation};
@@ -33,7 +35,7 @@ bool EventQueue::cancel(EventId id) {
 }
 
 void EventQueue::remove_top() {
-  std::uint32_t slot = heap_.front().slot;
+  std::uint32_t slot = heap_.front().slot();
   ++slots_[slot].generation;
   free_slots_.push_back(slot);
   heap_.front() = heap_.back();
@@ -42,14 +44,14 @@ void EventQueue::remove_top() {
 }
 
 void EventQueue::drop_cancelled_top() {
-  while (!heap_.empty() && slots_[heap_.front().slot].cancelled) remove_top();
+  while (!heap_.empty() && slots_[heap_.front().slot()].cancelled) remove_top();
 }
 
 std::optional<FiredEvent> EventQueue::pop() {
   drop_cancelled_top();
   if (heap_.empty()) return std::nullopt;
   const Entry top = heap_.front();
-  FiredEvent fired{top.time, slots_[top.slot].payload};
+  FiredEvent fired{top.time, slots_[top.slot()].payload};
   remove_top();
   --live_;
   now_ = fired.time;
@@ -73,21 +75,34 @@ void EventQueue::sift_up(std::size_t index) {
 }
 
 void EventQueue::sift_down(std::size_t index) {
+  // Bottom-up: move the hole to a leaf along the earliest children, then sift the displaced entry
+  // up from there. The displaced entry usually belongs near the bottom, so this saves one
+  // comparison per level over the classic top-down loop.
   const std::size_t n = heap_.size();
-  Entry moving = heap_[index];
+  const Entry moving = heap_[index];
+  Entry* heap = heap_.data();
   while (true) {
     std::size_t first = 4 * index + 1;
-    if (first >= n) break;
-    std::size_t best = first;
-    std::size_t last = first + 4 < n ? first + 4 : n;
-    for (std::size_t c = first + 1; c < last; ++c) {
-      if (earlier(heap_[c], heap_[best])) best = c;
+    if (first + 3 < n) {
+      std::size_t a = earlier(heap[first + 1], heap[first]) ? first + 1 : first;
+      std::size_t b = earlier(heap[first + 3], heap[first + 2]) ? first + 3 : first + 2;
+      std::size_t best = earlier(heap[b], heap[a]) ? b : a;
+      heap[index] = heap[best];
+      index = best;
+      continue;
     }
-    if (!earlier(heap_[best], moving)) break;
-    heap_[index] = heap_[best];
-    index = best;
+    if (first < n) {
+      std::size_t best = first;
+      for (std::size_t c = first + 1; c < n; ++c) {
+        if (earlier(heap[c], heap[best])) best = c;
+      }
+      heap[index] = heap[best];
+      index = best;
+    }
+    break;
   }
-  heap_[index] = moving;
+  heap[index] = moving;
+  sift_up(index);
 }
 
 }  // namespace lipbench

@@ -22,7 +22,8 @@ struct FiredEvent {
 };
 
 /// Pending events in a 4-ary min-heap keyed by (time, sequence). Memory is O(pending events):
-/// slots of fired or cancelled events are reused. Not thread-safe; one queue per simulator.
+/// slots of fired or cancelled events are reused. At most 2^24 events pending and 2^40 scheduled
+/// over the queue's life (std::length_error beyond). Not thread-safe; one queue per simulator.
 class EventQueue {
  public:
   /// Schedules `payload` at absolute time `time` [s]; time must not be earlier than now().
@@ -39,18 +40,23 @@ class EventQueue {
   double now() const { return now_; }
 
  private:
+  /// A heap entry: 16 bytes, so that the four children of a node share one cache line. `order`
+  /// holds the sequence number in its high 40 bits and the slot in its low 24 bits, so comparing
+  /// (time, order) compares (time, sequence).
   struct Entry {
     double time;
-    std::uint64_t sequence;
-    std::uint32_t slot;
+    std::uint64_t order;
+    std::uint32_t slot() const { return static_cast<std::uint32_t>(order & kSlotMask); }
   };
+  static constexpr std::uint64_t kSlotBits = 24;
+  static constexpr std::uint64_t kSlotMask = (std::uint64_t{1} << kSlotBits) - 1;
   struct Slot {
     std::uint64_t payload = 0;
     std::uint32_t generation = 0;
     bool cancelled = false;
   };
   static bool earlier(const Entry& a, const Entry& b) {
-    return a.time < b.time || (a.time == b.time && a.sequence < b.sequence);
+    return a.time < b.time || (a.time == b.time && a.order < b.order);
   }
   void sift_up(std::size_t index);
   void sift_down(std::size_t index);

@@ -160,6 +160,8 @@ MotionStop MotionIntegrator::advance(double t0, double t_stop, std::vector<Mover
     if (movers.empty()) stop.time = t_stop;
     return stop;
   }
+  constexpr double kTimeResolution = 1e-12;  // [s] steps shorter than this are not integrated
+  if (t_stop <= t0 + kTimeResolution) return stop;
 
   const std::size_t n = movers.size();
   const int nroots = static_cast<int>(2 * n + watches.size());
@@ -204,6 +206,10 @@ MotionStop MotionIntegrator::advance(double t0, double t_stop, std::vector<Mover
   std::vector<int> found(static_cast<std::size_t>(nroots));
   double t = t0;
   while (true) {
+    if (t >= horizon - kTimeResolution) {
+      stop.time = horizon;
+      return stop;
+    }
     int flag = CVode(mem, horizon, y, &t, CV_NORMAL);
     check(flag, "CVode");
     long nsteps = 0;

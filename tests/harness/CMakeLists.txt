@@ -1,0 +1,6 @@
+lipbench_add_test(NAME harness_event_queue_tests SOURCES event_queue_test.cpp LIBS lipbench::harness)
+lipbench_add_test(NAME harness_motion_tests SOURCES motion_test.cpp LIBS lipbench::harness)
+lipbench_add_test(NAME harness_simulator_tests SOURCES simulator_test.cpp LIBS lipbench::harness)
+lipbench_add_test(NAME harness_skill_tests SOURCES skill_test.cpp LIBS lipbench::harness)
+lipbench_add_test(NAME harness_plan_tests SOURCES plan_test.cpp LIBS lipbench::harness)
+lipbench_add_test(NAME harness_observation_tests SOURCES observation_test.cpp LIBS lipbench::harness)

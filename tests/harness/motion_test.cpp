@@ -1,0 +1,93 @@
+#include "harness/motion.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace lipbench {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double integrated_duration(double distance, MotionLimits limits) {
+  MotionIntegrator integrator;
+  std::vector<Mover> movers{{Eigen::Vector3d::Zero(), Eigen::Vector3d(distance, 0, 0), limits}};
+  MotionStop stop = integrator.advance(0.0, kInf, movers, {});
+  EXPECT_EQ(stop.arrived.size(), 1u);
+  EXPECT_NEAR(movers[0].progress, distance, 1e-9);
+  return stop.time;
+}
+
+TEST(TrapezoidProfile, ClosedFormHandlesTriangularAndTrapezoidalMoves) {
+  MotionLimits limits{0.5, 1.0};
+  EXPECT_DOUBLE_EQ(trapezoid_duration(1.0, limits), 1.0 / 0.5 + 0.5 / 1.0);  // cruises
+  EXPECT_DOUBLE_EQ(trapezoid_duration(0.1, limits), 2.0 * std::sqrt(0.1));    // never cruises
+  EXPECT_DOUBLE_EQ(trapezoid_duration(0.0, limits), 0.0);
+  EXPECT_NEAR(trapezoid_progress(1.0, limits, 1.25), 0.5, 1e-12);  // symmetric midpoint
+  EXPECT_DOUBLE_EQ(trapezoid_progress(1.0, limits, 10.0), 1.0);
+}
+
+TEST(MotionIntegrator, CvodeDurationsAgreeWithClosedFormWithinOnePercent) {
+  for (MotionLimits limits : {MotionLimits{0.5, 1.0}, MotionLimits{0.8, 0.5}, MotionLimits{2.0, 0.3}}) {
+    for (double d : {0.05, 0.2, 0.7, 1.5, 6.0}) {
+      double expected = trapezoid_duration(d, limits);
+      double got = integrated_duration(d, limits);
+      EXPECT_NEAR(got, expected, 0.01 * expected) << "distance " << d;
+    }
+  }
+}
+
+TEST(MotionIntegrator, IntermediateStateFollowsTheClosedFormProfile) {
+  MotionLimits limits{0.5, 1.0};
+  MotionIntegrator integrator;
+  std::vector<Mover> movers{{Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 2.0, 0), limits}};
+  double t = 0;
+  for (double next : {0.3, 1.0, 2.0, 3.9}) {
+    MotionStop stop = integrator.advance(t, next, movers, {});
+    EXPECT_TRUE(stop.arrived.empty());
+    EXPECT_DOUBLE_EQ(stop.time, next);
+    EXPECT_NEAR(movers[0].progress, trapezoid_progress(2.0, limits, next), 1e-6) << "t=" << next;
+    t = next;
+  }
+  EXPECT_NEAR(movers[0].position().y(), trapezoid_progress(2.0, limits, 3.9), 1e-6);
+}
+
+TEST(MotionIntegrator, ProximityWatchFiresWhenTwoMoversMeet) {
+  MotionLimits limits{0.5, 1.0};
+  MotionIntegrator integrator;
+  // Head-on along x from -1 and +1 to the origin: they meet near 0.1 m apart when each has
+  // 0.05 m left, i.e. shortly before both arrive.
+  std::vector<Mover> movers{{Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(0, 0, 0), limits},
+                            {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 0, 0), limits}};
+  std::vector<ProximityWatch> watches{{0, 1, {}, {}, 0.1}};
+  MotionStop stop = integrator.advance(0.0, kInf, movers, watches);
+  ASSERT_TRUE(stop.too_close);
+  EXPECT_NEAR((movers[0].position() - movers[1].position()).norm(), 0.1, 1e-4);
+  double left = 1.0 - movers[0].progress;
+  EXPECT_NEAR(left, 0.05, 1e-4);
+  double braking = trapezoid_duration(1.0, limits) - std::sqrt(2 * left / limits.max_acceleration);
+  EXPECT_NEAR(stop.time, braking, 1e-3);
+}
+
+TEST(MotionIntegrator, WatchOnAFixedPointFiresAtOnceWhenAlreadyTooClose) {
+  MotionIntegrator integrator;
+  std::vector<Mover> movers{{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), {0.5, 1.0}}};
+  std::vector<ProximityWatch> watches{{0, -1, {}, Eigen::Vector3d(0.05, 0, 0), 0.1}};
+  MotionStop stop = integrator.advance(2.0, kInf, movers, watches);
+  ASSERT_TRUE(stop.too_close);
+  EXPECT_EQ(stop.time, 2.0);
+}
+
+TEST(MotionIntegrator, MoversMovingApartNeverTriggerTheWatch) {
+  MotionIntegrator integrator;
+  std::vector<Mover> movers{{Eigen::Vector3d(-0.2, 0, 0), Eigen::Vector3d(-1, 0, 0), {0.5, 1.0}},
+                            {Eigen::Vector3d(0.2, 0, 0), Eigen::Vector3d(1, 0, 0), {0.5, 1.0}}};
+  std::vector<ProximityWatch> watches{{0, 1, {}, {}, 0.1}};
+  MotionStop stop = integrator.advance(0.0, kInf, movers, watches);
+  EXPECT_FALSE(stop.too_close);
+  EXPECT_FALSE(stop.arrived.empty());
+}
+
+}  // namespace
+}  // namespace lipbench

@@ -1,0 +1,72 @@
+#include "harness/plan.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "tests/harness/test_worlds.h"
+
+namespace lipbench {
+namespace {
+
+std::string error_of(const std::string& text) {
+  Environment env = testing::two_arm_table(true);
+  auto plan = parse_plan(text, "plan.json", env);
+  EXPECT_FALSE(plan) << text;
+  return plan ? "" : plan.error().message;
+}
+
+TEST(PlanFile, ParsesStepsAndLeavesUnlistedRobotsOut) {
+  Environment env = testing::two_arm_table(true);
+  auto plan = parse_plan(
+      R"j({"steps": [{"robot1": "pick_and_place(red block, middle)", "robot2": "stay()"},
+                    {"mobile1": "transport(green block, shelf)"}]})j",
+      "plan.json", env);
+  ASSERT_TRUE(plan) << plan.error().message;
+  ASSERT_EQ(plan->steps.size(), 2u);
+  EXPECT_EQ(plan->steps[0].at("robot1"), Skill::pick_and_place("red block", "middle"));
+  EXPECT_EQ(plan->steps[1].size(), 1u);
+}
+
+TEST(PlanFile, BadFilesGiveOneErrorNamingTheFileAndField) {
+  EXPECT_EQ(error_of("{\"steps\": [}").rfind("plan.json: not valid JSON", 0), 0u);
+  EXPECT_EQ(error_of("[]"), "plan.json: expected a JSON object with \"steps\"");
+  EXPECT_EQ(error_of("{}"), "plan.json: missing field \"steps\"");
+  EXPECT_EQ(error_of(R"j({"steps": 3})j"), "plan.json: steps: expected an array of steps");
+  EXPECT_EQ(error_of(R"j({"steps": [1]})j"),
+            "plan.json: steps[0]: expected an object mapping robots to skills");
+  EXPECT_EQ(error_of(R"j({"steps": [{}, {"robot7": "stay()"}]})j"),
+            "plan.json: steps[1].robot7: unknown robot 'robot7' in environment test");
+  EXPECT_EQ(error_of(R"j({"steps": [{"robot1": 5}]})j"),
+            "plan.json: steps[0].robot1: expected a skill string");
+  EXPECT_NE(error_of(R"j({"steps": [{"robot1": "fly(red block)"}]})j")
+                .find("plan.json: steps[0].robot1: expected pick_and_place"),
+            std::string::npos);
+  EXPECT_EQ(error_of(R"j({"steps": [{"robot1": "pick_and_place(pink block, middle)"}]})j"),
+            "plan.json: steps[0].robot1: unknown object 'pink block'");
+}
+
+TEST(PlanFile, MissingFileIsAnErrorNamingIt) {
+  Environment env = testing::two_arm_table();
+  auto plan = load_plan_file("/nonexistent/plan.json", env);
+  ASSERT_FALSE(plan);
+  EXPECT_EQ(plan.error().message, "/nonexistent/plan.json: cannot open plan file");
+}
+
+TEST(PlanFile, ExecutionJsonHasTheDocumentedFields) {
+  Environment env = testing::two_arm_table();
+  Plan plan{{{{"robot1", Skill::pick_and_place("red block", "middle")}}}};
+  auto result = execute_plan(env, testing::corners_state(env), plan, ExecutionMode::sync);
+  auto j = execution_to_json(env, result);
+  for (const char* field : {"success", "failure", "steps", "makespan_s", "timeline", "final_state"}) {
+    EXPECT_TRUE(j.contains(field)) << field;
+  }
+  EXPECT_TRUE(j["success"].get<bool>());
+  EXPECT_TRUE(j["failure"].is_null());
+  EXPECT_EQ(j["final_state"]["objects"]["red block"], "on living room table, middle");
+  EXPECT_EQ(j["timeline"][0]["skill"], "pick_and_place(red block, middle)");
+}
+
+}  // namespace
+}  // namespace lipbench
