@@ -1,5 +1,7 @@
 add_executable(lipbench
   main.cpp
   execute_command.cpp
+  scenarios_command.cpp
+  assign_command.cpp
 )
-target_link_libraries(lipbench PRIVATE lipbench::harness CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(lipbench PRIVATE lipbench::harness lipbench::allocation CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

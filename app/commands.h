@@ -15,4 +15,10 @@ struct ExitStatus {
 /// `lipbench execute`: runs a plan file in the simulator (harness).
 void add_execute_command(CLI::App& program);
 
+/// `lipbench scenarios list|show|validate`: the experiments' trials as data (harness).
+void add_scenarios_command(CLI::App& program);
+
+/// `lipbench assign`: solves the allocation problem (3) on a JSON weight matrix (allocation).
+void add_assign_command(CLI::App& program);
+
 }  // namespace lipbench::app

@@ -9,6 +9,8 @@ int main(int argc, char** argv) {
   CLI::App program{"lipbench: a discrete-event benchmark of LLM-based multi-robot task planners"};
   program.require_subcommand(1);
   lipbench::app::add_execute_command(program);
+  lipbench::app::add_scenarios_command(program);
+  lipbench::app::add_assign_command(program);
   try {
     program.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

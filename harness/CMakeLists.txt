@@ -8,10 +8,19 @@ add_library(lipbench_harness
   environments.cpp
   observation.cpp
   plan.cpp
+  goal.cpp
+  min_steps.cpp
+  scenario.cpp
+  planner.cpp
+  model_accounting.cpp
+  trial_runner.cpp
 )
 add_library(lipbench::harness ALIAS lipbench_harness)
 target_include_directories(lipbench_harness PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/lipbench>)
 target_link_libraries(lipbench_harness
-  PUBLIC lipbench::util Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC lipbench::util lipbench::llm lipbench::metrics Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunnonlinsolfixedpoint_shared)
+# The scenarios directory used when neither --scenarios nor LIPBENCH_SCENARIOS names one.
+set_source_files_properties(scenario.cpp PROPERTIES COMPILE_DEFINITIONS
+  LIPBENCH_DEFAULT_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")

@@ -147,6 +147,40 @@ Status<> check_skill_preconditions(const Environment& env, const WorldState& sta
   return Ok{};
 }
 
+std::optional<std::string> free_handover_spot(const Environment& env, const WorldState& state,
+                                              const std::string& area) {
+  const Area* spec = env.find_area(area);
+  if (!spec) throw std::out_of_range("unknown area '" + area + "'");
+  for (const auto& spot : spec->spots) {
+    if (spot.handover && !state.object_at_spot(area, spot.name)) return spot.name;
+  }
+  return std::nullopt;
+}
+
+Result<WorldState> apply_skill_effect(const Environment& env, const WorldState& state,
+                                      const std::string& robot, const Skill& skill) {
+  if (skill.is_idle()) return state;
+  WorldState next = state;
+  if (skill.kind == SkillKind::pick_and_place) {
+    const ArmSpec* arm = env.find_arm(robot);
+    if (!arm) throw std::logic_error(robot + " is not an arm");
+    if (env.find_object(skill.target)) {
+      next.objects[skill.object] = OnObject{skill.target};
+    } else {
+      next.objects[skill.object] = OnSpot{arm->area, skill.target};
+    }
+    return next;
+  }
+  if (!env.find_mobile(robot)) throw std::logic_error(robot + " is not a mobile robot");
+  // The object leaves its origin (a handover spot or the tray) before the unload.
+  next.objects[skill.object] = OnRobot{robot};
+  auto spot = free_handover_spot(env, next, skill.target);
+  if (!spot) return fail("no free handover spot on " + skill.target + " for " + skill.object);
+  next.objects[skill.object] = OnSpot{skill.target, *spot};
+  next.mobile_area[robot] = skill.target;
+  return next;
+}
+
 ArmWaypoints arm_waypoints(const Environment& env, const WorldState& state, const ArmSpec& arm,
                            const Skill& skill) {
   const Geometry geometry(env);

@@ -1,8 +1,10 @@
 #pragma once
 // The rules of the world shared by the simulator and by planning-time searches: the preconditions
-// of a skill in a state, and where an arm's end effector goes to grasp and to place.
+// of a skill in a state, the final effect of a completed skill, and where an arm's end effector
+// goes to grasp and to place.
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 
 #include "harness/skill.h"
@@ -18,6 +20,22 @@ namespace lipbench {
 /// readable reason. stay() and done() always pass. Throws std::logic_error for an unknown robot.
 Status<> check_skill_preconditions(const Environment& env, const WorldState& state,
                                    const std::string& robot, const Skill& skill);
+
+/// The state after `robot` has completed `skill`, started in `state`, with nothing else happening
+/// meanwhile; requires the skill's preconditions to hold (check_skill_preconditions). A
+/// pick_and_place leaves the object on the target spot of the arm's area, or on (in) the target
+/// object; a transport leaves the object on the first free handover spot of the destination, in
+/// the area's declaration order (as the simulator unloads), and the mobile robot at the
+/// destination; stay() and done() change nothing. The error says why the skill would fail at its
+/// end (no free handover spot at the destination).
+Result<WorldState> apply_skill_effect(const Environment& env, const WorldState& state,
+                                      const std::string& robot, const Skill& skill);
+
+/// The first handover spot of `area` (declaration order) on which no object stands in `state`;
+/// std::nullopt when all are taken or the area has none. Throws std::out_of_range for an unknown
+/// area.
+std::optional<std::string> free_handover_spot(const Environment& env, const WorldState& state,
+                                              const std::string& area);
 
 /// End-effector positions of a pick_and_place [m]: the object's top (grasp) and where the
 /// object's top will be once placed (place). Requires the skill's preconditions to hold.

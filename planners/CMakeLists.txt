@@ -1,1 +1,22 @@
 add_subdirectory(allocation)
+
+# Prompt templates are embedded at build time; editing a template re-runs the configuration.
+file(READ lip_llm/prompts/skill_list.txt LIP_LLM_SKILL_LIST_PROMPT)
+file(READ lip_llm/prompts/dependencies.txt LIP_LLM_DEPENDENCY_PROMPT)
+configure_file(lip_llm/prompts/prompts.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/lip_llm_prompts.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  lip_llm/prompts/skill_list.txt lip_llm/prompts/dependencies.txt)
+
+add_library(lipbench_planners
+  planners.cpp
+  lip_llm/dependency_graph.cpp
+  lip_llm/weights.cpp
+  lip_llm/lip_llm_planner.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/lip_llm_prompts.cpp
+)
+add_library(lipbench::planners ALIAS lipbench_planners)
+target_include_directories(lipbench_planners PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/lipbench>)
+target_link_libraries(lipbench_planners
+  PUBLIC lipbench::harness lipbench::allocation
+  PRIVATE fmt::fmt)

@@ -1,0 +1,70 @@
+#include "app/llm_options.h"
+
+#include <stdexcept>
+
+#include "llm_cache/openai_backend.h"
+#include "llm_cache/response_cache.h"
+
+namespace lipbench::app {
+
+void add_llm_options(CLI::App& command, LlmOptions& options, bool with_cache) {
+  command.add_option("--llm", options.spec, "language model backend: KIND[:KEY=VALUE,...]")
+      ->capture_default_str();
+  command.add_option("--model", options.model, "model name (the backend's model option)");
+  command.add_option("--base-url", options.base_url,
+                     "server URL for the openai backend, e.g. http://127.0.0.1:8000/v1");
+  command.add_option("--api-key-env", options.api_key_env,
+                     "environment variable holding the API key (default OPENAI_API_KEY)");
+  if (with_cache) {
+    command.add_option("--cache", options.cache_file, "response cache file (SQLite)");
+    command.add_option("--cache-mode", options.cache_mode, "rw, replay, refresh or off")
+        ->check(CLI::IsMember({"rw", "replay", "refresh", "off"}))
+        ->capture_default_str();
+  }
+}
+
+llm::LanguageModelRegistry make_llm_registry() {
+  llm::LanguageModelRegistry registry;
+  llm::register_openai_backend(registry);
+  return registry;
+}
+
+llm::BackendSpec llm_spec(const LlmOptions& options) {
+  llm::BackendSpec spec = llm::BackendSpec::parse(options.spec);
+  auto merge = [&](const char* flag, const char* key, const std::string& value) {
+    if (value.empty()) return;
+    if (spec.options.count(key)) {
+      throw std::invalid_argument(std::string(flag) + " repeats the option " + key + " of --llm " +
+                                  options.spec);
+    }
+    spec.options[key] = value;
+  };
+  merge("--model", "model", options.model);
+  merge("--base-url", "base_url", options.base_url);
+  merge("--api-key-env", "api_key_env", options.api_key_env);
+  return spec;
+}
+
+std::unique_ptr<llm::LanguageModel> open_language_model(
+    const LlmOptions& options, const llm::LanguageModelRegistry& registry,
+    const std::filesystem::path& default_cache) {
+  const auto mode = llm::parse_cache_mode(options.cache_mode);
+  if (!mode) {
+    throw std::invalid_argument("--cache-mode " + options.cache_mode +
+                                " is not one of rw, replay, refresh, off");
+  }
+  auto backend = registry.create(llm_spec(options));
+  if (*mode == llm::CacheMode::off) return backend;
+  const std::filesystem::path path =
+      options.cache_file.empty() ? default_cache : std::filesystem::path(options.cache_file);
+  if (path.empty()) {
+    throw std::invalid_argument("--cache-mode " + options.cache_mode + " needs --cache FILE");
+  }
+  auto cache = llm::ResponseCache::open(path, *mode == llm::CacheMode::replay
+                                                  ? llm::ResponseCache::OpenMode::existing
+                                                  : llm::ResponseCache::OpenMode::create);
+  if (!cache) throw std::runtime_error(cache.error().message);
+  return std::make_unique<llm::CachedLanguageModel>(std::move(backend), std::move(*cache), *mode);
+}
+
+}  // namespace lipbench::app

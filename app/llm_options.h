@@ -1,0 +1,45 @@
+#pragma once
+// The language-model options shared by every command that talks to a model (--llm, --model,
+// --base-url, --api-key-env, --cache, --cache-mode) and the code that turns them into a
+// LanguageModel: the backend made through the registry, wrapped by the response cache.
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "llm_cache/backend_factory.h"
+#include "llm_cache/language_model.h"
+
+namespace lipbench::app {
+
+/// The values of the language-model options.
+struct LlmOptions {
+  std::string spec = "reference";  ///< --llm: a backend spec, KIND[:KEY=VALUE,...]
+  std::string model;               ///< --model: the spec's model option
+  std::string base_url;            ///< --base-url: the spec's base_url option
+  std::string api_key_env;         ///< --api-key-env: the spec's api_key_env option
+  std::string cache_file;          ///< --cache: the cache file, empty for the command's default
+  std::string cache_mode = "rw";   ///< --cache-mode: rw, replay, refresh or off
+};
+
+/// Adds the options to a command; `with_cache` adds --cache and --cache-mode too.
+void add_llm_options(CLI::App& command, LlmOptions& options, bool with_cache = true);
+
+/// A registry holding every built-in backend.
+llm::LanguageModelRegistry make_llm_registry();
+
+/// The backend spec of the options: --llm with --model, --base-url and --api-key-env merged in as
+/// spec options. Throws std::invalid_argument when a flag repeats an option of the spec.
+llm::BackendSpec llm_spec(const LlmOptions& options);
+
+/// Makes the language model of the options: the backend, behind the response cache in the
+/// chosen mode. The cache file is --cache, else `default_cache`; with neither, the mode must be
+/// off. A replay needs an existing file. Throws std::invalid_argument or std::runtime_error with a
+/// one-line message on a configuration error or an unusable cache file.
+std::unique_ptr<llm::LanguageModel> open_language_model(const LlmOptions& options,
+                                                        const llm::LanguageModelRegistry& registry,
+                                                        const std::filesystem::path& default_cache);
+
+}  // namespace lipbench::app

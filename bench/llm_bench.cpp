@@ -1,0 +1,158 @@
+// Benchmarks of the language-model layer: a response-cache hit (goal: under 20 us), the cache key
+// alone, the approximate token counter, and scoring 200 candidates through the openai backend
+// against `serve` over loopback.
+
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include "llm_cache/openai_backend.h"
+#include "llm_cache/openai_server.h"
+#include "llm_cache/response_cache.h"
+#include "llm_cache/token_counter.h"
+
+namespace lipbench::llm {
+namespace {
+
+// A model that answers instantly, so that only the layer's own cost is measured.
+class InstantModel final : public LanguageModel {
+ public:
+  LlmResult<GenerateResponse> generate(const GenerateRequest& r) override {
+    GenerateResponse out;
+    out.texts.assign(static_cast<std::size_t>(r.n), "1. pick_and_place(red block, middle)\n2. done()");
+    out.finish_reasons.assign(static_cast<std::size_t>(r.n), "stop");
+    out.stats = {count_prompt_tokens(r), 12, 0.8, LatencySource::modelled, false};
+    return out;
+  }
+  LlmResult<ScoreResponse> score(const ScoreRequest& r) override {
+    ScoreResponse out;
+    for (const auto& c : r.candidates) {
+      out.logprobs.push_back(-0.1 * static_cast<double>(c.size()));
+      out.candidate_tokens.push_back(static_cast<int>(count_tokens(c)));
+    }
+    out.stats.latency_source = LatencySource::modelled;
+    return out;
+  }
+  Capabilities capabilities() const override { return {}; }
+  ModelIdentity identity() const override { return {"instant", "", "instant", {}, "1"}; }
+};
+
+// A LiP-LLM-sized prompt: about 3 000 characters of few-shot examples.
+std::string long_prompt() {
+  std::string p = "You are a planner for two robot arms. Skills: pick_and_place(object, target).\n";
+  const char* colours[] = {"red", "blue", "yellow", "green"};
+  const char* spots[] = {"top left corner", "top right corner", "bottom left corner", "middle"};
+  for (int i = 0; p.size() < 3000; ++i) {
+    p += "Instruction: put the " + std::string(colours[i % 4]) + " block on the " +
+         spots[(i / 4) % 4] + ".\n" + std::to_string(i % 9 + 1) + ". pick_and_place(" +
+         colours[i % 4] + " block, " + spots[(i / 4) % 4] + ")\n";
+  }
+  return p + "Instruction: stack every block on the middle.\n1. ";
+}
+
+std::vector<std::string> candidates(int n) {
+  const char* colours[] = {"red", "blue", "yellow", "green"};
+  const char* targets[] = {"middle", "top left corner", "top right corner", "bottom left corner",
+                           "bottom right corner", "red block", "blue block", "yellow block",
+                           "green block", "red bowl", "blue bowl", "green bowl"};
+  std::vector<std::string> out = {"done()", "stay()"};
+  for (int i = 0; static_cast<int>(out.size()) < n; ++i) {
+    out.push_back("pick_and_place(" + std::string(colours[i % 4]) + " block, " +
+                  targets[(i / 4) % 12] + ")" + (i >= 48 ? " #" + std::to_string(i) : ""));
+  }
+  return out;
+}
+
+std::filesystem::path temp_file(const char* name) {
+  return std::filesystem::temp_directory_path() /
+         (std::string("lipbench-bench-") + std::to_string(::getpid()) + "-" + name);
+}
+
+void remove_cache(const std::filesystem::path& path) {
+  for (const char* suffix : {"", "-wal", "-shm"}) {
+    std::error_code ec;
+    std::filesystem::remove(path.string() + suffix, ec);
+  }
+}
+
+void BM_CacheHitGenerate(benchmark::State& state) {
+  const auto path = temp_file("generate.sqlite");
+  remove_cache(path);
+  {
+    auto cache = ResponseCache::open(path);
+    if (!cache) throw std::runtime_error(cache.error().message);
+    CachedLanguageModel model(std::make_unique<InstantModel>(), *cache, CacheMode::read_write);
+    GenerateRequest r;
+    r.messages = {{"system", "You plan for robots."}, {"user", long_prompt()}};
+    r.max_tokens = 256;
+    if (!model.generate(r)) throw std::runtime_error("first call failed");
+    for (auto _ : state) {
+      auto hit = model.generate(r);
+      if (!hit || !hit->stats.cache_hit) state.SkipWithError("not a hit");
+      benchmark::DoNotOptimize(hit);
+    }
+  }
+  remove_cache(path);
+}
+BENCHMARK(BM_CacheHitGenerate)->Unit(benchmark::kMicrosecond);
+
+void BM_CacheHitScore200(benchmark::State& state) {
+  const auto path = temp_file("score.sqlite");
+  remove_cache(path);
+  {
+    auto cache = ResponseCache::open(path);
+    if (!cache) throw std::runtime_error(cache.error().message);
+    CachedLanguageModel model(std::make_unique<InstantModel>(), *cache, CacheMode::read_write);
+    const ScoreRequest r{long_prompt(), candidates(200)};
+    if (!model.score(r)) throw std::runtime_error("first call failed");
+    for (auto _ : state) {
+      auto hit = model.score(r);
+      if (!hit || !hit->stats.cache_hit) state.SkipWithError("not a hit");
+      benchmark::DoNotOptimize(hit);
+    }
+  }
+  remove_cache(path);
+}
+BENCHMARK(BM_CacheHitScore200)->Unit(benchmark::kMicrosecond);
+
+void BM_CacheKey(benchmark::State& state) {
+  const ModelIdentity id{"openai", "http://127.0.0.1:8000/v1", "gpt-4", {}, "1"};
+  GenerateRequest r;
+  r.prompt = long_prompt();
+  for (auto _ : state) benchmark::DoNotOptimize(request_key(canonical_request(id, r)));
+}
+BENCHMARK(BM_CacheKey)->Unit(benchmark::kMicrosecond);
+
+void BM_CountTokens(benchmark::State& state) {
+  const std::string prompt = long_prompt();
+  for (auto _ : state) benchmark::DoNotOptimize(count_tokens(prompt));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * prompt.size()));
+}
+BENCHMARK(BM_CountTokens)->Unit(benchmark::kMicrosecond);
+
+// Scoring through the HTTP path: the openai backend's echo request to serve, one request.
+void BM_ServeScore200(benchmark::State& state) {
+  InstantModel model;
+  OpenAIServer server(model, ServerOptions{});
+  if (!server.start()) throw std::runtime_error("cannot start the server");
+  OpenAIOptions o;
+  o.base_url = server.base_url();
+  o.model = server.model_name();
+  o.max_retries = 0;
+  o.score_batch = 256;
+  OpenAIBackend client(o);
+  const ScoreRequest r{long_prompt(), candidates(200)};
+  for (auto _ : state) {
+    auto scored = client.score(r);
+    if (!scored) state.SkipWithError(scored.error().message.c_str());
+    benchmark::DoNotOptimize(scored);
+  }
+}
+BENCHMARK(BM_ServeScore200)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace lipbench::llm

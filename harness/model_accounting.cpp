@@ -1,0 +1,69 @@
+#include "harness/model_accounting.h"
+
+namespace lipbench {
+
+std::string LlmUsage::time_source() const {
+  int sources = (live > 0) + (replayed > 0) + (modelled > 0);
+  if (sources == 0) return "none";
+  if (sources > 1) return "mixed";
+  return live > 0 ? "live" : replayed > 0 ? "replayed" : "modelled";
+}
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
+void AccountingModel::record(const llm::CallStats& stats, double wall_s) {
+  usage_.tokens_in += stats.tokens_in;
+  usage_.tokens_out += stats.tokens_out;
+  usage_.cache_hits += stats.cache_hit ? 1 : 0;
+  usage_.llm_time_s += stats.latency_s;
+  usage_.wall_in_calls_s += wall_s;
+  switch (stats.latency_source) {
+    case llm::LatencySource::live: ++usage_.live; break;
+    case llm::LatencySource::replayed: ++usage_.replayed; break;
+    case llm::LatencySource::modelled: ++usage_.modelled; break;
+  }
+}
+
+llm::LlmResult<llm::GenerateResponse> AccountingModel::generate(
+    const llm::GenerateRequest& request) {
+  auto start = std::chrono::steady_clock::now();
+  auto result = inner_.generate(request);
+  double wall = seconds_since(start);
+  std::lock_guard lock(mutex_);
+  ++usage_.calls;
+  ++usage_.generate_calls;
+  if (result) {
+    record(result->stats, wall);
+  } else {
+    ++usage_.failed_calls;
+    usage_.wall_in_calls_s += wall;
+  }
+  return result;
+}
+
+llm::LlmResult<llm::ScoreResponse> AccountingModel::score(const llm::ScoreRequest& request) {
+  auto start = std::chrono::steady_clock::now();
+  auto result = inner_.score(request);
+  double wall = seconds_since(start);
+  std::lock_guard lock(mutex_);
+  ++usage_.calls;
+  ++usage_.score_calls;
+  if (result) {
+    record(result->stats, wall);
+  } else {
+    ++usage_.failed_calls;
+    usage_.wall_in_calls_s += wall;
+  }
+  return result;
+}
+
+LlmUsage AccountingModel::usage() const {
+  std::lock_guard lock(mutex_);
+  return usage_;
+}
+
+}  // namespace lipbench

@@ -1,0 +1,69 @@
+#include <glpk.h>
+
+#include <memory>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "planners/allocation/lp_relaxation.h"
+#include "planners/allocation/lp_solvers.h"
+
+namespace lipbench::allocation {
+namespace {
+
+struct GlpkProblemDeleter {
+  void operator()(glp_prob* problem) const { glp_delete_prob(problem); }
+};
+
+constexpr double kSupportThreshold = 1e-6;
+constexpr double kCheckTolerance = 1e-9;
+
+}  // namespace
+
+Result<Assignment> SimplexSolver::solve(const AssignmentProblem& problem) {
+  const AssignmentLp lp = build_assignment_lp(problem);
+  if (lp.variables.empty()) return Assignment{};
+  std::unique_ptr<glp_prob, GlpkProblemDeleter> glpk(glp_create_prob());
+  glp_set_obj_dir(glpk.get(), GLP_MAX);
+  const int rows = static_cast<int>(lp.robot_rows + lp.skill_rows);
+  const int columns = static_cast<int>(lp.variables.size());
+  glp_add_rows(glpk.get(), rows);
+  for (int row = 1; row <= rows; ++row) glp_set_row_bnds(glpk.get(), row, GLP_UP, 0.0, 1.0);
+  glp_add_cols(glpk.get(), columns);
+  // GLPK arrays are 1-based; element 0 is unused.
+  std::vector<int> row_index(1, 0);
+  std::vector<int> column_index(1, 0);
+  std::vector<double> coefficients(1, 0.0);
+  row_index.reserve(2 * lp.variables.size() + 1);
+  column_index.reserve(2 * lp.variables.size() + 1);
+  coefficients.reserve(2 * lp.variables.size() + 1);
+  for (int column = 1; column <= columns; ++column) {
+    const std::size_t v = static_cast<std::size_t>(column - 1);
+    glp_set_col_bnds(glpk.get(), column, GLP_DB, 0.0, 1.0);
+    glp_set_obj_coef(glpk.get(), column, lp.objective[v]);
+    for (const std::size_t row : {lp.robot_row[v], lp.skill_row[v]}) {
+      row_index.push_back(static_cast<int>(row) + 1);
+      column_index.push_back(column);
+      coefficients.push_back(1.0);
+    }
+  }
+  glp_load_matrix(glpk.get(), static_cast<int>(coefficients.size()) - 1, row_index.data(),
+                  column_index.data(), coefficients.data());
+  glp_smcp parameters;
+  glp_init_smcp(&parameters);
+  parameters.msg_lev = GLP_MSG_OFF;
+  const int code = glp_simplex(glpk.get(), &parameters);
+  if (code != 0) return fail(fmt::format("simplex: glp_simplex failed with code {}", code));
+  const int status = glp_get_status(glpk.get());
+  if (status != GLP_OPT) {
+    return fail(fmt::format("simplex: GLPK ended with status {} instead of optimal", status));
+  }
+  std::vector<double> values(lp.variables.size());
+  for (int column = 1; column <= columns; ++column) {
+    values[static_cast<std::size_t>(column - 1)] = glp_get_col_prim(glpk.get(), column);
+  }
+  return round_lp_solution(problem, lp, values, glp_get_obj_val(glpk.get()), kSupportThreshold,
+                           kCheckTolerance, name(), rounding_);
+}
+
+}  // namespace lipbench::allocation

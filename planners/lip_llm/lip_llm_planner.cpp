@@ -1,0 +1,213 @@
+#include "planners/lip_llm/lip_llm_planner.h"
+
+#include <algorithm>
+#include <fmt/format.h>
+#include <limits>
+#include <optional>
+
+#include "planners/allocation/solvers.h"
+#include "planners/lip_llm/dependency_graph.h"
+#include "planners/lip_llm/prompts.h"
+#include "planners/lip_llm/weights.h"
+
+namespace lipbench {
+
+namespace {
+
+using lip_llm::DependencyGraph;
+
+class LipLlmPlanner : public Planner {
+ public:
+  explicit LipLlmPlanner(const PlannerParams& params)
+      : alpha_(param_double(params, "alpha")),
+        solver_(allocation::make_solver(param_string(params, "solver"))),
+        batched_(parse_scoring(param_string(params, "scoring"))),
+        max_regenerations_(static_cast<int>(param_int(params, "max_regenerations"))),
+        max_skills_(static_cast<int>(param_int(params, "max_skills"))) {
+    if (!(alpha_ >= 0 && alpha_ < 1)) throw std::invalid_argument("lip-llm: alpha must be in [0, 1)");
+    if (max_regenerations_ < 0) throw std::invalid_argument("lip-llm: max_regenerations must be >= 0");
+    if (max_skills_ < 1) throw std::invalid_argument("lip-llm: max_skills must be >= 1");
+  }
+
+  StepProposal propose(PlannerContext& context, const PlannerView& view) override {
+    if (!graph_) {
+      if (auto failure = generate_skill_list(context, view)) return *failure;
+      if (auto failure = generate_graph(context, view)) return *failure;
+    }
+    if (graph_->empty()) return StepProposal::finished();
+    std::vector<std::size_t> roots;
+    for (std::size_t node : graph_->roots()) {
+      bool running = std::any_of(in_flight_.begin(), in_flight_.end(),
+                                 [&](const auto& entry) { return entry.second == node; });
+      if (!running) roots.push_back(node);
+    }
+    std::vector<Skill> root_skills;
+    for (std::size_t node : roots) root_skills.push_back(nodes_[node]);
+    auto problem = lip_llm::skill_weights(context.env, view.state, view.idle_robots, root_skills, alpha_);
+    auto solved = solver_->solve(problem);
+    if (!solved) return StepProposal::failed("planner", "allocation failed: " + solved.error().message);
+    std::map<std::string, Skill> skills;
+    nlohmann::json assigned = nlohmann::json::object();
+    for (const auto& pair : solved->pairs) {
+      const std::string& robot = view.idle_robots[pair.robot];
+      skills[robot] = root_skills[pair.skill];
+      in_flight_[robot] = roots[pair.skill];
+      assigned[robot] = {{"node", roots[pair.skill] + 1}, {"skill", to_string(root_skills[pair.skill])},
+                         {"weight", problem.weight(pair.robot, pair.skill)}};
+    }
+    nlohmann::json weights = nlohmann::json::array();
+    for (std::size_t j = 0; j < problem.robots(); ++j) {
+      weights.push_back(std::vector<double>(problem.row(j), problem.row(j) + problem.skills()));
+    }
+    nlohmann::json root_numbers = nlohmann::json::array();
+    for (std::size_t node : roots) root_numbers.push_back(node + 1);
+    context.trace.push_back({{"event", "allocation"}, {"step", view.step},
+                             {"roots", root_numbers}, {"robots", view.idle_robots},
+                             {"weights", weights}, {"assignment", assigned},
+                             {"objective", solved->objective}});
+    if (skills.empty() && in_flight_.empty()) {
+      std::string pending;
+      for (std::size_t node : roots) pending += (pending.empty() ? "" : ", ") + to_string(nodes_[node]);
+      return StepProposal::failed("planner",
+                                  "no remaining skill can be executed by any robot: " + pending);
+    }
+    return StepProposal::act(std::move(skills));
+  }
+
+  void observe(PlannerContext&, const std::vector<TimelineEntry>& outcomes) override {
+    for (const auto& outcome : outcomes) {
+      auto it = in_flight_.find(outcome.robot);
+      if (it == in_flight_.end()) continue;
+      if (outcome.succeeded) graph_->remove(it->second);
+      in_flight_.erase(it);
+    }
+  }
+
+ private:
+  static bool parse_scoring(const std::string& mode) {
+    if (mode == "batched") return true;
+    if (mode == "per-candidate") return false;
+    throw std::invalid_argument("lip-llm: scoring must be batched or per-candidate, got '" + mode + "'");
+  }
+
+  std::string robot_count(const PlannerContext& context) const {
+    return std::to_string(context.env.arms.size() + context.env.mobiles.size());
+  }
+
+  /// Scores every candidate; returns log-probabilities in candidate order or an error message.
+  Result<std::vector<double>> score(PlannerContext& context, const std::string& prompt,
+                                    const std::vector<std::string>& candidates) {
+    if (batched_) {
+      auto r = context.model.score({prompt, candidates});
+      if (!r) return fail("LLM scoring failed: " + r.error().message);
+      return r->logprobs;
+    }
+    std::vector<double> scores;
+    for (const auto& c : candidates) {
+      auto r = context.model.score({prompt, {c}});
+      if (!r) return fail("LLM scoring failed: " + r.error().message);
+      scores.push_back(r->logprobs.at(0));
+    }
+    return scores;
+  }
+
+  /// Algorithm 1: choose the most likely skill of Π until done().
+  std::optional<StepProposal> generate_skill_list(PlannerContext& context, const PlannerView& view) {
+    std::vector<std::string> candidates;
+    for (const auto& s : context.skill_set) candidates.push_back(to_string(s));
+    std::vector<Skill> chosen;
+    nlohmann::json scores_trace = nlohmann::json::array();
+    while (true) {
+      if (static_cast<int>(chosen.size()) >= max_skills_) {
+        return StepProposal::failed("planner", fmt::format("skill list reached {} skills without done()", max_skills_));
+      }
+      std::string prompt = lip_llm::fill_template(
+          lip_llm::skill_list_template(), {{"robot_count", robot_count(context)},
+                                           {"observation", view.observation},
+                                           {"instruction", context.instruction},
+                                           {"skills", lip_llm::numbered_skills(chosen, true)}});
+      auto scores = score(context, prompt, candidates);
+      if (!scores) return StepProposal::failed("llm", scores.error().message);
+      std::size_t best = 0;
+      for (std::size_t i = 1; i < scores->size(); ++i) {
+        if ((*scores)[i] > (*scores)[best]) best = i;
+      }
+      const Skill& skill = context.skill_set[best];
+      scores_trace.push_back({{"skill", candidates[best]}, {"logprob", (*scores)[best]}});
+      if (skill.kind == SkillKind::done) break;
+      chosen.push_back(skill);
+    }
+    skill_list_ = chosen;
+    for (const auto& s : chosen) {
+      if (!s.is_idle()) nodes_.push_back(s);
+    }
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& s : skill_list_) list.push_back(to_string(s));
+    context.trace.push_back({{"event", "skill_list"}, {"skills", list}, {"choices", scores_trace}});
+    return std::nullopt;
+  }
+
+  /// Algorithm 2, lines 1-4: dependency edges with cycle detection and regeneration.
+  std::optional<StepProposal> generate_graph(PlannerContext& context, const PlannerView& view) {
+    std::string prompt = lip_llm::fill_template(
+        lip_llm::dependency_template(), {{"robot_count", robot_count(context)},
+                                         {"observation", view.observation},
+                                         {"instruction", context.instruction},
+                                         {"skills", lip_llm::numbered_skills(nodes_, false)}});
+    std::string last_problem;
+    for (int attempt = 0; attempt <= max_regenerations_; ++attempt) {
+      llm::GenerateRequest request;
+      request.prompt = prompt;
+      request.max_tokens = 512;
+      request.temperature = 0.0;
+      request.sample_index = attempt;
+      auto answer = context.model.generate(request);
+      if (!answer) return StepProposal::failed("llm", "LLM generation failed: " + answer.error().message);
+      const std::string& text = answer->texts.at(0);
+      auto edges = lip_llm::parse_dependency_edges(text, nodes_.size());
+      if (!edges) {
+        context.trace.push_back({{"event", "dependencies_unparseable"}, {"attempt", attempt}, {"answer", text}});
+        return StepProposal::failed("parse", "dependency answer could not be parsed: " + edges.error().message);
+      }
+      DependencyGraph graph(nodes_.size(), *edges);
+      nlohmann::json edge_list = nlohmann::json::array();
+      for (const auto& e : *edges) edge_list.push_back({e.from + 1, e.to + 1});
+      auto cycle = graph.find_cycle();
+      context.trace.push_back({{"event", "dependencies"}, {"attempt", attempt}, {"edges", edge_list},
+                               {"cycle", !cycle.empty()}, {"answer", text}});
+      if (cycle.empty()) {
+        graph_ = std::move(graph);
+        return std::nullopt;
+      }
+      last_problem.clear();
+      for (std::size_t node : cycle) last_problem += (last_problem.empty() ? "" : " -> ") + std::to_string(node + 1);
+    }
+    return StepProposal::failed("planner", fmt::format("dependency graph still cyclic after {} regenerations ({})",
+                                                       max_regenerations_, last_problem));
+  }
+
+  double alpha_;
+  std::unique_ptr<allocation::AssignmentSolver> solver_;
+  bool batched_;
+  int max_regenerations_;
+  int max_skills_;
+  std::vector<Skill> skill_list_;
+  std::vector<Skill> nodes_;
+  std::optional<DependencyGraph> graph_;
+  std::map<std::string, std::size_t> in_flight_;  ///< robot -> node it executes
+};
+
+}  // namespace
+
+void register_lip_llm_planner(PlannerRegistry& registry) {
+  registry.add({"lip-llm",
+                "LiP-LLM: likelihood skill list, LLM dependency graph, LP allocation per step",
+                {{"alpha", "0.3", "distance weight of equation (1), in [0, 1)"},
+                 {"solver", "sap", "assignment solver: sap, ipopt, simplex, greedy, brute"},
+                 {"scoring", "batched", "batched (one request per step) or per-candidate"},
+                 {"max_regenerations", "3", "regenerations of a cyclic dependency graph"},
+                 {"max_skills", "40", "skill-list length at which generation fails"}}},
+               [](const PlannerParams& params) { return std::make_unique<LipLlmPlanner>(params); });
+}
+
+}  // namespace lipbench

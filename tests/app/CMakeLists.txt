@@ -1,0 +1,6 @@
+# filled in by its component
+
+# `lipbench assign` run as a program (allocation).
+lipbench_add_test(NAME assign_command_tests SOURCES assign_command_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(assign_command_tests lipbench)

@@ -1,0 +1,10 @@
+lipbench_add_test(NAME allocation_tests
+  SOURCES
+    assignment_problem_test.cpp
+    assignment_io_test.cpp
+    baseline_solvers_test.cpp
+    lp_solvers_test.cpp
+    sap_solver_test.cpp
+    solver_agreement_test.cpp
+    solvers_test.cpp
+  LIBS lipbench::allocation)

@@ -1,0 +1,241 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <deque>
+#include <sstream>
+
+#include "harness/environments.h"
+#include "harness/trial_runner.h"
+#include "llm_cache/reference/reference_model.h"
+#include "planners/lip_llm/dependency_graph.h"
+#include "planners/lip_llm/lip_llm_planner.h"
+#include "planners/lip_llm/weights.h"
+#include "planners/planners.h"
+
+namespace lipbench {
+namespace {
+
+using lip_llm::DependencyGraph;
+using lip_llm::Edge;
+using lip_llm::parse_dependency_edges;
+
+/// A scripted model: scores pick the next skill of a fixed list; dependency answers are taken
+/// from a queue (the last one repeats).
+class ScriptedModel : public llm::LanguageModel {
+ public:
+  ScriptedModel(std::vector<std::string> skills, std::deque<std::string> answers)
+      : skills_(std::move(skills)), answers_(std::move(answers)) {}
+  llm::LlmResult<llm::GenerateResponse> generate(const llm::GenerateRequest&) override {
+    ++generate_calls;
+    llm::GenerateResponse r;
+    r.texts.push_back(answers_.front());
+    if (answers_.size() > 1) answers_.pop_front();
+    return r;
+  }
+  llm::LlmResult<llm::ScoreResponse> score(const llm::ScoreRequest& request) override {
+    ++score_calls;
+    // Count the filled lines "k. skill" after the last "Skill list:" (the open line has no skill).
+    std::size_t listed = 0;
+    std::istringstream lines(request.prompt.substr(request.prompt.rfind("Skill list:\n") + 12));
+    std::string line;
+    while (std::getline(lines, line) && line.find(". ") != std::string::npos &&
+           line.find('(') != std::string::npos) {
+      ++listed;
+    }
+    std::string want = listed < skills_.size() ? skills_[listed] : "done()";
+    llm::ScoreResponse r;
+    for (const auto& c : request.candidates) {
+      r.logprobs.push_back(c == want ? -0.1 : -10.0);
+      r.candidate_tokens.push_back(1);
+    }
+    return r;
+  }
+  llm::Capabilities capabilities() const override { return {}; }
+  llm::ModelIdentity identity() const override { return {"scripted", "", "scripted", {}, "1"}; }
+  int generate_calls = 0;
+  int score_calls = 0;
+
+ private:
+  std::vector<std::string> skills_;
+  std::deque<std::string> answers_;
+};
+
+TEST(LipLlmWeights, EquationOneWeighsTheNearerArmMore) {
+  Environment env = builtin_environment("A");
+  WorldState state = builtin_initial_state(env, "L1");
+  // red block at the top left corner (-0.3, 0.3): robot1 base (-0.35, -0.55), robot2 (0.35, -0.55).
+  auto w = lip_llm::skill_weights(env, state, {"robot1", "robot2"},
+                                  {Skill::pick_and_place("red block", "middle")}, 0.3);
+  double d1 = std::hypot(0.05, 0.85), d2 = std::hypot(0.65, 0.85);
+  EXPECT_NEAR(w.weight(0, 0), 1 - 0.3 * d1 / d2, 1e-12);
+  EXPECT_NEAR(w.weight(1, 0), 1 - 0.3, 1e-12);
+}
+
+TEST(LipLlmWeights, ForbiddenColourAndWrongKindWeighZeroAndMobileExecutableWeighsOne) {
+  Environment env = builtin_environment("B");
+  apply_constraint(env, "C3");
+  WorldState state = builtin_initial_state(env, "L1");  // green block on the shelf
+  auto w = lip_llm::skill_weights(
+      env, state, {"robot1", "robot2", "mobile1"},
+      {Skill::pick_and_place("yellow block", "middle"),
+       Skill::transport("green block", "living room table")},
+      0.3);
+  EXPECT_EQ(w.weight(0, 0), 0.0);  // robot1 may not grasp yellow under C3
+  EXPECT_GT(w.weight(1, 0), 0.0);
+  EXPECT_EQ(w.weight(2, 0), 0.0);  // a mobile robot cannot pick_and_place
+  EXPECT_EQ(w.weight(0, 1), 0.0);  // an arm cannot transport
+  EXPECT_EQ(w.weight(2, 1), 1.0);  // equation (2)
+}
+
+TEST(DependencyEdges, ToleratesWhitespaceNumberingAndProse) {
+  auto edges = parse_dependency_edges(
+      "Reasoning: 2 waits for 1.\nDependencies:\n- 1->2\n  skill 2 -> skill 3.\n3 → 4\n1 -> 2\n", 4);
+  ASSERT_TRUE(edges) << edges.error().message;
+  EXPECT_EQ(*edges, (std::vector<Edge>{{0, 1}, {1, 2}, {2, 3}}));
+  auto none = parse_dependency_edges("Reasoning: nothing.\nDependencies:\nnone", 3);
+  ASSERT_TRUE(none);
+  EXPECT_TRUE(none->empty());
+}
+
+TEST(DependencyEdges, IsStrictAboutIndices) {
+  EXPECT_FALSE(parse_dependency_edges("Dependencies:\n1 -> 5\n", 4));
+  EXPECT_FALSE(parse_dependency_edges("Dependencies:\n0 -> 1\n", 4));
+  EXPECT_FALSE(parse_dependency_edges("Dependencies:\n2 -> 2\n", 4));
+  EXPECT_FALSE(parse_dependency_edges("Dependencies:\n1 -> two\n", 4));
+  EXPECT_FALSE(parse_dependency_edges("I am not sure.", 4));
+}
+
+TEST(DependencyGraphTest, RootsShrinkAsNodesFinishAndCyclesAreFound) {
+  DependencyGraph g(4, {{0, 1}, {1, 2}, {0, 3}});
+  EXPECT_FALSE(g.has_cycle());
+  EXPECT_EQ(g.roots(), (std::vector<std::size_t>{0}));
+  g.remove(0);
+  EXPECT_EQ(g.roots(), (std::vector<std::size_t>{1, 3}));
+  DependencyGraph cyclic(3, {{0, 1}, {1, 2}, {2, 0}});
+  auto cycle = cyclic.find_cycle();
+  ASSERT_FALSE(cycle.empty());
+  EXPECT_EQ(cycle.front(), cycle.back());
+}
+
+TrialSetup table_trial(const std::string& constraint, std::string instruction, Goal goal) {
+  TrialSetup setup;
+  setup.trial_id = "test:A:" + constraint;
+  setup.env = builtin_environment("A");
+  apply_constraint(setup.env, constraint);
+  setup.initial = builtin_initial_state(setup.env, "L1");
+  setup.instruction = std::move(instruction);
+  setup.goal = std::move(goal);
+  setup.min_steps = 2;
+  return setup;
+}
+
+GoalAtom on_spot(std::string object, std::string spot) {
+  GoalAtom a;
+  a.kind = GoalKind::on_spot;
+  a.objects = {std::move(object)};
+  a.area = "living room table";
+  a.spots = {std::move(spot)};
+  return a;
+}
+
+GoalAtom on_object(std::string object, std::string support) {
+  GoalAtom a;
+  a.kind = GoalKind::on_object;
+  a.objects = {std::move(object)};
+  a.support = std::move(support);
+  return a;
+}
+
+std::unique_ptr<Planner> lip_llm(const PlannerParams& params = {}) {
+  PlannerRegistry registry;
+  register_planners(registry);
+  return registry.create("lip-llm", params);
+}
+
+TEST(LipLlmPlanner, CyclicGraphIsRegeneratedThenFailsAfterK) {
+  auto setup = table_trial("C1", "Stack yellow on red on the middle.",
+                           Goal{{on_spot("red block", "middle"), on_object("yellow block", "red block")}});
+  ScriptedModel model({"pick_and_place(red block, middle)", "pick_and_place(yellow block, red block)"},
+                      {"Dependencies:\n1 -> 2\n2 -> 1\n"});
+  auto planner = lip_llm({{"max_regenerations", "2"}});
+  TrialRecord record = run_trial(setup, "lip-llm", *planner, model);
+  EXPECT_FALSE(record.success);
+  EXPECT_EQ(record.failure_kind, "planner");
+  EXPECT_NE(record.failure->find("still cyclic after 2 regenerations"), std::string::npos) << *record.failure;
+  EXPECT_EQ(model.generate_calls, 3);
+}
+
+TEST(LipLlmPlanner, CycleThenValidGraphSucceeds) {
+  auto setup = table_trial("C1", "Stack yellow on red on the middle.",
+                           Goal{{on_spot("red block", "middle"), on_object("yellow block", "red block")}});
+  ScriptedModel model({"pick_and_place(red block, middle)", "pick_and_place(yellow block, red block)"},
+                      {"Dependencies:\n1 -> 2\n2 -> 1\n", "Dependencies:\n1 -> 2\n"});
+  auto planner = lip_llm();
+  TrialRecord record = run_trial(setup, "lip-llm", *planner, model);
+  EXPECT_TRUE(record.success) << record.failure.value_or("");
+  EXPECT_EQ(record.steps, 2);
+  EXPECT_EQ(model.generate_calls, 2);
+}
+
+TEST(LipLlmPlanner, UnparseableEdgesAreARecordedFailure) {
+  auto setup = table_trial("C1", "Put red on the middle.", Goal{{on_spot("red block", "middle")}});
+  ScriptedModel model({"pick_and_place(red block, middle)"}, {"Dependencies:\n1 -> 7\n"});
+  auto planner = lip_llm();
+  TrialRecord record = run_trial(setup, "lip-llm", *planner, model);
+  EXPECT_FALSE(record.success);
+  EXPECT_EQ(record.failure_kind, "parse");
+}
+
+TEST(LipLlmPlanner, UnassignedRobotStaysAndConstrainedArmNeverGetsAForbiddenColour) {
+  // Under C3 robot2 may grasp only yellow and green: the red block must go to robot1 even though
+  // robot2 is idle, and robot2 stays.
+  auto setup = table_trial("C3", "Put red on the middle.", Goal{{on_spot("red block", "middle")}});
+  ScriptedModel model({"pick_and_place(red block, middle)"}, {"Dependencies:\nnone\n"});
+  auto planner = lip_llm();
+  TrialRecord record = run_trial(setup, "lip-llm", *planner, model);
+  ASSERT_TRUE(record.success) << record.failure.value_or("");
+  ASSERT_EQ(record.timeline.size(), 1u);
+  EXPECT_EQ(record.timeline[0].robot, "robot1");
+  EXPECT_EQ(record.steps, 1);
+}
+
+TEST(LipLlmPlanner, ReferenceModelSolvesTheTableOneBasicExampleUnderEveryConstraint) {
+  llm::ReferenceOptions options;
+  auto model = llm::make_reference_model(options);
+  for (const std::string constraint : {"C1", "C2", "C3"}) {
+    GoalAtom corners;
+    corners.kind = GoalKind::distinct_spots;
+    corners.objects = {"green block", "blue block"};
+    corners.area = "living room table";
+    corners.spots = {"top left corner", "top right corner", "bottom left corner", "bottom right corner"};
+    auto setup = table_trial(
+        constraint,
+        "Stack the blocks in the order of red, yellow on the middle, and put green block and blue "
+        "block on the different corner of the table.",
+        Goal{{on_spot("red block", "middle"), on_object("yellow block", "red block"), corners}});
+    auto planner = lip_llm();
+    TrialRecord record = run_trial(setup, "lip-llm", *planner, *model);
+    EXPECT_TRUE(record.success) << constraint << ": " << record.failure.value_or("") << "\n"
+                                << record.trace.dump(1);
+    EXPECT_EQ(record.llm_time_source, "modelled");
+    EXPECT_GT(record.usage.score_calls, 0);
+  }
+}
+
+TEST(LipLlmPlanner, BatchedAndPerCandidateScoringChooseTheSameSkills) {
+  llm::ReferenceOptions options;
+  auto model = llm::make_reference_model(options);
+  auto setup = table_trial("C2", "Stack the blocks in the order of red, yellow on the middle.",
+                           Goal{{on_spot("red block", "middle"), on_object("yellow block", "red block")}});
+  auto batched = lip_llm({{"scoring", "batched"}});
+  auto single = lip_llm({{"scoring", "per-candidate"}});
+  TrialRecord a = run_trial(setup, "lip-llm", *batched, *model);
+  TrialRecord b = run_trial(setup, "lip-llm", *single, *model);
+  ASSERT_TRUE(a.success) << a.failure.value_or("");
+  ASSERT_TRUE(b.success) << b.failure.value_or("");
+  EXPECT_EQ(a.trace[0]["skills"], b.trace[0]["skills"]);
+  EXPECT_GT(b.usage.score_calls, a.usage.score_calls * 10);
+}
+
+}  // namespace
+}  // namespace lipbench
