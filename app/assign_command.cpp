@@ -62,8 +62,7 @@ void add_assign_command(CLI::App& program) {
     const auto start = std::chrono::steady_clock::now();
     const Result<allocation::Assignment> assignment = solver->solve(*problem);
     const double solve_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-            .count();
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (!assignment) throw std::runtime_error(source + ": " + assignment.error().message);
     std::cout << allocation::assignment_to_json(*assignment, solver->name(), solve_ms).dump()
               << "\n";

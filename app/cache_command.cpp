@@ -21,7 +21,8 @@ struct CacheOptions {
   bool replace = false;
 };
 
-std::shared_ptr<llm::ResponseCache> open(const std::string& file, llm::ResponseCache::OpenMode mode) {
+std::shared_ptr<llm::ResponseCache> open(const std::string& file,
+                                         llm::ResponseCache::OpenMode mode) {
   auto cache = llm::ResponseCache::open(file, mode);
   if (!cache) throw std::runtime_error(cache.error().message);
   return *cache;
@@ -97,7 +98,8 @@ void run_import(const CacheOptions& o) {
 }  // namespace
 
 void add_cache_command(CLI::App& program) {
-  CLI::App* cache = program.add_subcommand("cache", "inspect, export and import an LLM response cache");
+  CLI::App* cache =
+      program.add_subcommand("cache", "inspect, export and import an LLM response cache");
   cache->require_subcommand(1);
 
   auto stats = std::make_shared<CacheOptions>();

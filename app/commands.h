@@ -21,4 +21,10 @@ void add_scenarios_command(CLI::App& program);
 /// `lipbench assign`: solves the allocation problem (3) on a JSON weight matrix (allocation).
 void add_assign_command(CLI::App& program);
 
+/// `lipbench serve`: a language model behind an OpenAI-compatible HTTP endpoint (llm).
+void add_serve_command(CLI::App& program);
+
+/// `lipbench cache stats|export|import`: inspect and move LLM response caches (llm).
+void add_cache_command(CLI::App& program);
+
 }  // namespace lipbench::app

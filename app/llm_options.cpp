@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "llm_cache/openai_backend.h"
+#include "llm_cache/reference/reference_model.h"
 #include "llm_cache/response_cache.h"
 
 namespace lipbench::app {
@@ -26,6 +27,7 @@ void add_llm_options(CLI::App& command, LlmOptions& options, bool with_cache) {
 llm::LanguageModelRegistry make_llm_registry() {
   llm::LanguageModelRegistry registry;
   llm::register_openai_backend(registry);
+  llm::register_reference_backend(registry);
   return registry;
 }
 

@@ -11,6 +11,8 @@ int main(int argc, char** argv) {
   lipbench::app::add_execute_command(program);
   lipbench::app::add_scenarios_command(program);
   lipbench::app::add_assign_command(program);
+  lipbench::app::add_serve_command(program);
+  lipbench::app::add_cache_command(program);
   try {
     program.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -51,9 +51,9 @@ void run_serve(const ServeOptions& o) {
     std::cerr << "lipbench serve: warning: listening on " << o.host
               << ", reachable from other machines; the endpoint has no authentication\n";
   }
-  std::cout << "lipbench serve: model '" << server.model_name() << "' (" << llm_spec(llm).to_string()
-            << ") at "
-            << server.base_url() << "; stop with Ctrl-C" << std::endl;
+  std::cout << "lipbench serve: model '" << server.model_name() << "' ("
+            << llm_spec(llm).to_string() << ") at " << server.base_url() << "; stop with Ctrl-C"
+            << std::endl;
   int signal = 0;
   sigwait(&stop_signals, &signal);
   server.stop();

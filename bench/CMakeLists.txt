@@ -2,5 +2,7 @@
 # Each component adds its own source file here.
 add_executable(lipbench_bench
   harness_bench.cpp
+  allocation_bench.cpp
+  llm_bench.cpp
 )
-target_link_libraries(lipbench_bench PRIVATE lipbench::harness benchmark::benchmark_main)
+target_link_libraries(lipbench_bench PRIVATE lipbench::harness lipbench::allocation lipbench::llm benchmark::benchmark_main)

@@ -23,7 +23,8 @@ class InstantModel final : public LanguageModel {
  public:
   LlmResult<GenerateResponse> generate(const GenerateRequest& r) override {
     GenerateResponse out;
-    out.texts.assign(static_cast<std::size_t>(r.n), "1. pick_and_place(red block, middle)\n2. done()");
+    out.texts.assign(static_cast<std::size_t>(r.n),
+                     "1. pick_and_place(red block, middle)\n2. done()");
     out.finish_reasons.assign(static_cast<std::size_t>(r.n), "stop");
     out.stats = {count_prompt_tokens(r), 12, 0.8, LatencySource::modelled, false};
     return out;
@@ -56,9 +57,18 @@ std::string long_prompt() {
 
 std::vector<std::string> candidates(int n) {
   const char* colours[] = {"red", "blue", "yellow", "green"};
-  const char* targets[] = {"middle", "top left corner", "top right corner", "bottom left corner",
-                           "bottom right corner", "red block", "blue block", "yellow block",
-                           "green block", "red bowl", "blue bowl", "green bowl"};
+  const char* targets[] = {"middle",
+                           "top left corner",
+                           "top right corner",
+                           "bottom left corner",
+                           "bottom right corner",
+                           "red block",
+                           "blue block",
+                           "yellow block",
+                           "green block",
+                           "red bowl",
+                           "blue bowl",
+                           "green bowl"};
   std::vector<std::string> out = {"done()", "stay()"};
   for (int i = 0; static_cast<int>(out.size()) < n; ++i) {
     out.push_back("pick_and_place(" + std::string(colours[i % 4]) + " block, " +

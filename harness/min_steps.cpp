@@ -569,6 +569,7 @@ class Heuristic {
       if (m_.mobiles() == 0) return kInfinity;
       bound = std::max(bound, min_pre + (transports + m_.mobiles() - 1) / m_.mobiles() + min_post);
     }
+    bound = std::max(bound, handover_bound(c, need, above));
     for (int a = 0; a < m_.areas(); ++a) {
       const auto& jobs = arm_jobs[static_cast<std::size_t>(a)];
       if (jobs.empty()) continue;
@@ -595,6 +596,69 @@ class Heuristic {
   }
 
  private:
+  /// Handover occupancy. Count "spot states" at round starts (a handover spot at the start of a
+  /// round is free or holds one object). An object that leaves an area by transport stands on one
+  /// of its handover spots at the start of the transport's round; if an arm must first put it
+  /// there, that spot was free at the start of the placing round (an earlier round). An object
+  /// that arrives and must then be moved by an arm stands on one at the start of that arm move's
+  /// round. These states are pairwise distinct (two arms never place onto one spot in a round), so
+  /// the uses released at or after round r need count = uses + free states, all within round
+  /// starts [a, L - t] where a is r (or r - 1 when one needs a free state first) and t the least
+  /// work that must follow one of them (an arm move at the destination after an outgoing
+  /// transport). With H spots: L >= a - 1 + ceil(count / H) + t.
+  int handover_bound(const Code& c, const std::array<bool, kSlots>& need,
+                     const std::array<int, kSlots>& above) const {
+    struct Use {
+      int release;  ///< earliest round start with the object on the spot
+      bool free_first;
+      int tail;
+    };
+    int bound = 0;
+    for (int x = 0; x < m_.areas() && x < 32; ++x) {
+      const int spots = static_cast<int>(m_.handovers(x).size());
+      if (spots == 0) continue;
+      std::vector<Use> uses;
+      for (int i = 0; i < m_.objects(); ++i) {
+        if (!need[static_cast<std::size_t>(i)]) continue;
+        const Domain& d = dom(i);
+        if (!d.constrained) continue;
+        const int code = c[static_cast<std::size_t>(i)];
+        const bool tray = is_robot(code);
+        const bool on_handover = is_spot(code) && m_.spot(code).handover;
+        const int cur = m_.area_of(c, i);
+        const std::uint32_t bit = 1u << x;
+        if (!tray && cur == x && !(d.final_areas & bit)) {
+          int tail = 0;
+          if (__builtin_popcount(d.final_areas) == 1) {
+            const int dest = __builtin_ctz(d.final_areas);
+            if (dest < 32 && !d.handover_final_in[dest]) tail = 1;
+          }
+          if (on_handover) {
+            uses.push_back({1, false, tail});
+          } else {
+            uses.push_back({above[static_cast<std::size_t>(i)] + 2, true, tail});
+          }
+        } else if (d.final_areas == bit && (tray || cur != x) && !d.handover_final_in[x]) {
+          const int release = (tray || on_handover) ? 2 : above[static_cast<std::size_t>(i)] + 3;
+          uses.push_back({release, false, 0});
+        }
+      }
+      if (uses.empty()) continue;
+      std::sort(uses.begin(), uses.end(),
+                [](const Use& a, const Use& b) { return a.release < b.release; });
+      int tail = kInfinity, count = 0;
+      bool free_first = false;
+      for (std::size_t k = uses.size(); k-- > 0;) {
+        tail = std::min(tail, uses[k].tail);
+        count += uses[k].free_first ? 2 : 1;
+        free_first = free_first || uses[k].free_first;
+        const int start = uses[k].release - (free_first ? 1 : 0);
+        bound = std::max(bound, start - 1 + (count + spots - 1) / spots + tail);
+      }
+    }
+    return bound;
+  }
+
   Domain& dom(int i) { return domains_[static_cast<std::size_t>(i)]; }
   const Domain& dom(int i) const { return domains_[static_cast<std::size_t>(i)]; }
 

@@ -12,6 +12,11 @@ add_library(lipbench_llm
   reference/symbolic_plan.cpp
   reference/instruction.cpp
   reference/reference_model.cpp
+  reference/formats.cpp
+  reference/joint_plan.cpp
+  reference/lip_llm_format.cpp
+  reference/roco_format.cpp
+  reference/smart_llm_format.cpp
 )
 add_library(lipbench::llm ALIAS lipbench_llm)
 target_link_libraries(lipbench_llm

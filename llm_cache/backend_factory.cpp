@@ -85,8 +85,8 @@ std::string SpecOptions::get_string(const std::string& key, const std::string& f
 std::string SpecOptions::require_string(const std::string& key, const std::string& hint) {
   auto value = find(key);
   if (!value || value->empty()) {
-    throw std::invalid_argument("LLM backend " + spec_.kind + ": option '" + key +
-                                "' is required" + (hint.empty() ? "" : " (" + hint + ")"));
+    throw std::invalid_argument("LLM backend " + spec_.kind + ": option '" + key + "' is required" +
+                                (hint.empty() ? "" : " (" + hint + ")"));
   }
   return *value;
 }
@@ -133,8 +133,8 @@ void SpecOptions::finish() const {
   }
   if (unknown.empty()) return;
   throw std::invalid_argument("LLM backend " + spec_.kind + ": unknown option" +
-                              (unknown.size() > 1 ? "s " : " ") + join(unknown) + " (known: " +
-                              join({known_.begin(), known_.end()}) + ")");
+                              (unknown.size() > 1 ? "s " : " ") + join(unknown) +
+                              " (known: " + join({known_.begin(), known_.end()}) + ")");
 }
 
 void LanguageModelRegistry::register_backend(std::string name, std::string description,
@@ -159,15 +159,16 @@ std::vector<std::string> LanguageModelRegistry::names() const {
 
 const std::string& LanguageModelRegistry::description(std::string_view name) const {
   const auto it = backends_.find(name);
-  if (it == backends_.end()) throw std::out_of_range("unknown LLM backend '" + std::string(name) + "'");
+  if (it == backends_.end())
+    throw std::out_of_range("unknown LLM backend '" + std::string(name) + "'");
   return it->second.description;
 }
 
 std::unique_ptr<LanguageModel> LanguageModelRegistry::create(const BackendSpec& spec) const {
   const auto it = backends_.find(spec.kind);
   if (it == backends_.end()) {
-    throw std::invalid_argument("unknown LLM backend '" + spec.kind + "' (known: " +
-                                join(names()) + ")");
+    throw std::invalid_argument("unknown LLM backend '" + spec.kind + "' (known: " + join(names()) +
+                                ")");
   }
   auto model = it->second.factory(spec);
   if (!model) throw std::logic_error("LLM backend '" + spec.kind + "': factory returned nothing");

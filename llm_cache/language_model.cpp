@@ -48,7 +48,8 @@ std::optional<LatencySource> parse_latency_source(std::string_view name) {
 
 void validate(const GenerateRequest& request) {
   if (!request.messages.empty() && !request.prompt.empty()) {
-    throw std::invalid_argument("generate request: give either chat messages or a prompt, not both");
+    throw std::invalid_argument(
+        "generate request: give either chat messages or a prompt, not both");
   }
   for (const auto& m : request.messages) {
     if (m.role.empty()) throw std::invalid_argument("generate request: a chat message has no role");

@@ -17,13 +17,13 @@ namespace lipbench::llm {
 
 /// What went wrong in an expected failure of a language-model call.
 enum class ErrorKind {
-  http,            ///< the server answered with an error status (after any retries)
-  timeout,         ///< no connection or no answer within the configured timeout
-  connection,      ///< the connection could not be made or broke
-  unsupported,     ///< the backend cannot do this operation (for example score on a chat-only server)
-  cache_miss,      ///< replay mode and the request is not in the cache
-  parse,           ///< the answer was not the JSON that was expected
-  cache,           ///< the cache file cannot be opened, read or written
+  http,         ///< the server answered with an error status (after any retries)
+  timeout,      ///< no connection or no answer within the configured timeout
+  connection,   ///< the connection could not be made or broke
+  unsupported,  ///< the backend cannot do this operation (for example score on a chat-only server)
+  cache_miss,   ///< replay mode and the request is not in the cache
+  parse,        ///< the answer was not the JSON that was expected
+  cache,        ///< the cache file cannot be opened, read or written
   invalid_request  ///< the request is malformed for this backend (for example no candidates)
 };
 

@@ -80,8 +80,8 @@ Result<LatencyParameters> parse_latency_spec(std::string_view spec) {
     if (p.name == spec) return p.parameters;
   }
   if (spec.find('=') == std::string_view::npos) {
-    return fail("unknown latency preset '" + std::string(spec) + "' (presets: " +
-                preset_names() + "; or t0=S/prefill=TOK_PER_S/decode=TOK_PER_S)");
+    return fail("unknown latency preset '" + std::string(spec) + "' (presets: " + preset_names() +
+                "; or t0=S/prefill=TOK_PER_S/decode=TOK_PER_S)");
   }
   LatencyParameters params;
   std::string_view rest = spec;

@@ -16,9 +16,9 @@ namespace lipbench::llm {
 /// The parameters of the latency model. Rates are tokens per second and may be +infinity (that
 /// phase costs nothing); t0 is seconds and >= 0.
 struct LatencyParameters {
-  double t0_s = 0.0;                   ///< fixed cost of a call: network round trip, queueing
+  double t0_s = 0.0;  ///< fixed cost of a call: network round trip, queueing
   double prefill_tokens_per_s = std::numeric_limits<double>::infinity();  ///< prompt rate
-  double decode_tokens_per_s = std::numeric_limits<double>::infinity();  ///< per sequence
+  double decode_tokens_per_s = std::numeric_limits<double>::infinity();   ///< per sequence
   bool operator==(const LatencyParameters&) const = default;
 };
 

@@ -197,10 +197,16 @@ struct OpenAIBackend::Impl {
   std::mutex rng_mutex;
   std::minstd_rand rng{std::random_device{}()};
 
+  bool loopback = false;
+
   explicit Impl(OpenAIOptions o)
       : options(std::move(o)),
         url(parse_base_url(options.base_url)),
-        slots(options.max_concurrent_requests) {}
+        slots(options.max_concurrent_requests) {
+    const std::string host = url.scheme_host_port.substr(url.scheme_host_port.find("://") + 3);
+    loopback = host.rfind("127.", 0) == 0 || host.rfind("localhost", 0) == 0 ||
+               host.rfind("[::1]", 0) == 0;
+  }
 
   // Removes the API key (and anything shaped like an OpenAI key) from text shown to the user.
   std::string scrub(std::string text) const {
@@ -238,6 +244,8 @@ struct OpenAIBackend::Impl {
     c->set_read_timeout(to_us(options.read_timeout_s));
     c->set_write_timeout(to_us(std::max(options.read_timeout_s, options.connect_timeout_s)));
     c->set_keep_alive(true);
+    // On loopback, compressing the (large) echo answers costs more than it saves.
+    if (loopback) c->set_decompress(false);
     return c;
   }
 
@@ -288,10 +296,9 @@ struct OpenAIBackend::Impl {
         last.attempts = attempt + 1;
         if (!res) {
           const auto err = res.error();
-          const bool timed_out =
-              err == httplib::Error::ConnectionTimeout ||
-              ((err == httplib::Error::Read || err == httplib::Error::Unknown) &&
-               elapsed >= 0.8 * options.read_timeout_s);
+          const bool timed_out = err == httplib::Error::ConnectionTimeout ||
+                                 ((err == httplib::Error::Read || err == httplib::Error::Unknown) &&
+                                  elapsed >= 0.8 * options.read_timeout_s);
           last.kind = timed_out ? ErrorKind::timeout : ErrorKind::connection;
           last.http_status = 0;
           last.message = where + ": " +
@@ -333,8 +340,8 @@ struct OpenAIBackend::Impl {
         }
       }
       if (!retry || attempt == options.max_retries) break;
-      const double delay = retry_after ? std::min(*retry_after, options.retry_after_max_s)
-                                       : backoff(attempt);
+      const double delay =
+          retry_after ? std::min(*retry_after, options.retry_after_max_s) : backoff(attempt);
       sleep_for(delay);
     }
     if (last.attempts > 1) {
@@ -380,7 +387,8 @@ struct OpenAIBackend::Impl {
     std::string path;
     if (r.is_chat()) {
       json messages = json::array();
-      for (const auto& m : r.messages) messages.push_back({{"role", m.role}, {"content", m.content}});
+      for (const auto& m : r.messages)
+        messages.push_back({{"role", m.role}, {"content", m.content}});
       body["messages"] = std::move(messages);
       path = "/chat/completions";
     } else {
@@ -482,7 +490,8 @@ struct OpenAIBackend::Impl {
       for (std::size_t k = 0; k < end - begin; ++k) {
         const json& c = (*list)[k + skip];
         const std::string& candidate = r.candidates[begin + k];
-        auto scored = vllm ? from_prompt_logprobs(c, candidate) : from_echo(c, prompt_chars, candidate);
+        auto scored =
+            vllm ? from_prompt_logprobs(c, candidate) : from_echo(c, prompt_chars, candidate);
         if (!scored) return Unexpected<LlmError>{scored.error()};
         out.logprobs.push_back(scored->first);
         out.candidate_tokens.push_back(scored->second);
@@ -516,14 +525,15 @@ struct OpenAIBackend::Impl {
       const json& t = lp["tokens"][i];
       const json& v = lp["token_logprobs"][i];
       if (!t.is_string() || !(v.is_number() || v.is_null())) {
-        return llm_fail(ErrorKind::parse, url.normalised + "/completions: malformed logprobs entry");
+        return llm_fail(ErrorKind::parse,
+                        url.normalised + "/completions: malformed logprobs entry");
       }
       tokens[i] = t.get<std::string>();
       if (v.is_number()) logprobs[i] = v.get<double>();
     }
     const std::size_t full_chars = prompt_chars + utf8_length(candidate);
-    const bool offsets = lp.contains("text_offset") && lp["text_offset"].is_array() &&
-                         lp["text_offset"].size() == n;
+    const bool offsets =
+        lp.contains("text_offset") && lp["text_offset"].is_array() && lp["text_offset"].size() == n;
     if (!offsets) return walk_back(tokens, logprobs, utf8_length(candidate));
     std::vector<std::size_t> start(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -562,7 +572,8 @@ struct OpenAIBackend::Impl {
         continue;
       }
       if (!e.is_object() || e.empty()) {
-        return llm_fail(ErrorKind::parse, url.normalised + "/completions: malformed prompt_logprobs");
+        return llm_fail(ErrorKind::parse,
+                        url.normalised + "/completions: malformed prompt_logprobs");
       }
       // The prompt's own token is the only entry, or the one ranked below the top-k.
       const json* chosen = nullptr;
@@ -576,8 +587,10 @@ struct OpenAIBackend::Impl {
           best_rank = rank;
         }
       }
-      if (!chosen->is_object() || !chosen->contains("logprob") || !(*chosen)["logprob"].is_number()) {
-        return llm_fail(ErrorKind::parse, url.normalised + "/completions: prompt_logprobs entry has no logprob");
+      if (!chosen->is_object() || !chosen->contains("logprob") ||
+          !(*chosen)["logprob"].is_number()) {
+        return llm_fail(ErrorKind::parse,
+                        url.normalised + "/completions: prompt_logprobs entry has no logprob");
       }
       logprobs.emplace_back((*chosen)["logprob"].get<double>());
       const auto& decoded = chosen->value("decoded_token", json());
@@ -594,9 +607,9 @@ struct OpenAIBackend::Impl {
     g.max_tokens = longest + 8;
     g.stop = {"\n"};
     if (options.score_method == ScoreMethod::chat_match) {
-      g.messages = {{"system",
-                     "Continue the user's text. Reply with the continuation only, on one line."},
-                    {"user", r.prompt}};
+      g.messages = {
+          {"system", "Continue the user's text. Reply with the continuation only, on one line."},
+          {"user", r.prompt}};
     } else {
       g.prompt = r.prompt;
     }
@@ -609,10 +622,10 @@ struct OpenAIBackend::Impl {
       // Compare with as much of the generated line as the candidate is long.
       const std::string_view head = std::string_view(text).substr(0, cand.size());
       const std::size_t longest_len = std::max(head.size(), cand.size());
-      const double similarity =
-          longest_len == 0 ? 1.0
-                           : 1.0 - static_cast<double>(edit_distance(head, cand)) /
-                                       static_cast<double>(longest_len);
+      const double similarity = longest_len == 0
+                                    ? 1.0
+                                    : 1.0 - static_cast<double>(edit_distance(head, cand)) /
+                                                static_cast<double>(longest_len);
       out.logprobs.push_back(similarity - 1.0);
       out.candidate_tokens.push_back(static_cast<int>(count_tokens(c)));
     }
@@ -627,7 +640,8 @@ OpenAIBackend::OpenAIBackend(OpenAIOptions options) {
     throw std::invalid_argument("openai backend: concurrency must be >= 1");
   }
   if (options.max_retries < 0) throw std::invalid_argument("openai backend: retries must be >= 0");
-  if (options.score_batch < 1) throw std::invalid_argument("openai backend: score_batch must be >= 1");
+  if (options.score_batch < 1)
+    throw std::invalid_argument("openai backend: score_batch must be >= 1");
   for (double t : {options.connect_timeout_s, options.read_timeout_s}) {
     if (!(t > 0) || !std::isfinite(t)) {
       throw std::invalid_argument("openai backend: timeouts must be > 0 seconds");

@@ -41,10 +41,10 @@ struct OpenAIOptions {
   std::string model;    ///< model name sent with every request; required
   std::string api_key;  ///< sent as a bearer token when non-empty; never stored or printed
   double connect_timeout_s = 10.0;
-  double read_timeout_s = 120.0;  ///< longest wait for data from the server
-  int max_retries = 4;            ///< retries after the first attempt, >= 0
-  double backoff_initial_s = 1.0;  ///< first backoff; doubles with every retry
-  double backoff_max_s = 30.0;     ///< cap of the exponential backoff
+  double read_timeout_s = 120.0;    ///< longest wait for data from the server
+  int max_retries = 4;              ///< retries after the first attempt, >= 0
+  double backoff_initial_s = 1.0;   ///< first backoff; doubles with every retry
+  double backoff_max_s = 30.0;      ///< cap of the exponential backoff
   double retry_after_max_s = 60.0;  ///< cap on a server's Retry-After
   int max_concurrent_requests = 8;  ///< requests in flight at once from this backend, >= 1
   ScoreMethod score_method = ScoreMethod::echo;

@@ -33,7 +33,8 @@ void send_error(httplib::Response& res, int status, const std::string& message) 
                                      : "invalid_request_error";
   res.status = status;
   res.set_content(
-      dump({{"error", {{"message", message}, {"type", type}, {"param", nullptr}, {"code", nullptr}}}}),
+      dump({{"error",
+             {{"message", message}, {"type", type}, {"param", nullptr}, {"code", nullptr}}}}),
       "application/json");
 }
 
@@ -64,7 +65,8 @@ T field(const json& body, const char* name, T fallback) {
     if (!v.is_boolean()) throw BadRequest{400, std::string("'") + name + "' must be a boolean"};
     return v.get<bool>();
   } else if constexpr (std::is_integral_v<T>) {
-    if (!v.is_number_integer()) throw BadRequest{400, std::string("'") + name + "' must be an integer"};
+    if (!v.is_number_integer())
+      throw BadRequest{400, std::string("'") + name + "' must be an integer"};
     return v.get<T>();
   } else if constexpr (std::is_floating_point_v<T>) {
     if (!v.is_number()) throw BadRequest{400, std::string("'") + name + "' must be a number"};
@@ -154,10 +156,8 @@ struct OpenAIServer::Impl {
   json models() const {
     return {{"object", "list"},
             {"data",
-             json::array({{{"id", name},
-                           {"object", "model"},
-                           {"created", 0},
-                           {"owned_by", "lipbench"}}})}};
+             json::array(
+                 {{{"id", name}, {"object", "model"}, {"created", 0}, {"owned_by", "lipbench"}}})}};
   }
 
   // echo + logprobs + max_tokens 0: per-token log-probabilities of each prompt.
@@ -200,14 +200,14 @@ struct OpenAIServer::Impl {
         const std::string piece = text.substr(s.offset, s.length);
         tokens.push_back(piece);
         offsets.push_back(chars);
-        json value = k == 0 ? json(nullptr)
-                            : json(s.offset + s.length > cut ? per_token : 0.0);
+        json value = k == 0 ? json(nullptr) : json(s.offset + s.length > cut ? per_token : 0.0);
         token_logprobs.push_back(value);
         tops.push_back(k == 0 ? json(nullptr) : json{{piece, value}});
       }
       json lp = {{"tokens", tokens}, {"token_logprobs", token_logprobs}, {"text_offset", offsets}};
       lp["top_logprobs"] = top_logprobs > 0 ? tops : json(nullptr);
-      choices.push_back({{"index", i}, {"text", text}, {"logprobs", lp}, {"finish_reason", "length"}});
+      choices.push_back(
+          {{"index", i}, {"text", text}, {"logprobs", lp}, {"finish_reason", "length"}});
     }
     return choices;
   }
@@ -222,8 +222,9 @@ struct OpenAIServer::Impl {
     } else if (p.is_array() && !p.empty()) {
       for (const auto& v : p) {
         if (!v.is_string()) {
-          throw BadRequest{400, "'prompt' must be a string or an array of strings (token ids are "
-                                "not supported)"};
+          throw BadRequest{400,
+                           "'prompt' must be a string or an array of strings (token ids are "
+                           "not supported)"};
         }
         prompts.push_back(v.get<std::string>());
       }
@@ -264,8 +265,9 @@ struct OpenAIServer::Impl {
       }
     } else {
       if (want_logprobs) {
-        throw BadRequest{400, "this server gives log-probabilities of the prompt only: use "
-                              "'echo': true with 'max_tokens': 0"};
+        throw BadRequest{400,
+                         "this server gives log-probabilities of the prompt only: use "
+                         "'echo': true with 'max_tokens': 0"};
       }
       for (std::size_t i = 0; i < prompts.size(); ++i) {
         GenerateRequest g;
@@ -283,12 +285,13 @@ struct OpenAIServer::Impl {
         tokens_in += r->stats.tokens_in;
         tokens_out += r->stats.tokens_out;
         for (std::size_t j = 0; j < r->texts.size(); ++j) {
-          choices.push_back({{"index", i * n + j},
-                             {"text", echo ? prompts[i] + r->texts[j] : r->texts[j]},
-                             {"logprobs", nullptr},
-                             {"finish_reason", j < r->finish_reasons.size() && !r->finish_reasons[j].empty()
-                                                   ? json(r->finish_reasons[j])
-                                                   : json("stop")}});
+          choices.push_back(
+              {{"index", i * n + j},
+               {"text", echo ? prompts[i] + r->texts[j] : r->texts[j]},
+               {"logprobs", nullptr},
+               {"finish_reason", j < r->finish_reasons.size() && !r->finish_reasons[j].empty()
+                                     ? json(r->finish_reasons[j])
+                                     : json("stop")}});
         }
       }
     }
@@ -333,19 +336,21 @@ struct OpenAIServer::Impl {
     g.temperature = field<double>(body, "temperature", 1.0);
     g.max_tokens = field<int>(body, "max_completion_tokens", field<int>(body, "max_tokens", 512));
     g.stop = stop_sequences(body);
-    if (body.contains("seed") && !body["seed"].is_null()) g.seed = field<std::int64_t>(body, "seed", 0);
+    if (body.contains("seed") && !body["seed"].is_null())
+      g.seed = field<std::int64_t>(body, "seed", 0);
     g.n = field<int>(body, "n", 1);
     validate(g);
     auto r = model.generate(g);
     if (!r) throw r.error();
     json choices = json::array();
     for (std::size_t j = 0; j < r->texts.size(); ++j) {
-      choices.push_back({{"index", j},
-                         {"message", {{"role", "assistant"}, {"content", r->texts[j]}}},
-                         {"logprobs", nullptr},
-                         {"finish_reason", j < r->finish_reasons.size() && !r->finish_reasons[j].empty()
-                                               ? json(r->finish_reasons[j])
-                                               : json("stop")}});
+      choices.push_back(
+          {{"index", j},
+           {"message", {{"role", "assistant"}, {"content", r->texts[j]}}},
+           {"logprobs", nullptr},
+           {"finish_reason", j < r->finish_reasons.size() && !r->finish_reasons[j].empty()
+                                 ? json(r->finish_reasons[j])
+                                 : json("stop")}});
     }
     return {{"id", id("chatcmpl-lipbench-")},
             {"object", "chat.completion"},
@@ -415,8 +420,8 @@ LlmResult<int> OpenAIServer::start() {
     port = 0;
   }
   if (port == 0) {
-    return llm_fail(ErrorKind::connection, "serve: cannot listen on " + host + ":" +
-                                               std::to_string(impl_->options.port));
+    return llm_fail(ErrorKind::connection,
+                    "serve: cannot listen on " + host + ":" + std::to_string(impl_->options.port));
   }
   impl_->port = port;
   impl_->thread = std::thread([&s] { s.listen_after_bind(); });

@@ -3,8 +3,10 @@
 #include <openssl/evp.h>
 #include <sqlite3.h>
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <future>
@@ -64,13 +66,81 @@ Result<GenerateResponse> decode_generate(const std::string& text) {
     r.texts.push_back(t.get<std::string>());
   }
   if (j.contains("finish_reasons") && j["finish_reasons"].is_array()) {
-    for (const auto& f : j["finish_reasons"]) r.finish_reasons.push_back(f.is_string() ? f.get<std::string>() : "");
+    for (const auto& f : j["finish_reasons"])
+      r.finish_reasons.push_back(f.is_string() ? f.get<std::string>() : "");
   }
   r.finish_reasons.resize(r.texts.size());
   return r;
 }
 
+// Parses `[v,v,...]` at `p` (after the opening bracket's position) with `item` reading one value;
+// false when the text is not exactly that.
+template <typename F>
+bool parse_list(const char*& p, const char* end, F&& item) {
+  if (p == end || *p != '[') return false;
+  ++p;
+  if (p != end && *p == ']') {
+    ++p;
+    return true;
+  }
+  while (p != end) {
+    if (!item(p, end)) return false;
+    if (p == end) return false;
+    if (*p == ']') {
+      ++p;
+      return true;
+    }
+    if (*p != ',') return false;
+    ++p;
+  }
+  return false;
+}
+
+bool consume(const char*& p, const char* end, std::string_view literal) {
+  if (static_cast<std::size_t>(end - p) < literal.size() ||
+      std::string_view(p, literal.size()) != literal) {
+    return false;
+  }
+  p += literal.size();
+  return true;
+}
+
+// The score response exactly as response_json writes it, read without a JSON DOM (a cache hit
+// of 200 candidates is dominated by parsing otherwise). nullopt when the text has another form.
+std::optional<ScoreResponse> decode_score_fast(const std::string& text) {
+  ScoreResponse r;
+  const char* p = text.data();
+  const char* end = p + text.size();
+  auto read_int = [&](const char*& q, const char* e) {
+    int v = 0;
+    const auto res = std::from_chars(q, e, v);
+    if (res.ec != std::errc()) return false;
+    r.candidate_tokens.push_back(v);
+    q = res.ptr;
+    return true;
+  };
+  auto read_double = [&](const char*& q, const char* e) {
+    if (consume(q, e, "null")) {
+      r.logprobs.push_back(-std::numeric_limits<double>::infinity());
+      return true;
+    }
+    double v = 0;
+    const auto res = std::from_chars(q, e, v);
+    if (res.ec != std::errc()) return false;
+    r.logprobs.push_back(v);
+    q = res.ptr;
+    return true;
+  };
+  if (!consume(p, end, R"({"candidate_tokens":)") || !parse_list(p, end, read_int) ||
+      !consume(p, end, R"(,"logprobs":)") || !parse_list(p, end, read_double) ||
+      !consume(p, end, "}") || p != end || r.candidate_tokens.size() != r.logprobs.size()) {
+    return std::nullopt;
+  }
+  return r;
+}
+
 Result<ScoreResponse> decode_score(const std::string& text) {
+  if (auto fast = decode_score_fast(text)) return std::move(*fast);
   const json j = json::parse(text, nullptr, false);
   if (!j.is_object() || !j.contains("logprobs") || !j["logprobs"].is_array()) {
     return fail("score response has no \"logprobs\" array");
@@ -86,7 +156,8 @@ Result<ScoreResponse> decode_score(const std::string& text) {
     }
   }
   if (j.contains("candidate_tokens") && j["candidate_tokens"].is_array()) {
-    for (const auto& v : j["candidate_tokens"]) r.candidate_tokens.push_back(v.is_number_integer() ? v.get<int>() : 0);
+    for (const auto& v : j["candidate_tokens"])
+      r.candidate_tokens.push_back(v.is_number_integer() ? v.get<int>() : 0);
   }
   r.candidate_tokens.resize(r.logprobs.size());
   return r;
@@ -173,10 +244,29 @@ namespace {
 
 // True when `s` is well-formed UTF-8 (no overlong forms, surrogates or code points past
 // U+10FFFF), the strings that nlohmann::json serialises unchanged.
+constexpr std::uint64_t kOnes = ~std::uint64_t{0} / 255;  // 0x0101...01
+constexpr std::uint64_t kHighs = kOnes * 0x80;            // 0x8080...80
+
+std::uint64_t load8(const unsigned char* p) {
+  std::uint64_t w;
+  std::memcpy(&w, p, sizeof w);
+  return w;
+}
+
+// Non-zero when a byte of `w` is below 0x20, '"' or '\\' (needs escaping in JSON).
+std::uint64_t needs_escape(std::uint64_t w) {
+  auto has_zero = [](std::uint64_t v) { return (v - kOnes) & ~v & kHighs; };
+  const std::uint64_t below_space = (w - kOnes * 0x20) & ~w & kHighs;
+  return below_space | has_zero(w ^ (kOnes * '"')) | has_zero(w ^ (kOnes * '\\'));
+}
+
 bool is_valid_utf8(std::string_view s) {
   const auto* p = reinterpret_cast<const unsigned char*>(s.data());
   const auto* end = p + s.size();
   while (p < end) {
+    // Eight ASCII bytes at a time.
+    while (end - p >= 8 && (load8(p) & kHighs) == 0) p += 8;
+    if (p == end) break;
     const unsigned char c = *p;
     if (c < 0x80) {
       ++p;
@@ -217,8 +307,12 @@ void append_string(std::string& out, std::string_view s) {
   static constexpr char kHex[] = "0123456789abcdef";
   out += '"';
   std::size_t run = 0;  // start of the pending unescaped bytes
+  const auto* bytes = reinterpret_cast<const unsigned char*>(s.data());
   for (std::size_t i = 0; i < s.size(); ++i) {
-    const auto c = static_cast<unsigned char>(s[i]);
+    // Skip eight bytes at a time while none needs escaping.
+    while (i + 8 <= s.size() && needs_escape(load8(bytes + i)) == 0) i += 8;
+    if (i >= s.size()) break;
+    const auto c = bytes[i];
     if (c >= 0x20 && c != '"' && c != '\\') continue;
     out.append(s.data() + run, i - run);
     run = i + 1;
@@ -453,12 +547,14 @@ bool has_sqlite_header(const std::filesystem::path& path, bool& empty) {
   char header[16] = {};
   in.read(header, sizeof header);
   empty = in.gcount() == 0;
-  return in.gcount() == 16 && std::string_view(header, 16) == std::string_view("SQLite format 3\0", 16);
+  return in.gcount() == 16 &&
+         std::string_view(header, 16) == std::string_view("SQLite format 3\0", 16);
 }
 
 std::string column_text(sqlite3_stmt* stmt, int i) {
   const auto* p = reinterpret_cast<const char*>(sqlite3_column_text(stmt, i));
-  return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(stmt, i))) : std::string();
+  return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(stmt, i)))
+           : std::string();
 }
 
 CacheEntry read_entry(sqlite3_stmt* stmt) {
@@ -526,9 +622,9 @@ LlmResult<std::shared_ptr<ResponseCache>> ResponseCache::open(const std::filesys
       const std::string meta =
           "INSERT OR IGNORE INTO lipbench_cache_meta(key, value) VALUES ('format', '" +
           std::string(kFormatName) + "'), ('schema_version', '" + std::to_string(kSchemaVersion) +
-          "'), ('created_at', '" + utc_now() + "');" + "PRAGMA application_id=" +
-          std::to_string(kApplicationId) + ";" + "PRAGMA user_version=" +
-          std::to_string(kSchemaVersion) + ";";
+          "'), ('created_at', '" + utc_now() + "');" +
+          "PRAGMA application_id=" + std::to_string(kApplicationId) + ";" +
+          "PRAGMA user_version=" + std::to_string(kSchemaVersion) + ";";
       rc = exec(db->db, meta.c_str());
     }
     if (rc == SQLITE_OK) rc = exec(db->db, "COMMIT");
@@ -623,10 +719,12 @@ Result<std::pair<std::string, std::string>> request_backend(const std::string& r
       !j["backend"].contains("kind") || !j["backend"]["kind"].is_string() ||
       !j["backend"].contains("model") || !j["backend"]["model"].is_string() ||
       !j.contains("operation") || !j["operation"].is_string()) {
-    return fail("request is not a canonical lipbench request (backend.kind, backend.model, "
-                "operation)");
+    return fail(
+        "request is not a canonical lipbench request (backend.kind, backend.model, "
+        "operation)");
   }
-  return std::pair{j["backend"]["kind"].get<std::string>(), j["backend"]["model"].get<std::string>()};
+  return std::pair{j["backend"]["kind"].get<std::string>(),
+                   j["backend"]["model"].get<std::string>()};
 }
 
 }  // namespace
@@ -681,11 +779,12 @@ LlmResult<CacheStats> ResponseCache::stats() {
   s.schema_version = static_cast<int>(version);
 
   Statement totals;
-  if (sqlite3_prepare_v2(db_->db,
-                         "SELECT count(*), coalesce(sum(tokens_in),0), coalesce(sum(tokens_out),0), "
-                         "coalesce(sum(latency_s),0), min(recorded_at), max(recorded_at) "
-                         "FROM responses",
-                         -1, &totals.stmt, nullptr) != SQLITE_OK ||
+  if (sqlite3_prepare_v2(
+          db_->db,
+          "SELECT count(*), coalesce(sum(tokens_in),0), coalesce(sum(tokens_out),0), "
+          "coalesce(sum(latency_s),0), min(recorded_at), max(recorded_at) "
+          "FROM responses",
+          -1, &totals.stmt, nullptr) != SQLITE_OK ||
       sqlite3_step(totals.stmt) != SQLITE_ROW) {
     return cache_error(path_, "cannot read: " + sqlite_message(db_->db));
   }
@@ -756,9 +855,8 @@ LlmResult<ImportSummary> ResponseCache::import_jsonl(std::istream& in, bool repl
     };
     const json j = json::parse(line, nullptr, false);
     if (!j.is_object()) return bad("not a JSON object");
-    for (const char* field : {"key", "operation", "request", "response", "tokens_in",
-                              "tokens_out", "latency_s", "latency_source", "recorded_at",
-                              "backend_version"}) {
+    for (const char* field : {"key", "operation", "request", "response", "tokens_in", "tokens_out",
+                              "latency_s", "latency_source", "recorded_at", "backend_version"}) {
       if (!j.contains(field)) return bad(std::string("missing field \"") + field + "\"");
     }
     if (!j["key"].is_string() || !j["operation"].is_string() || !j["request"].is_object() ||
@@ -786,7 +884,8 @@ LlmResult<ImportSummary> ResponseCache::import_jsonl(std::istream& in, bool repl
     }
     auto backend = request_backend(e.request);
     if (!backend) return bad(backend.error().message);
-    if (j["request"]["operation"] != e.operation) return bad("operation differs from the request's");
+    if (j["request"]["operation"] != e.operation)
+      return bad("operation differs from the request's");
     if (auto ok = check_response(e.operation, e.response); !ok) return bad(ok.error().message);
     entries.push_back(std::move(e));
   }
@@ -843,7 +942,9 @@ namespace {
 LlmResult<GenerateResponse> call_backend(LanguageModel& m, const GenerateRequest& r) {
   return m.generate(r);
 }
-LlmResult<ScoreResponse> call_backend(LanguageModel& m, const ScoreRequest& r) { return m.score(r); }
+LlmResult<ScoreResponse> call_backend(LanguageModel& m, const ScoreRequest& r) {
+  return m.score(r);
+}
 
 // Decodes a recorded entry as a response of the given type, with replayed stats.
 LlmResult<GenerateResponse> from_entry(const CacheEntry& e, const GenerateRequest& request,
@@ -935,8 +1036,8 @@ LlmResult<Response> CachedLanguageModel::call(const Request& request, std::strin
   try {
     maybe_response.emplace(call_backend(*backend_, request));
   } catch (...) {
-    finish(llm_fail(ErrorKind::invalid_request, "the backend threw while answering " +
-                                                    describe(identity_, request)));
+    finish(llm_fail(ErrorKind::invalid_request,
+                    "the backend threw while answering " + describe(identity_, request)));
     throw;
   }
   LlmResult<Response>& response = *maybe_response;

@@ -69,7 +69,7 @@ struct CacheStats {
   std::map<std::string, std::int64_t> entries_by_model;      ///< "kind model" -> count
   std::int64_t tokens_in = 0;                                ///< summed over entries
   std::int64_t tokens_out = 0;
-  double latency_s = 0.0;     ///< recorded latency summed over entries, seconds
+  double latency_s = 0.0;      ///< recorded latency summed over entries, seconds
   std::string first_recorded;  ///< earliest recorded_at, empty when no entries
   std::string last_recorded;
   std::uintmax_t file_bytes = 0;  ///< size of the database file (without its WAL)

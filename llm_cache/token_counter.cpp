@@ -109,7 +109,8 @@ std::int64_t count_chat_tokens(const std::vector<ChatMessage>& messages) {
   constexpr std::int64_t kPerMessage = 3;
   constexpr std::int64_t kReplyPriming = 3;
   std::int64_t total = kReplyPriming;
-  for (const auto& m : messages) total += kPerMessage + count_tokens(m.role) + count_tokens(m.content);
+  for (const auto& m : messages)
+    total += kPerMessage + count_tokens(m.role) + count_tokens(m.content);
   return total;
 }
 

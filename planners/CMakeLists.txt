@@ -6,12 +6,24 @@ file(READ lip_llm/prompts/dependencies.txt LIP_LLM_DEPENDENCY_PROMPT)
 configure_file(lip_llm/prompts/prompts.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/lip_llm_prompts.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
   lip_llm/prompts/skill_list.txt lip_llm/prompts/dependencies.txt)
+file(READ smart_llm/prompts/decomposition.txt SMART_LLM_DECOMPOSITION_PROMPT)
+file(READ smart_llm/prompts/coalition.txt SMART_LLM_COALITION_PROMPT)
+file(READ smart_llm/prompts/allocation.txt SMART_LLM_ALLOCATION_PROMPT)
+configure_file(smart_llm/prompts/prompts.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/smart_llm_prompts.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  smart_llm/prompts/decomposition.txt smart_llm/prompts/coalition.txt
+  smart_llm/prompts/allocation.txt smart_llm/prompts/prompts.cpp.in)
 
 add_library(lipbench_planners
   planners.cpp
   lip_llm/dependency_graph.cpp
   lip_llm/weights.cpp
   lip_llm/lip_llm_planner.cpp
+  roco/roco_parser.cpp
+  roco/roco_planner.cpp
+  smart_llm/plan_language.cpp
+  smart_llm/smart_llm_planner.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/smart_llm_prompts.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/lip_llm_prompts.cpp
 )
 add_library(lipbench::planners ALIAS lipbench_planners)

@@ -2,42 +2,18 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <regex>
 #include <set>
-#include <sstream>
 
 namespace lipbench::llm::reference {
 
 namespace {
 
 const std::vector<std::string> kColours{"red", "blue", "yellow", "green"};
-const std::vector<std::string> kClockwiseRing{"top left corner", "top right corner",
-                                              "bottom right corner", "bottom left corner"};
-
-/// Synonym rewrites applied in order on the lower-cased text (whole words).
-const std::vector<std::pair<std::string, std::string>>& lexicon() {
-  static const std::vector<std::pair<std::string, std::string>> table{
-      {R"(\b(cubes|boxes|bricks|pieces|blocks)\b)", "blocks"},
-      {R"(\b(cube|box|brick|piece)\b)", "block"},
-      {R"(\b(dishes|basins|containers)\b)", "bowls"},
-      {R"(\b(dish|basin|container)\b)", "bowl"},
-      {R"(\b(anticlockwise|counter clockwise|counter-clockwise)\b)", "counterclockwise"},
-      {R"(\b(upper|far|back)\b)", "top"},
-      {R"(\b(lower|near|front)\b)", "bottom"},
-      {R"(\b(left-hand|lefthand)\b)", "left"},
-      {R"(\b(right-hand|righthand)\b)", "right"},
-      {R"(\b(top|bottom)-(left|right)\b)", "$1 $2"},
-      {R"(\b(left|right) (top|bottom)\b)", "$2 $1"},
-      {R"(\b(top|bottom) (left|right) (edge|corners?|angle|spot|end)\b)", "$1 $2 corner"},
-      {R"(\b(top|bottom) (left|right)\b(?! corner))", "$1 $2 corner"},
-      {R"(\b(centre|center|central|centre point|center point)\b)", "middle"},
-      {R"(\bmiddle of the (table|counter|kitchen counter|living room table)\b)", "middle"},
-      {R"(\b(colour|color)ed\b)", "coloured"},
-      {R"(\b(onto|on to|on top of|atop|over)\b)", "on"},
-      {R"(\b(inside|into)\b)", "in"},
-  };
-  return table;
-}
+/// Corners clockwise as seen from above ("top" is the far side of the table).
+const std::vector<std::string> kRing{"top left corner", "top right corner", "bottom right corner",
+                                     "bottom left corner"};
 
 std::string trim(std::string s) {
   auto b = s.find_first_not_of(" ,");
@@ -46,152 +22,288 @@ std::string trim(std::string s) {
   return s.substr(b, e - b + 1);
 }
 
-bool contains_word(const std::string& text, const std::string& word) {
-  return std::regex_search(text, std::regex("\\b" + word + "\\b"));
+std::string replace_all(const std::string& text, const std::string& pattern, const std::string& with) {
+  return std::regex_replace(text, std::regex(pattern), with);
 }
 
-/// A mention of a thing in a clause, at a character position.
+/// Word-level synonyms (block/cube/box, upper/lower, edge, centre, ...), applied in order.
+const std::vector<std::pair<std::string, std::string>>& lexicon() {
+  static const std::vector<std::pair<std::string, std::string>> table{
+      {R"(\b(cubes|boxes|bricks|pieces|blocks)\b)", "blocks"},
+      {R"(\b(cube|box|brick|piece)\b)", "block"},
+      {R"(\b(dishes|basins|containers)\b)", "bowls"},
+      {R"(\b(dish|basin|container)\b)", "bowl"},
+      {R"(\b(anticlockwise|counter clockwise|counter-clockwise)\b)", "counterclockwise"},
+      {R"(\bcolou?r(ed)?\b)", "colour$1"},
+      {R"(\b(upper|far)\b)", "top"},
+      {R"(\blower\b)", "bottom"},
+      {R"(\b(top|bottom)-(left|right)\b)", "$1 $2"},
+      {R"(\b(left|right) (top|bottom)\b)", "$2 $1"},
+      {R"(\b(top|bottom) (left|right) (edge|corners?|angle|spot|end)\b)", "$1 $2 corner"},
+      {R"(\b(top|bottom) (left|right)\b(?! corner))", "$1 $2 corner"},
+      {R"(\b(top|bottom|left|right) edge\b)", "$1 side"},
+      {R"(\b(centre|center|central)\b)", "middle"},
+      {R"(\b(onto|on to|on top of|atop)\b)", "on"},
+      {R"(\b(inside|into)\b)", "in"},
+      {R"(\bthe (red|blue|yellow|green) one\b)", "the $1 block"},
+  };
+  return table;
+}
+
+/// Descriptions of colours by familiar things (Group 3): "the block that is the colour of the sky".
+std::string resolve_colour_descriptions(std::string s) {
+  static const std::vector<std::pair<std::string, std::string>> things{
+      {"sky|sea|ocean|water", "blue"},          {"banana|lemon|sun|sunflower", "yellow"},
+      {"grass|leaf|leaves|frog|forest", "green"}, {"strawberry|fire|blood|tomato|cherry", "red"}};
+  for (const auto& [words, colour] : things) {
+    s = replace_all(s, R"(\bthe block that is the colour of (?:the |a |an )?(?:)" + words + R"()\b)",
+                    "the " + colour + " block");
+  }
+  s = replace_all(s, R"(\b(?:the )?warm-colour(?:ed)? blocks\b)", "the red block and the yellow block");
+  s = replace_all(s, R"(\b(?:the )?cool-colour(?:ed)? blocks\b)", "the blue block and the green block");
+  return s;
+}
+
+/// The blocks other than `excluded`, as an English list of the blocks present.
+std::string blocks_except(const TextWorld& world, const std::string& excluded) {
+  std::vector<std::string> names;
+  for (const auto& c : kColours) {
+    if (c != excluded && world.object(c + " block")) names.push_back("the " + c + " block");
+  }
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  }
+  return out;
+}
+
+std::string corner_after(const std::string& corner, int step) {
+  auto it = std::find(kRing.begin(), kRing.end(), corner);
+  if (it == kRing.end()) return corner;
+  return kRing[static_cast<std::size_t>((it - kRing.begin() + step + 4) % 4)];
+}
+
+std::string opposite_of(const std::string& spot) {
+  static const std::map<std::string, std::string> opposite{
+      {"top left corner", "bottom right corner"}, {"top right corner", "bottom left corner"},
+      {"bottom left corner", "top right corner"}, {"bottom right corner", "top left corner"},
+      {"left side", "right side"},                {"right side", "left side"},
+      {"top side", "bottom side"},                {"bottom side", "top side"}};
+  auto it = opposite.find(spot);
+  return it == opposite.end() ? spot : it->second;
+}
+
+/// Relational descriptions of places (Group 3), rewritten to the place they denote.
+std::string resolve_places(std::string s, const TextWorld& world) {
+  std::smatch m;
+  static const std::regex opposite_corner(
+      R"(\bthe (corner|side of the table|side) (?:diagonally )?opposite (?:to )?the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side)\b)");
+  while (std::regex_search(s, m, opposite_corner)) {
+    s = m.prefix().str() + "the " + opposite_of(m[2]) + m.suffix().str();
+  }
+  static const std::regex after(
+      R"(\bthe corner that comes (clockwise|counterclockwise) after the ((?:top|bottom) (?:left|right) corner)\b)");
+  while (std::regex_search(s, m, after)) {
+    s = m.prefix().str() + "the " + corner_after(m[2], m[1] == "clockwise" ? 1 : -1) + m.suffix().str();
+  }
+  static const std::regex beside(R"(\bthe corner to the (left|right) of the (top|bottom) (left|right) corner\b)");
+  while (std::regex_search(s, m, beside)) {
+    s = m.prefix().str() + "the " + m[2].str() + " " + m[1].str() + " corner" + m.suffix().str();
+  }
+  static const std::regex not_corner(R"(\bthe (top|bottom) corner that is not the \1 (left|right) corner\b)");
+  while (std::regex_search(s, m, not_corner)) {
+    s = m.prefix().str() + "the " + m[1].str() + " " + (m[2] == "left" ? "right" : "left") + " corner" +
+        m.suffix().str();
+  }
+  static const std::regex where_now(R"(\bwhere the ((?:red|blue|yellow|green) (?:block|bowl)) is(?: now)?\b)");
+  while (std::regex_search(s, m, where_now)) {
+    const TextObject* o = world.object(m[1]);
+    std::string place = o && o->location.kind == TextLocation::Kind::spot ? "the " + o->location.name : "its place";
+    s = m.prefix().str() + place + m.suffix().str();
+  }
+  static const std::regex swap(
+      R"(\bswap the positions of the ((?:red|blue|yellow|green) (?:block|bowl)) and the ((?:red|blue|yellow|green) (?:block|bowl))\b)");
+  while (std::regex_search(s, m, swap)) {
+    const TextObject* a = world.object(m[1]);
+    const TextObject* b = world.object(m[2]);
+    if (!a || !b || a->location.kind != TextLocation::Kind::spot || b->location.kind != TextLocation::Kind::spot) break;
+    s = m.prefix().str() + "put the " + m[1].str() + " on the " + b->location.name + " and the " + m[2].str() +
+        " on the " + a->location.name + m.suffix().str();
+  }
+  static const std::regex every_not(R"(\b(?:every|each|all the) blocks? that (?:is|are) not (red|blue|yellow|green)\b)");
+  while (std::regex_search(s, m, every_not)) s = m.prefix().str() + blocks_except(world, m[1]) + m.suffix().str();
+  static const std::regex other_than(R"(\bthe (?:three |two )?blocks other than the (red|blue|yellow|green) (?:one|block)\b)");
+  while (std::regex_search(s, m, other_than)) s = m.prefix().str() + blocks_except(world, m[1]) + m.suffix().str();
+  static const std::regex all_blocks(R"(\ball (?:the |four |of the )*blocks\b|\bthe blocks\b(?= (?:in|on) (?:the|it)\b))");
+  s = std::regex_replace(s, all_blocks, blocks_except(world, ""));
+  // "leave the red block where it is": nothing to do for it.
+  s = replace_all(s, R"(,? ?(?:and )?(?:leave|keep) the (?:red|blue|yellow|green) (?:block|bowl) where it is\b)", "");
+  s = replace_all(s, R"(\bbeside it (on|at) )", "$1 ");
+  return s;
+}
+
+/// Gives every unqualified spot of a sentence the area of the nearest qualified spot after it
+/// ("the bottom left corner and ... the bottom right corner of the living room table"), else before.
+std::string qualify_areas(const std::string& sentence, const TextWorld& world) {
+  std::vector<std::string> spots, areas;
+  for (const auto& a : world.areas) {
+    areas.push_back(a.name);
+    for (const auto& s : a.spots) spots.push_back(s);
+  }
+  if (areas.size() < 2) return sentence;
+  std::sort(spots.begin(), spots.end(), [](auto& a, auto& b) { return a.size() > b.size(); });
+  spots.erase(std::unique(spots.begin(), spots.end()), spots.end());
+  std::string spot_alt, area_alt;
+  for (const auto& s : spots) spot_alt += (spot_alt.empty() ? "" : "|") + s;
+  for (const auto& a : areas) area_alt += (area_alt.empty() ? "" : "|") + a;
+  std::regex spot_re("\\b(" + spot_alt + ")\\b( (?:of|on) the (" + area_alt + "))?");
+  struct Hit {
+    std::size_t end;
+    std::string area;
+  };
+  std::vector<Hit> hits;
+  for (std::sregex_iterator it(sentence.begin(), sentence.end(), spot_re), e; it != e; ++it) {
+    hits.push_back({static_cast<std::size_t>(it->position(0) + it->length(0)), (*it)[3].matched ? (*it)[3].str() : ""});
+  }
+  std::string out = sentence;
+  for (std::size_t i = hits.size(); i-- > 0;) {
+    if (!hits[i].area.empty()) continue;
+    std::string area;
+    for (std::size_t j = i + 1; j < hits.size() && area.empty(); ++j) area = hits[j].area;
+    for (std::size_t j = i; j-- > 0 && area.empty();) area = hits[j].area;
+    if (!area.empty()) out.insert(hits[i].end, " of the " + area);
+  }
+  return out;
+}
+
+/// A thing mentioned in a clause.
 struct Mention {
-  enum class Kind { object, spot, area, room } kind;
+  enum class Kind { object, spot, room, pronoun } kind;
   std::string value;
-  std::string area;  ///< for spots qualified by an area ("kitchen counter's middle")
+  std::string area;  ///< spots: the area it is qualified by
   std::size_t position;
+  std::size_t end;
+  bool after_preposition = false;  ///< directly after on/in/to/at (a target)
 };
 
-class Reader {
- public:
-  Reader(const TextWorld& world) : world_(world) {
-    for (const auto& area : world.areas) {
-      for (const auto& spot : area.spots) spots_.insert(spot);
-      rooms_.insert(area.room);
+std::vector<Mention> find_mentions(const std::string& clause, const TextWorld& world) {
+  std::vector<Mention> found;
+  std::vector<bool> used(clause.size() + 1, false);
+  auto claim = [&](std::size_t at, std::size_t len) {
+    for (std::size_t i = at; i < at + len; ++i) {
+      if (used[i]) return false;
     }
+    for (std::size_t i = at; i < at + len; ++i) used[i] = true;
+    return true;
+  };
+  std::vector<std::string> spots, areas;
+  std::set<std::string> rooms;
+  for (const auto& a : world.areas) {
+    areas.push_back(a.name);
+    rooms.insert(a.room);
+    for (const auto& s : a.spots) spots.push_back(s);
   }
-
-  /// Objects, spots, areas and rooms mentioned in the clause, in order of position.
-  std::vector<Mention> mentions(const std::string& clause) const {
-    std::vector<Mention> found;
-    std::vector<bool> used(clause.size(), false);
-    auto claim = [&](std::size_t at, std::size_t len) {
-      for (std::size_t i = at; i < at + len && i < used.size(); ++i) {
-        if (used[i]) return false;
-      }
-      for (std::size_t i = at; i < at + len && i < used.size(); ++i) used[i] = true;
-      return true;
-    };
-    // Colour lists sharing one kind word: "red, yellow, and green blocks".
-    static const std::regex colour_list(
-        R"(\b((?:(?:red|blue|yellow|green)(?:\s*,\s*|\s+))*(?:(?:and|or)\s+)?(?:red|blue|yellow|green))\s+(block|bowl)s?\b)");
-    for (std::sregex_iterator it(clause.begin(), clause.end(), colour_list), end; it != end; ++it) {
-      const auto& m = *it;
-      std::size_t at = static_cast<std::size_t>(m.position(0));
-      if (!claim(at, static_cast<std::size_t>(m.length(0)))) continue;
-      std::string colours = m[1];
-      std::string kind = m[2];
-      static const std::regex colour(R"(red|blue|yellow|green)");
-      for (std::sregex_iterator c(colours.begin(), colours.end(), colour), e; c != e; ++c) {
-        found.push_back({Mention::Kind::object, c->str() + " " + kind, "",
-                         at + static_cast<std::size_t>(c->position(0))});
-      }
-    }
-    // Bare colour lists ("in the order of red, blue, yellow") mean blocks.
-    static const std::regex bare(R"(\b(red|blue|yellow|green)\b)");
-    for (std::sregex_iterator it(clause.begin(), clause.end(), bare), end; it != end; ++it) {
-      std::size_t at = static_cast<std::size_t>(it->position(0));
-      if (!claim(at, static_cast<std::size_t>(it->length(0)))) continue;
-      found.push_back({Mention::Kind::object, it->str() + " block", "", at});
-    }
-    // Areas (with possessive spots), then spots, rooms.
-    std::vector<std::string> areas;
-    for (const auto& a : world_.areas) areas.push_back(a.name);
-    std::sort(areas.begin(), areas.end(), [](auto& a, auto& b) { return a.size() > b.size(); });
-    for (const auto& area : areas) {
-      for (auto at = clause.find(area); at != std::string::npos; at = clause.find(area, at + 1)) {
-        if (claim(at, area.size())) found.push_back({Mention::Kind::area, area, "", at});
-      }
-    }
-    std::vector<std::string> spot_names(spots_.begin(), spots_.end());
-    std::sort(spot_names.begin(), spot_names.end(), [](auto& a, auto& b) { return a.size() > b.size(); });
-    for (const auto& spot : spot_names) {
-      for (auto at = clause.find(spot); at != std::string::npos; at = clause.find(spot, at + 1)) {
-        bool word_start = at == 0 || !std::isalpha(static_cast<unsigned char>(clause[at - 1]));
-        bool word_end = at + spot.size() >= clause.size() ||
-                        !std::isalpha(static_cast<unsigned char>(clause[at + spot.size()]));
-        if (word_start && word_end && claim(at, spot.size())) {
-          found.push_back({Mention::Kind::spot, spot, "", at});
+  std::sort(spots.begin(), spots.end(), [](auto& a, auto& b) { return a.size() > b.size(); });
+  for (const auto& spot : spots) {
+    std::regex re("\\b" + spot + "\\b(?: (?:of|on) the (" + [&] {
+      std::string alt;
+      for (const auto& a : areas) alt += (alt.empty() ? "" : "|") + a;
+      return alt + "|table|counter";
+    }() + "))?");
+    for (std::sregex_iterator it(clause.begin(), clause.end(), re), e; it != e; ++it) {
+      auto at = static_cast<std::size_t>(it->position(0));
+      auto len = static_cast<std::size_t>(it->length(0));
+      if (!claim(at, len)) continue;
+      std::string area = (*it)[1].matched ? (*it)[1].str() : "";
+      if (area == "table" || area == "counter") {
+        for (const auto& a : areas) {
+          if (a.ends_with(area)) area = a;
         }
       }
+      found.push_back({Mention::Kind::spot, spot, area, at, at + len});
     }
-    for (const auto& room : rooms_) {
-      for (auto at = clause.find(room); at != std::string::npos; at = clause.find(room, at + 1)) {
-        if (claim(at, room.size())) found.push_back({Mention::Kind::room, room, "", at});
-      }
-    }
-    // Bare area words: "the table", "the counter", "the shelf".
-    for (const auto& a : world_.areas) {
-      std::string last = a.name.substr(a.name.rfind(' ') + 1);
-      std::regex word("\\b" + last + "\\b");
-      for (std::sregex_iterator it(clause.begin(), clause.end(), word), end; it != end; ++it) {
-        std::size_t at = static_cast<std::size_t>(it->position(0));
-        if (claim(at, last.size())) found.push_back({Mention::Kind::area, a.name, "", at});
-      }
-    }
-    std::sort(found.begin(), found.end(), [](const Mention& a, const Mention& b) { return a.position < b.position; });
-    // "kitchen counter's middle", "the middle of the kitchen counter": qualify spots by areas.
-    for (std::size_t i = 0; i + 1 < found.size(); ++i) {
-      if (found[i].kind == Mention::Kind::area && found[i + 1].kind == Mention::Kind::spot) {
-        std::string between = clause.substr(found[i].position + found[i].value.size(),
-                                            found[i + 1].position - found[i].position - found[i].value.size());
-        if (trim(between) == "'s" || trim(between).empty()) found[i + 1].area = found[i].value;
-      }
-      if (found[i].kind == Mention::Kind::spot && found[i + 1].kind == Mention::Kind::area) {
-        std::string between = clause.substr(found[i].position + found[i].value.size(),
-                                            found[i + 1].position - found[i].position - found[i].value.size());
-        std::string t = trim(between);
-        if (t == "of the" || t == "on the" || t == "of" || t == "on") found[i].area = found[i + 1].value;
-      }
-    }
-    return found;
   }
+  static const std::regex colour_list(
+      R"(\b((?:(?:red|blue|yellow|green)(?:\s*,\s*(?:and\s+)?|\s+and\s+|\s+))*(?:red|blue|yellow|green))\s+(block|bowl)s?\b)");
+  for (std::sregex_iterator it(clause.begin(), clause.end(), colour_list), e; it != e; ++it) {
+    auto at = static_cast<std::size_t>(it->position(0));
+    if (!claim(at, static_cast<std::size_t>(it->length(0)))) continue;
+    const std::string colours = (*it)[1];
+    static const std::regex colour(R"(red|blue|yellow|green)");
+    for (std::sregex_iterator c(colours.begin(), colours.end(), colour), ce; c != ce; ++c) {
+      auto p = at + static_cast<std::size_t>(c->position(0));
+      found.push_back({Mention::Kind::object, c->str() + " " + (*it)[2].str(), "", p, p + c->length(0)});
+    }
+  }
+  static const std::regex bare(R"(\b(red|blue|yellow|green)\b)");
+  for (std::sregex_iterator it(clause.begin(), clause.end(), bare), e; it != e; ++it) {
+    auto at = static_cast<std::size_t>(it->position(0));
+    if (claim(at, static_cast<std::size_t>(it->length(0)))) {
+      found.push_back({Mention::Kind::object, it->str() + " block", "", at, at + it->length(0)});
+    }
+  }
+  static const std::regex bowl_word(R"(\b(?:the |a )?bowl\b)");
+  for (std::sregex_iterator it(clause.begin(), clause.end(), bowl_word), e; it != e; ++it) {
+    auto at = static_cast<std::size_t>(it->position(0));
+    std::vector<std::string> bowls;
+    for (const auto& o : world.objects) {
+      if (o.name.ends_with("bowl")) bowls.push_back(o.name);
+    }
+    if (bowls.size() == 1 && claim(at, static_cast<std::size_t>(it->length(0)))) {
+      found.push_back({Mention::Kind::object, bowls[0], "", at, at + it->length(0)});
+    }
+  }
+  for (const auto& room : rooms) {
+    for (auto at = clause.find(room); at != std::string::npos; at = clause.find(room, at + 1)) {
+      if (claim(at, room.size())) found.push_back({Mention::Kind::room, room, "", at, at + room.size()});
+    }
+  }
+  static const std::regex pronoun(R"(\b(it|them)\b)");
+  for (std::sregex_iterator it(clause.begin(), clause.end(), pronoun), e; it != e; ++it) {
+    auto at = static_cast<std::size_t>(it->position(0));
+    if (claim(at, static_cast<std::size_t>(it->length(0)))) {
+      found.push_back({Mention::Kind::pronoun, it->str(), "", at, at + it->length(0)});
+    }
+  }
+  std::sort(found.begin(), found.end(), [](const Mention& a, const Mention& b) { return a.position < b.position; });
+  static const std::regex preposition(R"(\b(on|in|to|at|onto)\s+(?:the\s+|a\s+)?$)");
+  for (auto& m : found) {
+    std::string before = clause.substr(0, m.position);
+    m.after_preposition = std::regex_search(before, preposition);
+  }
+  return found;
+}
 
-  bool object_exists(const std::string& name) const { return world_.object(name) != nullptr; }
-  const TextWorld& world() const { return world_; }
-
- private:
-  const TextWorld& world_;
-  std::set<std::string> spots_;
-  std::set<std::string> rooms_;
-};
-
-std::vector<std::string> split_clauses(const std::string& text) {
-  static const std::regex verbs(
-      R"(\b(put|place|stack|move|set|bring|arrange|pile|build|transfer|carry|drop|leave|line|position|take|make|then|and then|finally|also|after that)\b)");
-  std::vector<std::string> sentences;
+std::vector<std::string> split_sentences(const std::string& text) {
+  std::vector<std::string> out;
   std::string current;
   for (char c : text) {
     if (c == '.' || c == ';') {
-      sentences.push_back(current);
+      out.push_back(current);
       current.clear();
     } else {
       current += c;
     }
   }
-  sentences.push_back(current);
+  out.push_back(current);
+  return out;
+}
+
+std::vector<std::string> split_clauses(const std::string& sentence) {
+  static const std::regex verbs(
+      R"(^(put|place|stack|move|set|bring|arrange|pile|build|transfer|carry|drop|position|take|make|keep|leave|swap)\b)");
+  static const std::regex joiner(R"((?:,\s*|\s+)(?:and\s+then|then|and|after that|finally|also)\s+|,\s+)");
   std::vector<std::string> clauses;
-  static const std::regex joiner(R"((?:,\s*|\s+)(?:and\s+then|then|and|after that|finally|also)\s+)");
-  for (const auto& sentence : sentences) {
-    std::string s = sentence;
-    std::size_t start = 0;
-    for (std::sregex_iterator it(s.begin(), s.end(), joiner), end; it != end; ++it) {
-      std::size_t after = static_cast<std::size_t>(it->position(0) + it->length(0));
-      std::string rest = s.substr(after);
-      std::smatch v;
-      if (std::regex_search(rest, v, verbs) && v.position(0) == 0) {
-        clauses.push_back(s.substr(start, static_cast<std::size_t>(it->position(0)) - start));
-        start = after;
-      }
+  std::size_t start = 0;
+  for (std::sregex_iterator it(sentence.begin(), sentence.end(), joiner), end; it != end; ++it) {
+    std::size_t after = static_cast<std::size_t>(it->position(0) + it->length(0));
+    std::string rest = sentence.substr(after);
+    if (std::regex_search(rest, verbs)) {
+      clauses.push_back(sentence.substr(start, static_cast<std::size_t>(it->position(0)) - start));
+      start = after;
     }
-    clauses.push_back(s.substr(start));
   }
+  clauses.push_back(sentence.substr(start));
   std::vector<std::string> nonempty;
   for (auto& c : clauses) {
     c = trim(c);
@@ -200,217 +312,231 @@ std::vector<std::string> split_clauses(const std::string& text) {
   return nonempty;
 }
 
-std::string opposite_corner(const std::string& corner) {
-  static const std::map<std::string, std::string> opposite{
-      {"top left corner", "bottom right corner"},
-      {"top right corner", "bottom left corner"},
-      {"bottom left corner", "top right corner"},
-      {"bottom right corner", "top left corner"},
-  };
-  auto it = opposite.find(corner);
-  return it == opposite.end() ? "" : it->second;
-}
+bool has(const std::string& text, const std::string& pattern) { return std::regex_search(text, std::regex(pattern)); }
+
+class InstructionParser {
+ public:
+  explicit InstructionParser(const TextWorld& world) : world_(world) {}
+
+  Result<GoalSpec> parse(const std::string& text) {
+    std::string s = normalize_instruction(text);
+    s = resolve_colour_descriptions(s);
+    s = resolve_places(s, world_);
+    for (std::string sentence : split_sentences(s)) {
+      sentence = qualify_areas(trim(sentence), world_);
+      for (const auto& clause : split_clauses(sentence)) {
+        if (auto st = interpret(clause); !st) return Unexpected<Error>{st.error()};
+      }
+    }
+    if (goal_.placements.empty() && goal_.choices.empty()) {
+      return fail("the instruction asks for nothing the model understood");
+    }
+    return goal_;
+  }
+
+ private:
+  void place(const std::string& object, Target target) {
+    auto& ps = goal_.placements;
+    ps.erase(std::remove_if(ps.begin(), ps.end(), [&](const Placement& p) { return p.object == object; }), ps.end());
+    ps.push_back({object, target});
+    last_placed_ = object;
+  }
+
+  void chain(const std::vector<std::string>& order, std::optional<Target> base) {
+    if (order.empty()) return;
+    if (base) place(order[0], *base);
+    for (std::size_t i = 1; i < order.size(); ++i) place(order[i], {Target::Kind::object, "", order[i - 1]});
+    last_placed_ = order.front();
+  }
+
+  std::string resolve(const Mention& m) const { return m.kind == Mention::Kind::pronoun ? last_placed_ : m.value; }
+
+  Target spot_target(const Mention& m) const { return {Target::Kind::spot, m.area, m.value}; }
+
+  Status<> interpret(const std::string& clause) {
+    std::vector<Mention> mentions = find_mentions(clause, world_);
+    for (const auto& m : mentions) {
+      if (m.kind == Mention::Kind::object && !world_.object(m.value)) {
+        return fail("the instruction mentions the " + m.value + ", which is not in the environment");
+      }
+      if (m.kind == Mention::Kind::pronoun && last_placed_.empty() && !describes_tower(clause)) {
+        return fail("the model cannot tell what 'it' refers to in '" + clause + "'");
+      }
+    }
+    std::vector<const Mention*> objects, spots;
+    const Mention* room = nullptr;
+    for (const auto& m : mentions) {
+      if (m.kind == Mention::Kind::object) objects.push_back(&m);
+      if (m.kind == Mention::Kind::spot) spots.push_back(&m);
+      if (m.kind == Mention::Kind::room) room = &m;
+    }
+
+    if (has(clause, R"(\b(counterclockwise|clockwise)\b)")) {
+      if (spots.empty() || objects.empty()) return fail("clockwise placement without a start: '" + clause + "'");
+      const Mention* start = spots.back();
+      auto it = std::find(kRing.begin(), kRing.end(), start->value);
+      if (it == kRing.end()) return fail("'" + start->value + "' is not a corner to go around from");
+      int index = static_cast<int>(it - kRing.begin());
+      int step = has(clause, R"(\bcounterclockwise\b)") ? 3 : 1;
+      for (const auto* o : objects) {
+        place(o->value, {Target::Kind::spot, start->area, kRing[static_cast<std::size_t>(index)]});
+        index = (index + step) % 4;
+      }
+      return Ok{};
+    }
+
+    if (has(clause, R"(\b(different|separate|distinct|own|two)\b)") && has(clause, R"(\bcorners?\b)")) {
+      std::vector<std::string> corners = kRing;
+      std::smatch m;
+      if (std::regex_search(clause, m, std::regex(R"(\b(top|bottom) corners\b)"))) {
+        corners.clear();
+        for (const auto& c : kRing) {
+          if (c.rfind(m[1].str(), 0) == 0) corners.push_back(c);
+        }
+      }
+      std::string area;
+      if (std::regex_search(clause, m, std::regex(R"(corners of the ([a-z ]+?)(?:$|,| and))"))) {
+        for (const auto& a : world_.areas) {
+          if (a.name == trim(m[1]) || a.name.ends_with(trim(m[1]))) area = a.name;
+        }
+      }
+      std::vector<std::string> names;
+      for (const auto* o : objects) names.push_back(o->value);
+      goal_.choices.push_back({names, corners, area});
+      if (!names.empty()) last_placed_ = names.back();
+      return Ok{};
+    }
+
+    if (room && has(clause, R"(\b(keep|ends? up|stays?|remain|bring|move|carry|take)\b)") && spots.empty()) {
+      for (const auto* o : objects) place(o->value, {Target::Kind::room, "", room->value});
+      return Ok{};
+    }
+
+    if (has(clause, R"(\b(same colour|matching)\b)") && has(clause, R"(\bbowls?\b)")) {
+      for (const auto& o : world_.objects) {
+        if (!o.name.ends_with("block")) continue;
+        std::string bowl = o.name.substr(0, o.name.find(' ')) + " bowl";
+        if (world_.object(bowl)) place(o.name, {Target::Kind::object, "", bowl});
+      }
+      return Ok{};
+    }
+
+    if (has(clause, R"(\b(stack|stacks|stacked|tower|pile|piled)\b)")) return interpret_stack(clause, mentions);
+
+    if (has(clause, R"(\brespectively\b)")) {
+      std::vector<std::string> movers;
+      for (const auto* o : objects) movers.push_back(o->value);
+      if (movers.size() != spots.size()) return fail("'respectively' pairs unequal lists in '" + clause + "'");
+      for (std::size_t i = 0; i < movers.size(); ++i) place(movers[i], spot_target(*spots[i]));
+      return Ok{};
+    }
+    return interpret_puts(clause, mentions);
+  }
+
+  /// "put A on S1 and B on S2", "put A and B in the bowl", "put B in it", "set A on S, place B on it".
+  Status<> interpret_puts(const std::string& clause, const std::vector<Mention>& mentions) {
+    std::vector<std::string> pending;
+    bool placed_any = false;
+    for (const auto& m : mentions) {
+      if (m.kind == Mention::Kind::room) continue;
+      bool target = m.kind == Mention::Kind::spot || (m.after_preposition && !pending.empty());
+      if (!target) {
+        if (m.kind == Mention::Kind::object || m.kind == Mention::Kind::pronoun) pending.push_back(resolve(m));
+        continue;
+      }
+      if (pending.empty()) continue;
+      if (m.kind == Mention::Kind::spot) {
+        // "the bowl on the left side": a spot naming where a bowl is (or goes) picks that bowl.
+        place(pending[0], spot_target(m));
+        for (std::size_t i = 1; i < pending.size(); ++i) place(pending[i], {Target::Kind::object, "", pending[i - 1]});
+        last_placed_ = pending[0];
+      } else {
+        std::string support = resolve(m);
+        for (const auto& p : pending) {
+          if (p != support) place(p, {Target::Kind::object, "", support});
+        }
+        last_placed_ = support.ends_with("bowl") ? support : pending.back();
+      }
+      placed_any = true;
+      pending.clear();
+    }
+    if (!placed_any) return fail("the model did not understand '" + clause + "'");
+    return Ok{};
+  }
+
+  /// True for a tower described by its levels ("green at the base, yellow on it, red at the top"),
+  /// in which "it" means the level below and adds nothing to the order.
+  static bool describes_tower(const std::string& clause) {
+    return has(clause, R"(\b(order of|at the (base|bottom)|with the)\b)");
+  }
+
+  /// Stacks: "stack A on B [on S]", "stack A and then C on B", "stack the blocks in the order of
+  /// x, y on S", "build a tower on S with A at the bottom, then B, then C on top".
+  Status<> interpret_stack(const std::string& clause, const std::vector<Mention>& mentions) {
+    std::vector<std::string> order;
+    std::optional<std::string> base_object;
+    std::optional<Target> base_spot;
+    for (const auto& m : mentions) {
+      if (m.kind == Mention::Kind::pronoun && describes_tower(clause)) continue;
+      if (m.kind == Mention::Kind::spot) {
+        base_spot = spot_target(m);
+      } else if ((m.kind == Mention::Kind::object || m.kind == Mention::Kind::pronoun) && m.after_preposition &&
+                 !has(clause.substr(m.end, 14), R"(^ (at|on) (the )?(bottom|base|top)\b)")) {
+        base_object = resolve(m);
+      } else if (m.kind == Mention::Kind::object || m.kind == Mention::Kind::pronoun) {
+        order.push_back(resolve(m));
+      }
+    }
+    auto at = clause.find("order of");
+    if (at == std::string::npos) at = clause.find(" with ");
+    if (at != std::string::npos) {
+      std::vector<std::string> listed;
+      for (const auto& m : mentions) {
+        if (m.kind == Mention::Kind::object && m.position > at) listed.push_back(m.value);
+      }
+      if (!listed.empty()) order = listed;
+    }
+    std::vector<std::string> unique;
+    for (const auto& o : order) {
+      if (std::find(unique.begin(), unique.end(), o) == unique.end()) unique.push_back(o);
+    }
+    order = unique;
+    if (has(clause, R"(\balphabetical\b)")) std::sort(order.begin(), order.end());
+    if (has(clause, R"(\bfrom the top\b|\btop to bottom\b)")) std::reverse(order.begin(), order.end());
+    if (base_object) {
+      order.erase(std::remove(order.begin(), order.end(), *base_object), order.end());
+      if (order.empty()) return fail("a stack without blocks in '" + clause + "'");
+      if (base_spot) place(*base_object, *base_spot);
+      place(order[0], {Target::Kind::object, "", *base_object});
+      for (std::size_t i = 1; i < order.size(); ++i) place(order[i], {Target::Kind::object, "", order[i - 1]});
+      last_placed_ = order.back();
+      return Ok{};
+    }
+    if (order.empty()) return fail("a stack without blocks in '" + clause + "'");
+    if (!base_spot && order.size() < 2) return fail("a stack without a place in '" + clause + "'");
+    chain(order, base_spot);
+    last_placed_ = order.back();
+    return Ok{};
+  }
+
+  const TextWorld& world_;
+  GoalSpec goal_;
+  std::string last_placed_;
+};
 
 }  // namespace
 
 std::string normalize_instruction(const std::string& text) {
   std::string s;
   for (char c : text) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  for (const auto& [pattern, replacement] : lexicon()) {
-    s = std::regex_replace(s, std::regex(pattern), replacement);
-  }
-  s = std::regex_replace(s, std::regex(R"(\s+)"), " ");
+  for (const auto& [pattern, replacement] : lexicon()) s = replace_all(s, pattern, replacement);
+  s = replace_all(s, R"(\bmiddle of the (table|counter|kitchen counter|living room table)\b)", "middle of the $1");
+  s = replace_all(s, R"(\s+)", " ");
   return trim(s);
 }
 
 Result<GoalSpec> parse_instruction(const std::string& text, const TextWorld& world) {
-  const std::string normalized = normalize_instruction(text);
-  Reader reader(world);
-  GoalSpec goal;
-  std::map<std::string, std::string> placed_spot;  // object -> spot chosen in this instruction
-  auto add = [&](const std::string& object, Target target) {
-    goal.placements.erase(std::remove_if(goal.placements.begin(), goal.placements.end(),
-                                         [&](const Placement& p) { return p.object == object; }),
-                          goal.placements.end());
-    if (target.kind == Target::Kind::spot) placed_spot[object] = target.name;
-    goal.placements.push_back({object, std::move(target)});
-  };
-  auto all_of_kind = [&](const std::string& kind) {
-    std::vector<std::string> names;
-    for (const auto& o : world.objects) {
-      if (o.name.ends_with(kind)) names.push_back(o.name);
-    }
-    return names;
-  };
-
-  for (const std::string& clause : split_clauses(normalized)) {
-    std::vector<Mention> mentions = reader.mentions(clause);
-    std::vector<std::string> objects;
-    for (const auto& m : mentions) {
-      if (m.kind == Mention::Kind::object) objects.push_back(m.value);
-    }
-    for (const auto& o : objects) {
-      if (!reader.object_exists(o)) return fail("the instruction mentions " + o + ", which is not in the environment");
-    }
-    auto first_after = [&](std::size_t position, Mention::Kind kind) -> const Mention* {
-      for (const auto& m : mentions) {
-        if (m.position > position && m.kind == kind) return &m;
-      }
-      return nullptr;
-    };
-    auto last_spot = [&]() -> const Mention* {
-      const Mention* found = nullptr;
-      for (const auto& m : mentions) {
-        if (m.kind == Mention::Kind::spot) found = &m;
-      }
-      return found;
-    };
-    const bool reverse = contains_word(clause, "top to bottom") || contains_word(clause, "from the top");
-
-    // Ordered placement around the corners.
-    if (contains_word(clause, "clockwise") || contains_word(clause, "counterclockwise")) {
-      const Mention* start = last_spot();
-      if (!start || objects.empty()) return fail("clockwise placement without a starting corner: '" + clause + "'");
-      auto it = std::find(kClockwiseRing.begin(), kClockwiseRing.end(), start->value);
-      if (it == kClockwiseRing.end()) return fail("'" + start->value + "' is not a corner to go around from");
-      int index = static_cast<int>(it - kClockwiseRing.begin());
-      int step = contains_word(clause, "counterclockwise") ? 3 : 1;
-      for (const auto& o : objects) {
-        add(o, {Target::Kind::spot, start->area, kClockwiseRing[static_cast<std::size_t>(index)]});
-        index = (index + step) % 4;
-      }
-      continue;
-    }
-
-    // Stacks.
-    if (std::regex_search(clause, std::regex(R"(\b(stack|stacks|stacked|tower|pile|piled)\b)"))) {
-      std::vector<std::string> order = objects;
-      const Mention* spot = last_spot();
-      std::optional<std::string> base_object;
-      // "stack the red block on the blue block": the object after "on" is the base.
-      static const std::regex on_object(R"(\bon (?:the )?((?:red|blue|yellow|green) block)\b)");
-      std::smatch m;
-      if (!spot && std::regex_search(clause, m, on_object)) base_object = m[1].str();
-      if (base_object) order.erase(std::remove(order.begin(), order.end(), *base_object), order.end());
-      if (order.empty()) return fail("a stack without blocks: '" + clause + "'");
-      if (reverse) std::reverse(order.begin(), order.end());
-      if (base_object) {
-        add(order[0], {Target::Kind::object, "", *base_object});
-      } else if (spot) {
-        add(order[0], {Target::Kind::spot, spot->area, spot->value});
-      } else if (order.size() < 2) {
-        return fail("a stack without a place: '" + clause + "'");
-      }
-      for (std::size_t i = 1; i < order.size(); ++i) add(order[i], {Target::Kind::object, "", order[i - 1]});
-      continue;
-    }
-
-    // Different corners.
-    if (std::regex_search(clause, std::regex(R"(\b(different|separate|distinct|own|each|individual)\b)")) &&
-        contains_word(clause, "corners?")) {
-      if (objects.empty() && contains_word(clause, "blocks")) objects = all_of_kind("block");
-      goal.choices.push_back({objects, kClockwiseRing, ""});
-      continue;
-    }
-
-    // Bowls: "in the bowl", "in the green bowl", "in the bowls of the same colour".
-    if (std::regex_search(clause, std::regex(R"(\bin (?:the |a |its |their )?(?:(?:red|blue|yellow|green) )?bowls?\b)"))) {
-      std::vector<std::string> blocks, bowls;
-      for (const auto& o : objects) (o.ends_with("bowl") ? bowls : blocks).push_back(o);
-      if (blocks.empty() && contains_word(clause, "blocks")) blocks = all_of_kind("block");
-      if (std::regex_search(clause, std::regex(R"(\b(same|matching|corresponding) (colou?r|coloured)?)"))) {
-        for (const auto& b : blocks) {
-          std::string bowl = b.substr(0, b.find(' ')) + " bowl";
-          if (!world.object(bowl)) return fail("there is no " + bowl + " for the " + b);
-          add(b, {Target::Kind::object, "", bowl});
-        }
-        continue;
-      }
-      if (bowls.empty()) {
-        auto present = all_of_kind("bowl");
-        if (present.size() != 1) return fail("which bowl is meant in '" + clause + "'?");
-        bowls = present;
-      }
-      for (const auto& b : blocks) add(b, {Target::Kind::object, "", bowls.back()});
-      continue;
-    }
-
-    // Opposite corners: "the corner opposite to the red block" / "opposite the top left corner".
-    if (contains_word(clause, "opposite")) {
-      std::size_t at = clause.find("opposite");
-      std::string reference_corner;
-      const Mention* ref_spot = first_after(at, Mention::Kind::spot);
-      const Mention* ref_object = first_after(at, Mention::Kind::object);
-      if (ref_object && (!ref_spot || ref_object->position < ref_spot->position)) {
-        const std::string& other = ref_object->value;
-        if (placed_spot.count(other)) {
-          reference_corner = placed_spot[other];
-        } else if (const TextObject* o = world.object(other); o && o->location.kind == TextLocation::Kind::spot) {
-          reference_corner = o->location.name;
-        }
-      } else if (ref_spot) {
-        reference_corner = ref_spot->value;
-      }
-      std::string corner = opposite_corner(reference_corner);
-      if (corner.empty()) return fail("no corner is opposite to what '" + clause + "' refers to");
-      for (const auto& o : objects) {
-        if (ref_object && o == ref_object->value) continue;
-        add(o, {Target::Kind::spot, "", corner});
-      }
-      continue;
-    }
-
-    // Rooms and areas: "bring the red block to the kitchen".
-    const Mention* target_spot = last_spot();
-    if (!target_spot) {
-      const Mention* room = nullptr;
-      const Mention* area = nullptr;
-      for (const auto& m : mentions) {
-        if (m.kind == Mention::Kind::room) room = &m;
-        if (m.kind == Mention::Kind::area) area = &m;
-      }
-      std::vector<std::string> movers;
-      for (const auto& o : objects) movers.push_back(o);
-      if (room || area) {
-        if (movers.empty()) return fail("nothing to move in '" + clause + "'");
-        for (const auto& o : movers) {
-          if (room) {
-            add(o, {Target::Kind::room, "", room->value});
-          } else {
-            const TextArea* a = world.area(area->value);
-            add(o, {Target::Kind::room, "", a ? a->room : area->value});
-          }
-        }
-        continue;
-      }
-      // "put the red block on the blue block".
-      static const std::regex on_object(R"(\bon (?:the )?((?:red|blue|yellow|green) (?:block|bowl))\b)");
-      std::smatch m;
-      if (std::regex_search(clause, m, on_object) && objects.size() >= 2) {
-        std::string support = m[1];
-        for (const auto& o : objects) {
-          if (o != support) add(o, {Target::Kind::object, "", support});
-        }
-        continue;
-      }
-      return fail("the model did not understand '" + clause + "'");
-    }
-    std::vector<std::string> movers;
-    for (const auto& m : mentions) {
-      if (m.kind == Mention::Kind::object && m.position < target_spot->position) movers.push_back(m.value);
-    }
-    if (movers.empty()) movers = objects;
-    if (movers.empty()) return fail("nothing to move in '" + clause + "'");
-    if (movers.size() > 1) {
-      // Several objects to one spot: the first on the spot, the rest stacked in order.
-      add(movers[0], {Target::Kind::spot, target_spot->area, target_spot->value});
-      for (std::size_t i = 1; i < movers.size(); ++i) add(movers[i], {Target::Kind::object, "", movers[i - 1]});
-      continue;
-    }
-    add(movers[0], {Target::Kind::spot, target_spot->area, target_spot->value});
-  }
-  if (goal.placements.empty() && goal.choices.empty()) return fail("the instruction asks for nothing the model understood");
-  return goal;
+  return InstructionParser(world).parse(text);
 }
 
 }  // namespace lipbench::llm::reference

@@ -222,8 +222,19 @@ std::optional<std::vector<PlanSkill>> derive_skill_list(const TextWorld& initial
     }
   };
 
+  std::set<std::string> in_progress;
   achieve = [&](const std::string& object, int depth) {
     if (!ok || holds(object)) return;
+    if (in_progress.count(object)) {
+      relocate(object, depth + 1);  // a cycle of wanted places: park this one first
+      return;
+    }
+    in_progress.insert(object);
+    struct Done {
+      std::set<std::string>& set;
+      std::string name;
+      ~Done() { set.erase(name); }
+    } done{in_progress, object};
     if (depth > 24) {
       ok = false;
       return;

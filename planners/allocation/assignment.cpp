@@ -34,10 +34,9 @@ AssignmentProblem::AssignmentProblem(std::size_t robots, std::size_t skills,
                                      std::vector<double> weights)
     : robots_(robots), skills_(skills), weights_(std::move(weights)) {
   if (weights_.size() != robots * skills) {
-    throw std::invalid_argument("assignment problem " + std::to_string(robots) + "x" +
-                                std::to_string(skills) + " needs " +
-                                std::to_string(robots * skills) + " weights, got " +
-                                std::to_string(weights_.size()));
+    throw std::invalid_argument(
+        "assignment problem " + std::to_string(robots) + "x" + std::to_string(skills) + " needs " +
+        std::to_string(robots * skills) + " weights, got " + std::to_string(weights_.size()));
   }
   for (std::size_t robot = 0; robot < robots; ++robot) {
     for (std::size_t skill = 0; skill < skills; ++skill) {
@@ -70,8 +69,8 @@ Status<> check_assignment(const AssignmentProblem& problem, const Assignment& as
   std::vector<char> skill_used(problem.skills(), 0);
   for (std::size_t index = 0; index < assignment.pairs.size(); ++index) {
     const AssignedPair& pair = assignment.pairs[index];
-    const std::string where = "pair " + std::to_string(index) + " " +
-                              pair_name(pair.robot, pair.skill);
+    const std::string where =
+        "pair " + std::to_string(index) + " " + pair_name(pair.robot, pair.skill);
     if (pair.robot >= problem.robots() || pair.skill >= problem.skills()) {
       return fail(where + " is outside the problem");
     }

@@ -43,9 +43,7 @@ class AssignmentProblem {
     return weights_[robot * skills_ + skill];
   }
   /// True when the pair may be assigned (weight > 0).
-  bool executable(std::size_t robot, std::size_t skill) const {
-    return weight(robot, skill) > 0.0;
-  }
+  bool executable(std::size_t robot, std::size_t skill) const { return weight(robot, skill) > 0.0; }
   /// Sets one weight; throws std::out_of_range for a bad index and std::invalid_argument for a
   /// NaN, infinite or negative weight.
   void set_weight(std::size_t robot, std::size_t skill, double weight);

@@ -27,13 +27,13 @@ Status<> check_matrix_shape(const nlohmann::json& matrix, std::string_view sourc
                             std::string_view name, bool columns_from_first_row,
                             std::size_t& columns) {
   if (!matrix.is_array()) {
-    return fail(fmt::format("{}: field \"{}\" must be an array of rows (one per robot)", source,
-                            name));
+    return fail(
+        fmt::format("{}: field \"{}\" must be an array of rows (one per robot)", source, name));
   }
   for (std::size_t row = 0; row < matrix.size(); ++row) {
     if (!matrix[row].is_array()) {
-      return fail(fmt::format("{}: {}[{}] must be an array (one entry per skill)", source, name,
-                              row));
+      return fail(
+          fmt::format("{}: {}[{}] must be an array (one entry per skill)", source, name, row));
     }
     if (row == 0 && columns_from_first_row) columns = matrix[row].size();
     if (matrix[row].size() != columns) {
@@ -121,8 +121,7 @@ Result<AssignmentProblem> assignment_problem_from_json(const nlohmann::json& doc
   return AssignmentProblem(robots, skills, std::move(values));
 }
 
-Result<AssignmentProblem> parse_assignment_problem(std::string_view text,
-                                                   std::string_view source) {
+Result<AssignmentProblem> parse_assignment_problem(std::string_view text, std::string_view source) {
   nlohmann::json document;
   try {
     document = nlohmann::json::parse(text);
@@ -130,8 +129,8 @@ Result<AssignmentProblem> parse_assignment_problem(std::string_view text,
     return fail(fmt::format("{}: invalid JSON: {}{}", source, error.what(),
                             hint_for_parse_error(text, error.byte)));
   } catch (const nlohmann::json::exception& error) {
-    return fail(fmt::format(
-        "{}: invalid JSON: {} (weights must be finite numbers >= 0)", source, error.what()));
+    return fail(fmt::format("{}: invalid JSON: {} (weights must be finite numbers >= 0)", source,
+                            error.what()));
   }
   return assignment_problem_from_json(document, source);
 }

@@ -30,6 +30,6 @@ Result<AssignmentProblem> assignment_problem_from_json(const nlohmann::json& doc
 /// The output document, keys in the order above; `solve_ms` is the solver's own time in
 /// milliseconds.
 nlohmann::ordered_json assignment_to_json(const Assignment& assignment, std::string_view solver,
-                                  double solve_ms);
+                                          double solve_ms);
 
 }  // namespace lipbench::allocation

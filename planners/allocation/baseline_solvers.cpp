@@ -100,10 +100,9 @@ class Enumeration {
 Result<Assignment> BruteForceSolver::solve(const AssignmentProblem& problem) {
   const double count = assignment_count(problem.robots(), problem.skills());
   if (count > kMaxAssignments) {
-    throw std::invalid_argument("brute: a " + std::to_string(problem.robots()) + "x" +
-                                std::to_string(problem.skills()) +
-                                " problem has too many assignments to enumerate (" +
-                                std::to_string(count) + ")");
+    throw std::invalid_argument(
+        "brute: a " + std::to_string(problem.robots()) + "x" + std::to_string(problem.skills()) +
+        " problem has too many assignments to enumerate (" + std::to_string(count) + ")");
   }
   Enumeration enumeration(problem);
   enumeration.run();

@@ -93,8 +93,8 @@ class AssignmentTnlp final : public Ipopt::TNLP {
     return true;
   }
 
-  bool eval_h(Index, const Number*, bool, Number, Index, const Number*, bool, Index, Index*,
-              Index*, Number*) override {
+  bool eval_h(Index, const Number*, bool, Number, Index, const Number*, bool, Index, Index*, Index*,
+              Number*) override {
     return true;
   }
 
@@ -119,7 +119,8 @@ class AssignmentTnlp final : public Ipopt::TNLP {
       bound += prices[row];
     }
     for (std::size_t v = 0; v < lp_.variables.size(); ++v) {
-      bound += std::max(0.0, lp_.objective[v] - prices[lp_.robot_row[v]] - prices[lp_.skill_row[v]]);
+      bound +=
+          std::max(0.0, lp_.objective[v] - prices[lp_.robot_row[v]] - prices[lp_.skill_row[v]]);
     }
     return bound;
   }
@@ -163,8 +164,8 @@ Result<Assignment> IpoptSolver::solve(const AssignmentProblem& problem) {
   Ipopt::SmartPtr<AssignmentTnlp> tnlp = new AssignmentTnlp(lp);
   const Ipopt::ApplicationReturnStatus status = application_->ipopt->OptimizeTNLP(tnlp);
   if (status != Ipopt::Solve_Succeeded && status != Ipopt::Solved_To_Acceptable_Level) {
-    return fail(fmt::format("ipopt: the LP solve ended with Ipopt status {}",
-                            static_cast<int>(status)));
+    return fail(
+        fmt::format("ipopt: the LP solve ended with Ipopt status {}", static_cast<int>(status)));
   }
   // Ipopt's own objective is not used: its x may violate the rows by up to about 1e-6 each
   // (relaxed bounds), so its objective can exceed the optimum; the dual bound cannot.

@@ -25,10 +25,10 @@ class SimplexSolver final : public AssignmentSolver {
 
 /// Settings of the Ipopt solve.
 struct IpoptSettings {
-  double tolerance = 1e-8;           // Ipopt `tol` (scaled NLP error)
-  int max_iterations = 3000;         // Ipopt `max_iter`
-  double support_threshold = 1e-6;   // x above this is in the support that is rounded
-  double check_tolerance = 1e-6;     // relative gap allowed between rounding and dual bound
+  double tolerance = 1e-8;          // Ipopt `tol` (scaled NLP error)
+  int max_iterations = 3000;        // Ipopt `max_iter`
+  double support_threshold = 1e-6;  // x above this is in the support that is rounded
+  double check_tolerance = 1e-6;    // relative gap allowed between rounding and dual bound
 };
 
 /// `ipopt`: the relaxation solved with Ipopt's interior-point method (print_level 0, MUMPS with

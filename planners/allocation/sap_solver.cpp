@@ -61,8 +61,7 @@ struct ScanMinimum {
 template <bool kFirstRow>
 [[gnu::always_inline]] inline ScanMinimum scan_row_impl(const double* weights, const double* dual,
                                                         const double* free_penalty,
-                                                        double* distance,
-                                                        std::int64_t* predecessor,
+                                                        double* distance, std::int64_t* predecessor,
                                                         std::size_t columns, double offset,
                                                         std::int64_t row) {
   const Doubles offsets = Doubles{} + offset;
@@ -121,8 +120,7 @@ LIPBENCH_SAP_CLONES ScanMinimum scan_first_row(const double* weights, const doub
                                                const double* free_penalty, double* distance,
                                                std::int64_t* predecessor, std::size_t columns,
                                                std::int64_t row) {
-  return scan_row_impl<true>(weights, dual, free_penalty, distance, predecessor, columns, 0.0,
-                             row);
+  return scan_row_impl<true>(weights, dual, free_penalty, distance, predecessor, columns, 0.0, row);
 }
 
 LIPBENCH_SAP_CLONES ScanMinimum scan_next_row(const double* weights, const double* dual,
@@ -165,8 +163,8 @@ LIPBENCH_SAP_CLONES TwoSmallest two_smallest_reduced_costs(const double* weights
   TwoSmallest result;
   auto offer = [&result](double value, std::int64_t index) {
     if (index < 0) return;
-    const bool before_first = value < result.first ||
-                              (value == result.first && index < result.first_column);
+    const bool before_first =
+        value < result.first || (value == result.first && index < result.first_column);
     if (before_first) {
       result.second = result.first;
       result.second_column = result.first_column;
@@ -188,9 +186,8 @@ LIPBENCH_SAP_CLONES TwoSmallest two_smallest_reduced_costs(const double* weights
 }
 
 // v_j = min_i -w_ij and the lowest row attaining it, for every column (square problems).
-LIPBENCH_SAP_CLONES void column_minima(const double* weights, std::size_t rows,
-                                       std::size_t columns, double* dual,
-                                       std::int64_t* argmin_row) {
+LIPBENCH_SAP_CLONES void column_minima(const double* weights, std::size_t rows, std::size_t columns,
+                                       double* dual, std::int64_t* argmin_row) {
   for (std::size_t j = 0; j < columns; ++j) {
     dual[j] = -weights[j];
     argmin_row[j] = 0;
@@ -343,8 +340,8 @@ class SapRun {
     std::int64_t* predecessor = ws_.predecessor.data();
     const double* free_penalty = ws_.free_penalty.data();
     std::size_t scanned = 0;
-    ScanMinimum minimum = scan_first_row(row(start), dual_, free_penalty, distance, predecessor,
-                                         columns_, start);
+    ScanMinimum minimum =
+        scan_first_row(row(start), dual_, free_penalty, distance, predecessor, columns_, start);
     while (minimum.lowest_free > minimum.lowest) {
       const std::int64_t column = minimum.column;
       const std::int64_t next_row = row_of_column_[column];

@@ -13,18 +13,18 @@ namespace lipbench::allocation {
 /// transposed copy of the weights when there are more robots than skills. They grow to the
 /// largest problem seen and are never shrunk.
 struct SapWorkspace {
-  std::vector<double> transposed;         // weights with rows = skills, when robots > skills
-  std::vector<double> column_dual;        // v_j of the min-cost form c = -w, one per column
-  std::vector<double> distance;           // Dijkstra distances, one per column
-  std::vector<double> free_penalty;       // 0 for an unmatched column, +inf for a matched one
-  std::vector<std::int64_t> predecessor;  // row before each column on the shortest path tree
-  std::vector<std::int64_t> row_of_column;
-  std::vector<std::int64_t> column_of_row;
-  std::vector<std::int64_t> free_rows;
-  std::vector<std::int64_t> match_count;
-  std::vector<std::int64_t> scanned_columns;
-  std::vector<double> scanned_distance;
-  std::vector<double> scanned_dual;
+  std::vector<double> transposed;             // weights with rows = skills, when robots > skills
+  std::vector<double> column_dual;            // v_j of the min-cost form c = -w, one per column
+  std::vector<double> distance;               // Dijkstra distances, one per column
+  std::vector<double> free_penalty;           // 0 for an unmatched column, +inf for a matched one
+  std::vector<std::int64_t> predecessor;      // row before each column on the shortest path tree
+  std::vector<std::int64_t> row_of_column;    // matched row of each column, or -1
+  std::vector<std::int64_t> column_of_row;    // matched column of each row, or -1
+  std::vector<std::int64_t> free_rows;        // rows left for the augmentation phase
+  std::vector<std::int64_t> match_count;      // columns whose minimum lies in each row
+  std::vector<std::int64_t> scanned_columns;  // columns scanned by the current search
+  std::vector<double> scanned_distance;       // their distances when scanned
+  std::vector<double> scanned_dual;           // their duals before the search
 };
 
 /// Exact solver: Jonker-Volgenant initialisation (column reduction and reduction transfer on

@@ -16,7 +16,8 @@ namespace {
 TEST(BackendSpec, ParsesKindAndOptions) {
   const auto spec = BackendSpec::parse("reference:name_noise=0.1,seed=7");
   EXPECT_EQ(spec.kind, "reference");
-  EXPECT_EQ(spec.options, (std::map<std::string, std::string>{{"name_noise", "0.1"}, {"seed", "7"}}));
+  EXPECT_EQ(spec.options,
+            (std::map<std::string, std::string>{{"name_noise", "0.1"}, {"seed", "7"}}));
   EXPECT_EQ(BackendSpec::parse("openai").kind, "openai");
   EXPECT_TRUE(BackendSpec::parse("openai").options.empty());
   const auto url = BackendSpec::parse("openai:base_url=http://127.0.0.1:8000/v1, model=m");
@@ -61,9 +62,9 @@ TEST(LanguageModelRegistry, CreatesRegisteredBackends) {
   EXPECT_EQ(registry.description("fake"), "a test model");
   EXPECT_EQ(registry.create("fake")->identity().kind, "fake");
   EXPECT_THROW(registry.create("fake:x=1"), std::invalid_argument);
-  EXPECT_THROW(registry.register_backend("fake", "again", [](const BackendSpec&) {
-    return std::make_unique<testing::FakeModel>();
-  }),
+  EXPECT_THROW(registry.register_backend(
+                   "fake", "again",
+                   [](const BackendSpec&) { return std::make_unique<testing::FakeModel>(); }),
                std::invalid_argument);
 }
 
@@ -84,7 +85,8 @@ TEST(LanguageModelRegistry, OpenAIBackendFromSpec) {
   register_openai_backend(registry);
   ::setenv("LIPBENCH_TEST_KEY", "sk-factory-secret-123456", 1);
   auto model = registry.create(
-      "openai:model=m,base_url=http://127.0.0.1:9/v1/,api_key_env=LIPBENCH_TEST_KEY,score=prompt_logprobs");
+      "openai:model=m,base_url=http://127.0.0.1:9/v1/"
+      ",api_key_env=LIPBENCH_TEST_KEY,score=prompt_logprobs");
   const auto id = model->identity();
   EXPECT_EQ(id.kind, "openai");
   EXPECT_EQ(id.base_url, "http://127.0.0.1:9/v1");

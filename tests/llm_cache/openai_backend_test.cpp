@@ -96,9 +96,10 @@ TEST_F(AgainstServe, Completion) {
 }
 
 TEST_F(AgainstServe, ScoreThroughEchoAndLogprobs) {
-  const ScoreRequest r{"Instruction: stack.\nSkills:\n1. ",
-                       {"pick_and_place(red block, blue block)", "pick_and_place(blue block, red block)",
-                        "done()", "stay()", "transport(green bowl, shelf)"}};
+  const ScoreRequest r{
+      "Instruction: stack.\nSkills:\n1. ",
+      {"pick_and_place(red block, blue block)", "pick_and_place(blue block, red block)", "done()",
+       "stay()", "transport(green bowl, shelf)"}};
   for (const int batch : {64, 2}) {
     auto client = backend(ScoreMethod::echo, batch);
     const auto out = client.score(r);
@@ -139,8 +140,8 @@ TEST_F(AgainstServe, GenerateMatchFallbackRanksByTheGeneratedText) {
     auto client = backend(method);
     EXPECT_FALSE(client.capabilities().score_is_log_probability);
     const auto out = client.score(
-        {"Skills:\n", {"pick_and_place(red block, middle)", "pick_and_place(blue block, middle)",
-                       "done()"}});
+        {"Skills:\n",
+         {"pick_and_place(red block, middle)", "pick_and_place(blue block, middle)", "done()"}});
     ASSERT_TRUE(out.ok()) << out.error().message;
     EXPECT_DOUBLE_EQ(out->logprobs[1], 0.0);
     EXPECT_LT(out->logprobs[0], 0.0);
@@ -192,8 +193,8 @@ TEST(OpenAIBackend, RetriesRateLimitsAndServerErrorsHonouringRetryAfter) {
 }
 
 TEST(OpenAIBackend, RetryAfterIsBounded) {
-  ScriptedServer server({{429, "{}", {{"Retry-After", "3600"}}},
-                         {200, testing::completion_body({"ok"}), {}}});
+  ScriptedServer server(
+      {{429, "{}", {{"Retry-After", "3600"}}}, {200, testing::completion_body({"ok"}), {}}});
   SleepLog sleeps;
   OpenAIBackend client(options_for(server.base_url(), sleeps));
   GenerateRequest r;

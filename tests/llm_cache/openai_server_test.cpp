@@ -51,12 +51,12 @@ TEST_F(ServerTest, ListsItsModelAndBindsLoopback) {
 TEST_F(ServerTest, EchoWithLogprobsScoresTheContinuations) {
   const std::string prompt = "Plan for the caf\xc3\xa9:\n";
   const std::vector<std::string> candidates = {"pick_and_place(red block, middle)", "done()"};
-  const auto [status, j] = post("/v1/completions", {{"model", "fake-model"},
-                                                    {"prompt", {prompt + candidates[0],
-                                                                prompt + candidates[1]}},
-                                                    {"echo", true},
-                                                    {"logprobs", 1},
-                                                    {"max_tokens", 0}});
+  const auto [status, j] =
+      post("/v1/completions", {{"model", "fake-model"},
+                               {"prompt", {prompt + candidates[0], prompt + candidates[1]}},
+                               {"echo", true},
+                               {"logprobs", 1},
+                               {"max_tokens", 0}});
   ASSERT_EQ(status, 200) << j.dump();
   ASSERT_EQ(j["choices"].size(), 2u);
   for (std::size_t i = 0; i < 2; ++i) {
@@ -89,17 +89,16 @@ TEST_F(ServerTest, EchoWithLogprobsScoresTheContinuations) {
 
 TEST_F(ServerTest, ThePromptSentFirstMarksWhereCandidatesStart) {
   const std::vector<std::string> texts = {"Go: ", "Go: pick(a, b)", "Go: pick(b, a)"};
-  const auto [status, j] = post("/v1/completions", {{"prompt", texts},
-                                                    {"echo", true},
-                                                    {"logprobs", 0},
-                                                    {"max_tokens", 0}});
+  const auto [status, j] = post(
+      "/v1/completions", {{"prompt", texts}, {"echo", true}, {"logprobs", 0}, {"max_tokens", 0}});
   ASSERT_EQ(status, 200) << j.dump();
   ASSERT_EQ(j["choices"].size(), 3u);
   for (std::size_t i = 1; i < 3; ++i) {
     const json& lp = j["choices"][i]["logprobs"];
     double sum = 0;
     for (std::size_t k = 0; k < lp["tokens"].size(); ++k) {
-      if (lp["text_offset"][k].get<std::size_t>() >= 4) sum += lp["token_logprobs"][k].get<double>();
+      if (lp["text_offset"][k].get<std::size_t>() >= 4)
+        sum += lp["token_logprobs"][k].get<double>();
     }
     EXPECT_NEAR(sum, FakeModel::expected_score(texts[i].substr(4)), 1e-9);
     EXPECT_TRUE(lp["top_logprobs"].is_null());
@@ -117,8 +116,9 @@ TEST_F(ServerTest, CompletionsAndChatGenerate) {
   const auto [chat_status, chat] =
       post("/v1/chat/completions",
            {{"model", "fake-model"},
-            {"messages", {{{"role", "system"}, {"content", "Be brief."}},
-                          {{"role", "user"}, {"content", {{{"type", "text"}, {"text", "Hi"}}}}}}},
+            {"messages",
+             {{{"role", "system"}, {"content", "Be brief."}},
+              {{"role", "user"}, {"content", {{{"type", "text"}, {"text", "Hi"}}}}}}},
             {"max_tokens", 10}});
   ASSERT_EQ(chat_status, 200) << chat.dump();
   EXPECT_EQ(chat["object"], "chat.completion");
@@ -146,8 +146,8 @@ TEST_F(ServerTest, BadRequestsGetOpenAIStyleErrors) {
   expect_error("/v1/chat/completions", R"({"messages":[]})", 400);
   expect_error("/v1/chat/completions", R"({"messages":[{"content":"no role"}]})", 400);
   model.can_score = false;
-  expect_error("/v1/completions", R"({"prompt":["a b","a c"],"echo":true,"logprobs":1,"max_tokens":0})",
-               400);
+  expect_error("/v1/completions",
+               R"({"prompt":["a b","a c"],"echo":true,"logprobs":1,"max_tokens":0})", 400);
 }
 
 TEST(OpenAIServer, StopIsIdempotentAndPortsAreChecked) {
@@ -156,7 +156,8 @@ TEST(OpenAIServer, StopIsIdempotentAndPortsAreChecked) {
   ASSERT_TRUE(server.start().ok());
   server.stop();
   server.stop();
-  EXPECT_THROW(OpenAIServer(model, ServerOptions{"127.0.0.1", 70000, "", 8}), std::invalid_argument);
+  EXPECT_THROW(OpenAIServer(model, ServerOptions{"127.0.0.1", 70000, "", 8}),
+               std::invalid_argument);
   EXPECT_THROW(OpenAIServer(model, ServerOptions{"127.0.0.1", 0, "", 0}), std::invalid_argument);
 }
 

@@ -71,7 +71,10 @@ Wrapped wrap(std::shared_ptr<ResponseCache> cache, CacheMode mode) {
 }
 
 TEST(CacheKey, GoldenKeyDoesNotChange) {
-  const ModelIdentity id{"openai", "http://127.0.0.1:8000/v1", "gpt-4", {{"score_method", "echo"}},
+  const ModelIdentity id{"openai",
+                         "http://127.0.0.1:8000/v1",
+                         "gpt-4",
+                         {{"score_method", "echo"}},
                          "lipbench-openai/1"};
   const std::string canonical = canonical_request(id, chat_request());
   EXPECT_EQ(canonical,
@@ -84,8 +87,7 @@ TEST(CacheKey, GoldenKeyDoesNotChange) {
             "5ca4e58220e7f354efe5c3a6cd432bcab7170533f1cf4ff744ecb981824e6499");
   EXPECT_EQ(request_key(canonical_request(id, score_request())),
             "a991c814c2a4a24686ef6110dc89ba05da6d22d8f9bbb91f2e3681673ed4a0ed");
-  EXPECT_EQ(request_key("abc"),
-            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(request_key("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
 }
 
 TEST(CacheKey, CoversEverySettingButNotTheVersion) {
@@ -126,8 +128,11 @@ std::string reference_canonical(const ModelIdentity& id, const GenerateRequest& 
   using nlohmann::json;
   json settings = json::object();
   for (const auto& [k, v] : id.settings) settings[k] = v;
-  json req = {{"temperature", r.temperature}, {"max_tokens", r.max_tokens}, {"stop", r.stop},
-              {"seed", r.seed ? json(*r.seed) : json(nullptr)}, {"n", r.n},
+  json req = {{"temperature", r.temperature},
+              {"max_tokens", r.max_tokens},
+              {"stop", r.stop},
+              {"seed", r.seed ? json(*r.seed) : json(nullptr)},
+              {"n", r.n},
               {"sample_index", r.sample_index}};
   if (r.is_chat()) {
     json messages = json::array();
@@ -136,19 +141,37 @@ std::string reference_canonical(const ModelIdentity& id, const GenerateRequest& 
   } else {
     req["prompt"] = r.prompt;
   }
-  const json j = {{"format", 1},
-                  {"operation", "generate"},
-                  {"backend", {{"kind", id.kind}, {"base_url", id.base_url}, {"model", id.model},
-                               {"settings", settings}}},
-                  {"request", req}};
+  const json j = {
+      {"format", 1},
+      {"operation", "generate"},
+      {"backend",
+       {{"kind", id.kind}, {"base_url", id.base_url}, {"model", id.model}, {"settings", settings}}},
+      {"request", req}};
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 TEST(CacheKey, FastWriterMatchesNlohmannJson) {
   std::mt19937 rng(12345);
-  const std::vector<std::string> alphabet = {
-      "a", "Z", " ", "\n", "\t", "\"", "\\", "/", "\x01", "\x1f", "\x7f", "\xc3\xa9",
-      "\xe2\x86\x92", "\xf0\x9f\xa4\x96", "\xff", "\xc3", "\xed\xa0\x80", "\xc0\xaf", "{}", "0"};
+  const std::vector<std::string> alphabet = {"a",
+                                             "Z",
+                                             " ",
+                                             "\n",
+                                             "\t",
+                                             "\"",
+                                             "\\",
+                                             "/",
+                                             "\x01",
+                                             "\x1f",
+                                             "\x7f",
+                                             "\xc3\xa9",
+                                             "\xe2\x86\x92",
+                                             "\xf0\x9f\xa4\x96",
+                                             "\xff",
+                                             "\xc3",
+                                             "\xed\xa0\x80",
+                                             "\xc0\xaf",
+                                             "{}",
+                                             "0"};
   auto random_text = [&](int max_len) {
     std::string s;
     const int n = std::uniform_int_distribution<int>(0, max_len)(rng);
@@ -160,9 +183,10 @@ TEST(CacheKey, FastWriterMatchesNlohmannJson) {
     for (int k = 0; k < trial % 3; ++k) id.settings[random_text(4)] = random_text(4);
     GenerateRequest r;
     if (trial % 2) {
-      for (int k = 0; k < 1 + trial % 3; ++k) r.messages.push_back({random_text(4), random_text(30)});
+      for (int k = 0; k < 1 + trial % 3; ++k)
+        r.messages.push_back({random_text(4), random_text(150)});
     } else {
-      r.prompt = random_text(40);
+      r.prompt = random_text(300);
     }
     r.temperature = std::uniform_real_distribution<double>(0, 2)(rng);
     if (trial % 5 == 0) r.temperature = 0;
@@ -230,6 +254,37 @@ TEST(CachedLanguageModel, ScoresAreCachedIncludingImpossibleContinuations) {
   EXPECT_TRUE(std::isinf(hit->logprobs[1]) && hit->logprobs[1] < 0);
   EXPECT_DOUBLE_EQ(hit->logprobs[2], -3.0);
   EXPECT_EQ(hit->candidate_tokens, (std::vector<int>{1, 2, 3}));
+}
+
+TEST(CachedLanguageModel, RecordedScoresReadBackExactly) {
+  class AwkwardModel final : public LanguageModel {
+   public:
+    LlmResult<GenerateResponse> generate(const GenerateRequest&) override {
+      return llm_fail(ErrorKind::unsupported, "no");
+    }
+    LlmResult<ScoreResponse> score(const ScoreRequest& r) override {
+      ScoreResponse out;
+      const double values[] = {-1.0 / 3.0, -1e-300, -123456.789e10, -0.0, -2.5e-7, -1e308};
+      for (std::size_t i = 0; i < r.candidates.size(); ++i) {
+        out.logprobs.push_back(values[i % 6]);
+        out.candidate_tokens.push_back(static_cast<int>(i * 1000));
+      }
+      return out;
+    }
+    Capabilities capabilities() const override { return {}; }
+    ModelIdentity identity() const override { return {"awkward", "", "a", {}, "1"}; }
+  };
+  TempDir dir;
+  CachedLanguageModel m(std::make_unique<AwkwardModel>(), open_cache(dir / "c.sqlite"),
+                        CacheMode::read_write);
+  ScoreRequest r{"p", {}};
+  for (int i = 0; i < 12; ++i) r.candidates.push_back(std::to_string(i));
+  const auto live = m.score(r);
+  const auto hit = m.score(r);
+  ASSERT_TRUE(live.ok() && hit.ok());
+  EXPECT_TRUE(hit->stats.cache_hit);
+  EXPECT_EQ(hit->logprobs, live->logprobs);
+  EXPECT_EQ(hit->candidate_tokens, live->candidate_tokens);
 }
 
 TEST(CachedLanguageModel, SampleIndexSeparatesEntries) {
@@ -442,7 +497,8 @@ TEST(ResponseCache, CorruptFileIsAnErrorNotACrash) {
   const auto path = dir / "c.sqlite";
   {
     auto w = wrap(open_cache(path), CacheMode::read_write);
-    for (int i = 0; i < 50; ++i) ASSERT_TRUE(w.model->generate(prompt_request(std::to_string(i))).ok());
+    for (int i = 0; i < 50; ++i)
+      ASSERT_TRUE(w.model->generate(prompt_request(std::to_string(i))).ok());
   }
   std::string bytes = testing::read_bytes(path);
   ASSERT_GT(bytes.size(), 8192u);
@@ -603,8 +659,8 @@ TEST(ResponseCache, ImportRejectsBadLinesAndImportsNothing) {
 }
 
 TEST(CacheMode, ParsesTheCommandLineNames) {
-  for (const auto mode : {CacheMode::read_write, CacheMode::replay, CacheMode::refresh,
-                          CacheMode::off}) {
+  for (const auto mode :
+       {CacheMode::read_write, CacheMode::replay, CacheMode::refresh, CacheMode::off}) {
     EXPECT_EQ(parse_cache_mode(to_string(mode)), mode);
   }
   EXPECT_FALSE(parse_cache_mode("readonly").has_value());

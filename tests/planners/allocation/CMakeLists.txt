@@ -8,3 +8,9 @@ lipbench_add_test(NAME allocation_tests
     solver_agreement_test.cpp
     solvers_test.cpp
   LIBS lipbench::allocation)
+
+# The long random sweeps; they run with the rest in CI.
+lipbench_add_test(NAME allocation_slow_tests
+  SOURCES solver_sweep_slow_test.cpp
+  LIBS lipbench::allocation
+  LABELS slow)

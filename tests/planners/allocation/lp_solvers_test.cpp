@@ -69,7 +69,8 @@ TEST(IpoptSolver, RoundsTheFractionalSolutionOfAnAllEqualProblem) {
 TEST(IpoptSolver, SolvesTheGreedyTrapAndRectangularProblems) {
   IpoptSolver ipopt;
   EXPECT_EQ(ipopt.solve(AssignmentProblem(2, 2, {10, 9, 9, 1}))->objective, 18.0);
-  const Result<Assignment> wide = ipopt.solve(AssignmentProblem(2, 3, {0.2, 0.9, 0.4, 0.8, 0.9, 0.1}));
+  const Result<Assignment> wide =
+      ipopt.solve(AssignmentProblem(2, 3, {0.2, 0.9, 0.4, 0.8, 0.9, 0.1}));
   ASSERT_TRUE(wide.ok()) << wide.error().message;
   EXPECT_NEAR(wide->objective, 0.9 + 0.8, 1e-12);
   const Result<Assignment> tall = ipopt.solve(AssignmentProblem(3, 1, {0.2, 0.7, 0.4}));

@@ -20,19 +20,25 @@ enum class WeightKind {
   binary,          // {0, 1}, like the executability weights of mobile robots
 };
 
-inline constexpr WeightKind kAllWeightKinds[] = {
-    WeightKind::uniform,        WeightKind::small_integers, WeightKind::all_equal,
-    WeightKind::half_forbidden, WeightKind::zero_lines,     WeightKind::binary};
+inline constexpr WeightKind kAllWeightKinds[] = {WeightKind::uniform,    WeightKind::small_integers,
+                                                 WeightKind::all_equal,  WeightKind::half_forbidden,
+                                                 WeightKind::zero_lines, WeightKind::binary};
 
 /// A readable name of a kind, for failure messages.
 inline std::string kind_name(WeightKind kind) {
   switch (kind) {
-    case WeightKind::uniform: return "uniform";
-    case WeightKind::small_integers: return "small_integers";
-    case WeightKind::all_equal: return "all_equal";
-    case WeightKind::half_forbidden: return "half_forbidden";
-    case WeightKind::zero_lines: return "zero_lines";
-    case WeightKind::binary: return "binary";
+    case WeightKind::uniform:
+      return "uniform";
+    case WeightKind::small_integers:
+      return "small_integers";
+    case WeightKind::all_equal:
+      return "all_equal";
+    case WeightKind::half_forbidden:
+      return "half_forbidden";
+    case WeightKind::zero_lines:
+      return "zero_lines";
+    case WeightKind::binary:
+      return "binary";
   }
   return "?";
 }
@@ -47,12 +53,24 @@ inline AssignmentProblem random_problem(std::mt19937_64& random, std::size_t rob
     for (std::size_t k = 0; k < skills; ++k) {
       double weight = 0.0;
       switch (kind) {
-        case WeightKind::uniform: weight = unit(random); break;
-        case WeightKind::small_integers: weight = small(random); break;
-        case WeightKind::all_equal: weight = 1.0; break;
-        case WeightKind::half_forbidden: weight = unit(random); break;
-        case WeightKind::zero_lines: weight = 1.0 - unit(random); break;
-        case WeightKind::binary: weight = unit(random) < 0.5 ? 0.0 : 1.0; break;
+        case WeightKind::uniform:
+          weight = unit(random);
+          break;
+        case WeightKind::small_integers:
+          weight = small(random);
+          break;
+        case WeightKind::all_equal:
+          weight = 1.0;
+          break;
+        case WeightKind::half_forbidden:
+          weight = unit(random);
+          break;
+        case WeightKind::zero_lines:
+          weight = 1.0 - unit(random);
+          break;
+        case WeightKind::binary:
+          weight = unit(random) < 0.5 ? 0.0 : 1.0;
+          break;
       }
       problem.set_weight(j, k, weight);
       if (kind == WeightKind::half_forbidden && unit(random) < 0.5) problem.forbid(j, k);

@@ -73,9 +73,9 @@ TEST(SapSolver, LeavesARobotIdleRatherThanTakeAForbiddenPair) {
 
 TEST(SapSolver, SolvesBothRectangularShapes) {
   // The paper's kind of instance: 3 robots, 5 skills, and its transpose.
-  const std::vector<double> weights = {0.9, 0.8, 0.0, 0.7, 0.75,  //
-                                       0.85, 0.0, 0.95, 0.6, 0.7,  //
-                                       1.0, 1.0, 0.0, 0.0, 0.0};
+  const std::vector<double> weights = {0.9,  0.8, 0.0,  0.7, 0.75,  //
+                                       0.85, 0.0, 0.95, 0.6, 0.7,   //
+                                       1.0,  1.0, 0.0,  0.0, 0.0};
   const AssignmentProblem wide(3, 5, weights);
   std::vector<double> transposed(15);
   for (std::size_t j = 0; j < 3; ++j) {
@@ -92,9 +92,8 @@ TEST(SapSolver, SameMatrixGivesTheSameAssignmentWhenOptimaTie) {
   std::mt19937_64 random(11);
   SapSolver reused;
   for (int trial = 0; trial < 50; ++trial) {
-    const AssignmentProblem problem =
-        testing::random_problem(random, 1 + trial % 9, 1 + (trial * 7) % 11,
-                                testing::WeightKind::small_integers);
+    const AssignmentProblem problem = testing::random_problem(
+        random, 1 + trial % 9, 1 + (trial * 7) % 11, testing::WeightKind::small_integers);
     const Assignment first = *reused.solve(problem);
     const Assignment again = *reused.solve(problem);
     SapSolver fresh;

@@ -64,24 +64,20 @@ TEST(SolverAgreement, SapSimplexAndBruteReachTheSameOptimumAndGreedyNeverExceeds
 }
 
 TEST(SolverAgreement, IpoptReachesTheOptimumWithinOneMillionthAfterRounding) {
+  // One sweep over every kind and shape up to 6x6; the slow suite repeats it with more seeds.
   std::mt19937_64 random(7);
   SapSolver sap;
   IpoptSolver ipopt;
-  int instances = 0;
-  for (int repeat = 0; repeat < 4; ++repeat) {
-    for (testing::WeightKind kind : kAllWeightKinds) {
-      for (std::size_t robots = 1; robots <= 6; ++robots) {
-        for (std::size_t skills = 1; skills <= 6; ++skills) {
-          const AssignmentProblem problem = random_problem(random, robots, skills, kind);
-          SCOPED_TRACE(kind_name(kind) + " " + describe(problem));
-          const double optimum = valid_objective(sap, problem);
-          EXPECT_NEAR(valid_objective(ipopt, problem), optimum, tolerance(optimum, 1e-6));
-          ++instances;
-        }
+  for (testing::WeightKind kind : kAllWeightKinds) {
+    for (std::size_t robots = 1; robots <= 6; ++robots) {
+      for (std::size_t skills = 1; skills <= 6; ++skills) {
+        const AssignmentProblem problem = random_problem(random, robots, skills, kind);
+        SCOPED_TRACE(kind_name(kind) + " " + describe(problem));
+        const double optimum = valid_objective(sap, problem);
+        EXPECT_NEAR(valid_objective(ipopt, problem), optimum, tolerance(optimum, 1e-6));
       }
     }
   }
-  EXPECT_GE(instances, 800);
 }
 
 TEST(SolverAgreement, SapAndSimplexAgreeOnMediumRectangularProblems) {

@@ -1,0 +1,68 @@
+#pragma once
+// The prompt formats the reference model answers, and the machinery they share: reading prompt
+// sections, the world as the model remembers it (with location noise), its plan for an
+// instruction, and seeded corruption of names in free text. Each built-in planner's prompt format
+// is one PromptFormat, recognised by a marker line at the top of the prompt.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "llm_cache/reference/reference_model.h"
+#include "llm_cache/reference/symbolic_plan.h"
+#include "llm_cache/reference/world_text.h"
+
+namespace lipbench::llm::reference {
+
+/// A deterministic 64-bit hash (FNV-1a) of text and a salt, for seeding the error channels.
+std::uint64_t hash_text(std::string_view text, std::uint64_t salt);
+
+/// The text between a line equal to `header` and the next line that starts with '[' (or the end).
+std::string section_after(const std::string& prompt, const std::string& header);
+/// The rest of the line after the last line that starts with `key` (e.g. "Instruction: ").
+std::string last_value(const std::string& prompt, const std::string& key);
+/// The items of the numbered lines ("1. x") right after the last line equal to `header`.
+std::vector<std::string> numbered_after(const std::string& prompt, const std::string& header);
+
+/// What the formats share: the noise settings and the model's reasoning on the prompt's world.
+class ReferenceContext {
+ public:
+  explicit ReferenceContext(const ReferenceNoise& noise) : noise_(noise) {}
+
+  const ReferenceNoise& noise() const { return noise_; }
+  /// The observation as the model remembers it: with location noise, some objects are believed to
+  /// be on another free spot of their area. std::nullopt when the text is not an observation.
+  std::optional<TextWorld> remembered_world(const std::string& observation) const;
+  /// The model's skill list for the instruction from the world; std::nullopt when it does not
+  /// understand the instruction or finds no plan.
+  std::optional<std::vector<PlanSkill>> plan_for(const TextWorld& world,
+                                                 const std::string& instruction) const;
+  /// Replaces object names in free text by wrong ones with probability name_noise each
+  /// (deterministic in the text, the salt and the seed).
+  std::string corrupt_names(const std::string& text, std::uint64_t salt) const;
+  /// A uniform draw in [0, 1) determined by the text, the salt and the seed.
+  double draw(std::string_view text, std::uint64_t salt) const;
+
+ private:
+  const ReferenceNoise& noise_;
+};
+
+/// One prompt format: its marker, its answer to generate, and (for scoring formats) the candidate
+/// it prefers.
+struct PromptFormat {
+  std::string_view marker;
+  std::function<std::string(const ReferenceContext&, const std::string& prompt, int sample)> generate;
+  std::function<std::string(const ReferenceContext&, const std::string& prompt)> best_candidate;
+};
+
+/// LiP-LLM's skill-list (scoring) and dependency-graph formats.
+std::vector<PromptFormat> lip_llm_formats();
+/// The RoCo-style dialogue format.
+std::vector<PromptFormat> roco_formats();
+/// The SMART-LLM-style decomposition, coalition and allocation formats.
+std::vector<PromptFormat> smart_llm_formats();
+
+}  // namespace lipbench::llm::reference

@@ -1,0 +1,126 @@
+#include "planners/roco/roco_parser.h"
+
+#include <algorithm>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "harness/rules.h"
+
+namespace lipbench::roco {
+
+namespace {
+
+std::string trim(const std::string& s) {
+  auto b = s.find_first_not_of(" \t\r*`");
+  if (b == std::string::npos) return "";
+  auto e = s.find_last_not_of(" \t\r*`.");
+  return s.substr(b, e - b + 1);
+}
+
+}  // namespace
+
+bool declares_done(const std::string& reply) {
+  if (reply.find("EXECUTE") != std::string::npos) return false;
+  std::istringstream lines(reply);
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (trim(line) == "DONE") return true;
+  }
+  return false;
+}
+
+Result<std::map<std::string, Skill>> parse_execute_block(const std::string& reply,
+                                                         const Environment& env,
+                                                         const std::vector<std::string>& robots) {
+  auto at = reply.rfind("EXECUTE");
+  if (at == std::string::npos) return fail("the reply has no EXECUTE block");
+  std::istringstream lines(reply.substr(at + 7));
+  static const std::regex action(R"(^NAME\s+(\S+)\s+ACTION\s+(.+)$)");
+  std::map<std::string, Skill> actions;
+  std::vector<std::string> problems;
+  std::string line;
+  while (std::getline(lines, line)) {
+    std::string t = trim(line);
+    if (t.empty()) {
+      if (!actions.empty()) break;
+      continue;
+    }
+    std::smatch m;
+    if (!std::regex_match(t, m, action)) {
+      if (!actions.empty()) break;
+      problems.push_back("Line '" + t.substr(0, 80) + "' is not of the form NAME <robot> ACTION <skill>");
+      continue;
+    }
+    const std::string robot = m[1];
+    if (std::find(robots.begin(), robots.end(), robot) == robots.end()) {
+      problems.push_back("Robot " + robot + " does not exist");
+      continue;
+    }
+    if (actions.count(robot)) {
+      problems.push_back("Robot " + robot + " appears more than once");
+      continue;
+    }
+    auto skill = parse_skill(m[2].str());
+    if (!skill) {
+      problems.push_back("Action of " + robot + " is not a known skill: " + skill.error().message);
+      continue;
+    }
+    if (skill->kind == SkillKind::done) *skill = Skill::stay();
+    if (auto names = check_skill_names(env, *skill); !names) {
+      std::string message = names.error().message;
+      if (message.rfind("unknown object '", 0) == 0) {
+        message = "Object " + message.substr(16, message.size() - 17) + " does not exist";
+      }
+      problems.push_back("Action of " + robot + ": " + message);
+      continue;
+    }
+    actions[robot] = *skill;
+  }
+  for (const auto& robot : robots) {
+    if (!actions.count(robot) &&
+        std::none_of(problems.begin(), problems.end(),
+                     [&](const std::string& p) { return p.find(robot) != std::string::npos; })) {
+      problems.push_back("Robot " + robot + " has no action");
+    }
+  }
+  if (!problems.empty()) {
+    std::string text;
+    for (const auto& p : problems) text += (text.empty() ? "" : "\n") + p;
+    return fail(text);
+  }
+  return actions;
+}
+
+std::vector<std::string> check_feasibility(const Environment& env, const WorldState& state,
+                                           const std::map<std::string, Skill>& actions) {
+  std::vector<std::string> reasons;
+  std::map<std::string, std::string> mover, placer;  // object -> robot moving it / placing onto it
+  for (const auto& [robot, skill] : actions) {
+    if (skill.is_idle()) continue;
+    if (auto ok = check_skill_preconditions(env, state, robot, skill); !ok) {
+      reasons.push_back(robot + ": " + ok.error().message);
+    }
+    if (auto it = mover.find(skill.object); it != mover.end()) {
+      reasons.push_back(robot + " and " + it->second + " both move " + skill.object + " in the same round");
+    }
+    mover.emplace(skill.object, robot);
+    if (skill.kind == SkillKind::pick_and_place) {
+      if (auto it = placer.find(skill.target); it != placer.end()) {
+        reasons.push_back(robot + " and " + it->second + " both place on " + skill.target +
+                          " in the same round");
+      }
+      placer.emplace(skill.target, robot);
+    }
+  }
+  for (const auto& [robot, skill] : actions) {
+    if (skill.kind != SkillKind::pick_and_place) continue;
+    if (auto it = mover.find(skill.target); it != mover.end() && it->second != robot) {
+      reasons.push_back(robot + " places on " + skill.target + ", which " + it->second +
+                        " moves in the same round");
+    }
+  }
+  return reasons;
+}
+
+}  // namespace lipbench::roco

@@ -1,0 +1,249 @@
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "harness/scenario.h"
+#include "harness/trial_runner.h"
+#include "llm_cache/reference/reference_model.h"
+#include "planners/planners.h"
+#include "planners/smart_llm/prompts.h"
+
+namespace lipbench {
+namespace {
+
+const std::string kDecompositionMarker = "### SMART-LLM task decomposition";
+const std::string kCoalitionMarker = "### SMART-LLM coalition formation";
+const std::string kAllocationMarker = "### SMART-LLM task allocation";
+
+/// A scripted model: answers each stage's prompt (recognised by its marker) with a fixed text
+/// and keeps the prompts it was sent.
+class ScriptedModel : public llm::LanguageModel {
+ public:
+  explicit ScriptedModel(std::map<std::string, std::string> answers) : answers_(std::move(answers)) {}
+  llm::LlmResult<llm::GenerateResponse> generate(const llm::GenerateRequest& request) override {
+    prompts.push_back(request.prompt);
+    requests.push_back(request);
+    for (const auto& [marker, answer] : answers_) {
+      if (request.prompt.rfind(marker, 0) == 0) {
+        llm::GenerateResponse r;
+        r.texts.push_back(answer);
+        r.finish_reasons.push_back("stop");
+        return r;
+      }
+    }
+    return llm::llm_fail(llm::ErrorKind::http, "scripted model: no answer for this prompt", 500, 1);
+  }
+  llm::LlmResult<llm::ScoreResponse> score(const llm::ScoreRequest&) override {
+    return llm::llm_fail(llm::ErrorKind::unsupported, "scripted model cannot score");
+  }
+  llm::Capabilities capabilities() const override { return {true, true, false, false}; }
+  llm::ModelIdentity identity() const override { return {"scripted", "", "scripted", {}, "1"}; }
+  std::vector<std::string> prompts;
+  std::vector<llm::GenerateRequest> requests;
+
+ private:
+  std::map<std::string, std::string> answers_;
+};
+
+const ScenarioCatalog& catalog() {
+  static const ScenarioCatalog loaded = [] {
+    auto c = ScenarioCatalog::load(default_scenarios_dir());
+    if (!c) throw std::runtime_error(c.error().message);
+    return std::move(*c);
+  }();
+  return loaded;
+}
+
+/// The setup of a catalog trial (l_i from min_steps.json when it covers the trial, else 1).
+TrialSetup setup_of(const std::string& id) {
+  const Trial* trial = catalog().find(id);
+  if (!trial) throw std::runtime_error("no trial " + id);
+  return {trial->id, trial->env, trial->initial, trial->text,
+          trial->min_steps ? trial->min_steps->min_steps : 1, trial->goal};
+}
+
+std::unique_ptr<Planner> smart_llm(const PlannerParams& params = {}) {
+  PlannerRegistry registry;
+  register_planners(registry);
+  return registry.create("smart-llm", params);
+}
+
+std::map<std::string, std::string> answers_with_plan(const std::string& plan) {
+  return {{kDecompositionMarker, "# SubTask 1: Put the red block on the middle.\n"
+                                 "Skills: pick_and_place(red block, middle)\n"},
+          {kCoalitionMarker, "# SubTask 1: Put the red block on the middle.\n"
+                             "- pick_and_place(red block, middle): robot1\nTeam: robot1\n"},
+          {kAllocationMarker, plan}};
+}
+
+TEST(SmartLlmPlanner, IsRegisteredWithItsParameters) {
+  PlannerRegistry registry;
+  register_planners(registry);
+  ASSERT_TRUE(registry.contains("smart-llm"));
+  const auto& info = registry.info("smart-llm");
+  ASSERT_EQ(info.parameters.size(), 2u);
+  EXPECT_EQ(info.parameters[0].name, "max_tokens");
+  EXPECT_EQ(info.parameters[0].default_value, "1024");
+  EXPECT_EQ(info.parameters[1].name, "temperature");
+  EXPECT_EQ(info.parameters[1].default_value, "0");
+  EXPECT_THROW(registry.create("smart-llm", {{"max_tokens", "0"}}), std::invalid_argument);
+  EXPECT_THROW(registry.create("smart-llm", {{"temperature", "-1"}}), std::invalid_argument);
+}
+
+TEST(SmartLlmPrompts, TemplatesStartWithTheirMarkersAndFillInOnePass) {
+  EXPECT_EQ(std::string(smart_llm::decomposition_template()).rfind(kDecompositionMarker + "\n", 0), 0u);
+  EXPECT_EQ(std::string(smart_llm::coalition_template()).rfind(kCoalitionMarker + "\n", 0), 0u);
+  EXPECT_EQ(std::string(smart_llm::allocation_template()).rfind(kAllocationMarker + "\n", 0), 0u);
+  EXPECT_EQ(smart_llm::fill_prompt("a {{x}} b {{y}}", {{"x", "{{y}}"}, {"y", "2"}}), "a {{y}} b 2");
+  EXPECT_THROW(smart_llm::fill_prompt("a {{z}}", {{"x", "1"}}), std::invalid_argument);
+}
+
+TEST(SmartLlmPlanner, SendsThreeChainedPromptsThenExecutesTheGroupsOpenLoop) {
+  auto setup = setup_of("exp1:A:G1-01:C1");
+  ScriptedModel model(answers_with_plan(
+      "plan:\n  parallel:\n    robot1: pick_and_place(red block, middle)\n"
+      "  parallel:\n    robot2: pick_and_place(yellow block, red block)\nend\n"));
+  auto planner = smart_llm({{"max_tokens", "300"}});
+  TrialRecord record = run_trial(setup, "smart-llm", *planner, model);
+  // The goal also wants green and blue on corners: the open-loop plan ends short of it.
+  EXPECT_EQ(record.failure_kind, "goal") << record.failure.value_or("");
+  EXPECT_EQ(record.steps, 2);
+  ASSERT_EQ(model.prompts.size(), 3u);
+  EXPECT_EQ(model.prompts[0].rfind(kDecompositionMarker, 0), 0u);
+  EXPECT_EQ(model.prompts[1].rfind(kCoalitionMarker, 0), 0u);
+  EXPECT_EQ(model.prompts[2].rfind(kAllocationMarker, 0), 0u);
+  for (const auto& prompt : model.prompts) {
+    EXPECT_NE(prompt.find("\nEnvironment:\nEnvironment A.\n"), std::string::npos);
+    EXPECT_NE(prompt.find("\nInstruction: " + setup.instruction + "\n"), std::string::npos);
+  }
+  EXPECT_NE(model.prompts[1].find("\nDecomposition:\n# SubTask 1: Put the red block on the middle.\n"),
+            std::string::npos);
+  EXPECT_NE(model.prompts[2].find("\nCoalition:\n# SubTask 1: Put the red block on the middle.\n"),
+            std::string::npos);
+  for (const auto& request : model.requests) {
+    EXPECT_EQ(request.max_tokens, 300);
+    EXPECT_EQ(request.temperature, 0.0);
+  }
+  std::vector<std::string> events;
+  for (const auto& entry : record.trace) events.push_back(entry["event"]);
+  EXPECT_EQ(events, (std::vector<std::string>{"decomposition", "coalition", "allocation", "plan", "step", "step"}));
+  EXPECT_EQ(record.trace[3]["steps"][1]["robot2"], "pick_and_place(yellow block, red block)");
+}
+
+TEST(SmartLlmPlanner, OpenLoopExecutionStopsAtTheFirstFailedSkillWithItsReason) {
+  // Under C3 robot1 grasps only red and blue: the yellow block of group 2 fails, group 3 never runs.
+  auto setup = setup_of("exp1:A:G1-01:C3");
+  ScriptedModel model(answers_with_plan(
+      "plan:\n"
+      "  parallel:\n    robot1: pick_and_place(red block, middle)\n"
+      "  parallel:\n    robot1: pick_and_place(yellow block, red block)\n"
+      "  parallel:\n    robot2: pick_and_place(green block, top left corner)\n"
+      "end\n"));
+  auto planner = smart_llm();
+  TrialRecord record = run_trial(setup, "smart-llm", *planner, model);
+  EXPECT_FALSE(record.success);
+  EXPECT_EQ(record.failure_kind, "skill");
+  ASSERT_TRUE(record.failure);
+  EXPECT_EQ(record.failure->rfind("robot1 pick_and_place(yellow block, red block): ", 0), 0u) << *record.failure;
+  EXPECT_EQ(record.steps, 2);
+  for (const auto& entry : record.timeline) EXPECT_EQ(entry.skill.find("green"), std::string::npos);
+  EXPECT_EQ(model.prompts.size(), 3u);  // no replanning
+  bool noted = false;
+  for (const auto& entry : record.trace) noted = noted || entry["event"] == "skill_failed";
+  EXPECT_TRUE(noted);
+}
+
+TEST(SmartLlmPlanner, AnUnparseableOrHallucinatedPlanIsARecordedParseFailure) {
+  auto setup = setup_of("exp1:A:G1-01:C1");
+  {
+    ScriptedModel model(answers_with_plan("import robots\nrobots.run()\n"));
+    auto planner = smart_llm();
+    TrialRecord record = run_trial(setup, "smart-llm", *planner, model);
+    EXPECT_EQ(record.failure_kind, "parse");
+    EXPECT_EQ(record.failure->rfind("line 1: expected 'plan:'", 0), 0u) << *record.failure;
+    EXPECT_EQ(record.steps, 0);
+    EXPECT_TRUE(record.timeline.empty());
+  }
+  {
+    ScriptedModel model(answers_with_plan(
+        "plan:\n  parallel:\n    robot1: pick_and_place(red block, middle)\n"
+        "    robot3: pick_and_place(purple block, red block)\nend\n"));
+    auto planner = smart_llm();
+    TrialRecord record = run_trial(setup, "smart-llm", *planner, model);
+    EXPECT_EQ(record.failure_kind, "parse");
+    EXPECT_EQ(*record.failure, "line 4: unknown robot 'robot3' (robots: robot1, robot2)");
+    EXPECT_EQ(record.trace.back()["event"], "plan_rejected");
+  }
+}
+
+TEST(SmartLlmPlanner, AFailedLanguageModelCallIsAnLlmFailure) {
+  auto setup = setup_of("exp1:A:G1-01:C1");
+  ScriptedModel model({{kDecompositionMarker, "# SubTask 1: x\nSkills: none\n"}});
+  auto planner = smart_llm();
+  TrialRecord record = run_trial(setup, "smart-llm", *planner, model);
+  EXPECT_EQ(record.failure_kind, "llm");
+  EXPECT_EQ(record.failure->rfind("coalition: LLM generation failed", 0), 0u) << *record.failure;
+}
+
+std::vector<const Trial*> env_a_g1_trials() {
+  std::vector<const Trial*> trials;
+  for (const Trial* t : catalog().trials_of("exp1")) {
+    if (t->env_name == "A" && t->group == "G1") trials.push_back(t);
+  }
+  return trials;
+}
+
+TEST(SmartLlmPlanner, ReferenceModelWithoutNoiseSucceedsOnEveryEnvironmentAG1Trial) {
+  auto model = llm::make_reference_model({});
+  const auto trials = env_a_g1_trials();
+  ASSERT_EQ(trials.size(), 45u);
+  for (const Trial* trial : trials) {
+    auto planner = smart_llm();
+    TrialRecord record = run_trial(setup_of(trial->id), "smart-llm", *planner, *model);
+    EXPECT_TRUE(record.success) << trial->id << ": " << record.failure.value_or("") << "\n"
+                                << record.trace.dump(1);
+    EXPECT_EQ(record.usage.generate_calls, 3) << trial->id;
+    EXPECT_EQ(record.llm_time_source, "modelled");
+  }
+}
+
+TEST(SmartLlmPlanner, ReferenceModelPlansAlsoRunInAsyncMode) {
+  auto model = llm::make_reference_model({});
+  auto planner = smart_llm();
+  TrialOptions options;
+  options.mode = ExecutionMode::async;
+  TrialRecord record = run_trial(setup_of("exp1:A:G1-01:C2"), "smart-llm", *planner, *model, options);
+  EXPECT_TRUE(record.success) << record.failure.value_or("") << "\n" << record.trace.dump(1);
+}
+
+TEST(SmartLlmPlanner, NameNoiseMakesHallucinatedPlansThatTheParserRejects) {
+  llm::ReferenceOptions options;
+  options.noise.name_noise = 1.0;
+  auto model = llm::make_reference_model(options);
+  auto planner = smart_llm();
+  TrialRecord record = run_trial(setup_of("exp1:A:G1-01:C1"), "smart-llm", *planner, *model);
+  EXPECT_EQ(record.failure_kind, "parse");
+  ASSERT_TRUE(record.failure);
+  EXPECT_EQ(record.failure->rfind("line ", 0), 0u) << *record.failure;
+  EXPECT_NE(record.failure->find("unknown object"), std::string::npos) << *record.failure;
+  EXPECT_EQ(record.steps, 0);
+}
+
+TEST(SmartLlmPlanner, ConstraintNoiseGivesForbiddenColoursToArmsAndTheSkillFails) {
+  llm::ReferenceOptions options;
+  options.noise.constraint_noise = 1.0;
+  auto model = llm::make_reference_model(options);
+  int colour_failures = 0;
+  for (const Trial* trial : env_a_g1_trials()) {
+    if (trial->constraint != "C3") continue;
+    auto planner = smart_llm();
+    TrialRecord record = run_trial(setup_of(trial->id), "smart-llm", *planner, *model);
+    if (record.failure_kind == "skill") ++colour_failures;
+  }
+  EXPECT_GT(colour_failures, 0);
+}
+
+}  // namespace
+}  // namespace lipbench
