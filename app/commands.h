@@ -15,6 +15,12 @@ struct ExitStatus {
 /// `lipbench execute`: runs a plan file in the simulator (harness).
 void add_execute_command(CLI::App& program);
 
+/// `lipbench plan`: one trial with one planner, with its trace.
+void add_plan_command(CLI::App& program);
+
+/// `lipbench planners list`: the registered planners and their parameters.
+void add_planners_command(CLI::App& program);
+
 /// `lipbench scenarios list|show|validate`: the experiments' trials as data (harness).
 void add_scenarios_command(CLI::App& program);
 
@@ -26,5 +32,17 @@ void add_serve_command(CLI::App& program);
 
 /// `lipbench cache stats|export|import`: inspect and move LLM response caches (llm).
 void add_cache_command(CLI::App& program);
+
+/// `lipbench run`: trials of the experiments in a thread pool, resumable and shardable (metrics).
+void add_run_command(CLI::App& program);
+
+/// `lipbench reproduce`: every trial of Tables II-V, then the tables beside the paper's.
+void add_reproduce_command(CLI::App& program);
+
+/// `lipbench merge`: joins the shards of a run.
+void add_merge_command(CLI::App& program);
+
+/// `lipbench report`: renders the tables of a run directory again.
+void add_report_command(CLI::App& program);
 
 }  // namespace lipbench::app

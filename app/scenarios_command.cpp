@@ -194,7 +194,18 @@ void validate(const ScenariosOptions& o) {
     } else {
       std::ofstream out(catalog.min_steps_file(), std::ios::binary);
       if (!out) throw std::runtime_error(catalog.min_steps_file() + ": cannot write");
-      out << min_steps_document(catalog, results).dump(1) << "\n";
+      // One trial per line keeps the file readable and its diffs small.
+      nlohmann::json doc = min_steps_document(catalog, results);
+      nlohmann::json trials = doc["trials"];
+      doc.erase("trials");
+      std::string text = doc.dump(2);
+      text.erase(text.find_last_of('}'));
+      while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+      out << text << ",\n  \"trials\": [\n";
+      for (std::size_t i = 0; i < trials.size(); ++i) {
+        out << "    " << trials[i].dump() << (i + 1 < trials.size() ? ",\n" : "\n");
+      }
+      out << "  ]\n}\n";
       std::cout << "wrote " << catalog.min_steps_file() << "\n";
     }
   }

@@ -75,8 +75,14 @@ def run_benchmarks(bench, pattern, min_time):
     command = [str(bench), f"--benchmark_filter={pattern}", "--benchmark_format=json",
                f"--benchmark_min_time={min_time}"]
     completed = subprocess.run(command, check=True, capture_output=True, text=True)
+    if not completed.stdout.strip():
+        sys.exit(f"compare_scipy: no benchmark matches {pattern} "
+                 f"(names look like assign/sap/uniform/1000x1000/real_time)")
     return json.loads(completed.stdout)
 
+
+# Solvers that are not exact: their objective is reported against SciPy's, never an error.
+INEXACT_SOLVERS = {"greedy"}
 
 UNIT_SECONDS = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
 
@@ -128,8 +134,12 @@ def main():
         scipy_seconds, scipy_objective = time_scipy(weights, args.min_time, clock)
         our_objective = entry["objective"]
         mismatch = abs(our_objective - scipy_objective) / max(1.0, abs(scipy_objective))
-        worst_mismatch = max(worst_mismatch, mismatch)
-        check = "same" if mismatch <= 1e-9 else f"DIFFERS ({our_objective} vs {scipy_objective})"
+        if solver in INEXACT_SOLVERS:
+            gap = (scipy_objective - our_objective) / max(1e-300, abs(scipy_objective))
+            check = "same" if mismatch <= 1e-9 else f"{100 * gap:.3f} % below the optimum"
+        else:
+            worst_mismatch = max(worst_mismatch, mismatch)
+            check = "same" if mismatch <= 1e-9 else f"DIFFERS ({our_objective} vs {scipy_objective})"
         case = f"{solver}/{kind}/{robots}x{skills}"
         print(f"{case:<36} {format_seconds(ours):>12} {format_seconds(scipy_seconds):>12} "
               f"{ours / scipy_seconds:>10.3f}  {check}", flush=True)

@@ -28,12 +28,13 @@ Area make_table(const std::string& name, const std::string& room, double cx, dou
   return area;
 }
 
-ArmSpec make_arm(const std::string& name, const std::string& area, double x, double y) {
+ArmSpec make_arm(const std::string& name, const std::string& area, double x, double y,
+                 double home_height) {
   ArmSpec arm;
   arm.name = name;
   arm.area = area;
   arm.base = Eigen::Vector3d(x, y, 0.0);
-  arm.home = Eigen::Vector3d(x, y + 0.15, 0.35);
+  arm.home = Eigen::Vector3d(x, y + 0.15, home_height);
   arm.reach = 1.1;
   arm.allowed_colours = kAllColours;
   return arm;
@@ -54,8 +55,8 @@ Environment builtin_environment(const std::string& name) {
   env.objects = all_objects();
   const std::string table = "living room table";
   env.areas.push_back(make_table(table, "living room", 0.0, 0.0));
-  env.arms.push_back(make_arm("robot1", table, -0.35, -0.55));
-  env.arms.push_back(make_arm("robot2", table, 0.35, -0.55));
+  env.arms.push_back(make_arm("robot1", table, -0.35, -0.55, 0.3));
+  env.arms.push_back(make_arm("robot2", table, 0.35, -0.55, 0.45));
   if (name == "A") return env;
   if (name == "B") {
     Area shelf{"shelf", "living room", 0.0, {}};
@@ -71,7 +72,7 @@ Environment builtin_environment(const std::string& name) {
   if (name == "C") {
     const std::string counter = "kitchen counter";
     env.areas.push_back(make_table(counter, "kitchen", 6.0, 0.0));
-    env.arms.push_back(make_arm("robot3", counter, 6.0, -0.55));
+    env.arms.push_back(make_arm("robot3", counter, 6.0, -0.55, 0.35));
     env.links.push_back({table, counter, 6.0});
     env.mobiles.push_back({"mobile1", table, 2, 0.8, 0.5});
     env.mobiles.push_back({"mobile2", counter, 2, 0.8, 0.5});

@@ -12,6 +12,7 @@
 #include <functional>
 #include <limits>
 #include <set>
+#include <span>
 #include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
@@ -215,16 +216,22 @@ class Model {
 };
 
 // ---------------------------------------------------------------------------------------------
-// Arm motion in closed form: the phase sequence of Simulator::plan_arm_skill.
+// Arm motion in closed form: the legs of arm_route (harness/rules.h), as the simulator moves.
 
 struct ArmPath {
   Eigen::Vector3d home, grasp, place;
   MotionLimits limits;
-  double t1 = 0, dwell_grasp = 0, t2 = 0, dwell_release = 0, t3 = 0;
+  struct Piece {
+    Eigen::Vector3d from, to;
+    double move = 0;   ///< [s] trapezoid duration of from -> to
+    double dwell = 0;  ///< [s] at `to` afterwards
+  };
+  std::vector<Piece> pieces;  ///< the legs of arm_route (harness/rules.h)
+  double t_grasp_done = 0, t_release_done = 0, t_end = 0;
 
-  double grasp_done() const { return t1 + dwell_grasp; }
-  double release_done() const { return grasp_done() + t2 + dwell_release; }
-  double end() const { return release_done() + t3; }
+  double grasp_done() const { return t_grasp_done; }
+  double release_done() const { return t_release_done; }
+  double end() const { return t_end; }
 
   static Eigen::Vector3d along(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                                MotionLimits limits, double t) {
@@ -233,15 +240,12 @@ struct ArmPath {
     return from + (to - from) * (trapezoid_progress(len, limits, t) / len);
   }
   Eigen::Vector3d at(double t) const {
-    if (t < t1) return along(home, grasp, limits, t);
-    t -= t1;
-    if (t < dwell_grasp) return grasp;
-    t -= dwell_grasp;
-    if (t < t2) return along(grasp, place, limits, t);
-    t -= t2;
-    if (t < dwell_release) return place;
-    t -= dwell_release;
-    if (t < t3) return along(place, home, limits, t);
+    for (const Piece& piece : pieces) {
+      if (t < piece.move) return along(piece.from, piece.to, limits, t);
+      t -= piece.move;
+      if (t < piece.dwell) return piece.to;
+      t -= piece.dwell;
+    }
     return home;
   }
 };
@@ -252,11 +256,17 @@ ArmPath make_arm_path(const Environment& env, const ArmSpec& arm, const ArmWaypo
   p.grasp = points.grasp;
   p.place = points.place;
   p.limits = {arm.max_speed, arm.max_acceleration};
-  p.t1 = trapezoid_duration((p.grasp - p.home).norm(), p.limits);
-  p.dwell_grasp = env.physics.grasp_time;
-  p.t2 = trapezoid_duration((p.place - p.grasp).norm(), p.limits);
-  p.dwell_release = env.physics.release_time;
-  p.t3 = trapezoid_duration((p.home - p.place).norm(), p.limits);
+  Eigen::Vector3d from = arm.home;
+  double t = 0;
+  for (const ArmLeg& leg : arm_route(env, arm, points)) {
+    ArmPath::Piece piece{from, leg.to, trapezoid_duration((leg.to - from).norm(), p.limits), leg.dwell};
+    t += piece.move + piece.dwell;
+    if (leg.action == ArmLeg::Action::grasp) p.t_grasp_done = t;
+    if (leg.action == ArmLeg::Action::release) p.t_release_done = t;
+    p.pieces.push_back(piece);
+    from = leg.to;
+  }
+  p.t_end = t;
   return p;
 }
 
@@ -387,6 +397,11 @@ class Heuristic {
       }
     }
     for (int i = 0; i < n; ++i) compute_distances(i);
+    area_arms_.assign(static_cast<std::size_t>(m_.areas()), 0);
+    for (int r = 0; r < m_.arms(); ++r) area_arms_[static_cast<std::size_t>(m_.arm_area(r))] |= 1ull << r;
+    if (m_.areas() > 8) {
+      throw std::invalid_argument("the minimal-step search handles at most 8 areas");
+    }
     // Which arms may grasp each object, per area.
     grasp_.assign(static_cast<std::size_t>(n), 0);
     for (int i = 0; i < n; ++i) {
@@ -453,7 +468,11 @@ class Heuristic {
   }
 
   /// The lower bound; kInfinity when unreachable.
-  int operator()(const Code& c) const {
+  int operator()(const Code& c) const { return evaluate(c, nullptr); }
+
+  /// The lower bound; kInfinity when unreachable. `work` (optional) receives the sum of the
+  /// objects' chain lengths, a tie-breaker for ordering children (not a bound).
+  int evaluate(const Code& c, int* work) const {
     const int n = m_.objects();
     std::array<int, kSlots> above{};
     std::array<int, kSlots> on_top{};  // a block's single occupant, or -1
@@ -511,33 +530,50 @@ class Heuristic {
       }
     }
 
-    // Critical path over per-object chains and support dependencies.
+    // Critical path over per-object chains and support dependencies (supports are acyclic in a
+    // consistent goal; n passes settle every chain).
     std::array<int, kSlots> final_round{};
-    final_round.fill(-1);
-    std::function<int(int, int)> final_of = [&](int i, int depth) -> int {
-      if (final_round[static_cast<std::size_t>(i)] >= 0) return final_round[static_cast<std::size_t>(i)];
-      if (!need[static_cast<std::size_t>(i)]) return final_round[static_cast<std::size_t>(i)] = 0;
-      const Domain& d = dom(i);
+    for (int i = 0; i < n; ++i) {
+      if (!need[static_cast<std::size_t>(i)]) continue;
       int chain = 1;
       if (!sat(c, i)) {
-        chain = d.dist[static_cast<std::size_t>(abstract_position(c, i))];
+        chain = dom(i).dist[static_cast<std::size_t>(abstract_position(c, i))];
         if (chain >= kInfinity) return kInfinity;
       }
-      int value = std::max(above[static_cast<std::size_t>(i)] + chain,
-                           earliest[static_cast<std::size_t>(i)]);
-      if (d.fixed_support >= 0 && need[static_cast<std::size_t>(d.fixed_support)] && depth < n) {
-        const int below = final_of(d.fixed_support, depth + 1);
-        if (below >= kInfinity) return kInfinity;
-        value = std::max(value, below + 1);
+      final_round[static_cast<std::size_t>(i)] =
+          std::max(above[static_cast<std::size_t>(i)] + chain, earliest[static_cast<std::size_t>(i)]);
+    }
+    for (int pass = 0; pass < n; ++pass) {
+      bool changed = false;
+      for (int i = 0; i < n; ++i) {
+        const int support = dom(i).fixed_support;
+        if (!need[static_cast<std::size_t>(i)] || support < 0 ||
+            !need[static_cast<std::size_t>(support)]) {
+          continue;
+        }
+        const int value = final_round[static_cast<std::size_t>(support)] + 1;
+        if (value > final_round[static_cast<std::size_t>(i)]) {
+          final_round[static_cast<std::size_t>(i)] = value;
+          changed = true;
+        }
       }
-      return final_round[static_cast<std::size_t>(i)] = value;
-    };
+      if (!changed) break;
+    }
     int bound = 0;
-    for (int i = 0; i < n; ++i) bound = std::max(bound, final_of(i, 0));
-    if (bound >= kInfinity) return kInfinity;
+    int total = 0;
+    for (int i = 0; i < n; ++i) {
+      bound = std::max(bound, final_round[static_cast<std::size_t>(i)]);
+      total += final_round[static_cast<std::size_t>(i)];
+    }
+    if (work) *work = total;
 
     // Arm work per area and transports.
-    std::vector<std::vector<std::uint64_t>> arm_jobs(static_cast<std::size_t>(m_.areas()));
+    constexpr int kMaxAreas = 8;
+    std::array<std::array<std::uint64_t, kSlots * 2>, kMaxAreas> arm_jobs;
+    std::array<int, kMaxAreas> job_count{};
+    auto add_job = [&](int area, std::uint64_t allowed) {
+      arm_jobs[static_cast<std::size_t>(area)][static_cast<std::size_t>(job_count[static_cast<std::size_t>(area)]++)] = allowed;
+    };
     int transports = 0, min_pre = kInfinity, min_post = kInfinity;
     for (int i = 0; i < n; ++i) {
       if (!need[static_cast<std::size_t>(i)]) continue;
@@ -549,7 +585,7 @@ class Heuristic {
       const bool stays = !tray && (d.final_areas & (1u << cur));
       const bool only_here = stays && d.final_areas == (1u << cur);
       if (!tray && (!on_handover || only_here)) {
-        arm_jobs[static_cast<std::size_t>(cur)].push_back(grasp_[static_cast<std::size_t>(i)]);
+        add_job(cur, grasp_[static_cast<std::size_t>(i)]);
       }
       if (!stays && d.constrained) {
         ++transports;
@@ -559,7 +595,7 @@ class Heuristic {
           const int dest = __builtin_ctz(d.final_areas);
           if (!d.handover_final_in[dest]) {
             post = 1;
-            arm_jobs[static_cast<std::size_t>(dest)].push_back(grasp_[static_cast<std::size_t>(i)]);
+            add_job(dest, grasp_[static_cast<std::size_t>(i)]);
           }
         }
         min_post = std::min(min_post, post);
@@ -571,26 +607,20 @@ class Heuristic {
     }
     bound = std::max(bound, handover_bound(c, need, above));
     for (int a = 0; a < m_.areas(); ++a) {
-      const auto& jobs = arm_jobs[static_cast<std::size_t>(a)];
-      if (jobs.empty()) continue;
-      std::uint64_t arms = 0;
-      for (int r = 0; r < m_.arms(); ++r) {
-        if (m_.arm_area(r) == a) arms |= 1ull << r;
-      }
+      const int jobs = job_count[static_cast<std::size_t>(a)];
+      if (jobs == 0) continue;
+      const std::uint64_t arms = area_arms_[static_cast<std::size_t>(a)];
       const int k = __builtin_popcountll(arms);
       if (k == 0) return kInfinity;
-      std::map<int, int> exclusive;
-      for (std::uint64_t allowed : jobs) {
-        const std::uint64_t here = allowed & arms;
+      std::array<int, 64> exclusive{};
+      for (int j = 0; j < jobs; ++j) {
+        const std::uint64_t here = arm_jobs[static_cast<std::size_t>(a)][static_cast<std::size_t>(j)] & arms;
         if (here == 0) return kInfinity;
-        if (__builtin_popcountll(here) == 1) ++exclusive[__builtin_ctzll(here)];
+        if (__builtin_popcountll(here) == 1) {
+          bound = std::max(bound, ++exclusive[static_cast<std::size_t>(__builtin_ctzll(here))]);
+        }
       }
-      const int total = static_cast<int>(jobs.size());
-      bound = std::max(bound, (total + k - 1) / k);
-      for (const auto& [arm, count] : exclusive) {
-        (void)arm;
-        bound = std::max(bound, count);
-      }
+      bound = std::max(bound, (jobs + k - 1) / k);
     }
     return bound;
   }
@@ -617,7 +647,8 @@ class Heuristic {
     for (int x = 0; x < m_.areas() && x < 32; ++x) {
       const int spots = static_cast<int>(m_.handovers(x).size());
       if (spots == 0) continue;
-      std::vector<Use> uses;
+      std::array<Use, kSlots> uses_storage;
+      int used = 0;
       for (int i = 0; i < m_.objects(); ++i) {
         if (!need[static_cast<std::size_t>(i)]) continue;
         const Domain& d = dom(i);
@@ -634,26 +665,32 @@ class Heuristic {
             if (dest < 32 && !d.handover_final_in[dest]) tail = 1;
           }
           if (on_handover) {
-            uses.push_back({1, false, tail});
+            uses_storage[static_cast<std::size_t>(used++)] = {1, false, tail};
           } else {
-            uses.push_back({above[static_cast<std::size_t>(i)] + 2, true, tail});
+            uses_storage[static_cast<std::size_t>(used++)] = {above[static_cast<std::size_t>(i)] + 2, true, tail};
           }
         } else if (d.final_areas == bit && (tray || cur != x) && !d.handover_final_in[x]) {
           const int release = (tray || on_handover) ? 2 : above[static_cast<std::size_t>(i)] + 3;
-          uses.push_back({release, false, 0});
+          uses_storage[static_cast<std::size_t>(used++)] = {release, false, 0};
         }
       }
-      if (uses.empty()) continue;
+      if (used == 0) continue;
+      const auto uses = std::span<Use>(uses_storage.data(), static_cast<std::size_t>(used));
       std::sort(uses.begin(), uses.end(),
                 [](const Use& a, const Use& b) { return a.release < b.release; });
-      int tail = kInfinity, count = 0;
-      bool free_first = false;
-      for (std::size_t k = uses.size(); k-- > 0;) {
-        tail = std::min(tail, uses[k].tail);
-        count += uses[k].free_first ? 2 : 1;
-        free_first = free_first || uses[k].free_first;
-        const int start = uses[k].release - (free_first ? 1 : 0);
-        bound = std::max(bound, start - 1 + (count + spots - 1) / spots + tail);
+      // Every subset of uses gives a bound; take those released at or after each round start,
+      // once over all uses and once over the uses that must be followed by more work.
+      for (int only_tails = 0; only_tails < 2; ++only_tails) {
+        int tail = kInfinity, count = 0;
+        bool free_first = false;
+        for (std::size_t k = uses.size(); k-- > 0;) {
+          if (only_tails && uses[k].tail == 0) continue;
+          tail = std::min(tail, uses[k].tail);
+          count += uses[k].free_first ? 2 : 1;
+          free_first = free_first || uses[k].free_first;
+          const int start = uses[k].release - (free_first ? 1 : 0);
+          bound = std::max(bound, start - 1 + (count + spots - 1) / spots + tail);
+        }
       }
     }
     return bound;
@@ -813,6 +850,7 @@ class Heuristic {
   std::vector<CompiledAtom> atoms_;
   std::vector<int> clear_tops_;
   std::vector<std::uint64_t> grasp_;
+  std::vector<std::uint64_t> area_arms_;  ///< per area: the arms working there
   std::uint32_t all_areas_ = 0;
 };
 
@@ -985,19 +1023,25 @@ class RoundModel {
       int spot;
       int move;
     };
-    std::vector<Event> events;
+    std::array<Event, 2 * kSlots> storage;
+    std::size_t count = 0;
     for (int index : action) {
       const Move& mv = e.moves[static_cast<std::size_t>(index)];
-      if (mv.origin_handover >= 0) events.push_back({mv.t_pick, 0, mv.origin_handover, index});
+      if (mv.origin_handover >= 0) storage[count++] = {mv.t_pick, 0, mv.origin_handover, index};
       if (!mv.transport && mv.target_handover >= 0) {
-        events.push_back({mv.t_place, 1, mv.target_handover, index});
+        storage[count++] = {mv.t_place, 1, mv.target_handover, index};
       }
-      if (mv.transport) events.push_back({mv.t_place, 2, mv.dest_area, index});
+      if (mv.transport) storage[count++] = {mv.t_place, 2, mv.dest_area, index};
     }
+    const auto events = std::span<Event>(storage.data(), count);
     std::sort(events.begin(), events.end(),
               [](const Event& a, const Event& b) { return a.time < b.time; });
-    for (std::size_t i = 1; i < events.size(); ++i) {
-      if (events[i].time - events[i - 1].time < 1e-6) return Reject::tie;
+    // Events on one area's handover spots that coincide have no defined order.
+    auto event_area = [&](const Event& ev) { return ev.kind == 2 ? ev.spot : m_.spot(ev.spot).area; };
+    for (std::size_t i = 0; i < events.size(); ++i) {
+      for (std::size_t j = i + 1; j < events.size() && events[j].time - events[i].time < 1e-6; ++j) {
+        if (event_area(events[i]) == event_area(events[j])) return Reject::tie;
+      }
     }
     std::uint64_t occupied = 0;
     for (int i = 0; i < n; ++i) {
@@ -1078,24 +1122,26 @@ class RoundModel {
 };
 
 /// Calls f(action) for every joint action with at least one acting robot: one move or stay per
-/// robot, in robot order.
+/// robot, in robot order. Combinations that move one object twice (interference) are skipped.
 template <typename F>
 void for_each_joint(const Expansion& e, F&& f) {
   std::vector<int> action;
-  const std::size_t robots = e.choices.size();
-  std::function<void(std::size_t)> rec = [&](std::size_t r) {
-    if (r == robots) {
+  action.reserve(e.choices.size());
+  auto rec = [&](auto&& self, std::size_t r, std::uint32_t moved) -> void {
+    if (r == e.choices.size()) {
       if (!action.empty()) f(action);
       return;
     }
-    rec(r + 1);  // stay
+    self(self, r + 1, moved);  // stay
     for (int index : e.choices[r]) {
+      const std::uint32_t bit = 1u << e.moves[static_cast<std::size_t>(index)].object;
+      if (moved & bit) continue;
       action.push_back(index);
-      rec(r + 1);
+      self(self, r + 1, moved | bit);
       action.pop_back();
     }
   };
-  rec(0);
+  rec(rec, 0, 0);
 }
 
 std::map<std::string, Skill> to_step(const Model& m, const Expansion& e,
@@ -1131,7 +1177,15 @@ class Search {
         options_(options),
         model_(env),
         rounds_(model_),
-        h_(model_, goal) {}
+        h_(model_, goal) {
+    // Two mobile robots with the same capacity and motion limits are interchangeable: the goal
+    // never names robots, so renaming them maps plans to plans of the same length.
+    const auto& mobiles = env.mobiles;
+    swap_mobiles_ = options.use_heuristic && mobiles.size() == 2 &&
+                    mobiles[0].capacity == mobiles[1].capacity &&
+                    mobiles[0].max_speed == mobiles[1].max_speed &&
+                    mobiles[0].max_acceleration == mobiles[1].max_acceleration;
+  }
 
   Result<MinStepsResult> run() {
     const Code root = model_.encode(initial_);
@@ -1168,7 +1222,6 @@ class Search {
       }
       const PathStep& bad = (*found)[static_cast<std::size_t>(*rejected_at)];
       forbidden_.insert({bad.state, step_key(bad.skills)});
-      tt_.clear();
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -1186,9 +1239,31 @@ class Search {
   }
 
  private:
+  static constexpr std::size_t kDropped = static_cast<std::size_t>(-1);
+
+  /// The key of a state for the transposition table and for merging children: the state itself,
+  /// or the smaller of it and its image with the two mobile robots swapped.
+  Code key(const Code& c) const {
+    if (!swap_mobiles_) return c;
+    Code swapped = c;
+    const int n = model_.objects();
+    std::swap(swapped[static_cast<std::size_t>(n)], swapped[static_cast<std::size_t>(n + 1)]);
+    const int a = kOnRobot + model_.mobile_robot(0), b = kOnRobot + model_.mobile_robot(1);
+    for (int i = 0; i < n; ++i) {
+      auto& slot = swapped[static_cast<std::size_t>(i)];
+      if (slot == a) {
+        slot = static_cast<std::uint8_t>(b);
+      } else if (slot == b) {
+        slot = static_cast<std::uint8_t>(a);
+      }
+    }
+    return std::min(c, swapped);
+  }
+
   struct Child {
     Code code;
     int h = 0;
+    int work = 0;  ///< tie-breaker: remaining per-object work
     std::vector<std::vector<int>> actions;  ///< joint actions that lead here
   };
 
@@ -1201,15 +1276,20 @@ class Search {
       ++evaluated_;
       if (rounds_.compose(c, e, action, child) != Reject::none) return;
       if (child == c) return;
-      auto it = index.find(child);
+      const Code k = key(child);
+      auto it = index.find(k);
       if (it != index.end()) {
-        out[it->second].actions.push_back(action);
+        if (it->second != kDropped) out[it->second].actions.push_back(action);
         return;
       }
-      const int h = options_.use_heuristic ? h_(child) : 0;
-      if (h > max_h) return;
-      index.emplace(child, out.size());
-      out.push_back({child, h, {action}});
+      int work = 0;
+      const int h = options_.use_heuristic ? h_.evaluate(child, &work) : 0;
+      if (h > max_h) {
+        index.emplace(k, kDropped);
+        return;
+      }
+      index.emplace(k, out.size());
+      out.push_back({child, h, work, {action}});
     });
     return out;
   }
@@ -1248,14 +1328,16 @@ class Search {
   bool dfs(const Code& c, int g, int bound, std::vector<PathStep>& path) {
     if (h_.satisfied(c)) return true;
     const int budget = bound - g;
-    auto known = tt_.find(c);
+    const Code k = key(c);
+    auto known = tt_.find(k);
     if (known != tt_.end() && known->second >= budget) return false;
     if (budget <= 0 || over_limit()) return false;
     ++expanded_;
     const Expansion e = rounds_.expand(c);
     std::vector<Child> kids = children(c, e, budget - 1);
-    std::stable_sort(kids.begin(), kids.end(),
-                     [](const Child& a, const Child& b) { return a.h < b.h; });
+    std::stable_sort(kids.begin(), kids.end(), [](const Child& a, const Child& b) {
+      return a.h != b.h ? a.h < b.h : a.work < b.work;
+    });
     for (const Child& kid : kids) {
       auto action = usable_action(c, e, kid);
       if (!action) continue;
@@ -1264,7 +1346,7 @@ class Search {
       path.pop_back();
       if (limit_hit_) return false;
     }
-    tt_[c] = std::max(known != tt_.end() ? known->second : 0, budget);
+    tt_[k] = std::max(known != tt_.end() ? known->second : 0, budget);
     return false;
   }
 
@@ -1343,6 +1425,7 @@ class Search {
   Model model_;
   RoundModel rounds_;
   Heuristic h_;
+  bool swap_mobiles_ = false;
   std::unordered_map<Code, int, CodeHash> tt_;
   std::unordered_set<std::pair<Code, std::string>, ForbiddenHash> forbidden_;
   long expanded_ = 0;

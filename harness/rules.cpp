@@ -193,4 +193,21 @@ ArmWaypoints arm_waypoints(const Environment& env, const WorldState& state, cons
   return points;
 }
 
+std::vector<ArmLeg> arm_route(const Environment& env, const ArmSpec& arm, const ArmWaypoints& points) {
+  constexpr double kClearance = 0.1;  // [m] above a grasp or place point when travelling
+  const double travel = std::max({arm.home.z(), points.grasp.z() + kClearance, points.place.z() + kClearance});
+  auto above = [&](const Eigen::Vector3d& p) { return Eigen::Vector3d(p.x(), p.y(), travel); };
+  using A = ArmLeg::Action;
+  return {
+      {above(arm.home), 0, A::none},
+      {above(points.grasp), 0, A::none},
+      {points.grasp, env.physics.grasp_time, A::grasp},
+      {above(points.grasp), 0, A::none},
+      {above(points.place), 0, A::none},
+      {points.place, env.physics.release_time, A::release},
+      {above(points.place), 0, A::none},
+      {arm.home, 0, A::none},
+  };
+}
+
 }  // namespace lipbench

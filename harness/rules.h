@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "harness/skill.h"
 #include "harness/world.h"
@@ -45,5 +46,21 @@ struct ArmWaypoints {
 };
 ArmWaypoints arm_waypoints(const Environment& env, const WorldState& state, const ArmSpec& arm,
                            const Skill& skill);
+
+/// One leg of an arm's pick_and_place: a rest-to-rest straight move to `to`, then `dwell` seconds
+/// in place, after which the gripper closes (grasp) or opens (release).
+struct ArmLeg {
+  enum class Action { none, grasp, release };
+  Eigen::Vector3d to;
+  double dwell = 0;  ///< [s]
+  Action action = Action::none;
+};
+
+/// The end-effector route of a pick_and_place from the arm's home, shared by the simulator and
+/// the minimal-step search: rise to the arm's travel height, over the object, down to grasp, up,
+/// over the place point, down to release, up, back home. The travel height is the home's height
+/// (raised to 0.1 m above the grasp or place point when a stack is taller), so arms with homes at
+/// different heights pass over each other and collide only when they work at the same place.
+std::vector<ArmLeg> arm_route(const Environment& env, const ArmSpec& arm, const ArmWaypoints& points);
 
 }  // namespace lipbench

@@ -98,15 +98,16 @@ Status<> Simulator::plan_arm_skill(Robot& r, const Skill& skill) {
   const ArmSpec& arm = *r.arm;
   const MotionLimits limits{arm.max_speed, arm.max_acceleration};
   const ArmWaypoints points = arm_waypoints(env_, state_, arm, skill);
-  const Eigen::Vector3d& grasp = points.grasp;
-  const Eigen::Vector3d& place = points.place;
   using K = Phase::Kind;
-  using A = Phase::Action;
-  r.phases.push_back({K::move, A::none, arm.home, grasp, limits, 0, ""});
-  r.phases.push_back({K::dwell, A::grasp, grasp, grasp, limits, env_.physics.grasp_time, ""});
-  r.phases.push_back({K::move, A::none, grasp, place, limits, 0, ""});
-  r.phases.push_back({K::dwell, A::release, place, place, limits, env_.physics.release_time, ""});
-  r.phases.push_back({K::move, A::none, place, arm.home, limits, 0, ""});
+  Eigen::Vector3d from = arm.home;
+  for (const ArmLeg& leg : arm_route(env_, arm, points)) {
+    r.phases.push_back({K::move, Phase::Action::none, from, leg.to, limits, 0, ""});
+    if (leg.action != ArmLeg::Action::none) {
+      auto action = leg.action == ArmLeg::Action::grasp ? Phase::Action::grasp : Phase::Action::release;
+      r.phases.push_back({K::dwell, action, leg.to, leg.to, limits, leg.dwell, ""});
+    }
+    from = leg.to;
+  }
   return Ok{};
 }
 

@@ -62,11 +62,16 @@ class OpenAIBackend final : public LanguageModel {
   /// Throws std::invalid_argument for a malformed URL, an empty model or an option out of range.
   explicit OpenAIBackend(OpenAIOptions options);
   ~OpenAIBackend() override;
+  /// Movable, not copyable.
   OpenAIBackend(OpenAIBackend&&) noexcept;
   OpenAIBackend& operator=(OpenAIBackend&&) noexcept;
 
+  /// Chat requests to /chat/completions, completion prompts to /completions.
   LlmResult<GenerateResponse> generate(const GenerateRequest& request) override;
+  /// Scores with the configured ScoreMethod; `unsupported` when the server cannot.
   LlmResult<ScoreResponse> score(const ScoreRequest& request) override;
+  /// Chat and completion; score unless the method is `none`, a log-probability for echo and
+  /// prompt_logprobs only.
   Capabilities capabilities() const override;
   /// kind "openai", the normalised base URL, the model, settings {score_method}.
   ModelIdentity identity() const override;

@@ -158,9 +158,13 @@ class CachedLanguageModel final : public LanguageModel {
                       CacheMode mode);
   ~CachedLanguageModel() override;
 
+  /// Generates through the cache (see the class comment for the modes).
   LlmResult<GenerateResponse> generate(const GenerateRequest& request) override;
+  /// Scores through the cache.
   LlmResult<ScoreResponse> score(const ScoreRequest& request) override;
+  /// The backend's capabilities.
   Capabilities capabilities() const override { return backend_->capabilities(); }
+  /// The backend's identity (the cache is transparent).
   ModelIdentity identity() const override { return identity_; }
 
   /// The mode.

@@ -31,7 +31,8 @@ struct Subtask {
 
 /// The text after the last line equal to `header`, up to the first later line equal to `until`
 /// (or the end); empty when the header is absent.
-std::string block_after(const std::string& prompt, const std::string& header, const std::string& until) {
+std::string block_after(const std::string& prompt, const std::string& header,
+                        const std::string& until) {
   auto at = prompt.rfind("\n" + header + "\n");
   if (at == std::string::npos) return "";
   at += header.size() + 2;
@@ -52,13 +53,14 @@ std::vector<PlanSkill> skills_in(const std::string& text) {
 /// Reads "# SubTask k: ..." headers and "Skills: ..." lines; skills before any header form a
 /// subtask of their own.
 std::vector<Subtask> read_decomposition(const std::string& text) {
-  static const std::regex header(R"(^#\s*SubTask\s+\d+\s*:\s*(.*)$)");
   std::vector<Subtask> subtasks;
   std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);) {
-    std::smatch m;
-    if (std::regex_match(line, m, header)) {
-      subtasks.push_back({m[1].str(), {}});
+    if (line.rfind("# SubTask ", 0) == 0) {
+      const auto colon = line.find(':');
+      std::string description = colon == std::string::npos ? "" : line.substr(colon + 1);
+      description.erase(0, description.find_first_not_of(' '));
+      subtasks.push_back({description, {}});
       continue;
     }
     if (line.rfind("Skills:", 0) != 0) continue;
@@ -86,8 +88,10 @@ std::string join(const std::vector<std::string>& items, const std::string& separ
 std::string phrase(const TextWorld& world, const PlanSkill& skill) {
   if (skill.transport) return "bring the " + skill.object + " to the " + skill.target;
   if (world.object(skill.target)) {
-    const bool bowl = skill.target.size() > 5 && skill.target.substr(skill.target.size() - 5) == " bowl";
-    return (bowl ? "put the " + skill.object + " in the " : "stack the " + skill.object + " on the ") +
+    const bool bowl =
+        skill.target.size() > 5 && skill.target.substr(skill.target.size() - 5) == " bowl";
+    return (bowl ? "put the " + skill.object + " in the "
+                 : "stack the " + skill.object + " on the ") +
            skill.target;
   }
   return "put the " + skill.object + " on the " + skill.target;
@@ -116,7 +120,8 @@ std::vector<Subtask> group_subtasks(const TextWorld& world, const std::vector<Pl
     apply_skill(advanced, plan[k]);
   }
   for (auto& s : subtasks) {
-    s.description[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s.description[0])));
+    s.description[0] =
+        static_cast<char>(std::toupper(static_cast<unsigned char>(s.description[0])));
     s.description += ".";
   }
   return subtasks;
@@ -126,8 +131,10 @@ std::string decomposition_answer(const ReferenceContext& context, const std::str
   auto world = context.remembered_world(section_after(prompt, "Environment:"));
   if (!world) return "# SubTask 1: I cannot read the environment.\nSkills: none\n";
   auto plan = context.plan_for(*world, last_value(prompt, "Instruction: "));
-  if (!plan) return "# SubTask 1: I do not know how to accomplish this instruction.\nSkills: none\n";
-  if (plan->empty()) return "# SubTask 1: Nothing to do; the instruction is already accomplished.\nSkills: none\n";
+  if (!plan)
+    return "# SubTask 1: I do not know how to accomplish this instruction.\nSkills: none\n";
+  if (plan->empty())
+    return "# SubTask 1: Nothing to do; the instruction is already accomplished.\nSkills: none\n";
   std::string text;
   auto subtasks = group_subtasks(*world, *plan);
   for (std::size_t i = 0; i < subtasks.size(); ++i) {
@@ -139,10 +146,20 @@ std::string decomposition_answer(const ReferenceContext& context, const std::str
   return text;
 }
 
+/// can_execute, and a transport of an object on a robot's tray only by that robot.
+bool able(const TextWorld& world, const std::string& robot, const Capability& capability,
+          const PlanSkill& skill) {
+  if (!can_execute(world, robot, capability, skill)) return false;
+  const TextObject* object = world.object(skill.object);
+  return !skill.transport || object->location.kind != TextLocation::Kind::robot ||
+         object->location.name == robot;
+}
+
 /// Whether the model ignores colour constraints for this environment and instruction.
 bool ignores_constraints(const ReferenceContext& context, const std::string& observation,
                          const std::string& instruction) {
-  return context.draw(observation + "\n" + instruction, kConstraintSalt) < context.noise().constraint_noise;
+  return context.draw(observation + "\n" + instruction, kConstraintSalt) <
+         context.noise().constraint_noise;
 }
 
 std::vector<std::string> robot_order(const TextWorld& world) {
@@ -157,21 +174,23 @@ std::string coalition_answer(const ReferenceContext& context, const std::string&
   if (!world) return "I cannot read the environment.\n";
   const auto subtasks = read_decomposition(block_after(prompt, "Decomposition:", "Coalition:"));
   if (flatten(subtasks).empty()) return "There is no skill to allocate.\n";
-  const auto capabilities =
-      capabilities_from(*world, ignores_constraints(context, observation, last_value(prompt, "Instruction: ")));
+  const auto capabilities = capabilities_from(
+      *world, ignores_constraints(context, observation, last_value(prompt, "Instruction: ")));
   TextWorld advanced = *world;
   std::string text;
   for (std::size_t i = 0; i < subtasks.size(); ++i) {
     text += "# SubTask " + std::to_string(i + 1) + ": " + subtasks[i].description + "\n";
     std::vector<std::string> team;
     for (const auto& skill : subtasks[i].skills) {
-      std::vector<std::string> able;
+      std::vector<std::string> capable;
       for (const auto& robot : robot_order(*world)) {
         auto c = capabilities.find(robot);
-        if (c != capabilities.end() && can_execute(advanced, robot, c->second, skill)) able.push_back(robot);
+        if (c != capabilities.end() && able(advanced, robot, c->second, skill))
+          capable.push_back(robot);
       }
-      text += "- " + skill.text() + ": " + (able.empty() ? "no robot" : join(able, ", ")) + "\n";
-      for (const auto& r : able) {
+      text +=
+          "- " + skill.text() + ": " + (capable.empty() ? "no robot" : join(capable, ", ")) + "\n";
+      for (const auto& r : capable) {
         if (std::find(team.begin(), team.end(), r) == team.end()) team.push_back(r);
       }
       apply_skill(advanced, skill);
@@ -201,7 +220,8 @@ std::optional<int> column_of(const TextWorld& world, std::string name) {
     const TextObject* object = world.object(name);
     if (!object) return spot_column(name);
     if (object->location.kind == TextLocation::Kind::robot) return std::nullopt;
-    if (object->location.kind == TextLocation::Kind::spot) return spot_column(object->location.name);
+    if (object->location.kind == TextLocation::Kind::spot)
+      return spot_column(object->location.name);
     name = object->location.name;
   }
   return std::nullopt;
@@ -217,8 +237,8 @@ std::optional<std::pair<int, int>> skill_columns(const TextWorld& world, const P
 
 /// True when two arms could get in each other's way doing these skills at the same time: both
 /// work on one area and the left arm's work does not stay left of the right arm's work.
-bool arms_interfere(const TextWorld& world, const TextRobot& a, const PlanSkill& skill_a, const TextRobot& b,
-                    const PlanSkill& skill_b) {
+bool arms_interfere(const TextWorld& world, const TextRobot& a, const PlanSkill& skill_a,
+                    const TextRobot& b, const PlanSkill& skill_b) {
   if (!a.arm || !b.arm || a.area != b.area) return false;
   if (a.base_x == b.base_x) return true;
   auto ca = skill_columns(world, skill_a);
@@ -233,8 +253,9 @@ using Assignment = std::pair<std::string, PlanSkill>;
 /// Gives the skills from `next` on to robots so that no two arms interfere, each trying its
 /// scheduled robot first and then the others in `order`; false when there is no such assignment.
 bool separate(const TextWorld& world, const std::vector<Assignment>& skills,
-              const std::map<std::string, Capability>& capabilities, const std::vector<std::string>& order,
-              std::map<std::string, PlanSkill>& chosen, std::size_t next) {
+              const std::map<std::string, Capability>& capabilities,
+              const std::vector<std::string>& order, std::map<std::string, PlanSkill>& chosen,
+              std::size_t next) {
   if (next == skills.size()) return true;
   std::vector<std::string> candidates{skills[next].first};
   for (const auto& robot : order) {
@@ -245,7 +266,7 @@ bool separate(const TextWorld& world, const std::vector<Assignment>& skills,
     if (chosen.count(robot)) continue;
     auto cap = capabilities.find(robot);
     const TextRobot* me = world.robot(robot);
-    if (!me || cap == capabilities.end() || !can_execute(world, robot, cap->second, skill)) continue;
+    if (!me || cap == capabilities.end() || !able(world, robot, cap->second, skill)) continue;
     bool clash = false;
     for (const auto& [other, other_skill] : chosen) {
       const TextRobot* them = world.robot(other);
@@ -300,22 +321,29 @@ std::string allocation_answer(const ReferenceContext& context, const std::string
   const std::string instruction = last_value(prompt, "Instruction: ");
   auto world = context.remembered_world(observation);
   if (!world) return "I cannot read the environment.\n";
-  std::vector<PlanSkill> skills = flatten(read_decomposition(block_after(prompt, "Decomposition:", "Coalition:")));
+  std::vector<PlanSkill> skills =
+      flatten(read_decomposition(block_after(prompt, "Decomposition:", "Coalition:")));
   if (prompt.find("\nDecomposition:\n") == std::string::npos) {
     if (auto plan = context.plan_for(*world, instruction)) skills = *plan;
   }
-  const auto capabilities = capabilities_from(*world, ignores_constraints(context, observation, instruction));
+  const auto capabilities =
+      capabilities_from(*world, ignores_constraints(context, observation, instruction));
   const auto order = robot_order(*world);
-  auto [scheduled, left] = schedule_rounds(*world, skills, derive_dependencies(*world, skills), capabilities, order);
+  auto [scheduled, left] =
+      schedule_rounds(*world, skills, derive_dependencies(*world, skills), capabilities, order);
   const auto rounds = keep_arms_apart(*world, scheduled, capabilities, order);
-  std::string text = "# " + std::to_string(skills.size() - left.size()) + " skills in " +
-                     std::to_string(rounds.size()) + " steps.\n";
-  for (const auto& skill : left) text += "# No robot of the coalitions can execute " + skill.text() + ".\n";
+  const std::size_t placed = skills.size() - left.size();
+  std::string text = "# " + std::to_string(placed) + (placed == 1 ? " skill in " : " skills in ") +
+                     std::to_string(rounds.size()) +
+                     (rounds.size() == 1 ? " step.\n" : " steps.\n");
+  for (const auto& skill : left)
+    text += "# No robot of the coalitions can execute " + skill.text() + ".\n";
   text += "plan:\n";
   for (const auto& round : rounds) {
     text += "  parallel:\n";
     for (const auto& robot : order) {
-      if (auto it = round.find(robot); it != round.end()) text += "    " + robot + ": " + it->second.text() + "\n";
+      if (auto it = round.find(robot); it != round.end())
+        text += "    " + robot + ": " + it->second.text() + "\n";
     }
   }
   text += "end\n";
@@ -327,11 +355,16 @@ std::string allocation_answer(const ReferenceContext& context, const std::string
 std::vector<PromptFormat> smart_llm_formats() {
   return {
       {"### SMART-LLM task decomposition",
-       [](const ReferenceContext& c, const std::string& p, int) { return decomposition_answer(c, p); }, nullptr},
+       [](const ReferenceContext& c, const std::string& p, int) {
+         return decomposition_answer(c, p);
+       },
+       nullptr},
       {"### SMART-LLM coalition formation",
-       [](const ReferenceContext& c, const std::string& p, int) { return coalition_answer(c, p); }, nullptr},
+       [](const ReferenceContext& c, const std::string& p, int) { return coalition_answer(c, p); },
+       nullptr},
       {"### SMART-LLM task allocation",
-       [](const ReferenceContext& c, const std::string& p, int) { return allocation_answer(c, p); }, nullptr},
+       [](const ReferenceContext& c, const std::string& p, int) { return allocation_answer(c, p); },
+       nullptr},
   };
 }
 

@@ -318,7 +318,7 @@ std::optional<std::vector<PlanSkill>> derive_skill_list(const TextWorld& initial
 std::vector<std::pair<std::size_t, std::size_t>> derive_dependencies(
     const TextWorld& initial, const std::vector<PlanSkill>& skills) {
   TextWorld world = initial;
-  std::map<std::string, std::size_t> last_move, last_clear;
+  std::map<std::string, std::size_t> last_move, last_clear, last_fill;
   std::map<std::pair<std::string, std::string>, std::size_t> last_vacate;
   std::set<std::pair<std::size_t, std::size_t>> edges;
   auto depend = [&](std::size_t j, const auto& map, const auto& key) {
@@ -336,6 +336,8 @@ std::vector<std::pair<std::size_t, std::size_t>> derive_dependencies(
     } else if (world.object(s.target)) {
       depend(j, last_move, s.target);
       depend(j, last_clear, s.target);
+      depend(j, last_fill, s.target);  // two arms reaching into one bowl at once would collide
+      if (s.target.ends_with("bowl")) last_fill[s.target] = j;
     } else {
       depend(j, last_vacate, std::pair{world.area_of(s.object), s.target});
     }

@@ -70,7 +70,8 @@ std::optional<PlanSkill> parse_plan_skill(const std::string& text);
 
 /// The dependency edges (0-based, from -> to) of a skill list executed from `world`: a skill
 /// depends on the last earlier skill that moved its object, that moved its target object or put
-/// it in place, that cleared its object or its target, or that vacated its target spot.
+/// it in place, that cleared its object or its target, that put something into the same bowl, or
+/// that vacated its target spot.
 std::vector<std::pair<std::size_t, std::size_t>> derive_dependencies(
     const TextWorld& world, const std::vector<PlanSkill>& skills);
 

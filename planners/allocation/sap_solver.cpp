@@ -143,6 +143,23 @@ struct TwoSmallest {
 LIPBENCH_SAP_CLONES TwoSmallest two_smallest_reduced_costs(const double* weights,
                                                            const double* dual,
                                                            std::size_t columns) {
+  if (columns < 2 * kLanes) {
+    // Short rows (the paper's sizes): a plain scan beats the lane merge below.
+    TwoSmallest result;
+    for (std::size_t j = 0; j < columns; ++j) {
+      const double reduced = -weights[j] - dual[j];
+      if (reduced < result.first) {
+        result.second = result.first;
+        result.second_column = result.first_column;
+        result.first = reduced;
+        result.first_column = static_cast<std::int64_t>(j);
+      } else if (reduced < result.second) {
+        result.second = reduced;
+        result.second_column = static_cast<std::int64_t>(j);
+      }
+    }
+    return result;
+  }
   const Indices step = Indices{} + static_cast<std::int64_t>(kLanes);
   Doubles first = Doubles{} + kInfinity;
   Doubles second = Doubles{} + kInfinity;
@@ -413,6 +430,7 @@ void SapSolver::solve_into(const AssignmentProblem& problem, Assignment& out) {
     columns = robots;
   }
   SapRun(weights, rows, columns, workspace_).run();
+  out.pairs.reserve(rows);
   if (!transposed) {
     for (std::size_t robot = 0; robot < robots; ++robot) {
       const auto skill = std::size_t(workspace_.column_of_row[robot]);

@@ -21,8 +21,11 @@ std::string_view trim(std::string_view s) {
 /// A short printable excerpt of a line for error messages.
 std::string excerpt(std::string_view s) {
   constexpr std::size_t kMax = 60;
-  if (s.size() <= kMax) return "'" + std::string(s) + "'";
-  return "'" + std::string(s.substr(0, kMax)) + "...'";
+  std::string out(1, '\'');
+  out.append(s.substr(0, kMax));
+  if (s.size() > kMax) out.append("...");
+  out.push_back('\'');
+  return out;
 }
 
 /// The first byte that is a control character or not part of valid UTF-8: its 0-based column
@@ -80,7 +83,9 @@ bool is_fence(std::string_view line) { return line.substr(0, 3) == "```"; }
 
 enum class GroupKind { parallel, sequence };
 
-std::string_view keyword(GroupKind kind) { return kind == GroupKind::parallel ? "parallel:" : "sequence:"; }
+std::string_view keyword(GroupKind kind) {
+  return kind == GroupKind::parallel ? "parallel:" : "sequence:";
+}
 
 /// The parser's position in the grammar.
 struct ParserState {
@@ -88,7 +93,7 @@ struct ParserState {
   std::size_t plan_line = 0;
   std::optional<GroupKind> group;
   std::size_t group_line = 0;
-  std::size_t group_lines = 0;                     ///< robot lines in the open group
+  std::size_t group_lines = 0;                      ///< robot lines in the open group
   std::map<std::string, std::size_t> group_robots;  ///< parallel group: robot -> its line
   std::size_t end_line = 0;
 };
@@ -116,15 +121,16 @@ Result<Plan> parse_plan_language(std::string_view text, const Environment& env) 
     }
     if (!raw.empty() && raw.back() == '\r') raw.remove_suffix(1);
     if (raw.size() > kMaxPlanLineLength) {
-      return error(number, fmt::format("line is {} bytes long, more than the {} allowed", raw.size(),
-                                       kMaxPlanLineLength));
+      return error(number, fmt::format("line is {} bytes long, more than the {} allowed",
+                                       raw.size(), kMaxPlanLineLength));
     }
     if (auto bad = bad_byte(raw)) {
       return error(number, fmt::format("{} at column {}", bad->second, bad->first + 1));
     }
     std::string_view line = trim(raw);
     if (st.where != ParserState::Where::in_plan && is_fence(line)) continue;
-    if (auto hash = line.find('#'); hash != std::string_view::npos) line = trim(line.substr(0, hash));
+    if (auto hash = line.find('#'); hash != std::string_view::npos)
+      line = trim(line.substr(0, hash));
     if (line.empty()) continue;
 
     if (st.where == ParserState::Where::before) {
@@ -137,12 +143,14 @@ Result<Plan> parse_plan_language(std::string_view text, const Environment& env) 
       continue;
     }
     if (st.where == ParserState::Where::after) {
-      return error(number, fmt::format("text after the 'end' of line {}: {}", st.end_line, excerpt(line)));
+      return error(number,
+                   fmt::format("text after the 'end' of line {}: {}", st.end_line, excerpt(line)));
     }
 
     if (line == "plan:") {
-      return error(number, fmt::format("'plan:' inside the plan opened on line {}; plans do not nest",
-                                       st.plan_line));
+      return error(number,
+                   fmt::format("'plan:' inside the plan opened on line {}; plans do not nest",
+                               st.plan_line));
     }
     if (line == "end") {
       if (st.group && st.group_lines == 0) {
@@ -157,9 +165,10 @@ Result<Plan> parse_plan_language(std::string_view text, const Environment& env) 
     if (line == "parallel:" || line == "sequence:") {
       const GroupKind kind = line == "parallel:" ? GroupKind::parallel : GroupKind::sequence;
       if (st.group && st.group_lines == 0) {
-        return error(number, fmt::format("'{}' nested inside the '{}' group opened on line {}; groups "
-                                         "cannot nest (plan: > group > robot lines)",
-                                         keyword(kind), keyword(*st.group), st.group_line));
+        return error(number,
+                     fmt::format("'{}' nested inside the '{}' group opened on line {}; groups "
+                                 "cannot nest (plan: > group > robot lines)",
+                                 keyword(kind), keyword(*st.group), st.group_line));
       }
       st.group = kind;
       st.group_line = number;
@@ -185,8 +194,9 @@ Result<Plan> parse_plan_language(std::string_view text, const Environment& env) 
                                        head));
     }
     if (!st.group) {
-      return error(number, "robot line outside a group; start a group with 'parallel:' or "
-                           "'sequence:' first");
+      return error(number,
+                   "robot line outside a group; start a group with 'parallel:' or "
+                   "'sequence:' first");
     }
     if (!is_identifier(head)) {
       return error(number, "expected '<robot>: <skill>', got " + excerpt(line));

@@ -1,6 +1,6 @@
 #pragma once
 // The three prompt templates of the SMART-LLM-style planner (planners/smart_llm/prompts/*.txt,
-// embedded at build time) and their filling. Placeholders: {{robots}}, {{observation}},
+// embedded at build time) and their filling. Fields: {{robots}}, {{observation}},
 // {{instruction}}, {{decomposition}} (coalition and allocation), {{coalition}} (allocation).
 
 #include <string>
@@ -18,7 +18,7 @@ std::string_view coalition_template();
 std::string_view allocation_template();
 
 /// Replaces every `{{name}}` of the template by its value in one pass (values are inserted
-/// verbatim, never scanned for placeholders); throws std::invalid_argument for a placeholder
+/// verbatim, never scanned for fields); throws std::invalid_argument for a field
 /// without a value.
 std::string fill_prompt(std::string_view text,
                         const std::vector<std::pair<std::string, std::string>>& values);

@@ -42,7 +42,9 @@ class SmartLlmPlanner : public Planner {
     // Groups are barriers: in async mode the next one waits until every robot is idle.
     if (view.idle_robots.size() < context.env.robot_names().size()) return StepProposal::act({});
     const std::size_t group = next_++;
-    context.trace.push_back({{"event", "step"}, {"step", view.step}, {"group", group + 1},
+    context.trace.push_back({{"event", "step"},
+                             {"step", view.step},
+                             {"group", group + 1},
                              {"skills", step_to_json(plan_->steps[group])}});
     return StepProposal::act(plan_->steps[group]);
   }
@@ -51,8 +53,10 @@ class SmartLlmPlanner : public Planner {
     // Open loop: outcomes are recorded, the plan is never revised.
     for (const auto& outcome : outcomes) {
       if (outcome.succeeded) continue;
-      context.trace.push_back({{"event", "skill_failed"}, {"robot", outcome.robot},
-                               {"skill", outcome.skill}, {"reason", outcome.reason}});
+      context.trace.push_back({{"event", "skill_failed"},
+                               {"robot", outcome.robot},
+                               {"skill", outcome.skill},
+                               {"reason", outcome.reason}});
     }
   }
 
@@ -66,32 +70,37 @@ class SmartLlmPlanner : public Planner {
     request.temperature = temperature_;
     auto answer = context.model.generate(request);
     if (!answer) {
-      return StepProposal::failed("llm", stage + ": LLM generation failed: " + answer.error().message);
+      return StepProposal::failed("llm",
+                                  stage + ": LLM generation failed: " + answer.error().message);
     }
     std::string text = answer->texts.at(0);
-    context.trace.push_back({{"event", stage}, {"prompt_chars", prompt.size()},
+    context.trace.push_back({{"event", stage},
+                             {"prompt_chars", prompt.size()},
                              {"tokens_in", answer->stats.tokens_in},
-                             {"tokens_out", answer->stats.tokens_out}, {"answer", text}});
+                             {"tokens_out", answer->stats.tokens_out},
+                             {"answer", text}});
     return text;
   }
 
   /// The three stages and the parse; std::nullopt when a plan was made.
   std::optional<StepProposal> make_plan(PlannerContext& context, const PlannerView& view) {
     std::string robots;
-    for (const auto& name : context.env.robot_names()) robots += (robots.empty() ? "" : ", ") + name;
+    for (const auto& name : context.env.robot_names())
+      robots += (robots.empty() ? "" : ", ") + name;
     std::vector<std::pair<std::string, std::string>> values{{"robots", robots},
                                                             {"observation", view.observation},
                                                             {"instruction", context.instruction}};
     auto decomposition = ask(context, "decomposition",
                              smart_llm::fill_prompt(smart_llm::decomposition_template(), values));
     if (auto* failed = std::get_if<StepProposal>(&decomposition)) return *failed;
-    values.emplace_back("decomposition", without_trailing_space(std::get<std::string>(decomposition)));
+    values.emplace_back("decomposition",
+                        without_trailing_space(std::get<std::string>(decomposition)));
     auto coalition =
         ask(context, "coalition", smart_llm::fill_prompt(smart_llm::coalition_template(), values));
     if (auto* failed = std::get_if<StepProposal>(&coalition)) return *failed;
     values.emplace_back("coalition", without_trailing_space(std::get<std::string>(coalition)));
-    auto allocation =
-        ask(context, "allocation", smart_llm::fill_prompt(smart_llm::allocation_template(), values));
+    auto allocation = ask(context, "allocation",
+                          smart_llm::fill_prompt(smart_llm::allocation_template(), values));
     if (auto* failed = std::get_if<StepProposal>(&allocation)) return *failed;
     auto parsed = smart_llm::parse_plan_language(std::get<std::string>(allocation), context.env);
     if (!parsed) {
@@ -114,11 +123,12 @@ class SmartLlmPlanner : public Planner {
 }  // namespace
 
 void register_smart_llm_planner(PlannerRegistry& registry) {
-  registry.add({"smart-llm",
-                "SMART-LLM-style single shot: decomposition, coalitions, allocated plan, open loop",
-                {{"max_tokens", "1024", "tokens per LLM call (each of the three stages)"},
-                 {"temperature", "0", "sampling temperature of the three calls"}}},
-               [](const PlannerParams& params) { return std::make_unique<SmartLlmPlanner>(params); });
+  registry.add(
+      {"smart-llm",
+       "SMART-LLM-style single shot: decomposition, coalitions, allocated plan, open loop",
+       {{"max_tokens", "1024", "tokens per LLM call (each of the three stages)"},
+        {"temperature", "0", "sampling temperature of the three calls"}}},
+      [](const PlannerParams& params) { return std::make_unique<SmartLlmPlanner>(params); });
 }
 
 }  // namespace lipbench

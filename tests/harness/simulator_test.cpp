@@ -24,7 +24,7 @@ ExecutionResult run(const Environment& env, const WorldState& state,
   return execute_plan(env, state, Plan{std::move(steps)}, mode);
 }
 
-TEST(Simulator, ArmSkillDurationIsThreeTrapezoidMovesPlusTwoDwells) {
+TEST(Simulator, ArmSkillDurationIsTheSumOfItsRouteLegsAndDwells) {
   Environment env = two_arm_table();
   WorldState state = corners_state(env);
   Simulator sim(env, state);
@@ -33,13 +33,38 @@ TEST(Simulator, ArmSkillDurationIsThreeTrapezoidMovesPlusTwoDwells) {
   ASSERT_TRUE(round[0].succeeded) << round[0].reason;
   const ArmSpec& arm = *env.find_arm("robot1");
   MotionLimits limits{arm.max_speed, arm.max_acceleration};
-  Eigen::Vector3d grasp(-0.3, 0.3, 0.05), place(0.0, 0.0, 0.05);
-  double expected = trapezoid_duration((grasp - arm.home).norm(), limits) +
-                    trapezoid_duration((place - grasp).norm(), limits) +
-                    trapezoid_duration((arm.home - place).norm(), limits) +
-                    env.physics.grasp_time + env.physics.release_time;
+  // Up to the travel height (already there), over the red block, down, up, over the middle, down,
+  // up, home: closed-form trapezoids plus the two dwells.
+  const double h = arm.home.z();
+  const std::vector<Eigen::Vector3d> route{arm.home,          {-0.3, 0.3, h}, {-0.3, 0.3, 0.05},
+                                           {-0.3, 0.3, h},    {0.0, 0.0, h},  {0.0, 0.0, 0.05},
+                                           {0.0, 0.0, h},     arm.home};
+  double expected = env.physics.grasp_time + env.physics.release_time;
+  for (std::size_t i = 1; i < route.size(); ++i) expected += trapezoid_duration((route[i] - route[i - 1]).norm(), limits);
   EXPECT_NEAR(round[0].end - round[0].start, expected, 0.01 * expected);
   EXPECT_EQ(sim.state().objects.at("red block"), Location(OnSpot{"living room table", "middle"}));
+}
+
+TEST(Simulator, ArmsCrossingAtTheirOwnTravelHeightsDoNotCollide) {
+  Environment env = two_arm_table();
+  WorldState state = corners_state(env);
+  const std::string t = "living room table";
+  state.objects["red block"] = OnSpot{t, "bottom right corner"};
+  state.objects["blue block"] = OnSpot{t, "bottom left corner"};
+  state.objects["yellow block"] = OnSpot{t, "middle"};
+  state.objects["green block"] = OnSpot{t, "handover"};
+  // The two diagonals cross over the middle of the table at the same time.
+  auto result = run(env, state,
+                    {{{"robot1", pp("red block", "top left corner")},
+                      {"robot2", pp("blue block", "top right corner")}}});
+  EXPECT_TRUE(result.success) << result.failure->reason;
+  // At one travel height they would have met.
+  env.arms[1].home.z() = env.arms[0].home.z();
+  auto level = run(env, state,
+                   {{{"robot1", pp("red block", "top left corner")},
+                     {"robot2", pp("blue block", "top right corner")}}});
+  ASSERT_FALSE(level.success);
+  EXPECT_TRUE(level.failure->collision);
 }
 
 TEST(Simulator, TwoArmsStackingOnTheSameTowerAtOnceCollide) {

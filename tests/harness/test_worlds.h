@@ -1,6 +1,8 @@
 #pragma once
 // Small hand-built worlds for the harness tests, independent of the shipped scenario files.
 
+#include <tuple>
+
 #include "harness/world.h"
 
 namespace lipbench::testing {
@@ -17,12 +19,12 @@ inline Environment two_arm_table(bool with_shelf = false) {
                  {"middle", {0.0, 0.0}, false},               {"far end", {0.0, 2.0}, false},
                  {"handover", {0.55, 0.0}, true}};
   env.areas.push_back(table);
-  for (auto [name, x] : {std::pair{"robot1", -0.35}, std::pair{"robot2", 0.35}}) {
+  for (auto [name, x, h] : {std::tuple{"robot1", -0.35, 0.3}, std::tuple{"robot2", 0.35, 0.45}}) {
     ArmSpec arm;
     arm.name = name;
     arm.area = "living room table";
     arm.base = {x, -0.55, 0.0};
-    arm.home = {x, -0.4, 0.35};
+    arm.home = {x, -0.4, h};
     arm.reach = 1.1;
     arm.allowed_colours = {Colour::red, Colour::blue, Colour::yellow, Colour::green};
     env.arms.push_back(arm);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <stdexcept>
+#include <vector>
 
 namespace lipbench {
 namespace {
@@ -43,6 +44,87 @@ TEST(WilsonInterval, NoTrialsIsTheWholeRange) {
 
 TEST(WilsonInterval, RejectsMoreSuccessesThanTrials) {
   EXPECT_THROW(wilson_interval(3, 2), std::invalid_argument);
+}
+
+TEST(Spl, EquationFourAveragesTheTermsOverAllTrials) {
+  // Terms: 3/3 = 1, 3/6 = 0.5, failure 0, 4/5 = 0.8, shorter than minimal 1; sum 3.3 over 5.
+  const std::vector<SplInput> trials = {
+      {true, 3, 3}, {true, 3, 6}, {false, 4, 4}, {true, 4, 5}, {true, 5, 2}};
+  EXPECT_DOUBLE_EQ(spl(trials), 3.3 / 5);
+}
+
+TEST(Spl, RejectsNoTrials) { EXPECT_THROW(spl({}), std::invalid_argument); }
+
+TEST(SuccessRate, IsSuccessesOverTrials) {
+  EXPECT_DOUBLE_EQ(success_rate(14, 15), 14.0 / 15);
+  EXPECT_THROW(success_rate(0, 0), std::invalid_argument);
+  EXPECT_THROW(success_rate(3, 2), std::invalid_argument);
+}
+
+TEST(Mean, IsTheArithmeticMean) {
+  const std::vector<double> v = {21.0, 25.0, 32.0};
+  EXPECT_DOUBLE_EQ(mean(v), 26.0);
+  EXPECT_THROW(mean({}), std::invalid_argument);
+}
+
+TEST(WilsonInterval, NoSuccessesHasLowerBoundZero) {
+  // p = 0: the upper bound is z^2 / (n + z^2) = 3.84146 / 13.84146.
+  Interval i = wilson_interval(0, 10);
+  EXPECT_DOUBLE_EQ(i.lower, 0.0);
+  EXPECT_NEAR(i.upper, 0.277533, 1e-6);
+}
+
+TEST(WilsonInterval, MatchesTheFormulaForATableCell) {
+  // 42 of 45: centre (0.93333 + 1.92073 / 45) / (1 + 3.84146 / 45) = 0.899251,
+  // half 1.95996 * sqrt(0.93333 * 0.06667 / 45 + 3.84146 / 8100) / 1.085366 = 0.077817.
+  Interval i = wilson_interval(42, 45);
+  EXPECT_NEAR(i.lower, 0.821434, 1e-6);
+  EXPECT_NEAR(i.upper, 0.977068, 1e-6);
+}
+
+TEST(Bootstrap, ConstantValuesGiveAPointInterval) {
+  const std::vector<double> v(20, 0.75);
+  Interval i = bootstrap_mean_interval(v);
+  EXPECT_DOUBLE_EQ(i.lower, 0.75);
+  EXPECT_DOUBLE_EQ(i.upper, 0.75);
+}
+
+TEST(Bootstrap, IsDeterministicForASeedAndCoversTheMean) {
+  std::vector<double> v;
+  for (int i = 0; i < 100; ++i) v.push_back(i % 2 == 0 ? 1.0 : 0.0);
+  const Interval a = bootstrap_mean_interval(v);
+  const Interval b = bootstrap_mean_interval(v);
+  EXPECT_EQ(a.lower, b.lower);
+  EXPECT_EQ(a.upper, b.upper);
+  // The normal approximation is 0.5 +- 1.96 * 0.05 = [0.402, 0.598].
+  EXPECT_GT(a.lower, 0.37);
+  EXPECT_LT(a.lower, 0.43);
+  EXPECT_GT(a.upper, 0.57);
+  EXPECT_LT(a.upper, 0.63);
+  BootstrapOptions other;
+  other.seed = 7;
+  const Interval c = bootstrap_mean_interval(v, other);
+  EXPECT_TRUE(c.lower != a.lower || c.upper != a.upper);
+}
+
+TEST(Bootstrap, OneResampleGivesItsMeanAsBothBounds) {
+  const std::vector<double> v = {2.0};
+  BootstrapOptions one;
+  one.resamples = 1;
+  Interval i = bootstrap_mean_interval(v, one);
+  EXPECT_DOUBLE_EQ(i.lower, 2.0);
+  EXPECT_DOUBLE_EQ(i.upper, 2.0);
+}
+
+TEST(Bootstrap, RejectsBadInput) {
+  EXPECT_THROW(bootstrap_mean_interval({}), std::invalid_argument);
+  const std::vector<double> v = {1.0};
+  BootstrapOptions bad;
+  bad.confidence = 1.0;
+  EXPECT_THROW(bootstrap_mean_interval(v, bad), std::invalid_argument);
+  bad = {};
+  bad.resamples = 0;
+  EXPECT_THROW(bootstrap_mean_interval(v, bad), std::invalid_argument);
 }
 
 }  // namespace

@@ -104,20 +104,23 @@ TEST(PlanLanguage, RenderedPlansParseBackUnchanged) {
 
 TEST(PlanLanguage, SyntaxErrorsNameTheirLine) {
   EXPECT_EQ(error_of(""), "line 1: missing 'plan:'; the text has no plan");
-  EXPECT_EQ(error_of("Here is the plan.\nplan:\nend\n"),
-            "line 1: expected 'plan:' before 'Here is the plan.' (the plan starts with a line 'plan:')");
+  EXPECT_EQ(
+      error_of("Here is the plan.\nplan:\nend\n"),
+      "line 1: expected 'plan:' before 'Here is the plan.' (the plan starts with a line 'plan:')");
   EXPECT_EQ(error_of("plan:\n  parallel:\n    robot1: pick_and_place(red block, middle)\n"),
             "line 3: missing 'end' of the plan opened on line 1");
-  EXPECT_EQ(error_of("plan:\n  robot1: pick_and_place(red block, middle)\nend\n"),
-            "line 2: robot line outside a group; start a group with 'parallel:' or 'sequence:' first");
+  EXPECT_EQ(
+      error_of("plan:\n  robot1: pick_and_place(red block, middle)\nend\n"),
+      "line 2: robot line outside a group; start a group with 'parallel:' or 'sequence:' first");
   EXPECT_EQ(error_of("plan:\n  parallel:\nend\n"),
             "line 3: empty 'parallel:' group opened on line 2; each group needs at least one "
             "'<robot>: <skill>' line");
   EXPECT_EQ(error_of("plan:\n  parallel:\n    robot1 pick_and_place(red block, middle)\nend\n"),
             "line 3: expected '<robot>: <skill>', 'parallel:', 'sequence:' or 'end', got 'robot1 "
             "pick_and_place(red block, middle)'");
-  EXPECT_EQ(error_of("plan:\n  parallel:\n    robot1: pick_and_place(red block, middle)\nend\nThanks!\n"),
-            "line 5: text after the 'end' of line 4: 'Thanks!'");
+  EXPECT_EQ(
+      error_of("plan:\n  parallel:\n    robot1: pick_and_place(red block, middle)\nend\nThanks!\n"),
+      "line 5: text after the 'end' of line 4: 'Thanks!'");
   EXPECT_EQ(error_of("plan:\n  loop:\nend\n").substr(0, 29), "line 2: unknown block 'loop:'");
   EXPECT_EQ(error_of("plan:\n  parallel: robot1: stay()\nend\n"),
             "line 2: 'parallel:' must stand on a line of its own");
@@ -126,28 +129,33 @@ TEST(PlanLanguage, SyntaxErrorsNameTheirLine) {
   EXPECT_NE(error_of("plan:\n  parallel:\n    robot1: pick_and_place(red block)\nend\n")
                 .find("line 3: pick_and_place takes 2 arguments"),
             std::string::npos);
-  EXPECT_EQ(error_of("plan:\n  parallel:\n    robot1: fly(red block)\nend\n").substr(0, 8), "line 3: ");
+  EXPECT_EQ(error_of("plan:\n  parallel:\n    robot1: fly(red block)\nend\n").substr(0, 8),
+            "line 3: ");
   EXPECT_EQ(error_of("plan:\n  parallel:\n    robot1: stay()\n  plan:\nend\n"),
             "line 4: 'plan:' inside the plan opened on line 1; plans do not nest");
 }
 
 TEST(PlanLanguage, UnknownRobotsObjectsSpotsAndAreasNameTheirLine) {
-  const std::string head = "plan:\n  parallel:\n    robot1: pick_and_place(red block, middle)\n  parallel:\n";
+  const std::string head =
+      "plan:\n  parallel:\n    robot1: pick_and_place(red block, middle)\n  parallel:\n";
   EXPECT_EQ(error_of(head + "    robot9: stay()\nend\n"),
             "line 5: unknown robot 'robot9' (robots: robot1, robot2)");
   EXPECT_EQ(error_of(head + "    robot2: pick_and_place(purple block, middle)\nend\n"),
             "line 5: unknown object 'purple block'");
   EXPECT_EQ(error_of(head + "    robot2: pick_and_place(red cube, middle)\nend\n"),
             "line 5: unknown object 'red cube'");
-  EXPECT_EQ(error_of(head + "    robot2: pick_and_place(blue block, far corner)\nend\n").substr(0, 8),
-            "line 5: ");
-  EXPECT_NE(error_of(head + "    robot2: pick_and_place(blue block, far corner)\nend\n").find("far corner"),
+  EXPECT_EQ(
+      error_of(head + "    robot2: pick_and_place(blue block, far corner)\nend\n").substr(0, 8),
+      "line 5: ");
+  EXPECT_NE(error_of(head + "    robot2: pick_and_place(blue block, far corner)\nend\n")
+                .find("far corner"),
             std::string::npos);
   EXPECT_NE(error_of(head + "    robot2: transport(blue block, kitchen)\nend\n").find("line 5: "),
             std::string::npos);
-  EXPECT_EQ(error_of(head + "    robot2: stay()\n    robot2: stay()\nend\n"),
-            "line 6: robot2 appears twice in the parallel group opened on line 4 (first on line 5); "
-            "a robot does one skill per step");
+  EXPECT_EQ(
+      error_of(head + "    robot2: stay()\n    robot2: stay()\nend\n"),
+      "line 6: robot2 appears twice in the parallel group opened on line 4 (first on line 5); "
+      "a robot does one skill per step");
 }
 
 TEST(PlanLanguage, HostileInputIsRejectedWithoutCrashing) {
@@ -161,20 +169,24 @@ TEST(PlanLanguage, HostileInputIsRejectedWithoutCrashing) {
   // Deep nesting of groups, of plans and of parentheses.
   std::string groups = "plan:\n";
   for (int i = 0; i < 100000; ++i) groups += "parallel:\n";
-  EXPECT_EQ(error_of(groups + "end\n"),
-            "line 3: 'parallel:' nested inside the 'parallel:' group opened on line 2; groups cannot "
-            "nest (plan: > group > robot lines)");
+  EXPECT_EQ(
+      error_of(groups + "end\n"),
+      "line 3: 'parallel:' nested inside the 'parallel:' group opened on line 2; groups cannot "
+      "nest (plan: > group > robot lines)");
   std::string plans;
   for (int i = 0; i < 100000; ++i) plans += "plan:\n";
   EXPECT_EQ(error_of(plans), "line 2: 'plan:' inside the plan opened on line 1; plans do not nest");
   const std::string parens = std::string(400, '(') + std::string(400, ')');
-  EXPECT_EQ(error_of("plan:\n  parallel:\n    robot1: pick_and_place" + parens + "\nend\n").substr(0, 8),
-            "line 3: ");
+  EXPECT_EQ(
+      error_of("plan:\n  parallel:\n    robot1: pick_and_place" + parens + "\nend\n").substr(0, 8),
+      "line 3: ");
   // Binary garbage: control bytes, NUL, invalid UTF-8; valid UTF-8 in comments is fine.
   EXPECT_EQ(error_of("plan:\n  parallel:\n    robot1: st\0ay()\nend\n"s),
             "line 3: non-printable byte 0x00 at column 15");
-  EXPECT_EQ(error_of("plan:\n\x1b[31mparallel:\nend\n"), "line 2: non-printable byte 0x1B at column 1");
-  EXPECT_EQ(error_of("plan:\n  parallel: \xff\xfe\nend\n"), "line 2: invalid UTF-8 byte 0xFF at column 13");
+  EXPECT_EQ(error_of("plan:\n\x1b[31mparallel:\nend\n"),
+            "line 2: non-printable byte 0x1B at column 1");
+  EXPECT_EQ(error_of("plan:\n  parallel: \xff\xfe\nend\n"),
+            "line 2: invalid UTF-8 byte 0xFF at column 13");
   EXPECT_EQ(error_of("plan:\n# caf\xc3\xa9 \xe2\x86\x92 ok\nend\n"), "<parsed>");
   EXPECT_EQ(error_of("plan:\n# \xc0\xaf\nend\n"), "line 2: invalid UTF-8 sequence at column 3");
   std::mt19937 rng(7);

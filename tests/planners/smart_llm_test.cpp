@@ -21,7 +21,8 @@ const std::string kAllocationMarker = "### SMART-LLM task allocation";
 /// and keeps the prompts it was sent.
 class ScriptedModel : public llm::LanguageModel {
  public:
-  explicit ScriptedModel(std::map<std::string, std::string> answers) : answers_(std::move(answers)) {}
+  explicit ScriptedModel(std::map<std::string, std::string> answers)
+      : answers_(std::move(answers)) {}
   llm::LlmResult<llm::GenerateResponse> generate(const llm::GenerateRequest& request) override {
     prompts.push_back(request.prompt);
     requests.push_back(request);
@@ -60,8 +61,12 @@ const ScenarioCatalog& catalog() {
 TrialSetup setup_of(const std::string& id) {
   const Trial* trial = catalog().find(id);
   if (!trial) throw std::runtime_error("no trial " + id);
-  return {trial->id, trial->env, trial->initial, trial->text,
-          trial->min_steps ? trial->min_steps->min_steps : 1, trial->goal};
+  return {trial->id,
+          trial->env,
+          trial->initial,
+          trial->text,
+          trial->min_steps ? trial->min_steps->min_steps : 1,
+          trial->goal};
 }
 
 std::unique_ptr<Planner> smart_llm(const PlannerParams& params = {}) {
@@ -71,10 +76,12 @@ std::unique_ptr<Planner> smart_llm(const PlannerParams& params = {}) {
 }
 
 std::map<std::string, std::string> answers_with_plan(const std::string& plan) {
-  return {{kDecompositionMarker, "# SubTask 1: Put the red block on the middle.\n"
-                                 "Skills: pick_and_place(red block, middle)\n"},
-          {kCoalitionMarker, "# SubTask 1: Put the red block on the middle.\n"
-                             "- pick_and_place(red block, middle): robot1\nTeam: robot1\n"},
+  return {{kDecompositionMarker,
+           "# SubTask 1: Put the red block on the middle.\n"
+           "Skills: pick_and_place(red block, middle)\n"},
+          {kCoalitionMarker,
+           "# SubTask 1: Put the red block on the middle.\n"
+           "- pick_and_place(red block, middle): robot1\nTeam: robot1\n"},
           {kAllocationMarker, plan}};
 }
 
@@ -93,7 +100,8 @@ TEST(SmartLlmPlanner, IsRegisteredWithItsParameters) {
 }
 
 TEST(SmartLlmPrompts, TemplatesStartWithTheirMarkersAndFillInOnePass) {
-  EXPECT_EQ(std::string(smart_llm::decomposition_template()).rfind(kDecompositionMarker + "\n", 0), 0u);
+  EXPECT_EQ(std::string(smart_llm::decomposition_template()).rfind(kDecompositionMarker + "\n", 0),
+            0u);
   EXPECT_EQ(std::string(smart_llm::coalition_template()).rfind(kCoalitionMarker + "\n", 0), 0u);
   EXPECT_EQ(std::string(smart_llm::allocation_template()).rfind(kAllocationMarker + "\n", 0), 0u);
   EXPECT_EQ(smart_llm::fill_prompt("a {{x}} b {{y}}", {{"x", "{{y}}"}, {"y", "2"}}), "a {{y}} b 2");
@@ -102,9 +110,9 @@ TEST(SmartLlmPrompts, TemplatesStartWithTheirMarkersAndFillInOnePass) {
 
 TEST(SmartLlmPlanner, SendsThreeChainedPromptsThenExecutesTheGroupsOpenLoop) {
   auto setup = setup_of("exp1:A:G1-01:C1");
-  ScriptedModel model(answers_with_plan(
-      "plan:\n  parallel:\n    robot1: pick_and_place(red block, middle)\n"
-      "  parallel:\n    robot2: pick_and_place(yellow block, red block)\nend\n"));
+  ScriptedModel model(
+      answers_with_plan("plan:\n  parallel:\n    robot1: pick_and_place(red block, middle)\n"
+                        "  parallel:\n    robot2: pick_and_place(yellow block, red block)\nend\n"));
   auto planner = smart_llm({{"max_tokens", "300"}});
   TrialRecord record = run_trial(setup, "smart-llm", *planner, model);
   // The goal also wants green and blue on corners: the open-loop plan ends short of it.
@@ -118,8 +126,9 @@ TEST(SmartLlmPlanner, SendsThreeChainedPromptsThenExecutesTheGroupsOpenLoop) {
     EXPECT_NE(prompt.find("\nEnvironment:\nEnvironment A.\n"), std::string::npos);
     EXPECT_NE(prompt.find("\nInstruction: " + setup.instruction + "\n"), std::string::npos);
   }
-  EXPECT_NE(model.prompts[1].find("\nDecomposition:\n# SubTask 1: Put the red block on the middle.\n"),
-            std::string::npos);
+  EXPECT_NE(
+      model.prompts[1].find("\nDecomposition:\n# SubTask 1: Put the red block on the middle.\n"),
+      std::string::npos);
   EXPECT_NE(model.prompts[2].find("\nCoalition:\n# SubTask 1: Put the red block on the middle.\n"),
             std::string::npos);
   for (const auto& request : model.requests) {
@@ -128,25 +137,28 @@ TEST(SmartLlmPlanner, SendsThreeChainedPromptsThenExecutesTheGroupsOpenLoop) {
   }
   std::vector<std::string> events;
   for (const auto& entry : record.trace) events.push_back(entry["event"]);
-  EXPECT_EQ(events, (std::vector<std::string>{"decomposition", "coalition", "allocation", "plan", "step", "step"}));
+  EXPECT_EQ(events, (std::vector<std::string>{"decomposition", "coalition", "allocation", "plan",
+                                              "step", "step"}));
   EXPECT_EQ(record.trace[3]["steps"][1]["robot2"], "pick_and_place(yellow block, red block)");
 }
 
 TEST(SmartLlmPlanner, OpenLoopExecutionStopsAtTheFirstFailedSkillWithItsReason) {
-  // Under C3 robot1 grasps only red and blue: the yellow block of group 2 fails, group 3 never runs.
+  // Under C3 robot1 grasps only red and blue: the yellow block of group 2 fails, group 3 never
+  // runs.
   auto setup = setup_of("exp1:A:G1-01:C3");
-  ScriptedModel model(answers_with_plan(
-      "plan:\n"
-      "  parallel:\n    robot1: pick_and_place(red block, middle)\n"
-      "  parallel:\n    robot1: pick_and_place(yellow block, red block)\n"
-      "  parallel:\n    robot2: pick_and_place(green block, top left corner)\n"
-      "end\n"));
+  ScriptedModel model(
+      answers_with_plan("plan:\n"
+                        "  parallel:\n    robot1: pick_and_place(red block, middle)\n"
+                        "  parallel:\n    robot1: pick_and_place(yellow block, red block)\n"
+                        "  parallel:\n    robot2: pick_and_place(green block, top left corner)\n"
+                        "end\n"));
   auto planner = smart_llm();
   TrialRecord record = run_trial(setup, "smart-llm", *planner, model);
   EXPECT_FALSE(record.success);
   EXPECT_EQ(record.failure_kind, "skill");
   ASSERT_TRUE(record.failure);
-  EXPECT_EQ(record.failure->rfind("robot1 pick_and_place(yellow block, red block): ", 0), 0u) << *record.failure;
+  EXPECT_EQ(record.failure->rfind("robot1 pick_and_place(yellow block, red block): ", 0), 0u)
+      << *record.failure;
   EXPECT_EQ(record.steps, 2);
   for (const auto& entry : record.timeline) EXPECT_EQ(entry.skill.find("green"), std::string::npos);
   EXPECT_EQ(model.prompts.size(), 3u);  // no replanning
@@ -167,9 +179,9 @@ TEST(SmartLlmPlanner, AnUnparseableOrHallucinatedPlanIsARecordedParseFailure) {
     EXPECT_TRUE(record.timeline.empty());
   }
   {
-    ScriptedModel model(answers_with_plan(
-        "plan:\n  parallel:\n    robot1: pick_and_place(red block, middle)\n"
-        "    robot3: pick_and_place(purple block, red block)\nend\n"));
+    ScriptedModel model(
+        answers_with_plan("plan:\n  parallel:\n    robot1: pick_and_place(red block, middle)\n"
+                          "    robot3: pick_and_place(purple block, red block)\nend\n"));
     auto planner = smart_llm();
     TrialRecord record = run_trial(setup, "smart-llm", *planner, model);
     EXPECT_EQ(record.failure_kind, "parse");
@@ -214,7 +226,8 @@ TEST(SmartLlmPlanner, ReferenceModelPlansAlsoRunInAsyncMode) {
   auto planner = smart_llm();
   TrialOptions options;
   options.mode = ExecutionMode::async;
-  TrialRecord record = run_trial(setup_of("exp1:A:G1-01:C2"), "smart-llm", *planner, *model, options);
+  TrialRecord record =
+      run_trial(setup_of("exp1:A:G1-01:C2"), "smart-llm", *planner, *model, options);
   EXPECT_TRUE(record.success) << record.failure.value_or("") << "\n" << record.trace.dump(1);
 }
 

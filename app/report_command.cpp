@@ -1,0 +1,190 @@
+// `lipbench merge DIR... --out DIR` joins the shards of a run (their manifests must agree in
+// everything but the shard) and `lipbench report DIR` renders the tables again from trials.jsonl.
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <set>
+
+#include "app/commands.h"
+#include "app/run_files.h"
+#include "metrics/tables.h"
+
+namespace lipbench::app {
+
+namespace {
+
+struct MergeOptions {
+  std::vector<std::string> inputs;
+  std::string out;
+  bool partial = false;
+  TablesOutput tables;
+};
+
+struct ReportOptions {
+  std::string dir;
+  std::string out;
+  std::string format = "md";
+  TablesOutput tables;
+};
+
+void merge(const MergeOptions& o) {
+  const std::filesystem::path out(o.out);
+  std::vector<nlohmann::json> manifests;
+  for (const auto& input : o.inputs) {
+    if (std::filesystem::exists(out) && std::filesystem::exists(input) &&
+        std::filesystem::equivalent(out, input)) {
+      throw std::invalid_argument("--out " + o.out + " is one of the inputs");
+    }
+    manifests.push_back(read_manifest(input));
+  }
+  // Shards of one run: the same settings, the same count, each index once.
+  int count = 0;
+  std::map<int, std::string> shards;
+  for (std::size_t i = 0; i < manifests.size(); ++i) {
+    const auto diff = run_differences(manifests.front(), manifests[i]);
+    if (!diff.empty()) {
+      throw std::runtime_error("cannot merge " + o.inputs[i] + " with " + o.inputs.front() +
+                               ": their runs differ in " + diff.front() +
+                               (diff.size() > 1 ? fmt::format(" (and {} more)", diff.size() - 1)
+                                                : std::string()));
+    }
+    const nlohmann::json shard = manifests[i].value("shard", nlohmann::json());
+    if (!shard.is_object()) {
+      throw std::runtime_error(o.inputs[i] + " is not a shard (run with --shard k/N)");
+    }
+    const int k = shard.value("index", 0), n = shard.value("count", 0);
+    if (count == 0) count = n;
+    if (n != count) {
+      throw std::runtime_error(fmt::format("{} is shard {}/{}, but {} is of {} shards",
+                                           o.inputs[i], k, n, o.inputs.front(), count));
+    }
+    if (!shards.emplace(k, o.inputs[i]).second) {
+      throw std::runtime_error(fmt::format("{} and {} are both shard {}/{}", shards[k],
+                                           o.inputs[i], k, n));
+    }
+    const std::string status = manifests[i].value("status", std::string("unknown"));
+    if (status != "complete" && !o.partial) {
+      throw std::runtime_error(fmt::format(
+          "{} is {} ({} of {} trials); finish it with `lipbench run ... --resume`, or pass "
+          "--partial",
+          o.inputs[i], status, manifests[i].value("trials_done", 0),
+          manifests[i].value("trials_in_shard", 0)));
+    }
+  }
+  std::vector<int> missing;
+  for (int k = 1; k <= count; ++k) {
+    if (!shards.count(k)) missing.push_back(k);
+  }
+  if (!missing.empty() && !o.partial) {
+    std::string list;
+    for (int k : missing) list += (list.empty() ? "" : ", ") + fmt::format("{}/{}", k, count);
+    throw std::runtime_error("shards missing: " + list + " (pass --partial to merge without them)");
+  }
+
+  // Records of every shard, each key once, in key order.
+  std::map<OutcomeKey, nlohmann::json> records;
+  for (const auto& input : o.inputs) {
+    const auto path = trials_path(input);
+    auto file = read_trials_file(path);
+    if (!file) throw std::runtime_error(file.error().message);
+    if (file->torn_last_line) {
+      std::cerr << "lipbench: warning: " << path.string()
+                << ": the last line is incomplete; left out\n";
+    }
+    for (auto& record : file->records) {
+      OutcomeKey key = *outcome_key(record);
+      if (records.count(key)) {
+        throw std::runtime_error(path.string() + ": trial " + to_string(key) +
+                                 " is also in another shard");
+      }
+      records.emplace(std::move(key), std::move(record));
+    }
+  }
+
+  std::filesystem::create_directories(out);
+  if (std::filesystem::exists(trials_path(out)) && std::filesystem::file_size(trials_path(out))) {
+    throw std::runtime_error(out.string() + " already holds a run (trials.jsonl)");
+  }
+  {
+    std::ofstream file(trials_path(out), std::ios::binary);
+    for (const auto& [key, record] : records) {
+      file << record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    }
+    if (!file) throw std::runtime_error(trials_path(out).string() + ": cannot be written");
+  }
+  nlohmann::json manifest = manifests.front();
+  const bool complete = missing.empty() && records.size() == manifest["run"].value("trials", 0u);
+  manifest["command_line"] = process_command_line();
+  manifest["shard"] = nullptr;
+  manifest["trials_in_shard"] = manifest["run"]["trials"];
+  manifest["trials_done"] = records.size();
+  manifest["status"] = complete ? "complete" : "partial";
+  manifest["sessions"] = nlohmann::json::array();
+  manifest["merged_from"] = nlohmann::json::array();
+  for (std::size_t i = 0; i < manifests.size(); ++i) {
+    manifest["merged_from"].push_back({{"dir", o.inputs[i]},
+                                       {"shard", manifests[i]["shard"]},
+                                       {"status", manifests[i].value("status", "")},
+                                       {"trials_done", manifests[i].value("trials_done", 0)}});
+    for (auto session : manifests[i].value("sessions", nlohmann::json::array())) {
+      session["shard"] = manifests[i]["shard"];
+      manifest["sessions"].push_back(session);
+    }
+  }
+  write_manifest(out, manifest);
+  write_tables(out, load_outcomes(out), manifest, o.tables);
+  std::cout << fmt::format("lipbench: merged {} shards ({} trials) into {}{}\n", manifests.size(),
+                           records.size(), out.string(),
+                           complete ? "" : " (partial: not every trial of the run is present)");
+}
+
+void report(const ReportOptions& o) {
+  const std::filesystem::path dir(o.dir);
+  nlohmann::json manifest;
+  if (std::filesystem::exists(manifest_path(dir))) manifest = read_manifest(dir);
+  const std::vector<TrialOutcome> outcomes = load_outcomes(dir);
+  const std::filesystem::path out = o.out.empty() ? dir : std::filesystem::path(o.out);
+  std::filesystem::create_directories(out);
+  const std::string markdown = write_tables(out, outcomes, manifest, o.tables);
+  if (o.format == "md") {
+    std::cout << markdown;
+    return;
+  }
+  std::ifstream in(out / ("tables." + o.format));
+  std::cout << in.rdbuf();
+}
+
+}  // namespace
+
+void add_merge_command(CLI::App& program) {
+  auto o = std::make_shared<MergeOptions>();
+  CLI::App* cmd = program.add_subcommand(
+      "merge", "Join the shards of a run (lipbench run --shard k/N) into one run directory");
+  cmd->add_option("dirs", o->inputs, "shard run directories")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("--out,-o", o->out, "merged run directory")->required();
+  cmd->add_flag("--partial", o->partial, "merge even when shards are missing or unfinished");
+  cmd->add_flag("--paper", o->tables.paper, "show the paper's values beside ours in the tables");
+  cmd->add_option("--paper-file", o->tables.paper_file, "the paper's values (JSON)");
+  cmd->callback([o] { merge(*o); });
+}
+
+void add_report_command(CLI::App& program) {
+  auto o = std::make_shared<ReportOptions>();
+  CLI::App* cmd = program.add_subcommand(
+      "report", "Render Tables II-V again from a run directory's trials.jsonl");
+  cmd->add_option("dir", o->dir, "run directory")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("--out,-o", o->out, "write the tables here instead of into the run directory");
+  cmd->add_option("--format", o->format, "what to print on stdout")
+      ->check(CLI::IsMember({"md", "csv", "tex", "json"}))
+      ->capture_default_str();
+  cmd->add_flag("--paper", o->tables.paper, "show the paper's values beside ours");
+  cmd->add_option("--paper-file", o->tables.paper_file, "the paper's values (JSON)");
+  cmd->callback([o] { report(*o); });
+}
+
+}  // namespace lipbench::app
