@@ -99,24 +99,24 @@ void run_import(const CacheOptions& o) {
 
 void add_cache_command(CLI::App& program) {
   CLI::App* cache =
-      program.add_subcommand("cache", "inspect, export and import an LLM response cache");
+      program.add_subcommand("cache", "Inspect, export and import an LLM response cache");
   cache->require_subcommand(1);
 
   auto stats = std::make_shared<CacheOptions>();
-  CLI::App* s = cache->add_subcommand("stats", "summarise a cache file");
+  CLI::App* s = cache->add_subcommand("stats", "Summarise a cache file");
   s->add_option("--cache", stats->file, "cache file")->required();
   s->add_flag("--json", stats->json, "print JSON");
   s->callback([stats] { run_stats(*stats); });
 
   auto exp = std::make_shared<CacheOptions>();
-  CLI::App* e = cache->add_subcommand("export", "write every entry as JSONL");
+  CLI::App* e = cache->add_subcommand("export", "Write every entry as JSONL");
   e->add_option("--cache", exp->file, "cache file")->required();
   e->add_option("-o,--output", exp->path, "output file, - for standard output")
       ->capture_default_str();
   e->callback([exp] { run_export(*exp); });
 
   auto imp = std::make_shared<CacheOptions>();
-  CLI::App* i = cache->add_subcommand("import", "add the entries of a JSONL export");
+  CLI::App* i = cache->add_subcommand("import", "Add the entries of a JSONL export");
   i->add_option("--cache", imp->file, "cache file (created when missing)")->required();
   i->add_option("-i,--input", imp->path, "input file, - for standard input")->capture_default_str();
   i->add_flag("--replace", imp->replace, "overwrite entries that are already present");

@@ -254,13 +254,35 @@ std::set<OutcomeKey> resume_keys(const std::filesystem::path& dir,
   return done;
 }
 
-/// Removes the files of a previous run from DIR (not the response cache).
-void remove_previous_run(const std::filesystem::path& dir) {
+void remove_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  std::filesystem::remove(path, ec);
+  if (ec) throw std::runtime_error(path.string() + ": cannot be removed: " + ec.message());
+}
+
+/// Removes the files of a previous run from DIR. Its default response cache goes too when that
+/// run used the reference model: an offline deterministic model's cache holds nothing that cannot
+/// be recomputed in seconds, and a stale one would hide a change to the model (the cache key does
+/// not include the backend version). A cache of any other backend is kept and reused.
+void remove_previous_run(const std::filesystem::path& dir, bool default_cache) {
+  if (default_cache && std::filesystem::exists(manifest_path(dir))) {
+    nlohmann::json previous;
+    try {
+      previous = read_manifest(dir);
+    } catch (const std::runtime_error&) {
+      previous = nlohmann::json::object();
+    }
+    const nlohmann::json run = previous.value("run", nlohmann::json::object());
+    const nlohmann::json llm = run.value("llm", nlohmann::json::object());
+    if (llm.value("identity", nlohmann::json::object()).value("kind", std::string()) ==
+        "reference") {
+      const std::string cache = llm::default_cache_path(dir).string();
+      for (const char* suffix : {"", "-wal", "-shm"}) remove_file(cache + suffix);
+    }
+  }
   for (const char* name : {"trials.jsonl", "manifest.json", "tables.md", "tables.csv",
                            "tables.tex", "tables.json"}) {
-    std::error_code ec;
-    std::filesystem::remove(dir / name, ec);
-    if (ec) throw std::runtime_error((dir / name).string() + ": cannot be removed: " + ec.message());
+    remove_file(dir / name);
   }
 }
 
@@ -327,7 +349,7 @@ RunOutcome run_experiments(const RunOptions& o, const std::atomic<bool>& stop) {
 
   const std::filesystem::path dir(o.out);
   std::filesystem::create_directories(dir);
-  if (o.fresh) remove_previous_run(dir);
+  if (o.fresh) remove_previous_run(dir, o.llm.cache_file.empty());
   const auto llm_registry = make_llm_registry();
   const std::unique_ptr<llm::LanguageModel> model =
       open_language_model(o.llm, llm_registry, llm::default_cache_path(dir));
@@ -544,6 +566,14 @@ RunOutcome run_experiments(const RunOptions& o, const std::atomic<bool>& stop) {
             << "tables.json, trials.jsonl, manifest.json)\n";
   if (outcome.interrupted) {
     std::cout << "  resume with the same command and --resume\n";
+  }
+  if (cached && cached->mode() == llm::CacheMode::replay) {
+    outcome.replay_misses = cached->counters().misses;
+    if (outcome.replay_misses > 0) {
+      std::cerr << "lipbench: error: " << outcome.replay_misses << " requests were not in the "
+                << "cache " << cache_file << " (replay mode); their trials failed with failure "
+                << "kind llm, so the tables are not a faithful replay\n";
+    }
   }
   return outcome;
 }

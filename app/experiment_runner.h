@@ -6,6 +6,7 @@
 // resumes such a run without repeating a trial, writes DIR/manifest.json and renders the tables.
 
 #include <atomic>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,8 @@ struct RunOutcome {
   std::size_t resumed = 0;  ///< found in trials.jsonl and not run again
   std::size_t ran = 0;      ///< run and written now
   bool interrupted = false; ///< stopped by `stop` before every trial was done
+  /// Requests missing from the cache in replay mode (their trials failed with kind "llm").
+  std::int64_t replay_misses = 0;
 };
 
 /// Runs the experiments. `stop` is polled between trials: once it is true no trial starts, the

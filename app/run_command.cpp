@@ -56,6 +56,7 @@ void execute(const RunOptions& options) {
     outcome = run_experiments(options, stop_requested);
   }
   if (outcome.interrupted) throw ExitStatus{130};
+  if (outcome.replay_misses > 0) throw ExitStatus{1};
 }
 
 void add_jobs_option(CLI::App& cmd, RunOptions& o) {

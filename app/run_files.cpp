@@ -89,7 +89,9 @@ std::string preamble(const nlohmann::json& manifest, const std::vector<TrialOutc
     model += ", latency preset " + s["latency"].get<std::string>();
   }
   text += fmt::format(" Model: {}; cache mode {}; execution mode {}; repeats {}.", model,
-                      run.value("cache_mode", std::string("?")), run.value("mode", std::string("?")),
+                      manifest.value("cache", nlohmann::json::object())
+                          .value("mode", std::string("?")),
+                      run.value("mode", std::string("?")),
                       run.value("repeats", 1));
   text += fmt::format(" lipbench {} at revision {}.",
                       run.value("lipbench_version", std::string("?")),

@@ -176,7 +176,8 @@ void validate(const ScenariosOptions& o) {
   const bool progress = isatty(STDERR_FILENO);
   std::vector<TrialValidation> results;
   for (std::size_t i = 0; i < trials.size(); ++i) {
-    if (progress) std::cerr << fmt::format("\rvalidating {}/{} {:<24}", i + 1, trials.size(), trials[i]->id);
+    if (progress)
+      std::cerr << fmt::format("\rvalidating {}/{} {:<24}", i + 1, trials.size(), trials[i]->id);
     auto one = validate_trials(catalog, {trials[i]}, options);
     results.push_back(std::move(one.front()));
   }
@@ -242,8 +243,8 @@ void add_scenarios_command(CLI::App& program) {
   dir_option(list_cmd);
   list_cmd->callback([options] { list(*options); });
 
-  CLI::App* show_cmd = cmd->add_subcommand(
-      "show", "Show one trial: text, goal, minimal steps and reference plan");
+  CLI::App* show_cmd =
+      cmd->add_subcommand("show", "Show one trial: text, goal, minimal steps and reference plan");
   show_cmd->add_option("id", options->id, "Trial id, e.g. exp1:A:G2-07:C3 or exp2:C:E2-07:L3:C1")
       ->required();
   show_cmd->add_flag("--json", options->json, "Print one JSON object");

@@ -65,7 +65,7 @@ void run_serve(const ServeOptions& o) {
 void add_serve_command(CLI::App& program) {
   auto options = std::make_shared<ServeOptions>();
   CLI::App* cmd = program.add_subcommand(
-      "serve", "serve a language model over an OpenAI-compatible HTTP API (loopback by default)");
+      "serve", "Serve a language model over an OpenAI-compatible HTTP API (loopback by default)");
   cmd->add_option("--host", options->host, "address to listen on")->capture_default_str();
   cmd->add_option("--port", options->port, "TCP port (0 picks a free one)")
       ->check(CLI::Range(0, 65535))

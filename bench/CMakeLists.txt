@@ -4,5 +4,6 @@ add_executable(lipbench_bench
   harness_bench.cpp
   allocation_bench.cpp
   llm_bench.cpp
+  scenarios_bench.cpp
 )
 target_link_libraries(lipbench_bench PRIVATE lipbench::harness lipbench::allocation lipbench::llm benchmark::benchmark_main)

@@ -160,8 +160,9 @@ class GoalParser {
     atom.path = path;
     if (j.contains("stack")) return parse_stack(j, path);
     if (j.size() != 1) {
-      return error(path, "a goal atom has exactly one key (on, on_spot, in, stack, "
-                         "distinct_spots, clockwise, counterclockwise, in_room)");
+      return error(path,
+                   "a goal atom has exactly one key (on, on_spot, in, stack, "
+                   "distinct_spots, clockwise, counterclockwise, in_room)");
     }
     const std::string key = j.begin().key();
     const json& value = j.begin().value();
@@ -178,7 +179,8 @@ class GoalParser {
           return error(vpath + "[1]", "'" + target + "' is a bowl: use {\"in\": [object, bowl]}");
         }
         if (target == *object) return error(vpath + "[1]", "an object cannot be on itself");
-        if (auto ok = require_block(*object, vpath + "[0]"); !ok) return Unexpected<Error>{ok.error()};
+        if (auto ok = require_block(*object, vpath + "[0]"); !ok)
+          return Unexpected<Error>{ok.error()};
         atom.kind = GoalKind::on_object;
         atom.support = target;
         return atom;
@@ -393,7 +395,8 @@ nlohmann::json goal_to_json(const Goal& goal) {
   for (const auto& a : goal.atoms) {
     switch (a.kind) {
       case GoalKind::on_spot:
-        out.push_back({{"on_spot", {{"object", a.objects[0]}, {"area", a.area}, {"spot", a.spots[0]}}}});
+        out.push_back(
+            {{"on_spot", {{"object", a.objects[0]}, {"area", a.area}, {"spot", a.spots[0]}}}});
         break;
       case GoalKind::on_object:
         out.push_back({{"on", {a.objects[0], a.support}}});
@@ -548,17 +551,17 @@ namespace {
 
 /// What the goal asks of one object, gathered over all atoms.
 struct Requirement {
-  std::optional<OnSpot> spot;            ///< a fixed spot
-  std::string spot_path;                 ///< atom that fixed it
-  std::optional<std::string> support;    ///< a fixed support object
+  std::optional<OnSpot> spot;          ///< a fixed spot
+  std::string spot_path;               ///< atom that fixed it
+  std::optional<std::string> support;  ///< a fixed support object
   std::string support_path;
-  bool on_some_spot = false;             ///< must stand directly on some spot
+  bool on_some_spot = false;  ///< must stand directly on some spot
   std::string on_some_spot_path;
   /// Must stand on one spot of each set ("area|spot" keys), with the atom that asked.
   std::vector<std::pair<std::set<std::string>, std::string>> spot_sets;
   std::optional<std::string> room;
   std::string room_path;
-  bool clear = false;                    ///< nothing may be on it (a stack's top)
+  bool clear = false;  ///< nothing may be on it (a stack's top)
   std::string clear_path;
 };
 
@@ -651,15 +654,14 @@ Status<> check_goal_consistency(const Goal& goal, const Environment& env,
   // Per object: a fixed spot against a support, set membership, a room.
   for (const auto& [object, r] : req) {
     if (r.spot && r.support) {
-      return contradiction(r.support_path, object + " must be on " + *r.support +
-                                               " and directly on " +
-                                               spot_text(r.spot->area, r.spot->spot) + " (" +
-                                               r.spot_path + ")");
+      return contradiction(r.support_path,
+                           object + " must be on " + *r.support + " and directly on " +
+                               spot_text(r.spot->area, r.spot->spot) + " (" + r.spot_path + ")");
     }
     if (r.on_some_spot && r.support) {
       return contradiction(r.support_path, object + " must be on " + *r.support +
-                                               " and directly on a spot (" +
-                                               r.on_some_spot_path + ")");
+                                               " and directly on a spot (" + r.on_some_spot_path +
+                                               ")");
     }
     if (r.support) {
       const ObjectSpec* spec = env.find_object(object);
@@ -674,9 +676,8 @@ Status<> check_goal_consistency(const Goal& goal, const Environment& env,
                                        " (" + r.support_path + ")");
       }
       if (r.spot && !set.count(spot_key(*r.spot))) {
-        return contradiction(path, object + " must be on " +
-                                       spot_text(r.spot->area, r.spot->spot) + " (" +
-                                       r.spot_path + "), which is not among the spots");
+        return contradiction(path, object + " must be on " + spot_text(r.spot->area, r.spot->spot) +
+                                       " (" + r.spot_path + "), which is not among the spots");
       }
       for (std::size_t k = 0; k < i; ++k) {
         const auto& other = r.spot_sets[k].first;
@@ -717,8 +718,8 @@ Status<> check_goal_consistency(const Goal& goal, const Environment& env,
       return contradiction(path, "more blocks in " + support + " than it holds");
     }
     if (sr && sr->clear) {
-      return contradiction(path, objects[0] + " must be on " + support +
-                                     ", the top of a stack (" + sr->clear_path + ")");
+      return contradiction(path, objects[0] + " must be on " + support + ", the top of a stack (" +
+                                     sr->clear_path + ")");
     }
     if (spec->kind == ObjectKind::block && sr && sr->support) {
       const ObjectSpec* below = env.find_object(*sr->support);

@@ -25,8 +25,8 @@ namespace lipbench {
 
 namespace {
 
-constexpr int kSlots = 16;      // objects + mobile robots in one state code
-constexpr int kMaxSpots = 64;   // spots over all areas
+constexpr int kSlots = 16;     // objects + mobile robots in one state code
+constexpr int kMaxSpots = 64;  // spots over all areas
 constexpr int kInfinity = 1 << 20;
 
 /// A world state in compact form: slot i < n is object i's location code (spot code, kMaxSpots +
@@ -104,7 +104,9 @@ class Model {
   const ObjectSpec& spec(int i) const { return *specs_[static_cast<std::size_t>(i)]; }
   const SpotInfo& spot(int code) const { return spots_[static_cast<std::size_t>(code)]; }
   int spot_count() const { return static_cast<int>(spots_.size()); }
-  const std::vector<int>& area_spots(int a) const { return area_spots_[static_cast<std::size_t>(a)]; }
+  const std::vector<int>& area_spots(int a) const {
+    return area_spots_[static_cast<std::size_t>(a)];
+  }
   const std::vector<int>& handovers(int a) const {
     return area_handovers_[static_cast<std::size_t>(a)];
   }
@@ -164,9 +166,9 @@ class Model {
     for (int k = 0; k < mobiles(); ++k) {
       const std::string& name = env_.mobiles[static_cast<std::size_t>(k)].name;
       auto it = state.mobile_area.find(name);
-      const std::string& area =
-          it == state.mobile_area.end() ? env_.mobiles[static_cast<std::size_t>(k)].start_area
-                                        : it->second;
+      const std::string& area = it == state.mobile_area.end()
+                                    ? env_.mobiles[static_cast<std::size_t>(k)].start_area
+                                    : it->second;
       c[static_cast<std::size_t>(objects() + k)] = static_cast<std::uint8_t>(area_index(area));
     }
     return c;
@@ -259,7 +261,8 @@ ArmPath make_arm_path(const Environment& env, const ArmSpec& arm, const ArmWaypo
   Eigen::Vector3d from = arm.home;
   double t = 0;
   for (const ArmLeg& leg : arm_route(env, arm, points)) {
-    ArmPath::Piece piece{from, leg.to, trapezoid_duration((leg.to - from).norm(), p.limits), leg.dwell};
+    ArmPath::Piece piece{from, leg.to, trapezoid_duration((leg.to - from).norm(), p.limits),
+                         leg.dwell};
     t += piece.move + piece.dwell;
     if (leg.action == ArmLeg::Action::grasp) p.t_grasp_done = t;
     if (leg.action == ArmLeg::Action::release) p.t_release_done = t;
@@ -398,7 +401,8 @@ class Heuristic {
     }
     for (int i = 0; i < n; ++i) compute_distances(i);
     area_arms_.assign(static_cast<std::size_t>(m_.areas()), 0);
-    for (int r = 0; r < m_.arms(); ++r) area_arms_[static_cast<std::size_t>(m_.arm_area(r))] |= 1ull << r;
+    for (int r = 0; r < m_.arms(); ++r)
+      area_arms_[static_cast<std::size_t>(m_.arm_area(r))] |= 1ull << r;
     if (m_.areas() > 8) {
       throw std::invalid_argument("the minimal-step search handles at most 8 areas");
     }
@@ -499,8 +503,8 @@ class Heuristic {
         const int w = at_spot[static_cast<std::size_t>(d.fixed_spot)];
         if (w >= 0 && w != i) {
           need[static_cast<std::size_t>(w)] = true;
-          earliest[static_cast<std::size_t>(i)] =
-              std::max(earliest[static_cast<std::size_t>(i)], above[static_cast<std::size_t>(w)] + 2);
+          earliest[static_cast<std::size_t>(i)] = std::max(earliest[static_cast<std::size_t>(i)],
+                                                           above[static_cast<std::size_t>(w)] + 2);
         }
       }
       if (d.fixed_support >= 0 && code != kOnObject + d.fixed_support &&
@@ -508,8 +512,8 @@ class Heuristic {
         const int w = on_top[static_cast<std::size_t>(d.fixed_support)];
         if (w >= 0 && w != i) {
           need[static_cast<std::size_t>(w)] = true;
-          earliest[static_cast<std::size_t>(i)] =
-              std::max(earliest[static_cast<std::size_t>(i)], above[static_cast<std::size_t>(w)] + 2);
+          earliest[static_cast<std::size_t>(i)] = std::max(earliest[static_cast<std::size_t>(i)],
+                                                           above[static_cast<std::size_t>(w)] + 2);
         }
       }
     }
@@ -540,8 +544,8 @@ class Heuristic {
         chain = dom(i).dist[static_cast<std::size_t>(abstract_position(c, i))];
         if (chain >= kInfinity) return kInfinity;
       }
-      final_round[static_cast<std::size_t>(i)] =
-          std::max(above[static_cast<std::size_t>(i)] + chain, earliest[static_cast<std::size_t>(i)]);
+      final_round[static_cast<std::size_t>(i)] = std::max(
+          above[static_cast<std::size_t>(i)] + chain, earliest[static_cast<std::size_t>(i)]);
     }
     for (int pass = 0; pass < n; ++pass) {
       bool changed = false;
@@ -572,7 +576,8 @@ class Heuristic {
     std::array<std::array<std::uint64_t, kSlots * 2>, kMaxAreas> arm_jobs;
     std::array<int, kMaxAreas> job_count{};
     auto add_job = [&](int area, std::uint64_t allowed) {
-      arm_jobs[static_cast<std::size_t>(area)][static_cast<std::size_t>(job_count[static_cast<std::size_t>(area)]++)] = allowed;
+      arm_jobs[static_cast<std::size_t>(area)]
+              [static_cast<std::size_t>(job_count[static_cast<std::size_t>(area)]++)] = allowed;
     };
     int transports = 0, min_pre = kInfinity, min_post = kInfinity;
     for (int i = 0; i < n; ++i) {
@@ -614,7 +619,8 @@ class Heuristic {
       if (k == 0) return kInfinity;
       std::array<int, 64> exclusive{};
       for (int j = 0; j < jobs; ++j) {
-        const std::uint64_t here = arm_jobs[static_cast<std::size_t>(a)][static_cast<std::size_t>(j)] & arms;
+        const std::uint64_t here =
+            arm_jobs[static_cast<std::size_t>(a)][static_cast<std::size_t>(j)] & arms;
         if (here == 0) return kInfinity;
         if (__builtin_popcountll(here) == 1) {
           bound = std::max(bound, ++exclusive[static_cast<std::size_t>(__builtin_ctzll(here))]);
@@ -667,7 +673,8 @@ class Heuristic {
           if (on_handover) {
             uses_storage[static_cast<std::size_t>(used++)] = {1, false, tail};
           } else {
-            uses_storage[static_cast<std::size_t>(used++)] = {above[static_cast<std::size_t>(i)] + 2, true, tail};
+            uses_storage[static_cast<std::size_t>(used++)] = {
+                above[static_cast<std::size_t>(i)] + 2, true, tail};
           }
         } else if (d.final_areas == bit && (tray || cur != x) && !d.handover_final_in[x]) {
           const int release = (tray || on_handover) ? 2 : above[static_cast<std::size_t>(i)] + 3;
@@ -1012,7 +1019,8 @@ class RoundModel {
     }
     for (int index : action) {
       const Move& mv = e.moves[static_cast<std::size_t>(index)];
-      if (!mv.transport) child[static_cast<std::size_t>(mv.object)] = static_cast<std::uint8_t>(mv.dest);
+      if (!mv.transport)
+        child[static_cast<std::size_t>(mv.object)] = static_cast<std::uint8_t>(mv.dest);
     }
     if (!any_transport) return Reject::none;
 
@@ -1037,9 +1045,12 @@ class RoundModel {
     std::sort(events.begin(), events.end(),
               [](const Event& a, const Event& b) { return a.time < b.time; });
     // Events on one area's handover spots that coincide have no defined order.
-    auto event_area = [&](const Event& ev) { return ev.kind == 2 ? ev.spot : m_.spot(ev.spot).area; };
+    auto event_area = [&](const Event& ev) {
+      return ev.kind == 2 ? ev.spot : m_.spot(ev.spot).area;
+    };
     for (std::size_t i = 0; i < events.size(); ++i) {
-      for (std::size_t j = i + 1; j < events.size() && events[j].time - events[i].time < 1e-6; ++j) {
+      for (std::size_t j = i + 1; j < events.size() && events[j].time - events[i].time < 1e-6;
+           ++j) {
         if (event_area(events[i]) == event_area(events[j])) return Reject::tie;
       }
     }
@@ -1162,7 +1173,7 @@ std::string step_key(const std::map<std::string, Skill>& step) {
 }
 
 struct PathStep {
-  Code state;                            ///< before the step
+  Code state;                           ///< before the step
   std::map<std::string, Skill> skills;  ///< the step
 };
 
@@ -1191,7 +1202,8 @@ class Search {
     const Code root = model_.encode(initial_);
     if (h_.satisfied(root)) return fail("the goal already holds at step 0");
     const int h0 = options_.use_heuristic ? h_(root) : 0;
-    if (h0 >= kInfinity) return fail("unsolvable: an object cannot be brought where the goal needs it");
+    if (h0 >= kInfinity)
+      return fail("unsolvable: an object cannot be brought where the goal needs it");
     MinStepsResult result;
     result.lower_bound = h0;
     const auto started = std::chrono::steady_clock::now();
@@ -1263,7 +1275,7 @@ class Search {
   struct Child {
     Code code;
     int h = 0;
-    int work = 0;  ///< tie-breaker: remaining per-object work
+    int work = 0;                           ///< tie-breaker: remaining per-object work
     std::vector<std::vector<int>> actions;  ///< joint actions that lead here
   };
 
@@ -1298,8 +1310,7 @@ class Search {
   std::optional<std::vector<int>> usable_action(const Code& from, const Expansion& e,
                                                 const Child& child) {
     for (const auto& action : child.actions) {
-      if (!forbidden_.empty() &&
-          forbidden_.count({from, step_key(to_step(model_, e, action))})) {
+      if (!forbidden_.empty() && forbidden_.count({from, step_key(to_step(model_, e, action))})) {
         continue;
       }
       if (rounds_.collides(e, action)) continue;

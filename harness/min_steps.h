@@ -1,6 +1,6 @@
 #pragma once
-// Minimal step counts l_i for SPL: an exact search over joint actions in sync mode (every robot does
-// one skill or stays each round) with the robot constraint in force. Rounds are predicted by a
+// Minimal step counts l_i for SPL: an exact search over joint actions in sync mode (every robot
+// does one skill or stays each round) with the robot constraint in force. Rounds are predicted by a
 // logical model that uses the simulator's rules (check_skill_preconditions, apply_skill_effect,
 // arm_waypoints) and closed-form trapezoid motion for the timing of handovers and for arm-arm
 // proximity; every plan found is executed by the simulator (execute_plan, sync) and rejected when
@@ -33,10 +33,10 @@ struct MinStepsOptions {
 
 /// The minimal step count of a trial and how it was obtained.
 struct MinStepsResult {
-  int steps = 0;  ///< l_i: the fewest sync rounds after which the goal holds
-  Plan plan;      ///< a plan of exactly `steps` rounds that the simulator executes to success
-  int lower_bound = 0;           ///< the heuristic's bound at step 0 (0 for breadth-first)
-  long expanded = 0;             ///< states expanded
+  int steps = 0;        ///< l_i: the fewest sync rounds after which the goal holds
+  Plan plan;            ///< a plan of exactly `steps` rounds that the simulator executes to success
+  int lower_bound = 0;  ///< the heuristic's bound at step 0 (0 for breadth-first)
+  long expanded = 0;    ///< states expanded
   long joint_actions = 0;        ///< joint actions evaluated
   int simulator_rejections = 0;  ///< plans the simulator disagreed with, rejected
   std::string method;            ///< e.g. "ida*: bound 3 from 2, 41 states expanded, ..."

@@ -93,8 +93,7 @@ class Reader {
       if (!allowed.count(key)) error(child_path(path, key), "unknown field '" + key + "'");
     }
   }
-  const json* field(const json& j, const std::string& path, const std::string& key,
-                    bool required) {
+  const json* field(const json& j, const std::string& path, const std::string& key, bool required) {
     if (!j.is_object()) return nullptr;
     auto it = j.find(key);
     if (it == j.end()) {
@@ -179,9 +178,8 @@ class Reader {
                                                     const std::string& key) {
     const json* a = array(j, path, key, true);
     if (!a) return std::nullopt;
-    if (a->size() != N || !std::all_of(a->begin(), a->end(), [](const json& x) {
-          return x.is_number();
-        })) {
+    if (a->size() != N ||
+        !std::all_of(a->begin(), a->end(), [](const json& x) { return x.is_number(); })) {
       error(child_path(path, key), "expected an array of " + std::to_string(N) + " numbers [m]");
       return std::nullopt;
     }
@@ -259,8 +257,9 @@ std::optional<WorldState> parse_placement(Reader& r, const json& j, const std::s
       continue;
     }
     if (!where.is_object() || where.size() < 1) {
-      r.error(p, "expected a location: {\"spot\"[, \"area\"]}, {\"on\": block}, {\"in\": bowl} "
-                 "or {\"robot\": mobile robot}");
+      r.error(p,
+              "expected a location: {\"spot\"[, \"area\"]}, {\"on\": block}, {\"in\": bowl} "
+              "or {\"robot\": mobile robot}");
       continue;
     }
     if (where.contains("spot")) {
@@ -278,7 +277,8 @@ std::optional<WorldState> parse_placement(Reader& r, const json& j, const std::s
       if (area && !env.find_area(*area)) {
         r.error(child_path(p, "area"), "unknown area '" + *area + "'");
       } else if (areas.empty()) {
-        r.error(child_path(p, "spot"), "unknown spot '" + *spot + "'" + (area ? " on " + *area : ""));
+        r.error(child_path(p, "spot"),
+                "unknown spot '" + *spot + "'" + (area ? " on " + *area : ""));
       } else if (areas.size() > 1) {
         r.error(child_path(p, "spot"), "spot '" + *spot + "' is ambiguous: name the area");
       } else {
@@ -291,9 +291,9 @@ std::optional<WorldState> parse_placement(Reader& r, const json& j, const std::s
       if (!support) continue;
       const ObjectSpec* s = env.find_object(*support);
       if (!s) {
-        r.error(child_path(p, key), (parse_object_name(*support) ? "object '" + *support +
-                                                                       "' is not present here"
-                                                                 : "unknown object '" + *support + "'"));
+        r.error(child_path(p, key),
+                (parse_object_name(*support) ? "object '" + *support + "' is not present here"
+                                             : "unknown object '" + *support + "'"));
       } else if (*support == name) {
         r.error(child_path(p, key), "an object cannot rest on itself");
       } else if (key == "on" && s->kind != ObjectKind::block) {
@@ -367,8 +367,8 @@ std::optional<WorldState> parse_placement(Reader& r, const json& j, const std::s
     if (const auto* robot = std::get_if<OnRobot>(&where)) {
       const MobileSpec* mobile = env.find_mobile(robot->robot);
       if (static_cast<int>(state.objects_on_robot(robot->robot).size()) > mobile->capacity) {
-        r.error(p, robot->robot + " carries at most " + std::to_string(mobile->capacity) +
-                       " objects");
+        r.error(p,
+                robot->robot + " carries at most " + std::to_string(mobile->capacity) + " objects");
       }
     }
   }
@@ -395,8 +395,9 @@ std::optional<EnvironmentData> parse_environment(const json& doc, const std::str
   Reader r(file, errors);
   const std::size_t errors_before = errors.size();
   if (!r.header(doc, "environment")) return std::nullopt;
-  r.known_fields(doc, "", {"kind", "format_version", "name", "description", "physics", "areas",
-                           "links", "arms", "mobiles", "objects", "demo_placements"});
+  r.known_fields(doc, "",
+                 {"kind", "format_version", "name", "description", "physics", "areas", "links",
+                  "arms", "mobiles", "objects", "demo_placements"});
   EnvironmentData data;
   data.file = file;
   data.json = doc;
@@ -493,8 +494,8 @@ std::optional<EnvironmentData> parse_environment(const json& doc, const std::str
         r.error(p, "expected an object");
         continue;
       }
-      r.known_fields(a, p, {"name", "area", "base", "home", "reach", "max_speed",
-                            "max_acceleration"});
+      r.known_fields(a, p,
+                     {"name", "area", "base", "home", "reach", "max_speed", "max_acceleration"});
       ArmSpec arm;
       auto name = r.string(a, p, "name");
       auto area = r.string(a, p, "area");
@@ -612,8 +613,9 @@ std::optional<Suite> parse_suite(const json& doc, const std::string& file,
   Reader r(file, errors);
   const std::size_t errors_before = errors.size();
   if (!r.header(doc, "instruction_suite")) return std::nullopt;
-  r.known_fields(doc, "", {"kind", "format_version", "id", "name", "experiment", "description",
-                           "instructions"});
+  r.known_fields(
+      doc, "",
+      {"kind", "format_version", "id", "name", "experiment", "description", "instructions"});
   Suite suite;
   suite.file = file;
   if (auto v = r.string(doc, "", "id")) suite.id = *v;
@@ -629,8 +631,8 @@ std::optional<Suite> parse_suite(const json& doc, const std::string& file,
         r.error(p, "expected an object");
         continue;
       }
-      r.known_fields(j, p, {"id", "text", "objects", "goal", "placements", "reference_plans",
-                            "comment"});
+      r.known_fields(j, p,
+                     {"id", "text", "objects", "goal", "placements", "reference_plans", "comment"});
       Instruction ins;
       ins.group = suite.id;
       ins.file = file;
@@ -646,10 +648,11 @@ std::optional<Suite> parse_suite(const json& doc, const std::string& file,
       }
       if (!id || !text || !objects || !goal || !placements) continue;
       if (!std::regex_match(*id, kInstructionId) || id->rfind(suite.id + "-", 0) != 0) {
-        r.error(child_path(p, "id"), "instruction id '" + *id + "' must be '" + suite.id +
-                                         "-NN' (two digits)");
+        r.error(child_path(p, "id"),
+                "instruction id '" + *id + "' must be '" + suite.id + "-NN' (two digits)");
       }
-      if (!ids.insert(*id).second) r.error(child_path(p, "id"), "duplicate instruction id '" + *id + "'");
+      if (!ids.insert(*id).second)
+        r.error(child_path(p, "id"), "duplicate instruction id '" + *id + "'");
       std::set<std::string> seen;
       for (std::size_t k = 0; k < objects->size(); ++k) {
         const std::string& o = (*objects)[k];
@@ -714,8 +717,9 @@ std::optional<Experiment> parse_experiment(const json& doc, const std::string& f
   Reader r(file, errors);
   const std::size_t errors_before = errors.size();
   if (!r.header(doc, "experiment")) return std::nullopt;
-  r.known_fields(doc, "", {"kind", "format_version", "id", "description", "environments",
-                           "suites", "constraints", "levels"});
+  r.known_fields(doc, "",
+                 {"kind", "format_version", "id", "description", "environments", "suites",
+                  "constraints", "levels"});
   Experiment e;
   e.file = file;
   if (auto v = r.string(doc, "", "id")) e.id = *v;
@@ -761,7 +765,7 @@ std::string fnv1a_hex(const std::string& text) {
 }
 
 /// Bumped whenever the search's model or the simulator's rules change what l_i is.
-constexpr const char* kMinStepsModel = "min-steps model 1";
+constexpr const char* kMinStepsModel = "min-steps model 2 (arm routes at travel heights)";
 
 std::string relative_to(const std::string& dir, const std::string& path) {
   std::error_code ec;
@@ -830,8 +834,9 @@ Result<ScenarioCatalog> ScenarioCatalog::load(const std::string& dir,
     }
     const std::string kind = document_kind(*doc);
     if (kind != "environment" && kind != "instruction_suite" && kind != "experiment") {
-      errors.push_back(file + ": kind: expected \"environment\", \"instruction_suite\" or "
-                              "\"experiment\"");
+      errors.push_back(file +
+                       ": kind: expected \"environment\", \"instruction_suite\" or "
+                       "\"experiment\"");
       continue;
     }
     override_docs[file] = *doc;
@@ -911,8 +916,8 @@ Result<ScenarioCatalog> ScenarioCatalog::load(const std::string& dir,
   for (auto& e : experiments) {
     for (std::size_t i = 0; i < e.environments.size(); ++i) {
       if (!cat.environments_.count(e.environments[i])) {
-        errors.push_back(e.file + ": " + index_path("environments", i) +
-                         ": unknown environment '" + e.environments[i] + "'");
+        errors.push_back(e.file + ": " + index_path("environments", i) + ": unknown environment '" +
+                         e.environments[i] + "'");
       }
     }
     for (std::size_t i = 0; i < e.suites.size(); ++i) {
@@ -1018,8 +1023,8 @@ Result<ScenarioCatalog> ScenarioCatalog::load(const std::string& dir,
             const ObjectSpec* spec = data.env.find_object(ins.objects[k]);
             if (!spec) {
               r.error(index_path(child_path(ins.path, "objects"), k),
-                      "object '" + ins.objects[k] + "' is not declared in environment " +
-                          env_name + " (" + data.file + ")");
+                      "object '" + ins.objects[k] + "' is not declared in environment " + env_name +
+                          " (" + data.file + ")");
               objects_ok = false;
             }
           }
@@ -1029,11 +1034,12 @@ Result<ScenarioCatalog> ScenarioCatalog::load(const std::string& dir,
               base.objects.push_back(o);
             }
           }
-          std::vector<std::string> levels = e.levels.empty() ? std::vector<std::string>{""} : e.levels;
+          std::vector<std::string> levels =
+              e.levels.empty() ? std::vector<std::string>{""} : e.levels;
           // Goal binding and consistency once per environment.
           const std::size_t before_goal = errors.size();
-          auto goal = parse_goal(ins.goal, {base, data.clockwise_rings, ins.file,
-                                            child_path(ins.path, "goal")});
+          auto goal = parse_goal(
+              ins.goal, {base, data.clockwise_rings, ins.file, child_path(ins.path, "goal")});
           if (!goal) {
             errors.push_back(goal.error().message + " (environment " + env_name + ")");
             continue;
@@ -1097,8 +1103,8 @@ Result<ScenarioCatalog> ScenarioCatalog::load(const std::string& dir,
               }
               t.fingerprint = fnv1a_hex(std::string(kMinStepsModel) + "\n" + data.json.dump() +
                                         "\n" + ins.json.dump() + "\n" + level + "\n" + constraint);
-              if (auto it = cache.find(t.id); it != cache.end() &&
-                                               it->second.fingerprint == t.fingerprint) {
+              if (auto it = cache.find(t.id);
+                  it != cache.end() && it->second.fingerprint == t.fingerprint) {
                 auto plan = parse_plan(json{{"steps", it->second.plan_json}}.dump(),
                                        cache_file + ": " + t.id, t.env);
                 if (plan) {
@@ -1116,7 +1122,8 @@ Result<ScenarioCatalog> ScenarioCatalog::load(const std::string& dir,
           // Reference plans must name a trial of this instruction.
           for (const auto& ref : ins.reference_plans) {
             if (ref.env != env_name) continue;
-            const std::string id = make_trial_id({e.id, ref.env, ins.id, ref.level, ref.constraint});
+            const std::string id =
+                make_trial_id({e.id, ref.env, ins.id, ref.level, ref.constraint});
             if (!cat.by_id_.count(id)) {
               r.error(ref.path, "names no trial of this instruction (" + id + ")");
             }
@@ -1173,8 +1180,9 @@ std::vector<std::string> ScenarioCatalog::files_of(const Trial& trial) const {
   return files;
 }
 
-Result<std::pair<Environment, WorldState>> ScenarioCatalog::demo(
-    const std::string& env_name, const std::string& constraint, const std::string& level) const {
+Result<std::pair<Environment, WorldState>> ScenarioCatalog::demo(const std::string& env_name,
+                                                                 const std::string& constraint,
+                                                                 const std::string& level) const {
   const EnvironmentData* data = environment(env_name);
   if (!data) return fail("unknown environment '" + env_name + "' in " + dir_);
   if (!kConstraints.count(constraint)) {
@@ -1205,8 +1213,8 @@ std::vector<std::string> check_cached_min_steps(const Trial& trial) {
     errors.push_back("min_steps.json: " + trial.id + ": cached plan fails in the simulator: " +
                      run.failure->robot + " " + run.failure->skill + ": " + run.failure->reason);
   } else if (!goal.satisfied) {
-    errors.push_back("min_steps.json: " + trial.id + ": cached plan does not reach the goal: " +
-                     goal.unsatisfied.front());
+    errors.push_back("min_steps.json: " + trial.id +
+                     ": cached plan does not reach the goal: " + goal.unsatisfied.front());
   } else if (run.steps != rec.min_steps) {
     errors.push_back("min_steps.json: " + trial.id + ": cached plan has " +
                      std::to_string(run.steps) + " steps, min_steps says " +
@@ -1243,7 +1251,8 @@ std::vector<TrialValidation> validate_trials(const ScenarioCatalog& catalog,
         }
       }
       for (const auto& ref : t->reference_plans) {
-        auto plan = parse_plan(json{{"steps", ref.steps}}.dump(), t->file + ": " + ref.path, t->env);
+        auto plan =
+            parse_plan(json{{"steps", ref.steps}}.dump(), t->file + ": " + ref.path, t->env);
         if (!plan) {
           v.errors.push_back(plan.error().message);
           continue;
@@ -1252,12 +1261,12 @@ std::vector<TrialValidation> validate_trials(const ScenarioCatalog& catalog,
         const GoalCheck goal = evaluate(t->goal, t->env, run.final_state);
         const std::string rp = t->file + ": " + ref.path + ": ";
         if (!run.success) {
-          v.errors.push_back(rp + "reference plan fails at step " +
-                             std::to_string(run.steps) + ": " + run.failure->robot + " " +
-                             run.failure->skill + ": " + run.failure->reason);
+          v.errors.push_back(rp + "reference plan fails at step " + std::to_string(run.steps) +
+                             ": " + run.failure->robot + " " + run.failure->skill + ": " +
+                             run.failure->reason);
         } else if (!goal.satisfied) {
-          v.errors.push_back(rp + "reference plan does not reach the goal: " +
-                             goal.unsatisfied.front());
+          v.errors.push_back(rp +
+                             "reference plan does not reach the goal: " + goal.unsatisfied.front());
         } else if (run.steps < result->steps) {
           v.errors.push_back(rp + "reference plan has " + std::to_string(run.steps) +
                              " steps, fewer than the search's minimum " +
@@ -1313,12 +1322,9 @@ nlohmann::json min_steps_document(const ScenarioCatalog& catalog,
 }
 
 nlohmann::json trial_summary_json(const Trial& t) {
-  json j = {{"id", t.id},
-            {"experiment", t.experiment},
-            {"env", t.env_name},
-            {"instruction_id", t.instruction_id},
-            {"group", t.group},
-            {"constraint", t.constraint},
+  json j = {{"id", t.id},        {"experiment", t.experiment},
+            {"env", t.env_name}, {"instruction_id", t.instruction_id},
+            {"group", t.group},  {"constraint", t.constraint},
             {"text", t.text}};
   if (!t.level.empty()) j["level"] = t.level;
   j["min_steps"] = t.min_steps ? json(t.min_steps->min_steps) : json(nullptr);

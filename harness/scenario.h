@@ -32,27 +32,27 @@ struct EnvironmentData {
   /// used by `lipbench execute` without --scenario.
   std::map<std::string, WorldState> demo_placements;
   std::string description;
-  std::string file;      ///< path it was read from
-  nlohmann::json json;   ///< the document, for fingerprints
+  std::string file;     ///< path it was read from
+  nlohmann::json json;  ///< the document, for fingerprints
 };
 
 /// A hand-written reference plan of an instruction for one trial.
 struct ReferencePlan {
   std::string env;
-  std::string level;       ///< "" outside Experiment 2
+  std::string level;  ///< "" outside Experiment 2
   std::string constraint;
-  nlohmann::json steps;    ///< the plan's "steps" array; parsed against the trial environment
-  std::string path;        ///< JSON path, e.g. "instructions[0].reference_plans[1]"
+  nlohmann::json steps;  ///< the plan's "steps" array; parsed against the trial environment
+  std::string path;      ///< JSON path, e.g. "instructions[0].reference_plans[1]"
 };
 
 /// One instruction of a suite.
 struct Instruction {
-  std::string id;    ///< "G1-01", "E2-15"
-  std::string group; ///< the suite id: "G1".."G4", "E2"
-  std::string text;  ///< what planners are told
-  std::vector<std::string> objects;     ///< objects present in its trials
-  nlohmann::json goal;                  ///< the goal's JSON form, bound per environment
-  nlohmann::json placements;            ///< array of {"env", ["level",] "objects", ["mobiles"]}
+  std::string id;                    ///< "G1-01", "E2-15"
+  std::string group;                 ///< the suite id: "G1".."G4", "E2"
+  std::string text;                  ///< what planners are told
+  std::vector<std::string> objects;  ///< objects present in its trials
+  nlohmann::json goal;               ///< the goal's JSON form, bound per environment
+  nlohmann::json placements;         ///< array of {"env", ["level",] "objects", ["mobiles"]}
   std::vector<ReferencePlan> reference_plans;
   std::string file;  ///< the suite file
   std::string path;  ///< "instructions[6]"
@@ -99,14 +99,14 @@ struct Trial {
   std::string level;       ///< "" outside Experiment 2
   std::string constraint;  ///< "C1".."C3"
   std::string text;
-  Environment env;         ///< only the instruction's objects; the constraint applied
+  Environment env;  ///< only the instruction's objects; the constraint applied
   WorldState initial;
   Goal goal;
   std::vector<ReferencePlan> reference_plans;  ///< hand-written ones for this trial
   std::optional<MinStepsRecord> min_steps;     ///< from the cache when its fingerprint matches
-  std::string fingerprint;  ///< hash of everything l_i depends on (hex)
-  std::string file;         ///< the suite file
-  std::string path;         ///< the instruction's JSON path
+  std::string fingerprint;                     ///< hash of everything l_i depends on (hex)
+  std::string file;                            ///< the suite file
+  std::string path;                            ///< the instruction's JSON path
 };
 
 /// The parts of a trial id.

@@ -10,6 +10,7 @@ function(lipbench_add_test)
   target_compile_definitions(${T_NAME} PRIVATE
     LIPBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LIPBENCH_BINARY_DIR="${PROJECT_BINARY_DIR}")
   set(labels unit ${T_LABELS})
+  string(REPLACE ";" "\\;" labels "${labels}")  # keep the list one property value
   gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
 endfunction()
 
