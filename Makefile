@@ -18,7 +18,7 @@ test: build
 	@cd $(BUILD) && ctest --output-on-failure -j2 --timeout 600
 
 reproduce: build
-	@bash scripts/demo.sh $(LIPBENCH)
+	@$(LIPBENCH) reproduce
 
 bench: build
 	@$(BUILD)/bench/lipbench_bench
