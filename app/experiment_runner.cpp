@@ -126,8 +126,8 @@ std::vector<const Trial*> select_trials(const ScenarioCatalog& catalog, const Ru
   } else if (std::find(known.begin(), known.end(), o.experiment) != known.end()) {
     experiments = {o.experiment};
   } else {
-    throw std::invalid_argument("--experiment " + o.experiment + " is unknown (known: " +
-                                join(known) + ", all)");
+    throw std::invalid_argument("--experiment " + o.experiment +
+                                " is unknown (known: " + join(known) + ", all)");
   }
   std::vector<const Trial*> trials;
   for (const auto& e : experiments) {
@@ -148,7 +148,8 @@ std::vector<std::string> resolve_planners(const PlannerRegistry& registry, const
     for (const char* name : {"lip-llm", "roco", "smart-llm"}) {
       if (registry.contains(name)) planners.push_back(name);
     }
-    if (planners.empty()) throw std::invalid_argument("none of lip-llm, roco, smart-llm is registered");
+    if (planners.empty())
+      throw std::invalid_argument("none of lip-llm, roco, smart-llm is registered");
     return planners;
   }
   std::set<std::string> seen;
@@ -280,8 +281,8 @@ void remove_previous_run(const std::filesystem::path& dir, bool default_cache) {
       for (const char* suffix : {"", "-wal", "-shm"}) remove_file(cache + suffix);
     }
   }
-  for (const char* name : {"trials.jsonl", "manifest.json", "tables.md", "tables.csv",
-                           "tables.tex", "tables.json"}) {
+  for (const char* name :
+       {"trials.jsonl", "manifest.json", "tables.md", "tables.csv", "tables.tex", "tables.json"}) {
     remove_file(dir / name);
   }
 }
@@ -393,8 +394,9 @@ RunOutcome run_experiments(const RunOptions& o, const std::atomic<bool>& stop) {
         {"bootstrap", lipbench::BootstrapOptions().seed}}},
       {"versions", build_versions()},
       {"scenarios_dir", catalog.directory()},
-      {"cache", {{"file", cache_file.empty() ? nlohmann::json(nullptr) : nlohmann::json(cache_file)},
-                 {"mode", o.llm.cache_mode}}},
+      {"cache",
+       {{"file", cache_file.empty() ? nlohmann::json(nullptr) : nlohmann::json(cache_file)},
+        {"mode", o.llm.cache_mode}}},
       {"sessions", nlohmann::json::array()},
   };
 
@@ -430,14 +432,12 @@ RunOutcome run_experiments(const RunOptions& o, const std::atomic<bool>& stop) {
   }
 
   const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t jobs = std::min<std::size_t>(
-      o.jobs > 0 ? static_cast<std::size_t>(o.jobs) : hardware, std::max<std::size_t>(1, pending.size()));
-  nlohmann::json session = {{"command_line", manifest["command_line"]},
-                            {"started_at", utc_now()},
-                            {"jobs", jobs},
-                            {"cache_mode", o.llm.cache_mode},
-                            {"status", "running"},
-                            {"trials_run", 0}};
+  const std::size_t jobs =
+      std::min<std::size_t>(o.jobs > 0 ? static_cast<std::size_t>(o.jobs) : hardware,
+                            std::max<std::size_t>(1, pending.size()));
+  nlohmann::json session = {
+      {"command_line", manifest["command_line"]}, {"started_at", utc_now()}, {"jobs", jobs},
+      {"cache_mode", o.llm.cache_mode},           {"status", "running"},     {"trials_run", 0}};
   manifest["sessions"].push_back(session);
   manifest["status"] = "running";
   manifest["trials_done"] = done.size();
@@ -539,10 +539,11 @@ RunOutcome run_experiments(const RunOptions& o, const std::atomic<bool>& stop) {
     hits += t.cache_hits;
     if (t.llm_time_source != "none") sources.insert(t.llm_time_source);
   }
-  std::cout << fmt::format("lipbench: {} {} of {} trials in {:.1f} s with {} jobs ({} run now, {} "
-                           "from before)\n",
-                           outcome.interrupted ? "interrupted after" : "finished",
-                           done.size() + written, units.size(), wall, jobs, written, done.size());
+  std::cout << fmt::format(
+      "lipbench: {} {} of {} trials in {:.1f} s with {} jobs ({} run now, {} "
+      "from before)\n",
+      outcome.interrupted ? "interrupted after" : "finished", done.size() + written, units.size(),
+      wall, jobs, written, done.size());
   for (const auto& p : order_methods([&] {
          std::set<std::string> s;
          for (const auto& [name, v] : by_planner) s.insert(name);
@@ -552,11 +553,10 @@ RunOutcome run_experiments(const RunOptions& o, const std::atomic<bool>& stop) {
     std::cout << fmt::format("  {:<10} {:>4} / {:<4} succeeded ({:.2f})\n", method_display_name(p),
                              ok, n, static_cast<double>(ok) / static_cast<double>(n));
   }
-  std::cout << fmt::format("  LLM calls {}, cache hits {} ({:.0f} %), LLM time {}\n", calls, hits,
-                           calls ? 100.0 * static_cast<double>(hits) / static_cast<double>(calls)
-                                 : 0.0,
-                           sources.empty() ? std::string("none")
-                                           : join({sources.begin(), sources.end()}));
+  std::cout << fmt::format(
+      "  LLM calls {}, cache hits {} ({:.0f} %), LLM time {}\n", calls, hits,
+      calls ? 100.0 * static_cast<double>(hits) / static_cast<double>(calls) : 0.0,
+      sources.empty() ? std::string("none") : join({sources.begin(), sources.end()}));
   if (cached) {
     const llm::CacheCounters c = cached->counters();
     std::cout << fmt::format("  this session: {} backend calls, {} cache hits, cache {}\n",

@@ -46,10 +46,10 @@ struct RunOptions {
 
 /// What a run did.
 struct RunOutcome {
-  std::size_t total = 0;    ///< trials of this run (this shard)
-  std::size_t resumed = 0;  ///< found in trials.jsonl and not run again
-  std::size_t ran = 0;      ///< run and written now
-  bool interrupted = false; ///< stopped by `stop` before every trial was done
+  std::size_t total = 0;     ///< trials of this run (this shard)
+  std::size_t resumed = 0;   ///< found in trials.jsonl and not run again
+  std::size_t ran = 0;       ///< run and written now
+  bool interrupted = false;  ///< stopped by `stop` before every trial was done
   /// Requests missing from the cache in replay mode (their trials failed with kind "llm").
   std::int64_t replay_misses = 0;
 };

@@ -48,10 +48,10 @@ void merge(const MergeOptions& o) {
   for (std::size_t i = 0; i < manifests.size(); ++i) {
     const auto diff = run_differences(manifests.front(), manifests[i]);
     if (!diff.empty()) {
-      throw std::runtime_error("cannot merge " + o.inputs[i] + " with " + o.inputs.front() +
-                               ": their runs differ in " + diff.front() +
-                               (diff.size() > 1 ? fmt::format(" (and {} more)", diff.size() - 1)
-                                                : std::string()));
+      throw std::runtime_error(
+          "cannot merge " + o.inputs[i] + " with " + o.inputs.front() + ": their runs differ in " +
+          diff.front() +
+          (diff.size() > 1 ? fmt::format(" (and {} more)", diff.size() - 1) : std::string()));
     }
     const nlohmann::json shard = manifests[i].value("shard", nlohmann::json());
     if (!shard.is_object()) {
@@ -60,12 +60,12 @@ void merge(const MergeOptions& o) {
     const int k = shard.value("index", 0), n = shard.value("count", 0);
     if (count == 0) count = n;
     if (n != count) {
-      throw std::runtime_error(fmt::format("{} is shard {}/{}, but {} is of {} shards",
-                                           o.inputs[i], k, n, o.inputs.front(), count));
+      throw std::runtime_error(fmt::format("{} is shard {}/{}, but {} is of {} shards", o.inputs[i],
+                                           k, n, o.inputs.front(), count));
     }
     if (!shards.emplace(k, o.inputs[i]).second) {
-      throw std::runtime_error(fmt::format("{} and {} are both shard {}/{}", shards[k],
-                                           o.inputs[i], k, n));
+      throw std::runtime_error(
+          fmt::format("{} and {} are both shard {}/{}", shards[k], o.inputs[i], k, n));
     }
     const std::string status = manifests[i].value("status", std::string("unknown"));
     if (status != "complete" && !o.partial) {
@@ -165,7 +165,9 @@ void add_merge_command(CLI::App& program) {
   auto o = std::make_shared<MergeOptions>();
   CLI::App* cmd = program.add_subcommand(
       "merge", "Join the shards of a run (lipbench run --shard k/N) into one run directory");
-  cmd->add_option("dirs", o->inputs, "shard run directories")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("dirs", o->inputs, "shard run directories")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--out,-o", o->out, "merged run directory")->required();
   cmd->add_flag("--partial", o->partial, "merge even when shards are missing or unfinished");
   cmd->add_flag("--paper", o->tables.paper, "show the paper's values beside ours in the tables");

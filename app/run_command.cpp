@@ -75,8 +75,9 @@ void add_scenarios_option(CLI::App& cmd, RunOptions& o) {
 void add_run_command(CLI::App& program) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = program.add_subcommand(
-      "run", "Run trials of the experiments (any subset) and write trials.jsonl, the manifest and "
-             "the tables to --out");
+      "run",
+      "Run trials of the experiments (any subset) and write trials.jsonl, the manifest and "
+      "the tables to --out");
   cmd->add_option("--experiment", o->experiment, "exp1, exp2 or all")->capture_default_str();
   cmd->add_option("--env", o->envs, "environments, e.g. A,B (default: all)")->delimiter(',');
   cmd->add_option("--groups", o->groups, "instruction groups, e.g. G1,G3")->delimiter(',');
@@ -90,7 +91,8 @@ void add_run_command(CLI::App& program) {
   cmd->add_option("--mode", o->mode, "execution mode")
       ->check(CLI::IsMember({"sync", "async"}))
       ->capture_default_str();
-  cmd->add_option("--step-limit", o->step_limit, "steps after which a trial fails (0: max(3 l, 10))")
+  cmd->add_option("--step-limit", o->step_limit,
+                  "steps after which a trial fails (0: max(3 l, 10))")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--repeats", o->repeats, "runs of every trial and planner")
       ->check(CLI::PositiveNumber)
@@ -100,8 +102,9 @@ void add_run_command(CLI::App& program) {
   cmd->add_flag("--resume", o->resume, "finish the run in --out without repeating its trials");
   cmd->add_option("--out,-o", o->out, "run directory");
   add_scenarios_option(*cmd, *o);
-  cmd->add_flag("--no-trace", [o](std::int64_t) { o->keep_trace = false; },
-                "leave planner traces and timelines out of the trial records");
+  cmd->add_flag(
+      "--no-trace", [o](std::int64_t) { o->keep_trace = false; },
+      "leave planner traces and timelines out of the trial records");
   cmd->add_flag("--list", o->list, "print the trials of the selection (this shard) and stop");
   cmd->add_flag("--paper", o->tables.paper, "show the paper's values beside ours in the tables");
   cmd->add_option("--paper-file", o->tables.paper_file, "the paper's values (JSON)");

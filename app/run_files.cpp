@@ -1,7 +1,7 @@
 #include "app/run_files.h"
 
-#include <CLI/Version.hpp>
 #include <fmt/format.h>
+#include <CLI/Version.hpp>
 
 #include <cstdio>
 #include <fstream>
@@ -79,8 +79,8 @@ std::string preamble(const nlohmann::json& manifest, const std::vector<TrialOutc
       fmt::format("{} trial records; methods: {}.", outcomes.size(), join_names(methods));
   if (!manifest.is_object() || !manifest.contains("run")) return text;
   const nlohmann::json& run = manifest["run"];
-  const nlohmann::json identity = run.value("llm", nlohmann::json::object())
-                                      .value("identity", nlohmann::json::object());
+  const nlohmann::json identity =
+      run.value("llm", nlohmann::json::object()).value("identity", nlohmann::json::object());
   std::string model = identity.value("kind", std::string("?"));
   if (identity.contains("model") && identity["model"] != identity["kind"]) {
     model += " model " + identity["model"].get<std::string>();
@@ -88,16 +88,16 @@ std::string preamble(const nlohmann::json& manifest, const std::vector<TrialOutc
   if (auto s = identity.value("settings", nlohmann::json::object()); s.contains("latency")) {
     model += ", latency preset " + s["latency"].get<std::string>();
   }
-  text += fmt::format(" Model: {}; cache mode {}; execution mode {}; repeats {}.", model,
-                      manifest.value("cache", nlohmann::json::object())
-                          .value("mode", std::string("?")),
-                      run.value("mode", std::string("?")),
-                      run.value("repeats", 1));
-  text += fmt::format(" lipbench {} at revision {}.",
-                      run.value("lipbench_version", std::string("?")),
-                      run.value("git_revision", std::string("?")));
+  text +=
+      fmt::format(" Model: {}; cache mode {}; execution mode {}; repeats {}.", model,
+                  manifest.value("cache", nlohmann::json::object()).value("mode", std::string("?")),
+                  run.value("mode", std::string("?")), run.value("repeats", 1));
+  text +=
+      fmt::format(" lipbench {} at revision {}.", run.value("lipbench_version", std::string("?")),
+                  run.value("git_revision", std::string("?")));
   if (const auto shard = manifest.find("shard"); shard != manifest.end() && shard->is_object()) {
-    text += fmt::format(" Shard {} of {} only.", shard->value("index", 0), shard->value("count", 0));
+    text +=
+        fmt::format(" Shard {} of {} only.", shard->value("index", 0), shard->value("count", 0));
   }
   if (manifest.value("status", std::string()) != "complete") {
     text += fmt::format(" Run status: {} ({} of {} trials).",
@@ -131,7 +131,8 @@ void write_manifest(const std::filesystem::path& dir, const nlohmann::json& mani
   const auto path = manifest_path(dir);
   auto temporary = path;
   temporary += ".tmp";
-  write_text(temporary, manifest.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  write_text(temporary,
+             manifest.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   std::error_code ec;
   std::filesystem::rename(temporary, path, ec);
   if (ec) throw std::runtime_error(path.string() + ": cannot be written: " + ec.message());
@@ -177,8 +178,8 @@ std::filesystem::path default_paper_file() {
 }
 
 std::string write_tables(const std::filesystem::path& dir,
-                         const std::vector<TrialOutcome>& outcomes,
-                         const nlohmann::json& manifest, const TablesOutput& output) {
+                         const std::vector<TrialOutcome>& outcomes, const nlohmann::json& manifest,
+                         const TablesOutput& output) {
   std::optional<PaperTables> paper;
   if (output.paper) {
     const std::filesystem::path file =

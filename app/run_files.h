@@ -55,8 +55,8 @@ struct TablesOutput {
 /// describes the run of `manifest` (may be null). Returns the Markdown. Throws
 /// std::runtime_error for an unreadable paper file or a file that cannot be written.
 std::string write_tables(const std::filesystem::path& dir,
-                         const std::vector<TrialOutcome>& outcomes,
-                         const nlohmann::json& manifest, const TablesOutput& output);
+                         const std::vector<TrialOutcome>& outcomes, const nlohmann::json& manifest,
+                         const TablesOutput& output);
 
 /// Reads and parses DIR/trials.jsonl for reporting; a torn last line is left out with a warning
 /// on stderr. Throws std::runtime_error naming the file and line of a corrupt record.

@@ -1,27 +1,31 @@
 #!/usr/bin/env bash
 # Times the default reproduction (`lipbench reproduce`: 513 trials x 3 planners with the reference
 # model) and breaks the cost of a trial down by planner. Usage:
-#   bench/time_reproduce.sh [LIPBENCH] [JOBS] [OUT]
-# Defaults: build/release/app/lipbench, 2 jobs, a temporary directory. Prints the wall time of the
-# whole run and, per planner, the mean planner compute time of a trial, its LLM calls and the
-# per-trial share of the wall time; docs/running-experiments.md explains the figures.
+#   bench/time_reproduce.sh [LIPBENCH] [JOBS] [--per-planner]
+# Defaults: build/release/app/lipbench and 2 jobs. Prints the wall and CPU time of the whole run
+# and, per planner, the planner's own compute time, LLM calls and modelled LLM time of a trial;
+# with --per-planner it also runs each planner alone to measure its CPU time per trial. The goal
+# (docs/running-experiments.md): at most 60 s wall with --jobs 2 on a 2-core machine.
 set -euo pipefail
 lipbench="${1:-build/release/app/lipbench}"
 jobs="${2:-2}"
-out="${3:-}"
-if [[ -z "$out" ]]; then
-  out=$(mktemp -d)
-  trap 'rm -rf "$out"' EXIT
-fi
+per_planner="${3:-}"
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
 
-start=$(date +%s.%N)
-"$lipbench" reproduce --jobs "$jobs" --out "$out" >/dev/null
-end=$(date +%s.%N)
-wall=$(echo "$end - $start" | bc -l)
+# Runs a lipbench command; prints "wall user sys" in seconds.
+timed() {
+  /usr/bin/time -f "%e %U %S" -o "$out/time" "$lipbench" "$@" >/dev/null
+  cat "$out/time"
+}
 
-python3 - "$out" "$wall" "$jobs" <<'PY'
+read -r wall user sys < <(timed reproduce --jobs "$jobs" --out "$out/all")
+echo "lipbench reproduce --jobs $jobs: wall ${wall} s, CPU ${user} s user + ${sys} s sys" \
+     "(load average at the end: $(cut -d' ' -f1-3 /proc/loadavg))"
+
+python3 - "$out/all" "$wall" "$user" "$sys" <<'PY'
 import json, sys, collections
-out, wall, jobs = sys.argv[1], float(sys.argv[2]), int(sys.argv[3])
+out, wall, user, sys_s = sys.argv[1], *map(float, sys.argv[2:])
 per = collections.defaultdict(lambda: {"n": 0, "planner": 0.0, "calls": 0, "llm": 0.0})
 for line in open(out + "/trials.jsonl"):
     r = json.loads(line)
@@ -30,14 +34,18 @@ for line in open(out + "/trials.jsonl"):
     p["planner"] += r["planner_time_s"]
     p["calls"] += r["llm_calls"]
     p["llm"] += r["llm_time_s"]
-manifest = json.load(open(out + "/manifest.json"))
-session = manifest["sessions"][-1]
 n = sum(p["n"] for p in per.values())
-print(f"reproduce: {n} trials in {wall:.1f} s wall with {jobs} jobs "
-      f"(runner {session['wall_s']:.1f} s; {1000 * wall * jobs / n:.1f} ms of CPU-slot time per trial)")
-print(f"{'planner':<10} {'trials':>6} {'compute ms/trial':>17} {'LLM calls/trial':>16} "
-      f"{'modelled LLM s/trial':>21}")
+print(f"{n} trials: {1000 * (user + sys_s) / n:.1f} ms of CPU per trial on average")
+print(f"{'planner':<10} {'trials':>6} {'own compute ms':>15} {'LLM calls':>10} {'modelled LLM s':>15}")
 for name, p in sorted(per.items()):
-    print(f"{name:<10} {p['n']:>6} {1000 * p['planner'] / p['n']:>17.2f} "
-          f"{p['calls'] / p['n']:>16.1f} {p['llm'] / p['n']:>21.1f}")
+    print(f"{name:<10} {p['n']:>6} {1000 * p['planner'] / p['n']:>15.2f} "
+          f"{p['calls'] / p['n']:>10.1f} {p['llm'] / p['n']:>15.1f}")
 PY
+
+if [[ "$per_planner" == "--per-planner" ]]; then
+  for planner in $(python3 -c "import json; print(' '.join(json.load(open('$out/all/manifest.json'))['run']['planners']))"); do
+    read -r wall user sys < <(timed run --experiment all --planners "$planner" --jobs "$jobs" \
+                                  --out "$out/$planner")
+    python3 -c "print(f'{\"$planner\":<10} alone: wall $wall s, {1000 * ($user + $sys) / 513:.1f} ms of CPU per trial')"
+  done
+fi

@@ -1131,7 +1131,6 @@ Result<ScenarioCatalog> ScenarioCatalog::load(const std::string& dir,
         }
       }
     }
-    for (const auto& ins_suite : experiment_suites[e.id]) (void)ins_suite;
   }
   // Reference plans for environments the experiment does not use.
   for (const auto& suite : cat.suites_) {

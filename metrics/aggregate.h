@@ -34,7 +34,7 @@ struct CellStats {
   double tokens_out = 0;                    ///< mean per trial
   std::int64_t total_llm_calls = 0;
   std::int64_t total_cache_hits = 0;
-  std::optional<double> cache_hit_rate;  ///< cache hits / LLM calls; nullopt without calls
+  std::optional<double> cache_hit_rate;         ///< cache hits / LLM calls; nullopt without calls
   std::map<std::string, std::size_t> failures;  ///< failed trials by failure kind
   std::set<std::string> time_sources;           ///< the trials' llm_time_source values
 };

@@ -54,6 +54,7 @@ struct BootstrapOptions {
 /// interpolation). The same values in the same order and seed give the same interval on every
 /// platform (SplitMix64 and an unbiased bounded draw, not <random>'s distributions). Throws
 /// std::invalid_argument for no values or out-of-range options.
-Interval bootstrap_mean_interval(std::span<const double> values, const BootstrapOptions& options = {});
+Interval bootstrap_mean_interval(std::span<const double> values,
+                                 const BootstrapOptions& options = {});
 
 }  // namespace lipbench

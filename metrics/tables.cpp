@@ -121,7 +121,8 @@ std::string failures_text(const CellStats& s, const char* sep, const char* kv) {
 std::set<std::string> time_sources(const std::vector<Table>& tables) {
   std::set<std::string> out;
   for (const auto& t : tables)
-    for (const auto& c : t.cells) out.insert(c.stats.time_sources.begin(), c.stats.time_sources.end());
+    for (const auto& c : t.cells)
+      out.insert(c.stats.time_sources.begin(), c.stats.time_sources.end());
   out.erase("none");
   return out;
 }
@@ -180,7 +181,9 @@ std::string markdown_escape(const std::string& s) {
   return out;
 }
 
-nlohmann::json interval_json(const Interval& i) { return nlohmann::json::array({i.lower, i.upper}); }
+nlohmann::json interval_json(const Interval& i) {
+  return nlohmann::json::array({i.lower, i.upper});
+}
 
 template <typename T>
 nlohmann::json optional_json(const std::optional<T>& v) {
@@ -203,14 +206,30 @@ std::string_view to_string(TableDimension dimension) {
 
 std::vector<TableSpec> paper_table_specs() {
   return {
-      {"II", "Experiment 1: results for each instruction group", "exp1", TableDimension::group,
-       {"G1", "G2", "G3", "G4"}, {"A", "B"}},
-      {"III", "Experiment 1: result for each constraint", "exp1", TableDimension::constraint,
-       {"C1", "C2", "C3"}, {"A", "B"}},
-      {"IV", "Experiment 2: results for each instruction level", "exp2", TableDimension::level,
-       {"L1", "L2", "L3"}, {"C"}},
-      {"V", "Experiment 2: result for each constraint", "exp2", TableDimension::constraint,
-       {"C1", "C2", "C3"}, {"C"}},
+      {"II",
+       "Experiment 1: results for each instruction group",
+       "exp1",
+       TableDimension::group,
+       {"G1", "G2", "G3", "G4"},
+       {"A", "B"}},
+      {"III",
+       "Experiment 1: result for each constraint",
+       "exp1",
+       TableDimension::constraint,
+       {"C1", "C2", "C3"},
+       {"A", "B"}},
+      {"IV",
+       "Experiment 2: results for each instruction level",
+       "exp2",
+       TableDimension::level,
+       {"L1", "L2", "L3"},
+       {"C"}},
+      {"V",
+       "Experiment 2: result for each constraint",
+       "exp2",
+       TableDimension::constraint,
+       {"C1", "C2", "C3"},
+       {"C"}},
   };
 }
 
@@ -371,8 +390,7 @@ std::string render_markdown(const std::vector<Table>& tables, const RenderOption
     out << "## Table " << t.spec.id << ": " << t.spec.title << "\n\n";
     out << "| " << row_heading(t.spec.dimension) << " | Method |";
     for (const auto& env : t.envs) {
-      out << " " << env << ": Success Rate ↑ | " << env << ": SPL ↑ | " << env
-          << ": Time [s] ↓ |";
+      out << " " << env << ": Success Rate ↑ | " << env << ": SPL ↑ | " << env << ": Time [s] ↓ |";
     }
     out << "\n|---|---|";
     for (std::size_t i = 0; i < t.envs.size(); ++i) out << "---:|---:|---:|";
@@ -511,7 +529,8 @@ std::string render_latex(const std::vector<Table>& tables, const RenderOptions& 
       out << "\\midrule\n";
       bool first = true;
       for (const auto& method : t.methods) {
-        out << (first ? latex_escape(row) : "") << " & " << latex_escape(method_display_name(method));
+        out << (first ? latex_escape(row) : "") << " & "
+            << latex_escape(method_display_name(method));
         first = false;
         for (const auto& env : t.envs) {
           const CellStats* s = t.find(row, method, env);

@@ -93,8 +93,8 @@ class PaperTables {
   static Result<PaperTables> load(const std::filesystem::path& path);
 
   /// The published cell, nullptr when the paper has no such cell.
-  const PaperCell* find(const std::string& table, const std::string& row,
-                        const std::string& method, const std::string& env) const;
+  const PaperCell* find(const std::string& table, const std::string& row, const std::string& method,
+                        const std::string& env) const;
   /// Number of cells.
   std::size_t size() const { return cells_.size(); }
   /// Where the values were transcribed from.

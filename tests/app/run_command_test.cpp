@@ -138,8 +138,8 @@ TEST_F(RunCommand, TrialCountsOfTheExperiments) {
   // The shards of a run partition it.
   std::set<std::string> union_of_shards;
   for (int k = 1; k <= 4; ++k) {
-    const ProgramRun shard = lipbench("run --experiment all --list --shard " + std::to_string(k) +
-                                      "/4");
+    const ProgramRun shard =
+        lipbench("run --experiment all --list --shard " + std::to_string(k) + "/4");
     for (const auto& line : lines_of(shard.out)) {
       EXPECT_TRUE(union_of_shards.insert(line).second) << "in two shards: " << line;
     }
@@ -147,10 +147,10 @@ TEST_F(RunCommand, TrialCountsOfTheExperiments) {
   EXPECT_EQ(union_of_shards, keys);
 }
 
-TEST_F(RunCommand, DISABLED_ARunWritesItsFiles) {
+TEST_F(RunCommand, ARunWritesItsFiles) {
   const fs::path dir = baseline();
-  for (const char* name : {"manifest.json", "trials.jsonl", "tables.md", "tables.csv",
-                           "tables.tex", "tables.json"}) {
+  for (const char* name :
+       {"manifest.json", "trials.jsonl", "tables.md", "tables.csv", "tables.tex", "tables.json"}) {
     EXPECT_TRUE(fs::exists(dir / name)) << name;
   }
   const json manifest = read_json(dir / "manifest.json");
@@ -166,7 +166,7 @@ TEST_F(RunCommand, DISABLED_ARunWritesItsFiles) {
   EXPECT_EQ(tables.find("## Table IV:"), std::string::npos);  // no Experiment 2 trial
 }
 
-TEST_F(RunCommand, DISABLED_ResumeAfterAnEmulatedKillGivesTheUninterruptedRun) {
+TEST_F(RunCommand, ResumeAfterAnEmulatedKillGivesTheUninterruptedRun) {
   const auto expected = comparable_records(baseline());
   const fs::path dir = root_ / "killed";
   const std::string args = "run " + kSelection + " --jobs 2 --out " + dir.string();
@@ -195,13 +195,12 @@ TEST_F(RunCommand, DISABLED_ResumeAfterAnEmulatedKillGivesTheUninterruptedRun) {
   EXPECT_EQ(comparable_records(dir), expected);
 }
 
-TEST_F(RunCommand, DISABLED_ResumeAfterARealSigkillGivesTheUninterruptedRun) {
+TEST_F(RunCommand, ResumeAfterARealSigkillGivesTheUninterruptedRun) {
   const auto expected = comparable_records(baseline());
   const fs::path dir = root_ / "sigkilled";
-  const std::vector<std::string> args = {kProgram, "run",      "--experiment", "exp1",
-                                         "--env",  "A",        "--groups",     "G1",
-                                         "--constraints", "C1", "--jobs",      "1",
-                                         "--out",  dir.string()};
+  const std::vector<std::string> args = {
+      kProgram, "run",           "--experiment", "exp1",   "--env", "A",     "--groups",
+      "G1",     "--constraints", "C1",           "--jobs", "1",     "--out", dir.string()};
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
@@ -236,7 +235,7 @@ TEST_F(RunCommand, DISABLED_ResumeAfterARealSigkillGivesTheUninterruptedRun) {
   EXPECT_EQ(comparable_records(dir), expected);
 }
 
-TEST_F(RunCommand, DISABLED_ResumeRefusesOtherSettings) {
+TEST_F(RunCommand, ResumeRefusesOtherSettings) {
   const fs::path dir = baseline();
   const ProgramRun r =
       lipbench("run " + kSelection + " --mode async --resume --out " + dir.string());
@@ -244,7 +243,7 @@ TEST_F(RunCommand, DISABLED_ResumeRefusesOtherSettings) {
   EXPECT_NE(r.err.find("run.mode"), std::string::npos) << r.err;
 }
 
-TEST_F(RunCommand, DISABLED_ShardsMergedEqualTheUnshardedRun) {
+TEST_F(RunCommand, ShardsMergedEqualTheUnshardedRun) {
   const fs::path whole = baseline();
   std::string dirs;
   for (int k = 1; k <= 3; ++k) {
@@ -295,12 +294,12 @@ TEST_F(RunCommand, DISABLED_ShardsMergedEqualTheUnshardedRun) {
   EXPECT_NE(refused.err.find("run.step_limit"), std::string::npos) << refused.err;
 }
 
-TEST_F(RunCommand, DISABLED_ReplayFromACompleteCacheMakesNoBackendCall) {
+TEST_F(RunCommand, ReplayFromACompleteCacheMakesNoBackendCall) {
   const fs::path recorded = baseline();
   const fs::path replay = root_ / "replay";
-  const ProgramRun r =
-      lipbench("run " + kSelection + " --jobs 2 --cache " + (recorded / "llm-cache.sqlite").string() +
-               " --cache-mode replay --out " + replay.string());
+  const ProgramRun r = lipbench("run " + kSelection + " --jobs 2 --cache " +
+                                (recorded / "llm-cache.sqlite").string() +
+                                " --cache-mode replay --out " + replay.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json session = read_json(replay / "manifest.json")["sessions"].back();
   EXPECT_EQ(session["llm"]["backend_calls"], 0);
@@ -334,15 +333,15 @@ TEST_F(RunCommand, DISABLED_ReplayFromACompleteCacheMakesNoBackendCall) {
 
   // Replay of another model (other latency preset, so other cache keys): every request misses,
   // and the run says so and fails.
-  const ProgramRun misses =
-      lipbench("run " + kSelection + " --planners lip-llm --llm reference:latency=instant --cache " +
-               (recorded / "llm-cache.sqlite").string() + " --cache-mode replay --out " +
-               (root_ / "misses").string());
+  const ProgramRun misses = lipbench(
+      "run " + kSelection + " --planners lip-llm --llm reference:latency=instant --cache " +
+      (recorded / "llm-cache.sqlite").string() + " --cache-mode replay --out " +
+      (root_ / "misses").string());
   EXPECT_EQ(misses.exit_code, 1);
   EXPECT_NE(misses.err.find("not in the cache"), std::string::npos) << misses.err;
 }
 
-TEST_F(RunCommand, DISABLED_ReportRendersTheSameTablesAgain) {
+TEST_F(RunCommand, ReportRendersTheSameTablesAgain) {
   const fs::path dir = baseline();
   const fs::path again = root_ / "again";
   const ProgramRun r = lipbench("report " + dir.string() + " --out " + again.string());
@@ -356,7 +355,7 @@ TEST_F(RunCommand, DISABLED_ReportRendersTheSameTablesAgain) {
   EXPECT_NE(paper.out.find("paper_success_rate"), std::string::npos);
 }
 
-TEST_F(RunCommand, DISABLED_ACorruptLineIsAnErrorNamingFileAndLine) {
+TEST_F(RunCommand, ACorruptLineIsAnErrorNamingFileAndLine) {
   const fs::path dir = baseline();
   std::vector<std::string> lines = lines_of(read_text(dir / "trials.jsonl"));
   lines[1] = lines[1].substr(0, lines[1].size() / 2);

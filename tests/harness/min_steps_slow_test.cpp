@@ -34,8 +34,24 @@ std::string state_key(const WorldState& s) {
   return key;
 }
 
+/// True when a placement targets an object that another skill of the round moves. The simulator's
+/// release does not check that such a target is still where it was, so these rounds are excluded
+/// by rule (the interference rule; docs/minimal-steps.md), here as in the search.
+bool places_onto_moved_object(const std::map<std::string, Skill>& step) {
+  for (const auto& [robot, skill] : step) {
+    for (const auto& [other, moved] : step) {
+      if (robot != other && skill.kind == SkillKind::pick_and_place && !moved.is_idle() &&
+          skill.target == moved.object) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 /// Breadth-first search whose rounds are executed by the simulator: independent of the search's
-/// round model. Returns the fewest rounds to the goal, or -1 within `max_depth`.
+/// round model but for the interference rule above. Returns the fewest rounds to the goal, or -1
+/// within `max_depth`.
 int simulator_bfs(const Environment& env, const WorldState& initial, const Goal& goal,
                   int max_depth) {
   const auto skills = enumerate_skill_set(env);
@@ -59,6 +75,12 @@ int simulator_bfs(const Environment& env, const WorldState& initial, const Goal&
         std::map<std::string, Skill> step;
         const auto robots = env.robot_names();
         for (std::size_t r = 0; r < pick.size(); ++r) step[robots[r]] = options[r][pick[r]];
+        if (places_onto_moved_object(step)) {
+          std::size_t r = 0;
+          while (r < pick.size() && ++pick[r] == options[r].size()) pick[r++] = 0;
+          if (r == pick.size()) break;
+          continue;
+        }
         Simulator sim(env, state);
         auto entries = sim.run_round(step, 1);
         bool ok = !sim.collision();
@@ -77,7 +99,7 @@ int simulator_bfs(const Environment& env, const WorldState& initial, const Goal&
   return -1;
 }
 
-TEST(MinStepsSlow, DISABLED_SearchMatchesSimulatorDrivenBreadthFirstSearch) {
+TEST(MinStepsSlow, SearchMatchesSimulatorDrivenBreadthFirstSearch) {
   for (const auto& c : testing_cases::small_cases()) {
     if (!c.env.mobiles.empty() && c.expected > 2) continue;
     auto ida = compute_min_steps(c.env, c.initial, c.goal);
@@ -86,7 +108,7 @@ TEST(MinStepsSlow, DISABLED_SearchMatchesSimulatorDrivenBreadthFirstSearch) {
   }
 }
 
-TEST(MinStepsSlow, DISABLED_EveryShippedTrialRecomputesToItsCachedValue) {
+TEST(MinStepsSlow, EveryShippedTrialRecomputesToItsCachedValue) {
   auto catalog = ScenarioCatalog::load(std::string(LIPBENCH_SOURCE_DIR) + "/scenarios");
   ASSERT_TRUE(catalog) << catalog.error().message;
   std::vector<const Trial*> trials;

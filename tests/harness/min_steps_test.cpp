@@ -188,7 +188,7 @@ TEST(ComputeMinSteps, ReportsUnsolvableTrials) {
 }
 
 /// The lower bound never exceeds the remaining steps along the cached reference plans.
-TEST(MinStepsLowerBound, DISABLED_IsAdmissibleAlongEveryReferencePlan) {
+TEST(MinStepsLowerBound, IsAdmissibleAlongEveryReferencePlan) {
   auto catalog = ScenarioCatalog::load(std::string(LIPBENCH_SOURCE_DIR) + "/scenarios");
   ASSERT_TRUE(catalog) << catalog.error().message;
   for (const auto& t : catalog->trials()) {

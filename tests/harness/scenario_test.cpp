@@ -181,7 +181,7 @@ TEST(ShippedScenarios, NoGoalHoldsAtStepZero) {
   }
 }
 
-TEST(ShippedScenarios, DISABLED_EveryCachedReferencePlanSucceedsInExactlyMinSteps) {
+TEST(ShippedScenarios, EveryCachedReferencePlanSucceedsInExactlyMinSteps) {
   for (const auto& t : shipped().trials()) {
     ASSERT_TRUE(t.min_steps) << t.id << ": no current record in min_steps.json";
     EXPECT_GE(t.min_steps->min_steps, 1);
@@ -191,7 +191,7 @@ TEST(ShippedScenarios, DISABLED_EveryCachedReferencePlanSucceedsInExactlyMinStep
   }
 }
 
-TEST(ShippedScenarios, DISABLED_SummaryJsonHasTheListedFields) {
+TEST(ShippedScenarios, SummaryJsonHasTheListedFields) {
   json j = trial_summary_json(*shipped().find("exp2:C:E2-07:L3:C1"));
   for (const char* key : {"id", "experiment", "env", "instruction_id", "group", "level",
                           "constraint", "text", "min_steps"}) {
@@ -318,7 +318,7 @@ TEST_F(ScratchScenarios, UnknownFieldsAndKindsAreRejected) {
       << error();
 }
 
-TEST_F(ScratchScenarios, DISABLED_StaleCacheRecordsAreIgnored) {
+TEST_F(ScratchScenarios, StaleCacheRecordsAreIgnored) {
   fs::copy(fs::path(kScenarios) / "min_steps.json", dir_ / "min_steps.json");
   json doc = read((dir_ / "exp1/g1.json").string());
   doc["instructions"][0]["text"] = "Stack red then yellow in the middle.";

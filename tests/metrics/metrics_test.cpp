@@ -90,7 +90,7 @@ TEST(Bootstrap, ConstantValuesGiveAPointInterval) {
   EXPECT_DOUBLE_EQ(i.upper, 0.75);
 }
 
-TEST(Bootstrap, DISABLED_IsDeterministicForASeedAndCoversTheMean) {
+TEST(Bootstrap, IsDeterministicForASeedAndCoversTheMean) {
   std::vector<double> v;
   for (int i = 0; i < 100; ++i) v.push_back(i % 2 == 0 ? 1.0 : 0.0);
   const Interval a = bootstrap_mean_interval(v);

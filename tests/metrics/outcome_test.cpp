@@ -17,10 +17,14 @@ std::filesystem::path write_file(const std::string& name, const std::string& tex
 }
 
 std::string record(const std::string& trial, const std::string& planner, bool success = true) {
-  nlohmann::json j = {{"trial", trial},       {"planner", planner},
-                      {"success", success},   {"failure_kind", success ? nlohmann::json(nullptr) : nlohmann::json("goal")},
-                      {"steps", 3},           {"min_steps", 2},
-                      {"process_time_s", 1.5}, {"llm_calls", 4}};
+  nlohmann::json j = {{"trial", trial},
+                      {"planner", planner},
+                      {"success", success},
+                      {"failure_kind", success ? nlohmann::json(nullptr) : nlohmann::json("goal")},
+                      {"steps", 3},
+                      {"min_steps", 2},
+                      {"process_time_s", 1.5},
+                      {"llm_calls", 4}};
   return j.dump();
 }
 
@@ -63,7 +67,7 @@ TEST(ParseOutcome, ReadsTheRecordFields) {
   EXPECT_EQ(o->llm_calls, 4);
 }
 
-TEST(ParseOutcome, DISABLED_NamesAMissingField) {
+TEST(ParseOutcome, NamesAMissingField) {
   nlohmann::json j = nlohmann::json::parse(record("exp1:A:G1-01:C1", "lip-llm"));
   j.erase("steps");
   auto o = parse_outcome(j);
@@ -78,7 +82,7 @@ TEST(ReadTrialsFile, MissingFileIsEmpty) {
   EXPECT_FALSE(f->torn_last_line);
 }
 
-TEST(ReadTrialsFile, DISABLED_DetectsATornLastLine) {
+TEST(ReadTrialsFile, DetectsATornLastLine) {
   const std::string a = record("exp1:A:G1-01:C1", "lip-llm") + "\n";
   const std::string b = record("exp1:A:G1-02:C1", "lip-llm") + "\n";
   const std::string torn = record("exp1:A:G1-03:C1", "lip-llm").substr(0, 30);
@@ -89,7 +93,7 @@ TEST(ReadTrialsFile, DISABLED_DetectsATornLastLine) {
   EXPECT_EQ(f->complete_bytes, a.size() + b.size());
 }
 
-TEST(ReadTrialsFile, DISABLED_ACorruptLineInTheMiddleIsAnErrorNamingFileAndLine) {
+TEST(ReadTrialsFile, ACorruptLineInTheMiddleIsAnErrorNamingFileAndLine) {
   const std::string text = record("exp1:A:G1-01:C1", "lip-llm") + "\n{\"trial\": broken\n" +
                            record("exp1:A:G1-02:C1", "lip-llm") + "\n";
   const auto path = write_file("corrupt.jsonl", text);
@@ -98,14 +102,14 @@ TEST(ReadTrialsFile, DISABLED_ACorruptLineInTheMiddleIsAnErrorNamingFileAndLine)
   EXPECT_NE(f.error().message.find(path.string() + ":2:"), std::string::npos) << f.error().message;
 }
 
-TEST(ReadTrialsFile, DISABLED_ARepeatedKeyIsAnError) {
+TEST(ReadTrialsFile, ARepeatedKeyIsAnError) {
   const std::string line = record("exp1:A:G1-01:C1", "lip-llm") + "\n";
   auto f = read_trials_file(write_file("dup.jsonl", line + line));
   ASSERT_FALSE(f);
   EXPECT_NE(f.error().message.find("second time"), std::string::npos);
 }
 
-TEST(ReadTrialsFile, DISABLED_RepeatsAreDistinctKeys) {
+TEST(ReadTrialsFile, RepeatsAreDistinctKeys) {
   nlohmann::json a = nlohmann::json::parse(record("exp1:A:G1-01:C1", "lip-llm"));
   nlohmann::json b = a;
   b["repeat"] = 1;

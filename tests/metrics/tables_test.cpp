@@ -53,8 +53,8 @@ std::vector<TrialOutcome> synthetic_run() {
             ++n;
             const int l = 2 + n % 3;
             const bool ok = (n * 7 + static_cast<int>(p.size())) % 5 < 3;
-            out.push_back(outcome(id, p, ok, l, l + n % 2, 10.0 + n % 11 * 1.7,
-                                  n % 2 ? "goal" : "skill"));
+            out.push_back(
+                outcome(id, p, ok, l, l + n % 2, 10.0 + n % 11 * 1.7, n % 2 ? "goal" : "skill"));
           }
         }
       }
@@ -66,8 +66,8 @@ std::vector<TrialOutcome> synthetic_run() {
       for (const auto& p : planners) {
         ++n;
         const bool ok = p != "roco" || level == "L1";
-        out.push_back(outcome(id, p, ok && n % 4 != 0, 4, 4 + n % 3, 40.0 + n % 7 * 3.1,
-                              "collision"));
+        out.push_back(
+            outcome(id, p, ok && n % 4 != 0, 4, 4 + n % 3, 40.0 + n % 7 * 3.1, "collision"));
       }
     }
   }
@@ -157,8 +157,7 @@ TEST(BuildTables, NoSuccessMeansNoTime) {
 
 TEST(BuildTables, DoesNotDependOnTheOrderTrialsFinishedIn) {
   std::vector<TrialOutcome> outcomes = synthetic_run();
-  const std::string expected =
-      tables_to_json(build_tables(outcomes, paper_table_specs())).dump();
+  const std::string expected = tables_to_json(build_tables(outcomes, paper_table_specs())).dump();
   std::mt19937 rng(3);
   std::shuffle(outcomes.begin(), outcomes.end(), rng);
   EXPECT_EQ(tables_to_json(build_tables(outcomes, paper_table_specs())).dump(), expected);
@@ -209,9 +208,10 @@ TEST(Render, MatchesTheGoldenFiles) {
   };
   const char* update = std::getenv("LIPBENCH_UPDATE_GOLDEN");
   for (const auto& [name, text] : files) {
-    if (update && std::string(update) == "1") std::ofstream(golden / name, std::ios::binary) << text;
-    EXPECT_EQ(text, read_text(golden / name)) << "golden file " << name
-                                              << " differs (LIPBENCH_UPDATE_GOLDEN=1 rewrites it)";
+    if (update && std::string(update) == "1")
+      std::ofstream(golden / name, std::ios::binary) << text;
+    EXPECT_EQ(text, read_text(golden / name))
+        << "golden file " << name << " differs (LIPBENCH_UPDATE_GOLDEN=1 rewrites it)";
   }
 }
 
