@@ -1,4 +1,5 @@
 #include "app/experiment_runner.h"
+#include "app/plugin_options.h"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -23,7 +24,6 @@
 #include "llm_cache/response_cache.h"
 #include "metrics/metrics.h"
 #include "metrics/tables.h"
-#include "planners/planners.h"
 
 namespace lipbench::app {
 
@@ -142,7 +142,10 @@ std::vector<const Trial*> select_trials(const ScenarioCatalog& catalog, const Ru
   return trials;
 }
 
-std::vector<std::string> resolve_planners(const PlannerRegistry& registry, const RunOptions& o) {
+/// --planners, or by default lip-llm, roco, smart-llm (where registered) and every planner the
+/// plugins added.
+std::vector<std::string> resolve_planners(const PlannerRegistry& registry, const RunOptions& o,
+                                          const std::vector<LoadedPlugin>& plugins) {
   std::vector<std::string> planners;
   if (o.planners.empty()) {
     for (const char* name : {"lip-llm", "roco", "smart-llm"}) {
@@ -150,6 +153,9 @@ std::vector<std::string> resolve_planners(const PlannerRegistry& registry, const
     }
     if (planners.empty())
       throw std::invalid_argument("none of lip-llm, roco, smart-llm is registered");
+    for (const auto& plugin : plugins) {
+      planners.insert(planners.end(), plugin.planners.begin(), plugin.planners.end());
+    }
     return planners;
   }
   std::set<std::string> seen;
@@ -263,8 +269,8 @@ void remove_file(const std::filesystem::path& path) {
 
 /// Removes the files of a previous run from DIR. Its default response cache goes too when that
 /// run used the reference model: an offline deterministic model's cache holds nothing that cannot
-/// be recomputed in seconds, and a stale one would hide a change to the model (the cache key does
-/// not include the backend version). A cache of any other backend is kept and reused.
+/// be recomputed in seconds, and a stale one would hide a change to the model that did not raise
+/// its version (the version is part of the cache key). A cache of any other backend is kept.
 void remove_previous_run(const std::filesystem::path& dir, bool default_cache) {
   if (default_cache && std::filesystem::exists(manifest_path(dir))) {
     nlohmann::json previous;
@@ -281,8 +287,8 @@ void remove_previous_run(const std::filesystem::path& dir, bool default_cache) {
       for (const char* suffix : {"", "-wal", "-shm"}) remove_file(cache + suffix);
     }
   }
-  for (const char* name :
-       {"trials.jsonl", "manifest.json", "tables.md", "tables.csv", "tables.tex", "tables.json"}) {
+  for (const char* name : {"trials.jsonl", "manifest.json", "tables.md", "tables.csv", "tables.tex",
+                           "tables.json", "report.html"}) {
     remove_file(dir / name);
   }
 }
@@ -301,9 +307,9 @@ RunOutcome run_experiments(const RunOptions& o, const std::atomic<bool>& stop) {
   auto loaded = ScenarioCatalog::load(o.scenarios.empty() ? default_scenarios_dir() : o.scenarios);
   if (!loaded) throw std::runtime_error(loaded.error().message);
   const ScenarioCatalog catalog = std::move(*loaded);
-  PlannerRegistry registry;
-  register_planners(registry);
-  const std::vector<std::string> planners = resolve_planners(registry, o);
+  std::vector<LoadedPlugin> plugins;
+  const PlannerRegistry registry = make_planner_registry(o.plugins, &plugins);
+  const std::vector<std::string> planners = resolve_planners(registry, o, plugins);
   std::vector<std::string> experiments;
   const std::vector<const Trial*> trials = select_trials(catalog, o, experiments);
 
@@ -393,6 +399,15 @@ RunOutcome run_experiments(const RunOptions& o, const std::atomic<bool>& stop) {
         {"repeat_sample_stride", kRepeatSampleStride},
         {"bootstrap", lipbench::BootstrapOptions().seed}}},
       {"versions", build_versions()},
+      {"plugins",
+       [&] {
+         nlohmann::json list = nlohmann::json::array();
+         for (const auto& p : plugins) {
+           list.push_back(
+               {{"path", std::filesystem::absolute(p.path).string()}, {"planners", p.planners}});
+         }
+         return list;
+       }()},
       {"scenarios_dir", catalog.directory()},
       {"cache",
        {{"file", cache_file.empty() ? nlohmann::json(nullptr) : nlohmann::json(cache_file)},
@@ -526,6 +541,7 @@ RunOutcome run_experiments(const RunOptions& o, const std::atomic<bool>& stop) {
 
   const std::vector<TrialOutcome> outcomes = load_outcomes(dir);
   write_tables(dir, outcomes, manifest, o.tables);
+  write_report(dir, dir, manifest, o.tables, &catalog);
 
   // The summary: always printed, on stdout.
   std::map<std::string, std::pair<std::size_t, std::size_t>> by_planner;  // successes, trials

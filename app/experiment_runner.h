@@ -27,7 +27,8 @@ struct RunOptions {
   std::vector<std::string> groups;       ///< instruction groups (suite ids); empty: all
   std::vector<std::string> constraints;  ///< C1..C3; empty: all
   std::vector<std::string> levels;       ///< L1..L3; empty: all (only Experiment 2 has levels)
-  std::vector<std::string> planners;     ///< empty: lip-llm, roco, smart-llm where registered
+  std::vector<std::string> planners;     ///< empty: lip-llm, roco, smart-llm, plugins' planners
+  std::vector<std::string> plugins;      ///< --plugin: planner libraries loaded before `planners`
   LlmOptions llm;                        ///< --llm and the cache options
   std::string mode = "sync";             ///< sync or async
   int step_limit = 0;                    ///< 0: the trial runner's default

@@ -8,6 +8,13 @@
 
 namespace lipbench::app {
 
+namespace {
+
+/// Entries the commands' response cache writes per transaction (docs/llm-backends.md, "File").
+constexpr std::size_t kCacheWriteBatch = 256;
+
+}  // namespace
+
 void add_llm_options(CLI::App& command, LlmOptions& options, bool with_cache) {
   command.add_option("--llm", options.spec, "language model backend: KIND[:KEY=VALUE,...]")
       ->capture_default_str();
@@ -66,6 +73,8 @@ std::unique_ptr<llm::LanguageModel> open_language_model(
                                                   ? llm::ResponseCache::OpenMode::existing
                                                   : llm::ResponseCache::OpenMode::create);
   if (!cache) throw std::runtime_error(cache.error().message);
+  // A run records thousands of answers: one transaction per batch, not per answer.
+  (*cache)->set_write_batch(kCacheWriteBatch);
   return std::make_unique<llm::CachedLanguageModel>(std::move(backend), std::move(*cache), *mode);
 }
 

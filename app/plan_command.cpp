@@ -1,6 +1,7 @@
 // `lipbench plan`: runs one trial with one planner and prints its skill list, dependency edges,
 // allocation per step, timeline and metrics (or the trial record as JSON); `--out DIR` writes the
-// record to DIR/trial.json. `lipbench planners list`: the registered planners and parameters.
+// record to DIR/trial.json and its pictures (graph.dot, graph.svg, gantt.svg, trial.html).
+// `lipbench planners list`: the registered planners and parameters.
 
 #include <fmt/format.h>
 
@@ -11,9 +12,11 @@
 
 #include "app/commands.h"
 #include "app/llm_options.h"
+#include "app/plugin_options.h"
 #include "harness/scenario.h"
 #include "harness/trial_runner.h"
-#include "planners/planners.h"
+#include "llm_cache/response_cache.h"
+#include "report/html_report.h"
 
 namespace lipbench::app {
 
@@ -27,6 +30,7 @@ struct PlanOptions {
   std::string scenarios_dir;
   bool json = false;
   std::string out;
+  std::vector<std::string> plugins;
   LlmOptions llm;
 };
 
@@ -91,18 +95,22 @@ void add_plan_command(CLI::App& program) {
   cmd->add_option("--mode", o->mode, "Execution mode")->check(CLI::IsMember({"sync", "async"}));
   cmd->add_option("--scenarios", o->scenarios_dir, "Scenarios directory");
   cmd->add_flag("--json", o->json, "Print the trial record as one JSON object");
-  cmd->add_option("--out", o->out, "Write the trial record to DIR/trial.json");
+  cmd->add_option("--out", o->out,
+                  "Write DIR/trial.json, graph.dot, graph.svg, gantt.svg and trial.html");
   add_llm_options(*cmd, o->llm);
+  add_plugin_option(*cmd, o->plugins);
   cmd->callback([o] {
     auto catalog = ScenarioCatalog::load(o->scenarios_dir.empty() ? default_scenarios_dir() : o->scenarios_dir);
     if (!catalog) throw std::runtime_error(catalog.error().message);
     const Trial* trial = catalog->find(o->scenario);
     if (!trial) throw std::invalid_argument("unknown trial '" + o->scenario + "' (see `lipbench scenarios list`)");
-    PlannerRegistry planners;
-    register_planners(planners);
+    const PlannerRegistry planners = make_planner_registry(o->plugins);
     auto planner = planners.create(o->planner, parse_params(o->params));
     auto registry = make_llm_registry();
-    auto model = open_language_model(o->llm, registry, o->out.empty() ? "" : o->out + "/llm_cache.sqlite");
+    if (!o->out.empty()) std::filesystem::create_directories(o->out);  // it holds the cache
+    auto model = open_language_model(
+        o->llm, registry,
+        o->out.empty() ? std::filesystem::path() : llm::default_cache_path(o->out));
     TrialOptions options;
     options.mode = parse_execution_mode(o->mode);
     TrialRecord record = run_trial(make_trial_setup(*trial), o->planner, *planner, *model, options);
@@ -114,10 +122,13 @@ void add_plan_command(CLI::App& program) {
       print_record(record);
     }
     if (!o->out.empty()) {
-      std::filesystem::create_directories(o->out);
       std::ofstream file(o->out + "/trial.json");
       if (!file) throw std::runtime_error(o->out + "/trial.json: cannot write");
       file << json.dump(2) << "\n";
+      auto view = report::parse_trial_view(json);
+      if (!view) throw std::logic_error("trial record does not parse: " + view.error().message);
+      const report::TrialContext context = report::trial_context(*trial);
+      report::write_trial_files(o->out, *view, &context);
     }
     if (!record.success) throw ExitStatus{1};
   });
@@ -127,9 +138,10 @@ void add_planners_command(CLI::App& program) {
   CLI::App* cmd = program.add_subcommand("planners", "The registered planners");
   cmd->require_subcommand(1);
   CLI::App* list = cmd->add_subcommand("list", "List planners with their description and parameters");
-  list->callback([] {
-    PlannerRegistry planners;
-    register_planners(planners);
+  auto plugins = std::make_shared<std::vector<std::string>>();
+  add_plugin_option(*list, *plugins);
+  list->callback([plugins] {
+    const PlannerRegistry planners = make_planner_registry(*plugins);
     for (const auto& info : planners.list()) {
       std::cout << info.name << "  " << info.description << "\n";
       for (const auto& p : info.parameters) {

@@ -1,5 +1,6 @@
 // `lipbench merge DIR... --out DIR` joins the shards of a run (their manifests must agree in
-// everything but the shard) and `lipbench report DIR` renders the tables again from trials.jsonl.
+// everything but the shard) and `lipbench report DIR` renders the tables and report.html again
+// from trials.jsonl.
 
 #include <fmt/format.h>
 
@@ -138,6 +139,7 @@ void merge(const MergeOptions& o) {
   }
   write_manifest(out, manifest);
   write_tables(out, load_outcomes(out), manifest, o.tables);
+  write_report(out, out, manifest, o.tables, nullptr);
   std::cout << fmt::format("lipbench: merged {} shards ({} trials) into {}{}\n", manifests.size(),
                            records.size(), out.string(),
                            complete ? "" : " (partial: not every trial of the run is present)");
@@ -151,6 +153,7 @@ void report(const ReportOptions& o) {
   const std::filesystem::path out = o.out.empty() ? dir : std::filesystem::path(o.out);
   std::filesystem::create_directories(out);
   const std::string markdown = write_tables(out, outcomes, manifest, o.tables);
+  write_report(out, dir, manifest, o.tables, nullptr);
   if (o.format == "md") {
     std::cout << markdown;
     return;
@@ -178,9 +181,10 @@ void add_merge_command(CLI::App& program) {
 void add_report_command(CLI::App& program) {
   auto o = std::make_shared<ReportOptions>();
   CLI::App* cmd = program.add_subcommand(
-      "report", "Render Tables II-V again from a run directory's trials.jsonl");
+      "report", "Render Tables II-V and report.html again from a run directory's trials.jsonl");
   cmd->add_option("dir", o->dir, "run directory")->required()->check(CLI::ExistingDirectory);
-  cmd->add_option("--out,-o", o->out, "write the tables here instead of into the run directory");
+  cmd->add_option("--out,-o", o->out,
+                  "write the tables and report.html here instead of into the run directory");
   cmd->add_option("--format", o->format, "what to print on stdout")
       ->check(CLI::IsMember({"md", "csv", "tex", "json"}))
       ->capture_default_str();

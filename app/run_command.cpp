@@ -9,6 +9,7 @@
 
 #include "app/commands.h"
 #include "app/experiment_runner.h"
+#include "app/plugin_options.h"
 
 namespace lipbench::app {
 
@@ -85,8 +86,9 @@ void add_run_command(CLI::App& program) {
   cmd->add_option("--levels", o->levels, "object placement levels of Experiment 2, e.g. L1,L3")
       ->delimiter(',');
   cmd->add_option("--planners", o->planners,
-                  "planners (default: lip-llm, roco, smart-llm, those registered)")
+                  "planners (default: lip-llm, roco, smart-llm and the plugins' planners)")
       ->delimiter(',');
+  add_plugin_option(*cmd, o->plugins);
   add_llm_options(*cmd, o->llm);
   cmd->add_option("--mode", o->mode, "execution mode")
       ->check(CLI::IsMember({"sync", "async"}))
@@ -123,6 +125,7 @@ void add_reproduce_command(CLI::App& program) {
       "Run every trial of Tables II-V with LiP-LLM, RoCo and SMART-LLM and write the tables "
       "beside the paper's (a fresh run each time unless --resume)");
   cmd->add_option("--out,-o", o->out, "run directory")->capture_default_str();
+  add_plugin_option(*cmd, o->plugins);
   add_llm_options(*cmd, o->llm);
   add_jobs_option(*cmd, *o);
   cmd->add_flag("--resume", o->resume, "finish an interrupted reproduction in --out");

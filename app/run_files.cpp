@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "metrics/tables.h"
+#include "report/html_report.h"
 
 #ifndef LIPBENCH_SOURCE_DIR
 #define LIPBENCH_SOURCE_DIR "."
@@ -177,17 +178,19 @@ std::filesystem::path default_paper_file() {
   return std::filesystem::path(LIPBENCH_SOURCE_DIR) / "results" / "paper" / "tables.json";
 }
 
+PaperTables load_paper_tables(const TablesOutput& output) {
+  const std::filesystem::path file =
+      output.paper_file.empty() ? default_paper_file() : std::filesystem::path(output.paper_file);
+  auto loaded = PaperTables::load(file);
+  if (!loaded) throw std::runtime_error(loaded.error().message);
+  return std::move(*loaded);
+}
+
 std::string write_tables(const std::filesystem::path& dir,
                          const std::vector<TrialOutcome>& outcomes, const nlohmann::json& manifest,
                          const TablesOutput& output) {
   std::optional<PaperTables> paper;
-  if (output.paper) {
-    const std::filesystem::path file =
-        output.paper_file.empty() ? default_paper_file() : std::filesystem::path(output.paper_file);
-    auto loaded = PaperTables::load(file);
-    if (!loaded) throw std::runtime_error(loaded.error().message);
-    paper = std::move(*loaded);
-  }
+  if (output.paper) paper = load_paper_tables(output);
   const std::vector<Table> tables = build_tables(outcomes, paper_table_specs());
   RenderOptions render;
   render.paper = paper ? &*paper : nullptr;
@@ -198,6 +201,50 @@ std::string write_tables(const std::filesystem::path& dir,
   write_text(dir / "tables.tex", render_latex(tables, render));
   write_text(dir / "tables.json", tables_to_json(tables, render).dump(2) + "\n");
   return markdown;
+}
+
+void write_report(const std::filesystem::path& out, const std::filesystem::path& run,
+                  const nlohmann::json& manifest, const TablesOutput& output,
+                  const ScenarioCatalog* catalog) {
+  const auto path = trials_path(run);
+  auto file = read_trials_file(path);
+  if (!file) throw std::runtime_error(file.error().message);
+  report::RunReportInput input;
+  input.title = std::filesystem::absolute(run).lexically_normal().string();
+  input.records = std::move(file->records);
+  std::vector<TrialOutcome> outcomes;
+  std::set<std::string> ids;
+  for (const auto& record : input.records) {
+    if (auto o = parse_outcome(record)) {
+      ids.insert(o->key.trial);
+      outcomes.push_back(std::move(*o));
+    }
+  }
+  input.description = preamble(manifest, outcomes);
+  std::optional<PaperTables> paper;
+  try {
+    paper = load_paper_tables(output);
+    input.paper = &*paper;
+  } catch (const std::runtime_error& e) {
+    if (output.paper) throw;
+    std::cerr << "lipbench: warning: report.html without the paper's values: " << e.what() << "\n";
+  }
+  std::optional<ScenarioCatalog> loaded;
+  if (!catalog) {
+    const std::string dir = manifest.is_object() && manifest.contains("scenarios_dir")
+                                ? manifest["scenarios_dir"].get<std::string>()
+                                : default_scenarios_dir();
+    auto result = ScenarioCatalog::load(dir);
+    if (result) {
+      loaded = std::move(*result);
+      catalog = &*loaded;
+    } else {
+      std::cerr << "lipbench: warning: report.html without instructions: scenarios " << dir
+                << " cannot be loaded: " << result.error().message << "\n";
+    }
+  }
+  if (catalog) input.contexts = report::trial_contexts(*catalog, ids);
+  write_text(out / "report.html", report::run_report_html(input));
 }
 
 std::vector<TrialOutcome> load_outcomes(const std::filesystem::path& dir) {

@@ -1,14 +1,16 @@
 #pragma once
-// The files of a run directory (docs/running-experiments.md): manifest.json, trials.jsonl and
-// the tables (tables.md, tables.csv, tables.tex, tables.json), shared by `run`, `reproduce`,
-// `merge` and `report`.
+// The files of a run directory (docs/running-experiments.md): manifest.json, trials.jsonl, the
+// tables (tables.md, tables.csv, tables.tex, tables.json) and report.html, shared by `run`,
+// `reproduce`, `merge` and `report`.
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "harness/scenario.h"
 #include "metrics/outcome.h"
+#include "metrics/tables.h"
 
 namespace lipbench::app {
 
@@ -57,6 +59,20 @@ struct TablesOutput {
 std::string write_tables(const std::filesystem::path& dir,
                          const std::vector<TrialOutcome>& outcomes, const nlohmann::json& manifest,
                          const TablesOutput& output);
+
+/// The paper's published values: output.paper_file, else default_paper_file(). Throws
+/// std::runtime_error naming the file when it cannot be read or parsed.
+PaperTables load_paper_tables(const TablesOutput& output);
+
+/// Writes OUT/report.html (docs/report.md) from the records of RUN/trials.jsonl: the tables
+/// beside the paper's values (left out with a note when the paper file cannot be read), the
+/// charts, the failures by planner and a section per trial. Instructions and robots come from
+/// `catalog`; when it is null, from the scenarios directory named in the manifest (else the
+/// default one), and a catalog that cannot be loaded only costs the instructions (a warning on
+/// stderr). Throws std::runtime_error naming a file that cannot be read or written.
+void write_report(const std::filesystem::path& out, const std::filesystem::path& run,
+                  const nlohmann::json& manifest, const TablesOutput& output,
+                  const ScenarioCatalog* catalog);
 
 /// Reads and parses DIR/trials.jsonl for reporting; a torn last line is left out with a warning
 /// on stderr. Throws std::runtime_error naming the file and line of a corrupt record.

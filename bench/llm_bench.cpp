@@ -1,6 +1,7 @@
 // Benchmarks of the language-model layer: a response-cache hit (goal: under 20 us), the cache key
-// alone, the approximate token counter, and scoring 200 candidates through the openai backend
-// against `serve` over loopback.
+// alone, the approximate token counter, the reference model's score of 200 candidates (goal:
+// under 2 ms), and scoring 200 candidates through the openai backend against `serve` over
+// loopback.
 
 #include <benchmark/benchmark.h>
 #include <unistd.h>
@@ -12,6 +13,7 @@
 
 #include "llm_cache/openai_backend.h"
 #include "llm_cache/openai_server.h"
+#include "llm_cache/reference/reference_model.h"
 #include "llm_cache/response_cache.h"
 #include "llm_cache/token_counter.h"
 
@@ -129,6 +131,32 @@ void BM_CacheHitScore200(benchmark::State& state) {
 }
 BENCHMARK(BM_CacheHitScore200)->Unit(benchmark::kMicrosecond);
 
+// A miss that calls the (instant) backend and records its answer: the cost the cache adds to every
+// new request of a run, writing each entry at once (argument 1, the library's default) or in
+// batches of 256 (the commands' setting).
+void BM_CacheMissAndStore(benchmark::State& state) {
+  const auto path = temp_file("store.sqlite");
+  remove_cache(path);
+  {
+    auto cache = ResponseCache::open(path);
+    if (!cache) throw std::runtime_error(cache.error().message);
+    (*cache)->set_write_batch(static_cast<std::size_t>(state.range(0)));
+    CachedLanguageModel model(std::make_unique<InstantModel>(), *cache, CacheMode::read_write);
+    const std::string prompt = long_prompt();
+    GenerateRequest r;
+    r.max_tokens = 256;
+    std::int64_t i = 0;
+    for (auto _ : state) {
+      r.prompt = prompt + std::to_string(i++);
+      auto stored = model.generate(r);
+      if (!stored || stored->stats.cache_hit) state.SkipWithError("not a recorded miss");
+      benchmark::DoNotOptimize(stored);
+    }
+  }
+  remove_cache(path);
+}
+BENCHMARK(BM_CacheMissAndStore)->Arg(1)->Arg(256)->Unit(benchmark::kMicrosecond);
+
 void BM_CacheKey(benchmark::State& state) {
   const ModelIdentity id{"openai", "http://127.0.0.1:8000/v1", "gpt-4", {}, "1"};
   GenerateRequest r;
@@ -143,6 +171,67 @@ void BM_CountTokens(benchmark::State& state) {
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * prompt.size()));
 }
 BENCHMARK(BM_CountTokens)->Unit(benchmark::kMicrosecond);
+
+// A LiP-LLM skill-list prompt (planners/lip_llm/prompts/skill_list.txt) on Environment A with two
+// skills chosen: what Algorithm 1 asks the reference model at every step.
+std::string reference_prompt() {
+  std::string p =
+      "### LiP-LLM skill list generation\n[Purpose and description]\nYou plan for a team of 2 "
+      "robots.\n"
+      "Environment:\nEnvironment A.\nAreas:\n- living room table (in the living room). Spots: top "
+      "left "
+      "corner, top right corner, bottom left corner, bottom right corner, middle, top side, bottom "
+      "side, "
+      "left side, right side, handover (handover).\nRobots:\n";
+  for (const char* arm : {"robot1: robot arm at the living room table, base at (-0.35, -0.55) m",
+                          "robot2: robot arm at the living room table, base at (0.35, -0.55) m"}) {
+    p += std::string("- ") + arm + ", reach 1.10 m. It can grasp objects of any colour.\n";
+  }
+  p += "Objects:\n";
+  const char* places[] = {"left side", "right side", "top side", "bottom side"};
+  const char* colours[] = {"red", "blue", "yellow", "green"};
+  for (int i = 0; i < 4; ++i) {
+    p += std::string("- ") + colours[i] + " block: on living room table, " + places[i] +
+         ". Reachable by robot1, robot2; graspable by robot1, robot2.\n";
+  }
+  return p +
+         "[Rules]\n- Use only skills of the skill set.\n[Examples]\nInstruction: Put the red block "
+         "on "
+         "the middle.\nSkill list:\n1. pick_and_place(red block, middle)\n2. done()\n\n"
+         "Instruction: Stack the blocks in the order of red, yellow on the middle, and put green "
+         "block "
+         "and blue block on the different corner of the table.\nSkill list:\n"
+         "1. pick_and_place(red block, middle)\n2. pick_and_place(yellow block, red block)\n3. ";
+}
+
+// The reference model scoring 200 candidates of one prompt, as every LiP-LLM step of a trial after
+// the first: the model has read this prompt's world and instruction before.
+void BM_ReferenceScore200(benchmark::State& state) {
+  auto model = make_reference_model({});
+  const ScoreRequest r{reference_prompt(), candidates(200)};
+  if (!model->score(r)) throw std::runtime_error("reference score failed");
+  for (auto _ : state) {
+    auto scored = model->score(r);
+    if (!scored) state.SkipWithError(scored.error().message.c_str());
+    benchmark::DoNotOptimize(scored);
+  }
+}
+BENCHMARK(BM_ReferenceScore200)->Unit(benchmark::kMicrosecond);
+
+// The same on a model that has never seen the prompt: it parses the world and the instruction and
+// plans first (a trial's first step).
+void BM_ReferenceScore200FirstSight(benchmark::State& state) {
+  const ScoreRequest r{reference_prompt(), candidates(200)};
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto model = make_reference_model({});
+    state.ResumeTiming();
+    auto scored = model->score(r);
+    if (!scored) state.SkipWithError(scored.error().message.c_str());
+    benchmark::DoNotOptimize(scored);
+  }
+}
+BENCHMARK(BM_ReferenceScore200FirstSight)->Unit(benchmark::kMicrosecond);
 
 // Scoring through the HTTP path: the openai backend's echo request to serve, one request.
 void BM_ServeScore200(benchmark::State& state) {

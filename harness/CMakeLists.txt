@@ -12,6 +12,7 @@ add_library(lipbench_harness
   min_steps.cpp
   scenario.cpp
   planner.cpp
+  plugin.cpp
   model_accounting.cpp
   trial_runner.cpp
 )
@@ -20,7 +21,7 @@ target_include_directories(lipbench_harness PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/lipbench>)
 target_link_libraries(lipbench_harness
   PUBLIC lipbench::util lipbench::llm lipbench::metrics Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE fmt::fmt SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunnonlinsolfixedpoint_shared)
+  PRIVATE fmt::fmt ${CMAKE_DL_LIBS} SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunnonlinsolfixedpoint_shared)
 # The scenarios directory used when neither --scenarios nor LIPBENCH_SCENARIOS names one.
 set_source_files_properties(scenario.cpp PROPERTIES COMPILE_DEFINITIONS
   LIPBENCH_DEFAULT_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")

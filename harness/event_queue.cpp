@@ -1,8 +1,13 @@
 #include "harness/event_queue.h"
 
+#include <bit>
 #include <stdexcept>
 
 namespace lipbench {
+
+double EventQueue::Entry::time() const {
+  return std::bit_cast<double>(static_cast<std::uint64_t>(key >> 64));
+}
 
 EventId EventQueue::schedule(double time, std::uint64_t payload) {
   if (!(time >= now_)) throw std::logic_error("EventQueue::schedule: time is in the past or NaN");
@@ -19,8 +24,18 @@ EventId EventQueue::schedule(double time, std::uint64_t payload) {
   s.payload = payload;
   s.cancelled = false;
   if (next_sequence_ >> (64 - kSlotBits)) throw std::length_error("EventQueue: sequence exhausted");
-  heap_.push_back({time, (next_sequence_++ << kSlotBits) | slot});
-  sift_up(heap_.size() - 1);
+  // time >= now_ >= 0, and adding +0.0 turns -0.0 into +0.0, so the bits order like the times.
+  const auto time_bits = std::bit_cast<std::uint64_t>(time + 0.0);
+  const Entry entry{(static_cast<unsigned __int128>(time_bits) << 64) |
+                    ((next_sequence_++ << kSlotBits) | slot)};
+  if (root_empty_) {
+    root_empty_ = false;
+    heap_[0] = entry;
+    sift_down(0);
+  } else {
+    heap_.push_back(entry);
+    sift_up(heap_.size() - 1);
+  }
   ++live_;
   return {slot, s.generation};
 }
@@ -34,24 +49,34 @@ bool EventQueue::cancel(EventId id) {
   return true;
 }
 
-void EventQueue::remove_top() {
-  std::uint32_t slot = heap_.front().slot();
-  ++slots_[slot].generation;
-  free_slots_.push_back(slot);
+void EventQueue::settle_root() {
+  if (!root_empty_) return;
+  root_empty_ = false;
   heap_.front() = heap_.back();
   heap_.pop_back();
   if (!heap_.empty()) sift_down(0);
 }
 
+void EventQueue::remove_top() {
+  std::uint32_t slot = heap_.front().slot();
+  ++slots_[slot].generation;
+  free_slots_.push_back(slot);
+  root_empty_ = true;
+}
+
 void EventQueue::drop_cancelled_top() {
-  while (!heap_.empty() && slots_[heap_.front().slot()].cancelled) remove_top();
+  settle_root();
+  while (!heap_.empty() && slots_[heap_.front().slot()].cancelled) {
+    remove_top();
+    settle_root();
+  }
 }
 
 std::optional<FiredEvent> EventQueue::pop() {
   drop_cancelled_top();
   if (heap_.empty()) return std::nullopt;
   const Entry top = heap_.front();
-  FiredEvent fired{top.time, slots_[top.slot()].payload};
+  FiredEvent fired{top.time(), slots_[top.slot()].payload};
   remove_top();
   --live_;
   now_ = fired.time;
@@ -60,7 +85,7 @@ std::optional<FiredEvent> EventQueue::pop() {
 
 double EventQueue::next_time() {
   drop_cancelled_top();
-  return heap_.empty() ? std::numeric_limits<double>::infinity() : heap_.front().time;
+  return heap_.empty() ? std::numeric_limits<double>::infinity() : heap_.front().time();
 }
 
 void EventQueue::sift_up(std::size_t index) {
@@ -84,9 +109,11 @@ void EventQueue::sift_down(std::size_t index) {
   while (true) {
     std::size_t first = 4 * index + 1;
     if (first + 3 < n) {
-      std::size_t a = earlier(heap[first + 1], heap[first]) ? first + 1 : first;
-      std::size_t b = earlier(heap[first + 3], heap[first + 2]) ? first + 3 : first + 2;
-      std::size_t best = earlier(heap[b], heap[a]) ? b : a;
+      // Index arithmetic on the comparison results, so that the compiler emits no branch.
+      const std::size_t a = first + earlier(heap[first + 1], heap[first]);
+      const std::size_t b = first + 2 + earlier(heap[first + 3], heap[first + 2]);
+      const std::size_t mask = std::size_t{0} - static_cast<std::size_t>(earlier(heap[b], heap[a]));
+      const std::size_t best = a ^ ((a ^ b) & mask);
       heap[index] = heap[best];
       index = best;
       continue;

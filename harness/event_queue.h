@@ -22,7 +22,9 @@ struct FiredEvent {
 };
 
 /// Pending events in a 4-ary min-heap keyed by (time, sequence). Memory is O(pending events):
-/// slots of fired or cancelled events are reused. At most 2^24 events pending and 2^40 scheduled
+/// slots of fired or cancelled events are reused. pop() leaves the root empty until the next
+/// operation: a schedule() right after it fills the root and sifts down once, so the common
+/// "fire one event, schedule its follow-up" costs one sift instead of two. At most 2^24 events pending and 2^40 scheduled
 /// over the queue's life (std::length_error beyond). Not thread-safe; one queue per simulator.
 class EventQueue {
  public:
@@ -40,13 +42,14 @@ class EventQueue {
   double now() const { return now_; }
 
  private:
-  /// A heap entry: 16 bytes, so that the four children of a node share one cache line. `order`
-  /// holds the sequence number in its high 40 bits and the slot in its low 24 bits, so comparing
-  /// (time, order) compares (time, sequence).
+  /// A heap entry: 16 bytes, so that the four children of a node share one cache line. The key
+  /// is one unsigned 128-bit number: the bits of the (non-negative) time in the high half, which
+  /// order like the times, and in the low half the sequence number (high 40 bits) and the slot
+  /// (low 24 bits). Comparing keys compares (time, sequence) without branches.
   struct Entry {
-    double time;
-    std::uint64_t order;
-    std::uint32_t slot() const { return static_cast<std::uint32_t>(order & kSlotMask); }
+    unsigned __int128 key;
+    double time() const;
+    std::uint32_t slot() const { return static_cast<std::uint32_t>(key & kSlotMask); }
   };
   static constexpr std::uint64_t kSlotBits = 24;
   static constexpr std::uint64_t kSlotMask = (std::uint64_t{1} << kSlotBits) - 1;
@@ -55,11 +58,11 @@ class EventQueue {
     std::uint32_t generation = 0;
     bool cancelled = false;
   };
-  static bool earlier(const Entry& a, const Entry& b) {
-    return a.time < b.time || (a.time == b.time && a.order < b.order);
-  }
+  static bool earlier(const Entry& a, const Entry& b) { return a.key < b.key; }
   void sift_up(std::size_t index);
   void sift_down(std::size_t index);
+  /// Fills a root left empty by pop() with the last entry.
+  void settle_root();
   void remove_top();
   void drop_cancelled_top();
 
@@ -69,6 +72,7 @@ class EventQueue {
   std::uint64_t next_sequence_ = 0;
   std::size_t live_ = 0;
   double now_ = 0;
+  bool root_empty_ = false;  ///< heap_[0] was popped and awaits the next entry or settle_root()
 };
 
 }  // namespace lipbench

@@ -145,6 +145,30 @@ class GoalParser {
     return Ok{};
   }
 
+  /// The common part of the atoms over a set of objects, {"objects", <second>[, "area"]}: checks
+  /// the fields and returns the objects (at least `min_objects`) and the area ("" when not given).
+  Result<std::pair<std::vector<std::string>, std::string>> object_set_atom(
+      const json& value, const std::string& vpath, const std::string& second,
+      std::size_t min_objects) const {
+    if (!value.is_object()) {
+      return error(vpath, "expected {\"objects\", \"" + second + "\"[, \"area\"]}");
+    }
+    if (auto ok = check_keys(value, vpath, {"objects", second, "area"}); !ok) {
+      return Unexpected<Error>{ok.error()};
+    }
+    if (!value.contains("objects")) return error(vpath, "missing field \"objects\"");
+    if (!value.contains(second)) return error(vpath, "missing field \"" + second + "\"");
+    auto objects = object_list(value["objects"], vpath + ".objects", min_objects);
+    if (!objects) return Unexpected<Error>{objects.error()};
+    std::string area;
+    if (value.contains("area")) {
+      auto a = area_name(value["area"], vpath + ".area");
+      if (!a) return Unexpected<Error>{a.error()};
+      area = *a;
+    }
+    return std::pair{std::move(*objects), std::move(area)};
+  }
+
   Status<> require_block(const std::string& object, const std::string& path) const {
     if (c_.env.find_object(object)->kind != ObjectKind::block) {
       return error(path, "'" + object + "' is a bowl; only blocks can stand on objects");
@@ -244,20 +268,9 @@ class GoalParser {
       return atom;
     }
     if (key == "distinct_spots") {
-      if (!value.is_object()) return error(vpath, "expected {\"objects\", \"among\"[, \"area\"]}");
-      if (auto ok = check_keys(value, vpath, {"objects", "among", "area"}); !ok) {
-        return Unexpected<Error>{ok.error()};
-      }
-      if (!value.contains("objects")) return error(vpath, "missing field \"objects\"");
-      if (!value.contains("among")) return error(vpath, "missing field \"among\"");
-      auto objects = object_list(value["objects"], vpath + ".objects", 1);
-      if (!objects) return Unexpected<Error>{objects.error()};
-      std::string area;
-      if (value.contains("area")) {
-        auto a = area_name(value["area"], vpath + ".area");
-        if (!a) return Unexpected<Error>{a.error()};
-        area = *a;
-      }
+      auto header = object_set_atom(value, vpath, "among", 1);
+      if (!header) return Unexpected<Error>{header.error()};
+      auto& [objects, area] = *header;
       const json& among = value["among"];
       if (!among.is_array() || among.empty()) {
         return error(vpath + ".among", "expected a non-empty array of spot names");
@@ -276,26 +289,15 @@ class GoalParser {
         spots.push_back(*spot);
       }
       atom.kind = GoalKind::distinct_spots;
-      atom.objects = *objects;
+      atom.objects = objects;
       atom.area = area;
       atom.spots = spots;
       return atom;
     }
     if (key == "clockwise" || key == "counterclockwise") {
-      if (!value.is_object()) return error(vpath, "expected {\"objects\", \"start\"[, \"area\"]}");
-      if (auto ok = check_keys(value, vpath, {"objects", "start", "area"}); !ok) {
-        return Unexpected<Error>{ok.error()};
-      }
-      if (!value.contains("objects")) return error(vpath, "missing field \"objects\"");
-      if (!value.contains("start")) return error(vpath, "missing field \"start\"");
-      auto objects = object_list(value["objects"], vpath + ".objects", 2);
-      if (!objects) return Unexpected<Error>{objects.error()};
-      std::string area;
-      if (value.contains("area")) {
-        auto a = area_name(value["area"], vpath + ".area");
-        if (!a) return Unexpected<Error>{a.error()};
-        area = *a;
-      }
+      auto header = object_set_atom(value, vpath, "start", 2);
+      if (!header) return Unexpected<Error>{header.error()};
+      auto& [objects, area] = *header;
       auto start = string_at(value["start"], vpath + ".start");
       if (!start) return Unexpected<Error>{start.error()};
       auto a = spot_area(*start, area, vpath + ".start");
@@ -310,18 +312,18 @@ class GoalParser {
         return error(vpath + ".start", "spot '" + *start + "' is not on the clockwise ring of " +
                                            *a + " (" + join(ring) + ")");
       }
-      if (objects->size() > ring.size()) {
+      if (objects.size() > ring.size()) {
         return error(vpath + ".objects", "more objects than corners on the ring of " + *a);
       }
       const auto n = static_cast<long>(ring.size());
       long index = pos - ring.begin();
       const long direction = key == "clockwise" ? 1 : -1;
-      for (std::size_t i = 0; i < objects->size(); ++i) {
+      for (std::size_t i = 0; i < objects.size(); ++i) {
         atom.spots.push_back(ring[static_cast<std::size_t>(((index % n) + n) % n)]);
         index += direction;
       }
       atom.kind = key == "clockwise" ? GoalKind::clockwise : GoalKind::counterclockwise;
-      atom.objects = *objects;
+      atom.objects = objects;
       atom.area = *a;
       return atom;
     }

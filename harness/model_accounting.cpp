@@ -28,14 +28,14 @@ void AccountingModel::record(const llm::CallStats& stats, double wall_s) {
   }
 }
 
-llm::LlmResult<llm::GenerateResponse> AccountingModel::generate(
-    const llm::GenerateRequest& request) {
+template <typename Call>
+auto AccountingModel::counted(int LlmUsage::*kind_calls, Call&& call) -> decltype(call()) {
   auto start = std::chrono::steady_clock::now();
-  auto result = inner_.generate(request);
+  auto result = call();
   double wall = seconds_since(start);
   std::lock_guard lock(mutex_);
   ++usage_.calls;
-  ++usage_.generate_calls;
+  ++(usage_.*kind_calls);
   if (result) {
     record(result->stats, wall);
   } else {
@@ -45,20 +45,13 @@ llm::LlmResult<llm::GenerateResponse> AccountingModel::generate(
   return result;
 }
 
+llm::LlmResult<llm::GenerateResponse> AccountingModel::generate(
+    const llm::GenerateRequest& request) {
+  return counted(&LlmUsage::generate_calls, [&] { return inner_.generate(request); });
+}
+
 llm::LlmResult<llm::ScoreResponse> AccountingModel::score(const llm::ScoreRequest& request) {
-  auto start = std::chrono::steady_clock::now();
-  auto result = inner_.score(request);
-  double wall = seconds_since(start);
-  std::lock_guard lock(mutex_);
-  ++usage_.calls;
-  ++usage_.score_calls;
-  if (result) {
-    record(result->stats, wall);
-  } else {
-    ++usage_.failed_calls;
-    usage_.wall_in_calls_s += wall;
-  }
-  return result;
+  return counted(&LlmUsage::score_calls, [&] { return inner_.score(request); });
 }
 
 LlmUsage AccountingModel::usage() const {

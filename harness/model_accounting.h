@@ -43,6 +43,9 @@ class AccountingModel : public llm::LanguageModel {
 
  private:
   void record(const llm::CallStats& stats, double wall_s);
+  /// Times `call` (which forwards to the inner model) and records it under `kind_calls`.
+  template <typename Call>
+  auto counted(int LlmUsage::*kind_calls, Call&& call) -> decltype(call());
   llm::LanguageModel& inner_;
   mutable std::mutex mutex_;
   LlmUsage usage_;

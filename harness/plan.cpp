@@ -132,6 +132,23 @@ nlohmann::json timeline_entry_to_json(const TimelineEntry& e) {
   return j;
 }
 
+Result<TimelineEntry> timeline_entry_from_json(const nlohmann::json& j) {
+  if (!j.is_object()) return fail("timeline entry: expected an object");
+  TimelineEntry e;
+  try {
+    e.robot = j.at("robot").get<std::string>();
+    e.skill = j.at("skill").get<std::string>();
+    e.step = j.at("step").get<int>();
+    e.start = j.at("start_s").get<double>();
+    e.end = j.at("end_s").get<double>();
+    e.succeeded = j.at("succeeded").get<bool>();
+    if (auto r = j.find("reason"); r != j.end() && !r->is_null()) e.reason = r->get<std::string>();
+  } catch (const nlohmann::json::exception& error) {
+    return fail(std::string("timeline entry: ") + error.what());
+  }
+  return e;
+}
+
 nlohmann::json execution_to_json(const Environment& env, const ExecutionResult& result) {
   nlohmann::json timeline = nlohmann::json::array();
   for (const auto& e : result.timeline) timeline.push_back(timeline_entry_to_json(e));

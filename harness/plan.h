@@ -55,6 +55,9 @@ ExecutionResult execute_plan(const Environment& env, const WorldState& initial, 
 nlohmann::json state_to_json(const Environment& env, const WorldState& state);
 /// JSON of a timeline entry.
 nlohmann::json timeline_entry_to_json(const TimelineEntry& entry);
+/// The timeline entry of timeline_entry_to_json's JSON; an error naming the first missing or
+/// mistyped field ("reason" may be null or absent).
+Result<TimelineEntry> timeline_entry_from_json(const nlohmann::json& json);
 /// JSON of an execution result: success, failure, steps, makespan_s, timeline, final_state, idle_s.
 nlohmann::json execution_to_json(const Environment& env, const ExecutionResult& result);
 

@@ -13,6 +13,15 @@ void PlannerRegistry::add(PlannerInfo info, PlannerFactory factory) {
   planners_.emplace(std::move(name), Entry{std::move(info), std::move(factory)});
 }
 
+void PlannerRegistry::merge(PlannerRegistry&& other) {
+  for (const auto& [name, entry] : other.planners_) {
+    if (planners_.count(name)) {
+      throw std::invalid_argument("planner '" + name + "' is already registered");
+    }
+  }
+  planners_.merge(other.planners_);
+}
+
 bool PlannerRegistry::contains(const std::string& name) const { return planners_.count(name) > 0; }
 
 std::vector<PlannerInfo> PlannerRegistry::list() const {

@@ -21,13 +21,17 @@ namespace lipbench {
 
 /// What a planner may use during a trial. The references stay valid for the whole trial.
 struct PlannerContext {
-  const Environment& env;              ///< areas, robots (with constraints), objects present
-  const std::string& instruction;      ///< the language instruction i
-  const std::vector<Skill>& skill_set; ///< the predefined skill set Π
-  llm::LanguageModel& model;           ///< every call is counted and timed by the trial runner
+  const Environment& env;               ///< areas, robots (with constraints), objects present
+  const std::string& instruction;       ///< the language instruction i
+  const std::vector<Skill>& skill_set;  ///< the predefined skill set Π
+  llm::LanguageModel& model;            ///< every call is counted and timed by the trial runner
   ExecutionMode mode;
-  int step_limit;                      ///< the trial fails when more steps would be needed
-  nlohmann::json& trace;               ///< a JSON array the planner appends its decisions to
+  int step_limit;         ///< the trial fails when more steps would be needed
+  nlohmann::json& trace;  ///< a JSON array the planner appends its decisions to
+  /// Privileged: an optimal (minimal-step, sync) plan of this trial, or nullptr when the trial
+  /// has none. It is derived from the goal, so a planner that reads it is no longer comparable;
+  /// only the calibration baseline `oracle` uses it (docs/planners.md).
+  const Plan* reference_plan = nullptr;
 };
 
 /// The situation before a step: the simulator's state, its text rendering (what prompts show),
@@ -94,6 +98,9 @@ class PlannerRegistry {
  public:
   /// Adds a planner; throws std::invalid_argument when the name is empty or already registered.
   void add(PlannerInfo info, PlannerFactory factory);
+  /// Moves every planner of `other` into this registry, or none: throws std::invalid_argument
+  /// naming the first planner of `other` that is already registered here.
+  void merge(PlannerRegistry&& other);
   /// True when a planner of that name is registered.
   bool contains(const std::string& name) const;
   /// Registered planners in name order.

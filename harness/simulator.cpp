@@ -37,7 +37,9 @@ struct Simulator::Robot {
   EventId dwell_event;
   bool dwelling = false;
   Location object_origin;  ///< where the object was when the skill started
-  std::string dest_area;   ///< transport destination
+  /// Where the target object was when the skill started; nullopt when the target is a spot.
+  std::optional<Location> target_origin;
+  std::string dest_area;  ///< transport destination
 };
 
 Simulator::Simulator(const Environment& env, WorldState initial)
@@ -155,6 +157,10 @@ bool Simulator::start(const std::string& robot_name, const Skill& skill, int ste
     return false;
   }
   r.object_origin = state_.objects.at(skill.object);
+  r.target_origin.reset();
+  if (auto target = state_.objects.find(skill.target); target != state_.objects.end()) {
+    r.target_origin = target->second;
+  }
   r.phases.clear();
   if (skill.kind == SkillKind::pick_and_place) {
     plan_arm_skill(r, skill);
@@ -231,6 +237,11 @@ Status<> Simulator::apply_action(Robot& r, const Phase& phase) {
         if (std::holds_alternative<OnRobot>(tw)) {
           put_back();
           return fail("target " + r.skill.target + " was taken away by another robot");
+        }
+        if (r.target_origin && !(tw == *r.target_origin)) {
+          put_back();
+          return fail("target " + r.skill.target + " was moved by another robot before " + r.name +
+                      " could put " + object + " on it");
         }
         auto inside = state_.objects_on(r.skill.target);
         if (target->kind == ObjectKind::block && !inside.empty()) {

@@ -24,7 +24,13 @@ TrialSetup make_trial_setup(const Trial& trial) {
                                 " has no minimal step count in min_steps.json (run `lipbench "
                                 "scenarios validate` to compute it)");
   }
-  return {trial.id, trial.env, trial.initial, trial.text, trial.min_steps->min_steps, trial.goal};
+  return {trial.id,
+          trial.env,
+          trial.initial,
+          trial.text,
+          trial.min_steps->min_steps,
+          trial.goal,
+          trial.min_steps->plan};
 }
 
 TrialRecord run_trial(const TrialSetup& setup, const std::string& planner_name, Planner& planner,
@@ -48,8 +54,10 @@ TrialRecord run_trial(const TrialSetup& setup, const std::string& planner_name, 
         options.step_limit > 0 ? options.step_limit : std::max(3 * setup.min_steps, 10);
     const std::vector<Skill> skills = enumerate_skill_set(setup.env);
     Simulator sim(setup.env, setup.initial);
-    PlannerContext context{setup.env, setup.instruction, skills, accounting, options.mode,
-                           step_limit, record.trace};
+    PlannerContext context{setup.env,    setup.instruction,
+                           skills,       accounting,
+                           options.mode, step_limit,
+                           record.trace, setup.reference_plan ? &*setup.reference_plan : nullptr};
     auto timed = [&](auto&& call) {
       auto start = Clock::now();
       auto result = call();

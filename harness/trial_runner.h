@@ -25,6 +25,9 @@ struct TrialSetup {
   std::string instruction;
   int min_steps = 1;  ///< l_i, positive
   Goal goal;
+  /// An optimal plan of min_steps sync rounds (from scenarios/min_steps.json), handed to the
+  /// planner only as the privileged PlannerContext::reference_plan; std::nullopt when unknown.
+  std::optional<Plan> reference_plan;
 };
 
 /// How to run it.

@@ -129,14 +129,15 @@ struct Capabilities {
 
 /// Identifies the model behind a LanguageModel for cache keys and result manifests. `settings`
 /// holds every backend option that changes the model's answers (never credentials, timeouts or
-/// other transport settings); `version` is recorded with each cache entry but is not part of the
-/// key.
+/// other transport settings). `version` is the version of the backend's own code that shapes its
+/// answers (the reference model's version string; the openai client's version, the server's model
+/// being `model`); it is part of the cache key, so a backend whose answers change must change it.
 struct ModelIdentity {
   std::string kind;      ///< backend kind: "openai", "reference", ...
   std::string base_url;  ///< server URL, empty for in-process backends
   std::string model;     ///< model name
   std::map<std::string, std::string> settings;
-  std::string version;  ///< backend implementation version
+  std::string version;  ///< version of the backend's answers (part of the cache key)
 };
 
 /// A language model. Implementations are safe to call from many threads at once; expected

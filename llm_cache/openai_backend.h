@@ -56,7 +56,8 @@ struct OpenAIOptions {
 /// A LanguageModel over an OpenAI-compatible HTTP API. Thread-safe.
 class OpenAIBackend final : public LanguageModel {
  public:
-  /// The version recorded with cache entries.
+  /// The client's version, part of every cache key: raise it when a change to the client changes
+  /// the answers it derives from a server's (for example how scores are summed).
   static constexpr std::string_view kVersion = "lipbench-openai/1";
 
   /// Throws std::invalid_argument for a malformed URL, an empty model or an option out of range.

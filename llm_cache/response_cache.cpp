@@ -3,6 +3,7 @@
 #include <openssl/evp.h>
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <ctime>
 #include <fstream>
 #include <future>
+#include <iostream>
 #include <istream>
 #include <limits>
 #include <ostream>
@@ -26,7 +28,8 @@ using nlohmann::json;
 
 constexpr int kBusyTimeoutMs = 30000;
 constexpr std::string_view kFormatName = "lipbench-llm-cache";
-constexpr int kCanonicalFormat = 1;
+// 2: the backend version joined the key (format 1 had no "version" in "backend").
+constexpr int kCanonicalFormat = 2;
 
 // Serialises JSON with invalid UTF-8 replaced rather than throwing: prompts are the caller's
 // bytes, and a key must always be computable.
@@ -357,7 +360,7 @@ void append_strings(std::string& out, const std::vector<std::string>& items) {
   out += ']';
 }
 
-// {"backend":{...},"format":1,"operation":"<operation>","request":  (keys in sorted order)
+// {"backend":{...},"format":2,"operation":"<operation>","request":  (keys in sorted order)
 void append_head(std::string& out, const ModelIdentity& identity, std::string_view operation) {
   out += R"({"backend":{"base_url":)";
   append_string(out, identity.base_url);
@@ -374,7 +377,9 @@ void append_head(std::string& out, const ModelIdentity& identity, std::string_vi
     out += ':';
     append_string(out, v);
   }
-  out += R"(}},"format":)";
+  out += R"(},"version":)";
+  append_string(out, identity.version);
+  out += R"(},"format":)";
   out += std::to_string(kCanonicalFormat);
   out += R"(,"operation":)";
   append_string(out, operation);
@@ -577,7 +582,14 @@ CacheEntry read_entry(sqlite3_stmt* stmt) {
 ResponseCache::ResponseCache(std::filesystem::path path, std::unique_ptr<Db> db)
     : path_(std::move(path)), db_(std::move(db)) {}
 
-ResponseCache::~ResponseCache() = default;
+ResponseCache::~ResponseCache() {
+  std::lock_guard lock(mutex_);
+  if (auto flushed = flush_unlocked(); !flushed) {
+    // A destructor cannot return the error; say what is lost rather than drop it silently.
+    std::cerr << "lipbench: " << flushed.error().message << " (" << pending_.size()
+              << " responses not recorded)\n";
+  }
+}
 
 LlmResult<std::shared_ptr<ResponseCache>> ResponseCache::open(const std::filesystem::path& path,
                                                               OpenMode mode) {
@@ -674,6 +686,11 @@ LlmResult<std::shared_ptr<ResponseCache>> ResponseCache::open(const std::filesys
 
 LlmResult<std::optional<CacheEntry>> ResponseCache::find(const std::string& key) {
   std::lock_guard lock(mutex_);
+  if (auto it = pending_index_.find(key); it != pending_index_.end()) {
+    CacheEntry entry = pending_[it->second].entry;
+    entry.request.clear();  // as read from the file: the key identifies the request
+    return std::optional<CacheEntry>(std::move(entry));
+  }
   sqlite3_stmt* stmt = db_->find.stmt;
   sqlite3_reset(stmt);
   sqlite3_bind_text(stmt, 1, key.data(), static_cast<int>(key.size()), SQLITE_STATIC);
@@ -731,7 +748,67 @@ Result<std::pair<std::string, std::string>> request_backend(const std::string& r
 
 LlmResult<bool> ResponseCache::insert(const CacheEntry& entry, bool replace) {
   std::lock_guard lock(mutex_);
-  return insert_unlocked(entry, replace);
+  if (batch_entries_ <= 1 && pending_.empty()) return insert_unlocked(entry, replace);
+  auto backend = request_backend(entry.request);
+  if (!backend) {
+    return cache_error(path_, "cannot record entry " + entry.key + ": " + backend.error().message);
+  }
+  if (auto it = pending_index_.find(entry.key); it != pending_index_.end()) {
+    if (!replace) return false;
+    pending_[it->second] = {entry, backend->first, backend->second, true};
+    return true;
+  }
+  if (!replace) {
+    sqlite3_stmt* stmt = db_->find.stmt;
+    sqlite3_reset(stmt);
+    sqlite3_bind_text(stmt, 1, entry.key.data(), static_cast<int>(entry.key.size()), SQLITE_STATIC);
+    const int rc = sqlite3_step(stmt);
+    const std::string message =
+        rc == SQLITE_ROW || rc == SQLITE_DONE ? "" : sqlite_message(db_->db);
+    sqlite3_reset(stmt);
+    if (!message.empty()) return cache_error(path_, "cannot read: " + message);
+    if (rc == SQLITE_ROW) return false;
+  }
+  if (pending_.empty()) oldest_pending_ = std::chrono::steady_clock::now();
+  pending_index_.emplace(entry.key, pending_.size());
+  pending_.push_back({entry, backend->first, backend->second, replace});
+  if (pending_.size() >= batch_entries_ ||
+      std::chrono::steady_clock::now() - oldest_pending_ >= batch_delay_) {
+    if (auto flushed = flush_unlocked(); !flushed) return Unexpected<LlmError>{flushed.error()};
+  }
+  return true;
+}
+
+void ResponseCache::set_write_batch(std::size_t entries, std::chrono::milliseconds max_delay) {
+  std::lock_guard lock(mutex_);
+  batch_entries_ = std::max<std::size_t>(1, entries);
+  batch_delay_ = max_delay;
+}
+
+LlmResult<Ok> ResponseCache::flush() {
+  std::lock_guard lock(mutex_);
+  return flush_unlocked();
+}
+
+LlmResult<Ok> ResponseCache::flush_unlocked() {
+  if (pending_.empty()) return Ok{};
+  if (exec(db_->db, "BEGIN IMMEDIATE") != SQLITE_OK) {
+    return cache_error(path_, "cannot write: " + sqlite_message(db_->db));
+  }
+  for (const auto& row : pending_) {
+    if (auto written = write_row(row); !written) {
+      sqlite3_exec(db_->db, "ROLLBACK", nullptr, nullptr, nullptr);
+      return Unexpected<LlmError>{written.error()};
+    }
+  }
+  if (exec(db_->db, "COMMIT") != SQLITE_OK) {
+    const std::string message = sqlite_message(db_->db);
+    sqlite3_exec(db_->db, "ROLLBACK", nullptr, nullptr, nullptr);
+    return cache_error(path_, "cannot write: " + message);
+  }
+  pending_.clear();
+  pending_index_.clear();
+  return Ok{};
 }
 
 LlmResult<bool> ResponseCache::insert_unlocked(const CacheEntry& entry, bool replace) {
@@ -739,9 +816,13 @@ LlmResult<bool> ResponseCache::insert_unlocked(const CacheEntry& entry, bool rep
   if (!backend) {
     return cache_error(path_, "cannot record entry " + entry.key + ": " + backend.error().message);
   }
-  sqlite3_stmt* stmt = replace ? db_->insert_replace.stmt : db_->insert_keep.stmt;
+  return write_row({entry, backend->first, backend->second, replace});
+}
+
+LlmResult<bool> ResponseCache::write_row(const Pending& row) {
+  sqlite3_stmt* stmt = row.replace ? db_->insert_replace.stmt : db_->insert_keep.stmt;
   sqlite3_reset(stmt);
-  bind_entry(stmt, entry, backend->first, backend->second);
+  bind_entry(stmt, row.entry, row.kind, row.model);
   int rc = sqlite3_step(stmt);
   for (int attempt = 0; (rc == SQLITE_BUSY || rc == SQLITE_LOCKED) && attempt < 100; ++attempt) {
     sqlite3_reset(stmt);
@@ -758,6 +839,7 @@ LlmResult<bool> ResponseCache::insert_unlocked(const CacheEntry& entry, bool rep
 
 LlmResult<std::int64_t> ResponseCache::size() {
   std::lock_guard lock(mutex_);
+  if (auto flushed = flush_unlocked(); !flushed) return Unexpected<LlmError>{flushed.error()};
   std::int64_t n = 0;
   if (query_int(db_->db, "SELECT count(*) FROM responses", n) != SQLITE_OK) {
     return cache_error(path_, "cannot read: " + sqlite_message(db_->db));
@@ -767,6 +849,7 @@ LlmResult<std::int64_t> ResponseCache::size() {
 
 LlmResult<CacheStats> ResponseCache::stats() {
   std::lock_guard lock(mutex_);
+  if (auto flushed = flush_unlocked(); !flushed) return Unexpected<LlmError>{flushed.error()};
   CacheStats s;
   s.path = path_;
   std::error_code ec;
@@ -815,6 +898,7 @@ LlmResult<CacheStats> ResponseCache::stats() {
 
 LlmResult<std::int64_t> ResponseCache::export_jsonl(std::ostream& out) {
   std::lock_guard lock(mutex_);
+  if (auto flushed = flush_unlocked(); !flushed) return Unexpected<LlmError>{flushed.error()};
   Statement st;
   const std::string sql = std::string("SELECT ") + kColumns + " FROM responses ORDER BY key";
   if (sqlite3_prepare_v2(db_->db, sql.c_str(), -1, &st.stmt, nullptr) != SQLITE_OK) {
@@ -894,6 +978,7 @@ LlmResult<ImportSummary> ResponseCache::import_jsonl(std::istream& in, bool repl
   ImportSummary summary;
   summary.lines = static_cast<std::int64_t>(entries.size());
   std::lock_guard lock(mutex_);
+  if (auto flushed = flush_unlocked(); !flushed) return Unexpected<LlmError>{flushed.error()};
   if (exec(db_->db, "BEGIN IMMEDIATE") != SQLITE_OK) {
     return cache_error(path_, "cannot write: " + sqlite_message(db_->db));
   }

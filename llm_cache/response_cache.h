@@ -5,6 +5,7 @@
 // refresh, off). The file format is documented in docs/llm-backends.md, "Cache".
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <iosfwd>
@@ -15,6 +16,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <vector>
 
 #include "llm_cache/language_model.h"
 
@@ -37,8 +39,9 @@ std::optional<CacheMode> parse_cache_mode(std::string_view name);
 std::filesystem::path default_cache_path(const std::filesystem::path& results_dir);
 
 /// The canonical JSON text of a generate request to a model: sorted keys, no whitespace, the
-/// backend identity (kind, base URL, model, settings; never credentials or the version), every
-/// request field and the sample index. Its SHA-256 is the cache key.
+/// backend identity (kind, base URL, model, settings, version; never credentials), every request
+/// field and the sample index. Its SHA-256 is the cache key, so an answer recorded by another
+/// version of a backend is never replayed.
 std::string canonical_request(const ModelIdentity& identity, const GenerateRequest& request);
 /// The canonical JSON text of a score request to a model.
 std::string canonical_request(const ModelIdentity& identity, const ScoreRequest& request);
@@ -108,8 +111,21 @@ class ResponseCache {
   LlmResult<std::optional<CacheEntry>> find(const std::string& key);
 
   /// Records an entry. Without `replace` an existing entry with the same key is kept (the first
-  /// writer wins, also across processes). Returns true when the entry was written.
+  /// writer wins, also across processes). Returns true when the entry was written (or, with a
+  /// write batch, buffered to be written; another process may still win its key at the flush).
   LlmResult<bool> insert(const CacheEntry& entry, bool replace);
+
+  /// Buffers up to `entries` inserts and writes them in one transaction; 1 (the default) writes
+  /// each insert at once. Buffered entries are answered by find() and written when the buffer is
+  /// full, when the oldest has waited `max_delay`, by flush(), before any other read of the file
+  /// (size, stats, export, import) and on destruction. A process killed meanwhile loses them, but
+  /// the file stays consistent: each batch is one SQLite transaction.
+  void set_write_batch(std::size_t entries,
+                       std::chrono::milliseconds max_delay = std::chrono::seconds(1));
+
+  /// Writes the buffered entries in one transaction. On an error nothing is written and the
+  /// entries stay buffered for the next flush.
+  LlmResult<Ok> flush();
 
   /// Number of entries.
   LlmResult<std::int64_t> size();
@@ -131,11 +147,25 @@ class ResponseCache {
 
  private:
   struct Db;
+  /// An insert waiting in the write batch, with the backend kind and model of its request.
+  struct Pending {
+    CacheEntry entry;
+    std::string kind;
+    std::string model;
+    bool replace = false;
+  };
   ResponseCache(std::filesystem::path path, std::unique_ptr<Db> db);
   LlmResult<bool> insert_unlocked(const CacheEntry& entry, bool replace);
+  LlmResult<bool> write_row(const Pending& row);
+  LlmResult<Ok> flush_unlocked();
   std::filesystem::path path_;
   std::mutex mutex_;
   std::unique_ptr<Db> db_;
+  std::size_t batch_entries_ = 1;
+  std::chrono::milliseconds batch_delay_{1000};
+  std::vector<Pending> pending_;
+  std::unordered_map<std::string, std::size_t> pending_index_;  ///< key -> index in pending_
+  std::chrono::steady_clock::time_point oldest_pending_;
 };
 
 /// Counts of what a CachedLanguageModel did.

@@ -17,12 +17,15 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 add_library(lipbench_planners
   planners.cpp
   lip_llm/dependency_graph.cpp
+  lip_llm/skill_list.cpp
   lip_llm/weights.cpp
   lip_llm/lip_llm_planner.cpp
   roco/roco_parser.cpp
   roco/roco_planner.cpp
   smart_llm/plan_language.cpp
   smart_llm/smart_llm_planner.cpp
+  baselines/oracle.cpp
+  baselines/sequential.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/smart_llm_prompts.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/lip_llm_prompts.cpp
 )

@@ -5,7 +5,8 @@
 
 namespace lipbench {
 
-/// Registers every built-in planner (lip-llm, ...); throws on a duplicate name.
+/// Registers every built-in planner (lip-llm, roco, smart-llm and the baselines oracle and
+/// sequential); throws on a duplicate name.
 void register_planners(PlannerRegistry& registry);
 
 }  // namespace lipbench

@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libsqlite3-dev libssl-dev libcpp-httplib-dev
   python3 python3-scipy
+  chromium  # headless browser of the report test (tests/report/browser_test.cpp)
 )
 
 missing=()

@@ -2,20 +2,26 @@ include(GoogleTest)
 
 # lipbench_add_test(NAME <name> SOURCES <files...> LIBS <targets...> [LABELS <labels...>])
 # One executable per component; every test case is registered with ctest individually.
-# Label `slow` marks heavy checks: CI still runs them.
+# Label `slow` marks heavy checks (every other test is `unit`): CI still runs them.
 function(lipbench_add_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${T_NAME} PRIVATE
     LIPBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LIPBENCH_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  set(labels unit ${T_LABELS})
-  string(REPLACE ";" "\\;" labels "${labels}")  # keep the list one property value
-  gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
+  # One label per test (`unit` unless given): a list does not survive gtest_discover_tests'
+  # generated script, so `ctest -L slow` / `-LE slow` select on exactly one value.
+  if(T_LABELS)
+    list(GET T_LABELS 0 label)
+  else()
+    set(label unit)
+  endif()
+  gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
 endfunction()
 
 add_subdirectory(metrics)
 add_subdirectory(llm_cache)
 add_subdirectory(harness)
 add_subdirectory(planners)
+add_subdirectory(report)
 add_subdirectory(app)

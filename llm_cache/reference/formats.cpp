@@ -1,6 +1,7 @@
 #include "llm_cache/reference/formats.h"
 
 #include <algorithm>
+#include <charconv>
 #include <random>
 #include <regex>
 #include <sstream>
@@ -56,33 +57,89 @@ std::vector<std::string> numbered_after(const std::string& prompt, const std::st
   return items;
 }
 
-std::optional<TextWorld> ReferenceContext::remembered_world(const std::string& observation) const {
-  auto parsed = parse_world_text(observation);
-  if (!parsed) return std::nullopt;
-  TextWorld world = *parsed;
-  if (noise_.location_noise <= 0) return world;
-  std::mt19937_64 rng(hash_text(observation, noise_.seed ^ 0x10CA7104ull));
-  std::uniform_real_distribution<double> coin(0, 1);
-  for (auto& object : world.objects) {
-    if (coin(rng) >= noise_.location_noise) continue;
-    if (object.location.kind != TextLocation::Kind::spot) continue;
-    const TextArea* area = world.area(object.location.area);
-    if (!area) continue;
-    std::vector<std::string> free;
-    for (const auto& s : area->spots) {
-      if (!world.at_spot(area->name, s)) free.push_back(s);
-    }
-    if (free.empty()) continue;
-    object.location.name = free[std::uniform_int_distribution<std::size_t>(0, free.size() - 1)(rng)];
+std::string world_key(const TextWorld& world) {
+  // Fields end with '\x1f', records with '\x1e': neither occurs in an observation's names.
+  std::string key;
+  auto field = [&](const std::string& text) {
+    key += text;
+    key += '\x1f';
+  };
+  auto list = [&](const std::vector<std::string>& items) {
+    for (const auto& item : items) field(item);
+    key += '\x1e';
+  };
+  auto number = [&](double v) {
+    char buffer[32];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, v).ptr;
+    field(std::string(buffer, end));
+  };
+  for (const auto& a : world.areas) {
+    field(a.name);
+    field(a.room);
+    list(a.spots);
+    list(a.handovers);
   }
-  return world;
+  key += "\x1eR";
+  for (const auto& r : world.robots) {
+    field(r.name);
+    field(r.arm ? "arm" : "mobile");
+    field(r.area);
+    list(r.allowed_colours);
+    number(r.base_x);
+    number(r.base_y);
+    number(r.capacity);
+  }
+  key += "\x1eO";
+  for (const auto& o : world.objects) {
+    field(o.name);
+    field(std::to_string(static_cast<int>(o.location.kind)));
+    field(o.location.area);
+    field(o.location.name);
+    list(o.reachable_by);
+    list(o.graspable_by);
+  }
+  return key;
 }
 
-std::optional<std::vector<PlanSkill>> ReferenceContext::plan_for(const TextWorld& world,
-                                                                 const std::string& instruction) const {
-  auto goal = parse_instruction(instruction, world);
-  if (!goal) return std::nullopt;
-  return derive_skill_list(world, resolve_goal(world, *goal));
+std::optional<TextWorld> ReferenceContext::remembered_world(const std::string& observation) const {
+  return worlds_.get(observation, [&]() -> std::optional<TextWorld> {
+    auto parsed = parse_world_text(observation);
+    if (!parsed) return std::nullopt;
+    TextWorld world = *parsed;
+    if (noise_.location_noise <= 0) return world;
+    std::mt19937_64 rng(hash_text(observation, noise_.seed ^ 0x10CA7104ull));
+    std::uniform_real_distribution<double> coin(0, 1);
+    for (auto& object : world.objects) {
+      if (coin(rng) >= noise_.location_noise) continue;
+      if (object.location.kind != TextLocation::Kind::spot) continue;
+      const TextArea* area = world.area(object.location.area);
+      if (!area) continue;
+      std::vector<std::string> free;
+      for (const auto& s : area->spots) {
+        if (!world.at_spot(area->name, s)) free.push_back(s);
+      }
+      if (free.empty()) continue;
+      object.location.name =
+          free[std::uniform_int_distribution<std::size_t>(0, free.size() - 1)(rng)];
+    }
+    return world;
+  });
+}
+
+Result<GoalSpec> ReferenceContext::goal_for(const TextWorld& world,
+                                            const std::string& instruction) const {
+  return goals_.get(instruction + '\x1d' + world_key(world),
+                    [&] { return parse_instruction(instruction, world); });
+}
+
+std::optional<std::vector<PlanSkill>> ReferenceContext::plan_for(
+    const TextWorld& world, const std::string& instruction) const {
+  return plans_.get(instruction + '\x1d' + world_key(world),
+                    [&]() -> std::optional<std::vector<PlanSkill>> {
+                      auto goal = goal_for(world, instruction);
+                      if (!goal) return std::nullopt;
+                      return derive_skill_list(world, resolve_goal(world, *goal));
+                    });
 }
 
 std::string ReferenceContext::corrupt_names(const std::string& text, std::uint64_t salt) const {
@@ -98,7 +155,8 @@ std::string ReferenceContext::corrupt_names(const std::string& text, std::uint64
     if (coin(rng) < noise_.name_noise) {
       // A hallucinated colour, or the right colour with the wrong kind of object.
       if (coin(rng) < 0.5) {
-        out += wrong[std::uniform_int_distribution<std::size_t>(0, wrong.size() - 1)(rng)] + " " + (*it)[2].str();
+        out += wrong[std::uniform_int_distribution<std::size_t>(0, wrong.size() - 1)(rng)] + " " +
+               (*it)[2].str();
       } else {
         out += (*it)[1].str() + ((*it)[2] == "block" ? " cube" : " cup");
       }

@@ -6,14 +6,17 @@
 
 #include <cstdint>
 #include <functional>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "llm_cache/reference/reference_model.h"
 #include "llm_cache/reference/symbolic_plan.h"
 #include "llm_cache/reference/world_text.h"
+#include "util/result.h"
 
 namespace lipbench::llm::reference {
 
@@ -27,7 +30,40 @@ std::string last_value(const std::string& prompt, const std::string& key);
 /// The items of the numbered lines ("1. x") right after the last line equal to `header`.
 std::vector<std::string> numbered_after(const std::string& prompt, const std::string& header);
 
+/// A thread-safe map from text keys to values computed once by pure functions. It holds at most
+/// `capacity` entries and starts afresh when full, so a long-lived model stays bounded.
+template <typename Value>
+class Memo {
+ public:
+  explicit Memo(std::size_t capacity = 4096) : capacity_(capacity) {}
+
+  /// The value of `key`, computed by `compute()` on its first use. The computation runs outside
+  /// the lock: two threads may both compute a key, with the same result.
+  template <typename Compute>
+  Value get(const std::string& key, Compute&& compute) const {
+    {
+      std::lock_guard lock(mutex_);
+      if (auto it = values_.find(key); it != values_.end()) return it->second;
+    }
+    Value value = compute();
+    std::lock_guard lock(mutex_);
+    if (values_.size() >= capacity_) values_.clear();
+    values_.emplace(key, value);
+    return value;
+  }
+
+ private:
+  std::size_t capacity_;
+  mutable std::mutex mutex_;
+  mutable std::unordered_map<std::string, Value> values_;
+};
+
+/// A text that identifies a world completely (every area, robot and object field), for memo keys.
+std::string world_key(const TextWorld& world);
+
 /// What the formats share: the noise settings and the model's reasoning on the prompt's world.
+/// Worlds, goals and plans are memoised by their texts: the prompts of a trial repeat the same
+/// observation and instruction many times.
 class ReferenceContext {
  public:
   explicit ReferenceContext(const ReferenceNoise& noise) : noise_(noise) {}
@@ -40,6 +76,9 @@ class ReferenceContext {
   /// understand the instruction or finds no plan.
   std::optional<std::vector<PlanSkill>> plan_for(const TextWorld& world,
                                                  const std::string& instruction) const;
+  /// The goal the instruction asks for in the world (parse_instruction); the error says what the
+  /// model did not understand.
+  Result<GoalSpec> goal_for(const TextWorld& world, const std::string& instruction) const;
   /// Replaces object names in free text by wrong ones with probability name_noise each
   /// (deterministic in the text, the salt and the seed).
   std::string corrupt_names(const std::string& text, std::uint64_t salt) const;
@@ -48,13 +87,17 @@ class ReferenceContext {
 
  private:
   const ReferenceNoise& noise_;
+  Memo<std::optional<TextWorld>> worlds_;              ///< by observation text
+  Memo<Result<GoalSpec>> goals_;                       ///< by instruction and world_key
+  Memo<std::optional<std::vector<PlanSkill>>> plans_;  ///< by instruction and world_key
 };
 
 /// One prompt format: its marker, its answer to generate, and (for scoring formats) the candidate
 /// it prefers.
 struct PromptFormat {
   std::string_view marker;
-  std::function<std::string(const ReferenceContext&, const std::string& prompt, int sample)> generate;
+  std::function<std::string(const ReferenceContext&, const std::string& prompt, int sample)>
+      generate;
   std::function<std::string(const ReferenceContext&, const std::string& prompt)> best_candidate;
 };
 

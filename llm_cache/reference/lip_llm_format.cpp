@@ -5,7 +5,6 @@
 #include <random>
 
 #include "llm_cache/reference/formats.h"
-#include "llm_cache/reference/instruction.h"
 
 namespace lipbench::llm::reference {
 
@@ -21,20 +20,22 @@ std::string next_skill(const ReferenceContext& context, const std::string& promp
   auto plan = context.plan_for(*world, instruction);
   if (!plan) return "done()";
   bool follows = chosen.size() <= plan->size();
-  for (std::size_t i = 0; follows && i < chosen.size(); ++i) follows = (*plan)[i].text() == chosen[i];
+  for (std::size_t i = 0; follows && i < chosen.size(); ++i)
+    follows = (*plan)[i].text() == chosen[i];
   if (follows) return chosen.size() == plan->size() ? "done()" : (*plan)[chosen.size()].text();
   TextWorld advanced = *world;
   for (const auto& text : chosen) {
     if (auto skill = parse_plan_skill(text)) apply_skill(advanced, *skill);
   }
-  auto goal = parse_instruction(instruction, *world);
+  auto goal = context.goal_for(*world, instruction);
   if (!goal) return "done()";
   auto rest = derive_skill_list(advanced, resolve_goal(*world, *goal));
   if (!rest || rest->empty()) return "done()";
   return rest->front().text();
 }
 
-std::string dependency_answer(const ReferenceContext& context, const std::string& prompt, int sample) {
+std::string dependency_answer(const ReferenceContext& context, const std::string& prompt,
+                              int sample) {
   auto world = context.remembered_world(section_after(prompt, "Environment:"));
   std::vector<PlanSkill> skills;
   for (const auto& text : numbered_after(prompt, "Skill list:")) {
@@ -44,7 +45,8 @@ std::string dependency_answer(const ReferenceContext& context, const std::string
   if (world) edges = derive_dependencies(*world, skills);
   const auto& noise = context.noise();
   if ((noise.edge_drop > 0 || noise.edge_spurious > 0) && !skills.empty()) {
-    std::mt19937_64 rng(hash_text(prompt, noise.seed ^ (0xED6Eull + static_cast<std::uint64_t>(sample))));
+    std::mt19937_64 rng(
+        hash_text(prompt, noise.seed ^ (0xED6Eull + static_cast<std::uint64_t>(sample))));
     std::uniform_real_distribution<double> coin(0, 1);
     std::vector<std::pair<std::size_t, std::size_t>> kept;
     for (const auto& e : edges) {
@@ -52,7 +54,8 @@ std::string dependency_answer(const ReferenceContext& context, const std::string
     }
     for (std::size_t i = 0; i < skills.size(); ++i) {
       for (std::size_t j = 0; j < skills.size(); ++j) {
-        if (i != j && coin(rng) < noise.edge_spurious / static_cast<double>(skills.size())) kept.push_back({i, j});
+        if (i != j && coin(rng) < noise.edge_spurious / static_cast<double>(skills.size()))
+          kept.push_back({i, j});
       }
     }
     std::sort(kept.begin(), kept.end());
@@ -62,12 +65,14 @@ std::string dependency_answer(const ReferenceContext& context, const std::string
   std::string text = "Reasoning:";
   if (edges.empty()) text += " No skill has to wait for another; all can run in parallel.";
   for (const auto& [from, to] : edges) {
-    text += " Skill " + std::to_string(to + 1) + " (" + skills[to].text() + ") can start only after skill " +
-            std::to_string(from + 1) + " (" + skills[from].text() + ").";
+    text += " Skill " + std::to_string(to + 1) + " (" + skills[to].text() +
+            ") can start only after skill " + std::to_string(from + 1) + " (" +
+            skills[from].text() + ").";
   }
   text += "\nDependencies:\n";
   if (edges.empty()) text += "none\n";
-  for (const auto& [from, to] : edges) text += std::to_string(from + 1) + " -> " + std::to_string(to + 1) + "\n";
+  for (const auto& [from, to] : edges)
+    text += std::to_string(from + 1) + " -> " + std::to_string(to + 1) + "\n";
   return text;
 }
 
@@ -79,7 +84,9 @@ std::vector<PromptFormat> lip_llm_formats() {
        [](const ReferenceContext& c, const std::string& p, int) { return next_skill(c, p); },
        [](const ReferenceContext& c, const std::string& p) { return next_skill(c, p); }},
       {"### LiP-LLM dependency graph generation",
-       [](const ReferenceContext& c, const std::string& p, int sample) { return dependency_answer(c, p, sample); },
+       [](const ReferenceContext& c, const std::string& p, int sample) {
+         return dependency_answer(c, p, sample);
+       },
        nullptr},
   };
 }

@@ -15,6 +15,8 @@ namespace {
 
 using namespace reference;
 
+/// Part of every cache key (ModelIdentity::version): raise it with any change to an answer, so
+/// that caches recorded by an older model are not replayed.
 constexpr std::string_view kVersion = "reference-1";
 
 class ReferenceModel : public LanguageModel {
@@ -52,7 +54,8 @@ class ReferenceModel : public LanguageModel {
     validate(request);
     ScoreResponse response;
     const PromptFormat* format = format_of(request.prompt);
-    std::string best = format && format->best_candidate ? format->best_candidate(context_, request.prompt) : "";
+    std::string best =
+        format && format->best_candidate ? format->best_candidate(context_, request.prompt) : "";
     response.stats.tokens_in = count_tokens(request.prompt);
     for (const auto& candidate : request.candidates) {
       auto tokens = static_cast<int>(std::max<std::int64_t>(1, count_tokens(candidate)));
@@ -102,18 +105,22 @@ class ReferenceModel : public LanguageModel {
 
   /// Log-probability of a candidate: the model's choice is near-certain; the others are unlikely,
   /// the more so the more they differ from it.
-  static double candidate_logprob(const std::string& candidate, const std::string& best, int tokens) {
+  static double candidate_logprob(const std::string& candidate, const std::string& best,
+                                  int tokens) {
     auto trimmed = candidate;
     trimmed.erase(0, trimmed.find_first_not_of(' '));
     if (!best.empty() && trimmed == best) return -0.02 * tokens;
     std::size_t common = 0;
-    while (common < trimmed.size() && common < best.size() && trimmed[common] == best[common]) ++common;
-    double mismatch = 1.0 - static_cast<double>(common) / static_cast<double>(std::max<std::size_t>(1, trimmed.size()));
+    while (common < trimmed.size() && common < best.size() && trimmed[common] == best[common])
+      ++common;
+    double mismatch = 1.0 - static_cast<double>(common) /
+                                static_cast<double>(std::max<std::size_t>(1, trimmed.size()));
     return -(4.0 + 0.5 * tokens + 6.0 * mismatch);
   }
 
   std::string answer(const std::string& prompt, int sample) const {
-    if (const PromptFormat* format = format_of(prompt)) return format->generate(context_, prompt, sample);
+    if (const PromptFormat* format = format_of(prompt))
+      return format->generate(context_, prompt, sample);
     return "I can only answer the prompt formats of the built-in planners.";
   }
 

@@ -8,6 +8,7 @@
 #include "planners/allocation/solvers.h"
 #include "planners/lip_llm/dependency_graph.h"
 #include "planners/lip_llm/prompts.h"
+#include "planners/lip_llm/skill_list.h"
 #include "planners/lip_llm/weights.h"
 
 namespace lipbench {
@@ -21,7 +22,7 @@ class LipLlmPlanner : public Planner {
   explicit LipLlmPlanner(const PlannerParams& params)
       : alpha_(param_double(params, "alpha")),
         solver_(allocation::make_solver(param_string(params, "solver"))),
-        batched_(parse_scoring(param_string(params, "scoring"))),
+        batched_(lip_llm::parse_scoring_mode("lip-llm", param_string(params, "scoring"))),
         max_regenerations_(static_cast<int>(param_int(params, "max_regenerations"))),
         max_skills_(static_cast<int>(param_int(params, "max_skills"))) {
     if (!(alpha_ >= 0 && alpha_ < 1)) throw std::invalid_argument("lip-llm: alpha must be in [0, 1)");
@@ -84,66 +85,18 @@ class LipLlmPlanner : public Planner {
   }
 
  private:
-  static bool parse_scoring(const std::string& mode) {
-    if (mode == "batched") return true;
-    if (mode == "per-candidate") return false;
-    throw std::invalid_argument("lip-llm: scoring must be batched or per-candidate, got '" + mode + "'");
-  }
-
   std::string robot_count(const PlannerContext& context) const {
     return std::to_string(context.env.arms.size() + context.env.mobiles.size());
   }
 
-  /// Scores every candidate; returns log-probabilities in candidate order or an error message.
-  Result<std::vector<double>> score(PlannerContext& context, const std::string& prompt,
-                                    const std::vector<std::string>& candidates) {
-    if (batched_) {
-      auto r = context.model.score({prompt, candidates});
-      if (!r) return fail("LLM scoring failed: " + r.error().message);
-      return r->logprobs;
-    }
-    std::vector<double> scores;
-    for (const auto& c : candidates) {
-      auto r = context.model.score({prompt, {c}});
-      if (!r) return fail("LLM scoring failed: " + r.error().message);
-      scores.push_back(r->logprobs.at(0));
-    }
-    return scores;
-  }
-
-  /// Algorithm 1: choose the most likely skill of Π until done().
-  std::optional<StepProposal> generate_skill_list(PlannerContext& context, const PlannerView& view) {
-    std::vector<std::string> candidates;
-    for (const auto& s : context.skill_set) candidates.push_back(to_string(s));
-    std::vector<Skill> chosen;
-    nlohmann::json scores_trace = nlohmann::json::array();
-    while (true) {
-      if (static_cast<int>(chosen.size()) >= max_skills_) {
-        return StepProposal::failed("planner", fmt::format("skill list reached {} skills without done()", max_skills_));
-      }
-      std::string prompt = lip_llm::fill_template(
-          lip_llm::skill_list_template(), {{"robot_count", robot_count(context)},
-                                           {"observation", view.observation},
-                                           {"instruction", context.instruction},
-                                           {"skills", lip_llm::numbered_skills(chosen, true)}});
-      auto scores = score(context, prompt, candidates);
-      if (!scores) return StepProposal::failed("llm", scores.error().message);
-      std::size_t best = 0;
-      for (std::size_t i = 1; i < scores->size(); ++i) {
-        if ((*scores)[i] > (*scores)[best]) best = i;
-      }
-      const Skill& skill = context.skill_set[best];
-      scores_trace.push_back({{"skill", candidates[best]}, {"logprob", (*scores)[best]}});
-      if (skill.kind == SkillKind::done) break;
-      chosen.push_back(skill);
-    }
-    skill_list_ = chosen;
-    for (const auto& s : chosen) {
+  /// Algorithm 1 (planners/lip_llm/skill_list.h); the graph's nodes are the non-idle skills.
+  std::optional<StepProposal> generate_skill_list(PlannerContext& context,
+                                                  const PlannerView& view) {
+    auto list = lip_llm::generate_skill_list(context, view.observation, {batched_, max_skills_});
+    if (!list) return StepProposal::failed(list.error().kind, list.error().message);
+    for (const auto& s : *list) {
       if (!s.is_idle()) nodes_.push_back(s);
     }
-    nlohmann::json list = nlohmann::json::array();
-    for (const auto& s : skill_list_) list.push_back(to_string(s));
-    context.trace.push_back({{"event", "skill_list"}, {"skills", list}, {"choices", scores_trace}});
     return std::nullopt;
   }
 
@@ -191,7 +144,6 @@ class LipLlmPlanner : public Planner {
   bool batched_;
   int max_regenerations_;
   int max_skills_;
-  std::vector<Skill> skill_list_;
   std::vector<Skill> nodes_;
   std::optional<DependencyGraph> graph_;
   std::map<std::string, std::size_t> in_flight_;  ///< robot -> node it executes

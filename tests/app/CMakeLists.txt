@@ -9,3 +9,21 @@ add_dependencies(assign_command_tests lipbench)
 lipbench_add_test(NAME run_command_tests SOURCES run_command_test.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(run_command_tests lipbench)
+
+# `--plugin`, the baselines and docs/adding-a-planner.md, run as a program (harness/plugin.h).
+lipbench_add_test(NAME app_plugin_tests SOURCES plugin_command_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(app_plugin_tests PRIVATE
+  TEST_GOOD_PLUGIN="$<TARGET_FILE:test_good_plugin>"
+  TEST_NO_ENTRY_PLUGIN="$<TARGET_FILE:test_no_entry_plugin>"
+  TEST_WRONG_VERSION_PLUGIN="$<TARGET_FILE:test_wrong_version_plugin>")
+add_dependencies(app_plugin_tests lipbench test_good_plugin test_no_entry_plugin
+  test_wrong_version_plugin)
+
+# examples/planner-plugin/ built against a fresh `cmake --install` prefix and run through
+# --plugin: configures and compiles a separate project, hence slow.
+lipbench_add_test(NAME app_plugin_example_tests SOURCES plugin_example_test.cpp
+  LIBS nlohmann_json::nlohmann_json LABELS slow)
+target_compile_definitions(app_plugin_example_tests PRIVATE
+  CMAKE_COMMAND="${CMAKE_COMMAND}" CMAKE_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
+add_dependencies(app_plugin_example_tests lipbench lipbench_harness lipbench_llm lipbench_metrics)

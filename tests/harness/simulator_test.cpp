@@ -187,6 +187,28 @@ TEST(Simulator, ObjectHeldByAnotherArmCannotBeGrasped) {
   EXPECT_EQ(status.error().message, "red block is held by robot1");
 }
 
+TEST(Simulator, ReleaseOntoATargetMovedDuringTheSkillFails) {
+  Environment env = two_arm_table();
+  WorldState state = corners_state(env);
+  Simulator sim(env, state);
+  // robot2 fetches the blue block from the far corner to stack it on the yellow block; robot1
+  // moves the yellow block to the middle and is done long before robot2 arrives.
+  ASSERT_TRUE(sim.start("robot2", pp("blue block", "yellow block"), 1));
+  ASSERT_TRUE(sim.start("robot1", pp("yellow block", "middle"), 1));
+  auto first = sim.run_until_completion();
+  ASSERT_EQ(first.size(), 1u);
+  EXPECT_EQ(first[0].robot, "robot1");
+  EXPECT_TRUE(first[0].succeeded) << first[0].reason;
+  auto second = sim.run_until_completion();
+  ASSERT_EQ(second.size(), 1u);
+  EXPECT_EQ(second[0].robot, "robot2");
+  EXPECT_FALSE(second[0].succeeded);
+  EXPECT_EQ(second[0].reason,
+            "target yellow block was moved by another robot before robot2 could put blue block on it");
+  EXPECT_EQ(sim.state().objects.at("blue block"), state.objects.at("blue block"));
+  EXPECT_FALSE(sim.collision());
+}
+
 TEST(Simulator, ConstrainedArmNeverGraspsAForbiddenColour) {
   Environment env = two_arm_table();
   env.arms[1].allowed_colours = {Colour::yellow, Colour::green};

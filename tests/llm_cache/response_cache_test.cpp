@@ -79,18 +79,19 @@ TEST(CacheKey, GoldenKeyDoesNotChange) {
   const std::string canonical = canonical_request(id, chat_request());
   EXPECT_EQ(canonical,
             R"({"backend":{"base_url":"http://127.0.0.1:8000/v1","kind":"openai","model":"gpt-4",)"
-            R"("settings":{"score_method":"echo"}},"format":1,"operation":"generate","request":)"
+            R"("settings":{"score_method":"echo"},"version":"lipbench-openai/1"},"format":2,)"
+            R"("operation":"generate","request":)"
             R"({"max_tokens":128,"messages":[{"content":"You are a planner.","role":"system"},)"
             R"({"content":"Stack the red block on the blue block.","role":"user"}],"n":1,)"
             R"("sample_index":0,"seed":7,"stop":["\n\n"],"temperature":0.0}})");
   EXPECT_EQ(request_key(canonical),
-            "5ca4e58220e7f354efe5c3a6cd432bcab7170533f1cf4ff744ecb981824e6499");
+            "da74e445fbde0f573a2e814e8a2ea9a98435992fd810fd0202d10f1635d4f0b4");
   EXPECT_EQ(request_key(canonical_request(id, score_request())),
-            "a991c814c2a4a24686ef6110dc89ba05da6d22d8f9bbb91f2e3681673ed4a0ed");
+            "a7b4899e679f48fc8aae93172886542bb456c78283e1fc958f72d9786929a174");
   EXPECT_EQ(request_key("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
 }
 
-TEST(CacheKey, CoversEverySettingButNotTheVersion) {
+TEST(CacheKey, CoversEverySettingAndTheVersion) {
   const ModelIdentity id{"openai", "http://h/v1", "m", {}, "v1"};
   const std::string base = request_key(canonical_request(id, chat_request()));
   auto changed = [&](auto edit) {
@@ -107,7 +108,8 @@ TEST(CacheKey, CoversEverySettingButNotTheVersion) {
   EXPECT_NE(base, changed([](GenerateRequest& r) { r.messages[0].role = "user"; }));
   ModelIdentity other = id;
   other.version = "v2";
-  EXPECT_EQ(base, request_key(canonical_request(other, chat_request())));
+  EXPECT_NE(base, request_key(canonical_request(other, chat_request())));
+  other = id;
   other.model = "m2";
   EXPECT_NE(base, request_key(canonical_request(other, chat_request())));
   other = id;
@@ -141,12 +143,15 @@ std::string reference_canonical(const ModelIdentity& id, const GenerateRequest& 
   } else {
     req["prompt"] = r.prompt;
   }
-  const json j = {
-      {"format", 1},
-      {"operation", "generate"},
-      {"backend",
-       {{"kind", id.kind}, {"base_url", id.base_url}, {"model", id.model}, {"settings", settings}}},
-      {"request", req}};
+  const json j = {{"format", 2},
+                  {"operation", "generate"},
+                  {"backend",
+                   {{"kind", id.kind},
+                    {"base_url", id.base_url},
+                    {"model", id.model},
+                    {"settings", settings},
+                    {"version", id.version}}},
+                  {"request", req}};
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
@@ -351,6 +356,38 @@ TEST(CachedLanguageModel, ReplayAnswersOnlyFromTheCache) {
   EXPECT_EQ(*cache->size(), 1);
 }
 
+TEST(CachedLanguageModel, AnswerOfAnotherBackendVersionIsAMiss) {
+  TempDir dir;
+  auto cache = open_cache(dir / "c.sqlite");
+  auto wrap_version = [&](const std::string& version, CacheMode mode) {
+    auto fake = std::make_unique<FakeModel>();
+    fake->version = version;
+    FakeModel* raw = fake.get();
+    return Wrapped{raw, std::make_unique<CachedLanguageModel>(std::move(fake), cache, mode)};
+  };
+  {
+    auto v1 = wrap_version("fake/1", CacheMode::read_write);
+    ASSERT_TRUE(v1.model->generate(chat_request()).ok());
+    ASSERT_TRUE(v1.model->score(score_request()).ok());
+  }
+  // Another version replays nothing recorded by the first, and names its miss.
+  auto v2 = wrap_version("fake/2", CacheMode::replay);
+  const auto miss = v2.model->generate(chat_request());
+  ASSERT_FALSE(miss.ok());
+  EXPECT_EQ(miss.error().kind, ErrorKind::cache_miss);
+  EXPECT_FALSE(v2.model->score(score_request()).ok());
+  // The recording version still hits.
+  auto v1 = wrap_version("fake/1", CacheMode::replay);
+  const auto hit = v1.model->generate(chat_request());
+  ASSERT_TRUE(hit.ok());
+  EXPECT_TRUE(hit->stats.cache_hit);
+  // In rw mode the new version calls its backend and records beside the old entry.
+  auto v2rw = wrap_version("fake/2", CacheMode::read_write);
+  ASSERT_TRUE(v2rw.model->generate(chat_request()).ok());
+  EXPECT_EQ(v2rw.fake->generate_calls, 1);
+  EXPECT_EQ(*cache->size(), 3);
+}
+
 TEST(CachedLanguageModel, OffModeNeedsNoFile) {
   auto fake = std::make_unique<FakeModel>();
   FakeModel* raw = fake.get();
@@ -463,6 +500,117 @@ TEST(ResponseCache, TwoProcessesWritingTheSameRequestMakeOneEntry) {
   EXPECT_EQ(*cache->size(), 1 + 2 * 20);
   auto replay = wrap(cache, CacheMode::replay);
   EXPECT_TRUE(replay.model->generate(chat_request()).ok());
+}
+
+// Rows of the responses table as another connection sees them.
+std::int64_t rows_on_disk(const std::filesystem::path& path) {
+  sqlite3* db = nullptr;
+  EXPECT_EQ(sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  sqlite3_stmt* stmt = nullptr;
+  std::int64_t n = -1;
+  if (sqlite3_prepare_v2(db, "SELECT count(*) FROM responses", -1, &stmt, nullptr) == SQLITE_OK &&
+      sqlite3_step(stmt) == SQLITE_ROW) {
+    n = sqlite3_column_int64(stmt, 0);
+  }
+  sqlite3_finalize(stmt);
+  sqlite3_close(db);
+  return n;
+}
+
+// A cache at `path` that buffers `entries` inserts, with no time limit on the batch.
+std::shared_ptr<ResponseCache> batched_cache(const std::filesystem::path& path,
+                                             std::size_t entries) {
+  auto cache = open_cache(path);
+  cache->set_write_batch(entries, std::chrono::hours(1));
+  return cache;
+}
+
+TEST(ResponseCache, WriteBatchIsAnsweredBeforeItIsWritten) {
+  TempDir dir;
+  const auto path = dir / "c.sqlite";
+  auto cache = batched_cache(path, 100);
+  auto w = wrap(cache, CacheMode::read_write);
+  for (int i = 0; i < 10; ++i)
+    ASSERT_TRUE(w.model->generate(prompt_request(numbered("p", i))).ok());
+  EXPECT_EQ(rows_on_disk(path), 0);
+  // Buffered answers are hits, in replay mode too.
+  auto replay = wrap(cache, CacheMode::replay);
+  for (int i = 0; i < 10; ++i) {
+    const auto hit = replay.model->generate(prompt_request(numbered("p", i)));
+    ASSERT_TRUE(hit.ok()) << hit.error().message;
+    EXPECT_TRUE(hit->stats.cache_hit);
+  }
+  EXPECT_EQ(w.fake->generate_calls, 10);
+  // Keep semantics hold inside the batch: a second keep-insert of a key is refused.
+  auto entry =
+      cache->find(request_key(canonical_request(w.model->identity(), prompt_request("p0"))));
+  ASSERT_TRUE(entry.ok() && entry->has_value());
+  CacheEntry again = **entry;
+  again.request = canonical_request(w.model->identity(), prompt_request("p0"));
+  EXPECT_FALSE(*cache->insert(again, false));
+  ASSERT_TRUE(cache->flush().ok());
+  EXPECT_EQ(rows_on_disk(path), 10);
+}
+
+TEST(ResponseCache, FullWriteBatchIsWrittenAtOnce) {
+  TempDir dir;
+  const auto path = dir / "c.sqlite";
+  auto cache = batched_cache(path, 4);
+  auto w = wrap(cache, CacheMode::read_write);
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(w.model->generate(prompt_request(numbered("p", i))).ok());
+  EXPECT_EQ(rows_on_disk(path), 0);
+  ASSERT_TRUE(w.model->generate(prompt_request("p3")).ok());
+  EXPECT_EQ(rows_on_disk(path), 4);
+  ASSERT_TRUE(w.model->generate(prompt_request("p4")).ok());
+  EXPECT_EQ(rows_on_disk(path), 4);
+  EXPECT_EQ(*cache->size(), 5);  // a read of the file flushes first
+  EXPECT_EQ(rows_on_disk(path), 5);
+}
+
+TEST(ResponseCache, WriteBatchIsFlushedOnDestruction) {
+  TempDir dir;
+  const auto path = dir / "c.sqlite";
+  {
+    auto cache = batched_cache(path, 100);
+    auto w = wrap(cache, CacheMode::read_write);
+    ASSERT_TRUE(w.model->generate(chat_request()).ok());
+    ASSERT_TRUE(w.model->score(score_request()).ok());
+  }
+  EXPECT_EQ(rows_on_disk(path), 2);
+  auto replay = wrap(open_cache(path), CacheMode::replay);
+  EXPECT_TRUE(replay.model->score(score_request()).ok());
+}
+
+TEST(ResponseCache, KilledWriterLosesItsBatchButNotTheFile) {
+  TempDir dir;
+  const auto path = dir / "c.sqlite";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    int code = 0;
+    auto cache = ResponseCache::open(path);
+    if (!cache) ::_exit(3);
+    (*cache)->set_write_batch(5, std::chrono::hours(1));
+    auto w = wrap(*cache, CacheMode::read_write);
+    for (int i = 0; i < 8 && code == 0; ++i) {
+      if (!w.model->generate(prompt_request(numbered("p", i)))) code = 4;
+    }
+    ::_exit(code);  // no destructor runs: the last 3 answers are still buffered
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 0);
+  auto cache = open_cache(path);
+  EXPECT_EQ(*cache->size(), 5);
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  sqlite3_stmt* stmt = nullptr;
+  ASSERT_EQ(sqlite3_prepare_v2(db, "PRAGMA integrity_check", -1, &stmt, nullptr), SQLITE_OK);
+  ASSERT_EQ(sqlite3_step(stmt), SQLITE_ROW);
+  EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(stmt, 0)), "ok");
+  sqlite3_finalize(stmt);
+  sqlite3_close(db);
 }
 
 TEST(ResponseCache, NotAnSQLiteFileIsAClearError) {

@@ -36,7 +36,8 @@ class FakeModel final : public LanguageModel {
   std::atomic<int> generate_calls{0};
   std::atomic<int> score_calls{0};
   bool can_score = true;
-  std::string fixed_reply;  ///< when non-empty, every generated text is this
+  std::string fixed_reply;         ///< when non-empty, every generated text is this
+  std::string version = "fake/1";  ///< ModelIdentity::version
 
   static std::string reply(const std::string& input, int j) {
     const std::string tail = input.size() > 20 ? input.substr(input.size() - 20) : input;
@@ -79,7 +80,7 @@ class FakeModel final : public LanguageModel {
 
   Capabilities capabilities() const override { return {true, true, can_score, true}; }
   ModelIdentity identity() const override {
-    return {"fake", "", "fake-model", {{"flavour", "test"}}, "fake/1"};
+    return {"fake", "", "fake-model", {{"flavour", "test"}}, version};
   }
 };
 

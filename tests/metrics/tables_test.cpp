@@ -1,6 +1,7 @@
 // Tables II–V from outcomes: aggregation per cell against hand-computed values, method order and
 // names, independence of the order trials finished in, the paper's transcribed values, and the
-// rendered tables against golden files (set LIPBENCH_UPDATE_GOLDEN=1 to rewrite them).
+// rendered tables (Markdown, CSV, LaTeX, JSON, HTML) against golden files (set
+// LIPBENCH_UPDATE_GOLDEN=1 to rewrite them).
 
 #include "metrics/tables.h"
 
@@ -205,6 +206,7 @@ TEST(Render, MatchesTheGoldenFiles) {
       {"tables.csv", render_csv(tables, options)},
       {"tables.tex", render_latex(tables, options)},
       {"tables.json", tables_to_json(tables, options).dump(2) + "\n"},
+      {"tables.html", render_html(tables, options)},
   };
   const char* update = std::getenv("LIPBENCH_UPDATE_GOLDEN");
   for (const auto& [name, text] : files) {
@@ -221,6 +223,29 @@ TEST(Render, WithoutThePaperThereAreNoPaperColumns) {
   EXPECT_EQ(csv.find("paper_"), std::string::npos);
   EXPECT_EQ(render_markdown(tables).find("paper's value"), std::string::npos);
   EXPECT_FALSE(tables_to_json(tables)["tables"][0]["cells"][0].contains("paper"));
+}
+
+TEST(Render, HtmlHasOneTablePerTableAndEscapesNames) {
+  std::vector<TrialOutcome> outcomes = synthetic_run();
+  for (auto& o : outcomes) {
+    if (o.key.planner == "zeta-plugin") o.key.planner = "zeta<b>&plugin";
+  }
+  const auto tables = build_tables(outcomes, paper_table_specs());
+  const PaperTables paper = shipped_paper();
+  RenderOptions options;
+  options.paper = &paper;
+  const std::string html = render_html(tables, options);
+  std::size_t count = 0;
+  for (auto at = html.find("<table class=\"results\">"); at != std::string::npos;
+       at = html.find("<table class=\"results\">", at + 1)) {
+    ++count;
+  }
+  EXPECT_EQ(count, tables.size());
+  EXPECT_NE(html.find("zeta&lt;b&gt;&amp;plugin"), std::string::npos);
+  EXPECT_EQ(html.find("zeta<b>"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"num best\""), std::string::npos);
+  EXPECT_NE(html.find("<span class=\"paper\">"), std::string::npos);
+  EXPECT_EQ(render_html(tables).find("<span class=\"paper\">"), std::string::npos);
 }
 
 TEST(Render, MethodsAppearInPaperOrderWithThePluginLast) {

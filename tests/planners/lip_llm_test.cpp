@@ -1,10 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <deque>
+#include <map>
 #include <sstream>
 
 #include "harness/environments.h"
+#include "harness/scenario.h"
 #include "harness/trial_runner.h"
 #include "llm_cache/reference/reference_model.h"
 #include "planners/lip_llm/dependency_graph.h"
@@ -220,6 +223,69 @@ TEST(LipLlmPlanner, ReferenceModelSolvesTheTableOneBasicExampleUnderEveryConstra
     EXPECT_EQ(record.llm_time_source, "modelled");
     EXPECT_GT(record.usage.score_calls, 0);
   }
+}
+
+/// Number of nodes on the longest path of the dependency graph recorded in a LiP-LLM trace (its
+/// last skill list and dependency answer): the fewest rounds in which the graph can run.
+int graph_depth(const nlohmann::json& trace) {
+  int nodes = 0;
+  nlohmann::json edges = nlohmann::json::array();
+  for (const auto& event : trace) {
+    if (event["event"] == "skill_list") nodes = static_cast<int>(event["skills"].size());
+    if (event["event"] == "dependencies") edges = event["edges"];
+  }
+  std::map<int, int> depth;  // node -> nodes on the longest path ending there
+  for (int round = 0; round < nodes; ++round) {
+    for (int v = 1; v <= nodes; ++v) {
+      int d = 1;
+      for (const auto& e : edges) {
+        if (e[1].get<int>() == v) d = std::max(d, depth[e[0].get<int>()] + 1);
+      }
+      depth[v] = d;
+    }
+  }
+  int deepest = 0;
+  for (const auto& [node, d] : depth) deepest = std::max(deepest, d);
+  return deepest;
+}
+
+TEST(LipLlmPlanner, ReferenceModelSolvesEnvironmentAGroupOneInTheStepsItsGraphAllows) {
+  auto catalog = ScenarioCatalog::load(std::string(LIPBENCH_SOURCE_DIR) + "/scenarios");
+  ASSERT_TRUE(catalog) << catalog.error().message;
+  llm::ReferenceOptions options;
+  auto model = llm::make_reference_model(options);
+  int trials = 0, successes = 0, unhindered = 0, at_min_steps = 0;
+  for (const Trial* trial : catalog->trials_of("exp1")) {
+    if (trial->env_name != "A" || trial->group != "G1") continue;
+    ++trials;
+    auto planner = lip_llm();
+    TrialRecord record = run_trial(make_trial_setup(*trial), "lip-llm", *planner, *model);
+    if (!record.success) {
+      // The planner's plan may still meet another arm at the same place: the paper's failure kind.
+      EXPECT_EQ(record.failure_kind, "collision") << trial->id << ": " << record.failure.value_or("");
+      continue;
+    }
+    ++successes;
+    EXPECT_GE(record.steps, record.min_steps) << trial->id << ": l_i is a lower bound";
+    const int depth = graph_depth(record.trace);
+    EXPECT_GE(record.steps, depth) << trial->id;
+    // When every round had a robot for every root, only the graph limited the schedule: the
+    // planner then needs exactly the graph's depth, and l_i when the graph is as shallow as l_i.
+    bool every_root_assigned = true;
+    for (const auto& event : record.trace) {
+      if (event["event"] == "allocation" && event["assignment"].size() != event["roots"].size()) {
+        every_root_assigned = false;
+      }
+    }
+    if (!every_root_assigned) continue;
+    ++unhindered;
+    EXPECT_EQ(record.steps, depth) << trial->id;
+    if (record.steps == record.min_steps) ++at_min_steps;
+  }
+  EXPECT_EQ(trials, 45);
+  EXPECT_GE(successes, trials * 9 / 10);
+  EXPECT_GE(unhindered, 10) << "too few trials where the graph alone set the schedule";
+  EXPECT_GE(at_min_steps, 10) << "too few of them in l_i steps";
 }
 
 TEST(LipLlmPlanner, BatchedAndPerCandidateScoringChooseTheSameSkills) {

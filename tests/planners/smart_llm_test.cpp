@@ -8,6 +8,7 @@
 #include "harness/trial_runner.h"
 #include "llm_cache/reference/reference_model.h"
 #include "planners/planners.h"
+#include "shipped_catalog.h"
 #include "planners/smart_llm/prompts.h"
 
 namespace lipbench {
@@ -48,14 +49,7 @@ class ScriptedModel : public llm::LanguageModel {
   std::map<std::string, std::string> answers_;
 };
 
-const ScenarioCatalog& catalog() {
-  static const ScenarioCatalog loaded = [] {
-    auto c = ScenarioCatalog::load(default_scenarios_dir());
-    if (!c) throw std::runtime_error(c.error().message);
-    return std::move(*c);
-  }();
-  return loaded;
-}
+const ScenarioCatalog& catalog() { return test::shipped_catalog(); }
 
 /// The setup of a catalog trial (l_i from min_steps.json when it covers the trial, else 1).
 TrialSetup setup_of(const std::string& id) {
@@ -66,7 +60,8 @@ TrialSetup setup_of(const std::string& id) {
           trial->initial,
           trial->text,
           trial->min_steps ? trial->min_steps->min_steps : 1,
-          trial->goal};
+          trial->goal,
+          std::nullopt};
 }
 
 std::unique_ptr<Planner> smart_llm(const PlannerParams& params = {}) {

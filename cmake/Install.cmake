@@ -1,0 +1,41 @@
+# `cmake --install`: the lipbench program and the CMake package `lipbench` for out-of-tree planner
+# plugins (docs/adding-a-planner.md). find_package(lipbench) gives lipbench::harness (the planner
+# API, the simulator, scenarios, the trial runner), lipbench::llm (the language-model layer) and
+# the lipbench::util and lipbench::metrics they use. The libraries are static and
+# position-independent, so a plugin links them into its shared library; the headers keep their
+# repository-rooted paths under include/lipbench (`#include "harness/planner.h"`).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(LIPBENCH_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/lipbench)
+
+set_target_properties(lipbench_util PROPERTIES EXPORT_NAME util)
+set_target_properties(lipbench_metrics PROPERTIES EXPORT_NAME metrics)
+set_target_properties(lipbench_llm PROPERTIES EXPORT_NAME llm)
+set_target_properties(lipbench_harness PROPERTIES EXPORT_NAME harness)
+install(TARGETS lipbench_util lipbench_metrics lipbench_llm lipbench_harness
+  EXPORT lipbenchTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION include/lipbench)
+install(TARGETS lipbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+foreach(folder util metrics llm_cache harness)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${folder}/
+    DESTINATION include/lipbench/${folder}
+    FILES_MATCHING PATTERN "*.h")
+endforeach()
+
+install(EXPORT lipbenchTargets
+  NAMESPACE lipbench::
+  DESTINATION ${LIPBENCH_INSTALL_CMAKEDIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/lipbenchConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/lipbenchConfig.cmake
+  INSTALL_DESTINATION ${LIPBENCH_INSTALL_CMAKEDIR})
+# A plugin must be built against the lipbench it is loaded into (harness/plugin_api.h checks the
+# API version at load time); the package accepts requests for the same major.minor version.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/lipbenchConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  ${PROJECT_BINARY_DIR}/lipbenchConfig.cmake
+  ${PROJECT_BINARY_DIR}/lipbenchConfigVersion.cmake
+  DESTINATION ${LIPBENCH_INSTALL_CMAKEDIR})

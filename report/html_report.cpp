@@ -1,0 +1,301 @@
+#include "report/html_report.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <fstream>
+#include <set>
+
+#include "report/charts.h"
+#include "report/gantt.h"
+#include "report/trial_graph.h"
+#include "util/xml.h"
+
+namespace lipbench::report {
+
+namespace {
+
+constexpr const char* kCss = R"(
+body { font-family: "DejaVu Sans", Arial, sans-serif; margin: 1.5em auto; max-width: 1200px;
+       padding: 0 1em; color: #222; line-height: 1.4; }
+h1 { font-size: 1.6em; margin-bottom: .2em; } h2 { border-bottom: 1px solid #ccc; margin-top: 2em; }
+h3 { margin-top: 1.5em; } section.trial > h2 { margin-top: .3em; }
+nav a { margin-right: 1em; }
+table { border-collapse: collapse; margin: .5em 0; font-size: .9em; }
+th, td { border: 1px solid #ccc; padding: .25em .5em; vertical-align: top; }
+thead th { background: #f0f3f6; }
+td.num { text-align: right; white-space: nowrap; } td.best .ours { font-weight: bold; }
+span.paper { color: #777; } span.diff { color: #777; font-size: .85em; }
+p.table-note, p.note, figcaption { color: #555; font-size: .85em; }
+figure { margin: .8em 0; } svg { max-width: 100%; height: auto; }
+.ok { color: #1a7f37; } .fail { color: #b00000; }
+details.trial, section.trial { border: 1px solid #ddd; border-radius: 4px; margin: .4em 0;
+       padding: .3em .8em; }
+details.trial > summary { cursor: pointer; font-family: "DejaVu Sans Mono", monospace;
+       font-size: .9em; }
+p.instruction { font-size: 1.05em; } p.instruction q { font-style: italic; }
+table.llm-summary th { text-align: left; background: #f7f7f7; font-weight: normal; }
+code, pre { font-family: "DejaVu Sans Mono", monospace; font-size: .9em; }
+footer { margin-top: 3em; color: #777; font-size: .8em; border-top: 1px solid #ccc; }
+)";
+
+std::string esc(const std::string& s) { return xml_escape(s); }
+
+std::string page_head(const std::string& title) {
+  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n"
+         "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"/>\n<title>" +
+         esc(title) + "</title>\n<style>" + kCss + "</style>\n</head>\n<body>\n";
+}
+
+std::string page_foot(const std::string& what) {
+  return "<footer id=\"report-end\">" + esc(what) +
+         " — written by lipbench; self-contained (inline CSS and SVG, no scripts).</footer>\n"
+         "</body>\n</html>\n";
+}
+
+std::string result_text(const TrialView& t) {
+  if (t.outcome.success) return "success";
+  return "failure (" + (t.outcome.failure_kind.empty() ? "?" : t.outcome.failure_kind) +
+         "): " + t.failure.value_or("");
+}
+
+std::string trial_heading(const TrialView& t) {
+  const auto& o = t.outcome;
+  return fmt::format("{} {} · {}{} · steps {} (min {}) · SPL {:.2f}", o.success ? "✓" : "✗",
+                     o.key.trial, method_display_name(o.key.planner),
+                     o.key.repeat ? fmt::format(" #{}", o.key.repeat) : "", o.steps, o.min_steps,
+                     t.spl);
+}
+
+/// The LLM call summary and the trial's other numbers as a two-column table.
+std::string summary_table(const TrialView& t) {
+  const auto& o = t.outcome;
+  const std::pair<std::string, std::string> rows[] = {
+      {"LLM calls",
+       fmt::format("{} ({} generate, {} score)", o.llm_calls, t.generate_calls, t.score_calls)},
+      {"Tokens in / out", fmt::format("{} / {}", o.tokens_in, o.tokens_out)},
+      {"Cache hits", fmt::format("{} of {}", o.cache_hits, o.llm_calls)},
+      {"LLM time", fmt::format("{:.2f} s ({})", o.llm_time_s, o.llm_time_source)},
+      {"Planner time", fmt::format("{:.3f} s", o.planner_time_s)},
+      {"Process time", fmt::format("{:.2f} s", o.process_time_s)},
+      {"Steps / minimal", fmt::format("{} / {}", o.steps, o.min_steps)},
+      {"SPL term", fmt::format("{:.2f}", t.spl)},
+      {"Makespan", fmt::format("{:.2f} s simulated ({} mode)", o.makespan_s, o.mode)},
+  };
+  std::string out = "<table class=\"llm-summary\">\n";
+  for (const auto& [name, value] : rows) {
+    out += "<tr><th>" + esc(name) + "</th><td>" + esc(value) + "</td></tr>\n";
+  }
+  return out + "</table>\n";
+}
+
+std::string trial_body(const TrialView& t, const TrialContext* context,
+                       const TrialPictures& pictures) {
+  std::string out;
+  out += context ? "<p class=\"instruction\">Instruction: <q>" + esc(context->instruction) +
+                       "</q></p>\n"
+                 : "<p class=\"instruction note\">Instruction: not in the scenario catalog.</p>\n";
+  out += "<p class=\"result " + std::string(t.outcome.success ? "ok" : "fail") +
+         "\">Result: " + esc(result_text(t)) + "</p>\n";
+  out += summary_table(t);
+  out +=
+      "<figure class=\"graph\"><figcaption>Dependency graph (nodes: skills with robot and "
+      "step; dashed: not executed; red: failed)</figcaption>\n" +
+      pictures.graph_svg + "</figure>\n";
+  out +=
+      "<figure class=\"gantt\"><figcaption>Gantt chart (one lane per robot; dashed grey: "
+      "stay(); red: failed, with the reason below)</figcaption>\n" +
+      pictures.gantt_svg + "</figure>\n";
+  return out;
+}
+
+std::string percent(std::size_t part, std::size_t whole) {
+  return whole ? fmt::format("{:.0f} %",
+                             100.0 * static_cast<double>(part) / static_cast<double>(whole))
+               : "-";
+}
+
+/// Failures by planner: the chart, a table of kinds, and each planner's most frequent reasons.
+std::string failures_section(const std::vector<TrialView>& trials) {
+  FailureCounts by_kind;
+  std::map<std::string, std::size_t> totals;
+  std::map<std::string, std::map<std::string, std::size_t>> reasons;
+  std::set<std::string> kinds, planners;
+  for (const auto& t : trials) {
+    const std::string& p = t.outcome.key.planner;
+    planners.insert(p);
+    ++totals[p];
+    if (t.outcome.success) continue;
+    const std::string kind = t.outcome.failure_kind.empty() ? "unknown" : t.outcome.failure_kind;
+    ++by_kind[p][kind];
+    kinds.insert(kind);
+    ++reasons[p][t.failure.value_or("(no reason recorded)")];
+  }
+  std::string out = "<section id=\"failures\">\n<h2>Failures by planner</h2>\n";
+  out += "<figure class=\"chart\">" + failure_chart(by_kind, totals) + "</figure>\n";
+  out += "<table class=\"failures\">\n<thead><tr><th>Method</th><th>Trials</th><th>Failed</th>";
+  for (const auto& k : kinds) out += "<th>" + esc(k) + "</th>";
+  out += "</tr></thead>\n<tbody>\n";
+  const std::vector<std::string> order = order_methods(planners);
+  for (const auto& p : order) {
+    std::size_t failed = 0;
+    for (const auto& [k, n] : by_kind[p]) failed += n;
+    out += "<tr><td>" + esc(method_display_name(p)) + "</td><td class=\"num\">" +
+           std::to_string(totals[p]) + "</td><td class=\"num\">" + std::to_string(failed) + " (" +
+           percent(failed, totals[p]) + ")</td>";
+    for (const auto& k : kinds) {
+      out +=
+          "<td class=\"num\">" + std::to_string(by_kind[p].count(k) ? by_kind[p][k] : 0) + "</td>";
+    }
+    out += "</tr>\n";
+  }
+  out += "</tbody>\n</table>\n";
+  for (const auto& p : order) {
+    if (reasons[p].empty()) continue;
+    std::vector<std::pair<std::size_t, std::string>> sorted;
+    for (const auto& [reason, n] : reasons[p]) sorted.emplace_back(n, reason);
+    std::stable_sort(sorted.begin(), sorted.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    constexpr std::size_t kShown = 10;
+    out += "<h3>" + esc(method_display_name(p)) + ": most frequent failure reasons</h3>\n" +
+           "<table class=\"failure-reasons\">\n<thead><tr><th>Trials</th><th>Reason</th></tr>" +
+           "</thead>\n<tbody>\n";
+    for (std::size_t i = 0; i < std::min(kShown, sorted.size()); ++i) {
+      out += "<tr><td class=\"num\">" + std::to_string(sorted[i].first) + "</td><td><code>" +
+             esc(sorted[i].second) + "</code></td></tr>\n";
+    }
+    out += "</tbody>\n</table>\n";
+    if (sorted.size() > kShown) {
+      out += fmt::format("<p class=\"note\">and {} other reasons.</p>\n", sorted.size() - kShown);
+    }
+  }
+  return out + "</section>\n";
+}
+
+}  // namespace
+
+TrialPictures trial_pictures(const TrialView& trial, const TrialContext* context) {
+  const TrialGraph graph = trial_graph(trial);
+  const std::string name = to_string(trial.outcome.key);
+  TrialPictures pictures;
+  pictures.graph_dot = graph_to_dot(graph, name);
+  pictures.graph_svg = graph_to_svg(graph, "Dependency graph of " + name);
+  pictures.gantt_svg =
+      gantt_svg(gantt_input(trial, context ? context->robots : std::vector<std::string>{}));
+  return pictures;
+}
+
+std::string trial_section(const TrialView& trial, const TrialContext* context,
+                          const TrialPictures& pictures, bool collapsed) {
+  const std::string heading = trial_heading(trial);
+  const std::string status = trial.outcome.success ? "ok" : "fail";
+  if (collapsed) {
+    return "<details class=\"trial\"" + std::string(" data-trial=\"") +
+           esc(trial.outcome.key.trial) + "\" data-planner=\"" + esc(trial.outcome.key.planner) +
+           "\">\n<summary class=\"" + status + "\">" + esc(heading) + "</summary>\n" +
+           trial_body(trial, context, pictures) + "</details>\n";
+  }
+  return "<section class=\"trial\" data-trial=\"" + esc(trial.outcome.key.trial) +
+         "\" data-planner=\"" + esc(trial.outcome.key.planner) + "\">\n<h2 class=\"" + status +
+         "\">" + esc(heading) + "</h2>\n" + trial_body(trial, context, pictures) + "</section>\n";
+}
+
+std::string trial_page(const TrialView& trial, const TrialContext* context,
+                       const TrialPictures& pictures) {
+  const std::string name = to_string(trial.outcome.key);
+  return page_head("lipbench trial " + name) + "<header><h1>Trial " + esc(name) +
+         "</h1></header>\n" + trial_section(trial, context, pictures, false) +
+         page_foot("lipbench plan: " + name);
+}
+
+void write_trial_files(const std::filesystem::path& dir, const TrialView& trial,
+                       const TrialContext* context) {
+  const TrialPictures pictures = trial_pictures(trial, context);
+  const std::pair<const char*, std::string> files[] = {
+      {"graph.dot", pictures.graph_dot},
+      {"graph.svg", pictures.graph_svg},
+      {"gantt.svg", pictures.gantt_svg},
+      {"trial.html", trial_page(trial, context, pictures)},
+  };
+  for (const auto& [name, text] : files) {
+    const auto path = dir / name;
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.close();
+    if (!out) throw std::runtime_error(path.string() + ": cannot be written");
+  }
+}
+
+std::string run_report_html(const RunReportInput& input) {
+  // Parse every record; order by key.
+  std::vector<std::pair<OutcomeKey, std::size_t>> order;
+  std::vector<Result<TrialView>> views;
+  for (std::size_t i = 0; i < input.records.size(); ++i) {
+    views.push_back(parse_trial_view(input.records[i]));
+    OutcomeKey key;
+    if (auto k = outcome_key(input.records[i])) key = *k;
+    order.emplace_back(key, i);
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<TrialView> parsed;
+  std::vector<TrialOutcome> outcomes;
+  for (const auto& v : views) {
+    if (!v) continue;
+    parsed.push_back(*v);
+    outcomes.push_back(v->outcome);
+  }
+
+  std::string out = page_head("lipbench report: " + input.title);
+  out += "<header><h1>lipbench report</h1>\n<p class=\"run\"><code>" + esc(input.title) +
+         "</code></p>\n";
+  if (!input.description.empty()) out += "<p class=\"run\">" + esc(input.description) + "</p>\n";
+  out +=
+      "<nav><a href=\"#tables\">Tables</a><a href=\"#charts\">Charts</a>"
+      "<a href=\"#failures\">Failures</a><a href=\"#trials\">Trials</a></nav>\n</header>\n";
+
+  const std::vector<Table> tables = build_tables(outcomes, paper_table_specs());
+  RenderOptions render;
+  render.paper = input.paper;
+  out += "<section id=\"tables\">\n<h2>Tables II–V</h2>\n";
+  if (!input.paper) {
+    out +=
+        "<p class=\"note\">The paper's values are not shown (results/paper/tables.json "
+        "could not be read).</p>\n";
+  }
+  out += render_html(tables, render) + "</section>\n";
+
+  out += "<section id=\"charts\">\n<h2>Success rate and SPL per method</h2>\n";
+  if (tables.empty()) out += "<p>No trial of Experiment 1 or 2 in this run.</p>\n";
+  for (const Table& t : tables) {
+    out += "<figure class=\"chart\" data-table=\"" + esc(t.spec.id) + "\">\n<figcaption>Table " +
+           esc(t.spec.id) + ": " + esc(t.spec.title) +
+           ". Bars: our value; whiskers: 95 % Wilson interval (success rate) and 95 % "
+           "percentile-bootstrap interval (SPL)" +
+           (input.paper ? "; black tick: the paper's value" : "") + ".</figcaption>\n" +
+           table_bar_chart(t, input.paper) + "</figure>\n";
+  }
+  out += "</section>\n";
+
+  out += failures_section(parsed);
+
+  out += fmt::format("<section id=\"trials\">\n<h2>Trials ({})</h2>\n", input.records.size());
+  out +=
+      "<p class=\"note\">One section per trial record, ordered by trial and method; open one "
+      "for its instruction, LLM call summary, dependency graph and Gantt chart.</p>\n";
+  for (const auto& [key, i] : order) {
+    if (!views[i]) {
+      out += "<details class=\"trial invalid\"><summary class=\"fail\">record " +
+             std::to_string(i + 1) + " cannot be shown</summary><p>" +
+             esc(views[i].error().message) + "</p></details>\n";
+      continue;
+    }
+    const TrialView& t = *views[i];
+    const auto c = input.contexts.find(t.outcome.key.trial);
+    const TrialContext* context = c == input.contexts.end() ? nullptr : &c->second;
+    out += trial_section(t, context, trial_pictures(t, context), true);
+  }
+  out += "</section>\n";
+  return out + page_foot("lipbench report: " + input.title);
+}
+
+}  // namespace lipbench::report

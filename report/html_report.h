@@ -1,0 +1,58 @@
+#pragma once
+// The HTML pages (docs/report.md): `report.html` of a run directory and `trial.html` of
+// `lipbench plan --out`. Both are self-contained: inline CSS and SVG, no script, no request to the
+// network, so that they open from disk in any browser and can be mailed as one file. They are
+// polyglot: well-formed XML as well as HTML5.
+
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "metrics/tables.h"
+#include "report/trial_view.h"
+
+namespace lipbench::report {
+
+/// The pictures of one trial.
+struct TrialPictures {
+  std::string graph_dot;  ///< the dependency graph in Graphviz DOT
+  std::string graph_svg;  ///< the dependency graph as SVG
+  std::string gantt_svg;  ///< the Gantt chart as SVG
+};
+
+/// Draws the graph and the Gantt chart of a trial; `context` may be null (no catalog entry).
+TrialPictures trial_pictures(const TrialView& trial, const TrialContext* context);
+
+/// The page section of a trial (<section class="trial">, or a collapsed <details class="trial">
+/// when `collapsed`): instruction, result, LLM call summary (calls, tokens, cache hits, LLM
+/// time), dependency graph and Gantt chart.
+std::string trial_section(const TrialView& trial, const TrialContext* context,
+                          const TrialPictures& pictures, bool collapsed);
+
+/// The whole page of one trial (trial.html).
+std::string trial_page(const TrialView& trial, const TrialContext* context,
+                       const TrialPictures& pictures);
+
+/// Writes DIR/graph.dot, DIR/graph.svg, DIR/gantt.svg and DIR/trial.html of a trial (DIR must
+/// exist); throws std::runtime_error naming a file that cannot be written.
+void write_trial_files(const std::filesystem::path& dir, const TrialView& trial,
+                       const TrialContext* context);
+
+/// What report.html shows.
+struct RunReportInput {
+  std::string title;                    ///< the page title, e.g. the run directory
+  std::string description;              ///< a paragraph on the run (model, revision, status)
+  std::vector<nlohmann::json> records;  ///< the lines of trials.jsonl
+  const PaperTables* paper = nullptr;   ///< the paper's values, when available
+  std::map<std::string, TrialContext> contexts;  ///< by trial id (instructions, robots)
+};
+
+/// report.html: the run, Tables II–V beside the paper's values, a bar chart per table, the
+/// failures by planner (kinds and the most frequent reasons), and a collapsed section per trial
+/// record, ordered by trial, planner and repeat. A record that cannot be parsed gets a section
+/// naming the problem. The page ends with <footer id="report-end">.
+std::string run_report_html(const RunReportInput& input);
+
+}  // namespace lipbench::report

@@ -1,0 +1,113 @@
+// The HTML pages: report.html of a run (the tables beside the paper's, a chart per table, the
+// failures by planner, one section per trial record with instruction, LLM call summary, graph
+// and Gantt chart) and trial.html of one trial. Both pages are polyglot: they parse as XML too,
+// which the tests use to count what they hold.
+
+#include "report/html_report.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/report/report_test_support.h"
+
+namespace lipbench::report {
+namespace {
+
+using testing::lip_llm_record;
+using testing::parse_xml;
+using testing::roco_record;
+
+RunReportInput sample_run(const PaperTables* paper) {
+  RunReportInput input;
+  input.title = "/runs/sample";
+  input.description = "3 trial records; methods: LiP-LLM, RoCo.";
+  nlohmann::json third = roco_record();
+  third["trial"] = "exp1:A:G2-03:C2";
+  input.records = {roco_record(), lip_llm_record(), third};
+  input.paper = paper;
+  input.contexts["exp1:A:G1-01:C1"] = {"Put the <yellow> block on the red block & more",
+                                       {"robot1", "robot2"}};
+  return input;
+}
+
+TEST(RunReport, HoldsTablesChartsFailuresAndASectionPerTrial) {
+  auto paper = PaperTables::load(std::string(LIPBENCH_SOURCE_DIR) + "/results/paper/tables.json");
+  ASSERT_TRUE(paper) << paper.error().message;
+  const std::string html = run_report_html(sample_run(&*paper));
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+  const auto page = parse_xml(html, "report.html");
+  ASSERT_TRUE(page.ok) << page.error;
+  EXPECT_EQ(page.root, "html");
+  // Tables II and III (Experiment 1 only), each with its chart.
+  EXPECT_EQ(page.find("table", "results").size(), 2u);
+  EXPECT_EQ(page.find("svg", "bar-chart").size(), 2u);
+  EXPECT_FALSE(page.find("span", "paper").empty());
+  EXPECT_EQ(page.find("svg", "failure-chart").size(), 1u);
+  EXPECT_EQ(page.find("table", "failures").size(), 1u);
+  EXPECT_EQ(page.find("table", "failure-reasons").size(), 1u);  // only LiP-LLM failed
+  // One section per record, each with its LLM summary, graph and Gantt chart.
+  const auto trials = page.find("details", "trial");
+  ASSERT_EQ(trials.size(), 3u);
+  EXPECT_EQ(trials[0].data.value("data-planner", ""), "lip-llm");  // ordered by trial, planner
+  EXPECT_EQ(trials[1].data.value("data-planner", ""), "roco");
+  EXPECT_EQ(trials[2].data.value("data-trial", ""), "exp1:A:G2-03:C2");
+  EXPECT_EQ(page.find("table", "llm-summary").size(), 3u);
+  EXPECT_EQ(page.find("svg", "dependency-graph").size(), 3u);
+  EXPECT_EQ(page.find("svg", "gantt").size(), 3u);
+  EXPECT_NE(html.find("Put the &lt;yellow&gt; block on the red block &amp; more"),
+            std::string::npos);
+  EXPECT_NE(html.find("not in the scenario catalog"), std::string::npos);  // the third trial
+  EXPECT_NE(html.find("7 (1 generate, 6 score)"), std::string::npos);
+  EXPECT_NE(html.find("3 of 7"), std::string::npos);  // cache hits
+  EXPECT_NE(html.find("<footer id=\"report-end\">"), std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org/2000/svg"));  // no other URL
+}
+
+TEST(RunReport, WithoutThePaperItSaysSo) {
+  const std::string html = run_report_html(sample_run(nullptr));
+  const auto page = parse_xml(html);
+  ASSERT_TRUE(page.ok) << page.error;
+  EXPECT_TRUE(page.find("span", "paper").empty());
+  EXPECT_NE(html.find("The paper's values are not shown"), std::string::npos);
+}
+
+TEST(RunReport, ABrokenRecordGetsASectionNamingTheProblem) {
+  RunReportInput input = sample_run(nullptr);
+  input.records[1]["timeline"] = {{{"robot", "robot1"}}};
+  const std::string html = run_report_html(input);
+  const auto page = parse_xml(html);
+  ASSERT_TRUE(page.ok) << page.error;
+  EXPECT_EQ(page.find("details", "invalid").size(), 1u);
+  EXPECT_NE(html.find("timeline[0]"), std::string::npos);
+}
+
+TEST(TrialPage, ShowsOneTrialWithItsPictures) {
+  auto view = parse_trial_view(lip_llm_record());
+  ASSERT_TRUE(view) << view.error().message;
+  const TrialContext context{"Stack the blocks", {"robot1", "robot2"}};
+  const std::string html = trial_page(*view, &context, trial_pictures(*view, &context));
+  const auto page = parse_xml(html, "trial.html");
+  ASSERT_TRUE(page.ok) << page.error;
+  EXPECT_EQ(page.find("section", "trial").size(), 1u);
+  EXPECT_EQ(page.find("svg", "dependency-graph").size(), 1u);
+  EXPECT_EQ(page.find("svg", "gantt").size(), 1u);
+  EXPECT_EQ(page.find("g", "lane").size(), 2u);
+  EXPECT_NE(html.find("Stack the blocks"), std::string::npos);
+  EXPECT_NE(html.find("failure (skill)"), std::string::npos);
+}
+
+TEST(TrialFiles, WritesTheDotTheSvgsAndThePage) {
+  auto view = parse_trial_view(roco_record());
+  ASSERT_TRUE(view) << view.error().message;
+  const auto dir = testing::test_dir();
+  write_trial_files(dir, *view, nullptr);
+  for (const char* name : {"graph.dot", "graph.svg", "gantt.svg", "trial.html"}) {
+    EXPECT_GT(std::filesystem::file_size(dir / name), 100u) << name;
+  }
+  EXPECT_TRUE(testing::parse_xml_file(dir / "graph.svg").ok);
+  EXPECT_TRUE(testing::parse_xml_file(dir / "gantt.svg").ok);
+  EXPECT_THROW(write_trial_files(dir / "missing" / "dir", *view, nullptr), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace lipbench::report

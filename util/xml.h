@@ -1,0 +1,42 @@
+#pragma once
+// Escaping text for XML and HTML (SVG files, report pages): the five markup characters become
+// entities and characters XML 1.0 does not allow (control characters other than tab, newline and
+// carriage return) are dropped, so that any trace text can be written into a well-formed document.
+
+#include <string>
+#include <string_view>
+
+namespace lipbench {
+
+/// `text` with &, <, >, " and ' replaced by entities and disallowed control characters removed.
+/// Valid for element content and for attribute values in either quote style. Bytes >= 0x80 are
+/// copied unchanged (UTF-8 stays UTF-8).
+inline std::string xml_escape(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') break;
+        out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace lipbench
