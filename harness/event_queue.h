@@ -24,8 +24,9 @@ struct FiredEvent {
 /// Pending events in a 4-ary min-heap keyed by (time, sequence). Memory is O(pending events):
 /// slots of fired or cancelled events are reused. pop() leaves the root empty until the next
 /// operation: a schedule() right after it fills the root and sifts down once, so the common
-/// "fire one event, schedule its follow-up" costs one sift instead of two. At most 2^24 events pending and 2^40 scheduled
-/// over the queue's life (std::length_error beyond). Not thread-safe; one queue per simulator.
+/// "fire one event, schedule its follow-up" costs one sift instead of two. At most 2^24 events
+/// pending and 2^40 scheduled over the queue's life (std::length_error beyond). Not thread-safe;
+/// one queue per simulator.
 class EventQueue {
  public:
   /// Schedules `payload` at absolute time `time` [s]; time must not be earlier than now().

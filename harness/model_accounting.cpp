@@ -22,9 +22,15 @@ void AccountingModel::record(const llm::CallStats& stats, double wall_s) {
   usage_.llm_time_s += stats.latency_s;
   usage_.wall_in_calls_s += wall_s;
   switch (stats.latency_source) {
-    case llm::LatencySource::live: ++usage_.live; break;
-    case llm::LatencySource::replayed: ++usage_.replayed; break;
-    case llm::LatencySource::modelled: ++usage_.modelled; break;
+    case llm::LatencySource::live:
+      ++usage_.live;
+      break;
+    case llm::LatencySource::replayed:
+      ++usage_.replayed;
+      break;
+    case llm::LatencySource::modelled:
+      ++usage_.modelled;
+      break;
   }
 }
 

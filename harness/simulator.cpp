@@ -105,7 +105,8 @@ Status<> Simulator::plan_arm_skill(Robot& r, const Skill& skill) {
   for (const ArmLeg& leg : arm_route(env_, arm, points)) {
     r.phases.push_back({K::move, Phase::Action::none, from, leg.to, limits, 0, ""});
     if (leg.action != ArmLeg::Action::none) {
-      auto action = leg.action == ArmLeg::Action::grasp ? Phase::Action::grasp : Phase::Action::release;
+      auto action =
+          leg.action == ArmLeg::Action::grasp ? Phase::Action::grasp : Phase::Action::release;
       r.phases.push_back({K::dwell, action, leg.to, leg.to, limits, leg.dwell, ""});
     }
     from = leg.to;

@@ -22,27 +22,19 @@
 
 #include <nlohmann/json.hpp>
 
+#include "program_support.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const std::string kProgram = std::string(LIPBENCH_BINARY_DIR) + "/app/lipbench";
+using lipbench::test::kLipbench;
+using lipbench::test::ProgramRun;
+using lipbench::test::read_text;
+
 // A small selection: Experiment 1, Environment A, G1 under C1, every default planner.
 const std::string kSelection = "--experiment exp1 --env A --groups G1 --constraints C1";
-
-struct ProgramRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
@@ -81,31 +73,8 @@ std::map<std::string, json> comparable_records(const fs::path& dir) {
 
 json read_json(const fs::path& path) { return json::parse(read_text(path)); }
 
-class RunCommand : public ::testing::Test {
+class RunCommand : public lipbench::test::ProgramTest {
  protected:
-  void SetUp() override {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    root_ = fs::path(::testing::TempDir()) /
-            ("run_command_" + std::string(test->name()) + "_" + std::to_string(getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-
-  /// Runs `lipbench <arguments>` through the shell, capturing both output streams.
-  ProgramRun lipbench(const std::string& arguments) {
-    const std::string out = (root_ / "stdout.txt").string();
-    const std::string err = (root_ / "stderr.txt").string();
-    const std::string command =
-        kProgram + " " + arguments + " > '" + out + "' 2> '" + err + "' < /dev/null";
-    const int status = std::system(command.c_str());
-    ProgramRun result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = read_text(out);
-    result.err = read_text(err);
-    return result;
-  }
-
   /// An uninterrupted run of the selection into root/name.
   fs::path baseline(const std::string& name = "baseline") {
     const fs::path dir = root_ / name;
@@ -113,8 +82,6 @@ class RunCommand : public ::testing::Test {
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return dir;
   }
-
-  fs::path root_;
 };
 
 TEST_F(RunCommand, TrialCountsOfTheExperiments) {
@@ -199,8 +166,8 @@ TEST_F(RunCommand, ResumeAfterARealSigkillGivesTheUninterruptedRun) {
   const auto expected = comparable_records(baseline());
   const fs::path dir = root_ / "sigkilled";
   const std::vector<std::string> args = {
-      kProgram, "run",           "--experiment", "exp1",   "--env", "A",     "--groups",
-      "G1",     "--constraints", "C1",           "--jobs", "1",     "--out", dir.string()};
+      kLipbench, "run",           "--experiment", "exp1",   "--env", "A",     "--groups",
+      "G1",      "--constraints", "C1",           "--jobs", "1",     "--out", dir.string()};
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {

@@ -36,11 +36,12 @@ TEST(Simulator, ArmSkillDurationIsTheSumOfItsRouteLegsAndDwells) {
   // Up to the travel height (already there), over the red block, down, up, over the middle, down,
   // up, home: closed-form trapezoids plus the two dwells.
   const double h = arm.home.z();
-  const std::vector<Eigen::Vector3d> route{arm.home,          {-0.3, 0.3, h}, {-0.3, 0.3, 0.05},
-                                           {-0.3, 0.3, h},    {0.0, 0.0, h},  {0.0, 0.0, 0.05},
-                                           {0.0, 0.0, h},     arm.home};
+  const std::vector<Eigen::Vector3d> route{arm.home,       {-0.3, 0.3, h}, {-0.3, 0.3, 0.05},
+                                           {-0.3, 0.3, h}, {0.0, 0.0, h},  {0.0, 0.0, 0.05},
+                                           {0.0, 0.0, h},  arm.home};
   double expected = env.physics.grasp_time + env.physics.release_time;
-  for (std::size_t i = 1; i < route.size(); ++i) expected += trapezoid_duration((route[i] - route[i - 1]).norm(), limits);
+  for (std::size_t i = 1; i < route.size(); ++i)
+    expected += trapezoid_duration((route[i] - route[i - 1]).norm(), limits);
   EXPECT_NEAR(round[0].end - round[0].start, expected, 0.01 * expected);
   EXPECT_EQ(sim.state().objects.at("red block"), Location(OnSpot{"living room table", "middle"}));
 }
@@ -69,10 +70,10 @@ TEST(Simulator, ArmsCrossingAtTheirOwnTravelHeightsDoNotCollide) {
 
 TEST(Simulator, TwoArmsStackingOnTheSameTowerAtOnceCollide) {
   Environment env = two_arm_table();
-  auto result = run(env, corners_state(env),
-                    {{{"robot1", pp("red block", "middle")}},
-                     {{"robot1", pp("yellow block", "red block")},
-                      {"robot2", pp("blue block", "red block")}}});
+  auto result = run(
+      env, corners_state(env),
+      {{{"robot1", pp("red block", "middle")}},
+       {{"robot1", pp("yellow block", "red block")}, {"robot2", pp("blue block", "red block")}}});
   EXPECT_FALSE(result.success);
   ASSERT_TRUE(result.failure);
   EXPECT_TRUE(result.failure->collision);
@@ -93,9 +94,9 @@ TEST(Simulator, TheSameTwoSkillsOneAfterTheOtherDoNotCollide) {
 
 TEST(Simulator, ArmsWorkingApartRunInParallel) {
   Environment env = two_arm_table();
-  auto result = run(env, corners_state(env),
-                    {{{"robot1", pp("yellow block", "middle")},
-                      {"robot2", pp("green block", "blue block")}}});
+  auto result = run(
+      env, corners_state(env),
+      {{{"robot1", pp("yellow block", "middle")}, {"robot2", pp("green block", "blue block")}}});
   ASSERT_TRUE(result.success) << result.failure->reason;
   ASSERT_EQ(result.timeline.size(), 2u);
   EXPECT_EQ(result.timeline[0].start, result.timeline[1].start);
@@ -203,8 +204,9 @@ TEST(Simulator, ReleaseOntoATargetMovedDuringTheSkillFails) {
   ASSERT_EQ(second.size(), 1u);
   EXPECT_EQ(second[0].robot, "robot2");
   EXPECT_FALSE(second[0].succeeded);
-  EXPECT_EQ(second[0].reason,
-            "target yellow block was moved by another robot before robot2 could put blue block on it");
+  EXPECT_EQ(
+      second[0].reason,
+      "target yellow block was moved by another robot before robot2 could put blue block on it");
   EXPECT_EQ(sim.state().objects.at("blue block"), state.objects.at("blue block"));
   EXPECT_FALSE(sim.collision());
 }
@@ -216,7 +218,8 @@ TEST(Simulator, ConstrainedArmNeverGraspsAForbiddenColour) {
     WorldState state = corners_state(env);
     auto result = run(env, state, {{{"robot2", pp(colour + " block", "middle")}}});
     EXPECT_FALSE(result.success);
-    EXPECT_EQ(result.failure->reason, "robot2 may not grasp " + colour + " objects (robot constraint)");
+    EXPECT_EQ(result.failure->reason,
+              "robot2 may not grasp " + colour + " objects (robot constraint)");
     EXPECT_EQ(result.final_state, state);
   }
   auto ok = run(env, corners_state(env), {{{"robot2", pp("yellow block", "middle")}}});
@@ -245,7 +248,8 @@ TEST(Simulator, MobileRobotUnloadsFromItsTray) {
   Environment env = two_arm_table(true);
   WorldState state = corners_state(env);
   state.objects["green block"] = OnRobot{"mobile1"};
-  auto result = run(env, state, {{{"mobile1", Skill::transport("green block", "living room table")}}});
+  auto result =
+      run(env, state, {{{"mobile1", Skill::transport("green block", "living room table")}}});
   ASSERT_TRUE(result.success) << result.failure->reason;
   EXPECT_NEAR(result.timeline[0].end - result.timeline[0].start, env.physics.load_time, 1e-9);
   EXPECT_EQ(result.final_state.objects.at("green block"),
@@ -264,15 +268,17 @@ TEST(Simulator, SyncModeStopsAfterTheRoundWithAFailure) {
 
 TEST(Simulator, AsyncModeGivesEachRobotItsNextSkillWhenIdle) {
   Environment env = two_arm_table();
-  auto sync = run(env, corners_state(env),
-                  {{{"robot1", pp("yellow block", "middle")}, {"robot2", pp("green block", "blue block")}},
-                   {{"robot2", Skill::stay()}},
-                   {{"robot1", pp("red block", "yellow block")}}});
-  auto async = run(env, corners_state(env),
-                   {{{"robot1", pp("yellow block", "middle")}, {"robot2", pp("green block", "blue block")}},
-                    {{"robot2", Skill::stay()}},
-                    {{"robot1", pp("red block", "yellow block")}}},
-                   ExecutionMode::async);
+  auto sync =
+      run(env, corners_state(env),
+          {{{"robot1", pp("yellow block", "middle")}, {"robot2", pp("green block", "blue block")}},
+           {{"robot2", Skill::stay()}},
+           {{"robot1", pp("red block", "yellow block")}}});
+  auto async =
+      run(env, corners_state(env),
+          {{{"robot1", pp("yellow block", "middle")}, {"robot2", pp("green block", "blue block")}},
+           {{"robot2", Skill::stay()}},
+           {{"robot1", pp("red block", "yellow block")}}},
+          ExecutionMode::async);
   ASSERT_TRUE(sync.success) << sync.failure->reason;
   ASSERT_TRUE(async.success) << async.failure->reason;
   EXPECT_EQ(sync.final_state, async.final_state);

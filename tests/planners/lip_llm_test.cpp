@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <deque>
 #include <map>
 #include <sstream>
@@ -78,11 +78,10 @@ TEST(LipLlmWeights, ForbiddenColourAndWrongKindWeighZeroAndMobileExecutableWeigh
   Environment env = builtin_environment("B");
   apply_constraint(env, "C3");
   WorldState state = builtin_initial_state(env, "L1");  // green block on the shelf
-  auto w = lip_llm::skill_weights(
-      env, state, {"robot1", "robot2", "mobile1"},
-      {Skill::pick_and_place("yellow block", "middle"),
-       Skill::transport("green block", "living room table")},
-      0.3);
+  auto w = lip_llm::skill_weights(env, state, {"robot1", "robot2", "mobile1"},
+                                  {Skill::pick_and_place("yellow block", "middle"),
+                                   Skill::transport("green block", "living room table")},
+                                  0.3);
   EXPECT_EQ(w.weight(0, 0), 0.0);  // robot1 may not grasp yellow under C3
   EXPECT_GT(w.weight(1, 0), 0.0);
   EXPECT_EQ(w.weight(2, 0), 0.0);  // a mobile robot cannot pick_and_place
@@ -92,7 +91,8 @@ TEST(LipLlmWeights, ForbiddenColourAndWrongKindWeighZeroAndMobileExecutableWeigh
 
 TEST(DependencyEdges, ToleratesWhitespaceNumberingAndProse) {
   auto edges = parse_dependency_edges(
-      "Reasoning: 2 waits for 1.\nDependencies:\n- 1->2\n  skill 2 -> skill 3.\n3 → 4\n1 -> 2\n", 4);
+      "Reasoning: 2 waits for 1.\nDependencies:\n- 1->2\n  skill 2 -> skill 3.\n3 → 4\n1 -> 2\n",
+      4);
   ASSERT_TRUE(edges) << edges.error().message;
   EXPECT_EQ(*edges, (std::vector<Edge>{{0, 1}, {1, 2}, {2, 3}}));
   auto none = parse_dependency_edges("Reasoning: nothing.\nDependencies:\nnone", 3);
@@ -156,23 +156,28 @@ std::unique_ptr<Planner> lip_llm(const PlannerParams& params = {}) {
 }
 
 TEST(LipLlmPlanner, CyclicGraphIsRegeneratedThenFailsAfterK) {
-  auto setup = table_trial("C1", "Stack yellow on red on the middle.",
-                           Goal{{on_spot("red block", "middle"), on_object("yellow block", "red block")}});
-  ScriptedModel model({"pick_and_place(red block, middle)", "pick_and_place(yellow block, red block)"},
-                      {"Dependencies:\n1 -> 2\n2 -> 1\n"});
+  auto setup =
+      table_trial("C1", "Stack yellow on red on the middle.",
+                  Goal{{on_spot("red block", "middle"), on_object("yellow block", "red block")}});
+  ScriptedModel model(
+      {"pick_and_place(red block, middle)", "pick_and_place(yellow block, red block)"},
+      {"Dependencies:\n1 -> 2\n2 -> 1\n"});
   auto planner = lip_llm({{"max_regenerations", "2"}});
   TrialRecord record = run_trial(setup, "lip-llm", *planner, model);
   EXPECT_FALSE(record.success);
   EXPECT_EQ(record.failure_kind, "planner");
-  EXPECT_NE(record.failure->find("still cyclic after 2 regenerations"), std::string::npos) << *record.failure;
+  EXPECT_NE(record.failure->find("still cyclic after 2 regenerations"), std::string::npos)
+      << *record.failure;
   EXPECT_EQ(model.generate_calls, 3);
 }
 
 TEST(LipLlmPlanner, CycleThenValidGraphSucceeds) {
-  auto setup = table_trial("C1", "Stack yellow on red on the middle.",
-                           Goal{{on_spot("red block", "middle"), on_object("yellow block", "red block")}});
-  ScriptedModel model({"pick_and_place(red block, middle)", "pick_and_place(yellow block, red block)"},
-                      {"Dependencies:\n1 -> 2\n2 -> 1\n", "Dependencies:\n1 -> 2\n"});
+  auto setup =
+      table_trial("C1", "Stack yellow on red on the middle.",
+                  Goal{{on_spot("red block", "middle"), on_object("yellow block", "red block")}});
+  ScriptedModel model(
+      {"pick_and_place(red block, middle)", "pick_and_place(yellow block, red block)"},
+      {"Dependencies:\n1 -> 2\n2 -> 1\n", "Dependencies:\n1 -> 2\n"});
   auto planner = lip_llm();
   TrialRecord record = run_trial(setup, "lip-llm", *planner, model);
   EXPECT_TRUE(record.success) << record.failure.value_or("");
@@ -210,7 +215,8 @@ TEST(LipLlmPlanner, ReferenceModelSolvesTheTableOneBasicExampleUnderEveryConstra
     corners.kind = GoalKind::distinct_spots;
     corners.objects = {"green block", "blue block"};
     corners.area = "living room table";
-    corners.spots = {"top left corner", "top right corner", "bottom left corner", "bottom right corner"};
+    corners.spots = {"top left corner", "top right corner", "bottom left corner",
+                     "bottom right corner"};
     auto setup = table_trial(
         constraint,
         "Stack the blocks in the order of red, yellow on the middle, and put green block and blue "
@@ -262,7 +268,8 @@ TEST(LipLlmPlanner, ReferenceModelSolvesEnvironmentAGroupOneInTheStepsItsGraphAl
     TrialRecord record = run_trial(make_trial_setup(*trial), "lip-llm", *planner, *model);
     if (!record.success) {
       // The planner's plan may still meet another arm at the same place: the paper's failure kind.
-      EXPECT_EQ(record.failure_kind, "collision") << trial->id << ": " << record.failure.value_or("");
+      EXPECT_EQ(record.failure_kind, "collision")
+          << trial->id << ": " << record.failure.value_or("");
       continue;
     }
     ++successes;
@@ -291,8 +298,9 @@ TEST(LipLlmPlanner, ReferenceModelSolvesEnvironmentAGroupOneInTheStepsItsGraphAl
 TEST(LipLlmPlanner, BatchedAndPerCandidateScoringChooseTheSameSkills) {
   llm::ReferenceOptions options;
   auto model = llm::make_reference_model(options);
-  auto setup = table_trial("C2", "Stack the blocks in the order of red, yellow on the middle.",
-                           Goal{{on_spot("red block", "middle"), on_object("yellow block", "red block")}});
+  auto setup =
+      table_trial("C2", "Stack the blocks in the order of red, yellow on the middle.",
+                  Goal{{on_spot("red block", "middle"), on_object("yellow block", "red block")}});
   auto batched = lip_llm({{"scoring", "batched"}});
   auto single = lip_llm({{"scoring", "per-candidate"}});
   TrialRecord a = run_trial(setup, "lip-llm", *batched, *model);
