@@ -223,10 +223,39 @@ class Model {
 struct ArmPath {
   Eigen::Vector3d home, grasp, place;
   MotionLimits limits;
+  /// One leg: a straight trapezoid move, then a dwell. The constants of trapezoid_progress
+  /// (harness/motion.cpp) are computed once, by the same expressions, so position() returns
+  /// exactly what from + (to - from) * (trapezoid_progress(len, limits, t) / len) returns.
   struct Piece {
     Eigen::Vector3d from, to;
     double move = 0;   ///< [s] trapezoid duration of from -> to
     double dwell = 0;  ///< [s] at `to` afterwards
+    double len = 0, total = 0, a = 0, peak = 0, ramp = 0, ramp_distance = 0, cruise_end = 0;
+
+    Piece(const Eigen::Vector3d& from_, const Eigen::Vector3d& to_, MotionLimits limits,
+          double dwell_)
+        : from(from_), to(to_), dwell(dwell_) {
+      len = (to - from).norm();
+      move = trapezoid_duration(len, limits);
+      total = move;
+      a = limits.max_acceleration;
+      peak = std::min(limits.max_speed, std::sqrt(len * a));
+      ramp = peak / a;
+      ramp_distance = 0.5 * a * ramp * ramp;
+      cruise_end = total - ramp;
+    }
+    double progress(double t) const {
+      if (t <= 0) return 0;
+      if (t >= total) return len;
+      if (t <= ramp) return 0.5 * a * t * t;
+      if (t <= cruise_end) return ramp_distance + peak * (t - ramp);
+      const double left = total - t;
+      return len - 0.5 * a * left * left;
+    }
+    Eigen::Vector3d position(double t) const {
+      if (len <= 0) return to;
+      return from + (to - from) * (progress(t) / len);
+    }
   };
   std::vector<Piece> pieces;  ///< the legs of arm_route (harness/rules.h)
   double t_grasp_done = 0, t_release_done = 0, t_end = 0;
@@ -235,15 +264,9 @@ struct ArmPath {
   double release_done() const { return t_release_done; }
   double end() const { return t_end; }
 
-  static Eigen::Vector3d along(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
-                               MotionLimits limits, double t) {
-    const double len = (to - from).norm();
-    if (len <= 0) return to;
-    return from + (to - from) * (trapezoid_progress(len, limits, t) / len);
-  }
   Eigen::Vector3d at(double t) const {
     for (const Piece& piece : pieces) {
-      if (t < piece.move) return along(piece.from, piece.to, limits, t);
+      if (t < piece.move) return piece.position(t);
       t -= piece.move;
       if (t < piece.dwell) return piece.to;
       t -= piece.dwell;
@@ -261,8 +284,7 @@ ArmPath make_arm_path(const Environment& env, const ArmSpec& arm, const ArmWaypo
   Eigen::Vector3d from = arm.home;
   double t = 0;
   for (const ArmLeg& leg : arm_route(env, arm, points)) {
-    ArmPath::Piece piece{from, leg.to, trapezoid_duration((leg.to - from).norm(), p.limits),
-                         leg.dwell};
+    ArmPath::Piece piece(from, leg.to, p.limits, leg.dwell);
     t += piece.move + piece.dwell;
     if (leg.action == ArmLeg::Action::grasp) p.t_grasp_done = t;
     if (leg.action == ArmLeg::Action::release) p.t_release_done = t;
@@ -473,6 +495,24 @@ class Heuristic {
 
   /// The lower bound; kInfinity when unreachable.
   int operator()(const Code& c) const { return evaluate(c, nullptr); }
+
+  /// A lower bound on evaluate() of every state in which object i stands directly at `code`, a
+  /// spot or a mobile robot's tray, whatever the other objects do: 0 when that location satisfies
+  /// i's own requirement (sat), else its chain distance from there (evaluate's final_round[i] is
+  /// at least that). Both depend on `code` alone: the base of an object on a spot is that spot,
+  /// and on a tray it has none; abstract_position is the spot's area and kind, or the tray.
+  int placement_bound(int i, int code) const {
+    const Domain& d = dom(i);
+    if (!d.constrained) return 0;
+    bool ok = !d.has_direct || d.direct[static_cast<std::size_t>(code)];
+    if (ok && d.has_room) {
+      ok = is_spot(code) && (d.room_areas & (1u << m_.spot(code).area));
+    }
+    if (ok) return 0;
+    const int pos =
+        is_robot(code) ? 2 * m_.areas() : 2 * m_.spot(code).area + (m_.spot(code).handover ? 1 : 0);
+    return d.dist[static_cast<std::size_t>(pos)];
+  }
 
   /// The lower bound; kInfinity when unreachable. `work` (optional) receives the sum of the
   /// objects' chain lengths, a tie-breaker for ordering children (not a bound).
@@ -1132,19 +1172,29 @@ class RoundModel {
   mutable long checks_ = 0;
 };
 
+/// The per-robot move lists a joint action is drawn from, and the objects every joint action must
+/// move (see Search::filter).
+struct JointChoices {
+  std::vector<std::vector<int>> choices;  ///< per robot: move indices (stay is implicit)
+  std::uint32_t must = 0;                 ///< objects that every enumerated action moves
+  std::vector<std::uint32_t> movable;     ///< per robot r: objects robots r.. can move
+};
+
 /// Calls f(action) for every joint action with at least one acting robot: one move or stay per
-/// robot, in robot order. Combinations that move one object twice (interference) are skipped.
+/// robot, in robot order, that moves every object of `j.must`. Combinations that move one object
+/// twice (interference) are skipped.
 template <typename F>
-void for_each_joint(const Expansion& e, F&& f) {
+void for_each_joint(const Expansion& e, const JointChoices& j, F&& f) {
   std::vector<int> action;
-  action.reserve(e.choices.size());
+  action.reserve(j.choices.size());
   auto rec = [&](auto&& self, std::size_t r, std::uint32_t moved) -> void {
-    if (r == e.choices.size()) {
+    if (j.must & ~moved & ~j.movable[r]) return;  // a must-move object no later robot can move
+    if (r == j.choices.size()) {
       if (!action.empty()) f(action);
       return;
     }
     self(self, r + 1, moved);  // stay
-    for (int index : e.choices[r]) {
+    for (int index : j.choices[r]) {
       const std::uint32_t bit = 1u << e.moves[static_cast<std::size_t>(index)].object;
       if (moved & bit) continue;
       action.push_back(index);
@@ -1279,12 +1329,48 @@ class Search {
     std::vector<std::vector<int>> actions;  ///< joint actions that lead here
   };
 
+  /// The joint actions worth enumerating for children(c, e, max_h): exactly those whose child
+  /// can have a lower bound of at most max_h (the others' children are dropped by children()
+  /// anyway). An object that stands directly on a spot or a tray keeps its location when no skill
+  /// moves it, so when its placement_bound there exceeds max_h, every action that leaves it
+  /// unmoved is dropped: it must move. An arm move that puts it onto a spot, or a transport that
+  /// unloads it onto any handover spot of the destination, with a placement_bound above max_h
+  /// there, makes every child that contains it dropped: the move is left out. The enumeration
+  /// order of the remaining actions is unchanged, so the search is the same one.
+  JointChoices filter(const Code& c, const Expansion& e, int max_h) const {
+    JointChoices j;
+    j.choices = e.choices;
+    j.movable.assign(j.choices.size() + 1, 0);
+    if (!options_.use_heuristic || !options_.prune_joint_actions || max_h >= kInfinity) return j;
+    for (int i = 0; i < model_.objects(); ++i) {
+      const int code = c[static_cast<std::size_t>(i)];
+      if (!is_object(code) && h_.placement_bound(i, code) > max_h) j.must |= 1u << i;
+    }
+    for (auto& list : j.choices) {
+      std::erase_if(list, [&](int index) {
+        const Move& mv = e.moves[static_cast<std::size_t>(index)];
+        if (!mv.transport)
+          return is_spot(mv.dest) && h_.placement_bound(mv.object, mv.dest) > max_h;
+        for (int h : model_.handovers(mv.dest_area)) {
+          if (h_.placement_bound(mv.object, h) <= max_h) return false;
+        }
+        return true;
+      });
+    }
+    for (std::size_t r = j.choices.size(); r-- > 0;) {
+      j.movable[r] = j.movable[r + 1];
+      for (int index : j.choices[r])
+        j.movable[r] |= 1u << e.moves[static_cast<std::size_t>(index)].object;
+    }
+    return j;
+  }
+
   /// Children of a state (deduplicated), each with its lower bound and the joint actions.
   std::vector<Child> children(const Code& c, const Expansion& e, int max_h) {
     std::vector<Child> out;
     std::unordered_map<Code, std::size_t, CodeHash> index;
     Code child;
-    for_each_joint(e, [&](const std::vector<int>& action) {
+    for_each_joint(e, filter(c, e, max_h), [&](const std::vector<int>& action) {
       ++evaluated_;
       if (rounds_.compose(c, e, action, child) != Reject::none) return;
       if (child == c) return;

@@ -29,6 +29,10 @@ struct MinStepsOptions {
   long max_expansions = 3'000'000;
   /// Plans the simulator may reject before the search gives up with an error.
   int max_simulator_rejections = 64;
+  /// IDA* only: leave out, before they are composed, the joint actions whose child is provably
+  /// above the bound (docs/minimal-steps.md, "Search"). The search, its plan and its expansions
+  /// are the same either way; only fewer joint actions are evaluated.
+  bool prune_joint_actions = true;
 };
 
 /// The minimal step count of a trial and how it was obtained.

@@ -50,37 +50,50 @@ std::string table_bar_chart(const Table& table, const PaperTables* paper) {
   const double methods = static_cast<double>(std::max<std::size_t>(table.methods.size(), 1));
   const double cluster_width = methods * kBarWidth + kClusterGap;
   const double plot_width = std::max(static_cast<double>(clusters.size()) * cluster_width, 200.0);
-  const double legend_width = 0;
-  const double width = kLeft + plot_width + kRight + legend_width;
-  const double height = kTop + 2 * kPanel + kPanelGap + 44;
-  Svg svg(width, height, "bar-chart",
-          "Table " + table.spec.id + ": success rate and SPL per method with 95 % intervals");
-
-  // Legend: the methods, the paper's tick.
-  double lx = kLeft;
-  for (const auto& method : table.methods) {
-    const std::string name = method_display_name(method);
-    svg.rect(lx, 8, 12, 12, attribute("fill", method_colour(method, table.methods)));
-    svg.text(lx + 16, 18, name, " font-size=\"12\" fill=\"#222222\"");
-    lx += 16 + monospace_width(char_count(name), 12) + 14;
-  }
-  if (paper) {
-    svg.line(lx, 14, lx + 14, 14, " stroke=\"#000000\" stroke-width=\"2.5\"");
-    svg.text(lx + 18, 18, "paper", " font-size=\"12\" fill=\"#222222\"");
-  }
-
   struct PanelSpec {
     const char* name;
     const char* interval;
   };
   const PanelSpec panels[] = {{"Success rate", "95 % Wilson"}, {"SPL", "95 % bootstrap"}};
+  auto panel_title = [&](const PanelSpec& panel) {
+    return std::string(panel.name) + " (whiskers: " + panel.interval + ")";
+  };
+  // The legend (the methods, then the paper's tick) starts at kLeft; x of each entry.
+  std::vector<double> legend_x;
+  double legend_end = kLeft;
+  for (const auto& method : table.methods) {
+    legend_x.push_back(legend_end);
+    legend_end += 16 + monospace_width(char_count(method_display_name(method)), 12) + 14;
+  }
+  const double paper_x = legend_end;
+  if (paper) legend_end += 18 + monospace_width(char_count("paper"), 12);
+  // Wide enough for the plot, the legend and the panel titles (bold: a little wider per glyph).
+  double width = std::max(kLeft + plot_width, legend_end) + kRight;
+  for (const auto& panel : panels) {
+    width =
+        std::max(width, kLeft + 1.1 * monospace_width(char_count(panel_title(panel)), 12) + kRight);
+  }
+  const double height = kTop + 2 * kPanel + kPanelGap + 44;
+  Svg svg(width, height, "bar-chart",
+          "Table " + table.spec.id + ": success rate and SPL per method with 95 % intervals");
+
+  for (std::size_t m = 0; m < table.methods.size(); ++m) {
+    const std::string& method = table.methods[m];
+    svg.rect(legend_x[m], 8, 12, 12, attribute("fill", method_colour(method, table.methods)));
+    svg.text(legend_x[m] + 16, 18, method_display_name(method),
+             " font-size=\"12\" fill=\"#222222\"");
+  }
+  if (paper) {
+    svg.line(paper_x, 14, paper_x + 14, 14, " stroke=\"#000000\" stroke-width=\"2.5\"");
+    svg.text(paper_x + 18, 18, "paper", " font-size=\"12\" fill=\"#222222\"");
+  }
+
   for (int p = 0; p < 2; ++p) {
     const double top = kTop + p * (kPanel + kPanelGap);
     const double bottom = top + kPanel;
     auto y_of = [&](double v) { return bottom - std::clamp(v, 0.0, 1.0) * kPanel; };
     svg.begin_group("panel", {}, attribute("data-metric", p == 0 ? "success_rate" : "spl"));
-    svg.text(kLeft, top - 8,
-             std::string(panels[p].name) + " (whiskers: " + panels[p].interval + ")",
+    svg.text(kLeft, top - 8, panel_title(panels[p]),
              " font-size=\"12\" font-weight=\"bold\" fill=\"#222222\"");
     for (double v : {0.0, 0.25, 0.5, 0.75, 1.0}) {
       svg.line(kLeft, y_of(v), kLeft + plot_width, y_of(v),

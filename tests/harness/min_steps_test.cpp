@@ -187,6 +187,36 @@ TEST(ComputeMinSteps, ReportsUnsolvableTrials) {
   EXPECT_NE(r.error().message.find("unsolvable"), std::string::npos);
 }
 
+/// Leaving out the joint actions whose child is provably above the bound changes nothing but the
+/// number of joint actions evaluated: the same states are expanded and the same plan is found.
+TEST(ComputeMinSteps, PruningJointActionsKeepsTheSearchUnchanged) {
+  auto catalog = ScenarioCatalog::load(std::string(LIPBENCH_SOURCE_DIR) + "/scenarios");
+  ASSERT_TRUE(catalog) << catalog.error().message;
+  std::vector<Case> cases = small_cases();
+  // Trials whose bound at step 0 is short, so IDA* must exhaust a bound.
+  for (const char* id : {"exp1:A:G4-01:C1", "exp1:A:G4-01:C3", "exp1:A:G4-10:C1", "exp1:B:G4-06:C1",
+                         "exp1:A:G4-18:C3", "exp1:B:G4-09:C3"}) {
+    const Trial* t = catalog->find(id);
+    ASSERT_NE(t, nullptr) << id;
+    cases.push_back({id, t->env, t->initial, t->goal, t->min_steps ? t->min_steps->min_steps : 0});
+  }
+  long pruned_actions = 0, all_actions = 0;
+  for (const Case& c : cases) {
+    auto pruned = compute_min_steps(c.env, c.initial, c.goal);
+    MinStepsOptions plain;
+    plain.prune_joint_actions = false;
+    auto full = compute_min_steps(c.env, c.initial, c.goal, plain);
+    ASSERT_TRUE(pruned && full) << c.name;
+    EXPECT_EQ(pruned->steps, full->steps) << c.name;
+    EXPECT_EQ(pruned->expanded, full->expanded) << c.name;
+    EXPECT_EQ(pruned->plan.steps, full->plan.steps) << c.name;
+    EXPECT_LE(pruned->joint_actions, full->joint_actions) << c.name;
+    pruned_actions += pruned->joint_actions;
+    all_actions += full->joint_actions;
+  }
+  EXPECT_LT(pruned_actions, all_actions);
+}
+
 /// The lower bound never exceeds the remaining steps along the cached reference plans.
 TEST(MinStepsLowerBound, IsAdmissibleAlongEveryReferencePlan) {
   auto catalog = ScenarioCatalog::load(std::string(LIPBENCH_SOURCE_DIR) + "/scenarios");
