@@ -14,7 +14,7 @@
 #include "app/commands.h"
 #include "harness/goal.h"
 #include "harness/plan.h"
-#include "harness/scenario.h"
+#include "scenarios/scenario.h"
 
 namespace lipbench::app {
 

@@ -19,7 +19,8 @@
 #include <thread>
 
 #include "harness/planner.h"
-#include "harness/scenario.h"
+#include "scenarios/scenario.h"
+#include "scenarios/trial_setup.h"
 #include "harness/trial_runner.h"
 #include "llm_cache/response_cache.h"
 #include "metrics/metrics.h"

@@ -2,8 +2,8 @@
 
 #include <stdexcept>
 
-#include "llm_cache/openai_backend.h"
-#include "llm_cache/reference/reference_model.h"
+#include "llm_backends/openai_backend.h"
+#include "llm_backends/reference/reference_model.h"
 #include "llm_cache/response_cache.h"
 
 namespace lipbench::app {

@@ -9,8 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "llm_cache/backend_factory.h"
-#include "llm_cache/language_model.h"
+#include "llm/backend_factory.h"
+#include "llm/language_model.h"
 
 namespace lipbench::app {
 

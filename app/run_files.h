@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/scenario.h"
+#include "scenarios/scenario.h"
 #include "metrics/outcome.h"
 #include "metrics/tables.h"
 

@@ -14,7 +14,7 @@
 #include <set>
 
 #include "app/commands.h"
-#include "harness/scenario.h"
+#include "scenarios/scenario.h"
 
 namespace lipbench::app {
 

@@ -9,7 +9,7 @@
 
 #include "app/commands.h"
 #include "app/llm_options.h"
-#include "llm_cache/openai_server.h"
+#include "llm_backends/openai_server.h"
 
 namespace lipbench::app {
 namespace {

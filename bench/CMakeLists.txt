@@ -6,4 +6,4 @@ add_executable(lipbench_bench
   llm_bench.cpp
   scenarios_bench.cpp
 )
-target_link_libraries(lipbench_bench PRIVATE lipbench::harness lipbench::allocation lipbench::llm benchmark::benchmark_main)
+target_link_libraries(lipbench_bench PRIVATE lipbench::scenarios lipbench::harness lipbench::allocation lipbench::llm_backends lipbench::llm_cache lipbench::llm benchmark::benchmark_main)

@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "harness/environments.h"
+#include "scenarios/environments.h"
 #include "harness/event_queue.h"
 #include "harness/plan.h"
 

@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "harness/min_steps.h"
-#include "harness/scenario.h"
+#include "scenarios/min_steps.h"
+#include "scenarios/scenario.h"
 
 namespace {
 

@@ -1,6 +1,6 @@
 # `cmake --install`: the lipbench program and the CMake package `lipbench` for out-of-tree planner
 # plugins (docs/adding-a-planner.md). find_package(lipbench) gives lipbench::harness (the planner
-# API, the simulator, scenarios, the trial runner), lipbench::llm (the language-model layer) and
+# API, the simulator, the trial runner), lipbench::llm (the language-model interface) and
 # the lipbench::util and lipbench::metrics they use. The libraries are static and
 # position-independent, so a plugin links them into its shared library; the headers keep their
 # repository-rooted paths under include/lipbench (`#include "harness/planner.h"`).
@@ -19,7 +19,7 @@ install(TARGETS lipbench_util lipbench_metrics lipbench_llm lipbench_harness
   INCLUDES DESTINATION include/lipbench)
 install(TARGETS lipbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-foreach(folder util metrics llm_cache harness)
+foreach(folder util metrics llm harness)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${folder}/
     DESTINATION include/lipbench/${folder}
     FILES_MATCHING PATTERN "*.h")

@@ -1,3 +1,6 @@
+# The world, skills, rules, motion, simulator, goal evaluation, plans, the planner API and
+# registry, plugin loading, per-trial LLM accounting and the trial runner. It depends on the
+# language-model interface only (no backend, no cache).
 add_library(lipbench_harness
   world.cpp
   skill.cpp
@@ -5,12 +8,9 @@ add_library(lipbench_harness
   motion.cpp
   rules.cpp
   simulator.cpp
-  environments.cpp
   observation.cpp
   plan.cpp
   goal.cpp
-  min_steps.cpp
-  scenario.cpp
   planner.cpp
   plugin.cpp
   model_accounting.cpp
@@ -22,6 +22,3 @@ target_include_directories(lipbench_harness PUBLIC
 target_link_libraries(lipbench_harness
   PUBLIC lipbench::util lipbench::llm lipbench::metrics Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt ${CMAKE_DL_LIBS} SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunnonlinsolfixedpoint_shared)
-# The scenarios directory used when neither --scenarios nor LIPBENCH_SCENARIOS names one.
-set_source_files_properties(scenario.cpp PROPERTIES COMPILE_DEFINITIONS
-  LIPBENCH_DEFAULT_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")

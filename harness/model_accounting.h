@@ -7,7 +7,7 @@
 #include <mutex>
 #include <string>
 
-#include "llm_cache/language_model.h"
+#include "llm/language_model.h"
 
 namespace lipbench {
 

@@ -15,7 +15,7 @@
 #include "harness/simulator.h"
 #include "harness/skill.h"
 #include "harness/world.h"
-#include "llm_cache/language_model.h"
+#include "llm/language_model.h"
 
 namespace lipbench {
 

@@ -12,7 +12,6 @@
 #include "harness/model_accounting.h"
 #include "harness/plan.h"
 #include "harness/planner.h"
-#include "harness/scenario.h"
 #include "harness/world.h"
 
 namespace lipbench {
@@ -62,10 +61,6 @@ struct TrialRecord {
   /// The record as JSON with the documented fields (docs/trial-record.md).
   nlohmann::json to_json(const Environment& env) const;
 };
-
-/// The setup of a catalog trial. Throws std::invalid_argument when the trial has no minimal step
-/// count (scenarios/min_steps.json does not cover it; `lipbench scenarios validate` computes it).
-TrialSetup make_trial_setup(const Trial& trial);
 
 /// Runs the trial. Never throws for anything that happens inside the trial.
 TrialRecord run_trial(const TrialSetup& setup, const std::string& planner_name, Planner& planner,

@@ -410,7 +410,7 @@ std::string canonical_request(const ModelIdentity& identity, const GenerateReque
   }
   out += R"(,"n":)";
   out += std::to_string(request.n);
-  if (!request.is_chat()) {
+  if (!request.is_chat() || !request.prompt.empty()) {
     out += R"(,"prompt":)";
     append_string(out, request.prompt);
   }

@@ -18,7 +18,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "llm_cache/language_model.h"
+#include "llm/language_model.h"
 
 namespace lipbench::llm {
 

@@ -12,5 +12,5 @@ add_library(lipbench::report ALIAS lipbench_report)
 target_include_directories(lipbench_report PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/lipbench>)
 target_link_libraries(lipbench_report
-  PUBLIC lipbench::harness lipbench::metrics lipbench::util nlohmann_json::nlohmann_json
+  PUBLIC lipbench::scenarios lipbench::harness lipbench::metrics lipbench::util nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt)

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/scenario.h"
+#include "scenarios/scenario.h"
 #include "harness/simulator.h"
 #include "metrics/outcome.h"
 #include "util/result.h"

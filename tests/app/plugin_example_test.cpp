@@ -35,7 +35,7 @@ TEST_F(ExamplePlugin, BuildsAgainstAFreshInstallAndRunsThroughPlugin) {
   ASSERT_EQ(install_status, 0) << install_log;
   for (const char* file :
        {"include/lipbench/harness/planner.h", "include/lipbench/harness/plugin_api.h",
-        "include/lipbench/llm_cache/language_model.h", "include/lipbench/util/result.h",
+        "include/lipbench/llm/language_model.h", "include/lipbench/util/result.h",
         "lib/cmake/lipbench/lipbenchConfig.cmake", "lib/cmake/lipbench/lipbenchTargets.cmake"}) {
     EXPECT_TRUE(fs::exists(prefix / file)) << file;
   }

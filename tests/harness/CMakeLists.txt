@@ -4,10 +4,6 @@ lipbench_add_test(NAME harness_simulator_tests SOURCES simulator_test.cpp LIBS l
 lipbench_add_test(NAME harness_skill_tests SOURCES skill_test.cpp LIBS lipbench::harness)
 lipbench_add_test(NAME harness_plan_tests SOURCES plan_test.cpp LIBS lipbench::harness)
 lipbench_add_test(NAME harness_observation_tests SOURCES observation_test.cpp LIBS lipbench::harness)
-lipbench_add_test(NAME harness_goal_tests SOURCES goal_test.cpp LIBS lipbench::harness)
-lipbench_add_test(NAME harness_scenario_tests SOURCES scenario_test.cpp LIBS lipbench::harness)
-lipbench_add_test(NAME harness_min_steps_tests SOURCES min_steps_test.cpp LIBS lipbench::harness)
-lipbench_add_test(NAME harness_min_steps_slow_tests SOURCES min_steps_slow_test.cpp LIBS lipbench::harness LABELS slow)
 
 # Planner plugins (harness/plugin.h): test libraries built like out-of-tree plugins. One good,
 # one without the entry point, one built for another API version, one whose registration fails,

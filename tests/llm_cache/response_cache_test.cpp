@@ -16,7 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tests/llm_cache/test_support.h"
+#include "tests/llm/test_support.h"
 
 namespace lipbench::llm {
 namespace {

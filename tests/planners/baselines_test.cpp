@@ -10,9 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "harness/scenario.h"
+#include "scenarios/scenario.h"
+#include "scenarios/trial_setup.h"
 #include "harness/trial_runner.h"
-#include "llm_cache/reference/reference_model.h"
+#include "llm_backends/reference/reference_model.h"
 #include "metrics/metrics.h"
 #include "planners/planners.h"
 #include "shipped_catalog.h"

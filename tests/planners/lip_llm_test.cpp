@@ -6,10 +6,11 @@
 #include <map>
 #include <sstream>
 
-#include "harness/environments.h"
-#include "harness/scenario.h"
+#include "scenarios/environments.h"
+#include "scenarios/scenario.h"
+#include "scenarios/trial_setup.h"
 #include "harness/trial_runner.h"
-#include "llm_cache/reference/reference_model.h"
+#include "llm_backends/reference/reference_model.h"
 #include "planners/lip_llm/dependency_graph.h"
 #include "planners/lip_llm/lip_llm_planner.h"
 #include "planners/lip_llm/weights.h"

@@ -3,7 +3,7 @@
 #include <random>
 #include <string>
 
-#include "harness/scenario.h"
+#include "scenarios/scenario.h"
 #include "planners/smart_llm/plan_language.h"
 
 namespace lipbench {

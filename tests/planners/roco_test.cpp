@@ -2,9 +2,9 @@
 
 #include <deque>
 
-#include "harness/environments.h"
+#include "scenarios/environments.h"
 #include "harness/trial_runner.h"
-#include "llm_cache/reference/reference_model.h"
+#include "llm_backends/reference/reference_model.h"
 #include "planners/planners.h"
 #include "planners/roco/roco_parser.h"
 #include "planners/roco/roco_planner.h"

@@ -3,7 +3,7 @@
 
 #include <stdexcept>
 
-#include "harness/scenario.h"
+#include "scenarios/scenario.h"
 
 namespace lipbench::test {
 

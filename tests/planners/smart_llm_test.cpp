@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "harness/scenario.h"
+#include "scenarios/scenario.h"
 #include "harness/trial_runner.h"
-#include "llm_cache/reference/reference_model.h"
+#include "llm_backends/reference/reference_model.h"
 #include "planners/planners.h"
 #include "shipped_catalog.h"
 #include "planners/smart_llm/prompts.h"

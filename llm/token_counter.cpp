@@ -1,0 +1,129 @@
+#include "llm/token_counter.h"
+
+#include <algorithm>
+
+namespace lipbench::llm {
+namespace {
+
+bool is_letter(unsigned char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
+bool is_digit(unsigned char c) { return c >= '0' && c <= '9'; }
+bool is_space(unsigned char c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+}
+bool is_ascii(unsigned char c) { return c < 0x80; }
+
+// Length in bytes of the UTF-8 sequence starting at text[i] (1 for a stray continuation byte).
+std::size_t code_point_length(std::string_view text, std::size_t i) {
+  const auto c = static_cast<unsigned char>(text[i]);
+  std::size_t n = 1;
+  if (c >= 0xF0) {
+    n = 4;
+  } else if (c >= 0xE0) {
+    n = 3;
+  } else if (c >= 0xC0) {
+    n = 2;
+  }
+  std::size_t len = 1;
+  while (len < n && i + len < text.size() &&
+         (static_cast<unsigned char>(text[i + len]) & 0xC0) == 0x80) {
+    ++len;
+  }
+  return len;
+}
+
+constexpr std::size_t kLettersPerToken = 6;
+constexpr std::size_t kDigitsPerToken = 3;
+
+}  // namespace
+
+std::vector<TokenSpan> approximate_tokens(std::string_view text) {
+  std::vector<TokenSpan> tokens;
+  tokens.reserve(text.size() / 4 + 1);
+  const std::size_t n = text.size();
+  auto at = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  std::size_t i = 0;
+  while (i < n) {
+    const unsigned char c = at(i);
+    // A whitespace run; a final single space before a non-space joins the next token.
+    if (is_space(c)) {
+      std::size_t j = i;
+      while (j < n && is_space(at(j))) ++j;
+      std::size_t end = j;
+      if (j < n && at(j - 1) == ' ' && !is_digit(at(j))) --end;
+      if (end > i) {
+        tokens.push_back({i, end - i});
+        i = end;
+        continue;
+      }
+      // A lone space that joins the next token: fall through with the space as a prefix.
+    }
+    const std::size_t start = i;
+    std::size_t k = i;
+    if (at(k) == ' ') ++k;  // the joined space
+    if (k >= n) {
+      tokens.push_back({start, k - start});
+      break;
+    }
+    const unsigned char d = at(k);
+    if (is_letter(d) || (d == '_' && k + 1 < n && is_letter(at(k + 1)) && k == start)) {
+      if (d == '_') ++k;
+      std::size_t letters_start = k;
+      while (k < n && is_letter(at(k))) ++k;
+      // One token per started kLettersPerToken letters; the prefix joins the first piece.
+      std::size_t piece_start = start;
+      std::size_t pos = letters_start;
+      while (pos < k) {
+        const std::size_t piece_end = std::min(k, pos + kLettersPerToken);
+        tokens.push_back({piece_start, piece_end - piece_start});
+        piece_start = piece_end;
+        pos = piece_end;
+      }
+      i = k;
+    } else if (is_digit(d)) {
+      // A space before digits is its own token (as in cl100k).
+      if (k > start) tokens.push_back({start, k - start});
+      std::size_t j = k;
+      while (j < n && is_digit(at(j))) ++j;
+      for (std::size_t pos = k; pos < j; pos += kDigitsPerToken) {
+        tokens.push_back({pos, std::min(j, pos + kDigitsPerToken) - pos});
+      }
+      i = j;
+    } else if (!is_ascii(d)) {
+      const std::size_t len = code_point_length(text, k);
+      tokens.push_back({start, k + len - start});
+      i = k + len;
+    } else {
+      // Punctuation (or an underscore not starting a word), one character per token.
+      tokens.push_back({start, k + 1 - start});
+      i = k + 1;
+    }
+  }
+  return tokens;
+}
+
+std::int64_t count_tokens(std::string_view text) {
+  return static_cast<std::int64_t>(approximate_tokens(text).size());
+}
+
+std::int64_t count_chat_tokens(const std::vector<ChatMessage>& messages) {
+  constexpr std::int64_t kPerMessage = 3;
+  constexpr std::int64_t kReplyPriming = 3;
+  std::int64_t total = kReplyPriming;
+  for (const auto& m : messages)
+    total += kPerMessage + count_tokens(m.role) + count_tokens(m.content);
+  return total;
+}
+
+std::int64_t count_prompt_tokens(const GenerateRequest& request) {
+  return request.is_chat() ? count_chat_tokens(request.messages) : count_tokens(request.prompt);
+}
+
+std::size_t utf8_length(std::string_view text) {
+  std::size_t n = 0;
+  for (const char ch : text) {
+    if ((static_cast<unsigned char>(ch) & 0xC0) != 0x80) ++n;
+  }
+  return n;
+}
+
+}  // namespace lipbench::llm

@@ -1,0 +1,20 @@
+# The language-model backends: the embedded reference model, the OpenAI-compatible HTTP client
+# and the OpenAI-compatible server of `lipbench serve`. Each registers itself through an explicit
+# register_*_backend(LanguageModelRegistry&).
+add_library(lipbench_llm_backends
+  openai_backend.cpp
+  openai_server.cpp
+  reference/world_text.cpp
+  reference/symbolic_plan.cpp
+  reference/instruction.cpp
+  reference/reference_model.cpp
+  reference/formats.cpp
+  reference/joint_plan.cpp
+  reference/lip_llm_format.cpp
+  reference/roco_format.cpp
+  reference/smart_llm_format.cpp
+)
+add_library(lipbench::llm_backends ALIAS lipbench_llm_backends)
+target_link_libraries(lipbench_llm_backends
+  PUBLIC lipbench::llm
+  PRIVATE PkgConfig::HTTPLIB OpenSSL::Crypto fmt::fmt Threads::Threads)

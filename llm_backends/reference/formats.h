@@ -1,0 +1,111 @@
+#pragma once
+// The prompt formats the reference model answers, and the machinery they share: reading prompt
+// sections, the world as the model remembers it (with location noise), its plan for an
+// instruction, and seeded corruption of names in free text. Each built-in planner's prompt format
+// is one PromptFormat, recognised by a marker line at the top of the prompt.
+
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "llm_backends/reference/reference_model.h"
+#include "llm_backends/reference/symbolic_plan.h"
+#include "llm_backends/reference/world_text.h"
+#include "util/result.h"
+
+namespace lipbench::llm::reference {
+
+/// A deterministic 64-bit hash (FNV-1a) of text and a salt, for seeding the error channels.
+std::uint64_t hash_text(std::string_view text, std::uint64_t salt);
+
+/// The text between a line equal to `header` and the next line that starts with '[' (or the end).
+std::string section_after(const std::string& prompt, const std::string& header);
+/// The rest of the line after the last line that starts with `key` (e.g. "Instruction: ").
+std::string last_value(const std::string& prompt, const std::string& key);
+/// The items of the numbered lines ("1. x") right after the last line equal to `header`.
+std::vector<std::string> numbered_after(const std::string& prompt, const std::string& header);
+
+/// A thread-safe map from text keys to values computed once by pure functions. It holds at most
+/// `capacity` entries and starts afresh when full, so a long-lived model stays bounded.
+template <typename Value>
+class Memo {
+ public:
+  explicit Memo(std::size_t capacity = 4096) : capacity_(capacity) {}
+
+  /// The value of `key`, computed by `compute()` on its first use. The computation runs outside
+  /// the lock: two threads may both compute a key, with the same result.
+  template <typename Compute>
+  Value get(const std::string& key, Compute&& compute) const {
+    {
+      std::lock_guard lock(mutex_);
+      if (auto it = values_.find(key); it != values_.end()) return it->second;
+    }
+    Value value = compute();
+    std::lock_guard lock(mutex_);
+    if (values_.size() >= capacity_) values_.clear();
+    values_.emplace(key, value);
+    return value;
+  }
+
+ private:
+  std::size_t capacity_;
+  mutable std::mutex mutex_;
+  mutable std::unordered_map<std::string, Value> values_;
+};
+
+/// A text that identifies a world completely (every area, robot and object field), for memo keys.
+std::string world_key(const TextWorld& world);
+
+/// What the formats share: the noise settings and the model's reasoning on the prompt's world.
+/// Worlds, goals and plans are memoised by their texts: the prompts of a trial repeat the same
+/// observation and instruction many times.
+class ReferenceContext {
+ public:
+  explicit ReferenceContext(const ReferenceNoise& noise) : noise_(noise) {}
+
+  const ReferenceNoise& noise() const { return noise_; }
+  /// The observation as the model remembers it: with location noise, some objects are believed to
+  /// be on another free spot of their area. std::nullopt when the text is not an observation.
+  std::optional<TextWorld> remembered_world(const std::string& observation) const;
+  /// The model's skill list for the instruction from the world; std::nullopt when it does not
+  /// understand the instruction or finds no plan.
+  std::optional<std::vector<PlanSkill>> plan_for(const TextWorld& world,
+                                                 const std::string& instruction) const;
+  /// The goal the instruction asks for in the world (parse_instruction); the error says what the
+  /// model did not understand.
+  Result<GoalSpec> goal_for(const TextWorld& world, const std::string& instruction) const;
+  /// Replaces object names in free text by wrong ones with probability name_noise each
+  /// (deterministic in the text, the salt and the seed).
+  std::string corrupt_names(const std::string& text, std::uint64_t salt) const;
+  /// A uniform draw in [0, 1) determined by the text, the salt and the seed.
+  double draw(std::string_view text, std::uint64_t salt) const;
+
+ private:
+  const ReferenceNoise& noise_;
+  Memo<std::optional<TextWorld>> worlds_;              ///< by observation text
+  Memo<Result<GoalSpec>> goals_;                       ///< by instruction and world_key
+  Memo<std::optional<std::vector<PlanSkill>>> plans_;  ///< by instruction and world_key
+};
+
+/// One prompt format: its marker, its answer to generate, and (for scoring formats) the candidate
+/// it prefers.
+struct PromptFormat {
+  std::string_view marker;
+  std::function<std::string(const ReferenceContext&, const std::string& prompt, int sample)>
+      generate;
+  std::function<std::string(const ReferenceContext&, const std::string& prompt)> best_candidate;
+};
+
+/// LiP-LLM's skill-list (scoring) and dependency-graph formats.
+std::vector<PromptFormat> lip_llm_formats();
+/// The RoCo-style dialogue format.
+std::vector<PromptFormat> roco_formats();
+/// The SMART-LLM-style decomposition, coalition and allocation formats.
+std::vector<PromptFormat> smart_llm_formats();
+
+}  // namespace lipbench::llm::reference

@@ -1,0 +1,94 @@
+// The reference model's answers to LiP-LLM's prompts (planners/lip_llm/prompts/): the next skill
+// of its plan for the skill-list format, and chain-of-thought dependencies for the graph format.
+
+#include <algorithm>
+#include <random>
+
+#include "llm_backends/reference/formats.h"
+
+namespace lipbench::llm::reference {
+
+namespace {
+
+/// The skill the model puts after the listed ones: the next of its plan, or "done()" when the
+/// plan is complete. When the list left its plan, it replans from the state the list leads to.
+std::string next_skill(const ReferenceContext& context, const std::string& prompt) {
+  auto world = context.remembered_world(section_after(prompt, "Environment:"));
+  if (!world) return "done()";
+  const std::string instruction = last_value(prompt, "Instruction: ");
+  const std::vector<std::string> chosen = numbered_after(prompt, "Skill list:");
+  auto plan = context.plan_for(*world, instruction);
+  if (!plan) return "done()";
+  bool follows = chosen.size() <= plan->size();
+  for (std::size_t i = 0; follows && i < chosen.size(); ++i)
+    follows = (*plan)[i].text() == chosen[i];
+  if (follows) return chosen.size() == plan->size() ? "done()" : (*plan)[chosen.size()].text();
+  TextWorld advanced = *world;
+  for (const auto& text : chosen) {
+    if (auto skill = parse_plan_skill(text)) apply_skill(advanced, *skill);
+  }
+  auto goal = context.goal_for(*world, instruction);
+  if (!goal) return "done()";
+  auto rest = derive_skill_list(advanced, resolve_goal(*world, *goal));
+  if (!rest || rest->empty()) return "done()";
+  return rest->front().text();
+}
+
+std::string dependency_answer(const ReferenceContext& context, const std::string& prompt,
+                              int sample) {
+  auto world = context.remembered_world(section_after(prompt, "Environment:"));
+  std::vector<PlanSkill> skills;
+  for (const auto& text : numbered_after(prompt, "Skill list:")) {
+    if (auto s = parse_plan_skill(text)) skills.push_back(*s);
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> edges;
+  if (world) edges = derive_dependencies(*world, skills);
+  const auto& noise = context.noise();
+  if ((noise.edge_drop > 0 || noise.edge_spurious > 0) && !skills.empty()) {
+    std::mt19937_64 rng(
+        hash_text(prompt, noise.seed ^ (0xED6Eull + static_cast<std::uint64_t>(sample))));
+    std::uniform_real_distribution<double> coin(0, 1);
+    std::vector<std::pair<std::size_t, std::size_t>> kept;
+    for (const auto& e : edges) {
+      if (coin(rng) >= noise.edge_drop) kept.push_back(e);
+    }
+    for (std::size_t i = 0; i < skills.size(); ++i) {
+      for (std::size_t j = 0; j < skills.size(); ++j) {
+        if (i != j && coin(rng) < noise.edge_spurious / static_cast<double>(skills.size()))
+          kept.push_back({i, j});
+      }
+    }
+    std::sort(kept.begin(), kept.end());
+    kept.erase(std::unique(kept.begin(), kept.end()), kept.end());
+    edges = kept;
+  }
+  std::string text = "Reasoning:";
+  if (edges.empty()) text += " No skill has to wait for another; all can run in parallel.";
+  for (const auto& [from, to] : edges) {
+    text += " Skill " + std::to_string(to + 1) + " (" + skills[to].text() +
+            ") can start only after skill " + std::to_string(from + 1) + " (" +
+            skills[from].text() + ").";
+  }
+  text += "\nDependencies:\n";
+  if (edges.empty()) text += "none\n";
+  for (const auto& [from, to] : edges)
+    text += std::to_string(from + 1) + " -> " + std::to_string(to + 1) + "\n";
+  return text;
+}
+
+}  // namespace
+
+std::vector<PromptFormat> lip_llm_formats() {
+  return {
+      {"### LiP-LLM skill list generation",
+       [](const ReferenceContext& c, const std::string& p, int) { return next_skill(c, p); },
+       [](const ReferenceContext& c, const std::string& p) { return next_skill(c, p); }},
+      {"### LiP-LLM dependency graph generation",
+       [](const ReferenceContext& c, const std::string& p, int sample) {
+         return dependency_answer(c, p, sample);
+       },
+       nullptr},
+  };
+}
+
+}  // namespace lipbench::llm::reference

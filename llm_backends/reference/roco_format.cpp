@@ -1,0 +1,117 @@
+// The reference model's turns in the RoCo-style dialogue (planners/roco): it introduces the
+// speaking robot, learns the other robots' abilities from the dialogue and from environment
+// feedback, proposes the next round of its plan, and the last speaker emits the EXECUTE block.
+
+#include <algorithm>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "llm_backends/reference/formats.h"
+#include "llm_backends/reference/joint_plan.h"
+
+namespace lipbench::llm::reference {
+
+namespace {
+
+const std::vector<std::string> kAllColours{"red", "blue", "yellow", "green"};
+
+std::vector<std::string> split_names(const std::string& list) {
+  std::vector<std::string> names;
+  std::stringstream in(list);
+  for (std::string item; std::getline(in, item, ',');) {
+    auto b = item.find_first_not_of(' ');
+    auto e = item.find_last_not_of(" .");
+    if (b != std::string::npos) names.push_back(item.substr(b, e - b + 1));
+  }
+  return names;
+}
+
+std::string introduction(const std::string& me, const Capability& c) {
+  std::string grasp = "objects of any colour";
+  if (!c.colours.empty()) {
+    grasp = "only ";
+    for (std::size_t i = 0; i < c.colours.size(); ++i) grasp += (i ? ", " : "") + c.colours[i];
+    grasp += " objects";
+  }
+  return "I am " + me + ", a " + (c.arm ? "robot arm" : "mobile robot") + " at the " + c.area +
+         "; I can grasp " + grasp + ".";
+}
+
+std::string dialogue_turn(const ReferenceContext& context, const std::string& prompt, int sample) {
+  (void)sample;
+  std::string me = last_value(prompt, "Reply as ");
+  me = me.substr(0, me.find_first_of(". "));
+  const bool must_execute = prompt.find("you must output EXECUTE") != std::string::npos;
+  std::smatch m;
+  std::vector<std::string> order;
+  static const std::regex order_line(R"(You speak in the order ([^.\n]+)\.)");
+  if (std::regex_search(prompt, m, order_line)) order = split_names(m[1]);
+  auto world = context.remembered_world(section_after(prompt, "Environment:"));
+  if (!world || order.empty()) return "I do not understand the situation.";
+  const std::string instruction = last_value(prompt, "Instruction: ");
+
+  // Beliefs: my own description, what others said about themselves, what feedback revealed.
+  const bool ignore_constraints = context.draw(prompt, 0xC0457ull) < context.noise().constraint_noise;
+  std::map<std::string, Capability> beliefs = capabilities_from(*world, ignore_constraints);
+  const std::string my_area = beliefs.count(me) ? beliefs[me].area : "";
+  static const std::regex intro(
+      R"(I am (\S+), a (robot arm|mobile robot) at the ([^;]+); I can grasp (objects of any colour|only ([a-z, ]+) objects)\.)");
+  const std::string dialogue = prompt.substr(std::min(prompt.size(), prompt.rfind("[Dialogue]")));
+  for (std::sregex_iterator it(dialogue.begin(), dialogue.end(), intro), end; it != end; ++it) {
+    Capability c{(*it)[2] == "robot arm", (*it)[3], {}};
+    if ((*it)[5].matched && !ignore_constraints) c.colours = split_names((*it)[5]);
+    beliefs[(*it)[1]] = c;
+  }
+  for (const auto& robot : order) {
+    if (!beliefs.count(robot)) beliefs[robot] = {robot.rfind("mobile", 0) != 0, my_area, {}};
+    if (!beliefs[robot].arm && beliefs[robot].area.empty()) beliefs[robot].area = my_area;
+  }
+  static const std::regex refused(R"((\S+) may not grasp (red|blue|yellow|green) objects)");
+  const auto feedback_at = prompt.find("[Environment Feedback]");
+  if (feedback_at != std::string::npos) {
+    const std::string feedback = prompt.substr(feedback_at);
+    for (std::sregex_iterator it(feedback.begin(), feedback.end(), refused), end; it != end; ++it) {
+      Capability& c = beliefs[(*it)[1]];
+      if (c.colours.empty()) c.colours = kAllColours;
+      c.colours.erase(std::remove(c.colours.begin(), c.colours.end(), (*it)[2].str()), c.colours.end());
+    }
+  }
+
+  std::string text = introduction(me, beliefs[me]);
+  auto plan = context.plan_for(*world, instruction);
+  if (plan && plan->empty()) return text + " The instruction has been accomplished.\nDONE";
+  std::map<std::string, PlanSkill> round;
+  if (plan) {
+    auto rounds = schedule_rounds(*world, *plan, derive_dependencies(*world, *plan), beliefs, order);
+    if (!rounds.first.empty()) round = rounds.first.front();
+  }
+  if (round.empty()) {
+    text += " I do not see how we can make progress in this round.";
+  } else {
+    text += " I propose for this round:";
+    for (const auto& robot : order) {
+      auto it = round.find(robot);
+      text += " " + robot + (it == round.end() ? " stays;" : " does " + it->second.text() + ";");
+    }
+    text.back() = '.';
+  }
+  if (me == order.back() || must_execute) {
+    text += "\nEXECUTE\n";
+    for (const auto& robot : order) {
+      auto it = round.find(robot);
+      text += "NAME " + robot + " ACTION " + (it == round.end() ? "stay()" : it->second.text()) + "\n";
+    }
+  }
+  return context.corrupt_names(text, hash_text(me, 0x5EA7ull));
+}
+
+}  // namespace
+
+std::vector<PromptFormat> roco_formats() {
+  return {{"### RoCo dialogue",
+           [](const ReferenceContext& c, const std::string& p, int sample) { return dialogue_turn(c, p, sample); },
+           nullptr}};
+}
+
+}  // namespace lipbench::llm::reference

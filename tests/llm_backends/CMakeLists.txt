@@ -1,0 +1,6 @@
+lipbench_add_test(NAME llm_backends_tests
+  SOURCES
+    openai_server_test.cpp
+    openai_backend_test.cpp
+    reference_model_test.cpp
+  LIBS lipbench::llm_backends lipbench::llm_cache lipbench::llm PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)

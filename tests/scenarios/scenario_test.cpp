@@ -1,0 +1,366 @@
+#include "scenarios/scenario.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "scenarios/environments.h"
+#include "harness/plan.h"
+
+namespace lipbench {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kScenarios = std::string(LIPBENCH_SOURCE_DIR) + "/scenarios";
+
+/// The shipped catalog, loaded once for the whole test program.
+const ScenarioCatalog& shipped() {
+  static const ScenarioCatalog catalog = [] {
+    auto c = ScenarioCatalog::load(kScenarios);
+    if (!c) throw std::runtime_error(c.error().message);
+    return std::move(*c);
+  }();
+  return catalog;
+}
+
+json read(const std::string& path) {
+  std::ifstream in(path);
+  return json::parse(in);
+}
+
+/// A scratch copy of the shipped scenarios directory that a test may edit.
+class ScratchScenarios : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(LIPBENCH_BINARY_DIR) / "scenario_test_scratch" /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    fs::copy(kScenarios, dir_, fs::copy_options::recursive);
+    fs::remove(dir_ / "min_steps.json");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  void write(const std::string& rel, const json& doc) {
+    std::ofstream out(dir_ / rel);
+    out << doc.dump(2);
+  }
+  std::string error() const {
+    auto c = ScenarioCatalog::load(dir_.string());
+    return c ? std::string() : c.error().message;
+  }
+  fs::path dir_;
+};
+
+TEST(ShippedScenarios, LoadWithTheTrialCountsOfThePaper) {
+  const ScenarioCatalog& c = shipped();
+  int a = 0, b = 0;
+  for (const Trial* t : c.trials_of("exp1")) (t->env_name == "A" ? a : b)++;
+  EXPECT_EQ(a, 189);
+  EXPECT_EQ(b, 189);
+  EXPECT_EQ(c.trials_of("exp2").size(), 135u);
+  EXPECT_EQ(c.trials().size(), 513u);
+}
+
+TEST(ShippedScenarios, GroupsHaveTheirSizesAndTrialIdsTheirForm) {
+  std::map<std::string, std::set<std::string>> instructions;
+  for (const auto& t : shipped().trials()) instructions[t.group].insert(t.instruction_id);
+  EXPECT_EQ(instructions["G1"].size(), 15u);
+  EXPECT_EQ(instructions["G2"].size(), 15u);
+  EXPECT_EQ(instructions["G3"].size(), 15u);
+  EXPECT_EQ(instructions["G4"].size(), 18u);
+  EXPECT_EQ(instructions["E2"].size(), 15u);
+  ASSERT_NE(shipped().find("exp1:A:G2-07:C3"), nullptr);
+  const Trial* t = shipped().find("exp2:C:E2-07:L3:C1");
+  ASSERT_NE(t, nullptr);
+  EXPECT_EQ(t->level, "L3");
+  EXPECT_EQ(t->constraint, "C1");
+  auto parts = parse_trial_id("exp2:C:E2-07:L3:C1");
+  ASSERT_TRUE(parts);
+  EXPECT_EQ(make_trial_id(*parts), "exp2:C:E2-07:L3:C1");
+  EXPECT_FALSE(parse_trial_id("exp1:A:G2-07"));
+}
+
+TEST(ShippedScenarios, TableOneExamplesAreVerbatim) {
+  auto text = [](const char* id) { return shipped().find(id)->text; };
+  EXPECT_EQ(text("exp1:A:G1-01:C1"),
+            "Stack the blocks in the order of red, yellow on the middle, and put green block and "
+            "blue block on the different corner of the table.");
+  EXPECT_EQ(text("exp1:A:G2-01:C1"),
+            "Put green cube on the lower right edge, and stack cubes in order of red, blue on the "
+            "upper right edge.");
+  EXPECT_EQ(text("exp1:A:G3-01:C1"),
+            "Put the blocks in the order of red, blue, yellow, and green clockwise starting from "
+            "the top right corner.");
+  EXPECT_EQ(text("exp1:A:G4-01:C1"),
+            "Put bowl to the middle, then put red, green, and blue block in the bowl.");
+}
+
+TEST(ShippedScenarios, ConstraintsAreThePapersConditions) {
+  auto colours = [](const Trial& t, const std::string& arm) {
+    std::set<Colour> out;
+    for (Colour c : t.env.find_arm(arm)->allowed_colours) out.insert(c);
+    return out;
+  };
+  const Trial& c2 = *shipped().find("exp2:C:E2-01:L1:C2");
+  EXPECT_EQ(colours(c2, "robot1"), (std::set<Colour>{Colour::red, Colour::blue, Colour::yellow}));
+  EXPECT_EQ(colours(c2, "robot2"), (std::set<Colour>{Colour::red, Colour::green}));
+  EXPECT_EQ(colours(c2, "robot3").size(), 4u);
+  const Trial& c3 = *shipped().find("exp1:B:G1-01:C3");
+  EXPECT_EQ(colours(c3, "robot1"), (std::set<Colour>{Colour::red, Colour::blue}));
+  EXPECT_EQ(colours(c3, "robot2"), (std::set<Colour>{Colour::yellow, Colour::green}));
+}
+
+TEST(ShippedScenarios, EnvironmentsKeepTheBuiltInGeometry) {
+  for (const char* name : {"A", "B", "C"}) {
+    const Environment& data = shipped().environment(name)->env;
+    const Environment built = builtin_environment(name);
+    ASSERT_EQ(data.areas.size(), built.areas.size()) << name;
+    for (std::size_t i = 0; i < built.areas.size(); ++i) {
+      const Area& a = data.areas[i];
+      const Area& b = built.areas[i];
+      EXPECT_EQ(a.name, b.name);
+      EXPECT_EQ(a.room, b.room);
+      ASSERT_EQ(a.spots.size(), b.spots.size()) << a.name;
+      for (std::size_t k = 0; k < a.spots.size(); ++k) {
+        EXPECT_EQ(a.spots[k].name, b.spots[k].name);
+        EXPECT_LT((a.spots[k].position - b.spots[k].position).norm(), 1e-12) << a.spots[k].name;
+        EXPECT_EQ(a.spots[k].handover, b.spots[k].handover);
+      }
+    }
+    ASSERT_EQ(data.arms.size(), built.arms.size());
+    for (std::size_t i = 0; i < built.arms.size(); ++i) {
+      EXPECT_EQ(data.arms[i].name, built.arms[i].name);
+      EXPECT_LT((data.arms[i].base - built.arms[i].base).norm(), 1e-12);
+      EXPECT_LT((data.arms[i].home - built.arms[i].home).norm(), 1e-12);
+      EXPECT_DOUBLE_EQ(data.arms[i].reach, built.arms[i].reach);
+    }
+    ASSERT_EQ(data.mobiles.size(), built.mobiles.size());
+    ASSERT_EQ(data.links.size(), built.links.size());
+    EXPECT_EQ(data.objects.size(), built.objects.size());
+  }
+}
+
+TEST(ShippedScenarios, DemoPlacementsMatchTheBuiltInOnes) {
+  for (const auto& [env, level] : std::vector<std::pair<std::string, std::string>>{
+           {"A", "L1"}, {"B", "L1"}, {"C", "L1"}, {"C", "L2"}, {"C", "L3"}}) {
+    auto demo = shipped().demo(env, "C1", level);
+    ASSERT_TRUE(demo) << demo.error().message;
+    EXPECT_EQ(demo->second, builtin_initial_state(builtin_environment(env), level)) << env << level;
+  }
+}
+
+TEST(ShippedScenarios, TrialsHoldOnlyTheInstructionsObjects) {
+  const Trial& g1 = *shipped().find("exp1:A:G1-01:C1");
+  EXPECT_EQ(g1.env.objects.size(), 4u);
+  EXPECT_EQ(g1.initial.objects.size(), 4u);
+  const Trial& g4 = *shipped().find("exp1:A:G4-01:C1");
+  EXPECT_EQ(g4.env.objects.size(), 5u);
+  EXPECT_NE(g4.env.find_object("yellow bowl"), nullptr);
+}
+
+TEST(ShippedScenarios, EnvironmentBStartsSomeObjectsOnTheShelf) {
+  int on_shelf = 0;
+  for (const Trial* t : shipped().trials_of("exp1")) {
+    if (t->env_name != "B" || t->constraint != "C1") continue;
+    bool any = false;
+    for (const auto& [name, where] : t->initial.objects) {
+      if (auto* s = std::get_if<OnSpot>(&where); s && s->area == "shelf") any = true;
+    }
+    on_shelf += any;
+  }
+  EXPECT_EQ(on_shelf, 63);
+}
+
+TEST(ShippedScenarios, NoGoalHoldsAtStepZero) {
+  for (const auto& t : shipped().trials()) {
+    EXPECT_FALSE(evaluate(t.goal, t.env, t.initial).satisfied) << t.id;
+  }
+}
+
+TEST(ShippedScenarios, EveryCachedReferencePlanSucceedsInExactlyMinSteps) {
+  for (const auto& t : shipped().trials()) {
+    ASSERT_TRUE(t.min_steps) << t.id << ": no current record in min_steps.json";
+    EXPECT_GE(t.min_steps->min_steps, 1);
+    EXPECT_EQ(t.min_steps->plan.steps.size(), static_cast<std::size_t>(t.min_steps->min_steps));
+    for (const auto& error : check_cached_min_steps(t)) ADD_FAILURE() << error;
+    EXPECT_NE(t.min_steps->method.find("verified with execute_plan"), std::string::npos);
+  }
+}
+
+TEST(ShippedScenarios, SummaryJsonHasTheListedFields) {
+  json j = trial_summary_json(*shipped().find("exp2:C:E2-07:L3:C1"));
+  for (const char* key : {"id", "experiment", "env", "instruction_id", "group", "level",
+                          "constraint", "text", "min_steps"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_TRUE(j["min_steps"].is_number_integer());
+  EXPECT_FALSE(trial_summary_json(*shipped().find("exp1:A:G1-01:C1")).contains("level"));
+}
+
+TEST_F(ScratchScenarios, ACopyOfTheShippedFilesLoads) { EXPECT_EQ(error(), ""); }
+
+TEST_F(ScratchScenarios, MissingFieldIsNamedWithItsPath) {
+  json doc = read((dir_ / "exp1/g2.json").string());
+  doc["instructions"][6].erase("text");
+  write("exp1/g2.json", doc);
+  EXPECT_NE(error().find("exp1/g2.json: instructions[6]: missing field \"text\""),
+            std::string::npos)
+      << error();
+}
+
+TEST_F(ScratchScenarios, WrongTypeIsNamedWithItsPath) {
+  json doc = read((dir_ / "environments/A.json").string());
+  doc["arms"][1]["reach"] = "far";
+  write("environments/A.json", doc);
+  EXPECT_NE(error().find("environments/A.json: arms[1].reach: expected a number, got a string"),
+            std::string::npos)
+      << error();
+}
+
+TEST_F(ScratchScenarios, UnknownObjectInAGoalIsNamedWithItsPath) {
+  json doc = read((dir_ / "exp1/g2.json").string());
+  doc["instructions"][6]["goal"][1]["on_spot"]["object"] = "purple block";
+  write("exp1/g2.json", doc);
+  EXPECT_NE(error().find("exp1/g2.json: instructions[6].goal[1].on_spot.object: unknown object "
+                         "'purple block'"),
+            std::string::npos)
+      << error();
+}
+
+TEST_F(ScratchScenarios, UnknownSpotAreaAndRobotInPlacementsAreNamed) {
+  json doc = read((dir_ / "exp1/g1.json").string());
+  doc["instructions"][0]["placements"][0]["objects"]["red block"] = {{"spot", "lower edge"}};
+  doc["instructions"][1]["placements"][1]["objects"]["blue block"] = {{"robot", "mobile9"}};
+  doc["instructions"][2]["placements"][0]["objects"]["red block"] = {{"spot", "middle"},
+                                                                     {"area", "garage"}};
+  write("exp1/g1.json", doc);
+  const std::string e = error();
+  EXPECT_NE(
+      e.find("instructions[0].placements[0].objects.red block.spot: unknown spot 'lower edge'"),
+      std::string::npos)
+      << e;
+  EXPECT_NE(
+      e.find("instructions[1].placements[1].objects.blue block.robot: unknown robot 'mobile9'"),
+      std::string::npos)
+      << e;
+  EXPECT_NE(e.find("instructions[2].placements[0].objects.red block.area: unknown area 'garage'"),
+            std::string::npos)
+      << e;
+}
+
+TEST_F(ScratchScenarios, DuplicateInstructionIdsAreRejected) {
+  json doc = read((dir_ / "exp1/g3.json").string());
+  doc["instructions"][4]["id"] = "G3-02";
+  write("exp1/g3.json", doc);
+  EXPECT_NE(error().find("exp1/g3.json: instructions[4].id: duplicate instruction id 'G3-02'"),
+            std::string::npos)
+      << error();
+}
+
+TEST_F(ScratchScenarios, DuplicateSpotNamesAreRejected) {
+  json doc = read((dir_ / "environments/B.json").string());
+  doc["areas"][1]["spots"][1]["name"] = "shelf left";
+  write("environments/B.json", doc);
+  EXPECT_NE(
+      error().find("environments/B.json: areas[1].spots[1].name: duplicate spot 'shelf left'"),
+      std::string::npos)
+      << error();
+}
+
+TEST_F(ScratchScenarios, GoalAlreadyHoldingAtStepZeroIsRejected) {
+  json doc = read((dir_ / "exp1/g1.json").string());
+  // G1-10 asks for red on blue and yellow on green; start it that way in A.
+  json& objects = doc["instructions"][9]["placements"][0]["objects"];
+  objects["red block"] = {{"on", "blue block"}};
+  objects["yellow block"] = {{"on", "green block"}};
+  write("exp1/g1.json", doc);
+  EXPECT_NE(error().find("instructions[9].goal: the goal already holds at step 0 in environment A"),
+            std::string::npos)
+      << error();
+}
+
+TEST_F(ScratchScenarios, ContradictoryGoalIsRejected) {
+  json doc = read((dir_ / "exp1/g1.json").string());
+  doc["instructions"][1]["goal"].push_back({{"on", {"red block", "middle"}}});
+  write("exp1/g1.json", doc);
+  EXPECT_NE(error().find("instructions[1].goal[2]: contradictory goal: red block must be on"),
+            std::string::npos)
+      << error();
+}
+
+TEST_F(ScratchScenarios, PhysicallyInvalidPlacementsAreRejected) {
+  json doc = read((dir_ / "exp1/g1.json").string());
+  json& objects = doc["instructions"][0]["placements"][0]["objects"];
+  objects["red block"] = {{"spot", "top side"}};  // shared with the green block
+  write("exp1/g1.json", doc);
+  EXPECT_NE(error().find("both stand on top side"), std::string::npos) << error();
+}
+
+TEST_F(ScratchScenarios, MissingPlacementForAnEnvironmentIsRejected) {
+  json doc = read((dir_ / "exp1/g4.json").string());
+  doc["instructions"][3]["placements"].erase(1);
+  write("exp1/g4.json", doc);
+  EXPECT_NE(
+      error().find("exp1/g4.json: instructions[3].placements: no placement for environment B"),
+      std::string::npos)
+      << error();
+}
+
+TEST_F(ScratchScenarios, UnknownFieldsAndKindsAreRejected) {
+  json doc = read((dir_ / "experiments/exp2.json").string());
+  doc["levls"] = {"L1"};
+  write("experiments/exp2.json", doc);
+  EXPECT_NE(error().find("experiments/exp2.json: levls: unknown field 'levls'"), std::string::npos)
+      << error();
+}
+
+TEST_F(ScratchScenarios, StaleCacheRecordsAreIgnored) {
+  fs::copy(fs::path(kScenarios) / "min_steps.json", dir_ / "min_steps.json");
+  json doc = read((dir_ / "exp1/g1.json").string());
+  doc["instructions"][0]["text"] = "Stack red then yellow in the middle.";
+  write("exp1/g1.json", doc);
+  auto c = ScenarioCatalog::load(dir_.string());
+  ASSERT_TRUE(c) << c.error().message;
+  EXPECT_FALSE(c->find("exp1:A:G1-01:C1")->min_steps);
+  EXPECT_TRUE(c->find("exp1:A:G1-02:C1")->min_steps);
+}
+
+TEST_F(ScratchScenarios, OverrideFileReplacesTheSuiteOfTheSameId) {
+  json doc = read((dir_ / "exp2/e2.json").string());
+  doc["instructions"][0]["text"] = "Changed text.";
+  const std::string file = (dir_ / "e2_edit.json").string();
+  std::ofstream(file) << doc.dump();
+  auto c = ScenarioCatalog::load(dir_.string(), {file});
+  ASSERT_TRUE(c) << c.error().message;
+  EXPECT_EQ(c->find("exp2:C:E2-01:L1:C1")->text, "Changed text.");
+  EXPECT_EQ(c->trials().size(), 513u);
+}
+
+TEST_F(ScratchScenarios, ReferencePlansAreExecutedByTheValidator) {
+  json doc = read((dir_ / "exp1/g1.json").string());
+  // A plan that fails: robot1 may not grasp green under C3.
+  doc["instructions"][0]["reference_plans"] = json::array(
+      {{{"env", "A"},
+        {"constraint", "C3"},
+        {"steps", json::array({{{"robot1", "pick_and_place(green block, top left corner)"}}})}}});
+  write("exp1/g1.json", doc);
+  auto c = ScenarioCatalog::load(dir_.string());
+  ASSERT_TRUE(c) << c.error().message;
+  const Trial* t = c->find("exp1:A:G1-01:C3");
+  ValidationOptions options;
+  options.check_cache = false;
+  auto results = validate_trials(*c, {t}, options);
+  ASSERT_EQ(results.size(), 1u);
+  ASSERT_TRUE(results[0].computed);
+  ASSERT_EQ(results[0].errors.size(), 1u);
+  EXPECT_NE(results[0].errors[0].find("instructions[0].reference_plans[0]: reference plan fails"),
+            std::string::npos)
+      << results[0].errors[0];
+}
+
+}  // namespace
+}  // namespace lipbench
