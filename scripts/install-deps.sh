@@ -12,6 +12,7 @@ packages=(
   libsqlite3-dev libssl-dev libcpp-httplib-dev
   python3 python3-scipy
   chromium  # headless browser of the report test (tests/report/browser_test.cpp)
+  slurm-wlm munge  # a one-node Slurm cluster in tests/slurm/slurm_cluster_test.sh
 )
 
 missing=()
