@@ -21,6 +21,7 @@ compare=$source_dir/scripts/compare-runs.py
 
 # Experiment 1, Environment A, groups G1 and G2, three planners: 270 trials, about 68 per shard,
 # which keeps a shard running long enough (a second or more with one job) to be interrupted.
+# shellcheck disable=SC2054 # commas separate the values of one option
 selection=(--experiment exp1 --env A --groups G1,G2 --planners lip-llm,roco,smart-llm)
 shards=4
 deadline_s=200 # the shards and the merge job must be done this long after submission
