@@ -9,15 +9,16 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "app/commands.h"
 #include "app/llm_options.h"
 #include "app/plugin_options.h"
-#include "scenarios/scenario.h"
-#include "scenarios/trial_setup.h"
 #include "harness/trial_runner.h"
 #include "llm_cache/response_cache.h"
 #include "report/html_report.h"
+#include "scenarios/scenario.h"
+#include "scenarios/trial_setup.h"
 
 namespace lipbench::app {
 
@@ -47,49 +48,178 @@ PlannerParams parse_params(const std::vector<std::string>& items) {
   return params;
 }
 
+// "robot=skill robot=skill" of a {robot: skill} object, or of {robot: {"skill": ...}}.
+std::string robot_skills(const nlohmann::json& by_robot) {
+  std::string out;
+  for (const auto& [robot, value] : by_robot.items()) {
+    const nlohmann::json& skill =
+        value.is_object() && value.contains("skill") ? value["skill"] : value;
+    out += " " + robot + "=" + (skill.is_string() ? skill.get<std::string>() : skill.dump());
+  }
+  return out.empty() ? " none" : out;
+}
+
+// A field as text: strings as they are, anything else as compact JSON (at most 100 characters).
+std::string field_text(const nlohmann::json& value) {
+  if (value.is_string()) return value.get<std::string>();
+  std::string text = value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  if (text.size() > 100) text = text.substr(0, 97) + "...";
+  return text;
+}
+
+// The lines of a model's answer, indented.
+void print_answer(const nlohmann::json& answer) {
+  std::istringstream lines(field_text(answer));
+  for (std::string line; std::getline(lines, line);) std::cout << "    " << line << "\n";
+}
+
+// True when `event` has every field, each of the given JSON type.
+bool has(const nlohmann::json& event,
+         std::initializer_list<std::pair<const char*, nlohmann::json::value_t>> fields) {
+  for (const auto& [name, type] : fields) {
+    if (!event.contains(name)) return false;
+    const auto actual = event[name].type();
+    const bool number = type == nlohmann::json::value_t::number_integer &&
+                        (actual == nlohmann::json::value_t::number_unsigned ||
+                         actual == nlohmann::json::value_t::number_integer);
+    if (actual != type && !number) return false;
+  }
+  return true;
+}
+
+// Prints an event of a built-in planner (docs/planners.md, docs/lip-llm.md, docs/roco.md); false
+// when the event is not one of theirs or has another shape.
+bool print_known_event(const std::string& kind, const nlohmann::json& event) {
+  using T = nlohmann::json::value_t;
+  if (kind == "skill_list" && has(event, {{"skills", T::array}})) {
+    std::cout << "Skill list:\n";
+    int i = 0;
+    for (const auto& s : event["skills"])
+      std::cout << fmt::format("  {}. {}\n", ++i, field_text(s));
+    return true;
+  }
+  if (kind == "dependencies" &&
+      has(event, {{"attempt", T::number_integer}, {"edges", T::array}, {"cycle", T::boolean}})) {
+    std::cout << "Dependencies (attempt " << event["attempt"].get<int>() + 1 << "):";
+    if (event["edges"].empty()) std::cout << " none";
+    for (const auto& e : event["edges"]) {
+      if (e.is_array() && e.size() == 2) std::cout << " " << e[0] << "->" << e[1];
+    }
+    std::cout << (event["cycle"].get<bool>() ? "  (cycle: regenerated)\n" : "\n");
+    return true;
+  }
+  if (kind == "dependencies_unparseable" && has(event, {{"attempt", T::number_integer}})) {
+    std::cout << "Dependencies (attempt " << event["attempt"].get<int>() + 1
+              << "): the answer does not parse:\n";
+    if (event.contains("answer")) print_answer(event["answer"]);
+    return true;
+  }
+  if (kind == "allocation" &&
+      has(event, {{"step", T::number_integer}, {"assignment", T::object}})) {
+    std::cout << "Step " << event["step"] << " allocation:" << robot_skills(event["assignment"])
+              << "\n";
+    return true;
+  }
+  // SMART-LLM's three calls (decomposition, coalition, allocation): the model's answer.
+  if ((kind == "decomposition" || kind == "coalition" || kind == "allocation") &&
+      has(event, {{"answer", T::string}})) {
+    std::cout << "SMART-LLM " << kind << " (tokens "
+              << field_text(event.value("tokens_in", nlohmann::json(0))) << "/"
+              << field_text(event.value("tokens_out", nlohmann::json(0))) << "):\n";
+    print_answer(event["answer"]);
+    return true;
+  }
+  if (kind == "plan" && has(event, {{"steps", T::array}})) {
+    std::cout << "Plan:\n";
+    int group = 0;
+    for (const auto& step : event["steps"]) {
+      std::cout << "  group " << ++group << ":"
+                << (step.is_object() ? robot_skills(step) : " " + field_text(step)) << "\n";
+    }
+    return true;
+  }
+  if (kind == "plan_rejected" && has(event, {{"error", T::string}})) {
+    std::cout << "Plan rejected: " << event["error"].get<std::string>() << "\n";
+    return true;
+  }
+  if (kind == "step" && has(event, {{"step", T::number_integer}, {"skills", T::object}})) {
+    std::cout << "Step " << event["step"] << " group "
+              << field_text(event.value("group", nlohmann::json("?"))) << ":"
+              << robot_skills(event["skills"]) << "\n";
+    return true;
+  }
+  if (kind == "skill_failed" && has(event, {{"robot", T::string}, {"skill", T::string}})) {
+    std::cout << "  " << event["robot"].get<std::string>() << " "
+              << event["skill"].get<std::string>()
+              << " failed: " << field_text(event.value("reason", nlohmann::json(""))) << "\n";
+    return true;
+  }
+  if (kind == "dialogue" && has(event, {{"step", T::number_integer}, {"calls", T::array}})) {
+    std::cout << "Step " << event["step"] << " dialogue";
+    if (event.contains("attempt") && event["attempt"].is_number_integer()) {
+      std::cout << " (attempt " << event["attempt"].get<int>() + 1 << ")";
+    }
+    std::cout << ": " << event["calls"].size() << " calls, "
+              << field_text(event.value("outcome", nlohmann::json(""))) << "\n";
+    if (event.contains("reasons") && event["reasons"].is_array()) {
+      for (const auto& r : event["reasons"]) std::cout << "    " << field_text(r) << "\n";
+    }
+    return true;
+  }
+  if (kind == "oracle_round" && has(event, {{"step", T::number_integer}, {"skills", T::object}})) {
+    std::cout << "Step " << event["step"] << " oracle round "
+              << field_text(event.value("round", nlohmann::json("?"))) << "/"
+              << field_text(event.value("of", nlohmann::json("?"))) << ":"
+              << robot_skills(event["skills"]) << "\n";
+    return true;
+  }
+  return false;
+}
+
+// Any other event (a plugin's): its name and its fields, `name: key=value, ...`.
+void print_generic_event(const std::string& kind, const nlohmann::json& event) {
+  std::cout << (kind.empty() ? "(event)" : kind);
+  const char* separator = ": ";
+  if (event.is_object()) {
+    for (const auto& [key, value] : event.items()) {
+      if (key == "event") continue;
+      std::cout << separator << key << "=" << field_text(value);
+      separator = ", ";
+    }
+  } else {
+    std::cout << separator << field_text(event);
+  }
+  std::cout << "\n";
+}
+
 void print_record(const TrialRecord& record) {
   for (const auto& event : record.trace) {
-    const std::string kind = event.value("event", "");
-    if (kind == "skill_list") {
-      std::cout << "Skill list:\n";
-      int i = 0;
-      for (const auto& s : event["skills"]) std::cout << fmt::format("  {}. {}\n", ++i, s.get<std::string>());
-    } else if (kind == "dependencies") {
-      std::cout << "Dependencies (attempt " << event["attempt"].get<int>() + 1 << "):";
-      if (event["edges"].empty()) std::cout << " none";
-      for (const auto& e : event["edges"]) std::cout << " " << e[0] << "->" << e[1];
-      std::cout << (event["cycle"].get<bool>() ? "  (cycle: regenerated)\n" : "\n");
-    } else if (kind == "allocation") {
-      std::cout << "Step " << event["step"] << " allocation:";
-      for (const auto& [robot, a] : event["assignment"].items()) {
-        std::cout << " " << robot << "=" << a["skill"].get<std::string>();
-      }
-      std::cout << "\n";
-    } else if (kind == "dialogue") {
-      std::cout << "Step " << event["step"] << " dialogue: " << event["calls"].size() << " calls, "
-                << event.value("outcome", "") << "\n";
-    } else if (event.contains("event")) {
-      std::cout << kind << "\n";
-    }
+    const nlohmann::json& name =
+        event.is_object() ? event.value("event", nlohmann::json()) : nlohmann::json();
+    const std::string kind = name.is_string() ? name.get<std::string>() : "";
+    if (!event.is_object() || !print_known_event(kind, event)) print_generic_event(kind, event);
   }
   std::cout << "Timeline:\n";
   for (const auto& e : record.timeline) {
-    std::cout << fmt::format("  step {:>2}  {:<8} {:>7.2f} s -> {:>7.2f} s  {:<45} {}\n", e.step, e.robot,
-                             e.start, e.end, e.skill, e.succeeded ? "ok" : "FAILED: " + e.reason);
+    std::cout << fmt::format("  step {:>2}  {:<8} {:>7.2f} s -> {:>7.2f} s  {:<45} {}\n", e.step,
+                             e.robot, e.start, e.end, e.skill,
+                             e.succeeded ? "ok" : "FAILED: " + e.reason);
   }
   std::cout << fmt::format(
       "Result: {}  steps {} (minimal {})  SPL {:.2f}  process time {:.1f} s (LLM {:.1f} s, {})  "
       "LLM calls {}  tokens {}/{}  makespan {:.1f} s\n",
       record.success ? "success" : "failure: " + record.failure.value_or(""), record.steps,
-      record.min_steps, record.spl, record.process_time_s, record.llm_time_s, record.llm_time_source,
-      record.usage.calls, record.usage.tokens_in, record.usage.tokens_out, record.makespan_s);
+      record.min_steps, record.spl, record.process_time_s, record.llm_time_s,
+      record.llm_time_source, record.usage.calls, record.usage.tokens_in, record.usage.tokens_out,
+      record.makespan_s);
 }
 
 }  // namespace
 
 void add_plan_command(CLI::App& program) {
   auto o = std::make_shared<PlanOptions>();
-  CLI::App* cmd = program.add_subcommand("plan", "Run one trial with one planner and show its trace");
+  CLI::App* cmd =
+      program.add_subcommand("plan", "Run one trial with one planner and show its trace");
   cmd->add_option("--scenario", o->scenario, "Trial id, e.g. exp1:A:G1-01:C1")->required();
   cmd->add_option("--planner", o->planner, "Planner name (see `lipbench planners list`)");
   cmd->add_option("--planner-param", o->params, "Planner parameter NAME=VALUE (repeatable)");
@@ -100,15 +230,23 @@ void add_plan_command(CLI::App& program) {
                   "Write DIR/trial.json, graph.dot, graph.svg, gantt.svg and trial.html");
   add_llm_options(*cmd, o->llm);
   add_plugin_option(*cmd, o->plugins);
-  cmd->callback([o] {
-    auto catalog = ScenarioCatalog::load(o->scenarios_dir.empty() ? default_scenarios_dir() : o->scenarios_dir);
+  cmd->callback([o, cmd] {
+    auto catalog = ScenarioCatalog::load(o->scenarios_dir.empty() ? default_scenarios_dir()
+                                                                  : o->scenarios_dir);
     if (!catalog) throw std::runtime_error(catalog.error().message);
     const Trial* trial = catalog->find(o->scenario);
-    if (!trial) throw std::invalid_argument("unknown trial '" + o->scenario + "' (see `lipbench scenarios list`)");
+    if (!trial)
+      throw std::invalid_argument("unknown trial '" + o->scenario +
+                                  "' (see `lipbench scenarios list`)");
     const PlannerRegistry planners = make_planner_registry(o->plugins);
     auto planner = planners.create(o->planner, parse_params(o->params));
     auto registry = make_llm_registry();
     if (!o->out.empty()) std::filesystem::create_directories(o->out);  // it holds the cache
+    // No cache unless one is asked for: --cache FILE, --out DIR (DIR's cache) or --cache-mode.
+    if (o->llm.cache_file.empty() && o->out.empty() &&
+        cmd->get_option("--cache-mode")->count() == 0) {
+      o->llm.cache_mode = "off";
+    }
     auto model = open_language_model(
         o->llm, registry,
         o->out.empty() ? std::filesystem::path() : llm::default_cache_path(o->out));
@@ -138,7 +276,8 @@ void add_plan_command(CLI::App& program) {
 void add_planners_command(CLI::App& program) {
   CLI::App* cmd = program.add_subcommand("planners", "The registered planners");
   cmd->require_subcommand(1);
-  CLI::App* list = cmd->add_subcommand("list", "List planners with their description and parameters");
+  CLI::App* list =
+      cmd->add_subcommand("list", "List planners with their description and parameters");
   auto plugins = std::make_shared<std::vector<std::string>>();
   add_plugin_option(*list, *plugins);
   list->callback([plugins] {

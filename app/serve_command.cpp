@@ -19,6 +19,7 @@ struct ServeOptions {
   int port = 8000;
   int threads = 8;
   std::string name;
+  bool chat_only = false;
   LlmOptions llm;
 };
 
@@ -41,7 +42,7 @@ void run_serve(const ServeOptions& o) {
   sigset_t previous;
   pthread_sigmask(SIG_BLOCK, &stop_signals, &previous);
 
-  llm::OpenAIServer server(*model, {o.host, o.port, o.name, o.threads});
+  llm::OpenAIServer server(*model, {o.host, o.port, o.name, o.threads, o.chat_only});
   const auto port = server.start();
   if (!port) {
     pthread_sigmask(SIG_SETMASK, &previous, nullptr);
@@ -52,8 +53,8 @@ void run_serve(const ServeOptions& o) {
               << ", reachable from other machines; the endpoint has no authentication\n";
   }
   std::cout << "lipbench serve: model '" << server.model_name() << "' ("
-            << llm_spec(llm).to_string() << ") at " << server.base_url() << "; stop with Ctrl-C"
-            << std::endl;
+            << llm_spec(llm).to_display_string() << ") at " << server.base_url()
+            << (o.chat_only ? " (chat only)" : "") << "; stop with Ctrl-C" << std::endl;
   int signal = 0;
   sigwait(&stop_signals, &signal);
   server.stop();
@@ -75,6 +76,8 @@ void add_serve_command(CLI::App& program) {
       ->capture_default_str();
   cmd->add_option("--served-model-name", options->name,
                   "model name in /v1/models (default: the backend's model)");
+  cmd->add_flag("--chat-only", options->chat_only,
+                "answer /v1/completions with HTTP 404 as OpenAI does for a chat model");
   add_llm_options(*cmd, options->llm);
   cmd->callback([options] { run_serve(*options); });
 }

@@ -3,6 +3,7 @@
 # database library: a planner or plugin that links this gets only the interface.
 add_library(lipbench_llm
   language_model.cpp
+  prompt_forms.cpp
   token_counter.cpp
   latency_model.cpp
   backend_factory.cpp

@@ -1,5 +1,6 @@
 #include "llm/backend_factory.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -24,14 +25,64 @@ std::string join(const std::vector<std::string>& items) {
   return out.empty() ? "none" : out;
 }
 
+bool ends_url(char c) {
+  return std::isspace(static_cast<unsigned char>(c)) || c == '"' || c == '\'' || c == ',' ||
+         c == ')' || c == '>';
+}
+
+// One URL (no character of it ends_url) with its user information, query and fragment redacted.
+std::string redact_url(std::string_view url) {
+  const auto scheme_end = url.find("://");
+  const auto authority_start = scheme_end + 3;
+  auto authority_end = url.find_first_of("/?#", authority_start);
+  if (authority_end == std::string_view::npos) authority_end = url.size();
+  std::string out(url.substr(0, authority_start));
+  const std::string_view authority = url.substr(authority_start, authority_end - authority_start);
+  const auto at = authority.rfind('@');
+  if (at != std::string_view::npos) {
+    out += "[redacted]@";
+    out += authority.substr(at + 1);
+  } else {
+    out += authority;
+  }
+  const auto secret = url.find_first_of("?#", authority_end);
+  out += url.substr(authority_end, secret == std::string_view::npos ? std::string_view::npos
+                                                                    : secret - authority_end);
+  if (secret != std::string_view::npos) {
+    const auto fragment = url.find('#', secret);
+    if (fragment != secret) out += "?[redacted]";
+    if (fragment != std::string_view::npos) out += "#[redacted]";
+  }
+  return out;
+}
+
 }  // namespace
+
+std::string redact_urls(std::string_view text) {
+  std::string out;
+  std::size_t done = 0;
+  for (auto mark = text.find("://"); mark != std::string_view::npos;
+       mark = text.find("://", mark + 3)) {
+    if (mark < done) continue;
+    auto start = mark;
+    while (start > done && std::isalnum(static_cast<unsigned char>(text[start - 1]))) --start;
+    if (start == mark) continue;  // "://" without a scheme is not a URL
+    auto end = mark + 3;
+    while (end < text.size() && !ends_url(text[end])) ++end;
+    out += text.substr(done, start - done);
+    out += redact_url(text.substr(start, end - start));
+    done = end;
+  }
+  out += text.substr(done);
+  return out;
+}
 
 BackendSpec BackendSpec::parse(std::string_view text) {
   BackendSpec spec;
   const auto colon = text.find(':');
   spec.kind = trim(text.substr(0, colon));
   if (spec.kind.empty()) {
-    throw std::invalid_argument("LLM spec '" + std::string(text) + "': no backend kind before ':'");
+    throw std::invalid_argument("LLM spec '" + redact_urls(text) + "': no backend kind before ':'");
   }
   if (colon == std::string_view::npos) return spec;
   std::string_view rest = text.substr(colon + 1);
@@ -41,16 +92,16 @@ BackendSpec BackendSpec::parse(std::string_view text) {
     if (!item.empty()) {
       const auto eq = item.find('=');
       if (eq == std::string::npos) {
-        throw std::invalid_argument("LLM spec '" + std::string(text) + "': option '" + item +
-                                    "' is not KEY=VALUE");
+        throw std::invalid_argument("LLM spec '" + redact_urls(text) + "': option '" +
+                                    redact_urls(item) + "' is not KEY=VALUE");
       }
       const std::string key = trim(std::string_view(item).substr(0, eq));
       if (key.empty()) {
-        throw std::invalid_argument("LLM spec '" + std::string(text) + "': option '" + item +
-                                    "' has no key");
+        throw std::invalid_argument("LLM spec '" + redact_urls(text) + "': option '" +
+                                    redact_urls(item) + "' has no key");
       }
       if (!spec.options.emplace(key, trim(std::string_view(item).substr(eq + 1))).second) {
-        throw std::invalid_argument("LLM spec '" + std::string(text) + "': option '" + key +
+        throw std::invalid_argument("LLM spec '" + redact_urls(text) + "': option '" + key +
                                     "' is given twice");
       }
     }
@@ -59,6 +110,8 @@ BackendSpec BackendSpec::parse(std::string_view text) {
   }
   return spec;
 }
+
+std::string BackendSpec::to_display_string() const { return redact_urls(to_string()); }
 
 std::string BackendSpec::to_string() const {
   std::string s = kind;
@@ -93,7 +146,7 @@ std::string SpecOptions::require_string(const std::string& key, const std::strin
 
 void SpecOptions::bad(const std::string& key, const std::string& expected) const {
   throw std::invalid_argument("LLM backend " + spec_.kind + ": option " + key + "='" +
-                              spec_.options.at(key) + "' is not " + expected);
+                              redact_urls(spec_.options.at(key)) + "' is not " + expected);
 }
 
 double SpecOptions::get_double(const std::string& key, double fallback) {

@@ -29,8 +29,19 @@ struct BackendSpec {
   /// The specification as text, options in key order; parse(to_string()) == *this.
   std::string to_string() const;
 
+  /// The specification as text to write or show (manifests, logs, messages): to_string() with
+  /// the secrets of every URL in it redacted (see redact_urls). Not parseable back into a
+  /// working spec when a URL carried a secret.
+  std::string to_display_string() const;
+
   bool operator==(const BackendSpec&) const = default;
 };
+
+/// `text` with every URL in it ("scheme://...", up to whitespace, a quote, ',', ')' or '>')
+/// stripped of its secrets: the user information becomes "[redacted]@" and a query string or
+/// fragment "?[redacted]" / "#[redacted]". Scheme, host, port and path are kept. Text without
+/// URLs is returned unchanged.
+std::string redact_urls(std::string_view text);
 
 /// Typed, checked access to a spec's options for a backend factory. Every getter marks its key
 /// as known; `finish()` rejects options that no getter asked for. Errors are

@@ -161,9 +161,9 @@ class LanguageModel {
   virtual ModelIdentity identity() const = 0;
 };
 
-/// Throws std::invalid_argument when a request violates its documented invariants: both messages
-/// and a prompt given, a message without a role, temperature negative or not finite, max_tokens
-/// or n below 1, sample_index negative. A programmer error, not an expected failure.
+/// Throws std::invalid_argument when a request violates its documented invariants: a message
+/// without a role, temperature negative or not finite, max_tokens or n below 1, sample_index
+/// negative. A programmer error, not an expected failure.
 void validate(const GenerateRequest& request);
 /// Throws std::invalid_argument when the request has no candidates.
 void validate(const ScoreRequest& request);

@@ -115,7 +115,8 @@ std::int64_t count_chat_tokens(const std::vector<ChatMessage>& messages) {
 }
 
 std::int64_t count_prompt_tokens(const GenerateRequest& request) {
-  return request.is_chat() ? count_chat_tokens(request.messages) : count_tokens(request.prompt);
+  return request.prompt.empty() ? count_chat_tokens(request.messages)
+                                : count_tokens(request.prompt);
 }
 
 std::size_t utf8_length(std::string_view text) {

@@ -36,7 +36,8 @@ std::int64_t count_tokens(std::string_view text);
 /// its chat format).
 std::int64_t count_chat_tokens(const std::vector<ChatMessage>& messages);
 
-/// Approximate prompt tokens of a generate request (chat or completion form).
+/// Approximate prompt tokens of a generate request: of its completion form when it has one (also
+/// when it carries both forms), else of its chat form.
 std::int64_t count_prompt_tokens(const GenerateRequest& request);
 
 /// The number of Unicode code points in UTF-8 `text` (bytes that are not continuation bytes);

@@ -1,8 +1,10 @@
 #include "llm_backends/openai_backend.h"
 
+#include <fmt/format.h>
 #include <httplib.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <ctime>
@@ -17,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "llm/backend_factory.h"
+#include "llm/prompt_forms.h"
 #include "llm/token_counter.h"
 
 namespace lipbench::llm {
@@ -28,28 +31,55 @@ using Clock = std::chrono::steady_clock;
 std::string dump(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
 
 struct ParsedUrl {
-  std::string scheme_host_port;  // "http://host:port"
+  std::string scheme_host_port;  // "http://host:port", without user information
   std::string path_prefix;       // "/v1", no trailing slash
-  std::string normalised;        // scheme_host_port + path_prefix
+  std::string query;             // the query string without '?', empty when none
+  std::string user, password;    // user information, sent as HTTP basic authentication
+  std::string normalised;        // the URL to show: scheme_host_port + path_prefix, redacted query
+
+  // The request target of an API path ("/completions"): the path joined before the query.
+  std::string target(const std::string& path) const {
+    return path_prefix + path + (query.empty() ? "" : "?" + query);
+  }
+  // The URL of an API path as shown in messages: secrets redacted.
+  std::string shown(const std::string& path) const {
+    std::string out = scheme_host_port;
+    if (!user.empty() || !password.empty()) out.insert(out.find("://") + 3, "[redacted]@");
+    return out + path_prefix + path + (query.empty() ? "" : "?[redacted]");
+  }
 };
 
 ParsedUrl parse_base_url(const std::string& url) {
+  const std::string display = redact_urls(url);
   const auto scheme_end = url.find("://");
   if (scheme_end == std::string::npos) {
-    throw std::invalid_argument("openai backend: base URL '" + url +
+    throw std::invalid_argument("openai backend: base URL '" + display +
                                 "' has no scheme (http:// or https://)");
   }
   const std::string scheme = url.substr(0, scheme_end);
   if (scheme != "http" && scheme != "https") {
-    throw std::invalid_argument("openai backend: base URL '" + url +
+    throw std::invalid_argument("openai backend: base URL '" + display +
                                 "' must start with http:// or https://");
   }
+  if (url.find('#') != std::string::npos) {
+    throw std::invalid_argument("openai backend: base URL '" + display +
+                                "' has a fragment ('#'), which a server never receives");
+  }
   const auto host_start = scheme_end + 3;
-  const auto path_start = url.find('/', host_start);
-  const std::string authority = url.substr(host_start, path_start - host_start);
-  if (authority.empty() || authority.find('@') != std::string::npos) {
-    throw std::invalid_argument("openai backend: base URL '" + url +
-                                "' needs a host (and no user information)");
+  const auto query_start = url.find('?', host_start);
+  const std::string before_query = url.substr(0, query_start);
+  const auto path_start = before_query.find('/', host_start);
+  std::string authority = before_query.substr(host_start, path_start - host_start);
+  ParsedUrl p;
+  if (const auto at = authority.rfind('@'); at != std::string::npos) {
+    const std::string userinfo = authority.substr(0, at);
+    const auto colon = userinfo.find(':');
+    p.user = userinfo.substr(0, colon);
+    if (colon != std::string::npos) p.password = userinfo.substr(colon + 1);
+    authority = authority.substr(at + 1);
+  }
+  if (authority.empty()) {
+    throw std::invalid_argument("openai backend: base URL '" + display + "' needs a host");
   }
   // An optional port after the host (or after an [IPv6] literal) must be a number 1..65535.
   const auto bracket = authority.rfind(']');
@@ -59,14 +89,15 @@ ParsedUrl parse_base_url(const std::string& url) {
     const bool digits = !port.empty() && port.size() <= 5 &&
                         port.find_first_not_of("0123456789") == std::string::npos;
     if (!digits || std::stoi(port) < 1 || std::stoi(port) > 65535 || port_colon == 0) {
-      throw std::invalid_argument("openai backend: base URL '" + url + "' has a bad host or port");
+      throw std::invalid_argument("openai backend: base URL '" + display +
+                                  "' has a bad host or port");
     }
   }
-  ParsedUrl p;
   p.scheme_host_port = scheme + "://" + authority;
-  p.path_prefix = path_start == std::string::npos ? "" : url.substr(path_start);
+  p.path_prefix = path_start == std::string::npos ? "" : before_query.substr(path_start);
   while (!p.path_prefix.empty() && p.path_prefix.back() == '/') p.path_prefix.pop_back();
-  p.normalised = p.scheme_host_port + p.path_prefix;
+  if (query_start != std::string::npos) p.query = url.substr(query_start + 1);
+  p.normalised = p.shown("");
   return p;
 }
 
@@ -180,6 +211,25 @@ std::string_view to_string(ScoreMethod method) {
   return "unknown";
 }
 
+std::string_view to_string(PromptStyle style) {
+  switch (style) {
+    case PromptStyle::automatic:
+      return "auto";
+    case PromptStyle::chat:
+      return "chat";
+    case PromptStyle::completion:
+      return "completion";
+  }
+  return "unknown";
+}
+
+std::optional<PromptStyle> parse_prompt_style(std::string_view name) {
+  for (auto style : {PromptStyle::automatic, PromptStyle::chat, PromptStyle::completion}) {
+    if (to_string(style) == name) return style;
+  }
+  return std::nullopt;
+}
+
 std::optional<ScoreMethod> parse_score_method(std::string_view name) {
   for (auto m : {ScoreMethod::echo, ScoreMethod::prompt_logprobs, ScoreMethod::generate_match,
                  ScoreMethod::chat_match, ScoreMethod::none}) {
@@ -198,6 +248,8 @@ struct OpenAIBackend::Impl {
   std::minstd_rand rng{std::random_device{}()};
 
   bool loopback = false;
+  /// Learned in prompt_style auto: the model serves chat only (set once, never cleared).
+  std::atomic<bool> chat_only{false};
 
   explicit Impl(OpenAIOptions o)
       : options(std::move(o)),
@@ -208,8 +260,16 @@ struct OpenAIBackend::Impl {
                host.rfind("[::1]", 0) == 0;
   }
 
-  // Removes the API key (and anything shaped like an OpenAI key) from text shown to the user.
+  // Removes the API key, the URL's secrets (a server may echo the request's URL) and anything
+  // shaped like an OpenAI key from text shown to the user.
   std::string scrub(std::string text) const {
+    for (const std::string* secret : {&url.query, &url.password}) {
+      if (secret->size() < 4) continue;
+      for (auto pos = text.find(*secret); pos != std::string::npos; pos = text.find(*secret, pos)) {
+        text.replace(pos, secret->size(), "[redacted]");
+      }
+    }
+    text = redact_urls(text);
     if (!options.api_key.empty()) {
       for (auto pos = text.find(options.api_key); pos != std::string::npos;
            pos = text.find(options.api_key, pos)) {
@@ -244,6 +304,7 @@ struct OpenAIBackend::Impl {
     c->set_read_timeout(to_us(options.read_timeout_s));
     c->set_write_timeout(to_us(std::max(options.read_timeout_s, options.connect_timeout_s)));
     c->set_keep_alive(true);
+    if (!url.user.empty() || !url.password.empty()) c->set_basic_auth(url.user, url.password);
     // On loopback, compressing the (large) echo answers costs more than it saves.
     if (loopback) c->set_decompress(false);
     return c;
@@ -274,10 +335,12 @@ struct OpenAIBackend::Impl {
   // POSTs JSON to base_url + path with retries; the error kinds are the documented ones.
   // `unsupported_message`, when non-empty, turns a status that means "not supported" into an
   // `unsupported` error with that text.
+  // `server_said`, when given, receives the server's message of the last HTTP error answer.
   LlmResult<Reply> post(const std::string& path, const json& body,
-                        const std::string& unsupported_message = "") {
-    const std::string target = url.path_prefix + path;
-    const std::string where = "POST " + url.normalised + path;
+                        const std::string& unsupported_message = "",
+                        std::string* server_said = nullptr) {
+    const std::string target = url.target(path);
+    const std::string where = "POST " + url.shown(path);
     const std::string payload = dump(body);
     httplib::Headers headers = {{"Accept", "application/json"}};
     if (!options.api_key.empty()) headers.emplace("Authorization", "Bearer " + options.api_key);
@@ -302,11 +365,10 @@ struct OpenAIBackend::Impl {
           last.kind = timed_out ? ErrorKind::timeout : ErrorKind::connection;
           last.http_status = 0;
           last.message = where + ": " +
-                         (timed_out ? "no answer within " +
-                                          std::to_string(err == httplib::Error::ConnectionTimeout
-                                                             ? options.connect_timeout_s
-                                                             : options.read_timeout_s) +
-                                          " s"
+                         (timed_out ? fmt::format("no answer within {} s",
+                                                  err == httplib::Error::ConnectionTimeout
+                                                      ? options.connect_timeout_s
+                                                      : options.read_timeout_s)
                                     : "connection failed (" + httplib::to_string(err) + ")");
           // A client whose connection failed is not reused.
         } else {
@@ -324,6 +386,7 @@ struct OpenAIBackend::Impl {
                            scrub(res->body.substr(0, 80)) + "\")";
           } else {
             const std::string message = scrub(server_message(res->body));
+            if (server_said) *server_said = message;
             if (!unsupported_message.empty() && is_unsupported_status(status)) {
               release_client(std::move(client));
               return llm_fail(ErrorKind::unsupported,
@@ -377,7 +440,53 @@ struct OpenAIBackend::Impl {
     return out;
   }
 
+  // Sends the request in the form that prompt_style picks; in auto, a model that answers the
+  // completion form as a chat-only model does is asked again in the chat form, and every later
+  // request of this backend goes to chat directly.
   LlmResult<GenerateResponse> generate(const GenerateRequest& r) {
+    bool chat = false;
+    switch (options.prompt_style) {
+      case PromptStyle::chat:
+        chat = true;
+        break;
+      case PromptStyle::completion:
+        chat = false;
+        break;
+      case PromptStyle::automatic:
+        chat = r.prompt.empty() || chat_only.load(std::memory_order_relaxed);
+        break;
+    }
+    if (chat || options.prompt_style != PromptStyle::automatic)
+      return generate_as(r, chat, nullptr);
+    std::string said;
+    auto completion = generate_as(r, false, &said);
+    if (completion || completion.error().kind != ErrorKind::http ||
+        !is_chat_only_answer(completion.error().http_status, said)) {
+      return completion;
+    }
+    auto answer = generate_as(r, true, nullptr);
+    if (!answer) {
+      LlmError error = answer.error();
+      error.message += " (asked in the chat form after " + url.shown("/completions") +
+                       " answered HTTP " + std::to_string(completion.error().http_status) + ": " +
+                       said + ")";
+      return Unexpected<LlmError>{std::move(error)};
+    }
+    chat_only.store(true, std::memory_order_relaxed);
+    return answer;
+  }
+
+  // True when an HTTP error answer to the completion form says that the model or server serves
+  // chat only: OpenAI's 404 "This is a chat model and not supported in the v1/completions
+  // endpoint", a server without the endpoint (404, 405, 501), or a 400/422 naming chat.
+  static bool is_chat_only_answer(int status, const std::string& message) {
+    if (status == 404 || status == 405 || status == 501) return true;
+    if (status != 400 && status != 422) return false;
+    return normalise_for_match(message).find("chat") != std::string::npos;
+  }
+
+  LlmResult<GenerateResponse> generate_as(const GenerateRequest& r, bool chat,
+                                          std::string* server_said) {
     json body = {{"model", options.model},
                  {"temperature", r.temperature},
                  {"max_tokens", r.max_tokens},
@@ -385,25 +494,26 @@ struct OpenAIBackend::Impl {
     if (!r.stop.empty()) body["stop"] = r.stop;
     if (r.seed) body["seed"] = *r.seed;
     std::string path;
-    if (r.is_chat()) {
+    if (chat) {
       json messages = json::array();
-      for (const auto& m : r.messages)
+      for (const auto& m : r.messages.empty() ? chat_from_prompt(r.prompt) : r.messages) {
         messages.push_back({{"role", m.role}, {"content", m.content}});
+      }
       body["messages"] = std::move(messages);
       path = "/chat/completions";
     } else {
-      body["prompt"] = r.prompt;
+      body["prompt"] = prompt_text(r);
       path = "/completions";
     }
-    auto reply = post(path, body);
+    auto reply = post(path, body, "", server_said);
     if (!reply) return Unexpected<LlmError>{reply.error()};
-    const std::string where = url.normalised + path;
+    const std::string where = url.shown(path);
     auto list = choices(reply->body, static_cast<std::size_t>(r.n), where);
     if (!list) return Unexpected<LlmError>{list.error()};
     GenerateResponse out;
     for (const auto& c : *list) {
       std::string text;
-      if (r.is_chat()) {
+      if (chat) {
         if (!c.contains("message") || !c["message"].is_object()) {
           return llm_fail(ErrorKind::parse, where + ": a choice has no \"message\"");
         }
@@ -459,7 +569,7 @@ struct OpenAIBackend::Impl {
     ScoreResponse out;
     const std::size_t prompt_chars = utf8_length(r.prompt);
     const std::size_t batch = static_cast<std::size_t>(options.score_batch);
-    const std::string where = url.normalised + "/completions";
+    const std::string where = url.shown("/completions");
     for (std::size_t begin = 0; begin < r.candidates.size(); begin += batch) {
       const std::size_t end = std::min(r.candidates.size(), begin + batch);
       const bool vllm = options.score_method == ScoreMethod::prompt_logprobs;
@@ -525,8 +635,7 @@ struct OpenAIBackend::Impl {
       const json& t = lp["tokens"][i];
       const json& v = lp["token_logprobs"][i];
       if (!t.is_string() || !(v.is_number() || v.is_null())) {
-        return llm_fail(ErrorKind::parse,
-                        url.normalised + "/completions: malformed logprobs entry");
+        return llm_fail(ErrorKind::parse, url.shown("/completions") + ": malformed logprobs entry");
       }
       tokens[i] = t.get<std::string>();
       if (v.is_number()) logprobs[i] = v.get<double>();
@@ -539,7 +648,7 @@ struct OpenAIBackend::Impl {
     for (std::size_t i = 0; i < n; ++i) {
       const json& o = lp["text_offset"][i];
       if (!o.is_number_integer()) {
-        return llm_fail(ErrorKind::parse, url.normalised + "/completions: malformed text_offset");
+        return llm_fail(ErrorKind::parse, url.shown("/completions") + ": malformed text_offset");
       }
       start[i] = o.get<std::size_t>();
     }
@@ -573,7 +682,7 @@ struct OpenAIBackend::Impl {
       }
       if (!e.is_object() || e.empty()) {
         return llm_fail(ErrorKind::parse,
-                        url.normalised + "/completions: malformed prompt_logprobs");
+                        url.shown("/completions") + ": malformed prompt_logprobs");
       }
       // The prompt's own token is the only entry, or the one ranked below the top-k.
       const json* chosen = nullptr;
@@ -590,7 +699,7 @@ struct OpenAIBackend::Impl {
       if (!chosen->is_object() || !chosen->contains("logprob") ||
           !(*chosen)["logprob"].is_number()) {
         return llm_fail(ErrorKind::parse,
-                        url.normalised + "/completions: prompt_logprobs entry has no logprob");
+                        url.shown("/completions") + ": prompt_logprobs entry has no logprob");
       }
       logprobs.emplace_back((*chosen)["logprob"].get<double>());
       const auto& decoded = chosen->value("decoded_token", json());
@@ -690,7 +799,8 @@ ModelIdentity OpenAIBackend::identity() const {
   return {"openai",
           impl_->url.normalised,
           impl_->options.model,
-          {{"score_method", std::string(to_string(impl_->options.score_method))}},
+          {{"prompt_style", std::string(to_string(impl_->options.prompt_style))},
+           {"score_method", std::string(to_string(impl_->options.score_method))}},
           std::string(kVersion)};
 }
 
@@ -727,6 +837,13 @@ void register_openai_backend(LanguageModelRegistry& registry) {
         }
         options.score_method = *parsed;
         options.score_batch = static_cast<int>(o.get_int("score_batch", options.score_batch));
+        const std::string style = o.get_string("prompt_style", "auto");
+        const auto parsed_style = parse_prompt_style(style);
+        if (!parsed_style) {
+          throw std::invalid_argument("openai backend: prompt_style=" + style +
+                                      " is not one of auto, chat, completion");
+        }
+        options.prompt_style = *parsed_style;
         o.finish();
         return std::make_unique<OpenAIBackend>(std::move(options));
       });

@@ -34,9 +34,26 @@ std::string_view to_string(ScoreMethod method);
 /// Parses a method name; nullopt when unknown.
 std::optional<ScoreMethod> parse_score_method(std::string_view name);
 
+/// Which form of a generate request the openai backend sends (docs/llm-backends.md).
+enum class PromptStyle {
+  automatic,  ///< "auto": the completion form when the request has one, until the server answers
+              ///< as for a chat-only model (OpenAI's 404 "This is a chat model ..."); then the
+              ///< chat form for that request and every later one of this backend
+  chat,       ///< always /chat/completions; a completion-only request becomes chat_from_prompt
+  completion  ///< always /completions; a chat-only request becomes prompt_from_chat
+};
+
+/// The option value of a style: "auto", "chat", "completion".
+std::string_view to_string(PromptStyle style);
+/// Parses a style name; nullopt when unknown.
+std::optional<PromptStyle> parse_prompt_style(std::string_view name);
+
 /// Settings of the openai backend. Times are seconds.
 struct OpenAIOptions {
   /// Server URL up to and including the API version: "http://127.0.0.1:8000/v1". http and https.
+  /// A query string ("?api-version=...&key=...") is sent with every request, after the API path;
+  /// user information ("http://user:pass@host/v1") is sent as HTTP basic authentication. Both are
+  /// secrets: redacted wherever the URL is shown or recorded.
   std::string base_url = "https://api.openai.com/v1";
   std::string model;    ///< model name sent with every request; required
   std::string api_key;  ///< sent as a bearer token when non-empty; never stored or printed
@@ -47,6 +64,7 @@ struct OpenAIOptions {
   double backoff_max_s = 30.0;      ///< cap of the exponential backoff
   double retry_after_max_s = 60.0;  ///< cap on a server's Retry-After
   int max_concurrent_requests = 8;  ///< requests in flight at once from this backend, >= 1
+  PromptStyle prompt_style = PromptStyle::automatic;
   ScoreMethod score_method = ScoreMethod::echo;
   int score_batch = 64;  ///< candidates per scoring request, >= 1
   /// Sleeps between retries; the real clock when empty. Tests inject a recorder.
@@ -67,14 +85,16 @@ class OpenAIBackend final : public LanguageModel {
   OpenAIBackend(OpenAIBackend&&) noexcept;
   OpenAIBackend& operator=(OpenAIBackend&&) noexcept;
 
-  /// Chat requests to /chat/completions, completion prompts to /completions.
+  /// The form prompt_style picks: chat to /chat/completions, completion to /completions. In auto,
+  /// the learned chat-only switch is shared by all threads and kept for the backend's lifetime.
   LlmResult<GenerateResponse> generate(const GenerateRequest& request) override;
   /// Scores with the configured ScoreMethod; `unsupported` when the server cannot.
   LlmResult<ScoreResponse> score(const ScoreRequest& request) override;
   /// Chat and completion; score unless the method is `none`, a log-probability for echo and
   /// prompt_logprobs only.
   Capabilities capabilities() const override;
-  /// kind "openai", the normalised base URL, the model, settings {score_method}.
+  /// kind "openai", the normalised base URL with its secrets redacted, the model, settings
+  /// {prompt_style, score_method}.
   ModelIdentity identity() const override;
 
  private:
@@ -85,7 +105,7 @@ class OpenAIBackend final : public LanguageModel {
 /// Registers the `openai` backend. Spec options: model (required), base_url, api_key_env (the
 /// environment variable holding the key, default OPENAI_API_KEY; an explicitly named variable
 /// must be set), connect_timeout, read_timeout, retries, backoff, backoff_max, retry_after_max,
-/// concurrency, score (a ScoreMethod name), score_batch.
+/// concurrency, score (a ScoreMethod name), score_batch, prompt_style (auto, chat, completion).
 void register_openai_backend(LanguageModelRegistry& registry);
 
 }  // namespace lipbench::llm

@@ -363,6 +363,19 @@ struct OpenAIServer::Impl {
               {"total_tokens", r->stats.tokens_in + r->stats.tokens_out}}}};
   }
 
+  // OpenAI's answer, status and body verbatim, to a completions request for a chat model.
+  static void refuse_as_chat_model(httplib::Response& res) {
+    res.status = 404;
+    res.set_content(dump({{"error",
+                           {{"message",
+                             "This is a chat model and not supported in the v1/completions "
+                             "endpoint. Did you mean to use v1/chat/completions?"},
+                            {"type", "invalid_request_error"},
+                            {"param", "model"},
+                            {"code", nullptr}}}}),
+                    "application/json");
+  }
+
   // Runs a handler and turns every failure into an OpenAI-style error answer.
   template <typename F>
   void handle(httplib::Response& res, F&& f) {
@@ -385,6 +398,10 @@ struct OpenAIServer::Impl {
       handle(res, [&] { return models(); });
     });
     server.Post("/v1/completions", [this](const httplib::Request& req, httplib::Response& res) {
+      if (options.chat_only) {
+        refuse_as_chat_model(res);
+        return;
+      }
       handle(res, [&] { return completions(parse_body(req)); });
     });
     server.Post("/v1/chat/completions",

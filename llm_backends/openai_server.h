@@ -1,7 +1,8 @@
 #pragma once
 // Serves any LanguageModel over an OpenAI-compatible HTTP API: GET /v1/models,
 // POST /v1/completions (including echo + logprobs with max_tokens 0, which scores continuations),
-// POST /v1/chat/completions. `lipbench serve` runs it with the reference model; tests run the
+// POST /v1/chat/completions (or chat only, answering completions as OpenAI does for a chat
+// model). `lipbench serve` runs it with the reference model; tests run the
 // openai backend against it over a real socket.
 
 #include <memory>
@@ -17,6 +18,10 @@ struct ServerOptions {
   int port = 0;                    ///< TCP port; 0 picks a free one
   std::string model_name;          ///< name served in /v1/models; the model's identity when empty
   int threads = 8;                 ///< requests handled at once, >= 1
+  /// Act as OpenAI does for a chat model: every POST /v1/completions is answered with HTTP 404
+  /// and OpenAI's error body ("This is a chat model and not supported in the v1/completions
+  /// endpoint. ..."); chat completions are served as usual.
+  bool chat_only = false;
 };
 
 /// An HTTP server in front of a LanguageModel (which must outlive it). Scoring through echo: the

@@ -1,14 +1,22 @@
 add_subdirectory(allocation)
 
 # Prompt templates are embedded at build time; editing a template re-runs the configuration.
-file(READ lip_llm/prompts/skill_list.txt LIP_LLM_SKILL_LIST_PROMPT)
-file(READ lip_llm/prompts/dependencies.txt LIP_LLM_DEPENDENCY_PROMPT)
+# lipbench_read_prompt(<file> <variable>): the template without its file's final newline (which
+# editors add), so a template ends where its text ends; one that must end with a newline ends its
+# file with an empty line (docs/planners.md, "Prompt endings").
+function(lipbench_read_prompt file variable)
+  file(READ ${file} text)
+  string(REGEX REPLACE "\r?\n$" "" text "${text}")
+  set(${variable} "${text}" PARENT_SCOPE)
+endfunction()
+lipbench_read_prompt(lip_llm/prompts/skill_list.txt LIP_LLM_SKILL_LIST_PROMPT)
+lipbench_read_prompt(lip_llm/prompts/dependencies.txt LIP_LLM_DEPENDENCY_PROMPT)
 configure_file(lip_llm/prompts/prompts.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/lip_llm_prompts.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-  lip_llm/prompts/skill_list.txt lip_llm/prompts/dependencies.txt)
-file(READ smart_llm/prompts/decomposition.txt SMART_LLM_DECOMPOSITION_PROMPT)
-file(READ smart_llm/prompts/coalition.txt SMART_LLM_COALITION_PROMPT)
-file(READ smart_llm/prompts/allocation.txt SMART_LLM_ALLOCATION_PROMPT)
+  lip_llm/prompts/skill_list.txt lip_llm/prompts/dependencies.txt lip_llm/prompts/prompts.cpp.in)
+lipbench_read_prompt(smart_llm/prompts/decomposition.txt SMART_LLM_DECOMPOSITION_PROMPT)
+lipbench_read_prompt(smart_llm/prompts/coalition.txt SMART_LLM_COALITION_PROMPT)
+lipbench_read_prompt(smart_llm/prompts/allocation.txt SMART_LLM_ALLOCATION_PROMPT)
 configure_file(smart_llm/prompts/prompts.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/smart_llm_prompts.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
   smart_llm/prompts/decomposition.txt smart_llm/prompts/coalition.txt

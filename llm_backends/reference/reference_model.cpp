@@ -6,8 +6,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "llm_backends/reference/formats.h"
+#include "llm/prompt_forms.h"
 #include "llm/token_counter.h"
+#include "llm_backends/reference/formats.h"
 
 namespace lipbench::llm {
 
@@ -30,11 +31,9 @@ class ReferenceModel : public LanguageModel {
 
   LlmResult<GenerateResponse> generate(const GenerateRequest& request) override {
     validate(request);
-    std::string prompt = request.prompt;
-    if (request.is_chat()) {
-      prompt.clear();
-      for (const auto& m : request.messages) prompt += m.content + "\n";
-    }
+    // Either form reads as the same text: a chat-only request (as `serve --chat-only` passes on)
+    // is the prompt it was made from.
+    const std::string prompt = prompt_text(request);
     GenerateResponse response;
     for (int i = 0; i < request.n; ++i) {
       std::string text = answer(prompt, request.sample_index + i);

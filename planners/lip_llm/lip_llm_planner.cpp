@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 
+#include "llm/prompt_forms.h"
 #include "planners/allocation/solvers.h"
 #include "planners/lip_llm/dependency_graph.h"
 #include "planners/lip_llm/prompts.h"
@@ -111,6 +112,7 @@ class LipLlmPlanner : public Planner {
     for (int attempt = 0; attempt <= max_regenerations_; ++attempt) {
       llm::GenerateRequest request;
       request.prompt = prompt;
+      llm::fill_both_forms(request);  // chat-only models get it as system + user messages
       request.max_tokens = 512;
       request.temperature = 0.0;
       request.sample_index = attempt;

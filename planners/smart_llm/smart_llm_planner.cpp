@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <variant>
 
+#include "llm/prompt_forms.h"
 #include "planners/smart_llm/plan_language.h"
 #include "planners/smart_llm/prompts.h"
 
@@ -66,6 +67,7 @@ class SmartLlmPlanner : public Planner {
                                               const std::string& prompt) {
     llm::GenerateRequest request;
     request.prompt = prompt;
+    llm::fill_both_forms(request);  // chat-only models get it as system + user messages
     request.max_tokens = max_tokens_;
     request.temperature = temperature_;
     auto answer = context.model.generate(request);

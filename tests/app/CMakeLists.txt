@@ -27,3 +27,14 @@ lipbench_add_test(NAME app_plugin_example_tests SOURCES plugin_example_test.cpp
 target_compile_definitions(app_plugin_example_tests PRIVATE
   CMAKE_COMMAND="${CMAKE_COMMAND}" CMAKE_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 add_dependencies(app_plugin_example_tests lipbench lipbench_harness lipbench_llm lipbench_metrics)
+
+# The built-in planners through the openai backend against a chat-only server on 127.0.0.1.
+lipbench_add_test(NAME chat_only_server_tests SOURCES chat_only_server_test.cpp
+  LIBS lipbench::planners lipbench::scenarios lipbench::llm_backends)
+
+# `lipbench plan` as the README writes it, and its text printer for every planner's events.
+lipbench_add_test(NAME plan_command_tests SOURCES plan_command_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(plan_command_tests lipbench test_good_plugin)
+target_compile_definitions(plan_command_tests PRIVATE
+  TEST_GOOD_PLUGIN="$<TARGET_FILE:test_good_plugin>")

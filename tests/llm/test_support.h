@@ -92,7 +92,7 @@ struct CannedReply {
 };
 
 /// A loopback HTTP server answering every POST from a script (the last entry repeats) and
-/// recording what it received.
+/// recording what it received (body, path, query parameters, Authorization header).
 class ScriptedServer {
  public:
   explicit ScriptedServer(std::vector<CannedReply> script) : script_(std::move(script)) {
@@ -102,6 +102,9 @@ class ScriptedServer {
         std::lock_guard lock(mutex_);
         bodies_.push_back(req.body);
         paths_.push_back(req.path);
+        std::string query;
+        for (const auto& [k, v] : req.params) query += (query.empty() ? "" : "&") + k + "=" + v;
+        queries_.push_back(query);
         authorization_.push_back(req.get_header_value("Authorization"));
         reply = script_[std::min(next_, script_.size() - 1)];
         ++next_;
@@ -136,6 +139,11 @@ class ScriptedServer {
     std::lock_guard lock(mutex_);
     return paths_;
   }
+  /// The query parameters of each request, "k=v&k=v" in key order.
+  std::vector<std::string> queries() const {
+    std::lock_guard lock(mutex_);
+    return queries_;
+  }
   std::vector<std::string> authorization() const {
     std::lock_guard lock(mutex_);
     return authorization_;
@@ -148,7 +156,7 @@ class ScriptedServer {
   std::vector<CannedReply> script_;
   mutable std::mutex mutex_;
   std::size_t next_ = 0;
-  std::vector<std::string> bodies_, paths_, authorization_;
+  std::vector<std::string> bodies_, paths_, queries_, authorization_;
   httplib::Server server_;
   int port_ = 0;
   std::thread thread_;

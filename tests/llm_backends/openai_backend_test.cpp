@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "llm/backend_factory.h"
+#include "llm/prompt_forms.h"
 #include "llm_backends/openai_server.h"
 #include "llm_cache/response_cache.h"
 #include "tests/llm/test_support.h"
@@ -418,8 +420,9 @@ TEST(OpenAIBackend, RejectsBadOptions) {
   auto o = options_for("http://127.0.0.1:1/v1", sleeps);
   o.model.clear();
   EXPECT_THROW(OpenAIBackend{o}, std::invalid_argument);
-  for (const char* url : {"127.0.0.1:1/v1", "http://127.0.0.1:/v1", "http://h:99999/v1",
-                          "http://:80/v1", "http:///v1", "https://user:pw@h/v1"}) {
+  for (const char* url :
+       {"127.0.0.1:1/v1", "http://127.0.0.1:/v1", "http://h:99999/v1", "http://:80/v1",
+        "http:///v1", "https://user:pw@/v1", "http://h/v1#part"}) {
     o = options_for(url, sleeps);
     EXPECT_THROW(OpenAIBackend{o}, std::invalid_argument) << url;
   }
@@ -435,6 +438,185 @@ TEST(OpenAIBackend, RejectsBadOptions) {
   const auto out = none.score({"p", {"a"}});
   ASSERT_FALSE(out.ok());
   EXPECT_EQ(out.error().kind, ErrorKind::unsupported);
+}
+
+// OpenAI's answer to a completions request for a chat model, verbatim.
+const std::string kChatModelRefusal =
+    R"({"error":{"message":"This is a chat model and not supported in the v1/completions )"
+    R"(endpoint. Did you mean to use v1/chat/completions?","type":"invalid_request_error",)"
+    R"("param":"model","code":null}})";
+
+std::string chat_body(const std::string& text) {
+  return R"({"id":"c","object":"chat.completion","choices":[{"index":0,"message":{"role":)"
+         R"("assistant","content":")" +
+         text + R"("},"finish_reason":"stop"}],"usage":{"prompt_tokens":5,"completion_tokens":1}})";
+}
+
+TEST(OpenAIBackend, AutoPromptStyleLearnsAChatOnlyModelAndRemembersIt) {
+  ScriptedServer server({{404, kChatModelRefusal, {}},
+                         {200, chat_body("first"), {}},
+                         {200, chat_body("second"), {}}});
+  SleepLog sleeps;
+  OpenAIBackend backend(options_for(server.base_url(), sleeps));
+  GenerateRequest r;
+  r.prompt = "You plan.\n\nInstruction: stack";
+  fill_both_forms(r);
+  const auto first = backend.generate(r);
+  ASSERT_TRUE(first.ok()) << first.error().message;
+  EXPECT_EQ(first->texts, std::vector<std::string>{"first"});
+  const auto second = backend.generate(r);
+  ASSERT_TRUE(second.ok()) << second.error().message;
+  EXPECT_EQ(second->texts, std::vector<std::string>{"second"});
+  EXPECT_EQ(server.paths(), (std::vector<std::string>{"/v1/completions", "/v1/chat/completions",
+                                                      "/v1/chat/completions"}));
+  const json sent = json::parse(server.bodies()[1]);
+  EXPECT_FALSE(sent.contains("prompt"));
+  ASSERT_EQ(sent["messages"].size(), 2u);
+  EXPECT_EQ(sent["messages"][0]["role"], "system");
+  EXPECT_EQ(sent["messages"][0]["content"], "You plan.");
+  EXPECT_EQ(sent["messages"][1]["content"], "Instruction: stack");
+  EXPECT_TRUE(sleeps.seconds.empty()) << "a chat-only answer is not retried";
+}
+
+TEST(OpenAIBackend, AutoPromptStyleTurnsACompletionOnlyRequestIntoChat) {
+  ScriptedServer server({{404, kChatModelRefusal, {}}, {200, chat_body("ok"), {}}});
+  SleepLog sleeps;
+  OpenAIBackend backend(options_for(server.base_url(), sleeps));
+  GenerateRequest r;
+  r.prompt = "Rules.\n\nTask:";
+  ASSERT_TRUE(backend.generate(r).ok());
+  const json sent = json::parse(server.bodies()[1]);
+  EXPECT_EQ(sent["messages"][0]["content"], "Rules.");
+  EXPECT_EQ(sent["messages"][1]["content"], "Task:");
+}
+
+TEST(OpenAIBackend, AutoPromptStyleKeepsOtherClientErrors) {
+  ScriptedServer server({{400, R"({"error":{"message":"max_tokens is too large: 99999"}})", {}}});
+  SleepLog sleeps;
+  OpenAIBackend backend(options_for(server.base_url(), sleeps));
+  GenerateRequest r;
+  r.prompt = "p";
+  fill_both_forms(r);
+  const auto out = backend.generate(r);
+  ASSERT_FALSE(out.ok());
+  EXPECT_EQ(out.error().kind, ErrorKind::http);
+  EXPECT_EQ(out.error().http_status, 400);
+  EXPECT_EQ(server.paths(), std::vector<std::string>{"/v1/completions"});
+}
+
+TEST(OpenAIBackend, ChatAndCompletionStylesSendTheirFormFromEitherForm) {
+  ScriptedServer server({{200, chat_body("c"), {}}, {200, testing::completion_body({"p"}), {}}});
+  SleepLog sleeps;
+  auto o = options_for(server.base_url(), sleeps);
+  o.prompt_style = PromptStyle::chat;
+  OpenAIBackend chat(o);
+  GenerateRequest completion_only;
+  completion_only.prompt = "System part.\n\nUser part.";
+  ASSERT_TRUE(chat.generate(completion_only).ok());
+  o.prompt_style = PromptStyle::completion;
+  OpenAIBackend completion(o);
+  GenerateRequest chat_only;
+  chat_only.messages = {{"system", "You are alice."}, {"user", "Say hi."}};
+  ASSERT_TRUE(completion.generate(chat_only).ok());
+  EXPECT_EQ(server.paths(), (std::vector<std::string>{"/v1/chat/completions", "/v1/completions"}));
+  EXPECT_EQ(json::parse(server.bodies()[0])["messages"][1]["content"], "User part.");
+  EXPECT_EQ(json::parse(server.bodies()[1])["prompt"], "You are alice.\n\nSay hi.");
+  EXPECT_EQ(chat.identity().settings.at("prompt_style"), "chat");
+  EXPECT_EQ(completion.identity().settings.at("prompt_style"), "completion");
+}
+
+TEST(OpenAIBackend, PromptStyleIsASpecOption) {
+  LanguageModelRegistry registry;
+  register_openai_backend(registry);
+  auto m = registry.create("openai:model=m,base_url=http://127.0.0.1:1/v1,prompt_style=chat");
+  EXPECT_EQ(m->identity().settings.at("prompt_style"), "chat");
+  EXPECT_EQ(registry.create("openai:model=m,base_url=http://127.0.0.1:1/v1")
+                ->identity()
+                .settings.at("prompt_style"),
+            "auto");
+  EXPECT_THROW(registry.create("openai:model=m,prompt_style=messages"), std::invalid_argument);
+}
+
+TEST(OpenAIBackend, ChatOnlyServeIsLearnedOnceByConcurrentCallers) {
+  FakeModel model;
+  ServerOptions so;
+  so.chat_only = true;
+  OpenAIServer server(model, so);
+  ASSERT_TRUE(server.start().ok());
+  SleepLog sleeps;
+  OpenAIBackend backend(options_for(server.base_url(), sleeps));
+  std::atomic<int> ok{0};
+  std::vector<std::thread> threads;
+  for (int i = 0; i < 8; ++i) {
+    threads.emplace_back([&, i] {
+      GenerateRequest r;
+      r.prompt = "Rules.\n\nask " + std::to_string(i);
+      fill_both_forms(r);
+      const auto out = backend.generate(r);
+      if (out.ok() && out->texts.at(0) == FakeModel::reply("ask " + std::to_string(i), 0)) ++ok;
+    });
+  }
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(ok, 8);
+  GenerateRequest later;
+  later.prompt = "later";
+  ASSERT_TRUE(backend.generate(later).ok());
+  EXPECT_EQ(model.generate_calls, 9);
+}
+
+TEST(OpenAIBackend, QueryStringIsSentAfterThePathAndRedactedEverywhere) {
+  const std::string secret = "q5ecretValue77";
+  ScriptedServer server({{200, testing::completion_body({"fine"}), {}},
+                         {500, R"({"error":{"message":"boom"}})", {}}});
+  SleepLog sleeps;
+  auto o = options_for(server.base_url() + "?api-version=2024&key=" + secret, sleeps);
+  o.max_retries = 0;
+  OpenAIBackend backend(o);
+  GenerateRequest r;
+  r.prompt = "p";
+  ASSERT_TRUE(backend.generate(r).ok());
+  const auto failed = backend.generate(r);
+  ASSERT_FALSE(failed.ok());
+  EXPECT_EQ(server.paths().front(), "/v1/completions");
+  EXPECT_EQ(server.queries().front(), "api-version=2024&key=" + secret);
+  EXPECT_EQ(backend.identity().base_url, server.base_url() + "?[redacted]");
+  EXPECT_EQ(failed.error().message.find(secret), std::string::npos) << failed.error().message;
+  EXPECT_NE(failed.error().message.find("/v1/completions?[redacted]"), std::string::npos)
+      << failed.error().message;
+  try {
+    auto bad = o;
+    bad.base_url = "ftp://h/v1?key=" + secret;
+    OpenAIBackend{bad};
+    ADD_FAILURE() << "ftp accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).find(secret), std::string::npos) << e.what();
+  }
+}
+
+TEST(OpenAIBackend, UserInformationIsSentAsBasicAuthenticationAndRedacted) {
+  ScriptedServer server({{200, testing::completion_body({"fine"}), {}}});
+  SleepLog sleeps;
+  const std::string url = server.base_url();
+  auto o = options_for("http://alice:pa55word@" + url.substr(7), sleeps);
+  OpenAIBackend backend(o);
+  GenerateRequest r;
+  r.prompt = "p";
+  ASSERT_TRUE(backend.generate(r).ok());
+  EXPECT_EQ(server.authorization().front(), "Basic YWxpY2U6cGE1NXdvcmQ=");
+  EXPECT_EQ(backend.identity().base_url, "http://[redacted]@" + url.substr(7));
+}
+
+TEST(RedactUrls, RemovesUserInformationQueryAndFragmentOnly) {
+  EXPECT_EQ(redact_urls("https://u:p@api.example.com:8443/v1?key=abc#x"),
+            "https://[redacted]@api.example.com:8443/v1?[redacted]#[redacted]");
+  EXPECT_EQ(redact_urls("openai:base_url=http://h/v1?key=s,model=m"),
+            "openai:base_url=http://h/v1?[redacted],model=m");
+  EXPECT_EQ(redact_urls("no url here: just text"), "no url here: just text");
+  EXPECT_EQ(redact_urls("at 'http://127.0.0.1:8000/v1' and http://h/?a=b"),
+            "at 'http://127.0.0.1:8000/v1' and http://h/?[redacted]");
+  BackendSpec spec = BackendSpec::parse("openai:base_url=http://h/v1?key=s3,model=m");
+  EXPECT_EQ(spec.to_display_string(), "openai:base_url=http://h/v1?[redacted],model=m");
+  EXPECT_EQ(BackendSpec::parse(spec.to_string()), spec);
 }
 
 }  // namespace

@@ -3,3 +3,4 @@ lipbench_add_test(NAME planners_lip_llm_tests SOURCES lip_llm_test.cpp LIBS lipb
 lipbench_add_test(NAME planners_roco_tests SOURCES roco_test.cpp LIBS lipbench::planners lipbench::scenarios lipbench::llm_backends)
 lipbench_add_test(NAME planners_smart_llm_tests SOURCES smart_llm_test.cpp plan_language_test.cpp LIBS lipbench::planners lipbench::scenarios lipbench::llm_backends)
 lipbench_add_test(NAME planners_baselines_tests SOURCES baselines_test.cpp LIBS lipbench::planners lipbench::scenarios lipbench::llm_backends)
+lipbench_add_test(NAME planners_prompt_tests SOURCES prompt_endings_test.cpp LIBS lipbench::planners)

@@ -1,4 +1,5 @@
-// A test plugin that registers `test-idle`: a planner that finishes at once.
+// A test plugin that registers `test-idle`: a planner that finishes at once (after one trace
+// event of its own, `test_note`).
 
 #include "harness/plugin_api.h"
 
@@ -6,7 +7,11 @@ namespace {
 
 class FinishAtOnce : public lipbench::Planner {
  public:
-  lipbench::StepProposal propose(lipbench::PlannerContext&, const lipbench::PlannerView&) override {
+  lipbench::StepProposal propose(lipbench::PlannerContext& context,
+                                 const lipbench::PlannerView& view) override {
+    // An event of the plugin's own: `lipbench plan` prints it in its generic form.
+    context.trace.push_back(
+        {{"event", "test_note"}, {"step", view.step}, {"why", "finishes at once"}});
     return lipbench::StepProposal::finished();
   }
   void observe(lipbench::PlannerContext&, const std::vector<lipbench::TimelineEntry>&) override {}
