@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tests/app/program_support.h"
+#include "program_support.h"
 
 namespace lipbench::test {
 namespace {
