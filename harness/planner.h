@@ -70,6 +70,14 @@ class Planner {
   virtual StepProposal propose(PlannerContext& context, const PlannerView& view) = 0;
   /// Receives the outcomes of the skills that ended since the last proposal.
   virtual void observe(PlannerContext& context, const std::vector<TimelineEntry>& outcomes) = 0;
+  /// True when a failed skill does not end the trial: the runner reports it through observe()
+  /// and asks for the next step, and the final state is judged as usual. A collision always ends
+  /// the trial. Default false.
+  virtual bool continues_after_failed_skill() const { return false; }
+  /// True when the trial ends as soon as the goal holds after a step, as an environment that
+  /// reports "done" would end it; the planner then need not declare the task finished itself.
+  /// Default false.
+  virtual bool ends_at_goal() const { return false; }
 };
 
 /// A parameter a planner accepts, with its default value as text.

@@ -93,10 +93,11 @@ TrialRecord run_trial(const TrialSetup& setup, const std::string& planner_name, 
       }
       auto failed = std::find_if(outcomes.begin(), outcomes.end(),
                                  [](const TimelineEntry& e) { return !e.succeeded; });
-      if (failed != outcomes.end()) {
+      if (failed != outcomes.end() && !planner.continues_after_failed_skill()) {
         fail("skill", failed->robot + " " + failed->skill + ": " + failed->reason);
         break;
       }
+      if (planner.ends_at_goal() && evaluate(setup.goal, setup.env, sim.state()).satisfied) break;
     }
     // Let skills still running in async mode finish before the goal is checked.
     while (!sim.run_until_completion().empty()) {
@@ -140,7 +141,8 @@ nlohmann::json TrialRecord::to_json(const Environment& env) const {
       {"planner", planner},
       {"success", success},
       {"failure", failure ? nlohmann::json(*failure) : nlohmann::json(nullptr)},
-      {"failure_kind", failure_kind.empty() ? nlohmann::json(nullptr) : nlohmann::json(failure_kind)},
+      {"failure_kind",
+       failure_kind.empty() ? nlohmann::json(nullptr) : nlohmann::json(failure_kind)},
       {"steps", steps},
       {"min_steps", min_steps},
       {"spl", spl},

@@ -13,6 +13,13 @@ configure_file(smart_llm/prompts/prompts.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/smar
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
   smart_llm/prompts/decomposition.txt smart_llm/prompts/coalition.txt
   smart_llm/prompts/allocation.txt smart_llm/prompts/prompts.cpp.in)
+file(READ roco/prompts/system.txt ROCO_SYSTEM_PROMPT)
+file(READ roco/prompts/turn.txt ROCO_TURN_PROMPT)
+file(READ roco/prompts/last_turn.txt ROCO_LAST_TURN_PROMPT)
+configure_file(roco/prompts/prompts.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/roco_prompts.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  roco/prompts/system.txt roco/prompts/turn.txt roco/prompts/last_turn.txt
+  roco/prompts/prompts.cpp.in)
 
 add_library(lipbench_planners
   planners.cpp
@@ -28,6 +35,7 @@ add_library(lipbench_planners
   baselines/sequential.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/smart_llm_prompts.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/lip_llm_prompts.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/roco_prompts.cpp
 )
 add_library(lipbench::planners ALIAS lipbench_planners)
 target_include_directories(lipbench_planners PUBLIC

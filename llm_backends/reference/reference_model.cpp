@@ -6,8 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "llm_backends/reference/formats.h"
 #include "llm/token_counter.h"
+#include "llm_backends/reference/formats.h"
 
 namespace lipbench::llm {
 
@@ -17,7 +17,7 @@ using namespace reference;
 
 /// Part of every cache key (ModelIdentity::version): raise it with any change to an answer, so
 /// that caches recorded by an older model are not replayed.
-constexpr std::string_view kVersion = "reference-1";
+constexpr std::string_view kVersion = "reference-2";
 
 class ReferenceModel : public LanguageModel {
  public:
@@ -41,9 +41,14 @@ class ReferenceModel : public LanguageModel {
       for (const auto& stop : request.stop) {
         if (auto at = text.find(stop); at != std::string::npos) text.resize(at);
       }
-      response.stats.tokens_out += count_tokens(text);
+      // Like a server: the answer ends at max_tokens tokens, and says so.
+      const std::vector<TokenSpan> tokens = approximate_tokens(text);
+      const bool cut = tokens.size() > static_cast<std::size_t>(request.max_tokens);
+      if (cut) text.resize(tokens[static_cast<std::size_t>(request.max_tokens)].offset);
+      response.stats.tokens_out +=
+          cut ? request.max_tokens : static_cast<std::int64_t>(tokens.size());
       response.texts.push_back(std::move(text));
-      response.finish_reasons.push_back("stop");
+      response.finish_reasons.push_back(cut ? "length" : "stop");
     }
     response.stats.tokens_in = count_prompt_tokens(request);
     finish_stats(response.stats);

@@ -38,27 +38,42 @@ std::string introduction(const std::string& me, const Capability& c) {
          "; I can grasp " + grasp + ".";
 }
 
+/// Adds the robots the private view names without their constraints (the other arms) to the
+/// world, believed to grasp any colour until they say otherwise.
+void add_named_robots(TextWorld& world, const std::string& view) {
+  static const std::regex other_arm(
+      R"(^- (\S+): robot arm at the (.+), base at \(([-0-9.]+), ([-0-9.]+)\) m, reach [0-9.]+ m\. It tells)");
+  std::istringstream lines(view);
+  for (std::string line; std::getline(lines, line);) {
+    std::smatch m;
+    if (!std::regex_search(line, m, other_arm) || world.robot(m[1])) continue;
+    world.robots.push_back({m[1], true, m[2], {}, std::stod(m[3]), std::stod(m[4]), 0});
+  }
+}
+
 std::string dialogue_turn(const ReferenceContext& context, const std::string& prompt, int sample) {
   (void)sample;
-  std::string me = last_value(prompt, "Reply as ");
-  me = me.substr(0, me.find_first_of(". "));
-  const bool must_execute = prompt.find("you must output EXECUTE") != std::string::npos;
+  std::string me = last_value(prompt, "You are ");
+  me = me.substr(0, me.find_first_of(",. "));
+  const bool must_execute = prompt.find("this is the last call") != std::string::npos;
   std::smatch m;
   std::vector<std::string> order;
   static const std::regex order_line(R"(You speak in the order ([^.\n]+)\.)");
   if (std::regex_search(prompt, m, order_line)) order = split_names(m[1]);
-  auto world = context.remembered_world(section_after(prompt, "Environment:"));
+  const std::string view = section_after(prompt, "Environment:");
+  auto world = context.remembered_world(view);
   if (!world || order.empty()) return "I do not understand the situation.";
+  add_named_robots(*world, view);
   const std::string instruction = last_value(prompt, "Instruction: ");
 
   // Beliefs: my own description, what others said about themselves, what feedback revealed.
-  const bool ignore_constraints = context.draw(prompt, 0xC0457ull) < context.noise().constraint_noise;
+  const bool ignore_constraints =
+      context.draw(prompt, 0xC0457ull) < context.noise().constraint_noise;
   std::map<std::string, Capability> beliefs = capabilities_from(*world, ignore_constraints);
   const std::string my_area = beliefs.count(me) ? beliefs[me].area : "";
   static const std::regex intro(
       R"(I am (\S+), a (robot arm|mobile robot) at the ([^;]+); I can grasp (objects of any colour|only ([a-z, ]+) objects)\.)");
-  const std::string dialogue = prompt.substr(std::min(prompt.size(), prompt.rfind("[Dialogue]")));
-  for (std::sregex_iterator it(dialogue.begin(), dialogue.end(), intro), end; it != end; ++it) {
+  for (std::sregex_iterator it(prompt.begin(), prompt.end(), intro), end; it != end; ++it) {
     Capability c{(*it)[2] == "robot arm", (*it)[3], {}};
     if ((*it)[5].matched && !ignore_constraints) c.colours = split_names((*it)[5]);
     beliefs[(*it)[1]] = c;
@@ -74,7 +89,8 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
     for (std::sregex_iterator it(feedback.begin(), feedback.end(), refused), end; it != end; ++it) {
       Capability& c = beliefs[(*it)[1]];
       if (c.colours.empty()) c.colours = kAllColours;
-      c.colours.erase(std::remove(c.colours.begin(), c.colours.end(), (*it)[2].str()), c.colours.end());
+      c.colours.erase(std::remove(c.colours.begin(), c.colours.end(), (*it)[2].str()),
+                      c.colours.end());
     }
   }
 
@@ -83,7 +99,8 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
   if (plan && plan->empty()) return text + " The instruction has been accomplished.\nDONE";
   std::map<std::string, PlanSkill> round;
   if (plan) {
-    auto rounds = schedule_rounds(*world, *plan, derive_dependencies(*world, *plan), beliefs, order);
+    auto rounds =
+        schedule_rounds(*world, *plan, derive_dependencies(*world, *plan), beliefs, order);
     if (!rounds.first.empty()) round = rounds.first.front();
   }
   if (round.empty()) {
@@ -100,7 +117,8 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
     text += "\nEXECUTE\n";
     for (const auto& robot : order) {
       auto it = round.find(robot);
-      text += "NAME " + robot + " ACTION " + (it == round.end() ? "stay()" : it->second.text()) + "\n";
+      text +=
+          "NAME " + robot + " ACTION " + (it == round.end() ? "stay()" : it->second.text()) + "\n";
     }
   }
   return context.corrupt_names(text, hash_text(me, 0x5EA7ull));
@@ -110,7 +128,9 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
 
 std::vector<PromptFormat> roco_formats() {
   return {{"### RoCo dialogue",
-           [](const ReferenceContext& c, const std::string& p, int sample) { return dialogue_turn(c, p, sample); },
+           [](const ReferenceContext& c, const std::string& p, int sample) {
+             return dialogue_turn(c, p, sample);
+           },
            nullptr}};
 }
 

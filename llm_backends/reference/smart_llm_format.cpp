@@ -280,36 +280,22 @@ bool separate(const TextWorld& world, const std::vector<Assignment>& skills,
   return false;
 }
 
-/// Reassigns and splits the scheduled rounds so that arms working side by side never cross: a
-/// round whose skills cannot all go to non-interfering robots keeps the most it can (in robot
-/// order) and moves the rest to a new round right after it.
-std::vector<std::map<std::string, PlanSkill>> keep_arms_apart(
+/// Reassigns the skills of each scheduled round so that arms working side by side do not cross,
+/// where such an assignment exists; otherwise the round stays as scheduled. Rounds are never
+/// split: the original runs the allocated robots' code in parallel threads and does not reason
+/// about arms crossing (docs/planners.md, "SMART-LLM: differences from the original").
+std::vector<std::map<std::string, PlanSkill>> avoid_crossing(
     const TextWorld& initial, const std::vector<std::map<std::string, PlanSkill>>& scheduled,
     const std::map<std::string, Capability>& capabilities, const std::vector<std::string>& order) {
-  std::vector<std::vector<Assignment>> pending;
+  TextWorld world = initial;
+  std::vector<std::map<std::string, PlanSkill>> rounds;
   for (const auto& round : scheduled) {
     std::vector<Assignment> skills;
     for (const auto& robot : order) {
       if (auto it = round.find(robot); it != round.end()) skills.emplace_back(robot, it->second);
     }
-    pending.push_back(std::move(skills));
-  }
-  TextWorld world = initial;
-  std::vector<std::map<std::string, PlanSkill>> rounds;
-  for (std::size_t k = 0; k < pending.size(); ++k) {
-    std::vector<Assignment> skills = pending[k];
-    std::vector<Assignment> deferred;
     std::map<std::string, PlanSkill> chosen;
-    while (!separate(world, skills, capabilities, order, chosen, 0)) {
-      chosen.clear();
-      if (skills.size() <= 1) {  // a lone skill needs nobody kept apart: keep it as scheduled
-        for (const auto& [robot, skill] : skills) chosen[robot] = skill;
-        break;
-      }
-      deferred.insert(deferred.begin(), skills.back());
-      skills.pop_back();
-    }
-    if (!deferred.empty()) pending.insert(pending.begin() + static_cast<long>(k) + 1, deferred);
+    if (!separate(world, skills, capabilities, order, chosen, 0)) chosen = round;
     for (const auto& [robot, skill] : chosen) apply_skill(world, skill);
     rounds.push_back(std::move(chosen));
   }
@@ -331,7 +317,7 @@ std::string allocation_answer(const ReferenceContext& context, const std::string
   const auto order = robot_order(*world);
   auto [scheduled, left] =
       schedule_rounds(*world, skills, derive_dependencies(*world, skills), capabilities, order);
-  const auto rounds = keep_arms_apart(*world, scheduled, capabilities, order);
+  const auto rounds = avoid_crossing(*world, scheduled, capabilities, order);
   const std::size_t placed = skills.size() - left.size();
   std::string text = "# " + std::to_string(placed) + (placed == 1 ? " skill in " : " skills in ") +
                      std::to_string(rounds.size()) +

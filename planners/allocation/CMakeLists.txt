@@ -8,6 +8,7 @@ add_library(lipbench_allocation
   sap_solver.cpp
   simplex_solver.cpp
   solvers.cpp
+  tie_break.cpp
 )
 add_library(lipbench::allocation ALIAS lipbench_allocation)
 target_link_libraries(lipbench_allocation

@@ -1,11 +1,12 @@
 #include "planners/lip_llm/lip_llm_planner.h"
 
-#include <algorithm>
 #include <fmt/format.h>
+#include <algorithm>
 #include <limits>
 #include <optional>
 
 #include "planners/allocation/solvers.h"
+#include "planners/allocation/tie_break.h"
 #include "planners/lip_llm/dependency_graph.h"
 #include "planners/lip_llm/prompts.h"
 #include "planners/lip_llm/skill_list.h"
@@ -24,10 +25,19 @@ class LipLlmPlanner : public Planner {
         solver_(allocation::make_solver(param_string(params, "solver"))),
         batched_(lip_llm::parse_scoring_mode("lip-llm", param_string(params, "scoring"))),
         max_regenerations_(static_cast<int>(param_int(params, "max_regenerations"))),
-        max_skills_(static_cast<int>(param_int(params, "max_skills"))) {
-    if (!(alpha_ >= 0 && alpha_ < 1)) throw std::invalid_argument("lip-llm: alpha must be in [0, 1)");
-    if (max_regenerations_ < 0) throw std::invalid_argument("lip-llm: max_regenerations must be >= 0");
+        max_skills_(static_cast<int>(param_int(params, "max_skills"))),
+        distance_scale_(
+            lip_llm::parse_distance_scale("lip-llm", param_string(params, "distance_scale"))),
+        canonical_ties_(parse_tie_break(param_string(params, "tie_break"))),
+        dependency_max_tokens_(static_cast<int>(param_int(params, "dependency_max_tokens"))) {
+    if (!(alpha_ >= 0 && alpha_ < 1))
+      throw std::invalid_argument("lip-llm: alpha must be in [0, 1)");
+    if (max_regenerations_ < 0)
+      throw std::invalid_argument("lip-llm: max_regenerations must be >= 0");
     if (max_skills_ < 1) throw std::invalid_argument("lip-llm: max_skills must be >= 1");
+    if (dependency_max_tokens_ < 1) {
+      throw std::invalid_argument("lip-llm: dependency_max_tokens must be >= 1");
+    }
   }
 
   StepProposal propose(PlannerContext& context, const PlannerView& view) override {
@@ -44,16 +54,21 @@ class LipLlmPlanner : public Planner {
     }
     std::vector<Skill> root_skills;
     for (std::size_t node : roots) root_skills.push_back(nodes_[node]);
-    auto problem = lip_llm::skill_weights(context.env, view.state, view.idle_robots, root_skills, alpha_);
-    auto solved = solver_->solve(problem);
-    if (!solved) return StepProposal::failed("planner", "allocation failed: " + solved.error().message);
+    auto problem = lip_llm::skill_weights(context.env, view.state, view.idle_robots, root_skills,
+                                          alpha_, distance_scale_);
+    auto solved = canonical_ties_ && solver_->exact()
+                      ? allocation::canonical_optimum(*solver_, problem)
+                      : solver_->solve(problem);
+    if (!solved)
+      return StepProposal::failed("planner", "allocation failed: " + solved.error().message);
     std::map<std::string, Skill> skills;
     nlohmann::json assigned = nlohmann::json::object();
     for (const auto& pair : solved->pairs) {
       const std::string& robot = view.idle_robots[pair.robot];
       skills[robot] = root_skills[pair.skill];
       in_flight_[robot] = roots[pair.skill];
-      assigned[robot] = {{"node", roots[pair.skill] + 1}, {"skill", to_string(root_skills[pair.skill])},
+      assigned[robot] = {{"node", roots[pair.skill] + 1},
+                         {"skill", to_string(root_skills[pair.skill])},
                          {"weight", problem.weight(pair.robot, pair.skill)}};
     }
     nlohmann::json weights = nlohmann::json::array();
@@ -62,13 +77,17 @@ class LipLlmPlanner : public Planner {
     }
     nlohmann::json root_numbers = nlohmann::json::array();
     for (std::size_t node : roots) root_numbers.push_back(node + 1);
-    context.trace.push_back({{"event", "allocation"}, {"step", view.step},
-                             {"roots", root_numbers}, {"robots", view.idle_robots},
-                             {"weights", weights}, {"assignment", assigned},
+    context.trace.push_back({{"event", "allocation"},
+                             {"step", view.step},
+                             {"roots", root_numbers},
+                             {"robots", view.idle_robots},
+                             {"weights", weights},
+                             {"assignment", assigned},
                              {"objective", solved->objective}});
     if (skills.empty() && in_flight_.empty()) {
       std::string pending;
-      for (std::size_t node : roots) pending += (pending.empty() ? "" : ", ") + to_string(nodes_[node]);
+      for (std::size_t node : roots)
+        pending += (pending.empty() ? "" : ", ") + to_string(nodes_[node]);
       return StepProposal::failed("planner",
                                   "no remaining skill can be executed by any robot: " + pending);
     }
@@ -85,6 +104,14 @@ class LipLlmPlanner : public Planner {
   }
 
  private:
+  /// "canonical" (solver-independent, the default) or "solver" (whatever optimum it returns).
+  static bool parse_tie_break(const std::string& text) {
+    if (text == "canonical") return true;
+    if (text == "solver") return false;
+    throw std::invalid_argument("lip-llm: tie_break must be canonical or solver, not '" + text +
+                                "'");
+  }
+
   std::string robot_count(const PlannerContext& context) const {
     return std::to_string(context.env.arms.size() + context.env.mobiles.size());
   }
@@ -100,43 +127,69 @@ class LipLlmPlanner : public Planner {
     return std::nullopt;
   }
 
-  /// Algorithm 2, lines 1-4: dependency edges with cycle detection and regeneration.
+  /// Algorithm 2, lines 1-4: dependency edges with cycle detection and regeneration. A
+  /// regeneration re-asks with a note naming the cycle of the previous answer, so a deterministic
+  /// model is asked a different question (docs/lip-llm.md, "Regeneration"). An answer cut at
+  /// dependency_max_tokens is a parse failure: its edge list may be incomplete.
   std::optional<StepProposal> generate_graph(PlannerContext& context, const PlannerView& view) {
-    std::string prompt = lip_llm::fill_template(
-        lip_llm::dependency_template(), {{"robot_count", robot_count(context)},
-                                         {"observation", view.observation},
-                                         {"instruction", context.instruction},
-                                         {"skills", lip_llm::numbered_skills(nodes_, false)}});
+    std::string regeneration;
     std::string last_problem;
     for (int attempt = 0; attempt <= max_regenerations_; ++attempt) {
       llm::GenerateRequest request;
-      request.prompt = prompt;
-      request.max_tokens = 512;
+      request.prompt = lip_llm::fill_template(lip_llm::dependency_template(),
+                                              {{"robot_count", robot_count(context)},
+                                               {"observation", view.observation},
+                                               {"instruction", context.instruction},
+                                               {"skills", lip_llm::numbered_skills(nodes_, false)},
+                                               {"regeneration", regeneration}});
+      request.max_tokens = dependency_max_tokens_;
       request.temperature = 0.0;
       request.sample_index = attempt;
       auto answer = context.model.generate(request);
-      if (!answer) return StepProposal::failed("llm", "LLM generation failed: " + answer.error().message);
+      if (!answer)
+        return StepProposal::failed("llm", "LLM generation failed: " + answer.error().message);
       const std::string& text = answer->texts.at(0);
+      const bool truncated =
+          !answer->finish_reasons.empty() && answer->finish_reasons.front() == "length";
+      if (truncated) {
+        context.trace.push_back({{"event", "dependencies_truncated"},
+                                 {"attempt", attempt},
+                                 {"tokens_out", answer->stats.tokens_out},
+                                 {"answer", text}});
+        return StepProposal::failed(
+            "parse",
+            fmt::format("dependency answer cut at the {}-token limit", dependency_max_tokens_));
+      }
       auto edges = lip_llm::parse_dependency_edges(text, nodes_.size());
       if (!edges) {
-        context.trace.push_back({{"event", "dependencies_unparseable"}, {"attempt", attempt}, {"answer", text}});
-        return StepProposal::failed("parse", "dependency answer could not be parsed: " + edges.error().message);
+        context.trace.push_back(
+            {{"event", "dependencies_unparseable"}, {"attempt", attempt}, {"answer", text}});
+        return StepProposal::failed(
+            "parse", "dependency answer could not be parsed: " + edges.error().message);
       }
       DependencyGraph graph(nodes_.size(), *edges);
       nlohmann::json edge_list = nlohmann::json::array();
       for (const auto& e : *edges) edge_list.push_back({e.from + 1, e.to + 1});
       auto cycle = graph.find_cycle();
-      context.trace.push_back({{"event", "dependencies"}, {"attempt", attempt}, {"edges", edge_list},
-                               {"cycle", !cycle.empty()}, {"answer", text}});
+      context.trace.push_back({{"event", "dependencies"},
+                               {"attempt", attempt},
+                               {"edges", edge_list},
+                               {"cycle", !cycle.empty()},
+                               {"tokens_out", answer->stats.tokens_out},
+                               {"answer", text}});
       if (cycle.empty()) {
         graph_ = std::move(graph);
         return std::nullopt;
       }
       last_problem.clear();
-      for (std::size_t node : cycle) last_problem += (last_problem.empty() ? "" : " -> ") + std::to_string(node + 1);
+      for (std::size_t node : cycle)
+        last_problem += (last_problem.empty() ? "" : " -> ") + std::to_string(node + 1);
+      regeneration += "Note: an earlier answer had the cycle " + last_problem +
+                      ", which no plan can execute. Dependencies must not form a cycle.\n";
     }
-    return StepProposal::failed("planner", fmt::format("dependency graph still cyclic after {} regenerations ({})",
-                                                       max_regenerations_, last_problem));
+    return StepProposal::failed(
+        "planner", fmt::format("dependency graph still cyclic after {} regenerations ({})",
+                               max_regenerations_, last_problem));
   }
 
   double alpha_;
@@ -144,6 +197,9 @@ class LipLlmPlanner : public Planner {
   bool batched_;
   int max_regenerations_;
   int max_skills_;
+  lip_llm::DistanceScale distance_scale_;
+  bool canonical_ties_;
+  int dependency_max_tokens_;
   std::vector<Skill> nodes_;
   std::optional<DependencyGraph> graph_;
   std::map<std::string, std::size_t> in_flight_;  ///< robot -> node it executes
@@ -158,7 +214,14 @@ void register_lip_llm_planner(PlannerRegistry& registry) {
                  {"solver", "sap", "assignment solver: sap, ipopt, simplex, greedy, brute"},
                  {"scoring", "batched", "batched (one request per step) or per-candidate"},
                  {"max_regenerations", "3", "regenerations of a cyclic dependency graph"},
-                 {"max_skills", "40", "skill-list length at which generation fails"}}},
+                 {"max_skills", "40", "skill-list length at which generation fails"},
+                 {"distance_scale", "reach",
+                  "normalization of eq. (1)'s distance: reach (the arm's reach) or farthest (the "
+                  "farthest capable arm)"},
+                 {"tie_break", "canonical",
+                  "among tied optimal assignments: canonical (solver-independent) or solver"},
+                 {"dependency_max_tokens", "1024",
+                  "token cap of the dependency answer; an answer cut there is a parse failure"}}},
                [](const PlannerParams& params) { return std::make_unique<LipLlmPlanner>(params); });
 }
 

@@ -28,11 +28,18 @@ nlohmann::json step_to_json(const std::map<std::string, Skill>& step) {
 class SmartLlmPlanner : public Planner {
  public:
   explicit SmartLlmPlanner(const PlannerParams& params)
-      : max_tokens_(static_cast<int>(param_int(params, "max_tokens"))),
-        temperature_(param_double(params, "temperature")) {
-    if (max_tokens_ < 1) throw std::invalid_argument("smart-llm: max_tokens must be >= 1");
+      : decomposition_tokens_(static_cast<int>(param_int(params, "decomposition_max_tokens"))),
+        coalition_tokens_(static_cast<int>(param_int(params, "coalition_max_tokens"))),
+        allocation_tokens_(static_cast<int>(param_int(params, "allocation_max_tokens"))),
+        temperature_(param_double(params, "temperature")),
+        continue_after_failure_(param_bool(params, "continue_after_failure")) {
+    for (int cap : {decomposition_tokens_, coalition_tokens_, allocation_tokens_}) {
+      if (cap < 1) throw std::invalid_argument("smart-llm: every *_max_tokens must be >= 1");
+    }
     if (!(temperature_ >= 0)) throw std::invalid_argument("smart-llm: temperature must be >= 0");
   }
+
+  bool continues_after_failed_skill() const override { return continue_after_failure_; }
 
   StepProposal propose(PlannerContext& context, const PlannerView& view) override {
     if (!plan_) {
@@ -63,10 +70,13 @@ class SmartLlmPlanner : public Planner {
  private:
   /// One generate call of a stage; the answer, or the failure that ends the trial.
   std::variant<std::string, StepProposal> ask(PlannerContext& context, const std::string& stage,
-                                              const std::string& prompt) {
+                                              const std::string& prompt, int max_tokens) {
     llm::GenerateRequest request;
+    // Chat form: one user message per stage, as the original sends its prompts to gpt-4
+    // (scripts/run_llm.py); the completion form is the same text.
+    request.messages.push_back({"user", prompt});
     request.prompt = prompt;
-    request.max_tokens = max_tokens_;
+    request.max_tokens = max_tokens;
     request.temperature = temperature_;
     auto answer = context.model.generate(request);
     if (!answer) {
@@ -74,7 +84,9 @@ class SmartLlmPlanner : public Planner {
                                   stage + ": LLM generation failed: " + answer.error().message);
     }
     std::string text = answer->texts.at(0);
+    const std::string finish = answer->finish_reasons.empty() ? "" : answer->finish_reasons.front();
     context.trace.push_back({{"event", stage},
+                             {"finish_reason", finish},
                              {"prompt_chars", prompt.size()},
                              {"tokens_in", answer->stats.tokens_in},
                              {"tokens_out", answer->stats.tokens_out},
@@ -91,16 +103,19 @@ class SmartLlmPlanner : public Planner {
                                                             {"observation", view.observation},
                                                             {"instruction", context.instruction}};
     auto decomposition = ask(context, "decomposition",
-                             smart_llm::fill_prompt(smart_llm::decomposition_template(), values));
+                             smart_llm::fill_prompt(smart_llm::decomposition_template(), values),
+                             decomposition_tokens_);
     if (auto* failed = std::get_if<StepProposal>(&decomposition)) return *failed;
     values.emplace_back("decomposition",
                         without_trailing_space(std::get<std::string>(decomposition)));
     auto coalition =
-        ask(context, "coalition", smart_llm::fill_prompt(smart_llm::coalition_template(), values));
+        ask(context, "coalition", smart_llm::fill_prompt(smart_llm::coalition_template(), values),
+            coalition_tokens_);
     if (auto* failed = std::get_if<StepProposal>(&coalition)) return *failed;
     values.emplace_back("coalition", without_trailing_space(std::get<std::string>(coalition)));
-    auto allocation = ask(context, "allocation",
-                          smart_llm::fill_prompt(smart_llm::allocation_template(), values));
+    auto allocation =
+        ask(context, "allocation", smart_llm::fill_prompt(smart_llm::allocation_template(), values),
+            allocation_tokens_);
     if (auto* failed = std::get_if<StepProposal>(&allocation)) return *failed;
     auto parsed = smart_llm::parse_plan_language(std::get<std::string>(allocation), context.env);
     if (!parsed) {
@@ -114,8 +129,11 @@ class SmartLlmPlanner : public Planner {
     return std::nullopt;
   }
 
-  int max_tokens_;
+  int decomposition_tokens_;
+  int coalition_tokens_;
+  int allocation_tokens_;
   double temperature_;
+  bool continue_after_failure_;
   std::optional<Plan> plan_;
   std::size_t next_ = 0;  ///< the plan group the next proposal executes
 };
@@ -126,8 +144,12 @@ void register_smart_llm_planner(PlannerRegistry& registry) {
   registry.add(
       {"smart-llm",
        "SMART-LLM-style single shot: decomposition, coalitions, allocated plan, open loop",
-       {{"max_tokens", "1024", "tokens per LLM call (each of the three stages)"},
-        {"temperature", "0", "sampling temperature of the three calls"}}},
+       {{"decomposition_max_tokens", "1300", "token cap of the decomposition call"},
+        {"coalition_max_tokens", "400", "token cap of the coalition call"},
+        {"allocation_max_tokens", "1400", "token cap of the allocation (plan) call"},
+        {"temperature", "0", "sampling temperature of the three calls"},
+        {"continue_after_failure", "true",
+         "a failed skill does not end the trial: the plan runs on and the final state is judged"}}},
       [](const PlannerParams& params) { return std::make_unique<SmartLlmPlanner>(params); });
 }
 

@@ -5,6 +5,7 @@
 // the seeded error channels.
 
 #include "llm_backends/reference/reference_model.h"
+#include "llm/token_counter.h"
 
 #include <gtest/gtest.h>
 
@@ -475,24 +476,26 @@ TEST_F(ReferenceModelTest, DependenciesOfATransportChain) {
 
 // One agent's turn: the system prompt with its private view and the user prompt with the dialogue
 // (planners/roco/roco_planner.cpp), sent as chat messages.
+// A dialogue turn in the structure of planners/roco/prompts/ (system message, then the turn).
 GenerateRequest roco_turn(const std::string& agent, const std::string& view,
                           const std::string& instruction, const std::string& dialogue,
                           bool must_execute) {
   GenerateRequest r;
   r.messages = {
       {"system",
-       "### RoCo dialogue\nYou are " + agent +
-           ", one of the robots robot1, robot2 that plan together by talking. You speak in the "
-           "order robot1, robot2.\n[Rules]\n- Write EXECUTE and one line per robot.\n"
-           "[Your view]\nEnvironment:\n" +
-           view + "[Task]\nInstruction: " + instruction + "\n"},
+       "### RoCo dialogue\n[Action Options]\n1) pick_and_place(<object>, <target>)\n"
+       "[Action Output Instruction]\nWrite EXECUTE and one line per robot.\n[Your Situation]\nYou "
+       "are " +
+           agent +
+           ". You work with the others. You speak in the order robot1, robot2.\nInstruction: " +
+           instruction + "\nAt the current round:\nEnvironment:\n" + view +
+           "[Response Instruction]\nPropose one action.\n" +
+           (dialogue.empty() ? "" : "[Current Chat]\n" + dialogue)},
       {"user",
-       "[History]\nNo round has been executed yet.\n[Dialogue]\n" + dialogue +
-           "[Your turn]\nReply as " + agent + "." +
-           (must_execute ? " You are the last to speak in this round: you must output EXECUTE and "
-                           "the plan."
-                         : "") +
-           "\n"}};
+       must_execute
+           ? "You are " + agent +
+                 ", this is the last call: end your response with EXECUTE.\nYour response is:\n"
+           : "You are " + agent + ", your response is:\n"}};
   r.max_tokens = 512;
   return r;
 }
@@ -516,7 +519,7 @@ TEST_F(ReferenceModelTest, RocoLastSpeakerExecutesWithinTheConstraints) {
   // C-style constraint: robot1 may not grasp green, so the green block goes to robot2.
   const std::string view = env_a(blocks_on_sides(), "red, blue, yellow", "red, green");
   const std::string dialogue =
-      "robot1: I am robot1, a robot arm at the living room table; I can grasp only red, blue, "
+      "[robot1]:\nI am robot1, a robot arm at the living room table; I can grasp only red, blue, "
       "yellow objects.\n";
   auto out = model->generate(
       roco_turn("robot2", view, "Put the green block on the middle.", dialogue, true));
@@ -596,6 +599,26 @@ TEST_F(ReferenceModelTest, SmartLlmAllocationRespectsConstraintsAndDependencies)
 }
 
 // --- Determinism and error channels ------------------------------------------------------------
+
+TEST_F(ReferenceModelTest, AnswersEndAtMaxTokensWithFinishReasonLengthLikeAServer) {
+  const std::string prompt = dependency_prompt(
+      env_a(blocks_on_sides()), "Stack the blocks in the order of red, yellow on the middle.",
+      {"pick_and_place(red block, middle)", "pick_and_place(yellow block, red block)"});
+  GenerateRequest r;
+  r.prompt = prompt;
+  r.max_tokens = 512;
+  auto full = model->generate(r);
+  ASSERT_TRUE(full.ok());
+  EXPECT_EQ(full->finish_reasons.at(0), "stop");
+  ASSERT_GT(full->stats.tokens_out, 8);
+  r.max_tokens = 8;
+  auto cut = model->generate(r);
+  ASSERT_TRUE(cut.ok());
+  EXPECT_EQ(cut->finish_reasons.at(0), "length");
+  EXPECT_EQ(cut->stats.tokens_out, 8);
+  EXPECT_LE(count_tokens(cut->texts.at(0)), 8);
+  EXPECT_EQ(full->texts.at(0).rfind(cut->texts.at(0), 0), 0u) << "the cut answer is a prefix";
+}
 
 TEST_F(ReferenceModelTest, SamePromptSameAnswerAcrossCallsAndInstances) {
   const std::string prompt = dependency_prompt(

@@ -6,15 +6,15 @@
 #include <map>
 #include <sstream>
 
-#include "scenarios/environments.h"
-#include "scenarios/scenario.h"
-#include "scenarios/trial_setup.h"
 #include "harness/trial_runner.h"
 #include "llm_backends/reference/reference_model.h"
 #include "planners/lip_llm/dependency_graph.h"
 #include "planners/lip_llm/lip_llm_planner.h"
 #include "planners/lip_llm/weights.h"
 #include "planners/planners.h"
+#include "scenarios/environments.h"
+#include "scenarios/scenario.h"
+#include "scenarios/trial_setup.h"
 
 namespace lipbench {
 namespace {
@@ -29,10 +29,13 @@ class ScriptedModel : public llm::LanguageModel {
  public:
   ScriptedModel(std::vector<std::string> skills, std::deque<std::string> answers)
       : skills_(std::move(skills)), answers_(std::move(answers)) {}
-  llm::LlmResult<llm::GenerateResponse> generate(const llm::GenerateRequest&) override {
+  llm::LlmResult<llm::GenerateResponse> generate(const llm::GenerateRequest& request) override {
     ++generate_calls;
+    generate_prompts.push_back(request.prompt);
+    generate_caps.push_back(request.max_tokens);
     llm::GenerateResponse r;
     r.texts.push_back(answers_.front());
+    r.finish_reasons.push_back(finish_reason);
     if (answers_.size() > 1) answers_.pop_front();
     return r;
   }
@@ -58,21 +61,43 @@ class ScriptedModel : public llm::LanguageModel {
   llm::ModelIdentity identity() const override { return {"scripted", "", "scripted", {}, "1"}; }
   int generate_calls = 0;
   int score_calls = 0;
+  std::vector<std::string> generate_prompts;
+  std::vector<int> generate_caps;
+  std::string finish_reason = "stop";  ///< of every generated answer
 
  private:
   std::vector<std::string> skills_;
   std::deque<std::string> answers_;
 };
 
-TEST(LipLlmWeights, EquationOneWeighsTheNearerArmMore) {
+TEST(LipLlmWeights, EquationOneWithTheFarthestScaleWeighsTheFarthestArmOneMinusAlpha) {
   Environment env = builtin_environment("A");
   WorldState state = builtin_initial_state(env, "L1");
   // red block at the top left corner (-0.3, 0.3): robot1 base (-0.35, -0.55), robot2 (0.35, -0.55).
   auto w = lip_llm::skill_weights(env, state, {"robot1", "robot2"},
-                                  {Skill::pick_and_place("red block", "middle")}, 0.3);
+                                  {Skill::pick_and_place("red block", "middle")}, 0.3,
+                                  lip_llm::DistanceScale::farthest);
   double d1 = std::hypot(0.05, 0.85), d2 = std::hypot(0.65, 0.85);
   EXPECT_NEAR(w.weight(0, 0), 1 - 0.3 * d1 / d2, 1e-12);
   EXPECT_NEAR(w.weight(1, 0), 1 - 0.3, 1e-12);
+}
+
+TEST(LipLlmWeights, EquationOneByDefaultNormalizesByTheArmsReachSoALoneFarArmWeighsLess) {
+  Environment env = builtin_environment("A");
+  WorldState state = builtin_initial_state(env, "L1");
+  auto both = lip_llm::skill_weights(env, state, {"robot1", "robot2"},
+                                     {Skill::pick_and_place("red block", "middle")}, 0.3);
+  double d1 = std::hypot(0.05, 0.85), d2 = std::hypot(0.65, 0.85);
+  const double reach = env.find_arm("robot1")->reach;
+  EXPECT_NEAR(both.weight(0, 0), 1 - 0.3 * d1 / reach, 1e-12);
+  EXPECT_NEAR(both.weight(1, 0), 1 - 0.3 * std::min(1.0, d2 / reach), 1e-12);
+  // The only capable arm no longer weighs exactly 1 - alpha: its weight says how far it reaches.
+  auto alone = lip_llm::skill_weights(env, state, {"robot2"},
+                                      {Skill::pick_and_place("red block", "middle")}, 0.3);
+  EXPECT_GT(alone.weight(0, 0), 0.7);
+  EXPECT_NEAR(alone.weight(0, 0), both.weight(1, 0), 1e-12);
+  EXPECT_EQ(lip_llm::parse_distance_scale("lip-llm", "farthest"), lip_llm::DistanceScale::farthest);
+  EXPECT_THROW(lip_llm::parse_distance_scale("lip-llm", "metres"), std::invalid_argument);
 }
 
 TEST(LipLlmWeights, ForbiddenColourAndWrongKindWeighZeroAndMobileExecutableWeighsOne) {
@@ -184,6 +209,37 @@ TEST(LipLlmPlanner, CycleThenValidGraphSucceeds) {
   EXPECT_TRUE(record.success) << record.failure.value_or("");
   EXPECT_EQ(record.steps, 2);
   EXPECT_EQ(model.generate_calls, 2);
+}
+
+TEST(LipLlmPlanner, ARegenerationSaysWhichCycleTheEarlierAnswerHad) {
+  auto setup =
+      table_trial("C1", "Stack yellow on red on the middle.",
+                  Goal{{on_spot("red block", "middle"), on_object("yellow block", "red block")}});
+  ScriptedModel model(
+      {"pick_and_place(red block, middle)", "pick_and_place(yellow block, red block)"},
+      {"Dependencies:\n1 -> 2\n2 -> 1\n", "Dependencies:\n1 -> 2\n"});
+  auto planner = lip_llm();
+  TrialRecord record = run_trial(setup, "lip-llm", *planner, model);
+  ASSERT_EQ(model.generate_prompts.size(), 2u);
+  EXPECT_EQ(model.generate_prompts[0].find("cycle"), std::string::npos);
+  EXPECT_NE(model.generate_prompts[1].find("Note: an earlier answer had the cycle 1 -> 2 -> 1"),
+            std::string::npos)
+      << model.generate_prompts[1];
+  EXPECT_NE(model.generate_prompts[0], model.generate_prompts[1]);
+}
+
+TEST(LipLlmPlanner, ADependencyAnswerCutAtTheTokenCapIsAParseFailure) {
+  auto setup = table_trial("C1", "Put red on the middle.", Goal{{on_spot("red block", "middle")}});
+  ScriptedModel model({"pick_and_place(red block, middle)"}, {"Reasoning: skill 1 waits for"});
+  model.finish_reason = "length";
+  auto planner = lip_llm({{"dependency_max_tokens", "64"}});
+  TrialRecord record = run_trial(setup, "lip-llm", *planner, model);
+  EXPECT_FALSE(record.success);
+  EXPECT_EQ(record.failure_kind, "parse");
+  EXPECT_NE(record.failure->find("cut at the 64-token limit"), std::string::npos)
+      << *record.failure;
+  ASSERT_EQ(model.generate_caps.size(), 1u);
+  EXPECT_EQ(model.generate_caps[0], 64);
 }
 
 TEST(LipLlmPlanner, UnparseableEdgesAreARecordedFailure) {

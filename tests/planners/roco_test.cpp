@@ -2,12 +2,13 @@
 
 #include <deque>
 
-#include "scenarios/environments.h"
+#include "harness/observation.h"
 #include "harness/trial_runner.h"
 #include "llm_backends/reference/reference_model.h"
 #include "planners/planners.h"
 #include "planners/roco/roco_parser.h"
 #include "planners/roco/roco_planner.h"
+#include "scenarios/environments.h"
 
 namespace lipbench {
 namespace {
@@ -22,7 +23,8 @@ const std::vector<std::string> kRobots{"robot1", "robot2"};
 
 TEST(RocoParser, AcceptsAValidBlock) {
   auto actions = roco::parse_execute_block(
-      "We agree.\nEXECUTE\nNAME robot1 ACTION pick_and_place(red block, middle)\nNAME robot2 ACTION stay()\n",
+      "We agree.\nEXECUTE\nNAME robot1 ACTION pick_and_place(red block, middle)\nNAME robot2 "
+      "ACTION stay()\n",
       env_a(), kRobots);
   ASSERT_TRUE(actions) << actions.error().message;
   EXPECT_EQ(actions->at("robot1"), Skill::pick_and_place("red block", "middle"));
@@ -37,39 +39,103 @@ TEST(RocoParser, RejectsMissingAndDuplicateRobotsUnknownSkillsAndObjects) {
   };
   EXPECT_EQ(error("I think we should wait."), "the reply has no EXECUTE block");
   EXPECT_EQ(error("EXECUTE\nNAME robot1 ACTION stay()\n"), "Robot robot2 has no action");
-  EXPECT_EQ(error("EXECUTE\nNAME robot1 ACTION stay()\nNAME robot1 ACTION stay()\nNAME robot2 ACTION stay()"),
+  EXPECT_EQ(error("EXECUTE\nNAME robot1 ACTION stay()\nNAME robot1 ACTION stay()\nNAME robot2 "
+                  "ACTION stay()"),
             "Robot robot1 appears more than once");
   EXPECT_NE(error("EXECUTE\nNAME robot1 ACTION fly(red block)\nNAME robot2 ACTION stay()")
                 .find("Action of robot1 is not a known skill"),
             std::string::npos);
-  EXPECT_EQ(error("EXECUTE\nNAME robot1 ACTION pick_and_place(purple block, middle)\nNAME robot2 ACTION stay()"),
+  EXPECT_EQ(error("EXECUTE\nNAME robot1 ACTION pick_and_place(purple block, middle)\nNAME robot2 "
+                  "ACTION stay()"),
             "Action of robot1: Object purple block does not exist");
-  EXPECT_EQ(error("EXECUTE\nNAME robot9 ACTION stay()\nNAME robot1 ACTION stay()\nNAME robot2 ACTION stay()"),
+  EXPECT_EQ(error("EXECUTE\nNAME robot9 ACTION stay()\nNAME robot1 ACTION stay()\nNAME robot2 "
+                  "ACTION stay()"),
             "Robot robot9 does not exist");
 }
 
 TEST(RocoFeasibility, ReportsConstraintsReachAndConflicts) {
   Environment env = env_a("C3");
   WorldState state = builtin_initial_state(env, "L1");
-  auto reasons = roco::check_feasibility(
-      env, state, {{"robot1", Skill::pick_and_place("green block", "middle")},
-                   {"robot2", Skill::pick_and_place("yellow block", "middle")}});
+  auto reasons =
+      roco::check_feasibility(env, state,
+                              {{"robot1", Skill::pick_and_place("green block", "middle")},
+                               {"robot2", Skill::pick_and_place("yellow block", "middle")}});
   ASSERT_EQ(reasons.size(), 2u);
   EXPECT_EQ(reasons[0], "robot1: robot1 may not grasp green objects (robot constraint)");
   EXPECT_EQ(reasons[1], "robot2 and robot1 both place on middle in the same round");
-  EXPECT_TRUE(roco::check_feasibility(env, state, {{"robot1", Skill::pick_and_place("red block", "middle")},
-                                                   {"robot2", Skill::stay()}})
+  EXPECT_TRUE(roco::check_feasibility(env, state,
+                                      {{"robot1", Skill::pick_and_place("red block", "middle")},
+                                       {"robot2", Skill::stay()}})
                   .empty());
 }
 
-TEST(RocoPrivateView, KeepsOnlyTheAgentsOwnRobotAndReach) {
-  Environment env = env_a("C2");
-  std::string observation = "Robots:\n- robot1: robot arm at the living room table.\n- robot2: robot arm.\n"
-                            "Objects:\n- red block: on living room table, top left corner. Reachable by "
-                            "robot1, robot2; graspable by robot2.\n";
-  std::string view = private_view(observation, "robot1");
-  EXPECT_EQ(view.find("- robot2:"), std::string::npos);
-  EXPECT_NE(view.find("You can reach it but may not grasp it."), std::string::npos) << view;
+TEST(RocoPrivateView, ShowsTheOtherArmsWithoutTheirConstraintsAndTheAgentsOwnReach) {
+  std::string observation =
+      "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach 1.10 "
+      "m. "
+      "It can grasp only red, blue objects.\n"
+      "- robot2: robot arm at the living room table, base at (0.35, -0.55) m, reach 1.10 m. It can "
+      "grasp "
+      "only yellow, green objects.\n"
+      "Objects:\n- red block: on living room table, top left corner. Reachable by robot1, robot2; "
+      "graspable "
+      "by robot1.\n";
+  std::string view = private_view(observation, "robot2");
+  EXPECT_NE(
+      view.find(
+          "- robot2: robot arm at the living room table, base at (0.35, -0.55) m, reach 1.10 m. "
+          "It can grasp only yellow, green objects."),
+      std::string::npos)
+      << view;
+  EXPECT_NE(
+      view.find(
+          "- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach 1.10 m. "
+          "It tells the others itself what it may grasp."),
+      std::string::npos)
+      << view;
+  EXPECT_EQ(view.find("only red, blue"), std::string::npos) << view;
+  EXPECT_NE(view.find("- red block: on living room table, top left corner. You can reach it but "
+                      "may not grasp it."),
+            std::string::npos)
+      << view;
+}
+
+TEST(RocoPrivateView, TellsTheMobileRobotWhatItCanTakeFromAHandoverSpotOrItsTray) {
+  Environment env = builtin_environment("B");
+  WorldState state = builtin_initial_state(env, "L1");
+  std::string observation = render_observation(env, state);
+  std::string view = private_view(observation, "mobile1");
+  // Environment B's shelf objects are on handover spots or need an arm; no object says the mobile
+  // robot cannot reach it merely because it is not an arm.
+  EXPECT_NE(view.find("- robot1: robot arm"), std::string::npos) << view;
+  EXPECT_EQ(view.find("You cannot reach it."), std::string::npos) << view;
+  const std::string tray =
+      "Objects:\n- red block: on mobile1. No arm can reach it; a mobile robot must bring it.\n"
+      "- blue block: on shelf, handover. No arm can reach it; a mobile robot must bring it.\n"
+      "- green block: on blue block. No arm can reach it; a mobile robot must bring it.\n"
+      "- yellow block: on living room table, middle. Reachable by robot2; graspable by robot2.\n"
+      "- white block: on shelf, side. No arm can reach it; a mobile robot must bring it.\n";
+  std::string areas =
+      "Areas:\n- shelf (in the living room). Spots: handover (handover), side (handover).\n";
+  std::string small =
+      private_view(areas +
+                       "Robots:\n- mobile1: mobile robot at the shelf, carries up to 2 "
+                       "objects, carrying red block. It moves objects.\n" +
+                       tray,
+                   "mobile1");
+  EXPECT_NE(small.find("- red block: on mobile1. It is on your tray."), std::string::npos) << small;
+  EXPECT_NE(
+      small.find(
+          "- blue block: on shelf, handover. It is on a handover spot, under another object."),
+      std::string::npos)
+      << small;
+  EXPECT_NE(
+      small.find("- green block: on blue block. You cannot take it: it is not on a handover spot."),
+      std::string::npos)
+      << small;
+  EXPECT_NE(small.find("- white block: on shelf, side. You can take it from its handover spot."),
+            std::string::npos)
+      << small;
 }
 
 /// A scripted dialogue model: answers come from a queue (the last one repeats); counts calls.
@@ -79,6 +145,9 @@ class ScriptedDialogue : public llm::LanguageModel {
   llm::LlmResult<llm::GenerateResponse> generate(const llm::GenerateRequest& request) override {
     ++calls;
     last_prompt = request.messages.back().content;
+    prompts.push_back(request.prompt);
+    EXPECT_EQ(request.prompt,
+              request.messages.front().content + "\n" + request.messages.back().content);
     llm::GenerateResponse r;
     r.texts.push_back(answers_.front());
     if (answers_.size() > 1) answers_.pop_front();
@@ -90,7 +159,8 @@ class ScriptedDialogue : public llm::LanguageModel {
   llm::Capabilities capabilities() const override { return {true, true, false, false}; }
   llm::ModelIdentity identity() const override { return {"scripted", "", "scripted", {}, "1"}; }
   int calls = 0;
-  std::string last_prompt;
+  std::string last_prompt;           ///< the user message of the last call
+  std::vector<std::string> prompts;  ///< every call's completion form (system + user)
 
  private:
   std::deque<std::string> answers_;
@@ -120,10 +190,11 @@ std::unique_ptr<Planner> roco_planner(const PlannerParams& params = {}) {
 
 TEST(RocoPlanner, InfeasibleActionsComeBackAsFeedbackAndAreReplanned) {
   // Under C3 robot2 may not grasp red: the first plan is infeasible, the second one works.
-  ScriptedDialogue model({"I will do it.",
-                          "EXECUTE\nNAME robot1 ACTION stay()\nNAME robot2 ACTION pick_and_place(red block, middle)",
-                          "EXECUTE\nNAME robot1 ACTION pick_and_place(red block, middle)\nNAME robot2 ACTION stay()",
-                          "DONE"});
+  ScriptedDialogue model(
+      {"I will do it.",
+       "EXECUTE\nNAME robot1 ACTION stay()\nNAME robot2 ACTION pick_and_place(red block, middle)",
+       "EXECUTE\nNAME robot1 ACTION pick_and_place(red block, middle)\nNAME robot2 ACTION stay()",
+       "DONE"});
   auto planner = roco_planner();
   TrialRecord record = run_trial(red_to_middle("C3"), "roco", *planner, model);
   ASSERT_TRUE(record.success) << record.failure.value_or("") << record.trace.dump(1);
@@ -138,24 +209,136 @@ TEST(RocoPlanner, InfeasibleActionsComeBackAsFeedbackAndAreReplanned) {
   EXPECT_TRUE(feedback_seen);
 }
 
-TEST(RocoPlanner, HonoursTheReplanBound) {
-  ScriptedDialogue model({"EXECUTE\nNAME robot1 ACTION stay()\nNAME robot2 ACTION pick_and_place(red block, middle)"});
-  auto planner = roco_planner({{"max_replans", "2"}});
+TEST(RocoPlanner, MakesNumReplansDialoguesPerRoundLikeTheOriginal) {
+  ScriptedDialogue model(
+      {"EXECUTE\nNAME robot1 ACTION stay()\nNAME robot2 ACTION pick_and_place(red block, middle)"});
+  auto planner = roco_planner({{"num_replans", "2"}, {"on_no_plan", "fail"}});
   TrialRecord record = run_trial(red_to_middle("C3"), "roco", *planner, model);
   EXPECT_FALSE(record.success);
-  EXPECT_NE(record.failure->find("no feasible plan after 2 re-plans"), std::string::npos) << *record.failure;
-  // Each attempt: robot1 speaks (EXECUTE not accepted before everyone spoke, except on re-plans).
-  EXPECT_EQ(model.calls, 2 + 1 + 1);
+  EXPECT_NE(record.failure->find("no feasible plan after 2 dialogues"), std::string::npos)
+      << *record.failure;
+  // The first dialogue: robot1 and robot2 (EXECUTE counts once everyone spoke); the re-plan:
+  // robot1.
+  EXPECT_EQ(model.calls, 2 + 1);
+  EXPECT_EQ(roco_planner()->continues_after_failed_skill(), true);
+  PlannerRegistry registry;
+  register_planners(registry);
+  for (const auto& p : registry.info("roco").parameters) {
+    if (p.name == "num_replans") EXPECT_EQ(p.default_value, "5");  // run_dialog.py --num_replans
+    if (p.name == "episode_length") EXPECT_EQ(p.default_value, "10");  // run_dialog.py --tsteps
+  }
 }
 
 TEST(RocoPlanner, HonoursTheCallBoundAndTellsTheLastCallToExecute) {
   ScriptedDialogue model({"Let us think more."});
-  auto planner = roco_planner({{"max_calls", "3"}, {"max_replans", "0"}});
+  auto planner = roco_planner({{"max_calls", "3"}, {"num_replans", "1"}, {"on_no_plan", "fail"}});
   TrialRecord record = run_trial(red_to_middle("C1"), "roco", *planner, model);
   EXPECT_FALSE(record.success);
   EXPECT_EQ(model.calls, 3);
-  EXPECT_NE(model.last_prompt.find("you must output EXECUTE"), std::string::npos);
-  EXPECT_NE(record.failure->find("no EXECUTE block after 3 calls"), std::string::npos);
+  EXPECT_NE(model.last_prompt.find("this is the last call"), std::string::npos);
+  EXPECT_NE(record.failure->find("the reply has no EXECUTE block"), std::string::npos)
+      << *record.failure;
+}
+
+TEST(RocoPlanner, AnAllStayPlanIsRejectedWithTheFeedbackLine) {
+  ScriptedDialogue model(
+      {"I wait.", "EXECUTE\nNAME robot1 ACTION stay()\nNAME robot2 ACTION stay()",
+       "EXECUTE\nNAME robot1 ACTION pick_and_place(red block, middle)\nNAME robot2 ACTION stay()"});
+  auto planner = roco_planner();
+  TrialRecord record = run_trial(red_to_middle("C1"), "roco", *planner, model);
+  ASSERT_TRUE(record.success) << record.failure.value_or("") << record.trace.dump(1);
+  EXPECT_EQ(record.steps, 1);
+  ASSERT_EQ(model.prompts.size(), 3u);
+  EXPECT_NE(model.prompts[2].find(
+                "[Environment Feedback]\nThe plan below is not feasible:\n"
+                "NAME robot1 ACTION stay()\nNAME robot2 ACTION stay()\nReasons:\n"
+                "You cannot all stay: the task is not complete, at least one robot must act."),
+            std::string::npos)
+      << model.prompts[2];
+  // The earlier dialogue of the round is carried as [Previous Chat].
+  EXPECT_NE(model.prompts[2].find("[Previous Chat]\n[robot1]:\nI wait.\n[robot2]:\nEXECUTE"),
+            std::string::npos)
+      << model.prompts[2];
+}
+
+TEST(RocoPlanner, ARoundWithoutAFeasiblePlanMovesOnAndTheEpisodeEndsAfterItsLength) {
+  ScriptedDialogue model({"EXECUTE\nNAME robot1 ACTION stay()\nNAME robot2 ACTION stay()"});
+  auto planner = roco_planner({{"num_replans", "2"}, {"episode_length", "3"}});
+  TrialRecord record = run_trial(red_to_middle("C1"), "roco", *planner, model);
+  EXPECT_FALSE(record.success);
+  EXPECT_EQ(record.failure_kind, "step_limit");
+  EXPECT_NE(record.failure->find("episode length of 3 rounds"), std::string::npos)
+      << *record.failure;
+  EXPECT_EQ(record.steps, 3);  // three rounds passed without a plan
+  int moved_on = 0;
+  for (const auto& event : record.trace) moved_on += event.value("event", "") == "no_plan";
+  EXPECT_EQ(moved_on, 3);
+}
+
+TEST(RocoPlanner, TheEpisodeEndsWhenTheGoalHoldsWithoutWaitingForDone) {
+  ScriptedDialogue model(
+      {"I take the red block.",
+       "EXECUTE\nNAME robot1 ACTION pick_and_place(red block, middle)\nNAME robot2 ACTION stay()"});
+  auto planner = roco_planner();
+  TrialRecord record = run_trial(red_to_middle("C1"), "roco", *planner, model);
+  ASSERT_TRUE(record.success) << record.failure.value_or("");
+  EXPECT_EQ(model.calls, 2);
+  auto waits = roco_planner({{"ends_at_goal", "false"}, {"episode_length", "2"}});
+  ScriptedDialogue again(
+      {"I take the red block.",
+       "EXECUTE\nNAME robot1 ACTION pick_and_place(red block, middle)\nNAME robot2 ACTION stay()",
+       "DONE"});
+  TrialRecord waited = run_trial(red_to_middle("C1"), "roco", *waits, again);
+  EXPECT_TRUE(waited.success) << waited.failure.value_or("");
+  EXPECT_EQ(again.calls, 3);
+}
+
+TEST(RocoPlanner, AFailedExecutionComesBackAsAFailedPlanAndSuccessfulRoundsAsFullHistory) {
+  TrialSetup setup = red_to_middle("C1");
+  const std::vector<Skill> skills = enumerate_skill_set(setup.env);
+  nlohmann::json trace = nlohmann::json::array();
+  ScriptedDialogue model(
+      {"I take the red block.",
+       "EXECUTE\nNAME robot1 ACTION pick_and_place(red block, middle)\nNAME robot2 ACTION stay()"});
+  auto planner = roco_planner();
+  PlannerContext context{setup.env, setup.instruction, skills, model, ExecutionMode::sync, 10,
+                         trace};
+  const std::string observation = render_observation(setup.env, setup.initial);
+  const std::vector<std::string> idle{"robot1", "robot2"};
+  std::vector<TimelineEntry> history;
+  auto step = [&](int number) {
+    PlannerView view{setup.initial, observation, idle, number, history};
+    return planner->propose(context, view);
+  };
+  ASSERT_EQ(step(1).kind, StepProposal::Kind::act);
+  TimelineEntry failed;
+  failed.robot = "robot1";
+  failed.skill = "pick_and_place(red block, middle)";
+  failed.succeeded = false;
+  failed.reason = "grasp slipped";
+  planner->observe(context, {failed});
+  ASSERT_EQ(step(2).kind, StepProposal::Kind::act);
+  const std::string& retry = model.prompts.at(2);
+  EXPECT_NE(
+      retry.find(
+          "Plans below failed to execute, improve them:\n"
+          "NAME robot1 ACTION pick_and_place(red block, middle)\nNAME robot2 ACTION stay()\n"),
+      std::string::npos)
+      << retry;
+  EXPECT_EQ(retry.find("[History]"), std::string::npos);
+  TimelineEntry done = failed;
+  done.succeeded = true;
+  done.reason.clear();
+  planner->observe(context, {done});
+  ASSERT_EQ(step(3).kind, StepProposal::Kind::act);
+  const std::string& after = model.prompts.back();
+  EXPECT_EQ(after.find("Plans below failed to execute"), std::string::npos) << after;
+  EXPECT_NE(after.find("[History]\n== Round#0 ==\n[Chat History]\n[robot1]:\n"), std::string::npos)
+      << after;
+  EXPECT_NE(after.find("[Executed Action]\nNAME robot1 ACTION pick_and_place(red block, middle)\n"
+                       "NAME robot2 ACTION stay()\n== Current Round ==\n"),
+            std::string::npos)
+      << after;
 }
 
 TEST(RocoPlanner, ReferenceModelSucceedsOnTheTableOneBasicExample) {
@@ -163,7 +346,8 @@ TEST(RocoPlanner, ReferenceModelSucceedsOnTheTableOneBasicExample) {
   for (const std::string constraint : {"C1", "C2", "C3"}) {
     TrialSetup setup = red_to_middle(constraint);
     setup.instruction =
-        "Stack the blocks in the order of red, yellow on the middle, and put green block and blue block on "
+        "Stack the blocks in the order of red, yellow on the middle, and put green block and blue "
+        "block on "
         "the different corner of the table.";
     GoalAtom yellow;
     yellow.kind = GoalKind::on_object;
@@ -173,7 +357,8 @@ TEST(RocoPlanner, ReferenceModelSucceedsOnTheTableOneBasicExample) {
     corners.kind = GoalKind::distinct_spots;
     corners.objects = {"green block", "blue block"};
     corners.area = "living room table";
-    corners.spots = {"top left corner", "top right corner", "bottom left corner", "bottom right corner"};
+    corners.spots = {"top left corner", "top right corner", "bottom left corner",
+                     "bottom right corner"};
     setup.goal.atoms.push_back(yellow);
     setup.goal.atoms.push_back(corners);
     auto planner = roco_planner();
@@ -188,7 +373,7 @@ TEST(RocoPlanner, NameNoiseFailuresAreRecordedWithHallucinationReasons) {
   llm::ReferenceOptions options;
   options.noise.name_noise = 1.0;
   auto model = llm::make_reference_model(options);
-  auto planner = roco_planner({{"max_replans", "1"}});
+  auto planner = roco_planner({{"num_replans", "1"}, {"on_no_plan", "fail"}});
   TrialRecord record = run_trial(red_to_middle("C1"), "roco", *planner, *model);
   EXPECT_FALSE(record.success);
   ASSERT_TRUE(record.failure);

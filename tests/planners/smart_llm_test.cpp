@@ -4,12 +4,12 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/scenario.h"
 #include "harness/trial_runner.h"
 #include "llm_backends/reference/reference_model.h"
 #include "planners/planners.h"
-#include "shipped_catalog.h"
 #include "planners/smart_llm/prompts.h"
+#include "scenarios/scenario.h"
+#include "shipped_catalog.h"
 
 namespace lipbench {
 namespace {
@@ -85,12 +85,20 @@ TEST(SmartLlmPlanner, IsRegisteredWithItsParameters) {
   register_planners(registry);
   ASSERT_TRUE(registry.contains("smart-llm"));
   const auto& info = registry.info("smart-llm");
-  ASSERT_EQ(info.parameters.size(), 2u);
-  EXPECT_EQ(info.parameters[0].name, "max_tokens");
-  EXPECT_EQ(info.parameters[0].default_value, "1024");
-  EXPECT_EQ(info.parameters[1].name, "temperature");
-  EXPECT_EQ(info.parameters[1].default_value, "0");
-  EXPECT_THROW(registry.create("smart-llm", {{"max_tokens", "0"}}), std::invalid_argument);
+  ASSERT_EQ(info.parameters.size(), 5u);
+  // The original's token caps of its three gpt-4 calls (scripts/run_llm.py).
+  EXPECT_EQ(info.parameters[0].name, "decomposition_max_tokens");
+  EXPECT_EQ(info.parameters[0].default_value, "1300");
+  EXPECT_EQ(info.parameters[1].name, "coalition_max_tokens");
+  EXPECT_EQ(info.parameters[1].default_value, "400");
+  EXPECT_EQ(info.parameters[2].name, "allocation_max_tokens");
+  EXPECT_EQ(info.parameters[2].default_value, "1400");
+  EXPECT_EQ(info.parameters[3].name, "temperature");
+  EXPECT_EQ(info.parameters[3].default_value, "0");
+  EXPECT_EQ(info.parameters[4].name, "continue_after_failure");
+  EXPECT_EQ(info.parameters[4].default_value, "true");
+  EXPECT_THROW(registry.create("smart-llm", {{"coalition_max_tokens", "0"}}),
+               std::invalid_argument);
   EXPECT_THROW(registry.create("smart-llm", {{"temperature", "-1"}}), std::invalid_argument);
 }
 
@@ -108,7 +116,9 @@ TEST(SmartLlmPlanner, SendsThreeChainedPromptsThenExecutesTheGroupsOpenLoop) {
   ScriptedModel model(
       answers_with_plan("plan:\n  parallel:\n    robot1: pick_and_place(red block, middle)\n"
                         "  parallel:\n    robot2: pick_and_place(yellow block, red block)\nend\n"));
-  auto planner = smart_llm({{"max_tokens", "300"}});
+  auto planner = smart_llm({{"decomposition_max_tokens", "300"},
+                            {"coalition_max_tokens", "301"},
+                            {"allocation_max_tokens", "302"}});
   TrialRecord record = run_trial(setup, "smart-llm", *planner, model);
   // The goal also wants green and blue on corners: the open-loop plan ends short of it.
   EXPECT_EQ(record.failure_kind, "goal") << record.failure.value_or("");
@@ -126,9 +136,14 @@ TEST(SmartLlmPlanner, SendsThreeChainedPromptsThenExecutesTheGroupsOpenLoop) {
       std::string::npos);
   EXPECT_NE(model.prompts[2].find("\nCoalition:\n# SubTask 1: Put the red block on the middle.\n"),
             std::string::npos);
-  for (const auto& request : model.requests) {
-    EXPECT_EQ(request.max_tokens, 300);
+  ASSERT_EQ(model.requests.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    const auto& request = model.requests[static_cast<std::size_t>(i)];
+    EXPECT_EQ(request.max_tokens, 300 + i);
     EXPECT_EQ(request.temperature, 0.0);
+    ASSERT_EQ(request.messages.size(), 1u);  // chat form: one user message, as the original
+    EXPECT_EQ(request.messages[0].role, "user");
+    EXPECT_EQ(request.messages[0].content, request.prompt);
   }
   std::vector<std::string> events;
   for (const auto& entry : record.trace) events.push_back(entry["event"]);
@@ -137,7 +152,28 @@ TEST(SmartLlmPlanner, SendsThreeChainedPromptsThenExecutesTheGroupsOpenLoop) {
   EXPECT_EQ(record.trace[3]["steps"][1]["robot2"], "pick_and_place(yellow block, red block)");
 }
 
-TEST(SmartLlmPlanner, OpenLoopExecutionStopsAtTheFirstFailedSkillWithItsReason) {
+TEST(SmartLlmPlanner, ByDefaultTheOpenLoopPlanRunsOnAfterAFailedSkillAndTheFinalStateIsJudged) {
+  // As the original's action queue: the failed yellow block is recorded, group 3 still runs.
+  auto setup = setup_of("exp1:A:G1-01:C3");
+  ScriptedModel model(
+      answers_with_plan("plan:\n"
+                        "  parallel:\n    robot1: pick_and_place(red block, middle)\n"
+                        "  parallel:\n    robot1: pick_and_place(yellow block, red block)\n"
+                        "  parallel:\n    robot2: pick_and_place(green block, top left corner)\n"
+                        "end\n"));
+  auto planner = smart_llm();
+  TrialRecord record = run_trial(setup, "smart-llm", *planner, model);
+  EXPECT_FALSE(record.success);
+  EXPECT_EQ(record.failure_kind, "goal") << record.failure.value_or("");
+  EXPECT_EQ(record.steps, 3);
+  bool green_ran = false;
+  for (const auto& entry : record.timeline)
+    green_ran = green_ran || entry.skill.find("green") != std::string::npos;
+  EXPECT_TRUE(green_ran);
+  EXPECT_EQ(model.prompts.size(), 3u);  // no replanning
+}
+
+TEST(SmartLlmPlanner, WithContinueAfterFailureOffExecutionStopsAtTheFirstFailedSkill) {
   // Under C3 robot1 grasps only red and blue: the yellow block of group 2 fails, group 3 never
   // runs.
   auto setup = setup_of("exp1:A:G1-01:C3");
@@ -147,7 +183,7 @@ TEST(SmartLlmPlanner, OpenLoopExecutionStopsAtTheFirstFailedSkillWithItsReason) 
                         "  parallel:\n    robot1: pick_and_place(yellow block, red block)\n"
                         "  parallel:\n    robot2: pick_and_place(green block, top left corner)\n"
                         "end\n"));
-  auto planner = smart_llm();
+  auto planner = smart_llm({{"continue_after_failure", "false"}});
   TrialRecord record = run_trial(setup, "smart-llm", *planner, model);
   EXPECT_FALSE(record.success);
   EXPECT_EQ(record.failure_kind, "skill");
@@ -246,7 +282,7 @@ TEST(SmartLlmPlanner, ConstraintNoiseGivesForbiddenColoursToArmsAndTheSkillFails
   int colour_failures = 0;
   for (const Trial* trial : env_a_g1_trials()) {
     if (trial->constraint != "C3") continue;
-    auto planner = smart_llm();
+    auto planner = smart_llm({{"continue_after_failure", "false"}});
     TrialRecord record = run_trial(setup_of(trial->id), "smart-llm", *planner, *model);
     if (record.failure_kind == "skill") ++colour_failures;
   }

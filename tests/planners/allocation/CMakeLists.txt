@@ -7,6 +7,7 @@ lipbench_add_test(NAME allocation_tests
     sap_solver_test.cpp
     solver_agreement_test.cpp
     solvers_test.cpp
+    tie_break_test.cpp
   LIBS lipbench::allocation)
 
 # The long random sweeps; they run with the rest in CI.
