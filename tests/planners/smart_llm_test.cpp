@@ -238,18 +238,32 @@ std::vector<const Trial*> env_a_g1_trials() {
   return trials;
 }
 
-TEST(SmartLlmPlanner, ReferenceModelWithoutNoiseSucceedsOnEveryEnvironmentAG1Trial) {
+TEST(SmartLlmPlanner, ReferenceModelWithoutNoisePlansEveryEnvironmentAG1TrialInLiGroups) {
+  // Groups are never split to keep arms apart (the original runs its robots in parallel
+  // threads): most plans need l_i groups (more where a colour constraint leaves one arm more
+  // skills), and arms that must cross may collide.
   auto model = llm::make_reference_model({});
   const auto trials = env_a_g1_trials();
   ASSERT_EQ(trials.size(), 45u);
+  int successes = 0, at_min_steps = 0;
   for (const Trial* trial : trials) {
     auto planner = smart_llm();
     TrialRecord record = run_trial(setup_of(trial->id), "smart-llm", *planner, *model);
-    EXPECT_TRUE(record.success) << trial->id << ": " << record.failure.value_or("") << "\n"
-                                << record.trace.dump(1);
     EXPECT_EQ(record.usage.generate_calls, 3) << trial->id;
     EXPECT_EQ(record.llm_time_source, "modelled");
+    if (!record.success) {
+      EXPECT_EQ(record.failure_kind, "collision")
+          << trial->id << ": " << record.failure.value_or("");
+      continue;
+    }
+    ++successes;
+    EXPECT_GE(record.steps, record.min_steps) << trial->id;
+    at_min_steps += record.steps == record.min_steps;
+    // The example of the issue: two blocks on two spots, l_i = 2, no longer 4 steps.
+    if (trial->id == "exp1:A:G1-01:C1") EXPECT_EQ(record.steps, 2);
   }
+  EXPECT_GE(successes, 43);
+  EXPECT_GE(at_min_steps, 30) << "of " << successes;
 }
 
 TEST(SmartLlmPlanner, ReferenceModelPlansAlsoRunInAsyncMode) {

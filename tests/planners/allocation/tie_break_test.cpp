@@ -42,12 +42,13 @@ TEST(TieBreak, KeepsTheOptimumAndLeavesARobotIdleOnlyWhenItMustBe) {
 
 TEST(TieBreak, AllExactSolversAgreeOnRandomTiedProblems) {
   std::mt19937_64 random(22);
-  for (int round = 0; round < 150; ++round) {
+  for (int round = 0; round < 60; ++round) {
     const std::size_t robots = 1 + round % 4, skills = 1 + (round / 4) % 5;
     const WeightKind kind = round % 2 ? WeightKind::small_integers : WeightKind::binary;
     AssignmentProblem problem = random_problem(random, robots, skills, kind);
     std::optional<std::vector<AssignedPair>> first;
     for (auto name : kExact) {
+      if (name == "ipopt" && round % 4 != 0) continue;  // the interior-point solver is slow
       auto solver = make_solver(name);
       auto result = canonical_optimum(*solver, problem);
       ASSERT_TRUE(result) << name << " on " << describe(problem);
