@@ -93,7 +93,8 @@ Result<TextWorld> parse_world_text(const std::string& text) {
       R"(^- (\S+): robot arm at the (.+), base at \(([-0-9.]+), ([-0-9.]+)\) m, reach [0-9.]+ m\. It can grasp (.+)\.$)");
   static const std::regex mobile_line(
       R"(^- (\S+): mobile robot at the (.+), carries up to (\d+) objects, carrying (.+?)\. .*$)");
-  static const std::regex object_line(R"(^- ([a-z]+ (?:block|bowl)): (on|in) (.+?)\. (.*)$)");
+  // The sentence after the location (reachability) is optional: SMART-LLM's prompts leave it out.
+  static const std::regex object_line(R"(^- ([a-z]+ (?:block|bowl)): (on|in) (.+?)\.(?: (.*))?$)");
   static const std::regex access(R"(Reachable by (.+); graspable by (.+)\.)");
   TextWorld world;
   enum class Section { none, areas, robots, objects } section = Section::none;

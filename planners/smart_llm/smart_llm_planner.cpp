@@ -4,6 +4,7 @@
 
 #include <cctype>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <variant>
 
@@ -19,6 +20,27 @@ std::string without_trailing_space(std::string text) {
   return text;
 }
 
+/// The observation without the per-object sentence that says which arms reach and may grasp it:
+/// the original gives the model the robots' skills and the objects and leaves the matching to it.
+std::string without_object_access(const std::string& observation) {
+  std::istringstream lines(observation);
+  std::string out;
+  bool objects = false;
+  for (std::string line; std::getline(lines, line);) {
+    if (line == "Objects:")
+      objects = true;
+    else if (line.rfind("- ", 0) != 0)
+      objects = false;
+    if (objects && line.rfind("- ", 0) == 0) {
+      for (const char* access : {" Reachable by ", " No arm can reach it"}) {
+        if (auto at = line.find(access); at != std::string::npos) line.resize(at);
+      }
+    }
+    out += line + "\n";
+  }
+  return out;
+}
+
 nlohmann::json step_to_json(const std::map<std::string, Skill>& step) {
   nlohmann::json out = nlohmann::json::object();
   for (const auto& [robot, skill] : step) out[robot] = to_string(skill);
@@ -32,7 +54,8 @@ class SmartLlmPlanner : public Planner {
         coalition_tokens_(static_cast<int>(param_int(params, "coalition_max_tokens"))),
         allocation_tokens_(static_cast<int>(param_int(params, "allocation_max_tokens"))),
         temperature_(param_double(params, "temperature")),
-        continue_after_failure_(param_bool(params, "continue_after_failure")) {
+        continue_after_failure_(param_bool(params, "continue_after_failure")),
+        show_object_access_(param_bool(params, "show_object_access")) {
     for (int cap : {decomposition_tokens_, coalition_tokens_, allocation_tokens_}) {
       if (cap < 1) throw std::invalid_argument("smart-llm: every *_max_tokens must be >= 1");
     }
@@ -99,9 +122,11 @@ class SmartLlmPlanner : public Planner {
     std::string robots;
     for (const auto& name : context.env.robot_names())
       robots += (robots.empty() ? "" : ", ") + name;
-    std::vector<std::pair<std::string, std::string>> values{{"robots", robots},
-                                                            {"observation", view.observation},
-                                                            {"instruction", context.instruction}};
+    std::vector<std::pair<std::string, std::string>> values{
+        {"robots", robots},
+        {"observation",
+         show_object_access_ ? view.observation : without_object_access(view.observation)},
+        {"instruction", context.instruction}};
     auto decomposition = ask(context, "decomposition",
                              smart_llm::fill_prompt(smart_llm::decomposition_template(), values),
                              decomposition_tokens_);
@@ -134,6 +159,7 @@ class SmartLlmPlanner : public Planner {
   int allocation_tokens_;
   double temperature_;
   bool continue_after_failure_;
+  bool show_object_access_;
   std::optional<Plan> plan_;
   std::size_t next_ = 0;  ///< the plan group the next proposal executes
 };
@@ -149,7 +175,9 @@ void register_smart_llm_planner(PlannerRegistry& registry) {
         {"allocation_max_tokens", "1400", "token cap of the allocation (plan) call"},
         {"temperature", "0", "sampling temperature of the three calls"},
         {"continue_after_failure", "true",
-         "a failed skill does not end the trial: the plan runs on and the final state is judged"}}},
+         "a failed skill does not end the trial: the plan runs on and the final state is judged"},
+        {"show_object_access", "false",
+         "keep the observation's per-object 'Reachable by ...; graspable by ...' sentences"}}},
       [](const PlannerParams& params) { return std::make_unique<SmartLlmPlanner>(params); });
 }
 

@@ -85,7 +85,7 @@ TEST(SmartLlmPlanner, IsRegisteredWithItsParameters) {
   register_planners(registry);
   ASSERT_TRUE(registry.contains("smart-llm"));
   const auto& info = registry.info("smart-llm");
-  ASSERT_EQ(info.parameters.size(), 5u);
+  ASSERT_EQ(info.parameters.size(), 6u);
   // The original's token caps of its three gpt-4 calls (scripts/run_llm.py).
   EXPECT_EQ(info.parameters[0].name, "decomposition_max_tokens");
   EXPECT_EQ(info.parameters[0].default_value, "1300");
@@ -97,6 +97,8 @@ TEST(SmartLlmPlanner, IsRegisteredWithItsParameters) {
   EXPECT_EQ(info.parameters[3].default_value, "0");
   EXPECT_EQ(info.parameters[4].name, "continue_after_failure");
   EXPECT_EQ(info.parameters[4].default_value, "true");
+  EXPECT_EQ(info.parameters[5].name, "show_object_access");
+  EXPECT_EQ(info.parameters[5].default_value, "false");
   EXPECT_THROW(registry.create("smart-llm", {{"coalition_max_tokens", "0"}}),
                std::invalid_argument);
   EXPECT_THROW(registry.create("smart-llm", {{"temperature", "-1"}}), std::invalid_argument);
@@ -150,6 +152,27 @@ TEST(SmartLlmPlanner, SendsThreeChainedPromptsThenExecutesTheGroupsOpenLoop) {
   EXPECT_EQ(events, (std::vector<std::string>{"decomposition", "coalition", "allocation", "plan",
                                               "step", "step"}));
   EXPECT_EQ(record.trace[3]["steps"][1]["robot2"], "pick_and_place(yellow block, red block)");
+}
+
+TEST(SmartLlmPlanner, APromptForC3NamesTheRobotsSkillsAndConstraintsNotPerObjectReachability) {
+  auto setup = setup_of("exp1:A:G1-01:C3");
+  ScriptedModel model(answers_with_plan(
+      "plan:\n  parallel:\n    robot1: pick_and_place(red block, middle)\nend\n"));
+  auto planner = smart_llm();
+  run_trial(setup, "smart-llm", *planner, model);
+  ASSERT_EQ(model.prompts.size(), 3u);
+  for (const auto& prompt : model.prompts) {
+    EXPECT_NE(prompt.find("- robot1: robot arm at the living room table"), std::string::npos);
+    EXPECT_NE(prompt.find("It can grasp only"), std::string::npos);
+    EXPECT_EQ(prompt.find("Reachable by"), std::string::npos) << prompt;
+    EXPECT_EQ(prompt.find("graspable by"), std::string::npos);
+    EXPECT_NE(prompt.find("\n- red block: on living room table, "), std::string::npos);
+  }
+  ScriptedModel shown(answers_with_plan(
+      "plan:\n  parallel:\n    robot1: pick_and_place(red block, middle)\nend\n"));
+  auto with_access = smart_llm({{"show_object_access", "true"}});
+  run_trial(setup, "smart-llm", *with_access, shown);
+  EXPECT_NE(shown.prompts.at(0).find("Reachable by"), std::string::npos);
 }
 
 TEST(SmartLlmPlanner, ByDefaultTheOpenLoopPlanRunsOnAfterAFailedSkillAndTheFinalStateIsJudged) {
@@ -260,7 +283,9 @@ TEST(SmartLlmPlanner, ReferenceModelWithoutNoisePlansEveryEnvironmentAG1TrialInL
     EXPECT_GE(record.steps, record.min_steps) << trial->id;
     at_min_steps += record.steps == record.min_steps;
     // The example of the issue: two blocks on two spots, l_i = 2, no longer 4 steps.
-    if (trial->id == "exp1:A:G1-01:C1") EXPECT_EQ(record.steps, 2);
+    if (trial->id == "exp1:A:G1-01:C1") {
+      EXPECT_EQ(record.steps, 2);
+    }
   }
   EXPECT_GE(successes, 43);
   EXPECT_GE(at_min_steps, 30) << "of " << successes;
