@@ -4,6 +4,7 @@
 
 #include <cctype>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <variant>
 
@@ -20,6 +21,27 @@ std::string without_trailing_space(std::string text) {
   return text;
 }
 
+/// The observation without the per-object sentence that says which arms reach and may grasp it:
+/// the original gives the model the robots' skills and the objects and leaves the matching to it.
+std::string without_object_access(const std::string& observation) {
+  std::istringstream lines(observation);
+  std::string out;
+  bool objects = false;
+  for (std::string line; std::getline(lines, line);) {
+    if (line == "Objects:")
+      objects = true;
+    else if (line.rfind("- ", 0) != 0)
+      objects = false;
+    if (objects && line.rfind("- ", 0) == 0) {
+      for (const char* access : {" Reachable by ", " No arm can reach it"}) {
+        if (auto at = line.find(access); at != std::string::npos) line.resize(at);
+      }
+    }
+    out += line + "\n";
+  }
+  return out;
+}
+
 nlohmann::json step_to_json(const std::map<std::string, Skill>& step) {
   nlohmann::json out = nlohmann::json::object();
   for (const auto& [robot, skill] : step) out[robot] = to_string(skill);
@@ -29,11 +51,19 @@ nlohmann::json step_to_json(const std::map<std::string, Skill>& step) {
 class SmartLlmPlanner : public Planner {
  public:
   explicit SmartLlmPlanner(const PlannerParams& params)
-      : max_tokens_(static_cast<int>(param_int(params, "max_tokens"))),
-        temperature_(param_double(params, "temperature")) {
-    if (max_tokens_ < 1) throw std::invalid_argument("smart-llm: max_tokens must be >= 1");
+      : decomposition_tokens_(static_cast<int>(param_int(params, "decomposition_max_tokens"))),
+        coalition_tokens_(static_cast<int>(param_int(params, "coalition_max_tokens"))),
+        allocation_tokens_(static_cast<int>(param_int(params, "allocation_max_tokens"))),
+        temperature_(param_double(params, "temperature")),
+        continue_after_failure_(param_bool(params, "continue_after_failure")),
+        show_object_access_(param_bool(params, "show_object_access")) {
+    for (int cap : {decomposition_tokens_, coalition_tokens_, allocation_tokens_}) {
+      if (cap < 1) throw std::invalid_argument("smart-llm: every *_max_tokens must be >= 1");
+    }
     if (!(temperature_ >= 0)) throw std::invalid_argument("smart-llm: temperature must be >= 0");
   }
+
+  bool continues_after_failed_skill() const override { return continue_after_failure_; }
 
   StepProposal propose(PlannerContext& context, const PlannerView& view) override {
     if (!plan_) {
@@ -64,11 +94,14 @@ class SmartLlmPlanner : public Planner {
  private:
   /// One generate call of a stage; the answer, or the failure that ends the trial.
   std::variant<std::string, StepProposal> ask(PlannerContext& context, const std::string& stage,
-                                              const std::string& prompt) {
+                                              const std::string& prompt, int max_tokens) {
     llm::GenerateRequest request;
+    // Chat form: one user message per stage, as the original sends its prompts to gpt-4
+    // (scripts/run_llm.py); the completion form is the same text.
+    request.messages.push_back({"user", prompt});
     request.prompt = prompt;
     llm::fill_both_forms(request);  // chat-only models get it as system + user messages
-    request.max_tokens = max_tokens_;
+    request.max_tokens = max_tokens;
     request.temperature = temperature_;
     auto answer = context.model.generate(request);
     if (!answer) {
@@ -76,7 +109,9 @@ class SmartLlmPlanner : public Planner {
                                   stage + ": LLM generation failed: " + answer.error().message);
     }
     std::string text = answer->texts.at(0);
+    const std::string finish = answer->finish_reasons.empty() ? "" : answer->finish_reasons.front();
     context.trace.push_back({{"event", stage},
+                             {"finish_reason", finish},
                              {"prompt_chars", prompt.size()},
                              {"tokens_in", answer->stats.tokens_in},
                              {"tokens_out", answer->stats.tokens_out},
@@ -89,20 +124,25 @@ class SmartLlmPlanner : public Planner {
     std::string robots;
     for (const auto& name : context.env.robot_names())
       robots += (robots.empty() ? "" : ", ") + name;
-    std::vector<std::pair<std::string, std::string>> values{{"robots", robots},
-                                                            {"observation", view.observation},
-                                                            {"instruction", context.instruction}};
+    std::vector<std::pair<std::string, std::string>> values{
+        {"robots", robots},
+        {"observation",
+         show_object_access_ ? view.observation : without_object_access(view.observation)},
+        {"instruction", context.instruction}};
     auto decomposition = ask(context, "decomposition",
-                             smart_llm::fill_prompt(smart_llm::decomposition_template(), values));
+                             smart_llm::fill_prompt(smart_llm::decomposition_template(), values),
+                             decomposition_tokens_);
     if (auto* failed = std::get_if<StepProposal>(&decomposition)) return *failed;
     values.emplace_back("decomposition",
                         without_trailing_space(std::get<std::string>(decomposition)));
     auto coalition =
-        ask(context, "coalition", smart_llm::fill_prompt(smart_llm::coalition_template(), values));
+        ask(context, "coalition", smart_llm::fill_prompt(smart_llm::coalition_template(), values),
+            coalition_tokens_);
     if (auto* failed = std::get_if<StepProposal>(&coalition)) return *failed;
     values.emplace_back("coalition", without_trailing_space(std::get<std::string>(coalition)));
-    auto allocation = ask(context, "allocation",
-                          smart_llm::fill_prompt(smart_llm::allocation_template(), values));
+    auto allocation =
+        ask(context, "allocation", smart_llm::fill_prompt(smart_llm::allocation_template(), values),
+            allocation_tokens_);
     if (auto* failed = std::get_if<StepProposal>(&allocation)) return *failed;
     auto parsed = smart_llm::parse_plan_language(std::get<std::string>(allocation), context.env);
     if (!parsed) {
@@ -116,8 +156,12 @@ class SmartLlmPlanner : public Planner {
     return std::nullopt;
   }
 
-  int max_tokens_;
+  int decomposition_tokens_;
+  int coalition_tokens_;
+  int allocation_tokens_;
   double temperature_;
+  bool continue_after_failure_;
+  bool show_object_access_;
   std::optional<Plan> plan_;
   std::size_t next_ = 0;  ///< the plan group the next proposal executes
 };
@@ -128,8 +172,14 @@ void register_smart_llm_planner(PlannerRegistry& registry) {
   registry.add(
       {"smart-llm",
        "SMART-LLM-style single shot: decomposition, coalitions, allocated plan, open loop",
-       {{"max_tokens", "1024", "tokens per LLM call (each of the three stages)"},
-        {"temperature", "0", "sampling temperature of the three calls"}}},
+       {{"decomposition_max_tokens", "1300", "token cap of the decomposition call"},
+        {"coalition_max_tokens", "400", "token cap of the coalition call"},
+        {"allocation_max_tokens", "1400", "token cap of the allocation (plan) call"},
+        {"temperature", "0", "sampling temperature of the three calls"},
+        {"continue_after_failure", "true",
+         "a failed skill does not end the trial: the plan runs on and the final state is judged"},
+        {"show_object_access", "false",
+         "keep the observation's per-object 'Reachable by ...; graspable by ...' sentences"}}},
       [](const PlannerParams& params) { return std::make_unique<SmartLlmPlanner>(params); });
 }
 
