@@ -32,6 +32,7 @@ add_subdirectory(harness)
 add_subdirectory(scenarios)
 add_subdirectory(planners)
 add_subdirectory(report)
+add_subdirectory(experiments)
 add_subdirectory(app)
 include(cmake/Install.cmake)
 

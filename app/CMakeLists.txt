@@ -8,12 +8,7 @@ add_executable(lipbench
   plugin_options.cpp
   serve_command.cpp
   cache_command.cpp
-  run_files.cpp
-  experiment_runner.cpp
   run_command.cpp
   report_command.cpp
 )
-target_link_libraries(lipbench PRIVATE lipbench::report lipbench::planners lipbench::scenarios lipbench::harness lipbench::allocation lipbench::llm_backends lipbench::llm_cache lipbench::llm CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
-# The run files record the source tree's git revision and find results/paper/ in it.
-set_source_files_properties(run_files.cpp PROPERTIES COMPILE_DEFINITIONS
-  "LIPBENCH_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";LIPBENCH_VERSION=\"${PROJECT_VERSION}\"")
+target_link_libraries(lipbench PRIVATE lipbench::experiments lipbench::report lipbench::planners lipbench::scenarios lipbench::harness lipbench::allocation lipbench::llm_backends lipbench::llm_cache lipbench::llm CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

@@ -54,28 +54,64 @@ llm::BackendSpec llm_spec(const LlmOptions& options) {
   return spec;
 }
 
-std::unique_ptr<llm::LanguageModel> open_language_model(
-    const LlmOptions& options, const llm::LanguageModelRegistry& registry,
-    const std::filesystem::path& default_cache) {
+llm::CacheMode cache_mode(const LlmOptions& options) {
   const auto mode = llm::parse_cache_mode(options.cache_mode);
   if (!mode) {
     throw std::invalid_argument("--cache-mode " + options.cache_mode +
                                 " is not one of rw, replay, refresh, off");
   }
-  auto backend = registry.create(llm_spec(options));
-  if (*mode == llm::CacheMode::off) return backend;
+  return *mode;
+}
+
+namespace {
+
+/// The response cache of the options, null in off mode.
+std::shared_ptr<llm::ResponseCache> open_cache(const LlmOptions& options,
+                                               const std::filesystem::path& default_cache) {
+  const llm::CacheMode mode = cache_mode(options);
+  if (mode == llm::CacheMode::off) return nullptr;
   const std::filesystem::path path =
       options.cache_file.empty() ? default_cache : std::filesystem::path(options.cache_file);
   if (path.empty()) {
     throw std::invalid_argument("--cache-mode " + options.cache_mode + " needs --cache FILE");
   }
-  auto cache = llm::ResponseCache::open(path, *mode == llm::CacheMode::replay
+  auto cache = llm::ResponseCache::open(path, mode == llm::CacheMode::replay
                                                   ? llm::ResponseCache::OpenMode::existing
                                                   : llm::ResponseCache::OpenMode::create);
   if (!cache) throw std::runtime_error(cache.error().message);
   // A run records thousands of answers: one transaction per batch, not per answer.
   (*cache)->set_write_batch(kCacheWriteBatch);
-  return std::make_unique<llm::CachedLanguageModel>(std::move(backend), std::move(*cache), *mode);
+  return std::move(*cache);
+}
+
+}  // namespace
+
+std::unique_ptr<llm::CachedLanguageModel> open_language_model(
+    const LlmOptions& options, const llm::LanguageModelRegistry& registry,
+    const std::filesystem::path& default_cache) {
+  const llm::CacheMode mode = cache_mode(options);
+  auto backend = registry.create(llm_spec(options));
+  return std::make_unique<llm::CachedLanguageModel>(std::move(backend),
+                                                    open_cache(options, default_cache), mode);
+}
+
+experiments::ModelOpener make_model_opener(const LlmOptions& options) {
+  struct Shared {
+    llm::LanguageModelRegistry registry = make_llm_registry();
+    std::shared_ptr<llm::ResponseCache> cache;
+    bool opened = false;
+  };
+  auto shared = std::make_shared<Shared>();
+  return [options, shared](const llm::BackendSpec& spec,
+                           const std::filesystem::path& default_cache) {
+    const llm::CacheMode mode = cache_mode(options);
+    if (!shared->opened) {
+      shared->cache = open_cache(options, default_cache);
+      shared->opened = true;
+    }
+    return std::make_unique<llm::CachedLanguageModel>(shared->registry.create(spec), shared->cache,
+                                                      mode);
+  };
 }
 
 }  // namespace lipbench::app

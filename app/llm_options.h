@@ -9,8 +9,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "experiments/run_plan.h"
 #include "llm/backend_factory.h"
 #include "llm/language_model.h"
+#include "llm_cache/response_cache.h"
 
 namespace lipbench::app {
 
@@ -34,12 +36,21 @@ llm::LanguageModelRegistry make_llm_registry();
 /// spec options. Throws std::invalid_argument when a flag repeats an option of the spec.
 llm::BackendSpec llm_spec(const LlmOptions& options);
 
-/// Makes the language model of the options: the backend, behind the response cache in the
-/// chosen mode. The cache file is --cache, else `default_cache`; with neither, the mode must be
-/// off. A replay needs an existing file. Throws std::invalid_argument or std::runtime_error with a
-/// one-line message on a configuration error or an unusable cache file.
-std::unique_ptr<llm::LanguageModel> open_language_model(const LlmOptions& options,
-                                                        const llm::LanguageModelRegistry& registry,
-                                                        const std::filesystem::path& default_cache);
+/// The --cache-mode of the options; throws std::invalid_argument naming the value when unknown.
+llm::CacheMode cache_mode(const LlmOptions& options);
+
+/// Makes the language model of the options: the backend behind the response cache in the chosen
+/// mode (`off` included: then nothing is cached, but the counters count). The cache file is
+/// --cache, else `default_cache`; with neither, the mode must be off. A replay needs an existing
+/// file. Throws std::invalid_argument or std::runtime_error with a one-line message on a
+/// configuration error or an unusable cache file.
+std::unique_ptr<llm::CachedLanguageModel> open_language_model(
+    const LlmOptions& options, const llm::LanguageModelRegistry& registry,
+    const std::filesystem::path& default_cache);
+
+/// Opens the models of a run for the runner: the backend of each spec behind one response cache
+/// (opened by the first call, in the options' mode), so that every model of the run shares the
+/// cache file, each under its own keys.
+experiments::ModelOpener make_model_opener(const LlmOptions& options);
 
 }  // namespace lipbench::app

@@ -33,6 +33,7 @@ struct PlanOptions {
   std::string out;
   std::vector<std::string> plugins;
   LlmOptions llm;
+  std::vector<std::string> llm_for;  ///< --llm-for PLANNER=SPEC
 };
 
 PlannerParams parse_params(const std::vector<std::string>& items) {
@@ -99,8 +100,18 @@ void add_plan_command(CLI::App& program) {
   cmd->add_option("--out", o->out,
                   "Write DIR/trial.json, graph.dot, graph.svg, gantt.svg and trial.html");
   add_llm_options(*cmd, o->llm);
+  cmd->add_option("--llm-for", o->llm_for,
+                  "the model of one planner, PLANNER=SPEC (repeatable; used when PLANNER is "
+                  "--planner)");
   add_plugin_option(*cmd, o->plugins);
   cmd->callback([o] {
+    for (const auto& item : o->llm_for) {
+      const auto eq = item.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
+        throw std::invalid_argument("--llm-for '" + item + "': expected PLANNER=SPEC");
+      }
+      if (item.substr(0, eq) == o->planner) o->llm.spec = item.substr(eq + 1);
+    }
     auto catalog = ScenarioCatalog::load(o->scenarios_dir.empty() ? default_scenarios_dir() : o->scenarios_dir);
     if (!catalog) throw std::runtime_error(catalog.error().message);
     const Trial* trial = catalog->find(o->scenario);
@@ -130,6 +141,11 @@ void add_plan_command(CLI::App& program) {
       if (!view) throw std::logic_error("trial record does not parse: " + view.error().message);
       const report::TrialContext context = report::trial_context(*trial);
       report::write_trial_files(o->out, *view, &context);
+    }
+    if (record.llm_error) {
+      // An infrastructure error is not an outcome of the planner: exit 2, as for other errors.
+      std::cerr << "lipbench: error: " << record.failure.value_or("") << "\n";
+      throw ExitStatus{2};
     }
     if (!record.success) throw ExitStatus{1};
   });

@@ -12,18 +12,26 @@
 #include <set>
 
 #include "app/commands.h"
-#include "app/run_files.h"
+#include "experiments/build_info.h"
+#include "experiments/run_directory.h"
+#include "experiments/run_files.h"
 #include "metrics/tables.h"
 
 namespace lipbench::app {
 
 namespace {
 
+using experiments::read_manifest;
+using experiments::read_run_records;
+using experiments::trials_path;
+using experiments::TablesOutput;
+
 struct MergeOptions {
   std::vector<std::string> inputs;
   std::string out;
   bool partial = false;
   TablesOutput tables;
+  std::string paper_file;
 };
 
 struct ReportOptions {
@@ -31,6 +39,7 @@ struct ReportOptions {
   std::string out;
   std::string format = "md";
   TablesOutput tables;
+  std::string paper_file;
 };
 
 void merge(const MergeOptions& o) {
@@ -47,7 +56,7 @@ void merge(const MergeOptions& o) {
   int count = 0;
   std::map<int, std::string> shards;
   for (std::size_t i = 0; i < manifests.size(); ++i) {
-    const auto diff = run_differences(manifests.front(), manifests[i]);
+    const auto diff = experiments::run_differences(manifests.front(), manifests[i]);
     if (!diff.empty()) {
       throw std::runtime_error(
           "cannot merge " + o.inputs[i] + " with " + o.inputs.front() + ": their runs differ in " +
@@ -89,25 +98,24 @@ void merge(const MergeOptions& o) {
 
   // Records of every shard, each key once, in key order.
   std::map<OutcomeKey, nlohmann::json> records;
+  std::size_t errored = 0;
   for (const auto& input : o.inputs) {
     const auto path = trials_path(input);
-    auto file = read_trials_file(path);
-    if (!file) throw std::runtime_error(file.error().message);
-    if (file->torn_last_line) {
-      std::cerr << "lipbench: warning: " << path.string()
-                << ": the last line is incomplete; left out\n";
-    }
-    for (auto& record : file->records) {
-      OutcomeKey key = *outcome_key(record);
+    experiments::RunRecords file = read_run_records(path);
+    for (std::size_t i = 0; i < file.records.size(); ++i) {
+      OutcomeKey key = file.outcomes[i].key;
+      nlohmann::json& record = file.records[i];
       if (records.count(key)) {
         throw std::runtime_error(path.string() + ": trial " + to_string(key) +
                                  " is also in another shard");
       }
+      errored += experiments::is_errored(file.outcomes[i]) ? 1 : 0;
       records.emplace(std::move(key), std::move(record));
     }
   }
 
   std::filesystem::create_directories(out);
+  const experiments::RunLock lock(out);
   if (std::filesystem::exists(trials_path(out)) && std::filesystem::file_size(trials_path(out))) {
     throw std::runtime_error(out.string() + " already holds a run (trials.jsonl)");
   }
@@ -119,8 +127,9 @@ void merge(const MergeOptions& o) {
     if (!file) throw std::runtime_error(trials_path(out).string() + ": cannot be written");
   }
   nlohmann::json manifest = manifests.front();
-  const bool complete = missing.empty() && records.size() == manifest["run"].value("trials", 0u);
-  manifest["command_line"] = process_command_line();
+  const bool complete =
+      missing.empty() && errored == 0 && records.size() == manifest["run"].value("trials", 0u);
+  manifest["command_line"] = experiments::process_command_line();
   manifest["shard"] = nullptr;
   manifest["trials_in_shard"] = manifest["run"]["trials"];
   manifest["trials_done"] = records.size();
@@ -137,9 +146,12 @@ void merge(const MergeOptions& o) {
       manifest["sessions"].push_back(session);
     }
   }
-  write_manifest(out, manifest);
-  write_tables(out, load_outcomes(out), manifest, o.tables);
-  write_report(out, out, manifest, o.tables, nullptr);
+  experiments::write_manifest(out, manifest);
+  TablesOutput tables = o.tables;
+  tables.paper_file = o.paper_file;
+  const experiments::RunRecords merged = read_run_records(trials_path(out));
+  experiments::write_tables(out, merged.records, merged.outcomes, manifest, tables);
+  experiments::write_report(out, out, manifest, tables, nullptr);
   std::cout << fmt::format("lipbench: merged {} shards ({} trials) into {}{}\n", manifests.size(),
                            records.size(), out.string(),
                            complete ? "" : " (partial: not every trial of the run is present)");
@@ -148,12 +160,18 @@ void merge(const MergeOptions& o) {
 void report(const ReportOptions& o) {
   const std::filesystem::path dir(o.dir);
   nlohmann::json manifest;
-  if (std::filesystem::exists(manifest_path(dir))) manifest = read_manifest(dir);
-  const std::vector<TrialOutcome> outcomes = load_outcomes(dir);
+  if (std::filesystem::exists(experiments::manifest_path(dir))) manifest = read_manifest(dir);
+  if (!std::filesystem::exists(trials_path(dir))) {
+    throw std::runtime_error(trials_path(dir).string() + ": no such file");
+  }
+  const experiments::RunRecords records = read_run_records(trials_path(dir));
   const std::filesystem::path out = o.out.empty() ? dir : std::filesystem::path(o.out);
   std::filesystem::create_directories(out);
-  const std::string markdown = write_tables(out, outcomes, manifest, o.tables);
-  write_report(out, dir, manifest, o.tables, nullptr);
+  TablesOutput tables = o.tables;
+  tables.paper_file = o.paper_file;
+  const std::string markdown =
+      experiments::write_tables(out, records.records, records.outcomes, manifest, tables);
+  experiments::write_report(out, dir, manifest, tables, nullptr);
   if (o.format == "md") {
     std::cout << markdown;
     return;
@@ -174,7 +192,7 @@ void add_merge_command(CLI::App& program) {
   cmd->add_option("--out,-o", o->out, "merged run directory")->required();
   cmd->add_flag("--partial", o->partial, "merge even when shards are missing or unfinished");
   cmd->add_flag("--paper", o->tables.paper, "show the paper's values beside ours in the tables");
-  cmd->add_option("--paper-file", o->tables.paper_file, "the paper's values (JSON)");
+  cmd->add_option("--paper-file", o->paper_file, "the paper's values (JSON)");
   cmd->callback([o] { merge(*o); });
 }
 
@@ -189,7 +207,7 @@ void add_report_command(CLI::App& program) {
       ->check(CLI::IsMember({"md", "csv", "tex", "json"}))
       ->capture_default_str();
   cmd->add_flag("--paper", o->tables.paper, "show the paper's values beside ours");
-  cmd->add_option("--paper-file", o->tables.paper_file, "the paper's values (JSON)");
+  cmd->add_option("--paper-file", o->paper_file, "the paper's values (JSON)");
   cmd->callback([o] { report(*o); });
 }
 

@@ -8,8 +8,9 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "app/experiment_runner.h"
+#include "app/llm_options.h"
 #include "app/plugin_options.h"
+#include "experiments/experiment_runner.h"
 
 namespace lipbench::app {
 
@@ -50,22 +51,96 @@ class StopSignals {
   struct sigaction previous_term_ {};
 };
 
-void execute(const RunOptions& options) {
-  RunOutcome outcome;
-  {
-    StopSignals signals;
-    outcome = run_experiments(options, stop_requested);
+/// The flags of `run` and `reproduce`, as given.
+struct RunFlags {
+  experiments::RunPlan plan;     ///< the fields with a typed flag of their own
+  std::string mode = "sync";     ///< --mode
+  std::string shard;             ///< --shard k/N
+  std::vector<std::string> planner_params;  ///< --planner-param PLANNER:NAME=VALUE
+  std::vector<std::string> llm_for;         ///< --llm-for PLANNER=SPEC
+  std::vector<std::string> plugins;         ///< --plugin
+  std::string out, scenarios, paper_file;
+  LlmOptions llm;
+};
+
+/// "PLANNER:NAME=VALUE" into plan.planner_params.
+void parse_planner_params(const std::vector<std::string>& items, experiments::RunPlan& plan) {
+  for (const auto& item : items) {
+    const auto colon = item.find(':');
+    const auto eq = item.find('=', colon == std::string::npos ? 0 : colon);
+    if (colon == std::string::npos || colon == 0 || eq == std::string::npos || eq == colon + 1) {
+      throw std::invalid_argument("--planner-param '" + item +
+                                  "': expected PLANNER:NAME=VALUE, e.g. lip-llm@greedy:solver=greedy");
+    }
+    plan.planner_params[item.substr(0, colon)][item.substr(colon + 1, eq - colon - 1)] =
+        item.substr(eq + 1);
   }
-  if (outcome.interrupted) throw ExitStatus{130};
-  if (outcome.replay_misses > 0) throw ExitStatus{1};
 }
 
-void add_jobs_option(CLI::App& cmd, RunOptions& o) {
-  cmd.add_option("--jobs,-j", o.jobs, "trials run in parallel (default: one per hardware thread)")
+/// The typed plan of the flags.
+experiments::RunPlan make_plan(const RunFlags& flags) {
+  experiments::RunPlan plan = flags.plan;
+  plan.mode = parse_execution_mode(flags.mode);
+  if (!flags.shard.empty()) plan.shard = experiments::parse_shard(flags.shard);
+  plan.out = flags.out;
+  plan.scenarios = flags.scenarios;
+  plan.tables.paper_file = flags.paper_file;
+  parse_planner_params(flags.planner_params, plan);
+  plan.models.default_model = llm_spec(flags.llm);
+  plan.models.cache_mode = cache_mode(flags.llm);
+  plan.models.cache_file = flags.llm.cache_file;
+  for (const auto& item : flags.llm_for) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
+      throw std::invalid_argument("--llm-for '" + item + "': expected PLANNER=SPEC");
+    }
+    if (!plan.models.per_planner.emplace(item.substr(0, eq), llm::BackendSpec::parse(item.substr(eq + 1)))
+             .second) {
+      throw std::invalid_argument("--llm-for names " + item.substr(0, eq) + " twice");
+    }
+  }
+  return plan;
+}
+
+void execute(const RunFlags& flags) {
+  const experiments::RunPlan plan = make_plan(flags);
+  std::vector<LoadedPlugin> plugins;
+  const PlannerRegistry registry = make_planner_registry(flags.plugins, &plugins);
+  const experiments::RunComponents components{registry, plugins, make_model_opener(flags.llm)};
+  experiments::RunOutcome outcome;
+  {
+    StopSignals signals;
+    outcome = experiments::run_experiments(plan, components, stop_requested);
+  }
+  if (outcome.status == experiments::RunStatus::failed) {
+    std::cerr << "lipbench: error: the run stopped: " << outcome.failure << "\n";
+    throw ExitStatus{2};
+  }
+  if (outcome.status == experiments::RunStatus::interrupted) throw ExitStatus{130};
+  if (outcome.status == experiments::RunStatus::incomplete || outcome.replay_misses > 0) {
+    throw ExitStatus{1};
+  }
+}
+
+void add_model_options(CLI::App& cmd, RunFlags& f) {
+  add_llm_options(cmd, f.llm);
+  cmd.add_option("--llm-for", f.llm_for,
+                 "the model of one planner, PLANNER=SPEC (repeatable; --llm for the others)");
+  cmd.add_option("--planner-param", f.planner_params,
+                 "a planner's parameter, PLANNER:NAME=VALUE (repeatable; PLANNER may be a "
+                 "variant such as lip-llm@greedy)");
+  cmd.add_option("--max-consecutive-errors", f.plan.max_consecutive_errors,
+                 "errored trials in a row after which the run stops")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
+void add_jobs_option(CLI::App& cmd, RunFlags& o) {
+  cmd.add_option("--jobs,-j", o.plan.jobs, "trials run in parallel (default: one per hardware thread)")
       ->check(CLI::NonNegativeNumber);
 }
 
-void add_scenarios_option(CLI::App& cmd, RunOptions& o) {
+void add_scenarios_option(CLI::App& cmd, RunFlags& o) {
   cmd.add_option("--scenarios", o.scenarios,
                  "scenarios directory (default: $LIPBENCH_SCENARIOS, else the source tree's)")
       ->envname("LIPBENCH_SCENARIOS");
@@ -74,67 +149,71 @@ void add_scenarios_option(CLI::App& cmd, RunOptions& o) {
 }  // namespace
 
 void add_run_command(CLI::App& program) {
-  auto o = std::make_shared<RunOptions>();
+  auto o = std::make_shared<RunFlags>();
   CLI::App* cmd = program.add_subcommand(
       "run",
       "Run trials of the experiments (any subset) and write trials.jsonl, the manifest and "
       "the tables to --out");
-  cmd->add_option("--experiment", o->experiment, "exp1, exp2 or all")->capture_default_str();
-  cmd->add_option("--env", o->envs, "environments, e.g. A,B (default: all)")->delimiter(',');
-  cmd->add_option("--groups", o->groups, "instruction groups, e.g. G1,G3")->delimiter(',');
-  cmd->add_option("--constraints", o->constraints, "constraints, e.g. C1,C2")->delimiter(',');
-  cmd->add_option("--levels", o->levels, "object placement levels of Experiment 2, e.g. L1,L3")
+  cmd->add_option("--experiment", o->plan.selection.experiment, "exp1, exp2 or all")->capture_default_str();
+  cmd->add_option("--env", o->plan.selection.envs, "environments, e.g. A,B (default: all)")->delimiter(',');
+  cmd->add_option("--groups", o->plan.selection.groups, "instruction groups, e.g. G1,G3")->delimiter(',');
+  cmd->add_option("--constraints", o->plan.selection.constraints, "constraints, e.g. C1,C2")->delimiter(',');
+  cmd->add_option("--levels", o->plan.selection.levels, "object placement levels of Experiment 2, e.g. L1,L3")
       ->delimiter(',');
-  cmd->add_option("--planners", o->planners,
+  cmd->add_option("--planners", o->plan.planners,
                   "planners (default: lip-llm, roco, smart-llm and the plugins' planners)")
       ->delimiter(',');
   add_plugin_option(*cmd, o->plugins);
-  add_llm_options(*cmd, o->llm);
+  add_model_options(*cmd, *o);
   cmd->add_option("--mode", o->mode, "execution mode")
       ->check(CLI::IsMember({"sync", "async"}))
       ->capture_default_str();
-  cmd->add_option("--step-limit", o->step_limit,
+  cmd->add_option("--step-limit", o->plan.step_limit,
                   "steps after which a trial fails (0: max(3 l, 10))")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--repeats", o->repeats, "runs of every trial and planner")
+  cmd->add_option("--repeats", o->plan.repeats, "runs of every trial and planner")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   add_jobs_option(*cmd, *o);
   cmd->add_option("--shard", o->shard, "run only part k of N of the trials (k/N, 1 <= k <= N)");
-  cmd->add_flag("--resume", o->resume, "finish the run in --out without repeating its trials");
+  cmd->add_flag("--resume", o->plan.resume, "finish the run in --out without repeating its trials");
   cmd->add_option("--out,-o", o->out, "run directory");
   add_scenarios_option(*cmd, *o);
   cmd->add_flag(
-      "--no-trace", [o](std::int64_t) { o->keep_trace = false; },
+      "--no-trace", [o](std::int64_t) { o->plan.keep_trace = false; },
       "leave planner traces and timelines out of the trial records");
-  cmd->add_flag("--list", o->list, "print the trials of the selection (this shard) and stop");
-  cmd->add_flag("--paper", o->tables.paper, "show the paper's values beside ours in the tables");
-  cmd->add_option("--paper-file", o->tables.paper_file, "the paper's values (JSON)");
-  cmd->add_option("--stop-after", o->stop_after,
+  cmd->add_flag("--list", o->plan.list, "print the trials of the selection (this shard) and stop");
+  cmd->add_flag("--paper", o->plan.tables.paper, "show the paper's values beside ours in the tables");
+  cmd->add_option("--paper-file", o->paper_file, "the paper's values (JSON)");
+  cmd->add_option("--stop-after", o->plan.stop_after,
                   "testing: die like a killed process after writing this many trials")
       ->group("");
   cmd->callback([o] { execute(*o); });
 }
 
 void add_reproduce_command(CLI::App& program) {
-  auto o = std::make_shared<RunOptions>();
+  auto o = std::make_shared<RunFlags>();
   o->out = "results/latest";
-  o->tables.paper = true;
+  o->plan.tables.paper = true;
   CLI::App* cmd = program.add_subcommand(
       "reproduce",
       "Run every trial of Tables II-V with LiP-LLM, RoCo and SMART-LLM and write the tables "
       "beside the paper's (a fresh run each time unless --resume)");
   cmd->add_option("--out,-o", o->out, "run directory")->capture_default_str();
+  cmd->add_option("--planners", o->plan.planners,
+                  "planners (default: lip-llm, roco, smart-llm and the plugins' planners; "
+                  "PLANNER@LABEL adds a variant row)")
+      ->delimiter(',');
   add_plugin_option(*cmd, o->plugins);
-  add_llm_options(*cmd, o->llm);
+  add_model_options(*cmd, *o);
   add_jobs_option(*cmd, *o);
-  cmd->add_flag("--resume", o->resume, "finish an interrupted reproduction in --out");
+  cmd->add_flag("--resume", o->plan.resume, "finish an interrupted reproduction in --out");
   add_scenarios_option(*cmd, *o);
-  cmd->add_option("--paper-file", o->tables.paper_file, "the paper's values (JSON)");
+  cmd->add_option("--paper-file", o->paper_file, "the paper's values (JSON)");
   cmd->callback([o] {
-    RunOptions options = *o;
-    options.fresh = !options.resume;
-    execute(options);
+    RunFlags flags = *o;
+    flags.plan.fresh = !flags.plan.resume;
+    execute(flags);
   });
 }
 

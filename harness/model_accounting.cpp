@@ -9,6 +9,19 @@ std::string LlmUsage::time_source() const {
   return live > 0 ? "live" : replayed > 0 ? "replayed" : "modelled";
 }
 
+bool is_infrastructure_error(const llm::LlmError& error) {
+  using llm::ErrorKind;
+  return error.kind == ErrorKind::http || error.kind == ErrorKind::timeout ||
+         error.kind == ErrorKind::connection || error.kind == ErrorKind::unsupported ||
+         error.kind == ErrorKind::cache || error.kind == ErrorKind::cache_miss;
+}
+
+bool fails_every_call(const llm::LlmError& error) {
+  return error.kind == llm::ErrorKind::unsupported ||
+         (error.kind == llm::ErrorKind::http &&
+          (error.http_status == 401 || error.http_status == 403));
+}
+
 namespace {
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -21,6 +34,10 @@ void AccountingModel::record(const llm::CallStats& stats, double wall_s) {
   usage_.cache_hits += stats.cache_hit ? 1 : 0;
   usage_.llm_time_s += stats.latency_s;
   usage_.wall_in_calls_s += wall_s;
+  if (!stats.cache_hit) {
+    usage_.attempts += stats.attempts;
+    usage_.retry_wait_s += stats.retry_wait_s;
+  }
   switch (stats.latency_source) {
     case llm::LatencySource::live:
       ++usage_.live;
@@ -47,6 +64,11 @@ auto AccountingModel::counted(int LlmUsage::*kind_calls, Call&& call) -> decltyp
   } else {
     ++usage_.failed_calls;
     usage_.wall_in_calls_s += wall;
+    usage_.attempts += result.error().attempts;
+    usage_.retry_wait_s += result.error().retry_wait_s;
+    if (!infrastructure_error_ && is_infrastructure_error(result.error())) {
+      infrastructure_error_ = result.error();
+    }
   }
   return result;
 }
@@ -58,6 +80,11 @@ llm::LlmResult<llm::GenerateResponse> AccountingModel::generate(
 
 llm::LlmResult<llm::ScoreResponse> AccountingModel::score(const llm::ScoreRequest& request) {
   return counted(&LlmUsage::score_calls, [&] { return inner_.score(request); });
+}
+
+std::optional<llm::LlmError> AccountingModel::infrastructure_error() const {
+  std::lock_guard lock(mutex_);
+  return infrastructure_error_;
 }
 
 LlmUsage AccountingModel::usage() const {

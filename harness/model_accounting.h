@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include "llm/language_model.h"
@@ -23,10 +24,21 @@ struct LlmUsage {
   double llm_time_s = 0;       ///< sum of the calls' latencies (measured, replayed or modelled)
   double wall_in_calls_s = 0;  ///< real time spent inside the calls on this machine
   int live = 0, replayed = 0, modelled = 0;  ///< calls per latency source
+  std::int64_t attempts = 0;  ///< backend attempts over all calls (retries included; 0 for hits)
+  double retry_wait_s = 0;    ///< seconds waited between attempts over all calls
 
   /// "live", "replayed", "modelled", "mixed" (more than one source) or "none" (no calls).
   std::string time_source() const;
 };
+
+/// True for a failure of the infrastructure rather than an answer of the model: the kinds http,
+/// timeout, connection, unsupported, cache and cache_miss (HTTP 401/403 are the auth failures).
+/// An answer that is not the expected JSON (parse) and a malformed request are not.
+bool is_infrastructure_error(const llm::LlmError& error);
+
+/// True for an infrastructure error that every further call would hit as well: bad credentials
+/// (HTTP 401, 403) and an operation the backend does not support.
+bool fails_every_call(const llm::LlmError& error);
 
 /// A LanguageModel decorator that records usage. One per trial; safe to call from many threads.
 class AccountingModel : public llm::LanguageModel {
@@ -40,6 +52,8 @@ class AccountingModel : public llm::LanguageModel {
 
   /// The usage so far.
   LlmUsage usage() const;
+  /// The first infrastructure error of the calls so far (is_infrastructure_error), if any.
+  std::optional<llm::LlmError> infrastructure_error() const;
 
  private:
   void record(const llm::CallStats& stats, double wall_s);
@@ -49,6 +63,7 @@ class AccountingModel : public llm::LanguageModel {
   llm::LanguageModel& inner_;
   mutable std::mutex mutex_;
   LlmUsage usage_;
+  std::optional<llm::LlmError> infrastructure_error_;
 };
 
 }  // namespace lipbench

@@ -118,6 +118,14 @@ TrialRecord run_trial(const TrialSetup& setup, const std::string& planner_name, 
     fail("exception", "exception of unknown type");
   }
 
+  // A call that failed for the infrastructure makes the trial errored, whatever the planner made
+  // of the failure: what followed is not an outcome of the model.
+  if (auto error = accounting.infrastructure_error()) {
+    record.failure_kind = kErroredKind;
+    record.failure = "LLM call failed (" + std::string(llm::to_string(error->kind)) +
+                     "): " + error->message;
+    record.llm_error = std::move(error);
+  }
   record.success = !record.failure;
   record.usage = accounting.usage();
   record.llm_time_s = record.usage.llm_time_s;
@@ -135,7 +143,7 @@ TrialRecord run_trial(const TrialSetup& setup, const std::string& planner_name, 
 nlohmann::json TrialRecord::to_json(const Environment& env) const {
   nlohmann::json timeline_json = nlohmann::json::array();
   for (const auto& e : timeline) timeline_json.push_back(timeline_entry_to_json(e));
-  return {
+  nlohmann::json record = {
       {"trial", trial},
       {"planner", planner},
       {"success", success},
@@ -155,12 +163,22 @@ nlohmann::json TrialRecord::to_json(const Environment& env) const {
       {"tokens_in", usage.tokens_in},
       {"tokens_out", usage.tokens_out},
       {"cache_hits", usage.cache_hits},
+      {"llm_attempts", usage.attempts},
+      {"llm_retry_wait_s", usage.retry_wait_s},
       {"makespan_s", makespan_s},
       {"mode", mode},
       {"timeline", timeline_json},
       {"final_state", state_to_json(env, final_state)},
       {"trace", trace},
   };
+  if (llm_error) {
+    record["llm_error"] = {{"kind", std::string(llm::to_string(llm_error->kind))},
+                           {"message", llm_error->message},
+                           {"http_status", llm_error->http_status},
+                           {"attempts", llm_error->attempts},
+                           {"fails_every_call", fails_every_call(*llm_error)}};
+  }
+  return record;
 }
 
 }  // namespace lipbench

@@ -16,6 +16,11 @@
 
 namespace lipbench {
 
+/// The failure kind of a trial whose language-model call failed with an infrastructure error
+/// (http, timeout, connection, auth, unsupported, cache): not an outcome of the planner, left out
+/// of the tables and run again by `run --resume`.
+inline constexpr const char* kErroredKind = "errored";
+
 /// Everything one trial needs. The planner never sees the goal.
 struct TrialSetup {
   std::string trial_id;  ///< e.g. "exp1:A:G2-07:C3"
@@ -52,6 +57,8 @@ struct TrialRecord {
   double process_time_s = 0;  ///< planner_time_s + llm_time_s
   std::string llm_time_source;
   LlmUsage usage;
+  /// The infrastructure error that made the trial errored (failure_kind kErroredKind).
+  std::optional<llm::LlmError> llm_error;
   double makespan_s = 0;
   std::string mode;
   std::vector<TimelineEntry> timeline;

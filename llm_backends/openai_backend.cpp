@@ -160,6 +160,7 @@ struct Reply {
   json body;
   double latency_s = 0;
   int attempts = 0;
+  double retry_wait_s = 0;  ///< seconds slept between the attempts
 };
 
 }  // namespace
@@ -283,6 +284,7 @@ struct OpenAIBackend::Impl {
     if (!options.api_key.empty()) headers.emplace("Authorization", "Bearer " + options.api_key);
 
     LlmError last{ErrorKind::connection, "", 0, 0};
+    double waited = 0;
     for (int attempt = 0; attempt <= options.max_retries; ++attempt) {
       std::optional<double> retry_after;
       bool retry = true;
@@ -316,7 +318,7 @@ struct OpenAIBackend::Impl {
             json parsed = json::parse(res->body, nullptr, false);
             if (!parsed.is_discarded() && parsed.is_object()) {
               release_client(std::move(client));
-              return Reply{std::move(parsed), elapsed, attempt + 1};
+              return Reply{std::move(parsed), elapsed, attempt + 1, waited};
             }
             last.kind = ErrorKind::parse;
             last.message = where + ": HTTP " + std::to_string(status) +
@@ -343,7 +345,9 @@ struct OpenAIBackend::Impl {
       const double delay =
           retry_after ? std::min(*retry_after, options.retry_after_max_s) : backoff(attempt);
       sleep_for(delay);
+      waited += delay;
     }
+    last.retry_wait_s = waited;
     if (last.attempts > 1) {
       last.message += " (after " + std::to_string(last.attempts) + " attempts)";
     }
@@ -428,6 +432,8 @@ struct OpenAIBackend::Impl {
     out.stats.tokens_out = usage(reply->body, "completion_tokens", approx_out);
     out.stats.latency_s = reply->latency_s;
     out.stats.latency_source = LatencySource::live;
+    out.stats.attempts = reply->attempts;
+    out.stats.retry_wait_s = reply->retry_wait_s;
     return out;
   }
 
@@ -457,6 +463,7 @@ struct OpenAIBackend::Impl {
 
   LlmResult<ScoreResponse> score_echo(const ScoreRequest& r) {
     ScoreResponse out;
+    int attempts = 0;
     const std::size_t prompt_chars = utf8_length(r.prompt);
     const std::size_t batch = static_cast<std::size_t>(options.score_batch);
     const std::string where = url.normalised + "/completions";
@@ -499,7 +506,10 @@ struct OpenAIBackend::Impl {
       out.stats.tokens_in += usage(reply->body, "prompt_tokens", 0);
       out.stats.tokens_out += usage(reply->body, "completion_tokens", 0);
       out.stats.latency_s += reply->latency_s;
+      attempts += reply->attempts;
+      out.stats.retry_wait_s += reply->retry_wait_s;
     }
+    out.stats.attempts = std::max(1, attempts);
     if (out.stats.tokens_in == 0) {
       for (const auto& c : r.candidates) out.stats.tokens_in += count_tokens(r.prompt + c);
     }

@@ -158,6 +158,7 @@ Result<TrialsFile> read_trials_file(const std::filesystem::path& path) {
       return fail(where + "trial " + to_string(*key) + " appears a second time");
     }
     file.records.push_back(std::move(record));
+    file.line_numbers.push_back(line_number);
   }
   return file;
 }
@@ -169,10 +170,10 @@ Result<std::vector<TrialOutcome>> parse_outcomes(const TrialsFile& file,
   for (std::size_t i = 0; i < file.records.size(); ++i) {
     auto o = parse_outcome(file.records[i]);
     if (!o) {
-      // Records are kept in file order, so the record index names the line once blank lines are
-      // counted out; the key identifies it unambiguously.
       const auto key = outcome_key(file.records[i]);
-      return fail(path.string() + ": trial " + (key ? to_string(*key) : "?") + ": " +
+      const std::string line =
+          i < file.line_numbers.size() ? ":" + std::to_string(file.line_numbers[i]) : "";
+      return fail(path.string() + line + ": trial " + (key ? to_string(*key) : "?") + ": " +
                   o.error().message);
     }
     outcomes.push_back(std::move(*o));

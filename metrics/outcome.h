@@ -72,6 +72,7 @@ Result<TrialOutcome> parse_outcome(const nlohmann::json& record);
 /// The lines of a trials.jsonl file.
 struct TrialsFile {
   std::vector<nlohmann::json> records;  ///< every complete line, in file order
+  std::vector<std::size_t> line_numbers;  ///< per record: its line in the file, from 1
   /// True when the file did not end with a newline: its last line was being written when the
   /// writer died. It is not in `records`.
   bool torn_last_line = false;
@@ -83,7 +84,8 @@ struct TrialsFile {
 /// line without its newline is reported as torn instead (empty lines are skipped).
 Result<TrialsFile> read_trials_file(const std::filesystem::path& path);
 
-/// Parses every record of a file read by read_trials_file; errors name the file and line.
+/// Parses every record of a file read by read_trials_file; errors name the file, the line and
+/// the trial ("PATH:LINE: trial KEY: ...").
 Result<std::vector<TrialOutcome>> parse_outcomes(const TrialsFile& file,
                                                  const std::filesystem::path& path);
 

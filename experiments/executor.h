@@ -1,0 +1,83 @@
+#pragma once
+// The executor of a run: runs work units in a thread pool, appends each finished record to
+// trials.jsonl (flushed line by line, so an interrupted run loses only the units in flight), and
+// applies the errored-trial policy: after `max_consecutive_errors` errored units in a row, or at
+// the first unit whose error makes every call fail, it starts no further unit, lets the ones in
+// flight finish and reports why it stopped.
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace lipbench::experiments {
+
+/// What a unit's record says about infrastructure errors.
+enum class UnitError {
+  none,             ///< an outcome of the planner (success or failure)
+  errored,          ///< an infrastructure error: left out of the tables, run again on resume
+  fails_every_call  ///< an infrastructure error every further call would hit (401, unsupported)
+};
+
+/// A finished unit.
+struct UnitResult {
+  nlohmann::json record;  ///< the line of trials.jsonl
+  UnitError error = UnitError::none;
+  std::string error_message;  ///< the LLM error's one-line message when errored
+};
+
+/// Appends records to a trials.jsonl file, one flushed line each. Not thread-safe.
+class TrialsWriter {
+ public:
+  /// Opens `path` for appending; `stop_after` > 0 (testing) makes the write after that many
+  /// records write half a line and _Exit(137), as a killed process would. Throws
+  /// std::runtime_error naming the file when it cannot be opened.
+  TrialsWriter(std::filesystem::path path, int stop_after = 0);
+  ~TrialsWriter();
+  TrialsWriter(const TrialsWriter&) = delete;
+  TrialsWriter& operator=(const TrialsWriter&) = delete;
+
+  /// Writes one record as a line; throws std::runtime_error naming the file when it fails.
+  void write(const nlohmann::json& record);
+  /// Records written by this object.
+  std::size_t written() const { return written_; }
+
+ private:
+  std::filesystem::path path_;
+  std::FILE* file_ = nullptr;
+  int stop_after_ = 0;
+  std::size_t written_ = 0;
+};
+
+/// How the executor runs.
+struct ExecutionOptions {
+  std::size_t jobs = 1;            ///< threads, >= 1
+  int max_consecutive_errors = 5;  ///< errored units in a row that stop the run, >= 1
+  std::size_t total = 0;           ///< units of the run (for the progress line)
+  std::size_t done_before = 0;     ///< units already done (resumed)
+};
+
+/// What the executor did.
+struct ExecutionSummary {
+  std::size_t written = 0;  ///< records written (errored ones included)
+  std::size_t errored = 0;  ///< of them, errored
+  bool stopped_by_errors = false;
+  std::string stop_reason;   ///< one line, when stopped_by_errors
+  std::int64_t llm_attempts = 0;     ///< sum of the records' llm_attempts
+  double llm_retry_wait_s = 0;       ///< sum of the records' llm_retry_wait_s
+};
+
+/// Runs units 0..count-1 with `run_unit` (called from `options.jobs` threads at once) and writes
+/// every result. `stop` is polled between units: once true, no unit starts. An exception from
+/// `run_unit` or the writer stops the run and is rethrown after the threads have finished.
+ExecutionSummary execute_units(std::size_t count,
+                               const std::function<UnitResult(std::size_t)>& run_unit,
+                               TrialsWriter& writer, const ExecutionOptions& options,
+                               const std::atomic<bool>& stop);
+
+}  // namespace lipbench::experiments

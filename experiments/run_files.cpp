@@ -1,0 +1,162 @@
+#include "experiments/run_files.h"
+
+#include <fmt/format.h>
+
+#include <iostream>
+#include <optional>
+#include <set>
+#include <stdexcept>
+
+#include "experiments/build_info.h"
+#include "experiments/run_directory.h"
+#include "experiments/selection.h"
+#include "report/html_report.h"
+
+namespace lipbench::experiments {
+
+namespace {
+
+/// A paragraph describing the run for the top of tables.md.
+std::string preamble(const nlohmann::json& manifest, const std::vector<TrialOutcome>& outcomes,
+                     const LeftOut& left_out) {
+  std::set<std::string> planners;
+  for (const auto& o : outcomes) planners.insert(o.key.planner);
+  std::vector<std::string> methods;
+  for (const auto& p : order_methods(planners)) methods.push_back(method_display_name(p));
+  std::string text = fmt::format("{} trial records; methods: {}.", outcomes.size(), join(methods));
+  if (left_out.count > 0) {
+    std::vector<std::string> kinds;
+    for (const auto& [kind, n] : left_out.by_error) kinds.push_back(fmt::format("{} {}", n, kind));
+    text += fmt::format(
+        " {} errored trials left out (infrastructure errors, not outcomes: {}); `lipbench run "
+        "... --resume` runs them again.",
+        left_out.count, join(kinds));
+  }
+  if (!manifest.is_object() || !manifest.contains("run")) return text;
+  const nlohmann::json& run = manifest["run"];
+  const nlohmann::json identity =
+      run.value("llm", nlohmann::json::object()).value("identity", nlohmann::json::object());
+  std::string model = identity.value("kind", std::string("?"));
+  if (identity.contains("model") && identity["model"] != identity["kind"]) {
+    model += " model " + identity["model"].get<std::string>();
+  }
+  if (auto s = identity.value("settings", nlohmann::json::object()); s.contains("latency")) {
+    model += ", latency preset " + s["latency"].get<std::string>();
+  }
+  for (const auto& [planner, llm] : run.value("llm_for", nlohmann::json::object()).items()) {
+    model += fmt::format(" ({}: {})", method_display_name(planner),
+                         llm.value("spec", std::string("?")));
+  }
+  text +=
+      fmt::format(" Model: {}; cache mode {}; execution mode {}; repeats {}.", model,
+                  manifest.value("cache", nlohmann::json::object()).value("mode", std::string("?")),
+                  run.value("mode", std::string("?")), run.value("repeats", 1));
+  text +=
+      fmt::format(" lipbench {} at revision {}.", run.value("lipbench_version", std::string("?")),
+                  run.value("git_revision", std::string("?")));
+  if (const auto shard = manifest.find("shard"); shard != manifest.end() && shard->is_object()) {
+    text +=
+        fmt::format(" Shard {} of {} only.", shard->value("index", 0), shard->value("count", 0));
+  }
+  if (manifest.value("status", std::string()) != "complete") {
+    text += fmt::format(" Run status: {} ({} of {} trials).",
+                        manifest.value("status", std::string("unknown")), outcomes.size(),
+                        manifest.value("trials_in_shard", run.value("trials", 0)));
+  }
+  return text;
+}
+
+}  // namespace
+
+PaperTables load_paper_tables(const TablesOutput& output) {
+  const std::filesystem::path file =
+      output.paper_file.empty() ? default_paper_file() : output.paper_file;
+  auto loaded = PaperTables::load(file);
+  if (!loaded) throw std::runtime_error(loaded.error().message);
+  return std::move(*loaded);
+}
+
+std::vector<TrialOutcome> tabulated(const std::vector<TrialOutcome>& outcomes,
+                                    const std::vector<nlohmann::json>& records, LeftOut& left_out) {
+  std::vector<TrialOutcome> shown;
+  left_out = {};
+  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+    if (!is_errored(outcomes[i])) {
+      shown.push_back(outcomes[i]);
+      continue;
+    }
+    ++left_out.count;
+    std::string kind = "unknown";
+    if (i < records.size()) {
+      const auto error = records[i].find("llm_error");
+      if (error != records[i].end() && error->is_object()) {
+        kind = error->value("kind", kind);
+      }
+    }
+    ++left_out.by_error[kind];
+  }
+  return shown;
+}
+
+std::string write_tables(const std::filesystem::path& out,
+                         const std::vector<nlohmann::json>& records,
+                         const std::vector<TrialOutcome>& outcomes, const nlohmann::json& manifest,
+                         const TablesOutput& output) {
+  std::optional<PaperTables> paper;
+  if (output.paper) paper = load_paper_tables(output);
+  LeftOut left_out;
+  const std::vector<TrialOutcome> shown = tabulated(outcomes, records, left_out);
+  const std::vector<Table> tables = build_tables(shown, paper_table_specs());
+  RenderOptions render;
+  render.paper = paper ? &*paper : nullptr;
+  render.preamble = preamble(manifest, shown, left_out);
+  const std::string markdown = render_markdown(tables, render);
+  write_text(out / "tables.md", markdown);
+  write_text(out / "tables.csv", render_csv(tables, render));
+  write_text(out / "tables.tex", render_latex(tables, render));
+  write_text(out / "tables.json", tables_to_json(tables, render).dump(2) + "\n");
+  return markdown;
+}
+
+void write_report(const std::filesystem::path& out, const std::filesystem::path& run,
+                  const nlohmann::json& manifest, const TablesOutput& output,
+                  const ScenarioCatalog* catalog) {
+  RunRecords file = read_run_records(trials_path(run));
+  report::RunReportInput input;
+  input.title = std::filesystem::absolute(run).lexically_normal().string();
+  LeftOut left_out;
+  const std::vector<TrialOutcome> shown = tabulated(file.outcomes, file.records, left_out);
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < file.records.size(); ++i) {
+    if (is_errored(file.outcomes[i])) continue;
+    ids.insert(file.outcomes[i].key.trial);
+    input.records.push_back(std::move(file.records[i]));
+  }
+  input.description = preamble(manifest, shown, left_out);
+  std::optional<PaperTables> paper;
+  try {
+    paper = load_paper_tables(output);
+    input.paper = &*paper;
+  } catch (const std::runtime_error& e) {
+    if (output.paper) throw;
+    std::cerr << "lipbench: warning: report.html without the paper's values: " << e.what() << "\n";
+  }
+  std::optional<ScenarioCatalog> loaded;
+  if (!catalog) {
+    const std::string dir = manifest.is_object() && manifest.contains("scenarios_dir")
+                                ? manifest["scenarios_dir"].get<std::string>()
+                                : default_scenarios_dir();
+    auto result = ScenarioCatalog::load(dir);
+    if (result) {
+      loaded = std::move(*result);
+      catalog = &*loaded;
+    } else {
+      std::cerr << "lipbench: warning: report.html without instructions: scenarios " << dir
+                << " cannot be loaded: " << result.error().message << "\n";
+    }
+  }
+  if (catalog) input.contexts = report::trial_contexts(*catalog, ids);
+  write_text(out / "report.html", report::run_report_html(input));
+}
+
+}  // namespace lipbench::experiments

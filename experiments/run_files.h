@@ -1,0 +1,51 @@
+#pragma once
+// The rendered files of a run directory (docs/running-experiments.md): the tables (tables.md,
+// tables.csv, tables.tex, tables.json) and report.html, shared by `run`, `reproduce`, `merge`
+// and `report`. Errored trials (infrastructure errors, not outcomes) are left out of both, and
+// the tables say how many and why.
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "experiments/run_plan.h"
+#include "metrics/outcome.h"
+#include "metrics/tables.h"
+#include "scenarios/scenario.h"
+
+namespace lipbench::experiments {
+
+/// The paper's published values: output.paper_file, else default_paper_file(). Throws
+/// std::runtime_error naming the file when it cannot be read or parsed.
+PaperTables load_paper_tables(const TablesOutput& output);
+
+/// The errored outcomes of a run, left out of its tables.
+struct LeftOut {
+  std::size_t count = 0;
+  std::map<std::string, std::size_t> by_error;  ///< per LLM error kind ("http", "timeout", ...)
+};
+
+/// Splits `outcomes` into those the tables show (returned) and the errored ones (`left_out`).
+std::vector<TrialOutcome> tabulated(const std::vector<TrialOutcome>& outcomes,
+                                    const std::vector<nlohmann::json>& records, LeftOut& left_out);
+
+/// Renders Tables II–V of the records of DIR/trials.jsonl (`records`, `outcomes` as read by
+/// read_run_records) into OUT/tables.{md,csv,tex,json}, with a preamble that describes the run
+/// of `manifest` (may be null) and the trials left out. Returns the Markdown. Throws
+/// std::runtime_error for an unreadable paper file or a file that cannot be written.
+std::string write_tables(const std::filesystem::path& out, const std::vector<nlohmann::json>& records,
+                         const std::vector<TrialOutcome>& outcomes, const nlohmann::json& manifest,
+                         const TablesOutput& output);
+
+/// Writes OUT/report.html (docs/report.md) from the records of RUN/trials.jsonl: the tables
+/// beside the paper's values (left out with a note when the paper file cannot be read), the
+/// charts, the failures by planner and a section per trial. Instructions and robots come from
+/// `catalog`; when it is null, from the scenarios directory named in the manifest (else the
+/// default one), and a catalog that cannot be loaded only costs the instructions (a warning on
+/// stderr). Throws std::runtime_error naming a file that cannot be read or written.
+void write_report(const std::filesystem::path& out, const std::filesystem::path& run,
+                  const nlohmann::json& manifest, const TablesOutput& output,
+                  const ScenarioCatalog* catalog);
+
+}  // namespace lipbench::experiments

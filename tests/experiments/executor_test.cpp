@@ -1,0 +1,95 @@
+// The executor's errored-trial policy: a streak of errored units stops the run, a success
+// resets the streak, an error that fails every call stops it at once, and every finished unit
+// is written.
+
+#include "experiments/executor.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+
+#include "metrics/outcome.h"
+
+namespace lipbench::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Executor : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    path_ = fs::path(::testing::TempDir()) /
+            ("executor_" +
+             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+             std::to_string(getpid()) + ".jsonl");
+    fs::remove(path_);
+  }
+  void TearDown() override { fs::remove(path_); }
+
+  /// Runs `count` units on one thread; unit i is errored when `errored(i)`.
+  ExecutionSummary run(std::size_t count, const std::function<UnitError(std::size_t)>& errored,
+                       int limit) {
+    TrialsWriter writer(path_);
+    std::atomic<bool> stop{false};
+    auto unit = [&](std::size_t i) {
+      UnitResult r;
+      r.record = {{"trial", "t" + std::to_string(i)}, {"planner", "p"}, {"llm_attempts", 2},
+                  {"llm_retry_wait_s", 0.5}};
+      r.error = errored(i);
+      r.error_message = "unit " + std::to_string(i) + " failed";
+      return r;
+    };
+    return execute_units(count, unit, writer, {1, limit, count, 0}, stop);
+  }
+
+  std::size_t lines() const {
+    auto file = read_trials_file(path_);
+    return file ? file->records.size() : 0;
+  }
+
+  fs::path path_;
+};
+
+TEST_F(Executor, AStreakOfErroredUnitsStopsTheRun) {
+  const auto summary =
+      run(20, [](std::size_t i) { return i >= 4 ? UnitError::errored : UnitError::none; }, 3);
+  EXPECT_TRUE(summary.stopped_by_errors);
+  EXPECT_EQ(summary.written, 7u);  // 4 good, then 3 errored in a row
+  EXPECT_EQ(summary.errored, 3u);
+  EXPECT_EQ(lines(), 7u);
+  EXPECT_NE(summary.stop_reason.find("3 trials in a row errored"), std::string::npos);
+  EXPECT_NE(summary.stop_reason.find("unit 6 failed"), std::string::npos);
+  EXPECT_EQ(summary.llm_attempts, 14);
+  EXPECT_DOUBLE_EQ(summary.llm_retry_wait_s, 3.5);
+}
+
+TEST_F(Executor, ASuccessResetsTheStreak) {
+  const auto summary =
+      run(12, [](std::size_t i) { return i % 3 == 2 ? UnitError::none : UnitError::errored; }, 3);
+  EXPECT_FALSE(summary.stopped_by_errors);
+  EXPECT_EQ(summary.written, 12u);
+  EXPECT_EQ(summary.errored, 8u);
+}
+
+TEST_F(Executor, AnErrorThatFailsEveryCallStopsAtOnce) {
+  const auto summary = run(
+      10, [](std::size_t i) { return i == 1 ? UnitError::fails_every_call : UnitError::none; }, 5);
+  EXPECT_TRUE(summary.stopped_by_errors);
+  EXPECT_EQ(summary.written, 2u);
+  EXPECT_NE(summary.stop_reason.find("every LLM call fails: unit 1 failed"), std::string::npos);
+}
+
+TEST_F(Executor, AnExceptionStopsTheRunAndIsRethrown) {
+  TrialsWriter writer(path_);
+  std::atomic<bool> stop{false};
+  auto unit = [](std::size_t i) -> UnitResult {
+    if (i == 2) throw std::logic_error("broken unit");
+    return {{{"trial", "t" + std::to_string(i)}, {"planner", "p"}}, UnitError::none, ""};
+  };
+  EXPECT_THROW(execute_units(5, unit, writer, {1, 5, 5, 0}, stop), std::logic_error);
+  EXPECT_EQ(writer.written(), 2u);
+}
+
+}  // namespace
+}  // namespace lipbench::experiments
