@@ -102,16 +102,16 @@ experiments::ModelOpener make_model_opener(const LlmOptions& options) {
     bool opened = false;
   };
   auto shared = std::make_shared<Shared>();
-  return [options, shared](const llm::BackendSpec& spec,
-                           const std::filesystem::path& default_cache) {
-    const llm::CacheMode mode = cache_mode(options);
-    if (!shared->opened) {
-      shared->cache = open_cache(options, default_cache);
-      shared->opened = true;
-    }
-    return std::make_unique<llm::CachedLanguageModel>(shared->registry.create(spec), shared->cache,
-                                                      mode);
-  };
+  return
+      [options, shared](const llm::BackendSpec& spec, const std::filesystem::path& default_cache) {
+        const llm::CacheMode mode = cache_mode(options);
+        if (!shared->opened) {
+          shared->cache = open_cache(options, default_cache);
+          shared->opened = true;
+        }
+        return std::make_unique<llm::CachedLanguageModel>(shared->registry.create(spec),
+                                                          shared->cache, mode);
+      };
 }
 
 }  // namespace lipbench::app

@@ -23,8 +23,8 @@ namespace {
 
 using experiments::read_manifest;
 using experiments::read_run_records;
-using experiments::trials_path;
 using experiments::TablesOutput;
+using experiments::trials_path;
 
 struct MergeOptions {
   std::vector<std::string> inputs;

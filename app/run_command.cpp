@@ -53,9 +53,9 @@ class StopSignals {
 
 /// The flags of `run` and `reproduce`, as given.
 struct RunFlags {
-  experiments::RunPlan plan;     ///< the fields with a typed flag of their own
-  std::string mode = "sync";     ///< --mode
-  std::string shard;             ///< --shard k/N
+  experiments::RunPlan plan;                ///< the fields with a typed flag of their own
+  std::string mode = "sync";                ///< --mode
+  std::string shard;                        ///< --shard k/N
   std::vector<std::string> planner_params;  ///< --planner-param PLANNER:NAME=VALUE
   std::vector<std::string> llm_for;         ///< --llm-for PLANNER=SPEC
   std::vector<std::string> plugins;         ///< --plugin
@@ -69,8 +69,9 @@ void parse_planner_params(const std::vector<std::string>& items, experiments::Ru
     const auto colon = item.find(':');
     const auto eq = item.find('=', colon == std::string::npos ? 0 : colon);
     if (colon == std::string::npos || colon == 0 || eq == std::string::npos || eq == colon + 1) {
-      throw std::invalid_argument("--planner-param '" + item +
-                                  "': expected PLANNER:NAME=VALUE, e.g. lip-llm@greedy:solver=greedy");
+      throw std::invalid_argument(
+          "--planner-param '" + item +
+          "': expected PLANNER:NAME=VALUE, e.g. lip-llm@greedy:solver=greedy");
     }
     plan.planner_params[item.substr(0, colon)][item.substr(colon + 1, eq - colon - 1)] =
         item.substr(eq + 1);
@@ -94,7 +95,8 @@ experiments::RunPlan make_plan(const RunFlags& flags) {
     if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
       throw std::invalid_argument("--llm-for '" + item + "': expected PLANNER=SPEC");
     }
-    if (!plan.models.per_planner.emplace(item.substr(0, eq), llm::BackendSpec::parse(item.substr(eq + 1)))
+    if (!plan.models.per_planner
+             .emplace(item.substr(0, eq), llm::BackendSpec::parse(item.substr(eq + 1)))
              .second) {
       throw std::invalid_argument("--llm-for names " + item.substr(0, eq) + " twice");
     }
@@ -136,7 +138,8 @@ void add_model_options(CLI::App& cmd, RunFlags& f) {
 }
 
 void add_jobs_option(CLI::App& cmd, RunFlags& o) {
-  cmd.add_option("--jobs,-j", o.plan.jobs, "trials run in parallel (default: one per hardware thread)")
+  cmd.add_option("--jobs,-j", o.plan.jobs,
+                 "trials run in parallel (default: one per hardware thread)")
       ->check(CLI::NonNegativeNumber);
 }
 
@@ -154,11 +157,16 @@ void add_run_command(CLI::App& program) {
       "run",
       "Run trials of the experiments (any subset) and write trials.jsonl, the manifest and "
       "the tables to --out");
-  cmd->add_option("--experiment", o->plan.selection.experiment, "exp1, exp2 or all")->capture_default_str();
-  cmd->add_option("--env", o->plan.selection.envs, "environments, e.g. A,B (default: all)")->delimiter(',');
-  cmd->add_option("--groups", o->plan.selection.groups, "instruction groups, e.g. G1,G3")->delimiter(',');
-  cmd->add_option("--constraints", o->plan.selection.constraints, "constraints, e.g. C1,C2")->delimiter(',');
-  cmd->add_option("--levels", o->plan.selection.levels, "object placement levels of Experiment 2, e.g. L1,L3")
+  cmd->add_option("--experiment", o->plan.selection.experiment, "exp1, exp2 or all")
+      ->capture_default_str();
+  cmd->add_option("--env", o->plan.selection.envs, "environments, e.g. A,B (default: all)")
+      ->delimiter(',');
+  cmd->add_option("--groups", o->plan.selection.groups, "instruction groups, e.g. G1,G3")
+      ->delimiter(',');
+  cmd->add_option("--constraints", o->plan.selection.constraints, "constraints, e.g. C1,C2")
+      ->delimiter(',');
+  cmd->add_option("--levels", o->plan.selection.levels,
+                  "object placement levels of Experiment 2, e.g. L1,L3")
       ->delimiter(',');
   cmd->add_option("--planners", o->plan.planners,
                   "planners (default: lip-llm, roco, smart-llm and the plugins' planners)")
@@ -183,7 +191,8 @@ void add_run_command(CLI::App& program) {
       "--no-trace", [o](std::int64_t) { o->plan.keep_trace = false; },
       "leave planner traces and timelines out of the trial records");
   cmd->add_flag("--list", o->plan.list, "print the trials of the selection (this shard) and stop");
-  cmd->add_flag("--paper", o->plan.tables.paper, "show the paper's values beside ours in the tables");
+  cmd->add_flag("--paper", o->plan.tables.paper,
+                "show the paper's values beside ours in the tables");
   cmd->add_option("--paper-file", o->paper_file, "the paper's values (JSON)");
   cmd->add_option("--stop-after", o->plan.stop_after,
                   "testing: die like a killed process after writing this many trials")

@@ -133,8 +133,8 @@ ExecutionSummary execute_units(std::size_t count,
           summary.stop_reason = "every LLM call fails: " + result.error_message;
         } else if (streak >= limit) {
           summary.stopped_by_errors = true;
-          summary.stop_reason = fmt::format("{} trials in a row errored; the last: {}", streak,
-                                            result.error_message);
+          summary.stop_reason =
+              fmt::format("{} trials in a row errored; the last: {}", streak, result.error_message);
         }
         if (summary.stopped_by_errors) halt = true;
       } catch (...) {

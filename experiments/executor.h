@@ -67,9 +67,9 @@ struct ExecutionSummary {
   std::size_t written = 0;  ///< records written (errored ones included)
   std::size_t errored = 0;  ///< of them, errored
   bool stopped_by_errors = false;
-  std::string stop_reason;   ///< one line, when stopped_by_errors
-  std::int64_t llm_attempts = 0;     ///< sum of the records' llm_attempts
-  double llm_retry_wait_s = 0;       ///< sum of the records' llm_retry_wait_s
+  std::string stop_reason;        ///< one line, when stopped_by_errors
+  std::int64_t llm_attempts = 0;  ///< sum of the records' llm_attempts
+  double llm_retry_wait_s = 0;    ///< sum of the records' llm_retry_wait_s
 };
 
 /// Runs units 0..count-1 with `run_unit` (called from `options.jobs` threads at once) and writes

@@ -152,16 +152,17 @@ nlohmann::json run_settings(const RunPlan& plan, const SelectedTrials& selected,
   // Only where used, so that the manifests of runs without them keep their form.
   if (!params.empty()) run["planner_params"] = params;
   for (const auto& [planner, spec] : plan.models.per_planner) {
-    run["llm_for"][planner] = {{"spec", spec.to_string()},
-                               {"identity", identity_json(models.by_planner.at(planner)->identity())}};
+    run["llm_for"][planner] = {
+        {"spec", spec.to_string()},
+        {"identity", identity_json(models.by_planner.at(planner)->identity())}};
   }
   return run;
 }
 
 /// Prints the summary of a run on stdout.
 void print_summary(const RunOutcome& outcome, const std::vector<TrialOutcome>& shown,
-                   const llm::CacheCounters& counters, const std::string& cache_file,
-                   double wall_s, std::size_t jobs) {
+                   const llm::CacheCounters& counters, const std::string& cache_file, double wall_s,
+                   std::size_t jobs) {
   std::map<std::string, std::pair<std::size_t, std::size_t>> by_planner;  // successes, trials
   long long calls = 0, hits = 0;
   std::set<std::string> sources, planners;
@@ -299,9 +300,9 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
       {"format", kManifestFormat},
       {"command_line", process_command_line()},
       {"run", run_settings(plan, selected, planners, models, work.all)},
-      {"shard", plan.shard ? nlohmann::json{{"index", plan.shard->index},
-                                            {"count", plan.shard->count}}
-                           : nlohmann::json(nullptr)},
+      {"shard", plan.shard
+                    ? nlohmann::json{{"index", plan.shard->index}, {"count", plan.shard->count}}
+                    : nlohmann::json(nullptr)},
       {"trials_in_shard", units.size()},
       {"seeds",
        {{"llm", identity.settings.count("seed") ? nlohmann::json(identity.settings.at("seed"))

@@ -44,8 +44,8 @@ std::string preamble(const nlohmann::json& manifest, const std::vector<TrialOutc
     model += ", latency preset " + s["latency"].get<std::string>();
   }
   for (const auto& [planner, llm] : run.value("llm_for", nlohmann::json::object()).items()) {
-    model += fmt::format(" ({}: {})", method_display_name(planner),
-                         llm.value("spec", std::string("?")));
+    model +=
+        fmt::format(" ({}: {})", method_display_name(planner), llm.value("spec", std::string("?")));
   }
   text +=
       fmt::format(" Model: {}; cache mode {}; execution mode {}; repeats {}.", model,

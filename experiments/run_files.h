@@ -34,7 +34,8 @@ std::vector<TrialOutcome> tabulated(const std::vector<TrialOutcome>& outcomes,
 /// read_run_records) into OUT/tables.{md,csv,tex,json}, with a preamble that describes the run
 /// of `manifest` (may be null) and the trials left out. Returns the Markdown. Throws
 /// std::runtime_error for an unreadable paper file or a file that cannot be written.
-std::string write_tables(const std::filesystem::path& out, const std::vector<nlohmann::json>& records,
+std::string write_tables(const std::filesystem::path& out,
+                         const std::vector<nlohmann::json>& records,
                          const std::vector<TrialOutcome>& outcomes, const nlohmann::json& manifest,
                          const TablesOutput& output);
 

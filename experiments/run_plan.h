@@ -54,10 +54,10 @@ std::string planner_type(const std::string& name);
 
 /// One planner row of a run, resolved against the registry.
 struct PlannerSpec {
-  std::string name;       ///< in the records and tables: "lip-llm" or a variant "lip-llm@greedy"
-  std::string type;       ///< the registered planner that makes it
-  PlannerParams params;   ///< its parameters (the registry fills in the defaults)
-  std::string display;    ///< the name the tables show ("LiP-LLM", "LiP-LLM@greedy")
+  std::string name;      ///< in the records and tables: "lip-llm" or a variant "lip-llm@greedy"
+  std::string type;      ///< the registered planner that makes it
+  PlannerParams params;  ///< its parameters (the registry fills in the defaults)
+  std::string display;   ///< the name the tables show ("LiP-LLM", "LiP-LLM@greedy")
   bool operator==(const PlannerSpec&) const = default;
 };
 
@@ -75,8 +75,8 @@ struct ModelPlan {
 
 /// How the tables are rendered.
 struct TablesOutput {
-  bool paper = false;                 ///< show the paper's values and the differences
-  std::filesystem::path paper_file;   ///< empty: default_paper_file()
+  bool paper = false;                ///< show the paper's values and the differences
+  std::filesystem::path paper_file;  ///< empty: default_paper_file()
 };
 
 /// Everything a run needs to know.
@@ -93,12 +93,12 @@ struct RunPlan {
   int repeats = 1;     ///< runs of every (trial, planner), >= 1
   int jobs = 0;        ///< trials in parallel; 0: one per hardware thread
   std::optional<Shard> shard;
-  bool resume = false;           ///< finish the run in `out`
-  bool fresh = false;            ///< replace a previous run in `out` (reproduce)
-  std::filesystem::path out;     ///< the run directory
+  bool resume = false;              ///< finish the run in `out`
+  bool fresh = false;               ///< replace a previous run in `out` (reproduce)
+  std::filesystem::path out;        ///< the run directory
   std::filesystem::path scenarios;  ///< scenarios directory; empty: the default
-  bool keep_trace = true;        ///< planner traces and timelines in the records
-  bool list = false;             ///< print the trial keys of the selection and stop
+  bool keep_trace = true;           ///< planner traces and timelines in the records
+  bool list = false;                ///< print the trial keys of the selection and stop
   TablesOutput tables;
   /// The run stops starting trials after this many errored trials in a row (>= 1).
   int max_consecutive_errors = 5;

@@ -90,8 +90,8 @@ std::vector<PlannerSpec> resolve_planners(const PlannerRegistry& registry,
     if (type.empty() || !registry.contains(type) || name.size() == type.size() + 1) {
       std::vector<std::string> known;
       for (const auto& info : registry.list()) known.push_back(info.name);
-      throw std::invalid_argument("--planners: unknown planner '" + name + "' (known: " +
-                                  join(known) + "; a variant is PLANNER@LABEL)");
+      throw std::invalid_argument("--planners: unknown planner '" + name +
+                                  "' (known: " + join(known) + "; a variant is PLANNER@LABEL)");
     }
     const auto found = params.find(name);
     specs.push_back({name, type, found == params.end() ? PlannerParams{} : found->second});

@@ -60,8 +60,8 @@ std::map<std::string, json> comparable_records(const fs::path& dir) {
   EXPECT_TRUE(text.empty() || text.back() == '\n') << "trials.jsonl ends in a torn line";
   for (const auto& line : lines_of(text)) {
     json r = json::parse(line);
-    for (const char* volatile_field :
-         {"planner_time_s", "process_time_s", "cache_hits", "llm_time_source"}) {
+    for (const char* volatile_field : {"planner_time_s", "process_time_s", "cache_hits",
+                                       "llm_time_source", "llm_attempts", "llm_retry_wait_s"}) {
       r.erase(volatile_field);
     }
     const std::string key = key_of(r);
@@ -304,8 +304,11 @@ TEST_F(RunCommand, ReplayFromACompleteCacheMakesNoBackendCall) {
       "run " + kSelection + " --planners lip-llm --llm reference:latency=instant --cache " +
       (recorded / "llm-cache.sqlite").string() + " --cache-mode replay --out " +
       (root_ / "misses").string());
-  EXPECT_EQ(misses.exit_code, 1);
+  // Every trial errors (cache_miss): the run stops after five in a row and says why.
+  EXPECT_EQ(misses.exit_code, 2);
   EXPECT_NE(misses.err.find("not in the cache"), std::string::npos) << misses.err;
+  EXPECT_NE(misses.err.find("5 trials in a row errored"), std::string::npos) << misses.err;
+  EXPECT_EQ(read_json(root_ / "misses" / "manifest.json")["status"], "failed");
 }
 
 TEST_F(RunCommand, ReportRendersTheSameTablesAgain) {
@@ -335,6 +338,204 @@ TEST_F(RunCommand, ACorruptLineIsAnErrorNamingFileAndLine) {
   const ProgramRun resume = lipbench("run " + kSelection + " --resume --out " + dir.string());
   EXPECT_EQ(resume.exit_code, 2);
   EXPECT_NE(resume.err.find(":2:"), std::string::npos) << resume.err;
+}
+
+TEST_F(RunCommand, ResumeValidatesEveryRecordBeforeRunning) {
+  const fs::path dir = baseline();
+  std::vector<std::string> lines = lines_of(read_text(dir / "trials.jsonl"));
+  json r = json::parse(lines[3]);
+  r.erase("steps");
+  lines[3] = r.dump();
+  {
+    std::ofstream out(dir / "trials.jsonl", std::ios::binary | std::ios::trunc);
+    for (const auto& line : lines) out << line << "\n";
+  }
+  const std::string before = read_text(dir / "trials.jsonl");
+  const ProgramRun resume = lipbench("run " + kSelection + " --resume --out " + dir.string());
+  EXPECT_EQ(resume.exit_code, 2);
+  EXPECT_NE(resume.err.find("trials.jsonl:4:"), std::string::npos) << resume.err;
+  EXPECT_NE(resume.err.find("steps"), std::string::npos) << resume.err;
+  EXPECT_EQ(read_text(dir / "trials.jsonl"), before) << "nothing ran";
+}
+
+TEST_F(RunCommand, ASecondWriterOnOneDirectoryIsRefused) {
+  const fs::path dir = root_ / "locked";
+  fs::create_directories(dir);
+  // Hold the lock from a child process the way a run does (flock on DIR/.lipbench.lock).
+  const std::string hold = "exec 9>'" + (dir / ".lipbench.lock").string() +
+                           "'; flock -x 9; echo $$ >&9; echo ready; read line";
+  FILE* holder = popen(("bash -c \"" + hold + "\"").c_str(), "w");
+  ASSERT_NE(holder, nullptr);
+  // Bounded wait for the holder to have the lock.
+  for (int i = 0; i < 5000 && read_text(dir / ".lipbench.lock").empty(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  const ProgramRun second = lipbench("run " + kSelection + " --out " + dir.string());
+  EXPECT_EQ(second.exit_code, 2);
+  EXPECT_NE(second.err.find("in use by another lipbench process (PID "), std::string::npos)
+      << second.err;
+  EXPECT_EQ(lines_of(second.err).size(), 1u) << second.err;
+  EXPECT_FALSE(fs::exists(dir / "trials.jsonl"));
+  std::fputs("done\n", holder);
+  pclose(holder);
+  const ProgramRun after = lipbench("run " + kSelection + " --planners roco --out " + dir.string());
+  EXPECT_EQ(after.exit_code, 0) << after.err;
+}
+
+TEST_F(RunCommand, PlannerVariantsFillTheirOwnRows) {
+  const fs::path dir = root_ / "variants";
+  const ProgramRun r = lipbench("run " + kSelection +
+                                " --planners lip-llm,lip-llm@greedy --planner-param "
+                                "lip-llm@greedy:solver=greedy --out " +
+                                dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::map<std::string, int> per_planner;
+  for (const auto& [key, record] : comparable_records(dir)) {
+    ++per_planner[record["planner"].get<std::string>()];
+    EXPECT_EQ(record["llm"], "reference");
+  }
+  EXPECT_EQ(per_planner["lip-llm"], 15);
+  EXPECT_EQ(per_planner["lip-llm@greedy"], 15);
+  const json manifest = read_json(dir / "manifest.json");
+  EXPECT_EQ(manifest["run"]["planner_params"]["lip-llm@greedy"]["solver"], "greedy");
+  EXPECT_NE(read_text(dir / "tables.md").find("lip-llm@greedy"), std::string::npos);
+  const ProgramRun bad = lipbench("run " + kSelection +
+                                  " --planners lip-llm@greedy --planner-param "
+                                  "lip-llm@greedy:no_such_parameter=1 --out " +
+                                  (root_ / "bad").string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("lip-llm@greedy"), std::string::npos) << bad.err;
+}
+
+/// `lipbench serve` on a loopback port as a child process, stopped with SIGKILL.
+class ServedModel {
+ public:
+  ServedModel(const fs::path& dir, int port) {
+    const std::string out = (dir / ("serve-" + std::to_string(port) + ".txt")).string();
+    pid_ = fork();
+    if (pid_ == 0) {
+      std::freopen(out.c_str(), "w", stdout);
+      std::freopen("/dev/null", "w", stderr);
+      const std::string port_text = std::to_string(port);
+      execl(kLipbench.c_str(), kLipbench.c_str(), "serve", "--host", "127.0.0.1", "--port",
+            port_text.c_str(), "--cache-mode", "off", static_cast<char*>(nullptr));
+      std::_Exit(127);
+    }
+    // Bounded wait for the line that names the URL.
+    for (int i = 0; i < 10000 && url_.empty(); ++i) {
+      const std::string text = read_text(out);
+      const auto at = text.find(" at http://");
+      const auto end = text.find(';', at == std::string::npos ? 0 : at);
+      if (at != std::string::npos && end != std::string::npos)
+        url_ = text.substr(at + 4, end - at - 4);
+      if (url_.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  }
+  ~ServedModel() { kill(); }
+  void kill() {
+    if (pid_ <= 0) return;
+    ::kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+  }
+  const std::string& url() const { return url_; }
+  int port() const {
+    const auto colon = url_.rfind(':');
+    return std::stoi(url_.substr(colon + 1));
+  }
+
+ private:
+  pid_t pid_ = -1;
+  std::string url_;
+};
+
+TEST_F(RunCommand, AServerThatDiesMidRunFailsTheRunAndResumeFinishesIt) {
+  ServedModel server(root_, 0);
+  ASSERT_FALSE(server.url().empty()) << "lipbench serve did not start";
+  const int port = server.port();
+  const std::string args = "run " + kSelection +
+                           " --planners roco --jobs 1 --llm openai:base_url=" + server.url() +
+                           ",retries=0,connect_timeout=2,read_timeout=10";
+  const fs::path whole = root_ / "whole";
+  const ProgramRun uninterrupted = lipbench(args + " --out " + whole.string());
+  ASSERT_EQ(uninterrupted.exit_code, 0) << uninterrupted.err;
+
+  // The run: the server is killed once a few records are on disk.
+  const fs::path dir = root_ / "dies";
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    std::freopen("/dev/null", "w", stdout);
+    std::freopen("/dev/null", "w", stderr);
+    execl("/bin/sh", "sh", "-c", (kLipbench + " " + args + " --out " + dir.string()).c_str(),
+          static_cast<char*>(nullptr));
+    std::_Exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  int status = 0;
+  bool exited = false;
+  while (std::chrono::steady_clock::now() < deadline) {
+    const std::string text = read_text(dir / "trials.jsonl");
+    if (std::count(text.begin(), text.end(), '\n') >= 3) break;
+    if (waitpid(child, &status, WNOHANG) == child) {
+      exited = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_FALSE(exited) << "the run ended before the server could be killed";
+  server.kill();
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  const json manifest = read_json(dir / "manifest.json");
+  EXPECT_EQ(manifest["status"], "failed");
+  EXPECT_GE(manifest["sessions"].back()["trials_errored"].get<int>(), 5);
+  const std::string tables = read_text(dir / "tables.md");
+  EXPECT_NE(tables.find("errored trials left out"), std::string::npos) << tables;
+  std::size_t errored = 0;
+  for (const auto& line : lines_of(read_text(dir / "trials.jsonl"))) {
+    const json r = json::parse(line);
+    if (r["failure_kind"] == "errored") {
+      ++errored;
+      EXPECT_TRUE(r["llm_error"]["kind"] == "connection" || r["llm_error"]["kind"] == "timeout")
+          << line;
+    }
+  }
+  EXPECT_GE(errored, 5u);
+  const json partial = read_json(dir / "tables.json");
+  long long tabulated = 0;
+  for (const auto& cell : partial["tables"][0]["cells"])
+    tabulated += cell["trials"].get<long long>();
+  EXPECT_EQ(static_cast<std::size_t>(tabulated) + errored,
+            lines_of(read_text(dir / "trials.jsonl")).size())
+      << "errored trials are not in the tables";
+
+  // The server back on the same port: --resume gives the uninterrupted run's tables.
+  ServedModel again(root_, port);
+  ASSERT_EQ(again.url(), server.url());
+  const ProgramRun resumed = lipbench(args + " --resume --out " + dir.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(read_json(dir / "manifest.json")["status"], "complete");
+  auto without_live_time = [](std::map<std::string, json> records) {
+    for (auto& [key, r] : records) r.erase("llm_time_s");  // measured on the wire
+    return records;
+  };
+  EXPECT_EQ(without_live_time(comparable_records(dir)),
+            without_live_time(comparable_records(whole)));
+  const json a = read_json(whole / "tables.json"), b = read_json(dir / "tables.json");
+  ASSERT_EQ(a["tables"].size(), b["tables"].size());
+  for (std::size_t t = 0; t < a["tables"].size(); ++t) {
+    const json& ca = a["tables"][t]["cells"];
+    const json& cb = b["tables"][t]["cells"];
+    ASSERT_EQ(ca.size(), cb.size());
+    for (std::size_t c = 0; c < ca.size(); ++c) {
+      for (const char* field :
+           {"row", "method", "env", "trials", "successes", "success_rate", "spl", "failures"}) {
+        EXPECT_EQ(ca[c][field], cb[c][field]) << field;
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -34,7 +34,9 @@ class Executor : public ::testing::Test {
     std::atomic<bool> stop{false};
     auto unit = [&](std::size_t i) {
       UnitResult r;
-      r.record = {{"trial", "t" + std::to_string(i)}, {"planner", "p"}, {"llm_attempts", 2},
+      r.record = {{"trial", "t" + std::to_string(i)},
+                  {"planner", "p"},
+                  {"llm_attempts", 2},
                   {"llm_retry_wait_s", 0.5}};
       r.error = errored(i);
       r.error_message = "unit " + std::to_string(i) + " failed";
@@ -52,8 +54,8 @@ class Executor : public ::testing::Test {
 };
 
 TEST_F(Executor, AStreakOfErroredUnitsStopsTheRun) {
-  const auto summary =
-      run(20, [](std::size_t i) { return i >= 4 ? UnitError::errored : UnitError::none; }, 3);
+  const auto summary = run(
+      20, [](std::size_t i) { return i >= 4 ? UnitError::errored : UnitError::none; }, 3);
   EXPECT_TRUE(summary.stopped_by_errors);
   EXPECT_EQ(summary.written, 7u);  // 4 good, then 3 errored in a row
   EXPECT_EQ(summary.errored, 3u);
@@ -65,8 +67,8 @@ TEST_F(Executor, AStreakOfErroredUnitsStopsTheRun) {
 }
 
 TEST_F(Executor, ASuccessResetsTheStreak) {
-  const auto summary =
-      run(12, [](std::size_t i) { return i % 3 == 2 ? UnitError::none : UnitError::errored; }, 3);
+  const auto summary = run(
+      12, [](std::size_t i) { return i % 3 == 2 ? UnitError::none : UnitError::errored; }, 3);
   EXPECT_FALSE(summary.stopped_by_errors);
   EXPECT_EQ(summary.written, 12u);
   EXPECT_EQ(summary.errored, 8u);

@@ -19,10 +19,9 @@ class RunDirectory : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::path(::testing::TempDir()) /
-           ("run_directory_" + std::string(::testing::UnitTest::GetInstance()
-                                               ->current_test_info()
-                                               ->name()) +
-            "_" + std::to_string(getpid()));
+           ("run_directory_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+            std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -30,9 +29,8 @@ class RunDirectory : public ::testing::Test {
 
   static std::string record(const std::string& trial, const std::string& planner,
                             const std::string& failure_kind = "") {
-    nlohmann::json r = {{"trial", trial},        {"planner", planner},
-                        {"success", failure_kind.empty()}, {"steps", 2},
-                        {"min_steps", 2},        {"process_time_s", 1.5}};
+    nlohmann::json r = {{"trial", trial}, {"planner", planner}, {"success", failure_kind.empty()},
+                        {"steps", 2},     {"min_steps", 2},     {"process_time_s", 1.5}};
     if (!failure_kind.empty()) r["failure_kind"] = failure_kind;
     if (failure_kind == "errored") r["llm_error"] = {{"kind", "connection"}};
     return r.dump() + "\n";
@@ -73,8 +71,9 @@ TEST_F(RunDirectory, ARecordMissingAFieldIsAnErrorWithItsLineNumber) {
   }
   // Resume validates before deciding what to run, and leaves the file alone.
   const std::string before = contents();
-  EXPECT_THROW(prepare_resume(dir_, {{"exp1:A:G1-01:C1", "roco", 0}, {"exp1:A:G1-03:C1", "roco", 0}}),
-               std::runtime_error);
+  EXPECT_THROW(
+      prepare_resume(dir_, {{"exp1:A:G1-01:C1", "roco", 0}, {"exp1:A:G1-03:C1", "roco", 0}}),
+      std::runtime_error);
   EXPECT_EQ(contents(), before);
 }
 
@@ -90,8 +89,8 @@ TEST_F(RunDirectory, ResumeKeepsGoodRecordsAndDropsErroredOnesAndATornLine) {
   const ResumeState state = prepare_resume(dir_, wanted);
   EXPECT_TRUE(state.torn_last_line);
   EXPECT_EQ(state.errored, 1u);
-  EXPECT_EQ(state.done, (std::set<OutcomeKey>{{"exp1:A:G1-01:C1", "roco", 0},
-                                              {"exp1:A:G1-02:C1", "roco", 0}}));
+  EXPECT_EQ(state.done,
+            (std::set<OutcomeKey>{{"exp1:A:G1-01:C1", "roco", 0}, {"exp1:A:G1-02:C1", "roco", 0}}));
   const RunRecords after = read_run_records(trials_path(dir_));
   EXPECT_FALSE(after.torn_last_line);
   EXPECT_EQ(after.records.size(), 2u);
@@ -131,9 +130,9 @@ TEST_F(RunDirectory, ASecondLockNamesTheHoldersPid) {
   for (ssize_t n; (n = ::read(pipe_fds[0], buffer, sizeof buffer)) > 0;) message.append(buffer, n);
   ::close(pipe_fds[0]);
   waitpid(child, nullptr, 0);
-  EXPECT_NE(message.find("in use by another lipbench process (PID " + std::to_string(getpid()) +
-                         ")"),
-            std::string::npos)
+  EXPECT_NE(
+      message.find("in use by another lipbench process (PID " + std::to_string(getpid()) + ")"),
+      std::string::npos)
       << message;
 }
 

@@ -1,0 +1,66 @@
+// The runner as a library: a planner whose factory throws fails its own trials (naming it)
+// while the others run, and the records and manifest of such a run.
+
+#include "experiments/experiment_runner.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "experiments/run_directory.h"
+#include "llm_backends/reference/reference_model.h"
+#include "planners/planners.h"
+
+namespace lipbench::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(RunExperiments, APlannerWhoseFactoryThrowsFailsItsOwnTrialsOnly) {
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("experiment_runner_factory_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  PlannerRegistry registry;
+  register_planners(registry);
+  registry.add({"broken", "a planner that cannot be made", {}},
+               [](const PlannerParams&) -> std::unique_ptr<Planner> {
+                 throw std::runtime_error("no model file");
+               });
+  llm::LanguageModelRegistry backends;
+  llm::register_reference_backend(backends);
+  RunComponents components{registry, {}, [&](const llm::BackendSpec& spec, const fs::path&) {
+                             return std::make_unique<llm::CachedLanguageModel>(
+                                 backends.create(spec), nullptr, llm::CacheMode::off);
+                           }};
+  RunPlan plan;
+  plan.selection.experiment = "exp1";
+  plan.selection.envs = {"A"};
+  plan.selection.groups = {"G1"};
+  plan.selection.constraints = {"C1"};
+  plan.planners = {"roco", "broken"};
+  plan.models.default_model = llm::BackendSpec::parse("reference");
+  plan.models.cache_mode = llm::CacheMode::off;
+  plan.jobs = 2;
+  plan.out = dir;
+  std::atomic<bool> stop{false};
+  const RunOutcome outcome = run_experiments(plan, components, stop);
+  EXPECT_EQ(outcome.status, RunStatus::complete);
+  EXPECT_EQ(outcome.ran, 30u);
+  const RunRecords records = read_run_records(trials_path(dir));
+  ASSERT_EQ(records.outcomes.size(), 30u);
+  int broken = 0;
+  for (std::size_t i = 0; i < records.outcomes.size(); ++i) {
+    if (records.outcomes[i].key.planner != "broken") continue;
+    ++broken;
+    EXPECT_EQ(records.outcomes[i].failure_kind, "planner");
+    const std::string failure = records.records[i]["failure"].get<std::string>();
+    EXPECT_NE(failure.find("planner broken could not be made: no model file"), std::string::npos)
+        << failure;
+  }
+  EXPECT_EQ(broken, 15);
+  EXPECT_EQ(read_manifest(dir)["status"], "complete");
+  EXPECT_TRUE(fs::exists(dir / "tables.md"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace lipbench::experiments
