@@ -57,7 +57,6 @@ struct PlannerSpec {
   std::string name;      ///< in the records and tables: "lip-llm" or a variant "lip-llm@greedy"
   std::string type;      ///< the registered planner that makes it
   PlannerParams params;  ///< its parameters (the registry fills in the defaults)
-  std::string display;   ///< the name the tables show ("LiP-LLM", "LiP-LLM@greedy")
   bool operator==(const PlannerSpec&) const = default;
 };
 
