@@ -418,7 +418,8 @@ class ServedModel {
       std::freopen("/dev/null", "w", stderr);
       const std::string port_text = std::to_string(port);
       execl(kLipbench.c_str(), kLipbench.c_str(), "serve", "--host", "127.0.0.1", "--port",
-            port_text.c_str(), "--cache-mode", "off", static_cast<char*>(nullptr));
+            port_text.c_str(), "--cache-mode", "off", "--served-model-name", "served-reference",
+            static_cast<char*>(nullptr));
       std::_Exit(127);
     }
     // Bounded wait for the line that names the URL.
@@ -455,7 +456,7 @@ TEST_F(RunCommand, AServerThatDiesMidRunFailsTheRunAndResumeFinishesIt) {
   const int port = server.port();
   const std::string args = "run " + kSelection +
                            " --planners roco --jobs 1 --llm openai:base_url=" + server.url() +
-                           ",retries=0,connect_timeout=2,read_timeout=10";
+                           ",model=served-reference,retries=0,connect_timeout=2,read_timeout=10";
   const fs::path whole = root_ / "whole";
   const ProgramRun uninterrupted = lipbench(args + " --out " + whole.string());
   ASSERT_EQ(uninterrupted.exit_code, 0) << uninterrupted.err;
