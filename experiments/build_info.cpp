@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <fstream>
 
+#include "llm/backend_factory.h"
+
 #ifndef LIPBENCH_SOURCE_DIR
 #define LIPBENCH_SOURCE_DIR "."
 #endif
@@ -62,7 +64,7 @@ std::vector<std::string> process_command_line() {
   std::ifstream in("/proc/self/cmdline", std::ios::binary);
   std::vector<std::string> args;
   std::string arg;
-  while (std::getline(in, arg, '\0')) args.push_back(arg);
+  while (std::getline(in, arg, '\0')) args.push_back(llm::redact_urls(arg));
   return args;
 }
 

@@ -142,7 +142,7 @@ nlohmann::json run_settings(const RunPlan& plan, const SelectedTrials& selected,
       {"repeats", plan.repeats},
       {"keep_trace", plan.keep_trace},
       {"llm",
-       {{"spec", plan.models.default_model.to_string()},
+       {{"spec", plan.models.default_model.to_display_string()},
         {"identity", identity_json(default_model->identity())}}},
       {"scenarios_fingerprint", llm::request_key(fingerprints)},
       {"trials", all_units},
@@ -153,7 +153,7 @@ nlohmann::json run_settings(const RunPlan& plan, const SelectedTrials& selected,
   if (!params.empty()) run["planner_params"] = params;
   for (const auto& [planner, spec] : plan.models.per_planner) {
     run["llm_for"][planner] = {
-        {"spec", spec.to_string()},
+        {"spec", spec.to_display_string()},
         {"identity", identity_json(models.by_planner.at(planner)->identity())}};
   }
   return run;
@@ -395,7 +395,7 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
     UnitResult result;
     result.record = record.to_json(setup.env);
     if (plan.repeats > 1) result.record["repeat"] = unit.key.repeat;
-    result.record["llm"] = plan.models.for_planner(unit.key.planner).to_string();
+    result.record["llm"] = plan.models.for_planner(unit.key.planner).to_display_string();
     if (record.llm_error) {
       result.error =
           fails_every_call(*record.llm_error) ? UnitError::fails_every_call : UnitError::errored;
