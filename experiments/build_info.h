@@ -17,7 +17,8 @@ std::string git_revision();
 /// The versions of lipbench and of what it was built with.
 nlohmann::json build_versions();
 
-/// The command line of this process, read from /proc/self/cmdline (empty when unavailable).
+/// The command line of this process, read from /proc/self/cmdline (empty when unavailable), with
+/// the secrets of every URL in it redacted (llm::redact_urls).
 std::vector<std::string> process_command_line();
 
 /// The published values shipped with the source tree: <source>/results/paper/tables.json.
