@@ -7,3 +7,7 @@ add_executable(lipbench_bench
   scenarios_bench.cpp
 )
 target_link_libraries(lipbench_bench PRIVATE lipbench::scenarios lipbench::harness lipbench::allocation lipbench::llm_backends lipbench::llm_cache lipbench::llm benchmark::benchmark_main)
+
+# The reference model's reading accuracy on the scenario trials (bench/measure_reading.py).
+add_executable(lipbench_reading_check reading_check.cpp)
+target_link_libraries(lipbench_reading_check PRIVATE lipbench::scenarios lipbench::harness lipbench::llm_backends nlohmann_json::nlohmann_json)

@@ -17,6 +17,14 @@ add_library(lipbench_glpk INTERFACE)
 target_include_directories(lipbench_glpk INTERFACE ${GLPK_INCLUDE_DIR})
 target_link_libraries(lipbench_glpk INTERFACE ${GLPK_LIBRARY})
 
+# WordNet (wordnet-dev: the C library and wn.h; wordnet-base: the database the reference model's
+# lexicon reads at run time).
+find_path(WORDNET_INCLUDE_DIR wn.h REQUIRED)
+find_library(WORDNET_LIBRARY wordnet REQUIRED)
+add_library(lipbench_wordnet INTERFACE)
+target_include_directories(lipbench_wordnet INTERFACE ${WORDNET_INCLUDE_DIR})
+target_link_libraries(lipbench_wordnet INTERFACE ${WORDNET_LIBRARY})
+
 if(LIPBENCH_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

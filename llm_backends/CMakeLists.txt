@@ -6,6 +6,7 @@ add_library(lipbench_llm_backends
   openai_server.cpp
   reference/world_text.cpp
   reference/symbolic_plan.cpp
+  reference/lexicon.cpp
   reference/instruction.cpp
   reference/reference_model.cpp
   reference/formats.cpp
@@ -17,4 +18,4 @@ add_library(lipbench_llm_backends
 add_library(lipbench::llm_backends ALIAS lipbench_llm_backends)
 target_link_libraries(lipbench_llm_backends
   PUBLIC lipbench::llm
-  PRIVATE PkgConfig::HTTPLIB OpenSSL::Crypto fmt::fmt Threads::Threads)
+  PRIVATE PkgConfig::HTTPLIB OpenSSL::Crypto fmt::fmt Threads::Threads lipbench_wordnet)

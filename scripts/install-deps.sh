@@ -10,6 +10,7 @@ packages=(
   libfmt-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libsqlite3-dev libssl-dev libcpp-httplib-dev
+  wordnet-dev wordnet-base  # the reference model's lexicon (llm_backends/reference/lexicon.h)
   python3 python3-scipy
   chromium  # headless browser of the report test (tests/report/browser_test.cpp)
   slurm-wlm munge  # a one-node Slurm cluster in tests/slurm/slurm_cluster_test.sh

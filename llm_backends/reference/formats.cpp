@@ -126,10 +126,23 @@ std::optional<TextWorld> ReferenceContext::remembered_world(const std::string& o
   });
 }
 
+std::string ReferenceContext::normalized(const std::string& instruction) const {
+  return normalized_.get(instruction, [&] { return normalize_instruction(instruction, lexicon_); });
+}
+
 Result<GoalSpec> ReferenceContext::goal_for(const TextWorld& world,
                                             const std::string& instruction) const {
-  return goals_.get(instruction + '\x1d' + world_key(world),
-                    [&] { return parse_instruction(instruction, world); });
+  const std::string text = normalized(instruction);
+  return goals_.get(text + '\x1d' + world_key(world),
+                    [&] { return parse_normalized_instruction(text, world); });
+}
+
+std::string ReferenceContext::no_plan_reason(const TextWorld& world,
+                                             const std::string& instruction) const {
+  auto goal = goal_for(world, instruction);
+  if (!goal) return goal.error().message;
+  if (!plan_for(world, instruction)) return "I find no plan for '" + instruction + "'";
+  return "";
 }
 
 std::optional<std::vector<PlanSkill>> ReferenceContext::plan_for(

@@ -13,6 +13,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "llm_backends/reference/lexicon.h"
 #include "llm_backends/reference/reference_model.h"
 #include "llm_backends/reference/symbolic_plan.h"
 #include "llm_backends/reference/world_text.h"
@@ -66,6 +67,7 @@ std::string world_key(const TextWorld& world);
 /// observation and instruction many times.
 class ReferenceContext {
  public:
+  /// Opens the lexicon (WordNet); throws std::runtime_error when its database is missing.
   explicit ReferenceContext(const ReferenceNoise& noise) : noise_(noise) {}
 
   const ReferenceNoise& noise() const { return noise_; }
@@ -77,8 +79,13 @@ class ReferenceContext {
   std::optional<std::vector<PlanSkill>> plan_for(const TextWorld& world,
                                                  const std::string& instruction) const;
   /// The goal the instruction asks for in the world (parse_instruction); the error says what the
-  /// model did not understand.
+  /// model did not understand ("I do not understand '...'").
   Result<GoalSpec> goal_for(const TextWorld& world, const std::string& instruction) const;
+  /// The instruction in the model's canonical words (normalize_instruction), cached per text.
+  std::string normalized(const std::string& instruction) const;
+  /// Why the model has no plan for the instruction in the world: what it did not understand, or
+  /// that it finds no plan; empty when it has one.
+  std::string no_plan_reason(const TextWorld& world, const std::string& instruction) const;
   /// Replaces object names in free text by wrong ones with probability name_noise each
   /// (deterministic in the text, the salt and the seed).
   std::string corrupt_names(const std::string& text, std::uint64_t salt) const;
@@ -87,6 +94,8 @@ class ReferenceContext {
 
  private:
   const ReferenceNoise& noise_;
+  Lexicon lexicon_;
+  Memo<std::string> normalized_;                       ///< by instruction text
   Memo<std::optional<TextWorld>> worlds_;              ///< by observation text
   Memo<Result<GoalSpec>> goals_;                       ///< by instruction and world_key
   Memo<std::optional<std::vector<PlanSkill>>> plans_;  ///< by instruction and world_key

@@ -37,116 +37,465 @@ bool has(const std::string& text, const std::regex& pattern) {
   return std::regex_search(text, pattern);
 }
 
-/// Word-level synonyms (block/cube/box, upper/lower, edge, centre, ...), applied in order.
-const std::vector<Rewrite>& lexicon() {
+/// Place words and spellings (upper/lower, edge, centre, onto, ...), applied in order after the
+/// lexical pass.
+const std::vector<Rewrite>& place_words() {
   static const std::vector<Rewrite> table{
-      {std::regex(R"(\b(cubes|boxes|bricks|pieces|blocks)\b)"), "blocks"},
-      {std::regex(R"(\b(cube|box|brick|piece)\b)"), "block"},
-      {std::regex(R"(\b(dishes|basins|containers)\b)"), "bowls"},
-      {std::regex(R"(\b(dish|basin|container)\b)"), "bowl"},
-      {std::regex(R"(\b(anticlockwise|counter clockwise|counter-clockwise)\b)"),
+      {std::regex(R"(\b(anticlockwise|counter clockwise|counter-clockwise|widdershins)\b)"),
        "counterclockwise"},
-      {std::regex(R"(\bcolou?r(ed)?\b)"), "colour$1"},
-      {std::regex(R"(\b(upper|far)\b)"), "top"},
-      {std::regex(R"(\blower\b)"), "bottom"},
+      {std::regex(R"(\bcolou?r(ed|s)?\b)"), "colour$1"},
+      {std::regex(R"(\b(upper|far|rear|back)\b)"), "top"},
+      {std::regex(R"(\b(lower|near|front)\b)"), "bottom"},
       {std::regex(R"(\b(top|bottom)-(left|right)\b)"), "$1 $2"},
       {std::regex(R"(\b(left|right) (top|bottom)\b)"), "$2 $1"},
       {std::regex(R"(\b(top|bottom) (left|right) (edge|corners?|angle|spot|end)\b)"),
        "$1 $2 corner"},
       {std::regex(R"(\b(top|bottom) (left|right)\b(?! corner))"), "$1 $2 corner"},
-      {std::regex(R"(\b(top|bottom|left|right) edge\b)"), "$1 side"},
-      {std::regex(R"(\b(centre|center|central)\b)"), "middle"},
-      {std::regex(R"(\b(onto|on to|on top of|atop)\b)"), "on"},
-      {std::regex(R"(\b(inside|into)\b)"), "in"},
-      {std::regex(R"(\bthe (red|blue|yellow|green) one\b)"), "the $1 block"},
+      {std::regex(R"(\b(top|bottom|left|right) (edge|end|border)\b)"), "$1 side"},
+      {std::regex(R"(\b(top|bottom|left|right)-hand side\b)"), "$1 side"},
+      {std::regex(R"(\b(centre|center|central|centered|centred)\b)"), "middle"},
+      {std::regex(R"(\b(onto|on to|on top of|atop|upon)\b)"), "on"},
+      {std::regex(R"(\b(inside|into|within)\b)"), "in"},
+      {std::regex(R"(\bthe (red|blue|yellow|green) ones?\b)"), "the $1 block"},
+      // Possessives of areas: "the kitchen counter's top right corner".
+      {std::regex(
+           R"(\bthe ((?:living room |kitchen )?(?:table|counter))'s ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)\b)"),
+       "the $2 of the $1"},
+      // Sequence words are clause joiners: "first", "next", "finally", "after that".
+      {std::regex(
+           R"((^|[.;:] )(?:first|firstly|next|finally|lastly|then|afterwards|after that|after this|subsequently|to begin|to start)(?:,)? )"),
+       "$1"},
+      {std::regex(
+           R"(,? (?:and )?(?:next|finally|lastly|afterwards|after that|after this|subsequently|once that is done|when that is done),? )"),
+       ", then "},
   };
   return table;
 }
 
-/// Descriptions of colours by familiar things (Group 3): "the block that is the colour of the sky".
-std::string resolve_colour_descriptions(std::string s) {
-  static const std::vector<Rewrite> rewrites = [] {
-    const std::vector<std::pair<std::string, std::string>> things{
-        {"sky|sea|ocean|water", "blue"},
-        {"banana|lemon|sun|sunflower", "yellow"},
-        {"grass|leaf|leaves|frog|forest", "green"},
-        {"strawberry|fire|blood|tomato|cherry", "red"}};
-    std::vector<Rewrite> out;
-    for (const auto& [words, colour] : things) {
-      out.push_back({std::regex(R"(\bthe block that is the colour of (?:the |a |an )?(?:)" + words +
-                                R"()\b)"),
-                     "the " + colour + " block"});
-    }
-    out.push_back({std::regex(R"(\b(?:the )?warm-colour(?:ed)? blocks\b)"),
-                   "the red block and the yellow block"});
-    out.push_back({std::regex(R"(\b(?:the )?cool-colour(?:ed)? blocks\b)"),
-                   "the blue block and the green block"});
-    return out;
-  }();
-  for (const auto& rewrite : rewrites) s = rewritten(s, rewrite);
-  return s;
+/// The words that are clause boundaries, after which a verb starts a clause.
+bool is_boundary(const std::string& token) {
+  static const std::set<std::string> words{",", ";", ":", ".",   "and",  "then", "next",
+                                           "finally", "first", "also", "now", "please", "lastly"};
+  return words.count(token) > 0;
 }
 
-/// The blocks other than `excluded`, as an English list of the blocks present.
-std::string blocks_except(const TextWorld& world, const std::string& excluded) {
-  std::vector<std::string> names;
-  for (const auto& c : kColours) {
-    if (c != excluded && world.object(c + " block")) names.push_back("the " + c + " block");
+/// The verbs the clause grammar knows by name; other verbs are rewritten to one of these by the
+/// action their WordNet senses name.
+const std::set<std::string>& grammar_verbs() {
+  static const std::set<std::string> verbs{
+      "put",  "place", "stack",    "move",  "set",   "bring", "arrange", "pile",  "build",
+      "transfer", "carry", "drop", "position", "take", "make", "keep", "leave", "swap",
+      "fill", "empty", "gather", "return"};
+  return verbs;
+}
+
+std::string canonical_verb(Action action) {
+  switch (action) {
+    case Action::place: return "put";
+    case Action::stack: return "stack";
+    case Action::swap: return "swap";
+    case Action::fill: return "fill";
+    case Action::empty: return "empty";
+    case Action::gather: return "gather";
+    case Action::arrange: return "arrange";
+    case Action::none: break;
   }
+  return "";
+}
+
+/// Splits lower-case text into words (with inner hyphens and apostrophes) and punctuation.
+std::vector<std::string> tokens_of(const std::string& text) {
+  static const std::regex token(R"([a-z0-9]+(?:['-][a-z0-9]+)*|[^a-z0-9\s])");
+  std::vector<std::string> out;
+  for (std::sregex_iterator it(text.begin(), text.end(), token), e; it != e; ++it)
+    out.push_back(it->str());
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& tokens) {
   std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  for (const auto& t : tokens) {
+    const bool tight = t == "," || t == "." || t == ";" || t == ":" || t == "?" || t == "!";
+    if (!out.empty() && !tight) out += ' ';
+    out += t;
   }
   return out;
 }
 
-std::string corner_after(const std::string& corner, int step) {
-  auto it = std::find(kRing.begin(), kRing.end(), corner);
-  if (it == kRing.end()) return corner;
-  return kRing[static_cast<std::size_t>((it - kRing.begin() + step + 4) % 4)];
+/// "the red block and the yellow block" for a list of colours and a kind.
+std::string spelled_list(const std::vector<std::string>& colours, const std::string& kind) {
+  std::string out;
+  for (std::size_t i = 0; i < colours.size(); ++i) {
+    out += (i == 0 ? "" : i + 1 == colours.size() ? " and " : ", ") + ("the " + colours[i] + " " + kind);
+  }
+  return out;
 }
 
-std::string opposite_of(const std::string& spot) {
-  static const std::map<std::string, std::string> opposite{
-      {"top left corner", "bottom right corner"},
-      {"top right corner", "bottom left corner"},
-      {"bottom left corner", "top right corner"},
-      {"bottom right corner", "top left corner"},
-      {"left side", "right side"},
-      {"right side", "left side"},
-      {"top side", "bottom side"},
-      {"bottom side", "top side"}};
-  auto it = opposite.find(spot);
-  return it == opposite.end() ? spot : it->second;
+/// The lexical pass: descriptions by the colour of a thing, colour terms, colour classes,
+/// object nouns and verbs, each looked up in the lexicon.
+std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
+  std::string s = lowered;
+  std::smatch m;
+  // "the block that is (has, shares) the colour of (a) lemon", "the block with the colour of
+  // grass", "the block coloured like the sky".
+  static const std::regex described(
+      R"(\b(?:the|a|an) ([a-z]+) (?:that|which) (?:is|has|shares|matches|is in) (?:the )?colou?r of (?:the |a |an |ripe |fresh |clear )?([a-z]+)\b|\b(?:the|a|an) ([a-z]+) (?:with|of|in) the colou?r of (?:the |a |an |ripe |fresh |clear )?([a-z]+)\b|\b(?:the|a|an) ([a-z]+) colou?red like (?:the |a |an )?([a-z]+)\b)");
+  std::string out;
+  while (std::regex_search(s, m, described)) {
+    int noun = m[1].matched ? 1 : m[3].matched ? 3 : 5;
+    std::string colour = lexicon.colour_of_thing(m[noun + 1]);
+    out += m.prefix().str();
+    out += colour.empty() ? m.str() : "the " + colour + " " + m[noun].str();
+    s = m.suffix().str();
+  }
+  s = out + s;
+
+  std::vector<std::string> tokens = tokens_of(s);
+  std::vector<std::string> result;
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    const std::string& t = tokens[i];
+    if (!std::isalpha(static_cast<unsigned char>(t[0]))) {
+      result.push_back(t);
+      continue;
+    }
+    // Words of places and orders keep their meaning whatever other senses WordNet gives them
+    // ("lower" is also "low", whose synset holds "blue" in the sense "depressed").
+    static const std::set<std::string> place_words_kept{
+        "top", "bottom", "left", "right", "side", "sides", "corner", "corners", "middle", "upper",
+        "lower", "far", "near", "edge", "edges", "centre", "center", "table", "counter", "base",
+        "front", "back", "rear", "order", "end", "kitchen", "living", "room", "shelf", "handover"};
+    if (place_words_kept.count(t)) {
+      result.push_back(t);
+      continue;
+    }
+    const bool clause_start = result.empty() || is_boundary(result.back());
+    // Verbs at the start of a clause.
+    if (clause_start && !grammar_verbs().count(t)) {
+      if (std::string verb = canonical_verb(lexicon.action_of(t)); !verb.empty()) {
+        result.push_back(verb);
+        continue;
+      }
+    }
+    // Colour temperature before a plural noun: "the warm blocks", "the cool-coloured cubes".
+    std::string base = t;
+    for (const char* suffix : {"-coloured", "-colored", "-colour", "-color"}) {
+      if (base.ends_with(suffix)) base.resize(base.size() - std::string(suffix).size());
+    }
+    if (i + 1 < tokens.size()) {
+      const std::string kind = lexicon.kind_of(tokens[i + 1]);
+      const auto colours = lexicon.colour_class(base);
+      if (!kind.empty() && !colours.empty() && tokens[i + 1].ends_with("s")) {
+        if (!result.empty() && result.back() == "the") result.pop_back();
+        result.push_back(spelled_list(colours, kind));
+        ++i;
+        continue;
+      }
+    }
+    if (std::string colour = lexicon.colour_of(t); !colour.empty()) {
+      result.push_back(colour);
+      continue;
+    }
+    if (std::string kind = lexicon.kind_of(t); !kind.empty()) {
+      const bool plural = t.size() > 3 && t.ends_with("s") && !t.ends_with("ss");
+      result.push_back(kind + (plural ? "s" : ""));
+      continue;
+    }
+    result.push_back(t);
+  }
+  return joined(result);
 }
 
-/// Relational descriptions of places (Group 3), rewritten to the place they denote.
+/// "the green one": the kind of the latest object of that colour mentioned before (else of the
+/// latest object mentioned, else a block).
+std::string resolve_ones(const std::string& text) {
+  static const std::regex one(R"(\b(red|blue|yellow|green) (ones?)\b)");
+  static const std::regex object(R"(\b(red|blue|yellow|green)? ?(block|bowl)s?\b)");
+  std::string out;
+  std::size_t last = 0;
+  for (std::sregex_iterator it(text.begin(), text.end(), one), e; it != e; ++it) {
+    const auto at = static_cast<std::size_t>(it->position(0));
+    const std::string before = text.substr(0, at);
+    std::string kind, same_colour_kind;
+    for (std::sregex_iterator o(before.begin(), before.end(), object), oe; o != oe; ++o) {
+      kind = (*o)[2];
+      if ((*o)[1] == (*it)[1]) same_colour_kind = (*o)[2];
+    }
+    if (!same_colour_kind.empty()) kind = same_colour_kind;
+    if (kind.empty()) kind = "block";
+    out += text.substr(last, at - last) + (*it)[1].str() + " " + kind +
+           ((*it)[2] == "ones" ? "s" : "");
+    last = at + static_cast<std::size_t>(it->length(0));
+  }
+  return out + text.substr(last);
+}
+
+/// "stack the yellow block on the red block after putting the red block in the middle" ->
+/// "put the red block in the middle, then stack the yellow block on the red block": clauses
+/// introduced by after/once + gerund happen first; before + gerund keeps the order.
+std::string reorder_after_clauses(const std::string& text, const Lexicon& lexicon) {
+  static const std::regex after(
+      R"(([^.;]+?),? (after|once|before) ([a-z]+ing) ([^.;]+))");
+  std::smatch m;
+  std::string s = text;
+  std::string out;
+  while (std::regex_search(s, m, after)) {
+    const std::string verb = canonical_verb(lexicon.action_of(m[3]));
+    out += m.prefix().str();
+    if (verb.empty()) {
+      out += m.str();
+    } else if (m[2] == "before") {
+      out += m[1].str() + ", then " + verb + " " + m[4].str();
+    } else {
+      out += verb + " " + m[4].str() + ", then " + m[1].str();
+    }
+    s = m.suffix().str();
+  }
+  return out + s;
+}
+
+/// "the red block and the blue block" for colours.
+std::string spelled_blocks(const std::vector<std::string>& colours) {
+  return spelled_list(colours, "block");
+}
+
+/// The blocks present other than those of the excluded colours, as an English list.
+std::string blocks_except(const TextWorld& world, const std::vector<std::string>& excluded) {
+  std::vector<std::string> colours;
+  for (const auto& c : kColours) {
+    if (std::find(excluded.begin(), excluded.end(), c) == excluded.end() &&
+        world.object(c + " block"))
+      colours.push_back(c);
+  }
+  return spelled_blocks(colours);
+}
+
+/// A spot of the 3 x 3 table grid: x is -1 (left), 0, 1 (right); y is -1 (bottom), 0, 1 (top).
+struct GridSpot {
+  int x, y;
+};
+
+std::optional<GridSpot> grid_of(const std::string& spot) {
+  static const std::map<std::string, GridSpot> grid{
+      {"top left corner", {-1, 1}},   {"top side", {0, 1}},     {"top right corner", {1, 1}},
+      {"left side", {-1, 0}},         {"middle", {0, 0}},       {"right side", {1, 0}},
+      {"bottom left corner", {-1, -1}}, {"bottom side", {0, -1}}, {"bottom right corner", {1, -1}}};
+  auto it = grid.find(spot);
+  if (it == grid.end()) return std::nullopt;
+  return it->second;
+}
+
+std::string spot_at(int x, int y) {
+  static const char* names[3][3] = {{"bottom left corner", "left side", "top left corner"},
+                                    {"bottom side", "middle", "top side"},
+                                    {"bottom right corner", "right side", "top right corner"}};
+  return names[x + 1][y + 1];
+}
+
+/// True when the spot is of the kind a head noun names: corner, side, or any spot.
+bool is_kind(const std::string& head, const GridSpot& g) {
+  if (head == "corner") return g.x != 0 && g.y != 0;
+  if (head == "side") return (g.x == 0) != (g.y == 0);
+  return true;
+}
+
+/// The spot a relation leads to from `from`: the first spot of the head's kind in the direction,
+/// the reflection through the middle for "opposite", or the next corner around the ring.
+std::optional<std::string> related_spot(const std::string& head, const std::string& relation,
+                                        const std::string& from) {
+  auto g = grid_of(from);
+  if (!g) return std::nullopt;
+  if (relation == "clockwise" || relation == "counterclockwise") {
+    auto it = std::find(kRing.begin(), kRing.end(), from);
+    if (it == kRing.end()) return std::nullopt;
+    const long step = relation == "clockwise" ? 1 : 3;
+    return kRing[static_cast<std::size_t>((it - kRing.begin() + step) % 4)];
+  }
+  if (relation == "opposite") {
+    GridSpot r{-g->x, -g->y};
+    if (r.x == g->x && r.y == g->y) return std::nullopt;
+    return spot_at(r.x, r.y);
+  }
+  int dx = 0, dy = 0;
+  if (relation == "left") dx = -1;
+  if (relation == "right") dx = 1;
+  if (relation == "above") dy = 1;
+  if (relation == "below") dy = -1;
+  if (dx == 0 && dy == 0) return std::nullopt;
+  for (int x = g->x + dx, y = g->y + dy; x >= -1 && x <= 1 && y >= -1 && y <= 1; x += dx, y += dy) {
+    if (is_kind(head, {x, y})) return spot_at(x, y);
+  }
+  return std::nullopt;
+}
+
+/// The relation a phrase names: left, right, above, below, opposite, clockwise,
+/// counterclockwise.
+std::string relation_of(const std::string& phrase) {
+  if (phrase.find("counterclockwise") != std::string::npos) return "counterclockwise";
+  if (phrase.find("clockwise") != std::string::npos) return "clockwise";
+  if (phrase.find("left") != std::string::npos) return "left";
+  if (phrase.find("right") != std::string::npos) return "right";
+  if (phrase.find("above") != std::string::npos || phrase.find("over") != std::string::npos ||
+      phrase.find("behind") != std::string::npos)
+    return "above";
+  if (phrase.find("below") != std::string::npos || phrase.find("under") != std::string::npos ||
+      phrase.find("beneath") != std::string::npos || phrase.find("in front") != std::string::npos)
+    return "below";
+  return "opposite";
+}
+
+const std::string kSpotAlternatives =
+    "(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle";
+const std::string kObjectAlternatives = "(?:red|blue|yellow|green) (?:block|bowl)|bowl";
+
+/// Where an object is meant to be: the spot the text before `at` puts it on, else its spot in
+/// the world; empty when neither is known.
+std::string spot_of_object(const std::string& text, std::size_t at, const std::string& object,
+                           const TextWorld& world) {
+  const std::regex put_there("\\bthe " + object + " (?:on|in|at|to) the (" + kSpotAlternatives +
+                             ")\\b");
+  std::string before = text.substr(0, at), spot;
+  for (std::sregex_iterator it(before.begin(), before.end(), put_there), e; it != e; ++it)
+    spot = (*it)[1];
+  if (!spot.empty()) return spot;
+  if (const TextObject* o = world.object(object); o && o->location.kind == TextLocation::Kind::spot)
+    return o->location.name;
+  return "";
+}
+
+/// The only bowl of the world, or empty.
+std::string only_bowl(const TextWorld& world) {
+  std::string bowl;
+  int count = 0;
+  for (const auto& o : world.objects) {
+    if (o.name.ends_with("bowl")) {
+      bowl = o.name;
+      ++count;
+    }
+  }
+  return count == 1 ? bowl : "";
+}
+
+/// Relative places ("the corner to the left of the top right corner", "the side opposite it",
+/// "the next corner clockwise from X", "the corner that follows X clockwise", "the corner
+/// opposite the bowl"), rewritten to the spot they denote. A reference may be a spot, "it" (the
+/// latest spot named before) or an object (where the text puts it, else where it is).
+std::string resolve_relative_places(std::string s, const TextWorld& world) {
+  static const std::string head = R"((corner|side|spot|place|position|square|point)(?: of the table)?)";
+  static const std::string reference =
+      "(?:the )?(" + kSpotAlternatives + "|" + kObjectAlternatives + "|it)";
+  static const std::regex relative(
+      R"(\bthe (?:next |adjacent |neighbouring |neighboring )?)" + head +
+      R"( (?:that is |which is |that lies |lying |that comes |which comes |that sits )?(?:directly |right |just |immediately |diagonally |one )?(?:next )?((?:to the |on the |at the )?(?:left|right) of|above|over|below|under|beneath|underneath|behind|in front of|(?:diagonally )?opposite(?: to| of| from)?|(?:diagonally )?across from|diagonal to|(?:counterclockwise|clockwise) (?:after|from|of|to)|(?:counterclockwise|clockwise)(?: next)? (?:after|from|of|to)) )" +
+      reference + R"(\b)");
+  static const std::regex follows(
+      R"(\bthe (?:next )?(corner|side|spot) (?:that follows|following|after|that comes after|which follows) )" +
+      reference + R"( (?:going |moving |when going |if you go )?(clockwise|counterclockwise)\b)");
+  static const std::regex next_around(
+      R"(\bthe (?:next )?(clockwise|counterclockwise) (corner) (?:after|from) )" + reference +
+      R"(\b)");
+  static const std::regex last_spot("\\b(" + kSpotAlternatives + ")\\b");
+  auto referent = [&](const std::string& text, std::size_t at, const std::string& ref) {
+    if (grid_of(ref)) return ref;
+    if (ref == "it") {
+      std::string before = text.substr(0, at), spot;
+      for (std::sregex_iterator it(before.begin(), before.end(), last_spot), e; it != e; ++it)
+        spot = (*it)[1];
+      return spot;
+    }
+    std::string object = ref == "bowl" ? only_bowl(world) : ref;
+    return object.empty() ? std::string() : spot_of_object(text, at, object, world);
+  };
+  std::smatch m;
+  for (int guard = 0; guard < 16; ++guard) {
+    std::optional<std::string> spot;
+    if (std::regex_search(s, m, relative)) {
+      std::string from = referent(s, static_cast<std::size_t>(m.position(0)), m[3]);
+      spot = from.empty() ? std::nullopt : related_spot(m[1], relation_of(m[2]), from);
+    } else if (std::regex_search(s, m, follows)) {
+      std::string from = referent(s, static_cast<std::size_t>(m.position(0)), m[2]);
+      spot = from.empty() ? std::nullopt : related_spot(m[1], m[3], from);
+    } else if (std::regex_search(s, m, next_around)) {
+      std::string from = referent(s, static_cast<std::size_t>(m.position(0)), m[3]);
+      spot = from.empty() ? std::nullopt : related_spot(m[2], m[1], from);
+    } else {
+      break;
+    }
+    if (!spot) break;  // left as it is: the residue check reports it
+    s = m.prefix().str() + "the " + *spot + m.suffix().str();
+  }
+  return s;
+}
+
+/// References to bowls by place ("the bowl that is on the top left corner"), by exclusion ("the
+/// other bowl") and blocks by the colour of a bowl ("the block of the same colour as the bowl").
+std::string resolve_object_references(std::string s, const TextWorld& world) {
+  std::smatch m;
+  static const std::regex bowl_at(
+      "\\bthe bowl (?:that is |which is |that stands |that sits |standing |sitting |lying )?(?:on|at|in) the (" +
+      kSpotAlternatives + ")\\b");
+  for (int guard = 0; guard < 8 && std::regex_search(s, m, bowl_at); ++guard) {
+    // The bowl the text puts on that spot before, else the bowl standing there now.
+    const std::regex named("\\bthe ((?:red|blue|yellow|green) bowl) (?:on|in|at|to) the " +
+                           m[1].str() + "\\b");
+    std::string before = m.prefix().str(), bowl;
+    for (std::sregex_iterator it(before.begin(), before.end(), named), e; it != e; ++it)
+      bowl = (*it)[1];
+    if (bowl.empty()) {
+      for (const auto& o : world.objects) {
+        if (o.name.ends_with("bowl") && o.location.kind == TextLocation::Kind::spot &&
+            o.location.name == m[1].str())
+          bowl = o.name;
+      }
+    }
+    if (bowl.empty()) break;
+    s = m.prefix().str() + "the " + bowl + m.suffix().str();
+  }
+  static const std::regex other_bowl(R"(\bthe other bowl\b)");
+  static const std::regex named_bowl(R"(\b(red|blue|yellow|green) bowl\b)");
+  while (std::regex_search(s, m, other_bowl)) {
+    std::string before = m.prefix().str(), last;
+    for (std::sregex_iterator it(before.begin(), before.end(), named_bowl), e; it != e; ++it)
+      last = it->str();
+    std::vector<std::string> others;
+    for (const auto& o : world.objects) {
+      if (o.name.ends_with("bowl") && o.name != last) others.push_back(o.name);
+    }
+    if (last.empty() || others.size() != 1) break;
+    s = m.prefix().str() + "the " + others[0] + m.suffix().str();
+  }
+  static const std::regex same_as_bowl(
+      R"(\bthe block (?:of|with|in|that has|that is) the same colour as the ((red|blue|yellow|green) bowl|bowl)\b|\bthe block (?:that )?match(?:es|ing) the ((red|blue|yellow|green) bowl|bowl)\b)");
+  while (std::regex_search(s, m, same_as_bowl)) {
+    std::string bowl = m[1].matched ? m[1].str() : m[3].str();
+    if (bowl == "bowl") bowl = only_bowl(world);
+    if (bowl.empty()) break;
+    s = m.prefix().str() + "the " + bowl.substr(0, bowl.find(' ')) + " block" + m.suffix().str();
+  }
+  return s;
+}
+
+/// Relational descriptions of places and sets, rewritten to what they denote.
 std::string resolve_places(std::string s, const TextWorld& world) {
   std::smatch m;
-  static const std::regex opposite_corner(
-      R"(\bthe (corner|side of the table|side) (?:diagonally )?opposite (?:to )?the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side)\b)");
-  while (std::regex_search(s, m, opposite_corner)) {
-    s = m.prefix().str() + "the " + opposite_of(m[2]) + m.suffix().str();
-  }
-  static const std::regex after(
-      R"(\bthe corner that comes (clockwise|counterclockwise) after the ((?:top|bottom) (?:left|right) corner)\b)");
-  while (std::regex_search(s, m, after)) {
-    s = m.prefix().str() + "the " + corner_after(m[2], m[1] == "clockwise" ? 1 : -1) +
-        m.suffix().str();
-  }
-  static const std::regex beside(
-      R"(\bthe corner to the (left|right) of the (top|bottom) (left|right) corner\b)");
-  while (std::regex_search(s, m, beside)) {
-    s = m.prefix().str() + "the " + m[2].str() + " " + m[1].str() + " corner" + m.suffix().str();
-  }
+  // Fronted places: "into the green bowl put the blue block" -> "put the blue block in the green
+  // bowl".
+  static const std::regex fronted(
+      R"((^|[.;:] |, then |, )(in|on) the ((?:red|blue|yellow|green) (?:block|bowl)|bowl|(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle),? (put|place|set|drop|stack) ([^.;,]+))");
+  s = std::regex_replace(s, fronted, "$1$4 $5 $2 the $3");
+  // "fill the bowl with A and B" -> "put A and B in the bowl".
+  static const std::regex fill(
+      R"(\bfill (the (?:(?:red|blue|yellow|green) )?bowl|it) (?:up )?with ([^.;]+?)(?=$|[.;]|, then |, and (?:put|stack|place|move|set)\b))");
+  s = std::regex_replace(s, fill, "put $2 in $1");
   static const std::regex not_corner(
       R"(\bthe (top|bottom) corner that is not the \1 (left|right) corner\b)");
   while (std::regex_search(s, m, not_corner)) {
     s = m.prefix().str() + "the " + m[1].str() + " " + (m[2] == "left" ? "right" : "left") +
         " corner" + m.suffix().str();
   }
+  s = resolve_object_references(s, world);
+  s = resolve_relative_places(s, world);
   static const std::regex where_now(
-      R"(\bwhere the ((?:red|blue|yellow|green) (?:block|bowl)) is(?: now)?\b)");
+      R"(\b(?:where|to the place where|to the spot where|the place where|the spot where) the ((?:red|blue|yellow|green) (?:block|bowl)) (?:is|sits|stands|lies|was|currently is|currently sits|currently stands|is now|is right now|is at the moment|is standing|is sitting)(?: now| currently| right now| at the moment| at present)?\b)");
   while (std::regex_search(s, m, where_now)) {
     const TextObject* o = world.object(m[1]);
     std::string place =
@@ -154,7 +503,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     s = m.prefix().str() + place + m.suffix().str();
   }
   static const std::regex swap(
-      R"(\bswap the positions of the ((?:red|blue|yellow|green) (?:block|bowl)) and the ((?:red|blue|yellow|green) (?:block|bowl))\b)");
+      R"(\b(?:swap|exchange|switch|trade|interchange)(?: the (?:positions|places|spots|locations) of)? the ((?:red|blue|yellow|green) (?:block|bowl)) (?:and|with) the ((?:red|blue|yellow|green) (?:block|bowl))(?:'s)?(?: (?:positions|places|spots|locations))?\b)");
   while (std::regex_search(s, m, swap)) {
     const TextObject* a = world.object(m[1]);
     const TextObject* b = world.object(m[2]);
@@ -165,24 +514,58 @@ std::string resolve_places(std::string s, const TextWorld& world) {
         m[2].str() + " on the " + a->location.name + m.suffix().str();
   }
   static const std::regex every_not(
-      R"(\b(?:every|each|all the) blocks? that (?:is|are) not (red|blue|yellow|green)\b)");
+      R"(\b(?:every|each|all the|all) blocks? that (?:is|are) not (red|blue|yellow|green)\b)");
   while (std::regex_search(s, m, every_not))
-    s = m.prefix().str() + blocks_except(world, m[1]) + m.suffix().str();
+    s = m.prefix().str() + blocks_except(world, {m[1]}) + m.suffix().str();
+  // Exceptions: "all the blocks except the blue one", "every block but the red block", also with
+  // words between ("bring all the blocks to the kitchen except the green one, which ...").
+  static const std::regex except(
+      R"(\b(?:all|each|every|both)(?: of)?(?: the)?(?: four| other)? blocks?((?: [^,.;]*?)?) (?:except|but|apart from|save|other than|besides|excluding|not including|aside from) (?:for )?the ((?:red|blue|yellow|green)(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green))*) (?:block|blocks|one|ones)(,? (?:which|that|who) )?)");
+  static const std::regex colour_word(R"(red|blue|yellow|green)");
+  while (std::regex_search(s, m, except)) {
+    std::vector<std::string> excluded;
+    const std::string listed = m[2];
+    for (std::sregex_iterator it(listed.begin(), listed.end(), colour_word), e; it != e; ++it)
+      excluded.push_back(it->str());
+    std::string rest = m[3].matched ? ", and " + spelled_blocks(excluded) + " " : "";
+    s = m.prefix().str() + blocks_except(world, excluded) + m[1].str() + rest + m.suffix().str();
+  }
   static const std::regex other_than(
       R"(\bthe (?:three |two )?blocks other than the (red|blue|yellow|green) (?:one|block)\b)");
   while (std::regex_search(s, m, other_than))
-    s = m.prefix().str() + blocks_except(world, m[1]) + m.suffix().str();
+    s = m.prefix().str() + blocks_except(world, {m[1]}) + m.suffix().str();
+  // "the other blocks", "the remaining blocks", "the rest of the blocks": those not named before.
+  static const std::regex others(
+      R"(\b(?:the |all the |all )?(?:two |three )?(?:other|remaining|rest of the|leftover) blocks\b)");
+  static const std::regex named_block(R"(\b(red|blue|yellow|green) block\b)");
+  while (std::regex_search(s, m, others)) {
+    std::vector<std::string> named;
+    const std::string before = m.prefix().str();
+    for (std::sregex_iterator it(before.begin(), before.end(), named_block), e; it != e; ++it)
+      named.push_back((*it)[1]);
+    s = m.prefix().str() + blocks_except(world, named) + m.suffix().str();
+  }
   static const std::regex all_blocks(
-      R"(\ball (?:the |four |of the )*blocks\b|\bthe blocks\b(?= (?:in|on) (?:the|it)\b))");
-  s = std::regex_replace(s, all_blocks, blocks_except(world, ""));
+      R"(\b(?:all|each|every one|both) (?:the |four |of the |of )*blocks\b|\bthe blocks\b(?= (?:in|on) (?:the|it)\b))");
+  s = std::regex_replace(s, all_blocks, blocks_except(world, {}));
   // "leave the red block where it is": nothing to do for it.
   static const Rewrite leave{
       std::regex(
-          R"(,? ?(?:and )?(?:leave|keep) the (?:red|blue|yellow|green) (?:block|bowl) where it is\b)"),
+          R"(,? ?(?:and )?(?:leave|keep) the (?:red|blue|yellow|green) (?:block|bowl) (?:where it is|in place|where it stands|as it is|untouched)\b)"),
       ""};
-  static const Rewrite beside_it{std::regex(R"(\bbeside it (on|at) )"), "$1 "};
+  static const Rewrite beside_it{std::regex(R"(\b(?:beside|next to|alongside) it (on|at|in) )"), "$1 "};
   s = rewritten(s, leave);
   s = rewritten(s, beside_it);
+  // Take-from phrases name where an object is, not where it goes.
+  static const Rewrite from{
+      std::regex(
+          R"(\b(?:from|out of|off) (?:it|them|the (?:(?:red|blue|yellow|green) )?(?:bowl|block|shelf)|the (?:top|bottom) (?:left|right) corner|the (?:top|bottom|left|right) side|the middle)\b)"),
+      ""};
+  static const Rewrite start_from{
+      std::regex(R"(\b(starting|beginning|start|begin|counting|going) (?:from|at|with|on) )"),
+      "$1 at "};
+  s = rewritten(s, start_from);
+  s = rewritten(s, from);
   return s;
 }
 
@@ -353,7 +736,7 @@ std::vector<std::string> split_sentences(const std::string& text) {
 
 std::vector<std::string> split_clauses(const std::string& sentence) {
   static const std::regex verbs(
-      R"(^(put|place|stack|move|set|bring|arrange|pile|build|transfer|carry|drop|position|take|make|keep|leave|swap)\b)");
+      R"(^(put|place|stack|move|set|bring|arrange|pile|build|transfer|carry|drop|position|take|make|keep|leave|swap|fill|empty|gather|return|line)\b)");
   static const std::regex joiner(
       R"((?:,\s*|\s+)(?:and\s+then|then|and|after that|finally|also)\s+|,\s+)");
   std::vector<std::string> clauses;
@@ -379,18 +762,25 @@ std::vector<std::string> split_clauses(const std::string& sentence) {
 struct Grammar {
   const std::regex around{R"(\b(counterclockwise|clockwise)\b)"};
   const std::regex counterclockwise{R"(\bcounterclockwise\b)"};
-  const std::regex distinct{R"(\b(different|separate|distinct|own|two)\b)"};
+  const std::regex distinct{R"(\b(different|separate|distinct|own|two|one on each|one in each|one per|one each)\b)"};
   const std::regex corners{R"(\bcorners?\b)"};
   const std::regex room_verb{R"(\b(keep|ends? up|stays?|remain|bring|move|carry|take)\b)"};
-  const std::regex matching{R"(\b(same colour|matching)\b)"};
+  const std::regex matching{R"(\b(same colour|matching|matches|match|its colour|its own colour|their colour|their own colour|corresponding)\b)"};
   const std::regex bowls{R"(\bbowls?\b)"};
-  const std::regex stacking{R"(\b(stack|stacks|stacked|tower|pile|piled)\b)"};
+  const std::regex stacking{R"(\b(stack|stacks|stacked|tower|pile|piled|heap)\b)"};
   const std::regex respectively{R"(\brespectively\b)"};
-  const std::regex tower_levels{R"(\b(order of|at the (base|bottom)|with the)\b)"};
+  const std::regex tower_levels{R"(\b(order of|at the (base|bottom)|with the|with (red|blue|yellow|green)|(red|blue|yellow|green) (block )?(first|lowest|last|at the bottom|at the base|on the bottom))\b(?! (?:side|left|right|corner)))"};
   const std::regex level_word{R"(^ (at|on) (the )?(bottom|base|top)\b)"};
   const std::regex alphabetical{R"(\balphabetical\b)"};
   const std::regex top_down{R"(\bfrom the top\b|\btop to bottom\b)"};
-  const std::regex top_or_bottom_corners{R"(\b(top|bottom) corners\b)"};
+  const std::regex top_or_bottom_corners{R"(\b(top|bottom|left|right) corners\b)"};
+  const std::regex corner_group{R"(\b(?:different|separate|distinct|own|two|three|the|four)? ?(?:(top|bottom|left|right) )?corners\b)"};
+  const std::regex from_top{R"(\b(top|last) (?:to|down to) (?:the )?(bottom|first)\b)"};
+  /// Words of relations and quantifiers the grammar reads only inside the phrases it resolves;
+  /// left over in a clause, they mean the model did not understand it.
+  const std::regex operators{
+      R"(\b(opposite|adjacent|diagonal|diagonally|beneath|under|underneath|between|behind|near|nearest|beside|next to|except|unless|without|not|nor|across|left of|right of|above|below|clockwise after|other|remaining|farthest|closest|empty)\b)"};
+  const std::regex tower_words{R"(\b(above it|below it|on it|under it|beneath it|on top|at the top|above that|on that)\b)"};
   const std::regex corners_of_area{R"(corners of the ([a-z ]+?)(?:$|,| and))"};
 };
 
@@ -399,16 +789,59 @@ const Grammar& grammar() {
   return patterns;
 }
 
+/// The first "<modifier> block/bowl" whose modifier the model does not know (a colour other than
+/// the four, a size, a material), or empty.
+std::string unknown_objects(const std::string& text) {
+  static const std::set<std::string> modifiers{
+      "red", "blue", "yellow", "green", "the", "a", "an", "each", "every", "all", "both", "any",
+      "no", "other", "another", "remaining", "same", "last", "first", "second", "third", "fourth",
+      "single", "only", "one", "two", "three", "four", "that", "this", "these", "those", "which",
+      "its", "their", "and", "or", "of", "in", "on", "to", "from", "at", "with", "per", "by",
+      "into", "onto", "put", "place", "stack", "move", "set", "drop", "bring", "take", "fill",
+      "empty", "gather", "arrange", "swap", "keep", "leave", "carry", "transfer", "position",
+      "pile", "build", "make", "return", "line", "is", "are", "be", "top", "bottom", "lowest",
+      "highest", "upper", "lower", "next", "then", "coloured", "colour", "like", "as",
+      "up", "down", "over", "under", "above", "below", "nearest", "lone", "existing",
+      "whole", "entire", "individual", "respective", "corresponding", "matching", "former",
+      "latter", "left", "right", "middle", "side", "corner", "it", "them", "they", "for", "so",
+      "not", "but", "except", "than", "what", "where", "when", "whose", "new", "base"};
+  static const std::regex object(R"(\b([a-z]+(?:-[a-z]+)*) (?:blocks?|bowls?)\b)");
+  for (std::sregex_iterator it(text.begin(), text.end(), object), e; it != e; ++it) {
+    if (!modifiers.count((*it)[1])) return it->str();
+  }
+  return "";
+}
+
 class InstructionParser {
  public:
   explicit InstructionParser(const TextWorld& world) : world_(world), patterns_(world) {}
 
   Result<GoalSpec> parse(const std::string& text) {
-    std::string s = normalize_instruction(text);
-    s = resolve_colour_descriptions(s);
-    s = resolve_places(s, world_);
+    std::string s = resolve_places(text, world_);
+    if (auto unknown = unknown_objects(s); !unknown.empty())
+      return fail("I do not understand '" + unknown + "'");
     for (std::string sentence : split_sentences(s)) {
       sentence = qualify_areas(trim(sentence), patterns_);
+      // "HEAD: BODY". A stack's levels after a colon describe the stack ("heap the blocks in the
+      // middle: the blue one at the base, ..."); otherwise the head is a summary ("empty the
+      // bowl: put ...", "line up the blocks: ...") that counts only when the model reads it.
+      if (auto colon = sentence.find(':'); colon != std::string::npos) {
+        const std::string head = trim(sentence.substr(0, colon));
+        const std::string body = trim(sentence.substr(colon + 1));
+        if (has(head, grammar().stacking) && !has(body, grammar().stacking)) {
+          sentence = head + " with " + body;
+        } else {
+          GoalSpec before = goal_;
+          std::string before_last = last_placed_;
+          bool read = true;
+          for (const auto& clause : split_clauses(head)) read = read && static_cast<bool>(interpret(clause));
+          if (!read) {
+            goal_ = before;
+            last_placed_ = before_last;
+          }
+          sentence = body;
+        }
+      }
       for (const auto& clause : split_clauses(sentence)) {
         if (auto st = interpret(clause); !st) return Unexpected<Error>{st.error()};
       }
@@ -444,6 +877,9 @@ class InstructionParser {
   Target spot_target(const Mention& m) const { return {Target::Kind::spot, m.area, m.value}; }
 
   Status<> interpret(const std::string& clause) {
+    // Relations and quantifiers left over (not resolved to places or objects): not understood.
+    const std::string residue = std::regex_replace(clause, grammar().tower_words, "");
+    if (has(residue, grammar().operators)) return fail("I do not understand '" + clause + "'");
     std::vector<Mention> mentions = find_mentions(clause, world_, patterns_);
     for (const auto& m : mentions) {
       if (m.kind == Mention::Kind::object && !world_.object(m.value)) {
@@ -479,28 +915,48 @@ class InstructionParser {
     }
 
     if (has(clause, grammar().distinct) && has(clause, grammar().corners)) {
-      std::vector<std::string> corners = kRing;
-      std::smatch m;
-      if (std::regex_search(clause, m, grammar().top_or_bottom_corners)) {
-        corners.clear();
-        for (const auto& c : kRing) {
-          if (c.rfind(m[1].str(), 0) == 0) corners.push_back(c);
-        }
-      }
       std::string area;
+      std::smatch m;
       if (std::regex_search(clause, m, grammar().corners_of_area)) {
         for (const auto& a : world_.areas) {
           if (a.name == trim(m[1]) || a.name.ends_with(trim(m[1]))) area = a.name;
         }
       }
+      // Each "corners" phrase takes the objects named before it (and after the previous one):
+      // "the cool blocks on the two left corners and the warm blocks on the two right corners".
+      std::size_t from = 0;
       std::vector<std::string> names;
-      for (const auto* o : objects) names.push_back(o->value);
-      goal_.choices.push_back({names, corners, area});
+      for (std::sregex_iterator g(clause.begin(), clause.end(), grammar().corner_group), e;
+           g != e; ++g) {
+        const auto at = static_cast<std::size_t>(g->position(0));
+        std::vector<std::string> group;
+        for (const auto* o : objects) {
+          if (o->position >= from && o->position < at) group.push_back(o->value);
+        }
+        from = at + static_cast<std::size_t>(g->length(0));
+        if (group.empty()) continue;
+        std::vector<std::string> corners = kRing;
+        if ((*g)[1].matched) {
+          const std::string side = (*g)[1];
+          corners.clear();
+          for (const auto& c : kRing) {
+            if (c.find(side) != std::string::npos) corners.push_back(c);
+          }
+        }
+        goal_.choices.push_back({group, corners, area});
+        names.insert(names.end(), group.begin(), group.end());
+      }
+      if (names.empty()) {
+        for (const auto* o : objects) names.push_back(o->value);
+        goal_.choices.push_back({names, kRing, area});
+      }
       if (!names.empty()) last_placed_ = names.back();
       return Ok{};
     }
 
-    if (room && has(clause, grammar().room_verb) && spots.empty()) {
+    if (room && spots.empty() && !has(clause, grammar().stacking) &&
+        std::none_of(objects.begin(), objects.end(),
+                     [](const Mention* o) { return o->after_preposition; })) {
       for (const auto* o : objects) place(o->value, {Target::Kind::room, "", room->value});
       return Ok{};
     }
@@ -514,7 +970,15 @@ class InstructionParser {
       return Ok{};
     }
 
-    if (has(clause, grammar().stacking)) return interpret_stack(clause, mentions);
+    if (has(clause, grammar().stacking)) {
+      // "pile the green block on it and the red block on the green block": pairs, not a list.
+      const auto targets = std::count_if(mentions.begin(), mentions.end(), [](const Mention& m) {
+        return m.kind != Mention::Kind::spot && m.kind != Mention::Kind::room &&
+               m.after_preposition;
+      });
+      if (targets >= 2 && !describes_tower(clause)) return interpret_puts(clause, mentions);
+      return interpret_stack(clause, mentions);
+    }
 
     if (has(clause, grammar().respectively)) {
       std::vector<std::string> movers;
@@ -561,6 +1025,34 @@ class InstructionParser {
     return Ok{};
   }
 
+  /// True when the clause says the object is the top level ("... red at the top", "red last").
+  static bool is_top_level(const std::string& clause, const std::string& object) {
+    const std::string colour = object.substr(0, object.find(' '));
+    const std::regex top("\\b" + colour +
+                         " (?:block |one )?(?:at the top|on top|last|highest|uppermost|at the end)\\b(?! (?:side|left|right|corner))");
+    return std::regex_search(clause, top);
+  }
+
+  /// The order with the objects the clause calls first/lowest moved to the bottom and those it
+  /// calls last/highest moved to the top.
+  static std::vector<std::string> with_explicit_ends(const std::string& clause,
+                                                     std::vector<std::string> order) {
+    for (const auto& o : std::vector<std::string>(order)) {
+      const std::string colour = o.substr(0, o.find(' '));
+      const std::regex first("\\b" + colour +
+                             " (?:block |one )?(?:first|lowest|at the bottom|at the base|on the bottom)\\b(?! (?:side|left|right|corner))");
+      const std::regex last("\\b" + colour + " (?:block |one )?(?:last|highest|at the top|on top)\\b(?! (?:side|left|right|corner))");
+      if (std::regex_search(clause, first)) {
+        order.erase(std::find(order.begin(), order.end(), o));
+        order.insert(order.begin(), o);
+      } else if (std::regex_search(clause, last)) {
+        order.erase(std::find(order.begin(), order.end(), o));
+        order.push_back(o);
+      }
+    }
+    return order;
+  }
+
   /// True for a tower described by its levels ("green at the base, yellow on it, red at the top"),
   /// in which "it" means the level below and adds nothing to the order.
   static bool describes_tower(const std::string& clause) {
@@ -591,15 +1083,38 @@ class InstructionParser {
       for (const auto& m : mentions) {
         if (m.kind == Mention::Kind::object && m.position > at) listed.push_back(m.value);
       }
-      if (!listed.empty()) order = listed;
+      // A partial list ("with red at the bottom") names the lowest levels; the others follow in
+      // the order they were named. A level named "at the top" or "last" goes last.
+      if (!listed.empty()) {
+        std::vector<std::string> rest;
+        for (const auto& o : order) {
+          if (std::find(listed.begin(), listed.end(), o) == listed.end()) rest.push_back(o);
+        }
+        std::vector<std::string> merged = listed;
+        if (!rest.empty() && listed.size() == 1 && is_top_level(clause, listed[0])) {
+          merged = rest;
+          merged.push_back(listed[0]);
+        } else {
+          merged.insert(merged.end(), rest.begin(), rest.end());
+        }
+        order = merged;
+      }
     }
+    // "green first and yellow last", "blue lowest": explicit first and last levels.
+    order = with_explicit_ends(clause, order);
     std::vector<std::string> unique;
     for (const auto& o : order) {
       if (std::find(unique.begin(), unique.end(), o) == unique.end()) unique.push_back(o);
     }
     order = unique;
     if (has(clause, grammar().alphabetical)) std::sort(order.begin(), order.end());
-    if (has(clause, grammar().top_down)) std::reverse(order.begin(), order.end());
+    if (has(clause, grammar().top_down) || has(clause, grammar().from_top))
+      std::reverse(order.begin(), order.end());
+    const Mention* room = nullptr;
+    for (const auto& m : mentions) {
+      if (m.kind == Mention::Kind::room) room = &m;
+    }
+    if (!base_spot && room) base_spot = Target{Target::Kind::room, "", room->value};
     if (base_object) {
       order.erase(std::remove(order.begin(), order.end(), *base_object), order.end());
       if (order.empty()) return fail("a stack without blocks in '" + clause + "'");
@@ -625,21 +1140,34 @@ class InstructionParser {
 
 }  // namespace
 
-std::string normalize_instruction(const std::string& text) {
+std::string normalize_instruction(const std::string& text, const Lexicon& lexicon) {
   std::string s;
   for (char c : text) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  for (const auto& rewrite : lexicon()) s = rewritten(s, rewrite);
-  static const Rewrite middle_of{
-      std::regex(R"(\bmiddle of the (table|counter|kitchen counter|living room table)\b)"),
-      "middle of the $1"};
+  // Typographic apostrophes and dashes as ASCII.
+  for (auto [from, to] : {std::pair<std::string, std::string>{"\xe2\x80\x99", "'"},
+                          {"\xe2\x80\x93", "-"}, {"\xe2\x80\x94", ", "}}) {
+    for (auto at = s.find(from); at != std::string::npos; at = s.find(from, at))
+      s.replace(at, from.size(), to);
+  }
+  s = lexical_pass(s, lexicon);
+  for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);
+  s = resolve_ones(s);
+  s = reorder_after_clauses(s, lexicon);
   static const Rewrite spaces{std::regex(R"(\s+)"), " "};
-  s = rewritten(s, middle_of);
+  static const Rewrite space_before_punctuation{std::regex(R"( ([,.;:]))"), "$1"};
   s = rewritten(s, spaces);
+  s = rewritten(s, space_before_punctuation);
   return trim(s);
 }
 
-Result<GoalSpec> parse_instruction(const std::string& text, const TextWorld& world) {
-  return InstructionParser(world).parse(text);
+Result<GoalSpec> parse_normalized_instruction(const std::string& normalized,
+                                              const TextWorld& world) {
+  return InstructionParser(world).parse(normalized);
+}
+
+Result<GoalSpec> parse_instruction(const std::string& text, const TextWorld& world,
+                                   const Lexicon& lexicon) {
+  return parse_normalized_instruction(normalize_instruction(text, lexicon), world);
 }
 
 }  // namespace lipbench::llm::reference

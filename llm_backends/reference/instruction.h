@@ -1,23 +1,34 @@
 #pragma once
-// The reference model's understanding of an instruction: a lexicon (synonyms for objects, spots,
-// areas and rooms) and a small grammar of placement requests, resolved against the world it read
-// from the prompt. Documented in docs/reference-model.md.
+// The reference model's understanding of an instruction: its words are read with the WordNet
+// lexicon (lexicon.h) into the model's canonical vocabulary, then a clause grammar with a semantic
+// layer (quantifiers, exceptions, sequence words, pronouns, relative places) turns it into a goal
+// resolved against the world it read from the prompt. Documented in docs/reference-model.md.
 
 #include <string>
 
+#include "llm_backends/reference/lexicon.h"
 #include "llm_backends/reference/symbolic_plan.h"
 #include "llm_backends/reference/world_text.h"
 #include "util/result.h"
 
 namespace lipbench::llm::reference {
 
-/// Lower-cases the text and rewrites synonyms to canonical words: cube/box/brick/piece -> block,
-/// dish/basin/container -> bowl, upper/far -> top, lower/near -> bottom, edge -> corner after a
-/// side pair, centre/center -> middle, and similar (the full table is in the implementation).
-std::string normalize_instruction(const std::string& text);
+/// The instruction in the model's canonical vocabulary, independent of any world: lower case;
+/// colour terms as red/blue/yellow/green (WordNet), object nouns as block/bowl, domain verbs as
+/// put/stack/swap/fill/empty/gather/arrange, descriptions by colour of a thing ("the block that
+/// is the colour of a lemon") and by colour temperature ("the warm blocks") spelled out, place
+/// words canonical (upper -> top, edge -> side or corner, centre -> middle, onto -> on, into ->
+/// in), possessives of areas ("the counter's middle") as "of" phrases, and sequence words
+/// (first, next, finally, after that) as clause joiners. Cache it per text.
+std::string normalize_instruction(const std::string& text, const Lexicon& lexicon);
 
-/// Parses an instruction into a goal specification for the world. The error says which part of
-/// the instruction the model did not understand.
-Result<GoalSpec> parse_instruction(const std::string& text, const TextWorld& world);
+/// Parses a normalized instruction (normalize_instruction) into a goal for the world. The error
+/// message names the words the model did not understand ("I do not understand '...'").
+Result<GoalSpec> parse_normalized_instruction(const std::string& normalized,
+                                              const TextWorld& world);
+
+/// normalize_instruction, then parse_normalized_instruction.
+Result<GoalSpec> parse_instruction(const std::string& text, const TextWorld& world,
+                                   const Lexicon& lexicon);
 
 }  // namespace lipbench::llm::reference

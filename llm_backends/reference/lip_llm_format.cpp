@@ -12,13 +12,15 @@ namespace {
 
 /// The skill the model puts after the listed ones: the next of its plan, or "done()" when the
 /// plan is complete. When the list left its plan, it replans from the state the list leads to.
+/// Empty when the model does not understand the prompt or the instruction (it has no preferred
+/// candidate: see candidate_logprob).
 std::string next_skill(const ReferenceContext& context, const std::string& prompt) {
   auto world = context.remembered_world(section_after(prompt, "Environment:"));
-  if (!world) return "done()";
+  if (!world) return "";
   const std::string instruction = last_value(prompt, "Instruction: ");
   const std::vector<std::string> chosen = numbered_after(prompt, "Skill list:");
   auto plan = context.plan_for(*world, instruction);
-  if (!plan) return "done()";
+  if (!plan) return "";
   bool follows = chosen.size() <= plan->size();
   for (std::size_t i = 0; follows && i < chosen.size(); ++i)
     follows = (*plan)[i].text() == chosen[i];
@@ -81,7 +83,13 @@ std::string dependency_answer(const ReferenceContext& context, const std::string
 std::vector<PromptFormat> lip_llm_formats() {
   return {
       {"### LiP-LLM skill list generation",
-       [](const ReferenceContext& c, const std::string& p, int) { return next_skill(c, p); },
+       [](const ReferenceContext& c, const std::string& p, int) {
+         std::string skill = next_skill(c, p);
+         if (!skill.empty()) return skill;
+         auto world = c.remembered_world(section_after(p, "Environment:"));
+         if (!world) return std::string("I cannot read the environment.");
+         return c.no_plan_reason(*world, last_value(p, "Instruction: "));
+       },
        [](const ReferenceContext& c, const std::string& p) { return next_skill(c, p); }},
       {"### LiP-LLM dependency graph generation",
        [](const ReferenceContext& c, const std::string& p, int sample) {

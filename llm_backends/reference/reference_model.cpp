@@ -17,7 +17,7 @@ using namespace reference;
 
 /// Part of every cache key (ModelIdentity::version): raise it with any change to an answer, so
 /// that caches recorded by an older model are not replayed.
-constexpr std::string_view kVersion = "reference-1";
+constexpr std::string_view kVersion = "reference-2";
 
 class ReferenceModel : public LanguageModel {
  public:
@@ -61,7 +61,8 @@ class ReferenceModel : public LanguageModel {
       auto tokens = static_cast<int>(std::max<std::int64_t>(1, count_tokens(candidate)));
       response.candidate_tokens.push_back(tokens);
       response.stats.tokens_in += tokens;
-      response.logprobs.push_back(candidate_logprob(candidate, best, tokens));
+      response.logprobs.push_back(
+          candidate_logprob(candidate, best, tokens, request.candidates.size()));
     }
     finish_stats(response.stats);
     return response;
@@ -104,11 +105,17 @@ class ReferenceModel : public LanguageModel {
   }
 
   /// Log-probability of a candidate: the model's choice is near-certain; the others are unlikely,
-  /// the more so the more they differ from it.
+  /// the more so the more they differ from it. Without a choice (the model did not understand)
+  /// the candidates are equally likely among `count`, except done(), which is 20 times less
+  /// likely: an instruction the model cannot read is not one it believes accomplished.
   static double candidate_logprob(const std::string& candidate, const std::string& best,
-                                  int tokens) {
+                                  int tokens, std::size_t count) {
     auto trimmed = candidate;
     trimmed.erase(0, trimmed.find_first_not_of(' '));
+    if (best.empty()) {
+      const double uniform = -std::log(static_cast<double>(std::max<std::size_t>(1, count)));
+      return trimmed.rfind("done()", 0) == 0 ? uniform - std::log(20.0) : uniform;
+    }
     if (!best.empty() && trimmed == best) return -0.02 * tokens;
     std::size_t common = 0;
     while (common < trimmed.size() && common < best.size() && trimmed[common] == best[common])

@@ -1,0 +1,487 @@
+#include "llm_backends/reference/lexicon.h"
+
+#include <algorithm>
+#include <cctype>
+#include <deque>
+#include <set>
+#include <stdexcept>
+#include <unordered_map>
+
+extern "C" {
+#include <wn.h>
+}
+
+namespace lipbench::llm::reference {
+
+namespace {
+
+const std::vector<std::string> kColours{"red", "blue", "yellow", "green"};
+
+/// The WordNet C library keeps global state (open files, static buffers) and is not reentrant:
+/// every call into it holds this lock. It guards the library only; our data lives in Lexicon.
+std::mutex& wordnet_lock() {
+  static std::mutex lock;
+  return lock;
+}
+
+/// A synset: its part of speech and byte offset in the data file.
+struct SynsetId {
+  int pos = NOUN;
+  long offset = 0;
+  bool operator<(const SynsetId& o) const { return std::tie(pos, offset) < std::tie(o.pos, o.offset); }
+  bool operator==(const SynsetId& o) const = default;
+};
+
+/// What the lexicon needs of one synset: its words (syntactic markers removed), its gloss and
+/// its hypernyms and "similar to" links.
+struct SynsetData {
+  std::vector<std::string> words;
+  std::string gloss;
+  std::vector<SynsetId> hypernyms;
+  std::vector<SynsetId> similar;
+};
+
+/// Direct access to the database; every member must be called with wordnet_lock() held.
+class WordNet {
+ public:
+  WordNet() {
+    static bool opened = false;  // guarded by wordnet_lock(), like the library it describes
+    if (!opened) {
+      if (wninit() != 0) {
+        throw std::runtime_error(
+            "reference model: cannot open the WordNet database (install wordnet-base; WNHOME or "
+            "WNSEARCHDIR may name its directory)");
+      }
+      opened = true;
+    }
+  }
+
+  /// The synsets of a word (spaces as underscores) in sense order; the base form is tried
+  /// when the word itself is not an entry (piled -> pile, cubes -> cube).
+  std::vector<SynsetId> senses(std::string word, int pos) {
+    std::replace(word.begin(), word.end(), ' ', '_');
+    std::vector<SynsetId> out = lookup(word, pos);
+    if (!out.empty()) return out;
+    std::vector<char> buffer(word.begin(), word.end());
+    buffer.push_back('\0');
+    for (char* base = morphstr(buffer.data(), pos); base; base = morphstr(nullptr, pos)) {
+      out = lookup(base, pos);
+      if (!out.empty()) {
+        // morphstr keeps state between calls: finish its sequence before returning.
+        while (morphstr(nullptr, pos)) {
+        }
+        return out;
+      }
+    }
+    return out;
+  }
+
+  SynsetData synset(SynsetId id) {
+    SynsetData data;
+    std::vector<char> empty{'\0'};
+    SynsetPtr s = read_synset(id.pos, id.offset, empty.data());
+    if (!s) return data;
+    for (int i = 0; i < s->wcount; ++i) {
+      std::string w = s->words[i];
+      if (auto paren = w.find('('); paren != std::string::npos) w.resize(paren);
+      std::transform(w.begin(), w.end(), w.begin(),
+                     [](unsigned char c) { return c == '_' ? ' ' : std::tolower(c); });
+      data.words.push_back(w);
+    }
+    if (s->defn) data.gloss = s->defn;
+    // The database writes glosses in parentheses: "(the colour of ...)".
+    if (data.gloss.size() >= 2 && data.gloss.front() == '(' && data.gloss.back() == ')')
+      data.gloss = data.gloss.substr(1, data.gloss.size() - 2);
+    for (int i = 0; i < s->ptrcount; ++i) {
+      SynsetId target{s->ppos[i], s->ptroff[i]};
+      if (s->ptrtyp[i] == HYPERPTR || s->ptrtyp[i] == INSTANCE) data.hypernyms.push_back(target);
+      if (s->ptrtyp[i] == SIMPTR) data.similar.push_back(target);
+    }
+    free_synset(s);
+    return data;
+  }
+
+ private:
+  std::vector<SynsetId> lookup(const std::string& word, int pos) {
+    std::vector<char> buffer(word.begin(), word.end());
+    buffer.push_back('\0');
+    std::vector<SynsetId> out;
+    IndexPtr index = index_lookup(buffer.data(), pos);
+    if (!index) return out;
+    for (int i = 0; i < index->off_cnt; ++i)
+      out.push_back({pos, static_cast<long>(index->offset[i])});
+    free_index(index);
+    return out;
+  }
+};
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+/// True when `word` starts at `at` in `text` as a whole word, also as a plural (-s, -es).
+bool word_at(const std::string& text, std::size_t at, const std::string& word) {
+  if (text.compare(at, word.size(), word) != 0) return false;
+  if (at > 0 && std::isalpha(static_cast<unsigned char>(text[at - 1]))) return false;
+  std::size_t end = at + word.size();
+  if (text.compare(end, 2, "es") == 0 && !(end + 2 < text.size() && std::isalpha(static_cast<unsigned char>(text[end + 2]))))
+    end += 2;
+  else if (text.compare(end, 1, "s") == 0) end += 1;
+  return end >= text.size() || !std::isalpha(static_cast<unsigned char>(text[end]));
+}
+
+/// The position of the first whole-word occurrence of `word` in `text` (npos when none).
+std::size_t find_word(const std::string& text, const std::string& word) {
+  for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) {
+    if (word_at(text, at, word)) return at;
+  }
+  return std::string::npos;
+}
+
+}  // namespace
+
+struct Lexicon::Caches {
+  mutable std::mutex mutex;  // guards the maps below
+  std::map<SynsetId, SynsetData> synsets;
+  std::map<std::string, std::string> colour, thing_colour, kind;
+  std::map<std::string, std::vector<std::string>> colour_class;
+  std::map<std::string, Action> action;
+  std::map<std::string, bool> known, colour_term;
+  SynsetId colour_root;  ///< color#n1, the visual property
+  SynsetId chromatic;    ///< chromatic#a3, "having hue": the head of the adjectives of colour
+  /// The noun synsets of the four colours (red#n1, ...), and their glosses.
+  std::vector<std::pair<std::string, SynsetId>> colour_synsets;
+  std::set<SynsetId> bowl_roots, block_roots;
+  std::vector<std::pair<Action, std::set<SynsetId>>> action_roots;
+
+  /// Synset data, read once (call with wordnet_lock() held).
+  const SynsetData& data(WordNet& wn, SynsetId id) {
+    auto it = synsets.find(id);
+    if (it == synsets.end()) it = synsets.emplace(id, wn.synset(id)).first;
+    return it->second;
+  }
+
+  /// The synset and its hypernyms up the chain (call with wordnet_lock() held).
+  std::set<SynsetId> closure(WordNet& wn, SynsetId start) {
+    std::set<SynsetId> seen{start};
+    std::deque<SynsetId> todo{start};
+    while (!todo.empty()) {
+      SynsetId id = todo.front();
+      todo.pop_front();
+      for (const auto& h : data(wn, id).hypernyms) {
+        if (seen.insert(h).second) todo.push_back(h);
+      }
+    }
+    return seen;
+  }
+
+  static bool meets(const std::set<SynsetId>& a, const std::set<SynsetId>& b) {
+    return std::any_of(a.begin(), a.end(), [&](const SynsetId& id) { return b.count(id) > 0; });
+  }
+
+  /// The colour whose synset a noun sense reaches (call with wordnet_lock() held).
+  std::string noun_colour(WordNet& wn, const std::string& word) {
+    for (const auto& sense : wn.senses(word, NOUN)) {
+      auto chain = closure(wn, sense);
+      for (const auto& [colour, id] : colour_synsets) {
+        if (chain.count(id)) return colour;
+      }
+    }
+    return "";
+  }
+};
+
+Lexicon::Lexicon() : caches_(std::make_unique<Caches>()) {
+  std::lock_guard lock(wordnet_lock());
+  WordNet wn;
+  auto sense = [&](const std::string& word, int pos, std::size_t number) -> SynsetId {
+    auto all = wn.senses(word, pos);
+    if (all.size() < number) {
+      throw std::runtime_error("reference model: WordNet lacks sense " + std::to_string(number) +
+                               " of '" + word + "' (WordNet 3.0 expected)");
+    }
+    return all[number - 1];
+  };
+  // The colour senses of the four colour nouns (WordNet 3.0 numbering).
+  for (const auto& c : kColours) caches_->colour_synsets.emplace_back(c, sense(c, NOUN, 1));
+  caches_->colour_root = sense("color", NOUN, 1);
+  caches_->chromatic = sense("chromatic", ADJ, 3);
+  // Bowls: vessels (bowl, basin, pot, jar) and dishes (dish, cup).
+  caches_->bowl_roots = {sense("vessel", NOUN, 3), sense("dish", NOUN, 1),
+                         sense("crockery", NOUN, 1)};
+  // Blocks: solid shapes (cube, cuboid, prism), blocks, building materials (brick).
+  caches_->block_roots = {sense("solid", NOUN, 3), sense("block", NOUN, 1),
+                          sense("building material", NOUN, 1)};
+  // Actions, in the order they are tried: the most specific first, "place" last.
+  caches_->action_roots = {
+      {Action::stack, {sense("pile", VERB, 1)}},
+      {Action::swap, {sense("exchange", VERB, 1), sense("swap", VERB, 1)}},
+      {Action::fill, {sense("fill", VERB, 1)}},
+      {Action::empty, {sense("empty", VERB, 1)}},
+      {Action::gather, {sense("gather", VERB, 1), sense("collect", VERB, 1)}},
+      {Action::arrange, {sense("arrange", VERB, 1)}},
+      {Action::place, {sense("put", VERB, 1), sense("move", VERB, 2)}},
+  };
+}
+
+Lexicon::~Lexicon() = default;
+
+std::string Lexicon::colour_of(const std::string& raw) const {
+  const std::string word = lower(raw);
+  if (std::find(kColours.begin(), kColours.end(), word) != kColours.end()) return word;
+  if (word.size() < 3) return "";
+  {
+    std::lock_guard lock(caches_->mutex);
+    if (auto it = caches_->colour.find(word); it != caches_->colour.end()) return it->second;
+  }
+  std::string colour;
+  {
+    std::lock_guard lock(wordnet_lock());
+    WordNet wn;
+    std::lock_guard caches_lock(caches_->mutex);
+    Caches& c = *caches_;
+    colour = c.noun_colour(wn, word);
+    if (colour.empty()) {
+      // An adjective of colour (a satellite of "chromatic") whose synset holds a colour noun:
+      // golden {gold, gilt, ...} -> gold -> yellow. Other senses do not count ("low" shares a
+      // synset with "blue" in the sense "depressed").
+      for (const auto& sense : wn.senses(word, ADJ)) {
+        const auto& similar = c.data(wn, sense).similar;
+        if (std::none_of(similar.begin(), similar.end(),
+                         [&](const SynsetId& id) { return id == c.chromatic; }))
+          continue;
+        for (const auto& w : c.data(wn, sense).words) {
+          if (std::find(kColours.begin(), kColours.end(), w) != kColours.end()) colour = w;
+          else if (w != word) colour = c.noun_colour(wn, w);
+          if (!colour.empty()) break;
+        }
+        if (!colour.empty()) break;
+      }
+    }
+  }
+  if (colour.empty()) {
+    // Compounds: the head (last part) decides (sky-blue, blood-red, lime-green); "X-coloured"
+    // takes the colour of X.
+    auto dash = word.rfind('-');
+    if (dash != std::string::npos && dash + 1 < word.size()) {
+      const std::string head = word.substr(dash + 1), modifier = word.substr(0, dash);
+      if (head == "coloured" || head == "colored") colour = colour_of_thing(modifier);
+      else colour = colour_of(head);
+    }
+  }
+  std::lock_guard lock(caches_->mutex);
+  caches_->colour[word] = colour;
+  return colour;
+}
+
+std::string Lexicon::colour_of_thing(const std::string& raw) const {
+  const std::string noun = lower(raw);
+  if (std::string own = colour_of(noun); !own.empty()) return own;
+  {
+    std::lock_guard lock(caches_->mutex);
+    if (auto it = caches_->thing_colour.find(noun); it != caches_->thing_colour.end())
+      return it->second;
+  }
+  std::string colour;
+  {
+    std::lock_guard lock(wordnet_lock());
+    WordNet wn;
+    std::lock_guard caches_lock(caches_->mutex);
+    Caches& c = *caches_;
+    // The colour defined by the thing: blue is "the color of the clear sky".
+    for (const auto& [name, id] : c.colour_synsets) {
+      if (colour.empty() && find_word(lower(c.data(wn, id).gloss), noun) != std::string::npos)
+        colour = name;
+    }
+    // The thing described by its colour: a lemon is a "yellow oval fruit".
+    for (const auto& sense : wn.senses(noun, NOUN)) {
+      if (!colour.empty()) break;
+      std::string gloss = lower(c.data(wn, sense).gloss);
+      gloss = gloss.substr(0, gloss.find(';'));  // the definition, not the examples
+      std::size_t first = std::string::npos;
+      for (const auto& name : kColours) {
+        if (auto at = find_word(gloss, name); at < first) {
+          first = at;
+          colour = name;
+        }
+      }
+    }
+  }
+  if (colour.empty()) {
+    // Hand additions: things whose colour the shipped suites name but WordNet's glosses do not.
+    static const std::map<std::string, std::string> hand{
+        {"sea", "blue"},    // "the colour of the sea" (G3); WordNet: "a division of an ocean"
+        {"ocean", "blue"},  // the same as the sea
+        {"fire", "red"},    // "the colour of fire" (G3); WordNet: "the event of something burning"
+    };
+    if (auto it = hand.find(noun); it != hand.end()) colour = it->second;
+  }
+  std::lock_guard lock(caches_->mutex);
+  caches_->thing_colour[noun] = colour;
+  return colour;
+}
+
+std::vector<std::string> Lexicon::colour_class(const std::string& raw) const {
+  const std::string adjective = lower(raw);
+  {
+    std::lock_guard lock(caches_->mutex);
+    if (auto it = caches_->colour_class.find(adjective); it != caches_->colour_class.end())
+      return it->second;
+  }
+  std::vector<std::string> colours;
+  {
+    std::lock_guard lock(wordnet_lock());
+    WordNet wn;
+    std::lock_guard caches_lock(caches_->mutex);
+    for (const auto& sense : wn.senses(adjective, ADJ)) {
+      const std::string gloss = lower(caches_->data(wn, sense).gloss);
+      // Only senses about colour: WordNet marks them "(color)" or "(of color)".
+      if (gloss.rfind("(color)", 0) != 0 && gloss.rfind("(of color)", 0) != 0) continue;
+      for (const auto& c : kColours) {
+        if (find_word(gloss, c) != std::string::npos) colours.push_back(c);
+      }
+      if (!colours.empty()) break;
+    }
+  }
+  std::lock_guard lock(caches_->mutex);
+  caches_->colour_class[adjective] = colours;
+  return colours;
+}
+
+std::string Lexicon::kind_of(const std::string& raw) const {
+  const std::string noun = lower(raw);
+  // Words of the domain's places and arrangements: never objects, whatever WordNet says.
+  static const std::set<std::string> places{
+      "corner", "corners", "side",   "sides",  "edge",   "edges", "middle", "centre", "center",
+      "table",  "counter", "top",    "bottom", "left",   "right", "spot",   "spots",  "place",
+      "places", "position", "positions", "tower", "towers", "stack", "stacks", "pile", "piles",
+      "heap", "order", "room", "kitchen", "base", "one", "ones", "colour", "color", "end", "row",
+      "line", "front", "back", "shelf", "area", "surface", "way", "rest", "other", "others"};
+  if (places.count(noun) || noun.size() < 3) return "";
+  // Hand additions: nouns the shipped suites use for the objects whose most frequent WordNet
+  // sense is something else.
+  static const std::map<std::string, std::string> hand{
+      {"box", "block"},  // G2 "the yellow box" is a block; WordNet's box is a container
+      {"boxes", "block"},
+      {"piece", "block"},  // "the red piece"; WordNet: "a separate part of a whole"
+      {"pieces", "block"},
+      {"container", "bowl"},  // what holds blocks; WordNet's container is also a box's hypernym
+      {"containers", "bowl"},
+  };
+  if (auto it = hand.find(noun); it != hand.end()) return it->second;
+  {
+    std::lock_guard lock(caches_->mutex);
+    if (auto it = caches_->kind.find(noun); it != caches_->kind.end()) return it->second;
+  }
+  std::string kind;
+  {
+    std::lock_guard lock(wordnet_lock());
+    WordNet wn;
+    std::lock_guard caches_lock(caches_->mutex);
+    Caches& c = *caches_;
+    auto senses = wn.senses(noun, NOUN);
+    if (!senses.empty()) {
+      auto chain = c.closure(wn, senses.front());
+      if (Caches::meets(chain, c.bowl_roots)) kind = "bowl";
+      else if (Caches::meets(chain, c.block_roots)) kind = "block";
+    }
+  }
+  std::lock_guard lock(caches_->mutex);
+  caches_->kind[noun] = kind;
+  return kind;
+}
+
+Action Lexicon::action_of(const std::string& raw) const {
+  const std::string verb = lower(raw);
+  // Hand additions: verbs of the domain whose WordNet senses do not lead to its actions.
+  static const std::map<std::string, Action> hand{
+      {"stack", Action::stack},   // WordNet's first sense is "load or cover with stacks" (fill)
+      {"take", Action::place},    // "take X to Y"; WordNet's frequent senses are "get hold of"
+      {"return", Action::place},  // "return X to Y"; WordNet: "go back", "give back"
+      {"build", Action::stack},   // "build a tower"; WordNet: "make by combining materials"
+      {"make", Action::stack},    // "make a tower/pile"
+      {"line", Action::arrange},  // "line up"; WordNet's line is "cover the interior"
+      {"keep", Action::place},    // "keep X in the living room"
+      {"leave", Action::place},   // "leave X on Y"
+  };
+  if (auto it = hand.find(verb); it != hand.end()) return it->second;
+  {
+    std::lock_guard lock(caches_->mutex);
+    if (auto it = caches_->action.find(verb); it != caches_->action.end()) return it->second;
+  }
+  Action action = Action::none;
+  {
+    std::lock_guard lock(wordnet_lock());
+    WordNet wn;
+    std::lock_guard caches_lock(caches_->mutex);
+    Caches& c = *caches_;
+    // The earliest sense that leads to an action decides; within it the most specific action.
+    for (const auto& sense : wn.senses(verb, VERB)) {
+      auto chain = c.closure(wn, sense);
+      for (const auto& [candidate, roots] : c.action_roots) {
+        if (Caches::meets(chain, roots)) {
+          action = candidate;
+          break;
+        }
+      }
+      if (action != Action::none) break;
+    }
+  }
+  std::lock_guard lock(caches_->mutex);
+  caches_->action[verb] = action;
+  return action;
+}
+
+bool Lexicon::is_colour_term(const std::string& raw) const {
+  const std::string word = lower(raw);
+  if (!colour_of(word).empty()) return true;
+  {
+    std::lock_guard lock(caches_->mutex);
+    if (auto it = caches_->colour_term.find(word); it != caches_->colour_term.end())
+      return it->second;
+  }
+  bool found = false;
+  {
+    std::lock_guard lock(wordnet_lock());
+    WordNet wn;
+    std::lock_guard caches_lock(caches_->mutex);
+    Caches& c = *caches_;
+    auto is_colour_noun = [&](const std::string& w) {
+      for (const auto& sense : wn.senses(w, NOUN)) {
+        if (c.closure(wn, sense).count(c.colour_root)) return true;
+      }
+      return false;
+    };
+    found = is_colour_noun(word);
+    for (const auto& sense : wn.senses(word, ADJ)) {
+      const auto& similar = c.data(wn, sense).similar;
+      if (std::none_of(similar.begin(), similar.end(),
+                       [&](const SynsetId& id) { return id == c.chromatic; }))
+        continue;
+      for (const auto& w : c.data(wn, sense).words) found = found || (w != word && is_colour_noun(w));
+    }
+  }
+  std::lock_guard lock(caches_->mutex);
+  caches_->colour_term[word] = found;
+  return found;
+}
+
+bool Lexicon::known(const std::string& raw) const {
+  const std::string word = lower(raw);
+  {
+    std::lock_guard lock(caches_->mutex);
+    if (auto it = caches_->known.find(word); it != caches_->known.end()) return it->second;
+  }
+  bool found = false;
+  {
+    std::lock_guard lock(wordnet_lock());
+    WordNet wn;
+    for (int pos : {NOUN, VERB, ADJ, ADV}) found = found || !wn.senses(word, pos).empty();
+  }
+  std::lock_guard lock(caches_->mutex);
+  caches_->known[word] = found;
+  return found;
+}
+
+}  // namespace lipbench::llm::reference

@@ -1,0 +1,79 @@
+#pragma once
+// The reference model's vocabulary, looked up in WordNet (the installed database, Debian
+// `wordnet-base`, through the C library of `wordnet-dev`) with a few documented hand additions:
+// colour terms to the four colours, object nouns to block or bowl, verbs to the actions of the
+// domain. Documented in docs/reference-model.md ("The lexicon").
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lipbench::llm::reference {
+
+/// What a verb asks for in the blocks domain.
+enum class Action {
+  none,     ///< not an action of the domain
+  place,    ///< put, place, set, move, carry, drop, ... (moves an object somewhere)
+  stack,    ///< stack, pile, heap (puts objects on each other)
+  swap,     ///< swap, exchange, switch (objects trade places)
+  fill,     ///< fill (puts objects into a container)
+  empty,    ///< empty (takes objects out of a container)
+  gather,   ///< gather, collect (brings objects together)
+  arrange,  ///< arrange, line up, order (places several objects in a pattern)
+};
+
+/// Word classes from WordNet. Every lookup is cached per word; the lexicon is thread-safe (the
+/// WordNet C library keeps global state: every call into it holds one process-wide lock, the
+/// only piece of shared state, which guards the library and nothing of ours).
+class Lexicon {
+ public:
+  /// Opens the WordNet database; throws std::runtime_error when it cannot be opened.
+  Lexicon();
+  ~Lexicon();
+  Lexicon(const Lexicon&) = delete;
+  Lexicon& operator=(const Lexicon&) = delete;
+
+  /// "red", "blue", "yellow" or "green" for a colour term: a colour noun whose hypernym chain
+  /// reaches one of the four (crimson, navy, emerald, amber), an adjective whose WordNet synset
+  /// holds such a noun (golden -> gold -> yellow), or a compound whose head is one (sky-blue,
+  /// blood-red, "X-coloured" with X a thing of that colour). Empty for anything else.
+  std::string colour_of(const std::string& word) const;
+
+  /// The colour a thing is known for ("the colour of a lemon"): its own colour when it is a
+  /// colour term, else the colour whose WordNet gloss names the thing (blue: "the color of the
+  /// clear sky"), else the first of the four named in the gloss of the thing's earliest noun sense
+  /// that names one (lemon: "yellow oval fruit"). Empty when WordNet does not say.
+  std::string colour_of_thing(const std::string& noun) const;
+
+  /// The colours an adjective of colour temperature stands for, from the gloss of its colour
+  /// sense ("warm": "(color) inducing the impression of warmth; used especially of reds and
+  /// oranges and yellows" -> red, yellow; "cool" -> green, blue); in the order red, blue, yellow,
+  /// green. Empty for other words.
+  std::vector<std::string> colour_class(const std::string& adjective) const;
+
+  /// "block" or "bowl" for a noun (singular or plural) whose most frequent sense is a kind of
+  /// vessel or dish (bowl, basin, cup, pot) or a kind of solid shape, block or building material
+  /// (cube, cuboid, brick); empty otherwise. Domain place words are never kinds.
+  std::string kind_of(const std::string& noun) const;
+
+  /// The action a verb (any inflection) names: its WordNet senses are troponyms of put/place or of
+  /// move/displace (place), share a synset with stack/pile (stack), and so on.
+  Action action_of(const std::string& verb) const;
+
+  /// True for any colour term, also of colours other than the four (purple, white, orange): a noun
+  /// whose hypernym chain reaches WordNet's color (the visual property), or an adjective whose
+  /// synset holds one.
+  bool is_colour_term(const std::string& word) const;
+
+  /// True when WordNet knows the word in some part of speech (or it is a word of the domain).
+  bool known(const std::string& word) const;
+
+ private:
+  struct Caches;
+  std::unique_ptr<Caches> caches_;
+};
+
+}  // namespace lipbench::llm::reference
