@@ -351,11 +351,12 @@ const std::string kObjectAlternatives = "(?:red|blue|yellow|green) (?:block|bowl
 /// the world; empty when neither is known.
 std::string spot_of_object(const std::string& text, std::size_t at, const std::string& object,
                            const TextWorld& world) {
-  const std::regex put_there("\\bthe " + object + " (?:on|in|at|to) the (" + kSpotAlternatives +
-                             ")\\b");
+  static const std::regex put_there("\\bthe (" + kObjectAlternatives + ") (?:on|in|at|to) the (" +
+                                    kSpotAlternatives + ")\\b");
   std::string before = text.substr(0, at), spot;
-  for (std::sregex_iterator it(before.begin(), before.end(), put_there), e; it != e; ++it)
-    spot = (*it)[1];
+  for (std::sregex_iterator it(before.begin(), before.end(), put_there), e; it != e; ++it) {
+    if ((*it)[1] == object) spot = (*it)[2];
+  }
   if (!spot.empty()) return spot;
   if (const TextObject* o = world.object(object); o && o->location.kind == TextLocation::Kind::spot)
     return o->location.name;
@@ -435,11 +436,12 @@ std::string resolve_object_references(std::string s, const TextWorld& world) {
       kSpotAlternatives + ")\\b");
   for (int guard = 0; guard < 8 && std::regex_search(s, m, bowl_at); ++guard) {
     // The bowl the text puts on that spot before, else the bowl standing there now.
-    const std::regex named("\\bthe ((?:red|blue|yellow|green) bowl) (?:on|in|at|to) the " +
-                           m[1].str() + "\\b");
+    static const std::regex named("\\bthe ((?:red|blue|yellow|green) bowl) (?:on|in|at|to) the (" +
+                                  kSpotAlternatives + ")\\b");
     std::string before = m.prefix().str(), bowl;
-    for (std::sregex_iterator it(before.begin(), before.end(), named), e; it != e; ++it)
-      bowl = (*it)[1];
+    for (std::sregex_iterator it(before.begin(), before.end(), named), e; it != e; ++it) {
+      if ((*it)[2] == m[1].str()) bowl = (*it)[1];
+    }
     if (bowl.empty()) {
       for (const auto& o : world.objects) {
         if (o.name.ends_with("bowl") && o.location.kind == TextLocation::Kind::spot &&
@@ -594,7 +596,8 @@ struct WorldPatterns {
     spots.erase(std::unique(spots.begin(), spots.end()), spots.end());
     std::string spot_alt;
     for (const auto& s : spots) spot_alt += (spot_alt.empty() ? "" : "|") + s;
-    qualified_spot.emplace("\\b(" + spot_alt + ")\\b( (?:of|on) the (" + area_alt + "))?");
+    qualified_spot.emplace("\\b(" + spot_alt + ")\\b( (?:of|on) the (" + area_alt +
+                           "|table|counter))?");
   }
 };
 
@@ -957,7 +960,17 @@ class InstructionParser {
     if (room && spots.empty() && !has(clause, grammar().stacking) &&
         std::none_of(objects.begin(), objects.end(),
                      [](const Mention* o) { return o->after_preposition; })) {
-      for (const auto* o : objects) place(o->value, {Target::Kind::room, "", room->value});
+      // Each room takes the objects named before it; objects after the last room take that one.
+      std::vector<std::string> pending;
+      std::string last_room;
+      for (const auto& m : mentions) {
+        if (m.kind == Mention::Kind::object) pending.push_back(m.value);
+        if (m.kind != Mention::Kind::room) continue;
+        for (const auto& o : pending) place(o, {Target::Kind::room, "", m.value});
+        pending.clear();
+        last_room = m.value;
+      }
+      for (const auto& o : pending) place(o, {Target::Kind::room, "", last_room});
       return Ok{};
     }
 
@@ -1025,27 +1038,41 @@ class InstructionParser {
     return Ok{};
   }
 
-  /// True when the clause says the object is the top level ("... red at the top", "red last").
+  /// The colours the clause calls the top level ("red at the top", "red last").
+  static std::set<std::string> top_levels(const std::string& clause) {
+    static const std::regex top(
+        R"(\b(red|blue|yellow|green) (?:block |one )?(?:at the top|on top|last|highest|uppermost|at the end)\b(?! (?:side|left|right|corner)))");
+    std::set<std::string> colours;
+    for (std::sregex_iterator it(clause.begin(), clause.end(), top), e; it != e; ++it)
+      colours.insert((*it)[1]);
+    return colours;
+  }
+
+  /// The colours the clause calls the bottom level ("green first", "blue lowest").
+  static std::set<std::string> bottom_levels(const std::string& clause) {
+    static const std::regex bottom(
+        R"(\b(red|blue|yellow|green) (?:block |one )?(?:first|lowest|at the bottom|at the base|on the bottom)\b(?! (?:side|left|right|corner)))");
+    std::set<std::string> colours;
+    for (std::sregex_iterator it(clause.begin(), clause.end(), bottom), e; it != e; ++it)
+      colours.insert((*it)[1]);
+    return colours;
+  }
+
   static bool is_top_level(const std::string& clause, const std::string& object) {
-    const std::string colour = object.substr(0, object.find(' '));
-    const std::regex top("\\b" + colour +
-                         " (?:block |one )?(?:at the top|on top|last|highest|uppermost|at the end)\\b(?! (?:side|left|right|corner))");
-    return std::regex_search(clause, top);
+    return top_levels(clause).count(object.substr(0, object.find(' '))) > 0;
   }
 
   /// The order with the objects the clause calls first/lowest moved to the bottom and those it
   /// calls last/highest moved to the top.
   static std::vector<std::string> with_explicit_ends(const std::string& clause,
                                                      std::vector<std::string> order) {
+    const auto bottom = bottom_levels(clause), top = top_levels(clause);
     for (const auto& o : std::vector<std::string>(order)) {
       const std::string colour = o.substr(0, o.find(' '));
-      const std::regex first("\\b" + colour +
-                             " (?:block |one )?(?:first|lowest|at the bottom|at the base|on the bottom)\\b(?! (?:side|left|right|corner))");
-      const std::regex last("\\b" + colour + " (?:block |one )?(?:last|highest|at the top|on top)\\b(?! (?:side|left|right|corner))");
-      if (std::regex_search(clause, first)) {
+      if (bottom.count(colour)) {
         order.erase(std::find(order.begin(), order.end(), o));
         order.insert(order.begin(), o);
-      } else if (std::regex_search(clause, last)) {
+      } else if (top.count(colour)) {
         order.erase(std::find(order.begin(), order.end(), o));
         order.push_back(o);
       }

@@ -140,9 +140,16 @@ std::vector<Placement> resolve_goal(const TextWorld& world, const GoalSpec& goal
         if (taken.count(spot)) continue;
         Target t{Target::Kind::spot, choice.area, spot};
         auto occupant = world.at_spot(spot_area(world, object, t), spot);
-        bool occupant_leaves = occupant && std::any_of(placements.begin(), placements.end(), [&](const Placement& p) {
-          return p.object == *occupant;
-        });
+        // The occupant leaves when the goal moves it, or when it belongs to a choice that does
+        // not allow this spot.
+        bool occupant_leaves =
+            occupant &&
+            (std::any_of(placements.begin(), placements.end(),
+                         [&](const Placement& p) { return p.object == *occupant; }) ||
+             std::any_of(goal.choices.begin(), goal.choices.end(), [&](const DistinctChoice& c) {
+               return std::find(c.objects.begin(), c.objects.end(), *occupant) != c.objects.end() &&
+                      std::find(c.spots.begin(), c.spots.end(), spot) == c.spots.end();
+             }));
         if (occupant && !occupant_leaves) continue;
         taken.insert(spot);
         placements.push_back({object, t});
