@@ -38,6 +38,24 @@ std::string introduction(const std::string& me, const Capability& c) {
          "; I can grasp " + grasp + ".";
 }
 
+/// The last round proposed in the dialogue ("I propose for this round: robot1 does
+/// pick_and_place(a, b); mobile1 stays."), as robot -> skill; empty when none was proposed.
+std::map<std::string, PlanSkill> latest_proposal(const std::string& dialogue,
+                                                 const std::vector<std::string>& order) {
+  static const std::regex proposal(R"(I (?:propose|agree with the proposal) for this round:([^\n]*))");
+  static const std::regex entry(R"((\S+) (?:does ((?:pick_and_place|transport)\([^()]*\))|stays)[;.])");
+  std::map<std::string, PlanSkill> round;
+  std::string last;
+  for (std::sregex_iterator it(dialogue.begin(), dialogue.end(), proposal), end; it != end; ++it)
+    last = (*it)[1];
+  for (std::sregex_iterator it(last.begin(), last.end(), entry), end; it != end; ++it) {
+    if (!(*it)[2].matched) continue;
+    if (std::find(order.begin(), order.end(), (*it)[1].str()) == order.end()) continue;
+    if (auto skill = parse_plan_skill((*it)[2])) round[(*it)[1]] = *skill;
+  }
+  return round;
+}
+
 std::string dialogue_turn(const ReferenceContext& context, const std::string& prompt, int sample) {
   (void)sample;
   std::string me = last_value(prompt, "Reply as ");
@@ -86,8 +104,22 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
     auto rounds = schedule_rounds(*world, *plan, derive_dependencies(*world, *plan), beliefs, order);
     if (!rounds.first.empty()) round = rounds.first.front();
   }
+  // Without a round of its own (its view or its reading gives none), the speaker takes up the
+  // latest proposal it heard rather than stalling the dialogue.
+  bool agreed = false;
+  if (round.empty()) {
+    round = latest_proposal(dialogue, order);
+    agreed = !round.empty();
+  }
   if (round.empty()) {
     text += " I do not see how we can make progress in this round.";
+  } else if (agreed) {
+    text += " I agree with the proposal for this round:";
+    for (const auto& robot : order) {
+      auto it = round.find(robot);
+      text += " " + robot + (it == round.end() ? " stays;" : " does " + it->second.text() + ";");
+    }
+    text.back() = '.';
   } else {
     text += " I propose for this round:";
     for (const auto& robot : order) {
