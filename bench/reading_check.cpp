@@ -6,8 +6,8 @@
 //   {"trial", "reading": "right"|"wrong"|"not_understood"|"no_plan", "claims_done", "detail",
 //    "read_us", "normalized"}  (normalized: the instruction in the model's canonical words)
 // "claims_done" is true when the model's plan is empty (it would answer that the instruction is
-// accomplished) although the goal does not hold. read_us is the time of the reading [µs] (normalization and parse, uncached; the first
-// reading of a word also looks it up in WordNet).
+// accomplished) although the goal does not hold. read_us is the time of the reading [µs]
+// (normalization and parse, uncached; the first reading of a word also looks it up in WordNet).
 //
 // Usage: lipbench_reading_check [--scenarios DIR] EXPERIMENT...
 

@@ -74,8 +74,9 @@ const std::vector<Rewrite>& place_words() {
 
 /// The words that are clause boundaries, after which a verb starts a clause.
 bool is_boundary(const std::string& token) {
-  static const std::set<std::string> words{",", ";", ":", ".",   "and",  "then", "next",
-                                           "finally", "first", "also", "now", "please", "lastly"};
+  static const std::set<std::string> words{",",    ";",      ":",       ".",     "and",
+                                           "then", "next",   "finally", "first", "also",
+                                           "now",  "please", "lastly"};
   return words.count(token) > 0;
 }
 
@@ -83,22 +84,30 @@ bool is_boundary(const std::string& token) {
 /// action their WordNet senses name.
 const std::set<std::string>& grammar_verbs() {
   static const std::set<std::string> verbs{
-      "put",  "place", "stack",    "move",  "set",   "bring", "arrange", "pile",  "build",
-      "transfer", "carry", "drop", "position", "take", "make", "keep", "leave", "swap",
-      "fill", "empty", "gather", "return"};
+      "put",   "place",    "stack", "move",  "set",      "bring", "arrange", "pile",
+      "build", "transfer", "carry", "drop",  "position", "take",  "make",    "keep",
+      "leave", "swap",     "fill",  "empty", "gather",   "return"};
   return verbs;
 }
 
 std::string canonical_verb(Action action) {
   switch (action) {
-    case Action::place: return "put";
-    case Action::stack: return "stack";
-    case Action::swap: return "swap";
-    case Action::fill: return "fill";
-    case Action::empty: return "empty";
-    case Action::gather: return "gather";
-    case Action::arrange: return "arrange";
-    case Action::none: break;
+    case Action::place:
+      return "put";
+    case Action::stack:
+      return "stack";
+    case Action::swap:
+      return "swap";
+    case Action::fill:
+      return "fill";
+    case Action::empty:
+      return "empty";
+    case Action::gather:
+      return "gather";
+    case Action::arrange:
+      return "arrange";
+    case Action::none:
+      break;
   }
   return "";
 }
@@ -126,7 +135,10 @@ std::string joined(const std::vector<std::string>& tokens) {
 std::string spelled_list(const std::vector<std::string>& colours, const std::string& kind) {
   std::string out;
   for (std::size_t i = 0; i < colours.size(); ++i) {
-    out += (i == 0 ? "" : i + 1 == colours.size() ? " and " : ", ") + ("the " + colours[i] + " " + kind);
+    out += (i == 0                    ? ""
+            : i + 1 == colours.size() ? " and "
+                                      : ", ") +
+           ("the " + colours[i] + " " + kind);
   }
   return out;
 }
@@ -161,9 +173,10 @@ std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
     // Words of places and orders keep their meaning whatever other senses WordNet gives them
     // ("lower" is also "low", whose synset holds "blue" in the sense "depressed").
     static const std::set<std::string> place_words_kept{
-        "top", "bottom", "left", "right", "side", "sides", "corner", "corners", "middle", "upper",
-        "lower", "far", "near", "edge", "edges", "centre", "center", "table", "counter", "base",
-        "front", "back", "rear", "order", "end", "kitchen", "living", "room", "shelf", "handover"};
+        "top",    "bottom",  "left",    "right", "side",  "sides",   "corner", "corners",
+        "middle", "upper",   "lower",   "far",   "near",  "edge",    "edges",  "centre",
+        "center", "table",   "counter", "base",  "front", "back",    "rear",   "order",
+        "end",    "kitchen", "living",  "room",  "shelf", "handover"};
     if (place_words_kept.count(t)) {
       result.push_back(t);
       continue;
@@ -233,8 +246,7 @@ std::string resolve_ones(const std::string& text) {
 /// "put the red block in the middle, then stack the yellow block on the red block": clauses
 /// introduced by after/once + gerund happen first; before + gerund keeps the order.
 std::string reorder_after_clauses(const std::string& text, const Lexicon& lexicon) {
-  static const std::regex after(
-      R"(([^.;]+?),? (after|once|before) ([a-z]+ing) ([^.;]+))");
+  static const std::regex after(R"(([^.;]+?),? (after|once|before) ([a-z]+ing) ([^.;]+))");
   std::smatch m;
   std::string s = text;
   std::string out;
@@ -276,8 +288,8 @@ struct GridSpot {
 
 std::optional<GridSpot> grid_of(const std::string& spot) {
   static const std::map<std::string, GridSpot> grid{
-      {"top left corner", {-1, 1}},   {"top side", {0, 1}},     {"top right corner", {1, 1}},
-      {"left side", {-1, 0}},         {"middle", {0, 0}},       {"right side", {1, 0}},
+      {"top left corner", {-1, 1}},     {"top side", {0, 1}},     {"top right corner", {1, 1}},
+      {"left side", {-1, 0}},           {"middle", {0, 0}},       {"right side", {1, 0}},
       {"bottom left corner", {-1, -1}}, {"bottom side", {0, -1}}, {"bottom right corner", {1, -1}}};
   auto it = grid.find(spot);
   if (it == grid.end()) return std::nullopt;
@@ -381,7 +393,8 @@ std::string only_bowl(const TextWorld& world) {
 /// opposite the bowl"), rewritten to the spot they denote. A reference may be a spot, "it" (the
 /// latest spot named before) or an object (where the text puts it, else where it is).
 std::string resolve_relative_places(std::string s, const TextWorld& world) {
-  static const std::string head = R"((corner|side|spot|place|position|square|point)(?: of the table)?)";
+  static const std::string head =
+      R"((corner|side|spot|place|position|square|point)(?: of the table)?)";
   static const std::string reference =
       "(?:the )?(" + kSpotAlternatives + "|" + kObjectAlternatives + "|it)";
   static const std::regex relative(
@@ -432,7 +445,8 @@ std::string resolve_relative_places(std::string s, const TextWorld& world) {
 std::string resolve_object_references(std::string s, const TextWorld& world) {
   std::smatch m;
   static const std::regex bowl_at(
-      "\\bthe bowl (?:that is |which is |that stands |that sits |standing |sitting |lying )?(?:on|at|in) the (" +
+      "\\bthe bowl (?:that is |which is |that stands |that sits |standing |sitting |lying "
+      ")?(?:on|at|in) the (" +
       kSpotAlternatives + ")\\b");
   for (int guard = 0; guard < 8 && std::regex_search(s, m, bowl_at); ++guard) {
     // The bowl the text puts on that spot before, else the bowl standing there now.
@@ -555,7 +569,8 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       std::regex(
           R"(,? ?(?:and )?(?:leave|keep) the (?:red|blue|yellow|green) (?:block|bowl) (?:where it is|in place|where it stands|as it is|untouched)\b)"),
       ""};
-  static const Rewrite beside_it{std::regex(R"(\b(?:beside|next to|alongside) it (on|at|in) )"), "$1 "};
+  static const Rewrite beside_it{std::regex(R"(\b(?:beside|next to|alongside) it (on|at|in) )"),
+                                 "$1 "};
   s = rewritten(s, leave);
   s = rewritten(s, beside_it);
   // Take-from phrases name where an object is, not where it goes.
@@ -765,25 +780,30 @@ std::vector<std::string> split_clauses(const std::string& sentence) {
 struct Grammar {
   const std::regex around{R"(\b(counterclockwise|clockwise)\b)"};
   const std::regex counterclockwise{R"(\bcounterclockwise\b)"};
-  const std::regex distinct{R"(\b(different|separate|distinct|own|two|one on each|one in each|one per|one each)\b)"};
+  const std::regex distinct{
+      R"(\b(different|separate|distinct|own|two|one on each|one in each|one per|one each)\b)"};
   const std::regex corners{R"(\bcorners?\b)"};
   const std::regex room_verb{R"(\b(keep|ends? up|stays?|remain|bring|move|carry|take)\b)"};
-  const std::regex matching{R"(\b(same colour|matching|matches|match|its colour|its own colour|their colour|their own colour|corresponding)\b)"};
+  const std::regex matching{
+      R"(\b(same colour|matching|matches|match|its colour|its own colour|their colour|their own colour|corresponding)\b)"};
   const std::regex bowls{R"(\bbowls?\b)"};
   const std::regex stacking{R"(\b(stack|stacks|stacked|tower|pile|piled|heap)\b)"};
   const std::regex respectively{R"(\brespectively\b)"};
-  const std::regex tower_levels{R"(\b(order of|at the (base|bottom)|with the|with (red|blue|yellow|green)|(red|blue|yellow|green) (block )?(first|lowest|last|at the bottom|at the base|on the bottom))\b(?! (?:side|left|right|corner)))"};
+  const std::regex tower_levels{
+      R"(\b(order of|at the (base|bottom)|with the|with (red|blue|yellow|green)|(red|blue|yellow|green) (block )?(first|lowest|last|at the bottom|at the base|on the bottom))\b(?! (?:side|left|right|corner)))"};
   const std::regex level_word{R"(^ (at|on) (the )?(bottom|base|top)\b)"};
   const std::regex alphabetical{R"(\balphabetical\b)"};
   const std::regex top_down{R"(\bfrom the top\b|\btop to bottom\b)"};
   const std::regex top_or_bottom_corners{R"(\b(top|bottom|left|right) corners\b)"};
-  const std::regex corner_group{R"(\b(?:different|separate|distinct|own|two|three|the|four)? ?(?:(top|bottom|left|right) )?corners\b)"};
+  const std::regex corner_group{
+      R"(\b(?:different|separate|distinct|own|two|three|the|four)? ?(?:(top|bottom|left|right) )?corners\b)"};
   const std::regex from_top{R"(\b(top|last) (?:to|down to) (?:the )?(bottom|first)\b)"};
   /// Words of relations and quantifiers the grammar reads only inside the phrases it resolves;
   /// left over in a clause, they mean the model did not understand it.
   const std::regex operators{
       R"(\b(opposite|adjacent|diagonal|diagonally|beneath|under|underneath|between|behind|near|nearest|beside|next to|except|unless|without|not|nor|across|left of|right of|above|below|clockwise after|other|remaining|farthest|closest|empty)\b)"};
-  const std::regex tower_words{R"(\b(above it|below it|on it|under it|beneath it|on top|at the top|above that|on that)\b)"};
+  const std::regex tower_words{
+      R"(\b(above it|below it|on it|under it|beneath it|on top|at the top|above that|on that)\b)"};
   const std::regex corners_of_area{R"(corners of the ([a-z ]+?)(?:$|,| and))"};
 };
 
@@ -796,18 +816,31 @@ const Grammar& grammar() {
 /// the four, a size, a material), or empty.
 std::string unknown_objects(const std::string& text) {
   static const std::set<std::string> modifiers{
-      "red", "blue", "yellow", "green", "the", "a", "an", "each", "every", "all", "both", "any",
-      "no", "other", "another", "remaining", "same", "last", "first", "second", "third", "fourth",
-      "single", "only", "one", "two", "three", "four", "that", "this", "these", "those", "which",
-      "its", "their", "and", "or", "of", "in", "on", "to", "from", "at", "with", "per", "by",
-      "into", "onto", "put", "place", "stack", "move", "set", "drop", "bring", "take", "fill",
-      "empty", "gather", "arrange", "swap", "keep", "leave", "carry", "transfer", "position",
-      "pile", "build", "make", "return", "line", "is", "are", "be", "top", "bottom", "lowest",
-      "highest", "upper", "lower", "next", "then", "coloured", "colour", "like", "as",
-      "up", "down", "over", "under", "above", "below", "nearest", "lone", "existing",
-      "whole", "entire", "individual", "respective", "corresponding", "matching", "former",
-      "latter", "left", "right", "middle", "side", "corner", "it", "them", "they", "for", "so",
-      "not", "but", "except", "than", "what", "where", "when", "whose", "new", "base"};
+      "red",       "blue",   "yellow",     "green",      "the",
+      "a",         "an",     "each",       "every",      "all",
+      "both",      "any",    "no",         "other",      "another",
+      "remaining", "same",   "last",       "first",      "second",
+      "third",     "fourth", "single",     "only",       "one",
+      "two",       "three",  "four",       "that",       "this",
+      "these",     "those",  "which",      "its",        "their",
+      "and",       "or",     "of",         "in",         "on",
+      "to",        "from",   "at",         "with",       "per",
+      "by",        "into",   "onto",       "put",        "place",
+      "stack",     "move",   "set",        "drop",       "bring",
+      "take",      "fill",   "empty",      "gather",     "arrange",
+      "swap",      "keep",   "leave",      "carry",      "transfer",
+      "position",  "pile",   "build",      "make",       "return",
+      "line",      "is",     "are",        "be",         "top",
+      "bottom",    "lowest", "highest",    "upper",      "lower",
+      "next",      "then",   "coloured",   "colour",     "like",
+      "as",        "up",     "down",       "over",       "under",
+      "above",     "below",  "nearest",    "lone",       "existing",
+      "whole",     "entire", "individual", "respective", "corresponding",
+      "matching",  "former", "latter",     "left",       "right",
+      "middle",    "side",   "corner",     "it",         "them",
+      "they",      "for",    "so",         "not",        "but",
+      "except",    "than",   "what",       "where",      "when",
+      "whose",     "new",    "base"};
   static const std::regex object(R"(\b([a-z]+(?:-[a-z]+)*) (?:blocks?|bowls?)\b)");
   for (std::sregex_iterator it(text.begin(), text.end(), object), e; it != e; ++it) {
     if (!modifiers.count((*it)[1])) return it->str();
@@ -837,7 +870,8 @@ class InstructionParser {
           GoalSpec before = goal_;
           std::string before_last = last_placed_;
           bool read = true;
-          for (const auto& clause : split_clauses(head)) read = read && static_cast<bool>(interpret(clause));
+          for (const auto& clause : split_clauses(head))
+            read = read && static_cast<bool>(interpret(clause));
           if (!read) {
             goal_ = before;
             last_placed_ = before_last;
@@ -889,7 +923,12 @@ class InstructionParser {
         return fail("the instruction mentions the " + m.value +
                     ", which is not in the environment");
       }
-      if (m.kind == Mention::Kind::pronoun && last_placed_.empty() && !describes_tower(clause)) {
+      const bool object_before =
+          std::any_of(mentions.begin(), mentions.end(), [&](const Mention& o) {
+            return o.kind == Mention::Kind::object && o.position < m.position;
+          });
+      if (m.kind == Mention::Kind::pronoun && last_placed_.empty() && !object_before &&
+          !describes_tower(clause)) {
         return fail("the model cannot tell what 'it' refers to in '" + clause + "'");
       }
     }
@@ -929,8 +968,8 @@ class InstructionParser {
       // "the cool blocks on the two left corners and the warm blocks on the two right corners".
       std::size_t from = 0;
       std::vector<std::string> names;
-      for (std::sregex_iterator g(clause.begin(), clause.end(), grammar().corner_group), e;
-           g != e; ++g) {
+      for (std::sregex_iterator g(clause.begin(), clause.end(), grammar().corner_group), e; g != e;
+           ++g) {
         const auto at = static_cast<std::size_t>(g->position(0));
         std::vector<std::string> group;
         for (const auto* o : objects) {
@@ -1112,7 +1151,9 @@ class InstructionParser {
       }
       // A partial list ("with red at the bottom") names the lowest levels; the others follow in
       // the order they were named. A level named "at the top" or "last" goes last.
-      if (!listed.empty()) {
+      if (!listed.empty() && clause.find("order of") != std::string::npos) {
+        order = listed;  // "in the order of x, y": exactly these levels
+      } else if (!listed.empty()) {
         std::vector<std::string> rest;
         for (const auto& o : order) {
           if (std::find(listed.begin(), listed.end(), o) == listed.end()) rest.push_back(o);
@@ -1172,7 +1213,8 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   for (char c : text) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   // Typographic apostrophes and dashes as ASCII.
   for (auto [from, to] : {std::pair<std::string, std::string>{"\xe2\x80\x99", "'"},
-                          {"\xe2\x80\x93", "-"}, {"\xe2\x80\x94", ", "}}) {
+                          {"\xe2\x80\x93", "-"},
+                          {"\xe2\x80\x94", ", "}}) {
     for (auto at = s.find(from); at != std::string::npos; at = s.find(from, at))
       s.replace(at, from.size(), to);
   }

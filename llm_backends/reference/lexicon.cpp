@@ -28,7 +28,9 @@ std::mutex& wordnet_lock() {
 struct SynsetId {
   int pos = NOUN;
   long offset = 0;
-  bool operator<(const SynsetId& o) const { return std::tie(pos, offset) < std::tie(o.pos, o.offset); }
+  bool operator<(const SynsetId& o) const {
+    return std::tie(pos, offset) < std::tie(o.pos, o.offset);
+  }
   bool operator==(const SynsetId& o) const = default;
 };
 
@@ -125,9 +127,11 @@ bool word_at(const std::string& text, std::size_t at, const std::string& word) {
   if (text.compare(at, word.size(), word) != 0) return false;
   if (at > 0 && std::isalpha(static_cast<unsigned char>(text[at - 1]))) return false;
   std::size_t end = at + word.size();
-  if (text.compare(end, 2, "es") == 0 && !(end + 2 < text.size() && std::isalpha(static_cast<unsigned char>(text[end + 2]))))
+  if (text.compare(end, 2, "es") == 0 &&
+      !(end + 2 < text.size() && std::isalpha(static_cast<unsigned char>(text[end + 2]))))
     end += 2;
-  else if (text.compare(end, 1, "s") == 0) end += 1;
+  else if (text.compare(end, 1, "s") == 0)
+    end += 1;
   return end >= text.size() || !std::isalpha(static_cast<unsigned char>(text[end]));
 }
 
@@ -252,8 +256,10 @@ std::string Lexicon::colour_of(const std::string& raw) const {
                          [&](const SynsetId& id) { return id == c.chromatic; }))
           continue;
         for (const auto& w : c.data(wn, sense).words) {
-          if (std::find(kColours.begin(), kColours.end(), w) != kColours.end()) colour = w;
-          else if (w != word) colour = c.noun_colour(wn, w);
+          if (std::find(kColours.begin(), kColours.end(), w) != kColours.end())
+            colour = w;
+          else if (w != word)
+            colour = c.noun_colour(wn, w);
           if (!colour.empty()) break;
         }
         if (!colour.empty()) break;
@@ -266,8 +272,10 @@ std::string Lexicon::colour_of(const std::string& raw) const {
     auto dash = word.rfind('-');
     if (dash != std::string::npos && dash + 1 < word.size()) {
       const std::string head = word.substr(dash + 1), modifier = word.substr(0, dash);
-      if (head == "coloured" || head == "colored") colour = colour_of_thing(modifier);
-      else colour = colour_of(head);
+      if (head == "coloured" || head == "colored")
+        colour = colour_of_thing(modifier);
+      else
+        colour = colour_of(head);
     }
   }
   std::lock_guard lock(caches_->mutex);
@@ -353,11 +361,12 @@ std::string Lexicon::kind_of(const std::string& raw) const {
   const std::string noun = lower(raw);
   // Words of the domain's places and arrangements: never objects, whatever WordNet says.
   static const std::set<std::string> places{
-      "corner", "corners", "side",   "sides",  "edge",   "edges", "middle", "centre", "center",
-      "table",  "counter", "top",    "bottom", "left",   "right", "spot",   "spots",  "place",
-      "places", "position", "positions", "tower", "towers", "stack", "stacks", "pile", "piles",
-      "heap", "order", "room", "kitchen", "base", "one", "ones", "colour", "color", "end", "row",
-      "line", "front", "back", "shelf", "area", "surface", "way", "rest", "other", "others"};
+      "corner", "corners", "side",    "sides",    "edge",      "edges", "middle",  "centre",
+      "center", "table",   "counter", "top",      "bottom",    "left",  "right",   "spot",
+      "spots",  "place",   "places",  "position", "positions", "tower", "towers",  "stack",
+      "stacks", "pile",    "piles",   "heap",     "order",     "room",  "kitchen", "base",
+      "one",    "ones",    "colour",  "color",    "end",       "row",   "line",    "front",
+      "back",   "shelf",   "area",    "surface",  "way",       "rest",  "other",   "others"};
   if (places.count(noun) || noun.size() < 3) return "";
   // Hand additions: nouns the shipped suites use for the objects whose most frequent WordNet
   // sense is something else.
@@ -383,8 +392,10 @@ std::string Lexicon::kind_of(const std::string& raw) const {
     auto senses = wn.senses(noun, NOUN);
     if (!senses.empty()) {
       auto chain = c.closure(wn, senses.front());
-      if (Caches::meets(chain, c.bowl_roots)) kind = "bowl";
-      else if (Caches::meets(chain, c.block_roots)) kind = "block";
+      if (Caches::meets(chain, c.bowl_roots))
+        kind = "bowl";
+      else if (Caches::meets(chain, c.block_roots))
+        kind = "block";
     }
   }
   std::lock_guard lock(caches_->mutex);
@@ -459,7 +470,8 @@ bool Lexicon::is_colour_term(const std::string& raw) const {
       if (std::none_of(similar.begin(), similar.end(),
                        [&](const SynsetId& id) { return id == c.chromatic; }))
         continue;
-      for (const auto& w : c.data(wn, sense).words) found = found || (w != word && is_colour_noun(w));
+      for (const auto& w : c.data(wn, sense).words)
+        found = found || (w != word && is_colour_noun(w));
     }
   }
   std::lock_guard lock(caches_->mutex);

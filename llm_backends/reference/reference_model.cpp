@@ -61,8 +61,10 @@ class ReferenceModel : public LanguageModel {
       auto tokens = static_cast<int>(std::max<std::int64_t>(1, count_tokens(candidate)));
       response.candidate_tokens.push_back(tokens);
       response.stats.tokens_in += tokens;
+      // A prompt of no known format: every candidate is unlikely (count 0); a known format whose
+      // instruction the model did not understand: the candidates are equally likely.
       response.logprobs.push_back(
-          candidate_logprob(candidate, best, tokens, request.candidates.size()));
+          candidate_logprob(candidate, best, tokens, format ? request.candidates.size() : 0));
     }
     finish_stats(response.stats);
     return response;
@@ -107,12 +109,13 @@ class ReferenceModel : public LanguageModel {
   /// Log-probability of a candidate: the model's choice is near-certain; the others are unlikely,
   /// the more so the more they differ from it. Without a choice (the model did not understand)
   /// the candidates are equally likely among `count`, except done(), which is 20 times less
-  /// likely: an instruction the model cannot read is not one it believes accomplished.
+  /// likely: an instruction the model cannot read is not one it believes accomplished. `count` 0:
+  /// the prompt is of no format the model knows (every candidate unlikely).
   static double candidate_logprob(const std::string& candidate, const std::string& best,
                                   int tokens, std::size_t count) {
     auto trimmed = candidate;
     trimmed.erase(0, trimmed.find_first_not_of(' '));
-    if (best.empty()) {
+    if (best.empty() && count > 0) {
       const double uniform = -std::log(static_cast<double>(std::max<std::size_t>(1, count)));
       return trimmed.rfind("done()", 0) == 0 ? uniform - std::log(20.0) : uniform;
     }

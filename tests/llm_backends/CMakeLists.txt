@@ -3,4 +3,6 @@ lipbench_add_test(NAME llm_backends_tests
     openai_server_test.cpp
     openai_backend_test.cpp
     reference_model_test.cpp
+    lexicon_test.cpp
+    instruction_test.cpp
   LIBS lipbench::llm_backends lipbench::llm_cache lipbench::llm PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
