@@ -96,7 +96,8 @@ TEST_F(RunCommand, TrialCountsOfTheExperiments) {
   ASSERT_FALSE(per_planner.empty());
   EXPECT_TRUE(per_planner.count("lip-llm"));
   for (const auto& [planner, count] : per_planner) {
-    EXPECT_EQ(count, 378 + 135) << planner;
+    // Experiments 1 and 2, and the generality dev set (dev, dev-c).
+    EXPECT_EQ(count, 378 + 135 + 312 + 108) << planner;
     const ProgramRun exp1 = lipbench("run --experiment exp1 --list --planners " + planner);
     EXPECT_EQ(lines_of(exp1.out).size(), 378u) << planner;
     const ProgramRun exp2 = lipbench("run --experiment exp2 --list --planners " + planner);
