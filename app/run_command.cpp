@@ -157,7 +157,8 @@ void add_run_command(CLI::App& program) {
       "run",
       "Run trials of the experiments (any subset) and write trials.jsonl, the manifest and "
       "the tables to --out");
-  cmd->add_option("--experiment", o->plan.selection.experiment, "exp1, exp2 or all")
+  cmd->add_option("--experiment", o->plan.selection.experiment,
+                  "experiment ids of the scenarios directory, comma-separated, or all")
       ->capture_default_str();
   cmd->add_option("--env", o->plan.selection.envs, "environments, e.g. A,B (default: all)")
       ->delimiter(',');
@@ -204,6 +205,9 @@ void add_reproduce_command(CLI::App& program) {
   auto o = std::make_shared<RunFlags>();
   o->out = "results/latest";
   o->plan.tables.paper = true;
+  // The paper's experiments only: other experiment files of the scenarios directory (the
+  // reference model's generality set `dev`, a user's own) are run with `run --experiment`.
+  o->plan.selection.experiment = "exp1,exp2";
   CLI::App* cmd = program.add_subcommand(
       "reproduce",
       "Run every trial of Tables II-V with LiP-LLM, RoCo and SMART-LLM and write the tables "

@@ -38,7 +38,8 @@ Shard parse_shard(const std::string& text);
 
 /// Which trials of the catalog a run takes. Every listed value must match some trial.
 struct Selection {
-  std::string experiment = "all";        ///< an experiment id of the catalog, or "all"
+  /// Experiment ids of the catalog, comma-separated, in the order given; or "all" (every one).
+  std::string experiment = "all";
   std::vector<std::string> envs;         ///< environments; empty: all
   std::vector<std::string> groups;       ///< instruction groups (suite ids); empty: all
   std::vector<std::string> constraints;  ///< C1..C3; empty: all

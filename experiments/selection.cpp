@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 #include <stdexcept>
+#include <string_view>
 
 namespace lipbench::experiments {
 
@@ -47,11 +48,21 @@ SelectedTrials select_trials(const ScenarioCatalog& catalog, const Selection& se
   for (const auto& e : catalog.experiments()) known.push_back(e.id);
   if (selection.experiment == "all") {
     out.experiments = known;
-  } else if (std::find(known.begin(), known.end(), selection.experiment) != known.end()) {
-    out.experiments = {selection.experiment};
   } else {
-    throw std::invalid_argument("--experiment " + selection.experiment +
-                                " is unknown (known: " + join(known) + ", all)");
+    std::string_view rest = selection.experiment;
+    while (true) {
+      const auto comma = rest.find(',');
+      const std::string id(rest.substr(0, comma));
+      if (std::find(known.begin(), known.end(), id) == known.end()) {
+        throw std::invalid_argument("--experiment " + (id.empty() ? "''" : id) +
+                                    " is unknown (known: " + join(known) + ", all)");
+      }
+      if (std::find(out.experiments.begin(), out.experiments.end(), id) == out.experiments.end()) {
+        out.experiments.push_back(id);
+      }
+      if (comma == std::string_view::npos) break;
+      rest = rest.substr(comma + 1);
+    }
   }
   for (const auto& e : out.experiments) {
     auto of = catalog.trials_of(e);

@@ -65,7 +65,14 @@ TEST(SelectTrials, FiltersEveryDimensionAndNamesUnknownValues) {
     EXPECT_EQ(t->env_name, "A");
     EXPECT_EQ(t->constraint, "C1");
   }
-  EXPECT_EQ(select_trials(catalog(), Selection{}).trials.size(), 378u + 135u);
+  Selection paper;
+  paper.experiment = "exp2,exp1,exp2";  // a list, in the order given, each once
+  const SelectedTrials both = select_trials(catalog(), paper);
+  EXPECT_EQ(both.experiments, (std::vector<std::string>{"exp2", "exp1"}));
+  EXPECT_EQ(both.trials.size(), 378u + 135u);
+  std::size_t every = 0;
+  for (const auto& e : catalog().experiments()) every += catalog().trials_of(e.id).size();
+  EXPECT_EQ(select_trials(catalog(), Selection{}).trials.size(), every);
   s.envs = {"Z"};
   try {
     select_trials(catalog(), s);
@@ -75,6 +82,8 @@ TEST(SelectTrials, FiltersEveryDimensionAndNamesUnknownValues) {
   }
   Selection unknown;
   unknown.experiment = "exp9";
+  EXPECT_THROW(select_trials(catalog(), unknown), std::invalid_argument);
+  unknown.experiment = "exp1,";
   EXPECT_THROW(select_trials(catalog(), unknown), std::invalid_argument);
 }
 
