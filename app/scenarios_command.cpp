@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 #include <unistd.h>
+#include <algorithm>
 
 #include <chrono>
 #include <fstream>
@@ -15,6 +16,7 @@
 
 #include "app/commands.h"
 #include "scenarios/scenario.h"
+#include "util/strings.h"
 
 namespace lipbench::app {
 
@@ -62,10 +64,15 @@ nlohmann::json plan_json(const Plan& plan) {
 }
 
 void list(const ScenariosOptions& o) {
-  if (!o.experiment.empty() && o.experiment != "exp1" && o.experiment != "exp2") {
-    throw std::runtime_error("unknown experiment '" + o.experiment + "' (expected exp1 or exp2)");
-  }
   ScenarioCatalog catalog = load_catalog(o.dir);
+  if (!o.experiment.empty()) {
+    std::vector<std::string> known;
+    for (const auto& e : catalog.experiments()) known.push_back(e.id);
+    if (std::find(known.begin(), known.end(), o.experiment) == known.end()) {
+      throw std::runtime_error("unknown experiment '" + o.experiment + "' (known: " + join(known) +
+                               ")");
+    }
+  }
   auto trials = catalog.trials_of(o.experiment);
   if (o.json) {
     nlohmann::json out = nlohmann::json::array();
@@ -238,7 +245,8 @@ void add_scenarios_command(CLI::App& program) {
         ->envname("LIPBENCH_SCENARIOS");
   };
   CLI::App* list_cmd = cmd->add_subcommand("list", "List trials with their minimal steps");
-  list_cmd->add_option("--experiment", options->experiment, "Only this experiment: exp1 or exp2");
+  list_cmd->add_option("--experiment", options->experiment,
+                       "Only this experiment (an experiment file's id, e.g. exp1)");
   list_cmd->add_flag("--json", options->json, "Print one JSON array of trials");
   dir_option(list_cmd);
   list_cmd->callback([options] { list(*options); });

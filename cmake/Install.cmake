@@ -18,6 +18,14 @@ install(TARGETS lipbench_util lipbench_metrics lipbench_llm lipbench_harness
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION include/lipbench)
 install(TARGETS lipbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The data the program reads at run time, found from PREFIX/bin/lipbench as ../share/lipbench
+# (util/install_paths.h): the scenarios (documents, schemas, min_steps.json) and the paper's
+# values of Tables II-V.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/lipbench/scenarios
+  FILES_MATCHING PATTERN "*.json")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/results/paper/
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/lipbench/results/paper)
 
 foreach(folder util metrics llm harness)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${folder}/

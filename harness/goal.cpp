@@ -1,4 +1,5 @@
 #include "harness/goal.h"
+#include "util/strings.h"
 
 #include <algorithm>
 #include <functional>
@@ -30,12 +31,6 @@ std::string to_string(GoalKind kind) {
 }
 
 namespace {
-
-std::string join(const std::vector<std::string>& items, const std::string& separator = ", ") {
-  std::string out;
-  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? separator : "") + items[i];
-  return out;
-}
 
 std::string spot_text(const std::string& area, const std::string& spot) {
   return area + ", " + spot;

@@ -1,4 +1,5 @@
 #include "harness/observation.h"
+#include "util/strings.h"
 
 #include <fmt/format.h>
 #include <algorithm>
@@ -6,12 +7,6 @@
 namespace lipbench {
 
 namespace {
-
-std::string join(const std::vector<std::string>& items, const std::string& separator = ", ") {
-  std::string out;
-  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? separator : "") + items[i];
-  return out;
-}
 
 bool may_grasp(const ArmSpec& arm, Colour colour) {
   return std::find(arm.allowed_colours.begin(), arm.allowed_colours.end(), colour) !=

@@ -1,4 +1,5 @@
 #include "harness/skill.h"
+#include "util/strings.h"
 
 #include <algorithm>
 #include <cctype>
@@ -24,12 +25,6 @@ namespace {
 
 constexpr std::string_view kExpectedForms =
     "expected pick_and_place(<object>, <target>), transport(<object>, <area>), stay() or done()";
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
-}
 
 /// Collapses runs of inner whitespace to one space.
 std::string normalize_name(std::string_view s) {

@@ -5,23 +5,20 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "util/strings.h"
+
 namespace lipbench::llm {
 namespace {
 
-std::string trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(" \t");
-  return std::string(s.substr(b, e - b + 1));
-}
+/// What separates the parts of a spec ("kind: key=value, ...").
+constexpr std::string_view kBlanks = " \t";
 
-std::string join(const std::vector<std::string>& items) {
-  std::string out;
-  for (const auto& s : items) {
-    if (!out.empty()) out += ", ";
-    out += s;
-  }
-  return out.empty() ? "none" : out;
+/// A part of a spec without surrounding blanks.
+std::string spec_part(std::string_view s) { return std::string(trim(s, kBlanks)); }
+
+/// The names joined by ", ", or "none".
+std::string names_or_none(const std::vector<std::string>& items) {
+  return items.empty() ? "none" : join(items);
 }
 
 }  // namespace
@@ -29,7 +26,7 @@ std::string join(const std::vector<std::string>& items) {
 BackendSpec BackendSpec::parse(std::string_view text) {
   BackendSpec spec;
   const auto colon = text.find(':');
-  spec.kind = trim(text.substr(0, colon));
+  spec.kind = spec_part(text.substr(0, colon));
   if (spec.kind.empty()) {
     throw std::invalid_argument("LLM spec '" + std::string(text) + "': no backend kind before ':'");
   }
@@ -37,19 +34,19 @@ BackendSpec BackendSpec::parse(std::string_view text) {
   std::string_view rest = text.substr(colon + 1);
   while (true) {
     const auto comma = rest.find(',');
-    const std::string item = trim(rest.substr(0, comma));
+    const std::string item = spec_part(rest.substr(0, comma));
     if (!item.empty()) {
       const auto eq = item.find('=');
       if (eq == std::string::npos) {
         throw std::invalid_argument("LLM spec '" + std::string(text) + "': option '" + item +
                                     "' is not KEY=VALUE");
       }
-      const std::string key = trim(std::string_view(item).substr(0, eq));
+      const std::string key = spec_part(std::string_view(item).substr(0, eq));
       if (key.empty()) {
         throw std::invalid_argument("LLM spec '" + std::string(text) + "': option '" + item +
                                     "' has no key");
       }
-      if (!spec.options.emplace(key, trim(std::string_view(item).substr(eq + 1))).second) {
+      if (!spec.options.emplace(key, spec_part(std::string_view(item).substr(eq + 1))).second) {
         throw std::invalid_argument("LLM spec '" + std::string(text) + "': option '" + key +
                                     "' is given twice");
       }
@@ -133,8 +130,8 @@ void SpecOptions::finish() const {
   }
   if (unknown.empty()) return;
   throw std::invalid_argument("LLM backend " + spec_.kind + ": unknown option" +
-                              (unknown.size() > 1 ? "s " : " ") + join(unknown) +
-                              " (known: " + join({known_.begin(), known_.end()}) + ")");
+                              (unknown.size() > 1 ? "s " : " ") + names_or_none(unknown) +
+                              " (known: " + names_or_none({known_.begin(), known_.end()}) + ")");
 }
 
 void LanguageModelRegistry::register_backend(std::string name, std::string description,
@@ -167,7 +164,7 @@ const std::string& LanguageModelRegistry::description(std::string_view name) con
 std::unique_ptr<LanguageModel> LanguageModelRegistry::create(const BackendSpec& spec) const {
   const auto it = backends_.find(spec.kind);
   if (it == backends_.end()) {
-    throw std::invalid_argument("unknown LLM backend '" + spec.kind + "' (known: " + join(names()) +
+    throw std::invalid_argument("unknown LLM backend '" + spec.kind + "' (known: " + names_or_none(names()) +
                                 ")");
   }
   auto model = it->second.factory(spec);

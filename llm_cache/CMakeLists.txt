@@ -2,6 +2,10 @@
 # backend's identity, the LanguageModel wrapper that reads and writes it, and its JSONL
 # export/import.
 add_library(lipbench_llm_cache
+  cache_codec.cpp
+  cache_transfer.cpp
+  cached_model.cpp
+  canonical_request.cpp
   response_cache.cpp
 )
 add_library(lipbench::llm_cache ALIAS lipbench_llm_cache)

@@ -2,6 +2,9 @@ add_library(lipbench_metrics
   metrics.cpp
   outcome.cpp
   aggregate.cpp
+  paper_values.cpp
+  table_cells.cpp
+  table_render.cpp
   tables.cpp
 )
 add_library(lipbench::metrics ALIAS lipbench_metrics)

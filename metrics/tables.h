@@ -115,11 +115,6 @@ struct RenderOptions {
 /// Markdown: per table its paper layout (best value per row group and column in bold, as the
 /// paper underlines it), a note on process time, and the details table.
 std::string render_markdown(const std::vector<Table>& tables, const RenderOptions& options = {});
-/// HTML (a fragment for a page): per table a <section class="paper-table"> holding a
-/// <table class="results"> in the paper's layout, best values in class "best", the paper's value
-/// and the difference in spans of class "paper" and "diff", each cell's trial count and interval
-/// as its tooltip. Text is escaped; the fragment is also well-formed XML.
-std::string render_html(const std::vector<Table>& tables, const RenderOptions& options = {});
 /// CSV, one line per cell with every statistic (and with a paper, its values and differences).
 std::string render_csv(const std::vector<Table>& tables, const RenderOptions& options = {});
 /// LaTeX (booktabs): one table environment per table in the paper's layout, best values

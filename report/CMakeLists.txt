@@ -7,6 +7,7 @@ add_library(lipbench_report
   gantt.cpp
   charts.cpp
   html_report.cpp
+  tables_html.cpp
 )
 add_library(lipbench::report ALIAS lipbench_report)
 target_include_directories(lipbench_report PUBLIC

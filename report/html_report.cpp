@@ -8,6 +8,7 @@
 
 #include "report/charts.h"
 #include "report/gantt.h"
+#include "report/tables_html.h"
 #include "report/trial_graph.h"
 #include "util/xml.h"
 

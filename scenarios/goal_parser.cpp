@@ -1,4 +1,5 @@
 #include "scenarios/goal_parser.h"
+#include "util/strings.h"
 
 #include <algorithm>
 #include <functional>
@@ -10,12 +11,6 @@ namespace lipbench {
 namespace {
 
 using nlohmann::json;
-
-std::string join(const std::vector<std::string>& items, const std::string& separator = ", ") {
-  std::string out;
-  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? separator : "") + items[i];
-  return out;
-}
 
 /// Parses and binds atoms; every error is "source: path: message".
 class GoalParser {

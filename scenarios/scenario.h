@@ -12,16 +12,17 @@
 #include <vector>
 
 #include "harness/goal.h"
-#include "scenarios/goal_parser.h"
-#include "scenarios/min_steps.h"
 #include "harness/plan.h"
 #include "harness/world.h"
+#include "scenarios/goal_parser.h"
+#include "scenarios/min_steps.h"
 #include "util/result.h"
 
 namespace lipbench {
 
 /// The scenarios directory used when none is given: $LIPBENCH_SCENARIOS when set and non-empty,
-/// else `<source dir>/scenarios` fixed at build time.
+/// else PREFIX/share/lipbench/scenarios for an installed program (util/install_paths.h), else
+/// `<source dir>/scenarios` fixed at build time.
 std::string default_scenarios_dir();
 
 /// An environment file (scenarios/environments/<name>.json).

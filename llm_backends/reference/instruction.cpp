@@ -1,4 +1,5 @@
 #include "llm_backends/reference/instruction.h"
+#include "util/strings.h"
 
 #include <algorithm>
 #include <map>
@@ -10,17 +11,13 @@ namespace lipbench::llm::reference {
 
 namespace {
 
+/// What surrounds the clauses of an instruction and is dropped from their ends.
+constexpr std::string_view kSeparators = " ,";
+
 const std::vector<std::string> kColours{"red", "blue", "yellow", "green"};
 /// Corners clockwise as seen from above ("top" is the far side of the table).
 const std::vector<std::string> kRing{"top left corner", "top right corner", "bottom right corner",
                                      "bottom left corner"};
-
-std::string trim(std::string s) {
-  auto b = s.find_first_not_of(" ,");
-  if (b == std::string::npos) return "";
-  auto e = s.find_last_not_of(" ,");
-  return s.substr(b, e - b + 1);
-}
 
 /// A compiled pattern and what its matches are replaced by (std::regex_replace format).
 struct Rewrite {
@@ -369,7 +366,7 @@ std::vector<std::string> split_clauses(const std::string& sentence) {
   clauses.push_back(sentence.substr(start));
   std::vector<std::string> nonempty;
   for (auto& c : clauses) {
-    c = trim(c);
+    c = std::string(trim(c, kSeparators));
     if (!c.empty()) nonempty.push_back(c);
   }
   return nonempty;
@@ -408,7 +405,7 @@ class InstructionParser {
     s = resolve_colour_descriptions(s);
     s = resolve_places(s, world_);
     for (std::string sentence : split_sentences(s)) {
-      sentence = qualify_areas(trim(sentence), patterns_);
+      sentence = qualify_areas(std::string(trim(sentence, kSeparators)), patterns_);
       for (const auto& clause : split_clauses(sentence)) {
         if (auto st = interpret(clause); !st) return Unexpected<Error>{st.error()};
       }
@@ -490,7 +487,7 @@ class InstructionParser {
       std::string area;
       if (std::regex_search(clause, m, grammar().corners_of_area)) {
         for (const auto& a : world_.areas) {
-          if (a.name == trim(m[1]) || a.name.ends_with(trim(m[1]))) area = a.name;
+          if (a.name == trim(m[1].str(), kSeparators) || a.name.ends_with(trim(m[1].str(), kSeparators))) area = a.name;
         }
       }
       std::vector<std::string> names;
@@ -635,7 +632,7 @@ std::string normalize_instruction(const std::string& text) {
   static const Rewrite spaces{std::regex(R"(\s+)"), " "};
   s = rewritten(s, middle_of);
   s = rewritten(s, spaces);
-  return trim(s);
+  return std::string(trim(s, kSeparators));
 }
 
 Result<GoalSpec> parse_instruction(const std::string& text, const TextWorld& world) {

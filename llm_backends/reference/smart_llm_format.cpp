@@ -15,6 +15,7 @@
 
 #include "llm_backends/reference/formats.h"
 #include "llm_backends/reference/joint_plan.h"
+#include "util/strings.h"
 
 namespace lipbench::llm::reference {
 
@@ -76,12 +77,6 @@ std::vector<PlanSkill> flatten(const std::vector<Subtask>& subtasks) {
   std::vector<PlanSkill> skills;
   for (const auto& s : subtasks) skills.insert(skills.end(), s.skills.begin(), s.skills.end());
   return skills;
-}
-
-std::string join(const std::vector<std::string>& items, const std::string& separator) {
-  std::string out;
-  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? separator : "") + items[i];
-  return out;
 }
 
 /// "put the red block on the middle", "stack the red block on the blue block", ...

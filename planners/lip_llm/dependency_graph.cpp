@@ -1,4 +1,5 @@
 #include "planners/lip_llm/dependency_graph.h"
+#include "util/strings.h"
 
 #include <algorithm>
 #include <cctype>
@@ -14,13 +15,6 @@ namespace {
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
-}
-
-std::string trim(const std::string& s) {
-  auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
 }
 
 }  // namespace
@@ -42,7 +36,7 @@ Result<std::vector<Edge>> parse_dependency_edges(const std::string& text, std::s
   int line_number = 0;
   while (std::getline(lines, line)) {
     ++line_number;
-    std::string t = trim(line);
+    std::string t(trim(line, " \t\r"));
     if (t.empty()) continue;
     std::string tl = lower(t);
     if (tl == "none" || tl == "none." || tl == "no dependencies" || tl == "no dependencies.") {

@@ -6,16 +6,15 @@
 #include <sstream>
 
 #include "harness/rules.h"
+#include "util/strings.h"
 
 namespace lipbench::roco {
 
 namespace {
 
-std::string trim(const std::string& s) {
-  auto b = s.find_first_not_of(" \t\r*`");
-  if (b == std::string::npos) return "";
-  auto e = s.find_last_not_of(" \t\r*`.");
-  return s.substr(b, e - b + 1);
+/// A line without surrounding blanks and Markdown emphasis (and a trailing full stop).
+std::string strip_markup(std::string_view s) {
+  return std::string(trim_right(trim_left(s, " \t\r*`"), " \t\r*`."));
 }
 
 }  // namespace
@@ -25,7 +24,7 @@ bool declares_done(const std::string& reply) {
   std::istringstream lines(reply);
   std::string line;
   while (std::getline(lines, line)) {
-    if (trim(line) == "DONE") return true;
+    if (strip_markup(line) == "DONE") return true;
   }
   return false;
 }
@@ -41,7 +40,7 @@ Result<std::map<std::string, Skill>> parse_execute_block(const std::string& repl
   std::vector<std::string> problems;
   std::string line;
   while (std::getline(lines, line)) {
-    std::string t = trim(line);
+    std::string t = strip_markup(line);
     if (t.empty()) {
       if (!actions.empty()) break;
       continue;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "planners/roco/roco_parser.h"
+#include "util/strings.h"
 
 namespace lipbench {
 
@@ -43,12 +44,6 @@ std::string private_view(const std::string& observation, const std::string& robo
 }
 
 namespace {
-
-std::string join(const std::vector<std::string>& items, const std::string& separator) {
-  std::string out;
-  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? separator : "") + items[i];
-  return out;
-}
 
 class RocoPlanner : public Planner {
  public:

@@ -1,4 +1,5 @@
 #include "planners/smart_llm/plan_language.h"
+#include "util/strings.h"
 
 #include <fmt/format.h>
 
@@ -11,12 +12,8 @@ namespace lipbench::smart_llm {
 
 namespace {
 
-std::string_view trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(" \t");
-  return s.substr(b, e - b + 1);
-}
+/// What the plan language treats as blank around a line's parts.
+constexpr std::string_view kBlanks = " \t";
 
 /// A short printable excerpt of a line for error messages.
 std::string excerpt(std::string_view s) {
@@ -127,10 +124,10 @@ Result<Plan> parse_plan_language(std::string_view text, const Environment& env) 
     if (auto bad = bad_byte(raw)) {
       return error(number, fmt::format("{} at column {}", bad->second, bad->first + 1));
     }
-    std::string_view line = trim(raw);
+    std::string_view line = trim(raw, kBlanks);
     if (st.where != ParserState::Where::in_plan && is_fence(line)) continue;
     if (auto hash = line.find('#'); hash != std::string_view::npos)
-      line = trim(line.substr(0, hash));
+      line = trim(line.substr(0, hash), kBlanks);
     if (line.empty()) continue;
 
     if (st.where == ParserState::Where::before) {
@@ -183,8 +180,8 @@ Result<Plan> parse_plan_language(std::string_view text, const Environment& env) 
       return error(number, "expected '<robot>: <skill>', 'parallel:', 'sequence:' or 'end', got " +
                                excerpt(line));
     }
-    const std::string_view head = trim(line.substr(0, colon));
-    const std::string_view body = trim(line.substr(colon + 1));
+    const std::string_view head = trim(line.substr(0, colon), kBlanks);
+    const std::string_view body = trim(line.substr(colon + 1), kBlanks);
     if (head == "plan" || head == "parallel" || head == "sequence") {
       return error(number, fmt::format("'{}:' must stand on a line of its own", head));
     }

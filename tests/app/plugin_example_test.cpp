@@ -84,6 +84,24 @@ TEST_F(ExamplePlugin, BuildsAgainstAFreshInstallAndRunsThroughPlugin) {
   ASSERT_EQ(manifest["plugins"].size(), 1u) << manifest.dump(1);
   EXPECT_EQ(manifest["plugins"][0]["path"], plugin);
   EXPECT_EQ(manifest["plugins"][0]["planners"], nlohmann::json::array({"stepwise"}));
+
+  // The installed program is self-contained: moved elsewhere, it reads the scenarios from its own
+  // prefix (PREFIX/share/lipbench), not from the source tree. The moved copy lacks exp2, so a
+  // program that read the source tree would list exp2's trials.
+  const fs::path moved = root_ / "moved-prefix";
+  fs::copy(prefix, moved, fs::copy_options::recursive);
+  fs::remove_all(prefix);
+  ASSERT_TRUE(fs::exists(moved / "share/lipbench/results/paper/tables.json"));
+  ASSERT_TRUE(fs::remove(moved / "share/lipbench/scenarios/experiments/exp2.json"));
+  const std::string installed =
+      "env -u LIPBENCH_SCENARIOS '" + (moved / "bin/lipbench").string() + "'";
+  auto [moved_list_status, moved_list] = sh(installed + " planners list --plugin '" + plugin + "'");
+  ASSERT_EQ(moved_list_status, 0) << moved_list;
+  EXPECT_NE(moved_list.find("stepwise  example plugin"), std::string::npos) << moved_list;
+  auto [scenarios_status, scenarios] = sh(installed + " scenarios list");
+  ASSERT_EQ(scenarios_status, 0) << scenarios;
+  EXPECT_NE(scenarios.find("exp1:A:G1-01:C1"), std::string::npos) << scenarios;
+  EXPECT_EQ(scenarios.find("exp2:"), std::string::npos) << scenarios;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // LIPBENCH_UPDATE_GOLDEN=1 to rewrite them).
 
 #include "metrics/tables.h"
+#include "report/tables_html.h"
 
 #include <gtest/gtest.h>
 

@@ -1,0 +1,32 @@
+#pragma once
+// The min-steps cache (scenarios/min_steps.json): reading its records, the fingerprint that marks
+// a record stale, and attaching a current record to its trial. Internal to the scenarios target;
+// scenarios/scenario.h has check_cached_min_steps and min_steps_document.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "scenarios/scenario.h"
+
+namespace lipbench::scenario_detail {
+
+/// The records of one min_steps.json, by trial id, and the file they came from.
+struct MinStepsCache {
+  std::string file;
+  std::map<std::string, MinStepsRecord> records;
+};
+
+/// Reads `file` (none when it does not exist); malformed records are errors added to `errors`.
+MinStepsCache read_min_steps_cache(const std::string& file, std::vector<std::string>& errors);
+
+/// The hash of everything l_i of one trial depends on: the search model's version, the
+/// environment and instruction documents, the level and the constraint (16 hex digits).
+std::string min_steps_fingerprint(const EnvironmentData& data, const Instruction& ins,
+                                  const std::string& level, const std::string& constraint);
+
+/// Sets trial.min_steps from the cache when a record of its id has its fingerprint; a cached
+/// plan that does not parse against the trial's environment is an error.
+void attach_cached_min_steps(Trial& trial, MinStepsCache& cache, std::vector<std::string>& errors);
+
+}  // namespace lipbench::scenario_detail

@@ -1,0 +1,44 @@
+#pragma once
+// String helpers shared by every layer: trimming a set of characters from the ends, and joining
+// items with a separator. Header only.
+
+#include <string>
+#include <string_view>
+
+namespace lipbench {
+
+/// The C locale's white space: space, tab, newline, vertical tab, form feed, carriage return.
+inline constexpr std::string_view kWhitespace = " \t\n\v\f\r";
+
+/// `s` without the leading characters that are in `chars`.
+inline std::string_view trim_left(std::string_view s, std::string_view chars = kWhitespace) {
+  const auto b = s.find_first_not_of(chars);
+  return b == std::string_view::npos ? std::string_view() : s.substr(b);
+}
+
+/// `s` without the trailing characters that are in `chars`.
+inline std::string_view trim_right(std::string_view s, std::string_view chars = kWhitespace) {
+  const auto e = s.find_last_not_of(chars);
+  return e == std::string_view::npos ? std::string_view() : s.substr(0, e + 1);
+}
+
+/// `s` without the leading and trailing characters that are in `chars` (a view into `s`).
+inline std::string_view trim(std::string_view s, std::string_view chars = kWhitespace) {
+  return trim_right(trim_left(s, chars), chars);
+}
+
+/// The items (anything convertible to std::string_view) in order, separated by `separator`;
+/// "" for none.
+template <typename Range>
+std::string join(const Range& items, std::string_view separator = ", ") {
+  std::string out;
+  bool first = true;
+  for (const auto& item : items) {
+    if (!first) out += separator;
+    first = false;
+    out += std::string_view(item);
+  }
+  return out;
+}
+
+}  // namespace lipbench
