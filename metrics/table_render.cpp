@@ -77,7 +77,7 @@ std::string render_markdown(const std::vector<Table>& tables, const RenderOption
   std::ostringstream out;
   out << "# Tables II–V\n\n";
   if (!options.preamble.empty()) out << options.preamble << "\n\n";
-  if (tables.empty()) out << "No trial of Experiment 1 or 2 in this run.\n";
+  if (tables.empty()) out << "No trial of an experiment with tables in this run.\n";
   const std::string sources = join(time_sources(tables), ", ");
   for (const Table& t : tables) {
     out << "## Table " << t.spec.id << ": " << t.spec.title << "\n\n";

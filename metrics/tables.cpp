@@ -53,6 +53,29 @@ std::vector<TableSpec> paper_table_specs() {
   };
 }
 
+std::vector<TableSpec> experiment_table_specs(const std::vector<ExperimentLayout>& experiments) {
+  const std::vector<TableSpec> paper = paper_table_specs();
+  std::vector<TableSpec> out;
+  for (const ExperimentLayout& e : experiments) {
+    if (e.id == "exp1" || e.id == "exp2") {
+      for (const TableSpec& spec : paper) {
+        if (spec.experiment == e.id) out.push_back(spec);
+      }
+      continue;
+    }
+    const std::string name = e.description.empty() ? "Experiment " + e.id : e.description;
+    out.push_back({e.id + "-group", name + ": results for each instruction group", e.id,
+                   TableDimension::group, e.groups, e.envs});
+    out.push_back({e.id + "-constraint", name + ": result for each constraint", e.id,
+                   TableDimension::constraint, e.constraints, e.envs});
+    if (!e.levels.empty()) {
+      out.push_back({e.id + "-level", name + ": results for each instruction level", e.id,
+                     TableDimension::level, e.levels, e.envs});
+    }
+  }
+  return out;
+}
+
 std::string method_display_name(const std::string& planner) {
   if (planner == "lip-llm") return "LiP-LLM";
   if (planner == "roco") return "RoCo";

@@ -41,6 +41,22 @@ struct TableSpec {
 /// The layouts of Tables II, III, IV and V.
 std::vector<TableSpec> paper_table_specs();
 
+/// What the tables need to know of one experiment (its experiment file).
+struct ExperimentLayout {
+  std::string id;                        ///< "exp1", or a user experiment's id
+  std::string description;               ///< the experiment file's description; may be empty
+  std::vector<std::string> groups;       ///< its suites' ids in order ("G1".."G4")
+  std::vector<std::string> envs;         ///< its environments in order
+  std::vector<std::string> constraints;  ///< its constraints in order
+  std::vector<std::string> levels;       ///< its levels in order; empty when it has none
+};
+
+/// The table layouts of the given experiments, in their order: for "exp1" and "exp2" the
+/// paper's Tables II-V (ids "II".."V", compared with the paper's values); for any other
+/// experiment E, with the same columns and intervals, table "E-group" (rows: its suites), "E-
+/// constraint" (rows: its constraints) and, when E has levels, "E-level" (rows: its levels).
+std::vector<TableSpec> experiment_table_specs(const std::vector<ExperimentLayout>& experiments);
+
 /// The name of a method in tables: LiP-LLM, RoCo, SMART-LLM for lip-llm, roco, smart-llm; any
 /// other planner by its registry name.
 std::string method_display_name(const std::string& planner);

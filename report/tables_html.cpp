@@ -14,7 +14,7 @@ using namespace table_cells;
 
 std::string render_html(const std::vector<Table>& tables, const RenderOptions& options) {
   std::ostringstream out;
-  if (tables.empty()) out << "<p>No trial of Experiment 1 or 2 in this run.</p>\n";
+  if (tables.empty()) out << "<p>No trial of an experiment with tables in this run.</p>\n";
   const std::string sources = join(time_sources(tables), ", ");
   for (const Table& t : tables) {
     out << "<section class=\"paper-table\" data-table=\"" << xml_escape(t.spec.id) << "\">\n"

@@ -468,4 +468,16 @@ nlohmann::json trial_summary_json(const Trial& t) {
   return j;
 }
 
+std::vector<ExperimentLayout> experiment_layouts(const ScenarioCatalog& catalog) {
+  std::vector<ExperimentLayout> out;
+  for (const Experiment& e : catalog.experiments()) {
+    ExperimentLayout layout{e.id, e.description, {}, e.environments, e.constraints, e.levels};
+    for (const Suite& s : catalog.suites()) {
+      if (s.experiment == e.id) layout.groups.push_back(s.id);
+    }
+    out.push_back(std::move(layout));
+  }
+  return out;
+}
+
 }  // namespace lipbench

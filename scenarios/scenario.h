@@ -14,6 +14,7 @@
 #include "harness/goal.h"
 #include "harness/plan.h"
 #include "harness/world.h"
+#include "metrics/tables.h"
 #include "scenarios/goal_parser.h"
 #include "scenarios/min_steps.h"
 #include "util/result.h"
@@ -176,6 +177,11 @@ struct TrialValidation {
   std::optional<MinStepsResult> computed;  ///< the search's result, when it succeeded
   std::vector<std::string> errors;         ///< "file: path: message" lines
 };
+
+/// The table layouts of the catalog's experiments, in id order (metrics/tables.h
+/// experiment_table_specs makes their tables): each experiment's suites, environments,
+/// constraints and levels as its files list them.
+std::vector<ExperimentLayout> experiment_layouts(const ScenarioCatalog& catalog);
 
 /// Options of validate_trials.
 struct ValidationOptions {

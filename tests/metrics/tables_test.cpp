@@ -141,6 +141,48 @@ TEST(BuildTables, ACellMatchesHandComputedValues) {
   EXPECT_DOUBLE_EQ(tables[1].find("C1", "lip-llm", "A")->success_rate, 0.5);
 }
 
+TEST(ExperimentTables, PaperExperimentsKeepTablesTwoToFive) {
+  const auto specs = experiment_table_specs(
+      {{"exp1", "", {"G1"}, {"A"}, {"C1"}, {}}, {"exp2", "", {"E2"}, {"C"}, {"C1"}, {"L1"}}});
+  const auto paper = paper_table_specs();
+  ASSERT_EQ(specs.size(), paper.size());
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    EXPECT_EQ(specs[i].id, paper[i].id);
+    EXPECT_EQ(specs[i].rows, paper[i].rows);
+  }
+}
+
+TEST(ExperimentTables, AUserExperimentGetsGroupConstraintAndLevelTables) {
+  const ExperimentLayout mine{"mine", "Shelf study", {"S1", "S2"},
+                              {"A"},  {"C1", "C3"},  {"L1", "L2"}};
+  const auto specs = experiment_table_specs({mine, {"flat", "", {"F1"}, {"B"}, {"C2"}, {}}});
+  ASSERT_EQ(specs.size(), 5u);  // mine: group, constraint, level; flat: group, constraint
+  EXPECT_EQ(specs[0].id, "mine-group");
+  EXPECT_EQ(specs[0].title, "Shelf study: results for each instruction group");
+  EXPECT_EQ(specs[0].rows, (std::vector<std::string>{"S1", "S2"}));
+  EXPECT_EQ(specs[1].dimension, TableDimension::constraint);
+  EXPECT_EQ(specs[1].rows, (std::vector<std::string>{"C1", "C3"}));
+  EXPECT_EQ(specs[2].id, "mine-level");
+  EXPECT_EQ(specs[3].id, "flat-group");
+  EXPECT_EQ(specs[3].title, "Experiment flat: results for each instruction group");
+  EXPECT_EQ(specs[4].id, "flat-constraint");
+
+  std::vector<TrialOutcome> outcomes = {
+      outcome("mine:A:S1-01:L1:C1", "lip-llm", true, 2, 2, 10.0),
+      outcome("mine:A:S2-01:L2:C3", "lip-llm", false, 2, 3, 10.0),
+      outcome("mine:A:S2-02:L2:C3", "lip-llm", true, 2, 4, 30.0),
+  };
+  const auto tables = build_tables(outcomes, specs);
+  ASSERT_EQ(tables.size(), 3u);  // flat has no trial
+  EXPECT_EQ(tables[0].find("S1", "lip-llm", "A")->successes, 1u);
+  EXPECT_DOUBLE_EQ(tables[1].find("C3", "lip-llm", "A")->success_rate, 0.5);
+  const CellStats* l2 = tables[2].find("L2", "lip-llm", "A");
+  ASSERT_NE(l2, nullptr);
+  EXPECT_DOUBLE_EQ(l2->spl, 0.25);  // (0 + 2/4) / 2
+  const std::string md = render_markdown(tables);
+  EXPECT_NE(md.find("Shelf study: results for each instruction level"), std::string::npos) << md;
+}
+
 TEST(BuildTables, NoSuccessMeansNoTime) {
   const std::vector<TrialOutcome> outcomes = {
       outcome("exp2:C:E2-01:L3:C1", "roco", false, 4, 9, 80.0),
