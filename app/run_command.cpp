@@ -79,7 +79,9 @@ void add_run_command(CLI::App& program) {
       "run",
       "Run trials of the experiments (any subset) and write trials.jsonl, the manifest and "
       "the tables to --out");
-  cmd->add_option("--experiment", o->experiment, "exp1, exp2 or all")->capture_default_str();
+  cmd->add_option("--experiment", o->experiment,
+                  "An experiment id of the scenarios directory (e.g. exp1), or all")
+      ->capture_default_str();
   cmd->add_option("--env", o->envs, "environments, e.g. A,B (default: all)")->delimiter(',');
   cmd->add_option("--groups", o->groups, "instruction groups, e.g. G1,G3")->delimiter(',');
   cmd->add_option("--constraints", o->constraints, "constraints, e.g. C1,C2")->delimiter(',');
