@@ -12,16 +12,18 @@
 #include <vector>
 
 #include "harness/goal.h"
-#include "scenarios/goal_parser.h"
-#include "scenarios/min_steps.h"
 #include "harness/plan.h"
 #include "harness/world.h"
+#include "metrics/tables.h"
+#include "scenarios/goal_parser.h"
+#include "scenarios/min_steps.h"
 #include "util/result.h"
 
 namespace lipbench {
 
 /// The scenarios directory used when none is given: $LIPBENCH_SCENARIOS when set and non-empty,
-/// else `<source dir>/scenarios` fixed at build time.
+/// else PREFIX/share/lipbench/scenarios for an installed program (util/install_paths.h), else
+/// `<source dir>/scenarios` fixed at build time.
 std::string default_scenarios_dir();
 
 /// An environment file (scenarios/environments/<name>.json).
@@ -175,6 +177,11 @@ struct TrialValidation {
   std::optional<MinStepsResult> computed;  ///< the search's result, when it succeeded
   std::vector<std::string> errors;         ///< "file: path: message" lines
 };
+
+/// The table layouts of the catalog's experiments, in id order (metrics/tables.h
+/// experiment_table_specs makes their tables): each experiment's suites, environments,
+/// constraints and levels as its files list them.
+std::vector<ExperimentLayout> experiment_layouts(const ScenarioCatalog& catalog);
 
 /// Options of validate_trials.
 struct ValidationOptions {

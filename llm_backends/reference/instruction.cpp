@@ -1,4 +1,5 @@
 #include "llm_backends/reference/instruction.h"
+#include "util/strings.h"
 
 #include <algorithm>
 #include <map>
@@ -10,17 +11,16 @@ namespace lipbench::llm::reference {
 
 namespace {
 
+/// What surrounds the clauses of an instruction and is dropped from their ends.
+constexpr std::string_view kSeparators = " ,";
+
+/// `s` without leading and trailing separators, as a string.
+std::string trimmed(std::string_view s) { return std::string(trim(s, kSeparators)); }
+
 const std::vector<std::string> kColours{"red", "blue", "yellow", "green"};
 /// Corners clockwise as seen from above ("top" is the far side of the table).
 const std::vector<std::string> kRing{"top left corner", "top right corner", "bottom right corner",
                                      "bottom left corner"};
-
-std::string trim(std::string s) {
-  auto b = s.find_first_not_of(" ,");
-  if (b == std::string::npos) return "";
-  auto e = s.find_last_not_of(" ,");
-  return s.substr(b, e - b + 1);
-}
 
 /// A compiled pattern and what its matches are replaced by (std::regex_replace format).
 struct Rewrite {
@@ -770,7 +770,7 @@ std::vector<std::string> split_clauses(const std::string& sentence) {
   clauses.push_back(sentence.substr(start));
   std::vector<std::string> nonempty;
   for (auto& c : clauses) {
-    c = trim(c);
+    c = std::string(trim(c, kSeparators));
     if (!c.empty()) nonempty.push_back(c);
   }
   return nonempty;
@@ -857,13 +857,13 @@ class InstructionParser {
     if (auto unknown = unknown_objects(s); !unknown.empty())
       return fail("I do not understand '" + unknown + "'");
     for (std::string sentence : split_sentences(s)) {
-      sentence = qualify_areas(trim(sentence), patterns_);
+      sentence = qualify_areas(trimmed(sentence), patterns_);
       // "HEAD: BODY". A stack's levels after a colon describe the stack ("heap the blocks in the
       // middle: the blue one at the base, ..."); otherwise the head is a summary ("empty the
       // bowl: put ...", "line up the blocks: ...") that counts only when the model reads it.
       if (auto colon = sentence.find(':'); colon != std::string::npos) {
-        const std::string head = trim(sentence.substr(0, colon));
-        const std::string body = trim(sentence.substr(colon + 1));
+        const std::string head = trimmed(sentence.substr(0, colon));
+        const std::string body = trimmed(sentence.substr(colon + 1));
         if (has(head, grammar().stacking) && !has(body, grammar().stacking)) {
           sentence = head + " with " + body;
         } else {
@@ -961,7 +961,7 @@ class InstructionParser {
       std::smatch m;
       if (std::regex_search(clause, m, grammar().corners_of_area)) {
         for (const auto& a : world_.areas) {
-          if (a.name == trim(m[1]) || a.name.ends_with(trim(m[1]))) area = a.name;
+          if (a.name == trim(m[1].str(), kSeparators) || a.name.ends_with(trim(m[1].str(), kSeparators))) area = a.name;
         }
       }
       // Each "corners" phrase takes the objects named before it (and after the previous one):
@@ -1226,7 +1226,7 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   static const Rewrite space_before_punctuation{std::regex(R"( ([,.;:]))"), "$1"};
   s = rewritten(s, spaces);
   s = rewritten(s, space_before_punctuation);
-  return trim(s);
+  return trimmed(s);
 }
 
 Result<GoalSpec> parse_normalized_instruction(const std::string& normalized,

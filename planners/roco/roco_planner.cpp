@@ -11,16 +11,11 @@
 #include "planners/roco/prompts.h"
 #include "planners/roco/roco_parser.h"
 #include "planners/smart_llm/prompts.h"
+#include "util/strings.h"
 
 namespace lipbench {
 
 namespace {
-
-std::string join(const std::vector<std::string>& items, const std::string& separator) {
-  std::string out;
-  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? separator : "") + items[i];
-  return out;
-}
 
 bool names(const std::string& list, const std::string& robot) {
   return std::regex_search(list, std::regex("\\b" + robot + "\\b"));
