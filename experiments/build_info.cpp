@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "llm/backend_factory.h"
+#include "util/install_paths.h"
 
 #ifndef LIPBENCH_SOURCE_DIR
 #define LIPBENCH_SOURCE_DIR "."
@@ -69,6 +70,9 @@ std::vector<std::string> process_command_line() {
 }
 
 std::filesystem::path default_paper_file() {
+  if (const auto share = installed_data_dir(); !share.empty()) {
+    return share / "results" / "paper" / "tables.json";
+  }
   return std::filesystem::path(LIPBENCH_SOURCE_DIR) / "results" / "paper" / "tables.json";
 }
 

@@ -447,8 +447,10 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
   if (error) std::rethrow_exception(error);
 
   const RunRecords records = read_run_records(trials_file);
-  write_tables(dir, records.records, records.outcomes, manifest, plan.tables);
-  write_report(dir, dir, manifest, plan.tables, &catalog);
+  TablesOutput tables = plan.tables;
+  if (tables.specs.empty()) tables.specs = experiment_table_specs(experiment_layouts(catalog));
+  write_tables(dir, records.records, records.outcomes, manifest, tables);
+  write_report(dir, dir, manifest, tables, &catalog);
   LeftOut left_out;
   print_summary(outcome, tabulated(records.outcomes, records.records, left_out), counters,
                 cache_file, wall, jobs);

@@ -98,6 +98,18 @@ std::vector<TrialOutcome> tabulated(const std::vector<TrialOutcome>& outcomes,
   return shown;
 }
 
+std::optional<ScenarioCatalog> load_run_catalog(const nlohmann::json& manifest,
+                                                const std::string& without) {
+  const std::string dir = manifest.is_object() && manifest.contains("scenarios_dir")
+                              ? manifest["scenarios_dir"].get<std::string>()
+                              : default_scenarios_dir();
+  auto result = ScenarioCatalog::load(dir);
+  if (result) return std::move(*result);
+  std::cerr << "lipbench: warning: " << without << ": scenarios " << dir
+            << " cannot be loaded: " << result.error().message << "\n";
+  return std::nullopt;
+}
+
 std::string write_tables(const std::filesystem::path& out,
                          const std::vector<nlohmann::json>& records,
                          const std::vector<TrialOutcome>& outcomes, const nlohmann::json& manifest,
@@ -106,7 +118,15 @@ std::string write_tables(const std::filesystem::path& out,
   if (output.paper) paper = load_paper_tables(output);
   LeftOut left_out;
   const std::vector<TrialOutcome> shown = tabulated(outcomes, records, left_out);
-  const std::vector<Table> tables = build_tables(shown, paper_table_specs());
+  std::vector<TableSpec> specs = output.specs;
+  if (specs.empty()) {
+    if (auto catalog = load_run_catalog(manifest, "only Tables II-V")) {
+      specs = experiment_table_specs(experiment_layouts(*catalog));
+    } else {
+      specs = paper_table_specs();
+    }
+  }
+  const std::vector<Table> tables = build_tables(shown, specs);
   RenderOptions render;
   render.paper = paper ? &*paper : nullptr;
   render.preamble = preamble(manifest, shown, left_out);
@@ -133,6 +153,7 @@ void write_report(const std::filesystem::path& out, const std::filesystem::path&
     input.records.push_back(std::move(file.records[i]));
   }
   input.description = preamble(manifest, shown, left_out);
+  input.specs = output.specs;
   std::optional<PaperTables> paper;
   try {
     paper = load_paper_tables(output);
@@ -143,19 +164,13 @@ void write_report(const std::filesystem::path& out, const std::filesystem::path&
   }
   std::optional<ScenarioCatalog> loaded;
   if (!catalog) {
-    const std::string dir = manifest.is_object() && manifest.contains("scenarios_dir")
-                                ? manifest["scenarios_dir"].get<std::string>()
-                                : default_scenarios_dir();
-    auto result = ScenarioCatalog::load(dir);
-    if (result) {
-      loaded = std::move(*result);
-      catalog = &*loaded;
-    } else {
-      std::cerr << "lipbench: warning: report.html without instructions: scenarios " << dir
-                << " cannot be loaded: " << result.error().message << "\n";
-    }
+    loaded = load_run_catalog(manifest, "report.html without instructions");
+    if (loaded) catalog = &*loaded;
   }
-  if (catalog) input.contexts = report::trial_contexts(*catalog, ids);
+  if (catalog) {
+    input.contexts = report::trial_contexts(*catalog, ids);
+    if (input.specs.empty()) input.specs = experiment_table_specs(experiment_layouts(*catalog));
+  }
   write_text(out / "report.html", report::run_report_html(input));
 }
 

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,12 @@ struct LeftOut {
 /// Splits `outcomes` into those the tables show (returned) and the errored ones (`left_out`).
 std::vector<TrialOutcome> tabulated(const std::vector<TrialOutcome>& outcomes,
                                     const std::vector<nlohmann::json>& records, LeftOut& left_out);
+
+/// The scenario catalog a run was made from (the manifest's scenarios_dir, else the default
+/// directory); nullopt, with a warning on stderr that says what is done `without` it, when it
+/// cannot be loaded.
+std::optional<ScenarioCatalog> load_run_catalog(const nlohmann::json& manifest,
+                                                const std::string& without);
 
 /// Renders Tables II–V of the records of DIR/trials.jsonl (`records`, `outcomes` as read by
 /// read_run_records) into OUT/tables.{md,csv,tex,json}, with a preamble that describes the run

@@ -16,6 +16,7 @@
 #include "harness/plugin.h"
 #include "llm/backend_factory.h"
 #include "llm_cache/response_cache.h"
+#include "metrics/tables.h"
 
 namespace lipbench::experiments {
 
@@ -77,6 +78,10 @@ struct ModelPlan {
 struct TablesOutput {
   bool paper = false;                ///< show the paper's values and the differences
   std::filesystem::path paper_file;  ///< empty: default_paper_file()
+  /// The tables to build; empty: Tables II-V (paper_table_specs). A run fills them from its
+  /// catalog (experiment_table_specs), so every experiment of the scenarios directory gets its
+  /// own tables.
+  std::vector<TableSpec> specs;
 };
 
 /// Everything a run needs to know.

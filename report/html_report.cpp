@@ -254,10 +254,11 @@ std::string run_report_html(const RunReportInput& input) {
       "<nav><a href=\"#tables\">Tables</a><a href=\"#charts\">Charts</a>"
       "<a href=\"#failures\">Failures</a><a href=\"#trials\">Trials</a></nav>\n</header>\n";
 
-  const std::vector<Table> tables = build_tables(outcomes, paper_table_specs());
+  const std::vector<Table> tables =
+      build_tables(outcomes, input.specs.empty() ? paper_table_specs() : input.specs);
   RenderOptions render;
   render.paper = input.paper;
-  out += "<section id=\"tables\">\n<h2>Tables II–V</h2>\n";
+  out += "<section id=\"tables\">\n<h2>Tables</h2>\n";
   if (!input.paper) {
     out +=
         "<p class=\"note\">The paper's values are not shown (results/paper/tables.json "
@@ -266,7 +267,7 @@ std::string run_report_html(const RunReportInput& input) {
   out += render_html(tables, render) + "</section>\n";
 
   out += "<section id=\"charts\">\n<h2>Success rate and SPL per method</h2>\n";
-  if (tables.empty()) out += "<p>No trial of Experiment 1 or 2 in this run.</p>\n";
+  if (tables.empty()) out += "<p>No trial of the run's experiments has a table.</p>\n";
   for (const Table& t : tables) {
     out += "<figure class=\"chart\" data-table=\"" + esc(t.spec.id) + "\">\n<figcaption>Table " +
            esc(t.spec.id) + ": " + esc(t.spec.title) +

@@ -47,6 +47,7 @@ struct RunReportInput {
   std::vector<nlohmann::json> records;  ///< the lines of trials.jsonl
   const PaperTables* paper = nullptr;   ///< the paper's values, when available
   std::map<std::string, TrialContext> contexts;  ///< by trial id (instructions, robots)
+  std::vector<TableSpec> specs;  ///< the tables to show; empty: Tables II-V (paper_table_specs)
 };
 
 /// report.html: the run, Tables II–V beside the paper's values, a bar chart per table, the
