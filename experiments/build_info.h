@@ -21,7 +21,8 @@ nlohmann::json build_versions();
 /// the secrets of every URL in it redacted (llm::redact_urls).
 std::vector<std::string> process_command_line();
 
-/// The published values shipped with the source tree: <source>/results/paper/tables.json.
+/// The published values: PREFIX/share/lipbench/results/paper/tables.json for an installed
+/// program, else <source>/results/paper/tables.json.
 std::filesystem::path default_paper_file();
 
 }  // namespace lipbench::experiments
