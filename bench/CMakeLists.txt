@@ -5,8 +5,9 @@ add_executable(lipbench_bench
   allocation_bench.cpp
   llm_bench.cpp
   scenarios_bench.cpp
+  trial_bench.cpp
 )
-target_link_libraries(lipbench_bench PRIVATE lipbench::scenarios lipbench::harness lipbench::allocation lipbench::llm_backends lipbench::llm_cache lipbench::llm benchmark::benchmark_main)
+target_link_libraries(lipbench_bench PRIVATE lipbench::planners lipbench::scenarios lipbench::harness lipbench::allocation lipbench::llm_backends lipbench::llm_cache lipbench::llm benchmark::benchmark_main)
 
 # The reference model's reading accuracy on the scenario trials (bench/measure_reading.py).
 add_executable(lipbench_reading_check reading_check.cpp)

@@ -30,7 +30,7 @@ void BM_EventQueueHold(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_EventQueueHold)->Arg(10)->Arg(1000)->Arg(100000);
+BENCHMARK(BM_EventQueueHold)->Arg(10)->Arg(1000)->Arg(100000)->Arg(1000000);
 
 /// Baseline in the same run: std::priority_queue of plain (time, sequence, payload) events under
 /// the same hold model, without cancellation.
@@ -61,7 +61,7 @@ void BM_StdPriorityQueueHoldBaseline(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_StdPriorityQueueHoldBaseline)->Arg(10)->Arg(1000)->Arg(100000);
+BENCHMARK(BM_StdPriorityQueueHoldBaseline)->Arg(10)->Arg(1000)->Arg(100000)->Arg(1000000);
 
 }  // namespace
 

@@ -1,51 +1,52 @@
 #!/usr/bin/env bash
 # Times the default reproduction (`lipbench reproduce`: 513 trials x 3 planners with the reference
-# model) and breaks the cost of a trial down by planner. Usage:
-#   bench/time_reproduce.sh [LIPBENCH] [JOBS] [--per-planner]
-# Defaults: build/release/app/lipbench and 2 jobs. Prints the wall and CPU time of the whole run
-# and, per planner, the planner's own compute time, LLM calls and modelled LLM time of a trial;
-# with --per-planner it also runs each planner alone to measure its CPU time per trial. The goal
-# (docs/running-experiments.md): at most 60 s wall with --jobs 2 on a 2-core machine.
+# model) and the CPU time of a trial per planner. Usage:
+#   bench/time_reproduce.sh [LIPBENCH] [JOBS] [--quick]
+# Defaults: build/release/app/lipbench and 2 jobs. Prints the wall time, CPU time (user + sys) and
+# peak memory of the whole run, then runs each planner alone on all 513 trials and prints its CPU
+# time per trial (the whole process's CPU time over the trials, so the fixed cost of loading the
+# scenarios and writing the report is included), the planner's own compute time, its LLM calls
+# and its modelled LLM time per trial. --quick skips the per-planner runs. Goals
+# (docs/performance.md): at most 3 s of CPU for the 1539 trials, --jobs 2 at least 1.8x faster in
+# wall time than --jobs 1.
 set -euo pipefail
 lipbench="${1:-build/release/app/lipbench}"
 jobs="${2:-2}"
-per_planner="${3:-}"
+quick="${3:-}"
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 
-# Runs a lipbench command; prints "wall user sys" in seconds.
+# Runs a lipbench command; prints "wall user sys peak_kib".
 timed() {
-  /usr/bin/time -f "%e %U %S" -o "$out/time" "$lipbench" "$@" >/dev/null
+  /usr/bin/time -f "%e %U %S %M" -o "$out/time" "$lipbench" "$@" >/dev/null
   cat "$out/time"
 }
 
-read -r wall user sys < <(timed reproduce --jobs "$jobs" --out "$out/all")
-echo "lipbench reproduce --jobs $jobs: wall ${wall} s, CPU ${user} s user + ${sys} s sys" \
-     "(load average at the end: $(cut -d' ' -f1-3 /proc/loadavg))"
+read -r wall user sys peak < <(timed reproduce --jobs "$jobs" --out "$out/all")
+trials=$(wc -l < "$out/all/trials.jsonl")
+python3 -c "
+wall, user, sys_s, peak, n = $wall, $user, $sys, $peak, $trials
+print(f'lipbench reproduce --jobs $jobs: {n} trials, wall {wall:.2f} s, CPU {user + sys_s:.2f} s '
+      f'({user:.2f} user + {sys_s:.2f} sys), {1000 * (user + sys_s) / n:.2f} ms of CPU per trial, '
+      f'peak {peak / 1024:.0f} MiB')"
+echo "(load average at the end: $(cut -d' ' -f1-3 /proc/loadavg))"
 
-python3 - "$out/all" "$wall" "$user" "$sys" <<'PY'
-import json, sys, collections
-out, wall, user, sys_s = sys.argv[1], *map(float, sys.argv[2:])
-per = collections.defaultdict(lambda: {"n": 0, "planner": 0.0, "calls": 0, "llm": 0.0})
-for line in open(out + "/trials.jsonl"):
-    r = json.loads(line)
-    p = per[r["planner"]]
-    p["n"] += 1
-    p["planner"] += r["planner_time_s"]
-    p["calls"] += r["llm_calls"]
-    p["llm"] += r["llm_time_s"]
-n = sum(p["n"] for p in per.values())
-print(f"{n} trials: {1000 * (user + sys_s) / n:.1f} ms of CPU per trial on average")
-print(f"{'planner':<10} {'trials':>6} {'own compute ms':>15} {'LLM calls':>10} {'modelled LLM s':>15}")
-for name, p in sorted(per.items()):
-    print(f"{name:<10} {p['n']:>6} {1000 * p['planner'] / p['n']:>15.2f} "
-          f"{p['calls'] / p['n']:>10.1f} {p['llm'] / p['n']:>15.1f}")
+[[ "$quick" == "--quick" ]] && exit 0
+
+planners=$(python3 -c "import json; print(' '.join(json.load(open('$out/all/manifest.json'))['run']['planners']))")
+printf '%-10s %6s %13s %15s %10s %15s\n' planner trials "CPU ms/trial" "own compute ms" "LLM calls" "modelled LLM s"
+for planner in $planners; do
+  read -r wall user sys peak < <(timed run --experiment all --planners "$planner" --jobs "$jobs" \
+                                     --out "$out/$planner")
+  python3 - "$out/$planner" "$planner" "$user" "$sys" <<'PY'
+import json, sys
+run, planner, user, sys_s = sys.argv[1], sys.argv[2], float(sys.argv[3]), float(sys.argv[4])
+records = [json.loads(line) for line in open(run + "/trials.jsonl")]
+n = len(records)
+own = sum(r["planner_time_s"] for r in records) / n
+calls = sum(r["llm_calls"] for r in records) / n
+llm = sum(r["llm_time_s"] for r in records) / n
+print(f"{planner:<10} {n:>6} {1000 * (user + sys_s) / n:>13.2f} {1000 * own:>15.2f} "
+      f"{calls:>10.1f} {llm:>15.1f}")
 PY
-
-if [[ "$per_planner" == "--per-planner" ]]; then
-  for planner in $(python3 -c "import json; print(' '.join(json.load(open('$out/all/manifest.json'))['run']['planners']))"); do
-    read -r wall user sys < <(timed run --experiment all --planners "$planner" --jobs "$jobs" \
-                                  --out "$out/$planner")
-    python3 -c "print(f'{\"$planner\":<10} alone: wall $wall s, {1000 * ($user + $sys) / 513:.1f} ms of CPU per trial')"
-  done
-fi
+done

@@ -153,6 +153,11 @@ void remove_previous_run(const std::filesystem::path& dir, bool default_cache) {
                            "tables.json", "report.html"}) {
     remove_file(dir / name);
   }
+  std::error_code ec;
+  std::filesystem::remove_all(dir / "trials", ec);  // the report's trial pages
+  if (ec) {
+    throw std::runtime_error((dir / "trials").string() + ": cannot be removed: " + ec.message());
+  }
 }
 
 RunLock::RunLock(const std::filesystem::path& dir) {

@@ -171,7 +171,7 @@ void write_report(const std::filesystem::path& out, const std::filesystem::path&
     input.contexts = report::trial_contexts(*catalog, ids);
     if (input.specs.empty()) input.specs = experiment_table_specs(experiment_layouts(*catalog));
   }
-  write_text(out / "report.html", report::run_report_html(input));
+  report::write_run_report(out, input);
 }
 
 }  // namespace lipbench::experiments

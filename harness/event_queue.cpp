@@ -1,33 +1,17 @@
 #include "harness/event_queue.h"
 
+#include <algorithm>
 #include <bit>
 #include <stdexcept>
 
 namespace lipbench {
 
-double EventQueue::Entry::time() const {
-  return std::bit_cast<double>(static_cast<std::uint64_t>(key >> 64));
-}
+double EventQueue::Entry::time() const { return std::bit_cast<double>(time_bits); }
 
 EventId EventQueue::schedule(double time, std::uint64_t payload) {
   if (!(time >= now_)) throw std::logic_error("EventQueue::schedule: time is in the past or NaN");
-  std::uint32_t slot;
-  if (!free_slots_.empty()) {
-    slot = free_slots_.back();
-    free_slots_.pop_back();
-  } else {
-    if (slots_.size() > kSlotMask) throw std::length_error("EventQueue: too many pending events");
-    slot = static_cast<std::uint32_t>(slots_.size());
-    slots_.emplace_back();
-  }
-  Slot& s = slots_[slot];
-  s.payload = payload;
-  s.cancelled = false;
-  if (next_sequence_ >> (64 - kSlotBits)) throw std::length_error("EventQueue: sequence exhausted");
   // time >= now_ >= 0, and adding +0.0 turns -0.0 into +0.0, so the bits order like the times.
-  const auto time_bits = std::bit_cast<std::uint64_t>(time + 0.0);
-  const Entry entry{(static_cast<unsigned __int128>(time_bits) << 64) |
-                    ((next_sequence_++ << kSlotBits) | slot)};
+  const Entry entry{std::bit_cast<std::uint64_t>(time + 0.0), next_sequence_++, payload};
   if (root_empty_) {
     root_empty_ = false;
     heap_[0] = entry;
@@ -37,14 +21,20 @@ EventId EventQueue::schedule(double time, std::uint64_t payload) {
     sift_up(heap_.size() - 1);
   }
   ++live_;
-  return {slot, s.generation};
+  return {entry.time_bits, entry.sequence};
+}
+
+bool EventQueue::is_cancelled(Key key) const {
+  return !cancelled_.empty() && std::binary_search(cancelled_.begin(), cancelled_.end(), key);
 }
 
 bool EventQueue::cancel(EventId id) {
-  if (id.slot >= slots_.size()) return false;
-  Slot& s = slots_[id.slot];
-  if (s.generation != id.generation || s.cancelled) return false;
-  s.cancelled = true;
+  // Events fire in key order: a key at or before the last fired one is gone. Sequence 0 is none.
+  const Key key = key_of(id);
+  if (id.sequence == 0 || id.sequence >= next_sequence_ || key <= last_fired_) return false;
+  auto at = std::lower_bound(cancelled_.begin(), cancelled_.end(), key);
+  if (at != cancelled_.end() && *at == key) return false;
+  cancelled_.insert(at, key);
   --live_;
   return true;
 }
@@ -57,17 +47,12 @@ void EventQueue::settle_root() {
   if (!heap_.empty()) sift_down(0);
 }
 
-void EventQueue::remove_top() {
-  std::uint32_t slot = heap_.front().slot();
-  ++slots_[slot].generation;
-  free_slots_.push_back(slot);
-  root_empty_ = true;
-}
-
 void EventQueue::drop_cancelled_top() {
   settle_root();
-  while (!heap_.empty() && slots_[heap_.front().slot()].cancelled) {
-    remove_top();
+  // A dropped key stays in cancelled_ (so that cancelling it again is refused) until a fired key
+  // passes it; last_fired_ only moves with fired events, whose time is now().
+  while (!heap_.empty() && is_cancelled(heap_.front().key())) {
+    root_empty_ = true;
     settle_root();
   }
 }
@@ -75,9 +60,15 @@ void EventQueue::drop_cancelled_top() {
 std::optional<FiredEvent> EventQueue::pop() {
   drop_cancelled_top();
   if (heap_.empty()) return std::nullopt;
-  const Entry top = heap_.front();
-  FiredEvent fired{top.time(), slots_[top.slot()].payload};
-  remove_top();
+  const Entry& top = heap_.front();
+  FiredEvent fired{top.time(), top.payload};
+  last_fired_ = top.key();
+  root_empty_ = true;
+  if (!cancelled_.empty()) {
+    // Cancelled keys before a fired one are out of the heap and can no longer be cancelled.
+    cancelled_.erase(cancelled_.begin(),
+                     std::upper_bound(cancelled_.begin(), cancelled_.end(), last_fired_));
+  }
   --live_;
   now_ = fired.time;
   return fired;
@@ -90,9 +81,10 @@ double EventQueue::next_time() {
 
 void EventQueue::sift_up(std::size_t index) {
   Entry moving = heap_[index];
+  const Key key = moving.key();
   while (index > 0) {
     std::size_t parent = (index - 1) / 4;
-    if (!earlier(moving, heap_[parent])) break;
+    if (!(key < heap_[parent].key())) break;
     heap_[index] = heap_[parent];
     index = parent;
   }
@@ -100,36 +92,37 @@ void EventQueue::sift_up(std::size_t index) {
 }
 
 void EventQueue::sift_down(std::size_t index) {
-  // Bottom-up: move the hole to a leaf along the earliest children, then sift the displaced entry
-  // up from there. The displaced entry usually belongs near the bottom, so this saves one
-  // comparison per level over the classic top-down loop.
+  // Top-down with an early exit: the earliest of (up to) four children is found without branches,
+  // and the entry stops where no child is earlier. In a heap larger than the cache the next
+  // level's loads would wait on memory (the branchless choice gives the processor nothing to
+  // speculate on), so the 16 grandchildren, which are contiguous, are prefetched while the
+  // children are compared.
   const std::size_t n = heap_.size();
   const Entry moving = heap_[index];
+  const Key key = moving.key();
   Entry* heap = heap_.data();
+  constexpr std::size_t kPrefetchAbove = 16384;  // entries; smaller heaps stay in the cache
   while (true) {
-    std::size_t first = 4 * index + 1;
-    if (first + 3 < n) {
-      // Index arithmetic on the comparison results, so that the compiler emits no branch.
-      const std::size_t a = first + earlier(heap[first + 1], heap[first]);
-      const std::size_t b = first + 2 + earlier(heap[first + 3], heap[first + 2]);
-      const std::size_t mask = std::size_t{0} - static_cast<std::size_t>(earlier(heap[b], heap[a]));
-      const std::size_t best = a ^ ((a ^ b) & mask);
-      heap[index] = heap[best];
-      index = best;
-      continue;
+    const std::size_t first = 4 * index + 1;
+    if (first >= n) break;
+    if (n > kPrefetchAbove && 4 * first + 16 < n) {
+      const char* block = reinterpret_cast<const char*>(heap + 4 * first + 1);
+      for (std::size_t at = 0; at < 16 * sizeof(Entry); at += 64) __builtin_prefetch(block + at);
     }
-    if (first < n) {
-      std::size_t best = first;
-      for (std::size_t c = first + 1; c < n; ++c) {
-        if (earlier(heap[c], heap[best])) best = c;
-      }
-      heap[index] = heap[best];
-      index = best;
+    std::size_t best = first;
+    Key best_key = heap[first].key();
+    const std::size_t end = std::min(first + 4, n);
+    for (std::size_t c = first + 1; c < end; ++c) {
+      const Key k = heap[c].key();
+      const bool earlier_child = k < best_key;
+      best = earlier_child ? c : best;
+      best_key = earlier_child ? k : best_key;
     }
-    break;
+    if (!(best_key < key)) break;
+    heap[index] = heap[best];
+    index = best;
   }
   heap[index] = moving;
-  sift_up(index);
 }
 
 }  // namespace lipbench

@@ -9,10 +9,11 @@
 
 namespace lipbench {
 
-/// Identifies a scheduled event; stale after the event fired or was cancelled.
+/// Identifies a scheduled event by its key: the bits of its time and its sequence number (from 1).
+/// Stale after the event fired or was cancelled; a default-constructed id names no event.
 struct EventId {
-  std::uint32_t slot = 0;
-  std::uint32_t generation = 0;
+  std::uint64_t time_bits = 0;
+  std::uint64_t sequence = 0;
 };
 
 /// An event taken off the queue: its time [s] and the payload given to schedule().
@@ -21,12 +22,15 @@ struct FiredEvent {
   std::uint64_t payload;
 };
 
-/// Pending events in a 4-ary min-heap keyed by (time, sequence). Memory is O(pending events):
-/// slots of fired or cancelled events are reused. pop() leaves the root empty until the next
-/// operation: a schedule() right after it fills the root and sifts down once, so the common
-/// "fire one event, schedule its follow-up" costs one sift instead of two. At most 2^24 events
-/// pending and 2^40 scheduled over the queue's life (std::length_error beyond). Not thread-safe;
-/// one queue per simulator.
+/// Pending events in a 4-ary min-heap keyed by (time, sequence); each entry holds its payload, so
+/// that nothing outside the heap is touched per event. Memory is O(pending events). Events fire
+/// in key order and a new event's key is after every fired one, so an event has fired exactly
+/// when its key is not after the last fired key; only the keys of cancelled events not yet passed
+/// by a fired one are kept aside (a short sorted list, skipped entirely while empty). pop() leaves
+/// the root empty until the next operation: a schedule() right after it fills the root and sifts
+/// down once, so the common "fire one event, schedule its follow-up" costs one sift instead of two.
+/// Sifting down prefetches the next level in heaps larger than the cache. Not thread-safe; one
+/// queue per simulator.
 class EventQueue {
  public:
   /// Schedules `payload` at absolute time `time` [s]; time must not be earlier than now().
@@ -43,34 +47,31 @@ class EventQueue {
   double now() const { return now_; }
 
  private:
-  /// A heap entry: 16 bytes, so that the four children of a node share one cache line. The key
-  /// is one unsigned 128-bit number: the bits of the (non-negative) time in the high half, which
-  /// order like the times, and in the low half the sequence number (high 40 bits) and the slot
-  /// (low 24 bits). Comparing keys compares (time, sequence) without branches.
+  using Key = unsigned __int128;
+  /// A heap entry: 24 bytes. The key is (time bits, sequence): the bits of a non-negative double
+  /// order like the times, so one unsigned 128-bit comparison orders (time, sequence).
   struct Entry {
-    unsigned __int128 key;
+    std::uint64_t time_bits;
+    std::uint64_t sequence;
+    std::uint64_t payload;
+    Key key() const { return (static_cast<Key>(time_bits) << 64) | sequence; }
     double time() const;
-    std::uint32_t slot() const { return static_cast<std::uint32_t>(key & kSlotMask); }
   };
-  static constexpr std::uint64_t kSlotBits = 24;
-  static constexpr std::uint64_t kSlotMask = (std::uint64_t{1} << kSlotBits) - 1;
-  struct Slot {
-    std::uint64_t payload = 0;
-    std::uint32_t generation = 0;
-    bool cancelled = false;
-  };
-  static bool earlier(const Entry& a, const Entry& b) { return a.key < b.key; }
+  static bool earlier(const Entry& a, const Entry& b) { return a.key() < b.key(); }
+  static Key key_of(EventId id) { return (static_cast<Key>(id.time_bits) << 64) | id.sequence; }
   void sift_up(std::size_t index);
   void sift_down(std::size_t index);
   /// Fills a root left empty by pop() with the last entry.
   void settle_root();
-  void remove_top();
+  /// True when the event with this key was cancelled and is still in the heap.
+  bool is_cancelled(Key key) const;
   void drop_cancelled_top();
 
   std::vector<Entry> heap_;
-  std::vector<Slot> slots_;
-  std::vector<std::uint32_t> free_slots_;
-  std::uint64_t next_sequence_ = 0;
+  /// Keys of cancelled events after last_fired_ (in the heap or dropped from it), ascending.
+  std::vector<Key> cancelled_;
+  Key last_fired_ = 0;  ///< key of the last event popped; 0 before the first
+  std::uint64_t next_sequence_ = 1;
   std::size_t live_ = 0;
   double now_ = 0;
   bool root_empty_ = false;  ///< heap_[0] was popped and awaits the next entry or settle_root()

@@ -130,12 +130,90 @@ double watch_distance_sq(const ProximityWatch& w, const std::vector<Mover>& move
   return (a - b).squaredNorm();
 }
 
+/// Seconds: the longest step while two watched points may come within the safety distance
+/// before the step ends (a brief close pass must not fall between two steps).
+constexpr double kCloseStep = 0.01;
+
+/// The longest step [s] over which no watch can fire: every watch's distance exceeds the safety
+/// distance by more than the two points can close at their speed bounds; at least kCloseStep.
+/// Infinite without watches (the phase-switch root functions are monotone within a phase, so no
+/// sign change can be stepped over).
+double safe_step(const std::vector<Mover>& movers, const std::vector<ProximityWatch>& watches) {
+  double step = std::numeric_limits<double>::infinity();
+  for (const auto& w : watches) {
+    double closing = 0;
+    for (int m : {w.mover_a, w.mover_b}) {
+      if (m >= 0) closing += movers[static_cast<std::size_t>(m)].limits.max_speed;
+    }
+    if (closing <= 0) continue;
+    const double margin = std::sqrt(watch_distance_sq(w, movers)) - w.distance;
+    step = std::min(step, std::max(kCloseStep, margin / closing));
+  }
+  return step;
+}
+
 }  // namespace
 
+/// One CVODE integrator for a fixed number of movers, re-initialised for every call.
+struct CvodeSolver {
+  N_Vector y = nullptr;
+  void* mem = nullptr;
+  SUNNonlinearSolver solver = nullptr;
+
+  CvodeSolver(std::size_t n, SUNContext context) {
+    y = N_VNew_Serial(static_cast<sunindextype>(2 * n), context);
+    if (!y) throw std::runtime_error("CVODE failed in N_VNew_Serial");
+    N_VConst(0.0, y);
+    mem = CVodeCreate(CV_ADAMS, context);
+    if (!mem) throw std::runtime_error("CVODE failed in CVodeCreate");
+    check(CVodeInit(mem, right_hand_side, 0.0, y), "CVodeInit");
+    check(CVodeSStolerances(mem, 1e-10, 1e-10), "CVodeSStolerances");
+    solver = SUNNonlinSol_FixedPoint(y, 0, context);
+    check(CVodeSetNonlinearSolver(mem, solver), "CVodeSetNonlinearSolver");
+    check(CVodeSetMaxNumSteps(mem, 1000000), "CVodeSetMaxNumSteps");
+    check(CVodeSetNoInactiveRootWarn(mem), "CVodeSetNoInactiveRootWarn");
+    // The motion within a phase is quadratic in time, which the second-order Adams method
+    // integrates exactly: higher orders would only cost work per step.
+    check(CVodeSetMaxOrd(mem, 2), "CVodeSetMaxOrd");
+  }
+  ~CvodeSolver() {
+    if (solver) SUNNonlinSolFree(solver);
+    if (mem) CVodeFree(&mem);
+    if (y) N_VDestroy(y);
+  }
+  CvodeSolver(const CvodeSolver&) = delete;
+  CvodeSolver& operator=(const CvodeSolver&) = delete;
+
+  /// Copies the movers' progress and speed into `y`.
+  void load(const std::vector<Mover>& movers) {
+    double* state = N_VGetArrayPointer(y);
+    for (std::size_t i = 0; i < movers.size(); ++i) {
+      state[2 * i] = movers[i].progress;
+      state[2 * i + 1] = movers[i].speed;
+    }
+  }
+};
+
+/// The CVODE context and one integrator per number of movers, kept between calls (a trial moves
+/// one, two or three robots at a time, over and over).
 struct MotionIntegrator::Impl {
   SUNContext context = nullptr;
+  std::vector<std::unique_ptr<CvodeSolver>> solvers;  ///< by number of movers
+
   Impl() { check(SUNContext_Create(nullptr, &context), "SUNContext_Create"); }
-  ~Impl() { SUNContext_Free(&context); }
+  ~Impl() {
+    solvers.clear();
+    SUNContext_Free(&context);
+  }
+  /// The integrator for n movers, holding their state at t0.
+  CvodeSolver& prepare(std::size_t n, double t0, const std::vector<Mover>& movers) {
+    if (solvers.size() <= n) solvers.resize(n + 1);
+    if (!solvers[n]) solvers[n] = std::make_unique<CvodeSolver>(n, context);
+    CvodeSolver& solver = *solvers[n];
+    solver.load(movers);
+    check(CVodeReInit(solver.mem, t0, solver.y), "CVodeReInit");
+    return solver;
+  }
 };
 
 MotionIntegrator::MotionIntegrator() : impl_(std::make_unique<Impl>()) {}
@@ -166,64 +244,48 @@ MotionStop MotionIntegrator::advance(double t0, double t_stop, std::vector<Mover
   const std::size_t n = movers.size();
   const int nroots = static_cast<int>(2 * n + watches.size());
   SystemData data{&movers, &watches};
-  N_Vector y = N_VNew_Serial(static_cast<sunindextype>(2 * n), impl_->context);
-  void* mem = CVodeCreate(CV_ADAMS, impl_->context);
-  SUNNonlinearSolver solver = nullptr;
-  struct Cleanup {
-    N_Vector& y;
-    void*& mem;
-    SUNNonlinearSolver& solver;
-    ~Cleanup() {
-      if (solver) SUNNonlinSolFree(solver);
-      if (mem) CVodeFree(&mem);
-      if (y) N_VDestroy(y);
-    }
-  } cleanup{y, mem, solver};
-
-  auto load_state = [&] {
-    double* state = N_VGetArrayPointer(y);
-    for (std::size_t i = 0; i < n; ++i) {
-      state[2 * i] = movers[i].progress;
-      state[2 * i + 1] = movers[i].speed;
-    }
-  };
-  load_state();
-  check(CVodeInit(mem, right_hand_side, t0, y), "CVodeInit");
-  check(CVodeSStolerances(mem, 1e-10, 1e-10), "CVodeSStolerances");
-  solver = SUNNonlinSol_FixedPoint(y, 0, impl_->context);
-  check(CVodeSetNonlinearSolver(mem, solver), "CVodeSetNonlinearSolver");
+  CvodeSolver& solver = impl_->prepare(n, t0, movers);
+  void* mem = solver.mem;
+  N_Vector y = solver.y;
   check(CVodeSetUserData(mem, &data), "CVodeSetUserData");
   check(CVodeRootInit(mem, nroots, root_functions), "CVodeRootInit");
   std::vector<int> directions(static_cast<std::size_t>(nroots), -1);
   check(CVodeSetRootDirection(mem, directions.data()), "CVodeSetRootDirection");
-  check(CVodeSetMaxStep(mem, 0.01), "CVodeSetMaxStep");
-  check(CVodeSetMaxNumSteps(mem, 1000000), "CVodeSetMaxNumSteps");
-  check(CVodeSetNoInactiveRootWarn(mem), "CVodeSetNoInactiveRootWarn");
 
   const bool bounded = std::isfinite(t_stop);
   const double horizon = bounded ? t_stop : t0 + 1e6;
-  if (bounded) check(CVodeSetStopTime(mem, horizon), "CVodeSetStopTime");
+  check(CVodeSetStopTime(mem, horizon), "CVodeSetStopTime");
   std::vector<int> found(static_cast<std::size_t>(nroots));
   double t = t0;
+  long counted = 0;  // steps of this CVODE history already added to steps_
+  auto count_steps = [&] {
+    long nsteps = 0;
+    CVodeGetNumSteps(mem, &nsteps);
+    steps_ += nsteps - counted;
+    counted = nsteps;
+  };
   while (true) {
     if (t >= horizon - kTimeResolution) {
       stop.time = horizon;
+      count_steps();
       return stop;
     }
-    int flag = CVode(mem, horizon, y, &t, CV_NORMAL);
+    // One step at a time, each bounded by how soon a watch could fire (safe_step).
+    const double max_step = safe_step(movers, watches);
+    check(CVodeSetMaxStep(mem, std::isfinite(max_step) ? max_step : 0.0), "CVodeSetMaxStep");
+    int flag = CVode(mem, horizon, y, &t, CV_ONE_STEP);
     check(flag, "CVode");
-    long nsteps = 0;
-    CVodeGetNumSteps(mem, &nsteps);
     const double* state = N_VGetArrayPointer(y);
     for (std::size_t i = 0; i < n; ++i) {
       movers[i].progress = std::clamp(state[2 * i], 0.0, movers[i].length());
       movers[i].speed = std::max(0.0, state[2 * i + 1]);
     }
     stop.time = t;
-    if (flag != CV_ROOT_RETURN) {
-      steps_ += nsteps;
+    if (flag == CV_TSTOP_RETURN) {
+      count_steps();
       return stop;  // reached t_stop
     }
+    if (flag != CV_ROOT_RETURN) continue;
     check(CVodeGetRootInfo(mem, found.data()), "CVodeGetRootInfo");
     for (std::size_t i = 0; i < n; ++i) {
       Mover& m = movers[i];
@@ -247,13 +309,11 @@ MotionStop MotionIntegrator::advance(double t0, double t_stop, std::vector<Mover
         break;
       }
     }
-    if (!stop.arrived.empty() || stop.too_close) {
-      steps_ += nsteps;
-      return stop;
-    }
-    load_state();
+    count_steps();
+    if (!stop.arrived.empty() || stop.too_close) return stop;
+    solver.load(movers);
     check(CVodeReInit(mem, t, y), "CVodeReInit");
-    steps_ += nsteps;
+    counted = 0;
   }
 }
 

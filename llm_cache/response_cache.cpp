@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "llm_cache/cache_internal.h"
+#include "llm_cache/canonical_backend.h"
 
 namespace lipbench::llm {
 
@@ -275,17 +276,13 @@ void bind_entry(sqlite3_stmt* stmt, const CacheEntry& e, const std::string& kind
 
 // Backend kind and model of a canonical request; errors when it is not one.
 Result<std::pair<std::string, std::string>> request_backend(const std::string& request) {
-  const json j = json::parse(request, nullptr, false);
-  if (!j.is_object() || !j.contains("backend") || !j["backend"].is_object() ||
-      !j["backend"].contains("kind") || !j["backend"]["kind"].is_string() ||
-      !j["backend"].contains("model") || !j["backend"]["model"].is_string() ||
-      !j.contains("operation") || !j["operation"].is_string()) {
+  auto head = read_canonical_head(request);
+  if (!head) {
     return fail(
         "request is not a canonical lipbench request (backend.kind, backend.model, "
         "operation)");
   }
-  return std::pair{j["backend"]["kind"].get<std::string>(),
-                   j["backend"]["model"].get<std::string>()};
+  return std::pair{std::move(head->kind), std::move(head->model)};
 }
 
 }  // namespace cache_detail

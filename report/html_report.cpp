@@ -202,11 +202,29 @@ std::string trial_section(const TrialView& trial, const TrialContext* context,
 }
 
 std::string trial_page(const TrialView& trial, const TrialContext* context,
-                       const TrialPictures& pictures) {
+                       const TrialPictures& pictures, const std::string& back_href) {
   const std::string name = to_string(trial.outcome.key);
-  return page_head("lipbench trial " + name) + "<header><h1>Trial " + esc(name) +
-         "</h1></header>\n" + trial_section(trial, context, pictures, false) +
-         page_foot("lipbench plan: " + name);
+  const std::string back = back_href.empty() ? ""
+                                             : "<nav><a href=\"" + esc(back_href) +
+                                                   "\">Back to the run report</a></nav>\n";
+  return page_head("lipbench trial " + name) + "<header><h1>Trial " + esc(name) + "</h1>\n" + back +
+         "</header>\n" + trial_section(trial, context, pictures, false) +
+         page_foot((back_href.empty() ? "lipbench plan: " : "lipbench trial: ") + name);
+}
+
+std::string trial_page_path(const OutcomeKey& key) {
+  auto safe = [](const std::string& text) {
+    std::string out = text;
+    for (char& c : out) {
+      const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                        (c >= '0' && c <= '9') || c == '-' || c == '.';
+      if (!keep) c = '_';
+    }
+    return out;
+  };
+  std::string name = safe(key.trial) + "--" + safe(key.planner);
+  if (key.repeat > 0) name += "--" + std::to_string(key.repeat);
+  return "trials/" + name + ".html";
 }
 
 void write_trial_files(const std::filesystem::path& dir, const TrialView& trial,
@@ -282,22 +300,58 @@ std::string run_report_html(const RunReportInput& input) {
 
   out += fmt::format("<section id=\"trials\">\n<h2>Trials ({})</h2>\n", input.records.size());
   out +=
-      "<p class=\"note\">One section per trial record, ordered by trial and method; open one "
-      "for its instruction, LLM call summary, dependency graph and Gantt chart.</p>\n";
+      "<p class=\"note\">One row per trial record, ordered by trial and method; each links to "
+      "the record's page with its instruction, LLM call summary, dependency graph and Gantt "
+      "chart.</p>\n<table class=\"trials\">\n<thead><tr><th>Trial</th><th>Method</th>"
+      "<th>Result</th><th>Steps (min)</th><th>SPL</th><th>LLM calls</th></tr></thead>\n<tbody>\n";
   for (const auto& [key, i] : order) {
     if (!views[i]) {
-      out += "<details class=\"trial invalid\"><summary class=\"fail\">record " +
-             std::to_string(i + 1) + " cannot be shown</summary><p>" +
-             esc(views[i].error().message) + "</p></details>\n";
+      out += "<tr class=\"trial invalid\"><td colspan=\"6\" class=\"fail\">record " +
+             std::to_string(i + 1) + " cannot be shown: " + esc(views[i].error().message) +
+             "</td></tr>\n";
       continue;
     }
     const TrialView& t = *views[i];
-    const auto c = input.contexts.find(t.outcome.key.trial);
-    const TrialContext* context = c == input.contexts.end() ? nullptr : &c->second;
-    out += trial_section(t, context, trial_pictures(t, context), true);
+    const auto& o = t.outcome;
+    const std::string status = o.success ? "ok" : "fail";
+    const std::string name =
+        o.key.trial + (o.key.repeat ? fmt::format(" #{}", o.key.repeat) : std::string());
+    out += "<tr class=\"trial\" data-trial=\"" + esc(o.key.trial) + "\" data-planner=\"" +
+           esc(o.key.planner) + "\"><td><a href=\"" + esc(trial_page_path(o.key)) + "\">" +
+           esc(name) + "</a></td><td>" + esc(method_display_name(o.key.planner)) +
+           "</td><td class=\"" + status + "\">" +
+           esc(o.success ? "✓ success"
+                         : "✗ " + (o.failure_kind.empty() ? std::string("?") : o.failure_kind)) +
+           "</td><td class=\"num\">" + fmt::format("{} ({})", o.steps, o.min_steps) +
+           "</td><td class=\"num\">" + fmt::format("{:.2f}", t.spl) + "</td><td class=\"num\">" +
+           std::to_string(o.llm_calls) + "</td></tr>\n";
   }
-  out += "</section>\n";
+  out += "</tbody>\n</table>\n</section>\n";
   return out + page_foot("lipbench report: " + input.title);
+}
+
+void write_run_report(const std::filesystem::path& dir, const RunReportInput& input) {
+  auto write = [](const std::filesystem::path& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.close();
+    if (!out) throw std::runtime_error(path.string() + ": cannot be written");
+  };
+  const auto pages = dir / "trials";
+  std::error_code ec;
+  std::filesystem::remove_all(pages, ec);
+  if (ec) throw std::runtime_error(pages.string() + ": cannot be removed: " + ec.message());
+  std::filesystem::create_directories(pages, ec);
+  if (ec) throw std::runtime_error(pages.string() + ": cannot be created: " + ec.message());
+  for (const auto& record : input.records) {
+    auto view = parse_trial_view(record);
+    if (!view) continue;
+    const auto c = input.contexts.find(view->outcome.key.trial);
+    const TrialContext* context = c == input.contexts.end() ? nullptr : &c->second;
+    write(dir / trial_page_path(view->outcome.key),
+          trial_page(*view, context, trial_pictures(*view, context), "../report.html"));
+  }
+  write(dir / "report.html", run_report_html(input));
 }
 
 }  // namespace lipbench::report

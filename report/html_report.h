@@ -1,8 +1,8 @@
 #pragma once
-// The HTML pages (docs/report.md): `report.html` of a run directory and `trial.html` of
-// `lipbench plan --out`. Both are self-contained: inline CSS and SVG, no script, no request to the
-// network, so that they open from disk in any browser and can be mailed as one file. They are
-// polyglot: well-formed XML as well as HTML5.
+// The HTML pages (docs/report.md): `report.html` of a run directory with one page per trial
+// record under `trials/`, and `trial.html` of `lipbench plan --out`. Each page is self-contained:
+// inline CSS and SVG, no script, no request to the network, so that it opens from disk in any
+// browser. They are polyglot: well-formed XML as well as HTML5.
 
 #include <filesystem>
 #include <map>
@@ -31,9 +31,10 @@ TrialPictures trial_pictures(const TrialView& trial, const TrialContext* context
 std::string trial_section(const TrialView& trial, const TrialContext* context,
                           const TrialPictures& pictures, bool collapsed);
 
-/// The whole page of one trial (trial.html).
+/// The whole page of one trial (trial.html, or a page under a run's trials/); `back_href`, when
+/// not empty, is linked as the way back to the run's report.
 std::string trial_page(const TrialView& trial, const TrialContext* context,
-                       const TrialPictures& pictures);
+                       const TrialPictures& pictures, const std::string& back_href = "");
 
 /// Writes DIR/graph.dot, DIR/graph.svg, DIR/gantt.svg and DIR/trial.html of a trial (DIR must
 /// exist); throws std::runtime_error naming a file that cannot be written.
@@ -50,10 +51,22 @@ struct RunReportInput {
   std::vector<TableSpec> specs;  ///< the tables to show; empty: Tables II-V (paper_table_specs)
 };
 
+/// The page of a trial record relative to the run directory: "trials/<trial>--<planner>.html"
+/// ("...--<planner>--<repeat>.html" for repeats after the first), with every character other than
+/// a letter, digit, '-' or '.' of the trial id written as '_' (":" is not portable in file names).
+std::string trial_page_path(const OutcomeKey& key);
+
 /// report.html: the run, Tables II–V beside the paper's values, a bar chart per table, the
-/// failures by planner (kinds and the most frequent reasons), and a collapsed section per trial
-/// record, ordered by trial, planner and repeat. A record that cannot be parsed gets a section
-/// naming the problem. The page ends with <footer id="report-end">.
+/// failures by planner (kinds and the most frequent reasons), and one row per trial record,
+/// ordered by trial, planner and repeat, linking to the record's page (trial_page_path). A record
+/// that cannot be parsed gets a row naming the problem. The page ends with <footer
+/// id="report-end">. The detail (graph, Gantt chart, LLM calls) is on the trial pages, so that the
+/// report of a run of thousands of trials stays small and opens fast.
 std::string run_report_html(const RunReportInput& input);
+
+/// Writes DIR/report.html and, after removing DIR/trials, one page per parseable record under
+/// DIR/trials/ (trial_page, linking back to ../report.html). Throws std::runtime_error naming a
+/// file that cannot be written.
+void write_run_report(const std::filesystem::path& dir, const RunReportInput& input);
 
 }  // namespace lipbench::report

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -61,6 +62,26 @@ TEST(EventQueue, StaleIdDoesNotCancelTheEventReusingItsSlot) {
   EXPECT_EQ(q.pop()->payload, 2u);
 }
 
+TEST(EventQueue, EventBeforeADroppedCancelledOneCanStillBeCancelled) {
+  EventQueue q;
+  EventId late = q.schedule(5.0, 5);
+  EXPECT_TRUE(q.cancel(late));
+  EXPECT_EQ(q.next_time(), std::numeric_limits<double>::infinity());  // drops the cancelled event
+  EventId early = q.schedule(1.0, 1);
+  EXPECT_FALSE(q.cancel(late));
+  EXPECT_EQ(q.pending(), 1u);
+  EXPECT_TRUE(q.cancel(early));
+  EXPECT_EQ(q.pending(), 0u);
+  EXPECT_FALSE(q.pop());
+}
+
+TEST(EventQueue, DefaultIdNamesNoEvent) {
+  EventQueue q;
+  q.schedule(0.0, 0);
+  EXPECT_FALSE(q.cancel(EventId{}));
+  EXPECT_EQ(q.pending(), 1u);
+}
+
 TEST(EventQueue, RejectsEventsInThePast) {
   EventQueue q;
   q.schedule(2.0, 0);
@@ -89,6 +110,49 @@ TEST(EventQueue, MatchesASortedReferenceUnderRandomHoldOperations) {
     double t = e->time + std::floor(delay(rng));
     q.schedule(t, seq);
     reference.push_back({t, seq++});
+  }
+}
+
+TEST(EventQueue, MatchesAReferenceUnderRandomSchedulesCancelsAndPops) {
+  EventQueue q;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> delay(0.0, 4.0);
+  std::uniform_int_distribution<int> op(0, 9);
+  struct Known {
+    EventId id;
+    double time;
+    std::uint64_t payload;
+    bool live;
+  };
+  std::vector<Known> known;
+  std::uint64_t payload = 0;
+  for (int i = 0; i < 5000; ++i) {
+    const int what = op(rng);
+    if (what < 5) {
+      const double t = q.now() + std::floor(delay(rng));  // many ties
+      known.push_back({q.schedule(t, payload), t, payload, true});
+      ++payload;
+    } else if (what < 7 && !known.empty()) {
+      Known& k = known[std::uniform_int_distribution<std::size_t>(0, known.size() - 1)(rng)];
+      EXPECT_EQ(q.cancel(k.id), k.live);
+      k.live = false;
+    } else {
+      const Known* best = nullptr;
+      for (const auto& k : known) {
+        if (k.live && (!best || k.time < best->time)) best = &k;  // first scheduled among ties
+      }
+      auto e = q.pop();
+      ASSERT_EQ(e.has_value(), best != nullptr);
+      if (!best) continue;
+      EXPECT_EQ(e->time, best->time);
+      EXPECT_EQ(e->payload, best->payload);
+      for (auto& k : known) {
+        if (k.payload == e->payload) k.live = false;
+      }
+    }
+    std::size_t live = 0;
+    for (const auto& k : known) live += k.live ? 1 : 0;
+    ASSERT_EQ(q.pending(), live);
   }
 }
 

@@ -2,10 +2,13 @@
 // by scripts/install-deps.sh) loads each page from disk, takes a screenshot and dumps the DOM; the
 // test checks that the page loaded (no load error, the whole document parsed up to its footer)
 // and that the tables and the SVG charts are in the DOM. Chromium runs on virtual time
-// (--virtual-time-budget), so nothing waits on the clock. Without chromium the test fails.
+// (--virtual-time-budget), so nothing waits on the clock, except where the default run's report
+// is timed to its load event (a measurement, printed, not checked). Without chromium the test
+// fails.
 
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <regex>
 
 #include "tests/report/report_test_support.h"
@@ -110,10 +113,68 @@ TEST(Browser, RunReportLoadsWithItsTablesAndCharts) {
   EXPECT_EQ(count(page.dom, R"(<table class="results">)"), 2u);  // Tables II and III
   EXPECT_EQ(count(page.dom, R"(<svg [^>]*class="bar-chart")"), 2u);
   EXPECT_EQ(count(page.dom, R"(<svg [^>]*class="failure-chart")"), 1u);
-  EXPECT_EQ(count(page.dom, R"(<details class="trial")"), records);
-  EXPECT_EQ(count(page.dom, R"(<svg [^>]*class="dependency-graph")"), records);
-  EXPECT_EQ(count(page.dom, R"(<svg [^>]*class="gantt")"), records);
-  EXPECT_GT(count(page.dom, R"(<g class="bar[ "])"), records);
+  EXPECT_EQ(count(page.dom, R"(<tr class="trial")"), records);
+  // Every record's page is linked and loads with its pictures.
+  std::size_t pages = 0;
+  for (const auto& entry : fs::directory_iterator(run / "trials")) {
+    ++pages;
+    EXPECT_NE(page.dom.find("href=\"trials/" + entry.path().filename().string() + "\""),
+              std::string::npos)
+        << entry.path();
+  }
+  EXPECT_EQ(pages, records);
+  const fs::path first = *fs::directory_iterator(run / "trials");
+  const Loaded trial = load(browser, first, dir);
+  expect_loaded(trial, "lipbench trial ");
+  EXPECT_EQ(count(trial.dom, R"(<table class="llm-summary">)"), 1u);
+  EXPECT_EQ(count(trial.dom, R"(<svg [^>]*class="dependency-graph")"), 1u);
+  EXPECT_EQ(count(trial.dom, R"(<svg [^>]*class="gantt")"), 1u);
+  EXPECT_GT(count(trial.dom, R"(<g class="bar[ "])"), 0u);  // the Gantt chart's bars
+}
+
+/// The report of the default run (`lipbench reproduce`, every trial of Tables II-V): at most 5 MB,
+/// and it loads to its end. The time to its load event (in an iframe of a blank page, in real
+/// time, not virtual) is printed and recorded as the test property report_load_ms; it is a
+/// measurement for docs/performance.md, not a pass/fail criterion.
+TEST(Browser, DefaultRunReportIsSmallAndItsLoadTimeIsMeasured) {
+  const std::string browser = chromium();
+  ASSERT_FALSE(browser.empty());
+  const fs::path dir = testing::test_dir();
+  const fs::path run = dir / "run";
+  const auto ran =
+      run_command(kProgram + " reproduce --jobs 2 --out " + quoted(run) + " > /dev/null 2>&1");
+  ASSERT_EQ(ran.status, 0) << "lipbench reproduce failed";
+  const auto bytes = fs::file_size(run / "report.html");
+  EXPECT_LE(bytes, 5u * 1024 * 1024) << "report.html of the default run is " << bytes << " bytes";
+
+  const fs::path timing = dir / "timing.html";
+  testing::write_file(timing, R"(<!DOCTYPE html><html><head><title>timing</title></head><body>
+<script>
+const frame = document.createElement('iframe');
+frame.width = 1280; frame.height = 2000;
+const start = performance.now();
+frame.onload = () => {
+  document.title = 'load event after ' + Math.round(performance.now() - start) + ' ms';
+};
+frame.src = 'run/report.html';
+document.body.appendChild(frame);
+</script></body></html>
+)");
+  const std::string url = "'file://" + fs::absolute(timing).string() + "'";
+  const auto dump = run_command("timeout 180 " + browser +
+                                " --headless --no-sandbox --disable-gpu --no-first-run"
+                                " --disable-dev-shm-usage --allow-file-access-from-files"
+                                " --user-data-dir=" +
+                                quoted(dir / "profile") + " --dump-dom " + url + " 2> " +
+                                quoted(dir / "timing.log"));
+  ASSERT_EQ(dump.status, 0) << read_file(dir / "timing.log");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(dump.out, m, std::regex(R"(load event after (\d+) ms)")))
+      << dump.out.substr(0, 500);
+  RecordProperty("report_bytes", std::to_string(bytes));
+  RecordProperty("report_load_ms", m[1].str());
+  std::cout << "report.html of the default run: " << bytes << " bytes, load event after " << m[1]
+            << " ms\n";
 }
 
 TEST(Browser, TrialPageLoadsWithItsGraphAndGanttChart) {

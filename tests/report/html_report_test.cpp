@@ -1,7 +1,7 @@
 // The HTML pages: report.html of a run (the tables beside the paper's, a chart per table, the
-// failures by planner, one section per trial record with instruction, LLM call summary, graph
-// and Gantt chart) and trial.html of one trial. Both pages are polyglot: they parse as XML too,
-// which the tests use to count what they hold.
+// failures by planner, one row per trial record linking to the record's page under trials/ with
+// instruction, LLM call summary, graph and Gantt chart) and trial.html of one trial. Both pages are
+// polyglot: they parse as XML too, which the tests use to count what they hold.
 
 #include "report/html_report.h"
 
@@ -29,7 +29,7 @@ RunReportInput sample_run(const PaperTables* paper) {
   return input;
 }
 
-TEST(RunReport, HoldsTablesChartsFailuresAndASectionPerTrial) {
+TEST(RunReport, HoldsTablesChartsFailuresAndARowPerTrial) {
   auto paper = PaperTables::load(std::string(LIPBENCH_SOURCE_DIR) + "/results/paper/tables.json");
   ASSERT_TRUE(paper) << paper.error().message;
   const std::string html = run_report_html(sample_run(&*paper));
@@ -44,23 +44,56 @@ TEST(RunReport, HoldsTablesChartsFailuresAndASectionPerTrial) {
   EXPECT_EQ(page.find("svg", "failure-chart").size(), 1u);
   EXPECT_EQ(page.find("table", "failures").size(), 1u);
   EXPECT_EQ(page.find("table", "failure-reasons").size(), 1u);  // only LiP-LLM failed
-  // One section per record, each with its LLM summary, graph and Gantt chart.
-  const auto trials = page.find("details", "trial");
+  // One row per record linking to its page; the detail is not on this page.
+  const auto trials = page.find("tr", "trial");
   ASSERT_EQ(trials.size(), 3u);
   EXPECT_EQ(trials[0].data.value("data-planner", ""), "lip-llm");  // ordered by trial, planner
   EXPECT_EQ(trials[1].data.value("data-planner", ""), "roco");
   EXPECT_EQ(trials[2].data.value("data-trial", ""), "exp1:A:G2-03:C2");
-  EXPECT_EQ(page.find("table", "llm-summary").size(), 3u);
-  EXPECT_EQ(page.find("svg", "dependency-graph").size(), 3u);
-  EXPECT_EQ(page.find("svg", "gantt").size(), 3u);
-  EXPECT_NE(html.find("Put the &lt;yellow&gt; block on the red block &amp; more"),
-            std::string::npos);
-  EXPECT_NE(html.find("not in the scenario catalog"), std::string::npos);  // the third trial
-  EXPECT_NE(html.find("7 (1 generate, 6 score)"), std::string::npos);
-  EXPECT_NE(html.find("3 of 7"), std::string::npos);  // cache hits
+  EXPECT_NE(html.find("href=\"trials/exp1_A_G1-01_C1--lip-llm.html\""), std::string::npos);
+  EXPECT_NE(html.find("href=\"trials/exp1_A_G2-03_C2--roco.html\""), std::string::npos);
+  EXPECT_TRUE(page.find("svg", "gantt").empty());
   EXPECT_NE(html.find("<footer id=\"report-end\">"), std::string::npos);
   EXPECT_EQ(html.find("<script"), std::string::npos);
   EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org/2000/svg"));  // no other URL
+}
+
+TEST(RunReport, WritesAPagePerTrialWithItsSummaryGraphAndGanttChart) {
+  const auto dir = testing::test_dir();
+  std::filesystem::create_directories(dir / "trials");
+  testing::write_file(dir / "trials" / "stale.html", "from an earlier run");
+  write_run_report(dir, sample_run(nullptr));
+  EXPECT_FALSE(std::filesystem::exists(dir / "trials" / "stale.html"));
+  const auto report = testing::parse_xml_file(dir / "report.html");
+  ASSERT_TRUE(report.ok) << report.error;
+  EXPECT_EQ(report.find("tr", "trial").size(), 3u);
+  std::size_t pages = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "trials")) {
+    ++pages;
+    const auto page = testing::parse_xml_file(entry.path());
+    ASSERT_TRUE(page.ok) << entry.path() << ": " << page.error;
+    EXPECT_EQ(page.find("section", "trial").size(), 1u);
+    EXPECT_EQ(page.find("table", "llm-summary").size(), 1u);
+    EXPECT_EQ(page.find("svg", "dependency-graph").size(), 1u);
+    EXPECT_EQ(page.find("svg", "gantt").size(), 1u);
+    EXPECT_NE(testing::read_file(entry.path()).find("href=\"../report.html\""), std::string::npos);
+  }
+  EXPECT_EQ(pages, 3u);
+  const std::string lip = testing::read_file(dir / "trials" / "exp1_A_G1-01_C1--lip-llm.html");
+  EXPECT_NE(lip.find("Put the &lt;yellow&gt; block on the red block &amp; more"),
+            std::string::npos);
+  EXPECT_NE(lip.find("7 (1 generate, 6 score)"), std::string::npos);
+  EXPECT_NE(lip.find("3 of 7"), std::string::npos);  // cache hits
+  const std::string third = testing::read_file(dir / "trials" / "exp1_A_G2-03_C2--roco.html");
+  EXPECT_NE(third.find("not in the scenario catalog"), std::string::npos);
+}
+
+TEST(RunReport, TrialPagePathsAreFileNamesOfTheKey) {
+  EXPECT_EQ(trial_page_path({"exp1:A:G1-01:C1", "lip-llm", 0}),
+            "trials/exp1_A_G1-01_C1--lip-llm.html");
+  EXPECT_EQ(trial_page_path({"exp2:C:E2-03:L1", "roco", 2}),
+            "trials/exp2_C_E2-03_L1--roco--2.html");
+  EXPECT_EQ(trial_page_path({"a/b c", "x", 0}), "trials/a_b_c--x.html");
 }
 
 TEST(RunReport, WithoutThePaperItSaysSo) {
@@ -77,7 +110,7 @@ TEST(RunReport, ABrokenRecordGetsASectionNamingTheProblem) {
   const std::string html = run_report_html(input);
   const auto page = parse_xml(html);
   ASSERT_TRUE(page.ok) << page.error;
-  EXPECT_EQ(page.find("details", "invalid").size(), 1u);
+  EXPECT_EQ(page.find("tr", "invalid").size(), 1u);
   EXPECT_NE(html.find("timeline[0]"), std::string::npos);
 }
 

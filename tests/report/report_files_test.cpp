@@ -1,12 +1,14 @@
 // The program's pictures on real trials: `lipbench plan --out DIR` writes graph.dot, graph.svg,
 // gantt.svg and trial.html beside trial.json, with one graph node per skill and one edge per
 // dependency of the record, one Gantt lane per robot of the environment and one bar per executed
-// skill; `lipbench report DIR` writes report.html with a section per record.
+// skill; `lipbench report DIR` writes report.html with a row per record and the record's page
+// under DIR/trials/.
 
 #include <gtest/gtest.h>
 
 #include <set>
 
+#include "report/html_report.h"
 #include "tests/report/report_test_support.h"
 
 namespace lipbench::report {
@@ -84,7 +86,7 @@ TEST(PlanOut, RocoGraphIsDerivedFromItsTimeline) {
   expect_gantt_matches(dir, record);
 }
 
-TEST(ReportCommand, WritesReportHtmlWithASectionPerRecord) {
+TEST(ReportCommand, WritesReportHtmlWithARowAndAPagePerRecord) {
   const fs::path dir = testing::test_dir();
   std::string lines;
   for (const std::string planner : {"lip-llm", "smart-llm"}) {
@@ -98,11 +100,15 @@ TEST(ReportCommand, WritesReportHtmlWithASectionPerRecord) {
   ASSERT_EQ(report.status, 0);
   const auto page = parse_xml_file(dir / "report.html");
   ASSERT_TRUE(page.ok) << page.error;
-  EXPECT_EQ(page.find("details", "trial").size(), 2u);
-  EXPECT_EQ(page.find("svg", "gantt").size(), 2u);
+  EXPECT_EQ(page.find("tr", "trial").size(), 2u);
   EXPECT_EQ(page.find("table", "results").size(), 2u);  // Tables II and III
-  const std::string html = read_file(dir / "report.html");
-  EXPECT_EQ(html.find("not in the scenario catalog"), std::string::npos);
+  for (const std::string planner : {"lip-llm", "smart-llm"}) {
+    const auto trial = dir / trial_page_path({kTrial, planner, 0});
+    const auto detail = parse_xml_file(trial);
+    ASSERT_TRUE(detail.ok) << trial << ": " << detail.error;
+    EXPECT_EQ(detail.find("svg", "gantt").size(), 1u);
+    EXPECT_EQ(read_file(trial).find("not in the scenario catalog"), std::string::npos);
+  }
 }
 
 }  // namespace
