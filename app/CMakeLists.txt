@@ -1,5 +1,6 @@
 add_executable(lipbench
   main.cpp
+  cli_checks.cpp
   execute_command.cpp
   plan_command.cpp
   scenarios_command.cpp

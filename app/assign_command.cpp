@@ -1,20 +1,16 @@
 // `lipbench assign`: solves one assignment problem (3) given as a JSON weight matrix and prints
 // the assignment as one JSON object.
 
-#include <cerrno>
 #include <chrono>
-#include <cstring>
-#include <fstream>
 #include <iostream>
-#include <iterator>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "app/commands.h"
 #include "planners/allocation/assignment_io.h"
 #include "planners/allocation/solvers.h"
+#include "util/text_file.h"
 
 namespace lipbench::app {
 
@@ -26,15 +22,10 @@ struct AssignOptions {
 };
 
 std::string read_input(const std::string& input) {
-  if (input == "-") {
-    return std::string(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-  }
-  std::ifstream file(input, std::ios::binary);
-  if (!file) throw std::runtime_error(input + ": cannot open: " + std::strerror(errno));
-  std::ostringstream text;
-  text << file.rdbuf();
-  if (file.bad()) throw std::runtime_error(input + ": cannot read: " + std::strerror(errno));
-  return text.str();
+  Result<std::string> text =
+      input == "-" ? read_bounded(std::cin, "<stdin>") : read_text_file(input);
+  if (!text) throw std::runtime_error(text.error().message);
+  return std::move(*text);
 }
 
 }  // namespace

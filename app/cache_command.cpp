@@ -29,7 +29,7 @@ std::shared_ptr<llm::ResponseCache> open(const std::string& file,
 }
 
 void run_stats(const CacheOptions& o) {
-  const auto s = open(o.file, llm::ResponseCache::OpenMode::existing)->stats();
+  const auto s = open(o.file, llm::ResponseCache::OpenMode::read_only)->stats();
   if (!s) throw std::runtime_error(s.error().message);
   if (o.json) {
     nlohmann::json j = {{"file", s->path.string()},
@@ -64,7 +64,7 @@ void run_stats(const CacheOptions& o) {
 }
 
 void run_export(const CacheOptions& o) {
-  const auto cache = open(o.file, llm::ResponseCache::OpenMode::existing);
+  const auto cache = open(o.file, llm::ResponseCache::OpenMode::read_only);
   llm::LlmResult<std::int64_t> n = std::int64_t{0};
   if (o.path == "-") {
     n = cache->export_jsonl(std::cout);

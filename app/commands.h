@@ -1,9 +1,14 @@
 #pragma once
 // Subcommands of the `lipbench` program. Each `add_*_command` adds one CLI11 subcommand to the
 // program and owns its options; the callback runs the command and throws on a user error
-// (main prints the message as one line and exits with status 2).
+// (main prints the message as one line and exits with status 2). Exit statuses
+// (docs/reliability.md): 0 success, 1 a completed command whose result is a failure (a plan that
+// fails, replay misses), 2 a usage or input error (unknown command or option, bad value, unreadable
+// or invalid file), 130 interrupted.
 
 #include <CLI/CLI.hpp>
+
+#include <cstdint>
 
 namespace lipbench::app {
 
@@ -11,6 +16,10 @@ namespace lipbench::app {
 struct ExitStatus {
   int code;
 };
+
+/// A CLI11 check that an option is a whole number from `min` to `max` (inclusive), whose error
+/// says the range in words: "must be a whole number from 1 to 1000, got '0'".
+CLI::Validator whole_number_in(std::int64_t min, std::int64_t max);
 
 /// `lipbench execute`: runs a plan file in the simulator (harness).
 void add_execute_command(CLI::App& program);

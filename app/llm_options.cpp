@@ -69,8 +69,10 @@ std::unique_ptr<llm::LanguageModel> open_language_model(
   if (path.empty()) {
     throw std::invalid_argument("--cache-mode " + options.cache_mode + " needs --cache FILE");
   }
+  // Replay never writes: it opens the file read-only, so a cache on a read-only medium works;
+  // the other modes find out at once when the file cannot be written.
   auto cache = llm::ResponseCache::open(path, *mode == llm::CacheMode::replay
-                                                  ? llm::ResponseCache::OpenMode::existing
+                                                  ? llm::ResponseCache::OpenMode::read_only
                                                   : llm::ResponseCache::OpenMode::create);
   if (!cache) throw std::runtime_error(cache.error().message);
   // A run records thousands of answers: one transaction per batch, not per answer.

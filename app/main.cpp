@@ -2,6 +2,7 @@
 
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "app/commands.h"
 
@@ -22,7 +23,22 @@ int main(int argc, char** argv) {
   try {
     program.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return program.exit(e);
+    // Help and version exit 0; every usage error exits 2, an unknown command named as such.
+    if (e.get_exit_code() == 0) return program.exit(e);
+    const CLI::App& commands = program;
+    std::string known;
+    bool is_command = false;
+    for (const CLI::App* command : commands.get_subcommands([](const CLI::App*) { return true; })) {
+      known += (known.empty() ? "" : ", ") + command->get_name();
+      is_command = is_command || (argc > 1 && command->check_name(argv[1]));
+    }
+    if (argc > 1 && argv[1][0] != '-' && !is_command) {
+      std::cerr << "lipbench: error: unknown command '" << argv[1] << "' (commands: " << known
+                << "; see lipbench --help)\n";
+      return 2;
+    }
+    program.exit(e);
+    return 2;
   } catch (const lipbench::app::ExitStatus& status) {
     return status.code;
   } catch (const std::exception& e) {

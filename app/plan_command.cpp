@@ -117,7 +117,9 @@ void add_plan_command(CLI::App& program) {
     TrialRecord record = run_trial(make_trial_setup(*trial), o->planner, *planner, *model, options);
     const nlohmann::json json = record.to_json(trial->env);
     if (o->json) {
-      std::cout << json.dump() << "\n";
+      // A planner's trace may hold invalid UTF-8 (model output): escaped as U+FFFD, as `run`
+      // writes its records, instead of failing the dump.
+      std::cout << json.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     } else {
       std::cout << trial->id << ": " << trial->text << "\n";
       print_record(record);
@@ -125,7 +127,7 @@ void add_plan_command(CLI::App& program) {
     if (!o->out.empty()) {
       std::ofstream file(o->out + "/trial.json");
       if (!file) throw std::runtime_error(o->out + "/trial.json: cannot write");
-      file << json.dump(2) << "\n";
+      file << json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
       auto view = report::parse_trial_view(json);
       if (!view) throw std::logic_error("trial record does not parse: " + view.error().message);
       const report::TrialContext context = report::trial_context(*trial);

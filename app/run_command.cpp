@@ -62,7 +62,7 @@ void execute(const RunOptions& options) {
 
 void add_jobs_option(CLI::App& cmd, RunOptions& o) {
   cmd.add_option("--jobs,-j", o.jobs, "trials run in parallel (default: one per hardware thread)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whole_number_in(0, 4096));
 }
 
 void add_scenarios_option(CLI::App& cmd, RunOptions& o) {
@@ -95,9 +95,10 @@ void add_run_command(CLI::App& program) {
       ->capture_default_str();
   cmd->add_option("--step-limit", o->step_limit,
                   "steps after which a trial fails (0: max(3 l, 10))")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--repeats", o->repeats, "runs of every trial and planner")
-      ->check(CLI::PositiveNumber)
+      ->check(whole_number_in(0, 1'000'000));
+  // At most 1000: every repeat of every trial and planner is one work unit held in memory.
+  cmd->add_option("--repeats", o->repeats, "runs of every trial and planner (1 to 1000)")
+      ->check(whole_number_in(1, 1000))
       ->capture_default_str();
   add_jobs_option(*cmd, *o);
   cmd->add_option("--shard", o->shard, "run only part k of N of the trials (k/N, 1 <= k <= N)");

@@ -68,10 +68,10 @@ void add_serve_command(CLI::App& program) {
       "serve", "Serve a language model over an OpenAI-compatible HTTP API (loopback by default)");
   cmd->add_option("--host", options->host, "address to listen on")->capture_default_str();
   cmd->add_option("--port", options->port, "TCP port (0 picks a free one)")
-      ->check(CLI::Range(0, 65535))
+      ->check(whole_number_in(0, 65535))
       ->capture_default_str();
   cmd->add_option("--threads", options->threads, "requests handled at once")
-      ->check(CLI::PositiveNumber)
+      ->check(whole_number_in(1, 1024))
       ->capture_default_str();
   cmd->add_option("--served-model-name", options->name,
                   "model name in /v1/models (default: the backend's model)");

@@ -97,4 +97,30 @@ void BM_ExecuteTenStepPlanEnvironmentC(benchmark::State& state) {
 }
 BENCHMARK(BM_ExecuteTenStepPlanEnvironmentC)->Unit(benchmark::kMillisecond);
 
+/// Executes a plan of state.range(0) steps in Environment C (sync mode): robot1 moves the red
+/// block to a free spot of its table and back, again and again. Time per step must not grow
+/// with the plan's length (the ratio of the per-step times of the two sizes shows it).
+void BM_ExecuteLongPlan(benchmark::State& state) {
+  lipbench::Environment env = lipbench::builtin_environment("C");
+  lipbench::WorldState initial = lipbench::builtin_initial_state(env, "L1");
+  const auto& origin = std::get<lipbench::OnSpot>(initial.objects.at("red block"));
+  const lipbench::Area* area = env.find_area(origin.area);
+  std::string free_spot;
+  for (const auto& spot : area->spots) {
+    if (!spot.handover && !initial.object_at_spot(origin.area, spot.name)) free_spot = spot.name;
+  }
+  lipbench::Plan plan;
+  for (std::int64_t i = 0; i < state.range(0); ++i) {
+    const std::string& target = i % 2 == 0 ? free_spot : origin.spot;
+    plan.steps.push_back({{"robot1", lipbench::Skill::pick_and_place("red block", target)}});
+  }
+  for (auto _ : state) {
+    auto result = lipbench::execute_plan(env, initial, plan, lipbench::ExecutionMode::sync);
+    if (!result.success) state.SkipWithError(result.failure->reason.c_str());
+    benchmark::DoNotOptimize(result.makespan);
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_ExecuteLongPlan)->Arg(1000)->Arg(16000)->Unit(benchmark::kMillisecond);
+
 }  // namespace

@@ -1,8 +1,8 @@
 #include "harness/plan.h"
 
+#include "util/text_file.h"
+
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace lipbench {
@@ -18,7 +18,8 @@ Result<Plan> parse_plan(const std::string& text, const std::string& source,
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error for bad syntax, out_of_range for a number such as 1e999.
     return fail(source + ": not valid JSON: " + e.what());
   }
   if (!doc.is_object()) return fail(source + ": expected a JSON object with \"steps\"");
@@ -50,24 +51,10 @@ Result<Plan> parse_plan(const std::string& text, const std::string& source,
 }
 
 Result<Plan> load_plan_file(const std::string& path, const Environment& env) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail(path + ": cannot open plan file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_plan(text.str(), path, env);
+  Result<std::string> text = read_text_file(path);
+  if (!text) return fail(text.error().message + " (plan file)");
+  return parse_plan(*text, path, env);
 }
-
-namespace {
-
-std::optional<Failure> first_failure(const Simulator& sim) {
-  if (sim.collision()) return sim.collision();
-  for (const auto& e : sim.timeline()) {
-    if (!e.succeeded) return Failure{e.robot, e.skill, e.reason, e.end, false};
-  }
-  return std::nullopt;
-}
-
-}  // namespace
 
 ExecutionResult execute_plan(const Environment& env, const WorldState& initial, const Plan& plan,
                              ExecutionMode mode) {
@@ -77,7 +64,7 @@ ExecutionResult execute_plan(const Environment& env, const WorldState& initial, 
     for (const auto& step : plan.steps) {
       ++result.steps;
       sim.run_round(step, result.steps);
-      if (first_failure(sim)) break;
+      if (sim.first_failure()) break;
     }
   } else {
     std::map<std::string, std::vector<std::pair<int, Skill>>> queues;
@@ -89,7 +76,7 @@ ExecutionResult execute_plan(const Environment& env, const WorldState& initial, 
     std::map<std::string, std::size_t> next;
     result.steps = static_cast<int>(plan.steps.size());
     while (true) {
-      if (!first_failure(sim)) {
+      if (!sim.first_failure()) {
         for (const auto& robot : sim.idle_robots()) {
           auto& queue = queues[robot];
           if (next[robot] < queue.size()) {
@@ -101,18 +88,15 @@ ExecutionResult execute_plan(const Environment& env, const WorldState& initial, 
       if (sim.run_until_completion().empty()) break;
     }
   }
-  result.failure = first_failure(sim);
+  result.failure = sim.first_failure();
   result.success = !result.failure;
   result.timeline = sim.timeline();
   result.final_state = sim.state();
   for (const auto& e : result.timeline) result.makespan = std::max(result.makespan, e.end);
-  for (const auto& robot : env.robot_names()) {
-    double busy = 0;
-    for (const auto& e : result.timeline) {
-      if (e.robot == robot) busy += e.end - e.start;
-    }
-    result.idle_time[robot] = result.makespan - busy;
-  }
+  std::map<std::string, double> busy;
+  for (const auto& e : result.timeline) busy[e.robot] += e.end - e.start;
+  for (const auto& robot : env.robot_names())
+    result.idle_time[robot] = result.makespan - busy[robot];
   return result;
 }
 

@@ -146,15 +146,11 @@ bool Simulator::start(const std::string& robot_name, const Skill& skill, int ste
   r.step = step;
   r.start = now_;
   if (skill.is_idle()) {
-    TimelineEntry entry{robot_name, to_string(skill), step, now_, now_, true, ""};
-    timeline_.push_back(entry);
-    unreported_.push_back(entry);
+    record({robot_name, to_string(skill), step, now_, now_, true, ""});
     return true;
   }
   if (auto ok = check_preconditions(robot_name, skill); !ok) {
-    TimelineEntry entry{robot_name, to_string(skill), step, now_, now_, false, ok.error().message};
-    timeline_.push_back(entry);
-    unreported_.push_back(entry);
+    record({robot_name, to_string(skill), step, now_, now_, false, ok.error().message});
     return false;
   }
   r.object_origin = state_.objects.at(skill.object);
@@ -295,9 +291,15 @@ void Simulator::end_skill(Robot& r, bool succeeded, const std::string& reason) {
       }
     }
   }
-  TimelineEntry entry{r.name, to_string(r.skill), r.step, r.start, now_, succeeded, reason};
+  record({r.name, to_string(r.skill), r.step, r.start, now_, succeeded, reason});
+}
+
+void Simulator::record(TimelineEntry entry) {
+  if (!entry.succeeded && !first_failed_skill_) {
+    first_failed_skill_ = Failure{entry.robot, entry.skill, entry.reason, entry.end, false};
+  }
   timeline_.push_back(entry);
-  unreported_.push_back(entry);
+  unreported_.push_back(std::move(entry));
 }
 
 void Simulator::fail_collision(const std::string& a, const std::string& b) {

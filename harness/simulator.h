@@ -66,6 +66,11 @@ class Simulator {
   std::vector<std::string> idle_robots() const;
   /// The collision that ended the trial, if any.
   const std::optional<Failure>& collision() const { return collision_; }
+  /// The collision, if any, else the first skill that failed (time = its end), else nullopt.
+  /// Kept up to date as skills end, so asking costs O(1) however long the timeline is.
+  const std::optional<Failure>& first_failure() const {
+    return collision_ ? collision_ : first_failed_skill_;
+  }
   /// The current world state. Objects held by an arm mid-skill are OnRobot that arm.
   const WorldState& state() const { return state_; }
   /// Current simulated time [s].
@@ -90,6 +95,9 @@ class Simulator {
   Status<> apply_action(Robot& r, const Phase& phase);
   void end_skill(Robot& r, bool succeeded, const std::string& reason);
   void fail_collision(const std::string& a, const std::string& b);
+  /// Appends an ended skill to the timeline and the unreported entries, remembering the first
+  /// failed one.
+  void record(TimelineEntry entry);
 
   const Environment& env_;
   Geometry geometry_;
@@ -101,6 +109,7 @@ class Simulator {
   std::vector<TimelineEntry> timeline_;
   std::vector<TimelineEntry> unreported_;
   std::optional<Failure> collision_;
+  std::optional<Failure> first_failed_skill_;
 };
 
 }  // namespace lipbench

@@ -2,8 +2,10 @@
 
 #include <openssl/evp.h>
 #include <sqlite3.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -519,6 +521,60 @@ Unexpected<LlmError> cache_error(const std::filesystem::path& path, const std::s
   return llm_fail(ErrorKind::cache, "cache file " + path.string() + ": " + what);
 }
 
+// A path for an SQLite URI ("file:..."): '%', '?' and '#' percent-encoded.
+std::string uri_escaped(const std::string& path) {
+  std::string out;
+  for (const char c : path) {
+    if (c == '%' || c == '?' || c == '#') {
+      static constexpr char kHex[] = "0123456789ABCDEF";
+      out += '%';
+      out += kHex[static_cast<unsigned char>(c) >> 4];
+      out += kHex[static_cast<unsigned char>(c) & 0xF];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+// SQLite's message for a failed call, with what it means for a cache file in words.
+std::string describe_sqlite_failure(sqlite3* db, int rc) {
+  const std::string message = sqlite_message(db);
+  switch (rc & 0xFF) {
+    case SQLITE_CORRUPT:
+    case SQLITE_NOTADB:
+      return "the file is damaged (SQLite: " + message + ")";
+    case SQLITE_BUSY:
+    case SQLITE_LOCKED:
+      return "locked by another process for longer than the busy timeout (SQLite: " + message + ")";
+    case SQLITE_READONLY:
+      return "read-only (SQLite: " + message + ")";
+    case SQLITE_CANTOPEN:
+      return "cannot open the file or its journal (SQLite: " + message + ")";
+    default:
+      return message;
+  }
+}
+
+// Why a cache at `path` cannot be written, empty when it can: the file's or its directory's
+// permissions (WAL mode also creates PATH-wal and PATH-shm beside it).
+std::string why_not_writable(const std::filesystem::path& path) {
+  const std::filesystem::path directory =
+      path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && ::access(path.c_str(), W_OK) != 0) {
+    return "read-only: the file cannot be written (" + std::string(std::strerror(errno)) +
+           "); a read-only cache can be replayed (--cache-mode replay)";
+  }
+  if (::access(directory.c_str(), W_OK) != 0) {
+    return "read-only: its directory " + directory.string() + " cannot be written (" +
+           std::string(std::strerror(errno)) +
+           "), and SQLite's WAL journal lives beside the file; a read-only cache can be "
+           "replayed (--cache-mode replay)";
+  }
+  return {};
+}
+
 // Runs SQL without results; on SQLITE_BUSY retries up to a bounded total wait.
 int exec(sqlite3* db, const char* sql) {
   int rc = SQLITE_OK;
@@ -560,6 +616,35 @@ std::string column_text(sqlite3_stmt* stmt, int i) {
   const auto* p = reinterpret_cast<const char*>(sqlite3_column_text(stmt, i));
   return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(stmt, i)))
            : std::string();
+}
+
+// What is wrong with a row as read from the file, empty when nothing is: the checks that a
+// row written by insert() always passes.
+std::string damage_of(sqlite3_stmt* stmt) {
+  const std::string operation = column_text(stmt, 1);
+  if (operation != "generate" && operation != "score") {
+    return "unknown operation '" + operation + "'";
+  }
+  if (!parse_latency_source(column_text(stmt, 7))) {
+    return "unknown latency source '" + column_text(stmt, 7) + "'";
+  }
+  for (const int column : {4, 5, 6}) {
+    if (sqlite3_column_type(stmt, column) != SQLITE_INTEGER &&
+        sqlite3_column_type(stmt, column) != SQLITE_FLOAT) {
+      return std::string(column == 6   ? "latency_s"
+                         : column == 4 ? "tokens_in"
+                                       : "tokens_out") +
+             " is not a number";
+    }
+  }
+  const double latency = sqlite3_column_double(stmt, 6);
+  if (!std::isfinite(latency) || latency < 0.0) {
+    return "latency_s " + std::to_string(latency) + " is negative or not finite";
+  }
+  if (sqlite3_column_int64(stmt, 4) < 0 || sqlite3_column_int64(stmt, 5) < 0) {
+    return "a token count is negative";
+  }
+  return {};
 }
 
 CacheEntry read_entry(sqlite3_stmt* stmt) {
@@ -604,11 +689,32 @@ LlmResult<std::shared_ptr<ResponseCache>> ResponseCache::open(const std::filesys
     }
   }
 
+  const bool read_only = mode == OpenMode::read_only;
+  if (read_only && !exists) return cache_error(path, "no such file");
+  if (!read_only) {
+    if (const std::string why = why_not_writable(path); !why.empty()) return cache_error(path, why);
+  }
   auto db = std::make_unique<Db>();
-  int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX;
-  if (mode == OpenMode::create) flags |= SQLITE_OPEN_CREATE;
-  int rc = sqlite3_open_v2(path.c_str(), &db->db, flags, nullptr);
-  if (rc != SQLITE_OK) return cache_error(path, "cannot open: " + sqlite_message(db->db));
+  int flags = SQLITE_OPEN_NOMUTEX;
+  std::string name = path.string();
+  if (read_only) {
+    flags |= SQLITE_OPEN_READONLY;
+    // Without write access to the directory SQLite cannot create the WAL index beside the
+    // file; nothing writes a file there either, so it may be read as immutable.
+    const std::filesystem::path directory =
+        path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+    if (::access(directory.c_str(), W_OK) != 0) {
+      flags |= SQLITE_OPEN_URI;
+      name = "file:" + uri_escaped(std::filesystem::absolute(path, ec).string()) + "?immutable=1";
+    }
+  } else {
+    flags |= SQLITE_OPEN_READWRITE;
+    if (mode == OpenMode::create) flags |= SQLITE_OPEN_CREATE;
+  }
+  int rc = sqlite3_open_v2(name.c_str(), &db->db, flags, nullptr);
+  if (rc != SQLITE_OK) {
+    return cache_error(path, "cannot open: " + describe_sqlite_failure(db->db, rc));
+  }
   sqlite3_extended_result_codes(db->db, 1);
   sqlite3_busy_timeout(db->db, kBusyTimeoutMs);
 
@@ -617,13 +723,25 @@ LlmResult<std::shared_ptr<ResponseCache>> ResponseCache::open(const std::filesys
   rc = query_int(db->db, "PRAGMA application_id", app_id);
   if (rc == SQLITE_OK) rc = query_int(db->db, "SELECT count(*) FROM sqlite_master", tables);
   if (rc == SQLITE_OK) rc = query_int(db->db, "PRAGMA user_version", version);
+  if ((rc & 0xFF) == SQLITE_BUSY || (rc & 0xFF) == SQLITE_LOCKED) {
+    return cache_error(path, describe_sqlite_failure(db->db, rc));
+  }
   if (rc != SQLITE_OK) {
-    return cache_error(path, "corrupt or unreadable SQLite database: " + sqlite_message(db->db));
+    return cache_error(
+        path, "corrupt or unreadable SQLite database: " + describe_sqlite_failure(db->db, rc));
+  }
+  if (!read_only && sqlite3_db_readonly(db->db, "main") == 1) {
+    return cache_error(path,
+                       "read-only: SQLite opened it for reading only; a read-only cache "
+                       "can be replayed (--cache-mode replay)");
   }
   if (app_id != kApplicationId && !(app_id == 0 && tables == 0)) {
     return cache_error(path, "an SQLite database of another application, not a lipbench LLM cache");
   }
 
+  if (app_id == 0 && read_only) {
+    return cache_error(path, "an empty SQLite database, not a lipbench LLM cache");
+  }
   if (app_id == 0) {
     // A new file: set it up in WAL mode inside one write transaction; another process doing the
     // same waits for ours, then finds the schema in place (IF NOT EXISTS, INSERT OR IGNORE).
@@ -659,9 +777,12 @@ LlmResult<std::shared_ptr<ResponseCache>> ResponseCache::open(const std::filesys
     if (rc != SQLITE_OK || has_table == 0) {
       return cache_error(path, "damaged lipbench LLM cache: no responses table");
     }
-    rc = exec(db->db, "PRAGMA journal_mode=WAL");
-    if (rc != SQLITE_OK) {
-      return cache_error(path, "cannot switch to WAL mode: " + sqlite_message(db->db));
+    if (!read_only) {
+      rc = exec(db->db, "PRAGMA journal_mode=WAL");
+      if (rc != SQLITE_OK) {
+        return cache_error(path,
+                           "cannot switch to WAL mode: " + describe_sqlite_failure(db->db, rc));
+      }
     }
   }
 
@@ -697,9 +818,13 @@ LlmResult<std::optional<CacheEntry>> ResponseCache::find(const std::string& key)
   const int rc = sqlite3_step(stmt);
   std::optional<CacheEntry> entry;
   if (rc == SQLITE_ROW) {
-    entry = read_entry(stmt);
+    if (const std::string damage = damage_of(stmt); !damage.empty()) {
+      sqlite3_reset(stmt);
+      return cache_error(path_, "entry " + key + " is damaged: " + damage);
+    }
+    entry = read_entry(stmt);  // the response is decoded, and checked, where it is used
   } else if (rc != SQLITE_DONE) {
-    const std::string message = sqlite_message(db_->db);
+    const std::string message = describe_sqlite_failure(db_->db, rc);
     sqlite3_reset(stmt);
     return cache_error(path_, "cannot read: " + message);
   }
@@ -958,6 +1083,10 @@ LlmResult<ImportSummary> ResponseCache::import_jsonl(std::istream& in, bool repl
     e.tokens_in = j["tokens_in"].get<std::int64_t>();
     e.tokens_out = j["tokens_out"].get<std::int64_t>();
     e.latency_s = j["latency_s"].get<double>();
+    if (!std::isfinite(e.latency_s) || e.latency_s < 0.0) {
+      return bad("latency_s " + std::to_string(e.latency_s) + " is negative or not finite");
+    }
+    if (e.tokens_in < 0 || e.tokens_out < 0) return bad("a token count is negative");
     const auto source = parse_latency_source(j["latency_source"].get<std::string>());
     if (!source) return bad("unknown latency_source");
     e.latency_source = *source;

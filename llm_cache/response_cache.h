@@ -95,11 +95,16 @@ class ResponseCache {
   /// The SQLite application_id of a lipbench cache ("LPBC").
   static constexpr std::int32_t kApplicationId = 0x4C504243;
 
-  /// Whether open() may create the file.
-  enum class OpenMode { create, existing };
+  /// How open() opens the file: `create` and `existing` for reading and writing (the first may
+  /// create it), `read_only` for replay and inspection (never written; works on a file in a
+  /// read-only directory or medium, which SQLite then reads as immutable).
+  enum class OpenMode { create, existing, read_only };
 
   /// Opens (and with `create`, creates) a cache file. A file that is not SQLite, is corrupt, is
-  /// another application's database or has a newer schema is an error naming the file.
+  /// another application's database or has a newer schema is an error naming the file. With
+  /// `create` or `existing` a file or directory that cannot be written is an error at once
+  /// ("read-only: ..." with the reason), so that no answer is lost later; a file another process
+  /// holds locked past the busy timeout is reported as locked, not as corrupt.
   static LlmResult<std::shared_ptr<ResponseCache>> open(const std::filesystem::path& path,
                                                         OpenMode mode = OpenMode::create);
 
@@ -108,6 +113,11 @@ class ResponseCache {
   ResponseCache& operator=(const ResponseCache&) = delete;
 
   /// The entry with this key, nullopt when absent. Its `request` is left empty (not read back).
+  /// A row whose values cannot be what this code wrote (unknown operation or latency source,
+  /// negative or non-finite latency, negative token counts) is a `cache` error "entry KEY is
+  /// damaged: ..." naming the file; an SQLite read failure is a `cache` error too (a damaged
+  /// page reads "the file is damaged"). CachedLanguageModel reports a response that does not
+  /// decode, or has the wrong number of texts or scores, the same way.
   LlmResult<std::optional<CacheEntry>> find(const std::string& key);
 
   /// Records an entry. Without `replace` an existing entry with the same key is kept (the first

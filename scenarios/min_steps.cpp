@@ -1406,10 +1406,20 @@ class Search {
   }
 
   bool over_limit() {
-    if (expanded_ < options_.max_expansions) return false;
+    // The clock is read every 4096 expansions: cheap, and a few milliseconds late at most.
+    const bool out_of_states = expanded_ >= options_.max_expansions;
+    const bool out_of_time =
+        (expanded_ & 4095) == 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count() >
+            options_.max_seconds;
+    if (!out_of_states && !out_of_time) return false;
     limit_hit_ = true;
-    limit_hit_message_ = "search limit: " + std::to_string(options_.max_expansions) +
-                         " states expanded without a verified plan";
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    limit_hit_message_ = fmt::format(
+        "search gave up after {:.1f} s / {} states expanded without a verified plan (budget: "
+        "{} states, {:.0f} s per trial)",
+        seconds, expanded_, options_.max_expansions, options_.max_seconds);
     return true;
   }
 
@@ -1530,6 +1540,7 @@ class Search {
   int rejections_ = 0;
   bool limit_hit_ = false;
   std::string limit_hit_message_;
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
 };
 
 }  // namespace

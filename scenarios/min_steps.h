@@ -27,6 +27,10 @@ struct MinStepsOptions {
   bool use_heuristic = true;
   /// States expanded (over all iterations) before the search gives up with an error.
   long max_expansions = 3'000'000;
+  /// Wall-clock seconds of one search before it gives up with an error "search gave up after
+  /// N s / M states expanded ...". Well above the slowest shipped trial; what it bounds is an
+  /// absurd scenario that the static checks of the environment reader do not catch.
+  double max_seconds = 300.0;
   /// Plans the simulator may reject before the search gives up with an error.
   int max_simulator_rejections = 64;
   /// IDA* only: leave out, before they are composed, the joint actions whose child is provably

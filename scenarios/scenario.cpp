@@ -1,5 +1,7 @@
 #include "scenarios/scenario.h"
 
+#include "util/text_file.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -53,6 +55,11 @@ Result<TrialIdParts> parse_trial_id(const std::string& id) {
 }
 
 namespace {
+
+// The largest coordinate, reach or link length an environment may give [m]: a room-sized
+// scene is a few metres, and values beyond this are typing errors (1e300) that would only make
+// the minimal-step search run for a long time.
+constexpr double kMaxCoordinate = 1000.0;
 
 // ---------------------------------------------------------------------------------------------
 // Reading JSON with paths and collected errors.
@@ -115,6 +122,29 @@ class Reader {
       return std::nullopt;
     }
     return f->get<std::string>();
+  }
+  /// A string that becomes part of a trial id ("exp1:A:G2-07:C3"): non-empty and without the
+  /// ':' that separates the parts.
+  std::optional<std::string> id_part(const json& j, const std::string& path,
+                                     const std::string& key) {
+    auto value = string(j, path, key);
+    if (value && value->find(':') != std::string::npos) {
+      error(child_path(path, key), "'" + *value +
+                                       "' must not contain ':' (it separates the parts of a "
+                                       "trial id)");
+      return std::nullopt;
+    }
+    return value;
+  }
+  /// id_part() for every string of an array.
+  void check_id_parts(const std::vector<std::string>& items, const std::string& key) {
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      if (items[i].find(':') != std::string::npos) {
+        error(index_path(key, i), "'" + items[i] +
+                                      "' must not contain ':' (it separates the parts of a "
+                                      "trial id)");
+      }
+    }
   }
   std::optional<double> number(const json& j, const std::string& path, const std::string& key,
                                bool required = true) {
@@ -185,6 +215,12 @@ class Reader {
     }
     Eigen::Matrix<double, N, 1> v;
     for (int i = 0; i < N; ++i) v[i] = (*a)[static_cast<std::size_t>(i)].get<double>();
+    if (!(v.cwiseAbs().maxCoeff() <= kMaxCoordinate)) {
+      error(child_path(path, key), "coordinates must lie within " +
+                                       std::to_string(static_cast<int>(kMaxCoordinate)) +
+                                       " m of the origin");
+      return std::nullopt;
+    }
     return v;
   }
   /// Checks "kind" and "format_version" of a document.
@@ -209,14 +245,57 @@ class Reader {
 };
 
 Result<json> read_json_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail(path + ": cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
+  Result<std::string> text = read_text_file(path);
+  if (!text) return fail(text.error().message);
   try {
-    return json::parse(text.str());
-  } catch (const json::parse_error& e) {
+    return json::parse(*text);
+  } catch (const json::exception& e) {
+    // parse_error for bad syntax, out_of_range for a number such as 1e999.
     return fail(path + ": not valid JSON: " + e.what());
+  }
+}
+
+// Static checks that need no search: every spot that is not a handover is within reach of an
+// arm of its area (otherwise nothing can ever be put there or taken from it), and when the
+// environment has mobile robots every area with a handover spot is connected by links to
+// every mobile's start area.
+void check_reachability(const Environment& env, Reader& r) {
+  const Geometry geometry(env);
+  for (std::size_t a = 0; a < env.areas.size(); ++a) {
+    const Area& area = env.areas[a];
+    for (std::size_t i = 0; i < area.spots.size(); ++i) {
+      const Spot& spot = area.spots[i];
+      if (spot.handover) continue;
+      const Eigen::Vector3d point(spot.position.x(), spot.position.y(), area.surface_height);
+      const bool reached = std::any_of(env.arms.begin(), env.arms.end(), [&](const ArmSpec& arm) {
+        return geometry.arm_reaches(arm, area.name, point);
+      });
+      if (!reached) {
+        r.error(index_path(index_path("areas", a) + ".spots", i),
+                "spot '" + spot.name + "' on " + area.name + " is out of the reach of every arm");
+      }
+    }
+  }
+  if (env.mobiles.empty()) return;
+  for (const MobileSpec& mobile : env.mobiles) {
+    std::set<std::string> reached = {mobile.start_area};
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (const AreaLink& link : env.links) {
+        for (const auto& [from, to] :
+             {std::pair(link.from, link.to), std::pair(link.to, link.from)}) {
+          if (reached.count(from) && reached.insert(to).second) grew = true;
+        }
+      }
+    }
+    for (const Area& area : env.areas) {
+      const bool has_handover = std::any_of(area.spots.begin(), area.spots.end(),
+                                            [](const Spot& spot) { return spot.handover; });
+      if (has_handover && !reached.count(area.name)) {
+        r.error("links", "no route of links leads " + mobile.name + " from " + mobile.start_area +
+                             " to " + area.name + " (which has a handover spot)");
+      }
+    }
   }
 }
 
@@ -402,7 +481,7 @@ std::optional<EnvironmentData> parse_environment(const json& doc, const std::str
   data.file = file;
   data.json = doc;
   Environment& env = data.env;
-  if (auto name = r.string(doc, "", "name")) env.name = *name;
+  if (auto name = r.id_part(doc, "", "name")) env.name = *name;
   if (auto d = r.string(doc, "", "description", false)) data.description = *d;
   if (const json* physics = r.object(doc, "", "physics", false)) {
     PhysicalParameters& p = env.physics;
@@ -517,6 +596,10 @@ std::optional<EnvironmentData> parse_environment(const json& doc, const std::str
       if (arm.reach <= 0 || arm.max_speed <= 0 || arm.max_acceleration <= 0) {
         r.error(p, "reach, max_speed and max_acceleration must be positive");
       }
+      if (!(arm.reach <= kMaxCoordinate)) {
+        r.error(child_path(p, "reach"),
+                "must be at most " + std::to_string(static_cast<int>(kMaxCoordinate)) + " m");
+      }
       arm.allowed_colours = {Colour::red, Colour::blue, Colour::yellow, Colour::green};
       env.arms.push_back(std::move(arm));
     }
@@ -566,7 +649,11 @@ std::optional<EnvironmentData> parse_environment(const json& doc, const std::str
       if (!from || !to || !length) continue;
       if (!area_names.count(*from)) r.error(child_path(p, "from"), "unknown area '" + *from + "'");
       if (!area_names.count(*to)) r.error(child_path(p, "to"), "unknown area '" + *to + "'");
-      if (*length <= 0) r.error(child_path(p, "length"), "must be positive");
+      if (!(*length > 0 && *length <= kMaxCoordinate)) {
+        r.error(child_path(p, "length"), "must be positive and at most " +
+                                             std::to_string(static_cast<int>(kMaxCoordinate)) +
+                                             " m");
+      }
       env.links.push_back({*from, *to, *length});
     }
   }
@@ -587,6 +674,8 @@ std::optional<EnvironmentData> parse_environment(const json& doc, const std::str
       env.objects.push_back(*spec);
     }
   }
+  if (errors.size() != errors_before) return std::nullopt;
+  check_reachability(env, r);
   if (errors.size() != errors_before) return std::nullopt;
   if (const json* demos = r.array(doc, "", "demo_placements", false)) {
     for (std::size_t i = 0; i < demos->size(); ++i) {
@@ -618,7 +707,7 @@ std::optional<Suite> parse_suite(const json& doc, const std::string& file,
       {"kind", "format_version", "id", "name", "experiment", "description", "instructions"});
   Suite suite;
   suite.file = file;
-  if (auto v = r.string(doc, "", "id")) suite.id = *v;
+  if (auto v = r.id_part(doc, "", "id")) suite.id = *v;
   if (auto v = r.string(doc, "", "name")) suite.name = *v;
   if (auto v = r.string(doc, "", "experiment")) suite.experiment = *v;
   if (auto v = r.string(doc, "", "description", false)) suite.description = *v;
@@ -638,7 +727,7 @@ std::optional<Suite> parse_suite(const json& doc, const std::string& file,
       ins.file = file;
       ins.path = p;
       ins.json = j;
-      auto id = r.string(j, p, "id");
+      auto id = r.id_part(j, p, "id");
       auto text = r.string(j, p, "text");
       auto objects = r.strings(j, p, "objects");
       const json* goal = r.field(j, p, "goal", true);
@@ -722,12 +811,14 @@ std::optional<Experiment> parse_experiment(const json& doc, const std::string& f
                   "constraints", "levels"});
   Experiment e;
   e.file = file;
-  if (auto v = r.string(doc, "", "id")) e.id = *v;
+  if (auto v = r.id_part(doc, "", "id")) e.id = *v;
   if (auto v = r.string(doc, "", "description", false)) e.description = *v;
   if (auto v = r.strings(doc, "", "environments")) e.environments = *v;
   if (auto v = r.strings(doc, "", "suites")) e.suites = *v;
   if (auto v = r.strings(doc, "", "constraints")) e.constraints = *v;
   if (auto v = r.strings(doc, "", "levels", false)) e.levels = *v;
+  r.check_id_parts(e.environments, "environments");
+  r.check_id_parts(e.levels, "levels");
   for (std::size_t i = 0; i < e.constraints.size(); ++i) {
     if (!kConstraints.count(e.constraints[i])) {
       r.error(index_path("constraints", i),
@@ -816,9 +907,9 @@ Result<ScenarioCatalog> ScenarioCatalog::load(const std::string& dir,
     const fs::path folder = fs::path(dir) / sub;
     if (!fs::is_directory(folder, ec)) return files;
     for (const auto& entry : fs::directory_iterator(folder, ec)) {
-      if (entry.is_regular_file() && entry.path().extension() == ".json") {
-        files.push_back(entry.path().generic_string());
-      }
+      // Anything named *.json is read, so that a directory or a special file of that name
+      // is an error naming it rather than skipped.
+      if (entry.path().extension() == ".json") files.push_back(entry.path().generic_string());
     }
     std::sort(files.begin(), files.end());
     return files;

@@ -13,6 +13,7 @@ packages=(
   python3 python3-scipy
   chromium  # headless browser of the report test (tests/report/browser_test.cpp)
   slurm-wlm munge  # a one-node Slurm cluster in tests/slurm/slurm_cluster_test.sh
+  clang-14 libclang-rt-14-dev  # libFuzzer and the sanitizer runtimes of the `fuzz` preset (fuzz/)
 )
 
 missing=()

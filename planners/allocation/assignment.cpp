@@ -86,11 +86,44 @@ Status<> check_assignment(const AssignmentProblem& problem, const Assignment& as
     skill_used[pair.skill] = 1;
   }
   const double sum = objective_of(problem, assignment.pairs);
+  if (!std::isfinite(assignment.objective)) {
+    return fail("objective " + std::to_string(assignment.objective) + " is not finite");
+  }
   if (std::abs(sum - assignment.objective) > 1e-9 * std::max(1.0, std::abs(sum))) {
     return fail("objective " + std::to_string(assignment.objective) +
                 " differs from the weight sum " + std::to_string(sum));
   }
   return Ok{};
+}
+
+double largest_weight(const AssignmentProblem& problem) {
+  double largest = 0.0;
+  for (const double weight : problem.weights()) largest = std::max(largest, weight);
+  return largest;
+}
+
+int unit_scale_exponent(double largest) {
+  if (!(largest > 0.0)) return 0;
+  int exponent = 0;
+  std::frexp(largest, &exponent);  // largest = f * 2^exponent with f in [0.5, 1)
+  return -exponent;
+}
+
+double objective_bound(const AssignmentProblem& problem) {
+  std::vector<double> column_maxima(problem.skills(), 0.0);
+  double row_sum = 0.0;
+  for (std::size_t robot = 0; robot < problem.robots(); ++robot) {
+    const double* row = problem.row(robot);
+    double row_maximum = 0.0;
+    for (std::size_t skill = 0; skill < problem.skills(); ++skill) {
+      row_maximum = std::max(row_maximum, row[skill]);
+      column_maxima[skill] = std::max(column_maxima[skill], row[skill]);
+    }
+    row_sum += row_maximum;
+  }
+  double column_sum = 0.0;
+  for (const double maximum : column_maxima) column_sum += maximum;
+  return std::min(row_sum, column_sum);
 }
 
 void normalize_assignment(const AssignmentProblem& problem, Assignment& assignment) {

@@ -71,9 +71,23 @@ struct Assignment {
 double objective_of(const AssignmentProblem& problem, std::span<const AssignedPair> pairs);
 
 /// Checks that `assignment` is valid for `problem`: indices in range, no robot or skill twice,
-/// only executable pairs, pairs sorted by robot, and `objective` equal to the pairs' weight sum
-/// (within 1e-9 relative). The error names the first violation.
+/// only executable pairs, pairs sorted by robot, and `objective` finite and equal to the pairs'
+/// weight sum (within 1e-9 relative). The error names the first violation.
 Status<> check_assignment(const AssignmentProblem& problem, const Assignment& assignment);
+
+/// The largest weight of `problem`; 0 for a problem without executable pairs.
+double largest_weight(const AssignmentProblem& problem);
+
+/// The exponent k for which 2^k * `largest` (a weight > 0) lies in [0.5, 1); 0 for 0. Scaling a
+/// weight with std::ldexp(weight, k) is exact unless the product falls below the smallest normal
+/// double (2.2e-308), i.e. unless the weight is more than 2^1021 times smaller than `largest`.
+/// k can exceed 1023 (a subnormal `largest`), so it is an exponent, not a factor.
+int unit_scale_exponent(double largest);
+
+/// An upper bound on the objective of every assignment of `problem`: the smaller of the sum of
+/// the row maxima and the sum of the column maxima. +infinity when both sums exceed the largest
+/// double (1.8e308), i.e. when an assignment's objective might not be representable.
+double objective_bound(const AssignmentProblem& problem);
 
 /// Sorts pairs by robot, drops non-executable ones and recomputes the objective.
 void normalize_assignment(const AssignmentProblem& problem, Assignment& assignment);

@@ -1,6 +1,7 @@
 #include "planners/allocation/assignment_io.h"
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -118,7 +119,14 @@ Result<AssignmentProblem> assignment_problem_from_json(const nlohmann::json& doc
       }
     }
   }
-  return AssignmentProblem(robots, skills, std::move(values));
+  AssignmentProblem problem(robots, skills, std::move(values));
+  if (const double bound = objective_bound(problem); !std::isfinite(bound)) {
+    return fail(fmt::format(
+        "{}: the weights are too large: an assignment's objective (the sum of its weights) could "
+        "exceed the largest double ({:.3g}); scale the weights down",
+        source, std::numeric_limits<double>::max()));
+  }
+  return problem;
 }
 
 Result<AssignmentProblem> parse_assignment_problem(std::string_view text, std::string_view source) {

@@ -20,7 +20,7 @@ namespace lipbench::allocation {
 /// Parses the input document. `source` names the input (a file name, or "<stdin>") at the start
 /// of every error message, which also names the field: invalid JSON, a missing or unknown field,
 /// rows of different lengths, a non-number, a negative or infinite weight, a "forbidden" of
-/// another shape.
+/// another shape, weights whose sum over an assignment could overflow (objective_bound()).
 Result<AssignmentProblem> parse_assignment_problem(std::string_view text, std::string_view source);
 
 /// The same, from a parsed document.

@@ -2,6 +2,7 @@
 #include <IpTNLP.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -133,6 +134,71 @@ class AssignmentTnlp final : public Ipopt::TNLP {
 
 }  // namespace
 
+std::string describe_ipopt_status(int status) {
+  using S = Ipopt::ApplicationReturnStatus;
+  const char* words = "an unknown status";
+  switch (static_cast<S>(status)) {
+    case S::Solve_Succeeded:
+      words = "solved";
+      break;
+    case S::Solved_To_Acceptable_Level:
+      words = "solved to an acceptable level";
+      break;
+    case S::Infeasible_Problem_Detected:
+      words = "the problem looked infeasible";
+      break;
+    case S::Search_Direction_Becomes_Too_Small:
+      words = "the search direction became too small to make progress";
+      break;
+    case S::Diverging_Iterates:
+      words = "the iterates diverged";
+      break;
+    case S::User_Requested_Stop:
+      words = "stopped on request";
+      break;
+    case S::Feasible_Point_Found:
+      words = "a feasible point was found";
+      break;
+    case S::Maximum_Iterations_Exceeded:
+      words = "the iteration limit was reached";
+      break;
+    case S::Restoration_Failed:
+      words = "the feasibility restoration phase failed";
+      break;
+    case S::Error_In_Step_Computation:
+      words = "a step could not be computed";
+      break;
+    case S::Maximum_CpuTime_Exceeded:
+      words = "the CPU time limit was reached";
+      break;
+    case S::Not_Enough_Degrees_Of_Freedom:
+      words = "there are too few degrees of freedom";
+      break;
+    case S::Invalid_Problem_Definition:
+      words = "the problem definition is invalid";
+      break;
+    case S::Invalid_Option:
+      words = "an option is invalid";
+      break;
+    case S::Invalid_Number_Detected:
+      words = "a NaN or infinite number appeared in the objective or constraints";
+      break;
+    case S::Unrecoverable_Exception:
+      words = "an unrecoverable exception occurred";
+      break;
+    case S::NonIpopt_Exception_Thrown:
+      words = "a non-Ipopt exception was thrown";
+      break;
+    case S::Insufficient_Memory:
+      words = "there was not enough memory";
+      break;
+    case S::Internal_Error:
+      words = "an internal error occurred";
+      break;
+  }
+  return fmt::format("{} (Ipopt status {})", words, status);
+}
+
 struct IpoptSolver::Application {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> ipopt;
 };
@@ -161,17 +227,23 @@ IpoptSolver::~IpoptSolver() = default;
 Result<Assignment> IpoptSolver::solve(const AssignmentProblem& problem) {
   const AssignmentLp lp = build_assignment_lp(problem);
   if (lp.variables.empty()) return Assignment{};
+  if (lp.variables.size() > kMaxVariables) {
+    return fail(fmt::format(
+        "ipopt: the problem has {} executable pairs, more than the {} this solver accepts (its "
+        "sparse factorisation needs too much memory and time beyond); use --solver sap",
+        lp.variables.size(), kMaxVariables));
+  }
   Ipopt::SmartPtr<AssignmentTnlp> tnlp = new AssignmentTnlp(lp);
   const Ipopt::ApplicationReturnStatus status = application_->ipopt->OptimizeTNLP(tnlp);
   if (status != Ipopt::Solve_Succeeded && status != Ipopt::Solved_To_Acceptable_Level) {
-    return fail(
-        fmt::format("ipopt: the LP solve ended with Ipopt status {}", static_cast<int>(status)));
+    return fail(fmt::format("ipopt: the LP solve did not converge: {}",
+                            describe_ipopt_status(static_cast<int>(status))));
   }
   // Ipopt's own objective is not used: its x may violate the rows by up to about 1e-6 each
   // (relaxed bounds), so its objective can exceed the optimum; the dual bound cannot.
-  return round_lp_solution(problem, lp, tnlp->solution(), tnlp->dual_bound(),
-                           settings_.support_threshold, settings_.check_tolerance, name(),
-                           rounding_);
+  return round_lp_solution(
+      problem, lp, tnlp->solution(), std::ldexp(tnlp->dual_bound(), -lp.scale_exponent),
+      settings_.support_threshold, settings_.check_tolerance, name(), rounding_);
 }
 
 }  // namespace lipbench::allocation

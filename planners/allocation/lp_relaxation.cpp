@@ -9,6 +9,7 @@ namespace lipbench::allocation {
 
 AssignmentLp build_assignment_lp(const AssignmentProblem& problem) {
   AssignmentLp lp;
+  lp.scale_exponent = unit_scale_exponent(largest_weight(problem));
   constexpr std::size_t kNoRow = static_cast<std::size_t>(-1);
   std::vector<std::size_t> robot_row(problem.robots(), kNoRow);
   std::vector<std::size_t> skill_row(problem.skills(), kNoRow);
@@ -18,7 +19,7 @@ AssignmentLp build_assignment_lp(const AssignmentProblem& problem) {
       if (robot_row[robot] == kNoRow) robot_row[robot] = lp.robot_rows++;
       if (skill_row[skill] == kNoRow) skill_row[skill] = 0;
       lp.variables.push_back({robot, skill});
-      lp.objective.push_back(problem.weight(robot, skill));
+      lp.objective.push_back(std::ldexp(problem.weight(robot, skill), lp.scale_exponent));
     }
   }
   for (std::size_t skill = 0; skill < problem.skills(); ++skill) {
@@ -40,17 +41,22 @@ Result<Assignment> round_lp_solution(const AssignmentProblem& problem, const Ass
   AssignmentProblem support(problem.robots(), problem.skills());
   for (std::size_t v = 0; v < lp.variables.size(); ++v) {
     if (values[v] > support_threshold) {
-      support.set_weight(lp.variables[v].robot, lp.variables[v].skill, lp.objective[v]);
+      const AssignedPair& pair = lp.variables[v];
+      support.set_weight(pair.robot, pair.skill, problem.weight(pair.robot, pair.skill));
     }
   }
   Assignment assignment;
   rounding_solver.solve_into(support, assignment);
+  // Compared in the LP's scaled units, where the largest weight lies in [0.5, 1), so that the
+  // tolerance means the same for weights of every magnitude.
   const double gap = std::abs(assignment.objective - lp_bound);
-  if (!(gap <= tolerance * std::max(1.0, std::abs(lp_bound)))) {
+  const double scaled_gap = std::ldexp(gap, lp.scale_exponent);
+  const double scaled_bound = std::ldexp(lp_bound, lp.scale_exponent);
+  if (!(scaled_gap <= tolerance * std::max(1.0, std::abs(scaled_bound)))) {
     return fail(fmt::format(
         "{}: the assignment rounded from the LP solution has objective {}, the LP bound is {} "
-        "(difference {:.3g} above the relative tolerance {:.3g})",
-        solver_name, assignment.objective, lp_bound, gap, tolerance));
+        "(difference {:.3g} times the largest weight, above the relative tolerance {:.3g})",
+        solver_name, assignment.objective, lp_bound, scaled_gap, tolerance));
   }
   return assignment;
 }

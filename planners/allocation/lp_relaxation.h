@@ -24,24 +24,29 @@ namespace lipbench::allocation {
 /// robot or skill that has at least one executable pair.
 struct AssignmentLp {
   std::vector<AssignedPair> variables;  // row-major order of the pairs
-  std::vector<double> objective;        // w of each variable
+  std::vector<double> objective;        // 2^scale_exponent * w of each variable
+  int scale_exponent = 0;               // brings the largest objective coefficient into [0.5, 1)
   std::size_t robot_rows = 0;           // constraint rows 0 .. robot_rows-1 are robots
   std::size_t skill_rows = 0;           // rows robot_rows .. robot_rows+skill_rows-1 are skills
   std::vector<std::size_t> robot_row;   // variable -> its robot's constraint row
   std::vector<std::size_t> skill_row;   // variable -> its skill's constraint row
 };
 
-/// Builds the LP of `problem`.
+/// Builds the LP of `problem`. The objective is scaled by a power of two (exact, see
+/// unit_scale_exponent()) so that the solvers' absolute tolerances mean the same for weights of
+/// every magnitude, subnormal ones included.
 AssignmentLp build_assignment_lp(const AssignmentProblem& problem);
 
 /// Rounds an LP solution and checks it. `values` holds x for each variable of `lp`, and
-/// `lp_bound` the LP's optimal value or a certified upper bound on it (a dual objective). The
+/// `lp_bound` the LP's optimal value or a certified upper bound on it (a dual objective), in
+/// the units of the weights (unscaled). The
 /// pairs with x > support_threshold form the support; the exact solver `sap` then finds a
 /// maximum-weight assignment using only those pairs. When x lies in the optimal face (a vertex,
 /// or near the analytic centre of the face as an interior-point method returns on ties) the
 /// support contains an optimal assignment, so the rounded objective equals the LP optimum. The
 /// check fails, with an error naming `solver_name`, when the rounded objective differs from
-/// `lp_bound` by more than tolerance * max(1, |lp_bound|).
+/// `lp_bound` by more than tolerance * max(1, |lp_bound|), both measured in the LP's scaled
+/// units (where the largest weight lies in [0.5, 1)).
 Result<Assignment> round_lp_solution(const AssignmentProblem& problem, const AssignmentLp& lp,
                                      std::span<const double> values, double lp_bound,
                                      double support_threshold, double tolerance,

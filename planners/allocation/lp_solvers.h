@@ -2,7 +2,9 @@
 // The two LP solvers of the relaxation (see lp_relaxation.h): `ipopt` (interior point, as the
 // LiP-LLM paper's "linear programming assignment problem") and `simplex` (GLPK).
 
+#include <cstddef>
 #include <memory>
+#include <string>
 
 #include "planners/allocation/assignment.h"
 #include "planners/allocation/sap_solver.h"
@@ -14,6 +16,11 @@ namespace lipbench::allocation {
 /// the vertex is still passed through round_lp_solution(), which checks it.
 class SimplexSolver final : public AssignmentSolver {
  public:
+  /// Problems with more executable pairs than this are refused with an error: GLPK aborts the
+  /// process (glp_alloc) when it runs out of memory, and solves of this size already take
+  /// tens of seconds where `sap` needs milliseconds.
+  static constexpr std::size_t kMaxVariables = 1'000'000;
+
   std::string_view name() const override { return "simplex"; }
   bool exact() const override { return true; }
   /// Fails when GLPK does not report an optimal solution or the check fails.
@@ -22,6 +29,10 @@ class SimplexSolver final : public AssignmentSolver {
  private:
   SapSolver rounding_;
 };
+
+/// An Ipopt ApplicationReturnStatus in words, with its number: "the iteration limit was
+/// reached (Ipopt status -1)".
+std::string describe_ipopt_status(int status);
 
 /// Settings of the Ipopt solve.
 struct IpoptSettings {
@@ -39,6 +50,10 @@ struct IpoptSettings {
 /// assignment is optimal within check_tolerance.
 class IpoptSolver final : public AssignmentSolver {
  public:
+  /// Problems with more executable pairs than this are refused with an error (the KKT
+  /// factorisation's memory and time grow beyond what a benchmark run can afford).
+  static constexpr std::size_t kMaxVariables = 1'000'000;
+
   explicit IpoptSolver(IpoptSettings settings = {});
   ~IpoptSolver() override;
   std::string_view name() const override { return "ipopt"; }

@@ -1,6 +1,7 @@
 #include "planners/allocation/sap_solver.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -30,6 +31,9 @@ namespace lipbench::allocation {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// Weights whose largest lies within 2^+-500 are used as given: sums and differences of a few
+// thousand of them stay far from overflow and from the subnormal range.
+constexpr int kLargestUnscaledExponent = 500;
 constexpr std::size_t kLanes = 8;
 using Doubles = double __attribute__((vector_size(kLanes * sizeof(double))));
 using Indices = std::int64_t __attribute__((vector_size(kLanes * sizeof(std::int64_t))));
@@ -420,6 +424,14 @@ void SapSolver::solve_into(const AssignmentProblem& problem, Assignment& out) {
   if (robots == 0 || skills == 0) return;
   const bool transposed = robots > skills;
   const double* weights = problem.weights().data();
+  if (const int exponent = unit_scale_exponent(largest_weight(problem));
+      std::abs(exponent) > kLargestUnscaledExponent) {
+    fit(workspace_.scaled, robots * skills);
+    for (std::size_t pair = 0; pair < robots * skills; ++pair) {
+      workspace_.scaled[pair] = std::ldexp(weights[pair], exponent);
+    }
+    weights = workspace_.scaled.data();
+  }
   std::size_t rows = robots;
   std::size_t columns = skills;
   if (transposed) {

@@ -13,6 +13,7 @@ namespace lipbench::allocation {
 /// transposed copy of the weights when there are more robots than skills. They grow to the
 /// largest problem seen and are never shrunk.
 struct SapWorkspace {
+  std::vector<double> scaled;                 // weights times 2^k, when they are huge or tiny
   std::vector<double> transposed;             // weights with rows = skills, when robots > skills
   std::vector<double> column_dual;            // v_j of the min-cost form c = -w, one per column
   std::vector<double> distance;               // Dijkstra distances, one per column
@@ -33,6 +34,12 @@ struct SapWorkspace {
 /// that rows <= columns). It maximizes over assignments that match every row of the smaller
 /// side, which with weights >= 0 is the same optimum as problem (3); zero-weight pairs are then
 /// dropped. O(N M min(N, M)) worst case, O(N + M) extra memory when N <= M.
+///
+/// Range: the reduced costs are differences of weights and duals, which overflow for weights
+/// near the largest double and lose subnormal weights. When the largest weight lies outside
+/// [2^-500, 2^500] the solver works on a copy scaled by a power of two that brings it into
+/// [0.5, 1) (exact, see unit_scale_exponent()); the objective is summed from the original
+/// weights.
 ///
 /// Determinism: the result depends only on the weights. Rows are processed in index order;
 /// among columns at equal reduced cost or distance the lowest index is taken, except that an

@@ -1,6 +1,8 @@
 #include <glpk.h>
 
+#include <cmath>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <fmt/format.h>
@@ -15,6 +17,52 @@ struct GlpkProblemDeleter {
   void operator()(glp_prob* problem) const { glp_delete_prob(problem); }
 };
 
+std::string describe_glpk_code(int code) {
+  switch (code) {
+    case GLP_EBADB:
+      return "the initial basis is invalid";
+    case GLP_ESING:
+      return "the basis matrix is singular";
+    case GLP_ECOND:
+      return "the basis matrix is ill-conditioned";
+    case GLP_EBOUND:
+      return "a variable has incorrect bounds";
+    case GLP_EFAIL:
+      return "the solver failed";
+    case GLP_EOBJLL:
+      return "the objective fell below its lower limit";
+    case GLP_EOBJUL:
+      return "the objective rose above its upper limit";
+    case GLP_EITLIM:
+      return "the iteration limit was reached";
+    case GLP_ETMLIM:
+      return "the time limit was reached";
+    case GLP_ENOPFS:
+      return "the problem has no primal feasible solution";
+    case GLP_ENODFS:
+      return "the problem has no dual feasible solution";
+    default:
+      return "an unknown error";
+  }
+}
+
+std::string describe_glpk_status(int status) {
+  switch (status) {
+    case GLP_FEAS:
+      return "feasible";
+    case GLP_INFEAS:
+      return "infeasible";
+    case GLP_NOFEAS:
+      return "without a feasible point";
+    case GLP_UNBND:
+      return "unbounded";
+    case GLP_UNDEF:
+      return "undefined";
+    default:
+      return "in an unknown state";
+  }
+}
+
 constexpr double kSupportThreshold = 1e-6;
 constexpr double kCheckTolerance = 1e-9;
 
@@ -23,6 +71,12 @@ constexpr double kCheckTolerance = 1e-9;
 Result<Assignment> SimplexSolver::solve(const AssignmentProblem& problem) {
   const AssignmentLp lp = build_assignment_lp(problem);
   if (lp.variables.empty()) return Assignment{};
+  if (lp.variables.size() > kMaxVariables) {
+    return fail(fmt::format(
+        "simplex: the problem has {} executable pairs, more than the {} this solver accepts "
+        "(GLPK aborts the process when its memory runs out); use --solver sap",
+        lp.variables.size(), kMaxVariables));
+  }
   std::unique_ptr<glp_prob, GlpkProblemDeleter> glpk(glp_create_prob());
   glp_set_obj_dir(glpk.get(), GLP_MAX);
   const int rows = static_cast<int>(lp.robot_rows + lp.skill_rows);
@@ -53,17 +107,23 @@ Result<Assignment> SimplexSolver::solve(const AssignmentProblem& problem) {
   glp_init_smcp(&parameters);
   parameters.msg_lev = GLP_MSG_OFF;
   const int code = glp_simplex(glpk.get(), &parameters);
-  if (code != 0) return fail(fmt::format("simplex: glp_simplex failed with code {}", code));
+  if (code != 0) {
+    return fail(
+        fmt::format("simplex: glp_simplex failed: {} (code {})", describe_glpk_code(code), code));
+  }
   const int status = glp_get_status(glpk.get());
   if (status != GLP_OPT) {
-    return fail(fmt::format("simplex: GLPK ended with status {} instead of optimal", status));
+    return fail(
+        fmt::format("simplex: GLPK ended with the solution {} instead of optimal (status {})",
+                    describe_glpk_status(status), status));
   }
   std::vector<double> values(lp.variables.size());
   for (int column = 1; column <= columns; ++column) {
     values[static_cast<std::size_t>(column - 1)] = glp_get_col_prim(glpk.get(), column);
   }
-  return round_lp_solution(problem, lp, values, glp_get_obj_val(glpk.get()), kSupportThreshold,
-                           kCheckTolerance, name(), rounding_);
+  return round_lp_solution(problem, lp, values,
+                           std::ldexp(glp_get_obj_val(glpk.get()), -lp.scale_exponent),
+                           kSupportThreshold, kCheckTolerance, name(), rounding_);
 }
 
 }  // namespace lipbench::allocation

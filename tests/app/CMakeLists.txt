@@ -5,6 +5,10 @@ lipbench_add_test(NAME assign_command_tests SOURCES assign_command_test.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(assign_command_tests lipbench)
 
+# Wrong command lines and unreadable inputs, run as the program (docs/reliability.md).
+lipbench_add_test(NAME app_input_errors_tests SOURCES input_errors_test.cpp)
+add_dependencies(app_input_errors_tests lipbench)
+
 # `lipbench run`, `merge` and `report` run as a program (experiments and tables).
 lipbench_add_test(NAME run_command_tests SOURCES run_command_test.cpp
   LIBS nlohmann_json::nlohmann_json)

@@ -134,4 +134,44 @@ TEST_F(AssignCommand, MissingFileAndUnknownSolverAreErrors) {
   EXPECT_NE(unknown.err.find("hungarian"), std::string::npos) << unknown.err;
 }
 
+TEST_F(AssignCommand, DirectoriesAndEndlessInputsAreClearErrors) {
+  const ProgramRun directory = run("--input '" + directory_.string() + "'");
+  EXPECT_EQ(directory.exit_code, 2);
+  EXPECT_NE(directory.err.find("is a directory, not a file"), std::string::npos) << directory.err;
+  const ProgramRun endless = run("--input /dev/zero");
+  EXPECT_EQ(endless.exit_code, 2);
+  EXPECT_NE(endless.err.find("/dev/zero: larger than the limit of 256.0 MiB"), std::string::npos)
+      << endless.err;
+}
+
+TEST_F(AssignCommand, WeightsWhoseSumOverflowsAreRefusedNotPrintedAsNull) {
+  const std::string input = write("huge.json", R"({"weights": [[1.7e308, 1.0], [1.0, 1.7e308]]})");
+  for (const std::string solver : {"sap", "ipopt", "simplex", "greedy", "brute"}) {
+    const ProgramRun result = run("--solver " + solver + " --input '" + input + "'");
+    EXPECT_EQ(result.exit_code, 2) << solver;
+    EXPECT_EQ(result.out, "") << solver;
+    EXPECT_NE(result.err.find("the weights are too large"), std::string::npos) << result.err;
+  }
+}
+
+TEST_F(AssignCommand, HugeAndSubnormalWeightsGiveTheOptimum) {
+  const std::string huge = write("huge.json", R"({"weights": [[1e308, 7e307], [7e307, 1e300]]})");
+  const std::string tiny =
+      write("tiny.json", R"({"weights": [[1e-320, 2e-320], [3e-320, 1e-320]]})");
+  for (const std::string solver : {"sap", "ipopt", "simplex", "brute"}) {
+    const ProgramRun big = run("--solver " + solver + " --input '" + huge + "'");
+    ASSERT_EQ(big.exit_code, 0) << solver << ": " << big.err;
+    // 7e307 + 7e307 = 1.4e308 beats 1e308 + 1e300.
+    EXPECT_EQ(nlohmann::json::parse(big.out)["assignment"],
+              nlohmann::json::parse("[[0, 1], [1, 0]]"))
+        << solver;
+    const ProgramRun small = run("--solver " + solver + " --input '" + tiny + "'");
+    ASSERT_EQ(small.exit_code, 0) << solver << ": " << small.err;
+    EXPECT_EQ(nlohmann::json::parse(small.out)["assignment"],
+              nlohmann::json::parse("[[0, 1], [1, 0]]"))
+        << solver;
+    EXPECT_GT(nlohmann::json::parse(small.out)["objective"].get<double>(), 0.0) << solver;
+  }
+}
+
 }  // namespace

@@ -51,7 +51,29 @@ TEST(PlanFile, MissingFileIsAnErrorNamingIt) {
   Environment env = testing::two_arm_table();
   auto plan = load_plan_file("/nonexistent/plan.json", env);
   ASSERT_FALSE(plan);
-  EXPECT_EQ(plan.error().message, "/nonexistent/plan.json: cannot open plan file");
+  EXPECT_EQ(plan.error().message,
+            "/nonexistent/plan.json: cannot open: No such file or directory (plan file)");
+}
+
+TEST(PlanFile, DirectoryAndEndlessFilesAreErrorsNamingThem) {
+  Environment env = testing::two_arm_table();
+  const std::string directory = ::testing::TempDir();
+  auto plan = load_plan_file(directory, env);
+  ASSERT_FALSE(plan);
+  EXPECT_EQ(plan.error().message, directory + ": is a directory, not a file (plan file)");
+  auto endless = load_plan_file("/dev/zero", env);
+  ASSERT_FALSE(endless);
+  EXPECT_EQ(endless.error().message,
+            "/dev/zero: larger than the limit of 256.0 MiB for an input file (plan file)");
+}
+
+TEST(PlanFile, OverflowingNumbersAreErrorsNamingTheFile) {
+  Environment env = testing::two_arm_table();
+  auto plan = parse_plan(R"({"steps": [{"robot1": 1e999}]})", "plan.json", env);
+  ASSERT_FALSE(plan);
+  EXPECT_EQ(plan.error().message.rfind("plan.json: not valid JSON: ", 0), 0u)
+      << plan.error().message;
+  EXPECT_NE(plan.error().message.find("number overflow"), std::string::npos);
 }
 
 TEST(PlanFile, ExecutionJsonHasTheDocumentedFields) {

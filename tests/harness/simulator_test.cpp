@@ -286,6 +286,38 @@ TEST(Simulator, AsyncModeGivesEachRobotItsNextSkillWhenIdle) {
   EXPECT_GT(async.idle_time.at("robot2"), 0.0);
 }
 
+TEST(Simulator, FirstFailureIsTheEarliestFailedSkillUntilACollisionReplacesIt) {
+  Environment env = two_arm_table();
+  Simulator sim(env, corners_state(env));
+  EXPECT_FALSE(sim.first_failure());
+  sim.run_round({{"robot1", pp("red block", "middle")}}, 1);
+  EXPECT_FALSE(sim.first_failure());
+  // The top right corner is occupied: both skills fail at start, robot1's first.
+  sim.run_round({{"robot1", pp("yellow block", "top right corner")}}, 2);
+  sim.run_round({{"robot2", pp("green block", "top right corner")}}, 3);
+  ASSERT_TRUE(sim.first_failure());
+  EXPECT_EQ(sim.first_failure()->robot, "robot1");
+  EXPECT_EQ(sim.first_failure()->skill, to_string(pp("yellow block", "top right corner")));
+  EXPECT_FALSE(sim.first_failure()->collision);
+  EXPECT_FALSE(sim.first_failure()->reason.empty());
+  // Both arms reach for the same tower: the collision becomes the failure.
+  sim.run_round(
+      {{"robot1", pp("yellow block", "red block")}, {"robot2", pp("blue block", "red block")}}, 4);
+  ASSERT_TRUE(sim.first_failure());
+  EXPECT_TRUE(sim.first_failure()->collision);
+}
+
+TEST(Simulator, LongPlansReportTheFirstFailureAndStopThere) {
+  Environment env = two_arm_table();
+  std::vector<std::map<std::string, Skill>> steps(2000, {{"robot1", Skill::stay()}});
+  steps[1500] = {{"robot1", pp("red block", "top right corner")}};
+  const ExecutionResult result = run(env, corners_state(env), steps);
+  ASSERT_TRUE(result.failure);
+  EXPECT_EQ(result.steps, 1501);
+  EXPECT_EQ(result.timeline.size(), 1501u);
+  EXPECT_EQ(result.failure->skill, to_string(pp("red block", "top right corner")));
+}
+
 TEST(Simulator, StartingABusyRobotIsAProgrammerError) {
   Environment env = two_arm_table();
   Simulator sim(env, corners_state(env));

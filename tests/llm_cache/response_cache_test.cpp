@@ -9,6 +9,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
+#include <iostream>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -804,6 +806,153 @@ TEST(ResponseCache, ImportRejectsBadLinesAndImportsNothing) {
   ASSERT_FALSE(g.ok());
   EXPECT_NE(g.error().message.find("line 2"), std::string::npos);
   EXPECT_EQ(*target->size(), 0);
+}
+
+// Runs SQL on a cache file with a connection of its own.
+void run_sql(const std::filesystem::path& path, const std::string& sql) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK)
+      << sqlite3_errmsg(db);
+  sqlite3_close(db);
+}
+
+// A cache holding one recorded score and one recorded generate answer.
+std::filesystem::path recorded_cache(const TempDir& dir) {
+  const auto path = dir / "c.sqlite";
+  auto w = wrap(open_cache(path), CacheMode::read_write);
+  EXPECT_TRUE(w.model->score(score_request()).ok());
+  EXPECT_TRUE(w.model->generate(chat_request()).ok());
+  return path;
+}
+
+TEST(ResponseCache, TamperedRowsAreDamagedEntriesNamingTheFileAndKey) {
+  const struct {
+    const char* update;
+    const char* reason;
+  } cases[] = {
+      {"UPDATE responses SET latency_s = -560", "latency_s -560"},
+      {"UPDATE responses SET tokens_in = -3", "a token count is negative"},
+      {"UPDATE responses SET latency_source = 'guessed'", "unknown latency source 'guessed'"},
+      {"UPDATE responses SET operation = 'dance'", "unknown operation 'dance'"},
+      {"UPDATE responses SET latency_s = 'soon'", "latency_s is not a number"},
+      {"UPDATE responses SET response = 'x' || response", "is damaged"},
+      {"UPDATE responses SET response = '{\"logprobs\":[-1.5],\"candidate_tokens\":[1]}' "
+       "WHERE operation = 'score'",
+       "wrong number of scores"},
+  };
+  for (const auto& tampered : cases) {
+    TempDir dir;
+    const auto path = recorded_cache(dir);
+    run_sql(path, tampered.update);
+    for (const CacheMode mode : {CacheMode::replay, CacheMode::read_write}) {
+      auto w = wrap(open_cache(path), mode);
+      const auto r = w.model->score(score_request());
+      ASSERT_FALSE(r.ok()) << tampered.update;
+      EXPECT_EQ(r.error().kind, ErrorKind::cache) << tampered.update;
+      const std::string key = request_key(canonical_request(w.model->identity(), score_request()));
+      const std::string& m = r.error().message;
+      EXPECT_NE(m.find("cache file " + path.string()), std::string::npos) << m;
+      EXPECT_NE(m.find("entry " + key + " is damaged"), std::string::npos) << m;
+      EXPECT_NE(m.find(tampered.reason), std::string::npos) << m;
+      EXPECT_EQ(w.fake->score_calls, 0) << "a damaged entry must not pass as an answer";
+    }
+  }
+}
+
+TEST(ResponseCache, ZeroedPagesAreReportedAsADamagedFile) {
+  TempDir dir;
+  const auto path = dir / "c.sqlite";
+  {
+    auto w = wrap(open_cache(path), CacheMode::read_write);
+    for (int i = 0; i < 200; ++i)
+      ASSERT_TRUE(w.model->generate(prompt_request(numbered("request ", i))).ok());
+  }
+  std::string bytes = testing::read_bytes(path);
+  ASSERT_GT(bytes.size(), 4u * 4096u);
+  // Every page after the first (the schema) zeroed, as a torn disk write leaves them.
+  std::fill(bytes.begin() + 4096, bytes.end(), '\0');
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  auto cache = ResponseCache::open(path);
+  if (!cache) {
+    EXPECT_EQ(cache.error().kind, ErrorKind::cache);
+    EXPECT_NE(cache.error().message.find("damaged"), std::string::npos) << cache.error().message;
+    return;
+  }
+  auto w = wrap(*cache, CacheMode::replay);
+  const auto r = w.model->generate(prompt_request("request 7"));
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().kind, ErrorKind::cache);
+  EXPECT_NE(r.error().message.find("the file is damaged (SQLite: "), std::string::npos)
+      << r.error().message;
+}
+
+// Runs `check` in a child process without the right to write where root could (as nobody
+// when the tests run as root); returns the child's exit status, 0 when every check held.
+int as_unprivileged(const std::function<int()>& check) {
+  const pid_t child = fork();
+  if (child == 0) {
+    if (geteuid() == 0 && (setgid(65534) != 0 || setuid(65534) != 0)) _exit(90);
+    _exit(check());
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 99;
+}
+
+// Prints why a child check failed and gives its exit status.
+int failed(int code, const std::string& message) {
+  std::cerr << message << "\n";
+  return code;
+}
+
+TEST(ResponseCache, ReadOnlyCachesAreRefusedForWritingAtOpenAndReplayFromAReadOnlyDirectory) {
+  TempDir dir;
+  const auto path = recorded_cache(dir);
+  // The directory and the file: readable by everyone, writable by nobody but root.
+  std::filesystem::permissions(dir.path(), std::filesystem::perms(0755));
+  std::filesystem::permissions(path, std::filesystem::perms(0644));
+  if (geteuid() != 0) {
+    std::filesystem::permissions(dir.path(), std::filesystem::perms(0555));
+    std::filesystem::permissions(path, std::filesystem::perms(0444));
+  }
+  const int status = as_unprivileged([&] {
+    for (const auto mode : {ResponseCache::OpenMode::create, ResponseCache::OpenMode::existing}) {
+      const auto rw = ResponseCache::open(path, mode);
+      if (rw) return failed(1, "a read-only cache opened for writing");
+      if (rw.error().kind != ErrorKind::cache) return failed(2, rw.error().message);
+      if (rw.error().message.find("read-only: ") == std::string::npos ||
+          rw.error().message.find("corrupt") != std::string::npos) {
+        return failed(3, rw.error().message);
+      }
+    }
+    const auto replay = ResponseCache::open(path, ResponseCache::OpenMode::read_only);
+    if (!replay) return failed(4, replay.error().message);
+    auto w = wrap(*replay, CacheMode::replay);
+    const auto hit = w.model->score(score_request());
+    if (!hit) return failed(5, hit.error().message);
+    if (hit->stats.latency_source != LatencySource::replayed) return failed(6, "not replayed");
+    if (!w.model->generate(chat_request())) return failed(7, "generate not replayed");
+    if (!(*replay)->stats()) return failed(8, "no stats");
+    return 0;
+  });
+  std::filesystem::permissions(dir.path(), std::filesystem::perms(0755));
+  EXPECT_EQ(status, 0);
+  EXPECT_FALSE(std::filesystem::exists(path.string() + "-wal"));
+}
+
+TEST(ResponseCache, ImportRejectsNegativeLatencies) {
+  TempDir dir;
+  const auto path = recorded_cache(dir);
+  std::ostringstream exported;
+  ASSERT_TRUE(open_cache(path)->export_jsonl(exported).ok());
+  nlohmann::json line = nlohmann::json::parse(exported.str().substr(0, exported.str().find('\n')));
+  line["latency_s"] = -560.0;
+  std::istringstream in(line.dump() + "\n");
+  const auto imported = open_cache(dir / "other.sqlite")->import_jsonl(in, false);
+  ASSERT_FALSE(imported.ok());
+  EXPECT_NE(imported.error().message.find("line 1: latency_s -560"), std::string::npos)
+      << imported.error().message;
 }
 
 TEST(CacheMode, ParsesTheCommandLineNames) {

@@ -187,6 +187,25 @@ TEST(ComputeMinSteps, ReportsUnsolvableTrials) {
   EXPECT_NE(r.error().message.find("unsolvable"), std::string::npos);
 }
 
+TEST(ComputeMinSteps, GivesUpWithTheTimeAndStatesSpentWhenTheBudgetRunsOut) {
+  const Case c = small_cases().back();
+  MinStepsOptions no_time;
+  no_time.max_seconds = 0.0;
+  auto timed_out = compute_min_steps(c.env, c.initial, c.goal, no_time);
+  ASSERT_FALSE(timed_out) << c.name;
+  EXPECT_NE(timed_out.error().message.find("search gave up after "), std::string::npos)
+      << timed_out.error().message;
+  EXPECT_NE(timed_out.error().message.find(" s / "), std::string::npos);
+  MinStepsOptions few_states;
+  few_states.max_expansions = 1;
+  auto out_of_states = compute_min_steps(c.env, c.initial, c.goal, few_states);
+  ASSERT_FALSE(out_of_states) << c.name;
+  EXPECT_NE(out_of_states.error().message.find("states expanded without a verified plan (budget: "
+                                               "1 states"),
+            std::string::npos)
+      << out_of_states.error().message;
+}
+
 /// Leaving out the joint actions whose child is provably above the bound changes nothing but the
 /// number of joint actions evaluated: the same states are expanded and the same plan is found.
 TEST(ComputeMinSteps, PruningJointActionsKeepsTheSearchUnchanged) {

@@ -203,6 +203,67 @@ TEST(ShippedScenarios, SummaryJsonHasTheListedFields) {
 
 TEST_F(ScratchScenarios, ACopyOfTheShippedFilesLoads) { EXPECT_EQ(error(), ""); }
 
+TEST_F(ScratchScenarios, NamesWithTheTrialIdSeparatorAreRejected) {
+  json env = read((dir_ / "environments/A.json").string());
+  env["name"] = "A:1";
+  write("environments/A.json", env);
+  json suite = read((dir_ / "exp1/g2.json").string());
+  suite["instructions"][3]["id"] = "G2:04";
+  write("exp1/g2.json", suite);
+  const std::string message = error();
+  EXPECT_NE(message.find("environments/A.json: name: 'A:1' must not contain ':' (it separates "
+                         "the parts of a trial id)"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("exp1/g2.json: instructions[3].id: 'G2:04' must not contain ':'"),
+            std::string::npos)
+      << message;
+}
+
+TEST_F(ScratchScenarios, OverflowingNumbersNameTheFileAndOtherErrorsStillShow) {
+  std::ofstream(dir_ / "environments/B.json") << R"({"kind": "environment", "x": 1e999})";
+  json suite = read((dir_ / "exp1/g2.json").string());
+  suite["instructions"][6].erase("text");
+  write("exp1/g2.json", suite);
+  const std::string message = error();
+  EXPECT_NE(message.find("environments/B.json: not valid JSON: "), std::string::npos) << message;
+  EXPECT_NE(message.find("number overflow"), std::string::npos) << message;
+  EXPECT_NE(message.find("exp1/g2.json: instructions[6]: missing field \"text\""),
+            std::string::npos)
+      << message;
+}
+
+TEST_F(ScratchScenarios, AnEnvironmentFileThatIsADirectoryIsAnError) {
+  fs::create_directories(dir_ / "environments/D.json");
+  const std::string message = error();
+  EXPECT_NE(message.find("environments/D.json: is a directory, not a file"), std::string::npos)
+      << message;
+}
+
+TEST_F(ScratchScenarios, AbsurdGeometryFailsTheStaticChecksAtOnce) {
+  json env = read((dir_ / "environments/C.json").string());
+  env["areas"][0]["spots"][0]["position"] = {1e300, 0.3};
+  env["areas"][0]["spots"][1]["position"] = {40.0, 0.3};
+  env["links"] = json::array();
+  write("environments/C.json", env);
+  const std::string message = error();
+  EXPECT_NE(message.find("environments/C.json: areas[0].spots[0].position: coordinates must lie "
+                         "within 1000 m of the origin"),
+            std::string::npos)
+      << message;
+  // The first error stops the environment's reader; fix it to see the next checks.
+  env["areas"][0]["spots"][0]["position"] = {-0.3, 0.3};
+  write("environments/C.json", env);
+  const std::string next = error();
+  EXPECT_NE(next.find("environments/C.json: areas[0].spots[1]: spot 'top right corner' on living "
+                      "room table is out of the reach of every arm"),
+            std::string::npos)
+      << next;
+  EXPECT_NE(next.find("environments/C.json: links: no route of links leads mobile1 from"),
+            std::string::npos)
+      << next;
+}
+
 TEST_F(ScratchScenarios, MissingFieldIsNamedWithItsPath) {
   json doc = read((dir_ / "exp1/g2.json").string());
   doc["instructions"][6].erase("text");

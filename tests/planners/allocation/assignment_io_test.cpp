@@ -65,6 +65,14 @@ TEST(ParseAssignmentProblem, NanAndInfinityAreClearErrors) {
   EXPECT_NE(overflow.find("finite"), std::string::npos) << overflow;
 }
 
+TEST(ParseAssignmentProblem, WeightsWhoseSumCouldOverflowAreRefused) {
+  const std::string overflow = error_of(R"({"weights": [[1.7e308, 0], [0, 1.7e308]]})");
+  EXPECT_NE(overflow.find("in.json: the weights are too large"), std::string::npos) << overflow;
+  EXPECT_NE(overflow.find("scale the weights down"), std::string::npos) << overflow;
+  // One huge weight per column and row sums that stay finite are fine.
+  EXPECT_TRUE(parse_assignment_problem(R"({"weights": [[1.7e308, 0], [0, 1e300]]})", "in.json"));
+}
+
 TEST(ParseAssignmentProblem, NonNumbersAndMissingOrUnknownFieldsAreErrors) {
   EXPECT_EQ(error_of(R"({"weights": [[1, "a"]]})"),
             "in.json: weights[0][1] must be a number, got \"a\"");

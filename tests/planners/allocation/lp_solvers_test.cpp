@@ -11,7 +11,9 @@ TEST(AssignmentLp, HasOneVariablePerExecutablePairAndRowsOnlyWhereNeeded) {
   const AssignmentProblem problem(3, 3, {1, 2, 0, 0, 0, 0, 0, 3, 0});
   const AssignmentLp lp = build_assignment_lp(problem);
   EXPECT_EQ(lp.variables, (std::vector<AssignedPair>{{0, 0}, {0, 1}, {2, 1}}));
-  EXPECT_EQ(lp.objective, (std::vector<double>{1, 2, 3}));
+  // Scaled by 2^-2 so that the largest weight lies in [0.5, 1).
+  EXPECT_EQ(lp.scale_exponent, -2);
+  EXPECT_EQ(lp.objective, (std::vector<double>{0.25, 0.5, 0.75}));
   EXPECT_EQ(lp.robot_rows, 2u);
   EXPECT_EQ(lp.skill_rows, 2u);
   EXPECT_EQ(lp.robot_row, (std::vector<std::size_t>{0, 0, 1}));

@@ -1,0 +1,15 @@
+#pragma once
+// The built-in Environment C (the largest: three arms, two mobile robots) for the fuzz targets
+// of parsers that check names against an environment.
+
+#include "scenarios/environments.h"
+
+namespace lipbench::fuzz {
+
+/// Environment C, built once per process.
+inline const Environment& environment_c() {
+  static const Environment env = builtin_environment("C");
+  return env;
+}
+
+}  // namespace lipbench::fuzz

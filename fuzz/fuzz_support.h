@@ -1,0 +1,29 @@
+#pragma once
+// Helpers shared by the libFuzzer targets: the fuzz input as text and a scratch file for readers
+// that take a path.
+
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace lipbench::fuzz {
+
+/// The input bytes as a string (any bytes, NUL and invalid UTF-8 included).
+inline std::string text_of(const std::uint8_t* data, std::size_t size) {
+  return std::string(reinterpret_cast<const char*>(data), size);
+}
+
+/// A file in the temporary directory, unique to this process, holding `text`; for readers that
+/// only take a path. Rewritten by every call.
+inline std::filesystem::path scratch_file(const std::string& text, const std::string& name) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                     ("lipbench-fuzz-" + std::to_string(::getpid()) + "-" + name);
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
+  return path;
+}
+
+}  // namespace lipbench::fuzz

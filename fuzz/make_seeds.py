@@ -1,0 +1,113 @@
+#!/usr/bin/env python3
+"""Writes the seed corpus of every fuzz target from the shipped files.
+
+Usage: fuzz/make_seeds.py OUT_DIR
+OUT_DIR/<target>/ receives one file per seed: the scenario documents (scenarios/), records,
+skills and plans from the reference run (results/reference/trials.jsonl.gz), and the example
+texts of the docs for the formats no shipped file holds (plan language, EXECUTE blocks,
+dependency answers, OpenAI bodies, cache rows, assign input).
+"""
+import collections
+import gzip
+import hashlib
+import json
+import pathlib
+import sys
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+ROBOTS = ["robot1", "robot2", "robot3", "mobile1", "mobile2"]
+
+
+def write(out, target, name, text):
+    directory = out / target
+    directory.mkdir(parents=True, exist_ok=True)
+    (directory / name).write_bytes(text.encode() if isinstance(text, str) else text)
+
+
+def reference_records(limit):
+    with gzip.open(ROOT / "results/reference/trials.jsonl.gz", "rt") as lines:
+        for number, line in enumerate(lines):
+            if number >= limit:
+                return
+            yield line
+
+
+def main():
+    out = pathlib.Path(sys.argv[1])
+    for path in sorted((ROOT / "scenarios").rglob("*.json")):
+        write(out, "scenario_document", path.relative_to(ROOT).as_posix().replace("/", "_"),
+              path.read_bytes())
+
+    records = list(reference_records(40))
+    write(out, "trials_record", "trials.jsonl", "".join(records))
+    skills, plans = set(), []
+    for number, line in enumerate(records):
+        write(out, "trials_record", f"record{number}.json", line)
+        record = json.loads(line)
+        steps = collections.defaultdict(dict)
+        for entry in record.get("timeline") or []:
+            skills.add(entry["skill"])
+            steps[entry["step"]][entry["robot"]] = entry["skill"]
+        if steps:
+            plans.append([steps[step] for step in sorted(steps)])
+    skills |= {"stay()", "done()", "transport(blue block, kitchen counter)"}
+    for number, skill in enumerate(sorted(skills)):
+        write(out, "skill_string", f"skill{number}", skill)
+    for number, steps in enumerate(plans[:20]):
+        write(out, "plan_file", f"plan{number}.json", json.dumps({"steps": steps}))
+        language = "plan:\n" + "".join(
+            "  parallel:\n" + "".join(f"    {robot}: {skill}\n" for robot, skill in step.items())
+            for step in steps) + "end\n"
+        write(out, "smart_llm_plan", f"plan{number}.txt", language)
+        first = steps[0]
+        block = "We agree.\nEXECUTE\n" + "".join(
+            f"NAME {robot} ACTION {first.get(robot, 'stay()')}\n" for robot in ROBOTS)
+        write(out, "roco_execute", f"reply{number}.txt", block)
+    write(out, "roco_execute", "done.txt", "All blocks are stacked.\nDONE\n")
+    write(out, "smart_llm_plan", "docs.txt", """```
+plan:
+  parallel:
+    robot1: pick_and_place(red block, middle)
+    robot2: pick_and_place(green block, top right corner)
+  sequence:
+    robot1: pick_and_place(blue block, top left corner)
+end
+```
+""")
+
+    for number, answer in enumerate([
+            "0 -> 1\n1 -> 2\n", "- skill 0 → skill 3.\n- step 2->3\n", "none", "3 -> 0\n0 -> 3\n"]):
+        write(out, "dependency_answer", f"answer{number}", bytes([6]) + answer.encode())
+
+    chat = {"id": "c", "object": "chat.completion", "choices": [
+        {"index": i, "message": {"role": "assistant", "content": "robot1: stay()"},
+         "finish_reason": "stop"} for i in range(2)],
+        "usage": {"prompt_tokens": 12, "completion_tokens": 4}}
+    completion = {"choices": [{"index": 0, "text": "red block, middle)", "finish_reason": "stop",
+                               "logprobs": {"tokens": ["The", " next"],
+                                            "token_logprobs": [None, -0.5],
+                                            "text_offset": [0, 3]}}],
+                  "usage": {"prompt_tokens": 5, "completion_tokens": 0}}
+    write(out, "openai_response", "chat.json", json.dumps(chat))
+    write(out, "openai_response", "completion.json", json.dumps(completion))
+    write(out, "openai_response", "error.json", json.dumps({"error": {"message": "overloaded"}}))
+
+    request = {"backend": {"kind": "reference", "model": "lipbench-reference"},
+               "operation": "generate", "prompt": "robot1:", "max_tokens": 16}
+    canonical = json.dumps(request, sort_keys=True, separators=(",", ":"))
+    row = {"key": hashlib.sha256(canonical.encode()).hexdigest(), "operation": "generate",
+           "request": request, "response": {"texts": ["stay()"], "finish_reasons": ["stop"]},
+           "tokens_in": 3, "tokens_out": 2, "latency_s": 0.25, "latency_source": "modelled",
+           "recorded_at": "2024-05-01T12:00:00Z", "backend_version": "reference/1"}
+    write(out, "cache_rows", "row.jsonl", json.dumps(row) + "\n")
+    write(out, "cache_rows", "row-rekeyed.jsonl", "\x01" + json.dumps(row) + "\n")
+
+    write(out, "assignment_problem", "small.json",
+          json.dumps({"weights": [[0.9, 0.8, 0.0], [0.85, 0.0, 0.95]]}))
+    write(out, "assignment_problem", "forbidden.json", json.dumps(
+        {"weights": [[5, 1], [0, 0], [1, 4]], "forbidden": [[True, False], [False, False],
+                                                            [False, False]]}))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Runs the libFuzzer targets of fuzz/ for a bounded time each, starting from the seed corpus of
+# the shipped files (fuzz/make_seeds.py) plus what earlier runs found. A crash, leak, sanitizer
+# report or timeout fails the script, naming the target and the saved input.
+#
+# Usage: scripts/fuzz.sh [--build DIR] [--seconds N] [TARGET...]
+#   --build DIR   the `fuzz` preset's build directory (default build/fuzz); configured and built
+#                 here when it has no fuzz targets yet
+#   --seconds N   fuzzing time per target (default 15: the ten targets take about 3 minutes)
+#   TARGET        target names without the _fuzz suffix (default: all)
+# The corpus grows in DIR/fuzz-corpus/<target>, crashing inputs land in DIR/fuzz-crashes/.
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="$root/build/fuzz"
+seconds=15
+targets=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --build) build="$2"; shift 2 ;;
+    --seconds) seconds="$2"; shift 2 ;;
+    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    -*) echo "fuzz.sh: unknown option $1" >&2; exit 2 ;;
+    *) targets+=("$1"); shift ;;
+  esac
+done
+if [ "${#targets[@]}" -eq 0 ]; then
+  targets=(skill_string plan_file scenario_document dependency_answer roco_execute smart_llm_plan
+           openai_response cache_rows trials_record assignment_problem)
+fi
+
+if [ ! -x "$build/fuzz/${targets[0]}_fuzz" ]; then
+  cmake --preset fuzz >/dev/null
+  cmake --build "$build" --target "${targets[@]/%/_fuzz}" -j"$(nproc)"
+fi
+
+seeds="$(mktemp -d)"
+trap 'rm -rf "$seeds"' EXIT
+python3 "$root/fuzz/make_seeds.py" "$seeds"
+
+failed=()
+for target in "${targets[@]}"; do
+  corpus="$build/fuzz-corpus/$target"
+  crashes="$build/fuzz-crashes/$target"
+  mkdir -p "$corpus" "$crashes"
+  echo "fuzz: $target for ${seconds} s" >&2
+  # -max_len 65536: the largest shipped scenario document is about 30 KB.
+  if ! "$build/fuzz/${target}_fuzz" "$corpus" "$seeds/$target" -max_total_time="$seconds" \
+      -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
+      -artifact_prefix="$crashes/" >"$build/fuzz-$target.log" 2>&1; then
+    echo "fuzz: $target FAILED; the log is $build/fuzz-$target.log, the input in $crashes/" >&2
+    tail -n 30 "$build/fuzz-$target.log" >&2
+    failed+=("$target")
+  else
+    grep -E "^stat::number_of_executed_units|^stat::new_units_added" "$build/fuzz-$target.log" \
+      | sed "s/^/fuzz: $target /" >&2 || true
+  fi
+done
+
+if [ "${#failed[@]}" -gt 0 ]; then
+  echo "fuzz: failures in ${failed[*]}" >&2
+  exit 1
+fi
+echo "fuzz: no failures in ${#targets[@]} targets" >&2

@@ -1,0 +1,62 @@
+// Wrong command lines and unreadable inputs, run as the program: one clear line each and the
+// documented exit status (2 for a usage or input error; docs/reliability.md).
+
+#include <string>
+
+#include "tests/app/program_support.h"
+
+namespace lipbench::test {
+namespace {
+
+class InputErrors : public ProgramTest {};
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST_F(InputErrors, UnknownCommandSaysSoAndListsTheCommands) {
+  const ProgramRun run = lipbench("frobnicate --fast");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(has(run.err, "lipbench: error: unknown command 'frobnicate'")) << run.err;
+  EXPECT_TRUE(has(run.err, "execute, plan")) << run.err;
+}
+
+TEST_F(InputErrors, UsageErrorsExitWithTwo) {
+  for (const std::string arguments :
+       {"", "assign --no-such-option", "execute", "assign --solver", "run --mode sideways"}) {
+    const ProgramRun run = lipbench(arguments);
+    EXPECT_EQ(run.exit_code, 2) << arguments << ": " << run.err;
+    EXPECT_FALSE(run.err.empty()) << arguments;
+  }
+  EXPECT_EQ(lipbench("--help").exit_code, 0);
+  EXPECT_EQ(lipbench("assign --help").exit_code, 0);
+}
+
+TEST_F(InputErrors, CountsOutOfRangeSayTheRangeInWords) {
+  const ProgramRun repeats = lipbench("run --repeats 10000000 --out '" + root_.string() + "/r'");
+  EXPECT_EQ(repeats.exit_code, 2);
+  EXPECT_TRUE(has(repeats.err, "must be a whole number from 1 to 1000, got '10000000'"))
+      << repeats.err;
+  const ProgramRun zero = lipbench("run --repeats 0 --out '" + root_.string() + "/r'");
+  EXPECT_EQ(zero.exit_code, 2);
+  EXPECT_TRUE(has(zero.err, "from 1 to 1000")) << zero.err;
+  EXPECT_FALSE(has(zero.err, "179769313486231570")) << zero.err;
+  const ProgramRun port = lipbench("serve --port 70000");
+  EXPECT_EQ(port.exit_code, 2);
+  EXPECT_TRUE(has(port.err, "must be a whole number from 0 to 65535, got '70000'")) << port.err;
+  const ProgramRun jobs = lipbench("run --jobs 1.5 --out '" + root_.string() + "/r'");
+  EXPECT_EQ(jobs.exit_code, 2);
+  EXPECT_TRUE(has(jobs.err, "from 0 to 4096, got '1.5'")) << jobs.err;
+}
+
+TEST_F(InputErrors, APlanThatIsADirectoryOrEndlessIsNamed) {
+  const ProgramRun directory = lipbench("execute --plan '" + root_.string() + "'");
+  EXPECT_EQ(directory.exit_code, 2);
+  EXPECT_TRUE(has(directory.err, root_.string() + ": is a directory, not a file")) << directory.err;
+  const ProgramRun endless = lipbench("execute --plan /dev/zero");
+  EXPECT_EQ(endless.exit_code, 2);
+  EXPECT_TRUE(has(endless.err, "/dev/zero: larger than the limit")) << endless.err;
+}
+
+}  // namespace
+}  // namespace lipbench::test
