@@ -1,6 +1,8 @@
 // `lipbench assign`: solves one assignment problem (3) given as a JSON weight matrix and prints
 // the assignment as one JSON object.
 
+#include <unistd.h>
+
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -23,7 +25,7 @@ struct AssignOptions {
 
 std::string read_input(const std::string& input) {
   Result<std::string> text =
-      input == "-" ? read_bounded(std::cin, "<stdin>") : read_text_file(input);
+      input == "-" ? read_bounded(STDIN_FILENO, "<stdin>") : read_text_file(input);
   if (!text) throw std::runtime_error(text.error().message);
   return std::move(*text);
 }

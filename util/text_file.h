@@ -3,20 +3,25 @@
 // directory, /dev/zero or a huge file gives one clear error naming it instead of "unexpected end
 // of input" or an exhausted memory.
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cerrno>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <istream>
 #include <string>
 
 #include "util/result.h"
 
 namespace lipbench {
 
-/// The default bound on an input file read by the program: 256 MiB.
-inline constexpr std::size_t kMaxInputBytes = std::size_t{256} << 20;
+/// The default bound on an input file read by the program: 64 MiB, some thousand times the
+/// largest shipped scenario document and room for a 3000 x 3000 `assign` matrix.
+inline constexpr std::size_t kMaxInputBytes = std::size_t{64} << 20;
 
 /// "1.5 MiB"-style size for messages.
 inline std::string describe_bytes(std::size_t bytes) {
@@ -32,22 +37,33 @@ inline std::string describe_bytes(std::size_t bytes) {
   return text + " " + units[unit];
 }
 
-/// Reads all of `in` (named `name` in errors), failing when it holds more than `max_bytes`
-/// (the read stops there, so an endless stream such as /dev/zero is refused, not exhausted).
-inline Result<std::string> read_bounded(std::istream& in, const std::string& name,
+/// Reads file descriptor `fd` (named `name` in errors) to its end, failing when it holds more
+/// than `max_bytes` (the read stops there, so an endless stream such as /dev/zero is refused,
+/// not exhausted). Does not close `fd`.
+inline Result<std::string> read_bounded(int fd, const std::string& name,
                                         std::size_t max_bytes = kMaxInputBytes) {
   std::string text;
-  char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    const auto count = static_cast<std::size_t>(in.gcount());
-    if (text.size() + count > max_bytes) {
+  std::size_t used = 0;
+  while (true) {
+    if (text.size() - used < (std::size_t{1} << 16)) {
+      text.resize(std::min(std::max<std::size_t>(2 * text.size(), std::size_t{1} << 16),
+                           max_bytes + 1));
+    }
+    if (used == text.size()) {
       return fail(name + ": larger than the limit of " + describe_bytes(max_bytes) +
                   " for an input file");
     }
-    text.append(buffer, count);
-    if (!in) break;
+    const ssize_t count = ::read(fd, text.data() + used, text.size() - used);
+    if (count < 0 && errno == EINTR) continue;
+    if (count < 0) return fail(name + ": cannot read: " + std::strerror(errno));
+    if (count == 0) break;
+    used += static_cast<std::size_t>(count);
   }
-  if (in.bad()) return fail(name + ": cannot read: " + std::strerror(errno));
+  if (used > max_bytes) {
+    return fail(name + ": larger than the limit of " + describe_bytes(max_bytes) +
+                " for an input file");
+  }
+  text.resize(used);
   return text;
 }
 
@@ -57,13 +73,23 @@ inline Result<std::string> read_bounded(std::istream& in, const std::string& nam
 inline Result<std::string> read_text_file(const std::filesystem::path& path,
                                           std::size_t max_bytes = kMaxInputBytes) {
   std::error_code error;
-  const std::filesystem::file_status status = std::filesystem::status(path, error);
-  if (status.type() == std::filesystem::file_type::directory) {
+  if (std::filesystem::is_directory(path, error)) {
     return fail(path.string() + ": is a directory, not a file");
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail(path.string() + ": cannot open: " + std::strerror(errno));
-  return read_bounded(in, path.string(), max_bytes);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return fail(path.string() + ": cannot open: " + std::strerror(errno));
+  // A regular file's size is known without reading it; devices and pipes are read up to the
+  // bound.
+  struct stat status {};
+  if (::fstat(fd, &status) == 0 && S_ISREG(status.st_mode) &&
+      static_cast<std::uintmax_t>(status.st_size) > max_bytes) {
+    ::close(fd);
+    return fail(path.string() + ": larger than the limit of " + describe_bytes(max_bytes) +
+                " for an input file");
+  }
+  Result<std::string> text = read_bounded(fd, path.string(), max_bytes);
+  ::close(fd);
+  return text;
 }
 
 }  // namespace lipbench

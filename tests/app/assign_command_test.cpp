@@ -140,7 +140,7 @@ TEST_F(AssignCommand, DirectoriesAndEndlessInputsAreClearErrors) {
   EXPECT_NE(directory.err.find("is a directory, not a file"), std::string::npos) << directory.err;
   const ProgramRun endless = run("--input /dev/zero");
   EXPECT_EQ(endless.exit_code, 2);
-  EXPECT_NE(endless.err.find("/dev/zero: larger than the limit of 256.0 MiB"), std::string::npos)
+  EXPECT_NE(endless.err.find("/dev/zero: larger than the limit of 64.0 MiB"), std::string::npos)
       << endless.err;
 }
 

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "tests/harness/test_worlds.h"
+#include "util/text_file.h"
 
 namespace lipbench {
 namespace {
@@ -55,16 +56,27 @@ TEST(PlanFile, MissingFileIsAnErrorNamingIt) {
             "/nonexistent/plan.json: cannot open: No such file or directory (plan file)");
 }
 
-TEST(PlanFile, DirectoryAndEndlessFilesAreErrorsNamingThem) {
+TEST(PlanFile, ADirectoryIsAnErrorNamingIt) {
   Environment env = testing::two_arm_table();
   const std::string directory = ::testing::TempDir();
   auto plan = load_plan_file(directory, env);
   ASSERT_FALSE(plan);
   EXPECT_EQ(plan.error().message, directory + ": is a directory, not a file (plan file)");
-  auto endless = load_plan_file("/dev/zero", env);
+}
+
+TEST(ReadTextFile, StopsAtTheBoundOnEndlessAndLargeFiles) {
+  auto endless = read_text_file("/dev/zero", 1 << 20);
   ASSERT_FALSE(endless);
   EXPECT_EQ(endless.error().message,
-            "/dev/zero: larger than the limit of 256.0 MiB for an input file (plan file)");
+            "/dev/zero: larger than the limit of 1.0 MiB for an input file");
+  const std::string large = ::testing::TempDir() + "/large.json";
+  std::ofstream(large) << std::string((1 << 20) + 1, ' ');
+  auto too_large = read_text_file(large, 1 << 20);
+  ASSERT_FALSE(too_large);
+  EXPECT_EQ(too_large.error().message, large + ": larger than the limit of 1.0 MiB for an input file");
+  auto fits = read_text_file(large, 2 << 20);
+  ASSERT_TRUE(fits) << fits.error().message;
+  EXPECT_EQ(fits->size(), (1u << 20) + 1);
 }
 
 TEST(PlanFile, OverflowingNumbersAreErrorsNamingTheFile) {

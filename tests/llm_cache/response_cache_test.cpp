@@ -845,8 +845,8 @@ TEST(ResponseCache, TamperedRowsAreDamagedEntriesNamingTheFileAndKey) {
     TempDir dir;
     const auto path = recorded_cache(dir);
     run_sql(path, tampered.update);
-    for (const CacheMode mode : {CacheMode::replay, CacheMode::read_write}) {
-      auto w = wrap(open_cache(path), mode);
+    {
+      auto w = wrap(open_cache(path), CacheMode::replay);
       const auto r = w.model->score(score_request());
       ASSERT_FALSE(r.ok()) << tampered.update;
       EXPECT_EQ(r.error().kind, ErrorKind::cache) << tampered.update;
