@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "tests/app/program_support.h"
+#include "program_support.h"
 
 namespace lipbench::test {
 namespace {
