@@ -2,6 +2,7 @@
 
 #include "llm_cache/cache_internal.h"
 
+#include <cmath>
 #include <sqlite3.h>
 
 #include <istream>
@@ -73,6 +74,10 @@ LlmResult<ImportSummary> ResponseCache::import_jsonl(std::istream& in, bool repl
     e.tokens_in = j["tokens_in"].get<std::int64_t>();
     e.tokens_out = j["tokens_out"].get<std::int64_t>();
     e.latency_s = j["latency_s"].get<double>();
+    if (!std::isfinite(e.latency_s) || e.latency_s < 0.0) {
+      return bad("latency_s " + std::to_string(e.latency_s) + " is negative or not finite");
+    }
+    if (e.tokens_in < 0 || e.tokens_out < 0) return bad("a token count is negative");
     const auto source = parse_latency_source(j["latency_source"].get<std::string>());
     if (!source) return bad("unknown latency_source");
     e.latency_source = *source;

@@ -26,9 +26,9 @@ std::vector<std::string> json_files(const std::string& dir, const std::string& s
   const fs::path folder = fs::path(dir) / sub;
   if (!fs::is_directory(folder, ec)) return files;
   for (const auto& entry : fs::directory_iterator(folder, ec)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".json") {
-      files.push_back(entry.path().generic_string());
-    }
+    // Anything named *.json is read, so that a directory or a special file of that name
+    // is an error naming it rather than skipped.
+    if (entry.path().extension() == ".json") files.push_back(entry.path().generic_string());
   }
   std::sort(files.begin(), files.end());
   return files;

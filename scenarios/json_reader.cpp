@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "util/text_file.h"
+
 namespace lipbench::scenario_detail {
 
 namespace fs = std::filesystem;
@@ -143,14 +145,33 @@ bool Reader::header(const json& doc, const std::string& kind) {
   return k.has_value();
 }
 
+std::optional<std::string> Reader::id_part(const json& j, const std::string& path,
+                                           const std::string& key) {
+  auto value = string(j, path, key);
+  if (value && value->find(':') != std::string::npos) {
+    error(child_path(path, key),
+          "'" + *value + "' must not contain ':' (it separates the parts of a trial id)");
+    return std::nullopt;
+  }
+  return value;
+}
+
+void Reader::check_id_parts(const std::vector<std::string>& items, const std::string& key) {
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (items[i].find(':') != std::string::npos) {
+      error(index_path(key, i),
+            "'" + items[i] + "' must not contain ':' (it separates the parts of a trial id)");
+    }
+  }
+}
+
 Result<json> read_json_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail(path + ": cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
+  Result<std::string> text = read_text_file(path);
+  if (!text) return fail(text.error().message);
   try {
-    return json::parse(text.str());
-  } catch (const json::parse_error& e) {
+    return json::parse(*text);
+  } catch (const json::exception& e) {
+    // parse_error for bad syntax, out_of_range for a number such as 1e999.
     return fail(path + ": not valid JSON: " + e.what());
   }
 }

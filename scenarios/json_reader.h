@@ -18,6 +18,11 @@ namespace lipbench::scenario_detail {
 
 using nlohmann::json;
 
+/// The largest coordinate, reach or link length an environment may give [m]: a room-sized
+/// scene is a few metres, and values beyond this are typing errors (1e300) that would only make
+/// the minimal-step search run for a long time.
+inline constexpr double kMaxCoordinate = 1000.0;
+
 /// `path`.`key`, or `key` at the top level.
 std::string child_path(const std::string& path, const std::string& key);
 /// `path`[i].
@@ -40,6 +45,12 @@ class Reader {
   const json* field(const json& j, const std::string& path, const std::string& key, bool required);
   std::optional<std::string> string(const json& j, const std::string& path, const std::string& key,
                                     bool required = true);
+  /// A string that becomes part of a trial id ("exp1:A:G2-07:C3"): non-empty and without the
+  /// ':' that separates the parts.
+  std::optional<std::string> id_part(const json& j, const std::string& path,
+                                     const std::string& key);
+  /// An error for every string of `items` (the array `key`) that contains ':'.
+  void check_id_parts(const std::vector<std::string>& items, const std::string& key);
   std::optional<double> number(const json& j, const std::string& path, const std::string& key,
                                bool required = true);
   std::optional<bool> boolean(const json& j, const std::string& path, const std::string& key);
@@ -61,6 +72,12 @@ class Reader {
     }
     Eigen::Matrix<double, N, 1> v;
     for (int i = 0; i < N; ++i) v[i] = (*a)[static_cast<std::size_t>(i)].get<double>();
+    if (!(v.cwiseAbs().maxCoeff() <= kMaxCoordinate)) {
+      error(child_path(path, key), "coordinates must lie within " +
+                                       std::to_string(static_cast<int>(kMaxCoordinate)) +
+                                       " m of the origin");
+      return std::nullopt;
+    }
     return v;
   }
   /// Checks "kind" and "format_version" of a document.
