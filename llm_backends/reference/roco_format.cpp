@@ -125,7 +125,10 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
   // latest proposal it heard rather than stalling the dialogue.
   bool agreed = false;
   if (round.empty()) {
-    round = latest_proposal(dialogue, order);
+    // This round's dialogue only: proposals of earlier rounds are in [History].
+    const auto chat_at = prompt.rfind("[Current Chat]");
+    round = latest_proposal(chat_at == std::string::npos ? std::string() : prompt.substr(chat_at),
+                            order);
     agreed = !round.empty();
   }
   if (round.empty()) {
