@@ -106,7 +106,9 @@ TEST(OracleBaseline, SucceedsWithSplOneInExactlyMinStepsOnEveryShippedTrial) {
     outcomes.push_back({record.success, record.min_steps, record.steps});
     successes += record.success ? 1 : 0;
   }
-  EXPECT_EQ(outcomes.size(), 378u + 135u);
+  // Experiments 1 and 2 (378 + 135) and every other experiment of the shipped scenarios.
+  EXPECT_EQ(outcomes.size(), catalog().trials().size());
+  EXPECT_GE(outcomes.size(), 378u + 135u);
   EXPECT_DOUBLE_EQ(success_rate(successes, outcomes.size()), 1.0);
   EXPECT_DOUBLE_EQ(spl(outcomes), 1.0);
 }
@@ -179,12 +181,13 @@ TEST(SequentialBaseline, FailsWhenNoRobotCanExecuteTheNextSkill) {
   EXPECT_EQ(record.steps, 1);
 }
 
-TEST(SequentialBaseline, ModelFailureIsAnLlmFailure) {
+TEST(SequentialBaseline, ModelFailureIsAnErroredTrial) {
   NoModel model;
   auto planner = registry().create("sequential");
   const TrialRecord record = run_trial(setup_of("exp1:A:G1-01:C1"), "sequential", *planner, model);
-  EXPECT_EQ(record.failure_kind, "llm");
-  EXPECT_NE(record.failure.value_or("").find("LLM scoring failed"), std::string::npos);
+  EXPECT_EQ(record.failure_kind, "errored");
+  EXPECT_NE(record.failure.value_or("").find("LLM call failed"), std::string::npos)
+      << record.failure.value_or("");
 }
 
 TEST(SequentialBaseline, RejectsMalformedParameters) {

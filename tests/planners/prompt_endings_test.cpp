@@ -70,7 +70,8 @@ TEST(PromptEndings, EveryTemplateEndsAsDocumented) {
                               {{"robot_count", "2"},
                                {"observation", "Robots: alice (arm)"},
                                {"instruction", kInstruction},
-                               {"skills", lip_llm::numbered_skills(skills, false)}})},
+                               {"skills", lip_llm::numbered_skills(skills, false)},
+                               {"regeneration", ""}})},
   };
   std::map<std::string, std::string> all = rendered;
   const std::vector<std::pair<std::string, std::string>> values = {

@@ -244,13 +244,14 @@ TEST(SmartLlmPlanner, AnUnparseableOrHallucinatedPlanIsARecordedParseFailure) {
   }
 }
 
-TEST(SmartLlmPlanner, AFailedLanguageModelCallIsAnLlmFailure) {
+TEST(SmartLlmPlanner, AFailedLanguageModelCallIsAnErroredTrial) {
   auto setup = setup_of("exp1:A:G1-01:C1");
   ScriptedModel model({{kDecompositionMarker, "# SubTask 1: x\nSkills: none\n"}});
   auto planner = smart_llm();
   TrialRecord record = run_trial(setup, "smart-llm", *planner, model);
-  EXPECT_EQ(record.failure_kind, "llm");
-  EXPECT_EQ(record.failure->rfind("coalition: LLM generation failed", 0), 0u) << *record.failure;
+  // An HTTP failure of the model is infrastructure, not an outcome of the planner.
+  EXPECT_EQ(record.failure_kind, "errored");
+  EXPECT_NE(record.failure->find("scripted model: no answer"), std::string::npos) << *record.failure;
 }
 
 std::vector<const Trial*> env_a_g1_trials() {
