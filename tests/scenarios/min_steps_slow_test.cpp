@@ -114,7 +114,8 @@ TEST(MinStepsSlow, EveryShippedTrialRecomputesToItsCachedValue) {
   std::vector<const Trial*> trials;
   for (const auto& t : catalog->trials()) trials.push_back(&t);
   auto results = validate_trials(*catalog, trials);
-  ASSERT_EQ(results.size(), 513u);
+  ASSERT_EQ(results.size(), catalog->trials().size());
+  ASSERT_GE(results.size(), 378u + 135u);  // Experiments 1 and 2, and the other experiments
   for (const auto& r : results) {
     for (const auto& e : r.errors) ADD_FAILURE() << e;
     ASSERT_TRUE(r.computed) << r.id;
