@@ -242,7 +242,8 @@ void add_plan_command(CLI::App& program) {
       }
       if (item.substr(0, eq) == o->planner) o->llm.spec = item.substr(eq + 1);
     }
-    auto catalog = ScenarioCatalog::load(o->scenarios_dir.empty() ? default_scenarios_dir() : o->scenarios_dir);
+    auto catalog = ScenarioCatalog::load(o->scenarios_dir.empty() ? default_scenarios_dir()
+                                                                  : o->scenarios_dir);
     if (!catalog) throw std::runtime_error(catalog.error().message);
     const Trial* trial = catalog->find(o->scenario);
     if (!trial)

@@ -7,9 +7,9 @@
 #include <random>
 #include <vector>
 
-#include "scenarios/environments.h"
 #include "harness/event_queue.h"
 #include "harness/plan.h"
+#include "scenarios/environments.h"
 
 namespace {
 

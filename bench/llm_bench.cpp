@@ -11,11 +11,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "llm/token_counter.h"
 #include "llm_backends/openai_backend.h"
 #include "llm_backends/openai_server.h"
 #include "llm_backends/reference/reference_model.h"
 #include "llm_cache/response_cache.h"
-#include "llm/token_counter.h"
 
 namespace lipbench::llm {
 namespace {

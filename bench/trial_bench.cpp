@@ -19,11 +19,11 @@
 #include <vector>
 
 #include "harness/planner.h"
-#include "scenarios/scenario.h"
-#include "scenarios/trial_setup.h"
 #include "harness/trial_runner.h"
 #include "llm_backends/reference/reference_model.h"
 #include "planners/planners.h"
+#include "scenarios/scenario.h"
+#include "scenarios/trial_setup.h"
 
 namespace {
 

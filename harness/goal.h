@@ -48,7 +48,6 @@ struct Goal {
   std::vector<GoalAtom> atoms;
 };
 
-
 /// A readable rendering of one atom, e.g. "red block on living room table, middle".
 std::string describe(const GoalAtom& atom);
 /// The atoms' renderings joined with "; ".

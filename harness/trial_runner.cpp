@@ -123,8 +123,8 @@ TrialRecord run_trial(const TrialSetup& setup, const std::string& planner_name, 
   // of the failure: what followed is not an outcome of the model.
   if (auto error = accounting.infrastructure_error()) {
     record.failure_kind = kErroredKind;
-    record.failure = "LLM call failed (" + std::string(llm::to_string(error->kind)) +
-                     "): " + error->message;
+    record.failure =
+        "LLM call failed (" + std::string(llm::to_string(error->kind)) + "): " + error->message;
     record.llm_error = std::move(error);
   }
   record.success = !record.failure;

@@ -217,8 +217,8 @@ const std::string& LanguageModelRegistry::description(std::string_view name) con
 std::unique_ptr<LanguageModel> LanguageModelRegistry::create(const BackendSpec& spec) const {
   const auto it = backends_.find(spec.kind);
   if (it == backends_.end()) {
-    throw std::invalid_argument("unknown LLM backend '" + spec.kind + "' (known: " + names_or_none(names()) +
-                                ")");
+    throw std::invalid_argument("unknown LLM backend '" + spec.kind +
+                                "' (known: " + names_or_none(names()) + ")");
   }
   auto model = it->second.factory(spec);
   if (!model) throw std::logic_error("LLM backend '" + spec.kind + "': factory returned nothing");

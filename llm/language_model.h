@@ -35,8 +35,8 @@ std::string_view to_string(ErrorKind kind);
 struct LlmError {
   ErrorKind kind = ErrorKind::http;
   std::string message;
-  int http_status = 0;  ///< last HTTP status seen, 0 when none
-  int attempts = 0;     ///< HTTP attempts made, 0 when no request was sent
+  int http_status = 0;      ///< last HTTP status seen, 0 when none
+  int attempts = 0;         ///< HTTP attempts made, 0 when no request was sent
   double retry_wait_s = 0;  ///< seconds waited between the attempts (backoff, Retry-After)
 };
 
@@ -101,9 +101,9 @@ struct CallStats {
   std::int64_t tokens_out = 0;  ///< generated tokens over all completions
   double latency_s = 0.0;       ///< seconds the call took (or is taken to take), >= 0
   LatencySource latency_source = LatencySource::live;
-  bool cache_hit = false;  ///< true when the response came from the cache
-  int attempts = 1;          ///< backend attempts of the call (1 + retries); not counted on a hit
-  double retry_wait_s = 0;   ///< seconds waited between the attempts (backoff, Retry-After)
+  bool cache_hit = false;   ///< true when the response came from the cache
+  int attempts = 1;         ///< backend attempts of the call (1 + retries); not counted on a hit
+  double retry_wait_s = 0;  ///< seconds waited between the attempts (backoff, Retry-After)
 };
 
 /// The answer to a GenerateRequest: `n` texts in order.

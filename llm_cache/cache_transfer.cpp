@@ -2,8 +2,8 @@
 
 #include "llm_cache/cache_internal.h"
 
-#include <cmath>
 #include <sqlite3.h>
+#include <cmath>
 
 #include <istream>
 #include <ostream>

@@ -71,7 +71,7 @@ Result<TrialOutcome> parse_outcome(const nlohmann::json& record);
 
 /// The lines of a trials.jsonl file.
 struct TrialsFile {
-  std::vector<nlohmann::json> records;  ///< every complete line, in file order
+  std::vector<nlohmann::json> records;    ///< every complete line, in file order
   std::vector<std::size_t> line_numbers;  ///< per record: its line in the file, from 1
   /// True when the file did not end with a newline: its last line was being written when the
   /// writer died. It is not in `records`.

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/scenario.h"
 #include "harness/simulator.h"
 #include "metrics/outcome.h"
+#include "scenarios/scenario.h"
 #include "util/result.h"
 
 namespace lipbench::report {

@@ -7,10 +7,10 @@
 #include <set>
 
 #include "scenarios/documents.h"
-#include "util/strings.h"
 #include "scenarios/environments.h"
 #include "scenarios/min_steps_cache.h"
 #include "scenarios/scenario.h"
+#include "util/strings.h"
 
 namespace lipbench {
 

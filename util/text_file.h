@@ -46,8 +46,8 @@ inline Result<std::string> read_bounded(int fd, const std::string& name,
   std::size_t used = 0;
   while (true) {
     if (text.size() - used < (std::size_t{1} << 16)) {
-      text.resize(std::min(std::max<std::size_t>(2 * text.size(), std::size_t{1} << 16),
-                           max_bytes + 1));
+      text.resize(
+          std::min(std::max<std::size_t>(2 * text.size(), std::size_t{1} << 16), max_bytes + 1));
     }
     if (used == text.size()) {
       return fail(name + ": larger than the limit of " + describe_bytes(max_bytes) +

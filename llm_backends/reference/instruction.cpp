@@ -961,7 +961,9 @@ class InstructionParser {
       std::smatch m;
       if (std::regex_search(clause, m, grammar().corners_of_area)) {
         for (const auto& a : world_.areas) {
-          if (a.name == trim(m[1].str(), kSeparators) || a.name.ends_with(trim(m[1].str(), kSeparators))) area = a.name;
+          if (a.name == trim(m[1].str(), kSeparators) ||
+              a.name.ends_with(trim(m[1].str(), kSeparators)))
+            area = a.name;
         }
       }
       // Each "corners" phrase takes the objects named before it (and after the previous one):

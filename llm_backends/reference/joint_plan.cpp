@@ -5,10 +5,12 @@
 
 namespace lipbench::llm::reference {
 
-std::map<std::string, Capability> capabilities_from(const TextWorld& world, bool ignore_constraints) {
+std::map<std::string, Capability> capabilities_from(const TextWorld& world,
+                                                    bool ignore_constraints) {
   std::map<std::string, Capability> result;
   for (const auto& r : world.robots) {
-    Capability c{r.arm, r.area, ignore_constraints ? std::vector<std::string>{} : r.allowed_colours};
+    Capability c{r.arm, r.area,
+                 ignore_constraints ? std::vector<std::string>{} : r.allowed_colours};
     result[r.name] = c;
   }
   return result;
@@ -25,7 +27,8 @@ bool can_execute(const TextWorld& world, const std::string& robot, const Capabil
   if (object->location.kind == TextLocation::Kind::robot) return false;
   if (!capability.colours.empty()) {
     const std::string colour = skill.object.substr(0, skill.object.find(' '));
-    if (std::find(capability.colours.begin(), capability.colours.end(), colour) == capability.colours.end()) {
+    if (std::find(capability.colours.begin(), capability.colours.end(), colour) ==
+        capability.colours.end()) {
       return false;
     }
   }
@@ -35,7 +38,8 @@ bool can_execute(const TextWorld& world, const std::string& robot, const Capabil
 std::pair<std::vector<std::map<std::string, PlanSkill>>, std::vector<PlanSkill>> schedule_rounds(
     const TextWorld& initial, const std::vector<PlanSkill>& skills,
     const std::vector<std::pair<std::size_t, std::size_t>>& edges,
-    const std::map<std::string, Capability>& capabilities, const std::vector<std::string>& robot_order) {
+    const std::map<std::string, Capability>& capabilities,
+    const std::vector<std::string>& robot_order) {
   TextWorld world = initial;
   std::vector<std::map<std::string, PlanSkill>> rounds;
   std::set<std::size_t> done;
@@ -45,14 +49,14 @@ std::pair<std::vector<std::map<std::string, PlanSkill>>, std::vector<PlanSkill>>
     std::vector<std::size_t> taken;
     for (std::size_t k = 0; k < skills.size(); ++k) {
       if (done.count(k) || impossible.count(k)) continue;
-      bool ready = std::all_of(edges.begin(), edges.end(), [&](const auto& e) {
-        return e.second != k || done.count(e.first);
-      });
+      bool ready = std::all_of(edges.begin(), edges.end(),
+                               [&](const auto& e) { return e.second != k || done.count(e.first); });
       if (!ready) continue;
       bool anyone = false;
       for (const auto& robot : robot_order) {
         auto cap = capabilities.find(robot);
-        if (cap == capabilities.end() || !can_execute(world, robot, cap->second, skills[k])) continue;
+        if (cap == capabilities.end() || !can_execute(world, robot, cap->second, skills[k]))
+          continue;
         anyone = true;
         if (round.count(robot)) continue;
         round[robot] = skills[k];

@@ -22,7 +22,8 @@ struct Capability {
 };
 
 /// Beliefs about every robot, from the world text (optionally ignoring colour constraints).
-std::map<std::string, Capability> capabilities_from(const TextWorld& world, bool ignore_constraints);
+std::map<std::string, Capability> capabilities_from(const TextWorld& world,
+                                                    bool ignore_constraints);
 
 /// True when the robot is believed able to execute the skill in `world`.
 bool can_execute(const TextWorld& world, const std::string& robot, const Capability& capability,

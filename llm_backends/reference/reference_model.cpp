@@ -115,8 +115,8 @@ class ReferenceModel : public LanguageModel {
   /// the candidates are equally likely among `count`, except done(), which is 20 times less
   /// likely: an instruction the model cannot read is not one it believes accomplished. `count` 0:
   /// the prompt is of no format the model knows (every candidate unlikely).
-  static double candidate_logprob(const std::string& candidate, const std::string& best,
-                                  int tokens, std::size_t count) {
+  static double candidate_logprob(const std::string& candidate, const std::string& best, int tokens,
+                                  std::size_t count) {
     auto trimmed = candidate;
     trimmed.erase(0, trimmed.find_first_not_of(' '));
     if (best.empty() && count > 0) {

@@ -27,7 +27,7 @@ struct ReferenceNoise {
 /// Options of the reference backend (spec keys of the same names, plus `latency`).
 struct ReferenceOptions {
   ReferenceNoise noise;
-  LatencyParameters latency;        ///< default: the "gpt-4" preset
+  LatencyParameters latency;  ///< default: the "gpt-4" preset
   std::string latency_name = "gpt-4";
 };
 

@@ -55,8 +55,10 @@ void add_named_robots(TextWorld& world, const std::string& view) {
 /// pick_and_place(a, b); mobile1 stays."), as robot -> skill; empty when none was proposed.
 std::map<std::string, PlanSkill> latest_proposal(const std::string& dialogue,
                                                  const std::vector<std::string>& order) {
-  static const std::regex proposal(R"(I (?:propose|agree with the proposal) for this round:([^\n]*))");
-  static const std::regex entry(R"((\S+) (?:does ((?:pick_and_place|transport)\([^()]*\))|stays)[;.])");
+  static const std::regex proposal(
+      R"(I (?:propose|agree with the proposal) for this round:([^\n]*))");
+  static const std::regex entry(
+      R"((\S+) (?:does ((?:pick_and_place|transport)\([^()]*\))|stays)[;.])");
   std::map<std::string, PlanSkill> round;
   std::string last;
   for (std::sregex_iterator it(dialogue.begin(), dialogue.end(), proposal), end; it != end; ++it)

@@ -13,7 +13,8 @@ std::string PlanSkill::text() const {
 }
 
 std::optional<PlanSkill> parse_plan_skill(const std::string& text) {
-  static const std::regex pattern(R"(^\s*(pick_and_place|transport)\(\s*([^,()]+?)\s*,\s*([^,()]+?)\s*\)\s*$)");
+  static const std::regex pattern(
+      R"(^\s*(pick_and_place|transport)\(\s*([^,()]+?)\s*,\s*([^,()]+?)\s*\)\s*$)");
   std::smatch m;
   if (!std::regex_match(text, m, pattern)) return std::nullopt;
   return PlanSkill{m[1] == "transport", m[2], m[3]};
@@ -44,7 +45,8 @@ std::optional<std::string> free_handover(const TextWorld& world, const std::stri
 std::string spot_area(const TextWorld& world, const std::string& object, const Target& target) {
   if (!target.area.empty()) return target.area;
   const std::string here = world.area_of(object);
-  if (const TextArea* a = world.area(here); a && has_spot(*a, target.name) && world.area_has_arm(here)) {
+  if (const TextArea* a = world.area(here);
+      a && has_spot(*a, target.name) && world.area_has_arm(here)) {
     return here;
   }
   for (const auto& a : world.areas) {
@@ -54,10 +56,13 @@ std::string spot_area(const TextWorld& world, const std::string& object, const T
 }
 
 /// The area to which an object must travel to satisfy a target.
-std::string destination_area(const TextWorld& world, const std::string& object, const Target& target) {
+std::string destination_area(const TextWorld& world, const std::string& object,
+                             const Target& target) {
   switch (target.kind) {
-    case Target::Kind::spot: return spot_area(world, object, target);
-    case Target::Kind::object: return world.area_of(target.name);
+    case Target::Kind::spot:
+      return spot_area(world, object, target);
+    case Target::Kind::object:
+      return world.area_of(target.name);
     case Target::Kind::room: {
       const std::string here = world.area_of(object);
       std::string fallback;
@@ -127,8 +132,10 @@ std::vector<Placement> resolve_goal(const TextWorld& world, const GoalSpec& goal
       const TextObject* o = world.object(object);
       bool kept = false;
       if (o && o->location.kind == TextLocation::Kind::spot &&
-          std::find(choice.spots.begin(), choice.spots.end(), o->location.name) != choice.spots.end() &&
-          !taken.count(o->location.name) && (choice.area.empty() || o->location.area == choice.area)) {
+          std::find(choice.spots.begin(), choice.spots.end(), o->location.name) !=
+              choice.spots.end() &&
+          !taken.count(o->location.name) &&
+          (choice.area.empty() || o->location.area == choice.area)) {
         taken.insert(o->location.name);
         placements.push_back({object, {Target::Kind::spot, o->location.area, o->location.name}});
         kept = true;
@@ -219,11 +226,13 @@ std::optional<std::vector<PlanSkill>> derive_skill_list(const TextWorld& initial
       if (!ok) return;
       if (above == keep) continue;
       auto it = target_of.find(above);
-      if (it != target_of.end() && !(it->second.kind == Target::Kind::object && it->second.name == object)) {
+      if (it != target_of.end() &&
+          !(it->second.kind == Target::Kind::object && it->second.name == object)) {
         achieve(above, depth + 1);
       }
       const TextObject* still = world.object(above);
-      if (still && still->location.kind == TextLocation::Kind::object && still->location.name == object) {
+      if (still && still->location.kind == TextLocation::Kind::object &&
+          still->location.name == object) {
         relocate(above, depth + 1);
       }
     }
@@ -276,7 +285,8 @@ std::optional<std::vector<PlanSkill>> derive_skill_list(const TextWorld& initial
         if (!h) {
           const TextArea* a = world.area(source);
           if (a && !a->handovers.empty()) {
-            if (auto occupant = world.at_spot(source, a->handovers.front())) relocate(*occupant, depth + 1);
+            if (auto occupant = world.at_spot(source, a->handovers.front()))
+              relocate(*occupant, depth + 1);
           }
           h = free_handover(world, source);
         }
@@ -289,7 +299,8 @@ std::optional<std::vector<PlanSkill>> derive_skill_list(const TextWorld& initial
       if (!free_handover(world, dest)) {
         const TextArea* a = world.area(dest);
         if (a && !a->handovers.empty()) {
-          if (auto occupant = world.at_spot(dest, a->handovers.front())) relocate(*occupant, depth + 1);
+          if (auto occupant = world.at_spot(dest, a->handovers.front()))
+            relocate(*occupant, depth + 1);
         }
       }
       emit({true, object, dest});
@@ -299,7 +310,8 @@ std::optional<std::vector<PlanSkill>> derive_skill_list(const TextWorld& initial
       const std::string area = spot_area(world, object, target);
       if (auto occupant = world.at_spot(area, target.name); occupant && *occupant != object) {
         if (target_of.count(*occupant)) achieve(*occupant, depth + 1);
-        if (auto still = world.at_spot(area, target.name); still && *still != object) relocate(*still, depth + 1);
+        if (auto still = world.at_spot(area, target.name); still && *still != object)
+          relocate(*still, depth + 1);
       }
     }
     if (!ok) return;

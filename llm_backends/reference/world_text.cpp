@@ -51,18 +51,22 @@ std::string TextWorld::area_of(const std::string& name) const {
   const TextObject* o = object(name);
   for (int guard = 0; o && guard <= static_cast<int>(objects.size()); ++guard) {
     switch (o->location.kind) {
-      case TextLocation::Kind::spot: return o->location.area;
+      case TextLocation::Kind::spot:
+        return o->location.area;
       case TextLocation::Kind::robot: {
         const TextRobot* r = robot(o->location.name);
         return r ? r->area : "";
       }
-      case TextLocation::Kind::object: o = object(o->location.name); break;
+      case TextLocation::Kind::object:
+        o = object(o->location.name);
+        break;
     }
   }
   return "";
 }
 
-std::optional<std::string> TextWorld::at_spot(const std::string& area, const std::string& spot) const {
+std::optional<std::string> TextWorld::at_spot(const std::string& area,
+                                              const std::string& spot) const {
   for (const auto& o : objects) {
     if (o.location.kind == TextLocation::Kind::spot && o.location.area == area &&
         o.location.name == spot) {
@@ -122,7 +126,8 @@ Result<TextWorld> parse_world_text(const std::string& text) {
       TextArea area{m[1], m[2], {}, {}};
       for (auto spot : split_list(m[3])) {
         const std::string marker = " (handover)";
-        if (spot.size() > marker.size() && spot.compare(spot.size() - marker.size(), marker.size(), marker) == 0) {
+        if (spot.size() > marker.size() &&
+            spot.compare(spot.size() - marker.size(), marker.size(), marker) == 0) {
           spot.resize(spot.size() - marker.size());
           area.handovers.push_back(spot);
         }
@@ -146,7 +151,8 @@ Result<TextWorld> parse_world_text(const std::string& text) {
       object.name = m[1];
       const std::string where = m[3];
       if (auto comma = where.find(", "); comma != std::string::npos && m[2] == "on") {
-        object.location = {TextLocation::Kind::spot, where.substr(0, comma), where.substr(comma + 2)};
+        object.location = {TextLocation::Kind::spot, where.substr(0, comma),
+                           where.substr(comma + 2)};
       } else {
         object.location = {TextLocation::Kind::object, "", where};
       }

@@ -54,8 +54,8 @@ Result<std::vector<Edge>> parse_dependency_edges(const std::string& text, std::s
       if (digits.size() > 6) return fail("dependency line '" + t + "': index out of range");
       std::size_t v = std::stoul(digits);
       if (v < 1 || v > node_count) {
-        return fail("dependency line '" + t + "': skill " + digits + " does not exist (the list has " +
-                    std::to_string(node_count) + " skills)");
+        return fail("dependency line '" + t + "': skill " + digits +
+                    " does not exist (the list has " + std::to_string(node_count) + " skills)");
       }
       return v - 1;
     };

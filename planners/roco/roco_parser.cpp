@@ -48,7 +48,8 @@ Result<std::map<std::string, Skill>> parse_execute_block(const std::string& repl
     std::smatch m;
     if (!std::regex_match(t, m, action)) {
       if (!actions.empty()) break;
-      problems.push_back("Line '" + t.substr(0, 80) + "' is not of the form NAME <robot> ACTION <skill>");
+      problems.push_back("Line '" + t.substr(0, 80) +
+                         "' is not of the form NAME <robot> ACTION <skill>");
       continue;
     }
     const std::string robot = m[1];
@@ -101,7 +102,8 @@ std::vector<std::string> check_feasibility(const Environment& env, const WorldSt
       reasons.push_back(robot + ": " + ok.error().message);
     }
     if (auto it = mover.find(skill.object); it != mover.end()) {
-      reasons.push_back(robot + " and " + it->second + " both move " + skill.object + " in the same round");
+      reasons.push_back(robot + " and " + it->second + " both move " + skill.object +
+                        " in the same round");
     }
     mover.emplace(skill.object, robot);
     if (skill.kind == SkillKind::pick_and_place) {

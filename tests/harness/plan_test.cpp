@@ -73,7 +73,8 @@ TEST(ReadTextFile, StopsAtTheBoundOnEndlessAndLargeFiles) {
   std::ofstream(large) << std::string((1 << 20) + 1, ' ');
   auto too_large = read_text_file(large, 1 << 20);
   ASSERT_FALSE(too_large);
-  EXPECT_EQ(too_large.error().message, large + ": larger than the limit of 1.0 MiB for an input file");
+  EXPECT_EQ(too_large.error().message,
+            large + ": larger than the limit of 1.0 MiB for an input file");
   auto fits = read_text_file(large, 2 << 20);
   ASSERT_TRUE(fits) << fits.error().message;
   EXPECT_EQ(fits->size(), (1u << 20) + 1);
@@ -93,7 +94,8 @@ TEST(PlanFile, ExecutionJsonHasTheDocumentedFields) {
   Plan plan{{{{"robot1", Skill::pick_and_place("red block", "middle")}}}};
   auto result = execute_plan(env, testing::corners_state(env), plan, ExecutionMode::sync);
   auto j = execution_to_json(env, result);
-  for (const char* field : {"success", "failure", "steps", "makespan_s", "timeline", "final_state"}) {
+  for (const char* field :
+       {"success", "failure", "steps", "makespan_s", "timeline", "final_state"}) {
     EXPECT_TRUE(j.contains(field)) << field;
   }
   EXPECT_TRUE(j["success"].get<bool>());

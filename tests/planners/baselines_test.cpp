@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/scenario.h"
-#include "scenarios/trial_setup.h"
 #include "harness/trial_runner.h"
 #include "llm_backends/reference/reference_model.h"
 #include "metrics/metrics.h"
 #include "planners/planners.h"
+#include "scenarios/scenario.h"
+#include "scenarios/trial_setup.h"
 #include "shipped_catalog.h"
 
 namespace lipbench {

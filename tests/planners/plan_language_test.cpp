@@ -3,8 +3,8 @@
 #include <random>
 #include <string>
 
-#include "scenarios/scenario.h"
 #include "planners/smart_llm/plan_language.h"
+#include "scenarios/scenario.h"
 
 namespace lipbench {
 namespace {

@@ -251,7 +251,8 @@ TEST(SmartLlmPlanner, AFailedLanguageModelCallIsAnErroredTrial) {
   TrialRecord record = run_trial(setup, "smart-llm", *planner, model);
   // An HTTP failure of the model is infrastructure, not an outcome of the planner.
   EXPECT_EQ(record.failure_kind, "errored");
-  EXPECT_NE(record.failure->find("scripted model: no answer"), std::string::npos) << *record.failure;
+  EXPECT_NE(record.failure->find("scripted model: no answer"), std::string::npos)
+      << *record.failure;
 }
 
 std::vector<const Trial*> env_a_g1_trials() {

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/environments.h"
 #include "harness/goal.h"
+#include "scenarios/environments.h"
 #include "scenarios/scenario.h"
 
 namespace lipbench::testing_cases {

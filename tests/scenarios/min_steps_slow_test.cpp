@@ -7,11 +7,11 @@
 #include <set>
 #include <unordered_set>
 
-#include "scenarios/min_steps.h"
 #include "harness/rules.h"
-#include "scenarios/scenario.h"
 #include "harness/simulator.h"
 #include "min_steps_cases.h"
+#include "scenarios/min_steps.h"
+#include "scenarios/scenario.h"
 
 namespace lipbench {
 namespace {

@@ -4,11 +4,11 @@
 
 #include <random>
 
-#include "scenarios/environments.h"
 #include "harness/rules.h"
-#include "scenarios/scenario.h"
 #include "harness/simulator.h"
 #include "min_steps_cases.h"
+#include "scenarios/environments.h"
+#include "scenarios/scenario.h"
 
 namespace lipbench {
 namespace {

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <set>
 
-#include "scenarios/environments.h"
 #include "harness/plan.h"
+#include "scenarios/environments.h"
 
 namespace lipbench {
 namespace {
