@@ -150,8 +150,11 @@ void merge(const MergeOptions& o) {
   TablesOutput tables = o.tables;
   tables.paper_file = o.paper_file;
   const experiments::RunRecords merged = read_run_records(trials_path(out));
+  const auto catalog = experiments::load_run_catalog(
+      manifest, "Tables II-V only and report.html without instructions");
+  tables.specs = experiments::catalog_table_specs(catalog ? &*catalog : nullptr);
   experiments::write_tables(out, merged.records, merged.outcomes, manifest, tables);
-  experiments::write_report(out, out, manifest, tables, nullptr);
+  experiments::write_report(out, out, manifest, tables, catalog ? &*catalog : nullptr);
   std::cout << fmt::format("lipbench: merged {} shards ({} trials) into {}{}\n", manifests.size(),
                            records.size(), out.string(),
                            complete ? "" : " (partial: not every trial of the run is present)");
@@ -169,9 +172,12 @@ void report(const ReportOptions& o) {
   std::filesystem::create_directories(out);
   TablesOutput tables = o.tables;
   tables.paper_file = o.paper_file;
+  const auto catalog = experiments::load_run_catalog(
+      manifest, "Tables II-V only and report.html without instructions");
+  tables.specs = experiments::catalog_table_specs(catalog ? &*catalog : nullptr);
   const std::string markdown =
       experiments::write_tables(out, records.records, records.outcomes, manifest, tables);
-  experiments::write_report(out, dir, manifest, tables, nullptr);
+  experiments::write_report(out, dir, manifest, tables, catalog ? &*catalog : nullptr);
   if (o.format == "md") {
     std::cout << markdown;
     return;

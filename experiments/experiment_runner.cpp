@@ -448,7 +448,7 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
 
   const RunRecords records = read_run_records(trials_file);
   TablesOutput tables = plan.tables;
-  if (tables.specs.empty()) tables.specs = experiment_table_specs(experiment_layouts(catalog));
+  if (tables.specs.empty()) tables.specs = catalog_table_specs(&catalog);
   write_tables(dir, records.records, records.outcomes, manifest, tables);
   write_report(dir, dir, manifest, tables, &catalog);
   LeftOut left_out;

@@ -110,6 +110,10 @@ std::optional<ScenarioCatalog> load_run_catalog(const nlohmann::json& manifest,
   return std::nullopt;
 }
 
+std::vector<TableSpec> catalog_table_specs(const ScenarioCatalog* catalog) {
+  return catalog ? experiment_table_specs(experiment_layouts(*catalog)) : paper_table_specs();
+}
+
 std::string write_tables(const std::filesystem::path& out,
                          const std::vector<nlohmann::json>& records,
                          const std::vector<TrialOutcome>& outcomes, const nlohmann::json& manifest,
@@ -118,15 +122,8 @@ std::string write_tables(const std::filesystem::path& out,
   if (output.paper) paper = load_paper_tables(output);
   LeftOut left_out;
   const std::vector<TrialOutcome> shown = tabulated(outcomes, records, left_out);
-  std::vector<TableSpec> specs = output.specs;
-  if (specs.empty()) {
-    if (auto catalog = load_run_catalog(manifest, "only Tables II-V")) {
-      specs = experiment_table_specs(experiment_layouts(*catalog));
-    } else {
-      specs = paper_table_specs();
-    }
-  }
-  const std::vector<Table> tables = build_tables(shown, specs);
+  const std::vector<Table> tables =
+      build_tables(shown, output.specs.empty() ? paper_table_specs() : output.specs);
   RenderOptions render;
   render.paper = paper ? &*paper : nullptr;
   render.preamble = preamble(manifest, shown, left_out);
@@ -167,10 +164,7 @@ void write_report(const std::filesystem::path& out, const std::filesystem::path&
     loaded = load_run_catalog(manifest, "report.html without instructions");
     if (loaded) catalog = &*loaded;
   }
-  if (catalog) {
-    input.contexts = report::trial_contexts(*catalog, ids);
-    if (input.specs.empty()) input.specs = experiment_table_specs(experiment_layouts(*catalog));
-  }
+  if (catalog) input.contexts = report::trial_contexts(*catalog, ids);
   report::write_run_report(out, input);
 }
 

@@ -37,6 +37,10 @@ std::vector<TrialOutcome> tabulated(const std::vector<TrialOutcome>& outcomes,
 std::optional<ScenarioCatalog> load_run_catalog(const nlohmann::json& manifest,
                                                 const std::string& without);
 
+/// The tables of every experiment of the catalog (Tables II-V for exp1 and exp2, group,
+/// constraint and level tables for the others); Tables II-V alone without a catalog.
+std::vector<TableSpec> catalog_table_specs(const ScenarioCatalog* catalog);
+
 /// Renders Tables II–V of the records of DIR/trials.jsonl (`records`, `outcomes` as read by
 /// read_run_records) into OUT/tables.{md,csv,tex,json}, with a preamble that describes the run
 /// of `manifest` (may be null) and the trials left out. Returns the Markdown. Throws
