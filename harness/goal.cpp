@@ -30,13 +30,9 @@ std::string to_string(GoalKind kind) {
   return "";
 }
 
-namespace {
-
 std::string spot_text(const std::string& area, const std::string& spot) {
   return area + ", " + spot;
 }
-
-}  // namespace
 
 std::string describe(const GoalAtom& a) {
   switch (a.kind) {

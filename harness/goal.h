@@ -48,6 +48,9 @@ struct Goal {
   std::vector<GoalAtom> atoms;
 };
 
+/// A spot as goal renderings and messages name it: "living room table, middle".
+std::string spot_text(const std::string& area, const std::string& spot);
+
 /// A readable rendering of one atom, e.g. "red block on living room table, middle".
 std::string describe(const GoalAtom& atom);
 /// The atoms' renderings joined with "; ".

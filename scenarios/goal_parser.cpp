@@ -355,10 +355,6 @@ class GoalParser {
   const GoalContext& c_;
 };
 
-std::string spot_text(const std::string& area, const std::string& spot) {
-  return area + ", " + spot;
-}
-
 }  // namespace
 
 Result<Goal> parse_goal(const nlohmann::json& goal, const GoalContext& context) {
