@@ -60,8 +60,9 @@ void add_execute_command(CLI::App& program) {
   auto options = std::make_shared<ExecuteOptions>();
   CLI::App* cmd = program.add_subcommand("execute", "Run a plan file in the simulator");
   CLI::Option* env = cmd->add_option("--env", options->env, "Environment (demo placement)");
-  CLI::Option* constraint = cmd->add_option("--constraint", options->constraint, "Robot constraint")
-                                ->check(CLI::IsMember({"C1", "C2", "C3"}));
+  CLI::Option* constraint = cmd->add_option(
+      "--constraint", options->constraint,
+      "Robot constraint: one the environment file defines (C1, C2, C3 in the shipped ones)");
   CLI::Option* level =
       cmd->add_option("--level", options->level, "Object placement level (Environment C only)")
           ->check(CLI::IsMember({"L1", "L2", "L3"}));

@@ -9,7 +9,7 @@
 
 #include "harness/event_queue.h"
 #include "harness/plan.h"
-#include "scenarios/environments.h"
+#include "tests/fixtures/shipped_environment.h"
 
 namespace {
 
@@ -82,8 +82,8 @@ constexpr const char* kTenStepPlanC = R"json({"steps": [
 
 /// Executes a 10-step plan with arms and both mobile robots in Environment C (sync mode).
 void BM_ExecuteTenStepPlanEnvironmentC(benchmark::State& state) {
-  lipbench::Environment env = lipbench::builtin_environment("C");
-  lipbench::WorldState initial = lipbench::builtin_initial_state(env, "L1");
+  lipbench::Environment env = lipbench::fixtures::shipped_environment("C");
+  lipbench::WorldState initial = lipbench::fixtures::shipped_placement(env.name, "L1");
   auto plan = lipbench::parse_plan(kTenStepPlanC, "bench", env);
   if (!plan) {
     state.SkipWithError(plan.error().message.c_str());
@@ -101,8 +101,8 @@ BENCHMARK(BM_ExecuteTenStepPlanEnvironmentC)->Unit(benchmark::kMillisecond);
 /// block to a free spot of its table and back, again and again. Time per step must not grow
 /// with the plan's length (the ratio of the per-step times of the two sizes shows it).
 void BM_ExecuteLongPlan(benchmark::State& state) {
-  lipbench::Environment env = lipbench::builtin_environment("C");
-  lipbench::WorldState initial = lipbench::builtin_initial_state(env, "L1");
+  lipbench::Environment env = lipbench::fixtures::shipped_environment("C");
+  lipbench::WorldState initial = lipbench::fixtures::shipped_placement(env.name, "L1");
   const auto& origin = std::get<lipbench::OnSpot>(initial.objects.at("red block"));
   const lipbench::Area* area = env.find_area(origin.area);
   std::string free_spot;

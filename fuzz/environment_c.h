@@ -1,14 +1,14 @@
 #pragma once
-// The built-in Environment C (the largest: three arms, two mobile robots) for the fuzz targets
+// The shipped Environment C (the largest: three arms, two mobile robots) for the fuzz targets
 // of parsers that check names against an environment.
 
-#include "scenarios/environments.h"
+#include "tests/fixtures/shipped_environment.h"
 
 namespace lipbench::fuzz {
 
 /// Environment C, built once per process.
 inline const Environment& environment_c() {
-  static const Environment env = builtin_environment("C");
+  static const Environment env = lipbench::fixtures::shipped_environment("C");
   return env;
 }
 

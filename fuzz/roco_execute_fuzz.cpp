@@ -8,7 +8,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const lipbench::Environment& env = lipbench::fuzz::environment_c();
   static const std::vector<std::string> robots = env.robot_names();
-  static const lipbench::WorldState initial = lipbench::builtin_initial_state(env, "L1");
+  static const lipbench::WorldState initial = lipbench::fixtures::shipped_placement(env.name, "L1");
   const std::string reply = lipbench::fuzz::text_of(data, size);
   (void)lipbench::roco::declares_done(reply);
   const auto actions = lipbench::roco::parse_execute_block(reply, env, robots);

@@ -5,7 +5,6 @@
 add_library(lipbench_scenarios
   catalog.cpp
   documents.cpp
-  environments.cpp
   goal_parser.cpp
   json_reader.cpp
   min_steps.cpp

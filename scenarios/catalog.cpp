@@ -7,7 +7,6 @@
 #include <set>
 
 #include "scenarios/documents.h"
-#include "scenarios/environments.h"
 #include "scenarios/min_steps_cache.h"
 #include "scenarios/scenario.h"
 #include "util/strings.h"
@@ -18,6 +17,13 @@ using namespace scenario_detail;
 namespace fs = std::filesystem;
 
 namespace {
+
+/// "C1, C2, C3": the constraints an environment defines, or "none".
+std::string defined_constraints(const EnvironmentData& data) {
+  std::vector<std::string> names;
+  for (const auto& [name, constraint] : data.constraints) names.push_back(name);
+  return names.empty() ? std::string("none") : join(names, ", ");
+}
 
 /// The .json files directly in `dir`/`sub`, sorted; none when that folder is absent.
 std::vector<std::string> json_files(const std::string& dir, const std::string& sub) {
@@ -137,7 +143,8 @@ struct CatalogSuites {
 };
 
 /// The suites the experiments list, replaced by overrides of the same id, plus new override
-/// suites (appended to their experiment's `suites`). Also checks the experiments' environments.
+/// suites (appended to their experiment's `suites`). Also checks the experiments' environments
+/// and that each of them defines every constraint the experiment lists.
 CatalogSuites load_suites(const std::string& dir, const std::map<std::string, json>& override_docs,
                           std::vector<Experiment>& experiments,
                           const std::map<std::string, EnvironmentData>& environments,
@@ -152,9 +159,17 @@ CatalogSuites load_suites(const std::string& dir, const std::map<std::string, js
   std::set<std::string> used_overrides;
   for (auto& e : experiments) {
     for (std::size_t i = 0; i < e.environments.size(); ++i) {
-      if (!environments.count(e.environments[i])) {
+      auto env = environments.find(e.environments[i]);
+      if (env == environments.end()) {
         errors.push_back(e.file + ": " + index_path("environments", i) + ": unknown environment '" +
                          e.environments[i] + "'");
+        continue;
+      }
+      for (std::size_t k = 0; k < e.constraints.size(); ++k) {
+        if (env->second.constraint(e.constraints[k])) continue;
+        errors.push_back(e.file + ": " + index_path("constraints", k) + ": environment " +
+                         e.environments[i] + " defines no constraint '" + e.constraints[k] + "' (" +
+                         env->second.file + " defines " + defined_constraints(env->second) + ")");
       }
     }
     for (std::size_t i = 0; i < e.suites.size(); ++i) {
@@ -320,8 +335,9 @@ void add_instruction_trials(const Experiment& e, const std::string& env_name,
       t.constraint = constraint;
       t.id = make_trial_id({e.id, env_name, ins.id, level, constraint});
       t.text = ins.text;
+      const RobotConstraint& robot_constraint = *data.constraint(constraint);
       t.env = *base;
-      apply_constraint(t.env, constraint);
+      apply_constraint(t.env, robot_constraint);
       t.initial = *initial;
       t.goal = *goal;
       t.file = ins.file;
@@ -331,7 +347,7 @@ void add_instruction_trials(const Experiment& e, const std::string& env_name,
           t.reference_plans.push_back(ref);
         }
       }
-      t.fingerprint = min_steps_fingerprint(data, ins, level, constraint);
+      t.fingerprint = min_steps_fingerprint(data, ins, level, robot_constraint);
       attach_cached_min_steps(t, cache, errors);
       table.by_id[t.id] = table.trials.size();
       table.experiment_file[t.id] = e.file;
@@ -436,28 +452,37 @@ std::vector<std::string> ScenarioCatalog::files_of(const Trial& trial) const {
   return files;
 }
 
+Result<std::pair<Environment, WorldState>> environment_demo(const EnvironmentData& data,
+                                                            const std::string& constraint,
+                                                            const std::string& level) {
+  const RobotConstraint* robot_constraint = data.constraint(constraint);
+  if (!robot_constraint) {
+    return fail("unknown constraint '" + constraint + "' of environment " + data.env.name + " (" +
+                data.file + " defines " + defined_constraints(data) + ")");
+  }
+  if (data.demo_placements.empty()) return fail(data.file + ": no demo_placements");
+  auto it = data.demo_placements.find(level);
+  if (it == data.demo_placements.end()) it = data.demo_placements.find("");
+  if (it == data.demo_placements.end()) {
+    if (data.demo_placements.size() == 1) {
+      it = data.demo_placements.begin();
+    } else {
+      return fail(data.file + ": no demo placement for level '" + level + "'");
+    }
+  }
+  Environment env = data.env;
+  apply_constraint(env, *robot_constraint);
+  return std::make_pair(env, it->second);
+}
+
 Result<std::pair<Environment, WorldState>> ScenarioCatalog::demo(const std::string& env_name,
                                                                  const std::string& constraint,
                                                                  const std::string& level) const {
   const EnvironmentData* data = environment(env_name);
   if (!data) return fail("unknown environment '" + env_name + "' in " + dir_);
-  if (!kConstraints.count(constraint)) {
-    return fail("unknown constraint '" + constraint + "' (expected C1, C2 or C3)");
-  }
-  if (data->demo_placements.empty()) return fail(data->file + ": no demo_placements");
-  auto it = data->demo_placements.find(level);
-  if (it == data->demo_placements.end()) it = data->demo_placements.find("");
-  if (it == data->demo_placements.end()) {
-    if (data->demo_placements.size() == 1) {
-      it = data->demo_placements.begin();
-    } else {
-      return fail(data->file + ": no demo placement for level '" + level + "'");
-    }
-  }
-  Environment env = data->env;
-  apply_constraint(env, constraint);
-  return std::make_pair(env, it->second);
+  return environment_demo(*data, constraint, level);
 }
+
 nlohmann::json trial_summary_json(const Trial& t) {
   json j = {{"id", t.id},        {"experiment", t.experiment},
             {"env", t.env_name}, {"instruction_id", t.instruction_id},

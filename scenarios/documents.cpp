@@ -171,6 +171,56 @@ std::optional<WorldState> parse_placement(Reader& r, const json& j, const std::s
 // ---------------------------------------------------------------------------------------------
 // Documents.
 
+/// The "constraints" object of an environment: {name: {"description", "grasp": {arm: colours}}}.
+std::map<std::string, RobotConstraint> parse_constraints(Reader& r, const json& constraints,
+                                                         const Environment& env) {
+  std::map<std::string, RobotConstraint> out;
+  for (const auto& [name, definition] : constraints.items()) {
+    const std::string p = child_path("constraints", name);
+    if (name.empty() || name.find(':') != std::string::npos) {
+      r.error(p,
+              "a constraint name must be non-empty and must not contain ':' (it is part of "
+              "trial ids)");
+      continue;
+    }
+    if (!definition.is_object()) {
+      r.error(p, std::string("expected an object, got ") + type_name(definition));
+      continue;
+    }
+    r.known_fields(definition, p, {"description", "grasp"});
+    RobotConstraint c;
+    c.name = name;
+    c.json = definition;
+    if (auto d = r.string(definition, p, "description", false)) c.description = *d;
+    const json* grasp = r.object(definition, p, "grasp");
+    if (!grasp) continue;
+    for (const auto& [arm, colours] : grasp->items()) {
+      const std::string ap = child_path(child_path(p, "grasp"), arm);
+      if (std::none_of(env.arms.begin(), env.arms.end(),
+                       [&](const ArmSpec& a) { return a.name == arm; })) {
+        r.error(ap, "unknown arm '" + arm + "'");
+        continue;
+      }
+      auto names = r.strings(*grasp, child_path(p, "grasp"), arm);
+      if (!names) continue;
+      std::vector<Colour>& allowed = c.grasp[arm];
+      for (std::size_t i = 0; i < names->size(); ++i) {
+        auto colour = parse_colour((*names)[i]);
+        if (!colour) {
+          r.error(index_path(ap, i),
+                  "unknown colour '" + (*names)[i] + "' (expected red, blue, yellow or green)");
+        } else if (std::find(allowed.begin(), allowed.end(), *colour) != allowed.end()) {
+          r.error(index_path(ap, i), "'" + (*names)[i] + "' is listed twice");
+        } else {
+          allowed.push_back(*colour);
+        }
+      }
+    }
+    out[name] = std::move(c);
+  }
+  return out;
+}
+
 // Static checks that need no search: every spot that is not a handover is within reach of an
 // arm of its area (otherwise nothing can ever be put there or taken from it), and when the
 // environment has mobile robots every area with a handover spot is connected by links to
@@ -222,7 +272,7 @@ std::optional<EnvironmentData> parse_environment(const json& doc, const std::str
   if (!r.header(doc, "environment")) return std::nullopt;
   r.known_fields(doc, "",
                  {"kind", "format_version", "name", "description", "physics", "areas", "links",
-                  "arms", "mobiles", "objects", "demo_placements"});
+                  "arms", "mobiles", "objects", "demo_placements", "constraints"});
   EnvironmentData data;
   data.file = file;
   data.json = doc;
@@ -421,6 +471,9 @@ std::optional<EnvironmentData> parse_environment(const json& doc, const std::str
     }
   }
   if (errors.size() != errors_before) return std::nullopt;
+  if (const json* constraints = r.object(doc, "", "constraints", false)) {
+    data.constraints = parse_constraints(r, *constraints, env);
+  }
   check_reachability(env, r);
   if (errors.size() != errors_before) return std::nullopt;
   if (const json* demos = r.array(doc, "", "demo_placements", false)) {
@@ -563,12 +616,7 @@ std::optional<Experiment> parse_experiment(const json& doc, const std::string& f
   if (auto v = r.strings(doc, "", "levels", false)) e.levels = *v;
   r.check_id_parts(e.environments, "environments");
   r.check_id_parts(e.levels, "levels");
-  for (std::size_t i = 0; i < e.constraints.size(); ++i) {
-    if (!kConstraints.count(e.constraints[i])) {
-      r.error(index_path("constraints", i),
-              "unknown constraint '" + e.constraints[i] + "' (expected C1, C2 or C3)");
-    }
-  }
+  r.check_id_parts(e.constraints, "constraints");
   auto unique = [&](const std::vector<std::string>& items, const std::string& key) {
     std::set<std::string> seen;
     for (std::size_t i = 0; i < items.size(); ++i) {
@@ -588,6 +636,21 @@ std::optional<Experiment> parse_experiment(const json& doc, const std::string& f
 }  // namespace scenario_detail
 
 using namespace scenario_detail;
+
+void apply_constraint(Environment& env, const RobotConstraint& constraint) {
+  for (auto& arm : env.arms) {
+    auto it = constraint.grasp.find(arm.name);
+    arm.allowed_colours =
+        it != constraint.grasp.end()
+            ? it->second
+            : std::vector<Colour>{Colour::red, Colour::blue, Colour::yellow, Colour::green};
+  }
+}
+
+const RobotConstraint* EnvironmentData::constraint(const std::string& name) const {
+  auto it = constraints.find(name);
+  return it == constraints.end() ? nullptr : &it->second;
+}
 
 Result<EnvironmentData> load_environment_file(const std::string& path) {
   auto doc = read_json_file(path);

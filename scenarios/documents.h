@@ -3,7 +3,6 @@
 // placements. Internal to the scenarios target; scenarios/scenario.h has the public readers.
 
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -11,9 +10,6 @@
 #include "scenarios/scenario.h"
 
 namespace lipbench::scenario_detail {
-
-/// The constraint names an experiment may list (docs/scenario-format.md).
-inline const std::set<std::string> kConstraints{"C1", "C2", "C3"};
 
 /// "red block" -> its spec; std::nullopt for a name that is no colour + block/bowl.
 std::optional<ObjectSpec> parse_object_name(const std::string& name);

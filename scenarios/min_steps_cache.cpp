@@ -49,9 +49,12 @@ MinStepsCache read_min_steps_cache(const std::string& file, std::vector<std::str
 }
 
 std::string min_steps_fingerprint(const EnvironmentData& data, const Instruction& ins,
-                                  const std::string& level, const std::string& constraint) {
-  return fnv1a_hex(std::string(kMinStepsModel) + "\n" + data.json.dump() + "\n" + ins.json.dump() +
-                   "\n" + level + "\n" + constraint);
+                                  const std::string& level, const RobotConstraint& constraint) {
+  json environment = data.json;
+  environment.erase("constraints");
+  const json grasp = constraint.json.value("grasp", json::object());
+  return fnv1a_hex(std::string(kMinStepsModel) + "\n" + environment.dump() + "\n" +
+                   ins.json.dump() + "\n" + level + "\n" + constraint.name + "\n" + grasp.dump());
 }
 
 void attach_cached_min_steps(Trial& t, MinStepsCache& cache, std::vector<std::string>& errors) {

@@ -20,10 +20,12 @@ struct MinStepsCache {
 /// Reads `file` (none when it does not exist); malformed records are errors added to `errors`.
 MinStepsCache read_min_steps_cache(const std::string& file, std::vector<std::string>& errors);
 
-/// The hash of everything l_i of one trial depends on: the search model's version, the
-/// environment and instruction documents, the level and the constraint (16 hex digits).
+/// The hash of everything l_i of one trial depends on (16 hex digits): the search model's
+/// version, the environment document without its "constraints", the instruction document, the
+/// level, and the name and "grasp" of the trial's constraint. The environment's other constraints
+/// are left out, so defining a new one leaves the records of the others current.
 std::string min_steps_fingerprint(const EnvironmentData& data, const Instruction& ins,
-                                  const std::string& level, const std::string& constraint);
+                                  const std::string& level, const RobotConstraint& constraint);
 
 /// Sets trial.min_steps from the cache when a record of its id has its fingerprint; a cached
 /// plan that does not parse against the trial's environment is an error.

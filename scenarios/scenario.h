@@ -26,9 +26,23 @@ namespace lipbench {
 /// `<source dir>/scenarios` fixed at build time.
 std::string default_scenarios_dir();
 
+/// A robot constraint of an environment (its "constraints" object; the paper's Conditions 1-3 of
+/// §IV-A are C1-C3): the colours some arms may grasp. Arms it does not name grasp every colour.
+struct RobotConstraint {
+  std::string name;  ///< "C2"
+  std::string description;
+  std::map<std::string, std::vector<Colour>> grasp;  ///< arm name -> the colours it may grasp
+  nlohmann::json json;                               ///< its definition, for fingerprints
+};
+
+/// Restricts the arms of `env` as `constraint` says; every other arm may grasp every colour.
+void apply_constraint(Environment& env, const RobotConstraint& constraint);
+
 /// An environment file (scenarios/environments/<name>.json).
 struct EnvironmentData {
-  Environment env;  ///< every declared object; arms unconstrained (C1)
+  Environment env;  ///< every declared object; arms unconstrained (every colour)
+  /// The robot constraints trials may apply, by name ("C1".."C3" in the shipped environments).
+  std::map<std::string, RobotConstraint> constraints;
   /// Per area, its corners in clockwise order as seen from above (for clockwise goals).
   std::map<std::string, std::vector<std::string>> clockwise_rings;
   /// Demonstration placements of all declared objects, by level ("" when not level-dependent),
@@ -37,7 +51,16 @@ struct EnvironmentData {
   std::string description;
   std::string file;     ///< path it was read from
   nlohmann::json json;  ///< the document, for fingerprints
+  /// The constraint `name`, or nullptr.
+  const RobotConstraint* constraint(const std::string& name) const;
 };
+
+/// The environment of `data` with every declared object and `constraint` applied, and its demo
+/// placement for `level` (the level-free placement, or the only one, when it has none for that
+/// level). Errors name the file and what it lacks.
+Result<std::pair<Environment, WorldState>> environment_demo(const EnvironmentData& data,
+                                                            const std::string& constraint,
+                                                            const std::string& level);
 
 /// A hand-written reference plan of an instruction for one trial.
 struct ReferencePlan {
@@ -78,7 +101,7 @@ struct Experiment {
   std::string description;
   std::vector<std::string> environments;  ///< "A", "B"
   std::vector<std::string> suites;        ///< suite files, relative to the scenarios directory
-  std::vector<std::string> constraints;   ///< "C1".."C3"
+  std::vector<std::string> constraints;   ///< names every environment of it defines: "C1".."C3"
   std::vector<std::string> levels;        ///< "L1".."L3"; empty when not level-dependent
   std::string file;
 };
@@ -100,7 +123,7 @@ struct Trial {
   std::string instruction_id;
   std::string group;       ///< suite id
   std::string level;       ///< "" outside Experiment 2
-  std::string constraint;  ///< "C1".."C3"
+  std::string constraint;  ///< a constraint of the environment: "C1".."C3"
   std::string text;
   Environment env;  ///< only the instruction's objects; the constraint applied
   WorldState initial;
@@ -154,9 +177,8 @@ class ScenarioCatalog {
   /// Path of the min-steps cache file (it may not exist).
   std::string min_steps_file() const { return dir_ + "/min_steps.json"; }
 
-  /// The environment `name` with every declared object, the constraint applied, and its demo
-  /// placement for `level` (levels matter only where the environment declares several); for
-  /// `lipbench execute` without --scenario. Errors name what is unknown.
+  /// environment_demo of the environment `name`; for `lipbench execute` without --scenario.
+  /// Errors name what is unknown.
   Result<std::pair<Environment, WorldState>> demo(const std::string& env,
                                                   const std::string& constraint,
                                                   const std::string& level) const;

@@ -12,9 +12,9 @@
 #include "planners/lip_llm/lip_llm_planner.h"
 #include "planners/lip_llm/weights.h"
 #include "planners/planners.h"
-#include "scenarios/environments.h"
 #include "scenarios/scenario.h"
 #include "scenarios/trial_setup.h"
+#include "tests/fixtures/shipped_environment.h"
 
 namespace lipbench {
 namespace {
@@ -71,8 +71,8 @@ class ScriptedModel : public llm::LanguageModel {
 };
 
 TEST(LipLlmWeights, EquationOneWithTheFarthestScaleWeighsTheFarthestArmOneMinusAlpha) {
-  Environment env = builtin_environment("A");
-  WorldState state = builtin_initial_state(env, "L1");
+  Environment env = fixtures::shipped_environment("A");
+  WorldState state = fixtures::shipped_placement(env.name, "L1");
   // red block at the top left corner (-0.3, 0.3): robot1 base (-0.35, -0.55), robot2 (0.35, -0.55).
   auto w = lip_llm::skill_weights(env, state, {"robot1", "robot2"},
                                   {Skill::pick_and_place("red block", "middle")}, 0.3,
@@ -83,8 +83,8 @@ TEST(LipLlmWeights, EquationOneWithTheFarthestScaleWeighsTheFarthestArmOneMinusA
 }
 
 TEST(LipLlmWeights, EquationOneByDefaultNormalizesByTheArmsReachSoALoneFarArmWeighsLess) {
-  Environment env = builtin_environment("A");
-  WorldState state = builtin_initial_state(env, "L1");
+  Environment env = fixtures::shipped_environment("A");
+  WorldState state = fixtures::shipped_placement(env.name, "L1");
   auto both = lip_llm::skill_weights(env, state, {"robot1", "robot2"},
                                      {Skill::pick_and_place("red block", "middle")}, 0.3);
   double d1 = std::hypot(0.05, 0.85), d2 = std::hypot(0.65, 0.85);
@@ -101,9 +101,8 @@ TEST(LipLlmWeights, EquationOneByDefaultNormalizesByTheArmsReachSoALoneFarArmWei
 }
 
 TEST(LipLlmWeights, ForbiddenColourAndWrongKindWeighZeroAndMobileExecutableWeighsOne) {
-  Environment env = builtin_environment("B");
-  apply_constraint(env, "C3");
-  WorldState state = builtin_initial_state(env, "L1");  // green block on the shelf
+  Environment env = fixtures::shipped_environment("B", "C3");
+  WorldState state = fixtures::shipped_placement(env.name, "L1");  // green block on the shelf
   auto w = lip_llm::skill_weights(env, state, {"robot1", "robot2", "mobile1"},
                                   {Skill::pick_and_place("yellow block", "middle"),
                                    Skill::transport("green block", "living room table")},
@@ -149,9 +148,8 @@ TEST(DependencyGraphTest, RootsShrinkAsNodesFinishAndCyclesAreFound) {
 TrialSetup table_trial(const std::string& constraint, std::string instruction, Goal goal) {
   TrialSetup setup;
   setup.trial_id = "test:A:" + constraint;
-  setup.env = builtin_environment("A");
-  apply_constraint(setup.env, constraint);
-  setup.initial = builtin_initial_state(setup.env, "L1");
+  setup.env = fixtures::shipped_environment("A", constraint);
+  setup.initial = fixtures::shipped_placement(setup.env.name, "L1");
   setup.instruction = std::move(instruction);
   setup.goal = std::move(goal);
   setup.min_steps = 2;

@@ -8,14 +8,13 @@
 #include "planners/planners.h"
 #include "planners/roco/roco_parser.h"
 #include "planners/roco/roco_planner.h"
-#include "scenarios/environments.h"
+#include "tests/fixtures/shipped_environment.h"
 
 namespace lipbench {
 namespace {
 
 Environment env_a(const std::string& constraint = "C1") {
-  Environment env = builtin_environment("A");
-  apply_constraint(env, constraint);
+  Environment env = fixtures::shipped_environment("A", constraint);
   return env;
 }
 
@@ -55,7 +54,7 @@ TEST(RocoParser, RejectsMissingAndDuplicateRobotsUnknownSkillsAndObjects) {
 
 TEST(RocoFeasibility, ReportsConstraintsReachAndConflicts) {
   Environment env = env_a("C3");
-  WorldState state = builtin_initial_state(env, "L1");
+  WorldState state = fixtures::shipped_placement(env.name, "L1");
   auto reasons =
       roco::check_feasibility(env, state,
                               {{"robot1", Skill::pick_and_place("green block", "middle")},
@@ -101,8 +100,8 @@ TEST(RocoPrivateView, ShowsTheOtherArmsWithoutTheirConstraintsAndTheAgentsOwnRea
 }
 
 TEST(RocoPrivateView, TellsTheMobileRobotWhatItCanTakeFromAHandoverSpotOrItsTray) {
-  Environment env = builtin_environment("B");
-  WorldState state = builtin_initial_state(env, "L1");
+  Environment env = fixtures::shipped_environment("B");
+  WorldState state = fixtures::shipped_placement(env.name, "L1");
   std::string observation = render_observation(env, state);
   std::string view = private_view(observation, "mobile1");
   // Environment B's shelf objects are on handover spots or need an arm; no object says the mobile
@@ -170,7 +169,7 @@ TrialSetup red_to_middle(const std::string& constraint) {
   TrialSetup setup;
   setup.trial_id = "test:A:roco";
   setup.env = env_a(constraint);
-  setup.initial = builtin_initial_state(setup.env, "L1");
+  setup.initial = fixtures::shipped_placement(setup.env.name, "L1");
   setup.instruction = "Put the red block on the middle.";
   GoalAtom atom;
   atom.kind = GoalKind::on_spot;

@@ -6,25 +6,22 @@
 #include <vector>
 
 #include "harness/goal.h"
-#include "scenarios/environments.h"
 #include "scenarios/scenario.h"
+#include "tests/fixtures/shipped_environment.h"
 
 namespace lipbench::testing_cases {
 
 /// A shipped environment with only `objects` and the constraint applied.
 inline Environment environment(const std::string& name, const std::vector<std::string>& objects,
                                const std::string& constraint = "C1") {
-  auto data = load_environment_file(std::string(LIPBENCH_SOURCE_DIR) + "/scenarios/environments/" +
-                                    name + ".json");
-  if (!data) throw std::runtime_error(data.error().message);
-  Environment env = data->env;
+  Environment env = fixtures::shipped_environment(name, constraint);
+  std::vector<ObjectSpec> all = std::move(env.objects);
   env.objects.clear();
-  for (const auto& o : data->env.objects) {
+  for (const auto& o : all) {
     for (const auto& keep : objects) {
       if (o.name() == keep) env.objects.push_back(o);
     }
   }
-  apply_constraint(env, constraint);
   return env;
 }
 

@@ -7,8 +7,8 @@
 #include "harness/rules.h"
 #include "harness/simulator.h"
 #include "min_steps_cases.h"
-#include "scenarios/environments.h"
 #include "scenarios/scenario.h"
+#include "tests/fixtures/shipped_environment.h"
 
 namespace lipbench {
 namespace {

@@ -7,7 +7,6 @@
 #include <set>
 
 #include "harness/plan.h"
-#include "scenarios/environments.h"
 
 namespace lipbench {
 namespace {
@@ -115,45 +114,6 @@ TEST(ShippedScenarios, ConstraintsAreThePapersConditions) {
   const Trial& c3 = *shipped().find("exp1:B:G1-01:C3");
   EXPECT_EQ(colours(c3, "robot1"), (std::set<Colour>{Colour::red, Colour::blue}));
   EXPECT_EQ(colours(c3, "robot2"), (std::set<Colour>{Colour::yellow, Colour::green}));
-}
-
-TEST(ShippedScenarios, EnvironmentsKeepTheBuiltInGeometry) {
-  for (const char* name : {"A", "B", "C"}) {
-    const Environment& data = shipped().environment(name)->env;
-    const Environment built = builtin_environment(name);
-    ASSERT_EQ(data.areas.size(), built.areas.size()) << name;
-    for (std::size_t i = 0; i < built.areas.size(); ++i) {
-      const Area& a = data.areas[i];
-      const Area& b = built.areas[i];
-      EXPECT_EQ(a.name, b.name);
-      EXPECT_EQ(a.room, b.room);
-      ASSERT_EQ(a.spots.size(), b.spots.size()) << a.name;
-      for (std::size_t k = 0; k < a.spots.size(); ++k) {
-        EXPECT_EQ(a.spots[k].name, b.spots[k].name);
-        EXPECT_LT((a.spots[k].position - b.spots[k].position).norm(), 1e-12) << a.spots[k].name;
-        EXPECT_EQ(a.spots[k].handover, b.spots[k].handover);
-      }
-    }
-    ASSERT_EQ(data.arms.size(), built.arms.size());
-    for (std::size_t i = 0; i < built.arms.size(); ++i) {
-      EXPECT_EQ(data.arms[i].name, built.arms[i].name);
-      EXPECT_LT((data.arms[i].base - built.arms[i].base).norm(), 1e-12);
-      EXPECT_LT((data.arms[i].home - built.arms[i].home).norm(), 1e-12);
-      EXPECT_DOUBLE_EQ(data.arms[i].reach, built.arms[i].reach);
-    }
-    ASSERT_EQ(data.mobiles.size(), built.mobiles.size());
-    ASSERT_EQ(data.links.size(), built.links.size());
-    EXPECT_EQ(data.objects.size(), built.objects.size());
-  }
-}
-
-TEST(ShippedScenarios, DemoPlacementsMatchTheBuiltInOnes) {
-  for (const auto& [env, level] : std::vector<std::pair<std::string, std::string>>{
-           {"A", "L1"}, {"B", "L1"}, {"C", "L1"}, {"C", "L2"}, {"C", "L3"}}) {
-    auto demo = shipped().demo(env, "C1", level);
-    ASSERT_TRUE(demo) << demo.error().message;
-    EXPECT_EQ(demo->second, builtin_initial_state(builtin_environment(env), level)) << env << level;
-  }
 }
 
 TEST(ShippedScenarios, TrialsHoldOnlyTheInstructionsObjects) {
@@ -391,6 +351,69 @@ TEST_F(ScratchScenarios, StaleCacheRecordsAreIgnored) {
   ASSERT_TRUE(c) << c.error().message;
   EXPECT_FALSE(c->find("exp1:A:G1-01:C1")->min_steps);
   EXPECT_TRUE(c->find("exp1:A:G1-02:C1")->min_steps);
+}
+
+TEST_F(ScratchScenarios, AConstraintAnEnvironmentDoesNotDefineIsNamedWithWhatItDefines) {
+  json doc = read((dir_ / "environments/A.json").string());
+  doc["constraints"].erase("C3");
+  write("environments/A.json", doc);
+  const std::string e = error();
+  EXPECT_NE(e.find("exp1.json: constraints[2]: environment A defines no constraint 'C3'"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("defines C1, C2)"), std::string::npos) << e;
+}
+
+TEST_F(ScratchScenarios, AConstraintNamingAnUnknownArmOrColourIsRejectedWithItsPath) {
+  json doc = read((dir_ / "environments/A.json").string());
+  doc["constraints"]["C2"]["grasp"]["robot9"] = json::array({"red"});
+  doc["constraints"]["C3"]["grasp"]["robot1"] = json::array({"red", "purple", "red"});
+  doc["constraints"]["C4:x"] = {{"grasp", json::object()}};
+  write("environments/A.json", doc);
+  const std::string e = error();
+  EXPECT_NE(e.find("constraints.C2.grasp.robot9: unknown arm 'robot9'"), std::string::npos) << e;
+  EXPECT_NE(e.find("constraints.C3.grasp.robot1[1]: unknown colour 'purple'"), std::string::npos)
+      << e;
+  EXPECT_NE(e.find("constraints.C3.grasp.robot1[2]: 'red' is listed twice"), std::string::npos)
+      << e;
+  EXPECT_NE(e.find("must not contain ':'"), std::string::npos) << e;
+}
+
+TEST_F(ScratchScenarios, ANewConstraintAddsTrialsAndLeavesTheOtherRecordsCurrent) {
+  fs::copy(fs::path(kScenarios) / "min_steps.json", dir_ / "min_steps.json");
+  for (const char* env : {"A", "B"}) {
+    const std::string file = std::string("environments/") + env + ".json";
+    json doc = read((dir_ / file).string());
+    doc["constraints"]["C4"] = {{"description", "robot2 grasps only red"},
+                                {"grasp", {{"robot2", json::array({"red"})}}}};
+    write(file, doc);
+  }
+  json exp1 = read((dir_ / "experiments/exp1.json").string());
+  exp1["constraints"].push_back("C4");
+  write("experiments/exp1.json", exp1);
+  auto c = ScenarioCatalog::load(dir_.string());
+  ASSERT_TRUE(c) << c.error().message;
+  const Trial* c4 = c->find("exp1:A:G1-01:C4");
+  ASSERT_NE(c4, nullptr);
+  EXPECT_FALSE(c4->min_steps);  // never computed
+  EXPECT_EQ(c4->env.find_arm("robot2")->allowed_colours, std::vector<Colour>{Colour::red});
+  EXPECT_EQ(c4->env.find_arm("robot1")->allowed_colours.size(), 4u);
+  EXPECT_TRUE(c->find("exp1:A:G1-01:C1")->min_steps);
+  EXPECT_TRUE(c->find("exp1:B:G1-01:C3")->min_steps);
+}
+
+TEST_F(ScratchScenarios, ChangingAConstraintMakesOnlyTheRecordsOfItsTrialsStale) {
+  fs::copy(fs::path(kScenarios) / "min_steps.json", dir_ / "min_steps.json");
+  json doc = read((dir_ / "environments/A.json").string());
+  doc["constraints"]["C2"]["grasp"]["robot2"] = json::array({"red", "green", "blue"});
+  doc["constraints"]["C3"]["description"] = "reworded; the grasp is unchanged";
+  write("environments/A.json", doc);
+  auto c = ScenarioCatalog::load(dir_.string());
+  ASSERT_TRUE(c) << c.error().message;
+  EXPECT_FALSE(c->find("exp1:A:G1-01:C2")->min_steps);
+  EXPECT_TRUE(c->find("exp1:A:G1-01:C1")->min_steps);
+  EXPECT_TRUE(c->find("exp1:A:G1-01:C3")->min_steps);
+  EXPECT_TRUE(c->find("exp1:B:G1-01:C2")->min_steps);
 }
 
 TEST_F(ScratchScenarios, OverrideFileReplacesTheSuiteOfTheSameId) {
