@@ -160,6 +160,56 @@ void show(const ScenariosOptions& o) {
   }
 }
 
+/// Progress of `validate` on stderr: one line rewritten in place on a terminal; otherwise (a log
+/// file, CI) a line at the first trial and at every tenth of the way, so that a long search
+/// shows which trial it is in without flooding the log.
+class ValidationProgress {
+ public:
+  explicit ValidationProgress(std::size_t total) : total_(total), tty_(isatty(STDERR_FILENO)) {}
+  /// Trial `index` (0-based) of the total is about to be validated.
+  void starting(std::size_t index, const std::string& id) {
+    if (tty_) {
+      std::cerr << fmt::format("\rvalidating {}/{} {:<24}", index + 1, total_, id);
+      return;
+    }
+    const std::size_t tenth = total_ == 0 ? 0 : index * 10 / total_;
+    if (index == 0 || tenth != last_tenth_) {
+      std::cerr << fmt::format("validating {}/{}: {}\n", index + 1, total_, id);
+      last_tenth_ = tenth;
+    }
+  }
+  /// Clears the terminal line.
+  void finished() {
+    if (tty_) std::cerr << "\r" << std::string(60, ' ') << "\r";
+  }
+
+ private:
+  std::size_t total_;
+  bool tty_;
+  std::size_t last_tenth_ = 0;
+};
+
+/// The separate report of `validate FILE...`: the validated trials that have no current record
+/// in min_steps.json (new trials, or trials the files change), with the l_i just computed.
+void print_missing_min_steps(const ScenarioCatalog& catalog,
+                             const std::vector<const Trial*>& trials,
+                             const std::vector<TrialValidation>& results) {
+  std::vector<std::string> lines;
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    if (trials[i]->min_steps) continue;
+    const auto& computed = results[i].computed;
+    lines.push_back(fmt::format("  {}  l_i = {}", trials[i]->id,
+                                computed ? std::to_string(computed->steps) : "not found"));
+  }
+  if (lines.empty()) return;
+  std::cout << fmt::format(
+      "Minimal steps missing from {} for {} of the {} trials checked (new trials, or trials the "
+      "files change):\n{}\n",
+      catalog.min_steps_file(), lines.size(), trials.size(), join(lines, "\n"));
+  std::cout << "To record them, put the files into the scenarios directory and run `lipbench "
+               "scenarios validate --update-min-steps`.\n";
+}
+
 void validate(const ScenariosOptions& o) {
   const auto started = std::chrono::steady_clock::now();
   const std::string dir = o.dir.empty() ? default_scenarios_dir() : o.dir;
@@ -180,15 +230,14 @@ void validate(const ScenariosOptions& o) {
   }
   ValidationOptions options;
   options.check_cache = !o.update && o.files.empty();
-  const bool progress = isatty(STDERR_FILENO);
+  ValidationProgress progress(trials.size());
   std::vector<TrialValidation> results;
   for (std::size_t i = 0; i < trials.size(); ++i) {
-    if (progress)
-      std::cerr << fmt::format("\rvalidating {}/{} {:<24}", i + 1, trials.size(), trials[i]->id);
+    progress.starting(i, trials[i]->id);
     auto one = validate_trials(catalog, {trials[i]}, options);
     results.push_back(std::move(one.front()));
   }
-  if (progress) std::cerr << "\r" << std::string(60, ' ') << "\r";
+  progress.finished();
   int errors = 0;
   for (const auto& r : results) {
     for (const auto& e : r.errors) {
@@ -196,6 +245,7 @@ void validate(const ScenariosOptions& o) {
       ++errors;
     }
   }
+  if (!o.files.empty() && !o.update) print_missing_min_steps(catalog, trials, results);
   if (o.update) {
     if (errors > 0) {
       std::cout << "min_steps.json not written: fix the errors first\n";

@@ -3,6 +3,8 @@
 # register_*_backend(LanguageModelRegistry&).
 add_library(lipbench_llm_backends
   openai_backend.cpp
+  openai_http.cpp
+  openai_scoring.cpp
   openai_server.cpp
   reference/world_text.cpp
   reference/symbolic_plan.cpp

@@ -42,3 +42,8 @@ lipbench_add_test(NAME plan_command_tests SOURCES plan_command_test.cpp
 add_dependencies(plan_command_tests lipbench test_good_plugin)
 target_compile_definitions(plan_command_tests PRIVATE
   TEST_GOOD_PLUGIN="$<TARGET_FILE:test_good_plugin>")
+
+# `lipbench scenarios validate FILE` run as a program: the missing-minimal-steps report.
+lipbench_add_test(NAME scenarios_command_tests SOURCES scenarios_command_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(scenarios_command_tests lipbench)
