@@ -31,6 +31,20 @@ void add_llm_options(CLI::App& command, LlmOptions& options, bool with_cache) {
   }
 }
 
+std::map<std::string, std::string> parse_llm_for(const std::vector<std::string>& items) {
+  std::map<std::string, std::string> out;
+  for (const auto& item : items) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
+      throw std::invalid_argument("--llm-for '" + item + "': expected PLANNER=SPEC");
+    }
+    if (!out.emplace(item.substr(0, eq), item.substr(eq + 1)).second) {
+      throw std::invalid_argument("--llm-for names " + item.substr(0, eq) + " twice");
+    }
+  }
+  return out;
+}
+
 llm::LanguageModelRegistry make_llm_registry() {
   llm::LanguageModelRegistry registry;
   llm::register_openai_backend(registry);

@@ -4,8 +4,10 @@
 // LanguageModel: the backend made through the registry, wrapped by the response cache.
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -25,6 +27,11 @@ struct LlmOptions {
   std::string cache_file;          ///< --cache: the cache file, empty for the command's default
   std::string cache_mode = "rw";   ///< --cache-mode: rw, replay, refresh or off
 };
+
+/// The values of --llm-for PLANNER=SPEC (repeatable) by planner name (variants included): the
+/// spec text of each. Throws std::invalid_argument naming the item when one is not PLANNER=SPEC
+/// or names a planner twice.
+std::map<std::string, std::string> parse_llm_for(const std::vector<std::string>& items);
 
 /// Adds the options to a command; `with_cache` adds --cache and --cache-mode too.
 void add_llm_options(CLI::App& command, LlmOptions& options, bool with_cache = true);

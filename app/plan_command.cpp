@@ -235,13 +235,8 @@ void add_plan_command(CLI::App& program) {
                   "--planner)");
   add_plugin_option(*cmd, o->plugins);
   cmd->callback([o, cmd] {
-    for (const auto& item : o->llm_for) {
-      const auto eq = item.find('=');
-      if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
-        throw std::invalid_argument("--llm-for '" + item + "': expected PLANNER=SPEC");
-      }
-      if (item.substr(0, eq) == o->planner) o->llm.spec = item.substr(eq + 1);
-    }
+    const auto llm_for = parse_llm_for(o->llm_for);
+    if (auto it = llm_for.find(o->planner); it != llm_for.end()) o->llm.spec = it->second;
     auto catalog = ScenarioCatalog::load(o->scenarios_dir.empty() ? default_scenarios_dir()
                                                                   : o->scenarios_dir);
     if (!catalog) throw std::runtime_error(catalog.error().message);

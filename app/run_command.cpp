@@ -90,16 +90,8 @@ experiments::RunPlan make_plan(const RunFlags& flags) {
   plan.models.default_model = llm_spec(flags.llm);
   plan.models.cache_mode = cache_mode(flags.llm);
   plan.models.cache_file = flags.llm.cache_file;
-  for (const auto& item : flags.llm_for) {
-    const auto eq = item.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
-      throw std::invalid_argument("--llm-for '" + item + "': expected PLANNER=SPEC");
-    }
-    if (!plan.models.per_planner
-             .emplace(item.substr(0, eq), llm::BackendSpec::parse(item.substr(eq + 1)))
-             .second) {
-      throw std::invalid_argument("--llm-for names " + item.substr(0, eq) + " twice");
-    }
+  for (const auto& [planner, spec] : parse_llm_for(flags.llm_for)) {
+    plan.models.per_planner.emplace(planner, llm::BackendSpec::parse(spec));
   }
   return plan;
 }

@@ -32,6 +32,18 @@ TEST_F(InputErrors, UsageErrorsExitWithTwo) {
   EXPECT_EQ(lipbench("assign --help").exit_code, 0);
 }
 
+TEST_F(InputErrors, LlmForIsParsedAlikeByPlanAndRun) {
+  for (const std::string command : {"plan --scenario exp1:A:G1-01:C1 --planner roco", "run"}) {
+    const ProgramRun malformed = lipbench(command + " --llm-for roco");
+    EXPECT_EQ(malformed.exit_code, 2) << command << ": " << malformed.err;
+    EXPECT_TRUE(has(malformed.err, "--llm-for 'roco': expected PLANNER=SPEC")) << malformed.err;
+    const ProgramRun twice =
+        lipbench(command + " --llm-for roco=reference --llm-for roco=reference:seed=2");
+    EXPECT_EQ(twice.exit_code, 2) << command << ": " << twice.err;
+    EXPECT_TRUE(has(twice.err, "--llm-for names roco twice")) << twice.err;
+  }
+}
+
 TEST_F(InputErrors, CountsOutOfRangeSayTheRangeInWords) {
   const ProgramRun repeats = lipbench("run --repeats 10000000 --out '" + root_.string() + "/r'");
   EXPECT_EQ(repeats.exit_code, 2);
