@@ -1,5 +1,6 @@
 #include "app/llm_options.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "llm_backends/openai_backend.h"
@@ -25,9 +26,11 @@ void add_llm_options(CLI::App& command, LlmOptions& options, bool with_cache) {
                      "environment variable holding the API key (default OPENAI_API_KEY)");
   if (with_cache) {
     command.add_option("--cache", options.cache_file, "response cache file (SQLite)");
-    command.add_option("--cache-mode", options.cache_mode, "rw, replay, refresh or off")
-        ->check(CLI::IsMember({"rw", "replay", "refresh", "off"}))
-        ->capture_default_str();
+    command
+        .add_option("--cache-mode", options.cache_mode,
+                    "rw, replay, refresh or off (default rw; off for the reference backend "
+                    "without --cache)")
+        ->check(CLI::IsMember({"rw", "replay", "refresh", "off"}));
   }
 }
 
@@ -55,6 +58,7 @@ llm::BackendSpec llm_spec(const LlmOptions& options) {
 }
 
 llm::CacheMode cache_mode(const LlmOptions& options) {
+  if (options.cache_mode.empty()) return llm::CacheMode::read_write;
   const auto mode = llm::parse_cache_mode(options.cache_mode);
   if (!mode) {
     throw std::invalid_argument("--cache-mode " + options.cache_mode +
@@ -63,17 +67,26 @@ llm::CacheMode cache_mode(const LlmOptions& options) {
   return *mode;
 }
 
+llm::CacheMode run_cache_mode(const LlmOptions& options,
+                              const std::vector<llm::BackendSpec>& models) {
+  if (!options.cache_mode.empty() || !options.cache_file.empty()) return cache_mode(options);
+  const bool all_reference =
+      std::all_of(models.begin(), models.end(),
+                  [](const llm::BackendSpec& spec) { return spec.kind == "reference"; });
+  return all_reference ? llm::CacheMode::off : llm::CacheMode::read_write;
+}
+
 namespace {
 
-/// The response cache of the options, null in off mode.
-std::shared_ptr<llm::ResponseCache> open_cache(const LlmOptions& options,
+/// The response cache of the options in `mode`, null in off mode.
+std::shared_ptr<llm::ResponseCache> open_cache(const LlmOptions& options, llm::CacheMode mode,
                                                const std::filesystem::path& default_cache) {
-  const llm::CacheMode mode = cache_mode(options);
   if (mode == llm::CacheMode::off) return nullptr;
   const std::filesystem::path path =
       options.cache_file.empty() ? default_cache : std::filesystem::path(options.cache_file);
   if (path.empty()) {
-    throw std::invalid_argument("--cache-mode " + options.cache_mode + " needs --cache FILE");
+    throw std::invalid_argument("--cache-mode " + std::string(llm::to_string(mode)) +
+                                " needs --cache FILE");
   }
   // Replay never writes: it opens the file read-only, so a cache on a read-only medium works;
   // the other modes find out at once when the file cannot be written.
@@ -94,26 +107,25 @@ std::unique_ptr<llm::CachedLanguageModel> open_language_model(
   const llm::CacheMode mode = cache_mode(options);
   auto backend = registry.create(llm_spec(options));
   return std::make_unique<llm::CachedLanguageModel>(std::move(backend),
-                                                    open_cache(options, default_cache), mode);
+                                                    open_cache(options, mode, default_cache), mode);
 }
 
-experiments::ModelOpener make_model_opener(const LlmOptions& options) {
+experiments::ModelOpener make_model_opener(const LlmOptions& options, llm::CacheMode mode) {
   struct Shared {
     llm::LanguageModelRegistry registry = make_llm_registry();
     std::shared_ptr<llm::ResponseCache> cache;
     bool opened = false;
   };
   auto shared = std::make_shared<Shared>();
-  return
-      [options, shared](const llm::BackendSpec& spec, const std::filesystem::path& default_cache) {
-        const llm::CacheMode mode = cache_mode(options);
-        if (!shared->opened) {
-          shared->cache = open_cache(options, default_cache);
-          shared->opened = true;
-        }
-        return std::make_unique<llm::CachedLanguageModel>(shared->registry.create(spec),
-                                                          shared->cache, mode);
-      };
+  return [options, mode, shared](const llm::BackendSpec& spec,
+                                 const std::filesystem::path& default_cache) {
+    if (!shared->opened) {
+      shared->cache = open_cache(options, mode, default_cache);
+      shared->opened = true;
+    }
+    return std::make_unique<llm::CachedLanguageModel>(shared->registry.create(spec), shared->cache,
+                                                      mode);
+  };
 }
 
 }  // namespace lipbench::app

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -23,7 +24,9 @@ struct LlmOptions {
   std::string base_url;            ///< --base-url: the spec's base_url option
   std::string api_key_env;         ///< --api-key-env: the spec's api_key_env option
   std::string cache_file;          ///< --cache: the cache file, empty for the command's default
-  std::string cache_mode = "rw";   ///< --cache-mode: rw, replay, refresh or off
+  /// --cache-mode: rw, replay, refresh or off; empty when not given (then rw, or the run's
+  /// default of run_cache_mode).
+  std::string cache_mode;
 };
 
 /// Adds the options to a command; `with_cache` adds --cache and --cache-mode too.
@@ -36,8 +39,16 @@ llm::LanguageModelRegistry make_llm_registry();
 /// spec options. Throws std::invalid_argument when a flag repeats an option of the spec.
 llm::BackendSpec llm_spec(const LlmOptions& options);
 
-/// The --cache-mode of the options; throws std::invalid_argument naming the value when unknown.
+/// The --cache-mode of the options, rw when not given; throws std::invalid_argument naming the
+/// value when unknown.
 llm::CacheMode cache_mode(const LlmOptions& options);
+
+/// The cache mode of a run (`run`, `reproduce`) whose models are `models`: --cache-mode when
+/// given; otherwise off when there is no --cache and every model is the reference backend (it is
+/// deterministic and offline, and recomputing its answers costs less than recording them,
+/// docs/performance.md), else rw.
+llm::CacheMode run_cache_mode(const LlmOptions& options,
+                              const std::vector<llm::BackendSpec>& models);
 
 /// Makes the language model of the options: the backend behind the response cache in the chosen
 /// mode (`off` included: then nothing is cached, but the counters count). The cache file is
@@ -49,8 +60,8 @@ std::unique_ptr<llm::CachedLanguageModel> open_language_model(
     const std::filesystem::path& default_cache);
 
 /// Opens the models of a run for the runner: the backend of each spec behind one response cache
-/// (opened by the first call, in the options' mode), so that every model of the run shares the
-/// cache file, each under its own keys.
-experiments::ModelOpener make_model_opener(const LlmOptions& options);
+/// (opened by the first call, in `mode`), so that every model of the run shares the cache file,
+/// each under its own keys.
+experiments::ModelOpener make_model_opener(const LlmOptions& options, llm::CacheMode mode);
 
 }  // namespace lipbench::app

@@ -88,7 +88,6 @@ experiments::RunPlan make_plan(const RunFlags& flags) {
   plan.tables.paper_file = flags.paper_file;
   parse_planner_params(flags.planner_params, plan);
   plan.models.default_model = llm_spec(flags.llm);
-  plan.models.cache_mode = cache_mode(flags.llm);
   plan.models.cache_file = flags.llm.cache_file;
   for (const auto& item : flags.llm_for) {
     const auto eq = item.find('=');
@@ -101,6 +100,9 @@ experiments::RunPlan make_plan(const RunFlags& flags) {
       throw std::invalid_argument("--llm-for names " + item.substr(0, eq) + " twice");
     }
   }
+  std::vector<llm::BackendSpec> models = {plan.models.default_model};
+  for (const auto& [planner, spec] : plan.models.per_planner) models.push_back(spec);
+  plan.models.cache_mode = run_cache_mode(flags.llm, models);
   return plan;
 }
 
@@ -108,7 +110,8 @@ void execute(const RunFlags& flags) {
   const experiments::RunPlan plan = make_plan(flags);
   std::vector<LoadedPlugin> plugins;
   const PlannerRegistry registry = make_planner_registry(flags.plugins, &plugins);
-  const experiments::RunComponents components{registry, plugins, make_model_opener(flags.llm)};
+  const experiments::RunComponents components{registry, plugins,
+                                              make_model_opener(flags.llm, plan.models.cache_mode)};
   experiments::RunOutcome outcome;
   {
     StopSignals signals;

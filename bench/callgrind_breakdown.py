@@ -17,7 +17,7 @@ import sys
 ABI = r"(?:\[abi:cxx11\])?"
 # Inclusive costs of these functions (the largest match where a name has several variants).
 FUNCTIONS = {
-    "workers": r"^lipbench::app::run_experiments\(.*\)::\{lambda\(\)#2\}::operator\(\)",
+    "workers": r"^lipbench::experiments::execute_units\(",
     "run_trial": r"^lipbench::run_trial" + ABI + r"\(",
     "simulator": r"^lipbench::Simulator::run_round" + ABI + r"\(",
     "cvode": r"^CVode$",
@@ -31,8 +31,8 @@ FUNCTIONS = {
     "count_prompt_tokens": r"^lipbench::llm::count_prompt_tokens" + ABI + r"\(",
     "render_observation": r"^lipbench::render_observation" + ABI + r"\(",
     "catalog": r"^lipbench::ScenarioCatalog::load" + ABI + r"\(",
-    "tables": r"^lipbench::app::write_tables" + ABI + r"\(",
-    "report": r"^lipbench::app::write_report" + ABI + r"\(",
+    "tables": r"^lipbench::experiments::write_tables" + ABI + r"\(",
+    "report": r"^lipbench::experiments::write_report" + ABI + r"\(",
 }
 
 

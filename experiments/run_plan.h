@@ -67,6 +67,8 @@ struct ModelPlan {
   llm::BackendSpec default_model;  ///< --llm with --model/--base-url/--api-key-env merged in
   /// --llm-for PLANNER=SPEC: the model of one planner (by its name, variants included).
   std::map<std::string, llm::BackendSpec> per_planner;
+  /// How the models' answers are cached. `lipbench run` and `reproduce` choose off when no cache
+  /// file is named and every model is the reference backend, else rw (docs/llm-backends.md).
   llm::CacheMode cache_mode = llm::CacheMode::read_write;
   std::filesystem::path cache_file;  ///< empty: DIR/llm-cache.sqlite of the run directory
 

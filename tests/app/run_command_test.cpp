@@ -75,10 +75,11 @@ json read_json(const fs::path& path) { return json::parse(read_text(path)); }
 
 class RunCommand : public lipbench::test::ProgramTest {
  protected:
-  /// An uninterrupted run of the selection into root/name.
-  fs::path baseline(const std::string& name = "baseline") {
+  /// An uninterrupted run of the selection into root/name, with `flags` added.
+  fs::path baseline(const std::string& name = "baseline", const std::string& flags = "") {
     const fs::path dir = root_ / name;
-    const ProgramRun r = lipbench("run " + kSelection + " --jobs 2 --out " + dir.string());
+    const ProgramRun r =
+        lipbench("run " + kSelection + " --jobs 2 " + flags + " --out " + dir.string());
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return dir;
   }
@@ -132,6 +133,25 @@ TEST_F(RunCommand, ARunWritesItsFiles) {
   EXPECT_NE(tables.find("## Table II:"), std::string::npos);
   EXPECT_NE(tables.find("## Table III:"), std::string::npos);
   EXPECT_EQ(tables.find("## Table IV:"), std::string::npos);  // no Experiment 2 trial
+}
+
+TEST_F(RunCommand, TheReferenceModelIsNotCachedUnlessACacheIsAskedFor) {
+  const fs::path plain = baseline();
+  EXPECT_FALSE(fs::exists(plain / "llm-cache.sqlite"));
+  const json manifest = read_json(plain / "manifest.json");
+  EXPECT_EQ(manifest["cache"]["mode"], "off");
+  EXPECT_TRUE(manifest["cache"]["file"].is_null());
+
+  const fs::path recorded = baseline("recorded", "--cache-mode rw");
+  EXPECT_TRUE(fs::exists(recorded / "llm-cache.sqlite"));
+  EXPECT_EQ(read_json(recorded / "manifest.json")["cache"]["mode"], "rw");
+  EXPECT_EQ(comparable_records(recorded), comparable_records(plain));
+
+  // A named cache file is used in rw mode without --cache-mode.
+  const fs::path file = root_ / "named.sqlite";
+  baseline("named", "--cache " + file.string());
+  EXPECT_TRUE(fs::exists(file));
+  EXPECT_EQ(read_json(root_ / "named" / "manifest.json")["cache"]["mode"], "rw");
 }
 
 TEST_F(RunCommand, ResumeAfterAnEmulatedKillGivesTheUninterruptedRun) {
@@ -263,7 +283,7 @@ TEST_F(RunCommand, ShardsMergedEqualTheUnshardedRun) {
 }
 
 TEST_F(RunCommand, ReplayFromACompleteCacheMakesNoBackendCall) {
-  const fs::path recorded = baseline();
+  const fs::path recorded = baseline("recorded", "--cache-mode rw");
   const fs::path replay = root_ / "replay";
   const ProgramRun r = lipbench("run " + kSelection + " --jobs 2 --cache " +
                                 (recorded / "llm-cache.sqlite").string() +

@@ -21,8 +21,9 @@ compare=$source_dir/scripts/compare-runs.py
 
 # Experiment 1, Environment A, groups G1 and G2, three planners: 270 trials, about 68 per shard,
 # which keeps a shard running long enough (a second or more with one job) to be interrupted.
+# --cache-mode rw: the reference model is not cached by default, and the merged cache is checked.
 # shellcheck disable=SC2054 # commas separate the values of one option
-selection=(--experiment exp1 --env A --groups G1,G2 --planners lip-llm,roco,smart-llm)
+selection=(--experiment exp1 --env A --groups G1,G2 --planners lip-llm,roco,smart-llm --cache-mode rw)
 shards=4
 deadline_s=200 # the shards and the merge job must be done this long after submission
 
