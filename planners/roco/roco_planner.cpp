@@ -3,10 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <optional>
-#include <regex>
 #include <set>
 #include <sstream>
+#include <string_view>
+#include <utility>
 
 #include "planners/roco/prompts.h"
 #include "planners/roco/roco_parser.h"
@@ -17,81 +19,183 @@ namespace lipbench {
 
 namespace {
 
-bool names(const std::string& list, const std::string& robot) {
-  return std::regex_search(list, std::regex("\\b" + robot + "\\b"));
+bool is_word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+/// True when `word` occurs in `text` between word boundaries (where the regex \bword\b finds it).
+bool names(std::string_view text, std::string_view word) {
+  if (word.empty()) return false;
+  for (auto at = text.find(word); at != std::string_view::npos; at = text.find(word, at + 1)) {
+    // \b holds between two characters exactly one of which is a word character.
+    const std::size_t end = at + word.size();
+    const bool starts = (at > 0 && is_word_char(text[at - 1])) != is_word_char(word.front());
+    const bool ends = (end < text.size() && is_word_char(text[end])) != is_word_char(word.back());
+    if (starts && ends) return true;
+  }
+  return false;
+}
+
+/// An area line, "- AREA (in the ROOM). Spots: SPOTS.": AREA and SPOTS. Where the parts could
+/// be cut in several ways, AREA is the longest and then SPOTS the shortest.
+std::optional<std::pair<std::string_view, std::string_view>> area_line(std::string_view line) {
+  constexpr std::string_view room = " (in the ", spots = "). Spots: ";
+  if (!line.starts_with("- ") || !line.ends_with('.')) return std::nullopt;
+  const std::size_t last = line.size() - 1;  // the final '.'
+  if (last < spots.size()) return std::nullopt;
+  // The last "). Spots: " that leaves the final '.' after it.
+  const std::size_t s = line.rfind(spots, last - spots.size());
+  if (s == std::string_view::npos) return std::nullopt;
+  // The last " (in the " with AREA not empty and a room name of at least one character before s.
+  for (std::size_t r = line.rfind(room); r != std::string_view::npos && r >= 3;
+       r = line.rfind(room, r - 1)) {
+    if (s < r + room.size() + 1) continue;
+    return std::pair{line.substr(2, r - 2), line.substr(s + spots.size(), last - s - spots.size())};
+  }
+  return std::nullopt;
+}
+
+/// An object line, "- OBJECT: on|in WHERE. REST": OBJECT, "on" or "in", WHERE (up to the first
+/// ". "), REST.
+struct ObjectLine {
+  std::string_view object, relation, where, rest;
+};
+std::optional<ObjectLine> object_line(std::string_view line) {
+  if (!line.starts_with("- ")) return std::nullopt;
+  const std::size_t colon = line.find(':', 2);
+  if (colon == std::string_view::npos || colon == 2) return std::nullopt;
+  std::string_view after = line.substr(colon);
+  std::string_view relation;
+  if (after.starts_with(": on "))
+    relation = "on";
+  else if (after.starts_with(": in "))
+    relation = "in";
+  else
+    return std::nullopt;
+  const std::size_t where = colon + 5;
+  if (where >= line.size()) return std::nullopt;
+  const std::size_t stop = line.find(". ", where + 1);
+  if (stop == std::string_view::npos) return std::nullopt;
+  return ObjectLine{line.substr(2, colon - 2), relation, line.substr(where, stop - where),
+                    line.substr(stop + 2)};
+}
+
+/// An arm's line "- NAME: robot arm at ... It can grasp ...": the part before " It can grasp"
+/// (up to its last occurrence), with its '.'.
+std::optional<std::string_view> arm_without_grasp(std::string_view line) {
+  constexpr std::string_view arm = ": robot arm at ", grasp = " It can grasp ";
+  if (!line.starts_with("- ")) return std::nullopt;
+  const std::size_t space = line.find(' ', 2);
+  if (space == std::string_view::npos || space < 4) return std::nullopt;
+  const std::size_t colon = space - 1;  // NAME is the non-blank run after "- ", then ": "
+  if (line.substr(colon, arm.size()) != arm) return std::nullopt;
+  const std::size_t body = colon + arm.size();
+  for (std::size_t g = line.rfind(grasp); g != std::string_view::npos && g >= body + 1;
+       g = line.rfind(grasp, g - 1)) {
+    if (line[g - 1] == '.') return line.substr(0, g);
+  }
+  return std::nullopt;
+}
+
+/// "Reachable by ARMS; graspable by ARMS." in an object line's rest: the two lists (the first
+/// such phrase).
+std::optional<std::pair<std::string_view, std::string_view>> access_lists(std::string_view rest) {
+  constexpr std::string_view reachable = "Reachable by ", graspable = "; graspable by ";
+  for (std::size_t at = rest.find(reachable); at != std::string_view::npos;
+       at = rest.find(reachable, at + 1)) {
+    const std::size_t reach = at + reachable.size();
+    const std::size_t semicolon = rest.find(';', reach);
+    if (semicolon == std::string_view::npos || semicolon == reach) continue;
+    if (rest.substr(semicolon, graspable.size()) != graspable) continue;
+    const std::size_t grasp = semicolon + graspable.size();
+    const std::size_t dot = rest.find('.', grasp);
+    if (dot == std::string_view::npos || dot == grasp) continue;
+    return std::pair{rest.substr(reach, semicolon - reach), rest.substr(grasp, dot - grasp)};
+  }
+  return std::nullopt;
 }
 
 }  // namespace
 
 std::string private_view(const std::string& observation, const std::string& robot) {
-  static const std::regex access(R"(Reachable by ([^;]+); graspable by ([^.]+)\.)");
-  static const std::regex area_line(R"(^- (.+) \(in the .+\)\. Spots: (.*)\.$)");
-  static const std::regex object_line(R"(^- ([^:]+): (on|in) (.+?)\. (.*)$)");
-  static const std::regex arm_grasp(R"(^(- \S+: robot arm at .*\.) It can grasp .*$)");
-  std::vector<std::string> lines;
+  std::vector<std::string_view> lines;
   {
-    std::istringstream in(observation);
-    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    std::string_view text = observation;
+    while (!text.empty()) {
+      const std::size_t end = text.find('\n');
+      lines.push_back(text.substr(0, end));
+      if (end == std::string_view::npos) break;
+      text.remove_prefix(end + 1);
+    }
   }
   // Handover spots as "area, spot", the supports of other objects, and this robot's kind.
-  std::set<std::string> handovers, supports;
+  std::set<std::string, std::less<>> handovers, supports;
   bool mobile = false;
-  for (const auto& line : lines) {
-    std::smatch m;
-    if (std::regex_match(line, m, area_line)) {
-      std::stringstream spots(m[2].str());
-      for (std::string spot; std::getline(spots, spot, ',');) {
-        spot.erase(0, spot.find_first_not_of(' '));
-        const std::string marker = " (handover)";
+  const std::string own_mobile = "- " + robot + ": mobile robot";
+  for (const auto line : lines) {
+    if (const auto area = area_line(line)) {
+      std::string_view spots = area->second;
+      while (true) {
+        const std::size_t comma = spots.find(',');
+        std::string_view spot = spots.substr(0, comma);
+        const std::size_t first = spot.find_first_not_of(' ');
+        spot.remove_prefix(first == std::string_view::npos ? spot.size() : first);
+        constexpr std::string_view marker = " (handover)";
         if (spot.size() > marker.size() && spot.ends_with(marker)) {
-          handovers.insert(m[1].str() + ", " + spot.substr(0, spot.size() - marker.size()));
+          handovers.insert(std::string(area->first) + ", " +
+                           std::string(spot.substr(0, spot.size() - marker.size())));
         }
+        if (comma == std::string_view::npos) break;
+        spots.remove_prefix(comma + 1);
       }
-    } else if (std::regex_match(line, m, object_line)) {
-      supports.insert(m[3]);
+    } else if (const auto object = object_line(line)) {
+      supports.emplace(object->where);
     }
-    if (line.rfind("- " + robot + ": mobile robot", 0) == 0) mobile = true;
+    if (line.starts_with(own_mobile)) mobile = true;
   }
   enum class Section { other, robots, objects } section = Section::other;
+  const std::string own_line = "- " + robot + ":";
   std::string out;
-  for (std::string line : lines) {
+  out.reserve(observation.size() + 256);
+  for (const auto line : lines) {
     if (line == "Robots:")
       section = Section::robots;
     else if (line == "Objects:")
       section = Section::objects;
-    else if (line.rfind("- ", 0) != 0)
+    else if (!line.starts_with("- "))
       section = Section::other;
-    std::smatch m;
-    if (section == Section::robots && line.rfind("- " + robot + ":", 0) != 0 &&
-        std::regex_match(line, m, arm_grasp)) {
-      // Another arm's colour constraint is private to it; it tells the others in the dialogue.
-      line = m[1].str() + " It tells the others itself what it may grasp.";
-    }
-    if (section == Section::objects && std::regex_match(line, m, object_line)) {
-      const std::string prefix = "- " + m[1].str() + ": " + m[2].str() + " " + m[3].str() + ". ";
-      std::string mine;
-      if (mobile) {
-        if (m[3] == robot)
-          mine = "It is on your tray.";
-        else if (m[2] == "on" && handovers.count(m[3]) && !supports.count(m[1]))
-          mine = "You can take it from its handover spot.";
-        else if (m[2] == "on" && handovers.count(m[3]))
-          mine = "It is on a handover spot, under another object.";
-        else
-          mine = "You cannot take it: it is not on a handover spot.";
-      } else {
-        std::smatch a;
-        const std::string rest = m[4];
-        if (std::regex_search(rest, a, access) && names(a[1], robot)) {
-          mine = names(a[2], robot) ? "You can reach and grasp it."
-                                    : "You can reach it but may not grasp it.";
-        } else {
-          mine = "You cannot reach it.";
-        }
+    if (section == Section::robots && !line.starts_with(own_line)) {
+      if (const auto arm = arm_without_grasp(line)) {
+        // Another arm's colour constraint is private to it; it tells the others in the dialogue.
+        out.append(*arm).append(" It tells the others itself what it may grasp.\n");
+        continue;
       }
-      line = prefix + mine;
     }
-    out += line + "\n";
+    if (section == Section::objects) {
+      if (const auto o = object_line(line)) {
+        std::string_view mine;
+        if (mobile) {
+          if (o->where == robot)
+            mine = "It is on your tray.";
+          else if (o->relation == "on" && handovers.count(o->where) && !supports.count(o->object))
+            mine = "You can take it from its handover spot.";
+          else if (o->relation == "on" && handovers.count(o->where))
+            mine = "It is on a handover spot, under another object.";
+          else
+            mine = "You cannot take it: it is not on a handover spot.";
+        } else {
+          const auto access = access_lists(o->rest);
+          if (access && names(access->first, robot)) {
+            mine = names(access->second, robot) ? "You can reach and grasp it."
+                                                : "You can reach it but may not grasp it.";
+          } else {
+            mine = "You cannot reach it.";
+          }
+        }
+        out.append("- ").append(o->object).append(": ").append(o->relation).append(" ");
+        out.append(o->where).append(". ").append(mine).append("\n");
+        continue;
+      }
+    }
+    out.append(line).append("\n");
   }
   return out;
 }
