@@ -10,6 +10,9 @@
 // (normalization and parse, uncached; the first reading of a word also looks it up in WordNet).
 //
 // Usage: lipbench_reading_check [--scenarios DIR] EXPERIMENT...
+//        lipbench_reading_check [--scenarios DIR] --read TRIAL_ID < sentences
+// The second form reads each line of stdin as an instruction in the world of the trial and prints
+// its normalized text and the placements of the reading (for trying sentences by hand).
 
 #include <chrono>
 #include <iostream>
@@ -87,15 +90,39 @@ nlohmann::json check(const Trial& trial, const Lexicon& lexicon) {
   return line;
 }
 
+/// One line per placement of the reading of `text` in `world` ("object -> target"), or the error.
+std::string describe_reading(const std::string& text, const TextWorld& world,
+                             const Lexicon& lexicon) {
+  const std::string normalized = normalize_instruction(text, lexicon);
+  std::string out = "  normalized: " + normalized + "\n";
+  auto goal = parse_normalized_instruction(normalized, world);
+  if (!goal) return out + "  error: " + goal.error().message + "\n";
+  for (const auto& p : goal->placements) {
+    out += "  " + p.object + " -> " + (p.target.area.empty() ? "" : p.target.area + ", ") +
+           p.target.name + "\n";
+  }
+  for (const auto& c : goal->choices) {
+    out += "  distinct:";
+    for (const auto& o : c.objects) out += " " + o + ";";
+    out += " among";
+    for (const auto& spot : c.spots) out += " " + spot + ";";
+    out += "\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string dir = default_scenarios_dir();
   std::vector<std::string> experiments;
+  std::string read_in;
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
     if (arg == "--scenarios" && i + 1 < argc) {
       dir = argv[++i];
+    } else if (arg == "--read" && i + 1 < argc) {
+      read_in = argv[++i];
     } else {
       experiments.push_back(arg);
     }
@@ -106,6 +133,23 @@ int main(int argc, char** argv) {
     return 1;
   }
   const Lexicon lexicon;
+  if (!read_in.empty()) {
+    const std::string experiment = read_in.substr(0, read_in.find(':'));
+    for (const Trial* t : catalog->trials_of(experiment)) {
+      if (t->id != read_in) continue;
+      auto world = parse_world_text(render_observation(t->env, t->initial));
+      if (!world) {
+        std::cerr << world.error().message << "\n";
+        return 1;
+      }
+      for (std::string line; std::getline(std::cin, line);) {
+        if (!line.empty()) std::cout << line << "\n" << describe_reading(line, *world, lexicon);
+      }
+      return 0;
+    }
+    std::cerr << "no trial '" << read_in << "'\n";
+    return 1;
+  }
   for (const auto& e : experiments) {
     auto trials = catalog->trials_of(e);
     if (trials.empty()) {

@@ -2,10 +2,12 @@
 #include "util/strings.h"
 
 #include <algorithm>
+#include <cstring>
 #include <map>
 #include <optional>
 #include <regex>
 #include <set>
+#include <utility>
 
 namespace lipbench::llm::reference {
 
@@ -43,7 +45,22 @@ const std::vector<Rewrite>& place_words() {
   static const std::vector<Rewrite> table{
       {std::regex(R"(\b(anticlockwise|counter clockwise|counter-clockwise|widdershins)\b)"),
        "counterclockwise"},
+      // Compass points as seen on the table's plan (north is the far side) and -most forms.
+      {std::regex(R"(\b(?:north|northern)[- ]?(?:west|western)\b)"), "top left"},
+      {std::regex(R"(\b(?:north|northern)[- ]?(?:east|eastern)\b)"), "top right"},
+      {std::regex(R"(\b(?:south|southern)[- ]?(?:west|western)\b)"), "bottom left"},
+      {std::regex(R"(\b(?:south|southern)[- ]?(?:east|eastern)\b)"), "bottom right"},
+      {std::regex(R"(\b(?:north|northern|northmost)\b)"), "top"},
+      {std::regex(R"(\b(?:south|southern|southmost)\b)"), "bottom"},
+      {std::regex(R"(\b(?:west|western|westmost|leftmost|left-most)\b)"), "left"},
+      {std::regex(R"(\b(?:east|eastern|eastmost|rightmost|right-most)\b)"), "right"},
+      // A move by one spot in a direction: "one place to the left", "a square up".
+      {std::regex(
+           R"(\b(?:one|a|1|a single) (?:spot|place|position|square|step|space|cell)(?: over)? (?:to the |towards the |in the direction of the )?(left|right|up|down|upward|upwards|downward|downwards|forward|forwards|back|backward|backwards)\b)"),
+       "one step $1"},
       {std::regex(R"(\bcolou?r(ed|s)?\b)"), "colour$1"},
+      {std::regex(R"(\b(?:far|extreme|very) (left|right)\b)"), "$1"},
+      {std::regex(R"(\bback (to|in|into|on|onto|at|where)\b)"), "$1"},
       {std::regex(R"(\b(upper|far|rear|back)\b)"), "top"},
       {std::regex(R"(\b(lower|near|front)\b)"), "bottom"},
       {std::regex(R"(\b(top|bottom)-(left|right)\b)"), "$1 $2"},
@@ -55,18 +72,43 @@ const std::vector<Rewrite>& place_words() {
       {std::regex(R"(\b(top|bottom|left|right)-hand side\b)"), "$1 side"},
       {std::regex(R"(\b(centre|center|central|centered|centred)\b)"), "middle"},
       {std::regex(R"(\b(onto|on to|on top of|atop|upon)\b)"), "on"},
+      // "the top of the table", "the left of the kitchen counter": its sides.
+      {std::regex(
+           R"(\bthe (top|bottom|left|right) of the ((?:living room |kitchen )?(?:table|counter))\b)"),
+       "the $1 side of the $2"},
+      // "to its right", "on their left": the spot beside the object just named.
+      {std::regex(R"(\b(?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
+       "on the spot to the $1 of it"},
+      // A bare side: "on the left", "to the right" (not "to the left of", "the left corner").
+      {std::regex(
+           R"(\b(on|at|to|in|towards|toward) the (left|right)\b(?!(?: |-)(?:side|corner|corners|hand|of|edge|end|border|bottom|top))(?!-))"),
+       "$1 the $2 side"},
       {std::regex(R"(\b(inside|into|within)\b)"), "in"},
-      {std::regex(R"(\bthe (red|blue|yellow|green) ones?\b)"), "the $1 block"},
+      // Wishes and checks are the instruction itself: "make sure that A is on S", "I want A on S".
+      {std::regex(
+           R"((^|[.;:] |, then |, and |, )(?:please )?(?:make sure|ensure|see to it|i want|i would like|i'd like|we want|we need|i need|arrange it so|arrange things so)(?: that)? )"),
+       "$1"},
+      // "both" before a place: the objects go there together ("A and B both on the top side").
+      {std::regex(
+           R"(\b(?:the )?(?:two )?corners,? (?:that are |which are |that lie |lying )?(?:both )?(?:on|at|along|of) the (top|bottom|left|right) (?:side|edge)\b)"),
+       "the two $1 corners"},
+      {std::regex(R"(\b(corners?),? both (?:on|at|along) the (top|bottom|left|right) side\b)"),
+       "$2 $1"},
+      // The objects just named together: "put both of them on the middle", "stack both on X".
+      {std::regex(
+           R"(\b(put|place|stack|move|set|pile|bring|carry|take) (?:both of them|the two of them|both(?! (?:the|of the|red|blue|yellow|green|blocks|bowls)\b)|the pair|the stack|the tower|the pile|the whole stack|the whole tower|all of them)\b)"),
+       "$1 them"},
+      {std::regex(R"(\bboth (on|in|at) )"), "$1 "},
       // Possessives of areas: "the kitchen counter's top right corner".
       {std::regex(
            R"(\bthe ((?:living room |kitchen )?(?:table|counter))'s ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)\b)"),
        "the $2 of the $1"},
       // Sequence words are clause joiners: "first", "next", "finally", "after that".
       {std::regex(
-           R"((^|[.;:] )(?:first|firstly|next|finally|lastly|then|afterwards|after that|after this|subsequently|to begin|to start)(?:,)? )"),
+           R"((^|[.;:] )(?:first|firstly|first of all|second|secondly|third|thirdly|fourth|next(?! to\b)|finally|lastly|last|then|afterwards|after that|after this|subsequently|to begin|to begin with|to start|to start with|start by|begin by|in the end|to finish|at last)(?:,)? )"),
        "$1"},
       {std::regex(
-           R"(,? (?:and )?(?:next|finally|lastly|afterwards|after that|after this|subsequently|once that is done|when that is done),? )"),
+           R"(,? (?:and )?(?:next(?! to\b)|finally|lastly|afterwards|after that|after this|subsequently|once that is done|when that is done|once you have done that|once this is done|when you are done|having done that|after doing that|in the end|to finish|second|secondly|third|thirdly),? )"),
        ", then "},
   };
   return table;
@@ -143,6 +185,29 @@ std::string spelled_list(const std::vector<std::string>& colours, const std::str
   return out;
 }
 
+/// The nouns of places after which a relation word may follow ("the corner opposite ...").
+bool is_place_head(const std::string& token) {
+  static const std::set<std::string> heads{"corner",   "side",   "spot",  "place",
+                                           "position", "square", "point", "one"};
+  return heads.count(token) > 0;
+}
+
+/// The relation words the semantic layer reads as they are (not rewritten from WordNet).
+const std::set<std::string>& relation_words_read() {
+  static const std::set<std::string> words{
+      "opposite",     "diagonal",    "diagonally", "below",     "under",
+      "beneath",      "underneath",  "above",      "over",      "behind",
+      "left",         "right",       "across",     "adjacent",  "next",
+      "beside",       "alongside",   "near",       "front",     "top",
+      "bottom",       "up",          "down",       "clockwise", "counterclockwise",
+      "after",        "before",      "that",       "which",     "directly",
+      "immediately",  "just",        "to",         "of",        "from",
+      "on",           "in",          "at",         "is",        "lies",
+      "sits",         "follows",     "following",  "the",       "and",
+      "neighbouring", "neighboring", "nearest"};
+  return words;
+}
+
 /// The lexical pass: descriptions by the colour of a thing, colour terms, colour classes,
 /// object nouns and verbs, each looked up in the lexicon.
 std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
@@ -151,7 +216,7 @@ std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
   // "the block that is (has, shares) the colour of (a) lemon", "the block with the colour of
   // grass", "the block coloured like the sky".
   static const std::regex described(
-      R"(\b(?:the|a|an) ([a-z]+) (?:that|which) (?:is|has|shares|matches|is in) (?:the )?colou?r of (?:the |a |an |ripe |fresh |clear )?([a-z]+)\b|\b(?:the|a|an) ([a-z]+) (?:with|of|in) the colou?r of (?:the |a |an |ripe |fresh |clear )?([a-z]+)\b|\b(?:the|a|an) ([a-z]+) colou?red like (?:the |a |an )?([a-z]+)\b)");
+      R"(\b(?:the|a|an) ([a-z]+) (?:that|which) (?:is|has|shares|matches|is in) (?:the )?colou?r of (?:the |a |an |ripe |fresh |clear )?([a-z]+)\b|\b(?:the|a|an) ([a-z]+) (?:with|of|in|having|sharing|matching)? ?the colou?r of (?:the |a |an |ripe |fresh |clear )?([a-z]+)\b|\b(?:the|a|an) ([a-z]+) colou?red like (?:the |a |an )?([a-z]+)\b)");
   std::string out;
   while (std::regex_search(s, m, described)) {
     int noun = m[1].matched ? 1 : m[3].matched ? 3 : 5;
@@ -194,12 +259,16 @@ std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
     for (const char* suffix : {"-coloured", "-colored", "-colour", "-color"}) {
       if (base.ends_with(suffix)) base.resize(base.size() - std::string(suffix).size());
     }
-    if (i + 1 < tokens.size()) {
-      const std::string kind = lexicon.kind_of(tokens[i + 1]);
+    const std::string next = i + 1 < tokens.size() ? tokens[i + 1] : "";
+    const std::string next_kind = next.empty() ? "" : lexicon.kind_of(next);
+    if (!next_kind.empty()) {
+      // "the warm blocks", and with a quantifier also in the singular: "every cool block".
       const auto colours = lexicon.colour_class(base);
-      if (!kind.empty() && !colours.empty() && tokens[i + 1].ends_with("s")) {
-        if (!result.empty() && result.back() == "the") result.pop_back();
-        result.push_back(spelled_list(colours, kind));
+      static const std::set<std::string> quantifiers{"every", "each", "all", "both", "any"};
+      const bool quantified = !result.empty() && quantifiers.count(result.back());
+      if (!colours.empty() && (next.ends_with("s") || quantified)) {
+        if (!result.empty() && (result.back() == "the" || quantified)) result.pop_back();
+        result.push_back(spelled_list(colours, next_kind));
         ++i;
         continue;
       }
@@ -207,6 +276,22 @@ std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
     if (std::string colour = lexicon.colour_of(t); !colour.empty()) {
       result.push_back(colour);
       continue;
+    }
+    // A word WordNet lacks, before an object noun, by its stem ("viridian").
+    if (!next_kind.empty()) {
+      if (std::string colour = lexicon.colour_by_stem(t); !colour.empty()) {
+        result.push_back(colour);
+        continue;
+      }
+    }
+    // A spatial word after a place noun, by the relation WordNet relates it to ("the corner
+    // kitty-corner to X" -> "the corner opposite to X", "the side underneath" -> "below").
+    if (!result.empty() && is_place_head(result.back()) && !relation_words_read().count(t)) {
+      if (std::string relation = lexicon.relation_of(t);
+          !relation.empty() && relation != "adjacent") {
+        result.push_back(relation);
+        continue;
+      }
     }
     if (std::string kind = lexicon.kind_of(t); !kind.empty()) {
       const bool plural = t.size() > 3 && t.ends_with("s") && !t.ends_with("ss");
@@ -218,9 +303,10 @@ std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
   return joined(result);
 }
 
-/// "the green one": the kind of the latest object of that colour mentioned before (else of the
-/// latest object mentioned, else a block).
-std::string resolve_ones(const std::string& text) {
+/// "the green one(s)": the object of that colour the world has, when it has one; after "in" a
+/// bowl of that colour; else the kind of the latest object of that colour named before (else of
+/// the latest object named, else a block).
+std::string resolve_ones(const std::string& text, const TextWorld& world) {
   static const std::regex one(R"(\b(red|blue|yellow|green) (ones?)\b)");
   static const std::regex object(R"(\b(red|blue|yellow|green)? ?(block|bowl)s?\b)");
   std::string out;
@@ -228,15 +314,19 @@ std::string resolve_ones(const std::string& text) {
   for (std::sregex_iterator it(text.begin(), text.end(), one), e; it != e; ++it) {
     const auto at = static_cast<std::size_t>(it->position(0));
     const std::string before = text.substr(0, at);
+    const std::string colour = (*it)[1];
     std::string kind, same_colour_kind;
     for (std::sregex_iterator o(before.begin(), before.end(), object), oe; o != oe; ++o) {
       kind = (*o)[2];
-      if ((*o)[1] == (*it)[1]) same_colour_kind = (*o)[2];
+      if ((*o)[1] == colour) same_colour_kind = (*o)[2];
     }
     if (!same_colour_kind.empty()) kind = same_colour_kind;
+    const bool has_block = world.object(colour + " block") != nullptr;
+    const bool has_bowl = world.object(colour + " bowl") != nullptr;
+    if (has_block != has_bowl) kind = has_block ? "block" : "bowl";
+    if (has_bowl && (before.ends_with(" in the ") || before.ends_with(" into the "))) kind = "bowl";
     if (kind.empty()) kind = "block";
-    out += text.substr(last, at - last) + (*it)[1].str() + " " + kind +
-           ((*it)[2] == "ones" ? "s" : "");
+    out += text.substr(last, at - last) + colour + " " + kind + ((*it)[2] == "ones" ? "s" : "");
     last = at + static_cast<std::size_t>(it->length(0));
   }
   return out + text.substr(last);
@@ -258,7 +348,17 @@ std::string reorder_after_clauses(const std::string& text, const Lexicon& lexico
     } else if (m[2] == "before") {
       out += m[1].str() + ", then " + verb + " " + m[4].str();
     } else {
-      out += verb + " " + m[4].str() + ", then " + m[1].str();
+      // The clause that moves first cannot refer to a place named after it: "there" becomes
+      // the place the main clause names ("move B to S after putting A there").
+      static const std::regex spot(
+          R"(\b(?:top|bottom) (?:left|right) corner|\b(?:top|bottom|left|right) side|\bmiddle)");
+      static const std::regex there(R"(\bthere\b)");
+      std::string first = m[4].str();
+      std::smatch place;
+      const std::string main = m[1].str();
+      if (std::regex_search(first, there) && std::regex_search(main, place, spot))
+        first = std::regex_replace(first, there, "on the " + place.str());
+      out += verb + " " + first + ", then " + main;
     }
     s = m.suffix().str();
   }
@@ -490,6 +590,99 @@ std::string resolve_object_references(std::string s, const TextWorld& world) {
   return s;
 }
 
+/// "between A and B" (spots or objects, "between the red and the blue block"): the spot of the
+/// grid halfway between their spots, when there is one; left as it is otherwise (not understood).
+std::string resolve_between(std::string s, const TextWorld& world) {
+  static const std::regex between(
+      "\\bbetween (?:the )?((?:red|blue|yellow|green)(?: (?:block|bowl))?|" + kSpotAlternatives +
+      ") and (?:the )?(" + kObjectAlternatives + "|" + kSpotAlternatives + ")s?\\b");
+  std::smatch m;
+  for (int guard = 0; guard < 8 && std::regex_search(s, m, between); ++guard) {
+    std::string a = m[1], b = m[2];
+    const std::size_t at = static_cast<std::size_t>(m.position(0));
+    auto spot_of = [&](const std::string& ref) {
+      if (grid_of(ref)) return ref;
+      std::string object = ref;
+      if (object.find(' ') == std::string::npos) object += b.substr(b.find(' '));
+      if (object == "bowl") object = only_bowl(world);
+      return spot_of_object(s, at, object, world);
+    };
+    auto ga = grid_of(spot_of(a)), gb = grid_of(spot_of(b));
+    if (!ga || !gb || (ga->x + gb->x) % 2 != 0 || (ga->y + gb->y) % 2 != 0) break;
+    const int x = (ga->x + gb->x) / 2, y = (ga->y + gb->y) / 2;
+    if ((x == ga->x && y == ga->y) || (x == gb->x && y == gb->y)) break;
+    s = m.prefix().str() + "on the " + spot_at(x, y) + m.suffix().str();
+  }
+  return s;
+}
+
+/// Places relative to where an object is: "the red block one step left" (the spot next to it in
+/// that direction) and "the red block ... the opposite corner/side" (its reflection through the
+/// middle), from where the text puts the object before, else where it is.
+std::string resolve_moves(std::string s, const TextWorld& world) {
+  std::smatch m;
+  static const std::regex step(
+      "\\bthe (" + kObjectAlternatives +
+      R"() one step (left|right|up|down|upward|upwards|downward|downwards|forward|forwards|back|backward|backwards)\b)");
+  for (int guard = 0; guard < 8 && std::regex_search(s, m, step); ++guard) {
+    const std::string from =
+        spot_of_object(s, static_cast<std::size_t>(m.position(0)), m[1], world);
+    const std::string direction = m[2];
+    const std::string relation = direction == "left" || direction == "right" ? direction
+                                 : direction.starts_with("up") || direction.starts_with("forward")
+                                     ? "above"
+                                     : "below";
+    auto spot = from.empty() ? std::nullopt : related_spot("spot", relation, from);
+    if (!spot) break;  // left as it is: "step" is not understood
+    s = m.prefix().str() + "the " + m[1].str() + " to the " + *spot + m.suffix().str();
+  }
+  static const std::regex opposite(
+      R"(\bthe opposite (corner|side|spot|place|position|end)\b(?! (?:of|to|from|across)\b))");
+  static const std::regex named_object("\\b(" + kObjectAlternatives + ")\\b");
+  for (int guard = 0; guard < 8 && std::regex_search(s, m, opposite); ++guard) {
+    const std::string before = m.prefix().str();
+    std::string object;
+    for (std::sregex_iterator it(before.begin(), before.end(), named_object), e; it != e; ++it)
+      object = (*it)[1];
+    if (object == "bowl") object = only_bowl(world);
+    const std::string from = object.empty() ? "" : spot_of_object(s, before.size(), object, world);
+    auto spot = from.empty() ? std::nullopt : related_spot(m[1], "opposite", from);
+    if (!spot) break;
+    s = before + "the " + *spot + m.suffix().str();
+  }
+  return s;
+}
+
+/// Words that refer to the latest spot named before them: "that corner", "the same side",
+/// "this spot", "there" (not "there is", not "the table there"), rewritten to that spot.
+std::string resolve_spot_pronouns(std::string s) {
+  static const std::regex pronoun(
+      R"(\b(?:that|this|the same) (?:corner|side|spot|place|position|square)\b|\bthere\b)");
+  static const std::regex last_spot("\\b(" + kSpotAlternatives + ")\\b");
+  std::smatch m;
+  std::size_t from = 0;
+  for (int guard = 0; guard < 8; ++guard) {
+    const std::string rest = s.substr(from);
+    if (!std::regex_search(rest, m, pronoun)) break;
+    const std::size_t at = from + static_cast<std::size_t>(m.position(0));
+    const std::size_t end = at + static_cast<std::size_t>(m.length(0));
+    const std::string before = s.substr(0, at), after = s.substr(end);
+    from = end;
+    if (m.str() == "there" &&
+        (before.ends_with("table ") || before.ends_with("counter ") || before.ends_with("room ") ||
+         before.ends_with("kitchen ") || after.starts_with(" is") || after.starts_with(" are")))
+      continue;
+    std::string spot;
+    for (std::sregex_iterator it(before.begin(), before.end(), last_spot), e; it != e; ++it)
+      spot = (*it)[1];
+    if (spot.empty()) continue;
+    const std::string with = m.str() == "there" ? "on the " + spot : "the " + spot;
+    s = before + with + after;
+    from = before.size() + with.size();
+  }
+  return s;
+}
+
 /// Relational descriptions of places and sets, rewritten to what they denote.
 std::string resolve_places(std::string s, const TextWorld& world) {
   std::smatch m;
@@ -508,16 +701,55 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     s = m.prefix().str() + "the " + m[1].str() + " " + (m[2] == "left" ? "right" : "left") +
         " corner" + m.suffix().str();
   }
-  s = resolve_object_references(s, world);
-  s = resolve_relative_places(s, world);
+  // "put B under A": A goes on B.
+  static const Rewrite under_object{
+      std::regex(
+          R"(\bthe ((?:red|blue|yellow|green) (?:block|bowl)) (?:under|beneath|below|underneath) the ((?:red|blue|yellow|green) block)\b)"),
+      "the $2 on the $1"};
+  s = rewritten(s, under_object);
+  // "to the left of the blue block": the spot beside where the block is (or goes).
+  static const Rewrite beside_object{
+      std::regex(
+          R"(\b(?:to|on|at) the (left|right) (?:hand side )?of the ((?:red|blue|yellow|green) (?:block|bowl))\b)"),
+      "on the spot to the $1 of the $2"};
+  s = rewritten(s, beside_object);
+  s = resolve_between(s, world);
+  // "do not move the red block", "leave the blue block alone": nothing to do for it.
+  static const Rewrite untouched{
+      std::regex(
+          R"((?:,? (?:and |but )?)?\b(?:do not|don't|dont|never|please do not|without) (?:move|moving|touch|touching|disturb|disturbing|shift|shifting|pick up|picking up) the (?:red|blue|yellow|green) (?:block|bowl)(?: at all)?\b)"),
+      ""};
+  s = rewritten(s, untouched);
+  // ", which should be in the middle": a placement of the object just named.
+  static const std::regex which_goes(
+      R"(,? (?:which|that) (?:should |must |has to |needs to |is to |will |shall |ought to )?(?:be placed |be put |be set |be |go |goes |stand |sit |end up |ends up |stay |stays |remain |remains |lie )(on|in|at) )");
+  static const std::regex named_object(R"(\b(?:red|blue|yellow|green) (?:block|bowl)\b)");
+  for (int guard = 0; guard < 8 && std::regex_search(s, m, which_goes); ++guard) {
+    const std::string before = m.prefix().str();
+    std::string last;
+    for (std::sregex_iterator it(before.begin(), before.end(), named_object), e; it != e; ++it)
+      last = it->str();
+    if (last.empty()) break;
+    s = before + ", and put the " + last + " " + m[1].str() + " " + m.suffix().str();
+  }
+  // "switch the red and blue blocks": two objects named in one phrase.
+  static const Rewrite pair_of{
+      std::regex(
+          R"(\b(swap|exchange|switch|trade|interchange)(?: the (?:positions|places|spots|locations) of)? the (red|blue|yellow|green) and (?:the )?(red|blue|yellow|green) (block|bowl)s\b)"),
+      "$1 the $2 $4 and the $3 $4"};
+  s = rewritten(s, pair_of);
   static const std::regex where_now(
-      R"(\b(?:where|to the place where|to the spot where|the place where|the spot where) the ((?:red|blue|yellow|green) (?:block|bowl)) (?:is|sits|stands|lies|was|currently is|currently sits|currently stands|is now|is right now|is at the moment|is standing|is sitting)(?: now| currently| right now| at the moment| at present)?\b)");
+      R"(\b(?:(?:to |on |at |in )?the (?:one|corner|side|spot|place|position|square) )?(?:where|in which|on which|at which) the ((?:red|blue|yellow|green) (?:block|bowl)) (?:is|sits|stands|lies|was|currently is|currently sits|currently stands|is now|is right now|is at the moment|is standing|is sitting)(?: now| currently| right now| at the moment| at present)?\b)");
   while (std::regex_search(s, m, where_now)) {
     const TextObject* o = world.object(m[1]);
     std::string place =
         o && o->location.kind == TextLocation::Kind::spot ? "the " + o->location.name : "its place";
     s = m.prefix().str() + place + m.suffix().str();
   }
+  s = resolve_object_references(s, world);
+  s = resolve_spot_pronouns(s);
+  s = resolve_moves(s, world);
+  s = resolve_relative_places(s, world);
   static const std::regex swap(
       R"(\b(?:swap|exchange|switch|trade|interchange)(?: the (?:positions|places|spots|locations) of)? the ((?:red|blue|yellow|green) (?:block|bowl)) (?:and|with) the ((?:red|blue|yellow|green) (?:block|bowl))(?:'s)?(?: (?:positions|places|spots|locations))?\b)");
   while (std::regex_search(s, m, swap)) {
@@ -530,7 +762,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
         m[2].str() + " on the " + a->location.name + m.suffix().str();
   }
   static const std::regex every_not(
-      R"(\b(?:every|each|all the|all) blocks? that (?:is|are) not (red|blue|yellow|green)\b)");
+      R"(\b(?:every|each|all the|all|the|all of the) blocks? (?:that|which) (?:is not|are not|isn't|aren't) (?:coloured )?(red|blue|yellow|green)\b)");
   while (std::regex_search(s, m, every_not))
     s = m.prefix().str() + blocks_except(world, {m[1]}) + m.suffix().str();
   // Exceptions: "all the blocks except the blue one", "every block but the red block", also with
@@ -552,25 +784,33 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     s = m.prefix().str() + blocks_except(world, {m[1]}) + m.suffix().str();
   // "the other blocks", "the remaining blocks", "the rest of the blocks": those not named before.
   static const std::regex others(
-      R"(\b(?:the |all the |all )?(?:two |three )?(?:other|remaining|rest of the|leftover) blocks\b)");
-  static const std::regex named_block(R"(\b(red|blue|yellow|green) block\b)");
+      R"(\b(?:the |all the |all )?(?:two |three )?(?:other|remaining|rest of the|leftover) blocks\b|\bthe rest(?: of them)?\b|\bthe others\b|\bthe other ones\b)");
+  // Blocks named before, also in lists: "the red and blue blocks".
+  static const std::regex named_blocks(
+      R"(\b((?:(?:red|blue|yellow|green)(?:, and |, | and | ))*(?:red|blue|yellow|green)) blocks?\b)");
   while (std::regex_search(s, m, others)) {
     std::vector<std::string> named;
     const std::string before = m.prefix().str();
-    for (std::sregex_iterator it(before.begin(), before.end(), named_block), e; it != e; ++it)
-      named.push_back((*it)[1]);
+    for (std::sregex_iterator it(before.begin(), before.end(), named_blocks), e; it != e; ++it) {
+      const std::string list = (*it)[1];
+      for (std::sregex_iterator c(list.begin(), list.end(), colour_word), ce; c != ce; ++c)
+        named.push_back(c->str());
+    }
     s = m.prefix().str() + blocks_except(world, named) + m.suffix().str();
   }
   static const std::regex all_blocks(
-      R"(\b(?:all|each|every one|both) (?:the |four |of the |of )*blocks\b|\bthe blocks\b(?= (?:in|on) (?:the|it)\b))");
+      R"(\b(?:all|each|every one|both) (?:the |four |of the |of )*blocks\b|\b(?:every|each) (?:single )?block\b(?! (?:of|that|which)\b)|\bevery(?:thing| object| one of them)\b|\bthe blocks\b(?= (?:in|on) (?:the|it)\b))");
   s = std::regex_replace(s, all_blocks, blocks_except(world, {}));
   // "leave the red block where it is": nothing to do for it.
   static const Rewrite leave{
       std::regex(
-          R"(,? ?(?:and )?(?:leave|keep) the (?:red|blue|yellow|green) (?:block|bowl) (?:where it is|in place|where it stands|as it is|untouched)\b)"),
+          R"(,? ?(?:and )?(?:leave|keep) the (?:red|blue|yellow|green) (?:block|bowl) (?:where it is|in place|where it stands|as it is|as is|untouched|alone|be|unmoved|where it was)\b)"),
       ""};
-  static const Rewrite beside_it{std::regex(R"(\b(?:beside|next to|alongside) it (on|at|in) )"),
-                                 "$1 "};
+  // "next to it on the top side", "beside the red block on the left side": the spot says where.
+  static const Rewrite beside_it{
+      std::regex(
+          R"(\b(?:beside|next to|alongside|adjacent to|close to|near|by) (?:it|them|that|the (?:(?:red|blue|yellow|green) )?(?:block|bowl)),? (on|at|in) )"),
+      "$1 "};
   s = rewritten(s, leave);
   s = rewritten(s, beside_it);
   // Take-from phrases name where an object is, not where it goes.
@@ -593,9 +833,11 @@ struct WorldPatterns {
   std::optional<std::regex> qualified_spot;
   /// For find_mentions: each spot (longest first) with its optional "of/on the <area>" suffix.
   std::vector<std::pair<std::string, std::regex>> spot_mentions;
+  /// The names of the world's areas.
+  std::vector<std::string> areas;
 
   explicit WorldPatterns(const TextWorld& world) {
-    std::vector<std::string> spots, areas;
+    std::vector<std::string> spots;
     for (const auto& a : world.areas) {
       areas.push_back(a.name);
       for (const auto& s : a.spots) spots.push_back(s);
@@ -619,7 +861,8 @@ struct WorldPatterns {
 /// Gives every unqualified spot of a sentence the area of the nearest qualified spot after it
 /// ("the bottom left corner and ... the bottom right corner of the living room table"), else
 /// before.
-std::string qualify_areas(const std::string& sentence, const WorldPatterns& patterns) {
+std::string qualify_areas(const std::string& sentence, const WorldPatterns& patterns,
+                          const std::string& default_area) {
   if (!patterns.qualified_spot) return sentence;
   const std::regex& spot_re = *patterns.qualified_spot;
   struct Hit {
@@ -634,9 +877,26 @@ std::string qualify_areas(const std::string& sentence, const WorldPatterns& patt
   std::string out = sentence;
   for (std::size_t i = hits.size(); i-- > 0;) {
     if (!hits[i].area.empty()) continue;
-    std::string area;
+    std::string area = default_area;
     for (std::size_t j = i + 1; j < hits.size() && area.empty(); ++j) area = hits[j].area;
     for (std::size_t j = i; j-- > 0 && area.empty();) area = hits[j].area;
+    // Else the area the sentence names on its own, the nearest before the spot, else after it
+    // ("move the green block to the kitchen counter and put it on the middle").
+    std::size_t best_before = std::string::npos, best_after = std::string::npos;
+    std::string before_area, after_area;
+    for (const auto& a : patterns.areas) {
+      if (!area.empty()) break;
+      for (auto at = sentence.find(a); at != std::string::npos; at = sentence.find(a, at + 1)) {
+        if (at < hits[i].end && (best_before == std::string::npos || at > best_before)) {
+          best_before = at;
+          before_area = a;
+        } else if (at >= hits[i].end && at < best_after) {
+          best_after = at;
+          after_area = a;
+        }
+      }
+    }
+    if (area.empty()) area = before_area.empty() ? after_area : before_area;
     if (!area.empty()) out.insert(hits[i].end, " of the " + area);
   }
   return out;
@@ -755,6 +1015,10 @@ std::vector<std::string> split_sentences(const std::string& text) {
 std::vector<std::string> split_clauses(const std::string& sentence) {
   static const std::regex verbs(
       R"(^(put|place|stack|move|set|bring|arrange|pile|build|transfer|carry|drop|position|take|make|keep|leave|swap|fill|empty|gather|return|line)\b)");
+  // A clause with its own subject: "..., and the yellow block ends up in the kitchen".
+  static const std::regex subject(
+      R"(^(?:the )?(?:(?:red|blue|yellow|green) (?:block|bowl)|it) (?:goes|go|ends?|should|must|is|are|stays?|remains?|needs?|has|have|belongs?|sits?|will|can|shall|wants?|gets?)\b)");
+  static const std::regex place_phrase(R"( (?:on|in|to|at) )");
   static const std::regex joiner(
       R"((?:,\s*|\s+)(?:and\s+then|then|and|after that|finally|also)\s+|,\s+)");
   std::vector<std::string> clauses;
@@ -762,7 +1026,12 @@ std::vector<std::string> split_clauses(const std::string& sentence) {
   for (std::sregex_iterator it(sentence.begin(), sentence.end(), joiner), end; it != end; ++it) {
     std::size_t after = static_cast<std::size_t>(it->position(0) + it->length(0));
     std::string rest = sentence.substr(after);
-    if (std::regex_search(rest, verbs)) {
+    // A subject starts a clause only after a clause that has its place already ("put A on S and
+    // B goes ..."), not inside a coordinated subject ("both A and B are ...").
+    const std::string segment =
+        " " + sentence.substr(start, static_cast<std::size_t>(it->position(0)) - start) + " ";
+    const bool has_place = std::regex_search(segment, place_phrase);
+    if (std::regex_search(rest, verbs) || (has_place && std::regex_search(rest, subject))) {
       clauses.push_back(sentence.substr(start, static_cast<std::size_t>(it->position(0)) - start));
       start = after;
     }
@@ -783,6 +1052,9 @@ struct Grammar {
   const std::regex distinct{
       R"(\b(different|separate|distinct|own|two|one on each|one in each|one per|one each)\b)"};
   const std::regex corners{R"(\bcorners?\b)"};
+  const std::regex plural_corners{R"(\bcorners\b)"};
+  const std::regex sides{
+      R"(\b(?:sides\b|own side\b|(?:a |their |its )?(?:different|separate|distinct) sides?\b))"};
   const std::regex room_verb{R"(\b(keep|ends? up|stays?|remain|bring|move|carry|take)\b)"};
   const std::regex matching{
       R"(\b(same colour|matching|matches|match|its colour|its own colour|their colour|their own colour|corresponding)\b)"};
@@ -853,11 +1125,13 @@ class InstructionParser {
   explicit InstructionParser(const TextWorld& world) : world_(world), patterns_(world) {}
 
   Result<GoalSpec> parse(const std::string& text) {
-    std::string s = resolve_places(text, world_);
+    std::string s = resolve_places(resolve_ones(text, world_), world_);
     if (auto unknown = unknown_objects(s); !unknown.empty())
       return fail("I do not understand '" + unknown + "'");
     for (std::string sentence : split_sentences(s)) {
-      sentence = qualify_areas(trimmed(sentence), patterns_);
+      std::string area;
+      sentence = without_fronted_area(trimmed(sentence), area);
+      sentence = qualify_areas(sentence, patterns_, area);
       // "HEAD: BODY". A stack's levels after a colon describe the stack ("heap the blocks in the
       // middle: the blue one at the base, ..."); otherwise the head is a summary ("empty the
       // bowl: put ...", "line up the blocks: ...") that counts only when the model reads it.
@@ -872,6 +1146,8 @@ class InstructionParser {
           bool read = true;
           for (const auto& clause : split_clauses(head))
             read = read && static_cast<bool>(interpret(clause));
+          held_.clear();
+          unused_hold_clause_.clear();
           if (!read) {
             goal_ = before;
             last_placed_ = before_last;
@@ -883,6 +1159,8 @@ class InstructionParser {
         if (auto st = interpret(clause); !st) return Unexpected<Error>{st.error()};
       }
     }
+    if (!unused_hold_clause_.empty())
+      return fail("the model did not understand '" + unused_hold_clause_ + "'");
     if (goal_.placements.empty() && goal_.choices.empty()) {
       return fail("the instruction asks for nothing the model understood");
     }
@@ -899,6 +1177,36 @@ class InstructionParser {
     last_placed_ = object;
   }
 
+  /// place() on a spot the instruction names for the object (not one a pattern assigns).
+  void place_on_named_spot(const std::string& object, Target target) {
+    auto& ps = goal_.placements;
+    {
+      // A spot the reading already puts another object on: on top of what goes there ("put A on
+      // S and B there too", "A and B both on S").
+      auto same_spot = [&](const Placement& p) {
+        return p.object != object && p.target.kind == Target::Kind::spot &&
+               p.target.name == target.name &&
+               (p.target.area.empty() || target.area.empty() || p.target.area == target.area);
+      };
+      if (auto it = std::find_if(ps.begin(), ps.end(), same_spot); it != ps.end()) {
+        std::string top = it->object;
+        for (std::size_t steps = 0, moved = 1; moved && steps <= ps.size(); ++steps) {
+          moved = 0;
+          for (const auto& p : ps) {
+            if (p.object != object && p.target.kind == Target::Kind::object &&
+                p.target.name == top) {
+              top = p.object;
+              moved = 1;
+              break;
+            }
+          }
+        }
+        target = {Target::Kind::object, "", top};
+      }
+    }
+    place(object, target);
+  }
+
   void chain(const std::vector<std::string>& order, std::optional<Target> base) {
     if (order.empty()) return;
     if (base) place(order[0], *base);
@@ -908,12 +1216,75 @@ class InstructionParser {
   }
 
   std::string resolve(const Mention& m) const {
-    return m.kind == Mention::Kind::pronoun ? last_placed_ : m.value;
+    if (m.kind != Mention::Kind::pronoun) return m.value;
+    // "them" after a stack is the stack: it moves by its lowest object.
+    return m.value == "them" ? base_of(last_placed_) : last_placed_;
+  }
+
+  /// The lowest object of the stack the reading puts `object` in (not below a bowl).
+  std::string base_of(std::string object) const {
+    for (std::size_t steps = 0; steps < goal_.placements.size(); ++steps) {
+      auto it = std::find_if(goal_.placements.begin(), goal_.placements.end(),
+                             [&](const Placement& p) { return p.object == object; });
+      if (it == goal_.placements.end() || it->target.kind != Target::Kind::object ||
+          it->target.name.ends_with("bowl"))
+        break;
+      object = it->target.name;
+    }
+    return object;
+  }
+
+  /// What a mention names; a pronoun right after a clause that only took objects up names them
+  /// ("pick up the red and blue blocks and stack them ...").
+  std::vector<std::string> resolve_all(const Mention& m) {
+    if (m.kind == Mention::Kind::pronoun && !incoming_held_.empty()) {
+      unused_hold_clause_.clear();
+      return m.value == "them" ? incoming_held_ : std::vector<std::string>{incoming_held_.back()};
+    }
+    return {resolve(m)};
   }
 
   Target spot_target(const Mention& m) const { return {Target::Kind::spot, m.area, m.value}; }
 
+  /// A sentence that starts with the area or room it is about ("On the living room table, put
+  /// ...", "In the kitchen, ..."): the sentence without it, and in `area` the area its spots
+  /// are of. A sentence that names no spot gets the place at its end ("..., in the kitchen").
+  std::string without_fronted_area(const std::string& sentence, std::string& area) const {
+    for (const char* preposition : {"on the ", "at the ", "in the ", "for the ", "over at the "}) {
+      if (!sentence.starts_with(preposition)) continue;
+      const std::string rest = sentence.substr(std::strlen(preposition));
+      for (const auto& a : world_.areas) {
+        for (const std::string& name : {a.name, a.room}) {
+          if (name.empty() || !rest.starts_with(name)) continue;
+          std::size_t end = name.size();
+          if (rest.compare(end, 1, ",") == 0) ++end;
+          std::string body = trimmed(rest.substr(end));
+          if (body.empty()) return sentence;  // the whole sentence is the phrase
+          bool names_spot = false;
+          for (const auto& [spot, re] : patterns_.spot_mentions) {
+            (void)re;
+            names_spot = names_spot || body.find(spot) != std::string::npos;
+          }
+          if (!names_spot) return body + " in the " + a.room;
+          // A room names the area of its only table; two areas in a room: no default.
+          std::string only;
+          int count = 0;
+          for (const auto& other : world_.areas) {
+            if (name == a.name ? other.name == a.name : other.room == a.room) {
+              only = other.name;
+              ++count;
+            }
+          }
+          if (count == 1) area = only;
+          return body;
+        }
+      }
+    }
+    return sentence;
+  }
+
   Status<> interpret(const std::string& clause) {
+    incoming_held_ = std::exchange(held_, {});
     // Relations and quantifiers left over (not resolved to places or objects): not understood.
     const std::string residue = std::regex_replace(clause, grammar().tower_words, "");
     if (has(residue, grammar().operators)) return fail("I do not understand '" + clause + "'");
@@ -928,7 +1299,7 @@ class InstructionParser {
             return o.kind == Mention::Kind::object && o.position < m.position;
           });
       if (m.kind == Mention::Kind::pronoun && last_placed_.empty() && !object_before &&
-          !describes_tower(clause)) {
+          incoming_held_.empty() && !describes_tower(clause)) {
         return fail("the model cannot tell what 'it' refers to in '" + clause + "'");
       }
     }
@@ -956,7 +1327,19 @@ class InstructionParser {
       return Ok{};
     }
 
-    if (has(clause, grammar().distinct) && has(clause, grammar().corners)) {
+    const bool several = objects.size() >= 2 && spots.empty();
+    if ((has(clause, grammar().distinct) || several) && has(clause, grammar().sides) &&
+        !has(clause, grammar().corners)) {
+      // "each block on its own side", "the blocks on the sides": one object per side.
+      std::vector<std::string> names;
+      for (const auto* o : objects) names.push_back(o->value);
+      goal_.choices.push_back(
+          {names, {"top side", "right side", "bottom side", "left side"}, std::string()});
+      last_placed_ = names.back();
+      return Ok{};
+    }
+    if ((has(clause, grammar().distinct) || (several && has(clause, grammar().plural_corners))) &&
+        has(clause, grammar().corners)) {
       std::string area;
       std::smatch m;
       if (std::regex_search(clause, m, grammar().corners_of_area)) {
@@ -1049,19 +1432,28 @@ class InstructionParser {
   /// it".
   Status<> interpret_puts(const std::string& clause, const std::vector<Mention>& mentions) {
     std::vector<std::string> pending;
+    support_.clear();
     bool placed_any = false;
     for (const auto& m : mentions) {
       if (m.kind == Mention::Kind::room) continue;
       bool target = m.kind == Mention::Kind::spot || (m.after_preposition && !pending.empty());
       if (!target) {
-        if (m.kind == Mention::Kind::object || m.kind == Mention::Kind::pronoun)
-          pending.push_back(resolve(m));
+        if (m.kind == Mention::Kind::object || m.kind == Mention::Kind::pronoun) {
+          for (const auto& o : resolve_all(m)) pending.push_back(o);
+        }
         continue;
       }
-      if (pending.empty()) continue;
+      if (pending.empty()) {
+        // "put A on B in the top right corner": B stands on that spot.
+        if (m.kind == Mention::Kind::spot && !support_.empty())
+          place_on_named_spot(support_, spot_target(m));
+        support_.clear();
+        continue;
+      }
+      support_.clear();
       if (m.kind == Mention::Kind::spot) {
         // "the bowl on the left side": a spot naming where a bowl is (or goes) picks that bowl.
-        place(pending[0], spot_target(m));
+        place_on_named_spot(pending[0], spot_target(m));
         for (std::size_t i = 1; i < pending.size(); ++i)
           place(pending[i], {Target::Kind::object, "", pending[i - 1]});
         last_placed_ = pending[0];
@@ -1070,10 +1462,17 @@ class InstructionParser {
         for (const auto& p : pending) {
           if (p != support) place(p, {Target::Kind::object, "", support});
         }
+        support_ = support;
         last_placed_ = support.ends_with("bowl") ? support : pending.back();
       }
       placed_any = true;
       pending.clear();
+    }
+    if (!placed_any && !pending.empty() && held_.empty()) {
+      // "pick up the green block (and put it on ...)": objects the next clause refers back to.
+      held_ = pending;
+      unused_hold_clause_ = clause;
+      return Ok{};
     }
     if (!placed_any) return fail("the model did not understand '" + clause + "'");
     return Ok{};
@@ -1141,7 +1540,7 @@ class InstructionParser {
                  m.after_preposition && !has(clause.substr(m.end, 14), grammar().level_word)) {
         base_object = resolve(m);
       } else if (m.kind == Mention::Kind::object || m.kind == Mention::Kind::pronoun) {
-        order.push_back(resolve(m));
+        for (const auto& o : resolve_all(m)) order.push_back(o);
       }
     }
     auto at = clause.find("order of");
@@ -1206,6 +1605,10 @@ class InstructionParser {
   WorldPatterns patterns_;
   GoalSpec goal_;
   std::string last_placed_;
+  std::string support_;  ///< the object the latest target of interpret_puts named, if it was one
+  std::vector<std::string> held_;           ///< objects the latest clause took up, unplaced
+  std::vector<std::string> incoming_held_;  ///< held_ of the clause before the current one
+  std::string unused_hold_clause_;          ///< a clause whose objects no later clause placed
 };
 
 }  // namespace
@@ -1222,7 +1625,6 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   }
   s = lexical_pass(s, lexicon);
   for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);
-  s = resolve_ones(s);
   s = reorder_after_clauses(s, lexicon);
   static const Rewrite spaces{std::regex(R"(\s+)"), " "};
   static const Rewrite space_before_punctuation{std::regex(R"( ([,.;:]))"), "$1"};

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstring>
 #include <deque>
 #include <set>
 #include <stdexcept>
@@ -40,6 +41,7 @@ struct SynsetData {
   std::vector<std::string> words;
   std::string gloss;
   std::vector<SynsetId> hypernyms;
+  std::vector<SynsetId> hyponyms;
   std::vector<SynsetId> similar;
 };
 
@@ -97,6 +99,7 @@ class WordNet {
     for (int i = 0; i < s->ptrcount; ++i) {
       SynsetId target{s->ppos[i], s->ptroff[i]};
       if (s->ptrtyp[i] == HYPERPTR || s->ptrtyp[i] == INSTANCE) data.hypernyms.push_back(target);
+      if (s->ptrtyp[i] == HYPOPTR) data.hyponyms.push_back(target);
       if (s->ptrtyp[i] == SIMPTR) data.similar.push_back(target);
     }
     free_synset(s);
@@ -143,6 +146,76 @@ std::size_t find_word(const std::string& text, const std::string& word) {
   return std::string::npos;
 }
 
+/// The words of a text (letters and inner hyphens), lower case.
+std::vector<std::string> words_of(const std::string& text) {
+  std::vector<std::string> words;
+  std::string word;
+  for (char raw : text + ' ') {
+    const auto c = static_cast<unsigned char>(raw);
+    if (std::isalpha(c) || (c == '-' && !word.empty())) {
+      word += static_cast<char>(std::tolower(c));
+    } else if (!word.empty()) {
+      while (!word.empty() && word.back() == '-') word.pop_back();
+      words.push_back(word);
+      word.clear();
+    }
+  }
+  return words;
+}
+
+/// The basic colour a word of a gloss names: one of the eleven basic colour terms (the four and
+/// purple, violet, orange, brown, pink, white, black, grey), also as the head of a compound
+/// ("yellow-green" -> green) or with -ish ("reddish" -> red, marked as a modifier); empty when the
+/// word names none.
+std::string basic_colour(const std::string& word, bool& modifier) {
+  static const std::set<std::string> basic{"red",    "blue",   "yellow", "green", "purple",
+                                           "violet", "orange", "brown",  "pink",  "white",
+                                           "black",  "grey",   "gray"};
+  modifier = false;
+  std::string head = word.substr(word.rfind('-') == std::string::npos ? 0 : word.rfind('-') + 1);
+  if (basic.count(head)) return head;
+  for (const char* suffix : {"ish", "dish"}) {
+    if (head.ends_with(suffix) && basic.count(head.substr(0, head.size() - std::strlen(suffix)))) {
+      modifier = true;
+      return head.substr(0, head.size() - std::strlen(suffix));
+    }
+  }
+  if (head == "bluish" || head == "blueish") {
+    modifier = true;
+    return "blue";
+  }
+  return "";
+}
+
+/// The colour a gloss of a colour sense describes: the head of its first colour phrase, when it
+/// is one of the four ("a yellow-green color" -> green; "of a yellowish brown color" -> brown,
+/// none). A colour "between" two others is none of them.
+std::string gloss_colour(const std::string& gloss) {
+  const std::string definition = gloss.substr(0, gloss.find(';'));
+  if (find_word(definition, "between") != std::string::npos) return "";
+  std::string head;
+  bool in_phrase = false;
+  for (const auto& w : words_of(definition)) {
+    bool modifier = false;
+    const std::string colour = basic_colour(w, modifier);
+    if (colour.empty()) {
+      if (in_phrase) break;
+      continue;
+    }
+    in_phrase = true;
+    head = colour;
+    if (!modifier) break;  // the head of the phrase: "yellowish brown" ends at brown
+  }
+  return std::find(kColours.begin(), kColours.end(), head) != kColours.end() ? head : "";
+}
+
+/// The length of the common prefix of two words.
+std::size_t common_prefix(const std::string& a, const std::string& b) {
+  std::size_t n = 0;
+  while (n < a.size() && n < b.size() && a[n] == b[n]) ++n;
+  return n;
+}
+
 }  // namespace
 
 struct Lexicon::Caches {
@@ -152,6 +225,10 @@ struct Lexicon::Caches {
   std::map<std::string, std::vector<std::string>> colour_class;
   std::map<std::string, Action> action;
   std::map<std::string, bool> known, colour_term;
+  std::map<std::string, std::string> relation;
+  /// Every single word of a synset below one of the four colours (hyponym closure), with its
+  /// colour: the stems that colour words WordNet lacks are matched against (built on first use).
+  std::optional<std::vector<std::pair<std::string, std::string>>> colour_words;
   SynsetId colour_root;  ///< color#n1, the visual property
   SynsetId chromatic;    ///< chromatic#a3, "having hue": the head of the adjectives of colour
   /// The noun synsets of the four colours (red#n1, ...), and their glosses.
@@ -182,6 +259,42 @@ struct Lexicon::Caches {
 
   static bool meets(const std::set<SynsetId>& a, const std::set<SynsetId>& b) {
     return std::any_of(a.begin(), a.end(), [&](const SynsetId& id) { return b.count(id) > 0; });
+  }
+
+  /// The colour a colour sense's gloss describes, for the earliest noun sense below color#n1 or
+  /// adjective sense of colour (a satellite of chromatic#a3): olive "a yellow-green color" ->
+  /// green (call with wordnet_lock() held).
+  std::string described_colour(WordNet& wn, const std::string& word) {
+    for (const auto& sense : wn.senses(word, NOUN)) {
+      if (closure(wn, sense).count(colour_root)) return gloss_colour(lower(data(wn, sense).gloss));
+    }
+    for (const auto& sense : wn.senses(word, ADJ)) {
+      const auto& similar = data(wn, sense).similar;
+      if (std::find(similar.begin(), similar.end(), chromatic) != similar.end())
+        return gloss_colour(lower(data(wn, sense).gloss));
+    }
+    return "";
+  }
+
+  /// The words below the four colours (call with wordnet_lock() held).
+  const std::vector<std::pair<std::string, std::string>>& colour_word_list(WordNet& wn) {
+    if (colour_words) return *colour_words;
+    colour_words.emplace();
+    for (const auto& [colour, root] : colour_synsets) {
+      std::set<SynsetId> seen{root};
+      std::deque<SynsetId> todo{root};
+      while (!todo.empty()) {
+        const SynsetData& d = data(wn, todo.front());
+        todo.pop_front();
+        for (const auto& w : d.words) {
+          if (w.find(' ') == std::string::npos) colour_words->emplace_back(w, colour);
+        }
+        for (const auto& h : d.hyponyms) {
+          if (seen.insert(h).second) todo.push_back(h);
+        }
+      }
+    }
+    return *colour_words;
   }
 
   /// The colour whose synset a noun sense reaches (call with wordnet_lock() held).
@@ -265,6 +378,12 @@ std::string Lexicon::colour_of(const std::string& raw) const {
         if (!colour.empty()) break;
       }
     }
+  }
+  if (colour.empty()) {
+    std::lock_guard lock(wordnet_lock());
+    WordNet wn;
+    std::lock_guard caches_lock(caches_->mutex);
+    colour = caches_->described_colour(wn, word);
   }
   if (colour.empty()) {
     // Compounds: the head (last part) decides (sky-blue, blood-red, lime-green); "X-coloured"
@@ -442,6 +561,73 @@ Action Lexicon::action_of(const std::string& raw) const {
   std::lock_guard lock(caches_->mutex);
   caches_->action[verb] = action;
   return action;
+}
+
+std::string Lexicon::colour_by_stem(const std::string& raw) const {
+  const std::string word = lower(raw);
+  if (word.size() < 5 || known(word)) return "";
+  std::lock_guard lock(wordnet_lock());
+  WordNet wn;
+  std::lock_guard caches_lock(caches_->mutex);
+  std::size_t best = 0;
+  std::set<std::string> colours;
+  for (const auto& [w, colour] : caches_->colour_word_list(wn)) {
+    const std::size_t n = common_prefix(word, w);
+    if (n < 5 || 2 * n < word.size() || n < best) continue;
+    if (n > best) colours.clear();
+    best = n;
+    colours.insert(colour);
+  }
+  return colours.size() == 1 ? *colours.begin() : "";
+}
+
+std::string Lexicon::relation_of(const std::string& raw) const {
+  const std::string word = lower(raw);
+  // The relation words the semantic layer reads, with the relation each names.
+  static const std::vector<std::pair<std::string, std::string>> seeds{
+      {"opposite", "opposite"}, {"diagonal", "opposite"}, {"diagonally", "opposite"},
+      {"below", "below"},       {"under", "below"},       {"beneath", "below"},
+      {"above", "above"},       {"over", "above"},        {"left", "left"},
+      {"right", "right"},       {"adjacent", "adjacent"}, {"beside", "adjacent"}};
+  for (const auto& [seed, relation] : seeds) {
+    if (word == seed) return relation;
+  }
+  {
+    std::lock_guard lock(caches_->mutex);
+    if (auto it = caches_->relation.find(word); it != caches_->relation.end()) return it->second;
+  }
+  std::string found;
+  {
+    std::lock_guard lock(wordnet_lock());
+    WordNet wn;
+    std::lock_guard caches_lock(caches_->mutex);
+    for (int pos : {ADJ, ADV}) {
+      for (const auto& sense : wn.senses(word, pos)) {
+        const SynsetData& d = caches_->data(wn, sense);
+        for (const auto& [seed, relation] : seeds) {
+          if (found.empty() && std::find(d.words.begin(), d.words.end(), seed) != d.words.end())
+            found = relation;
+        }
+        // The first relation word of the definition.
+        const std::string gloss = lower(d.gloss).substr(0, lower(d.gloss).find(';'));
+        std::size_t first = std::string::npos;
+        std::string named;
+        for (const auto& [seed, relation] : seeds) {
+          if (seed == "left" || seed == "right" || seed == "over") continue;  // too many senses
+          if (auto at = find_word(gloss, seed); at < first) {
+            first = at;
+            named = relation;
+          }
+        }
+        if (found.empty()) found = named;
+        if (!found.empty()) break;
+      }
+      if (!found.empty()) break;
+    }
+  }
+  std::lock_guard lock(caches_->mutex);
+  caches_->relation[word] = found;
+  return found;
 }
 
 bool Lexicon::is_colour_term(const std::string& raw) const {

@@ -63,6 +63,18 @@ class Lexicon {
   /// move/displace (place), share a synset with stack/pile (stack), and so on.
   Action action_of(const std::string& verb) const;
 
+  /// The colour of a word WordNet does not know at all, by its stem: the colour of the word below
+  /// one of the four colours (hyponym closure) that shares the longest prefix with it, at least
+  /// five letters and half the word ("viridian" -> viridity, a word of green#n1 -> green). Empty
+  /// when WordNet knows the word, or no stem matches, or two colours match equally well.
+  std::string colour_by_stem(const std::string& word) const;
+
+  /// The spatial relation a word names: "opposite", "below", "above", "left", "right" or
+  /// "adjacent". The relation words themselves, the words of their synsets (beneath -> below),
+  /// else the first relation word a gloss of the word's adjective or adverb senses names
+  /// (kitty-corner: "slanted across a polygon on a diagonal line" -> opposite). Empty for others.
+  std::string relation_of(const std::string& word) const;
+
   /// True for any colour term, also of colours other than the four (purple, white, orange): a noun
   /// whose hypernym chain reaches WordNet's color (the visual property), or an adjective whose
   /// synset holds one.

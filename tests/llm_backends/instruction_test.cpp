@@ -119,5 +119,137 @@ TEST(InstructionReading, NormalizationIsIndependentOfTheWorld) {
             "pile the red blocks on the top left corner.");
 }
 
+TEST(InstructionReading, RareColourWordsByTheirGlossOrStem) {
+  // olive: "a yellow-green color" (the head of the gloss's colour phrase); viridian is not in
+  // WordNet, its stem is that of viridity, a word of green#n1.
+  EXPECT_EQ(reading("Set the olive cube on the top right corner."),
+            "green block -> top right corner\n");
+  EXPECT_EQ(reading("Move the viridian brick to the bottom side, then the cherry one on it."),
+            "green block -> bottom side\nred block -> green block\n");
+  EXPECT_EQ(reading("Put the khaki block on the middle."),
+            "error: I do not understand 'khaki block'");
+}
+
+TEST(InstructionReading, NextToAReferenceOnASpotIsThatSpot) {
+  EXPECT_EQ(reading("Put the red block on the top left corner and the blue block next to it on "
+                    "the top side."),
+            "red block -> top left corner\nblue block -> top side\n");
+  EXPECT_EQ(reading("Place the yellow block beside the green block on the bottom right corner."),
+            "yellow block -> bottom right corner\n");
+}
+
+TEST(InstructionReading, OneOfAColourIsTheObjectOfThatColourTheWorldHas) {
+  const TextWorld w = world(
+      "- green bowl: on living room table, top left corner. Reachable by robot1, robot2; "
+      "graspable by robot1, robot2.\n");
+  EXPECT_EQ(
+      reading("Move the green bowl to the middle, then drop the red block in the green one.", w),
+      "green bowl -> middle\nred block -> green bowl\n");
+  EXPECT_EQ(reading("Put the blue one on the bottom side."), "blue block -> bottom side\n");
+}
+
+TEST(InstructionReading, FrontedAreasAndSpotPronouns) {
+  EXPECT_EQ(reading("On the living room table, put the red block on the top right corner and the "
+                    "blue block on the corner opposite that corner."),
+            "red block -> top right corner\nblue block -> bottom left corner\n");
+  EXPECT_EQ(reading("Put the red block on the left side and the blue block there too."),
+            "red block -> left side\nblue block -> red block\n");
+  EXPECT_EQ(reading("Put the red and blue blocks both on the middle."),
+            "red block -> middle\nblue block -> red block\n");
+}
+
+TEST(InstructionReading, WishesPassivesAndOrdinalsAreInstructions) {
+  EXPECT_EQ(reading("Make sure that the green block is on the left side."),
+            "green block -> left side\n");
+  EXPECT_EQ(reading("The red block should end up on the bottom right corner, and the blue block "
+                    "must be in the middle."),
+            "red block -> bottom right corner\nblue block -> middle\n");
+  EXPECT_EQ(reading("First, move the yellow block to the middle. Second, put the red block on "
+                    "it."),
+            "yellow block -> middle\nred block -> yellow block\n");
+}
+
+TEST(InstructionReading, CornersNamedByTheSideTheyShare) {
+  EXPECT_EQ(reading("Put the red and green blocks on the two corners that are both on the top "
+                    "side."),
+            "distinct: red block green block among top left corner top right corner\n");
+}
+
+TEST(InstructionReading, SpatialWordsRelatedByWordNet) {
+  EXPECT_EQ(reading("Put the red block on the top left corner and the blue block on the corner "
+                    "kitty-corner to it."),
+            "red block -> top left corner\nblue block -> bottom right corner\n");
+  EXPECT_EQ(reading("Put the green block on the side underneath the middle."),
+            "green block -> bottom side\n");
+  EXPECT_EQ(reading("Put every warm block on the left side."),
+            "red block -> left side\nyellow block -> red block\n");
+}
+
+TEST(InstructionReading, CompassPointsAndBareSides) {
+  EXPECT_EQ(reading("Put the red block in the north-west corner and the blue block on the east "
+                    "side."),
+            "red block -> top left corner\nblue block -> right side\n");
+  EXPECT_EQ(reading("Stack the green block on the yellow block on the left."),
+            "yellow block -> left side\ngreen block -> yellow block\n");
+  EXPECT_EQ(reading("Put the blue block in the leftmost bottom corner."),
+            "blue block -> bottom left corner\n");
+}
+
+TEST(InstructionReading, MovesRelativeToWhereAnObjectIs) {
+  // The red block is on the left side, the blue block on the right side (world()).
+  EXPECT_EQ(reading("Shift the red block one spot up."), "red block -> top left corner\n");
+  EXPECT_EQ(reading("Move the blue block to the opposite side."), "blue block -> left side\n");
+}
+
+TEST(InstructionReading, RelativeClausesAndHeldObjects) {
+  EXPECT_EQ(reading("Put the red block on top of the blue block, which should be in the middle."),
+            "red block -> blue block\nblue block -> middle\n");
+  EXPECT_EQ(reading("Pick up the green block and put it on the top side."),
+            "green block -> top side\n");
+  EXPECT_EQ(reading("Grab the red and yellow blocks and stack them on the bottom side."),
+            "red block -> bottom side\nyellow block -> red block\n");
+}
+
+TEST(InstructionReading, SwitchesRestsAndUntouchedObjects) {
+  EXPECT_EQ(reading("Switch the red and blue blocks."),
+            "red block -> right side\nblue block -> left side\n");
+  EXPECT_EQ(reading("Put the blue block in the middle and stack the rest on it."),
+            "blue block -> middle\nred block -> blue block\nyellow block -> red block\n"
+            "green block -> yellow block\n");
+  EXPECT_EQ(reading("Do not move the red block; put the green block on the top right corner."),
+            "green block -> top right corner\n");
+}
+
+TEST(InstructionReading, PlacesBetweenBesideAndUnderObjects) {
+  // world(): red on the left side, blue on the right side, yellow top side, green bottom side.
+  EXPECT_EQ(reading("Place the green block between the red and the blue block."),
+            "green block -> middle\n");
+  EXPECT_EQ(reading("Put the green block to the left of the yellow block."),
+            "green block -> top left corner\n");
+  EXPECT_EQ(reading("Put the yellow block on the red block and the blue block under the red "
+                    "block."),
+            "yellow block -> red block\nred block -> blue block\n");
+  EXPECT_EQ(reading("Place the yellow block between the top side and the blue block."),
+            "error: I do not understand 'place the yellow block between the top side and the blue "
+            "block'");
+}
+
+TEST(InstructionReading, ThemAfterAStackMovesTheStack) {
+  EXPECT_EQ(reading("Put the red block on the blue block, and then put both of them on the "
+                    "middle."),
+            "red block -> blue block\nblue block -> middle\n");
+  EXPECT_EQ(reading("Stack the blue block on the green block, then stack both on the red block."),
+            "blue block -> green block\ngreen block -> red block\n");
+}
+
+TEST(InstructionReading, OneObjectPerSideOrCornerWithoutAQuantifierWord) {
+  EXPECT_EQ(reading("Place each of the blocks on its own side."),
+            "distinct: red block blue block yellow block green block among top side right side "
+            "bottom side left side\n");
+  EXPECT_EQ(reading("Put the red block on the middle; the others go on the corners."),
+            "red block -> middle\ndistinct: blue block yellow block green block among top left "
+            "corner top right corner bottom right corner bottom left corner\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
