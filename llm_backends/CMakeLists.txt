@@ -8,6 +8,9 @@ add_library(lipbench_llm_backends
   reference/symbolic_plan.cpp
   reference/lexicon.cpp
   reference/instruction.cpp
+  reference/instruction_words.cpp
+  reference/instruction_places.cpp
+  reference/instruction_clauses.cpp
   reference/reference_model.cpp
   reference/formats.cpp
   reference/joint_plan.cpp

@@ -1,0 +1,151 @@
+#pragma once
+// The parts of the reference model's reading of instructions (instruction.h) that its files share:
+// the canonical vocabulary's constants and pattern helpers, the world-dependent semantic layer
+// (instruction_places.cpp: relative places, references, quantifiers), and the clause grammar's
+// pieces (instruction_clauses.cpp: mentions, clause splitting, fixed patterns). Internal to
+// llm_backends/reference; documented in docs/reference-model.md.
+
+#include <optional>
+#include <regex>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "llm_backends/reference/world_text.h"
+#include "util/strings.h"
+
+namespace lipbench::llm::reference::reading {
+
+/// What surrounds the clauses of an instruction and is dropped from their ends.
+inline constexpr std::string_view kSeparators = " ,";
+
+/// `s` without leading and trailing separators, as a string.
+inline std::string trimmed(std::string_view s) { return std::string(trim(s, kSeparators)); }
+
+/// The four colours of the domain's objects.
+inline const std::vector<std::string> kColours{"red", "blue", "yellow", "green"};
+/// Corners clockwise as seen from above ("top" is the far side of the table).
+inline const std::vector<std::string> kRing{"top left corner", "top right corner",
+                                            "bottom right corner", "bottom left corner"};
+/// Regex alternatives for the canonical spot names and object names.
+inline const std::string kSpotAlternatives =
+    "(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle";
+inline const std::string kObjectAlternatives = "(?:red|blue|yellow|green) (?:block|bowl)|bowl";
+
+/// A compiled pattern and what its matches are replaced by (std::regex_replace format).
+struct Rewrite {
+  std::regex pattern;
+  std::string with;
+};
+
+/// The text with every match of the rewrite's pattern replaced.
+inline std::string rewritten(const std::string& text, const Rewrite& rewrite) {
+  return std::regex_replace(text, rewrite.pattern, rewrite.with);
+}
+
+/// True when the pattern matches somewhere in the text.
+inline bool has(const std::string& text, const std::regex& pattern) {
+  return std::regex_search(text, pattern);
+}
+
+/// "the red block and the yellow block" for a list of colours and a kind.
+std::string spelled_list(const std::vector<std::string>& colours, const std::string& kind);
+
+// --- The semantic layer (instruction_places.cpp) ---
+
+/// "the green one(s)": the object of that colour the world has, when it has one; after "in" a
+/// bowl of that colour; else the kind of the latest object of that colour named before (else of
+/// the latest object named, else a block).
+std::string resolve_ones(const std::string& text, const TextWorld& world);
+
+/// Relational descriptions of places and sets rewritten to what they denote in the world:
+/// relative places, bowls by place, exceptions and quantifiers, swaps, "where X is now", ....
+std::string resolve_places(std::string s, const TextWorld& world);
+
+// --- The clause grammar's pieces (instruction_clauses.cpp) ---
+
+/// The patterns that name the spots and areas of one world, compiled once per parse.
+struct WorldPatterns {
+  /// For qualify_areas: any spot (longest first), optionally followed by "of/on the <area>";
+  /// only for worlds with two areas or more.
+  std::optional<std::regex> qualified_spot;
+  /// For find_mentions: each spot (longest first) with its optional "of/on the <area>" suffix.
+  std::vector<std::pair<std::string, std::regex>> spot_mentions;
+  /// The names of the world's areas.
+  std::vector<std::string> areas;
+
+  explicit WorldPatterns(const TextWorld& world);
+};
+
+/// Gives every unqualified spot of a sentence the area of the nearest qualified spot after it
+/// ("the bottom left corner and ... the bottom right corner of the living room table"), else
+/// before, else `default_area`, else the area the sentence names on its own.
+std::string qualify_areas(const std::string& sentence, const WorldPatterns& patterns,
+                          const std::string& default_area);
+
+/// A thing mentioned in a clause.
+struct Mention {
+  enum class Kind { object, spot, room, pronoun } kind;
+  std::string value;
+  std::string area;  ///< spots: the area it is qualified by
+  std::size_t position;
+  std::size_t end;
+  bool after_preposition = false;  ///< directly after on/in/to/at (a target)
+};
+
+/// The objects, spots, rooms and pronouns a clause mentions, in order.
+std::vector<Mention> find_mentions(const std::string& clause, const TextWorld& world,
+                                   const WorldPatterns& patterns);
+
+/// The sentences of a text (split at '.' and ';').
+std::vector<std::string> split_sentences(const std::string& text);
+
+/// The clauses of a sentence: split at joiners followed by a verb or, after a clause that names
+/// its place, by a subject ("..., and the yellow block ends up in the kitchen").
+std::vector<std::string> split_clauses(const std::string& sentence);
+
+/// The fixed patterns of the clause grammar, compiled once.
+struct Grammar {
+  const std::regex around{R"(\b(counterclockwise|clockwise)\b)"};
+  const std::regex counterclockwise{R"(\bcounterclockwise\b)"};
+  const std::regex distinct{
+      R"(\b(different|separate|distinct|own|two|one on each|one in each|one per|one each)\b)"};
+  const std::regex corners{R"(\bcorners?\b)"};
+  const std::regex plural_corners{R"(\bcorners\b)"};
+  const std::regex sides{
+      R"(\b(?:sides\b|own side\b|(?:a |their |its )?(?:different|separate|distinct) sides?\b))"};
+  const std::regex room_verb{R"(\b(keep|ends? up|stays?|remain|bring|move|carry|take)\b)"};
+  const std::regex matching{
+      R"(\b(same colour|matching|matches|match|its colour|its own colour|their colour|their own colour|corresponding)\b)"};
+  const std::regex bowls{R"(\bbowls?\b)"};
+  const std::regex stacking{R"(\b(stack|stacks|stacked|tower|pile|piled|heap)\b)"};
+  const std::regex respectively{R"(\brespectively\b)"};
+  const std::regex tower_levels{
+      R"(\b(order of|at the (base|bottom)|with the|with (red|blue|yellow|green)|(red|blue|yellow|green) (block )?(first|lowest|last|at the bottom|at the base|on the bottom))\b(?! (?:side|left|right|corner)))"};
+  const std::regex level_word{R"(^ (at|on) (the )?(bottom|base|top)\b)"};
+  const std::regex alphabetical{R"(\balphabetical\b)"};
+  const std::regex reverse{
+      R"(\b(?:reverse|reversed|inverse|inverted|backward|backwards) order\b|\bopposite order\b)"};
+  const std::regex top_down{R"(\bfrom the top\b|\btop to bottom\b)"};
+  const std::regex top_or_bottom_corners{R"(\b(top|bottom|left|right) corners\b)"};
+  const std::regex corner_group{
+      R"(\b(?:different|separate|distinct|own|two|three|the|four)? ?(?:(top|bottom|left|right) )?corners\b)"};
+  const std::regex from_top{R"(\b(top|last) (?:to|down to) (?:the )?(bottom|first)\b)"};
+  /// Words of relations and quantifiers the grammar reads only inside the phrases it resolves;
+  /// left over in a clause, they mean the model did not understand it.
+  const std::regex operators{
+      R"(\b(opposite|adjacent|diagonal|diagonally|beneath|under|underneath|between|behind|near|nearest|beside|next to|except|unless|without|not|nor|across|left of|right of|above|below|clockwise after|other|remaining|farthest|closest|empty)\b)"};
+  const std::regex tower_words{
+      R"(\b(above it|below it|on it|under it|beneath it|on top|at the top|above that|on that)\b)"};
+  const std::regex corners_of_area{R"(corners of the ([a-z ]+?)(?:$|,| and))"};
+};
+
+/// The fixed patterns of the clause grammar, compiled once.
+const Grammar& grammar();
+
+/// The first "<modifier> block/bowl" whose modifier the model does not know (a colour other than
+/// the four, a size, a material), or empty.
+std::string unknown_objects(const std::string& text);
+
+}  // namespace lipbench::llm::reference::reading

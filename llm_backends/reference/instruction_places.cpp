@@ -1,0 +1,504 @@
+// The semantic layer of the reference model's reading (instruction_parts.h): places on the 3 x 3
+// grid of a table's spots, references to objects and spots, quantifiers and exceptions, resolved
+// against the world the model read from the prompt.
+
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <set>
+
+#include "llm_backends/reference/instruction_parts.h"
+
+namespace lipbench::llm::reference::reading {
+
+namespace {
+
+/// "the red block and the blue block" for colours.
+std::string spelled_blocks(const std::vector<std::string>& colours) {
+  return spelled_list(colours, "block");
+}
+
+/// The blocks present other than those of the excluded colours, as an English list.
+std::string blocks_except(const TextWorld& world, const std::vector<std::string>& excluded) {
+  std::vector<std::string> colours;
+  for (const auto& c : kColours) {
+    if (std::find(excluded.begin(), excluded.end(), c) == excluded.end() &&
+        world.object(c + " block"))
+      colours.push_back(c);
+  }
+  return spelled_blocks(colours);
+}
+
+/// A spot of the 3 x 3 table grid: x is -1 (left), 0, 1 (right); y is -1 (bottom), 0, 1 (top).
+struct GridSpot {
+  int x, y;
+};
+
+std::optional<GridSpot> grid_of(const std::string& spot) {
+  static const std::map<std::string, GridSpot> grid{
+      {"top left corner", {-1, 1}},     {"top side", {0, 1}},     {"top right corner", {1, 1}},
+      {"left side", {-1, 0}},           {"middle", {0, 0}},       {"right side", {1, 0}},
+      {"bottom left corner", {-1, -1}}, {"bottom side", {0, -1}}, {"bottom right corner", {1, -1}}};
+  auto it = grid.find(spot);
+  if (it == grid.end()) return std::nullopt;
+  return it->second;
+}
+
+std::string spot_at(int x, int y) {
+  static const char* names[3][3] = {{"bottom left corner", "left side", "top left corner"},
+                                    {"bottom side", "middle", "top side"},
+                                    {"bottom right corner", "right side", "top right corner"}};
+  return names[x + 1][y + 1];
+}
+
+/// True when the spot is of the kind a head noun names: corner, side, or any spot.
+bool is_kind(const std::string& head, const GridSpot& g) {
+  if (head == "corner") return g.x != 0 && g.y != 0;
+  if (head == "side") return (g.x == 0) != (g.y == 0);
+  return true;
+}
+
+/// The spot a relation leads to from `from`: the first spot of the head's kind in the direction,
+/// the reflection through the middle for "opposite", or the next corner around the ring.
+std::optional<std::string> related_spot(const std::string& head, const std::string& relation,
+                                        const std::string& from) {
+  auto g = grid_of(from);
+  if (!g) return std::nullopt;
+  if (relation == "clockwise" || relation == "counterclockwise") {
+    auto it = std::find(kRing.begin(), kRing.end(), from);
+    if (it == kRing.end()) return std::nullopt;
+    const long step = relation == "clockwise" ? 1 : 3;
+    return kRing[static_cast<std::size_t>((it - kRing.begin() + step) % 4)];
+  }
+  if (relation == "opposite") {
+    GridSpot r{-g->x, -g->y};
+    if (r.x == g->x && r.y == g->y) return std::nullopt;
+    return spot_at(r.x, r.y);
+  }
+  int dx = 0, dy = 0;
+  if (relation == "left") dx = -1;
+  if (relation == "right") dx = 1;
+  if (relation == "above") dy = 1;
+  if (relation == "below") dy = -1;
+  if (dx == 0 && dy == 0) return std::nullopt;
+  for (int x = g->x + dx, y = g->y + dy; x >= -1 && x <= 1 && y >= -1 && y <= 1; x += dx, y += dy) {
+    if (is_kind(head, {x, y})) return spot_at(x, y);
+  }
+  return std::nullopt;
+}
+
+/// The relation a phrase names: left, right, above, below, opposite, clockwise,
+/// counterclockwise.
+std::string relation_of(const std::string& phrase) {
+  if (phrase.find("counterclockwise") != std::string::npos) return "counterclockwise";
+  if (phrase.find("clockwise") != std::string::npos) return "clockwise";
+  if (phrase.find("left") != std::string::npos) return "left";
+  if (phrase.find("right") != std::string::npos) return "right";
+  if (phrase.find("above") != std::string::npos || phrase.find("over") != std::string::npos ||
+      phrase.find("behind") != std::string::npos)
+    return "above";
+  if (phrase.find("below") != std::string::npos || phrase.find("under") != std::string::npos ||
+      phrase.find("beneath") != std::string::npos || phrase.find("in front") != std::string::npos)
+    return "below";
+  return "opposite";
+}
+
+/// Where an object is meant to be: the spot the text before `at` puts it on, else its spot in
+/// the world; empty when neither is known.
+std::string spot_of_object(const std::string& text, std::size_t at, const std::string& object,
+                           const TextWorld& world) {
+  static const std::regex put_there("\\bthe (" + kObjectAlternatives + ") (?:on|in|at|to) the (" +
+                                    kSpotAlternatives + ")\\b");
+  std::string before = text.substr(0, at), spot;
+  for (std::sregex_iterator it(before.begin(), before.end(), put_there), e; it != e; ++it) {
+    if ((*it)[1] == object) spot = (*it)[2];
+  }
+  if (!spot.empty()) return spot;
+  if (const TextObject* o = world.object(object); o && o->location.kind == TextLocation::Kind::spot)
+    return o->location.name;
+  return "";
+}
+
+/// The only bowl of the world, or empty.
+std::string only_bowl(const TextWorld& world) {
+  std::string bowl;
+  int count = 0;
+  for (const auto& o : world.objects) {
+    if (o.name.ends_with("bowl")) {
+      bowl = o.name;
+      ++count;
+    }
+  }
+  return count == 1 ? bowl : "";
+}
+
+/// Relative places ("the corner to the left of the top right corner", "the side opposite it",
+/// "the next corner clockwise from X", "the corner that follows X clockwise", "the corner
+/// opposite the bowl"), rewritten to the spot they denote. A reference may be a spot, "it" (the
+/// latest spot named before) or an object (where the text puts it, else where it is).
+std::string resolve_relative_places(std::string s, const TextWorld& world) {
+  static const std::string head =
+      R"((corner|side|spot|place|position|square|point)(?: of the table)?)";
+  static const std::string reference =
+      "(?:the )?(" + kSpotAlternatives + "|" + kObjectAlternatives + "|it)";
+  static const std::regex relative(
+      R"(\bthe (?:next |adjacent |neighbouring |neighboring )?)" + head +
+      R"( (?:that is |which is |that lies |lying |that comes |which comes |that sits )?(?:directly |right |just |immediately |diagonally |one )?(?:next )?((?:to the |on the |at the )?(?:left|right) of|above|over|below|under|beneath|underneath|behind|in front of|(?:diagonally )?opposite(?: to| of| from)?|(?:diagonally )?across from|diagonal to|(?:counterclockwise|clockwise) (?:after|from|of|to)|(?:counterclockwise|clockwise)(?: next)? (?:after|from|of|to)) )" +
+      reference + R"(\b)");
+  static const std::regex follows(
+      R"(\bthe (?:next )?(corner|side|spot) (?:that follows|following|after|that comes after|which follows) )" +
+      reference + R"( (?:going |moving |when going |if you go )?(clockwise|counterclockwise)\b)");
+  static const std::regex next_around(
+      R"(\bthe (?:next )?(clockwise|counterclockwise) (corner) (?:after|from) )" + reference +
+      R"(\b)");
+  static const std::regex last_spot("\\b(" + kSpotAlternatives + ")\\b");
+  auto referent = [&](const std::string& text, std::size_t at, const std::string& ref) {
+    if (grid_of(ref)) return ref;
+    if (ref == "it") {
+      std::string before = text.substr(0, at), spot;
+      for (std::sregex_iterator it(before.begin(), before.end(), last_spot), e; it != e; ++it)
+        spot = (*it)[1];
+      return spot;
+    }
+    std::string object = ref == "bowl" ? only_bowl(world) : ref;
+    return object.empty() ? std::string() : spot_of_object(text, at, object, world);
+  };
+  std::smatch m;
+  for (int guard = 0; guard < 16; ++guard) {
+    std::optional<std::string> spot;
+    if (std::regex_search(s, m, relative)) {
+      std::string from = referent(s, static_cast<std::size_t>(m.position(0)), m[3]);
+      spot = from.empty() ? std::nullopt : related_spot(m[1], relation_of(m[2]), from);
+    } else if (std::regex_search(s, m, follows)) {
+      std::string from = referent(s, static_cast<std::size_t>(m.position(0)), m[2]);
+      spot = from.empty() ? std::nullopt : related_spot(m[1], m[3], from);
+    } else if (std::regex_search(s, m, next_around)) {
+      std::string from = referent(s, static_cast<std::size_t>(m.position(0)), m[3]);
+      spot = from.empty() ? std::nullopt : related_spot(m[2], m[1], from);
+    } else {
+      break;
+    }
+    if (!spot) break;  // left as it is: the residue check reports it
+    s = m.prefix().str() + "the " + *spot + m.suffix().str();
+  }
+  return s;
+}
+
+/// References to bowls by place ("the bowl that is on the top left corner"), by exclusion ("the
+/// other bowl") and blocks by the colour of a bowl ("the block of the same colour as the bowl").
+std::string resolve_object_references(std::string s, const TextWorld& world) {
+  std::smatch m;
+  static const std::regex bowl_at(
+      "\\bthe bowl (?:that is |which is |that stands |that sits |standing |sitting |lying "
+      ")?(?:on|at|in) the (" +
+      kSpotAlternatives + ")\\b");
+  for (int guard = 0; guard < 8 && std::regex_search(s, m, bowl_at); ++guard) {
+    // The bowl the text puts on that spot before, else the bowl standing there now.
+    static const std::regex named("\\bthe ((?:red|blue|yellow|green) bowl) (?:on|in|at|to) the (" +
+                                  kSpotAlternatives + ")\\b");
+    std::string before = m.prefix().str(), bowl;
+    for (std::sregex_iterator it(before.begin(), before.end(), named), e; it != e; ++it) {
+      if ((*it)[2] == m[1].str()) bowl = (*it)[1];
+    }
+    if (bowl.empty()) {
+      for (const auto& o : world.objects) {
+        if (o.name.ends_with("bowl") && o.location.kind == TextLocation::Kind::spot &&
+            o.location.name == m[1].str())
+          bowl = o.name;
+      }
+    }
+    if (bowl.empty()) break;
+    s = m.prefix().str() + "the " + bowl + m.suffix().str();
+  }
+  static const std::regex other_bowl(R"(\bthe other bowl\b)");
+  static const std::regex named_bowl(R"(\b(red|blue|yellow|green) bowl\b)");
+  while (std::regex_search(s, m, other_bowl)) {
+    std::string before = m.prefix().str(), last;
+    for (std::sregex_iterator it(before.begin(), before.end(), named_bowl), e; it != e; ++it)
+      last = it->str();
+    std::vector<std::string> others;
+    for (const auto& o : world.objects) {
+      if (o.name.ends_with("bowl") && o.name != last) others.push_back(o.name);
+    }
+    if (last.empty() || others.size() != 1) break;
+    s = m.prefix().str() + "the " + others[0] + m.suffix().str();
+  }
+  static const std::regex same_as_bowl(
+      R"(\bthe block (?:of|with|in|that has|that is) the same colour as the ((red|blue|yellow|green) bowl|bowl)\b|\bthe block (?:that )?match(?:es|ing) the ((red|blue|yellow|green) bowl|bowl)\b)");
+  while (std::regex_search(s, m, same_as_bowl)) {
+    std::string bowl = m[1].matched ? m[1].str() : m[3].str();
+    if (bowl == "bowl") bowl = only_bowl(world);
+    if (bowl.empty()) break;
+    s = m.prefix().str() + "the " + bowl.substr(0, bowl.find(' ')) + " block" + m.suffix().str();
+  }
+  return s;
+}
+
+/// "between A and B" (spots or objects, "between the red and the blue block"): the spot of the
+/// grid halfway between their spots, when there is one; left as it is otherwise (not understood).
+std::string resolve_between(std::string s, const TextWorld& world) {
+  static const std::regex between(
+      "\\bbetween (?:the )?((?:red|blue|yellow|green)(?: (?:block|bowl))?|" + kSpotAlternatives +
+      ") and (?:the )?(" + kObjectAlternatives + "|" + kSpotAlternatives + ")s?\\b");
+  std::smatch m;
+  for (int guard = 0; guard < 8 && std::regex_search(s, m, between); ++guard) {
+    std::string a = m[1], b = m[2];
+    const std::size_t at = static_cast<std::size_t>(m.position(0));
+    auto spot_of = [&](const std::string& ref) {
+      if (grid_of(ref)) return ref;
+      std::string object = ref;
+      if (object.find(' ') == std::string::npos) object += b.substr(b.find(' '));
+      if (object == "bowl") object = only_bowl(world);
+      return spot_of_object(s, at, object, world);
+    };
+    auto ga = grid_of(spot_of(a)), gb = grid_of(spot_of(b));
+    if (!ga || !gb || (ga->x + gb->x) % 2 != 0 || (ga->y + gb->y) % 2 != 0) break;
+    const int x = (ga->x + gb->x) / 2, y = (ga->y + gb->y) / 2;
+    if ((x == ga->x && y == ga->y) || (x == gb->x && y == gb->y)) break;
+    s = m.prefix().str() + "on the " + spot_at(x, y) + m.suffix().str();
+  }
+  return s;
+}
+
+/// Places relative to where an object is: "the red block one step left" (the spot next to it in
+/// that direction) and "the red block ... the opposite corner/side" (its reflection through the
+/// middle), from where the text puts the object before, else where it is.
+std::string resolve_moves(std::string s, const TextWorld& world) {
+  std::smatch m;
+  static const std::regex step(
+      "\\bthe (" + kObjectAlternatives +
+      R"() one step (left|right|up|down|upward|upwards|downward|downwards|forward|forwards|back|backward|backwards)\b)");
+  for (int guard = 0; guard < 8 && std::regex_search(s, m, step); ++guard) {
+    const std::string from =
+        spot_of_object(s, static_cast<std::size_t>(m.position(0)), m[1], world);
+    const std::string direction = m[2];
+    const std::string relation = direction == "left" || direction == "right" ? direction
+                                 : direction.starts_with("up") || direction.starts_with("forward")
+                                     ? "above"
+                                     : "below";
+    auto spot = from.empty() ? std::nullopt : related_spot("spot", relation, from);
+    if (!spot) break;  // left as it is: "step" is not understood
+    s = m.prefix().str() + "the " + m[1].str() + " to the " + *spot + m.suffix().str();
+  }
+  static const std::regex opposite(
+      R"(\bthe opposite (corner|side|spot|place|position|end)\b(?! (?:of|to|from|across)\b))");
+  static const std::regex named_object("\\b(" + kObjectAlternatives + ")\\b");
+  for (int guard = 0; guard < 8 && std::regex_search(s, m, opposite); ++guard) {
+    const std::string before = m.prefix().str();
+    std::string object;
+    for (std::sregex_iterator it(before.begin(), before.end(), named_object), e; it != e; ++it)
+      object = (*it)[1];
+    if (object == "bowl") object = only_bowl(world);
+    const std::string from = object.empty() ? "" : spot_of_object(s, before.size(), object, world);
+    auto spot = from.empty() ? std::nullopt : related_spot(m[1], "opposite", from);
+    if (!spot) break;
+    s = before + "the " + *spot + m.suffix().str();
+  }
+  return s;
+}
+
+/// Words that refer to the latest spot named before them: "that corner", "the same side",
+/// "this spot", "there" (not "there is", not "the table there"), rewritten to that spot.
+std::string resolve_spot_pronouns(std::string s) {
+  static const std::regex pronoun(
+      R"(\b(?:that|this|the same) (?:corner|side|spot|place|position|square)\b|\bthere\b)");
+  static const std::regex last_spot("\\b(" + kSpotAlternatives + ")\\b");
+  std::smatch m;
+  std::size_t from = 0;
+  for (int guard = 0; guard < 8; ++guard) {
+    const std::string rest = s.substr(from);
+    if (!std::regex_search(rest, m, pronoun)) break;
+    const std::size_t at = from + static_cast<std::size_t>(m.position(0));
+    const std::size_t end = at + static_cast<std::size_t>(m.length(0));
+    const std::string before = s.substr(0, at), after = s.substr(end);
+    from = end;
+    if (m.str() == "there" &&
+        (before.ends_with("table ") || before.ends_with("counter ") || before.ends_with("room ") ||
+         before.ends_with("kitchen ") || after.starts_with(" is") || after.starts_with(" are")))
+      continue;
+    std::string spot;
+    for (std::sregex_iterator it(before.begin(), before.end(), last_spot), e; it != e; ++it)
+      spot = (*it)[1];
+    if (spot.empty()) continue;
+    const std::string with = m.str() == "there" ? "on the " + spot : "the " + spot;
+    s = before + with + after;
+    from = before.size() + with.size();
+  }
+  return s;
+}
+
+}  // namespace
+
+/// Relational descriptions of places and sets, rewritten to what they denote.
+std::string resolve_places(std::string s, const TextWorld& world) {
+  std::smatch m;
+  // Fronted places: "into the green bowl put the blue block" -> "put the blue block in the green
+  // bowl".
+  static const std::regex fronted(
+      R"((^|[.;:] |, then |, )(in|on) the ((?:red|blue|yellow|green) (?:block|bowl)|bowl|(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle),? (put|place|set|drop|stack) ([^.;,]+))");
+  s = std::regex_replace(s, fronted, "$1$4 $5 $2 the $3");
+  // "fill the bowl with A and B" -> "put A and B in the bowl".
+  static const std::regex fill(
+      R"(\bfill (the (?:(?:red|blue|yellow|green) )?bowl|it) (?:up )?with ([^.;]+?)(?=$|[.;]|, then |, and (?:put|stack|place|move|set)\b))");
+  s = std::regex_replace(s, fill, "put $2 in $1");
+  static const std::regex not_corner(
+      R"(\bthe (top|bottom) corner that is not the \1 (left|right) corner\b)");
+  while (std::regex_search(s, m, not_corner)) {
+    s = m.prefix().str() + "the " + m[1].str() + " " + (m[2] == "left" ? "right" : "left") +
+        " corner" + m.suffix().str();
+  }
+  // "put B under A": A goes on B.
+  static const Rewrite under_object{
+      std::regex(
+          R"(\bthe ((?:red|blue|yellow|green) (?:block|bowl)) (?:under|beneath|below|underneath) the ((?:red|blue|yellow|green) block)\b)"),
+      "the $2 on the $1"};
+  s = rewritten(s, under_object);
+  // "to the left of the blue block": the spot beside where the block is (or goes).
+  static const Rewrite beside_object{
+      std::regex(
+          R"(\b(?:to|on|at) the (left|right) (?:hand side )?of the ((?:red|blue|yellow|green) (?:block|bowl))\b)"),
+      "on the spot to the $1 of the $2"};
+  s = rewritten(s, beside_object);
+  s = resolve_between(s, world);
+  // "do not move the red block", "leave the blue block alone": nothing to do for it.
+  static const Rewrite untouched{
+      std::regex(
+          R"((?:,? (?:and |but )?)?\b(?:do not|don't|dont|never|please do not|without) (?:move|moving|touch|touching|disturb|disturbing|shift|shifting|pick up|picking up) the (?:red|blue|yellow|green) (?:block|bowl)(?: at all)?\b)"),
+      ""};
+  s = rewritten(s, untouched);
+  // ", which should be in the middle": a placement of the object just named.
+  static const std::regex which_goes(
+      R"(,? (?:which|that) (?:should |must |has to |needs to |is to |will |shall |ought to )?(?:be placed |be put |be set |be |go |goes |stand |sit |end up |ends up |stay |stays |remain |remains |lie )(on|in|at) )");
+  static const std::regex named_object(R"(\b(?:red|blue|yellow|green) (?:block|bowl)\b)");
+  for (int guard = 0; guard < 8 && std::regex_search(s, m, which_goes); ++guard) {
+    const std::string before = m.prefix().str();
+    std::string last;
+    for (std::sregex_iterator it(before.begin(), before.end(), named_object), e; it != e; ++it)
+      last = it->str();
+    if (last.empty()) break;
+    s = before + ", and put the " + last + " " + m[1].str() + " " + m.suffix().str();
+  }
+  // "switch the red and blue blocks": two objects named in one phrase.
+  static const Rewrite pair_of{
+      std::regex(
+          R"(\b(swap|exchange|switch|trade|interchange)(?: the (?:positions|places|spots|locations) of)? the (red|blue|yellow|green) and (?:the )?(red|blue|yellow|green) (block|bowl)s\b)"),
+      "$1 the $2 $4 and the $3 $4"};
+  s = rewritten(s, pair_of);
+  static const std::regex where_now(
+      R"(\b(?:(?:to |on |at |in )?the (?:one|corner|side|spot|place|position|square) )?(?:where|in which|on which|at which) the ((?:red|blue|yellow|green) (?:block|bowl)) (?:is|sits|stands|lies|was|currently is|currently sits|currently stands|is now|is right now|is at the moment|is standing|is sitting)(?: now| currently| right now| at the moment| at present)?\b)");
+  while (std::regex_search(s, m, where_now)) {
+    const TextObject* o = world.object(m[1]);
+    std::string place =
+        o && o->location.kind == TextLocation::Kind::spot ? "the " + o->location.name : "its place";
+    s = m.prefix().str() + place + m.suffix().str();
+  }
+  s = resolve_object_references(s, world);
+  s = resolve_spot_pronouns(s);
+  s = resolve_moves(s, world);
+  s = resolve_relative_places(s, world);
+  static const std::regex swap(
+      R"(\b(?:swap|exchange|switch|trade|interchange)(?: the (?:positions|places|spots|locations) of)? the ((?:red|blue|yellow|green) (?:block|bowl)) (?:and|with) the ((?:red|blue|yellow|green) (?:block|bowl))(?:'s)?(?: (?:positions|places|spots|locations))?\b)");
+  while (std::regex_search(s, m, swap)) {
+    const TextObject* a = world.object(m[1]);
+    const TextObject* b = world.object(m[2]);
+    if (!a || !b || a->location.kind != TextLocation::Kind::spot ||
+        b->location.kind != TextLocation::Kind::spot)
+      break;
+    s = m.prefix().str() + "put the " + m[1].str() + " on the " + b->location.name + " and the " +
+        m[2].str() + " on the " + a->location.name + m.suffix().str();
+  }
+  static const std::regex every_not(
+      R"(\b(?:every|each|all the|all|the|all of the) blocks? (?:that|which) (?:is not|are not|isn't|aren't) (?:coloured )?(red|blue|yellow|green)\b)");
+  while (std::regex_search(s, m, every_not))
+    s = m.prefix().str() + blocks_except(world, {m[1]}) + m.suffix().str();
+  // Exceptions: "all the blocks except the blue one", "every block but the red block", also with
+  // words between ("bring all the blocks to the kitchen except the green one, which ...").
+  static const std::regex except(
+      R"(\b(?:all|each|every|both)(?: of)?(?: the)?(?: four| other)? blocks?((?: [^,.;]*?)?) (?:except|but|apart from|save|other than|besides|excluding|not including|aside from) (?:for )?the ((?:red|blue|yellow|green)(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green))*) (?:block|blocks|one|ones)(,? (?:which|that|who) )?)");
+  static const std::regex colour_word(R"(red|blue|yellow|green)");
+  while (std::regex_search(s, m, except)) {
+    std::vector<std::string> excluded;
+    const std::string listed = m[2];
+    for (std::sregex_iterator it(listed.begin(), listed.end(), colour_word), e; it != e; ++it)
+      excluded.push_back(it->str());
+    std::string rest = m[3].matched ? ", and " + spelled_blocks(excluded) + " " : "";
+    s = m.prefix().str() + blocks_except(world, excluded) + m[1].str() + rest + m.suffix().str();
+  }
+  static const std::regex other_than(
+      R"(\bthe (?:three |two )?blocks other than the (red|blue|yellow|green) (?:one|block)\b)");
+  while (std::regex_search(s, m, other_than))
+    s = m.prefix().str() + blocks_except(world, {m[1]}) + m.suffix().str();
+  // "the other blocks", "the remaining blocks", "the rest of the blocks": those not named before.
+  static const std::regex others(
+      R"(\b(?:the |all the |all )?(?:two |three )?(?:other|remaining|rest of the|leftover) blocks\b|\b(?:each|every) (?:other|remaining) block\b|\bthe rest(?: of them)?\b|\bthe others\b|\bthe other ones\b)");
+  // Blocks named before, also in lists: "the red and blue blocks".
+  static const std::regex named_blocks(
+      R"(\b((?:(?:red|blue|yellow|green)(?:, and |, | and | ))*(?:red|blue|yellow|green)) blocks?\b)");
+  while (std::regex_search(s, m, others)) {
+    std::vector<std::string> named;
+    const std::string before = m.prefix().str();
+    for (std::sregex_iterator it(before.begin(), before.end(), named_blocks), e; it != e; ++it) {
+      const std::string list = (*it)[1];
+      for (std::sregex_iterator c(list.begin(), list.end(), colour_word), ce; c != ce; ++c)
+        named.push_back(c->str());
+    }
+    s = m.prefix().str() + blocks_except(world, named) + m.suffix().str();
+  }
+  static const std::regex all_blocks(
+      R"(\b(?:all|each|every one|both) (?:the |four |of the |of )*blocks\b|\b(?:every|each) (?:single )?block\b(?! (?:of|that|which)\b)|\bevery(?:thing| object| one of them)\b|\bthe blocks\b(?= (?:in|on) (?:the|it)\b))");
+  s = std::regex_replace(s, all_blocks, blocks_except(world, {}));
+  // "leave the red block where it is": nothing to do for it.
+  static const Rewrite leave{
+      std::regex(
+          R"(,? ?(?:and )?(?:leave|keep) the (?:red|blue|yellow|green) (?:block|bowl) (?:where it is|in place|where it stands|as it is|as is|untouched|alone|be|unmoved|where it was)\b)"),
+      ""};
+  // "next to it on the top side", "beside the red block on the left side": the spot says where.
+  static const Rewrite beside_it{
+      std::regex(
+          R"(\b(?:beside|next to|alongside|adjacent to|close to|near|by) (?:it|them|that|the (?:(?:red|blue|yellow|green) )?(?:block|bowl)),? (on|at|in) )"),
+      "$1 "};
+  s = rewritten(s, leave);
+  s = rewritten(s, beside_it);
+  // Take-from phrases name where an object is, not where it goes.
+  static const Rewrite from{
+      std::regex(
+          R"(\b(?:from|out of|off) (?:it|them|the (?:(?:red|blue|yellow|green) )?(?:bowl|block|shelf)|the (?:top|bottom) (?:left|right) corner|the (?:top|bottom|left|right) side|the middle)\b)"),
+      ""};
+  static const Rewrite start_from{
+      std::regex(R"(\b(starting|beginning|start|begin|counting|going) (?:from|at|with|on) )"),
+      "$1 at "};
+  s = rewritten(s, start_from);
+  s = rewritten(s, from);
+  return s;
+}
+
+/// "the green one(s)": the object of that colour the world has, when it has one; after "in" a
+/// bowl of that colour; else the kind of the latest object of that colour named before (else of
+/// the latest object named, else a block).
+std::string resolve_ones(const std::string& text, const TextWorld& world) {
+  static const std::regex one(R"(\b(red|blue|yellow|green) (ones?)\b)");
+  static const std::regex object(R"(\b(red|blue|yellow|green)? ?(block|bowl)s?\b)");
+  std::string out;
+  std::size_t last = 0;
+  for (std::sregex_iterator it(text.begin(), text.end(), one), e; it != e; ++it) {
+    const auto at = static_cast<std::size_t>(it->position(0));
+    const std::string before = text.substr(0, at);
+    const std::string colour = (*it)[1];
+    std::string kind, same_colour_kind;
+    for (std::sregex_iterator o(before.begin(), before.end(), object), oe; o != oe; ++o) {
+      kind = (*o)[2];
+      if ((*o)[1] == colour) same_colour_kind = (*o)[2];
+    }
+    if (!same_colour_kind.empty()) kind = same_colour_kind;
+    const bool has_block = world.object(colour + " block") != nullptr;
+    const bool has_bowl = world.object(colour + " bowl") != nullptr;
+    if (has_block != has_bowl) kind = has_block ? "block" : "bowl";
+    if (has_bowl && (before.ends_with(" in the ") || before.ends_with(" into the "))) kind = "bowl";
+    if (kind.empty()) kind = "block";
+    out += text.substr(last, at - last) + colour + " " + kind + ((*it)[2] == "ones" ? "s" : "");
+    last = at + static_cast<std::size_t>(it->length(0));
+  }
+  return out + text.substr(last);
+}
+
+}  // namespace lipbench::llm::reference::reading

@@ -1,0 +1,338 @@
+// The world-independent pass of the reference model's reading (normalize_instruction in
+// instruction.h): words looked up in the lexicon, place words and sequence words made canonical,
+// clauses introduced by after/once reordered.
+
+#include <set>
+
+#include "llm_backends/reference/instruction.h"
+#include "llm_backends/reference/instruction_parts.h"
+
+namespace lipbench::llm::reference {
+
+using namespace reading;
+
+std::string reading::spelled_list(const std::vector<std::string>& colours,
+                                  const std::string& kind) {
+  std::string out;
+  for (std::size_t i = 0; i < colours.size(); ++i) {
+    out += (i == 0                    ? ""
+            : i + 1 == colours.size() ? " and "
+                                      : ", ") +
+           ("the " + colours[i] + " " + kind);
+  }
+  return out;
+}
+
+namespace {
+
+/// Place words and spellings (upper/lower, edge, centre, onto, ...), applied in order after the
+/// lexical pass.
+const std::vector<Rewrite>& place_words() {
+  static const std::vector<Rewrite> table{
+      {std::regex(R"(\b(anticlockwise|counter clockwise|counter-clockwise|widdershins)\b)"),
+       "counterclockwise"},
+      // Compass points as seen on the table's plan (north is the far side) and -most forms.
+      {std::regex(R"(\b(?:north|northern)[- ]?(?:west|western)\b)"), "top left"},
+      {std::regex(R"(\b(?:north|northern)[- ]?(?:east|eastern)\b)"), "top right"},
+      {std::regex(R"(\b(?:south|southern)[- ]?(?:west|western)\b)"), "bottom left"},
+      {std::regex(R"(\b(?:south|southern)[- ]?(?:east|eastern)\b)"), "bottom right"},
+      {std::regex(R"(\b(?:north|northern|northmost)\b)"), "top"},
+      {std::regex(R"(\b(?:south|southern|southmost)\b)"), "bottom"},
+      {std::regex(R"(\b(?:west|western|westmost|leftmost|left-most)\b)"), "left"},
+      {std::regex(R"(\b(?:east|eastern|eastmost|rightmost|right-most)\b)"), "right"},
+      // A move by one spot in a direction: "one place to the left", "a square up".
+      {std::regex(
+           R"(\b(?:one|a|1|a single) (?:spot|place|position|square|step|space|cell)(?: over)? (?:to the |towards the |in the direction of the )?(left|right|up|down|upward|upwards|downward|downwards|forward|forwards|back|backward|backwards)\b)"),
+       "one step $1"},
+      {std::regex(R"(\bcolou?r(ed|s)?\b)"), "colour$1"},
+      {std::regex(R"(\b(?:far|extreme|very) (left|right)\b)"), "$1"},
+      {std::regex(R"(\bback (to|in|into|on|onto|at|where)\b)"), "$1"},
+      {std::regex(
+           R"(,? (?:in any order|in whatever order|in no particular order|in any sequence)\b)"),
+       ""},
+      {std::regex(R"(\b(upper|far|rear|back)\b)"), "top"},
+      {std::regex(R"(\b(lower|near|front)\b)"), "bottom"},
+      {std::regex(R"(\b(top|bottom)-(left|right)\b)"), "$1 $2"},
+      {std::regex(R"(\b(left|right) (top|bottom)\b)"), "$2 $1"},
+      {std::regex(R"(\b(top|bottom) (left|right) (edge|corners?|angle|spot|end)\b)"),
+       "$1 $2 corner"},
+      {std::regex(R"(\b(top|bottom) (left|right)\b(?! corner))"), "$1 $2 corner"},
+      {std::regex(R"(\b(top|bottom|left|right) (edge|end|border)\b)"), "$1 side"},
+      {std::regex(R"(\b(top|bottom|left|right)-hand side\b)"), "$1 side"},
+      {std::regex(R"(\b(centre|center|central|centered|centred)\b)"), "middle"},
+      {std::regex(R"(\b(onto|on to|on top of|atop|upon)\b)"), "on"},
+      // "the top of the table", "the left of the kitchen counter": its sides.
+      {std::regex(
+           R"(\bthe (top|bottom|left|right) of the ((?:living room |kitchen )?(?:table|counter))\b)"),
+       "the $1 side of the $2"},
+      // "to its right", "on their left": the spot beside the object just named.
+      {std::regex(R"(\b(?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
+       "on the spot to the $1 of it"},
+      // A bare side: "on the left", "to the right" (not "to the left of", "the left corner").
+      {std::regex(
+           R"(\b(on|at|to|in|towards|toward) the (left|right)\b(?!(?: |-)(?:side|corner|corners|hand|of|edge|end|border|bottom|top))(?!-))"),
+       "$1 the $2 side"},
+      {std::regex(R"(\b(inside|into|within)\b)"), "in"},
+      // Wishes and checks are the instruction itself: "make sure that A is on S", "I want A on S".
+      {std::regex(
+           R"((^|[.;:] |, then |, and |, )(?:please )?(?:make sure|ensure|see to it|i want|i would like|i'd like|we want|we need|i need|arrange it so|arrange things so)(?: that)? )"),
+       "$1"},
+      // "both" before a place: the objects go there together ("A and B both on the top side").
+      {std::regex(
+           R"(\b(?:the )?(?:two )?corners,? (?:that are |which are |that lie |lying )?(?:both )?(?:on|at|along|of) the (top|bottom|left|right) (?:side|edge)\b)"),
+       "the two $1 corners"},
+      {std::regex(R"(\b(corners?),? both (?:on|at|along) the (top|bottom|left|right) side\b)"),
+       "$2 $1"},
+      // The objects just named together: "put both of them on the middle", "stack both on X".
+      {std::regex(
+           R"(\b(put|place|stack|move|set|pile|bring|carry|take) (?:both of them|the two of them|both(?! (?:the|of the|red|blue|yellow|green|blocks|bowls)\b)|the pair|the stack|the tower|the pile|the whole stack|the whole tower|all of them)\b)"),
+       "$1 them"},
+      {std::regex(R"(\bboth (on|in|at) )"), "$1 "},
+      // Possessives of areas: "the kitchen counter's top right corner".
+      {std::regex(
+           R"(\bthe ((?:living room |kitchen )?(?:table|counter))'s ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)\b)"),
+       "the $2 of the $1"},
+      // Sequence words are clause joiners: "first", "next", "finally", "after that".
+      {std::regex(
+           R"((^|[.;:] )(?:first|firstly|first of all|second|secondly|third|thirdly|fourth|next(?! to\b)|finally|lastly|last|then|afterwards|after that|after this|subsequently|to begin|to begin with|to start|to start with|start by|begin by|in the end|to finish|at last)(?:,)? )"),
+       "$1"},
+      {std::regex(
+           R"(,? (?:and )?(?:next(?! to\b)|finally|lastly|afterwards|after that|after this|subsequently|once that is done|when that is done|once you have done that|once this is done|when you are done|having done that|after doing that|in the end|to finish|second|secondly|third|thirdly),? )"),
+       ", then "},
+  };
+  return table;
+}
+
+/// The words that are clause boundaries, after which a verb starts a clause.
+bool is_boundary(const std::string& token) {
+  static const std::set<std::string> words{",",    ";",      ":",       ".",     "and",
+                                           "then", "next",   "finally", "first", "also",
+                                           "now",  "please", "lastly"};
+  return words.count(token) > 0;
+}
+
+/// The verbs the clause grammar knows by name; other verbs are rewritten to one of these by the
+/// action their WordNet senses name.
+const std::set<std::string>& grammar_verbs() {
+  static const std::set<std::string> verbs{
+      "put",   "place",    "stack", "move",  "set",      "bring", "arrange", "pile",
+      "build", "transfer", "carry", "drop",  "position", "take",  "make",    "keep",
+      "leave", "swap",     "fill",  "empty", "gather",   "return"};
+  return verbs;
+}
+
+std::string canonical_verb(Action action) {
+  switch (action) {
+    case Action::place:
+      return "put";
+    case Action::stack:
+      return "stack";
+    case Action::swap:
+      return "swap";
+    case Action::fill:
+      return "fill";
+    case Action::empty:
+      return "empty";
+    case Action::gather:
+      return "gather";
+    case Action::arrange:
+      return "arrange";
+    case Action::none:
+      break;
+  }
+  return "";
+}
+
+/// Splits lower-case text into words (with inner hyphens and apostrophes) and punctuation.
+std::vector<std::string> tokens_of(const std::string& text) {
+  static const std::regex token(R"([a-z0-9]+(?:['-][a-z0-9]+)*|[^a-z0-9\s])");
+  std::vector<std::string> out;
+  for (std::sregex_iterator it(text.begin(), text.end(), token), e; it != e; ++it)
+    out.push_back(it->str());
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& tokens) {
+  std::string out;
+  for (const auto& t : tokens) {
+    const bool tight = t == "," || t == "." || t == ";" || t == ":" || t == "?" || t == "!";
+    if (!out.empty() && !tight) out += ' ';
+    out += t;
+  }
+  return out;
+}
+
+/// The nouns of places after which a relation word may follow ("the corner opposite ...").
+bool is_place_head(const std::string& token) {
+  static const std::set<std::string> heads{"corner",   "side",   "spot",  "place",
+                                           "position", "square", "point", "one"};
+  return heads.count(token) > 0;
+}
+
+/// The relation words the semantic layer reads as they are (not rewritten from WordNet).
+const std::set<std::string>& relation_words_read() {
+  static const std::set<std::string> words{
+      "opposite",     "diagonal",    "diagonally", "below",     "under",
+      "beneath",      "underneath",  "above",      "over",      "behind",
+      "left",         "right",       "across",     "adjacent",  "next",
+      "beside",       "alongside",   "near",       "front",     "top",
+      "bottom",       "up",          "down",       "clockwise", "counterclockwise",
+      "after",        "before",      "that",       "which",     "directly",
+      "immediately",  "just",        "to",         "of",        "from",
+      "on",           "in",          "at",         "is",        "lies",
+      "sits",         "follows",     "following",  "the",       "and",
+      "neighbouring", "neighboring", "nearest"};
+  return words;
+}
+
+/// The lexical pass: descriptions by the colour of a thing, colour terms, colour classes,
+/// object nouns and verbs, each looked up in the lexicon.
+std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
+  std::string s = lowered;
+  std::smatch m;
+  // "the block that is (has, shares) the colour of (a) lemon", "the block with the colour of
+  // grass", "the block coloured like the sky".
+  static const std::regex described(
+      R"(\b(?:the|a|an) ([a-z]+) (?:that|which) (?:is|has|shares|matches|is in) (?:the )?colou?r of (?:the |a |an |ripe |fresh |clear )?([a-z]+)\b|\b(?:the|a|an) ([a-z]+) (?:with|of|in|having|sharing|matching)? ?the colou?r of (?:the |a |an |ripe |fresh |clear )?([a-z]+)\b|\b(?:the|a|an) ([a-z]+) colou?red like (?:the |a |an )?([a-z]+)\b)");
+  std::string out;
+  while (std::regex_search(s, m, described)) {
+    int noun = m[1].matched ? 1 : m[3].matched ? 3 : 5;
+    std::string colour = lexicon.colour_of_thing(m[noun + 1]);
+    out += m.prefix().str();
+    out += colour.empty() ? m.str() : "the " + colour + " " + m[noun].str();
+    s = m.suffix().str();
+  }
+  s = out + s;
+
+  std::vector<std::string> tokens = tokens_of(s);
+  std::vector<std::string> result;
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    const std::string& t = tokens[i];
+    if (!std::isalpha(static_cast<unsigned char>(t[0]))) {
+      result.push_back(t);
+      continue;
+    }
+    // Words of places and orders keep their meaning whatever other senses WordNet gives them
+    // ("lower" is also "low", whose synset holds "blue" in the sense "depressed").
+    static const std::set<std::string> place_words_kept{
+        "top",    "bottom",  "left",    "right", "side",  "sides",   "corner", "corners",
+        "middle", "upper",   "lower",   "far",   "near",  "edge",    "edges",  "centre",
+        "center", "table",   "counter", "base",  "front", "back",    "rear",   "order",
+        "end",    "kitchen", "living",  "room",  "shelf", "handover"};
+    if (place_words_kept.count(t)) {
+      result.push_back(t);
+      continue;
+    }
+    const bool clause_start = result.empty() || is_boundary(result.back());
+    // Verbs at the start of a clause.
+    if (clause_start && !grammar_verbs().count(t)) {
+      if (std::string verb = canonical_verb(lexicon.action_of(t)); !verb.empty()) {
+        result.push_back(verb);
+        continue;
+      }
+    }
+    // Colour temperature before a plural noun: "the warm blocks", "the cool-coloured cubes".
+    std::string base = t;
+    for (const char* suffix : {"-coloured", "-colored", "-colour", "-color"}) {
+      if (base.ends_with(suffix)) base.resize(base.size() - std::string(suffix).size());
+    }
+    const std::string next = i + 1 < tokens.size() ? tokens[i + 1] : "";
+    const std::string next_kind = next.empty() ? "" : lexicon.kind_of(next);
+    if (!next_kind.empty()) {
+      // "the warm blocks", and with a quantifier also in the singular: "every cool block".
+      const auto colours = lexicon.colour_class(base);
+      static const std::set<std::string> quantifiers{"every", "each", "all", "both", "any"};
+      const bool quantified = !result.empty() && quantifiers.count(result.back());
+      if (!colours.empty() && (next.ends_with("s") || quantified)) {
+        if (!result.empty() && (result.back() == "the" || quantified)) result.pop_back();
+        result.push_back(spelled_list(colours, next_kind));
+        ++i;
+        continue;
+      }
+    }
+    if (std::string colour = lexicon.colour_of(t); !colour.empty()) {
+      result.push_back(colour);
+      continue;
+    }
+    // A word WordNet lacks, before an object noun, by its stem ("viridian").
+    if (!next_kind.empty()) {
+      if (std::string colour = lexicon.colour_by_stem(t); !colour.empty()) {
+        result.push_back(colour);
+        continue;
+      }
+    }
+    // A spatial word after a place noun, by the relation WordNet relates it to ("the corner
+    // kitty-corner to X" -> "the corner opposite to X", "the side underneath" -> "below").
+    if (!result.empty() && is_place_head(result.back()) && !relation_words_read().count(t)) {
+      if (std::string relation = lexicon.relation_of(t);
+          !relation.empty() && relation != "adjacent") {
+        result.push_back(relation);
+        continue;
+      }
+    }
+    if (std::string kind = lexicon.kind_of(t); !kind.empty()) {
+      const bool plural = t.size() > 3 && t.ends_with("s") && !t.ends_with("ss");
+      result.push_back(kind + (plural ? "s" : ""));
+      continue;
+    }
+    result.push_back(t);
+  }
+  return joined(result);
+}
+
+/// "stack the yellow block on the red block after putting the red block in the middle" ->
+/// "put the red block in the middle, then stack the yellow block on the red block": clauses
+/// introduced by after/once + gerund happen first; before + gerund keeps the order.
+std::string reorder_after_clauses(const std::string& text, const Lexicon& lexicon) {
+  static const std::regex after(R"(([^.;]+?),? (after|once|before) ([a-z]+ing) ([^.;]+))");
+  std::smatch m;
+  std::string s = text;
+  std::string out;
+  while (std::regex_search(s, m, after)) {
+    const std::string verb = canonical_verb(lexicon.action_of(m[3]));
+    out += m.prefix().str();
+    if (verb.empty()) {
+      out += m.str();
+    } else if (m[2] == "before") {
+      out += m[1].str() + ", then " + verb + " " + m[4].str();
+    } else {
+      // The clause that moves first cannot refer to a place named after it: "there" becomes
+      // the place the main clause names ("move B to S after putting A there").
+      static const std::regex spot(
+          R"(\b(?:top|bottom) (?:left|right) corner|\b(?:top|bottom|left|right) side|\bmiddle)");
+      static const std::regex there(R"(\bthere\b)");
+      std::string first = m[4].str();
+      std::smatch place;
+      const std::string main = m[1].str();
+      if (std::regex_search(first, there) && std::regex_search(main, place, spot))
+        first = std::regex_replace(first, there, "on the " + place.str());
+      out += verb + " " + first + ", then " + main;
+    }
+    s = m.suffix().str();
+  }
+  return out + s;
+}
+
+}  // namespace
+
+std::string normalize_instruction(const std::string& text, const Lexicon& lexicon) {
+  std::string s;
+  for (char c : text) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  // Typographic apostrophes and dashes as ASCII.
+  for (auto [from, to] : {std::pair<std::string, std::string>{"\xe2\x80\x99", "'"},
+                          {"\xe2\x80\x93", "-"},
+                          {"\xe2\x80\x94", ", "}}) {
+    for (auto at = s.find(from); at != std::string::npos; at = s.find(from, at))
+      s.replace(at, from.size(), to);
+  }
+  s = lexical_pass(s, lexicon);
+  for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);
+  s = reorder_after_clauses(s, lexicon);
+  static const Rewrite spaces{std::regex(R"(\s+)"), " "};
+  static const Rewrite space_before_punctuation{std::regex(R"( ([,.;:]))"), "$1"};
+  s = rewritten(s, spaces);
+  s = rewritten(s, space_before_punctuation);
+  return trimmed(s);
+}
+
+}  // namespace lipbench::llm::reference
