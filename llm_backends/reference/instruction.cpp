@@ -428,7 +428,8 @@ class InstructionParser {
     std::optional<std::string> base_object;
     std::optional<Target> base_spot;
     for (const auto& m : mentions) {
-      if (m.kind == Mention::Kind::pronoun && describes_tower(clause)) continue;
+      if (m.kind == Mention::Kind::pronoun && incoming_held_.empty() && describes_tower(clause))
+        continue;
       if (m.kind == Mention::Kind::spot) {
         base_spot = spot_target(m);
       } else if ((m.kind == Mention::Kind::object || m.kind == Mention::Kind::pronoun) &&
