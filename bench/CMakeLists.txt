@@ -4,6 +4,7 @@ add_executable(lipbench_bench
   harness_bench.cpp
   allocation_bench.cpp
   llm_bench.cpp
+  reading_bench.cpp
   scenarios_bench.cpp
   trial_bench.cpp
 )

@@ -155,10 +155,8 @@ class InstructionParser {
           std::string body = trimmed(rest.substr(end));
           if (body.empty()) return sentence;  // the whole sentence is the phrase
           bool names_spot = false;
-          for (const auto& [spot, re] : patterns_.spot_mentions) {
-            (void)re;
+          for (const auto& spot : patterns_.spots)
             names_spot = names_spot || body.find(spot) != std::string::npos;
-          }
           if (!names_spot) return body + " in the " + a.room;
           // A room names the area of its only table; two areas in a room: no default.
           std::string only;

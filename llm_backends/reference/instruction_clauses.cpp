@@ -2,48 +2,109 @@
 // areas of a world, mentions in a clause, clause splitting and the grammar's fixed patterns.
 
 #include <algorithm>
+#include <cctype>
 #include <set>
+#include <string_view>
 
 #include "llm_backends/reference/instruction_parts.h"
 
 namespace lipbench::llm::reference::reading {
 
+namespace {
+
+bool is_word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+/// True when `word` occurs in `text` at `at` as a whole word.
+bool whole_word_at(const std::string& text, std::size_t at, std::string_view word) {
+  if (text.compare(at, word.size(), word) != 0) return false;
+  if (at > 0 && is_word_char(text[at - 1])) return false;
+  const std::size_t end = at + word.size();
+  return end >= text.size() || !is_word_char(text[end]);
+}
+
+/// The words of a text with their offsets (letters, digits, inner apostrophes and hyphens), and
+/// commas as words of their own.
+struct Word {
+  std::size_t begin, end;
+  std::string_view text;
+};
+
+std::vector<Word> words_of(const std::string& text) {
+  std::vector<Word> words;
+  for (std::size_t i = 0; i < text.size();) {
+    if (text[i] == ',') {
+      words.push_back({i, i + 1, std::string_view(text).substr(i, 1)});
+      ++i;
+    } else if (is_word_char(text[i])) {
+      std::size_t j = i;
+      while (j < text.size() &&
+             (is_word_char(text[j]) || ((text[j] == '\'' || text[j] == '-') &&
+                                        j + 1 < text.size() && is_word_char(text[j + 1]))))
+        ++j;
+      words.push_back({i, j, std::string_view(text).substr(i, j - i)});
+      i = j;
+    } else {
+      ++i;
+    }
+  }
+  return words;
+}
+
+bool is_colour(std::string_view w) {
+  return w == "red" || w == "blue" || w == "yellow" || w == "green";
+}
+
+}  // namespace
+
 WorldPatterns::WorldPatterns(const TextWorld& world) {
-  std::vector<std::string> spots;
   for (const auto& a : world.areas) {
     areas.push_back(a.name);
     for (const auto& s : a.spots) spots.push_back(s);
   }
-  std::sort(spots.begin(), spots.end(), [](auto& a, auto& b) { return a.size() > b.size(); });
-  std::string area_alt;
-  for (const auto& a : areas) area_alt += (area_alt.empty() ? "" : "|") + a;
-  for (const auto& spot : spots) {
-    spot_mentions.emplace_back(
-        spot, std::regex("\\b" + spot + "\\b(?: (?:of|on) the (" + area_alt + "|table|counter))?"));
-  }
-  if (areas.size() < 2) return;
+  std::stable_sort(spots.begin(), spots.end(),
+                   [](auto& a, auto& b) { return a.size() > b.size(); });
   spots.erase(std::unique(spots.begin(), spots.end()), spots.end());
-  std::string spot_alt;
-  for (const auto& s : spots) spot_alt += (spot_alt.empty() ? "" : "|") + s;
-  qualified_spot.emplace("\\b(" + spot_alt + ")\\b( (?:of|on) the (" + area_alt +
-                         "|table|counter))?");
+  qualifiers = areas;
+  qualifiers.push_back("table");
+  qualifiers.push_back("counter");
 }
 
-/// Gives every unqualified spot of a sentence the area of the nearest qualified spot after it
-/// ("the bottom left corner and ... the bottom right corner of the living room table"), else
-/// before.
+std::optional<SpotMatch> WorldPatterns::spot_at(const std::string& text, std::size_t at,
+                                                const std::string& spot) const {
+  if (!whole_word_at(text, at, spot)) return std::nullopt;
+  SpotMatch match{at + spot.size(), ""};
+  for (std::string_view link : {" of the ", " on the "}) {
+    if (text.compare(match.end, link.size(), link) != 0) continue;
+    for (const auto& q : qualifiers) {
+      if (text.compare(match.end + link.size(), q.size(), q) == 0) {
+        match.area = q;
+        match.end += link.size() + q.size();
+        return match;
+      }
+    }
+  }
+  return match;
+}
+
 std::string qualify_areas(const std::string& sentence, const WorldPatterns& patterns,
                           const std::string& default_area) {
-  if (!patterns.qualified_spot) return sentence;
-  const std::regex& spot_re = *patterns.qualified_spot;
+  if (patterns.areas.size() < 2) return sentence;
   struct Hit {
     std::size_t end;
     std::string area;
   };
   std::vector<Hit> hits;
-  for (std::sregex_iterator it(sentence.begin(), sentence.end(), spot_re), e; it != e; ++it) {
-    hits.push_back({static_cast<std::size_t>(it->position(0) + it->length(0)),
-                    (*it)[3].matched ? (*it)[3].str() : ""});
+  for (std::size_t at = 0; at < sentence.size();) {
+    std::optional<SpotMatch> match;
+    for (const auto& spot : patterns.spots) {
+      if ((match = patterns.spot_at(sentence, at, spot))) break;
+    }
+    if (!match) {
+      ++at;
+      continue;
+    }
+    hits.push_back({match->end, match->area});
+    at = match->end;
   }
   std::string out = sentence;
   for (std::size_t i = hits.size(); i-- > 0;) {
@@ -84,55 +145,71 @@ std::vector<Mention> find_mentions(const std::string& clause, const TextWorld& w
     for (std::size_t i = at; i < at + len; ++i) used[i] = true;
     return true;
   };
-  std::vector<std::string> areas;
   std::set<std::string> rooms;
-  for (const auto& a : world.areas) {
-    areas.push_back(a.name);
-    rooms.insert(a.room);
-  }
-  for (const auto& [spot, re] : patterns.spot_mentions) {
-    for (std::sregex_iterator it(clause.begin(), clause.end(), re), e; it != e; ++it) {
-      auto at = static_cast<std::size_t>(it->position(0));
-      auto len = static_cast<std::size_t>(it->length(0));
-      if (!claim(at, len)) continue;
-      std::string area = (*it)[1].matched ? (*it)[1].str() : "";
+  for (const auto& a : world.areas) rooms.insert(a.room);
+  // Spots, longest name first, with the area that qualifies them ("of the kitchen counter").
+  for (const auto& spot : patterns.spots) {
+    for (auto at = clause.find(spot); at != std::string::npos; at = clause.find(spot, at + 1)) {
+      auto match = patterns.spot_at(clause, at, spot);
+      if (!match || !claim(at, match->end - at)) continue;
+      std::string area = match->area;
       if (area == "table" || area == "counter") {
-        for (const auto& a : areas) {
+        for (const auto& a : patterns.areas) {
           if (a.ends_with(area)) area = a;
         }
       }
-      found.push_back({Mention::Kind::spot, spot, area, at, at + len});
+      found.push_back({Mention::Kind::spot, spot, area, at, match->end});
     }
   }
-  static const std::regex colour_list(
-      R"(\b((?:(?:red|blue|yellow|green)(?:\s*,\s*(?:and\s+)?|\s+and\s+|\s+))*(?:red|blue|yellow|green))\s+(block|bowl)s?\b)");
-  for (std::sregex_iterator it(clause.begin(), clause.end(), colour_list), e; it != e; ++it) {
-    auto at = static_cast<std::size_t>(it->position(0));
-    if (!claim(at, static_cast<std::size_t>(it->length(0)))) continue;
-    const std::string colours = (*it)[1];
-    static const std::regex colour(R"(red|blue|yellow|green)");
-    for (std::sregex_iterator c(colours.begin(), colours.end(), colour), ce; c != ce; ++c) {
-      auto p = at + static_cast<std::size_t>(c->position(0));
-      found.push_back(
-          {Mention::Kind::object, c->str() + " " + (*it)[2].str(), "", p, p + c->length(0)});
+  const std::vector<Word> words = words_of(clause);
+  auto kind_of = [](std::string_view w) -> std::string {
+    if (w == "block" || w == "blocks") return "block";
+    if (w == "bowl" || w == "bowls") return "bowl";
+    return "";
+  };
+  // Colour lists before a kind: "the red, blue and yellow blocks", "the green bowl".
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    if (!is_colour(words[i].text)) continue;
+    std::vector<std::size_t> colours{i};
+    std::size_t j = i + 1, last_with_kind = std::string::npos;
+    std::string kind;
+    for (;;) {
+      if (j < words.size() && !(kind = kind_of(words[j].text)).empty()) {
+        last_with_kind = j;
+        break;
+      }
+      std::size_t k = j;
+      if (k < words.size() && words[k].text == ",") ++k;
+      if (k < words.size() && words[k].text == "and") ++k;
+      if (k >= words.size() || !is_colour(words[k].text)) break;
+      colours.push_back(k);
+      j = k + 1;
     }
+    if (last_with_kind == std::string::npos) continue;
+    if (!claim(words[i].begin, words[last_with_kind].end - words[i].begin)) continue;
+    for (std::size_t c : colours) {
+      found.push_back({Mention::Kind::object, std::string(words[c].text) + " " + kind, "",
+                       words[c].begin, words[c].end});
+    }
+    i = last_with_kind;
   }
-  static const std::regex bare(R"(\b(red|blue|yellow|green)\b)");
-  for (std::sregex_iterator it(clause.begin(), clause.end(), bare), e; it != e; ++it) {
-    auto at = static_cast<std::size_t>(it->position(0));
-    if (claim(at, static_cast<std::size_t>(it->length(0)))) {
-      found.push_back({Mention::Kind::object, it->str() + " block", "", at, at + it->length(0)});
-    }
+  std::vector<std::string> bowls;
+  for (const auto& o : world.objects) {
+    if (o.name.ends_with("bowl")) bowls.push_back(o.name);
   }
-  static const std::regex bowl_word(R"(\b(?:the |a )?bowl\b)");
-  for (std::sregex_iterator it(clause.begin(), clause.end(), bowl_word), e; it != e; ++it) {
-    auto at = static_cast<std::size_t>(it->position(0));
-    std::vector<std::string> bowls;
-    for (const auto& o : world.objects) {
-      if (o.name.ends_with("bowl")) bowls.push_back(o.name);
-    }
-    if (bowls.size() == 1 && claim(at, static_cast<std::size_t>(it->length(0)))) {
-      found.push_back({Mention::Kind::object, bowls[0], "", at, at + it->length(0)});
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    const Word& w = words[i];
+    if (is_colour(w.text)) {
+      // A colour alone names the block of that colour.
+      if (claim(w.begin, w.end - w.begin))
+        found.push_back(
+            {Mention::Kind::object, std::string(w.text) + " block", "", w.begin, w.end});
+    } else if (w.text == "bowl" && bowls.size() == 1) {
+      // "the bowl" of a world with one bowl.
+      const std::size_t at = i > 0 && (words[i - 1].text == "the" || words[i - 1].text == "a")
+                                 ? words[i - 1].begin
+                                 : w.begin;
+      if (claim(at, w.end - at)) found.push_back({Mention::Kind::object, bowls[0], "", at, w.end});
     }
   }
   for (const auto& room : rooms) {
@@ -141,19 +218,20 @@ std::vector<Mention> find_mentions(const std::string& clause, const TextWorld& w
         found.push_back({Mention::Kind::room, room, "", at, at + room.size()});
     }
   }
-  static const std::regex pronoun(R"(\b(it|them)\b)");
-  for (std::sregex_iterator it(clause.begin(), clause.end(), pronoun), e; it != e; ++it) {
-    auto at = static_cast<std::size_t>(it->position(0));
-    if (claim(at, static_cast<std::size_t>(it->length(0)))) {
-      found.push_back({Mention::Kind::pronoun, it->str(), "", at, at + it->length(0)});
-    }
+  for (const Word& w : words) {
+    if ((w.text == "it" || w.text == "them") && claim(w.begin, w.end - w.begin))
+      found.push_back({Mention::Kind::pronoun, std::string(w.text), "", w.begin, w.end});
   }
   std::sort(found.begin(), found.end(),
             [](const Mention& a, const Mention& b) { return a.position < b.position; });
-  static const std::regex preposition(R"(\b(on|in|to|at|onto)\s+(?:the\s+|a\s+)?$)");
+  // A target: right after on/in/to/at/onto, optionally with "the" or "a" between.
   for (auto& m : found) {
-    std::string before = clause.substr(0, m.position);
-    m.after_preposition = std::regex_search(before, preposition);
+    auto before = std::find_if(words.rbegin(), words.rend(),
+                               [&](const Word& w) { return w.end <= m.position; });
+    if (before != words.rend() && (before->text == "the" || before->text == "a")) ++before;
+    m.after_preposition = before != words.rend() &&
+                          (before->text == "on" || before->text == "in" || before->text == "to" ||
+                           before->text == "at" || before->text == "onto");
   }
   return found;
 }

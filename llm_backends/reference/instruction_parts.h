@@ -65,17 +65,29 @@ std::string resolve_places(std::string s, const TextWorld& world);
 
 // --- The clause grammar's pieces (instruction_clauses.cpp) ---
 
-/// The patterns that name the spots and areas of one world, compiled once per parse.
+/// A spot named in a text: where its mention ends and the area that qualifies it ("of the
+/// kitchen counter"; "table" and "counter" as written; empty when none).
+struct SpotMatch {
+  std::size_t end;
+  std::string area;
+};
+
+/// The names of one world's spots and areas, for scanning instructions (plain scans, built once
+/// per parse).
 struct WorldPatterns {
-  /// For qualify_areas: any spot (longest first), optionally followed by "of/on the <area>";
-  /// only for worlds with two areas or more.
-  std::optional<std::regex> qualified_spot;
-  /// For find_mentions: each spot (longest first) with its optional "of/on the <area>" suffix.
-  std::vector<std::pair<std::string, std::regex>> spot_mentions;
+  /// Every spot name of the world, longest first, each once.
+  std::vector<std::string> spots;
   /// The names of the world's areas.
   std::vector<std::string> areas;
+  /// What may qualify a spot after "of the" / "on the": the areas' names, "table", "counter".
+  std::vector<std::string> qualifiers;
 
   explicit WorldPatterns(const TextWorld& world);
+
+  /// The mention of `spot` at `at` in `text` as a whole word, with its qualifying area if one
+  /// follows; std::nullopt when the spot is not named there.
+  std::optional<SpotMatch> spot_at(const std::string& text, std::size_t at,
+                                   const std::string& spot) const;
 };
 
 /// Gives every unqualified spot of a sentence the area of the nearest qualified spot after it
