@@ -33,20 +33,39 @@ inline const std::string kSpotAlternatives =
     "(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle";
 inline const std::string kObjectAlternatives = "(?:red|blue|yellow|green) (?:block|bowl)|bowl";
 
-/// A compiled pattern and what its matches are replaced by (std::regex_replace format).
+/// True when the text contains one of the needles (or there are none): a literal prefilter that
+/// spares a regex search that cannot match.
+inline bool contains_any(const std::string& text, const std::vector<std::string>& needles) {
+  if (needles.empty()) return true;
+  for (const auto& n : needles) {
+    if (text.find(n) != std::string::npos) return true;
+  }
+  return false;
+}
+
+/// A compiled pattern, what its matches are replaced by (std::regex_replace format), and literal
+/// needles of which every match contains one (empty: no prefilter).
 struct Rewrite {
   std::regex pattern;
   std::string with;
+  std::vector<std::string> needles = {};
 };
 
 /// The text with every match of the rewrite's pattern replaced.
 inline std::string rewritten(const std::string& text, const Rewrite& rewrite) {
+  if (!contains_any(text, rewrite.needles)) return text;
   return std::regex_replace(text, rewrite.pattern, rewrite.with);
 }
 
 /// True when the pattern matches somewhere in the text.
 inline bool has(const std::string& text, const std::regex& pattern) {
   return std::regex_search(text, pattern);
+}
+
+/// std::regex_search, skipped (false) when the text contains none of the needles.
+inline bool search(const std::string& text, std::smatch& match, const std::regex& pattern,
+                   const std::vector<std::string>& needles) {
+  return contains_any(text, needles) && std::regex_search(text, match, pattern);
 }
 
 /// "the red block and the yellow block" for a list of colours and a kind.

@@ -166,13 +166,15 @@ std::string resolve_relative_places(std::string s, const TextWorld& world) {
   std::smatch m;
   for (int guard = 0; guard < 16; ++guard) {
     std::optional<std::string> spot;
-    if (std::regex_search(s, m, relative)) {
+    if (search(s, m, relative,
+               {"left of", "right of", "above", "over", "below", "under", "beneath", "behind",
+                "front", "opposite", "across", "diagonal", "clockwise"})) {
       std::string from = referent(s, static_cast<std::size_t>(m.position(0)), m[3]);
       spot = from.empty() ? std::nullopt : related_spot(m[1], relation_of(m[2]), from);
-    } else if (std::regex_search(s, m, follows)) {
+    } else if (search(s, m, follows, {"follow", "after"})) {
       std::string from = referent(s, static_cast<std::size_t>(m.position(0)), m[2]);
       spot = from.empty() ? std::nullopt : related_spot(m[1], m[3], from);
-    } else if (std::regex_search(s, m, next_around)) {
+    } else if (search(s, m, next_around, {"clockwise"})) {
       std::string from = referent(s, static_cast<std::size_t>(m.position(0)), m[3]);
       spot = from.empty() ? std::nullopt : related_spot(m[2], m[1], from);
     } else {
@@ -192,7 +194,7 @@ std::string resolve_object_references(std::string s, const TextWorld& world) {
       "\\bthe bowl (?:that is |which is |that stands |that sits |standing |sitting |lying "
       ")?(?:on|at|in) the (" +
       kSpotAlternatives + ")\\b");
-  for (int guard = 0; guard < 8 && std::regex_search(s, m, bowl_at); ++guard) {
+  for (int guard = 0; guard < 8 && search(s, m, bowl_at, {"the bowl "}); ++guard) {
     // The bowl the text puts on that spot before, else the bowl standing there now.
     static const std::regex named("\\bthe ((?:red|blue|yellow|green) bowl) (?:on|in|at|to) the (" +
                                   kSpotAlternatives + ")\\b");
@@ -212,7 +214,7 @@ std::string resolve_object_references(std::string s, const TextWorld& world) {
   }
   static const std::regex other_bowl(R"(\bthe other bowl\b)");
   static const std::regex named_bowl(R"(\b(red|blue|yellow|green) bowl\b)");
-  while (std::regex_search(s, m, other_bowl)) {
+  while (search(s, m, other_bowl, {"other bowl"})) {
     std::string before = m.prefix().str(), last;
     for (std::sregex_iterator it(before.begin(), before.end(), named_bowl), e; it != e; ++it)
       last = it->str();
@@ -225,7 +227,7 @@ std::string resolve_object_references(std::string s, const TextWorld& world) {
   }
   static const std::regex same_as_bowl(
       R"(\bthe block (?:of|with|in|that has|that is) the same colour as the ((red|blue|yellow|green) bowl|bowl)\b|\bthe block (?:that )?match(?:es|ing) the ((red|blue|yellow|green) bowl|bowl)\b)");
-  while (std::regex_search(s, m, same_as_bowl)) {
+  while (search(s, m, same_as_bowl, {"same colour", "match"})) {
     std::string bowl = m[1].matched ? m[1].str() : m[3].str();
     if (bowl == "bowl") bowl = only_bowl(world);
     if (bowl.empty()) break;
@@ -241,7 +243,7 @@ std::string resolve_between(std::string s, const TextWorld& world) {
       "\\bbetween (?:the )?((?:red|blue|yellow|green)(?: (?:block|bowl))?|" + kSpotAlternatives +
       ") and (?:the )?(" + kObjectAlternatives + "|" + kSpotAlternatives + ")s?\\b");
   std::smatch m;
-  for (int guard = 0; guard < 8 && std::regex_search(s, m, between); ++guard) {
+  for (int guard = 0; guard < 8 && search(s, m, between, {"between"}); ++guard) {
     std::string a = m[1], b = m[2];
     const std::size_t at = static_cast<std::size_t>(m.position(0));
     auto spot_of = [&](const std::string& ref) {
@@ -268,7 +270,7 @@ std::string resolve_moves(std::string s, const TextWorld& world) {
   static const std::regex step(
       "\\bthe (" + kObjectAlternatives +
       R"() one step (left|right|up|down|upward|upwards|downward|downwards|forward|forwards|back|backward|backwards)\b)");
-  for (int guard = 0; guard < 8 && std::regex_search(s, m, step); ++guard) {
+  for (int guard = 0; guard < 8 && search(s, m, step, {"one step"}); ++guard) {
     const std::string from =
         spot_of_object(s, static_cast<std::size_t>(m.position(0)), m[1], world);
     const std::string direction = m[2];
@@ -283,7 +285,7 @@ std::string resolve_moves(std::string s, const TextWorld& world) {
   static const std::regex opposite(
       R"(\bthe opposite (corner|side|spot|place|position|end)\b(?! (?:of|to|from|across)\b))");
   static const std::regex named_object("\\b(" + kObjectAlternatives + ")\\b");
-  for (int guard = 0; guard < 8 && std::regex_search(s, m, opposite); ++guard) {
+  for (int guard = 0; guard < 8 && search(s, m, opposite, {"the opposite "}); ++guard) {
     const std::string before = m.prefix().str();
     std::string object;
     for (std::sregex_iterator it(before.begin(), before.end(), named_object), e; it != e; ++it)
@@ -336,14 +338,15 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // bowl".
   static const std::regex fronted(
       R"((^|[.;:] |, then |, )(in|on) the ((?:red|blue|yellow|green) (?:block|bowl)|bowl|(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle),? (put|place|set|drop|stack) ([^.;,]+))");
-  s = std::regex_replace(s, fronted, "$1$4 $5 $2 the $3");
+  if (contains_any(s, {"in the ", "on the "}))
+    s = std::regex_replace(s, fronted, "$1$4 $5 $2 the $3");
   // "fill the bowl with A and B" -> "put A and B in the bowl".
   static const std::regex fill(
       R"(\bfill (the (?:(?:red|blue|yellow|green) )?bowl|it) (?:up )?with ([^.;]+?)(?=$|[.;]|, then |, and (?:put|stack|place|move|set)\b))");
-  s = std::regex_replace(s, fill, "put $2 in $1");
+  if (s.find("fill") != std::string::npos) s = std::regex_replace(s, fill, "put $2 in $1");
   static const std::regex not_corner(
       R"(\bthe (top|bottom) corner that is not the \1 (left|right) corner\b)");
-  while (std::regex_search(s, m, not_corner)) {
+  while (search(s, m, not_corner, {"that is not"})) {
     s = m.prefix().str() + "the " + m[1].str() + " " + (m[2] == "left" ? "right" : "left") +
         " corner" + m.suffix().str();
   }
@@ -351,26 +354,29 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   static const Rewrite under_object{
       std::regex(
           R"(\bthe ((?:red|blue|yellow|green) (?:block|bowl)) (?:under|beneath|below|underneath) the ((?:red|blue|yellow|green) block)\b)"),
-      "the $2 on the $1"};
+      "the $2 on the $1",
+      {"under", "beneath", "below"}};
   s = rewritten(s, under_object);
   // "to the left of the blue block": the spot beside where the block is (or goes).
   static const Rewrite beside_object{
       std::regex(
           R"(\b(?:to|on|at) the (left|right) (?:hand side )?of the ((?:red|blue|yellow|green) (?:block|bowl))\b)"),
-      "on the spot to the $1 of the $2"};
+      "on the spot to the $1 of the $2",
+      {"left of", "right of", "hand side of"}};
   s = rewritten(s, beside_object);
   s = resolve_between(s, world);
   // "do not move the red block", "leave the blue block alone": nothing to do for it.
   static const Rewrite untouched{
       std::regex(
           R"((?:,? (?:and |but )?)?\b(?:do not|don't|dont|never|please do not|without) (?:move|moving|touch|touching|disturb|disturbing|shift|shifting|pick up|picking up) the (?:red|blue|yellow|green) (?:block|bowl)(?: at all)?\b)"),
-      ""};
+      "",
+      {"not ", "don't", "dont", "never", "without"}};
   s = rewritten(s, untouched);
   // ", which should be in the middle": a placement of the object just named.
   static const std::regex which_goes(
       R"(,? (?:which|that) (?:should |must |has to |needs to |is to |will |shall |ought to )?(?:be placed |be put |be set |be |go |goes |stand |sit |end up |ends up |stay |stays |remain |remains |lie )(on|in|at) )");
   static const std::regex named_object(R"(\b(?:red|blue|yellow|green) (?:block|bowl)\b)");
-  for (int guard = 0; guard < 8 && std::regex_search(s, m, which_goes); ++guard) {
+  for (int guard = 0; guard < 8 && search(s, m, which_goes, {"which ", "that "}); ++guard) {
     const std::string before = m.prefix().str();
     std::string last;
     for (std::sregex_iterator it(before.begin(), before.end(), named_object), e; it != e; ++it)
@@ -382,11 +388,12 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   static const Rewrite pair_of{
       std::regex(
           R"(\b(swap|exchange|switch|trade|interchange)(?: the (?:positions|places|spots|locations) of)? the (red|blue|yellow|green) and (?:the )?(red|blue|yellow|green) (block|bowl)s\b)"),
-      "$1 the $2 $4 and the $3 $4"};
+      "$1 the $2 $4 and the $3 $4",
+      {"swap", "exchange", "switch", "trade", "interchange"}};
   s = rewritten(s, pair_of);
   static const std::regex where_now(
       R"(\b(?:(?:to |on |at |in )?the (?:one|corner|side|spot|place|position|square) )?(?:where|in which|on which|at which) the ((?:red|blue|yellow|green) (?:block|bowl)) (?:is|sits|stands|lies|was|currently is|currently sits|currently stands|is now|is right now|is at the moment|is standing|is sitting)(?: now| currently| right now| at the moment| at present)?\b)");
-  while (std::regex_search(s, m, where_now)) {
+  while (search(s, m, where_now, {"where", "which"})) {
     const TextObject* o = world.object(m[1]);
     std::string place =
         o && o->location.kind == TextLocation::Kind::spot ? "the " + o->location.name : "its place";
@@ -398,7 +405,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   s = resolve_relative_places(s, world);
   static const std::regex swap(
       R"(\b(?:swap|exchange|switch|trade|interchange)(?: the (?:positions|places|spots|locations) of)? the ((?:red|blue|yellow|green) (?:block|bowl)) (?:and|with) the ((?:red|blue|yellow|green) (?:block|bowl))(?:'s)?(?: (?:positions|places|spots|locations))?\b)");
-  while (std::regex_search(s, m, swap)) {
+  while (search(s, m, swap, {"swap", "exchange", "switch", "trade", "interchange"})) {
     const TextObject* a = world.object(m[1]);
     const TextObject* b = world.object(m[2]);
     if (!a || !b || a->location.kind != TextLocation::Kind::spot ||
@@ -409,14 +416,16 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   }
   static const std::regex every_not(
       R"(\b(?:every|each|all the|all|the|all of the) blocks? (?:that|which) (?:is not|are not|isn't|aren't) (?:coloured )?(red|blue|yellow|green)\b)");
-  while (std::regex_search(s, m, every_not))
+  while (search(s, m, every_not, {"not", "n't"}))
     s = m.prefix().str() + blocks_except(world, {m[1]}) + m.suffix().str();
   // Exceptions: "all the blocks except the blue one", "every block but the red block", also with
   // words between ("bring all the blocks to the kitchen except the green one, which ...").
   static const std::regex except(
       R"(\b(?:all|each|every|both)(?: of)?(?: the)?(?: four| other)? blocks?((?: [^,.;]*?)?) (?:except|but|apart from|save|other than|besides|excluding|not including|aside from) (?:for )?the ((?:red|blue|yellow|green)(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green))*) (?:block|blocks|one|ones)(,? (?:which|that|who) )?)");
   static const std::regex colour_word(R"(red|blue|yellow|green)");
-  while (std::regex_search(s, m, except)) {
+  while (search(s, m, except,
+                {"except", "but", "apart", "save", "other than", "besides", "excluding",
+                 "not including", "aside"})) {
     std::vector<std::string> excluded;
     const std::string listed = m[2];
     for (std::sregex_iterator it(listed.begin(), listed.end(), colour_word), e; it != e; ++it)
@@ -426,7 +435,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   }
   static const std::regex other_than(
       R"(\bthe (?:three |two )?blocks other than the (red|blue|yellow|green) (?:one|block)\b)");
-  while (std::regex_search(s, m, other_than))
+  while (search(s, m, other_than, {"other than"}))
     s = m.prefix().str() + blocks_except(world, {m[1]}) + m.suffix().str();
   // "the other blocks", "the remaining blocks", "the rest of the blocks": those not named before.
   static const std::regex others(
@@ -434,7 +443,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // Blocks named before, also in lists: "the red and blue blocks".
   static const std::regex named_blocks(
       R"(\b((?:(?:red|blue|yellow|green)(?:, and |, | and | ))*(?:red|blue|yellow|green)) blocks?\b)");
-  while (std::regex_search(s, m, others)) {
+  while (search(s, m, others, {"other", "remaining", "rest", "leftover"})) {
     std::vector<std::string> named;
     const std::string before = m.prefix().str();
     for (std::sregex_iterator it(before.begin(), before.end(), named_blocks), e; it != e; ++it) {
@@ -446,27 +455,32 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   }
   static const std::regex all_blocks(
       R"(\b(?:all|each|every one|both) (?:the |four |of the |of )*blocks\b|\b(?:every|each) (?:single )?block\b(?! (?:of|that|which)\b)|\bevery(?:thing| object| one of them)\b|\bthe blocks\b(?= (?:in|on) (?:the|it)\b))");
-  s = std::regex_replace(s, all_blocks, blocks_except(world, {}));
+  if (contains_any(s, {"all", "each", "every", "both", "the blocks"}))
+    s = std::regex_replace(s, all_blocks, blocks_except(world, {}));
   // "leave the red block where it is": nothing to do for it.
   static const Rewrite leave{
       std::regex(
           R"(,? ?(?:and )?(?:leave|keep) the (?:red|blue|yellow|green) (?:block|bowl) (?:where it is|in place|where it stands|as it is|as is|untouched|alone|be|unmoved|where it was)\b)"),
-      ""};
+      "",
+      {"leave", "keep"}};
   // "next to it on the top side", "beside the red block on the left side": the spot says where.
   static const Rewrite beside_it{
       std::regex(
           R"(\b(?:beside|next to|alongside|adjacent to|close to|near|by) (?:it|them|that|the (?:(?:red|blue|yellow|green) )?(?:block|bowl)),? (on|at|in) )"),
-      "$1 "};
+      "$1 ",
+      {"beside", "next to", "alongside", "adjacent", "close to", "near", "by "}};
   s = rewritten(s, leave);
   s = rewritten(s, beside_it);
   // Take-from phrases name where an object is, not where it goes.
   static const Rewrite from{
       std::regex(
           R"(\b(?:from|out of|off) (?:it|them|the (?:(?:red|blue|yellow|green) )?(?:bowl|block|shelf)|the (?:top|bottom) (?:left|right) corner|the (?:top|bottom|left|right) side|the middle)\b)"),
-      ""};
+      "",
+      {"from", "out of", "off "}};
   static const Rewrite start_from{
       std::regex(R"(\b(starting|beginning|start|begin|counting|going) (?:from|at|with|on) )"),
-      "$1 at "};
+      "$1 at ",
+      {"start", "begin", "counting", "going"}};
   s = rewritten(s, start_from);
   s = rewritten(s, from);
   return s;
