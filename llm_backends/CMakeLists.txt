@@ -14,6 +14,8 @@ add_library(lipbench_llm_backends
   reference/reference_model.cpp
   reference/formats.cpp
   reference/joint_plan.cpp
+  reference/joint_step_format.cpp
+  reference/prompt_reading.cpp
   reference/lip_llm_format.cpp
   reference/roco_format.cpp
   reference/smart_llm_format.cpp

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "llm_backends/reference/lexicon.h"
+#include "llm_backends/reference/prompt_reading.h"
 #include "llm_backends/reference/reference_model.h"
 #include "llm_backends/reference/symbolic_plan.h"
 #include "llm_backends/reference/world_text.h"
@@ -101,13 +102,16 @@ class ReferenceContext {
   Memo<std::optional<std::vector<PlanSkill>>> plans_;  ///< by instruction and world_key
 };
 
-/// One prompt format: its marker, its answer to generate, and (for scoring formats) the candidate
-/// it prefers.
+/// One prompt format: its marker, its answer to generate, (for scoring formats) the candidate it
+/// prefers, and the answer form it writes. A format with a marker answers the built-in planner's
+/// prompt that carries the marker; a format without one answers any prompt whose content asks for
+/// its form (prompt_reading.h).
 struct PromptFormat {
   std::string_view marker;
   std::function<std::string(const ReferenceContext&, const std::string& prompt, int sample)>
       generate;
   std::function<std::string(const ReferenceContext&, const std::string& prompt)> best_candidate;
+  AnswerForm form = AnswerForm::none;
 };
 
 /// LiP-LLM's skill-list (scoring) and dependency-graph formats.
@@ -116,5 +120,8 @@ std::vector<PromptFormat> lip_llm_formats();
 std::vector<PromptFormat> roco_formats();
 /// The SMART-LLM-style decomposition, coalition and allocation formats.
 std::vector<PromptFormat> smart_llm_formats();
+/// The forms of no built-in planner's prompt, for prompts read by content: a whole numbered skill
+/// list, and one step's joint allocation ("robotX: skill" per robot).
+std::vector<PromptFormat> content_formats();
 
 }  // namespace lipbench::llm::reference

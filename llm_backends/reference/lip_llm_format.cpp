@@ -2,6 +2,7 @@
 // of its plan for the skill-list format, and chain-of-thought dependencies for the graph format.
 
 #include <algorithm>
+#include <cctype>
 #include <random>
 
 #include "llm_backends/reference/formats.h"
@@ -15,10 +16,10 @@ namespace {
 /// Empty when the model does not understand the prompt or the instruction (it has no preferred
 /// candidate: see candidate_logprob).
 std::string next_skill(const ReferenceContext& context, const std::string& prompt) {
-  auto world = context.remembered_world(section_after(prompt, "Environment:"));
+  auto world = context.remembered_world(scene_of(prompt));
   if (!world) return "";
-  const std::string instruction = last_value(prompt, "Instruction: ");
-  const std::vector<std::string> chosen = numbered_after(prompt, "Skill list:");
+  const std::string instruction = instruction_of(prompt);
+  const std::vector<std::string> chosen = listed_skills(prompt);
   auto plan = context.plan_for(*world, instruction);
   if (!plan) return "";
   bool follows = chosen.size() <= plan->size();
@@ -38,9 +39,9 @@ std::string next_skill(const ReferenceContext& context, const std::string& promp
 
 std::string dependency_answer(const ReferenceContext& context, const std::string& prompt,
                               int sample) {
-  auto world = context.remembered_world(section_after(prompt, "Environment:"));
+  auto world = context.remembered_world(scene_of(prompt));
   std::vector<PlanSkill> skills;
-  for (const auto& text : numbered_after(prompt, "Skill list:")) {
+  for (const auto& text : listed_skills(prompt)) {
     if (auto s = parse_plan_skill(text)) skills.push_back(*s);
   }
   std::vector<std::pair<std::size_t, std::size_t>> edges;
@@ -78,6 +79,39 @@ std::string dependency_answer(const ReferenceContext& context, const std::string
   return text;
 }
 
+/// The rest of the skill list after the listed skills, numbered on from them and ending with
+/// done(); when the prompt ends with an open numbered line ("3. "), the first skill continues it.
+/// What the model did not understand, said, when it has no plan.
+std::string skill_list_answer(const ReferenceContext& context, const std::string& prompt) {
+  auto world = context.remembered_world(scene_of(prompt));
+  if (!world) return "I cannot read the environment.";
+  const std::string instruction = instruction_of(prompt);
+  std::vector<std::string> listed = listed_skills(prompt);
+  auto goal = context.goal_for(*world, instruction);
+  if (!goal) return goal.error().message;
+  TextWorld advanced = *world;
+  for (const auto& text : listed) {
+    if (auto skill = parse_plan_skill(text)) apply_skill(advanced, *skill);
+  }
+  auto rest = derive_skill_list(advanced, resolve_goal(*world, *goal));
+  if (!rest) return "I find no plan for '" + instruction + "'";
+  std::vector<std::string> texts;
+  for (const auto& s : *rest) texts.push_back(s.text());
+  texts.push_back("done()");
+  const auto last_line = prompt.substr(prompt.rfind('\n') + 1);
+  const bool open_line = !last_line.empty() &&
+                         std::isdigit(static_cast<unsigned char>(last_line[0])) &&
+                         last_line.find_first_not_of("0123456789. )") == std::string::npos;
+  std::string text;
+  std::size_t number = listed.size() + 1;
+  for (std::size_t i = 0; i < texts.size(); ++i, ++number) {
+    if (i > 0) text += "\n";
+    if (i > 0 || !open_line) text += std::to_string(number) + ". ";
+    text += texts[i];
+  }
+  return text + "\n";
+}
+
 }  // namespace
 
 std::vector<PromptFormat> lip_llm_formats() {
@@ -86,16 +120,27 @@ std::vector<PromptFormat> lip_llm_formats() {
        [](const ReferenceContext& c, const std::string& p, int) {
          std::string skill = next_skill(c, p);
          if (!skill.empty()) return skill;
-         auto world = c.remembered_world(section_after(p, "Environment:"));
+         auto world = c.remembered_world(scene_of(p));
          if (!world) return std::string("I cannot read the environment.");
-         return c.no_plan_reason(*world, last_value(p, "Instruction: "));
+         return c.no_plan_reason(*world, instruction_of(p));
        },
-       [](const ReferenceContext& c, const std::string& p) { return next_skill(c, p); }},
+       [](const ReferenceContext& c, const std::string& p) { return next_skill(c, p); },
+       AnswerForm::skill_list},
       {"### LiP-LLM dependency graph generation",
        [](const ReferenceContext& c, const std::string& p, int sample) {
          return dependency_answer(c, p, sample);
        },
-       nullptr},
+       nullptr, AnswerForm::dependencies},
+      // The same forms for prompts of other wording, read by content.
+      {"",
+       [](const ReferenceContext& c, const std::string& p, int) { return skill_list_answer(c, p); },
+       [](const ReferenceContext& c, const std::string& p) { return next_skill(c, p); },
+       AnswerForm::skill_list},
+      {"",
+       [](const ReferenceContext& c, const std::string& p, int sample) {
+         return dependency_answer(c, p, sample);
+       },
+       nullptr, AnswerForm::dependencies},
   };
 }
 

@@ -18,13 +18,13 @@ using namespace reference;
 
 /// Part of every cache key (ModelIdentity::version): raise it with any change to an answer, so
 /// that caches recorded by an older model are not replayed.
-constexpr std::string_view kVersion = "reference-2";
+constexpr std::string_view kVersion = "reference-3";
 
 class ReferenceModel : public LanguageModel {
  public:
   explicit ReferenceModel(ReferenceOptions options)
       : options_(std::move(options)), latency_(options_.latency), context_(options_.noise) {
-    for (auto group : {lip_llm_formats(), roco_formats(), smart_llm_formats()}) {
+    for (auto group : {lip_llm_formats(), roco_formats(), smart_llm_formats(), content_formats()}) {
       formats_.insert(formats_.end(), group.begin(), group.end());
     }
   }
@@ -57,7 +57,7 @@ class ReferenceModel : public LanguageModel {
   LlmResult<ScoreResponse> score(const ScoreRequest& request) override {
     validate(request);
     ScoreResponse response;
-    const PromptFormat* format = format_of(request.prompt);
+    const PromptFormat* format = format_of(request.prompt, true);
     std::string best =
         format && format->best_candidate ? format->best_candidate(context_, request.prompt) : "";
     response.stats.tokens_in = count_tokens(request.prompt);
@@ -103,9 +103,17 @@ class ReferenceModel : public LanguageModel {
     stats.cache_hit = false;
   }
 
-  const PromptFormat* format_of(const std::string& prompt) const {
+  /// The format of a prompt: a built-in planner's by its marker line, else the one whose answer
+  /// form the prompt's content asks for (a score request asks for the next skill) when the
+  /// prompt holds a scene; nullptr when neither.
+  const PromptFormat* format_of(const std::string& prompt, bool scoring) const {
     for (const auto& f : formats_) {
-      if (prompt.find(f.marker) != std::string::npos) return &f;
+      if (!f.marker.empty() && prompt.find(f.marker) != std::string::npos) return &f;
+    }
+    const AnswerForm form = answer_form(prompt, scoring);
+    if (form == AnswerForm::none || scene_of(prompt).empty()) return nullptr;
+    for (const auto& f : formats_) {
+      if (f.marker.empty() && f.form == form) return &f;
     }
     return nullptr;
   }
@@ -133,9 +141,10 @@ class ReferenceModel : public LanguageModel {
   }
 
   std::string answer(const std::string& prompt, int sample) const {
-    if (const PromptFormat* format = format_of(prompt))
+    if (const PromptFormat* format = format_of(prompt, false))
       return format->generate(context_, prompt, sample);
-    return "I can only answer the prompt formats of the built-in planners.";
+    return "I cannot tell from the prompt what it shows me (no environment description) or what "
+           "form of answer it asks for.";
   }
 
   ReferenceOptions options_;

@@ -80,11 +80,19 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
   std::vector<std::string> order;
   static const std::regex order_line(R"(You speak in the order ([^.\n]+)\.)");
   if (std::regex_search(prompt, m, order_line)) order = split_names(m[1]);
-  const std::string view = section_after(prompt, "Environment:");
+  const std::string view = scene_of(prompt);
   auto world = context.remembered_world(view);
+  // A dialogue prompt of other wording may not say the order or the speaker: the robots of the
+  // scene in their order, and the last of them speaking (it writes the EXECUTE block).
+  if (world && order.empty()) {
+    for (const auto& r : world->robots) order.push_back(r.name);
+  }
+  if (world && (me.empty() || std::find(order.begin(), order.end(), me) == order.end()) &&
+      !order.empty() && prompt.find("You are ") == std::string::npos)
+    me = order.back();
   if (!world || order.empty()) return "I do not understand the situation.";
   add_named_robots(*world, view);
-  const std::string instruction = last_value(prompt, "Instruction: ");
+  const std::string instruction = instruction_of(prompt);
 
   // Beliefs: my own description, what others said about themselves, what feedback revealed.
   const bool ignore_constraints =
@@ -164,11 +172,11 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
 }  // namespace
 
 std::vector<PromptFormat> roco_formats() {
-  return {{"### RoCo dialogue",
-           [](const ReferenceContext& c, const std::string& p, int sample) {
-             return dialogue_turn(c, p, sample);
-           },
-           nullptr}};
+  auto turn = [](const ReferenceContext& c, const std::string& p, int sample) {
+    return dialogue_turn(c, p, sample);
+  };
+  return {{"### RoCo dialogue", turn, nullptr, AnswerForm::roco_execute},
+          {"", turn, nullptr, AnswerForm::roco_execute}};
 }
 
 }  // namespace lipbench::llm::reference

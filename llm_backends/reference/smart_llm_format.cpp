@@ -123,9 +123,9 @@ std::vector<Subtask> group_subtasks(const TextWorld& world, const std::vector<Pl
 }
 
 std::string decomposition_answer(const ReferenceContext& context, const std::string& prompt) {
-  auto world = context.remembered_world(section_after(prompt, "Environment:"));
+  auto world = context.remembered_world(scene_of(prompt));
   if (!world) return "# SubTask 1: I cannot read the environment.\nSkills: none\n";
-  auto plan = context.plan_for(*world, last_value(prompt, "Instruction: "));
+  auto plan = context.plan_for(*world, instruction_of(prompt));
   if (!plan)
     return "# SubTask 1: I do not know how to accomplish this instruction.\nSkills: none\n";
   if (plan->empty())
@@ -164,13 +164,13 @@ std::vector<std::string> robot_order(const TextWorld& world) {
 }
 
 std::string coalition_answer(const ReferenceContext& context, const std::string& prompt) {
-  const std::string observation = section_after(prompt, "Environment:");
+  const std::string observation = scene_of(prompt);
   auto world = context.remembered_world(observation);
   if (!world) return "I cannot read the environment.\n";
   const auto subtasks = read_decomposition(block_after(prompt, "Decomposition:", "Coalition:"));
   if (flatten(subtasks).empty()) return "There is no skill to allocate.\n";
-  const auto capabilities = capabilities_from(
-      *world, ignores_constraints(context, observation, last_value(prompt, "Instruction: ")));
+  const auto capabilities =
+      capabilities_from(*world, ignores_constraints(context, observation, instruction_of(prompt)));
   TextWorld advanced = *world;
   std::string text;
   for (std::size_t i = 0; i < subtasks.size(); ++i) {
@@ -298,8 +298,8 @@ std::vector<std::map<std::string, PlanSkill>> avoid_crossing(
 }
 
 std::string allocation_answer(const ReferenceContext& context, const std::string& prompt) {
-  const std::string observation = section_after(prompt, "Environment:");
-  const std::string instruction = last_value(prompt, "Instruction: ");
+  const std::string observation = scene_of(prompt);
+  const std::string instruction = instruction_of(prompt);
   auto world = context.remembered_world(observation);
   if (!world) return "I cannot read the environment.\n";
   std::vector<PlanSkill> skills =
@@ -334,18 +334,23 @@ std::string allocation_answer(const ReferenceContext& context, const std::string
 }  // namespace
 
 std::vector<PromptFormat> smart_llm_formats() {
+  auto decomposition = [](const ReferenceContext& c, const std::string& p, int) {
+    return decomposition_answer(c, p);
+  };
+  auto coalition = [](const ReferenceContext& c, const std::string& p, int) {
+    return coalition_answer(c, p);
+  };
+  auto allocation = [](const ReferenceContext& c, const std::string& p, int) {
+    return allocation_answer(c, p);
+  };
   return {
-      {"### SMART-LLM task decomposition",
-       [](const ReferenceContext& c, const std::string& p, int) {
-         return decomposition_answer(c, p);
-       },
-       nullptr},
-      {"### SMART-LLM coalition formation",
-       [](const ReferenceContext& c, const std::string& p, int) { return coalition_answer(c, p); },
-       nullptr},
-      {"### SMART-LLM task allocation",
-       [](const ReferenceContext& c, const std::string& p, int) { return allocation_answer(c, p); },
-       nullptr},
+      {"### SMART-LLM task decomposition", decomposition, nullptr, AnswerForm::smart_decomposition},
+      {"### SMART-LLM coalition formation", coalition, nullptr, AnswerForm::smart_coalition},
+      {"### SMART-LLM task allocation", allocation, nullptr, AnswerForm::smart_plan},
+      // The same forms for prompts of other wording, read by content.
+      {"", decomposition, nullptr, AnswerForm::smart_decomposition},
+      {"", coalition, nullptr, AnswerForm::smart_coalition},
+      {"", allocation, nullptr, AnswerForm::smart_plan},
   };
 }
 

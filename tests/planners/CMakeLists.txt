@@ -4,3 +4,4 @@ lipbench_add_test(NAME planners_roco_tests SOURCES roco_test.cpp LIBS lipbench::
 lipbench_add_test(NAME planners_smart_llm_tests SOURCES smart_llm_test.cpp plan_language_test.cpp LIBS lipbench::planners lipbench::scenarios lipbench::llm_backends)
 lipbench_add_test(NAME planners_baselines_tests SOURCES baselines_test.cpp LIBS lipbench::planners lipbench::scenarios lipbench::llm_backends)
 lipbench_add_test(NAME planners_prompt_tests SOURCES prompt_endings_test.cpp LIBS lipbench::planners)
+lipbench_add_test(NAME planners_own_wording_tests SOURCES own_wording_planner_test.cpp LIBS lipbench::planners lipbench::scenarios lipbench::llm_backends)
