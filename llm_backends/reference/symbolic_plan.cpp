@@ -238,6 +238,46 @@ std::optional<std::vector<PlanSkill>> derive_skill_list(const TextWorld& initial
     }
   };
 
+  // Brings `object` to area `dest` by a mobile robot when it is elsewhere (or on a robot): to a
+  // handover spot of its area first, then transported; clears the handover spots on the way.
+  std::function<void(const std::string&, const std::string&, int)> carry =
+      [&](const std::string& object, const std::string& dest, int depth) {
+        const std::string source = world.area_of(object);
+        const TextObject* o = world.object(object);
+        if (!o || (source == dest && o->location.kind != TextLocation::Kind::robot)) return;
+        if (!have_mobile) {
+          ok = false;
+          return;
+        }
+        bool loadable = o->location.kind == TextLocation::Kind::robot ||
+                        (o->location.kind == TextLocation::Kind::spot &&
+                         is_handover(world, o->location.area, o->location.name));
+        if (!loadable) {
+          auto h = free_handover(world, source);
+          if (!h) {
+            const TextArea* a = world.area(source);
+            if (a && !a->handovers.empty()) {
+              if (auto occupant = world.at_spot(source, a->handovers.front()))
+                relocate(*occupant, depth + 1);
+            }
+            h = free_handover(world, source);
+          }
+          if (!h || !ok) {
+            ok = false;
+            return;
+          }
+          emit({false, object, *h});
+        }
+        if (!free_handover(world, dest)) {
+          const TextArea* a = world.area(dest);
+          if (a && !a->handovers.empty()) {
+            if (auto occupant = world.at_spot(dest, a->handovers.front()))
+              relocate(*occupant, depth + 1);
+          }
+        }
+        emit({true, object, dest});
+      };
+
   std::set<std::string> in_progress;
   achieve = [&](const std::string& object, int depth) {
     if (!ok || holds(object)) return;
@@ -265,47 +305,37 @@ std::optional<std::vector<PlanSkill>> derive_skill_list(const TextWorld& initial
     clear_top(object, depth + 1, "");
     if (!ok || holds(object)) return;
 
-    std::string source = world.area_of(object);
+    // A support in an area no arm works at (a bowl on the shelf) comes first to an area with an
+    // arm: the object's own, else the first; nothing can be put on it where it is.
+    if (target.kind == Target::Kind::object && !target_of.count(target.name) && have_mobile) {
+      const std::string support_area = world.area_of(target.name);
+      if (!support_area.empty() && !world.area_has_arm(support_area)) {
+        std::string to = world.area_has_arm(world.area_of(object)) ? world.area_of(object) : "";
+        for (const auto& a : world.areas) {
+          if (to.empty() && world.area_has_arm(a.name)) to = a.name;
+        }
+        if (!to.empty()) carry(target.name, to, depth + 1);
+        if (!ok) return;
+      }
+    }
+    // A support without a place of its own that stands empty on a handover spot (a bowl a mobile
+    // robot brought) moves off it before anything goes on it: once filled it can no longer be
+    // moved, and later transports need the spot.
+    if (target.kind == Target::Kind::object && !target_of.count(target.name)) {
+      const TextObject* support = world.object(target.name);
+      if (support && support->location.kind == TextLocation::Kind::spot &&
+          is_handover(world, support->location.area, support->location.name) &&
+          world.on_top_of(target.name).empty() && world.area_has_arm(support->location.area))
+        relocate(target.name, depth + 1);
+      if (!ok) return;
+    }
     std::string dest = destination_area(world, object, target);
     if (dest.empty()) {
       ok = false;
       return;
     }
-    const TextObject* o = world.object(object);
-    if (source != dest || o->location.kind == TextLocation::Kind::robot) {
-      if (!have_mobile) {
-        ok = false;
-        return;
-      }
-      bool loadable = o->location.kind == TextLocation::Kind::robot ||
-                      (o->location.kind == TextLocation::Kind::spot &&
-                       is_handover(world, o->location.area, o->location.name));
-      if (!loadable) {
-        auto h = free_handover(world, source);
-        if (!h) {
-          const TextArea* a = world.area(source);
-          if (a && !a->handovers.empty()) {
-            if (auto occupant = world.at_spot(source, a->handovers.front()))
-              relocate(*occupant, depth + 1);
-          }
-          h = free_handover(world, source);
-        }
-        if (!h || !ok) {
-          ok = false;
-          return;
-        }
-        emit({false, object, *h});
-      }
-      if (!free_handover(world, dest)) {
-        const TextArea* a = world.area(dest);
-        if (a && !a->handovers.empty()) {
-          if (auto occupant = world.at_spot(dest, a->handovers.front()))
-            relocate(*occupant, depth + 1);
-        }
-      }
-      emit({true, object, dest});
-      if (!ok || holds(object)) return;
-    }
+    carry(object, dest, depth);
+    if (!ok || holds(object)) return;
     if (target.kind == Target::Kind::spot) {
       const std::string area = spot_area(world, object, target);
       if (auto occupant = world.at_spot(area, target.name); occupant && *occupant != object) {

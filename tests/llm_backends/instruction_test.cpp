@@ -7,7 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 namespace lipbench::llm::reference {
 namespace {
@@ -249,6 +251,39 @@ TEST(InstructionReading, OneObjectPerSideOrCornerWithoutAQuantifierWord) {
   EXPECT_EQ(reading("Put the red block on the middle; the others go on the corners."),
             "red block -> middle\ndistinct: blue block yellow block green block among top left "
             "corner top right corner bottom right corner bottom left corner\n");
+}
+
+TEST(SymbolicPlan, ABowlOnAShelfNoArmReachesComesToTheTableAndOffItsHandoverBeforeItIsFilled) {
+  const std::string text =
+      "Environment B.\nAreas:\n" + kTable +
+      "- shelf (in the living room). Spots: shelf left (handover), shelf middle (handover).\n"
+      "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
+      "1.10 m. It can grasp objects of any colour.\n- mobile1: mobile robot at the living room "
+      "table, carries up to 2 objects, carrying nothing. It moves objects between areas' handover "
+      "spots.\nObjects:\n" +
+      object("red block", "bottom right corner") +
+      "- blue block: on shelf, shelf left. No arm can reach it; a mobile robot must bring it.\n"
+      "- red bowl: on shelf, shelf middle. No arm can reach it; a mobile robot must bring it.\n";
+  auto w = parse_world_text(text);
+  ASSERT_TRUE(w) << w.error().message;
+  Lexicon lexicon;
+  auto goal =
+      parse_instruction("Put the red block and the blue block in the red bowl.", *w, lexicon);
+  ASSERT_TRUE(goal) << goal.error().message;
+  auto plan = derive_skill_list(*w, resolve_goal(*w, *goal));
+  ASSERT_TRUE(plan);
+  std::vector<std::string> skills;
+  for (const auto& skill : *plan) skills.push_back(skill.text());
+  // The bowl is brought first and leaves the handover spot, which the blue block's transport
+  // needs, before the red block goes in.
+  ASSERT_GE(skills.size(), 4u);
+  EXPECT_EQ(skills[0], "transport(red bowl, living room table)");
+  EXPECT_EQ(skills[1].rfind("pick_and_place(red bowl, ", 0), 0u) << skills[1];
+  EXPECT_EQ(skills[1].find("handover"), std::string::npos) << skills[1];
+  EXPECT_NE(std::find(skills.begin(), skills.end(), "pick_and_place(red block, red bowl)"),
+            skills.end());
+  EXPECT_NE(std::find(skills.begin(), skills.end(), "pick_and_place(blue block, red bowl)"),
+            skills.end());
 }
 
 }  // namespace
