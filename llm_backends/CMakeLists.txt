@@ -10,9 +10,14 @@ add_library(lipbench_llm_backends
   reference/symbolic_plan.cpp
   reference/lexicon.cpp
   reference/instruction.cpp
+  reference/instruction_words.cpp
+  reference/instruction_places.cpp
+  reference/instruction_clauses.cpp
   reference/reference_model.cpp
   reference/formats.cpp
   reference/joint_plan.cpp
+  reference/joint_step_format.cpp
+  reference/prompt_reading.cpp
   reference/lip_llm_format.cpp
   reference/roco_format.cpp
   reference/smart_llm_format.cpp
