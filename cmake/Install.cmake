@@ -19,13 +19,17 @@ install(TARGETS lipbench_util lipbench_metrics lipbench_llm lipbench_harness
   INCLUDES DESTINATION include/lipbench)
 install(TARGETS lipbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The data the program reads at run time, found from PREFIX/bin/lipbench as ../share/lipbench
-# (util/install_paths.h): the scenarios (documents, schemas, min_steps.json) and the paper's
-# values of Tables II-V.
+# (util/install_paths.h): the scenarios (documents, schemas, min_steps.json), the paper's
+# values of Tables II-V and the model profiles.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/
   DESTINATION ${CMAKE_INSTALL_DATADIR}/lipbench/scenarios
   FILES_MATCHING PATTERN "*.json")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/results/paper/
   DESTINATION ${CMAKE_INSTALL_DATADIR}/lipbench/results/paper)
+# The model profiles of the reference model (reference:profile=NAME).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/llm_backends/reference/profiles/
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/lipbench/profiles
+  FILES_MATCHING PATTERN "*.json")
 
 foreach(folder util metrics llm harness)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${folder}/

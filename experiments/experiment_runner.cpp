@@ -43,7 +43,10 @@ class RepeatSampleModel final : public llm::LanguageModel {
     return inner_.generate(r);
   }
   llm::LlmResult<llm::ScoreResponse> score(const llm::ScoreRequest& request) override {
-    return inner_.score(request);
+    if (repeat_ == 0) return inner_.score(request);
+    llm::ScoreRequest r = request;
+    r.sample_index += repeat_ * kRepeatSampleStride;
+    return inner_.score(r);
   }
   llm::Capabilities capabilities() const override { return inner_.capabilities(); }
   llm::ModelIdentity identity() const override { return inner_.identity(); }

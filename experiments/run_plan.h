@@ -23,7 +23,7 @@ namespace lipbench::experiments {
 /// Every generate request of repeat r > 0 has its sample index raised by r times this stride
 /// (and its seed, when set, by r), so that each repeat is a distinct request for the backend and
 /// the cache while repeat 0 is the plain request.
-inline constexpr int kRepeatSampleStride = 1000;
+inline constexpr int kRepeatSampleStride = llm::kRepeatSampleStride;
 
 /// The part of the work units one process runs: of the units in catalog order, those whose
 /// position p satisfies p % count == index - 1. Invariant: 1 <= index <= count.

@@ -77,10 +77,19 @@ struct GenerateRequest {
   bool is_chat() const { return !messages.empty(); }
 };
 
+/// Repeat r of an experiment raises the sample index of its requests by r times this stride, so
+/// that a backend can tell the repeat (the episode, sample_index / stride) from the samples of one
+/// request (sample_index % stride).
+inline constexpr int kRepeatSampleStride = 1000;
+
 /// A scoring request: the log-probability of each candidate as the continuation of `prompt`.
 struct ScoreRequest {
   std::string prompt;
   std::vector<std::string> candidates;  ///< non-empty
+  /// Distinguishes repeats of the same request (0: the plain request); a backend whose scores
+  /// are stochastic draws them per sample index, and a different index is a different cache
+  /// entry.
+  int sample_index = 0;
 };
 
 /// Where the latency of a call comes from.

@@ -14,8 +14,13 @@ add_library(lipbench_llm_backends
   reference/lip_llm_format.cpp
   reference/roco_format.cpp
   reference/smart_llm_format.cpp
+  reference/error_channels.cpp
+  reference/model_profile.cpp
 )
 add_library(lipbench::llm_backends ALIAS lipbench_llm_backends)
 target_link_libraries(lipbench_llm_backends
-  PUBLIC lipbench::llm
+  PUBLIC lipbench::llm nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::HTTPLIB OpenSSL::Crypto fmt::fmt Threads::Threads lipbench_wordnet)
+# The shipped model profiles of the source tree, for a program run from its build tree.
+target_compile_definitions(lipbench_llm_backends PRIVATE
+  LIPBENCH_DEFAULT_PROFILES_DIR="${PROJECT_SOURCE_DIR}/llm_backends/reference/profiles")

@@ -232,6 +232,11 @@ std::string canonical_request(const ModelIdentity& identity, const ScoreRequest&
   append_strings(out, request.candidates);
   out += R"(,"prompt":)";
   append_string(out, request.prompt);
+  // Only for a repeat, so that the keys of plain requests keep their form.
+  if (request.sample_index != 0) {
+    out += R"(,"sample_index":)";
+    out += std::to_string(request.sample_index);
+  }
   out += "}}";
   return out;
 }

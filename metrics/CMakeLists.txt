@@ -2,6 +2,7 @@ add_library(lipbench_metrics
   metrics.cpp
   outcome.cpp
   aggregate.cpp
+  fidelity.cpp
   paper_values.cpp
   table_cells.cpp
   table_render.cpp

@@ -6,6 +6,7 @@
 #include <regex>
 #include <sstream>
 
+#include "llm_backends/reference/error_channels.h"
 #include "llm_backends/reference/instruction.h"
 
 namespace lipbench::llm::reference {
@@ -107,21 +108,8 @@ std::optional<TextWorld> ReferenceContext::remembered_world(const std::string& o
     if (!parsed) return std::nullopt;
     TextWorld world = *parsed;
     if (noise_.location_noise <= 0) return world;
-    std::mt19937_64 rng(hash_text(observation, noise_.seed ^ 0x10CA7104ull));
-    std::uniform_real_distribution<double> coin(0, 1);
-    for (auto& object : world.objects) {
-      if (coin(rng) >= noise_.location_noise) continue;
-      if (object.location.kind != TextLocation::Kind::spot) continue;
-      const TextArea* area = world.area(object.location.area);
-      if (!area) continue;
-      std::vector<std::string> free;
-      for (const auto& s : area->spots) {
-        if (!world.at_spot(area->name, s)) free.push_back(s);
-      }
-      if (free.empty()) continue;
-      object.location.name =
-          free[std::uniform_int_distribution<std::size_t>(0, free.size() - 1)(rng)];
-    }
+    std::mt19937_64 generator = rng(observation, 0x10CA7104ull);
+    misremember_locations(world, noise_.location_noise, generator);
     return world;
   });
 }
@@ -133,8 +121,14 @@ std::string ReferenceContext::normalized(const std::string& instruction) const {
 Result<GoalSpec> ReferenceContext::goal_for(const TextWorld& world,
                                             const std::string& instruction) const {
   const std::string text = normalized(instruction);
-  return goals_.get(text + '\x1d' + world_key(world),
-                    [&] { return parse_normalized_instruction(text, world); });
+  return goals_.get(text + '\x1d' + world_key(world), [&]() -> Result<GoalSpec> {
+    auto goal = parse_normalized_instruction(text, world);
+    if (!goal || noise_.misread <= 0) return goal;
+    // One reading per instruction (and seed): every prompt of a trial misreads it alike.
+    std::mt19937_64 generator = rng(instruction, 0x3E5DEADull);
+    return misread_goal(std::move(*goal), world, description_count(instruction), noise_.misread,
+                        generator);
+  });
 }
 
 std::string ReferenceContext::no_plan_reason(const TextWorld& world,
@@ -155,31 +149,15 @@ std::optional<std::vector<PlanSkill>> ReferenceContext::plan_for(
                     });
 }
 
-std::string ReferenceContext::corrupt_names(const std::string& text, std::uint64_t salt) const {
-  if (noise_.name_noise <= 0) return text;
-  static const std::regex name(R"(\b(red|blue|yellow|green) (block|bowl)\b)");
-  static const std::vector<std::string> wrong{"purple", "orange", "white", "pink"};
-  std::mt19937_64 rng(hash_text(text, noise_.seed ^ salt ^ 0x4A3Eull));
-  std::uniform_real_distribution<double> coin(0, 1);
-  std::string out;
-  auto last = text.cbegin();
-  for (std::sregex_iterator it(text.begin(), text.end(), name), end; it != end; ++it) {
-    out.append(last, text.cbegin() + it->position(0));
-    if (coin(rng) < noise_.name_noise) {
-      // A hallucinated colour, or the right colour with the wrong kind of object.
-      if (coin(rng) < 0.5) {
-        out += wrong[std::uniform_int_distribution<std::size_t>(0, wrong.size() - 1)(rng)] + " " +
-               (*it)[2].str();
-      } else {
-        out += (*it)[1].str() + ((*it)[2] == "block" ? " cube" : " cup");
-      }
-    } else {
-      out += it->str();
-    }
-    last = text.cbegin() + it->position(0) + it->length(0);
-  }
-  out.append(last, text.cend());
-  return out;
+std::string ReferenceContext::corrupt_names(const std::string& text, const std::string& instruction,
+                                            std::uint64_t salt) const {
+  if (noise_.name_noise <= 0 && noise_.name_copy <= 0) return text;
+  std::mt19937_64 generator = rng(text, salt ^ 0x4A3Eull);
+  return corrupt_free_text_names(text, instruction, noise_.name_noise, noise_.name_copy, generator);
+}
+
+std::mt19937_64 ReferenceContext::rng(std::string_view text, std::uint64_t salt) const {
+  return seeded_rng(text, noise_.seed, salt);
 }
 
 double ReferenceContext::draw(std::string_view text, std::uint64_t salt) const {

@@ -8,6 +8,7 @@
 #include <functional>
 #include <mutex>
 #include <optional>
+#include <random>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -67,8 +68,10 @@ std::string world_key(const TextWorld& world);
 /// observation and instruction many times.
 class ReferenceContext {
  public:
-  /// Opens the lexicon (WordNet); throws std::runtime_error when its database is missing.
-  explicit ReferenceContext(const ReferenceNoise& noise) : noise_(noise) {}
+  /// A context with these error-channel rates and seed, reading words with `lexicon` (which
+  /// must outlive it; contexts of one model share it).
+  ReferenceContext(const ReferenceNoise& noise, const Lexicon& lexicon)
+      : noise_(noise), lexicon_(lexicon) {}
 
   const ReferenceNoise& noise() const { return noise_; }
   /// The observation as the model remembers it: with location noise, some objects are believed to
@@ -78,23 +81,28 @@ class ReferenceContext {
   /// understand the instruction or finds no plan.
   std::optional<std::vector<PlanSkill>> plan_for(const TextWorld& world,
                                                  const std::string& instruction) const;
-  /// The goal the instruction asks for in the world (parse_instruction); the error says what the
-  /// model did not understand ("I do not understand '...'").
+  /// The goal the instruction asks for in the world (parse_instruction), as misread by the
+  /// misread channel; the error says what the model did not understand ("I do not understand
+  /// '...'").
   Result<GoalSpec> goal_for(const TextWorld& world, const std::string& instruction) const;
   /// The instruction in the model's canonical words (normalize_instruction), cached per text.
   std::string normalized(const std::string& instruction) const;
   /// Why the model has no plan for the instruction in the world: what it did not understand, or
   /// that it finds no plan; empty when it has one.
   std::string no_plan_reason(const TextWorld& world, const std::string& instruction) const;
-  /// Replaces object names in free text by wrong ones with probability name_noise each
-  /// (deterministic in the text, the salt and the seed).
-  std::string corrupt_names(const std::string& text, std::uint64_t salt) const;
+  /// Free text as the model writes its names: hallucinated with probability name_noise each, in
+  /// the instruction's wording with probability name_copy (corrupt_free_text_names;
+  /// deterministic in the text, the salt and the seed).
+  std::string corrupt_names(const std::string& text, const std::string& instruction,
+                            std::uint64_t salt) const;
+  /// A generator determined by the text, the salt and the seed, for the error channels.
+  std::mt19937_64 rng(std::string_view text, std::uint64_t salt) const;
   /// A uniform draw in [0, 1) determined by the text, the salt and the seed.
   double draw(std::string_view text, std::uint64_t salt) const;
 
  private:
-  const ReferenceNoise& noise_;
-  Lexicon lexicon_;
+  ReferenceNoise noise_;
+  const Lexicon& lexicon_;
   Memo<std::string> normalized_;                       ///< by instruction text
   Memo<std::optional<TextWorld>> worlds_;              ///< by observation text
   Memo<Result<GoalSpec>> goals_;                       ///< by instruction and world_key

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <random>
 
+#include "llm_backends/reference/error_channels.h"
 #include "llm_backends/reference/formats.h"
 
 namespace lipbench::llm::reference {
@@ -47,22 +48,9 @@ std::string dependency_answer(const ReferenceContext& context, const std::string
   if (world) edges = derive_dependencies(*world, skills);
   const auto& noise = context.noise();
   if ((noise.edge_drop > 0 || noise.edge_spurious > 0) && !skills.empty()) {
-    std::mt19937_64 rng(
-        hash_text(prompt, noise.seed ^ (0xED6Eull + static_cast<std::uint64_t>(sample))));
-    std::uniform_real_distribution<double> coin(0, 1);
-    std::vector<std::pair<std::size_t, std::size_t>> kept;
-    for (const auto& e : edges) {
-      if (coin(rng) >= noise.edge_drop) kept.push_back(e);
-    }
-    for (std::size_t i = 0; i < skills.size(); ++i) {
-      for (std::size_t j = 0; j < skills.size(); ++j) {
-        if (i != j && coin(rng) < noise.edge_spurious / static_cast<double>(skills.size()))
-          kept.push_back({i, j});
-      }
-    }
-    std::sort(kept.begin(), kept.end());
-    kept.erase(std::unique(kept.begin(), kept.end()), kept.end());
-    edges = kept;
+    std::mt19937_64 rng = context.rng(prompt, 0xED6Eull + static_cast<std::uint64_t>(sample));
+    edges =
+        corrupt_edges(std::move(edges), skills.size(), noise.edge_drop, noise.edge_spurious, rng);
   }
   std::string text = "Reasoning:";
   if (edges.empty()) text += " No skill has to wait for another; all can run in parallel.";

@@ -2,13 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 
 #include "llm/prompt_forms.h"
 #include "llm/token_counter.h"
+#include "llm_backends/reference/error_channels.h"
 #include "llm_backends/reference/formats.h"
+#include "llm_backends/reference/model_profile.h"
 
 namespace lipbench::llm {
 
@@ -18,12 +22,14 @@ using namespace reference;
 
 /// Part of every cache key (ModelIdentity::version): raise it with any change to an answer, so
 /// that caches recorded by an older model are not replayed.
-constexpr std::string_view kVersion = "reference-2";
+constexpr std::string_view kVersion = "reference-3";
 
 class ReferenceModel : public LanguageModel {
  public:
   explicit ReferenceModel(ReferenceOptions options)
-      : options_(std::move(options)), latency_(options_.latency), context_(options_.noise) {
+      : options_(std::move(options)),
+        latency_(options_.latency),
+        context_(options_.noise, lexicon_) {
     for (auto group : {lip_llm_formats(), roco_formats(), smart_llm_formats()}) {
       formats_.insert(formats_.end(), group.begin(), group.end());
     }
@@ -36,7 +42,8 @@ class ReferenceModel : public LanguageModel {
     const std::string prompt = prompt_text(request);
     GenerateResponse response;
     for (int i = 0; i < request.n; ++i) {
-      std::string text = answer(prompt, request.sample_index + i);
+      std::string text =
+          answer(context_for(request.sample_index), prompt, request.sample_index + i);
       for (const auto& stop : request.stop) {
         if (auto at = text.find(stop); at != std::string::npos) text.resize(at);
       }
@@ -57,9 +64,11 @@ class ReferenceModel : public LanguageModel {
   LlmResult<ScoreResponse> score(const ScoreRequest& request) override {
     validate(request);
     ScoreResponse response;
+    const ReferenceContext& context = context_for(request.sample_index);
     const PromptFormat* format = format_of(request.prompt);
     std::string best =
-        format && format->best_candidate ? format->best_candidate(context_, request.prompt) : "";
+        format && format->best_candidate ? format->best_candidate(context, request.prompt) : "";
+    const double temperature = options_.noise.score_temperature;
     response.stats.tokens_in = count_tokens(request.prompt);
     for (const auto& candidate : request.candidates) {
       auto tokens = static_cast<int>(std::max<std::int64_t>(1, count_tokens(candidate)));
@@ -67,8 +76,15 @@ class ReferenceModel : public LanguageModel {
       response.stats.tokens_in += tokens;
       // A prompt of no known format: every candidate is unlikely (count 0); a known format whose
       // instruction the model did not understand: the candidates are equally likely.
-      response.logprobs.push_back(
-          candidate_logprob(candidate, best, tokens, format ? request.candidates.size() : 0));
+      double logprob =
+          candidate_logprob(candidate, best, tokens, format ? request.candidates.size() : 0);
+      if (temperature > 0) {
+        std::mt19937_64 rng =
+            context.rng(request.prompt + '\x1f' + candidate,
+                        0x5C0BEull + static_cast<std::uint64_t>(request.sample_index));
+        logprob = noisy_logprob(logprob, temperature, rng);
+      }
+      response.logprobs.push_back(logprob);
     }
     finish_stats(response.stats);
     return response;
@@ -83,17 +99,12 @@ class ReferenceModel : public LanguageModel {
       s << v;
       return s.str();
     };
-    return {"reference",
-            "",
-            "reference",
-            {{"name_noise", fmt(n.name_noise)},
-             {"edge_drop", fmt(n.edge_drop)},
-             {"edge_spurious", fmt(n.edge_spurious)},
-             {"constraint_noise", fmt(n.constraint_noise)},
-             {"location_noise", fmt(n.location_noise)},
-             {"seed", std::to_string(n.seed)},
-             {"latency", options_.latency_name}},
-            std::string(kVersion)};
+    std::map<std::string, std::string> settings;
+    for (const auto& c : error_channels()) settings[std::string(c.name)] = fmt(n.*c.field);
+    settings["seed"] = std::to_string(n.seed);
+    settings["latency"] = options_.latency_name;
+    if (!options_.profile.empty()) settings["profile"] = options_.profile;
+    return {"reference", "", "reference", settings, std::string(kVersion)};
   }
 
  private:
@@ -132,15 +143,33 @@ class ReferenceModel : public LanguageModel {
     return -(4.0 + 0.5 * tokens + 6.0 * mismatch);
   }
 
-  std::string answer(const std::string& prompt, int sample) const {
+  /// The context of a request: every repeat of an experiment (the episode, sample_index /
+  /// kRepeatSampleStride) draws its errors with a seed of its own; the noiseless model has one.
+  const ReferenceContext& context_for(int sample_index) const {
+    const int episode = sample_index / kRepeatSampleStride;
+    if (episode == 0 || !has_errors(options_.noise)) return context_;
+    std::lock_guard lock(episodes_mutex_);
+    auto& context = episodes_[episode];
+    if (!context) {
+      ReferenceNoise noise = options_.noise;
+      noise.seed = hash_text(std::to_string(episode), options_.noise.seed ^ 0xE915D0DEull);
+      context = std::make_unique<ReferenceContext>(noise, lexicon_);
+    }
+    return *context;
+  }
+
+  std::string answer(const ReferenceContext& context, const std::string& prompt, int sample) const {
     if (const PromptFormat* format = format_of(prompt))
-      return format->generate(context_, prompt, sample);
+      return format->generate(context, prompt, sample);
     return "I can only answer the prompt formats of the built-in planners.";
   }
 
   ReferenceOptions options_;
   LatencyModel latency_;
+  Lexicon lexicon_;  ///< shared by every context; declared before them
   ReferenceContext context_;
+  mutable std::mutex episodes_mutex_;
+  mutable std::map<int, std::unique_ptr<ReferenceContext>> episodes_;  ///< by episode > 0
   std::vector<PromptFormat> formats_;
 };
 
@@ -156,22 +185,32 @@ void register_reference_backend(LanguageModelRegistry& registry) {
       [](const BackendSpec& spec) -> std::unique_ptr<LanguageModel> {
         SpecOptions options(spec);
         ReferenceOptions o;
-        auto probability = [&](const std::string& key) {
-          double p = options.get_double(key, 0.0);
-          if (!(p >= 0.0 && p <= 1.0)) {
-            throw std::invalid_argument("reference backend: " + key + " must be in [0, 1]");
+        std::string latency_name = "gpt-4";
+        if (auto profile_name = options.find("profile")) {
+          const auto file = profile_path(*profile_name);
+          auto profile = read_profile(file);
+          if (!profile)
+            throw std::invalid_argument("reference backend: " + profile.error().message);
+          o.noise = profile->noise;
+          o.profile = profile->model + "@" + std::to_string(profile->profile_version);
+          latency_name = profile->latency;
+        }
+        for (const auto& c : error_channels()) {
+          if (options.find(std::string(c.name))) {
+            const double rate = options.get_double(std::string(c.name), 0.0);
+            try {
+              set_channel_rate(o.noise, c.name, rate);
+            } catch (const std::invalid_argument& e) {
+              throw std::invalid_argument(std::string("reference backend: ") + e.what());
+            }
           }
-          return p;
-        };
-        o.noise.name_noise = probability("name_noise");
-        o.noise.edge_drop = probability("edge_drop");
-        o.noise.edge_spurious = probability("edge_spurious");
-        o.noise.constraint_noise = probability("constraint_noise");
-        o.noise.location_noise = probability("location_noise");
-        long long seed = options.get_int("seed", 0);
-        if (seed < 0) throw std::invalid_argument("reference backend: seed must be >= 0");
-        o.noise.seed = static_cast<std::uint64_t>(seed);
-        o.latency_name = options.get_string("latency", "gpt-4");
+        }
+        if (options.find("seed")) {
+          long long seed = options.get_int("seed", 0);
+          if (seed < 0) throw std::invalid_argument("reference backend: seed must be >= 0");
+          o.noise.seed = static_cast<std::uint64_t>(seed);
+        }
+        o.latency_name = options.get_string("latency", latency_name);
         auto latency = parse_latency_spec(o.latency_name);
         if (!latency) throw std::invalid_argument("reference backend: " + latency.error().message);
         o.latency = *latency;

@@ -14,19 +14,27 @@
 
 namespace lipbench::llm {
 
-/// Error-channel probabilities in [0, 1] and the seed that draws them; see docs/reference-model.md.
+/// The rates of the error channels and the seed that draws them. Each rate lies in [0, maximum]
+/// of its channel (error_channels.h, which lists and documents every channel; see also
+/// docs/reference-model.md). All zero: the noiseless model.
 struct ReferenceNoise {
-  double name_noise = 0;        ///< an object name in free text is replaced by a wrong one
-  double edge_drop = 0;         ///< a dependency edge is left out
-  double edge_spurious = 0;     ///< a wrong dependency edge is added (possibly making a cycle)
-  double constraint_noise = 0;  ///< a robot's colour constraint is ignored in free-text allocation
-  double location_noise = 0;    ///< an object's location is misremembered when planning
+  double misread = 0;                 ///< a description of the instruction is resolved wrongly
+  double location_noise = 0;          ///< an object's location is misremembered when planning
+  double name_noise = 0;              ///< an object name in free text is hallucinated
+  double name_copy = 0;               ///< a name in free text copies the instruction's wording
+  double step_slip = 0;               ///< a step of a written plan is dropped or reordered
+  double constraint_noise = 0;        ///< robot constraints ignored in free-text allocation
+  double edge_drop = 0;               ///< a dependency edge is left out
+  double edge_spurious = 0;           ///< wrong dependency edges added per skill
+  double dialogue_contradiction = 0;  ///< a dialogue turn contradicts the agreement so far
+  double score_temperature = 0;       ///< temperature on scoring log-probabilities (nats)
   std::uint64_t seed = 0;
 };
 
 /// Options of the reference backend (spec keys of the same names, plus `latency`).
 struct ReferenceOptions {
   ReferenceNoise noise;
+  std::string profile;  ///< the model profile the rates came from (model_profile.h); empty: none
   LatencyParameters latency;  ///< default: the "gpt-4" preset
   std::string latency_name = "gpt-4";
 };
@@ -34,8 +42,9 @@ struct ReferenceOptions {
 /// Makes the reference model.
 std::unique_ptr<LanguageModel> make_reference_model(const ReferenceOptions& options);
 
-/// Registers the `reference` backend: `reference[:name_noise=P,edge_drop=P,edge_spurious=P,
-/// constraint_noise=P,location_noise=P,seed=N,latency=PRESET|t0=../prefill=../decode=..]`.
+/// Registers the `reference` backend: `reference[:profile=NAME|PATH,CHANNEL=RATE,...,seed=N,
+/// latency=PRESET|t0=../prefill=../decode=..]`: the profile's rates, seed and latency preset,
+/// each overridden by its key; CHANNEL is any name of error_channels().
 void register_reference_backend(LanguageModelRegistry& registry);
 
 }  // namespace lipbench::llm

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "llm_backends/reference/error_channels.h"
 #include "llm_backends/reference/formats.h"
 #include "llm_backends/reference/joint_plan.h"
 
@@ -72,7 +73,7 @@ std::map<std::string, PlanSkill> latest_proposal(const std::string& dialogue,
 }
 
 std::string dialogue_turn(const ReferenceContext& context, const std::string& prompt, int sample) {
-  (void)sample;
+  const auto salt = static_cast<std::uint64_t>(sample);
   std::string me = last_value(prompt, "You are ");
   me = me.substr(0, me.find_first_of(",. "));
   const bool must_execute = prompt.find("this is the last call") != std::string::npos;
@@ -88,7 +89,7 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
 
   // Beliefs: my own description, what others said about themselves, what feedback revealed.
   const bool ignore_constraints =
-      context.draw(prompt, 0xC0457ull) < context.noise().constraint_noise;
+      context.draw(prompt, 0xC0457ull + salt) < context.noise().constraint_noise;
   std::map<std::string, Capability> beliefs = capabilities_from(*world, ignore_constraints);
   const std::string my_area = beliefs.count(me) ? beliefs[me].area : "";
   static const std::regex intro(
@@ -126,12 +127,34 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
   // Without a round of its own (its view or its reading gives none), the speaker takes up the
   // latest proposal it heard rather than stalling the dialogue.
   bool agreed = false;
+  // This round's dialogue only: proposals of earlier rounds are in [History].
+  const auto chat_at = prompt.rfind("[Current Chat]");
+  const std::string chat = chat_at == std::string::npos ? std::string() : prompt.substr(chat_at);
   if (round.empty()) {
-    // This round's dialogue only: proposals of earlier rounds are in [History].
-    const auto chat_at = prompt.rfind("[Current Chat]");
-    round = latest_proposal(chat_at == std::string::npos ? std::string() : prompt.substr(chat_at),
-                            order);
+    round = latest_proposal(chat, order);
     agreed = !round.empty();
+  }
+  // The written round may slip steps (free-text plan), and a turn after a proposal may
+  // contradict it (dialogue turn).
+  if (!round.empty() && context.noise().step_slip > 0) {
+    std::vector<std::string> robots;
+    std::vector<PlanSkill> steps;
+    for (const auto& robot : order) {
+      if (auto it = round.find(robot); it != round.end()) {
+        robots.push_back(robot);
+        steps.push_back(it->second);
+      }
+    }
+    std::mt19937_64 rng = context.rng(prompt, 0x5119ull + salt);
+    steps = slip_steps(steps, context.noise().step_slip, rng);
+    round.clear();
+    for (std::size_t i = 0; i < steps.size(); ++i) round[robots[i]] = steps[i];
+  }
+  if (!round.empty() && !latest_proposal(chat, order).empty() &&
+      context.draw(prompt, 0xC047ull + salt) < context.noise().dialogue_contradiction) {
+    std::mt19937_64 rng = context.rng(prompt, 0xC048ull + salt);
+    round = contradict_round(std::move(round), order, rng);
+    agreed = false;
   }
   if (round.empty()) {
     text += " I do not see how we can make progress in this round.";
@@ -158,7 +181,7 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
           "NAME " + robot + " ACTION " + (it == round.end() ? "stay()" : it->second.text()) + "\n";
     }
   }
-  return context.corrupt_names(text, hash_text(me, 0x5EA7ull));
+  return context.corrupt_names(text, instruction, hash_text(me, 0x5EA7ull) + salt);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <regex>
 #include <sstream>
 
+#include "llm_backends/reference/error_channels.h"
 #include "llm_backends/reference/formats.h"
 #include "llm_backends/reference/joint_plan.h"
 #include "util/strings.h"
@@ -23,6 +24,7 @@ namespace {
 
 constexpr std::uint64_t kConstraintSalt = 0x5A4C0457ull;
 constexpr std::uint64_t kNameSalt = 0x5A4A11ull;
+constexpr std::uint64_t kStepSlipSalt = 0x5A5119ull;
 
 /// A subtask of a decomposition: its description and its skills in order.
 struct Subtask {
@@ -131,7 +133,9 @@ std::string decomposition_answer(const ReferenceContext& context, const std::str
   if (plan->empty())
     return "# SubTask 1: Nothing to do; the instruction is already accomplished.\nSkills: none\n";
   std::string text;
-  auto subtasks = group_subtasks(*world, *plan);
+  // The written decomposition may slip steps (the free-text-plan channel).
+  std::mt19937_64 rng = context.rng(prompt, kStepSlipSalt);
+  auto subtasks = group_subtasks(*world, slip_steps(*plan, context.noise().step_slip, rng));
   for (std::size_t i = 0; i < subtasks.size(); ++i) {
     std::vector<std::string> skills;
     for (const auto& s : subtasks[i].skills) skills.push_back(s.text());
@@ -328,7 +332,7 @@ std::string allocation_answer(const ReferenceContext& context, const std::string
     }
   }
   text += "end\n";
-  return context.corrupt_names(text, kNameSalt);
+  return context.corrupt_names(text, instruction, kNameSalt);
 }
 
 }  // namespace

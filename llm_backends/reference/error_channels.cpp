@@ -1,0 +1,346 @@
+#include "llm_backends/reference/error_channels.h"
+
+#include <algorithm>
+#include <cmath>
+#include <regex>
+#include <stdexcept>
+
+#include "llm_backends/reference/formats.h"
+
+namespace lipbench::llm {
+
+std::string_view to_string(ModelAct act) {
+  switch (act) {
+    case ModelAct::instruction_reading:
+      return "instruction reading";
+    case ModelAct::world_memory:
+      return "world memory";
+    case ModelAct::free_text_names:
+      return "free-text names";
+    case ModelAct::free_text_plan:
+      return "free-text plan";
+    case ModelAct::free_text_allocation:
+      return "free-text allocation";
+    case ModelAct::dependency_graph:
+      return "dependency graph";
+    case ModelAct::dialogue_turn:
+      return "dialogue turn";
+    case ModelAct::scoring:
+      return "scoring";
+  }
+  return "unknown";
+}
+
+const std::vector<ErrorChannelInfo>& error_channels() {
+  static const std::vector<ErrorChannelInfo> channels{
+      {"misread", ModelAct::instruction_reading, 1.0,
+       "probability per description the instruction holds",
+       "a description the reader must resolve (a colour named by a thing or a class, a corner "
+       "named by order or relation) is resolved wrongly, so the plan serves a wrong goal",
+       "LiP-LLM paper, Table I group 3 (ambiguity) and Table II: every method falls to "
+       "0.18-0.44 on it",
+       &ReferenceNoise::misread},
+      {"location_noise", ModelAct::world_memory, 1.0, "probability per object and observation",
+       "an object's location is misremembered (believed on another free spot of its area)",
+       "LiP-LLM paper, section V-A: accurate location tracking was essential in Experiment 2 "
+       "(levels 2 and 3 of Table IV)",
+       &ReferenceNoise::location_noise},
+      {"name_noise", ModelAct::free_text_names, 1.0, "probability per name written",
+       "a hallucinated object name in free text (a 'purple block' that does not exist, a 'red "
+       "cube')",
+       "LiP-LLM paper, section V-A: the comparative methods failed because of command "
+       "hallucinations; SMART-LLM's users report generated plans that do not run",
+       &ReferenceNoise::name_noise},
+      {"name_copy", ModelAct::free_text_names, 1.0, "probability per name written",
+       "a name copied from the instruction's wording ('green cube', 'lower right edge', "
+       "'centre') instead of the skill's argument",
+       "LiP-LLM paper, Table I group 2 (name change) and Table II: SMART-LLM 0.11 in A; the "
+       "abstract's largest difference, 0.82, is in that group",
+       &ReferenceNoise::name_copy},
+      {"step_slip", ModelAct::free_text_plan, 1.0,
+       "probability per step of an 8-step list, growing linearly with the list's length",
+       "a step of a written plan is left out or exchanged with the next one; long plans slip "
+       "more",
+       "LiP-LLM paper, sections IV-C and V-A: lower success of every method on the long tasks of "
+       "Experiment 2 and failures from ignoring order constraints",
+       &ReferenceNoise::step_slip},
+      {"constraint_noise", ModelAct::free_text_allocation, 1.0,
+       "probability per allocation (per environment and instruction, or per dialogue turn)",
+       "the robots' constraints (the colours each gripper may grasp) are ignored when skills "
+       "are allocated in free text",
+       "LiP-LLM paper, section IV-C: the comparative method often ignores robot constraints, "
+       "whereas LiP-LLM makes no such errors (Table IV)",
+       &ReferenceNoise::constraint_noise},
+      {"edge_drop", ModelAct::dependency_graph, 1.0, "probability per edge",
+       "a dependency edge is left out, so skills that must wait run at once (simultaneous "
+       "stacking, collisions)",
+       "LiP-LLM paper, section V-B: challenges in dependency graph generation; section V-A: "
+       "failures from ignoring order constraints",
+       &ReferenceNoise::edge_drop},
+      {"edge_spurious", ModelAct::dependency_graph, 1.0, "expected wrong edges per skill",
+       "a wrong dependency edge is added (needless waiting, or a cycle that is regenerated)",
+       "LiP-LLM paper, section V-B: challenges in dependency graph generation",
+       &ReferenceNoise::edge_spurious},
+      {"dialogue_contradiction", ModelAct::dialogue_turn, 1.0,
+       "probability per turn that follows a proposal",
+       "a turn contradicts the agreement so far (two robots' skills exchanged), so the round "
+       "executed is not the one the others reasoned about",
+       "RoCo (Zhao et al.): plans are re-planned after environment feedback, up to 5 times per "
+       "step; LiP-LLM paper, Table II: RoCo's process time is the longest in Environment B",
+       &ReferenceNoise::dialogue_contradiction},
+      {"score_temperature", ModelAct::scoring, 10.0, "temperature in log-probability units (nats)",
+       "the log-probabilities of candidates are noisy, so a skill other than the model's "
+       "choice can win the arg-max",
+       "LiP-LLM paper, section III-A: skills are selected by their likelihood under "
+       "text-davinci-003, whose log-probabilities are not those of a planner",
+       &ReferenceNoise::score_temperature},
+  };
+  return channels;
+}
+
+const ErrorChannelInfo* find_error_channel(std::string_view name) {
+  for (const auto& c : error_channels()) {
+    if (c.name == name) return &c;
+  }
+  return nullptr;
+}
+
+bool has_errors(const ReferenceNoise& noise) {
+  return std::any_of(error_channels().begin(), error_channels().end(),
+                     [&](const ErrorChannelInfo& c) { return noise.*c.field > 0; });
+}
+
+void set_channel_rate(ReferenceNoise& noise, std::string_view name, double rate) {
+  const ErrorChannelInfo* channel = find_error_channel(name);
+  if (!channel) {
+    std::string known;
+    for (const auto& c : error_channels())
+      known += (known.empty() ? "" : ", ") + std::string(c.name);
+    throw std::invalid_argument("unknown error channel '" + std::string(name) +
+                                "' (known: " + known + ")");
+  }
+  if (!(rate >= 0.0 && rate <= channel->maximum)) {
+    throw std::invalid_argument("error channel " + std::string(name) + " must be in [0, " +
+                                std::to_string(channel->maximum).substr(0, 4) + "], not " +
+                                std::to_string(rate));
+  }
+  noise.*channel->field = rate;
+}
+
+namespace reference {
+
+std::mt19937_64 seeded_rng(std::string_view text, std::uint64_t seed, std::uint64_t salt) {
+  return std::mt19937_64(hash_text(text, seed ^ salt));
+}
+
+void misremember_locations(TextWorld& world, double rate, std::mt19937_64& rng) {
+  if (rate <= 0) return;
+  std::uniform_real_distribution<double> coin(0, 1);
+  for (auto& object : world.objects) {
+    if (coin(rng) >= rate) continue;
+    if (object.location.kind != TextLocation::Kind::spot) continue;
+    const TextArea* area = world.area(object.location.area);
+    if (!area) continue;
+    std::vector<std::string> free;
+    for (const auto& s : area->spots) {
+      if (!world.at_spot(area->name, s)) free.push_back(s);
+    }
+    if (free.empty()) continue;
+    object.location.name =
+        free[std::uniform_int_distribution<std::size_t>(0, free.size() - 1)(rng)];
+  }
+}
+
+int description_count(std::string_view instruction) {
+  // Colours by a thing ("the colour of", "-coloured") or a class (warm, cool); places by order
+  // (clockwise), opposition, adjacency, or where something is.
+  static const std::regex cue(
+      R"(\b(colou?r of|colou?red|warm|cool|clockwise|counterclockwise|anticlockwise|opposite|diagonally|beside|next to|adjacent|where .{1,40} (is|are) now|same colou?r)\b)",
+      std::regex::icase);
+  const std::string text(instruction);
+  return static_cast<int>(
+      std::distance(std::sregex_iterator(text.begin(), text.end(), cue), std::sregex_iterator()));
+}
+
+GoalSpec misread_goal(GoalSpec goal, const TextWorld& world, int descriptions, double rate,
+                      std::mt19937_64& rng) {
+  if (rate <= 0 || descriptions <= 0 || goal.placements.empty()) return goal;
+  std::uniform_real_distribution<double> coin(0, 1);
+  if (coin(rng) >= 1.0 - std::pow(1.0 - rate, descriptions)) return goal;
+  auto pick = [&](std::size_t n) {
+    return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
+  };
+  auto& placements = goal.placements;
+  const std::size_t i = pick(placements.size());
+  std::vector<std::size_t> others;
+  for (std::size_t j = 0; j < placements.size(); ++j) {
+    if (j != i && placements[j].target != placements[i].target &&
+        placements[j].target.name != placements[i].object &&
+        placements[i].target.name != placements[j].object)
+      others.push_back(j);
+  }
+  if (!others.empty()) {
+    std::swap(placements[i].target, placements[others[pick(others.size())]].target);
+    return goal;
+  }
+  Target& target = placements[i].target;
+  if (target.kind != Target::Kind::spot) return goal;
+  const TextObject* object = world.object(placements[i].object);
+  const TextArea* area = world.area(!target.area.empty() ? target.area
+                                    : object             ? object->location.area
+                                                         : std::string());
+  if (!area) return goal;
+  std::vector<std::string> spots;
+  for (const auto& s : area->spots) {
+    if (s != target.name) spots.push_back(s);
+  }
+  if (!spots.empty()) target.name = spots[pick(spots.size())];
+  return goal;
+}
+
+namespace {
+
+/// The instruction's own word for a canonical word of a name, when the instruction uses one.
+std::string instruction_word(const std::string& canonical, const std::string& instruction) {
+  static const std::vector<std::pair<std::string, std::vector<std::string>>> aliases{
+      {"block", {"cube", "box", "brick", "cuboid", "piece"}},
+      {"bowl", {"cup", "dish", "basin", "pot", "container"}},
+      {"top", {"upper"}},
+      {"bottom", {"lower"}},
+      {"corner", {"edge"}},
+      {"middle", {"centre", "center"}},
+  };
+  for (const auto& [word, alternatives] : aliases) {
+    if (word != canonical) continue;
+    for (const auto& alternative : alternatives) {
+      const std::regex whole("\\b" + alternative + "(e?s)?\\b", std::regex::icase);
+      if (std::regex_search(instruction, whole)) return alternative;
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string corrupt_free_text_names(const std::string& text, const std::string& instruction,
+                                    double hallucinate, double copy, std::mt19937_64& rng) {
+  if (hallucinate <= 0 && copy <= 0) return text;
+  static const std::regex name(
+      R"(\b(?:(red|blue|yellow|green) (block|bowl)|(top|bottom) (left|right) (corner)|(middle))\b)");
+  static const std::vector<std::string> wrong{"purple", "orange", "white", "pink"};
+  std::uniform_real_distribution<double> coin(0, 1);
+  std::string out;
+  auto last = text.cbegin();
+  for (std::sregex_iterator it(text.begin(), text.end(), name), end; it != end; ++it) {
+    const std::smatch& m = *it;
+    out.append(last, text.cbegin() + m.position(0));
+    last = text.cbegin() + m.position(0) + m.length(0);
+    const bool object = m[1].matched;
+    if (object && coin(rng) < hallucinate) {
+      // A hallucinated colour, or the right colour with the wrong kind of object.
+      if (coin(rng) < 0.5) {
+        out += wrong[std::uniform_int_distribution<std::size_t>(0, wrong.size() - 1)(rng)] + " " +
+               m[2].str();
+      } else {
+        out += m[1].str() + (m[2] == "block" ? " cube" : " cup");
+      }
+      continue;
+    }
+    // The name's words in the instruction's wording, where it has its own words for them.
+    std::vector<std::string> words;
+    if (object) {
+      words = {m[1], m[2]};
+    } else if (m[3].matched) {
+      words = {m[3], m[4], m[5]};
+    } else {
+      words = {m[6]};
+    }
+    bool changed = false;
+    for (auto& w : words) {
+      if (auto own = instruction_word(w, instruction); !own.empty()) {
+        w = own;
+        changed = true;
+      }
+    }
+    if (changed && copy > 0 && coin(rng) < copy) {
+      std::string written;
+      for (const auto& w : words) written += (written.empty() ? "" : " ") + w;
+      out += written;
+    } else {
+      out += m.str();
+    }
+  }
+  out.append(last, text.cend());
+  return out;
+}
+
+std::vector<PlanSkill> slip_steps(std::vector<PlanSkill> steps, double rate, std::mt19937_64& rng) {
+  if (rate <= 0 || steps.empty()) return steps;
+  const double per_step = std::min(1.0, rate * static_cast<double>(steps.size()) / 8.0);
+  std::uniform_real_distribution<double> coin(0, 1);
+  std::vector<PlanSkill> out;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    if (coin(rng) >= per_step) {
+      out.push_back(steps[i]);
+    } else if (coin(rng) >= 0.5 && i + 1 < steps.size()) {
+      std::swap(steps[i], steps[i + 1]);
+      out.push_back(steps[i]);
+    }
+  }
+  return out;
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> corrupt_edges(
+    std::vector<std::pair<std::size_t, std::size_t>> edges, std::size_t skills, double drop,
+    double spurious, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> coin(0, 1);
+  std::vector<std::pair<std::size_t, std::size_t>> kept;
+  for (const auto& e : edges) {
+    if (coin(rng) >= drop) kept.push_back(e);
+  }
+  for (std::size_t i = 0; i < skills; ++i) {
+    for (std::size_t j = 0; j < skills; ++j) {
+      if (i != j && coin(rng) < spurious / static_cast<double>(skills)) kept.push_back({i, j});
+    }
+  }
+  std::sort(kept.begin(), kept.end());
+  kept.erase(std::unique(kept.begin(), kept.end()), kept.end());
+  return kept;
+}
+
+std::map<std::string, PlanSkill> contradict_round(std::map<std::string, PlanSkill> round,
+                                                  const std::vector<std::string>& order,
+                                                  std::mt19937_64& rng) {
+  if (round.empty() || order.size() < 2) return round;
+  auto pick = [&](std::size_t n) {
+    return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
+  };
+  std::vector<std::string> acting;
+  for (const auto& robot : order) {
+    if (round.count(robot)) acting.push_back(robot);
+  }
+  if (acting.size() >= 2) {
+    const std::size_t a = pick(acting.size());
+    std::size_t b = pick(acting.size() - 1);
+    if (b >= a) ++b;
+    std::swap(round[acting[a]], round[acting[b]]);
+    return round;
+  }
+  if (acting.empty()) return round;
+  std::vector<std::string> idle;
+  for (const auto& robot : order) {
+    if (robot != acting.front()) idle.push_back(robot);
+  }
+  round[idle[pick(idle.size())]] = round[acting.front()];
+  round.erase(acting.front());
+  return round;
+}
+
+double noisy_logprob(double logprob, double temperature, std::mt19937_64& rng) {
+  if (temperature <= 0) return logprob;
+  std::uniform_real_distribution<double> unit(std::nextafter(0.0, 1.0), 1.0);
+  return logprob - temperature * std::log(-std::log(unit(rng)));
+}
+
+}  // namespace reference
+}  // namespace lipbench::llm

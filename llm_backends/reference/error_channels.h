@@ -1,0 +1,114 @@
+#pragma once
+// The reference model's error channels: seeded mechanisms that corrupt one kind of model act
+// (reading the instruction, remembering the world, writing names or a plan in free text,
+// allocating in free text, writing a dependency graph, speaking in a dialogue, scoring
+// candidates). A channel never knows which planner asks: a planner meets a channel only through
+// the acts its prompts ask for. The one list of channels (error_channels()) is what the backend
+// spec, the model profiles (model_profile.h), `lipbench calibrate` and `lipbench sweep` use.
+// docs/reference-model.md documents each channel with the failure mode it models.
+
+#include <cstdint>
+#include <map>
+#include <random>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "llm_backends/reference/reference_model.h"
+#include "llm_backends/reference/symbolic_plan.h"
+#include "llm_backends/reference/world_text.h"
+
+namespace lipbench::llm {
+
+/// The kinds of model act a channel can corrupt.
+enum class ModelAct {
+  instruction_reading,   ///< understanding the instruction (every planner)
+  world_memory,          ///< remembering where objects are from the observation (every planner)
+  free_text_names,       ///< writing object names in a free-text answer
+  free_text_plan,        ///< writing a list of steps in a free-text answer
+  free_text_allocation,  ///< choosing robots for skills in a free-text answer
+  dependency_graph,      ///< writing the dependency edges of a skill list
+  dialogue_turn,         ///< speaking in a multi-agent dialogue
+  scoring                ///< the log-probabilities of candidate continuations
+};
+
+/// "instruction reading", "world memory", ... (the act's name in docs and reports).
+std::string_view to_string(ModelAct act);
+
+/// One error channel: its spec key and profile field, the act it corrupts, its range and what it
+/// models.
+struct ErrorChannelInfo {
+  std::string_view name;          ///< spec key, profile field, `sweep --channel` name
+  ModelAct act;                   ///< the kind of model act it corrupts
+  double maximum;                 ///< rates lie in [0, maximum]; 1 for probabilities
+  std::string_view unit;          ///< what the rate is ("probability per name", ...)
+  std::string_view failure_mode;  ///< the failure it models, one sentence
+  std::string_view reported;      ///< where the failure mode is reported
+  double ReferenceNoise::*field;  ///< where its rate lives
+};
+
+/// Every channel, in a fixed order (the order of profiles, traces and reports).
+const std::vector<ErrorChannelInfo>& error_channels();
+
+/// The channel of that name; nullptr when there is none.
+const ErrorChannelInfo* find_error_channel(std::string_view name);
+
+/// True when some channel of `noise` has a rate above zero.
+bool has_errors(const ReferenceNoise& noise);
+
+/// The noise with the rate of channel `name` set to `rate`; throws std::invalid_argument naming
+/// the channel when there is no such channel or the rate is outside [0, maximum].
+void set_channel_rate(ReferenceNoise& noise, std::string_view name, double rate);
+
+namespace reference {
+
+/// A generator seeded by the text, a salt and the seed (FNV-1a of the text).
+std::mt19937_64 seeded_rng(std::string_view text, std::uint64_t seed, std::uint64_t salt);
+
+/// world memory: each object on a spot is believed, with probability `rate`, to be on another
+/// free spot of its area.
+void misremember_locations(TextWorld& world, double rate, std::mt19937_64& rng);
+
+/// The number of descriptions in an instruction that the reader must resolve rather than read
+/// off: colours named by a thing or a class ("the colour of the sky", "warm"), places named by
+/// relation or order ("clockwise", "diagonally opposite", "beside", "where ... is now").
+int description_count(std::string_view instruction);
+
+/// instruction reading: with probability 1 - (1 - rate)^k for k descriptions, one placement of
+/// the goal is misread (its target exchanged with another placement's, else moved to another
+/// spot of its area, else a distinct choice is read as fixed). Unchanged when nothing to misread.
+GoalSpec misread_goal(GoalSpec goal, const TextWorld& world, int descriptions, double rate,
+                      std::mt19937_64& rng);
+
+/// free-text names: each "colour block|bowl" name and each spot name in `text` is written, with
+/// probability `hallucinate`, as a hallucinated one ("purple block") or the wrong kind ("red
+/// cube"); with probability `copy`, in the instruction's own words when it uses other words for
+/// the kind or the place ("cube", "box", "upper", "edge", "centre").
+std::string corrupt_free_text_names(const std::string& text, const std::string& instruction,
+                                    double hallucinate, double copy, std::mt19937_64& rng);
+
+/// free-text plan: each step of a list of n steps slips with probability min(1, rate * n / 8):
+/// it is left out (half the slips) or exchanged with the next step. Longer answers slip more.
+std::vector<PlanSkill> slip_steps(std::vector<PlanSkill> steps, double rate, std::mt19937_64& rng);
+
+/// dependency graph: each edge is left out with probability `drop`; each ordered pair of
+/// distinct skills gets a wrong edge with probability spurious / n (about `spurious` per skill).
+/// The result is sorted and without duplicates.
+std::vector<std::pair<std::size_t, std::size_t>> corrupt_edges(
+    std::vector<std::pair<std::size_t, std::size_t>> edges, std::size_t skills, double drop,
+    double spurious, std::mt19937_64& rng);
+
+/// dialogue turn: the speaker's proposal contradicts the round discussed so far: the skills of
+/// two robots of the round are exchanged (with one robot acting, it is given to another robot of
+/// `order`). Unchanged when the round is empty or `order` has one robot.
+std::map<std::string, PlanSkill> contradict_round(std::map<std::string, PlanSkill> round,
+                                                  const std::vector<std::string>& order,
+                                                  std::mt19937_64& rng);
+
+/// scoring: the log-probability plus temperature times a standard Gumbel draw, so that the
+/// arg-max candidate is a sample of softmax(logprob / temperature).
+double noisy_logprob(double logprob, double temperature, std::mt19937_64& rng);
+
+}  // namespace reference
+}  // namespace lipbench::llm
