@@ -10,6 +10,7 @@ add_executable(lipbench
   serve_command.cpp
   cache_command.cpp
   run_command.cpp
+  calibrate_command.cpp
   report_command.cpp
 )
 target_link_libraries(lipbench PRIVATE lipbench::experiments lipbench::report lipbench::planners lipbench::scenarios lipbench::harness lipbench::allocation lipbench::llm_backends lipbench::llm_cache lipbench::llm CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

@@ -48,6 +48,9 @@ void add_run_command(CLI::App& program);
 /// `lipbench reproduce`: every trial of Tables II-V, then the tables beside the paper's.
 void add_reproduce_command(CLI::App& program);
 
+/// `lipbench calibrate`: fits a model profile to Tables II and III (experiments/calibration.h).
+void add_calibrate_command(CLI::App& program);
+
 /// `lipbench merge`: joins the shards of a run.
 void add_merge_command(CLI::App& program);
 

@@ -3,13 +3,16 @@
 // beside the paper's). Ctrl-C stops starting trials; the ones in flight finish and are written,
 // and the run can be finished with --resume.
 
+#include <algorithm>
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "app/commands.h"
 #include "app/llm_options.h"
 #include "app/plugin_options.h"
+#include "experiments/calibration.h"
 #include "experiments/experiment_runner.h"
 
 namespace lipbench::app {
@@ -202,6 +205,30 @@ void add_run_command(CLI::App& program) {
   cmd->callback([o] { execute(*o); });
 }
 
+namespace {
+
+/// The paper's pairing as --llm-for flags for the planners of the run that the paper ran and
+/// that have no --llm-for of their own (the planners' default: the three built-ins).
+void add_paper_pairing(RunFlags& flags) {
+  const std::vector<std::string> planners =
+      flags.plan.planners.empty() ? std::vector<std::string>{"lip-llm", "roco", "smart-llm"}
+                                  : flags.plan.planners;
+  for (const auto& planner : planners) {
+    const auto& pairing = experiments::paper_model_pairing();
+    const auto model = pairing.find(experiments::planner_type(planner));
+    if (model == pairing.end()) continue;
+    const bool given = std::any_of(flags.llm_for.begin(), flags.llm_for.end(),
+                                   [&](const auto& f) { return f.rfind(planner + "=", 0) == 0; });
+    if (!given) flags.llm_for.push_back(planner + "=reference:profile=" + model->second);
+  }
+  flags.plan.tables.models_note =
+      "Models: the paper's pairing, LiP-LLM on text-davinci-003, RoCo and SMART-LLM on "
+      "gpt-4-0613, each the reference model with that model's calibrated profile "
+      "(reference:profile=NAME; `--llm reference` runs the noiseless model).";
+}
+
+}  // namespace
+
 void add_reproduce_command(CLI::App& program) {
   auto o = std::make_shared<RunFlags>();
   o->out = "results/latest";
@@ -212,7 +239,9 @@ void add_reproduce_command(CLI::App& program) {
   CLI::App* cmd = program.add_subcommand(
       "reproduce",
       "Run every trial of Tables II-V with LiP-LLM, RoCo and SMART-LLM and write the tables "
-      "beside the paper's (a fresh run each time unless --resume)");
+      "beside the paper's (a fresh run each time unless --resume). Without --llm the planners "
+      "run on the paper's pairing of models (the reference model's profiles), and the noiseless "
+      "model's run in OUT/noiseless is shown beside it");
   cmd->add_option("--out,-o", o->out, "run directory")->capture_default_str();
   cmd->add_option("--planners", o->plan.planners,
                   "planners (default: lip-llm, roco, smart-llm and the plugins' planners; "
@@ -221,12 +250,29 @@ void add_reproduce_command(CLI::App& program) {
   add_plugin_option(*cmd, o->plugins);
   add_model_options(*cmd, *o);
   add_jobs_option(*cmd, *o);
+  cmd->add_option("--repeats", o->plan.repeats,
+                  "runs of every trial and planner, each drawing the model's errors anew (1 to "
+                  "1000)")
+      ->check(whole_number_in(1, 1000))
+      ->capture_default_str();
   cmd->add_flag("--resume", o->plan.resume, "finish an interrupted reproduction in --out");
   add_scenarios_option(*cmd, *o);
   cmd->add_option("--paper-file", o->paper_file, "the paper's values (JSON)");
-  cmd->callback([o] {
+  cmd->callback([o, cmd] {
     RunFlags flags = *o;
     flags.plan.fresh = !flags.plan.resume;
+    if (cmd->get_option("--llm")->count() > 0) {
+      execute(flags);
+      return;
+    }
+    // The noiseless model first (one repeat: it is deterministic), then the paper's pairing
+    // with the noiseless model's tables beside its own.
+    RunFlags noiseless = flags;
+    noiseless.out = (std::filesystem::path(flags.out) / "noiseless").string();
+    noiseless.plan.repeats = 1;
+    execute(noiseless);
+    add_paper_pairing(flags);
+    flags.plan.tables.baseline = std::filesystem::path(noiseless.out) / "tables.json";
     execute(flags);
   });
 }

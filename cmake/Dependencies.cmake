@@ -10,6 +10,8 @@ find_package(OpenSSL REQUIRED)
 find_package(SUNDIALS REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+# `lipbench calibrate`: derivative-free optimisation of model profiles (BOBYQA, COBYLA, Nelder-Mead).
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
 find_library(GLPK_LIBRARY glpk REQUIRED)

@@ -10,6 +10,7 @@ add_library(lipbench_experiments
   run_files.cpp
   executor.cpp
   experiment_runner.cpp
+  calibration.cpp
 )
 add_library(lipbench::experiments ALIAS lipbench_experiments)
 target_include_directories(lipbench_experiments PUBLIC
@@ -17,7 +18,7 @@ target_include_directories(lipbench_experiments PUBLIC
 target_link_libraries(lipbench_experiments
   PUBLIC lipbench::report lipbench::scenarios lipbench::harness
          lipbench::llm_cache lipbench::metrics lipbench::llm nlohmann_json::nlohmann_json
-  PRIVATE CLI11::CLI11 fmt::fmt)
+  PRIVATE CLI11::CLI11 fmt::fmt lipbench::llm_backends PkgConfig::NLOPT)
 # The run files record the source tree's git revision and find results/paper/ in it.
 set_source_files_properties(build_info.cpp PROPERTIES COMPILE_DEFINITIONS
   "LIPBENCH_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";LIPBENCH_VERSION=\"${PROJECT_VERSION}\"")

@@ -328,6 +328,11 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
         {"mode", std::string(llm::to_string(plan.models.cache_mode))}}},
       {"sessions", nlohmann::json::array()},
   };
+  // Only where used, so that the manifests of other runs keep their form.
+  if (!plan.tables.models_note.empty()) manifest["models_note"] = plan.tables.models_note;
+  if (!plan.tables.baseline.empty()) {
+    manifest["fidelity_baseline"] = std::filesystem::absolute(plan.tables.baseline).string();
+  }
 
   // Resume: the settings must be those of the run being finished; its records are kept.
   ResumeState resumed;
@@ -453,7 +458,7 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
   TablesOutput tables = plan.tables;
   if (tables.specs.empty()) tables.specs = catalog_table_specs(&catalog);
   write_tables(dir, records.records, records.outcomes, manifest, tables);
-  write_report(dir, dir, manifest, tables, &catalog);
+  if (plan.report) write_report(dir, dir, manifest, tables, &catalog);
   LeftOut left_out;
   print_summary(outcome, tabulated(records.outcomes, records.records, left_out), counters,
                 cache_file, wall, jobs);

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <set>
@@ -47,6 +48,7 @@ std::string preamble(const nlohmann::json& manifest, const std::vector<TrialOutc
     model +=
         fmt::format(" ({}: {})", method_display_name(planner), llm.value("spec", std::string("?")));
   }
+  if (manifest.contains("models_note")) text += " " + manifest["models_note"].get<std::string>();
   text +=
       fmt::format(" Model: {}; cache mode {}; execution mode {}; repeats {}.", model,
                   manifest.value("cache", nlohmann::json::object()).value("mode", std::string("?")),
@@ -66,7 +68,34 @@ std::string preamble(const nlohmann::json& manifest, const std::vector<TrialOutc
   return text;
 }
 
+/// The baseline run's tables.json: output.baseline, else the manifest's "fidelity_baseline".
+std::filesystem::path baseline_file(const nlohmann::json& manifest, const TablesOutput& output) {
+  if (!output.baseline.empty()) return output.baseline;
+  if (manifest.is_object() && manifest.contains("fidelity_baseline"))
+    return manifest["fidelity_baseline"].get<std::string>();
+  return {};
+}
+
 }  // namespace
+
+std::vector<FidelityColumn> fidelity_columns(const nlohmann::json& tables,
+                                             const nlohmann::json& manifest,
+                                             const TablesOutput& output, const PaperTables& paper) {
+  std::vector<FidelityColumn> columns{{"this run", table_fidelity(tables, paper)}};
+  const std::filesystem::path baseline = baseline_file(manifest, output);
+  if (baseline.empty()) return columns;
+  std::ifstream in(baseline);
+  nlohmann::json document;
+  try {
+    document = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    std::cerr << "lipbench: warning: fidelity without the noiseless model's: " << baseline.string()
+              << ": " << e.what() << "\n";
+    return columns;
+  }
+  columns.push_back({"noiseless model", table_fidelity(document, paper)});
+  return columns;
+}
 
 PaperTables load_paper_tables(const TablesOutput& output) {
   const std::filesystem::path file =
@@ -127,11 +156,22 @@ std::string write_tables(const std::filesystem::path& out,
   RenderOptions render;
   render.paper = paper ? &*paper : nullptr;
   render.preamble = preamble(manifest, shown, left_out);
-  const std::string markdown = render_markdown(tables, render);
+  std::string markdown = render_markdown(tables, render);
+  nlohmann::json document = tables_to_json(tables, render);
+  if (paper) {
+    const std::vector<FidelityColumn> columns =
+        fidelity_columns(document, manifest, output, *paper);
+    markdown +=
+        "\n## Fidelity to the paper\n\nPer table: the root-mean-square difference from the "
+        "paper's success rates and SPLs, and the row groups (a row in one environment) whose best "
+        "method by success rate is the paper's (docs/fidelity.md).\n\n" +
+        render_fidelity_markdown(columns);
+    for (const auto& c : columns) document["fidelity"][c.label] = fidelity_to_json(c.tables);
+  }
   write_text(out / "tables.md", markdown);
   write_text(out / "tables.csv", render_csv(tables, render));
   write_text(out / "tables.tex", render_latex(tables, render));
-  write_text(out / "tables.json", tables_to_json(tables, render).dump(2) + "\n");
+  write_text(out / "tables.json", document.dump(2) + "\n");
   return markdown;
 }
 
@@ -165,6 +205,14 @@ void write_report(const std::filesystem::path& out, const std::filesystem::path&
     if (loaded) catalog = &*loaded;
   }
   if (catalog) input.contexts = report::trial_contexts(*catalog, ids);
+  if (input.paper) {
+    const std::vector<Table> tables =
+        build_tables(shown, output.specs.empty() ? paper_table_specs() : output.specs);
+    RenderOptions render;
+    render.paper = input.paper;
+    input.fidelity =
+        fidelity_columns(tables_to_json(tables, render), manifest, output, *input.paper);
+  }
   report::write_run_report(out, input);
 }
 

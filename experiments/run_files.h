@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "experiments/run_plan.h"
+#include "metrics/fidelity.h"
 #include "metrics/outcome.h"
 #include "metrics/tables.h"
 #include "scenarios/scenario.h"
@@ -26,6 +27,13 @@ struct LeftOut {
   std::size_t count = 0;
   std::map<std::string, std::size_t> by_error;  ///< per LLM error kind ("http", "timeout", ...)
 };
+
+/// The fidelity to the paper of a run's tables (the document of tables_to_json) and, when the
+/// run has a baseline (output.baseline or the manifest's "fidelity_baseline"), of the baseline's
+/// tables.json beside it. A baseline that cannot be read costs its column (a warning on stderr).
+std::vector<FidelityColumn> fidelity_columns(const nlohmann::json& tables,
+                                             const nlohmann::json& manifest,
+                                             const TablesOutput& output, const PaperTables& paper);
 
 /// Splits `outcomes` into those the tables show (returned) and the errored ones (`left_out`).
 std::vector<TrialOutcome> tabulated(const std::vector<TrialOutcome>& outcomes,

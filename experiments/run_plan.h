@@ -82,6 +82,11 @@ struct TablesOutput {
   /// catalog (experiment_table_specs), so every experiment of the scenarios directory gets its
   /// own tables.
   std::vector<TableSpec> specs;
+  /// The tables.json of a run shown beside this one in the fidelity section (the noiseless
+  /// model's run of `reproduce`); empty: the manifest's "fidelity_baseline", if any.
+  std::filesystem::path baseline;
+  /// A sentence on the models for the top of the tables (reproduce: the paper's pairing).
+  std::string models_note;
 };
 
 /// Everything a run needs to know.
@@ -103,6 +108,7 @@ struct RunPlan {
   std::filesystem::path out;        ///< the run directory
   std::filesystem::path scenarios;  ///< scenarios directory; empty: the default
   bool keep_trace = true;           ///< planner traces and timelines in the records
+  bool report = true;               ///< write report.html and the trial pages (calibrate: no)
   bool list = false;                ///< print the trial keys of the selection and stop
   TablesOutput tables;
   /// The run stops starting trials after this many errored trials in a row (>= 1).

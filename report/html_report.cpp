@@ -282,7 +282,16 @@ std::string run_report_html(const RunReportInput& input) {
         "<p class=\"note\">The paper's values are not shown (results/paper/tables.json "
         "could not be read).</p>\n";
   }
-  out += render_html(tables, render) + "</section>\n";
+  out += render_html(tables, render);
+  if (!input.fidelity.empty()) {
+    out +=
+        "<h3 id=\"fidelity\">Fidelity to the paper</h3>\n<p class=\"note\">Per table: the "
+        "root-mean-square difference from the paper's success rates and SPLs, and the row groups "
+        "(a row in one environment) whose best method by success rate is the paper's "
+        "(docs/fidelity.md).</p>\n" +
+        render_fidelity_html(input.fidelity) + "\n";
+  }
+  out += "</section>\n";
 
   out += "<section id=\"charts\">\n<h2>Success rate and SPL per method</h2>\n";
   if (tables.empty()) out += "<p>No trial of the run's experiments has a table.</p>\n";

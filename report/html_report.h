@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "metrics/fidelity.h"
 #include "metrics/tables.h"
 #include "report/trial_view.h"
 
@@ -49,6 +50,9 @@ struct RunReportInput {
   const PaperTables* paper = nullptr;   ///< the paper's values, when available
   std::map<std::string, TrialContext> contexts;  ///< by trial id (instructions, robots)
   std::vector<TableSpec> specs;  ///< the tables to show; empty: Tables II-V (paper_table_specs)
+  /// The fidelity to the paper (metrics/fidelity.h) of this run and of the noiseless model's run
+  /// beside it; empty: no fidelity section.
+  std::vector<FidelityColumn> fidelity;
 };
 
 /// The page of a trial record relative to the run directory: "trials/<trial>--<planner>.html"

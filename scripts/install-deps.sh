@@ -6,7 +6,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git
-  libeigen3-dev coinor-libipopt-dev libsundials-dev libglpk-dev
+  libeigen3-dev coinor-libipopt-dev libsundials-dev libglpk-dev libnlopt-cxx-dev
   libfmt-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libsqlite3-dev libssl-dev libcpp-httplib-dev

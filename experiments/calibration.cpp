@@ -1,0 +1,305 @@
+#include "experiments/calibration.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlopt.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "experiments/experiment_runner.h"
+#include "experiments/run_files.h"
+#include "llm_backends/reference/error_channels.h"
+#include "metrics/fidelity.h"
+
+namespace lipbench::experiments {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// The acts a built-in planner's prompts ask of the model (docs/planners.md).
+std::vector<llm::ModelAct> acts_asked_by(const std::string& planner) {
+  using llm::ModelAct;
+  const std::string type = planner_type(planner);
+  if (type == "lip-llm") {
+    return {ModelAct::instruction_reading, ModelAct::world_memory, ModelAct::scoring,
+            ModelAct::dependency_graph};
+  }
+  if (type == "roco") {
+    return {ModelAct::instruction_reading,  ModelAct::world_memory,
+            ModelAct::free_text_names,      ModelAct::free_text_plan,
+            ModelAct::free_text_allocation, ModelAct::dialogue_turn};
+  }
+  if (type == "smart-llm") {
+    return {ModelAct::instruction_reading, ModelAct::world_memory, ModelAct::free_text_names,
+            ModelAct::free_text_plan, ModelAct::free_text_allocation};
+  }
+  throw std::invalid_argument("calibrate: the acts of planner " + planner +
+                              " are not known; name the channels with --channels");
+}
+
+nlopt::algorithm nlopt_algorithm(const std::string& name) {
+  if (name == "bobyqa") return nlopt::LN_BOBYQA;
+  if (name == "cobyla") return nlopt::LN_COBYLA;
+  if (name == "neldermead") return nlopt::LN_NELDERMEAD;
+  throw std::invalid_argument("calibrate: unknown algorithm '" + name +
+                              "' (bobyqa, cobyla, neldermead)");
+}
+
+/// The backend spec of the reference model with these rates.
+llm::BackendSpec spec_of(const llm::ReferenceNoise& noise, std::uint64_t seed,
+                         const std::string& latency) {
+  std::string text = "reference:";
+  for (const auto& c : llm::error_channels()) {
+    text += fmt::format("{}={:.6g},", c.name, noise.*c.field);
+  }
+  text += fmt::format("seed={},latency={}", seed, latency);
+  return llm::BackendSpec::parse(text);
+}
+
+/// One fitted cell: ours against the paper's.
+struct CellResidual {
+  std::string table, row, env, method;
+  double success = 0, paper_success = 0, spl = 0, paper_spl = 0;
+};
+
+/// Where the plan's output goes while an evaluation runs: nowhere (the runner's summary is for a
+/// user, not for the calibration's log).
+class SilencedStdout {
+ public:
+  SilencedStdout() : previous_(std::cout.rdbuf(sink_.rdbuf())) {}
+  ~SilencedStdout() { std::cout.rdbuf(previous_); }
+  SilencedStdout(const SilencedStdout&) = delete;
+  SilencedStdout& operator=(const SilencedStdout&) = delete;
+
+ private:
+  std::ostringstream sink_;
+  std::streambuf* previous_;
+};
+
+}  // namespace
+
+const std::map<std::string, std::string>& paper_model_pairing() {
+  static const std::map<std::string, std::string> pairing{
+      {"lip-llm", "text-davinci-003"}, {"roco", "gpt-4-0613"}, {"smart-llm", "gpt-4-0613"}};
+  return pairing;
+}
+
+std::vector<std::string> channels_asked_by(const std::vector<std::string>& planners) {
+  std::set<llm::ModelAct> acts;
+  for (const auto& p : planners) {
+    for (auto act : acts_asked_by(p)) acts.insert(act);
+  }
+  std::vector<std::string> names;
+  for (const auto& c : llm::error_channels()) {
+    if (acts.count(c.act)) names.emplace_back(c.name);
+  }
+  return names;
+}
+
+CalibrationResult calibrate(const CalibrationPlan& plan, const RunComponents& components,
+                            const std::atomic<bool>& stop, std::ostream& log) {
+  if (plan.planners.empty()) throw std::invalid_argument("calibrate: --planners is empty");
+  if (plan.max_evaluations < 1) throw std::invalid_argument("calibrate: --max-evals must be >= 1");
+  if (plan.repeats < 1) throw std::invalid_argument("calibrate: --repeats must be >= 1");
+  if (!(plan.initial_step > 0 && plan.initial_step <= 1)) {
+    throw std::invalid_argument("calibrate: --initial-step must be in (0, 1]");
+  }
+  if (plan.work_dir.empty()) throw std::invalid_argument("calibrate: a work directory is needed");
+  const std::vector<std::string> channels =
+      plan.channels.empty() ? channels_asked_by(plan.planners) : plan.channels;
+  std::vector<const llm::ErrorChannelInfo*> fitted;
+  for (const auto& name : channels) {
+    const auto* channel = llm::find_error_channel(name);
+    if (!channel) {
+      llm::ReferenceNoise probe;
+      llm::set_channel_rate(probe, name, 0);  // throws, naming the known channels
+    }
+    fitted.push_back(channel);
+  }
+  TablesOutput paper_output;
+  paper_output.paper_file = plan.paper_file;
+  const PaperTables paper = load_paper_tables(paper_output);
+  const std::filesystem::path run_dir = plan.work_dir / "evaluation";
+  std::filesystem::create_directories(plan.work_dir);
+
+  RunPlan run;
+  run.selection.experiment = "exp1";  // Tables II and III only: Experiment 2 is the validation
+  run.selection.groups = plan.groups;
+  run.planners = plan.planners;
+  run.models.cache_mode = llm::CacheMode::off;
+  run.repeats = plan.repeats;
+  run.jobs = plan.jobs;
+  run.out = run_dir;
+  run.scenarios = plan.scenarios;
+  run.keep_trace = false;
+  run.report = false;
+  run.fresh = true;
+
+  nlohmann::json trace = nlohmann::json::array();
+  double best_objective = std::numeric_limits<double>::infinity();
+  llm::ReferenceNoise best_noise = plan.start.noise;
+  std::vector<CellResidual> best_cells;
+  int evaluations = 0;
+  const auto started = Clock::now();
+
+  auto noise_at = [&](const std::vector<double>& x) {
+    llm::ReferenceNoise noise = plan.start.noise;
+    for (std::size_t i = 0; i < fitted.size(); ++i) {
+      noise.*fitted[i]->field = std::clamp(x[i], 0.0, 1.0) * fitted[i]->maximum;
+    }
+    noise.seed = plan.seed;
+    return noise;
+  };
+
+  std::function<double(const std::vector<double>&)> evaluate = [&](const std::vector<double>& x) {
+    const llm::ReferenceNoise noise = noise_at(x);
+    run.models.default_model = spec_of(noise, plan.seed, plan.start.latency);
+    RunOutcome outcome;
+    {
+      SilencedStdout quiet;
+      outcome = run_experiments(run, components, stop);
+    }
+    if (outcome.status == RunStatus::interrupted) throw nlopt::forced_stop();
+    if (outcome.status != RunStatus::complete) {
+      throw std::runtime_error("calibrate: an evaluation's run did not complete (" +
+                               std::string(to_string(outcome.status)) + ") in " + run_dir.string() +
+                               ": " + outcome.failure);
+    }
+    std::ifstream in(run_dir / "tables.json");
+    const nlohmann::json tables = nlohmann::json::parse(in);
+    std::vector<CellResidual> cells;
+    double objective = 0;
+    for (const auto& table : tables.value("tables", nlohmann::json::array())) {
+      const std::string id = table.value("id", std::string());
+      if (std::find(kFittedTables.begin(), kFittedTables.end(), id) == kFittedTables.end())
+        continue;
+      for (const auto& cell : table.value("cells", nlohmann::json::array())) {
+        const std::string method = cell.value("method", std::string());
+        if (std::find(plan.planners.begin(), plan.planners.end(), method) == plan.planners.end())
+          continue;
+        const PaperCell* published = paper.find(id, cell.value("row", std::string()), method,
+                                                cell.value("env", std::string()));
+        if (!published || !published->success_rate || !published->spl) continue;
+        CellResidual r{id,
+                       cell.value("row", std::string()),
+                       cell.value("env", std::string()),
+                       method,
+                       cell.value("success_rate", 0.0),
+                       *published->success_rate,
+                       cell.value("spl", 0.0),
+                       *published->spl};
+        objective += plan.success_weight * std::pow(r.success - r.paper_success, 2) +
+                     plan.spl_weight * std::pow(r.spl - r.paper_spl, 2);
+        cells.push_back(r);
+      }
+    }
+    if (cells.empty()) throw std::runtime_error("calibrate: no fitted cell has trials");
+    ++evaluations;
+    nlohmann::json rates = nlohmann::json::object();
+    for (const auto* c : fitted) rates[std::string(c->name)] = noise.*c->field;
+    const std::vector<TableFidelity> fidelity = table_fidelity(tables, paper);
+    const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
+    trace.push_back({{"evaluation", evaluations},
+                     {"rates", rates},
+                     {"objective", objective},
+                     {"fidelity", fidelity_to_json(fidelity)},
+                     {"elapsed_s", elapsed}});
+    std::string shown;
+    for (const auto& [name, rate] : rates.items())
+      shown += fmt::format(" {}={:.3f}", name, rate.get<double>());
+    log << fmt::format("evaluation {:>3}  objective {:.4f}  ({:.0f} s){}\n", evaluations, objective,
+                       elapsed, shown)
+        << std::flush;
+    if (objective < best_objective) {
+      best_objective = objective;
+      best_noise = noise;
+      best_cells = cells;
+    }
+    return objective;
+  };
+
+  std::vector<double> x;
+  for (const auto* c : fitted) x.push_back(plan.start.noise.*c->field / c->maximum);
+  nlopt::opt optimizer(nlopt_algorithm(plan.algorithm), static_cast<unsigned>(fitted.size()));
+  optimizer.set_lower_bounds(0.0);
+  optimizer.set_upper_bounds(1.0);
+  optimizer.set_maxeval(plan.max_evaluations);
+  optimizer.set_initial_step(plan.initial_step);
+  std::string stopped_by = "maximum evaluations";
+  optimizer.set_min_objective(
+      [](const std::vector<double>& point, std::vector<double>&, void* data) {
+        return (*static_cast<std::function<double(const std::vector<double>&)>*>(data))(point);
+      },
+      &evaluate);
+  try {
+    double minimum = 0;
+    const nlopt::result result = optimizer.optimize(x, minimum);
+    if (result != nlopt::MAXEVAL_REACHED)
+      stopped_by = fmt::format("nlopt result {}", static_cast<int>(result));
+  } catch (const nlopt::forced_stop&) {
+    stopped_by = "interrupted";
+  } catch (const nlopt::roundoff_limited&) {
+    stopped_by = "round-off limited";
+  }
+  if (evaluations == 0) throw std::runtime_error("calibrate: no evaluation finished");
+
+  CalibrationResult result;
+  result.profile = plan.start;
+  result.profile.noise = best_noise;
+  result.objective = best_objective;
+  result.evaluations = evaluations;
+  nlohmann::json residuals = nlohmann::json::array();
+  for (const auto& r : best_cells) {
+    residuals.push_back({{"table", r.table},
+                         {"row", r.row},
+                         {"env", r.env},
+                         {"method", r.method},
+                         {"success_rate", r.success},
+                         {"paper_success_rate", r.paper_success},
+                         {"success_residual", r.success - r.paper_success},
+                         {"spl", r.spl},
+                         {"paper_spl", r.paper_spl},
+                         {"spl_residual", r.spl - r.paper_spl}});
+  }
+  std::vector<std::string> fitted_names;
+  for (const auto* c : fitted) fitted_names.emplace_back(c->name);
+  result.profile.calibration = {
+      {"fitted_tables", kFittedTables},
+      {"planners", plan.planners},
+      {"channels", fitted_names},
+      {"algorithm", plan.algorithm},
+      {"max_evaluations", plan.max_evaluations},
+      {"evaluations", evaluations},
+      {"stopped_by", stopped_by},
+      {"initial_step", plan.initial_step},
+      {"repeats", plan.repeats},
+      {"seeds",
+       {{"model_seed", plan.seed},
+        {"repeats", plan.repeats},
+        {"note",
+         "every evaluation runs the same trials with the model seed and repeats "
+         "0..repeats-1 (common random numbers)"}}},
+      {"groups",
+       plan.groups.empty() ? std::vector<std::string>{"G1", "G2", "G3", "G4"} : plan.groups},
+      {"weights", {{"success_rate", plan.success_weight}, {"spl", plan.spl_weight}}},
+      {"objective", best_objective},
+      {"start_rates",
+       [&] {
+         nlohmann::json rates = nlohmann::json::object();
+         for (const auto* c : fitted) rates[std::string(c->name)] = plan.start.noise.*c->field;
+         return rates;
+       }()},
+      {"residuals", residuals},
+      {"trace", trace},
+  };
+  return result;
+}
+
+}  // namespace lipbench::experiments
