@@ -5,4 +5,5 @@ lipbench_add_test(NAME llm_backends_tests
     reference_model_test.cpp
     lexicon_test.cpp
     instruction_test.cpp
+    error_channels_test.cpp
   LIBS lipbench::llm_backends lipbench::llm_cache lipbench::llm PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)

@@ -662,5 +662,27 @@ TEST(ReferenceModelNoise, NameNoiseCorruptsFreeTextReproducibly) {
   EXPECT_NE(clean->texts.at(0).find("red block"), std::string::npos);
 }
 
+TEST(ReferenceModelNoise, ScoreTemperatureDrawsAnewPerRepeatAndAlikeWithinOne) {
+  ReferenceOptions o;
+  o.noise.score_temperature = 2.0;
+  o.noise.seed = 3;
+  auto noisy = make_reference_model(o);
+  ScoreRequest r{
+      skill_list_prompt(env_a(blocks_on_sides()), "Put the red block on the middle.", {}),
+      skill_set(four_blocks(), kTableSpots)};
+  auto first = noisy->score(r);
+  auto again = noisy->score(r);
+  r.sample_index = kRepeatSampleStride;  // the next repeat of an experiment
+  auto repeat = noisy->score(r);
+  ASSERT_TRUE(first.ok() && again.ok() && repeat.ok());
+  EXPECT_EQ(first->logprobs, again->logprobs);
+  EXPECT_NE(first->logprobs, repeat->logprobs);
+  // The noiseless model scores every repeat alike.
+  auto clean = make_reference_model({});
+  auto plain = clean->score(r);
+  r.sample_index = 0;
+  EXPECT_EQ(plain->logprobs, clean->score(r)->logprobs);
+}
+
 }  // namespace
 }  // namespace lipbench::llm

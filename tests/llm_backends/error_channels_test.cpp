@@ -1,0 +1,197 @@
+// Tests of the reference model's error channels (llm_backends/reference/error_channels.h) and
+// model profiles (model_profile.h): the one list of channels, each channel's mechanism on its kind
+// of act, the backend spec with profile= and overrides, and the errors of a malformed profile.
+
+#include "llm_backends/reference/error_channels.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "llm/backend_factory.h"
+#include "llm_backends/reference/model_profile.h"
+
+namespace lipbench::llm {
+namespace {
+
+using reference::PlanSkill;
+
+std::vector<PlanSkill> steps(int n) {
+  std::vector<PlanSkill> out;
+  for (int i = 0; i < n; ++i) out.push_back({false, "block " + std::to_string(i), "middle"});
+  return out;
+}
+
+TEST(ErrorChannels, OneListWithDistinctNamesFieldsAndDocumentation) {
+  std::set<std::string_view> names;
+  for (const auto& c : error_channels()) {
+    names.insert(c.name);
+    // Each channel has a field of its own: setting it touches no other channel.
+    ReferenceNoise noise;
+    noise.*c.field = 1.0;
+    for (const auto& other : error_channels()) {
+      if (other.name != c.name) {
+        EXPECT_EQ(noise.*other.field, 0.0) << c.name << " " << other.name;
+      }
+    }
+    EXPECT_FALSE(c.failure_mode.empty()) << c.name;
+    EXPECT_FALSE(c.reported.empty()) << c.name;
+    EXPECT_GT(c.maximum, 0.0) << c.name;
+    EXPECT_EQ(find_error_channel(c.name), &c);
+  }
+  EXPECT_EQ(names.size(), error_channels().size());
+  // The spec keys of before are channels still.
+  for (const char* old :
+       {"name_noise", "edge_drop", "edge_spurious", "constraint_noise", "location_noise"}) {
+    EXPECT_NE(find_error_channel(old), nullptr) << old;
+  }
+  EXPECT_EQ(find_error_channel("lip-llm"), nullptr);
+}
+
+TEST(ErrorChannels, SetChannelRateChecksTheNameAndTheRange) {
+  ReferenceNoise noise;
+  set_channel_rate(noise, "score_temperature", 4.0);
+  EXPECT_EQ(noise.score_temperature, 4.0);
+  EXPECT_TRUE(has_errors(noise));
+  EXPECT_THROW(set_channel_rate(noise, "misread", 1.5), std::invalid_argument);
+  EXPECT_THROW(set_channel_rate(noise, "no_such_channel", 0.1), std::invalid_argument);
+  EXPECT_FALSE(has_errors(ReferenceNoise{}));
+}
+
+TEST(ErrorChannels, StepSlipRateGrowsWithTheAnswersLength) {
+  // The fraction of slipped steps over many lists, short against long.
+  auto slipped_fraction = [](int length) {
+    int changed = 0, total = 0;
+    for (std::uint64_t seed = 0; seed < 400; ++seed) {
+      std::mt19937_64 rng(seed);
+      const auto original = steps(length);
+      const auto out = reference::slip_steps(original, 0.1, rng);
+      for (int i = 0; i < length; ++i) {
+        changed += (i >= static_cast<int>(out.size()) || !(out[i] == original[i])) ? 1 : 0;
+      }
+      total += length;
+    }
+    return static_cast<double>(changed) / total;
+  };
+  EXPECT_GT(slipped_fraction(16), 2.0 * slipped_fraction(2));
+  std::mt19937_64 rng(1);
+  EXPECT_EQ(reference::slip_steps(steps(5), 0.0, rng), steps(5));
+}
+
+TEST(ErrorChannels, NameCopyWritesTheInstructionsOwnWords) {
+  std::mt19937_64 rng(3);
+  const std::string text = "robot1: pick_and_place(green block, bottom right corner)";
+  EXPECT_EQ(reference::corrupt_free_text_names(text, "Put green cube on the lower right edge.", 0.0,
+                                               1.0, rng),
+            "robot1: pick_and_place(green cube, lower right edge)");
+  // An instruction in the skills' words has nothing to copy.
+  EXPECT_EQ(reference::corrupt_free_text_names(
+                text, "Put the green block on the bottom right corner.", 0.0, 1.0, rng),
+            text);
+  // Hallucination needs no instruction.
+  const std::string hallucinated = reference::corrupt_free_text_names(text, "", 1.0, 0.0, rng);
+  EXPECT_EQ(hallucinated.find("green block"), std::string::npos) << hallucinated;
+}
+
+TEST(ErrorChannels, MisreadingNeedsDescriptionsAndChangesTheGoal) {
+  EXPECT_EQ(reference::description_count("Put the red block on the middle."), 0);
+  EXPECT_EQ(reference::description_count("Put the block that is the color of the sky on the "
+                                         "corner diagonally opposite the top left corner."),
+            3);
+  reference::GoalSpec goal;
+  goal.placements = {{"red block", {reference::Target::Kind::spot, "", "middle"}},
+                     {"blue block", {reference::Target::Kind::spot, "", "top left corner"}}};
+  reference::TextWorld world;
+  std::mt19937_64 rng(5);
+  const auto unchanged = reference::misread_goal(goal, world, 0, 1.0, rng);
+  EXPECT_EQ(unchanged.placements, goal.placements);
+  const auto misread = reference::misread_goal(goal, world, 1, 1.0, rng);
+  EXPECT_EQ(misread.placements[0].target.name, "top left corner");
+  EXPECT_EQ(misread.placements[1].target.name, "middle");
+}
+
+TEST(ErrorChannels, EdgesAndDialogueAndScores) {
+  std::mt19937_64 rng(2);
+  EXPECT_TRUE(reference::corrupt_edges({{0, 1}, {1, 2}}, 3, 1.0, 0.0, rng).empty());
+  EXPECT_EQ(reference::corrupt_edges({{1, 2}, {0, 1}}, 3, 0.0, 0.0, rng),
+            (std::vector<std::pair<std::size_t, std::size_t>>{{0, 1}, {1, 2}}));
+  const std::map<std::string, PlanSkill> round{{"robot1", steps(1)[0]}};
+  const auto contradicted = reference::contradict_round(round, {"robot1", "robot2"}, rng);
+  ASSERT_EQ(contradicted.size(), 1u);
+  EXPECT_EQ(contradicted.count("robot2"), 1u);
+  EXPECT_EQ(reference::noisy_logprob(-1.5, 0.0, rng), -1.5);
+  EXPECT_NE(reference::noisy_logprob(-1.5, 2.0, rng), -1.5);
+}
+
+/// A profile file in a fresh temporary folder.
+class ProfileFile : public ::testing::Test {
+ protected:
+  std::filesystem::path write(const std::string& text) {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("lipbench-profile-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+    const auto file = dir_ / "model.json";
+    std::ofstream(file) << text;
+    return file;
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_;
+};
+
+TEST_F(ProfileFile, ShippedProfilesReadAndSpecKeysOverrideThem) {
+  for (const char* name : {"gpt-4-0613", "text-davinci-003"}) {
+    auto profile = read_profile(profile_path(name));
+    ASSERT_TRUE(profile.ok()) << profile.error().message;
+    EXPECT_EQ(profile->model, name);
+  }
+  LanguageModelRegistry registry;
+  register_reference_backend(registry);
+  auto model = registry.create("reference:profile=gpt-4-0613,misread=0.5,seed=9");
+  const auto settings = model->identity().settings;
+  EXPECT_EQ(settings.at("misread"), "0.5");
+  EXPECT_EQ(settings.at("seed"), "9");
+  EXPECT_EQ(settings.at("profile").rfind("gpt-4-0613@", 0), 0u);
+  // The old keys still work without a profile; the noiseless model has no profile.
+  EXPECT_EQ(registry.create("reference:name_noise=0.1")->identity().settings.at("name_noise"),
+            "0.1");
+  EXPECT_EQ(registry.create("reference")->identity().settings.count("profile"), 0u);
+  EXPECT_THROW(registry.create("reference:profile=no-such-model"), std::invalid_argument);
+}
+
+TEST_F(ProfileFile, MalformedProfileNamesTheFileAndTheField) {
+  const auto file = write(R"({"format": "lipbench-model-profile", "format_version": 1,
+      "model": "m", "profile_version": 1, "rates": {"misread": 2}})");
+  auto profile = read_profile(file);
+  ASSERT_FALSE(profile.ok());
+  EXPECT_NE(profile.error().message.find(file.string()), std::string::npos);
+  EXPECT_NE(profile.error().message.find("rates.misread"), std::string::npos)
+      << profile.error().message;
+  auto unknown = read_profile(write(R"({"format": "lipbench-model-profile", "format_version": 1,
+      "model": "m", "profile_version": 1, "rates": {"planner_rate": 0.1}})"));
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_NE(unknown.error().message.find("rates.planner_rate"), std::string::npos);
+  auto not_json = read_profile(write("{"));
+  ASSERT_FALSE(not_json.ok());
+  EXPECT_NE(not_json.error().message.find("not JSON"), std::string::npos);
+}
+
+TEST_F(ProfileFile, WrittenProfileReadsBackTheSameRates) {
+  ModelProfile profile;
+  profile.model = "m";
+  profile.noise.misread = 0.25;
+  profile.noise.score_temperature = 3;
+  profile.noise.seed = 4;
+  const auto file = write("");
+  write_profile(file, profile);
+  auto back = read_profile(file);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back->noise.misread, 0.25);
+  EXPECT_EQ(back->noise.score_temperature, 3);
+  EXPECT_EQ(back->noise.seed, 4u);
+}
+
+}  // namespace
+}  // namespace lipbench::llm
