@@ -92,6 +92,10 @@ void add_calibrate_command(CLI::App& program) {
   cmd->add_option("--max-evals", o->plan.max_evaluations, "evaluations of the objective")
       ->check(whole_number_in(1, 100000))
       ->capture_default_str();
+  cmd->add_option("--max-time", o->plan.max_time_s,
+                  "wall-clock budget in seconds: no evaluation starts after it (0: none)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--initial-step", o->plan.initial_step,
                   "first step of the optimiser in the unit cube of the rates")
       ->check(CLI::Range(0.001, 1.0))

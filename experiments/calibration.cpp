@@ -232,6 +232,7 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const RunComponents& co
   optimizer.set_upper_bounds(1.0);
   optimizer.set_maxeval(plan.max_evaluations);
   optimizer.set_initial_step(plan.initial_step);
+  if (plan.max_time_s > 0) optimizer.set_maxtime(plan.max_time_s);
   std::string stopped_by = "maximum evaluations";
   optimizer.set_min_objective(
       [](const std::vector<double>& point, std::vector<double>&, void* data) {
@@ -276,6 +277,7 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const RunComponents& co
       {"channels", fitted_names},
       {"algorithm", plan.algorithm},
       {"max_evaluations", plan.max_evaluations},
+      {"max_time_s", plan.max_time_s},
       {"evaluations", evaluations},
       {"stopped_by", stopped_by},
       {"initial_step", plan.initial_step},

@@ -40,6 +40,9 @@ struct CalibrationPlan {
   std::string algorithm = "cobyla";  ///< cobyla, bobyqa or neldermead (NLopt's LN_*); BOBYQA moves
                                      ///< a start nearer a bound than the first step inwards
   int max_evaluations = 40;          ///< evaluations of the objective, >= 1
+  /// Wall-clock budget in seconds: no evaluation starts after it (0: none). The best point so
+  /// far is the result.
+  double max_time_s = 0;
   double initial_step = 0.15;        ///< first step in the unit cube of the rates, (0, 1]
   int repeats = 2;                   ///< repeats per trial and evaluation (common seeds), >= 1
   std::uint64_t seed = 1;            ///< the model's seed in every evaluation
