@@ -9,7 +9,9 @@ add_executable(lipbench
   plugin_options.cpp
   serve_command.cpp
   cache_command.cpp
+  run_flags.cpp
   run_command.cpp
+  sweep_command.cpp
   report_command.cpp
 )
 target_link_libraries(lipbench PRIVATE lipbench::experiments lipbench::report lipbench::planners lipbench::scenarios lipbench::harness lipbench::allocation lipbench::llm_backends lipbench::llm_cache lipbench::llm CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

@@ -48,6 +48,10 @@ void add_run_command(CLI::App& program);
 /// `lipbench reproduce`: every trial of Tables II-V, then the tables beside the paper's.
 void add_reproduce_command(CLI::App& program);
 
+/// `lipbench sweep`: the selection run for every rate of one error channel and every seed, then
+/// success rate and SPL per planner against the rate (sweep.csv, report.html).
+void add_sweep_command(CLI::App& program);
+
 /// `lipbench merge`: joins the shards of a run.
 void add_merge_command(CLI::App& program);
 

@@ -31,6 +31,10 @@ void add_llm_options(CLI::App& command, LlmOptions& options, bool with_cache) {
   }
 }
 
+std::vector<std::string> reference_error_channels() {
+  return {"name_noise", "edge_drop", "edge_spurious", "constraint_noise", "location_noise"};
+}
+
 llm::LanguageModelRegistry make_llm_registry() {
   llm::LanguageModelRegistry registry;
   llm::register_openai_backend(registry);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -28,6 +29,10 @@ struct LlmOptions {
 
 /// Adds the options to a command; `with_cache` adds --cache and --cache-mode too.
 void add_llm_options(CLI::App& command, LlmOptions& options, bool with_cache = true);
+
+/// The error channels the reference backend's spec takes as rates (`reference:NAME=RATE`), the
+/// names `sweep --channel` and the ablation of `reproduce` accept.
+std::vector<std::string> reference_error_channels();
 
 /// A registry holding every built-in backend.
 llm::LanguageModelRegistry make_llm_registry();

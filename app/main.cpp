@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   lipbench::app::add_cache_command(program);
   lipbench::app::add_run_command(program);
   lipbench::app::add_reproduce_command(program);
+  lipbench::app::add_sweep_command(program);
   lipbench::app::add_merge_command(program);
   lipbench::app::add_report_command(program);
   try {

@@ -3,106 +3,18 @@
 // beside the paper's). Ctrl-C stops starting trials; the ones in flight finish and are written,
 // and the run can be finished with --resume.
 
-#include <csignal>
 #include <iostream>
 #include <memory>
 
 #include "app/commands.h"
 #include "app/llm_options.h"
 #include "app/plugin_options.h"
+#include "app/run_flags.h"
 #include "experiments/experiment_runner.h"
 
 namespace lipbench::app {
 
 namespace {
-
-// Set by SIGINT/SIGTERM. A signal handler can reach no object of the program, so this flag is
-// the one static state of the command; the handler does nothing but set it (a second signal
-// restores the default action and re-raises, for a user who wants out at once).
-static std::atomic<bool> stop_requested{false};
-
-extern "C" void on_stop_signal(int signal_number) {
-  if (stop_requested.exchange(true)) {
-    std::signal(signal_number, SIG_DFL);
-    std::raise(signal_number);
-  }
-}
-
-/// Installs the stop handler for SIGINT and SIGTERM while alive.
-class StopSignals {
- public:
-  StopSignals() {
-    stop_requested = false;
-    struct sigaction action {};
-    action.sa_handler = on_stop_signal;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &previous_int_);
-    sigaction(SIGTERM, &action, &previous_term_);
-  }
-  ~StopSignals() {
-    sigaction(SIGINT, &previous_int_, nullptr);
-    sigaction(SIGTERM, &previous_term_, nullptr);
-  }
-  StopSignals(const StopSignals&) = delete;
-  StopSignals& operator=(const StopSignals&) = delete;
-
- private:
-  struct sigaction previous_int_ {};
-  struct sigaction previous_term_ {};
-};
-
-/// The flags of `run` and `reproduce`, as given.
-struct RunFlags {
-  experiments::RunPlan plan;                ///< the fields with a typed flag of their own
-  std::string mode = "sync";                ///< --mode
-  std::string shard;                        ///< --shard k/N
-  std::vector<std::string> planner_params;  ///< --planner-param PLANNER:NAME=VALUE
-  std::vector<std::string> llm_for;         ///< --llm-for PLANNER=SPEC
-  std::vector<std::string> plugins;         ///< --plugin
-  std::string out, scenarios, paper_file;
-  LlmOptions llm;
-};
-
-/// "PLANNER:NAME=VALUE" into plan.planner_params.
-void parse_planner_params(const std::vector<std::string>& items, experiments::RunPlan& plan) {
-  for (const auto& item : items) {
-    const auto colon = item.find(':');
-    const auto eq = item.find('=', colon == std::string::npos ? 0 : colon);
-    if (colon == std::string::npos || colon == 0 || eq == std::string::npos || eq == colon + 1) {
-      throw std::invalid_argument(
-          "--planner-param '" + item +
-          "': expected PLANNER:NAME=VALUE, e.g. lip-llm@greedy:solver=greedy");
-    }
-    plan.planner_params[item.substr(0, colon)][item.substr(colon + 1, eq - colon - 1)] =
-        item.substr(eq + 1);
-  }
-}
-
-/// The typed plan of the flags.
-experiments::RunPlan make_plan(const RunFlags& flags) {
-  experiments::RunPlan plan = flags.plan;
-  plan.mode = parse_execution_mode(flags.mode);
-  if (!flags.shard.empty()) plan.shard = experiments::parse_shard(flags.shard);
-  plan.out = flags.out;
-  plan.scenarios = flags.scenarios;
-  plan.tables.paper_file = flags.paper_file;
-  parse_planner_params(flags.planner_params, plan);
-  plan.models.default_model = llm_spec(flags.llm);
-  plan.models.cache_mode = cache_mode(flags.llm);
-  plan.models.cache_file = flags.llm.cache_file;
-  for (const auto& item : flags.llm_for) {
-    const auto eq = item.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
-      throw std::invalid_argument("--llm-for '" + item + "': expected PLANNER=SPEC");
-    }
-    if (!plan.models.per_planner
-             .emplace(item.substr(0, eq), llm::BackendSpec::parse(item.substr(eq + 1)))
-             .second) {
-      throw std::invalid_argument("--llm-for names " + item.substr(0, eq) + " twice");
-    }
-  }
-  return plan;
-}
 
 void execute(const RunFlags& flags) {
   const experiments::RunPlan plan = make_plan(flags);
@@ -112,7 +24,7 @@ void execute(const RunFlags& flags) {
   experiments::RunOutcome outcome;
   {
     StopSignals signals;
-    outcome = experiments::run_experiments(plan, components, stop_requested);
+    outcome = experiments::run_experiments(plan, components, stop_requested());
   }
   if (outcome.status == experiments::RunStatus::failed) {
     std::cerr << "lipbench: error: the run stopped: " << outcome.failure << "\n";
@@ -124,31 +36,6 @@ void execute(const RunFlags& flags) {
   }
 }
 
-void add_model_options(CLI::App& cmd, RunFlags& f) {
-  add_llm_options(cmd, f.llm);
-  cmd.add_option("--llm-for", f.llm_for,
-                 "the model of one planner, PLANNER=SPEC (repeatable; --llm for the others)");
-  cmd.add_option("--planner-param", f.planner_params,
-                 "a planner's parameter, PLANNER:NAME=VALUE (repeatable; PLANNER may be a "
-                 "variant such as lip-llm@greedy)");
-  cmd.add_option("--max-consecutive-errors", f.plan.max_consecutive_errors,
-                 "errored trials in a row after which the run stops")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-}
-
-void add_jobs_option(CLI::App& cmd, RunFlags& o) {
-  cmd.add_option("--jobs,-j", o.plan.jobs,
-                 "trials run in parallel (default: one per hardware thread)")
-      ->check(whole_number_in(0, 4096));
-}
-
-void add_scenarios_option(CLI::App& cmd, RunFlags& o) {
-  cmd.add_option("--scenarios", o.scenarios,
-                 "scenarios directory (default: $LIPBENCH_SCENARIOS, else the source tree's)")
-      ->envname("LIPBENCH_SCENARIOS");
-}
-
 }  // namespace
 
 void add_run_command(CLI::App& program) {
@@ -157,21 +44,7 @@ void add_run_command(CLI::App& program) {
       "run",
       "Run trials of the experiments (any subset) and write trials.jsonl, the manifest and "
       "the tables to --out");
-  cmd->add_option("--experiment", o->plan.selection.experiment,
-                  "experiment ids of the scenarios directory, comma-separated, or all")
-      ->capture_default_str();
-  cmd->add_option("--env", o->plan.selection.envs, "environments, e.g. A,B (default: all)")
-      ->delimiter(',');
-  cmd->add_option("--groups", o->plan.selection.groups, "instruction groups, e.g. G1,G3")
-      ->delimiter(',');
-  cmd->add_option("--constraints", o->plan.selection.constraints, "constraints, e.g. C1,C2")
-      ->delimiter(',');
-  cmd->add_option("--levels", o->plan.selection.levels,
-                  "object placement levels of Experiment 2, e.g. L1,L3")
-      ->delimiter(',');
-  cmd->add_option("--planners", o->plan.planners,
-                  "planners (default: lip-llm, roco, smart-llm and the plugins' planners)")
-      ->delimiter(',');
+  add_selection_options(*cmd, *o);
   add_plugin_option(*cmd, o->plugins);
   add_model_options(*cmd, *o);
   cmd->add_option("--mode", o->mode, "execution mode")

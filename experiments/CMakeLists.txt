@@ -10,6 +10,7 @@ add_library(lipbench_experiments
   run_files.cpp
   executor.cpp
   experiment_runner.cpp
+  sweep.cpp
 )
 add_library(lipbench::experiments ALIAS lipbench_experiments)
 target_include_directories(lipbench_experiments PUBLIC

@@ -450,14 +450,16 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
   TablesOutput tables = plan.tables;
   if (tables.specs.empty()) tables.specs = catalog_table_specs(&catalog);
   write_tables(dir, records.records, records.outcomes, manifest, tables);
-  write_report(dir, dir, manifest, tables, &catalog);
-  LeftOut left_out;
-  print_summary(outcome, tabulated(records.outcomes, records.records, left_out), counters,
-                cache_file, wall, jobs);
-  std::cout << "  wrote " << (dir / "tables.md").string() << " (and tables.csv, tables.tex, "
-            << "tables.json, trials.jsonl, manifest.json)\n";
-  if (outcome.status != RunStatus::complete) {
-    std::cout << "  resume with the same command and --resume\n";
+  if (plan.write_report) write_report(dir, dir, manifest, tables, &catalog);
+  if (!plan.quiet) {
+    LeftOut left_out;
+    print_summary(outcome, tabulated(records.outcomes, records.records, left_out), counters,
+                  cache_file, wall, jobs);
+    std::cout << "  wrote " << (dir / "tables.md").string() << " (and tables.csv, tables.tex, "
+              << "tables.json, trials.jsonl, manifest.json)\n";
+    if (outcome.status != RunStatus::complete) {
+      std::cout << "  resume with the same command and --resume\n";
+    }
   }
   if (plan.models.cache_mode == llm::CacheMode::replay) {
     outcome.replay_misses = counters.misses;

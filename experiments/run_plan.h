@@ -108,6 +108,10 @@ struct RunPlan {
   /// The run stops starting trials after this many errored trials in a row (>= 1).
   int max_consecutive_errors = 5;
   int stop_after = 0;  ///< testing: after this many records, write a torn line and _Exit(137)
+  /// Write report.html and its trial pages (the points of a sweep leave them out: the sweep has
+  /// its own report, and `lipbench report` renders a point's when wanted).
+  bool write_report = true;
+  bool quiet = false;  ///< no summary on stdout (a sweep prints one line per point instead)
 };
 
 /// Opens the language model of one backend spec behind the response cache in the plan's mode

@@ -14,13 +14,6 @@ using namespace table_cells;
 
 namespace {
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
 std::string csv_number(std::optional<double> v) { return v ? fmt::format("{:.6g}", *v) : ""; }
 
 std::string latex_escape(const std::string& s) {

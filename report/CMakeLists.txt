@@ -6,6 +6,7 @@ add_library(lipbench_report
   trial_graph.cpp
   gantt.cpp
   charts.cpp
+  curve_chart.cpp
   html_report.cpp
   tables_html.cpp
 )

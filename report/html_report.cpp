@@ -173,6 +173,16 @@ std::string failures_section(const std::vector<TrialView>& trials) {
   return out + "</section>\n";
 }
 
+/// The sections, each a <section id> with its heading.
+std::string sections_html(const std::vector<PageSection>& sections) {
+  std::string out;
+  for (const auto& section : sections) {
+    out += "<section id=\"" + esc(section.id) + "\">\n<h2>" + esc(section.heading) + "</h2>\n" +
+           section.body + "</section>\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 TrialPictures trial_pictures(const TrialView& trial, const TrialContext* context) {
@@ -268,9 +278,11 @@ std::string run_report_html(const RunReportInput& input) {
   out += "<header><h1>lipbench report</h1>\n<p class=\"run\"><code>" + esc(input.title) +
          "</code></p>\n";
   if (!input.description.empty()) out += "<p class=\"run\">" + esc(input.description) + "</p>\n";
-  out +=
-      "<nav><a href=\"#tables\">Tables</a><a href=\"#charts\">Charts</a>"
-      "<a href=\"#failures\">Failures</a><a href=\"#trials\">Trials</a></nav>\n</header>\n";
+  out += "<nav><a href=\"#tables\">Tables</a><a href=\"#charts\">Charts</a>";
+  for (const auto& section : input.extra_sections) {
+    out += "<a href=\"#" + esc(section.id) + "\">" + esc(section.heading) + "</a>";
+  }
+  out += "<a href=\"#failures\">Failures</a><a href=\"#trials\">Trials</a></nav>\n</header>\n";
 
   const std::vector<Table> tables =
       build_tables(outcomes, input.specs.empty() ? paper_table_specs() : input.specs);
@@ -295,6 +307,7 @@ std::string run_report_html(const RunReportInput& input) {
            table_bar_chart(t, input.paper) + "</figure>\n";
   }
   out += "</section>\n";
+  out += sections_html(input.extra_sections);
 
   out += failures_section(parsed);
 
@@ -328,6 +341,19 @@ std::string run_report_html(const RunReportInput& input) {
   }
   out += "</tbody>\n</table>\n</section>\n";
   return out + page_foot("lipbench report: " + input.title);
+}
+
+std::string sections_page_html(const std::string& title, const std::string& description,
+                               const std::vector<PageSection>& sections) {
+  std::string out = page_head("lipbench report: " + title);
+  out += "<header><h1>lipbench report</h1>\n<p class=\"run\"><code>" + esc(title) + "</code></p>\n";
+  if (!description.empty()) out += "<p class=\"run\">" + esc(description) + "</p>\n";
+  out += "<nav>";
+  for (const auto& section : sections) {
+    out += "<a href=\"#" + esc(section.id) + "\">" + esc(section.heading) + "</a>";
+  }
+  out += "</nav>\n</header>\n" + sections_html(sections);
+  return out + page_foot("lipbench report: " + title);
 }
 
 void write_run_report(const std::filesystem::path& dir, const RunReportInput& input) {

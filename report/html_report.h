@@ -41,6 +41,14 @@ std::string trial_page(const TrialView& trial, const TrialContext* context,
 void write_trial_files(const std::filesystem::path& dir, const TrialView& trial,
                        const TrialContext* context);
 
+/// A section of a page: its id (the anchor of the page's navigation), its heading and its body
+/// (HTML, escaped by its maker).
+struct PageSection {
+  std::string id;
+  std::string heading;
+  std::string body;
+};
+
 /// What report.html shows.
 struct RunReportInput {
   std::string title;                    ///< the page title, e.g. the run directory
@@ -49,6 +57,8 @@ struct RunReportInput {
   const PaperTables* paper = nullptr;   ///< the paper's values, when available
   std::map<std::string, TrialContext> contexts;  ///< by trial id (instructions, robots)
   std::vector<TableSpec> specs;  ///< the tables to show; empty: Tables II-V (paper_table_specs)
+  /// Sections after the charts (the ablation and same-model tables of `reproduce`).
+  std::vector<PageSection> extra_sections;
 };
 
 /// The page of a trial record relative to the run directory: "trials/<trial>--<planner>.html"
@@ -63,6 +73,12 @@ std::string trial_page_path(const OutcomeKey& key);
 /// id="report-end">. The detail (graph, Gantt chart, LLM calls) is on the trial pages, so that the
 /// report of a run of thousands of trials stays small and opens fast.
 std::string run_report_html(const RunReportInput& input);
+
+/// A self-contained page in the report's style (inline CSS, no script, well-formed XML): a
+/// heading `title`, the paragraph `description` (escaped here), a navigation to the sections and
+/// the sections in order, ending with <footer id="report-end">. The page of a sweep.
+std::string sections_page_html(const std::string& title, const std::string& description,
+                               const std::vector<PageSection>& sections);
 
 /// Writes DIR/report.html and, after removing DIR/trials, one page per parseable record under
 /// DIR/trials/ (trial_page, linking back to ../report.html). Throws std::runtime_error naming a

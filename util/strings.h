@@ -1,6 +1,6 @@
 #pragma once
-// String helpers shared by every layer: trimming a set of characters from the ends, and joining
-// items with a separator. Header only.
+// String helpers shared by every layer: trimming a set of characters from the ends, joining
+// items with a separator, and quoting a CSV field. Header only.
 
 #include <string>
 #include <string_view>
@@ -39,6 +39,15 @@ std::string join(const Range& items, std::string_view separator = ", ") {
     out += std::string_view(item);
   }
   return out;
+}
+
+/// A CSV field (RFC 4180): `s` as it is, or in double quotes with each quote doubled when it
+/// holds a comma, a quote or a newline.
+inline std::string csv_field(std::string_view s) {
+  if (s.find_first_of(",\"\n") == std::string_view::npos) return std::string(s);
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
 }
 
 }  // namespace lipbench

@@ -1,6 +1,8 @@
 // Wrong command lines and unreadable inputs, run as the program: one clear line each and the
 // documented exit status (2 for a usage or input error; docs/reliability.md).
 
+#include <algorithm>
+#include <filesystem>
 #include <string>
 
 #include "program_support.h"
@@ -47,6 +49,33 @@ TEST_F(InputErrors, CountsOutOfRangeSayTheRangeInWords) {
   const ProgramRun jobs = lipbench("run --jobs 1.5 --out '" + root_.string() + "/r'");
   EXPECT_EQ(jobs.exit_code, 2);
   EXPECT_TRUE(has(jobs.err, "from 0 to 4096, got '1.5'")) << jobs.err;
+}
+
+TEST_F(InputErrors, SweepRefusesAnUnknownChannelOrABadRangeInOneLine) {
+  const std::string out = " --out '" + root_.string() + "/sweep'";
+  const ProgramRun channel = lipbench("sweep --channel edge_dorp --values 0:0.5:0.1" + out);
+  EXPECT_EQ(channel.exit_code, 2);
+  EXPECT_TRUE(has(channel.err,
+                  "lipbench: error: --channel edge_dorp is not an error channel of the reference "
+                  "model (channels: name_noise, edge_drop"))
+      << channel.err;
+  const ProgramRun range = lipbench("sweep --channel edge_drop --values 0.5:0.1:0.1" + out);
+  EXPECT_EQ(range.exit_code, 2);
+  EXPECT_TRUE(has(range.err, "lipbench: error: --values '0.5:0.1:0.1': A is greater than B"))
+      << range.err;
+  const ProgramRun rate = lipbench("sweep --channel edge_drop --values 0:2:0.5" + out);
+  EXPECT_EQ(rate.exit_code, 2);
+  EXPECT_TRUE(has(rate.err,
+                  "--values 2 of edge_drop: reference backend: edge_drop must be in [0, "
+                  "1]"))
+      << rate.err;
+  const ProgramRun backend =
+      lipbench("sweep --channel edge_drop --values 0:1:0.5 --llm openai:model=x" + out);
+  EXPECT_EQ(backend.exit_code, 2);
+  for (const ProgramRun* run : {&channel, &range, &rate, &backend}) {
+    EXPECT_EQ(std::count(run->err.begin(), run->err.end(), '\n'), 1) << run->err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(root_ / "sweep" / "points"));
 }
 
 TEST_F(InputErrors, APlanThatIsADirectoryOrEndlessIsNamed) {

@@ -1,0 +1,124 @@
+#include "app/run_flags.h"
+
+#include <stdexcept>
+
+#include "app/commands.h"
+
+namespace lipbench::app {
+
+namespace {
+
+// Set by SIGINT/SIGTERM. A signal handler can reach no object of the program, so this flag is
+// the one static state of the commands; the handler does nothing but set it (a second signal
+// restores the default action and re-raises, for a user who wants out at once).
+static std::atomic<bool> stop_flag{false};
+
+extern "C" void on_stop_signal(int signal_number) {
+  if (stop_flag.exchange(true)) {
+    std::signal(signal_number, SIG_DFL);
+    std::raise(signal_number);
+  }
+}
+
+/// "PLANNER:NAME=VALUE" into plan.planner_params.
+void parse_planner_params(const std::vector<std::string>& items, experiments::RunPlan& plan) {
+  for (const auto& item : items) {
+    const auto colon = item.find(':');
+    const auto eq = item.find('=', colon == std::string::npos ? 0 : colon);
+    if (colon == std::string::npos || colon == 0 || eq == std::string::npos || eq == colon + 1) {
+      throw std::invalid_argument(
+          "--planner-param '" + item +
+          "': expected PLANNER:NAME=VALUE, e.g. lip-llm@greedy:solver=greedy");
+    }
+    plan.planner_params[item.substr(0, colon)][item.substr(colon + 1, eq - colon - 1)] =
+        item.substr(eq + 1);
+  }
+}
+
+}  // namespace
+
+const std::atomic<bool>& stop_requested() { return stop_flag; }
+
+StopSignals::StopSignals() {
+  stop_flag = false;
+  struct sigaction action {};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, &previous_int_);
+  sigaction(SIGTERM, &action, &previous_term_);
+}
+
+StopSignals::~StopSignals() {
+  sigaction(SIGINT, &previous_int_, nullptr);
+  sigaction(SIGTERM, &previous_term_, nullptr);
+}
+
+experiments::RunPlan make_plan(const RunFlags& flags) {
+  experiments::RunPlan plan = flags.plan;
+  plan.mode = parse_execution_mode(flags.mode);
+  if (!flags.shard.empty()) plan.shard = experiments::parse_shard(flags.shard);
+  plan.out = flags.out;
+  plan.scenarios = flags.scenarios;
+  plan.tables.paper_file = flags.paper_file;
+  parse_planner_params(flags.planner_params, plan);
+  plan.models.default_model = llm_spec(flags.llm);
+  plan.models.cache_mode = cache_mode(flags.llm);
+  plan.models.cache_file = flags.llm.cache_file;
+  for (const auto& item : flags.llm_for) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
+      throw std::invalid_argument("--llm-for '" + item + "': expected PLANNER=SPEC");
+    }
+    if (!plan.models.per_planner
+             .emplace(item.substr(0, eq), llm::BackendSpec::parse(item.substr(eq + 1)))
+             .second) {
+      throw std::invalid_argument("--llm-for names " + item.substr(0, eq) + " twice");
+    }
+  }
+  return plan;
+}
+
+void add_model_options(CLI::App& cmd, RunFlags& f) {
+  add_llm_options(cmd, f.llm);
+  cmd.add_option("--llm-for", f.llm_for,
+                 "the model of one planner, PLANNER=SPEC (repeatable; --llm for the others)");
+  cmd.add_option("--planner-param", f.planner_params,
+                 "a planner's parameter, PLANNER:NAME=VALUE (repeatable; PLANNER may be a "
+                 "variant such as lip-llm@greedy)");
+  cmd.add_option("--max-consecutive-errors", f.plan.max_consecutive_errors,
+                 "errored trials in a row after which the run stops")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
+void add_jobs_option(CLI::App& cmd, RunFlags& o) {
+  cmd.add_option("--jobs,-j", o.plan.jobs,
+                 "trials run in parallel (default: one per hardware thread)")
+      ->check(whole_number_in(0, 4096));
+}
+
+void add_scenarios_option(CLI::App& cmd, RunFlags& o) {
+  cmd.add_option("--scenarios", o.scenarios,
+                 "scenarios directory (default: $LIPBENCH_SCENARIOS, else the source tree's)")
+      ->envname("LIPBENCH_SCENARIOS");
+}
+
+void add_selection_options(CLI::App& cmd, RunFlags& o) {
+  cmd.add_option("--experiment", o.plan.selection.experiment,
+                 "experiment ids of the scenarios directory, comma-separated, or all")
+      ->capture_default_str();
+  cmd.add_option("--env", o.plan.selection.envs, "environments, e.g. A,B (default: all)")
+      ->delimiter(',');
+  cmd.add_option("--groups", o.plan.selection.groups, "instruction groups, e.g. G1,G3")
+      ->delimiter(',');
+  cmd.add_option("--constraints", o.plan.selection.constraints, "constraints, e.g. C1,C2")
+      ->delimiter(',');
+  cmd.add_option("--levels", o.plan.selection.levels,
+                 "object placement levels of Experiment 2, e.g. L1,L3")
+      ->delimiter(',');
+  cmd.add_option("--planners", o.plan.planners,
+                 "planners (default: lip-llm, roco, smart-llm and the plugins' planners)")
+      ->delimiter(',');
+}
+
+}  // namespace lipbench::app
