@@ -4,8 +4,8 @@
 // and every model seed, each point an ordinary run directory under DIR/points/; then success
 // rate and SPL per planner against the rate, with 95 % intervals, go to DIR/sweep.csv and as
 // curves to DIR/report.html. Every rate uses the same seeds (common random numbers): the
-// reference model draws each error from the text, the salt and the seed alone, so a higher rate
-// adds errors to those of a lower one instead of drawing new ones.
+// reference model seeds its draws from the text, the channel's salt and the seed, not the rate,
+// so a prompt meets the same random stream at every rate.
 
 #include <atomic>
 #include <cstdint>
