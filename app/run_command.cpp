@@ -3,6 +3,7 @@
 // beside the paper's). Ctrl-C stops starting trials; the ones in flight finish and are written,
 // and the run can be finished with --resume.
 
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 
@@ -11,10 +12,22 @@
 #include "app/plugin_options.h"
 #include "app/run_flags.h"
 #include "experiments/experiment_runner.h"
+#include "experiments/studies.h"
 
 namespace lipbench::app {
 
 namespace {
+
+/// Throws the exit status of a run that did not end complete (docs/reliability.md).
+void exit_on(experiments::RunStatus status, const std::string& failure, std::int64_t replay_misses,
+             const char* what) {
+  if (status == experiments::RunStatus::failed) {
+    std::cerr << "lipbench: error: the " << what << " stopped: " << failure << "\n";
+    throw ExitStatus{2};
+  }
+  if (status == experiments::RunStatus::interrupted) throw ExitStatus{130};
+  if (status == experiments::RunStatus::incomplete || replay_misses > 0) throw ExitStatus{1};
+}
 
 void execute(const RunFlags& flags) {
   const experiments::RunPlan plan = make_plan(flags);
@@ -26,14 +39,84 @@ void execute(const RunFlags& flags) {
     StopSignals signals;
     outcome = experiments::run_experiments(plan, components, stop_requested());
   }
-  if (outcome.status == experiments::RunStatus::failed) {
-    std::cerr << "lipbench: error: the run stopped: " << outcome.failure << "\n";
-    throw ExitStatus{2};
+  exit_on(outcome.status, outcome.failure, outcome.replay_misses, "run");
+}
+
+/// The flags of `reproduce` beyond those of a run: its studies.
+struct ReproduceFlags {
+  RunFlags run;
+  std::vector<std::string> same_model;  ///< --same-model SPEC[,SPEC...] (repeatable)
+  std::string ablation = "subset";      ///< --ablation subset|full|off
+};
+
+/// The channels with a rate above zero in some model of the plan, in the order of `channels`:
+/// read from each model's identity, which states every rate in effect (a profile's included).
+std::vector<std::string> active_channels(const experiments::RunPlan& plan,
+                                         const std::vector<std::string>& channels) {
+  std::vector<llm::BackendSpec> specs{plan.models.default_model};
+  for (const auto& [planner, spec] : plan.models.per_planner) specs.push_back(spec);
+  const llm::LanguageModelRegistry registry = make_llm_registry();
+  std::vector<std::string> active;
+  for (const auto& channel : channels) {
+    for (const auto& spec : specs) {
+      if (spec.kind != "reference") continue;
+      const auto settings = registry.create(spec)->identity().settings;
+      const auto it = settings.find(channel);
+      if (it != settings.end() && std::strtod(it->second.c_str(), nullptr) > 0) {
+        active.push_back(channel);
+        break;
+      }
+    }
   }
-  if (outcome.status == experiments::RunStatus::interrupted) throw ExitStatus{130};
-  if (outcome.status == experiments::RunStatus::incomplete || outcome.replay_misses > 0) {
-    throw ExitStatus{1};
+  return active;
+}
+
+/// The studies of the flags: the ablation's channels and trials, the same-model list.
+experiments::StudyPlan make_study_plan(const ReproduceFlags& flags,
+                                       const experiments::RunPlan& plan) {
+  experiments::StudyPlan studies;
+  for (const auto& item : flags.same_model) {
+    if (item == "none") continue;
+    for (auto& spec : llm::parse_backend_spec_list(item)) studies.same_model.push_back(spec);
   }
+  if (flags.ablation != "off") {
+    studies.ablation_channels = active_channels(plan, reference_error_channels());
+    studies.ablation_selection = plan.selection;
+    if (flags.ablation == "subset") {
+      // Experiment 1 in Environment A: a third of the reproduction's trials, so that the default
+      // reproduction stays within its time (docs/running-experiments.md).
+      studies.ablation_selection.experiment = "exp1";
+      studies.ablation_selection.envs = {"A"};
+    }
+  }
+  return studies;
+}
+
+void reproduce(const ReproduceFlags& flags) {
+  RunFlags run = flags.run;
+  run.plan.fresh = !run.plan.resume;
+  const experiments::RunPlan plan = make_plan(run);
+  const experiments::StudyPlan studies = make_study_plan(flags, plan);
+  std::vector<LoadedPlugin> plugins;
+  const PlannerRegistry registry = make_planner_registry(run.plugins, &plugins);
+  const experiments::RunComponents components{registry, plugins, make_model_opener(run.llm)};
+  StopSignals signals;
+  const experiments::RunOutcome outcome =
+      experiments::run_experiments(plan, components, stop_requested());
+  if (outcome.status != experiments::RunStatus::complete || outcome.replay_misses > 0) {
+    exit_on(outcome.status, outcome.failure, outcome.replay_misses, "run");
+  }
+  if (studies.ablation_channels.empty() && flags.ablation != "off") {
+    std::cout << "lipbench: no ablation: no error channel has a rate above zero in the models of "
+                 "the run\n";
+  }
+  const experiments::StudyOutcome study =
+      experiments::run_studies(plan, studies, components, stop_requested());
+  if (!study.tables.empty()) {
+    std::cout << "  wrote " << (plan.out / "studies.md").string()
+              << " (and studies.csv, studies.json; report.html shows them)\n";
+  }
+  exit_on(study.status, study.failure, 0, "studies");
 }
 
 }  // namespace
@@ -76,7 +159,8 @@ void add_run_command(CLI::App& program) {
 }
 
 void add_reproduce_command(CLI::App& program) {
-  auto o = std::make_shared<RunFlags>();
+  auto f = std::make_shared<ReproduceFlags>();
+  RunFlags* o = &f->run;
   o->out = "results/latest";
   o->plan.tables.paper = true;
   // The paper's experiments only: other experiment files of the scenarios directory (the
@@ -85,7 +169,8 @@ void add_reproduce_command(CLI::App& program) {
   CLI::App* cmd = program.add_subcommand(
       "reproduce",
       "Run every trial of Tables II-V with LiP-LLM, RoCo and SMART-LLM and write the tables "
-      "beside the paper's (a fresh run each time unless --resume)");
+      "beside the paper's, then the ablation and same-model tables (a fresh run each time "
+      "unless --resume)");
   cmd->add_option("--out,-o", o->out, "run directory")->capture_default_str();
   cmd->add_option("--planners", o->plan.planners,
                   "planners (default: lip-llm, roco, smart-llm and the plugins' planners; "
@@ -97,11 +182,15 @@ void add_reproduce_command(CLI::App& program) {
   cmd->add_flag("--resume", o->plan.resume, "finish an interrupted reproduction in --out");
   add_scenarios_option(*cmd, *o);
   cmd->add_option("--paper-file", o->paper_file, "the paper's values (JSON)");
-  cmd->callback([o] {
-    RunFlags flags = *o;
-    flags.plan.fresh = !flags.plan.resume;
-    execute(flags);
-  });
+  cmd->add_option("--same-model", f->same_model,
+                  "models to run every planner on, SPEC[,SPEC...] (repeatable; none: no "
+                  "same-model table)");
+  cmd->add_option("--ablation", f->ablation,
+                  "the ablation's trials: subset (Experiment 1 in Environment A), full (every "
+                  "trial) or off")
+      ->check(CLI::IsMember({"subset", "full", "off"}))
+      ->capture_default_str();
+  cmd->callback([f] { reproduce(*f); });
 }
 
 }  // namespace lipbench::app

@@ -11,6 +11,7 @@ add_library(lipbench_experiments
   executor.cpp
   experiment_runner.cpp
   sweep.cpp
+  studies.cpp
 )
 add_library(lipbench::experiments ALIAS lipbench_experiments)
 target_include_directories(lipbench_experiments PUBLIC

@@ -149,14 +149,18 @@ void remove_previous_run(const std::filesystem::path& dir, bool default_cache) {
       for (const char* suffix : {"", "-wal", "-shm"}) remove_file(cache + suffix);
     }
   }
-  for (const char* name : {"trials.jsonl", "manifest.json", "tables.md", "tables.csv", "tables.tex",
-                           "tables.json", "report.html"}) {
+  for (const char* name :
+       {"trials.jsonl", "manifest.json", "tables.md", "tables.csv", "tables.tex", "tables.json",
+        "report.html", "studies.md", "studies.csv", "studies.json"}) {
     remove_file(dir / name);
   }
-  std::error_code ec;
-  std::filesystem::remove_all(dir / "trials", ec);  // the report's trial pages
-  if (ec) {
-    throw std::runtime_error((dir / "trials").string() + ": cannot be removed: " + ec.message());
+  // The report's trial pages and the runs of reproduce's studies.
+  for (const char* folder : {"trials", "ablation", "same-model"}) {
+    std::error_code ec;
+    std::filesystem::remove_all(dir / folder, ec);
+    if (ec) {
+      throw std::runtime_error((dir / folder).string() + ": cannot be removed: " + ec.message());
+    }
   }
 }
 

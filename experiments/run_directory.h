@@ -69,9 +69,10 @@ struct ResumeState {
 /// file (and line) on a corrupt record or a record of another run.
 ResumeState prepare_resume(const std::filesystem::path& dir, const std::set<OutcomeKey>& wanted);
 
-/// Removes the files of a previous run from DIR (a fresh `reproduce`). Its default response
-/// cache goes too when that run used the reference model: an offline deterministic model's cache
-/// holds nothing that cannot be recomputed in seconds, and a stale one would hide a change to
+/// Removes the files of a previous run from DIR (a fresh `reproduce`): its records, manifest,
+/// tables, report and trial pages, and its studies (studies.*, ablation/, same-model/). Its default
+/// response cache goes too when that run used the reference model: an offline deterministic model's
+/// cache holds nothing that cannot be recomputed in seconds, and a stale one would hide a change to
 /// the model that did not raise its version. A cache of any other backend is kept.
 void remove_previous_run(const std::filesystem::path& dir, bool default_cache);
 

@@ -10,6 +10,7 @@
 #include "experiments/build_info.h"
 #include "experiments/run_directory.h"
 #include "experiments/selection.h"
+#include "experiments/studies.h"
 #include "report/html_report.h"
 
 namespace lipbench::experiments {
@@ -43,7 +44,9 @@ std::string preamble(const nlohmann::json& manifest, const std::vector<TrialOutc
   if (auto s = identity.value("settings", nlohmann::json::object()); s.contains("latency")) {
     model += ", latency preset " + s["latency"].get<std::string>();
   }
-  for (const auto& [planner, llm] : run.value("llm_for", nlohmann::json::object()).items()) {
+  // A named copy: items() of the temporary that value() returns would dangle in the loop.
+  const nlohmann::json llm_for = run.value("llm_for", nlohmann::json::object());
+  for (const auto& [planner, llm] : llm_for.items()) {
     model +=
         fmt::format(" ({}: {})", method_display_name(planner), llm.value("spec", std::string("?")));
   }
@@ -165,6 +168,7 @@ void write_report(const std::filesystem::path& out, const std::filesystem::path&
     if (loaded) catalog = &*loaded;
   }
   if (catalog) input.contexts = report::trial_contexts(*catalog, ids);
+  input.extra_sections = study_sections(run);
   report::write_run_report(out, input);
 }
 

@@ -52,7 +52,8 @@ std::string write_tables(const std::filesystem::path& out,
 
 /// Writes OUT/report.html (docs/report.md) from the records of RUN/trials.jsonl: the tables
 /// beside the paper's values (left out with a note when the paper file cannot be read), the
-/// charts, the failures by planner and a section per trial. Instructions and robots come from
+/// charts, the ablation and same-model tables of RUN/studies.json (when there), the failures by
+/// planner and a section per trial. Instructions and robots come from
 /// `catalog`; when it is null, from the scenarios directory named in the manifest (else the
 /// default one), and a catalog that cannot be loaded only costs the instructions (a warning on
 /// stderr). Throws std::runtime_error naming a file that cannot be read or written.

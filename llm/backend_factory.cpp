@@ -108,6 +108,36 @@ BackendSpec BackendSpec::parse(std::string_view text) {
   return spec;
 }
 
+std::vector<BackendSpec> parse_backend_spec_list(std::string_view text) {
+  std::vector<std::string> specs;
+  std::string_view rest = text;
+  while (true) {
+    const auto comma = rest.find(',');
+    const std::string_view item = trim(rest.substr(0, comma), kBlanks);
+    const auto eq = item.find('=');
+    const auto colon = item.find(':');
+    const bool option =
+        eq != std::string_view::npos && (colon == std::string_view::npos || eq < colon);
+    if (option) {
+      if (specs.empty()) {
+        throw std::invalid_argument("LLM spec list '" + redact_urls(text) +
+                                    "': starts with the option '" + redact_urls(item) +
+                                    "' before any KIND");
+      }
+      specs.back() += "," + std::string(item);
+    } else if (!item.empty()) {
+      specs.emplace_back(item);
+    }
+    if (comma == std::string_view::npos) break;
+    rest = rest.substr(comma + 1);
+  }
+  if (specs.empty())
+    throw std::invalid_argument("LLM spec list '" + redact_urls(text) + "': no spec");
+  std::vector<BackendSpec> out;
+  for (const auto& spec : specs) out.push_back(BackendSpec::parse(spec));
+  return out;
+}
+
 std::string BackendSpec::to_display_string() const { return redact_urls(to_string()); }
 
 std::string BackendSpec::to_string() const {

@@ -37,6 +37,12 @@ struct BackendSpec {
   bool operator==(const BackendSpec&) const = default;
 };
 
+/// Parses a comma-separated list of specifications
+/// ("reference:profile=a,edge_drop=0,openai:model=x"): an item that has '=' before any ':' (or '='
+/// and no ':') is one more option of the spec before it, any other item starts a new spec. Throws
+/// std::invalid_argument as parse does, and for an empty list or a list that starts with an option.
+std::vector<BackendSpec> parse_backend_spec_list(std::string_view text);
+
 /// `text` with every URL in it ("scheme://...", up to whitespace, a quote, ',', ')' or '>')
 /// stripped of its secrets: the user information becomes "[redacted]@" and a query string or
 /// fragment "?[redacted]" / "#[redacted]". Scheme, host, port and path are kept. Text without

@@ -13,6 +13,18 @@
 namespace lipbench::llm {
 namespace {
 
+TEST(BackendSpecList, SplitsAtEachKindAndKeepsOptionsWithTheirSpec) {
+  const auto specs = parse_backend_spec_list(
+      "reference:profile=gpt-4-0613,edge_drop=0, reference ,openai:model=x,base_url=http://h:1/v1");
+  ASSERT_EQ(specs.size(), 3u);
+  EXPECT_EQ(specs[0].to_string(), "reference:edge_drop=0,profile=gpt-4-0613");
+  EXPECT_EQ(specs[1].to_string(), "reference");
+  EXPECT_EQ(specs[2].to_string(), "openai:base_url=http://h:1/v1,model=x");
+  EXPECT_THROW(parse_backend_spec_list("edge_drop=0,reference"), std::invalid_argument);
+  EXPECT_THROW(parse_backend_spec_list(" , "), std::invalid_argument);
+  EXPECT_THROW(parse_backend_spec_list("reference:seed=1,seed=2"), std::invalid_argument);
+}
+
 TEST(BackendSpec, ParsesKindAndOptions) {
   const auto spec = BackendSpec::parse("reference:name_noise=0.1,seed=7");
   EXPECT_EQ(spec.kind, "reference");
