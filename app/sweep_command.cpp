@@ -27,8 +27,7 @@ struct SweepFlags {
 
 /// Makes a model of the lowest and the highest rate, so that a rate the backend refuses (out of
 /// its range) is one usage error before anything runs.
-void check_rates(const experiments::SweepPlan& plan) {
-  const llm::LanguageModelRegistry registry = make_llm_registry();
+void check_rates(const experiments::SweepPlan& plan, const llm::LanguageModelRegistry& registry) {
   for (double rate : {plan.rates.front(), plan.rates.back()}) {
     const experiments::ModelPlan models =
         experiments::map_models(plan.run.models, [&](llm::BackendSpec spec) {
@@ -52,7 +51,15 @@ void execute(const SweepFlags& flags) {
   plan.rates = experiments::parse_value_range(flags.values);
   plan.seeds = flags.seeds;
   plan.run = make_plan(flags.run);
-  check_rates(plan);
+  const llm::LanguageModelRegistry backends = make_llm_registry();
+  check_rates(plan, backends);
+  // The seeds start at the seed the model states (a profile's, when the spec gives none).
+  if (plan.run.models.default_model.kind == "reference") {
+    const auto settings = backends.create(plan.run.models.default_model)->identity().settings;
+    if (const auto it = settings.find("seed"); it != settings.end()) {
+      plan.first_seed = std::stoull(it->second);
+    }
+  }
   std::vector<LoadedPlugin> plugins;
   const PlannerRegistry registry = make_planner_registry(flags.run.plugins, &plugins);
   const experiments::RunComponents components{registry, plugins, make_model_opener(flags.run.llm)};

@@ -178,9 +178,9 @@ llm::BackendSpec with_option(llm::BackendSpec spec, const std::string& key,
 }
 
 std::vector<std::uint64_t> sweep_seeds(const SweepPlan& plan) {
-  std::uint64_t first = 0;
+  std::uint64_t first = plan.first_seed.value_or(0);
   const auto& options = plan.run.models.default_model.options;
-  if (const auto it = options.find("seed"); it != options.end()) {
+  if (const auto it = options.find("seed"); !plan.first_seed && it != options.end()) {
     char* end = nullptr;
     const unsigned long long value = std::strtoull(it->second.c_str(), &end, 10);
     if (it->second.empty() || end != it->second.c_str() + it->second.size() ||

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,9 +56,12 @@ struct SweepPlan {
   RunPlan run;
   std::string channel;        ///< a channel of the reference model (check_channel)
   std::vector<double> rates;  ///< the channel's rates, increasing (parse_value_range)
-  /// Model seeds per rate: s0, s0 + 1, ..., s0 + seeds - 1, where s0 is the `seed` option of
-  /// the default model (0 when absent). >= 1.
+  /// Model seeds per rate: s0, s0 + 1, ..., s0 + seeds - 1. >= 1.
   int seeds = 1;
+  /// s0; when absent, the `seed` option of the default model's spec (0 when it has none). The
+  /// command layer sets it to the seed the default model states in its identity, which is a
+  /// profile's seed when the spec names a profile and gives no seed.
+  std::optional<std::uint64_t> first_seed;
 };
 
 /// The seeds of a sweep, in order.

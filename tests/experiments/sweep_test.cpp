@@ -90,6 +90,8 @@ TEST(SweepSeeds, CountFromTheSpecsSeed) {
   EXPECT_EQ(sweep_seeds(plan), (std::vector<std::uint64_t>{7, 8, 9}));
   plan.run.models.default_model = llm::BackendSpec::parse("reference:seed=-1");
   EXPECT_THROW(sweep_seeds(plan), std::invalid_argument);
+  plan.first_seed = 40;  // the model's own seed, e.g. its profile's
+  EXPECT_EQ(sweep_seeds(plan), (std::vector<std::uint64_t>{40, 41, 42}));
 }
 
 TrialOutcome outcome(const std::string& trial, const std::string& planner, bool success, int steps,
