@@ -52,7 +52,8 @@ void execute(const CalibrateFlags& flags) {
   const PlannerRegistry registry = make_planner_registry({}, nullptr);
   LlmOptions llm;
   llm.cache_mode = "off";
-  const experiments::RunComponents components{registry, {}, make_model_opener(llm)};
+  const experiments::RunComponents components{registry, {},
+                                              make_model_opener(llm, llm::CacheMode::off)};
   std::atomic<bool> stop{false};
   std::cout << fmt::format("calibrating {} on Tables II and III from the rows of {} ({})\n",
                            plan.start.model, join(plan.planners), plan.algorithm);

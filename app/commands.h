@@ -50,6 +50,9 @@ void add_reproduce_command(CLI::App& program);
 
 /// `lipbench calibrate`: fits a model profile to Tables II and III (experiments/calibration.h).
 void add_calibrate_command(CLI::App& program);
+/// `lipbench sweep`: the selection run for every rate of one error channel and every seed, then
+/// success rate and SPL per planner against the rate (sweep.csv, report.html).
+void add_sweep_command(CLI::App& program);
 
 /// `lipbench merge`: joins the shards of a run.
 void add_merge_command(CLI::App& program);

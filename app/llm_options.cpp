@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "llm_backends/openai_backend.h"
+#include "llm_backends/reference/error_channels.h"
 #include "llm_backends/reference/reference_model.h"
 #include "llm_cache/response_cache.h"
 
@@ -46,6 +47,12 @@ std::map<std::string, std::string> parse_llm_for(const std::vector<std::string>&
     }
   }
   return out;
+}
+
+std::vector<std::string> reference_error_channels() {
+  std::vector<std::string> names;
+  for (const auto& channel : llm::error_channels()) names.emplace_back(channel.name);
+  return names;
 }
 
 llm::LanguageModelRegistry make_llm_registry() {

@@ -38,6 +38,10 @@ std::map<std::string, std::string> parse_llm_for(const std::vector<std::string>&
 /// Adds the options to a command; `with_cache` adds --cache and --cache-mode too.
 void add_llm_options(CLI::App& command, LlmOptions& options, bool with_cache = true);
 
+/// The error channels the reference backend's spec takes as rates (`reference:NAME=RATE`), the
+/// names `sweep --channel` and the ablation of `reproduce` accept.
+std::vector<std::string> reference_error_channels();
+
 /// A registry holding every built-in backend.
 llm::LanguageModelRegistry make_llm_registry();
 
