@@ -225,6 +225,11 @@ void add_reproduce_command(CLI::App& program) {
   add_plugin_option(*cmd, o->plugins);
   add_model_options(*cmd, *o);
   add_jobs_option(*cmd, *o);
+  cmd->add_option("--repeats", o->plan.repeats,
+                  "runs of every trial and planner, each drawing the model's errors anew (1 to "
+                  "1000)")
+      ->check(whole_number_in(1, 1000))
+      ->capture_default_str();
   cmd->add_flag("--resume", o->plan.resume, "finish an interrupted reproduction in --out");
   add_scenarios_option(*cmd, *o);
   cmd->add_option("--paper-file", o->paper_file, "the paper's values (JSON)");
