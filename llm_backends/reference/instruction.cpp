@@ -331,7 +331,12 @@ class InstructionParser {
       bool target = m.kind == Mention::Kind::spot || (m.after_preposition && !pending.empty());
       if (!target) {
         if (m.kind == Mention::Kind::object || m.kind == Mention::Kind::pronoun) {
-          for (const auto& o : resolve_all(m)) pending.push_back(o);
+          for (const auto& o : resolve_all(m)) {
+            // An "it" with nothing before it to name, or naming an object already pending, adds
+            // nothing ("move the red block until it is on ...").
+            if (!o.empty() && std::find(pending.begin(), pending.end(), o) == pending.end())
+              pending.push_back(o);
+          }
         }
         continue;
       }
@@ -374,7 +379,7 @@ class InstructionParser {
   /// The colours the clause calls the top level ("red at the top", "red last").
   static std::set<std::string> top_levels(const std::string& clause) {
     static const std::regex top(
-        R"(\b(red|blue|yellow|green) (?:block |one )?(?:at the top|on top|last|highest|uppermost|at the end)\b(?! (?:side|left|right|corner)))");
+        R"(\b(red|blue|yellow|green) (?:block |one )?(?:at the top|on top|on the top|last|highest|uppermost|at the end)\b(?! (?:side|left|right|corner)))");
     std::set<std::string> colours;
     for (std::sregex_iterator it(clause.begin(), clause.end(), top), e; it != e; ++it)
       colours.insert((*it)[1]);

@@ -150,7 +150,7 @@ struct Grammar {
   const std::regex matching{
       R"(\b(same colour|matching|matches|match|its colour|its own colour|their colour|their own colour|corresponding)\b)"};
   const std::regex bowls{R"(\bbowls?\b)"};
-  const std::regex stacking{R"(\b(stack|stacks|stacked|tower|pile|piled|heap)\b)"};
+  const std::regex stacking{R"(\b(stack|stacks|stacked|tower|pile|piled|heap|column)\b)"};
   const std::regex respectively{R"(\brespectively\b)"};
   const std::regex tower_levels{
       R"(\b(order of|at the (base|bottom)|with the|with (red|blue|yellow|green)|(red|blue|yellow|green) (block )?(first|lowest|last|at the bottom|at the base|on the bottom))\b(?! (?:side|left|right|corner)))"};

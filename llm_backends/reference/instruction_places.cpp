@@ -351,12 +351,46 @@ std::string resolve_places(std::string s, const TextWorld& world) {
         " corner" + m.suffix().str();
   }
   // "put B under A": A goes on B.
+  // Levels of a tower said as "red bottom, blue middle, yellow top", "the red one underneath".
+  if (contains_any(s, {"stack", "tower", "pile", "heap", "column"})) {
+    static const Rewrite bottom_level{
+        std::regex(
+            R"(\b(red|blue|yellow|green)(?: block| one)? (?:bottom|lowest|underneath|beneath|below|under|at the base|base)\b(?! (?:left|right|side|corner|of|the|it)\b))"),
+        "$1 at the bottom"};
+    static const Rewrite top_level{
+        std::regex(
+            R"(\b(red|blue|yellow|green)(?: block| one)? (?:top|highest|above|over|on the top|at the very top)\b(?! (?:left|right|side|corner|of|the|it)\b))"),
+        "$1 at the top"};
+    static const Rewrite middle_level{
+        std::regex(R"(\b(red|blue|yellow|green)(?: one)? middle\b(?! of\b))"), "$1"};
+    s = rewritten(rewritten(rewritten(s, bottom_level), top_level), middle_level);
+  }
+  // "put B under A": A goes on B; "B below A": the spot below A's.
   static const Rewrite under_object{
       std::regex(
-          R"(\bthe ((?:red|blue|yellow|green) (?:block|bowl)) (?:under|beneath|below|underneath) the ((?:red|blue|yellow|green) block)\b)"),
+          R"(\bthe ((?:red|blue|yellow|green) (?:block|bowl)) (?:under|beneath|underneath) the ((?:red|blue|yellow|green) block)\b)"),
       "the $2 on the $1",
-      {"under", "beneath", "below"}};
+      {"under", "beneath"}};
   s = rewritten(s, under_object);
+  static const Rewrite below_object{
+      std::regex(
+          R"(\bthe ((?:red|blue|yellow|green) (?:block|bowl)) (below|to the left of|to the right of) the ((?:red|blue|yellow|green) (?:block|bowl))\b)"),
+      "the $1 on the spot $2 the $3",
+      {"below", "left of", "right of"}};
+  s = rewritten(s, below_object);
+  // "whichever corner is ...": the corner that is.
+  static const Rewrite whichever{
+      std::regex(R"(\b(?:whichever|whatever|which) (corner|side|spot) (?:is|lies)\b)"),
+      "the $1 that is",
+      {"whichever", "whatever", "which"}};
+  s = rewritten(s, whichever);
+  // "move the red block so that it sits on S": the place is the red block's.
+  static const Rewrite so_that{
+      std::regex(
+          R"(\b(?:so that|so) (?:it|they) (?:sits?|is|are|ends? up|stands?|lies|lie|rests?|goes|go)\b)"),
+      "",
+      {"so"}};
+  s = rewritten(s, so_that);
   // "to the left of the blue block": the spot beside where the block is (or goes).
   static const Rewrite beside_object{
       std::regex(
@@ -415,13 +449,13 @@ std::string resolve_places(std::string s, const TextWorld& world) {
         m[2].str() + " on the " + a->location.name + m.suffix().str();
   }
   static const std::regex every_not(
-      R"(\b(?:every|each|all the|all|the|all of the) blocks? (?:that|which) (?:is not|are not|isn't|aren't) (?:coloured )?(red|blue|yellow|green)\b)");
+      R"(\b(?:every|each|all the|all|the|all of the) (?:two |three )?blocks? (?:that|which) (?:is not|are not|isn't|aren't) (?:coloured )?(red|blue|yellow|green)\b)");
   while (search(s, m, every_not, {"not", "n't"}))
     s = m.prefix().str() + blocks_except(world, {m[1]}) + m.suffix().str();
   // Exceptions: "all the blocks except the blue one", "every block but the red block", also with
   // words between ("bring all the blocks to the kitchen except the green one, which ...").
   static const std::regex except(
-      R"(\b(?:all|each|every|both)(?: of)?(?: the)?(?: four| other)? blocks?((?: [^,.;]*?)?) (?:except|but|apart from|save|other than|besides|excluding|not including|aside from) (?:for )?the ((?:red|blue|yellow|green)(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green))*) (?:block|blocks|one|ones)(,? (?:which|that|who) )?)");
+      R"(\b(?:all|each|every|both)(?: of)?(?: the)?(?: four| other)? blocks?((?: [^,.;]*?)?) (?:except|but|apart from|save|other than|besides|excluding|not including|aside from) (?:for )?(?:the )?((?:red|blue|yellow|green)(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green))*)(?: (?:block|blocks|one|ones))?\b(,? (?:which|that|who) )?)");
   static const std::regex colour_word(R"(red|blue|yellow|green)");
   while (search(s, m, except,
                 {"except", "but", "apart", "save", "other than", "besides", "excluding",

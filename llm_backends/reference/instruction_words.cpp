@@ -82,6 +82,16 @@ const std::vector<Rewrite>& place_words() {
            R"(\bthe (top|bottom|left|right) of the ((?:living room |kitchen )?(?:table|counter))\b)"),
        "the $1 side of the $2",
        {" of the table", " of the counter", " of the living", " of the kitchen"}},
+      // "the corner to its right": the corner beside the place just named.
+      {std::regex(
+           R"(\bthe (corner|side|spot) (?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
+       "the $1 to the $2 of it",
+       {"its ", "their "}},
+      // "..., stacked with green on top": the clause is a stack.
+      {std::regex(
+           R"(, (?:stacked|stack|piled|pile|heaped|heap|stacking them|piling them)(?: up)? with )"),
+       " in a stack with ",
+       {"stack", "pile", "heap", "piling"}},
       // "to its right", "on their left": the spot beside the object just named.
       {std::regex(R"(\b(?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
        "on the spot to the $1 of it",

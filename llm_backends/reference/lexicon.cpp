@@ -526,7 +526,9 @@ Action Lexicon::action_of(const std::string& raw) const {
   const std::string verb = lower(raw);
   // Hand additions: verbs of the domain whose WordNet senses do not lead to its actions.
   static const std::map<std::string, Action> hand{
-      {"stack", Action::stack},   // WordNet's first sense is "load or cover with stacks" (fill)
+      {"stack", Action::stack},    // WordNet's first sense is "load or cover with stacks" (fill)
+      {"stacked", Action::stack},  // the same, inflected
+      {"stacking", Action::stack}, {"stacks", Action::stack},
       {"take", Action::place},    // "take X to Y"; WordNet's frequent senses are "get hold of"
       {"return", Action::place},  // "return X to Y"; WordNet: "go back", "give back"
       {"build", Action::stack},   // "build a tower"; WordNet: "make by combining materials"

@@ -253,6 +253,30 @@ TEST(InstructionReading, OneObjectPerSideOrCornerWithoutAQuantifierWord) {
             "corner top right corner bottom right corner bottom left corner\n");
 }
 
+TEST(InstructionReading, TowerLevelsSaidInOtherWords) {
+  EXPECT_EQ(reading("Build a three-block tower on the left side: red bottom, blue middle, yellow "
+                    "top."),
+            "red block -> left side\nblue block -> red block\nyellow block -> blue block\n");
+  EXPECT_EQ(reading("Stack the green block and the red block on the right side, the red one "
+                    "underneath."),
+            "red block -> right side\ngreen block -> red block\n");
+  EXPECT_EQ(reading("Put all blocks except red and blue on the bottom side, stacked with green on "
+                    "top."),
+            "yellow block -> bottom side\ngreen block -> yellow block\n");
+  EXPECT_EQ(reading("Arrange the red and green blocks in a column in the middle, with the green "
+                    "one on the bottom."),
+            "green block -> middle\nred block -> green block\n");
+}
+
+TEST(InstructionReading, GridPlacesBesideNamedPlacesAndObjects) {
+  EXPECT_EQ(reading("Put the red block on the top left corner, the blue block on the corner to "
+                    "its right, and the green block below the blue block."),
+            "red block -> top left corner\nblue block -> top right corner\ngreen block -> right "
+            "side\n");
+  EXPECT_EQ(reading("Move the red block so that it sits on the bottom side."),
+            "red block -> bottom side\n");
+}
+
 TEST(SymbolicPlan, ABowlOnAShelfNoArmReachesComesToTheTableAndOffItsHandoverBeforeItIsFilled) {
   const std::string text =
       "Environment B.\nAreas:\n" + kTable +
