@@ -23,7 +23,7 @@ namespace lipbench::experiments {
 /// Every generate request of repeat r > 0 has its sample index raised by r times this stride
 /// (and its seed, when set, by r), so that each repeat is a distinct request for the backend and
 /// the cache while repeat 0 is the plain request.
-inline constexpr int kRepeatSampleStride = 1000;
+inline constexpr int kRepeatSampleStride = llm::kRepeatSampleStride;
 
 /// The part of the work units one process runs: of the units in catalog order, those whose
 /// position p satisfies p % count == index - 1. Invariant: 1 <= index <= count.
@@ -67,6 +67,8 @@ struct ModelPlan {
   llm::BackendSpec default_model;  ///< --llm with --model/--base-url/--api-key-env merged in
   /// --llm-for PLANNER=SPEC: the model of one planner (by its name, variants included).
   std::map<std::string, llm::BackendSpec> per_planner;
+  /// How the models' answers are cached. `lipbench run` and `reproduce` choose off when no cache
+  /// file is named and every model is the reference backend, else rw (docs/llm-backends.md).
   llm::CacheMode cache_mode = llm::CacheMode::read_write;
   std::filesystem::path cache_file;  ///< empty: DIR/llm-cache.sqlite of the run directory
 
@@ -82,6 +84,11 @@ struct TablesOutput {
   /// catalog (experiment_table_specs), so every experiment of the scenarios directory gets its
   /// own tables.
   std::vector<TableSpec> specs;
+  /// The tables.json of a run shown beside this one in the fidelity section (the noiseless
+  /// model's run of `reproduce`); empty: the manifest's "fidelity_baseline", if any.
+  std::filesystem::path baseline;
+  /// A sentence on the models for the top of the tables (reproduce: the paper's pairing).
+  std::string models_note;
 };
 
 /// Everything a run needs to know.
@@ -108,6 +115,10 @@ struct RunPlan {
   /// The run stops starting trials after this many errored trials in a row (>= 1).
   int max_consecutive_errors = 5;
   int stop_after = 0;  ///< testing: after this many records, write a torn line and _Exit(137)
+  /// Write report.html and its trial pages (the points of a sweep leave them out: the sweep has
+  /// its own report, and `lipbench report` renders a point's when wanted).
+  bool write_report = true;
+  bool quiet = false;  ///< no summary on stdout (a sweep prints one line per point instead)
 };
 
 /// Opens the language model of one backend spec behind the response cache in the plan's mode
