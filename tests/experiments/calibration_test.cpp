@@ -1,0 +1,90 @@
+// `lipbench calibrate` as a library (experiments/calibration.h): the channels a planner's acts
+// bring in, and a small calibration that fits Tables II and III only and records its residuals,
+// seeds and trace.
+
+#include "experiments/calibration.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <sstream>
+
+#include "llm_backends/reference/reference_model.h"
+#include "planners/planners.h"
+
+namespace lipbench::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool has(const std::vector<std::string>& list, const std::string& item) {
+  return std::find(list.begin(), list.end(), item) != list.end();
+}
+
+TEST(Calibration, ChannelsFollowTheActsThePlannersAskFor) {
+  const auto lip = channels_asked_by({"lip-llm"});
+  EXPECT_TRUE(has(lip, "score_temperature"));
+  EXPECT_TRUE(has(lip, "edge_drop"));
+  EXPECT_TRUE(has(lip, "misread"));
+  EXPECT_FALSE(has(lip, "name_copy"));
+  EXPECT_FALSE(has(lip, "dialogue_contradiction"));
+  const auto gpt4 = channels_asked_by({"roco", "smart-llm"});
+  EXPECT_TRUE(has(gpt4, "dialogue_contradiction"));
+  EXPECT_TRUE(has(gpt4, "name_copy"));
+  EXPECT_TRUE(has(gpt4, "misread"));
+  EXPECT_FALSE(has(gpt4, "score_temperature"));
+  EXPECT_THROW(channels_asked_by({"oracle"}), std::invalid_argument);
+  EXPECT_EQ(paper_model_pairing().at("lip-llm"), "text-davinci-003");
+  EXPECT_EQ(paper_model_pairing().at("smart-llm"), "gpt-4-0613");
+}
+
+TEST(Calibration, FitsTablesTwoAndThreeOnlyAndRecordsResidualsAndTrace) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("calibration_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  PlannerRegistry registry;
+  register_planners(registry);
+  llm::LanguageModelRegistry backends;
+  llm::register_reference_backend(backends);
+  RunComponents components{registry, {}, [&](const llm::BackendSpec& spec, const fs::path&) {
+                             return std::make_unique<llm::CachedLanguageModel>(
+                                 backends.create(spec), nullptr, llm::CacheMode::off);
+                           }};
+  CalibrationPlan plan;
+  plan.start.model = "test-model";
+  plan.start.noise.misread = 0.3;
+  plan.start.noise.name_copy = 0.7;  // not fitted: kept
+  plan.planners = {"lip-llm"};
+  plan.channels = {"misread"};
+  plan.groups = {"G3"};
+  plan.max_evaluations = 2;
+  plan.repeats = 1;
+  plan.seed = 5;
+  plan.jobs = 2;
+  plan.work_dir = dir;
+  std::atomic<bool> stop{false};
+  std::ostringstream log;
+  const CalibrationResult result = calibrate(plan, components, stop, log);
+  EXPECT_EQ(result.evaluations, 2);
+  const auto& c = result.profile.calibration;
+  ASSERT_EQ(c["trace"].size(), 2u);
+  EXPECT_EQ(c["seeds"]["model_seed"], 5);
+  EXPECT_EQ(c["channels"], nlohmann::json({"misread"}));
+  EXPECT_EQ(result.profile.noise.name_copy, 0.7);
+  EXPECT_EQ(result.profile.noise.seed, 5u);
+  // G3 in A and B (Table II) and C1-C3 in A and B (Table III): LiP-LLM's 8 cells.
+  ASSERT_EQ(c["residuals"].size(), 8u);
+  double objective = 0;
+  for (const auto& r : c["residuals"]) {
+    EXPECT_TRUE(r["table"] == "II" || r["table"] == "III") << r.dump();
+    EXPECT_EQ(r["method"], "lip-llm");
+    objective += std::pow(r["success_residual"].get<double>(), 2) +
+                 std::pow(r["spl_residual"].get<double>(), 2);
+  }
+  EXPECT_NEAR(objective, result.objective, 1e-9);
+  EXPECT_NE(log.str().find("evaluation   2"), std::string::npos) << log.str();
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace lipbench::experiments
