@@ -139,7 +139,8 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const RunComponents& co
   run.out = run_dir;
   run.scenarios = plan.scenarios;
   run.keep_trace = false;
-  run.report = false;
+  run.write_report = false;
+  run.quiet = true;
   run.fresh = true;
 
   nlohmann::json trace = nlohmann::json::array();

@@ -11,6 +11,7 @@
 #include "experiments/build_info.h"
 #include "experiments/run_directory.h"
 #include "experiments/selection.h"
+#include "experiments/studies.h"
 #include "report/html_report.h"
 
 namespace lipbench::experiments {
@@ -44,7 +45,9 @@ std::string preamble(const nlohmann::json& manifest, const std::vector<TrialOutc
   if (auto s = identity.value("settings", nlohmann::json::object()); s.contains("latency")) {
     model += ", latency preset " + s["latency"].get<std::string>();
   }
-  for (const auto& [planner, llm] : run.value("llm_for", nlohmann::json::object()).items()) {
+  // A named copy: items() of the temporary that value() returns would dangle in the loop.
+  const nlohmann::json llm_for = run.value("llm_for", nlohmann::json::object());
+  for (const auto& [planner, llm] : llm_for.items()) {
     model +=
         fmt::format(" ({}: {})", method_display_name(planner), llm.value("spec", std::string("?")));
   }
@@ -213,6 +216,7 @@ void write_report(const std::filesystem::path& out, const std::filesystem::path&
     input.fidelity =
         fidelity_columns(tables_to_json(tables, render), manifest, output, *input.paper);
   }
+  input.extra_sections = study_sections(run);
   report::write_run_report(out, input);
 }
 

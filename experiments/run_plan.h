@@ -67,6 +67,8 @@ struct ModelPlan {
   llm::BackendSpec default_model;  ///< --llm with --model/--base-url/--api-key-env merged in
   /// --llm-for PLANNER=SPEC: the model of one planner (by its name, variants included).
   std::map<std::string, llm::BackendSpec> per_planner;
+  /// How the models' answers are cached. `lipbench run` and `reproduce` choose off when no cache
+  /// file is named and every model is the reference backend, else rw (docs/llm-backends.md).
   llm::CacheMode cache_mode = llm::CacheMode::read_write;
   std::filesystem::path cache_file;  ///< empty: DIR/llm-cache.sqlite of the run directory
 
@@ -108,12 +110,15 @@ struct RunPlan {
   std::filesystem::path out;        ///< the run directory
   std::filesystem::path scenarios;  ///< scenarios directory; empty: the default
   bool keep_trace = true;           ///< planner traces and timelines in the records
-  bool report = true;               ///< write report.html and the trial pages (calibrate: no)
   bool list = false;                ///< print the trial keys of the selection and stop
   TablesOutput tables;
   /// The run stops starting trials after this many errored trials in a row (>= 1).
   int max_consecutive_errors = 5;
   int stop_after = 0;  ///< testing: after this many records, write a torn line and _Exit(137)
+  /// Write report.html and its trial pages (the points of a sweep leave them out: the sweep has
+  /// its own report, and `lipbench report` renders a point's when wanted).
+  bool write_report = true;
+  bool quiet = false;  ///< no summary on stdout (a sweep prints one line per point instead)
 };
 
 /// Opens the language model of one backend spec behind the response cache in the plan's mode

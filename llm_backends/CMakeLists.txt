@@ -3,14 +3,21 @@
 # register_*_backend(LanguageModelRegistry&).
 add_library(lipbench_llm_backends
   openai_backend.cpp
+  openai_http.cpp
+  openai_scoring.cpp
   openai_server.cpp
   reference/world_text.cpp
   reference/symbolic_plan.cpp
   reference/lexicon.cpp
   reference/instruction.cpp
+  reference/instruction_words.cpp
+  reference/instruction_places.cpp
+  reference/instruction_clauses.cpp
   reference/reference_model.cpp
   reference/formats.cpp
   reference/joint_plan.cpp
+  reference/joint_step_format.cpp
+  reference/prompt_reading.cpp
   reference/lip_llm_format.cpp
   reference/roco_format.cpp
   reference/smart_llm_format.cpp
