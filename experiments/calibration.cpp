@@ -159,6 +159,9 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const RunComponents& co
     return noise;
   };
 
+  // An evaluation that fails stops the optimiser; the evaluations before it are kept.
+  std::string failure;
+  std::function<double(const std::vector<double>&)> guarded;
   std::function<double(const std::vector<double>&)> evaluate = [&](const std::vector<double>& x) {
     const llm::ReferenceNoise noise = noise_at(x);
     run.models.default_model = spec_of(noise, plan.seed, plan.start.latency);
@@ -226,6 +229,16 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const RunComponents& co
     return objective;
   };
 
+  guarded = [&](const std::vector<double>& x) -> double {
+    try {
+      return evaluate(x);
+    } catch (const nlopt::forced_stop&) {
+      throw;
+    } catch (const std::exception& e) {
+      failure = e.what();
+      throw nlopt::forced_stop();
+    }
+  };
   std::vector<double> x;
   for (const auto* c : fitted) x.push_back(plan.start.noise.*c->field / c->maximum);
   nlopt::opt optimizer(nlopt_algorithm(plan.algorithm), static_cast<unsigned>(fitted.size()));
@@ -239,18 +252,22 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const RunComponents& co
       [](const std::vector<double>& point, std::vector<double>&, void* data) {
         return (*static_cast<std::function<double(const std::vector<double>&)>*>(data))(point);
       },
-      &evaluate);
+      &guarded);
   try {
     double minimum = 0;
     const nlopt::result result = optimizer.optimize(x, minimum);
     if (result != nlopt::MAXEVAL_REACHED)
       stopped_by = fmt::format("nlopt result {}", static_cast<int>(result));
   } catch (const nlopt::forced_stop&) {
-    stopped_by = "interrupted";
+    stopped_by = failure.empty() ? "interrupted" : "error: " + failure;
   } catch (const nlopt::roundoff_limited&) {
     stopped_by = "round-off limited";
   }
-  if (evaluations == 0) throw std::runtime_error("calibrate: no evaluation finished");
+  if (evaluations == 0) {
+    throw std::runtime_error("calibrate: no evaluation finished" +
+                             (failure.empty() ? std::string() : ": " + failure));
+  }
+  if (!failure.empty()) log << "calibrate: stopped by an error: " << failure << "\n";
 
   CalibrationResult result;
   result.profile = plan.start;
