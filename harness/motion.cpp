@@ -134,25 +134,40 @@ double watch_distance_sq(const ProximityWatch& w, const std::vector<Mover>& move
 /// before the step ends (a brief close pass must not fall between two steps).
 constexpr double kCloseStep = 0.01;
 
+/// The distance [m] mover `m` has left to its destination.
+double distance_left(const Mover& m) { return std::max(0.0, m.length() - m.progress); }
+
 /// The longest step [s] over which no watch can fire: every watch's distance exceeds the safety
-/// distance by more than the two points can close at their speed bounds; at least kCloseStep.
-/// Infinite without watches (the phase-switch root functions are monotone within a phase, so no
-/// sign change can be stepped over).
+/// distance by more than the two points can close in that time (each at its speed bound, and no
+/// farther than the rest of its segment); at least kCloseStep. Infinite without watches (the
+/// phase-switch root functions are monotone within a phase, so no sign change can be stepped
+/// over) and for a watch whose points cannot close the margin before both arrive.
 double safe_step(const std::vector<Mover>& movers, const std::vector<ProximityWatch>& watches) {
   double step = std::numeric_limits<double>::infinity();
   for (const auto& w : watches) {
-    double closing = 0;
-    for (int m : {w.mover_a, w.mover_b}) {
-      if (m >= 0) closing += movers[static_cast<std::size_t>(m)].limits.max_speed;
-    }
-    if (closing <= 0) continue;
+    const Mover* a = w.mover_a >= 0 ? &movers[static_cast<std::size_t>(w.mover_a)] : nullptr;
+    const Mover* b = w.mover_b >= 0 ? &movers[static_cast<std::size_t>(w.mover_b)] : nullptr;
+    if (!a && !b) continue;
     const double margin = std::sqrt(watch_distance_sq(w, movers)) - w.distance;
-    step = std::min(step, std::max(kCloseStep, margin / closing));
+    const double rest_a = a ? distance_left(*a) : 0.0, rest_b = b ? distance_left(*b) : 0.0;
+    if (rest_a + rest_b < margin) continue;  // both arrive before they could come too close
+    // The first time the two could have closed the margin: at the sum of their speed bounds
+    // until one of them arrives, then at the other's alone.
+    const double speed_a = a ? a->limits.max_speed : 0.0, speed_b = b ? b->limits.max_speed : 0.0;
+    double h = margin / (speed_a + speed_b);
+    if (speed_a * h > rest_a)
+      h = (margin - rest_a) / speed_b;
+    else if (speed_b * h > rest_b)
+      h = (margin - rest_b) / speed_a;
+    step = std::min(step, std::max(kCloseStep, h));
   }
   return step;
 }
 
 }  // namespace
+
+/// The largest factor by which CVODE may lengthen its step from one step to the next.
+constexpr double kStepGrowth = 100;
 
 /// One CVODE integrator for a fixed number of movers, re-initialised for every call.
 struct CvodeSolver {
@@ -175,6 +190,14 @@ struct CvodeSolver {
     // The motion within a phase is quadratic in time, which the second-order Adams method
     // integrates exactly: higher orders would only cost work per step.
     check(CVodeSetMaxOrd(mem, 2), "CVodeSetMaxOrd");
+    // The order-2 steps are exact for this motion, so their error estimates are rounding noise:
+    // let the step grow up to 100-fold per step (CVODE's default is 10) after a restart at a
+    // phase switch, where the first order-1 steps are short. Far larger factors (10^4) make CVODE
+    // oscillate between huge and tiny steps.
+    check(CVodeSetEtaMax(mem, kStepGrowth), "CVodeSetEtaMax");
+    check(CVodeSetEtaMaxEarlyStep(mem, kStepGrowth), "CVodeSetEtaMaxEarlyStep");
+    // Fused vector operations: one loop per linear combination instead of one per term.
+    check(N_VEnableFusedOps_Serial(y, SUNTRUE), "N_VEnableFusedOps_Serial");
   }
   ~CvodeSolver() {
     if (solver) SUNNonlinSolFree(solver);

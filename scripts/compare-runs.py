@@ -14,6 +14,11 @@ the fields that measure the machine or name the build:
     git_revision,
     lipbench_version           manifest: which build made the run
 
+Numbers agree when they differ by at most TOL + TOL * max(|a|, |b|) (--tolerance, default 1e-9):
+simulated times come from CVODE's root finding, which places an event to about 1e-10 s, so
+another sequence of integration steps moves them in the last digits. --tolerance 0 asks for
+equality. Strings, integers, booleans and list lengths must be equal.
+
 Where a record or table cell says its LLM time was measured live (llm_time_source "live",
 time_sources containing "live"), its llm_time_s is a wall-clock measurement too and is left out.
 
@@ -86,7 +91,16 @@ def read_records(path):
     return records
 
 
-def differences(a, b, where, out):
+def close(a, b, tolerance):
+    """True when a and b are floats (one may be an integer) within the tolerance."""
+    if isinstance(a, bool) or isinstance(b, bool) or not (isinstance(a, float) or isinstance(b, float)):
+        return False
+    if not isinstance(a, (int, float)) or not isinstance(b, (int, float)):
+        return False
+    return abs(a - b) <= tolerance + tolerance * max(abs(a), abs(b))
+
+
+def differences(a, b, where, out, tolerance=0.0):
     """Appends a line for every place where a and b differ."""
     if isinstance(a, dict) and isinstance(b, dict):
         for k in sorted(set(a) | set(b)):
@@ -95,20 +109,22 @@ def differences(a, b, where, out):
             elif k not in b:
                 out.append(f"{where}.{k}: only in the first run: {json.dumps(a[k])[:200]}")
             else:
-                differences(a[k], b[k], f"{where}.{k}", out)
+                differences(a[k], b[k], f"{where}.{k}", out, tolerance)
     elif isinstance(a, list) and isinstance(b, list) and len(a) == len(b):
         for i, (x, y) in enumerate(zip(a, b)):
-            differences(x, y, f"{where}[{i}]", out)
+            differences(x, y, f"{where}[{i}]", out, tolerance)
+    elif close(a, b, tolerance):
+        return
     elif a != b or type(a) is not type(b):
         out.append(f"{where}: {json.dumps(a)[:200]} vs {json.dumps(b)[:200]}")
 
 
-def compare(dir_a, dir_b, ignored):
+def compare(dir_a, dir_b, ignored, tolerance=0.0):
     """The list of differences between the two run directories."""
     out = []
     tables_a = strip(read_json(Path(dir_a) / "tables.json"), ignored)
     tables_b = strip(read_json(Path(dir_b) / "tables.json"), ignored)
-    differences(tables_a, tables_b, "tables.json", out)
+    differences(tables_a, tables_b, "tables.json", out, tolerance)
 
     records_a = read_records(Path(dir_a) / "trials.jsonl")
     records_b = read_records(Path(dir_b) / "trials.jsonl")
@@ -119,11 +135,12 @@ def compare(dir_a, dir_b, ignored):
         elif key not in records_a:
             out.append(f"{name}: only in the second run")
         else:
-            differences(strip(records_a[key], ignored), strip(records_b[key], ignored), name, out)
+            differences(strip(records_a[key], ignored), strip(records_b[key], ignored), name, out,
+                        tolerance)
 
     run_a = strip(read_json(Path(dir_a) / "manifest.json").get("run"), ignored)
     run_b = strip(read_json(Path(dir_b) / "manifest.json").get("run"), ignored)
-    differences(run_a, run_b, "manifest.json:run", out)
+    differences(run_a, run_b, "manifest.json:run", out, tolerance)
     return out, len(records_a)
 
 
@@ -137,11 +154,13 @@ def main():
                         help="also ignore this field name (at any depth); repeatable")
     parser.add_argument("--no-default-ignores", action="store_true",
                         help="compare the timing and revision fields too")
+    parser.add_argument("--tolerance", type=float, default=1e-9, metavar="TOL",
+                        help="numbers agree within TOL absolute plus TOL relative (default 1e-9)")
     parser.add_argument("--quiet", "-q", action="store_true", help="print nothing when equal")
     args = parser.parse_args()
     ignored = set(args.ignore) | (set() if args.no_default_ignores else DEFAULT_IGNORES)
     try:
-        diffs, trials = compare(args.first, args.second, ignored)
+        diffs, trials = compare(args.first, args.second, ignored, args.tolerance)
     except InputError as e:
         print(f"compare-runs: error: {e}", file=sys.stderr)
         return 2
@@ -155,7 +174,7 @@ def main():
         return 1
     if not args.quiet:
         print(f"compare-runs: equal: tables.json, {trials} trial records and the run settings "
-              f"(ignoring {', '.join(sorted(ignored))})")
+              f"(numbers within {args.tolerance:g}; ignoring {', '.join(sorted(ignored))})")
     return 0
 
 

@@ -22,14 +22,15 @@ double integrated_duration(double distance, MotionLimits limits) {
 TEST(TrapezoidProfile, ClosedFormHandlesTriangularAndTrapezoidalMoves) {
   MotionLimits limits{0.5, 1.0};
   EXPECT_DOUBLE_EQ(trapezoid_duration(1.0, limits), 1.0 / 0.5 + 0.5 / 1.0);  // cruises
-  EXPECT_DOUBLE_EQ(trapezoid_duration(0.1, limits), 2.0 * std::sqrt(0.1));    // never cruises
+  EXPECT_DOUBLE_EQ(trapezoid_duration(0.1, limits), 2.0 * std::sqrt(0.1));   // never cruises
   EXPECT_DOUBLE_EQ(trapezoid_duration(0.0, limits), 0.0);
   EXPECT_NEAR(trapezoid_progress(1.0, limits, 1.25), 0.5, 1e-12);  // symmetric midpoint
   EXPECT_DOUBLE_EQ(trapezoid_progress(1.0, limits, 10.0), 1.0);
 }
 
 TEST(MotionIntegrator, CvodeDurationsAgreeWithClosedFormWithinOnePercent) {
-  for (MotionLimits limits : {MotionLimits{0.5, 1.0}, MotionLimits{0.8, 0.5}, MotionLimits{2.0, 0.3}}) {
+  for (MotionLimits limits :
+       {MotionLimits{0.5, 1.0}, MotionLimits{0.8, 0.5}, MotionLimits{2.0, 0.3}}) {
     for (double d : {0.05, 0.2, 0.7, 1.5, 6.0}) {
       double expected = trapezoid_duration(d, limits);
       double got = integrated_duration(d, limits);
@@ -87,6 +88,42 @@ TEST(MotionIntegrator, MoversMovingApartNeverTriggerTheWatch) {
   MotionStop stop = integrator.advance(0.0, kInf, movers, watches);
   EXPECT_FALSE(stop.too_close);
   EXPECT_FALSE(stop.arrived.empty());
+}
+
+TEST(MotionIntegrator, AWatchThatCannotFireBeforeBothArriveDoesNotShortenTheSteps) {
+  // Two points brake slowly towards each other and stop 0.15 m apart (safety distance 0.1 m):
+  // their segments are too short to close the margin, so the watch may not cost steps (a bound
+  // from their speed limits alone would take ever shorter steps as the gap closes).
+  const MotionLimits limits{0.5, 0.05};
+  auto steps_for = [&](bool watched) {
+    MotionIntegrator integrator;
+    std::vector<Mover> movers{{Eigen::Vector3d(-3, 0, 0), Eigen::Vector3d(-0.075, 0, 0), limits},
+                              {Eigen::Vector3d(3, 0, 0), Eigen::Vector3d(0.075, 0, 0), limits}};
+    std::vector<ProximityWatch> watches;
+    if (watched) watches.push_back({0, 1, {}, {}, 0.1});
+    MotionStop stop = integrator.advance(0, kInf, movers, watches);
+    EXPECT_FALSE(stop.too_close);
+    EXPECT_EQ(stop.arrived.size(), 2u);  // the moves are mirror images
+    EXPECT_NEAR(stop.time, trapezoid_duration(2.925, limits), 1e-9);
+    return integrator.steps_taken();
+  };
+  EXPECT_EQ(steps_for(true), steps_for(false));
+}
+
+TEST(MotionIntegrator, AWatchFiresOnAPointThatCameWithinItsRangeAfterTheOtherStopped) {
+  // The first mover stops after 0.1 m, short of the second; the second comes on towards the
+  // point where the first stopped and must be caught there (the first's distance left no longer
+  // counts once it has arrived).
+  MotionIntegrator integrator;
+  std::vector<Mover> movers{{Eigen::Vector3d(-0.1, 0, 0), Eigen::Vector3d(0, 0, 0), {0.5, 1.0}},
+                            {Eigen::Vector3d(1.5, 0, 0), Eigen::Vector3d(0.05, 0, 0), {0.5, 1.0}}};
+  MotionStop stop = integrator.advance(0, kInf, movers, {{0, 1, {}, {}, 0.1}});
+  ASSERT_EQ(stop.arrived, std::vector<int>{0});
+  EXPECT_FALSE(stop.too_close);
+  std::vector<Mover> still_moving{movers[1]};
+  stop = integrator.advance(stop.time, kInf, still_moving, {{-1, 0, movers[0].to, {}, 0.1}});
+  ASSERT_TRUE(stop.too_close);
+  EXPECT_NEAR((still_moving[0].position() - movers[0].to).norm(), 0.1, 1e-6);
 }
 
 }  // namespace
