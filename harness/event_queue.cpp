@@ -6,22 +6,52 @@
 
 namespace lipbench {
 
-double EventQueue::Entry::time() const { return std::bit_cast<double>(time_bits); }
-
 EventId EventQueue::schedule(double time, std::uint64_t payload) {
   if (!(time >= now_)) throw std::logic_error("EventQueue::schedule: time is in the past or NaN");
   // time >= now_ >= 0, and adding +0.0 turns -0.0 into +0.0, so the bits order like the times.
   const Entry entry{std::bit_cast<std::uint64_t>(time + 0.0), next_sequence_++, payload};
-  if (root_empty_) {
+  if (small_) {
+    entries_.push_back(entry);
+    if (earliest_known_ && entry.key() < entries_[earliest_].key()) earliest_ = entries_.size() - 1;
+    if (entries_.size() > kSmallLimit) become_heap();
+  } else if (root_empty_) {
     root_empty_ = false;
-    heap_[0] = entry;
+    entries_[0] = entry;
     sift_down(0);
   } else {
-    heap_.push_back(entry);
-    sift_up(heap_.size() - 1);
+    entries_.push_back(entry);
+    sift_up(entries_.size() - 1);
   }
   ++live_;
   return {entry.time_bits, entry.sequence};
+}
+
+std::size_t EventQueue::earliest() {
+  if (earliest_known_) return earliest_;
+  const Entry* data = entries_.data();
+  std::size_t best = 0;
+  Key best_key = data[0].key();
+  for (std::size_t i = 1; i < entries_.size(); ++i) {
+    const Key k = data[i].key();
+    const bool earlier_entry = k < best_key;
+    best = earlier_entry ? i : best;
+    best_key = earlier_entry ? k : best_key;
+  }
+  earliest_ = best;
+  earliest_known_ = true;
+  return best;
+}
+
+void EventQueue::remove_unordered(std::size_t index) {
+  entries_[index] = entries_.back();
+  entries_.pop_back();
+  earliest_known_ = false;
+}
+
+void EventQueue::become_heap() {
+  small_ = false;
+  root_empty_ = false;
+  for (std::size_t parent = (entries_.size() - 2) / 4 + 1; parent-- > 0;) sift_down(parent);
 }
 
 bool EventQueue::is_cancelled(Key key) const {
@@ -42,16 +72,22 @@ bool EventQueue::cancel(EventId id) {
 void EventQueue::settle_root() {
   if (!root_empty_) return;
   root_empty_ = false;
-  heap_.front() = heap_.back();
-  heap_.pop_back();
-  if (!heap_.empty()) sift_down(0);
+  entries_.front() = entries_.back();
+  entries_.pop_back();
+  if (!entries_.empty()) sift_down(0);
 }
 
-void EventQueue::drop_cancelled_top() {
-  settle_root();
+void EventQueue::drop_cancelled_entries() {
   // A dropped key stays in cancelled_ (so that cancelling it again is refused) until a fired key
   // passes it; last_fired_ only moves with fired events, whose time is now().
-  while (!heap_.empty() && is_cancelled(heap_.front().key())) {
+  if (small_) {
+    while (!entries_.empty() && is_cancelled(entries_[earliest()].key())) {
+      remove_unordered(earliest());
+    }
+    return;
+  }
+  settle_root();
+  while (!entries_.empty() && is_cancelled(entries_.front().key())) {
     root_empty_ = true;
     settle_root();
   }
@@ -59,13 +95,24 @@ void EventQueue::drop_cancelled_top() {
 
 std::optional<FiredEvent> EventQueue::pop() {
   drop_cancelled_top();
-  if (heap_.empty()) return std::nullopt;
-  const Entry& top = heap_.front();
+  if (entries_.empty()) return std::nullopt;
+  const std::size_t index = small_ ? earliest() : 0;
+  const Entry& top = entries_[index];
   FiredEvent fired{top.time(), top.payload};
   last_fired_ = top.key();
-  root_empty_ = true;
+  if (small_) {
+    remove_unordered(index);
+  } else {
+    root_empty_ = true;
+    if (entries_.size() <= kSmallLimit / 2) {
+      // Few enough for the unordered array: the heap's array serves as it is.
+      settle_root();
+      small_ = true;
+      earliest_known_ = false;
+    }
+  }
   if (!cancelled_.empty()) {
-    // Cancelled keys before a fired one are out of the heap and can no longer be cancelled.
+    // Cancelled keys before a fired one are out of the queue and can no longer be cancelled.
     cancelled_.erase(cancelled_.begin(),
                      std::upper_bound(cancelled_.begin(), cancelled_.end(), last_fired_));
   }
@@ -76,19 +123,20 @@ std::optional<FiredEvent> EventQueue::pop() {
 
 double EventQueue::next_time() {
   drop_cancelled_top();
-  return heap_.empty() ? std::numeric_limits<double>::infinity() : heap_.front().time();
+  if (entries_.empty()) return std::numeric_limits<double>::infinity();
+  return entries_[small_ ? earliest() : 0].time();
 }
 
 void EventQueue::sift_up(std::size_t index) {
-  Entry moving = heap_[index];
+  Entry moving = entries_[index];
   const Key key = moving.key();
   while (index > 0) {
     std::size_t parent = (index - 1) / 4;
-    if (!(key < heap_[parent].key())) break;
-    heap_[index] = heap_[parent];
+    if (!(key < entries_[parent].key())) break;
+    entries_[index] = entries_[parent];
     index = parent;
   }
-  heap_[index] = moving;
+  entries_[index] = moving;
 }
 
 void EventQueue::sift_down(std::size_t index) {
@@ -97,10 +145,10 @@ void EventQueue::sift_down(std::size_t index) {
   // level's loads would wait on memory (the branchless choice gives the processor nothing to
   // speculate on), so the 16 grandchildren, which are contiguous, are prefetched while the
   // children are compared.
-  const std::size_t n = heap_.size();
-  const Entry moving = heap_[index];
+  const std::size_t n = entries_.size();
+  const Entry moving = entries_[index];
   const Key key = moving.key();
-  Entry* heap = heap_.data();
+  Entry* heap = entries_.data();
   constexpr std::size_t kPrefetchAbove = 16384;  // entries; smaller heaps stay in the cache
   while (true) {
     const std::size_t first = 4 * index + 1;

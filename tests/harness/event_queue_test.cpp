@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <random>
 #include <vector>
@@ -153,6 +154,61 @@ TEST(EventQueue, MatchesAReferenceUnderRandomSchedulesCancelsAndPops) {
     std::size_t live = 0;
     for (const auto& k : known) live += k.live ? 1 : 0;
     ASSERT_EQ(q.pending(), live);
+  }
+}
+
+TEST(EventQueue, MatchesAReferenceWhileGrowingAndShrinkingAcrossTheSmallSizePath) {
+  // Pending counts swing between 0 and 120 several times, through the sorted small-size path
+  // (up to 32 pending), the heap, and back, with cancels along the way.
+  EventQueue q;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> delay(0.0, 6.0);
+  struct Known {
+    EventId id;
+    double time;
+    std::uint64_t payload;
+    bool live;
+  };
+  std::vector<Known> known;
+  std::uint64_t payload = 0;
+  auto pop_and_check = [&] {
+    const Known* best = nullptr;
+    for (const auto& k : known) {
+      if (k.live && (!best || k.time < best->time)) best = &k;  // first scheduled among ties
+    }
+    auto e = q.pop();
+    ASSERT_EQ(e.has_value(), best != nullptr);
+    if (!best) return;
+    EXPECT_EQ(e->time, best->time);
+    EXPECT_EQ(e->payload, best->payload);
+    for (auto& k : known) {
+      if (k.payload == e->payload) k.live = false;
+    }
+  };
+  for (std::size_t top : {20u, 120u, 40u, 3u, 120u}) {
+    while (q.pending() < top) {
+      const double t = q.now() + std::floor(delay(rng));  // many ties
+      known.push_back({q.schedule(t, payload), t, payload, true});
+      ++payload;
+      if (payload % 7 == 0) {  // cancel a random known event now and then
+        Known& k = known[std::uniform_int_distribution<std::size_t>(0, known.size() - 1)(rng)];
+        EXPECT_EQ(q.cancel(k.id), k.live);
+        k.live = false;
+      }
+    }
+    while (q.pending() > 0) {
+      pop_and_check();
+      // Now and then a follow-up, as a simulator schedules one after firing.
+      if (q.pending() % 3 == 0 && q.pending() > 0) {
+        const double t = q.now() + std::floor(delay(rng));
+        known.push_back({q.schedule(t, payload), t, payload, true});
+        ++payload;
+        pop_and_check();
+      }
+      if (::testing::Test::HasFatalFailure()) return;
+    }
+    EXPECT_FALSE(q.pop());
+    EXPECT_EQ(q.next_time(), std::numeric_limits<double>::infinity());
   }
 }
 
