@@ -121,6 +121,6 @@ void BM_ExecuteLongPlan(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
-BENCHMARK(BM_ExecuteLongPlan)->Arg(1000)->Arg(16000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ExecuteLongPlan)->Arg(1000)->Arg(4000)->Arg(16000)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -288,7 +290,7 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
   std::filesystem::create_directories(dir);
   const RunLock lock(dir);
   if (plan.fresh) remove_previous_run(dir, plan.models.cache_file.empty());
-  const RunModels models = open_models(plan, planners, components.open_model, dir);
+  RunModels models = open_models(plan, planners, components.open_model, dir);
 
   const std::string cache_file =
       plan.models.cache_mode == llm::CacheMode::off
@@ -445,6 +447,13 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
   manifest["trials_done"] = done.size() + summary.written;
   write_manifest(dir, manifest);
   if (error) std::rethrow_exception(error);
+  // The trials are done: their models (with what the reference model memoised) and setups go
+  // before the records are read back for the tables and the report, which is the run's peak of
+  // memory (docs/performance.md).
+  models = RunModels();
+  std::vector<TrialSetup>().swap(setups);
+  // What the worker threads freed stays in their malloc arenas unless handed back.
+  malloc_trim(0);
 
   const RunRecords records = read_run_records(trials_file);
   TablesOutput tables = plan.tables;
