@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "llm_backends/openai_backend.h"
+#include "llm_backends/reference/error_channels.h"
 #include "llm_backends/reference/reference_model.h"
 #include "llm_cache/response_cache.h"
 
@@ -32,6 +33,26 @@ void add_llm_options(CLI::App& command, LlmOptions& options, bool with_cache) {
                     "without --cache)")
         ->check(CLI::IsMember({"rw", "replay", "refresh", "off"}));
   }
+}
+
+std::map<std::string, std::string> parse_llm_for(const std::vector<std::string>& items) {
+  std::map<std::string, std::string> out;
+  for (const auto& item : items) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
+      throw std::invalid_argument("--llm-for '" + item + "': expected PLANNER=SPEC");
+    }
+    if (!out.emplace(item.substr(0, eq), item.substr(eq + 1)).second) {
+      throw std::invalid_argument("--llm-for names " + item.substr(0, eq) + " twice");
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> reference_error_channels() {
+  std::vector<std::string> names;
+  for (const auto& channel : llm::error_channels()) names.emplace_back(channel.name);
+  return names;
 }
 
 llm::LanguageModelRegistry make_llm_registry() {

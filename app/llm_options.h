@@ -4,6 +4,7 @@
 // LanguageModel: the backend made through the registry, wrapped by the response cache.
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,8 +30,17 @@ struct LlmOptions {
   std::string cache_mode;
 };
 
+/// The values of --llm-for PLANNER=SPEC (repeatable) by planner name (variants included): the
+/// spec text of each. Throws std::invalid_argument naming the item when one is not PLANNER=SPEC
+/// or names a planner twice.
+std::map<std::string, std::string> parse_llm_for(const std::vector<std::string>& items);
+
 /// Adds the options to a command; `with_cache` adds --cache and --cache-mode too.
 void add_llm_options(CLI::App& command, LlmOptions& options, bool with_cache = true);
+
+/// The error channels the reference backend's spec takes as rates (`reference:NAME=RATE`), the
+/// names `sweep --channel` and the ablation of `reproduce` accept.
+std::vector<std::string> reference_error_channels();
 
 /// A registry holding every built-in backend.
 llm::LanguageModelRegistry make_llm_registry();
