@@ -17,7 +17,9 @@ option(LIPBENCH_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; the `fuz
 
 add_compile_options(-Wall -Wextra)
 if(LIPBENCH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # A UBSan report stops the program (and fails its test) instead of scrolling past.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
