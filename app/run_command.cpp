@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <set>
 
 #include "app/commands.h"
 #include "app/llm_options.h"
@@ -49,9 +50,10 @@ void execute(const RunFlags& flags) {
 /// The flags of `reproduce` beyond those of a run: its studies.
 struct ReproduceFlags {
   RunFlags run;
-  std::vector<std::string> same_model;  ///< --same-model SPEC[,SPEC...] (repeatable)
-  std::string ablation = "subset";      ///< --ablation subset|full|off
-  bool llm_given = false;               ///< --llm was given: no pairing, no noiseless run
+  /// --same-model SPEC[,SPEC...] (repeatable); not given: the profiles of the paper's pairing.
+  std::vector<std::string> same_model;
+  std::string ablation = "subset";  ///< --ablation subset|full|off
+  bool llm_given = false;           ///< --llm was given: no pairing, no noiseless run
 };
 
 /// The channels with a rate above zero in some model of the plan, in the order of `channels`:
@@ -83,6 +85,14 @@ experiments::StudyPlan make_study_plan(const ReproduceFlags& flags,
   for (const auto& item : flags.same_model) {
     if (item == "none") continue;
     for (auto& spec : llm::parse_backend_spec_list(item)) studies.same_model.push_back(spec);
+  }
+  if (flags.same_model.empty()) {
+    // Default: every planner on each model of the paper's pairing (gpt-4-0613, text-davinci-003).
+    std::set<std::string> profiles;
+    for (const auto& [planner, model] : experiments::paper_model_pairing()) profiles.insert(model);
+    for (const auto& model : profiles) {
+      studies.same_model.push_back(llm::BackendSpec::parse("reference:profile=" + model));
+    }
   }
   if (flags.ablation != "off") {
     studies.ablation_channels = active_channels(plan, reference_error_channels());
@@ -229,7 +239,8 @@ void add_reproduce_command(CLI::App& program) {
   add_scenarios_option(*cmd, *o);
   cmd->add_option("--paper-file", o->paper_file, "the paper's values (JSON)");
   cmd->add_option("--same-model", f->same_model,
-                  "models to run every planner on, SPEC[,SPEC...] (repeatable; none: no "
+                  "models to run every planner on, SPEC[,SPEC...] (repeatable; default: "
+                  "reference:profile=gpt-4-0613 and reference:profile=text-davinci-003; none: no "
                   "same-model table)");
   cmd->add_option("--ablation", f->ablation,
                   "the ablation's trials: subset (Experiment 1 in Environment A), full (every "

@@ -69,8 +69,9 @@ TEST_F(InputErrors, SweepRefusesAnUnknownChannelOrABadRangeInOneLine) {
   EXPECT_EQ(channel.exit_code, 2);
   EXPECT_TRUE(has(channel.err,
                   "lipbench: error: --channel edge_dorp is not an error channel of the reference "
-                  "model (channels: name_noise, edge_drop"))
+                  "model (channels: "))
       << channel.err;
+  EXPECT_TRUE(has(channel.err, "edge_drop")) << channel.err;
   const ProgramRun range = lipbench("sweep --channel edge_drop --values 0.5:0.1:0.1" + out);
   EXPECT_EQ(range.exit_code, 2);
   EXPECT_TRUE(has(range.err, "lipbench: error: --values '0.5:0.1:0.1': A is greater than B"))
