@@ -10,6 +10,7 @@
 
 #include "app/commands.h"
 #include "llm_cache/response_cache.h"
+#include "util/durations.h"
 
 namespace lipbench::app {
 namespace {
@@ -56,7 +57,7 @@ void run_stats(const CacheOptions& o) {
     std::cout << fmt::format("model           {}: {}\n", model, n);
   }
   std::cout << fmt::format("tokens          {} in, {} out\n", s->tokens_in, s->tokens_out)
-            << fmt::format("recorded time   {:.3f} s of LLM calls\n", s->latency_s);
+            << fmt::format("recorded time   {} of LLM calls\n", format_seconds(s->latency_s));
   if (s->entries > 0) {
     std::cout << fmt::format("recorded        {} to {}\n", s->first_recorded, s->last_recorded);
   }

@@ -15,6 +15,7 @@
 #include "harness/goal.h"
 #include "harness/plan.h"
 #include "scenarios/scenario.h"
+#include "util/durations.h"
 
 namespace lipbench::app {
 
@@ -45,7 +46,8 @@ void print_text(const Environment& env, const ExecutionResult& result) {
   for (const auto& [name, area] : result.final_state.mobile_area) {
     std::cout << "  " << name << ": at the " << area << "\n";
   }
-  std::cout << fmt::format("Steps: {}  Makespan: {:.2f} s\n", result.steps, result.makespan);
+  std::cout << fmt::format("Steps: {}  Makespan: {}\n", result.steps,
+                           format_seconds(result.makespan, 2));
   if (result.failure) {
     std::cout << "Failure: " << result.failure->robot << " " << result.failure->skill << ": "
               << result.failure->reason << "\n";

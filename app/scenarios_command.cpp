@@ -16,6 +16,7 @@
 
 #include "app/commands.h"
 #include "scenarios/scenario.h"
+#include "util/durations.h"
 #include "util/strings.h"
 
 namespace lipbench::app {
@@ -275,9 +276,9 @@ void validate(const ScenariosOptions& o) {
   }
   std::vector<std::string> bins;
   for (const auto& [steps, count] : histogram) bins.push_back(fmt::format("{}: {}", steps, count));
-  std::cout << fmt::format("{} trials validated in {:.2f} s, {} error{}; l_i distribution {{{}}}\n",
-                           results.size(), seconds, errors, errors == 1 ? "" : "s",
-                           fmt::join(bins, ", "));
+  std::cout << fmt::format("{} trials validated in {}, {} error{}; l_i distribution {{{}}}\n",
+                           results.size(), format_seconds(seconds, 2), errors,
+                           errors == 1 ? "" : "s", fmt::join(bins, ", "));
   if (errors > 0) throw ExitStatus{1};
 }
 

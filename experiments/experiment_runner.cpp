@@ -23,6 +23,7 @@
 #include "metrics/tables.h"
 #include "scenarios/scenario.h"
 #include "scenarios/trial_setup.h"
+#include "util/durations.h"
 
 namespace lipbench::experiments {
 
@@ -97,6 +98,8 @@ struct RunModels {
       sum.misses += c.misses;
       sum.backend_calls += c.backend_calls;
       sum.stored += c.stored;
+      sum.damaged += c.damaged;
+      sum.damaged_replaced += c.damaged_replaced;
     }
     return sum;
   }
@@ -166,6 +169,7 @@ void print_summary(const RunOutcome& outcome, const std::vector<TrialOutcome>& s
   std::map<std::string, std::pair<std::size_t, std::size_t>> by_planner;  // successes, trials
   long long calls = 0, hits = 0;
   std::set<std::string> sources, planners;
+  const MethodNames names(shown);
   for (const auto& t : shown) {
     auto& [ok, n] = by_planner[t.key.planner];
     ok += t.success ? 1 : 0;
@@ -177,15 +181,15 @@ void print_summary(const RunOutcome& outcome, const std::vector<TrialOutcome>& s
   }
   const std::size_t finished = outcome.resumed + outcome.ran;
   std::cout << fmt::format(
-      "lipbench: {} {} of {} trials in {:.1f} s with {} jobs ({} run now, {} from before)\n",
+      "lipbench: {} {} of {} trials in {} with {} jobs ({} run now, {} from before)\n",
       outcome.status == RunStatus::complete || outcome.status == RunStatus::incomplete
           ? "finished"
           : std::string(to_string(outcome.status)) + " after",
-      finished, outcome.total, wall_s, jobs, outcome.ran, outcome.resumed);
+      finished, outcome.total, format_seconds(wall_s, 1), jobs, outcome.ran, outcome.resumed);
   for (const auto& p : order_methods(planners)) {
     const auto [ok, n] = by_planner[p];
-    std::cout << fmt::format("  {:<10} {:>4} / {:<4} succeeded ({:.2f})\n", method_display_name(p),
-                             ok, n, static_cast<double>(ok) / static_cast<double>(n));
+    std::cout << fmt::format("  {:<10} {:>4} / {:<4} succeeded ({:.2f})\n", names(p), ok, n,
+                             static_cast<double>(ok) / static_cast<double>(n));
   }
   std::cout << fmt::format(
       "  LLM calls {}, cache hits {} ({:.0f} %), LLM time {}\n", calls, hits,
@@ -395,6 +399,7 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
     UnitResult result;
     result.record = record.to_json(setup.env);
     if (plan.repeats > 1) result.record["repeat"] = unit.key.repeat;
+    result.record["planner_name"] = planner_display_name(registry, spec);
     result.record["llm"] = plan.models.for_planner(unit.key.planner).to_display_string();
     if (record.llm_error) {
       result.error =
@@ -440,7 +445,9 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
   last["llm"] = {{"cache_hits", counters.hits},
                  {"cache_misses", counters.misses},
                  {"backend_calls", counters.backend_calls},
-                 {"cache_stored", counters.stored}};
+                 {"cache_stored", counters.stored},
+                 {"cache_damaged", counters.damaged},
+                 {"cache_damaged_replaced", counters.damaged_replaced}};
   manifest["status"] = to_string(outcome.status);
   manifest["trials_done"] = done.size() + summary.written;
   write_manifest(dir, manifest);
@@ -458,6 +465,16 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
             << "tables.json, trials.jsonl, manifest.json)\n";
   if (outcome.status != RunStatus::complete) {
     std::cout << "  resume with the same command and --resume\n";
+  }
+  if (counters.damaged_replaced > 0) {
+    std::cout << "  " << counters.damaged_replaced << " damaged cache entries were asked again and "
+              << "replaced in " << cache_file << "\n";
+  }
+  if (counters.damaged > counters.damaged_replaced) {
+    std::cerr << "lipbench: error: " << counters.damaged - counters.damaged_replaced
+              << " damaged cache entries in " << cache_file << " could not be replaced ("
+              << llm::to_string(plan.models.cache_mode)
+              << " mode); their trials errored and are left out of the tables\n";
   }
   if (plan.models.cache_mode == llm::CacheMode::replay) {
     outcome.replay_misses = counters.misses;

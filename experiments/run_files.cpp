@@ -22,7 +22,8 @@ std::string preamble(const nlohmann::json& manifest, const std::vector<TrialOutc
   std::set<std::string> planners;
   for (const auto& o : outcomes) planners.insert(o.key.planner);
   std::vector<std::string> methods;
-  for (const auto& p : order_methods(planners)) methods.push_back(method_display_name(p));
+  const MethodNames names(outcomes);
+  for (const auto& p : order_methods(planners)) methods.push_back(names(p));
   std::string text = fmt::format("{} trial records; methods: {}.", outcomes.size(), join(methods));
   if (left_out.count > 0) {
     std::vector<std::string> kinds;
@@ -44,8 +45,7 @@ std::string preamble(const nlohmann::json& manifest, const std::vector<TrialOutc
     model += ", latency preset " + s["latency"].get<std::string>();
   }
   for (const auto& [planner, llm] : run.value("llm_for", nlohmann::json::object()).items()) {
-    model +=
-        fmt::format(" ({}: {})", method_display_name(planner), llm.value("spec", std::string("?")));
+    model += fmt::format(" ({}: {})", names(planner), llm.value("spec", std::string("?")));
   }
   text +=
       fmt::format(" Model: {}; cache mode {}; execution mode {}; repeats {}.", model,

@@ -24,6 +24,10 @@ std::string planner_type(const std::string& name) {
   return name.substr(0, name.find(kVariantSeparator));
 }
 
+std::string planner_display_name(const PlannerRegistry& registry, const PlannerSpec& spec) {
+  return registry.info(spec.type).shown_name() + spec.name.substr(spec.type.size());
+}
+
 const llm::BackendSpec& ModelPlan::for_planner(const std::string& planner) const {
   const auto it = per_planner.find(planner);
   return it == per_planner.end() ? default_model : it->second;

@@ -62,6 +62,11 @@ struct PlannerSpec {
   bool operator==(const PlannerSpec&) const = default;
 };
 
+/// How tables show a planner row: the registered planner's display name, with a variant's
+/// suffix ("LiP-LLM@greedy" for "lip-llm@greedy"). Throws std::invalid_argument for an unknown
+/// planner type.
+std::string planner_display_name(const PlannerRegistry& registry, const PlannerSpec& spec);
+
 /// The language models of a run and their cache.
 struct ModelPlan {
   llm::BackendSpec default_model;  ///< --llm with --model/--base-url/--api-key-env merged in

@@ -90,11 +90,15 @@ struct PlannerParameter {
 /// Parameter values by name, as text (from `--planner-param name=value`).
 using PlannerParams = std::map<std::string, std::string>;
 
-/// A registered planner's name, one-line description and parameters.
+/// A registered planner's name, one-line description, parameters and display name.
 struct PlannerInfo {
-  std::string name;
+  std::string name;  ///< the registry name, in records and on the command line: "lip-llm"
   std::string description;
   std::vector<PlannerParameter> parameters;
+  /// How tables and reports show it ("LiP-LLM"); empty: by its name. A plugin sets its own.
+  std::string display_name;
+  /// display_name, or name when that is empty.
+  const std::string& shown_name() const { return display_name.empty() ? name : display_name; }
 };
 
 /// Makes a planner from parameter values (defaults filled in); throws std::invalid_argument for

@@ -8,6 +8,7 @@
 
 #include "llm/backend_factory.h"
 #include "llm_backends/openai_internal.h"
+#include "util/durations.h"
 
 namespace lipbench::llm {
 
@@ -229,10 +230,10 @@ LlmResult<Reply> OpenAIBackend::Impl::post(const std::string& path, const json& 
         last.kind = timed_out ? ErrorKind::timeout : ErrorKind::connection;
         last.http_status = 0;
         last.message = where + ": " +
-                       (timed_out ? fmt::format("no answer within {} s",
-                                                err == httplib::Error::ConnectionTimeout
-                                                    ? options.connect_timeout_s
-                                                    : options.read_timeout_s)
+                       (timed_out ? "no answer within " +
+                                        format_seconds(err == httplib::Error::ConnectionTimeout
+                                                           ? options.connect_timeout_s
+                                                           : options.read_timeout_s)
                                   : "connection failed (" + httplib::to_string(err) + ")");
         // A client whose connection failed is not reused.
       } else {

@@ -1,6 +1,7 @@
 // Moving cache entries in and out as JSON lines (`lipbench cache export` / `import`).
 
 #include "llm_cache/cache_internal.h"
+#include "util/durations.h"
 
 #include <sqlite3.h>
 #include <cmath>
@@ -75,7 +76,7 @@ LlmResult<ImportSummary> ResponseCache::import_jsonl(std::istream& in, bool repl
     e.tokens_out = j["tokens_out"].get<std::int64_t>();
     e.latency_s = j["latency_s"].get<double>();
     if (!std::isfinite(e.latency_s) || e.latency_s < 0.0) {
-      return bad("latency_s " + std::to_string(e.latency_s) + " is negative or not finite");
+      return bad("latency_s " + format_seconds(e.latency_s) + " is negative or not finite");
     }
     if (e.tokens_in < 0 || e.tokens_out < 0) return bad("a token count is negative");
     const auto source = parse_latency_source(j["latency_source"].get<std::string>());

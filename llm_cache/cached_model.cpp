@@ -27,7 +27,8 @@ CachedLanguageModel::CachedLanguageModel(std::unique_ptr<LanguageModel> backend,
 CachedLanguageModel::~CachedLanguageModel() = default;
 
 CacheCounters CachedLanguageModel::counters() const {
-  return {hits_.load(), misses_.load(), backend_calls_.load(), stored_.load()};
+  return {hits_.load(),   misses_.load(),  backend_calls_.load(),
+          stored_.load(), damaged_.load(), damaged_replaced_.load()};
 }
 
 namespace {
@@ -39,24 +40,22 @@ LlmResult<ScoreResponse> call_backend(LanguageModel& m, const ScoreRequest& r) {
   return m.score(r);
 }
 
-// Decodes a recorded entry as a response of the given type, with replayed stats.
-LlmResult<GenerateResponse> from_entry(const CacheEntry& e, const GenerateRequest& request,
-                                       const std::filesystem::path& path) {
+// The response a recorded entry holds; why it is damaged when find() marked it so, or its
+// response does not decode, or has the wrong number of texts.
+Result<GenerateResponse> decode_entry(const CacheEntry& e, const GenerateRequest& request) {
+  if (!e.damage.empty()) return fail(e.damage);
   auto r = decode_generate(e.response);
-  if (!r || r->texts.size() != static_cast<std::size_t>(request.n)) {
-    return cache_error(path, "entry " + e.key + " is damaged: " +
-                                 (r ? std::string("wrong number of texts") : r.error().message));
-  }
+  if (!r) return fail(r.error().message);
+  if (r->texts.size() != static_cast<std::size_t>(request.n)) return fail("wrong number of texts");
   return std::move(r).value();
 }
 
-LlmResult<ScoreResponse> from_entry(const CacheEntry& e, const ScoreRequest& request,
-                                    const std::filesystem::path& path) {
+// The same for a score entry: the wrong number of scores is damage.
+Result<ScoreResponse> decode_entry(const CacheEntry& e, const ScoreRequest& request) {
+  if (!e.damage.empty()) return fail(e.damage);
   auto r = decode_score(e.response);
-  if (!r || r->logprobs.size() != request.candidates.size()) {
-    return cache_error(path, "entry " + e.key + " is damaged: " +
-                                 (r ? std::string("wrong number of scores") : r.error().message));
-  }
+  if (!r) return fail(r.error().message);
+  if (r->logprobs.size() != request.candidates.size()) return fail("wrong number of scores");
   return std::move(r).value();
 }
 
@@ -72,23 +71,38 @@ LlmResult<Response> CachedLanguageModel::call(const Request& request, std::strin
   const std::string canonical = canonical_request(identity_, request);
   const std::string key = request_key(canonical);
 
+  // A recorded answer, with replayed stats; a damaged one is a cache error naming it.
   auto replayed = [&](const CacheEntry& e) -> LlmResult<Response> {
-    auto r = from_entry(e, request, cache_->path());
-    if (!r) return r;
-    r->stats = CallStats{e.tokens_in, e.tokens_out, e.latency_s, LatencySource::replayed, true};
+    auto r = decode_entry(e, request);
+    if (!r) {
+      return cache_error(cache_->path(), "entry " + e.key + " is damaged: " + r.error().message);
+    }
+    Response response = std::move(r).value();
+    response.stats =
+        CallStats{e.tokens_in, e.tokens_out, e.latency_s, LatencySource::replayed, true};
     ++hits_;
-    return r;
+    return response;
   };
+  auto damaged = [&](const CacheEntry& e) { return !decode_entry(e, request); };
 
+  // In read-write mode a damaged entry is asked again and replaced; elsewhere it is an error.
+  bool replace_damaged = false;
   if (mode_ != CacheMode::refresh) {
     auto found = cache_->find(key);
     if (!found) return Unexpected<LlmError>{found.error()};
-    if (*found) return replayed(**found);
-    ++misses_;
-    if (mode_ == CacheMode::replay) {
-      return llm_fail(ErrorKind::cache_miss, "replay: no cached response in " +
-                                                 cache_->path().string() + " for " +
-                                                 describe(identity_, request) + ", key " + key);
+    if (*found && damaged(**found)) {
+      ++damaged_;
+      if (mode_ != CacheMode::read_write) return replayed(**found);
+      replace_damaged = true;
+    } else if (*found) {
+      return replayed(**found);
+    } else {
+      ++misses_;
+      if (mode_ == CacheMode::replay) {
+        return llm_fail(ErrorKind::cache_miss, "replay: no cached response in " +
+                                                   cache_->path().string() + " for " +
+                                                   describe(identity_, request) + ", key " + key);
+      }
     }
   }
 
@@ -118,7 +132,7 @@ LlmResult<Response> CachedLanguageModel::call(const Request& request, std::strin
   if (flight) {
     // A call that finished between our lookup and our registration has recorded the answer.
     auto found = cache_->find(key);
-    if (found && *found) {
+    if (found && *found && !damaged(**found)) {
       finish(**found);
       return replayed(**found);
     }
@@ -151,12 +165,13 @@ LlmResult<Response> CachedLanguageModel::call(const Request& request, std::strin
                              : LatencySource::live;
   entry.recorded_at = utc_now();
   entry.backend_version = identity_.version;
-  auto written = cache_->insert(entry, mode_ == CacheMode::refresh);
+  auto written = cache_->insert(entry, mode_ == CacheMode::refresh || replace_damaged);
   if (!written) {
     finish(Unexpected<LlmError>{written.error()});
     return Unexpected<LlmError>{written.error()};
   }
   if (*written) ++stored_;
+  if (*written && replace_damaged) ++damaged_replaced_;
   finish(std::move(entry));
   response->stats.cache_hit = false;
   return std::move(response);

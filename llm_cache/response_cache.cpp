@@ -25,6 +25,7 @@
 
 #include "llm_cache/cache_internal.h"
 #include "llm_cache/canonical_backend.h"
+#include "util/durations.h"
 
 namespace lipbench::llm {
 
@@ -184,7 +185,7 @@ std::string damage_of(sqlite3_stmt* stmt) {
   }
   const double latency = sqlite3_column_double(stmt, 6);
   if (!std::isfinite(latency) || latency < 0.0) {
-    return "latency_s " + std::to_string(latency) + " is negative or not finite";
+    return "latency_s " + format_seconds(latency) + " is negative or not finite";
   }
   if (sqlite3_column_int64(stmt, 4) < 0 || sqlite3_column_int64(stmt, 5) < 0) {
     return "a token count is negative";
@@ -363,9 +364,12 @@ LlmResult<std::optional<CacheEntry>> ResponseCache::find(const std::string& key)
   const int rc = sqlite3_step(stmt);
   std::optional<CacheEntry> entry;
   if (rc == SQLITE_ROW) {
-    if (const std::string damage = damage_of(stmt); !damage.empty()) {
+    if (std::string damage = damage_of(stmt); !damage.empty()) {
       sqlite3_reset(stmt);
-      return cache_error(path_, "entry " + key + " is damaged: " + damage);
+      CacheEntry damaged;
+      damaged.key = key;
+      damaged.damage = std::move(damage);
+      return std::optional<CacheEntry>(std::move(damaged));
     }
     entry = read_entry(stmt);  // the response is decoded, and checked, where it is used
   } else if (rc != SQLITE_DONE) {

@@ -61,6 +61,9 @@ struct CacheEntry {
   LatencySource latency_source = LatencySource::live;  ///< live or modelled at recording time
   std::string recorded_at;                             ///< UTC, ISO 8601 ("2024-05-01T12:00:00Z")
   std::string backend_version;
+  /// Set by find() for a row that cannot be what this code wrote: why ("latency_s -560"); the
+  /// other fields but `key` are then empty. Empty for a sound entry.
+  std::string damage;
 };
 
 /// A summary of a cache file.
@@ -114,10 +117,10 @@ class ResponseCache {
 
   /// The entry with this key, nullopt when absent. Its `request` is left empty (not read back).
   /// A row whose values cannot be what this code wrote (unknown operation or latency source,
-  /// negative or non-finite latency, negative token counts) is a `cache` error "entry KEY is
-  /// damaged: ..." naming the file; an SQLite read failure is a `cache` error too (a damaged
-  /// page reads "the file is damaged"). CachedLanguageModel reports a response that does not
-  /// decode, or has the wrong number of texts or scores, the same way.
+  /// negative or non-finite latency, negative token counts) comes back with `damage` saying why;
+  /// an SQLite read failure is a `cache` error naming the file (a damaged page reads "the file
+  /// is damaged"). CachedLanguageModel treats a response that does not decode, or has the wrong
+  /// number of texts or scores, as damaged too.
   LlmResult<std::optional<CacheEntry>> find(const std::string& key);
 
   /// Records an entry. Without `replace` an existing entry with the same key is kept (the first
@@ -180,16 +183,21 @@ class ResponseCache {
 
 /// Counts of what a CachedLanguageModel did.
 struct CacheCounters {
-  std::int64_t hits = 0;           ///< answered from the cache (or from a concurrent call)
-  std::int64_t misses = 0;         ///< not in the cache (rw and replay modes)
-  std::int64_t backend_calls = 0;  ///< calls passed to the backend
-  std::int64_t stored = 0;         ///< entries written
+  std::int64_t hits = 0;              ///< answered from the cache (or from a concurrent call)
+  std::int64_t misses = 0;            ///< not in the cache (rw and replay modes)
+  std::int64_t backend_calls = 0;     ///< calls passed to the backend
+  std::int64_t stored = 0;            ///< entries written
+  std::int64_t damaged = 0;           ///< entries found damaged (counted once per lookup)
+  std::int64_t damaged_replaced = 0;  ///< damaged entries re-asked and rewritten (rw mode)
 };
 
 /// A LanguageModel that answers from a ResponseCache and records the backend's answers. On a hit
 /// the response carries the recorded latency with source `replayed` and `cache_hit` set. In
 /// read-write mode concurrent identical requests in one process make one backend call. Errors
-/// are never recorded. The backend's identity must not change while it is wrapped.
+/// are never recorded. A damaged entry never passes as an answer: read-write mode asks the
+/// backend again and replaces the entry (counted in damaged_replaced), replay mode fails the call
+/// with a `cache` error "entry KEY is damaged: ..." naming the file; both count it in `damaged`.
+/// The backend's identity must not change while it is wrapped.
 class CachedLanguageModel final : public LanguageModel {
  public:
   /// Wraps `backend`. `cache` may be null only in `off` mode (throws std::invalid_argument
@@ -225,7 +233,8 @@ class CachedLanguageModel final : public LanguageModel {
   ModelIdentity identity_;
   std::mutex flights_mutex_;
   std::unordered_map<std::string, std::shared_ptr<Flight>> flights_;
-  std::atomic<std::int64_t> hits_{0}, misses_{0}, backend_calls_{0}, stored_{0};
+  std::atomic<std::int64_t> hits_{0}, misses_{0}, backend_calls_{0}, stored_{0}, damaged_{0},
+      damaged_replaced_{0};
 };
 
 }  // namespace lipbench::llm

@@ -115,13 +115,23 @@ Result<TrialOutcome> parse_outcome(const nlohmann::json& record) {
                   read_field(record, "tokens_out", o.tokens_out, e, false) &&
                   read_field(record, "cache_hits", o.cache_hits, e, false) &&
                   read_field(record, "makespan_s", o.makespan_s, e, false) &&
-                  read_field(record, "mode", o.mode, e, false);
+                  read_field(record, "mode", o.mode, e, false) &&
+                  read_field(record, "planner_name", o.planner_name, e, false);
   if (!ok) return fail(e);
   if (o.min_steps <= 0) return fail("field \"min_steps\" is not positive");
   if (o.steps < 0) return fail("field \"steps\" is negative");
   if (!o.success && o.failure_kind.empty()) o.failure_kind = "unknown";
   if (o.success) o.failure_kind.clear();
   return o;
+}
+
+MethodNames::MethodNames(std::span<const TrialOutcome> outcomes) {
+  for (const auto& o : outcomes) names_.emplace(o.key.planner, o.method_name());
+}
+
+const std::string& MethodNames::operator()(const std::string& planner) const {
+  auto it = names_.find(planner);
+  return it == names_.end() ? planner : it->second;
 }
 
 Result<TrialsFile> read_trials_file(const std::filesystem::path& path) {

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -64,6 +65,27 @@ struct TrialOutcome {
   std::int64_t cache_hits = 0;
   double makespan_s = 0;
   std::string mode;  ///< "sync" or "async"
+  /// The record's "planner_name": how tables and reports show the planner (the registry's
+  /// display name, "LiP-LLM"); empty when the record has none.
+  std::string planner_name;
+
+  /// planner_name, or key.planner when that is empty.
+  const std::string& method_name() const {
+    return planner_name.empty() ? key.planner : planner_name;
+  }
+};
+
+/// The display names of the planner rows of a set of outcomes (their records' "planner_name").
+class MethodNames {
+ public:
+  MethodNames() = default;
+  /// The names the outcomes carry; the first one found for a row wins.
+  explicit MethodNames(std::span<const TrialOutcome> outcomes);
+  /// The display name of a planner row ("lip-llm" -> "LiP-LLM"); the row itself when unknown.
+  const std::string& operator()(const std::string& planner) const;
+
+ private:
+  std::map<std::string, std::string> names_;
 };
 
 /// Parses a trial record; an error naming the first missing or mistyped field.

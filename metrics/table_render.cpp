@@ -91,7 +91,7 @@ std::string render_markdown(const std::vector<Table>& tables, const RenderOption
     for (const auto& row : t.rows) {
       bool first = true;
       for (const auto& method : t.methods) {
-        out << "| " << (first ? row : "") << " | " << markdown_escape(method_display_name(method))
+        out << "| " << (first ? row : "") << " | " << markdown_escape(t.method_names(method))
             << " |";
         first = false;
         for (const auto& env : t.envs) {
@@ -118,8 +118,8 @@ std::string render_markdown(const std::vector<Table>& tables, const RenderOption
         << "|---|---|---|---:|---|---|---|---:|---:|---:|---:|---:|---|\n";
     for (const auto& c : t.cells) {
       const CellStats& s = c.stats;
-      out << "| " << c.row << " | " << markdown_escape(method_display_name(c.method)) << " | "
-          << c.env << " | " << s.trials << " | "
+      out << "| " << c.row << " | " << markdown_escape(t.method_names(c.method)) << " | " << c.env
+          << " | " << s.trials << " | "
           << fmt::format("{} [{}, {}]", format_rate(s.success_rate),
                          format_rate(s.success_rate_ci.lower), format_rate(s.success_rate_ci.upper))
           << " | "
@@ -158,7 +158,7 @@ std::string render_csv(const std::vector<Table>& tables, const RenderOptions& op
     for (const auto& c : t.cells) {
       const CellStats& s = c.stats;
       out << t.spec.id << "," << csv_field(c.row) << "," << csv_field(c.method) << ","
-          << csv_field(method_display_name(c.method)) << "," << csv_field(c.env) << "," << s.trials
+          << csv_field(t.method_names(c.method)) << "," << csv_field(c.env) << "," << s.trials
           << "," << s.successes << "," << csv_number(s.success_rate) << ","
           << csv_number(s.success_rate_ci.lower) << "," << csv_number(s.success_rate_ci.upper)
           << "," << csv_number(s.spl) << "," << csv_number(s.spl_ci.lower) << ","
@@ -210,8 +210,7 @@ std::string render_latex(const std::vector<Table>& tables, const RenderOptions& 
       out << "\\midrule\n";
       bool first = true;
       for (const auto& method : t.methods) {
-        out << (first ? latex_escape(row) : "") << " & "
-            << latex_escape(method_display_name(method));
+        out << (first ? latex_escape(row) : "") << " & " << latex_escape(t.method_names(method));
         first = false;
         for (const auto& env : t.envs) {
           const CellStats* s = t.find(row, method, env);
@@ -250,7 +249,7 @@ nlohmann::json tables_to_json(const std::vector<Table>& tables, const RenderOpti
       nlohmann::json j = {
           {"row", c.row},
           {"method", c.method},
-          {"method_name", method_display_name(c.method)},
+          {"method_name", t.method_names(c.method)},
           {"env", c.env},
           {"trials", s.trials},
           {"successes", s.successes},

@@ -76,13 +76,6 @@ std::vector<TableSpec> experiment_table_specs(const std::vector<ExperimentLayout
   return out;
 }
 
-std::string method_display_name(const std::string& planner) {
-  if (planner == "lip-llm") return "LiP-LLM";
-  if (planner == "roco") return "RoCo";
-  if (planner == "smart-llm") return "SMART-LLM";
-  return planner;
-}
-
 std::vector<std::string> order_methods(const std::set<std::string>& planners) {
   std::vector<std::string> out;
   for (const char* known : {"lip-llm", "roco", "smart-llm"}) {
@@ -106,6 +99,7 @@ std::vector<Table> build_tables(std::span<const TrialOutcome> outcomes,
                                 const std::vector<TableSpec>& specs,
                                 const AggregateOptions& options) {
   std::vector<Table> tables;
+  const MethodNames names(outcomes);
   for (const TableSpec& spec : specs) {
     using CellKey = std::tuple<std::string, std::string, std::string>;
     std::map<CellKey, std::vector<const TrialOutcome*>> groups;
@@ -135,6 +129,7 @@ std::vector<Table> build_tables(std::span<const TrialOutcome> outcomes,
     t.rows = in_spec_order(spec.rows, rows);
     t.envs = in_spec_order(spec.envs, envs);
     t.methods = order_methods(methods);
+    t.method_names = names;
     for (const auto& row : t.rows) {
       for (const auto& method : t.methods) {
         for (const auto& env : t.envs) {

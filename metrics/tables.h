@@ -57,10 +57,6 @@ struct ExperimentLayout {
 /// constraint" (rows: its constraints) and, when E has levels, "E-level" (rows: its levels).
 std::vector<TableSpec> experiment_table_specs(const std::vector<ExperimentLayout>& experiments);
 
-/// The name of a method in tables: LiP-LLM, RoCo, SMART-LLM for lip-llm, roco, smart-llm; any
-/// other planner by its registry name.
-std::string method_display_name(const std::string& planner);
-
 /// Planners in table order: lip-llm, roco, smart-llm (those present), then the others by name.
 std::vector<std::string> order_methods(const std::set<std::string>& planners);
 
@@ -80,6 +76,7 @@ struct Table {
   std::vector<std::string> methods;
   std::vector<std::string> envs;
   std::vector<TableCell> cells;  ///< row-major: row, method, env; cells without trials left out
+  MethodNames method_names;      ///< how `methods` are shown: their records' planner_name
 
   /// The statistics of a cell, nullptr when it has no trials.
   const CellStats* find(const std::string& row, const std::string& method,

@@ -63,7 +63,7 @@ std::string table_bar_chart(const Table& table, const PaperTables* paper) {
   double legend_end = kLeft;
   for (const auto& method : table.methods) {
     legend_x.push_back(legend_end);
-    legend_end += 16 + monospace_width(char_count(method_display_name(method)), 12) + 14;
+    legend_end += 16 + monospace_width(char_count(table.method_names(method)), 12) + 14;
   }
   const double paper_x = legend_end;
   if (paper) legend_end += 18 + monospace_width(char_count("paper"), 12);
@@ -80,7 +80,7 @@ std::string table_bar_chart(const Table& table, const PaperTables* paper) {
   for (std::size_t m = 0; m < table.methods.size(); ++m) {
     const std::string& method = table.methods[m];
     svg.rect(legend_x[m], 8, 12, 12, attribute("fill", method_colour(method, table.methods)));
-    svg.text(legend_x[m] + 16, 18, method_display_name(method),
+    svg.text(legend_x[m] + 16, 18, table.method_names(method),
              " font-size=\"12\" fill=\"#222222\"");
   }
   if (paper) {
@@ -114,7 +114,7 @@ std::string table_bar_chart(const Table& table, const PaperTables* paper) {
         const double x = x0 + static_cast<double>(m) * kBarWidth;
         svg.begin_group("metric-bar",
                         fmt::format("{} {} {}: {} {:.2f} [{:.2f}, {:.2f}] ({} trials)",
-                                    method_display_name(method), clusters[c].env, clusters[c].row,
+                                    table.method_names(method), clusters[c].env, clusters[c].row,
                                     panels[p].name, value, ci.lower, ci.upper, s->trials),
                         attribute("data-method", method) + attribute("data-env", clusters[c].env) +
                             attribute("data-row", clusters[c].row));
@@ -146,7 +146,8 @@ std::string table_bar_chart(const Table& table, const PaperTables* paper) {
 }
 
 std::string failure_chart(const FailureCounts& failures,
-                          const std::map<std::string, std::size_t>& trials) {
+                          const std::map<std::string, std::size_t>& trials,
+                          const MethodNames& names) {
   std::set<std::string> kinds;
   std::set<std::string> planners;
   for (const auto& [planner, by_kind] : failures) {
@@ -174,8 +175,7 @@ std::string failure_chart(const FailureCounts& failures,
     const std::string& planner = order[i];
     const double y = top + static_cast<double>(i) * row;
     const std::size_t total = trials.count(planner) ? trials.at(planner) : 0;
-    svg.text(left - 8, y + 15, method_display_name(planner), " font-size=\"12\" fill=\"#222222\"",
-             Anchor::end);
+    svg.text(left - 8, y + 15, names(planner), " font-size=\"12\" fill=\"#222222\"", Anchor::end);
     svg.rect(left, y + 3, plot, row - 8, " fill=\"#f0f0f0\"");
     double x = left;
     std::size_t failed = 0;
@@ -183,10 +183,9 @@ std::string failure_chart(const FailureCounts& failures,
     if (it != failures.end()) {
       for (const auto& [kind, n] : it->second) {
         const double w = total ? plot * static_cast<double>(n) / static_cast<double>(total) : 0;
-        svg.begin_group(
-            "failure-kind",
-            fmt::format("{}: {} {} of {} trials", method_display_name(planner), n, kind, total),
-            attribute("data-planner", planner) + attribute("data-kind", kind));
+        svg.begin_group("failure-kind",
+                        fmt::format("{}: {} {} of {} trials", names(planner), n, kind, total),
+                        attribute("data-planner", planner) + attribute("data-kind", kind));
         svg.rect(x, y + 3, w, row - 8, attribute("fill", kind_colour(kind)));
         svg.end_group();
         x += w;

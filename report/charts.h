@@ -24,8 +24,10 @@ std::string table_bar_chart(const Table& table, const PaperTables* paper);
 using FailureCounts = std::map<std::string, std::map<std::string, std::size_t>>;
 
 /// A horizontal stacked bar per planner (class "failure-chart"): its failed trials split by
-/// failure kind, with a legend. `trials` gives each planner's number of trials (the bar's scale).
+/// failure kind, with a legend. `trials` gives each planner's number of trials (the bar's scale);
+/// planners are shown by `names`.
 std::string failure_chart(const FailureCounts& failures,
-                          const std::map<std::string, std::size_t>& trials);
+                          const std::map<std::string, std::size_t>& trials,
+                          const MethodNames& names);
 
 }  // namespace lipbench::report

@@ -63,7 +63,7 @@ std::string result_text(const TrialView& t) {
 std::string trial_heading(const TrialView& t) {
   const auto& o = t.outcome;
   return fmt::format("{} {} · {}{} · steps {} (min {}) · SPL {:.2f}", o.success ? "✓" : "✗",
-                     o.key.trial, method_display_name(o.key.planner),
+                     o.key.trial, o.method_name(),
                      o.key.repeat ? fmt::format(" #{}", o.key.repeat) : "", o.steps, o.min_steps,
                      t.spl);
 }
@@ -122,6 +122,9 @@ std::string failures_section(const std::vector<TrialView>& trials) {
   std::map<std::string, std::size_t> totals;
   std::map<std::string, std::map<std::string, std::size_t>> reasons;
   std::set<std::string> kinds, planners;
+  std::vector<TrialOutcome> outcomes;
+  for (const auto& t : trials) outcomes.push_back(t.outcome);
+  const MethodNames names(outcomes);
   for (const auto& t : trials) {
     const std::string& p = t.outcome.key.planner;
     planners.insert(p);
@@ -133,7 +136,7 @@ std::string failures_section(const std::vector<TrialView>& trials) {
     ++reasons[p][t.failure.value_or("(no reason recorded)")];
   }
   std::string out = "<section id=\"failures\">\n<h2>Failures by planner</h2>\n";
-  out += "<figure class=\"chart\">" + failure_chart(by_kind, totals) + "</figure>\n";
+  out += "<figure class=\"chart\">" + failure_chart(by_kind, totals, names) + "</figure>\n";
   out += "<table class=\"failures\">\n<thead><tr><th>Method</th><th>Trials</th><th>Failed</th>";
   for (const auto& k : kinds) out += "<th>" + esc(k) + "</th>";
   out += "</tr></thead>\n<tbody>\n";
@@ -141,9 +144,9 @@ std::string failures_section(const std::vector<TrialView>& trials) {
   for (const auto& p : order) {
     std::size_t failed = 0;
     for (const auto& [k, n] : by_kind[p]) failed += n;
-    out += "<tr><td>" + esc(method_display_name(p)) + "</td><td class=\"num\">" +
-           std::to_string(totals[p]) + "</td><td class=\"num\">" + std::to_string(failed) + " (" +
-           percent(failed, totals[p]) + ")</td>";
+    out += "<tr><td>" + esc(names(p)) + "</td><td class=\"num\">" + std::to_string(totals[p]) +
+           "</td><td class=\"num\">" + std::to_string(failed) + " (" + percent(failed, totals[p]) +
+           ")</td>";
     for (const auto& k : kinds) {
       out +=
           "<td class=\"num\">" + std::to_string(by_kind[p].count(k) ? by_kind[p][k] : 0) + "</td>";
@@ -158,7 +161,7 @@ std::string failures_section(const std::vector<TrialView>& trials) {
     std::stable_sort(sorted.begin(), sorted.end(),
                      [](const auto& a, const auto& b) { return a.first > b.first; });
     constexpr std::size_t kShown = 10;
-    out += "<h3>" + esc(method_display_name(p)) + ": most frequent failure reasons</h3>\n" +
+    out += "<h3>" + esc(names(p)) + ": most frequent failure reasons</h3>\n" +
            "<table class=\"failure-reasons\">\n<thead><tr><th>Trials</th><th>Reason</th></tr>" +
            "</thead>\n<tbody>\n";
     for (std::size_t i = 0; i < std::min(kShown, sorted.size()); ++i) {
@@ -318,8 +321,8 @@ std::string run_report_html(const RunReportInput& input) {
         o.key.trial + (o.key.repeat ? fmt::format(" #{}", o.key.repeat) : std::string());
     out += "<tr class=\"trial\" data-trial=\"" + esc(o.key.trial) + "\" data-planner=\"" +
            esc(o.key.planner) + "\"><td><a href=\"" + esc(trial_page_path(o.key)) + "\">" +
-           esc(name) + "</a></td><td>" + esc(method_display_name(o.key.planner)) +
-           "</td><td class=\"" + status + "\">" +
+           esc(name) + "</a></td><td>" + esc(o.method_name()) + "</td><td class=\"" + status +
+           "\">" +
            esc(o.success ? "✓ success"
                          : "✗ " + (o.failure_kind.empty() ? std::string("?") : o.failure_kind)) +
            "</td><td class=\"num\">" + fmt::format("{} ({})", o.steps, o.min_steps) +

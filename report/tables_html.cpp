@@ -37,7 +37,7 @@ std::string render_html(const std::vector<Table>& tables, const RenderOptions& o
           out << "<th rowspan=\"" << t.methods.size() << "\">" << xml_escape(row) << "</th>";
         }
         first = false;
-        out << "<td class=\"method\">" << xml_escape(method_display_name(method)) << "</td>";
+        out << "<td class=\"method\">" << xml_escape(t.method_names(method)) << "</td>";
         for (const auto& env : t.envs) {
           const CellStats* s = t.find(row, method, env);
           for (Metric m : kMetrics) {

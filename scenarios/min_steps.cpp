@@ -20,6 +20,7 @@
 #include "harness/simulator.h"
 #include "scenarios/min_steps_heuristic.h"
 #include "scenarios/min_steps_round.h"
+#include "util/durations.h"
 
 namespace lipbench {
 
@@ -272,9 +273,10 @@ class Search {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     limit_hit_message_ = fmt::format(
-        "search gave up after {:.1f} s / {} states expanded without a verified plan (budget: "
-        "{} states, {:.0f} s per trial)",
-        seconds, expanded_, options_.max_expansions, options_.max_seconds);
+        "search gave up after {} / {} states expanded without a verified plan (budget: "
+        "{} states, {} per trial)",
+        format_seconds(seconds, 1), expanded_, options_.max_expansions,
+        format_seconds(options_.max_seconds));
     return true;
   }
 

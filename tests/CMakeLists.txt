@@ -19,6 +19,7 @@ function(lipbench_add_test)
   gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
 endfunction()
 
+add_subdirectory(util)
 add_subdirectory(metrics)
 add_subdirectory(llm)
 add_subdirectory(llm_cache)

@@ -54,7 +54,10 @@ class StepwisePlanner : public Planner {
 };
 
 void register_stepwise(PlannerRegistry& registry) {
-  registry.add({"stepwise", "example plugin: the LLM's next skill, one robot per step", {}},
+  registry.add({"stepwise",
+                "example plugin: the LLM's next skill, one robot per step",
+                {},
+                "Stepwise (example)"},
                [](const PlannerParams&) { return std::make_unique<StepwisePlanner>(); });
 }
 

@@ -44,7 +44,8 @@ void register_oracle_planner(PlannerRegistry& registry) {
   registry.add({"oracle",
                 "calibration baseline: executes the trial's optimal reference plan (privileged; "
                 "success 1 and SPL 1 by construction)",
-                {}},
+                {},
+                "Oracle"},
                [](const PlannerParams&) { return std::make_unique<OraclePlanner>(); });
 }
 

@@ -80,7 +80,8 @@ void register_sequential_planner(PlannerRegistry& registry) {
        "dependency graph, no parallel allocation)",
        {{"alpha", "0.3", "distance weight of equation (1) choosing each skill's robot"},
         {"scoring", "batched", "batched (one request per line) or per-candidate"},
-        {"max_skills", "40", "skill-list length at which generation fails"}}},
+        {"max_skills", "40", "skill-list length at which generation fails"}},
+       "Sequential"},
       [](const PlannerParams& params) { return std::make_unique<SequentialPlanner>(params); });
 }
 

@@ -223,7 +223,8 @@ void register_lip_llm_planner(PlannerRegistry& registry) {
                  {"tie_break", "canonical",
                   "among tied optimal assignments: canonical (solver-independent) or solver"},
                  {"dependency_max_tokens", "1024",
-                  "token cap of the dependency answer; an answer cut there is a parse failure"}}},
+                  "token cap of the dependency answer; an answer cut there is a parse failure"}},
+                "LiP-LLM"},
                [](const PlannerParams& params) { return std::make_unique<LipLlmPlanner>(params); });
 }
 

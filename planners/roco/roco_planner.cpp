@@ -360,7 +360,8 @@ void register_roco_planner(PlannerRegistry& registry) {
         {"history", "full",
          "[History]: full (each round's chat and action) or outcomes (one line per round)"},
         {"max_tokens", "512", "tokens per dialogue call"},
-        {"temperature", "0", "sampling temperature of the dialogue calls"}}},
+        {"temperature", "0", "sampling temperature of the dialogue calls"}},
+       "RoCo"},
       [](const PlannerParams& params) { return std::make_unique<RocoPlanner>(params); });
 }
 

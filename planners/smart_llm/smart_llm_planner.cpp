@@ -179,7 +179,8 @@ void register_smart_llm_planner(PlannerRegistry& registry) {
         {"continue_after_failure", "true",
          "a failed skill does not end the trial: the plan runs on and the final state is judged"},
         {"show_object_access", "false",
-         "keep the observation's per-object 'Reachable by ...; graspable by ...' sentences"}}},
+         "keep the observation's per-object 'Reachable by ...; graspable by ...' sentences"}},
+       "SMART-LLM"},
       [](const PlannerParams& params) { return std::make_unique<SmartLlmPlanner>(params); });
 }
 

@@ -11,7 +11,7 @@ add_dependencies(app_input_errors_tests lipbench)
 
 # `lipbench run`, `merge` and `report` run as a program (experiments and tables).
 lipbench_add_test(NAME run_command_tests SOURCES run_command_test.cpp
-  LIBS nlohmann_json::nlohmann_json)
+  LIBS nlohmann_json::nlohmann_json SQLite::SQLite3)
 add_dependencies(run_command_tests lipbench)
 
 # `--plugin`, the baselines and docs/adding-a-planner.md, run as a program (harness/plugin.h).

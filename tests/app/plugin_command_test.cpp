@@ -74,10 +74,10 @@ TEST_F(PluginCommand, RunOfTheBaselinesPutsOracleRowsAtOne) {
       "--jobs 2 --out " +
       dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("oracle       30 / 30   succeeded (1.00)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Oracle       30 / 30   succeeded (1.00)"), std::string::npos) << r.out;
   const std::string tables = read_text(dir / "tables.md");
-  EXPECT_NE(tables.find("| G1 | oracle | **1.00** | **1.00** |"), std::string::npos) << tables;
-  EXPECT_NE(tables.find("| sequential |"), std::string::npos) << tables;
+  EXPECT_NE(tables.find("| G1 | Oracle | **1.00** | **1.00** |"), std::string::npos) << tables;
+  EXPECT_NE(tables.find("| Sequential |"), std::string::npos) << tables;
   const auto manifest = nlohmann::json::parse(read_text(dir / "manifest.json"));
   EXPECT_EQ(manifest["plugins"], nlohmann::json::array());
 }

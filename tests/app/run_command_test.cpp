@@ -20,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include <sqlite3.h>
 #include <nlohmann/json.hpp>
 
 #include "program_support.h"
@@ -312,6 +313,69 @@ TEST_F(RunCommand, ReplayFromACompleteCacheMakesNoBackendCall) {
   EXPECT_EQ(read_json(root_ / "misses" / "manifest.json")["status"], "failed");
 }
 
+/// Runs one statement on an SQLite file; the first column of its first row as text ("" when none).
+std::string sql(const fs::path& file, const std::string& statement) {
+  sqlite3* db = nullptr;
+  std::string first;
+  EXPECT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+  char* error = nullptr;
+  const int rc = sqlite3_exec(
+      db, statement.c_str(),
+      [](void* out, int columns, char** values, char**) {
+        auto& text = *static_cast<std::string*>(out);
+        if (text.empty() && columns > 0 && values[0]) text = values[0];
+        return 0;
+      },
+      &first, &error);
+  EXPECT_EQ(rc, SQLITE_OK) << (error ? error : "");
+  sqlite3_free(error);
+  sqlite3_close(db);
+  return first;
+}
+
+TEST_F(RunCommand, DamagedCacheEntriesAreCountedInTheManifestAndReplacedInReadWriteMode) {
+  const std::string selection = kSelection + " --planners roco --jobs 2";
+  const fs::path recorded = root_ / "recorded";
+  ASSERT_EQ(lipbench("run " + selection + " --out " + recorded.string()).exit_code, 0);
+  const fs::path cache = recorded / "llm-cache.sqlite";
+  // Every recorded latency made negative, as a tampered file shows it (Time -560 s replayed).
+  sql(cache, "UPDATE responses SET latency_s = -560");
+  const int entries = std::stoi(sql(cache, "SELECT COUNT(*) FROM responses"));
+  ASSERT_GT(entries, 0);
+
+  // Replay: a damaged entry is no answer; its trial errors, and the run says how many.
+  const ProgramRun replay = lipbench("run " + selection + " --cache " + cache.string() +
+                                     " --cache-mode replay --out " + (root_ / "replay").string());
+  EXPECT_NE(replay.exit_code, 0);
+  EXPECT_NE(replay.err.find("damaged cache entries in " + cache.string() +
+                            " could not be replaced (replay mode)"),
+            std::string::npos)
+      << replay.err;
+  const json replay_llm = read_json(root_ / "replay" / "manifest.json")["sessions"].back()["llm"];
+  EXPECT_GT(replay_llm["cache_damaged"].get<int>(), 0);
+  EXPECT_EQ(replay_llm["cache_damaged_replaced"], 0);
+  EXPECT_EQ(replay_llm["backend_calls"], 0);
+
+  // Read-write: each damaged entry is asked again and replaced, counted, and the run is the
+  // run that recorded them.
+  const fs::path rw = root_ / "rw";
+  const ProgramRun again =
+      lipbench("run " + selection + " --cache " + cache.string() + " --out " + rw.string());
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find(std::to_string(entries) +
+                           " damaged cache entries were asked again and "
+                           "replaced in " +
+                           cache.string()),
+            std::string::npos)
+      << again.out;
+  const json rw_llm = read_json(rw / "manifest.json")["sessions"].back()["llm"];
+  EXPECT_EQ(rw_llm["cache_damaged"], entries);
+  EXPECT_EQ(rw_llm["cache_damaged_replaced"], entries);
+  EXPECT_EQ(rw_llm["backend_calls"], entries);
+  EXPECT_EQ(sql(cache, "SELECT COUNT(*) FROM responses WHERE latency_s < 0"), "0");
+  EXPECT_EQ(comparable_records(rw), comparable_records(recorded));
+}
+
 TEST_F(RunCommand, ReportRendersTheSameTablesAgain) {
   const fs::path dir = baseline();
   const fs::path again = root_ / "again";
@@ -399,7 +463,12 @@ TEST_F(RunCommand, PlannerVariantsFillTheirOwnRows) {
   EXPECT_EQ(per_planner["lip-llm@greedy"], 15);
   const json manifest = read_json(dir / "manifest.json");
   EXPECT_EQ(manifest["run"]["planner_params"]["lip-llm@greedy"]["solver"], "greedy");
-  EXPECT_NE(read_text(dir / "tables.md").find("lip-llm@greedy"), std::string::npos);
+  // A variant is shown by its planner's display name with the variant's suffix.
+  EXPECT_NE(read_text(dir / "tables.md").find("| LiP-LLM@greedy |"), std::string::npos);
+  for (const auto& [key, record] : comparable_records(dir)) {
+    EXPECT_EQ(record["planner_name"],
+              record["planner"] == "lip-llm" ? "LiP-LLM" : "LiP-LLM@greedy");
+  }
   const ProgramRun bad = lipbench("run " + kSelection +
                                   " --planners lip-llm@greedy --planner-param "
                                   "lip-llm@greedy:no_such_parameter=1 --out " +

@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <fstream>
+#include <iterator>
+
 #include "experiments/run_directory.h"
 #include "llm_backends/reference/reference_model.h"
 #include "planners/planners.h"
@@ -21,7 +24,7 @@ TEST(RunExperiments, APlannerWhoseFactoryThrowsFailsItsOwnTrialsOnly) {
   fs::remove_all(dir);
   PlannerRegistry registry;
   register_planners(registry);
-  registry.add({"broken", "a planner that cannot be made", {}},
+  registry.add({"broken", "a planner that cannot be made", {}, "Broken"},
                [](const PlannerParams&) -> std::unique_ptr<Planner> {
                  throw std::runtime_error("no model file");
                });
@@ -59,6 +62,45 @@ TEST(RunExperiments, APlannerWhoseFactoryThrowsFailsItsOwnTrialsOnly) {
   EXPECT_EQ(broken, 15);
   EXPECT_EQ(read_manifest(dir)["status"], "complete");
   EXPECT_TRUE(fs::exists(dir / "tables.md"));
+  fs::remove_all(dir);
+}
+
+TEST(RunExperiments, RecordsAndTablesShowEachPlannerByItsRegisteredDisplayName) {
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("experiment_runner_names_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  PlannerRegistry registry;
+  register_planners(registry);
+  registry.add({"named", "the oracle under a display name of its own", {}, "My Planner"},
+               [&registry](const PlannerParams&) { return registry.create("oracle", {}); });
+  llm::LanguageModelRegistry backends;
+  llm::register_reference_backend(backends);
+  RunComponents components{registry, {}, [&](const llm::BackendSpec& spec, const fs::path&) {
+                             return std::make_unique<llm::CachedLanguageModel>(
+                                 backends.create(spec), nullptr, llm::CacheMode::off);
+                           }};
+  RunPlan plan;
+  plan.selection.experiment = "exp1";
+  plan.selection.envs = {"A"};
+  plan.selection.groups = {"G1"};
+  plan.selection.constraints = {"C1"};
+  plan.planners = {"named", "oracle@again"};
+  plan.models.default_model = llm::BackendSpec::parse("reference");
+  plan.models.cache_mode = llm::CacheMode::off;
+  plan.jobs = 2;
+  plan.out = dir;
+  std::atomic<bool> stop{false};
+  ASSERT_EQ(run_experiments(plan, components, stop).status, RunStatus::complete);
+  const RunRecords records = read_run_records(trials_path(dir));
+  ASSERT_EQ(records.outcomes.size(), 30u);
+  for (const auto& o : records.outcomes) {
+    EXPECT_EQ(o.planner_name, o.key.planner == "named" ? "My Planner" : "Oracle@again");
+  }
+  std::ifstream in(dir / "tables.md");
+  const std::string tables((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(tables.find("| My Planner |"), std::string::npos) << tables;
+  EXPECT_NE(tables.find("| Oracle@again |"), std::string::npos) << tables;
+  EXPECT_EQ(tables.find("| named |"), std::string::npos) << tables;
   fs::remove_all(dir);
 }
 

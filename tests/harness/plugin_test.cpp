@@ -28,7 +28,7 @@ std::vector<std::string> names(const PlannerRegistry& registry) {
 /// contains `expected`; the registry must be unchanged.
 void expect_refused(const std::string& path, const std::string& expected) {
   PlannerRegistry registry;
-  registry.add({"existing", "", {}}, [](const PlannerParams&) { return nullptr; });
+  registry.add({"existing", "", {}, ""}, [](const PlannerParams&) { return nullptr; });
   auto loaded = load_planner_plugin(path, registry);
   ASSERT_FALSE(loaded) << path << " was loaded";
   const std::string& message = loaded.error().message;

@@ -426,7 +426,43 @@ TEST(ResponseCache, TamperedRowsAreDamagedEntriesNamingTheFileAndKey) {
       EXPECT_NE(m.find("entry " + key + " is damaged"), std::string::npos) << m;
       EXPECT_NE(m.find(tampered.reason), std::string::npos) << m;
       EXPECT_EQ(w.fake->score_calls, 0) << "a damaged entry must not pass as an answer";
+      EXPECT_EQ(w.model->counters().damaged, 1) << tampered.update;
+      EXPECT_EQ(w.model->counters().damaged_replaced, 0) << tampered.update;
     }
+  }
+}
+
+TEST(ResponseCache, ADamagedEntryIsAskedAgainAndReplacedInReadWriteModeAndCounted) {
+  for (const char* update :
+       {"UPDATE responses SET latency_s = -560 WHERE operation = 'score'",
+        "UPDATE responses SET response = '{\"logprobs\":[-1.5],\"candidate_tokens\":[1]}' "
+        "WHERE operation = 'score'"}) {
+    TempDir dir;
+    const auto path = recorded_cache(dir);
+    run_sql(path, update);
+    {
+      auto w = wrap(open_cache(path), CacheMode::read_write);
+      const auto r = w.model->score(score_request());
+      ASSERT_TRUE(r.ok()) << update << ": " << r.error().message;
+      EXPECT_EQ(w.fake->score_calls, 1) << update;
+      EXPECT_FALSE(r->stats.cache_hit);
+      EXPECT_EQ(r->logprobs.size(), score_request().candidates.size());
+      const CacheCounters c = w.model->counters();
+      EXPECT_EQ(c.damaged, 1) << update;
+      EXPECT_EQ(c.damaged_replaced, 1) << update;
+      EXPECT_EQ(c.misses, 0) << update;
+      // The sound generate entry beside it is still a hit.
+      ASSERT_TRUE(w.model->generate(chat_request()).ok());
+      EXPECT_EQ(w.model->counters().hits, 1);
+    }
+    // The replacement is a sound entry: replay answers it without the backend.
+    auto replay = wrap(open_cache(path), CacheMode::replay);
+    const auto again = replay.model->score(score_request());
+    ASSERT_TRUE(again.ok()) << update << ": " << again.error().message;
+    EXPECT_TRUE(again->stats.cache_hit);
+    EXPECT_GE(again->stats.latency_s, 0.0);
+    EXPECT_EQ(replay.fake->score_calls, 0);
+    EXPECT_EQ(replay.model->counters().damaged, 0);
   }
 }
 

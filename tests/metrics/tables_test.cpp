@@ -37,6 +37,9 @@ TrialOutcome outcome(const std::string& trial, const std::string& planner, bool 
   o.cache_hits = steps;
   o.makespan_s = 12.5 * steps;
   o.mode = "sync";
+  const std::map<std::string, std::string> names{
+      {"lip-llm", "LiP-LLM"}, {"roco", "RoCo"}, {"smart-llm", "SMART-LLM"}};
+  if (auto it = names.find(planner); it != names.end()) o.planner_name = it->second;
   return o;
 }
 
@@ -92,10 +95,32 @@ PaperTables shipped_paper() {
 TEST(Methods, PaperOrderThenOthersByName) {
   EXPECT_EQ(order_methods({"zeta", "smart-llm", "lip-llm", "alpha"}),
             (std::vector<std::string>{"lip-llm", "smart-llm", "alpha", "zeta"}));
-  EXPECT_EQ(method_display_name("lip-llm"), "LiP-LLM");
-  EXPECT_EQ(method_display_name("roco"), "RoCo");
-  EXPECT_EQ(method_display_name("smart-llm"), "SMART-LLM");
-  EXPECT_EQ(method_display_name("my-planner"), "my-planner");
+}
+
+TEST(Methods, AreShownByTheNameTheirRecordsCarryElseByTheirRow) {
+  auto outcome = [](const std::string& planner, const std::string& name) {
+    nlohmann::json record = {{"trial", "exp1:A:G1-01:C1"},
+                             {"planner", planner},
+                             {"success", true},
+                             {"steps", 2},
+                             {"min_steps", 2},
+                             {"process_time_s", 1.0}};
+    if (!name.empty()) record["planner_name"] = name;
+    auto o = parse_outcome(record);
+    if (!o) throw std::runtime_error(o.error().message);
+    return *o;
+  };
+  const std::vector<TrialOutcome> outcomes{outcome("lip-llm", "LiP-LLM"),
+                                           outcome("mine@fast", "Mine@fast"), outcome("old", "")};
+  const MethodNames names(outcomes);
+  EXPECT_EQ(names("lip-llm"), "LiP-LLM");
+  EXPECT_EQ(names("mine@fast"), "Mine@fast");
+  EXPECT_EQ(names("old"), "old");  // a record written before planner_name existed
+  EXPECT_EQ(names("absent"), "absent");
+  const auto tables = build_tables(outcomes, paper_table_specs());
+  ASSERT_FALSE(tables.empty());
+  EXPECT_EQ(tables.front().method_names("mine@fast"), "Mine@fast");
+  EXPECT_NE(render_markdown(tables).find("| Mine@fast |"), std::string::npos);
 }
 
 TEST(Format, AsThePaperPrints) {

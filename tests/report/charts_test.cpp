@@ -60,7 +60,7 @@ TEST(FailureChart, OneSegmentPerPlannerAndKind) {
                                   {"lip-llm", {{"goal", 1}}}};
   const std::map<std::string, std::size_t> trials = {
       {"roco", 10}, {"lip-llm", 10}, {"smart-llm", 10}};
-  const auto summary = parse_xml(failure_chart(failures, trials));
+  const auto summary = parse_xml(failure_chart(failures, trials, MethodNames{}));
   ASSERT_TRUE(summary.ok) << summary.error;
   const auto segments = summary.find("g", "failure-kind");
   ASSERT_EQ(segments.size(), 3u);

@@ -7,7 +7,7 @@
 namespace {
 
 void register_then_throw(lipbench::PlannerRegistry& registry) {
-  registry.add({"test-partial", "never visible", {}},
+  registry.add({"test-partial", "never visible", {}, "Never Visible"},
                [](const lipbench::PlannerParams&) { return std::unique_ptr<lipbench::Planner>(); });
   throw std::runtime_error("test plugin refuses to register");
 }

@@ -18,8 +18,9 @@ class FinishAtOnce : public lipbench::Planner {
 };
 
 void register_test_planners(lipbench::PlannerRegistry& registry) {
-  registry.add({"test-idle", "test plugin: finishes at once", {{"unused", "1", "a parameter"}}},
-               [](const lipbench::PlannerParams&) { return std::make_unique<FinishAtOnce>(); });
+  registry.add(
+      {"test-idle", "test plugin: finishes at once", {{"unused", "1", "a parameter"}}, "Test Idle"},
+      [](const lipbench::PlannerParams&) { return std::make_unique<FinishAtOnce>(); });
 }
 
 }  // namespace
