@@ -31,7 +31,7 @@ std::string joint_step_answer(const ReferenceContext& context, const std::string
     auto it = rounds.front().find(robot);
     text += robot + ": " + (it == rounds.front().end() ? "stay()" : it->second.text()) + "\n";
   }
-  return context.corrupt_names(text, 0x5739ull);
+  return context.corrupt_names(text, instruction, 0x5739ull);
 }
 
 }  // namespace

@@ -13,7 +13,7 @@
 #include "harness/trial_runner.h"
 #include "llm/prompt_forms.h"
 #include "llm_backends/reference/reference_model.h"
-#include "scenarios/environments.h"
+#include "tests/fixtures/shipped_environment.h"
 #include "scenarios/trial_setup.h"
 
 namespace lipbench {
@@ -105,9 +105,8 @@ class NumberedListPlanner : public Planner {
 TrialSetup trial(const std::string& instruction, Goal goal) {
   TrialSetup setup;
   setup.trial_id = "test:A:C1";
-  setup.env = builtin_environment("A");
-  apply_constraint(setup.env, "C1");
-  setup.initial = builtin_initial_state(setup.env, "L1");
+  setup.env = fixtures::shipped_environment("A", "C1");
+  setup.initial = fixtures::shipped_placement(setup.env.name, "L1");
   setup.instruction = instruction;
   setup.goal = std::move(goal);
   setup.min_steps = 2;
