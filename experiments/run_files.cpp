@@ -24,7 +24,8 @@ std::string preamble(const nlohmann::json& manifest, const std::vector<TrialOutc
   std::set<std::string> planners;
   for (const auto& o : outcomes) planners.insert(o.key.planner);
   std::vector<std::string> methods;
-  for (const auto& p : order_methods(planners)) methods.push_back(method_display_name(p));
+  const MethodNames names(outcomes);
+  for (const auto& p : order_methods(planners)) methods.push_back(names(p));
   std::string text = fmt::format("{} trial records; methods: {}.", outcomes.size(), join(methods));
   if (left_out.count > 0) {
     std::vector<std::string> kinds;
@@ -48,8 +49,7 @@ std::string preamble(const nlohmann::json& manifest, const std::vector<TrialOutc
   // A named copy: items() of the temporary that value() returns would dangle in the loop.
   const nlohmann::json llm_for = run.value("llm_for", nlohmann::json::object());
   for (const auto& [planner, llm] : llm_for.items()) {
-    model +=
-        fmt::format(" ({}: {})", method_display_name(planner), llm.value("spec", std::string("?")));
+    model += fmt::format(" ({}: {})", names(planner), llm.value("spec", std::string("?")));
   }
   if (manifest.contains("models_note")) text += " " + manifest["models_note"].get<std::string>();
   text +=

@@ -116,8 +116,9 @@ std::string table_html(const nlohmann::json& table) {
   out += "<table class=\"study\" data-study=\"" + xml_escape(table.value("id", "")) +
          "\">\n<thead><tr><th>Configuration</th><th>Experiment</th>";
   std::vector<std::string> planners = table.value("planners", std::vector<std::string>{});
+  const nlohmann::json names = table.value("planner_names", nlohmann::json::object());
   for (const auto& p : planners) {
-    out += "<th>" + xml_escape(method_display_name(p)) +
+    out += "<th>" + xml_escape(names.value(p, p)) +
            "<br/>success [95 % Wilson] / SPL [95 % bootstrap]</th>";
   }
   out += "</tr></thead>\n<tbody>\n";
@@ -166,6 +167,7 @@ StudyTable ablation_table(
       "above the first shows the gap that channel explains.",
       trials.size());
   table.planners = planners_of(base);
+  table.planner_names = MethodNames(base);
   table.rows.push_back({"as run", "", cells_of(base)});
   for (const auto& [channel, outcomes] : without_channel) {
     table.rows.push_back({"without " + channel, "", cells_of(outcomes)});
@@ -184,6 +186,7 @@ StudyTable same_model_table(
       "); each further row runs every planner on one model, so the columns of a row differ only "
       "in the method.";
   table.planners = planners_of(paired);
+  table.planner_names = MethodNames(paired);
   for (const auto& experiment : experiments_of(paired)) {
     table.rows.push_back({"as paired", experiment, cells_of(paired, experiment)});
     for (const auto& [model, outcomes] : per_model) {
@@ -199,7 +202,7 @@ std::string studies_markdown(const std::vector<StudyTable>& tables) {
     out += "## " + t.title + "\n\n" + t.note +
            "\n\nCells: success rate [95 % Wilson] / SPL "
            "[95 % percentile bootstrap].\n\n| Configuration | Experiment |";
-    for (const auto& p : t.planners) out += " " + method_display_name(p) + " |";
+    for (const auto& p : t.planners) out += " " + t.planner_names(p) + " |";
     out += "\n|---|---|";
     for (std::size_t i = 0; i < t.planners.size(); ++i) out += "---|";
     out += "\n";
@@ -226,7 +229,7 @@ std::string studies_csv(const std::vector<StudyTable>& tables) {
       for (const auto& [planner, s] : row.cells) {
         out += fmt::format(
             "{},{},{},{},{},{},{},{},{},{},{},{},{}\n", t.id, csv_field(row.label),
-            csv_field(row.experiment), csv_field(planner), csv_field(method_display_name(planner)),
+            csv_field(row.experiment), csv_field(planner), csv_field(t.planner_names(planner)),
             s.trials, s.successes, num(s.success_rate), num(s.success_rate_ci.lower),
             num(s.success_rate_ci.upper), num(s.spl), num(s.spl_ci.lower), num(s.spl_ci.upper));
       }
@@ -239,6 +242,8 @@ nlohmann::json studies_json(const std::vector<StudyTable>& tables) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& t : tables) {
     nlohmann::json rows = nlohmann::json::array();
+    nlohmann::json names = nlohmann::json::object();
+    for (const auto& p : t.planners) names[p] = t.planner_names(p);
     for (const auto& row : t.rows) {
       nlohmann::json cells = nlohmann::json::object();
       for (const auto& [planner, s] : row.cells) cells[planner] = cell_json(s);
@@ -248,6 +253,7 @@ nlohmann::json studies_json(const std::vector<StudyTable>& tables) {
                    {"title", t.title},
                    {"note", t.note},
                    {"planners", t.planners},
+                   {"planner_names", names},
                    {"rows", rows}});
   }
   return {{"format", 1}, {"tables", out}};
@@ -315,9 +321,9 @@ StudyOutcome run_studies(const RunPlan& main, const StudyPlan& studies,
   if (!studies.same_model.empty()) {
     std::vector<std::pair<std::string, std::vector<TrialOutcome>>> per_model;
     std::vector<std::string> pairing;
+    const MethodNames names(as_run);
     for (const auto& p : planners) {
-      pairing.push_back(method_display_name(p) + " on " +
-                        main.models.for_planner(p).to_display_string());
+      pairing.push_back(names(p) + " on " + main.models.for_planner(p).to_display_string());
     }
     for (std::size_t m = 0; m < studies.same_model.size(); ++m) {
       const llm::BackendSpec& model = studies.same_model[m];

@@ -45,6 +45,7 @@ struct StudyTable {
   std::string title;                  ///< one line
   std::string note;                   ///< what the rows are and where their trials come from
   std::vector<std::string> planners;  ///< the columns, in the tables' order
+  MethodNames planner_names;          ///< how the columns are shown (the records' planner_name)
   std::vector<StudyRow> rows;
 };
 

@@ -224,7 +224,8 @@ std::vector<SweepCell> summarise_sweep(const std::vector<PointOutcomes>& points)
       });
       std::vector<const TrialOutcome*> outcomes;
       for (const auto& [seed, o] : list) outcomes.push_back(o);
-      cells.push_back({rate, planner, seeds[rate].size(), aggregate(outcomes)});
+      cells.push_back({rate, planner, list.front().second->method_name(), seeds[rate].size(),
+                       aggregate(outcomes)});
     }
   }
   return cells;
@@ -237,19 +238,21 @@ std::string sweep_csv(const std::string& channel, const std::vector<SweepCell>& 
   auto num = [](double v) { return fmt::format("{:.6f}", v); };
   for (const auto& c : cells) {
     const CellStats& s = c.stats;
-    out += fmt::format(
-        "{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(channel), rate_text(c.rate),
-        csv_field(c.planner), csv_field(method_display_name(c.planner)), c.seeds, s.trials,
-        s.successes, num(s.success_rate), num(s.success_rate_ci.lower),
-        num(s.success_rate_ci.upper), num(s.spl), num(s.spl_ci.lower), num(s.spl_ci.upper));
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(channel),
+                       rate_text(c.rate), csv_field(c.planner), csv_field(c.planner_name), c.seeds,
+                       s.trials, s.successes, num(s.success_rate), num(s.success_rate_ci.lower),
+                       num(s.success_rate_ci.upper), num(s.spl), num(s.spl_ci.lower),
+                       num(s.spl_ci.upper));
   }
   return out;
 }
 
 std::string sweep_figures_html(const std::string& channel, const std::vector<SweepCell>& cells) {
   std::vector<std::string> planners;
+  std::map<std::string, std::string> names;  // planner -> how it is shown
   std::vector<double> rates;
   for (const auto& c : cells) {
+    names.emplace(c.planner, c.planner_name);
     if (std::find(planners.begin(), planners.end(), c.planner) == planners.end()) {
       planners.push_back(c.planner);
     }
@@ -263,9 +266,10 @@ std::string sweep_figures_html(const std::string& channel, const std::vector<Swe
     chart.x_label = channel + " rate";
     chart.metric = success ? "success_rate" : "spl";
     for (const auto& planner : planners) {
-      report::Curve curve{planner, {}};
+      report::Curve curve{planner, {}, planner};
       for (const auto& c : cells) {
         if (c.planner != planner) continue;
+        curve.name = c.planner_name;
         curve.points.push_back({c.rate, success ? c.stats.success_rate : c.stats.spl,
                                 success ? c.stats.success_rate_ci : c.stats.spl_ci});
       }
@@ -278,8 +282,8 @@ std::string sweep_figures_html(const std::string& channel, const std::vector<Swe
   }
   out += "<table class=\"sweep\">\n<thead><tr><th>Rate</th>";
   for (const auto& p : planners) {
-    out += "<th>" + xml_escape(method_display_name(p)) + " success [95 % Wilson]</th><th>" +
-           xml_escape(method_display_name(p)) + " SPL [95 % bootstrap]</th>";
+    out += "<th>" + xml_escape(names[p]) + " success [95 % Wilson]</th><th>" +
+           xml_escape(names[p]) + " SPL [95 % bootstrap]</th>";
   }
   out += "</tr></thead>\n<tbody>\n";
   for (double rate : rates) {

@@ -82,7 +82,8 @@ struct PointOutcomes {
 struct SweepCell {
   double rate = 0;
   std::string planner;
-  std::size_t seeds = 0;  ///< points pooled
+  std::string planner_name;  ///< how it is shown: its records' planner_name ("LiP-LLM")
+  std::size_t seeds = 0;     ///< points pooled
   /// Success rate with its 95 % Wilson interval, SPL with its 95 % percentile-bootstrap
   /// interval (metrics/aggregate.h) over every (trial, seed) of the rate: a trial run with two
   /// seeds counts twice.

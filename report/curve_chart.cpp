@@ -60,9 +60,9 @@ std::string curve_chart(const CurveChart& chart) {
   // The legend: the methods in a row above the plot.
   std::vector<double> legend_x;
   double legend_end = kLeft;
-  for (const auto& method : methods) {
+  for (const auto& curve : chart.curves) {
     legend_x.push_back(legend_end);
-    legend_end += 16 + monospace_width(char_count(method_display_name(method)), 12) + 14;
+    legend_end += 16 + monospace_width(char_count(curve.shown()), 12) + 14;
   }
   const double width = std::max(kLeft + kPlotWidth, legend_end) + kRight;
   const double height = kTop + kPlotHeight + kBottom;
@@ -70,8 +70,7 @@ std::string curve_chart(const CurveChart& chart) {
   svg.begin_group("chart", {}, attribute("data-metric", chart.metric));
   for (std::size_t m = 0; m < methods.size(); ++m) {
     svg.rect(legend_x[m], 8, 12, 12, attribute("fill", method_colour(methods[m], methods)));
-    svg.text(legend_x[m] + 16, 18, method_display_name(methods[m]),
-             " font-size=\"12\" fill=\"#222222\"");
+    svg.text(legend_x[m] + 16, 18, chart.curves[m].shown(), " font-size=\"12\" fill=\"#222222\"");
   }
   svg.text(kLeft, kTop - 12, chart.title,
            " font-size=\"12\" font-weight=\"bold\" fill=\"#222222\"");
@@ -93,8 +92,7 @@ std::string curve_chart(const CurveChart& chart) {
 
   for (const auto& curve : chart.curves) {
     const std::string colour = method_colour(curve.method, methods);
-    svg.begin_group("curve", method_display_name(curve.method),
-                    attribute("data-method", curve.method));
+    svg.begin_group("curve", curve.shown(), attribute("data-method", curve.method));
     std::string d;
     for (const auto& p : curve.points) {
       d += fmt::format("{}{} {} ", d.empty() ? "M" : "L", number(x_of(p.x)), number(y_of(p.y)));
@@ -106,13 +104,13 @@ std::string curve_chart(const CurveChart& chart) {
     }
     for (const auto& p : curve.points) {
       const double x = x_of(p.x), y = y_of(p.y);
-      svg.begin_group(
-          "point",
-          fmt::format("{} at {:.4g}: {:.2f} [{:.2f}, {:.2f}]", method_display_name(curve.method),
-                      p.x, p.y, p.interval.lower, p.interval.upper),
-          attribute("data-method", curve.method) + attribute("data-x", exact(p.x)) +
-              attribute("data-y", exact(p.y)) + attribute("data-lower", exact(p.interval.lower)) +
-              attribute("data-upper", exact(p.interval.upper)));
+      svg.begin_group("point",
+                      fmt::format("{} at {:.4g}: {:.2f} [{:.2f}, {:.2f}]", curve.shown(), p.x, p.y,
+                                  p.interval.lower, p.interval.upper),
+                      attribute("data-method", curve.method) + attribute("data-x", exact(p.x)) +
+                          attribute("data-y", exact(p.y)) +
+                          attribute("data-lower", exact(p.interval.lower)) +
+                          attribute("data-upper", exact(p.interval.upper)));
       svg.begin_group("interval");
       const std::string whisker = attribute("stroke", colour) + " stroke-width=\"1\"";
       svg.line(x, y_of(p.interval.lower), x, y_of(p.interval.upper), whisker);

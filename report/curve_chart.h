@@ -19,8 +19,12 @@ struct CurvePoint {
 
 /// The curve of one method, points in increasing x.
 struct Curve {
-  std::string method;  ///< planner name ("lip-llm"); shown by method_display_name
+  std::string method;  ///< planner name ("lip-llm")
   std::vector<CurvePoint> points;
+  std::string name;  ///< how it is shown ("LiP-LLM", the records' planner_name); empty: method
+
+  /// name, or method when name is empty.
+  const std::string& shown() const { return name.empty() ? method : name; }
 };
 
 /// What a curve chart shows.

@@ -4,6 +4,8 @@
 #include "experiments/studies.h"
 
 #include <gtest/gtest.h>
+
+#include <map>
 #include <unistd.h>
 
 #include "experiments/run_directory.h"
@@ -24,6 +26,10 @@ TrialOutcome outcome(const std::string& trial, const std::string& planner, bool 
   o.min_steps = 2;
   o.steps = 2;
   o.mode = "sync";
+  // As the run writes it: the registered display name.
+  const std::map<std::string, std::string> names{
+      {"lip-llm", "LiP-LLM"}, {"roco", "RoCo"}, {"smart-llm", "SMART-LLM"}};
+  if (auto it = names.find(planner); it != names.end()) o.planner_name = it->second;
   return o;
 }
 
