@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <regex>
+#include <sstream>
 #include <stdexcept>
 
 #include "llm_backends/reference/formats.h"
@@ -120,9 +121,10 @@ void set_channel_rate(ReferenceNoise& noise, std::string_view name, double rate)
                                 "' (known: " + known + ")");
   }
   if (!(rate >= 0.0 && rate <= channel->maximum)) {
-    throw std::invalid_argument("error channel " + std::string(name) + " must be in [0, " +
-                                std::to_string(channel->maximum).substr(0, 4) + "], not " +
-                                std::to_string(rate));
+    std::ostringstream message;  // shortest form of the numbers: "[0, 1], not 2"
+    message << "error channel " << name << " must be in [0, " << channel->maximum << "], not "
+            << rate;
+    throw std::invalid_argument(message.str());
   }
   noise.*channel->field = rate;
 }

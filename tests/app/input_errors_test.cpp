@@ -79,8 +79,8 @@ TEST_F(InputErrors, SweepRefusesAnUnknownChannelOrABadRangeInOneLine) {
   const ProgramRun rate = lipbench("sweep --channel edge_drop --values 0:2:0.5" + out);
   EXPECT_EQ(rate.exit_code, 2);
   EXPECT_TRUE(has(rate.err,
-                  "--values 2 of edge_drop: reference backend: edge_drop must be in [0, "
-                  "1]"))
+                  "--values 2 of edge_drop: reference backend: error channel edge_drop must be "
+                  "in [0, 1], not 2"))
       << rate.err;
   const ProgramRun backend =
       lipbench("sweep --channel edge_drop --values 0:1:0.5 --llm openai:model=x" + out);

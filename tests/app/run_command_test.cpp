@@ -99,7 +99,7 @@ TEST_F(RunCommand, TrialCountsOfTheExperiments) {
   EXPECT_TRUE(per_planner.count("lip-llm"));
   for (const auto& [planner, count] : per_planner) {
     // Experiments 1 and 2, and the generality dev set (dev, dev-c).
-    EXPECT_EQ(count, 378 + 135 + 312 + 108) << planner;
+    EXPECT_EQ(count, 378 + 135 + 372 + 108) << planner;
     const ProgramRun exp1 = lipbench("run --experiment exp1 --list --planners " + planner);
     EXPECT_EQ(lines_of(exp1.out).size(), 378u) << planner;
     const ProgramRun exp2 = lipbench("run --experiment exp2 --list --planners " + planner);
@@ -356,7 +356,8 @@ std::string sql(const fs::path& file, const std::string& statement) {
 TEST_F(RunCommand, DamagedCacheEntriesAreCountedInTheManifestAndReplacedInReadWriteMode) {
   const std::string selection = kSelection + " --planners roco --jobs 2";
   const fs::path recorded = root_ / "recorded";
-  ASSERT_EQ(lipbench("run " + selection + " --out " + recorded.string()).exit_code, 0);
+  ASSERT_EQ(lipbench("run " + selection + " --cache-mode rw --out " + recorded.string()).exit_code,
+            0);
   const fs::path cache = recorded / "llm-cache.sqlite";
   // Every recorded latency made negative, as a tampered file shows it (Time -560 s replayed).
   sql(cache, "UPDATE responses SET latency_s = -560");
