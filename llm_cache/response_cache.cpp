@@ -291,7 +291,15 @@ LlmResult<std::shared_ptr<ResponseCache>> ResponseCache::open(const std::filesys
   if (app_id == 0) {
     // A new file: set it up in WAL mode inside one write transaction; another process doing the
     // same waits for ours, then finds the schema in place (IF NOT EXISTS, INSERT OR IGNORE).
+    // Switching to WAL while another process holds the write lock of its own setup is refused
+    // at once (SQLite's deadlock rule skips the busy handler), so it is retried for as long as
+    // the busy timeout.
     rc = exec(db->db, "PRAGMA journal_mode=WAL");
+    for (int waited_ms = 0; (rc & 0xFF) == SQLITE_BUSY && waited_ms < kBusyTimeoutMs;
+         waited_ms += 10) {
+      sqlite3_sleep(10);
+      rc = exec(db->db, "PRAGMA journal_mode=WAL");
+    }
     if (rc == SQLITE_OK) rc = exec(db->db, "BEGIN IMMEDIATE");
     if (rc == SQLITE_OK) rc = exec(db->db, kSchema);
     if (rc == SQLITE_OK) {

@@ -77,9 +77,10 @@ TEST_F(ExamplePlugin, BuildsAgainstAFreshInstallAndRunsThroughPlugin) {
          "--out '" +
          run.string() + "'");
   ASSERT_EQ(run_status, 0) << run_log;
-  EXPECT_NE(run_log.find("stepwise     30 / 30   succeeded (1.00)"), std::string::npos) << run_log;
+  EXPECT_NE(run_log.find("Stepwise (example)   30 / 30   succeeded (1.00)"), std::string::npos)
+      << run_log;
   const std::string tables = read_text(run / "tables.md");
-  EXPECT_NE(tables.find("|  | stepwise | **1.00** |"), std::string::npos) << tables;
+  EXPECT_NE(tables.find("|  | Stepwise (example) | **1.00** |"), std::string::npos) << tables;
   const auto manifest = nlohmann::json::parse(read_text(run / "manifest.json"));
   ASSERT_EQ(manifest["plugins"].size(), 1u) << manifest.dump(1);
   EXPECT_EQ(manifest["plugins"][0]["path"], plugin);
