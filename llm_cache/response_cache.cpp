@@ -264,11 +264,19 @@ LlmResult<std::shared_ptr<ResponseCache>> ResponseCache::open(const std::filesys
   sqlite3_extended_result_codes(db->db, 1);
   sqlite3_busy_timeout(db->db, kBusyTimeoutMs);
 
-  // Identify the file before changing anything in it.
+  // Identify the file before changing anything in it, in one read transaction: another process
+  // setting up the same new file commits its schema and its application id together, and reads
+  // outside one transaction could see the id before and the tables after that commit.
   std::int64_t app_id = 0, tables = 0, version = 0;
-  rc = query_int(db->db, "PRAGMA application_id", app_id);
+  rc = exec(db->db, "BEGIN");
+  if (rc == SQLITE_OK) rc = query_int(db->db, "PRAGMA application_id", app_id);
   if (rc == SQLITE_OK) rc = query_int(db->db, "SELECT count(*) FROM sqlite_master", tables);
   if (rc == SQLITE_OK) rc = query_int(db->db, "PRAGMA user_version", version);
+  if (rc == SQLITE_OK) {
+    rc = exec(db->db, "COMMIT");
+  } else {
+    sqlite3_exec(db->db, "ROLLBACK", nullptr, nullptr, nullptr);
+  }
   if ((rc & 0xFF) == SQLITE_BUSY || (rc & 0xFF) == SQLITE_LOCKED) {
     return cache_error(path, describe_sqlite_failure(db->db, rc));
   }
