@@ -18,6 +18,35 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// A registry with the reference backend only.
+llm::LanguageModelRegistry reference_backends() {
+  llm::LanguageModelRegistry backends;
+  llm::register_reference_backend(backends);
+  return backends;
+}
+
+/// Opens each model of `backends` without a response cache; `backends` must outlive it.
+ModelOpener uncached_opener(const llm::LanguageModelRegistry& backends) {
+  return [&backends](const llm::BackendSpec& spec, const fs::path&) {
+    return std::make_unique<llm::CachedLanguageModel>(backends.create(spec), nullptr,
+                                                      llm::CacheMode::off);
+  };
+}
+
+/// Exp. 1, Environment A, G1 under C1 on the reference model, uncached, two jobs, into `dir`.
+RunPlan one_group_plan(const fs::path& dir) {
+  RunPlan plan;
+  plan.selection.experiment = "exp1";
+  plan.selection.envs = {"A"};
+  plan.selection.groups = {"G1"};
+  plan.selection.constraints = {"C1"};
+  plan.models.default_model = llm::BackendSpec::parse("reference");
+  plan.models.cache_mode = llm::CacheMode::off;
+  plan.jobs = 2;
+  plan.out = dir;
+  return plan;
+}
+
 TEST(RunExperiments, APlannerWhoseFactoryThrowsFailsItsOwnTrialsOnly) {
   const fs::path dir =
       fs::path(::testing::TempDir()) / ("experiment_runner_factory_" + std::to_string(getpid()));
@@ -28,22 +57,10 @@ TEST(RunExperiments, APlannerWhoseFactoryThrowsFailsItsOwnTrialsOnly) {
                [](const PlannerParams&) -> std::unique_ptr<Planner> {
                  throw std::runtime_error("no model file");
                });
-  llm::LanguageModelRegistry backends;
-  llm::register_reference_backend(backends);
-  RunComponents components{registry, {}, [&](const llm::BackendSpec& spec, const fs::path&) {
-                             return std::make_unique<llm::CachedLanguageModel>(
-                                 backends.create(spec), nullptr, llm::CacheMode::off);
-                           }};
-  RunPlan plan;
-  plan.selection.experiment = "exp1";
-  plan.selection.envs = {"A"};
-  plan.selection.groups = {"G1"};
-  plan.selection.constraints = {"C1"};
+  const llm::LanguageModelRegistry backends = reference_backends();
+  const RunComponents components{registry, {}, uncached_opener(backends)};
+  RunPlan plan = one_group_plan(dir);
   plan.planners = {"roco", "broken"};
-  plan.models.default_model = llm::BackendSpec::parse("reference");
-  plan.models.cache_mode = llm::CacheMode::off;
-  plan.jobs = 2;
-  plan.out = dir;
   std::atomic<bool> stop{false};
   const RunOutcome outcome = run_experiments(plan, components, stop);
   EXPECT_EQ(outcome.status, RunStatus::complete);
@@ -73,22 +90,10 @@ TEST(RunExperiments, RecordsAndTablesShowEachPlannerByItsRegisteredDisplayName) 
   register_planners(registry);
   registry.add({"named", "the oracle under a display name of its own", {}, "My Planner"},
                [&registry](const PlannerParams&) { return registry.create("oracle", {}); });
-  llm::LanguageModelRegistry backends;
-  llm::register_reference_backend(backends);
-  RunComponents components{registry, {}, [&](const llm::BackendSpec& spec, const fs::path&) {
-                             return std::make_unique<llm::CachedLanguageModel>(
-                                 backends.create(spec), nullptr, llm::CacheMode::off);
-                           }};
-  RunPlan plan;
-  plan.selection.experiment = "exp1";
-  plan.selection.envs = {"A"};
-  plan.selection.groups = {"G1"};
-  plan.selection.constraints = {"C1"};
+  const llm::LanguageModelRegistry backends = reference_backends();
+  const RunComponents components{registry, {}, uncached_opener(backends)};
+  RunPlan plan = one_group_plan(dir);
   plan.planners = {"named", "oracle@again"};
-  plan.models.default_model = llm::BackendSpec::parse("reference");
-  plan.models.cache_mode = llm::CacheMode::off;
-  plan.jobs = 2;
-  plan.out = dir;
   std::atomic<bool> stop{false};
   ASSERT_EQ(run_experiments(plan, components, stop).status, RunStatus::complete);
   const RunRecords records = read_run_records(trials_path(dir));
