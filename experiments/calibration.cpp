@@ -28,17 +28,18 @@ std::vector<llm::ModelAct> acts_asked_by(const std::string& planner) {
   using llm::ModelAct;
   const std::string type = planner_type(planner);
   if (type == "lip-llm") {
-    return {ModelAct::instruction_reading, ModelAct::world_memory, ModelAct::scoring,
-            ModelAct::dependency_graph};
+    return {ModelAct::instruction_reading, ModelAct::world_memory, ModelAct::transfer_planning,
+            ModelAct::scoring, ModelAct::dependency_graph};
   }
   if (type == "roco") {
-    return {ModelAct::instruction_reading,  ModelAct::world_memory,
-            ModelAct::free_text_names,      ModelAct::free_text_plan,
-            ModelAct::free_text_allocation, ModelAct::dialogue_turn};
+    return {ModelAct::instruction_reading, ModelAct::world_memory,   ModelAct::transfer_planning,
+            ModelAct::free_text_names,     ModelAct::free_text_plan, ModelAct::free_text_allocation,
+            ModelAct::dialogue_turn};
   }
   if (type == "smart-llm") {
-    return {ModelAct::instruction_reading, ModelAct::world_memory, ModelAct::free_text_names,
-            ModelAct::free_text_plan, ModelAct::free_text_allocation};
+    return {ModelAct::instruction_reading, ModelAct::world_memory,
+            ModelAct::transfer_planning,   ModelAct::free_text_names,
+            ModelAct::free_text_plan,      ModelAct::free_text_allocation};
   }
   throw std::invalid_argument("calibrate: the acts of planner " + planner +
                               " are not known; name the channels with --channels");

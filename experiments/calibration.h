@@ -58,7 +58,8 @@ struct CalibrationPlan {
 /// The channels whose acts a built-in planner's prompts ask for: LiP-LLM scores skills and writes
 /// a dependency graph; RoCo speaks in a dialogue and writes names, rounds and allocations in free
 /// text; SMART-LLM writes a decomposition, names and allocations in free text. Every planner reads
-/// the instruction and remembers the world. Throws std::invalid_argument for another planner.
+/// the instruction, remembers the world and plans transfers between areas. Throws
+/// std::invalid_argument for another planner.
 std::vector<std::string> channels_asked_by(const std::vector<std::string>& planners);
 
 /// The fitted profile (its rates, seed, and in `calibration` the plan, the residual of every

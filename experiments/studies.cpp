@@ -210,7 +210,9 @@ std::string studies_markdown(const std::vector<StudyTable>& tables) {
       out += "| " + row.label + " | " + (row.experiment.empty() ? "all" : row.experiment) + " |";
       for (const auto& p : t.planners) {
         const auto it = row.cells.find(p);
-        out += " " + (it == row.cells.end() ? std::string() : cell_text(it->second)) + " |";
+        out.append(" ")
+            .append(it == row.cells.end() ? std::string() : cell_text(it->second))
+            .append(" |");
       }
       out += "\n";
     }

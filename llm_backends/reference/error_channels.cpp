@@ -22,6 +22,8 @@ std::string_view to_string(ModelAct act) {
       return "free-text names";
     case ModelAct::free_text_plan:
       return "free-text plan";
+    case ModelAct::transfer_planning:
+      return "transfer planning";
     case ModelAct::free_text_allocation:
       return "free-text allocation";
     case ModelAct::dependency_graph:
@@ -75,6 +77,16 @@ const std::vector<ErrorChannelInfo>& error_channels() {
        "LiP-LLM paper, sections IV-C and V-A: lower success of every method on the long tasks of "
        "Experiment 2 and failures from ignoring order constraints",
        &ReferenceNoise::step_slip},
+      {"transfer_slip", ModelAct::transfer_planning, 1.0,
+       "probability per transfer between areas the answer plans",
+       "a transfer of an object between areas is planned wrongly: the hand-over onto the "
+       "carrier's spot is forgotten or put after the transport, the transport or the unloading "
+       "step is left out, or (in a dependency graph) the transfer's steps are left unordered",
+       "LiP-LLM paper, section V-B 2: moving objects between rooms complicates dependency graph "
+       "generation; Table IV: every method falls from level 1 to levels 2 and 3, which differ "
+       "only in transports; Table II: the methods are lower in Environment B (shelf and mobile "
+       "robot) than in A",
+       &ReferenceNoise::transfer_slip},
       {"constraint_noise", ModelAct::free_text_allocation, 1.0,
        "probability per allocation (per environment and instruction, or per dialogue turn)",
        "the robots' constraints (the colours each gripper may grasp) are ignored when skills "
@@ -125,8 +137,7 @@ void set_channel_rate(ReferenceNoise& noise, std::string_view name, double rate)
   const ErrorChannelInfo* channel = find_error_channel(name);
   if (!channel) {
     std::string known;
-    for (const auto& c : error_channels())
-      known += (known.empty() ? "" : ", ") + std::string(c.name);
+    for (const auto& c : error_channels()) known.append(known.empty() ? "" : ", ").append(c.name);
     throw std::invalid_argument("unknown error channel '" + std::string(name) +
                                 "' (known: " + known + ")");
   }
@@ -357,10 +368,11 @@ std::string corrupt_free_text_names(const std::string& text, const std::string& 
     if (name->object && coin(rng) < hallucinate) {
       // A hallucinated colour, or the right colour with the wrong kind of object.
       if (coin(rng) < 0.5) {
-        out += wrong[std::uniform_int_distribution<std::size_t>(0, wrong.size() - 1)(rng)] + " " +
-               name->words[1];
+        out.append(wrong[std::uniform_int_distribution<std::size_t>(0, wrong.size() - 1)(rng)])
+            .append(" ")
+            .append(name->words[1]);
       } else {
-        out += name->words[0] + (name->words[1] == "block" ? " cube" : " cup");
+        out.append(name->words[0]).append(name->words[1] == "block" ? " cube" : " cup");
       }
       continue;
     }
@@ -374,9 +386,7 @@ std::string corrupt_free_text_names(const std::string& text, const std::string& 
       }
     }
     if (changed && copy > 0 && coin(rng) < copy) {
-      std::string written;
-      for (const auto& w : words) written += (written.empty() ? "" : " ") + w;
-      out += written;
+      for (std::size_t i = 0; i < words.size(); ++i) out.append(i == 0 ? "" : " ").append(words[i]);
     } else {
       out.append(text, name->position, name->length);
     }
@@ -399,6 +409,87 @@ std::vector<PlanSkill> slip_steps(std::vector<PlanSkill> steps, double rate, std
     }
   }
   return out;
+}
+
+namespace {
+
+/// True when `spot` is a handover spot of some area of the world.
+bool is_handover_spot(const TextWorld& world, const std::string& spot) {
+  return std::any_of(world.areas.begin(), world.areas.end(), [&](const TextArea& a) {
+    return std::find(a.handovers.begin(), a.handovers.end(), spot) != a.handovers.end();
+  });
+}
+
+}  // namespace
+
+std::vector<Transfer> find_transfers(const TextWorld& world, const std::vector<PlanSkill>& skills) {
+  std::vector<Transfer> transfers;
+  for (std::size_t t = 0; t < skills.size(); ++t) {
+    if (!skills[t].transport) continue;
+    Transfer transfer{t, std::nullopt, std::nullopt};
+    for (std::size_t i = t; i-- > 0;) {
+      if (skills[i].object != skills[t].object) continue;
+      if (!skills[i].transport && is_handover_spot(world, skills[i].target)) transfer.loading = i;
+      break;
+    }
+    for (std::size_t i = t + 1; i < skills.size(); ++i) {
+      if (skills[i].object != skills[t].object) continue;
+      if (!skills[i].transport) transfer.unloading = i;
+      break;
+    }
+    transfers.push_back(transfer);
+  }
+  return transfers;
+}
+
+std::vector<PlanSkill> slip_transfers(std::vector<PlanSkill> skills, const TextWorld& world,
+                                      double rate, std::uint64_t seed) {
+  if (rate <= 0) return skills;
+  const std::vector<Transfer> transfers = find_transfers(world, skills);
+  if (transfers.empty()) return skills;
+  std::uniform_real_distribution<double> coin(0, 1);
+  // Each step keeps its place in the list unless a slip moves it before another or leaves it out.
+  std::vector<double> place(skills.size());
+  for (std::size_t i = 0; i < skills.size(); ++i) place[i] = static_cast<double>(i);
+  std::vector<bool> left_out(skills.size(), false);
+  for (const auto& transfer : transfers) {
+    const PlanSkill& transport = skills[transfer.transport];
+    std::mt19937_64 rng = seeded_rng(transport.object + '\x1f' + transport.target, seed, 0x7A45ull);
+    if (coin(rng) >= rate) continue;
+    if (transfer.loading && coin(rng) < 0.5) {
+      place[transfer.transport] = place[*transfer.loading] - 0.5;
+      continue;
+    }
+    std::vector<std::size_t> steps{transfer.transport};
+    if (transfer.loading) steps.push_back(*transfer.loading);
+    if (transfer.unloading) steps.push_back(*transfer.unloading);
+    left_out[steps[std::uniform_int_distribution<std::size_t>(0, steps.size() - 1)(rng)]] = true;
+  }
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < skills.size(); ++i) {
+    if (!left_out[i]) order.push_back(i);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return place[a] < place[b]; });
+  std::vector<PlanSkill> out;
+  out.reserve(order.size());
+  for (std::size_t i : order) out.push_back(std::move(skills[i]));
+  return out;
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> drop_transfer_edges(
+    std::vector<std::pair<std::size_t, std::size_t>> edges, const std::vector<Transfer>& transfers,
+    double rate, std::mt19937_64& rng) {
+  if (rate <= 0) return edges;
+  std::uniform_real_distribution<double> coin(0, 1);
+  for (const auto& transfer : transfers) {
+    if (coin(rng) >= rate) continue;
+    std::erase_if(edges, [&](const std::pair<std::size_t, std::size_t>& e) {
+      return (transfer.loading && e == std::pair{*transfer.loading, transfer.transport}) ||
+             (transfer.unloading && e == std::pair{transfer.transport, *transfer.unloading});
+    });
+  }
+  return edges;
 }
 
 std::vector<std::pair<std::size_t, std::size_t>> corrupt_edges(

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 #include <string_view>
@@ -27,6 +28,7 @@ enum class ModelAct {
   world_memory,          ///< remembering where objects are from the observation (every planner)
   free_text_names,       ///< writing object names in a free-text answer
   free_text_plan,        ///< writing a list of steps in a free-text answer
+  transfer_planning,     ///< planning a transfer between areas, in any answer that plans one
   free_text_allocation,  ///< choosing robots for skills in a free-text answer
   dependency_graph,      ///< writing the dependency edges of a skill list
   dialogue_turn,         ///< speaking in a multi-agent dialogue
@@ -100,6 +102,35 @@ std::string corrupt_free_text_names(const std::string& text, const std::string& 
 /// free-text plan: each step of a list of n steps slips with probability min(1, rate * n / 8):
 /// it is left out (half the slips) or exchanged with the next step. Longer answers slip more.
 std::vector<PlanSkill> slip_steps(std::vector<PlanSkill> steps, double rate, std::mt19937_64& rng);
+
+/// One transfer of an object between areas in a skill list (indices into the list): its
+/// transport, the step that put the object on a handover spot for it (loading; none when the
+/// object was already loadable), and the next step that moves the object after it (unloading;
+/// none when the transport ends at the object's place).
+struct Transfer {
+  std::size_t transport = 0;
+  std::optional<std::size_t> loading, unloading;
+};
+
+/// The transfers of a skill list, in the order of their transports. A loading step is the last
+/// earlier pick_and_place of the transported object onto a handover spot of `world`.
+std::vector<Transfer> find_transfers(const TextWorld& world, const std::vector<PlanSkill>& skills);
+
+/// transfer planning, in a plan (a skill list, a free-text plan, a dialogue's plan): each
+/// transfer is planned wrongly with probability `rate`: when it has a loading step, half the
+/// time the transport is put before it (the carrier leaves before the object is on it);
+/// otherwise one of its steps (loading, transport, unloading) is left out. A transfer's draws
+/// come from `seed`, its object and its destination only, so it slips alike in every plan that
+/// holds it. Unchanged when the list has no transfer.
+std::vector<PlanSkill> slip_transfers(std::vector<PlanSkill> skills, const TextWorld& world,
+                                      double rate, std::uint64_t seed);
+
+/// transfer planning, in a dependency graph: with probability `rate` per transfer, the edges that
+/// order its steps (loading -> transport, transport -> unloading) are left out, so a carrier may
+/// leave before its load is on it or an arm reach for an object still travelling.
+std::vector<std::pair<std::size_t, std::size_t>> drop_transfer_edges(
+    std::vector<std::pair<std::size_t, std::size_t>> edges, const std::vector<Transfer>& transfers,
+    double rate, std::mt19937_64& rng);
 
 /// dependency graph: each edge is left out with probability `drop`; each ordered pair of
 /// distinct skills gets a wrong edge with probability spurious / n (about `spurious` per skill).

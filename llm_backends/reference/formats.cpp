@@ -152,12 +152,22 @@ std::string ReferenceContext::no_plan_reason(const TextWorld& world,
 
 std::optional<std::vector<PlanSkill>> ReferenceContext::plan_for(
     const TextWorld& world, const std::string& instruction) const {
-  return plans_.get(instruction + '\x1d' + world_key(world),
-                    [&]() -> std::optional<std::vector<PlanSkill>> {
-                      auto goal = goal_for(world, instruction);
-                      if (!goal) return std::nullopt;
-                      return derive_skill_list(world, resolve_goal(world, *goal));
-                    });
+  const std::string key = instruction + '\x1d' + world_key(world);
+  return plans_.get(key, [&]() -> std::optional<std::vector<PlanSkill>> {
+    auto goal = goal_for(world, instruction);
+    if (!goal) return std::nullopt;
+    auto plan = derive_skill_list(world, resolve_goal(world, *goal));
+    if (!plan) return plan;
+    return as_planned(std::move(*plan), world, instruction);
+  });
+}
+
+std::vector<PlanSkill> ReferenceContext::as_planned(std::vector<PlanSkill> skills,
+                                                    const TextWorld& world,
+                                                    const std::string& instruction) const {
+  if (noise_.transfer_slip <= 0) return skills;
+  return slip_transfers(std::move(skills), world, noise_.transfer_slip,
+                        hash_text(instruction, noise_.seed ^ 0x7A45F3Eull));
 }
 
 std::string ReferenceContext::corrupt_names(const std::string& text, const std::string& instruction,

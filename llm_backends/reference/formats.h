@@ -88,6 +88,12 @@ class ReferenceContext {
   /// misread and containment_misread channels; the error says what the model did not
   /// understand ("I do not understand '...'").
   Result<GoalSpec> goal_for(const TextWorld& world, const std::string& instruction) const;
+  /// A skill list the model derived from `world` for the instruction, as it plans transfers
+  /// between areas: with the transfer_slip channel some transfers slip (slip_transfers). A
+  /// transfer slips alike in every plan of the instruction that holds it (its draws depend on
+  /// the instruction, the object, the destination and the seed).
+  std::vector<PlanSkill> as_planned(std::vector<PlanSkill> skills, const TextWorld& world,
+                                    const std::string& instruction) const;
   /// The instruction in the model's canonical words (normalize_instruction), cached per text.
   std::string normalized(const std::string& instruction) const;
   /// Why the model has no plan for the instruction in the world: what it did not understand, or

@@ -12,6 +12,28 @@ namespace lipbench::llm::reference {
 
 namespace {
 
+/// The rest of a skill list after the listed skills as the model writes it: the transfer channel
+/// acts on the whole list (the listed skills, then `rest`, from the prompt's `world`), so a
+/// transfer slips alike however far the list has come. `rest` unchanged when the slip would
+/// change skills already listed.
+std::vector<PlanSkill> rest_as_planned(const ReferenceContext& context, const TextWorld& world,
+                                       const std::vector<std::string>& listed,
+                                       std::vector<PlanSkill> rest,
+                                       const std::string& instruction) {
+  if (context.noise().transfer_slip <= 0) return rest;
+  std::vector<PlanSkill> whole;
+  for (const auto& text : listed) {
+    if (auto skill = parse_plan_skill(text)) whole.push_back(*skill);
+  }
+  const auto written = static_cast<std::ptrdiff_t>(whole.size());
+  whole.insert(whole.end(), rest.begin(), rest.end());
+  std::vector<PlanSkill> planned = context.as_planned(whole, world, instruction);
+  if (static_cast<std::ptrdiff_t>(planned.size()) < written ||
+      !std::equal(whole.begin(), whole.begin() + written, planned.begin()))
+    return rest;
+  return {planned.begin() + written, planned.end()};
+}
+
 /// The skill the model puts after the listed ones: the next of its plan, or "done()" when the
 /// plan is complete. When the list left its plan, it replans from the state the list leads to.
 /// Empty when the model does not understand the prompt or the instruction (it has no preferred
@@ -35,6 +57,8 @@ std::string next_skill(const ReferenceContext& context, const std::string& promp
   if (!goal) return "done()";
   auto rest = derive_skill_list(advanced, resolve_goal(*world, *goal));
   if (!rest || rest->empty()) return "done()";
+  *rest = rest_as_planned(context, *world, chosen, std::move(*rest), instruction);
+  if (rest->empty()) return "done()";
   return rest->front().text();
 }
 
@@ -48,6 +72,11 @@ std::string dependency_answer(const ReferenceContext& context, const std::string
   std::vector<std::pair<std::size_t, std::size_t>> edges;
   if (world) edges = derive_dependencies(*world, skills);
   const auto& noise = context.noise();
+  if (noise.transfer_slip > 0 && world) {
+    std::mt19937_64 rng = context.rng(prompt, 0x7A45ED6Eull + static_cast<std::uint64_t>(sample));
+    edges = drop_transfer_edges(std::move(edges), find_transfers(*world, skills),
+                                noise.transfer_slip, rng);
+  }
   if ((noise.edge_drop > 0 || noise.edge_spurious > 0) && !skills.empty()) {
     std::mt19937_64 rng = context.rng(prompt, 0xED6Eull + static_cast<std::uint64_t>(sample));
     edges =
@@ -83,6 +112,7 @@ std::string skill_list_answer(const ReferenceContext& context, const std::string
   }
   auto rest = derive_skill_list(advanced, resolve_goal(*world, *goal));
   if (!rest) return "I find no plan for '" + instruction + "'";
+  *rest = rest_as_planned(context, *world, listed, std::move(*rest), instruction);
   std::vector<std::string> texts;
   for (const auto& s : *rest) texts.push_back(s.text());
   texts.push_back("done()");

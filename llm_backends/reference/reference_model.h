@@ -24,6 +24,7 @@ struct ReferenceNoise {
   double name_noise = 0;              ///< an object name in free text is hallucinated
   double name_copy = 0;               ///< a name in free text copies the instruction's wording
   double step_slip = 0;               ///< a step of a written plan is dropped or reordered
+  double transfer_slip = 0;           ///< a transfer between areas is planned wrongly
   double constraint_noise = 0;        ///< robot constraints ignored in free-text allocation
   double edge_drop = 0;               ///< a dependency edge is left out
   double edge_spurious = 0;           ///< wrong dependency edges added per skill

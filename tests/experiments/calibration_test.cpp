@@ -29,11 +29,14 @@ TEST(Calibration, ChannelsFollowTheActsThePlannersAskFor) {
   EXPECT_TRUE(has(lip, "misread"));
   EXPECT_FALSE(has(lip, "name_copy"));
   EXPECT_FALSE(has(lip, "dialogue_contradiction"));
+  // Every planner plans transfers between areas, whatever the form of its answers.
+  EXPECT_TRUE(has(lip, "transfer_slip"));
   const auto gpt4 = channels_asked_by({"roco", "smart-llm"});
   EXPECT_TRUE(has(gpt4, "dialogue_contradiction"));
   EXPECT_TRUE(has(gpt4, "name_copy"));
   EXPECT_TRUE(has(gpt4, "misread"));
   EXPECT_FALSE(has(gpt4, "score_temperature"));
+  EXPECT_TRUE(has(gpt4, "transfer_slip"));
   EXPECT_THROW(channels_asked_by({"oracle"}), std::invalid_argument);
   EXPECT_EQ(paper_model_pairing().at("lip-llm"), "text-davinci-003");
   EXPECT_EQ(paper_model_pairing().at("smart-llm"), "gpt-4-0613");

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -157,6 +158,67 @@ TEST(ErrorChannels, ContainmentMisreadingActsOnlyOnRelationsIntoABowl) {
                       {"blue block", {Target::Kind::object, "", "red block"}}};
   EXPECT_EQ(reference::containment_count(plain), 0);
   EXPECT_EQ(reference::misread_containment(plain, two, 1.0, rng).placements, plain.placements);
+}
+
+/// Two areas with handover spots (a living room table with robot1, a kitchen counter with
+/// robot3) and a mobile robot.
+reference::TextWorld two_rooms() {
+  auto world = reference::parse_world_text(
+      "Environment C.\nAreas:\n- living room table (in the living room). Spots: top left corner, "
+      "middle, handover (handover).\n- kitchen counter (in the kitchen). Spots: top left corner, "
+      "middle, handover (handover).\nRobots:\n- robot1: robot arm at the living room table, base "
+      "at (0, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n- robot3: robot arm at "
+      "the kitchen counter, base at (6, -0.55) m, reach 1.10 m. It can grasp objects of any "
+      "colour.\n- mobile1: mobile robot at the living room table, carries up to 2 objects, "
+      "carrying nothing. It moves objects between areas' handover spots.\nObjects:\n- red block: "
+      "on living room table, top left corner. Reachable by robot1; graspable by robot1.\n- green "
+      "block: on kitchen counter, middle. Reachable by robot3; graspable by robot3.\n");
+  EXPECT_TRUE(world) << (world ? "" : world.error().message);
+  return *world;
+}
+
+TEST(ErrorChannels, TransferSlipActsOnlyOnTransfersBetweenAreas) {
+  const auto world = two_rooms();
+  const std::vector<PlanSkill> plan{{false, "green block", "handover"},
+                                    {true, "green block", "living room table"},
+                                    {false, "green block", "top left corner"},
+                                    {false, "red block", "middle"}};
+  const auto transfers = reference::find_transfers(world, plan);
+  ASSERT_EQ(transfers.size(), 1u);
+  EXPECT_EQ(transfers[0].transport, 1u);
+  EXPECT_EQ(transfers[0].loading, std::optional<std::size_t>(0));
+  EXPECT_EQ(transfers[0].unloading, std::optional<std::size_t>(2));
+  // Every transfer slips at rate 1: one of its steps is left out, or the transport comes before
+  // its loading; the step outside the transfer stays, and both kinds of slip occur.
+  bool left_out = false, reordered = false;
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    const auto slipped = reference::slip_transfers(plan, world, 1.0, seed);
+    EXPECT_NE(slipped, plan);
+    EXPECT_EQ(std::count(slipped.begin(), slipped.end(), plan[3]), 1);
+    if (slipped.size() == 3) left_out = true;
+    if (slipped.size() == 4) {
+      reordered = true;
+      EXPECT_EQ(slipped[0], plan[1]);
+      EXPECT_EQ(slipped[1], plan[0]);
+    }
+  }
+  EXPECT_TRUE(left_out && reordered);
+  EXPECT_EQ(reference::slip_transfers(plan, world, 0.0, 1), plan);
+  // A transfer slips alike in every plan that holds it, whatever else the plan holds.
+  const std::vector<PlanSkill> alone(plan.begin(), plan.begin() + 3);
+  const auto slipped = reference::slip_transfers(plan, world, 0.5, 7);
+  const auto slipped_alone = reference::slip_transfers(alone, world, 0.5, 7);
+  EXPECT_EQ(std::vector<PlanSkill>(slipped.begin(), slipped.end() - 1), slipped_alone);
+  // A plan within one area has no transfer to slip.
+  const std::vector<PlanSkill> local{plan[3], {false, "green block", "top left corner"}};
+  EXPECT_TRUE(reference::find_transfers(world, local).empty());
+  EXPECT_EQ(reference::slip_transfers(local, world, 1.0, 1), local);
+  std::mt19937_64 rng(1);
+  // In a graph, the edges that order the transfer's steps are left out, and only those.
+  const std::vector<std::pair<std::size_t, std::size_t>> edges{{0, 1}, {1, 2}, {2, 3}};
+  EXPECT_EQ(reference::drop_transfer_edges(edges, transfers, 1.0, rng),
+            (std::vector<std::pair<std::size_t, std::size_t>>{{2, 3}}));
+  EXPECT_EQ(reference::drop_transfer_edges(edges, transfers, 0.0, rng), edges);
 }
 
 TEST(ErrorChannels, EdgesAndDialogueAndScores) {

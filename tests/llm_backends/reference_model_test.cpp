@@ -776,6 +776,34 @@ TEST(ReferenceModelNoise, ContainmentMisreadingTakesTheBlockElsewhereThanIntoThe
       << misread->texts.at(0);
 }
 
+TEST(ReferenceModelNoise, TransferSlipReachesEveryAnswerThatPlansATransfer) {
+  ReferenceOptions o;
+  o.noise.transfer_slip = 1.0;
+  auto noisy = make_reference_model(o);
+  auto clean = make_reference_model({});
+  const std::string carry = "Put the green block on the top left corner of the living room table.";
+  const auto candidates = skill_set({"red block", "green block"}, kTableSpots,
+                                    {"living room table", "kitchen counter"});
+  // The scored skill list: the model prefers the transfer slipped.
+  const Skills route{"pick_and_place(green block, handover)",
+                     "transport(green block, living room table)",
+                     "pick_and_place(green block, top left corner)"};
+  EXPECT_EQ(skill_list(*clean, env_c(), carry, candidates), route);
+  EXPECT_NE(skill_list(*noisy, env_c(), carry, candidates), route);
+  // The dependency graph: the transfer's steps are left unordered.
+  EXPECT_EQ(dependency_lines(generate(*noisy, dependency_prompt(env_c(), carry, route))),
+            (Skills{"none"}));
+  // A free-text plan (SMART-LLM's decomposition) writes the slipped transfer.
+  const std::string decomposition =
+      smart_prompt("### SMART-LLM task decomposition", env_c(), carry, "");
+  EXPECT_NE(generate(*noisy, decomposition), generate(*clean, decomposition));
+  // An answer that plans no transfer is the noiseless model's.
+  const std::string local =
+      smart_prompt("### SMART-LLM task decomposition", env_a(blocks_on_sides()),
+                   "Put the red block on the middle.", "");
+  EXPECT_EQ(generate(*noisy, local), generate(*clean, local));
+}
+
 TEST(ReferenceModelNoise, ScoreTemperatureDrawsAnewPerRepeatAndAlikeWithinOne) {
   ReferenceOptions o;
   o.noise.score_temperature = 2.0;
