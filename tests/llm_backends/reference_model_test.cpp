@@ -790,6 +790,19 @@ TEST(ReferenceModelNoise, TransferSlipReachesEveryAnswerThatPlansATransfer) {
                      "pick_and_place(green block, top left corner)"};
   EXPECT_EQ(skill_list(*clean, env_c(), carry, candidates), route);
   EXPECT_NE(skill_list(*noisy, env_c(), carry, candidates), route);
+  // A transfer without a loading step (from Environment B's shelf, where the mobile robot picks
+  // the object up itself) slips too.
+  std::vector<std::string> spots = kTableSpots;
+  for (const std::string spot : {"shelf left", "shelf middle", "shelf right", "shelf bottom"})
+    spots.push_back(spot);
+  const auto shelf_candidates =
+      skill_set({"red block", "green block"}, spots, {"living room table", "shelf"});
+  const std::string bring = "Put the green block on the middle.";
+  EXPECT_EQ(
+      skill_list(*clean, env_b(), bring, shelf_candidates),
+      (Skills{"transport(green block, living room table)", "pick_and_place(green block, middle)"}));
+  EXPECT_NE(skill_list(*noisy, env_b(), bring, shelf_candidates),
+            skill_list(*clean, env_b(), bring, shelf_candidates));
   // The dependency graph: the transfer's steps are left unordered.
   EXPECT_EQ(dependency_lines(generate(*noisy, dependency_prompt(env_c(), carry, route))),
             (Skills{"none"}));
