@@ -2,7 +2,10 @@ lipbench_add_test(NAME llm_backends_tests
   SOURCES
     openai_server_test.cpp
     openai_backend_test.cpp
-    reference_model_test.cpp
+    reference_model_lip_llm_test.cpp
+    reference_model_prompt_forms_test.cpp
+    reference_model_dialogue_test.cpp
+    reference_model_noise_test.cpp
     lexicon_test.cpp
     instruction_test.cpp
     error_channels_test.cpp

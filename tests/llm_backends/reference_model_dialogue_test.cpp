@@ -1,0 +1,130 @@
+// Tests of the reference model's free-text answers in RoCo's dialogue (turns, EXECUTE blocks,
+// the task as first read) and SMART-LLM's single-shot decomposition and allocation.
+
+#include "tests/llm_backends/reference_model_prompts.h"
+
+namespace lipbench::llm {
+namespace {
+
+// --- RoCo-style dialogue ------------------------------------------------------------------------
+
+TEST_F(ReferenceModelTest, RocoFirstSpeakerIntroducesItselfAndProposes) {
+  const std::string view = env_a(blocks_on_sides(), "red, blue, yellow");
+  auto out =
+      model->generate(roco_turn("robot1", view, "Put the red block on the middle.", "", false));
+  ASSERT_TRUE(out.ok());
+  const std::string& text = out->texts.at(0);
+  EXPECT_EQ(text.rfind("I am robot1, a robot arm at the living room table; I can grasp only red, "
+                       "blue, yellow objects.",
+                       0),
+            0u)
+      << text;
+  EXPECT_NE(text.find("pick_and_place(red block, middle)"), std::string::npos) << text;
+  EXPECT_EQ(text.find("EXECUTE"), std::string::npos) << text;
+}
+
+TEST_F(ReferenceModelTest, RocoLastSpeakerExecutesWithinTheConstraints) {
+  // C-style constraint: robot1 may not grasp green, so the green block goes to robot2.
+  const std::string view = env_a(blocks_on_sides(), "red, blue, yellow", "red, green");
+  const std::string dialogue =
+      "[robot1]:\nI am robot1, a robot arm at the living room table; I can grasp only red, blue, "
+      "yellow objects.\n";
+  auto out = model->generate(
+      roco_turn("robot2", view, "Put the green block on the middle.", dialogue, true));
+  ASSERT_TRUE(out.ok());
+  const std::string& text = out->texts.at(0);
+  const auto at = text.find("\nEXECUTE\n");
+  ASSERT_NE(at, std::string::npos) << text;
+  EXPECT_EQ(text.substr(at),
+            "\nEXECUTE\nNAME robot1 ACTION stay()\nNAME robot2 ACTION pick_and_place(green block, "
+            "middle)\n");
+}
+
+TEST_F(ReferenceModelTest, RocoSaysDoneWhenTheInstructionHoldsAlready) {
+  const std::string view =
+      env_a(object("red block", "on living room table, middle", "robot1, robot2"));
+  auto out =
+      model->generate(roco_turn("robot1", view, "Put the red block on the middle.", "", false));
+  ASSERT_TRUE(out.ok());
+  EXPECT_NE(out->texts.at(0).find("\nDONE"), std::string::npos) << out->texts.at(0);
+}
+
+TEST_F(ReferenceModelTest, RocoDialogueCarriesTheTaskAsFirstRead) {
+  // "Swap" read in the first round's world; a later round, after the blue block moved away,
+  // keeps that reading from the dialogue instead of swapping again in the new world.
+  const std::string swap = "Swap the red block and the blue block.";
+  auto first = model->generate(roco_turn("robot1", env_a(blocks_on_sides()), swap, "", false));
+  ASSERT_TRUE(first.ok());
+  const std::string stated =
+      "Our task, as I read it: put the red block on the right side; put the blue block on the left "
+      "side.";
+  EXPECT_NE(first->texts.at(0).find("\n" + stated), std::string::npos) << first->texts.at(0);
+  const std::string moved =
+      env_a(object("red block", "on living room table, left side", "robot1, robot2") +
+            object("blue block", "on living room table, top left corner", "robot1, robot2"));
+  auto later = model->generate(
+      roco_turn("robot1", moved, swap, "[robot2]:\nI am robot2.\n" + stated + "\n", false));
+  ASSERT_TRUE(later.ok());
+  EXPECT_NE(later->texts.at(0).find("pick_and_place(red block, right side)"), std::string::npos)
+      << later->texts.at(0);
+}
+
+// --- SMART-LLM-style single shot --------------------------------------------------------------
+
+std::string smart_prompt(const std::string& marker, const std::string& observation,
+                         const std::string& instruction, const std::string& tail) {
+  return marker +
+         "\n[Purpose and description]\nYou work for a team of robots (robot1, "
+         "robot2).\nEnvironment:\n" +
+         observation +
+         "[Rules]\n- Use the names exactly as written.\n[Task]\nInstruction: " + instruction +
+         "\n" + tail;
+}
+
+TEST_F(ReferenceModelTest, SmartLlmDecompositionGroupsDependentSkills) {
+  const std::string text =
+      generate(*model, smart_prompt("### SMART-LLM task decomposition", env_a(blocks_on_sides()),
+                                    "Stack the green block on the yellow block, and put the red "
+                                    "block on the top left corner.",
+                                    ""));
+  EXPECT_EQ(text,
+            "# SubTask 1: Stack the green block on the yellow block.\n"
+            "Skills: pick_and_place(green block, yellow block)\n"
+            "# SubTask 2: Put the red block on the top left corner.\n"
+            "Skills: pick_and_place(red block, top left corner)\n");
+  const std::string stack = generate(
+      *model, smart_prompt("### SMART-LLM task decomposition", env_a(blocks_on_sides()),
+                           "Stack the blocks in the order of red, yellow on the middle.", ""));
+  EXPECT_EQ(stack,
+            "# SubTask 1: Put the red block on the middle, then stack the yellow block on the red "
+            "block.\n"
+            "Skills: pick_and_place(red block, middle); pick_and_place(yellow block, red block)\n");
+}
+
+TEST_F(ReferenceModelTest, SmartLlmAllocationRespectsConstraintsAndDependencies) {
+  const std::string obs = env_a(blocks_on_sides(), "red, blue, yellow", "red, green");
+  const std::string text = generate(
+      *model,
+      smart_prompt("### SMART-LLM task allocation", obs, "Stack the green block on the red block.",
+                   "Decomposition:\n# SubTask 1: Stack the green block on the red block.\n"
+                   "Skills: pick_and_place(green block, red block)\nCoalition:\n"
+                   "- pick_and_place(green block, red block): robot2\nPlan:"));
+  EXPECT_EQ(text,
+            "# 1 skill in 1 step.\nplan:\n  parallel:\n    robot2: pick_and_place(green block, red "
+            "block)\nend\n");
+  const std::string two = generate(
+      *model,
+      smart_prompt(
+          "### SMART-LLM task allocation", obs, "Stack the yellow block on the red block.",
+          "Decomposition:\n# SubTask 1: Put the red block on the middle, then stack the yellow "
+          "block on the red block.\nSkills: pick_and_place(red block, middle); "
+          "pick_and_place(yellow block, red block)\nCoalition:\nPlan:"));
+  // The stack's levels run in consecutive steps; yellow only by robot1.
+  EXPECT_EQ(
+      two,
+      "# 2 skills in 2 steps.\nplan:\n  parallel:\n    robot1: pick_and_place(red block, middle)\n"
+      "  parallel:\n    robot1: pick_and_place(yellow block, red block)\nend\n");
+}
+
+}  // namespace
+}  // namespace lipbench::llm

@@ -1,0 +1,114 @@
+// Tests of the reference model's determinism, its answers' length limit like a server's, and
+// the seeded error channels (docs/reference-model.md, "Error channels").
+
+#include "tests/llm_backends/reference_model_prompts.h"
+
+namespace lipbench::llm {
+namespace {
+
+// --- Determinism and error channels ------------------------------------------------------------
+
+TEST_F(ReferenceModelTest, AnswersEndAtMaxTokensWithFinishReasonLengthLikeAServer) {
+  const std::string prompt = dependency_prompt(
+      env_a(blocks_on_sides()), "Stack the blocks in the order of red, yellow on the middle.",
+      {"pick_and_place(red block, middle)", "pick_and_place(yellow block, red block)"});
+  GenerateRequest r;
+  r.prompt = prompt;
+  r.max_tokens = 512;
+  auto full = model->generate(r);
+  ASSERT_TRUE(full.ok());
+  EXPECT_EQ(full->finish_reasons.at(0), "stop");
+  ASSERT_GT(full->stats.tokens_out, 8);
+  r.max_tokens = 8;
+  auto cut = model->generate(r);
+  ASSERT_TRUE(cut.ok());
+  EXPECT_EQ(cut->finish_reasons.at(0), "length");
+  EXPECT_EQ(cut->stats.tokens_out, 8);
+  EXPECT_LE(count_tokens(cut->texts.at(0)), 8);
+  EXPECT_EQ(full->texts.at(0).rfind(cut->texts.at(0), 0), 0u) << "the cut answer is a prefix";
+}
+
+TEST_F(ReferenceModelTest, SamePromptSameAnswerAcrossCallsAndInstances) {
+  const std::string prompt = dependency_prompt(
+      env_a(blocks_on_sides()), "Stack the blocks in the order of red, yellow on the middle.",
+      {"pick_and_place(red block, middle)", "pick_and_place(yellow block, red block)"});
+  auto other = make_reference_model({});
+  EXPECT_EQ(generate(*model, prompt), generate(*model, prompt));
+  EXPECT_EQ(generate(*model, prompt), generate(*other, prompt));
+  const ScoreRequest r{
+      skill_list_prompt(env_a(blocks_on_sides()), "Put the red block on the middle.", {}),
+      skill_set(four_blocks(), kTableSpots)};
+  EXPECT_EQ(model->score(r)->logprobs, other->score(r)->logprobs);
+}
+
+TEST(ReferenceModelNoise, EdgeDropRemovesDependenciesDeterministically) {
+  ReferenceOptions o;
+  o.noise.edge_drop = 1.0;
+  auto noisy = make_reference_model(o);
+  const std::string prompt = dependency_prompt(
+      env_a(blocks_on_sides()), "Stack the blocks in the order of red, yellow on the middle.",
+      {"pick_and_place(red block, middle)", "pick_and_place(yellow block, red block)"});
+  EXPECT_EQ(dependency_lines(generate(*noisy, prompt)), (Skills{"none"}));
+  EXPECT_EQ(noisy->identity().settings.at("edge_drop"), "1");
+}
+
+TEST(ReferenceModelNoise, NameNoiseCorruptsFreeTextReproducibly) {
+  ReferenceOptions o;
+  o.noise.name_noise = 1.0;
+  o.noise.seed = 7;
+  auto noisy = make_reference_model(o);
+  auto again = make_reference_model(o);
+  const GenerateRequest turn =
+      roco_turn("robot1", env_a(blocks_on_sides()), "Put the red block on the middle.", "", false);
+  auto a = noisy->generate(turn);
+  auto b = again->generate(turn);
+  ASSERT_TRUE(a.ok());
+  ASSERT_TRUE(b.ok());
+  EXPECT_EQ(a->texts, b->texts);
+  EXPECT_EQ(a->texts.at(0).find("red block"), std::string::npos) << a->texts.at(0);
+  auto clean = make_reference_model({})->generate(turn);
+  EXPECT_NE(clean->texts.at(0).find("red block"), std::string::npos);
+}
+
+TEST(ReferenceModelNoise, ContainmentMisreadingTakesTheBlockElsewhereThanIntoTheBowl) {
+  ReferenceOptions o;
+  o.noise.containment_misread = 1.0;
+  auto noisy = make_reference_model(o);
+  const std::string world = env_a(
+      blocks_on_sides() + object("blue bowl", "on living room table, middle", "robot1, robot2"));
+  const GenerateRequest turn =
+      roco_turn("robot1", world, "Put the red block in the blue bowl.", "", false);
+  auto clean = make_reference_model({})->generate(turn);
+  auto misread = noisy->generate(turn);
+  ASSERT_TRUE(clean.ok() && misread.ok());
+  const std::string into_bowl = "pick_and_place(red block, blue bowl)";
+  EXPECT_NE(clean->texts.at(0).find(into_bowl), std::string::npos) << clean->texts.at(0);
+  EXPECT_EQ(misread->texts.at(0).find(into_bowl), std::string::npos) << misread->texts.at(0);
+  EXPECT_NE(misread->texts.at(0).find("pick_and_place(red block, "), std::string::npos)
+      << misread->texts.at(0);
+}
+
+TEST(ReferenceModelNoise, ScoreTemperatureDrawsAnewPerRepeatAndAlikeWithinOne) {
+  ReferenceOptions o;
+  o.noise.score_temperature = 2.0;
+  o.noise.seed = 3;
+  auto noisy = make_reference_model(o);
+  ScoreRequest r{
+      skill_list_prompt(env_a(blocks_on_sides()), "Put the red block on the middle.", {}),
+      skill_set(four_blocks(), kTableSpots)};
+  auto first = noisy->score(r);
+  auto again = noisy->score(r);
+  r.sample_index = kRepeatSampleStride;  // the next repeat of an experiment
+  auto repeat = noisy->score(r);
+  ASSERT_TRUE(first.ok() && again.ok() && repeat.ok());
+  EXPECT_EQ(first->logprobs, again->logprobs);
+  EXPECT_NE(first->logprobs, repeat->logprobs);
+  // The noiseless model scores every repeat alike.
+  auto clean = make_reference_model({});
+  auto plain = clean->score(r);
+  r.sample_index = 0;
+  EXPECT_EQ(plain->logprobs, clean->score(r)->logprobs);
+}
+
+}  // namespace
+}  // namespace lipbench::llm
