@@ -71,6 +71,78 @@ inline bool search(const std::string& text, std::smatch& match, const std::regex
 /// "the red block and the yellow block" for a list of colours and a kind.
 std::string spelled_list(const std::vector<std::string>& colours, const std::string& kind);
 
+// --- The grid of a table's spots (instruction_grid.cpp) ---
+
+/// A spot of the 3 x 3 table grid: x is -1 (left), 0, 1 (right); y is -1 (bottom), 0, 1 (top).
+struct GridSpot {
+  int x, y;
+};
+
+/// The cell of a spot name of the grid; std::nullopt for other spots (handover, shelf spots).
+std::optional<GridSpot> grid_of(const std::string& spot);
+
+/// The spot name of a cell (x, y in -1..1).
+std::string spot_at(int x, int y);
+
+/// True when the spot is of the kind a head noun names: corner, side, or any spot.
+bool is_kind(const std::string& head, const GridSpot& g);
+
+/// The spot a relation (left, right, above, below, opposite, clockwise, counterclockwise) leads
+/// to from `from`: the first spot of the head's kind in the direction, the reflection through the
+/// middle for "opposite" (none when it is not of the head's kind), or the next corner around the
+/// ring; std::nullopt when there is none.
+std::optional<std::string> related_spot(const std::string& head, const std::string& relation,
+                                        const std::string& from);
+
+/// The relation a phrase names: left, right, above, below, opposite, clockwise,
+/// counterclockwise.
+std::string relation_of(const std::string& phrase);
+
+/// Where an object is meant to be: the spot the text before `at` puts it on, else its spot in
+/// the world; empty when neither is known.
+std::string spot_of_object(const std::string& text, std::size_t at, const std::string& object,
+                           const TextWorld& world);
+
+/// The only bowl of the world, or empty.
+std::string only_bowl(const TextWorld& world);
+
+/// The object standing on `spot` (of `area`; of any area when empty), or empty.
+std::string occupant_of(const TextWorld& world, const std::string& area, const std::string& spot);
+
+/// The spot the object stands on in the world, or empty.
+std::string spot_in_world(const TextWorld& world, const std::string& object);
+
+/// True when the text names the spot as a whole word.
+bool names_spot(const std::string& text, const std::string& spot);
+
+/// The spot an instruction that leaves the choice to the model gets ("a corner", "the side
+/// adjacent to the top left corner"): the one the object already stands on, else one no object
+/// stands on and the text names nowhere else, else one the text does not name, else the first.
+std::string chosen_spot(const std::vector<std::string>& candidates, const std::string& object,
+                        const std::string& text, const TextWorld& world);
+
+/// The latest object named in the text, "the bowl" as the world's only bowl; empty when none.
+std::string latest_object(const std::string& text, const TextWorld& world);
+
+/// The spot a reference denotes: a spot, an object (where the text before `at` puts it, else
+/// where it is; "bowl" the only bowl), "it"/"that" (the latest spot named before `at`, else where
+/// the latest object named is); empty when none.
+std::string referenced_spot(const std::string& text, std::size_t at, const std::string& ref,
+                            const TextWorld& world);
+
+/// The spots of a head's kind adjacent to a spot of the grid: those one step away along a row or
+/// column, else diagonally (the corners around the middle), else the next corners around the
+/// ring (a corner's neighbouring corners).
+std::vector<std::string> adjacent_spots(const std::string& head, const std::string& from);
+
+/// Grid descriptions rewritten to the spot they denote: rows and columns ("the top row, in the
+/// middle", "the bottom of the left column"), the corner of two sides ("the corner where the top
+/// and left sides meet"), the middle of a side, counted steps around the corners ("the second
+/// corner clockwise from X", "two corners counterclockwise from it"), and the spot of a kind
+/// nearest to or farthest from a place or object (ties chosen against the world). A description
+/// that cannot be grounded is left as it is (the residue check reports it).
+std::string resolve_grid_descriptions(std::string s, const TextWorld& world);
+
 // --- The semantic layer (instruction_places.cpp) ---
 
 /// "the green one(s)": the object of that colour the world has, when it has one; after "in" a
@@ -169,7 +241,7 @@ struct Grammar {
   /// Words of relations and quantifiers the grammar reads only inside the phrases it resolves;
   /// left over in a clause, they mean the model did not understand it.
   const std::regex operators{
-      R"(\b(opposite|adjacent|diagonal|diagonally|beneath|under|underneath|between|behind|near|nearest|beside|next to|except|unless|without|not|nor|across|left of|right of|above|below|clockwise after|other|remaining|farthest|closest|empty)\b)"};
+      R"(\b(opposite|adjacent|diagonal|diagonally|beneath|under|underneath|between|behind|near|nearest|beside|next to|except|unless|without|not|nor|across|left of|right of|above|below|clockwise after|other|remaining|farthest|furthest|closest|most distant|facing|meets?|(?:top|bottom|middle|front|back|first|second|third|last) row|(?:left|right|middle)(?: side| hand side)? column|empty)\b)"};
   const std::regex tower_words{
       R"(\b(above it|below it|on it|under it|beneath it|on top|at the top|above that|on that)\b)"};
   const std::regex corners_of_area{R"(corners of the ([a-z ]+?)(?:$|,| and))"};

@@ -31,168 +31,6 @@ std::string blocks_except(const TextWorld& world, const std::vector<std::string>
   return spelled_blocks(colours);
 }
 
-/// A spot of the 3 x 3 table grid: x is -1 (left), 0, 1 (right); y is -1 (bottom), 0, 1 (top).
-struct GridSpot {
-  int x, y;
-};
-
-std::optional<GridSpot> grid_of(const std::string& spot) {
-  static const std::map<std::string, GridSpot> grid{
-      {"top left corner", {-1, 1}},     {"top side", {0, 1}},     {"top right corner", {1, 1}},
-      {"left side", {-1, 0}},           {"middle", {0, 0}},       {"right side", {1, 0}},
-      {"bottom left corner", {-1, -1}}, {"bottom side", {0, -1}}, {"bottom right corner", {1, -1}}};
-  auto it = grid.find(spot);
-  if (it == grid.end()) return std::nullopt;
-  return it->second;
-}
-
-std::string spot_at(int x, int y) {
-  static const char* names[3][3] = {{"bottom left corner", "left side", "top left corner"},
-                                    {"bottom side", "middle", "top side"},
-                                    {"bottom right corner", "right side", "top right corner"}};
-  return names[x + 1][y + 1];
-}
-
-/// True when the spot is of the kind a head noun names: corner, side, or any spot.
-bool is_kind(const std::string& head, const GridSpot& g) {
-  if (head == "corner") return g.x != 0 && g.y != 0;
-  if (head == "side") return (g.x == 0) != (g.y == 0);
-  return true;
-}
-
-/// The spot a relation leads to from `from`: the first spot of the head's kind in the direction,
-/// the reflection through the middle for "opposite", or the next corner around the ring.
-std::optional<std::string> related_spot(const std::string& head, const std::string& relation,
-                                        const std::string& from) {
-  auto g = grid_of(from);
-  if (!g) return std::nullopt;
-  if (relation == "clockwise" || relation == "counterclockwise") {
-    auto it = std::find(kRing.begin(), kRing.end(), from);
-    if (it == kRing.end()) return std::nullopt;
-    const long step = relation == "clockwise" ? 1 : 3;
-    return kRing[static_cast<std::size_t>((it - kRing.begin() + step) % 4)];
-  }
-  if (relation == "opposite") {
-    GridSpot r{-g->x, -g->y};
-    if (r.x == g->x && r.y == g->y) return std::nullopt;
-    return spot_at(r.x, r.y);
-  }
-  int dx = 0, dy = 0;
-  if (relation == "left") dx = -1;
-  if (relation == "right") dx = 1;
-  if (relation == "above") dy = 1;
-  if (relation == "below") dy = -1;
-  if (dx == 0 && dy == 0) return std::nullopt;
-  for (int x = g->x + dx, y = g->y + dy; x >= -1 && x <= 1 && y >= -1 && y <= 1; x += dx, y += dy) {
-    if (is_kind(head, {x, y})) return spot_at(x, y);
-  }
-  return std::nullopt;
-}
-
-/// The relation a phrase names: left, right, above, below, opposite, clockwise,
-/// counterclockwise.
-std::string relation_of(const std::string& phrase) {
-  if (phrase.find("counterclockwise") != std::string::npos) return "counterclockwise";
-  if (phrase.find("clockwise") != std::string::npos) return "clockwise";
-  if (phrase.find("left") != std::string::npos) return "left";
-  if (phrase.find("right") != std::string::npos) return "right";
-  if (phrase.find("above") != std::string::npos || phrase.find("over") != std::string::npos ||
-      phrase.find("behind") != std::string::npos)
-    return "above";
-  if (phrase.find("below") != std::string::npos || phrase.find("under") != std::string::npos ||
-      phrase.find("beneath") != std::string::npos || phrase.find("in front") != std::string::npos)
-    return "below";
-  return "opposite";
-}
-
-/// Where an object is meant to be: the spot the text before `at` puts it on, else its spot in
-/// the world; empty when neither is known.
-std::string spot_of_object(const std::string& text, std::size_t at, const std::string& object,
-                           const TextWorld& world) {
-  // "the blue block on S", also with a few words between that are not a clause's joiner ("the
-  // blue block goes on S", "move the blue block over to S").
-  static const std::regex put_there(
-      "\\bthe (" + kObjectAlternatives +
-      ")(?: (?!and\\b|then\\b|the\\b|it\\b|put\\b|place\\b)[a-z]+){0,3} (?:on|in|at|to) the (" +
-      kSpotAlternatives + ")\\b");
-  std::string before = text.substr(0, at), spot;
-  for (std::sregex_iterator it(before.begin(), before.end(), put_there), e; it != e; ++it) {
-    if ((*it)[1] == object) spot = (*it)[2];
-  }
-  if (!spot.empty()) return spot;
-  if (const TextObject* o = world.object(object); o && o->location.kind == TextLocation::Kind::spot)
-    return o->location.name;
-  return "";
-}
-
-/// The only bowl of the world, or empty.
-std::string only_bowl(const TextWorld& world) {
-  std::string bowl;
-  int count = 0;
-  for (const auto& o : world.objects) {
-    if (o.name.ends_with("bowl")) {
-      bowl = o.name;
-      ++count;
-    }
-  }
-  return count == 1 ? bowl : "";
-}
-
-/// The object standing on `spot` (of `area`; of any area when empty), or empty.
-std::string occupant_of(const TextWorld& world, const std::string& area, const std::string& spot) {
-  for (const auto& o : world.objects) {
-    if (o.location.kind == TextLocation::Kind::spot && o.location.name == spot &&
-        (area.empty() || o.location.area == area))
-      return o.name;
-  }
-  return "";
-}
-
-/// The spot the object stands on in the world, or empty.
-std::string spot_in_world(const TextWorld& world, const std::string& object) {
-  const TextObject* o = world.object(object);
-  return o && o->location.kind == TextLocation::Kind::spot ? o->location.name : "";
-}
-
-/// True when the text names the spot as a whole word.
-bool names_spot(const std::string& text, const std::string& spot) {
-  for (auto at = text.find(spot); at != std::string::npos; at = text.find(spot, at + 1)) {
-    const bool starts = at == 0 || text[at - 1] == ' ';
-    const std::size_t end = at + spot.size();
-    if (starts && (end == text.size() || !std::isalpha(static_cast<unsigned char>(text[end]))))
-      return true;
-  }
-  return false;
-}
-
-/// The spot an instruction that leaves the choice to the model gets ("a corner", "the side
-/// adjacent to the top left corner"): the one the object already stands on, else one no object
-/// stands on and the text names nowhere else, else one the text does not name, else the first.
-std::string chosen_spot(const std::vector<std::string>& candidates, const std::string& object,
-                        const std::string& text, const TextWorld& world) {
-  const std::string area = world.area_of(object);
-  const std::string here = spot_in_world(world, object);
-  for (const auto& c : candidates) {
-    if (c == here) return c;
-  }
-  for (const auto& c : candidates) {
-    if (occupant_of(world, area, c).empty() && !names_spot(text, c)) return c;
-  }
-  for (const auto& c : candidates) {
-    if (!names_spot(text, c)) return c;
-  }
-  return candidates.empty() ? "" : candidates.front();
-}
-
-/// The latest object named in the text, "the bowl" as the world's only bowl; empty when none.
-std::string latest_object(const std::string& text, const TextWorld& world) {
-  static const std::regex named("\\b(?:" + kObjectAlternatives + ")\\b");
-  std::string object;
-  for (std::sregex_iterator it(text.begin(), text.end(), named), e; it != e; ++it)
-    object = it->str();
-  return object == "bowl" ? only_bowl(world) : object;
-}
-
 /// Relative places ("the corner to the left of the top right corner", "the side opposite it",
 /// "the next corner clockwise from X", "the corner that follows X clockwise", "the corner
 /// opposite the bowl"), rewritten to the spot they denote. A reference may be a spot, "it" (the
@@ -204,7 +42,7 @@ std::string resolve_relative_places(std::string s, const TextWorld& world) {
       "(?:the )?(" + kSpotAlternatives + "|" + kObjectAlternatives + "|it|that)";
   static const std::regex relative(
       R"(\bthe (?:next |adjacent |neighbouring |neighboring )?)" + head +
-      R"( (?:that is |which is |that lies |lying |that comes |which comes |that sits )?(?:directly |right |just |immediately |diagonally |one )?(?:next )?((?:to the |on the |at the )?(?:left|right) of|above|over|below|under|beneath|underneath|behind|in front of|(?:diagonally )?opposite(?: to| of| from)?|(?:diagonally )?across from|diagonal to|(?:counterclockwise|clockwise) (?:after|from|of|to)|(?:counterclockwise|clockwise)(?: next)? (?:after|from|of|to)) )" +
+      R"( (?:that is |which is |that lies |lying |that comes |which comes |that sits )?(?:directly |right |just |immediately |diagonally |one )?(?:next )?((?:to the |on the |at the )?(?:left|right) of|above|over|below|under|beneath|underneath|behind|in front of|(?:diagonally )?opposite(?: to| of| from)?|(?:diagonally )?across(?: the table)? from|facing|diagonal to|(?:counterclockwise|clockwise) (?:after|from|of|to)|(?:counterclockwise|clockwise)(?: next)? (?:after|from|of|to)) )" +
       reference + R"(\b)");
   static const std::regex follows(
       R"(\bthe (?:next )?(corner|side|spot) (?:that follows|following|after|that comes after|which follows) )" +
@@ -212,32 +50,15 @@ std::string resolve_relative_places(std::string s, const TextWorld& world) {
   static const std::regex next_around(
       R"(\bthe (?:next )?(clockwise|counterclockwise) (corner) (?:after|from) )" + reference +
       R"(\b)");
-  static const std::regex last_spot("\\b(" + kSpotAlternatives + ")\\b");
-  static const std::regex named_object("\\b(?:" + kObjectAlternatives + ")\\b");
   auto referent = [&](const std::string& text, std::size_t at, const std::string& ref) {
-    if (grid_of(ref)) return ref;
-    if (ref == "it" || ref == "that") {
-      // The latest spot named, else where the latest object named is ("move the yellow block to
-      // the next corner clockwise from it").
-      std::string before = text.substr(0, at), spot;
-      for (std::sregex_iterator it(before.begin(), before.end(), last_spot), e; it != e; ++it)
-        spot = (*it)[1];
-      if (!spot.empty()) return spot;
-      std::string object;
-      for (std::sregex_iterator it(before.begin(), before.end(), named_object), e; it != e; ++it)
-        object = it->str();
-      if (object == "bowl") object = only_bowl(world);
-      return object.empty() ? std::string() : spot_of_object(text, at, object, world);
-    }
-    std::string object = ref == "bowl" ? only_bowl(world) : ref;
-    return object.empty() ? std::string() : spot_of_object(text, at, object, world);
+    return referenced_spot(text, at, ref, world);
   };
   std::smatch m;
   for (int guard = 0; guard < 16; ++guard) {
     std::optional<std::string> spot;
     if (search(s, m, relative,
                {"left of", "right of", "above", "over", "below", "under", "beneath", "behind",
-                "front", "opposite", "across", "diagonal", "clockwise"})) {
+                "front", "opposite", "across", "facing", "diagonal", "clockwise"})) {
       std::string from = referent(s, static_cast<std::size_t>(m.position(0)), m[3]);
       spot = from.empty() ? std::nullopt : related_spot(m[1], relation_of(m[2]), from);
     } else if (search(s, m, follows, {"follow", "after"})) {
@@ -253,27 +74,6 @@ std::string resolve_relative_places(std::string s, const TextWorld& world) {
     s = m.prefix().str() + "the " + *spot + m.suffix().str();
   }
   return s;
-}
-
-/// The spots of a head's kind adjacent to a spot of the grid: those one step away along a row or
-/// column, else diagonally (the corners around the middle), else the next corners around the
-/// ring (a corner's neighbouring corners).
-std::vector<std::string> adjacent_spots(const std::string& head, const std::string& from) {
-  std::vector<std::string> out;
-  auto g = grid_of(from);
-  if (!g) return out;
-  for (int pass = 0; pass < 3 && out.empty(); ++pass) {
-    for (int x = -1; x <= 1; ++x) {
-      for (int y = -1; y <= 1; ++y) {
-        const int dx = std::abs(x - g->x), dy = std::abs(y - g->y);
-        const bool near = pass == 0   ? dx + dy == 1
-                          : pass == 1 ? dx == 1 && dy == 1
-                                      : (dx == 2 && dy == 0) || (dx == 0 && dy == 2);
-        if (near && is_kind(head, {x, y})) out.push_back(spot_at(x, y));
-      }
-    }
-  }
-  return out;
 }
 
 /// Places the instruction leaves to the model's choice, chosen against the world (chosen_spot):
@@ -543,6 +343,7 @@ std::string resolve_spot_pronouns(std::string s) {
 /// Relational descriptions of places and sets, rewritten to what they denote.
 std::string resolve_places(std::string s, const TextWorld& world) {
   std::smatch m;
+  s = resolve_grid_descriptions(s, world);
   // Fronted places: "into the green bowl put the blue block" -> "put the blue block in the green
   // bowl".
   static const std::regex fronted(

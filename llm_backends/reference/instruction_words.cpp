@@ -101,8 +101,8 @@ const std::vector<Rewrite>& place_words() {
       {std::regex(R"(\b(?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
        "on the spot to the $1 of it",
        {"its ", "their "}},
-      // A place by its direction from the latest place named: "the next corner to the left" (of
-      // it), "one corner clockwise", "the next corner counterclockwise" (from it).
+      // A place by its direction from the latest place named: "the next corner to the left"
+      // (of it), "one corner clockwise", "the next corner counterclockwise" (from it).
       {std::regex(
            R"(\bthe (?:next |adjacent |neighbouring |neighboring )?(corner|side|spot) (?:to|on) the (left|right)\b(?!(?: |-)(?:side|corner|hand|of)\b))"),
        "the $1 to the $2 of it",
@@ -111,6 +111,38 @@ const std::vector<Rewrite>& place_words() {
            R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |more )?(clockwise|counterclockwise)\b)"),
        "to the next corner $1 from it",
        {"one corner", "a corner"}},
+      // Counted steps around the corners: "the second corner clockwise from X", "the corner
+      // two steps counterclockwise from X", "two corners further clockwise" (from it): the
+      // next corner of the next corner.
+      {std::regex(
+           R"(\bthe (?:second|2nd) corner (?:going |moving |when going )?(clockwise|counterclockwise) (?:from|after|of)\b|\bthe corner (?:two|2) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?(clockwise|counterclockwise) (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:two|2) corners (?:further |farther |more |over |along |around )?(clockwise|counterclockwise) (?:from|after|of)\b)"),
+       "the next corner $1$2$3 from the next corner $1$2$3 from",
+       {"second", "2nd", "two", "2 "}},
+      // Three corners one way are the next corner the other way.
+      {std::regex(
+           R"(\bthe (?:third|3rd) corner (?:going |moving |when going )?clockwise (?:from|after|of)\b|\bthe corner (?:three|3) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?clockwise (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?clockwise (?:from|after|of)\b)"),
+       "the next corner counterclockwise from",
+       {"third", "3rd", "three", "3 "}},
+      {std::regex(
+           R"(\bthe (?:third|3rd) corner (?:going |moving |when going )?counterclockwise (?:from|after|of)\b|\bthe corner (?:three|3) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?counterclockwise (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?counterclockwise (?:from|after|of)\b)"),
+       "the next corner clockwise from",
+       {"third", "3rd", "three", "3 "}},
+      {std::regex(
+           R"(\b(?:(?:to|on|at) )?(?:two|2) corners (?:further |farther |more |over |along |around )?(clockwise|counterclockwise)\b)"),
+       "to the next corner $1 from the next corner $1 from it",
+       {"two corners", "2 corners"}},
+      {std::regex(
+           R"(\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?clockwise\b)"),
+       "to the next corner counterclockwise from it",
+       {"three corners", "3 corners"}},
+      {std::regex(
+           R"(\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?counterclockwise\b)"),
+       "to the next corner clockwise from it",
+       {"three corners", "3 corners"}},
+      {std::regex(
+           R"(\bthe first corner (?:going |moving |when going )?(clockwise|counterclockwise) (from|after|of)\b)"),
+       "the next corner $1 $2",
+       {"first corner"}},
       {std::regex(
            R"(\bthe (?:next|following|adjacent) (corner|side) (clockwise|counterclockwise)\b(?! (?:after|from|of|to)\b))"),
        "the next $1 $2 from it",
@@ -120,13 +152,15 @@ const std::vector<Rewrite>& place_words() {
            R"(\b(corner|side|spot|place|position|square|point) (that is |which is |lying )?(directly |just |immediately )?(?:to|on|at) the (left|right) of\b)"),
        "$1 $2$3$4 of",
        {"left of", "right of"}},
-      // A bare side: "on the left", "to the right" (not "to the left of", "the left corner").
+      // A bare side: "on the left", "to the right" (not "to the left of", "the left
+      // corner").
       {std::regex(
            R"(\b(on|at|to|in|towards|toward) the (left|right)\b(?!(?: |-)(?:side|corner|corners|hand|of|edge|end|border|bottom|top))(?!-))"),
        "$1 the $2 side",
        {"the left", "the right"}},
-      // A corner by the side it is on and its end: "the left end of the bottom side", "the right
-      // corner of the top side", "the bottom side, to the right", "the bottom corner on the left".
+      // A corner by the side it is on and its end: "the left end of the bottom side", "the
+      // right corner of the top side", "the bottom side, to the right", "the bottom corner
+      // on the left".
       {std::regex(R"(\b(left|right) (?:end|corner|part|half|side) of the (top|bottom) side\b)"),
        "$2 $1 corner",
        {" of the top side", " of the bottom side"}},
@@ -145,12 +179,14 @@ const std::vector<Rewrite>& place_words() {
        "$1",
        {"corner at", "corner on", "corner in"}},
       {std::regex(R"(\b(inside|into|within)\b)"), "in", {"inside", "into", "within"}},
-      // Wishes and checks are the instruction itself: "make sure that A is on S", "I want A on S".
+      // Wishes and checks are the instruction itself: "make sure that A is on S", "I want A
+      // on S".
       {std::regex(
            R"((^|[.;:] |, then |, and |, )(?:please )?(?:make sure|ensure|see to it|i want|i would like|i'd like|we want|we need|i need|arrange it so|arrange things so)(?: that)? )"),
        "$1",
        {"sure", "ensure", "see to it", "want", "like", "need", "arrange it", "arrange things"}},
-      // "both" before a place: the objects go there together ("A and B both on the top side").
+      // "both" before a place: the objects go there together ("A and B both on the top
+      // side").
       {std::regex(
            R"(\b(?:the )?(?:two )?corners,? (?:that are |which are |that lie |lying )?(?:both )?(?:on|at|along|of) the (top|bottom|left|right) (?:side|edge)\b)"),
        "the two $1 corners",
@@ -158,7 +194,8 @@ const std::vector<Rewrite>& place_words() {
       {std::regex(R"(\b(corners?),? both (?:on|at|along) the (top|bottom|left|right) side\b)"),
        "$2 $1",
        {"both"}},
-      // The objects just named together: "put both of them on the middle", "stack both on X".
+      // The objects just named together: "put both of them on the middle", "stack both on
+      // X".
       {std::regex(
            R"(\b(put|place|stack|move|set|pile|bring|carry|take) (?:both of them|the two of them|both(?! (?:the|of the|red|blue|yellow|green|blocks|bowls)\b)|the pair|the stack|the tower|the pile|the whole stack|the whole tower|all of them)\b)"),
        "$1 them",
@@ -180,7 +217,7 @@ const std::vector<Rewrite>& place_words() {
        {"first", "second", "third", "fourth", "next", "final", "last", "then", "after",
         "subsequently", "to begin", "to start", "start by", "begin by", "in the end", "to finish"}},
       {std::regex(
-           R"(,? (?:and )?(?:next(?! to\b)(?! (?:corner|side|spot|one|place|position|square)\b)|finally|lastly|afterwards|after that|after this|subsequently|once that is done|when that is done|once you have done that|once this is done|when you are done|having done that|after doing that|in the end|to finish|second|secondly|third|thirdly),? )"),
+           R"(,? (?:and )?(?:next(?! to\b)(?! (?:corner|side|spot|one|place|position|square)\b)|finally|lastly|afterwards|after that|after this|subsequently|once that is done|when that is done|once you have done that|once this is done|when you are done|having done that|after doing that|in the end|to finish|second(?! (?:corner|side|spot|one|place|position|square|row|column)\b)|secondly|third(?! (?:corner|side|spot|one|place|position|square|row|column)\b)|thirdly),? )"),
        ", then ",
        {"next", "final", "last", "after", "subsequently", "once", "when", "having", "in the end",
         "to finish", "second", "third"}},

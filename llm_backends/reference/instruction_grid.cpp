@@ -1,0 +1,315 @@
+// The reference model's grid of a table's spots (instruction_parts.h): spots as cells of the
+// 3 x 3 grid, relations between them, where the text or the world puts an object, the model's
+// choice among candidate spots; and the grid descriptions of the semantic layer (rows and
+// columns, the corner of two sides, counted steps around the corners, the spot nearest to or
+// farthest from a place).
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <map>
+#include <optional>
+
+#include "llm_backends/reference/instruction_parts.h"
+
+namespace lipbench::llm::reference::reading {
+
+std::optional<GridSpot> grid_of(const std::string& spot) {
+  static const std::map<std::string, GridSpot> grid{
+      {"top left corner", {-1, 1}},     {"top side", {0, 1}},     {"top right corner", {1, 1}},
+      {"left side", {-1, 0}},           {"middle", {0, 0}},       {"right side", {1, 0}},
+      {"bottom left corner", {-1, -1}}, {"bottom side", {0, -1}}, {"bottom right corner", {1, -1}}};
+  auto it = grid.find(spot);
+  if (it == grid.end()) return std::nullopt;
+  return it->second;
+}
+
+std::string spot_at(int x, int y) {
+  static const char* names[3][3] = {{"bottom left corner", "left side", "top left corner"},
+                                    {"bottom side", "middle", "top side"},
+                                    {"bottom right corner", "right side", "top right corner"}};
+  return names[x + 1][y + 1];
+}
+
+bool is_kind(const std::string& head, const GridSpot& g) {
+  if (head == "corner") return g.x != 0 && g.y != 0;
+  if (head == "side") return (g.x == 0) != (g.y == 0);
+  return true;
+}
+
+std::optional<std::string> related_spot(const std::string& head, const std::string& relation,
+                                        const std::string& from) {
+  auto g = grid_of(from);
+  if (!g) return std::nullopt;
+  if (relation == "clockwise" || relation == "counterclockwise") {
+    auto it = std::find(kRing.begin(), kRing.end(), from);
+    if (it == kRing.end()) return std::nullopt;
+    const long step = relation == "clockwise" ? 1 : 3;
+    return kRing[static_cast<std::size_t>((it - kRing.begin() + step) % 4)];
+  }
+  if (relation == "opposite") {
+    GridSpot r{-g->x, -g->y};
+    if ((r.x == g->x && r.y == g->y) || !is_kind(head, r)) return std::nullopt;
+    return spot_at(r.x, r.y);
+  }
+  int dx = 0, dy = 0;
+  if (relation == "left") dx = -1;
+  if (relation == "right") dx = 1;
+  if (relation == "above") dy = 1;
+  if (relation == "below") dy = -1;
+  if (dx == 0 && dy == 0) return std::nullopt;
+  for (int x = g->x + dx, y = g->y + dy; x >= -1 && x <= 1 && y >= -1 && y <= 1; x += dx, y += dy) {
+    if (is_kind(head, {x, y})) return spot_at(x, y);
+  }
+  return std::nullopt;
+}
+
+std::string relation_of(const std::string& phrase) {
+  if (phrase.find("counterclockwise") != std::string::npos) return "counterclockwise";
+  if (phrase.find("clockwise") != std::string::npos) return "clockwise";
+  if (phrase.find("left") != std::string::npos) return "left";
+  if (phrase.find("right") != std::string::npos) return "right";
+  if (phrase.find("above") != std::string::npos || phrase.find("over") != std::string::npos ||
+      phrase.find("behind") != std::string::npos)
+    return "above";
+  if (phrase.find("below") != std::string::npos || phrase.find("under") != std::string::npos ||
+      phrase.find("beneath") != std::string::npos || phrase.find("in front") != std::string::npos)
+    return "below";
+  return "opposite";
+}
+
+std::string spot_of_object(const std::string& text, std::size_t at, const std::string& object,
+                           const TextWorld& world) {
+  // "the blue block on S", also with a few words between that are not a clause's joiner ("the
+  // blue block goes on S", "move the blue block over to S").
+  static const std::regex put_there(
+      "\\bthe (" + kObjectAlternatives +
+      ")(?: (?!and\\b|then\\b|the\\b|it\\b|put\\b|place\\b)[a-z]+){0,3} (?:on|in|at|to) the (" +
+      kSpotAlternatives + ")\\b");
+  std::string before = text.substr(0, at), spot;
+  for (std::sregex_iterator it(before.begin(), before.end(), put_there), e; it != e; ++it) {
+    if ((*it)[1] == object) spot = (*it)[2];
+  }
+  if (!spot.empty()) return spot;
+  if (const TextObject* o = world.object(object); o && o->location.kind == TextLocation::Kind::spot)
+    return o->location.name;
+  return "";
+}
+
+std::string only_bowl(const TextWorld& world) {
+  std::string bowl;
+  int count = 0;
+  for (const auto& o : world.objects) {
+    if (o.name.ends_with("bowl")) {
+      bowl = o.name;
+      ++count;
+    }
+  }
+  return count == 1 ? bowl : "";
+}
+
+std::string occupant_of(const TextWorld& world, const std::string& area, const std::string& spot) {
+  for (const auto& o : world.objects) {
+    if (o.location.kind == TextLocation::Kind::spot && o.location.name == spot &&
+        (area.empty() || o.location.area == area))
+      return o.name;
+  }
+  return "";
+}
+
+std::string spot_in_world(const TextWorld& world, const std::string& object) {
+  const TextObject* o = world.object(object);
+  return o && o->location.kind == TextLocation::Kind::spot ? o->location.name : "";
+}
+
+bool names_spot(const std::string& text, const std::string& spot) {
+  for (auto at = text.find(spot); at != std::string::npos; at = text.find(spot, at + 1)) {
+    const bool starts = at == 0 || text[at - 1] == ' ';
+    const std::size_t end = at + spot.size();
+    if (starts && (end == text.size() || !std::isalpha(static_cast<unsigned char>(text[end]))))
+      return true;
+  }
+  return false;
+}
+
+std::string chosen_spot(const std::vector<std::string>& candidates, const std::string& object,
+                        const std::string& text, const TextWorld& world) {
+  const std::string area = world.area_of(object);
+  const std::string here = spot_in_world(world, object);
+  for (const auto& c : candidates) {
+    if (c == here) return c;
+  }
+  for (const auto& c : candidates) {
+    if (occupant_of(world, area, c).empty() && !names_spot(text, c)) return c;
+  }
+  for (const auto& c : candidates) {
+    if (!names_spot(text, c)) return c;
+  }
+  return candidates.empty() ? "" : candidates.front();
+}
+
+std::string latest_object(const std::string& text, const TextWorld& world) {
+  static const std::regex named("\\b(?:" + kObjectAlternatives + ")\\b");
+  std::string object;
+  for (std::sregex_iterator it(text.begin(), text.end(), named), e; it != e; ++it)
+    object = it->str();
+  return object == "bowl" ? only_bowl(world) : object;
+}
+
+std::string referenced_spot(const std::string& text, std::size_t at, const std::string& ref,
+                            const TextWorld& world) {
+  if (grid_of(ref)) return ref;
+  std::string object = ref;
+  if (ref == "it" || ref == "that") {
+    static const std::regex last_spot("\\b(" + kSpotAlternatives + ")\\b");
+    const std::string before = text.substr(0, at);
+    std::string spot;
+    for (std::sregex_iterator it(before.begin(), before.end(), last_spot), e; it != e; ++it)
+      spot = (*it)[1];
+    if (!spot.empty()) return spot;
+    object = latest_object(before, world);
+  }
+  if (object == "bowl") object = only_bowl(world);
+  return object.empty() ? std::string() : spot_of_object(text, at, object, world);
+}
+
+std::vector<std::string> adjacent_spots(const std::string& head, const std::string& from) {
+  std::vector<std::string> out;
+  auto g = grid_of(from);
+  if (!g) return out;
+  for (int pass = 0; pass < 3 && out.empty(); ++pass) {
+    for (int x = -1; x <= 1; ++x) {
+      for (int y = -1; y <= 1; ++y) {
+        const int dx = std::abs(x - g->x), dy = std::abs(y - g->y);
+        const bool near = pass == 0   ? dx + dy == 1
+                          : pass == 1 ? dx == 1 && dy == 1
+                                      : (dx == 2 && dy == 0) || (dx == 0 && dy == 2);
+        if (near && is_kind(head, {x, y})) out.push_back(spot_at(x, y));
+      }
+    }
+  }
+  return out;
+}
+
+namespace {
+
+/// The column (x) of a word along a row, the row (y) of a word along a column.
+int column_of(const std::string& word) { return word == "left" ? -1 : word == "right" ? 1 : 0; }
+int row_of(const std::string& word) { return word == "top" ? 1 : word == "bottom" ? -1 : 0; }
+
+/// The spots of a head's kind nearest to (or farthest from) a spot of the grid, the spot itself
+/// left out: every spot at the least (greatest) distance, in grid order.
+std::vector<std::string> spots_by_distance(const std::string& head, const std::string& from,
+                                           bool nearest) {
+  std::vector<std::string> out;
+  const auto g = grid_of(from);
+  if (!g) return out;
+  int best = nearest ? 99 : -1;
+  for (int y = 1; y >= -1; --y) {
+    for (int x = -1; x <= 1; ++x) {
+      if ((x == g->x && y == g->y) || !is_kind(head, {x, y})) continue;
+      const int d = (x - g->x) * (x - g->x) + (y - g->y) * (y - g->y);
+      if (nearest ? d < best : d > best) {
+        best = d;
+        out.clear();
+      }
+      if (d == best) out.push_back(spot_at(x, y));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
+  std::smatch m;
+  static const std::string position =
+      R"((?: side| hand side| end| corner| spot| square| cell| position| one| place| point)?)";
+  // Rows and columns of the grid: "the middle of the top row", "the top row, in the middle", "the
+  // bottom of the left column", "the left column, at the bottom".
+  static const std::regex along_row(R"(\bthe (left|right|middle)(?:most)?)" + position +
+                                    R"( (?:of|in|on) the (top|bottom|middle) row\b)");
+  static const std::regex row_then(
+      R"(\bthe (top|bottom|middle) row,? (?:in|on|at|to|towards|toward) the (left|right|middle)(?:most)?)" +
+      position + R"(\b)");
+  static const std::regex along_column(
+      R"(\bthe (top|bottom|middle)(?:most)?)" + position +
+      R"( (?:of|in|on) the (left|right|middle)(?: side| hand side)? column\b)");
+  static const std::regex column_then(
+      R"(\bthe (left|right|middle)(?: side| hand side)? column,? (?:in|on|at|to|towards|toward) the (top|bottom|middle)(?:most)?)" +
+      position + R"(\b)");
+  for (int guard = 0; guard < 8; ++guard) {
+    int x = 0, y = 0;
+    if (search(s, m, along_row, {" row"})) {
+      x = column_of(m[1]);
+      y = row_of(m[2]);
+    } else if (search(s, m, row_then, {" row"})) {
+      x = column_of(m[2]);
+      y = row_of(m[1]);
+    } else if (search(s, m, along_column, {" column"})) {
+      x = column_of(m[2]);
+      y = row_of(m[1]);
+    } else if (search(s, m, column_then, {" column"})) {
+      x = column_of(m[1]);
+      y = row_of(m[2]);
+    } else {
+      break;
+    }
+    s = m.prefix().str() + "the " + spot_at(x, y) + m.suffix().str();
+  }
+  // The corner of two sides: "the corner where the top and left sides meet", "the corner between
+  // the bottom side and the right side", "the corner shared by ...".
+  static const std::regex corner_of_sides(
+      R"(\bthe corner (?:that is |which is )?(?:where|at which|between|shared by|of|joining|connecting|common to|formed by|that joins|that connects|which joins|which connects|at the meeting of|at the junction of|touching|that touches) (?:both )?the (top|bottom|left|right)(?: side| edge)?,? (?:meets|and|and where) (?:the )?(top|bottom|left|right) (?:sides?|edges?)(?: meet| come together| join| touch)?\b)");
+  while (search(s, m, corner_of_sides, {"corner"})) {
+    const std::string a = m[1], b = m[2];
+    const bool a_row = a == "top" || a == "bottom", b_row = b == "top" || b == "bottom";
+    if (a_row == b_row) break;  // two parallel sides meet at no corner: not understood
+    const std::string row = a_row ? a : b, column = a_row ? b : a;
+    s = m.prefix().str() + "the " + row + " " + column + " corner" + m.suffix().str();
+  }
+  // The middle of a side is that side's spot: "the middle of the bottom side".
+  static const Rewrite middle_of_side{
+      std::regex(
+          R"(\bthe (?:middle|midpoint|mid point|halfway point|centre|center)(?: point)? of the ((?:top|bottom|left|right) side)\b)"),
+      "the $1",
+      {" of the "}};
+  s = rewritten(s, middle_of_side);
+  // A spot of a kind between two places: "the side between the top left and top right corners".
+  static const std::string place = "(" + kSpotAlternatives + "|" + kObjectAlternatives + ")";
+  static const std::regex kind_between(
+      R"(\bthe (corner|side|spot|place|position|square|point) (?:that is |which is |lying |that lies )?(?:right |directly |exactly |halfway |midway )?between (?:the )?)" +
+      place + " and (?:the )?" + place + R"(\b)");
+  for (int guard = 0; guard < 4 && search(s, m, kind_between, {"between"}); ++guard) {
+    const std::size_t at = static_cast<std::size_t>(m.position(0));
+    const auto a = grid_of(referenced_spot(s, at, m[2], world));
+    const auto b = grid_of(referenced_spot(s, at, m[3], world));
+    if (!a || !b || (a->x + b->x) % 2 != 0 || (a->y + b->y) % 2 != 0) break;
+    const GridSpot half{(a->x + b->x) / 2, (a->y + b->y) / 2};
+    if ((half.x == a->x && half.y == a->y) || (half.x == b->x && half.y == b->y) ||
+        !is_kind(m[1], half))
+      break;
+    s = m.prefix().str() + "the " + spot_at(half.x, half.y) + m.suffix().str();
+  }
+  // The spot of a kind nearest to (farthest from) a place: "the corner closest to the blue
+  // block", "the side furthest away from the top left corner". Ties are the model's choice.
+  static const std::regex by_distance(
+      R"(\bthe (corner|side|spot|place|position|square) (?:that is |which is |that lies |lying )?(?:the )?(closest|nearest|furthest|farthest|most distant)(?: away)?(?: to| from)? (?:the )?(?:one where the |spot where the |place where the )?)" +
+      std::string("(") + kSpotAlternatives + "|" + kObjectAlternatives + "|it|that)" +
+      R"((?: is| stands| sits)?\b)");
+  for (int guard = 0;
+       guard < 4 &&
+       search(s, m, by_distance, {"closest", "nearest", "furthest", "farthest", "most distant"});
+       ++guard) {
+    const std::string before = m.prefix().str();
+    const std::string from = referenced_spot(s, before.size(), m[3], world);
+    const bool nearest = m[2] == "closest" || m[2] == "nearest";
+    const auto candidates = spots_by_distance(m[1], from, nearest);
+    if (candidates.empty()) break;  // left as it is: the residue check reports it
+    s = before + "the " + chosen_spot(candidates, latest_object(before, world), s, world) +
+        m.suffix().str();
+  }
+  return s;
+}
+
+}  // namespace lipbench::llm::reference::reading
