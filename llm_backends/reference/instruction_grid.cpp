@@ -257,6 +257,83 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
     }
     s = m.prefix().str() + "the " + spot_at(x, y) + m.suffix().str();
   }
+  // The spot an object is on: "the corner the yellow block is on", "the side that the blue block
+  // stands on" (where it is in the world).
+  static const std::regex spot_object_is_on(
+      "\\bthe (?:corner|side|spot|place|position|square) (?:that |which )?the (" +
+      kObjectAlternatives +
+      R"() (?:is|was|stands|stood|sits|sat|lies|lay|rests)(?: currently| now)? (?:on|in|at)\b)");
+  while (search(s, m, spot_object_is_on, {" on", " in", " at"})) {
+    const std::string spot = spot_in_world(world, m[1] == "bowl" ? only_bowl(world) : m[1].str());
+    if (!grid_of(spot)) break;
+    s = m.prefix().str() + "the " + spot + m.suffix().str();
+  }
+  // Free places are the model's choice, which prefers a free spot: "an empty corner next to X",
+  // "the free corner on the top side", "the bottom corner that is not occupied".
+  static const Rewrite free_place{
+      std::regex(
+          R"(\b(?:an?|the|any|one) (?:empty|free|unoccupied|vacant|open|available|clear|unused) (corner|side|spot|place|position|square)\b)"),
+      "a $1",
+      {"empty", "free", "unoccupied", "vacant", "open", "available", "clear", "unused"}};
+  s = rewritten(s, free_place);
+  static const Rewrite that_is_free{
+      std::regex(
+          R"(\b(?:that|which) (?:is|is still|are) (?:empty|free|unoccupied|vacant|open|available|clear|not occupied|not taken|not in use)\b)"),
+      "",
+      {"empty", "free", "unoccupied", "vacant", "open", "available", "clear", "not "}};
+  s = rewritten(s, that_is_free);
+  // A corner of a side, its end left to the model: "a corner on the top side", "the bottom
+  // corner", "the corner at the other end of the bottom side (from the yellow block)".
+  static const std::regex corner_of_side(
+      R"(\b(?:the|a|an|any|either|one) (?:(top|bottom|left|right) corner|corner (?:on|of|along|at|by) the (top|bottom|left|right) side)\b(?! of\b| (?:that|which) is not\b))");
+  static const std::regex other_end(
+      R"(\b(?:the )?(?:corner )?(?:at |on )?the (?:other|opposite|far|far away) end of the (top|bottom|left|right) side(?: from (?:the )?()" +
+      kSpotAlternatives + "|" + kObjectAlternatives + "|it))?\\b");
+  for (int guard = 0; guard < 4; ++guard) {
+    std::string side;
+    std::vector<std::string> candidates;
+    if (search(s, m, other_end, {" end of the "})) {
+      side = m[1];
+      std::string from;
+      if (m[2].matched) {
+        from = referenced_spot(s, static_cast<std::size_t>(m.position(0)), m[2], world);
+      } else {  // from the latest corner of that side named before
+        static const std::regex corner_named(R"(\b((?:top|bottom) (?:left|right) corner)\b)");
+        const std::string before = m.prefix().str();
+        for (std::sregex_iterator it(before.begin(), before.end(), corner_named), e; it != e; ++it)
+          if ((*it)[1].str().find(side) != std::string::npos) from = (*it)[1];
+      }
+      for (const auto& c : kRing) {
+        if (c.find(side) != std::string::npos && c != from) candidates.push_back(c);
+      }
+      if (from.find(side) == std::string::npos || !is_kind("corner", *grid_of(from))) break;
+    } else if (search(s, m, corner_of_side, {" corner"})) {
+      side = m[1].matched ? m[1].str() : m[2].str();
+      for (const auto& c : kRing) {
+        if (c.find(side) != std::string::npos) candidates.push_back(c);
+      }
+    } else {
+      break;
+    }
+    const std::string before = m.prefix().str();
+    s = before + "the " + chosen_spot(candidates, latest_object(before, world), s, world) +
+        m.suffix().str();
+  }
+  // Diagonal neighbours: "the corner to the upper right of the middle", "the spot to the lower
+  // left of the green block", "put the red block to the bottom right of the middle".
+  static const std::regex diagonal(
+      R"(\b(?:the (corner|spot|place|position|square) (?:that is |which is |lying )?)?(?:diagonally |directly |just |immediately )?(?:to|on|at) the (top|bottom) (left|right)(?: corner)? of (?:the )?()" +
+      kSpotAlternatives + "|" + kObjectAlternatives + "|it)\\b");
+  for (int guard = 0; guard < 4 && search(s, m, diagonal, {" of "}); ++guard) {
+    if (!m[1].matched && m[4] == "it") break;  // "the top left corner of it": of an area
+    const std::string from =
+        referenced_spot(s, static_cast<std::size_t>(m.position(0)), m[4], world);
+    const auto g = grid_of(from);
+    if (!g) break;
+    const int x = g->x + column_of(m[3]), y = g->y + row_of(m[2]);
+    if (x < -1 || x > 1 || y < -1 || y > 1 || (m[1].matched && !is_kind(m[1], {x, y}))) break;
+    s = m.prefix().str() + (m[1].matched ? "the " : "on the ") + spot_at(x, y) + m.suffix().str();
+  }
   // The corner of two sides: "the corner where the top and left sides meet", "the corner between
   // the bottom side and the right side", "the corner shared by ...".
   static const std::regex corner_of_sides(

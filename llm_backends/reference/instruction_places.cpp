@@ -406,6 +406,19 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "the $1 on the spot below the $2",
       {"below"}};
   s = rewritten(s, below_object);
+  // "A behind B", "A just left of B": the spot in that direction from B.
+  static const Rewrite behind_object{
+      std::regex(
+          R"(\bthe ((?:red|blue|yellow|green) (?:block|bowl)) (?:directly |just |right |immediately )?behind the ((?:red|blue|yellow|green) (?:block|bowl))\b)"),
+      "the $1 on the spot behind the $2",
+      {"behind"}};
+  s = rewritten(s, behind_object);
+  static const Rewrite just_beside_object{
+      std::regex(
+          R"(\bthe ((?:red|blue|yellow|green) (?:block|bowl)) (?:directly |just |right |immediately )?(left|right) of the ((?:red|blue|yellow|green) (?:block|bowl))\b)"),
+      "the $1 on the spot to the $2 of the $3",
+      {"left of", "right of"}};
+  s = rewritten(s, just_beside_object);
   static const Rewrite beside_named_object{
       std::regex(
           R"(\bthe ((?:red|blue|yellow|green) (?:block|bowl)) to the (left|right) of the ((?:red|blue|yellow|green) (?:block|bowl))\b)"),

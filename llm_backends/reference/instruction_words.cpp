@@ -59,6 +59,12 @@ const std::vector<Rewrite>& place_words() {
        {" order", " sequence"}},
       {std::regex(R"(\b(?:top|upper|far)most\b)"), "top", {"most"}},
       {std::regex(R"(\b(?:bottom|lower|near)most\b)"), "bottom", {"most"}},
+      // Before far/near/front name the top and bottom of the table: relations to a landmark ("in
+      // front of the green block" is the spot nearer the bottom, "near the bowl" beside it, "far
+      // from the bowl" the spot farthest from it).
+      {std::regex(R"(\bin front of\b)"), "below", {"front of"}},
+      {std::regex(R"(\bnear(?: to)? (the|it|them|that)\b)"), "next to $1", {"near"}},
+      {std::regex(R"(\bfar (?:away )?from\b)"), "farthest from", {"far "}},
       {std::regex(R"(\b(upper|far|rear|back)\b)"), "top", {"upper", "far", "rear", "back"}},
       {std::regex(R"(\b(lower|near|front)\b)"), "bottom", {"lower", "near", "front"}},
       {std::regex(R"(\b(top|bottom)-(left|right)\b)"), "$1 $2", {"top-", "bottom-"}},
