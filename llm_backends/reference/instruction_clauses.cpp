@@ -95,7 +95,7 @@ std::string qualify_areas(const std::string& sentence, const WorldPatterns& patt
                           const std::string& default_area) {
   if (patterns.areas.size() < 2) return sentence;
   struct Hit {
-    std::size_t end;
+    std::size_t start, end;
     std::string area;
   };
   std::vector<Hit> hits;
@@ -108,13 +108,22 @@ std::string qualify_areas(const std::string& sentence, const WorldPatterns& patt
       ++at;
       continue;
     }
-    hits.push_back({match->end, match->area});
+    hits.push_back({at, match->end, match->area});
     at = match->end;
   }
   std::string out = sentence;
   for (std::size_t i = hits.size(); i-- > 0;) {
     if (!hits[i].area.empty()) continue;
     std::string area = default_area;
+    // An area named just before the spot ("move it to the kitchen counter, on the top side").
+    for (const auto& a : patterns.areas) {
+      for (const char* joint : {", on the ", ", in the ", ", at the ", " on the ", " at the "}) {
+        const std::string named = a + joint;
+        if (area.empty() && hits[i].start >= named.size() &&
+            sentence.compare(hits[i].start - named.size(), named.size(), named) == 0)
+          area = a;
+      }
+    }
     for (std::size_t j = i + 1; j < hits.size() && area.empty(); ++j) area = hits[j].area;
     for (std::size_t j = i; j-- > 0 && area.empty();) area = hits[j].area;
     // Else the area the sentence names on its own, the nearest before the spot, else after it

@@ -225,6 +225,21 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
   std::smatch m;
   static const std::string position =
       R"((?: side| hand side| end| corner| spot| square| cell| position| one| place| point)?)";
+  // An area between a place's head and its relation goes after the relation: "the corner of the
+  // living room table farthest from X" is "the corner farthest from X of the living room table".
+  static const std::regex area_first(
+      R"(\bthe (corner|side|spot|place|position|square) (?:of|on) the ((?:living room |kitchen )?(?:table|counter)) ((?:that is |which is )?(?:closest|nearest|farthest|furthest|most distant|opposite|across|facing|diagonally|directly|next|adjacent|left of|right of|above|below|behind|between)\b[^,;.]*?)(?=$|[,;.]| and ))");
+  if (contains_any(s, {"closest", "nearest", "farthest", "furthest", "most distant", "opposite",
+                       "across", "facing", "diagonally", "directly", "next", "adjacent", "left of",
+                       "right of", "above", "below", "behind", "between"})) {
+    for (int guard = 0; guard < 4 && std::regex_search(s, m, area_first); ++guard) {
+      // A bare "table"/"counter" is dropped, as the relation's own head reads it ("the side of
+      // the table opposite X"); a named area stays with the place.
+      const bool named = m[2] != "table" && m[2] != "counter";
+      s = m.prefix().str() + "the " + m[1].str() + " " + m[3].str() +
+          (named ? " of the " + m[2].str() : "") + m.suffix().str();
+    }
+  }
   // Rows and columns of the grid: "the middle of the top row", "the top row, in the middle", "the
   // bottom of the left column", "the left column, at the bottom".
   static const std::regex along_row(R"(\bthe (left|right|middle)(?:most)?)" + position +
@@ -282,43 +297,6 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
       "",
       {"empty", "free", "unoccupied", "vacant", "open", "available", "clear", "not "}};
   s = rewritten(s, that_is_free);
-  // A corner of a side, its end left to the model: "a corner on the top side", "the bottom
-  // corner", "the corner at the other end of the bottom side (from the yellow block)".
-  static const std::regex corner_of_side(
-      R"(\b(?:the|a|an|any|either|one) (?:(top|bottom|left|right) corner|corner (?:on|of|along|at|by) the (top|bottom|left|right) side)\b(?! of\b| (?:that|which) is not\b))");
-  static const std::regex other_end(
-      R"(\b(?:the )?(?:corner )?(?:at |on )?the (?:other|opposite|far|far away) end of the (top|bottom|left|right) side(?: from (?:the )?()" +
-      kSpotAlternatives + "|" + kObjectAlternatives + "|it))?\\b");
-  for (int guard = 0; guard < 4; ++guard) {
-    std::string side;
-    std::vector<std::string> candidates;
-    if (search(s, m, other_end, {" end of the "})) {
-      side = m[1];
-      std::string from;
-      if (m[2].matched) {
-        from = referenced_spot(s, static_cast<std::size_t>(m.position(0)), m[2], world);
-      } else {  // from the latest corner of that side named before
-        static const std::regex corner_named(R"(\b((?:top|bottom) (?:left|right) corner)\b)");
-        const std::string before = m.prefix().str();
-        for (std::sregex_iterator it(before.begin(), before.end(), corner_named), e; it != e; ++it)
-          if ((*it)[1].str().find(side) != std::string::npos) from = (*it)[1];
-      }
-      for (const auto& c : kRing) {
-        if (c.find(side) != std::string::npos && c != from) candidates.push_back(c);
-      }
-      if (from.find(side) == std::string::npos || !is_kind("corner", *grid_of(from))) break;
-    } else if (search(s, m, corner_of_side, {" corner"})) {
-      side = m[1].matched ? m[1].str() : m[2].str();
-      for (const auto& c : kRing) {
-        if (c.find(side) != std::string::npos) candidates.push_back(c);
-      }
-    } else {
-      break;
-    }
-    const std::string before = m.prefix().str();
-    s = before + "the " + chosen_spot(candidates, latest_object(before, world), s, world) +
-        m.suffix().str();
-  }
   // Diagonal neighbours: "the corner to the upper right of the middle", "the spot to the lower
   // left of the green block", "put the red block to the bottom right of the middle".
   static const std::regex diagonal(
@@ -383,6 +361,44 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
     const bool nearest = m[2] == "closest" || m[2] == "nearest";
     const auto candidates = spots_by_distance(m[1], from, nearest);
     if (candidates.empty()) break;  // left as it is: the residue check reports it
+    s = before + "the " + chosen_spot(candidates, latest_object(before, world), s, world) +
+        m.suffix().str();
+  }
+  // A corner of a side, its end left to the model (after the places the text fixes, so that
+  // the choice avoids them): "a corner on the top side", "the bottom
+  // corner", "the corner at the other end of the bottom side (from the yellow block)".
+  static const std::regex corner_of_side(
+      R"(\b(?:the|a|an|any|either|one) (?:(top|bottom|left|right) corner|corner (?:on|of|along|at|by) the (top|bottom|left|right) side)\b(?! of\b| (?:that|which) is not\b))");
+  static const std::regex other_end(
+      R"(\b(?:the )?(?:corner )?(?:at |on )?the (?:other|opposite|far|far away) end of the (top|bottom|left|right) side(?: from (?:the )?()" +
+      kSpotAlternatives + "|" + kObjectAlternatives + "|it))?\\b");
+  for (int guard = 0; guard < 4; ++guard) {
+    std::string side;
+    std::vector<std::string> candidates;
+    if (search(s, m, other_end, {" end of the "})) {
+      side = m[1];
+      std::string from;
+      if (m[2].matched) {
+        from = referenced_spot(s, static_cast<std::size_t>(m.position(0)), m[2], world);
+      } else {  // from the latest corner of that side named before
+        static const std::regex corner_named(R"(\b((?:top|bottom) (?:left|right) corner)\b)");
+        const std::string before = m.prefix().str();
+        for (std::sregex_iterator it(before.begin(), before.end(), corner_named), e; it != e; ++it)
+          if ((*it)[1].str().find(side) != std::string::npos) from = (*it)[1];
+      }
+      for (const auto& c : kRing) {
+        if (c.find(side) != std::string::npos && c != from) candidates.push_back(c);
+      }
+      if (from.find(side) == std::string::npos || !is_kind("corner", *grid_of(from))) break;
+    } else if (search(s, m, corner_of_side, {" corner"})) {
+      side = m[1].matched ? m[1].str() : m[2].str();
+      for (const auto& c : kRing) {
+        if (c.find(side) != std::string::npos) candidates.push_back(c);
+      }
+    } else {
+      break;
+    }
+    const std::string before = m.prefix().str();
     s = before + "the " + chosen_spot(candidates, latest_object(before, world), s, world) +
         m.suffix().str();
   }

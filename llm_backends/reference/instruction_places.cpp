@@ -416,7 +416,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   static const Rewrite just_beside_object{
       std::regex(
           R"(\bthe ((?:red|blue|yellow|green) (?:block|bowl)) (?:directly |just |right |immediately )?(left|right) of the ((?:red|blue|yellow|green) (?:block|bowl))\b)"),
-      "the $1 on the spot to the $2 of the $3",
+      "the $1 to the $2 of the $3",
       {"left of", "right of"}};
   s = rewritten(s, just_beside_object);
   static const Rewrite beside_named_object{
