@@ -372,6 +372,76 @@ TEST(InstructionReading, TheStatedGoalReadsBackToTheSamePlacements) {
   EXPECT_EQ(again->placements, resolve_goal(w, *goal));
 }
 
+TEST(InstructionReading, RowsColumnsAndTheCornerWhereTwoSidesMeet) {
+  EXPECT_EQ(reading("Put the red block in the top row, in the middle."), "red block -> top side\n");
+  EXPECT_EQ(reading("Put the red block at the bottom of the left column."),
+            "red block -> bottom left corner\n");
+  EXPECT_EQ(reading("Put the blue block at the right end of the middle row."),
+            "blue block -> right side\n");
+  EXPECT_EQ(reading("Put the green block in the corner where the top and right edges meet."),
+            "green block -> top right corner\n");
+  EXPECT_EQ(reading("Put the green block on the corner between the bottom side and the left side."),
+            "green block -> bottom left corner\n");
+  EXPECT_EQ(reading("Put the green block in the middle of the left edge."),
+            "green block -> left side\n");
+  EXPECT_EQ(reading("Put the green block on the side between the top left corner and the top "
+                    "right corner."),
+            "green block -> top side\n");
+}
+
+TEST(InstructionReading, CountedStepsAroundTheCorners) {
+  EXPECT_EQ(reading("Put the red block on the second corner clockwise from the top left corner."),
+            "red block -> bottom right corner\n");
+  EXPECT_EQ(reading("Put the red block two corners counterclockwise from the top right corner."),
+            "red block -> bottom left corner\n");
+  EXPECT_EQ(reading("Put the red block on the top left corner and the blue block three corners "
+                    "further clockwise."),
+            "red block -> top left corner\nblue block -> bottom left corner\n");
+  EXPECT_EQ(reading("Put the red block on the first corner counterclockwise from the bottom "
+                    "right corner."),
+            "red block -> top right corner\n");
+}
+
+TEST(InstructionReading, SpotsNearestToOrFarthestFromAPlace) {
+  EXPECT_EQ(reading("Put the green block on the corner farthest from the top left corner."),
+            "green block -> bottom right corner\n");
+  // Two corners are nearest the yellow block's side: the model chooses a free one.
+  EXPECT_EQ(reading("Put the red block on the corner closest to the yellow block."),
+            "red block -> top left corner\n");
+  EXPECT_EQ(reading("Put the green block on the side furthest away from the bottom right corner."),
+            "green block -> top side\n");
+}
+
+TEST(InstructionReading, PlacesByLandmarkObjects) {
+  EXPECT_EQ(reading("Put the green block in front of the yellow block."),
+            "green block -> middle\n");
+  EXPECT_EQ(reading("Put the red block behind the blue block."), "red block -> top right corner\n");
+  EXPECT_EQ(reading("Put the green block just right of the red block."), "green block -> middle\n");
+  // The other corner of the top side holds the bowl: the model chooses the free one.
+  EXPECT_EQ(reading("Put the green block on the free corner of the top side.",
+                    world(object("red bowl", "top left corner"))),
+            "green block -> top right corner\n");
+  EXPECT_EQ(reading("Put the blue block on the side the green block is on, and move the green "
+                    "block to the middle."),
+            "blue block -> bottom side\ngreen block -> middle\n");
+  EXPECT_EQ(reading("Put the red block on the bottom left corner and the blue block on the corner "
+                    "at the other end of the bottom side."),
+            "red block -> bottom left corner\nblue block -> bottom right corner\n");
+}
+
+TEST(InstructionReading, APlaceThatCannotBeGroundedIsNotUnderstood) {
+  // The yellow block is on a side: the spot opposite it is a side, not a corner.
+  EXPECT_EQ(reading("Put the red block on the corner opposite the yellow block.")
+                .rfind("error: I do not understand", 0),
+            0u);
+  // Parallel sides meet at no corner; a row without a place along it is no spot.
+  EXPECT_EQ(reading("Put the red block on the corner where the top and bottom sides meet.")
+                .rfind("error: I do not understand", 0),
+            0u);
+  EXPECT_EQ(reading("Put the red block in the top row.").rfind("error: I do not understand", 0),
+            0u);
+}
+
 TEST(SymbolicPlan, ABowlOnAShelfNoArmReachesComesToTheTableAndOffItsHandoverBeforeItIsFilled) {
   const std::string text =
       "Environment B.\nAreas:\n" + kTable +
