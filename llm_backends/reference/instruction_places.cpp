@@ -369,6 +369,12 @@ std::string resolve_places(std::string s, const TextWorld& world) {
                                   {" on top"}};
   if (!contains_any(s, {"stack", "tower", "pile", "heap", "column", " with "}))
     s = rewritten(s, and_on_top);
+  // "move A to S and then stack B on top": B goes on what the clause before put there.
+  static const Rewrite stack_on_top{std::regex("\\b(?:stack|pile|set|place|put) (the (?:" +
+                                               kObjectAlternatives + ")) on top(?= *(?:$|[.;]))"),
+                                    "put $1 on it",
+                                    {" on top"}};
+  s = rewritten(s, stack_on_top);
   static const Rewrite on_the_stack{
       std::regex(R"(\bon (?:the )?(?:stack|tower|pile)\b)"), "on it", {"stack", "tower", "pile"}};
   if (contains_any(s, {"put ", "place "})) s = rewritten(s, on_the_stack);

@@ -266,6 +266,8 @@ TEST(InstructionReading, TowerLevelsSaidInOtherWords) {
   EXPECT_EQ(reading("Arrange the red and green blocks in a column in the middle, with the green "
                     "one on the bottom."),
             "green block -> middle\nred block -> green block\n");
+  EXPECT_EQ(reading("Move the green block to the left edge and then stack the red block on top."),
+            "green block -> left side\nred block -> green block\n");
 }
 
 TEST(InstructionReading, GridPlacesBesideNamedPlacesAndObjects) {
