@@ -229,9 +229,9 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
   // living room table farthest from X" is "the corner farthest from X of the living room table".
   static const std::regex area_first(
       R"(\bthe (corner|side|spot|place|position|square) (?:of|on) the ((?:living room |kitchen )?(?:table|counter)) ((?:that is |which is )?(?:closest|nearest|farthest|furthest|most distant|opposite|across|facing|diagonally|directly|next|adjacent|left of|right of|above|below|behind|between)\b[^,;.]*?)(?=$|[,;.]| and ))");
-  if (contains_any(s, {"closest", "nearest", "farthest", "furthest", "most distant", "opposite",
-                       "across", "facing", "diagonally", "directly", "next", "adjacent", "left of",
-                       "right of", "above", "below", "behind", "between"})) {
+  if (contains_any(s, {"corner of the", "side of the", "spot of the", "place of the",
+                       "position of the", "square of the", "corner on the", "side on the",
+                       "spot on the", "place on the", "position on the", "square on the"})) {
     for (int guard = 0; guard < 4 && std::regex_search(s, m, area_first); ++guard) {
       // A bare "table"/"counter" is dropped, as the relation's own head reads it ("the side of
       // the table opposite X"); a named area stays with the place.
@@ -278,7 +278,9 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
       "\\bthe (?:corner|side|spot|place|position|square) (?:that |which )?the (" +
       kObjectAlternatives +
       R"() (?:is|was|stands|stood|sits|sat|lies|lay|rests)(?: currently| now)? (?:on|in|at)\b)");
-  while (search(s, m, spot_object_is_on, {" on", " in", " at"})) {
+  while (search(
+      s, m, spot_object_is_on,
+      {" is ", " was ", " stands ", " stood ", " sits ", " sat ", " lies ", " lay ", " rests "})) {
     const std::string spot = spot_in_world(world, m[1] == "bowl" ? only_bowl(world) : m[1].str());
     if (!grid_of(spot)) break;
     s = m.prefix().str() + "the " + spot + m.suffix().str();
@@ -302,7 +304,11 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
   static const std::regex diagonal(
       R"(\b(?:the (corner|spot|place|position|square) (?:that is |which is |lying )?)?(?:diagonally |directly |just |immediately )?(?:to|on|at) the (top|bottom) (left|right)(?: corner)? of (?:the )?()" +
       kSpotAlternatives + "|" + kObjectAlternatives + "|it)\\b");
-  for (int guard = 0; guard < 4 && search(s, m, diagonal, {" of "}); ++guard) {
+  for (int guard = 0;
+       guard < 4 && search(s, m, diagonal,
+                           {"top left of", "top right of", "bottom left of", "bottom right of",
+                            "left corner of the", "right corner of the"});
+       ++guard) {
     if (!m[1].matched && m[4] == "it") break;  // "the top left corner of it": of an area
     const std::string from =
         referenced_spot(s, static_cast<std::size_t>(m.position(0)), m[4], world);
@@ -316,7 +322,11 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
   // the bottom side and the right side", "the corner shared by ...".
   static const std::regex corner_of_sides(
       R"(\bthe corner (?:that is |which is )?(?:where|at which|between|shared by|of|joining|connecting|common to|formed by|that joins|that connects|which joins|which connects|at the meeting of|at the junction of|touching|that touches) (?:both )?the (top|bottom|left|right)(?: side| edge)?,? (?:meets|and|and where) (?:the )?(top|bottom|left|right) (?:sides?|edges?)(?: meet| come together| join| touch)?\b)");
-  while (search(s, m, corner_of_sides, {"corner"})) {
+  while (
+      search(s, m, corner_of_sides,
+             {"corner where", "corner at which", "corner between", "corner shared", "corner of the",
+              "corner joining", "corner connecting", "corner common", "corner formed",
+              "corner that", "corner which", "corner at the", "corner touching"})) {
     const std::string a = m[1], b = m[2];
     const bool a_row = a == "top" || a == "bottom", b_row = b == "top" || b == "bottom";
     if (a_row == b_row) break;  // two parallel sides meet at no corner: not understood
@@ -390,7 +400,12 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
         if (c.find(side) != std::string::npos && c != from) candidates.push_back(c);
       }
       if (from.find(side) == std::string::npos || !is_kind("corner", *grid_of(from))) break;
-    } else if (search(s, m, corner_of_side, {" corner"})) {
+    } else if (search(s, m, corner_of_side,
+                      {" top corner", " bottom corner", "the left corner", "the right corner",
+                       "a left corner", "a right corner", "any left corner", "any right corner",
+                       "either left corner", "either right corner", "one left corner",
+                       "one right corner", "corner on the", "corner of the", "corner along the",
+                       "corner at the", "corner by the"})) {
       side = m[1].matched ? m[1].str() : m[2].str();
       for (const auto& c : kRing) {
         if (c.find(side) != std::string::npos) candidates.push_back(c);
