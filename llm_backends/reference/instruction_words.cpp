@@ -117,6 +117,34 @@ const std::vector<Rewrite>& place_words() {
            R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |more )?(clockwise|counterclockwise)\b)"),
        "to the next corner $1 from it",
        {"one corner", "a corner"}},
+      // A corner or spots away in a direction from the latest place named: "one corner to the
+      // right", "two spots down" (the spot below the spot below it); "two corners away from X"
+      // (either way round: the opposite corner), "one corner away from X" (a neighbouring one).
+      {std::regex(
+           R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |over )?(?:to the |towards the )?(left|right)\b(?! (?:of|side|corner)\b))"),
+       "on the corner to the $1 of it",
+       {"one corner", "a corner"}},
+      {std::regex(
+           R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:over )?(?:to the |towards the )?(left|right)\b(?! (?:of|side|corner)\b))"),
+       "on the spot to the $1 of the spot to the $1 of it",
+       {"two ", "2 "}},
+      {std::regex(
+           R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:further )?(up|upwards|down|downwards)\b)"),
+       "on the spot $1 the spot $1 it",
+       {"two ", "2 "}},
+      {std::regex(R"(\bthe spot (?:up|upwards) )"), "the spot above ", {"spot up"}},
+      {std::regex(R"(\bthe spot (?:down|downwards) )"), "the spot below ", {"spot down"}},
+      {std::regex(R"(\b(?:(?:to|on|at) )?(?:the )?(?:two|2) corners away from\b)"),
+       "on the corner opposite",
+       {"corners away"}},
+      {std::regex(R"(\b(?:(?:to|on|at) )?(?:the )?(?:one|a) corner away from\b)"),
+       "on the corner adjacent to",
+       {"corner away"}},
+      // The middle of a half of the table is that side's spot.
+      {std::regex(
+           R"(\bthe (?:middle|centre|center) of the (left|right|top|bottom|upper|lower|far|near) half\b(?: of the (?:table|counter))?)"),
+       "the $1 side",
+       {" half"}},
       // Counted steps around the corners: "the second corner clockwise from X", "the corner
       // two steps counterclockwise from X", "two corners further clockwise" (from it): the
       // next corner of the next corner.

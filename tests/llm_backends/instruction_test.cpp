@@ -404,6 +404,18 @@ TEST(InstructionReading, CountedStepsAroundTheCorners) {
             "red block -> top right corner\n");
 }
 
+TEST(InstructionReading, StepsInADirectionFromTheLatestPlace) {
+  EXPECT_EQ(reading("Put the red block on the top left corner and the blue block one corner to "
+                    "the right."),
+            "red block -> top left corner\nblue block -> top right corner\n");
+  EXPECT_EQ(reading("Put the red block on the top left corner and the blue block two spots down."),
+            "red block -> top left corner\nblue block -> bottom left corner\n");
+  EXPECT_EQ(reading("Put the green block two corners away from the top right corner."),
+            "green block -> bottom left corner\n");
+  EXPECT_EQ(reading("Put the green block in the middle of the right half of the table."),
+            "green block -> right side\n");
+}
+
 TEST(InstructionReading, SpotsNearestToOrFarthestFromAPlace) {
   EXPECT_EQ(reading("Put the green block on the corner farthest from the top left corner."),
             "green block -> bottom right corner\n");
