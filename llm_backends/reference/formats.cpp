@@ -121,10 +121,34 @@ std::string ReferenceContext::normalized(const std::string& instruction) const {
   return normalized_.get(instruction, [&] { return normalize_instruction(instruction, lexicon_); });
 }
 
-Result<GoalSpec> ReferenceContext::goal_for(const TextWorld& world,
+TextWorld reading_world(const TextWorld& world) {
+  TextWorld read;
+  read.areas.reserve(world.areas.size());
+  for (const auto& a : world.areas) read.areas.push_back({a.name, a.room, a.spots, {}});
+  read.robots.reserve(world.robots.size());
+  for (const auto& r : world.robots) {
+    TextRobot robot;
+    robot.name = r.name;
+    robot.area = r.area;
+    read.robots.push_back(std::move(robot));
+  }
+  read.objects.reserve(world.objects.size());
+  for (const auto& o : world.objects) read.objects.push_back({o.name, o.location, {}, {}});
+  return read;
+}
+
+Result<GoalSpec> ReferenceContext::goal_for(const TextWorld& full_world,
                                             const std::string& instruction) const {
   const std::string text = normalized(instruction);
-  return goals_.get(text + '\x1d' + world_key(world), [&]() -> Result<GoalSpec> {
+  // The reading sees only its part of the world, so worlds that differ elsewhere (another
+  // robot's view, other constraints, reachability) share one reading.
+  const TextWorld world = reading_world(full_world);
+  // The misreading channels draw from the instruction's own words: with them, two instructions
+  // of one normalised text may be read differently.
+  const bool misreads = noise_.misread > 0 || noise_.containment_misread > 0;
+  const std::string key =
+      (misreads ? instruction + '\x1d' + text : text) + '\x1d' + world_key(world);
+  return goals_.get(key, [&]() -> Result<GoalSpec> {
     auto goal = parse_normalized_instruction(text, world);
     if (!goal) return goal;
     // One reading per instruction (and seed): every prompt of a trial misreads it alike.

@@ -65,6 +65,11 @@ class Memo {
 
 /// A text that identifies a world completely (every area, robot and object field), for memo keys.
 std::string world_key(const TextWorld& world);
+/// The part of a world that reading an instruction looks at: areas (names, rooms, spots), robots
+/// (names and areas: where a held object is) and objects (names and locations). Goals are read
+/// from it (ReferenceContext::goal_for) and memoised by its world_key, so a reading that looked
+/// at another field would see it empty.
+TextWorld reading_world(const TextWorld& world);
 
 /// What the formats share: the noise settings and the model's reasoning on the prompt's world.
 /// Worlds, goals and plans are memoised by their texts: the prompts of a trial repeat the same
@@ -110,9 +115,9 @@ class ReferenceContext {
  private:
   ReferenceNoise noise_;
   const Lexicon& lexicon_;
-  Memo<std::string> normalized_;                       ///< by instruction text
-  Memo<std::optional<TextWorld>> worlds_;              ///< by observation text
-  Memo<Result<GoalSpec>> goals_;                       ///< by instruction and world_key
+  Memo<std::string> normalized_;           ///< by instruction text
+  Memo<std::optional<TextWorld>> worlds_;  ///< by observation text
+  Memo<Result<GoalSpec>> goals_;           ///< by instruction and world_key of its reading_world
   Memo<std::optional<std::vector<PlanSkill>>> plans_;  ///< by instruction and world_key
 };
 

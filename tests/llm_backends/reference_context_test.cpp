@@ -1,0 +1,104 @@
+// Tests of what the reference model's prompt formats share (llm_backends/reference/formats.h,
+// ReferenceContext): an instruction's reading is memoised on the part of the world the reading
+// looks at, and with the misreading channels on, each instruction is misread by its own words
+// whatever was read before it.
+
+#include "llm_backends/reference/formats.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "llm_backends/reference/instruction.h"
+
+namespace lipbench::llm::reference {
+namespace {
+
+/// Environment A: one table, two arms, a red block on the top left corner and the objects given
+/// ("NAME: SPOT" each) elsewhere; `colours` is what robot2 may grasp ("any colour" or a list).
+TextWorld table(const std::vector<std::pair<std::string, std::string>>& objects,
+                const std::string& robot2_grasps = "objects of any colour",
+                const std::string& reachable = "robot1, robot2") {
+  std::string text =
+      "Environment A.\nAreas:\n- living room table (in the living room). Spots: top left "
+      "corner, top right corner, bottom left corner, bottom right corner, middle, top side, bottom "
+      "side, left side, right side.\nRobots:\n"
+      "- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach 1.10 m. It "
+      "can grasp objects of any colour.\n- robot2: robot arm at the living room table, base at "
+      "(0.35, -0.55) m, reach 1.10 m. It can grasp " +
+      robot2_grasps + ".\nObjects:\n";
+  auto object = [&](const std::string& name, const std::string& spot) {
+    text += "- " + name + ": on living room table, " + spot + ". Reachable by " + reachable +
+            "; graspable by " + reachable + ".\n";
+  };
+  object("red block", "top left corner");
+  for (const auto& [name, spot] : objects) object(name, spot);
+  auto world = parse_world_text(text);
+  EXPECT_TRUE(world) << (world ? "" : world.error().message);
+  return *world;
+}
+
+/// The placements of a reading as "object -> target" text, or the error.
+std::string placements(const Result<GoalSpec>& goal) {
+  if (!goal) return "error: " + goal.error().message;
+  std::string out;
+  for (const auto& p : goal->placements) out += p.object + " -> " + p.target.name + "; ";
+  return out;
+}
+
+TEST(ReferenceContext, AReadingLooksOnlyAtAreasRobotsAreasAndWhereObjectsAre) {
+  const TextWorld world = table({{"blue block", "right side"}});
+  // Another robot's constraints and reachability: the same reading part, the same reading.
+  const TextWorld constrained =
+      table({{"blue block", "right side"}}, "only red, blue objects", "robot1");
+  EXPECT_NE(world_key(world), world_key(constrained));
+  EXPECT_EQ(world_key(reading_world(world)), world_key(reading_world(constrained)));
+  const TextWorld read = reading_world(world);
+  ASSERT_EQ(read.objects.size(), 2u);
+  EXPECT_EQ(read.objects[1].location, world.objects[1].location);
+  EXPECT_TRUE(read.objects[1].reachable_by.empty());
+  EXPECT_EQ(read.robots[1].area, "living room table");
+  EXPECT_EQ(read.areas[0].spots, world.areas[0].spots);
+  // An object elsewhere is another reading part: "the opposite side" is another side.
+  const TextWorld moved = table({{"blue block", "top side"}});
+  EXPECT_NE(world_key(reading_world(world)), world_key(reading_world(moved)));
+
+  Lexicon lexicon;
+  ReferenceContext context(ReferenceNoise{}, lexicon);
+  const std::string instruction = "Move the blue block to the opposite side.";
+  const std::string alone = placements(parse_instruction(instruction, world, lexicon));
+  EXPECT_EQ(alone, "blue block -> left side; ");
+  EXPECT_EQ(placements(context.goal_for(world, instruction)), alone);
+  EXPECT_EQ(placements(context.goal_for(constrained, instruction)), alone);
+  EXPECT_EQ(placements(context.goal_for(moved, instruction)),
+            placements(parse_instruction(instruction, moved, lexicon)));
+}
+
+TEST(ReferenceContext, InstructionsOfOneNormalisedTextAreEachMisreadByTheirOwnWords) {
+  const TextWorld world = table({{"blue bowl", "middle"},
+                                 {"green bowl", "top right corner"},
+                                 {"yellow bowl", "bottom left corner"}});
+  ReferenceNoise noise;
+  noise.containment_misread = 1.0;
+  Lexicon lexicon;
+  const std::vector<std::string> instructions = {
+      "Put the red block in the blue bowl.", "Put the crimson block in the blue bowl.",
+      "Put the red cube in the blue bowl.", "Put the scarlet brick in the navy bowl."};
+  std::vector<std::string> alone;
+  for (const auto& instruction : instructions) {
+    ReferenceContext fresh(noise, lexicon);
+    EXPECT_EQ(fresh.normalized(instruction), fresh.normalized(instructions[0]));
+    alone.push_back(placements(fresh.goal_for(world, instruction)));
+  }
+  // The channel draws from the instruction's words: the wordings are misread differently.
+  EXPECT_NE(std::find_if(alone.begin(), alone.end(), [&](const auto& a) { return a != alone[0]; }),
+            alone.end());
+  // One context reading them in turn reads each as a context of its own does.
+  ReferenceContext shared(noise, lexicon);
+  for (std::size_t i = 0; i < instructions.size(); ++i)
+    EXPECT_EQ(placements(shared.goal_for(world, instructions[i])), alone[i]) << instructions[i];
+}
+
+}  // namespace
+}  // namespace lipbench::llm::reference
