@@ -12,6 +12,7 @@
 #include "app/plugin_options.h"
 #include "experiments/build_info.h"
 #include "experiments/calibration.h"
+#include "experiments/experiment_runner.h"
 #include "util/strings.h"
 
 namespace lipbench::app {
@@ -52,8 +53,11 @@ void execute(const CalibrateFlags& flags) {
   const PlannerRegistry registry = make_planner_registry({}, nullptr);
   LlmOptions llm;
   llm.cache_mode = "off";
-  const experiments::RunComponents components{registry, {},
-                                              make_model_opener(llm, llm::CacheMode::off)};
+  // Every evaluation runs on the same scenarios: loaded once.
+  const experiments::RunComponents components{registry,
+                                              {},
+                                              make_model_opener(llm, llm::CacheMode::off),
+                                              experiments::load_plan_scenarios(plan.scenarios)};
   std::atomic<bool> stop{false};
   std::cout << fmt::format("calibrating {} on Tables II and III from the rows of {} ({})\n",
                            plan.start.model, join(plan.planners), plan.algorithm);

@@ -33,12 +33,14 @@ void exit_on(experiments::RunStatus status, const std::string& failure, std::int
   if (status == experiments::RunStatus::incomplete || replay_misses > 0) throw ExitStatus{1};
 }
 
-void execute(const RunFlags& flags) {
+/// Runs the flags' run; `scenarios`: the catalog loaded already (null: the run loads it).
+void execute(const RunFlags& flags, std::shared_ptr<const ScenarioCatalog> scenarios = nullptr) {
   const experiments::RunPlan plan = make_plan(flags);
   std::vector<LoadedPlugin> plugins;
   const PlannerRegistry registry = make_planner_registry(flags.plugins, &plugins);
   const experiments::RunComponents components{registry, plugins,
-                                              make_model_opener(flags.llm, plan.models.cache_mode)};
+                                              make_model_opener(flags.llm, plan.models.cache_mode),
+                                              std::move(scenarios)};
   experiments::RunOutcome outcome;
   {
     StopSignals signals;
@@ -130,14 +132,16 @@ void add_paper_pairing(RunFlags& flags) {
       "(reference:profile=NAME; `--llm reference` runs the noiseless model).";
 }
 
-/// Runs one reproduction run and its studies (the ablation and the same-model tables).
-void run_with_studies(const ReproduceFlags& flags, const RunFlags& run) {
+/// Runs one reproduction run and its studies (the ablation and the same-model tables), all on
+/// the scenarios loaded once.
+void run_with_studies(const ReproduceFlags& flags, const RunFlags& run,
+                      std::shared_ptr<const ScenarioCatalog> scenarios) {
   const experiments::RunPlan plan = make_plan(run);
   const experiments::StudyPlan studies = make_study_plan(flags, plan);
   std::vector<LoadedPlugin> plugins;
   const PlannerRegistry registry = make_planner_registry(run.plugins, &plugins);
-  const experiments::RunComponents components{registry, plugins,
-                                              make_model_opener(run.llm, plan.models.cache_mode)};
+  const experiments::RunComponents components{
+      registry, plugins, make_model_opener(run.llm, plan.models.cache_mode), std::move(scenarios)};
   StopSignals signals;
   const experiments::RunOutcome outcome =
       experiments::run_experiments(plan, components, stop_requested());
@@ -163,17 +167,19 @@ void run_with_studies(const ReproduceFlags& flags, const RunFlags& run) {
 void reproduce(const ReproduceFlags& flags) {
   RunFlags run = flags.run;
   run.plan.fresh = !run.plan.resume;
+  // Every run of the reproduction reads the same scenarios.
+  const auto scenarios = experiments::load_plan_scenarios(run.scenarios);
   if (flags.llm_given) {
-    run_with_studies(flags, run);
+    run_with_studies(flags, run, scenarios);
     return;
   }
   RunFlags noiseless = run;
   noiseless.out = (std::filesystem::path(run.out) / "noiseless").string();
   noiseless.plan.repeats = 1;
-  execute(noiseless);
+  execute(noiseless, scenarios);
   add_paper_pairing(run);
   run.plan.tables.baseline = std::filesystem::path(noiseless.out) / "tables.json";
-  run_with_studies(flags, run);
+  run_with_studies(flags, run, scenarios);
 }
 
 }  // namespace

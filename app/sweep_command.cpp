@@ -10,6 +10,7 @@
 #include "app/llm_options.h"
 #include "app/plugin_options.h"
 #include "app/run_flags.h"
+#include "experiments/experiment_runner.h"
 #include "experiments/sweep.h"
 #include "util/strings.h"
 
@@ -62,7 +63,10 @@ void execute(const SweepFlags& flags) {
   }
   std::vector<LoadedPlugin> plugins;
   const PlannerRegistry registry = make_planner_registry(flags.run.plugins, &plugins);
-  const experiments::RunComponents components{registry, plugins, make_model_opener(flags.run.llm, plan.run.models.cache_mode)};
+  // Every point runs on the same scenarios: loaded once.
+  const experiments::RunComponents components{
+      registry, plugins, make_model_opener(flags.run.llm, plan.run.models.cache_mode),
+      experiments::load_plan_scenarios(plan.run.scenarios)};
   experiments::SweepOutcome outcome;
   {
     StopSignals signals;

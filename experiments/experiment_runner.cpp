@@ -224,6 +224,13 @@ const char* to_string(RunStatus status) {
   return "unknown";
 }
 
+std::shared_ptr<const ScenarioCatalog> load_plan_scenarios(const std::filesystem::path& scenarios) {
+  auto loaded =
+      ScenarioCatalog::load(scenarios.empty() ? default_scenarios_dir() : scenarios.string());
+  if (!loaded) throw std::runtime_error(loaded.error().message);
+  return std::make_shared<const ScenarioCatalog>(std::move(*loaded));
+}
+
 RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
                            const std::atomic<bool>& stop) {
   if (plan.repeats < 1) throw std::invalid_argument("--repeats must be at least 1");
@@ -233,10 +240,9 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
   }
   if (plan.resume && plan.fresh) throw std::invalid_argument("--resume cannot start a fresh run");
 
-  auto loaded = ScenarioCatalog::load(plan.scenarios.empty() ? default_scenarios_dir()
-                                                             : plan.scenarios.string());
-  if (!loaded) throw std::runtime_error(loaded.error().message);
-  const ScenarioCatalog catalog = std::move(*loaded);
+  const std::shared_ptr<const ScenarioCatalog> scenarios =
+      components.scenarios ? components.scenarios : load_plan_scenarios(plan.scenarios);
+  const ScenarioCatalog& catalog = *scenarios;
   const PlannerRegistry& registry = components.planners;
   const std::vector<PlannerSpec> planners =
       resolve_planners(registry, plan.planners, plan.planner_params, components.plugins);

@@ -7,6 +7,8 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
+#include <memory>
 #include <string>
 
 #include "experiments/run_plan.h"
@@ -41,5 +43,10 @@ struct RunOutcome {
 /// one-line message for a configuration error (nothing run then) or a run directory in use.
 RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
                            const std::atomic<bool>& stop);
+
+/// The scenario catalog of a plan's scenarios directory (RunPlan::scenarios; the default
+/// directory when empty), for RunComponents::scenarios; throws std::runtime_error with the
+/// catalog's errors.
+std::shared_ptr<const ScenarioCatalog> load_plan_scenarios(const std::filesystem::path& scenarios);
 
 }  // namespace lipbench::experiments

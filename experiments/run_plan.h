@@ -18,6 +18,10 @@
 #include "llm_cache/response_cache.h"
 #include "metrics/tables.h"
 
+namespace lipbench {
+class ScenarioCatalog;
+}  // namespace lipbench
+
 namespace lipbench::experiments {
 
 /// Every generate request of repeat r > 0 has its sample index raised by r times this stride
@@ -139,6 +143,10 @@ struct RunComponents {
   const PlannerRegistry& planners;
   std::vector<LoadedPlugin> plugins;  ///< what each --plugin added, for the manifest
   ModelOpener open_model;
+  /// The scenarios of the plan's directory (load_plan_scenarios), loaded once for every run made
+  /// with these components (a reproduction's runs and studies, a calibration's evaluations);
+  /// null: each run loads them.
+  std::shared_ptr<const ScenarioCatalog> scenarios = nullptr;
 };
 
 }  // namespace lipbench::experiments

@@ -365,11 +365,15 @@ StudyOutcome run_studies(const RunPlan& main, const StudyPlan& studies,
   write_text(dir / "studies.json", studies_json(tables).dump(2) + "\n");
   if (main.write_report) {
     const nlohmann::json manifest = read_manifest(dir);
-    const std::optional<ScenarioCatalog> catalog =
-        load_run_catalog(manifest, "report.html without instructions");
+    std::optional<ScenarioCatalog> loaded;
+    const ScenarioCatalog* catalog = components.scenarios.get();
+    if (!catalog) {
+      loaded = load_run_catalog(manifest, "report.html without instructions");
+      if (loaded) catalog = &*loaded;
+    }
     TablesOutput output = main.tables;
-    if (output.specs.empty()) output.specs = catalog_table_specs(catalog ? &*catalog : nullptr);
-    write_report(dir, dir, manifest, output, catalog ? &*catalog : nullptr);
+    if (output.specs.empty()) output.specs = catalog_table_specs(catalog);
+    write_report(dir, dir, manifest, output, catalog);
   }
   outcome.tables = std::move(tables);
   return outcome;

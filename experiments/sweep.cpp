@@ -399,7 +399,8 @@ SweepOutcome run_sweep(const SweepPlan& plan, const RunComponents& components,
   RunComponents point_components{components.planners, components.plugins,
                                  [&](const llm::BackendSpec& spec, const fs::path&) {
                                    return components.open_model(spec, cache_file);
-                                 }};
+                                 },
+                                 components.scenarios};
 
   SweepOutcome outcome;
   outcome.points = plan.rates.size() * seeds.size();

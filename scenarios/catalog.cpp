@@ -294,9 +294,9 @@ struct TrialTable {
 /// Adds the trials of one instruction in one environment of an experiment: one per level and
 /// constraint, with the cached minimal steps attached where the fingerprint matches.
 void add_instruction_trials(const Experiment& e, const std::string& env_name,
-                            const EnvironmentData& data, const Suite& suite, const Instruction& ins,
-                            MinStepsCache& cache, TrialTable& table,
-                            std::vector<std::string>& errors) {
+                            const EnvironmentData& data, const std::string& environment_document,
+                            const Suite& suite, const Instruction& ins, MinStepsCache& cache,
+                            TrialTable& table, std::vector<std::string>& errors) {
   Reader r(ins.file, errors);
   auto base = instruction_environment(data, env_name, ins, r);
   if (!base) return;
@@ -314,6 +314,7 @@ void add_instruction_trials(const Experiment& e, const std::string& env_name,
     return;
   }
   if (errors.size() != before_goal) return;
+  const FingerprintDocuments documents{environment_document, ins.json.dump()};
   for (const auto& level : levels) {
     std::string placement_path;
     const json* placement = find_placement(ins, env_name, level, e.id, r, placement_path);
@@ -348,7 +349,7 @@ void add_instruction_trials(const Experiment& e, const std::string& env_name,
           t.reference_plans.push_back(ref);
         }
       }
-      t.fingerprint = min_steps_fingerprint(data, ins, level, robot_constraint);
+      t.fingerprint = min_steps_fingerprint(documents, level, robot_constraint);
       attach_cached_min_steps(t, cache, errors);
       table.by_id[t.id] = table.trials.size();
       table.experiment_file[t.id] = e.file;
@@ -405,14 +406,18 @@ Result<ScenarioCatalog> ScenarioCatalog::load(const std::string& dir,
 
   MinStepsCache cache = read_min_steps_cache(cat.min_steps_file(), errors);
   TrialTable table;
+  std::map<std::string, std::string> environment_documents;  ///< by environment name
   for (const auto& e : cat.experiments_) {
     for (const auto& env_name : e.environments) {
       const EnvironmentData& data = cat.environments_.at(env_name);
+      auto [document, added] = environment_documents.try_emplace(env_name);
+      if (added) document->second = fingerprint_environment(data);
       for (const auto& suite_id : suites.by_experiment[e.id]) {
         const Suite& suite = *std::find_if(cat.suites_.begin(), cat.suites_.end(),
                                            [&](const Suite& s) { return s.id == suite_id; });
         for (const auto& ins : suite.instructions) {
-          add_instruction_trials(e, env_name, data, suite, ins, cache, table, errors);
+          add_instruction_trials(e, env_name, data, document->second, suite, ins, cache, table,
+                                 errors);
         }
       }
     }

@@ -48,13 +48,18 @@ MinStepsCache read_min_steps_cache(const std::string& file, std::vector<std::str
   return cache;
 }
 
-std::string min_steps_fingerprint(const EnvironmentData& data, const Instruction& ins,
-                                  const std::string& level, const RobotConstraint& constraint) {
+std::string fingerprint_environment(const EnvironmentData& data) {
   json environment = data.json;
   environment.erase("constraints");
+  return environment.dump();
+}
+
+std::string min_steps_fingerprint(const FingerprintDocuments& documents, const std::string& level,
+                                  const RobotConstraint& constraint) {
   const json grasp = constraint.json.value("grasp", json::object());
-  return fnv1a_hex(std::string(kMinStepsModel) + "\n" + environment.dump() + "\n" +
-                   ins.json.dump() + "\n" + level + "\n" + constraint.name + "\n" + grasp.dump());
+  return fnv1a_hex(std::string(kMinStepsModel) + "\n" + documents.environment + "\n" +
+                   documents.instruction + "\n" + level + "\n" + constraint.name + "\n" +
+                   grasp.dump());
 }
 
 void attach_cached_min_steps(Trial& t, MinStepsCache& cache, std::vector<std::string>& errors) {

@@ -20,12 +20,22 @@ struct MinStepsCache {
 /// Reads `file` (none when it does not exist); malformed records are errors added to `errors`.
 MinStepsCache read_min_steps_cache(const std::string& file, std::vector<std::string>& errors);
 
+/// The documents a fingerprint hashes, each serialised once for the many trials that share it:
+/// the environment document without its "constraints" (fingerprint_environment), and the
+/// instruction document (its dump()).
+struct FingerprintDocuments {
+  std::string environment;
+  std::string instruction;
+};
+/// The environment's part of FingerprintDocuments.
+std::string fingerprint_environment(const EnvironmentData& data);
+
 /// The hash of everything l_i of one trial depends on (16 hex digits): the search model's
 /// version, the environment document without its "constraints", the instruction document, the
 /// level, and the name and "grasp" of the trial's constraint. The environment's other constraints
 /// are left out, so defining a new one leaves the records of the others current.
-std::string min_steps_fingerprint(const EnvironmentData& data, const Instruction& ins,
-                                  const std::string& level, const RobotConstraint& constraint);
+std::string min_steps_fingerprint(const FingerprintDocuments& documents, const std::string& level,
+                                  const RobotConstraint& constraint);
 
 /// Sets trial.min_steps from the cache when a record of its id has its fingerprint; a cached
 /// plan that does not parse against the trial's environment is an error.
