@@ -29,25 +29,20 @@ test-release: build
 	@cd $(BUILD) && ctest --output-on-failure -j2 --timeout 600
 
 # The `asan` preset (clang 14, AddressSanitizer + UndefinedBehaviorSanitizer, libFuzzer
-# coverage): the unit tests of ASAN_TESTS, then every fuzz target for FUZZ_SECONDS from the
-# shipped seed corpus. The slow tests stay in the release suite. ASAN_TESTS are the test
-# executables that have passed under the sanitizers (docs/reliability.md, "Sanitizers"); a
-# build of more of them (`cmake --build --preset asan`) runs theirs too.
+# coverage): every unit test (the `unit_tests` target: each test executable of label `unit` and
+# the `lipbench` program their tests run), then every fuzz target for FUZZ_SECONDS from the
+# shipped seed corpus. The slow tests stay in the release suite (docs/reliability.md,
+# "Sanitizers").
 FUZZ_TARGETS := skill_string_fuzz plan_file_fuzz scenario_document_fuzz dependency_answer_fuzz \
   roco_execute_fuzz smart_llm_plan_fuzz openai_response_fuzz cache_rows_fuzz trials_record_fuzz \
-  assignment_problem_fuzz
-ASAN_TESTS := util_tests llm_tests llm_cache_tests allocation_tests harness_event_queue_tests \
-  harness_skill_tests harness_plan_tests harness_motion_tests harness_observation_tests \
-  harness_simulator_tests metrics_tests scenarios_goal_tests planners_roco_tests \
-  planners_smart_llm_tests planners_prompt_tests llm_backends_tests planners_lip_llm_tests \
-  planners_baselines_tests scenarios_catalog_tests harness_plugin_tests
+  assignment_problem_fuzz command_line_fuzz
 test-asan: deps
 	@cmake --preset asan -DLIPBENCH_FUZZ_SECONDS=$(FUZZ_SECONDS) >/dev/null
 	@start=$$(date +%s) && \
-	  cmake --build build/asan -j2 --target $(ASAN_TESTS) $(FUZZ_TARGETS) && \
+	  cmake --build build/asan -j2 --target unit_tests $(FUZZ_TARGETS) && \
 	  built=$$(date +%s) && \
 	  (cd build/asan && UBSAN_OPTIONS=print_stacktrace=1 \
-	     ctest --output-on-failure -j2 --timeout 600 -L unit -E '_NOT_BUILT$$|^slurm_script_test$$') && \
+	     ctest --output-on-failure -j2 --timeout 600 -L unit -E '_NOT_BUILT$$') && \
 	  tested=$$(date +%s) && \
 	  (cd build/asan && ctest --output-on-failure -j2 --timeout 600 -R '^fuzz\.') && \
 	  echo "test-asan: build $$((built - start)) s, unit tests $$((tested - built)) s," \

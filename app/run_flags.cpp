@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "app/commands.h"
+#include "app/plugin_options.h"
 
 namespace lipbench::app {
 
@@ -113,6 +114,36 @@ void add_selection_options(CLI::App& cmd, RunFlags& o) {
   cmd.add_option("--planners", o.plan.planners,
                  "planners (default: lip-llm, roco, smart-llm and the plugins' planners)")
       ->delimiter(',');
+}
+
+void add_run_options(CLI::App& cmd, RunFlags& o) {
+  add_selection_options(cmd, o);
+  add_plugin_option(cmd, o.plugins);
+  add_model_options(cmd, o);
+  cmd.add_option("--mode", o.mode, "execution mode")
+      ->check(CLI::IsMember({"sync", "async"}))
+      ->capture_default_str();
+  cmd.add_option("--step-limit", o.plan.step_limit,
+                 "steps after which a trial fails (0: max(3 l, 10))")
+      ->check(whole_number_in(0, 1'000'000));
+  // At most 1000: every repeat of every trial and planner is one work unit held in memory.
+  cmd.add_option("--repeats", o.plan.repeats, "runs of every trial and planner (1 to 1000)")
+      ->check(whole_number_in(1, 1000))
+      ->capture_default_str();
+  add_jobs_option(cmd, o);
+  cmd.add_option("--shard", o.shard, "run only part k of N of the trials (k/N, 1 <= k <= N)");
+  cmd.add_flag("--resume", o.plan.resume, "finish the run in --out without repeating its trials");
+  cmd.add_option("--out,-o", o.out, "run directory");
+  add_scenarios_option(cmd, o);
+  cmd.add_flag(
+      "--no-trace", [&o](std::int64_t) { o.plan.keep_trace = false; },
+      "leave planner traces and timelines out of the trial records");
+  cmd.add_flag("--list", o.plan.list, "print the trials of the selection (this shard) and stop");
+  cmd.add_flag("--paper", o.plan.tables.paper, "show the paper's values beside ours in the tables");
+  cmd.add_option("--paper-file", o.paper_file, "the paper's values (JSON)");
+  cmd.add_option("--stop-after", o.plan.stop_after,
+                 "testing: die like a killed process after writing this many trials")
+      ->group("");
 }
 
 }  // namespace lipbench::app

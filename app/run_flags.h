@@ -54,5 +54,8 @@ void add_jobs_option(CLI::App& cmd, RunFlags& flags);
 void add_scenarios_option(CLI::App& cmd, RunFlags& flags);
 /// --experiment, --env, --groups, --constraints, --levels and --planners.
 void add_selection_options(CLI::App& cmd, RunFlags& flags);
+/// Every option of `run` (the ones above, --plugin, and the run's own: --mode, --repeats,
+/// --shard, --out, --resume, ...) into `flags`, which must outlive `cmd`.
+void add_run_options(CLI::App& cmd, RunFlags& flags);
 
 }  // namespace lipbench::app

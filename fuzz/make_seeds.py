@@ -182,6 +182,25 @@ end
         {"weights": [[5, 1], [0, 0], [1, 4]], "forbidden": [[True, False], [False, False],
                                                             [False, False]]}))
 
+    # `lipbench run` command lines, one argument a line: the documented forms of every option.
+    command_lines = [
+        ["--experiment", "exp1,exp2", "--jobs", "1", "--out", "runs/x"],
+        ["--experiment", "exp1", "--env", "A,B", "--groups", "G1,G3", "--constraints", "C1"],
+        ["--experiment", "exp2", "--levels", "L1,L3", "--repeats", "3", "--shard", "2/4"],
+        ["--planners", "lip-llm,lip-llm@greedy,roco,smart-llm,sequential,oracle",
+         "--planner-param", "lip-llm@greedy:solver=greedy",
+         "--planner-param", "lip-llm:alpha=0.5", "--planner-param", "roco:max_calls=4",
+         "--planner-param", "smart-llm:temperature=0.7"],
+        ["--llm", "openai:model=gpt-4-0613", "--base-url", "http://127.0.0.1:8000/v1",
+         "--cache", "cache.sqlite", "--cache-mode", "replay"],
+        ["--llm", "reference:profile=gpt-4-0613", "--llm-for",
+         "lip-llm=reference:profile=text-davinci-003", "--mode", "async", "--step-limit", "30"],
+        ["--llm", "reference:name_noise=0.2,edge_drop=0.1,seed=7", "--max-consecutive-errors", "3",
+         "--resume", "--out", "runs/y", "--no-trace", "--list"],
+    ]
+    for number, arguments in enumerate(command_lines):
+        write(out, "command_line", f"run{number}.txt", "\n".join(arguments))
+
 
 if __name__ == "__main__":
     main()

@@ -24,6 +24,7 @@ struct EchoServer {
 
   EchoServer() {
     server.set_keep_alive_max_count(1000000);
+    server.set_tcp_nodelay(true);  // as OpenAIServer: no delayed-ACK wait per answer
     server.Post(R"(.*)", [this](const httplib::Request&, httplib::Response& response) {
       std::lock_guard lock(mutex);
       response.set_content(body, "application/json");

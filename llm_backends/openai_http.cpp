@@ -172,6 +172,9 @@ std::unique_ptr<httplib::Client> OpenAIBackend::Impl::acquire_client() {
   c->set_read_timeout(to_us(options.read_timeout_s));
   c->set_write_timeout(to_us(std::max(options.read_timeout_s, options.connect_timeout_s)));
   c->set_keep_alive(true);
+  // httplib writes a request's headers and its body separately: without TCP_NODELAY the body
+  // waits for the server's delayed ACK (about 40 ms on Linux), on every request.
+  c->set_tcp_nodelay(true);
   if (!url.user.empty() || !url.password.empty()) c->set_basic_auth(url.user, url.password);
   // On loopback, compressing the (large) echo answers costs more than it saves.
   if (loopback) c->set_decompress(false);

@@ -394,6 +394,9 @@ struct OpenAIServer::Impl {
   }
 
   void routes() {
+    // Headers and body go out in two writes: without TCP_NODELAY the body waits for the
+    // client's delayed ACK (about 40 ms on Linux) on every answer.
+    server.set_tcp_nodelay(true);
     server.Get("/v1/models", [this](const httplib::Request&, httplib::Response& res) {
       handle(res, [&] { return models(); });
     });

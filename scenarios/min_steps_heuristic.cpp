@@ -115,7 +115,7 @@ bool Heuristic::satisfied(const Code& c) const {
 int Heuristic::placement_bound(int i, int code) const {
   const Domain& d = dom(i);
   if (!d.constrained) return 0;
-  bool ok = !d.has_direct || d.direct[static_cast<std::size_t>(code)];
+  bool ok = d.allows_direct(code);
   if (ok && d.has_room) {
     ok = is_spot(code) && (d.room_areas & (1u << m_.spot(code).area));
   }
@@ -416,7 +416,7 @@ bool Heuristic::sat(const Code& c, int i) const {
   const Domain& d = dom(i);
   if (!d.constrained) return true;
   const int code = c[static_cast<std::size_t>(i)];
-  if (d.has_direct && !d.direct[static_cast<std::size_t>(code)]) return false;
+  if (!d.allows_direct(code)) return false;
   if (d.has_room) {
     const int base = m_.base_spot(c, i);
     if (base < 0 || !(d.room_areas & (1u << m_.spot(base).area))) return false;

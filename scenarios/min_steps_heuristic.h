@@ -34,6 +34,12 @@ struct Domain {
   /// spot), 2a + 1 (area a, on a handover spot), 2A (on a mobile robot's tray).
   std::vector<int> dist;
   bool handover_final_in[32] = {};  ///< arriving on area a's handover spot satisfies it
+
+  /// Whether standing directly at location `code` meets the object's direct atoms: always
+  /// without one, never on a robot (`direct` holds spot and support codes only).
+  bool allows_direct(int code) const {
+    return !has_direct || (!is_robot(code) && direct[static_cast<std::size_t>(code)]);
+  }
 };
 
 class Heuristic {

@@ -8,7 +8,7 @@
 #                 preset's, which also has the sanitized unit tests; build/fuzz has the targets
 #                 alone); configured with the preset of its name and built here (-j2) when it
 #                 has no fuzz targets yet
-#   --seconds N   fuzzing time per target (default 60: the ten targets take about 11 minutes)
+#   --seconds N   fuzzing time per target (default 60: the eleven targets take about 12 minutes)
 #   TARGET        target names without the _fuzz suffix (default: all)
 # The corpus grows in DIR/fuzz-corpus/<target>, crashing inputs land in DIR/fuzz-crashes/.
 # Each target's ctest test fuzz.<target> (label `slow`) runs this script for one target.
@@ -29,7 +29,7 @@ while [ $# -gt 0 ]; do
 done
 if [ "${#targets[@]}" -eq 0 ]; then
   targets=(skill_string plan_file scenario_document dependency_answer roco_execute smart_llm_plan
-           openai_response cache_rows trials_record assignment_problem)
+           openai_response cache_rows trials_record assignment_problem command_line)
 fi
 
 missing=()

@@ -1,5 +1,10 @@
 include(GoogleTest)
 
+# Every executable that the `unit` tests run (the test executables of label `unit` and the
+# programs their tests start): what the sanitized step of `make test` builds (Makefile,
+# test-asan; docs/reliability.md, "Sanitizers").
+add_custom_target(unit_tests)
+
 # lipbench_add_test(NAME <name> SOURCES <files...> LIBS <targets...> [LABELS <labels...>])
 # One executable per component; every test case is registered with ctest individually.
 # Label `slow` marks heavy checks (every other test is `unit`): CI still runs them.
@@ -17,6 +22,9 @@ function(lipbench_add_test)
     set(label unit)
   endif()
   gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
+  if(label STREQUAL "unit")
+    add_dependencies(unit_tests ${T_NAME})
+  endif()
 endfunction()
 
 add_subdirectory(util)

@@ -305,7 +305,9 @@ TEST_F(RunCommand, ReplayFromACompleteCacheMakesNoBackendCall) {
     EXPECT_EQ(j["llm_time_source"], "replayed");
     EXPECT_EQ(j["llm_time_s"], original[key_of(j)]["llm_time_s"]);  // the recorded latencies
   }
-  // The process-time column: the recorded LLM time plus this machine's planner compute time.
+  // The process-time column: the recorded LLM time plus this machine's planner compute time,
+  // which is measured (larger under a sanitizer or a loaded machine), so only the LLM part is
+  // compared exactly.
   const json a = read_json(recorded / "tables.json"), b = read_json(replay / "tables.json");
   for (std::size_t t = 0; t < a["tables"].size(); ++t) {
     for (std::size_t c = 0; c < a["tables"][t]["cells"].size(); ++c) {
@@ -315,8 +317,8 @@ TEST_F(RunCommand, ReplayFromACompleteCacheMakesNoBackendCall) {
         EXPECT_TRUE(cb["time_s"].is_null());
         continue;
       }
-      EXPECT_NEAR(ca["time_s"].get<double>(), cb["time_s"].get<double>(), 0.05);
       EXPECT_EQ(ca["llm_time_s"], cb["llm_time_s"]);
+      EXPECT_GE(cb["time_s"].get<double>(), cb["llm_time_s"].get<double>());
     }
   }
 

@@ -253,5 +253,20 @@ TEST(MinStepsLowerBound, IsAdmissibleAlongEveryReferencePlan) {
   }
 }
 
+// An object on a mobile robot's tray stands at a robot code, outside the spot and support codes
+// of a direct goal: it meets no direct atom (a sanitized build reported the out-of-range bit
+// read this used to make).
+TEST(MinStepsLowerBound, CountsThePlacementOfAnObjectStillOnAMobileRobot) {
+  const Environment env = environment("B", {"red block", "blue block"});
+  const std::string table = "living room table";
+  WorldState state;
+  state.mobile_area = {{"mobile1", table}};
+  state.objects = {{"red block", OnRobot{"mobile1"}}, {"blue block", OnSpot{table, "middle"}}};
+  const Goal goal = testing_cases::goal_of(env, R"([{"on": ["red block", "blue block"]}])");
+  const auto bound = min_steps_lower_bound(env, state, goal);
+  ASSERT_TRUE(bound);
+  EXPECT_GE(*bound, 1);
+}
+
 }  // namespace
 }  // namespace lipbench

@@ -6,6 +6,7 @@ add_test(NAME slurm_script_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_script_test.sh $<TARGET_FILE:lipbench>
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm_script_test PROPERTIES LABELS unit TIMEOUT 120)
+add_dependencies(unit_tests lipbench)
 
 # A one-node Slurm (munged, slurmctld, slurmd started by the test) runs a sharded run with one
 # shard interrupted and requeued; the merged run must equal the unsharded one. Skipped (77) with
