@@ -230,8 +230,12 @@ TEST(RocoPlanner, MakesNumReplansDialoguesPerRoundLikeTheOriginal) {
   PlannerRegistry registry;
   register_planners(registry);
   for (const auto& p : registry.info("roco").parameters) {
-    if (p.name == "num_replans") EXPECT_EQ(p.default_value, "5");  // run_dialog.py --num_replans
-    if (p.name == "episode_length") EXPECT_EQ(p.default_value, "10");  // run_dialog.py --tsteps
+    if (p.name == "num_replans") {
+      EXPECT_EQ(p.default_value, "5");  // run_dialog.py --num_replans
+    }
+    if (p.name == "episode_length") {
+      EXPECT_EQ(p.default_value, "10");  // run_dialog.py --tsteps
+    }
   }
 }
 
