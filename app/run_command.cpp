@@ -33,12 +33,14 @@ void exit_on(experiments::RunStatus status, const std::string& failure, std::int
   if (status == experiments::RunStatus::incomplete || replay_misses > 0) throw ExitStatus{1};
 }
 
-void execute(const RunFlags& flags) {
+/// Runs the flags' run; `scenarios`: the catalog loaded already (null: the run loads it).
+void execute(const RunFlags& flags, std::shared_ptr<const ScenarioCatalog> scenarios = nullptr) {
   const experiments::RunPlan plan = make_plan(flags);
   std::vector<LoadedPlugin> plugins;
   const PlannerRegistry registry = make_planner_registry(flags.plugins, &plugins);
   const experiments::RunComponents components{registry, plugins,
-                                              make_model_opener(flags.llm, plan.models.cache_mode)};
+                                              make_model_opener(flags.llm, plan.models.cache_mode),
+                                              std::move(scenarios)};
   experiments::RunOutcome outcome;
   {
     StopSignals signals;
@@ -130,14 +132,16 @@ void add_paper_pairing(RunFlags& flags) {
       "(reference:profile=NAME; `--llm reference` runs the noiseless model).";
 }
 
-/// Runs one reproduction run and its studies (the ablation and the same-model tables).
-void run_with_studies(const ReproduceFlags& flags, const RunFlags& run) {
+/// Runs one reproduction run and its studies (the ablation and the same-model tables), all on
+/// the scenarios loaded once.
+void run_with_studies(const ReproduceFlags& flags, const RunFlags& run,
+                      std::shared_ptr<const ScenarioCatalog> scenarios) {
   const experiments::RunPlan plan = make_plan(run);
   const experiments::StudyPlan studies = make_study_plan(flags, plan);
   std::vector<LoadedPlugin> plugins;
   const PlannerRegistry registry = make_planner_registry(run.plugins, &plugins);
-  const experiments::RunComponents components{registry, plugins,
-                                              make_model_opener(run.llm, plan.models.cache_mode)};
+  const experiments::RunComponents components{
+      registry, plugins, make_model_opener(run.llm, plan.models.cache_mode), std::move(scenarios)};
   StopSignals signals;
   const experiments::RunOutcome outcome =
       experiments::run_experiments(plan, components, stop_requested());
@@ -163,17 +167,19 @@ void run_with_studies(const ReproduceFlags& flags, const RunFlags& run) {
 void reproduce(const ReproduceFlags& flags) {
   RunFlags run = flags.run;
   run.plan.fresh = !run.plan.resume;
+  // Every run of the reproduction reads the same scenarios.
+  const auto scenarios = experiments::load_plan_scenarios(run.scenarios);
   if (flags.llm_given) {
-    run_with_studies(flags, run);
+    run_with_studies(flags, run, scenarios);
     return;
   }
   RunFlags noiseless = run;
   noiseless.out = (std::filesystem::path(run.out) / "noiseless").string();
   noiseless.plan.repeats = 1;
-  execute(noiseless);
+  execute(noiseless, scenarios);
   add_paper_pairing(run);
   run.plan.tables.baseline = std::filesystem::path(noiseless.out) / "tables.json";
-  run_with_studies(flags, run);
+  run_with_studies(flags, run, scenarios);
 }
 
 }  // namespace
@@ -184,34 +190,7 @@ void add_run_command(CLI::App& program) {
       "run",
       "Run trials of the experiments (any subset) and write trials.jsonl, the manifest and "
       "the tables to --out");
-  add_selection_options(*cmd, *o);
-  add_plugin_option(*cmd, o->plugins);
-  add_model_options(*cmd, *o);
-  cmd->add_option("--mode", o->mode, "execution mode")
-      ->check(CLI::IsMember({"sync", "async"}))
-      ->capture_default_str();
-  cmd->add_option("--step-limit", o->plan.step_limit,
-                  "steps after which a trial fails (0: max(3 l, 10))")
-      ->check(whole_number_in(0, 1'000'000));
-  // At most 1000: every repeat of every trial and planner is one work unit held in memory.
-  cmd->add_option("--repeats", o->plan.repeats, "runs of every trial and planner (1 to 1000)")
-      ->check(whole_number_in(1, 1000))
-      ->capture_default_str();
-  add_jobs_option(*cmd, *o);
-  cmd->add_option("--shard", o->shard, "run only part k of N of the trials (k/N, 1 <= k <= N)");
-  cmd->add_flag("--resume", o->plan.resume, "finish the run in --out without repeating its trials");
-  cmd->add_option("--out,-o", o->out, "run directory");
-  add_scenarios_option(*cmd, *o);
-  cmd->add_flag(
-      "--no-trace", [o](std::int64_t) { o->plan.keep_trace = false; },
-      "leave planner traces and timelines out of the trial records");
-  cmd->add_flag("--list", o->plan.list, "print the trials of the selection (this shard) and stop");
-  cmd->add_flag("--paper", o->plan.tables.paper,
-                "show the paper's values beside ours in the tables");
-  cmd->add_option("--paper-file", o->paper_file, "the paper's values (JSON)");
-  cmd->add_option("--stop-after", o->plan.stop_after,
-                  "testing: die like a killed process after writing this many trials")
-      ->group("");
+  add_run_options(*cmd, *o);
   cmd->callback([o] { execute(*o); });
 }
 

@@ -65,6 +65,11 @@ class Memo {
 
 /// A text that identifies a world completely (every area, robot and object field), for memo keys.
 std::string world_key(const TextWorld& world);
+/// The part of a world that reading an instruction looks at: areas (names, rooms, spots), robots
+/// (names and areas: where a held object is) and objects (names and locations). Goals are read
+/// from it (ReferenceContext::goal_for) and memoised by its world_key, so a reading that looked
+/// at another field would see it empty.
+TextWorld reading_world(const TextWorld& world);
 
 /// What the formats share: the noise settings and the model's reasoning on the prompt's world.
 /// Worlds, goals and plans are memoised by their texts: the prompts of a trial repeat the same
@@ -88,6 +93,12 @@ class ReferenceContext {
   /// misread and containment_misread channels; the error says what the model did not
   /// understand ("I do not understand '...'").
   Result<GoalSpec> goal_for(const TextWorld& world, const std::string& instruction) const;
+  /// A skill list the model derived from `world` for the instruction, as it plans transfers
+  /// between areas: with the transfer_slip channel some transfers slip (slip_transfers). A
+  /// transfer slips alike in every plan of the instruction that holds it (its draws depend on
+  /// the instruction, the object, the destination and the seed).
+  std::vector<PlanSkill> as_planned(std::vector<PlanSkill> skills, const TextWorld& world,
+                                    const std::string& instruction) const;
   /// The instruction in the model's canonical words (normalize_instruction), cached per text.
   std::string normalized(const std::string& instruction) const;
   /// Why the model has no plan for the instruction in the world: what it did not understand, or
@@ -110,9 +121,9 @@ class ReferenceContext {
  private:
   ReferenceNoise noise_;
   const Lexicon& lexicon_;
-  Memo<std::string> normalized_;                       ///< by instruction text
-  Memo<std::optional<TextWorld>> worlds_;              ///< by observation text
-  Memo<Result<GoalSpec>> goals_;                       ///< by instruction and world_key
+  Memo<std::string> normalized_;           ///< by instruction text
+  Memo<std::optional<TextWorld>> worlds_;  ///< by observation text
+  Memo<Result<GoalSpec>> goals_;           ///< by instruction and world_key of its reading_world
   Memo<std::optional<std::vector<PlanSkill>>> plans_;  ///< by instruction and world_key
 };
 
