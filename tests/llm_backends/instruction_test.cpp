@@ -331,9 +331,12 @@ TEST(InstructionReading, PlacesFromTheLatestPlaceNamed) {
                     "right of the blue block."),
             "blue block -> bottom side\nred block -> bottom right corner\n");
   EXPECT_EQ(reading("Put the red block to the left of the middle."), "red block -> left side\n");
+  // Two spots is the spot beside the spot beside it, not the spot beside it.
   EXPECT_EQ(reading("Place the blue block two spots to the left of the right side."),
-            "error: I do not understand 'place the blue block two spots to the left of the right "
-            "side'");
+            "blue block -> left side\n");
+  EXPECT_EQ(reading("Place the blue block two spots to the left of the middle.")
+                .rfind("error: I do not understand", 0),
+            0u);
 }
 
 TEST(InstructionReading, AStackClauseWithACoordinatedPlacementAndToppings) {
