@@ -318,6 +318,23 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
     if (x < -1 || x > 1 || y < -1 || y > 1 || (m[1].matched && !is_kind(m[1], {x, y}))) break;
     s = m.prefix().str() + (m[1].matched ? "the " : "on the ") + spot_at(x, y) + m.suffix().str();
   }
+  // The row or column of an object with a place along it: "in the same row as the green block,
+  // on the left", "the same column as the red block, at the bottom". Without the place (or "in
+  // line with X") the spot is not grounded: left as it is, a residue.
+  static const std::regex same_line(
+      "\\b(?:in|along|on|at) the same (row|column) as the (" + kObjectAlternatives +
+      R"(),? (?:in|on|at|to|towards|toward) the (left|right|top|bottom|middle)(?: side| end)?\b)");
+  for (int guard = 0; guard < 4 && search(s, m, same_line, {"same row", "same column"}); ++guard) {
+    const auto g =
+        grid_of(referenced_spot(s, static_cast<std::size_t>(m.position(0)), m[2], world));
+    const std::string along = m[3];
+    const bool row = m[1] == "row";
+    const bool fits =
+        row ? along != "top" && along != "bottom" : along != "left" && along != "right";
+    if (!g || !fits) break;
+    const int x = row ? column_of(along) : g->x, y = row ? g->y : row_of(along);
+    s = m.prefix().str() + "on the " + spot_at(x, y) + m.suffix().str();
+  }
   // The corner of two sides: "the corner where the top and left sides meet", "the corner between
   // the bottom side and the right side", "the corner shared by ...".
   static const std::regex corner_of_sides(

@@ -241,7 +241,7 @@ struct Grammar {
   /// Words of relations and quantifiers the grammar reads only inside the phrases it resolves;
   /// left over in a clause, they mean the model did not understand it.
   const std::regex operators{
-      R"(\b(opposite|adjacent|diagonal|diagonally|beneath|under|underneath|between|behind|near|nearest|beside|next to|except|unless|without|not|nor|across|left of|right of|above|below|clockwise after|other|remaining|farthest|furthest|closest|most distant|facing|meets?|(?:top|bottom|middle|front|back|first|second|third|last) row|(?:left|right|middle)(?: side| hand side)? column|empty)\b)"};
+      R"(\b(opposite|adjacent|diagonal|diagonally|beneath|under|underneath|between|behind|near|nearest|beside|next to|except|unless|without|not|nor|across|left of|right of|above|below|clockwise after|other|remaining|farthest|furthest|closest|most distant|facing|meets?|same row|same column|in line with|(?:top|bottom|middle|front|back|first|second|third|last) row|(?:left|right|middle)(?: side| hand side)? column|empty)\b)"};
   const std::regex tower_words{
       R"(\b(above it|below it|on it|under it|beneath it|on top|at the top|above that|on that)\b)"};
   const std::regex corners_of_area{R"(corners of the ([a-z ]+?)(?:$|,| and))"};

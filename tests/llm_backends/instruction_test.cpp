@@ -446,6 +446,18 @@ TEST(InstructionReading, PlacesByLandmarkObjects) {
             "red block -> bottom left corner\nblue block -> bottom right corner\n");
 }
 
+TEST(InstructionReading, TheRowOrColumnOfAnObject) {
+  // The yellow block is on the top side.
+  EXPECT_EQ(reading("Put the red block in the same row as the yellow block, on the right."),
+            "red block -> top right corner\n");
+  EXPECT_EQ(reading("Put the red block in the same column as the yellow block, at the bottom."),
+            "red block -> bottom side\n");
+  // "in line with" names no row or column: not read as a stack with the yellow block.
+  EXPECT_EQ(reading("Put the red block in line with the yellow block, on the left side.")
+                .rfind("error: I do not understand", 0),
+            0u);
+}
+
 TEST(InstructionReading, APlaceThatCannotBeGroundedIsNotUnderstood) {
   // The yellow block is on a side: the spot opposite it is a side, not a corner.
   EXPECT_EQ(reading("Put the red block on the corner opposite the yellow block.")
