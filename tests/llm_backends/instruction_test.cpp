@@ -331,9 +331,12 @@ TEST(InstructionReading, PlacesFromTheLatestPlaceNamed) {
                     "right of the blue block."),
             "blue block -> bottom side\nred block -> bottom right corner\n");
   EXPECT_EQ(reading("Put the red block to the left of the middle."), "red block -> left side\n");
+  // Two spots is the spot beside the spot beside it, not the spot beside it.
   EXPECT_EQ(reading("Place the blue block two spots to the left of the right side."),
-            "error: I do not understand 'place the blue block two spots to the left of the right "
-            "side'");
+            "blue block -> left side\n");
+  EXPECT_EQ(reading("Place the blue block two spots to the left of the middle.")
+                .rfind("error: I do not understand", 0),
+            0u);
 }
 
 TEST(InstructionReading, AStackClauseWithACoordinatedPlacementAndToppings) {
@@ -441,6 +444,18 @@ TEST(InstructionReading, PlacesByLandmarkObjects) {
   EXPECT_EQ(reading("Put the red block on the bottom left corner and the blue block on the corner "
                     "at the other end of the bottom side."),
             "red block -> bottom left corner\nblue block -> bottom right corner\n");
+}
+
+TEST(InstructionReading, TheRowOrColumnOfAnObject) {
+  // The yellow block is on the top side.
+  EXPECT_EQ(reading("Put the red block in the same row as the yellow block, on the right."),
+            "red block -> top right corner\n");
+  EXPECT_EQ(reading("Put the red block in the same column as the yellow block, at the bottom."),
+            "red block -> bottom side\n");
+  // "in line with" names no row or column: not read as a stack with the yellow block.
+  EXPECT_EQ(reading("Put the red block in line with the yellow block, on the left side.")
+                .rfind("error: I do not understand", 0),
+            0u);
 }
 
 TEST(InstructionReading, APlaceThatCannotBeGroundedIsNotUnderstood) {
