@@ -71,16 +71,6 @@ TEST_F(ReferenceModelTest, RocoDialogueCarriesTheTaskAsFirstRead) {
 
 // --- SMART-LLM-style single shot --------------------------------------------------------------
 
-std::string smart_prompt(const std::string& marker, const std::string& observation,
-                         const std::string& instruction, const std::string& tail) {
-  return marker +
-         "\n[Purpose and description]\nYou work for a team of robots (robot1, "
-         "robot2).\nEnvironment:\n" +
-         observation +
-         "[Rules]\n- Use the names exactly as written.\n[Task]\nInstruction: " + instruction +
-         "\n" + tail;
-}
-
 TEST_F(ReferenceModelTest, SmartLlmDecompositionGroupsDependentSkills) {
   const std::string text =
       generate(*model, smart_prompt("### SMART-LLM task decomposition", env_a(blocks_on_sides()),

@@ -178,6 +178,17 @@ inline std::vector<std::string> skill_list(LanguageModel& model, const std::stri
   return chosen;
 }
 
+// A SMART-LLM-style prompt (planners/smart_llm/prompts/, shortened) of the format `marker`.
+inline std::string smart_prompt(const std::string& marker, const std::string& observation,
+                                const std::string& instruction, const std::string& tail) {
+  return marker +
+         "\n[Purpose and description]\nYou work for a team of robots (robot1, "
+         "robot2).\nEnvironment:\n" +
+         observation +
+         "[Rules]\n- Use the names exactly as written.\n[Task]\nInstruction: " + instruction +
+         "\n" + tail;
+}
+
 inline std::string generate(LanguageModel& model, const std::string& prompt, int sample = 0) {
   GenerateRequest r;
   r.prompt = prompt;
