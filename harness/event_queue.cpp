@@ -6,14 +6,16 @@
 
 namespace lipbench {
 
-EventId EventQueue::schedule(double time, std::uint64_t payload) {
-  if (!(time >= now_)) throw std::logic_error("EventQueue::schedule: time is in the past or NaN");
-  // time >= now_ >= 0, and adding +0.0 turns -0.0 into +0.0, so the bits order like the times.
-  const Entry entry{std::bit_cast<std::uint64_t>(time + 0.0), next_sequence_++, payload};
+void EventQueue::reject_past() {
+  throw std::logic_error("EventQueue::schedule: time is in the past or NaN");
+}
+
+void EventQueue::schedule_beyond_small(const Entry& entry) {
   if (small_) {
+    // The sorted array is full: it becomes a heap, which takes the new entry.
+    become_heap();
     entries_.push_back(entry);
-    if (earliest_known_ && entry.key() < entries_[earliest_].key()) earliest_ = entries_.size() - 1;
-    if (entries_.size() > kSmallLimit) become_heap();
+    sift_up(entries_.size() - 1);
   } else if (root_empty_) {
     root_empty_ = false;
     entries_[0] = entry;
@@ -22,36 +24,13 @@ EventId EventQueue::schedule(double time, std::uint64_t payload) {
     entries_.push_back(entry);
     sift_up(entries_.size() - 1);
   }
-  ++live_;
-  return {entry.time_bits, entry.sequence};
-}
-
-std::size_t EventQueue::earliest() {
-  if (earliest_known_) return earliest_;
-  const Entry* data = entries_.data();
-  std::size_t best = 0;
-  Key best_key = data[0].key();
-  for (std::size_t i = 1; i < entries_.size(); ++i) {
-    const Key k = data[i].key();
-    const bool earlier_entry = k < best_key;
-    best = earlier_entry ? i : best;
-    best_key = earlier_entry ? k : best_key;
-  }
-  earliest_ = best;
-  earliest_known_ = true;
-  return best;
-}
-
-void EventQueue::remove_unordered(std::size_t index) {
-  entries_[index] = entries_.back();
-  entries_.pop_back();
-  earliest_known_ = false;
 }
 
 void EventQueue::become_heap() {
+  // Sorted earliest first, the array is a heap as it is.
   small_ = false;
   root_empty_ = false;
-  for (std::size_t parent = (entries_.size() - 2) / 4 + 1; parent-- > 0;) sift_down(parent);
+  std::reverse(entries_.begin(), entries_.end());
 }
 
 bool EventQueue::is_cancelled(Key key) const {
@@ -81,9 +60,7 @@ void EventQueue::drop_cancelled_entries() {
   // A dropped key stays in cancelled_ (so that cancelling it again is refused) until a fired key
   // passes it; last_fired_ only moves with fired events, whose time is now().
   if (small_) {
-    while (!entries_.empty() && is_cancelled(entries_[earliest()].key())) {
-      remove_unordered(earliest());
-    }
+    while (!entries_.empty() && is_cancelled(entries_.back().key())) entries_.pop_back();
     return;
   }
   settle_root();
@@ -93,22 +70,22 @@ void EventQueue::drop_cancelled_entries() {
   }
 }
 
-std::optional<FiredEvent> EventQueue::pop() {
+std::optional<FiredEvent> EventQueue::pop_with_heap_or_cancels() {
   drop_cancelled_top();
   if (entries_.empty()) return std::nullopt;
-  const std::size_t index = small_ ? earliest() : 0;
-  const Entry& top = entries_[index];
+  const Entry& top = small_ ? entries_.back() : entries_.front();
   FiredEvent fired{top.time(), top.payload};
   last_fired_ = top.key();
   if (small_) {
-    remove_unordered(index);
+    entries_.pop_back();
   } else {
     root_empty_ = true;
     if (entries_.size() <= kSmallLimit / 2) {
-      // Few enough for the unordered array: the heap's array serves as it is.
+      // Few enough for the sorted array.
       settle_root();
+      std::sort(entries_.begin(), entries_.end(),
+                [](const Entry& a, const Entry& b) { return earlier(b, a); });
       small_ = true;
-      earliest_known_ = false;
     }
   }
   if (!cancelled_.empty()) {
@@ -124,7 +101,7 @@ std::optional<FiredEvent> EventQueue::pop() {
 double EventQueue::next_time() {
   drop_cancelled_top();
   if (entries_.empty()) return std::numeric_limits<double>::infinity();
-  return entries_[small_ ? earliest() : 0].time();
+  return (small_ ? entries_.back() : entries_.front()).time();
 }
 
 void EventQueue::sift_up(std::size_t index) {

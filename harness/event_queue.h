@@ -25,26 +25,51 @@ struct FiredEvent {
 
 /// Pending events in key order of (time, sequence); each entry holds its payload, so that nothing
 /// outside the entries is touched per event. Up to kSmallLimit pending entries are kept in an
-/// unordered array with the position of the earliest remembered (schedule appends and compares
-/// with it; pop takes it, fills its place with the last entry and finds the next earliest by one
-/// branch-free scan when it is asked for): the simulator rarely has more than a few events
-/// pending. Beyond that, a 4-ary min-heap, built in place; back below half the limit, the heap
-/// array is used as the unordered one. Memory is O(pending events). Events fire in key order and
-/// a new event's key is after every fired one, so an event has fired exactly when its key is not
-/// after the last fired key; only the keys of cancelled events not yet passed by a fired one are
-/// kept aside (a short sorted list, skipped entirely while empty). In the heap, pop() leaves the
-/// root empty until the next operation: a schedule() right after it fills the root and sifts down
-/// once, so the common "fire one event, schedule its follow-up" costs one sift instead of two.
-/// Sifting down prefetches the next level in heaps larger than the cache. Not thread-safe; one
-/// queue per simulator.
+/// array sorted latest first (schedule moves the earlier entries one place back and puts the new
+/// one before them; pop takes the last entry), inline in this header: the simulator rarely has
+/// more than a few events pending. Beyond that, a 4-ary min-heap (the sorted array reversed is
+/// one); back at half the limit, the heap's array is sorted again. Memory is O(pending events).
+/// Events fire in key order and a new event's key is after every fired one, so an event has fired
+/// exactly when its key is not after the last fired key; only the keys of cancelled events not yet
+/// passed by a fired one are kept aside (a short sorted list, skipped entirely while empty). In the
+/// heap, pop() leaves the root empty until the next operation: a schedule() right after it fills
+/// the root and sifts down once, so the common "fire one event, schedule its follow-up" costs one
+/// sift instead of two. Sifting down prefetches the next level in heaps larger than the cache. Not
+/// thread-safe; one queue per simulator.
 class EventQueue {
  public:
   /// Schedules `payload` at absolute time `time` [s]; time must not be earlier than now().
-  EventId schedule(double time, std::uint64_t payload);
+  EventId schedule(double time, std::uint64_t payload) {
+    if (!(time >= now_)) reject_past();
+    // time >= now_ >= 0, and adding +0.0 turns -0.0 into +0.0, so the bits order like the times.
+    const Entry entry{std::bit_cast<std::uint64_t>(time + 0.0), next_sequence_++, payload};
+    ++live_;
+    if (small_ && entries_.size() < kSmallLimit) {
+      // The entries earlier than the new one move one place towards the back.
+      const Key key = entry.key();
+      entries_.push_back(entry);
+      Entry* sorted = entries_.data();
+      std::size_t at = entries_.size() - 1;
+      for (; at > 0 && sorted[at - 1].key() < key; --at) sorted[at] = sorted[at - 1];
+      sorted[at] = entry;
+    } else {
+      schedule_beyond_small(entry);
+    }
+    return {entry.time_bits, entry.sequence};
+  }
   /// Cancels a pending event; returns false when it already fired or was cancelled.
   bool cancel(EventId id);
   /// Removes and returns the earliest live event, advancing now(); nullopt when none is left.
-  std::optional<FiredEvent> pop();
+  std::optional<FiredEvent> pop() {
+    if (!small_ || !cancelled_.empty()) return pop_with_heap_or_cancels();
+    if (entries_.empty()) return std::nullopt;
+    const Entry top = entries_.back();
+    entries_.pop_back();
+    last_fired_ = top.key();
+    --live_;
+    now_ = top.time();
+    return FiredEvent{now_, top.payload};
+  }
   /// Time of the earliest live event, or +infinity when none.
   double next_time();
   /// Number of live (scheduled, not cancelled, not fired) events.
@@ -65,13 +90,14 @@ class EventQueue {
   };
   static bool earlier(const Entry& a, const Entry& b) { return a.key() < b.key(); }
   static Key key_of(EventId id) { return (static_cast<Key>(id.time_bits) << 64) | id.sequence; }
-  /// Pending entries up to which they are kept unordered (the small-size path).
+  /// Pending entries up to which they are kept in a sorted array (the small-size path).
   static constexpr std::size_t kSmallLimit = 16;
-  /// The index of the earliest entry of the unordered array (found when not known); at least
-  /// one entry.
-  std::size_t earliest();
-  /// Removes the entry at `index` of the unordered array.
-  void remove_unordered(std::size_t index);
+  /// Throws std::logic_error for a time in the past or NaN.
+  [[noreturn]] static void reject_past();
+  /// schedule() of an entry into the heap, or into a full sorted array (which becomes a heap).
+  void schedule_beyond_small(const Entry& entry);
+  /// pop() from the heap, or with cancelled events to skip.
+  std::optional<FiredEvent> pop_with_heap_or_cancels();
   void become_heap();
   void sift_up(std::size_t index);
   void sift_down(std::size_t index);
@@ -86,11 +112,9 @@ class EventQueue {
   }
   void drop_cancelled_entries();
 
-  /// Unordered while small_, else a heap.
+  /// Sorted latest first while small_, else a heap.
   std::vector<Entry> entries_;
   bool small_ = true;
-  bool earliest_known_ = false;  ///< earliest_ is the earliest entry (small_ only)
-  std::size_t earliest_ = 0;
   /// Keys of cancelled events after last_fired_ (in the heap or dropped from it), ascending.
   std::vector<Key> cancelled_;
   Key last_fired_ = 0;  ///< key of the last event popped; 0 before the first

@@ -114,101 +114,100 @@ TEST(EventQueue, MatchesASortedReferenceUnderRandomHoldOperations) {
   }
 }
 
-TEST(EventQueue, MatchesAReferenceUnderRandomSchedulesCancelsAndPops) {
-  EventQueue q;
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> delay(0.0, 4.0);
-  std::uniform_int_distribution<int> op(0, 9);
+/// A queue beside a plain list of what it should hold: every schedule, cancel and pop goes to
+/// both, and each pop is checked against the list's earliest live event.
+class ReferencedQueue {
+ public:
+  EventQueue& queue() { return queue_; }
+
+  void schedule(double time) {
+    known_.push_back({queue_.schedule(time, next_payload_), time, next_payload_, true});
+    ++next_payload_;
+  }
+
+  /// Cancels a random known event (live, fired or cancelled already).
+  void cancel_any(std::mt19937_64& rng) {
+    if (known_.empty()) return;
+    Known& k = known_[std::uniform_int_distribution<std::size_t>(0, known_.size() - 1)(rng)];
+    EXPECT_EQ(queue_.cancel(k.id), k.live);
+    k.live = false;
+  }
+
+  /// Pops and checks the event against the earliest live known one (the first scheduled among
+  /// ties) and the pending count against the live ones.
+  void pop_and_check() {
+    const Known* best = nullptr;
+    for (const auto& k : known_) {
+      if (k.live && (!best || k.time < best->time)) best = &k;
+    }
+    auto e = queue_.pop();
+    ASSERT_EQ(e.has_value(), best != nullptr);
+    if (best) {
+      EXPECT_EQ(e->time, best->time);
+      EXPECT_EQ(e->payload, best->payload);
+      for (auto& k : known_) {
+        if (k.payload == e->payload) k.live = false;
+      }
+    }
+    std::size_t live = 0;
+    for (const auto& k : known_) live += k.live ? 1 : 0;
+    ASSERT_EQ(queue_.pending(), live);
+  }
+
+ private:
   struct Known {
     EventId id;
     double time;
     std::uint64_t payload;
     bool live;
   };
-  std::vector<Known> known;
-  std::uint64_t payload = 0;
+  EventQueue queue_;
+  std::vector<Known> known_;
+  std::uint64_t next_payload_ = 0;
+};
+
+TEST(EventQueue, MatchesAReferenceUnderRandomSchedulesCancelsAndPops) {
+  ReferencedQueue q;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> delay(0.0, 4.0);
+  std::uniform_int_distribution<int> op(0, 9);
   for (int i = 0; i < 5000; ++i) {
     const int what = op(rng);
     if (what < 5) {
-      const double t = q.now() + std::floor(delay(rng));  // many ties
-      known.push_back({q.schedule(t, payload), t, payload, true});
-      ++payload;
-    } else if (what < 7 && !known.empty()) {
-      Known& k = known[std::uniform_int_distribution<std::size_t>(0, known.size() - 1)(rng)];
-      EXPECT_EQ(q.cancel(k.id), k.live);
-      k.live = false;
+      q.schedule(q.queue().now() + std::floor(delay(rng)));  // many ties
+    } else if (what < 7) {
+      q.cancel_any(rng);
     } else {
-      const Known* best = nullptr;
-      for (const auto& k : known) {
-        if (k.live && (!best || k.time < best->time)) best = &k;  // first scheduled among ties
-      }
-      auto e = q.pop();
-      ASSERT_EQ(e.has_value(), best != nullptr);
-      if (!best) continue;
-      EXPECT_EQ(e->time, best->time);
-      EXPECT_EQ(e->payload, best->payload);
-      for (auto& k : known) {
-        if (k.payload == e->payload) k.live = false;
-      }
+      q.pop_and_check();
     }
-    std::size_t live = 0;
-    for (const auto& k : known) live += k.live ? 1 : 0;
-    ASSERT_EQ(q.pending(), live);
+    if (::testing::Test::HasFatalFailure()) return;
   }
 }
 
 TEST(EventQueue, MatchesAReferenceWhileGrowingAndShrinkingAcrossTheSmallSizePath) {
   // Pending counts swing between 0 and 120 several times, through the sorted small-size path
-  // (up to 32 pending), the heap, and back, with cancels along the way.
-  EventQueue q;
+  // (up to 16 pending), the heap, and back, with cancels along the way.
+  ReferencedQueue q;
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> delay(0.0, 6.0);
-  struct Known {
-    EventId id;
-    double time;
-    std::uint64_t payload;
-    bool live;
-  };
-  std::vector<Known> known;
-  std::uint64_t payload = 0;
-  auto pop_and_check = [&] {
-    const Known* best = nullptr;
-    for (const auto& k : known) {
-      if (k.live && (!best || k.time < best->time)) best = &k;  // first scheduled among ties
-    }
-    auto e = q.pop();
-    ASSERT_EQ(e.has_value(), best != nullptr);
-    if (!best) return;
-    EXPECT_EQ(e->time, best->time);
-    EXPECT_EQ(e->payload, best->payload);
-    for (auto& k : known) {
-      if (k.payload == e->payload) k.live = false;
-    }
-  };
+  std::uint64_t scheduled = 0;
   for (std::size_t top : {20u, 120u, 40u, 3u, 120u}) {
-    while (q.pending() < top) {
-      const double t = q.now() + std::floor(delay(rng));  // many ties
-      known.push_back({q.schedule(t, payload), t, payload, true});
-      ++payload;
-      if (payload % 7 == 0) {  // cancel a random known event now and then
-        Known& k = known[std::uniform_int_distribution<std::size_t>(0, known.size() - 1)(rng)];
-        EXPECT_EQ(q.cancel(k.id), k.live);
-        k.live = false;
-      }
+    while (q.queue().pending() < top) {
+      q.schedule(q.queue().now() + std::floor(delay(rng)));  // many ties
+      if (++scheduled % 7 == 0) q.cancel_any(rng);  // cancel a random known event now and then
     }
-    while (q.pending() > 0) {
-      pop_and_check();
+    while (q.queue().pending() > 0) {
+      q.pop_and_check();
       // Now and then a follow-up, as a simulator schedules one after firing.
-      if (q.pending() % 3 == 0 && q.pending() > 0) {
-        const double t = q.now() + std::floor(delay(rng));
-        known.push_back({q.schedule(t, payload), t, payload, true});
-        ++payload;
-        pop_and_check();
+      if (q.queue().pending() % 3 == 0 && q.queue().pending() > 0) {
+        q.schedule(q.queue().now() + std::floor(delay(rng)));
+        ++scheduled;
+        q.pop_and_check();
       }
       if (::testing::Test::HasFatalFailure()) return;
     }
-    EXPECT_FALSE(q.pop());
-    EXPECT_EQ(q.next_time(), std::numeric_limits<double>::infinity());
+    EXPECT_FALSE(q.queue().pop());
+    EXPECT_EQ(q.queue().next_time(), std::numeric_limits<double>::infinity());
   }
 }
 
