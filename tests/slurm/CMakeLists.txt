@@ -5,7 +5,8 @@
 add_test(NAME slurm_script_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_script_test.sh $<TARGET_FILE:lipbench>
           ${PROJECT_SOURCE_DIR})
-set_tests_properties(slurm_script_test PROPERTIES LABELS unit TIMEOUT 120)
+# 600 s: under the sanitizers every lipbench it starts (46 trials in all) runs several times slower.
+set_tests_properties(slurm_script_test PROPERTIES LABELS unit TIMEOUT 600)
 add_dependencies(unit_tests lipbench)
 
 # A one-node Slurm (munged, slurmctld, slurmd started by the test) runs a sharded run with one
