@@ -80,8 +80,8 @@ BENCHMARK(BM_ReadInstructionNewWorld)->Unit(benchmark::kMicrosecond);
 void BM_ReadInstructionCached(benchmark::State& state) {
   const auto& readings = dev_readings();
   const ReferenceNoise noise;
-  const Lexicon lexicon;
-  const ReferenceContext context(noise, lexicon);
+  const InstructionWords words;
+  const ReferenceContext context(noise, words);
   for (const auto& r : readings) benchmark::DoNotOptimize(context.goal_for(r.world, r.text));
   std::size_t i = 0;
   for (auto _ : state) {

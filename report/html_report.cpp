@@ -267,6 +267,13 @@ std::string run_report_html(const RunReportInput& input) {
   std::vector<Result<TrialView>> views;
   for (std::size_t i = 0; i < input.records.size(); ++i) {
     views.push_back(parse_trial_view(input.records[i]));
+    if (auto& view = views.back()) {
+      // This page shows no trace, timeline or final state (the trial pages do): not kept, as
+      // they are most of a record's memory.
+      view->trace = nlohmann::json();
+      view->timeline = {};
+      view->objects = {};
+    }
     OutcomeKey key;
     if (auto k = outcome_key(input.records[i])) key = *k;
     order.emplace_back(key, i);

@@ -117,7 +117,7 @@ std::optional<TextWorld> ReferenceContext::remembered_world(const std::string& o
   });
 }
 
-std::string ReferenceContext::normalized(const std::string& instruction) const {
+std::string InstructionWords::normalized(const std::string& instruction) const {
   return normalized_.get(instruction, [&] { return normalize_instruction(instruction, lexicon_); });
 }
 

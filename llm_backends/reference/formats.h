@@ -71,15 +71,31 @@ std::string world_key(const TextWorld& world);
 /// at another field would see it empty.
 TextWorld reading_world(const TextWorld& world);
 
+/// What reference models may share, as it depends on neither the world nor the noise: the lexicon
+/// and the instructions' texts in the model's canonical words. Every model one backend registry
+/// makes shares one, so that a process making many models (a reproduction's runs, a
+/// calibration's evaluations, the repeats of a run) reads each instruction's words once.
+class InstructionWords {
+ public:
+  /// Opens the lexicon (throws std::runtime_error without the WordNet database).
+  InstructionWords() = default;
+  /// The instruction in the model's canonical words (normalize_instruction), memoised by text.
+  std::string normalized(const std::string& instruction) const;
+
+ private:
+  Lexicon lexicon_;
+  Memo<std::string> normalized_;  ///< by instruction text
+};
+
 /// What the formats share: the noise settings and the model's reasoning on the prompt's world.
 /// Worlds, goals and plans are memoised by their texts: the prompts of a trial repeat the same
 /// observation and instruction many times.
 class ReferenceContext {
  public:
-  /// A context with these error-channel rates and seed, reading words with `lexicon` (which
-  /// must outlive it; contexts of one model share it).
-  ReferenceContext(const ReferenceNoise& noise, const Lexicon& lexicon)
-      : noise_(noise), lexicon_(lexicon) {}
+  /// A context with these error-channel rates and seed, reading instructions' words with
+  /// `words` (which must outlive it; contexts of one model, and models, share it).
+  ReferenceContext(const ReferenceNoise& noise, const InstructionWords& words)
+      : noise_(noise), words_(words) {}
 
   const ReferenceNoise& noise() const { return noise_; }
   /// The observation as the model remembers it: with location noise, some objects are believed to
@@ -93,8 +109,10 @@ class ReferenceContext {
   /// misread and containment_misread channels; the error says what the model did not
   /// understand ("I do not understand '...'").
   Result<GoalSpec> goal_for(const TextWorld& world, const std::string& instruction) const;
-  /// The instruction in the model's canonical words (normalize_instruction), cached per text.
-  std::string normalized(const std::string& instruction) const;
+  /// The instruction in the model's canonical words (InstructionWords::normalized).
+  std::string normalized(const std::string& instruction) const {
+    return words_.normalized(instruction);
+  }
   /// Why the model has no plan for the instruction in the world: what it did not understand, or
   /// that it finds no plan; empty when it has one.
   std::string no_plan_reason(const TextWorld& world, const std::string& instruction) const;
@@ -114,8 +132,7 @@ class ReferenceContext {
 
  private:
   ReferenceNoise noise_;
-  const Lexicon& lexicon_;
-  Memo<std::string> normalized_;           ///< by instruction text
+  const InstructionWords& words_;
   Memo<std::optional<TextWorld>> worlds_;  ///< by observation text
   Memo<Result<GoalSpec>> goals_;           ///< by instruction and world_key of its reading_world
   Memo<std::optional<std::vector<PlanSkill>>> plans_;  ///< by instruction and world_key

@@ -26,10 +26,11 @@ constexpr std::string_view kVersion = "reference-4";
 
 class ReferenceModel : public LanguageModel {
  public:
-  explicit ReferenceModel(ReferenceOptions options)
+  ReferenceModel(ReferenceOptions options, std::shared_ptr<const InstructionWords> words)
       : options_(std::move(options)),
         latency_(options_.latency),
-        context_(options_.noise, lexicon_) {
+        words_(std::move(words)),
+        context_(options_.noise, *words_) {
     for (auto group : {lip_llm_formats(), roco_formats(), smart_llm_formats(), content_formats()}) {
       formats_.insert(formats_.end(), group.begin(), group.end());
     }
@@ -170,7 +171,7 @@ class ReferenceModel : public LanguageModel {
     if (!context) {
       ReferenceNoise noise = options_.noise;
       noise.seed = hash_text(std::to_string(episode), options_.noise.seed ^ 0xE915D0DEull);
-      context = std::make_unique<ReferenceContext>(noise, lexicon_);
+      context = std::make_unique<ReferenceContext>(noise, *words_);
     }
     return *context;
   }
@@ -184,7 +185,8 @@ class ReferenceModel : public LanguageModel {
 
   ReferenceOptions options_;
   LatencyModel latency_;
-  Lexicon lexicon_;  ///< shared by every context; declared before them
+  /// Shared by every context (and with the other models of its registry); declared before them.
+  std::shared_ptr<const InstructionWords> words_;
   ReferenceContext context_;
   mutable std::mutex episodes_mutex_;
   mutable std::map<int, std::unique_ptr<ReferenceContext>> episodes_;  ///< by episode > 0
@@ -194,13 +196,19 @@ class ReferenceModel : public LanguageModel {
 }  // namespace
 
 std::unique_ptr<LanguageModel> make_reference_model(const ReferenceOptions& options) {
-  return std::make_unique<ReferenceModel>(options);
+  return std::make_unique<ReferenceModel>(options, std::make_shared<const InstructionWords>());
 }
 
 void register_reference_backend(LanguageModelRegistry& registry) {
+  // The models of this registry share the instructions' words, opened with the first of them.
+  struct SharedWords {
+    std::mutex mutex;
+    std::shared_ptr<const InstructionWords> words;
+  };
+  auto shared = std::make_shared<SharedWords>();
   registry.register_backend(
       "reference", "the embedded offline reference model (deterministic, seeded error channels)",
-      [](const BackendSpec& spec) -> std::unique_ptr<LanguageModel> {
+      [shared](const BackendSpec& spec) -> std::unique_ptr<LanguageModel> {
         SpecOptions options(spec);
         ReferenceOptions o;
         std::string latency_name = "gpt-4";
@@ -233,7 +241,9 @@ void register_reference_backend(LanguageModelRegistry& registry) {
         if (!latency) throw std::invalid_argument("reference backend: " + latency.error().message);
         o.latency = *latency;
         options.finish();
-        return make_reference_model(o);
+        std::lock_guard lock(shared->mutex);
+        if (!shared->words) shared->words = std::make_shared<const InstructionWords>();
+        return std::make_unique<ReferenceModel>(o, shared->words);
       });
 }
 

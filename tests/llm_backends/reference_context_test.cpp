@@ -64,8 +64,9 @@ TEST(ReferenceContext, AReadingLooksOnlyAtAreasRobotsAreasAndWhereObjectsAre) {
   const TextWorld moved = table({{"blue block", "top side"}});
   EXPECT_NE(world_key(reading_world(world)), world_key(reading_world(moved)));
 
+  const InstructionWords words;
+  ReferenceContext context(ReferenceNoise{}, words);
   Lexicon lexicon;
-  ReferenceContext context(ReferenceNoise{}, lexicon);
   const std::string instruction = "Move the blue block to the opposite side.";
   const std::string alone = placements(parse_instruction(instruction, world, lexicon));
   EXPECT_EQ(alone, "blue block -> left side; ");
@@ -81,13 +82,13 @@ TEST(ReferenceContext, InstructionsOfOneNormalisedTextAreEachMisreadByTheirOwnWo
                                  {"yellow bowl", "bottom left corner"}});
   ReferenceNoise noise;
   noise.containment_misread = 1.0;
-  Lexicon lexicon;
+  const InstructionWords words;
   const std::vector<std::string> instructions = {
       "Put the red block in the blue bowl.", "Put the crimson block in the blue bowl.",
       "Put the red cube in the blue bowl.", "Put the scarlet brick in the navy bowl."};
   std::vector<std::string> alone;
   for (const auto& instruction : instructions) {
-    ReferenceContext fresh(noise, lexicon);
+    ReferenceContext fresh(noise, words);
     EXPECT_EQ(fresh.normalized(instruction), fresh.normalized(instructions[0]));
     alone.push_back(placements(fresh.goal_for(world, instruction)));
   }
@@ -95,7 +96,7 @@ TEST(ReferenceContext, InstructionsOfOneNormalisedTextAreEachMisreadByTheirOwnWo
   EXPECT_NE(std::find_if(alone.begin(), alone.end(), [&](const auto& a) { return a != alone[0]; }),
             alone.end());
   // One context reading them in turn reads each as a context of its own does.
-  ReferenceContext shared(noise, lexicon);
+  ReferenceContext shared(noise, words);
   for (std::size_t i = 0; i < instructions.size(); ++i)
     EXPECT_EQ(placements(shared.goal_for(world, instructions[i])), alone[i]) << instructions[i];
 }
