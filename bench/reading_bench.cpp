@@ -6,7 +6,10 @@
 // - BM_ReadInstructionNewWorld: the parse alone of an instruction already normalized, in a world
 //   the model has not read it in (a RoCo round after objects moved).
 // - BM_ReadInstructionCached: the same instruction and world again (ReferenceContext::goal_for,
-//   memoised per instruction text and world).
+//   memoised per instruction text and the part of the world it reads, reading_world).
+// - BM_ReadInstructionOtherConstraints: the same instruction in its world under other robot
+//   constraints and reachability (another constraint's trial, another robot's view): the
+//   reading of the first is reused. Compare with BM_ReadInstructionNewWorld.
 
 #include <benchmark/benchmark.h>
 
@@ -90,6 +93,27 @@ void BM_ReadInstructionCached(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ReadInstructionCached)->Unit(benchmark::kMicrosecond);
+
+void BM_ReadInstructionOtherConstraints(benchmark::State& state) {
+  const auto& readings = dev_readings();
+  const ReferenceNoise noise;
+  const InstructionWords words;
+  const ReferenceContext context(noise, words);
+  std::vector<TextWorld> constrained;
+  for (const auto& r : readings) {
+    benchmark::DoNotOptimize(context.goal_for(r.world, r.text));
+    TextWorld w = r.world;
+    for (auto& robot : w.robots) robot.allowed_colours = {"red"};
+    for (auto& object : w.objects) object.reachable_by.clear();
+    constrained.push_back(std::move(w));
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % readings.size();
+    benchmark::DoNotOptimize(context.goal_for(constrained[k], readings[k].text));
+  }
+}
+BENCHMARK(BM_ReadInstructionOtherConstraints)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace lipbench::llm::reference
