@@ -266,6 +266,8 @@ TEST(InstructionReading, TowerLevelsSaidInOtherWords) {
   EXPECT_EQ(reading("Arrange the red and green blocks in a column in the middle, with the green "
                     "one on the bottom."),
             "green block -> middle\nred block -> green block\n");
+  EXPECT_EQ(reading("Move the green block to the left edge and then stack the red block on top."),
+            "green block -> left side\nred block -> green block\n");
 }
 
 TEST(InstructionReading, GridPlacesBesideNamedPlacesAndObjects) {
@@ -329,9 +331,12 @@ TEST(InstructionReading, PlacesFromTheLatestPlaceNamed) {
                     "right of the blue block."),
             "blue block -> bottom side\nred block -> bottom right corner\n");
   EXPECT_EQ(reading("Put the red block to the left of the middle."), "red block -> left side\n");
+  // Two spots is the spot beside the spot beside it, not the spot beside it.
   EXPECT_EQ(reading("Place the blue block two spots to the left of the right side."),
-            "error: I do not understand 'place the blue block two spots to the left of the right "
-            "side'");
+            "blue block -> left side\n");
+  EXPECT_EQ(reading("Place the blue block two spots to the left of the middle.")
+                .rfind("error: I do not understand", 0),
+            0u);
 }
 
 TEST(InstructionReading, AStackClauseWithACoordinatedPlacementAndToppings) {
@@ -370,6 +375,100 @@ TEST(InstructionReading, TheStatedGoalReadsBackToTheSamePlacements) {
   auto again = parse_instruction(stated, w, lexicon);
   ASSERT_TRUE(again) << again.error().message;
   EXPECT_EQ(again->placements, resolve_goal(w, *goal));
+}
+
+TEST(InstructionReading, RowsColumnsAndTheCornerWhereTwoSidesMeet) {
+  EXPECT_EQ(reading("Put the red block in the top row, in the middle."), "red block -> top side\n");
+  EXPECT_EQ(reading("Put the red block at the bottom of the left column."),
+            "red block -> bottom left corner\n");
+  EXPECT_EQ(reading("Put the blue block at the right end of the middle row."),
+            "blue block -> right side\n");
+  EXPECT_EQ(reading("Put the green block in the corner where the top and right edges meet."),
+            "green block -> top right corner\n");
+  EXPECT_EQ(reading("Put the green block on the corner between the bottom side and the left side."),
+            "green block -> bottom left corner\n");
+  EXPECT_EQ(reading("Put the green block in the middle of the left edge."),
+            "green block -> left side\n");
+  EXPECT_EQ(reading("Put the green block on the side between the top left corner and the top "
+                    "right corner."),
+            "green block -> top side\n");
+}
+
+TEST(InstructionReading, CountedStepsAroundTheCorners) {
+  EXPECT_EQ(reading("Put the red block on the second corner clockwise from the top left corner."),
+            "red block -> bottom right corner\n");
+  EXPECT_EQ(reading("Put the red block two corners counterclockwise from the top right corner."),
+            "red block -> bottom left corner\n");
+  EXPECT_EQ(reading("Put the red block on the top left corner and the blue block three corners "
+                    "further clockwise."),
+            "red block -> top left corner\nblue block -> bottom left corner\n");
+  EXPECT_EQ(reading("Put the red block on the first corner counterclockwise from the bottom "
+                    "right corner."),
+            "red block -> top right corner\n");
+}
+
+TEST(InstructionReading, StepsInADirectionFromTheLatestPlace) {
+  EXPECT_EQ(reading("Put the red block on the top left corner and the blue block one corner to "
+                    "the right."),
+            "red block -> top left corner\nblue block -> top right corner\n");
+  EXPECT_EQ(reading("Put the red block on the top left corner and the blue block two spots down."),
+            "red block -> top left corner\nblue block -> bottom left corner\n");
+  EXPECT_EQ(reading("Put the green block two corners away from the top right corner."),
+            "green block -> bottom left corner\n");
+  EXPECT_EQ(reading("Put the green block in the middle of the right half of the table."),
+            "green block -> right side\n");
+}
+
+TEST(InstructionReading, SpotsNearestToOrFarthestFromAPlace) {
+  EXPECT_EQ(reading("Put the green block on the corner farthest from the top left corner."),
+            "green block -> bottom right corner\n");
+  // Two corners are nearest the yellow block's side: the model chooses a free one.
+  EXPECT_EQ(reading("Put the red block on the corner closest to the yellow block."),
+            "red block -> top left corner\n");
+  EXPECT_EQ(reading("Put the green block on the side furthest away from the bottom right corner."),
+            "green block -> top side\n");
+}
+
+TEST(InstructionReading, PlacesByLandmarkObjects) {
+  EXPECT_EQ(reading("Put the green block in front of the yellow block."),
+            "green block -> middle\n");
+  EXPECT_EQ(reading("Put the red block behind the blue block."), "red block -> top right corner\n");
+  EXPECT_EQ(reading("Put the green block just right of the red block."), "green block -> middle\n");
+  // The other corner of the top side holds the bowl: the model chooses the free one.
+  EXPECT_EQ(reading("Put the green block on the free corner of the top side.",
+                    world(object("red bowl", "top left corner"))),
+            "green block -> top right corner\n");
+  EXPECT_EQ(reading("Put the blue block on the side the green block is on, and move the green "
+                    "block to the middle."),
+            "blue block -> bottom side\ngreen block -> middle\n");
+  EXPECT_EQ(reading("Put the red block on the bottom left corner and the blue block on the corner "
+                    "at the other end of the bottom side."),
+            "red block -> bottom left corner\nblue block -> bottom right corner\n");
+}
+
+TEST(InstructionReading, TheRowOrColumnOfAnObject) {
+  // The yellow block is on the top side.
+  EXPECT_EQ(reading("Put the red block in the same row as the yellow block, on the right."),
+            "red block -> top right corner\n");
+  EXPECT_EQ(reading("Put the red block in the same column as the yellow block, at the bottom."),
+            "red block -> bottom side\n");
+  // "in line with" names no row or column: not read as a stack with the yellow block.
+  EXPECT_EQ(reading("Put the red block in line with the yellow block, on the left side.")
+                .rfind("error: I do not understand", 0),
+            0u);
+}
+
+TEST(InstructionReading, APlaceThatCannotBeGroundedIsNotUnderstood) {
+  // The yellow block is on a side: the spot opposite it is a side, not a corner.
+  EXPECT_EQ(reading("Put the red block on the corner opposite the yellow block.")
+                .rfind("error: I do not understand", 0),
+            0u);
+  // Parallel sides meet at no corner; a row without a place along it is no spot.
+  EXPECT_EQ(reading("Put the red block on the corner where the top and bottom sides meet.")
+                .rfind("error: I do not understand", 0),
+            0u);
+  EXPECT_EQ(reading("Put the red block in the top row.").rfind("error: I do not understand", 0),
+            0u);
 }
 
 TEST(SymbolicPlan, ABowlOnAShelfNoArmReachesComesToTheTableAndOffItsHandoverBeforeItIsFilled) {
