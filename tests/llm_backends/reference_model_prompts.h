@@ -237,18 +237,6 @@ inline GenerateRequest roco_turn(const std::string& agent, const std::string& vi
   return r;
 }
 
-// A SMART-LLM-style single-shot prompt (planners/smart_llm/prompts/, shortened): the stage's
-// heading line, the scene, the instruction and what the stage asks for.
-inline std::string smart_prompt(const std::string& marker, const std::string& observation,
-                                const std::string& instruction, const std::string& tail) {
-  return marker +
-         "\n[Purpose and description]\nYou work for a team of robots (robot1, "
-         "robot2).\nEnvironment:\n" +
-         observation +
-         "[Rules]\n- Use the names exactly as written.\n[Task]\nInstruction: " + instruction +
-         "\n" + tail;
-}
-
 class ReferenceModelTest : public ::testing::Test {
  protected:
   std::unique_ptr<LanguageModel> model = make_reference_model({});
