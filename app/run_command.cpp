@@ -100,12 +100,13 @@ experiments::StudyPlan make_study_plan(const ReproduceFlags& flags,
     studies.ablation_channels = active_channels(plan, reference_error_channels());
     studies.ablation_selection = plan.selection;
     if (flags.ablation == "subset") {
-      // Experiment 1 in Environment A under constraint C3 (63 of the 513 scenario trials, every
-      // group): the strictest condition, where every channel acts (constraint_noise too), and
-      // small enough that the default reproduction stays within its 60 s on two cores
-      // (docs/running-experiments.md); --ablation full runs every trial.
+      // Experiment 1 in Environments A and B under constraint C3 (126 of the 513 scenario
+      // trials, every group): the strictest condition, where every channel acts (constraint_noise
+      // too, and transfer_slip on B's transfers between areas), and small enough that the default
+      // reproduction stays within its 60 s on two cores (docs/running-experiments.md);
+      // --ablation full runs every trial.
       studies.ablation_selection.experiment = "exp1";
-      studies.ablation_selection.envs = {"A"};
+      studies.ablation_selection.envs = {"A", "B"};
       studies.ablation_selection.constraints = {"C3"};
     }
   }
@@ -229,9 +230,10 @@ void add_reproduce_command(CLI::App& program) {
                   "models to run every planner on, SPEC[,SPEC...] (repeatable; default: "
                   "reference:profile=gpt-4-0613 and reference:profile=text-davinci-003; none: no "
                   "same-model table)");
-  cmd->add_option("--ablation", f->ablation,
-                  "the ablation's trials: subset (Experiment 1 in Environment A under C3), full "
-                  "(every trial) or off")
+  cmd->add_option(
+         "--ablation", f->ablation,
+         "the ablation's trials: subset (Experiment 1 in Environments A and B under C3), full "
+         "(every trial) or off")
       ->check(CLI::IsMember({"subset", "full", "off"}))
       ->capture_default_str();
   cmd->callback([f, cmd] {
