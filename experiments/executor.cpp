@@ -79,9 +79,11 @@ TrialsWriter::TrialsWriter(std::filesystem::path path, int stop_after)
 
 TrialsWriter::~TrialsWriter() { std::fclose(file_); }
 
-void TrialsWriter::write(const nlohmann::json& record) {
-  const std::string text =
-      record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+std::string TrialsWriter::line_of(const nlohmann::json& record) {
+  return record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+void TrialsWriter::write_line(const std::string& text) {
   if (stop_after_ > 0 && written_ == static_cast<std::size_t>(stop_after_)) {
     // Testing: die as a killed process would, in the middle of writing a line.
     std::fwrite(text.data(), 1, text.size() / 2, file_);
@@ -113,9 +115,10 @@ ExecutionSummary execute_units(std::size_t count,
       if (i >= count) return;
       try {
         const UnitResult result = run_unit(i);
+        const std::string line = TrialsWriter::line_of(result.record);
         std::lock_guard lock(mutex);
         if (error) return;
-        writer.write(result.record);
+        writer.write_line(line);
         ++summary.written;
         summary.llm_attempts += result.record.value("llm_attempts", std::int64_t{0});
         summary.llm_retry_wait_s += result.record.value("llm_retry_wait_s", 0.0);

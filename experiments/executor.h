@@ -42,8 +42,13 @@ class TrialsWriter {
   TrialsWriter(const TrialsWriter&) = delete;
   TrialsWriter& operator=(const TrialsWriter&) = delete;
 
+  /// A record as its line of trials.jsonl (ending in '\n'); thread-safe, so callers serialise
+  /// records outside whatever lock guards the writer.
+  static std::string line_of(const nlohmann::json& record);
   /// Writes one record as a line; throws std::runtime_error naming the file when it fails.
-  void write(const nlohmann::json& record);
+  void write(const nlohmann::json& record) { write_line(line_of(record)); }
+  /// Writes one line made by line_of; throws std::runtime_error naming the file when it fails.
+  void write_line(const std::string& line);
   /// Records written by this object.
   std::size_t written() const { return written_; }
 

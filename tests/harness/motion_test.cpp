@@ -10,6 +10,17 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// A watch on movers a and b (-1: the fixed point, at the origin) at `distance` [m]. Built by
+// assignment, so its fixed points keep their zero initialisers (braces `{}` would leave an Eigen
+// vector uninitialised).
+ProximityWatch watch_between(int a, int b, double distance) {
+  ProximityWatch watch;
+  watch.mover_a = a;
+  watch.mover_b = b;
+  watch.distance = distance;
+  return watch;
+}
+
 double integrated_duration(double distance, MotionLimits limits) {
   MotionIntegrator integrator;
   std::vector<Mover> movers{{Eigen::Vector3d::Zero(), Eigen::Vector3d(distance, 0, 0), limits}};
@@ -61,7 +72,7 @@ TEST(MotionIntegrator, ProximityWatchFiresWhenTwoMoversMeet) {
   // 0.05 m left, i.e. shortly before both arrive.
   std::vector<Mover> movers{{Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(0, 0, 0), limits},
                             {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 0, 0), limits}};
-  std::vector<ProximityWatch> watches{{0, 1, {}, {}, 0.1}};
+  std::vector<ProximityWatch> watches{watch_between(0, 1, 0.1)};
   MotionStop stop = integrator.advance(0.0, kInf, movers, watches);
   ASSERT_TRUE(stop.too_close);
   EXPECT_NEAR((movers[0].position() - movers[1].position()).norm(), 0.1, 1e-4);
@@ -74,7 +85,9 @@ TEST(MotionIntegrator, ProximityWatchFiresWhenTwoMoversMeet) {
 TEST(MotionIntegrator, WatchOnAFixedPointFiresAtOnceWhenAlreadyTooClose) {
   MotionIntegrator integrator;
   std::vector<Mover> movers{{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), {0.5, 1.0}}};
-  std::vector<ProximityWatch> watches{{0, -1, {}, Eigen::Vector3d(0.05, 0, 0), 0.1}};
+  ProximityWatch watch = watch_between(0, -1, 0.1);
+  watch.fixed_b = Eigen::Vector3d(0.05, 0, 0);
+  std::vector<ProximityWatch> watches{watch};
   MotionStop stop = integrator.advance(2.0, kInf, movers, watches);
   ASSERT_TRUE(stop.too_close);
   EXPECT_EQ(stop.time, 2.0);
@@ -84,7 +97,7 @@ TEST(MotionIntegrator, MoversMovingApartNeverTriggerTheWatch) {
   MotionIntegrator integrator;
   std::vector<Mover> movers{{Eigen::Vector3d(-0.2, 0, 0), Eigen::Vector3d(-1, 0, 0), {0.5, 1.0}},
                             {Eigen::Vector3d(0.2, 0, 0), Eigen::Vector3d(1, 0, 0), {0.5, 1.0}}};
-  std::vector<ProximityWatch> watches{{0, 1, {}, {}, 0.1}};
+  std::vector<ProximityWatch> watches{watch_between(0, 1, 0.1)};
   MotionStop stop = integrator.advance(0.0, kInf, movers, watches);
   EXPECT_FALSE(stop.too_close);
   EXPECT_FALSE(stop.arrived.empty());
@@ -100,7 +113,7 @@ TEST(MotionIntegrator, AWatchThatCannotFireBeforeBothArriveDoesNotShortenTheStep
     std::vector<Mover> movers{{Eigen::Vector3d(-3, 0, 0), Eigen::Vector3d(-0.075, 0, 0), limits},
                               {Eigen::Vector3d(3, 0, 0), Eigen::Vector3d(0.075, 0, 0), limits}};
     std::vector<ProximityWatch> watches;
-    if (watched) watches.push_back({0, 1, {}, {}, 0.1});
+    if (watched) watches.push_back(watch_between(0, 1, 0.1));
     MotionStop stop = integrator.advance(0, kInf, movers, watches);
     EXPECT_FALSE(stop.too_close);
     EXPECT_EQ(stop.arrived.size(), 2u);  // the moves are mirror images
@@ -117,11 +130,13 @@ TEST(MotionIntegrator, AWatchFiresOnAPointThatCameWithinItsRangeAfterTheOtherSto
   MotionIntegrator integrator;
   std::vector<Mover> movers{{Eigen::Vector3d(-0.1, 0, 0), Eigen::Vector3d(0, 0, 0), {0.5, 1.0}},
                             {Eigen::Vector3d(1.5, 0, 0), Eigen::Vector3d(0.05, 0, 0), {0.5, 1.0}}};
-  MotionStop stop = integrator.advance(0, kInf, movers, {{0, 1, {}, {}, 0.1}});
+  MotionStop stop = integrator.advance(0, kInf, movers, {watch_between(0, 1, 0.1)});
   ASSERT_EQ(stop.arrived, std::vector<int>{0});
   EXPECT_FALSE(stop.too_close);
   std::vector<Mover> still_moving{movers[1]};
-  stop = integrator.advance(stop.time, kInf, still_moving, {{-1, 0, movers[0].to, {}, 0.1}});
+  ProximityWatch on_stop = watch_between(-1, 0, 0.1);
+  on_stop.fixed_a = movers[0].to;
+  stop = integrator.advance(stop.time, kInf, still_moving, {on_stop});
   ASSERT_TRUE(stop.too_close);
   EXPECT_NEAR((still_moving[0].position() - movers[0].to).norm(), 0.1, 1e-6);
 }
