@@ -116,18 +116,82 @@ std::int64_t count_tokens(std::string_view text) {
   return count;
 }
 
-std::int64_t count_chat_tokens(const std::vector<ChatMessage>& messages) {
+namespace {
+
+/// count_chat_tokens with `count` for each text.
+template <typename Count>
+std::int64_t chat_tokens(const std::vector<ChatMessage>& messages, Count&& count) {
   constexpr std::int64_t kPerMessage = 3;
   constexpr std::int64_t kReplyPriming = 3;
   std::int64_t total = kReplyPriming;
-  for (const auto& m : messages)
-    total += kPerMessage + count_tokens(m.role) + count_tokens(m.content);
+  for (const auto& m : messages) total += kPerMessage + count(m.role) + count(m.content);
   return total;
 }
 
+/// count_prompt_tokens with `count` for each text.
+template <typename Count>
+std::int64_t prompt_tokens(const GenerateRequest& request, Count&& count) {
+  return request.prompt.empty() ? chat_tokens(request.messages, count) : count(request.prompt);
+}
+
+/// The text cut before every line that starts with '[' and after every blank line (see
+/// TokenCountMemo: the parts' token counts add up to the text's).
+std::vector<std::string_view> token_independent_parts(std::string_view text) {
+  std::vector<std::string_view> parts;
+  std::size_t begin = 0;
+  for (std::size_t at = text.find('\n'); at != std::string_view::npos && at + 1 < text.size();
+       at = text.find('\n', at + 1)) {
+    const std::size_t next = at + 1;
+    const bool cut = text[next] == '[' || (at > 0 && text[at - 1] == '\n' &&
+                                           !is_space(static_cast<unsigned char>(text[next])));
+    if (!cut) continue;
+    parts.push_back(text.substr(begin, next - begin));
+    begin = next;
+  }
+  parts.push_back(text.substr(begin));
+  return parts;
+}
+
+}  // namespace
+
+std::int64_t count_chat_tokens(const std::vector<ChatMessage>& messages) {
+  return chat_tokens(messages, [](std::string_view text) { return count_tokens(text); });
+}
+
 std::int64_t count_prompt_tokens(const GenerateRequest& request) {
-  return request.prompt.empty() ? count_chat_tokens(request.messages)
-                                : count_tokens(request.prompt);
+  return prompt_tokens(request, [](std::string_view text) { return count_tokens(text); });
+}
+
+std::int64_t TokenCountMemo::count(std::string_view text) const {
+  if (text.size() < 2 * kMinMemoisedPart) return count_tokens(text);
+  const std::vector<std::string_view> parts = token_independent_parts(text);
+  std::vector<std::int64_t> counts(parts.size(), -1);
+  {
+    std::lock_guard lock(mutex_);
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      if (parts[i].size() < kMinMemoisedPart) continue;
+      if (auto it = counts_.find(parts[i]); it != counts_.end()) counts[i] = it->second;
+    }
+  }
+  std::int64_t total = 0;
+  std::vector<std::size_t> new_parts;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (counts[i] < 0) {
+      counts[i] = count_tokens(parts[i]);
+      if (parts[i].size() >= kMinMemoisedPart) new_parts.push_back(i);
+    }
+    total += counts[i];
+  }
+  if (!new_parts.empty()) {
+    std::lock_guard lock(mutex_);
+    if (counts_.size() + new_parts.size() > capacity_) counts_.clear();
+    for (std::size_t i : new_parts) counts_.emplace(std::string(parts[i]), counts[i]);
+  }
+  return total;
+}
+
+std::int64_t TokenCountMemo::count_prompt(const GenerateRequest& request) const {
+  return prompt_tokens(request, [this](std::string_view text) { return count(text); });
 }
 
 std::size_t utf8_length(std::string_view text) {

@@ -6,7 +6,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <mutex>
+#include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "llm/language_model.h"
@@ -39,6 +42,37 @@ std::int64_t count_chat_tokens(const std::vector<ChatMessage>& messages);
 /// Approximate prompt tokens of a generate request: of its completion form when it has one (also
 /// when it carries both forms), else of its chat form.
 std::int64_t count_prompt_tokens(const GenerateRequest& request);
+
+/// Token counts of texts that repeat long parts, as prompts do (fixed instructions and examples,
+/// a dialogue history that grows by a turn per call): count(text) == count_tokens(text) always.
+/// A text is cut before every line that starts with '[' and after every blank line; at such a
+/// cut (a line end followed by a character that is not whitespace) the tokens of the two sides
+/// are those of the whole, so the counts of the parts add up. The count of each part of at least
+/// kMinMemoisedPart bytes is memoised by its text; at most `capacity` parts are held, and the
+/// memo starts afresh when full. Thread-safe.
+class TokenCountMemo {
+ public:
+  /// Parts shorter than this [bytes] are counted every time (a look-up would cost as much).
+  static constexpr std::size_t kMinMemoisedPart = 64;
+
+  explicit TokenCountMemo(std::size_t capacity = 4096) : capacity_(capacity) {}
+
+  /// count_tokens(text), from the memoised counts of its parts.
+  std::int64_t count(std::string_view text) const;
+  /// count_prompt_tokens(request), with count() for the texts.
+  std::int64_t count_prompt(const GenerateRequest& request) const;
+
+ private:
+  struct Hash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view text) const {
+      return std::hash<std::string_view>{}(text);
+    }
+  };
+  std::size_t capacity_;
+  mutable std::mutex mutex_;
+  mutable std::unordered_map<std::string, std::int64_t, Hash, std::equal_to<>> counts_;
+};
 
 /// The number of Unicode code points in UTF-8 `text` (bytes that are not continuation bytes);
 /// OpenAI-compatible servers give `text_offset` in these units.

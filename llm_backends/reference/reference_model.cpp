@@ -57,7 +57,7 @@ class ReferenceModel : public LanguageModel {
       response.texts.push_back(std::move(text));
       response.finish_reasons.push_back(cut ? "length" : "stop");
     }
-    response.stats.tokens_in = count_prompt_tokens(request);
+    response.stats.tokens_in = prompt_tokens_.count_prompt(request);
     finish_stats(response.stats);
     return response;
   }
@@ -70,7 +70,7 @@ class ReferenceModel : public LanguageModel {
     std::string best =
         format && format->best_candidate ? format->best_candidate(context, request.prompt) : "";
     const double temperature = options_.noise.score_temperature;
-    const std::int64_t prompt_tokens = count_tokens(request.prompt);
+    const std::int64_t prompt_tokens = prompt_tokens_.count(request.prompt);
     // Each candidate's noise is drawn from the prompt, a separator and the candidate; the prompt
     // (the long part) is hashed once.
     const std::uint64_t prompt_hash =
@@ -191,6 +191,8 @@ class ReferenceModel : public LanguageModel {
   mutable std::mutex episodes_mutex_;
   mutable std::map<int, std::unique_ptr<ReferenceContext>> episodes_;  ///< by episode > 0
   std::vector<PromptFormat> formats_;
+  /// Prompts' token counts: a dialogue's prompts repeat their instructions and history.
+  TokenCountMemo prompt_tokens_;
 };
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
 #include <string>
 
 namespace lipbench::llm {
@@ -79,6 +80,35 @@ TEST(TokenCounter, ChatAddsFramingPerMessage) {
   GenerateRequest completion;
   completion.prompt = "Go.";
   EXPECT_EQ(count_prompt_tokens(completion), 2);
+}
+
+// Random texts with many line starts, blank lines, brackets, spaces and multi-byte characters:
+// the memo's sums of its parts' counts must be the whole text's count, read fresh or memoised.
+TEST(TokenCountMemo, CountsEveryTextAsTheCounterDoesFreshOrMemoised) {
+  const std::vector<std::string> pieces{
+      "\n",       "\n\n", "[",       "[Chat]\n", " ",
+      "  ",       "\t",   "\r\n",    "robot1",   " pick_and_place(red block, top)",
+      "_x",       "__",   "1234567", " 42",      ".",
+      "\xc3\xa9", "\n [", "\n\n ",   "\n\n7",    "EXECUTE\nNAME robot1 ACTION stay()\n"};
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<std::size_t> pick(0, pieces.size() - 1);
+  TokenCountMemo memo(8);  // small: the memo also starts afresh while counting
+  std::vector<std::string> texts;
+  for (int i = 0; i < 300; ++i) {
+    std::string text;
+    const std::size_t length = 1 + rng() % 400;
+    for (std::size_t k = 0; k < length; ++k) text += pieces[pick(rng)];
+    texts.push_back(text);
+  }
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const auto& text : texts) ASSERT_EQ(memo.count(text), count_tokens(text)) << text;
+  }
+  GenerateRequest chat;
+  chat.messages = {{"system", texts[0]}, {"user", texts[1]}};
+  EXPECT_EQ(memo.count_prompt(chat), count_prompt_tokens(chat));
+  GenerateRequest completion;
+  completion.prompt = texts[2];
+  EXPECT_EQ(memo.count_prompt(completion), count_prompt_tokens(completion));
 }
 
 }  // namespace
