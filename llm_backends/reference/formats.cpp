@@ -106,7 +106,17 @@ std::string world_key(const TextWorld& world) {
 }
 
 std::optional<TextWorld> ReferenceContext::remembered_world(const std::string& observation) const {
-  return worlds_.get(observation, [&]() -> std::optional<TextWorld> {
+  return *world_of(observation);
+}
+
+std::string ReferenceContext::scene_of(const std::string& prompt) const {
+  return reference::scene_of(prompt,
+                             [&](const std::string& text) { return world_of(text)->has_value(); });
+}
+
+std::shared_ptr<const std::optional<TextWorld>> ReferenceContext::world_of(
+    const std::string& observation) const {
+  return worlds_.shared(observation, [&]() -> std::optional<TextWorld> {
     auto parsed = parse_world_text(observation);
     if (!parsed) return std::nullopt;
     TextWorld world = *parsed;

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <random>
@@ -36,7 +37,8 @@ std::string last_value(const std::string& prompt, const std::string& key);
 std::vector<std::string> numbered_after(const std::string& prompt, const std::string& header);
 
 /// A thread-safe map from text keys to values computed once by pure functions. It holds at most
-/// `capacity` entries and starts afresh when full, so a long-lived model stays bounded.
+/// `capacity` entries and starts afresh when full, so a long-lived model stays bounded. Values
+/// are held shared, so a caller that only looks at one (shared()) copies nothing.
 template <typename Value>
 class Memo {
  public:
@@ -46,11 +48,17 @@ class Memo {
   /// the lock: two threads may both compute a key, with the same result.
   template <typename Compute>
   Value get(const std::string& key, Compute&& compute) const {
+    return *shared(key, std::forward<Compute>(compute));
+  }
+
+  /// get() without the copy: the held value (which stays valid while the caller holds it).
+  template <typename Compute>
+  std::shared_ptr<const Value> shared(const std::string& key, Compute&& compute) const {
     {
       std::lock_guard lock(mutex_);
       if (auto it = values_.find(key); it != values_.end()) return it->second;
     }
-    Value value = compute();
+    auto value = std::make_shared<const Value>(compute());
     std::lock_guard lock(mutex_);
     if (values_.size() >= capacity_) values_.clear();
     values_.emplace(key, value);
@@ -60,7 +68,7 @@ class Memo {
  private:
   std::size_t capacity_;
   mutable std::mutex mutex_;
-  mutable std::unordered_map<std::string, Value> values_;
+  mutable std::unordered_map<std::string, std::shared_ptr<const Value>> values_;
 };
 
 /// A text that identifies a world completely (every area, robot and object field), for memo keys.
@@ -101,6 +109,9 @@ class ReferenceContext {
   /// The observation as the model remembers it: with location noise, some objects are believed to
   /// be on another free spot of their area. std::nullopt when the text is not an observation.
   std::optional<TextWorld> remembered_world(const std::string& observation) const;
+  /// The prompt's observation (prompt_reading.h's scene_of), its reading memoised with the
+  /// remembered worlds.
+  std::string scene_of(const std::string& prompt) const;
   /// The model's skill list for the instruction from the world; std::nullopt when it does not
   /// understand the instruction or finds no plan.
   std::optional<std::vector<PlanSkill>> plan_for(const TextWorld& world,
@@ -139,6 +150,10 @@ class ReferenceContext {
  private:
   ReferenceNoise noise_;
   const InstructionWords& words_;
+  /// The remembered world of an observation text (remembered_world), std::nullopt for a text
+  /// that is not an observation.
+  std::shared_ptr<const std::optional<TextWorld>> world_of(const std::string& observation) const;
+
   Memo<std::optional<TextWorld>> worlds_;  ///< by observation text
   Memo<Result<GoalSpec>> goals_;           ///< by instruction and world_key of its reading_world
   Memo<std::optional<std::vector<PlanSkill>>> plans_;  ///< by instruction and world_key

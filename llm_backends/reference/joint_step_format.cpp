@@ -10,7 +10,7 @@ namespace lipbench::llm::reference {
 namespace {
 
 std::string joint_step_answer(const ReferenceContext& context, const std::string& prompt) {
-  const std::string scene = scene_of(prompt);
+  const std::string scene = context.scene_of(prompt);
   auto world = context.remembered_world(scene);
   if (!world) return "I cannot read the environment.\n";
   const std::string instruction = instruction_of(prompt);

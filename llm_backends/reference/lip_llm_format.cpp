@@ -39,7 +39,7 @@ std::vector<PlanSkill> rest_as_planned(const ReferenceContext& context, const Te
 /// Empty when the model does not understand the prompt or the instruction (it has no preferred
 /// candidate: see candidate_logprob).
 std::string next_skill(const ReferenceContext& context, const std::string& prompt) {
-  auto world = context.remembered_world(scene_of(prompt));
+  auto world = context.remembered_world(context.scene_of(prompt));
   if (!world) return "";
   const std::string instruction = instruction_of(prompt);
   const std::vector<std::string> chosen = listed_skills(prompt);
@@ -64,7 +64,7 @@ std::string next_skill(const ReferenceContext& context, const std::string& promp
 
 std::string dependency_answer(const ReferenceContext& context, const std::string& prompt,
                               int sample) {
-  auto world = context.remembered_world(scene_of(prompt));
+  auto world = context.remembered_world(context.scene_of(prompt));
   std::vector<PlanSkill> skills;
   for (const auto& text : listed_skills(prompt)) {
     if (auto s = parse_plan_skill(text)) skills.push_back(*s);
@@ -100,7 +100,7 @@ std::string dependency_answer(const ReferenceContext& context, const std::string
 /// done(); when the prompt ends with an open numbered line ("3. "), the first skill continues it.
 /// What the model did not understand, said, when it has no plan.
 std::string skill_list_answer(const ReferenceContext& context, const std::string& prompt) {
-  auto world = context.remembered_world(scene_of(prompt));
+  auto world = context.remembered_world(context.scene_of(prompt));
   if (!world) return "I cannot read the environment.";
   const std::string instruction = instruction_of(prompt);
   std::vector<std::string> listed = listed_skills(prompt);
@@ -138,7 +138,7 @@ std::vector<PromptFormat> lip_llm_formats() {
        [](const ReferenceContext& c, const std::string& p, int) {
          std::string skill = next_skill(c, p);
          if (!skill.empty()) return skill;
-         auto world = c.remembered_world(scene_of(p));
+         auto world = c.remembered_world(c.scene_of(p));
          if (!world) return std::string("I cannot read the environment.");
          return c.no_plan_reason(*world, instruction_of(p));
        },

@@ -68,6 +68,16 @@ std::size_t instruction_line(const std::vector<std::string_view>& lines) {
   for (std::size_t i = lines.size(); i-- > 0;) {
     const auto colon = lines[i].find(':');
     if (colon == std::string_view::npos) continue;
+    // The label as read below ends in the last character before the colon that is neither a
+    // space nor a decoration, and every word ends in one of "nskdltro": most lines with a colon
+    // are ruled out without reading their label.
+    const std::string_view raw = lines[i].substr(0, colon);
+    const auto last = raw.find_last_not_of(" \t*#_");
+    if (last == std::string_view::npos ||
+        std::string_view("nskdltro")
+                .find(static_cast<char>(std::tolower(static_cast<unsigned char>(raw[last])))) ==
+            std::string_view::npos)
+      continue;
     std::string label = lower(std::string(trim_spaces(lines[i].substr(0, colon))));
     // Markdown and list decorations: "**Task**:", "- Instruction:", "## Goal:".
     label.erase(std::remove_if(label.begin(), label.end(),
@@ -89,8 +99,14 @@ std::size_t instruction_line(const std::vector<std::string_view>& lines) {
 }  // namespace
 
 std::string scene_of(const std::string& prompt) {
+  return scene_of(
+      prompt, [](const std::string& text) { return static_cast<bool>(parse_world_text(text)); });
+}
+
+std::string scene_of(const std::string& prompt,
+                     const std::function<bool(const std::string&)>& reads_as_world) {
   if (std::string after = section_after(prompt, "Environment:"); !after.empty()) {
-    if (parse_world_text(after)) return after;
+    if (reads_as_world(after)) return after;
   }
   const std::vector<std::string_view> lines = lines_of(prompt);
   for (std::size_t i = lines.size(); i-- > 0;) {
@@ -105,7 +121,7 @@ std::string scene_of(const std::string& prompt) {
       text += lines[j];
       text += '\n';
     }
-    if (parse_world_text(text)) return text;
+    if (reads_as_world(text)) return text;
   }
   return "";
 }

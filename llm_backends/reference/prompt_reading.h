@@ -4,6 +4,7 @@
 // which skills are listed already, and which of the documented answer forms the prompt asks for.
 // Documented in docs/reference-model.md ("Prompts by content").
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,10 @@ enum class AnswerForm {
 /// observation (up to the next line that starts with '['); else the text from a line
 /// "Environment <name>." through the last line of its "Objects:" list. Empty when there is none.
 std::string scene_of(const std::string& prompt);
+/// scene_of with `reads_as_world(text)` in place of parse_world_text(text) succeeding (for a
+/// caller that memoises the reading of observations).
+std::string scene_of(const std::string& prompt,
+                     const std::function<bool(const std::string&)>& reads_as_world);
 
 /// The instruction the prompt asks about: the last line labelled as one ("Instruction:", "Task:",
 /// "Command:", "Goal:", "Request:", "Order:", "What to do:", "User:", case-insensitive; also with

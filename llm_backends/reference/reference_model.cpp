@@ -132,7 +132,7 @@ class ReferenceModel : public LanguageModel {
       if (!f.marker.empty() && prompt.find(f.marker) != std::string::npos) return &f;
     }
     const AnswerForm form = answer_form(prompt, scoring);
-    if (form == AnswerForm::none || scene_of(prompt).empty()) return nullptr;
+    if (form == AnswerForm::none || context_.scene_of(prompt).empty()) return nullptr;
     for (const auto& f : formats_) {
       if (f.marker.empty() && f.form == form) return &f;
     }

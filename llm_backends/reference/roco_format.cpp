@@ -312,7 +312,7 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
   me = me.substr(0, me.find_first_of(",. "));
   const bool must_execute = prompt.find("this is the last call") != std::string::npos;
   std::vector<std::string> order = speaking_order(prompt);
-  const std::string view = scene_of(prompt);
+  const std::string view = context.scene_of(prompt);
   auto world = context.remembered_world(view);
   // A dialogue prompt of other wording may not say the order or the speaker: the robots of the
   // scene in their order, and the last of them speaking (it writes the EXECUTE block).

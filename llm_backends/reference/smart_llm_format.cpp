@@ -125,7 +125,7 @@ std::vector<Subtask> group_subtasks(const TextWorld& world, const std::vector<Pl
 }
 
 std::string decomposition_answer(const ReferenceContext& context, const std::string& prompt) {
-  auto world = context.remembered_world(scene_of(prompt));
+  auto world = context.remembered_world(context.scene_of(prompt));
   if (!world) return "# SubTask 1: I cannot read the environment.\nSkills: none\n";
   auto plan = context.plan_for(*world, instruction_of(prompt));
   if (!plan)
@@ -174,7 +174,7 @@ std::vector<std::string> robot_order(const TextWorld& world) {
 }
 
 std::string coalition_answer(const ReferenceContext& context, const std::string& prompt) {
-  const std::string observation = scene_of(prompt);
+  const std::string observation = context.scene_of(prompt);
   auto world = context.remembered_world(observation);
   if (!world) return "I cannot read the environment.\n";
   const auto subtasks = read_decomposition(block_after(prompt, "Decomposition:", "Coalition:"));
@@ -308,7 +308,7 @@ std::vector<std::map<std::string, PlanSkill>> avoid_crossing(
 }
 
 std::string allocation_answer(const ReferenceContext& context, const std::string& prompt) {
-  const std::string observation = scene_of(prompt);
+  const std::string observation = context.scene_of(prompt);
   const std::string instruction = instruction_of(prompt);
   auto world = context.remembered_world(observation);
   if (!world) return "I cannot read the environment.\n";
