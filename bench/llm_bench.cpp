@@ -172,6 +172,40 @@ void BM_CountTokens(benchmark::State& state) {
 }
 BENCHMARK(BM_CountTokens)->Unit(benchmark::kMicrosecond);
 
+// A dialogue's next prompt: the sections of the last one (the long prompt as "[Section]" parts)
+// and one new turn, counted by a TokenCountMemo that has seen the last one (compare with
+// BM_CountTokensOfADialoguePrompt, the same text counted afresh).
+std::string dialogue_prompt(int turns) {
+  std::string prompt = "[Action Options]\n" + long_prompt() + "\n[History]\n";
+  for (int t = 0; t < turns; ++t) {
+    prompt += "[robot" + std::to_string(t % 2 + 1) + "]:\nI am robot" + std::to_string(t % 2 + 1) +
+              ", a robot arm at the living room table. I propose for this round: robot1 does "
+              "pick_and_place(red block, middle); robot2 does stay(). Turn " +
+              std::to_string(t) + ".\n";
+  }
+  return prompt;
+}
+
+void BM_CountTokensOfADialoguePrompt(benchmark::State& state) {
+  const std::string prompt = dialogue_prompt(12);
+  for (auto _ : state) benchmark::DoNotOptimize(count_tokens(prompt));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * prompt.size()));
+}
+BENCHMARK(BM_CountTokensOfADialoguePrompt)->Unit(benchmark::kMicrosecond);
+
+void BM_CountTokensOfADialoguePromptMemoised(benchmark::State& state) {
+  const std::string last = dialogue_prompt(11), prompt = dialogue_prompt(12);
+  for (auto _ : state) {
+    state.PauseTiming();
+    TokenCountMemo memo;
+    memo.count(last);
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(memo.count(prompt));
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * prompt.size()));
+}
+BENCHMARK(BM_CountTokensOfADialoguePromptMemoised)->Unit(benchmark::kMicrosecond);
+
 // A LiP-LLM skill-list prompt (planners/lip_llm/prompts/skill_list.txt) on Environment A with two
 // skills chosen: what Algorithm 1 asks the reference model at every step.
 std::string reference_prompt() {

@@ -10,4 +10,5 @@ lipbench_add_test(NAME llm_backends_tests
     instruction_test.cpp
     error_channels_test.cpp
     reference_context_test.cpp
+    prompt_reading_test.cpp
   LIBS lipbench::llm_backends lipbench::llm_cache lipbench::llm PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
