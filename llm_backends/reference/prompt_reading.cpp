@@ -51,33 +51,48 @@ std::string numbered_skill(std::string_view raw) {
   return is_skill_text(rest) ? std::string(rest) : "";
 }
 
+/// What labels an instruction line (instruction_line adds determiners before them).
+constexpr std::string_view kInstructionLabels[] = {
+    "instruction", "instructions", "task", "command", "goal", "request", "order", "what to do"};
+
+/// False when the label read from the text before a line's colon (lower case, without "*#_",
+/// trimmed; see instruction_line) cannot end in one of the labels: most lines with a colon are
+/// ruled out without reading their label.
+bool may_end_in_a_label(std::string_view raw) {
+  constexpr std::string_view kDecorations = "*#_";
+  std::size_t end = raw.size();
+  while (end > 0 && (raw[end - 1] == ' ' || raw[end - 1] == '\t' ||
+                     kDecorations.find(raw[end - 1]) != std::string_view::npos))
+    --end;
+  // The label's last characters, last first.
+  char tail[12];
+  std::size_t n = 0;
+  for (std::size_t i = end; i > 0 && n < sizeof tail; --i) {
+    if (kDecorations.find(raw[i - 1]) != std::string_view::npos) continue;
+    tail[n++] = static_cast<char>(std::tolower(static_cast<unsigned char>(raw[i - 1])));
+  }
+  return std::any_of(std::begin(kInstructionLabels), std::end(kInstructionLabels),
+                     [&](std::string_view label) {
+                       return label.size() <= n && std::equal(label.rbegin(), label.rend(), tail);
+                     });
+}
+
 /// The index of the instruction line among the lines, or npos.
 std::size_t instruction_line(const std::vector<std::string_view>& lines) {
   // Every label with every determiner: "instruction", "your instruction", ...
   static const std::vector<std::string> words = [] {
-    const std::vector<std::string> labels{"instruction", "instructions", "task",  "command",
-                                          "goal",        "request",      "order", "what to do"};
     const std::vector<std::string> determiners{"",         "your ",     "the ", "new ",
                                                "current ", "language ", "user "};
     std::vector<std::string> all;
     for (const auto& d : determiners) {
-      for (const auto& l : labels) all.push_back(d + l);
+      for (const auto l : kInstructionLabels) all.push_back(d + std::string(l));
     }
     return all;
   }();
   for (std::size_t i = lines.size(); i-- > 0;) {
     const auto colon = lines[i].find(':');
     if (colon == std::string_view::npos) continue;
-    // The label as read below ends in the last character before the colon that is neither a
-    // space nor a decoration, and every word ends in one of "nskdltro": most lines with a colon
-    // are ruled out without reading their label.
-    const std::string_view raw = lines[i].substr(0, colon);
-    const auto last = raw.find_last_not_of(" \t*#_");
-    if (last == std::string_view::npos ||
-        std::string_view("nskdltro")
-                .find(static_cast<char>(std::tolower(static_cast<unsigned char>(raw[last])))) ==
-            std::string_view::npos)
-      continue;
+    if (!may_end_in_a_label(lines[i].substr(0, colon))) continue;
     std::string label = lower(std::string(trim_spaces(lines[i].substr(0, colon))));
     // Markdown and list decorations: "**Task**:", "- Instruction:", "## Goal:".
     label.erase(std::remove_if(label.begin(), label.end(),
