@@ -479,13 +479,14 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
   RunRecords records = read_run_records(trials_file, static_cast<unsigned>(jobs));
   TablesOutput tables = plan.tables;
   if (tables.specs.empty()) tables.specs = catalog_table_specs(&catalog);
-  write_tables(dir, records.records, records.outcomes, manifest, tables);
+  std::vector<Table> built;
+  write_tables(dir, records.records, records.outcomes, manifest, tables, &built);
   LeftOut left_out;
   const std::vector<TrialOutcome> shown = tabulated(records.outcomes, records.records, left_out);
   // The report takes the records read once for the tables.
   if (plan.write_report) {
     write_report(dir, dir, manifest, tables, &catalog, std::move(records),
-                 static_cast<unsigned>(jobs));
+                 static_cast<unsigned>(jobs), &built);
   }
   if (!plan.quiet) {
     print_summary(outcome, shown, counters, cache_file, wall, jobs);

@@ -149,7 +149,7 @@ std::vector<TableSpec> catalog_table_specs(const ScenarioCatalog* catalog) {
 std::string write_tables(const std::filesystem::path& out,
                          const std::vector<nlohmann::json>& records,
                          const std::vector<TrialOutcome>& outcomes, const nlohmann::json& manifest,
-                         const TablesOutput& output) {
+                         const TablesOutput& output, std::vector<Table>* built) {
   std::optional<PaperTables> paper;
   if (output.paper) paper = load_paper_tables(output);
   LeftOut left_out;
@@ -175,6 +175,7 @@ std::string write_tables(const std::filesystem::path& out,
   write_text(out / "tables.csv", render_csv(tables, render));
   write_text(out / "tables.tex", render_latex(tables, render));
   write_text(out / "tables.json", document.dump(2) + "\n");
+  if (built) *built = tables;
   return markdown;
 }
 
@@ -186,7 +187,8 @@ void write_report(const std::filesystem::path& out, const std::filesystem::path&
 
 void write_report(const std::filesystem::path& out, const std::filesystem::path& run,
                   const nlohmann::json& manifest, const TablesOutput& output,
-                  const ScenarioCatalog* catalog, RunRecords file, unsigned threads) {
+                  const ScenarioCatalog* catalog, RunRecords file, unsigned threads,
+                  const std::vector<Table>* tables) {
   report::RunReportInput input;
   input.threads = threads;
   input.title = std::filesystem::absolute(run).lexically_normal().string();
@@ -214,13 +216,15 @@ void write_report(const std::filesystem::path& out, const std::filesystem::path&
     if (loaded) catalog = &*loaded;
   }
   if (catalog) input.contexts = report::trial_contexts(*catalog, ids);
+  // The tables of the shown outcomes, built once for the fidelity columns and the page.
+  input.tables =
+      tables ? *tables
+             : build_tables(shown, output.specs.empty() ? paper_table_specs() : output.specs);
   if (input.paper) {
-    const std::vector<Table> tables =
-        build_tables(shown, output.specs.empty() ? paper_table_specs() : output.specs);
     RenderOptions render;
     render.paper = input.paper;
     input.fidelity =
-        fidelity_columns(tables_to_json(tables, render), manifest, output, *input.paper);
+        fidelity_columns(tables_to_json(*input.tables, render), manifest, output, *input.paper);
   }
   input.extra_sections = study_sections(run);
   report::write_run_report(out, input);

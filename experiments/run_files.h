@@ -53,11 +53,13 @@ std::vector<TableSpec> catalog_table_specs(const ScenarioCatalog* catalog);
 /// Renders Tables II–V of the records of DIR/trials.jsonl (`records`, `outcomes` as read by
 /// read_run_records) into OUT/tables.{md,csv,tex,json}, with a preamble that describes the run
 /// of `manifest` (may be null) and the trials left out. Returns the Markdown. Throws
-/// std::runtime_error for an unreadable paper file or a file that cannot be written.
+/// std::runtime_error for an unreadable paper file or a file that cannot be written. `built`,
+/// when given, receives the tables (for write_report of the same records, which then need not
+/// build them again).
 std::string write_tables(const std::filesystem::path& out,
                          const std::vector<nlohmann::json>& records,
                          const std::vector<TrialOutcome>& outcomes, const nlohmann::json& manifest,
-                         const TablesOutput& output);
+                         const TablesOutput& output, std::vector<Table>* built = nullptr);
 
 /// Writes OUT/report.html (docs/report.md) from the records of RUN/trials.jsonl: the tables
 /// beside the paper's values (left out with a note when the paper file cannot be read), the
@@ -70,9 +72,11 @@ void write_report(const std::filesystem::path& out, const std::filesystem::path&
                   const nlohmann::json& manifest, const TablesOutput& output,
                   const ScenarioCatalog* catalog);
 /// write_report with the records of RUN/trials.jsonl already read (read_run_records), writing the
-/// trial pages on `threads` threads.
+/// trial pages on `threads` threads; `tables`, when given, are the tables write_tables built from
+/// the same records and `output`.
 void write_report(const std::filesystem::path& out, const std::filesystem::path& run,
                   const nlohmann::json& manifest, const TablesOutput& output,
-                  const ScenarioCatalog* catalog, RunRecords records, unsigned threads = 1);
+                  const ScenarioCatalog* catalog, RunRecords records, unsigned threads = 1,
+                  const std::vector<Table>* tables = nullptr);
 
 }  // namespace lipbench::experiments

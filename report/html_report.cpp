@@ -297,8 +297,10 @@ std::string run_report_html(const RunReportInput& input) {
   }
   out += "<a href=\"#failures\">Failures</a><a href=\"#trials\">Trials</a></nav>\n</header>\n";
 
-  const std::vector<Table> tables =
-      build_tables(outcomes, input.specs.empty() ? paper_table_specs() : input.specs);
+  std::vector<Table> built;
+  if (!input.tables)
+    built = build_tables(outcomes, input.specs.empty() ? paper_table_specs() : input.specs);
+  const std::vector<Table>& tables = input.tables ? *input.tables : built;
   RenderOptions render;
   render.paper = input.paper;
   out += "<section id=\"tables\">\n<h2>Tables</h2>\n";

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,9 @@ struct RunReportInput {
   std::vector<PageSection> extra_sections;
   /// Threads that write the trial pages (and report.html) at once; at least 1.
   unsigned threads = 1;
+  /// The tables (build_tables of the records' outcomes, in order, with `specs`) when the caller
+  /// has built them already; std::nullopt: built here.
+  std::optional<std::vector<Table>> tables;
 };
 
 /// The page of a trial record relative to the run directory: "trials/<trial>--<planner>.html"
