@@ -27,8 +27,9 @@ FUNCTIONS = {
                    r"lipbench::llm::CachedLanguageModel::call",
     "reference_generate": r"^lipbench::llm::\(anonymous namespace\)::ReferenceModel::generate\(",
     "reference_score": r"^lipbench::llm::\(anonymous namespace\)::ReferenceModel::score\(",
+    # Inclusive over every caller (count_prompt_tokens and TokenCountMemo's misses call it).
     "count_tokens": r"^lipbench::llm::count_tokens" + ABI + r"\(",
-    "count_prompt_tokens": r"^lipbench::llm::count_prompt_tokens" + ABI + r"\(",
+    "approximate_tokens": r"^lipbench::llm::approximate_tokens" + ABI + r"\(",
     "render_observation": r"^lipbench::render_observation" + ABI + r"\(",
     "catalog": r"^lipbench::ScenarioCatalog::load" + ABI + r"\(",
     "tables": r"^lipbench::experiments::write_tables" + ABI + r"\(",
@@ -66,7 +67,8 @@ def main():
         f[key] = max((c for name, c in costs.items() if rx.search(name)), default=0)
     cache = f["cache_generate"] + f["cache_score"]
     reference = f["reference_generate"] + f["reference_score"]
-    tokens = f["count_tokens"] + f["count_prompt_tokens"]
+    # TokenCountMemo's look-ups count as the reference model's own work.
+    tokens = f["count_tokens"] + f["approximate_tokens"]
     loop = f["run_trial"] or 1
     rows = [
         ("simulator and CVODE motion (run_round)", f["simulator"]),
