@@ -476,7 +476,7 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
   // What the worker threads freed stays in their malloc arenas unless handed back.
   malloc_trim(0);
 
-  RunRecords records = read_run_records(trials_file, static_cast<unsigned>(jobs));
+  RunRecords records = read_run_records(trials_file);
   TablesOutput tables = plan.tables;
   if (tables.specs.empty()) tables.specs = catalog_table_specs(&catalog);
   std::vector<Table> built;

@@ -89,8 +89,8 @@ std::vector<std::string> run_differences(const nlohmann::json& a, const nlohmann
   return out;
 }
 
-RunRecords read_run_records(const std::filesystem::path& path, unsigned threads) {
-  auto file = read_trials_file(path, threads);
+RunRecords read_run_records(const std::filesystem::path& path) {
+  auto file = read_trials_file(path);
   if (!file) throw std::runtime_error(file.error().message);
   auto outcomes = parse_outcomes(*file, path);
   if (!outcomes) throw std::runtime_error(outcomes.error().message);

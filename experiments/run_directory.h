@@ -50,8 +50,8 @@ struct RunRecords {
 
 /// Reads a trials.jsonl file under the torn-line policy (a missing file reads as empty). Throws
 /// std::runtime_error "PATH:LINE: ..." for a line that is not a valid record (not JSON, a field
-/// missing or mistyped, a key repeated). The lines are parsed on `threads` threads (>= 1).
-RunRecords read_run_records(const std::filesystem::path& path, unsigned threads = 1);
+/// missing or mistyped, a key repeated).
+RunRecords read_run_records(const std::filesystem::path& path);
 
 /// The failure kind of a trial that hit an infrastructure error (harness/trial_runner.h).
 bool is_errored(const TrialOutcome& outcome);

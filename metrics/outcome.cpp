@@ -1,13 +1,8 @@
 #include "metrics/outcome.h"
 
-#include <algorithm>
-#include <atomic>
 #include <fstream>
 #include <set>
 #include <sstream>
-#include <string_view>
-#include <thread>
-#include <vector>
 
 namespace lipbench {
 
@@ -139,7 +134,7 @@ const std::string& MethodNames::operator()(const std::string& planner) const {
   return it == names_.end() ? planner : it->second;
 }
 
-Result<TrialsFile> read_trials_file(const std::filesystem::path& path, unsigned threads) {
+Result<TrialsFile> read_trials_file(const std::filesystem::path& path) {
   TrialsFile file;
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -150,8 +145,7 @@ Result<TrialsFile> read_trials_file(const std::filesystem::path& path, unsigned 
   std::ostringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
-  // The complete lines that are not blank, with their line numbers.
-  std::vector<std::string_view> lines;
+  std::set<OutcomeKey> seen;
   std::size_t start = 0;
   std::size_t line_number = 0;
   while (start < text.size()) {
@@ -165,32 +159,16 @@ Result<TrialsFile> read_trials_file(const std::filesystem::path& path, unsigned 
     start = end + 1;
     file.complete_bytes = start;
     if (line.find_first_not_of(" \t\r") == std::string_view::npos) continue;
-    lines.push_back(line);
-    file.line_numbers.push_back(line_number);
-  }
-  // The lines are parsed on `threads` threads (each takes the next line not taken yet), then
-  // checked in file order, so the first bad line is the one reported.
-  file.records.resize(lines.size());
-  std::atomic<std::size_t> next{0};
-  auto parse = [&] {
-    for (std::size_t i = next++; i < lines.size(); i = next++)
-      file.records[i] = nlohmann::json::parse(lines[i], nullptr, false);
-  };
-  {
-    std::vector<std::jthread> helpers;
-    const std::size_t count = std::min<std::size_t>(std::max(threads, 1u), lines.size());
-    for (std::size_t t = 1; t < count; ++t) helpers.emplace_back(parse);
-    parse();
-  }
-  std::set<OutcomeKey> seen;
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    const std::string where = path.string() + ":" + std::to_string(file.line_numbers[i]) + ": ";
-    if (file.records[i].is_discarded()) return fail(where + "not valid JSON");
-    auto key = outcome_key(file.records[i]);
+    const std::string where = path.string() + ":" + std::to_string(line_number) + ": ";
+    nlohmann::json record = nlohmann::json::parse(line, nullptr, false);
+    if (record.is_discarded()) return fail(where + "not valid JSON");
+    auto key = outcome_key(record);
     if (!key) return fail(where + key.error().message);
     if (!seen.insert(*key).second) {
       return fail(where + "trial " + to_string(*key) + " appears a second time");
     }
+    file.records.push_back(std::move(record));
+    file.line_numbers.push_back(line_number);
   }
   return file;
 }

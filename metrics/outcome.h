@@ -103,9 +103,8 @@ struct TrialsFile {
 
 /// Reads a trials.jsonl file; a missing file reads as empty. A line that is not a JSON object
 /// with a valid key, or a repeated key, is an error naming the file and the line number; a last
-/// line without its newline is reported as torn instead (empty lines are skipped). The lines are
-/// parsed on `threads` threads (>= 1; the records and errors do not depend on it).
-Result<TrialsFile> read_trials_file(const std::filesystem::path& path, unsigned threads = 1);
+/// line without its newline is reported as torn instead (empty lines are skipped).
+Result<TrialsFile> read_trials_file(const std::filesystem::path& path);
 
 /// Parses every record of a file read by read_trials_file; errors name the file, the line and
 /// the trial ("PATH:LINE: trial KEY: ...").

@@ -109,38 +109,6 @@ TEST(ReadTrialsFile, ARepeatedKeyIsAnError) {
   EXPECT_NE(f.error().message.find("second time"), std::string::npos);
 }
 
-TEST(ReadTrialsFile, ReadsTheSameRecordsAndFirstErrorOnAnyNumberOfThreads) {
-  std::string text;
-  for (int i = 1; i <= 40; ++i) {
-    text += record("exp1:A:G1-" + std::to_string(10 + i) + ":C1", "roco", i % 3 != 0) + "\n";
-    if (i % 7 == 0) text += "  \n";
-  }
-  const auto good =
-      write_file("threads.jsonl", text + record("exp1:A:G9-01:C1", "roco").substr(0, 9));
-  // Line 46 is not JSON, line 48 repeats a key: the first in the file is the one reported.
-  std::string bad_text = text;
-  bad_text += "{\"trial\": broken\n\n" + record("exp1:A:G1-11:C1", "roco") + "\n";
-  const auto bad = write_file("threads-bad.jsonl", bad_text);
-  const auto one = read_trials_file(good, 1);
-  const auto one_bad = read_trials_file(bad, 1);
-  ASSERT_TRUE(one) << one.error().message;
-  ASSERT_FALSE(one_bad);
-  EXPECT_EQ(one->records.size(), 40u);
-  EXPECT_NE(one_bad.error().message.find(bad.string() + ":46:"), std::string::npos)
-      << one_bad.error().message;
-  for (unsigned threads : {2u, 3u, 64u}) {
-    const auto many = read_trials_file(good, threads);
-    ASSERT_TRUE(many) << many.error().message;
-    EXPECT_EQ(many->records, one->records);
-    EXPECT_EQ(many->line_numbers, one->line_numbers);
-    EXPECT_EQ(many->torn_last_line, one->torn_last_line);
-    EXPECT_EQ(many->complete_bytes, one->complete_bytes);
-    const auto many_bad = read_trials_file(bad, threads);
-    ASSERT_FALSE(many_bad);
-    EXPECT_EQ(many_bad.error().message, one_bad.error().message);
-  }
-}
-
 TEST(ReadTrialsFile, RepeatsAreDistinctKeys) {
   nlohmann::json a = nlohmann::json::parse(record("exp1:A:G1-01:C1", "lip-llm"));
   nlohmann::json b = a;
