@@ -49,13 +49,14 @@ std::int64_t count_prompt_tokens(const GenerateRequest& request);
 /// cut (a line end followed by a character that is not whitespace) the tokens of the two sides
 /// are those of the whole, so the counts of the parts add up. The count of each part of at least
 /// kMinMemoisedPart bytes is memoised by its text; at most `capacity` parts are held, and the
-/// memo starts afresh when full. Thread-safe.
+/// memo starts afresh when full (a dialogue prompt's parts are a few KB at most, so the default
+/// holds a few MB). Thread-safe.
 class TokenCountMemo {
  public:
   /// Parts shorter than this [bytes] are counted every time (a look-up would cost as much).
   static constexpr std::size_t kMinMemoisedPart = 64;
 
-  explicit TokenCountMemo(std::size_t capacity = 4096) : capacity_(capacity) {}
+  explicit TokenCountMemo(std::size_t capacity = 1024) : capacity_(capacity) {}
 
   /// count_tokens(text), from the memoised counts of its parts.
   std::int64_t count(std::string_view text) const;
