@@ -135,8 +135,11 @@ void add_run_options(CLI::App& cmd, RunFlags& o) {
   cmd.add_flag("--resume", o.plan.resume, "finish the run in --out without repeating its trials");
   cmd.add_option("--out,-o", o.out, "run directory");
   add_scenarios_option(cmd, o);
-  cmd.add_flag(
-      "--no-trace", [&o](std::int64_t) { o.plan.keep_trace = false; },
+  // add_flag_callback, not add_flag with an integer callback: CLI11 2.1 converts a value given
+  // to such a flag (`--no-trace=x`) with std::stoll and lets its std::invalid_argument escape the
+  // parse; this form reports it as the usage error "Could not convert".
+  cmd.add_flag_callback(
+      "--no-trace", [&o] { o.plan.keep_trace = false; },
       "leave planner traces and timelines out of the trial records");
   cmd.add_flag("--list", o.plan.list, "print the trials of the selection (this shard) and stop");
   cmd.add_flag("--paper", o.plan.tables.paper, "show the paper's values beside ours in the tables");

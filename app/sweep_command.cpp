@@ -115,8 +115,9 @@ void add_sweep_command(CLI::App& program) {
                 "finish the sweep in --out without repeating its points' trials");
   cmd->add_option("--out,-o", o->run.out, "sweep directory")->required();
   add_scenarios_option(*cmd, o->run);
-  cmd->add_flag(
-      "--trace", [o](std::int64_t) { o->run.plan.keep_trace = true; },
+  // add_flag_callback: a value given to the flag is a usage error (see add_run_options).
+  cmd->add_flag_callback(
+      "--trace", [o] { o->run.plan.keep_trace = true; },
       "keep planner traces and timelines in the points' trial records (left out by default)");
   cmd->callback([o] { execute(*o); });
 }

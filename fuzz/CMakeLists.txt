@@ -6,6 +6,9 @@
 # [s] fuzzing time of each target's ctest test (fuzz.NAME, label `slow`); scripts/fuzz.sh
 # --seconds N runs them for longer.
 set(LIPBENCH_FUZZ_SECONDS 10 CACHE STRING "Seconds each fuzz.* ctest test fuzzes its target")
+# libFuzzer seed of the fuzz.* ctest tests: fixed, so that one revision fuzzes the same inputs on
+# every run (in the time given) and a finding can be reproduced; scripts/fuzz.sh alone draws one.
+set(LIPBENCH_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed of the fuzz.* ctest tests (0: a new one each run)")
 
 # lipbench_add_fuzzer(NAME LIBS...): NAME_fuzz from NAME_fuzz.cpp, linked with libFuzzer, and,
 # in a build with tests, the ctest test fuzz.NAME that fuzzes it for LIPBENCH_FUZZ_SECONDS.
@@ -16,7 +19,7 @@ function(lipbench_add_fuzzer name)
   if(LIPBENCH_BUILD_TESTS)
     add_test(NAME fuzz.${name}
              COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh --build ${PROJECT_BINARY_DIR}
-                     --seconds ${LIPBENCH_FUZZ_SECONDS} ${name})
+                     --seconds ${LIPBENCH_FUZZ_SECONDS} --seed ${LIPBENCH_FUZZ_SEED} ${name})
     set_tests_properties(fuzz.${name} PROPERTIES LABELS slow
                          TIMEOUT 600)
   endif()

@@ -3,26 +3,32 @@
 # the shipped files (fuzz/make_seeds.py) plus what earlier runs found. A crash, leak, sanitizer
 # report or timeout fails the script, naming the target and the saved input.
 #
-# Usage: scripts/fuzz.sh [--build DIR] [--seconds N] [TARGET...]
+# Usage: scripts/fuzz.sh [--build DIR] [--seconds N] [--seed S] [TARGET...]
 #   --build DIR   a build directory with LIPBENCH_FUZZ=ON (default build/asan, the `asan`
 #                 preset's, which also has the sanitized unit tests; build/fuzz has the targets
 #                 alone); configured with the preset of its name and built here (-j2) when it
 #                 has no fuzz targets yet
 #   --seconds N   fuzzing time per target (default 60: the eleven targets take about 12 minutes)
+#   --seed S      libFuzzer's random seed (default 0: a new one each run); the ctest tests pass a
+#                 fixed one, so that a test fails or passes alike on every run of one revision
 #   TARGET        target names without the _fuzz suffix (default: all)
 # The corpus grows in DIR/fuzz-corpus/<target>, crashing inputs land in DIR/fuzz-crashes/.
+# Every input that once crashed a target is kept in fuzz/regressions/<target>/ and replayed
+# first on every run.
 # Each target's ctest test fuzz.<target> (label `slow`) runs this script for one target.
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$root/build/asan"
 seconds=60
+seed=0
 targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --build) build="$2"; shift 2 ;;
     --seconds) seconds="$2"; shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    --seed) seed="$2"; shift 2 ;;
+    -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
     -*) echo "fuzz.sh: unknown option $1" >&2; exit 2 ;;
     *) targets+=("$1"); shift ;;
   esac
@@ -56,10 +62,12 @@ for target in "${targets[@]}"; do
   corpus="$build/fuzz-corpus/$target"
   crashes="$build/fuzz-crashes/$target"
   mkdir -p "$corpus" "$crashes"
+  inputs=("$corpus" "$seeds/$target")
+  [ -d "$root/fuzz/regressions/$target" ] && inputs+=("$root/fuzz/regressions/$target")
   echo "fuzz: $target for ${seconds} s" >&2
   # -max_len 65536: the largest shipped scenario document is about 30 KB.
-  if ! TMPDIR="$scratch" "$build/fuzz/${target}_fuzz" "$corpus" "$seeds/$target" -max_total_time="$seconds" \
-      -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
+  if ! TMPDIR="$scratch" "$build/fuzz/${target}_fuzz" "${inputs[@]}" -max_total_time="$seconds" \
+      -seed="$seed" -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
       -artifact_prefix="$crashes/" >"$build/fuzz-$target.log" 2>&1; then
     echo "fuzz: $target FAILED; the log is $build/fuzz-$target.log, the input in $crashes/" >&2
     tail -n 30 "$build/fuzz-$target.log" >&2

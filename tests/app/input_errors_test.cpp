@@ -46,6 +46,19 @@ TEST_F(InputErrors, LlmForIsParsedAlikeByPlanAndRun) {
   }
 }
 
+TEST_F(InputErrors, AValueGivenToAnOnOffFlagIsAUsageErrorNamingTheFlag) {
+  const std::string out = " --out '" + root_.string() + "/r'";
+  for (const std::string arguments :
+       {"run --no-trace=--list" + out, "run --no-trace=maybe" + out,
+        "sweep --channel edge_drop --values 0:0.2:0.1 --trace=often" + out}) {
+    const ProgramRun run = lipbench(arguments);
+    EXPECT_EQ(run.exit_code, 2) << arguments << ": " << run.err;
+    EXPECT_TRUE(has(run.err, "Could not convert")) << arguments << ": " << run.err;
+    EXPECT_TRUE(has(run.err, "trace")) << arguments << ": " << run.err;
+    EXPECT_FALSE(has(run.err, "stoll")) << arguments << ": " << run.err;
+  }
+}
+
 TEST_F(InputErrors, CountsOutOfRangeSayTheRangeInWords) {
   const ProgramRun repeats = lipbench("run --repeats 10000000 --out '" + root_.string() + "/r'");
   EXPECT_EQ(repeats.exit_code, 2);
