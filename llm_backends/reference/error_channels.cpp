@@ -53,10 +53,15 @@ const std::vector<ErrorChannelInfo>& error_channels() {
        "0.09-0.50 once bowls of the blocks' colours are added; the paper names no cause, so the "
        "mechanism is a hypothesis (docs/reference-model.md)",
        &ReferenceNoise::containment_misread},
-      {"location_noise", ModelAct::world_memory, 1.0, "probability per object and observation",
-       "an object's location is misremembered (believed on another free spot of its area)",
+      {"location_noise", ModelAct::world_memory, 1.0,
+       "probability per place bound (an object's place per observation; a goal's spot name per "
+       "other area that shares it)",
+       "a place is bound to the wrong one of its candidates: an object's location is "
+       "misremembered (believed on another free spot of its area), and a spot name that several "
+       "areas share is grounded in the wrong area (the right spot of the other room's table)",
        "LiP-LLM paper, section V-A: accurate location tracking was essential in Experiment 2 "
-       "(levels 2 and 3 of Table IV)",
+       "(levels 2 and 3 of Table IV); section V-B 2: the increase in environmental information "
+       "in Environment C, whose two areas share their spot names (Table IV, level 1)",
        &ReferenceNoise::location_noise},
       {"name_noise", ModelAct::free_text_names, 1.0, "probability per name written",
        "a hallucinated object name in free text (a 'purple block' that does not exist, a 'red "
@@ -262,6 +267,55 @@ GoalSpec misread_containment(GoalSpec goal, const TextWorld& world, double rate,
   }
   if (spots.empty()) return goal;
   placement.target = Target{Target::Kind::spot, area->name, spots[pick(spots.size())]};
+  return goal;
+}
+
+std::vector<SharedPlace> shared_places(const GoalSpec& goal, const TextWorld& world) {
+  auto has_all = [](const TextArea& area, const std::vector<std::string>& names) {
+    return std::all_of(names.begin(), names.end(), [&](const std::string& n) {
+      return std::find(area.spots.begin(), area.spots.end(), n) != area.spots.end();
+    });
+  };
+  // The areas besides `meant` that have a spot of every one of `names`; none when `meant` is no
+  // area with those spots.
+  auto others = [&](const std::string& meant, const std::vector<std::string>& names) {
+    std::vector<std::string> areas;
+    const TextArea* area = world.area(meant);
+    if (!area || names.empty() || !has_all(*area, names)) return areas;
+    for (const auto& a : world.areas) {
+      if (a.name != meant && has_all(a, names)) areas.push_back(a.name);
+    }
+    return areas;
+  };
+  std::vector<SharedPlace> places;
+  for (std::size_t i = 0; i < goal.placements.size(); ++i) {
+    const Placement& p = goal.placements[i];
+    if (p.target.kind != Target::Kind::spot) continue;
+    // A spot named without its area is meant in the object's own area; when that area has no
+    // such spot (an object on Environment B's shelf), the place is left out.
+    const std::string meant = !p.target.area.empty() ? p.target.area : world.area_of(p.object);
+    auto areas = others(meant, {p.target.name});
+    if (!areas.empty()) places.push_back({i, std::nullopt, std::move(areas)});
+  }
+  for (std::size_t i = 0; i < goal.choices.size(); ++i) {
+    auto areas = others(goal.choices[i].area, goal.choices[i].spots);
+    if (!areas.empty()) places.push_back({std::nullopt, i, std::move(areas)});
+  }
+  return places;
+}
+
+GoalSpec misground_shared_places(GoalSpec goal, const TextWorld& world, double rate,
+                                 std::mt19937_64& rng) {
+  if (rate <= 0) return goal;
+  std::uniform_real_distribution<double> coin(0, 1);
+  for (const SharedPlace& place : shared_places(goal, world)) {
+    const auto candidates = static_cast<double>(place.other_areas.size());
+    if (coin(rng) >= 1.0 - std::pow(1.0 - rate, candidates)) continue;
+    const std::string& area = place.other_areas[std::uniform_int_distribution<std::size_t>(
+        0, place.other_areas.size() - 1)(rng)];
+    if (place.placement) goal.placements[*place.placement].target.area = area;
+    if (place.choice) goal.choices[*place.choice].area = area;
+  }
   return goal;
 }
 

@@ -92,6 +92,23 @@ int containment_count(const GoalSpec& goal);
 GoalSpec misread_containment(GoalSpec goal, const TextWorld& world, double rate,
                              std::mt19937_64& rng);
 
+/// The places a goal names by a spot name that other areas of `world` share (a placement on a
+/// spot, a distinct choice among spots of an area): for each, the other areas that have a spot
+/// of every name it uses. Places whose names no other area has are left out.
+struct SharedPlace {
+  std::optional<std::size_t> placement;  ///< index into goal.placements, or
+  std::optional<std::size_t> choice;     ///< index into goal.choices
+  std::vector<std::string> other_areas;  ///< the same-named candidates besides the meant area
+};
+std::vector<SharedPlace> shared_places(const GoalSpec& goal, const TextWorld& world);
+
+/// instruction reading (the location_noise rate): a place named by a spot name that k areas
+/// share is grounded, with probability 1 - (1 - rate)^(k - 1), on the right spot of one of the
+/// other k - 1 areas (uniformly), one draw per place. Unchanged in a world where no two areas
+/// share a spot name.
+GoalSpec misground_shared_places(GoalSpec goal, const TextWorld& world, double rate,
+                                 std::mt19937_64& rng);
+
 /// free-text names: each "colour block|bowl" name and each spot name in `text` is written, with
 /// probability `hallucinate`, as a hallucinated one ("purple block") or the wrong kind ("red
 /// cube"); with probability `copy`, in the instruction's own words when it uses other words for

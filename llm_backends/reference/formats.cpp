@@ -143,9 +143,11 @@ Result<GoalSpec> ReferenceContext::goal_for(const TextWorld& full_world,
   // The reading sees only its part of the world, so worlds that differ elsewhere (another
   // robot's view, other constraints, reachability) share one reading.
   const TextWorld world = reading_world(full_world);
-  // The misreading channels draw from the instruction's own words: with them, two instructions
-  // of one normalised text may be read differently.
-  const bool misreads = noise_.misread > 0 || noise_.containment_misread > 0;
+  // The misreading channels (and location_noise's grounding of shared spot names) draw from
+  // the instruction's own words: with them, two instructions of one normalised text may be read
+  // differently.
+  const bool misreads =
+      noise_.misread > 0 || noise_.containment_misread > 0 || noise_.location_noise > 0;
   const std::string key =
       (misreads ? instruction + '\x1d' + text : text) + '\x1d' + world_key(world);
   return goals_.get(key, [&]() -> Result<GoalSpec> {
@@ -161,6 +163,10 @@ Result<GoalSpec> ReferenceContext::goal_for(const TextWorld& full_world,
     if (noise_.containment_misread > 0) {
       std::mt19937_64 generator = rng(instruction, 0xC0274141ull);
       read = misread_containment(std::move(read), world, noise_.containment_misread, generator);
+    }
+    if (noise_.location_noise > 0) {
+      std::mt19937_64 generator = rng(instruction, 0x5A3EA4EAull);
+      read = misground_shared_places(std::move(read), world, noise_.location_noise, generator);
     }
     return read;
   });

@@ -106,7 +106,8 @@ class ReferenceContext {
   std::optional<std::vector<PlanSkill>> plan_for(const TextWorld& world,
                                                  const std::string& instruction) const;
   /// The goal the instruction asks for in the world (parse_instruction), as misread by the
-  /// misread and containment_misread channels; the error says what the model did not
+  /// misread and containment_misread channels and as location_noise grounds spot names that
+  /// several areas share (misground_shared_places); the error says what the model did not
   /// understand ("I do not understand '...'").
   Result<GoalSpec> goal_for(const TextWorld& world, const std::string& instruction) const;
   /// A skill list the model derived from `world` for the instruction, as it plans transfers

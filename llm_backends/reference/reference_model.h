@@ -20,7 +20,7 @@ namespace lipbench::llm {
 struct ReferenceNoise {
   double misread = 0;                 ///< a description of the instruction is resolved wrongly
   double containment_misread = 0;     ///< an "in the bowl" relation is grounded wrongly
-  double location_noise = 0;          ///< an object's location is misremembered when planning
+  double location_noise = 0;          ///< a place is bound wrongly (remembered, or a shared name)
   double name_noise = 0;              ///< an object name in free text is hallucinated
   double name_copy = 0;               ///< a name in free text copies the instruction's wording
   double step_slip = 0;               ///< a step of a written plan is dropped or reordered

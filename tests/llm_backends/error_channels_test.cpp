@@ -221,6 +221,59 @@ TEST(ErrorChannels, TransferSlipActsOnlyOnTransfersBetweenAreas) {
   EXPECT_EQ(reference::drop_transfer_edges(edges, transfers, 0.0, rng), edges);
 }
 
+TEST(ErrorChannels, SharedSpotNamesAreGroundedInAnotherAreaAtTheLocationNoiseRate) {
+  using reference::Target;
+  const auto world = two_rooms();  // both areas have a top left corner and a middle
+  reference::GoalSpec goal;
+  goal.placements = {{"red block", {Target::Kind::spot, "living room table", "middle"}},
+                     {"green block", {Target::Kind::object, "", "red block"}},
+                     {"green block", {Target::Kind::spot, "", "top left corner"}}};
+  goal.choices = {{{"red block"}, {"top left corner", "middle"}, "kitchen counter"}};
+  const auto places = reference::shared_places(goal, world);
+  ASSERT_EQ(places.size(), 3u);
+  EXPECT_EQ(places[0].placement, std::optional<std::size_t>(0));
+  EXPECT_EQ(places[0].other_areas, std::vector<std::string>{"kitchen counter"});
+  // A spot named without its area is meant in its object's area (the green block's kitchen).
+  EXPECT_EQ(places[1].placement, std::optional<std::size_t>(2));
+  EXPECT_EQ(places[1].other_areas, std::vector<std::string>{"living room table"});
+  EXPECT_EQ(places[2].choice, std::optional<std::size_t>(0));
+  // At rate 1 every shared place is grounded on the same spot of the other area; a stack on a
+  // block names no spot and stays.
+  std::mt19937_64 rng(4);
+  const auto wrong = reference::misground_shared_places(goal, world, 1.0, rng);
+  EXPECT_EQ(wrong.placements[0].target, (Target{Target::Kind::spot, "kitchen counter", "middle"}));
+  EXPECT_EQ(wrong.placements[1], goal.placements[1]);
+  EXPECT_EQ(wrong.placements[2].target,
+            (Target{Target::Kind::spot, "living room table", "top left corner"}));
+  EXPECT_EQ(wrong.choices[0].area, "living room table");
+  EXPECT_EQ(wrong.choices[0].spots, goal.choices[0].spots);
+  EXPECT_EQ(reference::misground_shared_places(goal, world, 0.0, rng).placements, goal.placements);
+  // One draw per place, at the rate itself with one other candidate: about 30 % at 0.3.
+  int moved = 0;
+  reference::GoalSpec one;
+  one.placements = {goal.placements[0]};
+  for (int seed = 0; seed < 2000; ++seed) {
+    std::mt19937_64 draws(static_cast<std::uint64_t>(seed));
+    moved += reference::misground_shared_places(one, world, 0.3, draws).placements[0].target.area ==
+             "kitchen counter";
+  }
+  EXPECT_NEAR(moved / 2000.0, 0.3, 0.04);
+  // A world whose areas share no spot name (Experiment 1's) is never changed.
+  const auto table = table_with_bowls({"blue bowl"});
+  reference::GoalSpec local;
+  local.placements = {{"red block", {Target::Kind::spot, "living room table", "middle"}}};
+  EXPECT_TRUE(reference::shared_places(local, table).empty());
+  // A spot named without its area, for an object in an area that lacks it (on a shelf), is
+  // meant in the one other area that has it: nothing is shared.
+  auto shelf = two_rooms();
+  shelf.areas[1].spots = {"shelf left", "handover"};
+  reference::GoalSpec from_shelf;
+  from_shelf.placements = {{"green block", {Target::Kind::spot, "", "middle"}}};
+  EXPECT_TRUE(reference::shared_places(from_shelf, shelf).empty());
+  EXPECT_EQ(reference::misground_shared_places(local, table, 1.0, rng).placements,
+            local.placements);
+}
+
 TEST(ErrorChannels, EdgesAndDialogueAndScores) {
   std::mt19937_64 rng(2);
   EXPECT_TRUE(reference::corrupt_edges({{0, 1}, {1, 2}}, 3, 1.0, 0.0, rng).empty());

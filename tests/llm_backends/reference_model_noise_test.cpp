@@ -129,6 +129,24 @@ TEST(ReferenceModelNoise, TransferSlipReachesEveryAnswerThatPlansATransfer) {
   EXPECT_EQ(generate(*noisy, local), generate(*clean, local));
 }
 
+TEST(ReferenceModelNoise, LocationNoiseGroundsASharedSpotNameInTheOtherRoom) {
+  ReferenceOptions o;
+  o.noise.location_noise = 1.0;
+  auto noisy = make_reference_model(o);
+  auto clean = make_reference_model({});
+  const auto candidates = skill_set({"red block", "green block"}, kTableSpots,
+                                    {"living room table", "kitchen counter"});
+  // Environment C's two areas both have a middle: the model puts the red block on the kitchen
+  // counter's, so its plan carries the block there.
+  const std::string here = "Put the red block on the middle of the living room table.";
+  EXPECT_EQ(skill_list(*clean, env_c(), here, candidates),
+            (Skills{"pick_and_place(red block, middle)"}));
+  const auto grounded = skill_list(*noisy, env_c(), here, candidates);
+  EXPECT_NE(std::find(grounded.begin(), grounded.end(), "transport(red block, kitchen counter)"),
+            grounded.end())
+      << ::testing::PrintToString(grounded);
+}
+
 TEST(ReferenceModelNoise, ScoreTemperatureDrawsAnewPerRepeatAndAlikeWithinOne) {
   ReferenceOptions o;
   o.noise.score_temperature = 2.0;
