@@ -12,6 +12,7 @@
 
 #include "llm_backends/reference/reference_model.h"
 #include "planners/planners.h"
+#include "scenarios/scenario.h"
 
 namespace lipbench::experiments {
 namespace {
@@ -40,6 +41,34 @@ TEST(Calibration, ChannelsFollowTheActsThePlannersAskFor) {
   EXPECT_THROW(channels_asked_by({"oracle"}), std::invalid_argument);
   EXPECT_EQ(paper_model_pairing().at("lip-llm"), "text-davinci-003");
   EXPECT_EQ(paper_model_pairing().at("smart-llm"), "gpt-4-0613");
+}
+
+/// True when two areas of the environment have a spot of the same name.
+bool areas_share_a_spot_name(const Environment& env) {
+  for (std::size_t i = 0; i < env.areas.size(); ++i) {
+    for (std::size_t j = i + 1; j < env.areas.size(); ++j) {
+      for (const auto& a : env.areas[i].spots) {
+        for (const auto& b : env.areas[j].spots) {
+          if (a.name == b.name) return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
+TEST(Calibration, ExperimentOneWorldsShareNoSpotNameSoSharedPlaceGroundingLeavesTheFitAlone) {
+  // location_noise's grounding of shared spot names (docs/fidelity.md) adds no rate and was not
+  // refitted because it never acts in a fitted trial. A shared name added to an Experiment 1
+  // world would make it act there: then the profiles must be refitted.
+  auto catalog = ScenarioCatalog::load(default_scenarios_dir());
+  ASSERT_TRUE(catalog) << catalog.error().message;
+  for (const Trial* trial : catalog->trials_of("exp1")) {
+    EXPECT_FALSE(areas_share_a_spot_name(trial->env)) << trial->id;
+  }
+  const auto exp2 = catalog->trials_of("exp2");
+  EXPECT_TRUE(std::any_of(exp2.begin(), exp2.end(),
+                          [](const Trial* trial) { return areas_share_a_spot_name(trial->env); }));
 }
 
 TEST(Calibration, FitsTablesTwoAndThreeOnlyAndRecordsResidualsAndTrace) {
