@@ -1,12 +1,21 @@
 #include "llm_backends/reference/lexicon.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cstring>
 #include <deque>
+#include <fstream>
+#include <optional>
 #include <set>
 #include <stdexcept>
+#include <string_view>
 #include <unordered_map>
+#include <unordered_set>
+
+#include <stdio_ext.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
 
 extern "C" {
 #include <wn.h>
@@ -56,6 +65,8 @@ class WordNet {
             "reference model: cannot open the WordNet database (install wordnet-base; WNHOME or "
             "WNSEARCHDIR may name its directory)");
       }
+      keep_in_memory();
+      load_exception_words();
       opened = true;
     }
   }
@@ -66,6 +77,7 @@ class WordNet {
     std::replace(word.begin(), word.end(), ' ', '_');
     std::vector<SynsetId> out = lookup(word, pos);
     if (!out.empty()) return out;
+    if (!may_have_base_form(word, pos)) return out;
     std::vector<char> buffer(word.begin(), word.end());
     buffer.push_back('\0');
     for (char* base = morphstr(buffer.data(), pos); base; base = morphstr(nullptr, pos)) {
@@ -107,6 +119,57 @@ class WordNet {
   }
 
  private:
+  /// Replaces the library's file streams by streams over memory mappings (once, at open).
+  static void keep_in_memory();
+
+  /// The words of the exception lists (noun.exc, ...; irregular forms: mice, went), per part of
+  /// speech, read once at open; nullopt for a list that could not be read.
+  static std::array<std::optional<std::unordered_set<std::string>>, NUMPARTS + 1>&
+  exception_words() {
+    static std::array<std::optional<std::unordered_set<std::string>>, NUMPARTS + 1> words;
+    return words;
+  }
+
+  static void load_exception_words() {
+    const char* directory = SetSearchdir();  // the library's own buffer
+    if (!directory) return;
+    const std::string dir = directory;
+    for (int pos = 1; pos <= NUMPARTS; ++pos) {
+      std::ifstream in(dir + "/" + partnames[pos] + ".exc");
+      if (!in) continue;
+      std::unordered_set<std::string> words;
+      std::string line;
+      while (std::getline(in, line)) words.insert(line.substr(0, line.find(' ')));
+      exception_words()[pos] = std::move(words);
+    }
+  }
+
+  /// False when the library's morphstr can give no base form of `word`: a single lower-case
+  /// word that is on no exception list of `pos` and ends in none of the suffixes of its
+  /// detachment rules (nouns -s, -men, -ful; verbs -s, -ed, -ing; adjectives -er, -est;
+  /// adverbs none). Spares the library's binary search of the exception file, which it reads
+  /// with system calls; everything else goes to morphstr as before.
+  static bool may_have_base_form(const std::string& word, int pos) {
+    if (pos < 1 || pos > NUMPARTS || !exception_words()[pos]) return true;
+    if (!std::all_of(word.begin(), word.end(), [](unsigned char c) { return std::islower(c); }))
+      return true;
+    if (exception_words()[pos]->count(word)) return true;
+    auto ends = [&](std::string_view suffix) {
+      return word.size() > suffix.size() &&
+             word.compare(word.size() - suffix.size(), suffix.size(), suffix) == 0;
+    };
+    switch (pos) {
+      case NOUN:
+        return ends("s") || ends("men") || ends("ful");
+      case VERB:
+        return ends("s") || ends("ed") || ends("ing");
+      case ADJ:
+        return ends("er") || ends("est");
+      default:
+        return false;
+    }
+  }
+
   std::vector<SynsetId> lookup(const std::string& word, int pos) {
     std::vector<char> buffer(word.begin(), word.end());
     buffer.push_back('\0');
@@ -119,6 +182,37 @@ class WordNet {
     return out;
   }
 };
+
+/// Puts the index and data files the library opened into memory, once per process: each file
+/// is mapped read-only and the library's FILE* is replaced by a stream over the mapping
+/// (fmemopen), so the library's binary searches of the index (about seventeen fseek/read pairs a
+/// word) and its synset reads seek in memory instead of making system calls. Only the pages a
+/// search touches become resident. A file that cannot be mapped keeps its own stream.
+void WordNet::keep_in_memory() {
+  for (FILE** files : {indexfps, datafps}) {
+    for (int pos = 1; pos <= NUMPARTS; ++pos) {
+      FILE*& file = files[pos];
+      if (!file) continue;
+      struct stat info {};
+      if (fstat(fileno(file), &info) != 0 || info.st_size <= 0) continue;
+      const auto size = static_cast<std::size_t>(info.st_size);
+      void* mapped = mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fileno(file), 0);
+      if (mapped == MAP_FAILED) continue;
+      // Read-only mode never writes to the buffer; the mapping lives as long as the process.
+      FILE* in_memory = fmemopen(mapped, size, "r");
+      if (!in_memory) {
+        munmap(mapped, size);
+        continue;
+      }
+      // A small buffer: every search seeks, and each seek refills the buffer from the mapping.
+      setvbuf(in_memory, nullptr, _IOFBF, 512);
+      // The library reads a character at a time; wordnet_lock() already serialises every call.
+      __fsetlocking(in_memory, FSETLOCKING_BYCALLER);
+      std::fclose(file);
+      file = in_memory;
+    }
+  }
+}
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });

@@ -88,6 +88,18 @@ TEST(Lexicon, VerbsNameTheActionsOfTheDomain) {
   EXPECT_EQ(lexicon.action_of("sing"), Action::none);
 }
 
+TEST(Lexicon, InflectedAndIrregularFormsReachTheirBaseForms) {
+  Lexicon lexicon;
+  EXPECT_EQ(lexicon.kind_of("dishes"), "bowl");             // rule -shes -> -sh
+  EXPECT_EQ(lexicon.kind_of("bricks"), "block");            // rule -s
+  EXPECT_EQ(lexicon.action_of("laid"), Action::place);      // exception list: laid -> lay
+  EXPECT_EQ(lexicon.action_of("stacking"), Action::stack);  // rule -ing
+  EXPECT_EQ(lexicon.action_of("heaped"), Action::stack);    // rule -ed
+  EXPECT_EQ(lexicon.colour_of("redder"), "red");            // exception list: redder -> red
+  EXPECT_EQ(lexicon.colour_of("greenest"), "green");        // rule -est
+  EXPECT_FALSE(lexicon.known("blockz"));
+}
+
 TEST(Lexicon, ConcurrentLookupsAgree) {
   Lexicon first, second;
   const std::vector<std::string> words{"crimson",   "azure",       "jade",       "saffron",
