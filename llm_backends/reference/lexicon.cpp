@@ -14,8 +14,8 @@
 #include <unordered_set>
 
 #include <stdio_ext.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 extern "C" {
 #include <wn.h>
@@ -65,7 +65,7 @@ class WordNet {
             "reference model: cannot open the WordNet database (install wordnet-base; WNHOME or "
             "WNSEARCHDIR may name its directory)");
       }
-      keep_in_memory();
+      read_without_seeks();
       load_exception_words();
       opened = true;
     }
@@ -119,8 +119,8 @@ class WordNet {
   }
 
  private:
-  /// Replaces the library's file streams by streams over memory mappings (once, at open).
-  static void keep_in_memory();
+  /// Replaces the library's index and data streams by ones that seek without a system call.
+  static void read_without_seeks();
 
   /// The words of the exception lists (noun.exc, ...; irregular forms: mice, went), per part of
   /// speech, read once at open; nullopt for a list that could not be read.
@@ -183,33 +183,98 @@ class WordNet {
   }
 };
 
-/// Puts the index and data files the library opened into memory, once per process: each file
-/// is mapped read-only and the library's FILE* is replaced by a stream over the mapping
-/// (fmemopen), so the library's binary searches of the index (about seventeen fseek/read pairs a
-/// word) and its synset reads seek in memory instead of making system calls. Only the pages a
-/// search touches become resident. A file that cannot be mapped keeps its own stream.
-void WordNet::keep_in_memory() {
+/// A stream over a file read with pread(2) in blocks of kBlockBytes, the blocks kept in memory
+/// while the process's budget of kept blocks lasts (kBlocksKept, shared by all the files): the
+/// position is kept here, so a seek is no system call, and a read from a kept block none. The
+/// top of a binary search of an index (the lines every search probes first) is read once per
+/// process; the rest costs one pread each.
+struct BlockFile {
+  static constexpr std::size_t kBlockBytes = 1024;
+  static constexpr std::size_t kBlocksKept = 2048;  // 2 MiB in all
+
+  int descriptor = -1;
+  off_t position = 0;
+  off_t size = 0;
+  std::size_t* blocks_kept = nullptr;  // the budget shared by the files, guarded by wordnet_lock()
+  std::unordered_map<off_t, std::string> blocks;
+
+  static ssize_t read(void* cookie, char* buffer, std::size_t length) {
+    auto& f = *static_cast<BlockFile*>(cookie);
+    if (f.position >= f.size || length == 0) return 0;
+    const off_t block = f.position / static_cast<off_t>(kBlockBytes);
+    auto it = f.blocks.find(block);
+    if (it == f.blocks.end()) {
+      std::string bytes(kBlockBytes, '\0');
+      const ssize_t got =
+          pread(f.descriptor, bytes.data(), kBlockBytes, block * static_cast<off_t>(kBlockBytes));
+      if (got < 0) return -1;
+      bytes.resize(static_cast<std::size_t>(got));
+      if (*f.blocks_kept >= kBlocksKept) return f.copy(bytes, buffer, length);
+      ++*f.blocks_kept;
+      it = f.blocks.emplace(block, std::move(bytes)).first;
+    }
+    return f.copy(it->second, buffer, length);
+  }
+
+  /// Copies from `bytes` (the block holding the position) to the end of the block at most.
+  ssize_t copy(const std::string& bytes, char* buffer, std::size_t length) {
+    const auto from = static_cast<std::size_t>(position % static_cast<off_t>(kBlockBytes));
+    if (from >= bytes.size()) return 0;
+    const std::size_t n = std::min(length, bytes.size() - from);
+    std::memcpy(buffer, bytes.data() + from, n);
+    position += static_cast<off_t>(n);
+    return static_cast<ssize_t>(n);
+  }
+
+  static int seek(void* cookie, off64_t* offset, int whence) {
+    auto& f = *static_cast<BlockFile*>(cookie);
+    const off64_t base = whence == SEEK_SET ? 0 : whence == SEEK_CUR ? f.position : f.size;
+    if (base + *offset < 0) return -1;
+    f.position = static_cast<off_t>(base + *offset);
+    *offset = f.position;
+    return 0;
+  }
+
+  static int close(void* cookie) {
+    auto* f = static_cast<BlockFile*>(cookie);
+    const int result = ::close(f->descriptor);
+    delete f;
+    return result;
+  }
+};
+
+/// Replaces the library's streams of the index and data files, once per process, by BlockFile
+/// streams: the library's binary search of an index seeks about seventeen times a word and
+/// reads a synset after a seek, and a stdio stream makes an lseek(2) and a read(2) call for each;
+/// these make a pread(2) for a block not kept and nothing for a kept one. At most 3 MiB are kept.
+/// A file whose stream cannot be replaced keeps its own.
+void WordNet::read_without_seeks() {
+  static std::size_t blocks_kept = 0;  // guarded by wordnet_lock()
+  // Synsets are read at random places, and Lexicon keeps what it needs of them: only the
+  // index files keep their blocks.
+  static std::size_t no_budget = BlockFile::kBlocksKept;
   for (FILE** files : {indexfps, datafps}) {
     for (int pos = 1; pos <= NUMPARTS; ++pos) {
       FILE*& file = files[pos];
       if (!file) continue;
       struct stat info {};
-      if (fstat(fileno(file), &info) != 0 || info.st_size <= 0) continue;
-      const auto size = static_cast<std::size_t>(info.st_size);
-      void* mapped = mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fileno(file), 0);
-      if (mapped == MAP_FAILED) continue;
-      // Read-only mode never writes to the buffer; the mapping lives as long as the process.
-      FILE* in_memory = fmemopen(mapped, size, "r");
-      if (!in_memory) {
-        munmap(mapped, size);
+      if (fstat(fileno(file), &info) != 0) continue;
+      const int descriptor = dup(fileno(file));
+      if (descriptor < 0) continue;
+      auto* blocked = new BlockFile{
+          descriptor, 0, info.st_size, files == indexfps ? &blocks_kept : &no_budget, {}};
+      FILE* replacement =
+          fopencookie(blocked, "r", {BlockFile::read, nullptr, BlockFile::seek, BlockFile::close});
+      if (!replacement) {
+        BlockFile::close(blocked);
         continue;
       }
-      // A small buffer: every search seeks, and each seek refills the buffer from the mapping.
-      setvbuf(in_memory, nullptr, _IOFBF, 512);
+      // A small buffer: every search seeks, and each seek discards what the buffer holds.
+      setvbuf(replacement, nullptr, _IOFBF, 512);
       // The library reads a character at a time; wordnet_lock() already serialises every call.
-      __fsetlocking(in_memory, FSETLOCKING_BYCALLER);
+      __fsetlocking(replacement, FSETLOCKING_BYCALLER);
       std::fclose(file);
-      file = in_memory;
+      file = replacement;
     }
   }
 }
