@@ -18,10 +18,12 @@ std::map<std::string, Capability> capabilities_from(const TextWorld& world,
 
 bool can_execute(const TextWorld& world, const std::string& robot, const Capability& capability,
                  const PlanSkill& skill) {
-  (void)robot;
   const TextObject* object = world.object(skill.object);
   if (!object) return false;
-  if (skill.transport) return !capability.arm;
+  // An object on a mobile robot travels with that robot: no other can transport it.
+  if (skill.transport)
+    return !capability.arm &&
+           (object->location.kind != TextLocation::Kind::robot || object->location.name == robot);
   if (!capability.arm) return false;
   if (world.area_of(skill.object) != capability.area) return false;
   if (object->location.kind == TextLocation::Kind::robot) return false;

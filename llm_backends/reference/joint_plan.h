@@ -25,7 +25,8 @@ struct Capability {
 std::map<std::string, Capability> capabilities_from(const TextWorld& world,
                                                     bool ignore_constraints);
 
-/// True when the robot is believed able to execute the skill in `world`.
+/// True when the robot is believed able to execute the skill in `world` (a transport: a mobile
+/// robot, the one carrying the object when a robot carries it).
 bool can_execute(const TextWorld& world, const std::string& robot, const Capability& capability,
                  const PlanSkill& skill);
 

@@ -69,6 +69,43 @@ TEST_F(ReferenceModelTest, RocoDialogueCarriesTheTaskAsFirstRead) {
       << later->texts.at(0);
 }
 
+TEST_F(ReferenceModelTest, RocoTransportsAnObjectByTheMobileRobotCarryingIt) {
+  // Environment C with each mobile robot carrying the block the other's area needs: mobile1 (at
+  // the living room table) carries the blue block bound for the kitchen counter, mobile2 the red
+  // block bound for the table. Only the carrier can transport a block it carries.
+  std::string view = env_c();
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = view.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    view.replace(at, from.size(), to);
+  };
+  replace("living room table, carries up to 2 objects, carrying nothing",
+          "living room table, carries up to 2 objects, carrying blue block");
+  replace("kitchen counter, carries up to 2 objects, carrying nothing",
+          "kitchen counter, carries up to 2 objects, carrying red block");
+  replace(object("red block", "on living room table, left side", "robot1, robot2"),
+          "- red block: on mobile2. No arm can reach it; a mobile robot must bring it.\n"
+          "- blue block: on mobile1. No arm can reach it; a mobile robot must bring it.\n");
+  GenerateRequest request =
+      roco_turn("mobile2", view,
+                "Put the red block on the middle of the living room table and the blue block on "
+                "the middle of the kitchen counter.",
+                "", true);
+  std::string& system = request.messages.at(0).content;
+  const std::string order = "You speak in the order robot1, robot2.";
+  system.replace(system.find(order), order.size(),
+                 "You speak in the order robot1, robot2, robot3, mobile1, mobile2.");
+  auto out = model->generate(request);
+  ASSERT_TRUE(out.ok());
+  const std::string& text = out->texts.at(0);
+  EXPECT_NE(text.find("NAME mobile1 ACTION transport(blue block, kitchen counter)"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("NAME mobile2 ACTION transport(red block, living room table)"),
+            std::string::npos)
+      << text;
+}
+
 // --- SMART-LLM-style single shot --------------------------------------------------------------
 
 TEST_F(ReferenceModelTest, SmartLlmDecompositionGroupsDependentSkills) {
