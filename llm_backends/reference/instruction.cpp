@@ -20,6 +20,8 @@ class InstructionParser {
 
   Result<GoalSpec> parse(const std::string& text) {
     std::string s = resolve_places(resolve_ones(text, world_), world_);
+    if (auto phrase = ungrounded_phrase(s); !phrase.empty())
+      return fail("I do not understand '" + phrase + "'");
     if (auto unknown = unknown_objects(s); !unknown.empty())
       return fail("I do not understand '" + unknown + "'");
     for (std::string sentence : split_sentences(s)) {
@@ -60,6 +62,10 @@ class InstructionParser {
     // understood: the reading is never silently incomplete.
     for (const auto& [object, clause] : mentioned_) {
       if (!accounted_for(object)) return fail("I do not understand '" + clause + "'");
+    }
+    // Every placement names its object: a clause read without one is not understood.
+    for (const auto& p : goal_.placements) {
+      if (p.object.empty()) return fail("I do not understand '" + trimmed(text) + "'");
     }
     if (!unused_hold_clause_.empty())
       return fail("the model did not understand '" + unused_hold_clause_ + "'");

@@ -68,6 +68,19 @@ inline bool search(const std::string& text, std::smatch& match, const std::regex
   return contains_any(text, needles) && std::regex_search(text, match, pattern);
 }
 
+/// A phrase the semantic layer cannot ground in the world ("the block on the left side" where
+/// nothing stands), marked in the text so that the reading fails with "I do not understand
+/// '<phrase>'" instead of reading the words some other way.
+inline std::string ungrounded(const std::string& phrase) { return "\x01" + phrase + "\x02"; }
+
+/// The first phrase of the text marked ungrounded, or empty.
+inline std::string ungrounded_phrase(const std::string& text) {
+  const auto open = text.find('\x01');
+  if (open == std::string::npos) return "";
+  const auto close = text.find('\x02', open);
+  return text.substr(open + 1, close == std::string::npos ? std::string::npos : close - open - 1);
+}
+
 /// "the red block and the yellow block" for a list of colours and a kind.
 std::string spelled_list(const std::vector<std::string>& colours, const std::string& kind);
 

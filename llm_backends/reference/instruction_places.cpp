@@ -308,9 +308,170 @@ std::string resolve_moves(std::string s, const TextWorld& world) {
   return s;
 }
 
+/// The object at the top of the stack `object` is in (the object itself when nothing rests on it).
+std::string top_of(const TextWorld& world, std::string object) {
+  for (int guard = 0; guard < 8 && !object.empty(); ++guard) {
+    const auto above = world.on_top_of(object);
+    if (above.size() != 1) break;
+    object = above.front();
+  }
+  return object;
+}
+
+/// The area a phrase names: an area's name or the last word of exactly one area's name ("the
+/// counter"); empty for anything else.
+std::string area_named(const TextWorld& world, const std::string& phrase) {
+  std::string found;
+  for (const auto& a : world.areas) {
+    if (a.name == phrase) return a.name;
+    const auto space = a.name.rfind(' ');
+    if (space != std::string::npos && a.name.substr(space + 1) == phrase) {
+      if (!found.empty()) return "";
+      found = a.name;
+    }
+  }
+  return found;
+}
+
+/// What stands on a spot, by the words after its mention: the area "of the AREA" qualifies it
+/// (then `rest` starts after that phrase); the top of the stack standing there, or empty when
+/// nothing stands there, or when no area is named and spots of two areas hold something.
+std::string top_at_spot(const TextWorld& world, const std::string& spot, std::string& rest) {
+  std::string area;
+  auto qualified_by = [&](const std::string& words) {
+    const std::string phrase = " of the " + words;
+    return rest.starts_with(phrase) &&
+           (rest.size() == phrase.size() ||
+            !std::isalpha(static_cast<unsigned char>(rest[phrase.size()])));
+  };
+  for (const auto& a : world.areas) {
+    const auto space = a.name.rfind(' ');
+    const std::string last = space == std::string::npos ? a.name : a.name.substr(space + 1);
+    for (const std::string& words : {a.name, last}) {
+      if (area.empty() && qualified_by(words) && area_named(world, words) == a.name) {
+        area = a.name;
+        rest = rest.substr(8 + words.size());
+      }
+    }
+  }
+  std::string base;
+  for (const auto& a : world.areas) {
+    if (!area.empty() && a.name != area) continue;
+    const std::string here = occupant_of(world, a.name, spot);
+    if (here.empty()) continue;
+    if (!base.empty()) return "";
+    base = here;
+  }
+  return top_of(world, base);
+}
+
+/// The one stack of the world (an object on a spot with another resting on it): its base, or
+/// empty when there is none or more than one.
+std::string only_stack_base(const TextWorld& world) {
+  std::string base;
+  for (const auto& o : world.objects) {
+    if (o.location.kind != TextLocation::Kind::spot || world.on_top_of(o.name).empty()) continue;
+    if (!base.empty()) return "";
+    base = o.name;
+  }
+  return base;
+}
+
+/// Stacks and piles and what is on them, rewritten to the objects they are in the world: "the
+/// block on the right side", "whichever block sits in the top left corner", "the stack in the
+/// middle", "the top block of the pile on the left side" (the object at the top of what stands
+/// there), and, where the text builds no stack, "the stack" / "the tower" after a preposition
+/// (the world's one stack: its top after "on" or "onto", its base as a landmark: "opposite the
+/// stack"). A phrase that cannot be grounded (nothing stands there, two areas hold something
+/// there, no stack or several) is marked ungrounded: not understood.
+std::string resolve_stacks(std::string s, const TextWorld& world) {
+  if (!contains_any(s, {"the block ", "the cube ", "the object ", "the one ", "whichever ",
+                        "whatever ", "stack", "tower", "pile", "heap"}))
+    return s;
+  static const std::string where =
+      R"((?: (?:that|which))?(?: (?:sits|stands|is|lies|rests|sitting|standing|lying|resting|is sitting|is standing|now|currently))? (?:on|in|at) the ()" +
+      kSpotAlternatives + R"()\b)";
+  static const std::regex on_spot(
+      R"(\b(?:the|whichever|whatever) (?:top )?(?:block|cube|object|one|thing|stack|tower|pile|heap)(?: of blocks)?)" +
+      where);
+  std::smatch m;
+  std::size_t from = 0;
+  for (int guard = 0; guard < 8; ++guard) {
+    const std::string tail = s.substr(from);
+    if (!std::regex_search(tail, m, on_spot)) break;
+    std::string rest = m.suffix().str();
+    const std::string top = top_at_spot(world, m[1], rest);
+    const std::string with = top.empty() ? ungrounded(m.str()) : "the " + top;
+    const std::string before = s.substr(0, from) + m.prefix().str();
+    s = before + with + rest;
+    from = before.size() + with.size();
+  }
+  // "the top block of / off the red block": the top of the red block's stack.
+  static const std::regex top_block(
+      R"(\bthe (?:top|uppermost|highest) (?:block|cube|one|object) (?:of|from|off|on) the ((?:red|blue|yellow|green) (?:block|bowl))\b)");
+  while (search(s, m, top_block, {"top ", "uppermost", "highest"}))
+    s = m.prefix().str() + "the " + top_of(world, m[1]) + m.suffix().str();
+  // "the top block of the stack", where the text builds none: the top of the world's one stack.
+  static const std::regex top_of_the_stack(
+      R"(\bthe (?:top|uppermost|highest) (?:block|cube|one|object) (?:of|from|off|on) the (?:stack|tower|pile|heap)\b)");
+  if (search(s, m, top_of_the_stack, {"top ", "uppermost", "highest"})) {
+    const std::string base = only_stack_base(world);
+    s = m.prefix().str() + (base.empty() ? ungrounded(m.str()) : "the " + top_of(world, base)) +
+        m.suffix().str();
+  }
+  // "the stack" after a preposition, where the text builds none: the world's one stack.
+  static const std::regex built(
+      R"(\b(?:red|blue|yellow|green) (?:block|bowl) on (?:top of )?(?:the (?:red|blue|yellow|green) block|it)\b|\b(?:stack|pile|heap)\b)");
+  static const std::regex the_stack(
+      R"(\b(on top of|onto|on|opposite|across from|next to|beside|near|behind|in front of|left of|right of|from|facing|above|below) the (?:stack|tower|pile|heap)\b(?! of\b))");
+  for (int guard = 0; guard < 4 && search(s, m, the_stack, {"stack", "tower", "pile", "heap"});
+       ++guard) {
+    const std::string before = m.prefix().str();
+    const std::string on = m[1];
+    const bool target = on == "on top of" || on == "onto" || on == "on";
+    if (std::regex_search(before, built)) {
+      // The text's own stack: "on the stack" is read further on (on what was put last); as a
+      // landmark it is where the support of the latest "A on B" stands.
+      static const std::regex support(
+          R"(\b(?:red|blue|yellow|green) (?:block|bowl) on (?:top of )?the ((?:red|blue|yellow|green) block)\b)");
+      std::string base;
+      for (std::sregex_iterator it(before.begin(), before.end(), support), e; it != e; ++it)
+        base = (*it)[1];
+      if (target || base.empty()) break;
+      s = before + on + " the " + base + m.suffix().str();
+      continue;
+    }
+    const std::string base = only_stack_base(world);
+    s = before +
+        (base.empty() ? ungrounded(m.str())
+                      : (target ? "on" : on) + " the " + (target ? top_of(world, base) : base)) +
+        m.suffix().str();
+  }
+  return s;
+}
+
+/// "Put A on the table and B on the counter, (both|each) on the S": one place phrase after two
+/// targets in two areas is each target's spot in its own area ("A on the S of the table and B on
+/// the S of the counter"). Only after a comma or with both/each/respectively; the areas must be
+/// two different areas of the world.
+std::string resolve_shared_places(std::string s, const TextWorld& world) {
+  if (world.areas.size() < 2 || s.find(" and the ") == std::string::npos) return s;
+  static const std::regex shared(
+      R"(\bthe ((?:red|blue|yellow|green) (?:block|bowl)) (?:on|onto|to|in|into) the ([a-z]+(?: [a-z]+){0,2}?) and the ((?:red|blue|yellow|green) (?:block|bowl)) (?:on|onto|to|in|into) the ([a-z]+(?: [a-z]+){0,2}?)(?:,(?: both| each| respectively)?| both| each| respectively) (?:on|in|at|onto|to) the ()" +
+      kSpotAlternatives + R"()\b)");
+  std::smatch m;
+  for (int guard = 0; guard < 4 && std::regex_search(s, m, shared); ++guard) {
+    const std::string first = area_named(world, m[2]), second = area_named(world, m[4]);
+    if (first.empty() || second.empty() || first == second) break;
+    s = m.prefix().str() + "the " + m[1].str() + " on the " + m[5].str() + " of the " + first +
+        " and the " + m[3].str() + " on the " + m[5].str() + " of the " + second + m.suffix().str();
+  }
+  return s;
+}
+
 /// Words that refer to the latest spot named before them: "that corner", "the same side",
 /// "this spot", "there" (not "there is", not "the table there"), rewritten to that spot.
-std::string resolve_spot_pronouns(std::string s) {
+std::string resolve_spot_pronouns(std::string s, const TextWorld& world) {
   static const std::regex pronoun(
       R"(\b(?:that|this|the same) (?:corner|side|spot|place|position|square)\b|\bthere\b)");
   static const std::regex last_spot("\\b(" + kSpotAlternatives + ")\\b");
@@ -330,8 +491,21 @@ std::string resolve_spot_pronouns(std::string s) {
     std::string spot;
     for (std::sregex_iterator it(before.begin(), before.end(), last_spot), e; it != e; ++it)
       spot = (*it)[1];
+    if (spot.empty() && m.str() == "there") {
+      // No spot named before: where the latest object something goes on or in stands ("put A on
+      // the B block, and C on the corner clockwise from there").
+      static const std::regex target_object(
+          R"(\b(?:on|onto|in|into) (?:top of )?the ((?:red|blue|yellow|green) (?:block|bowl))\b)");
+      std::string object;
+      for (std::sregex_iterator it(before.begin(), before.end(), target_object), e; it != e; ++it)
+        object = (*it)[1];
+      if (!object.empty()) spot = spot_of_object(s, at, object, world);
+    }
     if (spot.empty()) continue;
-    const std::string with = m.str() == "there" ? "on the " + spot : "the " + spot;
+    // "there" is a place ("on the S"), but after "from" or "of" it names the spot itself ("the
+    // first corner clockwise from there").
+    const bool place = m.str() == "there" && !before.ends_with("from ") && !before.ends_with("of ");
+    const std::string with = place ? "on the " + spot : "the " + spot;
     s = before + with + after;
     from = before.size() + with.size();
   }
@@ -343,7 +517,33 @@ std::string resolve_spot_pronouns(std::string s) {
 /// Relational descriptions of places and sets, rewritten to what they denote.
 std::string resolve_places(std::string s, const TextWorld& world) {
   std::smatch m;
+  // "one step left of X" is the spot beside X, not a step from the latest place; "between the two
+  // bottom corners" names them.
+  static const Rewrite one_step_beside{
+      std::regex(
+          R"(\b(?:to |on |at )?one (?:step|spot|place|position|square|cell) (?:to the )?(left|right) of\b)"),
+      "to the $1 of",
+      {"one "}};
+  s = rewritten(s, one_step_beside);
+  static const Rewrite two_corners_of_a_side{
+      std::regex(R"(\bbetween the two (top|bottom) corners\b)"),
+      "between the $1 left corner and the $1 right corner",
+      {"two "}};
+  static const Rewrite two_corners_of_an_end{
+      std::regex(R"(\bbetween the two (left|right) corners\b)"),
+      "between the top $1 corner and the bottom $1 corner",
+      {"two "}};
+  s = rewritten(rewritten(s, two_corners_of_a_side), two_corners_of_an_end);
+  // "stack A on B where it stands": on B, wherever B is.
+  static const Rewrite where_it_stands{
+      std::regex(
+          R"(\b((?:on|onto) (?:top of )?the (?:red|blue|yellow|green) (?:block|bowl)),? (?:where|in the place where|right where|just where) (?:it|they) (?:stands?|is|are|sits?|lies|lie|rests?)(?: now| currently| already)?\b)"),
+      "$1",
+      {"where "}};
+  s = rewritten(s, where_it_stands);
   s = resolve_grid_descriptions(s, world);
+  s = resolve_shared_places(s, world);
+  s = resolve_stacks(s, world);
   // Fronted places: "into the green bowl put the blue block" -> "put the blue block in the green
   // bowl".
   static const std::regex fronted(
@@ -500,7 +700,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     s = m.prefix().str() + place + m.suffix().str();
   }
   s = resolve_object_references(s, world);
-  s = resolve_spot_pronouns(s);
+  s = resolve_spot_pronouns(s, world);
   s = resolve_choices(s, world);
   s = resolve_moves(s, world);
   s = resolve_relative_places(s, world);

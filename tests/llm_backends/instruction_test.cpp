@@ -471,6 +471,86 @@ TEST(InstructionReading, APlaceThatCannotBeGroundedIsNotUnderstood) {
             0u);
 }
 
+/// Environment A with the blue block on the red block on the left side, the yellow block on the
+/// top side and the green block on the bottom side.
+TextWorld world_with_a_stack() {
+  const std::string text =
+      "Environment A.\nAreas:\n" + kTable +
+      "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
+      "1.10 m. It can grasp objects of any colour.\nObjects:\n" +
+      object("red block", "left side") +
+      "- blue block: on red block. Reachable by robot1; graspable by robot1.\n" +
+      object("yellow block", "top side") + object("green block", "bottom side");
+  auto parsed = parse_world_text(text);
+  EXPECT_TRUE(parsed) << (parsed ? "" : parsed.error().message);
+  return *parsed;
+}
+
+TEST(InstructionReading, StacksAndWhatStandsOnAPlace) {
+  // What stands on a spot is the support, not the spot (the blue block is on the right side).
+  EXPECT_EQ(reading("Put the green block on top of the block on the right side."),
+            "green block -> blue block\n");
+  EXPECT_EQ(reading("Stack the yellow block on whichever block sits in the left side."),
+            "yellow block -> red block\n");
+  EXPECT_EQ(reading("Move the block on the top side to the middle."), "yellow block -> middle\n");
+  // A stack named by its place, or the world's one stack: its top is the support.
+  const TextWorld stacked = world_with_a_stack();
+  EXPECT_EQ(reading("Put the green block on the stack on the left side.", stacked),
+            "green block -> blue block\n");
+  EXPECT_EQ(reading("Put the yellow block on top of the tower.", stacked),
+            "yellow block -> blue block\n");
+  EXPECT_EQ(reading("Take the top block off the pile on the left side and put it on the middle.",
+                    stacked),
+            "blue block -> middle\n");
+  // As a landmark the stack is where it stands.
+  EXPECT_EQ(reading("Place the green block one spot to the right of the stack.", stacked),
+            "green block -> middle\n");
+  // A stack the instruction builds, where its base stands.
+  EXPECT_EQ(reading("Stack the blue block on the yellow block where it stands, and put the green "
+                    "block on the side opposite the stack."),
+            "blue block -> yellow block\ngreen block -> bottom side\n");
+}
+
+TEST(InstructionReading, AStackOrSupportThatCannotBeGroundedIsNotUnderstood) {
+  // Nothing stands in the top left corner; the world has no stack.
+  EXPECT_EQ(reading("Put the green block on the block in the top left corner."),
+            "error: I do not understand 'the block in the top left corner'");
+  EXPECT_EQ(
+      reading("Put the green block on top of the tower.").rfind("error: I do not understand", 0),
+      0u);
+}
+
+TEST(InstructionReading, OnePlaceSharedByTargetsInTwoAreas) {
+  const std::string text =
+      "Environment C.\nAreas:\n" + kTable +
+      "- kitchen counter (in the kitchen). Spots: top left corner, top right corner, bottom left "
+      "corner, bottom right corner, middle, top side, bottom side, left side, right side, handover "
+      "(handover).\nRobots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) "
+      "m, reach 1.10 m. It can grasp objects of any colour.\n- robot3: robot arm at the kitchen "
+      "counter, base at (6.00, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
+      "Objects:\n" +
+      object("red block", "left side") +
+      "- blue block: on kitchen counter, middle. Reachable by robot3; graspable by robot3.\n";
+  auto w = parse_world_text(text);
+  ASSERT_TRUE(w) << w.error().message;
+  Lexicon lexicon;
+  for (const std::string instruction :
+       {"Put the red block on the kitchen counter and the blue block on the living room table, "
+        "both on the top right corner.",
+        "Place the red block on the counter and the blue block on the table, each in the top right "
+        "corner."}) {
+    auto goal = parse_instruction(instruction, *w, lexicon);
+    ASSERT_TRUE(goal) << goal.error().message;
+    ASSERT_EQ(goal->placements.size(), 2u) << instruction;
+    EXPECT_EQ(goal->placements[0].object, "red block");
+    EXPECT_EQ(goal->placements[0].target.area, "kitchen counter") << instruction;
+    EXPECT_EQ(goal->placements[0].target.name, "top right corner") << instruction;
+    EXPECT_EQ(goal->placements[1].object, "blue block");
+    EXPECT_EQ(goal->placements[1].target.area, "living room table") << instruction;
+    EXPECT_EQ(goal->placements[1].target.name, "top right corner") << instruction;
+  }
+}
+
 TEST(SymbolicPlan, ABowlOnAShelfNoArmReachesComesToTheTableAndOffItsHandoverBeforeItIsFilled) {
   const std::string text =
       "Environment B.\nAreas:\n" + kTable +
