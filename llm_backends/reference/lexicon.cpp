@@ -1,12 +1,21 @@
 #include "llm_backends/reference/lexicon.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cstring>
 #include <deque>
+#include <fstream>
+#include <optional>
 #include <set>
 #include <stdexcept>
+#include <string_view>
 #include <unordered_map>
+#include <unordered_set>
+
+#include <stdio_ext.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 extern "C" {
 #include <wn.h>
@@ -56,6 +65,8 @@ class WordNet {
             "reference model: cannot open the WordNet database (install wordnet-base; WNHOME or "
             "WNSEARCHDIR may name its directory)");
       }
+      read_without_seeks();
+      load_exception_words();
       opened = true;
     }
   }
@@ -66,6 +77,7 @@ class WordNet {
     std::replace(word.begin(), word.end(), ' ', '_');
     std::vector<SynsetId> out = lookup(word, pos);
     if (!out.empty()) return out;
+    if (!may_have_base_form(word, pos)) return out;
     std::vector<char> buffer(word.begin(), word.end());
     buffer.push_back('\0');
     for (char* base = morphstr(buffer.data(), pos); base; base = morphstr(nullptr, pos)) {
@@ -107,6 +119,57 @@ class WordNet {
   }
 
  private:
+  /// Replaces the library's index and data streams by ones that seek without a system call.
+  static void read_without_seeks();
+
+  /// The words of the exception lists (noun.exc, ...; irregular forms: mice, went), per part of
+  /// speech, read once at open; nullopt for a list that could not be read.
+  static std::array<std::optional<std::unordered_set<std::string>>, NUMPARTS + 1>&
+  exception_words() {
+    static std::array<std::optional<std::unordered_set<std::string>>, NUMPARTS + 1> words;
+    return words;
+  }
+
+  static void load_exception_words() {
+    const char* directory = SetSearchdir();  // the library's own buffer
+    if (!directory) return;
+    const std::string dir = directory;
+    for (int pos = 1; pos <= NUMPARTS; ++pos) {
+      std::ifstream in(dir + "/" + partnames[pos] + ".exc");
+      if (!in) continue;
+      std::unordered_set<std::string> words;
+      std::string line;
+      while (std::getline(in, line)) words.insert(line.substr(0, line.find(' ')));
+      exception_words()[pos] = std::move(words);
+    }
+  }
+
+  /// False when the library's morphstr can give no base form of `word`: a single lower-case
+  /// word that is on no exception list of `pos` and ends in none of the suffixes of its
+  /// detachment rules (nouns -s, -men, -ful; verbs -s, -ed, -ing; adjectives -er, -est;
+  /// adverbs none). Spares the library's binary search of the exception file, which it reads
+  /// with system calls; everything else goes to morphstr as before.
+  static bool may_have_base_form(const std::string& word, int pos) {
+    if (pos < 1 || pos > NUMPARTS || !exception_words()[pos]) return true;
+    if (!std::all_of(word.begin(), word.end(), [](unsigned char c) { return std::islower(c); }))
+      return true;
+    if (exception_words()[pos]->count(word)) return true;
+    auto ends = [&](std::string_view suffix) {
+      return word.size() > suffix.size() &&
+             word.compare(word.size() - suffix.size(), suffix.size(), suffix) == 0;
+    };
+    switch (pos) {
+      case NOUN:
+        return ends("s") || ends("men") || ends("ful");
+      case VERB:
+        return ends("s") || ends("ed") || ends("ing");
+      case ADJ:
+        return ends("er") || ends("est");
+      default:
+        return false;
+    }
+  }
+
   std::vector<SynsetId> lookup(const std::string& word, int pos) {
     std::vector<char> buffer(word.begin(), word.end());
     buffer.push_back('\0');
@@ -119,6 +182,102 @@ class WordNet {
     return out;
   }
 };
+
+/// A stream over a file read with pread(2) in blocks of kBlockBytes, the blocks kept in memory
+/// while the process's budget of kept blocks lasts (kBlocksKept, shared by all the files): the
+/// position is kept here, so a seek is no system call, and a read from a kept block none. The
+/// top of a binary search of an index (the lines every search probes first) is read once per
+/// process; the rest costs one pread each.
+struct BlockFile {
+  static constexpr std::size_t kBlockBytes = 1024;
+  static constexpr std::size_t kBlocksKept = 2048;  // 2 MiB in all
+
+  int descriptor = -1;
+  off_t position = 0;
+  off_t size = 0;
+  std::size_t* blocks_kept = nullptr;  // the budget shared by the files, guarded by wordnet_lock()
+  std::unordered_map<off_t, std::string> blocks;
+
+  static ssize_t read(void* cookie, char* buffer, std::size_t length) {
+    auto& f = *static_cast<BlockFile*>(cookie);
+    if (f.position >= f.size || length == 0) return 0;
+    const off_t block = f.position / static_cast<off_t>(kBlockBytes);
+    auto it = f.blocks.find(block);
+    if (it == f.blocks.end()) {
+      std::string bytes(kBlockBytes, '\0');
+      const ssize_t got =
+          pread(f.descriptor, bytes.data(), kBlockBytes, block * static_cast<off_t>(kBlockBytes));
+      if (got < 0) return -1;
+      bytes.resize(static_cast<std::size_t>(got));
+      if (*f.blocks_kept >= kBlocksKept) return f.copy(bytes, buffer, length);
+      ++*f.blocks_kept;
+      it = f.blocks.emplace(block, std::move(bytes)).first;
+    }
+    return f.copy(it->second, buffer, length);
+  }
+
+  /// Copies from `bytes` (the block holding the position) to the end of the block at most.
+  ssize_t copy(const std::string& bytes, char* buffer, std::size_t length) {
+    const auto from = static_cast<std::size_t>(position % static_cast<off_t>(kBlockBytes));
+    if (from >= bytes.size()) return 0;
+    const std::size_t n = std::min(length, bytes.size() - from);
+    std::memcpy(buffer, bytes.data() + from, n);
+    position += static_cast<off_t>(n);
+    return static_cast<ssize_t>(n);
+  }
+
+  static int seek(void* cookie, off64_t* offset, int whence) {
+    auto& f = *static_cast<BlockFile*>(cookie);
+    const off64_t base = whence == SEEK_SET ? 0 : whence == SEEK_CUR ? f.position : f.size;
+    if (base + *offset < 0) return -1;
+    f.position = static_cast<off_t>(base + *offset);
+    *offset = f.position;
+    return 0;
+  }
+
+  static int close(void* cookie) {
+    auto* f = static_cast<BlockFile*>(cookie);
+    const int result = ::close(f->descriptor);
+    delete f;
+    return result;
+  }
+};
+
+/// Replaces the library's streams of the index and data files, once per process, by BlockFile
+/// streams: the library's binary search of an index seeks about seventeen times a word and
+/// reads a synset after a seek, and a stdio stream makes an lseek(2) and a read(2) call for each;
+/// these make a pread(2) for a block not kept and nothing for a kept one. At most 3 MiB are kept.
+/// A file whose stream cannot be replaced keeps its own.
+void WordNet::read_without_seeks() {
+  static std::size_t blocks_kept = 0;  // guarded by wordnet_lock()
+  // Synsets are read at random places, and Lexicon keeps what it needs of them: only the
+  // index files keep their blocks.
+  static std::size_t no_budget = BlockFile::kBlocksKept;
+  for (FILE** files : {indexfps, datafps}) {
+    for (int pos = 1; pos <= NUMPARTS; ++pos) {
+      FILE*& file = files[pos];
+      if (!file) continue;
+      struct stat info {};
+      if (fstat(fileno(file), &info) != 0) continue;
+      const int descriptor = dup(fileno(file));
+      if (descriptor < 0) continue;
+      auto* blocked = new BlockFile{
+          descriptor, 0, info.st_size, files == indexfps ? &blocks_kept : &no_budget, {}};
+      FILE* replacement =
+          fopencookie(blocked, "r", {BlockFile::read, nullptr, BlockFile::seek, BlockFile::close});
+      if (!replacement) {
+        BlockFile::close(blocked);
+        continue;
+      }
+      // A small buffer: every search seeks, and each seek discards what the buffer holds.
+      setvbuf(replacement, nullptr, _IOFBF, 512);
+      // The library reads a character at a time; wordnet_lock() already serialises every call.
+      __fsetlocking(replacement, FSETLOCKING_BYCALLER);
+      std::fclose(file);
+      file = replacement;
+    }
+  }
+}
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
