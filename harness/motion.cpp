@@ -164,6 +164,37 @@ double safe_step(const std::vector<Mover>& movers, const std::vector<ProximityWa
   return step;
 }
 
+/// The rest of a mover's move from its state, in closed form: the phases it has left, each with
+/// its duration [s] and constant acceleration [m/s^2], as the integrated system would switch
+/// them (cruise speed reached, braking room used up, at rest).
+struct Segment {
+  Mover::Phase phase;
+  double duration;
+  double acceleration;
+};
+
+std::vector<Segment> remaining_segments(const Mover& m) {
+  const double a = m.limits.max_acceleration, vmax = m.limits.max_speed;
+  const double left = std::max(0.0, m.length() - m.progress), v = m.speed;
+  std::vector<Segment> segments;
+  double cruise_speed = v;
+  if (m.phase == Mover::Phase::accelerating) {
+    // Accelerate to the cruise speed, or to the peak from which braking ends at the destination.
+    const double peak = std::min(vmax, std::sqrt(a * left + 0.5 * v * v));
+    segments.push_back({Mover::Phase::accelerating, std::max(0.0, (peak - v) / a), a});
+    cruise_speed = peak;
+    const double covered = (peak * peak - v * v) / (2 * a);
+    const double cruise = std::max(0.0, left - covered - peak * peak / (2 * a));
+    if (peak >= vmax)
+      segments.push_back({Mover::Phase::cruising, cruise_speed > 0 ? cruise / cruise_speed : 0, 0});
+  } else if (m.phase == Mover::Phase::cruising) {
+    const double cruise = std::max(0.0, left - v * v / (2 * a));
+    segments.push_back({Mover::Phase::cruising, v > 0 ? cruise / v : 0, 0});
+  }
+  segments.push_back({Mover::Phase::braking, cruise_speed / a, -a});
+  return segments;
+}
+
 }  // namespace
 
 /// The largest factor by which CVODE may lengthen its step from one step to the next.
@@ -240,6 +271,47 @@ struct MotionIntegrator::Impl {
 };
 
 MotionIntegrator::MotionIntegrator() : impl_(std::make_unique<Impl>()) {}
+
+MotionStop MotionIntegrator::advance_in_closed_form(double t0, double t_stop,
+                                                    std::vector<Mover>& movers) {
+  MotionStop stop;
+  const double horizon = std::isfinite(t_stop) ? t_stop : t0 + 1e6;
+  std::vector<std::vector<Segment>> plans;
+  std::vector<double> arrivals;
+  double first = std::numeric_limits<double>::infinity();
+  for (const Mover& m : movers) {
+    plans.push_back(remaining_segments(m));
+    double at = t0;
+    for (const Segment& segment : plans.back()) at += segment.duration;
+    arrivals.push_back(at);
+    first = std::min(first, at);
+  }
+  stop.time = first <= horizon ? first : horizon;
+  for (std::size_t i = 0; i < movers.size(); ++i) {
+    Mover& m = movers[i];
+    if (first <= horizon && arrivals[i] == first) {
+      m.progress = m.length();
+      m.speed = 0;
+      m.phase = Mover::Phase::braking;
+      stop.arrived.push_back(static_cast<int>(i));
+      continue;
+    }
+    double elapsed = stop.time - t0, s = m.progress, v = m.speed;
+    for (std::size_t k = 0; k < plans[i].size(); ++k) {
+      const Segment& segment = plans[i][k];
+      const bool last = k + 1 == plans[i].size();
+      const double d = last ? elapsed : std::min(elapsed, segment.duration);
+      s += v * d + 0.5 * segment.acceleration * d * d;
+      v += segment.acceleration * d;
+      elapsed -= d;
+      m.phase = segment.phase;
+      if (elapsed <= 0) break;
+    }
+    m.progress = std::clamp(s, 0.0, m.length());
+    m.speed = std::max(0.0, v);
+  }
+  return stop;
+}
 MotionIntegrator::~MotionIntegrator() = default;
 
 MotionStop MotionIntegrator::advance(double t0, double t_stop, std::vector<Mover>& movers,
@@ -263,6 +335,9 @@ MotionStop MotionIntegrator::advance(double t0, double t_stop, std::vector<Mover
   }
   constexpr double kTimeResolution = 1e-12;  // [s] steps shorter than this are not integrated
   if (t_stop <= t0 + kTimeResolution) return stop;
+
+  // Without watches the movers do not interact and each one's motion has a closed form.
+  if (watches.empty()) return advance_in_closed_form(t0, t_stop, movers);
 
   const std::size_t n = movers.size();
   const int nroots = static_cast<int>(2 * n + watches.size());

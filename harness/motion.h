@@ -1,8 +1,10 @@
 #pragma once
 // Robot motion: rest-to-rest straight-line moves under a speed and an acceleration bound
-// (trapezoidal speed profiles), integrated with SUNDIALS CVODE. CVODE's root-finding detects the
-// profile's switching points, arrival, and two points coming closer than a safety distance.
-// The closed-form profile is provided as a cross-check and for planning-time estimates.
+// (trapezoidal speed profiles), integrated with SUNDIALS CVODE while proximity watches are set:
+// CVODE's root-finding detects the profile's switching points, arrival, and two points coming
+// closer than a safety distance. Without watches the movers do not interact and advance() takes
+// each profile in closed form (the same motion to about 1e-9, without integration steps). The
+// closed-form profile also serves as a cross-check and for planning-time estimates.
 
 #include <Eigen/Core>
 #include <memory>
@@ -63,7 +65,8 @@ class MotionIntegrator {
   MotionIntegrator& operator=(const MotionIntegrator&) = delete;
 
   /// Advances every mover from time t0 until t_stop, the first arrival, or the first watch that
-  /// fires, whichever is earliest; movers' state is updated to the returned time. Movers that are
+  /// fires, whichever is earliest; movers' state is updated to the returned time. With watches
+  /// the motion is integrated with CVODE; without, it is taken in closed form. Movers that are
   /// already at their destination are reported as arrived at t0. Throws std::runtime_error on a
   /// CVODE failure.
   MotionStop advance(double t0, double t_stop, std::vector<Mover>& movers,
@@ -73,6 +76,10 @@ class MotionIntegrator {
   long steps_taken() const { return steps_; }
 
  private:
+  /// advance() without watches: each mover's rest-to-rest profile in closed form (no CVODE
+  /// steps).
+  MotionStop advance_in_closed_form(double t0, double t_stop, std::vector<Mover>& movers);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
   long steps_ = 0;

@@ -21,10 +21,19 @@ ProximityWatch watch_between(int a, int b, double distance) {
   return watch;
 }
 
+// A watch of mover 0 on a point it never comes near: advance() integrates with CVODE (without
+// watches it takes the closed form).
+std::vector<ProximityWatch> far_watch() {
+  ProximityWatch watch = watch_between(0, -1, 0.1);
+  watch.fixed_b = Eigen::Vector3d(1000, 0, 0);
+  return {watch};
+}
+
 double integrated_duration(double distance, MotionLimits limits) {
   MotionIntegrator integrator;
   std::vector<Mover> movers{{Eigen::Vector3d::Zero(), Eigen::Vector3d(distance, 0, 0), limits}};
-  MotionStop stop = integrator.advance(0.0, kInf, movers, {});
+  MotionStop stop = integrator.advance(0.0, kInf, movers, far_watch());
+  EXPECT_GT(integrator.steps_taken(), 0);
   EXPECT_EQ(stop.arrived.size(), 1u);
   EXPECT_NEAR(movers[0].progress, distance, 1e-9);
   return stop.time;
@@ -56,13 +65,52 @@ TEST(MotionIntegrator, IntermediateStateFollowsTheClosedFormProfile) {
   std::vector<Mover> movers{{Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 2.0, 0), limits}};
   double t = 0;
   for (double next : {0.3, 1.0, 2.0, 3.9}) {
-    MotionStop stop = integrator.advance(t, next, movers, {});
+    MotionStop stop = integrator.advance(t, next, movers, far_watch());
     EXPECT_TRUE(stop.arrived.empty());
     EXPECT_DOUBLE_EQ(stop.time, next);
     EXPECT_NEAR(movers[0].progress, trapezoid_progress(2.0, limits, next), 1e-6) << "t=" << next;
     t = next;
   }
   EXPECT_NEAR(movers[0].position().y(), trapezoid_progress(2.0, limits, 3.9), 1e-6);
+}
+
+// Without watches the movers' profiles are taken in closed form, with no CVODE step: from rest,
+// from any state CVODE leaves them in (accelerating, cruising, braking; triangular moves), to
+// the first arrival or the stop time, as CVODE integrates them (to 1e-9).
+TEST(MotionIntegrator, WithoutWatchesTheClosedFormFollowsTheIntegratedMotion) {
+  const std::vector<MotionLimits> limits{{0.5, 1.0}, {0.8, 0.5}, {0.5, 0.05}};
+  auto movers = [&] {
+    return std::vector<Mover>{
+        {Eigen::Vector3d::Zero(), Eigen::Vector3d(2.0, 0, 0), limits[0]},
+        {Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 1.1, 0), limits[1]},  // triangular
+        {Eigen::Vector3d(0, -2, 0), Eigen::Vector3d(3, -2, 0), limits[2]}};
+  };
+  std::vector<Mover> integrated = movers(), exact = movers();
+  MotionIntegrator cvode, closed_form;
+  std::vector<ProximityWatch> watch = far_watch();
+  double t = 0;
+  for (double stop_at : {0.3, 0.45, 1.0, 2.5, 2.6, kInf, kInf, 30.0, kInf}) {
+    const MotionStop a = cvode.advance(t, stop_at, integrated, watch);
+    const MotionStop b = closed_form.advance(t, stop_at, exact, {});
+    EXPECT_NEAR(a.time, b.time, 1e-9) << "from " << t;
+    EXPECT_EQ(a.arrived, b.arrived) << "from " << t;
+    for (std::size_t i = 0; i < exact.size(); ++i) {
+      EXPECT_NEAR(integrated[i].progress, exact[i].progress, 1e-9) << i << " from " << t;
+      EXPECT_NEAR(integrated[i].speed, exact[i].speed, 1e-9) << i << " from " << t;
+      EXPECT_EQ(integrated[i].phase, exact[i].phase) << i << " from " << t;
+    }
+    // An arrived mover leaves the move; the others go on.
+    for (auto it = a.arrived.rbegin(); it != a.arrived.rend(); ++it) {
+      integrated.erase(integrated.begin() + *it);
+      exact.erase(exact.begin() + *it);
+    }
+    if (exact.empty()) break;
+    watch[0].mover_a = 0;
+    t = a.time;
+  }
+  EXPECT_TRUE(exact.empty());
+  EXPECT_GT(cvode.steps_taken(), 0);
+  EXPECT_EQ(closed_form.steps_taken(), 0);
 }
 
 TEST(MotionIntegrator, ProximityWatchFiresWhenTwoMoversMeet) {
@@ -112,8 +160,9 @@ TEST(MotionIntegrator, AWatchThatCannotFireBeforeBothArriveDoesNotShortenTheStep
     MotionIntegrator integrator;
     std::vector<Mover> movers{{Eigen::Vector3d(-3, 0, 0), Eigen::Vector3d(-0.075, 0, 0), limits},
                               {Eigen::Vector3d(3, 0, 0), Eigen::Vector3d(0.075, 0, 0), limits}};
-    std::vector<ProximityWatch> watches;
-    if (watched) watches.push_back(watch_between(0, 1, 0.1));
+    // Unwatched, the movers are integrated under a watch that cannot fire at all.
+    std::vector<ProximityWatch> watches = far_watch();
+    if (watched) watches = {watch_between(0, 1, 0.1)};
     MotionStop stop = integrator.advance(0, kInf, movers, watches);
     EXPECT_FALSE(stop.too_close);
     EXPECT_EQ(stop.arrived.size(), 2u);  // the moves are mirror images
