@@ -285,6 +285,22 @@ std::map<std::string, PlanSkill> avoid_known_failures(std::map<std::string, Plan
       const std::string b = prompt.substr(and_at + 6, second_at - and_at - 6);
       if (round.count(a) && round.count(b)) round.erase(b);
     }
+    // "R1 and R2 both place on S in the same round": the first named (R1) waits this round.
+    constexpr std::string_view both_place = " both place on ";
+    for (auto next = prompt.find(both_place, at); next != std::string::npos;
+         next = prompt.find(both_place, next + both_place.size())) {
+      const auto line_start = prompt.rfind('\n', next);
+      const std::string head =
+          prompt.substr(line_start == std::string::npos ? 0 : line_start + 1,
+                        next - (line_start == std::string::npos ? 0 : line_start + 1));
+      const auto and_at = head.rfind(" and ");
+      if (and_at == std::string::npos) continue;
+      auto first_begin = head.rfind(' ', and_at - 1);
+      first_begin = first_begin == std::string::npos ? 0 : first_begin + 1;
+      const std::string a(trim(std::string_view(head).substr(first_begin, and_at - first_begin)));
+      const std::string b = head.substr(and_at + 5);
+      if (round.count(a) && round.count(b)) round.erase(a);
+    }
   }
   for (const auto& failed : failed_plans(prompt)) {
     bool same = failed.size() == order.size();

@@ -106,6 +106,39 @@ TEST_F(ReferenceModelTest, RocoTransportsAnObjectByTheMobileRobotCarryingIt) {
       << text;
 }
 
+TEST_F(ReferenceModelTest, RocoTakesApartARoundTheFeedbackSaysPlacesTwiceOnOneSpot) {
+  // robot1 (living room table) and robot3 (kitchen counter) would both place on a "middle"; the
+  // feedback of the last attempt says that cannot run in one round: robot3 waits.
+  std::string view = env_c();
+  const std::string green = object("green block", "on kitchen counter, middle", "robot3");
+  view.replace(view.find(green), green.size(),
+               object("green block", "on kitchen counter, top left corner", "robot3"));
+  const std::string instruction =
+      "Put the red block on the middle of the living room table and the green block on the middle "
+      "of the kitchen counter.";
+  auto request_with = [&](const std::string& feedback) {
+    GenerateRequest request = roco_turn("robot3", view, instruction, "", true);
+    std::string& system = request.messages.at(0).content;
+    const std::string order = "You speak in the order robot1, robot2.";
+    system.replace(system.find(order), order.size(),
+                   "You speak in the order robot1, robot2, robot3, mobile1, mobile2.");
+    system += feedback;
+    return request;
+  };
+  auto first = model->generate(request_with(""));
+  ASSERT_TRUE(first.ok());
+  EXPECT_NE(first->texts.at(0).find("NAME robot3 ACTION pick_and_place(green block, middle)"),
+            std::string::npos)
+      << first->texts.at(0);
+  auto after = model->generate(request_with(
+      "[Environment Feedback]\nrobot3 and robot1 both place on middle in the same round\n"));
+  ASSERT_TRUE(after.ok());
+  const std::string& text = after->texts.at(0);
+  EXPECT_NE(text.find("NAME robot1 ACTION pick_and_place(red block, middle)"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("NAME robot3 ACTION stay()"), std::string::npos) << text;
+}
+
 // --- SMART-LLM-style single shot --------------------------------------------------------------
 
 TEST_F(ReferenceModelTest, SmartLlmDecompositionGroupsDependentSkills) {
