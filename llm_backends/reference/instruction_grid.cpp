@@ -91,8 +91,11 @@ std::string spot_of_object(const std::string& text, std::size_t at, const std::s
     if ((*it)[1] == object) spot = (*it)[2];
   }
   if (!spot.empty()) return spot;
-  if (const TextObject* o = world.object(object); o && o->location.kind == TextLocation::Kind::spot)
-    return o->location.name;
+  // Where it stands in the world; an object in a stack or a bowl is where the stack's base is.
+  const TextObject* o = world.object(object);
+  for (int depth = 0; o && o->location.kind == TextLocation::Kind::object && depth < 8; ++depth)
+    o = world.object(o->location.name);
+  if (o && o->location.kind == TextLocation::Kind::spot) return o->location.name;
   return "";
 }
 

@@ -112,7 +112,8 @@ std::optional<std::string> related_spot(const std::string& head, const std::stri
 std::string relation_of(const std::string& phrase);
 
 /// Where an object is meant to be: the spot the text before `at` puts it on, else its spot in
-/// the world; empty when neither is known.
+/// the world (an object in a stack or a bowl: that of the stack's base); empty when neither is
+/// known.
 std::string spot_of_object(const std::string& text, std::size_t at, const std::string& object,
                            const TextWorld& world);
 

@@ -385,16 +385,43 @@ std::string only_stack_base(const TextWorld& world) {
 /// stack"). A phrase that cannot be grounded (nothing stands there, two areas hold something
 /// there, no stack or several) is marked ungrounded: not understood.
 std::string resolve_stacks(std::string s, const TextWorld& world) {
-  if (!contains_any(s, {"the block ", "the cube ", "the object ", "the one ", "whichever ",
-                        "whatever ", "stack", "tower", "pile", "heap"}))
+  if (!contains_any(s, {"the block ", "the cube ", "the object ", "the one ", "the thing ",
+                        "whichever ", "whatever ", "what ", "stack", "tower", "pile", "heap"}))
     return s;
+  std::smatch m;
+  // "the left stack", "the top right pile": the stack on that spot.
+  static const std::regex stack_by_spot(
+      R"(\bthe ((?:top|bottom) (?:left|right)|left|right|top|bottom|middle) (stack|pile|tower|heap)\b)");
+  while (search(s, m, stack_by_spot, {"stack", "pile", "tower", "heap"})) {
+    const std::string where = m[1];
+    const std::string spot = where == "middle"                      ? "middle"
+                             : where.find(' ') != std::string::npos ? where + " corner"
+                                                                    : where + " side";
+    s = m.prefix().str() + "the " + m[2].str() + " on the " + spot + m.suffix().str();
+  }
+  static const std::regex stack_by_spot_name("\\bthe (" + kSpotAlternatives +
+                                             ") (stack|pile|tower|heap)\\b");
+  while (search(s, m, stack_by_spot_name, {"stack", "pile", "tower", "heap"}))
+    s = m.prefix().str() + "the " + m[2].str() + " on the " + m[1].str() + m.suffix().str();
+  // "the red block's stack": the stack the red block is in; "the block (sitting) on the red
+  // block": what rests on it.
+  static const std::regex stack_of(
+      R"(\bthe ((?:red|blue|yellow|green) block)'s (?:stack|pile|tower|heap)\b)");
+  while (search(s, m, stack_of, {"'s "}))
+    s = m.prefix().str() + "the " + top_of(world, m[1]) + m.suffix().str();
+  static const std::regex resting_on(
+      R"(\bthe (?:block|cube|object|one|thing)(?: (?:that|which))?(?: (?:sits|stands|is|lies|rests|sitting|standing|lying|resting|is sitting|is standing|is resting))? on (?:top of )?the ((?:red|blue|yellow|green) block)\b)");
+  for (int guard = 0; guard < 4 && search(s, m, resting_on, {" on "}); ++guard) {
+    const auto above = world.on_top_of(m[1]);
+    s = m.prefix().str() + (above.size() == 1 ? "the " + above.front() : ungrounded(m.str())) +
+        m.suffix().str();
+  }
   static const std::string where =
       R"((?: (?:that|which))?(?: (?:sits|stands|is|lies|rests|sitting|standing|lying|resting|is sitting|is standing|now|currently))? (?:on|in|at) the ()" +
       kSpotAlternatives + R"()\b)";
   static const std::regex on_spot(
-      R"(\b(?:the|whichever|whatever) (?:top )?(?:block|cube|object|one|thing|stack|tower|pile|heap)(?: of blocks)?)" +
+      R"(\b(?:(?:the|whichever|whatever) (?:top )?(?:block|cube|object|one|thing|stack|tower|pile|heap)(?: of blocks)?|whatever|what))" +
       where);
-  std::smatch m;
   std::size_t from = 0;
   for (int guard = 0; guard < 8; ++guard) {
     const std::string tail = s.substr(from);
@@ -465,6 +492,23 @@ std::string resolve_shared_places(std::string s, const TextWorld& world) {
     if (first.empty() || second.empty() || first == second) break;
     s = m.prefix().str() + "the " + m[1].str() + " on the " + m[5].str() + " of the " + first +
         " and the " + m[3].str() + " on the " + m[5].str() + " of the " + second + m.suffix().str();
+  }
+  // "put A on the kitchen counter (in the kitchen) and B on S ...": two placements, the first to
+  // an area or a room (not "put A and B" on what follows).
+  static const std::regex area_then_object(
+      R"(\bthe (?:red|blue|yellow|green) (?:block|bowl) (?:on|onto|to|in|into) the ([a-z]+(?: [a-z]+){0,2}?)( and)( the (?:red|blue|yellow|green) (?:block|bowl) (?:on|onto|to|in|into) the ))");
+  std::size_t from = 0;
+  for (int guard = 0; guard < 4; ++guard) {
+    const std::string tail = s.substr(from);
+    if (!std::regex_search(tail, m, area_then_object)) break;
+    const std::string named = m[1];
+    const bool is_room = std::any_of(world.areas.begin(), world.areas.end(),
+                                     [&](const TextArea& a) { return a.room == named; });
+    const auto and_at = from + static_cast<std::size_t>(m.position(2));
+    from = and_at + static_cast<std::size_t>(m.length(2));
+    if (area_named(world, named).empty() && !is_room) continue;
+    s = s.substr(0, and_at) + ", and put" + s.substr(and_at + 4);
+    from = and_at + 9;
   }
   return s;
 }
@@ -644,6 +688,13 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "",
       {"so"}};
   s = rewritten(s, so_that);
+  // "in the spot left of the blue block": the spot beside it.
+  static const Rewrite spot_beside_object{
+      std::regex(
+          R"(\b(?:on|in|at|to|onto) the (?:spot|place|position|square) (?:to the |just |directly |immediately )?(left|right) of the ((?:red|blue|yellow|green) (?:block|bowl))\b)"),
+      "to the $1 of the $2",
+      {"left of", "right of"}};
+  s = rewritten(s, spot_beside_object);
   // "to the left of the blue block": the spot beside where the block is (or goes).
   static const Rewrite beside_object{
       std::regex(

@@ -505,6 +505,14 @@ TEST(InstructionReading, StacksAndWhatStandsOnAPlace) {
   // As a landmark the stack is where it stands.
   EXPECT_EQ(reading("Place the green block one spot to the right of the stack.", stacked),
             "green block -> middle\n");
+  EXPECT_EQ(reading("Put the yellow block on the red block's stack.", stacked),
+            "yellow block -> blue block\n");
+  EXPECT_EQ(reading("Place the yellow block on the block sitting on the red block.", stacked),
+            "yellow block -> blue block\n");
+  EXPECT_EQ(reading("Put the green block on top of the left stack.", stacked),
+            "green block -> blue block\n");
+  EXPECT_EQ(reading("Put the green block beside the left stack, on its right.", stacked),
+            "green block -> middle\n");
   // A stack the instruction builds, where its base stands.
   EXPECT_EQ(reading("Stack the blue block on the yellow block where it stands, and put the green "
                     "block on the side opposite the stack."),
@@ -549,6 +557,20 @@ TEST(InstructionReading, OnePlaceSharedByTargetsInTwoAreas) {
     EXPECT_EQ(goal->placements[1].target.area, "living room table") << instruction;
     EXPECT_EQ(goal->placements[1].target.name, "top right corner") << instruction;
   }
+  // A placement to an area, then one to a spot of the other area: two placements (before, "put
+  // A and B" on the spot).
+  auto goal = parse_instruction(
+      "Put the red block on the kitchen counter and the blue block on the bottom left corner of "
+      "the living room table.",
+      *w, lexicon);
+  ASSERT_TRUE(goal) << goal.error().message;
+  ASSERT_EQ(goal->placements.size(), 2u);
+  EXPECT_EQ(goal->placements[0].object, "red block");
+  EXPECT_EQ(goal->placements[0].target.kind, Target::Kind::room);
+  EXPECT_EQ(goal->placements[0].target.name, "kitchen");
+  EXPECT_EQ(goal->placements[1].object, "blue block");
+  EXPECT_EQ(goal->placements[1].target.area, "living room table");
+  EXPECT_EQ(goal->placements[1].target.name, "bottom left corner");
 }
 
 TEST(SymbolicPlan, ABowlOnAShelfNoArmReachesComesToTheTableAndOffItsHandoverBeforeItIsFilled) {
