@@ -106,7 +106,17 @@ std::string world_key(const TextWorld& world) {
 }
 
 std::optional<TextWorld> ReferenceContext::remembered_world(const std::string& observation) const {
-  return worlds_.get(observation, [&]() -> std::optional<TextWorld> {
+  return *world_of(observation);
+}
+
+std::string ReferenceContext::scene_of(const std::string& prompt) const {
+  return reference::scene_of(prompt,
+                             [&](const std::string& text) { return world_of(text)->has_value(); });
+}
+
+std::shared_ptr<const std::optional<TextWorld>> ReferenceContext::world_of(
+    const std::string& observation) const {
+  return worlds_.shared(observation, [&]() -> std::optional<TextWorld> {
     auto parsed = parse_world_text(observation);
     if (!parsed) return std::nullopt;
     TextWorld world = *parsed;
@@ -143,9 +153,11 @@ Result<GoalSpec> ReferenceContext::goal_for(const TextWorld& full_world,
   // The reading sees only its part of the world, so worlds that differ elsewhere (another
   // robot's view, other constraints, reachability) share one reading.
   const TextWorld world = reading_world(full_world);
-  // The misreading channels draw from the instruction's own words: with them, two instructions
-  // of one normalised text may be read differently.
-  const bool misreads = noise_.misread > 0 || noise_.containment_misread > 0;
+  // The misreading channels (and location_noise's grounding of shared spot names) draw from
+  // the instruction's own words: with them, two instructions of one normalised text may be read
+  // differently.
+  const bool misreads =
+      noise_.misread > 0 || noise_.containment_misread > 0 || noise_.location_noise > 0;
   const std::string key =
       (misreads ? instruction + '\x1d' + text : text) + '\x1d' + world_key(world);
   return goals_.get(key, [&]() -> Result<GoalSpec> {
@@ -161,6 +173,10 @@ Result<GoalSpec> ReferenceContext::goal_for(const TextWorld& full_world,
     if (noise_.containment_misread > 0) {
       std::mt19937_64 generator = rng(instruction, 0xC0274141ull);
       read = misread_containment(std::move(read), world, noise_.containment_misread, generator);
+    }
+    if (noise_.location_noise > 0) {
+      std::mt19937_64 generator = rng(instruction, 0x5A3EA4EAull);
+      read = misground_shared_places(std::move(read), world, noise_.location_noise, generator);
     }
     return read;
   });
