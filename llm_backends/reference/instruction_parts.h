@@ -5,6 +5,7 @@
 // pieces (instruction_clauses.cpp: mentions, clause splitting, fixed patterns). Internal to
 // llm_backends/reference; documented in docs/reference-model.md.
 
+#include <algorithm>
 #include <optional>
 #include <regex>
 #include <string>
@@ -78,7 +79,11 @@ inline std::string ungrounded_phrase(const std::string& text) {
   const auto open = text.find('\x01');
   if (open == std::string::npos) return "";
   const auto close = text.find('\x02', open);
-  return text.substr(open + 1, close == std::string::npos ? std::string::npos : close - open - 1);
+  std::string phrase =
+      text.substr(open + 1, close == std::string::npos ? std::string::npos : close - open - 1);
+  // A phrase marked again by a later rewrite holds the inner marks: they are not words.
+  phrase.erase(std::remove(phrase.begin(), phrase.end(), '\x01'), phrase.end());
+  return phrase;
 }
 
 /// "the red block and the yellow block" for a list of colours and a kind.

@@ -386,7 +386,8 @@ std::string only_stack_base(const TextWorld& world) {
 /// there, no stack or several) is marked ungrounded: not understood.
 std::string resolve_stacks(std::string s, const TextWorld& world) {
   if (!contains_any(s, {"the block ", "the cube ", "the object ", "the one ", "the thing ",
-                        "whichever ", "whatever ", "what ", "stack", "tower", "pile", "heap"}))
+                        "whichever ", "whatever ", "what ", "stack", "tower", "pile", "heap",
+                        "middle block", "middle one", "centre block", "center block"}))
     return s;
   std::smatch m;
   // "the left stack", "the top right pile": the stack on that spot.
@@ -409,6 +410,54 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
       R"(\bthe ((?:red|blue|yellow|green) block)'s (?:stack|pile|tower|heap)\b)");
   while (search(s, m, stack_of, {"'s "}))
     s = m.prefix().str() + "the " + top_of(world, m[1]) + m.suffix().str();
+  // "the block to the right of the red block", "the one behind it": what stands on the spot in
+  // that direction from the object's spot; "on the middle block": the block in the middle.
+  static const std::regex beside_object(
+      R"(\bthe (?:block|cube|object|one|thing)(?: that is| which is| sitting| standing)?(?: directly| just| immediately| right)? (?:(?:to the |on the )?(left|right) of|(behind|in front of|below|under|beneath|underneath|above|over)) the ((?:red|blue|yellow|green) (?:block|bowl))\b)");
+  for (int guard = 0; guard < 4 && search(s, m, beside_object,
+                                          {"left of", "right of", "behind", "front of", "below",
+                                           "under", "beneath", "above", "over"});
+       ++guard) {
+    const std::string said = m[2].str();
+    const TextObject* reference = world.object(m[3]);
+    if (reference && (said == "below" || said == "under" || said == "beneath" ||
+                      said == "underneath" || said == "above" || said == "over")) {
+      // In a stack "below" and "above" are the levels next to it; on the table the spot.
+      const bool down = said != "above" && said != "over";
+      const auto above = world.on_top_of(m[3]);
+      std::string level;
+      if (down && reference->location.kind == TextLocation::Kind::object)
+        level = reference->location.name;
+      if (!down && above.size() == 1) level = above.front();
+      if (!level.empty() || !world.on_top_of(m[3]).empty() ||
+          reference->location.kind == TextLocation::Kind::object) {
+        s = m.prefix().str() + (level.empty() ? ungrounded(m.str()) : "the " + level) +
+            m.suffix().str();
+        continue;
+      }
+    }
+    const std::string relation = m[1].matched            ? m[1].str()
+                                 : said == "behind"      ? "above"
+                                 : said == "in front of" ? "below"
+                                 : said == "over"        ? "above"
+                                 : said == "under" || said == "beneath" || said == "underneath"
+                                     ? "below"
+                                     : said;
+    const std::string from =
+        spot_of_object(s, static_cast<std::size_t>(m.position(0)), m[3], world);
+    const auto spot = from.empty() ? std::nullopt : related_spot("spot", relation, from);
+    std::string top;
+    if (spot) {
+      std::string none;
+      top = top_at_spot(world, *spot, none);
+    }
+    s = m.prefix().str() + (top.empty() ? ungrounded(m.str()) : "the " + top) + m.suffix().str();
+  }
+  static const Rewrite middle_block{
+      std::regex(R"(\b(on|onto|on top of) the (?:middle|centre|center) (?:block|one|cube)\b)"),
+      "$1 the block in the middle",
+      {"middle ", "centre ", "center "}};
+  s = rewritten(s, middle_block);
   static const std::regex resting_on(
       R"(\bthe (?:block|cube|object|one|thing)(?: (?:that|which))?(?: (?:sits|stands|is|lies|rests|sitting|standing|lying|resting|is sitting|is standing|is resting))? on (?:top of )?the ((?:red|blue|yellow|green) block)\b)");
   for (int guard = 0; guard < 4 && search(s, m, resting_on, {" on "}); ++guard) {

@@ -493,6 +493,13 @@ TEST(InstructionReading, StacksAndWhatStandsOnAPlace) {
   EXPECT_EQ(reading("Stack the yellow block on whichever block sits in the left side."),
             "yellow block -> red block\n");
   EXPECT_EQ(reading("Move the block on the top side to the middle."), "yellow block -> middle\n");
+  // What stands beside an object (the blue block is right of the middle, which is empty).
+  EXPECT_EQ(reading("Put the green block on the block to the right of the yellow block.")
+                .rfind("error: I do not understand 'the block", 0),
+            0u);
+  EXPECT_EQ(reading("Put the yellow block on the block left of the blue block.",
+                    world(object("red bowl", "middle"))),
+            "yellow block -> red bowl\n");
   // A stack named by its place, or the world's one stack: its top is the support.
   const TextWorld stacked = world_with_a_stack();
   EXPECT_EQ(reading("Put the green block on the stack on the left side.", stacked),
@@ -508,6 +515,10 @@ TEST(InstructionReading, StacksAndWhatStandsOnAPlace) {
   EXPECT_EQ(reading("Put the yellow block on the red block's stack.", stacked),
             "yellow block -> blue block\n");
   EXPECT_EQ(reading("Place the yellow block on the block sitting on the red block.", stacked),
+            "yellow block -> blue block\n");
+  EXPECT_EQ(reading("Put the yellow block on the block under the blue block.", stacked),
+            "yellow block -> red block\n");
+  EXPECT_EQ(reading("Put the yellow block on the block above the red block.", stacked),
             "yellow block -> blue block\n");
   EXPECT_EQ(reading("Put the green block on top of the left stack.", stacked),
             "green block -> blue block\n");
