@@ -98,7 +98,15 @@ Result<std::map<std::string, Skill>> parse_execute_block(const std::string& repl
 std::vector<std::string> check_feasibility(const Environment& env, const WorldState& state,
                                            const std::map<std::string, Skill>& actions) {
   std::vector<std::string> reasons;
-  std::map<std::string, std::string> mover, placer;  // object -> robot moving it / placing onto it
+  std::map<std::string, std::string> mover;   // object -> robot moving it
+  std::map<std::string, std::string> placer;  // place (an object, or an area's spot) -> robot
+  // A spot target is the spot of that name in the placing arm's own area: in a world whose areas
+  // share spot names (Environment C), two arms placing on "middle" of two areas do not conflict.
+  const auto place_key = [&env](const std::string& robot, const std::string& target) {
+    const ArmSpec* arm = env.find_arm(robot);
+    if (arm == nullptr || env.find_object(target) != nullptr) return target;
+    return arm->area + "\n" + target;
+  };
   // The arms whose skill may start, with the end-effector positions of its grasp and place.
   std::vector<std::pair<const ArmSpec*, ArmWaypoints>> goal_poses;
   for (const auto& [robot, skill] : actions) {
@@ -115,11 +123,12 @@ std::vector<std::string> check_feasibility(const Environment& env, const WorldSt
     }
     mover.emplace(skill.object, robot);
     if (skill.kind == SkillKind::pick_and_place) {
-      if (auto it = placer.find(skill.target); it != placer.end()) {
+      const std::string place = place_key(robot, skill.target);
+      if (auto it = placer.find(place); it != placer.end()) {
         reasons.push_back(robot + " and " + it->second + " both place on " + skill.target +
                           " in the same round");
       }
-      placer.emplace(skill.target, robot);
+      placer.emplace(place, robot);
     }
   }
   for (const auto& [robot, skill] : actions) {

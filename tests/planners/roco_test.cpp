@@ -70,6 +70,24 @@ TEST(RocoFeasibility, ReportsConstraintsReachAndConflicts) {
                   .empty());
 }
 
+TEST(RocoFeasibility, ArmsOfTwoAreasPlaceOnSpotsOfOneNameWithoutConflict) {
+  // Environment C: the living room table and the kitchen counter both have a "middle".
+  const Environment env = fixtures::shipped_environment("C");
+  const WorldState state = fixtures::shipped_placement("C", "L3");
+  EXPECT_TRUE(roco::check_feasibility(env, state,
+                                      {{"robot1", Skill::pick_and_place("red bowl", "middle")},
+                                       {"robot3", Skill::pick_and_place("red block", "middle")}})
+                  .empty());
+  // Two arms of one area on one spot still conflict.
+  const auto reasons =
+      roco::check_feasibility(env, state,
+                              {{"robot1", Skill::pick_and_place("red bowl", "middle")},
+                               {"robot2", Skill::pick_and_place("blue bowl", "middle")}});
+  EXPECT_NE(std::find(reasons.begin(), reasons.end(),
+                      "robot2 and robot1 both place on middle in the same round"),
+            reasons.end());
+}
+
 TEST(RocoPrivateView, ShowsTheOtherArmsWithoutTheirConstraintsAndTheAgentsOwnReach) {
   std::string observation =
       "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach 1.10 "
