@@ -101,15 +101,22 @@ CellText cell_text(const Table& t, const RenderOptions& o, const std::string& ro
                    const std::string& method, const std::string& env, Metric m) {
   CellText c;
   const CellStats* s = t.find(row, method, env);
-  const auto v = s ? metric_value(*s, m) : std::nullopt;
+  // Our value as a flag and a number, not an optional: GCC 12 warns of a read of an unset
+  // optional in the difference below (-Wmaybe-uninitialized) although it is tested.
+  bool have_ours = false;
+  double ours = 0;
   if (s) {
-    c.ours = v ? format_metric(m, *v) : "-";
+    if (const auto v = metric_value(*s, m)) {
+      have_ours = true;
+      ours = *v;
+    }
+    c.ours = have_ours ? format_metric(m, ours) : "-";
     c.best = best_methods(t, row, env, m).count(method) > 0;
   }
   if (const PaperCell* p = paper_cell(o, t, row, method, env)) {
     const auto pv = paper_value(*p, m);
     c.paper = pv ? format_metric(m, *pv) : std::string("-");
-    if (pv && v) c.diff = format_diff(m, *v - *pv);
+    if (pv && have_ours) c.diff = format_diff(m, ours - *pv);
   }
   return c;
 }
