@@ -5,6 +5,7 @@
 // pieces (instruction_clauses.cpp: mentions, clause splitting, fixed patterns). Internal to
 // llm_backends/reference; documented in docs/reference-model.md.
 
+#include <algorithm>
 #include <optional>
 #include <regex>
 #include <string>
@@ -78,7 +79,11 @@ inline std::string ungrounded_phrase(const std::string& text) {
   const auto open = text.find('\x01');
   if (open == std::string::npos) return "";
   const auto close = text.find('\x02', open);
-  return text.substr(open + 1, close == std::string::npos ? std::string::npos : close - open - 1);
+  std::string phrase =
+      text.substr(open + 1, close == std::string::npos ? std::string::npos : close - open - 1);
+  // A phrase marked again by a later rewrite holds the inner marks: they are not words.
+  phrase.erase(std::remove(phrase.begin(), phrase.end(), '\x01'), phrase.end());
+  return phrase;
 }
 
 /// "the red block and the yellow block" for a list of colours and a kind.
@@ -112,7 +117,8 @@ std::optional<std::string> related_spot(const std::string& head, const std::stri
 std::string relation_of(const std::string& phrase);
 
 /// Where an object is meant to be: the spot the text before `at` puts it on, else its spot in
-/// the world; empty when neither is known.
+/// the world (an object in a stack or a bowl: that of the stack's base); empty when neither is
+/// known.
 std::string spot_of_object(const std::string& text, std::size_t at, const std::string& object,
                            const TextWorld& world);
 
