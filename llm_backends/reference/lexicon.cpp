@@ -253,6 +253,9 @@ void WordNet::read_without_seeks() {
   // Synsets are read at random places, and Lexicon keeps what it needs of them: only the
   // index files keep their blocks.
   static std::size_t no_budget = BlockFile::kBlocksKept;
+  // The replaced streams stay open to the end of the process, as the library's own do; the
+  // list keeps their BlockFiles reachable, so that a leak checker does not count them as lost.
+  static auto* const open_files = new std::vector<BlockFile*>();
   for (FILE** files : {indexfps, datafps}) {
     for (int pos = 1; pos <= NUMPARTS; ++pos) {
       FILE*& file = files[pos];
@@ -269,6 +272,7 @@ void WordNet::read_without_seeks() {
         BlockFile::close(blocked);
         continue;
       }
+      open_files->push_back(blocked);
       // A small buffer: every search seeks, and each seek discards what the buffer holds.
       setvbuf(replacement, nullptr, _IOFBF, 512);
       // The library reads a character at a time; wordnet_lock() already serialises every call.
