@@ -1,4 +1,5 @@
 #include "llm_backends/reference/error_channels.h"
+#include "util/regex.h"
 
 #include <algorithm>
 #include <cctype>
@@ -182,12 +183,12 @@ void misremember_locations(TextWorld& world, double rate, std::mt19937_64& rng) 
 int description_count(std::string_view instruction) {
   // Colours by a thing ("the colour of", "-coloured") or a class (warm, cool); places by order
   // (clockwise), opposition, adjacency, or where something is.
-  static const std::regex cue(
+  static const Regex cue(
       R"(\b(colou?r of|colou?red|warm|cool|clockwise|counterclockwise|anticlockwise|opposite|diagonally|beside|next to|adjacent|where .{1,40} (is|are) now|same colou?r)\b)",
-      std::regex::icase);
+      Regex::icase);
   const std::string text(instruction);
   return static_cast<int>(
-      std::distance(std::sregex_iterator(text.begin(), text.end(), cue), std::sregex_iterator()));
+      std::distance(RegexIterator(text.begin(), text.end(), cue), RegexIterator()));
 }
 
 GoalSpec misread_goal(GoalSpec goal, const TextWorld& world, int descriptions, double rate,

@@ -1,4 +1,5 @@
 #include "llm_backends/reference/instruction.h"
+#include "util/regex.h"
 
 #include <algorithm>
 #include <cstring>
@@ -199,10 +200,10 @@ class InstructionParser {
     }
     // A place noun outside every spot the clause names ("the topmost side of the counter") is a
     // place the model did not read: not understood, rather than read without it.
-    static const std::regex place_noun(R"(\b(?:side|corner|edge)\b)");
-    static const std::regex choice_before(
+    static const Regex place_noun(R"(\b(?:side|corner|edge)\b)");
+    static const Regex choice_before(
         R"(\b(?:own|different|separate|distinct|each|every|per|a|any|one|either|same|opposite)(?: [a-z]+)? $)");
-    for (std::sregex_iterator it(clause.begin(), clause.end(), place_noun), e; it != e; ++it) {
+    for (RegexIterator it(clause.begin(), clause.end(), place_noun), e; it != e; ++it) {
       const auto at = static_cast<std::size_t>(it->position(0));
       const bool in_spot = std::any_of(mentions.begin(), mentions.end(), [&](const Mention& m) {
         return m.kind == Mention::Kind::spot && m.position <= at && at < m.end;
@@ -315,8 +316,7 @@ class InstructionParser {
       // "the cool blocks on the two left corners and the warm blocks on the two right corners".
       std::size_t from = 0;
       std::vector<std::string> names;
-      for (std::sregex_iterator g(clause.begin(), clause.end(), grammar().corner_group), e; g != e;
-           ++g) {
+      for (RegexIterator g(clause.begin(), clause.end(), grammar().corner_group), e; g != e; ++g) {
         const auto at = static_cast<std::size_t>(g->position(0));
         std::vector<std::string> group;
         for (const auto* o : objects) {
@@ -477,20 +477,20 @@ class InstructionParser {
 
   /// The colours the clause calls the top level ("red at the top", "red last").
   static std::set<std::string> top_levels(const std::string& clause) {
-    static const std::regex top(
+    static const Regex top(
         R"(\b(red|blue|yellow|green) (?:block |one )?(?:at the top|on top|on the top|last|highest|uppermost|at the end)\b(?! (?:side|left|right|corner)))");
     std::set<std::string> colours;
-    for (std::sregex_iterator it(clause.begin(), clause.end(), top), e; it != e; ++it)
+    for (RegexIterator it(clause.begin(), clause.end(), top), e; it != e; ++it)
       colours.insert((*it)[1]);
     return colours;
   }
 
   /// The colours the clause calls the bottom level ("green first", "blue lowest").
   static std::set<std::string> bottom_levels(const std::string& clause) {
-    static const std::regex bottom(
+    static const Regex bottom(
         R"(\b(red|blue|yellow|green) (?:block |one )?(?:first|lowest|at the bottom|at the base|on the bottom)\b(?! (?:side|left|right|corner)))");
     std::set<std::string> colours;
-    for (std::sregex_iterator it(clause.begin(), clause.end(), bottom), e; it != e; ++it)
+    for (RegexIterator it(clause.begin(), clause.end(), bottom), e; it != e; ++it)
       colours.insert((*it)[1]);
     return colours;
   }

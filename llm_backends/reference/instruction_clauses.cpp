@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "llm_backends/reference/instruction_parts.h"
+#include "util/regex.h"
 
 namespace lipbench::llm::reference::reading {
 
@@ -288,17 +289,17 @@ std::vector<std::string> split_sentences(const std::string& text) {
 }
 
 std::vector<std::string> split_clauses(const std::string& sentence) {
-  static const std::regex verbs(
+  static const Regex verbs(
       R"(^(put|place|stack|move|set|bring|arrange|pile|build|transfer|carry|drop|position|take|make|keep|leave|swap|fill|empty|gather|return|line)\b)");
   // A clause with its own subject: "..., and the yellow block ends up in the kitchen".
-  static const std::regex subject(
+  static const Regex subject(
       R"(^(?:the )?(?:(?:red|blue|yellow|green) (?:block|bowl)|it) (?:goes|go|ends?|should|must|is|are|stays?|remains?|needs?|has|have|belongs?|sits?|will|can|shall|wants?|gets?)\b)");
-  static const std::regex place_phrase(R"( (?:on|in|to|at) )");
-  static const std::regex joiner(
+  static const Regex place_phrase(R"( (?:on|in|to|at) )");
+  static const Regex joiner(
       R"((?:,\s*|\s+)(?:and\s+then|then|and|after that|finally|also)\s+|,\s+)");
   std::vector<std::string> clauses;
   std::size_t start = 0;
-  for (std::sregex_iterator it(sentence.begin(), sentence.end(), joiner), end; it != end; ++it) {
+  for (RegexIterator it(sentence.begin(), sentence.end(), joiner), end; it != end; ++it) {
     std::size_t after = static_cast<std::size_t>(it->position(0) + it->length(0));
     std::string rest = sentence.substr(after);
     // A subject starts a clause only after a clause that has its place already ("put A on S and
@@ -355,8 +356,8 @@ std::string unknown_objects(const std::string& text) {
       "they",      "for",    "so",         "not",        "but",
       "except",    "than",   "what",       "where",      "when",
       "whose",     "new",    "base"};
-  static const std::regex object(R"(\b([a-z]+(?:-[a-z]+)*) (?:blocks?|bowls?)\b)");
-  for (std::sregex_iterator it(text.begin(), text.end(), object), e; it != e; ++it) {
+  static const Regex object(R"(\b([a-z]+(?:-[a-z]+)*) (?:blocks?|bowls?)\b)");
+  for (RegexIterator it(text.begin(), text.end(), object), e; it != e; ++it) {
     if (!modifiers.count((*it)[1])) return it->str();
   }
   return "";

@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "llm_backends/reference/instruction_parts.h"
+#include "util/regex.h"
 
 namespace lipbench::llm::reference::reading {
 
@@ -82,12 +83,12 @@ std::string spot_of_object(const std::string& text, std::size_t at, const std::s
                            const TextWorld& world) {
   // "the blue block on S", also with a few words between that are not a clause's joiner ("the
   // blue block goes on S", "move the blue block over to S").
-  static const std::regex put_there(
+  static const Regex put_there(
       "\\bthe (" + kObjectAlternatives +
       ")(?: (?!and\\b|then\\b|the\\b|it\\b|put\\b|place\\b)[a-z]+){0,3} (?:on|in|at|to) the (" +
       kSpotAlternatives + ")\\b");
   std::string before = text.substr(0, at), spot;
-  for (std::sregex_iterator it(before.begin(), before.end(), put_there), e; it != e; ++it) {
+  for (RegexIterator it(before.begin(), before.end(), put_there), e; it != e; ++it) {
     if ((*it)[1] == object) spot = (*it)[2];
   }
   if (!spot.empty()) return spot;
@@ -152,10 +153,9 @@ std::string chosen_spot(const std::vector<std::string>& candidates, const std::s
 }
 
 std::string latest_object(const std::string& text, const TextWorld& world) {
-  static const std::regex named("\\b(?:" + kObjectAlternatives + ")\\b");
+  static const Regex named("\\b(?:" + kObjectAlternatives + ")\\b");
   std::string object;
-  for (std::sregex_iterator it(text.begin(), text.end(), named), e; it != e; ++it)
-    object = it->str();
+  for (RegexIterator it(text.begin(), text.end(), named), e; it != e; ++it) object = it->str();
   return object == "bowl" ? only_bowl(world) : object;
 }
 
@@ -164,10 +164,10 @@ std::string referenced_spot(const std::string& text, std::size_t at, const std::
   if (grid_of(ref)) return ref;
   std::string object = ref;
   if (ref == "it" || ref == "that") {
-    static const std::regex last_spot("\\b(" + kSpotAlternatives + ")\\b");
+    static const Regex last_spot("\\b(" + kSpotAlternatives + ")\\b");
     const std::string before = text.substr(0, at);
     std::string spot;
-    for (std::sregex_iterator it(before.begin(), before.end(), last_spot), e; it != e; ++it)
+    for (RegexIterator it(before.begin(), before.end(), last_spot), e; it != e; ++it)
       spot = (*it)[1];
     if (!spot.empty()) return spot;
     object = latest_object(before, world);
@@ -230,7 +230,7 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
       R"((?: side| hand side| end| corner| spot| square| cell| position| one| place| point)?)";
   // An area between a place's head and its relation goes after the relation: "the corner of the
   // living room table farthest from X" is "the corner farthest from X of the living room table".
-  static const std::regex area_first(
+  static const Regex area_first(
       R"(\bthe (corner|side|spot|place|position|square) (?:of|on) the ((?:living room |kitchen )?(?:table|counter)) ((?:that is |which is )?(?:closest|nearest|farthest|furthest|most distant|opposite|across|facing|diagonally|directly|next|adjacent|left of|right of|above|below|behind|between)\b[^,;.]*?)(?=$|[,;.]| and ))");
   if (contains_any(s, {"corner of the", "side of the", "spot of the", "place of the",
                        "position of the", "square of the", "corner on the", "side on the",
@@ -245,15 +245,15 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
   }
   // Rows and columns of the grid: "the middle of the top row", "the top row, in the middle", "the
   // bottom of the left column", "the left column, at the bottom".
-  static const std::regex along_row(R"(\bthe (left|right|middle)(?:most)?)" + position +
-                                    R"( (?:of|in|on) the (top|bottom|middle) row\b)");
-  static const std::regex row_then(
+  static const Regex along_row(R"(\bthe (left|right|middle)(?:most)?)" + position +
+                               R"( (?:of|in|on) the (top|bottom|middle) row\b)");
+  static const Regex row_then(
       R"(\bthe (top|bottom|middle) row,? (?:in|on|at|to|towards|toward) the (left|right|middle)(?:most)?)" +
       position + R"(\b)");
-  static const std::regex along_column(
+  static const Regex along_column(
       R"(\bthe (top|bottom|middle)(?:most)?)" + position +
       R"( (?:of|in|on) the (left|right|middle)(?: side| hand side)? column\b)");
-  static const std::regex column_then(
+  static const Regex column_then(
       R"(\bthe (left|right|middle)(?: side| hand side)? column,? (?:in|on|at|to|towards|toward) the (top|bottom|middle)(?:most)?)" +
       position + R"(\b)");
   for (int guard = 0; guard < 8; ++guard) {
@@ -277,7 +277,7 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
   }
   // The spot an object is on: "the corner the yellow block is on", "the side that the blue block
   // stands on" (where it is in the world).
-  static const std::regex spot_object_is_on(
+  static const Regex spot_object_is_on(
       "\\bthe (?:corner|side|spot|place|position|square) (?:that |which )?the (" +
       kObjectAlternatives +
       R"() (?:is|was|stands|stood|sits|sat|lies|lay|rests)(?: currently| now)? (?:on|in|at)\b)");
@@ -291,20 +291,20 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
   // Free places are the model's choice, which prefers a free spot: "an empty corner next to X",
   // "the free corner on the top side", "the bottom corner that is not occupied".
   static const Rewrite free_place{
-      std::regex(
+      Regex(
           R"(\b(?:an?|the|any|one) (?:empty|free|unoccupied|vacant|open|available|clear|unused) (corner|side|spot|place|position|square)\b)"),
       "a $1",
       {"empty", "free", "unoccupied", "vacant", "open", "available", "clear", "unused"}};
   s = rewritten(s, free_place);
   static const Rewrite that_is_free{
-      std::regex(
+      Regex(
           R"(\b(?:that|which) (?:is|is still|are) (?:empty|free|unoccupied|vacant|open|available|clear|not occupied|not taken|not in use)\b)"),
       "",
       {"empty", "free", "unoccupied", "vacant", "open", "available", "clear", "not "}};
   s = rewritten(s, that_is_free);
   // Diagonal neighbours: "the corner to the upper right of the middle", "the spot to the lower
   // left of the green block", "put the red block to the bottom right of the middle".
-  static const std::regex diagonal(
+  static const Regex diagonal(
       R"(\b(?:the (corner|spot|place|position|square) (?:that is |which is |lying )?)?(?:diagonally |directly |just |immediately )?(?:to|on|at) the (top|bottom) (left|right)(?: corner)? of (?:the )?()" +
       kSpotAlternatives + "|" + kObjectAlternatives + "|it)\\b");
   for (int guard = 0;
@@ -324,7 +324,7 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
   // The row or column of an object with a place along it: "in the same row as the green block,
   // on the left", "the same column as the red block, at the bottom". Without the place (or "in
   // line with X") the spot is not grounded: left as it is, a residue.
-  static const std::regex same_line(
+  static const Regex same_line(
       "\\b(?:in|along|on|at) the same (row|column) as the (" + kObjectAlternatives +
       R"(),? (?:in|on|at|to|towards|toward) the (left|right|top|bottom|middle)(?: side| end)?\b)");
   for (int guard = 0; guard < 4 && search(s, m, same_line, {"same row", "same column"}); ++guard) {
@@ -340,7 +340,7 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
   }
   // The corner of two sides: "the corner where the top and left sides meet", "the corner between
   // the bottom side and the right side", "the corner shared by ...".
-  static const std::regex corner_of_sides(
+  static const Regex corner_of_sides(
       R"(\bthe corner (?:that is |which is )?(?:where|at which|between|shared by|of|joining|connecting|common to|formed by|that joins|that connects|which joins|which connects|at the meeting of|at the junction of|touching|that touches) (?:both )?the (top|bottom|left|right)(?: side| edge)?,? (?:meets|and|and where) (?:the )?(top|bottom|left|right) (?:sides?|edges?)(?: meet| come together| join| touch)?\b)");
   while (
       search(s, m, corner_of_sides,
@@ -355,14 +355,14 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
   }
   // The middle of a side is that side's spot: "the middle of the bottom side".
   static const Rewrite middle_of_side{
-      std::regex(
+      Regex(
           R"(\bthe (?:middle|midpoint|mid point|halfway point|centre|center)(?: point)? of the ((?:top|bottom|left|right) side)\b)"),
       "the $1",
       {" of the "}};
   s = rewritten(s, middle_of_side);
   // A spot of a kind between two places: "the side between the top left and top right corners".
   static const std::string place = "(" + kSpotAlternatives + "|" + kObjectAlternatives + ")";
-  static const std::regex kind_between(
+  static const Regex kind_between(
       R"(\bthe (corner|side|spot|place|position|square|point) (?:that is |which is |lying |that lies )?(?:right |directly |exactly |halfway |midway )?between (?:the )?)" +
       place + " and (?:the )?" + place + R"(\b)");
   for (int guard = 0; guard < 4 && search(s, m, kind_between, {"between"}); ++guard) {
@@ -378,7 +378,7 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
   }
   // The spot of a kind nearest to (farthest from) a place: "the corner closest to the blue
   // block", "the side furthest away from the top left corner". Ties are the model's choice.
-  static const std::regex by_distance(
+  static const Regex by_distance(
       R"(\bthe (corner|side|spot|place|position|square) (?:that is |which is |that lies |lying )?(?:the )?(closest|nearest|furthest|farthest|most distant)(?: away)?(?: to| from)? (?:the )?(?:one where the |spot where the |place where the )?)" +
       std::string("(") + kSpotAlternatives + "|" + kObjectAlternatives + "|it|that)" +
       R"((?: is| stands| sits)?\b)");
@@ -397,9 +397,9 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
   // A corner of a side, its end left to the model (after the places the text fixes, so that
   // the choice avoids them): "a corner on the top side", "the bottom
   // corner", "the corner at the other end of the bottom side (from the yellow block)".
-  static const std::regex corner_of_side(
+  static const Regex corner_of_side(
       R"(\b(?:the|a|an|any|either|one) (?:(top|bottom|left|right) corner|corner (?:on|of|along|at|by) the (top|bottom|left|right) side)\b(?! of\b| (?:that|which) is not\b))");
-  static const std::regex other_end(
+  static const Regex other_end(
       R"(\b(?:the )?(?:corner )?(?:at |on )?the (?:other|opposite|far|far away) end of the (top|bottom|left|right) side(?: from (?:the )?()" +
       kSpotAlternatives + "|" + kObjectAlternatives + "|it))?\\b");
   for (int guard = 0; guard < 4; ++guard) {
@@ -411,9 +411,9 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
       if (m[2].matched) {
         from = referenced_spot(s, static_cast<std::size_t>(m.position(0)), m[2], world);
       } else {  // from the latest corner of that side named before
-        static const std::regex corner_named(R"(\b((?:top|bottom) (?:left|right) corner)\b)");
+        static const Regex corner_named(R"(\b((?:top|bottom) (?:left|right) corner)\b)");
         const std::string before = m.prefix().str();
-        for (std::sregex_iterator it(before.begin(), before.end(), corner_named), e; it != e; ++it)
+        for (RegexIterator it(before.begin(), before.end(), corner_named), e; it != e; ++it)
           if ((*it)[1].str().find(side) != std::string::npos) from = (*it)[1];
       }
       for (const auto& c : kRing) {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "llm_backends/reference/world_text.h"
+#include "util/regex.h"
 #include "util/strings.h"
 
 namespace lipbench::llm::reference::reading {
@@ -47,7 +48,7 @@ inline bool contains_any(const std::string& text, const std::vector<std::string>
 /// A compiled pattern, what its matches are replaced by (std::regex_replace format), and literal
 /// needles of which every match contains one (empty: no prefilter).
 struct Rewrite {
-  std::regex pattern;
+  Regex pattern;
   std::string with;
   std::vector<std::string> needles = {};
 };
@@ -59,12 +60,12 @@ inline std::string rewritten(const std::string& text, const Rewrite& rewrite) {
 }
 
 /// True when the pattern matches somewhere in the text.
-inline bool has(const std::string& text, const std::regex& pattern) {
+inline bool has(const std::string& text, const Regex& pattern) {
   return std::regex_search(text, pattern);
 }
 
 /// std::regex_search, skipped (false) when the text contains none of the needles.
-inline bool search(const std::string& text, std::smatch& match, const std::regex& pattern,
+inline bool search(const std::string& text, std::smatch& match, const Regex& pattern,
                    const std::vector<std::string>& needles) {
   return contains_any(text, needles) && std::regex_search(text, match, pattern);
 }
@@ -232,38 +233,38 @@ std::vector<std::string> split_clauses(const std::string& sentence);
 
 /// The fixed patterns of the clause grammar, compiled once.
 struct Grammar {
-  const std::regex around{R"(\b(counterclockwise|clockwise)\b)"};
-  const std::regex counterclockwise{R"(\bcounterclockwise\b)"};
-  const std::regex distinct{
+  const Regex around{R"(\b(counterclockwise|clockwise)\b)"};
+  const Regex counterclockwise{R"(\bcounterclockwise\b)"};
+  const Regex distinct{
       R"(\b(different|separate|distinct|own|two|one on each|one in each|one per|one each)\b)"};
-  const std::regex corners{R"(\bcorners?\b)"};
-  const std::regex plural_corners{R"(\bcorners\b)"};
-  const std::regex sides{
+  const Regex corners{R"(\bcorners?\b)"};
+  const Regex plural_corners{R"(\bcorners\b)"};
+  const Regex sides{
       R"(\b(?:sides\b|own side\b|(?:a |their |its )?(?:different|separate|distinct) sides?\b))"};
-  const std::regex room_verb{R"(\b(keep|ends? up|stays?|remain|bring|move|carry|take)\b)"};
-  const std::regex matching{
+  const Regex room_verb{R"(\b(keep|ends? up|stays?|remain|bring|move|carry|take)\b)"};
+  const Regex matching{
       R"(\b(same colour|matching|matches|match|its colour|its own colour|their colour|their own colour|corresponding)\b)"};
-  const std::regex bowls{R"(\bbowls?\b)"};
-  const std::regex stacking{R"(\b(stack|stacks|stacked|tower|pile|piled|heap|column)\b)"};
-  const std::regex respectively{R"(\brespectively\b)"};
-  const std::regex tower_levels{
+  const Regex bowls{R"(\bbowls?\b)"};
+  const Regex stacking{R"(\b(stack|stacks|stacked|tower|pile|piled|heap|column)\b)"};
+  const Regex respectively{R"(\brespectively\b)"};
+  const Regex tower_levels{
       R"(\b(order of|at the (base|bottom)|with the|with (red|blue|yellow|green)|(red|blue|yellow|green) (block )?(first|lowest|last|at the bottom|at the base|on the bottom))\b(?! (?:side|left|right|corner)))"};
-  const std::regex level_word{R"(^ (at|on) (the )?(bottom|base|top)\b)"};
-  const std::regex alphabetical{R"(\balphabetical\b)"};
-  const std::regex reverse{
+  const Regex level_word{R"(^ (at|on) (the )?(bottom|base|top)\b)"};
+  const Regex alphabetical{R"(\balphabetical\b)"};
+  const Regex reverse{
       R"(\b(?:reverse|reversed|inverse|inverted|backward|backwards) order\b|\bopposite order\b)"};
-  const std::regex top_down{R"(\bfrom the top\b|\btop to bottom\b)"};
-  const std::regex top_or_bottom_corners{R"(\b(top|bottom|left|right) corners\b)"};
-  const std::regex corner_group{
+  const Regex top_down{R"(\bfrom the top\b|\btop to bottom\b)"};
+  const Regex top_or_bottom_corners{R"(\b(top|bottom|left|right) corners\b)"};
+  const Regex corner_group{
       R"(\b(?:different|separate|distinct|own|two|three|the|four)? ?(?:(top|bottom|left|right) )?corners\b)"};
-  const std::regex from_top{R"(\b(top|last) (?:to|down to) (?:the )?(bottom|first)\b)"};
+  const Regex from_top{R"(\b(top|last) (?:to|down to) (?:the )?(bottom|first)\b)"};
   /// Words of relations and quantifiers the grammar reads only inside the phrases it resolves;
   /// left over in a clause, they mean the model did not understand it.
-  const std::regex operators{
+  const Regex operators{
       R"(\b(opposite|adjacent|diagonal|diagonally|beneath|under|underneath|between|behind|near|nearest|beside|next to|except|unless|without|not|nor|across|left of|right of|above|below|clockwise after|other|remaining|farthest|furthest|closest|most distant|facing|meets?|same row|same column|in line with|(?:top|bottom|middle|front|back|first|second|third|last) row|(?:left|right|middle)(?: side| hand side)? column|empty)\b)"};
-  const std::regex tower_words{
+  const Regex tower_words{
       R"(\b(above it|below it|on it|under it|beneath it|on top|at the top|above that|on that)\b)"};
-  const std::regex corners_of_area{R"(corners of the ([a-z ]+?)(?:$|,| and))"};
+  const Regex corners_of_area{R"(corners of the ([a-z ]+?)(?:$|,| and))"};
 };
 
 /// The fixed patterns of the clause grammar, compiled once.

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "llm_backends/reference/instruction_parts.h"
+#include "util/regex.h"
 
 namespace lipbench::llm::reference::reading {
 
@@ -40,14 +41,14 @@ std::string resolve_relative_places(std::string s, const TextWorld& world) {
       R"((corner|side|spot|place|position|square|point)(?: of the table)?)";
   static const std::string reference =
       "(?:the )?(" + kSpotAlternatives + "|" + kObjectAlternatives + "|it|that)";
-  static const std::regex relative(
+  static const Regex relative(
       R"(\bthe (?:next |adjacent |neighbouring |neighboring )?)" + head +
       R"( (?:that is |which is |that lies |lying |that comes |which comes |that sits )?(?:directly |right |just |immediately |diagonally |one )?(?:next )?((?:to the |on the |at the )?(?:left|right) of|above|over|below|under|beneath|underneath|behind|in front of|(?:diagonally )?opposite(?: to| of| from)?|(?:diagonally )?across(?: the table)? from|facing|diagonal to|(?:counterclockwise|clockwise) (?:after|from|of|to)|(?:counterclockwise|clockwise)(?: next)? (?:after|from|of|to)) )" +
       reference + R"(\b)");
-  static const std::regex follows(
+  static const Regex follows(
       R"(\bthe (?:next )?(corner|side|spot) (?:that follows|following|after|that comes after|which follows) )" +
       reference + R"( (?:going |moving |when going |if you go )?(clockwise|counterclockwise)\b)");
-  static const std::regex next_around(
+  static const Regex next_around(
       R"(\bthe (?:next )?(clockwise|counterclockwise) (corner) (?:after|from) )" + reference +
       R"(\b)");
   auto referent = [&](const std::string& text, std::size_t at, const std::string& ref) {
@@ -84,9 +85,9 @@ std::string resolve_choices(std::string s, const TextWorld& world) {
   std::smatch m;
   static const std::string opposite_corners =
       R"((on|in|at|to) (?:two |a pair of |the |a |any )?(?:diagonally |mutually )?opposite corners\b(?: of the (?:table|counter))?)";
-  static const std::regex pair_opposite("\\bthe (" + kObjectAlternatives + ") and (?:the )?(" +
-                                        kObjectAlternatives + ") " + opposite_corners);
-  static const std::regex list_opposite(
+  static const Regex pair_opposite("\\bthe (" + kObjectAlternatives + ") and (?:the )?(" +
+                                   kObjectAlternatives + ") " + opposite_corners);
+  static const Regex list_opposite(
       R"(\bthe (red|blue|yellow|green) and (?:the )?(red|blue|yellow|green) (block|bowl)s )" +
       opposite_corners);
   for (int guard = 0; guard < 4; ++guard) {
@@ -124,7 +125,7 @@ std::string resolve_choices(std::string s, const TextWorld& world) {
         " " + preposition + " the " + *opposite(first) + m.suffix().str();
   }
   // "the red block on a corner (and the blue block on the opposite corner)".
-  static const std::regex any_spot(
+  static const Regex any_spot(
       "\\bthe (" + kObjectAlternatives +
       R"() (on|in|at|to) (?:a|any|one|some|any one|one of the|any of the) (corner|side)s?\b(?! of\b| (?:clockwise|counterclockwise|adjacent|next|beside|neighbouring|neighboring|bordering|touching|alongside|that|which|opposite|diagonal|diagonally|left|right|above|below|across)\b))");
   for (int guard = 0; guard < 4 && search(s, m, any_spot, {" a ", " any ", " one ", " some "});
@@ -139,7 +140,7 @@ std::string resolve_choices(std::string s, const TextWorld& world) {
     s = m.prefix().str() + "the " + m[1].str() + " " + m[2].str() + " the " + spot +
         m.suffix().str();
   }
-  static const std::regex adjacent(
+  static const Regex adjacent(
       "\\b(?:the|a|an|any|either|one) (corner|side|spot|place|position)s? (?:that is |which is "
       "|that lies |lying |that sits "
       ")?(?:directly |immediately |right |just )?(?:adjacent to|next to|beside|neighbouring|"
@@ -181,16 +182,16 @@ std::string resolve_choices(std::string s, const TextWorld& world) {
 /// other bowl") and blocks by the colour of a bowl ("the block of the same colour as the bowl").
 std::string resolve_object_references(std::string s, const TextWorld& world) {
   std::smatch m;
-  static const std::regex bowl_at(
+  static const Regex bowl_at(
       "\\bthe bowl (?:that is |which is |that stands |that sits |standing |sitting |lying "
       ")?(?:on|at|in) the (" +
       kSpotAlternatives + ")\\b");
   for (int guard = 0; guard < 8 && search(s, m, bowl_at, {"the bowl "}); ++guard) {
     // The bowl the text puts on that spot before, else the bowl standing there now.
-    static const std::regex named("\\bthe ((?:red|blue|yellow|green) bowl) (?:on|in|at|to) the (" +
-                                  kSpotAlternatives + ")\\b");
+    static const Regex named("\\bthe ((?:red|blue|yellow|green) bowl) (?:on|in|at|to) the (" +
+                             kSpotAlternatives + ")\\b");
     std::string before = m.prefix().str(), bowl;
-    for (std::sregex_iterator it(before.begin(), before.end(), named), e; it != e; ++it) {
+    for (RegexIterator it(before.begin(), before.end(), named), e; it != e; ++it) {
       if ((*it)[2] == m[1].str()) bowl = (*it)[1];
     }
     if (bowl.empty()) {
@@ -203,11 +204,11 @@ std::string resolve_object_references(std::string s, const TextWorld& world) {
     if (bowl.empty()) break;
     s = m.prefix().str() + "the " + bowl + m.suffix().str();
   }
-  static const std::regex other_bowl(R"(\bthe other bowl\b)");
-  static const std::regex named_bowl(R"(\b(red|blue|yellow|green) bowl\b)");
+  static const Regex other_bowl(R"(\bthe other bowl\b)");
+  static const Regex named_bowl(R"(\b(red|blue|yellow|green) bowl\b)");
   while (search(s, m, other_bowl, {"other bowl"})) {
     std::string before = m.prefix().str(), last;
-    for (std::sregex_iterator it(before.begin(), before.end(), named_bowl), e; it != e; ++it)
+    for (RegexIterator it(before.begin(), before.end(), named_bowl), e; it != e; ++it)
       last = it->str();
     std::vector<std::string> others;
     for (const auto& o : world.objects) {
@@ -216,7 +217,7 @@ std::string resolve_object_references(std::string s, const TextWorld& world) {
     if (last.empty() || others.size() != 1) break;
     s = m.prefix().str() + "the " + others[0] + m.suffix().str();
   }
-  static const std::regex same_as_bowl(
+  static const Regex same_as_bowl(
       R"(\bthe block (?:of|with|in|that has|that is) the same colour as the ((red|blue|yellow|green) bowl|bowl)\b|\bthe block (?:that )?match(?:es|ing) the ((red|blue|yellow|green) bowl|bowl)\b)");
   while (search(s, m, same_as_bowl, {"same colour", "match"})) {
     std::string bowl = m[1].matched ? m[1].str() : m[3].str();
@@ -230,9 +231,9 @@ std::string resolve_object_references(std::string s, const TextWorld& world) {
 /// "between A and B" (spots or objects, "between the red and the blue block"): the spot of the
 /// grid halfway between their spots, when there is one; left as it is otherwise (not understood).
 std::string resolve_between(std::string s, const TextWorld& world) {
-  static const std::regex between(
-      "\\bbetween (?:the )?((?:red|blue|yellow|green)(?: (?:block|bowl))?|" + kSpotAlternatives +
-      ") and (?:the )?(" + kObjectAlternatives + "|" + kSpotAlternatives + ")s?\\b");
+  static const Regex between("\\bbetween (?:the )?((?:red|blue|yellow|green)(?: (?:block|bowl))?|" +
+                             kSpotAlternatives + ") and (?:the )?(" + kObjectAlternatives + "|" +
+                             kSpotAlternatives + ")s?\\b");
   std::smatch m;
   for (int guard = 0; guard < 8 && search(s, m, between, {"between"}); ++guard) {
     std::string a = m[1], b = m[2];
@@ -258,7 +259,7 @@ std::string resolve_between(std::string s, const TextWorld& world) {
 /// middle), from where the text puts the object before, else where it is.
 std::string resolve_moves(std::string s, const TextWorld& world) {
   std::smatch m;
-  static const std::regex step(
+  static const Regex step(
       "\\bthe (" + kObjectAlternatives +
       R"() one step (left|right|up|down|upward|upwards|downward|downwards|forward|forwards|back|backward|backwards)\b)");
   for (int guard = 0; guard < 8 && search(s, m, step, {"one step"}); ++guard) {
@@ -274,19 +275,19 @@ std::string resolve_moves(std::string s, const TextWorld& world) {
     s = m.prefix().str() + "the " + m[1].str() + " to the " + *spot + m.suffix().str();
   }
   // "the opposite one": of the kind of the latest spot named.
-  static const std::regex opposite_one(R"(\bthe opposite one\b)");
-  static const std::regex spot_kind(R"(\b(corner|side)\b)");
+  static const Regex opposite_one(R"(\bthe opposite one\b)");
+  static const Regex spot_kind(R"(\b(corner|side)\b)");
   for (int guard = 0; guard < 4 && search(s, m, opposite_one, {"opposite one"}); ++guard) {
     const std::string before = m.prefix().str();
     std::string kind = "spot";
-    for (std::sregex_iterator it(before.begin(), before.end(), spot_kind), e; it != e; ++it)
+    for (RegexIterator it(before.begin(), before.end(), spot_kind), e; it != e; ++it)
       kind = (*it)[1];
     s = before + "the opposite " + kind + m.suffix().str();
   }
-  static const std::regex opposite(
+  static const Regex opposite(
       R"(\bthe opposite (corner|side|spot|place|position|end)\b(?! (?:of|to|from|across)\b))");
-  static const std::regex named_object("\\b(" + kObjectAlternatives + ")\\b");
-  static const std::regex last_spot("\\b(" + kSpotAlternatives + ")\\b");
+  static const Regex named_object("\\b(" + kObjectAlternatives + ")\\b");
+  static const Regex last_spot("\\b(" + kSpotAlternatives + ")\\b");
   for (int guard = 0; guard < 8 && search(s, m, opposite, {"the opposite "}); ++guard) {
     const std::string before = m.prefix().str();
     // The opposite of the latest spot the sentence names ("the yellow block on the top left
@@ -294,10 +295,10 @@ std::string resolve_moves(std::string s, const TextWorld& world) {
     // ("move the bowl to the opposite corner").
     const std::string sentence = before.substr(before.find_last_of(".;") + 1);
     std::string from;
-    for (std::sregex_iterator it(sentence.begin(), sentence.end(), last_spot), e; it != e; ++it)
+    for (RegexIterator it(sentence.begin(), sentence.end(), last_spot), e; it != e; ++it)
       from = (*it)[1];
     std::string object;
-    for (std::sregex_iterator it(before.begin(), before.end(), named_object), e; it != e; ++it)
+    for (RegexIterator it(before.begin(), before.end(), named_object), e; it != e; ++it)
       object = (*it)[1];
     if (object == "bowl") object = only_bowl(world);
     if (from.empty() && !object.empty()) from = spot_of_object(s, before.size(), object, world);
@@ -391,7 +392,7 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
     return s;
   std::smatch m;
   // "the left stack", "the top right pile": the stack on that spot.
-  static const std::regex stack_by_spot(
+  static const Regex stack_by_spot(
       R"(\bthe ((?:top|bottom) (?:left|right)|left|right|top|bottom|middle) (stack|pile|tower|heap)\b)");
   while (search(s, m, stack_by_spot, {"stack", "pile", "tower", "heap"})) {
     const std::string where = m[1];
@@ -400,19 +401,19 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
                                                                     : where + " side";
     s = m.prefix().str() + "the " + m[2].str() + " on the " + spot + m.suffix().str();
   }
-  static const std::regex stack_by_spot_name("\\bthe (" + kSpotAlternatives +
-                                             ") (stack|pile|tower|heap)\\b");
+  static const Regex stack_by_spot_name("\\bthe (" + kSpotAlternatives +
+                                        ") (stack|pile|tower|heap)\\b");
   while (search(s, m, stack_by_spot_name, {"stack", "pile", "tower", "heap"}))
     s = m.prefix().str() + "the " + m[2].str() + " on the " + m[1].str() + m.suffix().str();
   // "the red block's stack": the stack the red block is in; "the block (sitting) on the red
   // block": what rests on it.
-  static const std::regex stack_of(
+  static const Regex stack_of(
       R"(\bthe ((?:red|blue|yellow|green) block)'s (?:stack|pile|tower|heap)\b)");
   while (search(s, m, stack_of, {"'s "}))
     s = m.prefix().str() + "the " + top_of(world, m[1]) + m.suffix().str();
   // "the block to the right of the red block", "the one behind it": what stands on the spot in
   // that direction from the object's spot; "on the middle block": the block in the middle.
-  static const std::regex beside_object(
+  static const Regex beside_object(
       R"(\bthe (?:block|cube|object|one|thing)(?: that is| which is| sitting| standing)?(?: directly| just| immediately| right)? (?:(?:to the |on the )?(left|right) of|(behind|in front of|below|under|beneath|underneath|above|over)) the ((?:red|blue|yellow|green) (?:block|bowl))\b)");
   for (int guard = 0; guard < 4 && search(s, m, beside_object,
                                           {"left of", "right of", "behind", "front of", "below",
@@ -454,11 +455,11 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
     s = m.prefix().str() + (top.empty() ? ungrounded(m.str()) : "the " + top) + m.suffix().str();
   }
   static const Rewrite middle_block{
-      std::regex(R"(\b(on|onto|on top of) the (?:middle|centre|center) (?:block|one|cube)\b)"),
+      Regex(R"(\b(on|onto|on top of) the (?:middle|centre|center) (?:block|one|cube)\b)"),
       "$1 the block in the middle",
       {"middle ", "centre ", "center "}};
   s = rewritten(s, middle_block);
-  static const std::regex resting_on(
+  static const Regex resting_on(
       R"(\bthe (?:block|cube|object|one|thing)(?: (?:that|which))?(?: (?:sits|stands|is|lies|rests|sitting|standing|lying|resting|is sitting|is standing|is resting))? on (?:top of )?the ((?:red|blue|yellow|green) block)\b)");
   for (int guard = 0; guard < 4 && search(s, m, resting_on, {" on "}); ++guard) {
     const auto above = world.on_top_of(m[1]);
@@ -468,7 +469,7 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
   static const std::string where =
       R"((?: (?:that|which))?(?: (?:sits|stands|is|lies|rests|sitting|standing|lying|resting|is sitting|is standing|now|currently))? (?:on|in|at) the ()" +
       kSpotAlternatives + R"()\b)";
-  static const std::regex on_spot(
+  static const Regex on_spot(
       R"(\b(?:(?:the|whichever|whatever) (?:top )?(?:block|cube|object|one|thing|stack|tower|pile|heap)(?: of blocks)?|whatever|what))" +
       where);
   std::size_t from = 0;
@@ -483,12 +484,12 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
     from = before.size() + with.size();
   }
   // "the top block of / off the red block": the top of the red block's stack.
-  static const std::regex top_block(
+  static const Regex top_block(
       R"(\bthe (?:top|uppermost|highest) (?:block|cube|one|object) (?:of|from|off|on) the ((?:red|blue|yellow|green) (?:block|bowl))\b)");
   while (search(s, m, top_block, {"top ", "uppermost", "highest"}))
     s = m.prefix().str() + "the " + top_of(world, m[1]) + m.suffix().str();
   // "the top block of the stack", where the text builds none: the top of the world's one stack.
-  static const std::regex top_of_the_stack(
+  static const Regex top_of_the_stack(
       R"(\bthe (?:top|uppermost|highest) (?:block|cube|one|object) (?:of|from|off|on) the (?:stack|tower|pile|heap)\b)");
   if (search(s, m, top_of_the_stack, {"top ", "uppermost", "highest"})) {
     const std::string base = only_stack_base(world);
@@ -496,9 +497,9 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
         m.suffix().str();
   }
   // "the stack" after a preposition, where the text builds none: the world's one stack.
-  static const std::regex built(
+  static const Regex built(
       R"(\b(?:red|blue|yellow|green) (?:block|bowl) on (?:top of )?(?:the (?:red|blue|yellow|green) block|it)\b|\b(?:stack|pile|heap)\b)");
-  static const std::regex the_stack(
+  static const Regex the_stack(
       R"(\b(on top of|onto|on|opposite|across from|next to|beside|near|behind|in front of|left of|right of|from|facing|above|below) the (?:stack|tower|pile|heap)\b(?! of\b))");
   for (int guard = 0; guard < 4 && search(s, m, the_stack, {"stack", "tower", "pile", "heap"});
        ++guard) {
@@ -508,10 +509,10 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
     if (std::regex_search(before, built)) {
       // The text's own stack: "on the stack" is read further on (on what was put last); as a
       // landmark it is where the support of the latest "A on B" stands.
-      static const std::regex support(
+      static const Regex support(
           R"(\b(?:red|blue|yellow|green) (?:block|bowl) on (?:top of )?the ((?:red|blue|yellow|green) block)\b)");
       std::string base;
-      for (std::sregex_iterator it(before.begin(), before.end(), support), e; it != e; ++it)
+      for (RegexIterator it(before.begin(), before.end(), support), e; it != e; ++it)
         base = (*it)[1];
       if (target || base.empty()) break;
       s = before + on + " the " + base + m.suffix().str();
@@ -532,7 +533,7 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
 /// two different areas of the world.
 std::string resolve_shared_places(std::string s, const TextWorld& world) {
   if (world.areas.size() < 2 || s.find(" and the ") == std::string::npos) return s;
-  static const std::regex shared(
+  static const Regex shared(
       R"(\bthe ((?:red|blue|yellow|green) (?:block|bowl)) (?:on|onto|to|in|into) the ([a-z]+(?: [a-z]+){0,2}?) and the ((?:red|blue|yellow|green) (?:block|bowl)) (?:on|onto|to|in|into) the ([a-z]+(?: [a-z]+){0,2}?)(?:,(?: both| each| respectively)?| both| each| respectively) (?:on|in|at|onto|to) the ()" +
       kSpotAlternatives + R"()\b)");
   std::smatch m;
@@ -544,7 +545,7 @@ std::string resolve_shared_places(std::string s, const TextWorld& world) {
   }
   // "put A on the kitchen counter (in the kitchen) and B on S ...": two placements, the first to
   // an area or a room (not "put A and B" on what follows).
-  static const std::regex area_then_object(
+  static const Regex area_then_object(
       R"(\bthe (?:red|blue|yellow|green) (?:block|bowl) (?:on|onto|to|in|into) the ([a-z]+(?: [a-z]+){0,2}?)( and)( the (?:red|blue|yellow|green) (?:block|bowl) (?:on|onto|to|in|into) the ))");
   std::size_t from = 0;
   for (int guard = 0; guard < 4; ++guard) {
@@ -565,9 +566,9 @@ std::string resolve_shared_places(std::string s, const TextWorld& world) {
 /// Words that refer to the latest spot named before them: "that corner", "the same side",
 /// "this spot", "there" (not "there is", not "the table there"), rewritten to that spot.
 std::string resolve_spot_pronouns(std::string s, const TextWorld& world) {
-  static const std::regex pronoun(
+  static const Regex pronoun(
       R"(\b(?:that|this|the same) (?:corner|side|spot|place|position|square)\b|\bthere\b)");
-  static const std::regex last_spot("\\b(" + kSpotAlternatives + ")\\b");
+  static const Regex last_spot("\\b(" + kSpotAlternatives + ")\\b");
   std::smatch m;
   std::size_t from = 0;
   for (int guard = 0; guard < 8; ++guard) {
@@ -582,15 +583,15 @@ std::string resolve_spot_pronouns(std::string s, const TextWorld& world) {
          before.ends_with("kitchen ") || after.starts_with(" is") || after.starts_with(" are")))
       continue;
     std::string spot;
-    for (std::sregex_iterator it(before.begin(), before.end(), last_spot), e; it != e; ++it)
+    for (RegexIterator it(before.begin(), before.end(), last_spot), e; it != e; ++it)
       spot = (*it)[1];
     if (spot.empty() && m.str() == "there") {
       // No spot named before: where the latest object something goes on or in stands ("put A on
       // the B block, and C on the corner clockwise from there").
-      static const std::regex target_object(
+      static const Regex target_object(
           R"(\b(?:on|onto|in|into) (?:top of )?the ((?:red|blue|yellow|green) (?:block|bowl))\b)");
       std::string object;
-      for (std::sregex_iterator it(before.begin(), before.end(), target_object), e; it != e; ++it)
+      for (RegexIterator it(before.begin(), before.end(), target_object), e; it != e; ++it)
         object = (*it)[1];
       if (!object.empty()) spot = spot_of_object(s, at, object, world);
     }
@@ -613,23 +614,21 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // "one step left of X" is the spot beside X, not a step from the latest place; "between the two
   // bottom corners" names them.
   static const Rewrite one_step_beside{
-      std::regex(
+      Regex(
           R"(\b(?:to |on |at )?one (?:step|spot|place|position|square|cell) (?:to the )?(left|right) of\b)"),
       "to the $1 of",
       {"one "}};
   s = rewritten(s, one_step_beside);
-  static const Rewrite two_corners_of_a_side{
-      std::regex(R"(\bbetween the two (top|bottom) corners\b)"),
-      "between the $1 left corner and the $1 right corner",
-      {"two "}};
-  static const Rewrite two_corners_of_an_end{
-      std::regex(R"(\bbetween the two (left|right) corners\b)"),
-      "between the top $1 corner and the bottom $1 corner",
-      {"two "}};
+  static const Rewrite two_corners_of_a_side{Regex(R"(\bbetween the two (top|bottom) corners\b)"),
+                                             "between the $1 left corner and the $1 right corner",
+                                             {"two "}};
+  static const Rewrite two_corners_of_an_end{Regex(R"(\bbetween the two (left|right) corners\b)"),
+                                             "between the top $1 corner and the bottom $1 corner",
+                                             {"two "}};
   s = rewritten(rewritten(s, two_corners_of_a_side), two_corners_of_an_end);
   // "stack A on B where it stands": on B, wherever B is.
   static const Rewrite where_it_stands{
-      std::regex(
+      Regex(
           R"(\b((?:on|onto) (?:top of )?the (?:red|blue|yellow|green) (?:block|bowl)),? (?:where|in the place where|right where|just where) (?:it|they) (?:stands?|is|are|sits?|lies|lie|rests?)(?: now| currently| already)?\b)"),
       "$1",
       {"where "}};
@@ -639,39 +638,38 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   s = resolve_stacks(s, world);
   // Fronted places: "into the green bowl put the blue block" -> "put the blue block in the green
   // bowl".
-  static const std::regex fronted(
+  static const Regex fronted(
       R"((^|[.;:] |, then |, )(in|on) the ((?:red|blue|yellow|green) (?:block|bowl)|bowl|(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle),? (put|place|set|drop|stack) ([^.;,]+))");
   if (contains_any(s, {"in the ", "on the "}))
     s = std::regex_replace(s, fronted, "$1$4 $5 $2 the $3");
   // "fill the bowl with A and B" -> "put A and B in the bowl".
-  static const std::regex fill(
+  static const Regex fill(
       R"(\bfill (the (?:(?:red|blue|yellow|green) )?bowl|it) (?:up )?with ([^.;]+?)(?=$|[.;]|, then |, and (?:put|stack|place|move|set)\b))");
   if (s.find("fill") != std::string::npos) s = std::regex_replace(s, fill, "put $2 in $1");
   // "top it (off) with the red block", "cap the tower with B", "crown it with B": B goes on it.
   static const Rewrite top_with{
-      std::regex(
-          "\\b(?:top|cap|crown|finish|complete)(?: off)? (it|them|the (?:" + kObjectAlternatives +
-          "|stack|tower|pile)) (?:off )?with (the (?:" + kObjectAlternatives + "))\\b"),
+      Regex("\\b(?:top|cap|crown|finish|complete)(?: off)? (it|them|the (?:" + kObjectAlternatives +
+            "|stack|tower|pile)) (?:off )?with (the (?:" + kObjectAlternatives + "))\\b"),
       "put $2 on $1",
       {" with "}};
   s = rewritten(s, top_with);
   // "put A on S, and B on top": B goes on what the clause before put there.
-  static const Rewrite and_on_top{std::regex("(,? (?:and|then|and then) the (?:" +
-                                             kObjectAlternatives + ")) on top(?= *(?:$|[.;]))"),
+  static const Rewrite and_on_top{Regex("(,? (?:and|then|and then) the (?:" + kObjectAlternatives +
+                                        ")) on top(?= *(?:$|[.;]))"),
                                   "$1 on it",
                                   {" on top"}};
   if (!contains_any(s, {"stack", "tower", "pile", "heap", "column", " with "}))
     s = rewritten(s, and_on_top);
   // "move A to S and then stack B on top": B goes on what the clause before put there.
-  static const Rewrite stack_on_top{std::regex("\\b(?:stack|pile|set|place|put) (the (?:" +
-                                               kObjectAlternatives + ")) on top(?= *(?:$|[.;]))"),
+  static const Rewrite stack_on_top{Regex("\\b(?:stack|pile|set|place|put) (the (?:" +
+                                          kObjectAlternatives + ")) on top(?= *(?:$|[.;]))"),
                                     "put $1 on it",
                                     {" on top"}};
   s = rewritten(s, stack_on_top);
   static const Rewrite on_the_stack{
-      std::regex(R"(\bon (?:the )?(?:stack|tower|pile)\b)"), "on it", {"stack", "tower", "pile"}};
+      Regex(R"(\bon (?:the )?(?:stack|tower|pile)\b)"), "on it", {"stack", "tower", "pile"}};
   if (contains_any(s, {"put ", "place "})) s = rewritten(s, on_the_stack);
-  static const std::regex not_corner(
+  static const Regex not_corner(
       R"(\bthe (top|bottom) corner that is not the \1 (left|right) corner\b)");
   while (search(s, m, not_corner, {"that is not"})) {
     s = m.prefix().str() + "the " + m[1].str() + " " + (m[2] == "left" ? "right" : "left") +
@@ -681,85 +679,84 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // Levels of a tower said as "red bottom, blue middle, yellow top", "the red one underneath".
   if (contains_any(s, {"stack", "tower", "pile", "heap", "column"})) {
     static const Rewrite bottom_level{
-        std::regex(
+        Regex(
             R"(\b(red|blue|yellow|green)(?: block| one)? (?:bottom|lowest|underneath|beneath|below|under|at the base|base)\b(?! (?:left|right|side|corner|of|the|it)\b))"),
         "$1 at the bottom"};
     static const Rewrite top_level{
-        std::regex(
+        Regex(
             R"(\b(red|blue|yellow|green)(?: block| one)? (?:top|highest|above|over|on the top|at the very top)\b(?! (?:left|right|side|corner|of|the|it)\b))"),
         "$1 at the top"};
     static const Rewrite middle_level{
-        std::regex(R"(\b(red|blue|yellow|green)(?: one)? middle\b(?! of\b))"), "$1"};
+        Regex(R"(\b(red|blue|yellow|green)(?: one)? middle\b(?! of\b))"), "$1"};
     s = rewritten(rewritten(rewritten(s, bottom_level), top_level), middle_level);
   }
   // "put B under A": A goes on B; "B below A": the spot below A's.
   static const Rewrite under_object{
-      std::regex(
+      Regex(
           R"(\bthe ((?:red|blue|yellow|green) (?:block|bowl)) (?:under|beneath|underneath) the ((?:red|blue|yellow|green) block)\b)"),
       "the $2 on the $1",
       {"under", "beneath"}};
   s = rewritten(s, under_object);
   static const Rewrite below_object{
-      std::regex(
+      Regex(
           R"(\bthe ((?:red|blue|yellow|green) (?:block|bowl)) below the ((?:red|blue|yellow|green) (?:block|bowl))\b)"),
       "the $1 on the spot below the $2",
       {"below"}};
   s = rewritten(s, below_object);
   // "A behind B", "A just left of B": the spot in that direction from B.
   static const Rewrite behind_object{
-      std::regex(
+      Regex(
           R"(\bthe ((?:red|blue|yellow|green) (?:block|bowl)) (?:directly |just |right |immediately )?behind the ((?:red|blue|yellow|green) (?:block|bowl))\b)"),
       "the $1 on the spot behind the $2",
       {"behind"}};
   s = rewritten(s, behind_object);
   static const Rewrite just_beside_object{
-      std::regex(
+      Regex(
           R"(\bthe ((?:red|blue|yellow|green) (?:block|bowl)) (?:directly |just |right |immediately )?(left|right) of the ((?:red|blue|yellow|green) (?:block|bowl))\b)"),
       "the $1 to the $2 of the $3",
       {"left of", "right of"}};
   s = rewritten(s, just_beside_object);
   static const Rewrite beside_named_object{
-      std::regex(
+      Regex(
           R"(\bthe ((?:red|blue|yellow|green) (?:block|bowl)) to the (left|right) of the ((?:red|blue|yellow|green) (?:block|bowl))\b)"),
       "the $1 on the spot $2 of the $3",
       {"left of", "right of"}};
   s = rewritten(s, beside_named_object);
   // "whichever corner is ...": the corner that is.
   static const Rewrite whichever{
-      std::regex(R"(\b(?:whichever|whatever|which) (corner|side|spot) (?:is|lies)\b)"),
+      Regex(R"(\b(?:whichever|whatever|which) (corner|side|spot) (?:is|lies)\b)"),
       "the $1 that is",
       {"whichever", "whatever", "which"}};
   s = rewritten(s, whichever);
   // "move the red block so that it sits on S": the place is the red block's.
   static const Rewrite so_that{
-      std::regex(
+      Regex(
           R"(\b(?:so that|so) (?:it|they) (?:sits?|is|are|ends? up|stands?|lies|lie|rests?|goes|go)\b)"),
       "",
       {"so"}};
   s = rewritten(s, so_that);
   // "in the spot left of the blue block": the spot beside it.
   static const Rewrite spot_beside_object{
-      std::regex(
+      Regex(
           R"(\b(?:on|in|at|to|onto) the (?:spot|place|position|square) (?:to the |just |directly |immediately )?(left|right) of the ((?:red|blue|yellow|green) (?:block|bowl))\b)"),
       "to the $1 of the $2",
       {"left of", "right of"}};
   s = rewritten(s, spot_beside_object);
   // "to the left of the blue block": the spot beside where the block is (or goes).
   static const Rewrite beside_object{
-      std::regex(
+      Regex(
           R"(\b(?:to|on|at) the (left|right) (?:hand side )?of the ((?:red|blue|yellow|green) (?:block|bowl))\b)"),
       "on the spot to the $1 of the $2",
       {"left of", "right of", "hand side of"}};
   s = rewritten(s, beside_object);
   // "to the right of it", "to the left of the middle": the spot beside that place.
-  static const std::regex beside_place(
+  static const Regex beside_place(
       "\\b(?:to|on|at) the (left|right) (?:hand side )?of (?:it|them|that|(the (?:" +
       kSpotAlternatives + ")))\\b");
   for (int guard = 0;
        guard < 4 && search(s, m, beside_place, {"left of", "right of", "hand side of"}); ++guard) {
     // "two spots to the left of X" is not the spot beside X: left as it is (not understood).
-    static const std::regex counted(
-        R"((?:two|three|2|3) (?:spots|places|positions|squares|steps) $)");
+    static const Regex counted(R"((?:two|three|2|3) (?:spots|places|positions|squares|steps) $)");
     if (std::regex_search(m.prefix().str(), counted)) break;
     s = m.prefix().str() + "on the spot to the " + m[1].str() + " of " +
         (m[2].matched ? m[2].str() : "it") + m.suffix().str();
@@ -767,31 +764,31 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   s = resolve_between(s, world);
   // "do not move the red block", "leave the blue block alone": nothing to do for it.
   static const Rewrite untouched{
-      std::regex(
+      Regex(
           R"((?:,? (?:and |but )?)?\b(?:do not|don't|dont|never|please do not|without) (?:move|moving|touch|touching|disturb|disturbing|shift|shifting|pick up|picking up) the (?:red|blue|yellow|green) (?:block|bowl)(?: at all)?\b)"),
       "",
       {"not ", "don't", "dont", "never", "without"}};
   s = rewritten(s, untouched);
   // ", which should be in the middle": a placement of the object just named.
-  static const std::regex which_goes(
+  static const Regex which_goes(
       R"(,? (?:which|that) (?:should |must |has to |needs to |is to |will |shall |ought to )?(?:be placed |be put |be set |be |go |goes |stand |sit |end up |ends up |stay |stays |remain |remains |lie )(on|in|at) )");
-  static const std::regex named_object(R"(\b(?:red|blue|yellow|green) (?:block|bowl)\b)");
+  static const Regex named_object(R"(\b(?:red|blue|yellow|green) (?:block|bowl)\b)");
   for (int guard = 0; guard < 8 && search(s, m, which_goes, {"which ", "that "}); ++guard) {
     const std::string before = m.prefix().str();
     std::string last;
-    for (std::sregex_iterator it(before.begin(), before.end(), named_object), e; it != e; ++it)
+    for (RegexIterator it(before.begin(), before.end(), named_object), e; it != e; ++it)
       last = it->str();
     if (last.empty()) break;
     s = before + ", and put the " + last + " " + m[1].str() + " " + m.suffix().str();
   }
   // "switch the red and blue blocks": two objects named in one phrase.
   static const Rewrite pair_of{
-      std::regex(
+      Regex(
           R"(\b(swap|exchange|switch|trade|interchange)(?: the (?:positions|places|spots|locations) of)? the (red|blue|yellow|green) and (?:the )?(red|blue|yellow|green) (block|bowl)s\b)"),
       "$1 the $2 $4 and the $3 $4",
       {"swap", "exchange", "switch", "trade", "interchange"}};
   s = rewritten(s, pair_of);
-  static const std::regex where_now(
+  static const Regex where_now(
       R"(\b(?:(?:to |on |at |in )?the (?:one|corner|side|spot|place|position|square) )?(?:where|in which|on which|at which) the ((?:red|blue|yellow|green) (?:block|bowl)) (?:is|sits|stands|lies|was|currently is|currently sits|currently stands|is now|is right now|is at the moment|is standing|is sitting)(?: now| currently| right now| at the moment| at present)?\b)");
   while (search(s, m, where_now, {"where", "which"})) {
     const TextObject* o = world.object(m[1]);
@@ -804,7 +801,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   s = resolve_choices(s, world);
   s = resolve_moves(s, world);
   s = resolve_relative_places(s, world);
-  static const std::regex swap(
+  static const Regex swap(
       R"(\b(?:swap|exchange|switch|trade|interchange)(?: the (?:positions|places|spots|locations) of)? the ((?:red|blue|yellow|green) (?:block|bowl)) (?:and|with) the ((?:red|blue|yellow|green) (?:block|bowl))(?:'s)?(?: (?:positions|places|spots|locations))?\b)");
   while (search(s, m, swap, {"swap", "exchange", "switch", "trade", "interchange"})) {
     const TextObject* a = world.object(m[1]);
@@ -815,58 +812,58 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     s = m.prefix().str() + "put the " + m[1].str() + " on the " + b->location.name + " and the " +
         m[2].str() + " on the " + a->location.name + m.suffix().str();
   }
-  static const std::regex every_not(
+  static const Regex every_not(
       R"(\b(?:every|each|all the|all|the|all of the) (?:two |three )?blocks? (?:that|which) (?:is not|are not|isn't|aren't) (?:coloured )?(red|blue|yellow|green)\b)");
   while (search(s, m, every_not, {"not", "n't"}))
     s = m.prefix().str() + blocks_except(world, {m[1]}) + m.suffix().str();
   // Exceptions: "all the blocks except the blue one", "every block but the red block", also with
   // words between ("bring all the blocks to the kitchen except the green one, which ...").
-  static const std::regex except(
+  static const Regex except(
       R"(\b(?:all|each|every|both)(?: of)?(?: the)?(?: four| other)? blocks?((?: [^,.;]*?)?) (?:except|but|apart from|save|other than|besides|excluding|not including|aside from) (?:for )?(?:the )?((?:red|blue|yellow|green)(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green))*)(?: (?:block|blocks|one|ones))?\b(,? (?:which|that|who) )?)");
-  static const std::regex colour_word(R"(red|blue|yellow|green)");
+  static const Regex colour_word(R"(red|blue|yellow|green)");
   while (search(s, m, except,
                 {"except", "but", "apart", "save", "other than", "besides", "excluding",
                  "not including", "aside"})) {
     std::vector<std::string> excluded;
     const std::string listed = m[2];
-    for (std::sregex_iterator it(listed.begin(), listed.end(), colour_word), e; it != e; ++it)
+    for (RegexIterator it(listed.begin(), listed.end(), colour_word), e; it != e; ++it)
       excluded.push_back(it->str());
     std::string rest = m[3].matched ? ", and " + spelled_blocks(excluded) + " " : "";
     s = m.prefix().str() + blocks_except(world, excluded) + m[1].str() + rest + m.suffix().str();
   }
-  static const std::regex other_than(
+  static const Regex other_than(
       R"(\bthe (?:three |two )?blocks other than the (red|blue|yellow|green) (?:one|block)\b)");
   while (search(s, m, other_than, {"other than"}))
     s = m.prefix().str() + blocks_except(world, {m[1]}) + m.suffix().str();
   // "the other blocks", "the remaining blocks", "the rest of the blocks": those not named before.
-  static const std::regex others(
+  static const Regex others(
       R"(\b(?:the |all the |all )?(?:two |three )?(?:other|remaining|rest of the|leftover) blocks\b|\b(?:each|every) (?:other|remaining) block\b|\bthe rest(?: of them)?\b|\bthe others\b|\bthe other ones\b)");
   // Blocks named before, also in lists: "the red and blue blocks".
-  static const std::regex named_blocks(
+  static const Regex named_blocks(
       R"(\b((?:(?:red|blue|yellow|green)(?:, and |, | and | ))*(?:red|blue|yellow|green)) blocks?\b)");
   while (search(s, m, others, {"other", "remaining", "rest", "leftover"})) {
     std::vector<std::string> named;
     const std::string before = m.prefix().str();
-    for (std::sregex_iterator it(before.begin(), before.end(), named_blocks), e; it != e; ++it) {
+    for (RegexIterator it(before.begin(), before.end(), named_blocks), e; it != e; ++it) {
       const std::string list = (*it)[1];
-      for (std::sregex_iterator c(list.begin(), list.end(), colour_word), ce; c != ce; ++c)
+      for (RegexIterator c(list.begin(), list.end(), colour_word), ce; c != ce; ++c)
         named.push_back(c->str());
     }
     s = m.prefix().str() + blocks_except(world, named) + m.suffix().str();
   }
-  static const std::regex all_blocks(
+  static const Regex all_blocks(
       R"(\b(?:all|each|every one|both) (?:the |four |of the |of )*blocks\b|\b(?:every|each) (?:single )?block\b(?! (?:of|that|which)\b)|\bevery(?:thing| object| one of them)\b|\bthe blocks\b(?= (?:in|on) (?:the|it)\b))");
   if (contains_any(s, {"all", "each", "every", "both", "the blocks"}))
     s = std::regex_replace(s, all_blocks, blocks_except(world, {}));
   // "leave the red block where it is": nothing to do for it.
   static const Rewrite leave{
-      std::regex(
+      Regex(
           R"(,? ?(?:and )?(?:leave|keep) the (?:red|blue|yellow|green) (?:block|bowl) (?:where it is|in place|where it stands|as it is|as is|untouched|alone|be|unmoved|where it was)\b)"),
       "",
       {"leave", "keep"}};
   // "next to it on the top side", "beside the red block on the left side": the spot says where.
   static const Rewrite beside_it{
-      std::regex(
+      Regex(
           R"(\b(?:beside|next to|alongside|adjacent to|close to|near|by) (?:it|them|that|the (?:(?:red|blue|yellow|green) )?(?:block|bowl)),? (on|at|in) )"),
       "$1 ",
       {"beside", "next to", "alongside", "adjacent", "close to", "near", "by "}};
@@ -874,12 +871,12 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   s = rewritten(s, beside_it);
   // Take-from phrases name where an object is, not where it goes.
   static const Rewrite from{
-      std::regex(
+      Regex(
           R"(\b(?:from|out of|off) (?:it|them|the (?:(?:red|blue|yellow|green) )?(?:bowl|block|shelf)|the (?:top|bottom) (?:left|right) corner|the (?:top|bottom|left|right) side|the middle)\b)"),
       "",
       {"from", "out of", "off "}};
   static const Rewrite start_from{
-      std::regex(R"(\b(starting|beginning|start|begin|counting|going) (?:from|at|with|on) )"),
+      Regex(R"(\b(starting|beginning|start|begin|counting|going) (?:from|at|with|on) )"),
       "$1 at ",
       {"start", "begin", "counting", "going"}};
   s = rewritten(s, start_from);
@@ -891,16 +888,16 @@ std::string resolve_places(std::string s, const TextWorld& world) {
 /// bowl of that colour; else the kind of the latest object of that colour named before (else of
 /// the latest object named, else a block).
 std::string resolve_ones(const std::string& text, const TextWorld& world) {
-  static const std::regex one(R"(\b(red|blue|yellow|green) (ones?)\b)");
-  static const std::regex object(R"(\b(red|blue|yellow|green)? ?(block|bowl)s?\b)");
+  static const Regex one(R"(\b(red|blue|yellow|green) (ones?)\b)");
+  static const Regex object(R"(\b(red|blue|yellow|green)? ?(block|bowl)s?\b)");
   std::string out;
   std::size_t last = 0;
-  for (std::sregex_iterator it(text.begin(), text.end(), one), e; it != e; ++it) {
+  for (RegexIterator it(text.begin(), text.end(), one), e; it != e; ++it) {
     const auto at = static_cast<std::size_t>(it->position(0));
     const std::string before = text.substr(0, at);
     const std::string colour = (*it)[1];
     std::string kind, same_colour_kind;
-    for (std::sregex_iterator o(before.begin(), before.end(), object), oe; o != oe; ++o) {
+    for (RegexIterator o(before.begin(), before.end(), object), oe; o != oe; ++o) {
       kind = (*o)[2];
       if ((*o)[1] == colour) same_colour_kind = (*o)[2];
     }

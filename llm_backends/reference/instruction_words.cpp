@@ -6,6 +6,7 @@
 
 #include "llm_backends/reference/instruction.h"
 #include "llm_backends/reference/instruction_parts.h"
+#include "util/regex.h"
 
 namespace lipbench::llm::reference {
 
@@ -30,239 +31,237 @@ namespace {
 const std::vector<Rewrite>& place_words() {
   static const std::vector<Rewrite>
       table{
-          {std::regex(R"(\b(anticlockwise|counter clockwise|counter-clockwise|widdershins)\b)"),
+          {Regex(R"(\b(anticlockwise|counter clockwise|counter-clockwise|widdershins)\b)"),
            "counterclockwise",
            {"anticlockwise", "counter"}},
           // Compass points as seen on the table's plan (north is the far side) and -most forms.
-          {std::regex(R"(\b(?:north|northern)[- ]?(?:west|western)\b)"), "top left", {"north"}},
-          {std::regex(R"(\b(?:north|northern)[- ]?(?:east|eastern)\b)"), "top right", {"north"}},
-          {std::regex(R"(\b(?:south|southern)[- ]?(?:west|western)\b)"), "bottom left", {"south"}},
-          {std::regex(R"(\b(?:south|southern)[- ]?(?:east|eastern)\b)"), "bottom right", {"south"}},
-          {std::regex(R"(\b(?:north|northern|northmost)\b)"), "top", {"north"}},
-          {std::regex(R"(\b(?:south|southern|southmost)\b)"), "bottom", {"south"}},
-          {std::regex(R"(\b(?:west|western|westmost|leftmost|left-most)\b)"),
+          {Regex(R"(\b(?:north|northern)[- ]?(?:west|western)\b)"), "top left", {"north"}},
+          {Regex(R"(\b(?:north|northern)[- ]?(?:east|eastern)\b)"), "top right", {"north"}},
+          {Regex(R"(\b(?:south|southern)[- ]?(?:west|western)\b)"), "bottom left", {"south"}},
+          {Regex(R"(\b(?:south|southern)[- ]?(?:east|eastern)\b)"), "bottom right", {"south"}},
+          {Regex(R"(\b(?:north|northern|northmost)\b)"), "top", {"north"}},
+          {Regex(R"(\b(?:south|southern|southmost)\b)"), "bottom", {"south"}},
+          {Regex(R"(\b(?:west|western|westmost|leftmost|left-most)\b)"),
            "left",
            {"west", "leftmost", "left-most"}},
-          {std::regex(R"(\b(?:east|eastern|eastmost|rightmost|right-most)\b)"),
+          {Regex(R"(\b(?:east|eastern|eastmost|rightmost|right-most)\b)"),
            "right",
            {"east", "rightmost", "right-most"}},
           // A move by one spot in a direction: "one place to the left", "a square up".
-          {std::regex(
+          {Regex(
                R"(\b(?:one|a|1|a single) (?:spot|place|position|square|step|space|cell)(?: over)? (?:to the |towards the |in the direction of the )?(left|right|up|down|upward|upwards|downward|downwards|forward|forwards|back|backward|backwards)\b)"),
            "one step $1",
            {"one ", "a ", "1 "}},
-          {std::regex(R"(\bcolou?r(ed|s)?\b)"), "colour$1", {"colo"}},
-          {std::regex(R"(\b(?:far|extreme|very) (left|right)\b)"),
-           "$1",
-           {"far ", "extreme ", "very "}},
-          {std::regex(R"(\bback (to|in|into|on|onto|at|where)\b)"), "$1", {"back "}},
-          {std::regex(
+          {Regex(R"(\bcolou?r(ed|s)?\b)"), "colour$1", {"colo"}},
+          {Regex(R"(\b(?:far|extreme|very) (left|right)\b)"), "$1", {"far ", "extreme ", "very "}},
+          {Regex(R"(\bback (to|in|into|on|onto|at|where)\b)"), "$1", {"back "}},
+          {Regex(
                R"(,? (?:in any order|in whatever order|in no particular order|in any sequence)\b)"),
            "",
            {" order", " sequence"}},
-          {std::regex(R"(\b(?:top|upper|far)most\b)"), "top", {"most"}},
-          {std::regex(R"(\b(?:bottom|lower|near)most\b)"), "bottom", {"most"}},
+          {Regex(R"(\b(?:top|upper|far)most\b)"), "top", {"most"}},
+          {Regex(R"(\b(?:bottom|lower|near)most\b)"), "bottom", {"most"}},
           // Before far/near/front name the top and bottom of the table: relations to a landmark
           // ("in front of the green block" is the spot nearer the bottom, "near the bowl" beside
           // it, "far from the bowl" the spot farthest from it).
-          {std::regex(R"(\bin front of\b)"), "below", {"front of"}},
-          {std::regex(R"(\bnear(?: to)? (the|it|them|that)\b)"), "next to $1", {"near"}},
-          {std::regex(R"(\bfar (?:away )?from\b)"), "farthest from", {"far "}},
-          {std::regex(R"(\b(upper|far|rear|back)\b)"), "top", {"upper", "far", "rear", "back"}},
-          {std::regex(R"(\b(lower|near|front)\b)"), "bottom", {"lower", "near", "front"}},
-          {std::regex(R"(\b(top|bottom)-(left|right)\b)"), "$1 $2", {"top-", "bottom-"}},
-          {std::regex(R"(\b(left|right) (top|bottom)\b)"),
+          {Regex(R"(\bin front of\b)"), "below", {"front of"}},
+          {Regex(R"(\bnear(?: to)? (the|it|them|that)\b)"), "next to $1", {"near"}},
+          {Regex(R"(\bfar (?:away )?from\b)"), "farthest from", {"far "}},
+          {Regex(R"(\b(upper|far|rear|back)\b)"), "top", {"upper", "far", "rear", "back"}},
+          {Regex(R"(\b(lower|near|front)\b)"), "bottom", {"lower", "near", "front"}},
+          {Regex(R"(\b(top|bottom)-(left|right)\b)"), "$1 $2", {"top-", "bottom-"}},
+          {Regex(R"(\b(left|right) (top|bottom)\b)"),
            "$2 $1",
            {"left top", "left bottom", "right top", "right bottom"}},
-          {std::regex(R"(\b(top|bottom) (left|right) (edge|corners?|angle|spot|end)\b)"),
+          {Regex(R"(\b(top|bottom) (left|right) (edge|corners?|angle|spot|end)\b)"),
            "$1 $2 corner",
            {"top left", "top right", "bottom left", "bottom right"}},
-          {std::regex(R"(\b(top|bottom) (left|right)\b(?! corner))"),
+          {Regex(R"(\b(top|bottom) (left|right)\b(?! corner))"),
            "$1 $2 corner",
            {"top left", "top right", "bottom left", "bottom right"}},
-          {std::regex(R"(\b(top|bottom|left|right) (edge|end|border)\b)"),
+          {Regex(R"(\b(top|bottom|left|right) (edge|end|border)\b)"),
            "$1 side",
            {" edge", " end", " border"}},
-          {std::regex(R"(\b(top|bottom|left|right)-hand (?:side|edge|end|border)\b)"),
+          {Regex(R"(\b(top|bottom|left|right)-hand (?:side|edge|end|border)\b)"),
            "$1 side",
            {"-hand "}},
-          {std::regex(R"(\b(left|right)-hand\b)"), "$1", {"-hand"}},
-          {std::regex(R"(\b(centre|center|central|centered|centred)\b)"), "middle", {"cent"}},
-          {std::regex(R"(\b(onto|on to|on top of|atop|upon)\b)"),
+          {Regex(R"(\b(left|right)-hand\b)"), "$1", {"-hand"}},
+          {Regex(R"(\b(centre|center|central|centered|centred)\b)"), "middle", {"cent"}},
+          {Regex(R"(\b(onto|on to|on top of|atop|upon)\b)"),
            "on",
            {"onto", "on to", "on top of", "atop", "upon"}},
           // "the top of the table", "the left of the kitchen counter": its sides.
-          {std::regex(
+          {Regex(
                R"(\bthe (top|bottom|left|right) of the ((?:living room |kitchen )?(?:table|counter))\b)"),
            "the $1 side of the $2",
            {" of the table", " of the counter", " of the living", " of the kitchen"}},
           // "the corner to its right": the corner beside the place just named.
-          {std::regex(
+          {Regex(
                R"(\bthe (corner|side|spot) (?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
            "the $1 to the $2 of it",
            {"its ", "their "}},
           // "..., stacked with green on top": the clause is a stack.
-          {std::regex(
+          {Regex(
                R"(, (?:stacked|stack|piled|pile|heaped|heap|stacking them|piling them)(?: up)? with )"),
            " in a stack with ",
            {"stack", "pile", "heap", "piling"}},
           // "to its right", "on their left": the spot beside the object just named.
-          {std::regex(R"(\b(?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
+          {Regex(R"(\b(?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
            "on the spot to the $1 of it",
            {"its ", "their "}},
           // A place by its direction from the latest place named: "the next corner to the left"
           // (of it), "one corner clockwise", "the next corner counterclockwise" (from it).
-          {std::regex(
+          {Regex(
                R"(\bthe (?:next |adjacent |neighbouring |neighboring )?(corner|side|spot) (?:to|on) the (left|right)\b(?!(?: |-)(?:side|corner|hand|of)\b))"),
            "the $1 to the $2 of it",
            {"to the left", "to the right", "on the left", "on the right"}},
-          {std::regex(
+          {Regex(
                R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |more )?(clockwise|counterclockwise)\b)"),
            "to the next corner $1 from it",
            {"one corner", "a corner"}},
           // A corner or spots away in a direction from the latest place named: "one corner to the
           // right", "two spots down" (the spot below the spot below it); "two corners away from X"
           // (either way round: the opposite corner), "one corner away from X" (a neighbouring one).
-          {std::regex(
+          {Regex(
                R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |over )?(?:to the |towards the )?(left|right)\b(?! (?:of|side|corner)\b))"),
            "on the corner to the $1 of it",
            {"one corner", "a corner"}},
-          {std::regex(
+          {Regex(
                R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:over )?(?:to the |towards the )?(left|right)\b(?! (?:of|side|corner)\b))"),
            "on the spot to the $1 of the spot to the $1 of it",
            {"two ", "2 "}},
-          {std::regex(
+          {Regex(
                R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:over )?(?:to the |towards the )?(left|right) of\b)"),
            "on the spot to the $1 of the spot to the $1 of",
            {"two ", "2 "}},
-          {std::regex(
+          {Regex(
                R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:further )?(up|upwards|down|downwards) from\b)"),
            "on the spot $1 the spot $1",
            {"two ", "2 "}},
-          {std::regex(
+          {Regex(
                R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:further )?(up|upwards|down|downwards)\b)"),
            "on the spot $1 the spot $1 it",
            {"two ", "2 "}},
-          {std::regex(R"(\bthe spot (?:up|upwards) )"), "the spot above ", {"spot up"}},
-          {std::regex(R"(\bthe spot (?:down|downwards) )"), "the spot below ", {"spot down"}},
-          {std::regex(R"(\b(?:(?:to|on|at) )?(?:the )?(?:two|2) corners away from\b)"),
+          {Regex(R"(\bthe spot (?:up|upwards) )"), "the spot above ", {"spot up"}},
+          {Regex(R"(\bthe spot (?:down|downwards) )"), "the spot below ", {"spot down"}},
+          {Regex(R"(\b(?:(?:to|on|at) )?(?:the )?(?:two|2) corners away from\b)"),
            "on the corner opposite",
            {"corners away"}},
-          {std::regex(R"(\b(?:(?:to|on|at) )?(?:the )?(?:one|a) corner away from\b)"),
+          {Regex(R"(\b(?:(?:to|on|at) )?(?:the )?(?:one|a) corner away from\b)"),
            "on the corner adjacent to",
            {"corner away"}},
           // The middle of a half of the table is that side's spot.
-          {std::regex(
+          {Regex(
                R"(\bthe (?:middle|centre|center) of the (left|right|top|bottom|upper|lower|far|near) half\b(?: of the (?:table|counter))?)"),
            "the $1 side",
            {" half"}},
           // Counted steps around the corners: "the second corner clockwise from X", "the corner
           // two steps counterclockwise from X", "two corners further clockwise" (from it): the
           // next corner of the next corner.
-          {std::regex(
+          {Regex(
                R"(\bthe (?:second|2nd) corner (?:going |moving |when going )?(clockwise|counterclockwise) (?:from|after|of)\b|\bthe corner (?:two|2) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?(clockwise|counterclockwise) (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:two|2) corners (?:further |farther |more |over |along |around )?(clockwise|counterclockwise) (?:from|after|of)\b)"),
            "the next corner $1$2$3 from the next corner $1$2$3 from",
            {"second", "2nd", "two", "2 "}},
           // Three corners one way are the next corner the other way.
-          {std::regex(
+          {Regex(
                R"(\bthe (?:third|3rd) corner (?:going |moving |when going )?clockwise (?:from|after|of)\b|\bthe corner (?:three|3) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?clockwise (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?clockwise (?:from|after|of)\b)"),
            "the next corner counterclockwise from",
            {"third", "3rd", "three", "3 "}},
-          {std::regex(
+          {Regex(
                R"(\bthe (?:third|3rd) corner (?:going |moving |when going )?counterclockwise (?:from|after|of)\b|\bthe corner (?:three|3) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?counterclockwise (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?counterclockwise (?:from|after|of)\b)"),
            "the next corner clockwise from",
            {"third", "3rd", "three", "3 "}},
-          {std::regex(
+          {Regex(
                R"(\b(?:(?:to|on|at) )?(?:two|2) corners (?:further |farther |more |over |along |around )?(clockwise|counterclockwise)\b)"),
            "to the next corner $1 from the next corner $1 from it",
            {"two corners", "2 corners"}},
-          {std::regex(
+          {Regex(
                R"(\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?clockwise\b)"),
            "to the next corner counterclockwise from it",
            {"three corners", "3 corners"}},
-          {std::regex(
+          {Regex(
                R"(\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?counterclockwise\b)"),
            "to the next corner clockwise from it",
            {"three corners", "3 corners"}},
-          {std::regex(
+          {Regex(
                R"(\bthe first corner (?:going |moving |when going )?(clockwise|counterclockwise) (from|after|of)\b)"),
            "the next corner $1 $2",
            {"first corner"}},
-          {std::regex(
+          {Regex(
                R"(\bthe (?:next|following|adjacent) (corner|side) (clockwise|counterclockwise)\b(?! (?:after|from|of|to)\b))"),
            "the next $1 $2 from it",
            {"next", "following", "adjacent"}},
           // "the corner to the left of X": the relation of the place, not the spot beside X.
-          {std::regex(
+          {Regex(
                R"(\b(corner|side|spot|place|position|square|point) (that is |which is |lying )?(directly |just |immediately )?(?:to|on|at) the (left|right) of\b)"),
            "$1 $2$3$4 of",
            {"left of", "right of"}},
           // A bare side: "on the left", "to the right" (not "to the left of", "the left
           // corner").
-          {std::regex(
+          {Regex(
                R"(\b(on|at|to|in|towards|toward) the (left|right)\b(?!(?: |-)(?:side|corner|corners|hand|of|edge|end|border|bottom|top))(?!-))"),
            "$1 the $2 side",
            {"the left", "the right"}},
           // A corner by the side it is on and its end: "the left end of the bottom side", "the
           // right corner of the top side", "the bottom side, to the right", "the bottom corner
           // on the left".
-          {std::regex(R"(\b(left|right) (?:end|corner|part|half|side) of the (top|bottom) side\b)"),
+          {Regex(R"(\b(left|right) (?:end|corner|part|half|side) of the (top|bottom) side\b)"),
            "$2 $1 corner",
            {" of the top side", " of the bottom side"}},
-          {std::regex(R"(\b(top|bottom) (?:end|corner|part|half|side) of the (left|right) side\b)"),
+          {Regex(R"(\b(top|bottom) (?:end|corner|part|half|side) of the (left|right) side\b)"),
            "$1 $2 corner",
            {" of the left side", " of the right side"}},
-          {std::regex(
+          {Regex(
                R"(\b(top|bottom) (?:side|corner),? (?:to|on|at|towards|toward) the (left|right)(?: side| end)?\b(?! of\b))"),
            "$1 $2 corner",
            {"the left", "the right"}},
-          {std::regex(
+          {Regex(
                R"(\b(left|right) (?:side|corner),? (?:to|on|at|towards|toward) the (top|bottom)(?: side| end)?\b(?! of\b))"),
            "$2 $1 corner",
            {"the top", "the bottom"}},
-          {std::regex(R"(\bcorner (?:at|on|in) the ((?:top|bottom) (?:left|right) corner)\b)"),
+          {Regex(R"(\bcorner (?:at|on|in) the ((?:top|bottom) (?:left|right) corner)\b)"),
            "$1",
            {"corner at", "corner on", "corner in"}},
-          {std::regex(R"(\b(inside|into|within)\b)"), "in", {"inside", "into", "within"}},
+          {Regex(R"(\b(inside|into|within)\b)"), "in", {"inside", "into", "within"}},
           // Wishes and checks are the instruction itself: "make sure that A is on S", "I want A
           // on S".
-          {std::regex(
+          {Regex(
                R"((^|[.;:] |, then |, and |, )(?:please )?(?:make sure|ensure|see to it|i want|i would like|i'd like|we want|we need|i need|arrange it so|arrange things so)(?: that)? )"),
            "$1",
            {"sure", "ensure", "see to it", "want", "like", "need", "arrange it", "arrange things"}},
           // "both" before a place: the objects go there together ("A and B both on the top
           // side").
-          {std::regex(
+          {Regex(
                R"(\b(?:the )?(?:two )?corners,? (?:that are |which are |that lie |lying )?(?:both )?(?:on|at|along|of) the (top|bottom|left|right) (?:side|edge)\b)"),
            "the two $1 corners",
            {"corners"}},
-          {std::regex(R"(\b(corners?),? both (?:on|at|along) the (top|bottom|left|right) side\b)"),
+          {Regex(R"(\b(corners?),? both (?:on|at|along) the (top|bottom|left|right) side\b)"),
            "$2 $1",
            {"both"}},
           // The objects just named together: "put both of them on the middle", "stack both on
           // X".
-          {std::regex(
+          {Regex(
                R"(\b(put|place|stack|move|set|pile|bring|carry|take) (?:both of them|the two of them|both(?! (?:the|of the|red|blue|yellow|green|blocks|bowls)\b)|the pair|the stack|the tower|the pile|the whole stack|the whole tower|all of them)\b)"),
            "$1 them",
            {"both", "two of them", "pair", "stack", "tower", "pile", "all of them"}},
-          {std::regex(R"(\bboth (on|in|at) )"), "$1 ", {"both "}},
+          {Regex(R"(\bboth (on|in|at) )"), "$1 ", {"both "}},
           // Possessives of areas: "the kitchen counter's top right corner".
-          {std::regex(
+          {Regex(
                R"(\bthe ((?:living room |kitchen )?(?:table|counter))'s ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)\b)"),
            "the $2 of the $1",
            {"'s "}},
-          {std::regex(
+          {Regex(
                R"(\bthe ((?:living room |kitchen )?(?:table|counter))'s (top|bottom|left|right)\b(?! (?:side|corner|left|right)\b))"),
            "the $2 side of the $1",
            {"'s "}},
           // Sequence words are clause joiners: "first", "next", "finally", "after that".
-          {std::regex(
+          {Regex(
                R"((^|[.;:] )(?:first|firstly|first of all|second|secondly|third|thirdly|fourth|next(?! to\b)|finally|lastly|last|then|afterwards|after that|after this|subsequently|to begin|to begin with|to start|to start with|start by|begin by|in the end|to finish|at last)(?:,)? )"),
            "$1",
            {"first", "second", "third", "fourth", "next", "final", "last", "then", "after",
             "subsequently", "to begin", "to start", "start by", "begin by", "in the end",
             "to finish"}},
-          {std::regex(
+          {Regex(
                R"(,? (?:and )?(?:next(?! to\b)(?! (?:corner|side|spot|one|place|position|square)\b)|finally|lastly|afterwards|after that|after this|subsequently|once that is done|when that is done|once you have done that|once this is done|when you are done|having done that|after doing that|in the end|to finish|second(?! (?:corner|side|spot|one|place|position|square|row|column)\b)|secondly|third(?! (?:corner|side|spot|one|place|position|square|row|column)\b)|thirdly),? )"),
            ", then ",
            {"next", "final", "last", "after", "subsequently", "once", "when", "having",
@@ -313,9 +312,9 @@ std::string canonical_verb(Action action) {
 
 /// Splits lower-case text into words (with inner hyphens and apostrophes) and punctuation.
 std::vector<std::string> tokens_of(const std::string& text) {
-  static const std::regex token(R"([a-z0-9]+(?:['-][a-z0-9]+)*|[^a-z0-9\s])");
+  static const Regex token(R"([a-z0-9]+(?:['-][a-z0-9]+)*|[^a-z0-9\s])");
   std::vector<std::string> out;
-  for (std::sregex_iterator it(text.begin(), text.end(), token), e; it != e; ++it)
+  for (RegexIterator it(text.begin(), text.end(), token), e; it != e; ++it)
     out.push_back(it->str());
   return out;
 }
@@ -360,7 +359,7 @@ std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
   std::smatch m;
   // "the block that is (has, shares) the colour of (a) lemon", "the block with the colour of
   // grass", "the block coloured like the sky".
-  static const std::regex described(
+  static const Regex described(
       R"(\b(?:the|a|an) ([a-z]+) (?:that|which) (?:is|has|shares|matches|is in) (?:the )?colou?r of (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|fresh-cut|young|new|dry) )*([a-z]+)\b|\b(?:the|a|an) ([a-z]+) (?:(?:(?:with|of|in|having|sharing|matching) )?the colou?r of|whose colou?r is(?: that of| like| the colou?r of)?) (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|fresh-cut|young|new|dry) )*([a-z]+)\b|\b(?:the|a|an) ([a-z]+) colou?red like (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|young|new|dry) )*([a-z]+)\b)");
   std::string out;
   while (std::regex_search(s, m, described)) {
@@ -457,7 +456,7 @@ std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
 /// "put the red block in the middle, then stack the yellow block on the red block": clauses
 /// introduced by after/once + gerund happen first; before + gerund keeps the order.
 std::string reorder_after_clauses(const std::string& text, const Lexicon& lexicon) {
-  static const std::regex after(R"(([^.;]+?),? (after|once|before) ([a-z]+ing) ([^.;]+))");
+  static const Regex after(R"(([^.;]+?),? (after|once|before) ([a-z]+ing) ([^.;]+))");
   std::smatch m;
   std::string s = text;
   std::string out;
@@ -471,9 +470,9 @@ std::string reorder_after_clauses(const std::string& text, const Lexicon& lexico
     } else {
       // The clause that moves first cannot refer to a place named after it: "there" becomes
       // the place the main clause names ("move B to S after putting A there").
-      static const std::regex spot(
+      static const Regex spot(
           R"(\b(?:top|bottom) (?:left|right) corner|\b(?:top|bottom|left|right) side|\bmiddle)");
-      static const std::regex there(R"(\bthere\b)");
+      static const Regex there(R"(\bthere\b)");
       std::string first = m[4].str();
       std::smatch place;
       const std::string main = m[1].str();
@@ -501,8 +500,8 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   s = lexical_pass(s, lexicon);
   for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);
   s = reorder_after_clauses(s, lexicon);
-  static const Rewrite spaces{std::regex(R"(\s+)"), " "};
-  static const Rewrite space_before_punctuation{std::regex(R"( ([,.;:]))"), "$1"};
+  static const Rewrite spaces{Regex(R"(\s+)"), " "};
+  static const Rewrite space_before_punctuation{Regex(R"( ([,.;:]))"), "$1"};
   s = rewritten(s, spaces);
   s = rewritten(s, space_before_punctuation);
   return trimmed(s);

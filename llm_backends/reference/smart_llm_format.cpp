@@ -16,6 +16,7 @@
 #include "llm_backends/reference/error_channels.h"
 #include "llm_backends/reference/formats.h"
 #include "llm_backends/reference/joint_plan.h"
+#include "util/regex.h"
 #include "util/strings.h"
 
 namespace lipbench::llm::reference {
@@ -45,9 +46,9 @@ std::string block_after(const std::string& prompt, const std::string& header,
 
 /// The skills named in free text, in order of appearance.
 std::vector<PlanSkill> skills_in(const std::string& text) {
-  static const std::regex skill(R"((pick_and_place|transport)\([^()\n]*\))");
+  static const Regex skill(R"((pick_and_place|transport)\([^()\n]*\))");
   std::vector<PlanSkill> skills;
-  for (std::sregex_iterator it(text.begin(), text.end(), skill), end; it != end; ++it) {
+  for (RegexIterator it(text.begin(), text.end(), skill), end; it != end; ++it) {
     if (auto parsed = parse_plan_skill(it->str())) skills.push_back(*parsed);
   }
   return skills;

@@ -1,4 +1,5 @@
 #include "llm_backends/reference/symbolic_plan.h"
+#include "util/regex.h"
 
 #include <algorithm>
 #include <functional>
@@ -13,7 +14,7 @@ std::string PlanSkill::text() const {
 }
 
 std::optional<PlanSkill> parse_plan_skill(const std::string& text) {
-  static const std::regex pattern(
+  static const Regex pattern(
       R"(^\s*(pick_and_place|transport)\(\s*([^,()]+?)\s*,\s*([^,()]+?)\s*\)\s*$)");
   std::smatch m;
   if (!std::regex_match(text, m, pattern)) return std::nullopt;
