@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstring>
 #include <random>
 #include <regex>
 #include <sstream>
@@ -19,6 +20,65 @@ std::uint64_t hash_more(std::uint64_t hash, std::string_view text) {
   for (unsigned char c : text) {
     hash ^= c;
     hash *= 1099511628211ull;
+  }
+  return hash;
+}
+
+namespace {
+
+/// The length of the longest common prefix of a and b.
+std::size_t shared_prefix(std::string_view a, std::string_view b) {
+  const std::size_t n = std::min(a.size(), b.size());
+  constexpr std::size_t kBlock = 64;
+  std::size_t at = 0;
+  while (at + kBlock <= n && std::memcmp(a.data() + at, b.data() + at, kBlock) == 0) at += kBlock;
+  while (at < n && a[at] == b[at]) ++at;
+  return at;
+}
+
+}  // namespace
+
+std::uint64_t PrefixHashes::hash(std::string_view text, std::uint64_t salt) const {
+  if (text.size() < kShortest) return hash_text(text, salt);
+  std::vector<std::shared_ptr<const Recent>> same_salt;
+  {
+    std::lock_guard lock(mutex_);
+    for (const auto& r : recent_) {
+      if (r->salt == salt) same_salt.push_back(r);
+    }
+  }
+  const Recent* longest = nullptr;
+  std::size_t longest_shared = 0;
+  for (const auto& r : same_salt) {
+    const std::size_t shared = shared_prefix(r->text, text);
+    if (shared > longest_shared) {
+      longest = r.get();
+      longest_shared = shared;
+    }
+  }
+  auto entry = std::make_shared<Recent>();
+  entry->salt = salt;
+  entry->text = std::string(text);
+  entry->states.reserve(text.size() / kStride + 1);
+  if (longest) {
+    const auto kept = static_cast<std::ptrdiff_t>(longest_shared / kStride + 1);
+    entry->states.assign(longest->states.begin(), longest->states.begin() + kept);
+  } else {
+    entry->states.push_back(hash_text({}, salt));
+  }
+  std::uint64_t hash = entry->states.back();
+  std::size_t at = (entry->states.size() - 1) * kStride;
+  for (; at + kStride <= text.size(); at += kStride) {
+    hash = hash_more(hash, text.substr(at, kStride));
+    entry->states.push_back(hash);
+  }
+  hash = hash_more(hash, text.substr(at));
+  std::lock_guard lock(mutex_);
+  if (recent_.size() < capacity_) {
+    recent_.push_back(std::move(entry));
+  } else if (capacity_ > 0) {
+    recent_[oldest_] = std::move(entry);
+    oldest_ = (oldest_ + 1) % capacity_;
   }
   return hash;
 }
@@ -218,12 +278,13 @@ std::string ReferenceContext::corrupt_names(const std::string& text, const std::
 }
 
 std::mt19937_64 ReferenceContext::rng(std::string_view text, std::uint64_t salt) const {
-  return seeded_rng(text, noise_.seed, salt);
+  // As seeded_rng(text, noise_.seed, salt).
+  return std::mt19937_64(text_hashes_.hash(text, noise_.seed ^ salt));
 }
 
 std::uint64_t ReferenceContext::rng_prefix(std::string_view prefix, std::uint64_t salt) const {
   // As seeded_rng hashes its text.
-  return hash_text(prefix, noise_.seed ^ salt);
+  return text_hashes_.hash(prefix, noise_.seed ^ salt);
 }
 
 std::mt19937_64 ReferenceContext::rng_after(std::uint64_t prefix, std::string_view text) const {
@@ -231,7 +292,7 @@ std::mt19937_64 ReferenceContext::rng_after(std::uint64_t prefix, std::string_vi
 }
 
 double ReferenceContext::draw(std::string_view text, std::uint64_t salt) const {
-  std::mt19937_64 rng(hash_text(text, noise_.seed ^ salt));
+  std::mt19937_64 rng(text_hashes_.hash(text, noise_.seed ^ salt));
   return std::uniform_real_distribution<double>(0, 1)(rng);
 }
 

@@ -29,6 +29,36 @@ std::uint64_t hash_text(std::string_view text, std::uint64_t salt);
 /// hash_text continued over more text: hash_more(hash_text(a, salt), b) == hash_text(a + b, salt).
 std::uint64_t hash_more(std::uint64_t hash, std::string_view text);
 
+/// hash_text of texts that share long prefixes with texts hashed before (the prompts of a
+/// dialogue repeat its header, history and chat): a text resumes from the hash state recorded at
+/// the last checkpoint (every kStride characters) within the longest prefix it shares with one of
+/// the recent texts of its salt. hash() equals hash_text for every text and salt. Thread-safe;
+/// it holds at most `capacity` recent texts (the oldest is replaced), each with its states.
+class PrefixHashes {
+ public:
+  explicit PrefixHashes(std::size_t capacity = 64) : capacity_(capacity) {}
+
+  /// hash_text(text, salt).
+  std::uint64_t hash(std::string_view text, std::uint64_t salt) const;
+
+  /// Characters between two recorded states.
+  static constexpr std::size_t kStride = 64;
+  /// Texts shorter than this are hashed directly and not recorded.
+  static constexpr std::size_t kShortest = 512;
+
+ private:
+  /// A text hashed before; states[i] is the hash of its first i * kStride characters.
+  struct Recent {
+    std::uint64_t salt = 0;
+    std::string text;
+    std::vector<std::uint64_t> states;
+  };
+  std::size_t capacity_;
+  mutable std::mutex mutex_;
+  mutable std::vector<std::shared_ptr<const Recent>> recent_;
+  mutable std::size_t oldest_ = 0;  ///< the entry replaced next once recent_ is full
+};
+
 /// The text between a line equal to `header` and the next line that starts with '[' (or the end).
 std::string section_after(const std::string& prompt, const std::string& header);
 /// The rest of the line after the last line that starts with `key` (e.g. "Instruction: ").
@@ -158,6 +188,7 @@ class ReferenceContext {
   Memo<std::optional<TextWorld>> worlds_;  ///< by observation text
   Memo<Result<GoalSpec>> goals_;           ///< by instruction and world_key of its reading_world
   Memo<std::optional<std::vector<PlanSkill>>> plans_;  ///< by instruction and world_key
+  PrefixHashes text_hashes_;  ///< the hashes that seed rng, rng_prefix and draw
 };
 
 /// One prompt format: its marker, its answer to generate, (for scoring formats) the candidate it

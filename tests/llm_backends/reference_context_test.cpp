@@ -101,5 +101,28 @@ TEST(ReferenceContext, InstructionsOfOneNormalisedTextAreEachMisreadByTheirOwnWo
     EXPECT_EQ(placements(shared.goal_for(world, instructions[i])), alone[i]) << instructions[i];
 }
 
+TEST(PrefixHashes, HashesEveryTextAsHashTextWhateverItSharesWithTextsBefore) {
+  // Texts that share prefixes of every length around the checkpoints with the texts hashed
+  // before them, under two salts, and texts shorter than the recorded ones.
+  std::string base;
+  for (int i = 0; base.size() < 3000; ++i)
+    base += "line " + std::to_string(i * 7919 % 1000) + ";\n";
+  std::vector<std::string> texts;
+  for (std::size_t cut : {0ul, 1ul, 63ul, 64ul, 65ul, 511ul, 512ul, 700ul, 1024ul, 2999ul}) {
+    texts.push_back(base.substr(0, cut) + "[Current Chat]\n" + base.substr(cut / 2));
+    texts.push_back(base.substr(0, cut));
+  }
+  texts.push_back(base);
+  texts.push_back(base + base);
+  const PrefixHashes hashes(4);  // fewer than the texts: old ones are replaced
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const auto& text : texts) {
+      for (std::uint64_t salt : {0x5119ull, 0xC047ull + 3}) {
+        EXPECT_EQ(hashes.hash(text, salt), hash_text(text, salt)) << text.size() << " " << salt;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
