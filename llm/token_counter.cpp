@@ -166,27 +166,25 @@ std::int64_t TokenCountMemo::count(std::string_view text) const {
   if (text.size() < 2 * kMinMemoisedPart) return count_tokens(text);
   const std::vector<std::string_view> parts = token_independent_parts(text);
   std::vector<std::int64_t> counts(parts.size(), -1);
-  {
-    std::lock_guard lock(mutex_);
-    for (std::size_t i = 0; i < parts.size(); ++i) {
-      if (parts[i].size() < kMinMemoisedPart) continue;
-      if (auto it = counts_.find(parts[i]); it != counts_.end()) counts[i] = it->second;
-    }
+  std::vector<std::string_view> memoised;  // the parts long enough to look up, in order
+  std::vector<std::size_t> memoised_at;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (parts[i].size() < kMinMemoisedPart) continue;
+    memoised.push_back(parts[i]);
+    memoised_at.push_back(i);
   }
+  counts_.find_each(memoised,
+                    [&](std::size_t i, std::int64_t count) { counts[memoised_at[i]] = count; });
   std::int64_t total = 0;
-  std::vector<std::size_t> new_parts;
+  std::vector<std::pair<std::string_view, std::int64_t>> new_parts;
   for (std::size_t i = 0; i < parts.size(); ++i) {
     if (counts[i] < 0) {
       counts[i] = count_tokens(parts[i]);
-      if (parts[i].size() >= kMinMemoisedPart) new_parts.push_back(i);
+      if (parts[i].size() >= kMinMemoisedPart) new_parts.emplace_back(parts[i], counts[i]);
     }
     total += counts[i];
   }
-  if (!new_parts.empty()) {
-    std::lock_guard lock(mutex_);
-    if (counts_.size() + new_parts.size() > capacity_) counts_.clear();
-    for (std::size_t i : new_parts) counts_.emplace(std::string(parts[i]), counts[i]);
-  }
+  if (!new_parts.empty()) counts_.insert_each(new_parts);
   return total;
 }
 

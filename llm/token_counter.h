@@ -6,13 +6,12 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <mutex>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "llm/language_model.h"
+#include "util/bounded_memo.h"
 
 namespace lipbench::llm {
 
@@ -56,7 +55,7 @@ class TokenCountMemo {
   /// Parts shorter than this [bytes] are counted every time (a look-up would cost as much).
   static constexpr std::size_t kMinMemoisedPart = 64;
 
-  explicit TokenCountMemo(std::size_t capacity = 1024) : capacity_(capacity) {}
+  explicit TokenCountMemo(std::size_t capacity = 1024) : counts_(capacity) {}
 
   /// count_tokens(text), from the memoised counts of its parts.
   std::int64_t count(std::string_view text) const;
@@ -64,15 +63,7 @@ class TokenCountMemo {
   std::int64_t count_prompt(const GenerateRequest& request) const;
 
  private:
-  struct Hash {
-    using is_transparent = void;
-    std::size_t operator()(std::string_view text) const {
-      return std::hash<std::string_view>{}(text);
-    }
-  };
-  std::size_t capacity_;
-  mutable std::mutex mutex_;
-  mutable std::unordered_map<std::string, std::int64_t, Hash, std::equal_to<>> counts_;
+  BoundedMemo<std::int64_t> counts_;  ///< by part text
 };
 
 /// The number of Unicode code points in UTF-8 `text` (bytes that are not continuation bytes);

@@ -20,6 +20,7 @@
 #include "llm_backends/reference/reference_model.h"
 #include "llm_backends/reference/symbolic_plan.h"
 #include "llm_backends/reference/world_text.h"
+#include "util/bounded_memo.h"
 #include "util/result.h"
 
 namespace lipbench::llm::reference {
@@ -66,16 +67,16 @@ std::string last_value(const std::string& prompt, const std::string& key);
 /// The items of the numbered lines ("1. x") right after the last line equal to `header`.
 std::vector<std::string> numbered_after(const std::string& prompt, const std::string& header);
 
-/// A thread-safe map from text keys to values computed once by pure functions. It holds at most
-/// `capacity` entries and starts afresh when full, so a long-lived model stays bounded. Values
-/// are held shared, so a caller that only looks at one (shared()) copies nothing.
+/// Values computed once by pure functions, by text key (BoundedMemo, at most `capacity`
+/// entries). Values are held shared, so a caller that only looks at one (shared()) copies
+/// nothing.
 template <typename Value>
 class Memo {
  public:
-  explicit Memo(std::size_t capacity = 4096) : capacity_(capacity) {}
+  explicit Memo(std::size_t capacity = 4096) : values_(capacity) {}
 
-  /// The value of `key`, computed by `compute()` on its first use. The computation runs outside
-  /// the lock: two threads may both compute a key, with the same result.
+  /// The value of `key`, computed by `compute()` on its first use (BoundedMemo::get: a key that
+  /// another thread is computing is waited for).
   template <typename Compute>
   Value get(const std::string& key, Compute&& compute) const {
     return *shared(key, std::forward<Compute>(compute));
@@ -84,21 +85,11 @@ class Memo {
   /// get() without the copy: the held value (which stays valid while the caller holds it).
   template <typename Compute>
   std::shared_ptr<const Value> shared(const std::string& key, Compute&& compute) const {
-    {
-      std::lock_guard lock(mutex_);
-      if (auto it = values_.find(key); it != values_.end()) return it->second;
-    }
-    auto value = std::make_shared<const Value>(compute());
-    std::lock_guard lock(mutex_);
-    if (values_.size() >= capacity_) values_.clear();
-    values_.emplace(key, value);
-    return value;
+    return values_.get(key, [&] { return std::make_shared<const Value>(compute()); });
   }
 
  private:
-  std::size_t capacity_;
-  mutable std::mutex mutex_;
-  mutable std::unordered_map<std::string, std::shared_ptr<const Value>> values_;
+  BoundedMemo<std::shared_ptr<const Value>> values_;
 };
 
 /// A text that identifies a world completely (every area, robot and object field), for memo keys.
