@@ -41,24 +41,34 @@ std::size_t shared_prefix(std::string_view a, std::string_view b) {
 std::uint64_t PrefixHashes::hash(std::string_view text, std::uint64_t salt) const {
   if (text.size() < kShortest) return hash_text(text, salt);
   std::vector<std::shared_ptr<const Recent>> same_salt;
+  std::shared_ptr<const std::string> same_text;  // the text, held by an entry of another salt
   {
     std::lock_guard lock(mutex_);
     for (const auto& r : recent_) {
-      if (r->salt == salt) same_salt.push_back(r);
+      if (r->salt == salt) {
+        same_salt.push_back(r);
+      } else if (!same_text && r->text->size() == text.size() &&
+                 std::memcmp(r->text->data(), text.data(), text.size()) == 0) {
+        same_text = r->text;
+      }
     }
   }
   const Recent* longest = nullptr;
   std::size_t longest_shared = 0;
   for (const auto& r : same_salt) {
-    const std::size_t shared = shared_prefix(r->text, text);
+    const std::size_t shared = shared_prefix(*r->text, text);
     if (shared > longest_shared) {
       longest = r.get();
       longest_shared = shared;
     }
   }
+  if (longest && longest_shared == text.size() && longest->text->size() == text.size()) {
+    // Hashed before under this salt: its last state and the rest after it.
+    return hash_more(longest->states.back(), text.substr((longest->states.size() - 1) * kStride));
+  }
   auto entry = std::make_shared<Recent>();
   entry->salt = salt;
-  entry->text = std::string(text);
+  entry->text = same_text ? same_text : std::make_shared<const std::string>(text);
   entry->states.reserve(text.size() / kStride + 1);
   if (longest) {
     const auto kept = static_cast<std::ptrdiff_t>(longest_shared / kStride + 1);

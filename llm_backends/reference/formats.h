@@ -48,10 +48,11 @@ class PrefixHashes {
   static constexpr std::size_t kShortest = 512;
 
  private:
-  /// A text hashed before; states[i] is the hash of its first i * kStride characters.
+  /// A text hashed before; states[i] is the hash of its first i * kStride characters. Entries
+  /// of one text under several salts share the text.
   struct Recent {
     std::uint64_t salt = 0;
-    std::string text;
+    std::shared_ptr<const std::string> text;
     std::vector<std::uint64_t> states;
   };
   std::size_t capacity_;
