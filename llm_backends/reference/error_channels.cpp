@@ -116,6 +116,17 @@ const std::vector<ErrorChannelInfo>& error_channels() {
        "RoCo (Zhao et al.): plans are re-planned after environment feedback, up to 5 times per "
        "step; LiP-LLM paper, Table II: RoCo's process time is the longest in Environment B",
        &ReferenceNoise::dialogue_contradiction},
+      {"dialogue_detour", ModelAct::dialogue_turn, 1.0, "probability per dialogue turn",
+       "the round a turn proposes makes no progress for one of its objects: a robot puts the "
+       "object on an intermediate free spot of its area instead of its target, a step that runs "
+       "(the environment accepts it) and must be undone by a later one, so a successful plan "
+       "takes more steps than the fewest",
+       "RoCo (Zhao et al.), RoCoBench's sorting task: cubes are passed over intermediate panels "
+       "and episodes run well past the fewest steps; Zhang et al., ReAd (2024): RoCo's "
+       "dialogue does not discern whether an action contributes to the task, and needs more "
+       "environment steps; LiP-LLM paper, Tables II-V: RoCo's SPL is below its success rate "
+       "(0.61-0.85 of it in Experiment 1, 0.50-0.73 in Experiment 2)",
+       &ReferenceNoise::dialogue_detour},
       {"score_temperature", ModelAct::scoring, 10.0, "temperature in log-probability units (nats)",
        "the log-probabilities of candidates are noisy, so a skill other than the model's "
        "choice can win the arg-max",
@@ -507,8 +518,7 @@ std::vector<PlanSkill> slip_transfers(std::vector<PlanSkill> skills, const TextW
   for (std::size_t i = 0; i < skills.size(); ++i) place[i] = static_cast<double>(i);
   std::vector<bool> left_out(skills.size(), false);
   for (const auto& transfer : transfers) {
-    const PlanSkill& transport = skills[transfer.transport];
-    std::mt19937_64 rng = seeded_rng(transport.object + '\x1f' + transport.target, seed, 0x7A45ull);
+    std::mt19937_64 rng = transfer_rng(skills[transfer.transport], seed);
     if (coin(rng) >= rate) continue;
     if (transfer.loading && coin(rng) < 0.5) {
       place[transfer.transport] = place[*transfer.loading] - 0.5;
@@ -531,12 +541,17 @@ std::vector<PlanSkill> slip_transfers(std::vector<PlanSkill> skills, const TextW
   return out;
 }
 
+std::mt19937_64 transfer_rng(const PlanSkill& transport, std::uint64_t seed) {
+  return seeded_rng(transport.object + '\x1f' + transport.target, seed, 0x7A45ull);
+}
+
 std::vector<std::pair<std::size_t, std::size_t>> drop_transfer_edges(
-    std::vector<std::pair<std::size_t, std::size_t>> edges, const std::vector<Transfer>& transfers,
-    double rate, std::mt19937_64& rng) {
+    std::vector<std::pair<std::size_t, std::size_t>> edges, const std::vector<PlanSkill>& skills,
+    const std::vector<Transfer>& transfers, double rate, std::uint64_t seed) {
   if (rate <= 0) return edges;
   std::uniform_real_distribution<double> coin(0, 1);
   for (const auto& transfer : transfers) {
+    std::mt19937_64 rng = transfer_rng(skills[transfer.transport], seed);
     if (coin(rng) >= rate) continue;
     std::erase_if(edges, [&](const std::pair<std::size_t, std::size_t>& e) {
       return (transfer.loading && e == std::pair{*transfer.loading, transfer.transport}) ||
@@ -589,6 +604,36 @@ std::map<std::string, PlanSkill> contradict_round(std::map<std::string, PlanSkil
   }
   round[idle[pick(idle.size())]] = round[acting.front()];
   round.erase(acting.front());
+  return round;
+}
+
+std::map<std::string, PlanSkill> detour_round(std::map<std::string, PlanSkill> round,
+                                              const TextWorld& world,
+                                              const std::vector<PlanSkill>& plan,
+                                              std::mt19937_64& rng) {
+  std::vector<std::string> placing;
+  for (const auto& [robot, skill] : round) {
+    if (!skill.transport && world.object(skill.object)) placing.push_back(robot);
+  }
+  if (placing.empty()) return round;
+  PlanSkill& skill =
+      round[placing[std::uniform_int_distribution<std::size_t>(0, placing.size() - 1)(rng)]];
+  const TextObject* object = world.object(skill.object);
+  const TextArea* area = world.area(world.area_of(skill.object));
+  if (!area) return round;
+  std::vector<std::string> intermediate;
+  for (const auto& spot : area->spots) {
+    const bool planned = std::any_of(plan.begin(), plan.end(), [&](const PlanSkill& s) {
+      return !s.transport && s.target == spot;
+    });
+    const bool here =
+        object->location.kind == TextLocation::Kind::spot && object->location.name == spot;
+    if (!planned && !here && !is_handover_spot(world, spot) && !world.at_spot(area->name, spot))
+      intermediate.push_back(spot);
+  }
+  if (intermediate.empty()) return round;
+  skill.target =
+      intermediate[std::uniform_int_distribution<std::size_t>(0, intermediate.size() - 1)(rng)];
   return round;
 }
 

@@ -142,12 +142,21 @@ std::vector<Transfer> find_transfers(const TextWorld& world, const std::vector<P
 std::vector<PlanSkill> slip_transfers(std::vector<PlanSkill> skills, const TextWorld& world,
                                       double rate, std::uint64_t seed);
 
-/// transfer planning, in a dependency graph: with probability `rate` per transfer, the edges that
-/// order its steps (loading -> transport, transport -> unloading) are left out, so a carrier may
-/// leave before its load is on it or an arm reach for an object still travelling.
+/// transfer planning: the generator that decides whether the transfer whose transport is
+/// `transport` is planned wrongly (its first draw against the rate) and how; seeded by `seed`,
+/// the transported object and the destination only, so that one transfer is planned alike in
+/// every answer that holds it (a list, a free-text plan, a dialogue's plan, a dependency graph).
+std::mt19937_64 transfer_rng(const PlanSkill& transport, std::uint64_t seed);
+
+/// transfer planning, in a dependency graph of `skills`: a transfer that the model plans wrongly
+/// (the same draw as slip_transfers with the same `seed`) has the edges that order its steps
+/// (loading -> transport, transport -> unloading) left out, so a carrier may leave before its
+/// load is on it or an arm reach for an object still travelling. A transfer the model plans
+/// right in its list it orders right in its graph: the misunderstanding is one per transfer,
+/// not one per answer.
 std::vector<std::pair<std::size_t, std::size_t>> drop_transfer_edges(
-    std::vector<std::pair<std::size_t, std::size_t>> edges, const std::vector<Transfer>& transfers,
-    double rate, std::mt19937_64& rng);
+    std::vector<std::pair<std::size_t, std::size_t>> edges, const std::vector<PlanSkill>& skills,
+    const std::vector<Transfer>& transfers, double rate, std::uint64_t seed);
 
 /// dependency graph: each edge is left out with probability `drop`; each ordered pair of
 /// distinct skills gets a wrong edge with probability spurious / n (about `spurious` per skill).
@@ -162,6 +171,17 @@ std::vector<std::pair<std::size_t, std::size_t>> corrupt_edges(
 std::map<std::string, PlanSkill> contradict_round(std::map<std::string, PlanSkill> round,
                                                   const std::vector<std::string>& order,
                                                   std::mt19937_64& rng);
+
+/// dialogue turn: the round the speaker proposes takes a detour: one robot of the round that
+/// places an object (pick_and_place) puts it instead on an intermediate place, a free spot of
+/// the object's area (in `world`, as the speaker believes it) that is neither the object's spot,
+/// a handover spot, nor the target of any step of `plan`; the object must be moved again later,
+/// so the round makes no progress for it and the plan takes a step more. Unchanged when no
+/// robot of the round places an object or its area has no such spot.
+std::map<std::string, PlanSkill> detour_round(std::map<std::string, PlanSkill> round,
+                                              const TextWorld& world,
+                                              const std::vector<PlanSkill>& plan,
+                                              std::mt19937_64& rng);
 
 /// scoring: the log-probability plus temperature times a standard Gumbel draw, so that the
 /// arg-max candidate is a sample of softmax(logprob / temperature).

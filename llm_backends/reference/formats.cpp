@@ -206,8 +206,11 @@ std::vector<PlanSkill> ReferenceContext::as_planned(std::vector<PlanSkill> skill
                                                     const TextWorld& world,
                                                     const std::string& instruction) const {
   if (noise_.transfer_slip <= 0) return skills;
-  return slip_transfers(std::move(skills), world, noise_.transfer_slip,
-                        hash_text(instruction, noise_.seed ^ 0x7A45F3Eull));
+  return slip_transfers(std::move(skills), world, noise_.transfer_slip, transfer_seed(instruction));
+}
+
+std::uint64_t ReferenceContext::transfer_seed(const std::string& instruction) const {
+  return hash_text(instruction, noise_.seed ^ 0x7A45F3Eull);
 }
 
 std::string ReferenceContext::corrupt_names(const std::string& text, const std::string& instruction,

@@ -127,6 +127,9 @@ class ReferenceContext {
   /// the instruction, the object, the destination and the seed).
   std::vector<PlanSkill> as_planned(std::vector<PlanSkill> skills, const TextWorld& world,
                                     const std::string& instruction) const;
+  /// The seed of the instruction's transfer draws (slip_transfers, drop_transfer_edges): the
+  /// skill list and the dependency graph of one instruction misplan the same transfers.
+  std::uint64_t transfer_seed(const std::string& instruction) const;
   /// The instruction in the model's canonical words (InstructionWords::normalized).
   std::string normalized(const std::string& instruction) const {
     return words_.normalized(instruction);

@@ -72,10 +72,11 @@ std::string dependency_answer(const ReferenceContext& context, const std::string
   std::vector<std::pair<std::size_t, std::size_t>> edges;
   if (world) edges = derive_dependencies(*world, skills);
   const auto& noise = context.noise();
+  // A transfer the model misplans, it misplans in its graph as in its list: one draw per
+  // transfer of the instruction (drop_transfer_edges).
   if (noise.transfer_slip > 0 && world) {
-    std::mt19937_64 rng = context.rng(prompt, 0x7A45ED6Eull + static_cast<std::uint64_t>(sample));
-    edges = drop_transfer_edges(std::move(edges), find_transfers(*world, skills),
-                                noise.transfer_slip, rng);
+    edges = drop_transfer_edges(std::move(edges), skills, find_transfers(*world, skills),
+                                noise.transfer_slip, context.transfer_seed(instruction_of(prompt)));
   }
   if ((noise.edge_drop > 0 || noise.edge_spurious > 0) && !skills.empty()) {
     std::mt19937_64 rng = context.rng(prompt, 0xED6Eull + static_cast<std::uint64_t>(sample));

@@ -423,6 +423,14 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
     round = contradict_round(std::move(round), order, rng);
     agreed = false;
   }
+  // A turn may propose a round that makes no progress for one of its objects (dialogue turn).
+  if (context.noise().dialogue_detour > 0 && !round.empty() &&
+      context.draw(prompt, 0xDE7ull + salt) < context.noise().dialogue_detour) {
+    std::mt19937_64 rng = context.rng(prompt, 0xDE8ull + salt);
+    auto detoured = detour_round(round, *world, plan ? *plan : std::vector<PlanSkill>{}, rng);
+    if (detoured != round) agreed = false;
+    round = std::move(detoured);
+  }
   if (round.empty()) {
     text += " I do not see how we can make progress in this round.";
   } else if (agreed) {

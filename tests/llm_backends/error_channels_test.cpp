@@ -213,12 +213,60 @@ TEST(ErrorChannels, TransferSlipActsOnlyOnTransfersBetweenAreas) {
   const std::vector<PlanSkill> local{plan[3], {false, "green block", "top left corner"}};
   EXPECT_TRUE(reference::find_transfers(world, local).empty());
   EXPECT_EQ(reference::slip_transfers(local, world, 1.0, 1), local);
-  std::mt19937_64 rng(1);
   // In a graph, the edges that order the transfer's steps are left out, and only those.
   const std::vector<std::pair<std::size_t, std::size_t>> edges{{0, 1}, {1, 2}, {2, 3}};
-  EXPECT_EQ(reference::drop_transfer_edges(edges, transfers, 1.0, rng),
+  EXPECT_EQ(reference::drop_transfer_edges(edges, plan, transfers, 1.0, 1),
             (std::vector<std::pair<std::size_t, std::size_t>>{{2, 3}}));
-  EXPECT_EQ(reference::drop_transfer_edges(edges, transfers, 0.0, rng), edges);
+  EXPECT_EQ(reference::drop_transfer_edges(edges, plan, transfers, 0.0, 1), edges);
+}
+
+TEST(ErrorChannels, ATransferMisplannedInTheListIsMisorderedInTheGraphAndOnlyThen) {
+  const auto world = two_rooms();
+  const std::vector<PlanSkill> plan{{false, "green block", "handover"},
+                                    {true, "green block", "living room table"},
+                                    {false, "green block", "top left corner"}};
+  const auto transfers = reference::find_transfers(world, plan);
+  const std::vector<std::pair<std::size_t, std::size_t>> edges{{0, 1}, {1, 2}};
+  // One draw per transfer and seed: the graph drops the transfer's edges exactly when the list
+  // slips it, so a planner asking for both meets the rate once, not twice.
+  int slipped = 0;
+  for (std::uint64_t seed = 0; seed < 400; ++seed) {
+    const bool in_list = reference::slip_transfers(plan, world, 0.3, seed) != plan;
+    const bool in_graph =
+        reference::drop_transfer_edges(edges, plan, transfers, 0.3, seed) != edges;
+    EXPECT_EQ(in_list, in_graph) << seed;
+    slipped += in_list;
+  }
+  EXPECT_NEAR(slipped / 400.0, 0.3, 0.07);
+}
+
+TEST(ErrorChannels, DialogueDetourPutsAnObjectOnAFreeIntermediateSpotOfItsArea) {
+  // The red block is on the top left corner and the blue bowl on the middle; the top right and
+  // bottom left corners are free.
+  const auto world = table_with_bowls({"blue bowl"});
+  const PlanSkill into{false, "red block", "blue bowl"};
+  const std::map<std::string, PlanSkill> round{{"robot1", into}};
+  std::set<std::string> places;
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    std::mt19937_64 rng(seed);
+    const auto detoured = reference::detour_round(round, world, {into}, rng);
+    ASSERT_EQ(detoured.size(), 1u);
+    EXPECT_EQ(detoured.at("robot1").object, "red block");
+    EXPECT_FALSE(detoured.at("robot1").transport);
+    places.insert(detoured.at("robot1").target);
+  }
+  EXPECT_EQ(places, (std::set<std::string>{"top right corner", "bottom left corner"}));
+  // A spot that a step of the plan targets is no intermediate place.
+  std::mt19937_64 rng(3);
+  const PlanSkill bowl_away{false, "blue bowl", "top right corner"};
+  EXPECT_EQ(reference::detour_round(round, world, {into, bowl_away}, rng).at("robot1").target,
+            "bottom left corner");
+  // Unchanged: no free spot left, a round that only transports, an empty round.
+  const PlanSkill bowl_left{false, "blue bowl", "bottom left corner"};
+  EXPECT_EQ(reference::detour_round(round, world, {into, bowl_away, bowl_left}, rng), round);
+  const std::map<std::string, PlanSkill> carry{{"mobile1", {true, "red block", "kitchen"}}};
+  EXPECT_EQ(reference::detour_round(carry, world, {}, rng), carry);
+  EXPECT_TRUE(reference::detour_round({}, world, {}, rng).empty());
 }
 
 TEST(ErrorChannels, SharedSpotNamesAreGroundedInAnotherAreaAtTheLocationNoiseRate) {

@@ -129,6 +129,58 @@ TEST(ReferenceModelNoise, TransferSlipReachesEveryAnswerThatPlansATransfer) {
   EXPECT_EQ(generate(*noisy, local), generate(*clean, local));
 }
 
+TEST(ReferenceModelNoise, DialogueDetourProposesAnExecutableRoundThatMakesNoProgress) {
+  ReferenceOptions o;
+  o.noise.dialogue_detour = 1.0;
+  auto detouring = make_reference_model(o);
+  auto clean = make_reference_model({});
+  const GenerateRequest turn =
+      roco_turn("robot2", env_a(blocks_on_sides()), "Put the red block on the middle.", "", true);
+  auto speak = [&](LanguageModel& model) {
+    auto out = model.generate(turn);
+    EXPECT_TRUE(out.ok());
+    return out ? out->texts.at(0) : std::string();
+  };
+  const std::string plain = speak(*clean);
+  const std::string detour = speak(*detouring);
+  EXPECT_NE(plain.find("ACTION pick_and_place(red block, middle)"), std::string::npos) << plain;
+  // The round moves the red block, but onto a free spot that is not its target.
+  EXPECT_EQ(detour.find("pick_and_place(red block, middle)"), std::string::npos) << detour;
+  EXPECT_NE(detour.find("ACTION pick_and_place(red block, "), std::string::npos) << detour;
+  EXPECT_EQ(detour, speak(*detouring)) << "the detour is drawn from the prompt";
+  // Other acts are the noiseless model's: a LiP-LLM dependency answer holds no dialogue turn.
+  const std::string graph = dependency_prompt(
+      env_a(blocks_on_sides()), "Stack the blocks in the order of red, yellow on the middle.",
+      {"pick_and_place(red block, middle)", "pick_and_place(yellow block, red block)"});
+  EXPECT_EQ(generate(*detouring, graph), generate(*clean, graph));
+}
+
+TEST(ReferenceModelNoise, TransferSlipMisordersTheGraphOfATransferTheListSlipsAndOnlyThat) {
+  auto clean = make_reference_model({});
+  const std::string carry = "Put the green block on the top left corner of the living room table.";
+  const auto candidates = skill_set({"red block", "green block"}, kTableSpots,
+                                    {"living room table", "kitchen counter"});
+  const Skills route{"pick_and_place(green block, handover)",
+                     "transport(green block, living room table)",
+                     "pick_and_place(green block, top left corner)"};
+  const auto ordered = dependency_lines(generate(*clean, dependency_prompt(env_c(), carry, route)));
+  ASSERT_NE(ordered, (Skills{"none"}));
+  int slipped = 0;
+  for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+    ReferenceOptions o;
+    o.noise.transfer_slip = 0.5;
+    o.noise.seed = seed;
+    auto noisy = make_reference_model(o);
+    const bool in_list = skill_list(*noisy, env_c(), carry, candidates) != route;
+    const bool in_graph =
+        dependency_lines(generate(*noisy, dependency_prompt(env_c(), carry, route))) != ordered;
+    EXPECT_EQ(in_list, in_graph) << "seed " << seed;
+    slipped += in_list;
+  }
+  EXPECT_GT(slipped, 0);
+  EXPECT_LT(slipped, 24);
+}
+
 TEST(ReferenceModelNoise, LocationNoiseGroundsASharedSpotNameInTheOtherRoom) {
   ReferenceOptions o;
   o.noise.location_noise = 1.0;
