@@ -30,10 +30,12 @@ TEST(Calibration, ChannelsFollowTheActsThePlannersAskFor) {
   EXPECT_TRUE(has(lip, "misread"));
   EXPECT_FALSE(has(lip, "name_copy"));
   EXPECT_FALSE(has(lip, "dialogue_contradiction"));
+  EXPECT_FALSE(has(lip, "dialogue_detour"));
   // Every planner plans transfers between areas, whatever the form of its answers.
   EXPECT_TRUE(has(lip, "transfer_slip"));
   const auto gpt4 = channels_asked_by({"roco", "smart-llm"});
   EXPECT_TRUE(has(gpt4, "dialogue_contradiction"));
+  EXPECT_TRUE(has(gpt4, "dialogue_detour"));
   EXPECT_TRUE(has(gpt4, "name_copy"));
   EXPECT_TRUE(has(gpt4, "misread"));
   EXPECT_FALSE(has(gpt4, "score_temperature"));
