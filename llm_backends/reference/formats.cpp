@@ -38,6 +38,33 @@ std::size_t shared_prefix(std::string_view a, std::string_view b) {
 
 }  // namespace
 
+double first_uniform_draw(std::uint64_t seed) {
+  using Engine = std::mt19937_64;
+  // Seeding: x[i] = f (x[i-1] xor (x[i-1] >> (w - 2))) + i; the first output is x[0] after the
+  // twist, x[m] xor twist(x[0], x[1]), tempered.
+  std::uint64_t x0 = seed, x1 = 0, xm = seed;
+  for (std::size_t i = 1; i <= Engine::shift_size; ++i) {
+    xm = Engine::initialization_multiplier * (xm ^ (xm >> (Engine::word_size - 2))) + i;
+    if (i == 1) x1 = xm;
+  }
+  constexpr std::uint64_t kUpper = ~std::uint64_t{0} << Engine::mask_bits;
+  const std::uint64_t y = (x0 & kUpper) | (x1 & ~kUpper);
+  std::uint64_t z = xm ^ (y >> 1) ^ ((y & 1) ? Engine::xor_mask : 0);
+  z ^= (z >> Engine::tempering_u) & Engine::tempering_d;
+  z ^= (z << Engine::tempering_s) & Engine::tempering_b;
+  z ^= (z << Engine::tempering_t) & Engine::tempering_c;
+  z ^= z >> Engine::tempering_l;
+  // The library's distribution, fed that one output by a generator of the same range.
+  struct FirstOutput {
+    using result_type = Engine::result_type;
+    static constexpr result_type min() { return Engine::min(); }
+    static constexpr result_type max() { return Engine::max(); }
+    result_type operator()() { return value; }
+    result_type value;
+  } first{z};
+  return std::uniform_real_distribution<double>(0, 1)(first);
+}
+
 std::uint64_t PrefixHashes::hash(std::string_view text, std::uint64_t salt) const {
   if (text.size() < kShortest) return hash_text(text, salt);
   std::vector<std::shared_ptr<const Recent>> same_salt;
@@ -305,8 +332,7 @@ std::mt19937_64 ReferenceContext::rng_after(std::uint64_t prefix, std::string_vi
 }
 
 double ReferenceContext::draw(std::string_view text, std::uint64_t salt) const {
-  std::mt19937_64 rng(text_hashes_.hash(text, noise_.seed ^ salt));
-  return std::uniform_real_distribution<double>(0, 1)(rng);
+  return first_uniform_draw(text_hashes_.hash(text, noise_.seed ^ salt));
 }
 
 }  // namespace lipbench::llm::reference

@@ -30,6 +30,11 @@ std::uint64_t hash_text(std::string_view text, std::uint64_t salt);
 /// hash_text continued over more text: hash_more(hash_text(a, salt), b) == hash_text(a + b, salt).
 std::uint64_t hash_more(std::uint64_t hash, std::string_view text);
 
+/// std::uniform_real_distribution<double>(0, 1) drawn once from std::mt19937_64(seed), computed
+/// from the 157 seeded words that the generator's first output depends on (the generator seeds
+/// 312 and twists them all before its first output). Equal to the library's draw for every seed.
+double first_uniform_draw(std::uint64_t seed);
+
 /// hash_text of texts that share long prefixes with texts hashed before (the prompts of a
 /// dialogue repeat its header, history and chat): a text resumes from the hash state recorded at
 /// the last checkpoint (every kStride characters) within the longest prefix it shares with one of

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
 #include <string>
 #include <vector>
 
@@ -99,6 +100,18 @@ TEST(ReferenceContext, InstructionsOfOneNormalisedTextAreEachMisreadByTheirOwnWo
   ReferenceContext shared(noise, words);
   for (std::size_t i = 0; i < instructions.size(); ++i)
     EXPECT_EQ(placements(shared.goal_for(world, instructions[i])), alone[i]) << instructions[i];
+}
+
+TEST(FirstUniformDraw, EqualsTheLibrarysFirstDrawFromTheSeededGenerator) {
+  std::vector<std::uint64_t> seeds{0, 1, 2, 5489, ~0ull, 1ull << 63, 0x9E3779B97F4A7C15ull};
+  std::uint64_t s = 0x243F6A8885A308D3ull;
+  for (int i = 0; i < 20000; ++i)
+    seeds.push_back(s = s * 6364136223846793005ull + 1442695040888963407ull);
+  for (const auto seed : seeds) {
+    std::mt19937_64 rng(seed);
+    const double expected = std::uniform_real_distribution<double>(0, 1)(rng);
+    ASSERT_EQ(first_uniform_draw(seed), expected) << seed;
+  }
 }
 
 TEST(PrefixHashes, HashesEveryTextAsHashTextWhateverItSharesWithTextsBefore) {
