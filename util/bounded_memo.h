@@ -35,35 +35,44 @@ class BoundedMemo {
   template <typename Compute>
   Value get(std::string_view key, Compute&& compute) const {
     std::optional<std::promise<Value>> promise;  // made on a miss only (it allocates)
+    Entry* entry = nullptr;
+    std::size_t generation = 0;
     {
       std::unique_lock lock(mutex_);
-      if (auto it = values_.find(key); it != values_.end()) return it->second;
-      if (auto it = computing_.find(key); it != computing_.end()) {
-        if (it->second.thread == std::this_thread::get_id()) {
+      if (auto it = values_.find(key); it != values_.end()) {
+        const Entry& held = it->second;
+        if (held.value) return *held.value;
+        if (held.computing == std::this_thread::get_id()) {
           lock.unlock();
           return compute();  // the key's own computation asks for it again
         }
-        const std::shared_future<Value> pending = it->second.value;
+        const std::shared_future<Value> pending = held.pending;
         lock.unlock();
         return pending.get();
       }
+      if (values_.size() >= capacity_) clear_locked();
       promise.emplace();
-      computing_.emplace(std::string(key),
-                         Computing{std::this_thread::get_id(), promise->get_future().share()});
+      entry = &values_
+                   .emplace(std::string(key), Entry{std::nullopt, promise->get_future().share(),
+                                                    std::this_thread::get_id()})
+                   .first->second;
+      generation = generation_;
     }
     try {
       Value value = compute();
       {
         std::lock_guard lock(mutex_);
-        computing_.erase(computing_.find(key));
-        insert_locked(key, value, 1);
+        if (generation == generation_) {  // else the map started afresh and dropped the entry
+          entry->value = value;
+          entry->pending = {};
+        }
       }
       promise->set_value(value);
       return value;
     } catch (...) {
       {
         std::lock_guard lock(mutex_);
-        computing_.erase(computing_.find(key));
+        if (generation == generation_) values_.erase(values_.find(key));
       }
       promise->set_exception(std::current_exception());
       throw;
@@ -76,7 +85,8 @@ class BoundedMemo {
   void find_each(const std::vector<std::string_view>& keys, Found&& found) const {
     std::lock_guard lock(mutex_);
     for (std::size_t i = 0; i < keys.size(); ++i) {
-      if (auto it = values_.find(keys[i]); it != values_.end()) found(i, it->second);
+      if (auto it = values_.find(keys[i]); it != values_.end() && it->second.value)
+        found(i, *it->second.value);
     }
   }
 
@@ -104,23 +114,30 @@ class BoundedMemo {
       return std::hash<std::string_view>{}(text);
     }
   };
-  /// A key being computed: by which thread, and its value once there.
-  struct Computing {
-    std::thread::id thread;
-    std::shared_future<Value> value;
+  /// A key's value, or while it is computed, the thread computing it and its coming value.
+  struct Entry {
+    std::optional<Value> value;
+    std::shared_future<Value> pending;
+    std::thread::id computing;
   };
 
-  /// Inserts with the mutex held; `coming` entries are about to be inserted (clear first when
-  /// they would exceed the capacity).
+  /// Empties the map (with the mutex held); an entry being computed is then not filled in.
+  void clear_locked() const {
+    values_.clear();
+    ++generation_;
+  }
+
+  /// Inserts a computed value with the mutex held; `coming` entries are about to be inserted
+  /// (the map starts afresh first when they would exceed the capacity).
   void insert_locked(std::string_view key, const Value& value, std::size_t coming) const {
-    if (coming > 0 && values_.size() + coming > capacity_) values_.clear();
-    values_.emplace(std::string(key), value);
+    if (coming > 0 && values_.size() + coming > capacity_) clear_locked();
+    values_.emplace(std::string(key), Entry{value, {}, {}});
   }
 
   std::size_t capacity_;
   mutable std::mutex mutex_;
-  mutable std::unordered_map<std::string, Value, Hash, std::equal_to<>> values_;
-  mutable std::unordered_map<std::string, Computing, Hash, std::equal_to<>> computing_;
+  mutable std::unordered_map<std::string, Entry, Hash, std::equal_to<>> values_;
+  mutable std::size_t generation_ = 0;  ///< how many times the map started afresh
 };
 
 }  // namespace lipbench
