@@ -288,6 +288,37 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
     if (!grid_of(spot)) break;
     s = m.prefix().str() + "the " + spot + m.suffix().str();
   }
+  // A free place said on its own ("put the red block on the empty side", "an unoccupied
+  // corner"): a spot of that kind where nothing stands now, the object's own spot included
+  // (it is not empty), and that the text names nowhere else; not understood when there is none.
+  static const Rewrite free_said_after{
+      std::regex(
+          R"(\bthe (corner|side|spot|place|position|square) (?:that is|which is|that is still|which is still|where) (?:empty|free|unoccupied|vacant|not occupied|not taken|not in use|nothing is|nothing stands|nothing sits|no block is|no block stands)\b)"),
+      "the empty $1",
+      {"empty", "free", "unoccupied", "vacant", "not ", "nothing", "no block"}};
+  s = rewritten(s, free_said_after);
+  static const std::regex free_alone(
+      R"(\b(?:an?|the|any|one) (?:empty|free|unoccupied|vacant|open|available|unused) (corner|side|spot|place|position|square)\b(?! (?:of|on|at|in|along|by|next|adjacent|beside|near|nearest|closest|neighbouring|neighboring|bordering|touching|alongside|to|that|which|opposite|diagonal|diagonally|left|right|above|below|across|between|farthest|furthest|clockwise|counterclockwise)\b))");
+  for (int guard = 0; guard < 4 && search(s, m, free_alone,
+                                          {"empty", "free", "unoccupied", "vacant", "open",
+                                           "available", "unused"});
+       ++guard) {
+    const std::string before = m.prefix().str();
+    const std::string object = latest_object(before, world);
+    // An object off the table's grid (on a shelf) has no area of the grid: any area's occupant
+    // counts.
+    const std::string area = grid_of(spot_in_world(world, object)) ? world.area_of(object) : "";
+    std::vector<std::string> candidates;
+    for (const auto& spot :
+         {"top left corner", "top side", "top right corner", "left side", "middle", "right side",
+          "bottom left corner", "bottom side", "bottom right corner"}) {
+      if (is_kind(m[1], *grid_of(spot)) && occupant_of(world, area, spot).empty() &&
+          !names_spot(s, spot))
+        candidates.push_back(spot);
+    }
+    s = before + (candidates.empty() ? ungrounded(m.str()) : "the " + candidates.front()) +
+        m.suffix().str();
+  }
   // Free places are the model's choice, which prefers a free spot: "an empty corner next to X",
   // "the free corner on the top side", "the bottom corner that is not occupied".
   static const Rewrite free_place{

@@ -662,6 +662,15 @@ std::string resolve_places(std::string s, const TextWorld& world) {
                                   {" on top"}};
   if (!contains_any(s, {"stack", "tower", "pile", "heap", "column", " with "}))
     s = rewritten(s, and_on_top);
+  // "put A in the middle, with B on top (of it)": B goes on A (one object placed; a stack's
+  // "with B on top" orders its levels instead).
+  static const Rewrite with_on_top{
+      std::regex("\\b((?:put|place|set|move|stand|leave) the (?:" + kObjectAlternatives +
+                 ") (?:on|in|at) the [^,.;]+?),? with (the (?:red|blue|yellow|green) block) on "
+                 "top(?: of it)?(?= *(?:$|[.;,]))"),
+      "$1, and $2 on it",
+      {" with "}};
+  if (!contains_any(s, {"stack", "tower", "pile", "heap", "column"})) s = rewritten(s, with_on_top);
   // "move A to S and then stack B on top": B goes on what the clause before put there.
   static const Rewrite stack_on_top{std::regex("\\b(?:stack|pile|set|place|put) (the (?:" +
                                                kObjectAlternatives + ")) on top(?= *(?:$|[.;]))"),
@@ -791,6 +800,19 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "$1 the $2 $4 and the $3 $4",
       {"swap", "exchange", "switch", "trade", "interchange"}};
   s = rewritten(s, pair_of);
+  // "the corner occupied by the green block", "the green block's spot": where it is.
+  static const Rewrite occupied_by{
+      std::regex(
+          R"(\bthe (?:corner|side|spot|place|position|square)(?: that is| which is)?(?: currently| now)? (?:occupied|taken|held|filled) by the ((?:red|blue|yellow|green) (?:block|bowl))\b)"),
+      "the spot where the $1 is",
+      {"occupied", "taken", "held", "filled"}};
+  s = rewritten(s, occupied_by);
+  static const Rewrite possessive_spot{
+      std::regex(
+          R"(\bthe ((?:red|blue|yellow|green) (?:block|bowl))'s (?:current )?(?:corner|side|spot|place|position|square|location)\b)"),
+      "the spot where the $1 is",
+      {"'s "}};
+  s = rewritten(s, possessive_spot);
   static const std::regex where_now(
       R"(\b(?:(?:to |on |at |in )?the (?:one|corner|side|spot|place|position|square) )?(?:where|in which|on which|at which) the ((?:red|blue|yellow|green) (?:block|bowl)) (?:is|sits|stands|lies|was|currently is|currently sits|currently stands|is now|is right now|is at the moment|is standing|is sitting)(?: now| currently| right now| at the moment| at present)?\b)");
   while (search(s, m, where_now, {"where", "which"})) {
@@ -816,14 +838,29 @@ std::string resolve_places(std::string s, const TextWorld& world) {
         m[2].str() + " on the " + a->location.name + m.suffix().str();
   }
   static const std::regex every_not(
-      R"(\b(?:every|each|all the|all|the|all of the) (?:two |three )?blocks? (?:that|which) (?:is not|are not|isn't|aren't) (?:coloured )?(red|blue|yellow|green)\b)");
-  while (search(s, m, every_not, {"not", "n't"}))
-    s = m.prefix().str() + blocks_except(world, {m[1]}) + m.suffix().str();
+      R"(\b(?:every|each|all the|all|the|all of the) (?:two |three )?blocks? (?:that|which) (?:is not|are not|isn't|aren't) (?:coloured )?((?:red|blue|yellow|green)(?:(?:,| or|, or| and|, and| nor) (?:red|blue|yellow|green))*)\b)");
+  static const std::regex colour_word(R"(red|blue|yellow|green)");
+  for (int guard = 0; guard < 4 && search(s, m, every_not, {"not", "n't"}); ++guard) {
+    std::vector<std::string> excluded;
+    const std::string listed = m[1];
+    for (std::sregex_iterator it(listed.begin(), listed.end(), colour_word), e; it != e; ++it)
+      excluded.push_back(it->str());
+    // "the block that is not red" names one block: with several left it is not grounded.
+    const std::string said = m.str();
+    const bool one = said.starts_with("the block ");
+    std::size_t left = 0;
+    for (const auto& c : kColours) {
+      if (world.object(c + " block") &&
+          std::find(excluded.begin(), excluded.end(), c) == excluded.end())
+        ++left;
+    }
+    s = m.prefix().str() + (one && left != 1 ? ungrounded(said) : blocks_except(world, excluded)) +
+        m.suffix().str();
+  }
   // Exceptions: "all the blocks except the blue one", "every block but the red block", also with
   // words between ("bring all the blocks to the kitchen except the green one, which ...").
   static const std::regex except(
       R"(\b(?:all|each|every|both)(?: of)?(?: the)?(?: four| other)? blocks?((?: [^,.;]*?)?) (?:except|but|apart from|save|other than|besides|excluding|not including|aside from) (?:for )?(?:the )?((?:red|blue|yellow|green)(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green))*)(?: (?:block|blocks|one|ones))?\b(,? (?:which|that|who) )?)");
-  static const std::regex colour_word(R"(red|blue|yellow|green)");
   while (search(s, m, except,
                 {"except", "but", "apart", "save", "other than", "besides", "excluding",
                  "not including", "aside"})) {
@@ -840,7 +877,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     s = m.prefix().str() + blocks_except(world, {m[1]}) + m.suffix().str();
   // "the other blocks", "the remaining blocks", "the rest of the blocks": those not named before.
   static const std::regex others(
-      R"(\b(?:the |all the |all )?(?:two |three )?(?:other|remaining|rest of the|leftover) blocks\b|\b(?:each|every) (?:other|remaining) block\b|\bthe rest(?: of them)?\b|\bthe others\b|\bthe other ones\b)");
+      R"(\b(?:the |all the |all )?(?:two |three )?(?:other|remaining|rest of the|leftover) blocks\b|\b(?:each|every) (?:other|remaining) block\b|\bthe rest(?: of them)?\b|\bthe others\b|\bthe (?:other|remaining|leftover) ones\b)");
   // Blocks named before, also in lists: "the red and blue blocks".
   static const std::regex named_blocks(
       R"(\b((?:(?:red|blue|yellow|green)(?:, and |, | and | ))*(?:red|blue|yellow|green)) blocks?\b)");
@@ -854,6 +891,13 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     }
     s = m.prefix().str() + blocks_except(world, named) + m.suffix().str();
   }
+  // "each of the red block, the blue block and ..." (after "each of the others"): the list.
+  static const Rewrite each_of_list{
+      std::regex(
+          R"(\b(?:each|every one|all|both) of (the (?:red|blue|yellow|green) block(?:(?:,| and|, and) the (?:red|blue|yellow|green) block)+)\b)"),
+      "$1",
+      {" of the "}};
+  s = rewritten(s, each_of_list);
   static const std::regex all_blocks(
       R"(\b(?:all|each|every one|both) (?:the |four |of the |of )*blocks\b|\b(?:every|each) (?:single )?block\b(?! (?:of|that|which)\b)|\bevery(?:thing| object| one of them)\b|\bthe blocks\b(?= (?:in|on) (?:the|it)\b))");
   if (contains_any(s, {"all", "each", "every", "both", "the blocks"}))

@@ -30,6 +30,8 @@ namespace {
 const std::vector<Rewrite>& place_words() {
   static const std::vector<Rewrite>
       table{
+          // Contractions of "is" in relative clauses: "the block that's on the left side".
+          {std::regex(R"(\b(that|which|what|whatever|whichever|it|one)'s\b)"), "$1 is", {"'s"}},
           {std::regex(R"(\b(anticlockwise|counter clockwise|counter-clockwise|widdershins)\b)"),
            "counterclockwise",
            {"anticlockwise", "counter"}},
@@ -212,17 +214,30 @@ const std::vector<Rewrite>& place_words() {
           {std::regex(R"(\b(top|bottom) (?:end|corner|part|half|side) of the (left|right) side\b)"),
            "$1 $2 corner",
            {" of the left side", " of the right side"}},
+          // A side followed by another whole spot is two places, not one corner: "move it from
+          // the top side to the left side", "the block on the left side onto the top right
+          // corner" (only "the bottom side, to the right side", with its comma, is a corner).
           {std::regex(
-               R"(\b(top|bottom) (?:side|corner),? (?:to|on|at|towards|toward) the (left|right)(?: side| end)?\b(?! of\b))"),
-           "$1 $2 corner",
+               R"(\b(top|bottom) (?:corner,? (?:to|on|at|towards|toward) the (left|right)(?: side| end)?|side(?:,? (?:to|on|at|towards|toward) the (left|right)(?: end)?|, (?:to|on|at|towards|toward) the (left|right) side))\b(?! of\b)(?! (?:side|corner)\b))"),
+           "$1 $2$3$4 corner",
            {"the left", "the right"}},
           {std::regex(
-               R"(\b(left|right) (?:side|corner),? (?:to|on|at|towards|toward) the (top|bottom)(?: side| end)?\b(?! of\b))"),
-           "$2 $1 corner",
+               R"(\b(left|right) (?:corner,? (?:to|on|at|towards|toward) the (top|bottom)(?! (?:left|right)\b)(?: side| end)?|side(?:,? (?:to|on|at|towards|toward) the (top|bottom)(?! (?:left|right)\b)(?: end)?|, (?:to|on|at|towards|toward) the (top|bottom) side))\b(?! of\b)(?! (?:side|corner)\b))"),
+           "$2$3$4 $1 corner",
            {"the top", "the bottom"}},
           {std::regex(R"(\bcorner (?:at|on|in) the ((?:top|bottom) (?:left|right) corner)\b)"),
            "$1",
            {"corner at", "corner on", "corner in"}},
+          // A cell of the grid by its row and its column word: "the top middle", "the middle
+          // left spot", "the bottom-centre square" (the middle of a side is that side).
+          {std::regex(
+               R"(\b(top|bottom|left|right)[- ]middle\b(?! of\b)(?: (?:spot|place|position|square|cell|point))?)"),
+           "$1 side",
+           {" middle", "-middle"}},
+          {std::regex(
+               R"(\bmiddle[- ](top|bottom|left|right)\b(?! (?:corner|side|of|next|by|beside|above|below|hand)\b)(?!-)(?: (?:spot|place|position|square|cell|point))?)"),
+           "$1 side",
+           {"middle ", "middle-"}},
           {std::regex(R"(\b(inside|into|within)\b)"), "in", {"inside", "into", "within"}},
           // Wishes and checks are the instruction itself: "make sure that A is on S", "I want A
           // on S".
@@ -267,6 +282,65 @@ const std::vector<Rewrite>& place_words() {
            ", then ",
            {"next", "final", "last", "after", "subsequently", "once", "when", "having",
             "in the end", "to finish", "second", "third"}},
+          // Two objects as the subject of an exchange: "the red and yellow blocks (should) change
+          // places", "have the red block and the blue block trade positions", "let A swap
+          // places with B".
+          {std::regex(
+               R"(\b(?:have |let |make )?the (red|blue|yellow|green) and (?:the )?(red|blue|yellow|green) (block|bowl)s (?:should |must |need to |have to |are to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:their )?(?:places|positions|spots|locations|sides|corners)(?: with each other| with one another)?\b)"),
+           "swap the $1 and the $2 $3s",
+           {"places", "positions", "spots", "locations", "sides", "corners"}},
+          {std::regex(
+               R"(\b(?:have |let |make )?(the (?:red|blue|yellow|green) (?:block|bowl)) and (the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |need to |have to |are to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:their )?(?:places|positions|spots|locations|sides|corners)(?: with each other| with one another)?\b)"),
+           "swap $1 and $2",
+           {"places", "positions", "spots", "locations", "sides", "corners"}},
+          {std::regex(
+               R"(\b(?:have |let |make )?(the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |needs to |has to |is to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:its )?(?:places|positions|spots|locations|place|position|spot|location) with (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
+           "swap $1 and $2",
+           {" with "}},
+          // A place as the subject: "the top left corner should hold / get the red block".
+          {std::regex(
+               R"((^|[.;:] |, then |, and |, | and )the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)( of the (?:living room table|kitchen counter|table|counter))? (?:(?:should |must |will |is to |needs to |has to |ought to )(?:hold|get|receive|take|have|contain|carry|host|be occupied by|be taken by|be given)|holds|gets|receives|is given) (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
+           "$1put $4 on the $2$3",
+           {"hold", "get", "receive", "take", "have", "has", "contain", "carr", "host", "occupied",
+            "taken", "given"}},
+          // Negated colours joined: "neither red nor blue", "not red and not blue", "non-red".
+          {std::regex(R"(\bneither (red|blue|yellow|green) nor (red|blue|yellow|green)\b)"),
+           "not $1 or $2",
+           {"neither"}},
+          {std::regex(
+               R"(\bnot (red|blue|yellow|green),? (?:and|or|nor) (?:not |also not )?(red|blue|yellow|green)\b)"),
+           "not $1 or $2",
+           {"not "}},
+          // The places the text leaves after the others it names: "the others on the remaining
+          // corners", "each of the rest on one of the other sides" (separate ones, not those
+          // taken).
+          {std::regex(
+               R"(\b(on|in|at|to) (?:one of )?the (?:remaining|other|free|empty|unused|leftover|rest of the|three other|other three|three remaining|remaining three|two other|other two|two remaining|remaining two) (corners|sides)\b)"),
+           "$1 separate $2",
+           {"remaining", "other", "free", "empty", "unused", "leftover", "rest of"}},
+          // Everything but one object: "all but the green block", "everything except the red
+          // one".
+          {std::
+               regex(R"(\b(?:all|everything|every one) (?:but|except|except for|save|apart from|other than|besides|bar) (?=the (?:red|blue|yellow|green)\b))"),
+           "all the blocks except ",
+           {"all ", "every"}},
+          // What stays where it is, said as a participle: ", leaving the others where they are".
+          {std::regex(
+               R"(,? (?:and |while |but )?(?:leaving|keeping|leave|keep) (?:all )?(?:the other (?:blocks|ones|objects)|the others|the rest(?: of the blocks)?|everything else|every other block|all other blocks|the remaining blocks)(?: (?:where they are|where they stand|in place|in their places|as they are|alone|untouched|unmoved|where they were|be))\b)"),
+           "",
+           {"leav", "keep"}},
+          // An object by what it is on now: "the block currently on S", "the block that is now
+          // lying on S", "the block you see on S", "the block located on S".
+          {std::regex(
+               R"(\b(the (?:block|one|object|thing|stack|tower|pile)|whichever block|whatever block|whatever)(?: (?:that|which))?(?: (?:you (?:can )?see|is located|is found|is positioned|located|found|positioned|is placed|placed|you find))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))?(?: (?:is|sits|stands|lies|rests|is sitting|is standing|is lying|is resting|sitting|standing|lying|resting))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))? (on|in|at) the\b)"),
+           "$1 $2 the",
+           {"now", "currently", "presently", "still", "already", "moment", "present", "see",
+            "located", "found", "positioned", "placed", "find"}},
+          // "on top of that", "on that" (the object last placed): on it.
+          {std::regex(
+               R"(\bon (?:that|this)(?= *(?:$|[.;,]| and\b| then\b))(?! (?:corner|side|spot|one)))"),
+           "on it",
+           {"on that", "on this"}},
       };
   return table;
 }
@@ -498,6 +572,17 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
     for (auto at = s.find(from); at != std::string::npos; at = s.find(from, at))
       s.replace(at, from.size(), to);
   }
+  // "the non-red blocks", "every non-crimson cube": the objects not of that colour (before the
+  // lexical pass, which would read the compound "non-red" by its head, red).
+  static const Rewrite non_colour_plural{
+      std::regex(R"(\b(?:the |all the |all )?non-([a-z]+)[- ]((?:coloured |colored )?[a-z]+s)\b)"),
+      "the $2 that are not $1",
+      {"non"}};
+  static const Rewrite non_colour_singular{
+      std::regex(R"(\b(every|each|any) non-([a-z]+)[- ]((?:coloured |colored )?[a-z]+)\b)"),
+      "$1 $3 that is not $2",
+      {"non"}};
+  s = rewritten(rewritten(s, non_colour_plural), non_colour_singular);
   s = lexical_pass(s, lexicon);
   for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);
   s = reorder_after_clauses(s, lexicon);
