@@ -396,6 +396,19 @@ class InstructionParser {
     if (has(clause, grammar().respectively)) {
       std::vector<std::string> movers;
       for (const auto* o : objects) movers.push_back(o->value);
+      if (spots.empty()) {
+        // "put A and B in the X and Y bowls respectively": the objects after the first one
+        // named as a target are the targets, in order.
+        std::vector<std::string> into;
+        movers.clear();
+        for (const auto* o : objects)
+          (into.empty() && !o->after_preposition ? movers : into).push_back(o->value);
+        if (movers.size() == into.size() && !movers.empty()) {
+          for (std::size_t i = 0; i < movers.size(); ++i)
+            place(movers[i], {Target::Kind::object, "", into[i]});
+          return Ok{};
+        }
+      }
       if (movers.size() != spots.size())
         return fail("'respectively' pairs unequal lists in '" + clause + "'");
       for (std::size_t i = 0; i < movers.size(); ++i) place(movers[i], spot_target(*spots[i]));

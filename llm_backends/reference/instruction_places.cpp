@@ -153,8 +153,11 @@ std::string resolve_choices(std::string s, const TextWorld& world) {
        ++guard) {
     const std::string before = m.prefix().str();
     std::string from = m[2];
-    if (!grid_of(from)) {
-      std::string object = from == "it" ? latest_object(before, world) : from;
+    if (from == "it") {
+      // "it": the latest place named, else where the latest object named is or goes.
+      from = referenced_spot(s, before.size(), from, world);
+    } else if (!grid_of(from)) {
+      std::string object = from;
       if (object == "bowl") object = only_bowl(world);
       from = object.empty() ? "" : spot_of_object(s, before.size(), object, world);
     }
@@ -476,7 +479,23 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
     const std::string tail = s.substr(from);
     if (!std::regex_search(tail, m, on_spot)) break;
     std::string rest = m.suffix().str();
-    const std::string top = top_at_spot(world, m[1], rest);
+    std::string top = top_at_spot(world, m[1], rest);
+    // "the one on the left side" after the text puts a bowl (block) there: that object, when
+    // the head does not say otherwise; what stands there now otherwise.
+    const std::string said = m.str();
+    const std::string head_kind = said.find("block") != std::string::npos ? "block" : "";
+    if (said.starts_with("the one ") || said.starts_with("the block ")) {
+      static const std::regex placed(
+          "\\bthe ((?:red|blue|yellow|green) (block|bowl)) (?:on|in|at|to) the (" +
+          kSpotAlternatives + ")\\b");
+      const std::string before = s.substr(0, from) + m.prefix().str();
+      std::string named;
+      for (std::sregex_iterator it(before.begin(), before.end(), placed), e; it != e; ++it) {
+        if ((*it)[3] == m[1].str() && (head_kind.empty() || (*it)[2] == head_kind))
+          named = (*it)[1];
+      }
+      if (!named.empty() && rest.size() == m.suffix().str().size()) top = named;
+    }
     const std::string with = top.empty() ? ungrounded(m.str()) : "the " + top;
     const std::string before = s.substr(0, from) + m.prefix().str();
     s = before + with + rest;
@@ -686,9 +705,36 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     s = m.prefix().str() + "the " + m[1].str() + " " + (m[2] == "left" ? "right" : "left") +
         " corner" + m.suffix().str();
   }
+  // "put A and B on S, one on top of the other": a stack of them on S.
+  static const Rewrite one_on_the_other{
+      std::regex(
+          R"(\b(?:put|place|set|move|stand|arrange) ((?:the (?:red|blue|yellow|green) block(?:,| and|, and) )+the (?:red|blue|yellow|green) block|the (?:red|blue|yellow|green)(?:(?:,| and|, and) (?:red|blue|yellow|green))+ blocks) ((?:on|in|at) the [^,.;]+?),? (?:with )?(?:one|each) (?:on top of|on|above|over) (?:the other|another)\b)"),
+      "stack $1 $2",
+      {"the other", "another"}};
+  s = rewritten(s, one_on_the_other);
   // "put B under A": A goes on B.
   // Levels of a tower said as "red bottom, blue middle, yellow top", "the red one underneath".
   if (contains_any(s, {"stack", "tower", "pile", "heap", "column"})) {
+    // "with green under yellow", "with blue on red": two levels said by their relation.
+    static const Rewrite with_under{
+        std::regex(
+            R"(\bwith (?:the )?(red|blue|yellow|green)(?: block| one)? (?:under|beneath|underneath|below) (?:the )?(red|blue|yellow|green)(?: block| one)?\b)"),
+        "with $1 at the bottom and $2 at the top",
+        {"under", "beneath", "below"}};
+    static const Rewrite with_over{
+        std::regex(
+            R"(\bwith (?:the )?(red|blue|yellow|green)(?: block| one)? (?:on top of|on|over|above) (?:the )?(red|blue|yellow|green)(?: block| one)?\b)"),
+        "with $2 at the bottom and $1 at the top",
+        {" on ", "over", "above"}};
+    s = rewritten(rewritten(s, with_under), with_over);
+    // "the blue block at the bottom, the green block in the middle and the red block on top":
+    // the middle level of a list of levels, not the middle spot.
+    static const Rewrite middle_of_levels{
+        std::regex(
+            R"(\b(at the (?:bottom|base)|first|lowest)(,| and|, and) the ((?:red|blue|yellow|green)(?: block| one)?) (?:in the middle|in between|between them|second)\b(?! of\b))"),
+        "$1$2 the $3",
+        {"middle", "between", "second"}};
+    s = rewritten(s, middle_of_levels);
     static const Rewrite bottom_level{
         std::regex(
             R"(\b(red|blue|yellow|green)(?: block| one)? (?:bottom|lowest|underneath|beneath|below|under|at the base|base)\b(?! (?:left|right|side|corner|of|the|it)\b))"),
@@ -915,6 +961,13 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "$1 ",
       {"beside", "next to", "alongside", "adjacent", "close to", "near", "by "}};
   s = rewritten(s, leave);
+  // "the blue block stays where it is": nothing to do for it.
+  static const Rewrite stays{
+      std::regex(
+          R"((^|[.;:] |,? (?:and |while |but )?)the (?:red|blue|yellow|green) (?:block|bowl) (?:stays|remains|should stay|should remain|must stay|must remain|is to stay|is to remain|will stay|can stay|is left|should be left|must be left|is to be left|stays put|remains put)(?: where it is| in place| as it is| where it stands| unmoved| untouched| alone| in its place| where it was)?(?= *(?:$|[.;])))"),
+      "$1",
+      {"stay", "remain", "left"}};
+  s = rewritten(s, stays);
   s = rewritten(s, beside_it);
   // Take-from phrases name where an object is, not where it goes.
   static const Rewrite from{

@@ -30,6 +30,8 @@ namespace {
 const std::vector<Rewrite>& place_words() {
   static const std::vector<Rewrite>
       table{
+          // "the upper left-hand corner", "the two right-hand corners": the corner of that side.
+          {std::regex(R"(\b(left|right)-hand (corners?)\b)"), "$1 $2", {"-hand"}},
           // Contractions of "is" in relative clauses: "the block that's on the left side".
           {std::regex(R"(\b(that|which|what|whatever|whichever|it|one)'s\b)"), "$1 is", {"'s"}},
           {std::regex(R"(\b(anticlockwise|counter clockwise|counter-clockwise|widdershins)\b)"),
@@ -59,9 +61,9 @@ const std::vector<Rewrite>& place_words() {
            {"far ", "extreme ", "very "}},
           {std::regex(R"(\bback (to|in|into|on|onto|at|where)\b)"), "$1", {"back "}},
           {std::regex(
-               R"(,? (?:in any order|in whatever order|in no particular order|in any sequence)\b)"),
+               R"(,? (?:in any order|in whatever order|in no particular order|in any sequence|in either order|either way round|either way around|whichever way round|in either arrangement)\b)"),
            "",
-           {" order", " sequence"}},
+           {" order", " sequence", " round", " around", " arrangement"}},
           {std::regex(R"(\b(?:top|upper|far)most\b)"), "top", {"most"}},
           {std::regex(R"(\b(?:bottom|lower|near)most\b)"), "bottom", {"most"}},
           // Before far/near/front name the top and bottom of the table: relations to a landmark
@@ -231,7 +233,7 @@ const std::vector<Rewrite>& place_words() {
           // A cell of the grid by its row and its column word: "the top middle", "the middle
           // left spot", "the bottom-centre square" (the middle of a side is that side).
           {std::regex(
-               R"(\b(top|bottom|left|right)[- ]middle\b(?! of\b)(?: (?:spot|place|position|square|cell|point))?)"),
+               R"(\b(top|bottom|left|right)[- ]middle\b(?! of\b(?! the (?:living room |kitchen )?(?:table|counter)\b))(?: (?:spot|place|position|square|cell|point))?)"),
            "$1 side",
            {" middle", "-middle"}},
           {std::regex(
@@ -271,17 +273,31 @@ const std::vector<Rewrite>& place_words() {
            "the $2 side of the $1",
            {"'s "}},
           // Sequence words are clause joiners: "first", "next", "finally", "after that".
-          {std::regex(
-               R"((^|[.;:] )(?:first|firstly|first of all|second|secondly|third|thirdly|fourth|next(?! to\b)|finally|lastly|last|then|afterwards|after that|after this|subsequently|to begin|to begin with|to start|to start with|start by|begin by|in the end|to finish|at last)(?:,)? )"),
-           "$1",
-           {"first", "second", "third", "fourth", "next", "final", "last", "then", "after",
-            "subsequently", "to begin", "to start", "start by", "begin by", "in the end",
-            "to finish"}},
+          {
+              std::regex(R"((^|[.;:] )(?:first|firstly|first of all|second|secondly|third|thirdly|fourth|next(?! to\b)|finally|lastly|last|then|afterwards|after that|after this|subsequently|to begin|to begin with|to start|to start with|start by|begin by|in the end|to finish|at last)(?:,)? )"),
+              "$1",
+              {"first", "second", "third", "fourth", "next", "final", "last", "then", "after",
+               "subsequently", "to begin", "to start", "start by", "begin by", "in the end",
+               "to finish"}},
           {std::regex(
                R"(,? (?:and )?(?:next(?! to\b)(?! (?:corner|side|spot|one|place|position|square)\b)|finally|lastly|afterwards|after that|after this|subsequently|once that is done|when that is done|once you have done that|once this is done|when you are done|having done that|after doing that|in the end|to finish|second(?! (?:corner|side|spot|one|place|position|square|row|column)\b)|secondly|third(?! (?:corner|side|spot|one|place|position|square|row|column)\b)|thirdly),? )"),
            ", then ",
            {"next", "final", "last", "after", "subsequently", "once", "when", "having",
             "in the end", "to finish", "second", "third"}},
+          // "the top right one" (after corners are named): that corner.
+          {std::regex(R"(\b((?:top|bottom) (?:left|right) corner) one\b)"), "$1", {" one"}},
+          // "the side (directly) opposite" said last: the opposite side of where the object is.
+          {std::regex(
+               R"(\bthe (corner|side) (?:directly |diagonally |exactly |right |just )?opposite(?= *(?:$|[.;,]| and\b| then\b))(?! (?:to|of|from|the|it|that)\b))"),
+           "the opposite $1",
+           {"opposite"}},
+          // A fronted participial phrase of a sequence ("going around the corners counterclockwise
+          // from the top right corner, place A, B, C and D in that order") goes after its clause.
+          {std::regex(
+               R"((^|[.;:] )((?:going|moving|starting|beginning|working|travelling|traveling|counting|proceeding) [^,.;]+), ([^.;]+))"),
+           "$1$3 $2",
+           {"going", "moving", "starting", "beginning", "working", "travel", "counting",
+            "proceeding"}},
           // Two objects as the subject of an exchange: "the red and yellow blocks (should) change
           // places", "have the red block and the blue block trade positions", "let A swap
           // places with B".
@@ -320,8 +336,8 @@ const std::vector<Rewrite>& place_words() {
            {"remaining", "other", "free", "empty", "unused", "leftover", "rest of"}},
           // Everything but one object: "all but the green block", "everything except the red
           // one".
-          {std::
-               regex(R"(\b(?:all|everything|every one) (?:but|except|except for|save|apart from|other than|besides|bar) (?=the (?:red|blue|yellow|green)\b))"),
+          {std::regex(
+               R"(\b(?:all|everything|every one) (?:but|except|except for|save|apart from|other than|besides|bar) (?=the (?:red|blue|yellow|green)\b))"),
            "all the blocks except ",
            {"all ", "every"}},
           // What stays where it is, said as a participle: ", leaving the others where they are".

@@ -622,6 +622,8 @@ std::string Lexicon::thing_colour(const std::string& raw, bool earliest_sense) c
         {"sea", "blue"},    // "the colour of the sea" (G3); WordNet: "a division of an ocean"
         {"ocean", "blue"},  // the same as the sea
         {"fire", "red"},    // "the colour of fire" (G3); WordNet: "the event of something burning"
+        {"leaf", "green"},  // "the colour of leaves"; WordNet: "the main organ of photosynthesis"
+        {"leaves", "green"},  // the plural, as written (the lookup keys the word as said)
     };
     if (auto it = hand.find(noun); it != hand.end()) colour = it->second;
   }
