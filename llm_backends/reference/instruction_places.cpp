@@ -653,6 +653,33 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "$1",
       {"where "}};
   s = rewritten(s, where_it_stands);
+  // "the block (that is) in the green bowl": the block the bowl holds; not understood when it
+  // holds none or several.
+  static const std::regex in_bowl(
+      R"(\b(?:the|a|an|one) (?:block|one|object|thing|cube)(?: (?:that|which))?(?: (?:is|sits|lies|rests|is sitting|is lying|sitting|lying|resting))?(?: (?:now|currently|still))? (?:in|inside) the ((?:(?:red|blue|yellow|green) )?bowl)\b)");
+  for (int guard = 0; guard < 4 && search(s, m, in_bowl, {" bowl"}); ++guard) {
+    const std::string bowl = m[1] == "bowl" ? only_bowl(world) : m[1].str();
+    std::vector<std::string> held;
+    if (!bowl.empty()) held = world.on_top_of(bowl);
+    s = m.prefix().str() + (held.size() == 1 ? "the " + held.front() : ungrounded(m.str())) +
+        m.suffix().str();
+  }
+  // "take the four blocks and arrange them ...", "grab the red block and put it ...": the
+  // objects the verb takes up are what the next verb acts on.
+  static const Rewrite take_and{
+      std::regex(
+          R"(\b(?:take|grab|get|fetch|lift|pick) (?:up )?(the [^,.;]+?) (?:up )?and (?:then )?(put|place|set|arrange|stack|move|pile|line) (?:them|it)\b)"),
+      "$2 $1",
+      {" and "}};
+  s = rewritten(s, take_and);
+  // "the four blocks" where the world has four: all of them.
+  static const std::regex counted_blocks(R"(\bthe (two|three|four) blocks\b)");
+  if (search(s, m, counted_blocks, {"two", "three", "four"})) {
+    std::size_t blocks = 0;
+    for (const auto& c : kColours) blocks += world.object(c + " block") != nullptr;
+    const std::size_t said = m[1] == "two" ? 2 : m[1] == "three" ? 3 : 4;
+    if (said == blocks) s = m.prefix().str() + "all the blocks" + m.suffix().str();
+  }
   s = resolve_grid_descriptions(s, world);
   s = resolve_shared_places(s, world);
   s = resolve_stacks(s, world);
@@ -735,6 +762,14 @@ std::string resolve_places(std::string s, const TextWorld& world) {
         "$1$2 the $3",
         {"middle", "between", "second"}};
     s = rewritten(s, middle_of_levels);
+    // "two towers: one on S with green at the bottom and yellow at the top, and one on T ...":
+    // each "one" is a stack of its two levels.
+    static const Rewrite one_tower{
+        std::regex(
+            R"(\bone (on|in|at) the ([^,;:]+?),? with (red|blue|yellow|green)(?: block)? at the (?:bottom|base) and (red|blue|yellow|green)(?: block)? at the top\b)"),
+        "stack the $4 block on the $3 block $1 the $2",
+        {"one "}};
+    s = rewritten(s, one_tower);
     static const Rewrite bottom_level{
         std::regex(
             R"(\b(red|blue|yellow|green)(?: block| one)? (?:bottom|lowest|underneath|beneath|below|under|at the base|base)\b(?! (?:left|right|side|corner|of|the|it)\b))"),
@@ -788,7 +823,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // "move the red block so that it sits on S": the place is the red block's.
   static const Rewrite so_that{
       std::regex(
-          R"(\b(?:so that|so) (?:it|they) (?:sits?|is|are|ends? up|stands?|lies|lie|rests?|goes|go)\b)"),
+          R"(\b(?:so that|so) (?:it|they|each one|each|every one|each of them|all of them) (?:sits?|is|are|ends? up|stands?|lies|lie|rests?|goes|go)\b)"),
       "",
       {"so"}};
   s = rewritten(s, so_that);
@@ -882,6 +917,23 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       break;
     s = m.prefix().str() + "put the " + m[1].str() + " on the " + b->location.name + " and the " +
         m[2].str() + " on the " + a->location.name + m.suffix().str();
+  }
+  // "whichever of them ends up in the middle" (after a swap or placements): the object the text
+  // puts there.
+  static const std::regex whichever_of(
+      "\\bwhichever (?:one )?of (?:them|the two|these|those|the pair)(?: two)? (?:ends up|end "
+      "up|is|will be|lands|sits|stands|goes|is now) (?:on|in|at) the (" +
+      kSpotAlternatives + ")\\b");
+  for (int guard = 0; guard < 4 && search(s, m, whichever_of, {"whichever"}); ++guard) {
+    static const std::regex placed(
+        "\\bthe ((?:red|blue|yellow|green) (?:block|bowl)) (?:on|in|at|to) the (" +
+        kSpotAlternatives + ")\\b");
+    const std::string before = m.prefix().str();
+    std::string named;
+    for (std::sregex_iterator it(before.begin(), before.end(), placed), e; it != e; ++it) {
+      if ((*it)[2] == m[1].str()) named = (*it)[1];
+    }
+    s = before + (named.empty() ? ungrounded(m.str()) : "the " + named) + m.suffix().str();
   }
   static const std::regex every_not(
       R"(\b(?:every|each|all the|all|the|all of the) (?:two |three )?blocks? (?:that|which) (?:is not|are not|isn't|aren't) (?:coloured )?((?:red|blue|yellow|green)(?:(?:,| or|, or| and|, and| nor) (?:red|blue|yellow|green))*)\b)");
@@ -980,6 +1032,13 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "$1 at ",
       {"start", "begin", "counting", "going"}};
   s = rewritten(s, start_from);
+  // "counterclockwise from the top right corner": where the round starts, not a source.
+  static const Rewrite around_from{
+      std::regex(
+          R"(\b(clockwise|counterclockwise),? from (the (?:top|bottom) (?:left|right) corner)\b)"),
+      "$1 starting at $2",
+      {"clockwise"}};
+  s = rewritten(s, around_from);
   s = rewritten(s, from);
   return s;
 }
