@@ -881,7 +881,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // "the corner occupied by the green block", "the green block's spot": where it is.
   static const Rewrite occupied_by{
       Regex(
-          R"(\bthe (?:corner|side|spot|place|position|square)(?: that is| which is)?(?: currently| now)? (?:occupied|taken|held|filled) by the ((?:red|blue|yellow|green) (?:block|bowl))\b)"),
+          R"(\bthe (?:corner|side|spot|place|position|square)(?: that is| which is| that was| which was)?(?: currently| now| previously| before| first)? (?:occupied|taken|held|filled) by the ((?:red|blue|yellow|green) (?:block|bowl))\b)"),
       "the spot where the $1 is",
       {"occupied", "taken", "held", "filled"}};
   s = rewritten(s, occupied_by);

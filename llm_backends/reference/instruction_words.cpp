@@ -303,7 +303,7 @@ const std::vector<Rewrite>& place_words() {
        {"going", "moving", "starting", "beginning", "working", "travel", "counting", "proceeding"}},
       // "there is a block in the green bowl; take it out and ...": take the block in it.
       {Regex(
-           R"((^|[.;:] |, )there (?:is|are) (?:a|an|one) (block|cube|object|thing) (in|on|inside) the ([^,.;]+?)[;,.]? (?:and )?(take|lift|remove|pick|grab|get) it(?: out| off| up)?(?: of (?:it|there|the [a-z ]+?))?(?= and\b| then\b|,|;|\.|$))"),
+           R"((^|[.;:] |, )there (?:is|are) (?:a|an|one) (block|cube|object|thing) (in|on|inside) the ([^,.;]+?)[;,.]? (?:and )?(take|lift|remove|pick|grab|get|put) it(?: out| off| up)?(?: of (?:it|there|the [a-z ]+?))?(?= and\b| then\b|,|;|\.|$))"),
        "$1$5 the $2 $3 the $4",
        {"there "}},
       // Two objects as the subject of an exchange: "the red and yellow blocks (should)
@@ -358,7 +358,7 @@ const std::vector<Rewrite>& place_words() {
       // An object by what it is on now: "the block currently on S", "the block that is now
       // lying on S", "the block you see on S", "the block located on S".
       {Regex(
-           R"(\b(the (?:block|one|object|thing|stack|tower|pile)|whichever block|whatever block|whatever)(?: (?:that|which))?(?: (?:you (?:can )?see|is located|is found|is positioned|located|found|positioned|is placed|placed|you find))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))?(?: (?:is|sits|stands|lies|rests|is sitting|is standing|is lying|is resting|sitting|standing|lying|resting))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))? (on|in|at) the\b)"),
+           R"(\b(the (?:block|one|object|thing|stack|tower|pile)|whichever block|whatever block|whatever)(?: (?:that|which))?(?: (?:is|are)(?= (?:now|currently|presently|still|already|right now|at the moment|at present)\b))?(?: (?:you (?:can )?see|is located|is found|is positioned|located|found|positioned|is placed|placed|you find))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))?(?: (?:is|sits|stands|lies|rests|is sitting|is standing|is lying|is resting|sitting|standing|lying|resting))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))? (on|in|at) the\b)"),
        "$1 $2 the",
        {"now", "currently", "presently", "still", "already", "moment", "present", "see", "located",
         "found", "positioned", "placed", "find"}},
@@ -492,7 +492,12 @@ std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
     }
     const bool clause_start = result.empty() || is_boundary(result.back());
     // Verbs at the start of a clause.
-    if (clause_start && !grammar_verbs().count(t)) {
+    // Not a gerund that opens a phrase of direction ("moving clockwise from ..., put ...").
+    static const std::set<std::string> directions{"clockwise", "counterclockwise", "anticlockwise",
+                                                  "around", "round"};
+    const bool gerund_of_direction =
+        t.ends_with("ing") && i + 1 < tokens.size() && directions.count(tokens[i + 1]);
+    if (clause_start && !grammar_verbs().count(t) && !gerund_of_direction) {
       if (std::string verb = canonical_verb(lexicon.action_of(t)); !verb.empty()) {
         result.push_back(verb);
         continue;
