@@ -323,8 +323,8 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
   // "the free corner on the top side", "the bottom corner that is not occupied".
   static const Rewrite free_place{
       Regex(
-          R"(\b(?:an?|the|any|one) (?:empty|free|unoccupied|vacant|open|available|clear|unused) (corner|side|spot|place|position|square)\b)"),
-      "a $1",
+          R"((^|[^\x01a-z])(?:an?|the|any|one) (?:empty|free|unoccupied|vacant|open|available|clear|unused) (corner|side|spot|place|position|square)\b)"),
+      "$1a $2",
       {"empty", "free", "unoccupied", "vacant", "open", "available", "clear", "unused"}};
   s = rewritten(s, free_place);
   static const Rewrite that_is_free{

@@ -584,6 +584,108 @@ TEST(InstructionReading, OnePlaceSharedByTargetsInTwoAreas) {
   EXPECT_EQ(goal->placements[1].target.name, "bottom left corner");
 }
 
+TEST(InstructionReading, ASideFollowedByAnotherWholeSpotIsTwoPlaces) {
+  EXPECT_EQ(reading("Move the red block from the left side to the top right corner."),
+            "red block -> top right corner\n");
+  EXPECT_EQ(reading("Move the block on the right side to the top side."),
+            "blue block -> top side\n");
+  EXPECT_EQ(reading("Put the red block on the bottom side, to the right."),
+            "red block -> bottom right corner\n");
+}
+
+TEST(InstructionReading, GridCellsByRowAndColumnWords) {
+  EXPECT_EQ(reading("Put the red block on the bottom middle."), "red block -> bottom side\n");
+  EXPECT_EQ(reading("Put the blue block on the centre-left square."), "blue block -> left side\n");
+  EXPECT_EQ(reading("Put the green block at the top middle of the table."),
+            "green block -> top side\n");
+}
+
+TEST(InstructionReading, AFreePlaceSaidAloneIsOneWhereNothingStands) {
+  // Every side holds a block (the red block's own side is not empty): not grounded.
+  EXPECT_EQ(reading("Put the red block on the empty side."),
+            "error: I do not understand 'the empty side'");
+  EXPECT_EQ(reading("Put the red block on a free corner."), "red block -> top left corner\n");
+}
+
+TEST(InstructionReading, ExchangesAndPlacesAsTheSubjectOfTheirClause) {
+  EXPECT_EQ(reading("The red and blue blocks should change places."),
+            "red block -> right side\nblue block -> left side\n");
+  EXPECT_EQ(reading("The middle should get the yellow block."), "yellow block -> middle\n");
+}
+
+TEST(InstructionReading, NegationsAndExceptionsInOtherWords) {
+  EXPECT_EQ(reading("Put the blocks that are neither red nor blue on the two top corners."),
+            "distinct: yellow block green block among top left corner top right corner\n");
+  EXPECT_EQ(reading("Put the block that is not red, blue or yellow in the middle."),
+            "green block -> middle\n");
+  // One block named where three are left: not grounded.
+  EXPECT_EQ(reading("Put the block that is not red in the middle."),
+            "error: I do not understand 'the block that is not red'");
+  EXPECT_EQ(reading("Put all but the green block on different corners."),
+            "distinct: red block blue block yellow block among top left corner top right corner "
+            "bottom right corner bottom left corner\n");
+  EXPECT_EQ(reading("Put the non-red blocks on separate corners."),
+            "distinct: blue block yellow block green block among top left corner top right "
+            "corner bottom right corner bottom left corner\n");
+}
+
+TEST(InstructionReading, ObjectsByWhereTheyAreNowAndWhatOccupiesAPlace) {
+  EXPECT_EQ(reading("Move the block that is currently on the right side to the middle."),
+            "blue block -> middle\n");
+  EXPECT_EQ(reading("Put the red block on a free corner, then move the block that's located on "
+                    "the top side to the middle."),
+            "red block -> top left corner\nyellow block -> middle\n");
+  EXPECT_EQ(reading("Move the yellow block to the middle and put the red block on the spot that "
+                    "was occupied by the yellow block."),
+            "yellow block -> middle\nred block -> top side\n");
+}
+
+TEST(InstructionReading, LevelsAndStacksSaidInOtherWords) {
+  EXPECT_EQ(reading("Build a tower in the middle: the green block at the bottom, the red block in "
+                    "the middle and the blue block on top."),
+            "green block -> middle\nred block -> green block\nblue block -> red block\n");
+  EXPECT_EQ(reading("Put the red and yellow blocks on the top left corner, one on top of the "
+                    "other, with the yellow one underneath."),
+            "yellow block -> top left corner\nred block -> yellow block\n");
+  EXPECT_EQ(reading("Stack the red and blue blocks in the middle with blue under red."),
+            "blue block -> middle\nred block -> blue block\n");
+  EXPECT_EQ(reading("Put the red block in the middle, with the blue block on top."),
+            "red block -> middle\nblue block -> red block\n");
+}
+
+TEST(InstructionReading, WhatStaysWhatIsTakenUpAndCountedObjects) {
+  EXPECT_EQ(reading("Put the red block on the top left corner. The blue block stays where it is."),
+            "red block -> top left corner\n");
+  EXPECT_EQ(reading("Put the red block on the top left corner, leaving the others where they are."),
+            "red block -> top left corner\n");
+  EXPECT_EQ(reading("Grab the four blocks and put them on different corners."),
+            "distinct: red block blue block yellow block green block among top left corner top "
+            "right corner bottom right corner bottom left corner\n");
+  EXPECT_EQ(reading("Put the warm ones on the two left corners."),
+            "distinct: red block yellow block among top left corner bottom left corner\n");
+  // "a" is no colour (WordNet's noun "a" is a blood group with red cells in its gloss).
+  EXPECT_EQ(reading("Put a block on the top left corner.").rfind("error: ", 0), 0u);
+}
+
+TEST(InstructionReading, ReferencesToWhatTheTextPutsSomewhere) {
+  const TextWorld w = world(
+      "- green bowl: on living room table, top left corner. Reachable by robot1, robot2; "
+      "graspable by robot1, robot2.\n- yellow bowl: on living room table, bottom right corner. "
+      "Reachable by robot1, robot2; graspable by robot1, robot2.\n");
+  EXPECT_EQ(reading("Put the red and blue blocks into the green and yellow bowls respectively.", w),
+            "red block -> green bowl\nblue block -> yellow bowl\n");
+  EXPECT_EQ(reading("Swap the red and blue blocks and put the green block on whichever of them "
+                    "ends up on the left side."),
+            "red block -> right side\nblue block -> left side\ngreen block -> blue block\n");
+  EXPECT_EQ(reading("Put the red block on the top left corner and the green block on the corner "
+                    "next to it along the left edge."),
+            "red block -> top left corner\ngreen block -> bottom left corner\n");
+  EXPECT_EQ(reading("Moving counterclockwise from the top right one, put the red, blue and green "
+                    "blocks on the corners in that order."),
+            "red block -> top right corner\nblue block -> top left corner\ngreen block -> bottom "
+            "left corner\n");
+}
+
 TEST(SymbolicPlan, ABowlOnAShelfNoArmReachesComesToTheTableAndOffItsHandoverBeforeItIsFilled) {
   const std::string text =
       "Environment B.\nAreas:\n" + kTable +
