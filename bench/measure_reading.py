@@ -25,6 +25,7 @@ SETS = {
     "shipped": {"experiments": ["exp1", "exp2"], "suites": None},
     "dev-tune": {"experiments": ["dev", "dev-c"], "suites": {"DT", "DCT"}},
     "dev-test": {"experiments": ["dev", "dev-c"], "suites": {"DX", "DCX"}},
+    "dev-blind-2": {"experiments": ["dev", "dev-c"], "suites": {"DY", "DCY"}},
 }
 
 
