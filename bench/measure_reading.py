@@ -26,6 +26,7 @@ SETS = {
     "dev-tune": {"experiments": ["dev", "dev-c"], "suites": {"DT", "DCT"}},
     "dev-test": {"experiments": ["dev", "dev-c"], "suites": {"DX", "DCX"}},
     "dev-blind": {"experiments": ["dev", "dev-c"], "suites": {"DB", "DCB"}},
+    "dev-blind-2": {"experiments": ["dev", "dev-c"], "suites": {"DY", "DCY"}},
 }
 
 
