@@ -338,8 +338,19 @@ class InstructionParser {
       if (names.empty()) {
         for (const auto* o : objects) names.push_back(o->value);
         goal_.choices.push_back({names, kRing, area});
+        from = clause.size();
       }
       if (!names.empty()) last_placed_ = names.back();
+      // "..., and the blue block on the left side of the table": a coordinated placement after
+      // the last corners phrase is read as placements of its own.
+      std::vector<Mention> rest;
+      for (const auto& m : mentions) {
+        if (m.position >= from) rest.push_back(m);
+      }
+      const bool rest_has_object = std::any_of(rest.begin(), rest.end(), [](const Mention& m) {
+        return m.kind == Mention::Kind::object;
+      });
+      if (rest_has_object) return interpret_puts(clause, rest);
       return Ok{};
     }
 

@@ -667,6 +667,13 @@ TEST(InstructionReading, WhatStaysWhatIsTakenUpAndCountedObjects) {
   EXPECT_EQ(reading("Put a block on the top left corner.").rfind("error: ", 0), 0u);
 }
 
+TEST(InstructionReading, ACornerGroupWithACoordinatedPlacementAfterIt) {
+  EXPECT_EQ(reading("Put the red and blue blocks on different corners and the green block in the "
+                    "middle."),
+            "green block -> middle\ndistinct: red block blue block among top left corner top right "
+            "corner bottom right corner bottom left corner\n");
+}
+
 TEST(InstructionReading, ReferencesToWhatTheTextPutsSomewhere) {
   const TextWorld w = world(
       "- green bowl: on living room table, top left corner. Reachable by robot1, robot2; "
