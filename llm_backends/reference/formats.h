@@ -20,6 +20,7 @@
 #include "llm_backends/reference/reference_model.h"
 #include "llm_backends/reference/symbolic_plan.h"
 #include "llm_backends/reference/world_text.h"
+#include "util/bounded_memo.h"
 #include "util/result.h"
 
 namespace lipbench::llm::reference {
@@ -28,6 +29,11 @@ namespace lipbench::llm::reference {
 std::uint64_t hash_text(std::string_view text, std::uint64_t salt);
 /// hash_text continued over more text: hash_more(hash_text(a, salt), b) == hash_text(a + b, salt).
 std::uint64_t hash_more(std::uint64_t hash, std::string_view text);
+
+/// std::uniform_real_distribution<double>(0, 1) drawn once from std::mt19937_64(seed), computed
+/// from the 157 seeded words that the generator's first output depends on (the generator seeds
+/// 312 and twists them all before its first output). Equal to the library's draw for every seed.
+double first_uniform_draw(std::uint64_t seed);
 
 /// hash_text of texts that share long prefixes with texts hashed before (the prompts of a
 /// dialogue repeat its header, history and chat): a text resumes from the hash state recorded at
@@ -47,10 +53,11 @@ class PrefixHashes {
   static constexpr std::size_t kShortest = 512;
 
  private:
-  /// A text hashed before; states[i] is the hash of its first i * kStride characters.
+  /// A text hashed before; states[i] is the hash of its first i * kStride characters. Entries
+  /// of one text under several salts share the text.
   struct Recent {
     std::uint64_t salt = 0;
-    std::string text;
+    std::shared_ptr<const std::string> text;
     std::vector<std::uint64_t> states;
   };
   std::size_t capacity_;
@@ -66,16 +73,16 @@ std::string last_value(const std::string& prompt, const std::string& key);
 /// The items of the numbered lines ("1. x") right after the last line equal to `header`.
 std::vector<std::string> numbered_after(const std::string& prompt, const std::string& header);
 
-/// A thread-safe map from text keys to values computed once by pure functions. It holds at most
-/// `capacity` entries and starts afresh when full, so a long-lived model stays bounded. Values
-/// are held shared, so a caller that only looks at one (shared()) copies nothing.
+/// Values computed once by pure functions, by text key (BoundedMemo, at most `capacity`
+/// entries). Values are held shared, so a caller that only looks at one (shared()) copies
+/// nothing.
 template <typename Value>
 class Memo {
  public:
-  explicit Memo(std::size_t capacity = 4096) : capacity_(capacity) {}
+  explicit Memo(std::size_t capacity = 4096) : values_(capacity) {}
 
-  /// The value of `key`, computed by `compute()` on its first use. The computation runs outside
-  /// the lock: two threads may both compute a key, with the same result.
+  /// The value of `key`, computed by `compute()` on its first use (BoundedMemo::get: a key that
+  /// another thread is computing is waited for).
   template <typename Compute>
   Value get(const std::string& key, Compute&& compute) const {
     return *shared(key, std::forward<Compute>(compute));
@@ -84,21 +91,11 @@ class Memo {
   /// get() without the copy: the held value (which stays valid while the caller holds it).
   template <typename Compute>
   std::shared_ptr<const Value> shared(const std::string& key, Compute&& compute) const {
-    {
-      std::lock_guard lock(mutex_);
-      if (auto it = values_.find(key); it != values_.end()) return it->second;
-    }
-    auto value = std::make_shared<const Value>(compute());
-    std::lock_guard lock(mutex_);
-    if (values_.size() >= capacity_) values_.clear();
-    values_.emplace(key, value);
-    return value;
+    return values_.get(key, [&] { return std::make_shared<const Value>(compute()); });
   }
 
  private:
-  std::size_t capacity_;
-  mutable std::mutex mutex_;
-  mutable std::unordered_map<std::string, std::shared_ptr<const Value>> values_;
+  BoundedMemo<std::shared_ptr<const Value>> values_;
 };
 
 /// A text that identifies a world completely (every area, robot and object field), for memo keys.
