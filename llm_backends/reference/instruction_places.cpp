@@ -667,7 +667,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // objects the verb takes up are what the next verb acts on.
   static const Rewrite take_and{
       Regex(
-          R"(\b(?:take|grab|get|fetch|lift|pick) (?:up )?(the [^,.;]+?) (?:up )?and (?:then )?(put|place|set|arrange|stack|move|pile|line) (?:them|it)\b)"),
+          R"(\b(?:take|grab|get|fetch|lift|pick) (?:up )?((?:the|all the|all|both|both the) (?:(?:red|blue|yellow|green|four|three|two)(?:,| and|, and)? (?:the )?|(?:block|bowl),? (?:and )?the )*(?:blocks?|bowls?|cubes?)) (?:up )?and (?:then )?(put|place|set|arrange|stack|move|pile|line) (?:them|it)\b)"),
       "$2 $1",
       {" and "}};
   s = rewritten(s, take_and);

@@ -661,6 +661,9 @@ TEST(InstructionReading, WhatStaysWhatIsTakenUpAndCountedObjects) {
   EXPECT_EQ(reading("Grab the four blocks and put them on different corners."),
             "distinct: red block blue block yellow block green block among top left corner top "
             "right corner bottom right corner bottom left corner\n");
+  // Only an object phrase is taken up: "take A to S and put it on B" keeps its place words.
+  EXPECT_EQ(reading("Take the red block to the middle and put it on the blue block."),
+            "red block -> blue block\n");
   EXPECT_EQ(reading("Put the warm ones on the two left corners."),
             "distinct: red block yellow block among top left corner bottom left corner\n");
   // "a" is no colour (WordNet's noun "a" is a blood group with red cells in its gloss).
