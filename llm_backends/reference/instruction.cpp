@@ -338,8 +338,19 @@ class InstructionParser {
       if (names.empty()) {
         for (const auto* o : objects) names.push_back(o->value);
         goal_.choices.push_back({names, kRing, area});
+        from = clause.size();
       }
       if (!names.empty()) last_placed_ = names.back();
+      // "..., and the blue block on the left side of the table": a coordinated placement after
+      // the last corners phrase is read as placements of its own.
+      std::vector<Mention> rest;
+      for (const auto& m : mentions) {
+        if (m.position >= from) rest.push_back(m);
+      }
+      const bool rest_has_object = std::any_of(rest.begin(), rest.end(), [](const Mention& m) {
+        return m.kind == Mention::Kind::object;
+      });
+      if (rest_has_object) return interpret_puts(clause, rest);
       return Ok{};
     }
 
@@ -396,6 +407,19 @@ class InstructionParser {
     if (has(clause, grammar().respectively)) {
       std::vector<std::string> movers;
       for (const auto* o : objects) movers.push_back(o->value);
+      if (spots.empty()) {
+        // "put A and B in the X and Y bowls respectively": the objects after the first one
+        // named as a target are the targets, in order.
+        std::vector<std::string> into;
+        movers.clear();
+        for (const auto* o : objects)
+          (into.empty() && !o->after_preposition ? movers : into).push_back(o->value);
+        if (movers.size() == into.size() && !movers.empty()) {
+          for (std::size_t i = 0; i < movers.size(); ++i)
+            place(movers[i], {Target::Kind::object, "", into[i]});
+          return Ok{};
+        }
+      }
       if (movers.size() != spots.size())
         return fail("'respectively' pairs unequal lists in '" + clause + "'");
       for (std::size_t i = 0; i < movers.size(); ++i) place(movers[i], spot_target(*spots[i]));

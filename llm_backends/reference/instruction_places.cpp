@@ -154,8 +154,11 @@ std::string resolve_choices(std::string s, const TextWorld& world) {
        ++guard) {
     const std::string before = m.prefix().str();
     std::string from = m[2];
-    if (!grid_of(from)) {
-      std::string object = from == "it" ? latest_object(before, world) : from;
+    if (from == "it") {
+      // "it": the latest place named, else where the latest object named is or goes.
+      from = referenced_spot(s, before.size(), from, world);
+    } else if (!grid_of(from)) {
+      std::string object = from;
       if (object == "bowl") object = only_bowl(world);
       from = object.empty() ? "" : spot_of_object(s, before.size(), object, world);
     }
@@ -477,7 +480,23 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
     const std::string tail = s.substr(from);
     if (!std::regex_search(tail, m, on_spot)) break;
     std::string rest = m.suffix().str();
-    const std::string top = top_at_spot(world, m[1], rest);
+    std::string top = top_at_spot(world, m[1], rest);
+    // "the one on the left side" after the text puts a bowl (block) there: that object, when
+    // the head does not say otherwise; what stands there now otherwise.
+    const std::string said = m.str();
+    const std::string head_kind = said.find("block") != std::string::npos ? "block" : "";
+    if (said.starts_with("the one ") || said.starts_with("the block ")) {
+      static const Regex placed(
+          "\\bthe ((?:red|blue|yellow|green) (block|bowl)) (?:on|in|at|to) the (" +
+          kSpotAlternatives + ")\\b");
+      const std::string before = s.substr(0, from) + m.prefix().str();
+      std::string named;
+      for (RegexIterator it(before.begin(), before.end(), placed), e; it != e; ++it) {
+        if ((*it)[3] == m[1].str() && (head_kind.empty() || (*it)[2] == head_kind))
+          named = (*it)[1];
+      }
+      if (!named.empty() && rest.size() == m.suffix().str().size()) top = named;
+    }
     const std::string with = top.empty() ? ungrounded(m.str()) : "the " + top;
     const std::string before = s.substr(0, from) + m.prefix().str();
     s = before + with + rest;
@@ -633,6 +652,33 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "$1",
       {"where "}};
   s = rewritten(s, where_it_stands);
+  // "the block (that is) in the green bowl": the block the bowl holds; not understood when it
+  // holds none or several.
+  static const Regex in_bowl(
+      R"(\b(?:the|a|an|one) (?:block|one|object|thing|cube)(?: (?:that|which))?(?: (?:is|sits|lies|rests|is sitting|is lying|sitting|lying|resting))?(?: (?:now|currently|still))? (?:in|inside) the ((?:(?:red|blue|yellow|green) )?bowl)\b)");
+  for (int guard = 0; guard < 4 && search(s, m, in_bowl, {" bowl"}); ++guard) {
+    const std::string bowl = m[1] == "bowl" ? only_bowl(world) : m[1].str();
+    std::vector<std::string> held;
+    if (!bowl.empty()) held = world.on_top_of(bowl);
+    s = m.prefix().str() + (held.size() == 1 ? "the " + held.front() : ungrounded(m.str())) +
+        m.suffix().str();
+  }
+  // "take the four blocks and arrange them ...", "grab the red block and put it ...": the
+  // objects the verb takes up are what the next verb acts on.
+  static const Rewrite take_and{
+      Regex(
+          R"(\b(?:take|grab|get|fetch|lift|pick) (?:up )?((?:the|all the|all|both|both the) (?:(?:red|blue|yellow|green|four|three|two)(?:,| and|, and)? (?:the )?|(?:block|bowl),? (?:and )?the )*(?:blocks?|bowls?|cubes?)) (?:up )?and (?:then )?(put|place|set|arrange|stack|move|pile|line) (?:them|it)\b)"),
+      "$2 $1",
+      {" and "}};
+  s = rewritten(s, take_and);
+  // "the four blocks" where the world has four: all of them.
+  static const Regex counted_blocks(R"(\bthe (two|three|four) blocks\b)");
+  if (search(s, m, counted_blocks, {"two", "three", "four"})) {
+    std::size_t blocks = 0;
+    for (const auto& c : kColours) blocks += world.object(c + " block") != nullptr;
+    const std::size_t said = m[1] == "two" ? 2 : m[1] == "three" ? 3 : 4;
+    if (said == blocks) s = m.prefix().str() + "all the blocks" + m.suffix().str();
+  }
   s = resolve_grid_descriptions(s, world);
   s = resolve_shared_places(s, world);
   s = resolve_stacks(s, world);
@@ -660,6 +706,15 @@ std::string resolve_places(std::string s, const TextWorld& world) {
                                   {" on top"}};
   if (!contains_any(s, {"stack", "tower", "pile", "heap", "column", " with "}))
     s = rewritten(s, and_on_top);
+  // "put A in the middle, with B on top (of it)": B goes on A (one object placed; a stack's
+  // "with B on top" orders its levels instead).
+  static const Rewrite with_on_top{
+      Regex("\\b((?:put|place|set|move|stand|leave) the (?:" + kObjectAlternatives +
+            ") (?:on|in|at) the [^,.;]+?),? with (the (?:red|blue|yellow|green) block) on "
+            "top(?: of it)?(?= *(?:$|[.;,]))"),
+      "$1, and $2 on it",
+      {" with "}};
+  if (!contains_any(s, {"stack", "tower", "pile", "heap", "column"})) s = rewritten(s, with_on_top);
   // "move A to S and then stack B on top": B goes on what the clause before put there.
   static const Rewrite stack_on_top{Regex("\\b(?:stack|pile|set|place|put) (the (?:" +
                                           kObjectAlternatives + ")) on top(?= *(?:$|[.;]))"),
@@ -675,9 +730,44 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     s = m.prefix().str() + "the " + m[1].str() + " " + (m[2] == "left" ? "right" : "left") +
         " corner" + m.suffix().str();
   }
+  // "put A and B on S, one on top of the other": a stack of them on S.
+  static const Rewrite one_on_the_other{
+      Regex(
+          R"(\b(?:put|place|set|move|stand|arrange) ((?:the (?:red|blue|yellow|green) block(?:,| and|, and) )+the (?:red|blue|yellow|green) block|the (?:red|blue|yellow|green)(?:(?:,| and|, and) (?:red|blue|yellow|green))+ blocks) ((?:on|in|at) the [^,.;]+?),? (?:with )?(?:one|each) (?:on top of|on|above|over) (?:the other|another)\b)"),
+      "stack $1 $2",
+      {"the other", "another"}};
+  s = rewritten(s, one_on_the_other);
   // "put B under A": A goes on B.
   // Levels of a tower said as "red bottom, blue middle, yellow top", "the red one underneath".
   if (contains_any(s, {"stack", "tower", "pile", "heap", "column"})) {
+    // "with green under yellow", "with blue on red": two levels said by their relation.
+    static const Rewrite with_under{
+        Regex(
+            R"(\bwith (?:the )?(red|blue|yellow|green)(?: block| one)? (?:under|beneath|underneath|below) (?:the )?(red|blue|yellow|green)(?: block| one)?\b)"),
+        "with $1 at the bottom and $2 at the top",
+        {"under", "beneath", "below"}};
+    static const Rewrite with_over{
+        Regex(
+            R"(\bwith (?:the )?(red|blue|yellow|green)(?: block| one)? (?:on top of|on|over|above) (?:the )?(red|blue|yellow|green)(?: block| one)?\b)"),
+        "with $2 at the bottom and $1 at the top",
+        {" on ", "over", "above"}};
+    s = rewritten(rewritten(s, with_under), with_over);
+    // "the blue block at the bottom, the green block in the middle and the red block on top":
+    // the middle level of a list of levels, not the middle spot.
+    static const Rewrite middle_of_levels{
+        Regex(
+            R"(\b(at the (?:bottom|base)|first|lowest)(,| and|, and) the ((?:red|blue|yellow|green)(?: block| one)?) (?:in the middle|in between|between them|second)\b(?! of\b))"),
+        "$1$2 the $3",
+        {"middle", "between", "second"}};
+    s = rewritten(s, middle_of_levels);
+    // "two towers: one on S with green at the bottom and yellow at the top, and one on T ...":
+    // each "one" is a stack of its two levels.
+    static const Rewrite one_tower{
+        Regex(
+            R"(\bone (on|in|at) the ([^,;:]+?),? with (red|blue|yellow|green)(?: block)? at the (?:bottom|base) and (red|blue|yellow|green)(?: block)? at the top\b)"),
+        "stack the $4 block on the $3 block $1 the $2",
+        {"one "}};
+    s = rewritten(s, one_tower);
     static const Rewrite bottom_level{
         Regex(
             R"(\b(red|blue|yellow|green)(?: block| one)? (?:bottom|lowest|underneath|beneath|below|under|at the base|base)\b(?! (?:left|right|side|corner|of|the|it)\b))"),
@@ -731,7 +821,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // "move the red block so that it sits on S": the place is the red block's.
   static const Rewrite so_that{
       Regex(
-          R"(\b(?:so that|so) (?:it|they) (?:sits?|is|are|ends? up|stands?|lies|lie|rests?|goes|go)\b)"),
+          R"(\b(?:so that|so) (?:it|they|each one|each|every one|each of them|all of them) (?:sits?|is|are|ends? up|stands?|lies|lie|rests?|goes|go)\b)"),
       "",
       {"so"}};
   s = rewritten(s, so_that);
@@ -788,6 +878,19 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "$1 the $2 $4 and the $3 $4",
       {"swap", "exchange", "switch", "trade", "interchange"}};
   s = rewritten(s, pair_of);
+  // "the corner occupied by the green block", "the green block's spot": where it is.
+  static const Rewrite occupied_by{
+      Regex(
+          R"(\bthe (?:corner|side|spot|place|position|square)(?: that is| which is| that was| which was)?(?: currently| now| previously| before| first)? (?:occupied|taken|held|filled) by the ((?:red|blue|yellow|green) (?:block|bowl))\b)"),
+      "the spot where the $1 is",
+      {"occupied", "taken", "held", "filled"}};
+  s = rewritten(s, occupied_by);
+  static const Rewrite possessive_spot{
+      Regex(
+          R"(\bthe ((?:red|blue|yellow|green) (?:block|bowl))'s (?:current )?(?:corner|side|spot|place|position|square|location)\b)"),
+      "the spot where the $1 is",
+      {"'s "}};
+  s = rewritten(s, possessive_spot);
   static const Regex where_now(
       R"(\b(?:(?:to |on |at |in )?the (?:one|corner|side|spot|place|position|square) )?(?:where|in which|on which|at which) the ((?:red|blue|yellow|green) (?:block|bowl)) (?:is|sits|stands|lies|was|currently is|currently sits|currently stands|is now|is right now|is at the moment|is standing|is sitting)(?: now| currently| right now| at the moment| at present)?\b)");
   while (search(s, m, where_now, {"where", "which"})) {
@@ -812,15 +915,47 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     s = m.prefix().str() + "put the " + m[1].str() + " on the " + b->location.name + " and the " +
         m[2].str() + " on the " + a->location.name + m.suffix().str();
   }
+  // "whichever of them ends up in the middle" (after a swap or placements): the object the text
+  // puts there.
+  static const Regex whichever_of(
+      "\\bwhichever (?:one )?of (?:them|the two|these|those|the pair)(?: two)? (?:ends up|end "
+      "up|is|will be|lands|sits|stands|goes|is now) (?:on|in|at) the (" +
+      kSpotAlternatives + ")\\b");
+  for (int guard = 0; guard < 4 && search(s, m, whichever_of, {"whichever"}); ++guard) {
+    static const Regex placed(
+        "\\bthe ((?:red|blue|yellow|green) (?:block|bowl)) (?:on|in|at|to) the (" +
+        kSpotAlternatives + ")\\b");
+    const std::string before = m.prefix().str();
+    std::string named;
+    for (RegexIterator it(before.begin(), before.end(), placed), e; it != e; ++it) {
+      if ((*it)[2] == m[1].str()) named = (*it)[1];
+    }
+    s = before + (named.empty() ? ungrounded(m.str()) : "the " + named) + m.suffix().str();
+  }
   static const Regex every_not(
-      R"(\b(?:every|each|all the|all|the|all of the) (?:two |three )?blocks? (?:that|which) (?:is not|are not|isn't|aren't) (?:coloured )?(red|blue|yellow|green)\b)");
-  while (search(s, m, every_not, {"not", "n't"}))
-    s = m.prefix().str() + blocks_except(world, {m[1]}) + m.suffix().str();
+      R"(\b(?:every|each|all the|all|the|all of the) (?:two |three )?blocks? (?:that|which) (?:is not|are not|isn't|aren't) (?:coloured )?((?:red|blue|yellow|green)(?:(?:,| or|, or| and|, and| nor) (?:red|blue|yellow|green))*)\b)");
+  static const Regex colour_word(R"(red|blue|yellow|green)");
+  for (int guard = 0; guard < 4 && search(s, m, every_not, {"not", "n't"}); ++guard) {
+    std::vector<std::string> excluded;
+    const std::string listed = m[1];
+    for (RegexIterator it(listed.begin(), listed.end(), colour_word), e; it != e; ++it)
+      excluded.push_back(it->str());
+    // "the block that is not red" names one block: with several left it is not grounded.
+    const std::string said = m.str();
+    const bool one = said.starts_with("the block ");
+    std::size_t left = 0;
+    for (const auto& c : kColours) {
+      if (world.object(c + " block") &&
+          std::find(excluded.begin(), excluded.end(), c) == excluded.end())
+        ++left;
+    }
+    s = m.prefix().str() + (one && left != 1 ? ungrounded(said) : blocks_except(world, excluded)) +
+        m.suffix().str();
+  }
   // Exceptions: "all the blocks except the blue one", "every block but the red block", also with
   // words between ("bring all the blocks to the kitchen except the green one, which ...").
   static const Regex except(
       R"(\b(?:all|each|every|both)(?: of)?(?: the)?(?: four| other)? blocks?((?: [^,.;]*?)?) (?:except|but|apart from|save|other than|besides|excluding|not including|aside from) (?:for )?(?:the )?((?:red|blue|yellow|green)(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green))*)(?: (?:block|blocks|one|ones))?\b(,? (?:which|that|who) )?)");
-  static const Regex colour_word(R"(red|blue|yellow|green)");
   while (search(s, m, except,
                 {"except", "but", "apart", "save", "other than", "besides", "excluding",
                  "not including", "aside"})) {
@@ -837,7 +972,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     s = m.prefix().str() + blocks_except(world, {m[1]}) + m.suffix().str();
   // "the other blocks", "the remaining blocks", "the rest of the blocks": those not named before.
   static const Regex others(
-      R"(\b(?:the |all the |all )?(?:two |three )?(?:other|remaining|rest of the|leftover) blocks\b|\b(?:each|every) (?:other|remaining) block\b|\bthe rest(?: of them)?\b|\bthe others\b|\bthe other ones\b)");
+      R"(\b(?:the |all the |all )?(?:two |three )?(?:other|remaining|rest of the|leftover) blocks\b|\b(?:each|every) (?:other|remaining) block\b|\bthe rest(?: of them)?\b|\bthe others\b|\bthe (?:other|remaining|leftover) ones\b)");
   // Blocks named before, also in lists: "the red and blue blocks".
   static const Regex named_blocks(
       R"(\b((?:(?:red|blue|yellow|green)(?:, and |, | and | ))*(?:red|blue|yellow|green)) blocks?\b)");
@@ -851,6 +986,13 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     }
     s = m.prefix().str() + blocks_except(world, named) + m.suffix().str();
   }
+  // "each of the red block, the blue block and ..." (after "each of the others"): the list.
+  static const Rewrite each_of_list{
+      Regex(
+          R"(\b(?:each|every one|all|both) of (the (?:red|blue|yellow|green) block(?:(?:,| and|, and) the (?:red|blue|yellow|green) block)+)\b)"),
+      "$1",
+      {" of the "}};
+  s = rewritten(s, each_of_list);
   static const Regex all_blocks(
       R"(\b(?:all|each|every one|both) (?:the |four |of the |of )*blocks\b|\b(?:every|each) (?:single )?block\b(?! (?:of|that|which)\b)|\bevery(?:thing| object| one of them)\b|\bthe blocks\b(?= (?:in|on) (?:the|it)\b))");
   if (contains_any(s, {"all", "each", "every", "both", "the blocks"}))
@@ -868,6 +1010,13 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "$1 ",
       {"beside", "next to", "alongside", "adjacent", "close to", "near", "by "}};
   s = rewritten(s, leave);
+  // "the blue block stays where it is": nothing to do for it.
+  static const Rewrite stays{
+      Regex(
+          R"((^|[.;:] |,? (?:and |while |but )?)the (?:red|blue|yellow|green) (?:block|bowl) (?:stays|remains|should stay|should remain|must stay|must remain|is to stay|is to remain|will stay|can stay|is left|should be left|must be left|is to be left|stays put|remains put)(?: where it is| in place| as it is| where it stands| unmoved| untouched| alone| in its place| where it was)?(?= *(?:$|[.;])))"),
+      "$1",
+      {"stay", "remain", "left"}};
+  s = rewritten(s, stays);
   s = rewritten(s, beside_it);
   // Take-from phrases name where an object is, not where it goes.
   static const Rewrite from{
@@ -880,6 +1029,13 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "$1 at ",
       {"start", "begin", "counting", "going"}};
   s = rewritten(s, start_from);
+  // "counterclockwise from the top right corner": where the round starts, not a source.
+  static const Rewrite around_from{
+      Regex(
+          R"(\b(clockwise|counterclockwise),? from (the (?:top|bottom) (?:left|right) corner)\b)"),
+      "$1 starting at $2",
+      {"clockwise"}};
+  s = rewritten(s, around_from);
   s = rewritten(s, from);
   return s;
 }
