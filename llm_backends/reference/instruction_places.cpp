@@ -389,9 +389,10 @@ std::string only_stack_base(const TextWorld& world) {
 /// stack"). A phrase that cannot be grounded (nothing stands there, two areas hold something
 /// there, no stack or several) is marked ungrounded: not understood.
 std::string resolve_stacks(std::string s, const TextWorld& world) {
-  if (!contains_any(s, {"the block ", "the cube ", "the object ", "the one ", "the thing ",
-                        "whichever ", "whatever ", "what ", "stack", "tower", "pile", "heap",
-                        "middle block", "middle one", "centre block", "center block"}))
+  if (!contains_any(s, {"the block ",   "the cube ",  "the object ",  "the one ",   "the thing ",
+                        "whichever ",   "whatever ",  "what ",        "stack",      "tower",
+                        "pile",         "heap",       "middle block", "middle one", "centre block",
+                        "center block", "left block", "right block",  "left cube",  "right cube"}))
     return s;
   std::smatch m;
   // "the left stack", "the top right pile": the stack on that spot.
@@ -414,6 +415,45 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
       R"(\bthe ((?:red|blue|yellow|green) block)'s (?:stack|pile|tower|heap)\b)");
   while (search(s, m, stack_of, {"'s "}))
     s = m.prefix().str() + "the " + top_of(world, m[1]) + m.suffix().str();
+  // "the leftmost block" (the lexical pass makes it "the left block"), "the block farthest to
+  // the right": the one block whose stack stands in the outermost column of one table's grid;
+  // not grounded when two share that column or a block stands off the grid.
+  static const Regex extreme_block(
+      R"(\bthe (?:(left|right) (?:block|cube)|(?:block|cube|one)(?: that is| which is)? (?:farthest|furthest|most) (?:to the )?(left|right)(?: side)?)\b)");
+  for (int guard = 0; guard < 4 && search(s, m, extreme_block,
+                                          {"left block", "right block", "left cube", "right cube",
+                                           "left", "right"});
+       ++guard) {
+    const int sign = (m[1].matched ? m[1].str() : m[2].str()) == "left" ? -1 : 1;
+    std::string best, area;
+    int best_column = -2, at_best = 0;
+    bool comparable = true;
+    for (const auto& o : world.objects) {
+      if (!o.name.ends_with(" block")) continue;
+      const TextObject* base = &o;
+      for (int depth = 0; base && base->location.kind == TextLocation::Kind::object && depth < 16;
+           ++depth)
+        base = world.object(base->location.name);
+      const auto g = base && base->location.kind == TextLocation::Kind::spot
+                         ? grid_of(base->location.name)
+                         : std::nullopt;
+      if (!g || (!area.empty() && base->location.area != area)) {
+        comparable = false;
+        break;
+      }
+      area = base->location.area;
+      const int column = sign * g->x;
+      if (column > best_column) {
+        best_column = column;
+        best = o.name;
+        at_best = 1;
+      } else if (column == best_column) {
+        ++at_best;
+      }
+    }
+    const bool grounded = comparable && at_best == 1;
+    s = m.prefix().str() + (grounded ? "the " + best : ungrounded(m.str())) + m.suffix().str();
+  }
   // "the block to the right of the red block", "the one behind it": what stands on the spot in
   // that direction from the object's spot; "on the middle block": the block in the middle.
   static const Regex beside_object(

@@ -458,12 +458,14 @@ std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
   std::string s = lowered;
   std::smatch m;
   // "the block that is (has, shares) the colour of (a) lemon", "the block with the colour of
-  // grass", "the block coloured like the sky".
+  // grass", "the block coloured like the sky"; by resemblance, which can only be the colour of a
+  // block ("the block that looks like a banana", "the block resembling the sky"): a thing the
+  // lexicon gives no colour (a chair) is left as it is, and not understood.
   static const Regex described(
-      R"(\b(?:the|a|an) ([a-z]+) (?:that|which) (?:is|has|shares|matches|is in) (?:the )?colou?r of (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|fresh-cut|young|new|dry) )*([a-z]+)\b|\b(?:the|a|an) ([a-z]+) (?:(?:(?:with|of|in|having|sharing|matching) )?the colou?r of|whose colou?r is(?: that of| like| the colou?r of)?) (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|fresh-cut|young|new|dry) )*([a-z]+)\b|\b(?:the|a|an) ([a-z]+) colou?red like (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|young|new|dry) )*([a-z]+)\b)");
+      R"(\b(?:the|a|an) ([a-z]+) (?:that|which) (?:is|has|shares|matches|is in) (?:the )?colou?r of (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|fresh-cut|young|new|dry) )*([a-z]+)\b|\b(?:the|a|an) ([a-z]+) (?:(?:(?:with|of|in|having|sharing|matching) )?the colou?r of|whose colou?r is(?: that of| like| the colou?r of)?) (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|fresh-cut|young|new|dry) )*([a-z]+)\b|\b(?:the|a|an) ([a-z]+) colou?red like (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|young|new|dry) )*([a-z]+)\b|\b(?:the|a|an|all the) ([a-z]+) (?:(?:that|which) (?:looks?|appears?|seems?) like|looking like|resembling|(?:that|which) resembles?) (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|young|new|dry) )*([a-z]+)\b)");
   std::string out;
   while (std::regex_search(s, m, described)) {
-    int noun = m[1].matched ? 1 : m[3].matched ? 3 : 5;
+    int noun = m[1].matched ? 1 : m[3].matched ? 3 : m[5].matched ? 5 : 7;
     std::string colour = lexicon.colour_of_thing(m[noun + 1]);
     out += m.prefix().str();
     out += colour.empty() ? m.str() : "the " + colour + " " + m[noun].str();

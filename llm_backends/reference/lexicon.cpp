@@ -550,11 +550,11 @@ std::string Lexicon::colour_of(const std::string& raw) const {
   }
   if (colour.empty()) {
     // Compounds: the head (last part) decides (sky-blue, blood-red, lime-green); "X-coloured"
-    // takes the colour of X.
+    // and "X-like" (a block that resembles X: only its colour can) take the colour of X.
     auto dash = word.rfind('-');
     if (dash != std::string::npos && dash + 1 < word.size()) {
       const std::string head = word.substr(dash + 1), modifier = word.substr(0, dash);
-      if (head == "coloured" || head == "colored")
+      if (head == "coloured" || head == "colored" || head == "like")
         colour = colour_of_thing(modifier);
       else
         colour = colour_of(head);

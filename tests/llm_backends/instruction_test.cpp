@@ -640,6 +640,39 @@ TEST(InstructionReading, ObjectsByWhereTheyAreNowAndWhatOccupiesAPlace) {
             "yellow block -> middle\nred block -> top side\n");
 }
 
+TEST(InstructionReading, ObjectsByTheOutermostColumnTheyStandIn) {
+  // Red on the left side and blue on the right side are alone in their columns.
+  EXPECT_EQ(reading("Put the leftmost block on the top right corner."),
+            "red block -> top right corner\n");
+  EXPECT_EQ(reading("Move the block farthest to the right to the bottom left corner."),
+            "blue block -> bottom left corner\n");
+  // Two blocks in the left column: no one block is the leftmost.
+  const std::string tied =
+      "Environment A.\nAreas:\n" + kTable +
+      "Robots:\n- robot1: robot arm at the living room "
+      "table, base at (-0.35, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
+      "Objects:\n" +
+      object("red block", "left side") + object("blue block", "top left corner") +
+      object("yellow block", "middle") + object("green block", "bottom side");
+  auto two_left = parse_world_text(tied);
+  ASSERT_TRUE(two_left);
+  EXPECT_EQ(reading("Put the leftmost block on the top right corner.", *two_left),
+            "error: I do not understand 'the left block'");
+  EXPECT_EQ(reading("Put the rightmost block on the top right corner.", *two_left),
+            "error: I do not understand 'the right block'");
+}
+
+TEST(InstructionReading, ObjectsByWhatTheyLookLike) {
+  EXPECT_EQ(reading("Put the block that looks like a banana on the top left corner."),
+            "yellow block -> top left corner\n");
+  EXPECT_EQ(reading("Put the block resembling the sky in the middle and the grass-like block "
+                    "on it."),
+            "blue block -> middle\ngreen block -> blue block\n");
+  // A thing without a colour in the lexicon does not describe a block.
+  EXPECT_EQ(reading("Put the block that looks like a chair on the left side.").rfind("error: ", 0),
+            0u);
+}
+
 TEST(InstructionReading, LevelsAndStacksSaidInOtherWords) {
   EXPECT_EQ(reading("Build a tower in the middle: the green block at the bottom, the red block in "
                     "the middle and the blue block on top."),
