@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -381,6 +382,36 @@ std::string only_stack_base(const TextWorld& world) {
   return base;
 }
 
+/// The one block whose stack stands on the spot of the grid that `score` rates highest; empty
+/// when two blocks share the best score, or a block stands off the grid or on another area
+/// (then their places cannot be compared).
+std::string block_by_grid_score(const TextWorld& world,
+                                const std::function<int(const GridSpot&)>& score) {
+  std::string best, area;
+  int best_score = 0, at_best = 0;
+  for (const auto& o : world.objects) {
+    if (!o.name.ends_with(" block")) continue;
+    const TextObject* base = &o;
+    for (int depth = 0; base && base->location.kind == TextLocation::Kind::object && depth < 16;
+         ++depth)
+      base = world.object(base->location.name);
+    const auto g = base && base->location.kind == TextLocation::Kind::spot
+                       ? grid_of(base->location.name)
+                       : std::nullopt;
+    if (!g || (!area.empty() && base->location.area != area)) return "";
+    area = base->location.area;
+    const int value = score(*g);
+    if (at_best == 0 || value > best_score) {
+      best_score = value;
+      best = o.name;
+      at_best = 1;
+    } else if (value == best_score) {
+      ++at_best;
+    }
+  }
+  return at_best == 1 ? best : "";
+}
+
 /// Stacks and piles and what is on them, rewritten to the objects they are in the world: "the
 /// block on the right side", "whichever block sits in the top left corner", "the stack in the
 /// middle", "the top block of the pile on the left side" (the object at the top of what stands
@@ -416,8 +447,8 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
   while (search(s, m, stack_of, {"'s "}))
     s = m.prefix().str() + "the " + top_of(world, m[1]) + m.suffix().str();
   // "the leftmost block" (the lexical pass makes it "the left block"), "the block farthest to
-  // the right": the one block whose stack stands in the outermost column of one table's grid;
-  // not grounded when two share that column or a block stands off the grid.
+  // the right": the one block whose stack stands in the outermost column; "the block nearest
+  // (to) the top left corner": the one whose stack stands nearest that spot of the grid.
   static const Regex extreme_block(
       R"(\bthe (?:(left|right) (?:block|cube)|(?:block|cube|one)(?: that is| which is)? (?:farthest|furthest|most) (?:to the )?(left|right)(?: side)?)\b)");
   for (int guard = 0; guard < 4 && search(s, m, extreme_block,
@@ -425,34 +456,22 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
                                            "left", "right"});
        ++guard) {
     const int sign = (m[1].matched ? m[1].str() : m[2].str()) == "left" ? -1 : 1;
-    std::string best, area;
-    int best_column = -2, at_best = 0;
-    bool comparable = true;
-    for (const auto& o : world.objects) {
-      if (!o.name.ends_with(" block")) continue;
-      const TextObject* base = &o;
-      for (int depth = 0; base && base->location.kind == TextLocation::Kind::object && depth < 16;
-           ++depth)
-        base = world.object(base->location.name);
-      const auto g = base && base->location.kind == TextLocation::Kind::spot
-                         ? grid_of(base->location.name)
-                         : std::nullopt;
-      if (!g || (!area.empty() && base->location.area != area)) {
-        comparable = false;
-        break;
-      }
-      area = base->location.area;
-      const int column = sign * g->x;
-      if (column > best_column) {
-        best_column = column;
-        best = o.name;
-        at_best = 1;
-      } else if (column == best_column) {
-        ++at_best;
-      }
-    }
-    const bool grounded = comparable && at_best == 1;
-    s = m.prefix().str() + (grounded ? "the " + best : ungrounded(m.str())) + m.suffix().str();
+    const std::string best =
+        block_by_grid_score(world, [sign](const GridSpot& g) { return sign * g.x; });
+    s = m.prefix().str() + (best.empty() ? ungrounded(m.str()) : "the " + best) + m.suffix().str();
+  }
+  static const Regex nearest_block(
+      R"(\bthe (?:block|cube|one)(?: that is| which is)? (?:nearest|closest) (?:to )?the ()" +
+      kSpotAlternatives + R"()\b)");
+  for (int guard = 0; guard < 4 && search(s, m, nearest_block, {"nearest", "closest"}); ++guard) {
+    const auto to = grid_of(m[1]);
+    const std::string best = to ? block_by_grid_score(world,
+                                                      [&to](const GridSpot& g) {
+                                                        return -((g.x - to->x) * (g.x - to->x) +
+                                                                 (g.y - to->y) * (g.y - to->y));
+                                                      })
+                                : "";
+    s = m.prefix().str() + (best.empty() ? ungrounded(m.str()) : "the " + best) + m.suffix().str();
   }
   // "the block to the right of the red block", "the one behind it": what stands on the spot in
   // that direction from the object's spot; "on the middle block": the block in the middle.

@@ -640,12 +640,15 @@ TEST(InstructionReading, ObjectsByWhereTheyAreNowAndWhatOccupiesAPlace) {
             "yellow block -> middle\nred block -> top side\n");
 }
 
-TEST(InstructionReading, ObjectsByTheOutermostColumnTheyStandIn) {
+TEST(InstructionReading, ObjectsByTheOutermostColumnOrTheSpotTheyAreNearest) {
   // Red on the left side and blue on the right side are alone in their columns.
   EXPECT_EQ(reading("Put the leftmost block on the top right corner."),
             "red block -> top right corner\n");
   EXPECT_EQ(reading("Move the block farthest to the right to the bottom left corner."),
             "blue block -> bottom left corner\n");
+  // The one block whose stack stands nearest a spot (here on it).
+  EXPECT_EQ(reading("Put the block closest to the right side in the middle."),
+            "blue block -> middle\n");
   // Two blocks in the left column: no one block is the leftmost.
   const std::string tied =
       "Environment A.\nAreas:\n" + kTable +
@@ -660,6 +663,11 @@ TEST(InstructionReading, ObjectsByTheOutermostColumnTheyStandIn) {
             "error: I do not understand 'the left block'");
   EXPECT_EQ(reading("Put the rightmost block on the top right corner.", *two_left),
             "error: I do not understand 'the right block'");
+  // The red block and the blue block both stand next to the top left corner.
+  EXPECT_EQ(
+      reading("Put the block nearest to the top left corner on the bottom right corner.", *two_left)
+          .rfind("error: I do not understand", 0),
+      0u);
 }
 
 TEST(InstructionReading, ObjectsByWhatTheyLookLike) {
