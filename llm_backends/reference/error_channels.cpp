@@ -397,6 +397,11 @@ std::optional<FreeTextName> next_free_text_name(std::string_view text, std::size
     return {};
   };
   for (std::size_t at = from; at < text.size(); ++at) {
+    // Every name starts with one of these letters (red blue yellow green, top bottom, middle).
+    const char first = text[at];
+    if (first != 'r' && first != 'b' && first != 'y' && first != 'g' && first != 't' &&
+        first != 'm')
+      continue;
     if (at > 0 && is_word_char(text[at - 1])) continue;
     if (auto colour = one_of(at, {"red", "blue", "yellow", "green"}, " "); !colour.empty()) {
       const std::size_t k = at + colour.size() + 1;

@@ -17,10 +17,22 @@ std::uint64_t hash_text(std::string_view text, std::uint64_t salt) {
 }
 
 std::uint64_t hash_more(std::uint64_t hash, std::string_view text) {
-  for (unsigned char c : text) {
-    hash ^= c;
-    hash *= 1099511628211ull;
+  // FNV-1a byte by byte, eight bytes per loop pass (the chain is sequential; the unrolling only
+  // sheds the loop's own instructions).
+  constexpr std::uint64_t kPrime = 1099511628211ull;
+  const auto* byte = reinterpret_cast<const unsigned char*>(text.data());
+  std::size_t left = text.size();
+  for (; left >= 8; left -= 8, byte += 8) {
+    hash = (hash ^ byte[0]) * kPrime;
+    hash = (hash ^ byte[1]) * kPrime;
+    hash = (hash ^ byte[2]) * kPrime;
+    hash = (hash ^ byte[3]) * kPrime;
+    hash = (hash ^ byte[4]) * kPrime;
+    hash = (hash ^ byte[5]) * kPrime;
+    hash = (hash ^ byte[6]) * kPrime;
+    hash = (hash ^ byte[7]) * kPrime;
   }
+  for (; left > 0; --left, ++byte) hash = (hash ^ *byte) * kPrime;
   return hash;
 }
 

@@ -114,6 +114,23 @@ TEST(FirstUniformDraw, EqualsTheLibrarysFirstDrawFromTheSeededGenerator) {
   }
 }
 
+TEST(HashText, IsFnv1aOfTheSaltedOffsetBasisOverEveryByteWhateverTheLength) {
+  // Lengths around the eight-byte passes, bytes above 127 included, and hash_more's split.
+  std::string text;
+  for (int i = 0; i < 300; ++i) text += static_cast<char>((i * 151 + 7) % 256);
+  for (std::size_t length = 0; length <= text.size(); ++length) {
+    const std::string_view part(text.data(), length);
+    for (std::uint64_t salt : {0ull, 0x5EA7ull, ~0ull}) {
+      std::uint64_t expected = 1469598103934665603ull ^ (salt * 0x9E3779B97F4A7C15ull);
+      for (unsigned char c : part) expected = (expected ^ c) * 1099511628211ull;
+      ASSERT_EQ(hash_text(part, salt), expected) << length << " " << salt;
+      ASSERT_EQ(hash_more(hash_text(part.substr(0, length / 3), salt), part.substr(length / 3)),
+                expected)
+          << length << " " << salt;
+    }
+  }
+}
+
 TEST(PrefixHashes, HashesEveryTextAsHashTextWhateverItSharesWithTextsBefore) {
   // Texts that share prefixes of every length around the checkpoints with the texts hashed
   // before them, under two salts, and texts shorter than the recorded ones.
