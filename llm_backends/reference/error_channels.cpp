@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <regex>
 #include <sstream>
@@ -432,6 +433,7 @@ std::string corrupt_free_text_names(const std::string& text, const std::string& 
   std::uniform_real_distribution<double> coin(0, 1);
   std::string out;
   std::size_t last = 0;
+  std::map<std::string, std::string> own_words;  ///< instruction_word of each word met, by word
   for (auto name = next_free_text_name(text, 0); name;
        name = next_free_text_name(text, name->position + name->length)) {
     out.append(text, last, name->position - last);
@@ -451,7 +453,10 @@ std::string corrupt_free_text_names(const std::string& text, const std::string& 
     std::vector<std::string> words = name->words;
     bool changed = false;
     for (auto& w : words) {
-      if (auto own = instruction_word(w, instruction); !own.empty()) {
+      auto known = own_words.find(w);
+      if (known == own_words.end())
+        known = own_words.emplace(w, instruction_word(w, instruction)).first;
+      if (const std::string& own = known->second; !own.empty()) {
         w = own;
         changed = true;
       }

@@ -1,6 +1,7 @@
 #include "llm_backends/reference/formats.h"
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
 #include <cstring>
 #include <random>
@@ -44,6 +45,18 @@ std::size_t shared_prefix(std::string_view a, std::string_view b) {
   constexpr std::size_t kBlock = 64;
   std::size_t at = 0;
   while (at + kBlock <= n && std::memcmp(a.data() + at, b.data() + at, kBlock) == 0) at += kBlock;
+  // Then eight bytes at a time: the first differing byte is the lowest differing one of the
+  // little-endian words.
+  for (; at + 8 <= n; at += 8) {
+    std::uint64_t x = 0, y = 0;
+    std::memcpy(&x, a.data() + at, 8);
+    std::memcpy(&y, b.data() + at, 8);
+    if (x != y) {
+      if constexpr (std::endian::native == std::endian::little)
+        return at + static_cast<std::size_t>(std::countr_zero(x ^ y)) / 8;
+      break;
+    }
+  }
   while (at < n && a[at] == b[at]) ++at;
   return at;
 }

@@ -396,8 +396,14 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
   // This round's dialogue only: proposals of earlier rounds are in [History].
   const auto chat_at = prompt.rfind("[Current Chat]");
   const std::string chat = chat_at == std::string::npos ? std::string() : prompt.substr(chat_at);
+  // The latest proposal heard, read once (std::nullopt until read).
+  std::optional<std::map<std::string, PlanSkill>> heard;
+  auto latest_heard = [&]() -> const std::map<std::string, PlanSkill>& {
+    if (!heard) heard = latest_proposal(chat, order);
+    return *heard;
+  };
   if (round.empty()) {
-    round = latest_proposal(chat, order);
+    round = latest_heard();
     agreed = !round.empty();
   }
   // The written round may slip steps (free-text plan), and a turn after a proposal may
@@ -416,8 +422,7 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
     round.clear();
     for (std::size_t i = 0; i < steps.size(); ++i) round[robots[i]] = steps[i];
   }
-  if (context.noise().dialogue_contradiction > 0 && !round.empty() &&
-      !latest_proposal(chat, order).empty() &&
+  if (context.noise().dialogue_contradiction > 0 && !round.empty() && !latest_heard().empty() &&
       context.draw(prompt, 0xC047ull + salt) < context.noise().dialogue_contradiction) {
     std::mt19937_64 rng = context.rng(prompt, 0xC048ull + salt);
     round = contradict_round(std::move(round), order, rng);
