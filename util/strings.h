@@ -1,7 +1,8 @@
 #pragma once
 // String helpers shared by every layer: trimming a set of characters from the ends, joining
-// items with a separator, and quoting a CSV field. Header only.
+// items with a separator, quoting a CSV field, and finding text in text. Header only.
 
+#include <cstring>
 #include <string>
 #include <string_view>
 
@@ -9,6 +10,17 @@ namespace lipbench {
 
 /// The C locale's white space: space, tab, newline, vertical tab, form feed, carriage return.
 inline constexpr std::string_view kWhitespace = " \t\n\v\f\r";
+
+/// text.find(needle, from): the position of the first `needle` in `text` at or after `from`,
+/// std::string_view::npos when there is none. By glibc's memmem, which, unlike the library's
+/// find, does not stop at every occurrence of the needle's first character.
+inline std::size_t find_text(std::string_view text, std::string_view needle, std::size_t from = 0) {
+  if (from > text.size()) return std::string_view::npos;
+  if (needle.empty()) return from;
+  const void* at = memmem(text.data() + from, text.size() - from, needle.data(), needle.size());
+  return at ? static_cast<std::size_t>(static_cast<const char*>(at) - text.data())
+            : std::string_view::npos;
+}
 
 /// `s` without the leading characters that are in `chars`.
 inline std::string_view trim_left(std::string_view s, std::string_view chars = kWhitespace) {

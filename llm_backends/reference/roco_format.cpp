@@ -47,7 +47,8 @@ bool has_at(std::string_view text, std::size_t at, std::string_view word) {
 /// to its first period); empty when it has none.
 std::vector<std::string> speaking_order(const std::string& prompt) {
   static constexpr std::string_view key = "You speak in the order ";
-  for (auto at = prompt.find(key); at != std::string::npos; at = prompt.find(key, at + 1)) {
+  for (auto at = find_text(prompt, key); at != std::string::npos;
+       at = find_text(prompt, key, at + 1)) {
     const auto begin = at + key.size();
     const auto end = prompt.find_first_of(".\n", begin);
     if (end != std::string::npos && end > begin && prompt[end] == '.')
@@ -113,8 +114,8 @@ std::optional<std::pair<Introduction, std::size_t>> introduction_at(std::string_
 std::vector<Introduction> introductions(std::string_view text) {
   std::vector<Introduction> found;
   std::size_t from = 0;
-  for (auto at = text.find("I am ", from); at != std::string_view::npos;
-       at = text.find("I am ", from)) {
+  for (auto at = find_text(text, "I am ", from); at != std::string_view::npos;
+       at = find_text(text, "I am ", from)) {
     if (auto intro = introduction_at(text, at)) {
       found.push_back(std::move(intro->first));
       from = intro->second;
@@ -130,8 +131,8 @@ std::vector<std::pair<std::string, std::string>> refusals(std::string_view feedb
   static constexpr std::string_view key = " may not grasp ";
   std::vector<std::pair<std::string, std::string>> found;
   std::size_t from = 0;
-  for (auto at = feedback.find(key, from); at != std::string_view::npos;
-       at = feedback.find(key, from)) {
+  for (auto at = find_text(feedback, key, from); at != std::string_view::npos;
+       at = find_text(feedback, key, from)) {
     std::size_t begin = at;
     while (begin > from && !is_space(feedback[begin - 1])) --begin;
     from = at + 1;
@@ -156,7 +157,7 @@ std::string_view latest_round_text(std::string_view dialogue) {
   std::string_view last;
   std::size_t from = 0;
   while (true) {
-    const auto p = dialogue.find(propose, from), a = dialogue.find(agree, from);
+    const auto p = find_text(dialogue, propose, from), a = find_text(dialogue, agree, from);
     const auto at = std::min(p, a);
     if (at == std::string_view::npos) break;
     const auto begin = at + (at == p ? propose.size() : agree.size());
@@ -248,7 +249,7 @@ std::map<std::string, PlanSkill> latest_proposal(const std::string& dialogue,
 /// execute", each as robot -> action text ("stay()" for a robot that stays).
 std::vector<std::map<std::string, std::string>> failed_plans(const std::string& prompt) {
   std::vector<std::map<std::string, std::string>> plans;
-  const auto at = prompt.find("Plans below failed to execute");
+  const auto at = find_text(prompt, "Plans below failed to execute");
   if (at == std::string::npos) return plans;
   std::istringstream lines(prompt.substr(prompt.find('\n', at) + 1));
   std::map<std::string, std::string> plan;
@@ -271,12 +272,12 @@ std::map<std::string, PlanSkill> avoid_known_failures(std::map<std::string, Plan
                                                       const std::vector<std::string>& order) {
   // "Goal poses collide when both place: A at (x, y, z) and B at (x, y, z) are closer than ...".
   constexpr std::string_view line = "Goal poses collide when both ";
-  if (const auto at = prompt.find("[Environment Feedback]"); at != std::string::npos) {
-    for (auto next = prompt.find(line, at); next != std::string::npos;
-         next = prompt.find(line, next + line.size())) {
-      const auto colon = prompt.find(": ", next + line.size());
+  if (const auto at = find_text(prompt, "[Environment Feedback]"); at != std::string::npos) {
+    for (auto next = find_text(prompt, line, at); next != std::string::npos;
+         next = find_text(prompt, line, next + line.size())) {
+      const auto colon = find_text(prompt, ": ", next + line.size());
       const auto first_at = prompt.find(" at (", colon);
-      const auto and_at = prompt.find(") and ", first_at);
+      const auto and_at = find_text(prompt, ") and ", first_at);
       const auto second_at = prompt.find(" at (", and_at);
       if (colon == std::string::npos || first_at == std::string::npos ||
           and_at == std::string::npos || second_at == std::string::npos)
@@ -287,8 +288,8 @@ std::map<std::string, PlanSkill> avoid_known_failures(std::map<std::string, Plan
     }
     // "R1 and R2 both place on S in the same round": the first named (R1) waits this round.
     constexpr std::string_view both_place = " both place on ";
-    for (auto next = prompt.find(both_place, at); next != std::string::npos;
-         next = prompt.find(both_place, next + both_place.size())) {
+    for (auto next = find_text(prompt, both_place, at); next != std::string::npos;
+         next = find_text(prompt, both_place, next + both_place.size())) {
       const auto line_start = prompt.rfind('\n', next);
       const std::string head =
           prompt.substr(line_start == std::string::npos ? 0 : line_start + 1,
@@ -326,7 +327,7 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
   const auto salt = static_cast<std::uint64_t>(sample);
   std::string me = last_value(prompt, "You are ");
   me = me.substr(0, me.find_first_of(",. "));
-  const bool must_execute = prompt.find("this is the last call") != std::string::npos;
+  const bool must_execute = find_text(prompt, "this is the last call") != std::string::npos;
   std::vector<std::string> order = speaking_order(prompt);
   const std::string view = context.scene_of(prompt);
   auto world = context.remembered_world(view);
@@ -336,7 +337,7 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
     for (const auto& r : world->robots) order.push_back(r.name);
   }
   if (world && (me.empty() || std::find(order.begin(), order.end(), me) == order.end()) &&
-      !order.empty() && prompt.find("You are ") == std::string::npos)
+      !order.empty() && find_text(prompt, "You are ") == std::string::npos)
     me = order.back();
   if (!world || order.empty()) return "I do not understand the situation.";
   add_named_robots(*world, view);
@@ -358,7 +359,7 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
     if (!beliefs.count(robot)) beliefs[robot] = {robot.rfind("mobile", 0) != 0, my_area, {}};
     if (!beliefs[robot].arm && beliefs[robot].area.empty()) beliefs[robot].area = my_area;
   }
-  if (const auto feedback_at = prompt.find("[Environment Feedback]");
+  if (const auto feedback_at = find_text(prompt, "[Environment Feedback]");
       feedback_at != std::string::npos) {
     for (const auto& [robot, colour] : refusals(std::string_view(prompt).substr(feedback_at))) {
       Capability& c = beliefs[robot];
@@ -373,7 +374,7 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
   // after objects have moved; without one, it reads the instruction and states its reading.
   std::string text = introduction(me, beliefs[me]);
   std::string task = instruction, statement;
-  if (auto at = prompt.find(kStatedTask); at != std::string::npos) {
+  if (auto at = find_text(prompt, kStatedTask); at != std::string::npos) {
     at += kStatedTask.size();
     std::string stated = prompt.substr(at, prompt.find('\n', at) - at);
     while (!stated.empty() && (stated.back() == '.' || stated.back() == ' ')) stated.pop_back();
