@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <regex>
 #include <sstream>
@@ -397,6 +398,11 @@ std::optional<FreeTextName> next_free_text_name(std::string_view text, std::size
     return {};
   };
   for (std::size_t at = from; at < text.size(); ++at) {
+    // Every name starts with one of these letters (red blue yellow green, top bottom, middle).
+    const char first = text[at];
+    if (first != 'r' && first != 'b' && first != 'y' && first != 'g' && first != 't' &&
+        first != 'm')
+      continue;
     if (at > 0 && is_word_char(text[at - 1])) continue;
     if (auto colour = one_of(at, {"red", "blue", "yellow", "green"}, " "); !colour.empty()) {
       const std::size_t k = at + colour.size() + 1;
@@ -427,6 +433,7 @@ std::string corrupt_free_text_names(const std::string& text, const std::string& 
   std::uniform_real_distribution<double> coin(0, 1);
   std::string out;
   std::size_t last = 0;
+  std::map<std::string, std::string> own_words;  ///< instruction_word of each word met, by word
   for (auto name = next_free_text_name(text, 0); name;
        name = next_free_text_name(text, name->position + name->length)) {
     out.append(text, last, name->position - last);
@@ -446,7 +453,10 @@ std::string corrupt_free_text_names(const std::string& text, const std::string& 
     std::vector<std::string> words = name->words;
     bool changed = false;
     for (auto& w : words) {
-      if (auto own = instruction_word(w, instruction); !own.empty()) {
+      auto known = own_words.find(w);
+      if (known == own_words.end())
+        known = own_words.emplace(w, instruction_word(w, instruction)).first;
+      if (const std::string& own = known->second; !own.empty()) {
         w = own;
         changed = true;
       }

@@ -1,6 +1,7 @@
 #include "llm_backends/reference/formats.h"
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
 #include <cstring>
 #include <random>
@@ -17,10 +18,22 @@ std::uint64_t hash_text(std::string_view text, std::uint64_t salt) {
 }
 
 std::uint64_t hash_more(std::uint64_t hash, std::string_view text) {
-  for (unsigned char c : text) {
-    hash ^= c;
-    hash *= 1099511628211ull;
+  // FNV-1a byte by byte, eight bytes per loop pass (the chain is sequential; the unrolling only
+  // sheds the loop's own instructions).
+  constexpr std::uint64_t kPrime = 1099511628211ull;
+  const auto* byte = reinterpret_cast<const unsigned char*>(text.data());
+  std::size_t left = text.size();
+  for (; left >= 8; left -= 8, byte += 8) {
+    hash = (hash ^ byte[0]) * kPrime;
+    hash = (hash ^ byte[1]) * kPrime;
+    hash = (hash ^ byte[2]) * kPrime;
+    hash = (hash ^ byte[3]) * kPrime;
+    hash = (hash ^ byte[4]) * kPrime;
+    hash = (hash ^ byte[5]) * kPrime;
+    hash = (hash ^ byte[6]) * kPrime;
+    hash = (hash ^ byte[7]) * kPrime;
   }
+  for (; left > 0; --left, ++byte) hash = (hash ^ *byte) * kPrime;
   return hash;
 }
 
@@ -32,6 +45,18 @@ std::size_t shared_prefix(std::string_view a, std::string_view b) {
   constexpr std::size_t kBlock = 64;
   std::size_t at = 0;
   while (at + kBlock <= n && std::memcmp(a.data() + at, b.data() + at, kBlock) == 0) at += kBlock;
+  // Then eight bytes at a time: the first differing byte is the lowest differing one of the
+  // little-endian words.
+  for (; at + 8 <= n; at += 8) {
+    std::uint64_t x = 0, y = 0;
+    std::memcpy(&x, a.data() + at, 8);
+    std::memcpy(&y, b.data() + at, 8);
+    if (x != y) {
+      if constexpr (std::endian::native == std::endian::little)
+        return at + static_cast<std::size_t>(std::countr_zero(x ^ y)) / 8;
+      break;
+    }
+  }
   while (at < n && a[at] == b[at]) ++at;
   return at;
 }
