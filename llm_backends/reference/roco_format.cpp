@@ -290,10 +290,9 @@ std::map<std::string, PlanSkill> avoid_known_failures(std::map<std::string, Plan
     constexpr std::string_view both_place = " both place on ";
     for (auto next = find_text(prompt, both_place, at); next != std::string::npos;
          next = find_text(prompt, both_place, next + both_place.size())) {
-      const auto line_start = prompt.rfind('\n', next);
-      const std::string head =
-          prompt.substr(line_start == std::string::npos ? 0 : line_start + 1,
-                        next - (line_start == std::string::npos ? 0 : line_start + 1));
+      const auto newline = prompt.rfind('\n', next);
+      const std::size_t line_start = newline == std::string::npos ? 0 : newline + 1;
+      const std::string head = prompt.substr(line_start, next - line_start);
       const auto and_at = head.rfind(" and ");
       if (and_at == std::string::npos) continue;
       auto first_begin = head.rfind(' ', and_at - 1);
