@@ -94,11 +94,9 @@ class BoundedMemo {
   /// the capacity); a key already held keeps its value.
   void insert_each(const std::vector<std::pair<std::string_view, Value>>& entries) const {
     std::lock_guard lock(mutex_);
-    bool first = true;
-    for (const auto& [key, value] : entries) {
-      insert_locked(key, value, first ? entries.size() : 0);
-      first = false;
-    }
+    if (values_.size() + entries.size() > capacity_) clear_locked();
+    for (const auto& [key, value] : entries)
+      values_.emplace(std::string(key), Entry{value, {}, {}});
   }
 
   /// Entries held (for tests).
@@ -125,13 +123,6 @@ class BoundedMemo {
   void clear_locked() const {
     values_.clear();
     ++generation_;
-  }
-
-  /// Inserts a computed value with the mutex held; `coming` entries are about to be inserted
-  /// (the map starts afresh first when they would exceed the capacity).
-  void insert_locked(std::string_view key, const Value& value, std::size_t coming) const {
-    if (coming > 0 && values_.size() + coming > capacity_) clear_locked();
-    values_.emplace(std::string(key), Entry{value, {}, {}});
   }
 
   std::size_t capacity_;
