@@ -149,6 +149,61 @@ std::vector<std::pair<std::string, std::string>> refusals(std::string_view feedb
   return found;
 }
 
+/// What "R: target spot 'S' is occupied by O" in environment feedback says: the object O stands
+/// on the spot S of the area of the arm R.
+struct FeedbackOccupancy {
+  std::string robot;
+  std::string spot;
+  std::string object;
+};
+
+/// Every "R: target spot 'S' is occupied by O" line of the feedback, in order.
+std::vector<FeedbackOccupancy> occupancies(std::string_view feedback) {
+  static constexpr std::string_view key = ": target spot '";
+  static constexpr std::string_view occupied = "' is occupied by ";
+  std::vector<FeedbackOccupancy> found;
+  std::size_t from = 0;
+  for (auto at = find_text(feedback, key, from); at != std::string_view::npos;
+       at = find_text(feedback, key, from)) {
+    from = at + key.size();
+    std::size_t begin = at;
+    while (begin > 0 && !is_space(feedback[begin - 1])) --begin;
+    const auto line_end = std::min(feedback.find('\n', from), feedback.size());
+    const auto spot_end = find_text(feedback.substr(0, line_end), occupied, from);
+    if (begin == at || spot_end == std::string_view::npos || spot_end == from) continue;
+    const auto object_begin = spot_end + occupied.size();
+    std::string_view object = trim(feedback.substr(object_begin, line_end - object_begin));
+    if (object.empty()) continue;
+    found.push_back({std::string(feedback.substr(begin, at - begin)),
+                     std::string(feedback.substr(from, spot_end - from)), std::string(object)});
+    from = line_end;
+  }
+  return found;
+}
+
+/// Believes the environment where it says an object stands ("robot1: target spot 'middle' is
+/// occupied by red block": the red block is on the middle of robot1's area), over the speaker's
+/// memory of the observation. An object the speaker believed on that spot is believed where it
+/// had put the named object instead (its memory exchanged the two places). A line naming a robot
+/// that is no arm of the world, an object or a spot it does not know changes nothing.
+void believe_feedback_places(TextWorld& world, std::string_view feedback) {
+  for (const auto& seen : occupancies(feedback)) {
+    const TextRobot* arm = world.robot(seen.robot);
+    TextObject* object = world.object(seen.object);
+    if (arm == nullptr || !arm->arm || object == nullptr) continue;
+    const TextArea* area = world.area(arm->area);
+    if (area == nullptr ||
+        std::find(area->spots.begin(), area->spots.end(), seen.spot) == area->spots.end())
+      continue;
+    const TextLocation there{TextLocation::Kind::spot, area->name, seen.spot};
+    if (object->location == there) continue;
+    if (const auto believed = world.at_spot(area->name, seen.spot)) {
+      if (TextObject* other = world.object(*believed)) other->location = object->location;
+    }
+    object->location = there;
+  }
+}
+
 /// The text after the last "I propose for this round:" or "I agree with the proposal for this
 /// round:" of the dialogue, to the end of its line; empty when there is none.
 std::string_view latest_round_text(std::string_view dialogue) {
@@ -340,6 +395,12 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
     me = order.back();
   if (!world || order.empty()) return "I do not understand the situation.";
   add_named_robots(*world, view);
+  // The environment's word on where objects stand, read from the feedback this prompt carries
+  // ("target spot 'S' is occupied by O"), replaces what the speaker remembered of them: it re-plans
+  // from there instead of proposing the refused placement again.
+  const auto feedback_at = find_text(prompt, "[Environment Feedback]");
+  if (feedback_at != std::string::npos)
+    believe_feedback_places(*world, std::string_view(prompt).substr(feedback_at));
   const std::string instruction = instruction_of(prompt);
 
   // Beliefs: my own description, what others said about themselves, what feedback revealed.
@@ -358,8 +419,7 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
     if (!beliefs.count(robot)) beliefs[robot] = {robot.rfind("mobile", 0) != 0, my_area, {}};
     if (!beliefs[robot].arm && beliefs[robot].area.empty()) beliefs[robot].area = my_area;
   }
-  if (const auto feedback_at = find_text(prompt, "[Environment Feedback]");
-      feedback_at != std::string::npos) {
+  if (feedback_at != std::string::npos) {
     for (const auto& [robot, colour] : refusals(std::string_view(prompt).substr(feedback_at))) {
       Capability& c = beliefs[robot];
       if (c.colours.empty()) c.colours = kAllColours;
