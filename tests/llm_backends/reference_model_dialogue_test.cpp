@@ -139,6 +139,41 @@ TEST_F(ReferenceModelTest, RocoTakesApartARoundTheFeedbackSaysPlacesTwiceOnOneSp
   EXPECT_NE(text.find("NAME robot3 ACTION stay()"), std::string::npos) << text;
 }
 
+// The feasibility check's answer to a round that placed on an occupied spot, as RoCo's planner
+// writes it into the next prompt (planners/roco/roco_planner.cpp).
+std::string occupied_feedback(const std::string& action, const std::string& reason) {
+  return "[Environment Feedback]\nThe plan below is not feasible:\nNAME robot1 ACTION " + action +
+         "\nNAME robot2 ACTION stay()\nReasons:\n" + reason + "\n";
+}
+
+TEST_F(ReferenceModelTest, RocoBelievesTheFeedbackOnWhereAnObjectStandsOverItsView) {
+  // The view has the middle free; the feedback says the red block stands there. The speaker
+  // believes the environment: it clears the middle before the blue block can go there.
+  const std::string instruction = "Put the blue block on the middle.";
+  auto turn = [&](const std::string& feedback) {
+    GenerateRequest request = roco_turn("robot2", env_a(blocks_on_sides()), instruction, "", true);
+    request.messages.at(0).content += feedback;
+    auto out = model->generate(request);
+    EXPECT_TRUE(out.ok());
+    return out ? out->texts.at(0) : std::string();
+  };
+  const std::string plain = turn("");
+  EXPECT_NE(plain.find("ACTION pick_and_place(blue block, middle)"), std::string::npos) << plain;
+  const std::string told =
+      turn(occupied_feedback("pick_and_place(blue block, middle)",
+                             "robot1: target spot 'middle' is occupied by red block"));
+  EXPECT_EQ(told.find("pick_and_place(blue block, middle)"), std::string::npos) << told;
+  EXPECT_NE(told.find("ACTION pick_and_place(red block, "), std::string::npos) << told;
+  // A line about an object, a robot or a spot the speaker does not know tells it nothing.
+  for (const std::string reason : {"robot1: target spot 'middle' is occupied by purple block",
+                                   "robot9: target spot 'middle' is occupied by red block",
+                                   "robot1: target spot 'attic' is occupied by red block",
+                                   "robot1: target spot 'middle' is occupied by "}) {
+    EXPECT_EQ(turn(occupied_feedback("pick_and_place(blue block, middle)", reason)), plain)
+        << reason;
+  }
+}
+
 // --- SMART-LLM-style single shot --------------------------------------------------------------
 
 TEST_F(ReferenceModelTest, SmartLlmDecompositionGroupsDependentSkills) {

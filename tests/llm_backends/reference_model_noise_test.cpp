@@ -155,6 +155,44 @@ TEST(ReferenceModelNoise, DialogueDetourProposesAnExecutableRoundThatMakesNoProg
   EXPECT_EQ(generate(*detouring, graph), generate(*clean, graph));
 }
 
+TEST(ReferenceModelNoise, FeedbackOnAnOccupiedSpotCorrectsAMisrememberedObject) {
+  // The red block stands on the middle; with location_noise 1 every speaker remembers it on
+  // another spot and proposes the blue block for the middle. The environment answers that the
+  // spot is occupied; the next turn, from the same observation (the same memory), believes the
+  // feedback and moves the red block away first instead of proposing the refused round again.
+  const std::string view =
+      env_a(object("red block", "on living room table, middle", "robot1, robot2") +
+            object("blue block", "on living room table, right side", "robot1, robot2"));
+  const std::string instruction = "Put the blue block on the middle.";
+  const std::string feedback =
+      "[Environment Feedback]\nThe plan below is not feasible:\nNAME robot1 ACTION "
+      "pick_and_place(blue block, middle)\nNAME robot2 ACTION stay()\nReasons:\nrobot1: target "
+      "spot 'middle' is occupied by red block\n";
+  int refused_rounds = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    ReferenceOptions o;
+    o.noise.location_noise = 1.0;
+    o.noise.seed = seed;
+    auto model = make_reference_model(o);
+    GenerateRequest turn = roco_turn("robot2", view, instruction, "", true);
+    auto before = model->generate(turn);
+    turn.messages.at(0).content += feedback;
+    auto after = model->generate(turn);
+    ASSERT_TRUE(before.ok() && after.ok());
+    const std::string& first = before->texts.at(0);
+    const std::string& next = after->texts.at(0);
+    if (first.find("ACTION pick_and_place(blue block, middle)") != std::string::npos)
+      ++refused_rounds;
+    EXPECT_EQ(next.find("pick_and_place(blue block, middle)"), std::string::npos)
+        << "seed " << seed << ":\n"
+        << next;
+    EXPECT_NE(next.find("ACTION pick_and_place(red block, "), std::string::npos)
+        << "seed " << seed << ":\n"
+        << next;
+  }
+  EXPECT_GT(refused_rounds, 0) << "no seed misremembered the red block";
+}
+
 TEST(ReferenceModelNoise, TransferSlipMisordersTheGraphOfATransferTheListSlipsAndOnlyThat) {
   auto clean = make_reference_model({});
   const std::string carry = "Put the green block on the top left corner of the living room table.";
