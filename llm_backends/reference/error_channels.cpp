@@ -101,6 +101,17 @@ const std::vector<ErrorChannelInfo>& error_channels() {
        "LiP-LLM paper, section IV-C: the comparative method often ignores robot constraints, "
        "whereas LiP-LLM makes no such errors (Table IV)",
        &ReferenceNoise::constraint_noise},
+      {"misallocation", ModelAct::free_text_allocation, 1.0,
+       "probability per skill allocated and per other robot of the scene (a skill is "
+       "misallocated with probability 1 - (1 - rate)^(robots - 1))",
+       "a skill allocated in free text is given to the wrong robot of the scene (exchanged with "
+       "that robot's skill), whether or not that robot can reach the object or may grasp it; "
+       "the more robots the scene has, the more candidates there are to confuse",
+       "LiP-LLM paper, section V-A 1: the comparative methods' success drops with more robots, "
+       "and they struggled with task allocation owing to tracking limitations, where LiP-LLM's "
+       "linear programming makes fewer allocation errors (Experiment 2: five robots in two "
+       "rooms)",
+       &ReferenceNoise::misallocation},
       {"edge_drop", ModelAct::dependency_graph, 1.0, "probability per edge",
        "a dependency edge is left out, so skills that must wait run at once (simultaneous "
        "stacking, collisions)",
@@ -615,6 +626,41 @@ std::map<std::string, PlanSkill> contradict_round(std::map<std::string, PlanSkil
   }
   round[idle[pick(idle.size())]] = round[acting.front()];
   round.erase(acting.front());
+  return round;
+}
+
+double misallocation_probability(double rate, std::size_t robots) {
+  if (rate <= 0 || robots < 2) return 0;
+  return 1.0 - std::pow(1.0 - rate, static_cast<double>(robots - 1));
+}
+
+std::map<std::string, PlanSkill> misallocate_round(std::map<std::string, PlanSkill> round,
+                                                   const std::vector<std::string>& order,
+                                                   double rate, std::mt19937_64& rng) {
+  const double p = misallocation_probability(rate, order.size());
+  if (p <= 0 || round.empty()) return round;
+  std::uniform_real_distribution<double> coin(0, 1);
+  std::vector<std::string> acting;
+  for (const auto& robot : order) {
+    if (round.count(robot)) acting.push_back(robot);
+  }
+  for (const auto& robot : acting) {
+    if (coin(rng) >= p) continue;
+    const auto self =
+        static_cast<std::size_t>(std::find(order.begin(), order.end(), robot) - order.begin());
+    std::size_t other = std::uniform_int_distribution<std::size_t>(0, order.size() - 2)(rng);
+    if (other >= self) ++other;
+    const std::string& to = order[other];
+    auto mine = round.extract(robot);
+    if (auto theirs = round.extract(to)) {
+      theirs.key() = robot;
+      round.insert(std::move(theirs));
+    }
+    if (mine) {
+      mine.key() = to;
+      round.insert(std::move(mine));
+    }
+  }
   return round;
 }
 

@@ -172,6 +172,21 @@ std::map<std::string, PlanSkill> contradict_round(std::map<std::string, PlanSkil
                                                   const std::vector<std::string>& order,
                                                   std::mt19937_64& rng);
 
+/// free-text allocation: the probability that a skill is given to the wrong robot when the
+/// answer chooses among `robots` robots: 1 - (1 - rate)^(robots - 1), each other robot of the
+/// scene one more candidate to confuse the right one with (0 with fewer than two robots).
+double misallocation_probability(double rate, std::size_t robots);
+
+/// free-text allocation: each robot of `order` that acts in the round has its skill bound to the
+/// wrong robot with misallocation_probability(rate, order.size()): the skill is exchanged with
+/// that of another robot of `order`, drawn uniformly (given to it, when it is idle in the round).
+/// Whether the other robot can do the skill is not asked (the answer lost track of which robot
+/// is where and what it may grasp); the environment's check or the execution says. Unchanged
+/// with a rate of 0 or fewer than two robots.
+std::map<std::string, PlanSkill> misallocate_round(std::map<std::string, PlanSkill> round,
+                                                   const std::vector<std::string>& order,
+                                                   double rate, std::mt19937_64& rng);
+
 /// dialogue turn: the round the speaker proposes takes a detour: one robot of the round that
 /// places an object (pick_and_place) puts it instead on an intermediate place, a free spot of
 /// the object's area (in `world`, as the speaker believes it) that is neither the object's spot,

@@ -26,6 +26,7 @@ struct ReferenceNoise {
   double step_slip = 0;               ///< a step of a written plan is dropped or reordered
   double transfer_slip = 0;           ///< a transfer between areas is planned wrongly
   double constraint_noise = 0;        ///< robot constraints ignored in free-text allocation
+  double misallocation = 0;           ///< a skill allocated in free text goes to the wrong robot
   double edge_drop = 0;               ///< a dependency edge is left out
   double edge_spurious = 0;           ///< wrong dependency edges added per skill
   double dialogue_contradiction = 0;  ///< a dialogue turn contradicts the agreement so far

@@ -496,6 +496,13 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
     if (detoured != round) agreed = false;
     round = std::move(detoured);
   }
+  // The turn allocates its round in free text: a skill may go to the wrong robot.
+  if (context.noise().misallocation > 0 && !round.empty()) {
+    std::mt19937_64 rng = context.rng(prompt, 0xA110Cull + salt);
+    auto misallocated = misallocate_round(round, order, context.noise().misallocation, rng);
+    if (misallocated != round) agreed = false;
+    round = std::move(misallocated);
+  }
   if (round.empty()) {
     text += " I do not see how we can make progress in this round.";
   } else if (agreed) {

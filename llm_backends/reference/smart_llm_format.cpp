@@ -26,6 +26,7 @@ namespace {
 constexpr std::uint64_t kConstraintSalt = 0x5A4C0457ull;
 constexpr std::uint64_t kNameSalt = 0x5A4A11ull;
 constexpr std::uint64_t kStepSlipSalt = 0x5A5119ull;
+constexpr std::uint64_t kMisallocationSalt = 0x5AA110Cull;
 
 /// A subtask of a decomposition: its description and its skills in order.
 struct Subtask {
@@ -323,7 +324,13 @@ std::string allocation_answer(const ReferenceContext& context, const std::string
   const auto order = robot_order(*world);
   auto [scheduled, left] =
       schedule_rounds(*world, skills, derive_dependencies(*world, skills), capabilities, order);
-  const auto rounds = avoid_crossing(*world, scheduled, capabilities, order);
+  auto rounds = avoid_crossing(*world, scheduled, capabilities, order);
+  // Each allocated skill may be given to the wrong robot of the scene (free-text allocation).
+  if (context.noise().misallocation > 0) {
+    std::mt19937_64 rng = context.rng(prompt, kMisallocationSalt);
+    for (auto& round : rounds)
+      round = misallocate_round(std::move(round), order, context.noise().misallocation, rng);
+  }
   const std::size_t placed = skills.size() - left.size();
   std::string text = "# " + std::to_string(placed) + (placed == 1 ? " skill in " : " skills in ") +
                      std::to_string(rounds.size()) +

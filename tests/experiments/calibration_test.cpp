@@ -31,11 +31,15 @@ TEST(Calibration, ChannelsFollowTheActsThePlannersAskFor) {
   EXPECT_FALSE(has(lip, "name_copy"));
   EXPECT_FALSE(has(lip, "dialogue_contradiction"));
   EXPECT_FALSE(has(lip, "dialogue_detour"));
+  // LiP-LLM allocates by linear programming, not in free text.
+  EXPECT_FALSE(has(lip, "misallocation"));
+  EXPECT_FALSE(has(lip, "constraint_noise"));
   // Every planner plans transfers between areas, whatever the form of its answers.
   EXPECT_TRUE(has(lip, "transfer_slip"));
   const auto gpt4 = channels_asked_by({"roco", "smart-llm"});
   EXPECT_TRUE(has(gpt4, "dialogue_contradiction"));
   EXPECT_TRUE(has(gpt4, "dialogue_detour"));
+  EXPECT_TRUE(has(gpt4, "misallocation"));
   EXPECT_TRUE(has(gpt4, "name_copy"));
   EXPECT_TRUE(has(gpt4, "misread"));
   EXPECT_FALSE(has(gpt4, "score_temperature"));

@@ -269,6 +269,43 @@ TEST(ErrorChannels, DialogueDetourPutsAnObjectOnAFreeIntermediateSpotOfItsArea) 
   EXPECT_TRUE(reference::detour_round({}, world, {}, rng).empty());
 }
 
+TEST(ErrorChannels, MisallocationGivesASkillToAnotherRobotMoreOftenWithMoreRobots) {
+  EXPECT_EQ(reference::misallocation_probability(0.1, 1), 0.0);
+  EXPECT_DOUBLE_EQ(reference::misallocation_probability(0.1, 2), 0.1);
+  EXPECT_NEAR(reference::misallocation_probability(0.1, 5), 1 - 0.9 * 0.9 * 0.9 * 0.9, 1e-12);
+  EXPECT_EQ(reference::misallocation_probability(0, 5), 0.0);
+  const PlanSkill red{false, "red block", "middle"};
+  const PlanSkill blue{false, "blue block", "left side"};
+  const std::vector<std::string> two{"robot1", "robot2"};
+  const std::vector<std::string> five{"robot1", "robot2", "robot3", "mobile1", "mobile2"};
+  // At rate 1 with two robots every skill changes hands: a lone skill goes to the idle robot,
+  // two skills are exchanged (and exchanged back by the second robot's draw).
+  std::mt19937_64 rng(1);
+  EXPECT_EQ(reference::misallocate_round({{"robot1", red}}, two, 1.0, rng),
+            (std::map<std::string, PlanSkill>{{"robot2", red}}));
+  EXPECT_EQ(reference::misallocate_round({{"robot1", red}, {"robot2", blue}}, two, 1.0, rng),
+            (std::map<std::string, PlanSkill>{{"robot1", red}, {"robot2", blue}}));
+  // The same rate misallocates more with five robots than with two; the skills are kept.
+  auto moved = [&](const std::vector<std::string>& robots) {
+    int count = 0;
+    for (std::uint64_t seed = 0; seed < 2000; ++seed) {
+      std::mt19937_64 draws(seed);
+      const auto round = reference::misallocate_round({{"robot1", red}}, robots, 0.1, draws);
+      EXPECT_EQ(round.size(), 1u);
+      EXPECT_EQ(round.begin()->second, red);
+      count += round.begin()->first != "robot1";
+    }
+    return count / 2000.0;
+  };
+  EXPECT_NEAR(moved(two), 0.1, 0.025);
+  EXPECT_NEAR(moved(five), reference::misallocation_probability(0.1, 5), 0.035);
+  // Unchanged: rate 0, one robot, an empty round.
+  const std::map<std::string, PlanSkill> lone{{"robot1", red}};
+  EXPECT_EQ(reference::misallocate_round(lone, five, 0.0, rng), lone);
+  EXPECT_EQ(reference::misallocate_round(lone, {"robot1"}, 1.0, rng), lone);
+  EXPECT_TRUE(reference::misallocate_round({}, five, 1.0, rng).empty());
+}
+
 TEST(ErrorChannels, SharedSpotNamesAreGroundedInAnotherAreaAtTheLocationNoiseRate) {
   using reference::Target;
   const auto world = two_rooms();  // both areas have a top left corner and a middle

@@ -193,6 +193,42 @@ TEST(ReferenceModelNoise, FeedbackOnAnOccupiedSpotCorrectsAMisrememberedObject) 
   EXPECT_GT(refused_rounds, 0) << "no seed misremembered the red block";
 }
 
+TEST(ReferenceModelNoise, MisallocationGivesAFreeTextSkillToAnotherRobotAndLeavesScoringAlone) {
+  ReferenceOptions o;
+  o.noise.misallocation = 1.0;
+  auto misallocating = make_reference_model(o);
+  auto clean = make_reference_model({});
+  const std::string obs = env_a(blocks_on_sides(), "red, blue, yellow", "red, green");
+  const std::string allocation =
+      smart_prompt("### SMART-LLM task allocation", obs, "Stack the green block on the red block.",
+                   "Decomposition:\n# SubTask 1: Stack the green block on the red block.\n"
+                   "Skills: pick_and_place(green block, red block)\nCoalition:\n"
+                   "- pick_and_place(green block, red block): robot2\nPlan:");
+  EXPECT_NE(generate(*clean, allocation).find("robot2: pick_and_place(green block, red block)"),
+            std::string::npos);
+  // With two robots and rate 1 the lone skill goes to the other arm, which may not grasp green:
+  // the answer does not check (SMART-LLM's plan then fails where it runs).
+  EXPECT_NE(
+      generate(*misallocating, allocation).find("robot1: pick_and_place(green block, red block)"),
+      std::string::npos)
+      << generate(*misallocating, allocation);
+  const GenerateRequest turn =
+      roco_turn("robot2", env_a(blocks_on_sides()), "Put the red block on the middle.", "", true);
+  auto plain = clean->generate(turn), moved = misallocating->generate(turn);
+  ASSERT_TRUE(plain.ok() && moved.ok());
+  EXPECT_NE(plain->texts.at(0).find("NAME robot1 ACTION pick_and_place(red block, middle)"),
+            std::string::npos)
+      << plain->texts.at(0);
+  EXPECT_NE(moved->texts.at(0).find("NAME robot2 ACTION pick_and_place(red block, middle)"),
+            std::string::npos)
+      << moved->texts.at(0);
+  // LiP-LLM's acts hold no free-text allocation: its dependency answer is the noiseless one.
+  const std::string graph = dependency_prompt(
+      env_a(blocks_on_sides()), "Stack the blocks in the order of red, yellow on the middle.",
+      {"pick_and_place(red block, middle)", "pick_and_place(yellow block, red block)"});
+  EXPECT_EQ(generate(*misallocating, graph), generate(*clean, graph));
+}
+
 TEST(ReferenceModelNoise, TransferSlipMisordersTheGraphOfATransferTheListSlipsAndOnlyThat) {
   auto clean = make_reference_model({});
   const std::string carry = "Put the green block on the top left corner of the living room table.";
