@@ -1,8 +1,9 @@
 #include "scenarios/documents.h"
 #include "util/strings.h"
+#include "util/text_scanner.h"
 
 #include <algorithm>
-#include <regex>
+#include <string_view>
 
 namespace lipbench {
 namespace scenario_detail {
@@ -494,7 +495,17 @@ std::optional<EnvironmentData> parse_environment(const json& doc, const std::str
   return data;
 }
 
-const std::regex kInstructionId("[A-Z][A-Z0-9]*-[0-9]{2}");
+/// True when `id` is an instruction id: an upper-case letter, upper-case letters or digits, a
+/// hyphen and two digits ("G3-07", "DCT-15").
+bool is_instruction_id(std::string_view id) {
+  TextScanner s(id);
+  const auto upper_or_digit = [](unsigned char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+  };
+  const std::string_view head = s.take_while(upper_or_digit);
+  if (head.empty() || !(head[0] >= 'A' && head[0] <= 'Z') || !s.consume("-")) return false;
+  return s.take_digits().size() == 2 && s.at_end();
+}
 
 std::optional<Suite> parse_suite(const json& doc, const std::string& file,
                                  std::vector<std::string>& errors) {
@@ -535,7 +546,7 @@ std::optional<Suite> parse_suite(const json& doc, const std::string& file,
         r.error(child_path(p, "comment"), "expected a string");
       }
       if (!id || !text || !objects || !goal || !placements) continue;
-      if (!std::regex_match(*id, kInstructionId) || id->rfind(suite.id + "-", 0) != 0) {
+      if (!is_instruction_id(*id) || id->rfind(suite.id + "-", 0) != 0) {
         r.error(child_path(p, "id"),
                 "instruction id '" + *id + "' must be '" + suite.id + "-NN' (two digits)");
       }

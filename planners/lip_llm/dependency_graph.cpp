@@ -1,12 +1,14 @@
 #include "planners/lip_llm/dependency_graph.h"
-#include "util/strings.h"
 
 #include <algorithm>
 #include <cctype>
 #include <functional>
-#include <regex>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+
+#include "util/strings.h"
+#include "util/text_scanner.h"
 
 namespace lipbench::lip_llm {
 
@@ -15,6 +17,32 @@ namespace {
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
+}
+
+/// The two skill numbers of an edge line "[- ]i -> j[.]" (a bullet "-", "*" or "•"; "skill",
+/// "step" or "node" before a number in any case; "->", "→" or "=>"; a trailing ".", "," or ";"),
+/// as digit strings; nullopt when the line is not of that form.
+std::optional<std::pair<std::string_view, std::string_view>> edge_line_numbers(
+    std::string_view line) {
+  TextScanner s(line);
+  s.skip();
+  if (s.consume("-") || s.consume("*") || s.consume("\u2022")) s.skip();
+  auto skill_number = [&s]() {
+    (void)(s.consume_nocase("skill") || s.consume_nocase("step") || s.consume_nocase("node"));
+    s.skip();
+    return s.take_digits();
+  };
+  const std::string_view from = skill_number();
+  if (from.empty()) return std::nullopt;
+  s.skip();
+  if (!(s.consume("->") || s.consume("\u2192") || s.consume("=>"))) return std::nullopt;
+  s.skip();
+  const std::string_view to = skill_number();
+  if (to.empty()) return std::nullopt;
+  s.skip();
+  if (s.consume(".") || s.consume(",") || s.consume(";")) s.skip();
+  if (!s.at_end()) return std::nullopt;
+  return std::pair{from, to};
 }
 
 }  // namespace
@@ -26,9 +54,6 @@ Result<std::vector<Edge>> parse_dependency_edges(const std::string& text, std::s
   if (auto at = lowered.rfind(marker); at != std::string::npos) {
     body = text.substr(at + marker.size());
   }
-  static const std::regex edge_pattern(
-      R"(^\s*(?:[-*•]\s*)?(?:skill|step|node)?\s*(\d+)\s*(?:->|→|=>)\s*(?:skill|step|node)?\s*(\d+)\s*[.,;]?\s*$)",
-      std::regex::icase);
   std::set<Edge> edges;
   bool none = false;
   std::istringstream lines(body);
@@ -43,25 +68,25 @@ Result<std::vector<Edge>> parse_dependency_edges(const std::string& text, std::s
       none = true;
       continue;
     }
-    std::smatch m;
-    if (!std::regex_match(t, m, edge_pattern)) {
+    const auto numbers = edge_line_numbers(t);
+    if (!numbers) {
       if (t.find("->") != std::string::npos || t.find("→") != std::string::npos) {
         return fail("dependency line '" + t.substr(0, 80) + "' is not of the form i -> j");
       }
       continue;  // prose around the list
     }
-    auto parse_index = [&](const std::string& digits) -> Result<std::size_t> {
+    auto parse_index = [&](std::string_view digits) -> Result<std::size_t> {
       if (digits.size() > 6) return fail("dependency line '" + t + "': index out of range");
-      std::size_t v = std::stoul(digits);
+      std::size_t v = std::stoul(std::string(digits));
       if (v < 1 || v > node_count) {
-        return fail("dependency line '" + t + "': skill " + digits +
+        return fail("dependency line '" + t + "': skill " + std::string(digits) +
                     " does not exist (the list has " + std::to_string(node_count) + " skills)");
       }
       return v - 1;
     };
-    auto from = parse_index(m[1].str());
+    auto from = parse_index(numbers->first);
     if (!from) return Unexpected<Error>{from.error()};
-    auto to = parse_index(m[2].str());
+    auto to = parse_index(numbers->second);
     if (!to) return Unexpected<Error>{to.error()};
     if (*from == *to) return fail("dependency line '" + t + "': a skill cannot depend on itself");
     edges.insert({*from, *to});

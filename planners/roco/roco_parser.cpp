@@ -3,13 +3,15 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <regex>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <tuple>
 
 #include "harness/rules.h"
 #include "util/strings.h"
+#include "util/text_scanner.h"
 
 namespace lipbench::roco {
 
@@ -18,6 +20,21 @@ namespace {
 /// A line without surrounding blanks and Markdown emphasis (and a trailing full stop).
 std::string strip_markup(std::string_view s) {
   return std::string(trim_right(trim_left(s, " \t\r*`"), " \t\r*`."));
+}
+
+/// The robot and the skill text of an action line "NAME <robot> ACTION <skill>" (the keywords in
+/// upper case, separated by white space; the skill text runs to the end of the line and holds no
+/// carriage return); nullopt when the line is not of that form.
+std::optional<std::pair<std::string_view, std::string_view>> action_line_parts(
+    std::string_view line) {
+  TextScanner s(line);
+  if (!s.consume("NAME") || s.skip() == 0) return std::nullopt;
+  const std::string_view robot =
+      s.take_while([](unsigned char c) { return kWhitespace.find(c) == std::string_view::npos; });
+  if (robot.empty() || s.skip() == 0 || !s.consume("ACTION") || s.skip() == 0) return std::nullopt;
+  const std::string_view skill = s.rest();
+  if (skill.empty() || skill.find_first_of("\r\n") != std::string_view::npos) return std::nullopt;
+  return std::pair{robot, skill};
 }
 
 }  // namespace
@@ -38,7 +55,6 @@ Result<std::map<std::string, Skill>> parse_execute_block(const std::string& repl
   auto at = reply.rfind("EXECUTE");
   if (at == std::string::npos) return fail("the reply has no EXECUTE block");
   std::istringstream lines(reply.substr(at + 7));
-  static const std::regex action(R"(^NAME\s+(\S+)\s+ACTION\s+(.+)$)");
   std::map<std::string, Skill> actions;
   std::vector<std::string> problems;
   std::string line;
@@ -48,14 +64,14 @@ Result<std::map<std::string, Skill>> parse_execute_block(const std::string& repl
       if (!actions.empty()) break;
       continue;
     }
-    std::smatch m;
-    if (!std::regex_match(t, m, action)) {
+    const auto parts = action_line_parts(t);
+    if (!parts) {
       if (!actions.empty()) break;
       problems.push_back("Line '" + t.substr(0, 80) +
                          "' is not of the form NAME <robot> ACTION <skill>");
       continue;
     }
-    const std::string robot = m[1];
+    const std::string robot(parts->first);
     if (std::find(robots.begin(), robots.end(), robot) == robots.end()) {
       problems.push_back("Robot " + robot + " does not exist");
       continue;
@@ -64,7 +80,7 @@ Result<std::map<std::string, Skill>> parse_execute_block(const std::string& repl
       problems.push_back("Robot " + robot + " appears more than once");
       continue;
     }
-    auto skill = parse_skill(m[2].str());
+    auto skill = parse_skill(std::string(parts->second));
     if (!skill) {
       problems.push_back("Action of " + robot + " is not a known skill: " + skill.error().message);
       continue;

@@ -137,6 +137,28 @@ TEST(DependencyEdges, IsStrictAboutIndices) {
   EXPECT_FALSE(parse_dependency_edges("I am not sure.", 4));
 }
 
+TEST(DependencyEdges, ReadsBulletsWordsArrowsAndEndingsOfEveryForm) {
+  auto edges = parse_dependency_edges(
+      "Dependencies:\n* Step 1 => node 2;\n\u2022 SKILL3\u21924,\n  2 -> 3  \n", 4);
+  ASSERT_TRUE(edges) << edges.error().message;
+  EXPECT_EQ(*edges, (std::vector<Edge>{{0, 1}, {1, 2}, {2, 3}}));
+  EXPECT_FALSE(parse_dependency_edges("Dependencies:\n1 -> 2 and 3\n", 4));
+  EXPECT_FALSE(parse_dependency_edges("Dependencies:\n-> 2\n", 4));
+  EXPECT_FALSE(parse_dependency_edges("Dependencies:\n1 ->\n", 4));
+}
+
+TEST(DependencyEdges, AVeryLongLineIsAnErrorNotAStackOverflow) {
+  // A degenerate answer: one line of a million digits or blanks before the arrow.
+  const auto digits =
+      parse_dependency_edges("Dependencies:\n" + std::string(1'000'000, '1') + " -> 2\n", 4);
+  ASSERT_FALSE(digits);
+  EXPECT_NE(digits.error().message.find("index out of range"), std::string::npos);
+  const auto blanks =
+      parse_dependency_edges("Dependencies:\n1" + std::string(1'000'000, ' ') + "-> x\n", 4);
+  ASSERT_FALSE(blanks);
+  EXPECT_NE(blanks.error().message.find("is not of the form i -> j"), std::string::npos);
+}
+
 TEST(DependencyGraphTest, RootsShrinkAsNodesFinishAndCyclesAreFound) {
   DependencyGraph g(4, {{0, 1}, {1, 2}, {0, 3}});
   EXPECT_FALSE(g.has_cycle());

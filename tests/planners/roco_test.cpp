@@ -32,6 +32,37 @@ TEST(RocoParser, AcceptsAValidBlock) {
   EXPECT_EQ(actions->at("robot2"), Skill::stay());
 }
 
+TEST(RocoParser, AVeryLongActionLineIsAnErrorNotAStackOverflow) {
+  // A degenerate reply: an action of a million characters.
+  const auto actions = roco::parse_execute_block(
+      "EXECUTE\nNAME robot1 ACTION " + std::string(1'000'000, 'x') + "\nNAME robot2 ACTION stay()",
+      env_a(), kRobots);
+  ASSERT_FALSE(actions);
+  EXPECT_NE(actions.error().message.find("Action of robot1 is not a known skill"),
+            std::string::npos);
+}
+
+TEST(RocoParser, AnActionLineNeedsBothKeywordsARobotAndASkill) {
+  auto first_problem = [&](const std::string& line) {
+    auto r = roco::parse_execute_block("EXECUTE\n" + line + "\nNAME robot2 ACTION stay()", env_a(),
+                                       kRobots);
+    return r ? std::string() : r.error().message;
+  };
+  for (const std::string line :
+       {"NAME robot1 ACTION", "NAME  ACTION stay()", "NAMErobot1 ACTION stay()",
+        "NAME robot1 ACTIONstay()", "name robot1 action stay()"}) {
+    EXPECT_NE(first_problem(line).find("is not of the form NAME <robot> ACTION <skill>"),
+              std::string::npos)
+        << line;
+  }
+  auto spaced = roco::parse_execute_block(
+      "EXECUTE\nNAME\trobot1   ACTION \t pick_and_place(red block, middle)\nNAME robot2 ACTION "
+      "stay()",
+      env_a(), kRobots);
+  ASSERT_TRUE(spaced) << spaced.error().message;
+  EXPECT_EQ(spaced->at("robot1"), Skill::pick_and_place("red block", "middle"));
+}
+
 TEST(RocoParser, RejectsMissingAndDuplicateRobotsUnknownSkillsAndObjects) {
   auto error = [&](const std::string& reply) {
     auto r = roco::parse_execute_block(reply, env_a(), kRobots);

@@ -285,6 +285,18 @@ TEST_F(ScratchScenarios, DuplicateInstructionIdsAreRejected) {
       << error();
 }
 
+TEST_F(ScratchScenarios, InstructionIdsOfAnotherFormAreRejected) {
+  json doc = read((dir_ / "exp1/g3.json").string());
+  const std::vector<std::string> ids{"G3-2", "G3-002", "g3-02", "G3_02",
+                                     std::string(100'000, 'G') + "-02"};
+  for (const std::string& id : ids) {
+    doc["instructions"][4]["id"] = id;
+    write("exp1/g3.json", doc);
+    EXPECT_NE(error().find("exp1/g3.json: instructions[4].id: instruction id '"), std::string::npos)
+        << id.substr(0, 20) << ": " << error().substr(0, 200);
+  }
+}
+
 TEST_F(ScratchScenarios, DuplicateSpotNamesAreRejected) {
   json doc = read((dir_ / "environments/B.json").string());
   doc["areas"][1]["spots"][1]["name"] = "shelf left";
