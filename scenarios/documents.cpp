@@ -545,6 +545,11 @@ std::optional<Suite> parse_suite(const json& doc, const std::string& file,
       if (auto c = r.field(j, p, "comment", false); c && !c->is_string()) {
         r.error(child_path(p, "comment"), "expected a string");
       }
+      if (text && text->size() > kMaxInstructionCharacters) {
+        r.error(child_path(p, "text"), "an instruction of " + std::to_string(text->size()) +
+                                           " characters; at most " +
+                                           std::to_string(kMaxInstructionCharacters) + " are read");
+      }
       if (!id || !text || !objects || !goal || !placements) continue;
       if (!is_instruction_id(*id) || id->rfind(suite.id + "-", 0) != 0) {
         r.error(child_path(p, "id"),

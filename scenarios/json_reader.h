@@ -23,6 +23,11 @@ using nlohmann::json;
 /// the minimal-step search run for a long time.
 inline constexpr double kMaxCoordinate = 1000.0;
 
+/// The most characters (bytes of UTF-8) an instruction's text may have: the paper's longest
+/// instruction has about 220, and the reference model reads with regular expressions whose
+/// matching recurses per character, so a text of tens of thousands would overflow its stack.
+inline constexpr std::size_t kMaxInstructionCharacters = 2000;
+
 /// `path`.`key`, or `key` at the top level.
 std::string child_path(const std::string& path, const std::string& key);
 /// `path`[i].

@@ -297,6 +297,19 @@ TEST_F(ScratchScenarios, InstructionIdsOfAnotherFormAreRejected) {
   }
 }
 
+TEST_F(ScratchScenarios, AnInstructionTextOverTwoThousandCharactersIsRejected) {
+  json doc = read((dir_ / "exp1/g3.json").string());
+  doc["instructions"][4]["text"] = std::string(2000, 'a');
+  write("exp1/g3.json", doc);
+  EXPECT_EQ(error().find("instructions[4].text"), std::string::npos) << error().substr(0, 300);
+  doc["instructions"][4]["text"] = std::string(2001, 'a');
+  write("exp1/g3.json", doc);
+  EXPECT_NE(error().find("exp1/g3.json: instructions[4].text: an instruction of 2001 characters; "
+                         "at most 2000 are read"),
+            std::string::npos)
+      << error().substr(0, 300);
+}
+
 TEST_F(ScratchScenarios, DuplicateSpotNamesAreRejected) {
   json doc = read((dir_ / "environments/B.json").string());
   doc["areas"][1]["spots"][1]["name"] = "shelf left";
