@@ -27,6 +27,7 @@ SETS = {
     "dev-test": {"experiments": ["dev", "dev-c"], "suites": {"DX", "DCX"}},
     "dev-blind": {"experiments": ["dev", "dev-c"], "suites": {"DB", "DCB"}},
     "dev-blind-2": {"experiments": ["dev", "dev-c"], "suites": {"DY", "DCY"}},
+    "dev-blind-3": {"experiments": ["dev", "dev-c"], "suites": {"DZ", "DCZ"}},
 }
 
 
