@@ -62,9 +62,9 @@ TEST(ShippedScenarios, LoadWithTheTrialCountsOfThePaper) {
   EXPECT_EQ(b, 189);
   EXPECT_EQ(c.trials_of("exp2").size(), 135u);
   // Besides the paper's 513: the generality dev set (docs/reference-model.md).
-  EXPECT_EQ(c.trials_of("dev").size(), 1140u);
-  EXPECT_EQ(c.trials_of("dev-c").size(), 423u);
-  EXPECT_EQ(c.trials().size(), 513u + 1140u + 423u);
+  EXPECT_EQ(c.trials_of("dev").size(), 1332u);
+  EXPECT_EQ(c.trials_of("dev-c").size(), 531u);
+  EXPECT_EQ(c.trials().size(), 513u + 1332u + 531u);
 }
 
 TEST(ShippedScenarios, GroupsHaveTheirSizesAndTrialIdsTheirForm) {
@@ -285,6 +285,31 @@ TEST_F(ScratchScenarios, DuplicateInstructionIdsAreRejected) {
       << error();
 }
 
+TEST_F(ScratchScenarios, InstructionIdsOfAnotherFormAreRejected) {
+  json doc = read((dir_ / "exp1/g3.json").string());
+  const std::vector<std::string> ids{"G3-2", "G3-002", "g3-02", "G3_02",
+                                     std::string(100'000, 'G') + "-02"};
+  for (const std::string& id : ids) {
+    doc["instructions"][4]["id"] = id;
+    write("exp1/g3.json", doc);
+    EXPECT_NE(error().find("exp1/g3.json: instructions[4].id: instruction id '"), std::string::npos)
+        << id.substr(0, 20) << ": " << error().substr(0, 200);
+  }
+}
+
+TEST_F(ScratchScenarios, AnInstructionTextOverTwoThousandCharactersIsRejected) {
+  json doc = read((dir_ / "exp1/g3.json").string());
+  doc["instructions"][4]["text"] = std::string(2000, 'a');
+  write("exp1/g3.json", doc);
+  EXPECT_EQ(error().find("instructions[4].text"), std::string::npos) << error().substr(0, 300);
+  doc["instructions"][4]["text"] = std::string(2001, 'a');
+  write("exp1/g3.json", doc);
+  EXPECT_NE(error().find("exp1/g3.json: instructions[4].text: an instruction of 2001 characters; "
+                         "at most 2000 are read"),
+            std::string::npos)
+      << error().substr(0, 300);
+}
+
 TEST_F(ScratchScenarios, DuplicateSpotNamesAreRejected) {
   json doc = read((dir_ / "environments/B.json").string());
   doc["areas"][1]["spots"][1]["name"] = "shelf left";
@@ -424,7 +449,7 @@ TEST_F(ScratchScenarios, OverrideFileReplacesTheSuiteOfTheSameId) {
   auto c = ScenarioCatalog::load(dir_.string(), {file});
   ASSERT_TRUE(c) << c.error().message;
   EXPECT_EQ(c->find("exp2:C:E2-01:L1:C1")->text, "Changed text.");
-  EXPECT_EQ(c->trials().size(), 513u + 1140u + 423u);
+  EXPECT_EQ(c->trials().size(), 513u + 1332u + 531u);
 }
 
 TEST_F(ScratchScenarios, ReferencePlansAreExecutedByTheValidator) {
