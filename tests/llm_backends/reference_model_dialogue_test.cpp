@@ -139,13 +139,6 @@ TEST_F(ReferenceModelTest, RocoTakesApartARoundTheFeedbackSaysPlacesTwiceOnOneSp
   EXPECT_NE(text.find("NAME robot3 ACTION stay()"), std::string::npos) << text;
 }
 
-// The feasibility check's answer to a round that placed on an occupied spot, as RoCo's planner
-// writes it into the next prompt (planners/roco/roco_planner.cpp).
-std::string occupied_feedback(const std::string& action, const std::string& reason) {
-  return "[Environment Feedback]\nThe plan below is not feasible:\nNAME robot1 ACTION " + action +
-         "\nNAME robot2 ACTION stay()\nReasons:\n" + reason + "\n";
-}
-
 TEST_F(ReferenceModelTest, RocoBelievesTheFeedbackOnWhereAnObjectStandsOverItsView) {
   // The view has the middle free; the feedback says the red block stands there. The speaker
   // believes the environment: it clears the middle before the blue block can go there.

@@ -165,9 +165,8 @@ TEST(ReferenceModelNoise, FeedbackOnAnOccupiedSpotCorrectsAMisrememberedObject) 
             object("blue block", "on living room table, right side", "robot1, robot2"));
   const std::string instruction = "Put the blue block on the middle.";
   const std::string feedback =
-      "[Environment Feedback]\nThe plan below is not feasible:\nNAME robot1 ACTION "
-      "pick_and_place(blue block, middle)\nNAME robot2 ACTION stay()\nReasons:\nrobot1: target "
-      "spot 'middle' is occupied by red block\n";
+      occupied_feedback("pick_and_place(blue block, middle)",
+                        "robot1: target spot 'middle' is occupied by red block");
   int refused_rounds = 0;
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     ReferenceOptions o;

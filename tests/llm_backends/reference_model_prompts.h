@@ -237,6 +237,13 @@ inline GenerateRequest roco_turn(const std::string& agent, const std::string& vi
   return r;
 }
 
+// The feasibility check's answer to a round that placed on an occupied spot, as RoCo's planner
+// writes it into the next prompt (planners/roco/roco_planner.cpp).
+inline std::string occupied_feedback(const std::string& action, const std::string& reason) {
+  return "[Environment Feedback]\nThe plan below is not feasible:\nNAME robot1 ACTION " + action +
+         "\nNAME robot2 ACTION stay()\nReasons:\n" + reason + "\n";
+}
+
 class ReferenceModelTest : public ::testing::Test {
  protected:
   std::unique_ptr<LanguageModel> model = make_reference_model({});
