@@ -208,18 +208,36 @@ std::string resolve_object_references(std::string s, const TextWorld& world) {
     if (bowl.empty()) break;
     s = m.prefix().str() + "the " + bowl + m.suffix().str();
   }
-  static const Regex other_bowl(R"(\bthe other bowl\b)");
-  static const Regex named_bowl(R"(\b(red|blue|yellow|green) bowl\b)");
-  while (search(s, m, other_bowl, {"other bowl"})) {
+  // "the other bowl", "the other one" (of the kind of the latest object named): the one object
+  // of that kind left when the world has two and the text named one before.
+  static const Regex other_bowl(R"(\bthe other (bowl|one)\b)");
+  static const Regex named_object(R"(\b(?:red|blue|yellow|green) (bowl|block)\b)");
+  for (int guard = 0; guard < 4 && search(s, m, other_bowl, {"other bowl", "other one"}); ++guard) {
     std::string before = m.prefix().str(), last;
-    for (RegexIterator it(before.begin(), before.end(), named_bowl), e; it != e; ++it)
-      last = it->str();
+    // "in the other one": a bowl (what a block goes in).
+    std::string kind =
+        m[1] == "bowl" || before.ends_with(" in ") || before.ends_with(" into ") ? "bowl" : "";
+    for (RegexIterator it(before.begin(), before.end(), named_object), e; it != e; ++it) {
+      if (kind.empty() || kind == (*it)[1].str()) last = it->str();
+    }
+    if (kind.empty()) kind = last.empty() ? "" : last.substr(last.rfind(' ') + 1);
     std::vector<std::string> others;
     for (const auto& o : world.objects) {
-      if (o.name.ends_with("bowl") && o.name != last) others.push_back(o.name);
+      if (!kind.empty() && o.name.ends_with(" " + kind) && o.name != last) others.push_back(o.name);
     }
-    if (last.empty() || others.size() != 1) break;
+    if (last.empty() || others.size() != 1 || !world.object(last)) break;
     s = m.prefix().str() + "the " + others[0] + m.suffix().str();
+  }
+  // "the bowl that is not red": the one bowl of another colour; not grounded when several are.
+  static const Regex bowl_not(
+      R"(\bthe bowl (?:that|which) (?:is not|isn't) (?:the )?(red|blue|yellow|green)(?: one)?\b)");
+  for (int guard = 0; guard < 4 && search(s, m, bowl_not, {"not", "n't"}); ++guard) {
+    std::vector<std::string> others;
+    for (const auto& o : world.objects) {
+      if (o.name.ends_with(" bowl") && o.name != m[1].str() + " bowl") others.push_back(o.name);
+    }
+    s = m.prefix().str() + (others.size() == 1 ? "the " + others[0] : ungrounded(m.str())) +
+        m.suffix().str();
   }
   static const Regex same_as_bowl(
       R"(\bthe block (?:of|with|in|that has|that is) the same colour as the ((red|blue|yellow|green) bowl|bowl)\b|\bthe block (?:that )?match(?:es|ing) the ((red|blue|yellow|green) bowl|bowl)\b)");
@@ -412,6 +430,64 @@ std::string block_by_grid_score(const TextWorld& world,
   return at_best == 1 ? best : "";
 }
 
+/// The base object of an object's stack (the object itself when it stands on a spot).
+const TextObject* base_of(const TextWorld& world, const std::string& object) {
+  const TextObject* o = world.object(object);
+  for (int depth = 0; o && o->location.kind == TextLocation::Kind::object && depth < 16; ++depth)
+    o = world.object(o->location.name);
+  return o;
+}
+
+/// The one object of a kind (blocks: the top of a stack; bowls: the bowl itself) that stands,
+/// in the area where `landmark` is, in the relation a phrase names to the spot `from`: "next to",
+/// "beside", "adjacent to", "alongside" (a spot one step along a row or column), "opposite",
+/// "across from" (the reflection through the middle), "nearest", "closest to" (the least
+/// distance), "farthest from" (the greatest). Objects of the landmark's own stack are left out;
+/// empty when no object or several fit (then the phrase is not grounded).
+std::string object_by_relation(const TextWorld& world, const std::string& kind,
+                               const std::string& relation, const std::string& from,
+                               const std::string& landmark) {
+  const auto at = grid_of(from);
+  const TextObject* landmark_base = base_of(world, landmark);
+  if (!at || !landmark_base) return "";
+  const std::string area = landmark_base->location.area;
+  const bool nearest = relation.starts_with("near") || relation.starts_with("close");
+  const bool farthest = relation.starts_with("far") || relation.starts_with("fur");
+  const bool opposite = relation.find("opposite") != std::string::npos ||
+                        relation.find("across") != std::string::npos;
+  std::string best;
+  int best_score = 0, at_best = 0;
+  for (const auto& o : world.objects) {
+    const TextObject* base = base_of(world, o.name);
+    if (!base || base == landmark_base || base->location.kind != TextLocation::Kind::spot ||
+        base->location.area != area)
+      continue;
+    // Blocks by the top of their stack (what can be taken), a bowl by itself.
+    if (kind == "bowl" ? !(o.name.ends_with(" bowl") && base == &o)
+                       : !(o.name.ends_with(" block") && top_of(world, o.name) == o.name))
+      continue;
+    const auto g = grid_of(base->location.name);
+    if (!g) continue;
+    const int dx = g->x - at->x, dy = g->y - at->y;
+    int score = 0;
+    if (nearest || farthest) {
+      score = (nearest ? -1 : 1) * (dx * dx + dy * dy);
+    } else if (opposite) {
+      if (g->x != -at->x || g->y != -at->y) continue;
+    } else if (std::abs(dx) + std::abs(dy) != 1) {
+      continue;
+    }
+    if (at_best == 0 || score > best_score) {
+      best_score = score;
+      best = o.name;
+      at_best = 1;
+    } else if (score == best_score) {
+      ++at_best;
+    }
+  }
+  return at_best == 1 ? best : "";
+}
+
 /// Stacks and piles and what is on them, rewritten to the objects they are in the world: "the
 /// block on the right side", "whichever block sits in the top left corner", "the stack in the
 /// middle", "the top block of the pile on the left side" (the object at the top of what stands
@@ -423,7 +499,8 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
   if (!contains_any(s, {"the block ",   "the cube ",  "the object ",  "the one ",   "the thing ",
                         "whichever ",   "whatever ",  "what ",        "stack",      "tower",
                         "pile",         "heap",       "middle block", "middle one", "centre block",
-                        "center block", "left block", "right block",  "left cube",  "right cube"}))
+                        "center block", "left block", "right block",  "left cube",  "right cube",
+                        "the bowl "}))
     return s;
   std::smatch m;
   // "the left stack", "the top right pile": the stack on that spot.
@@ -472,6 +549,25 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
                                                       })
                                 : "";
     s = m.prefix().str() + (best.empty() ? ungrounded(m.str()) : "the " + best) + m.suffix().str();
+  }
+  // "the block next to the red bowl", "the bowl nearest (to) it", "the block across from the
+  // green block": the one object of that kind in that relation to where the landmark is (it:
+  // the latest object named before).
+  static const Regex related_object(
+      R"(\bthe (block|cube|bowl|one|object|thing)(?: that is| which is| that sits| that stands| sitting| standing| lying)?(?: directly| just| immediately| right)? (next to|beside|adjacent to|alongside|nearest to|nearest|closest to|farthest from|furthest from|farthest away from|furthest away from|opposite to|opposite|(?:diagonally |directly )?across from|diagonally opposite(?: to)?) (?:the ((?:red|blue|yellow|green) (?:block|bowl))|(it))\b)");
+  for (int guard = 0;
+       guard < 4 && search(s, m, related_object,
+                           {"next to", "beside", "adjacent", "alongside", "nearest", "closest",
+                            "farthest", "furthest", "opposite", "across"});
+       ++guard) {
+    const std::size_t at = static_cast<std::size_t>(m.position(0));
+    const std::string landmark = m[3].matched ? m[3].str() : latest_object(s.substr(0, at), world);
+    const std::string from = landmark.empty() ? "" : spot_of_object(s, at, landmark, world);
+    const std::string kind = m[1] == "bowl" ? "bowl" : "block";
+    const std::string found =
+        from.empty() ? "" : object_by_relation(world, kind, m[2], from, landmark);
+    s = m.prefix().str() + (found.empty() ? ungrounded(m.str()) : "the " + found) +
+        m.suffix().str();
   }
   // "the block to the right of the red block", "the one behind it": what stands on the spot in
   // that direction from the object's spot; "on the middle block": the block in the middle.
@@ -1077,6 +1173,34 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       {"stay", "remain", "left"}};
   s = rewritten(s, stays);
   s = rewritten(s, beside_it);
+  // "put the green block next to the blue block" with no spot after it: a spot one step from
+  // the landmark along a row or column, the model's choice among them (chosen_spot).
+  static const Regex next_to_object(
+      R"(\b((?:red|blue|yellow|green) (?:block|bowl)|it)((?: down)?(?: right| directly| just| immediately| somewhere)?) (?:next to|beside|alongside|adjacent to|close to|near) (?:the ((?:red|blue|yellow|green) (?:block|bowl))|(it))\b(?!,? (?:on|in|at|of) the\b))");
+  for (int guard = 0;
+       guard < 4 && search(s, m, next_to_object,
+                           {"next to", "beside", "alongside", "adjacent", "close to", "near"});
+       ++guard) {
+    const std::size_t at = static_cast<std::size_t>(m.position(0));
+    const std::string before = s.substr(0, at);
+    const std::string placed = m[1] == "it" ? latest_object(before, world) : m[1].str();
+    const std::string landmark = m[3].matched ? m[3].str() : latest_object(before, world);
+    const std::string from =
+        landmark.empty() || landmark == placed ? "" : spot_of_object(s, at, landmark, world);
+    std::vector<std::string> candidates;
+    if (grid_of(from)) {
+      for (const auto& c : adjacent_spots("spot", from)) {
+        const auto g = grid_of(c);
+        const auto f = grid_of(from);
+        if (std::abs(g->x - f->x) + std::abs(g->y - f->y) == 1) candidates.push_back(c);
+      }
+    }
+    const std::string spot = candidates.empty() ? "" : chosen_spot(candidates, placed, s, world);
+    s = before + m[1].str() + m[2].str() +
+        (spot.empty() ? " " + ungrounded(m.str().substr(m[1].length() + m[2].length() + 1))
+                      : " on the " + spot) +
+        m.suffix().str();
+  }
   // Take-from phrases name where an object is, not where it goes.
   static const Rewrite from{
       Regex(
