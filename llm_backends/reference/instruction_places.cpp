@@ -252,11 +252,24 @@ std::string resolve_object_references(std::string s, const TextWorld& world) {
 
 /// "between A and B" (spots or objects, "between the red and the blue block"): the spot of the
 /// grid halfway between their spots, when there is one; left as it is otherwise (not understood).
+std::string top_at_spot(const TextWorld& world, const std::string& spot, std::string& rest);
+const TextObject* base_of(const TextWorld& world, const std::string& object);
+
 std::string resolve_between(std::string s, const TextWorld& world) {
+  std::smatch m;
+  // "between the two bowls" where the world has two: between them.
+  static const Regex two_bowls(R"(\bbetween (?:the two|both(?: the)?|the) bowls\b)");
+  if (search(s, m, two_bowls, {"bowls"})) {
+    std::vector<std::string> bowls;
+    for (const auto& o : world.objects) {
+      if (o.name.ends_with(" bowl")) bowls.push_back(o.name);
+    }
+    if (bowls.size() == 2)
+      s = m.prefix().str() + "between the " + bowls[0] + " and the " + bowls[1] + m.suffix().str();
+  }
   static const Regex between("\\bbetween (?:the )?((?:red|blue|yellow|green)(?: (?:block|bowl))?|" +
                              kSpotAlternatives + ") and (?:the )?(" + kObjectAlternatives + "|" +
                              kSpotAlternatives + ")s?\\b");
-  std::smatch m;
   for (int guard = 0; guard < 8 && search(s, m, between, {"between"}); ++guard) {
     std::string a = m[1], b = m[2];
     const std::size_t at = static_cast<std::size_t>(m.position(0));
@@ -271,7 +284,25 @@ std::string resolve_between(std::string s, const TextWorld& world) {
     if (!ga || !gb || (ga->x + gb->x) % 2 != 0 || (ga->y + gb->y) % 2 != 0) break;
     const int x = (ga->x + gb->x) / 2, y = (ga->y + gb->y) / 2;
     if ((x == ga->x && y == ga->y) || (x == gb->x && y == gb->y)) break;
-    s = m.prefix().str() + "on the " + spot_at(x, y) + m.suffix().str();
+    // "the block (that sits) between A and B": what stands on that spot.
+    static const Regex described(
+        R"(\bthe (block|cube|one|object|bowl)(?: that is| which is| that sits| that stands| sitting| standing| lying| placed)?(?: right| directly| exactly)? $)");
+    std::smatch d;
+    const std::string before = m.prefix().str();
+    if (std::regex_search(before, d, described)) {
+      std::string rest;
+      std::string found = top_at_spot(world, spot_at(x, y), rest);
+      if (d[1] == "bowl") {
+        const TextObject* base = base_of(world, found);
+        found = base && base->name.ends_with(" bowl") ? base->name : "";
+      } else if (!found.ends_with(" block")) {
+        found.clear();
+      }
+      s = d.prefix().str() + (found.empty() ? ungrounded(d.str() + m.str()) : "the " + found) +
+          m.suffix().str();
+      continue;
+    }
+    s = before + "on the " + spot_at(x, y) + m.suffix().str();
   }
   return s;
 }
@@ -625,7 +656,7 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
         m.suffix().str();
   }
   static const std::string where =
-      R"((?: (?:that|which))?(?: (?:sits|stands|is|lies|rests|sitting|standing|lying|resting|is sitting|is standing|now|currently))? (?:on|in|at) the ()" +
+      R"((?: (?:that|which))?(?: (?:sits|stands|is|lies|rests|sitting|standing|lying|resting|is sitting|is standing|now|currently|was|used to be|was sitting|was standing|was lying|had been|is still|still|originally|started|started out|starts|starts out|began))? (?:on|in|at) the ()" +
       kSpotAlternatives + R"()\b)";
   static const Regex on_spot(
       R"(\b(?:(?:the|whichever|whatever) (?:top )?(?:block|cube|object|one|thing|stack|tower|pile|heap)(?: of blocks)?|whatever|what))" +
@@ -833,6 +864,29 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     for (const auto& c : kColours) blocks += world.object(c + " block") != nullptr;
     const std::size_t said = m[1] == "two" ? 2 : m[1] == "three" ? 3 : 4;
     if (said == blocks) s = m.prefix().str() + "all the blocks" + m.suffix().str();
+  }
+  // "the other top corner", "the other corner of the left side": the corner of that side the
+  // text has not named last (it must have named one of the two).
+  static const Regex other_corner_of_side(
+      R"(\bthe other (?:(top|bottom|left|right) corner|corner (?:on|of|along|at) the (top|bottom|left|right) (?:side|edge))\b)");
+  for (int guard = 0; guard < 4 && search(s, m, other_corner_of_side, {"other "}); ++guard) {
+    const std::string side = m[1].matched ? m[1].str() : m[2].str();
+    const bool row = side == "top" || side == "bottom";
+    const std::string first = row ? side + " left corner" : "top " + side + " corner";
+    const std::string second = row ? side + " right corner" : "bottom " + side + " corner";
+    const std::string before = m.prefix().str();
+    const auto a = before.rfind(first), b = before.rfind(second);
+    bool named_first = a != std::string::npos && (b == std::string::npos || a > b);
+    bool named_second = b != std::string::npos && !named_first;
+    if (!named_first && !named_second) {
+      // Else the corner the object just named stands on: "move the red bowl to the other top
+      // corner".
+      const std::string here = spot_in_world(world, latest_object(before, world));
+      named_first = here == first;
+      named_second = here == second;
+    }
+    if (!named_first && !named_second) break;  // left as it is: not understood
+    s = before + "the " + (named_first ? second : first) + m.suffix().str();
   }
   s = resolve_grid_descriptions(s, world);
   s = resolve_shared_places(s, world);

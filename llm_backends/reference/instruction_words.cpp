@@ -464,7 +464,30 @@ std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
   // lexicon gives no colour (a chair) is left as it is, and not understood.
   static const Regex described(
       R"(\b(?:the|a|an) ([a-z]+) (?:that|which) (?:is|has|shares|matches|is in) (?:the )?colou?r of (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|fresh-cut|young|new|dry) )*([a-z]+)\b|\b(?:the|a|an) ([a-z]+) (?:(?:(?:with|of|in|having|sharing|matching) )?the colou?r of|whose colou?r is(?: that of| like| the colou?r of)?) (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|fresh-cut|young|new|dry) )*([a-z]+)\b|\b(?:the|a|an) ([a-z]+) colou?red like (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|young|new|dry) )*([a-z]+)\b|\b(?:the|a|an|all the) ([a-z]+) (?:(?:that|which) (?:looks?|appears?|seems?) like|looking like|resembling|(?:that|which) resembles?) (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|young|new|dry) )*([a-z]+)\b)");
+  // "the block that has (is) the same colour as the sky", "the cube of the same colour as the
+  // scarlet bowl", "the block coloured the same as grass": the colour of that thing, or the
+  // colour word before an object noun.
+  static const Regex same_colour(
+      R"(\b(?:the|a|an) ([a-z]+) (?:(?:that|which) (?:is|has|shares|is in|matches|comes in) |(?:with|of|in|having|sharing|matching) )?(?:the |exactly the |just the )?same colou?r as (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|young|new|dry) )*([a-z]+)(?: ([a-z]+))?|\b(?:the|a|an) ([a-z]+) colou?red (?:the same as|just like|like) (?:(?:the|a|an) )*([a-z]+)(?: ([a-z]+))?)");
   std::string out;
+  for (int guard = 0; guard < 8 && std::regex_search(s, m, same_colour); ++guard) {
+    const int noun = m[1].matched ? 1 : 4;
+    const std::string thing = m[noun + 1], after = m[noun + 2].matched ? m[noun + 2].str() : "";
+    // "as the red bowl": the colour word of an object noun; "as grass": the thing's colour.
+    const bool of_object = !after.empty() && !lexicon.kind_of(after).empty();
+    const std::string colour =
+        of_object ? lexicon.colour_of(thing) : lexicon.colour_of_thing(thing);
+    out += m.prefix().str();
+    if (colour.empty()) {
+      out += m.str();
+    } else {
+      out += "the " + colour + " " + m[noun].str();
+      if (!of_object && !after.empty()) out += " " + after;
+    }
+    s = m.suffix().str();
+  }
+  s = out + s;
+  out.clear();
   while (std::regex_search(s, m, described)) {
     int noun = m[1].matched ? 1 : m[3].matched ? 3 : m[5].matched ? 5 : 7;
     std::string colour = lexicon.colour_of_thing(m[noun + 1]);
