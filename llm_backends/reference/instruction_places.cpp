@@ -527,11 +527,11 @@ std::string object_by_relation(const TextWorld& world, const std::string& kind,
 /// stack"). A phrase that cannot be grounded (nothing stands there, two areas hold something
 /// there, no stack or several) is marked ungrounded: not understood.
 std::string resolve_stacks(std::string s, const TextWorld& world) {
-  if (!contains_any(s, {"the block ",   "the cube ",  "the object ",  "the one ",   "the thing ",
-                        "whichever ",   "whatever ",  "what ",        "stack",      "tower",
-                        "pile",         "heap",       "middle block", "middle one", "centre block",
-                        "center block", "left block", "right block",  "left cube",  "right cube",
-                        "the bowl "}))
+  if (!contains_any(s, {"the block ",   "the cube ",   "the object ",  "the one ",   "the thing ",
+                        "whichever ",   "whatever ",   "what ",        "stack",      "tower",
+                        "pile",         "heap",        "middle block", "middle one", "centre block",
+                        "center block", "left block",  "right block",  "left cube",  "right cube",
+                        "the bowl ",    "the blocks ", "the cubes ",   "the ones "}))
     return s;
   std::smatch m;
   // "the left stack", "the top right pile": the stack on that spot.
@@ -580,6 +580,35 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
                                                       })
                                 : "";
     s = m.prefix().str() + (best.empty() ? ungrounded(m.str()) : "the " + best) + m.suffix().str();
+  }
+  // "the blocks (that are) on the bottom corners", "the blocks in the corners", "the blocks on
+  // the sides": every block standing on a spot of that kind; not grounded when none does or a
+  // stack stands there (which of its blocks is meant is not said).
+  static const Regex blocks_at_kind(
+      R"(\b(?:all )?(?:of )?the (?:two |three )?(?:blocks|cubes|ones)(?: that are| which are| sitting| standing| lying| currently| now)? (?:on|in|at) (?:the |all the )?(?:two |four )?(?:(top|bottom|left|right) )?(corners|sides)\b(?! of\b))");
+  for (int guard = 0; guard < 4 && search(s, m, blocks_at_kind, {"corners", "sides"}); ++guard) {
+    const std::string side = m[1].matched ? m[1].str() : "";
+    const std::string head = m[2] == "corners" ? "corner" : "side";
+    std::vector<std::string> colours;
+    bool stacked = false;
+    std::string area;
+    for (const auto& c : kColours) {
+      const TextObject* o = world.object(c + " block");
+      if (!o || o->location.kind != TextLocation::Kind::spot) continue;
+      const auto g = grid_of(o->location.name);
+      if (!g || !is_kind(head, *g)) continue;
+      if (!side.empty() && o->location.name.find(side) == std::string::npos) continue;
+      if (!area.empty() && o->location.area != area) {
+        colours.clear();
+        break;
+      }
+      area = o->location.area;
+      stacked = stacked || !world.on_top_of(o->name).empty();
+      colours.push_back(c);
+    }
+    s = m.prefix().str() +
+        (colours.empty() || stacked ? ungrounded(m.str()) : spelled_blocks(colours)) +
+        m.suffix().str();
   }
   // "the block next to the red bowl", "the bowl nearest (to) it", "the block across from the
   // green block": the one object of that kind in that relation to where the landmark is (it:
@@ -887,6 +916,20 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     }
     if (!named_first && !named_second) break;  // left as it is: not understood
     s = before + "the " + (named_first ? second : first) + m.suffix().str();
+  }
+  // "the other side (of the table)": the side opposite the latest side named, else opposite
+  // the side the object just named stands on.
+  static const Regex other_side(R"(\bthe other side(?: of the table)?\b(?! of\b))");
+  for (int guard = 0; guard < 4 && search(s, m, other_side, {"other side"}); ++guard) {
+    const std::string before = m.prefix().str();
+    static const Regex side_named(R"(\b(top|bottom|left|right) side\b)");
+    std::string last;
+    for (RegexIterator it(before.begin(), before.end(), side_named), e; it != e; ++it)
+      last = it->str();
+    if (last.empty()) last = spot_in_world(world, latest_object(before, world));
+    const auto g = grid_of(last);
+    if (!g || !is_kind("side", *g)) break;  // left as it is: not understood
+    s = before + "the " + spot_at(-g->x, -g->y) + m.suffix().str();
   }
   s = resolve_grid_descriptions(s, world);
   s = resolve_shared_places(s, world);
@@ -1230,7 +1273,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // "put the green block next to the blue block" with no spot after it: a spot one step from
   // the landmark along a row or column, the model's choice among them (chosen_spot).
   static const Regex next_to_object(
-      R"(\b((?:red|blue|yellow|green) (?:block|bowl)|it)((?: down)?(?: right| directly| just| immediately| somewhere)?) (?:next to|beside|alongside|adjacent to|close to|near) (?:the ((?:red|blue|yellow|green) (?:block|bowl))|(it))\b(?!,? (?:on|in|at|of) the\b))");
+      R"(\b((?:red|blue|yellow|green) (?:block|bowl)|it)((?: down)?(?: to be| should be| must be| has to be| needs to be| is to be| will be| can be| goes| should go| must go| go| ends up| should end up)?(?: placed| put| set| moved| positioned| standing| sitting)?(?: down)?(?: right| directly| just| immediately| somewhere)?) (?:next to|beside|alongside|adjacent to|close to|near) (?:the ((?:red|blue|yellow|green) (?:block|bowl))|(it))\b(?!,? (?:on|in|at|of) the\b))");
   for (int guard = 0;
        guard < 4 && search(s, m, next_to_object,
                            {"next to", "beside", "alongside", "adjacent", "close to", "near"});

@@ -58,6 +58,10 @@ const std::vector<Rewrite>& place_words() {
        {"one ", "a ", "1 "}},
       {Regex(R"(\bcolou?r(ed|s)?\b)"), "colour$1", {"colo"}},
       {Regex(R"(\b(?:far|extreme|very) (left|right)\b)"), "$1", {"far ", "extreme ", "very "}},
+      // "the opposite side from X": the side opposite X.
+      {Regex(R"(\bthe opposite (side|corner|spot) (?:from|to) )"),
+       "the $1 opposite ",
+       {"opposite "}},
       {Regex(R"(\bback (to|in|into|on|onto|at|where)\b)"), "$1", {"back "}},
       {Regex(
            R"(,? (?:in any order|in whatever order|in no particular order|in any sequence|in either order|either way round|either way around|whichever way round|in either arrangement)\b)"),
