@@ -7,10 +7,10 @@ the formal goal; docs/reference-model.md, "Measuring generality") and runs the p
 
   set        trials  read  claims_done  lip-llm  roco  smart-llm
 
-Sets: shipped (exp1 + exp2), dev-tune (suites DT, DCT), dev-test (DX, DCX). Success is computed from
+Sets: shipped (exp1 + exp2), dev-tune (suites DT, DU, DCT), dev-test (DX, DCX). Success is computed from
 the run's trials.jsonl (mean of "success" per planner over the set's trials).
 
-Usage: bench/measure_reading.py [--build build/release] [--jobs 2] [--planners lip-llm,roco,smart-llm]
+Usage: bench/measure_reading.py [--build build/release] [--scenarios DIR] [--jobs 2] [--planners lip-llm,roco,smart-llm]
                                 [--sets shipped,dev-tune,dev-test] [--out DIR] [--json FILE]
 """
 import argparse
@@ -23,7 +23,7 @@ import tempfile
 
 SETS = {
     "shipped": {"experiments": ["exp1", "exp2"], "suites": None},
-    "dev-tune": {"experiments": ["dev", "dev-c"], "suites": {"DT", "DCT"}},
+    "dev-tune": {"experiments": ["dev", "dev-c"], "suites": {"DT", "DU", "DCT"}},
     "dev-test": {"experiments": ["dev", "dev-c"], "suites": {"DX", "DCX"}},
     "dev-blind": {"experiments": ["dev", "dev-c"], "suites": {"DB", "DCB"}},
     "dev-blind-2": {"experiments": ["dev", "dev-c"], "suites": {"DY", "DCY"}},
@@ -47,6 +47,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--build", default="build/release")
     ap.add_argument("--jobs", default="2")
+    ap.add_argument("--scenarios", help="scenarios directory passed to both tools (default: theirs)")
     ap.add_argument("--planners", default="lip-llm,roco,smart-llm")
     ap.add_argument("--sets", default="shipped,dev-tune,dev-test")
     ap.add_argument("--out", help="run directory (default: a temporary one)")
@@ -57,7 +58,8 @@ def main():
     sets = args.sets.split(",")
     experiments = sorted({e for s in sets for e in SETS[s]["experiments"]})
 
-    check = subprocess.run([os.path.join(args.build, "bench", "lipbench_reading_check"), *experiments],
+    scenarios = ["--scenarios", args.scenarios] if args.scenarios else []
+    check = subprocess.run([os.path.join(args.build, "bench", "lipbench_reading_check"), *scenarios, *experiments],
                            check=True, capture_output=True, text=True)
     readings = [json.loads(line) for line in check.stdout.splitlines() if line.strip()]
 
@@ -66,7 +68,7 @@ def main():
         out = args.out or tempfile.mkdtemp(prefix="lipbench-reading-")
         for e in experiments:
             run_dir = os.path.join(out, e)
-            cmd = [os.path.join(args.build, "app", "lipbench"), "run", "--experiment", e, "--planners",
+            cmd = [os.path.join(args.build, "app", "lipbench"), "run", *scenarios, "--experiment", e, "--planners",
                    args.planners, "--jobs", args.jobs, "--no-trace", "--cache-mode", "off", "--out", run_dir]
             subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
             with open(os.path.join(run_dir, "trials.jsonl")) as f:

@@ -481,7 +481,20 @@ std::string object_by_relation(const TextWorld& world, const std::string& kind,
   const auto at = grid_of(from);
   const TextObject* landmark_base = base_of(world, landmark);
   if (!at || !landmark_base) return "";
-  const std::string area = landmark_base->location.area;
+  // The area of the spot: the landmark's own, else the one area that has a spot of that name
+  // (the text may move the landmark there from a shelf or a robot).
+  std::string area;
+  for (const auto& a : world.areas) {
+    const bool has_spot = std::any_of(a.spots.begin(), a.spots.end(),
+                                      [&](const std::string& spot) { return spot == from; });
+    if (!has_spot) continue;
+    if (a.name == landmark_base->location.area) {
+      area = a.name;
+      break;
+    }
+    area = area.empty() ? a.name : "\x01";
+  }
+  if (area.empty() || area == "\x01") return "";
   const bool nearest = relation.starts_with("near") || relation.starts_with("close");
   const bool farthest = relation.starts_with("far") || relation.starts_with("fur");
   const bool opposite = relation.find("opposite") != std::string::npos ||
@@ -517,6 +530,66 @@ std::string object_by_relation(const TextWorld& world, const std::string& kind,
     }
   }
   return at_best == 1 ? best : "";
+}
+
+/// "The block next to the red bowl", "the bowl nearest (to) it", "the block across from the
+/// green block": the one object of that kind in that relation to where the landmark is (it: the
+/// latest object named before); not grounded when none or several are. With `defer_unplaced` a
+/// phrase whose landmark the text puts on a place not yet resolved ("the red bowl on the side
+/// opposite X, then ... the block nearest to the red bowl") is left for a later call. A pronoun
+/// "it" later in the same clause is the landmark ("the block closest to the bowl goes into it":
+/// a clause's object is not its own subject).
+std::string resolve_related_objects(std::string s, const TextWorld& world, bool defer_unplaced) {
+  if (!contains_any(
+          s, {"the block ", "the cube ", "the bowl ", "the one ", "the object ", "the thing "}))
+    return s;
+  static const Regex related_object(
+      R"(\bthe (block|cube|bowl|one|object|thing)(?: that is| which is| that sits| that stands| sitting| standing| lying)?(?: directly| just| immediately| right)? (next to|beside|adjacent to|alongside|nearest to|nearest|closest to|farthest from|furthest from|farthest away from|furthest away from|opposite to|opposite|(?:diagonally |directly )?across from|diagonally opposite(?: to)?) (?:the ((?:red|blue|yellow|green) (?:block|bowl))|(it))\b)");
+  static const Regex unresolved_place(
+      R"(\b(?:on|in|at|to|onto|into) the (?:corner|side|spot|place|position|square)\b)");
+  static const Regex clause_object(
+      R"(\b(?:red|blue|yellow|green) (?:block|bowl)\b|[.;,]|\band\b|\bthen\b)");
+  static const Regex pronoun(R"(\bit\b)");
+  std::smatch m;
+  std::size_t from_at = 0;
+  for (int guard = 0; guard < 8; ++guard) {
+    const std::string tail = s.substr(from_at);
+    if (!contains_any(tail, {"next to", "beside", "adjacent", "alongside", "nearest", "closest",
+                             "farthest", "furthest", "opposite", "across"}) ||
+        !std::regex_search(tail, m, related_object))
+      break;
+    const std::size_t at = from_at + static_cast<std::size_t>(m.position(0));
+    const std::string before = s.substr(0, at);
+    const std::string landmark = m[3].matched ? m[3].str() : latest_object(before, world);
+    if (defer_unplaced && !landmark.empty()) {
+      // The landmark put on a place phrase that later passes resolve: leave it for then.
+      const Regex placed("\\bthe " + landmark +
+                         "(?: [a-z]+){0,3} (?:on|in|at|to|onto|into) the "
+                         "(?:corner|side|spot|place|position|square)\\b");
+      if (std::regex_search(before, placed) && std::regex_search(before, unresolved_place)) {
+        from_at = at + m.length(0);
+        continue;
+      }
+    }
+    const std::string from = landmark.empty() ? "" : spot_of_object(s, at, landmark, world);
+    const std::string kind = m[1] == "bowl" ? "bowl" : "block";
+    const std::string found =
+        from.empty() ? "" : object_by_relation(world, kind, m[2], from, landmark);
+    std::string rest = s.substr(at + m.length(0));
+    if (!found.empty()) {
+      // "it" before any other object, a comma or a joiner: the landmark.
+      std::smatch p, o;
+      const bool has_pronoun = std::regex_search(rest, p, pronoun);
+      const bool other_first = std::regex_search(rest, o, clause_object) &&
+                               (!has_pronoun || o.position(0) < p.position(0));
+      if (has_pronoun && !other_first && m[3].matched)
+        rest = p.prefix().str() + "the " + landmark + p.suffix().str();
+    }
+    const std::string with = found.empty() ? ungrounded(m.str()) : "the " + found;
+    s = before + with + rest;
+    from_at = before.size() + with.size();
+  }
+  return s;
 }
 
 /// Stacks and piles and what is on them, rewritten to the objects they are in the world: "the
@@ -610,25 +683,7 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
         (colours.empty() || stacked ? ungrounded(m.str()) : spelled_blocks(colours)) +
         m.suffix().str();
   }
-  // "the block next to the red bowl", "the bowl nearest (to) it", "the block across from the
-  // green block": the one object of that kind in that relation to where the landmark is (it:
-  // the latest object named before).
-  static const Regex related_object(
-      R"(\bthe (block|cube|bowl|one|object|thing)(?: that is| which is| that sits| that stands| sitting| standing| lying)?(?: directly| just| immediately| right)? (next to|beside|adjacent to|alongside|nearest to|nearest|closest to|farthest from|furthest from|farthest away from|furthest away from|opposite to|opposite|(?:diagonally |directly )?across from|diagonally opposite(?: to)?) (?:the ((?:red|blue|yellow|green) (?:block|bowl))|(it))\b)");
-  for (int guard = 0;
-       guard < 4 && search(s, m, related_object,
-                           {"next to", "beside", "adjacent", "alongside", "nearest", "closest",
-                            "farthest", "furthest", "opposite", "across"});
-       ++guard) {
-    const std::size_t at = static_cast<std::size_t>(m.position(0));
-    const std::string landmark = m[3].matched ? m[3].str() : latest_object(s.substr(0, at), world);
-    const std::string from = landmark.empty() ? "" : spot_of_object(s, at, landmark, world);
-    const std::string kind = m[1] == "bowl" ? "bowl" : "block";
-    const std::string found =
-        from.empty() ? "" : object_by_relation(world, kind, m[2], from, landmark);
-    s = m.prefix().str() + (found.empty() ? ungrounded(m.str()) : "the " + found) +
-        m.suffix().str();
-  }
+  s = resolve_related_objects(s, world, true);
   // "the block to the right of the red block", "the one behind it": what stands on the spot in
   // that direction from the object's spot; "on the middle block": the block in the middle.
   static const Regex beside_object(
@@ -700,7 +755,11 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
     // the head does not say otherwise; what stands there now otherwise.
     const std::string said = m.str();
     const std::string head_kind = said.find("block") != std::string::npos ? "block" : "";
-    if (said.starts_with("the one ") || said.starts_with("the block ")) {
+    // Past forms ("the block that was in the middle") name what stood there when the
+    // instruction was given.
+    static const Regex past(R"(\b(?:was|used to be|had been|originally|started|began)\b)");
+    if ((said.starts_with("the one ") || said.starts_with("the block ")) &&
+        !std::regex_search(said, past)) {
       static const Regex placed(
           "\\bthe ((?:red|blue|yellow|green) (block|bowl)) (?:on|in|at|to) the (" +
           kSpotAlternatives + ")\\b");
@@ -1156,6 +1215,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   s = resolve_choices(s, world);
   s = resolve_moves(s, world);
   s = resolve_relative_places(s, world);
+  s = resolve_related_objects(s, world, false);
   static const Regex swap(
       R"(\b(?:swap|exchange|switch|trade|interchange)(?: the (?:positions|places|spots|locations) of)? the ((?:red|blue|yellow|green) (?:block|bowl)) (?:and|with) the ((?:red|blue|yellow|green) (?:block|bowl))(?:'s)?(?: (?:positions|places|spots|locations))?\b)");
   while (search(s, m, swap, {"swap", "exchange", "switch", "trade", "interchange"})) {

@@ -770,5 +770,75 @@ TEST(SymbolicPlan, ABowlOnAShelfNoArmReachesComesToTheTableAndOffItsHandoverBefo
             skills.end());
 }
 
+/// Environment A with two bowls in opposite corners and the four blocks around them.
+TextWorld bowls_world() {
+  const std::string text =
+      "Environment A.\nAreas:\n" + kTable +
+      "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
+      "1.10 m. It can grasp objects of any colour.\n"
+      "Objects:\n" +
+      object("red bowl", "top left corner") + object("blue bowl", "bottom right corner") +
+      object("red block", "top side") + object("blue block", "bottom side") +
+      object("yellow block", "bottom left corner") + object("green block", "right side");
+  auto parsed = parse_world_text(text);
+  EXPECT_TRUE(parsed) << (parsed ? "" : parsed.error().message);
+  return *parsed;
+}
+
+TEST(InstructionReading, ObjectsByTheirRelationToAnotherObject) {
+  const TextWorld w = bowls_world();
+  // Beside the red bowl only the top side holds a block.
+  EXPECT_EQ(reading("Put the block next to the red bowl in the blue bowl.", w),
+            "red block -> blue bowl\n");
+  EXPECT_EQ(reading("Put the block opposite the red block on the top right corner.", w),
+            "blue block -> top right corner\n");
+  EXPECT_EQ(reading("Move the block farthest from the blue bowl into it.", w),
+            "red block -> blue bowl\n");
+  // "it" in the clause of the described block is the landmark, not the block itself.
+  EXPECT_EQ(reading("The block closest to the red bowl goes into it.", w),
+            "red block -> red bowl\n");
+  EXPECT_EQ(reading("Put the block between the yellow block and the blue bowl on the top right "
+                    "corner.",
+                    w),
+            "blue block -> top right corner\n");
+  // The blue block and the green block are equally near the blue bowl: not one block.
+  EXPECT_EQ(reading("Put the block nearest to the blue bowl in the red bowl.", w)
+                .rfind("error: I do not understand", 0),
+            0u);
+  EXPECT_EQ(
+      reading("Put the green block in the red bowl and the yellow block in the other one.", w),
+      "green block -> red bowl\nyellow block -> blue bowl\n");
+  EXPECT_EQ(reading("Put the yellow block in the bowl that isn't red.", w),
+            "yellow block -> blue bowl\n");
+  EXPECT_EQ(reading("Drop the blocks on the bottom corners into the red bowl.", w),
+            "yellow block -> red bowl\n");
+  EXPECT_EQ(reading("Put the block that has the same colour as the sky in the red bowl.", w),
+            "blue block -> red bowl\n");
+  // Where it stood when the instruction was given, not where the text puts something.
+  EXPECT_EQ(reading("Move the green block to the top side and put the block that used to be on "
+                    "the top side on the middle.",
+                    w),
+            "green block -> top side\nred block -> middle\n");
+  // A corner holding a block, then the corner it goes to: two spots, not one.
+  EXPECT_EQ(reading("Put the block in the bottom left corner on the top right corner.", w),
+            "yellow block -> top right corner\n");
+}
+
+TEST(InstructionReading, PlacesNextToAnObjectAndTheOtherSpotOfAKind) {
+  EXPECT_EQ(reading("Put the red block on the top left corner and the blue block on the other top "
+                    "corner."),
+            "red block -> top left corner\nblue block -> top right corner\n");
+  // The red block stands on the left side.
+  EXPECT_EQ(reading("Move the red block to the other side of the table."),
+            "red block -> right side\n");
+  EXPECT_EQ(reading("Put the red block on the opposite side from the yellow block."),
+            "red block -> bottom side\n");
+  // Beside the green block (bottom side): a free spot along its row or column.
+  EXPECT_EQ(reading("Please set the yellow block down next to the green block."),
+            "yellow block -> bottom left corner\n");
+  EXPECT_EQ(reading("The yellow block should be placed beside the green block."),
+            "yellow block -> bottom left corner\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
