@@ -592,6 +592,97 @@ std::string resolve_related_objects(std::string s, const TextWorld& world, bool 
   return s;
 }
 
+/// The levels of a tower said as a list in any order, each with its level ("...: the blue block
+/// on top, the red block beneath it, and the yellow block at the very bottom", "with the green
+/// block at the top, the blue block in between and the red block at the bottom", "with the blue
+/// block underneath and the red block above it"), and "from green at the base up through yellow
+/// and red to blue at the top": rewritten to "in the order of x, y, z" (bottom to top) when one
+/// order of the levels fits every level word; left as it is otherwise.
+std::string resolve_level_lists(std::string s) {
+  if (!contains_any(s, {"stack", "tower", "pile", "heap", "column"})) return s;
+  std::smatch m;
+  static const std::string colour = R"((?:the )?(?:red|blue|yellow|green)(?: block| one)?)";
+  static const std::string level =
+      R"((?:on top of it|on top of that|on top|at the very top|at the top|on the top|uppermost|highest|topmost|in between|in the middle|between them|at the very bottom|at the bottom|at the base|on the bottom|lowest|(?:right |directly |just )?(?:beneath|under|below|underneath) (?:it|that)|underneath|(?:right |directly |just )?(?:above|over|on) (?:it|that)|above))";
+  static const std::string item = colour + " " + level;
+  static const std::string joiner = R"((?:,? and then |, then |,? and |, | then ))";
+  static const Regex level_list("(: |,? with )(" + item + "(?:" + joiner + item + "){1,3})\\b");
+  static const Regex one_item("(?:the )?(red|blue|yellow|green)(?: block| one)? " + level);
+  for (int guard = 0; guard < 4 && search(s, m, level_list, {" with ", ": "}); ++guard) {
+    // Each item's colour and what its level word says: 'T' top, 'B' bottom, 'M' between, 'u'
+    // right above the item before, 'd' right below it.
+    std::vector<std::string> colours;
+    std::string levels;
+    const std::string list = m[2];
+    for (RegexIterator it(list.begin(), list.end(), one_item), e; it != e; ++it) {
+      const std::string said = it->str();
+      const std::string word = said.substr((*it)[1].length() + said.find((*it)[1].str()));
+      colours.push_back((*it)[1]);
+      const bool relative = word.ends_with(" it") || word.ends_with(" that");
+      const bool up =
+          word.find("top") != std::string::npos || word.find("above") != std::string::npos ||
+          word.find("over") != std::string::npos || word.find("upper") != std::string::npos ||
+          word.find("high") != std::string::npos || word.find(" on ") == 0 ||
+          word.find(" on it") == 0 || word.find(" on that") == 0;
+      const bool middle =
+          word.find("between") != std::string::npos || word.find("middle") != std::string::npos;
+      levels += middle ? 'M' : relative ? (up ? 'u' : 'd') : up ? 'T' : 'B';
+    }
+    std::vector<int> order(colours.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+    std::vector<int> found;
+    int fits = 0;
+    const int n = static_cast<int>(order.size());
+    std::set<std::string> distinct(colours.begin(), colours.end());
+    if (distinct.size() != colours.size()) break;
+    do {
+      // order[k] is the item at level k (0 = bottom); height[i] the level of item i.
+      std::vector<int> height(order.size());
+      for (int k = 0; k < n; ++k) height[order[k]] = k;
+      bool ok = true;
+      for (int i = 0; i < n && ok; ++i) {
+        switch (levels[i]) {
+          case 'T':
+            ok = height[i] == n - 1;
+            break;
+          case 'B':
+            ok = height[i] == 0;
+            break;
+          case 'M':
+            ok = height[i] != 0 && height[i] != n - 1;
+            break;
+          case 'u':
+            ok = i > 0 && height[i] == height[i - 1] + 1;
+            break;
+          default:
+            ok = i > 0 && height[i] == height[i - 1] - 1;
+            break;
+        }
+      }
+      if (ok) {
+        ++fits;
+        found = order;
+      }
+    } while (std::next_permutation(order.begin(), order.end()));
+    if (fits != 1) break;  // left as it is
+    std::string spelled;
+    for (std::size_t k = 0; k < found.size(); ++k) spelled += (k ? ", " : "") + colours[found[k]];
+    s = m.prefix().str() + " in the order of " + spelled + m.suffix().str();
+  }
+  static const Regex from_base_up(
+      R"(\b(?:,? (?:going|running|ordered|arranged) )?from (?:the )?(red|blue|yellow|green)(?: block| one)? (?:at the (?:base|bottom)|on the bottom)(?:,)? (?:up |upward |upwards )?(?:through|via|past) ((?:the )?(?:red|blue|yellow|green)(?: block| one)?(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green)(?: block| one)?)*),? (?:up |upward |upwards )?to (?:the )?(red|blue|yellow|green)(?: block| one)?(?: at the top| on top)?\b)");
+  static const Regex colour_word(R"(\b(red|blue|yellow|green)\b)");
+  if (search(s, m, from_base_up, {"from "})) {
+    std::string spelled = m[1].str();
+    const std::string middle = m[2];
+    for (RegexIterator it(middle.begin(), middle.end(), colour_word), e; it != e; ++it)
+      spelled += ", " + it->str();
+    spelled += ", " + m[3].str();
+    s = m.prefix().str() + " in the order of " + spelled + m.suffix().str();
+  }
+  return s;
+}
+
 /// Stacks and piles and what is on them, rewritten to the objects they are in the world: "the
 /// block on the right side", "whichever block sits in the top left corner", "the stack in the
 /// middle", "the top block of the pile on the left side" (the object at the top of what stands
@@ -996,9 +1087,9 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // Fronted places: "into the green bowl put the blue block" -> "put the blue block in the green
   // bowl".
   static const Regex fronted(
-      R"((^|[.;:] |, then |, )(in|on) the ((?:red|blue|yellow|green) (?:block|bowl)|bowl|(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle),? (put|place|set|drop|stack) ([^.;,]+))");
-  if (contains_any(s, {"in the ", "on the "}))
-    s = std::regex_replace(s, fronted, "$1$4 $5 $2 the $3");
+      R"((^|[.;:] |, then |, )(in|on|at) the ((?:red|blue|yellow|green) (?:block|bowl)|bowl|(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)( of the (?:living room table|kitchen counter|table|counter))?,? (put|place|set|drop|stack|build|make|pile|erect|assemble) ([^.;,]+))");
+  if (contains_any(s, {"in the ", "on the ", "at the "}))
+    s = std::regex_replace(s, fronted, "$1$5 $6 $2 the $3$4");
   // "fill the bowl with A and B" -> "put A and B in the bowl".
   static const Regex fill(
       R"(\bfill (the (?:(?:red|blue|yellow|green) )?bowl|it) (?:up )?with ([^.;]+?)(?=$|[.;]|, then |, and (?:put|stack|place|move|set)\b))");
@@ -1017,6 +1108,27 @@ std::string resolve_places(std::string s, const TextWorld& world) {
                                   {" on top"}};
   if (!contains_any(s, {"stack", "tower", "pile", "heap", "column", " with "}))
     s = rewritten(s, and_on_top);
+  // "the blue block should end up on the left side, with the green block stacked on it": the
+  // green block goes on the blue one (also where the text says "stack").
+  static const Rewrite with_stacked_on_it{
+      Regex("\\b((?:(?:put|place|set|move|stand|leave) the (?:" + kObjectAlternatives +
+            ")|the (?:" + kObjectAlternatives +
+            ")(?: (?:should|must|needs to|has to|will|is to|ought to))?(?: (?:end "
+            "up|be|go|stand|sit|be placed|be put|be set))?) (?:on|in|at|to) the [^,.;]+?),? with "
+            "(the (?:red|blue|yellow|green) block) "
+            "(?:stacked|piled|placed|sitting|resting|standing|set|put|lying) on (?:top of "
+            ")?(?:it|that)\\b"),
+      "$1, and $2 on it",
+      {" with "}};
+  s = rewritten(s, with_stacked_on_it);
+  // "put A on B so that the two of them form a tower on S", ", forming a tower on S": a stack of
+  // A on B on S.
+  static const Rewrite form_a_tower{
+      Regex(
+          R"(\b(?:put|stack|place|set|pile) (the (?:red|blue|yellow|green) block) on (?:top of )?(the (?:red|blue|yellow|green) block),? (?:(?:so that|so|such that) (?:the two of them|the two|they|both of them|both|these two|together they) (?:form|make|build|become|make up|create)|(?:forming|making|building|to form|to make|to build)) (?:a|one) (?:tower|stack|pile)( (?:on|in|at) the ))"),
+      "stack $1 on $2$3",
+      {"tower", "stack", "pile"}};
+  s = rewritten(s, form_a_tower);
   // "put A in the middle, with B on top (of it)": B goes on A (one object placed; a stack's
   // "with B on top" orders its levels instead).
   static const Rewrite with_on_top{
@@ -1048,6 +1160,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "stack $1 $2",
       {"the other", "another"}};
   s = rewritten(s, one_on_the_other);
+  s = resolve_level_lists(s);
   // "put B under A": A goes on B.
   // Levels of a tower said as "red bottom, blue middle, yellow top", "the red one underneath".
   if (contains_any(s, {"stack", "tower", "pile", "heap", "column"})) {
