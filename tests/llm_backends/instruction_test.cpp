@@ -663,11 +663,14 @@ TEST(InstructionReading, ObjectsByTheOutermostColumnOrTheSpotTheyAreNearest) {
             "error: I do not understand 'the left block'");
   EXPECT_EQ(reading("Put the rightmost block on the top right corner.", *two_left),
             "error: I do not understand 'the right block'");
-  // The red block and the blue block both stand next to the top left corner.
-  EXPECT_EQ(
-      reading("Put the block nearest to the top left corner on the bottom right corner.", *two_left)
-          .rfind("error: I do not understand", 0),
-      0u);
+  // A block on the spot itself is nearest to it.
+  EXPECT_EQ(reading("Put the block nearest to the top left corner on the bottom right corner.",
+                    *two_left),
+            "blue block -> bottom right corner\n");
+  // The blue block and the yellow block are equally near the top side: not one block.
+  EXPECT_EQ(reading("Put the block nearest to the top side on the bottom right corner.", *two_left)
+                .rfind("error: I do not understand", 0),
+            0u);
 }
 
 TEST(InstructionReading, ObjectsByWhatTheyLookLike) {
