@@ -695,7 +695,7 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
                         "whichever ",   "whatever ",   "what ",        "stack",      "tower",
                         "pile",         "heap",        "middle block", "middle one", "centre block",
                         "center block", "left block",  "right block",  "left cube",  "right cube",
-                        "the bowl ",    "the blocks ", "the cubes ",   "the ones "}))
+                        "the bowl ",    "the blocks ", "the cubes ",   "the ones ",  "the only "}))
     return s;
   std::smatch m;
   // "the left stack", "the top right pile": the stack on that spot.
@@ -744,6 +744,24 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
                                                       })
                                 : "";
     s = m.prefix().str() + (best.empty() ? ungrounded(m.str()) : "the " + best) + m.suffix().str();
+  }
+  // "the only block that (currently) sits on a corner (of the table)": the one block standing on
+  // a spot of that kind; not grounded when none or several do.
+  static const Regex only_block_at_kind(
+      R"(\bthe only (?:block|cube|one)(?: that| which)?(?: is)?(?: currently| now)?(?: (?:sits|sitting|stands|standing|lies|lying|rests|resting|is|placed))? (?:on|in|at) (?:a|any|one of the) (?:(top|bottom|left|right) )?(corner|side)s?(?: of the table)?\b)");
+  for (int guard = 0; guard < 4 && search(s, m, only_block_at_kind, {"only "}); ++guard) {
+    const std::string side = m[1].matched ? m[1].str() : "";
+    std::vector<std::string> found;
+    for (const auto& c : kColours) {
+      const TextObject* o = world.object(c + " block");
+      if (!o || o->location.kind != TextLocation::Kind::spot) continue;
+      const auto g = grid_of(o->location.name);
+      if (!g || !is_kind(m[2], *g)) continue;
+      if (!side.empty() && o->location.name.find(side) == std::string::npos) continue;
+      found.push_back(top_of(world, o->name));
+    }
+    s = m.prefix().str() + (found.size() == 1 ? "the " + found.front() : ungrounded(m.str())) +
+        m.suffix().str();
   }
   // "the blocks (that are) on the bottom corners", "the blocks in the corners", "the blocks on
   // the sides": every block standing on a spot of that kind; not grounded when none does or a
@@ -995,6 +1013,13 @@ std::string resolve_spot_pronouns(std::string s, const TextWorld& world) {
 /// Relational descriptions of places and sets, rewritten to what they denote.
 std::string resolve_places(std::string s, const TextWorld& world) {
   std::smatch m;
+  // "the corner you reach by going clockwise from X": the next corner clockwise from X.
+  static const Rewrite reached_by_going{
+      Regex(
+          R"(\bthe (corner|side) (?:that )?(?:you|one|we|i) (?:reach|get to|come to|arrive at|hit|meet)(?: next| first)? (?:by |when |if you |after )?(?:going|moving|turning|stepping|walking|travelling|traveling|heading)(?: one (?:step|corner))? (clockwise|counterclockwise),? (?:starting at|starting from|from|after) )"),
+      "the next $1 $2 from ",
+      {" reach", " get to", " come to", " arrive", " hit", " meet"}};
+  s = rewritten(s, reached_by_going);
   // "one step left of X" is the spot beside X, not a step from the latest place; "between the two
   // bottom corners" names them.
   static const Rewrite one_step_beside{
@@ -1161,6 +1186,31 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       {"the other", "another"}};
   s = rewritten(s, one_on_the_other);
   s = resolve_level_lists(s);
+  // "line up three blocks along the left edge, from top to bottom: red, then green, then blue":
+  // the three spots along that side of the grid, in the order said.
+  static const Regex along_an_edge(
+      R"(\b(?:arrange|put|place|set|lay|line)(?: up| out)? (?:the |all )?(?:three |3 )?(?:blocks|ones)(?: in a (?:row|line|column))? along the (left|right|top|bottom) side(?: of the table)?,? (?:going |running )?from (?:the )?(top|bottom|left|right) to (?:the )?(top|bottom|left|right)(?::|,)? (?:the )?(red|blue|yellow|green)(?: block| one)?(?:,? (?:then|and then|and|followed by) (?:the )?|, )(red|blue|yellow|green)(?: block| one)?(?:,? (?:then|and then|and|followed by) (?:the )?|, )(red|blue|yellow|green)(?: block| one)?\b)");
+  if (search(s, m, along_an_edge, {"along the "})) {
+    const std::string side = m[1], from = m[2], to = m[3];
+    const bool column = side == "left" || side == "right";
+    const bool along = column
+                           ? (from == "top" && to == "bottom") || (from == "bottom" && to == "top")
+                           : (from == "left" && to == "right") || (from == "right" && to == "left");
+    if (along) {
+      const int fixed = side == "left" || side == "bottom" ? -1 : 1;
+      const int start = from == "top" || from == "right" ? 1 : -1;
+      std::string spelled;
+      for (int k = 0; k < 3; ++k) {
+        const int step = start - start * k;  // start, 0, -start
+        const std::string spot = column ? spot_at(fixed, step) : spot_at(step, fixed);
+        spelled += std::string(k == 0   ? ""
+                               : k == 1 ? ", "
+                                        : " and ") +
+                   "the " + m[4 + k].str() + " block on the " + spot;
+      }
+      s = m.prefix().str() + "put " + spelled + m.suffix().str();
+    }
+  }
   // "put B under A": A goes on B.
   // Levels of a tower said as "red bottom, blue middle, yellow top", "the red one underneath".
   if (contains_any(s, {"stack", "tower", "pile", "heap", "column"})) {
@@ -1423,6 +1473,13 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   if (contains_any(s, {"all", "each", "every", "both", "the blocks"}))
     s = std::regex_replace(s, all_blocks, blocks_except(world, {}));
   // "leave the red block where it is": nothing to do for it.
+  // ", and leave the other two blocks where they are": nothing to do for them.
+  static const Rewrite leave_others{
+      Regex(
+          R"(,? ?(?:and )?(?:leave|keep) (?:the other (?:two |three )?(?:blocks|ones|bowls)|the others|the rest|the remaining (?:two |three )?(?:blocks|ones)|everything else|all the other blocks) (?:where they are|in place|where they stand|as they are|as is|untouched|alone|unmoved|where they were|in their places)\b)"),
+      "",
+      {"leave", "keep"}};
+  s = rewritten(s, leave_others);
   static const Rewrite leave{
       Regex(
           R"(,? ?(?:and )?(?:leave|keep) the (?:red|blue|yellow|green) (?:block|bowl) (?:where it is|in place|where it stands|as it is|as is|untouched|alone|be|unmoved|where it was)\b)"),

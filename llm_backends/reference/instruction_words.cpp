@@ -308,7 +308,7 @@ const std::vector<Rewrite>& place_words() {
        {"going", "moving", "starting", "beginning", "working", "travel", "counting", "proceeding"}},
       // "there is a block in the green bowl; take it out and ...": take the block in it.
       {Regex(
-           R"((^|[.;:] |, )there (?:is|are) (?:a|an|one) (block|cube|object|thing) (in|on|inside) the ([^,.;]+?)[;,.]? (?:and )?(take|lift|remove|pick|grab|get|put) it(?: out| off| up)?(?: of (?:it|there|the [a-z ]+?))?(?= and\b| then\b|,|;|\.|$))"),
+           R"((^|[.;:] |, )there (?:is|are) (?:a|an|one) (block|cube|object|thing) (in|on|inside|underneath|under|below|beneath|on top of|next to|beside) the ([^,.;]+?)[;,.]? (?:and )?(take|lift|remove|pick|grab|get|put|move|place|set|stack|bring) (?:it|that (?:block|cube|one)|this (?:block|cube|one))(?: out| off| up)?(?: of (?:it|there|the [a-z ]+?))?(?= and\b| then\b| to\b| on\b| onto\b| in\b| into\b|,|;|\.|$))"),
        "$1$5 the $2 $3 the $4",
        {"there "}},
       // Two objects as the subject of an exchange: "the red and yellow blocks (should)
