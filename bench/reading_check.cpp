@@ -207,6 +207,7 @@ std::string describe_reading(const std::string& text, const TextWorld& world,
     for (const auto& o : c.objects) out += " " + o + ";";
     out += " among";
     for (const auto& spot : c.spots) out += " " + spot + ";";
+    if (!c.area.empty()) out += " of " + c.area;
     out += "\n";
   }
   return out;

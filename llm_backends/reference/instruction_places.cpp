@@ -1013,6 +1013,46 @@ std::string resolve_spot_pronouns(std::string s, const TextWorld& world) {
 /// Relational descriptions of places and sets, rewritten to what they denote.
 std::string resolve_places(std::string s, const TextWorld& world) {
   std::smatch m;
+  // "on the kitchen counter, on its two bottom corners": the corners of the counter; "the
+  // kitchen counter should get the blue block on its bottom side": put it on the counter's.
+  static const std::string areas = R"((living room table|kitchen counter|table|counter))";
+  static const Regex its_spot_after_area(
+      "\\b(?:on|in|at|to|onto) the " + areas +
+      ",? (on|in|at|onto) its ([^,.;]+?)(?=,|[.;]| and\\b| in either\\b| in any\\b|$)");
+  for (int guard = 0; guard < 4 && search(s, m, its_spot_after_area, {" its "}); ++guard)
+    s = m.prefix().str() + m[2].str() + " the " + m[3].str() + " of the " + m[1].str() +
+        m.suffix().str();
+  static const Regex area_as_subject(
+      "(^|[.;:] |, )the " + areas +
+      " (?:(?:should|must|needs to|has to|is to|will|ought to) "
+      ")?(?:get|receive|hold|have|take|gets|receives|holds|takes|be given|end up with) ([^.;]*)");
+  for (int guard = 0; guard < 4 && search(s, m, area_as_subject,
+                                          {" get", " receive", " hold", " have", " take", " given",
+                                           " end up with"});
+       ++guard) {
+    std::string rest = m[3];
+    static const Regex its_spot("\\bits (" + kSpotAlternatives + ")\\b");
+    if (!std::regex_search(rest, its_spot)) break;  // left as it is: not understood
+    rest = std::regex_replace(rest, its_spot, "the $1 of the " + m[2].str());
+    s = m.prefix().str() + m[1].str() + "put " + rest + m.suffix().str();
+  }
+  // "bring all four blocks into the kitchen and put them on different corners of the counter":
+  // the placement on an area of that room says where they go.
+  static const Regex into_room_and_put(
+      R"(\b(?:bring|move|take|carry|transport|get|send) ([^.;,]+?) (?:to|into|in) the (kitchen|living room),? and (?:then )?(put|place|set|arrange|lay|stack|line) (?:them|it) ([^.;]*))");
+  if (search(s, m, into_room_and_put, {" and "})) {
+    const std::string rest = m[4];
+    bool names_area = false;
+    for (const auto& a : world.areas) {
+      const auto space = a.name.rfind(' ');
+      const std::string last = space == std::string::npos ? a.name : a.name.substr(space + 1);
+      if (a.room == m[2].str() &&
+          (rest.find(a.name) != std::string::npos || rest.find("the " + last) != std::string::npos))
+        names_area = true;
+    }
+    if (names_area)
+      s = m.prefix().str() + m[3].str() + " " + m[1].str() + " " + rest + m.suffix().str();
+  }
   // "the corner you reach by going clockwise from X": the next corner clockwise from X.
   static const Rewrite reached_by_going{
       Regex(
