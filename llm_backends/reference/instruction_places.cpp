@@ -239,6 +239,32 @@ std::string resolve_object_references(std::string s, const TextWorld& world) {
     s = m.prefix().str() + (others.size() == 1 ? "the " + others[0] : ungrounded(m.str())) +
         m.suffix().str();
   }
+  // "put the red block and the green block in the bowl whose colour is different from its own"
+  // ("each block ..."): each block in the one bowl of another colour; not grounded when a block
+  // has none or several.
+  static const Regex other_colour_bowl(
+      R"(\b((?:the (?:red|blue|yellow|green) block(?:,| and|, and) )*the (?:red|blue|yellow|green) block|each block|every block|each of the blocks|all the blocks|all blocks|both blocks|the blocks) (in|into) the bowl (?:whose colour is (?:different from|not) (?:its own|that of the block|the block's)|of (?:a|another|the other) (?:different )?colour|(?:that|which) (?:does not|doesn't) match (?:its|their|the block's) colou?r|(?:that|which) is not (?:its|the same) colour|not matching its colour|with a different colour)\b)");
+  static const Regex block_colour(R"(\b(red|blue|yellow|green) block\b)");
+  for (int guard = 0; guard < 4 && search(s, m, other_colour_bowl, {" bowl "}); ++guard) {
+    // A quantifier ("each block", "the blocks") names every block of the world.
+    const std::string said = m[1];
+    const std::string list =
+        std::regex_search(said, block_colour) ? said : blocks_except(world, {});
+    std::string placed;
+    bool grounded = true;
+    for (RegexIterator it(list.begin(), list.end(), block_colour), e; it != e; ++it) {
+      std::vector<std::string> bowls;
+      for (const auto& o : world.objects) {
+        if (o.name.ends_with(" bowl") && !o.name.starts_with((*it)[1].str() + " "))
+          bowls.push_back(o.name);
+      }
+      if (bowls.size() != 1) grounded = false;
+      if (!placed.empty()) placed += " and ";
+      placed += "the " + it->str() + " in the " + (bowls.empty() ? "" : bowls.front());
+    }
+    s = m.prefix().str() + (grounded ? placed : ungrounded(m.str())) + m.suffix().str();
+    if (!grounded) break;
+  }
   static const Regex same_as_bowl(
       R"(\bthe block (?:of|with|in|that has|that is) the same colour as the ((red|blue|yellow|green) bowl|bowl)\b|\bthe block (?:that )?match(?:es|ing) the ((red|blue|yellow|green) bowl|bowl)\b)");
   while (search(s, m, same_as_bowl, {"same colour", "match"})) {
@@ -670,7 +696,7 @@ std::string resolve_level_lists(std::string s) {
     s = m.prefix().str() + " in the order of " + spelled + m.suffix().str();
   }
   static const Regex from_base_up(
-      R"(\b(?:,? (?:going|running|ordered|arranged) )?from (?:the )?(red|blue|yellow|green)(?: block| one)? (?:at the (?:base|bottom)|on the bottom)(?:,)? (?:up |upward |upwards )?(?:through|via|past) ((?:the )?(?:red|blue|yellow|green)(?: block| one)?(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green)(?: block| one)?)*),? (?:up |upward |upwards )?to (?:the )?(red|blue|yellow|green)(?: block| one)?(?: at the top| on top)?\b)");
+      R"(\b(?:,? (?:going|running|ordered|arranged|put|arrange|stack|place) )?from (?:the )?(red|blue|yellow|green)(?: block| one)? (?:at the (?:base|bottom)|on the bottom)(?:,)? (?:up |upward |upwards )?(?:through|via|past) ((?:the )?(?:red|blue|yellow|green)(?: block| one)?(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green)(?: block| one)?)*),? (?:up |upward |upwards )?to (?:the )?(red|blue|yellow|green)(?: block| one)?(?: at the top| on top)?\b)");
   static const Regex colour_word(R"(\b(red|blue|yellow|green)\b)");
   if (search(s, m, from_base_up, {"from "})) {
     std::string spelled = m[1].str();

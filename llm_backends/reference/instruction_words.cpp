@@ -58,6 +58,11 @@ const std::vector<Rewrite>& place_words() {
        {"one ", "a ", "1 "}},
       {Regex(R"(\bcolou?r(ed|s)?\b)"), "colour$1", {"colo"}},
       {Regex(R"(\b(?:far|extreme|very) (left|right)\b)"), "$1", {"far ", "extreme ", "very "}},
+      // "a two-block tower": a tower (its count is in its levels; "two" is no count of corners).
+      {Regex(
+           R"(\b(?:two|three|four|2|3|4)[- ](?:block|cube|box|level|storey|story|tier|piece|high) (tower|stack|pile|heap)\b)"),
+       "$1",
+       {"-", "two ", "three ", "four "}},
       // "the opposite side from X": the side opposite X.
       {Regex(R"(\bthe opposite (side|corner|spot) (?:from|to) )"),
        "the $1 opposite ",
