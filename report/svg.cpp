@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <stdexcept>
 
@@ -55,8 +57,8 @@ void Svg::rect(double x, double y, double width, double height, std::string_view
                double corner_radius) {
   body_ += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"", number(x), number(y),
                        number(std::max(0.0, width)), number(std::max(0.0, height)));
-  if (corner_radius > 0) body_ += " rx=\"" + number(corner_radius) + "\"";
-  body_ += std::string(style) + "/>\n";
+  if (corner_radius > 0) body_.append(" rx=\"").append(number(corner_radius)) += '"';
+  body_.append(style).append("/>\n");
 }
 
 void Svg::line(double x1, double y1, double x2, double y2, std::string_view style) {
@@ -70,8 +72,8 @@ void Svg::path(std::string_view d, std::string_view style) {
 
 void Svg::text(double x, double y, std::string_view text, std::string_view style, Anchor anchor) {
   body_ += fmt::format("<text x=\"{}\" y=\"{}\"", number(x), number(y));
-  if (anchor != Anchor::start) body_ += fmt::format(" text-anchor=\"{}\"", anchor_name(anchor));
-  body_ += std::string(style) + ">" + xml_escape(text) + "</text>\n";
+  if (anchor != Anchor::start) body_.append(" text-anchor=\"").append(anchor_name(anchor)) += '"';
+  body_.append(style).append(">").append(xml_escape(text)).append("</text>\n");
 }
 
 std::string Svg::str() const {
@@ -87,10 +89,16 @@ std::string attribute(std::string_view name, std::string_view value) {
 
 std::string number(double value) {
   if (!std::isfinite(value)) throw std::invalid_argument("Svg: a coordinate is not finite");
-  std::string s = fmt::format("{:.2f}", value);
-  while (s.back() == '0') s.pop_back();
-  if (s.back() == '.') s.pop_back();
-  return s == "-0" ? "0" : s;
+  // std::to_chars with a precision writes what printf's "%.2f" writes (fmt's "{:.2f}" alike);
+  // 309 integer digits, the point and two decimals fit.
+  std::array<char, 320> digits;
+  char* end = std::to_chars(digits.data(), digits.data() + digits.size(), value,
+                            std::chars_format::fixed, 2)
+                  .ptr;
+  while (end[-1] == '0') --end;
+  if (end[-1] == '.') --end;
+  const std::string_view s(digits.data(), static_cast<std::size_t>(end - digits.data()));
+  return s == "-0" ? "0" : std::string(s);
 }
 
 std::size_t char_count(std::string_view text) {

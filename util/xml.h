@@ -12,10 +12,28 @@ namespace lipbench {
 /// Valid for element content and for attribute values in either quote style. Bytes >= 0x80 are
 /// copied unchanged (UTF-8 stays UTF-8).
 inline std::string xml_escape(std::string_view text) {
+  const auto plain = [](char c) {
+    switch (c) {
+      case '&':
+      case '<':
+      case '>':
+      case '"':
+      case '\'':
+        return false;
+      default:
+        return static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n' || c == '\r';
+    }
+  };
   std::string out;
   out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
+  std::size_t i = 0;
+  while (true) {
+    // The run of characters that stay as they are, copied at once.
+    std::size_t j = i;
+    while (j < text.size() && plain(text[j])) ++j;
+    out.append(text, i, j - i);
+    if (j == text.size()) return out;
+    switch (text[j]) {
       case '&':
         out += "&amp;";
         break;
@@ -31,12 +49,11 @@ inline std::string xml_escape(std::string_view text) {
       case '\'':
         out += "&#39;";
         break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') break;
-        out += c;
+      default:  // a control character XML does not allow: dropped
+        break;
     }
+    i = j + 1;
   }
-  return out;
 }
 
 }  // namespace lipbench

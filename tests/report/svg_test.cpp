@@ -3,7 +3,14 @@
 
 #include "report/svg.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
 
 #include "tests/report/report_test_support.h"
 #include "util/xml.h"
@@ -48,6 +55,47 @@ TEST(Number, AtMostTwoDecimalsWithoutTrailingZeros) {
   EXPECT_EQ(number(1.006), "1.01");
   EXPECT_EQ(number(-0.001), "0");
   EXPECT_THROW(number(std::nan("")), std::invalid_argument);
+}
+
+TEST(Number, WritesWhatFmtsTwoDecimalFormatWritesForEveryValue) {
+  // The former definition: fmt's "{:.2f}" with the trailing zeros and point cut.
+  const auto formatted = [](double value) {
+    std::string s = fmt::format("{:.2f}", value);
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+    return s == "-0" ? std::string("0") : s;
+  };
+  std::vector<double> values = {0.0,
+                                -0.0,
+                                0.005,
+                                0.015,
+                                0.125,
+                                -0.125,
+                                2.675,
+                                1e300,
+                                -1e300,
+                                std::numeric_limits<double>::max(),
+                                std::numeric_limits<double>::lowest(),
+                                std::numeric_limits<double>::denorm_min()};
+  // Exact ties of the third decimal (k/8, k/16) and their neighbours.
+  for (int k = -4000; k <= 4000; ++k) {
+    values.push_back(k / 8.0);
+    values.push_back(k / 16.0);
+    values.push_back(std::nextafter(k / 16.0, 1e9));
+    values.push_back(k * 0.005);
+  }
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> coordinate(-2000, 2000);
+  for (int i = 0; i < 20000; ++i) values.push_back(coordinate(random));
+  for (const double v : values) EXPECT_EQ(number(v), formatted(v)) << fmt::format("{:.17g}", v);
+}
+
+TEST(XmlEscape, CopiesRunsBetweenEscapesAsTheyAre) {
+  EXPECT_EQ(xml_escape(""), "");
+  EXPECT_EQ(xml_escape("plain text"), "plain text");
+  EXPECT_EQ(xml_escape("&"), "&amp;");
+  EXPECT_EQ(xml_escape(std::string("\x01\x02", 2)), "");
+  EXPECT_EQ(xml_escape("ab\x1f<cd>\x7f&&ef'"), "ab&lt;cd&gt;\x7f&amp;&amp;ef&#39;");
 }
 
 TEST(Truncate, CutsOnCodePointsWithAnEllipsis) {
