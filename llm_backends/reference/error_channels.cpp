@@ -648,11 +648,5 @@ std::map<std::string, PlanSkill> detour_round(std::map<std::string, PlanSkill> r
   return round;
 }
 
-double noisy_logprob(double logprob, double temperature, std::mt19937_64& rng) {
-  if (temperature <= 0) return logprob;
-  std::uniform_real_distribution<double> unit(std::nextafter(0.0, 1.0), 1.0);
-  return logprob - temperature * std::log(-std::log(unit(rng)));
-}
-
 }  // namespace reference
 }  // namespace lipbench::llm

@@ -7,6 +7,7 @@
 // spec, the model profiles (model_profile.h), `lipbench calibrate` and `lipbench sweep` use.
 // docs/reference-model.md documents each channel with the failure mode it models.
 
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -184,8 +185,14 @@ std::map<std::string, PlanSkill> detour_round(std::map<std::string, PlanSkill> r
                                               std::mt19937_64& rng);
 
 /// scoring: the log-probability plus temperature times a standard Gumbel draw, so that the
-/// arg-max candidate is a sample of softmax(logprob / temperature).
-double noisy_logprob(double logprob, double temperature, std::mt19937_64& rng);
+/// arg-max candidate is a sample of softmax(logprob / temperature). Takes one output of `rng`
+/// (std::mt19937_64, or the FirstOutputGenerator of its seed).
+template <class Generator>
+double noisy_logprob(double logprob, double temperature, Generator& rng) {
+  if (temperature <= 0) return logprob;
+  std::uniform_real_distribution<double> unit(std::nextafter(0.0, 1.0), 1.0);
+  return logprob - temperature * std::log(-std::log(unit(rng)));
+}
 
 }  // namespace reference
 }  // namespace lipbench::llm

@@ -7,6 +7,7 @@
 #include <random>
 #include <regex>
 #include <sstream>
+#include <stdexcept>
 
 #include "llm_backends/reference/error_channels.h"
 #include "llm_backends/reference/instruction.h"
@@ -63,7 +64,7 @@ std::size_t shared_prefix(std::string_view a, std::string_view b) {
 
 }  // namespace
 
-double first_uniform_draw(std::uint64_t seed) {
+std::uint64_t first_output(std::uint64_t seed) {
   using Engine = std::mt19937_64;
   // Seeding: x[i] = f (x[i-1] xor (x[i-1] >> (w - 2))) + i; the first output is x[0] after the
   // twist, x[m] xor twist(x[0], x[1]), tempered.
@@ -79,14 +80,17 @@ double first_uniform_draw(std::uint64_t seed) {
   z ^= (z << Engine::tempering_s) & Engine::tempering_b;
   z ^= (z << Engine::tempering_t) & Engine::tempering_c;
   z ^= z >> Engine::tempering_l;
-  // The library's distribution, fed that one output by a generator of the same range.
-  struct FirstOutput {
-    using result_type = Engine::result_type;
-    static constexpr result_type min() { return Engine::min(); }
-    static constexpr result_type max() { return Engine::max(); }
-    result_type operator()() { return value; }
-    result_type value;
-  } first{z};
+  return z;
+}
+
+FirstOutputGenerator::result_type FirstOutputGenerator::operator()() {
+  if (used_) throw std::logic_error("FirstOutputGenerator: asked for a second output");
+  used_ = true;
+  return value_;
+}
+
+double first_uniform_draw(std::uint64_t seed) {
+  FirstOutputGenerator first(seed);
   return std::uniform_real_distribution<double>(0, 1)(first);
 }
 
@@ -96,7 +100,13 @@ std::uint64_t PrefixHashes::hash(std::string_view text, std::uint64_t salt) cons
   std::shared_ptr<const std::string> same_text;  // the text, held by an entry of another salt
   {
     std::lock_guard lock(mutex_);
-    for (const auto& r : recent_) {
+    // Newest first: the latest prompt of a dialogue most often shares the longest prefix.
+    const std::size_t count = recent_.size();
+    const std::size_t newest = count == 0          ? 0
+                               : count < capacity_ ? count - 1
+                                                   : (oldest_ + count - 1) % count;
+    for (std::size_t k = 0; k < count; ++k) {
+      const auto& r = recent_[(newest + count - k) % count];
       if (r->salt == salt) {
         same_salt.push_back(r);
       } else if (!same_text && r->text->size() == text.size() &&
@@ -108,6 +118,10 @@ std::uint64_t PrefixHashes::hash(std::string_view text, std::uint64_t salt) cons
   const Recent* longest = nullptr;
   std::size_t longest_shared = 0;
   for (const auto& r : same_salt) {
+    // Only a text that also has the next character can share more than the longest so far.
+    if (longest_shared == text.size()) break;
+    if (r->text->size() <= longest_shared || (*r->text)[longest_shared] != text[longest_shared])
+      continue;
     const std::size_t shared = shared_prefix(*r->text, text);
     if (shared > longest_shared) {
       longest = r.get();
@@ -352,8 +366,9 @@ std::uint64_t ReferenceContext::rng_prefix(std::string_view prefix, std::uint64_
   return text_hashes_.hash(prefix, noise_.seed ^ salt);
 }
 
-std::mt19937_64 ReferenceContext::rng_after(std::uint64_t prefix, std::string_view text) const {
-  return std::mt19937_64(hash_more(prefix, text));
+FirstOutputGenerator ReferenceContext::one_draw_after(std::uint64_t prefix,
+                                                      std::string_view text) const {
+  return FirstOutputGenerator(hash_more(prefix, text));
 }
 
 double ReferenceContext::draw(std::string_view text, std::uint64_t salt) const {

@@ -30,9 +30,29 @@ std::uint64_t hash_text(std::string_view text, std::uint64_t salt);
 /// hash_text continued over more text: hash_more(hash_text(a, salt), b) == hash_text(a + b, salt).
 std::uint64_t hash_more(std::uint64_t hash, std::string_view text);
 
-/// std::uniform_real_distribution<double>(0, 1) drawn once from std::mt19937_64(seed), computed
-/// from the 157 seeded words that the generator's first output depends on (the generator seeds
-/// 312 and twists them all before its first output). Equal to the library's draw for every seed.
+/// The first output of std::mt19937_64(seed), computed from the 157 seeded words it depends on
+/// (the generator seeds 312 and twists them all before its first output).
+std::uint64_t first_output(std::uint64_t seed);
+
+/// A generator of std::mt19937_64's range that gives one value, the first output of
+/// std::mt19937_64(seed): a distribution that takes one output of such an engine
+/// (std::uniform_real_distribution<double>) draws from it what it draws from the engine. A second
+/// call is a programmer error (std::logic_error).
+class FirstOutputGenerator {
+ public:
+  using result_type = std::mt19937_64::result_type;
+  explicit FirstOutputGenerator(std::uint64_t seed) : value_(first_output(seed)) {}
+  static constexpr result_type min() { return std::mt19937_64::min(); }
+  static constexpr result_type max() { return std::mt19937_64::max(); }
+  result_type operator()();
+
+ private:
+  result_type value_;
+  bool used_ = false;
+};
+
+/// std::uniform_real_distribution<double>(0, 1) drawn once from std::mt19937_64(seed), through
+/// FirstOutputGenerator. Equal to the library's draw for every seed.
 double first_uniform_draw(std::uint64_t seed);
 
 /// hash_text of texts that share long prefixes with texts hashed before (the prompts of a
@@ -171,10 +191,11 @@ class ReferenceContext {
                             std::uint64_t salt) const;
   /// A generator determined by the text, the salt and the seed, for the error channels.
   std::mt19937_64 rng(std::string_view text, std::uint64_t salt) const;
-  /// For many texts with one long prefix: rng_after(rng_prefix(prefix, salt), text) is
-  /// rng(prefix + text, salt), with the prefix hashed once.
+  /// For many texts with one long prefix: one_draw_after(rng_prefix(prefix, salt), text) is
+  /// rng(prefix + text, salt) for a distribution that takes one output (FirstOutputGenerator),
+  /// with the prefix hashed once.
   std::uint64_t rng_prefix(std::string_view prefix, std::uint64_t salt) const;
-  std::mt19937_64 rng_after(std::uint64_t prefix, std::string_view text) const;
+  FirstOutputGenerator one_draw_after(std::uint64_t prefix, std::string_view text) const;
   /// A uniform draw in [0, 1) determined by the text, the salt and the seed.
   double draw(std::string_view text, std::uint64_t salt) const;
 

@@ -87,7 +87,7 @@ class ReferenceModel : public LanguageModel {
       double logprob =
           candidate_logprob(candidate, best, tokens, format ? request.candidates.size() : 0);
       if (temperature > 0) {
-        std::mt19937_64 rng = context.rng_after(prompt_hash, candidate);
+        FirstOutputGenerator rng = context.one_draw_after(prompt_hash, candidate);
         logprob = noisy_logprob(logprob, temperature, rng);
       }
       response.logprobs.push_back(logprob);

@@ -8,9 +8,11 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "llm_backends/reference/error_channels.h"
 #include "llm_backends/reference/instruction.h"
 
 namespace lipbench::llm::reference {
@@ -114,6 +116,36 @@ TEST(FirstUniformDraw, EqualsTheLibrarysFirstDrawFromTheSeededGenerator) {
   }
 }
 
+TEST(FirstOutputGenerator, GivesTheSeededGeneratorsFirstOutputOnceAndItsGumbelDraw) {
+  std::uint64_t s = 0x13198A2E03707344ull;
+  for (int i = 0; i < 5000; ++i) {
+    const std::uint64_t seed = s = s * 6364136223846793005ull + 1442695040888963407ull;
+    std::mt19937_64 engine(seed);
+    std::mt19937_64 same(seed);
+    FirstOutputGenerator first(seed);
+    FirstOutputGenerator again(seed);
+    ASSERT_EQ(first(), engine()) << seed;
+    EXPECT_THROW(first(), std::logic_error);
+    // The scoring noise takes one output: the same draw from either generator.
+    ASSERT_EQ(noisy_logprob(-1.25, 0.7, again), noisy_logprob(-1.25, 0.7, same)) << seed;
+  }
+}
+
+TEST(ReferenceContext, OneDrawAfterAPrefixIsTheGeneratorOfTheWholeText) {
+  ReferenceNoise noise;
+  noise.seed = 11;
+  const InstructionWords words;
+  const ReferenceContext context(noise, words);
+  const std::string prefix(700, 'p');
+  for (const std::string& tail :
+       std::vector<std::string>{"", "a", "candidate answer", std::string(90, 'x')}) {
+    std::mt19937_64 whole = context.rng(prefix + tail, 0x5C0BEull);
+    FirstOutputGenerator after =
+        context.one_draw_after(context.rng_prefix(prefix, 0x5C0BEull), tail);
+    EXPECT_EQ(after(), whole()) << tail;
+  }
+}
+
 TEST(HashText, IsFnv1aOfTheSaltedOffsetBasisOverEveryByteWhateverTheLength) {
   // Lengths around the eight-byte passes, bytes above 127 included, and hash_more's split.
   std::string text;
@@ -144,11 +176,15 @@ TEST(PrefixHashes, HashesEveryTextAsHashTextWhateverItSharesWithTextsBefore) {
   }
   texts.push_back(base);
   texts.push_back(base + base);
-  const PrefixHashes hashes(4);  // fewer than the texts: old ones are replaced
-  for (int pass = 0; pass < 2; ++pass) {
-    for (const auto& text : texts) {
-      for (std::uint64_t salt : {0x5119ull, 0xC047ull + 3}) {
-        EXPECT_EQ(hashes.hash(text, salt), hash_text(text, salt)) << text.size() << " " << salt;
+  // Fewer entries than the texts (old ones are replaced, newest looked at first), none, more.
+  for (std::size_t capacity : {4ul, 0ul, 1ul, 64ul}) {
+    const PrefixHashes hashes(capacity);
+    for (int pass = 0; pass < 2; ++pass) {
+      for (const auto& text : texts) {
+        for (std::uint64_t salt : {0x5119ull, 0xC047ull + 3}) {
+          EXPECT_EQ(hashes.hash(text, salt), hash_text(text, salt))
+              << capacity << " " << text.size() << " " << salt;
+        }
       }
     }
   }
