@@ -16,6 +16,7 @@ packages=(
   chromium  # headless browser of the report test (tests/report/browser_test.cpp)
   slurm-wlm munge  # a one-node Slurm cluster in tests/slurm/slurm_cluster_test.sh
   clang-14 libclang-rt-14-dev  # libFuzzer and the sanitizer runtimes of the `fuzz` preset (fuzz/)
+  valgrind strace  # profiles and run phases (bench/callgrind_breakdown.py, bench/run_phases.sh)
 )
 
 missing=()
