@@ -208,18 +208,36 @@ std::string resolve_object_references(std::string s, const TextWorld& world) {
     if (bowl.empty()) break;
     s = m.prefix().str() + "the " + bowl + m.suffix().str();
   }
-  static const Regex other_bowl(R"(\bthe other bowl\b)");
-  static const Regex named_bowl(R"(\b(red|blue|yellow|green) bowl\b)");
-  while (search(s, m, other_bowl, {"other bowl"})) {
+  // "the other bowl", "the other one" (of the kind of the latest object named): the one object
+  // of that kind left when the world has two and the text named one before.
+  static const Regex other_bowl(R"(\bthe other (bowl|one)\b)");
+  static const Regex named_object(R"(\b(?:red|blue|yellow|green) (bowl|block)\b)");
+  for (int guard = 0; guard < 4 && search(s, m, other_bowl, {"other bowl", "other one"}); ++guard) {
     std::string before = m.prefix().str(), last;
-    for (RegexIterator it(before.begin(), before.end(), named_bowl), e; it != e; ++it)
-      last = it->str();
+    // "in the other one": a bowl (what a block goes in).
+    std::string kind =
+        m[1] == "bowl" || before.ends_with(" in ") || before.ends_with(" into ") ? "bowl" : "";
+    for (RegexIterator it(before.begin(), before.end(), named_object), e; it != e; ++it) {
+      if (kind.empty() || kind == (*it)[1].str()) last = it->str();
+    }
+    if (kind.empty()) kind = last.empty() ? "" : last.substr(last.rfind(' ') + 1);
     std::vector<std::string> others;
     for (const auto& o : world.objects) {
-      if (o.name.ends_with("bowl") && o.name != last) others.push_back(o.name);
+      if (!kind.empty() && o.name.ends_with(" " + kind) && o.name != last) others.push_back(o.name);
     }
-    if (last.empty() || others.size() != 1) break;
+    if (last.empty() || others.size() != 1 || !world.object(last)) break;
     s = m.prefix().str() + "the " + others[0] + m.suffix().str();
+  }
+  // "the bowl that is not red": the one bowl of another colour; not grounded when several are.
+  static const Regex bowl_not(
+      R"(\bthe bowl (?:that|which) (?:is not|isn't) (?:the )?(red|blue|yellow|green)(?: one)?\b)");
+  for (int guard = 0; guard < 4 && search(s, m, bowl_not, {"not", "n't"}); ++guard) {
+    std::vector<std::string> others;
+    for (const auto& o : world.objects) {
+      if (o.name.ends_with(" bowl") && o.name != m[1].str() + " bowl") others.push_back(o.name);
+    }
+    s = m.prefix().str() + (others.size() == 1 ? "the " + others[0] : ungrounded(m.str())) +
+        m.suffix().str();
   }
   static const Regex same_as_bowl(
       R"(\bthe block (?:of|with|in|that has|that is) the same colour as the ((red|blue|yellow|green) bowl|bowl)\b|\bthe block (?:that )?match(?:es|ing) the ((red|blue|yellow|green) bowl|bowl)\b)");
@@ -234,11 +252,24 @@ std::string resolve_object_references(std::string s, const TextWorld& world) {
 
 /// "between A and B" (spots or objects, "between the red and the blue block"): the spot of the
 /// grid halfway between their spots, when there is one; left as it is otherwise (not understood).
+std::string top_at_spot(const TextWorld& world, const std::string& spot, std::string& rest);
+const TextObject* base_of(const TextWorld& world, const std::string& object);
+
 std::string resolve_between(std::string s, const TextWorld& world) {
+  std::smatch m;
+  // "between the two bowls" where the world has two: between them.
+  static const Regex two_bowls(R"(\bbetween (?:the two|both(?: the)?|the) bowls\b)");
+  if (search(s, m, two_bowls, {"bowls"})) {
+    std::vector<std::string> bowls;
+    for (const auto& o : world.objects) {
+      if (o.name.ends_with(" bowl")) bowls.push_back(o.name);
+    }
+    if (bowls.size() == 2)
+      s = m.prefix().str() + "between the " + bowls[0] + " and the " + bowls[1] + m.suffix().str();
+  }
   static const Regex between("\\bbetween (?:the )?((?:red|blue|yellow|green)(?: (?:block|bowl))?|" +
                              kSpotAlternatives + ") and (?:the )?(" + kObjectAlternatives + "|" +
                              kSpotAlternatives + ")s?\\b");
-  std::smatch m;
   for (int guard = 0; guard < 8 && search(s, m, between, {"between"}); ++guard) {
     std::string a = m[1], b = m[2];
     const std::size_t at = static_cast<std::size_t>(m.position(0));
@@ -253,7 +284,25 @@ std::string resolve_between(std::string s, const TextWorld& world) {
     if (!ga || !gb || (ga->x + gb->x) % 2 != 0 || (ga->y + gb->y) % 2 != 0) break;
     const int x = (ga->x + gb->x) / 2, y = (ga->y + gb->y) / 2;
     if ((x == ga->x && y == ga->y) || (x == gb->x && y == gb->y)) break;
-    s = m.prefix().str() + "on the " + spot_at(x, y) + m.suffix().str();
+    // "the block (that sits) between A and B": what stands on that spot.
+    static const Regex described(
+        R"(\bthe (block|cube|one|object|bowl)(?: that is| which is| that sits| that stands| sitting| standing| lying| placed)?(?: right| directly| exactly)? $)");
+    std::smatch d;
+    const std::string before = m.prefix().str();
+    if (std::regex_search(before, d, described)) {
+      std::string rest;
+      std::string found = top_at_spot(world, spot_at(x, y), rest);
+      if (d[1] == "bowl") {
+        const TextObject* base = base_of(world, found);
+        found = base && base->name.ends_with(" bowl") ? base->name : "";
+      } else if (!found.ends_with(" block")) {
+        found.clear();
+      }
+      s = d.prefix().str() + (found.empty() ? ungrounded(d.str() + m.str()) : "the " + found) +
+          m.suffix().str();
+      continue;
+    }
+    s = before + "on the " + spot_at(x, y) + m.suffix().str();
   }
   return s;
 }
@@ -412,6 +461,228 @@ std::string block_by_grid_score(const TextWorld& world,
   return at_best == 1 ? best : "";
 }
 
+/// The base object of an object's stack (the object itself when it stands on a spot).
+const TextObject* base_of(const TextWorld& world, const std::string& object) {
+  const TextObject* o = world.object(object);
+  for (int depth = 0; o && o->location.kind == TextLocation::Kind::object && depth < 16; ++depth)
+    o = world.object(o->location.name);
+  return o;
+}
+
+/// The one object of a kind (blocks: the top of a stack; bowls: the bowl itself) that stands,
+/// in the area where `landmark` is, in the relation a phrase names to the spot `from`: "next to",
+/// "beside", "adjacent to", "alongside" (a spot one step along a row or column), "opposite",
+/// "across from" (the reflection through the middle), "nearest", "closest to" (the least
+/// distance), "farthest from" (the greatest). Objects of the landmark's own stack are left out;
+/// empty when no object or several fit (then the phrase is not grounded).
+std::string object_by_relation(const TextWorld& world, const std::string& kind,
+                               const std::string& relation, const std::string& from,
+                               const std::string& landmark) {
+  const auto at = grid_of(from);
+  const TextObject* landmark_base = base_of(world, landmark);
+  if (!at || !landmark_base) return "";
+  // The area of the spot: the landmark's own, else the one area that has a spot of that name
+  // (the text may move the landmark there from a shelf or a robot).
+  std::string area;
+  for (const auto& a : world.areas) {
+    const bool has_spot = std::any_of(a.spots.begin(), a.spots.end(),
+                                      [&](const std::string& spot) { return spot == from; });
+    if (!has_spot) continue;
+    if (a.name == landmark_base->location.area) {
+      area = a.name;
+      break;
+    }
+    area = area.empty() ? a.name : "\x01";
+  }
+  if (area.empty() || area == "\x01") return "";
+  const bool nearest = relation.starts_with("near") || relation.starts_with("close");
+  const bool farthest = relation.starts_with("far") || relation.starts_with("fur");
+  const bool opposite = relation.find("opposite") != std::string::npos ||
+                        relation.find("across") != std::string::npos;
+  std::string best;
+  int best_score = 0, at_best = 0;
+  for (const auto& o : world.objects) {
+    const TextObject* base = base_of(world, o.name);
+    if (!base || base == landmark_base || base->location.kind != TextLocation::Kind::spot ||
+        base->location.area != area)
+      continue;
+    // Blocks by the top of their stack (what can be taken), a bowl by itself.
+    if (kind == "bowl" ? !(o.name.ends_with(" bowl") && base == &o)
+                       : !(o.name.ends_with(" block") && top_of(world, o.name) == o.name))
+      continue;
+    const auto g = grid_of(base->location.name);
+    if (!g) continue;
+    const int dx = g->x - at->x, dy = g->y - at->y;
+    int score = 0;
+    if (nearest || farthest) {
+      score = (nearest ? -1 : 1) * (dx * dx + dy * dy);
+    } else if (opposite) {
+      if (g->x != -at->x || g->y != -at->y) continue;
+    } else if (std::abs(dx) + std::abs(dy) != 1) {
+      continue;
+    }
+    if (at_best == 0 || score > best_score) {
+      best_score = score;
+      best = o.name;
+      at_best = 1;
+    } else if (score == best_score) {
+      ++at_best;
+    }
+  }
+  return at_best == 1 ? best : "";
+}
+
+/// "The block next to the red bowl", "the bowl nearest (to) it", "the block across from the
+/// green block": the one object of that kind in that relation to where the landmark is (it: the
+/// latest object named before); not grounded when none or several are. With `defer_unplaced` a
+/// phrase whose landmark the text puts on a place not yet resolved ("the red bowl on the side
+/// opposite X, then ... the block nearest to the red bowl") is left for a later call. A pronoun
+/// "it" later in the same clause is the landmark ("the block closest to the bowl goes into it":
+/// a clause's object is not its own subject).
+std::string resolve_related_objects(std::string s, const TextWorld& world, bool defer_unplaced) {
+  if (!contains_any(
+          s, {"the block ", "the cube ", "the bowl ", "the one ", "the object ", "the thing "}))
+    return s;
+  static const Regex related_object(
+      R"(\bthe (block|cube|bowl|one|object|thing)(?: that is| which is| that sits| that stands| sitting| standing| lying)?(?: directly| just| immediately| right)? (next to|beside|adjacent to|alongside|nearest to|nearest|closest to|farthest from|furthest from|farthest away from|furthest away from|opposite to|opposite|(?:diagonally |directly )?across from|diagonally opposite(?: to)?) (?:the ((?:red|blue|yellow|green) (?:block|bowl))|(it))\b)");
+  static const Regex unresolved_place(
+      R"(\b(?:on|in|at|to|onto|into) the (?:corner|side|spot|place|position|square)\b)");
+  static const Regex clause_object(
+      R"(\b(?:red|blue|yellow|green) (?:block|bowl)\b|[.;,]|\band\b|\bthen\b)");
+  static const Regex pronoun(R"(\bit\b)");
+  std::smatch m;
+  std::size_t from_at = 0;
+  for (int guard = 0; guard < 8; ++guard) {
+    const std::string tail = s.substr(from_at);
+    if (!contains_any(tail, {"next to", "beside", "adjacent", "alongside", "nearest", "closest",
+                             "farthest", "furthest", "opposite", "across"}) ||
+        !std::regex_search(tail, m, related_object))
+      break;
+    const std::size_t at = from_at + static_cast<std::size_t>(m.position(0));
+    const std::string before = s.substr(0, at);
+    const std::string landmark = m[3].matched ? m[3].str() : latest_object(before, world);
+    if (defer_unplaced && !landmark.empty()) {
+      // The landmark put on a place phrase that later passes resolve: leave it for then.
+      const Regex placed("\\bthe " + landmark +
+                         "(?: [a-z]+){0,3} (?:on|in|at|to|onto|into) the "
+                         "(?:corner|side|spot|place|position|square)\\b");
+      if (std::regex_search(before, placed) && std::regex_search(before, unresolved_place)) {
+        from_at = at + m.length(0);
+        continue;
+      }
+    }
+    const std::string from = landmark.empty() ? "" : spot_of_object(s, at, landmark, world);
+    const std::string kind = m[1] == "bowl" ? "bowl" : "block";
+    const std::string found =
+        from.empty() ? "" : object_by_relation(world, kind, m[2], from, landmark);
+    std::string rest = s.substr(at + m.length(0));
+    if (!found.empty()) {
+      // "it" before any other object, a comma or a joiner: the landmark.
+      std::smatch p, o;
+      const bool has_pronoun = std::regex_search(rest, p, pronoun);
+      const bool other_first = std::regex_search(rest, o, clause_object) &&
+                               (!has_pronoun || o.position(0) < p.position(0));
+      if (has_pronoun && !other_first && m[3].matched)
+        rest = p.prefix().str() + "the " + landmark + p.suffix().str();
+    }
+    const std::string with = found.empty() ? ungrounded(m.str()) : "the " + found;
+    s = before + with + rest;
+    from_at = before.size() + with.size();
+  }
+  return s;
+}
+
+/// The levels of a tower said as a list in any order, each with its level ("...: the blue block
+/// on top, the red block beneath it, and the yellow block at the very bottom", "with the green
+/// block at the top, the blue block in between and the red block at the bottom", "with the blue
+/// block underneath and the red block above it"), and "from green at the base up through yellow
+/// and red to blue at the top": rewritten to "in the order of x, y, z" (bottom to top) when one
+/// order of the levels fits every level word; left as it is otherwise.
+std::string resolve_level_lists(std::string s) {
+  if (!contains_any(s, {"stack", "tower", "pile", "heap", "column"})) return s;
+  std::smatch m;
+  static const std::string colour = R"((?:the )?(?:red|blue|yellow|green)(?: block| one)?)";
+  static const std::string level =
+      R"((?:on top of it|on top of that|on top|at the very top|at the top|on the top|uppermost|highest|topmost|in between|in the middle|between them|at the very bottom|at the bottom|at the base|on the bottom|lowest|(?:right |directly |just )?(?:beneath|under|below|underneath) (?:it|that)|underneath|(?:right |directly |just )?(?:above|over|on) (?:it|that)|above))";
+  static const std::string item = colour + " " + level;
+  static const std::string joiner = R"((?:,? and then |, then |,? and |, | then ))";
+  static const Regex level_list("(: |,? with )(" + item + "(?:" + joiner + item + "){1,3})\\b");
+  static const Regex one_item("(?:the )?(red|blue|yellow|green)(?: block| one)? " + level);
+  for (int guard = 0; guard < 4 && search(s, m, level_list, {" with ", ": "}); ++guard) {
+    // Each item's colour and what its level word says: 'T' top, 'B' bottom, 'M' between, 'u'
+    // right above the item before, 'd' right below it.
+    std::vector<std::string> colours;
+    std::string levels;
+    const std::string list = m[2];
+    for (RegexIterator it(list.begin(), list.end(), one_item), e; it != e; ++it) {
+      const std::string said = it->str();
+      const std::string word = said.substr((*it)[1].length() + said.find((*it)[1].str()));
+      colours.push_back((*it)[1]);
+      const bool relative = word.ends_with(" it") || word.ends_with(" that");
+      const bool up =
+          word.find("top") != std::string::npos || word.find("above") != std::string::npos ||
+          word.find("over") != std::string::npos || word.find("upper") != std::string::npos ||
+          word.find("high") != std::string::npos || word.find(" on ") == 0 ||
+          word.find(" on it") == 0 || word.find(" on that") == 0;
+      const bool middle =
+          word.find("between") != std::string::npos || word.find("middle") != std::string::npos;
+      levels += middle ? 'M' : relative ? (up ? 'u' : 'd') : up ? 'T' : 'B';
+    }
+    std::vector<int> order(colours.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+    std::vector<int> found;
+    int fits = 0;
+    const int n = static_cast<int>(order.size());
+    std::set<std::string> distinct(colours.begin(), colours.end());
+    if (distinct.size() != colours.size()) break;
+    do {
+      // order[k] is the item at level k (0 = bottom); height[i] the level of item i.
+      std::vector<int> height(order.size());
+      for (int k = 0; k < n; ++k) height[order[k]] = k;
+      bool ok = true;
+      for (int i = 0; i < n && ok; ++i) {
+        switch (levels[i]) {
+          case 'T':
+            ok = height[i] == n - 1;
+            break;
+          case 'B':
+            ok = height[i] == 0;
+            break;
+          case 'M':
+            ok = height[i] != 0 && height[i] != n - 1;
+            break;
+          case 'u':
+            ok = i > 0 && height[i] == height[i - 1] + 1;
+            break;
+          default:
+            ok = i > 0 && height[i] == height[i - 1] - 1;
+            break;
+        }
+      }
+      if (ok) {
+        ++fits;
+        found = order;
+      }
+    } while (std::next_permutation(order.begin(), order.end()));
+    if (fits != 1) break;  // left as it is
+    std::string spelled;
+    for (std::size_t k = 0; k < found.size(); ++k) spelled += (k ? ", " : "") + colours[found[k]];
+    s = m.prefix().str() + " in the order of " + spelled + m.suffix().str();
+  }
+  static const Regex from_base_up(
+      R"(\b(?:,? (?:going|running|ordered|arranged) )?from (?:the )?(red|blue|yellow|green)(?: block| one)? (?:at the (?:base|bottom)|on the bottom)(?:,)? (?:up |upward |upwards )?(?:through|via|past) ((?:the )?(?:red|blue|yellow|green)(?: block| one)?(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green)(?: block| one)?)*),? (?:up |upward |upwards )?to (?:the )?(red|blue|yellow|green)(?: block| one)?(?: at the top| on top)?\b)");
+  static const Regex colour_word(R"(\b(red|blue|yellow|green)\b)");
+  if (search(s, m, from_base_up, {"from "})) {
+    std::string spelled = m[1].str();
+    const std::string middle = m[2];
+    for (RegexIterator it(middle.begin(), middle.end(), colour_word), e; it != e; ++it)
+      spelled += ", " + it->str();
+    spelled += ", " + m[3].str();
+    s = m.prefix().str() + " in the order of " + spelled + m.suffix().str();
+  }
+  return s;
+}
+
 /// Stacks and piles and what is on them, rewritten to the objects they are in the world: "the
 /// block on the right side", "whichever block sits in the top left corner", "the stack in the
 /// middle", "the top block of the pile on the left side" (the object at the top of what stands
@@ -420,10 +691,11 @@ std::string block_by_grid_score(const TextWorld& world,
 /// stack"). A phrase that cannot be grounded (nothing stands there, two areas hold something
 /// there, no stack or several) is marked ungrounded: not understood.
 std::string resolve_stacks(std::string s, const TextWorld& world) {
-  if (!contains_any(s, {"the block ",   "the cube ",  "the object ",  "the one ",   "the thing ",
-                        "whichever ",   "whatever ",  "what ",        "stack",      "tower",
-                        "pile",         "heap",       "middle block", "middle one", "centre block",
-                        "center block", "left block", "right block",  "left cube",  "right cube"}))
+  if (!contains_any(s, {"the block ",   "the cube ",   "the object ",  "the one ",   "the thing ",
+                        "whichever ",   "whatever ",   "what ",        "stack",      "tower",
+                        "pile",         "heap",        "middle block", "middle one", "centre block",
+                        "center block", "left block",  "right block",  "left cube",  "right cube",
+                        "the bowl ",    "the blocks ", "the cubes ",   "the ones "}))
     return s;
   std::smatch m;
   // "the left stack", "the top right pile": the stack on that spot.
@@ -473,6 +745,36 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
                                 : "";
     s = m.prefix().str() + (best.empty() ? ungrounded(m.str()) : "the " + best) + m.suffix().str();
   }
+  // "the blocks (that are) on the bottom corners", "the blocks in the corners", "the blocks on
+  // the sides": every block standing on a spot of that kind; not grounded when none does or a
+  // stack stands there (which of its blocks is meant is not said).
+  static const Regex blocks_at_kind(
+      R"(\b(?:all )?(?:of )?the (?:two |three )?(?:blocks|cubes|ones)(?: that are| which are| sitting| standing| lying| currently| now)? (?:on|in|at) (?:the |all the )?(?:two |four )?(?:(top|bottom|left|right) )?(corners|sides)\b(?! of\b))");
+  for (int guard = 0; guard < 4 && search(s, m, blocks_at_kind, {"corners", "sides"}); ++guard) {
+    const std::string side = m[1].matched ? m[1].str() : "";
+    const std::string head = m[2] == "corners" ? "corner" : "side";
+    std::vector<std::string> colours;
+    bool stacked = false;
+    std::string area;
+    for (const auto& c : kColours) {
+      const TextObject* o = world.object(c + " block");
+      if (!o || o->location.kind != TextLocation::Kind::spot) continue;
+      const auto g = grid_of(o->location.name);
+      if (!g || !is_kind(head, *g)) continue;
+      if (!side.empty() && o->location.name.find(side) == std::string::npos) continue;
+      if (!area.empty() && o->location.area != area) {
+        colours.clear();
+        break;
+      }
+      area = o->location.area;
+      stacked = stacked || !world.on_top_of(o->name).empty();
+      colours.push_back(c);
+    }
+    s = m.prefix().str() +
+        (colours.empty() || stacked ? ungrounded(m.str()) : spelled_blocks(colours)) +
+        m.suffix().str();
+  }
+  s = resolve_related_objects(s, world, true);
   // "the block to the right of the red block", "the one behind it": what stands on the spot in
   // that direction from the object's spot; "on the middle block": the block in the middle.
   static const Regex beside_object(
@@ -529,7 +831,7 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
         m.suffix().str();
   }
   static const std::string where =
-      R"((?: (?:that|which))?(?: (?:sits|stands|is|lies|rests|sitting|standing|lying|resting|is sitting|is standing|now|currently))? (?:on|in|at) the ()" +
+      R"((?: (?:that|which))?(?: (?:sits|stands|is|lies|rests|sitting|standing|lying|resting|is sitting|is standing|now|currently|was|used to be|was sitting|was standing|was lying|had been|is still|still|originally|started|started out|starts|starts out|began))? (?:on|in|at) the ()" +
       kSpotAlternatives + R"()\b)";
   static const Regex on_spot(
       R"(\b(?:(?:the|whichever|whatever) (?:top )?(?:block|cube|object|one|thing|stack|tower|pile|heap)(?: of blocks)?|whatever|what))" +
@@ -544,7 +846,11 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
     // the head does not say otherwise; what stands there now otherwise.
     const std::string said = m.str();
     const std::string head_kind = said.find("block") != std::string::npos ? "block" : "";
-    if (said.starts_with("the one ") || said.starts_with("the block ")) {
+    // Past forms ("the block that was in the middle") name what stood there when the
+    // instruction was given.
+    static const Regex past(R"(\b(?:was|used to be|had been|originally|started|began)\b)");
+    if ((said.starts_with("the one ") || said.starts_with("the block ")) &&
+        !std::regex_search(said, past)) {
       static const Regex placed(
           "\\bthe ((?:red|blue|yellow|green) (block|bowl)) (?:on|in|at|to) the (" +
           kSpotAlternatives + ")\\b");
@@ -738,15 +1044,52 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     const std::size_t said = m[1] == "two" ? 2 : m[1] == "three" ? 3 : 4;
     if (said == blocks) s = m.prefix().str() + "all the blocks" + m.suffix().str();
   }
+  // "the other top corner", "the other corner of the left side": the corner of that side the
+  // text has not named last (it must have named one of the two).
+  static const Regex other_corner_of_side(
+      R"(\bthe other (?:(top|bottom|left|right) corner|corner (?:on|of|along|at) the (top|bottom|left|right) (?:side|edge))\b)");
+  for (int guard = 0; guard < 4 && search(s, m, other_corner_of_side, {"other "}); ++guard) {
+    const std::string side = m[1].matched ? m[1].str() : m[2].str();
+    const bool row = side == "top" || side == "bottom";
+    const std::string first = row ? side + " left corner" : "top " + side + " corner";
+    const std::string second = row ? side + " right corner" : "bottom " + side + " corner";
+    const std::string before = m.prefix().str();
+    const auto a = before.rfind(first), b = before.rfind(second);
+    bool named_first = a != std::string::npos && (b == std::string::npos || a > b);
+    bool named_second = b != std::string::npos && !named_first;
+    if (!named_first && !named_second) {
+      // Else the corner the object just named stands on: "move the red bowl to the other top
+      // corner".
+      const std::string here = spot_in_world(world, latest_object(before, world));
+      named_first = here == first;
+      named_second = here == second;
+    }
+    if (!named_first && !named_second) break;  // left as it is: not understood
+    s = before + "the " + (named_first ? second : first) + m.suffix().str();
+  }
+  // "the other side (of the table)": the side opposite the latest side named, else opposite
+  // the side the object just named stands on.
+  static const Regex other_side(R"(\bthe other side(?: of the table)?\b(?! of\b))");
+  for (int guard = 0; guard < 4 && search(s, m, other_side, {"other side"}); ++guard) {
+    const std::string before = m.prefix().str();
+    static const Regex side_named(R"(\b(top|bottom|left|right) side\b)");
+    std::string last;
+    for (RegexIterator it(before.begin(), before.end(), side_named), e; it != e; ++it)
+      last = it->str();
+    if (last.empty()) last = spot_in_world(world, latest_object(before, world));
+    const auto g = grid_of(last);
+    if (!g || !is_kind("side", *g)) break;  // left as it is: not understood
+    s = before + "the " + spot_at(-g->x, -g->y) + m.suffix().str();
+  }
   s = resolve_grid_descriptions(s, world);
   s = resolve_shared_places(s, world);
   s = resolve_stacks(s, world);
   // Fronted places: "into the green bowl put the blue block" -> "put the blue block in the green
   // bowl".
   static const Regex fronted(
-      R"((^|[.;:] |, then |, )(in|on) the ((?:red|blue|yellow|green) (?:block|bowl)|bowl|(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle),? (put|place|set|drop|stack) ([^.;,]+))");
-  if (contains_any(s, {"in the ", "on the "}))
-    s = std::regex_replace(s, fronted, "$1$4 $5 $2 the $3");
+      R"((^|[.;:] |, then |, )(in|on|at) the ((?:red|blue|yellow|green) (?:block|bowl)|bowl|(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)( of the (?:living room table|kitchen counter|table|counter))?,? (put|place|set|drop|stack|build|make|pile|erect|assemble) ([^.;,]+))");
+  if (contains_any(s, {"in the ", "on the ", "at the "}))
+    s = std::regex_replace(s, fronted, "$1$5 $6 $2 the $3$4");
   // "fill the bowl with A and B" -> "put A and B in the bowl".
   static const Regex fill(
       R"(\bfill (the (?:(?:red|blue|yellow|green) )?bowl|it) (?:up )?with ([^.;]+?)(?=$|[.;]|, then |, and (?:put|stack|place|move|set)\b))");
@@ -765,6 +1108,27 @@ std::string resolve_places(std::string s, const TextWorld& world) {
                                   {" on top"}};
   if (!contains_any(s, {"stack", "tower", "pile", "heap", "column", " with "}))
     s = rewritten(s, and_on_top);
+  // "the blue block should end up on the left side, with the green block stacked on it": the
+  // green block goes on the blue one (also where the text says "stack").
+  static const Rewrite with_stacked_on_it{
+      Regex("\\b((?:(?:put|place|set|move|stand|leave) the (?:" + kObjectAlternatives +
+            ")|the (?:" + kObjectAlternatives +
+            ")(?: (?:should|must|needs to|has to|will|is to|ought to))?(?: (?:end "
+            "up|be|go|stand|sit|be placed|be put|be set))?) (?:on|in|at|to) the [^,.;]+?),? with "
+            "(the (?:red|blue|yellow|green) block) "
+            "(?:stacked|piled|placed|sitting|resting|standing|set|put|lying) on (?:top of "
+            ")?(?:it|that)\\b"),
+      "$1, and $2 on it",
+      {" with "}};
+  s = rewritten(s, with_stacked_on_it);
+  // "put A on B so that the two of them form a tower on S", ", forming a tower on S": a stack of
+  // A on B on S.
+  static const Rewrite form_a_tower{
+      Regex(
+          R"(\b(?:put|stack|place|set|pile) (the (?:red|blue|yellow|green) block) on (?:top of )?(the (?:red|blue|yellow|green) block),? (?:(?:so that|so|such that) (?:the two of them|the two|they|both of them|both|these two|together they) (?:form|make|build|become|make up|create)|(?:forming|making|building|to form|to make|to build)) (?:a|one) (?:tower|stack|pile)( (?:on|in|at) the ))"),
+      "stack $1 on $2$3",
+      {"tower", "stack", "pile"}};
+  s = rewritten(s, form_a_tower);
   // "put A in the middle, with B on top (of it)": B goes on A (one object placed; a stack's
   // "with B on top" orders its levels instead).
   static const Rewrite with_on_top{
@@ -796,6 +1160,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "stack $1 $2",
       {"the other", "another"}};
   s = rewritten(s, one_on_the_other);
+  s = resolve_level_lists(s);
   // "put B under A": A goes on B.
   // Levels of a tower said as "red bottom, blue middle, yellow top", "the red one underneath".
   if (contains_any(s, {"stack", "tower", "pile", "heap", "column"})) {
@@ -963,6 +1328,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   s = resolve_choices(s, world);
   s = resolve_moves(s, world);
   s = resolve_relative_places(s, world);
+  s = resolve_related_objects(s, world, false);
   static const Regex swap(
       R"(\b(?:swap|exchange|switch|trade|interchange)(?: the (?:positions|places|spots|locations) of)? the ((?:red|blue|yellow|green) (?:block|bowl)) (?:and|with) the ((?:red|blue|yellow|green) (?:block|bowl))(?:'s)?(?: (?:positions|places|spots|locations))?\b)");
   while (search(s, m, swap, {"swap", "exchange", "switch", "trade", "interchange"})) {
@@ -1077,6 +1443,34 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       {"stay", "remain", "left"}};
   s = rewritten(s, stays);
   s = rewritten(s, beside_it);
+  // "put the green block next to the blue block" with no spot after it: a spot one step from
+  // the landmark along a row or column, the model's choice among them (chosen_spot).
+  static const Regex next_to_object(
+      R"(\b((?:red|blue|yellow|green) (?:block|bowl)|it)((?: down)?(?: to be| should be| must be| has to be| needs to be| is to be| will be| can be| goes| should go| must go| go| ends up| should end up)?(?: placed| put| set| moved| positioned| standing| sitting)?(?: down)?(?: right| directly| just| immediately| somewhere)?) (?:next to|beside|alongside|adjacent to|close to|near) (?:the ((?:red|blue|yellow|green) (?:block|bowl))|(it))\b(?!,? (?:on|in|at|of) the\b))");
+  for (int guard = 0;
+       guard < 4 && search(s, m, next_to_object,
+                           {"next to", "beside", "alongside", "adjacent", "close to", "near"});
+       ++guard) {
+    const std::size_t at = static_cast<std::size_t>(m.position(0));
+    const std::string before = s.substr(0, at);
+    const std::string placed = m[1] == "it" ? latest_object(before, world) : m[1].str();
+    const std::string landmark = m[3].matched ? m[3].str() : latest_object(before, world);
+    const std::string from =
+        landmark.empty() || landmark == placed ? "" : spot_of_object(s, at, landmark, world);
+    std::vector<std::string> candidates;
+    if (grid_of(from)) {
+      for (const auto& c : adjacent_spots("spot", from)) {
+        const auto g = grid_of(c);
+        const auto f = grid_of(from);
+        if (std::abs(g->x - f->x) + std::abs(g->y - f->y) == 1) candidates.push_back(c);
+      }
+    }
+    const std::string spot = candidates.empty() ? "" : chosen_spot(candidates, placed, s, world);
+    s = before + m[1].str() + m[2].str() +
+        (spot.empty() ? " " + ungrounded(m.str().substr(m[1].length() + m[2].length() + 1))
+                      : " on the " + spot) +
+        m.suffix().str();
+  }
   // Take-from phrases name where an object is, not where it goes.
   static const Rewrite from{
       Regex(

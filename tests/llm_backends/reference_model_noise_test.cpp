@@ -155,6 +155,80 @@ TEST(ReferenceModelNoise, DialogueDetourProposesAnExecutableRoundThatMakesNoProg
   EXPECT_EQ(generate(*detouring, graph), generate(*clean, graph));
 }
 
+TEST(ReferenceModelNoise, FeedbackOnAnOccupiedSpotCorrectsAMisrememberedObject) {
+  // The red block stands on the middle; with location_noise 1 every speaker remembers it on
+  // another spot and proposes the blue block for the middle. The environment answers that the
+  // spot is occupied; the next turn, from the same observation (the same memory), believes the
+  // feedback and moves the red block away first instead of proposing the refused round again.
+  const std::string view =
+      env_a(object("red block", "on living room table, middle", "robot1, robot2") +
+            object("blue block", "on living room table, right side", "robot1, robot2"));
+  const std::string instruction = "Put the blue block on the middle.";
+  const std::string feedback =
+      "[Environment Feedback]\nThe plan below is not feasible:\nNAME robot1 ACTION "
+      "pick_and_place(blue block, middle)\nNAME robot2 ACTION stay()\nReasons:\nrobot1: target "
+      "spot 'middle' is occupied by red block\n";
+  int refused_rounds = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    ReferenceOptions o;
+    o.noise.location_noise = 1.0;
+    o.noise.seed = seed;
+    auto model = make_reference_model(o);
+    GenerateRequest turn = roco_turn("robot2", view, instruction, "", true);
+    auto before = model->generate(turn);
+    turn.messages.at(0).content += feedback;
+    auto after = model->generate(turn);
+    ASSERT_TRUE(before.ok() && after.ok());
+    const std::string& first = before->texts.at(0);
+    const std::string& next = after->texts.at(0);
+    if (first.find("ACTION pick_and_place(blue block, middle)") != std::string::npos)
+      ++refused_rounds;
+    EXPECT_EQ(next.find("pick_and_place(blue block, middle)"), std::string::npos)
+        << "seed " << seed << ":\n"
+        << next;
+    EXPECT_NE(next.find("ACTION pick_and_place(red block, "), std::string::npos)
+        << "seed " << seed << ":\n"
+        << next;
+  }
+  EXPECT_GT(refused_rounds, 0) << "no seed misremembered the red block";
+}
+
+TEST(ReferenceModelNoise, MisallocationGivesAFreeTextSkillToAnotherRobotAndLeavesScoringAlone) {
+  ReferenceOptions o;
+  o.noise.misallocation = 1.0;
+  auto misallocating = make_reference_model(o);
+  auto clean = make_reference_model({});
+  const std::string obs = env_a(blocks_on_sides(), "red, blue, yellow", "red, green");
+  const std::string allocation =
+      smart_prompt("### SMART-LLM task allocation", obs, "Stack the green block on the red block.",
+                   "Decomposition:\n# SubTask 1: Stack the green block on the red block.\n"
+                   "Skills: pick_and_place(green block, red block)\nCoalition:\n"
+                   "- pick_and_place(green block, red block): robot2\nPlan:");
+  EXPECT_NE(generate(*clean, allocation).find("robot2: pick_and_place(green block, red block)"),
+            std::string::npos);
+  // With two robots and rate 1 the lone skill goes to the other arm, which may not grasp green:
+  // the answer does not check (SMART-LLM's plan then fails where it runs).
+  EXPECT_NE(
+      generate(*misallocating, allocation).find("robot1: pick_and_place(green block, red block)"),
+      std::string::npos)
+      << generate(*misallocating, allocation);
+  const GenerateRequest turn =
+      roco_turn("robot2", env_a(blocks_on_sides()), "Put the red block on the middle.", "", true);
+  auto plain = clean->generate(turn), moved = misallocating->generate(turn);
+  ASSERT_TRUE(plain.ok() && moved.ok());
+  EXPECT_NE(plain->texts.at(0).find("NAME robot1 ACTION pick_and_place(red block, middle)"),
+            std::string::npos)
+      << plain->texts.at(0);
+  EXPECT_NE(moved->texts.at(0).find("NAME robot2 ACTION pick_and_place(red block, middle)"),
+            std::string::npos)
+      << moved->texts.at(0);
+  // LiP-LLM's acts hold no free-text allocation: its dependency answer is the noiseless one.
+  const std::string graph = dependency_prompt(
+      env_a(blocks_on_sides()), "Stack the blocks in the order of red, yellow on the middle.",
+      {"pick_and_place(red block, middle)", "pick_and_place(yellow block, red block)"});
+  EXPECT_EQ(generate(*misallocating, graph), generate(*clean, graph));
+}
+
 TEST(ReferenceModelNoise, TransferSlipMisordersTheGraphOfATransferTheListSlipsAndOnlyThat) {
   auto clean = make_reference_model({});
   const std::string carry = "Put the green block on the top left corner of the living room table.";
