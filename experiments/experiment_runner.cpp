@@ -8,6 +8,7 @@
 #include <chrono>
 #include <ctime>
 #include <exception>
+#include <future>
 #include <iostream>
 #include <map>
 #include <set>
@@ -125,7 +126,7 @@ RunModels open_models(const RunPlan& plan, const std::vector<PlannerSpec>& plann
 /// The settings of the run that a resumed or merged run must share (the manifest's "run").
 nlohmann::json run_settings(const RunPlan& plan, const SelectedTrials& selected,
                             const std::vector<PlannerSpec>& planners, const RunModels& models,
-                            std::size_t all_units) {
+                            std::size_t all_units, const std::string& revision) {
   std::string fingerprints;
   for (const Trial* t : selected.trials) fingerprints += t->id + "=" + t->fingerprint + "\n";
   std::vector<std::string> names;
@@ -155,7 +156,7 @@ nlohmann::json run_settings(const RunPlan& plan, const SelectedTrials& selected,
       {"scenarios_fingerprint", llm::request_key(fingerprints)},
       {"trials", all_units},
       {"lipbench_version", build_versions()["lipbench"]},
-      {"git_revision", git_revision()},
+      {"git_revision", revision},
   };
   // Only where used, so that the manifests of runs without them keep their form.
   if (!params.empty()) run["planner_params"] = params;
@@ -240,6 +241,9 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
   }
   if (plan.resume && plan.fresh) throw std::invalid_argument("--resume cannot start a fresh run");
 
+  // The revision asks git (two child processes, tens of milliseconds of waiting): it runs
+  // while the catalog is read and the models are made.
+  std::future<std::string> revision = std::async(std::launch::async, git_revision);
   const std::shared_ptr<const ScenarioCatalog> scenarios =
       components.scenarios ? components.scenarios : load_plan_scenarios(plan.scenarios);
   const ScenarioCatalog& catalog = *scenarios;
@@ -314,7 +318,7 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
   nlohmann::json manifest = {
       {"format", kManifestFormat},
       {"command_line", process_command_line()},
-      {"run", run_settings(plan, selected, planners, models, work.all)},
+      {"run", run_settings(plan, selected, planners, models, work.all, revision.get())},
       {"shard", plan.shard
                     ? nlohmann::json{{"index", plan.shard->index}, {"count", plan.shard->count}}
                     : nlohmann::json(nullptr)},
