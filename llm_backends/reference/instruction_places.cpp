@@ -1039,6 +1039,56 @@ std::string resolve_spot_pronouns(std::string s, const TextWorld& world) {
 /// Relational descriptions of places and sets, rewritten to what they denote.
 std::string resolve_places(std::string s, const TextWorld& world) {
   std::smatch m;
+  // "Along the bottom edge there are three blocks in a row. Move the second one from the left
+  // ... and the rightmost one ...": the blocks standing on that row (column) of the grid, by
+  // their order along it (from the left, from the top unless said). The count must be the
+  // world's; else the sentence is left as it is (not understood).
+  static const Regex row_of_blocks(
+      R"((^|[.;:] )(?:along|on|in|at) the (top|bottom|left|right) (?:side|row|column)(?: of the table)?,? there (?:are|stand|sit|lie) (two|three) blocks(?: in a (?:row|line|column))?(?:[.;]|$) ?)");
+  if (search(s, m, row_of_blocks, {"there "})) {
+    const std::string side = m[2];
+    const bool row = side == "top" || side == "bottom";
+    const int fixed = side == "left" || side == "bottom" ? -1 : 1;
+    std::vector<std::string> line;  // along the row from the left, along the column from the top
+    for (int k = 0; k < 3; ++k) {
+      const std::string spot = row ? spot_at(k - 1, fixed) : spot_at(fixed, 1 - k);
+      std::string rest;
+      const std::string top = top_at_spot(world, spot, rest);
+      if (!top.empty()) line.push_back(top);
+    }
+    const std::size_t said = m[3] == "two" ? 2 : 3;
+    if (line.size() == said) {
+      std::string text = m.prefix().str() + m[1].str() + m.suffix().str();
+      static const Regex ordinal(
+          R"(\bthe (first|second|third|last|middle|left|right|top|bottom) (?:one|block)(?: of them)?(?: from the (left|right|top|bottom))?\b)");
+      std::smatch o;
+      std::size_t from = m.prefix().length() + m[1].length();
+      for (int guard = 0; guard < 6; ++guard) {
+        const std::string tail = text.substr(from);
+        if (!std::regex_search(tail, o, ordinal)) break;
+        const std::string word = o[1];
+        const bool reversed = o[2].matched && (o[2] == "right" || o[2] == "bottom");
+        int index = word == "first"                     ? 0
+                    : word == "second"                  ? 1
+                    : word == "third"                   ? 2
+                    : word == "middle"                  ? (line.size() == 3 ? 1 : -1)
+                    : word == "last"                    ? static_cast<int>(line.size()) - 1
+                    : (word == "left" || word == "top") ? 0
+                                                        : static_cast<int>(line.size()) - 1;
+        const bool end_word =
+            word == "left" || word == "right" || word == "top" || word == "bottom";
+        if (end_word && (row != (word == "left" || word == "right"))) index = -1;
+        if (reversed && !end_word && index >= 0) index = static_cast<int>(line.size()) - 1 - index;
+        const std::size_t at = from + static_cast<std::size_t>(o.position(0));
+        const std::string with = index >= 0 && index < static_cast<int>(line.size())
+                                     ? "the " + line[static_cast<std::size_t>(index)]
+                                     : ungrounded(o.str());
+        text = text.substr(0, at) + with + text.substr(at + o.length(0));
+        from = at + with.size();
+      }
+      s = text;
+    }
+  }
   // "on the kitchen counter, on its two bottom corners": the corners of the counter; "the
   // kitchen counter should get the blue block on its bottom side": put it on the counter's.
   static const std::string areas = R"((living room table|kitchen counter|table|counter))";

@@ -843,5 +843,48 @@ TEST(InstructionReading, PlacesNextToAnObjectAndTheOtherSpotOfAKind) {
             "yellow block -> bottom left corner\n");
 }
 
+TEST(InstructionReading, ObjectsByTheirOrderAlongARowTheTextIntroduces) {
+  const std::string text =
+      "Environment A.\nAreas:\n" + kTable +
+      "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
+      "1.10 m. It can grasp objects of any colour.\n"
+      "Objects:\n" +
+      object("blue block", "bottom left corner") + object("red block", "bottom side") +
+      object("green block", "bottom right corner") + object("yellow block", "middle");
+  auto w = parse_world_text(text);
+  ASSERT_TRUE(w);
+  EXPECT_EQ(reading("Along the bottom edge of the table there are three blocks in a row. Move the "
+                    "second one from the left to the top side, and put the rightmost one on top "
+                    "of it.",
+                    *w),
+            "red block -> top side\ngreen block -> red block\n");
+  EXPECT_EQ(reading("Along the bottom side there are three blocks in a row. Put the first one "
+                    "from the right on the top left corner.",
+                    *w),
+            "green block -> top left corner\n");
+  // The count said is not the world's: not understood.
+  EXPECT_EQ(reading("Along the bottom side there are two blocks in a row. Put the first one on "
+                    "the top side.",
+                    *w)
+                .rfind("error: ", 0),
+            0u);
+}
+
+TEST(InstructionReading, TowerLevelsListedInAnyOrder) {
+  EXPECT_EQ(reading("Build a stack in the middle: the red block on top, the green block beneath "
+                    "it, and the blue block at the very bottom."),
+            "blue block -> middle\ngreen block -> blue block\nred block -> green block\n");
+  EXPECT_EQ(reading("Stack every block on the top side, going from yellow at the base up through "
+                    "green and red to blue at the top."),
+            "yellow block -> top side\ngreen block -> yellow block\nred block -> green block\n"
+            "blue block -> red block\n");
+  EXPECT_EQ(reading("The blue block should end up on the middle, with the red block stacked on "
+                    "it."),
+            "blue block -> middle\nred block -> blue block\n");
+  EXPECT_EQ(reading("Put the red block on top of the green block so that the two of them form a "
+                    "tower on the top right corner."),
+            "green block -> top right corner\nred block -> green block\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
