@@ -601,32 +601,58 @@ std::vector<std::pair<std::size_t, std::size_t>> corrupt_edges(
   return kept;
 }
 
-std::map<std::string, PlanSkill> contradict_round(std::map<std::string, PlanSkill> round,
-                                                  const std::vector<std::string>& order,
-                                                  std::mt19937_64& rng) {
+std::map<std::string, PlanSkill> contradict_round(
+    std::map<std::string, PlanSkill> round, const std::vector<std::string>& order,
+    std::mt19937_64& rng,
+    const std::function<bool(const std::map<std::string, PlanSkill>&)>& allowed) {
   if (round.empty() || order.size() < 2) return round;
   auto pick = [&](std::size_t n) {
     return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
   };
-  std::vector<std::string> acting;
+  std::vector<std::string> acting, idle;
   for (const auto& robot : order) {
     if (round.count(robot)) acting.push_back(robot);
   }
+  if (acting.empty()) return round;
+  for (const auto& robot : order) {
+    if (robot != acting.front()) idle.push_back(robot);
+  }
+  // The contradiction exchanging the skills of acting robots a and b, or (one robot acting)
+  // giving its skill to idle robot a.
+  auto contradiction = [&](std::size_t a, std::size_t b) {
+    auto changed = round;
+    if (acting.size() >= 2) {
+      std::swap(changed[acting[a]], changed[acting[b]]);
+    } else {
+      changed[idle[a]] = changed[acting.front()];
+      changed.erase(acting.front());
+    }
+    return changed;
+  };
+  std::map<std::string, PlanSkill> drawn;
   if (acting.size() >= 2) {
     const std::size_t a = pick(acting.size());
     std::size_t b = pick(acting.size() - 1);
     if (b >= a) ++b;
-    std::swap(round[acting[a]], round[acting[b]]);
-    return round;
+    drawn = contradiction(a, b);
+  } else {
+    drawn = contradiction(pick(idle.size()), 0);
   }
-  if (acting.empty()) return round;
-  std::vector<std::string> idle;
-  for (const auto& robot : order) {
-    if (robot != acting.front()) idle.push_back(robot);
+  if (!allowed || allowed(drawn)) return drawn;
+  std::vector<std::map<std::string, PlanSkill>> accepted;
+  if (acting.size() >= 2) {
+    for (std::size_t a = 0; a < acting.size(); ++a) {
+      for (std::size_t b = a + 1; b < acting.size(); ++b) {
+        if (auto c = contradiction(a, b); allowed(c)) accepted.push_back(std::move(c));
+      }
+    }
+  } else {
+    for (std::size_t a = 0; a < idle.size(); ++a) {
+      if (auto c = contradiction(a, 0); allowed(c)) accepted.push_back(std::move(c));
+    }
   }
-  round[idle[pick(idle.size())]] = round[acting.front()];
-  round.erase(acting.front());
-  return round;
+  if (accepted.empty()) return round;
+  return accepted[pick(accepted.size())];
 }
 
 double misallocation_probability(double rate, std::size_t robots) {

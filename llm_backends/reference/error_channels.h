@@ -8,6 +8,7 @@
 // docs/reference-model.md documents each channel with the failure mode it models.
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <random>
@@ -167,10 +168,14 @@ std::vector<std::pair<std::size_t, std::size_t>> corrupt_edges(
 
 /// dialogue turn: the speaker's proposal contradicts the round discussed so far: the skills of
 /// two robots of the round are exchanged (with one robot acting, it is given to another robot of
-/// `order`). Unchanged when the round is empty or `order` has one robot.
-std::map<std::string, PlanSkill> contradict_round(std::map<std::string, PlanSkill> round,
-                                                  const std::vector<std::string>& order,
-                                                  std::mt19937_64& rng);
+/// `order`). When `allowed` is given and rejects the drawn contradiction, another one it accepts
+/// is drawn uniformly from all of them (the speaker still reads what it knows is refused); the
+/// round is returned unchanged when it accepts none. Unchanged when the round is empty or `order`
+/// has one robot.
+std::map<std::string, PlanSkill> contradict_round(
+    std::map<std::string, PlanSkill> round, const std::vector<std::string>& order,
+    std::mt19937_64& rng,
+    const std::function<bool(const std::map<std::string, PlanSkill>&)>& allowed = {});
 
 /// free-text allocation: the probability that a skill is given to the wrong robot when the
 /// answer chooses among `robots` robots: 1 - (1 - rate)^(robots - 1), each other robot of the

@@ -149,6 +149,75 @@ std::vector<std::pair<std::string, std::string>> refusals(std::string_view feedb
   return found;
 }
 
+/// The assignments environment feedback refused in this step ("R: <reason>" lines of
+/// planners/roco's feasibility check, harness/rules.cpp): the speaker reads them as what R cannot
+/// do while the world stays as it is.
+struct RefusedAssignments {
+  std::set<std::string> no_pick_and_place;  ///< "R is a mobile robot and cannot pick_and_place"
+  std::set<std::string> no_transport;       ///< "R is an arm and cannot transport"
+  std::set<std::pair<std::string, std::string>> unreachable;  ///< (R, O): "O is not reachable by R"
+  /// (R, T): "target T is not reachable by R", "target spot 'T' is not reachable by R"
+  std::set<std::pair<std::string, std::string>> unreachable_targets;
+  std::set<std::pair<std::string, std::string>> colours;  ///< (R, C): "R may not grasp C objects"
+
+  /// Whether the feedback refused `skill` done by `robot` (a colour refusal applies to an object
+  /// whose name begins with the colour).
+  bool refuses(const std::string& robot, const PlanSkill& skill) const {
+    if (skill.transport) return no_transport.count(robot) > 0;
+    if (no_pick_and_place.count(robot) || unreachable.count({robot, skill.object}) ||
+        unreachable_targets.count({robot, skill.target}))
+      return true;
+    const std::string colour = skill.object.substr(0, skill.object.find(' '));
+    return colours.count({robot, colour}) > 0;
+  }
+
+  /// Whether `proposed` holds a refused assignment that `before` did not hold (the same robot
+  /// with the same skill).
+  bool refuses_new(const std::map<std::string, PlanSkill>& proposed,
+                   const std::map<std::string, PlanSkill>& before) const {
+    return std::any_of(proposed.begin(), proposed.end(), [&](const auto& entry) {
+      const auto old = before.find(entry.first);
+      return refuses(entry.first, entry.second) &&
+             (old == before.end() || !(old->second == entry.second));
+    });
+  }
+};
+
+/// The refusals of every "R: <reason>" line of the feedback; lines of other reasons (occupied,
+/// not clear, collisions) refuse no assignment by themselves.
+RefusedAssignments refused_assignments(std::string_view feedback) {
+  RefusedAssignments refused;
+  for (const auto& [robot, colour] : refusals(feedback)) refused.colours.emplace(robot, colour);
+  std::size_t from = 0;
+  while (from < feedback.size()) {
+    const auto line_end = std::min(feedback.find('\n', from), feedback.size());
+    const std::string_view line = feedback.substr(from, line_end - from);
+    from = line_end + 1;
+    const auto colon = line.find(": ");
+    if (colon == std::string_view::npos || colon == 0 ||
+        line.substr(0, colon).find(' ') != std::string_view::npos)
+      continue;
+    const std::string robot(line.substr(0, colon));
+    const std::string_view reason = line.substr(colon + 2);
+    if (reason == robot + " is a mobile robot and cannot pick_and_place") {
+      refused.no_pick_and_place.insert(robot);
+    } else if (reason == robot + " is an arm and cannot transport") {
+      refused.no_transport.insert(robot);
+    } else if (const std::string tail = " is not reachable by " + robot;
+               reason.size() > tail.size() && reason.ends_with(tail)) {
+      std::string_view what = reason.substr(0, reason.size() - tail.size());
+      if (what.starts_with("target spot '") && what.ends_with("'") && what.size() > 14) {
+        refused.unreachable_targets.emplace(robot, what.substr(13, what.size() - 14));
+      } else if (what.starts_with("target ")) {
+        refused.unreachable_targets.emplace(robot, what.substr(7));
+      } else {
+        refused.unreachable.emplace(robot, what);
+      }
+    }
+  }
+  return refused;
+}
+
 /// What "R: target spot 'S' is occupied by O" in environment feedback says: the object O stands
 /// on the spot S of the area of the arm R.
 struct FeedbackOccupancy {
@@ -482,26 +551,41 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
     round.clear();
     for (std::size_t i = 0; i < steps.size(); ++i) round[robots[i]] = steps[i];
   }
+  // These acts still read the feedback in the prompt: none of them proposes an assignment the
+  // environment has just refused ("O is not reachable by R", "R is a mobile robot and cannot
+  // pick_and_place", "R may not grasp C objects", ...) that the round did not already hold.
+  const RefusedAssignments refused =
+      feedback_at == std::string::npos
+          ? RefusedAssignments{}
+          : refused_assignments(std::string_view(prompt).substr(feedback_at));
   if (context.noise().dialogue_contradiction > 0 && !round.empty() && !latest_heard().empty() &&
       context.draw(prompt, 0xC047ull + salt) < context.noise().dialogue_contradiction) {
     std::mt19937_64 rng = context.rng(prompt, 0xC048ull + salt);
-    round = contradict_round(std::move(round), order, rng);
-    agreed = false;
+    const auto before = round;
+    round = contradict_round(std::move(round), order, rng,
+                             [&](const std::map<std::string, PlanSkill>& contradicted) {
+                               return !refused.refuses_new(contradicted, before);
+                             });
+    if (round != before) agreed = false;
   }
   // A turn may propose a round that makes no progress for one of its objects (dialogue turn).
   if (context.noise().dialogue_detour > 0 && !round.empty() &&
       context.draw(prompt, 0xDE7ull + salt) < context.noise().dialogue_detour) {
     std::mt19937_64 rng = context.rng(prompt, 0xDE8ull + salt);
     auto detoured = detour_round(round, *world, plan ? *plan : std::vector<PlanSkill>{}, rng);
-    if (detoured != round) agreed = false;
-    round = std::move(detoured);
+    if (detoured != round && !refused.refuses_new(detoured, round)) {
+      agreed = false;
+      round = std::move(detoured);
+    }
   }
   // The turn allocates its round in free text: a skill may go to the wrong robot.
   if (context.noise().misallocation > 0 && !round.empty()) {
     std::mt19937_64 rng = context.rng(prompt, 0xA110Cull + salt);
     auto misallocated = misallocate_round(round, order, context.noise().misallocation, rng);
-    if (misallocated != round) agreed = false;
-    round = std::move(misallocated);
+    if (misallocated != round && !refused.refuses_new(misallocated, round)) {
+      agreed = false;
+      round = std::move(misallocated);
+    }
   }
   if (round.empty()) {
     text += " I do not see how we can make progress in this round.";

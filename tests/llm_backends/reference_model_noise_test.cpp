@@ -192,6 +192,85 @@ TEST(ReferenceModelNoise, FeedbackOnAnOccupiedSpotCorrectsAMisrememberedObject) 
   EXPECT_GT(refused_rounds, 0) << "no seed misremembered the red block";
 }
 
+TEST(ReferenceModelNoise, AContradictingTurnAvoidsTheAssignmentsTheFeedbackRefused) {
+  // Each arm reaches one block only. With dialogue_contradiction 1, robot2 contradicts robot1's
+  // proposal by exchanging the two skills, each arm then picking the block it cannot reach. After
+  // the environment refused exactly that round, the contradicting turn reads the feedback and
+  // proposes no assignment it refused: with two skills there is no other exchange, so it keeps
+  // the proposal.
+  const std::string view =
+      env_a(object("red block", "on living room table, left side", "robot1") +
+            object("blue block", "on living room table, right side", "robot2"));
+  const std::string instruction =
+      "Put the red block on the top left corner and the blue block on the top right corner.";
+  const std::string proposal =
+      "[robot1]: I am robot1. I propose for this round: robot1 does pick_and_place(red block, top "
+      "left corner); robot2 does pick_and_place(blue block, top right corner).\n";
+  const std::string feedback =
+      "[Environment Feedback]\nThe plan below is not feasible:\nNAME robot1 ACTION "
+      "pick_and_place(blue block, top right corner)\nNAME robot2 ACTION pick_and_place(red "
+      "block, top left corner)\nReasons:\nrobot1: blue block is not reachable by robot1\n"
+      "robot2: red block is not reachable by robot2\n";
+  const std::string swapped = "NAME robot1 ACTION pick_and_place(blue block, top right corner)";
+  const std::string kept = "NAME robot1 ACTION pick_and_place(red block, top left corner)";
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    ReferenceOptions o;
+    o.noise.dialogue_contradiction = 1.0;
+    o.noise.seed = seed;
+    auto model = make_reference_model(o);
+    GenerateRequest turn = roco_turn("robot2", view, instruction, proposal, true);
+    auto before = model->generate(turn);
+    turn.messages.at(0).content.insert(turn.messages.at(0).content.find("[Current Chat]"),
+                                       feedback);
+    auto after = model->generate(turn);
+    ASSERT_TRUE(before.ok() && after.ok());
+    EXPECT_NE(before->texts.at(0).find(swapped), std::string::npos) << "seed " << seed << ":\n"
+                                                                    << before->texts.at(0);
+    EXPECT_EQ(after->texts.at(0).find(swapped), std::string::npos) << "seed " << seed << ":\n"
+                                                                   << after->texts.at(0);
+    EXPECT_NE(after->texts.at(0).find(kept), std::string::npos) << "seed " << seed << ":\n"
+                                                                << after->texts.at(0);
+  }
+}
+
+TEST(ReferenceModelNoise, AContradictingTurnGivesALoneSkillOnlyToARobotTheFeedbackDidNotRefuse) {
+  // Environment B: robot1 alone acts; a contradiction gives its skill to robot2 or mobile1. The
+  // feedback refused the mobile robot's pick_and_place, so every contradicting turn gives the
+  // skill to robot2.
+  const std::string instruction = "Put the red block on the middle.";
+  const std::string proposal =
+      "[robot1]: I am robot1. I propose for this round: robot1 does pick_and_place(red block, "
+      "middle); robot2 stays; mobile1 stays.\n";
+  const std::string feedback =
+      "[Environment Feedback]\nThe plan below is not feasible:\nNAME robot1 ACTION stay()\n"
+      "NAME robot2 ACTION stay()\nNAME mobile1 ACTION pick_and_place(red block, middle)\n"
+      "Reasons:\nmobile1: mobile1 is a mobile robot and cannot pick_and_place\n";
+  int to_mobile = 0;
+  for (std::uint64_t seed = 1; seed <= 16; ++seed) {
+    ReferenceOptions o;
+    o.noise.dialogue_contradiction = 1.0;
+    o.noise.seed = seed;
+    auto model = make_reference_model(o);
+    GenerateRequest turn = roco_turn("robot2", env_b(), instruction, proposal, true);
+    auto& system = turn.messages.at(0).content;
+    system.replace(system.find("robot1, robot2."), 15, "robot1, robot2, mobile1.");
+    auto before = model->generate(turn);
+    system.insert(system.find("[Current Chat]"), feedback);
+    auto after = model->generate(turn);
+    ASSERT_TRUE(before.ok() && after.ok());
+    if (before->texts.at(0).find("NAME mobile1 ACTION pick_and_place") != std::string::npos)
+      ++to_mobile;
+    EXPECT_EQ(after->texts.at(0).find("NAME mobile1 ACTION pick_and_place"), std::string::npos)
+        << "seed " << seed << ":\n"
+        << after->texts.at(0);
+    EXPECT_NE(after->texts.at(0).find("NAME robot2 ACTION pick_and_place(red block, middle)"),
+              std::string::npos)
+        << "seed " << seed << ":\n"
+        << after->texts.at(0);
+  }
+  EXPECT_GT(to_mobile, 0) << "no seed gave the skill to the mobile robot";
+}
+
 TEST(ReferenceModelNoise, MisallocationGivesAFreeTextSkillToAnotherRobotAndLeavesScoringAlone) {
   ReferenceOptions o;
   o.noise.misallocation = 1.0;
