@@ -457,13 +457,36 @@ std::string only_stack_base(const TextWorld& world) {
   return base;
 }
 
+/// The one candidate with the highest score among those offered; empty when none was offered or
+/// two share the highest score (the reading cannot tell which one is meant).
+class UniqueBest {
+ public:
+  /// Offers `name` with `score`.
+  void offer(int score, const std::string& name) {
+    if (count_ == 0 || score > score_) {
+      score_ = score;
+      name_ = name;
+      count_ = 1;
+    } else if (score == score_) {
+      ++count_;
+    }
+  }
+  /// The one best name, or "".
+  std::string name() const { return count_ == 1 ? name_ : ""; }
+
+ private:
+  int score_ = 0;
+  int count_ = 0;
+  std::string name_;
+};
+
 /// The one block whose stack stands on the spot of the grid that `score` rates highest; empty
 /// when two blocks share the best score, or a block stands off the grid or on another area
 /// (then their places cannot be compared).
 std::string block_by_grid_score(const TextWorld& world,
                                 const std::function<int(const GridSpot&)>& score) {
-  std::string best, area;
-  int best_score = 0, at_best = 0;
+  std::string area;
+  UniqueBest best;
   for (const auto& o : world.objects) {
     if (!o.name.ends_with(" block")) continue;
     const TextObject* base = &o;
@@ -475,16 +498,9 @@ std::string block_by_grid_score(const TextWorld& world,
                        : std::nullopt;
     if (!g || (!area.empty() && base->location.area != area)) return "";
     area = base->location.area;
-    const int value = score(*g);
-    if (at_best == 0 || value > best_score) {
-      best_score = value;
-      best = o.name;
-      at_best = 1;
-    } else if (value == best_score) {
-      ++at_best;
-    }
+    best.offer(score(*g), o.name);
   }
-  return at_best == 1 ? best : "";
+  return best.name();
 }
 
 /// The base object of an object's stack (the object itself when it stands on a spot).
@@ -525,8 +541,7 @@ std::string object_by_relation(const TextWorld& world, const std::string& kind,
   const bool farthest = relation.starts_with("far") || relation.starts_with("fur");
   const bool opposite = relation.find("opposite") != std::string::npos ||
                         relation.find("across") != std::string::npos;
-  std::string best;
-  int best_score = 0, at_best = 0;
+  UniqueBest best;
   for (const auto& o : world.objects) {
     const TextObject* base = base_of(world, o.name);
     if (!base || base == landmark_base || base->location.kind != TextLocation::Kind::spot ||
@@ -547,15 +562,9 @@ std::string object_by_relation(const TextWorld& world, const std::string& kind,
     } else if (std::abs(dx) + std::abs(dy) != 1) {
       continue;
     }
-    if (at_best == 0 || score > best_score) {
-      best_score = score;
-      best = o.name;
-      at_best = 1;
-    } else if (score == best_score) {
-      ++at_best;
-    }
+    best.offer(score, o.name);
   }
-  return at_best == 1 ? best : "";
+  return best.name();
 }
 
 /// "The block next to the red bowl", "the bowl nearest (to) it", "the block across from the
