@@ -601,6 +601,20 @@ std::vector<std::pair<std::size_t, std::size_t>> corrupt_edges(
   return kept;
 }
 
+namespace {
+
+/// The robots of `order` that have a skill in `round`, in the order of `order`.
+std::vector<std::string> acting_robots(const std::map<std::string, PlanSkill>& round,
+                                       const std::vector<std::string>& order) {
+  std::vector<std::string> acting;
+  for (const auto& robot : order) {
+    if (round.count(robot)) acting.push_back(robot);
+  }
+  return acting;
+}
+
+}  // namespace
+
 std::map<std::string, PlanSkill> contradict_round(
     std::map<std::string, PlanSkill> round, const std::vector<std::string>& order,
     std::mt19937_64& rng,
@@ -609,11 +623,9 @@ std::map<std::string, PlanSkill> contradict_round(
   auto pick = [&](std::size_t n) {
     return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
   };
-  std::vector<std::string> acting, idle;
-  for (const auto& robot : order) {
-    if (round.count(robot)) acting.push_back(robot);
-  }
+  const std::vector<std::string> acting = acting_robots(round, order);
   if (acting.empty()) return round;
+  std::vector<std::string> idle;
   for (const auto& robot : order) {
     if (robot != acting.front()) idle.push_back(robot);
   }
@@ -666,11 +678,7 @@ std::map<std::string, PlanSkill> misallocate_round(std::map<std::string, PlanSki
   const double p = misallocation_probability(rate, order.size());
   if (p <= 0 || round.empty()) return round;
   std::uniform_real_distribution<double> coin(0, 1);
-  std::vector<std::string> acting;
-  for (const auto& robot : order) {
-    if (round.count(robot)) acting.push_back(robot);
-  }
-  for (const auto& robot : acting) {
+  for (const auto& robot : acting_robots(round, order)) {
     if (coin(rng) >= p) continue;
     const auto self =
         static_cast<std::size_t>(std::find(order.begin(), order.end(), robot) - order.begin());
