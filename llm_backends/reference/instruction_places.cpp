@@ -733,9 +733,10 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
                         "the bowl ",    "the blocks ", "the cubes ",   "the ones ",  "the only "}))
     return s;
   std::smatch m;
-  // "the left stack", "the top right pile": the stack on that spot.
+  // "the left stack", "the top right pile": the stack on that spot; not where the word is the
+  // verb after a fronted place ("in the middle stack the green block on ...").
   static const Regex stack_by_spot(
-      R"(\bthe ((?:top|bottom) (?:left|right)|left|right|top|bottom|middle) (stack|pile|tower|heap)\b)");
+      R"(\bthe ((?:top|bottom) (?:left|right)|left|right|top|bottom|middle) (stack|pile|tower|heap)\b(?! (?:the|all|both|them|it|each|every)\b))");
   while (search(s, m, stack_by_spot, {"stack", "pile", "tower", "heap"})) {
     const std::string where = m[1];
     const std::string spot = where == "middle"                      ? "middle"
@@ -744,7 +745,8 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
     s = m.prefix().str() + "the " + m[2].str() + " on the " + spot + m.suffix().str();
   }
   static const Regex stack_by_spot_name("\\bthe (" + kSpotAlternatives +
-                                        ") (stack|pile|tower|heap)\\b");
+                                        ") (stack|pile|tower|heap)\\b(?! "
+                                        "(?:the|all|both|them|it|each|every)\\b)");
   while (search(s, m, stack_by_spot_name, {"stack", "pile", "tower", "heap"}))
     s = m.prefix().str() + "the " + m[2].str() + " on the " + m[1].str() + m.suffix().str();
   // "the red block's stack": the stack the red block is in; "the block (sitting) on the red
@@ -1043,6 +1045,17 @@ std::string resolve_spot_pronouns(std::string s, const TextWorld& world) {
   return s;
 }
 
+/// Fronted places: "into the green bowl put the blue block" -> "put the blue block in the green
+/// bowl", "..., and on the left side stack A on B" -> "..., and stack A on B on the left side".
+/// The place goes after the objects of the first verb only: "in the middle, put A and stack B on
+/// it" puts A there; "..., put A with B on it" keeps the with-phrase after the place.
+std::string unfronted_places(const std::string& s) {
+  static const Regex fronted(
+      R"((^|[.;:] |, then |, and then |, and |, | and )(in|on|at) the ((?:red|blue|yellow|green) (?:block|bowl)|bowl|(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)( of the (?:living room table|kitchen counter|table|counter))?,? (put|place|set|drop|stack|build|make|pile|erect|assemble) ([^.;,]+?)(?=$|[.;,]| (?:and |and then |then )?(?:put|place|set|drop|stack|build|make|pile|erect|assemble|move)\b| with ))");
+  if (!contains_any(s, {"in the ", "on the ", "at the "})) return s;
+  return std::regex_replace(s, fronted, "$1$5 $6 $2 the $3$4");
+}
+
 }  // namespace
 
 /// Relational descriptions of places and sets, rewritten to what they denote.
@@ -1234,12 +1247,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   s = resolve_grid_descriptions(s, world);
   s = resolve_shared_places(s, world);
   s = resolve_stacks(s, world);
-  // Fronted places: "into the green bowl put the blue block" -> "put the blue block in the green
-  // bowl".
-  static const Regex fronted(
-      R"((^|[.;:] |, then |, )(in|on|at) the ((?:red|blue|yellow|green) (?:block|bowl)|bowl|(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)( of the (?:living room table|kitchen counter|table|counter))?,? (put|place|set|drop|stack|build|make|pile|erect|assemble) ([^.;,]+))");
-  if (contains_any(s, {"in the ", "on the ", "at the "}))
-    s = std::regex_replace(s, fronted, "$1$5 $6 $2 the $3$4");
+  s = unfronted_places(s);
   // "fill the bowl with A and B" -> "put A and B in the bowl".
   static const Regex fill(
       R"(\bfill (the (?:(?:red|blue|yellow|green) )?bowl|it) (?:up )?with ([^.;]+?)(?=$|[.;]|, then |, and (?:put|stack|place|move|set)\b))");
@@ -1264,7 +1272,8 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       Regex("\\b((?:(?:put|place|set|move|stand|leave) the (?:" + kObjectAlternatives +
             ")|the (?:" + kObjectAlternatives +
             ")(?: (?:should|must|needs to|has to|will|is to|ought to))?(?: (?:end "
-            "up|be|go|stand|sit|be placed|be put|be set))?) (?:on|in|at|to) the [^,.;]+?),? with "
+            "up|ends up|be|is|go|goes|stand|stands|sit|sits|rest|rests|belong|belongs|be "
+            "placed|be put|be set|is placed|is put|is set))?) (?:on|in|at|to) the [^,.;]+?),? with "
             "(the (?:red|blue|yellow|green) block) "
             "(?:stacked|piled|placed|sitting|resting|standing|set|put|lying) on (?:top of "
             ")?(?:it|that)\\b"),
@@ -1279,12 +1288,20 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "stack $1 on $2$3",
       {"tower", "stack", "pile"}};
   s = rewritten(s, form_a_tower);
+  // "stack A and then B on it in the middle": "it" is A, the stack's first level, when the place
+  // of the stack ends the clause.
+  static const Rewrite first_level_then_on_it{
+      Regex(
+          R"(\b(?:stack|pile|put|place|set|heap) (the (?:red|blue|yellow|green) block),? (?:and then|and|then|followed by) (the (?:red|blue|yellow|green) block) on it ((?:in|on|at) the [^,.;]+?)(?= *(?:$|[.;,])))"),
+      "put $1 $3 and then $2 on it",
+      {" on it "}};
+  s = rewritten(s, first_level_then_on_it);
   // "put A in the middle, with B on top (of it)": B goes on A (one object placed; a stack's
   // "with B on top" orders its levels instead).
   static const Rewrite with_on_top{
       Regex("\\b((?:put|place|set|move|stand|leave) the (?:" + kObjectAlternatives +
             ") (?:on|in|at) the [^,.;]+?),? with (the (?:red|blue|yellow|green) block) on "
-            "top(?: of it)?(?= *(?:$|[.;,]))"),
+            "(?:top(?: of it)?|it)(?= *(?:$|[.;,]))"),
       "$1, and $2 on it",
       {" with "}};
   if (!contains_any(s, {"stack", "tower", "pile", "heap", "column"})) s = rewritten(s, with_on_top);
@@ -1504,6 +1521,9 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   s = resolve_moves(s, world);
   s = resolve_relative_places(s, world);
   s = resolve_related_objects(s, world, false);
+  // A fronted place the relative places above have just named ("in the corner across from X,
+  // place A on B").
+  s = unfronted_places(s);
   static const Regex swap(
       R"(\b(?:swap|exchange|switch|trade|interchange)(?: the (?:positions|places|spots|locations) of)? the ((?:red|blue|yellow|green) (?:block|bowl)) (?:and|with) the ((?:red|blue|yellow|green) (?:block|bowl))(?:'s)?(?: (?:positions|places|spots|locations))?\b)");
   while (search(s, m, swap, {"swap", "exchange", "switch", "trade", "interchange"})) {
@@ -1571,8 +1591,10 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   while (search(s, m, other_than, {"other than"}))
     s = m.prefix().str() + blocks_except(world, {m[1]}) + m.suffix().str();
   // "the other blocks", "the remaining blocks", "the rest of the blocks": those not named before.
+  // A count said with them ("the other three blocks", "the two remaining blocks") must be the
+  // number left, else the phrase is not understood.
   static const Regex others(
-      R"(\b(?:the |all the |all )?(?:two |three )?(?:other|remaining|rest of the|leftover) blocks\b|\b(?:each|every) (?:other|remaining) block\b|\bthe rest(?: of them)?\b|\bthe others\b|\bthe (?:other|remaining|leftover) ones\b)");
+      R"(\b(?:the |all the |all )?(two |three )?(?:other|remaining|rest of the|leftover) blocks\b|\b(?:the |all the |all )?(?:other|remaining|leftover) (two|three) (?:blocks|ones)\b|\b(?:each|every) (?:other|remaining) block\b|\bthe rest(?: of them)?\b|\bthe others\b|\bthe (?:other|remaining|leftover) ones\b)");
   // Blocks named before, also in lists: "the red and blue blocks".
   static const Regex named_blocks(
       R"(\b((?:(?:red|blue|yellow|green)(?:, and |, | and | ))*(?:red|blue|yellow|green)) blocks?\b)");
@@ -1583,6 +1605,15 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       const std::string list = (*it)[1];
       for (RegexIterator c(list.begin(), list.end(), colour_word), ce; c != ce; ++c)
         named.push_back(c->str());
+    }
+    const std::string count = m[1].matched ? trimmed(m[1].str()) : m[2].str();
+    std::size_t left = 0;
+    for (const auto& c : kColours)
+      left += world.object(c + " block") != nullptr &&
+              std::find(named.begin(), named.end(), c) == named.end();
+    if (!count.empty() && left != (count == "two" ? 2u : 3u)) {
+      s = m.prefix().str() + ungrounded(m.str()) + m.suffix().str();
+      break;
     }
     s = m.prefix().str() + blocks_except(world, named) + m.suffix().str();
   }
@@ -1610,6 +1641,14 @@ std::string resolve_places(std::string s, const TextWorld& world) {
           R"(,? ?(?:and )?(?:leave|keep) the (?:red|blue|yellow|green) (?:block|bowl) (?:where it is|in place|where it stands|as it is|as is|untouched|alone|be|unmoved|where it was)\b)"),
       "",
       {"leave", "keep"}};
+  // "leave the blue block and the yellow block where they are" (also what "the other two
+  // blocks" above became): nothing to do for them.
+  static const Rewrite leave_list{
+      Regex(
+          R"(,? ?(?:and )?(?:leave|keep) (?:both )?(?:the (?:red|blue|yellow|green) (?:block|bowl)(?:,| and|, and) )+the (?:red|blue|yellow|green) (?:block|bowl) (?:where they are|in place|where they stand|as they are|as is|untouched|alone|unmoved|where they were|in their places)\b)"),
+      "",
+      {"leave", "keep"}};
+  s = rewritten(s, leave_list);
   // "next to it on the top side", "beside the red block on the left side": the spot says where.
   static const Rewrite beside_it{
       Regex(

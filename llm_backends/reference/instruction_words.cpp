@@ -33,6 +33,14 @@ const std::vector<Rewrite>& place_words() {
       // "the upper left-hand corner", "the two right-hand corners": the corner of that
       // side.
       {Regex(R"(\b(left|right)-hand (corners?)\b)"), "$1 $2", {"-hand"}},
+      // "the left and right sides", "the top left and bottom right corners": one place each.
+      {Regex(R"(\b(top|bottom|left|right) and (?:the )?(top|bottom|left|right) (side|edge)s\b)"),
+       "$1 $3 and the $2 $3",
+       {" sides", " edges"}},
+      {Regex(
+           R"(\b((?:top|bottom|upper|lower)[ -](?:left|right)) and (?:the )?((?:top|bottom|upper|lower)[ -](?:left|right)) (corner)s\b)"),
+       "$1 $3 and the $2 $3",
+       {" corners"}},
       // Contractions of "is" in relative clauses: "the block that's on the left side".
       {Regex(R"(\b(that|which|what|whatever|whichever|it|one)'s\b)"), "$1 is", {"'s"}},
       {Regex(R"(\b(anticlockwise|counter clockwise|counter-clockwise|widdershins)\b)"),
@@ -72,6 +80,28 @@ const std::vector<Rewrite>& place_words() {
            R"(,? (?:in any order|in whatever order|in no particular order|in any sequence|in either order|either way round|either way around|whichever way round|in either arrangement)\b)"),
        "",
        {" order", " sequence", " round", " around", " arrangement"}},
+      // "; the order does not matter", ", it doesn't matter which order": what "in any order"
+      // says.
+      {Regex(
+           R"([,;] (?:and )?(?:(?:the )?(?:order|sequence|arrangement) (?:does not|doesn't|do not|don't|need not|needn't|will not|won't) matter|(?:it )?(?:does not|doesn't) matter (?:in )?(?:which|what) (?:order|way round|sequence))\b)"),
+       "",
+       {"matter"}},
+      // "whichever bottom corner is not the bottom right one": the corner that is not it.
+      {Regex(R"(\bwhichever ((?:[a-z]+ )?(?:corner|side|spot|block|bowl)s?) (is|are)\b)"),
+       "the $1 that $2",
+       {"whichever "}},
+      // A fronted exception: "except for the green block, stack the blocks ..." -> "stack all
+      // the blocks except the green block ...".
+      {Regex(
+           R"((^|[.;] )(?:except for|except|apart from|other than|besides|excluding|with the exception of|but for|leaving out|leaving aside|setting aside) (the (?:red|blue|yellow|green) (?:block|one)),? ([a-z]+) (?:all )?(?:of )?the (?:other )?blocks\b)"),
+       "$1$3 all the blocks except $2",
+       {"except", "apart", "other than", "besides", "excluding", "but for", "leaving", "setting"}},
+      // "using all four blocks, build a tower: ..." -> "build a tower: ...": the levels name the
+      // blocks (also "use all 4 blocks to build ...", "with all the blocks, make ...").
+      {Regex(
+           R"(\b(?:using|with|from|use|take) (?:all )?(?:of )?(?:the )?(?:four |4 )?blocks,? (?:to )?(build|make|stack|pile|erect|assemble|form|construct)\b)"),
+       "$1",
+       {"using", "with", "from", "use", "take"}},
       {Regex(R"(\b(?:top|upper|far)most\b)"), "top", {"most"}},
       {Regex(R"(\b(?:bottom|lower|near)most\b)"), "bottom", {"most"}},
       // Before far/near/front name the top and bottom of the table: relations to a landmark
@@ -472,7 +502,7 @@ std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
   // block ("the block that looks like a banana", "the block resembling the sky"): a thing the
   // lexicon gives no colour (a chair) is left as it is, and not understood.
   static const Regex described(
-      R"(\b(?:the|a|an) ([a-z]+) (?:that|which) (?:is|has|shares|matches|is in) (?:the )?colou?r of (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|fresh-cut|young|new|dry) )*([a-z]+)\b|\b(?:the|a|an) ([a-z]+) (?:(?:(?:with|of|in|having|sharing|matching) )?the colou?r of|whose colou?r is(?: that of| like| the colou?r of)?) (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|fresh-cut|young|new|dry) )*([a-z]+)\b|\b(?:the|a|an) ([a-z]+) colou?red like (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|young|new|dry) )*([a-z]+)\b|\b(?:the|a|an|all the) ([a-z]+) (?:(?:that|which) (?:looks?|appears?|seems?) like|looking like|resembling|(?:that|which) resembles?) (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|young|new|dry) )*([a-z]+)\b)");
+      R"(\b(?:the|a|an) ([a-z]+) (?:that|which) (?:is|has|shares|matches|is in) (?:the )?colou?r of (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|fresh-cut|young|new|dry) )*([a-z]+)\b|\b(?:the|a|an) ([a-z]+) (?:(?:(?:with|of|in|having|sharing|matching) )?the colou?r of|whose colou?r (?:is the same as that of|is the same as|is that of|is the colou?r of|is like|matches that of|resembles that of|is|matches|resembles)) (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|fresh-cut|young|new|dry) )*([a-z]+)\b|\b(?:the|a|an) ([a-z]+) colou?red like (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|young|new|dry) )*([a-z]+)\b|\b(?:the|a|an|all the) ([a-z]+) (?:(?:that|which) (?:looks?|appears?|seems?) like|looking like|resembling|(?:that|which) resembles?) (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|young|new|dry) )*([a-z]+)\b)");
   // "the block that has (is) the same colour as the sky", "the cube of the same colour as the
   // scarlet bowl", "the block coloured the same as grass": the colour of that thing, or the
   // colour word before an object noun.

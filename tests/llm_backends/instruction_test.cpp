@@ -886,5 +886,71 @@ TEST(InstructionReading, TowerLevelsListedInAnyOrder) {
             "green block -> top right corner\nred block -> green block\n");
 }
 
+TEST(InstructionReading, FrontedPlacesBeforeAnyVerbAndClause) {
+  EXPECT_EQ(reading("On the top right corner, set the blue block on the red block."),
+            "blue block -> red block\nred block -> top right corner\n");
+  // After "and", and only the first verb's objects go to the fronted place.
+  EXPECT_EQ(reading("Put the red block on the left side, and in the middle stack the green block "
+                    "on the yellow block."),
+            "red block -> left side\nyellow block -> middle\ngreen block -> yellow block\n");
+  EXPECT_EQ(reading("In the middle, place the red block and stack the green block on it."),
+            "red block -> middle\ngreen block -> red block\n");
+  EXPECT_EQ(reading("On the bottom side put the blue block with the yellow block on top of it."),
+            "blue block -> bottom side\nyellow block -> blue block\n");
+  // A place the relative places name only later in the reading.
+  EXPECT_EQ(reading("In the corner diagonally across from the top left corner, place the green "
+                    "block on the red block."),
+            "green block -> red block\nred block -> bottom right corner\n");
+}
+
+TEST(InstructionReading, StacksSaidWithTheSubjectFirstOrAsAListThenOnIt) {
+  EXPECT_EQ(reading("The yellow block goes on the top right corner with the blue block stacked "
+                    "on it."),
+            "yellow block -> top right corner\nblue block -> yellow block\n");
+  // "it" is the first level when the stack's place ends the clause.
+  EXPECT_EQ(reading("Heap the green block and then the red one on it on the bottom left corner."),
+            "green block -> bottom left corner\nred block -> green block\n");
+  EXPECT_EQ(reading("Using all four blocks, make a tower on the right side: yellow at the bottom, "
+                    "then green, then blue, and red on top."),
+            "yellow block -> right side\ngreen block -> yellow block\nblue block -> green block\n"
+            "red block -> blue block\n");
+}
+
+TEST(InstructionReading, CoordinatedSubjectsAndCountedRemainders) {
+  const TextWorld w = bowls_world();
+  EXPECT_EQ(reading("The yellow block goes to the top right corner, and both the red and the "
+                    "green block belong in the blue bowl.",
+                    w),
+            "yellow block -> top right corner\nred block -> blue bowl\ngreen block -> blue bowl\n");
+  EXPECT_EQ(reading("Keep the yellow block where it is and send each of the other three blocks "
+                    "to its own corner."),
+            "distinct: red block blue block green block among top left corner top right corner "
+            "bottom right corner bottom left corner\n");
+  EXPECT_EQ(reading("Put the red block in the middle and the blue block on the top side, and "
+                    "leave the other two blocks where they are."),
+            "red block -> middle\nblue block -> top side\n");
+  // A count that is not the number left is not guessed.
+  EXPECT_EQ(reading("Put the red block in the middle and the other two blocks on the corners."),
+            "error: I do not understand 'the other two blocks'");
+}
+
+TEST(InstructionReading, ExceptionsOrdersAndPlacesInOtherWords) {
+  EXPECT_EQ(reading("Put the green block on whichever top corner is not the top left one."),
+            "green block -> top right corner\n");
+  EXPECT_EQ(reading("Set the warm blocks on the two left corners; the order doesn't matter."),
+            "distinct: red block yellow block among top left corner bottom left corner\n");
+  EXPECT_EQ(reading("Apart from the blue block, pile the blocks on the middle in alphabetical "
+                    "order of their colours from the bottom."),
+            "green block -> middle\nred block -> green block\nyellow block -> red block\n");
+  EXPECT_EQ(reading("Move the block whose colour matches a lemon to the middle."),
+            "yellow block -> middle\n");
+  EXPECT_EQ(reading("Put the blue block and the green block on the top and bottom sides, "
+                    "respectively."),
+            "blue block -> top side\ngreen block -> bottom side\n");
+  EXPECT_EQ(reading("Put the red block and the yellow block on the top left and bottom right "
+                    "corners, respectively."),
+            "red block -> top left corner\nyellow block -> bottom right corner\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
