@@ -952,5 +952,40 @@ TEST(InstructionReading, ExceptionsOrdersAndPlacesInOtherWords) {
             "red block -> top left corner\nyellow block -> bottom right corner\n");
 }
 
+TEST(InstructionReading, DigitsListsInThisOrderAndPairedPlaces) {
+  EXPECT_EQ(
+      reading("Stack all 4 blocks on the left side, bottom to top: blue, yellow, red, green."),
+      "blue block -> left side\nyellow block -> blue block\nred block -> yellow block\n"
+      "green block -> red block\n");
+  EXPECT_EQ(reading("Lay the blocks out counterclockwise from the bottom right corner, in this "
+                    "order: green, red, blue, yellow."),
+            "green block -> bottom right corner\nred block -> top right corner\n"
+            "blue block -> top left corner\nyellow block -> bottom left corner\n");
+  // Two objects and two places without "respectively": one each, in the order said.
+  EXPECT_EQ(reading("Move the green block and the red block to the top side and the middle."),
+            "green block -> top side\nred block -> middle\n");
+  EXPECT_EQ(reading("Set the blue block on the top left corner and the yellow block on the top "
+                    "side, beside it."),
+            "blue block -> top left corner\nyellow block -> top side\n");
+}
+
+TEST(InstructionReading, StackDescriptionsBowlsByPlaceAndTheOtherCorner) {
+  EXPECT_EQ(reading("The green block should be at the bottom of a tower with the blue block above "
+                    "it and the red block at the top, in the middle."),
+            "green block -> middle\nblue block -> green block\nred block -> blue block\n");
+  EXPECT_EQ(reading("Stack the blocks other than the red one on the right side, sorted "
+                    "alphabetically by colour from the bottom."),
+            "blue block -> right side\ngreen block -> blue block\nyellow block -> green block\n");
+  EXPECT_EQ(reading("Put the red block on the top corner other than the top right one, and the "
+                    "blue block on the corner directly below that."),
+            "red block -> top left corner\nblue block -> bottom left corner\n");
+  const TextWorld w = bowls_world();
+  // The bowl the text has just put on the right side.
+  EXPECT_EQ(reading("Move the blue bowl to the right side and put the yellow block into the right "
+                    "bowl.",
+                    w),
+            "blue bowl -> right side\nyellow block -> blue bowl\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
