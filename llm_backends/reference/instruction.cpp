@@ -172,7 +172,6 @@ class InstructionParser {
           bool names_spot = false;
           for (const auto& spot : patterns_.spots)
             names_spot = names_spot || body.find(spot) != std::string::npos;
-          if (!names_spot) return body + " in the " + a.room;
           // A room names the area of its only table; two areas in a room: no default.
           std::string only;
           int count = 0;
@@ -182,6 +181,11 @@ class InstructionParser {
               ++count;
             }
           }
+          // A group of spots ("on the table, ... on different top corners"): that area's.
+          static const Regex spot_group(R"(\b(corners|sides)\b(?! of the))");
+          if (!names_spot && count == 1 && has(body, spot_group))
+            return std::regex_replace(body, spot_group, "$1 of the " + only);
+          if (!names_spot) return body + " in the " + a.room;
           if (count == 1) area = only;
           return body;
         }

@@ -294,7 +294,7 @@ std::vector<std::string> split_clauses(const std::string& sentence) {
   // A clause with its own subject: "..., and the yellow block ends up in the kitchen", also a
   // coordinated one ("..., and both the red and the yellow block belong in the bowl").
   static const Regex subject(
-      R"(^(?:(?:the )?(?:red|blue|yellow|green) (?:block|bowl)s?|(?:both )?the (?:(?:red|blue|yellow|green)(?: (?:block|bowl))?(?:,| and|, and) (?:the )?)+(?:red|blue|yellow|green) (?:block|bowl)s?|it) (?:goes|go|ends?|should|must|is|are|stays?|remains?|needs?|has|have|belongs?|sits?|will|can|shall|wants?|gets?)\b)");
+      R"(^(?:(?:the )?(?:red|blue|yellow|green) (?:block|bowl)s?|(?:both )?the (?:(?:red|blue|yellow|green)(?: (?:block|bowl))?(?:,| and|, and) (?:the )?)+(?:red|blue|yellow|green) (?:block|bowl)s?|it) (?:goes|go|ends?|should|must|is|are|stays?|remains?|needs?|has|have|belongs?|sits?|will|can|shall|wants?|gets?|occup(?:y|ies)|rests?|stands?|lies|lie)\b)");
   static const Regex place_phrase(R"( (?:on|in|to|at) )");
   static const Regex joiner(
       R"((?:,\s*|\s+)(?:and\s+then|then|and|after that|finally|also)\s+|,\s+)");

@@ -228,6 +228,21 @@ std::string resolve_object_references(std::string s, const TextWorld& world) {
     if (last.empty() || others.size() != 1 || !world.object(last)) break;
     s = m.prefix().str() + "the " + others[0] + m.suffix().str();
   }
+  // "put A in the green bowl and move the bowl to S": in a world of several bowls a bare "the
+  // bowl" (no description after it) is the latest bowl the text named.
+  static const Regex bare_bowl(
+      R"(\bthe bowl\b(?! (?:that|which|on|in|at|of|whose|with|nearest|closest|farthest|furthest|next|beside|by|opposite|across|between|near|standing|sitting|lying|placed|located|you|where|to the (?:left|right) of)\b))");
+  std::size_t bowls = 0;
+  for (const auto& o : world.objects) bowls += o.name.ends_with(" bowl");
+  for (int guard = 0; bowls > 1 && guard < 4 && search(s, m, bare_bowl, {"the bowl"}); ++guard) {
+    static const Regex named_bowl(R"(\b(?:red|blue|yellow|green) bowl\b)");
+    const std::string before = m.prefix().str();
+    std::string last;
+    for (RegexIterator it(before.begin(), before.end(), named_bowl), e; it != e; ++it)
+      last = it->str();
+    if (last.empty() || !world.object(last)) break;
+    s = before + "the " + last + m.suffix().str();
+  }
   // "the bowl that is not red": the one bowl of another colour; not grounded when several are.
   static const Regex bowl_not(
       R"(\bthe bowl (?:that|which) (?:is not|isn't) (?:the )?(red|blue|yellow|green)(?: one)?\b)");

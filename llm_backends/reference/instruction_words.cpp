@@ -26,437 +26,520 @@ std::string reading::spelled_list(const std::vector<std::string>& colours,
 
 namespace {
 
+/// Lists of place words that share their head ("the left and right sides", "the top left and
+/// bottom right corners"), one place each, before place_words() reads the places.
+const std::vector<Rewrite>& split_place_lists() {
+  static const std::vector<Rewrite> table{
+      // "the left and right sides", "the top left and bottom right corners": one place
+      // each.
+      {Regex(R"(\b(top|bottom|left|right) and (?:the )?(top|bottom|left|right) (side|edge)s\b)"),
+       "$1 $3 and the $2 $3",
+       {" sides", " edges"}},
+      {Regex(
+           R"(\b((?:top|bottom|upper|lower)[ -](?:left|right)) and (?:the )?((?:top|bottom|upper|lower)[ -](?:left|right)) (corner)s\b)"),
+       "$1 $3 and the $2 $3",
+       {" corners"}},
+  };
+  return table;
+}
+
 /// Place words and spellings (upper/lower, edge, centre, onto, ...), applied in order after the
 /// lexical pass.
 const std::vector<Rewrite>& place_words() {
-  static const std::vector<Rewrite>
-      table{
-          // "the upper left-hand corner", "the two right-hand corners": the corner of that
-          // side.
-          {Regex(R"(\b(left|right)-hand (corners?)\b)"), "$1 $2", {"-hand"}},
-          // Counts as digits: "all 4 blocks", "2 different corners", "a 3-level tower".
-          {Regex(R"(\b1(?=[ -][a-z]))"), "one", {"1"}},
-          {Regex(R"(\b2(?=[ -][a-z]))"), "two", {"2"}},
-          {Regex(R"(\b3(?=[ -][a-z]))"), "three", {"3"}},
-          {Regex(R"(\b4(?=[ -][a-z]))"), "four", {"4"}},
-          // "the bottom corner other than the bottom right one": the one that is not it.
-          {Regex(
-               R"(\bthe (top|bottom|left|right) (corner|side) (?:other than|apart from|besides|except|but not|different from) the )"),
-           "the $1 $2 that is not the ",
-           {"other than", "apart from", "besides", "except", "but not", "different from"}},
-          // "the left and right sides", "the top left and bottom right corners": one place each.
-          {Regex(
-               R"(\b(top|bottom|left|right) and (?:the )?(top|bottom|left|right) (side|edge)s\b)"),
-           "$1 $3 and the $2 $3",
-           {" sides", " edges"}},
-          {Regex(
-               R"(\b((?:top|bottom|upper|lower)[ -](?:left|right)) and (?:the )?((?:top|bottom|upper|lower)[ -](?:left|right)) (corner)s\b)"),
-           "$1 $3 and the $2 $3",
-           {" corners"}},
-          // Contractions of "is" in relative clauses: "the block that's on the left side".
-          {Regex(R"(\b(that|which|what|whatever|whichever|it|one)'s\b)"), "$1 is", {"'s"}},
-          {Regex(R"(\b(anticlockwise|counter clockwise|counter-clockwise|widdershins)\b)"),
-           "counterclockwise",
-           {"anticlockwise", "counter"}},
-          // Compass points as seen on the table's plan (north is the far side) and -most forms.
-          {Regex(R"(\b(?:north|northern)[- ]?(?:west|western)\b)"), "top left", {"north"}},
-          {Regex(R"(\b(?:north|northern)[- ]?(?:east|eastern)\b)"), "top right", {"north"}},
-          {Regex(R"(\b(?:south|southern)[- ]?(?:west|western)\b)"), "bottom left", {"south"}},
-          {Regex(R"(\b(?:south|southern)[- ]?(?:east|eastern)\b)"), "bottom right", {"south"}},
-          {Regex(R"(\b(?:north|northern|northmost)\b)"), "top", {"north"}},
-          {Regex(R"(\b(?:south|southern|southmost)\b)"), "bottom", {"south"}},
-          {Regex(R"(\b(?:west|western|westmost|leftmost|left-most)\b)"),
-           "left",
-           {"west", "leftmost", "left-most"}},
-          {Regex(R"(\b(?:east|eastern|eastmost|rightmost|right-most)\b)"),
-           "right",
-           {"east", "rightmost", "right-most"}},
-          // A move by one spot in a direction: "one place to the left", "a square up".
-          {Regex(
-               R"(\b(?:one|a|1|a single) (?:spot|place|position|square|step|space|cell)(?: over)? (?:to the |towards the |in the direction of the )?(left|right|up|down|upward|upwards|downward|downwards|forward|forwards|back|backward|backwards)\b)"),
-           "one step $1",
-           {"one ", "a ", "1 "}},
-          {Regex(R"(\bcolou?r(ed|s)?\b)"), "colour$1", {"colo"}},
-          {Regex(R"(\b(?:far|extreme|very) (left|right)\b)"), "$1", {"far ", "extreme ", "very "}},
-          // "a two-block tower": a tower (its count is in its levels; "two" is no count of
-          // corners).
-          {Regex(
-               R"(\b(?:two|three|four|2|3|4)[- ](?:block|cube|box|level|storey|story|tier|piece|high) (tower|stack|pile|heap)\b)"),
-           "$1",
-           {"-", "two ", "three ", "four "}},
-          // "the opposite side from X": the side opposite X.
-          {Regex(R"(\bthe opposite (side|corner|spot) (?:from|to) )"),
-           "the $1 opposite ",
-           {"opposite "}},
-          {Regex(R"(\bback (to|in|into|on|onto|at|where)\b)"), "$1", {"back "}},
-          {Regex(
-               R"(,? (?:in any order|in whatever order|in no particular order|in any sequence|in either order|either way round|either way around|whichever way round|in either arrangement)\b)"),
-           "",
-           {" order", " sequence", " round", " around", " arrangement"}},
-          // "; the order does not matter", ", it doesn't matter which order": what "in any order"
-          // says.
-          {Regex(
-               R"([,;] (?:and )?(?:(?:the )?(?:order|sequence|arrangement) (?:does not|doesn't|do not|don't|need not|needn't|will not|won't) matter|(?:it )?(?:does not|doesn't) matter (?:in )?(?:which|what) (?:order|way round|sequence))\b)"),
-           "",
-           {"matter"}},
-          // "whichever bottom corner is not the bottom right one": the corner that is not it.
-          {Regex(R"(\bwhichever ((?:[a-z]+ )?(?:corner|side|spot|block|bowl)s?) (is|are)\b)"),
-           "the $1 that $2",
-           {"whichever "}},
-          // A fronted exception: "except for the green block, stack the blocks ..." -> "stack all
-          // the blocks except the green block ...".
-          {Regex(
-               R"((^|[.;] )(?:except for|except|apart from|other than|besides|excluding|with the exception of|but for|leaving out|leaving aside|setting aside) (the (?:red|blue|yellow|green) (?:block|one)),? ([a-z]+) (?:all )?(?:of )?the (?:other )?blocks\b)"),
-           "$1$3 all the blocks except $2",
-           {"except", "apart", "other than", "besides", "excluding", "but for", "leaving",
-            "setting"}},
-          // "using all four blocks, build a tower: ..." -> "build a tower: ...": the levels name
-          // the
-          // blocks (also "use all 4 blocks to build ...", "with all the blocks, make ...").
-          {Regex(
-               R"(\b(?:using|with|from|use|take) (?:all )?(?:of )?(?:the )?(?:four |4 )?blocks,? (?:to )?(build|make|stack|pile|erect|assemble|form|construct)\b)"),
-           "$1",
-           {"using", "with", "from", "use", "take"}},
-          {Regex(R"(\b(?:top|upper|far)most\b)"), "top", {"most"}},
-          {Regex(R"(\b(?:bottom|lower|near)most\b)"), "bottom", {"most"}},
-          // Before far/near/front name the top and bottom of the table: relations to a landmark
-          // ("in front of the green block" is the spot nearer the bottom, "near the bowl"
-          // beside
-          // it, "far from the bowl" the spot farthest from it).
-          {Regex(R"(\bin front of\b)"), "below", {"front of"}},
-          {Regex(R"(\bnear(?: to)? (the|it|them|that)\b)"), "next to $1", {"near"}},
-          {Regex(R"(\bfar (?:away )?from\b)"), "farthest from", {"far "}},
-          {Regex(R"(\b(upper|far|rear|back)\b)"), "top", {"upper", "far", "rear", "back"}},
-          {Regex(R"(\b(lower|near|front)\b)"), "bottom", {"lower", "near", "front"}},
-          {Regex(R"(\b(top|bottom)-(left|right)\b)"), "$1 $2", {"top-", "bottom-"}},
-          {Regex(R"(\b(left|right) (top|bottom)\b)"),
-           "$2 $1",
-           {"left top", "left bottom", "right top", "right bottom"}},
-          {Regex(R"(\b(top|bottom) (left|right) (edge|corners?|angle|spot|end)\b)"),
-           "$1 $2 corner",
-           {"top left", "top right", "bottom left", "bottom right"}},
-          {Regex(R"(\b(top|bottom) (left|right)\b(?! corner))"),
-           "$1 $2 corner",
-           {"top left", "top right", "bottom left", "bottom right"}},
-          {Regex(R"(\b(top|bottom|left|right) (edge|end|border)\b)"),
-           "$1 side",
-           {" edge", " end", " border"}},
-          {Regex(R"(\b(top|bottom|left|right)-hand (?:side|edge|end|border)\b)"),
-           "$1 side",
-           {"-hand "}},
-          {Regex(R"(\b(left|right)-hand\b)"), "$1", {"-hand"}},
-          {Regex(R"(\b(centre|center|central|centered|centred)\b)"), "middle", {"cent"}},
-          {Regex(R"(\b(onto|on to|on top of|atop|upon)\b)"),
-           "on",
-           {"onto", "on to", "on top of", "atop", "upon"}},
-          // "the top of the table", "the left of the kitchen counter": its sides.
-          {Regex(
-               R"(\bthe (top|bottom|left|right) of the ((?:living room |kitchen )?(?:table|counter))\b)"),
-           "the $1 side of the $2",
-           {" of the table", " of the counter", " of the living", " of the kitchen"}},
-          // "the corner to its right": the corner beside the place just named.
-          {Regex(
-               R"(\bthe (corner|side|spot) (?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
-           "the $1 to the $2 of it",
-           {"its ", "their "}},
-          // "..., stacked with green on top": the clause is a stack.
-          {Regex(
-               R"(, (?:stacked|stack|piled|pile|heaped|heap|stacking them|piling them)(?: up)? with )"),
-           " in a stack with ",
-           {"stack", "pile", "heap", "piling"}},
-          // "to its right", "on their left": the spot beside the object just named.
-          {Regex(R"(\b(?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
-           "on the spot to the $1 of it",
-           {"its ", "their "}},
-          // A place by its direction from the latest place named: "the next corner to the left"
-          // (of it), "one corner clockwise", "the next corner counterclockwise" (from it).
-          {Regex(
-               R"(\bthe (?:next |adjacent |neighbouring |neighboring )?(corner|side|spot) (?:to|on) the (left|right)\b(?!(?: |-)(?:side|corner|hand|of)\b))"),
-           "the $1 to the $2 of it",
-           {"to the left", "to the right", "on the left", "on the right"}},
-          {Regex(
-               R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |more )?(clockwise|counterclockwise)\b)"),
-           "to the next corner $1 from it",
-           {"one corner", "a corner"}},
-          // A corner or spots away in a direction from the latest place named: "one corner to
-          // the
-          // right", "two spots down" (the spot below the spot below it); "two corners away from
-          // X"
-          // (either way round: the opposite corner), "one corner away from X" (a neighbouring
-          // one).
-          {Regex(
-               R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |over )?(?:to the |towards the )?(left|right)\b(?! (?:of|side|corner)\b))"),
-           "on the corner to the $1 of it",
-           {"one corner", "a corner"}},
-          {Regex(
-               R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:over )?(?:to the |towards the )?(left|right)\b(?! (?:of|side|corner)\b))"),
-           "on the spot to the $1 of the spot to the $1 of it",
-           {"two ", "2 "}},
-          {Regex(
-               R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:over )?(?:to the |towards the )?(left|right) of\b)"),
-           "on the spot to the $1 of the spot to the $1 of",
-           {"two ", "2 "}},
-          {Regex(
-               R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:further )?(up|upwards|down|downwards) from\b)"),
-           "on the spot $1 the spot $1",
-           {"two ", "2 "}},
-          {Regex(
-               R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:further )?(up|upwards|down|downwards)\b)"),
-           "on the spot $1 the spot $1 it",
-           {"two ", "2 "}},
-          {Regex(R"(\bthe spot (?:up|upwards) )"), "the spot above ", {"spot up"}},
-          {Regex(R"(\bthe spot (?:down|downwards) )"), "the spot below ", {"spot down"}},
-          {Regex(R"(\b(?:(?:to|on|at) )?(?:the )?(?:two|2) corners away from\b)"),
-           "on the corner opposite",
-           {"corners away"}},
-          {Regex(R"(\b(?:(?:to|on|at) )?(?:the )?(?:one|a) corner away from\b)"),
-           "on the corner adjacent to",
-           {"corner away"}},
-          // The middle of a half of the table is that side's spot.
-          {Regex(
-               R"(\bthe (?:middle|centre|center) of the (left|right|top|bottom|upper|lower|far|near) half\b(?: of the (?:table|counter))?)"),
-           "the $1 side",
-           {" half"}},
-          // Counted steps around the corners: "the second corner clockwise from X", "the corner
-          // two steps counterclockwise from X", "two corners further clockwise" (from it): the
-          // next corner of the next corner.
-          {
-              Regex(R"(\bthe (?:second|2nd) corner (?:going |moving |when going )?(clockwise|counterclockwise) (?:from|after|of)\b|\bthe corner (?:two|2) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?(clockwise|counterclockwise) (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:two|2) corners (?:further |farther |more |over |along |around )?(clockwise|counterclockwise) (?:from|after|of)\b)"),
-              "the next corner $1$2$3 from the next corner $1$2$3 from",
-              {"second", "2nd", "two", "2 "}},
-          // Three corners one way are the next corner the other way.
-          {Regex(
-               R"(\bthe (?:third|3rd) corner (?:going |moving |when going )?clockwise (?:from|after|of)\b|\bthe corner (?:three|3) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?clockwise (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?clockwise (?:from|after|of)\b)"),
-           "the next corner counterclockwise from",
-           {"third", "3rd", "three", "3 "}},
-          {Regex(
-               R"(\bthe (?:third|3rd) corner (?:going |moving |when going )?counterclockwise (?:from|after|of)\b|\bthe corner (?:three|3) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?counterclockwise (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?counterclockwise (?:from|after|of)\b)"),
-           "the next corner clockwise from",
-           {"third", "3rd", "three", "3 "}},
-          {Regex(
-               R"(\b(?:(?:to|on|at) )?(?:two|2) corners (?:further |farther |more |over |along |around )?(clockwise|counterclockwise)\b)"),
-           "to the next corner $1 from the next corner $1 from it",
-           {"two corners", "2 corners"}},
-          {Regex(
-               R"(\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?clockwise\b)"),
-           "to the next corner counterclockwise from it",
-           {"three corners", "3 corners"}},
-          {Regex(
-               R"(\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?counterclockwise\b)"),
-           "to the next corner clockwise from it",
-           {"three corners", "3 corners"}},
-          {Regex(
-               R"(\bthe first corner (?:going |moving |when going )?(clockwise|counterclockwise) (from|after|of)\b)"),
-           "the next corner $1 $2",
-           {"first corner"}},
-          {Regex(
-               R"(\bthe (?:next|following|adjacent) (corner|side) (clockwise|counterclockwise)\b(?! (?:after|from|of|to)\b))"),
-           "the next $1 $2 from it",
-           {"next", "following", "adjacent"}},
-          // "the corner to the left of X": the relation of the place, not the spot beside X.
-          {Regex(
-               R"(\b(corner|side|spot|place|position|square|point) (that is |which is |lying )?(directly |just |immediately )?(?:to|on|at) the (left|right) of\b)"),
-           "$1 $2$3$4 of",
-           {"left of", "right of"}},
-          // A bare side: "on the left", "to the right" (not "to the left of", "the left
-          // corner").
-          {Regex(
-               R"(\b(on|at|to|in|towards|toward) the (left|right)\b(?!(?: |-)(?:side|corner|corners|hand|of|edge|end|border|bottom|top))(?!-))"),
-           "$1 the $2 side",
-           {"the left", "the right"}},
-          // A corner by the side it is on and its end: "the left end of the bottom side", "the
-          // right corner of the top side", "the bottom side, to the right", "the bottom corner
-          // on the left".
-          {Regex(R"(\b(left|right) (?:end|corner|part|half|side) of the (top|bottom) side\b)"),
-           "$2 $1 corner",
-           {" of the top side", " of the bottom side"}},
-          {Regex(R"(\b(top|bottom) (?:end|corner|part|half|side) of the (left|right) side\b)"),
-           "$1 $2 corner",
-           {" of the left side", " of the right side"}},
-          // A side followed by another whole spot is two places, not one corner: "move it from
-          // the top side to the left side", "the block on the left side onto the top right
-          // corner" (only "the bottom side, to the right side", with its comma, is a corner).
-          {Regex(
-               R"(\b((?:the|a|an|one|any|either|each|that|this|its|other|same) )(top|bottom) (?:corner,? (?:to|on|at|towards|toward) the (left|right)(?: side| end)?|side(?:,? (?:to|on|at|towards|toward) the (left|right)(?: end)?|, (?:to|on|at|towards|toward) the (left|right) side))\b(?! of\b)(?! (?:side|corner)\b))"),
-           "$1$2 $3$4$5 corner",
-           {"the left", "the right"}},
-          {Regex(
-               R"(\b((?:the|a|an|one|any|either|each|that|this|its|other|same) )(left|right) (?:corner,? (?:to|on|at|towards|toward) the (top|bottom)(?! (?:left|right)\b)(?: side| end)?|side(?:,? (?:to|on|at|towards|toward) the (top|bottom)(?! (?:left|right)\b)(?: end)?|, (?:to|on|at|towards|toward) the (top|bottom) side))\b(?! of\b)(?! (?:side|corner)\b))"),
-           "$1$3$4$5 $2 corner",
-           {"the top", "the bottom"}},
-          {Regex(
-               R"(\b(the |a |any |one )corner (?:at|on|in) the ((?:top|bottom) (?:left|right) corner)\b)"),
-           "$1$2",
-           {"corner at", "corner on", "corner in"}},
-          // A cell of the grid by its row and its column word: "the top middle", "the middle
-          // left spot", "the bottom-centre square" (the middle of a side is that side).
-          {Regex(
-               R"(\b(top|bottom|left|right)[- ]middle\b(?! of\b(?! the (?:living room |kitchen )?(?:table|counter)\b))(?: (?:spot|place|position|square|cell|point))?)"),
-           "$1 side",
-           {" middle", "-middle"}},
-          {Regex(
-               R"(\bmiddle[- ](top|bottom|left|right)\b(?! (?:corner|side|of|next|by|beside|above|below|hand)\b)(?!-)(?: (?:spot|place|position|square|cell|point))?)"),
-           "$1 side",
-           {"middle ", "middle-"}},
-          {Regex(R"(\b(inside|into|within)\b)"), "in", {"inside", "into", "within"}},
-          // Wishes and checks are the instruction itself: "make sure that A is on S", "I want A
-          // on S".
-          {Regex(
-               R"((^|[.;:] |, then |, and |, )(?:please )?(?:make sure|ensure|see to it|i want|i would like|i'd like|we want|we need|i need|arrange it so|arrange things so)(?: that)? )"),
-           "$1",
-           {"sure", "ensure", "see to it", "want", "like", "need", "arrange it", "arrange things"}},
-          // "both" before a place: the objects go there together ("A and B both on the top
-          // side").
-          {Regex(
-               R"(\b(?:the )?(?:two )?corners,? (?:that are |which are |that lie |lying )?(?:both )?(?:on|at|along|of) the (top|bottom|left|right) (?:side|edge)\b)"),
-           "the two $1 corners",
-           {"corners"}},
-          {Regex(R"(\b(corners?),? both (?:on|at|along) the (top|bottom|left|right) side\b)"),
-           "$2 $1",
-           {"both"}},
-          // The objects just named together: "put both of them on the middle", "stack both on
-          // X".
-          {Regex(
-               R"(\b(put|place|stack|move|set|pile|bring|carry|take) (?:both of them|the two of them|both(?! (?:the|of the|red|blue|yellow|green|blocks|bowls)\b)|the pair|the stack|the tower|the pile|the whole stack|the whole tower|all of them)\b)"),
-           "$1 them",
-           {"both", "two of them", "pair", "stack", "tower", "pile", "all of them"}},
-          {Regex(R"(\bboth (on|in|at) )"), "$1 ", {"both "}},
-          // Possessives of areas: "the kitchen counter's top right corner".
-          {Regex(
-               R"(\bthe ((?:living room |kitchen )?(?:table|counter))'s ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)\b)"),
-           "the $2 of the $1",
-           {"'s "}},
-          {Regex(
-               R"(\bthe ((?:living room |kitchen )?(?:table|counter))'s (top|bottom|left|right)\b(?! (?:side|corner|left|right)\b))"),
-           "the $2 side of the $1",
-           {"'s "}},
-          // Sequence words are clause joiners: "first", "next", "finally", "after that".
-          {Regex(
-               R"((^|[.;:] )(?:first|firstly|first of all|second|secondly|third|thirdly|fourth|next(?! to\b)|finally|lastly|last|then|afterwards|after that|after this|subsequently|to begin|to begin with|to start|to start with|start by|begin by|in the end|to finish|at last)(?:,)? )"),
-           "$1",
-           {"first", "second", "third", "fourth", "next", "final", "last", "then", "after",
-            "subsequently", "to begin", "to start", "start by", "begin by", "in the end",
-            "to finish"}},
-          {Regex(
-               R"(,? (?:and )?(?:next(?! to\b)(?! (?:corner|side|spot|one|place|position|square)\b)|finally|lastly|afterwards|after that|after this|subsequently|once that is done|when that is done|once you have done that|once this is done|when you are done|having done that|after doing that|in the end|to finish|second(?! (?:corner|side|spot|one|place|position|square|row|column)\b)|secondly|third(?! (?:corner|side|spot|one|place|position|square|row|column)\b)|thirdly),? )"),
-           ", then ",
-           {"next", "final", "last", "after", "subsequently", "once", "when", "having",
-            "in the end", "to finish", "second", "third"}},
-          // "the top right one" (after corners are named): that corner.
-          {Regex(R"(\b((?:top|bottom) (?:left|right) corner) one\b)"), "$1", {" one"}},
-          // "the side (directly) opposite" said last: the opposite side of where the object is.
-          {Regex(
-               R"(\bthe (corner|side) (?:directly |diagonally |exactly |right |just )?opposite(?= *(?:$|[.;,]| and\b| then\b))(?! (?:to|of|from|the|it|that)\b))"),
-           "the opposite $1",
-           {"opposite"}},
-          // A fronted participial phrase of a sequence ("going around the corners
-          // counterclockwise
-          // from the top right corner, place A, B, C and D in that order") goes after its
-          // clause.
-          {Regex(
-               R"((^|[.;:] )((?:going|moving|starting|beginning|working|travelling|traveling|counting|proceeding) [^,.;]+), ([^.;]+))"),
-           "$1$3 $2",
-           {"going", "moving", "starting", "beginning", "working", "travel", "counting",
-            "proceeding"}},
-          // "there is a block in the green bowl; take it out and ...": take the block in it.
-          {Regex(
-               R"((^|[.;:] |, )there (?:is|are) (?:a|an|one) (block|cube|object|thing) (in|on|inside|underneath|under|below|beneath|on top of|next to|beside) the ([^,.;]+?)[;,.]? (?:and )?(take|lift|remove|pick|grab|get|put|move|place|set|stack|bring) (?:it|that (?:block|cube|one)|this (?:block|cube|one))(?: out| off| up)?(?: of (?:it|there|the [a-z ]+?))?(?= and\b| then\b| to\b| on\b| onto\b| in\b| into\b|,|;|\.|$))"),
-           "$1$5 the $2 $3 the $4",
-           {"there "}},
-          // Two objects as the subject of an exchange: "the red and yellow blocks (should)
-          // change
-          // places", "have the red block and the blue block trade positions", "let A swap
-          // places with B".
-          {Regex(
-               R"(\b(?:have |let |make )?the (red|blue|yellow|green) and (?:the )?(red|blue|yellow|green) (block|bowl)s (?:should |must |need to |have to |are to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:their )?(?:places|positions|spots|locations|sides|corners)(?: with each other| with one another)?\b)"),
-           "swap the $1 and the $2 $3s",
-           {"places", "positions", "spots", "locations", "sides", "corners"}},
-          {Regex(
-               R"(\b(?:have |let |make )?(the (?:red|blue|yellow|green) (?:block|bowl)) and (the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |need to |have to |are to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:their )?(?:places|positions|spots|locations|sides|corners)(?: with each other| with one another)?\b)"),
-           "swap $1 and $2",
-           {"places", "positions", "spots", "locations", "sides", "corners"}},
-          {Regex(
-               R"(\b(?:have |let |make )?(the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |needs to |has to |is to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:its )?(?:places|positions|spots|locations|place|position|spot|location) with (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
-           "swap $1 and $2",
-           {" with "}},
-          // A place as the subject: "the top left corner should hold / get the red block".
-          {Regex(
-               R"((^|[.;:] |, then |, and |, | and )the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)( of the (?:living room table|kitchen counter|table|counter))? (?:(?:should |must |will |is to |needs to |has to |ought to )(?:hold|get|receive|take|have|contain|carry|host|be occupied by|be taken by|be given)|holds|gets|receives|is given) (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
-           "$1put $4 on the $2$3",
-           {"hold", "get", "receive", "take", "have", "has", "contain", "carr", "host", "occupied",
-            "taken", "given"}},
-          // Negated colours joined: "neither red nor blue", "not red and not blue", "non-red".
-          {Regex(R"(\bneither (red|blue|yellow|green) nor (red|blue|yellow|green)\b)"),
-           "not $1 or $2",
-           {"neither"}},
-          {Regex(
-               R"(\bnot (red|blue|yellow|green),? (?:and|or|nor) (?:not |also not )?(red|blue|yellow|green)\b)"),
-           "not $1 or $2",
-           {"not "}},
-          // The places the text leaves after the others it names: "the others on the remaining
-          // corners", "each of the rest on one of the other sides" (separate ones, not those
-          // taken).
-          {Regex(
-               R"(\b(on|in|at|to) (?:one of )?the (?:remaining|other|free|empty|unused|leftover|rest of the|three other|other three|three remaining|remaining three|two other|other two|two remaining|remaining two) (corners|sides)\b)"),
-           "$1 separate $2",
-           {"remaining", "other", "free", "empty", "unused", "leftover", "rest of"}},
-          // Everything but one object: "all but the green block", "everything except the red
-          // one".
-          {Regex(
-               R"(\b(?:all|everything|every one) (?:but|except|except for|save|apart from|other than|besides|bar) (?=the (?:red|blue|yellow|green)\b))"),
-           "all the blocks except ",
-           {"all ", "every"}},
-          // What stays where it is, said as a participle: ", leaving the others where they
-          // are".
-          {Regex(
-               R"(,? (?:and |while |but )?(?:leaving|keeping|leave|keep) (?:all )?(?:the other (?:blocks|ones|objects)|the others|the rest(?: of the blocks)?|everything else|every other block|all other blocks|the remaining blocks)(?: (?:where they are|where they stand|in place|in their places|as they are|alone|untouched|unmoved|where they were|be))\b)"),
-           "",
-           {"leav", "keep"}},
-          // An object by what it is on now: "the block currently on S", "the block that is now
-          // lying on S", "the block you see on S", "the block located on S".
-          {Regex(
-               R"(\b(the (?:block|one|object|thing|stack|tower|pile)|whichever block|whatever block|whatever)(?: (?:that|which))?(?: (?:is|are)(?= (?:now|currently|presently|still|already|right now|at the moment|at present)\b))?(?: (?:you (?:can )?see|is located|is found|is positioned|located|found|positioned|is placed|placed|you find))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))?(?: (?:is|sits|stands|lies|rests|is sitting|is standing|is lying|is resting|sitting|standing|lying|resting))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))? (on|in|at) the\b)"),
-           "$1 $2 the",
-           {"now", "currently", "presently", "still", "already", "moment", "present", "see",
-            "located", "found", "positioned", "placed", "find"}},
-          // "the corner directly above that": above the place just named.
-          {Regex(
-               R"(\b(above|below|beneath|under|beside|opposite|across from|left of|right of) that\b(?! (?:corner|side|spot|one|block|bowl|place)))"),
-           "$1 it",
-           {" that"}},
-          // "on the top side, beside it": the place is said; "beside it" agrees with it.
-          {Regex(
-               R"(\b((?:on|in|at) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)),? (?:beside|next to|alongside|adjacent to|by) (?:it|them)(?= *(?:$|[.;,]| and\b| then\b)))"),
-           "$1",
-           {"beside", "next to", "alongside", "adjacent", " by "}},
-          // "the left bowl", "the top right bowl": the bowl on that spot (where the text puts one,
-          // else where one stands).
-          {Regex(R"(\bthe (top|bottom|left|right) bowl\b)"), "the bowl on the $1 side", {" bowl"}},
-          {Regex(R"(\bthe ((?:top|bottom) (?:left|right) corner|middle) bowl\b)"),
-           "the bowl on the $1",
-           {" bowl"}},
-          // "ordered alphabetically by colour": in alphabetical order of the colours.
-          {Regex(
-               R"(,? (?:(?:ordered|sorted|arranged|put|placed|stacked|piled) )?alphabetically(?: by (?:their |the )?(?:names of their )?colou?rs?)?\b)"),
-           " in alphabetical order of their colours",
-           {"alphabetically"}},
-          // "put the blocks ..., in this order: red, blue, ...": the order of the blocks.
-          {Regex(
-               R"(\b(put|arrange|place|set|position|stack|pile) (?:all )?the (?:four )?blocks\b([^.;:]*?),? in (?:this|the following|that|the) order:? ((?:red|blue|yellow|green)(?:(?:,|, and| and) (?:red|blue|yellow|green))+)\b)"),
-           "$1 the blocks in the order of $3$2",
-           {" order"}},
-          // "the yellow block should be at the bottom of a stack with ...": a stack with it at the
-          // bottom.
-          {Regex(
-               R"(\b(the (?:red|blue|yellow|green) block) (?:should|must|needs to|has to|is to|will) (?:be|go|sit|stand|end up) (?:at the bottom|at the base|lowest) of (?:a|the|one) (stack|tower|pile),? with )"),
-           "build a $2 with $1 at the bottom, ",
-           {"bottom of", "base of", "lowest of"}},
-          // "on top of that", "on that" (the object last placed): on it.
-          {Regex(
-               R"(\bon (?:that|this)(?= *(?:$|[.;,]| and\b| then\b))(?! (?:corner|side|spot|one)))"),
-           "on it",
-           {"on that", "on this"}},
-      };
+  static const std::vector<Rewrite> table{
+      // "the upper left-hand corner", "the two right-hand corners": the corner of that
+      // side.
+      {Regex(R"(\b(left|right)-hand (corners?)\b)"), "$1 $2", {"-hand"}},
+      // Counts as digits: "all 4 blocks", "2 different corners", "a 3-level tower".
+      {Regex(R"(\b1(?=[ -][a-z]))"), "one", {"1"}},
+      {Regex(R"(\b2(?=[ -][a-z]))"), "two", {"2"}},
+      {Regex(R"(\b3(?=[ -][a-z]))"), "three", {"3"}},
+      {Regex(R"(\b4(?=[ -][a-z]))"), "four", {"4"}},
+      // "the bottom corner other than the bottom right one": the one that is not it.
+      {Regex(
+           R"(\bthe (top|bottom|left|right) (corner|side) (?:other than|apart from|besides|except|but not|different from) the )"),
+       "the $1 $2 that is not the ",
+       {"other than", "apart from", "besides", "except", "but not", "different from"}},
+      // Contractions of "is" in relative clauses: "the block that's on the left side".
+      {Regex(R"(\b(that|which|what|whatever|whichever|it|one)'s\b)"), "$1 is", {"'s"}},
+      {Regex(R"(\b(anticlockwise|counter clockwise|counter-clockwise|widdershins)\b)"),
+       "counterclockwise",
+       {"anticlockwise", "counter"}},
+      // Compass points as seen on the table's plan (north is the far side) and -most forms.
+      {Regex(R"(\b(?:north|northern)[- ]?(?:west|western)\b)"), "top left", {"north"}},
+      {Regex(R"(\b(?:north|northern)[- ]?(?:east|eastern)\b)"), "top right", {"north"}},
+      {Regex(R"(\b(?:south|southern)[- ]?(?:west|western)\b)"), "bottom left", {"south"}},
+      {Regex(R"(\b(?:south|southern)[- ]?(?:east|eastern)\b)"), "bottom right", {"south"}},
+      {Regex(R"(\b(?:north|northern|northmost)\b)"), "top", {"north"}},
+      {Regex(R"(\b(?:south|southern|southmost)\b)"), "bottom", {"south"}},
+      {Regex(R"(\b(?:west|western|westmost|leftmost|left-most)\b)"),
+       "left",
+       {"west", "leftmost", "left-most"}},
+      {Regex(R"(\b(?:east|eastern|eastmost|rightmost|right-most)\b)"),
+       "right",
+       {"east", "rightmost", "right-most"}},
+      // A move by one spot in a direction: "one place to the left", "a square up".
+      {Regex(
+           R"(\b(?:one|a|1|a single) (?:spot|place|position|square|step|space|cell)(?: over)? (?:to the |towards the |in the direction of the )?(left|right|up|down|upward|upwards|downward|downwards|forward|forwards|back|backward|backwards)\b)"),
+       "one step $1",
+       {"one ", "a ", "1 "}},
+      {Regex(R"(\bcolou?r(ed|s)?\b)"), "colour$1", {"colo"}},
+      {Regex(R"(\b(?:far|extreme|very) (left|right)\b)"), "$1", {"far ", "extreme ", "very "}},
+      // "a two-block tower": a tower (its count is in its levels; "two" is no count of
+      // corners).
+      {Regex(
+           R"(\b(?:two|three|four|2|3|4)[- ](?:block|cube|box|level|storey|story|tier|piece|high) (tower|stack|pile|heap)\b)"),
+       "$1",
+       {"-", "two ", "three ", "four "}},
+      // "the opposite side from X": the side opposite X.
+      {Regex(R"(\bthe opposite (side|corner|spot) (?:from|to) )"),
+       "the $1 opposite ",
+       {"opposite "}},
+      {Regex(R"(\bback (to|in|into|on|onto|at|where)\b)"), "$1", {"back "}},
+      {Regex(
+           R"(,? (?:in any order|in whatever order|in no particular order|in any sequence|in either order|either way round|either way around|whichever way round|in either arrangement)\b)"),
+       "",
+       {" order", " sequence", " round", " around", " arrangement"}},
+      // "; the order does not matter", ", it doesn't matter which order": what "in any
+      // order"
+      // says.
+      {Regex(
+           R"([,;] (?:and )?(?:(?:the )?(?:order|sequence|arrangement) (?:does not|doesn't|do not|don't|need not|needn't|will not|won't) matter|(?:it )?(?:does not|doesn't) matter (?:in )?(?:which|what) (?:order|way round|sequence))\b)"),
+       "",
+       {"matter"}},
+      // "whichever bottom corner is not the bottom right one": the corner that is not it.
+      {Regex(R"(\bwhichever ((?:[a-z]+ )?(?:corner|side|spot|block|bowl)s?) (is|are)\b)"),
+       "the $1 that $2",
+       {"whichever "}},
+      // A fronted exception: "except for the green block, stack the blocks ..." -> "stack
+      // all
+      // the blocks except the green block ...".
+      {Regex(
+           R"((^|[.;] )(?:except for|except|apart from|other than|besides|excluding|with the exception of|but for|leaving out|leaving aside|setting aside) (the (?:red|blue|yellow|green) (?:block|one)),? ([a-z]+) (?:all )?(?:of )?the (?:other )?blocks\b)"),
+       "$1$3 all the blocks except $2",
+       {"except", "apart", "other than", "besides", "excluding", "but for", "leaving", "setting"}},
+      // "using all four blocks, build a tower: ..." -> "build a tower: ...": the levels
+      // name
+      // the
+      // blocks (also "use all 4 blocks to build ...", "with all the blocks, make ...").
+      {Regex(
+           R"(\b(?:using|with|from|use|take) (?:all )?(?:of )?(?:the )?(?:four |4 )?blocks,? (?:to )?(build|make|stack|pile|erect|assemble|form|construct)\b)"),
+       "$1",
+       {"using", "with", "from", "use", "take"}},
+      {Regex(R"(\b(?:top|upper|far)most\b)"), "top", {"most"}},
+      {Regex(R"(\b(?:bottom|lower|near)most\b)"), "bottom", {"most"}},
+      // Before far/near/front name the top and bottom of the table: relations to a landmark
+      // ("in front of the green block" is the spot nearer the bottom, "near the bowl"
+      // beside
+      // it, "far from the bowl" the spot farthest from it).
+      {Regex(R"(\bin front of\b)"), "below", {"front of"}},
+      {Regex(R"(\bnear(?: to)? (the|it|them|that)\b)"), "next to $1", {"near"}},
+      {Regex(R"(\bfar (?:away )?from\b)"), "farthest from", {"far "}},
+      {Regex(R"(\b(upper|far|rear|back)\b)"), "top", {"upper", "far", "rear", "back"}},
+      {Regex(R"(\b(lower|near|front)\b)"), "bottom", {"lower", "near", "front"}},
+      {Regex(R"(\b(top|bottom)-(left|right)\b)"), "$1 $2", {"top-", "bottom-"}},
+      {Regex(R"(\b(left|right) (top|bottom)\b)"),
+       "$2 $1",
+       {"left top", "left bottom", "right top", "right bottom"}},
+      {Regex(R"(\b(top|bottom) (left|right) (edge|corners?|angle|spot|end)\b)"),
+       "$1 $2 corner",
+       {"top left", "top right", "bottom left", "bottom right"}},
+      {Regex(R"(\b(top|bottom) (left|right)\b(?! corner))"),
+       "$1 $2 corner",
+       {"top left", "top right", "bottom left", "bottom right"}},
+      {Regex(R"(\b(top|bottom|left|right) (edge|end|border)\b)"),
+       "$1 side",
+       {" edge", " end", " border"}},
+      {Regex(R"(\b(top|bottom|left|right)-hand (?:side|edge|end|border)\b)"),
+       "$1 side",
+       {"-hand "}},
+      {Regex(R"(\b(left|right)-hand\b)"), "$1", {"-hand"}},
+      {Regex(R"(\b(centre|center|central|centered|centred)\b)"), "middle", {"cent"}},
+      {Regex(R"(\b(onto|on to|on top of|atop|upon)\b)"),
+       "on",
+       {"onto", "on to", "on top of", "atop", "upon"}},
+      // "the top of the table", "the left of the kitchen counter": its sides.
+      {Regex(
+           R"(\bthe (top|bottom|left|right) of the ((?:living room |kitchen )?(?:table|counter))\b)"),
+       "the $1 side of the $2",
+       {" of the table", " of the counter", " of the living", " of the kitchen"}},
+      // "the corner to its right": the corner beside the place just named.
+      {Regex(
+           R"(\bthe (corner|side|spot) (?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
+       "the $1 to the $2 of it",
+       {"its ", "their "}},
+      // "..., stacked with green on top": the clause is a stack.
+      {Regex(
+           R"(, (?:stacked|stack|piled|pile|heaped|heap|stacking them|piling them)(?: up)? with )"),
+       " in a stack with ",
+       {"stack", "pile", "heap", "piling"}},
+      // "the left side of the table and ... to its right side": the table's side.
+      {Regex(
+           R"((\bof the ((?:living room |kitchen )?(?:table|counter))\b[^.;]*?\b(?:to|on|at|in|against|by|along)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
+       "$1 the $3 side of the $2",
+       {"its ", "their "}},
+      // "to its right", "on their left": the spot beside the object just named.
+      {Regex(R"(\b(?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
+       "on the spot to the $1 of it",
+       {"its ", "their "}},
+      // A place by its direction from the latest place named: "the next corner to the left"
+      // (of it), "one corner clockwise", "the next corner counterclockwise" (from it).
+      {Regex(
+           R"(\bthe (?:next |adjacent |neighbouring |neighboring )?(corner|side|spot) (?:to|on) the (left|right)\b(?!(?: |-)(?:side|corner|hand|of)\b))"),
+       "the $1 to the $2 of it",
+       {"to the left", "to the right", "on the left", "on the right"}},
+      // "one corner clockwise from X", "one corner to the left of X": from X.
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |more )?(clockwise|counterclockwise) (?:from|of|after) )"),
+       "to the next corner $1 from ",
+       {"one corner", "a corner"}},
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |over )?(?:to the |towards the )?(left|right) of )"),
+       "on the corner to the $1 of ",
+       {"one corner", "a corner"}},
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |more )?(clockwise|counterclockwise)\b)"),
+       "to the next corner $1 from it",
+       {"one corner", "a corner"}},
+      // A corner or spots away in a direction from the latest place named: "one corner to
+      // the
+      // right", "two spots down" (the spot below the spot below it); "two corners away from
+      // X"
+      // (either way round: the opposite corner), "one corner away from X" (a neighbouring
+      // one).
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |over )?(?:to the |towards the )?(left|right)\b(?! (?:of|side|corner)\b))"),
+       "on the corner to the $1 of it",
+       {"one corner", "a corner"}},
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:over )?(?:to the |towards the )?(left|right)\b(?! (?:of|side|corner)\b))"),
+       "on the spot to the $1 of the spot to the $1 of it",
+       {"two ", "2 "}},
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:over )?(?:to the |towards the )?(left|right) of\b)"),
+       "on the spot to the $1 of the spot to the $1 of",
+       {"two ", "2 "}},
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:further )?(up|upwards|down|downwards) from\b)"),
+       "on the spot $1 the spot $1",
+       {"two ", "2 "}},
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:further )?(up|upwards|down|downwards)\b)"),
+       "on the spot $1 the spot $1 it",
+       {"two ", "2 "}},
+      {Regex(R"(\bthe spot (?:up|upwards) )"), "the spot above ", {"spot up"}},
+      {Regex(R"(\bthe spot (?:down|downwards) )"), "the spot below ", {"spot down"}},
+      {Regex(R"(\b(?:(?:to|on|at) )?(?:the )?(?:two|2) corners away from\b)"),
+       "on the corner opposite",
+       {"corners away"}},
+      {Regex(R"(\b(?:(?:to|on|at) )?(?:the )?(?:one|a) corner away from\b)"),
+       "on the corner adjacent to",
+       {"corner away"}},
+      // The middle of a half of the table is that side's spot.
+      {Regex(
+           R"(\bthe (?:middle|centre|center) of the (left|right|top|bottom|upper|lower|far|near) half\b(?: of the (?:table|counter))?)"),
+       "the $1 side",
+       {" half"}},
+      // Counted steps around the corners: "the second corner clockwise from X", "the corner
+      // two steps counterclockwise from X", "two corners further clockwise" (from it): the
+      // next corner of the next corner.
+      {Regex(
+           R"(\bthe (?:second|2nd) corner (?:going |moving |when going )?(clockwise|counterclockwise) (?:from|after|of)\b|\bthe corner (?:two|2) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?(clockwise|counterclockwise) (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:two|2) corners (?:further |farther |more |over |along |around )?(clockwise|counterclockwise) (?:from|after|of)\b)"),
+       "the next corner $1$2$3 from the next corner $1$2$3 from",
+       {"second", "2nd", "two", "2 "}},
+      // Three corners one way are the next corner the other way.
+      {Regex(
+           R"(\bthe (?:third|3rd) corner (?:going |moving |when going )?clockwise (?:from|after|of)\b|\bthe corner (?:three|3) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?clockwise (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?clockwise (?:from|after|of)\b)"),
+       "the next corner counterclockwise from",
+       {"third", "3rd", "three", "3 "}},
+      {Regex(
+           R"(\bthe (?:third|3rd) corner (?:going |moving |when going )?counterclockwise (?:from|after|of)\b|\bthe corner (?:three|3) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?counterclockwise (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?counterclockwise (?:from|after|of)\b)"),
+       "the next corner clockwise from",
+       {"third", "3rd", "three", "3 "}},
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:two|2) corners (?:further |farther |more |over |along |around )?(clockwise|counterclockwise)\b)"),
+       "to the next corner $1 from the next corner $1 from it",
+       {"two corners", "2 corners"}},
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?clockwise\b)"),
+       "to the next corner counterclockwise from it",
+       {"three corners", "3 corners"}},
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?counterclockwise\b)"),
+       "to the next corner clockwise from it",
+       {"three corners", "3 corners"}},
+      {Regex(
+           R"(\bthe first corner (?:going |moving |when going )?(clockwise|counterclockwise) (from|after|of)\b)"),
+       "the next corner $1 $2",
+       {"first corner"}},
+      {Regex(
+           R"(\bthe (?:next|following|adjacent) (corner|side) (clockwise|counterclockwise)\b(?! (?:after|from|of|to)\b))"),
+       "the next $1 $2 from it",
+       {"next", "following", "adjacent"}},
+      // "the corner to the left of X": the relation of the place, not the spot beside X.
+      {Regex(
+           R"(\b(corner|side|spot|place|position|square|point) (that is |which is |lying )?(directly |just |immediately )?(?:to|on|at) the (left|right) of\b)"),
+       "$1 $2$3$4 of",
+       {"left of", "right of"}},
+      // A bare side: "on the left", "to the right" (not "to the left of", "the left
+      // corner").
+      {Regex(
+           R"(\b(on|at|to|in|towards|toward) the (left|right)\b(?!(?: |-)(?:side|corner|corners|hand|of|edge|end|border|bottom|top))(?!-))"),
+       "$1 the $2 side",
+       {"the left", "the right"}},
+      // A corner by the side it is on and its end: "the left end of the bottom side", "the
+      // right corner of the top side", "the bottom side, to the right", "the bottom corner
+      // on the left".
+      {Regex(R"(\b(left|right) (?:end|corner|part|half|side) of the (top|bottom) side\b)"),
+       "$2 $1 corner",
+       {" of the top side", " of the bottom side"}},
+      {Regex(R"(\b(top|bottom) (?:end|corner|part|half|side) of the (left|right) side\b)"),
+       "$1 $2 corner",
+       {" of the left side", " of the right side"}},
+      // A side followed by another whole spot is two places, not one corner: "move it from
+      // the top side to the left side", "the block on the left side onto the top right
+      // corner" (only "the bottom side, to the right side", with its comma, is a corner).
+      {Regex(
+           R"(\b((?:the|a|an|one|any|either|each|that|this|its|other|same) )(top|bottom) (?:corner,? (?:to|on|at|towards|toward) the (left|right)(?: side| end)?|side(?:,? (?:to|on|at|towards|toward) the (left|right)(?: end)?|, (?:to|on|at|towards|toward) the (left|right) side))\b(?! of\b)(?! (?:side|corner)\b))"),
+       "$1$2 $3$4$5 corner",
+       {"the left", "the right"}},
+      {Regex(
+           R"(\b((?:the|a|an|one|any|either|each|that|this|its|other|same) )(left|right) (?:corner,? (?:to|on|at|towards|toward) the (top|bottom)(?! (?:left|right)\b)(?: side| end)?|side(?:,? (?:to|on|at|towards|toward) the (top|bottom)(?! (?:left|right)\b)(?: end)?|, (?:to|on|at|towards|toward) the (top|bottom) side))\b(?! of\b)(?! (?:side|corner)\b))"),
+       "$1$3$4$5 $2 corner",
+       {"the top", "the bottom"}},
+      {Regex(
+           R"(\b(the |a |any |one )corner (?:at|on|in) the ((?:top|bottom) (?:left|right) corner)\b)"),
+       "$1$2",
+       {"corner at", "corner on", "corner in"}},
+      // A cell of the grid by its row and its column word: "the top middle", "the middle
+      // left spot", "the bottom-centre square" (the middle of a side is that side).
+      {Regex(
+           R"(\b(top|bottom|left|right)[- ]middle\b(?! of\b(?! the (?:living room |kitchen )?(?:table|counter)\b))(?: (?:spot|place|position|square|cell|point))?)"),
+       "$1 side",
+       {" middle", "-middle"}},
+      {Regex(
+           R"(\bmiddle[- ](top|bottom|left|right)\b(?! (?:corner|side|of|next|by|beside|above|below|hand)\b)(?!-)(?: (?:spot|place|position|square|cell|point))?)"),
+       "$1 side",
+       {"middle ", "middle-"}},
+      {Regex(R"(\b(inside|into|within)\b)"), "in", {"inside", "into", "within"}},
+      // Wishes and checks are the instruction itself: "make sure that A is on S", "I want A
+      // on S".
+      {Regex(
+           R"((^|[.;:] |, then |, and |, )(?:please )?(?:make sure|ensure|see to it|i want|i would like|i'd like|we want|we need|i need|arrange it so|arrange things so)(?: that)? )"),
+       "$1",
+       {"sure", "ensure", "see to it", "want", "like", "need", "arrange it", "arrange things"}},
+      // "both" before a place: the objects go there together ("A and B both on the top
+      // side").
+      {Regex(
+           R"(\b(?:the )?(?:two )?corners,? (?:that are |which are |that lie |lying )?(?:both )?(?:on|at|along|of) the (top|bottom|left|right) (?:side|edge)\b)"),
+       "the two $1 corners",
+       {"corners"}},
+      {Regex(R"(\b(corners?),? both (?:on|at|along) the (top|bottom|left|right) side\b)"),
+       "$2 $1",
+       {"both"}},
+      // The objects just named together: "put both of them on the middle", "stack both on
+      // X".
+      {Regex(
+           R"(\b(put|place|stack|move|set|pile|bring|carry|take) (?:both of them|the two of them|both(?! (?:the|of the|red|blue|yellow|green|blocks|bowls)\b)|the pair|the stack|the tower|the pile|the whole stack|the whole tower|all of them)\b)"),
+       "$1 them",
+       {"both", "two of them", "pair", "stack", "tower", "pile", "all of them"}},
+      {Regex(R"(\bboth (on|in|at) )"), "$1 ", {"both "}},
+      // Possessives of areas: "the kitchen counter's top right corner".
+      {Regex(
+           R"(\bthe ((?:living room |kitchen )?(?:table|counter))'s ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)\b)"),
+       "the $2 of the $1",
+       {"'s "}},
+      {Regex(
+           R"(\bthe ((?:living room |kitchen )?(?:table|counter))'s (top|bottom|left|right)\b(?! (?:side|corner|left|right)\b))"),
+       "the $2 side of the $1",
+       {"'s "}},
+      // Sequence words are clause joiners: "first", "next", "finally", "after that".
+      {Regex(
+           R"((^|[.;:] )(?:first|firstly|first of all|second|secondly|third|thirdly|fourth|next(?! to\b)|finally|lastly|last|then|afterwards|after that|after this|subsequently|to begin|to begin with|to start|to start with|start by|begin by|in the end|to finish|at last)(?:,)? )"),
+       "$1",
+       {"first", "second", "third", "fourth", "next", "final", "last", "then", "after",
+        "subsequently", "to begin", "to start", "start by", "begin by", "in the end", "to finish"}},
+      {Regex(
+           R"(,? (?:and )?(?:next(?! to\b)(?! (?:corner|side|spot|one|place|position|square)\b)|finally|lastly|afterwards|after that|after this|subsequently|once that is done|when that is done|once you have done that|once this is done|when you are done|having done that|after doing that|in the end|to finish|second(?! (?:corner|side|spot|one|place|position|square|row|column)\b)|secondly|third(?! (?:corner|side|spot|one|place|position|square|row|column)\b)|thirdly),? )"),
+       ", then ",
+       {"next", "final", "last", "after", "subsequently", "once", "when", "having", "in the end",
+        "to finish", "second", "third"}},
+      // "the top right one" (after corners are named): that corner.
+      {Regex(R"(\b((?:top|bottom) (?:left|right) corner) one\b)"), "$1", {" one"}},
+      // "the side (directly) opposite" said last: the opposite side of where the object is.
+      {Regex(
+           R"(\bthe (corner|side) (?:directly |diagonally |exactly |right |just )?opposite(?= *(?:$|[.;,]| and\b| then\b))(?! (?:to|of|from|the|it|that)\b))"),
+       "the opposite $1",
+       {"opposite"}},
+      // A fronted participial phrase of a sequence ("going around the corners
+      // counterclockwise
+      // from the top right corner, place A, B, C and D in that order") goes after its
+      // clause.
+      {Regex(
+           R"((^|[.;:] )((?:going|moving|starting|beginning|working|travelling|traveling|counting|proceeding) [^,.;]+), ([^.;]+))"),
+       "$1$3 $2",
+       {"going", "moving", "starting", "beginning", "working", "travel", "counting", "proceeding"}},
+      // "there is a block in the green bowl; take it out and ...": take the block in it.
+      {Regex(
+           R"((^|[.;:] |, )there (?:is|are) (?:a|an|one) (block|cube|object|thing) (in|on|inside|underneath|under|below|beneath|on top of|next to|beside) the ([^,.;]+?)[;,.]? (?:and )?(take|lift|remove|pick|grab|get|put|move|place|set|stack|bring) (?:it|that (?:block|cube|one)|this (?:block|cube|one))(?: out| off| up)?(?: of (?:it|there|the [a-z ]+?))?(?= and\b| then\b| to\b| on\b| onto\b| in\b| into\b|,|;|\.|$))"),
+       "$1$5 the $2 $3 the $4",
+       {"there "}},
+      // Two objects as the subject of an exchange: "the red and yellow blocks (should)
+      // change
+      // places", "have the red block and the blue block trade positions", "let A swap
+      // places with B".
+      {Regex(
+           R"(\b(?:have |let |make )?the (red|blue|yellow|green) and (?:the )?(red|blue|yellow|green) (block|bowl)s (?:should |must |need to |have to |are to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:their )?(?:places|positions|spots|locations|sides|corners)(?: with each other| with one another)?\b)"),
+       "swap the $1 and the $2 $3s",
+       {"places", "positions", "spots", "locations", "sides", "corners"}},
+      {Regex(
+           R"(\b(?:have |let |make )?(the (?:red|blue|yellow|green) (?:block|bowl)) and (the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |need to |have to |are to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:their )?(?:places|positions|spots|locations|sides|corners)(?: with each other| with one another)?\b)"),
+       "swap $1 and $2",
+       {"places", "positions", "spots", "locations", "sides", "corners"}},
+      {Regex(
+           R"(\b(?:have |let |make )?(the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |needs to |has to |is to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:its )?(?:places|positions|spots|locations|place|position|spot|location) with (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
+       "swap $1 and $2",
+       {" with "}},
+      // A place as the subject: "the top left corner should hold / get the red block".
+      {Regex(
+           R"((^|[.;:] |, then |, and |, | and )the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)( of the (?:living room table|kitchen counter|table|counter))? (?:(?:should |must |will |is to |needs to |has to |ought to )(?:hold|get|receive|take|have|contain|carry|host|be occupied by|be taken by|be given)|holds|gets|receives|is given) (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
+       "$1put $4 on the $2$3",
+       {"hold", "get", "receive", "take", "have", "has", "contain", "carr", "host", "occupied",
+        "taken", "given"}},
+      // Negated colours joined: "neither red nor blue", "not red and not blue", "non-red".
+      {Regex(R"(\bneither (red|blue|yellow|green) nor (red|blue|yellow|green)\b)"),
+       "not $1 or $2",
+       {"neither"}},
+      {Regex(
+           R"(\bnot (red|blue|yellow|green),? (?:and|or|nor) (?:not |also not )?(red|blue|yellow|green)\b)"),
+       "not $1 or $2",
+       {"not "}},
+      // The places the text leaves after the others it names: "the others on the remaining
+      // corners", "each of the rest on one of the other sides" (separate ones, not those
+      // taken).
+      {Regex(
+           R"(\b(on|in|at|to) (?:one of )?the (?:remaining|other|free|empty|unused|leftover|rest of the|three other|other three|three remaining|remaining three|two other|other two|two remaining|remaining two) (corners|sides)\b)"),
+       "$1 separate $2",
+       {"remaining", "other", "free", "empty", "unused", "leftover", "rest of"}},
+      // Everything but one object: "all but the green block", "everything except the red
+      // one".
+      {Regex(
+           R"(\b(?:all|everything|every one) (?:but|except|except for|save|apart from|other than|besides|bar) (?=the (?:red|blue|yellow|green)\b))"),
+       "all the blocks except ",
+       {"all ", "every"}},
+      // What stays where it is, said as a participle: ", leaving the others where they
+      // are".
+      {Regex(
+           R"(,? (?:and |while |but )?(?:leaving|keeping|leave|keep) (?:all )?(?:the other (?:blocks|ones|objects)|the others|the rest(?: of the blocks)?|everything else|every other block|all other blocks|the remaining blocks)(?: (?:where they are|where they stand|in place|in their places|as they are|alone|untouched|unmoved|where they were|be))\b)"),
+       "",
+       {"leav", "keep"}},
+      // An object by what it is on now: "the block currently on S", "the block that is now
+      // lying on S", "the block you see on S", "the block located on S".
+      {Regex(
+           R"(\b(the (?:block|one|object|thing|stack|tower|pile)|whichever block|whatever block|whatever)(?: (?:that|which))?(?: (?:is|are)(?= (?:now|currently|presently|still|already|right now|at the moment|at present)\b))?(?: (?:you (?:can )?see|is located|is found|is positioned|located|found|positioned|is placed|placed|you find))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))?(?: (?:is|sits|stands|lies|rests|is sitting|is standing|is lying|is resting|sitting|standing|lying|resting))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))? (on|in|at) the\b)"),
+       "$1 $2 the",
+       {"now", "currently", "presently", "still", "already", "moment", "present", "see", "located",
+        "found", "positioned", "placed", "find"}},
+      // "on top of that", "on that" (the object last placed): on it.
+      {Regex(R"(\bon (?:that|this)(?= *(?:$|[.;,]| and\b| then\b))(?! (?:corner|side|spot|one)))"),
+       "on it",
+       {"on that", "on this"}},
+  };
+  return table;
+}
+
+/// Rewrites of whole phrases and clauses ("the left bowl", "on the corner goes the red block",
+/// "don't move X", "in this order: ..."), applied in order after place_words(), on its
+/// canonical place words.
+const std::vector<Rewrite>& sentence_rewrites() {
+  static const std::
+      vector<Rewrite>
+          table{
+              // "the corner directly above that": above the place just named.
+              {Regex(
+                   R"(\b(above|below|beneath|under|beside|opposite|across from|left of|right of) that\b(?! (?:corner|side|spot|one|block|bowl|place)))"),
+               "$1 it",
+               {" that"}},
+              // "on the top side, beside it": the place is said; "beside it" agrees with it.
+              {Regex(
+                   R"(\b((?:on|in|at) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)),? (?:beside|next to|alongside|adjacent to|by) (?:it|them)(?= *(?:$|[.;,]| and\b| then\b)))"),
+               "$1",
+               {"beside", "next to", "alongside", "adjacent", " by "}},
+              // "the left bowl", "the top right bowl": the bowl on that spot (where the text puts
+              // one,
+              // else where one stands).
+              {Regex(R"(\bthe (top|bottom|left|right) bowl\b)"),
+               "the bowl on the $1 side",
+               {" bowl"}},
+              {Regex(R"(\bthe ((?:top|bottom) (?:left|right) corner|middle) bowl\b)"),
+               "the bowl on the $1",
+               {" bowl"}},
+              // "ordered alphabetically by colour": in alphabetical order of the colours.
+              {Regex(
+                   R"(,? (?:(?:ordered|sorted|arranged|put|placed|stacked|piled) )?alphabetically(?: by (?:their |the )?(?:names of their )?colou?rs?)?\b)"),
+               " in alphabetical order of their colours",
+               {"alphabetically"}},
+              // "put the blocks ..., in this order: red, blue, ...": the order of the blocks.
+              {Regex(
+                   R"(\b(put|arrange|place|set|position|stack|pile) (?:all )?the (?:four )?blocks\b([^.;:]*?),? in (?:this|the following|that|the) order:? ((?:red|blue|yellow|green)(?:(?:,|, and| and) (?:red|blue|yellow|green))+)\b)"),
+               "$1 the blocks in the order of $3$2",
+               {" order"}},
+              // "the yellow block should be at the bottom of a stack with ...": a stack with it at
+              // the
+              // bottom.
+              {Regex(
+                   R"(\b(the (?:red|blue|yellow|green) block) (?:should|must|needs to|has to|is to|will) (?:be|go|sit|stand|end up) (?:at the bottom|at the base|lowest) of (?:a|the|one) (stack|tower|pile),? with )"),
+               "build a $2 with $1 at the bottom, ",
+               {"bottom of", "base of", "lowest of"}},
+              // "drop the red and blue blocks in": into the container just named.
+              {Regex(
+                   R"(\b((?:drop|put|place|toss|throw|pop|tip|set|lay) (?:them|it|(?:all )?the (?:(?:red|blue|yellow|green)(?:,| and|, and)? )+(?:blocks?|ones?))) in(?= *(?:$|[.;,]| and\b| then\b)))"),
+               "$1 in it",
+               {" in"}},
+              // "on the bottom left corner goes the red block, on the bottom right corner the
+              // yellow
+              // block": the subject after its verb.
+              {Regex(
+                   R"((^|[.;:] |, |and )(on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle) (?:goes|go|comes|belongs|sits|stands|should go|must go|should be|must be) (the (?:red|blue|yellow|green) (?:block|bowl)))"),
+               "$1put $4 $2 the $3",
+               {"goes", "go ", "comes", "belongs", "sits", "stands", "be "}},
+              {Regex(
+                   R"((\bput the (?:red|blue|yellow|green) (?:block|bowl) (?:on|in|at) the [a-z ]+?), (on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle) (the (?:red|blue|yellow|green) (?:block|bowl))(?=,| and\b| then\b| *$|[.;]))"),
+               "$1, $4 $2 the $3",
+               {"put the "}},
+              // "to the bottom right corner, which is diagonally across from the top left corner,":
+              // the
+              // place is named; the relative clause explains it.
+              {Regex(
+                   R"(\b((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle),? (?:which|that) is (?:the (?:corner|side|spot) )?(?:diagonally |directly |right |just )?(?:across from|opposite to|opposite|facing|next to|beside|above|below|left of|right of|to the left of|to the right of) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)\b,?)"),
+               "$1",
+               {"which is", "that is"}},
+              // "..., while the blue block goes ...": another clause.
+              {Regex(
+                   R"(,? (?:while|whereas|and meanwhile|meanwhile) (?=the |put |place |move |set |stack ))"),
+               ", and ",
+               {"while", "whereas", "meanwhile"}},
+              // "make a pile of the red block with the blue block on it": B on A.
+              {Regex(
+                   R"(\b(?:make|build|form|create|erect|assemble) (?:a|one) (?:pile|stack|tower|heap) (?:out )?of (the (?:red|blue|yellow|green) block) with (the (?:red|blue|yellow|green) block) on (?:top of it|top|it)\b)"),
+               "stack $2 on $1",
+               {" of the "}},
+              // "stack A on B and C on A, with B in the bottom right corner": B goes there first.
+              {Regex(R"((^|[.;] )([^.;]*?\bon (the (?:red|blue|yellow|green) block)\b[^.;]*?),? with \3 (?:in|on|at) (the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle))\b)"),
+               "$1put $3 on $4, then $2",
+               {" with the "}},
+              // "don't move the red block": it stays; any other negated order is not understood
+              // (the
+              // goal cannot say what must not happen).
+              {Regex(
+                   R"(\b(?:please )?(?:don't|do not|dont|never) (?:move|touch|disturb|shift|displace|relocate|lift|pick up) (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
+               "leave $1 where it is",
+               {"n't", "not", "dont", "never"}},
+              {Regex(
+                   R"(\b(?:don't|do not|dont|never|avoid) [a-z][^.;,]*|\b(?:must not|mustn't|should not|shouldn't|may not|cannot|can't) (?:be|go|end|stay|sit|stand|touch|move|rest|lie)\b[^.;,]*)"),
+               "\x01$&\x02",
+               {"n't", "not", "dont", "never", "avoid"}},
+          };
   return table;
 }
 
@@ -737,7 +820,9 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
       {"non"}};
   s = rewritten(rewritten(s, non_colour_plural), non_colour_singular);
   s = lexical_pass(s, lexicon);
+  for (const auto& rewrite : split_place_lists()) s = rewritten(s, rewrite);
   for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);
+  for (const auto& rewrite : sentence_rewrites()) s = rewritten(s, rewrite);
   s = reorder_after_clauses(s, lexicon);
   // "put A and B on the top left corner and the top right corner": one each, in the order said.
   static const Rewrite paired_places{

@@ -987,5 +987,52 @@ TEST(InstructionReading, StackDescriptionsBowlsByPlaceAndTheOtherCorner) {
             "blue bowl -> right side\nyellow block -> blue bowl\n");
 }
 
+TEST(InstructionReading, NegatedOrdersStayOrAreNotUnderstood) {
+  EXPECT_EQ(reading("Do not move the blue block; put the other blocks on three different corners."),
+            "distinct: red block yellow block green block among top left corner top right corner "
+            "bottom right corner bottom left corner\n");
+  // What must not happen is no goal the model can plan for: said so, never dropped.
+  EXPECT_TRUE(reading("Put the red block in the middle, but never put the green block on a corner.")
+                  .starts_with("error: I do not understand 'never put the green block"));
+  EXPECT_EQ(reading("The yellow block must not end up on the top side; move it to the middle."),
+            "error: I do not understand 'must not end up on the top side'");
+}
+
+TEST(InstructionReading, InvertedSubjectsPilesOfAWithBAndTheBaseSaidLast) {
+  EXPECT_EQ(reading("On the top right corner goes the green block, on the middle the red block."),
+            "green block -> top right corner\nred block -> middle\n");
+  EXPECT_EQ(reading("Build a tower of the yellow block with the red block on it."),
+            "red block -> yellow block\n");
+  EXPECT_EQ(reading("Stack the red block on the green block and the blue block on the red block, "
+                    "with the green block on the top left corner."),
+            "green block -> top left corner\nred block -> green block\nblue block -> red block\n");
+  EXPECT_EQ(
+      reading("Put the blue block on the top side, while the green block goes to the middle."),
+      "blue block -> top side\ngreen block -> middle\n");
+}
+
+TEST(InstructionReading, PlacesByTheTablesSidesAndOneCornerFromAnother) {
+  EXPECT_EQ(reading("Move the green block to the top side of the table and the red block to its "
+                    "bottom side."),
+            "green block -> top side\nred block -> bottom side\n");
+  EXPECT_EQ(reading("Move the yellow block one corner counterclockwise from the top right corner."),
+            "yellow block -> top left corner\n");
+  EXPECT_EQ(reading("Move the yellow block one corner to the right of the bottom left corner."),
+            "yellow block -> bottom right corner\n");
+  EXPECT_EQ(reading("Put the blue block on the top right corner, which is opposite the bottom left "
+                    "corner, and the red block on it."),
+            "blue block -> top right corner\nred block -> blue block\n");
+}
+
+TEST(InstructionReading, ABareBowlAmongSeveralIsTheLatestNamedAndDropIn) {
+  const TextWorld w = bowls_world();
+  EXPECT_EQ(reading("Put the green block in the red bowl and slide the bowl to the middle.", w),
+            "green block -> red bowl\nred bowl -> middle\n");
+  EXPECT_EQ(reading("Move the blue bowl to the top side and drop the yellow and red blocks in.", w),
+            "blue bowl -> top side\nyellow block -> blue bowl\nred block -> blue bowl\n");
+  // Nothing named before: not guessed.
+  EXPECT_TRUE(reading("Put the green block in the bowl.", w).starts_with("error: "));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
