@@ -28,6 +28,7 @@ SETS = {
     "dev-blind": {"experiments": ["dev", "dev-c"], "suites": {"DB", "DCB"}},
     "dev-blind-2": {"experiments": ["dev", "dev-c"], "suites": {"DY", "DCY"}},
     "dev-blind-3": {"experiments": ["dev", "dev-c"], "suites": {"DZ", "DCZ"}},
+    "dev-blind-4": {"experiments": ["dev", "dev-c"], "suites": {"DW", "DCW"}},
 }
 
 
