@@ -68,6 +68,10 @@ class InstructionParser {
     for (const auto& p : goal_.placements) {
       if (p.object.empty()) return fail("I do not understand '" + trimmed(text) + "'");
     }
+    // A choice of places read without the objects it places is not understood either.
+    for (const auto& c : goal_.choices) {
+      if (c.objects.empty()) return fail("I do not understand '" + trimmed(text) + "'");
+    }
     if (!unused_hold_clause_.empty())
       return fail("the model did not understand '" + unused_hold_clause_ + "'");
     if (goal_.placements.empty() && goal_.choices.empty()) {

@@ -230,6 +230,9 @@ std::string resolve_object_references(std::string s, const TextWorld& world) {
   }
   // "put A in the green bowl and move the bowl to S": in a world of several bowls a bare "the
   // bowl" (no description after it) is the latest bowl the text named.
+  static const Rewrite that_bowl{
+      Regex(R"(\b(?:that|this|the same|this same|that same) bowl\b)"), "the bowl", {" bowl"}};
+  s = rewritten(s, that_bowl);
   static const Regex bare_bowl(
       R"(\bthe bowl\b(?! (?:that|which|on|in|at|of|whose|with|nearest|closest|farthest|furthest|next|beside|by|opposite|across|between|near|standing|sitting|lying|placed|located|you|where|to the (?:left|right) of)\b))");
   std::size_t bowls = 0;
@@ -307,6 +310,34 @@ std::string resolve_between(std::string s, const TextWorld& world) {
     }
     if (bowls.size() == 2)
       s = m.prefix().str() + "between the " + bowls[0] + " and the " + bowls[1] + m.suffix().str();
+  }
+  // "halfway between them", "between the two" (after two objects): between the two objects
+  // the text named last.
+  static const Rewrite halfway{
+      Regex(R"(\b(?:halfway|midway|exactly|right|directly|just) between\b)"),
+      "between",
+      {"between"}};
+  s = rewritten(s, halfway);
+  static const Regex between_them(
+      R"(\bbetween (?:the two|them|those two|these two|them both|the pair)\b(?! (?:bowls|blocks|corners|sides|of)\b))");
+  for (int guard = 0; guard < 2 && search(s, m, between_them, {"between"}); ++guard) {
+    static const Regex named("\\b(?:" + kObjectAlternatives + ")\\b");
+    // Not the object the clause of "between" moves ("then place the green block between them").
+    static const Regex clause_start(R"((?:^|[.;,]|\band\b|\bthen\b)[^.;,]*$)");
+    std::string before = m.prefix().str();
+    std::smatch c;
+    if (std::regex_search(before, c, clause_start)) before = c.prefix().str();
+    std::vector<std::string> objects;
+    for (RegexIterator it(before.begin(), before.end(), named), e; it != e; ++it) {
+      std::erase(objects, it->str());
+      objects.push_back(it->str());
+    }
+    if (objects.size() < 2) {
+      s = m.prefix().str() + ungrounded(m.str()) + m.suffix().str();
+      break;
+    }
+    s = m.prefix().str() + "between the " + objects[objects.size() - 2] + " and the " +
+        objects.back() + m.suffix().str();
   }
   static const Regex between("\\bbetween (?:the )?((?:red|blue|yellow|green)(?: (?:block|bowl))?|" +
                              kSpotAlternatives + ") and (?:the )?(" + kObjectAlternatives + "|" +
@@ -1076,6 +1107,38 @@ std::string unfronted_places(const std::string& s) {
 /// Relational descriptions of places and sets, rewritten to what they denote.
 std::string resolve_places(std::string s, const TextWorld& world) {
   std::smatch m;
+  // "line up the red, yellow and blue blocks from left to right along the top side": three
+  // blocks on the three spots of that row (column), in the order said (left to right, top to
+  // bottom unless said); another count or a direction across the row is not understood.
+  static const Regex along_edge(
+      R"(\b(?:put|place|set|arrange|lay|position|line)(?: up| out)? (the (?:(?:red|blue|yellow|green)(?: block)?(?:,|, and| and) (?:the )?)+(?:red|blue|yellow|green) blocks?)(?: (from (?:left to right|right to left|top to bottom|bottom to top)))? (?:along|across|down|on|in|at) the (top|bottom|left|right) (?:side|edge|row|column)(?: of the table)?(?: (from (?:left to right|right to left|top to bottom|bottom to top)))?)");
+  for (int guard = 0; guard < 2 && search(s, m, along_edge, {"along", "across", "down", " from "});
+       ++guard) {
+    const std::string side = m[3], list = m[1];
+    const std::string direction = m[2].matched ? m[2].str() : m[4].matched ? m[4].str() : "";
+    const bool row = side == "top" || side == "bottom";
+    const bool said_along = direction.empty() || (row ? direction.find("left") != std::string::npos
+                                                      : direction.find("top") != std::string::npos);
+    const bool backwards = direction == "from right to left" || direction == "from bottom to top";
+    static const Regex colour(R"(\b(?:red|blue|yellow|green)\b)");
+    std::vector<std::string> colours;
+    for (RegexIterator it(list.begin(), list.end(), colour), e; it != e; ++it)
+      colours.push_back(it->str());
+    // Along a row from the left, along a column from the top.
+    std::vector<std::string> spots =
+        row ? std::vector<std::string>{side + " left corner", side + " side",
+                                       side + " right corner"}
+            : std::vector<std::string>{"top " + side + " corner", side + " side",
+                                       "bottom " + side + " corner"};
+    if (backwards) std::reverse(spots.begin(), spots.end());
+    if (colours.size() != 3 || !said_along) {
+      s = m.prefix().str() + ungrounded(m.str()) + m.suffix().str();
+      break;
+    }
+    s = m.prefix().str() + "put the " + colours[0] + " block on the " + spots[0] + ", the " +
+        colours[1] + " block on the " + spots[1] + " and the " + colours[2] + " block on the " +
+        spots[2] + m.suffix().str();
+  }
   // "Along the bottom edge there are three blocks in a row. Move the second one from the left
   // ... and the rightmost one ...": the blocks standing on that row (column) of the grid, by
   // their order along it (from the left, from the top unless said). The count must be the
@@ -1523,9 +1586,15 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       {"'s "}};
   s = rewritten(s, possessive_spot);
   static const Regex where_now(
-      R"(\b(?:(?:to |on |at |in )?the (?:one|corner|side|spot|place|position|square) )?(?:where|in which|on which|at which) the ((?:red|blue|yellow|green) (?:block|bowl)) (?:is|sits|stands|lies|was|currently is|currently sits|currently stands|is now|is right now|is at the moment|is standing|is sitting)(?: now| currently| right now| at the moment| at present)?\b)");
+      R"(\b(?:(?:to |on |at |in )?the (?:one|corner|side|spot|place|position|square) )?(?:where|in which|on which|at which) the ((?:red|blue|yellow|green) (?:block|bowl)|bowl) (?:is|sits|stands|lies|used to be|used to stand|stood|was standing|was sitting|originally was|originally stood|was|currently is|currently sits|currently stands|is now|is right now|is at the moment|is standing|is sitting)(?: now| currently| right now| at the moment| at present| before| originally| at first| at the start)?\b)");
   while (search(s, m, where_now, {"where", "which"})) {
-    const TextObject* o = world.object(m[1]);
+    // "where the bowl used to be": the world's one bowl.
+    std::string named = m[1];
+    if (named == "bowl") {
+      for (const auto& o : world.objects)
+        if (o.name.ends_with(" bowl")) named = named == "bowl" ? o.name : "";
+    }
+    const TextObject* o = world.object(named);
     std::string place =
         o && o->location.kind == TextLocation::Kind::spot ? "the " + o->location.name : "its place";
     s = m.prefix().str() + place + m.suffix().str();

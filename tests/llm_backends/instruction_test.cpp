@@ -1034,5 +1034,43 @@ TEST(InstructionReading, ABareBowlAmongSeveralIsTheLatestNamedAndDropIn) {
   EXPECT_TRUE(reading("Put the green block in the bowl.", w).starts_with("error: "));
 }
 
+TEST(InstructionReading, RowsAlongAnEdgeBetweenThemAndTowersFromSomeBlocks) {
+  EXPECT_EQ(reading("Line up the green, blue and red blocks from right to left along the bottom "
+                    "edge."),
+            "green block -> bottom right corner\nblue block -> bottom side\nred block -> bottom "
+            "left corner\n");
+  // Two blocks do not fill a row of three spots: not guessed.
+  EXPECT_TRUE(reading("Line up the green and blue blocks along the bottom edge.")
+                  .starts_with("error: I do not understand"));
+  EXPECT_EQ(reading("Put the red block on the top side and the blue block on the bottom side, then "
+                    "set the green block halfway between them."),
+            "red block -> top side\nblue block -> bottom side\ngreen block -> middle\n");
+  EXPECT_EQ(reading("Build a tower on the left side out of the blocks other than the yellow one, "
+                    "starting with green at the bottom, then red, and blue last."),
+            "green block -> left side\nred block -> green block\nblue block -> red block\n");
+}
+
+TEST(InstructionReading, OrdersThatDoNotMatterAndBowlsByColourOrReference) {
+  // A choice read without its objects is not understood (never an empty, "done" plan).
+  EXPECT_TRUE(reading("Put the two on the top corners.").starts_with("error: "));
+  EXPECT_EQ(
+      reading("The two blocks of cool colours go on the left corners; which one goes on which "
+              "corner doesn't matter."),
+      "distinct: blue block green block among top left corner bottom left corner\n");
+  const TextWorld w = bowls_world();
+  EXPECT_EQ(reading("Sort the red and blue blocks into the bowls by colour.", w),
+            reading("Put each of the red and blue blocks into the bowl of the same colour.", w));
+  EXPECT_EQ(
+      reading("Move the red bowl to the middle, then drop the green block into that bowl.", w),
+      "red bowl -> middle\ngreen block -> red bowl\n");
+  EXPECT_EQ(reading("Move the red bowl to the middle and put the green block where the red bowl "
+                    "used to be.",
+                    w),
+            "red bowl -> middle\ngreen block -> top left corner\n");
+  EXPECT_EQ(reading("The green and yellow blocks go to the top right and bottom right corners, in "
+                    "that order."),
+            "green block -> top right corner\nyellow block -> bottom right corner\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
