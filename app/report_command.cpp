@@ -153,7 +153,7 @@ void merge(const MergeOptions& o) {
   const auto catalog = experiments::load_run_catalog(
       manifest, "Tables II-V only and report.html without instructions");
   tables.specs = experiments::catalog_table_specs(catalog ? &*catalog : nullptr);
-  experiments::write_tables(out, merged.records, merged.outcomes, manifest, tables);
+  experiments::write_tables(out, report::summarize_trials(merged.records), manifest, tables);
   experiments::write_report(out, out, manifest, tables, catalog ? &*catalog : nullptr);
   std::cout << fmt::format("lipbench: merged {} shards ({} trials) into {}{}\n", manifests.size(),
                            records.size(), out.string(),
@@ -176,7 +176,7 @@ void report(const ReportOptions& o) {
       manifest, "Tables II-V only and report.html without instructions");
   tables.specs = experiments::catalog_table_specs(catalog ? &*catalog : nullptr);
   const std::string markdown =
-      experiments::write_tables(out, records.records, records.outcomes, manifest, tables);
+      experiments::write_tables(out, report::summarize_trials(records.records), manifest, tables);
   experiments::write_report(out, dir, manifest, tables, catalog ? &*catalog : nullptr);
   if (o.format == "md") {
     std::cout << markdown;

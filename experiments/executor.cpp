@@ -114,12 +114,14 @@ ExecutionSummary execute_units(std::size_t count,
       const std::size_t i = next.fetch_add(1);
       if (i >= count) return;
       try {
-        const UnitResult result = run_unit(i);
-        const std::string line = TrialsWriter::line_of(result.record);
+        UnitResult result = run_unit(i);
+        const std::string line =
+            result.line.empty() ? TrialsWriter::line_of(result.record) : std::move(result.line);
         std::lock_guard lock(mutex);
         if (error) return;
         writer.write_line(line);
         ++summary.written;
+        if (result.summary) summary.trials.push_back(std::move(*result.summary));
         summary.llm_attempts += result.record.value("llm_attempts", std::int64_t{0});
         summary.llm_retry_wait_s += result.record.value("llm_retry_wait_s", 0.0);
         const bool errored = result.error != UnitError::none;

@@ -13,7 +13,11 @@
 #include <functional>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <vector>
+
+#include "report/trial_view.h"
 
 namespace lipbench::experiments {
 
@@ -29,6 +33,11 @@ struct UnitResult {
   nlohmann::json record;  ///< the line of trials.jsonl
   UnitError error = UnitError::none;
   std::string error_message;  ///< the LLM error's one-line message when errored
+  /// The record's line (TrialsWriter::line_of), when the unit made it; empty: the executor does.
+  std::string line;
+  /// What the tables and the report need of the record (report::summarize_trial), when the unit
+  /// made it; collected in ExecutionSummary::trials in the order of the file.
+  std::optional<report::TrialSummary> summary;
 };
 
 /// Appends records to a trials.jsonl file, one flushed line each. Not thread-safe.
@@ -75,6 +84,8 @@ struct ExecutionSummary {
   std::string stop_reason;        ///< one line, when stopped_by_errors
   std::int64_t llm_attempts = 0;  ///< sum of the records' llm_attempts
   double llm_retry_wait_s = 0;    ///< sum of the records' llm_retry_wait_s
+  /// The units' summaries of the records written, in the order of their lines in the file.
+  std::vector<report::TrialSummary> trials;
 };
 
 /// Runs units 0..count-1 with `run_unit` (called from `options.jobs` threads at once) and writes

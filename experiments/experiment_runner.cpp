@@ -11,6 +11,7 @@
 #include <future>
 #include <iostream>
 #include <map>
+#include <mutex>
 #include <set>
 #include <stdexcept>
 #include <thread>
@@ -24,6 +25,8 @@
 #include "harness/trial_runner.h"
 #include "metrics/metrics.h"
 #include "metrics/tables.h"
+#include "report/html_report.h"
+#include "report/trial_view.h"
 #include "scenarios/scenario.h"
 #include "scenarios/trial_setup.h"
 #include "util/durations.h"
@@ -352,6 +355,7 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
 
   // Resume: the settings must be those of the run being finished; its records are kept.
   ResumeState resumed;
+  std::vector<nlohmann::json> kept_records;
   const auto trials_file = trials_path(dir);
   const bool has_trials =
       std::filesystem::exists(trials_file) && std::filesystem::file_size(trials_file) > 0;
@@ -369,7 +373,7 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
     manifest["sessions"] = previous.value("sessions", nlohmann::json::array());
     std::set<OutcomeKey> wanted;
     for (const auto& u : units) wanted.insert(u.key);
-    resumed = prepare_resume(dir, wanted);
+    resumed = prepare_resume(dir, wanted, &kept_records);
   } else if (has_trials) {
     throw std::runtime_error(dir.string() +
                              (plan.resume ? " has trials.jsonl but no manifest.json to resume from"
@@ -395,6 +399,21 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
   manifest["status"] = "running";
   manifest["trials_done"] = done.size();
   write_manifest(dir, manifest);
+
+  // The trial pages of the report are written as the trials end (those of a resumed run's
+  // records first), and the tables and report.html are made from the records' summaries, so that
+  // nothing is read back at the end (docs/performance.md).
+  std::map<std::string, report::TrialContext> contexts;
+  if (plan.write_report) {
+    std::set<std::string> trial_ids(ids.begin(), ids.end());
+    contexts = report::trial_contexts(catalog, trial_ids);
+    report::reset_trial_pages(dir);
+    report::write_trial_pages(dir, kept_records, contexts, static_cast<unsigned>(jobs));
+  }
+  std::vector<report::TrialSummary> trials = report::summarize_trials(kept_records);
+  std::vector<nlohmann::json>().swap(kept_records);
+  std::mutex page_mutex;
+  std::exception_ptr page_error;  // the first trial page that could not be written
 
   TrialOptions trial_options;
   trial_options.mode = plan.mode;
@@ -425,6 +444,21 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
       result.error =
           fails_every_call(*record.llm_error) ? UnitError::fails_every_call : UnitError::errored;
       result.error_message = *record.failure;
+    }
+    result.line = TrialsWriter::line_of(result.record);
+    // A string that is not UTF-8 is written with U+FFFD in its place: the summary and the page
+    // are then made of the line, as a reader of the file sees it.
+    if (result.line.find("\xEF\xBF\xBD") != std::string::npos) {
+      result.record = nlohmann::json::parse(result.line);
+    }
+    result.summary = report::summarize_trial(result.record);
+    if (plan.write_report && result.error == UnitError::none) {
+      try {
+        report::write_trial_record_page(dir, result.record, contexts);
+      } catch (...) {
+        const std::lock_guard lock(page_mutex);
+        if (!page_error) page_error = std::current_exception();
+      }
     }
     return result;
   };
@@ -472,25 +506,24 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
   manifest["trials_done"] = done.size() + summary.written;
   write_manifest(dir, manifest);
   if (error) std::rethrow_exception(error);
-  // The trials are done: their models (with what the reference model memoised) and setups go
-  // before the records are read back for the tables and the report, which is the run's peak of
-  // memory (docs/performance.md).
+  // The trials are done: their models (with what the reference model memoised) and setups go.
   models = RunModels();
   std::vector<TrialSetup>().swap(setups);
   // What the worker threads freed stays in their malloc arenas unless handed back.
   malloc_trim(0);
 
-  RunRecords records = read_run_records(trials_file);
+  // The tables and the report from the summaries of the records, in the order of the file.
+  for (auto& trial : summary.trials) trials.push_back(std::move(trial));
+  std::vector<report::TrialSummary>().swap(summary.trials);
   TablesOutput tables = plan.tables;
   if (tables.specs.empty()) tables.specs = catalog_table_specs(&catalog);
   std::vector<Table> built;
-  write_tables(dir, records.records, records.outcomes, manifest, tables, &built);
+  write_tables(dir, trials, manifest, tables, &built);
   LeftOut left_out;
-  const std::vector<TrialOutcome> shown = tabulated(records.outcomes, records.records, left_out);
-  // The report takes the records read once for the tables.
+  const std::vector<TrialOutcome> shown = tabulated(trials, left_out);
   if (plan.write_report) {
-    write_report(dir, dir, manifest, tables, &catalog, std::move(records),
-                 static_cast<unsigned>(jobs), &built);
+    if (page_error) std::rethrow_exception(page_error);
+    write_report(dir, dir, manifest, tables, std::move(trials), &built);
   }
   if (!plan.quiet) {
     print_summary(outcome, shown, counters, cache_file, wall, jobs);

@@ -103,7 +103,8 @@ RunRecords read_run_records(const std::filesystem::path& path) {
 
 bool is_errored(const TrialOutcome& outcome) { return outcome.failure_kind == kErroredKind; }
 
-ResumeState prepare_resume(const std::filesystem::path& dir, const std::set<OutcomeKey>& wanted) {
+ResumeState prepare_resume(const std::filesystem::path& dir, const std::set<OutcomeKey>& wanted,
+                           std::vector<nlohmann::json>* kept_records) {
   const auto path = trials_path(dir);
   RunRecords file = read_run_records(path);
   ResumeState state;
@@ -121,6 +122,7 @@ ResumeState prepare_resume(const std::filesystem::path& dir, const std::set<Outc
     }
     state.done.insert(o.key);
     kept += record_line(file.records[i]);
+    if (kept_records) kept_records->push_back(std::move(file.records[i]));
   }
   if (state.torn_last_line || state.errored > 0) {
     auto temporary = path;

@@ -66,8 +66,10 @@ struct ResumeState {
 /// Prepares DIR/trials.jsonl for resuming a run of the units `wanted`: reads it (validated, under
 /// the torn-line policy), checks that every record is one of `wanted`, and rewrites it without
 /// the torn line and the errored records, which run again. Throws std::runtime_error naming the
-/// file (and line) on a corrupt record or a record of another run.
-ResumeState prepare_resume(const std::filesystem::path& dir, const std::set<OutcomeKey>& wanted);
+/// file (and line) on a corrupt record or a record of another run. `kept`, when given, receives
+/// the records kept, in the order of the file.
+ResumeState prepare_resume(const std::filesystem::path& dir, const std::set<OutcomeKey>& wanted,
+                           std::vector<nlohmann::json>* kept = nullptr);
 
 /// Removes the files of a previous run from DIR (a fresh `reproduce`): its records, manifest,
 /// tables, report and trial pages, and its studies (studies.*, ablation/, same-model/). Its default

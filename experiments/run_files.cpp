@@ -108,24 +108,19 @@ PaperTables load_paper_tables(const TablesOutput& output) {
   return std::move(*loaded);
 }
 
-std::vector<TrialOutcome> tabulated(const std::vector<TrialOutcome>& outcomes,
-                                    const std::vector<nlohmann::json>& records, LeftOut& left_out) {
+std::vector<TrialOutcome> tabulated(const std::vector<report::TrialSummary>& trials,
+                                    LeftOut& left_out) {
   std::vector<TrialOutcome> shown;
   left_out = {};
-  for (std::size_t i = 0; i < outcomes.size(); ++i) {
-    if (!is_errored(outcomes[i])) {
-      shown.push_back(outcomes[i]);
+  for (const auto& trial : trials) {
+    const TrialOutcome* outcome = trial.outcome();
+    if (!outcome) continue;
+    if (!is_errored(*outcome)) {
+      shown.push_back(*outcome);
       continue;
     }
     ++left_out.count;
-    std::string kind = "unknown";
-    if (i < records.size()) {
-      const auto error = records[i].find("llm_error");
-      if (error != records[i].end() && error->is_object()) {
-        kind = error->value("kind", kind);
-      }
-    }
-    ++left_out.by_error[kind];
+    ++left_out.by_error[trial.llm_error_kind];
   }
   return shown;
 }
@@ -147,13 +142,13 @@ std::vector<TableSpec> catalog_table_specs(const ScenarioCatalog* catalog) {
 }
 
 std::string write_tables(const std::filesystem::path& out,
-                         const std::vector<nlohmann::json>& records,
-                         const std::vector<TrialOutcome>& outcomes, const nlohmann::json& manifest,
-                         const TablesOutput& output, std::vector<Table>* built) {
+                         const std::vector<report::TrialSummary>& trials,
+                         const nlohmann::json& manifest, const TablesOutput& output,
+                         std::vector<Table>* built) {
   std::optional<PaperTables> paper;
   if (output.paper) paper = load_paper_tables(output);
   LeftOut left_out;
-  const std::vector<TrialOutcome> shown = tabulated(outcomes, records, left_out);
+  const std::vector<TrialOutcome> shown = tabulated(trials, left_out);
   const std::vector<Table> tables =
       build_tables(shown, output.specs.empty() ? paper_table_specs() : output.specs);
   RenderOptions render;
@@ -182,23 +177,43 @@ std::string write_tables(const std::filesystem::path& out,
 void write_report(const std::filesystem::path& out, const std::filesystem::path& run,
                   const nlohmann::json& manifest, const TablesOutput& output,
                   const ScenarioCatalog* catalog) {
-  write_report(out, run, manifest, output, catalog, read_run_records(trials_path(run)));
-}
-
-void write_report(const std::filesystem::path& out, const std::filesystem::path& run,
-                  const nlohmann::json& manifest, const TablesOutput& output,
-                  const ScenarioCatalog* catalog, RunRecords file, unsigned threads,
-                  const std::vector<Table>* tables) {
-  report::RunReportInput input;
-  input.threads = threads;
-  input.title = std::filesystem::absolute(run).lexically_normal().string();
-  LeftOut left_out;
-  const std::vector<TrialOutcome> shown = tabulated(file.outcomes, file.records, left_out);
+  RunRecords file = read_run_records(trials_path(run));
+  std::vector<nlohmann::json> shown;
   std::set<std::string> ids;
   for (std::size_t i = 0; i < file.records.size(); ++i) {
     if (is_errored(file.outcomes[i])) continue;
     ids.insert(file.outcomes[i].key.trial);
-    input.records.push_back(std::move(file.records[i]));
+    shown.push_back(std::move(file.records[i]));
+  }
+  std::optional<ScenarioCatalog> loaded;
+  if (!catalog) {
+    loaded = load_run_catalog(manifest, "report.html without instructions");
+    if (loaded) catalog = &*loaded;
+  }
+  std::map<std::string, report::TrialContext> contexts;
+  if (catalog) contexts = report::trial_contexts(*catalog, ids);
+  report::reset_trial_pages(out);
+  report::write_trial_pages(out, shown, contexts, 1);
+  std::vector<report::TrialSummary> trials;
+  trials.reserve(file.records.size());
+  std::size_t next_shown = 0;
+  for (std::size_t i = 0; i < file.records.size(); ++i) {
+    trials.push_back(report::summarize_trial(is_errored(file.outcomes[i]) ? file.records[i]
+                                                                          : shown[next_shown++]));
+  }
+  write_report(out, run, manifest, output, std::move(trials));
+}
+
+void write_report(const std::filesystem::path& out, const std::filesystem::path& run,
+                  const nlohmann::json& manifest, const TablesOutput& output,
+                  std::vector<report::TrialSummary> trials, const std::vector<Table>* tables) {
+  report::RunReportInput input;
+  input.title = std::filesystem::absolute(run).lexically_normal().string();
+  LeftOut left_out;
+  const std::vector<TrialOutcome> shown = tabulated(trials, left_out);
+  for (auto& trial : trials) {
+    const TrialOutcome* outcome = trial.outcome();
+    if (outcome && !is_errored(*outcome)) input.trials.push_back(std::move(trial));
   }
   input.description = preamble(manifest, shown, left_out);
   input.specs = output.specs;
@@ -210,12 +225,6 @@ void write_report(const std::filesystem::path& out, const std::filesystem::path&
     if (output.paper) throw;
     std::cerr << "lipbench: warning: report.html without the paper's values: " << e.what() << "\n";
   }
-  std::optional<ScenarioCatalog> loaded;
-  if (!catalog) {
-    loaded = load_run_catalog(manifest, "report.html without instructions");
-    if (loaded) catalog = &*loaded;
-  }
-  if (catalog) input.contexts = report::trial_contexts(*catalog, ids);
   // The tables of the shown outcomes, built once for the fidelity columns and the page.
   input.tables =
       tables ? *tables

@@ -15,6 +15,7 @@
 #include "metrics/fidelity.h"
 #include "metrics/outcome.h"
 #include "metrics/tables.h"
+#include "report/trial_view.h"
 #include "scenarios/scenario.h"
 
 namespace lipbench::experiments {
@@ -36,9 +37,10 @@ std::vector<FidelityColumn> fidelity_columns(const nlohmann::json& tables,
                                              const nlohmann::json& manifest,
                                              const TablesOutput& output, const PaperTables& paper);
 
-/// Splits `outcomes` into those the tables show (returned) and the errored ones (`left_out`).
-std::vector<TrialOutcome> tabulated(const std::vector<TrialOutcome>& outcomes,
-                                    const std::vector<nlohmann::json>& records, LeftOut& left_out);
+/// The outcomes of `trials` that the tables show (returned, in order) and the errored ones
+/// (`left_out`); a summary without an outcome is in neither.
+std::vector<TrialOutcome> tabulated(const std::vector<report::TrialSummary>& trials,
+                                    LeftOut& left_out);
 
 /// The scenario catalog a run was made from (the manifest's scenarios_dir, else the default
 /// directory); nullopt, with a warning on stderr that says what is done `without` it, when it
@@ -50,33 +52,33 @@ std::optional<ScenarioCatalog> load_run_catalog(const nlohmann::json& manifest,
 /// constraint and level tables for the others); Tables II-V alone without a catalog.
 std::vector<TableSpec> catalog_table_specs(const ScenarioCatalog* catalog);
 
-/// Renders Tables II–V of the records of DIR/trials.jsonl (`records`, `outcomes` as read by
-/// read_run_records) into OUT/tables.{md,csv,tex,json}, with a preamble that describes the run
-/// of `manifest` (may be null) and the trials left out. Returns the Markdown. Throws
-/// std::runtime_error for an unreadable paper file or a file that cannot be written. `built`,
-/// when given, receives the tables (for write_report of the same records, which then need not
-/// build them again).
+/// Renders Tables II–V of the records of DIR/trials.jsonl (their summaries `trials`, in file
+/// order) into OUT/tables.{md,csv,tex,json}, with a preamble that describes the run of `manifest`
+/// (may be null) and the trials left out. Returns the Markdown. Throws std::runtime_error for an
+/// unreadable paper file or a file that cannot be written. `built`, when given, receives the
+/// tables (for write_report of the same records, which then need not build them again).
 std::string write_tables(const std::filesystem::path& out,
-                         const std::vector<nlohmann::json>& records,
-                         const std::vector<TrialOutcome>& outcomes, const nlohmann::json& manifest,
-                         const TablesOutput& output, std::vector<Table>* built = nullptr);
+                         const std::vector<report::TrialSummary>& trials,
+                         const nlohmann::json& manifest, const TablesOutput& output,
+                         std::vector<Table>* built = nullptr);
 
-/// Writes OUT/report.html (docs/report.md) from the records of RUN/trials.jsonl: the tables
-/// beside the paper's values (left out with a note when the paper file cannot be read), the
-/// charts, the ablation and same-model tables of RUN/studies.json (when there), the failures by
-/// planner and a section per trial. Instructions and robots come from
-/// `catalog`; when it is null, from the scenarios directory named in the manifest (else the
-/// default one), and a catalog that cannot be loaded only costs the instructions (a warning on
-/// stderr). Throws std::runtime_error naming a file that cannot be read or written.
+/// Writes OUT/report.html (docs/report.md) and, after emptying OUT/trials, a page per record
+/// there, from the records of RUN/trials.jsonl: the tables beside the paper's values (left out
+/// with a note when the paper file cannot be read), the charts, the ablation and same-model tables
+/// of RUN/studies.json (when there), the failures by planner and a row per trial linking to its
+/// page. Instructions and robots come from `catalog`; when it is null, from the scenarios
+/// directory named in the manifest (else the default one), and a catalog that cannot be loaded
+/// only costs the instructions (a warning on stderr). Throws std::runtime_error naming a file
+/// that cannot be read or written.
 void write_report(const std::filesystem::path& out, const std::filesystem::path& run,
                   const nlohmann::json& manifest, const TablesOutput& output,
                   const ScenarioCatalog* catalog);
-/// write_report with the records of RUN/trials.jsonl already read (read_run_records), writing the
-/// trial pages on `threads` threads; `tables`, when given, are the tables write_tables built from
-/// the same records and `output`.
+/// Writes OUT/report.html alone (the trial pages are written already) from the summaries of the
+/// records of RUN/trials.jsonl (`trials`, in file order); `tables`, when given, are the tables
+/// write_tables built from the same summaries and `output`.
 void write_report(const std::filesystem::path& out, const std::filesystem::path& run,
                   const nlohmann::json& manifest, const TablesOutput& output,
-                  const ScenarioCatalog* catalog, RunRecords records, unsigned threads = 1,
+                  std::vector<report::TrialSummary> trials,
                   const std::vector<Table>* tables = nullptr);
 
 }  // namespace lipbench::experiments

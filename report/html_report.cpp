@@ -262,30 +262,18 @@ void write_trial_files(const std::filesystem::path& dir, const TrialView& trial,
 }
 
 std::string run_report_html(const RunReportInput& input) {
-  // Parse every record; order by key.
+  // Order by key (then by line).
   std::vector<std::pair<OutcomeKey, std::size_t>> order;
-  std::vector<Result<TrialView>> views;
-  for (std::size_t i = 0; i < input.records.size(); ++i) {
-    views.push_back(parse_trial_view(input.records[i]));
-    if (auto& view = views.back()) {
-      // This page shows no trace, timeline or final state (the trial pages do): not kept, as
-      // they are most of a record's memory.
-      view->trace = nlohmann::json();
-      view->timeline = {};
-      view->objects = {};
-    }
-    OutcomeKey key;
-    if (auto k = outcome_key(input.records[i])) key = *k;
-    order.emplace_back(key, i);
-  }
-  std::sort(order.begin(), order.end());
   std::vector<TrialView> parsed;
   std::vector<TrialOutcome> outcomes;
-  for (const auto& v : views) {
-    if (!v) continue;
-    parsed.push_back(*v);
-    outcomes.push_back(v->outcome);
+  for (std::size_t i = 0; i < input.trials.size(); ++i) {
+    order.emplace_back(input.trials[i].key, i);
+    if (const auto& view = input.trials[i].view) {
+      parsed.push_back(*view);
+      outcomes.push_back(view->outcome);
+    }
   }
+  std::sort(order.begin(), order.end());
 
   std::string out = page_head("lipbench report: " + input.title);
   out += "<header><h1>lipbench report</h1>\n<p class=\"run\"><code>" + esc(input.title) +
@@ -335,20 +323,21 @@ std::string run_report_html(const RunReportInput& input) {
 
   out += failures_section(parsed);
 
-  out += fmt::format("<section id=\"trials\">\n<h2>Trials ({})</h2>\n", input.records.size());
+  out += fmt::format("<section id=\"trials\">\n<h2>Trials ({})</h2>\n", input.trials.size());
   out +=
       "<p class=\"note\">One row per trial record, ordered by trial and method; each links to "
       "the record's page with its instruction, LLM call summary, dependency graph and Gantt "
       "chart.</p>\n<table class=\"trials\">\n<thead><tr><th>Trial</th><th>Method</th>"
       "<th>Result</th><th>Steps (min)</th><th>SPL</th><th>LLM calls</th></tr></thead>\n<tbody>\n";
   for (const auto& [key, i] : order) {
-    if (!views[i]) {
+    const Result<TrialView>& view = input.trials[i].view;
+    if (!view) {
       out += "<tr class=\"trial invalid\"><td colspan=\"6\" class=\"fail\">record " +
-             std::to_string(i + 1) + " cannot be shown: " + esc(views[i].error().message) +
+             std::to_string(i + 1) + " cannot be shown: " + esc(view.error().message) +
              "</td></tr>\n";
       continue;
     }
-    const TrialView& t = *views[i];
+    const TrialView& t = *view;
     const auto& o = t.outcome;
     const std::string status = o.success ? "ok" : "fail";
     const std::string name =
@@ -380,59 +369,74 @@ std::string sections_page_html(const std::string& title, const std::string& desc
   return out + page_foot("lipbench report: " + title);
 }
 
+namespace {
+
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error(path.string() + ": cannot be written");
+}
+
+}  // namespace
+
 void write_run_report(const std::filesystem::path& dir, const RunReportInput& input) {
-  auto write = [](const std::filesystem::path& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) throw std::runtime_error(path.string() + ": cannot be written");
-  };
+  write_file(dir / "report.html", run_report_html(input));
+}
+
+void reset_trial_pages(const std::filesystem::path& dir) {
   const auto pages = dir / "trials";
   std::error_code ec;
   std::filesystem::remove_all(pages, ec);
   if (ec) throw std::runtime_error(pages.string() + ": cannot be removed: " + ec.message());
   std::filesystem::create_directories(pages, ec);
   if (ec) throw std::runtime_error(pages.string() + ": cannot be created: " + ec.message());
-  // The pages are independent: each thread takes the next record not taken yet; the calling
-  // thread renders report.html first and writes it after the pages. The first error is thrown
-  // once every thread is done.
+}
+
+void write_trial_record_page(const std::filesystem::path& dir, const nlohmann::json& record,
+                             const std::map<std::string, TrialContext>& contexts) {
+  const auto view = parse_trial_view(record);
+  if (!view) return;
+  const auto c = contexts.find(view->outcome.key.trial);
+  const TrialContext* context = c == contexts.end() ? nullptr : &c->second;
+  write_file(dir / trial_page_path(view->outcome.key),
+             trial_page(*view, context, trial_pictures(*view, context), "../report.html"));
+}
+
+void write_trial_pages(const std::filesystem::path& dir, const std::vector<nlohmann::json>& records,
+                       const std::map<std::string, TrialContext>& contexts, unsigned threads) {
+  // The pages are independent: each thread takes the next record not taken yet.
   std::atomic<std::size_t> next{0};
   auto write_pages = [&] {
-    for (std::size_t i = next++; i < input.records.size(); i = next++) {
-      auto view = parse_trial_view(input.records[i]);
-      if (!view) continue;
-      const auto c = input.contexts.find(view->outcome.key.trial);
-      const TrialContext* context = c == input.contexts.end() ? nullptr : &c->second;
-      write(dir / trial_page_path(view->outcome.key),
-            trial_page(*view, context, trial_pictures(*view, context), "../report.html"));
+    for (std::size_t i = next++; i < records.size(); i = next++) {
+      write_trial_record_page(dir, records[i], contexts);
     }
   };
-  const std::size_t helpers =
-      std::min<std::size_t>(std::max(input.threads, 1u) - 1, input.records.size());
-  std::vector<std::exception_ptr> errors(helpers + 1);
-  std::vector<std::thread> threads;
-  for (std::size_t t = 0; t < helpers; ++t) {
-    threads.emplace_back([&, t] {
+  const std::size_t count = std::min<std::size_t>(std::max(threads, 1u), records.size());
+  std::vector<std::exception_ptr> errors(count);
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < count; ++t) {
+    pool.emplace_back([&, t] {
       try {
         write_pages();
       } catch (...) {
-        errors[t + 1] = std::current_exception();
+        errors[t] = std::current_exception();
+        next = records.size();
       }
     });
   }
-  std::string report;
-  try {
-    report = run_report_html(input);
-    write_pages();
-  } catch (...) {
-    errors[0] = std::current_exception();
-    next = input.records.size();
+  if (count > 0) {
+    try {
+      write_pages();
+    } catch (...) {
+      errors[0] = std::current_exception();
+      next = records.size();
+    }
   }
-  for (auto& t : threads) t.join();
+  for (auto& t : pool) t.join();
   for (const auto& e : errors) {
     if (e) std::rethrow_exception(e);
   }
-  write(dir / "report.html", report);
 }
 
 }  // namespace lipbench::report

@@ -53,20 +53,17 @@ struct PageSection {
 
 /// What report.html shows.
 struct RunReportInput {
-  std::string title;                    ///< the page title, e.g. the run directory
-  std::string description;              ///< a paragraph on the run (model, revision, status)
-  std::vector<nlohmann::json> records;  ///< the lines of trials.jsonl
-  const PaperTables* paper = nullptr;   ///< the paper's values, when available
-  std::map<std::string, TrialContext> contexts;  ///< by trial id (instructions, robots)
+  std::string title;                   ///< the page title, e.g. the run directory
+  std::string description;             ///< a paragraph on the run (model, revision, status)
+  std::vector<TrialSummary> trials;    ///< the summaries of the lines of trials.jsonl, in order
+  const PaperTables* paper = nullptr;  ///< the paper's values, when available
   std::vector<TableSpec> specs;  ///< the tables to show; empty: Tables II-V (paper_table_specs)
   /// The fidelity to the paper (metrics/fidelity.h) of this run and of the noiseless model's run
   /// beside it; empty: no fidelity section.
   std::vector<FidelityColumn> fidelity;
   /// Sections after the charts (the ablation and same-model tables of `reproduce`).
   std::vector<PageSection> extra_sections;
-  /// Threads that write the trial pages (and report.html) at once; at least 1.
-  unsigned threads = 1;
-  /// The tables (build_tables of the records' outcomes, in order, with `specs`) when the caller
+  /// The tables (build_tables of the trials' outcomes, in order, with `specs`) when the caller
   /// has built them already; std::nullopt: built here.
   std::optional<std::vector<Table>> tables;
 };
@@ -90,9 +87,24 @@ std::string run_report_html(const RunReportInput& input);
 std::string sections_page_html(const std::string& title, const std::string& description,
                                const std::vector<PageSection>& sections);
 
-/// Writes DIR/report.html and, after removing DIR/trials, one page per parseable record under
-/// DIR/trials/ (trial_page, linking back to ../report.html). Throws std::runtime_error naming a
-/// file that cannot be written.
+/// Writes DIR/report.html (run_report_html). Throws std::runtime_error naming the file when it
+/// cannot be written.
 void write_run_report(const std::filesystem::path& dir, const RunReportInput& input);
+
+/// Removes DIR/trials with the pages of an earlier run and makes it again, empty. Throws
+/// std::runtime_error naming the folder when it cannot be removed or made.
+void reset_trial_pages(const std::filesystem::path& dir);
+
+/// Writes the page of one trial record (trial_page, linking back to ../report.html) to
+/// DIR/trial_page_path(key); a record that cannot be parsed gets no page. The instruction and
+/// robots come from `contexts` (by trial id). Thread-safe for distinct records. Throws
+/// std::runtime_error naming a file that cannot be written.
+void write_trial_record_page(const std::filesystem::path& dir, const nlohmann::json& record,
+                             const std::map<std::string, TrialContext>& contexts);
+
+/// write_trial_record_page of every record, on `threads` threads at once (at least 1); the first
+/// error is thrown once every thread is done.
+void write_trial_pages(const std::filesystem::path& dir, const std::vector<nlohmann::json>& records,
+                       const std::map<std::string, TrialContext>& contexts, unsigned threads);
 
 }  // namespace lipbench::report

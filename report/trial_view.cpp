@@ -41,6 +41,29 @@ Result<TrialView> parse_trial_view(const nlohmann::json& record) {
   return view;
 }
 
+TrialSummary summarize_trial(const nlohmann::json& record) {
+  TrialSummary summary{OutcomeKey{}, parse_trial_view(record), "unknown", std::nullopt};
+  if (auto key = outcome_key(record)) summary.key = std::move(*key);
+  if (auto& view = summary.view) {
+    view->trace = nlohmann::json();
+    view->timeline = {};
+    view->objects = {};
+  } else if (auto outcome = parse_outcome(record)) {
+    summary.outcome_without_view = std::move(*outcome);
+  }
+  if (const auto error = record.find("llm_error"); error != record.end() && error->is_object()) {
+    summary.llm_error_kind = error->value("kind", summary.llm_error_kind);
+  }
+  return summary;
+}
+
+std::vector<TrialSummary> summarize_trials(const std::vector<nlohmann::json>& records) {
+  std::vector<TrialSummary> out;
+  out.reserve(records.size());
+  for (const auto& record : records) out.push_back(summarize_trial(record));
+  return out;
+}
+
 bool is_idle_skill(const std::string& skill_text) {
   auto skill = parse_skill(skill_text);
   return skill && skill->is_idle();

@@ -33,6 +33,30 @@ struct TrialView {
 /// timeline, trace or final state (written with --no-trace) parse with those empty.
 Result<TrialView> parse_trial_view(const nlohmann::json& record);
 
+/// What the run's report and tables need of one trial record, made when the trial ends so that
+/// they need not read the record back: the record's key, its view without the timeline, trace and
+/// final state (most of a record's memory; the trial's own page shows them), and the kind of its
+/// LLM error. A few hundred bytes a trial.
+struct TrialSummary {
+  OutcomeKey key;              ///< outcome_key of the record; a default key when it has none
+  Result<TrialView> view;      ///< parse_trial_view of the record, timeline/trace/objects left out
+  std::string llm_error_kind;  ///< the record's llm_error.kind; "unknown" when it has none
+  /// parse_outcome of the record when `view` is an error and it is not (a record whose metric
+  /// fields are sound but whose timeline or trace is not still counts in the tables).
+  std::optional<TrialOutcome> outcome_without_view;
+
+  /// The record's outcome; null when its metric fields cannot be parsed.
+  const TrialOutcome* outcome() const {
+    return view ? &view->outcome : outcome_without_view ? &*outcome_without_view : nullptr;
+  }
+};
+
+/// The summary of a trial record (as read from trials.jsonl, or as written to it).
+TrialSummary summarize_trial(const nlohmann::json& record);
+
+/// summarize_trial of each record, in order.
+std::vector<TrialSummary> summarize_trials(const std::vector<nlohmann::json>& records);
+
 /// True for the text of stay() and done(), which move nothing (and are no graph nodes or bars).
 bool is_idle_skill(const std::string& skill_text);
 

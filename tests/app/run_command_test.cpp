@@ -76,6 +76,27 @@ json read_json(const fs::path& path) { return json::parse(read_text(path)); }
 
 class RunCommand : public lipbench::test::ProgramTest {
  protected:
+  /// Checks that the tables, report.html and trial pages of the run in `dir` are byte-equal to
+  /// those `lipbench report` renders again from its trials.jsonl into `again`.
+  void expect_files_rendered_again(const fs::path& dir, const fs::path& again) {
+    const ProgramRun r = lipbench("report " + dir.string() + " --out " + again.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    for (const char* file :
+         {"tables.md", "tables.csv", "tables.tex", "tables.json", "report.html"}) {
+      EXPECT_EQ(read_text(dir / file), read_text(again / file)) << file;
+    }
+    std::set<std::string> pages, pages_again;
+    for (const auto& e : fs::directory_iterator(dir / "trials")) {
+      pages.insert(e.path().filename().string());
+      EXPECT_EQ(read_text(e.path()), read_text(again / "trials" / e.path().filename())) << e.path();
+    }
+    for (const auto& e : fs::directory_iterator(again / "trials")) {
+      pages_again.insert(e.path().filename().string());
+    }
+    EXPECT_EQ(pages, pages_again);
+    EXPECT_FALSE(pages.empty());
+  }
+
   /// An uninterrupted run of the selection into root/name, with `flags` added.
   fs::path baseline(const std::string& name = "baseline", const std::string& flags = "") {
     const fs::path dir = root_ / name;
@@ -178,10 +199,15 @@ TEST_F(RunCommand, ResumeAfterAnEmulatedKillGivesTheUninterruptedRun) {
   EXPECT_EQ(read_json(dir / "manifest.json")["status"], "complete");
   EXPECT_EQ(read_json(dir / "manifest.json")["sessions"].size(), 2u);
 
+  // The tables, report.html and trial pages of the resumed run (made of the summaries of the
+  // records kept and of those run now) are those rendered again from its trials.jsonl.
+  expect_files_rendered_again(dir, root_ / "killed-again");
+
   // Resuming a complete run runs nothing and changes no record.
   const ProgramRun nothing = lipbench(args + " --resume");
   ASSERT_EQ(nothing.exit_code, 0) << nothing.err;
   EXPECT_EQ(comparable_records(dir), expected);
+  expect_files_rendered_again(dir, root_ / "nothing-again");
 }
 
 TEST_F(RunCommand, ResumeAfterARealSigkillGivesTheUninterruptedRun) {
@@ -407,6 +433,7 @@ TEST_F(RunCommand, ReportRendersTheSameTablesAgain) {
   EXPECT_EQ(read_text(again / "tables.md"), read_text(dir / "tables.md"));
   EXPECT_EQ(r.out, read_text(dir / "tables.md"));
   EXPECT_EQ(read_text(again / "tables.csv"), read_text(dir / "tables.csv"));
+  expect_files_rendered_again(dir, root_ / "again-files");
   const ProgramRun paper = lipbench("report " + dir.string() + " --paper --format csv --out " +
                                     (root_ / "paper").string());
   ASSERT_EQ(paper.exit_code, 0) << paper.err;

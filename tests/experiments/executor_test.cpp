@@ -87,10 +87,32 @@ TEST_F(Executor, AnExceptionStopsTheRunAndIsRethrown) {
   std::atomic<bool> stop{false};
   auto unit = [](std::size_t i) -> UnitResult {
     if (i == 2) throw std::logic_error("broken unit");
-    return {{{"trial", "t" + std::to_string(i)}, {"planner", "p"}}, UnitError::none, ""};
+    UnitResult r;
+    r.record = {{"trial", "t" + std::to_string(i)}, {"planner", "p"}};
+    return r;
   };
   EXPECT_THROW(execute_units(5, unit, writer, {1, 5, 5, 0}, stop), std::logic_error);
   EXPECT_EQ(writer.written(), 2u);
+}
+
+TEST_F(Executor, TheUnitsSummariesAndLinesAreKeptInTheOrderOfTheFile) {
+  TrialsWriter writer(path_);
+  std::atomic<bool> stop{false};
+  auto unit = [](std::size_t i) {
+    UnitResult r;
+    r.record = {{"trial", "t" + std::to_string(i)}, {"planner", "p"}};
+    r.line = TrialsWriter::line_of(r.record);
+    r.summary = report::summarize_trial(r.record);
+    return r;
+  };
+  const ExecutionSummary summary = execute_units(40, unit, writer, {2, 5, 40, 0}, stop);
+  auto file = read_trials_file(path_);
+  ASSERT_TRUE(file) << file.error().message;
+  ASSERT_EQ(file->records.size(), 40u);
+  ASSERT_EQ(summary.trials.size(), 40u);
+  for (std::size_t i = 0; i < 40; ++i) {
+    EXPECT_EQ(summary.trials[i].key.trial, file->records[i]["trial"].get<std::string>());
+  }
 }
 
 }  // namespace

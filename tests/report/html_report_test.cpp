@@ -16,16 +16,26 @@ using testing::lip_llm_record;
 using testing::parse_xml;
 using testing::roco_record;
 
-RunReportInput sample_run(const PaperTables* paper) {
+/// Three records: RoCo and LiP-LLM on G1-01, RoCo on G2-03.
+std::vector<nlohmann::json> sample_records() {
+  nlohmann::json third = roco_record();
+  third["trial"] = "exp1:A:G2-03:C2";
+  return {roco_record(), lip_llm_record(), third};
+}
+
+/// The instruction of G1-01 (G2-03 is not in this catalog).
+std::map<std::string, TrialContext> sample_contexts() {
+  return {{"exp1:A:G1-01:C1",
+           {"Put the <yellow> block on the red block & more", {"robot1", "robot2"}}}};
+}
+
+RunReportInput sample_run(const PaperTables* paper,
+                          const std::vector<nlohmann::json>& records = sample_records()) {
   RunReportInput input;
   input.title = "/runs/sample";
   input.description = "3 trial records; methods: LiP-LLM, RoCo.";
-  nlohmann::json third = roco_record();
-  third["trial"] = "exp1:A:G2-03:C2";
-  input.records = {roco_record(), lip_llm_record(), third};
+  input.trials = summarize_trials(records);
   input.paper = paper;
-  input.contexts["exp1:A:G1-01:C1"] = {"Put the <yellow> block on the red block & more",
-                                       {"robot1", "robot2"}};
   return input;
 }
 
@@ -62,8 +72,10 @@ TEST(RunReport, WritesAPagePerTrialWithItsSummaryGraphAndGanttChart) {
   const auto dir = testing::test_dir();
   std::filesystem::create_directories(dir / "trials");
   testing::write_file(dir / "trials" / "stale.html", "from an earlier run");
-  write_run_report(dir, sample_run(nullptr));
+  reset_trial_pages(dir);
   EXPECT_FALSE(std::filesystem::exists(dir / "trials" / "stale.html"));
+  write_trial_pages(dir, sample_records(), sample_contexts(), 2);
+  write_run_report(dir, sample_run(nullptr));
   const auto report = testing::parse_xml_file(dir / "report.html");
   ASSERT_TRUE(report.ok) << report.error;
   EXPECT_EQ(report.find("tr", "trial").size(), 3u);
@@ -105,13 +117,46 @@ TEST(RunReport, WithoutThePaperItSaysSo) {
 }
 
 TEST(RunReport, ABrokenRecordGetsASectionNamingTheProblem) {
-  RunReportInput input = sample_run(nullptr);
-  input.records[1]["timeline"] = {{{"robot", "robot1"}}};
-  const std::string html = run_report_html(input);
+  std::vector<nlohmann::json> records = sample_records();
+  records[1]["timeline"] = {{{"robot", "robot1"}}};
+  const std::string html = run_report_html(sample_run(nullptr, records));
   const auto page = parse_xml(html);
   ASSERT_TRUE(page.ok) << page.error;
   EXPECT_EQ(page.find("tr", "invalid").size(), 1u);
   EXPECT_NE(html.find("timeline[0]"), std::string::npos);
+}
+
+TEST(TrialSummary, KeepsWhatTheReportShowsWithoutTimelineTraceOrFinalState) {
+  const nlohmann::json record = lip_llm_record();
+  const TrialSummary summary = summarize_trial(record);
+  ASSERT_TRUE(summary.view) << summary.view.error().message;
+  const auto full = parse_trial_view(record);
+  ASSERT_TRUE(full) << full.error().message;
+  EXPECT_FALSE(full->timeline.empty());
+  EXPECT_EQ(summary.key, full->outcome.key);
+  EXPECT_EQ(summary.view->failure, full->failure);
+  EXPECT_EQ(summary.view->spl, full->spl);
+  EXPECT_EQ(summary.view->outcome.steps, full->outcome.steps);
+  EXPECT_TRUE(summary.view->timeline.empty());
+  EXPECT_TRUE(summary.view->trace.is_null());
+  EXPECT_TRUE(summary.view->objects.empty());
+  EXPECT_EQ(summary.outcome(), &summary.view->outcome);
+  EXPECT_EQ(summary.llm_error_kind, "unknown");
+}
+
+TEST(TrialSummary, ARecordWithABrokenTimelineStillHasItsOutcomeAndItsErrorKind) {
+  nlohmann::json record = roco_record();
+  record["timeline"] = {{{"robot", "robot1"}}};
+  record["llm_error"] = {{"kind", "timeout"}, {"message", "no answer"}};
+  const TrialSummary summary = summarize_trial(record);
+  EXPECT_FALSE(summary.view);
+  ASSERT_NE(summary.outcome(), nullptr);
+  EXPECT_EQ(summary.outcome()->key.planner, "roco");
+  EXPECT_EQ(summary.key, summary.outcome()->key);
+  EXPECT_EQ(summary.llm_error_kind, "timeout");
+  nlohmann::json keyless = record;
+  keyless.erase("trial");
+  EXPECT_EQ(summarize_trial(keyless).outcome(), nullptr);
 }
 
 TEST(TrialPage, ShowsOneTrialWithItsPictures) {
