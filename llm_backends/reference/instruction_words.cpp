@@ -26,6 +26,23 @@ std::string reading::spelled_list(const std::vector<std::string>& colours,
 
 namespace {
 
+/// Lists of place words that share their head ("the left and right sides", "the top left and
+/// bottom right corners"), one place each, before place_words() reads the places.
+const std::vector<Rewrite>& split_place_lists() {
+  static const std::vector<Rewrite> table{
+      // "the left and right sides", "the top left and bottom right corners": one place
+      // each.
+      {Regex(R"(\b(top|bottom|left|right) and (?:the )?(top|bottom|left|right) (side|edge)s\b)"),
+       "$1 $3 and the $2 $3",
+       {" sides", " edges"}},
+      {Regex(
+           R"(\b((?:top|bottom|upper|lower)[ -](?:left|right)) and (?:the )?((?:top|bottom|upper|lower)[ -](?:left|right)) (corner)s\b)"),
+       "$1 $3 and the $2 $3",
+       {" corners"}},
+  };
+  return table;
+}
+
 /// Place words and spellings (upper/lower, edge, centre, onto, ...), applied in order after the
 /// lexical pass.
 const std::vector<Rewrite>& place_words() {
@@ -33,6 +50,16 @@ const std::vector<Rewrite>& place_words() {
       // "the upper left-hand corner", "the two right-hand corners": the corner of that
       // side.
       {Regex(R"(\b(left|right)-hand (corners?)\b)"), "$1 $2", {"-hand"}},
+      // Counts as digits: "all 4 blocks", "2 different corners", "a 3-level tower".
+      {Regex(R"(\b1(?=[ -][a-z]))"), "one", {"1"}},
+      {Regex(R"(\b2(?=[ -][a-z]))"), "two", {"2"}},
+      {Regex(R"(\b3(?=[ -][a-z]))"), "three", {"3"}},
+      {Regex(R"(\b4(?=[ -][a-z]))"), "four", {"4"}},
+      // "the bottom corner other than the bottom right one": the one that is not it.
+      {Regex(
+           R"(\bthe (top|bottom|left|right) (corner|side) (?:other than|apart from|besides|except|but not|different from) the )"),
+       "the $1 $2 that is not the ",
+       {"other than", "apart from", "besides", "except", "but not", "different from"}},
       // Contractions of "is" in relative clauses: "the block that's on the left side".
       {Regex(R"(\b(that|which|what|whatever|whichever|it|one)'s\b)"), "$1 is", {"'s"}},
       {Regex(R"(\b(anticlockwise|counter clockwise|counter-clockwise|widdershins)\b)"),
@@ -58,7 +85,8 @@ const std::vector<Rewrite>& place_words() {
        {"one ", "a ", "1 "}},
       {Regex(R"(\bcolou?r(ed|s)?\b)"), "colour$1", {"colo"}},
       {Regex(R"(\b(?:far|extreme|very) (left|right)\b)"), "$1", {"far ", "extreme ", "very "}},
-      // "a two-block tower": a tower (its count is in its levels; "two" is no count of corners).
+      // "a two-block tower": a tower (its count is in its levels; "two" is no count of
+      // corners).
       {Regex(
            R"(\b(?:two|three|four|2|3|4)[- ](?:block|cube|box|level|storey|story|tier|piece|high) (tower|stack|pile|heap)\b)"),
        "$1",
@@ -72,6 +100,32 @@ const std::vector<Rewrite>& place_words() {
            R"(,? (?:in any order|in whatever order|in no particular order|in any sequence|in either order|either way round|either way around|whichever way round|in either arrangement)\b)"),
        "",
        {" order", " sequence", " round", " around", " arrangement"}},
+      // "; the order does not matter", ", it doesn't matter which order": what "in any
+      // order"
+      // says.
+      {Regex(
+           R"([,;] (?:and )?(?:(?:the )?(?:order|sequence|arrangement) (?:does not|doesn't|do not|don't|need not|needn't|will not|won't) matter|(?:it )?(?:does not|doesn't) matter (?:in )?(?:which|what) (?:order|way round|sequence))\b)"),
+       "",
+       {"matter"}},
+      // "whichever bottom corner is not the bottom right one": the corner that is not it.
+      {Regex(R"(\bwhichever ((?:[a-z]+ )?(?:corner|side|spot|block|bowl)s?) (is|are)\b)"),
+       "the $1 that $2",
+       {"whichever "}},
+      // A fronted exception: "except for the green block, stack the blocks ..." -> "stack
+      // all
+      // the blocks except the green block ...".
+      {Regex(
+           R"((^|[.;] )(?:except for|except|apart from|other than|besides|excluding|with the exception of|but for|leaving out|leaving aside|setting aside) (the (?:red|blue|yellow|green) (?:block|one)),? ([a-z]+) (?:all )?(?:of )?the (?:other )?blocks\b)"),
+       "$1$3 all the blocks except $2",
+       {"except", "apart", "other than", "besides", "excluding", "but for", "leaving", "setting"}},
+      // "using all four blocks, build a tower: ..." -> "build a tower: ...": the levels
+      // name
+      // the
+      // blocks (also "use all 4 blocks to build ...", "with all the blocks, make ...").
+      {Regex(
+           R"(\b(?:using|with|from|use|take) (?:all )?(?:of )?(?:the )?(?:four |4 )?blocks,? (?:to )?(build|make|stack|pile|erect|assemble|form|construct)\b)"),
+       "$1",
+       {"using", "with", "from", "use", "take"}},
       {Regex(R"(\b(?:top|upper|far)most\b)"), "top", {"most"}},
       {Regex(R"(\b(?:bottom|lower|near)most\b)"), "bottom", {"most"}},
       // Before far/near/front name the top and bottom of the table: relations to a landmark
@@ -119,6 +173,11 @@ const std::vector<Rewrite>& place_words() {
            R"(, (?:stacked|stack|piled|pile|heaped|heap|stacking them|piling them)(?: up)? with )"),
        " in a stack with ",
        {"stack", "pile", "heap", "piling"}},
+      // "the left side of the table and ... to its right side": the table's side.
+      {Regex(
+           R"((\bof the ((?:living room |kitchen )?(?:table|counter))\b[^.;]*?\b(?:to|on|at|in|against|by|along)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
+       "$1 the $3 side of the $2",
+       {"its ", "their "}},
       // "to its right", "on their left": the spot beside the object just named.
       {Regex(R"(\b(?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
        "on the spot to the $1 of it",
@@ -129,6 +188,15 @@ const std::vector<Rewrite>& place_words() {
            R"(\bthe (?:next |adjacent |neighbouring |neighboring )?(corner|side|spot) (?:to|on) the (left|right)\b(?!(?: |-)(?:side|corner|hand|of)\b))"),
        "the $1 to the $2 of it",
        {"to the left", "to the right", "on the left", "on the right"}},
+      // "one corner clockwise from X", "one corner to the left of X": from X.
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |more )?(clockwise|counterclockwise) (?:from|of|after) )"),
+       "to the next corner $1 from ",
+       {"one corner", "a corner"}},
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |over )?(?:to the |towards the )?(left|right) of )"),
+       "on the corner to the $1 of ",
+       {"one corner", "a corner"}},
       {Regex(
            R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |more )?(clockwise|counterclockwise)\b)"),
        "to the next corner $1 from it",
@@ -380,6 +448,101 @@ const std::vector<Rewrite>& place_words() {
   return table;
 }
 
+/// Rewrites of whole phrases and clauses ("the left bowl", "on the corner goes the red block",
+/// "don't move X", "in this order: ..."), applied in order after place_words(), on its
+/// canonical place words.
+const std::vector<Rewrite>& sentence_rewrites() {
+  static const std::
+      vector<Rewrite>
+          table{
+              // "the corner directly above that": above the place just named.
+              {Regex(
+                   R"(\b(above|below|beneath|under|beside|opposite|across from|left of|right of) that\b(?! (?:corner|side|spot|one|block|bowl|place)))"),
+               "$1 it",
+               {" that"}},
+              // "on the top side, beside it": the place is said; "beside it" agrees with it.
+              {Regex(
+                   R"(\b((?:on|in|at) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)),? (?:beside|next to|alongside|adjacent to|by) (?:it|them)(?= *(?:$|[.;,]| and\b| then\b)))"),
+               "$1",
+               {"beside", "next to", "alongside", "adjacent", " by "}},
+              // "the left bowl", "the top right bowl": the bowl on that spot (where the text puts
+              // one,
+              // else where one stands).
+              {Regex(R"(\bthe (top|bottom|left|right) bowl\b)"),
+               "the bowl on the $1 side",
+               {" bowl"}},
+              {Regex(R"(\bthe ((?:top|bottom) (?:left|right) corner|middle) bowl\b)"),
+               "the bowl on the $1",
+               {" bowl"}},
+              // "ordered alphabetically by colour": in alphabetical order of the colours.
+              {Regex(
+                   R"(,? (?:(?:ordered|sorted|arranged|put|placed|stacked|piled) )?alphabetically(?: by (?:their |the )?(?:names of their )?colou?rs?)?\b)"),
+               " in alphabetical order of their colours",
+               {"alphabetically"}},
+              // "put the blocks ..., in this order: red, blue, ...": the order of the blocks.
+              {Regex(
+                   R"(\b(put|arrange|place|set|position|stack|pile) (?:all )?the (?:four )?blocks\b([^.;:]*?),? in (?:this|the following|that|the) order:? ((?:red|blue|yellow|green)(?:(?:,|, and| and) (?:red|blue|yellow|green))+)\b)"),
+               "$1 the blocks in the order of $3$2",
+               {" order"}},
+              // "the yellow block should be at the bottom of a stack with ...": a stack with it at
+              // the
+              // bottom.
+              {Regex(
+                   R"(\b(the (?:red|blue|yellow|green) block) (?:should|must|needs to|has to|is to|will) (?:be|go|sit|stand|end up) (?:at the bottom|at the base|lowest) of (?:a|the|one) (stack|tower|pile),? with )"),
+               "build a $2 with $1 at the bottom, ",
+               {"bottom of", "base of", "lowest of"}},
+              // "drop the red and blue blocks in": into the container just named.
+              {Regex(
+                   R"(\b((?:drop|put|place|toss|throw|pop|tip|set|lay) (?:them|it|(?:all )?the (?:(?:red|blue|yellow|green)(?:,| and|, and)? )+(?:blocks?|ones?))) in(?= *(?:$|[.;,]| and\b| then\b)))"),
+               "$1 in it",
+               {" in"}},
+              // "on the bottom left corner goes the red block, on the bottom right corner the
+              // yellow
+              // block": the subject after its verb.
+              {Regex(
+                   R"((^|[.;:] |, |and )(on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle) (?:goes|go|comes|belongs|sits|stands|should go|must go|should be|must be) (the (?:red|blue|yellow|green) (?:block|bowl)))"),
+               "$1put $4 $2 the $3",
+               {"goes", "go ", "comes", "belongs", "sits", "stands", "be "}},
+              {Regex(
+                   R"((\bput the (?:red|blue|yellow|green) (?:block|bowl) (?:on|in|at) the [a-z ]+?), (on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle) (the (?:red|blue|yellow|green) (?:block|bowl))(?=,| and\b| then\b| *$|[.;]))"),
+               "$1, $4 $2 the $3",
+               {"put the "}},
+              // "to the bottom right corner, which is diagonally across from the top left corner,":
+              // the
+              // place is named; the relative clause explains it.
+              {Regex(
+                   R"(\b((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle),? (?:which|that) is (?:the (?:corner|side|spot) )?(?:diagonally |directly |right |just )?(?:across from|opposite to|opposite|facing|next to|beside|above|below|left of|right of|to the left of|to the right of) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)\b,?)"),
+               "$1",
+               {"which is", "that is"}},
+              // "..., while the blue block goes ...": another clause.
+              {Regex(
+                   R"(,? (?:while|whereas|and meanwhile|meanwhile) (?=the |put |place |move |set |stack ))"),
+               ", and ",
+               {"while", "whereas", "meanwhile"}},
+              // "make a pile of the red block with the blue block on it": B on A.
+              {Regex(
+                   R"(\b(?:make|build|form|create|erect|assemble) (?:a|one) (?:pile|stack|tower|heap) (?:out )?of (the (?:red|blue|yellow|green) block) with (the (?:red|blue|yellow|green) block) on (?:top of it|top|it)\b)"),
+               "stack $2 on $1",
+               {" of the "}},
+              // "stack A on B and C on A, with B in the bottom right corner": B goes there first.
+              {Regex(R"((^|[.;] )([^.;]*?\bon (the (?:red|blue|yellow|green) block)\b[^.;]*?),? with \3 (?:in|on|at) (the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle))\b)"),
+               "$1put $3 on $4, then $2",
+               {" with the "}},
+              // "don't move the red block": it stays; any other negated order is not understood
+              // (the
+              // goal cannot say what must not happen).
+              {Regex(
+                   R"(\b(?:please )?(?:don't|do not|dont|never) (?:move|touch|disturb|shift|displace|relocate|lift|pick up) (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
+               "leave $1 where it is",
+               {"n't", "not", "dont", "never"}},
+              {Regex(
+                   R"(\b(?:don't|do not|dont|never|avoid) [a-z][^.;,]*|\b(?:must not|mustn't|should not|shouldn't|may not|cannot|can't) (?:be|go|end|stay|sit|stand|touch|move|rest|lie)\b[^.;,]*)"),
+               "\x01$&\x02",
+               {"n't", "not", "dont", "never", "avoid"}},
+          };
+  return table;
+}
+
 /// The words that are clause boundaries, after which a verb starts a clause.
 bool is_boundary(const std::string& token) {
   static const std::set<std::string> words{",",    ";",      ":",       ".",     "and",
@@ -472,7 +635,7 @@ std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
   // block ("the block that looks like a banana", "the block resembling the sky"): a thing the
   // lexicon gives no colour (a chair) is left as it is, and not understood.
   static const Regex described(
-      R"(\b(?:the|a|an) ([a-z]+) (?:that|which) (?:is|has|shares|matches|is in) (?:the )?colou?r of (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|fresh-cut|young|new|dry) )*([a-z]+)\b|\b(?:the|a|an) ([a-z]+) (?:(?:(?:with|of|in|having|sharing|matching) )?the colou?r of|whose colou?r is(?: that of| like| the colou?r of)?) (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|fresh-cut|young|new|dry) )*([a-z]+)\b|\b(?:the|a|an) ([a-z]+) colou?red like (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|young|new|dry) )*([a-z]+)\b|\b(?:the|a|an|all the) ([a-z]+) (?:(?:that|which) (?:looks?|appears?|seems?) like|looking like|resembling|(?:that|which) resembles?) (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|young|new|dry) )*([a-z]+)\b)");
+      R"(\b(?:the|a|an) ([a-z]+) (?:that|which) (?:is|has|shares|matches|is in) (?:the )?colou?r of (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|fresh-cut|young|new|dry) )*([a-z]+)\b|\b(?:the|a|an) ([a-z]+) (?:(?:(?:with|of|in|having|sharing|matching) )?the colou?r of|whose colou?r (?:is the same as that of|is the same as|is that of|is the colou?r of|is like|matches that of|resembles that of|is|matches|resembles)) (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|fresh-cut|young|new|dry) )*([a-z]+)\b|\b(?:the|a|an) ([a-z]+) colou?red like (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|young|new|dry) )*([a-z]+)\b|\b(?:the|a|an|all the) ([a-z]+) (?:(?:that|which) (?:looks?|appears?|seems?) like|looking like|resembling|(?:that|which) resembles?) (?:(?:the|a|an|ripe|fresh|clear|cloudless|summer|young|new|dry) )*([a-z]+)\b)");
   // "the block that has (is) the same colour as the sky", "the cube of the same colour as the
   // scarlet bowl", "the block coloured the same as grass": the colour of that thing, or the
   // colour word before an object noun.
@@ -657,8 +820,17 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
       {"non"}};
   s = rewritten(rewritten(s, non_colour_plural), non_colour_singular);
   s = lexical_pass(s, lexicon);
+  for (const auto& rewrite : split_place_lists()) s = rewritten(s, rewrite);
   for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);
+  for (const auto& rewrite : sentence_rewrites()) s = rewritten(s, rewrite);
   s = reorder_after_clauses(s, lexicon);
+  // "put A and B on the top left corner and the top right corner": one each, in the order said.
+  static const Rewrite paired_places{
+      Regex(
+          R"(\b((?:put|place|set|move|position|stand) the (?:red|blue|yellow|green) (?:block|bowl)(?:, | and |, and )the (?:red|blue|yellow|green) (?:block|bowl) (?:on|in|to|at) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle) and the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the (?:living room table|kitchen counter|table|counter))?)(?= *(?:$|[.;]|,? (?:then|and)\b)))"),
+      "$1, respectively",
+      {" and the "}};
+  s = rewritten(s, paired_places);
   static const Rewrite spaces{Regex(R"(\s+)"), " "};
   static const Rewrite space_before_punctuation{Regex(R"( ([,.;:]))"), "$1"};
   s = rewritten(s, spaces);
