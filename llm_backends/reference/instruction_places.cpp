@@ -1374,6 +1374,13 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "put $1 $3 and then $2 on it",
       {" on it "}};
   s = rewritten(s, first_level_then_on_it);
+  // "put A and B on the kitchen counter with B on A": A goes to the area, B on A.
+  static const Rewrite pair_on_area_with_stack{
+      Regex(
+          R"(\b(put|place|set|move|bring|take) (the (?:red|blue|yellow|green) block) and (the (?:red|blue|yellow|green) block) (on|to|onto|in) the (kitchen counter|living room table|counter|table),? with \3 (?:stacked |piled |placed |sitting )?on (?:top of )?\2)"),
+      "$1 $2 $4 the $5, and put $3 on $2",
+      {" with "}};
+  s = rewritten(s, pair_on_area_with_stack);
   // "put A in the middle, with B on top (of it)": B goes on A (one object placed; a stack's
   // "with B on top" orders its levels instead).
   static const Rewrite with_on_top{
