@@ -154,7 +154,7 @@ void run_with_studies(const ReproduceFlags& flags, const RunFlags& run,
                  "the run\n";
   }
   const experiments::StudyOutcome study =
-      experiments::run_studies(plan, studies, components, stop_requested());
+      experiments::run_studies(plan, studies, components, stop_requested(), &outcome.trials);
   if (!study.tables.empty()) {
     std::cout << "  wrote " << (plan.out / "studies.md").string()
               << " (and studies.csv, studies.json; report.html shows them)\n";

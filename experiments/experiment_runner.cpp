@@ -278,7 +278,9 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
               << (plan.shard ? fmt::format(", shard {}/{}", plan.shard->index, plan.shard->count)
                              : "")
               << ")\n";
-    return {units.size(), 0, 0, 0, RunStatus::complete, "", 0};
+    RunOutcome listed;
+    listed.total = units.size();
+    return listed;
   }
   if (plan.out.empty()) throw std::invalid_argument("--out DIR is required");
 
@@ -517,14 +519,29 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
   std::vector<report::TrialSummary>().swap(summary.trials);
   TablesOutput tables = plan.tables;
   if (tables.specs.empty()) tables.specs = catalog_table_specs(&catalog);
-  std::vector<Table> built;
-  write_tables(dir, trials, manifest, tables, &built);
+  const std::vector<Table> built = summary_tables(trials, tables);
+  // The tables' files and report.html are rendered at once when the run has two jobs or more.
+  auto write_tables_files = [&] { write_tables(dir, trials, manifest, tables, &built); };
+  std::future<void> tables_written;
+  if (jobs > 1 && plan.write_report && !page_error) {
+    tables_written = std::async(std::launch::async, write_tables_files);
+  } else {
+    write_tables_files();
+  }
+  if (plan.write_report) {
+    std::exception_ptr report_error = page_error;
+    if (!report_error) {
+      try {
+        write_report(dir, dir, manifest, tables, trials, &built);
+      } catch (...) {
+        report_error = std::current_exception();
+      }
+    }
+    if (tables_written.valid()) tables_written.get();
+    if (report_error) std::rethrow_exception(report_error);
+  }
   LeftOut left_out;
   const std::vector<TrialOutcome> shown = tabulated(trials, left_out);
-  if (plan.write_report) {
-    if (page_error) std::rethrow_exception(page_error);
-    write_report(dir, dir, manifest, tables, std::move(trials), &built);
-  }
   if (!plan.quiet) {
     print_summary(outcome, shown, counters, cache_file, wall, jobs);
     std::cout << "  wrote " << (dir / "tables.md").string() << " (and tables.csv, tables.tex, "
@@ -551,6 +568,7 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
                 << "out of the tables\n";
     }
   }
+  outcome.trials = std::move(trials);
   return outcome;
 }
 

@@ -10,8 +10,10 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "experiments/run_plan.h"
+#include "report/trial_view.h"
 
 namespace lipbench::experiments {
 
@@ -36,6 +38,9 @@ struct RunOutcome {
   std::string failure;  ///< one line, when status is failed
   /// Requests missing from the cache in replay mode (their trials errored).
   std::int64_t replay_misses = 0;
+  /// The summaries of the records of trials.jsonl (those kept from before, then those run now),
+  /// in the order of the file; empty for a --list run.
+  std::vector<report::TrialSummary> trials;
 };
 
 /// Runs the plan. `stop` is polled between trials: once it is true no trial starts, the ones in

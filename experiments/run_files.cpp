@@ -144,13 +144,14 @@ std::vector<TableSpec> catalog_table_specs(const ScenarioCatalog* catalog) {
 std::string write_tables(const std::filesystem::path& out,
                          const std::vector<report::TrialSummary>& trials,
                          const nlohmann::json& manifest, const TablesOutput& output,
-                         std::vector<Table>* built) {
+                         const std::vector<Table>* built) {
   std::optional<PaperTables> paper;
   if (output.paper) paper = load_paper_tables(output);
   LeftOut left_out;
   const std::vector<TrialOutcome> shown = tabulated(trials, left_out);
-  const std::vector<Table> tables =
-      build_tables(shown, output.specs.empty() ? paper_table_specs() : output.specs);
+  std::vector<Table> own;
+  if (!built) own = build_tables(shown, output.specs.empty() ? paper_table_specs() : output.specs);
+  const std::vector<Table>& tables = built ? *built : own;
   RenderOptions render;
   render.paper = paper ? &*paper : nullptr;
   render.preamble = preamble(manifest, shown, left_out);
@@ -170,8 +171,14 @@ std::string write_tables(const std::filesystem::path& out,
   write_text(out / "tables.csv", render_csv(tables, render));
   write_text(out / "tables.tex", render_latex(tables, render));
   write_text(out / "tables.json", document.dump(2) + "\n");
-  if (built) *built = tables;
   return markdown;
+}
+
+std::vector<Table> summary_tables(const std::vector<report::TrialSummary>& trials,
+                                  const TablesOutput& output) {
+  LeftOut left_out;
+  return build_tables(tabulated(trials, left_out),
+                      output.specs.empty() ? paper_table_specs() : output.specs);
 }
 
 void write_report(const std::filesystem::path& out, const std::filesystem::path& run,
@@ -201,19 +208,20 @@ void write_report(const std::filesystem::path& out, const std::filesystem::path&
     trials.push_back(report::summarize_trial(is_errored(file.outcomes[i]) ? file.records[i]
                                                                           : shown[next_shown++]));
   }
-  write_report(out, run, manifest, output, std::move(trials));
+  write_report(out, run, manifest, output, trials);
 }
 
 void write_report(const std::filesystem::path& out, const std::filesystem::path& run,
                   const nlohmann::json& manifest, const TablesOutput& output,
-                  std::vector<report::TrialSummary> trials, const std::vector<Table>* tables) {
+                  const std::vector<report::TrialSummary>& trials,
+                  const std::vector<Table>* tables) {
   report::RunReportInput input;
   input.title = std::filesystem::absolute(run).lexically_normal().string();
   LeftOut left_out;
   const std::vector<TrialOutcome> shown = tabulated(trials, left_out);
-  for (auto& trial : trials) {
+  for (const auto& trial : trials) {
     const TrialOutcome* outcome = trial.outcome();
-    if (outcome && !is_errored(*outcome)) input.trials.push_back(std::move(trial));
+    if (outcome && !is_errored(*outcome)) input.trials.push_back(trial);
   }
   input.description = preamble(manifest, shown, left_out);
   input.specs = output.specs;

@@ -55,12 +55,17 @@ std::vector<TableSpec> catalog_table_specs(const ScenarioCatalog* catalog);
 /// Renders Tables II–V of the records of DIR/trials.jsonl (their summaries `trials`, in file
 /// order) into OUT/tables.{md,csv,tex,json}, with a preamble that describes the run of `manifest`
 /// (may be null) and the trials left out. Returns the Markdown. Throws std::runtime_error for an
-/// unreadable paper file or a file that cannot be written. `built`, when given, receives the
-/// tables (for write_report of the same records, which then need not build them again).
+/// unreadable paper file or a file that cannot be written. `tables`, when given, are the tables
+/// already built (summary_tables of the same summaries and `output`).
 std::string write_tables(const std::filesystem::path& out,
                          const std::vector<report::TrialSummary>& trials,
                          const nlohmann::json& manifest, const TablesOutput& output,
-                         std::vector<Table>* built = nullptr);
+                         const std::vector<Table>* tables = nullptr);
+
+/// The tables of the outcomes of `trials` that are shown (tabulated), with output.specs (Tables
+/// II-V when empty).
+std::vector<Table> summary_tables(const std::vector<report::TrialSummary>& trials,
+                                  const TablesOutput& output);
 
 /// Writes OUT/report.html (docs/report.md) and, after emptying OUT/trials, a page per record
 /// there, from the records of RUN/trials.jsonl: the tables beside the paper's values (left out
@@ -78,7 +83,7 @@ void write_report(const std::filesystem::path& out, const std::filesystem::path&
 /// write_tables built from the same summaries and `output`.
 void write_report(const std::filesystem::path& out, const std::filesystem::path& run,
                   const nlohmann::json& manifest, const TablesOutput& output,
-                  std::vector<report::TrialSummary> trials,
+                  const std::vector<report::TrialSummary>& trials,
                   const std::vector<Table>* tables = nullptr);
 
 }  // namespace lipbench::experiments

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -62,15 +63,22 @@ std::vector<std::string> experiments_of(const std::vector<TrialOutcome>& outcome
   return {names.begin(), names.end()};
 }
 
-/// The outcomes read from a run directory's trials.jsonl.
-std::vector<TrialOutcome> outcomes_in(const fs::path& dir) {
-  return read_run_records(trials_path(dir)).outcomes;
+/// The outcomes of the summaries of a run's records.
+std::vector<TrialOutcome> outcomes_of(const std::vector<report::TrialSummary>& trials) {
+  std::vector<TrialOutcome> outcomes;
+  outcomes.reserve(trials.size());
+  for (const auto& trial : trials) {
+    if (const TrialOutcome* outcome = trial.outcome()) outcomes.push_back(*outcome);
+  }
+  return outcomes;
 }
 
-/// Runs one extra run of a study; the worst status so far is kept in `outcome`. False when it
-/// did not finish (then the studies stop).
+/// Runs one extra run of a study; the worst status so far is kept in `outcome`, the outcomes of
+/// its records (those of trials.jsonl, in order) in `outcomes`. False when it did not finish (then
+/// the studies stop).
 bool run_extra(RunPlan plan, const RunComponents& components, const std::atomic<bool>& stop,
-               const std::string& what, StudyOutcome& outcome) {
+               const std::string& what, StudyOutcome& outcome,
+               std::vector<TrialOutcome>& outcomes) {
   if (stop) {
     outcome.status = RunStatus::interrupted;
     return false;
@@ -92,6 +100,7 @@ bool run_extra(RunPlan plan, const RunComponents& components, const std::atomic<
     return false;
   }
   if (ran.status == RunStatus::incomplete) outcome.status = RunStatus::incomplete;
+  outcomes = outcomes_of(ran.trials);
   return true;
 }
 
@@ -284,19 +293,23 @@ std::vector<report::PageSection> study_sections(const fs::path& dir) {
 }
 
 StudyOutcome run_studies(const RunPlan& main, const StudyPlan& studies,
-                         const RunComponents& components, const std::atomic<bool>& stop) {
+                         const RunComponents& components, const std::atomic<bool>& stop,
+                         const std::vector<report::TrialSummary>* main_trials) {
   StudyOutcome outcome;
   const fs::path dir = main.out;
   if (studies.ablation_channels.empty() && studies.same_model.empty()) return outcome;
 
-  const std::vector<TrialOutcome> as_run = outcomes_in(dir);
+  std::optional<RunRecords> read;
+  if (!main_trials) read = read_run_records(trials_path(dir));
+  const std::vector<TrialOutcome> as_run = main_trials ? outcomes_of(*main_trials) : read->outcomes;
   const std::vector<std::string> planners = planners_of(as_run);
   const fs::path cache_file =
       main.models.cache_file.empty() ? llm::default_cache_path(dir) : main.models.cache_file;
   const RunComponents extra_components{components.planners, components.plugins,
                                        [&](const llm::BackendSpec& spec, const fs::path&) {
                                          return components.open_model(spec, cache_file);
-                                       }};
+                                       },
+                                       components.scenarios};
   RunPlan base = main;
   base.planners = planners;
   base.models.cache_file = cache_file;
@@ -313,10 +326,11 @@ StudyOutcome run_studies(const RunPlan& main, const StudyPlan& studies,
       });
       plan.models.cache_file = cache_file;
       plan.out = dir / "ablation" / ("without-" + channel);
-      if (!run_extra(plan, extra_components, stop, "ablation without " + channel, outcome)) {
+      std::vector<TrialOutcome> ran;
+      if (!run_extra(plan, extra_components, stop, "ablation without " + channel, outcome, ran)) {
         return outcome;
       }
-      without.emplace_back(channel, outcomes_in(plan.out));
+      without.emplace_back(channel, std::move(ran));
     }
     tables.push_back(ablation_table(as_run, without));
   }
@@ -350,12 +364,12 @@ StudyOutcome run_studies(const RunPlan& main, const StudyPlan& studies,
         plan.models.default_model = model;
         plan.models.per_planner.clear();
         plan.out = dir / "same-model" / fmt::format("{}-{}", m + 1, spec_dir_name(model));
+        std::vector<TrialOutcome> ran;
         if (!run_extra(plan, extra_components, stop,
-                       "same model " + model.to_display_string() + " for " + join(to_run),
-                       outcome)) {
+                       "same model " + model.to_display_string() + " for " + join(to_run), outcome,
+                       ran)) {
           return outcome;
         }
-        const auto ran = outcomes_in(plan.out);
         outcomes.insert(outcomes.end(), ran.begin(), ran.end());
       }
       per_model.emplace_back(model.to_display_string(), std::move(outcomes));
@@ -375,7 +389,13 @@ StudyOutcome run_studies(const RunPlan& main, const StudyPlan& studies,
     }
     TablesOutput output = main.tables;
     if (output.specs.empty()) output.specs = catalog_table_specs(catalog);
-    write_report(dir, dir, manifest, output, catalog);
+    // The trial pages of the main run's records are written already (they do not show the
+    // studies): report.html alone is written again.
+    if (main_trials) {
+      write_report(dir, dir, manifest, output, *main_trials);
+    } else {
+      write_report(dir, dir, manifest, output, catalog);
+    }
   }
   outcome.tables = std::move(tables);
   return outcome;

@@ -56,14 +56,17 @@ struct StudyOutcome {
   std::vector<StudyTable> tables;          ///< empty unless every extra run finished
 };
 
-/// Runs the studies of the finished reproduction `main` (its records are read from
-/// main.out/trials.jsonl). The extra runs take main's planners, parameters, execution and cache
-/// file; a directory of theirs that holds a run is resumed (a fresh reproduction has removed
-/// them: remove_previous_run). Writes studies.md, studies.csv and studies.json into main.out and
+/// Runs the studies of the finished reproduction `main`: `main_trials` are the summaries of its
+/// records (RunOutcome::trials of main's run, whose trial pages are written); null: its records
+/// are read from main.out/trials.jsonl and its trial pages written again. The extra runs take
+/// main's planners, parameters, execution, cache file and the scenarios of `components`; a
+/// directory of theirs that holds a run is resumed (a fresh reproduction has removed them:
+/// remove_previous_run). Writes studies.md, studies.csv and studies.json into main.out and
 /// renders its report.html again with their sections (nothing when the plan has no study).
 /// Throws like run_experiments.
 StudyOutcome run_studies(const RunPlan& main, const StudyPlan& studies,
-                         const RunComponents& components, const std::atomic<bool>& stop);
+                         const RunComponents& components, const std::atomic<bool>& stop,
+                         const std::vector<report::TrialSummary>* main_trials = nullptr);
 
 /// The ablation table: the `as_run` outcomes (restricted to the trials the ablation runs have)
 /// beside the run without each channel, success rate and SPL per planner. Errored outcomes are
