@@ -1,9 +1,10 @@
 #!/bin/bash
 # The wall-clock phases of one `lipbench run` (docs/performance.md, "The serial part"): the time
 # before the first trial starts (program start, catalog and min-steps, models, git revision),
-# the trials, the records read back with the tables, the trial pages, and report.html with the
-# exit. Timestamps come from strace (Debian's `strace`): the first worker thread's creation, the
-# opening of trials.jsonl for reading, the first and last trial page and report.html.
+# the trials (each trial's page is written as it ends, on its worker thread), and the tables with
+# report.html (rendered at once at --jobs 2 and more) and the exit. Timestamps come from strace
+# (Debian's `strace`): the opening of trials.jsonl for appending, the first of tables.md and
+# report.html to be opened, and the exit.
 #
 # Usage: bench/run_phases.sh LIPBENCH JOBS [more run flags...]
 #   e.g. bench/run_phases.sh build/release/app/lipbench 1 --experiment exp1,exp2
@@ -26,16 +27,12 @@ lines = open(sys.argv[1]).read().splitlines()
 run = sys.argv[2]
 stamp = lambda line: float(line.split()[1])
 def first(predicate):
-    return next(stamp(l) for l in lines if predicate(l))
-start, end = stamp(lines[0]), stamp(lines[-1])
-workers = first(lambda l: "clone3(" in l and "CLONE_THREAD" in l)
-read_back = first(lambda l: f'{run}/trials.jsonl", O_RDONLY' in l)
-pages = [stamp(l) for l in lines if f"{run}/trials/" in l]
-report = first(lambda l: f"{run}/report.html" in l)
-first_page, last_page = (pages[0], pages[-1]) if pages else (report, report)
-phases = [("before the first trial", workers - start), ("trials", read_back - workers),
-          ("records read back and tables", first_page - read_back),
-          ("trial pages", last_page - first_page), ("report.html and exit", end - last_page)]
+    return min(stamp(l) for l in lines if predicate(l))
+start, end = stamp(lines[0]), max(stamp(l) for l in lines)
+trials = first(lambda l: f'{run}/trials.jsonl"' in l and "O_APPEND" in l)
+tables = first(lambda l: f'{run}/tables.md"' in l or f'{run}/report.html"' in l)
+phases = [("before the first trial", trials - start), ("trials and their pages", tables - trials),
+          ("tables, report.html and exit", end - tables)]
 total = end - start
 print(f"total {total:.3f} s")
 for name, seconds in phases:

@@ -519,7 +519,7 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
   std::vector<report::TrialSummary>().swap(summary.trials);
   TablesOutput tables = plan.tables;
   if (tables.specs.empty()) tables.specs = catalog_table_specs(&catalog);
-  const std::vector<Table> built = summary_tables(trials, tables);
+  const std::vector<Table> built = summary_tables(trials, tables, static_cast<unsigned>(jobs));
   // The tables' files and report.html are rendered at once when the run has two jobs or more.
   auto write_tables_files = [&] { write_tables(dir, trials, manifest, tables, &built); };
   std::future<void> tables_written;

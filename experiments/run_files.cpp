@@ -175,10 +175,10 @@ std::string write_tables(const std::filesystem::path& out,
 }
 
 std::vector<Table> summary_tables(const std::vector<report::TrialSummary>& trials,
-                                  const TablesOutput& output) {
+                                  const TablesOutput& output, unsigned threads) {
   LeftOut left_out;
   return build_tables(tabulated(trials, left_out),
-                      output.specs.empty() ? paper_table_specs() : output.specs);
+                      output.specs.empty() ? paper_table_specs() : output.specs, {}, threads);
 }
 
 void write_report(const std::filesystem::path& out, const std::filesystem::path& run,

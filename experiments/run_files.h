@@ -63,9 +63,9 @@ std::string write_tables(const std::filesystem::path& out,
                          const std::vector<Table>* tables = nullptr);
 
 /// The tables of the outcomes of `trials` that are shown (tabulated), with output.specs (Tables
-/// II-V when empty).
+/// II-V when empty), their cells aggregated on `threads` threads.
 std::vector<Table> summary_tables(const std::vector<report::TrialSummary>& trials,
-                                  const TablesOutput& output);
+                                  const TablesOutput& output, unsigned threads = 1);
 
 /// Writes OUT/report.html (docs/report.md) and, after emptying OUT/trials, a page per record
 /// there, from the records of RUN/trials.jsonl: the tables beside the paper's values (left out

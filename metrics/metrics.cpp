@@ -19,9 +19,13 @@ class SplitMix64 {
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
     return z ^ (z >> 31);
   }
-  /// A uniform draw from [0, bound) without modulo bias (rejection of the short last block).
-  std::uint64_t below(std::uint64_t bound) {
-    const std::uint64_t limit = UINT64_MAX - UINT64_MAX % bound;
+  /// The end of the last whole block of `bound` values below 2^64, for below().
+  static std::uint64_t rejection_limit(std::uint64_t bound) {
+    return UINT64_MAX - UINT64_MAX % bound;
+  }
+  /// A uniform draw from [0, bound) without modulo bias (rejection of the short last block);
+  /// `limit` is rejection_limit(bound).
+  std::uint64_t below(std::uint64_t bound, std::uint64_t limit) {
     std::uint64_t x = next();
     while (x >= limit) x = next();
     return x % bound;
@@ -89,10 +93,11 @@ Interval bootstrap_mean_interval(std::span<const double> values, const Bootstrap
   }
   SplitMix64 rng(options.seed);
   const std::size_t n = values.size();
+  const std::uint64_t limit = SplitMix64::rejection_limit(n);
   std::vector<double> means(static_cast<std::size_t>(options.resamples));
   for (double& m : means) {
     double sum = 0;
-    for (std::size_t i = 0; i < n; ++i) sum += values[rng.below(n)];
+    for (std::size_t i = 0; i < n; ++i) sum += values[rng.below(n, limit)];
     m = sum / static_cast<double>(n);
   }
   std::sort(means.begin(), means.end());

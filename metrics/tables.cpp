@@ -3,10 +3,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "util/xml.h"
 
@@ -97,11 +100,14 @@ const CellStats* Table::find(const std::string& row, const std::string& method,
 
 std::vector<Table> build_tables(std::span<const TrialOutcome> outcomes,
                                 const std::vector<TableSpec>& specs,
-                                const AggregateOptions& options) {
+                                const AggregateOptions& options, unsigned threads) {
   std::vector<Table> tables;
   const MethodNames names(outcomes);
+  using CellKey = std::tuple<std::string, std::string, std::string>;
+  // Each table's cells with their outcomes, aggregated once every table is laid out.
+  std::vector<std::map<CellKey, std::vector<const TrialOutcome*>>> table_groups;
+  std::vector<std::pair<TableCell*, std::vector<const TrialOutcome*>*>> cells;
   for (const TableSpec& spec : specs) {
-    using CellKey = std::tuple<std::string, std::string, std::string>;
     std::map<CellKey, std::vector<const TrialOutcome*>> groups;
     std::set<std::string> rows, methods, envs;
     for (const TrialOutcome& o : outcomes) {
@@ -133,16 +139,52 @@ std::vector<Table> build_tables(std::span<const TrialOutcome> outcomes,
     for (const auto& row : t.rows) {
       for (const auto& method : t.methods) {
         for (const auto& env : t.envs) {
-          auto it = groups.find({row, method, env});
-          if (it == groups.end()) continue;
-          std::vector<const TrialOutcome*>& group = it->second;
-          std::sort(group.begin(), group.end(),
-                    [](const TrialOutcome* a, const TrialOutcome* b) { return a->key < b->key; });
-          t.cells.push_back({row, method, env, aggregate(group, options)});
+          if (groups.count({row, method, env})) t.cells.push_back({row, method, env, {}});
         }
       }
     }
     tables.push_back(std::move(t));
+    table_groups.push_back(std::move(groups));
+  }
+  for (std::size_t i = 0; i < tables.size(); ++i) {
+    for (TableCell& cell : tables[i].cells) {
+      cells.emplace_back(&cell, &table_groups[i].at({cell.row, cell.method, cell.env}));
+    }
+  }
+  // The cells are independent (each bootstrap has its own seeded generator): each thread takes
+  // the next cell not taken yet.
+  std::atomic<std::size_t> next{0};
+  auto aggregate_cells = [&] {
+    for (std::size_t i = next++; i < cells.size(); i = next++) {
+      std::vector<const TrialOutcome*>& group = *cells[i].second;
+      std::sort(group.begin(), group.end(),
+                [](const TrialOutcome* a, const TrialOutcome* b) { return a->key < b->key; });
+      cells[i].first->stats = aggregate(group, options);
+    }
+  };
+  const std::size_t helpers = std::min<std::size_t>(std::max(threads, 1u) - 1, cells.size());
+  std::vector<std::exception_ptr> errors(helpers + 1);
+  {
+    std::vector<std::jthread> pool;
+    for (std::size_t t = 0; t < helpers; ++t) {
+      pool.emplace_back([&, t] {
+        try {
+          aggregate_cells();
+        } catch (...) {
+          errors[t + 1] = std::current_exception();
+          next = cells.size();
+        }
+      });
+    }
+    try {
+      aggregate_cells();
+    } catch (...) {
+      errors[0] = std::current_exception();
+      next = cells.size();
+    }
+  }
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);
   }
   return tables;
 }

@@ -85,10 +85,11 @@ struct Table {
 
 /// Fills the tables of `specs` from `outcomes` (in any order: each cell's outcomes are sorted by
 /// key before aggregation, so the result does not depend on the order trials finished in).
-/// Tables without any trial are left out.
+/// Tables without any trial are left out. The cells are aggregated on `threads` threads at once
+/// (at least 1); the result does not depend on their number.
 std::vector<Table> build_tables(std::span<const TrialOutcome> outcomes,
                                 const std::vector<TableSpec>& specs,
-                                const AggregateOptions& options = {});
+                                const AggregateOptions& options = {}, unsigned threads = 1);
 
 /// One published cell: success rate, SPL and process time (nullopt where the paper has "-").
 struct PaperCell {

@@ -232,6 +232,16 @@ TEST(BuildTables, DoesNotDependOnTheOrderTrialsFinishedIn) {
   EXPECT_EQ(tables_to_json(build_tables(outcomes, paper_table_specs())).dump(), expected);
 }
 
+TEST(BuildTables, DoesNotDependOnTheNumberOfThreads) {
+  const std::vector<TrialOutcome> outcomes = synthetic_run();
+  const std::string expected = tables_to_json(build_tables(outcomes, paper_table_specs())).dump();
+  for (unsigned threads : {2u, 3u, 64u}) {
+    EXPECT_EQ(tables_to_json(build_tables(outcomes, paper_table_specs(), {}, threads)).dump(),
+              expected)
+        << threads << " threads";
+  }
+}
+
 TEST(PaperTables, TheShippedTranscriptionHasEveryCell) {
   const PaperTables paper = shipped_paper();
   EXPECT_EQ(paper.size(), 4u * 3 * 2 + 3u * 3 * 2 + 3u * 3 + 3u * 3);
