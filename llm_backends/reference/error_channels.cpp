@@ -438,7 +438,8 @@ std::optional<FreeTextName> next_free_text_name(std::string_view text, std::size
 }  // namespace
 
 std::string corrupt_free_text_names(const std::string& text, const std::string& instruction,
-                                    double hallucinate, double copy, std::mt19937_64& rng) {
+                                    double hallucinate, double copy, std::mt19937_64& rng,
+                                    const std::set<std::string>& refused_words) {
   if (hallucinate <= 0 && copy <= 0) return text;
   static const std::vector<std::string> wrong{"purple", "orange", "white", "pink"};
   std::uniform_real_distribution<double> coin(0, 1);
@@ -465,8 +466,11 @@ std::string corrupt_free_text_names(const std::string& text, const std::string& 
     bool changed = false;
     for (auto& w : words) {
       auto known = own_words.find(w);
-      if (known == own_words.end())
-        known = own_words.emplace(w, instruction_word(w, instruction)).first;
+      if (known == own_words.end()) {
+        std::string own = instruction_word(w, instruction);
+        if (refused_words.count(own)) own.clear();
+        known = own_words.emplace(w, std::move(own)).first;
+      }
       if (const std::string& own = known->second; !own.empty()) {
         w = own;
         changed = true;
@@ -530,7 +534,8 @@ std::vector<Transfer> find_transfers(const TextWorld& world, const std::vector<P
 }
 
 std::vector<PlanSkill> slip_transfers(std::vector<PlanSkill> skills, const TextWorld& world,
-                                      double rate, std::uint64_t seed) {
+                                      double rate, std::uint64_t seed,
+                                      const std::set<std::string>& planned_right) {
   if (rate <= 0) return skills;
   const std::vector<Transfer> transfers = find_transfers(world, skills);
   if (transfers.empty()) return skills;
@@ -540,6 +545,7 @@ std::vector<PlanSkill> slip_transfers(std::vector<PlanSkill> skills, const TextW
   for (std::size_t i = 0; i < skills.size(); ++i) place[i] = static_cast<double>(i);
   std::vector<bool> left_out(skills.size(), false);
   for (const auto& transfer : transfers) {
+    if (planned_right.count(skills[transfer.transport].object)) continue;
     std::mt19937_64 rng = transfer_rng(skills[transfer.transport], seed);
     if (coin(rng) >= rate) continue;
     if (transfer.loading && coin(rng) < 0.5) {

@@ -13,6 +13,7 @@
 #include <map>
 #include <optional>
 #include <random>
+#include <set>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -114,9 +115,12 @@ GoalSpec misground_shared_places(GoalSpec goal, const TextWorld& world, double r
 /// free-text names: each "colour block|bowl" name and each spot name in `text` is written, with
 /// probability `hallucinate`, as a hallucinated one ("purple block") or the wrong kind ("red
 /// cube"); with probability `copy`, in the instruction's own words when it uses other words for
-/// the kind or the place ("cube", "box", "upper", "edge", "centre").
+/// the kind or the place ("cube", "box", "upper", "edge", "centre"), except in the words of
+/// `refused_words` (words of names the environment said it does not know: the writer has learnt
+/// they are not the names of this world).
 std::string corrupt_free_text_names(const std::string& text, const std::string& instruction,
-                                    double hallucinate, double copy, std::mt19937_64& rng);
+                                    double hallucinate, double copy, std::mt19937_64& rng,
+                                    const std::set<std::string>& refused_words = {});
 
 /// free-text plan: each step of a list of n steps slips with probability min(1, rate * n / 8):
 /// it is left out (half the slips) or exchanged with the next step. Longer answers slip more.
@@ -140,9 +144,11 @@ std::vector<Transfer> find_transfers(const TextWorld& world, const std::vector<P
 /// time the transport is put before it (the carrier leaves before the object is on it);
 /// otherwise one of its steps (loading, transport, unloading) is left out. A transfer's draws
 /// come from `seed`, its object and its destination only, so it slips alike in every plan that
-/// holds it. Unchanged when the list has no transfer.
+/// holds it. Unchanged when the list has no transfer. The transfers of the objects in
+/// `planned_right` never slip (their draws are not made; the others' are as without them).
 std::vector<PlanSkill> slip_transfers(std::vector<PlanSkill> skills, const TextWorld& world,
-                                      double rate, std::uint64_t seed);
+                                      double rate, std::uint64_t seed,
+                                      const std::set<std::string>& planned_right = {});
 
 /// transfer planning: the generator that decides whether the transfer whose transport is
 /// `transport` is planned wrongly (its first draw against the rate) and how; seeded by `seed`,

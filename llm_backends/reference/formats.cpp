@@ -284,16 +284,17 @@ TextWorld reading_world(const TextWorld& world) {
 }
 
 Result<GoalSpec> ReferenceContext::goal_for(const TextWorld& full_world,
-                                            const std::string& instruction) const {
+                                            const std::string& instruction, TaskText kind) const {
   const std::string text = normalized(instruction);
   // The reading sees only its part of the world, so worlds that differ elsewhere (another
   // robot's view, other constraints, reachability) share one reading.
   const TextWorld world = reading_world(full_world);
   // The misreading channels (and location_noise's grounding of shared spot names) draw from
   // the instruction's own words: with them, two instructions of one normalised text may be read
-  // differently.
+  // differently. A statement is not read through them: its key is the noiseless model's.
   const bool misreads =
-      noise_.misread > 0 || noise_.containment_misread > 0 || noise_.location_noise > 0;
+      kind == TaskText::instruction &&
+      (noise_.misread > 0 || noise_.containment_misread > 0 || noise_.location_noise > 0);
   const std::string key =
       (misreads ? instruction + '\x1d' + text : text) + '\x1d' + world_key(world);
   return goals_.get(key, [&]() -> Result<GoalSpec> {
@@ -301,6 +302,7 @@ Result<GoalSpec> ReferenceContext::goal_for(const TextWorld& full_world,
     if (!goal) return goal;
     // One reading per instruction (and seed): every prompt of a trial misreads it alike.
     GoalSpec read = std::move(*goal);
+    if (!misreads) return read;
     if (noise_.misread > 0) {
       std::mt19937_64 generator = rng(instruction, 0x3E5DEADull);
       read = misread_goal(std::move(read), world, description_count(instruction), noise_.misread,
@@ -327,22 +329,31 @@ std::string ReferenceContext::no_plan_reason(const TextWorld& world,
 }
 
 std::optional<std::vector<PlanSkill>> ReferenceContext::plan_for(
-    const TextWorld& world, const std::string& instruction) const {
-  const std::string key = instruction + '\x1d' + world_key(world);
+    const TextWorld& world, const std::string& instruction, TaskText kind,
+    const RightTransfers& right) const {
+  std::string key = (kind == TaskText::statement ? "\x1e" : "") + instruction + '\x1d';
+  if (!right.none() && noise_.transfer_slip > 0) {
+    key += right.all ? "*" : "";
+    for (const auto& object : right.objects) key += object + '\x1f';
+    key += '\x1d';
+  }
+  key += world_key(world);
   return plans_.get(key, [&]() -> std::optional<std::vector<PlanSkill>> {
-    auto goal = goal_for(world, instruction);
+    auto goal = goal_for(world, instruction, kind);
     if (!goal) return std::nullopt;
     auto plan = derive_skill_list(world, resolve_goal(world, *goal));
     if (!plan) return plan;
-    return as_planned(std::move(*plan), world, instruction);
+    return as_planned(std::move(*plan), world, instruction, right);
   });
 }
 
 std::vector<PlanSkill> ReferenceContext::as_planned(std::vector<PlanSkill> skills,
                                                     const TextWorld& world,
-                                                    const std::string& instruction) const {
-  if (noise_.transfer_slip <= 0) return skills;
-  return slip_transfers(std::move(skills), world, noise_.transfer_slip, transfer_seed(instruction));
+                                                    const std::string& instruction,
+                                                    const RightTransfers& right) const {
+  if (noise_.transfer_slip <= 0 || right.all) return skills;
+  return slip_transfers(std::move(skills), world, noise_.transfer_slip, transfer_seed(instruction),
+                        right.objects);
 }
 
 std::uint64_t ReferenceContext::transfer_seed(const std::string& instruction) const {
@@ -350,10 +361,12 @@ std::uint64_t ReferenceContext::transfer_seed(const std::string& instruction) co
 }
 
 std::string ReferenceContext::corrupt_names(const std::string& text, const std::string& instruction,
-                                            std::uint64_t salt) const {
+                                            std::uint64_t salt,
+                                            const std::set<std::string>& refused_words) const {
   if (noise_.name_noise <= 0 && noise_.name_copy <= 0) return text;
   std::mt19937_64 generator = rng(text, salt ^ 0x4A3Eull);
-  return corrupt_free_text_names(text, instruction, noise_.name_noise, noise_.name_copy, generator);
+  return corrupt_free_text_names(text, instruction, noise_.name_noise, noise_.name_copy, generator,
+                                 refused_words);
 }
 
 std::mt19937_64 ReferenceContext::rng(std::string_view text, std::uint64_t salt) const {

@@ -10,6 +10,7 @@
 #include <mutex>
 #include <optional>
 #include <random>
+#include <set>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -142,6 +143,21 @@ class InstructionWords {
   Memo<std::string> normalized_;  ///< by instruction text
 };
 
+/// What a task text is to the model. An instruction is a user's wording, which the reading
+/// channels may misread. A statement is a reading already made, written in the model's canonical
+/// words ("Our task, as I read it: put the red block in the blue bowl; ..."; stated_goal): a
+/// speaker that takes it up takes it as written, since its errors were made when it was first
+/// read.
+enum class TaskText { instruction, statement };
+
+/// The transfers between areas a plan makes right whatever the transfer_slip channel draws: the
+/// environment's feedback has shown the model that they went wrong.
+struct RightTransfers {
+  bool all = false;               ///< every transfer of the plan
+  std::set<std::string> objects;  ///< the transfers of these objects
+  bool none() const { return !all && objects.empty(); }
+};
+
 /// What the formats share: the noise settings and the model's reasoning on the prompt's world.
 /// Worlds, goals and plans are memoised by their texts: the prompts of a trial repeat the same
 /// observation and instruction many times.
@@ -159,21 +175,26 @@ class ReferenceContext {
   /// The prompt's observation (prompt_reading.h's scene_of), its reading memoised with the
   /// remembered worlds.
   std::string scene_of(const std::string& prompt) const;
-  /// The model's skill list for the instruction from the world; std::nullopt when it does not
-  /// understand the instruction or finds no plan.
-  std::optional<std::vector<PlanSkill>> plan_for(const TextWorld& world,
-                                                 const std::string& instruction) const;
-  /// The goal the instruction asks for in the world (parse_instruction), as misread by the
-  /// misread and containment_misread channels and as location_noise grounds spot names that
-  /// several areas share (misground_shared_places); the error says what the model did not
-  /// understand ("I do not understand '...'").
-  Result<GoalSpec> goal_for(const TextWorld& world, const std::string& instruction) const;
+  /// The model's skill list for the task text from the world; std::nullopt when it does not
+  /// understand the text or finds no plan.
+  /// Its transfers slip as as_planned says, except those in `right`.
+  std::optional<std::vector<PlanSkill>> plan_for(const TextWorld& world, const std::string& task,
+                                                 TaskText kind = TaskText::instruction,
+                                                 const RightTransfers& right = {}) const;
+  /// The goal the task text asks for in the world (parse_instruction). An instruction is read as
+  /// misread by the misread and containment_misread channels and as location_noise grounds spot
+  /// names that several areas share (misground_shared_places); a statement is taken as written.
+  /// The error says what the model did not understand ("I do not understand '...'").
+  Result<GoalSpec> goal_for(const TextWorld& world, const std::string& task,
+                            TaskText kind = TaskText::instruction) const;
   /// A skill list the model derived from `world` for the instruction, as it plans transfers
   /// between areas: with the transfer_slip channel some transfers slip (slip_transfers). A
   /// transfer slips alike in every plan of the instruction that holds it (its draws depend on
   /// the instruction, the object, the destination and the seed).
+  /// The transfers in `right` are planned right.
   std::vector<PlanSkill> as_planned(std::vector<PlanSkill> skills, const TextWorld& world,
-                                    const std::string& instruction) const;
+                                    const std::string& instruction,
+                                    const RightTransfers& right = {}) const;
   /// The seed of the instruction's transfer draws (slip_transfers, drop_transfer_edges): the
   /// skill list and the dependency graph of one instruction misplan the same transfers.
   std::uint64_t transfer_seed(const std::string& instruction) const;
@@ -186,9 +207,11 @@ class ReferenceContext {
   std::string no_plan_reason(const TextWorld& world, const std::string& instruction) const;
   /// Free text as the model writes its names: hallucinated with probability name_noise each, in
   /// the instruction's wording with probability name_copy (corrupt_free_text_names;
-  /// deterministic in the text, the salt and the seed).
+  /// deterministic in the text, the salt and the seed); never in the instruction's words that
+  /// `refused_words` holds.
   std::string corrupt_names(const std::string& text, const std::string& instruction,
-                            std::uint64_t salt) const;
+                            std::uint64_t salt,
+                            const std::set<std::string>& refused_words = {}) const;
   /// A generator determined by the text, the salt and the seed, for the error channels.
   std::mt19937_64 rng(std::string_view text, std::uint64_t salt) const;
   /// For many texts with one long prefix: one_draw_after(rng_prefix(prefix, salt), text) is
@@ -207,8 +230,9 @@ class ReferenceContext {
   std::shared_ptr<const std::optional<TextWorld>> world_of(const std::string& observation) const;
 
   Memo<std::optional<TextWorld>> worlds_;  ///< by observation text
-  Memo<Result<GoalSpec>> goals_;           ///< by instruction and world_key of its reading_world
-  Memo<std::optional<std::vector<PlanSkill>>> plans_;  ///< by instruction and world_key
+  /// by task text (and its kind) and world_key of its reading_world
+  Memo<Result<GoalSpec>> goals_;
+  Memo<std::optional<std::vector<PlanSkill>>> plans_;  ///< by task text, its kind and world_key
   PrefixHashes text_hashes_;  ///< the hashes that seed rng, rng_prefix and draw
 };
 

@@ -4,6 +4,7 @@
 // list's dependencies and what the model believes each robot can do.
 
 #include <map>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,6 +20,9 @@ struct Capability {
   bool arm = true;
   std::string area;
   std::vector<std::string> colours;
+  /// Objects and places the robot is known not to reach (environment feedback said so): it is
+  /// given no pick_and_place of such an object or onto such a place.
+  std::set<std::string> out_of_reach;
 };
 
 /// Beliefs about every robot, from the world text (optionally ignoring colour constraints).

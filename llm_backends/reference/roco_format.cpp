@@ -155,15 +155,32 @@ std::vector<std::pair<std::string, std::string>> refusals(std::string_view feedb
 struct RefusedAssignments {
   std::set<std::string> no_pick_and_place;  ///< "R is a mobile robot and cannot pick_and_place"
   std::set<std::string> no_transport;       ///< "R is an arm and cannot transport"
-  std::set<std::pair<std::string, std::string>> unreachable;  ///< (R, O): "O is not reachable by R"
+  /// (R, O): "O is not reachable by R"; "O is on R2", "O is held by R2" (another robot has it)
+  std::set<std::pair<std::string, std::string>> unreachable;
   /// (R, T): "target T is not reachable by R", "target spot 'T' is not reachable by R"
   std::set<std::pair<std::string, std::string>> unreachable_targets;
   std::set<std::pair<std::string, std::string>> colours;  ///< (R, C): "R may not grasp C objects"
+  /// O: "O is not on a handover spot or on R's tray" (O was carried before it was loaded)
+  std::set<std::string> not_loaded;
+  bool all_stayed = false;  ///< "You cannot all stay: ...": a round in which nobody acts
+  /// The words of the names the environment does not know ("Object blue cube does not exist",
+  /// "unknown target 'upper left edge' (not an object or a spot)").
+  std::set<std::string> unknown_name_words;
+
+  /// The transfers the feedback shows went wrong, which the speaker now plans right: those of
+  /// the objects carried before they were loaded or out of an arm's reach, and every transfer
+  /// after a round in which nobody acted (its plan gave nobody a step it could do).
+  RightTransfers right_transfers() const {
+    RightTransfers right{all_stayed, not_loaded};
+    for (const auto& [robot, object] : unreachable) right.objects.insert(object);
+    return right;
+  }
 
   /// Whether the feedback refused `skill` done by `robot` (a colour refusal applies to an object
   /// whose name begins with the colour).
   bool refuses(const std::string& robot, const PlanSkill& skill) const {
-    if (skill.transport) return no_transport.count(robot) > 0;
+    if (skill.transport)
+      return no_transport.count(robot) || unreachable.count({robot, skill.object});
     if (no_pick_and_place.count(robot) || unreachable.count({robot, skill.object}) ||
         unreachable_targets.count({robot, skill.target}))
       return true;
@@ -183,6 +200,42 @@ struct RefusedAssignments {
   }
 };
 
+/// Adds the words of the name a feedback line says the environment does not know ("Action of
+/// robot1: Object blue cube does not exist", "Action of robot1: unknown target 'upper left edge'
+/// (not an object or a spot)") to `words`; any other line adds nothing.
+void add_unknown_name_words(std::string_view line, std::set<std::string>& words) {
+  std::string_view name;
+  static constexpr std::string_view object = "Object ", missing = " does not exist";
+  static constexpr std::string_view target = "unknown target '";
+  if (const auto at = find_text(line, object); at != std::string_view::npos &&
+                                               line.ends_with(missing) &&
+                                               at + object.size() + missing.size() < line.size()) {
+    name = line.substr(at + object.size(), line.size() - missing.size() - at - object.size());
+  } else if (const auto t = find_text(line, target); t != std::string_view::npos) {
+    const auto begin = t + target.size();
+    const auto end = line.find('\'', begin);
+    if (end != std::string_view::npos) name = line.substr(begin, end - begin);
+  }
+  for (std::size_t from = 0; from < name.size();) {
+    const auto end = std::min(name.find(' ', from), name.size());
+    if (end > from) words.emplace(name.substr(from, end - from));
+    from = end + 1;
+  }
+}
+
+/// The object and the robot of a reason "O is on R" or "O is held by R" (another robot has the
+/// object); std::nullopt for any other reason.
+std::optional<std::pair<std::string, std::string>> held_by(std::string_view reason) {
+  for (std::string_view key : {" is on ", " is held by "}) {
+    const auto at = reason.rfind(key);
+    if (at == std::string_view::npos || at == 0) continue;
+    const std::string_view robot = reason.substr(at + key.size());
+    if (robot.empty() || robot.find(' ') != std::string_view::npos) continue;
+    return std::pair{std::string(reason.substr(0, at)), std::string(robot)};
+  }
+  return std::nullopt;
+}
+
 /// The refusals of every "R: <reason>" line of the feedback; lines of other reasons (occupied,
 /// not clear, collisions) refuse no assignment by themselves.
 RefusedAssignments refused_assignments(std::string_view feedback) {
@@ -193,6 +246,8 @@ RefusedAssignments refused_assignments(std::string_view feedback) {
     const auto line_end = std::min(feedback.find('\n', from), feedback.size());
     const std::string_view line = feedback.substr(from, line_end - from);
     from = line_end + 1;
+    if (line.starts_with("You cannot all stay:")) refused.all_stayed = true;
+    add_unknown_name_words(line, refused.unknown_name_words);
     const auto colon = line.find(": ");
     if (colon == std::string_view::npos || colon == 0 ||
         line.substr(0, colon).find(' ') != std::string_view::npos)
@@ -213,6 +268,11 @@ RefusedAssignments refused_assignments(std::string_view feedback) {
       } else {
         refused.unreachable.emplace(robot, what);
       }
+    } else if (const std::string tail = " is not on a handover spot or on " + robot + "'s tray";
+               reason.size() > tail.size() && reason.ends_with(tail)) {
+      refused.not_loaded.emplace(reason.substr(0, reason.size() - tail.size()));
+    } else if (const auto holder = held_by(reason); holder && holder->second != robot) {
+      refused.unreachable.emplace(robot, holder->first);
     }
   }
   return refused;
@@ -270,6 +330,29 @@ void believe_feedback_places(TextWorld& world, std::string_view feedback) {
       if (TextObject* other = world.object(*believed)) other->location = object->location;
     }
     object->location = there;
+  }
+}
+
+/// Believes the environment where it says an object a robot was to carry is not loadable ("O
+/// is not on a handover spot or on R's tray") over the speaker's memory that it stands on a
+/// handover spot: the object is believed where the observation `view` puts it. An object the
+/// speaker does not believe on a handover spot, or that the observation does not name, keeps
+/// its place.
+void believe_feedback_not_loaded(TextWorld& world, const std::string& view,
+                                 const std::set<std::string>& not_loaded) {
+  if (not_loaded.empty()) return;
+  const auto observed = parse_world_text(view);
+  if (!observed) return;
+  for (const auto& name : not_loaded) {
+    TextObject* object = world.object(name);
+    const TextObject* seen = observed->object(name);
+    if (object == nullptr || seen == nullptr || object->location == seen->location ||
+        object->location.kind != TextLocation::Kind::spot)
+      continue;
+    const TextArea* area = world.area(object->location.area);
+    if (area != nullptr && std::find(area->handovers.begin(), area->handovers.end(),
+                                     object->location.name) != area->handovers.end())
+      object->location = seen->location;
   }
 }
 
@@ -471,6 +554,12 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
   if (feedback_at != std::string::npos)
     believe_feedback_places(*world, std::string_view(prompt).substr(feedback_at));
   const std::string instruction = instruction_of(prompt);
+  // What the feedback this step refused, and the transfers it shows were planned wrongly.
+  const RefusedAssignments refused =
+      feedback_at == std::string::npos
+          ? RefusedAssignments{}
+          : refused_assignments(std::string_view(prompt).substr(feedback_at));
+  believe_feedback_not_loaded(*world, view, refused.not_loaded);
 
   // Beliefs: my own description, what others said about themselves, what feedback revealed.
   // A draw in [0, 1) is never below a rate of 0: the noiseless model draws nothing.
@@ -480,12 +569,12 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
   std::map<std::string, Capability> beliefs = capabilities_from(*world, ignore_constraints);
   const std::string my_area = beliefs.count(me) ? beliefs[me].area : "";
   for (auto& intro : introductions(prompt)) {
-    Capability c{intro.arm, std::move(intro.area), {}};
+    Capability c{intro.arm, std::move(intro.area), {}, {}};
     if (intro.colours && !ignore_constraints) c.colours = split_names(*intro.colours);
     beliefs[intro.robot] = c;
   }
   for (const auto& robot : order) {
-    if (!beliefs.count(robot)) beliefs[robot] = {robot.rfind("mobile", 0) != 0, my_area, {}};
+    if (!beliefs.count(robot)) beliefs[robot] = {robot.rfind("mobile", 0) != 0, my_area, {}, {}};
     if (!beliefs[robot].arm && beliefs[robot].area.empty()) beliefs[robot].area = my_area;
   }
   if (feedback_at != std::string::npos) {
@@ -495,23 +584,33 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
       c.colours.erase(std::remove(c.colours.begin(), c.colours.end(), colour), c.colours.end());
     }
   }
+  // "O is not reachable by R", "target T is not reachable by R": R is given no step on them.
+  for (const auto& [robot, what] : refused.unreachable) beliefs[robot].out_of_reach.insert(what);
+  for (const auto& [robot, what] : refused.unreachable_targets)
+    beliefs[robot].out_of_reach.insert(what);
 
   // The dialogue carries the task as first read: a speaker takes the earliest statement of it
   // in the dialogue (this round's or an earlier round's chat), so that an instruction about the
   // world as it was ("swap the red and green blocks", "where the bowl is now") keeps its meaning
-  // after objects have moved; without one, it reads the instruction and states its reading.
+  // after objects have moved; without one, it reads the instruction and states its reading. A
+  // statement is a reading already made, in the model's own words: it is taken as written, not
+  // misread a second time.
   std::string text = introduction(me, beliefs[me]);
   std::string task = instruction, statement;
+  TaskText task_kind = TaskText::instruction;
   if (auto at = find_text(prompt, kStatedTask); at != std::string::npos) {
     at += kStatedTask.size();
     std::string stated = prompt.substr(at, prompt.find('\n', at) - at);
     while (!stated.empty() && (stated.back() == '.' || stated.back() == ' ')) stated.pop_back();
-    if (context.goal_for(*world, stated)) task = stated;
+    if (context.goal_for(*world, stated, TaskText::statement)) {
+      task = stated;
+      task_kind = TaskText::statement;
+    }
   } else if (auto goal = context.goal_for(*world, instruction)) {
     if (const std::string stated = stated_goal(*goal, *world); !stated.empty())
       statement = std::string(kStatedTask) + stated + ".";
   }
-  auto plan = context.plan_for(*world, task);
+  auto plan = context.plan_for(*world, task, task_kind, refused.right_transfers());
   if (plan && plan->empty()) return text + " The instruction has been accomplished.\nDONE";
   std::map<std::string, PlanSkill> round;
   if (plan) {
@@ -554,10 +653,6 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
   // These acts still read the feedback in the prompt: none of them proposes an assignment the
   // environment has just refused ("O is not reachable by R", "R is a mobile robot and cannot
   // pick_and_place", "R may not grasp C objects", ...) that the round did not already hold.
-  const RefusedAssignments refused =
-      feedback_at == std::string::npos
-          ? RefusedAssignments{}
-          : refused_assignments(std::string_view(prompt).substr(feedback_at));
   if (context.noise().dialogue_contradiction > 0 && !round.empty() && !latest_heard().empty() &&
       context.draw(prompt, 0xC047ull + salt) < context.noise().dialogue_contradiction) {
     std::mt19937_64 rng = context.rng(prompt, 0xC048ull + salt);
@@ -613,7 +708,8 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
           "NAME " + robot + " ACTION " + (it == round.end() ? "stay()" : it->second.text()) + "\n";
     }
   }
-  return context.corrupt_names(text, instruction, hash_text(me, 0x5EA7ull) + salt);
+  return context.corrupt_names(text, instruction, hash_text(me, 0x5EA7ull) + salt,
+                               refused.unknown_name_words);
 }
 
 }  // namespace

@@ -167,6 +167,32 @@ TEST_F(ReferenceModelTest, RocoBelievesTheFeedbackOnWhereAnObjectStandsOverItsVi
   }
 }
 
+TEST_F(ReferenceModelTest, RocoGivesNoStepOnWhatTheFeedbackSaysARobotCannotReach) {
+  // robot1, first in the order, is given the placement until the feedback says the blue block
+  // is out of its reach; then robot2 does it.
+  const std::string instruction = "Put the red block on the blue block.";
+  auto turn = [&](const std::string& feedback) {
+    GenerateRequest request = roco_turn("robot2", env_a(blocks_on_sides()), instruction, "", true);
+    request.messages.at(0).content += feedback;
+    auto out = model->generate(request);
+    EXPECT_TRUE(out.ok());
+    return out ? out->texts.at(0) : std::string();
+  };
+  const std::string plain = turn("");
+  EXPECT_NE(plain.find("NAME robot1 ACTION pick_and_place(red block, blue block)"),
+            std::string::npos)
+      << plain;
+  for (const std::string reason : {"robot1: target blue block is not reachable by robot1",
+                                   "robot1: red block is not reachable by robot1"}) {
+    const std::string told =
+        turn(occupied_feedback("pick_and_place(red block, blue block)", reason));
+    EXPECT_NE(told.find("NAME robot2 ACTION pick_and_place(red block, blue block)"),
+              std::string::npos)
+        << reason << ":\n"
+        << told;
+  }
+}
+
 // --- SMART-LLM-style single shot --------------------------------------------------------------
 
 TEST_F(ReferenceModelTest, SmartLlmDecompositionGroupsDependentSkills) {

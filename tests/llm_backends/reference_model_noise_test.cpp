@@ -88,6 +88,154 @@ TEST(ReferenceModelNoise, ContainmentMisreadingTakesTheBlockElsewhereThanIntoThe
       << misread->texts.at(0);
 }
 
+TEST(ReferenceModelNoise, ATaskStatedInTheDialogueIsTakenAsWrittenNotMisreadAgain) {
+  // Every containment of an instruction is misread; robot1's statement of its reading is the
+  // model's own canonical wording, which the next speaker takes up as written.
+  ReferenceOptions o;
+  o.noise.containment_misread = 1.0;
+  auto noisy = make_reference_model(o);
+  const std::string world = env_a(
+      blocks_on_sides() + object("blue bowl", "on living room table, middle", "robot1, robot2"));
+  const std::string statement =
+      "[robot1]:\nI am robot1, a robot arm at the living room table; I can grasp objects of any "
+      "colour. I do not see how we can make progress in this round.\nOur task, as I read it: put "
+      "the red block in the blue bowl.\n";
+  auto reply = noisy->generate(
+      roco_turn("robot2", world, "Put the red block in the blue bowl.", statement, true));
+  ASSERT_TRUE(reply.ok());
+  EXPECT_NE(reply->texts.at(0).find("ACTION pick_and_place(red block, blue bowl)"),
+            std::string::npos)
+      << reply->texts.at(0);
+}
+
+TEST(ReferenceModelNoise, FeedbackThatNobodyActedMakesTheSpeakerPlanItsTransfersRight) {
+  // Every transfer slips: the green block's transport from the shelf or its unloading is left
+  // out. Without its transport, nobody can do the plan's first step. Told that the team cannot
+  // all stay, the speaker plans the transfer right and the mobile robot brings the block.
+  const std::string feedback =
+      "[Environment Feedback]\nThe plan below is not feasible:\nNAME robot1 ACTION stay()\n"
+      "NAME robot2 ACTION stay()\nNAME mobile1 ACTION stay()\nReasons:\nYou cannot all stay: the "
+      "task is not complete, at least one robot must act.\n";
+  const std::string carried = "mobile1 does transport(green block, living room table)";
+  int stuck = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    ReferenceOptions o;
+    o.noise.transfer_slip = 1.0;
+    o.noise.seed = seed;
+    auto model = make_reference_model(o);
+    GenerateRequest turn =
+        roco_turn("robot1", env_b(), "Put the green block on the middle.", "", false);
+    auto& system = turn.messages.at(0).content;
+    system.replace(system.find("robot1, robot2."), 15, "robot1, robot2, mobile1.");
+    auto before = model->generate(turn);
+    system += feedback;
+    auto after = model->generate(turn);
+    ASSERT_TRUE(before.ok() && after.ok());
+    if (before->texts.at(0).find(carried) == std::string::npos) ++stuck;
+    EXPECT_NE(after->texts.at(0).find(carried), std::string::npos) << "seed " << seed << ":\n"
+                                                                   << after->texts.at(0);
+  }
+  EXPECT_GT(stuck, 0) << "no seed left the transport out";
+}
+
+TEST(ReferenceModelNoise, ANameTheEnvironmentDoesNotKnowIsNotCopiedFromTheInstructionAgain) {
+  // Every name is written in the instruction's words ("red cube") until the feedback says the
+  // environment has no such object; then the speaker writes the world's names.
+  ReferenceOptions o;
+  o.noise.name_copy = 1.0;
+  auto noisy = make_reference_model(o);
+  GenerateRequest turn =
+      roco_turn("robot2", env_a(blocks_on_sides()), "Put the red cube on the middle.", "", true);
+  auto before = noisy->generate(turn);
+  turn.messages.at(0).content +=
+      "[Environment Feedback]\nThis previous response from [robot2] failed to parse: 'EXECUTE'\n"
+      "Action of robot1: Object red cube does not exist\nRe-format it to follow [Action Output "
+      "Instruction] strictly.\n";
+  auto after = noisy->generate(turn);
+  ASSERT_TRUE(before.ok() && after.ok());
+  EXPECT_NE(before->texts.at(0).find("ACTION pick_and_place(red cube, middle)"), std::string::npos)
+      << before->texts.at(0);
+  EXPECT_EQ(after->texts.at(0).find("cube"), std::string::npos) << after->texts.at(0);
+  EXPECT_NE(after->texts.at(0).find("ACTION pick_and_place(red block, middle)"), std::string::npos)
+      << after->texts.at(0);
+}
+
+TEST(ReferenceModelNoise, FeedbackThatAnObjectIsNotLoadableCorrectsItsRememberedPlace) {
+  // With location_noise 1 the green block is remembered on another free spot of the kitchen
+  // counter, for some seeds its handover spot: the speaker then has mobile1 carry it at once.
+  // Told that it is not on a handover spot, the speaker believes the observation and has robot3
+  // load it first.
+  const std::string feedback =
+      "[Environment Feedback]\nThe plan below is not feasible:\nNAME mobile1 ACTION "
+      "transport(green block, living room table)\nReasons:\nmobile1: green block is not on a "
+      "handover spot or on mobile1's tray\n";
+  const std::string carried = "mobile1 does transport(green block, living room table)";
+  const std::string loaded = "robot3 does pick_and_place(green block, handover)";
+  int misremembered = 0;
+  for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+    ReferenceOptions o;
+    o.noise.location_noise = 1.0;
+    o.noise.seed = seed;
+    auto model = make_reference_model(o);
+    GenerateRequest turn =
+        roco_turn("robot3", env_c(),
+                  "Put the green block on the right side of the living room table.", "", false);
+    auto& system = turn.messages.at(0).content;
+    system.replace(system.find("robot1, robot2."), 15, "robot1, robot2, robot3, mobile1, mobile2.");
+    auto before = model->generate(turn);
+    ASSERT_TRUE(before.ok());
+    if (before->texts.at(0).find(carried) == std::string::npos) continue;
+    ++misremembered;
+    system += feedback;
+    auto after = model->generate(turn);
+    ASSERT_TRUE(after.ok());
+    EXPECT_EQ(after->texts.at(0).find(carried), std::string::npos) << "seed " << seed << ":\n"
+                                                                   << after->texts.at(0);
+    EXPECT_NE(after->texts.at(0).find(loaded), std::string::npos) << "seed " << seed << ":\n"
+                                                                  << after->texts.at(0);
+  }
+  EXPECT_GT(misremembered, 0) << "no seed remembered the block on the handover spot";
+}
+
+TEST(ReferenceModelNoise, AContradictingTurnGivesNoRobotAnObjectTheFeedbackSaysAnotherCarries) {
+  // Each mobile robot carries one block to the other's area. A contradiction exchanges the two
+  // transports; once the feedback said each block is on the other robot, it keeps the round.
+  std::string view = env_c();
+  view.replace(view.find("- red block"), std::string::npos,
+               "- red block: on mobile1.\n- green block: on mobile2.\n");
+  const std::string instruction =
+      "Put the red block on the middle of the kitchen counter and the green block on the top "
+      "left corner of the living room table.";
+  const std::string proposal =
+      "[robot1]: I am robot1. I propose for this round: robot1 stays; robot2 stays; robot3 stays; "
+      "mobile1 does transport(red block, kitchen counter); mobile2 does transport(green block, "
+      "living room table).\n";
+  const std::string feedback =
+      "[Environment Feedback]\nThe plan below is not feasible:\nNAME mobile1 ACTION "
+      "transport(green block, living room table)\nNAME mobile2 ACTION transport(red block, "
+      "kitchen counter)\nReasons:\nmobile1: green block is on mobile2\nmobile2: red block is on "
+      "mobile1\n";
+  const std::string exchanged = "NAME mobile1 ACTION transport(green block, living room table)";
+  const std::string kept = "NAME mobile1 ACTION transport(red block, kitchen counter)";
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    ReferenceOptions o;
+    o.noise.dialogue_contradiction = 1.0;
+    o.noise.seed = seed;
+    auto model = make_reference_model(o);
+    GenerateRequest turn = roco_turn("mobile2", view, instruction, proposal, true);
+    auto& system = turn.messages.at(0).content;
+    system.replace(system.find("robot1, robot2."), 15, "robot1, robot2, robot3, mobile1, mobile2.");
+    auto before = model->generate(turn);
+    system.insert(system.find("[Current Chat]"), feedback);
+    auto after = model->generate(turn);
+    ASSERT_TRUE(before.ok() && after.ok());
+    EXPECT_NE(before->texts.at(0).find(exchanged), std::string::npos) << "seed " << seed << ":\n"
+                                                                      << before->texts.at(0);
+    EXPECT_NE(after->texts.at(0).find(kept), std::string::npos) << "seed " << seed << ":\n"
+                                                                << after->texts.at(0);
+  }
+}
+
 TEST(ReferenceModelNoise, TransferSlipReachesEveryAnswerThatPlansATransfer) {
   ReferenceOptions o;
   o.noise.transfer_slip = 1.0;
