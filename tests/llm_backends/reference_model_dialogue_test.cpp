@@ -139,16 +139,23 @@ TEST_F(ReferenceModelTest, RocoTakesApartARoundTheFeedbackSaysPlacesTwiceOnOneSp
   EXPECT_NE(text.find("NAME robot3 ACTION stay()"), std::string::npos) << text;
 }
 
+// robot2's last turn of a RoCo dialogue in Environment A with the blocks on the sides, with
+// `feedback` (environment feedback, or nothing) at the end of its prompt.
+std::string last_turn_in_a(LanguageModel& model, const std::string& instruction,
+                           const std::string& feedback) {
+  GenerateRequest request = roco_turn("robot2", env_a(blocks_on_sides()), instruction, "", true);
+  request.messages.at(0).content += feedback;
+  auto out = model.generate(request);
+  EXPECT_TRUE(out.ok());
+  return out ? out->texts.at(0) : std::string();
+}
+
 TEST_F(ReferenceModelTest, RocoBelievesTheFeedbackOnWhereAnObjectStandsOverItsView) {
   // The view has the middle free; the feedback says the red block stands there. The speaker
   // believes the environment: it clears the middle before the blue block can go there.
   const std::string instruction = "Put the blue block on the middle.";
   auto turn = [&](const std::string& feedback) {
-    GenerateRequest request = roco_turn("robot2", env_a(blocks_on_sides()), instruction, "", true);
-    request.messages.at(0).content += feedback;
-    auto out = model->generate(request);
-    EXPECT_TRUE(out.ok());
-    return out ? out->texts.at(0) : std::string();
+    return last_turn_in_a(*model, instruction, feedback);
   };
   const std::string plain = turn("");
   EXPECT_NE(plain.find("ACTION pick_and_place(blue block, middle)"), std::string::npos) << plain;
@@ -172,11 +179,7 @@ TEST_F(ReferenceModelTest, RocoGivesNoStepOnWhatTheFeedbackSaysARobotCannotReach
   // is out of its reach; then robot2 does it.
   const std::string instruction = "Put the red block on the blue block.";
   auto turn = [&](const std::string& feedback) {
-    GenerateRequest request = roco_turn("robot2", env_a(blocks_on_sides()), instruction, "", true);
-    request.messages.at(0).content += feedback;
-    auto out = model->generate(request);
-    EXPECT_TRUE(out.ok());
-    return out ? out->texts.at(0) : std::string();
+    return last_turn_in_a(*model, instruction, feedback);
   };
   const std::string plain = turn("");
   EXPECT_NE(plain.find("NAME robot1 ACTION pick_and_place(red block, blue block)"),
