@@ -886,5 +886,153 @@ TEST(InstructionReading, TowerLevelsListedInAnyOrder) {
             "green block -> top right corner\nred block -> green block\n");
 }
 
+TEST(InstructionReading, FrontedPlacesBeforeAnyVerbAndClause) {
+  EXPECT_EQ(reading("On the top right corner, set the blue block on the red block."),
+            "blue block -> red block\nred block -> top right corner\n");
+  // After "and", and only the first verb's objects go to the fronted place.
+  EXPECT_EQ(reading("Put the red block on the left side, and in the middle stack the green block "
+                    "on the yellow block."),
+            "red block -> left side\nyellow block -> middle\ngreen block -> yellow block\n");
+  EXPECT_EQ(reading("In the middle, place the red block and stack the green block on it."),
+            "red block -> middle\ngreen block -> red block\n");
+  EXPECT_EQ(reading("On the bottom side put the blue block with the yellow block on top of it."),
+            "blue block -> bottom side\nyellow block -> blue block\n");
+  // A place the relative places name only later in the reading.
+  EXPECT_EQ(reading("In the corner diagonally across from the top left corner, place the green "
+                    "block on the red block."),
+            "green block -> red block\nred block -> bottom right corner\n");
+}
+
+TEST(InstructionReading, StacksSaidWithTheSubjectFirstOrAsAListThenOnIt) {
+  EXPECT_EQ(reading("The yellow block goes on the top right corner with the blue block stacked "
+                    "on it."),
+            "yellow block -> top right corner\nblue block -> yellow block\n");
+  // "it" is the first level when the stack's place ends the clause.
+  EXPECT_EQ(reading("Heap the green block and then the red one on it on the bottom left corner."),
+            "green block -> bottom left corner\nred block -> green block\n");
+  EXPECT_EQ(reading("Using all four blocks, make a tower on the right side: yellow at the bottom, "
+                    "then green, then blue, and red on top."),
+            "yellow block -> right side\ngreen block -> yellow block\nblue block -> green block\n"
+            "red block -> blue block\n");
+}
+
+TEST(InstructionReading, CoordinatedSubjectsAndCountedRemainders) {
+  const TextWorld w = bowls_world();
+  EXPECT_EQ(reading("The yellow block goes to the top right corner, and both the red and the "
+                    "green block belong in the blue bowl.",
+                    w),
+            "yellow block -> top right corner\nred block -> blue bowl\ngreen block -> blue bowl\n");
+  EXPECT_EQ(reading("Keep the yellow block where it is and send each of the other three blocks "
+                    "to its own corner."),
+            "distinct: red block blue block green block among top left corner top right corner "
+            "bottom right corner bottom left corner\n");
+  EXPECT_EQ(reading("Put the red block in the middle and the blue block on the top side, and "
+                    "leave the other two blocks where they are."),
+            "red block -> middle\nblue block -> top side\n");
+  // A count that is not the number left is not guessed.
+  EXPECT_EQ(reading("Put the red block in the middle and the other two blocks on the corners."),
+            "error: I do not understand 'the other two blocks'");
+}
+
+TEST(InstructionReading, ExceptionsOrdersAndPlacesInOtherWords) {
+  EXPECT_EQ(reading("Put the green block on whichever top corner is not the top left one."),
+            "green block -> top right corner\n");
+  EXPECT_EQ(reading("Set the warm blocks on the two left corners; the order doesn't matter."),
+            "distinct: red block yellow block among top left corner bottom left corner\n");
+  EXPECT_EQ(reading("Apart from the blue block, pile the blocks on the middle in alphabetical "
+                    "order of their colours from the bottom."),
+            "green block -> middle\nred block -> green block\nyellow block -> red block\n");
+  EXPECT_EQ(reading("Move the block whose colour matches a lemon to the middle."),
+            "yellow block -> middle\n");
+  EXPECT_EQ(reading("Put the blue block and the green block on the top and bottom sides, "
+                    "respectively."),
+            "blue block -> top side\ngreen block -> bottom side\n");
+  EXPECT_EQ(reading("Put the red block and the yellow block on the top left and bottom right "
+                    "corners, respectively."),
+            "red block -> top left corner\nyellow block -> bottom right corner\n");
+}
+
+TEST(InstructionReading, DigitsListsInThisOrderAndPairedPlaces) {
+  EXPECT_EQ(
+      reading("Stack all 4 blocks on the left side, bottom to top: blue, yellow, red, green."),
+      "blue block -> left side\nyellow block -> blue block\nred block -> yellow block\n"
+      "green block -> red block\n");
+  EXPECT_EQ(reading("Lay the blocks out counterclockwise from the bottom right corner, in this "
+                    "order: green, red, blue, yellow."),
+            "green block -> bottom right corner\nred block -> top right corner\n"
+            "blue block -> top left corner\nyellow block -> bottom left corner\n");
+  // Two objects and two places without "respectively": one each, in the order said.
+  EXPECT_EQ(reading("Move the green block and the red block to the top side and the middle."),
+            "green block -> top side\nred block -> middle\n");
+  EXPECT_EQ(reading("Set the blue block on the top left corner and the yellow block on the top "
+                    "side, beside it."),
+            "blue block -> top left corner\nyellow block -> top side\n");
+}
+
+TEST(InstructionReading, StackDescriptionsBowlsByPlaceAndTheOtherCorner) {
+  EXPECT_EQ(reading("The green block should be at the bottom of a tower with the blue block above "
+                    "it and the red block at the top, in the middle."),
+            "green block -> middle\nblue block -> green block\nred block -> blue block\n");
+  EXPECT_EQ(reading("Stack the blocks other than the red one on the right side, sorted "
+                    "alphabetically by colour from the bottom."),
+            "blue block -> right side\ngreen block -> blue block\nyellow block -> green block\n");
+  EXPECT_EQ(reading("Put the red block on the top corner other than the top right one, and the "
+                    "blue block on the corner directly below that."),
+            "red block -> top left corner\nblue block -> bottom left corner\n");
+  const TextWorld w = bowls_world();
+  // The bowl the text has just put on the right side.
+  EXPECT_EQ(reading("Move the blue bowl to the right side and put the yellow block into the right "
+                    "bowl.",
+                    w),
+            "blue bowl -> right side\nyellow block -> blue bowl\n");
+}
+
+TEST(InstructionReading, NegatedOrdersStayOrAreNotUnderstood) {
+  EXPECT_EQ(reading("Do not move the blue block; put the other blocks on three different corners."),
+            "distinct: red block yellow block green block among top left corner top right corner "
+            "bottom right corner bottom left corner\n");
+  // What must not happen is no goal the model can plan for: said so, never dropped.
+  EXPECT_TRUE(reading("Put the red block in the middle, but never put the green block on a corner.")
+                  .starts_with("error: I do not understand 'never put the green block"));
+  EXPECT_EQ(reading("The yellow block must not end up on the top side; move it to the middle."),
+            "error: I do not understand 'must not end up on the top side'");
+}
+
+TEST(InstructionReading, InvertedSubjectsPilesOfAWithBAndTheBaseSaidLast) {
+  EXPECT_EQ(reading("On the top right corner goes the green block, on the middle the red block."),
+            "green block -> top right corner\nred block -> middle\n");
+  EXPECT_EQ(reading("Build a tower of the yellow block with the red block on it."),
+            "red block -> yellow block\n");
+  EXPECT_EQ(reading("Stack the red block on the green block and the blue block on the red block, "
+                    "with the green block on the top left corner."),
+            "green block -> top left corner\nred block -> green block\nblue block -> red block\n");
+  EXPECT_EQ(
+      reading("Put the blue block on the top side, while the green block goes to the middle."),
+      "blue block -> top side\ngreen block -> middle\n");
+}
+
+TEST(InstructionReading, PlacesByTheTablesSidesAndOneCornerFromAnother) {
+  EXPECT_EQ(reading("Move the green block to the top side of the table and the red block to its "
+                    "bottom side."),
+            "green block -> top side\nred block -> bottom side\n");
+  EXPECT_EQ(reading("Move the yellow block one corner counterclockwise from the top right corner."),
+            "yellow block -> top left corner\n");
+  EXPECT_EQ(reading("Move the yellow block one corner to the right of the bottom left corner."),
+            "yellow block -> bottom right corner\n");
+  EXPECT_EQ(reading("Put the blue block on the top right corner, which is opposite the bottom left "
+                    "corner, and the red block on it."),
+            "blue block -> top right corner\nred block -> blue block\n");
+}
+
+TEST(InstructionReading, ABareBowlAmongSeveralIsTheLatestNamedAndDropIn) {
+  const TextWorld w = bowls_world();
+  EXPECT_EQ(reading("Put the green block in the red bowl and slide the bowl to the middle.", w),
+            "green block -> red bowl\nred bowl -> middle\n");
+  EXPECT_EQ(reading("Move the blue bowl to the top side and drop the yellow and red blocks in.", w),
+            "blue bowl -> top side\nyellow block -> blue bowl\nred block -> blue bowl\n");
+  // Nothing named before: not guessed.
+  EXPECT_TRUE(reading("Put the green block in the bowl.", w).starts_with("error: "));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
