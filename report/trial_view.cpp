@@ -51,8 +51,12 @@ TrialSummary summarize_trial(const nlohmann::json& record) {
   } else if (auto outcome = parse_outcome(record)) {
     summary.outcome_without_view = std::move(*outcome);
   }
+  // A kind that is not a string (a corrupt or hand-edited record) stays "unknown": the
+  // summary of a record never throws.
   if (const auto error = record.find("llm_error"); error != record.end() && error->is_object()) {
-    summary.llm_error_kind = error->value("kind", summary.llm_error_kind);
+    if (const auto kind = error->find("kind"); kind != error->end() && kind->is_string()) {
+      summary.llm_error_kind = kind->get<std::string>();
+    }
   }
   return summary;
 }

@@ -40,7 +40,7 @@ Result<TrialView> parse_trial_view(const nlohmann::json& record);
 struct TrialSummary {
   OutcomeKey key;              ///< outcome_key of the record; a default key when it has none
   Result<TrialView> view;      ///< parse_trial_view of the record, timeline/trace/objects left out
-  std::string llm_error_kind;  ///< the record's llm_error.kind; "unknown" when it has none
+  std::string llm_error_kind;  ///< the record's llm_error.kind; "unknown" when none or not a string
   /// parse_outcome of the record when `view` is an error and it is not (a record whose metric
   /// fields are sound but whose timeline or trace is not still counts in the tables).
   std::optional<TrialOutcome> outcome_without_view;

@@ -159,6 +159,15 @@ TEST(TrialSummary, ARecordWithABrokenTimelineStillHasItsOutcomeAndItsErrorKind) 
   EXPECT_EQ(summarize_trial(keyless).outcome(), nullptr);
 }
 
+TEST(TrialSummary, AnErrorKindThatIsNotAStringIsUnknownNotAnException) {
+  nlohmann::json record = roco_record();
+  record["llm_error"] = {{"kind", 7}, {"message", "no answer"}};
+  const TrialSummary summary = summarize_trial(record);  // threw nlohmann's type_error before
+  EXPECT_EQ(summary.llm_error_kind, "unknown");
+  ASSERT_NE(summary.outcome(), nullptr);
+  EXPECT_EQ(summary.outcome()->key.planner, "roco");
+}
+
 TEST(TrialPage, ShowsOneTrialWithItsPictures) {
   auto view = parse_trial_view(lip_llm_record());
   ASSERT_TRUE(view) << view.error().message;
