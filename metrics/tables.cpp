@@ -3,14 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
+#include "util/parallel.h"
 #include "util/xml.h"
 
 namespace lipbench {
@@ -151,41 +149,13 @@ std::vector<Table> build_tables(std::span<const TrialOutcome> outcomes,
       cells.emplace_back(&cell, &table_groups[i].at({cell.row, cell.method, cell.env}));
     }
   }
-  // The cells are independent (each bootstrap has its own seeded generator): each thread takes
-  // the next cell not taken yet.
-  std::atomic<std::size_t> next{0};
-  auto aggregate_cells = [&] {
-    for (std::size_t i = next++; i < cells.size(); i = next++) {
-      std::vector<const TrialOutcome*>& group = *cells[i].second;
-      std::sort(group.begin(), group.end(),
-                [](const TrialOutcome* a, const TrialOutcome* b) { return a->key < b->key; });
-      cells[i].first->stats = aggregate(group, options);
-    }
-  };
-  const std::size_t helpers = std::min<std::size_t>(std::max(threads, 1u) - 1, cells.size());
-  std::vector<std::exception_ptr> errors(helpers + 1);
-  {
-    std::vector<std::jthread> pool;
-    for (std::size_t t = 0; t < helpers; ++t) {
-      pool.emplace_back([&, t] {
-        try {
-          aggregate_cells();
-        } catch (...) {
-          errors[t + 1] = std::current_exception();
-          next = cells.size();
-        }
-      });
-    }
-    try {
-      aggregate_cells();
-    } catch (...) {
-      errors[0] = std::current_exception();
-      next = cells.size();
-    }
-  }
-  for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  // The cells are independent (each bootstrap has its own seeded generator).
+  for_each_index_in_parallel(cells.size(), threads, [&](std::size_t i) {
+    std::vector<const TrialOutcome*>& group = *cells[i].second;
+    std::sort(group.begin(), group.end(),
+              [](const TrialOutcome* a, const TrialOutcome* b) { return a->key < b->key; });
+    cells[i].first->stats = aggregate(group, options);
+  });
   return tables;
 }
 

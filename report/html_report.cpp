@@ -3,16 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
 #include <fstream>
 #include <set>
-#include <thread>
 
 #include "report/charts.h"
 #include "report/gantt.h"
 #include "report/tables_html.h"
 #include "report/trial_graph.h"
+#include "util/parallel.h"
 #include "util/xml.h"
 
 namespace lipbench::report {
@@ -405,38 +403,10 @@ void write_trial_record_page(const std::filesystem::path& dir, const nlohmann::j
 
 void write_trial_pages(const std::filesystem::path& dir, const std::vector<nlohmann::json>& records,
                        const std::map<std::string, TrialContext>& contexts, unsigned threads) {
-  // The pages are independent: each thread takes the next record not taken yet.
-  std::atomic<std::size_t> next{0};
-  auto write_pages = [&] {
-    for (std::size_t i = next++; i < records.size(); i = next++) {
-      write_trial_record_page(dir, records[i], contexts);
-    }
-  };
-  const std::size_t count = std::min<std::size_t>(std::max(threads, 1u), records.size());
-  std::vector<std::exception_ptr> errors(count);
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < count; ++t) {
-    pool.emplace_back([&, t] {
-      try {
-        write_pages();
-      } catch (...) {
-        errors[t] = std::current_exception();
-        next = records.size();
-      }
-    });
-  }
-  if (count > 0) {
-    try {
-      write_pages();
-    } catch (...) {
-      errors[0] = std::current_exception();
-      next = records.size();
-    }
-  }
-  for (auto& t : pool) t.join();
-  for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  // The pages are independent.
+  for_each_index_in_parallel(records.size(), threads, [&](std::size_t i) {
+    write_trial_record_page(dir, records[i], contexts);
+  });
 }
 
 }  // namespace lipbench::report
