@@ -29,6 +29,7 @@ SETS = {
     "dev-blind-2": {"experiments": ["dev", "dev-c"], "suites": {"DY", "DCY"}},
     "dev-blind-3": {"experiments": ["dev", "dev-c"], "suites": {"DZ", "DCZ"}},
     "dev-blind-4": {"experiments": ["dev", "dev-c"], "suites": {"DW", "DCW"}},
+    "dev-blind-5": {"experiments": ["dev", "dev-c"], "suites": {"DQ", "DCQ"}},
 }
 
 
