@@ -169,7 +169,8 @@ void reproduce(const ReproduceFlags& flags) {
   RunFlags run = flags.run;
   run.plan.fresh = !run.plan.resume;
   // Every run of the reproduction reads the same scenarios.
-  const auto scenarios = experiments::load_plan_scenarios(run.scenarios);
+  const auto scenarios =
+      experiments::load_plan_scenarios(run.scenarios, run.plan.selection.experiment);
   if (flags.llm_given) {
     run_with_studies(flags, run, scenarios);
     return;

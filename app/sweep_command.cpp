@@ -66,7 +66,7 @@ void execute(const SweepFlags& flags) {
   // Every point runs on the same scenarios: loaded once.
   const experiments::RunComponents components{
       registry, plugins, make_model_opener(flags.run.llm, plan.run.models.cache_mode),
-      experiments::load_plan_scenarios(plan.run.scenarios)};
+      experiments::load_plan_scenarios(plan.run.scenarios, plan.run.selection.experiment)};
   experiments::SweepOutcome outcome;
   {
     StopSignals signals;

@@ -228,9 +228,11 @@ const char* to_string(RunStatus status) {
   return "unknown";
 }
 
-std::shared_ptr<const ScenarioCatalog> load_plan_scenarios(const std::filesystem::path& scenarios) {
+std::shared_ptr<const ScenarioCatalog> load_plan_scenarios(const std::filesystem::path& scenarios,
+                                                           const std::string& experiment) {
   auto loaded =
-      ScenarioCatalog::load(scenarios.empty() ? default_scenarios_dir() : scenarios.string());
+      ScenarioCatalog::load(scenarios.empty() ? default_scenarios_dir() : scenarios.string(), {},
+                            selected_experiments(experiment));
   if (!loaded) throw std::runtime_error(loaded.error().message);
   return std::make_shared<const ScenarioCatalog>(std::move(*loaded));
 }
@@ -248,7 +250,8 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
   // while the catalog is read and the models are made.
   std::future<std::string> revision = std::async(std::launch::async, git_revision);
   const std::shared_ptr<const ScenarioCatalog> scenarios =
-      components.scenarios ? components.scenarios : load_plan_scenarios(plan.scenarios);
+      components.scenarios ? components.scenarios
+                           : load_plan_scenarios(plan.scenarios, plan.selection.experiment);
   const ScenarioCatalog& catalog = *scenarios;
   const PlannerRegistry& registry = components.planners;
   const std::vector<PlannerSpec> planners =

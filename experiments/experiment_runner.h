@@ -50,8 +50,11 @@ RunOutcome run_experiments(const RunPlan& plan, const RunComponents& components,
                            const std::atomic<bool>& stop);
 
 /// The scenario catalog of a plan's scenarios directory (RunPlan::scenarios; the default
-/// directory when empty), for RunComponents::scenarios; throws std::runtime_error with the
-/// catalog's errors.
-std::shared_ptr<const ScenarioCatalog> load_plan_scenarios(const std::filesystem::path& scenarios);
+/// directory when empty), for RunComponents::scenarios: the trials of the experiments that
+/// `experiment` selects (Selection::experiment: "all" or "exp1,exp2"; every run made with the
+/// catalog must select among them), every experiment document and environment read and checked
+/// (docs/running-experiments.md). Throws std::runtime_error with the catalog's errors.
+std::shared_ptr<const ScenarioCatalog> load_plan_scenarios(const std::filesystem::path& scenarios,
+                                                           const std::string& experiment = "all");
 
 }  // namespace lipbench::experiments

@@ -42,26 +42,33 @@ std::vector<std::string> distinct(const std::vector<const Trial*>& trials,
   return {values.begin(), values.end()};
 }
 
+std::vector<std::string> selected_experiments(const std::string& experiment) {
+  std::vector<std::string> ids;
+  if (experiment == "all") return ids;
+  std::string_view rest = experiment;
+  while (true) {
+    const auto comma = rest.find(',');
+    std::string id(rest.substr(0, comma));
+    if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(std::move(id));
+    if (comma == std::string_view::npos) break;
+    rest = rest.substr(comma + 1);
+  }
+  return ids;
+}
+
 SelectedTrials select_trials(const ScenarioCatalog& catalog, const Selection& selection) {
   SelectedTrials out;
   std::vector<std::string> known;
   for (const auto& e : catalog.experiments()) known.push_back(e.id);
-  if (selection.experiment == "all") {
-    out.experiments = known;
-  } else {
-    std::string_view rest = selection.experiment;
-    while (true) {
-      const auto comma = rest.find(',');
-      const std::string id(rest.substr(0, comma));
-      if (std::find(known.begin(), known.end(), id) == known.end()) {
-        throw std::invalid_argument("--experiment " + (id.empty() ? "''" : id) +
-                                    " is unknown (known: " + join(known) + ", all)");
-      }
-      if (std::find(out.experiments.begin(), out.experiments.end(), id) == out.experiments.end()) {
-        out.experiments.push_back(id);
-      }
-      if (comma == std::string_view::npos) break;
-      rest = rest.substr(comma + 1);
+  out.experiments = selected_experiments(selection.experiment);
+  if (out.experiments.empty()) out.experiments = known;
+  for (const auto& id : out.experiments) {
+    if (std::find(known.begin(), known.end(), id) == known.end()) {
+      throw std::invalid_argument("--experiment " + (id.empty() ? "''" : id) +
+                                  " is unknown (known: " + join(known) + ", all)");
+    }
+    if (!catalog.loaded(id)) {
+      throw std::logic_error("the scenarios were loaded without experiment " + id + "'s trials");
     }
   }
   for (const auto& e : out.experiments) {

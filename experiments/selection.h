@@ -22,9 +22,14 @@ struct SelectedTrials {
   std::vector<const Trial*> trials;  ///< owned by the catalog; never empty
 };
 
+/// The experiment ids of a selection's `experiment` ("exp1,exp2": each once, in the order given);
+/// empty for "all".
+std::vector<std::string> selected_experiments(const std::string& experiment);
+
 /// Applies the selection to the catalog. Throws std::invalid_argument naming the option
 /// (--experiment, --env, --groups, --constraints, --levels) and the known values for a value
-/// that matches no trial, and when nothing is left.
+/// that matches no trial, and when nothing is left; std::logic_error when the catalog was loaded
+/// without a selected experiment's trials.
 SelectedTrials select_trials(const ScenarioCatalog& catalog, const Selection& selection);
 
 /// The planner rows of a run: `names` (each once, in the order given; a variant "type@label" is

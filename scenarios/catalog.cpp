@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <set>
+#include <string_view>
 
 #include "scenarios/documents.h"
 #include "scenarios/min_steps_cache.h"
@@ -142,13 +143,18 @@ struct CatalogSuites {
   std::map<std::string, std::vector<std::string>> by_experiment;  ///< experiment -> suite ids
 };
 
-/// The suites the experiments list, replaced by overrides of the same id, plus new override
-/// suites (appended to their experiment's `suites`). Also checks the experiments' environments
-/// and that each of them defines every constraint the experiment lists.
+/// Whether `experiment` is in `scope` (sorted; empty: every experiment).
+bool in_scope(const std::vector<std::string>& scope, std::string_view experiment) {
+  return scope.empty() || std::binary_search(scope.begin(), scope.end(), experiment);
+}
+
+/// The suites the experiments of `scope` list, replaced by overrides of the same id, plus new
+/// override suites (appended to their experiment's `suites`). Also checks every experiment's
+/// environments and that each of them defines every constraint the experiment lists.
 CatalogSuites load_suites(const std::string& dir, const std::map<std::string, json>& override_docs,
                           std::vector<Experiment>& experiments,
                           const std::map<std::string, EnvironmentData>& environments,
-                          std::vector<std::string>& errors) {
+                          const std::vector<std::string>& scope, std::vector<std::string>& errors) {
   CatalogSuites out;
   std::map<std::string, Suite> suite_overrides;  // by id
   for (const auto& [file, doc] : override_docs) {
@@ -172,6 +178,7 @@ CatalogSuites load_suites(const std::string& dir, const std::map<std::string, js
                          env->second.file + " defines " + defined_constraints(env->second) + ")");
       }
     }
+    if (!in_scope(scope, e.id)) continue;
     for (std::size_t i = 0; i < e.suites.size(); ++i) {
       const std::string file = (fs::path(dir) / e.suites[i]).generic_string();
       auto doc = read_json_file(file);
@@ -206,6 +213,7 @@ CatalogSuites load_suites(const std::string& dir, const std::map<std::string, js
       errors.push_back(suite.file + ": experiment: unknown experiment '" + suite.experiment + "'");
       continue;
     }
+    if (!in_scope(scope, e->id)) continue;
     if (!suite_ids.insert(id).second) {
       errors.push_back(suite.file + ": id: duplicate suite id '" + id + "'");
       continue;
@@ -388,26 +396,34 @@ void check_reference_plan_environments(const std::vector<Suite>& suites,
 }  // namespace
 
 Result<ScenarioCatalog> ScenarioCatalog::load(const std::string& dir,
-                                              const std::vector<std::string>& overrides) {
+                                              const std::vector<std::string>& overrides,
+                                              const std::vector<std::string>& experiments) {
   ScenarioCatalog cat;
   cat.dir_ = dir;
+  cat.scope_ = experiments;
+  std::sort(cat.scope_.begin(), cat.scope_.end());
+  cat.scope_.erase(std::unique(cat.scope_.begin(), cat.scope_.end()), cat.scope_.end());
+  const std::vector<std::string>& scope = cat.scope_;
   std::vector<std::string> errors;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return fail(dir + ": not a scenarios directory");
 
   const std::map<std::string, json> override_docs = read_overrides(overrides, errors);
   cat.environments_ = load_environments(dir, override_docs, errors);
-  std::vector<Experiment> experiments = load_experiments(dir, override_docs, errors);
-  CatalogSuites suites = load_suites(dir, override_docs, experiments, cat.environments_, errors);
+  cat.experiments_ = load_experiments(dir, override_docs, errors);
+  CatalogSuites suites =
+      load_suites(dir, override_docs, cat.experiments_, cat.environments_, scope, errors);
   cat.suites_ = std::move(suites.suites);
-  cat.experiments_ = experiments;
   check_instruction_ids(cat.suites_, errors);
   if (!errors.empty()) return fail(join(errors, "\n"));
 
-  MinStepsCache cache = read_min_steps_cache(cat.min_steps_file(), errors);
+  MinStepsCache cache = read_min_steps_cache(
+      cat.min_steps_file(), errors,
+      [&](std::string_view experiment) { return in_scope(scope, experiment); });
   TrialTable table;
   std::map<std::string, std::string> environment_documents;  ///< by environment name
   for (const auto& e : cat.experiments_) {
+    if (!in_scope(scope, e.id)) continue;
     for (const auto& env_name : e.environments) {
       const EnvironmentData& data = cat.environments_.at(env_name);
       auto [document, added] = environment_documents.try_emplace(env_name);
@@ -428,6 +444,10 @@ Result<ScenarioCatalog> ScenarioCatalog::load(const std::string& dir,
   check_reference_plan_environments(cat.suites_, cat.experiments_, errors);
   if (!errors.empty()) return fail(join(errors, "\n"));
   return cat;
+}
+
+bool ScenarioCatalog::loaded(const std::string& experiment) const {
+  return in_scope(scope_, experiment);
 }
 
 std::vector<const Trial*> ScenarioCatalog::trials_of(const std::string& experiment) const {
@@ -502,6 +522,7 @@ nlohmann::json trial_summary_json(const Trial& t) {
 std::vector<ExperimentLayout> experiment_layouts(const ScenarioCatalog& catalog) {
   std::vector<ExperimentLayout> out;
   for (const Experiment& e : catalog.experiments()) {
+    if (!catalog.loaded(e.id)) continue;
     ExperimentLayout layout{e.id, e.description, {}, e.environments, e.constraints, e.levels};
     for (const Suite& s : catalog.suites()) {
       if (s.experiment == e.id) layout.groups.push_back(s.id);

@@ -16,7 +16,8 @@ constexpr const char* kMinStepsModel = "min-steps model 2 (arm routes at travel 
 
 }  // namespace
 
-MinStepsCache read_min_steps_cache(const std::string& file, std::vector<std::string>& errors) {
+MinStepsCache read_min_steps_cache(const std::string& file, std::vector<std::string>& errors,
+                                   const std::function<bool(std::string_view)>& wanted) {
   MinStepsCache cache;
   cache.file = file;
   std::error_code ec;
@@ -31,6 +32,7 @@ MinStepsCache read_min_steps_cache(const std::string& file, std::vector<std::str
         const json& t = (*list)[i];
         const std::string p = index_path("trials", i);
         auto id = r.string(t, p, "id");
+        if (id && wanted && !wanted(std::string_view(*id).substr(0, id->find(':')))) continue;
         auto steps = r.number(t, p, "min_steps");
         auto method = r.string(t, p, "method");
         auto fingerprint = r.string(t, p, "fingerprint");

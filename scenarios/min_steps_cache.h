@@ -3,8 +3,10 @@
 // a record stale, and attaching a current record to its trial. Internal to the scenarios target;
 // scenarios/scenario.h has check_cached_min_steps and min_steps_document.
 
+#include <functional>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "scenarios/scenario.h"
@@ -18,7 +20,11 @@ struct MinStepsCache {
 };
 
 /// Reads `file` (none when it does not exist); malformed records are errors added to `errors`.
-MinStepsCache read_min_steps_cache(const std::string& file, std::vector<std::string>& errors);
+/// Only the records whose trial id's experiment `wanted` takes are kept (and checked past their
+/// id); every record when it is empty.
+MinStepsCache read_min_steps_cache(
+    const std::string& file, std::vector<std::string>& errors,
+    const std::function<bool(std::string_view experiment)>& wanted = {});
 
 /// The documents a fingerprint hashes, each serialised once for the many trials that share it:
 /// the environment document without its "constraints" (fingerprint_environment), and the

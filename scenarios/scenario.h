@@ -157,18 +157,27 @@ class ScenarioCatalog {
  public:
   /// Loads `dir` (experiments/*.json, environments/*.json, the suites the experiments list, and
   /// min_steps.json when present). `overrides` are files that replace the document of the same
-  /// kind and name or id, or add a suite to the experiment it names. All errors are collected;
+  /// kind and name or id, or add a suite to the experiment it names. `experiments`: the ids of
+  /// the experiments whose suites, trials and min-steps records are read (every experiment when
+  /// empty; an id that names none is ignored); every experiment and environment document is read
+  /// and checked whatever it holds, so experiments() names them all. All errors are collected;
   /// the error message has one line per problem.
   static Result<ScenarioCatalog> load(const std::string& dir,
-                                      const std::vector<std::string>& overrides = {});
+                                      const std::vector<std::string>& overrides = {},
+                                      const std::vector<std::string>& experiments = {});
 
   const std::string& directory() const { return dir_; }
+  /// The trials of the loaded experiments, in catalog order.
   const std::vector<Trial>& trials() const { return trials_; }
   /// Trials of one experiment, in catalog order; all when `experiment` is empty.
   std::vector<const Trial*> trials_of(const std::string& experiment) const;
   /// The trial with this id, or nullptr.
   const Trial* find(const std::string& id) const;
+  /// Every experiment of the directory, in id order, whether its trials were loaded or not.
   const std::vector<Experiment>& experiments() const { return experiments_; }
+  /// Whether the experiment's suites and trials were loaded (load's `experiments`).
+  bool loaded(const std::string& experiment) const;
+  /// The suites of the loaded experiments.
   const std::vector<Suite>& suites() const { return suites_; }
   /// The environment of this name, or nullptr.
   const EnvironmentData* environment(const std::string& name) const;
@@ -191,6 +200,7 @@ class ScenarioCatalog {
   std::vector<Trial> trials_;
   std::map<std::string, std::size_t> by_id_;
   std::map<std::string, std::string> trial_experiment_file_;
+  std::vector<std::string> scope_;  ///< load's `experiments`, sorted; empty: every experiment
 };
 
 /// The outcome of validating one trial dynamically.
@@ -200,7 +210,7 @@ struct TrialValidation {
   std::vector<std::string> errors;         ///< "file: path: message" lines
 };
 
-/// The table layouts of the catalog's experiments, in id order (metrics/tables.h
+/// The table layouts of the catalog's loaded experiments, in id order (metrics/tables.h
 /// experiment_table_specs makes their tables): each experiment's suites, environments,
 /// constraints and levels as its files list them.
 std::vector<ExperimentLayout> experiment_layouts(const ScenarioCatalog& catalog);

@@ -8,6 +8,7 @@
 
 #include <fstream>
 #include <iterator>
+#include <map>
 
 #include "experiments/run_directory.h"
 #include "llm_backends/reference/reference_model.h"
@@ -107,6 +108,65 @@ TEST(RunExperiments, RecordsAndTablesShowEachPlannerByItsRegisteredDisplayName) 
   EXPECT_NE(tables.find("| Oracle@again |"), std::string::npos) << tables;
   EXPECT_EQ(tables.find("| named |"), std::string::npos) << tables;
   fs::remove_all(dir);
+}
+
+/// `value` without the fields, at any depth, that measure the machine (docs/performance.md).
+nlohmann::json without_timings(nlohmann::json value) {
+  if (value.is_object()) {
+    for (const char* field : {"planner_time_s", "process_time_s", "time_s", "time_ci"}) {
+      value.erase(field);
+    }
+  }
+  if (value.is_structured()) {
+    for (auto& item : value) item = without_timings(item);
+  }
+  return value;
+}
+
+/// The records of DIR/trials.jsonl by trial and planner (the lines of a run of two jobs are in
+/// the order the trials ended), without their timings.
+std::map<std::string, nlohmann::json> records_without_timings(const fs::path& dir) {
+  std::map<std::string, nlohmann::json> out;
+  std::ifstream in(trials_path(dir));
+  for (std::string line; std::getline(in, line);) {
+    nlohmann::json record = without_timings(nlohmann::json::parse(line));
+    const std::string key =
+        record["trial"].get<std::string>() + " " + record["planner"].get<std::string>();
+    EXPECT_TRUE(out.emplace(key, std::move(record)).second) << key;
+  }
+  return out;
+}
+
+TEST(RunExperiments, ARunOfSomeExperimentsGivesWhatTheFullCatalogGives) {
+  const fs::path root =
+      fs::path(::testing::TempDir()) / ("experiment_runner_scope_" + std::to_string(getpid()));
+  fs::remove_all(root);
+  PlannerRegistry registry;
+  register_planners(registry);
+  const llm::LanguageModelRegistry backends = reference_backends();
+  RunPlan plan = one_group_plan(root / "own");
+  plan.selection.experiment = "exp2,exp1";
+  plan.selection.envs = {};
+  plan.selection.groups = {"G3", "E2"};
+  std::atomic<bool> stop{false};
+  // The run's own catalog: the trials of exp1 and exp2 only.
+  const RunComponents own{registry, {}, uncached_opener(backends)};
+  ASSERT_EQ(run_experiments(plan, own, stop).status, RunStatus::complete);
+  const RunComponents full{registry, {}, uncached_opener(backends), load_plan_scenarios({}, "all")};
+  ASSERT_TRUE(full.scenarios->loaded("dev"));
+  plan.out = root / "full";
+  ASSERT_EQ(run_experiments(plan, full, stop).status, RunStatus::complete);
+  const auto records = records_without_timings(root / "own");
+  EXPECT_EQ(records.size(), 3u * (15 * 2 + 15 * 3));
+  EXPECT_EQ(records, records_without_timings(root / "full"));
+  EXPECT_EQ(read_manifest(root / "own")["run"], read_manifest(root / "full")["run"]);
+  const auto tables = [](const fs::path& dir) {
+    std::ifstream in(dir / "tables.json");
+    return without_timings(nlohmann::json::parse(in));
+  };
+  EXPECT_EQ(tables(root / "own"), tables(root / "full"));
+  EXPECT_EQ(tables(root / "own")["tables"].size(), 4u);
+  fs::remove_all(root);
 }
 
 }  // namespace

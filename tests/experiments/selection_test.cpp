@@ -110,5 +110,32 @@ TEST(ResolvePlanners, DefaultsVariantsAndParameters) {
                std::invalid_argument);
 }
 
+TEST(SelectedExperiments, ListsEachNamedExperimentOnceAndNoneForAll) {
+  EXPECT_EQ(selected_experiments("exp2,exp1,exp2"), (std::vector<std::string>{"exp2", "exp1"}));
+  EXPECT_EQ(selected_experiments("dev"), (std::vector<std::string>{"dev"}));
+  EXPECT_TRUE(selected_experiments("all").empty());
+}
+
+TEST(SelectTrials, AnExperimentTheCatalogWasLoadedWithoutIsAProgrammingError) {
+  auto exp1 = ScenarioCatalog::load(default_scenarios_dir(), {}, {"exp1"});
+  ASSERT_TRUE(exp1) << exp1.error().message;
+  Selection selection;
+  selection.experiment = "exp1";
+  EXPECT_EQ(select_trials(*exp1, selection).trials.size(), 378u);
+  selection.experiment = "exp1,exp2";
+  EXPECT_THROW(select_trials(*exp1, selection), std::logic_error);
+  selection.experiment = "all";
+  EXPECT_THROW(select_trials(*exp1, selection), std::logic_error);
+  // An unknown experiment is still the user's error, naming every experiment of the directory.
+  selection.experiment = "exp9";
+  try {
+    select_trials(*exp1, selection);
+    FAIL() << "exp9 was selected";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("(known: dev, dev-c, exp1, exp2, all)"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace lipbench::experiments

@@ -474,5 +474,93 @@ TEST_F(ScratchScenarios, ReferencePlansAreExecutedByTheValidator) {
       << results[0].errors[0];
 }
 
+TEST(ShippedScenarios, ALoadOfSomeExperimentsHasTheFullLoadsTrialsOfThem) {
+  auto some = ScenarioCatalog::load(kScenarios, {}, {"exp2", "exp1"});
+  ASSERT_TRUE(some) << some.error().message;
+  // Every experiment is named; only the chosen ones have their suites and trials.
+  std::vector<std::string> ids;
+  for (const auto& e : some->experiments()) ids.push_back(e.id);
+  EXPECT_EQ(ids, (std::vector<std::string>{"dev", "dev-c", "exp1", "exp2"}));
+  EXPECT_TRUE(some->loaded("exp1"));
+  EXPECT_TRUE(some->loaded("exp2"));
+  EXPECT_FALSE(some->loaded("dev"));
+  EXPECT_TRUE(some->trials_of("dev").empty());
+  for (const auto& s : some->suites())
+    EXPECT_TRUE(s.experiment == "exp1" || s.experiment == "exp2");
+  std::vector<const Trial*> full = shipped().trials_of("exp1");
+  for (const Trial* t : shipped().trials_of("exp2")) full.push_back(t);
+  ASSERT_EQ(some->trials().size(), full.size());
+  for (std::size_t i = 0; i < full.size(); ++i) {
+    const Trial& a = some->trials()[i];
+    const Trial& b = *full[i];
+    ASSERT_EQ(a.id, b.id);
+    EXPECT_EQ(some->find(a.id), &a);
+    EXPECT_EQ(trial_summary_json(a), trial_summary_json(b)) << a.id;
+    EXPECT_EQ(a.fingerprint, b.fingerprint) << a.id;
+    EXPECT_EQ(a.initial, b.initial) << a.id;
+    EXPECT_EQ(a.file, b.file) << a.id;
+    EXPECT_EQ(a.path, b.path) << a.id;
+    EXPECT_EQ(some->files_of(a), shipped().files_of(b)) << a.id;
+    ASSERT_EQ(a.env.objects.size(), b.env.objects.size()) << a.id;
+    for (std::size_t k = 0; k < a.env.objects.size(); ++k) {
+      EXPECT_EQ(a.env.objects[k].name(), b.env.objects[k].name()) << a.id;
+    }
+    ASSERT_EQ(a.reference_plans.size(), b.reference_plans.size()) << a.id;
+    for (std::size_t k = 0; k < a.reference_plans.size(); ++k) {
+      EXPECT_EQ(a.reference_plans[k].steps, b.reference_plans[k].steps) << a.id;
+    }
+    ASSERT_TRUE(a.min_steps && b.min_steps) << a.id;
+    EXPECT_EQ(a.min_steps->min_steps, b.min_steps->min_steps) << a.id;
+    EXPECT_EQ(a.min_steps->method, b.min_steps->method) << a.id;
+    EXPECT_EQ(a.min_steps->plan_json, b.min_steps->plan_json) << a.id;
+    EXPECT_EQ(a.min_steps->plan.steps.size(), b.min_steps->plan.steps.size()) << a.id;
+  }
+  EXPECT_EQ(experiment_layouts(*some).size(), 2u);
+  EXPECT_EQ(experiment_layouts(shipped()).size(), 4u);
+}
+
+TEST_F(ScratchScenarios, ALoadOfOneExperimentReadsNoSuiteOfTheOthers) {
+  // A suite of another experiment that is not JSON, one whose instruction has no text, a
+  // min-steps record of another experiment's trial that is malformed.
+  std::ofstream(dir_ / "dev/dev-tune.json") << "{ not JSON";
+  json suite = read((dir_ / "dev/dev-c-test.json").string());
+  suite["instructions"][0].erase("text");
+  write("dev/dev-c-test.json", suite);
+  write("min_steps.json",
+        {{"kind", "min_steps"},
+         {"format_version", 1},
+         {"trials", json::array({{{"id", "dev:A:DT-01:C1"}, {"min_steps", "two"}}})}});
+  auto exp1 = ScenarioCatalog::load(dir_.string(), {}, {"exp1"});
+  ASSERT_TRUE(exp1) << exp1.error().message;
+  EXPECT_EQ(exp1->trials().size(), 378u);
+  EXPECT_EQ(exp1->experiments().size(), 4u);
+  // The full load and a load of the experiment with the broken files name each problem.
+  for (const std::vector<std::string>& scope :
+       {std::vector<std::string>{}, std::vector<std::string>{"dev", "dev-c"}}) {
+    auto all = ScenarioCatalog::load(dir_.string(), {}, scope);
+    ASSERT_FALSE(all);
+    const std::string& message = all.error().message;
+    EXPECT_NE(message.find("dev/dev-tune.json: not valid JSON"), std::string::npos) << message;
+    EXPECT_NE(message.find("dev/dev-c-test.json: instructions[0]: missing field \"text\""),
+              std::string::npos)
+        << message;
+  }
+  auto dev = ScenarioCatalog::load(dir_.string(), {}, {"dev-c"});
+  ASSERT_FALSE(dev);
+  EXPECT_EQ(dev.error().message.find("dev-tune.json"), std::string::npos) << dev.error().message;
+}
+
+TEST_F(ScratchScenarios, EveryExperimentDocumentIsCheckedWhateverTheLoadReads) {
+  json experiment = read((dir_ / "experiments/dev.json").string());
+  experiment["environments"].push_back("Z");
+  write("experiments/dev.json", experiment);
+  auto exp1 = ScenarioCatalog::load(dir_.string(), {}, {"exp1"});
+  ASSERT_FALSE(exp1);
+  EXPECT_NE(exp1.error().message.find("experiments/dev.json: environments[2]: unknown "
+                                      "environment 'Z'"),
+            std::string::npos)
+      << exp1.error().message;
+}
+
 }  // namespace
 }  // namespace lipbench
