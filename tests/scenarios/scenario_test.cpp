@@ -7,6 +7,7 @@
 #include <set>
 
 #include "harness/plan.h"
+#include "scenarios/min_steps_cache.h"
 
 namespace lipbench {
 namespace {
@@ -560,6 +561,55 @@ TEST_F(ScratchScenarios, EveryExperimentDocumentIsCheckedWhateverTheLoadReads) {
                                       "environment 'Z'"),
             std::string::npos)
       << exp1.error().message;
+}
+
+TEST_F(ScratchScenarios, AMinStepsCacheReadForSomeExperimentsHasTheFullReadsRecordsOfThem) {
+  // Besides two records of exp1 and exp2: records of other experiments, one with its id after
+  // a nested plan and one malformed, and a record without an id (an error either way).
+  const std::string file = (dir_ / "min_steps.json").string();
+  std::ofstream(file) << R"json({"kind": "min_steps", "format_version": 1, "trials": [
+    {"fingerprint": "f1", "id": "exp1:A:G1-01:C1", "method": "m", "min_steps": 1,
+     "plan": [{"robot1": "pick_and_place(red block, blue block)"}]},
+    {"fingerprint": "f1", "id": "dev:A:DT-01:C1", "method": "m", "min_steps": 1,
+     "plan": [{"robot1": "pick_and_place(red block, blue block)"}]},
+    {"plan": [[{"a": [1, {"b": [2, null, true]}]}]], "id": "dev:A:DT-01:C2",
+     "fingerprint": "f2", "method": "m", "min_steps": 3},
+    {"id": "dev-c:C:DCT-01:L1:C1", "min_steps": "two"},
+    {"fingerprint": "f4", "id": "exp2:C:E2-01:L1:C1", "method": "m", "min_steps": 4,
+     "plan": [{"robot1": "pick_and_place(red block, blue block)"}, {}]},
+    {"min_steps": 5}
+  ]})json";
+  std::vector<std::string> full_errors, some_errors;
+  const auto full = scenario_detail::read_min_steps_cache(file, full_errors);
+  const auto some = scenario_detail::read_min_steps_cache(
+      file, some_errors, [](std::string_view e) { return e == "exp1" || e == "exp2"; });
+  EXPECT_EQ(full.records.size(), 4u);
+  // The malformed record's four errors and the four of the record without an id; of them a
+  // read of exp1 and exp2 has the latter only.
+  EXPECT_EQ(full_errors.size(), 8u);
+  ASSERT_EQ(some.records.size(), 2u);
+  ASSERT_EQ(some_errors.size(), 4u);
+  EXPECT_NE(some_errors[0].find("trials[5]: missing field \"id\""), std::string::npos)
+      << some_errors[0];
+  for (const auto& e : some_errors) EXPECT_NE(e.find("trials[5]"), std::string::npos) << e;
+  for (const auto& [id, r] : some.records) {
+    ASSERT_TRUE(full.records.count(id)) << id;
+    const MinStepsRecord& f = full.records.at(id);
+    EXPECT_EQ(r.min_steps, f.min_steps) << id;
+    EXPECT_EQ(r.method, f.method) << id;
+    EXPECT_EQ(r.fingerprint, f.fingerprint) << id;
+    EXPECT_EQ(r.plan_json, f.plan_json) << id;
+  }
+  EXPECT_EQ(some.records.at("exp2:C:E2-01:L1:C1").min_steps, 4);
+  // A file that is not JSON is the same error either way.
+  std::ofstream(file) << R"({"kind": "min_steps", "trials": [{"id": "dev:A:DT-01:C1", )";
+  std::vector<std::string> full_broken, some_broken;
+  scenario_detail::read_min_steps_cache(file, full_broken);
+  scenario_detail::read_min_steps_cache(file, some_broken,
+                                        [](std::string_view e) { return e == "exp1"; });
+  ASSERT_EQ(full_broken.size(), 1u);
+  EXPECT_EQ(some_broken, full_broken);
+  EXPECT_NE(full_broken[0].find("min_steps.json: not valid JSON"), std::string::npos);
 }
 
 }  // namespace
