@@ -10,7 +10,7 @@ std::map<std::string, Capability> capabilities_from(const TextWorld& world,
   std::map<std::string, Capability> result;
   for (const auto& r : world.robots) {
     Capability c{
-        r.arm, r.area, ignore_constraints ? std::vector<std::string>{} : r.allowed_colours, {}};
+        r.arm, r.area, ignore_constraints ? std::vector<std::string>{} : r.allowed_colours, {}, {}};
     result[r.name] = c;
   }
   return result;
@@ -27,7 +27,8 @@ bool can_execute(const TextWorld& world, const std::string& robot, const Capabil
   if (!capability.arm) return false;
   if (world.area_of(skill.object) != capability.area) return false;
   if (object->location.kind == TextLocation::Kind::robot) return false;
-  if (capability.out_of_reach.count(skill.object) || capability.out_of_reach.count(skill.target))
+  if (capability.out_of_reach.count(skill.object) || capability.out_of_reach.count(skill.target) ||
+      capability.refused_targets.count(skill.target))
     return false;
   if (!capability.colours.empty()) {
     const std::string colour = skill.object.substr(0, skill.object.find(' '));

@@ -23,6 +23,9 @@ struct Capability {
   /// Objects and places the robot is known not to reach (environment feedback said so): it is
   /// given no pick_and_place of such an object or onto such a place.
   std::set<std::string> out_of_reach;
+  /// Objects the robot is known to place nothing on (environment feedback: a block in a bowl
+  /// cannot be stacked on); it may still pick them up.
+  std::set<std::string> refused_targets;
 };
 
 /// Beliefs about every robot, from the world text (optionally ignoring colour constraints).

@@ -162,6 +162,8 @@ struct RefusedAssignments {
   std::set<std::pair<std::string, std::string>> colours;  ///< (R, C): "R may not grasp C objects"
   /// O: "O is not on a handover spot or on R's tray" (O was carried before it was loaded)
   std::set<std::string> not_loaded;
+  /// T: "target T is in a bowl and cannot be stacked on" (nothing is placed on T by anyone)
+  std::set<std::string> in_a_bowl;
   bool all_stayed = false;  ///< "You cannot all stay: ...": a round in which nobody acts
   /// The words of the names the environment does not know ("Object blue cube does not exist",
   /// "unknown target 'upper left edge' (not an object or a spot)").
@@ -182,7 +184,7 @@ struct RefusedAssignments {
     if (skill.transport)
       return no_transport.count(robot) || unreachable.count({robot, skill.object});
     if (no_pick_and_place.count(robot) || unreachable.count({robot, skill.object}) ||
-        unreachable_targets.count({robot, skill.target}))
+        unreachable_targets.count({robot, skill.target}) || in_a_bowl.count(skill.target))
       return true;
     const std::string colour = skill.object.substr(0, skill.object.find(' '));
     return colours.count({robot, colour}) > 0;
@@ -268,6 +270,10 @@ RefusedAssignments refused_assignments(std::string_view feedback) {
       } else {
         refused.unreachable.emplace(robot, what);
       }
+    } else if (constexpr std::string_view bowl = " is in a bowl and cannot be stacked on";
+               reason.starts_with("target ") && reason.size() > 7 + bowl.size() &&
+               reason.ends_with(bowl)) {
+      refused.in_a_bowl.emplace(reason.substr(7, reason.size() - 7 - bowl.size()));
     } else if (const std::string tail = " is not on a handover spot or on " + robot + "'s tray";
                reason.size() > tail.size() && reason.ends_with(tail)) {
       refused.not_loaded.emplace(reason.substr(0, reason.size() - tail.size()));
@@ -336,23 +342,37 @@ void believe_feedback_places(TextWorld& world, std::string_view feedback) {
 /// Believes the environment where it says an object a robot was to carry is not loadable ("O
 /// is not on a handover spot or on R's tray") over the speaker's memory that it stands on a
 /// handover spot: the object is believed where the observation `view` puts it. An object the
-/// speaker does not believe on a handover spot, or that the observation does not name, keeps
-/// its place.
+/// speaker believed on that place is looked up in the observation too (and so on), so that no
+/// spot is believed to hold two objects. An object the speaker does not believe on a handover
+/// spot, or that the observation does not name, keeps its place.
 void believe_feedback_not_loaded(TextWorld& world, const std::string& view,
                                  const std::set<std::string>& not_loaded) {
   if (not_loaded.empty()) return;
   const auto observed = parse_world_text(view);
   if (!observed) return;
+  std::vector<std::string> pending;
   for (const auto& name : not_loaded) {
-    TextObject* object = world.object(name);
-    const TextObject* seen = observed->object(name);
-    if (object == nullptr || seen == nullptr || object->location == seen->location ||
-        object->location.kind != TextLocation::Kind::spot)
-      continue;
+    const TextObject* object = world.object(name);
+    if (object == nullptr || object->location.kind != TextLocation::Kind::spot) continue;
     const TextArea* area = world.area(object->location.area);
     if (area != nullptr && std::find(area->handovers.begin(), area->handovers.end(),
                                      object->location.name) != area->handovers.end())
-      object->location = seen->location;
+      pending.push_back(name);
+  }
+  std::set<std::string> looked_up;
+  while (!pending.empty()) {
+    const std::string name = std::move(pending.back());
+    pending.pop_back();
+    if (!looked_up.insert(name).second) continue;
+    TextObject* object = world.object(name);
+    const TextObject* seen = observed->object(name);
+    if (object == nullptr || seen == nullptr || object->location == seen->location) continue;
+    if (seen->location.kind == TextLocation::Kind::spot) {
+      if (auto there = world.at_spot(seen->location.area, seen->location.name)) {
+        if (*there != name) pending.push_back(std::move(*there));
+      }
+    }
+    object->location = seen->location;
   }
 }
 
@@ -569,12 +589,13 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
   std::map<std::string, Capability> beliefs = capabilities_from(*world, ignore_constraints);
   const std::string my_area = beliefs.count(me) ? beliefs[me].area : "";
   for (auto& intro : introductions(prompt)) {
-    Capability c{intro.arm, std::move(intro.area), {}, {}};
+    Capability c{intro.arm, std::move(intro.area), {}, {}, {}};
     if (intro.colours && !ignore_constraints) c.colours = split_names(*intro.colours);
     beliefs[intro.robot] = c;
   }
   for (const auto& robot : order) {
-    if (!beliefs.count(robot)) beliefs[robot] = {robot.rfind("mobile", 0) != 0, my_area, {}, {}};
+    if (!beliefs.count(robot))
+      beliefs[robot] = {robot.rfind("mobile", 0) != 0, my_area, {}, {}, {}};
     if (!beliefs[robot].arm && beliefs[robot].area.empty()) beliefs[robot].area = my_area;
   }
   if (feedback_at != std::string::npos) {
@@ -588,6 +609,9 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
   for (const auto& [robot, what] : refused.unreachable) beliefs[robot].out_of_reach.insert(what);
   for (const auto& [robot, what] : refused.unreachable_targets)
     beliefs[robot].out_of_reach.insert(what);
+  // "target T is in a bowl and cannot be stacked on": nobody is given a step onto T.
+  for (auto& [robot, belief] : beliefs)
+    belief.refused_targets.insert(refused.in_a_bowl.begin(), refused.in_a_bowl.end());
 
   // The dialogue carries the task as first read: a speaker takes the earliest statement of it
   // in the dialogue (this round's or an earlier round's chat), so that an instruction about the
@@ -612,11 +636,25 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
   }
   auto plan = context.plan_for(*world, task, task_kind, refused.right_transfers());
   if (plan && plan->empty()) return text + " The instruction has been accomplished.\nDONE";
-  std::map<std::string, PlanSkill> round;
-  if (plan) {
+  auto first_round = [&](const std::optional<std::vector<PlanSkill>>& skills) {
+    std::map<std::string, PlanSkill> first;
+    if (!skills) return first;
     auto rounds =
-        schedule_rounds(*world, *plan, derive_dependencies(*world, *plan), beliefs, order);
-    if (!rounds.first.empty()) round = avoid_known_failures(rounds.first.front(), prompt, order);
+        schedule_rounds(*world, *skills, derive_dependencies(*world, *skills), beliefs, order);
+    if (!rounds.first.empty()) first = avoid_known_failures(rounds.first.front(), prompt, order);
+    return first;
+  };
+  std::map<std::string, PlanSkill> round = first_round(plan);
+  // Told that the whole team stayed, a speaker whose reading of the task (its own or the one
+  // stated in the dialogue) gives it no round reads the instruction again, as written: the
+  // reading it acted on led nowhere (and the feedback says the task is not complete).
+  if (round.empty() && refused.all_stayed) {
+    auto reread =
+        context.plan_for(*world, instruction, TaskText::statement, refused.right_transfers());
+    if (auto again = first_round(reread); !again.empty()) {
+      plan = std::move(reread);
+      round = std::move(again);
+    }
   }
   // Without a round of its own (its view or its reading gives none), the speaker takes up the
   // latest proposal it heard rather than stalling the dialogue.

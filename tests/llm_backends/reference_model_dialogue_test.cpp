@@ -196,6 +196,55 @@ TEST_F(ReferenceModelTest, RocoGivesNoStepOnWhatTheFeedbackSaysARobotCannotReach
   }
 }
 
+TEST_F(ReferenceModelTest, RocoPlacesNothingOnABlockTheFeedbackSaysIsInABowl) {
+  // The task as stated in the dialogue stacks the blue block on the red block, which lies in the
+  // green bowl. Told that a block in a bowl cannot be stacked on, the speaker gives nobody that
+  // step again.
+  const std::string view =
+      env_a(object("green bowl", "on living room table, middle", "robot1, robot2") +
+            object("red block", "in green bowl", "robot1, robot2") +
+            object("blue block", "on living room table, right side", "robot1, robot2"));
+  const std::string stated =
+      "[robot1]:\nI am robot1, a robot arm at the living room table; I can grasp objects of any "
+      "colour. I do not see how we can make progress in this round.\nOur task, as I read it: put "
+      "the blue block on the red block.\n";
+  GenerateRequest turn =
+      roco_turn("robot2", view, "Put the blue block in the green bowl.", stated, true);
+  const std::string stack = "pick_and_place(blue block, red block)";
+  const std::string before = generate(*model, turn);
+  EXPECT_NE(before.find("ACTION " + stack), std::string::npos) << before;
+  auto& system = turn.messages.at(0).content;
+  system.insert(system.find("[Current Chat]"),
+                occupied_feedback(stack,
+                                  "robot2: target red block is in a bowl and cannot be "
+                                  "stacked on"));
+  const std::string after = generate(*model, turn);
+  EXPECT_EQ(after.find(stack), std::string::npos) << after;
+}
+
+TEST_F(ReferenceModelTest, RocoToldThatNobodyActedReadsTheInstructionAgainWhenItsTaskLeadsNowhere) {
+  // Both arms grasp only red objects. The task as stated in the dialogue (a misreading) moves the
+  // blue block, which nobody may grasp: the speaker sees no round and the team stays. Told that
+  // the team cannot all stay, it reads the instruction again, as written.
+  const std::string stated =
+      "[robot1]:\nI am robot1, a robot arm at the living room table; I can grasp only red "
+      "objects. I do not see how we can make progress in this round.\nOur task, as I read it: "
+      "put the blue block on the middle.\n";
+  GenerateRequest turn = roco_turn("robot2", env_a(blocks_on_sides(), "red", "red"),
+                                   "Put the red block on the middle.", stated, true);
+  const std::string placed = "ACTION pick_and_place(red block, middle)";
+  const std::string before = generate(*model, turn);
+  EXPECT_NE(before.find("I do not see how we can make progress"), std::string::npos) << before;
+  EXPECT_EQ(before.find(placed), std::string::npos) << before;
+  auto& system = turn.messages.at(0).content;
+  system.insert(system.find("[Current Chat]"),
+                "[Environment Feedback]\nThe plan below is not feasible:\nNAME robot1 ACTION "
+                "stay()\nNAME robot2 ACTION stay()\nReasons:\nYou cannot all stay: the task is "
+                "not complete, at least one robot must act.\n");
+  const std::string after = generate(*model, turn);
+  EXPECT_NE(after.find(placed), std::string::npos) << after;
+}
+
 // --- SMART-LLM-style single shot --------------------------------------------------------------
 
 TEST_F(ReferenceModelTest, SmartLlmDecompositionGroupsDependentSkills) {

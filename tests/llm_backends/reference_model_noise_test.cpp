@@ -197,6 +197,49 @@ TEST(ReferenceModelNoise, FeedbackThatAnObjectIsNotLoadableCorrectsItsRemembered
   EXPECT_GT(misremembered, 0) << "no seed remembered the block on the handover spot";
 }
 
+TEST(ReferenceModelNoise, FeedbackThatAnObjectIsNotLoadableLeavesNoSpotBelievedToHoldTwo) {
+  // The kitchen counter has three spots, and robot3 grasps only yellow objects. With
+  // location_noise 1 the speaker remembers the green block on the handover spot and the yellow
+  // block on the middle, where the green block stands. Told that the green block is not
+  // loadable, it believes the green block on the middle and looks the yellow block up too: it
+  // stands on the sink side already, so robot3 is given no step that moves it there.
+  std::string view = env_c();
+  const std::string any_colour = arm("robot3", "kitchen counter", 6.0, "");
+  view.replace(view.find(any_colour), any_colour.size(),
+               arm("robot3", "kitchen counter", 6.0, "yellow"));
+  view.replace(view.find("- kitchen counter"),
+               view.find("Robots:") - view.find("- kitchen counter"),
+               "- kitchen counter (in the kitchen). Spots: middle, sink side, handover "
+               "(handover).\n");
+  view += object("yellow block", "on kitchen counter, sink side", "robot3");
+  const std::string instruction =
+      "Put the green block on the right side of the living room table and the yellow block on "
+      "the sink side of the kitchen counter.";
+  const std::string feedback =
+      "[Environment Feedback]\nThe plan below is not feasible:\nNAME mobile2 ACTION "
+      "transport(green block, living room table)\nReasons:\nmobile2: green block is not on a "
+      "handover spot or on mobile2's tray\n";
+  const std::string moved = "pick_and_place(yellow block, sink side)";
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    ReferenceOptions o;
+    o.noise.location_noise = 1.0;
+    o.noise.seed = seed;
+    auto model = make_reference_model(o);
+    GenerateRequest turn = roco_turn("robot3", view, instruction, "", false);
+    auto& system = turn.messages.at(0).content;
+    system.replace(system.find("robot1, robot2."), 15, "robot1, robot2, robot3, mobile1, mobile2.");
+    const std::string before = generate(*model, turn);
+    EXPECT_NE(before.find("transport(green block, living room table)"), std::string::npos)
+        << "seed " << seed << ":\n"
+        << before;
+    system += feedback;
+    const std::string after = generate(*model, turn);
+    EXPECT_EQ(after.find("transport(green block"), std::string::npos) << "seed " << seed << ":\n"
+                                                                      << after;
+    EXPECT_EQ(after.find(moved), std::string::npos) << "seed " << seed << ":\n" << after;
+  }
+}
+
 TEST(ReferenceModelNoise, AContradictingTurnGivesNoRobotAnObjectTheFeedbackSaysAnotherCarries) {
   // Each mobile robot carries one block to the other's area. A contradiction exchanges the two
   // transports; once the feedback said each block is on the other robot, it keeps the round.

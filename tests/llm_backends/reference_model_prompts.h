@@ -199,6 +199,13 @@ inline std::string generate(LanguageModel& model, const std::string& prompt, int
   return out ? out->texts.at(0) : "";
 }
 
+// The first answer to a request (a chat turn), "" after a failure.
+inline std::string generate(LanguageModel& model, const GenerateRequest& request) {
+  auto out = model.generate(request);
+  EXPECT_TRUE(out.ok());
+  return out ? out->texts.at(0) : "";
+}
+
 // The "i -> j" lines after "Dependencies:".
 inline std::vector<std::string> dependency_lines(const std::string& answer) {
   std::vector<std::string> out;
