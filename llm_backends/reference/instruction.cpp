@@ -35,7 +35,10 @@ class InstructionParser {
       if (auto colon = sentence.find(':'); colon != std::string::npos) {
         const std::string head = trimmed(sentence.substr(0, colon));
         const std::string body = trimmed(sentence.substr(colon + 1));
-        if (has(head, grammar().stacking) && !has(body, grammar().stacking)) {
+        // Several stacks ("two stacks: red on blue on S, and ...") are the body's clauses.
+        static const Regex several_stacks(R"(\b(?:stacks|towers|piles|heaps)\b)");
+        if (has(head, grammar().stacking) && !has(body, grammar().stacking) &&
+            !has(head, several_stacks)) {
           sentence = head + " with " + body;
         } else {
           GoalSpec before = goal_;

@@ -676,46 +676,75 @@ std::string resolve_related_objects(std::string s, const TextWorld& world, bool 
 /// The levels of a tower said as a list in any order, each with its level ("...: the blue block
 /// on top, the red block beneath it, and the yellow block at the very bottom", "with the green
 /// block at the top, the blue block in between and the red block at the bottom", "with the blue
-/// block underneath and the red block above it"), and "from green at the base up through yellow
-/// and red to blue at the top": rewritten to "in the order of x, y, z" (bottom to top) when one
-/// order of the levels fits every level word; left as it is otherwise.
+/// block underneath and the red block above it"), also as comparisons with other levels ("so that
+/// green is lowest, blue is above green and red is above blue", "red below, blue above"), and
+/// "from green at the base up through yellow and red to blue at the top": rewritten to "in the
+/// order of x, y, z" (bottom to top) when one order of the levels fits every level word; left as
+/// it is otherwise.
 std::string resolve_level_lists(std::string s) {
   if (!contains_any(s, {"stack", "tower", "pile", "heap", "column"})) return s;
   std::smatch m;
   static const std::string colour = R"((?:the )?(?:red|blue|yellow|green)(?: block| one)?)";
+  // "green is lowest", "the yellow one should be above the green one".
+  static const std::string copula =
+      R"((?:(?:is|sits|stands|rests|goes|comes|should be|must be|will be|ends up|should end up|should sit|should go) )?)";
+  // A level relative to a level named by its colour comes first: "above the green one" is not
+  // "above" followed by other words.
   static const std::string level =
-      R"((?:on top of it|on top of that|on top|at the very top|at the top|on the top|uppermost|highest|topmost|in between|in the middle|between them|at the very bottom|at the bottom|at the base|on the bottom|lowest|(?:right |directly |just )?(?:beneath|under|below|underneath) (?:it|that)|underneath|(?:right |directly |just )?(?:above|over|on) (?:it|that)|above))";
-  static const std::string item = colour + " " + level;
+      R"((?:(?:right |directly |just |immediately )?(?:above|over|on|beneath|under|below|underneath) (?:the )?(red|blue|yellow|green)(?: block| one)?|on top of it|on top of that|on top|at the very top|at the top|on the top|uppermost|highest|topmost|in between|in the middle|between them|at the very bottom|at the bottom|at the base|on the bottom|lowest|(?:right |directly |just )?(?:beneath|under|below|underneath) (?:it|that)|underneath|(?:right |directly |just )?(?:above|over|on) (?:it|that)|above|below))";
+  // Not the start of a spot ("should be on the top right corner").
+  static const std::string not_a_spot = R"((?! (?:left|right|side|corner|of)\b))";
+  static const std::string item = colour + " " + copula + level + not_a_spot;
   static const std::string joiner = R"((?:,? and then |, then |,? and |, | then ))";
-  static const Regex level_list("(: |,? with )(" + item + "(?:" + joiner + item + "){1,3})\\b");
-  static const Regex one_item("(?:the )?(red|blue|yellow|green)(?: block| one)? " + level);
-  for (int guard = 0; guard < 4 && search(s, m, level_list, {" with ", ": "}); ++guard) {
+  static const Regex level_list("(: |,? with |,? so that |,? such that |, )(" + item +
+                                "(?:" + joiner + item + "){1,3})\\b");
+  static const Regex one_item("(?:the )?(red|blue|yellow|green)(?: block| one)? " + copula + "(" +
+                              level + ")" + not_a_spot);
+  for (int guard = 0; guard < 4 && search(s, m, level_list, {" with ", ": ", " that ", ", "});
+       ++guard) {
     // Each item's colour and what its level word says: 'T' top, 'B' bottom, 'M' between, 'u'
-    // right above the item before, 'd' right below it.
-    std::vector<std::string> colours;
+    // right above the item `refs` names (the item before, or the one of the colour named), 'd'
+    // right below it.
+    std::vector<std::string> colours, named;
     std::string levels;
     const std::string list = m[2];
     for (RegexIterator it(list.begin(), list.end(), one_item), e; it != e; ++it) {
-      const std::string said = it->str();
-      const std::string word = said.substr((*it)[1].length() + said.find((*it)[1].str()));
+      const std::string word = " " + (*it)[2].str();
       colours.push_back((*it)[1]);
-      const bool relative = word.ends_with(" it") || word.ends_with(" that");
+      named.push_back((*it)[3].matched ? (*it)[3].str() : "");
+      const bool relative = word.ends_with(" it") || word.ends_with(" that") || (*it)[3].matched;
       const bool up =
           word.find("top") != std::string::npos || word.find("above") != std::string::npos ||
           word.find("over") != std::string::npos || word.find("upper") != std::string::npos ||
-          word.find("high") != std::string::npos || word.find(" on ") == 0 ||
-          word.find(" on it") == 0 || word.find(" on that") == 0;
+          word.find("high") != std::string::npos || word.find(" on ") == 0;
       const bool middle =
           word.find("between") != std::string::npos || word.find("middle") != std::string::npos;
       levels += middle ? 'M' : relative ? (up ? 'u' : 'd') : up ? 'T' : 'B';
     }
+    const int n = static_cast<int>(colours.size());
+    std::set<std::string> distinct(colours.begin(), colours.end());
+    if (distinct.size() != colours.size()) break;
+    // The item each relative level is said against: the one before, or the one named.
+    std::vector<int> refs(colours.size(), -1);
+    bool grounded = true;
+    for (int i = 0; i < n; ++i) {
+      if (named[i].empty()) {
+        refs[i] = i - 1;
+        continue;
+      }
+      const auto at = std::find(colours.begin(), colours.end(), named[i]);
+      grounded = grounded && at != colours.end() && at - colours.begin() != i;
+      refs[i] = static_cast<int>(at - colours.begin());
+    }
+    if (!grounded) break;  // a level said against a block the list does not name
+    // After a bare comma the levels are the stack's own only when they are more than its ends
+    // ("..., blue at the bottom and yellow at the top" may leave a block between them).
+    const bool bare_comma = m[1].str() == ", ";
+    if (bare_comma && n < 3 && levels.find_first_of("Mud") == std::string::npos) break;
     std::vector<int> order(colours.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
     std::vector<int> found;
     int fits = 0;
-    const int n = static_cast<int>(order.size());
-    std::set<std::string> distinct(colours.begin(), colours.end());
-    if (distinct.size() != colours.size()) break;
     do {
       // order[k] is the item at level k (0 = bottom); height[i] the level of item i.
       std::vector<int> height(order.size());
@@ -733,10 +762,10 @@ std::string resolve_level_lists(std::string s) {
             ok = height[i] != 0 && height[i] != n - 1;
             break;
           case 'u':
-            ok = i > 0 && height[i] == height[i - 1] + 1;
+            ok = refs[i] >= 0 && height[i] == height[refs[i]] + 1;
             break;
           default:
-            ok = i > 0 && height[i] == height[i - 1] - 1;
+            ok = refs[i] >= 0 && height[i] == height[refs[i]] - 1;
             break;
         }
       }
@@ -1097,7 +1126,7 @@ std::string resolve_spot_pronouns(std::string s, const TextWorld& world) {
 /// it" puts A there; "..., put A with B on it" keeps the with-phrase after the place.
 std::string unfronted_places(const std::string& s) {
   static const Regex fronted(
-      R"((^|[.;:] |, then |, and then |, and |, | and )(in|on|at) the ((?:red|blue|yellow|green) (?:block|bowl)|bowl|(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)( of the (?:living room table|kitchen counter|table|counter))?,? (put|place|set|drop|stack|build|make|pile|erect|assemble) ([^.;,]+?)(?=$|[.;,]| (?:and |and then |then )?(?:put|place|set|drop|stack|build|make|pile|erect|assemble|move)\b| with ))");
+      R"((^|[.;:] |, then |, and then |, and |, | and )(in|on|at) the ((?:red|blue|yellow|green) (?:block|bowl)|bowl|(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)( of the (?:living room table|kitchen counter|table|counter))?,? (put|place|set|drop|stack|build|make|pile|erect|assemble) ([^.;,]+?)(?=$|[.;,]| (?:and |and then |then )?(?:put|place|set|drop|stack|build|make|pile|erect|assemble|move)\b| with | so that | such that ))");
   if (!contains_any(s, {"in the ", "on the ", "at the "})) return s;
   return std::regex_replace(s, fronted, "$1$5 $6 $2 the $3$4");
 }

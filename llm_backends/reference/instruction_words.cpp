@@ -43,408 +43,477 @@ const std::vector<Rewrite>& split_place_lists() {
   return table;
 }
 
+/// What frames an instruction rather than says it, on the lower-case text before the lexical
+/// pass: list markers of steps ("1.", "(2)", "3)", "step 4:", "- "), questions and exclamations
+/// as sentences, polite and indirect openers ("could you please", "would you mind", "go ahead
+/// and", "let's", "I'd like you to", "your task is to"), openers of the final scene ("at the end",
+/// "when you are done"), closings ("that's all", "thanks"), contractions of "is"/"are" with
+/// "not", and "first" said after its clause.
+const std::vector<Rewrite>& framing_words() {
+  static const std::vector<Rewrite> table{
+      {Regex(R"([?!]+)"), ".", {"?", "!"}},
+      // List markers at the start of the text or of a sentence: "1. put ...", "(2) place ...",
+      // "3) stack ...", "step 4: move ...", "- put ...".
+      {Regex(
+           R"((^|[.;:] *)\s*(?:(?:step|stage) (?:[0-9]+|one|two|three|four|five|six)[.:)]?|\(?[0-9]+[.):]|\([0-9]+\)|\(?[a-f]\)|[-*\xe2\x80\xa2]+) +)"),
+       "$1 ",
+       {"step", "stage", "1", "2", "3", "4", "5", "6", "7", "8", "9", ")", "-", "*",
+        "\xe2\x80\xa2"}},
+      {Regex(R"(\b(is|are|was|were)n't\b)"), "$1 not", {"n't"}},
+      // "the corner straight above it": directly.
+      {Regex(R"(\bstraight (?=above|below|beneath|under|across|opposite|over|to the)\b)"),
+       "directly ",
+       {"straight "}},
+      // Closings that ask for nothing: "..., that's all", "thanks".
+      {Regex(
+           R"((?:,|-+| -)? *\b(?:that's all|that is all|that's it|that is it|thanks|thank you|cheers)(?: very much)?\b *[.]?)"),
+       ".",
+       {"all", "that's it", "that is it", "thank", "cheers"}},
+      // Polite and indirect openers of a clause: what follows is the order.
+      {Regex(
+           R"((^|[.;:,] *|\b(?:and|then) )(?:please |kindly |now |ok,? |okay,? |so,? )*(?:(?:could|can|would|will) you(?: please| kindly)?(?: mind| be so kind as to| be able to)?|(?:i'd|i would|we'd|we would) like (?:you|it if you) to|i (?:want|need) you to|we (?:want|need) you to|you (?:should|need to|must|have to|are to|will need to)|go ahead and|let's|let us|(?:your|the) (?:job|task|goal|mission|assignment) (?:is|will be) to|(?:your|the) (?:job|task|goal|mission|assignment):|try to|be sure to|remember to|don't forget to|do not forget to|i'd like to ask you to|i'm asking you to|please) )"),
+       "$1",
+       {"you", "go ahead", "let", "job", "task", "goal", "mission", "assignment", "try to",
+        "sure to", "remember", "forget", "please"}},
+      // Openers of the final scene: "at the end, the red block should be ...", "when you are
+      // done, ...", "once finished, ...".
+      {Regex(
+           R"((^|[.;:] *)(?:at the end|in the end|by the end|at the finish|ultimately|eventually|when (?:you are|you're|you have|you've|it is|it's|everything is) (?:done|finished|through|complete)|once (?:you are|you're|you have|you've|it is|it's|everything is) (?:done|finished|through|complete)|when (?:done|finished)|once (?:done|finished))(?: (?:with|of) (?:this|it|the task|everything|all this))?,? )"),
+       "$1",
+       {"end", "finish", "ultimately", "eventually", "done", "through", "complete"}},
+      // "put the bowl on the top side first, and then ...": "first" after its clause orders
+      // nothing the order of the text does not.
+      {Regex(
+           R"(\b(sides?|corners?|middle|centre|center|edges?|table|counter|bowl|it|them|there) (?:first|firstly|first of all|to begin with|to start with)(?=(?:,? and then|,? then|,? and|,|;|\.| *$)))"),
+       "$1",
+       {"first", "to begin", "to start"}},
+  };
+  return table;
+}
+
 /// Place words and spellings (upper/lower, edge, centre, onto, ...), applied in order after the
 /// lexical pass.
 const std::vector<Rewrite>& place_words() {
-  static const std::vector<Rewrite> table{
-      // "the upper left-hand corner", "the two right-hand corners": the corner of that
-      // side.
-      {Regex(R"(\b(left|right)-hand (corners?)\b)"), "$1 $2", {"-hand"}},
-      // Counts as digits: "all 4 blocks", "2 different corners", "a 3-level tower".
-      {Regex(R"(\b1(?=[ -][a-z]))"), "one", {"1"}},
-      {Regex(R"(\b2(?=[ -][a-z]))"), "two", {"2"}},
-      {Regex(R"(\b3(?=[ -][a-z]))"), "three", {"3"}},
-      {Regex(R"(\b4(?=[ -][a-z]))"), "four", {"4"}},
-      // "the bottom corner other than the bottom right one": the one that is not it.
-      {Regex(
-           R"(\bthe (top|bottom|left|right) (corner|side) (?:other than|apart from|besides|except|but not|different from) the )"),
-       "the $1 $2 that is not the ",
-       {"other than", "apart from", "besides", "except", "but not", "different from"}},
-      // Contractions of "is" in relative clauses: "the block that's on the left side".
-      {Regex(R"(\b(that|which|what|whatever|whichever|it|one)'s\b)"), "$1 is", {"'s"}},
-      {Regex(R"(\b(anticlockwise|counter clockwise|counter-clockwise|widdershins)\b)"),
-       "counterclockwise",
-       {"anticlockwise", "counter"}},
-      // Compass points as seen on the table's plan (north is the far side) and -most forms.
-      {Regex(R"(\b(?:north|northern)[- ]?(?:west|western)\b)"), "top left", {"north"}},
-      {Regex(R"(\b(?:north|northern)[- ]?(?:east|eastern)\b)"), "top right", {"north"}},
-      {Regex(R"(\b(?:south|southern)[- ]?(?:west|western)\b)"), "bottom left", {"south"}},
-      {Regex(R"(\b(?:south|southern)[- ]?(?:east|eastern)\b)"), "bottom right", {"south"}},
-      {Regex(R"(\b(?:north|northern|northmost)\b)"), "top", {"north"}},
-      {Regex(R"(\b(?:south|southern|southmost)\b)"), "bottom", {"south"}},
-      {Regex(R"(\b(?:west|western|westmost|leftmost|left-most)\b)"),
-       "left",
-       {"west", "leftmost", "left-most"}},
-      {Regex(R"(\b(?:east|eastern|eastmost|rightmost|right-most)\b)"),
-       "right",
-       {"east", "rightmost", "right-most"}},
-      // A move by one spot in a direction: "one place to the left", "a square up".
-      {Regex(
-           R"(\b(?:one|a|1|a single) (?:spot|place|position|square|step|space|cell)(?: over)? (?:to the |towards the |in the direction of the )?(left|right|up|down|upward|upwards|downward|downwards|forward|forwards|back|backward|backwards)\b)"),
-       "one step $1",
-       {"one ", "a ", "1 "}},
-      {Regex(R"(\bcolou?r(ed|s)?\b)"), "colour$1", {"colo"}},
-      {Regex(R"(\b(?:far|extreme|very) (left|right)\b)"), "$1", {"far ", "extreme ", "very "}},
-      // "a two-block tower": a tower (its count is in its levels; "two" is no count of
-      // corners).
-      {Regex(
-           R"(\b(?:two|three|four|2|3|4)[- ](?:block|cube|box|level|storey|story|tier|piece|high) (tower|stack|pile|heap)\b)"),
-       "$1",
-       {"-", "two ", "three ", "four "}},
-      // "the opposite side from X": the side opposite X.
-      {Regex(R"(\bthe opposite (side|corner|spot) (?:from|to) )"),
-       "the $1 opposite ",
-       {"opposite "}},
-      {Regex(R"(\bback (to|in|into|on|onto|at|where)\b)"), "$1", {"back "}},
-      {Regex(
-           R"(,? (?:in any order|in whatever order|in no particular order|in any sequence|in either order|either way round|either way around|whichever way round|in either arrangement)\b)"),
-       "",
-       {" order", " sequence", " round", " around", " arrangement"}},
-      // "; the order does not matter", ", it doesn't matter which order": what "in any
-      // order"
-      // says.
-      {Regex(
-           R"([,;] (?:and )?(?:(?:the )?(?:order|sequence|arrangement) (?:does not|doesn't|do not|don't|need not|needn't|will not|won't) matter|(?:it )?(?:does not|doesn't) matter (?:in )?(?:which|what) (?:order|way round|sequence))\b)"),
-       "",
-       {"matter"}},
-      // "whichever bottom corner is not the bottom right one": the corner that is not it.
-      {Regex(R"(\bwhichever ((?:[a-z]+ )?(?:corner|side|spot|block|bowl)s?) (is|are)\b)"),
-       "the $1 that $2",
-       {"whichever "}},
-      // A fronted exception: "except for the green block, stack the blocks ..." -> "stack
-      // all
-      // the blocks except the green block ...".
-      {Regex(
-           R"((^|[.;] )(?:except for|except|apart from|other than|besides|excluding|with the exception of|but for|leaving out|leaving aside|setting aside) (the (?:red|blue|yellow|green) (?:block|one)),? ([a-z]+) (?:all )?(?:of )?the (?:other )?blocks\b)"),
-       "$1$3 all the blocks except $2",
-       {"except", "apart", "other than", "besides", "excluding", "but for", "leaving", "setting"}},
-      // "using all four blocks, build a tower: ..." -> "build a tower: ...": the levels
-      // name
-      // the
-      // blocks (also "use all 4 blocks to build ...", "with all the blocks, make ...").
-      {Regex(
-           R"(\b(?:using|with|from|use|take) (?:all )?(?:of )?(?:the )?(?:four |4 )?blocks,? (?:to )?(build|make|stack|pile|erect|assemble|form|construct)\b)"),
-       "$1",
-       {"using", "with", "from", "use", "take"}},
-      {Regex(R"(\b(?:top|upper|far)most\b)"), "top", {"most"}},
-      {Regex(R"(\b(?:bottom|lower|near)most\b)"), "bottom", {"most"}},
-      // Before far/near/front name the top and bottom of the table: relations to a landmark
-      // ("in front of the green block" is the spot nearer the bottom, "near the bowl"
-      // beside
-      // it, "far from the bowl" the spot farthest from it).
-      {Regex(R"(\bin front of\b)"), "below", {"front of"}},
-      {Regex(R"(\bnear(?: to)? (the|it|them|that)\b)"), "next to $1", {"near"}},
-      {Regex(R"(\bfar (?:away )?from\b)"), "farthest from", {"far "}},
-      {Regex(R"(\b(upper|far|rear|back)\b)"), "top", {"upper", "far", "rear", "back"}},
-      {Regex(R"(\b(lower|near|front)\b)"), "bottom", {"lower", "near", "front"}},
-      {Regex(R"(\b(top|bottom)-(left|right)\b)"), "$1 $2", {"top-", "bottom-"}},
-      {Regex(R"(\b(left|right) (top|bottom)\b)"),
-       "$2 $1",
-       {"left top", "left bottom", "right top", "right bottom"}},
-      {Regex(R"(\b(top|bottom) (left|right) (edge|corners?|angle|spot|end)\b)"),
-       "$1 $2 corner",
-       {"top left", "top right", "bottom left", "bottom right"}},
-      {Regex(R"(\b(top|bottom) (left|right)\b(?! corner))"),
-       "$1 $2 corner",
-       {"top left", "top right", "bottom left", "bottom right"}},
-      {Regex(R"(\b(top|bottom|left|right) (edge|end|border)\b)"),
-       "$1 side",
-       {" edge", " end", " border"}},
-      {Regex(R"(\b(top|bottom|left|right)-hand (?:side|edge|end|border)\b)"),
-       "$1 side",
-       {"-hand "}},
-      {Regex(R"(\b(left|right)-hand\b)"), "$1", {"-hand"}},
-      {Regex(R"(\b(centre|center|central|centered|centred)\b)"), "middle", {"cent"}},
-      {Regex(R"(\b(onto|on to|on top of|atop|upon)\b)"),
-       "on",
-       {"onto", "on to", "on top of", "atop", "upon"}},
-      // "the top of the table", "the left of the kitchen counter": its sides.
-      {Regex(
-           R"(\bthe (top|bottom|left|right) of the ((?:living room |kitchen )?(?:table|counter))\b)"),
-       "the $1 side of the $2",
-       {" of the table", " of the counter", " of the living", " of the kitchen"}},
-      // "the corner to its right": the corner beside the place just named.
-      {Regex(
-           R"(\bthe (corner|side|spot) (?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
-       "the $1 to the $2 of it",
-       {"its ", "their "}},
-      // "..., stacked with green on top": the clause is a stack.
-      {Regex(
-           R"(, (?:stacked|stack|piled|pile|heaped|heap|stacking them|piling them)(?: up)? with )"),
-       " in a stack with ",
-       {"stack", "pile", "heap", "piling"}},
-      // "the left side of the table and ... to its right side": the table's side.
-      {Regex(
-           R"((\bof the ((?:living room |kitchen )?(?:table|counter))\b[^.;]*?\b(?:to|on|at|in|against|by|along)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
-       "$1 the $3 side of the $2",
-       {"its ", "their "}},
-      // "to its right", "on their left": the spot beside the object just named.
-      {Regex(R"(\b(?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
-       "on the spot to the $1 of it",
-       {"its ", "their "}},
-      // A place by its direction from the latest place named: "the next corner to the left"
-      // (of it), "one corner clockwise", "the next corner counterclockwise" (from it).
-      {Regex(
-           R"(\bthe (?:next |adjacent |neighbouring |neighboring )?(corner|side|spot) (?:to|on) the (left|right)\b(?!(?: |-)(?:side|corner|hand|of)\b))"),
-       "the $1 to the $2 of it",
-       {"to the left", "to the right", "on the left", "on the right"}},
-      // "one corner clockwise from X", "one corner to the left of X": from X.
-      {Regex(
-           R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |more )?(clockwise|counterclockwise) (?:from|of|after) )"),
-       "to the next corner $1 from ",
-       {"one corner", "a corner"}},
-      {Regex(
-           R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |over )?(?:to the |towards the )?(left|right) of )"),
-       "on the corner to the $1 of ",
-       {"one corner", "a corner"}},
-      {Regex(
-           R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |more )?(clockwise|counterclockwise)\b)"),
-       "to the next corner $1 from it",
-       {"one corner", "a corner"}},
-      // A corner or spots away in a direction from the latest place named: "one corner to
-      // the
-      // right", "two spots down" (the spot below the spot below it); "two corners away from
-      // X"
-      // (either way round: the opposite corner), "one corner away from X" (a neighbouring
-      // one).
-      {Regex(
-           R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |over )?(?:to the |towards the )?(left|right)\b(?! (?:of|side|corner)\b))"),
-       "on the corner to the $1 of it",
-       {"one corner", "a corner"}},
-      {Regex(
-           R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:over )?(?:to the |towards the )?(left|right)\b(?! (?:of|side|corner)\b))"),
-       "on the spot to the $1 of the spot to the $1 of it",
-       {"two ", "2 "}},
-      {Regex(
-           R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:over )?(?:to the |towards the )?(left|right) of\b)"),
-       "on the spot to the $1 of the spot to the $1 of",
-       {"two ", "2 "}},
-      {Regex(
-           R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:further )?(up|upwards|down|downwards) from\b)"),
-       "on the spot $1 the spot $1",
-       {"two ", "2 "}},
-      {Regex(
-           R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:further )?(up|upwards|down|downwards)\b)"),
-       "on the spot $1 the spot $1 it",
-       {"two ", "2 "}},
-      {Regex(R"(\bthe spot (?:up|upwards) )"), "the spot above ", {"spot up"}},
-      {Regex(R"(\bthe spot (?:down|downwards) )"), "the spot below ", {"spot down"}},
-      {Regex(R"(\b(?:(?:to|on|at) )?(?:the )?(?:two|2) corners away from\b)"),
-       "on the corner opposite",
-       {"corners away"}},
-      {Regex(R"(\b(?:(?:to|on|at) )?(?:the )?(?:one|a) corner away from\b)"),
-       "on the corner adjacent to",
-       {"corner away"}},
-      // The middle of a half of the table is that side's spot.
-      {Regex(
-           R"(\bthe (?:middle|centre|center) of the (left|right|top|bottom|upper|lower|far|near) half\b(?: of the (?:table|counter))?)"),
-       "the $1 side",
-       {" half"}},
-      // Counted steps around the corners: "the second corner clockwise from X", "the corner
-      // two steps counterclockwise from X", "two corners further clockwise" (from it): the
-      // next corner of the next corner.
-      {Regex(
-           R"(\bthe (?:second|2nd) corner (?:going |moving |when going )?(clockwise|counterclockwise) (?:from|after|of)\b|\bthe corner (?:two|2) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?(clockwise|counterclockwise) (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:two|2) corners (?:further |farther |more |over |along |around )?(clockwise|counterclockwise) (?:from|after|of)\b)"),
-       "the next corner $1$2$3 from the next corner $1$2$3 from",
-       {"second", "2nd", "two", "2 "}},
-      // Three corners one way are the next corner the other way.
-      {Regex(
-           R"(\bthe (?:third|3rd) corner (?:going |moving |when going )?clockwise (?:from|after|of)\b|\bthe corner (?:three|3) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?clockwise (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?clockwise (?:from|after|of)\b)"),
-       "the next corner counterclockwise from",
-       {"third", "3rd", "three", "3 "}},
-      {Regex(
-           R"(\bthe (?:third|3rd) corner (?:going |moving |when going )?counterclockwise (?:from|after|of)\b|\bthe corner (?:three|3) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?counterclockwise (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?counterclockwise (?:from|after|of)\b)"),
-       "the next corner clockwise from",
-       {"third", "3rd", "three", "3 "}},
-      {Regex(
-           R"(\b(?:(?:to|on|at) )?(?:two|2) corners (?:further |farther |more |over |along |around )?(clockwise|counterclockwise)\b)"),
-       "to the next corner $1 from the next corner $1 from it",
-       {"two corners", "2 corners"}},
-      {Regex(
-           R"(\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?clockwise\b)"),
-       "to the next corner counterclockwise from it",
-       {"three corners", "3 corners"}},
-      {Regex(
-           R"(\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?counterclockwise\b)"),
-       "to the next corner clockwise from it",
-       {"three corners", "3 corners"}},
-      {Regex(
-           R"(\bthe first corner (?:going |moving |when going )?(clockwise|counterclockwise) (from|after|of)\b)"),
-       "the next corner $1 $2",
-       {"first corner"}},
-      {Regex(
-           R"(\bthe (?:next|following|adjacent) (corner|side) (clockwise|counterclockwise)\b(?! (?:after|from|of|to)\b))"),
-       "the next $1 $2 from it",
-       {"next", "following", "adjacent"}},
-      // "the corner to the left of X": the relation of the place, not the spot beside X.
-      {Regex(
-           R"(\b(corner|side|spot|place|position|square|point) (that is |which is |lying )?(directly |just |immediately )?(?:to|on|at) the (left|right) of\b)"),
-       "$1 $2$3$4 of",
-       {"left of", "right of"}},
-      // A bare side: "on the left", "to the right" (not "to the left of", "the left
-      // corner").
-      {Regex(
-           R"(\b(on|at|to|in|towards|toward) the (left|right)\b(?!(?: |-)(?:side|corner|corners|hand|of|edge|end|border|bottom|top))(?!-))"),
-       "$1 the $2 side",
-       {"the left", "the right"}},
-      // A corner by the side it is on and its end: "the left end of the bottom side", "the
-      // right corner of the top side", "the bottom side, to the right", "the bottom corner
-      // on the left".
-      {Regex(R"(\b(left|right) (?:end|corner|part|half|side) of the (top|bottom) side\b)"),
-       "$2 $1 corner",
-       {" of the top side", " of the bottom side"}},
-      {Regex(R"(\b(top|bottom) (?:end|corner|part|half|side) of the (left|right) side\b)"),
-       "$1 $2 corner",
-       {" of the left side", " of the right side"}},
-      // A side followed by another whole spot is two places, not one corner: "move it from
-      // the top side to the left side", "the block on the left side onto the top right
-      // corner" (only "the bottom side, to the right side", with its comma, is a corner).
-      {Regex(
-           R"(\b((?:the|a|an|one|any|either|each|that|this|its|other|same) )(top|bottom) (?:corner,? (?:to|on|at|towards|toward) the (left|right)(?: side| end)?|side(?:,? (?:to|on|at|towards|toward) the (left|right)(?: end)?|, (?:to|on|at|towards|toward) the (left|right) side))\b(?! of\b)(?! (?:side|corner)\b))"),
-       "$1$2 $3$4$5 corner",
-       {"the left", "the right"}},
-      {Regex(
-           R"(\b((?:the|a|an|one|any|either|each|that|this|its|other|same) )(left|right) (?:corner,? (?:to|on|at|towards|toward) the (top|bottom)(?! (?:left|right)\b)(?: side| end)?|side(?:,? (?:to|on|at|towards|toward) the (top|bottom)(?! (?:left|right)\b)(?: end)?|, (?:to|on|at|towards|toward) the (top|bottom) side))\b(?! of\b)(?! (?:side|corner)\b))"),
-       "$1$3$4$5 $2 corner",
-       {"the top", "the bottom"}},
-      {Regex(
-           R"(\b(the |a |any |one )corner (?:at|on|in) the ((?:top|bottom) (?:left|right) corner)\b)"),
-       "$1$2",
-       {"corner at", "corner on", "corner in"}},
-      // A cell of the grid by its row and its column word: "the top middle", "the middle
-      // left spot", "the bottom-centre square" (the middle of a side is that side).
-      {Regex(
-           R"(\b(top|bottom|left|right)[- ]middle\b(?! of\b(?! the (?:living room |kitchen )?(?:table|counter)\b))(?: (?:spot|place|position|square|cell|point))?)"),
-       "$1 side",
-       {" middle", "-middle"}},
-      {Regex(
-           R"(\bmiddle[- ](top|bottom|left|right)\b(?! (?:corner|side|of|next|by|beside|above|below|hand)\b)(?!-)(?: (?:spot|place|position|square|cell|point))?)"),
-       "$1 side",
-       {"middle ", "middle-"}},
-      {Regex(R"(\b(inside|into|within)\b)"), "in", {"inside", "into", "within"}},
-      // Wishes and checks are the instruction itself: "make sure that A is on S", "I want A
-      // on S".
-      {Regex(
-           R"((^|[.;:] |, then |, and |, )(?:please )?(?:make sure|ensure|see to it|i want|i would like|i'd like|we want|we need|i need|arrange it so|arrange things so)(?: that)? )"),
-       "$1",
-       {"sure", "ensure", "see to it", "want", "like", "need", "arrange it", "arrange things"}},
-      // "both" before a place: the objects go there together ("A and B both on the top
-      // side").
-      {Regex(
-           R"(\b(?:the )?(?:two )?corners,? (?:that are |which are |that lie |lying )?(?:both )?(?:on|at|along|of) the (top|bottom|left|right) (?:side|edge)\b)"),
-       "the two $1 corners",
-       {"corners"}},
-      {Regex(R"(\b(corners?),? both (?:on|at|along) the (top|bottom|left|right) side\b)"),
-       "$2 $1",
-       {"both"}},
-      // The objects just named together: "put both of them on the middle", "stack both on
-      // X".
-      {Regex(
-           R"(\b(put|place|stack|move|set|pile|bring|carry|take) (?:both of them|the two of them|both(?! (?:the|of the|red|blue|yellow|green|blocks|bowls)\b)|the pair|the stack|the tower|the pile|the whole stack|the whole tower|all of them)\b)"),
-       "$1 them",
-       {"both", "two of them", "pair", "stack", "tower", "pile", "all of them"}},
-      {Regex(R"(\bboth (on|in|at) )"), "$1 ", {"both "}},
-      // Possessives of areas: "the kitchen counter's top right corner".
-      {Regex(
-           R"(\bthe ((?:living room |kitchen )?(?:table|counter))'s ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)\b)"),
-       "the $2 of the $1",
-       {"'s "}},
-      {Regex(
-           R"(\bthe ((?:living room |kitchen )?(?:table|counter))'s (top|bottom|left|right)\b(?! (?:side|corner|left|right)\b))"),
-       "the $2 side of the $1",
-       {"'s "}},
-      // Sequence words are clause joiners: "first", "next", "finally", "after that".
-      {Regex(
-           R"((^|[.;:] )(?:first|firstly|first of all|second|secondly|third|thirdly|fourth|next(?! to\b)|finally|lastly|last|then|afterwards|after that|after this|subsequently|to begin|to begin with|to start|to start with|start by|begin by|in the end|to finish|at last)(?:,)? )"),
-       "$1",
-       {"first", "second", "third", "fourth", "next", "final", "last", "then", "after",
-        "subsequently", "to begin", "to start", "start by", "begin by", "in the end", "to finish"}},
-      {Regex(
-           R"(,? (?:and )?(?:next(?! to\b)(?! (?:corner|side|spot|one|place|position|square)\b)|finally|lastly|afterwards|after that|after this|subsequently|once that is done|when that is done|once you have done that|once this is done|when you are done|having done that|after doing that|in the end|to finish|second(?! (?:corner|side|spot|one|place|position|square|row|column)\b)|secondly|third(?! (?:corner|side|spot|one|place|position|square|row|column)\b)|thirdly),? )"),
-       ", then ",
-       {"next", "final", "last", "after", "subsequently", "once", "when", "having", "in the end",
-        "to finish", "second", "third"}},
-      // "the top right one" (after corners are named): that corner.
-      {Regex(R"(\b((?:top|bottom) (?:left|right) corner) one\b)"), "$1", {" one"}},
-      // "the side (directly) opposite" said last: the opposite side of where the object is.
-      {Regex(
-           R"(\bthe (corner|side) (?:directly |diagonally |exactly |right |just )?opposite(?= *(?:$|[.;,]| and\b| then\b))(?! (?:to|of|from|the|it|that)\b))"),
-       "the opposite $1",
-       {"opposite"}},
-      // A fronted participial phrase of a sequence ("going around the corners
-      // counterclockwise
-      // from the top right corner, place A, B, C and D in that order") goes after its
-      // clause.
-      {Regex(
-           R"((^|[.;:] )((?:going|moving|starting|beginning|working|travelling|traveling|counting|proceeding) [^,.;]+), ([^.;]+))"),
-       "$1$3 $2",
-       {"going", "moving", "starting", "beginning", "working", "travel", "counting", "proceeding"}},
-      // "there is a block in the green bowl; take it out and ...": take the block in it.
-      {Regex(
-           R"((^|[.;:] |, )there (?:is|are) (?:a|an|one) (block|cube|object|thing) (in|on|inside|underneath|under|below|beneath|on top of|next to|beside) the ([^,.;]+?)[;,.]? (?:and )?(take|lift|remove|pick|grab|get|put|move|place|set|stack|bring) (?:it|that (?:block|cube|one)|this (?:block|cube|one))(?: out| off| up)?(?: of (?:it|there|the [a-z ]+?))?(?= and\b| then\b| to\b| on\b| onto\b| in\b| into\b|,|;|\.|$))"),
-       "$1$5 the $2 $3 the $4",
-       {"there "}},
-      // Two objects as the subject of an exchange: "the red and yellow blocks (should)
-      // change
-      // places", "have the red block and the blue block trade positions", "let A swap
-      // places with B".
-      {Regex(
-           R"(\b(?:have |let |make )?the (red|blue|yellow|green) and (?:the )?(red|blue|yellow|green) (block|bowl)s (?:should |must |need to |have to |are to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:their )?(?:places|positions|spots|locations|sides|corners)(?: with each other| with one another)?\b)"),
-       "swap the $1 and the $2 $3s",
-       {"places", "positions", "spots", "locations", "sides", "corners"}},
-      {Regex(
-           R"(\b(?:have |let |make )?(the (?:red|blue|yellow|green) (?:block|bowl)) and (the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |need to |have to |are to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:their )?(?:places|positions|spots|locations|sides|corners)(?: with each other| with one another)?\b)"),
-       "swap $1 and $2",
-       {"places", "positions", "spots", "locations", "sides", "corners"}},
-      {Regex(
-           R"(\b(?:have |let |make )?(the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |needs to |has to |is to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:its )?(?:places|positions|spots|locations|place|position|spot|location) with (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
-       "swap $1 and $2",
-       {" with "}},
-      // A place as the subject: "the top left corner should hold / get the red block".
-      {Regex(
-           R"((^|[.;:] |, then |, and |, | and )the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)( of the (?:living room table|kitchen counter|table|counter))? (?:(?:should |must |will |is to |needs to |has to |ought to )(?:hold|get|receive|take|have|contain|carry|host|be occupied by|be taken by|be given)|holds|gets|receives|is given) (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
-       "$1put $4 on the $2$3",
-       {"hold", "get", "receive", "take", "have", "has", "contain", "carr", "host", "occupied",
-        "taken", "given"}},
-      // Negated colours joined: "neither red nor blue", "not red and not blue", "non-red".
-      {Regex(R"(\bneither (red|blue|yellow|green) nor (red|blue|yellow|green)\b)"),
-       "not $1 or $2",
-       {"neither"}},
-      {Regex(
-           R"(\bnot (red|blue|yellow|green),? (?:and|or|nor) (?:not |also not )?(red|blue|yellow|green)\b)"),
-       "not $1 or $2",
-       {"not "}},
-      // The places the text leaves after the others it names: "the others on the remaining
-      // corners", "each of the rest on one of the other sides" (separate ones, not those
-      // taken).
-      {Regex(
-           R"(\b(on|in|at|to) (?:one of )?the (?:remaining|other|free|empty|unused|leftover|rest of the|three other|other three|three remaining|remaining three|two other|other two|two remaining|remaining two) (corners|sides)\b)"),
-       "$1 separate $2",
-       {"remaining", "other", "free", "empty", "unused", "leftover", "rest of"}},
-      // Everything but one object: "all but the green block", "everything except the red
-      // one".
-      {Regex(
-           R"(\b(?:all|everything|every one) (?:but|except|except for|save|apart from|other than|besides|bar) (?=the (?:red|blue|yellow|green)\b))"),
-       "all the blocks except ",
-       {"all ", "every"}},
-      // What stays where it is, said as a participle: ", leaving the others where they
-      // are".
-      {Regex(
-           R"(,? (?:and |while |but )?(?:leaving|keeping|leave|keep) (?:all )?(?:the other (?:blocks|ones|objects)|the others|the rest(?: of the blocks)?|everything else|every other block|all other blocks|the remaining blocks)(?: (?:where they are|where they stand|in place|in their places|as they are|alone|untouched|unmoved|where they were|be))\b)"),
-       "",
-       {"leav", "keep"}},
-      // An object by what it is on now: "the block currently on S", "the block that is now
-      // lying on S", "the block you see on S", "the block located on S".
-      {Regex(
-           R"(\b(the (?:block|one|object|thing|stack|tower|pile)|whichever block|whatever block|whatever)(?: (?:that|which))?(?: (?:is|are)(?= (?:now|currently|presently|still|already|right now|at the moment|at present)\b))?(?: (?:you (?:can )?see|is located|is found|is positioned|located|found|positioned|is placed|placed|you find))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))?(?: (?:is|sits|stands|lies|rests|is sitting|is standing|is lying|is resting|sitting|standing|lying|resting))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))? (on|in|at) the\b)"),
-       "$1 $2 the",
-       {"now", "currently", "presently", "still", "already", "moment", "present", "see", "located",
-        "found", "positioned", "placed", "find"}},
-      // "on top of that", "on that" (the object last placed): on it.
-      {Regex(R"(\bon (?:that|this)(?= *(?:$|[.;,]| and\b| then\b))(?! (?:corner|side|spot|one)))"),
-       "on it",
-       {"on that", "on this"}},
-  };
+  static const std::
+      vector<Rewrite>
+          table{
+              // "the upper left-hand corner", "the two right-hand corners": the corner of that
+              // side.
+              {Regex(R"(\b(left|right)-hand (corners?)\b)"), "$1 $2", {"-hand"}},
+              // Counts as digits: "all 4 blocks", "2 different corners", "a 3-level tower".
+              {Regex(R"(\b1(?=[ -][a-z]))"), "one", {"1"}},
+              {Regex(R"(\b2(?=[ -][a-z]))"), "two", {"2"}},
+              {Regex(R"(\b3(?=[ -][a-z]))"), "three", {"3"}},
+              {Regex(R"(\b4(?=[ -][a-z]))"), "four", {"4"}},
+              // "the bottom corner other than the bottom right one": the one that is not it.
+              {Regex(
+                   R"(\bthe (top|bottom|left|right) (corner|side) (?:other than|apart from|besides|except|but not|different from) the )"),
+               "the $1 $2 that is not the ",
+               {"other than", "apart from", "besides", "except", "but not", "different from"}},
+              // Contractions of "is" in relative clauses: "the block that's on the left side".
+              {Regex(R"(\b(that|which|what|whatever|whichever|it|one)'s\b)"), "$1 is", {"'s"}},
+              {Regex(R"(\b(anticlockwise|counter clockwise|counter-clockwise|widdershins)\b)"),
+               "counterclockwise",
+               {"anticlockwise", "counter"}},
+              // Compass points as seen on the table's plan (north is the far side) and -most forms.
+              {Regex(R"(\b(?:north|northern)[- ]?(?:west|western)\b)"), "top left", {"north"}},
+              {Regex(R"(\b(?:north|northern)[- ]?(?:east|eastern)\b)"), "top right", {"north"}},
+              {Regex(R"(\b(?:south|southern)[- ]?(?:west|western)\b)"), "bottom left", {"south"}},
+              {Regex(R"(\b(?:south|southern)[- ]?(?:east|eastern)\b)"), "bottom right", {"south"}},
+              {Regex(R"(\b(?:north|northern|northmost)\b)"), "top", {"north"}},
+              {Regex(R"(\b(?:south|southern|southmost)\b)"), "bottom", {"south"}},
+              {Regex(R"(\b(?:west|western|westmost|leftmost|left-most)\b)"),
+               "left",
+               {"west", "leftmost", "left-most"}},
+              {Regex(R"(\b(?:east|eastern|eastmost|rightmost|right-most)\b)"),
+               "right",
+               {"east", "rightmost", "right-most"}},
+              // A move by one spot in a direction: "one place to the left", "a square up".
+              {Regex(
+                   R"(\b(?:one|a|1|a single) (?:spot|place|position|square|step|space|cell)(?: over)? (?:to the |towards the |in the direction of the )?(left|right|up|down|upward|upwards|downward|downwards|forward|forwards|back|backward|backwards)\b)"),
+               "one step $1",
+               {"one ", "a ", "1 "}},
+              {Regex(R"(\bcolou?r(ed|s)?\b)"), "colour$1", {"colo"}},
+              {Regex(R"(\b(?:far|extreme|very) (left|right)\b)"),
+               "$1",
+               {"far ", "extreme ", "very "}},
+              // "a two-block tower": a tower (its count is in its levels; "two" is no count of
+              // corners).
+              {Regex(
+                   R"(\b(?:two|three|four|2|3|4)[- ](?:block|cube|box|level|storey|story|tier|piece|high) (tower|stack|pile|heap)\b)"),
+               "$1",
+               {"-", "two ", "three ", "four "}},
+              // "the opposite side from X": the side opposite X.
+              {Regex(R"(\bthe opposite (side|corner|spot) (?:from|to) )"),
+               "the $1 opposite ",
+               {"opposite "}},
+              {Regex(R"(\bback (to|in|into|on|onto|at|where)\b)"), "$1", {"back "}},
+              {Regex(
+                   R"(,? (?:in any order|in whatever order|in no particular order|in any sequence|in either order|either way round|either way around|whichever way round|in either arrangement)\b)"),
+               "",
+               {" order", " sequence", " round", " around", " arrangement"}},
+              // "; the order does not matter", ", it doesn't matter which order": what "in any
+              // order"
+              // says.
+              {Regex(
+                   R"([,;] (?:and )?(?:(?:the )?(?:order|sequence|arrangement) (?:does not|doesn't|do not|don't|need not|needn't|will not|won't) matter|(?:it )?(?:does not|doesn't) matter (?:in )?(?:which|what) (?:order|way round|sequence))\b)"),
+               "",
+               {"matter"}},
+              // "whichever bottom corner is not the bottom right one": the corner that is not it.
+              {Regex(R"(\bwhichever ((?:[a-z]+ )?(?:corner|side|spot|block|bowl)s?) (is|are)\b)"),
+               "the $1 that $2",
+               {"whichever "}},
+              // A fronted exception: "except for the green block, stack the blocks ..." -> "stack
+              // all
+              // the blocks except the green block ...".
+              {Regex(
+                   R"((^|[.;] )(?:except for|except|apart from|other than|besides|excluding|with the exception of|but for|leaving out|leaving aside|setting aside) (the (?:red|blue|yellow|green) (?:block|one)),? ([a-z]+) (?:all )?(?:of )?the (?:other )?blocks\b)"),
+               "$1$3 all the blocks except $2",
+               {"except", "apart", "other than", "besides", "excluding", "but for", "leaving",
+                "setting"}},
+              // "using all four blocks, build a tower: ..." -> "build a tower: ...": the levels
+              // name
+              // the
+              // blocks (also "use all 4 blocks to build ...", "with all the blocks, make ...").
+              {Regex(
+                   R"(\b(?:using|with|from|use|take) (?:all )?(?:of )?(?:the )?(?:four |4 )?blocks,? (?:to )?(build|make|stack|pile|erect|assemble|form|construct)\b)"),
+               "$1",
+               {"using", "with", "from", "use", "take"}},
+              {Regex(R"(\b(?:top|upper|far)most\b)"), "top", {"most"}},
+              {Regex(R"(\b(?:bottom|lower|near)most\b)"), "bottom", {"most"}},
+              // Before far/near/front name the top and bottom of the table: relations to a landmark
+              // ("in front of the green block" is the spot nearer the bottom, "near the bowl"
+              // beside
+              // it, "far from the bowl" the spot farthest from it).
+              {Regex(R"(\bin front of\b)"), "below", {"front of"}},
+              {Regex(R"(\bnear(?: to)? (the|it|them|that)\b)"), "next to $1", {"near"}},
+              {Regex(R"(\bfar (?:away )?from\b)"), "farthest from", {"far "}},
+              {Regex(R"(\b(upper|far|rear|back)\b)"), "top", {"upper", "far", "rear", "back"}},
+              {Regex(R"(\b(lower|near|front)\b)"), "bottom", {"lower", "near", "front"}},
+              {Regex(R"(\b(top|bottom)-(left|right)\b)"), "$1 $2", {"top-", "bottom-"}},
+              {Regex(R"(\b(left|right) (top|bottom)\b)"),
+               "$2 $1",
+               {"left top", "left bottom", "right top", "right bottom"}},
+              {Regex(R"(\b(top|bottom) (left|right) (edge|corners?|angle|spot|end)\b)"),
+               "$1 $2 corner",
+               {"top left", "top right", "bottom left", "bottom right"}},
+              {Regex(R"(\b(top|bottom) (left|right)\b(?! corner))"),
+               "$1 $2 corner",
+               {"top left", "top right", "bottom left", "bottom right"}},
+              {Regex(R"(\b(top|bottom|left|right) (edge|end|border)\b)"),
+               "$1 side",
+               {" edge", " end", " border"}},
+              {Regex(R"(\b(top|bottom|left|right)-hand (?:side|edge|end|border)\b)"),
+               "$1 side",
+               {"-hand "}},
+              {Regex(R"(\b(left|right)-hand\b)"), "$1", {"-hand"}},
+              {Regex(R"(\b(centre|center|central|centered|centred)\b)"), "middle", {"cent"}},
+              {Regex(R"(\b(onto|on to|on top of|atop|upon)\b)"),
+               "on",
+               {"onto", "on to", "on top of", "atop", "upon"}},
+              // "the top of the table", "the left of the kitchen counter": its sides.
+              {Regex(
+                   R"(\bthe (top|bottom|left|right) of the ((?:living room |kitchen )?(?:table|counter))\b)"),
+               "the $1 side of the $2",
+               {" of the table", " of the counter", " of the living", " of the kitchen"}},
+              // "the corner to its right": the corner beside the place just named.
+              {Regex(
+                   R"(\bthe (corner|side|spot) (?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
+               "the $1 to the $2 of it",
+               {"its ", "their "}},
+              // "..., stacked with green on top": the clause is a stack.
+              {Regex(
+                   R"(, (?:stacked|stack|piled|pile|heaped|heap|stacking them|piling them)(?: up)? with )"),
+               " in a stack with ",
+               {"stack", "pile", "heap", "piling"}},
+              // "the left side of the table and ... to its right side": the table's side.
+              {Regex(
+                   R"((\bof the ((?:living room |kitchen )?(?:table|counter))\b[^.;]*?\b(?:to|on|at|in|against|by|along)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
+               "$1 the $3 side of the $2",
+               {"its ", "their "}},
+              // "to its right", "on their left": the spot beside the object just named.
+              {Regex(R"(\b(?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
+               "on the spot to the $1 of it",
+               {"its ", "their "}},
+              // A place by its direction from the latest place named: "the next corner to the left"
+              // (of it), "one corner clockwise", "the next corner counterclockwise" (from it).
+              {Regex(
+                   R"(\bthe (?:next |adjacent |neighbouring |neighboring )?(corner|side|spot) (?:to|on) the (left|right)\b(?!(?: |-)(?:side|corner|hand|of)\b))"),
+               "the $1 to the $2 of it",
+               {"to the left", "to the right", "on the left", "on the right"}},
+              // "one corner clockwise from X", "one corner to the left of X": from X.
+              {Regex(
+                   R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |more )?(clockwise|counterclockwise) (?:from|of|after) )"),
+               "to the next corner $1 from ",
+               {"one corner", "a corner"}},
+              {Regex(
+                   R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |over )?(?:to the |towards the )?(left|right) of )"),
+               "on the corner to the $1 of ",
+               {"one corner", "a corner"}},
+              {Regex(
+                   R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |more )?(clockwise|counterclockwise)\b)"),
+               "to the next corner $1 from it",
+               {"one corner", "a corner"}},
+              // A corner or spots away in a direction from the latest place named: "one corner to
+              // the
+              // right", "two spots down" (the spot below the spot below it); "two corners away from
+              // X"
+              // (either way round: the opposite corner), "one corner away from X" (a neighbouring
+              // one).
+              {Regex(
+                   R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |over )?(?:to the |towards the )?(left|right)\b(?! (?:of|side|corner)\b))"),
+               "on the corner to the $1 of it",
+               {"one corner", "a corner"}},
+              {Regex(
+                   R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:over )?(?:to the |towards the )?(left|right)\b(?! (?:of|side|corner)\b))"),
+               "on the spot to the $1 of the spot to the $1 of it",
+               {"two ", "2 "}},
+              {Regex(
+                   R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:over )?(?:to the |towards the )?(left|right) of\b)"),
+               "on the spot to the $1 of the spot to the $1 of",
+               {"two ", "2 "}},
+              {Regex(
+                   R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:further )?(up|upwards|down|downwards) from\b)"),
+               "on the spot $1 the spot $1",
+               {"two ", "2 "}},
+              {Regex(
+                   R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:further )?(up|upwards|down|downwards)\b)"),
+               "on the spot $1 the spot $1 it",
+               {"two ", "2 "}},
+              {Regex(R"(\bthe spot (?:up|upwards) )"), "the spot above ", {"spot up"}},
+              {Regex(R"(\bthe spot (?:down|downwards) )"), "the spot below ", {"spot down"}},
+              {Regex(R"(\b(?:(?:to|on|at) )?(?:the )?(?:two|2) corners away from\b)"),
+               "on the corner opposite",
+               {"corners away"}},
+              {Regex(R"(\b(?:(?:to|on|at) )?(?:the )?(?:one|a) corner away from\b)"),
+               "on the corner adjacent to",
+               {"corner away"}},
+              // The middle of a half of the table is that side's spot.
+              {Regex(
+                   R"(\bthe (?:middle|centre|center) of the (left|right|top|bottom|upper|lower|far|near) half\b(?: of the (?:table|counter))?)"),
+               "the $1 side",
+               {" half"}},
+              // Counted steps around the corners: "the second corner clockwise from X", "the corner
+              // two steps counterclockwise from X", "two corners further clockwise" (from it): the
+              // next corner of the next corner.
+              {Regex(
+                   R"(\bthe (?:second|2nd) corner (?:going |moving |when going )?(clockwise|counterclockwise) (?:from|after|of)\b|\bthe corner (?:two|2) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?(clockwise|counterclockwise) (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:two|2) corners (?:further |farther |more |over |along |around )?(clockwise|counterclockwise) (?:from|after|of)\b)"),
+               "the next corner $1$2$3 from the next corner $1$2$3 from",
+               {"second", "2nd", "two", "2 "}},
+              // Three corners one way are the next corner the other way.
+              {Regex(
+                   R"(\bthe (?:third|3rd) corner (?:going |moving |when going )?clockwise (?:from|after|of)\b|\bthe corner (?:three|3) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?clockwise (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?clockwise (?:from|after|of)\b)"),
+               "the next corner counterclockwise from",
+               {"third", "3rd", "three", "3 "}},
+              {Regex(
+                   R"(\bthe (?:third|3rd) corner (?:going |moving |when going )?counterclockwise (?:from|after|of)\b|\bthe corner (?:three|3) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?counterclockwise (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?counterclockwise (?:from|after|of)\b)"),
+               "the next corner clockwise from",
+               {"third", "3rd", "three", "3 "}},
+              {Regex(
+                   R"(\b(?:(?:to|on|at) )?(?:two|2) corners (?:further |farther |more |over |along |around )?(clockwise|counterclockwise)\b)"),
+               "to the next corner $1 from the next corner $1 from it",
+               {"two corners", "2 corners"}},
+              {Regex(
+                   R"(\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?clockwise\b)"),
+               "to the next corner counterclockwise from it",
+               {"three corners", "3 corners"}},
+              {Regex(
+                   R"(\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?counterclockwise\b)"),
+               "to the next corner clockwise from it",
+               {"three corners", "3 corners"}},
+              {Regex(
+                   R"(\bthe first corner (?:going |moving |when going )?(clockwise|counterclockwise) (from|after|of)\b)"),
+               "the next corner $1 $2",
+               {"first corner"}},
+              {Regex(
+                   R"(\bthe (?:next|following|adjacent) (corner|side) (clockwise|counterclockwise)\b(?! (?:after|from|of|to)\b))"),
+               "the next $1 $2 from it",
+               {"next", "following", "adjacent"}},
+              // "the corner to the left of X": the relation of the place, not the spot beside X.
+              {Regex(
+                   R"(\b(corner|side|spot|place|position|square|point) (that is |which is |lying )?(directly |just |immediately )?(?:to|on|at) the (left|right) of\b)"),
+               "$1 $2$3$4 of",
+               {"left of", "right of"}},
+              // A bare side: "on the left", "to the right" (not "to the left of", "the left
+              // corner").
+              {Regex(
+                   R"(\b(on|at|to|in|towards|toward) the (left|right)\b(?!(?: |-)(?:side|corner|corners|hand|of|edge|end|border|bottom|top))(?!-))"),
+               "$1 the $2 side",
+               {"the left", "the right"}},
+              // A corner by the side it is on and its end: "the left end of the bottom side", "the
+              // right corner of the top side", "the bottom side, to the right", "the bottom corner
+              // on the left".
+              {Regex(R"(\b(left|right) (?:end|corner|part|half|side) of the (top|bottom) side\b)"),
+               "$2 $1 corner",
+               {" of the top side", " of the bottom side"}},
+              {Regex(R"(\b(top|bottom) (?:end|corner|part|half|side) of the (left|right) side\b)"),
+               "$1 $2 corner",
+               {" of the left side", " of the right side"}},
+              // A side followed by another whole spot is two places, not one corner: "move it from
+              // the top side to the left side", "the block on the left side onto the top right
+              // corner" (only "the bottom side, to the right side", with its comma, is a corner).
+              {Regex(
+                   R"(\b((?:the|a|an|one|any|either|each|that|this|its|other|same) )(top|bottom) (?:corner,? (?:to|on|at|towards|toward) the (left|right)(?: side| end)?|side(?:,? (?:to|on|at|towards|toward) the (left|right)(?: end)?|, (?:to|on|at|towards|toward) the (left|right) side))\b(?! of\b)(?! (?:side|corner)\b))"),
+               "$1$2 $3$4$5 corner",
+               {"the left", "the right"}},
+              {Regex(
+                   R"(\b((?:the|a|an|one|any|either|each|that|this|its|other|same) )(left|right) (?:corner,? (?:to|on|at|towards|toward) the (top|bottom)(?! (?:left|right)\b)(?: side| end)?|side(?:,? (?:to|on|at|towards|toward) the (top|bottom)(?! (?:left|right)\b)(?: end)?|, (?:to|on|at|towards|toward) the (top|bottom) side))\b(?! of\b)(?! (?:side|corner)\b))"),
+               "$1$3$4$5 $2 corner",
+               {"the top", "the bottom"}},
+              {Regex(
+                   R"(\b(the |a |any |one )corner (?:at|on|in) the ((?:top|bottom) (?:left|right) corner)\b)"),
+               "$1$2",
+               {"corner at", "corner on", "corner in"}},
+              // A cell of the grid by its row and its column word: "the top middle", "the middle
+              // left spot", "the bottom-centre square" (the middle of a side is that side).
+              {Regex(
+                   R"(\b(top|bottom|left|right)[- ]middle\b(?! of\b(?! the (?:living room |kitchen )?(?:table|counter)\b))(?: (?:spot|place|position|square|cell|point))?)"),
+               "$1 side",
+               {" middle", "-middle"}},
+              {Regex(
+                   R"(\bmiddle[- ](top|bottom|left|right)\b(?! (?:corner|side|of|next|by|beside|above|below|hand)\b)(?!-)(?: (?:spot|place|position|square|cell|point))?)"),
+               "$1 side",
+               {"middle ", "middle-"}},
+              {Regex(R"(\b(inside|into|within)\b)"), "in", {"inside", "into", "within"}},
+              // Wishes and checks are the instruction itself: "make sure that A is on S", "I want A
+              // on S".
+              {Regex(
+                   R"((^|[.;:] |, then |, and |, )(?:please )?(?:make sure|ensure|see to it|i want|i would like|i'd like|we want|we need|i need|arrange it so|arrange things so)(?: that)? )"),
+               "$1",
+               {"sure", "ensure", "see to it", "want", "like", "need", "arrange it",
+                "arrange things"}},
+              // "both" before a place: the objects go there together ("A and B both on the top
+              // side").
+              {Regex(
+                   R"(\b(?:the )?(?:two )?corners,? (?:that are |which are |that lie |lying )?(?:both )?(?:on|at|along|of) the (top|bottom|left|right) (?:side|edge)\b)"),
+               "the two $1 corners",
+               {"corners"}},
+              {Regex(R"(\b(corners?),? both (?:on|at|along) the (top|bottom|left|right) side\b)"),
+               "$2 $1",
+               {"both"}},
+              // The objects just named together: "put both of them on the middle", "stack both on
+              // X".
+              {Regex(
+                   R"(\b(put|place|stack|move|set|pile|bring|carry|take) (?:both of them|the two of them|both(?! (?:the|of the|red|blue|yellow|green|blocks|bowls)\b)|the pair|the stack|the tower|the pile|the whole stack|the whole tower|all of them)\b)"),
+               "$1 them",
+               {"both", "two of them", "pair", "stack", "tower", "pile", "all of them"}},
+              {Regex(R"(\bboth (on|in|at) )"), "$1 ", {"both "}},
+              // Possessives of areas: "the kitchen counter's top right corner".
+              {Regex(
+                   R"(\bthe ((?:living room |kitchen )?(?:table|counter))'s ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)\b)"),
+               "the $2 of the $1",
+               {"'s "}},
+              {Regex(
+                   R"(\bthe ((?:living room |kitchen )?(?:table|counter))'s (top|bottom|left|right)\b(?! (?:side|corner|left|right)\b))"),
+               "the $2 side of the $1",
+               {"'s "}},
+              // Sequence words are clause joiners: "first", "next", "finally", "after that".
+              {Regex(
+                   R"((^|[.;:] )(?:first|firstly|first of all|second|secondly|third|thirdly|fourth|next(?! to\b)|finally|lastly|last|then|afterwards|after that|after this|subsequently|to begin|to begin with|to start|to start with|start by|begin by|in the end|to finish|at last)(?:,)? )"),
+               "$1",
+               {"first", "second", "third", "fourth", "next", "final", "last", "then", "after",
+                "subsequently", "to begin", "to start", "start by", "begin by", "in the end",
+                "to finish"}},
+              {Regex(
+                   R"(,? (?:and )?(?:next(?! to\b)(?! (?:corner|side|spot|one|place|position|square)\b)|finally|lastly|afterwards|after that|after this|subsequently|once that is done|when that is done|once you have done that|once this is done|when you are done|having done that|after doing that|in the end|to finish|second(?! (?:corner|side|spot|one|place|position|square|row|column)\b)|secondly|third(?! (?:corner|side|spot|one|place|position|square|row|column)\b)|thirdly),? )"),
+               ", then ",
+               {"next", "final", "last", "after", "subsequently", "once", "when", "having",
+                "in the end", "to finish", "second", "third"}},
+              // "the top right one" (after corners are named): that corner.
+              {Regex(R"(\b((?:top|bottom) (?:left|right) corner) one\b)"), "$1", {" one"}},
+              // "the side (directly) opposite" said last: the opposite side of where the object is.
+              {Regex(
+                   R"(\bthe (corner|side) (?:directly |diagonally |exactly |right |just )?opposite(?= *(?:$|[.;,]| and\b| then\b))(?! (?:to|of|from|the|it|that)\b))"),
+               "the opposite $1",
+               {"opposite"}},
+              // A fronted participial phrase of a sequence ("going around the corners
+              // counterclockwise
+              // from the top right corner, place A, B, C and D in that order") goes after its
+              // clause.
+              {Regex(
+                   R"((^|[.;:] )((?:going|moving|starting|beginning|working|travelling|traveling|counting|proceeding) [^,.;]+), ([^.;]+))"),
+               "$1$3 $2",
+               {"going", "moving", "starting", "beginning", "working", "travel", "counting",
+                "proceeding"}},
+              // "there is a block in the green bowl; take it out and ...": take the block in it.
+              {Regex(
+                   R"((^|[.;:] |, )there (?:is|are) (?:a|an|one) (block|cube|object|thing) (in|on|inside|underneath|under|below|beneath|on top of|next to|beside) the ([^,.;]+?)[;,.]? (?:and )?(take|lift|remove|pick|grab|get|put|move|place|set|stack|bring) (?:it|that (?:block|cube|one)|this (?:block|cube|one))(?: out| off| up)?(?: of (?:it|there|the [a-z ]+?))?(?= and\b| then\b| to\b| on\b| onto\b| in\b| into\b|,|;|\.|$))"),
+               "$1$5 the $2 $3 the $4",
+               {"there "}},
+              // Two objects as the subject of an exchange: "the red and yellow blocks (should)
+              // change
+              // places", "have the red block and the blue block trade positions", "let A swap
+              // places with B".
+              {Regex(
+                   R"(\b(?:have |let |make )?the (red|blue|yellow|green) and (?:the )?(red|blue|yellow|green) (block|bowl)s (?:should |must |need to |have to |are to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:their )?(?:places|positions|spots|locations|sides|corners)(?: with each other| with one another)?\b)"),
+               "swap the $1 and the $2 $3s",
+               {"places", "positions", "spots", "locations", "sides", "corners"}},
+              {Regex(
+                   R"(\b(?:have |let |make )?(the (?:red|blue|yellow|green) (?:block|bowl)) and (the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |need to |have to |are to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:their )?(?:places|positions|spots|locations|sides|corners)(?: with each other| with one another)?\b)"),
+               "swap $1 and $2",
+               {"places", "positions", "spots", "locations", "sides", "corners"}},
+              {Regex(
+                   R"(\b(?:have |let |make )?(the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |needs to |has to |is to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:its )?(?:places|positions|spots|locations|place|position|spot|location) with (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
+               "swap $1 and $2",
+               {" with "}},
+              // The final scene said of a place: "the bottom right corner should have a stack of
+              // three blocks, blue at the bottom, ...", "the middle should hold a tower with ...",
+              // "the right side should have the yellow block at the bottom, the red block above it
+              // ...": a stack built there.
+              {Regex(
+                   R"((^|[.;:] |, then |, and |, | and )the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the (?:living room table|kitchen counter|table|counter))?) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|host|receive|end up with)|holds|has|gets|contains|carries) (?:a|one) ((?:[a-z]+ )?(?:tower|stack|pile|heap))\b)"),
+               "$1build a $4 on the $2$3",
+               {"hold", "have", "get", "has", "contain", "carr", "host", "receive"}},
+              {Regex(
+                   R"((^|[.;:] |, then |, and |, | and )the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the (?:living room table|kitchen counter|table|counter))?) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|host|receive|end up with)|holds|has|gets|contains|carries) (?=the (?:red|blue|yellow|green) block (?:at the bottom|at the base|lowest|on the bottom|first)\b))"),
+               "$1build a stack on the $2$3 with ",
+               {"hold", "have", "get", "has", "contain", "carr", "host", "receive"}},
+              // A place as the subject: "the top left corner should hold / get the red block".
+              {Regex(
+                   R"((^|[.;:] |, then |, and |, | and )the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)( of the (?:living room table|kitchen counter|table|counter))? (?:(?:should |must |will |is to |needs to |has to |ought to )(?:hold|get|receive|take|have|contain|carry|host|be occupied by|be taken by|be given)|holds|gets|receives|is given) (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
+               "$1put $4 on the $2$3",
+               {"hold", "get", "receive", "take", "have", "has", "contain", "carr", "host",
+                "occupied", "taken", "given"}},
+              // Negated colours joined: "neither red nor blue", "not red and not blue", "non-red".
+              {Regex(R"(\bneither (red|blue|yellow|green) nor (red|blue|yellow|green)\b)"),
+               "not $1 or $2",
+               {"neither"}},
+              {Regex(
+                   R"(\bnot (red|blue|yellow|green),? (?:and|or|nor) (?:not |also not )?(red|blue|yellow|green)\b)"),
+               "not $1 or $2",
+               {"not "}},
+              // The places the text leaves after the others it names: "the others on the remaining
+              // corners", "each of the rest on one of the other sides" (separate ones, not those
+              // taken).
+              {Regex(
+                   R"(\b(on|in|at|to) (?:one of )?the (?:remaining|other|free|empty|unused|leftover|rest of the|three other|other three|three remaining|remaining three|two other|other two|two remaining|remaining two) (corners|sides)\b)"),
+               "$1 separate $2",
+               {"remaining", "other", "free", "empty", "unused", "leftover", "rest of"}},
+              // Everything but one object: "all but the green block", "everything except the red
+              // one".
+              {Regex(
+                   R"(\b(?:all|everything|every one) (?:but|except|except for|save|apart from|other than|besides|bar) (?=the (?:red|blue|yellow|green)\b))"),
+               "all the blocks except ",
+               {"all ", "every"}},
+              // What stays where it is, said as a participle: ", leaving the others where they
+              // are".
+              {Regex(
+                   R"(,? (?:and |while |but )?(?:leaving|keeping|leave|keep) (?:all )?(?:the other (?:blocks|ones|objects)|the others|the rest(?: of the blocks)?|everything else|every other block|all other blocks|the remaining blocks)(?: (?:where they are|where they stand|in place|in their places|as they are|alone|untouched|unmoved|where they were|be))\b)"),
+               "",
+               {"leav", "keep"}},
+              // An object by what it is on now: "the block currently on S", "the block that is now
+              // lying on S", "the block you see on S", "the block located on S".
+              {Regex(
+                   R"(\b(the (?:block|one|object|thing|stack|tower|pile)|whichever block|whatever block|whatever)(?: (?:that|which))?(?: (?:is|are)(?= (?:now|currently|presently|still|already|right now|at the moment|at present)\b))?(?: (?:you (?:can )?see|is located|is found|is positioned|located|found|positioned|is placed|placed|you find))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))?(?: (?:is|sits|stands|lies|rests|is sitting|is standing|is lying|is resting|sitting|standing|lying|resting))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))? (on|in|at) the\b)"),
+               "$1 $2 the",
+               {"now", "currently", "presently", "still", "already", "moment", "present", "see",
+                "located", "found", "positioned", "placed", "find"}},
+              // "on top of that", "on that" (the object last placed): on it.
+              {Regex(
+                   R"(\bon (?:that|this)(?= *(?:$|[.;,]| and\b| then\b))(?! (?:corner|side|spot|one)))"),
+               "on it",
+               {"on that", "on this"}},
+          };
   return table;
 }
 
@@ -454,6 +523,71 @@ const std::vector<Rewrite>& place_words() {
 const std::vector<Rewrite>& sentence_rewrites() {
   static const std::vector<Rewrite>
       table{
+          // A stack said without a verb ("(I need) a stack on the bottom side, blue on the
+          // bottom and green on top", "the yellow block at the bottom and the green block on
+          // it on the left side"): it is built.
+          {Regex(R"((^|[.;:] )(?:a|one) ((?:[a-z]+ )?(?:tower|stack|pile|heap))\b)"),
+           "$1build a $2",
+           {"tower", "stack", "pile", "heap"}},
+          {Regex(
+               R"((^|[.;] )(?=the (?:red|blue|yellow|green) block (?:at the bottom|at the base|lowest|on the bottom)(?:,| and)))"),
+           "$1build a stack with ",
+           {"bottom", "base", "lowest"}},
+          // "the two stacks can go anywhere": a freedom the goal already leaves.
+          {Regex(
+               R"((^|[.;:] |,? and |, )(?:the |both |these |those )?(?:two |three |four )?(?:stacks?|towers?|piles?|blocks?|bowls?|ones?|of them|them|it|they) (?:can|may|could|are free to|is free to) (?:go|be|stand|sit|end up|be placed|be put) (?:anywhere|wherever you (?:like|want|wish)|where you (?:like|want))(?: on the table| you like| you want)?(?= *(?:$|[.;])))"),
+           "$1",
+           {"anywhere", "wherever", "where you"}},
+          // "..., with the yellow block stacked on the green one" said last: a stack of its own
+          // (the clause before may send the two to a room).
+          {Regex(
+               R"(, with (the (?:red|blue|yellow|green) block) (?:(?:stacked|piled|placed|sitting|resting|standing|lying|set) )?on (the (?:red|blue|yellow|green) (?:block|one))(?= *(?:$|[.;])))"),
+           ", and stack $1 on $2",
+           {", with "}},
+          // "..., plus the red block on the top side": another placement.
+          {Regex(R"(,? plus (the (?:red|blue|yellow|green) (?:block|bowl)s?)\b)"),
+           ", and put $1",
+           {"plus "}},
+          // "start with the red block: it goes in ...": the block is the subject.
+          {Regex(
+               R"((^|[.;:] )(?:start|begin) with (the (?:red|blue|yellow|green) (?:block|bowl))[:,] (?:it|this one|that one) )"),
+           "$1$2 ",
+           {"start with", "begin with"}},
+          // "the other two" without a noun: the other blocks, counted.
+          {Regex(
+               R"(\bthe (other|remaining) (two|three)\b(?! (?:blocks?|bowls?|corners?|sides?|ones?|spots?)\b))"),
+           "the $1 $2 blocks",
+           {"other", "remaining"}},
+          // "the corner that comes before X going clockwise": the one after X the other way.
+          {Regex(
+               R"(\b(comes|is|lies|sits|one|corner) (?:just |right |immediately )?before (the (?:top|bottom) (?:left|right) corner),? ((?:going |moving |when going |when moving |if going |if you go )?)clockwise\b)"),
+           "$1 after $2 $3counterclockwise",
+           {"before"}},
+          {Regex(
+               R"(\b(comes|is|lies|sits|one|corner) (?:just |right |immediately )?before (the (?:top|bottom) (?:left|right) corner),? ((?:going |moving |when going |when moving |if going |if you go )?)counterclockwise\b)"),
+           "$1 after $2 $3clockwise",
+           {"before"}},
+          // "swap the red and green blocks around, so that each ends up where the other was":
+          // the swap.
+          {Regex(R"(\b(swap (?:the|both) [a-z ]+?(?:blocks?|bowls?)) (?:around|round|over)\b)"),
+           "$1",
+           {"around", "round", "over"}},
+          {Regex(
+               R"(,? (?:so that|so) (?:each|they|each one|each of them|both) (?:ends? up|is|are|goes|go|sits?|stands?|takes?|lands?) (?:in |on |at )?(?:where the other(?: one)? (?:was|is|stood|used to be|had been|started)|the other(?: one)?'s (?:place|spot|position))\b)"),
+           "",
+           {"other"}},
+          // "into the blue bowl go the red block and the yellow block": the subjects after
+          // their verb.
+          {Regex(
+               R"((^|[.;:] |, |and )(?:in|on) (the (?:red|blue|yellow|green) bowl|the bowl) (?:go|goes|belong|belongs|should go|must go|come|comes|should be put|are to go) (the (?:red|blue|yellow|green) block(?:(?:,|, and| and) the (?:red|blue|yellow|green) block)*|the (?:red|blue|yellow|green)(?:(?:,|, and| and) (?:red|blue|yellow|green))+ blocks)\b)"),
+           "$1put $3 in $2",
+           {" bowl "}},
+          // A fronted place with a subject clause: "on the bottom left corner of the counter, the
+          // yellow block should sit on the blue block".
+          {Regex(
+               R"((^|[.;:] )(?:on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the (?:living room table|kitchen counter|table|counter))?), (the (?:red|blue|yellow|green) block) (?:should |must |will |is to |needs to |has to )?(?:sit|sits|be|go|goes|stand|stands|rest|rests|lie|lies|end up|ends up|be stacked|be placed|be put|is stacked|is placed) on (the (?:red|blue|yellow|green) block)\b)"),
+           "$1stack $4 on $5 on the $2$3",
+           {", the "}},
           // "the corner directly above that": above the place just named.
           {Regex(
                R"(\b(above|below|beneath|under|beside|opposite|across from|left of|right of) that\b(?! (?:corner|side|spot|one|block|bowl|place)))"),
@@ -590,6 +724,17 @@ bool is_boundary(const std::string& token) {
                                            "then", "next",   "finally", "first", "also",
                                            "now",  "please", "lastly"};
   return words.count(token) > 0;
+}
+
+/// True for an adverb of manner that may stand before a clause's verb ("carefully", "gently",
+/// "simply", "just"); not the sequence adverbs, which join clauses (finally, lastly, ...).
+bool is_manner_adverb(const std::string& token) {
+  static const std::set<std::string> sequence{"finally", "lastly",   "firstly",      "secondly",
+                                              "thirdly", "fourthly", "subsequently", "only",
+                                              "early",   "family",   "likely"};
+  static const std::set<std::string> plain{"just", "simply"};
+  if (plain.count(token)) return true;
+  return token.size() > 4 && token.ends_with("ly") && !sequence.count(token);
 }
 
 /// The verbs the clause grammar knows by name; other verbs are rewritten to one of these by the
@@ -730,6 +875,11 @@ std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
       continue;
     }
     const bool clause_start = result.empty() || is_boundary(result.back());
+    // A manner adverb before the verb of a clause ("carefully stack ...", "then quickly put
+    // ..."): the clause starts at the verb.
+    if (clause_start && i + 1 < tokens.size() && is_manner_adverb(t) &&
+        (grammar_verbs().count(tokens[i + 1]) || lexicon.action_of(tokens[i + 1]) != Action::none))
+      continue;
     // Verbs at the start of a clause.
     // Not a gerund that opens a phrase of direction ("moving clockwise from ..., put ...").
     static const std::set<std::string> directions{"clockwise", "counterclockwise", "anticlockwise",
@@ -837,6 +987,27 @@ std::string reorder_after_clauses(const std::string& text, const Lexicon& lexico
   return out + s;
 }
 
+/// "its" before a spot that no object has ("... on the kitchen counter. Then put the yellow
+/// block on its top right corner"): the spot of the area the text named last before it.
+std::string resolve_area_pronouns(std::string s) {
+  if (s.find("its ") == std::string::npos) return s;
+  static const Regex its_spot(
+      R"(\bits ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)\b(?! of\b))");
+  static const Regex area(R"(\b(?:living room table|kitchen counter|table|counter)\b)");
+  std::string out;
+  std::size_t done = 0;
+  for (RegexIterator it(s.begin(), s.end(), its_spot), e; it != e; ++it) {
+    const auto at = static_cast<std::size_t>(it->position(0));
+    const std::string before = s.substr(0, at);
+    std::string named;
+    for (RegexIterator a(before.begin(), before.end(), area), ae; a != ae; ++a) named = a->str();
+    out += s.substr(done, at - done);
+    out += named.empty() ? it->str() : "the " + (*it)[1].str() + " of the " + named;
+    done = at + static_cast<std::size_t>(it->length(0));
+  }
+  return out + s.substr(done);
+}
+
 }  // namespace
 
 std::string normalize_instruction(const std::string& text, const Lexicon& lexicon) {
@@ -867,10 +1038,12 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
       "the $1 blocks",
       {"warm", "cool"}};
   s = rewritten(s, with_temperature);
+  for (const auto& rewrite : framing_words()) s = rewritten(s, rewrite);
   s = lexical_pass(s, lexicon);
   for (const auto& rewrite : split_place_lists()) s = rewritten(s, rewrite);
   for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);
   for (const auto& rewrite : sentence_rewrites()) s = rewritten(s, rewrite);
+  s = resolve_area_pronouns(s);
   s = reorder_after_clauses(s, lexicon);
   // "put A and B on the top left corner and the top right corner": one each, in the order said.
   static const Rewrite paired_places{
