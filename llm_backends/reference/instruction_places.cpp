@@ -1002,6 +1002,20 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
       R"(\bthe (?:top|uppermost|highest) (?:block|cube|one|object) (?:of|from|off|on) the ((?:red|blue|yellow|green) (?:block|bowl))\b)");
   while (search(s, m, top_block, {"top ", "uppermost", "highest"}))
     s = m.prefix().str() + "the " + top_of(world, m[1]) + m.suffix().str();
+  // "the bottom block of the red block" (also "of the stack on S", whose top it is): the base of
+  // that stack; not grounded when the block stands alone.
+  static const Regex bottom_block(
+      R"(\bthe (?:bottom|lowest|bottommost|base) (?:block|cube|one|object) (?:of|from|in) the ((?:red|blue|yellow|green) block)\b)");
+  for (int guard = 0; guard < 4 && search(s, m, bottom_block, {"bottom ", "lowest", "base "});
+       ++guard) {
+    const TextObject* base = base_of(world, m[1]);
+    const bool alone = base && base->name == m[1].str() && world.on_top_of(m[1]).empty();
+    if (!base || alone) {
+      s = m.prefix().str() + ungrounded(m.str()) + m.suffix().str();
+      break;
+    }
+    s = m.prefix().str() + "the " + base->name + m.suffix().str();
+  }
   // "the top block of the stack", where the text builds none: the top of the world's one stack.
   static const Regex top_of_the_stack(
       R"(\bthe (?:top|uppermost|highest) (?:block|cube|one|object) (?:of|from|off|on) the (?:stack|tower|pile|heap)\b)");

@@ -143,6 +143,11 @@ const std::vector<Rewrite>& place_words() {
                    R"(\b(?:two|three|four|2|3|4)[- ](?:block|cube|box|level|storey|story|tier|piece|high) (tower|stack|pile|heap)\b)"),
                "$1",
                {"-", "two ", "three ", "four "}},
+              // "a tower of two blocks": a tower, as "a two-block tower" ("two" counts no corners).
+              {Regex(
+                   R"(\b(tower|stack|pile|heap) of (?:two|three|four|2|3|4) (?:blocks|cubes|boxes|bricks|pieces|levels)\b)"),
+               "$1",
+               {" of two", " of three", " of four", " of 2", " of 3", " of 4"}},
               // "the opposite side from X": the side opposite X.
               {Regex(R"(\bthe opposite (side|corner|spot) (?:from|to) )"),
                "the $1 opposite ",
@@ -544,6 +549,12 @@ const std::vector<Rewrite>& sentence_rewrites() {
                R"(, with (the (?:red|blue|yellow|green) block) (?:(?:stacked|piled|placed|sitting|resting|standing|lying|set) )?on (the (?:red|blue|yellow|green) (?:block|one))(?= *(?:$|[.;])))"),
            ", and stack $1 on $2",
            {", with "}},
+          // "build a tower on S. green at the base, then red, ...": a sentence of levels alone
+          // describes the stack of the sentence before, as after a colon.
+          {Regex(
+               R"(\b((?:tower|stack|pile|heap)\b[^.;:]*)[.;] ((?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:at the (?:base|bottom)|on the bottom|first|lowest)\b))"),
+           "$1: $2",
+           {"tower", "stack", "pile", "heap"}},
           // "..., plus the red block on the top side": another placement.
           {Regex(R"(,? plus (the (?:red|blue|yellow|green) (?:block|bowl)s?)\b)"),
            ", and put $1",
@@ -1008,6 +1019,36 @@ std::string resolve_area_pronouns(std::string s) {
   return out + s.substr(done);
 }
 
+/// "there is a tower on S; put its top block on X and its bottom block on Y": the stack is
+/// introduced to be referred to, so "its top (bottom) block" is the top (bottom) block of the
+/// stack on S, and the sentence that introduces it says nothing else. Left as it is (not
+/// understood) when no later "its ... block" refers to it.
+std::string resolve_introduced_stacks(std::string s) {
+  if (s.find("there ") == std::string::npos) return s;
+  static const Regex introduced(
+      R"((^|[.;:] )there (?:is|stands|sits) (?:a|one) (?:tower|stack|pile|heap) (?:standing |sitting )?(?:on|in|at) the ((?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the (?:living room table|kitchen counter|table|counter))?)(?:[.;:,] |,? and ))");
+  static const Regex its_level(
+      R"(\b(?:its|the stack's|the tower's|the pile's) (top|upper|uppermost|topmost|highest|bottom|lowest|bottommost|base) (block|cube|one)\b)");
+  std::smatch m;
+  if (!std::regex_search(s, m, introduced)) return s;
+  const std::string spot = m[2];
+  std::string rest = m.suffix().str();
+  std::string out;
+  bool referred = false;
+  std::smatch l;
+  while (std::regex_search(rest, l, its_level)) {
+    const std::string level = l[1];
+    const bool top = level == "top" || level == "upper" || level == "uppermost" ||
+                     level == "topmost" || level == "highest";
+    out +=
+        l.prefix().str() + "the " + (top ? "top" : "bottom") + " block of the stack on the " + spot;
+    rest = l.suffix().str();
+    referred = true;
+  }
+  if (!referred) return s;
+  return m.prefix().str() + m[1].str() + out + rest;
+}
+
 }  // namespace
 
 std::string normalize_instruction(const std::string& text, const Lexicon& lexicon) {
@@ -1044,6 +1085,7 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);
   for (const auto& rewrite : sentence_rewrites()) s = rewritten(s, rewrite);
   s = resolve_area_pronouns(s);
+  s = resolve_introduced_stacks(s);
   s = reorder_after_clauses(s, lexicon);
   // "put A and B on the top left corner and the top right corner": one each, in the order said.
   static const Rewrite paired_places{

@@ -1072,5 +1072,88 @@ TEST(InstructionReading, OrdersThatDoNotMatterAndBowlsByColourOrReference) {
             "green block -> top right corner\nyellow block -> bottom right corner\n");
 }
 
+TEST(InstructionReading, ListMarkersPoliteOpenersAndAdverbsFrameTheOrder) {
+  EXPECT_EQ(reading("1. Set the crimson cube in the top right corner. 2. Put the navy cube on it."),
+            "red block -> top right corner\nblue block -> red block\n");
+  EXPECT_EQ(reading("Go ahead and put the yellow block on the green block, and then set the red "
+                    "block down on the top side!"),
+            "yellow block -> green block\nred block -> top side\n");
+  // Was read as four blocks on separate corners: "swiftly put" did not start a clause.
+  EXPECT_EQ(reading("Neatly stack the yellow block on the green block in the middle, then swiftly "
+                    "put the red and blue blocks on two separate corners."),
+            "green block -> middle\nyellow block -> green block\ndistinct: red block blue block "
+            "among top left corner top right corner bottom right corner bottom left corner\n");
+  // "first" said after its clause is a sequence word, not a place ("above").
+  EXPECT_EQ(reading("Put the green block on the top side first, and then put the red block on it."),
+            "green block -> top side\nred block -> green block\n");
+  // A polite frame does not make an unknown object known.
+  EXPECT_TRUE(
+      reading("Could you please put the purple block in the middle?").starts_with("error: "));
+}
+
+TEST(InstructionReading, LevelsSaidAgainstOtherLevels) {
+  EXPECT_EQ(reading("Pile the blocks on the right side so that red is lowest, green is right above "
+                    "red, blue is on the green one and yellow is highest."),
+            "red block -> right side\ngreen block -> red block\nblue block -> green block\nyellow "
+            "block -> blue block\n");
+  EXPECT_EQ(reading("Make a pile in the middle so that the blue one is at the base, the red one "
+                    "sits above the blue one and the green one is above the red one."),
+            "blue block -> middle\nred block -> blue block\ngreen block -> red block\n");
+  // Two orders fit: not understood, not one of them guessed.
+  EXPECT_TRUE(reading("Stack the four blocks on the left side so that red is above blue and green "
+                      "is above yellow.")
+                  .starts_with("error: "));
+}
+
+TEST(InstructionReading, TheFinalSceneSaidOfPlacesAndStacks) {
+  // Was read as the two blocks on two corners ("two" counted corners).
+  EXPECT_EQ(reading("When you are finished, the bottom left corner should have a tower of two "
+                    "blocks, green at the bottom and yellow on top."),
+            "green block -> bottom left corner\nyellow block -> green block\n");
+  EXPECT_EQ(reading("At the end, the blue block should be on the bottom right corner."),
+            "blue block -> bottom right corner\n");
+  EXPECT_EQ(reading("Once everything is finished, the left side should have the yellow block at "
+                    "the bottom and the blue block on top."),
+            "yellow block -> left side\nblue block -> yellow block\n");
+  EXPECT_EQ(reading("I need a tower on the bottom side, green on the bottom and red on top, plus "
+                    "the blue block in the middle."),
+            "green block -> bottom side\nred block -> green block\nblue block -> middle\n");
+}
+
+TEST(InstructionReading, CountedOthersBeforeCornersInvertedSubjectsAndFrontedSpots) {
+  EXPECT_EQ(
+      reading("Put the red block in the middle and move the other three to separate corners."),
+      "red block -> middle\ndistinct: blue block yellow block green block among top left "
+      "corner top right corner bottom right corner bottom left corner\n");
+  // The corner before the bottom right one going counterclockwise is the one after it clockwise.
+  EXPECT_EQ(reading("Put the green block on the corner that comes just before the bottom right "
+                    "corner going counterclockwise."),
+            "green block -> bottom left corner\n");
+  EXPECT_EQ(reading("Into the bowl go the blue and green blocks.",
+                    world(object("red bowl", "top left corner"))),
+            "blue block -> red bowl\ngreen block -> red bowl\n");
+  EXPECT_EQ(reading("On the middle, the red block should rest on the blue block."),
+            "blue block -> middle\nred block -> blue block\n");
+  EXPECT_EQ(reading("Swap the yellow and green blocks around so each ends up where the other one "
+                    "was."),
+            "yellow block -> bottom side\ngreen block -> top side\n");
+}
+
+TEST(InstructionReading, AStackTheTextIntroducesAndLevelsSaidInASentenceOfTheirOwn) {
+  const TextWorld stacked = world_with_a_stack();
+  EXPECT_EQ(reading("There is a pile on the left side. Move its upper block to the middle and its "
+                    "lowest block to the right side.",
+                    stacked),
+            "blue block -> middle\nred block -> right side\n");
+  // A block standing alone has no bottom block of a stack.
+  EXPECT_TRUE(
+      reading("There is a tower on the top side; put its bottom block in the middle.", stacked)
+          .starts_with("error: "));
+  EXPECT_EQ(
+      reading("Can you make a tower in the middle? The yellow one at the base, then green, and "
+              "red on top."),
+      "yellow block -> middle\ngreen block -> yellow block\nred block -> green block\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
