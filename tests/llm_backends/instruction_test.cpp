@@ -1099,6 +1099,11 @@ TEST(InstructionReading, LevelsSaidAgainstOtherLevels) {
   EXPECT_EQ(reading("Make a pile in the middle so that the blue one is at the base, the red one "
                     "sits above the blue one and the green one is above the red one."),
             "blue block -> middle\nred block -> blue block\ngreen block -> red block\n");
+  // Levels in parentheses: the middle level was read as the middle spot, all four stacked there.
+  EXPECT_EQ(reading("Build a pile on the left side (green at the base, yellow in the middle, red "
+                    "at the top) and put the blue block in the middle."),
+            "green block -> left side\nyellow block -> green block\nred block -> yellow "
+            "block\nblue block -> middle\n");
   // Two orders fit: not understood, not one of them guessed.
   EXPECT_TRUE(reading("Stack the four blocks on the left side so that red is above blue and green "
                       "is above yellow.")
