@@ -526,218 +526,220 @@ const std::vector<Rewrite>& place_words() {
 /// "don't move X", "in this order: ..."), applied in order after place_words(), on its
 /// canonical place words.
 const std::vector<Rewrite>& sentence_rewrites() {
-  static const std::
-      vector<Rewrite>
-          table{
-              // A stack said without a verb ("(I need) a stack on the bottom side, blue on the
-              // bottom and green on top", "the yellow block at the bottom and the green block on
-              // it on the left side"): it is built.
-              {Regex(R"((^|[.;:] )(?:a|one) ((?:[a-z]+ )?(?:tower|stack|pile|heap))\b)"),
-               "$1build a $2",
-               {"tower", "stack", "pile", "heap"}},
-              {Regex(
-                   R"((^|[.;] )(?=the (?:red|blue|yellow|green) block (?:at the bottom|at the base|lowest|on the bottom)(?:,| and)))"),
-               "$1build a stack with ",
-               {"bottom", "base", "lowest"}},
-              // "the two stacks can go anywhere": a freedom the goal already leaves.
-              {Regex(
-                   R"((^|[.;:] |,? and |, )(?:the |both |these |those )?(?:two |three |four )?(?:stacks?|towers?|piles?|blocks?|bowls?|ones?|of them|them|it|they) (?:can|may|could|are free to|is free to) (?:go|be|stand|sit|end up|be placed|be put) (?:anywhere|wherever you (?:like|want|wish)|where you (?:like|want))(?: on the table| you like| you want)?(?= *(?:$|[.;])))"),
-               "$1",
-               {"anywhere", "wherever", "where you"}},
-              // "..., with the yellow block stacked on the green one" said last: a stack of its own
-              // (the clause before may send the two to a room).
-              {Regex(
-                   R"(, with (the (?:red|blue|yellow|green) block) (?:(?:stacked|piled|placed|sitting|resting|standing|lying|set) )?on (the (?:red|blue|yellow|green) (?:block|one))(?= *(?:$|[.;])))"),
-               ", and stack $1 on $2",
-               {", with "}},
-              // "build a tower on S. green at the base, then red, ...": a sentence of levels alone
-              // describes the stack of the sentence before, as after a colon.
-              {Regex(
-                   R"(\b((?:tower|stack|pile|heap)\b[^.;:]*)[.;] ((?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:at the (?:base|bottom)|on the bottom|first|lowest)\b))"),
-               "$1: $2",
-               {"tower", "stack", "pile", "heap"}},
-              // Levels in parentheses after a stack ("a tower on S (blue at the bottom, red in the
-              // middle, green on top)"): a list after a comma.
-              {Regex(
-                   R"( ?\( ?((?:the )?(?:red|blue|yellow|green)(?: block| one)? [^()]*?\b(?:bottom|base|top|lowest|highest|below|above|under|beneath|underneath)\b[^()]*?) ?\) ?)"),
-               ", $1, ",
-               {"("}},
-              // "..., plus the red block on the top side": another placement.
-              {Regex(R"(,? plus (the (?:red|blue|yellow|green) (?:block|bowl)s?)\b)"),
-               ", and put $1",
-               {"plus "}},
-              // "start with the red block: it goes in ...": the block is the subject.
-              {Regex(
-                   R"((^|[.;:] )(?:start|begin) with (the (?:red|blue|yellow|green) (?:block|bowl))[:,] (?:it|this one|that one) )"),
-               "$1$2 ",
-               {"start with", "begin with"}},
-              // "the other two" without a noun: the other blocks, counted.
-              {Regex(
-                   R"(\bthe (other|remaining) (two|three)\b(?! (?:blocks?|bowls?|corners?|sides?|ones?|spots?)\b))"),
-               "the $1 $2 blocks",
-               {"other", "remaining"}},
-              // "the corner that comes before X going clockwise": the one after X the other way.
-              {Regex(
-                   R"(\b(comes|is|lies|sits|one|corner) (?:just |right |immediately )?before (the (?:top|bottom) (?:left|right) corner),? ((?:going |moving |when going |when moving |if going |if you go )?)clockwise\b)"),
-               "$1 after $2 $3counterclockwise",
-               {"before"}},
-              {Regex(
-                   R"(\b(comes|is|lies|sits|one|corner) (?:just |right |immediately )?before (the (?:top|bottom) (?:left|right) corner),? ((?:going |moving |when going |when moving |if going |if you go )?)counterclockwise\b)"),
-               "$1 after $2 $3clockwise",
-               {"before"}},
-              // "swap the red and green blocks around, so that each ends up where the other was":
-              // the swap.
-              {Regex(R"(\b(swap (?:the|both) [a-z ]+?(?:blocks?|bowls?)) (?:around|round|over)\b)"),
-               "$1",
-               {"around", "round", "over"}},
-              {Regex(
-                   R"(,? (?:so that|so) (?:each|they|each one|each of them|both) (?:ends? up|is|are|goes|go|sits?|stands?|takes?|lands?) (?:in |on |at )?(?:where the other(?: one)? (?:was|is|stood|used to be|had been|started)|the other(?: one)?'s (?:place|spot|position))\b)"),
-               "",
-               {"other"}},
-              // "into the blue bowl go the red block and the yellow block": the subjects after
-              // their verb.
-              {Regex(
-                   R"((^|[.;:] |, |and )(?:in|on) (the (?:red|blue|yellow|green) bowl|the bowl) (?:go|goes|belong|belongs|should go|must go|come|comes|should be put|are to go) (the (?:red|blue|yellow|green) block(?:(?:,|, and| and) the (?:red|blue|yellow|green) block)*|the (?:red|blue|yellow|green)(?:(?:,|, and| and) (?:red|blue|yellow|green))+ blocks)\b)"),
-               "$1put $3 in $2",
-               {" bowl "}},
-              // A fronted place with a subject clause: "on the bottom left corner of the counter,
-              // the
-              // yellow block should sit on the blue block".
-              {Regex(
-                   R"((^|[.;:] )(?:on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the (?:living room table|kitchen counter|table|counter))?), (the (?:red|blue|yellow|green) block) (?:should |must |will |is to |needs to |has to )?(?:sit|sits|be|go|goes|stand|stands|rest|rests|lie|lies|end up|ends up|be stacked|be placed|be put|is stacked|is placed) on (the (?:red|blue|yellow|green) block)\b)"),
-               "$1stack $4 on $5 on the $2$3",
-               {", the "}},
-              // "the corner directly above that": above the place just named.
-              {Regex(
-                   R"(\b(above|below|beneath|under|beside|opposite|across from|left of|right of) that\b(?! (?:corner|side|spot|one|block|bowl|place)))"),
-               "$1 it",
-               {" that"}},
-              // "on the top side, beside it": the place is said; "beside it" agrees with it.
-              {Regex(
-                   R"(\b((?:on|in|at) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)),? (?:beside|next to|alongside|adjacent to|by) (?:it|them)(?= *(?:$|[.;,]| and\b| then\b)))"),
-               "$1",
-               {"beside", "next to", "alongside", "adjacent", " by "}},
-              // "the left bowl", "the top right bowl": the bowl on that spot (where the text puts
-              // one,
-              // else where one stands).
-              {Regex(R"(\bthe (top|bottom|left|right) bowl\b)"),
-               "the bowl on the $1 side",
-               {" bowl"}},
-              {Regex(R"(\bthe ((?:top|bottom) (?:left|right) corner|middle) bowl\b)"),
-               "the bowl on the $1",
-               {" bowl"}},
-              // "ordered alphabetically by colour": in alphabetical order of the colours.
-              {Regex(
-                   R"(,? (?:(?:ordered|sorted|arranged|put|placed|stacked|piled) )?alphabetically(?: by (?:their |the )?(?:names of their )?colou?rs?)?\b)"),
-               " in alphabetical order of their colours",
-               {"alphabetically"}},
-              // "put the blocks ..., in this order: red, blue, ...": the order of the blocks.
-              {Regex(
-                   R"(\b(put|arrange|place|set|position|stack|pile) (?:all )?the (?:four )?blocks\b([^.;:]*?),? in (?:this|the following|that|the) order:? ((?:red|blue|yellow|green)(?:(?:,|, and| and) (?:red|blue|yellow|green))+)\b)"),
-               "$1 the blocks in the order of $3$2",
-               {" order"}},
-              // "the yellow block should be at the bottom of a stack with ...": a stack with it at
-              // the
-              // bottom.
-              {Regex(
-                   R"(\b(the (?:red|blue|yellow|green) block) (?:should|must|needs to|has to|is to|will) (?:be|go|sit|stand|end up) (?:at the bottom|at the base|lowest) of (?:a|the|one) (stack|tower|pile),? with )"),
-               "build a $2 with $1 at the bottom, ",
-               {"bottom of", "base of", "lowest of"}},
-              // "drop the red and blue blocks in": into the container just named.
-              {Regex(
-                   R"(\b((?:drop|put|place|toss|throw|pop|tip|set|lay) (?:them|it|(?:all )?the (?:(?:red|blue|yellow|green)(?:,| and|, and)? )+(?:blocks?|ones?))) in(?= *(?:$|[.;,]| and\b| then\b)))"),
-               "$1 in it",
-               {" in"}},
-              // "on the bottom left corner goes the red block, on the bottom right corner the
-              // yellow
-              // block": the subject after its verb.
-              {Regex(
-                   R"((^|[.;:] |, |and )(on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle) (?:goes|go|comes|belongs|sits|stands|should go|must go|should be|must be) (the (?:red|blue|yellow|green) (?:block|bowl)))"),
-               "$1put $4 $2 the $3",
-               {"goes", "go ", "comes", "belongs", "sits", "stands", "be "}},
-              {Regex(
-                   R"((\bput the (?:red|blue|yellow|green) (?:block|bowl) (?:on|in|at) the [a-z ]+?), (on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle) (the (?:red|blue|yellow|green) (?:block|bowl))(?=,| and\b| then\b| *$|[.;]))"),
-               "$1, $4 $2 the $3",
-               {"put the "}},
-              // "to the bottom right corner, which is diagonally across from the top left corner,":
-              // the
-              // place is named; the relative clause explains it.
-              {Regex(
-                   R"(\b((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle),? (?:which|that) is (?:the (?:corner|side|spot) )?(?:diagonally |directly |right |just )?(?:across from|opposite to|opposite|facing|next to|beside|above|below|left of|right of|to the left of|to the right of) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)\b,?)"),
-               "$1",
-               {"which is", "that is"}},
-              // "..., starting with green at the bottom, then blue, ...", "..., green first, then
-              // blue":
-              // the levels of the stack the clause builds.
-              {Regex(
-                   R"((?:, (?:starting with |beginning with |with )?| (?:starting with |beginning with ))((?:the )?(?:red|blue|yellow|green)(?: block)? (?:at the bottom|at the base|first|lowest|on the bottom))(?=,? (?:then|and then|next|followed by) ))"),
-               " with $1",
-               {"bottom", "base", "first", "lowest"}},
-              // "line up the red, yellow and blue blocks" (the lexical pass reads "line" as
-              // arrange).
-              {Regex(R"(\barrange up\b)"), "arrange", {"arrange up"}},
-              // "which one goes on which corner doesn't matter": either way round.
-              {Regex(
-                   R"([,;] (?:and )?which (?:one|block|of them) goes (?:on|in|to|onto|into) which (?:one|corner|side|spot|bowl) (?:does not|doesn't|do not|don't) matter\b)"),
-               "",
-               {"matter"}},
-              // "the blue and yellow blocks go to S1 and S2, in that order": one each, in that
-              // order.
-              {Regex(R"(,? in (?:that|this|the same|the given|the said) order(?= *(?:$|[.;,])))"),
-               ", respectively",
-               {" order"}},
-              // "sort the blocks into the bowls by colour (, so that each ends up in the bowl that
-              // matches
-              // it)": each block into the bowl of its colour.
-              {Regex(
-                   R"(\b(?:sort|put|place|distribute|arrange|separate|drop) (the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) blocks) (?:in|into|between|among) the (?:two )?bowls (?:by|according to|based on) (?:their )?colou?rs?\b(?:,? so that [^.;]*)?)"),
-               "put each of $1 in the bowl of the same colour",
-               {"bowls"}},
-              {Regex(
-                   R"(\b(?:sort|put|place|distribute|arrange|separate|drop) (?:the blocks|all the blocks|all blocks|every block|each block|the four blocks) (?:in|into|between|among) the (?:two )?bowls (?:by|according to|based on) (?:their )?colou?rs?\b(?:,? so that [^.;]*)?)"),
-               "put each block in the bowl of the same colour",
-               {"bowls"}},
-              // "leaving the green block out, build ...": the green block takes no part.
-              {Regex(
-                   R"((^|[.;] )(?:leaving|leave|keeping|keep|setting|set|putting|put) (the (?:red|blue|yellow|green) (?:block|one)) (?:out|aside|apart)(?: of it)?,? (?:and )?([^.;]*?)\bthe other (?:two |three )?blocks\b)"),
-               "$1$3the blocks other than $2",
-               {"leav", "keep", "set", "put"}},
-              {Regex(
-                   R"(\bin alphabetical order of (?:their |the )?colou?rs?(?: names| name|'s? names?)?)"),
-               "in alphabetical order of their colours",
-               {"alphabetical"}},
-              // "build a tower in the middle from the other three blocks": a stack of those blocks.
-              {Regex(
-                   R"(\b(?:build|make|form|assemble|erect|create) (?:a|one) (?:tower|stack|pile)((?: (?:in|on|at) the [^,.;]+?)?) (?:out of|from|using) (the blocks other than the (?:red|blue|yellow|green) (?:block|one)|the other (?:two |three )?blocks|all (?:four |of )?the blocks|the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) blocks)\b)"),
-               "stack $2$1",
-               {"out of", "from", "using"}},
-              // "..., while the blue block goes ...": another clause.
-              {Regex(
-                   R"(,? (?:while|whereas|and meanwhile|meanwhile) (?=the |put |place |move |set |stack ))"),
-               ", and ",
-               {"while", "whereas", "meanwhile"}},
-              // "make a pile of the red block with the blue block on it": B on A.
-              {Regex(
-                   R"(\b(?:make|build|form|create|erect|assemble) (?:a|one) (?:pile|stack|tower|heap) (?:out )?of (the (?:red|blue|yellow|green) block) with (the (?:red|blue|yellow|green) block) on (?:top of it|top|it)\b)"),
-               "stack $2 on $1",
-               {" of the "}},
-              // "stack A on B and C on A, with B in the bottom right corner": B goes there first.
-              {Regex(
-                   R"((^|[.;] )([^.;]*?\bon (the (?:red|blue|yellow|green) block)\b[^.;]*?),? with \3 (?:in|on|at) (the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle))\b)"),
-               "$1put $3 on $4, then $2",
-               {" with the "}},
-              // "don't move the red block": it stays; any other negated order is not understood
-              // (the
-              // goal cannot say what must not happen).
-              {Regex(
-                   R"(\b(?:please )?(?:don't|do not|dont|never) (?:move|touch|disturb|shift|displace|relocate|lift|pick up) (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
-               "leave $1 where it is",
-               {"n't", "not", "dont", "never"}},
-              {Regex(
-                   R"(\b(?:don't|do not|dont|never|avoid) [a-z][^.;,]*|\b(?:must not|mustn't|should not|shouldn't|may not|cannot|can't) (?:be|go|end|stay|sit|stand|touch|move|rest|lie)\b[^.;,]*)"),
-               "\x01$&\x02",
-               {"n't", "not", "dont", "never", "avoid"}},
-          };
+  static const std::vector<Rewrite> table{
+      // A stack said without a verb ("(I need) a stack on the bottom side, blue on the
+      // bottom and green on top", "the yellow block at the bottom and the green block on
+      // it on the left side"): it is built.
+      {Regex(R"((^|[.;:] )(?:a|one) ((?:[a-z]+ )?(?:tower|stack|pile|heap))\b)"),
+       "$1build a $2",
+       {"tower", "stack", "pile", "heap"}},
+      {Regex(
+           R"((^|[.;] )(?=the (?:red|blue|yellow|green) block (?:at the bottom|at the base|lowest|on the bottom)(?:,| and)))"),
+       "$1build a stack with ",
+       {"bottom", "base", "lowest"}},
+      // "the two stacks can go anywhere": a freedom the goal already leaves.
+      {Regex(
+           R"((^|[.;:] |,? and |, )(?:the |both |these |those )?(?:two |three |four )?(?:stacks?|towers?|piles?|blocks?|bowls?|ones?|of them|them|it|they) (?:can|may|could|are free to|is free to) (?:go|be|stand|sit|end up|be placed|be put) (?:anywhere|wherever you (?:like|want|wish)|where you (?:like|want))(?: on the table| you like| you want)?(?= *(?:$|[.;])))"),
+       "$1",
+       {"anywhere", "wherever", "where you"}},
+      // "..., with the yellow block stacked on the green one" said last: a stack of its own
+      // (the clause before may send the two to a room).
+      {Regex(
+           R"(, with (the (?:red|blue|yellow|green) block) (?:(?:stacked|piled|placed|sitting|resting|standing|lying|set) )?on (the (?:red|blue|yellow|green) (?:block|one))(?= *(?:$|[.;])))"),
+       ", and stack $1 on $2",
+       {", with "}},
+      // "build a tower on S. green at the base, then red, ...": a sentence of levels alone
+      // describes the stack of the sentence before, as after a colon.
+      {Regex(
+           R"(\b((?:tower|stack|pile|heap)\b[^.;:]*)[.;] ((?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:at the (?:base|bottom)|on the bottom|first|lowest)\b))"),
+       "$1: $2",
+       {"tower", "stack", "pile", "heap"}},
+      // Levels in parentheses after a stack ("a tower on S (blue at the bottom, red in the
+      // middle, green on top)"): a list after a comma.
+      {Regex(
+           R"( ?\( ?((?:the )?(?:red|blue|yellow|green)(?: block| one)? [^()]*?\b(?:bottom|base|top|lowest|highest|below|above|under|beneath|underneath)\b[^()]*?) ?\) ?)"),
+       ", $1, ",
+       {"("}},
+      // Levels listed from one end in a clause of their own: "make one tower on S; read from
+      // top to bottom it should be yellow, red, blue, green", "... so that, from bottom to
+      // top, they read green, blue, ...".
+      {Regex(
+           R"(\b((?:tower|stack|pile|heap|stack [a-z ]+?|pile [a-z ]+?)\b[^.;:]*?)(?:[;,.:]|,? and|,? so that,?) (?:when |if )?(?:(?:read|reading|going|counted|counting|listed|seen|looking|looked at) )?from (?:the )?(top|bottom) (?:to (?:the )?(?:top|bottom)|down|downwards|up|upwards),? (?:it|the (?:tower|stack|pile)|they|the blocks|the colours|its levels)? ?(?:should be|should read|reads|read|is|are|goes|go|must be|will be|runs?|should go)[:,]? ((?:red|blue|yellow|green)(?:(?:,|, and| and|, then| then) (?:red|blue|yellow|green)){1,3})\b)"),
+       "$1 in the order of $3 from the $2",
+       {"top", "bottom"}},
+      // "..., plus the red block on the top side": another placement.
+      {Regex(R"(,? plus (the (?:red|blue|yellow|green) (?:block|bowl)s?)\b)"),
+       ", and put $1",
+       {"plus "}},
+      // "start with the red block: it goes in ...": the block is the subject.
+      {Regex(
+           R"((^|[.;:] )(?:start|begin) with (the (?:red|blue|yellow|green) (?:block|bowl))[:,] (?:it|this one|that one) )"),
+       "$1$2 ",
+       {"start with", "begin with"}},
+      // "the other two" without a noun: the other blocks, counted.
+      {Regex(
+           R"(\bthe (other|remaining) (two|three)\b(?! (?:blocks?|bowls?|corners?|sides?|ones?|spots?)\b))"),
+       "the $1 $2 blocks",
+       {"other", "remaining"}},
+      // "the corner that comes before X going clockwise": the one after X the other way.
+      {Regex(
+           R"(\b(comes|is|lies|sits|one|corner) (?:just |right |immediately )?before (the (?:top|bottom) (?:left|right) corner),? ((?:going |moving |when going |when moving |if going |if you go )?)clockwise\b)"),
+       "$1 after $2 $3counterclockwise",
+       {"before"}},
+      {Regex(
+           R"(\b(comes|is|lies|sits|one|corner) (?:just |right |immediately )?before (the (?:top|bottom) (?:left|right) corner),? ((?:going |moving |when going |when moving |if going |if you go )?)counterclockwise\b)"),
+       "$1 after $2 $3clockwise",
+       {"before"}},
+      // "swap the red and green blocks around, so that each ends up where the other was":
+      // the swap.
+      {Regex(R"(\b(swap (?:the|both) [a-z ]+?(?:blocks?|bowls?)) (?:around|round|over)\b)"),
+       "$1",
+       {"around", "round", "over"}},
+      {Regex(
+           R"(,? (?:so that|so) (?:each|they|each one|each of them|both) (?:ends? up|is|are|goes|go|sits?|stands?|takes?|lands?) (?:in |on |at )?(?:where the other(?: one)? (?:was|is|stood|used to be|had been|started)|the other(?: one)?'s (?:place|spot|position))\b)"),
+       "",
+       {"other"}},
+      // "into the blue bowl go the red block and the yellow block": the subjects after
+      // their verb.
+      {Regex(
+           R"((^|[.;:] |, |and )(?:in|on) (the (?:red|blue|yellow|green) bowl|the bowl) (?:go|goes|belong|belongs|should go|must go|come|comes|should be put|are to go) (the (?:red|blue|yellow|green) block(?:(?:,|, and| and) the (?:red|blue|yellow|green) block)*|the (?:red|blue|yellow|green)(?:(?:,|, and| and) (?:red|blue|yellow|green))+ blocks)\b)"),
+       "$1put $3 in $2",
+       {" bowl "}},
+      // A fronted place with a subject clause: "on the bottom left corner of the counter,
+      // the
+      // yellow block should sit on the blue block".
+      {Regex(
+           R"((^|[.;:] )(?:on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the (?:living room table|kitchen counter|table|counter))?), (the (?:red|blue|yellow|green) block) (?:should |must |will |is to |needs to |has to )?(?:sit|sits|be|go|goes|stand|stands|rest|rests|lie|lies|end up|ends up|be stacked|be placed|be put|is stacked|is placed) on (the (?:red|blue|yellow|green) block)\b)"),
+       "$1stack $4 on $5 on the $2$3",
+       {", the "}},
+      // "the corner directly above that": above the place just named.
+      {Regex(
+           R"(\b(above|below|beneath|under|beside|opposite|across from|left of|right of) that\b(?! (?:corner|side|spot|one|block|bowl|place)))"),
+       "$1 it",
+       {" that"}},
+      // "on the top side, beside it": the place is said; "beside it" agrees with it.
+      {Regex(
+           R"(\b((?:on|in|at) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)),? (?:beside|next to|alongside|adjacent to|by) (?:it|them)(?= *(?:$|[.;,]| and\b| then\b)))"),
+       "$1",
+       {"beside", "next to", "alongside", "adjacent", " by "}},
+      // "the left bowl", "the top right bowl": the bowl on that spot (where the text puts
+      // one,
+      // else where one stands).
+      {Regex(R"(\bthe (top|bottom|left|right) bowl\b)"), "the bowl on the $1 side", {" bowl"}},
+      {Regex(R"(\bthe ((?:top|bottom) (?:left|right) corner|middle) bowl\b)"),
+       "the bowl on the $1",
+       {" bowl"}},
+      // "ordered alphabetically by colour": in alphabetical order of the colours.
+      {Regex(
+           R"(,? (?:(?:ordered|sorted|arranged|put|placed|stacked|piled) )?alphabetically(?: by (?:their |the )?(?:names of their )?colou?rs?)?\b)"),
+       " in alphabetical order of their colours",
+       {"alphabetically"}},
+      // "put the blocks ..., in this order: red, blue, ...": the order of the blocks.
+      {Regex(
+           R"(\b(put|arrange|place|set|position|stack|pile) (?:all )?the (?:four )?blocks\b([^.;:]*?),? in (?:this|the following|that|the) order:? ((?:red|blue|yellow|green)(?:(?:,|, and| and) (?:red|blue|yellow|green))+)\b)"),
+       "$1 the blocks in the order of $3$2",
+       {" order"}},
+      // "the yellow block should be at the bottom of a stack with ...": a stack with it at
+      // the
+      // bottom.
+      {Regex(
+           R"(\b(the (?:red|blue|yellow|green) block) (?:should|must|needs to|has to|is to|will) (?:be|go|sit|stand|end up) (?:at the bottom|at the base|lowest) of (?:a|the|one) (stack|tower|pile),? with )"),
+       "build a $2 with $1 at the bottom, ",
+       {"bottom of", "base of", "lowest of"}},
+      // "drop the red and blue blocks in": into the container just named.
+      {Regex(
+           R"(\b((?:drop|put|place|toss|throw|pop|tip|set|lay) (?:them|it|(?:all )?the (?:(?:red|blue|yellow|green)(?:,| and|, and)? )+(?:blocks?|ones?))) in(?= *(?:$|[.;,]| and\b| then\b)))"),
+       "$1 in it",
+       {" in"}},
+      // "on the bottom left corner goes the red block, on the bottom right corner the
+      // yellow
+      // block": the subject after its verb.
+      {Regex(
+           R"((^|[.;:] |, |and )(on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle) (?:goes|go|comes|belongs|sits|stands|should go|must go|should be|must be) (the (?:red|blue|yellow|green) (?:block|bowl)))"),
+       "$1put $4 $2 the $3",
+       {"goes", "go ", "comes", "belongs", "sits", "stands", "be "}},
+      {Regex(
+           R"((\bput the (?:red|blue|yellow|green) (?:block|bowl) (?:on|in|at) the [a-z ]+?), (on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle) (the (?:red|blue|yellow|green) (?:block|bowl))(?=,| and\b| then\b| *$|[.;]))"),
+       "$1, $4 $2 the $3",
+       {"put the "}},
+      // "to the bottom right corner, which is diagonally across from the top left corner,":
+      // the
+      // place is named; the relative clause explains it.
+      {Regex(
+           R"(\b((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle),? (?:which|that) is (?:the (?:corner|side|spot) )?(?:diagonally |directly |right |just )?(?:across from|opposite to|opposite|facing|next to|beside|above|below|left of|right of|to the left of|to the right of) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)\b,?)"),
+       "$1",
+       {"which is", "that is"}},
+      // "..., starting with green at the bottom, then blue, ...", "..., green first, then
+      // blue":
+      // the levels of the stack the clause builds.
+      {Regex(
+           R"((?:, (?:starting with |beginning with |with )?| (?:starting with |beginning with ))((?:the )?(?:red|blue|yellow|green)(?: block)? (?:at the bottom|at the base|first|lowest|on the bottom))(?=,? (?:then|and then|next|followed by) ))"),
+       " with $1",
+       {"bottom", "base", "first", "lowest"}},
+      // "line up the red, yellow and blue blocks" (the lexical pass reads "line" as
+      // arrange).
+      {Regex(R"(\barrange up\b)"), "arrange", {"arrange up"}},
+      // "which one goes on which corner doesn't matter": either way round.
+      {Regex(
+           R"([,;] (?:and )?which (?:one|block|of them) goes (?:on|in|to|onto|into) which (?:one|corner|side|spot|bowl) (?:does not|doesn't|do not|don't) matter\b)"),
+       "",
+       {"matter"}},
+      // "the blue and yellow blocks go to S1 and S2, in that order": one each, in that
+      // order.
+      {Regex(R"(,? in (?:that|this|the same|the given|the said) order(?= *(?:$|[.;,])))"),
+       ", respectively",
+       {" order"}},
+      // "sort the blocks into the bowls by colour (, so that each ends up in the bowl that
+      // matches
+      // it)": each block into the bowl of its colour.
+      {Regex(
+           R"(\b(?:sort|put|place|distribute|arrange|separate|drop) (the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) blocks) (?:in|into|between|among) the (?:two )?bowls (?:by|according to|based on) (?:their )?colou?rs?\b(?:,? so that [^.;]*)?)"),
+       "put each of $1 in the bowl of the same colour",
+       {"bowls"}},
+      {Regex(
+           R"(\b(?:sort|put|place|distribute|arrange|separate|drop) (?:the blocks|all the blocks|all blocks|every block|each block|the four blocks) (?:in|into|between|among) the (?:two )?bowls (?:by|according to|based on) (?:their )?colou?rs?\b(?:,? so that [^.;]*)?)"),
+       "put each block in the bowl of the same colour",
+       {"bowls"}},
+      // "leaving the green block out, build ...": the green block takes no part.
+      {Regex(
+           R"((^|[.;] )(?:leaving|leave|keeping|keep|setting|set|putting|put) (the (?:red|blue|yellow|green) (?:block|one)) (?:out|aside|apart)(?: of it)?,? (?:and )?([^.;]*?)\bthe other (?:two |three )?blocks\b)"),
+       "$1$3the blocks other than $2",
+       {"leav", "keep", "set", "put"}},
+      {Regex(R"(\bin alphabetical order of (?:their |the )?colou?rs?(?: names| name|'s? names?)?)"),
+       "in alphabetical order of their colours",
+       {"alphabetical"}},
+      // "build a tower in the middle from the other three blocks": a stack of those blocks.
+      {Regex(
+           R"(\b(?:build|make|form|assemble|erect|create) (?:a|one) (?:tower|stack|pile)((?: (?:in|on|at) the [^,.;]+?)?) (?:out of|from|using) (the blocks other than the (?:red|blue|yellow|green) (?:block|one)|the other (?:two |three )?blocks|all (?:four |of )?the blocks|the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) blocks)\b)"),
+       "stack $2$1",
+       {"out of", "from", "using"}},
+      // "..., while the blue block goes ...": another clause.
+      {Regex(
+           R"(,? (?:while|whereas|and meanwhile|meanwhile) (?=the |put |place |move |set |stack ))"),
+       ", and ",
+       {"while", "whereas", "meanwhile"}},
+      // "make a pile of the red block with the blue block on it": B on A.
+      {Regex(
+           R"(\b(?:make|build|form|create|erect|assemble) (?:a|one) (?:pile|stack|tower|heap) (?:out )?of (the (?:red|blue|yellow|green) block) with (the (?:red|blue|yellow|green) block) on (?:top of it|top|it)\b)"),
+       "stack $2 on $1",
+       {" of the "}},
+      // "stack A on B and C on A, with B in the bottom right corner": B goes there first.
+      {Regex(
+           R"((^|[.;] )([^.;]*?\bon (the (?:red|blue|yellow|green) block)\b[^.;]*?),? with \3 (?:in|on|at) (the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle))\b)"),
+       "$1put $3 on $4, then $2",
+       {" with the "}},
+      // "don't move the red block": it stays; any other negated order is not understood
+      // (the
+      // goal cannot say what must not happen).
+      {Regex(
+           R"(\b(?:please )?(?:don't|do not|dont|never) (?:move|touch|disturb|shift|displace|relocate|lift|pick up) (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
+       "leave $1 where it is",
+       {"n't", "not", "dont", "never"}},
+      {Regex(
+           R"(\b(?:don't|do not|dont|never|avoid) [a-z][^.;,]*|\b(?:must not|mustn't|should not|shouldn't|may not|cannot|can't) (?:be|go|end|stay|sit|stand|touch|move|rest|lie)\b[^.;,]*)"),
+       "\x01$&\x02",
+       {"n't", "not", "dont", "never", "avoid"}},
+  };
   return table;
 }
 

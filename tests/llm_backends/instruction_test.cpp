@@ -1104,6 +1104,10 @@ TEST(InstructionReading, LevelsSaidAgainstOtherLevels) {
                     "at the top) and put the blue block in the middle."),
             "green block -> left side\nyellow block -> green block\nred block -> yellow "
             "block\nblue block -> middle\n");
+  // Levels listed from one end in a clause of their own.
+  EXPECT_EQ(reading("Make a single pile on the bottom side; seen from top to bottom it should be "
+                    "red, yellow, blue."),
+            "blue block -> bottom side\nyellow block -> blue block\nred block -> yellow block\n");
   // Two orders fit: not understood, not one of them guessed.
   EXPECT_TRUE(reading("Stack the four blocks on the left side so that red is above blue and green "
                       "is above yellow.")
