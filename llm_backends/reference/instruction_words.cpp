@@ -64,9 +64,10 @@ const std::vector<Rewrite>& framing_words() {
       {Regex(R"(\bstraight (?=above|below|beneath|under|across|opposite|over|to the)\b)"),
        "directly ",
        {"straight "}},
-      // Closings that ask for nothing: "..., that's all", "thanks".
+      // Closings that ask for nothing, at the end of a clause: "..., that's all", "thanks."
+      // ("the corner that is all the way to the right" is no closing).
       {Regex(
-           R"((?:,|-+| -)? *\b(?:that's all|that is all|that's it|that is it|thanks|thank you|cheers)(?: very much)?\b *[.]?)"),
+           R"((?:,|-+| -)? *\b(?:that's all|that is all|that's it|that is it|thanks|thank you|cheers)(?: very much)?\b(?: *[.;]| *$|(?= *,)))"),
        ".",
        {"all", "that's it", "that is it", "thank", "cheers"}},
       // Polite and indirect openers of a clause: what follows is the order.
@@ -78,7 +79,7 @@ const std::vector<Rewrite>& framing_words() {
       // Openers of the final scene: "at the end, the red block should be ...", "when you are
       // done, ...", "once finished, ...".
       {Regex(
-           R"((^|[.;:] *)(?:at the end|in the end|by the end|at the finish|ultimately|eventually|when (?:you are|you're|you have|you've|it is|it's|everything is) (?:done|finished|through|complete)|once (?:you are|you're|you have|you've|it is|it's|everything is) (?:done|finished|through|complete)|when (?:done|finished)|once (?:done|finished))(?: (?:with|of) (?:this|it|the task|everything|all this))?,? )"),
+           R"((^|[.;:] *)(?:at the end|in the end|by the end|at the finish|ultimately|eventually|when (?:you are|you're|you have|you've|it is|it's|everything is) (?:done|finished|through|complete)|once (?:you are|you're|you have|you've|it is|it's|everything is) (?:done|finished|through|complete)|when (?:done|finished)|once (?:done|finished))(?: (?:with|of) (?:this|it|the task|everything|all this))?,? (?!(?:of|with)\b))"),
        "$1",
        {"end", "finish", "ultimately", "eventually", "done", "through", "complete"}},
       // "put the bowl on the top side first, and then ...": "first" after its clause orders
@@ -549,9 +550,10 @@ const std::vector<Rewrite>& sentence_rewrites() {
        ", and stack $1 on $2",
        {", with "}},
       // "build a tower on S. green at the base, then red, ...": a sentence of levels alone
-      // describes the stack of the sentence before, as after a colon.
+      // describes the stack the sentence before builds (a tower named as a noun, not the verb
+      // "stack"), as after a colon; "at the bottom side/right corner" is a place, not a level.
       {Regex(
-           R"(\b((?:tower|stack|pile|heap)\b[^.;:]*)[.;] ((?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:at the (?:base|bottom)|on the bottom|first|lowest)\b))"),
+           R"(\b((?:a|an|one|the|that|this|your|its) (?:[a-z]+ )?(?:tower|stack|pile|heap)\b[^.;:]*)[.;] ((?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:at the (?:base|bottom)|on the bottom|lowest)\b(?! (?:left|right|side|corner|edge|of)\b)))"),
        "$1: $2",
        {"tower", "stack", "pile", "heap"}},
       // Levels in parentheses after a stack ("a tower on S (blue at the bottom, red in the
@@ -567,8 +569,9 @@ const std::vector<Rewrite>& sentence_rewrites() {
            R"(\b((?:tower|stack|pile|heap|stack [a-z ]+?|pile [a-z ]+?)\b[^.;:]*?)(?:[;,.:]|,? and|,? so that,?) (?:when |if )?(?:(?:read|reading|going|counted|counting|listed|seen|looking|looked at) )?from (?:the )?(top|bottom) (?:to (?:the )?(?:top|bottom)|down|downwards|up|upwards),? (?:it|the (?:tower|stack|pile)|they|the blocks|the colours|its levels)? ?(?:should be|should read|reads|read|is|are|goes|go|must be|will be|runs?|should go)[:,]? ((?:red|blue|yellow|green)(?:(?:,|, and| and|, then| then) (?:red|blue|yellow|green)){1,3})\b)"),
        "$1 in the order of $3 from the $2",
        {"top", "bottom"}},
-      // "..., plus the red block on the top side": another placement.
-      {Regex(R"(,? plus (the (?:red|blue|yellow|green) (?:block|bowl)s?)\b)"),
+      // "..., plus the red block on the top side": another placement (without the comma,
+      // "the red block plus the blue block" joins two objects, as "and").
+      {Regex(R"(, plus (the (?:red|blue|yellow|green) (?:block|bowl)s?)\b)"),
        ", and put $1",
        {"plus "}},
       // "start with the red block: it goes in ...": the block is the subject.

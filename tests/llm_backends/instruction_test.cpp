@@ -1164,5 +1164,31 @@ TEST(InstructionReading, AStackTheTextIntroducesAndLevelsSaidInASentenceOfTheirO
       "yellow block -> middle\ngreen block -> yellow block\nred block -> green block\n");
 }
 
+
+TEST(InstructionReading, TheFramingAndLevelRewritesLeaveOrdinarySentencesAsTheyWere) {
+  // The verb "stack" builds no tower a sentence of levels could describe, and "at the bottom
+  // side" is a place: each block goes where it is sent (was folded into one four-block tower).
+  EXPECT_EQ(reading("Stack the green block on the yellow block. The red block at the bottom side, "
+                    "the blue block at the top side."),
+            "green block -> yellow block\nred block -> bottom side\nblue block -> top side\n");
+  EXPECT_EQ(reading("Stack the red block on the green block; the blue block at the bottom right "
+                    "corner, the yellow block on the left side."),
+            "red block -> green block\nblue block -> bottom right corner\nyellow block -> left "
+            "side\n");
+  EXPECT_EQ(reading("Stack the blue block on the red block. The yellow block first goes to the top "
+                    "side, and the green block to the left side."),
+            "blue block -> red block\nyellow block -> top side\ngreen block -> left side\n");
+  // Without a comma "plus" joins two objects, as "and" does.
+  EXPECT_EQ(reading("Put the red block plus the blue block on the middle."),
+            "red block -> middle\nblue block -> red block\n");
+  // "that is all the way" is no closing, and "at the end of the table" no final scene: neither is
+  // cut out of its sentence.
+  EXPECT_TRUE(reading("Put the blue block in the corner that is all the way to the right, and the "
+                      "red block on the middle.")
+                  .starts_with("error: I do not understand 'put the blue block in the corner that "
+                               "is all the way"));
+  EXPECT_EQ(reading("At the end of the table, put the red block."),
+            "error: the model did not understand 'at the end of the table'");
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
