@@ -123,10 +123,9 @@ TEST(ReferenceModelNoise, FeedbackThatNobodyActedMakesTheSpeakerPlanItsTransfers
     o.noise.transfer_slip = 1.0;
     o.noise.seed = seed;
     auto model = make_reference_model(o);
-    GenerateRequest turn =
-        roco_turn("robot1", env_b(), "Put the green block on the middle.", "", false);
+    GenerateRequest turn = roco_turn("robot1", env_b(), "Put the green block on the middle.", "",
+                                     false, "robot1, robot2, mobile1");
     auto& system = turn.messages.at(0).content;
-    system.replace(system.find("robot1, robot2."), 15, "robot1, robot2, mobile1.");
     auto before = model->generate(turn);
     system += feedback;
     auto after = model->generate(turn);
@@ -177,11 +176,10 @@ TEST(ReferenceModelNoise, FeedbackThatAnObjectIsNotLoadableCorrectsItsRemembered
     o.noise.location_noise = 1.0;
     o.noise.seed = seed;
     auto model = make_reference_model(o);
-    GenerateRequest turn =
-        roco_turn("robot3", env_c(),
-                  "Put the green block on the right side of the living room table.", "", false);
+    GenerateRequest turn = roco_turn(
+        "robot3", env_c(), "Put the green block on the right side of the living room table.", "",
+        false, "robot1, robot2, robot3, mobile1, mobile2");
     auto& system = turn.messages.at(0).content;
-    system.replace(system.find("robot1, robot2."), 15, "robot1, robot2, robot3, mobile1, mobile2.");
     auto before = model->generate(turn);
     ASSERT_TRUE(before.ok());
     if (before->texts.at(0).find(carried) == std::string::npos) continue;
@@ -225,9 +223,9 @@ TEST(ReferenceModelNoise, FeedbackThatAnObjectIsNotLoadableLeavesNoSpotBelievedT
     o.noise.location_noise = 1.0;
     o.noise.seed = seed;
     auto model = make_reference_model(o);
-    GenerateRequest turn = roco_turn("robot3", view, instruction, "", false);
+    GenerateRequest turn = roco_turn("robot3", view, instruction, "", false,
+                                     "robot1, robot2, robot3, mobile1, mobile2");
     auto& system = turn.messages.at(0).content;
-    system.replace(system.find("robot1, robot2."), 15, "robot1, robot2, robot3, mobile1, mobile2.");
     const std::string before = generate(*model, turn);
     EXPECT_NE(before.find("transport(green block, living room table)"), std::string::npos)
         << "seed " << seed << ":\n"
@@ -265,9 +263,9 @@ TEST(ReferenceModelNoise, AContradictingTurnGivesNoRobotAnObjectTheFeedbackSaysA
     o.noise.dialogue_contradiction = 1.0;
     o.noise.seed = seed;
     auto model = make_reference_model(o);
-    GenerateRequest turn = roco_turn("mobile2", view, instruction, proposal, true);
+    GenerateRequest turn = roco_turn("mobile2", view, instruction, proposal, true,
+                                     "robot1, robot2, robot3, mobile1, mobile2");
     auto& system = turn.messages.at(0).content;
-    system.replace(system.find("robot1, robot2."), 15, "robot1, robot2, robot3, mobile1, mobile2.");
     auto before = model->generate(turn);
     system.insert(system.find("[Current Chat]"), feedback);
     auto after = model->generate(turn);
@@ -442,9 +440,9 @@ TEST(ReferenceModelNoise, AContradictingTurnGivesALoneSkillOnlyToARobotTheFeedba
     o.noise.dialogue_contradiction = 1.0;
     o.noise.seed = seed;
     auto model = make_reference_model(o);
-    GenerateRequest turn = roco_turn("robot2", env_b(), instruction, proposal, true);
+    GenerateRequest turn =
+        roco_turn("robot2", env_b(), instruction, proposal, true, "robot1, robot2, mobile1");
     auto& system = turn.messages.at(0).content;
-    system.replace(system.find("robot1, robot2."), 15, "robot1, robot2, mobile1.");
     auto before = model->generate(turn);
     system.insert(system.find("[Current Chat]"), feedback);
     auto after = model->generate(turn);

@@ -223,16 +223,16 @@ inline std::vector<std::string> dependency_lines(const std::string& answer) {
 // A dialogue turn in the structure of planners/roco/prompts/ (system message, then the turn).
 inline GenerateRequest roco_turn(const std::string& agent, const std::string& view,
                                  const std::string& instruction, const std::string& dialogue,
-                                 bool must_execute) {
+                                 bool must_execute,
+                                 const std::string& speaking_order = "robot1, robot2") {
   GenerateRequest r;
   r.messages = {
       {"system",
        "### RoCo dialogue\n[Action Options]\n1) pick_and_place(<object>, <target>)\n"
        "[Action Output Instruction]\nWrite EXECUTE and one line per robot.\n[Your Situation]\nYou "
        "are " +
-           agent +
-           ". You work with the others. You speak in the order robot1, robot2.\nInstruction: " +
-           instruction + "\nAt the current round:\nEnvironment:\n" + view +
+           agent + ". You work with the others. You speak in the order " + speaking_order +
+           ".\nInstruction: " + instruction + "\nAt the current round:\nEnvironment:\n" + view +
            "[Response Instruction]\nPropose one action.\n" +
            (dialogue.empty() ? "" : "[Current Chat]\n" + dialogue)},
       {"user",
