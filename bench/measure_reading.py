@@ -30,6 +30,7 @@ SETS = {
     "dev-blind-3": {"experiments": ["dev", "dev-c"], "suites": {"DZ", "DCZ"}},
     "dev-blind-4": {"experiments": ["dev", "dev-c"], "suites": {"DW", "DCW"}},
     "dev-blind-5": {"experiments": ["dev", "dev-c"], "suites": {"DQ", "DCQ"}},
+    "dev-blind-6": {"experiments": ["dev", "dev-c"], "suites": {"DK", "DCK"}},
 }
 
 
