@@ -57,7 +57,7 @@ void execute(const CalibrateFlags& flags) {
   const experiments::RunComponents components{registry,
                                               {},
                                               make_model_opener(llm, llm::CacheMode::off),
-                                              experiments::load_plan_scenarios(plan.scenarios)};
+                                              experiments::load_calibration_scenarios(plan)};
   std::atomic<bool> stop{false};
   std::cout << fmt::format("calibrating {} on Tables II and III from the rows of {} ({})\n",
                            plan.start.model, join(plan.planners), plan.algorithm);

@@ -104,6 +104,10 @@ std::vector<std::string> channels_asked_by(const std::vector<std::string>& plann
   return names;
 }
 
+std::shared_ptr<const ScenarioCatalog> load_calibration_scenarios(const CalibrationPlan& plan) {
+  return load_plan_scenarios(plan.scenarios, std::string(kCalibrationExperiment));
+}
+
 CalibrationResult calibrate(const CalibrationPlan& plan, const RunComponents& components,
                             const std::atomic<bool>& stop, std::ostream& log) {
   if (plan.planners.empty()) throw std::invalid_argument("calibrate: --planners is empty");
@@ -131,7 +135,7 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const RunComponents& co
   std::filesystem::create_directories(plan.work_dir);
 
   RunPlan run;
-  run.selection.experiment = "exp1";  // Tables II and III only: Experiment 2 is the validation
+  run.selection.experiment = kCalibrationExperiment;
   run.selection.groups = plan.groups;
   run.planners = plan.planners;
   run.models.cache_mode = llm::CacheMode::off;

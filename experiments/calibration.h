@@ -9,8 +9,10 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -69,6 +71,15 @@ struct CalibrationResult {
   double objective = 0;  ///< the weighted sum of squared errors at the fitted rates
   int evaluations = 0;
 };
+
+/// The experiment a calibration runs (Tables II and III); Experiment 2 is the validation.
+inline constexpr std::string_view kCalibrationExperiment = "exp1";
+
+/// The scenario catalog a calibration's evaluations share (RunComponents::scenarios): only
+/// kCalibrationExperiment's suites, trials and min-steps records are built, every experiment
+/// and environment document read and checked (load_plan_scenarios). Throws std::runtime_error
+/// with the catalog's errors.
+std::shared_ptr<const ScenarioCatalog> load_calibration_scenarios(const CalibrationPlan& plan);
 
 /// Runs the calibration; prints one line per evaluation to `log`. Throws std::invalid_argument
 /// for a bad plan, std::runtime_error when a run fails.

@@ -291,12 +291,14 @@ Result<GoalSpec> ReferenceContext::goal_for(const TextWorld& full_world,
   const TextWorld world = reading_world(full_world);
   // The misreading channels (and location_noise's grounding of shared spot names) draw from
   // the instruction's own words: with them, two instructions of one normalised text may be read
-  // differently. A statement is not read through them: its key is the noiseless model's.
+  // differently. A statement is not read through them: its key is the noiseless model's. A
+  // second reading draws with salts of its own.
   const bool misreads =
-      kind == TaskText::instruction &&
+      kind != TaskText::statement &&
       (noise_.misread > 0 || noise_.containment_misread > 0 || noise_.location_noise > 0);
-  const std::string key =
-      (misreads ? instruction + '\x1d' + text : text) + '\x1d' + world_key(world);
+  const std::uint64_t again = misreads && kind == TaskText::second_reading ? 0x2EADA6A1ull : 0;
+  const std::string key = (again ? "\x1f" : "") + (misreads ? instruction + '\x1d' + text : text) +
+                          '\x1d' + world_key(world);
   return goals_.get(key, [&]() -> Result<GoalSpec> {
     auto goal = parse_normalized_instruction(text, world);
     if (!goal) return goal;
@@ -304,16 +306,16 @@ Result<GoalSpec> ReferenceContext::goal_for(const TextWorld& full_world,
     GoalSpec read = std::move(*goal);
     if (!misreads) return read;
     if (noise_.misread > 0) {
-      std::mt19937_64 generator = rng(instruction, 0x3E5DEADull);
+      std::mt19937_64 generator = rng(instruction, 0x3E5DEADull ^ again);
       read = misread_goal(std::move(read), world, description_count(instruction), noise_.misread,
                           generator);
     }
     if (noise_.containment_misread > 0) {
-      std::mt19937_64 generator = rng(instruction, 0xC0274141ull);
+      std::mt19937_64 generator = rng(instruction, 0xC0274141ull ^ again);
       read = misread_containment(std::move(read), world, noise_.containment_misread, generator);
     }
     if (noise_.location_noise > 0) {
-      std::mt19937_64 generator = rng(instruction, 0x5A3EA4EAull);
+      std::mt19937_64 generator = rng(instruction, 0x5A3EA4EAull ^ again);
       read = misground_shared_places(std::move(read), world, noise_.location_noise, generator);
     }
     return read;
@@ -331,7 +333,10 @@ std::string ReferenceContext::no_plan_reason(const TextWorld& world,
 std::optional<std::vector<PlanSkill>> ReferenceContext::plan_for(
     const TextWorld& world, const std::string& instruction, TaskText kind,
     const RightTransfers& right) const {
-  std::string key = (kind == TaskText::statement ? "\x1e" : "") + instruction + '\x1d';
+  std::string key = std::string(kind == TaskText::statement        ? "\x1e"
+                                : kind == TaskText::second_reading ? "\x1f"
+                                                                   : "") +
+                    instruction + '\x1d';
   if (!right.none() && noise_.transfer_slip > 0) {
     key += right.all ? "*" : "";
     for (const auto& object : right.objects) key += object + '\x1f';

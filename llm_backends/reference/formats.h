@@ -147,8 +147,10 @@ class InstructionWords {
 /// channels may misread. A statement is a reading already made, written in the model's canonical
 /// words ("Our task, as I read it: put the red block in the blue bowl; ..."; stated_goal): a
 /// speaker that takes it up takes it as written, since its errors were made when it was first
-/// read.
-enum class TaskText { instruction, statement };
+/// read. A second reading is the instruction read again (after feedback that the first reading
+/// led nowhere): the reading channels act on it as on the first, with draws of their own, so a
+/// second reading misreads at the same rates, independently of the first.
+enum class TaskText { instruction, statement, second_reading };
 
 /// The transfers between areas a plan makes right whatever the transfer_slip channel draws: the
 /// environment's feedback has shown the model that they went wrong.
@@ -183,7 +185,8 @@ class ReferenceContext {
                                                  const RightTransfers& right = {}) const;
   /// The goal the task text asks for in the world (parse_instruction). An instruction is read as
   /// misread by the misread and containment_misread channels and as location_noise grounds spot
-  /// names that several areas share (misground_shared_places); a statement is taken as written.
+  /// names that several areas share (misground_shared_places), a second reading likewise with
+  /// draws of its own; a statement is taken as written.
   /// The error says what the model did not understand ("I do not understand '...'").
   Result<GoalSpec> goal_for(const TextWorld& world, const std::string& task,
                             TaskText kind = TaskText::instruction) const;

@@ -343,8 +343,9 @@ void believe_feedback_places(TextWorld& world, std::string_view feedback) {
 /// is not on a handover spot or on R's tray") over the speaker's memory that it stands on a
 /// handover spot: the object is believed where the observation `view` puts it. An object the
 /// speaker believed on that place is looked up in the observation too (and so on), so that no
-/// spot is believed to hold two objects. An object the speaker does not believe on a handover
-/// spot, or that the observation does not name, keeps its place.
+/// spot is believed to hold two objects. `world` is the speaker's memory of `view` (the same
+/// objects; location_noise moves objects, never drops them), so the observation names every
+/// object looked up. An object the speaker does not believe on a handover spot keeps its place.
 void believe_feedback_not_loaded(TextWorld& world, const std::string& view,
                                  const std::set<std::string>& not_loaded) {
   if (not_loaded.empty()) return;
@@ -613,16 +614,21 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
   for (auto& [robot, belief] : beliefs)
     belief.refused_targets.insert(refused.in_a_bowl.begin(), refused.in_a_bowl.end());
 
-  // The dialogue carries the task as first read: a speaker takes the earliest statement of it
-  // in the dialogue (this round's or an earlier round's chat), so that an instruction about the
-  // world as it was ("swap the red and green blocks", "where the bowl is now") keeps its meaning
-  // after objects have moved; without one, it reads the instruction and states its reading. A
+  // The dialogue carries the task as read: a speaker takes the latest statement of it in the
+  // dialogue (this round's or an earlier round's chat: the first reading, or a second one made
+  // after the feedback said the team cannot all stay), so that an instruction about the world as
+  // it was ("swap the red and green blocks", "where the bowl is now") keeps its meaning after
+  // objects have moved; without one, it reads the instruction and states its reading. A
   // statement is a reading already made, in the model's own words: it is taken as written, not
   // misread a second time.
   std::string text = introduction(me, beliefs[me]);
   std::string task = instruction, statement;
   TaskText task_kind = TaskText::instruction;
-  if (auto at = find_text(prompt, kStatedTask); at != std::string::npos) {
+  auto latest_statement = std::string::npos;
+  for (auto at = find_text(prompt, kStatedTask); at != std::string::npos;
+       at = find_text(prompt, kStatedTask, at + kStatedTask.size()))
+    latest_statement = at;
+  if (auto at = latest_statement; at != std::string::npos) {
     at += kStatedTask.size();
     std::string stated = prompt.substr(at, prompt.find('\n', at) - at);
     while (!stated.empty() && (stated.back() == '.' || stated.back() == ' ')) stated.pop_back();
@@ -646,14 +652,21 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
   };
   std::map<std::string, PlanSkill> round = first_round(plan);
   // Told that the whole team stayed, a speaker whose reading of the task (its own or the one
-  // stated in the dialogue) gives it no round reads the instruction again, as written: the
-  // reading it acted on led nowhere (and the feedback says the task is not complete).
+  // stated in the dialogue) gives it no round reads the instruction again: the reading it acted
+  // on led nowhere (and the feedback says the task is not complete). Reading again can misread
+  // again: the second reading meets the reading channels at their rates, with draws of its own.
+  // A second reading that gives a round is stated in place of the first, so that the later
+  // speakers take it up.
   if (round.empty() && refused.all_stayed) {
     auto reread =
-        context.plan_for(*world, instruction, TaskText::statement, refused.right_transfers());
+        context.plan_for(*world, instruction, TaskText::second_reading, refused.right_transfers());
     if (auto again = first_round(reread); !again.empty()) {
       plan = std::move(reread);
       round = std::move(again);
+      if (auto goal = context.goal_for(*world, instruction, TaskText::second_reading)) {
+        const std::string stated = stated_goal(*goal, *world);
+        statement = stated.empty() ? "" : std::string(kStatedTask) + stated + ".";
+      }
     }
   }
   // Without a round of its own (its view or its reading gives none), the speaker takes up the

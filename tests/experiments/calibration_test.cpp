@@ -77,6 +77,16 @@ TEST(Calibration, ExperimentOneWorldsShareNoSpotNameSoSharedPlaceGroundingLeaves
                           [](const Trial* trial) { return areas_share_a_spot_name(trial->env); }));
 }
 
+TEST(Calibration, ItsScenarioCatalogHoldsExperimentOneOnly) {
+  // Experiment 2 is the validation: its suites and trials are not even built.
+  const auto catalog = load_calibration_scenarios({});
+  ASSERT_NE(catalog, nullptr);
+  EXPECT_TRUE(catalog->loaded("exp1"));
+  EXPECT_FALSE(catalog->loaded("exp2"));
+  EXPECT_FALSE(catalog->trials_of("exp1").empty());
+  for (const auto& trial : catalog->trials()) EXPECT_EQ(trial.experiment, "exp1") << trial.id;
+}
+
 TEST(Calibration, FitsTablesTwoAndThreeOnlyAndRecordsResidualsAndTrace) {
   const fs::path dir = fs::path(::testing::TempDir()) / ("calibration_" + std::to_string(getpid()));
   fs::remove_all(dir);

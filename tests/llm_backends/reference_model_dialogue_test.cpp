@@ -237,12 +237,32 @@ TEST_F(ReferenceModelTest, RocoToldThatNobodyActedReadsTheInstructionAgainWhenIt
   EXPECT_NE(before.find("I do not see how we can make progress"), std::string::npos) << before;
   EXPECT_EQ(before.find(placed), std::string::npos) << before;
   auto& system = turn.messages.at(0).content;
-  system.insert(system.find("[Current Chat]"),
-                "[Environment Feedback]\nThe plan below is not feasible:\nNAME robot1 ACTION "
-                "stay()\nNAME robot2 ACTION stay()\nReasons:\nYou cannot all stay: the task is "
-                "not complete, at least one robot must act.\n");
+  system.insert(system.find("[Current Chat]"), all_stayed_feedback({"robot1", "robot2"}));
   const std::string after = generate(*model, turn);
   EXPECT_NE(after.find(placed), std::string::npos) << after;
+  // It states the task as read again, for the later speakers to take up.
+  EXPECT_NE(after.find("\nOur task, as I read it: put the red block on the middle."),
+            std::string::npos)
+      << after;
+}
+
+TEST_F(ReferenceModelTest, RocoTakesUpTheLatestStatementOfTheTask) {
+  // In the round's earlier dialogue robot1 stated a misreading, then robot2 (told that the team
+  // cannot all stay) the task read again: in the re-plan, robot1 takes up the second statement.
+  const std::string earlier =
+      "[Previous Chat]\n[robot1]:\nI am robot1, a robot arm at the living room table; I can grasp "
+      "only red objects. I do not see how we can make progress in this round.\nOur task, as I "
+      "read it: put the blue block on the middle.\n[robot2]:\nI am robot2, a robot arm at the "
+      "living room table; I can grasp only red objects. I propose for this round: robot1 does "
+      "pick_and_place(red block, middle); robot2 stays.\nOur task, as I read it: put the red "
+      "block on the middle.\n";
+  GenerateRequest turn = roco_turn("robot1", env_a(blocks_on_sides(), "red", "red"),
+                                   "Put the red block on the middle.", "", false);
+  turn.messages.at(0).content += earlier;
+  const std::string reply = generate(*model, turn);
+  EXPECT_NE(reply.find("I propose for this round: robot1 does pick_and_place(red block, middle)"),
+            std::string::npos)
+      << reply;
 }
 
 // --- SMART-LLM-style single shot --------------------------------------------------------------

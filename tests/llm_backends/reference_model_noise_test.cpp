@@ -108,14 +108,45 @@ TEST(ReferenceModelNoise, ATaskStatedInTheDialogueIsTakenAsWrittenNotMisreadAgai
       << reply->texts.at(0);
 }
 
+TEST(ReferenceModelNoise, ReadingTheInstructionAgainCanMisreadItAgain) {
+  // The stated task moves the blue block, which neither arm may grasp: the team stayed. Told so,
+  // the speaker reads the instruction again; with every containment misread, the second reading
+  // misreads it too (its own draws), for every seed: the red block goes elsewhere than into the
+  // bowl, and that reading is stated.
+  const std::string world = env_a(
+      blocks_on_sides() + object("blue bowl", "on living room table, middle", "robot1, robot2"),
+      "red", "red");
+  const std::string stated =
+      "[robot1]:\nI am robot1, a robot arm at the living room table; I can grasp only red "
+      "objects. I do not see how we can make progress in this round.\nOur task, as I read it: "
+      "put the blue block on the top left corner.\n";
+  GenerateRequest turn =
+      roco_turn("robot2", world, "Put the red block in the blue bowl.", stated, true);
+  auto& system = turn.messages.at(0).content;
+  system.insert(system.find("[Current Chat]"), all_stayed_feedback({"robot1", "robot2"}));
+  const std::string into_bowl = "ACTION pick_and_place(red block, blue bowl)";
+  const std::string clean = generate(*make_reference_model({}), turn);
+  EXPECT_NE(clean.find(into_bowl), std::string::npos) << clean;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    ReferenceOptions o;
+    o.noise.containment_misread = 1.0;
+    o.noise.seed = seed;
+    const std::string reply = generate(*make_reference_model(o), turn);
+    EXPECT_EQ(reply.find(into_bowl), std::string::npos) << "seed " << seed << ":\n" << reply;
+    EXPECT_NE(reply.find("ACTION pick_and_place(red block, "), std::string::npos)
+        << "seed " << seed << ":\n"
+        << reply;
+    EXPECT_NE(reply.find("\nOur task, as I read it: put the red block "), std::string::npos)
+        << "seed " << seed << ":\n"
+        << reply;
+  }
+}
+
 TEST(ReferenceModelNoise, FeedbackThatNobodyActedMakesTheSpeakerPlanItsTransfersRight) {
   // Every transfer slips: the green block's transport from the shelf or its unloading is left
   // out. Without its transport, nobody can do the plan's first step. Told that the team cannot
   // all stay, the speaker plans the transfer right and the mobile robot brings the block.
-  const std::string feedback =
-      "[Environment Feedback]\nThe plan below is not feasible:\nNAME robot1 ACTION stay()\n"
-      "NAME robot2 ACTION stay()\nNAME mobile1 ACTION stay()\nReasons:\nYou cannot all stay: the "
-      "task is not complete, at least one robot must act.\n";
+  const std::string feedback = all_stayed_feedback({"robot1", "robot2", "mobile1"});
   const std::string carried = "mobile1 does transport(green block, living room table)";
   int stuck = 0;
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {

@@ -218,6 +218,14 @@ inline std::vector<std::string> dependency_lines(const std::string& answer) {
   return out;
 }
 
+/// The environment feedback of a RoCo round in which every robot of `robots` stayed.
+inline std::string all_stayed_feedback(const std::vector<std::string>& robots) {
+  std::string text = "[Environment Feedback]\nThe plan below is not feasible:\n";
+  for (const auto& robot : robots) text += "NAME " + robot + " ACTION stay()\n";
+  return text +
+         "Reasons:\nYou cannot all stay: the task is not complete, at least one robot must act.\n";
+}
+
 // One agent's turn: the system prompt with its private view and the user prompt with the dialogue
 // (planners/roco/roco_planner.cpp), sent as chat messages.
 // A dialogue turn in the structure of planners/roco/prompts/ (system message, then the turn).
