@@ -618,7 +618,8 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
   // dialogue (this round's or an earlier round's chat: the first reading, or a second one made
   // after the feedback said the team cannot all stay), so that an instruction about the world as
   // it was ("swap the red and green blocks", "where the bowl is now") keeps its meaning after
-  // objects have moved; without one, it reads the instruction and states its reading. A
+  // objects have moved (a second reading, below, is made in the world as it is then); without
+  // one, it reads the instruction and states its reading. A
   // statement is a reading already made, in the model's own words: it is taken as written, not
   // misread a second time.
   std::string text = introduction(me, beliefs[me]);
@@ -656,7 +657,10 @@ std::string dialogue_turn(const ReferenceContext& context, const std::string& pr
   // on led nowhere (and the feedback says the task is not complete). Reading again can misread
   // again: the second reading meets the reading channels at their rates, with draws of its own.
   // A second reading that gives a round is stated in place of the first, so that the later
-  // speakers take it up.
+  // speakers take it up. It is a reading of the world as it is now (the speaker sees no other):
+  // an instruction about the world as it was ("swap ...", "where the bowl is now") is resolved
+  // again in the moved world, and from then on the team plans that. Its draws depend on the
+  // instruction and the seed only, so a later second reading repeats the same draws.
   if (round.empty() && refused.all_stayed) {
     auto reread =
         context.plan_for(*world, instruction, TaskText::second_reading, refused.right_transfers());

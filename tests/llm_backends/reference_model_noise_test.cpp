@@ -142,6 +142,41 @@ TEST(ReferenceModelNoise, ReadingTheInstructionAgainCanMisreadItAgain) {
   }
 }
 
+TEST(ReferenceModelNoise, TheSecondReadingDrawsApartFromTheFirst) {
+  // At a containment-misread rate of one half, a speaker's first reading (no statement yet) and
+  // a second reading (the stated task led nowhere and the team stayed) of the same instruction
+  // misread for different seeds: the second reading's draws are its own, not the first's again.
+  const std::string world = env_a(
+      blocks_on_sides() + object("blue bowl", "on living room table, middle", "robot1, robot2"),
+      "red", "red");
+  const std::string instruction = "Put the red block in the blue bowl.";
+  const std::string nowhere =
+      "[robot1]:\nI am robot1, a robot arm at the living room table; I can grasp only red "
+      "objects. I do not see how we can make progress in this round.\nOur task, as I read it: "
+      "put the blue block on the top left corner.\n";
+  GenerateRequest second = roco_turn("robot2", world, instruction, nowhere, true);
+  auto& system = second.messages.at(0).content;
+  system.insert(system.find("[Current Chat]"), all_stayed_feedback({"robot1", "robot2"}));
+  const GenerateRequest first = roco_turn("robot2", world, instruction, "", true);
+  const std::string read_right = "\nOur task, as I read it: put the red block in the blue bowl.";
+  int first_misread = 0, second_misread = 0, differ = 0;
+  for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+    ReferenceOptions o;
+    o.noise.containment_misread = 0.5;
+    o.noise.seed = seed;
+    const auto model = make_reference_model(o);
+    const bool first_wrong = generate(*model, first).find(read_right) == std::string::npos;
+    const bool second_wrong = generate(*model, second).find(read_right) == std::string::npos;
+    first_misread += first_wrong;
+    second_misread += second_wrong;
+    differ += first_wrong != second_wrong;
+  }
+  EXPECT_GT(first_misread, 0);
+  EXPECT_GT(second_misread, 0);
+  EXPECT_GT(differ, 0) << first_misread << " first and " << second_misread
+                       << " second readings misread, always for the same seeds";
+}
+
 TEST(ReferenceModelNoise, FeedbackThatNobodyActedMakesTheSpeakerPlanItsTransfersRight) {
   // Every transfer slips: the green block's transport from the shelf or its unloading is left
   // out. Without its transport, nobody can do the plan's first step. Told that the team cannot
