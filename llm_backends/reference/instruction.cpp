@@ -294,6 +294,10 @@ class InstructionParser {
         return fail("'" + start->value + "' is not a corner to go around from");
       int index = static_cast<int>(it - kRing.begin());
       int step = has(clause, grammar().counterclockwise) ? 3 : 1;
+      if (has(clause, grammar().alphabetical)) {
+        std::stable_sort(objects.begin(), objects.end(),
+                         [](const Mention* a, const Mention* b) { return a->value < b->value; });
+      }
       for (const auto* o : objects) {
         place(o->value, {Target::Kind::spot, start->area, kRing[static_cast<std::size_t>(index)]});
         index = (index + step) % 4;

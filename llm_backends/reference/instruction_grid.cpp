@@ -137,9 +137,9 @@ bool names_spot(const std::string& text, const std::string& spot) {
 }
 
 std::string chosen_spot(const std::vector<std::string>& candidates, const std::string& object,
-                        const std::string& text, const TextWorld& world) {
-  const std::string area = world.area_of(object);
-  const std::string here = spot_in_world(world, object);
+                        const std::string& text, const TextWorld& world, const std::string& in) {
+  const std::string area = in.empty() ? world.area_of(object) : in;
+  const std::string here = area == world.area_of(object) ? spot_in_world(world, object) : "";
   for (const auto& c : candidates) {
     if (c == here) return c;
   }

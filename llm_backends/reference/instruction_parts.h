@@ -138,8 +138,10 @@ bool names_spot(const std::string& text, const std::string& spot);
 /// The spot an instruction that leaves the choice to the model gets ("a corner", "the side
 /// adjacent to the top left corner"): the one the object already stands on, else one no object
 /// stands on and the text names nowhere else, else one the text does not name, else the first.
+/// `in`: the area the spot is of (empty: the object's own area).
 std::string chosen_spot(const std::vector<std::string>& candidates, const std::string& object,
-                        const std::string& text, const TextWorld& world);
+                        const std::string& text, const TextWorld& world,
+                        const std::string& in = "");
 
 /// The latest object named in the text, "the bowl" as the world's only bowl; empty when none.
 std::string latest_object(const std::string& text, const TextWorld& world);
@@ -243,7 +245,7 @@ struct Grammar {
       R"(\b(?:sides\b|own side\b|(?:a |their |its )?(?:different|separate|distinct) sides?\b))"};
   const Regex room_verb{R"(\b(keep|ends? up|stays?|remain|bring|move|carry|take)\b)"};
   const Regex matching{
-      R"(\b(same colour|matching|matches|match|its colour|its own colour|their colour|their own colour|corresponding)\b)"};
+      R"(\b(same colours?|matching|matches|match|its colours?|its own colours?|their colours?|their own colours?|corresponding)\b)"};
   const Regex bowls{R"(\bbowls?\b)"};
   const Regex stacking{R"(\b(stack|stacks|stacked|tower|pile|piled|heap|column)\b)"};
   const Regex respectively{R"(\brespectively\b)"};

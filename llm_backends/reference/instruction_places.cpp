@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <cstring>
 #include <functional>
 #include <map>
 #include <optional>
@@ -78,6 +79,8 @@ std::string resolve_relative_places(std::string s, const TextWorld& world) {
   return s;
 }
 
+std::string area_named(const TextWorld& world, const std::string& phrase);
+
 /// Places the instruction leaves to the model's choice, chosen against the world (chosen_spot):
 /// "the red and blue blocks on opposite corners" (a pair of opposite corners), "the red block on
 /// a corner", "the side adjacent to the top left corner" (also "adjacent to both X and Y", "...
@@ -125,10 +128,11 @@ std::string resolve_choices(std::string s, const TextWorld& world) {
     s = m.prefix().str() + "the " + a + " " + preposition + " the " + first + " and the " + b +
         " " + preposition + " the " + *opposite(first) + m.suffix().str();
   }
-  // "the red block on a corner (and the blue block on the opposite corner)".
+  // "the red block on a corner (and the blue block on the opposite corner)", "... on any corner
+  // of the kitchen counter" (a spot of that area, chosen against what stands there).
   static const Regex any_spot(
       "\\bthe (" + kObjectAlternatives +
-      R"() (on|in|at|to) (?:a|any|one|some|any one|one of the|any of the) (corner|side)s?\b(?! of\b| (?:clockwise|counterclockwise|adjacent|next|beside|neighbouring|neighboring|bordering|touching|alongside|that|which|opposite|diagonal|diagonally|left|right|above|below|across)\b))");
+      R"() (on|in|at|to) (?:a|any|one|some|any one|one of the|any of the) (corner|side)s?\b( of the (?:living room |kitchen )?(?:table|counter)\b)?(?! of\b| (?:clockwise|counterclockwise|adjacent|next|beside|neighbouring|neighboring|bordering|touching|alongside|that|which|opposite|diagonal|diagonally|left|right|above|below|across)\b))");
   for (int guard = 0; guard < 4 && search(s, m, any_spot, {" a ", " any ", " one ", " some "});
        ++guard) {
     std::vector<std::string> candidates;
@@ -137,8 +141,11 @@ std::string resolve_choices(std::string s, const TextWorld& world) {
           "bottom left corner", "bottom side", "bottom right corner"}) {
       if (is_kind(m[3], *grid_of(spot))) candidates.push_back(spot);
     }
-    const std::string spot = chosen_spot(candidates, m[1], s, world);
-    s = m.prefix().str() + "the " + m[1].str() + " " + m[2].str() + " the " + spot +
+    const std::string of = m[4];
+    const std::string area =
+        of.empty() ? "" : area_named(world, of.substr(std::strlen(" of the ")));
+    const std::string spot = chosen_spot(candidates, m[1], s, world, area);
+    s = m.prefix().str() + "the " + m[1].str() + " " + m[2].str() + " the " + spot + of +
         m.suffix().str();
   }
   static const Regex adjacent(
@@ -777,7 +784,15 @@ std::string resolve_level_lists(std::string s) {
     if (fits != 1) break;  // left as it is
     std::string spelled;
     for (std::size_t k = 0; k < found.size(); ++k) spelled += (k ? ", " : "") + colours[found[k]];
-    s = m.prefix().str() + " in the order of " + spelled + m.suffix().str();
+    // An object said after the levels with a place of its own ("...: red below, blue above, and
+    // the green block on the left side") is a placement of its own, not another level.
+    static const Regex separate_placement(
+        R"(^(?:,? and |, )(?=(?:the )?(?:red|blue|yellow|green) (?:block|bowl|one)\b[^.;:]*?\b(?:on|in|at|to) the (?:)" +
+        kSpotAlternatives + R"(|(?:(?:red|blue|yellow|green) )?bowl)\b))");
+    std::string rest = m.suffix().str();
+    if (std::smatch after; std::regex_search(rest, after, separate_placement))
+      rest = "; " + after.suffix().str();
+    s = m.prefix().str() + " in the order of " + spelled + rest;
   }
   static const Regex from_base_up(
       R"(\b(?:,? (?:going|running|ordered|arranged|put|arrange|stack|place) )?from (?:the )?(red|blue|yellow|green)(?: block| one)? (?:at the (?:base|bottom)|on the bottom)(?:,)? (?:up |upward |upwards )?(?:through|via|past) ((?:the )?(?:red|blue|yellow|green)(?: block| one)?(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green)(?: block| one)?)*),? (?:up |upward |upwards )?to (?:the )?(red|blue|yellow|green)(?: block| one)?(?: at the top| on top)?\b)");
@@ -880,7 +895,21 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
   // stack stands there (which of its blocks is meant is not said).
   static const Regex blocks_at_kind(
       R"(\b(?:all )?(?:of )?the (?:two |three )?(?:blocks|cubes|ones)(?: that are| which are| sitting| standing| lying| currently| now)? (?:on|in|at) (?:the |all the )?(?:two |four )?(?:(top|bottom|left|right) )?(corners|sides)\b(?! of\b))");
-  for (int guard = 0; guard < 4 && search(s, m, blocks_at_kind, {"corners", "sides"}); ++guard) {
+  // Right after a verb of placing with no other place after it in the clause ("put the blocks
+  // on the corners", "... on the four corners in alphabetical order"), the place is the target.
+  static const Regex placing_verb(
+      R"(\b(?:put|place|set|position|arrange|lay|distribute|spread|stand|line up) $)");
+  static const Regex later_target(R"(^[^.;]*?\b(?:on|in|to|into|onto|at) the\b)");
+  std::size_t next = 0;
+  for (int guard = 0; guard < 4 && next < s.size() && contains_any(s, {"corners", "sides"}) &&
+                      std::regex_search(s.cbegin() + static_cast<std::ptrdiff_t>(next), s.cend(), m,
+                                        blocks_at_kind);
+       ++guard) {
+    const std::size_t at = next + static_cast<std::size_t>(m.position(0));
+    if (has(s.substr(0, at), placing_verb) && !has(m.suffix().str(), later_target)) {
+      next = at + static_cast<std::size_t>(m.length(0));
+      continue;
+    }
     const std::string side = m[1].matched ? m[1].str() : "";
     const std::string head = m[2] == "corners" ? "corner" : "side";
     std::vector<std::string> colours;
@@ -900,9 +929,10 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
       stacked = stacked || !world.on_top_of(o->name).empty();
       colours.push_back(c);
     }
-    s = m.prefix().str() +
-        (colours.empty() || stacked ? ungrounded(m.str()) : spelled_blocks(colours)) +
-        m.suffix().str();
+    const std::string with =
+        colours.empty() || stacked ? ungrounded(m.str()) : spelled_blocks(colours);
+    s = s.substr(0, at) + with + m.suffix().str();
+    next = at + with.size();
   }
   s = resolve_related_objects(s, world, true);
   // "the block to the right of the red block", "the one behind it": what stands on the spot in
@@ -1150,6 +1180,20 @@ std::string unfronted_places(const std::string& s) {
 /// Relational descriptions of places and sets, rewritten to what they denote.
 std::string resolve_places(std::string s, const TextWorld& world) {
   std::smatch m;
+  // "the block whose colour comes first in alphabetical order", "the one whose colour comes
+  // last": of the world's blocks, by the names of their colours.
+  if (contains_any(s, {"alphabetical"})) {
+    static const Regex by_name(
+        R"(\b(?:the (?:block|one)|whichever block) (?:whose|with the) colou?r(?: name)? (?:comes |is |goes )?(first|last)(?: (?:in alphabetical order|alphabetically))?\b)");
+    std::vector<std::string> names;
+    for (const auto& c : kColours) {
+      if (world.object(c + " block")) names.push_back(c);
+    }
+    std::sort(names.begin(), names.end());
+    for (int guard = 0; guard < 4 && !names.empty() && std::regex_search(s, m, by_name); ++guard)
+      s = m.prefix().str() + "the " + (m[1] == "first" ? names.front() : names.back()) + " block" +
+          m.suffix().str();
+  }
   // "line up the red, yellow and blue blocks from left to right along the top side": three
   // blocks on the three spots of that row (column), in the order said (left to right, top to
   // bottom unless said); another count or a direction across the row is not understood.

@@ -51,6 +51,20 @@ const std::vector<Rewrite>& split_place_lists() {
 /// "not", and "first" said after its clause.
 const std::vector<Rewrite>& framing_words() {
   static const std::vector<Rewrite> table{
+      // Questions that close an order ("..., is that clear?", "ok?", "can you do that?") ask
+      // for nothing more.
+      {Regex(
+           R"((^|[.;:!?] *)(?:(?:is|was) (?:that|this|it) (?:clear|ok|okay|alright|all right|understood|fine|possible)|does (?:that|this) make sense|(?:got|get) (?:it|that)|ok|okay|alright|all right|understood|clear|(?:can|could|will|would) you do (?:that|this|it)(?: for me)?)(?: please)? *\?+)"),
+       "$1.",
+       {"?"}},
+      // A question about the scene ("is the blue block on the middle?", "where does the red
+      // block go?") orders nothing: marked, it is not understood. A request said as a question
+      // ("could you put ...?", "do you mind putting ...?", "is it possible to put ...?",
+      // "how about putting ...?") is one of the openers below.
+      {Regex(
+           R"((^|[.;:!?] *)((?:(?:is|are|was|were|does|do|did|has|have|had)(?:n't)?(?! (?:it possible|it ok|it okay|there any chance|you (?:mind|think you|able)|you want to|we)\b)|where|what(?! about\b)|which|why|who|whose|when|how(?! about\b)) [^.;:!?]*?) *\?+)"),
+       "$1\x01$2\x02.",
+       {"?"}},
       {Regex(R"([?!]+)"), ".", {"?", "!"}},
       // List markers at the start of the text or of a sentence: "1. put ...", "(2) place ...",
       // "3) stack ...", "step 4: move ...", "- put ...".
@@ -72,10 +86,10 @@ const std::vector<Rewrite>& framing_words() {
        {"all", "that's it", "that is it", "thank", "cheers"}},
       // Polite and indirect openers of a clause: what follows is the order.
       {Regex(
-           R"((^|[.;:,] *|\b(?:and|then) )(?:please |kindly |now |ok,? |okay,? |so,? )*(?:(?:could|can|would|will) you(?: please| kindly)?(?: mind| be so kind as to| be able to)?|(?:i'd|i would|we'd|we would) like (?:you|it if you) to|i (?:want|need) you to|we (?:want|need) you to|you (?:should|need to|must|have to|are to|will need to)|go ahead and|let's|let us|(?:your|the) (?:job|task|goal|mission|assignment) (?:is|will be) to|(?:your|the) (?:job|task|goal|mission|assignment):|try to|be sure to|remember to|don't forget to|do not forget to|i'd like to ask you to|i'm asking you to|please) )"),
+           R"((^|[.;:,] *|\b(?:and|then) )(?:please |kindly |now |ok,? |okay,? |so,? )*(?:(?:could|can|would|will) you(?: please| kindly)?(?: mind| be so kind as to| be able to)?|do you mind|do you think you (?:could|can)(?: please)?|(?:is|would) it (?:be )?possible (?:for you )?to|are you able to|is there any chance (?:that )?you (?:could|can)|how about|(?:i'd|i would|we'd|we would) like (?:you|it if you) to|i (?:want|need) you to|we (?:want|need) you to|you (?:should|need to|must|have to|are to|will need to)|go ahead and|let's|let us|(?:your|the) (?:job|task|goal|mission|assignment) (?:is|will be) to|(?:your|the) (?:job|task|goal|mission|assignment):|try to|be sure to|remember to|don't forget to|do not forget to|i'd like to ask you to|i'm asking you to|please) )"),
        "$1",
-       {"you", "go ahead", "let", "job", "task", "goal", "mission", "assignment", "try to",
-        "sure to", "remember", "forget", "please"}},
+       {"you", "possible", "how about", "go ahead", "let", "job", "task", "goal", "mission",
+        "assignment", "try to", "sure to", "remember", "forget", "please"}},
       // Openers of the final scene: "at the end, the red block should be ...", "when you are
       // done, ...", "once finished, ...".
       {Regex(
@@ -579,6 +593,18 @@ const std::vector<Rewrite>& sentence_rewrites() {
            R"((^|[.;:] )(?:start|begin) with (the (?:red|blue|yellow|green) (?:block|bowl))[:,] (?:it|this one|that one) )"),
        "$1$2 ",
        {"start with", "begin with"}},
+      // Taking the place of another object: "have the yellow block take the spot that the blue
+      // block occupies (at the moment)", "the red block should take over the place of the green
+      // block", "let the blue block take the green block's position": where the other is now.
+      {Regex(
+           R"(\b(?:(?:have|let|make|get) )?(the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |will |is to |needs to |has to |can )?(?:take over|takes over|take|takes|occupy|occupies|fill|fills|move into|moves into|move to|moves to|go to|goes to|get|gets) (?:the (?:spot|place|position|location|square)(?: (?:that|which))? (the (?:red|blue|yellow|green) (?:block|bowl)) (?:occupies|is occupying|is on|is in|is at|sits on|sits in|sits at|stands on|stands at|takes up|is taking up|holds|has)|the (?:spot|place|position|location|square) (?:of|held by|occupied by|taken by) (the (?:red|blue|yellow|green) (?:block|bowl))|(the (?:red|blue|yellow|green) (?:block|bowl))'s (?:spot|place|position|location|square))(?: (?:now|currently|right now|at the moment|at present|to begin with|at the start))?\b)"),
+       "put $1 where $2$3$4 is now",
+       {"spot", "place", "position", "location", "square"}},
+      // "on the spot that the blue block occupies": where it is now.
+      {Regex(
+           R"(\b(?:on|in|at|to|into|onto) the (?:spot|place|position|location|square) (?:that|which) (the (?:red|blue|yellow|green) (?:block|bowl)) (?:occupies|is occupying|takes up|is taking up|holds|is on|sits on|stands on)(?: (?:now|currently|right now|at the moment|at present|to begin with|at the start))?\b)"),
+       "where $1 is now",
+       {"spot", "place", "position", "location", "square"}},
       // "the other two" without a noun: the other blocks, counted.
       {Regex(
            R"(\bthe (other|remaining) (two|three)\b(?! (?:blocks?|bowls?|corners?|sides?|ones?|spots?)\b))"),
@@ -809,8 +835,10 @@ std::vector<std::string> tokens_of(const std::string& text) {
 std::string joined(const std::vector<std::string>& tokens) {
   std::string out;
   for (const auto& t : tokens) {
-    const bool tight = t == "," || t == "." || t == ";" || t == ":" || t == "?" || t == "!";
-    if (!out.empty() && !tight) out += ' ';
+    // The marks of a phrase not understood (reading::ungrounded) hold their phrase tight.
+    const bool tight = t == "," || t == "." || t == ";" || t == ":" || t == "?" || t == "!" ||
+                       t == "\x02";
+    if (!out.empty() && !tight && out.back() != '\x01') out += ' ';
     out += t;
   }
   return out;
