@@ -387,8 +387,13 @@ class InstructionParser {
     }
 
     if (has(clause, grammar().matching) && has(clause, grammar().bowls)) {
+      // The blocks the clause names ("the blue and yellow blocks"), else every block.
+      std::set<std::string> named;
+      for (const auto* o : objects) {
+        if (o->value.ends_with("block")) named.insert(o->value);
+      }
       for (const auto& o : world_.objects) {
-        if (!o.name.ends_with("block")) continue;
+        if (!o.name.ends_with("block") || (!named.empty() && !named.count(o.name))) continue;
         std::string bowl = o.name.substr(0, o.name.find(' ')) + " bowl";
         if (world_.object(bowl)) place(o.name, {Target::Kind::object, "", bowl});
       }
@@ -568,8 +573,14 @@ class InstructionParser {
     std::vector<std::string> order;
     std::optional<std::string> base_object;
     std::optional<Target> base_spot;
+    // "it" among the levels ("with green at the base and yellow on it") is the level below;
+    // before them ("pile the red and yellow blocks on it, red first") it is the base.
+    std::smatch levels;
+    const std::size_t levels_at = std::regex_search(clause, levels, grammar().tower_levels)
+                                      ? static_cast<std::size_t>(levels.position(0))
+                                      : std::string::npos;
     for (const auto& m : mentions) {
-      if (m.kind == Mention::Kind::pronoun && incoming_held_.empty() && describes_tower(clause))
+      if (m.kind == Mention::Kind::pronoun && incoming_held_.empty() && levels_at < m.position)
         continue;
       if (m.kind == Mention::Kind::spot) {
         base_spot = spot_target(m);
@@ -601,7 +612,10 @@ class InstructionParser {
           if (std::find(listed.begin(), listed.end(), o) == listed.end()) rest.push_back(o);
         }
         std::vector<std::string> merged = listed;
-        if (!rest.empty() && listed.size() == 1 && is_top_level(clause, listed[0])) {
+        // "stack A on S with B on it": B goes on A.
+        const std::string on_it = " with the " + listed[0] + " on it";
+        if (!rest.empty() && listed.size() == 1 &&
+            (is_top_level(clause, listed[0]) || clause.find(on_it) != std::string::npos)) {
           merged = rest;
           merged.push_back(listed[0]);
         } else {

@@ -1184,7 +1184,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // last": of the world's blocks, by the names of their colours.
   if (contains_any(s, {"alphabetical"})) {
     static const Regex by_name(
-        R"(\b(?:the (?:block|one)|whichever block) (?:whose|with the) colou?r(?: name)? (?:comes |is |goes )?(first|last)(?: (?:in alphabetical order|alphabetically))?\b)");
+        R"(\b(?:the (?:block|one)|whichever block) (?:whose|with the) colou?r(?: name)? (?:comes |is |goes )?(first|last)(?: (?:in alphabetical order(?: of (?:their|the|its) colou?rs?)?|alphabetically))?\b)");
     std::vector<std::string> names;
     for (const auto& c : kColours) {
       if (world.object(c + " block")) names.push_back(c);
@@ -1889,6 +1889,15 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       {"clockwise"}};
   s = rewritten(s, around_from);
   s = rewritten(s, from);
+  // A place said again after a comma ("directly to its right, on the top side of the table",
+  // once the relation is read): the same place once.
+  static const Rewrite said_again{
+      Regex("\\b((?:on|in|at) the (" + kSpotAlternatives +
+            ")),? (?:on|in|at) the \\2((?: of the (?:living room table|kitchen counter|table|"
+            "counter))?)\\b"),
+      "$1$3",
+      {", on the ", ", in the ", ", at the "}};
+  s = rewritten(s, said_again);
   return s;
 }
 

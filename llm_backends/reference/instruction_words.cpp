@@ -62,7 +62,7 @@ const std::vector<Rewrite>& framing_words() {
       // ("could you put ...?", "do you mind putting ...?", "is it possible to put ...?",
       // "how about putting ...?") is one of the openers below.
       {Regex(
-           R"((^|[.;:!?] *)((?:(?:is|are|was|were|does|do|did|has|have|had)(?:n't)?(?! (?:it possible|it ok|it okay|there any chance|you (?:mind|think you|able)|you want to|we)\b)|where|what(?! about\b)|which|why|who|whose|when|how(?! about\b)) [^.;:!?]*?) *\?+)"),
+           R"((^|[.;:!?] *)((?:(?:is|are|was|were|does|do|did|has|have|had)(?:n't)?(?! (?:it possible|it (?:ok|okay|fine|alright|all right) if|there any chance|you (?:mind|think you|able)|you want to|we)\b)|where|what(?! about\b)|which|why|who|whose|when|how(?! about\b)) [^.;:!?]*?) *\?+)"),
        "$1\x01$2\x02.",
        {"?"}},
       {Regex(R"([?!]+)"), ".", {"?", "!"}},
@@ -86,7 +86,7 @@ const std::vector<Rewrite>& framing_words() {
        {"all", "that's it", "that is it", "thank", "cheers"}},
       // Polite and indirect openers of a clause: what follows is the order.
       {Regex(
-           R"((^|[.;:,] *|\b(?:and|then) )(?:please |kindly |now |ok,? |okay,? |so,? )*(?:(?:could|can|would|will) you(?: please| kindly)?(?: mind| be so kind as to| be able to)?|do you mind|do you think you (?:could|can)(?: please)?|(?:is|would) it (?:be )?possible (?:for you )?to|are you able to|is there any chance (?:that )?you (?:could|can)|how about|(?:i'd|i would|we'd|we would) like (?:you|it if you) to|i (?:want|need) you to|we (?:want|need) you to|you (?:should|need to|must|have to|are to|will need to)|go ahead and|let's|let us|(?:your|the) (?:job|task|goal|mission|assignment) (?:is|will be) to|(?:your|the) (?:job|task|goal|mission|assignment):|try to|be sure to|remember to|don't forget to|do not forget to|i'd like to ask you to|i'm asking you to|please) )"),
+           R"((^|[.;:,] *|\b(?:and|then) )(?:please |kindly |now |ok,? |okay,? |so,? )*(?:(?:could|can|would|will) you(?: please| kindly)?(?: mind| be so kind as to| be able to)?|do you mind|do you think you (?:could|can)(?: please)?|(?:is|would) it (?:be )?possible (?:for you )?to|(?:is|would) it (?:be )?(?:ok|okay|fine|alright|all right) if you|are you able to|is there any chance (?:that )?you (?:could|can)|how about|(?:i'd|i would|we'd|we would) like (?:you|it if you) to|i (?:want|need) you to|we (?:want|need) you to|you (?:should|need to|must|have to|are to|will need to)|go ahead and|let's|let us|(?:your|the) (?:job|task|goal|mission|assignment) (?:is|will be) to|(?:your|the) (?:job|task|goal|mission|assignment):|try to|be sure to|remember to|don't forget to|do not forget to|i'd like to ask you to|i'm asking you to|please) )"),
        "$1",
        {"you", "possible", "how about", "go ahead", "let", "job", "task", "goal", "mission",
         "assignment", "try to", "sure to", "remember", "forget", "please"}},
@@ -228,6 +228,15 @@ const std::vector<Rewrite>& place_words() {
                {"-hand "}},
               {Regex(R"(\b(left|right)-hand\b)"), "$1", {"-hand"}},
               {Regex(R"(\b(centre|center|central|centered|centred)\b)"), "middle", {"cent"}},
+              // An area by its room: "the table in the living room", "the counter in the
+              // kitchen", "the living-room table"; "the handover spot".
+              {Regex(R"(\bliving-room\b)"), "living room", {"living-room"}},
+              {Regex(R"(\bthe (table|counter) (?:in|of) the (living room|kitchen)\b)"),
+               "the $2 $1",
+               {" in the ", " of the "}},
+              {Regex(R"(\bhand-?over (?:spot|point|place|position|area|zone|location)\b)"),
+               "handover",
+               {"over "}},
               {Regex(R"(\b(onto|on to|on top of|atop|upon)\b)"),
                "on",
                {"onto", "on to", "on top of", "atop", "upon"}},
@@ -427,6 +436,11 @@ const std::vector<Rewrite>& place_words() {
                    R"(\bthe ((?:living room |kitchen )?(?:table|counter))'s (top|bottom|left|right)\b(?! (?:side|corner|left|right)\b))"),
                "the $2 side of the $1",
                {"'s "}},
+              // "the yellow block needs to finish in the kitchen": where it ends up.
+              {Regex(
+                   R"(\b(?:needs|has|ought|is going|is supposed) to (?:finish|end|end up|wind up|be left)(?= (?:in|on|at)\b))"),
+               "should end up",
+               {"finish", "end", "wind", "left"}},
               // Sequence words are clause joiners: "first", "next", "finally", "after that".
               {Regex(
                    R"((^|[.;:] )(?:first|firstly|first of all|second|secondly|third|thirdly|fourth|next(?! to\b)|finally|lastly|last|then|afterwards|after that|after this|subsequently|to begin|to begin with|to start|to start with|start by|begin by|in the end|to finish|at last)(?:,)? )"),
@@ -557,6 +571,26 @@ const std::vector<Rewrite>& sentence_rewrites() {
            R"((^|[.;:] |,? and |, )(?:the |both |these |those )?(?:two |three |four )?(?:stacks?|towers?|piles?|blocks?|bowls?|ones?|of them|them|it|they) (?:can|may|could|are free to|is free to) (?:go|be|stand|sit|end up|be placed|be put) (?:anywhere|wherever you (?:like|want|wish)|where you (?:like|want))(?: on the table| you like| you want)?(?= *(?:$|[.;])))"),
        "$1",
        {"anywhere", "wherever", "where you"}},
+      // "build a stack on S, with the green block on the yellow one": the stack's levels.
+      {Regex(
+           R"(\b(?:build|make|form|create|erect|assemble) (?:a|one) (?:[a-z]+ )?(?:tower|stack|pile|heap) ((?:on|in|at) the [^,.;]+?),? with (the (?:red|blue|yellow|green) block) (?:(?:stacked|piled|placed|sitting|resting|standing|lying|set) )?on (the (?:red|blue|yellow|green) (?:block|one))(?= *(?:$|[.;])))"),
+       "stack $2 on $3 $1",
+       {" with "}},
+      // "gather the blocks in the kitchen, with the blue block on S": a placement of its own.
+      {Regex(
+           R"(\b((?:in|to|into) the (?:kitchen|living room)), with (the (?:red|blue|yellow|green) (?:block|bowl)) ((?:on|in|at) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)\b))"),
+       "$1, and put $2 $3",
+       {" with "}},
+      // Who carries what asks for nothing the goal does not: "; use the mobile robots for any
+      // that are in the living room", ", passing blocks between the rooms with the robots".
+      {Regex(
+           R"([,;] (?:and )?(?:use|using|employ|employing|with the help of) (?:the )?(?:mobile )?robots?\b[^.;]*)"),
+       "",
+       {"robot"}},
+      {Regex(
+           R"(,? (?:and )?(?:passing|handing|moving|carrying|ferrying|bringing|transferring|shuttling|pass|hand|put|move|carry|bring) (?:the )?(?:blocks|them|objects|things)? ?(?:between|across) (?:the )?rooms\b[^.;]*)"),
+       "",
+       {"rooms"}},
       // "..., with the yellow block stacked on the green one" said last: a stack of its own
       // (the clause before may send the two to a room).
       {Regex(
@@ -605,6 +639,16 @@ const std::vector<Rewrite>& sentence_rewrites() {
            R"(\b(?:on|in|at|to|into|onto) the (?:spot|place|position|location|square) (?:that|which) (the (?:red|blue|yellow|green) (?:block|bowl)) (?:occupies|is occupying|takes up|is taking up|holds|is on|sits on|stands on)(?: (?:now|currently|right now|at the moment|at present|to begin with|at the start))?\b)"),
        "where $1 is now",
        {"spot", "place", "position", "location", "square"}},
+      // "on the two bottom corners, green on the left and red on the right": each on the corner
+      // of that end ("the two left corners, red at the top and blue at the bottom").
+      {Regex(
+           R"(\b(the two (top|bottom) corners((?: of the (?:living room table|kitchen counter|table|counter))?)),? (?:with )?(?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|at|in|to) the (left|right)(?: side| one)?,? and (?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|at|in|to) the (left|right)(?: side| one)?\b)"),
+       "$1, the $4 block on the $2 $5 corner$3 and the $6 block on the $2 $7 corner$3",
+       {" corners"}},
+      {Regex(
+           R"(\b(the two (left|right) corners((?: of the (?:living room table|kitchen counter|table|counter))?)),? (?:with )?(?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|at|in|to) the (top|bottom)(?: side| one)?,? and (?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|at|in|to) the (top|bottom)(?: side| one)?\b)"),
+       "$1, the $4 block on the $5 $2 corner$3 and the $6 block on the $7 $2 corner$3",
+       {" corners"}},
       // "the other two" without a noun: the other blocks, counted.
       {Regex(
            R"(\bthe (other|remaining) (two|three)\b(?! (?:blocks?|bowls?|corners?|sides?|ones?|spots?)\b))"),

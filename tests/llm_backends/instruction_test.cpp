@@ -1190,5 +1190,162 @@ TEST(InstructionReading, TheFramingAndLevelRewritesLeaveOrdinarySentencesAsTheyW
   EXPECT_EQ(reading("At the end of the table, put the red block."),
             "error: the model did not understand 'at the end of the table'");
 }
+
+TEST(InstructionReading, QuestionsAboutTheSceneAreNoOrdersButRequestsSaidAsQuestionsAre) {
+  // A question about where things are asks for nothing: not understood (was read as the order).
+  EXPECT_TRUE(reading("Are the red and blue blocks on the left side?")
+                  .starts_with("error: I do not understand 'are the red"));
+  EXPECT_TRUE(reading("Does the green block sit on the middle? Then move it to the top side.")
+                  .starts_with("error: I do not understand 'does the green block sit"));
+  // Requests said as questions, and a question that closes the order.
+  EXPECT_EQ(reading("Is it possible to set the green block on the middle?"),
+            "green block -> middle\n");
+  EXPECT_EQ(reading("Do you mind stacking the blue block on the red block?"),
+            "blue block -> red block\n");
+  EXPECT_EQ(reading("How about moving the yellow block to the top right corner?"),
+            "yellow block -> top right corner\n");
+  EXPECT_EQ(reading("Set the green block on the middle. Does that make sense?"),
+            "green block -> middle\n");
+}
+
+TEST(InstructionReading, TowerLevelsThenAnObjectWithAPlaceOfItsOwnAndItBeforeTheLevels) {
+  // The third object has a place of its own: no third level (was the base of a three-block
+  // tower moved to the top left corner, silently).
+  EXPECT_EQ(reading("Put up a tower on the right side: the green block lowest, the yellow block "
+                    "highest, and the red block in the top left corner."),
+            "green block -> right side\nyellow block -> green block\nred block -> top left "
+            "corner\n");
+  // "with B on top of it": B on A (was A on B).
+  EXPECT_EQ(reading("Stack the blue block on the bottom left corner with the green block on top of "
+                    "it."),
+            "blue block -> bottom left corner\ngreen block -> blue block\n");
+  // "it" before the levels is the base (the lower block was left unplaced).
+  EXPECT_EQ(reading("Set the yellow block on the top side, then pile the red and green blocks on "
+                    "it, green first."),
+            "yellow block -> top side\ngreen block -> yellow block\nred block -> green block\n");
+}
+
+TEST(InstructionReading, TakingAnotherObjectsSpotAndTheBowlsOfTheBlocksOwnColours) {
+  EXPECT_EQ(reading("Let the green block take over the position of the red block, and move the "
+                    "red block to the middle."),
+            "green block -> left side\nred block -> middle\n");
+  EXPECT_EQ(reading("Set the yellow block on the place that the blue block takes up."),
+            "yellow block -> right side\n");
+  const TextWorld w = world(
+      "- red bowl: on living room table, top left corner. Reachable by robot1, robot2; graspable "
+      "by robot1, robot2.\n- blue bowl: on living room table, middle. Reachable by robot1, "
+      "robot2; graspable by robot1, robot2.\n- yellow bowl: on living room table, bottom right "
+      "corner. Reachable by robot1, robot2; graspable by robot1, robot2.\n");
+  // Only the blocks the clause names go into their bowls (the yellow block stays).
+  EXPECT_EQ(reading("Drop the red and blue blocks into the bowls that have their colours.", w),
+            "red block -> red bowl\nblue block -> blue bowl\n");
+}
+
+TEST(InstructionReading, AlphabeticalOrderOfColoursAndTheBlocksAsTheTargetOfAPlacement) {
+  EXPECT_EQ(reading("Set the block whose colour comes last alphabetically on the middle, and "
+                    "the one whose colour comes first in alphabetical order on it."),
+            "yellow block -> middle\nblue block -> yellow block\n");
+  // "the blocks on the corners" right after the verb: where they go, not those standing there.
+  EXPECT_EQ(reading("Place the blocks on the corners in alphabetical order, going "
+                    "counterclockwise from the bottom right corner."),
+            "blue block -> bottom right corner\ngreen block -> top right corner\nred block -> top "
+            "left corner\nyellow block -> bottom left corner\n");
+  EXPECT_EQ(reading("Put the blocks on the sides."),
+            "distinct: red block blue block yellow block green block among top side right side "
+            "bottom side left side\n");
+}
+
+TEST(InstructionReading, CornersNamedByTheirEndAndOrdersThatSayWhoCarries) {
+  EXPECT_EQ(reading("Put the red and yellow blocks on the two right corners, yellow at the top and "
+                    "red at the bottom."),
+            "yellow block -> top right corner\nred block -> bottom right corner\ndistinct: red "
+            "block yellow block among top right corner bottom right corner\n");
+  EXPECT_EQ(reading("Put the blue block on the middle, on the middle of the table."),
+            "blue block -> middle\n");
+  EXPECT_EQ(reading("Move the green block to the top side; use the robots for whatever is needed."),
+            "green block -> top side\n");
+}
+
+/// Environment C: the living room table (red and yellow blocks) and the kitchen counter (blue and
+/// green blocks).
+TextWorld two_rooms() {
+  auto on_counter = [](const std::string& name, const std::string& spot) {
+    return "- " + name + ": on kitchen counter, " + spot +
+           ". Reachable by robot3; graspable by robot3.\n";
+  };
+  const std::string text =
+      "Environment C.\nAreas:\n" + kTable +
+      "- kitchen counter (in the kitchen). Spots: top left corner, top right corner, bottom left "
+      "corner, bottom right corner, middle, top side, bottom side, left side, right side, handover "
+      "(handover).\nRobots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) "
+      "m, reach 1.10 m. It can grasp objects of any colour.\n- robot3: robot arm at the kitchen "
+      "counter, base at (6.00, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
+      "Objects:\n" +
+      object("red block", "left side") + object("yellow block", "top side") +
+      on_counter("blue block", "middle") + on_counter("green block", "bottom side");
+  auto parsed = parse_world_text(text);
+  EXPECT_TRUE(parsed) << (parsed ? "" : parsed.error().message);
+  return *parsed;
+}
+
+/// The placements of a reading with their areas ("object -> area, spot"), and its choices.
+std::string reading_in_areas(const std::string& instruction) {
+  Lexicon lexicon;
+  auto goal = parse_instruction(instruction, two_rooms(), lexicon);
+  if (!goal) return "error: " + goal.error().message;
+  std::string out;
+  for (const auto& p : goal->placements)
+    out += p.object + " -> " + (p.target.area.empty() ? "" : p.target.area + ", ") + p.target.name +
+           "\n";
+  for (const auto& c : goal->choices) {
+    out += "distinct:";
+    for (const auto& o : c.objects) out += " " + o;
+    out += " of " + c.area + "\n";
+  }
+  return out;
+}
+
+TEST(InstructionReading, AreasSaidByTheirRoomsAnyCornerOfAnAreaAndAPlaceSaidTwice) {
+  // Any corner of the table: a corner of that area (was the living room, silently).
+  EXPECT_EQ(reading_in_areas("Put the green block on any corner of the table in the living room."),
+            "green block -> living room table, top left corner\n");
+  EXPECT_EQ(reading_in_areas("Set the red block on the handover point of the counter in the "
+                             "kitchen."),
+            "red block -> kitchen counter, handover\n");
+  EXPECT_EQ(reading_in_areas("In the kitchen, put the red and yellow blocks on different corners "
+                             "of the counter."),
+            "distinct: red block yellow block of kitchen counter\n");
+  // "with X on S" after the room is a placement of its own (was one stack of all four).
+  EXPECT_EQ(reading_in_areas("Take all the blocks to the kitchen, with the red block on the "
+                             "middle of the counter."),
+            "blue block -> kitchen\nyellow block -> kitchen\ngreen block -> kitchen\nred block "
+            "-> kitchen counter, middle\n");
+  EXPECT_EQ(reading_in_areas("Make a pile on the top side of the living-room table, with the blue "
+                             "block on the green one."),
+            "green block -> living room table, top side\nblue block -> green block\n");
+  EXPECT_EQ(reading_in_areas("Put the yellow block on the top side, on the top side of the "
+                             "kitchen counter."),
+            "yellow block -> kitchen counter, top side\n");
+  EXPECT_EQ(reading_in_areas("Bring the blue block to the middle of the living room table, "
+                             "handing blocks across the rooms with the mobile robots as needed."),
+            "blue block -> living room table, middle\n");
+}
+
+TEST(InstructionReading, TheEleventhRoundsRewritesLeaveOrdinarySentencesAsTheyWere) {
+  EXPECT_EQ(reading("Can you put the red block on the top side?"), "red block -> top side\n");
+  EXPECT_EQ(reading("Put the blue block on the left side, thanks."), "blue block -> left side\n");
+  EXPECT_EQ(reading("Build a tower on the middle with the red block at the bottom and the blue "
+                    "block on top, and put the green block on the left side."),
+            "red block -> middle\nblue block -> red block\ngreen block -> left side\n");
+  // Two different places after a comma are a corner, not a place said twice.
+  EXPECT_EQ(reading("Put the red block on the left side, on the top side."),
+            "red block -> top left corner\n");
+  // "the blocks on the sides" before another place are those standing there.
+  EXPECT_EQ(reading("Move the blocks on the sides to the corners."),
+            "distinct: red block blue block yellow block green block among top left corner top "
+            "right corner bottom right corner bottom left corner\n");
+  EXPECT_EQ(reading("Put the red block where the blue block is, and the blue block on the middle."),
+            "red block -> right side\nblue block -> middle\n");
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
