@@ -916,6 +916,24 @@ const std::set<std::string>& relation_words_read() {
 std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
   std::string s = lowered;
   std::smatch m;
+  // "the blocks that are the colours of a blueberry and of a sunflower": both, each by the
+  // colour of its thing (left as it is when the lexicon gives one of them no colour).
+  if (s.find("colours of") != std::string::npos || s.find("colors of") != std::string::npos) {
+    static const Regex described_pair(
+        R"(\b(?:the|both|the two) (blocks|cubes|bricks|boxes|bowls|ones) (?:that|which) (?:are|have) the colou?rs of (?:(?:the|a|an|ripe|fresh|clear) )*([a-z]+) and (?:of )?(?:(?:the|a|an|ripe|fresh|clear) )*([a-z]+)\b)");
+    std::string done;
+    for (int guard = 0; guard < 4 && std::regex_search(s, m, described_pair); ++guard) {
+      const std::string kind = m[1] == "bowls" ? "bowl" : "block";
+      const std::string first = lexicon.colour_of_thing(m[2]);
+      const std::string second = lexicon.colour_of_thing(m[3]);
+      done += m.prefix().str() + (first.empty() || second.empty() || first == second
+                                      ? m.str()
+                                      : "the " + first + " " + kind + " and the " + second + " " +
+                                            kind);
+      s = m.suffix().str();
+    }
+    s = done + s;
+  }
   // "the block that is (has, shares) the colour of (a) lemon", "the block with the colour of
   // grass", "the block coloured like the sky"; by resemblance, which can only be the colour of a
   // block ("the block that looks like a banana", "the block resembling the sky"): a thing the
@@ -1138,6 +1156,33 @@ std::string resolve_introduced_stacks(std::string s) {
   return m.prefix().str() + m[1].str() + out + rest;
 }
 
+/// "find the blue block and the yellow block. put the first of them on S and the second on T":
+/// a pair the text introduces to be referred to by its order ("the first (one) of them", "the
+/// second", "the former", "the latter"); the introducing sentence says nothing else. Left as it
+/// is (not understood) when nothing later refers to the pair.
+std::string resolve_ordinal_references(std::string s) {
+  if (s.find("first") == std::string::npos && s.find("former") == std::string::npos) return s;
+  static const Regex introduced(
+      R"((^|[.;:] )(?:find|locate|pick out|look at|consider|take note of|note|there are|you will see|you see|here are|put|take|pick|gather|grab|get)(?: out| up)? (the (?:red|blue|yellow|green) (?:block|bowl)) and (the (?:red|blue|yellow|green) (?:block|bowl))(?: on the table)?[.;:] )");
+  static const Regex ordinal(
+      R"(\bthe (first|second|former|latter)(?: one)?(?: of them| of the two| of those| of these)?(?= (?:on|in|at|to|into|goes|go|should|must|will|is|needs|ends)\b|,|;|\.|$))");
+  std::smatch m;
+  if (!std::regex_search(s, m, introduced)) return s;
+  const std::string first = m[2], second = m[3];
+  std::string rest = m.suffix().str();
+  std::string out;
+  bool referred = false;
+  std::smatch o;
+  while (std::regex_search(rest, o, ordinal)) {
+    const bool is_first = o[1] == "first" || o[1] == "former";
+    out += o.prefix().str() + (is_first ? first : second);
+    rest = o.suffix().str();
+    referred = true;
+  }
+  if (!referred) return s;
+  return m.prefix().str() + m[1].str() + out + rest;
+}
+
 }  // namespace
 
 std::string normalize_instruction(const std::string& text, const Lexicon& lexicon) {
@@ -1170,6 +1215,7 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   s = rewritten(s, with_temperature);
   for (const auto& rewrite : framing_words()) s = rewritten(s, rewrite);
   s = lexical_pass(s, lexicon);
+  s = resolve_ordinal_references(s);
   for (const auto& rewrite : split_place_lists()) s = rewritten(s, rewrite);
   for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);
   for (const auto& rewrite : sentence_rewrites()) s = rewritten(s, rewrite);

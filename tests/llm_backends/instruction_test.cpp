@@ -1331,6 +1331,19 @@ TEST(InstructionReading, AreasSaidByTheirRoomsAnyCornerOfAnAreaAndAPlaceSaidTwic
             "blue block -> living room table, middle\n");
 }
 
+TEST(InstructionReading, APairTheTextIntroducesReferredToByItsOrder) {
+  EXPECT_EQ(reading("Pick out the blocks that are the colours of a strawberry and of grass. Set "
+                    "the second of them on the middle and the first one on the top side."),
+            "green block -> middle\nred block -> top side\n");
+  EXPECT_EQ(reading("There are the blue block and the yellow block; the latter goes on the left "
+                    "side, the former on top of it."),
+            "yellow block -> left side\nblue block -> yellow block\n");
+  // "the first corner" is a place, not the first of the pair.
+  EXPECT_EQ(reading("First put the red block on the first corner clockwise from the top right "
+                    "corner."),
+            "red block -> bottom right corner\n");
+}
+
 TEST(InstructionReading, TheEleventhRoundsRewritesLeaveOrdinarySentencesAsTheyWere) {
   EXPECT_EQ(reading("Can you put the red block on the top side?"), "red block -> top side\n");
   EXPECT_EQ(reading("Put the blue block on the left side, thanks."), "blue block -> left side\n");
