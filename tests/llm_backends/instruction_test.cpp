@@ -539,16 +539,18 @@ TEST(InstructionReading, AStackOrSupportThatCannotBeGroundedIsNotUnderstood) {
       0u);
 }
 
+/// The kitchen counter of Environment C and an arm at each area, up to the objects' heading.
+const std::string kKitchenAndRobots =
+    "- kitchen counter (in the kitchen). Spots: top left corner, top right corner, bottom left "
+    "corner, bottom right corner, middle, top side, bottom side, left side, right side, handover "
+    "(handover).\nRobots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) "
+    "m, reach 1.10 m. It can grasp objects of any colour.\n- robot3: robot arm at the kitchen "
+    "counter, base at (6.00, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
+    "Objects:\n";
+
 TEST(InstructionReading, OnePlaceSharedByTargetsInTwoAreas) {
   const std::string text =
-      "Environment C.\nAreas:\n" + kTable +
-      "- kitchen counter (in the kitchen). Spots: top left corner, top right corner, bottom left "
-      "corner, bottom right corner, middle, top side, bottom side, left side, right side, handover "
-      "(handover).\nRobots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) "
-      "m, reach 1.10 m. It can grasp objects of any colour.\n- robot3: robot arm at the kitchen "
-      "counter, base at (6.00, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
-      "Objects:\n" +
-      object("red block", "left side") +
+      "Environment C.\nAreas:\n" + kTable + kKitchenAndRobots + object("red block", "left side") +
       "- blue block: on kitchen counter, middle. Reachable by robot3; graspable by robot3.\n";
   auto w = parse_world_text(text);
   ASSERT_TRUE(w) << w.error().message;
@@ -1164,7 +1166,6 @@ TEST(InstructionReading, AStackTheTextIntroducesAndLevelsSaidInASentenceOfTheirO
       "yellow block -> middle\ngreen block -> yellow block\nred block -> green block\n");
 }
 
-
 TEST(InstructionReading, TheFramingAndLevelRewritesLeaveOrdinarySentencesAsTheyWere) {
   // The verb "stack" builds no tower a sentence of levels could describe, and "at the bottom
   // side" is a place: each block goes where it is sent (was folded into one four-block tower).
@@ -1273,16 +1274,10 @@ TextWorld two_rooms() {
     return "- " + name + ": on kitchen counter, " + spot +
            ". Reachable by robot3; graspable by robot3.\n";
   };
-  const std::string text =
-      "Environment C.\nAreas:\n" + kTable +
-      "- kitchen counter (in the kitchen). Spots: top left corner, top right corner, bottom left "
-      "corner, bottom right corner, middle, top side, bottom side, left side, right side, handover "
-      "(handover).\nRobots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) "
-      "m, reach 1.10 m. It can grasp objects of any colour.\n- robot3: robot arm at the kitchen "
-      "counter, base at (6.00, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
-      "Objects:\n" +
-      object("red block", "left side") + object("yellow block", "top side") +
-      on_counter("blue block", "middle") + on_counter("green block", "bottom side");
+  const std::string text = "Environment C.\nAreas:\n" + kTable + kKitchenAndRobots +
+                           object("red block", "left side") + object("yellow block", "top side") +
+                           on_counter("blue block", "middle") +
+                           on_counter("green block", "bottom side");
   auto parsed = parse_world_text(text);
   EXPECT_TRUE(parsed) << (parsed ? "" : parsed.error().message);
   return *parsed;
