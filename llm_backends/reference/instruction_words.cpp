@@ -366,7 +366,7 @@ const std::vector<Rewrite>& place_words() {
               // A bare side: "on the left", "to the right" (not "to the left of", "the left
               // corner").
               {Regex(
-                   R"(\b(on|at|to|in|towards|toward) the (left|right)\b(?!(?: |-)(?:side|corner|corners|hand|of|edge|end|border|bottom|top))(?!-))"),
+                   R"(\b(on|at|to|in|towards|toward) the (left|right)\b(?!(?: |-)(?:side|corner|corners|hand|of|edge|end|border|bottom|top|bowls?|blocks?|ones?)\b)(?!-))"),
                "$1 the $2 side",
                {"the left", "the right"}},
               // A corner by the side it is on and its end: "the left end of the bottom side", "the
@@ -649,6 +649,11 @@ const std::vector<Rewrite>& sentence_rewrites() {
            R"(\b(the two (left|right) corners((?: of the (?:living room table|kitchen counter|table|counter))?)),? (?:with )?(?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|at|in|to) the (top|bottom)(?: side| one)?,? and (?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|at|in|to) the (top|bottom)(?: side| one)?\b)"),
        "$1, the $4 block on the $5 $2 corner$3 and the $6 block on the $7 $2 corner$3",
        {" corners"}},
+      // "the left bowl ... the right one": the noun of the place-named object before it.
+      {Regex(
+           R"(\b(the (?:left|right|top|bottom) (bowl|block)\b[^.;]*?\bthe (?:left|right|top|bottom)) one\b)"),
+       "$1 $2",
+       {" one"}},
       // "the other two" without a noun: the other blocks, counted.
       {Regex(
            R"(\bthe (other|remaining) (two|three)\b(?! (?:blocks?|bowls?|corners?|sides?|ones?|spots?)\b))"),
