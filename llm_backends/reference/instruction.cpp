@@ -372,6 +372,14 @@ class InstructionParser {
     if (room && spots.empty() && !has(clause, grammar().stacking) &&
         std::none_of(objects.begin(), objects.end(),
                      [](const Mention* o) { return o->after_preposition; })) {
+      // A room something is to end up in, said of no object the model can name ("make sure the
+      // pair ends up in the kitchen"): not understood, rather than read as asking for nothing (a
+      // room alone, "over in the kitchen, ...", frames what follows).
+      const bool pronoun = std::any_of(mentions.begin(), mentions.end(), [](const Mention& m) {
+        return m.kind == Mention::Kind::pronoun;
+      });
+      if (objects.empty() && !pronoun && has(clause, grammar().room_verb))
+        return fail("I do not understand '" + clause + "'");
       // Each room takes the objects named before it; objects after the last room take that one.
       std::vector<std::string> pending;
       std::string last_room;

@@ -654,6 +654,11 @@ const std::vector<Rewrite>& sentence_rewrites() {
            R"(\b(the (?:left|right|top|bottom) (bowl|block)\b[^.;]*?\bthe (?:left|right|top|bottom)) one\b)"),
        "$1 $2",
        {" one"}},
+      // "and have the blue block end up in the living room": the block as the subject.
+      {Regex(
+           R"(\b(?:have|let|make|get) (the (?:red|blue|yellow|green) (?:block|bowl)) (end up|stay|remain) (in|on|at) the\b)"),
+       "$1 should $2 $3 the",
+       {"end up", "stay", "remain"}},
       // "the other two" without a noun: the other blocks, counted.
       {Regex(
            R"(\bthe (other|remaining) (two|three)\b(?! (?:blocks?|bowls?|corners?|sides?|ones?|spots?)\b))"),
@@ -1188,6 +1193,29 @@ std::string resolve_ordinal_references(std::string s) {
   return m.prefix().str() + m[1].str() + out + rest;
 }
 
+/// "put the green block on the red block and make sure the pair ends up in the kitchen": a pair
+/// (stack, tower) that ends up somewhere is where its base goes, the block the latest "put/stack
+/// A on B" before it names as B. Left as it is (not understood) without such a clause.
+std::string resolve_pair_of_a_stack(std::string s) {
+  if (!contains_any(s, {"the pair", "the stack", "the tower", "the pile", "both of them",
+                        "the two of them"}))
+    return s;
+  static const Regex pair(
+      R"(\b(?:the pair|the stack|the tower|the pile|the two of them|both of them)(?= (?:ends? up|should end up|must end up|needs to end up|has to end up|goes|go|should go|must go|stays?|should stay|remains?) (?:on|in|at|to) the\b))");
+  static const Regex on_base(
+      R"(\b(?:put|stack|place|set|pile|move) the (?:red|blue|yellow|green) block on (the (?:red|blue|yellow|green) block)\b)");
+  std::smatch m;
+  for (int guard = 0; guard < 4 && std::regex_search(s, m, pair); ++guard) {
+    const std::string before = m.prefix().str();
+    std::string base;
+    for (RegexIterator it(before.begin(), before.end(), on_base), e; it != e; ++it)
+      base = (*it)[1].str();
+    if (base.empty()) break;
+    s = before + base + m.suffix().str();
+  }
+  return s;
+}
+
 }  // namespace
 
 std::string normalize_instruction(const std::string& text, const Lexicon& lexicon) {
@@ -1223,6 +1251,7 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   s = resolve_ordinal_references(s);
   for (const auto& rewrite : split_place_lists()) s = rewritten(s, rewrite);
   for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);
+  s = resolve_pair_of_a_stack(s);
   for (const auto& rewrite : sentence_rewrites()) s = rewritten(s, rewrite);
   s = resolve_area_pronouns(s);
   s = resolve_introduced_stacks(s);

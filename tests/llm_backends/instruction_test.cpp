@@ -1347,6 +1347,17 @@ TEST(InstructionReading, APairTheTextIntroducesReferredToByItsOrder) {
             "red block -> bottom right corner\n");
 }
 
+TEST(InstructionReading, APairThatEndsUpInARoomIsWhereItsBaseGoes) {
+  // "the pair": the base of the stack the clause before builds (the clause was dropped, silent).
+  EXPECT_EQ(reading_in_areas("Stack the yellow block on the red block, and let the pair end up "
+                             "in the kitchen."),
+            "yellow block -> red block\nred block -> kitchen\n");
+  // A room something ends up in, said of nothing the model can name: not understood.
+  EXPECT_TRUE(reading_in_areas("Put the red block on the middle of the table and make sure the "
+                               "lot ends up in the kitchen.")
+                  .starts_with("error: I do not understand 'make sure the lot ends up"));
+}
+
 TEST(InstructionReading, TheEleventhRoundsRewritesLeaveOrdinarySentencesAsTheyWere) {
   EXPECT_EQ(reading("Can you put the red block on the top side?"), "red block -> top side\n");
   EXPECT_EQ(reading("Put the blue block on the left side, thanks."), "blue block -> left side\n");
