@@ -294,6 +294,10 @@ class InstructionParser {
         return fail("'" + start->value + "' is not a corner to go around from");
       int index = static_cast<int>(it - kRing.begin());
       int step = has(clause, grammar().counterclockwise) ? 3 : 1;
+      if (has(clause, grammar().alphabetical)) {
+        std::stable_sort(objects.begin(), objects.end(),
+                         [](const Mention* a, const Mention* b) { return a->value < b->value; });
+      }
       for (const auto* o : objects) {
         place(o->value, {Target::Kind::spot, start->area, kRing[static_cast<std::size_t>(index)]});
         index = (index + step) % 4;
@@ -368,6 +372,14 @@ class InstructionParser {
     if (room && spots.empty() && !has(clause, grammar().stacking) &&
         std::none_of(objects.begin(), objects.end(),
                      [](const Mention* o) { return o->after_preposition; })) {
+      // A room something is to end up in, said of no object the model can name ("make sure the
+      // pair ends up in the kitchen"): not understood, rather than read as asking for nothing (a
+      // room alone, "over in the kitchen, ...", frames what follows).
+      const bool pronoun = std::any_of(mentions.begin(), mentions.end(), [](const Mention& m) {
+        return m.kind == Mention::Kind::pronoun;
+      });
+      if (objects.empty() && !pronoun && has(clause, grammar().room_verb))
+        return fail("I do not understand '" + clause + "'");
       // Each room takes the objects named before it; objects after the last room take that one.
       std::vector<std::string> pending;
       std::string last_room;
@@ -383,8 +395,13 @@ class InstructionParser {
     }
 
     if (has(clause, grammar().matching) && has(clause, grammar().bowls)) {
+      // The blocks the clause names ("the blue and yellow blocks"), else every block.
+      std::set<std::string> named;
+      for (const auto* o : objects) {
+        if (o->value.ends_with("block")) named.insert(o->value);
+      }
       for (const auto& o : world_.objects) {
-        if (!o.name.ends_with("block")) continue;
+        if (!o.name.ends_with("block") || (!named.empty() && !named.count(o.name))) continue;
         std::string bowl = o.name.substr(0, o.name.find(' ')) + " bowl";
         if (world_.object(bowl)) place(o.name, {Target::Kind::object, "", bowl});
       }
@@ -564,8 +581,14 @@ class InstructionParser {
     std::vector<std::string> order;
     std::optional<std::string> base_object;
     std::optional<Target> base_spot;
+    // "it" among the levels ("with green at the base and yellow on it") is the level below;
+    // before them ("pile the red and yellow blocks on it, red first") it is the base.
+    std::smatch levels;
+    const std::size_t levels_at = std::regex_search(clause, levels, grammar().tower_levels)
+                                      ? static_cast<std::size_t>(levels.position(0))
+                                      : std::string::npos;
     for (const auto& m : mentions) {
-      if (m.kind == Mention::Kind::pronoun && incoming_held_.empty() && describes_tower(clause))
+      if (m.kind == Mention::Kind::pronoun && incoming_held_.empty() && levels_at < m.position)
         continue;
       if (m.kind == Mention::Kind::spot) {
         base_spot = spot_target(m);
@@ -597,7 +620,10 @@ class InstructionParser {
           if (std::find(listed.begin(), listed.end(), o) == listed.end()) rest.push_back(o);
         }
         std::vector<std::string> merged = listed;
-        if (!rest.empty() && listed.size() == 1 && is_top_level(clause, listed[0])) {
+        // "stack A on S with B on it": B goes on A.
+        const std::string on_it = " with the " + listed[0] + " on it";
+        if (!rest.empty() && listed.size() == 1 &&
+            (is_top_level(clause, listed[0]) || clause.find(on_it) != std::string::npos)) {
           merged = rest;
           merged.push_back(listed[0]);
         } else {

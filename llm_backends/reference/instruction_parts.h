@@ -138,8 +138,10 @@ bool names_spot(const std::string& text, const std::string& spot);
 /// The spot an instruction that leaves the choice to the model gets ("a corner", "the side
 /// adjacent to the top left corner"): the one the object already stands on, else one no object
 /// stands on and the text names nowhere else, else one the text does not name, else the first.
+/// `in`: the area the spot is of (empty: the object's own area).
 std::string chosen_spot(const std::vector<std::string>& candidates, const std::string& object,
-                        const std::string& text, const TextWorld& world);
+                        const std::string& text, const TextWorld& world,
+                        const std::string& in = "");
 
 /// The latest object named in the text, "the bowl" as the world's only bowl; empty when none.
 std::string latest_object(const std::string& text, const TextWorld& world);
@@ -243,7 +245,7 @@ struct Grammar {
       R"(\b(?:sides\b|own side\b|(?:a |their |its )?(?:different|separate|distinct) sides?\b))"};
   const Regex room_verb{R"(\b(keep|ends? up|stays?|remain|bring|move|carry|take)\b)"};
   const Regex matching{
-      R"(\b(same colour|matching|matches|match|its colour|its own colour|their colour|their own colour|corresponding)\b)"};
+      R"(\b(same colours?|matching|matches|match|its colours?|its own colours?|their colours?|their own colours?|corresponding)\b)"};
   const Regex bowls{R"(\bbowls?\b)"};
   const Regex stacking{R"(\b(stack|stacks|stacked|tower|pile|piled|heap|column)\b)"};
   const Regex respectively{R"(\brespectively\b)"};
@@ -264,7 +266,7 @@ struct Grammar {
       R"(\b(opposite|adjacent|diagonal|diagonally|beneath|under|underneath|between|behind|near|nearest|beside|next to|except|unless|without|not|nor|across|left of|right of|above|below|clockwise after|other|remaining|farthest|furthest|closest|most distant|facing|meets?|same row|same column|in line with|(?:top|bottom|middle|front|back|first|second|third|last) row|(?:left|right|middle)(?: side| hand side)? column|empty)\b)"};
   const Regex tower_words{
       R"(\b(above it|below it|on it|under it|beneath it|on top|at the top|above that|on that)\b)"};
-  const Regex corners_of_area{R"(corners of the ([a-z ]+?)(?:$|,| and))"};
+  const Regex corners_of_area{R"(corners of the ([a-z ]+?)(?:$|,| and| in the))"};
 };
 
 /// The fixed patterns of the clause grammar, compiled once.

@@ -51,6 +51,20 @@ const std::vector<Rewrite>& split_place_lists() {
 /// "not", and "first" said after its clause.
 const std::vector<Rewrite>& framing_words() {
   static const std::vector<Rewrite> table{
+      // Questions that close an order ("..., is that clear?", "ok?", "can you do that?") ask
+      // for nothing more.
+      {Regex(
+           R"((^|[.;:!?] *)(?:(?:is|was) (?:that|this|it) (?:clear|ok|okay|alright|all right|understood|fine|possible)|does (?:that|this) make sense|(?:got|get) (?:it|that)|ok|okay|alright|all right|understood|clear|(?:can|could|will|would) you do (?:that|this|it)(?: for me)?)(?: please)? *\?+)"),
+       "$1.",
+       {"?"}},
+      // A question about the scene ("is the blue block on the middle?", "where does the red
+      // block go?") orders nothing: marked, it is not understood. A request said as a question
+      // ("could you put ...?", "do you mind putting ...?", "is it possible to put ...?",
+      // "how about putting ...?") is one of the openers below.
+      {Regex(
+           R"((^|[.;:!?] *)((?:(?:is|are|was|were|does|do|did|has|have|had)(?:n't)?(?! (?:it possible|it (?:ok|okay|fine|alright|all right) if|there any chance|you (?:mind|think you|able)|you want to|we)\b)|where|what(?! about\b)|which|why|who|whose|when|how(?! about\b)) [^.;:!?]*?) *\?+)"),
+       "$1\x01$2\x02.",
+       {"?"}},
       {Regex(R"([?!]+)"), ".", {"?", "!"}},
       // List markers at the start of the text or of a sentence: "1. put ...", "(2) place ...",
       // "3) stack ...", "step 4: move ...", "- put ...".
@@ -72,10 +86,10 @@ const std::vector<Rewrite>& framing_words() {
        {"all", "that's it", "that is it", "thank", "cheers"}},
       // Polite and indirect openers of a clause: what follows is the order.
       {Regex(
-           R"((^|[.;:,] *|\b(?:and|then) )(?:please |kindly |now |ok,? |okay,? |so,? )*(?:(?:could|can|would|will) you(?: please| kindly)?(?: mind| be so kind as to| be able to)?|(?:i'd|i would|we'd|we would) like (?:you|it if you) to|i (?:want|need) you to|we (?:want|need) you to|you (?:should|need to|must|have to|are to|will need to)|go ahead and|let's|let us|(?:your|the) (?:job|task|goal|mission|assignment) (?:is|will be) to|(?:your|the) (?:job|task|goal|mission|assignment):|try to|be sure to|remember to|don't forget to|do not forget to|i'd like to ask you to|i'm asking you to|please) )"),
+           R"((^|[.;:,] *|\b(?:and|then) )(?:please |kindly |now |ok,? |okay,? |so,? )*(?:(?:could|can|would|will) you(?: please| kindly)?(?: mind| be so kind as to| be able to)?|do you mind|do you think you (?:could|can)(?: please)?|(?:is|would) it (?:be )?possible (?:for you )?to|(?:is|would) it (?:be )?(?:ok|okay|fine|alright|all right) if you|are you able to|is there any chance (?:that )?you (?:could|can)|how about|(?:i'd|i would|we'd|we would) like (?:you|it if you) to|i (?:want|need) you to|we (?:want|need) you to|you (?:should|need to|must|have to|are to|will need to)|go ahead and|let's|let us|(?:your|the) (?:job|task|goal|mission|assignment) (?:is|will be) to|(?:your|the) (?:job|task|goal|mission|assignment):|try to|be sure to|remember to|don't forget to|do not forget to|i'd like to ask you to|i'm asking you to|please) )"),
        "$1",
-       {"you", "go ahead", "let", "job", "task", "goal", "mission", "assignment", "try to",
-        "sure to", "remember", "forget", "please"}},
+       {"you", "possible", "how about", "go ahead", "let", "job", "task", "goal", "mission",
+        "assignment", "try to", "sure to", "remember", "forget", "please"}},
       // Openers of the final scene: "at the end, the red block should be ...", "when you are
       // done, ...", "once finished, ...".
       {Regex(
@@ -214,6 +228,15 @@ const std::vector<Rewrite>& place_words() {
                {"-hand "}},
               {Regex(R"(\b(left|right)-hand\b)"), "$1", {"-hand"}},
               {Regex(R"(\b(centre|center|central|centered|centred)\b)"), "middle", {"cent"}},
+              // An area by its room: "the table in the living room", "the counter in the
+              // kitchen", "the living-room table"; "the handover spot".
+              {Regex(R"(\bliving-room\b)"), "living room", {"living-room"}},
+              {Regex(R"(\bthe (table|counter) (?:in|of) the (living room|kitchen)\b)"),
+               "the $2 $1",
+               {" in the ", " of the "}},
+              {Regex(R"(\bhand-?over (?:spot|point|place|position|area|zone|location)\b)"),
+               "handover",
+               {"over "}},
               {Regex(R"(\b(onto|on to|on top of|atop|upon)\b)"),
                "on",
                {"onto", "on to", "on top of", "atop", "upon"}},
@@ -343,7 +366,7 @@ const std::vector<Rewrite>& place_words() {
               // A bare side: "on the left", "to the right" (not "to the left of", "the left
               // corner").
               {Regex(
-                   R"(\b(on|at|to|in|towards|toward) the (left|right)\b(?!(?: |-)(?:side|corner|corners|hand|of|edge|end|border|bottom|top))(?!-))"),
+                   R"(\b(on|at|to|in|towards|toward) the (left|right)\b(?!(?: |-)(?:side|corner|corners|hand|of|edge|end|border|bottom|top|bowls?|blocks?|ones?)\b)(?!-))"),
                "$1 the $2 side",
                {"the left", "the right"}},
               // A corner by the side it is on and its end: "the left end of the bottom side", "the
@@ -413,6 +436,11 @@ const std::vector<Rewrite>& place_words() {
                    R"(\bthe ((?:living room |kitchen )?(?:table|counter))'s (top|bottom|left|right)\b(?! (?:side|corner|left|right)\b))"),
                "the $2 side of the $1",
                {"'s "}},
+              // "the yellow block needs to finish in the kitchen": where it ends up.
+              {Regex(
+                   R"(\b(?:needs|has|ought|is going|is supposed) to (?:finish|end|end up|wind up|be left)(?= (?:in|on|at)\b))"),
+               "should end up",
+               {"finish", "end", "wind", "left"}},
               // Sequence words are clause joiners: "first", "next", "finally", "after that".
               {Regex(
                    R"((^|[.;:] )(?:first|firstly|first of all|second|secondly|third|thirdly|fourth|next(?! to\b)|finally|lastly|last|then|afterwards|after that|after this|subsequently|to begin|to begin with|to start|to start with|start by|begin by|in the end|to finish|at last)(?:,)? )"),
@@ -543,6 +571,26 @@ const std::vector<Rewrite>& sentence_rewrites() {
            R"((^|[.;:] |,? and |, )(?:the |both |these |those )?(?:two |three |four )?(?:stacks?|towers?|piles?|blocks?|bowls?|ones?|of them|them|it|they) (?:can|may|could|are free to|is free to) (?:go|be|stand|sit|end up|be placed|be put) (?:anywhere|wherever you (?:like|want|wish)|where you (?:like|want))(?: on the table| you like| you want)?(?= *(?:$|[.;])))"),
        "$1",
        {"anywhere", "wherever", "where you"}},
+      // "build a stack on S, with the green block on the yellow one": the stack's levels.
+      {Regex(
+           R"(\b(?:build|make|form|create|erect|assemble) (?:a|one) (?:[a-z]+ )?(?:tower|stack|pile|heap) ((?:on|in|at) the [^,.;]+?),? with (the (?:red|blue|yellow|green) block) (?:(?:stacked|piled|placed|sitting|resting|standing|lying|set) )?on (the (?:red|blue|yellow|green) (?:block|one))(?= *(?:$|[.;])))"),
+       "stack $2 on $3 $1",
+       {" with "}},
+      // "gather the blocks in the kitchen, with the blue block on S": a placement of its own.
+      {Regex(
+           R"(\b((?:in|to|into) the (?:kitchen|living room)), with (the (?:red|blue|yellow|green) (?:block|bowl)) ((?:on|in|at) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)\b))"),
+       "$1, and put $2 $3",
+       {" with "}},
+      // Who carries what asks for nothing the goal does not: "; use the mobile robots for any
+      // that are in the living room", ", passing blocks between the rooms with the robots".
+      {Regex(
+           R"([,;] (?:and )?(?:use|using|employ|employing|with the help of) (?:the )?(?:mobile )?robots?\b[^.;]*)"),
+       "",
+       {"robot"}},
+      {Regex(
+           R"(,? (?:and )?(?:passing|handing|moving|carrying|ferrying|bringing|transferring|shuttling|pass|hand|put|move|carry|bring) (?:the )?(?:blocks|them|objects|things)? ?(?:between|across) (?:the )?rooms\b[^.;]*)"),
+       "",
+       {"rooms"}},
       // "..., with the yellow block stacked on the green one" said last: a stack of its own
       // (the clause before may send the two to a room).
       {Regex(
@@ -579,6 +627,38 @@ const std::vector<Rewrite>& sentence_rewrites() {
            R"((^|[.;:] )(?:start|begin) with (the (?:red|blue|yellow|green) (?:block|bowl))[:,] (?:it|this one|that one) )"),
        "$1$2 ",
        {"start with", "begin with"}},
+      // Taking the place of another object: "have the yellow block take the spot that the blue
+      // block occupies (at the moment)", "the red block should take over the place of the green
+      // block", "let the blue block take the green block's position": where the other is now.
+      {Regex(
+           R"(\b(?:(?:have|let|make|get) )?(the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |will |is to |needs to |has to |can )?(?:take over|takes over|take|takes|occupy|occupies|fill|fills|move into|moves into|move to|moves to|go to|goes to|get|gets) (?:the (?:spot|place|position|location|square)(?: (?:that|which))? (the (?:red|blue|yellow|green) (?:block|bowl)) (?:occupies|is occupying|is on|is in|is at|sits on|sits in|sits at|stands on|stands at|takes up|is taking up|holds|has)|the (?:spot|place|position|location|square) (?:of|held by|occupied by|taken by) (the (?:red|blue|yellow|green) (?:block|bowl))|(the (?:red|blue|yellow|green) (?:block|bowl))'s (?:spot|place|position|location|square))(?: (?:now|currently|right now|at the moment|at present|to begin with|at the start))?\b)"),
+       "put $1 where $2$3$4 is now",
+       {"spot", "place", "position", "location", "square"}},
+      // "on the spot that the blue block occupies": where it is now.
+      {Regex(
+           R"(\b(?:on|in|at|to|into|onto) the (?:spot|place|position|location|square) (?:that|which) (the (?:red|blue|yellow|green) (?:block|bowl)) (?:occupies|is occupying|takes up|is taking up|holds|is on|sits on|stands on)(?: (?:now|currently|right now|at the moment|at present|to begin with|at the start))?\b)"),
+       "where $1 is now",
+       {"spot", "place", "position", "location", "square"}},
+      // "on the two bottom corners, green on the left and red on the right": each on the corner
+      // of that end ("the two left corners, red at the top and blue at the bottom").
+      {Regex(
+           R"(\b(the two (top|bottom) corners((?: of the (?:living room table|kitchen counter|table|counter))?)),? (?:with )?(?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|at|in|to) the (left|right)(?: side| one)?,? and (?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|at|in|to) the (left|right)(?: side| one)?\b)"),
+       "$1, the $4 block on the $2 $5 corner$3 and the $6 block on the $2 $7 corner$3",
+       {" corners"}},
+      {Regex(
+           R"(\b(the two (left|right) corners((?: of the (?:living room table|kitchen counter|table|counter))?)),? (?:with )?(?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|at|in|to) the (top|bottom)(?: side| one)?,? and (?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|at|in|to) the (top|bottom)(?: side| one)?\b)"),
+       "$1, the $4 block on the $5 $2 corner$3 and the $6 block on the $7 $2 corner$3",
+       {" corners"}},
+      // "the left bowl ... the right one": the noun of the place-named object before it.
+      {Regex(
+           R"(\b(the (?:left|right|top|bottom) (bowl|block)\b[^.;]*?\bthe (?:left|right|top|bottom)) one\b)"),
+       "$1 $2",
+       {" one"}},
+      // "and have the blue block end up in the living room": the block as the subject.
+      {Regex(
+           R"(\b(?:have|let|make|get) (the (?:red|blue|yellow|green) (?:block|bowl)) (end up|stay|remain) (in|on|at) the\b)"),
+       "$1 should $2 $3 the",
+       {"end up", "stay", "remain"}},
       // "the other two" without a noun: the other blocks, counted.
       {Regex(
            R"(\bthe (other|remaining) (two|three)\b(?! (?:blocks?|bowls?|corners?|sides?|ones?|spots?)\b))"),
@@ -809,8 +889,10 @@ std::vector<std::string> tokens_of(const std::string& text) {
 std::string joined(const std::vector<std::string>& tokens) {
   std::string out;
   for (const auto& t : tokens) {
-    const bool tight = t == "," || t == "." || t == ";" || t == ":" || t == "?" || t == "!";
-    if (!out.empty() && !tight) out += ' ';
+    // The marks of a phrase not understood (reading::ungrounded) hold their phrase tight.
+    const bool tight = t == "," || t == "." || t == ";" || t == ":" || t == "?" || t == "!" ||
+                       t == "\x02";
+    if (!out.empty() && !tight && out.back() != '\x01') out += ' ';
     out += t;
   }
   return out;
@@ -844,6 +926,24 @@ const std::set<std::string>& relation_words_read() {
 std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
   std::string s = lowered;
   std::smatch m;
+  // "the blocks that are the colours of a blueberry and of a sunflower": both, each by the
+  // colour of its thing (left as it is when the lexicon gives one of them no colour).
+  if (s.find("colours of") != std::string::npos || s.find("colors of") != std::string::npos) {
+    static const Regex described_pair(
+        R"(\b(?:the|both|the two) (blocks|cubes|bricks|boxes|bowls|ones) (?:that|which) (?:are|have) the colou?rs of (?:(?:the|a|an|ripe|fresh|clear) )*([a-z]+) and (?:of )?(?:(?:the|a|an|ripe|fresh|clear) )*([a-z]+)\b)");
+    std::string done;
+    for (int guard = 0; guard < 4 && std::regex_search(s, m, described_pair); ++guard) {
+      const std::string kind = m[1] == "bowls" ? "bowl" : "block";
+      const std::string first = lexicon.colour_of_thing(m[2]);
+      const std::string second = lexicon.colour_of_thing(m[3]);
+      done += m.prefix().str() + (first.empty() || second.empty() || first == second
+                                      ? m.str()
+                                      : "the " + first + " " + kind + " and the " + second + " " +
+                                            kind);
+      s = m.suffix().str();
+    }
+    s = done + s;
+  }
   // "the block that is (has, shares) the colour of (a) lemon", "the block with the colour of
   // grass", "the block coloured like the sky"; by resemblance, which can only be the colour of a
   // block ("the block that looks like a banana", "the block resembling the sky"): a thing the
@@ -1066,6 +1166,56 @@ std::string resolve_introduced_stacks(std::string s) {
   return m.prefix().str() + m[1].str() + out + rest;
 }
 
+/// "find the blue block and the yellow block. put the first of them on S and the second on T":
+/// a pair the text introduces to be referred to by its order ("the first (one) of them", "the
+/// second", "the former", "the latter"); the introducing sentence says nothing else. Left as it
+/// is (not understood) when nothing later refers to the pair.
+std::string resolve_ordinal_references(std::string s) {
+  if (s.find("first") == std::string::npos && s.find("former") == std::string::npos) return s;
+  static const Regex introduced(
+      R"((^|[.;:] )(?:find|locate|pick out|look at|consider|take note of|note|there are|you will see|you see|here are|put|take|pick|gather|grab|get)(?: out| up)? (the (?:red|blue|yellow|green) (?:block|bowl)) and (the (?:red|blue|yellow|green) (?:block|bowl))(?: on the table)?[.;:] )");
+  static const Regex ordinal(
+      R"(\bthe (first|second|former|latter)(?: one)?(?: of them| of the two| of those| of these)?(?= (?:on|in|at|to|into|goes|go|should|must|will|is|needs|ends)\b|,|;|\.|$))");
+  std::smatch m;
+  if (!std::regex_search(s, m, introduced)) return s;
+  const std::string first = m[2], second = m[3];
+  std::string rest = m.suffix().str();
+  std::string out;
+  bool referred = false;
+  std::smatch o;
+  while (std::regex_search(rest, o, ordinal)) {
+    const bool is_first = o[1] == "first" || o[1] == "former";
+    out += o.prefix().str() + (is_first ? first : second);
+    rest = o.suffix().str();
+    referred = true;
+  }
+  if (!referred) return s;
+  return m.prefix().str() + m[1].str() + out + rest;
+}
+
+/// "put the green block on the red block and make sure the pair ends up in the kitchen": a pair
+/// (stack, tower) that ends up somewhere is where its base goes, the block the latest "put/stack
+/// A on B" before it names as B. Left as it is (not understood) without such a clause.
+std::string resolve_pair_of_a_stack(std::string s) {
+  if (!contains_any(s, {"the pair", "the stack", "the tower", "the pile", "both of them",
+                        "the two of them"}))
+    return s;
+  static const Regex pair(
+      R"(\b(?:the pair|the stack|the tower|the pile|the two of them|both of them)(?= (?:ends? up|should end up|must end up|needs to end up|has to end up|goes|go|should go|must go|stays?|should stay|remains?) (?:on|in|at|to) the\b))");
+  static const Regex on_base(
+      R"(\b(?:put|stack|place|set|pile|move) the (?:red|blue|yellow|green) block on (the (?:red|blue|yellow|green) block)\b)");
+  std::smatch m;
+  for (int guard = 0; guard < 4 && std::regex_search(s, m, pair); ++guard) {
+    const std::string before = m.prefix().str();
+    std::string base;
+    for (RegexIterator it(before.begin(), before.end(), on_base), e; it != e; ++it)
+      base = (*it)[1].str();
+    if (base.empty()) break;
+    s = before + base + m.suffix().str();
+  }
+  return s;
+}
+
 }  // namespace
 
 std::string normalize_instruction(const std::string& text, const Lexicon& lexicon) {
@@ -1098,8 +1248,10 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   s = rewritten(s, with_temperature);
   for (const auto& rewrite : framing_words()) s = rewritten(s, rewrite);
   s = lexical_pass(s, lexicon);
+  s = resolve_ordinal_references(s);
   for (const auto& rewrite : split_place_lists()) s = rewritten(s, rewrite);
   for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);
+  s = resolve_pair_of_a_stack(s);
   for (const auto& rewrite : sentence_rewrites()) s = rewritten(s, rewrite);
   s = resolve_area_pronouns(s);
   s = resolve_introduced_stacks(s);
