@@ -144,6 +144,12 @@ std::string resolve_choices(std::string s, const TextWorld& world) {
     const std::string of = m[4];
     const std::string area =
         of.empty() ? "" : area_named(world, of.substr(std::strlen(" of the ")));
+    // An area the world does not have ("a corner of the kitchen counter" with no kitchen) is
+    // not understood, never a corner of another area.
+    if (!of.empty() && area.empty()) {
+      s = m.prefix().str() + ungrounded(m[0].str()) + m.suffix().str();
+      break;
+    }
     const std::string spot = chosen_spot(candidates, m[1], s, world, area);
     s = m.prefix().str() + "the " + m[1].str() + " " + m[2].str() + " the " + spot + of +
         m.suffix().str();
@@ -785,9 +791,10 @@ std::string resolve_level_lists(std::string s) {
     std::string spelled;
     for (std::size_t k = 0; k < found.size(); ++k) spelled += (k ? ", " : "") + colours[found[k]];
     // An object said after the levels with a place of its own ("...: red below, blue above, and
-    // the green block on the left side") is a placement of its own, not another level.
+    // the green block on the left side") is a placement of its own, not another level; its own
+    // first place phrase must be that place ("the blue one on them in the middle" is a level).
     static const Regex separate_placement(
-        R"(^(?:,? and |, )(?=(?:the )?(?:red|blue|yellow|green) (?:block|bowl|one)\b[^.;:]*?\b(?:on|in|at|to) the (?:)" +
+        R"(^(?:,? and |, )(?=(?:the )?(?:red|blue|yellow|green) (?:block|bowl|one)\b(?:(?! (?:on|in|at|to|onto|into|of|above|below|under|beneath|over|atop|with|them|it)\b) [^ .;:,]+)*? (?:on|in|at|to) the (?:)" +
         kSpotAlternatives + R"(|(?:(?:red|blue|yellow|green) )?bowl)\b))");
     std::string rest = m.suffix().str();
     if (std::smatch after; std::regex_search(rest, after, separate_placement))

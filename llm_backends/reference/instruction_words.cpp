@@ -43,6 +43,12 @@ const std::vector<Rewrite>& split_place_lists() {
   return table;
 }
 
+/// The rest of a clause that only says who carries: words up to the clause's end, none an
+/// object, a place, a pronoun of objects or an order ("for whatever is needed", "with the
+/// mobile robots", "for any that are in the living room").
+const std::string kCarrierTail =
+    R"((?:(?! (?:to|put|place|set|move|stack|carry|bring|take|pick|red|blue|yellow|green|blocks?|bowls?|ones?|it|them|they|everything|corners?|sides?|middle|top|bottom|left|right|handover|table|counter)\b) [^ .;,]+)*(?= *(?:$|[.;,])))";
+
 /// What frames an instruction rather than says it, on the lower-case text before the lexical
 /// pass: list markers of steps ("1.", "(2)", "3)", "step 4:", "- "), questions and exclamations
 /// as sentences, polite and indirect openers ("could you please", "would you mind", "go ahead
@@ -58,11 +64,12 @@ const std::vector<Rewrite>& framing_words() {
        "$1.",
        {"?"}},
       // A question about the scene ("is the blue block on the middle?", "where does the red
-      // block go?") orders nothing: marked, it is not understood. A request said as a question
-      // ("could you put ...?", "do you mind putting ...?", "is it possible to put ...?",
-      // "how about putting ...?") is one of the openers below.
+      // block go?") orders nothing: marked, it is dropped beside orders (without_questions) and
+      // is not understood alone; "have the green block on S?" is a causative order. A request
+      // said as a question ("could you put ...?", "do you mind putting ...?", "is it possible
+      // to put ...?", "how about putting ...?") is one of the openers below.
       {Regex(
-           R"((^|[.;:!?] *)((?:(?:is|are|was|were|does|do|did|has|have|had)(?:n't)?(?! (?:it possible|it (?:ok|okay|fine|alright|all right) if|there any chance|you (?:mind|think you|able)|you want to|we)\b)|where|what(?! about\b)|which|why|who|whose|when|how(?! about\b)) [^.;:!?]*?) *\?+)"),
+           R"((^|[.;:!?] *)((?:(?:(?:is|are|was|were|does|do|did|has|had)(?:n't)?|have(?:n't)?(?= (?:you|we|they|i)\b| [^.;:!?]*\bbeen\b))(?! (?:it possible|it (?:ok|okay|fine|alright|all right) if|there any chance|you (?:mind|think you|able)|you want to|we)\b)|where|what(?! about\b)|which|why|who|whose|when|how(?! about\b)) [^.;:!?]*?) *\?+)"),
        "$1\x01$2\x02.",
        {"?"}},
       {Regex(R"([?!]+)"), ".", {"?", "!"}},
@@ -582,13 +589,17 @@ const std::vector<Rewrite>& sentence_rewrites() {
        "$1, and put $2 $3",
        {" with "}},
       // Who carries what asks for nothing the goal does not: "; use the mobile robots for any
-      // that are in the living room", ", passing blocks between the rooms with the robots".
+      // that are in the living room", ", passing blocks between the rooms with the robots". Only
+      // a phrase that names no object, no place and no order is dropped ("and use the robot arm
+      // to put the green block on S" is an order; "so that the blue block ends on S" is left).
       {Regex(
-           R"([,;] (?:and )?(?:use|using|employ|employing|with the help of) (?:the )?(?:mobile )?robots?\b[^.;]*)"),
+           R"([,;] (?:and )?(?:use|using|employ|employing|with the help of) (?:the )?(?:mobile )?robots?\b)" +
+           kCarrierTail),
        "",
        {"robot"}},
       {Regex(
-           R"(,? (?:and )?(?:passing|handing|moving|carrying|ferrying|bringing|transferring|shuttling|pass|hand|put|move|carry|bring) (?:the )?(?:blocks|them|objects|things)? ?(?:between|across) (?:the )?rooms\b[^.;]*)"),
+           R"(,? (?:and )?(?:passing|handing|moving|carrying|ferrying|bringing|transferring|shuttling|pass|hand|put|move|carry|bring) (?:the )?(?:blocks|them|objects|things)? ?(?:between|across) (?:the )?rooms\b)" +
+           kCarrierTail),
        "",
        {"rooms"}},
       // "..., with the yellow block stacked on the green one" said last: a stack of its own
@@ -1138,6 +1149,37 @@ std::string resolve_introduced_stacks(std::string s) {
   return m.prefix().str() + m[1].str() + out + rest;
 }
 
+/// The text without its questions about the scene (marked by framing_words) when it says
+/// something else: they order nothing. "it" at the start of the sentence after a question that
+/// names one object is that object ("is the red block on the middle? put it on S"). A text of
+/// questions alone is kept as it is (not understood).
+std::string without_questions(const std::string& s) {
+  static const Regex question(R"(\x01([^\x01\x02]*)\x02\. *)");
+  static const Regex object(R"(\bthe (?:red|blue|yellow|green) (?:block|bowl)\b)");
+  static const Regex first_it(R"(^([^.;]*?)\bit\b)");
+  std::string out;
+  std::string named;  // the one object of the question just dropped
+  auto at = s.cbegin();
+  for (RegexIterator it(s.begin(), s.end(), question), e; it != e; ++it) {
+    std::string before(at, (*it)[0].first);
+    if (!named.empty())
+      before = std::regex_replace(before, first_it, "$1" + named,
+                                  std::regex_constants::format_first_only);
+    out += before;
+    const std::string asked = (*it)[1].str();
+    RegexIterator objects(asked.begin(), asked.end(), object);
+    named = std::distance(objects, RegexIterator()) == 1 ? objects->str() : "";
+    at = (*it)[0].second;
+  }
+  if (at == s.cbegin()) return s;
+  std::string rest(at, s.cend());
+  if (!named.empty())
+    rest =
+        std::regex_replace(rest, first_it, "$1" + named, std::regex_constants::format_first_only);
+  out += rest;
+  return out.find_first_of("abcdefghijklmnopqrstuvwxyz") == std::string::npos ? s : out;
+}
+
 }  // namespace
 
 std::string normalize_instruction(const std::string& text, const Lexicon& lexicon) {
@@ -1169,7 +1211,7 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
       {"warm", "cool"}};
   s = rewritten(s, with_temperature);
   for (const auto& rewrite : framing_words()) s = rewritten(s, rewrite);
-  s = lexical_pass(s, lexicon);
+  s = without_questions(lexical_pass(s, lexicon));
   for (const auto& rewrite : split_place_lists()) s = rewritten(s, rewrite);
   for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);
   for (const auto& rewrite : sentence_rewrites()) s = rewritten(s, rewrite);

@@ -1164,7 +1164,6 @@ TEST(InstructionReading, AStackTheTextIntroducesAndLevelsSaidInASentenceOfTheirO
       "yellow block -> middle\ngreen block -> yellow block\nred block -> green block\n");
 }
 
-
 TEST(InstructionReading, TheFramingAndLevelRewritesLeaveOrdinarySentencesAsTheyWere) {
   // The verb "stack" builds no tower a sentence of levels could describe, and "at the bottom
   // side" is a place: each block goes where it is sent (was folded into one four-block tower).
@@ -1195,8 +1194,20 @@ TEST(InstructionReading, QuestionsAboutTheSceneAreNoOrdersButRequestsSaidAsQuest
   // A question about where things are asks for nothing: not understood (was read as the order).
   EXPECT_TRUE(reading("Are the red and blue blocks on the left side?")
                   .starts_with("error: I do not understand 'are the red"));
-  EXPECT_TRUE(reading("Does the green block sit on the middle? Then move it to the top side.")
-                  .starts_with("error: I do not understand 'does the green block sit"));
+  EXPECT_TRUE(reading("Have you put the red block on the middle?")
+                  .starts_with("error: I do not understand 'have you put"));
+  // Beside orders a question is dropped, and "it" after it is the object it names (the whole
+  // instruction was not understood).
+  EXPECT_EQ(reading("Does the green block sit on the middle? Then move it to the top side."),
+            "green block -> top side\n");
+  EXPECT_EQ(reading("Is the red block on the middle? Put it on the top left corner."),
+            "red block -> top left corner\n");
+  EXPECT_EQ(reading("Is the yellow block on the top side? Move the red block to the middle."),
+            "red block -> middle\n");
+  // "have X on S?" is a causative order, not a question.
+  EXPECT_EQ(reading("Put the red block on the middle. Have the green block on the top left "
+                    "corner?"),
+            "red block -> middle\ngreen block -> top left corner\n");
   // Requests said as questions, and a question that closes the order.
   EXPECT_EQ(reading("Is it possible to set the green block on the middle?"),
             "green block -> middle\n");
@@ -1266,6 +1277,27 @@ TEST(InstructionReading, CornersNamedByTheirEndAndOrdersThatSayWhoCarries) {
             "green block -> top side\n");
 }
 
+TEST(InstructionReading, WhoCarriesIsDroppedButNeverAnOrderAnObjectOrAPlaceWithIt) {
+  // The order after "use the robot arm to" is read (was dropped with the rest of the clause).
+  EXPECT_EQ(reading("Put the red block on the middle, and use the robot arm to put the green block "
+                    "on the top left corner."),
+            "red block -> middle\ngreen block -> top left corner\n");
+  const TextWorld bowl = world(object("red bowl", "top left corner"));
+  EXPECT_EQ(reading("Put the red block on the middle, and use the mobile robot to carry the blue "
+                    "block to the red bowl.",
+                    bowl),
+            "red block -> middle\nblue block -> red bowl\n");
+  // An object the world does not have is still found (was dropped without an error).
+  EXPECT_TRUE(reading("Put the red block in the red bowl, and use the robots to put the blue block "
+                      "in the blue bowl.",
+                      bowl)
+                  .starts_with("error: the instruction mentions the blue bowl"));
+  EXPECT_EQ(reading("Put the green block on the middle, using the robot arm."),
+            "green block -> middle\n");
+  EXPECT_EQ(reading("Put the yellow block on the left side; use the mobile robots if needed."),
+            "yellow block -> left side\n");
+}
+
 /// Environment C: the living room table (red and yellow blocks) and the kitchen counter (blue and
 /// green blocks).
 TextWorld two_rooms() {
@@ -1329,6 +1361,17 @@ TEST(InstructionReading, AreasSaidByTheirRoomsAnyCornerOfAnAreaAndAPlaceSaidTwic
   EXPECT_EQ(reading_in_areas("Bring the blue block to the middle of the living room table, "
                              "handing blocks across the rooms with the mobile robots as needed."),
             "blue block -> living room table, middle\n");
+  // The stack after the carriers is kept (was lost), and a clause naming a block and a place
+  // is not dropped (was read as the first placement alone).
+  EXPECT_EQ(reading_in_areas("Move all the blocks to the kitchen counter, passing them between the "
+                             "rooms with the mobile robots, and stack the red block on the blue "
+                             "block."),
+            "blue block -> kitchen\nyellow block -> kitchen\ngreen block -> kitchen\nred block "
+            "-> blue block\n");
+  EXPECT_TRUE(reading_in_areas("Put the red block on the middle of the kitchen counter, and carry "
+                               "the blocks across the rooms so that the blue block ends on the top "
+                               "left corner of the kitchen counter.")
+                  .starts_with("error:"));
 }
 
 TEST(InstructionReading, TheEleventhRoundsRewritesLeaveOrdinarySentencesAsTheyWere) {
@@ -1346,6 +1389,23 @@ TEST(InstructionReading, TheEleventhRoundsRewritesLeaveOrdinarySentencesAsTheyWe
             "right corner bottom right corner bottom left corner\n");
   EXPECT_EQ(reading("Put the red block where the blue block is, and the blue block on the middle."),
             "red block -> right side\nblue block -> middle\n");
+}
+
+TEST(InstructionReading, AnObjectOnTopOfTheLevelsIsALevelAndAnAreaTheWorldLacksIsNotUnderstood) {
+  // "the blue one on top of them in the middle" is the top level (was a second block on red).
+  EXPECT_EQ(reading("Stack the red, yellow and blue blocks: red below, yellow above, and the blue "
+                    "one on top of them in the middle."),
+            "red block -> middle\nyellow block -> red block\nblue block -> yellow block\n");
+  EXPECT_EQ(reading("Stack the red and blue blocks: red below, blue above, and the green block on "
+                    "the left side."),
+            "blue block -> red block\ngreen block -> left side\n");
+  // Environment A has no kitchen counter (was a corner of the living room table).
+  EXPECT_TRUE(
+      reading("Put the blue block on a corner of the kitchen counter.").starts_with("error:"));
+  EXPECT_TRUE(reading("Put the blue block on any corner of the counter.").starts_with("error:"));
+  EXPECT_EQ(reading("Put the blue block on a corner."), "blue block -> top left corner\n");
+  EXPECT_EQ(reading("Put the blue block on any corner of the table."),
+            "blue block -> top left corner\n");
 }
 }  // namespace
 }  // namespace lipbench::llm::reference
