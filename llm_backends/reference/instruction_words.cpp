@@ -56,60 +56,68 @@ const std::string kCarrierTail =
 /// "when you are done"), closings ("that's all", "thanks"), contractions of "is"/"are" with
 /// "not", and "first" said after its clause.
 const std::vector<Rewrite>& framing_words() {
-  static const std::vector<Rewrite> table{
-      // Questions that close an order ("..., is that clear?", "ok?", "can you do that?") ask
-      // for nothing more.
-      {Regex(
-           R"((^|[.;:!?] *)(?:(?:is|was) (?:that|this|it) (?:clear|ok|okay|alright|all right|understood|fine|possible)|does (?:that|this) make sense|(?:got|get) (?:it|that)|ok|okay|alright|all right|understood|clear|(?:can|could|will|would) you do (?:that|this|it)(?: for me)?)(?: please)? *\?+)"),
-       "$1.",
-       {"?"}},
-      // A question about the scene ("is the blue block on the middle?", "where does the red
-      // block go?") orders nothing: marked, it is dropped beside orders (without_questions) and
-      // is not understood alone; "have the green block on S?" is a causative order. A request
-      // said as a question ("could you put ...?", "do you mind putting ...?", "is it possible
-      // to put ...?", "how about putting ...?") is one of the openers below.
-      {Regex(
-           R"((^|[.;:!?] *)((?:(?:(?:is|are|was|were|does|do|did|has|had)(?:n't)?|have(?:n't)?(?= (?:you|we|they|i)\b| [^.;:!?]*\bbeen\b))(?! (?:it possible|it (?:ok|okay|fine|alright|all right) if|there any chance|you (?:mind|think you|able)|you want to|we)\b)|where|what(?! about\b)|which|why|who|whose|when|how(?! about\b)) [^.;:!?]*?) *\?+)"),
-       "$1\x01$2\x02.",
-       {"?"}},
-      {Regex(R"([?!]+)"), ".", {"?", "!"}},
-      // List markers at the start of the text or of a sentence: "1. put ...", "(2) place ...",
-      // "3) stack ...", "step 4: move ...", "- put ...".
-      {Regex(
-           R"((^|[.;:] *)\s*(?:(?:step|stage) (?:[0-9]+|one|two|three|four|five|six)[.:)]?|\(?[0-9]+[.):]|\([0-9]+\)|\(?[a-f]\)|[-*\xe2\x80\xa2]+) +)"),
-       "$1 ",
-       {"step", "stage", "1", "2", "3", "4", "5", "6", "7", "8", "9", ")", "-", "*",
-        "\xe2\x80\xa2"}},
-      {Regex(R"(\b(is|are|was|were)n't\b)"), "$1 not", {"n't"}},
-      // "the corner straight above it": directly.
-      {Regex(R"(\bstraight (?=above|below|beneath|under|across|opposite|over|to the)\b)"),
-       "directly ",
-       {"straight "}},
-      // Closings that ask for nothing, at the end of a clause: "..., that's all", "thanks."
-      // ("the corner that is all the way to the right" is no closing).
-      {Regex(
-           R"((?:,|-+| -)? *\b(?:that's all|that is all|that's it|that is it|thanks|thank you|cheers)(?: very much)?\b(?: *[.;]| *$|(?= *,)))"),
-       ".",
-       {"all", "that's it", "that is it", "thank", "cheers"}},
-      // Polite and indirect openers of a clause: what follows is the order.
-      {Regex(
-           R"((^|[.;:,] *|\b(?:and|then) )(?:please |kindly |now |ok,? |okay,? |so,? )*(?:(?:could|can|would|will) you(?: please| kindly)?(?: mind| be so kind as to| be able to)?|do you mind|do you think you (?:could|can)(?: please)?|(?:is|would) it (?:be )?possible (?:for you )?to|(?:is|would) it (?:be )?(?:ok|okay|fine|alright|all right) if you|are you able to|is there any chance (?:that )?you (?:could|can)|how about|(?:i'd|i would|we'd|we would) like (?:you|it if you) to|i (?:want|need) you to|we (?:want|need) you to|you (?:should|need to|must|have to|are to|will need to)|go ahead and|let's|let us|(?:your|the) (?:job|task|goal|mission|assignment) (?:is|will be) to|(?:your|the) (?:job|task|goal|mission|assignment):|try to|be sure to|remember to|don't forget to|do not forget to|i'd like to ask you to|i'm asking you to|please) )"),
-       "$1",
-       {"you", "possible", "how about", "go ahead", "let", "job", "task", "goal", "mission",
-        "assignment", "try to", "sure to", "remember", "forget", "please"}},
-      // Openers of the final scene: "at the end, the red block should be ...", "when you are
-      // done, ...", "once finished, ...".
-      {Regex(
-           R"((^|[.;:] *)(?:at the end|in the end|by the end|at the finish|ultimately|eventually|when (?:you are|you're|you have|you've|it is|it's|everything is) (?:done|finished|through|complete)|once (?:you are|you're|you have|you've|it is|it's|everything is) (?:done|finished|through|complete)|when (?:done|finished)|once (?:done|finished))(?: (?:with|of) (?:this|it|the task|everything|all this))?,? (?!(?:of|with)\b))"),
-       "$1",
-       {"end", "finish", "ultimately", "eventually", "done", "through", "complete"}},
-      // "put the bowl on the top side first, and then ...": "first" after its clause orders
-      // nothing the order of the text does not.
-      {Regex(
-           R"(\b(sides?|corners?|middle|centre|center|edges?|table|counter|bowl|it|them|there) (?:first|firstly|first of all|to begin with|to start with)(?=(?:,? and then|,? then|,? and|,|;|\.| *$)))"),
-       "$1",
-       {"first", "to begin", "to start"}},
-  };
+  static const std::
+      vector<Rewrite>
+          table{
+              // Questions that close an order ("..., is that clear?", "ok?", "can you do that?")
+              // ask
+              // for nothing more.
+              {Regex(
+                   R"((^|[.;:!?] *)(?:(?:is|was) (?:that|this|it) (?:clear|ok|okay|alright|all right|understood|fine|possible)|does (?:that|this) make sense|(?:got|get) (?:it|that)|ok|okay|alright|all right|understood|clear|(?:can|could|will|would) you do (?:that|this|it)(?: for me)?)(?: please)? *\?+)"),
+               "$1.",
+               {"?"}},
+              // A question about the scene ("is the blue block on the middle?", "where does the red
+              // block go?") orders nothing: marked, it is dropped beside orders (without_questions)
+              // and
+              // is not understood alone; "have the green block on S?" is a causative order. A
+              // request
+              // said as a question ("could you put ...?", "do you mind putting ...?", "is it
+              // possible
+              // to put ...?", "how about putting ...?") is one of the openers below.
+              {Regex(
+                   R"((^|[.;:!?] *)((?:(?:(?:is|are|was|were|does|do|did|has|had)(?:n't)?|have(?:n't)?(?= (?:you|we|they|i)\b| [^.;:!?]*\bbeen\b))(?! (?:it possible|it (?:ok|okay|fine|alright|all right) if|there any chance|you (?:mind|think you|able)|you want to|we)\b)|where|what(?! about\b)|which|why|who|whose|when|how(?! about\b)) [^.;:!?]*?) *(?=\?))"),
+               "$1\x01$2\x02",
+               {"?"}},
+              {Regex(R"([?!]+)"), ".", {"?", "!"}},
+              // List markers at the start of the text or of a sentence: "1. put ...", "(2) place
+              // ...",
+              // "3) stack ...", "step 4: move ...", "- put ...".
+              {Regex(
+                   R"((^|[.;:] *)\s*(?:(?:step|stage) (?:[0-9]+|one|two|three|four|five|six)[.:)]?|\(?[0-9]+[.):]|\([0-9]+\)|\(?[a-f]\)|[-*\xe2\x80\xa2]+) +)"),
+               "$1 ",
+               {"step", "stage", "1", "2", "3", "4", "5", "6", "7", "8", "9", ")", "-", "*",
+                "\xe2\x80\xa2"}},
+              {Regex(R"(\b(is|are|was|were)n't\b)"), "$1 not", {"n't"}},
+              // "the corner straight above it": directly.
+              {Regex(R"(\bstraight (?=above|below|beneath|under|across|opposite|over|to the)\b)"),
+               "directly ",
+               {"straight "}},
+              // Closings that ask for nothing, at the end of a clause: "..., that's all", "thanks."
+              // ("the corner that is all the way to the right" is no closing).
+              {Regex(
+                   R"((?:,|-+| -)? *\b(?:that's all|that is all|that's it|that is it|thanks|thank you|cheers)(?: very much)?\b(?: *[.;]| *$|(?= *,)))"),
+               ".",
+               {"all", "that's it", "that is it", "thank", "cheers"}},
+              // Polite and indirect openers of a clause: what follows is the order.
+              {Regex(
+                   R"((^|[.;:,] *|\b(?:and|then) )(?:please |kindly |now |ok,? |okay,? |so,? )*(?:(?:could|can|would|will) you(?: please| kindly)?(?: mind| be so kind as to| be able to)?|do you mind|do you think you (?:could|can)(?: please)?|(?:is|would) it (?:be )?possible (?:for you )?to|(?:is|would) it (?:be )?(?:ok|okay|fine|alright|all right) if you|are you able to|is there any chance (?:that )?you (?:could|can)|how about|(?:i'd|i would|we'd|we would) like (?:you|it if you) to|i (?:want|need) you to|we (?:want|need) you to|you (?:should|need to|must|have to|are to|will need to)|go ahead and|let's|let us|(?:your|the) (?:job|task|goal|mission|assignment) (?:is|will be) to|(?:your|the) (?:job|task|goal|mission|assignment):|try to|be sure to|remember to|don't forget to|do not forget to|i'd like to ask you to|i'm asking you to|please) )"),
+               "$1",
+               {"you", "possible", "how about", "go ahead", "let", "job", "task", "goal", "mission",
+                "assignment", "try to", "sure to", "remember", "forget", "please"}},
+              // Openers of the final scene: "at the end, the red block should be ...", "when you
+              // are
+              // done, ...", "once finished, ...".
+              {Regex(
+                   R"((^|[.;:] *)(?:at the end|in the end|by the end|at the finish|ultimately|eventually|when (?:you are|you're|you have|you've|it is|it's|everything is) (?:done|finished|through|complete)|once (?:you are|you're|you have|you've|it is|it's|everything is) (?:done|finished|through|complete)|when (?:done|finished)|once (?:done|finished))(?: (?:with|of) (?:this|it|the task|everything|all this))?,? (?!(?:of|with)\b))"),
+               "$1",
+               {"end", "finish", "ultimately", "eventually", "done", "through", "complete"}},
+              // "put the bowl on the top side first, and then ...": "first" after its clause orders
+              // nothing the order of the text does not.
+              {Regex(
+                   R"(\b(sides?|corners?|middle|centre|center|edges?|table|counter|bowl|it|them|there) (?:first|firstly|first of all|to begin with|to start with)(?=(?:,? and then|,? then|,? and|,|;|\.| *$)))"),
+               "$1",
+               {"first", "to begin", "to start"}},
+          };
   return table;
 }
 
@@ -891,8 +899,8 @@ std::string joined(const std::vector<std::string>& tokens) {
   std::string out;
   for (const auto& t : tokens) {
     // The marks of a phrase not understood (reading::ungrounded) hold their phrase tight.
-    const bool tight = t == "," || t == "." || t == ";" || t == ":" || t == "?" || t == "!" ||
-                       t == "\x02";
+    const bool tight =
+        t == "," || t == "." || t == ";" || t == ":" || t == "?" || t == "!" || t == "\x02";
     if (!out.empty() && !tight && out.back() != '\x01') out += ' ';
     out += t;
   }

@@ -1204,6 +1204,12 @@ TEST(InstructionReading, QuestionsAboutTheSceneAreNoOrdersButRequestsSaidAsQuest
             "red block -> top left corner\n");
   EXPECT_EQ(reading("Is the yellow block on the top side? Move the red block to the middle."),
             "red block -> middle\n");
+  EXPECT_EQ(reading("Put the red block on the middle. Is the blue block on the left side? Stack it "
+                    "on the red block."),
+            "red block -> middle\nblue block -> red block\n");
+  // Two questions in a row are both questions (the second was read as an order).
+  EXPECT_TRUE(reading("Where is the green block? Is the red block on the left side?")
+                  .starts_with("error: I do not understand 'where is the green block'"));
   // "have X on S?" is a causative order, not a question.
   EXPECT_EQ(reading("Put the red block on the middle. Have the green block on the top left "
                     "corner?"),
