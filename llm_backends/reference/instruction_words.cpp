@@ -43,6 +43,12 @@ const std::vector<Rewrite>& split_place_lists() {
   return table;
 }
 
+/// The rest of a clause that only says who carries: words up to the clause's end, none an
+/// object, a place, a pronoun of objects or an order ("for whatever is needed", "with the
+/// mobile robots", "for any that are in the living room").
+const std::string kCarrierTail =
+    R"((?:(?! (?:to|put|place|set|move|stack|carry|bring|take|pick|red|blue|yellow|green|blocks?|bowls?|ones?|it|them|they|everything|corners?|sides?|middle|top|bottom|left|right|handover|table|counter)\b) [^ .;,]+)*(?= *(?:$|[.;,])))";
+
 /// What frames an instruction rather than says it, on the lower-case text before the lexical
 /// pass: list markers of steps ("1.", "(2)", "3)", "step 4:", "- "), questions and exclamations
 /// as sentences, polite and indirect openers ("could you please", "would you mind", "go ahead
@@ -50,59 +56,68 @@ const std::vector<Rewrite>& split_place_lists() {
 /// "when you are done"), closings ("that's all", "thanks"), contractions of "is"/"are" with
 /// "not", and "first" said after its clause.
 const std::vector<Rewrite>& framing_words() {
-  static const std::vector<Rewrite> table{
-      // Questions that close an order ("..., is that clear?", "ok?", "can you do that?") ask
-      // for nothing more.
-      {Regex(
-           R"((^|[.;:!?] *)(?:(?:is|was) (?:that|this|it) (?:clear|ok|okay|alright|all right|understood|fine|possible)|does (?:that|this) make sense|(?:got|get) (?:it|that)|ok|okay|alright|all right|understood|clear|(?:can|could|will|would) you do (?:that|this|it)(?: for me)?)(?: please)? *\?+)"),
-       "$1.",
-       {"?"}},
-      // A question about the scene ("is the blue block on the middle?", "where does the red
-      // block go?") orders nothing: marked, it is not understood. A request said as a question
-      // ("could you put ...?", "do you mind putting ...?", "is it possible to put ...?",
-      // "how about putting ...?") is one of the openers below.
-      {Regex(
-           R"((^|[.;:!?] *)((?:(?:is|are|was|were|does|do|did|has|have|had)(?:n't)?(?! (?:it possible|it (?:ok|okay|fine|alright|all right) if|there any chance|you (?:mind|think you|able)|you want to|we)\b)|where|what(?! about\b)|which|why|who|whose|when|how(?! about\b)) [^.;:!?]*?) *\?+)"),
-       "$1\x01$2\x02.",
-       {"?"}},
-      {Regex(R"([?!]+)"), ".", {"?", "!"}},
-      // List markers at the start of the text or of a sentence: "1. put ...", "(2) place ...",
-      // "3) stack ...", "step 4: move ...", "- put ...".
-      {Regex(
-           R"((^|[.;:] *)\s*(?:(?:step|stage) (?:[0-9]+|one|two|three|four|five|six)[.:)]?|\(?[0-9]+[.):]|\([0-9]+\)|\(?[a-f]\)|[-*\xe2\x80\xa2]+) +)"),
-       "$1 ",
-       {"step", "stage", "1", "2", "3", "4", "5", "6", "7", "8", "9", ")", "-", "*",
-        "\xe2\x80\xa2"}},
-      {Regex(R"(\b(is|are|was|were)n't\b)"), "$1 not", {"n't"}},
-      // "the corner straight above it": directly.
-      {Regex(R"(\bstraight (?=above|below|beneath|under|across|opposite|over|to the)\b)"),
-       "directly ",
-       {"straight "}},
-      // Closings that ask for nothing, at the end of a clause: "..., that's all", "thanks."
-      // ("the corner that is all the way to the right" is no closing).
-      {Regex(
-           R"((?:,|-+| -)? *\b(?:that's all|that is all|that's it|that is it|thanks|thank you|cheers)(?: very much)?\b(?: *[.;]| *$|(?= *,)))"),
-       ".",
-       {"all", "that's it", "that is it", "thank", "cheers"}},
-      // Polite and indirect openers of a clause: what follows is the order.
-      {Regex(
-           R"((^|[.;:,] *|\b(?:and|then) )(?:please |kindly |now |ok,? |okay,? |so,? )*(?:(?:could|can|would|will) you(?: please| kindly)?(?: mind| be so kind as to| be able to)?|do you mind|do you think you (?:could|can)(?: please)?|(?:is|would) it (?:be )?possible (?:for you )?to|(?:is|would) it (?:be )?(?:ok|okay|fine|alright|all right) if you|are you able to|is there any chance (?:that )?you (?:could|can)|how about|(?:i'd|i would|we'd|we would) like (?:you|it if you) to|i (?:want|need) you to|we (?:want|need) you to|you (?:should|need to|must|have to|are to|will need to)|go ahead and|let's|let us|(?:your|the) (?:job|task|goal|mission|assignment) (?:is|will be) to|(?:your|the) (?:job|task|goal|mission|assignment):|try to|be sure to|remember to|don't forget to|do not forget to|i'd like to ask you to|i'm asking you to|please) )"),
-       "$1",
-       {"you", "possible", "how about", "go ahead", "let", "job", "task", "goal", "mission",
-        "assignment", "try to", "sure to", "remember", "forget", "please"}},
-      // Openers of the final scene: "at the end, the red block should be ...", "when you are
-      // done, ...", "once finished, ...".
-      {Regex(
-           R"((^|[.;:] *)(?:at the end|in the end|by the end|at the finish|ultimately|eventually|when (?:you are|you're|you have|you've|it is|it's|everything is) (?:done|finished|through|complete)|once (?:you are|you're|you have|you've|it is|it's|everything is) (?:done|finished|through|complete)|when (?:done|finished)|once (?:done|finished))(?: (?:with|of) (?:this|it|the task|everything|all this))?,? (?!(?:of|with)\b))"),
-       "$1",
-       {"end", "finish", "ultimately", "eventually", "done", "through", "complete"}},
-      // "put the bowl on the top side first, and then ...": "first" after its clause orders
-      // nothing the order of the text does not.
-      {Regex(
-           R"(\b(sides?|corners?|middle|centre|center|edges?|table|counter|bowl|it|them|there) (?:first|firstly|first of all|to begin with|to start with)(?=(?:,? and then|,? then|,? and|,|;|\.| *$)))"),
-       "$1",
-       {"first", "to begin", "to start"}},
-  };
+  static const std::
+      vector<Rewrite>
+          table{
+              // Questions that close an order ("..., is that clear?", "ok?", "can you do that?")
+              // ask
+              // for nothing more.
+              {Regex(
+                   R"((^|[.;:!?] *)(?:(?:is|was) (?:that|this|it) (?:clear|ok|okay|alright|all right|understood|fine|possible)|does (?:that|this) make sense|(?:got|get) (?:it|that)|ok|okay|alright|all right|understood|clear|(?:can|could|will|would) you do (?:that|this|it)(?: for me)?)(?: please)? *\?+)"),
+               "$1.",
+               {"?"}},
+              // A question about the scene ("is the blue block on the middle?", "where does the red
+              // block go?") orders nothing: marked, it is dropped beside orders (without_questions)
+              // and
+              // is not understood alone; "have the green block on S?" is a causative order. A
+              // request
+              // said as a question ("could you put ...?", "do you mind putting ...?", "is it
+              // possible
+              // to put ...?", "how about putting ...?") is one of the openers below.
+              {Regex(
+                   R"((^|[.;:!?] *)((?:(?:(?:is|are|was|were|does|do|did|has|had)(?:n't)?|have(?:n't)?(?= (?:you|we|they|i)\b| [^.;:!?]*\bbeen\b))(?! (?:it possible|it (?:ok|okay|fine|alright|all right) if|there any chance|you (?:mind|think you|able)|you want to|we)\b)|where|what(?! about\b)|which|why|who|whose|when|how(?! about\b)) [^.;:!?]*?) *(?=\?))"),
+               "$1\x01$2\x02",
+               {"?"}},
+              {Regex(R"([?!]+)"), ".", {"?", "!"}},
+              // List markers at the start of the text or of a sentence: "1. put ...", "(2) place
+              // ...",
+              // "3) stack ...", "step 4: move ...", "- put ...".
+              {Regex(
+                   R"((^|[.;:] *)\s*(?:(?:step|stage) (?:[0-9]+|one|two|three|four|five|six)[.:)]?|\(?[0-9]+[.):]|\([0-9]+\)|\(?[a-f]\)|[-*\xe2\x80\xa2]+) +)"),
+               "$1 ",
+               {"step", "stage", "1", "2", "3", "4", "5", "6", "7", "8", "9", ")", "-", "*",
+                "\xe2\x80\xa2"}},
+              {Regex(R"(\b(is|are|was|were)n't\b)"), "$1 not", {"n't"}},
+              // "the corner straight above it": directly.
+              {Regex(R"(\bstraight (?=above|below|beneath|under|across|opposite|over|to the)\b)"),
+               "directly ",
+               {"straight "}},
+              // Closings that ask for nothing, at the end of a clause: "..., that's all", "thanks."
+              // ("the corner that is all the way to the right" is no closing).
+              {Regex(
+                   R"((?:,|-+| -)? *\b(?:that's all|that is all|that's it|that is it|thanks|thank you|cheers)(?: very much)?\b(?: *[.;]| *$|(?= *,)))"),
+               ".",
+               {"all", "that's it", "that is it", "thank", "cheers"}},
+              // Polite and indirect openers of a clause: what follows is the order.
+              {Regex(
+                   R"((^|[.;:,] *|\b(?:and|then) )(?:please |kindly |now |ok,? |okay,? |so,? )*(?:(?:could|can|would|will) you(?: please| kindly)?(?: mind| be so kind as to| be able to)?|do you mind|do you think you (?:could|can)(?: please)?|(?:is|would) it (?:be )?possible (?:for you )?to|(?:is|would) it (?:be )?(?:ok|okay|fine|alright|all right) if you|are you able to|is there any chance (?:that )?you (?:could|can)|how about|(?:i'd|i would|we'd|we would) like (?:you|it if you) to|i (?:want|need) you to|we (?:want|need) you to|you (?:should|need to|must|have to|are to|will need to)|go ahead and|let's|let us|(?:your|the) (?:job|task|goal|mission|assignment) (?:is|will be) to|(?:your|the) (?:job|task|goal|mission|assignment):|try to|be sure to|remember to|don't forget to|do not forget to|i'd like to ask you to|i'm asking you to|please) )"),
+               "$1",
+               {"you", "possible", "how about", "go ahead", "let", "job", "task", "goal", "mission",
+                "assignment", "try to", "sure to", "remember", "forget", "please"}},
+              // Openers of the final scene: "at the end, the red block should be ...", "when you
+              // are
+              // done, ...", "once finished, ...".
+              {Regex(
+                   R"((^|[.;:] *)(?:at the end|in the end|by the end|at the finish|ultimately|eventually|when (?:you are|you're|you have|you've|it is|it's|everything is) (?:done|finished|through|complete)|once (?:you are|you're|you have|you've|it is|it's|everything is) (?:done|finished|through|complete)|when (?:done|finished)|once (?:done|finished))(?: (?:with|of) (?:this|it|the task|everything|all this))?,? (?!(?:of|with)\b))"),
+               "$1",
+               {"end", "finish", "ultimately", "eventually", "done", "through", "complete"}},
+              // "put the bowl on the top side first, and then ...": "first" after its clause orders
+              // nothing the order of the text does not.
+              {Regex(
+                   R"(\b(sides?|corners?|middle|centre|center|edges?|table|counter|bowl|it|them|there) (?:first|firstly|first of all|to begin with|to start with)(?=(?:,? and then|,? then|,? and|,|;|\.| *$)))"),
+               "$1",
+               {"first", "to begin", "to start"}},
+          };
   return table;
 }
 
@@ -582,13 +597,17 @@ const std::vector<Rewrite>& sentence_rewrites() {
        "$1, and put $2 $3",
        {" with "}},
       // Who carries what asks for nothing the goal does not: "; use the mobile robots for any
-      // that are in the living room", ", passing blocks between the rooms with the robots".
+      // that are in the living room", ", passing blocks between the rooms with the robots". Only
+      // a phrase that names no object, no place and no order is dropped ("and use the robot arm
+      // to put the green block on S" is an order; "so that the blue block ends on S" is left).
       {Regex(
-           R"([,;] (?:and )?(?:use|using|employ|employing|with the help of) (?:the )?(?:mobile )?robots?\b[^.;]*)"),
+           R"([,;] (?:and )?(?:use|using|employ|employing|with the help of) (?:the )?(?:mobile )?robots?\b)" +
+           kCarrierTail),
        "",
        {"robot"}},
       {Regex(
-           R"(,? (?:and )?(?:passing|handing|moving|carrying|ferrying|bringing|transferring|shuttling|pass|hand|put|move|carry|bring) (?:the )?(?:blocks|them|objects|things)? ?(?:between|across) (?:the )?rooms\b[^.;]*)"),
+           R"(,? (?:and )?(?:passing|handing|moving|carrying|ferrying|bringing|transferring|shuttling|pass|hand|put|move|carry|bring) (?:the )?(?:blocks|them|objects|things)? ?(?:between|across) (?:the )?rooms\b)" +
+           kCarrierTail),
        "",
        {"rooms"}},
       // "..., with the yellow block stacked on the green one" said last: a stack of its own
@@ -890,8 +909,8 @@ std::string joined(const std::vector<std::string>& tokens) {
   std::string out;
   for (const auto& t : tokens) {
     // The marks of a phrase not understood (reading::ungrounded) hold their phrase tight.
-    const bool tight = t == "," || t == "." || t == ";" || t == ":" || t == "?" || t == "!" ||
-                       t == "\x02";
+    const bool tight =
+        t == "," || t == "." || t == ";" || t == ":" || t == "?" || t == "!" || t == "\x02";
     if (!out.empty() && !tight && out.back() != '\x01') out += ' ';
     out += t;
   }
@@ -1171,7 +1190,7 @@ std::string resolve_introduced_stacks(std::string s) {
 /// second", "the former", "the latter"); the introducing sentence says nothing else. Left as it
 /// is (not understood) when nothing later refers to the pair.
 std::string resolve_ordinal_references(std::string s) {
-  if (s.find("first") == std::string::npos && s.find("former") == std::string::npos) return s;
+  if (!contains_any(s, {"first", "second", "former", "latter"})) return s;
   static const Regex introduced(
       R"((^|[.;:] )(?:find|locate|pick out|look at|consider|take note of|note|there are|you will see|you see|here are|put|take|pick|gather|grab|get)(?: out| up)? (the (?:red|blue|yellow|green) (?:block|bowl)) and (the (?:red|blue|yellow|green) (?:block|bowl))(?: on the table)?[.;:] )");
   static const Regex ordinal(
@@ -1216,6 +1235,37 @@ std::string resolve_pair_of_a_stack(std::string s) {
   return s;
 }
 
+/// The text without its questions about the scene (marked by framing_words) when it says
+/// something else: they order nothing. "it" at the start of the sentence after a question that
+/// names one object is that object ("is the red block on the middle? put it on S"). A text of
+/// questions alone is kept as it is (not understood).
+std::string without_questions(const std::string& s) {
+  static const Regex question(R"(\x01([^\x01\x02]*)\x02\. *)");
+  static const Regex object(R"(\bthe (?:red|blue|yellow|green) (?:block|bowl)\b)");
+  static const Regex first_it(R"(^([^.;]*?)\bit\b)");
+  std::string out;
+  std::string named;  // the one object of the question just dropped
+  auto at = s.cbegin();
+  for (RegexIterator it(s.begin(), s.end(), question), e; it != e; ++it) {
+    std::string before(at, (*it)[0].first);
+    if (!named.empty())
+      before = std::regex_replace(before, first_it, "$1" + named,
+                                  std::regex_constants::format_first_only);
+    out += before;
+    const std::string asked = (*it)[1].str();
+    RegexIterator objects(asked.begin(), asked.end(), object);
+    named = std::distance(objects, RegexIterator()) == 1 ? objects->str() : "";
+    at = (*it)[0].second;
+  }
+  if (at == s.cbegin()) return s;
+  std::string rest(at, s.cend());
+  if (!named.empty())
+    rest =
+        std::regex_replace(rest, first_it, "$1" + named, std::regex_constants::format_first_only);
+  out += rest;
+  return out.find_first_of("abcdefghijklmnopqrstuvwxyz") == std::string::npos ? s : out;
+}
+
 }  // namespace
 
 std::string normalize_instruction(const std::string& text, const Lexicon& lexicon) {
@@ -1247,7 +1297,7 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
       {"warm", "cool"}};
   s = rewritten(s, with_temperature);
   for (const auto& rewrite : framing_words()) s = rewritten(s, rewrite);
-  s = lexical_pass(s, lexicon);
+  s = without_questions(lexical_pass(s, lexicon));
   s = resolve_ordinal_references(s);
   for (const auto& rewrite : split_place_lists()) s = rewritten(s, rewrite);
   for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);
