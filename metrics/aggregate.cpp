@@ -34,10 +34,18 @@ CellStats aggregate(std::span<const TrialOutcome* const> outcomes,
   s.success_rate = success_rate(s.successes, s.trials);
   s.success_rate_ci = wilson_interval(s.successes, s.trials, options.z);
   s.spl = spl(spl_inputs);
-  s.spl_ci = bootstrap_mean_interval(spl_terms, options.bootstrap);
+  if (times.size() == spl_terms.size()) {
+    // Every trial succeeded: both bootstraps draw the same indexes, so one pass serves both.
+    const std::span<const double> series[] = {spl_terms, times};
+    const std::vector<Interval> intervals = bootstrap_mean_intervals(series, options.bootstrap);
+    s.spl_ci = intervals[0];
+    s.process_time_ci = intervals[1];
+  } else {
+    s.spl_ci = bootstrap_mean_interval(spl_terms, options.bootstrap);
+    if (!times.empty()) s.process_time_ci = bootstrap_mean_interval(times, options.bootstrap);
+  }
   if (!times.empty()) {
     s.process_time_s = mean(times);
-    s.process_time_ci = bootstrap_mean_interval(times, options.bootstrap);
     s.llm_time_s = mean(llm_times);
     s.makespan_s = mean(makespans);
   }

@@ -84,25 +84,71 @@ Interval wilson_interval(std::size_t successes, std::size_t trials, double z) {
 }
 
 Interval bootstrap_mean_interval(std::span<const double> values, const BootstrapOptions& options) {
-  if (values.empty()) throw std::invalid_argument("bootstrap_mean_interval: no values");
+  const std::span<const double> one[] = {values};
+  return bootstrap_mean_intervals(one, options).front();
+}
+
+std::vector<Interval> bootstrap_mean_intervals(std::span<const std::span<const double>> series,
+                                               const BootstrapOptions& options) {
+  if (series.empty() || series.front().empty()) {
+    throw std::invalid_argument("bootstrap_mean_interval: no values");
+  }
+  const std::size_t n = series.front().size();
+  for (const auto& values : series) {
+    if (values.size() != n) {
+      throw std::invalid_argument("bootstrap_mean_intervals: series of different lengths");
+    }
+  }
   if (options.resamples < 1) {
     throw std::invalid_argument("bootstrap_mean_interval: resamples must be at least 1");
   }
   if (!(options.confidence > 0 && options.confidence < 1)) {
     throw std::invalid_argument("bootstrap_mean_interval: confidence must be in (0, 1)");
   }
-  SplitMix64 rng(options.seed);
-  const std::size_t n = values.size();
-  const std::uint64_t limit = SplitMix64::rejection_limit(n);
-  std::vector<double> means(static_cast<std::size_t>(options.resamples));
-  for (double& m : means) {
-    double sum = 0;
-    for (std::size_t i = 0; i < n; ++i) sum += values[rng.below(n, limit)];
-    m = sum / static_cast<double>(n);
-  }
-  std::sort(means.begin(), means.end());
+  const auto resamples = static_cast<std::size_t>(options.resamples);
   const double tail = (1 - options.confidence) / 2;
-  return {quantile(means, tail), quantile(means, 1 - tail)};
+  std::vector<Interval> intervals(series.size());
+  // A series of equal finite values has one mean for every resample: its n equal terms added in the
+  // same order (any mix of +0 and -0 sums to +0), and the quantiles of equal means are that mean.
+  std::vector<std::size_t> drawn;  // the series whose resamples are drawn
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const auto& values = series[k];
+    const bool constant =
+        std::isfinite(values.front()) &&
+        std::all_of(values.begin(), values.end(), [&](double v) { return v == values.front(); });
+    if (!constant) {
+      drawn.push_back(k);
+      continue;
+    }
+    double sum = 0;
+    for (std::size_t i = 0; i < n; ++i) sum += values[i];
+    const double m = sum / static_cast<double>(n);
+    intervals[k] = {m, m};
+  }
+  if (drawn.empty()) return intervals;
+  SplitMix64 rng(options.seed);
+  const std::uint64_t limit = SplitMix64::rejection_limit(n);
+  // means[j * resamples + r]: resample r of the j-th drawn series; every series sums the values
+  // at the same drawn indexes, in the same order, as a call for it alone would.
+  std::vector<double> means(drawn.size() * resamples);
+  std::vector<double> sums(drawn.size());
+  for (std::size_t r = 0; r < resamples; ++r) {
+    std::fill(sums.begin(), sums.end(), 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint64_t at = rng.below(n, limit);
+      for (std::size_t j = 0; j < drawn.size(); ++j) sums[j] += series[drawn[j]][at];
+    }
+    for (std::size_t j = 0; j < drawn.size(); ++j) {
+      means[j * resamples + r] = sums[j] / static_cast<double>(n);
+    }
+  }
+  for (std::size_t j = 0; j < drawn.size(); ++j) {
+    std::vector<double> sorted(means.begin() + static_cast<std::ptrdiff_t>(j * resamples),
+                               means.begin() + static_cast<std::ptrdiff_t>((j + 1) * resamples));
+    std::sort(sorted.begin(), sorted.end());
+    intervals[drawn[j]] = {quantile(sorted, tail), quantile(sorted, 1 - tail)};
+  }
+  return intervals;
 }
 
 }  // namespace lipbench

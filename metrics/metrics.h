@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <vector>
 
 namespace lipbench {
 
@@ -56,5 +57,13 @@ struct BootstrapOptions {
 /// std::invalid_argument for no values or out-of-range options.
 Interval bootstrap_mean_interval(std::span<const double> values,
                                  const BootstrapOptions& options = {});
+
+/// bootstrap_mean_interval of each series, all of one length, in one pass: each resample's indexes
+/// are drawn once and serve every series (the intervals are those of one call per series). A
+/// series of equal values gives its mean as both bounds without drawing. Throws
+/// std::invalid_argument for no series, no values, series of different lengths or out-of-range
+/// options.
+std::vector<Interval> bootstrap_mean_intervals(std::span<const std::span<const double>> series,
+                                               const BootstrapOptions& options = {});
 
 }  // namespace lipbench

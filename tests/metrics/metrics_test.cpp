@@ -121,6 +121,64 @@ TEST(Bootstrap, OneResampleGivesItsMeanAsBothBounds) {
   EXPECT_DOUBLE_EQ(i.upper, 2.0);
 }
 
+TEST(Bootstrap, SeveralSeriesInOnePassGiveTheIntervalsOfOneCallEach) {
+  // Off any lattice, so that other draws would give other bounds; one series constant, one with
+  // signed zeros among equal values.
+  for (const std::size_t n : {1u, 2u, 7u, 60u, 333u}) {
+    std::vector<double> a, b, c(n, 0.8125), d;
+    for (std::size_t i = 0; i < n; ++i) {
+      a.push_back(std::sqrt(static_cast<double>(i) + 0.5));
+      b.push_back(std::sin(static_cast<double>(i) * 1.7) * 40.0 + 3.0);
+      d.push_back(i % 3 == 0 ? -0.0 : 0.0);
+    }
+    for (const std::uint64_t seed : {20240ull, 7ull}) {
+      BootstrapOptions options;
+      options.seed = seed;
+      const std::span<const double> series[] = {a, b, c, d};
+      const std::vector<Interval> joint = bootstrap_mean_intervals(series, options);
+      ASSERT_EQ(joint.size(), 4u);
+      for (std::size_t k = 0; k < 4; ++k) {
+        const Interval alone = bootstrap_mean_interval(series[k], options);
+        EXPECT_EQ(joint[k].lower, alone.lower) << n << " " << k;
+        EXPECT_EQ(joint[k].upper, alone.upper) << n << " " << k;
+      }
+    }
+  }
+  // The bounds of a and b as the single-series bootstrap gave them before the joint pass.
+  const double before[][4] = {
+      {0.70710678118654757, 0.70710678118654757, 3, 3},
+      {0.70710678118654757, 1.2247448713915889, 3, 42.666592418098745},
+      {1.3067428273743629, 2.1796157819162532, -14.392297669501197, 25.555169409251413},
+      {4.7082999173524662, 5.6337824920863433, -4.0399401035191804, 9.8397051641563102},
+      {11.692335033657331, 12.622463055592641, -0.050876345358600743, 6.072894501715222}};
+  std::size_t row = 0;
+  for (const std::size_t n : {1u, 2u, 7u, 60u, 333u}) {
+    std::vector<double> a, b;
+    for (std::size_t i = 0; i < n; ++i) {
+      a.push_back(std::sqrt(static_cast<double>(i) + 0.5));
+      b.push_back(std::sin(static_cast<double>(i) * 1.7) * 40.0 + 3.0);
+    }
+    const std::span<const double> series[] = {a, b};
+    const std::vector<Interval> joint = bootstrap_mean_intervals(series);
+    EXPECT_EQ(joint[0].lower, before[row][0]) << n;
+    EXPECT_EQ(joint[0].upper, before[row][1]) << n;
+    EXPECT_EQ(joint[1].lower, before[row][2]) << n;
+    EXPECT_EQ(joint[1].upper, before[row][3]) << n;
+    ++row;
+  }
+  // A constant series' interval is what 2000 drawn resamples give: its mean.
+  const std::vector<double> c(60, 0.1);
+  double sum = 0;
+  for (double v : c) sum += v;
+  const Interval point = bootstrap_mean_interval(c);
+  EXPECT_EQ(point.lower, sum / 60);
+  EXPECT_EQ(point.upper, sum / 60);
+  const std::vector<double> shorter(59, 0.1);
+  const std::span<const double> unequal[] = {c, shorter};
+  EXPECT_THROW(bootstrap_mean_intervals(unequal), std::invalid_argument);
+  EXPECT_THROW(bootstrap_mean_intervals({}), std::invalid_argument);
+}
+
 TEST(Bootstrap, RejectsBadInput) {
   EXPECT_THROW(bootstrap_mean_interval({}), std::invalid_argument);
   const std::vector<double> v = {1.0};
