@@ -131,15 +131,34 @@ std::vector<Interval> bootstrap_mean_intervals(std::span<const std::span<const d
   // means[j * resamples + r]: resample r of the j-th drawn series; every series sums the values
   // at the same drawn indexes, in the same order, as a call for it alone would.
   std::vector<double> means(drawn.size() * resamples);
-  std::vector<double> sums(drawn.size());
-  for (std::size_t r = 0; r < resamples; ++r) {
-    std::fill(sums.begin(), sums.end(), 0.0);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::uint64_t at = rng.below(n, limit);
-      for (std::size_t j = 0; j < drawn.size(); ++j) sums[j] += series[drawn[j]][at];
+  const double count = static_cast<double>(n);
+  if (drawn.size() <= 2) {
+    // One or two series (a cell's SPL and process time), summed in registers.
+    const double* a = series[drawn[0]].data();
+    const double* b = drawn.size() == 2 ? series[drawn[1]].data() : nullptr;
+    for (std::size_t r = 0; r < resamples; ++r) {
+      double sum_a = 0, sum_b = 0;
+      if (b) {
+        for (std::size_t i = 0; i < n; ++i) {
+          const std::uint64_t at = rng.below(n, limit);
+          sum_a += a[at];
+          sum_b += b[at];
+        }
+        means[resamples + r] = sum_b / count;
+      } else {
+        for (std::size_t i = 0; i < n; ++i) sum_a += a[rng.below(n, limit)];
+      }
+      means[r] = sum_a / count;
     }
-    for (std::size_t j = 0; j < drawn.size(); ++j) {
-      means[j * resamples + r] = sums[j] / static_cast<double>(n);
+  } else {
+    std::vector<double> sums(drawn.size());
+    for (std::size_t r = 0; r < resamples; ++r) {
+      std::fill(sums.begin(), sums.end(), 0.0);
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::uint64_t at = rng.below(n, limit);
+        for (std::size_t j = 0; j < drawn.size(); ++j) sums[j] += series[drawn[j]][at];
+      }
+      for (std::size_t j = 0; j < drawn.size(); ++j) means[j * resamples + r] = sums[j] / count;
     }
   }
   for (std::size_t j = 0; j < drawn.size(); ++j) {
