@@ -22,6 +22,11 @@ Result<Plan> parse_plan(const std::string& text, const std::string& source,
     // parse_error for bad syntax, out_of_range for a number such as 1e999.
     return fail(source + ": not valid JSON: " + e.what());
   }
+  return plan_from_json(doc, source, env);
+}
+
+Result<Plan> plan_from_json(const nlohmann::json& doc, const std::string& source,
+                            const Environment& env) {
   if (!doc.is_object()) return fail(source + ": expected a JSON object with \"steps\"");
   auto steps = doc.find("steps");
   if (steps == doc.end()) return fail(source + ": missing field \"steps\"");

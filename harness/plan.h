@@ -31,6 +31,9 @@ ExecutionMode parse_execution_mode(const std::string& text);
 /// Robots and skill names are checked against the environment. Errors name `source` (a file name)
 /// and the JSON path of the offending field, e.g. "plan.json: steps[2].robot1: ...".
 Result<Plan> parse_plan(const std::string& text, const std::string& source, const Environment& env);
+/// parse_plan of a document already parsed (the same checks and errors, without the text).
+Result<Plan> plan_from_json(const nlohmann::json& doc, const std::string& source,
+                            const Environment& env);
 
 /// Reads and parses a plan file; a missing or unreadable file is an error naming it.
 Result<Plan> load_plan_file(const std::string& path, const Environment& env);

@@ -183,7 +183,7 @@ void attach_cached_min_steps(Trial& t, MinStepsCache& cache, std::vector<std::st
   auto it = cache.records.find(t.id);
   if (it == cache.records.end() || it->second.fingerprint != t.fingerprint) return;
   auto plan =
-      parse_plan(json{{"steps", it->second.plan_json}}.dump(), cache.file + ": " + t.id, t.env);
+      plan_from_json(json{{"steps", it->second.plan_json}}, cache.file + ": " + t.id, t.env);
   if (plan) {
     it->second.plan = *plan;
     t.min_steps = it->second;

@@ -48,6 +48,27 @@ TEST(PlanFile, BadFilesGiveOneErrorNamingTheFileAndField) {
             "plan.json: steps[0].robot1: unknown object 'pink block'");
 }
 
+TEST(PlanFile, AParsedDocumentGivesThePlanOrErrorOfItsText) {
+  Environment env = testing::two_arm_table(true);
+  for (const std::string text :
+       {R"j({"steps": [{"robot1": "pick_and_place(red block, middle)", "robot2": "stay()"},
+                       {"mobile1": "transport(green block, shelf)"}]})j",
+        R"j([])j", R"j({})j", R"j({"steps": 3})j", R"j({"steps": [{"robot1": 5}]})j",
+        R"j({"steps": [{}, {"robot7": "stay()"}]})j",
+        R"j({"steps": [{"robot1": "pick_and_place(pink block, middle)"}]})j"}) {
+    const auto from_text = parse_plan(text, "plan.json", env);
+    const auto from_json = plan_from_json(nlohmann::json::parse(text), "plan.json", env);
+    ASSERT_EQ(static_cast<bool>(from_text), static_cast<bool>(from_json)) << text;
+    if (!from_text) {
+      EXPECT_EQ(from_json.error().message, from_text.error().message);
+      continue;
+    }
+    ASSERT_EQ(from_json->steps.size(), from_text->steps.size());
+    for (std::size_t i = 0; i < from_text->steps.size(); ++i)
+      EXPECT_EQ(from_json->steps[i], from_text->steps[i]) << text << " step " << i;
+  }
+}
+
 TEST(PlanFile, MissingFileIsAnErrorNamingIt) {
   Environment env = testing::two_arm_table();
   auto plan = load_plan_file("/nonexistent/plan.json", env);
