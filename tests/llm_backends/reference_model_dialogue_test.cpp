@@ -213,11 +213,9 @@ TEST_F(ReferenceModelTest, RocoPlacesNothingOnABlockTheFeedbackSaysIsInABowl) {
   const std::string stack = "pick_and_place(blue block, red block)";
   const std::string before = generate(*model, turn);
   EXPECT_NE(before.find("ACTION " + stack), std::string::npos) << before;
-  auto& system = turn.messages.at(0).content;
-  system.insert(system.find("[Current Chat]"),
-                occupied_feedback(stack,
-                                  "robot2: target red block is in a bowl and cannot be "
-                                  "stacked on"));
+  add_feedback_before_chat(turn, occupied_feedback(stack,
+                                                   "robot2: target red block is in a bowl and "
+                                                   "cannot be stacked on"));
   const std::string after = generate(*model, turn);
   EXPECT_EQ(after.find(stack), std::string::npos) << after;
 }
@@ -236,8 +234,7 @@ TEST_F(ReferenceModelTest, RocoToldThatNobodyActedReadsTheInstructionAgainWhenIt
   const std::string before = generate(*model, turn);
   EXPECT_NE(before.find("I do not see how we can make progress"), std::string::npos) << before;
   EXPECT_EQ(before.find(placed), std::string::npos) << before;
-  auto& system = turn.messages.at(0).content;
-  system.insert(system.find("[Current Chat]"), all_stayed_feedback({"robot1", "robot2"}));
+  add_feedback_before_chat(turn, all_stayed_feedback({"robot1", "robot2"}));
   const std::string after = generate(*model, turn);
   EXPECT_NE(after.find(placed), std::string::npos) << after;
   // It states the task as read again, for the later speakers to take up.

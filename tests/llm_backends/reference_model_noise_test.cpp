@@ -108,22 +108,33 @@ TEST(ReferenceModelNoise, ATaskStatedInTheDialogueIsTakenAsWrittenNotMisreadAgai
       << reply->texts.at(0);
 }
 
-TEST(ReferenceModelNoise, ReadingTheInstructionAgainCanMisreadItAgain) {
-  // The stated task moves the blue block, which neither arm may grasp: the team stayed. Told so,
-  // the speaker reads the instruction again; with every containment misread, the second reading
-  // misreads it too (its own draws), for every seed: the red block goes elsewhere than into the
-  // bowl, and that reading is stated.
-  const std::string world = env_a(
+// Environment A with two arms that grasp only red objects, the blocks on the sides and a blue bowl
+// in the middle; the instruction of the second-reading tests.
+std::string red_arms_and_a_blue_bowl() {
+  return env_a(
       blocks_on_sides() + object("blue bowl", "on living room table, middle", "robot1, robot2"),
       "red", "red");
+}
+constexpr char kIntoTheBowl[] = "Put the red block in the blue bowl.";
+
+// robot2's turn after robot1 stated a task (moving the blue block, which neither arm may grasp)
+// that led nowhere, told that the team cannot all stay: the turn that reads the instruction again.
+GenerateRequest turn_after_a_reading_that_led_nowhere() {
   const std::string stated =
       "[robot1]:\nI am robot1, a robot arm at the living room table; I can grasp only red "
       "objects. I do not see how we can make progress in this round.\nOur task, as I read it: "
       "put the blue block on the top left corner.\n";
   GenerateRequest turn =
-      roco_turn("robot2", world, "Put the red block in the blue bowl.", stated, true);
-  auto& system = turn.messages.at(0).content;
-  system.insert(system.find("[Current Chat]"), all_stayed_feedback({"robot1", "robot2"}));
+      roco_turn("robot2", red_arms_and_a_blue_bowl(), kIntoTheBowl, stated, true);
+  add_feedback_before_chat(turn, all_stayed_feedback({"robot1", "robot2"}));
+  return turn;
+}
+
+TEST(ReferenceModelNoise, ReadingTheInstructionAgainCanMisreadItAgain) {
+  // The stated task led nowhere and the team stayed. Told so, the speaker reads the instruction
+  // again; with every containment misread, the second reading misreads it too (its own draws),
+  // for every seed: the red block goes elsewhere than into the bowl, and that reading is stated.
+  const GenerateRequest turn = turn_after_a_reading_that_led_nowhere();
   const std::string into_bowl = "ACTION pick_and_place(red block, blue bowl)";
   const std::string clean = generate(*make_reference_model({}), turn);
   EXPECT_NE(clean.find(into_bowl), std::string::npos) << clean;
@@ -146,18 +157,9 @@ TEST(ReferenceModelNoise, TheSecondReadingDrawsApartFromTheFirst) {
   // At a containment-misread rate of one half, a speaker's first reading (no statement yet) and
   // a second reading (the stated task led nowhere and the team stayed) of the same instruction
   // misread for different seeds: the second reading's draws are its own, not the first's again.
-  const std::string world = env_a(
-      blocks_on_sides() + object("blue bowl", "on living room table, middle", "robot1, robot2"),
-      "red", "red");
-  const std::string instruction = "Put the red block in the blue bowl.";
-  const std::string nowhere =
-      "[robot1]:\nI am robot1, a robot arm at the living room table; I can grasp only red "
-      "objects. I do not see how we can make progress in this round.\nOur task, as I read it: "
-      "put the blue block on the top left corner.\n";
-  GenerateRequest second = roco_turn("robot2", world, instruction, nowhere, true);
-  auto& system = second.messages.at(0).content;
-  system.insert(system.find("[Current Chat]"), all_stayed_feedback({"robot1", "robot2"}));
-  const GenerateRequest first = roco_turn("robot2", world, instruction, "", true);
+  const GenerateRequest second = turn_after_a_reading_that_led_nowhere();
+  const GenerateRequest first =
+      roco_turn("robot2", red_arms_and_a_blue_bowl(), kIntoTheBowl, "", true);
   const std::string read_right = "\nOur task, as I read it: put the red block in the blue bowl.";
   int first_misread = 0, second_misread = 0, differ = 0;
   for (std::uint64_t seed = 1; seed <= 24; ++seed) {
@@ -331,9 +333,8 @@ TEST(ReferenceModelNoise, AContradictingTurnGivesNoRobotAnObjectTheFeedbackSaysA
     auto model = make_reference_model(o);
     GenerateRequest turn = roco_turn("mobile2", view, instruction, proposal, true,
                                      "robot1, robot2, robot3, mobile1, mobile2");
-    auto& system = turn.messages.at(0).content;
     auto before = model->generate(turn);
-    system.insert(system.find("[Current Chat]"), feedback);
+    add_feedback_before_chat(turn, feedback);
     auto after = model->generate(turn);
     ASSERT_TRUE(before.ok() && after.ok());
     EXPECT_NE(before->texts.at(0).find(exchanged), std::string::npos) << "seed " << seed << ":\n"
@@ -508,9 +509,8 @@ TEST(ReferenceModelNoise, AContradictingTurnGivesALoneSkillOnlyToARobotTheFeedba
     auto model = make_reference_model(o);
     GenerateRequest turn =
         roco_turn("robot2", env_b(), instruction, proposal, true, "robot1, robot2, mobile1");
-    auto& system = turn.messages.at(0).content;
     auto before = model->generate(turn);
-    system.insert(system.find("[Current Chat]"), feedback);
+    add_feedback_before_chat(turn, feedback);
     auto after = model->generate(turn);
     ASSERT_TRUE(before.ok() && after.ok());
     if (before->texts.at(0).find("NAME mobile1 ACTION pick_and_place") != std::string::npos)

@@ -252,6 +252,13 @@ inline GenerateRequest roco_turn(const std::string& agent, const std::string& vi
   return r;
 }
 
+// `turn` with `feedback` (an [Environment Feedback] block) written before its [Current Chat], where
+// RoCo's planner puts the previous round's feedback; the turn must have a chat.
+inline void add_feedback_before_chat(GenerateRequest& turn, const std::string& feedback) {
+  std::string& system = turn.messages.at(0).content;
+  system.insert(system.find("[Current Chat]"), feedback);
+}
+
 // The feasibility check's answer to a round that placed on an occupied spot, as RoCo's planner
 // writes it into the next prompt (planners/roco/roco_planner.cpp).
 inline std::string occupied_feedback(const std::string& action, const std::string& reason) {
