@@ -32,6 +32,7 @@ SETS = {
     "dev-blind-5": {"experiments": ["dev", "dev-c"], "suites": {"DQ", "DCQ"}},
     "dev-blind-6": {"experiments": ["dev", "dev-c"], "suites": {"DK", "DCK"}},
     "dev-blind-7": {"experiments": ["dev", "dev-c"], "suites": {"DM", "DCM"}},
+    "dev-blind-8": {"experiments": ["dev", "dev-c"], "suites": {"DN", "DCN"}},
 }
 
 
