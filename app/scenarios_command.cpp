@@ -9,6 +9,7 @@
 #include <algorithm>
 
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -18,6 +19,7 @@
 #include "scenarios/scenario.h"
 #include "util/durations.h"
 #include "util/strings.h"
+#include "util/text_file.h"
 
 namespace lipbench::app {
 
@@ -208,7 +210,41 @@ void print_missing_min_steps(const ScenarioCatalog& catalog,
       "files change):\n{}\n",
       catalog.min_steps_file(), lines.size(), trials.size(), join(lines, "\n"));
   std::cout << "To record them, put the files into the scenarios directory and run `lipbench "
-               "scenarios validate --update-min-steps`.\n";
+               "scenarios validate --update-min-steps FILE...` on them there (it writes only "
+               "their records).\n";
+}
+
+/// The current text of the catalog's min_steps.json; empty when there is none.
+std::string read_min_steps_text(const ScenarioCatalog& catalog) {
+  std::error_code ec;
+  if (!std::filesystem::exists(catalog.min_steps_file(), ec)) return "";
+  auto text = read_text_file(catalog.min_steps_file());
+  if (!text) throw std::runtime_error(text.error().message);
+  return std::move(*text);
+}
+
+/// Records the searched trials of `results` in min_steps.json, whose text was `current`, and
+/// says how many records that adds, changes and keeps; the file is not touched when nothing
+/// changes.
+void write_min_steps(const ScenarioCatalog& catalog, const std::vector<TrialValidation>& results,
+                     const std::string& current, bool remove_unknown) {
+  const std::string& file = catalog.min_steps_file();
+  auto update = update_min_steps_text(catalog, results, file, current, remove_unknown);
+  if (!update) throw std::runtime_error(update.error().message);
+  std::string counts = fmt::format("{} record{} added, {} changed, {} kept", update->added,
+                                   update->added == 1 ? "" : "s", update->changed, update->kept);
+  if (update->removed > 0) {
+    counts += fmt::format(", {} removed (their trials no longer exist)", update->removed);
+  }
+  if (update->text == current) {
+    std::cout << file << " unchanged: " << counts << "\n";
+    return;
+  }
+  std::ofstream out(file, std::ios::binary);
+  out << update->text;
+  out.close();
+  if (!out) throw std::runtime_error(file + ": cannot write");
+  std::cout << "wrote " << file << ": " << counts << "\n";
 }
 
 void validate(const ScenariosOptions& o) {
@@ -221,6 +257,18 @@ void validate(const ScenariosOptions& o) {
     throw ExitStatus{1};
   }
   const ScenarioCatalog& catalog = *loaded;
+  std::string min_steps_text;
+  if (o.update) {
+    // The file's layout is checked before the search, which may take minutes.
+    min_steps_text = read_min_steps_text(catalog);
+    auto check =
+        update_min_steps_text(catalog, {}, catalog.min_steps_file(), min_steps_text, false);
+    if (!check) {
+      std::cout << check.error().message << "\n";
+      std::cout << "min_steps.json not written\n";
+      throw ExitStatus{1};
+    }
+  }
   std::vector<const Trial*> trials;
   std::set<std::string> files;
   for (const auto& f : o.files) files.insert(f);
@@ -251,21 +299,7 @@ void validate(const ScenariosOptions& o) {
     if (errors > 0) {
       std::cout << "min_steps.json not written: fix the errors first\n";
     } else {
-      std::ofstream out(catalog.min_steps_file(), std::ios::binary);
-      if (!out) throw std::runtime_error(catalog.min_steps_file() + ": cannot write");
-      // One trial per line keeps the file readable and its diffs small.
-      nlohmann::json doc = min_steps_document(catalog, results);
-      nlohmann::json trials = doc["trials"];
-      doc.erase("trials");
-      std::string text = doc.dump(2);
-      text.erase(text.find_last_of('}'));
-      while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-      out << text << ",\n  \"trials\": [\n";
-      for (std::size_t i = 0; i < trials.size(); ++i) {
-        out << "    " << trials[i].dump() << (i + 1 < trials.size() ? ",\n" : "\n");
-      }
-      out << "  ]\n}\n";
-      std::cout << "wrote " << catalog.min_steps_file() << "\n";
+      write_min_steps(catalog, results, min_steps_text, o.files.empty());
     }
   }
   const double seconds =
@@ -319,7 +353,9 @@ void add_scenarios_command(CLI::App& program) {
                            "the scenarios directory (each replaces the document of the same name "
                            "or id)");
   validate_cmd->add_flag("--update-min-steps", options->update,
-                         "Write the recomputed l_i and reference plans to min_steps.json");
+                         "Record the l_i and reference plans of the validated trials in "
+                         "min_steps.json: new and changed records only, every other line kept as "
+                         "it is");
   dir_option(validate_cmd);
   validate_cmd->callback([options] { validate(*options); });
 }

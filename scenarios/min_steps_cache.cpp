@@ -2,9 +2,11 @@
 
 #include <filesystem>
 #include <functional>
+#include <set>
 
 #include "harness/simulator.h"
 #include "scenarios/json_reader.h"
+#include "util/strings.h"
 #include "util/text_file.h"
 
 namespace lipbench {
@@ -215,46 +217,161 @@ std::vector<std::string> check_cached_min_steps(const Trial& trial) {
   }
   return errors;
 }
-nlohmann::json min_steps_document(const ScenarioCatalog& catalog,
-                                  const std::vector<TrialValidation>& results) {
-  std::map<std::string, const TrialValidation*> by_id;
-  for (const auto& r : results) by_id[r.id] = &r;
-  json trials = json::array();
-  for (const auto& t : catalog.trials()) {
-    const MinStepsResult* computed = nullptr;
-    if (auto it = by_id.find(t.id); it != by_id.end() && it->second->computed) {
-      computed = &*it->second->computed;
-    }
-    if (!computed && t.min_steps) {
-      trials.push_back({{"id", t.id},
-                        {"min_steps", t.min_steps->min_steps},
-                        {"method", t.min_steps->method},
-                        {"fingerprint", t.min_steps->fingerprint},
-                        {"plan", t.min_steps->plan_json}});
+namespace {
+
+/// The description a min_steps.json written from scratch carries.
+constexpr const char* kMinStepsDescription =
+    "Minimal step counts l_i of every trial, computed by `lipbench scenarios validate "
+    "--update-min-steps` (exact search over joint actions in sync mode, see "
+    "docs/minimal-steps.md); each plan is a reference plan of exactly min_steps rounds that the "
+    "simulator executes to success. `fingerprint` hashes everything the value depends on; a "
+    "mismatch marks the record stale.";
+
+/// One record of "trials", one line of the file.
+struct RecordLine {
+  std::string id;
+  std::string text;  ///< the line without its comma and newline
+};
+
+/// A min_steps.json cut at its records: the lines up to and with `"trials": [`, the records
+/// one per line, and the lines from the closing `]` on, each part byte for byte.
+struct MinStepsLines {
+  std::string head;
+  std::vector<RecordLine> records;
+  std::string tail;
+};
+
+/// `text` cut into MinStepsLines; an empty text is a file with no records. Errors name `file`
+/// and the line that does not fit.
+Result<MinStepsLines> split_min_steps_text(const std::string& file, const std::string& text) {
+  MinStepsLines out;
+  if (text.empty()) {
+    json header = {
+        {"kind", "min_steps"}, {"format_version", 1}, {"description", kMinStepsDescription}};
+    std::string head = header.dump(2);
+    head.erase(head.find_last_of('}'));
+    out.head = std::string(trim_right(head)) + ",\n  \"trials\": [\n";
+    out.tail = "  ]\n}\n";
+    return out;
+  }
+  const auto wrong = [&](std::size_t line, const std::string& why) {
+    return fail(file + ":" + std::to_string(line) + ": " + why +
+                " (min_steps.json holds one record of \"trials\" per line, as `lipbench "
+                "scenarios validate --update-min-steps` writes it)");
+  };
+  enum class Part { head, records, tail } part = Part::head;
+  std::set<std::string> ids;
+  std::size_t line = 0;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const std::size_t newline = text.find('\n', pos);
+    const std::size_t next = newline == std::string::npos ? text.size() : newline + 1;
+    const std::string_view whole(text.data() + pos, next - pos);
+    const std::string_view content = trim(whole);
+    ++line;
+    pos = next;
+    if (part == Part::head) {
+      out.head += whole;
+      if (content == "\"trials\": [") part = Part::records;
       continue;
     }
-    if (!computed) continue;
-    json steps = json::array();
-    for (const auto& step : computed->plan.steps) {
-      json s = json::object();
-      for (const auto& [robot, skill] : step) s[robot] = to_string(skill);
-      steps.push_back(s);
+    if (part == Part::tail) {
+      out.tail += whole;
+      continue;
     }
-    trials.push_back({{"id", t.id},
-                      {"min_steps", computed->steps},
-                      {"method", computed->method},
-                      {"fingerprint", t.fingerprint},
-                      {"plan", steps}});
+    if (content.starts_with("]")) {
+      if (!out.records.empty() && out.records.back().text.back() == ',') {
+        return wrong(line - 1, "a comma after the last record");
+      }
+      out.tail += whole;
+      part = Part::tail;
+      continue;
+    }
+    if (!out.records.empty() && out.records.back().text.back() != ',') {
+      return wrong(line - 1, "no comma after the record");
+    }
+    if (!out.records.empty()) out.records.back().text.pop_back();
+    const std::string_view record_text = trim_right(trim_right(whole), ",");
+    const json record = json::parse(trim(record_text), nullptr, false);
+    if (!record.is_object() || !record.contains("id") || !record["id"].is_string()) {
+      return wrong(line, "not one whole record with an \"id\"");
+    }
+    const std::string id = record["id"].get<std::string>();
+    if (!ids.insert(id).second) return wrong(line, "a second record of " + id);
+    // The line's own comma stays on it until the next record shows it is not the last.
+    out.records.push_back({id, std::string(trim_right(whole))});
   }
-  return {{"kind", "min_steps"},
-          {"format_version", 1},
-          {"description",
-           "Minimal step counts l_i of every trial, computed by `lipbench scenarios validate "
-           "--update-min-steps` (exact search over joint actions in sync mode, see "
-           "docs/minimal-steps.md); each plan is a reference plan of exactly min_steps rounds "
-           "that the simulator executes to success. `fingerprint` hashes everything the value "
-           "depends on; a mismatch marks the record stale."},
-          {"trials", trials}};
+  if (part == Part::head) return wrong(1, "no line `\"trials\": [`");
+  if (part == Part::records) return wrong(line, "no line `]` closing \"trials\"");
+  return out;
+}
+
+/// The line of a record computed now.
+std::string record_line(const Trial& trial, const MinStepsResult& computed) {
+  json steps = json::array();
+  for (const auto& step : computed.plan.steps) {
+    json s = json::object();
+    for (const auto& [robot, skill] : step) s[robot] = to_string(skill);
+    steps.push_back(s);
+  }
+  const json record = {{"id", trial.id},
+                       {"min_steps", computed.steps},
+                       {"method", computed.method},
+                       {"fingerprint", trial.fingerprint},
+                       {"plan", steps}};
+  return "    " + record.dump();
+}
+
+}  // namespace
+
+Result<MinStepsUpdate> update_min_steps_text(const ScenarioCatalog& catalog,
+                                             const std::vector<TrialValidation>& results,
+                                             const std::string& file, const std::string& text,
+                                             bool remove_unknown) {
+  auto split = split_min_steps_text(file, text);
+  if (!split) return fail(split.error().message);
+  MinStepsLines& lines = *split;
+  std::map<std::string, std::size_t> line_of;  ///< index in lines.records, by id
+  for (std::size_t i = 0; i < lines.records.size(); ++i) line_of[lines.records[i].id] = i;
+  std::map<std::string, const MinStepsResult*> computed;
+  for (const auto& r : results) {
+    if (r.computed) computed[r.id] = &*r.computed;
+  }
+
+  MinStepsUpdate update;
+  // New lines after the existing line of that index; index 0 is the front, i + 1 line i.
+  std::vector<std::vector<std::string>> inserted(lines.records.size() + 1);
+  std::size_t anchor = 0;
+  for (const Trial& t : catalog.trials()) {
+    const auto line = line_of.find(t.id);
+    const auto result = computed.find(t.id);
+    if (line != line_of.end()) anchor = line->second + 1;
+    if (result == computed.end()) continue;
+    if (line == line_of.end()) {
+      inserted[anchor].push_back(record_line(t, *result->second));
+      ++update.added;
+      continue;
+    }
+    const bool current = t.min_steps && t.min_steps->min_steps == result->second->steps &&
+                         check_cached_min_steps(t).empty();
+    if (!current) {
+      lines.records[line->second].text = record_line(t, *result->second);
+      ++update.changed;
+    }
+  }
+
+  std::vector<std::string> out = inserted[0];
+  for (std::size_t i = 0; i < lines.records.size(); ++i) {
+    if (remove_unknown && !catalog.find(lines.records[i].id)) {
+      ++update.removed;
+    } else {
+      out.push_back(std::move(lines.records[i].text));
+    }
+    out.insert(out.end(), inserted[i + 1].begin(), inserted[i + 1].end());
+  }
+  update.kept = static_cast<int>(lines.records.size()) - update.changed - update.removed;
+  update.text = lines.head + join(out, ",\n") + (out.empty() ? "" : "\n") + lines.tail;
+  return update;
 }
 
 }  // namespace lipbench

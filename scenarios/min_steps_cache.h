@@ -1,7 +1,7 @@
 #pragma once
 // The min-steps cache (scenarios/min_steps.json): reading its records, the fingerprint that marks
 // a record stale, and attaching a current record to its trial. Internal to the scenarios target;
-// scenarios/scenario.h has check_cached_min_steps and min_steps_document.
+// scenarios/scenario.h has check_cached_min_steps and update_min_steps_text.
 
 #include <functional>
 #include <map>

@@ -233,9 +233,28 @@ std::vector<TrialValidation> validate_trials(const ScenarioCatalog& catalog,
 /// in exactly min_steps rounds. Empty when fine or when there is no record.
 std::vector<std::string> check_cached_min_steps(const Trial& trial);
 
-/// The min-steps cache document for the given validated trials (those with a computed result).
-nlohmann::json min_steps_document(const ScenarioCatalog& catalog,
-                                  const std::vector<TrialValidation>& results);
+/// The new text of a min_steps.json and how it differs from the old one, by record.
+struct MinStepsUpdate {
+  std::string text;  ///< the whole file
+  int added = 0;     ///< records of trials the file had no record of
+  int changed = 0;   ///< records rewritten: stale, another l_i, or a cached plan that fails
+  int kept = 0;      ///< records left byte-identical, current or not
+  int removed = 0;   ///< records of ids that name no trial of the catalog (`remove_unknown`)
+};
+
+/// Records the searched trials of `results` (those with a computed result) in `text`, the
+/// current content of min_steps.json (`file`, for errors; empty when there is none), a file of
+/// one record per line as this function writes it. A trial's line is rewritten in place only
+/// when its record is stale, gives another l_i than the search or has a plan that fails
+/// (check_cached_min_steps); a trial without a record gets a new line after the record of the
+/// nearest trial before it in catalog order (at the front when there is none); every other line
+/// stays byte-identical, in its order (the record before an appended last one gains its comma).
+/// `remove_unknown` drops the records whose id names no trial of the catalog (used when every
+/// trial was searched). A text not in this layout is an error naming the file and line.
+Result<MinStepsUpdate> update_min_steps_text(const ScenarioCatalog& catalog,
+                                             const std::vector<TrialValidation>& results,
+                                             const std::string& file, const std::string& text,
+                                             bool remove_unknown);
 
 /// JSON summary of a trial as `scenarios list --json` prints it: id, experiment, env,
 /// instruction_id, group or level, constraint, text, min_steps (null when not cached).

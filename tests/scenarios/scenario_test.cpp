@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 #include "harness/plan.h"
 #include "scenarios/min_steps_cache.h"
@@ -610,6 +611,81 @@ TEST_F(ScratchScenarios, AMinStepsCacheReadForSomeExperimentsHasTheFullReadsReco
   ASSERT_EQ(full_broken.size(), 1u);
   EXPECT_EQ(some_broken, full_broken);
   EXPECT_NE(full_broken[0].find("min_steps.json: not valid JSON"), std::string::npos);
+}
+
+/// The shipped min_steps.json's text.
+std::string shipped_min_steps_text() {
+  std::ifstream in(kScenarios + "/min_steps.json", std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(MinStepsUpdate, NothingSearchedKeepsTheTextAndAnUnknownRecordIsRemovedOnlyWhenAsked) {
+  const std::string text = shipped_min_steps_text();
+  auto same = update_min_steps_text(shipped(), {}, "min_steps.json", text, true);
+  ASSERT_TRUE(same) << same.error().message;
+  EXPECT_EQ(same->text, text);
+  EXPECT_EQ(same->kept, static_cast<int>(shipped().trials().size()));
+  EXPECT_EQ(same->added + same->changed + same->removed, 0);
+  // A record of a trial that no longer exists, after the last one.
+  std::string orphaned = text;
+  const std::string end = "\n  ]\n}\n";
+  ASSERT_EQ(orphaned.compare(orphaned.size() - end.size(), end.size(), end), 0);
+  orphaned.insert(orphaned.size() - end.size(), ",\n    {\"id\":\"exp1:A:G1-99:C1\"}");
+  auto kept = update_min_steps_text(shipped(), {}, "min_steps.json", orphaned, false);
+  ASSERT_TRUE(kept) << kept.error().message;
+  EXPECT_EQ(kept->text, orphaned);
+  auto removed = update_min_steps_text(shipped(), {}, "min_steps.json", orphaned, true);
+  ASSERT_TRUE(removed) << removed.error().message;
+  EXPECT_EQ(removed->removed, 1);
+  EXPECT_EQ(removed->text, text);  // the last record without its comma again
+}
+
+TEST(MinStepsUpdate, ATextOutOfTheOneRecordPerLineLayoutIsAnErrorAtItsLine) {
+  const std::string head = "{\n  \"kind\": \"min_steps\",\n  \"trials\": [\n";
+  const auto error = [&](const std::string& records) {
+    auto update =
+        update_min_steps_text(shipped(), {}, "m.json", head + records + "  ]\n}\n", false);
+    return update ? std::string() : update.error().message;
+  };
+  EXPECT_EQ(error("    {\"id\":\"a\"},\n    {\"id\":\"b\"}\n"), "");
+  EXPECT_EQ(
+      error("    {\"id\":\"a\"},\n    {\"id\":\"a\"}\n").rfind("m.json:5: a second record of a", 0),
+      0u);
+  EXPECT_EQ(error("    {\"id\":\"a\"},\n").rfind("m.json:4: a comma after the last record", 0), 0u);
+  EXPECT_EQ(error("    {\"id\":\"a\"}\n    {\"id\":\"b\"}\n").rfind("m.json:4: no comma", 0), 0u);
+  EXPECT_EQ(error("    {\"id\":\n    \"a\"}\n").rfind("m.json:4: not one whole record", 0), 0u);
+  EXPECT_EQ(error("    {\"min_steps\":1}\n").rfind("m.json:4: not one whole record", 0), 0u);
+  auto no_list = update_min_steps_text(shipped(), {}, "m.json", "{\"trials\": []}\n", false);
+  ASSERT_FALSE(no_list);
+  EXPECT_NE(no_list.error().message.find("one record of \"trials\" per line"), std::string::npos)
+      << no_list.error().message;
+}
+
+TEST(MinStepsUpdate, AFileWrittenFromNothingHoldsTheSearchedRecordsInCatalogOrder) {
+  const ScenarioCatalog& c = shipped();
+  ValidationOptions options;
+  options.check_cache = false;
+  auto results =
+      validate_trials(c, {c.find("exp1:B:G1-01:C1"), c.find("exp1:A:G1-02:C3")}, options);
+  auto update = update_min_steps_text(c, results, "m.json", "", false);
+  ASSERT_TRUE(update) << update.error().message;
+  EXPECT_EQ(update->added, 2);
+  const json doc = json::parse(update->text);
+  EXPECT_EQ(doc["kind"], "min_steps");
+  EXPECT_EQ(doc["format_version"], 1);
+  ASSERT_EQ(doc["trials"].size(), 2u);
+  EXPECT_EQ(doc["trials"][0]["id"], "exp1:A:G1-02:C3");
+  EXPECT_EQ(doc["trials"][1]["id"], "exp1:B:G1-01:C1");
+  EXPECT_EQ(doc["trials"][1]["fingerprint"], c.find("exp1:B:G1-01:C1")->fingerprint);
+  EXPECT_EQ(doc["trials"][1]["min_steps"], results[0].computed->steps);
+  // Read back as the next update reads it: every line kept.
+  auto again = update_min_steps_text(c, results, "m.json", update->text, false);
+  ASSERT_TRUE(again) << again.error().message;
+  EXPECT_EQ(again->kept, 2);
+  EXPECT_EQ(again->text, update->text);
+  EXPECT_NE(update->text.find("\n  \"trials\": [\n    {\"fingerprint\""), std::string::npos);
 }
 
 }  // namespace
