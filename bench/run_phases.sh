@@ -9,18 +9,10 @@
 # Usage: bench/run_phases.sh LIPBENCH JOBS [more run flags...]
 #   e.g. bench/run_phases.sh build/release/app/lipbench 1 --experiment exp1,exp2
 set -euo pipefail
-if [[ $# -lt 2 ]]; then
-  sed -n '2,10p' "$0" >&2
-  exit 2
-fi
-bin=$1
-jobs=$2
-shift 2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-strace -f -ttt -e trace=openat,clone3,exit_group -e signal=none -o "$work/trace" \
-  "$bin" run --jobs "$jobs" --out "$work/run" "$@" >/dev/null
-python3 - "$work/trace" "$work/run" <<'PY'
+# shellcheck source=bench/lib/observed_run.sh
+source "$(dirname "$0")/lib/observed_run.sh" "$@"
+run_under strace -f -ttt -e trace=openat,clone3,exit_group -e signal=none -o "$work/trace"
+python3 - "$work/trace" "$run_dir" <<'PY'
 import sys
 
 lines = open(sys.argv[1]).read().splitlines()

@@ -10,17 +10,9 @@
 # Usage: bench/thread_states.sh LIPBENCH JOBS [more run flags...]
 #   e.g. bench/thread_states.sh build/release/app/lipbench 2 --experiment exp1,exp2
 set -euo pipefail
-if [[ $# -lt 2 ]]; then
-  sed -n '2,12p' "$0" >&2
-  exit 2
-fi
-bin=$1
-jobs=$2
-shift 2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-perf sched record -o "$work/sched.data" -- "$bin" run --jobs "$jobs" --out "$work/run" "$@" \
-  >/dev/null 2>"$work/stderr" || { cat "$work/stderr" >&2; exit 1; }
+# shellcheck source=bench/lib/observed_run.sh
+source "$(dirname "$0")/lib/observed_run.sh" "$@"
+run_under perf sched record -o "$work/sched.data" --
 cat >"$work/states.py" <<'PY'
 import collections
 import sys

@@ -19,13 +19,8 @@ selection=(--experiment exp1 --env A --groups G1 --constraints C1)
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/lipbench-slurm-script-test.XXXXXX")
 trap 'rm -rf "$work"' EXIT
-failures=0
-check() { # check DESCRIPTION COMMAND...: runs the command, counts a failure
-  local what=$1
-  shift
-  if "$@"; then echo "ok: $what"; else echo "FAILED: $what" >&2; failures=$((failures + 1)); fi
-}
-contains() { grep -qF -- "$2" <<<"$1"; }
+# shellcheck source=tests/shell_checks.sh
+source "$source_dir/tests/shell_checks.sh"
 refused() { # refused MESSAGE ARGS...: lipbench-slurm exits non-zero naming MESSAGE
   local message=$1 err
   shift
@@ -131,5 +126,4 @@ missing=0
 python3 "$compare" "$work/single" "$work/nothing" 2>/dev/null || missing=$?
 check "a missing run directory is an error (status 2)" test "$missing" = 2
 
-((failures == 0)) || { echo "$failures checks failed" >&2; exit 1; }
-echo "PASSED"
+checks_done

@@ -1,0 +1,8 @@
+# The bench scripts that watch one `lipbench run` (bench/run_phases.sh, bench/thread_states.sh)
+# and their shared argument handling (bench/lib/observed_run.sh), run by bash; the runs under
+# strace and perf sched are skipped, with the reason, where those tools cannot trace.
+add_test(NAME bench_scripts_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_scripts_test.sh $<TARGET_FILE:lipbench>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(bench_scripts_test PROPERTIES LABELS unit TIMEOUT 300)
+add_dependencies(unit_tests lipbench)
