@@ -35,7 +35,8 @@ std::string read_input(const std::string& input) {
 void add_assign_command(CLI::App& program) {
   auto options = std::make_shared<AssignOptions>();
   CLI::App* cmd = program.add_subcommand(
-      "assign", "Solve the allocation problem (3) on a weight matrix (JSON, rows = robots)");
+      "assign",
+      "Solve the paper's assignment problem (3) on a weight matrix (JSON, rows = robots)");
   std::vector<std::string> names;
   for (const std::string_view name : allocation::solver_names()) names.emplace_back(name);
   cmd->add_option("--solver", options->solver, "Assignment solver")

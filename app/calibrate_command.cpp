@@ -119,8 +119,7 @@ void add_calibrate_command(CLI::App& program) {
       ->check(whole_number_in(0, 4096));
   cmd->add_option("--out,-o", o->out, "the fitted profile (default: MODEL.json)");
   cmd->add_option("--work", o->work, "where evaluations run (default: OUT.work)");
-  cmd->add_option("--scenarios", o->scenarios, "scenarios directory")
-      ->envname("LIPBENCH_SCENARIOS");
+  add_scenarios_dir_option(*cmd, o->scenarios);
   cmd->add_option("--paper-file", o->paper_file, "the paper's values (JSON)");
   cmd->callback([o] { execute(*o); });
 }

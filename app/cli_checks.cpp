@@ -21,4 +21,12 @@ CLI::Validator whole_number_in(std::int64_t min, std::int64_t max) {
       "INT in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
 }
 
+CLI::Option* add_scenarios_dir_option(CLI::App& cmd, std::string& dir) {
+  return cmd
+      .add_option("--scenarios", dir,
+                  "scenarios directory (default: $LIPBENCH_SCENARIOS, else an installed "
+                  "lipbench's PREFIX/share/lipbench/scenarios, else the source tree's scenarios/)")
+      ->envname("LIPBENCH_SCENARIOS");
+}
+
 }  // namespace lipbench::app

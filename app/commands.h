@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
+#include <string>
 
 namespace lipbench::app {
 
@@ -20,6 +21,10 @@ struct ExitStatus {
 /// A CLI11 check that an option is a whole number from `min` to `max` (inclusive), whose error
 /// says the range in words: "must be a whole number from 1 to 1000, got '0'".
 CLI::Validator whole_number_in(std::int64_t min, std::int64_t max);
+
+/// Adds `--scenarios DIR` (also $LIPBENCH_SCENARIOS) to `cmd`, stored in `dir`: empty when neither
+/// is given, which means default_scenarios_dir() (scenarios/scenario.h).
+CLI::Option* add_scenarios_dir_option(CLI::App& cmd, std::string& dir);
 
 /// `lipbench execute`: runs a plan file in the simulator (harness).
 void add_execute_command(CLI::App& program);

@@ -74,13 +74,11 @@ void add_execute_command(CLI::App& program) {
       ->excludes(env)
       ->excludes(constraint)
       ->excludes(level);
-  cmd->add_option("--scenarios", options->scenarios_dir,
-                  "Scenarios directory (default: $LIPBENCH_SCENARIOS, else the source tree's "
-                  "scenarios/)")
-      ->envname("LIPBENCH_SCENARIOS");
+  add_scenarios_dir_option(*cmd, options->scenarios_dir);
   cmd->add_option("--plan", options->plan_file, "Plan file (JSON)")->required();
   cmd->add_option("--mode", options->mode, "Execution mode")
-      ->check(CLI::IsMember({"sync", "async"}));
+      ->check(CLI::IsMember({"sync", "async"}))
+      ->capture_default_str();
   cmd->add_flag("--json", options->json, "Print the result as one JSON object");
   cmd->callback([options] {
     const std::string dir =

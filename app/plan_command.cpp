@@ -224,8 +224,10 @@ void add_plan_command(CLI::App& program) {
   cmd->add_option("--scenario", o->scenario, "Trial id, e.g. exp1:A:G1-01:C1")->required();
   cmd->add_option("--planner", o->planner, "Planner name (see `lipbench planners list`)");
   cmd->add_option("--planner-param", o->params, "Planner parameter NAME=VALUE (repeatable)");
-  cmd->add_option("--mode", o->mode, "Execution mode")->check(CLI::IsMember({"sync", "async"}));
-  cmd->add_option("--scenarios", o->scenarios_dir, "Scenarios directory");
+  cmd->add_option("--mode", o->mode, "Execution mode")
+      ->check(CLI::IsMember({"sync", "async"}))
+      ->capture_default_str();
+  add_scenarios_dir_option(*cmd, o->scenarios_dir);
   cmd->add_flag("--json", o->json, "Print the trial record as one JSON object");
   cmd->add_option("--out", o->out,
                   "Write DIR/trial.json, graph.dot, graph.svg, gantt.svg and trial.html");

@@ -212,10 +212,7 @@ void add_reproduce_command(CLI::App& program) {
       "reference model's profiles), and the noiseless model's run in OUT/noiseless is shown "
       "beside it");
   cmd->add_option("--out,-o", o->out, "run directory")->capture_default_str();
-  cmd->add_option("--planners", o->plan.planners,
-                  "planners (default: lip-llm, roco, smart-llm and the plugins' planners; "
-                  "PLANNER@LABEL adds a variant row)")
-      ->delimiter(',');
+  add_planners_option(*cmd, *o);
   add_plugin_option(*cmd, o->plugins);
   add_model_options(*cmd, *o);
   add_jobs_option(*cmd, *o);

@@ -93,9 +93,23 @@ void add_jobs_option(CLI::App& cmd, RunFlags& o) {
 }
 
 void add_scenarios_option(CLI::App& cmd, RunFlags& o) {
-  cmd.add_option("--scenarios", o.scenarios,
-                 "scenarios directory (default: $LIPBENCH_SCENARIOS, else the source tree's)")
-      ->envname("LIPBENCH_SCENARIOS");
+  add_scenarios_dir_option(cmd, o.scenarios);
+}
+
+void add_execution_options(CLI::App& cmd, RunFlags& o) {
+  cmd.add_option("--mode", o.mode, "execution mode")
+      ->check(CLI::IsMember({"sync", "async"}))
+      ->capture_default_str();
+  cmd.add_option("--step-limit", o.plan.step_limit,
+                 "steps after which a trial fails (default 0: max(3 l_i, 10))")
+      ->check(whole_number_in(0, 1'000'000));
+}
+
+void add_planners_option(CLI::App& cmd, RunFlags& o) {
+  cmd.add_option("--planners", o.plan.planners,
+                 "planners (default: lip-llm, roco, smart-llm and the plugins' planners; "
+                 "PLANNER@LABEL adds a variant row)")
+      ->delimiter(',');
 }
 
 void add_selection_options(CLI::App& cmd, RunFlags& o) {
@@ -111,21 +125,14 @@ void add_selection_options(CLI::App& cmd, RunFlags& o) {
   cmd.add_option("--levels", o.plan.selection.levels,
                  "object placement levels of Experiment 2, e.g. L1,L3")
       ->delimiter(',');
-  cmd.add_option("--planners", o.plan.planners,
-                 "planners (default: lip-llm, roco, smart-llm and the plugins' planners)")
-      ->delimiter(',');
+  add_planners_option(cmd, o);
 }
 
 void add_run_options(CLI::App& cmd, RunFlags& o) {
   add_selection_options(cmd, o);
   add_plugin_option(cmd, o.plugins);
   add_model_options(cmd, o);
-  cmd.add_option("--mode", o.mode, "execution mode")
-      ->check(CLI::IsMember({"sync", "async"}))
-      ->capture_default_str();
-  cmd.add_option("--step-limit", o.plan.step_limit,
-                 "steps after which a trial fails (0: max(3 l, 10))")
-      ->check(whole_number_in(0, 1'000'000));
+  add_execution_options(cmd, o);
   // At most 1000: every repeat of every trial and planner is one work unit held in memory.
   cmd.add_option("--repeats", o.plan.repeats, "runs of every trial and planner (1 to 1000)")
       ->check(whole_number_in(1, 1000))

@@ -52,6 +52,10 @@ void add_model_options(CLI::App& cmd, RunFlags& flags);
 void add_jobs_option(CLI::App& cmd, RunFlags& flags);
 /// --scenarios.
 void add_scenarios_option(CLI::App& cmd, RunFlags& flags);
+/// --mode and --step-limit.
+void add_execution_options(CLI::App& cmd, RunFlags& flags);
+/// --planners (PLANNER@LABEL rows included).
+void add_planners_option(CLI::App& cmd, RunFlags& flags);
 /// --experiment, --env, --groups, --constraints, --levels and --planners.
 void add_selection_options(CLI::App& cmd, RunFlags& flags);
 /// Every option of `run` (the ones above, --plugin, and the run's own: --mode, --repeats,

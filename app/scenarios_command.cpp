@@ -323,12 +323,7 @@ void add_scenarios_command(CLI::App& program) {
   CLI::App* cmd = program.add_subcommand(
       "scenarios", "List, show and validate the experiments' trials (scenarios/ as data)");
   cmd->require_subcommand(1);
-  auto dir_option = [&](CLI::App* sub) {
-    sub->add_option("--scenarios", options->dir,
-                    "Scenarios directory (default: $LIPBENCH_SCENARIOS, else the source tree's "
-                    "scenarios/)")
-        ->envname("LIPBENCH_SCENARIOS");
-  };
+  auto dir_option = [&](CLI::App* sub) { add_scenarios_dir_option(*sub, options->dir); };
   CLI::App* list_cmd = cmd->add_subcommand("list", "List trials with their minimal steps");
   list_cmd->add_option("--experiment", options->experiment,
                        "Only this experiment (an experiment file's id, e.g. exp1)");
@@ -346,8 +341,8 @@ void add_scenarios_command(CLI::App& program) {
 
   CLI::App* validate_cmd = cmd->add_subcommand(
       "validate",
-      "Validate scenario files and recompute every minimal step count (no FILE: the shipped "
-      "scenarios); exit status 1 on any error");
+      "Validate scenario files and recompute the minimal step counts of the trials they "
+      "affect (no FILE: every trial of the scenarios directory); exit status 1 on any error");
   validate_cmd->add_option("files", options->files,
                            "Environment, suite or experiment files to check in the context of "
                            "the scenarios directory (each replaces the document of the same name "

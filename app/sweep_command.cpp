@@ -97,19 +97,14 @@ void add_sweep_command(CLI::App& program) {
                   "its rates, A:B:STEP: A, A+STEP, ... up to B (e.g. 0:0.5:0.1)")
       ->required();
   cmd->add_option("--seeds", o->seeds,
-                  "model seeds per rate, from the --llm spec's seed (default 0) on; every rate "
-                  "uses the same seeds")
+                  "model seeds per rate, from the --llm spec's seed (else its profile's, else 0) "
+                  "on; every rate uses the same seeds")
       ->check(whole_number_in(1, 1000))
       ->capture_default_str();
   add_selection_options(*cmd, o->run);
   add_plugin_option(*cmd, o->run.plugins);
   add_model_options(*cmd, o->run);
-  cmd->add_option("--mode", o->run.mode, "execution mode")
-      ->check(CLI::IsMember({"sync", "async"}))
-      ->capture_default_str();
-  cmd->add_option("--step-limit", o->run.plan.step_limit,
-                  "steps after which a trial fails (0: max(3 l, 10))")
-      ->check(whole_number_in(0, 1'000'000));
+  add_execution_options(*cmd, o->run);
   add_jobs_option(*cmd, o->run);
   cmd->add_flag("--resume", o->run.plan.resume,
                 "finish the sweep in --out without repeating its points' trials");

@@ -43,7 +43,12 @@ add_dependencies(plan_command_tests lipbench test_good_plugin)
 target_compile_definitions(plan_command_tests PRIVATE
   TEST_GOOD_PLUGIN="$<TARGET_FILE:test_good_plugin>")
 
-# `lipbench scenarios validate FILE` run as a program: the missing-minimal-steps report.
+# `lipbench scenarios validate FILE` run as a program: the missing-minimal-steps report and
+# --update-min-steps.
 lipbench_add_test(NAME scenarios_command_tests SOURCES scenarios_command_test.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(scenarios_command_tests lipbench)
+
+# `lipbench --help` and each command's --help against README and each other.
+lipbench_add_test(NAME app_help_tests SOURCES help_test.cpp)
+add_dependencies(app_help_tests lipbench)
