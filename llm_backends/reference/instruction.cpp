@@ -82,6 +82,12 @@ class InstructionParser {
     for (const auto& p : goal_.placements) {
       if (p.object.empty()) return fail("I do not understand '" + trimmed(text) + "'");
     }
+    // A support the reading could not name ("leave A where it is and put B on it", where the
+    // first clause asks for nothing): the model cannot tell what it is.
+    for (const auto& p : goal_.placements) {
+      if (p.target.kind == Target::Kind::object && p.target.name.empty())
+        return fail("the model cannot tell what 'it' refers to in '" + trimmed(text) + "'");
+    }
     // A choice of places read without the objects it places is not understood either.
     for (const auto& c : goal_.choices) {
       if (c.objects.empty()) return fail("I do not understand '" + trimmed(text) + "'");
@@ -159,6 +165,18 @@ class InstructionParser {
       object = it->target.name;
     }
     return object;
+  }
+
+  /// True for "them" that can name no one thing the reading has: no objects were just taken up
+  /// and what was placed last is in no stack ("put A on S and B on T, then move them to U").
+  bool them_without_a_stack(const Mention& m) const {
+    if (m.kind != Mention::Kind::pronoun || m.value != "them" || !incoming_held_.empty())
+      return false;
+    const bool stack =
+        std::any_of(goal_.placements.begin(), goal_.placements.end(), [&](const Placement& p) {
+          return p.target.kind == Target::Kind::object && p.target.name == last_placed_;
+        });
+    return !stack && base_of(last_placed_) == last_placed_;
   }
 
   /// What a mention names; a pronoun right after a clause that only took objects up names them
@@ -399,9 +417,12 @@ class InstructionParser {
       return Ok{};
     }
 
+    // Not where an object or "it" is a target ("put A on the counter, with B on it").
     if (room && spots.empty() && !has(clause, grammar().stacking) &&
-        std::none_of(objects.begin(), objects.end(),
-                     [](const Mention* o) { return o->after_preposition; })) {
+        std::none_of(mentions.begin(), mentions.end(), [](const Mention& o) {
+          return o.after_preposition &&
+                 (o.kind == Mention::Kind::object || o.kind == Mention::Kind::pronoun);
+        })) {
       // A room something is to end up in, said of no object the model can name ("make sure the
       // pair ends up in the kitchen"): not understood, rather than read as asking for nothing (a
       // room alone, "over in the kitchen, ...", frames what follows).
@@ -418,13 +439,7 @@ class InstructionParser {
       for (const auto& m : mentions) {
         if (m.kind == Mention::Kind::object) pending.push_back(m.value);
         if (m.kind == Mention::Kind::pronoun && objects.empty()) {
-          const bool stack = std::any_of(
-              goal_.placements.begin(), goal_.placements.end(), [&](const Placement& p) {
-                return p.target.kind == Target::Kind::object && p.target.name == last_placed_;
-              });
-          if (m.value == "them" && incoming_held_.empty() && !stack &&
-              base_of(last_placed_) == last_placed_)
-            return fail("I do not understand '" + clause + "'");
+          if (them_without_a_stack(m)) return fail("I do not understand '" + clause + "'");
           for (const auto& o : resolve_all(m)) pending.push_back(o);
         }
         if (m.kind != Mention::Kind::room) continue;
@@ -502,9 +517,33 @@ class InstructionParser {
   /// it".
   Status<> interpret_puts(const std::string& clause, const std::vector<Mention>& mentions) {
     std::vector<std::string> pending;
+    // Objects this clause sent to a room, no spot named for them yet.
+    std::vector<std::string> in_room;
     support_.clear();
     bool placed_any = false;
-    for (const auto& m : mentions) {
+    for (std::size_t i = 0; i < mentions.size(); ++i) {
+      const Mention& m = mentions[i];
+      const bool object_target_next = i + 1 < mentions.size() &&
+                                      mentions[i + 1].kind != Mention::Kind::spot &&
+                                      mentions[i + 1].after_preposition;
+      if (m.kind == Mention::Kind::room && !pending.empty() && m.after_preposition &&
+          !object_target_next) {
+        // "move A and B to the kitchen, the red one on S": the objects go to the room; a spot
+        // named later is for those named again, else for them ("take A to the kitchen, on S").
+        for (const auto& o : pending) place(o, {Target::Kind::room, "", m.value});
+        in_room = std::exchange(pending, {});
+        placed_any = true;
+        continue;
+      }
+      if (m.kind == Mention::Kind::spot && pending.empty() && !in_room.empty()) {
+        place_on_named_spot(in_room[0], spot_target(m));
+        for (std::size_t k = 1; k < in_room.size(); ++k)
+          place(in_room[k], {Target::Kind::object, "", in_room[k - 1]});
+        last_placed_ = in_room[0];
+        in_room.clear();
+        continue;
+      }
+      if (m.kind == Mention::Kind::object) in_room.clear();
       if (m.kind == Mention::Kind::room) {
         // "stack A on B in the living room, and C on S": B, with nowhere else to go, stands in
         // that room.
@@ -518,6 +557,8 @@ class InstructionParser {
         }
         continue;
       }
+      // "them" of objects that make no stack, moved or a support: not read as one of them.
+      if (them_without_a_stack(m)) return fail("I do not understand '" + clause + "'");
       bool target = m.kind == Mention::Kind::spot || (m.after_preposition && !pending.empty());
       if (!target) {
         if (m.kind == Mention::Kind::object || m.kind == Mention::Kind::pronoun) {

@@ -263,6 +263,25 @@ std::vector<Mention> find_mentions(const std::string& clause, const TextWorld& w
         found.push_back({Mention::Kind::room, room, "", at, at + room.size()});
     }
   }
+  // "the counter", "the table" in a world of several rooms with one area each: the room of the
+  // one area whose name ends with that word.
+  if (patterns.room_areas.size() > 1) {
+    for (const auto& [room, area] : patterns.room_areas) {
+      const auto space = area.rfind(' ');
+      if (space == std::string::npos) continue;
+      const std::string last = area.substr(space + 1);
+      const auto sharing = std::count_if(patterns.areas.begin(), patterns.areas.end(),
+                                         [&](const std::string& a) { return a.ends_with(last); });
+      if (sharing != 1) continue;
+      const std::string phrase = "the " + last;
+      for (auto at = clause.find(phrase); at != std::string::npos;
+           at = clause.find(phrase, at + 1)) {
+        const std::size_t word = at + 4;
+        if (whole_word_at(clause, at, phrase) && claim(word, last.size()))
+          found.push_back({Mention::Kind::room, room, "", word, word + last.size()});
+      }
+    }
+  }
   for (const Word& w : words) {
     if ((w.text == "it" || w.text == "them") && claim(w.begin, w.end - w.begin))
       found.push_back({Mention::Kind::pronoun, std::string(w.text), "", w.begin, w.end});

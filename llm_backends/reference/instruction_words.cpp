@@ -706,11 +706,12 @@ const std::vector<Rewrite>& sentence_rewrites() {
            R"(\b(the two (left|right) corners((?: of the (?:living room table|kitchen counter|table|counter))?)),? (?:with )?(?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|at|in|to) the (top|bottom)(?: side| one)?,? and (?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|at|in|to) the (top|bottom)(?: side| one)?\b)"),
        "$1, the $4 block on the $5 $2 corner$3 and the $6 block on the $7 $2 corner$3",
        {" corners"}},
-      // "..., and in the living room, put ...": a room or an area fronted in a later clause
-      // frames that clause, as at the start of a sentence; not where the clause says "it" or
-      // "them" (what the clause before names: no sentence break between).
+      // "..., and in the living room, put ...", "and then, in the kitchen, stack ...", "then in
+      // the kitchen put ...": a room or an area fronted in a later clause frames that clause, as
+      // at the start of a sentence; not where the clause says "it" or "them" (what the clause
+      // before names: no sentence break between).
       {Regex(
-           R"(,? (?:and |and then |then )((?:over )?(?:in|on|at) the (?:living room table|kitchen counter|living room|kitchen)), (?=(?:put|place|set|stack|move|build|make|pile|arrange|bring|carry|take|get)\b(?![^.;]*\b(?:it|them)\b)))"),
+           R"(,? (?:and |and then,? |then,? )((?:over )?(?:in|on|at) the (?:living room table|kitchen counter|living room|kitchen)),? (?=(?:put|place|set|stack|move|build|make|pile|arrange|bring|carry|take|get)\b(?![^.;]*\b(?:it|them)\b)))"),
        ". $1, ",
        {"living room", "kitchen"}},
       // "do the same with the green block at the bottom and the yellow block on top": the levels

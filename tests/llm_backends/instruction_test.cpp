@@ -1676,5 +1676,49 @@ TEST(InstructionReading, ALaterMoveOfItOrOfAStackToARoomReplacesItsPlace) {
                              "room."),
             "red block -> kitchen\nyellow block -> living room\n");
 }
+
+TEST(InstructionReading, ThemOfObjectsApartARoomBeforeItsSpotAndAFrontedRoomAfterThen) {
+  // "them" of objects on two spots names no one thing: not understood (was the one placed last).
+  EXPECT_TRUE(reading("Set the green block on the top side and the yellow block on the bottom "
+                      "side, and then put the red block on them.")
+                  .starts_with("error: I do not understand"));
+  EXPECT_TRUE(reading("Put the blue block on the left side and the red block on the middle. "
+                      "Afterwards shift them to the top side.")
+                  .starts_with("error: I do not understand"));
+  // Of a pair the reading stacked, "them" is that stack, as before.
+  EXPECT_EQ(reading("Place the green block and the yellow block on the right side, then slide them "
+                    "over to the left side."),
+            "yellow block -> green block\ngreen block -> left side\n");
+  // A support a dropped clause would have named: not understood (was an empty support).
+  EXPECT_TRUE(reading("Keep the yellow block where it is and stack the green block on it.")
+                  .starts_with("error: the model cannot tell what 'it' refers to"));
+  // Objects sent to a room, one of them then to a spot there (the others were stacked on it).
+  EXPECT_EQ(reading_in_areas("Carry the red block and the yellow block over to the kitchen, the "
+                             "yellow one on the middle."),
+            "red block -> kitchen\nyellow block -> kitchen counter, middle\n");
+  EXPECT_EQ(reading_in_areas("Bring the yellow block to the kitchen, on the left side."),
+            "yellow block -> kitchen counter, left side\n");
+  // "with B on top of it" after an area (B was sent to the room beside A).
+  EXPECT_EQ(reading_in_areas("Place the green block on the living room table, with the blue block "
+                             "on top of it."),
+            "green block -> living room\nblue block -> green block\n");
+  // A room fronted after "then," or after "and then" without commas (was the area before).
+  EXPECT_EQ(reading_in_areas("Put the yellow block on the counter and then, in the living room, "
+                             "set the green block on the bottom side."),
+            "yellow block -> kitchen\ngreen block -> living room table, bottom side\n");
+  EXPECT_EQ(
+      reading_in_areas("Move the green block to the living room and then in the kitchen place "
+                       "the red block on the top side."),
+      "green block -> living room\nred block -> kitchen counter, top side\n");
+  // Ordinary sentences these rules leave as they were.
+  EXPECT_EQ(reading_in_areas("Move the green block to the living room, then in the kitchen, put "
+                             "the red block on it."),
+            "green block -> living room\nred block -> green block\n");
+  EXPECT_EQ(reading_in_areas("Put the red block in the kitchen on the blue block."),
+            "red block -> blue block\n");
+  EXPECT_EQ(reading_in_areas("Stack the red block on the yellow block, then take them both to the "
+                             "kitchen."),
+            "red block -> yellow block\nyellow block -> kitchen\n");
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
