@@ -702,6 +702,18 @@ class InstructionParser {
         for (const auto& o : order) {
           if (std::find(listed.begin(), listed.end(), o) == listed.end()) rest.push_back(o);
         }
+        // Levels listed from the top down ("with A at the very top, B under it, then C, and D at
+        // the bottom"): the first named is the highest, the levels not named go below them.
+        static const Regex downward(R"(\b(?:under|below|beneath|underneath) (?:it|that)\b)");
+        static const Regex upward(R"(\b(?:on|above|on top of|over) (?:it|that)\b)");
+        const std::string list = clause.substr(at);
+        if (listed.size() >= 2 && !has(list, upward) &&
+            (is_top_level(clause, listed[0]) || has(list, downward))) {
+          std::reverse(listed.begin(), listed.end());
+          rest.insert(rest.end(), listed.begin(), listed.end());
+          listed = rest;
+          rest.clear();
+        }
         std::vector<std::string> merged = listed;
         // "stack A on S with B on it": B goes on A.
         const std::string on_it = " with the " + listed[0] + " on it";

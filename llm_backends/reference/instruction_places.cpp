@@ -708,11 +708,15 @@ std::string resolve_level_lists(std::string s) {
   // Not the start of a spot ("should be on the top right corner").
   static const std::string not_a_spot = R"((?! (?:left|right|side|corner|of)\b))";
   static const std::string item = colour + " " + copula + level + not_a_spot;
-  static const std::string joiner = R"((?:,? and then |, then |,? and |, | then ))";
-  static const Regex level_list("(: |,? with |,? so that |,? such that |, )(" + item +
-                                "(?:" + joiner + item + "){1,3})\\b");
-  static const Regex one_item("(?:the )?(red|blue|yellow|green)(?: block| one)? " + copula + "(" +
-                              level + ")" + not_a_spot);
+  // A later level named without a word of its own ("..., the red block under it, then the blue
+  // block, and ..."): the next level on in the direction the list goes.
+  static const std::string list_goes_on = R"((?=,|$| and\b| then\b))";
+  static const std::string bare = colour + list_goes_on;
+  static const std::string joiner = R"((?:,? and then |, then |,? and |,? with |, | then ))";
+  static const Regex level_list("(: |,? with |,? so that |,? such that |, )(" + item + "(?:" +
+                                joiner + "(?:" + item + "|" + bare + ")){1,3})\\b");
+  static const Regex one_item("(?:the )?(red|blue|yellow|green)(?: block| one)?(?: " + copula +
+                              "(" + level + ")" + not_a_spot + "|" + list_goes_on + ")");
   for (int guard = 0; guard < 4 && search(s, m, level_list, {" with ", ": ", " that ", ", "});
        ++guard) {
     // Each item's colour and what its level word says: 'T' top, 'B' bottom, 'M' between, 'u'
@@ -721,10 +725,20 @@ std::string resolve_level_lists(std::string s) {
     std::vector<std::string> colours, named;
     std::string levels;
     const std::string list = m[2];
+    bool goes_on = true, any_bare = false;
     for (RegexIterator it(list.begin(), list.end(), one_item), e; it != e; ++it) {
-      const std::string word = " " + (*it)[2].str();
+      std::string word(" ");
+      word += (*it)[2].str();
       colours.push_back((*it)[1]);
       named.push_back((*it)[3].matched ? (*it)[3].str() : "");
+      if (!(*it)[2].matched) {
+        // Down after a top or a level under the one before, up after a bottom or one above.
+        const char before = levels.empty() ? ' ' : levels.back();
+        goes_on = goes_on && std::string("TdBu").find(before) != std::string::npos;
+        levels += before == 'T' || before == 'd' ? 'd' : 'u';
+        any_bare = true;
+        continue;
+      }
       const bool relative = word.ends_with(" it") || word.ends_with(" that") || (*it)[3].matched;
       const bool up =
           word.find("top") != std::string::npos || word.find("above") != std::string::npos ||
@@ -736,7 +750,8 @@ std::string resolve_level_lists(std::string s) {
     }
     const int n = static_cast<int>(colours.size());
     std::set<std::string> distinct(colours.begin(), colours.end());
-    if (distinct.size() != colours.size()) break;
+    // A level without a word of its own continues a list of three levels or more only.
+    if (distinct.size() != colours.size() || !goes_on || (any_bare && n < 3)) break;
     // The item each relative level is said against: the one before, or the one named.
     std::vector<int> refs(colours.size(), -1);
     bool grounded = true;

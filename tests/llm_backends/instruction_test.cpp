@@ -1720,5 +1720,24 @@ TEST(InstructionReading, ThemOfObjectsApartARoomBeforeItsSpotAndAFrontedRoomAfte
                              "kitchen."),
             "red block -> yellow block\nyellow block -> kitchen\n");
 }
+
+TEST(InstructionReading, LevelsListedFromTheTopDownAndLevelsNamedWithoutAWordOfTheirOwn) {
+  // From the top down, a level after "then" is the next one down (was read upwards).
+  EXPECT_EQ(reading("Pile all four blocks on the left side: the green block uppermost, the yellow "
+                    "block beneath it, then the red block, and the blue block at the base."),
+            "blue block -> left side\nred block -> blue block\nyellow block -> red block\n"
+            "green block -> yellow block\n");
+  EXPECT_EQ(reading("Make a tower in the middle with the blue block at the top, then the red "
+                    "block, and the yellow block."),
+            "yellow block -> middle\nred block -> yellow block\nblue block -> red block\n");
+  // From the bottom up, as before, also with "with" between the levels.
+  EXPECT_EQ(reading("Make a tower on the right side with the red block at the bottom, then the "
+                    "green block, with the blue block on top."),
+            "red block -> right side\ngreen block -> red block\nblue block -> green block\n");
+  // Two levels, one without a word: the stack of the blocks the clause names, as before.
+  EXPECT_EQ(reading("Stack the yellow block, the green block and the red block on the top side, "
+                    "with the yellow block at the bottom, then the green block."),
+            "yellow block -> top side\ngreen block -> yellow block\nred block -> green block\n");
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
