@@ -713,8 +713,8 @@ std::string resolve_level_lists(std::string s) {
   static const std::string list_goes_on = R"((?=,|$| and\b| then\b))";
   static const std::string bare = colour + list_goes_on;
   static const std::string joiner = R"((?:,? and then |, then |,? and |,? with |, | then ))";
-  static const Regex level_list("(: |,? with |,? so that |,? such that |, )(" + item + "(?:" +
-                                joiner + "(?:" + item + "|" + bare + ")){1,3})\\b");
+  static const Regex level_list("(: |,? with |,? so that |,? such that |, )(" + item +
+                                "(?:" + joiner + "(?:" + item + "|" + bare + ")){1,3})\\b");
   static const Regex one_item("(?:the )?(red|blue|yellow|green)(?: block| one)?(?: " + copula +
                               "(" + level + ")" + not_a_spot + "|" + list_goes_on + ")");
   for (int guard = 0; guard < 4 && search(s, m, level_list, {" with ", ": ", " that ", ", "});

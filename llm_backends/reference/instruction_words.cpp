@@ -1103,11 +1103,19 @@ std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
     for (const char* suffix : {"-coloured", "-colored", "-colour", "-color"}) {
       if (base.ends_with(suffix)) base.resize(base.size() - std::string(suffix).size());
     }
-    const std::string next = i + 1 < tokens.size() ? tokens[i + 1] : "";
-    // "the warm ones": blocks, the objects colour classes sort.
-    const std::string next_kind = next.empty()     ? ""
-                                  : next == "ones" ? "block"
-                                                   : lexicon.kind_of(next);
+    // "the warm coloured blocks": the class before its noun.
+    static const std::set<std::string> coloured{"coloured", "colored"};
+    const std::size_t noun = i + 2 < tokens.size() && coloured.count(tokens[i + 1]) &&
+                                     !lexicon.colour_class(base).empty()
+                                 ? i + 2
+                                 : i + 1;
+    const std::string next = noun < tokens.size() ? tokens[noun] : "";
+    // "the warm ones", "warm colours": blocks, the objects colour classes sort.
+    static const std::set<std::string> colour_nouns{"ones",   "colours", "colors", "tones",
+                                                    "shades", "hues",    "tints"};
+    const std::string next_kind = next.empty()              ? ""
+                                  : colour_nouns.count(next) ? "block"
+                                                             : lexicon.kind_of(next);
     if (!next_kind.empty()) {
       // "the warm blocks", and with a quantifier also in the singular: "every cool block".
       const auto colours = lexicon.colour_class(base);
@@ -1117,7 +1125,7 @@ std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
         // "the warm ones" -> "the red block and the yellow block".
         if (!result.empty() && (result.back() == "the" || quantified)) result.pop_back();
         result.push_back(spelled_list(colours, next_kind));
-        ++i;
+        i = noun;
         continue;
       }
     }
@@ -1212,6 +1220,24 @@ std::string resolve_area_pronouns(std::string s) {
     done = at + static_cast<std::size_t>(it->length(0));
   }
   return out + s.substr(done);
+}
+
+/// A sentence that asks for what the sentences before it describe ("Arrange the four blocks that
+/// way.", "Set them out like that, one block per corner."): dropped, as it asks for nothing
+/// more; its "one per corner (side)" only after a text that places on several corners (sides).
+/// Left as it is (not understood) at the start of the text or after no such place.
+std::string without_restatements(std::string s) {
+  if (!contains_any(s, {" way", " like th", "accordingly", "as described", "as said"})) return s;
+  static const Regex restatement(
+      R"([.;] (?:now |so |then )?(?:arrange|put|place|set|position|lay|do|have) (?:the (?:two |three |four )?blocks|all (?:the |four |three |two )?blocks|the (?:red|blue|yellow|green) block(?:(?:,| and|, and) the (?:red|blue|yellow|green) block)+|them|them all|all of them|everything|it|this|things)(?: out| up)? (?:that way|this way|like that|like this|accordingly|as described|as said|in that way|in this way)(?:,? (?:with )?one (?:block )?(?:per|on each|in each|to each|on every) (corner|side))?(?=[.;]|$))");
+  std::smatch m;
+  for (int guard = 0; guard < 4 && std::regex_search(s, m, restatement); ++guard) {
+    const std::string before = m.prefix().str();
+    const std::string each = m[1].str();
+    if (!each.empty() && before.find(" " + each + "s") == std::string::npos) break;
+    s = before + m.suffix().str();
+  }
+  return s;
 }
 
 /// "there is a tower on S; put its top block on X and its bottom block on Y": the stack is
@@ -1366,6 +1392,7 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   for (const auto& rewrite : sentence_rewrites()) s = rewritten(s, rewrite);
   s = resolve_area_pronouns(s);
   s = resolve_introduced_stacks(s);
+  s = without_restatements(s);
   s = reorder_after_clauses(s, lexicon);
   // "put A and B on the top left corner and the top right corner": one each, in the order said.
   static const Rewrite paired_places{

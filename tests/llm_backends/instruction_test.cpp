@@ -1739,5 +1739,28 @@ TEST(InstructionReading, LevelsListedFromTheTopDownAndLevelsNamedWithoutAWordOfT
                     "with the yellow block at the bottom, then the green block."),
             "yellow block -> top side\ngreen block -> yellow block\nred block -> green block\n");
 }
+
+TEST(InstructionReading, ColourClassesAsTheSubjectAndASentenceThatAsksForWhatWasSaid) {
+  // "cool colours", "warm tones", "warm coloured blocks": the blocks of the class (were not read).
+  EXPECT_EQ(reading("Cool colours belong on the left side and warm tones on the right side."),
+            "blue block -> left side\ngreen block -> blue block\nred block -> right side\n"
+            "yellow block -> red block\n");
+  EXPECT_EQ(reading("Put the warm coloured blocks on the two top corners."),
+            "distinct: red block yellow block among top left corner top right corner\n");
+  // A later sentence asking for what was said adds nothing; "one per corner" after corners.
+  EXPECT_EQ(reading("The cool blocks take the bottom corners. Set all the blocks out like this, "
+                    "with one block on each corner."),
+            "distinct: blue block green block among bottom right corner bottom left corner\n");
+  EXPECT_EQ(reading("The red block belongs in the middle. Place them that way."),
+            "red block -> middle\n");
+  // Alone, or with "one per corner" after no corners, it is not understood; "move it that way"
+  // (a direction) is not such a sentence.
+  EXPECT_TRUE(reading("Lay the blocks out that way.").starts_with("error:"));
+  EXPECT_TRUE(
+      reading("The red block belongs in the middle. Place them that way, one block per corner.")
+          .starts_with("error:"));
+  EXPECT_TRUE(
+      reading("Put the green block on the top side. Then move it that way.").starts_with("error:"));
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
