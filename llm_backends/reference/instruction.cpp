@@ -88,6 +88,26 @@ class InstructionParser {
       if (p.target.kind == Target::Kind::object && p.target.name.empty())
         return fail("the model cannot tell what 'it' refers to in '" + trimmed(text) + "'");
     }
+    // "leave only A on T": every other object on T goes elsewhere, else not understood (the
+    // reading cannot ask that they leave T).
+    static const Regex only_on(
+        R"(\b(?:leave|keep) only the ((?:red|blue|yellow|green) (?:block|bowl)) (?:on|in) the ([a-z ]+))");
+    for (RegexIterator it(s.begin(), s.end(), only_on), e; it != e; ++it) {
+      const std::string rest = (*it)[2];
+      const TextArea* area = nullptr;
+      for (const auto& a : world_.areas) {
+        const std::string last = a.name.substr(a.name.rfind(' ') + 1);
+        for (const std::string& name : {a.name, a.room, last}) {
+          if (!name.empty() && whole_word_prefix(rest, name) && !area) area = &a;
+        }
+      }
+      if (!area) return fail("I do not understand '" + it->str() + "'");
+      for (const auto& o : world_.objects) {
+        if (o.name != (*it)[1].str() && on_area_in_world(o.name, area->name) &&
+            !leaves_area(o.name, *area))
+          return fail("I do not understand '" + it->str() + "'");
+      }
+    }
     // A choice of places read without the objects it places is not understood either.
     for (const auto& c : goal_.choices) {
       if (c.objects.empty()) return fail("I do not understand '" + trimmed(text) + "'");
@@ -165,6 +185,42 @@ class InstructionParser {
       object = it->target.name;
     }
     return object;
+  }
+
+  /// True when `rest` starts with `name` as a whole word.
+  static bool whole_word_prefix(const std::string& rest, const std::string& name) {
+    return rest.starts_with(name) && (rest.size() == name.size() || rest[name.size()] == ' ');
+  }
+
+  /// True when the object stands on the area in the world (on a spot of it or on a stack there,
+  /// not on a robot).
+  bool on_area_in_world(std::string object, const std::string& area) const {
+    for (std::size_t guard = 0; guard <= world_.objects.size(); ++guard) {
+      const TextObject* o = world_.object(object);
+      if (!o || o->location.kind == TextLocation::Kind::robot) return false;
+      if (o->location.kind == TextLocation::Kind::spot) return o->location.area == area;
+      object = o->location.name;
+    }
+    return false;
+  }
+
+  /// True when the reading sends the object (or what it is to stand on) off the area: to another
+  /// room, to a spot or a choice of spots of another area.
+  bool leaves_area(std::string object, const TextArea& area) const {
+    for (std::size_t guard = 0; guard <= goal_.placements.size(); ++guard) {
+      for (const auto& c : goal_.choices) {
+        if (std::find(c.objects.begin(), c.objects.end(), object) != c.objects.end())
+          return !c.area.empty() && c.area != area.name;
+      }
+      auto p = std::find_if(goal_.placements.begin(), goal_.placements.end(),
+                            [&](const Placement& q) { return q.object == object; });
+      if (p == goal_.placements.end()) return !on_area_in_world(object, area.name);
+      if (p->target.kind == Target::Kind::room) return p->target.name != area.room;
+      if (p->target.kind == Target::Kind::spot)
+        return !p->target.area.empty() && p->target.area != area.name;
+      object = p->target.name;
+    }
+    return false;
   }
 
   /// True for "them" that can name no one thing the reading has: no objects were just taken up

@@ -133,6 +133,15 @@ std::string qualify_areas(const std::string& sentence, const WorldPatterns& patt
         }
       }
     }
+    // A room of one area just before the spot ("take it to the kitchen, on the middle").
+    for (const auto& [room, room_area] : patterns.room_areas) {
+      for (const char* joint : {", on the ", ", in the ", ", at the "}) {
+        const std::string named = "the " + room + joint;
+        if (area.empty() && hits[i].start >= named.size() &&
+            sentence.compare(hits[i].start - named.size(), named.size(), named) == 0)
+          area = room_area;
+      }
+    }
     for (std::size_t j = i + 1; j < hits.size() && area.empty(); ++j) area = hits[j].area;
     for (std::size_t j = i; j-- > 0 && area.empty();) area = hits[j].area;
     // Else the area the sentence names on its own, the nearest before the spot, else after it

@@ -706,6 +706,11 @@ const std::vector<Rewrite>& sentence_rewrites() {
            R"(\b(the two (left|right) corners((?: of the (?:living room table|kitchen counter|table|counter))?)),? (?:with )?(?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|at|in|to) the (top|bottom)(?: side| one)?,? and (?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|at|in|to) the (top|bottom)(?: side| one)?\b)"),
        "$1, the $4 block on the $5 $2 corner$3 and the $6 block on the $7 $2 corner$3",
        {" corners"}},
+      // "leave the table with only the red block on it": only the red block on the table.
+      {Regex(
+           R"(\b(leave|keep) the (living room table|kitchen counter|table|counter) with (?:only|just|nothing but|nothing except|nothing other than) (the (?:red|blue|yellow|green) (?:block|bowl)) (?:on|in) it\b)"),
+       "$1 only $3 on the $2",
+       {" with "}},
       // "..., and in the living room, put ...", "and then, in the kitchen, stack ...", "then in
       // the kitchen put ...": a room or an area fronted in a later clause frames that clause, as
       // at the start of a sentence; not where the clause says "it" or "them" (what the clause

@@ -1762,5 +1762,22 @@ TEST(InstructionReading, ColourClassesAsTheSubjectAndASentenceThatAsksForWhatWas
   EXPECT_TRUE(
       reading("Put the green block on the top side. Then move it that way.").starts_with("error:"));
 }
+
+TEST(InstructionReading, AnAreaLeftWithOnlyOneObjectOnIt) {
+  // The others on that area must go elsewhere in the reading, else not understood (was read as
+  // the one object's place alone, the others left there).
+  EXPECT_EQ(reading_in_areas("Keep the counter with nothing but the green block on it, on the top "
+                             "left corner, and carry the blue block into the living room."),
+            "green block -> kitchen counter, top left corner\nblue block -> living room\n");
+  EXPECT_TRUE(reading_in_areas("Leave only the green block on the counter.")
+                  .starts_with("error: I do not understand 'leave only the green block"));
+  EXPECT_EQ(
+      reading_in_areas("Leave only the yellow block on the living room table and take the red "
+                       "one to the kitchen, on the middle."),
+      "yellow block -> living room\nred block -> kitchen counter, middle\n");
+  EXPECT_EQ(reading_in_areas("Leave only the blue block on the kitchen counter, and put the green "
+                             "block and the red block on different corners of the table."),
+            "blue block -> kitchen\ndistinct: green block red block of living room table\n");
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
