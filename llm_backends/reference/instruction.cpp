@@ -162,7 +162,12 @@ class InstructionParser {
 
   void chain(const std::vector<std::string>& order, std::optional<Target> base) {
     if (order.empty()) return;
-    if (base) place(order[0], *base);
+    // A spot the reading already puts another object on: the stack goes on top of it ("put A
+    // on S, then stack B and C there").
+    if (base && base->kind == Target::Kind::spot)
+      place_on_named_spot(order[0], *base);
+    else if (base)
+      place(order[0], *base);
     for (std::size_t i = 1; i < order.size(); ++i)
       place(order[i], {Target::Kind::object, "", order[i - 1]});
     last_placed_ = order.front();

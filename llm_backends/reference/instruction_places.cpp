@@ -335,8 +335,11 @@ std::string resolve_between(std::string s, const TextWorld& world) {
       R"(\bbetween (?:the two|them|those two|these two|them both|the pair)\b(?! (?:bowls|blocks|corners|sides|of)\b))");
   for (int guard = 0; guard < 2 && search(s, m, between_them, {"between"}); ++guard) {
     static const Regex named("\\b(?:" + kObjectAlternatives + ")\\b");
-    // Not the object the clause of "between" moves ("then place the green block between them").
-    static const Regex clause_start(R"((?:^|[.;,]|\band\b|\bthen\b)[^.;,]*$)");
+    // Not the objects of the clause of "between" ("then place the green block between them",
+    // "then stack A on B in the middle, between them"): the clause starts at the last sentence
+    // joiner, past the commas of its own phrases.
+    static const Regex clause_start(
+        R"((?:^|[.;]|\band\b|\bthen\b)(?:(?!\band\b|\bthen\b)[^.;])*$)");
     std::string before = m.prefix().str();
     std::smatch c;
     if (std::regex_search(before, c, clause_start)) before = c.prefix().str();
@@ -1242,8 +1245,10 @@ std::string resolve_shared_places(std::string s, const TextWorld& world) {
 }
 
 /// Words that refer to the latest spot named before them: "that corner", "the same side",
-/// "this spot", "there" (not "there is", not "the table there"), rewritten to that spot.
-std::string resolve_spot_pronouns(std::string s, const TextWorld& world) {
+/// "this spot", "there" (not "there is", not "the table there"), rewritten to that spot. With
+/// `defer_landmarks`, one whose latest spot is the landmark of a relative place ("to the corner
+/// opposite the S, and ... there") is left for a later call, once that place is resolved.
+std::string resolve_spot_pronouns(std::string s, const TextWorld& world, bool defer_landmarks) {
   static const Regex pronoun(
       R"(\b(?:that|this|the same) (?:corner|side|spot|place|position|square)\b|\bthere\b)");
   static const Regex last_spot("\\b(" + kSpotAlternatives + ")\\b");
@@ -1261,8 +1266,14 @@ std::string resolve_spot_pronouns(std::string s, const TextWorld& world) {
          before.ends_with("kitchen ") || after.starts_with(" is") || after.starts_with(" are")))
       continue;
     std::string spot;
-    for (RegexIterator it(before.begin(), before.end(), last_spot), e; it != e; ++it)
+    std::size_t spot_at = 0;
+    for (RegexIterator it(before.begin(), before.end(), last_spot), e; it != e; ++it) {
       spot = (*it)[1];
+      spot_at = static_cast<std::size_t>(it->position(0));
+    }
+    static const Regex landmark(
+        R"(\b(?:opposite|across from|next to|adjacent to|beside|clockwise|counterclockwise|left of|right of|above|below|diagonal to|nearest|closest|farthest|furthest)(?: to| from| of)? the $)");
+    if (defer_landmarks && !spot.empty() && has(before.substr(0, spot_at), landmark)) continue;
     if (spot.empty() && m.str() == "there") {
       // No spot named before: where the latest object something goes on or in stands ("put A on
       // the B block, and C on the corner clockwise from there").
@@ -1814,7 +1825,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       {"'s "}};
   s = rewritten(s, possessive_spot);
   static const Regex where_now(
-      R"(\b(?:(?:to |on |at |in )?the (?:one|corner|side|spot|place|position|square) )?(?:where|in which|on which|at which) the ((?:red|blue|yellow|green) (?:block|bowl)|bowl) (?:is|sits|stands|lies|used to be|used to stand|stood|was standing|was sitting|originally was|originally stood|was|currently is|currently sits|currently stands|is now|is right now|is at the moment|is standing|is sitting)(?: now| currently| right now| at the moment| at present| before| originally| at first| at the start)?\b)");
+      R"(\b(?:(?:to |on |at |in )?the (?:one|corner|side|spot|place|position|square) )?(?:where|in which|on which|at which) the ((?:red|blue|yellow|green) (?:block|bowl)|bowl) (?:is|sits|stands|lies|used to be|used to stand|stood|was standing|was sitting|originally was|originally stood|was|currently is|currently sits|currently stands|is now|is right now|is at the moment|is standing|is sitting|started out|started off|started|starts|began|first stood|first was)(?: now| currently| right now| at the moment| at present| before| originally| at first| at the start| out| off)?\b)");
   while (search(s, m, where_now, {"where", "which"})) {
     // "where the bowl used to be": the world's one bowl.
     std::string named = m[1];
@@ -1828,10 +1839,11 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     s = m.prefix().str() + place + m.suffix().str();
   }
   s = resolve_object_references(s, world);
-  s = resolve_spot_pronouns(s, world);
+  s = resolve_spot_pronouns(s, world, true);
   s = resolve_choices(s, world);
   s = resolve_moves(s, world);
   s = resolve_relative_places(s, world);
+  s = resolve_spot_pronouns(s, world, false);
   s = resolve_related_objects(s, world, false);
   // A fronted place the relative places above have just named ("in the corner across from X,
   // place A on B").

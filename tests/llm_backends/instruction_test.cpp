@@ -1779,5 +1779,33 @@ TEST(InstructionReading, AnAreaLeftWithOnlyOneObjectOnIt) {
                              "block and the red block on different corners of the table."),
             "blue block -> kitchen\ndistinct: green block red block of living room table\n");
 }
+
+TEST(InstructionReading,
+     BetweenTheObjectsOfEarlierClausesWhereAnObjectStartedAndThereAfterARelation) {
+  // "between them" past the commas of its own clause: the objects of the clauses before (was the
+  // clause's own two, not understood).
+  EXPECT_EQ(
+      reading("Set the green block on the top left corner and the red block on the top right "
+              "corner, then stack the yellow block on the blue block up there, between them."),
+      "green block -> top left corner\nred block -> top right corner\nblue block -> top "
+      "side\nyellow block -> blue block\n");
+  // Where an object started out: its spot in the world (was not understood).
+  EXPECT_EQ(reading("Move the red block to the middle and set the green block where the red block "
+                    "started out."),
+            "red block -> middle\ngreen block -> left side\n");
+  // "there" after a relative place is that place, not its landmark (was the landmark).
+  EXPECT_EQ(reading("Put the blue block on the corner counterclockwise from the top right corner "
+                    "and the yellow block there as well."),
+            "blue block -> top left corner\nyellow block -> blue block\n");
+  // A stack on a spot the reading already fills goes on what is there (were both on the spot).
+  EXPECT_EQ(reading("Put the green block on the right side, then stack the red block and the blue "
+                    "block there."),
+            "green block -> right side\nred block -> green block\nblue block -> red block\n");
+  // The block on a spot "now" after the text moved another one there: not read (not the moved one).
+  EXPECT_TRUE(reading("Move the red block to the corner opposite the bottom right corner, and put "
+                      "the block that is there now on the bottom side.",
+                      world(object("blue bowl", "top left corner")))
+                  .starts_with("error:"));
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
