@@ -36,7 +36,18 @@ class InstructionParser {
       });
       if (!known) return fail("I do not understand '" + it->str() + "'");
     }
+    // "Build two stacks." before the sentences that build them: their number, checked at the end.
+    static const Regex stacks_to_build(
+        R"(^(?:build|make|create|form|set up|put together) (two|three) (?:separate |different |distinct )?(?:stacks|towers|piles|heaps)$)");
+    std::string stacks_said;
+    std::size_t stacks_wanted = 0;
     for (std::string sentence : split_sentences(s)) {
+      if (std::smatch n; std::regex_match(sentence = trimmed(sentence), n, stacks_to_build) &&
+                         stacks_said.empty()) {
+        stacks_said = sentence;
+        stacks_wanted = n[1] == "two" ? 2 : 3;
+        continue;
+      }
       std::string area;
       sentence = without_fronted_area(trimmed(sentence), area);
       sentence = qualify_areas(sentence, patterns_, area);
@@ -88,6 +99,8 @@ class InstructionParser {
       if (p.target.kind == Target::Kind::object && p.target.name.empty())
         return fail("the model cannot tell what 'it' refers to in '" + trimmed(text) + "'");
     }
+    if (!stacks_said.empty() && stacks_built() != stacks_wanted)
+      return fail("I do not understand '" + stacks_said + "'");
     // "leave only A on T": every other object on T goes elsewhere, else not understood (the
     // reading cannot ask that they leave T).
     static const Regex only_on(
@@ -190,6 +203,18 @@ class InstructionParser {
       object = it->target.name;
     }
     return object;
+  }
+
+  /// The number of stacks the reading builds: the objects something goes on that go on no
+  /// object themselves (bowls hold, they are no stack).
+  std::size_t stacks_built() const {
+    std::set<std::string> bases;
+    for (const auto& p : goal_.placements) {
+      if (p.target.kind != Target::Kind::object || p.target.name.ends_with("bowl")) continue;
+      const std::string base = base_of(p.object);
+      if (!base.empty()) bases.insert(base);
+    }
+    return bases.size();
   }
 
   /// True when `rest` starts with `name` as a whole word.

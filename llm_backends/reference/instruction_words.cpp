@@ -281,6 +281,12 @@ const std::vector<Rewrite>& place_words() {
                    R"(, (?:stacked|stack|piled|pile|heaped|heap|stacking them|piling them)(?: up)? with )"),
                " in a stack with ",
                {"stack", "pile", "heap", "piling"}},
+              // "on the kitchen counter, the red one on its left side": the counter's side (not
+              // the object's just before "its", which the phrase places).
+              {Regex(
+                   R"(\b((?:on|onto|to|in|at) the ((?:living room |kitchen )?(?:table|counter)),(?: the (?:red|blue|yellow|green) (?:one|block))? (?:on|at|to|in)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
+               "$1 the $3 side of the $2",
+               {"its ", "their "}},
               // "the left side of the table and ... to its right side": the table's side.
               {Regex(
                    R"((\bof the ((?:living room |kitchen )?(?:table|counter))\b[^.;]*?\b(?:to|on|at|in|against|by|along)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
@@ -619,16 +625,17 @@ const std::vector<Rewrite>& sentence_rewrites() {
        "$1stack $4 on $5 on the $2$3",
        {"hold", "have", "get", "has", "contain", "carr", "receive", "end up"}},
       // Who carries, as a sentence of its own: "let the mobile robots do any carrying between the
-      // two rooms", "if either of them has to change rooms, mobile2 can carry it".
+      // two rooms", "if either of them has to change rooms, mobile2 can carry it", "if a block
+      // has to go from one room to the other, use mobile1 for it".
       {Regex(
            R"((^|[.;:] )(?:please )?(?:(?:let|have|get|make) )?(?:the )?(?:mobile robots?|mobile[0-9]+|robots?)(?: (?:can|may|should|will|could|must|are to|is to))? (?:do|handle|take care of|manage|perform) (?:any|all|the|whatever|all the|any of the)? ?(?:carrying|transport|transporting|ferrying|moving|transfers?|hauling|deliveries|delivering|shuttling)\b)" +
            kCarrierTail),
        "$1",
        {"robot", "mobile"}},
       {Regex(
-           R"((^|[.;:] )if (?:either|any|one|both|some|each|neither)(?: of them| of the blocks| block| one)? (?:has|have|needs|need|must) to (?:change|switch|cross|move between|go between|travel between) (?:the )?rooms?, (?:then )?(?:the )?(?:mobile robots?|mobile[0-9]+|robots?) (?:can|may|should|will|could|must) (?:carry|take|bring|move|ferry|transport|handle) (?:it|them|that|those)(?: (?:over|across|there))?(?= *(?:$|[.;])))"),
+           R"((^|[.;:] )if (?:either|any|one|both|some|each|neither|a|an)(?: of them| of the blocks| block| one| object)? (?:has|have|needs|need|must) to (?:(?:change|switch|cross|move between|go between|travel between) (?:the )?rooms?|(?:go|move|travel|be carried|be moved|be taken) (?:from one room to the other|between (?:the )?rooms|to the other room|across (?:the )?rooms)), (?:then )?(?:(?:the )?(?:mobile robots?|mobile[0-9]+|robots?) (?:can|may|should|will|could|must) (?:carry|take|bring|move|ferry|transport|handle) (?:it|them|that|those)(?: (?:over|across|there))?|(?:use|let|have|get) (?:the )?(?:mobile robots?|mobile[0-9]+|robots?)(?: for (?:it|that|them|this)| to (?:carry|take|move|do) (?:it|that|them|this)| (?:carry|take|move|do) (?:it|that|them|this)))(?= *(?:$|[.;])))"),
        "$1",
-       {"rooms"}},
+       {"room"}},
       // "gather the blocks in the kitchen, with the blue block on S": a placement of its own.
       {Regex(
            R"(\b((?:in|to|into) the (?:kitchen|living room)), with (the (?:red|blue|yellow|green) (?:block|bowl)) ((?:on|in|at) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)\b))"),
@@ -1388,6 +1395,16 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
       "the $1 blocks",
       {"warm", "cool"}};
   s = rewritten(s, with_temperature);
+  // "that table's corner", "the same counter": the area named before.
+  static const Rewrite demonstrative_area{
+      Regex(R"(\b(?:that|this|the same) (table|counter)\b)"), "the $1", {"table", "counter"}};
+  s = rewritten(s, demonstrative_area);
+  // "Also, somewhere on the table, stack ...": an added sentence, the area as its place.
+  static const Rewrite added_sentence{
+      Regex(R"((^|[.;:] *)(?:also|additionally|in addition|besides|plus),? )"), "$1", {"also", "addition", "besides", "plus"}};
+  static const Rewrite anywhere_on{
+      Regex(R"(\b(?:somewhere|anywhere) (on|in|at) the\b)"), "$1 the", {"where"}};
+  s = rewritten(rewritten(s, added_sentence), anywhere_on);
   for (const auto& rewrite : framing_words()) s = rewritten(s, rewrite);
   s = without_questions(lexical_pass(s, lexicon));
   s = resolve_ordinal_references(s);

@@ -1807,5 +1807,37 @@ TEST(InstructionReading,
                       world(object("blue bowl", "top left corner")))
                   .starts_with("error:"));
 }
+
+TEST(InstructionReading, AnAreasOwnSidesAfterItThatTableAnAddedSentenceWhoCarriesAndStacksCounted) {
+  // "its left side" just after an area, of the object it places: the area's side (was the spot
+  // left of that object).
+  EXPECT_EQ(reading_in_areas("Both the green and yellow blocks go on the living room table, the "
+                             "green one on its bottom side and the yellow one on its top side."),
+            "green block -> living room table, bottom side\nyellow block -> living room table, top "
+            "side\n");
+  EXPECT_EQ(reading("Set the red block on the bottom side and the green block on its right side."),
+            "red block -> bottom side\ngreen block -> bottom right corner\n");
+  // "that counter's corner": the counter named before (was not understood).
+  EXPECT_EQ(reading_in_areas("Take the blue block off the middle of the kitchen counter and put it "
+                             "on that counter's top right corner."),
+            "blue block -> kitchen counter, top right corner\n");
+  // "Also, somewhere on the table, ...": a sentence framed by its area.
+  EXPECT_EQ(reading_in_areas("Put the red block on the handover of the counter. Also, anywhere on "
+                             "the living room table, stack the blue block on the green block."),
+            "red block -> kitchen counter, handover\ngreen block -> living room\nblue block -> "
+            "green block\n");
+  // Who carries between the rooms, as a condition and a robot to use: asks for nothing more.
+  EXPECT_EQ(reading_in_areas("Move the yellow block to the kitchen. If any block needs to travel "
+                             "between rooms, have mobile1 take it."),
+            "yellow block -> kitchen\n");
+  // "Build two stacks." before the sentences that build them, counted (was not understood).
+  EXPECT_EQ(
+      reading_in_areas("Make two piles. In the kitchen, stack the red block on the blue "
+                       "block. In the living room, stack the yellow block on the green block."),
+      "blue block -> kitchen\nred block -> blue block\ngreen block -> living room\nyellow "
+      "block -> green block\n");
+  EXPECT_TRUE(reading_in_areas("Make three piles. Stack the red block on the blue block.")
+                  .starts_with("error: I do not understand 'make three piles'"));
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
