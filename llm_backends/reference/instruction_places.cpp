@@ -817,7 +817,21 @@ std::string resolve_level_lists(std::string s) {
     std::string rest = m.suffix().str();
     if (std::smatch after; std::regex_search(rest, after, separate_placement))
       rest = "; " + after.suffix().str();
-    s = m.prefix().str() + " in the order of " + spelled + rest;
+    // The levels say where each goes: the order they are listed in ("naming them from the
+    // top: ...") says nothing more, and is not read as a reversal of these levels.
+    std::string before = m.prefix().str();
+    const auto sentence_at = before.find_last_of(".;");
+    static const Rewrite listing_order{
+        Regex(
+            R"((?:,? (?:naming|listing|counting|going|said|named|listed|given) (?:them |the levels |the blocks )?)?\b(?:from the top(?: down)?|(?:from )?top to bottom)\b)"),
+        "",
+        {"top"}};
+    if (sentence_at == std::string::npos)
+      before = rewritten(before, listing_order);
+    else
+      before = before.substr(0, sentence_at + 1) +
+               rewritten(before.substr(sentence_at + 1), listing_order);
+    s = before + " in the order of " + spelled + rest;
   }
   static const Regex from_base_up(
       R"(\b(?:,? (?:going|running|ordered|arranged|put|arrange|stack|place) )?from (?:the )?(red|blue|yellow|green)(?: block| one)? (?:at the (?:base|bottom)|on the bottom)(?:,)? (?:up |upward |upwards )?(?:through|via|past) ((?:the )?(?:red|blue|yellow|green)(?: block| one)?(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green)(?: block| one)?)*),? (?:up |upward |upwards )?to (?:the )?(red|blue|yellow|green)(?: block| one)?(?: at the top| on top)?\b)");

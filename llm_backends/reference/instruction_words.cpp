@@ -1399,6 +1399,12 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   static const Rewrite demonstrative_area{
       Regex(R"(\b(?:that|this|the same) (table|counter)\b)"), "the $1", {"table", "counter"}};
   s = rewritten(s, demonstrative_area);
+  // "everything else", "all the rest": the other blocks (was every block, the one named too).
+  static const Rewrite everything_else{
+      Regex(R"(\b(?:everything else|all else|every other thing|all the rest|the rest of them)\b)"),
+      "the other blocks",
+      {"else", "rest", "other thing"}};
+  s = rewritten(s, everything_else);
   // "Also, somewhere on the table, stack ...": an added sentence, the area as its place.
   static const Rewrite added_sentence{
       Regex(R"((^|[.;:] *)(?:also|additionally|in addition|besides|plus),? )"), "$1", {"also", "addition", "besides", "plus"}};

@@ -1839,5 +1839,21 @@ TEST(InstructionReading, AnAreasOwnSidesAfterItThatTableAnAddedSentenceWhoCarrie
   EXPECT_TRUE(reading_in_areas("Make three piles. Stack the red block on the blue block.")
                   .starts_with("error: I do not understand 'make three piles'"));
 }
+
+TEST(InstructionReading, TheListingOrderBesideLevelsThatSayTheirPlaceAndEverythingElse) {
+  // Levels each with its word, listed "from the top": not reversed once more (was upside down).
+  EXPECT_EQ(reading("Build a tower on the top side, listing them top to bottom: the blue block "
+                    "highest, the red block under it, and the green block lowest."),
+            "green block -> top side\nred block -> green block\nblue block -> red block\n");
+  // A bare list "from the top" is still read downwards.
+  EXPECT_EQ(reading("Pile the blocks on the middle from the top down: yellow, green, red, blue."),
+            "blue block -> middle\nred block -> blue block\ngreen block -> red block\nyellow block "
+            "-> green block\n");
+  // "everything else": the blocks not named (was every block, the named one sent away too).
+  EXPECT_EQ(reading_in_areas("Keep the blue block on the top side of the kitchen counter and move "
+                             "everything else over to the living room."),
+            "blue block -> kitchen counter, top side\nred block -> living room\nyellow block -> "
+            "living room\ngreen block -> living room\n");
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
