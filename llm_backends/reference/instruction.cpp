@@ -30,11 +30,8 @@ class InstructionParser {
     static const Regex area_of_spot(
         R"(\b(?:corner|side|middle|handover) of the ((?:living room |kitchen )?(?:table|counter))\b)");
     for (RegexIterator it(s.begin(), s.end(), area_of_spot), e; it != e; ++it) {
-      const std::string named = (*it)[1];
-      const bool known = std::any_of(world_.areas.begin(), world_.areas.end(), [&](const auto& a) {
-        return a.name == named || a.name.ends_with(" " + named);
-      });
-      if (!known) return fail("I do not understand '" + it->str() + "'");
+      if (area_named(world_, (*it)[1]).empty())
+        return fail("I do not understand '" + it->str() + "'");
     }
     // "Build two stacks." before the sentences that build them: their number, checked at the end.
     static const Regex stacks_to_build(
@@ -107,12 +104,13 @@ class InstructionParser {
         R"(\b(?:leave|keep) only the ((?:red|blue|yellow|green) (?:block|bowl)) (?:on|in) the ([a-z ]+))");
     for (RegexIterator it(s.begin(), s.end(), only_on), e; it != e; ++it) {
       const std::string rest = (*it)[2];
+      // The area the words after "the" name (its name, its unique last word), else its room's.
       const TextArea* area = nullptr;
+      for (std::size_t end = rest.size(); !area && end != std::string::npos && end > 0;
+           end = rest.rfind(' ', end - 1))
+        area = world_.area(area_named(world_, rest.substr(0, end)));
       for (const auto& a : world_.areas) {
-        const std::string last = a.name.substr(a.name.rfind(' ') + 1);
-        for (const std::string& name : {a.name, a.room, last}) {
-          if (!name.empty() && whole_word_prefix(rest, name) && !area) area = &a;
-        }
+        if (!area && !a.room.empty() && whole_word_prefix(rest, a.room)) area = &a;
       }
       if (!area) return fail("I do not understand '" + it->str() + "'");
       for (const auto& o : world_.objects) {
@@ -425,13 +423,8 @@ class InstructionParser {
     auto area_of_spots = [&] {
       std::string area;
       std::smatch m;
-      if (std::regex_search(clause, m, grammar().spots_of_area)) {
-        for (const auto& a : world_.areas) {
-          if (a.name == trim(m[1].str(), kSeparators) ||
-              a.name.ends_with(trim(m[1].str(), kSeparators)))
-            area = a.name;
-        }
-      }
+      if (std::regex_search(clause, m, grammar().spots_of_area))
+        area = area_named(world_, trimmed(m[1].str()));
       // Else the one area the clause sends them to, when it names no other ("carry A and B to
       // the living room table, each to a different corner").
       static const Regex sent_to(R"(\b(?:to|onto|on|into) the ([a-z ]+?)(?=,| each\b))");

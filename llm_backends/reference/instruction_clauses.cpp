@@ -120,10 +120,7 @@ std::string qualify_areas(const std::string& sentence, const WorldPatterns& patt
     // also by the last word of its name alone ("and the blue block on the table, in the middle").
     for (const auto& a : patterns.areas) {
       const std::string last = a.substr(a.rfind(' ') + 1);
-      const bool unique_last =
-          std::count_if(patterns.areas.begin(), patterns.areas.end(), [&](const std::string& o) {
-            return o.ends_with(" " + last) || o == last;
-          }) == 1;
+      const bool unique_last = area_named(patterns.areas, last) == a;
       for (const char* joint : {", on the ", ", in the ", ", at the ", " on the ", " at the "}) {
         for (const std::string& named : {a + joint, "the " + last + joint}) {
           if (named.starts_with("the ") && !unique_last) continue;
@@ -207,11 +204,7 @@ std::vector<Mention> find_mentions(const std::string& clause, const TextWorld& w
       auto match = patterns.spot_at(clause, at, spot);
       if (!match || !claim(at, match->end - at)) continue;
       std::string area = match->area;
-      if (area == "table" || area == "counter") {
-        for (const auto& a : patterns.areas) {
-          if (a.ends_with(area)) area = a;
-        }
-      }
+      if (std::string named = area_named(patterns.areas, area); !named.empty()) area = named;
       found.push_back({Mention::Kind::spot, spot, area, at, match->end});
     }
   }
@@ -279,9 +272,7 @@ std::vector<Mention> find_mentions(const std::string& clause, const TextWorld& w
       const auto space = area.rfind(' ');
       if (space == std::string::npos) continue;
       const std::string last = area.substr(space + 1);
-      const auto sharing = std::count_if(patterns.areas.begin(), patterns.areas.end(),
-                                         [&](const std::string& a) { return a.ends_with(last); });
-      if (sharing != 1) continue;
+      if (area_named(patterns.areas, last) != area) continue;
       const std::string phrase = "the " + last;
       for (auto at = clause.find(phrase); at != std::string::npos;
            at = clause.find(phrase, at + 1)) {

@@ -87,6 +87,13 @@ inline std::string ungrounded_phrase(const std::string& text) {
   return phrase;
 }
 
+/// The area a phrase names among the area names: an area's name, or the last word of exactly one
+/// of them ("counter"); empty for anything else (in a world of two tables "table" names none).
+std::string area_named(const std::vector<std::string>& areas, const std::string& phrase);
+
+/// area_named over the world's areas.
+std::string area_named(const TextWorld& world, const std::string& phrase);
+
 /// "the red block and the yellow block" for a list of colours and a kind.
 std::string spelled_list(const std::vector<std::string>& colours, const std::string& kind);
 

@@ -16,6 +16,25 @@
 
 namespace lipbench::llm::reference::reading {
 
+std::string area_named(const std::vector<std::string>& areas, const std::string& phrase) {
+  std::string found;
+  for (const auto& a : areas) {
+    if (a == phrase) return a;
+    const auto space = a.rfind(' ');
+    if (space != std::string::npos && a.compare(space + 1, std::string::npos, phrase) == 0) {
+      if (!found.empty()) return "";
+      found = a;
+    }
+  }
+  return found;
+}
+
+std::string area_named(const TextWorld& world, const std::string& phrase) {
+  std::vector<std::string> areas;
+  for (const auto& a : world.areas) areas.push_back(a.name);
+  return area_named(areas, phrase);
+}
+
 namespace {
 
 /// "the red block and the blue block" for colours.
@@ -78,8 +97,6 @@ std::string resolve_relative_places(std::string s, const TextWorld& world) {
   }
   return s;
 }
-
-std::string area_named(const TextWorld& world, const std::string& phrase);
 
 /// Places the instruction leaves to the model's choice, chosen against the world (chosen_spot):
 /// "the red and blue blocks on opposite corners" (a pair of opposite corners), "the red block on
@@ -458,21 +475,6 @@ std::string top_of(const TextWorld& world, std::string object) {
     object = above.front();
   }
   return object;
-}
-
-/// The area a phrase names: an area's name or the last word of exactly one area's name ("the
-/// counter"); empty for anything else.
-std::string area_named(const TextWorld& world, const std::string& phrase) {
-  std::string found;
-  for (const auto& a : world.areas) {
-    if (a.name == phrase) return a.name;
-    const auto space = a.name.rfind(' ');
-    if (space != std::string::npos && a.name.substr(space + 1) == phrase) {
-      if (!found.empty()) return "";
-      found = a.name;
-    }
-  }
-  return found;
 }
 
 /// What stands on a spot, by the words after its mention: the area "of the AREA" qualifies it

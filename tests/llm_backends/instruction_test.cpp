@@ -1855,5 +1855,36 @@ TEST(InstructionReading, TheListingOrderBesideLevelsThatSayTheirPlaceAndEverythi
             "blue block -> kitchen counter, top side\nred block -> living room\nyellow block -> "
             "living room\ngreen block -> living room\n");
 }
+
+TEST(InstructionReading, AnAreaNamedByALastWordTwoAreasShare) {
+  // Two tables: "the table" names neither; each is named by its whole name.
+  std::string kitchen_table = kKitchenAndRobots;
+  for (auto at = kitchen_table.find("kitchen counter"); at != std::string::npos;
+       at = kitchen_table.find("kitchen counter", at))
+    kitchen_table.replace(at, 15, "kitchen table");
+  const std::string text = "Environment C.\nAreas:\n" + kTable + kitchen_table +
+                           object("red block", "left side") +
+                           "- blue block: on kitchen table, middle. Reachable by robot3; graspable "
+                           "by robot3.\n";
+  auto w = parse_world_text(text);
+  ASSERT_TRUE(w) << w.error().message;
+  Lexicon lexicon;
+  auto read = [&](const std::string& instruction) {
+    auto goal = parse_instruction(instruction, *w, lexicon);
+    if (!goal) return "error: " + goal.error().message;
+    std::string out;
+    for (const auto& p : goal->placements)
+      out += p.object + " -> " + p.target.area + ", " + p.target.name + "\n";
+    return out;
+  };
+  // Was the last such area, silently.
+  EXPECT_TRUE(read("Put the red block on the top left corner of the table.")
+                  .starts_with("error: I do not understand"));
+  EXPECT_EQ(read("Put the red block on the top left corner of the kitchen table."),
+            "red block -> kitchen table, top left corner\n");
+  EXPECT_EQ(read("Move the blue block to the living room table, in the middle."),
+            "blue block -> living room table, middle\n");
+  EXPECT_TRUE(read("Put the red block on the table.").starts_with("error:"));
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
