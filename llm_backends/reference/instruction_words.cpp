@@ -583,10 +583,31 @@ const std::vector<Rewrite>& place_words() {
   return table;
 }
 
+/// "the two top corners, A on the left and B on the right" (`ends` top|bottom, `across`
+/// left|right; or the two left corners, A at the top and B at the bottom): each object on the
+/// corner of its end, the end word first in the corner's name when `end_first`.
+Rewrite two_corners_each(const std::string& ends, const std::string& across, bool end_first) {
+  const std::string object = R"((?:the )?(red|blue|yellow|green)(?: block| one)?)";
+  const std::string at_end = R"( (?:on|at|in|to) the ()" + across + R"()(?: side| one)?)";
+  return {Regex(R"(\b(the two ()" + ends +
+                R"() corners((?: of the (?:living room table|kitchen counter|table|counter))?)),? (?:with )?)" +
+                object + at_end + ",? and " + object + at_end + R"(\b)"),
+          end_first ? "$1, the $4 block on the $2 $5 corner$3 and the $6 block on the $2 $7 corner$3"
+                    : "$1, the $4 block on the $5 $2 corner$3 and the $6 block on the $7 $2 corner$3",
+          {" corners"}};
+}
+
 /// Rewrites of whole phrases and clauses ("the left bowl", "on the corner goes the red block",
 /// "don't move X", "in this order: ..."), applied in order after place_words(), on its
 /// canonical place words.
 const std::vector<Rewrite>& sentence_rewrites() {
+  // The words of an object's place and of its standing there, shared by the rules of taking it.
+  static const std::string kSpotNoun = "(?:spot|place|position|location|square)";
+  static const std::string kOccupies =
+      "(?:occupies|is occupying|is on|is in|is at|sits on|sits in|sits at|stands on|stands at|"
+      "takes up|is taking up|holds|has)";
+  static const std::string kNow =
+      "(?: (?:now|currently|right now|at the moment|at present|to begin with|at the start))?";
   static const std::vector<Rewrite> table{
       // A stack said without a verb ("(I need) a stack on the bottom side, blue on the
       // bottom and green on top", "the yellow block at the bottom and the green block on
@@ -694,25 +715,23 @@ const std::vector<Rewrite>& sentence_rewrites() {
       // Taking the place of another object: "have the yellow block take the spot that the blue
       // block occupies (at the moment)", "the red block should take over the place of the green
       // block", "let the blue block take the green block's position": where the other is now.
-      {Regex(
-           R"(\b(?:(?:have|let|make|get) )?(the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |will |is to |needs to |has to |can )?(?:take over|takes over|take|takes|occupy|occupies|fill|fills|move into|moves into|move to|moves to|go to|goes to|get|gets) (?:the (?:spot|place|position|location|square)(?: (?:that|which))? (the (?:red|blue|yellow|green) (?:block|bowl)) (?:occupies|is occupying|is on|is in|is at|sits on|sits in|sits at|stands on|stands at|takes up|is taking up|holds|has)|the (?:spot|place|position|location|square) (?:of|held by|occupied by|taken by) (the (?:red|blue|yellow|green) (?:block|bowl))|(the (?:red|blue|yellow|green) (?:block|bowl))'s (?:spot|place|position|location|square))(?: (?:now|currently|right now|at the moment|at present|to begin with|at the start))?\b)"),
+      {Regex(R"(\b(?:(?:have|let|make|get) )?(the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |will |is to |needs to |has to |can )?(?:take over|takes over|take|takes|occupy|occupies|fill|fills|move into|moves into|move to|moves to|go to|goes to|get|gets) (?:the )" +
+             kSpotNoun + R"((?: (?:that|which))? (the (?:red|blue|yellow|green) (?:block|bowl)) )" +
+             kOccupies + R"(|the )" + kSpotNoun +
+             R"( (?:of|held by|occupied by|taken by) (the (?:red|blue|yellow|green) (?:block|bowl))|(the (?:red|blue|yellow|green) (?:block|bowl))'s )" +
+             kSpotNoun + ")" + kNow + R"(\b)"),
        "put $1 where $2$3$4 is now",
        {"spot", "place", "position", "location", "square"}},
       // "on the spot that the blue block occupies": where it is now.
-      {Regex(
-           R"(\b(?:on|in|at|to|into|onto) the (?:spot|place|position|location|square) (?:that|which) (the (?:red|blue|yellow|green) (?:block|bowl)) (?:occupies|is occupying|takes up|is taking up|holds|is on|sits on|stands on)(?: (?:now|currently|right now|at the moment|at present|to begin with|at the start))?\b)"),
+      {Regex(R"(\b(?:on|in|at|to|into|onto) the )" + kSpotNoun +
+             R"( (?:that|which) (the (?:red|blue|yellow|green) (?:block|bowl)) )" + kOccupies +
+             kNow + R"(\b)"),
        "where $1 is now",
        {"spot", "place", "position", "location", "square"}},
       // "on the two bottom corners, green on the left and red on the right": each on the corner
       // of that end ("the two left corners, red at the top and blue at the bottom").
-      {Regex(
-           R"(\b(the two (top|bottom) corners((?: of the (?:living room table|kitchen counter|table|counter))?)),? (?:with )?(?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|at|in|to) the (left|right)(?: side| one)?,? and (?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|at|in|to) the (left|right)(?: side| one)?\b)"),
-       "$1, the $4 block on the $2 $5 corner$3 and the $6 block on the $2 $7 corner$3",
-       {" corners"}},
-      {Regex(
-           R"(\b(the two (left|right) corners((?: of the (?:living room table|kitchen counter|table|counter))?)),? (?:with )?(?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|at|in|to) the (top|bottom)(?: side| one)?,? and (?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|at|in|to) the (top|bottom)(?: side| one)?\b)"),
-       "$1, the $4 block on the $5 $2 corner$3 and the $6 block on the $7 $2 corner$3",
-       {" corners"}},
+      two_corners_each("top|bottom", "left|right", true),
+      two_corners_each("left|right", "top|bottom", false),
       // "leave the table with only the red block on it": only the red block on the table.
       {Regex(
            R"(\b(leave|keep) the (living room table|kitchen counter|table|counter) with (?:only|just|nothing but|nothing except|nothing other than) (the (?:red|blue|yellow|green) (?:block|bowl)) (?:on|in) it\b)"),
