@@ -589,12 +589,16 @@ const std::vector<Rewrite>& place_words() {
 Rewrite two_corners_each(const std::string& ends, const std::string& across, bool end_first) {
   const std::string object = R"((?:the )?(red|blue|yellow|green)(?: block| one)?)";
   const std::string at_end = R"( (?:on|at|in|to) the ()" + across + R"()(?: side| one)?)";
-  return {Regex(R"(\b(the two ()" + ends +
-                R"() corners((?: of the (?:living room table|kitchen counter|table|counter))?)),? (?:with )?)" +
-                object + at_end + ",? and " + object + at_end + R"(\b)"),
-          end_first ? "$1, the $4 block on the $2 $5 corner$3 and the $6 block on the $2 $7 corner$3"
-                    : "$1, the $4 block on the $5 $2 corner$3 and the $6 block on the $7 $2 corner$3",
-          {" corners"}};
+  return {
+      Regex(
+          R"(\b(the two ()" + ends +
+          R"() corners((?: of the (?:living room table|kitchen counter|table|counter))?)),? (?:with )?)" +
+          object + at_end + ",? and " + object + at_end + R"(\b)"),
+      end_first ? "$1, the $4 block on the $2 $5 corner$3 and the $6 block on the $2 $7 "
+                  "corner$3"
+                : "$1, the $4 block on the $5 $2 corner$3 and the $6 block on the $7 $2 "
+                  "corner$3",
+      {" corners"}};
 }
 
 /// Rewrites of whole phrases and clauses ("the left bowl", "on the corner goes the red block",
@@ -1426,11 +1430,21 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   s = rewritten(s, everything_else);
   // "Also, somewhere on the table, stack ...": an added sentence, the area as its place.
   static const Rewrite added_sentence{
-      Regex(R"((^|[.;:] *)(?:also|additionally|in addition|besides|plus),? )"), "$1", {"also", "addition", "besides", "plus"}};
+      Regex(R"((^|[.;:] *)(?:also|additionally|in addition|besides|plus),? )"),
+      "$1",
+      {"also", "addition", "besides", "plus"}};
   static const Rewrite anywhere_on{
       Regex(R"(\b(?:somewhere|anywhere) (on|in|at) the\b)"), "$1 the", {"where"}};
   s = rewritten(rewritten(s, added_sentence), anywhere_on);
   for (const auto& rewrite : framing_words()) s = rewritten(s, rewrite);
+  // "the green bowl (should be) on S, holding the red and yellow blocks": with them in it (before
+  // the lexical pass, which reads "holding" after a comma as a verb of its own).
+  static const Rewrite bowl_holding{
+      Regex(
+          R"(\b((?:red |blue |yellow |green )?bowl\b[^.;,]*?),? (?:holding|containing|that holds|which holds|that contains|which contains) (the (?:red|blue|yellow|green)(?: block)?(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green)(?: block)?)*(?: blocks)?)(?= *(?:$|[.;,]| and\b)))"),
+      "$1 with $2 in it",
+      {"holding", "contain", "holds"}};
+  s = rewritten(s, bowl_holding);
   s = without_questions(lexical_pass(s, lexicon));
   s = resolve_ordinal_references(s);
   for (const auto& rewrite : split_place_lists()) s = rewritten(s, rewrite);

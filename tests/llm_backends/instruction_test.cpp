@@ -1886,5 +1886,21 @@ TEST(InstructionReading, AnAreaNamedByALastWordTwoAreasShare) {
             "blue block -> living room table, middle\n");
   EXPECT_TRUE(read("Put the red block on the table.").starts_with("error:"));
 }
+
+TEST(InstructionReading, ABowlHoldingBlocksAtItsPlace) {
+  const TextWorld w = world(object("yellow bowl", "middle"));
+  // "holding X" after a bowl's place: X in the bowl (was not understood).
+  EXPECT_EQ(
+      reading("In the end the yellow bowl ought to sit on the top left corner, containing the "
+              "green and blue blocks.",
+              w),
+      "yellow bowl -> top left corner\ngreen block -> yellow bowl\nblue block -> yellow "
+      "bowl\n");
+  // A bowl described by what it holds and then moved, and "holding" of something else: as before.
+  EXPECT_EQ(reading("Move the yellow bowl holding the red block to the right side.", w),
+            "yellow bowl -> right side\nred block -> yellow bowl\n");
+  EXPECT_EQ(reading("The robot holding the green block should drop it into the bowl.", w),
+            "green block -> yellow bowl\n");
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
