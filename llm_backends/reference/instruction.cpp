@@ -30,13 +30,21 @@ class InstructionParser {
     static const Regex area_of_spot(
         R"(\b(?:corner|side|middle|handover) of the ((?:living room |kitchen )?(?:table|counter))\b)");
     for (RegexIterator it(s.begin(), s.end(), area_of_spot), e; it != e; ++it) {
-      const std::string named = (*it)[1];
-      const bool known = std::any_of(world_.areas.begin(), world_.areas.end(), [&](const auto& a) {
-        return a.name == named || a.name.ends_with(" " + named);
-      });
-      if (!known) return fail("I do not understand '" + it->str() + "'");
+      if (area_named(world_, (*it)[1]).empty())
+        return fail("I do not understand '" + it->str() + "'");
     }
+    // "Build two stacks." before the sentences that build them: their number, checked at the end.
+    static const Regex stacks_to_build(
+        R"(^(?:build|make|create|form|set up|put together) (two|three) (?:separate |different |distinct )?(?:stacks|towers|piles|heaps)$)");
+    std::string stacks_said;
+    std::size_t stacks_wanted = 0;
     for (std::string sentence : split_sentences(s)) {
+      if (std::smatch n; std::regex_match(sentence = trimmed(sentence), n, stacks_to_build) &&
+                         stacks_said.empty()) {
+        stacks_said = sentence;
+        stacks_wanted = n[1] == "two" ? 2 : 3;
+        continue;
+      }
       std::string area;
       sentence = without_fronted_area(trimmed(sentence), area);
       sentence = qualify_areas(sentence, patterns_, area);
@@ -81,6 +89,35 @@ class InstructionParser {
     // Every placement names its object: a clause read without one is not understood.
     for (const auto& p : goal_.placements) {
       if (p.object.empty()) return fail("I do not understand '" + trimmed(text) + "'");
+    }
+    // A support the reading could not name ("leave A where it is and put B on it", where the
+    // first clause asks for nothing): the model cannot tell what it is.
+    for (const auto& p : goal_.placements) {
+      if (p.target.kind == Target::Kind::object && p.target.name.empty())
+        return fail("the model cannot tell what 'it' refers to in '" + trimmed(text) + "'");
+    }
+    if (!stacks_said.empty() && stacks_built() != stacks_wanted)
+      return fail("I do not understand '" + stacks_said + "'");
+    // "leave only A on T": every other object on T goes elsewhere, else not understood (the
+    // reading cannot ask that they leave T).
+    static const Regex only_on(
+        R"(\b(?:leave|keep) only the ((?:red|blue|yellow|green) (?:block|bowl)) (?:on|in) the ([a-z ]+))");
+    for (RegexIterator it(s.begin(), s.end(), only_on), e; it != e; ++it) {
+      const std::string rest = (*it)[2];
+      // The area the words after "the" name (its name, its unique last word), else its room's.
+      const TextArea* area = nullptr;
+      for (std::size_t end = rest.size(); !area && end != std::string::npos && end > 0;
+           end = rest.rfind(' ', end - 1))
+        area = world_.area(area_named(world_, rest.substr(0, end)));
+      for (const auto& a : world_.areas) {
+        if (!area && !a.room.empty() && whole_word_prefix(rest, a.room)) area = &a;
+      }
+      if (!area) return fail("I do not understand '" + it->str() + "'");
+      for (const auto& o : world_.objects) {
+        if (o.name != (*it)[1].str() && on_area_in_world(o.name, area->name) &&
+            !leaves_area(o.name, *area))
+          return fail("I do not understand '" + it->str() + "'");
+      }
     }
     // A choice of places read without the objects it places is not understood either.
     for (const auto& c : goal_.choices) {
@@ -136,7 +173,12 @@ class InstructionParser {
 
   void chain(const std::vector<std::string>& order, std::optional<Target> base) {
     if (order.empty()) return;
-    if (base) place(order[0], *base);
+    // A spot the reading already puts another object on: the stack goes on top of it ("put A
+    // on S, then stack B and C there").
+    if (base && base->kind == Target::Kind::spot)
+      place_on_named_spot(order[0], *base);
+    else if (base)
+      place(order[0], *base);
     for (std::size_t i = 1; i < order.size(); ++i)
       place(order[i], {Target::Kind::object, "", order[i - 1]});
     last_placed_ = order.front();
@@ -159,6 +201,66 @@ class InstructionParser {
       object = it->target.name;
     }
     return object;
+  }
+
+  /// The number of stacks the reading builds: the objects something goes on that go on no
+  /// object themselves (bowls hold, they are no stack).
+  std::size_t stacks_built() const {
+    std::set<std::string> bases;
+    for (const auto& p : goal_.placements) {
+      if (p.target.kind != Target::Kind::object || p.target.name.ends_with("bowl")) continue;
+      const std::string base = base_of(p.object);
+      if (!base.empty()) bases.insert(base);
+    }
+    return bases.size();
+  }
+
+  /// True when `rest` starts with `name` as a whole word.
+  static bool whole_word_prefix(const std::string& rest, const std::string& name) {
+    return rest.starts_with(name) && (rest.size() == name.size() || rest[name.size()] == ' ');
+  }
+
+  /// True when the object stands on the area in the world (on a spot of it or on a stack there,
+  /// not on a robot).
+  bool on_area_in_world(std::string object, const std::string& area) const {
+    for (std::size_t guard = 0; guard <= world_.objects.size(); ++guard) {
+      const TextObject* o = world_.object(object);
+      if (!o || o->location.kind == TextLocation::Kind::robot) return false;
+      if (o->location.kind == TextLocation::Kind::spot) return o->location.area == area;
+      object = o->location.name;
+    }
+    return false;
+  }
+
+  /// True when the reading sends the object (or what it is to stand on) off the area: to another
+  /// room, to a spot or a choice of spots of another area.
+  bool leaves_area(std::string object, const TextArea& area) const {
+    for (std::size_t guard = 0; guard <= goal_.placements.size(); ++guard) {
+      for (const auto& c : goal_.choices) {
+        if (std::find(c.objects.begin(), c.objects.end(), object) != c.objects.end())
+          return !c.area.empty() && c.area != area.name;
+      }
+      auto p = std::find_if(goal_.placements.begin(), goal_.placements.end(),
+                            [&](const Placement& q) { return q.object == object; });
+      if (p == goal_.placements.end()) return !on_area_in_world(object, area.name);
+      if (p->target.kind == Target::Kind::room) return p->target.name != area.room;
+      if (p->target.kind == Target::Kind::spot)
+        return !p->target.area.empty() && p->target.area != area.name;
+      object = p->target.name;
+    }
+    return false;
+  }
+
+  /// True for "them" that can name no one thing the reading has: no objects were just taken up
+  /// and what was placed last is in no stack ("put A on S and B on T, then move them to U").
+  bool them_without_a_stack(const Mention& m) const {
+    if (m.kind != Mention::Kind::pronoun || m.value != "them" || !incoming_held_.empty())
+      return false;
+    const bool stack =
+        std::any_of(goal_.placements.begin(), goal_.placements.end(), [&](const Placement& p) {
+          return p.target.kind == Target::Kind::object && p.target.name == last_placed_;
+        });
+    return !stack && base_of(last_placed_) == last_placed_;
   }
 
   /// What a mention names; a pronoun right after a clause that only took objects up names them
@@ -321,13 +423,8 @@ class InstructionParser {
     auto area_of_spots = [&] {
       std::string area;
       std::smatch m;
-      if (std::regex_search(clause, m, grammar().spots_of_area)) {
-        for (const auto& a : world_.areas) {
-          if (a.name == trim(m[1].str(), kSeparators) ||
-              a.name.ends_with(trim(m[1].str(), kSeparators)))
-            area = a.name;
-        }
-      }
+      if (std::regex_search(clause, m, grammar().spots_of_area))
+        area = area_named(world_, trimmed(m[1].str()));
       // Else the one area the clause sends them to, when it names no other ("carry A and B to
       // the living room table, each to a different corner").
       static const Regex sent_to(R"(\b(?:to|onto|on|into) the ([a-z ]+?)(?=,| each\b))");
@@ -399,9 +496,12 @@ class InstructionParser {
       return Ok{};
     }
 
+    // Not where an object or "it" is a target ("put A on the counter, with B on it").
     if (room && spots.empty() && !has(clause, grammar().stacking) &&
-        std::none_of(objects.begin(), objects.end(),
-                     [](const Mention* o) { return o->after_preposition; })) {
+        std::none_of(mentions.begin(), mentions.end(), [](const Mention& o) {
+          return o.after_preposition &&
+                 (o.kind == Mention::Kind::object || o.kind == Mention::Kind::pronoun);
+        })) {
       // A room something is to end up in, said of no object the model can name ("make sure the
       // pair ends up in the kitchen"): not understood, rather than read as asking for nothing (a
       // room alone, "over in the kitchen, ...", frames what follows).
@@ -418,13 +518,7 @@ class InstructionParser {
       for (const auto& m : mentions) {
         if (m.kind == Mention::Kind::object) pending.push_back(m.value);
         if (m.kind == Mention::Kind::pronoun && objects.empty()) {
-          const bool stack = std::any_of(
-              goal_.placements.begin(), goal_.placements.end(), [&](const Placement& p) {
-                return p.target.kind == Target::Kind::object && p.target.name == last_placed_;
-              });
-          if (m.value == "them" && incoming_held_.empty() && !stack &&
-              base_of(last_placed_) == last_placed_)
-            return fail("I do not understand '" + clause + "'");
+          if (them_without_a_stack(m)) return fail("I do not understand '" + clause + "'");
           for (const auto& o : resolve_all(m)) pending.push_back(o);
         }
         if (m.kind != Mention::Kind::room) continue;
@@ -502,9 +596,33 @@ class InstructionParser {
   /// it".
   Status<> interpret_puts(const std::string& clause, const std::vector<Mention>& mentions) {
     std::vector<std::string> pending;
+    // Objects this clause sent to a room, no spot named for them yet.
+    std::vector<std::string> in_room;
     support_.clear();
     bool placed_any = false;
-    for (const auto& m : mentions) {
+    for (std::size_t i = 0; i < mentions.size(); ++i) {
+      const Mention& m = mentions[i];
+      const bool object_target_next = i + 1 < mentions.size() &&
+                                      mentions[i + 1].kind != Mention::Kind::spot &&
+                                      mentions[i + 1].after_preposition;
+      if (m.kind == Mention::Kind::room && !pending.empty() && m.after_preposition &&
+          !object_target_next) {
+        // "move A and B to the kitchen, the red one on S": the objects go to the room; a spot
+        // named later is for those named again, else for them ("take A to the kitchen, on S").
+        for (const auto& o : pending) place(o, {Target::Kind::room, "", m.value});
+        in_room = std::exchange(pending, {});
+        placed_any = true;
+        continue;
+      }
+      if (m.kind == Mention::Kind::spot && pending.empty() && !in_room.empty()) {
+        place_on_named_spot(in_room[0], spot_target(m));
+        for (std::size_t k = 1; k < in_room.size(); ++k)
+          place(in_room[k], {Target::Kind::object, "", in_room[k - 1]});
+        last_placed_ = in_room[0];
+        in_room.clear();
+        continue;
+      }
+      if (m.kind == Mention::Kind::object) in_room.clear();
       if (m.kind == Mention::Kind::room) {
         // "stack A on B in the living room, and C on S": B, with nowhere else to go, stands in
         // that room.
@@ -518,6 +636,8 @@ class InstructionParser {
         }
         continue;
       }
+      // "them" of objects that make no stack, moved or a support: not read as one of them.
+      if (them_without_a_stack(m)) return fail("I do not understand '" + clause + "'");
       bool target = m.kind == Mention::Kind::spot || (m.after_preposition && !pending.empty());
       if (!target) {
         if (m.kind == Mention::Kind::object || m.kind == Mention::Kind::pronoun) {
@@ -660,6 +780,18 @@ class InstructionParser {
         std::vector<std::string> rest;
         for (const auto& o : order) {
           if (std::find(listed.begin(), listed.end(), o) == listed.end()) rest.push_back(o);
+        }
+        // Levels listed from the top down ("with A at the very top, B under it, then C, and D at
+        // the bottom"): the first named is the highest, the levels not named go below them.
+        static const Regex downward(R"(\b(?:under|below|beneath|underneath) (?:it|that)\b)");
+        static const Regex upward(R"(\b(?:on|above|on top of|over) (?:it|that)\b)");
+        const std::string list = clause.substr(at);
+        if (listed.size() >= 2 && !has(list, upward) &&
+            (is_top_level(clause, listed[0]) || has(list, downward))) {
+          std::reverse(listed.begin(), listed.end());
+          rest.insert(rest.end(), listed.begin(), listed.end());
+          listed = rest;
+          rest.clear();
         }
         std::vector<std::string> merged = listed;
         // "stack A on S with B on it": B goes on A.

@@ -120,10 +120,7 @@ std::string qualify_areas(const std::string& sentence, const WorldPatterns& patt
     // also by the last word of its name alone ("and the blue block on the table, in the middle").
     for (const auto& a : patterns.areas) {
       const std::string last = a.substr(a.rfind(' ') + 1);
-      const bool unique_last =
-          std::count_if(patterns.areas.begin(), patterns.areas.end(), [&](const std::string& o) {
-            return o.ends_with(" " + last) || o == last;
-          }) == 1;
+      const bool unique_last = area_named(patterns.areas, last) == a;
       for (const char* joint : {", on the ", ", in the ", ", at the ", " on the ", " at the "}) {
         for (const std::string& named : {a + joint, "the " + last + joint}) {
           if (named.starts_with("the ") && !unique_last) continue;
@@ -131,6 +128,15 @@ std::string qualify_areas(const std::string& sentence, const WorldPatterns& patt
               sentence.compare(hits[i].start - named.size(), named.size(), named) == 0)
             area = a;
         }
+      }
+    }
+    // A room of one area just before the spot ("take it to the kitchen, on the middle").
+    for (const auto& [room, room_area] : patterns.room_areas) {
+      for (const char* joint : {", on the ", ", in the ", ", at the "}) {
+        const std::string named = "the " + room + joint;
+        if (area.empty() && hits[i].start >= named.size() &&
+            sentence.compare(hits[i].start - named.size(), named.size(), named) == 0)
+          area = room_area;
       }
     }
     for (std::size_t j = i + 1; j < hits.size() && area.empty(); ++j) area = hits[j].area;
@@ -198,11 +204,7 @@ std::vector<Mention> find_mentions(const std::string& clause, const TextWorld& w
       auto match = patterns.spot_at(clause, at, spot);
       if (!match || !claim(at, match->end - at)) continue;
       std::string area = match->area;
-      if (area == "table" || area == "counter") {
-        for (const auto& a : patterns.areas) {
-          if (a.ends_with(area)) area = a;
-        }
-      }
+      if (std::string named = area_named(patterns.areas, area); !named.empty()) area = named;
       found.push_back({Mention::Kind::spot, spot, area, at, match->end});
     }
   }
@@ -261,6 +263,23 @@ std::vector<Mention> find_mentions(const std::string& clause, const TextWorld& w
     for (auto at = clause.find(room); at != std::string::npos; at = clause.find(room, at + 1)) {
       if (claim(at, room.size()))
         found.push_back({Mention::Kind::room, room, "", at, at + room.size()});
+    }
+  }
+  // "the counter", "the table" in a world of several rooms with one area each: the room of the
+  // one area whose name ends with that word.
+  if (patterns.room_areas.size() > 1) {
+    for (const auto& [room, area] : patterns.room_areas) {
+      const auto space = area.rfind(' ');
+      if (space == std::string::npos) continue;
+      const std::string last = area.substr(space + 1);
+      if (area_named(patterns.areas, last) != area) continue;
+      const std::string phrase = "the " + last;
+      for (auto at = clause.find(phrase); at != std::string::npos;
+           at = clause.find(phrase, at + 1)) {
+        const std::size_t word = at + 4;
+        if (whole_word_at(clause, at, phrase) && claim(word, last.size()))
+          found.push_back({Mention::Kind::room, room, "", word, word + last.size()});
+      }
     }
   }
   for (const Word& w : words) {

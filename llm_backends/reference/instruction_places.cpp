@@ -16,6 +16,25 @@
 
 namespace lipbench::llm::reference::reading {
 
+std::string area_named(const std::vector<std::string>& areas, const std::string& phrase) {
+  std::string found;
+  for (const auto& a : areas) {
+    if (a == phrase) return a;
+    const auto space = a.rfind(' ');
+    if (space != std::string::npos && a.compare(space + 1, std::string::npos, phrase) == 0) {
+      if (!found.empty()) return "";
+      found = a;
+    }
+  }
+  return found;
+}
+
+std::string area_named(const TextWorld& world, const std::string& phrase) {
+  std::vector<std::string> areas;
+  for (const auto& a : world.areas) areas.push_back(a.name);
+  return area_named(areas, phrase);
+}
+
 namespace {
 
 /// "the red block and the blue block" for colours.
@@ -78,8 +97,6 @@ std::string resolve_relative_places(std::string s, const TextWorld& world) {
   }
   return s;
 }
-
-std::string area_named(const TextWorld& world, const std::string& phrase);
 
 /// Places the instruction leaves to the model's choice, chosen against the world (chosen_spot):
 /// "the red and blue blocks on opposite corners" (a pair of opposite corners), "the red block on
@@ -335,8 +352,11 @@ std::string resolve_between(std::string s, const TextWorld& world) {
       R"(\bbetween (?:the two|them|those two|these two|them both|the pair)\b(?! (?:bowls|blocks|corners|sides|of)\b))");
   for (int guard = 0; guard < 2 && search(s, m, between_them, {"between"}); ++guard) {
     static const Regex named("\\b(?:" + kObjectAlternatives + ")\\b");
-    // Not the object the clause of "between" moves ("then place the green block between them").
-    static const Regex clause_start(R"((?:^|[.;,]|\band\b|\bthen\b)[^.;,]*$)");
+    // Not the objects of the clause of "between" ("then place the green block between them",
+    // "then stack A on B in the middle, between them"): the clause starts at the last sentence
+    // joiner, past the commas of its own phrases.
+    static const Regex clause_start(
+        R"((?:^|[.;]|\band\b|\bthen\b)(?:(?!\band\b|\bthen\b)[^.;])*$)");
     std::string before = m.prefix().str();
     std::smatch c;
     if (std::regex_search(before, c, clause_start)) before = c.prefix().str();
@@ -455,21 +475,6 @@ std::string top_of(const TextWorld& world, std::string object) {
     object = above.front();
   }
   return object;
-}
-
-/// The area a phrase names: an area's name or the last word of exactly one area's name ("the
-/// counter"); empty for anything else.
-std::string area_named(const TextWorld& world, const std::string& phrase) {
-  std::string found;
-  for (const auto& a : world.areas) {
-    if (a.name == phrase) return a.name;
-    const auto space = a.name.rfind(' ');
-    if (space != std::string::npos && a.name.substr(space + 1) == phrase) {
-      if (!found.empty()) return "";
-      found = a.name;
-    }
-  }
-  return found;
 }
 
 /// What stands on a spot, by the words after its mention: the area "of the AREA" qualifies it
@@ -708,11 +713,15 @@ std::string resolve_level_lists(std::string s) {
   // Not the start of a spot ("should be on the top right corner").
   static const std::string not_a_spot = R"((?! (?:left|right|side|corner|of)\b))";
   static const std::string item = colour + " " + copula + level + not_a_spot;
-  static const std::string joiner = R"((?:,? and then |, then |,? and |, | then ))";
+  // A later level named without a word of its own ("..., the red block under it, then the blue
+  // block, and ..."): the next level on in the direction the list goes.
+  static const std::string list_goes_on = R"((?=,|$| and\b| then\b))";
+  static const std::string bare = colour + list_goes_on;
+  static const std::string joiner = R"((?:,? and then |, then |,? and |,? with |, | then ))";
   static const Regex level_list("(: |,? with |,? so that |,? such that |, )(" + item +
-                                "(?:" + joiner + item + "){1,3})\\b");
-  static const Regex one_item("(?:the )?(red|blue|yellow|green)(?: block| one)? " + copula + "(" +
-                              level + ")" + not_a_spot);
+                                "(?:" + joiner + "(?:" + item + "|" + bare + ")){1,3})\\b");
+  static const Regex one_item("(?:the )?(red|blue|yellow|green)(?: block| one)?(?: " + copula +
+                              "(" + level + ")" + not_a_spot + "|" + list_goes_on + ")");
   for (int guard = 0; guard < 4 && search(s, m, level_list, {" with ", ": ", " that ", ", "});
        ++guard) {
     // Each item's colour and what its level word says: 'T' top, 'B' bottom, 'M' between, 'u'
@@ -721,10 +730,20 @@ std::string resolve_level_lists(std::string s) {
     std::vector<std::string> colours, named;
     std::string levels;
     const std::string list = m[2];
+    bool goes_on = true, any_bare = false;
     for (RegexIterator it(list.begin(), list.end(), one_item), e; it != e; ++it) {
-      const std::string word = " " + (*it)[2].str();
+      std::string word(" ");
+      word += (*it)[2].str();
       colours.push_back((*it)[1]);
       named.push_back((*it)[3].matched ? (*it)[3].str() : "");
+      if (!(*it)[2].matched) {
+        // Down after a top or a level under the one before, up after a bottom or one above.
+        const char before = levels.empty() ? ' ' : levels.back();
+        goes_on = goes_on && std::string("TdBu").find(before) != std::string::npos;
+        levels += before == 'T' || before == 'd' ? 'd' : 'u';
+        any_bare = true;
+        continue;
+      }
       const bool relative = word.ends_with(" it") || word.ends_with(" that") || (*it)[3].matched;
       const bool up =
           word.find("top") != std::string::npos || word.find("above") != std::string::npos ||
@@ -736,7 +755,8 @@ std::string resolve_level_lists(std::string s) {
     }
     const int n = static_cast<int>(colours.size());
     std::set<std::string> distinct(colours.begin(), colours.end());
-    if (distinct.size() != colours.size()) break;
+    // A level without a word of its own continues a list of three levels or more only.
+    if (distinct.size() != colours.size() || !goes_on || (any_bare && n < 3)) break;
     // The item each relative level is said against: the one before, or the one named.
     std::vector<int> refs(colours.size(), -1);
     bool grounded = true;
@@ -799,7 +819,21 @@ std::string resolve_level_lists(std::string s) {
     std::string rest = m.suffix().str();
     if (std::smatch after; std::regex_search(rest, after, separate_placement))
       rest = "; " + after.suffix().str();
-    s = m.prefix().str() + " in the order of " + spelled + rest;
+    // The levels say where each goes: the order they are listed in ("naming them from the
+    // top: ...") says nothing more, and is not read as a reversal of these levels.
+    std::string before = m.prefix().str();
+    const auto sentence_at = before.find_last_of(".;");
+    static const Rewrite listing_order{
+        Regex(
+            R"((?:,? (?:naming|listing|counting|going|said|named|listed|given) (?:them |the levels |the blocks )?)?\b(?:from the top(?: down)?|(?:from )?top to bottom)\b)"),
+        "",
+        {"top"}};
+    if (sentence_at == std::string::npos)
+      before = rewritten(before, listing_order);
+    else
+      before = before.substr(0, sentence_at + 1) +
+               rewritten(before.substr(sentence_at + 1), listing_order);
+    s = before + " in the order of " + spelled + rest;
   }
   static const Regex from_base_up(
       R"(\b(?:,? (?:going|running|ordered|arranged|put|arrange|stack|place) )?from (?:the )?(red|blue|yellow|green)(?: block| one)? (?:at the (?:base|bottom)|on the bottom)(?:,)? (?:up |upward |upwards )?(?:through|via|past) ((?:the )?(?:red|blue|yellow|green)(?: block| one)?(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green)(?: block| one)?)*),? (?:up |upward |upwards )?to (?:the )?(red|blue|yellow|green)(?: block| one)?(?: at the top| on top)?\b)");
@@ -1227,8 +1261,10 @@ std::string resolve_shared_places(std::string s, const TextWorld& world) {
 }
 
 /// Words that refer to the latest spot named before them: "that corner", "the same side",
-/// "this spot", "there" (not "there is", not "the table there"), rewritten to that spot.
-std::string resolve_spot_pronouns(std::string s, const TextWorld& world) {
+/// "this spot", "there" (not "there is", not "the table there"), rewritten to that spot. With
+/// `defer_landmarks`, one whose latest spot is the landmark of a relative place ("to the corner
+/// opposite the S, and ... there") is left for a later call, once that place is resolved.
+std::string resolve_spot_pronouns(std::string s, const TextWorld& world, bool defer_landmarks) {
   static const Regex pronoun(
       R"(\b(?:that|this|the same) (?:corner|side|spot|place|position|square)\b|\bthere\b)");
   static const Regex last_spot("\\b(" + kSpotAlternatives + ")\\b");
@@ -1246,8 +1282,14 @@ std::string resolve_spot_pronouns(std::string s, const TextWorld& world) {
          before.ends_with("kitchen ") || after.starts_with(" is") || after.starts_with(" are")))
       continue;
     std::string spot;
-    for (RegexIterator it(before.begin(), before.end(), last_spot), e; it != e; ++it)
+    std::size_t spot_at = 0;
+    for (RegexIterator it(before.begin(), before.end(), last_spot), e; it != e; ++it) {
       spot = (*it)[1];
+      spot_at = static_cast<std::size_t>(it->position(0));
+    }
+    static const Regex landmark(
+        R"(\b(?:opposite|across from|next to|adjacent to|beside|clockwise|counterclockwise|left of|right of|above|below|diagonal to|nearest|closest|farthest|furthest)(?: to| from| of)? the $)");
+    if (defer_landmarks && !spot.empty() && has(before.substr(0, spot_at), landmark)) continue;
     if (spot.empty() && m.str() == "there") {
       // No spot named before: where the latest object something goes on or in stands ("put A on
       // the B block, and C on the corner clockwise from there").
@@ -1799,7 +1841,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       {"'s "}};
   s = rewritten(s, possessive_spot);
   static const Regex where_now(
-      R"(\b(?:(?:to |on |at |in )?the (?:one|corner|side|spot|place|position|square) )?(?:where|in which|on which|at which) the ((?:red|blue|yellow|green) (?:block|bowl)|bowl) (?:is|sits|stands|lies|used to be|used to stand|stood|was standing|was sitting|originally was|originally stood|was|currently is|currently sits|currently stands|is now|is right now|is at the moment|is standing|is sitting)(?: now| currently| right now| at the moment| at present| before| originally| at first| at the start)?\b)");
+      R"(\b(?:(?:to |on |at |in )?the (?:one|corner|side|spot|place|position|square) )?(?:where|in which|on which|at which) the ((?:red|blue|yellow|green) (?:block|bowl)|bowl) (?:is|sits|stands|lies|used to be|used to stand|stood|was standing|was sitting|originally was|originally stood|was|currently is|currently sits|currently stands|is now|is right now|is at the moment|is standing|is sitting|started out|started off|started|starts|began|first stood|first was)(?: now| currently| right now| at the moment| at present| before| originally| at first| at the start| out| off)?\b)");
   while (search(s, m, where_now, {"where", "which"})) {
     // "where the bowl used to be": the world's one bowl.
     std::string named = m[1];
@@ -1813,10 +1855,11 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     s = m.prefix().str() + place + m.suffix().str();
   }
   s = resolve_object_references(s, world);
-  s = resolve_spot_pronouns(s, world);
+  s = resolve_spot_pronouns(s, world, true);
   s = resolve_choices(s, world);
   s = resolve_moves(s, world);
   s = resolve_relative_places(s, world);
+  s = resolve_spot_pronouns(s, world, false);
   s = resolve_related_objects(s, world, false);
   // A fronted place the relative places above have just named ("in the corner across from X,
   // place A on B").

@@ -281,6 +281,12 @@ const std::vector<Rewrite>& place_words() {
                    R"(, (?:stacked|stack|piled|pile|heaped|heap|stacking them|piling them)(?: up)? with )"),
                " in a stack with ",
                {"stack", "pile", "heap", "piling"}},
+              // "on the kitchen counter, the red one on its left side": the counter's side (not
+              // the object's just before "its", which the phrase places).
+              {Regex(
+                   R"(\b((?:on|onto|to|in|at) the ((?:living room |kitchen )?(?:table|counter)),(?: the (?:red|blue|yellow|green) (?:one|block))? (?:on|at|to|in)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
+               "$1 the $3 side of the $2",
+               {"its ", "their "}},
               // "the left side of the table and ... to its right side": the table's side.
               {Regex(
                    R"((\bof the ((?:living room |kitchen )?(?:table|counter))\b[^.;]*?\b(?:to|on|at|in|against|by|along)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
@@ -577,10 +583,35 @@ const std::vector<Rewrite>& place_words() {
   return table;
 }
 
+/// "the two top corners, A on the left and B on the right" (`ends` top|bottom, `across`
+/// left|right; or the two left corners, A at the top and B at the bottom): each object on the
+/// corner of its end, the end word first in the corner's name when `end_first`.
+Rewrite two_corners_each(const std::string& ends, const std::string& across, bool end_first) {
+  const std::string object = R"((?:the )?(red|blue|yellow|green)(?: block| one)?)";
+  const std::string at_end = R"( (?:on|at|in|to) the ()" + across + R"()(?: side| one)?)";
+  return {
+      Regex(
+          R"(\b(the two ()" + ends +
+          R"() corners((?: of the (?:living room table|kitchen counter|table|counter))?)),? (?:with )?)" +
+          object + at_end + ",? and " + object + at_end + R"(\b)"),
+      end_first ? "$1, the $4 block on the $2 $5 corner$3 and the $6 block on the $2 $7 "
+                  "corner$3"
+                : "$1, the $4 block on the $5 $2 corner$3 and the $6 block on the $7 $2 "
+                  "corner$3",
+      {" corners"}};
+}
+
 /// Rewrites of whole phrases and clauses ("the left bowl", "on the corner goes the red block",
 /// "don't move X", "in this order: ..."), applied in order after place_words(), on its
 /// canonical place words.
 const std::vector<Rewrite>& sentence_rewrites() {
+  // The words of an object's place and of its standing there, shared by the rules of taking it.
+  static const std::string kSpotNoun = "(?:spot|place|position|location|square)";
+  static const std::string kOccupies =
+      "(?:occupies|is occupying|is on|is in|is at|sits on|sits in|sits at|stands on|stands at|"
+      "takes up|is taking up|holds|has)";
+  static const std::string kNow =
+      "(?: (?:now|currently|right now|at the moment|at present|to begin with|at the start))?";
   static const std::vector<Rewrite> table{
       // A stack said without a verb ("(I need) a stack on the bottom side, blue on the
       // bottom and green on top", "the yellow block at the bottom and the green block on
@@ -619,16 +650,17 @@ const std::vector<Rewrite>& sentence_rewrites() {
        "$1stack $4 on $5 on the $2$3",
        {"hold", "have", "get", "has", "contain", "carr", "receive", "end up"}},
       // Who carries, as a sentence of its own: "let the mobile robots do any carrying between the
-      // two rooms", "if either of them has to change rooms, mobile2 can carry it".
+      // two rooms", "if either of them has to change rooms, mobile2 can carry it", "if a block
+      // has to go from one room to the other, use mobile1 for it".
       {Regex(
            R"((^|[.;:] )(?:please )?(?:(?:let|have|get|make) )?(?:the )?(?:mobile robots?|mobile[0-9]+|robots?)(?: (?:can|may|should|will|could|must|are to|is to))? (?:do|handle|take care of|manage|perform) (?:any|all|the|whatever|all the|any of the)? ?(?:carrying|transport|transporting|ferrying|moving|transfers?|hauling|deliveries|delivering|shuttling)\b)" +
            kCarrierTail),
        "$1",
        {"robot", "mobile"}},
       {Regex(
-           R"((^|[.;:] )if (?:either|any|one|both|some|each|neither)(?: of them| of the blocks| block| one)? (?:has|have|needs|need|must) to (?:change|switch|cross|move between|go between|travel between) (?:the )?rooms?, (?:then )?(?:the )?(?:mobile robots?|mobile[0-9]+|robots?) (?:can|may|should|will|could|must) (?:carry|take|bring|move|ferry|transport|handle) (?:it|them|that|those)(?: (?:over|across|there))?(?= *(?:$|[.;])))"),
+           R"((^|[.;:] )if (?:either|any|one|both|some|each|neither|a|an)(?: of them| of the blocks| block| one| object)? (?:has|have|needs|need|must) to (?:(?:change|switch|cross|move between|go between|travel between) (?:the )?rooms?|(?:go|move|travel|be carried|be moved|be taken) (?:from one room to the other|between (?:the )?rooms|to the other room|across (?:the )?rooms)), (?:then )?(?:(?:the )?(?:mobile robots?|mobile[0-9]+|robots?) (?:can|may|should|will|could|must) (?:carry|take|bring|move|ferry|transport|handle) (?:it|them|that|those)(?: (?:over|across|there))?|(?:use|let|have|get) (?:the )?(?:mobile robots?|mobile[0-9]+|robots?)(?: for (?:it|that|them|this)| to (?:carry|take|move|do) (?:it|that|them|this)| (?:carry|take|move|do) (?:it|that|them|this)))(?= *(?:$|[.;])))"),
        "$1",
-       {"rooms"}},
+       {"room"}},
       // "gather the blocks in the kitchen, with the blue block on S": a placement of its own.
       {Regex(
            R"(\b((?:in|to|into) the (?:kitchen|living room)), with (the (?:red|blue|yellow|green) (?:block|bowl)) ((?:on|in|at) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)\b))"),
@@ -687,30 +719,34 @@ const std::vector<Rewrite>& sentence_rewrites() {
       // Taking the place of another object: "have the yellow block take the spot that the blue
       // block occupies (at the moment)", "the red block should take over the place of the green
       // block", "let the blue block take the green block's position": where the other is now.
-      {Regex(
-           R"(\b(?:(?:have|let|make|get) )?(the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |will |is to |needs to |has to |can )?(?:take over|takes over|take|takes|occupy|occupies|fill|fills|move into|moves into|move to|moves to|go to|goes to|get|gets) (?:the (?:spot|place|position|location|square)(?: (?:that|which))? (the (?:red|blue|yellow|green) (?:block|bowl)) (?:occupies|is occupying|is on|is in|is at|sits on|sits in|sits at|stands on|stands at|takes up|is taking up|holds|has)|the (?:spot|place|position|location|square) (?:of|held by|occupied by|taken by) (the (?:red|blue|yellow|green) (?:block|bowl))|(the (?:red|blue|yellow|green) (?:block|bowl))'s (?:spot|place|position|location|square))(?: (?:now|currently|right now|at the moment|at present|to begin with|at the start))?\b)"),
+      {Regex(R"(\b(?:(?:have|let|make|get) )?(the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |will |is to |needs to |has to |can )?(?:take over|takes over|take|takes|occupy|occupies|fill|fills|move into|moves into|move to|moves to|go to|goes to|get|gets) (?:the )" +
+             kSpotNoun + R"((?: (?:that|which))? (the (?:red|blue|yellow|green) (?:block|bowl)) )" +
+             kOccupies + R"(|the )" + kSpotNoun +
+             R"( (?:of|held by|occupied by|taken by) (the (?:red|blue|yellow|green) (?:block|bowl))|(the (?:red|blue|yellow|green) (?:block|bowl))'s )" +
+             kSpotNoun + ")" + kNow + R"(\b)"),
        "put $1 where $2$3$4 is now",
        {"spot", "place", "position", "location", "square"}},
       // "on the spot that the blue block occupies": where it is now.
-      {Regex(
-           R"(\b(?:on|in|at|to|into|onto) the (?:spot|place|position|location|square) (?:that|which) (the (?:red|blue|yellow|green) (?:block|bowl)) (?:occupies|is occupying|takes up|is taking up|holds|is on|sits on|stands on)(?: (?:now|currently|right now|at the moment|at present|to begin with|at the start))?\b)"),
+      {Regex(R"(\b(?:on|in|at|to|into|onto) the )" + kSpotNoun +
+             R"( (?:that|which) (the (?:red|blue|yellow|green) (?:block|bowl)) )" + kOccupies +
+             kNow + R"(\b)"),
        "where $1 is now",
        {"spot", "place", "position", "location", "square"}},
       // "on the two bottom corners, green on the left and red on the right": each on the corner
       // of that end ("the two left corners, red at the top and blue at the bottom").
+      two_corners_each("top|bottom", "left|right", true),
+      two_corners_each("left|right", "top|bottom", false),
+      // "leave the table with only the red block on it": only the red block on the table.
       {Regex(
-           R"(\b(the two (top|bottom) corners((?: of the (?:living room table|kitchen counter|table|counter))?)),? (?:with )?(?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|at|in|to) the (left|right)(?: side| one)?,? and (?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|at|in|to) the (left|right)(?: side| one)?\b)"),
-       "$1, the $4 block on the $2 $5 corner$3 and the $6 block on the $2 $7 corner$3",
-       {" corners"}},
+           R"(\b(leave|keep) the (living room table|kitchen counter|table|counter) with (?:only|just|nothing but|nothing except|nothing other than) (the (?:red|blue|yellow|green) (?:block|bowl)) (?:on|in) it\b)"),
+       "$1 only $3 on the $2",
+       {" with "}},
+      // "..., and in the living room, put ...", "and then, in the kitchen, stack ...", "then in
+      // the kitchen put ...": a room or an area fronted in a later clause frames that clause, as
+      // at the start of a sentence; not where the clause says "it" or "them" (what the clause
+      // before names: no sentence break between).
       {Regex(
-           R"(\b(the two (left|right) corners((?: of the (?:living room table|kitchen counter|table|counter))?)),? (?:with )?(?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|at|in|to) the (top|bottom)(?: side| one)?,? and (?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|at|in|to) the (top|bottom)(?: side| one)?\b)"),
-       "$1, the $4 block on the $5 $2 corner$3 and the $6 block on the $7 $2 corner$3",
-       {" corners"}},
-      // "..., and in the living room, put ...": a room or an area fronted in a later clause
-      // frames that clause, as at the start of a sentence; not where the clause says "it" or
-      // "them" (what the clause before names: no sentence break between).
-      {Regex(
-           R"(,? (?:and |and then |then )((?:over )?(?:in|on|at) the (?:living room table|kitchen counter|living room|kitchen)), (?=(?:put|place|set|stack|move|build|make|pile|arrange|bring|carry|take|get)\b(?![^.;]*\b(?:it|them)\b)))"),
+           R"(,? (?:and |and then,? |then,? )((?:over )?(?:in|on|at) the (?:living room table|kitchen counter|living room|kitchen)),? (?=(?:put|place|set|stack|move|build|make|pile|arrange|bring|carry|take|get)\b(?![^.;]*\b(?:it|them)\b)))"),
        ". $1, ",
        {"living room", "kitchen"}},
       // "do the same with the green block at the bottom and the yellow block on top": the levels
@@ -1102,11 +1138,19 @@ std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
     for (const char* suffix : {"-coloured", "-colored", "-colour", "-color"}) {
       if (base.ends_with(suffix)) base.resize(base.size() - std::string(suffix).size());
     }
-    const std::string next = i + 1 < tokens.size() ? tokens[i + 1] : "";
-    // "the warm ones": blocks, the objects colour classes sort.
-    const std::string next_kind = next.empty()     ? ""
-                                  : next == "ones" ? "block"
-                                                   : lexicon.kind_of(next);
+    // "the warm coloured blocks": the class before its noun.
+    static const std::set<std::string> coloured{"coloured", "colored"};
+    const std::size_t noun = i + 2 < tokens.size() && coloured.count(tokens[i + 1]) &&
+                                     !lexicon.colour_class(base).empty()
+                                 ? i + 2
+                                 : i + 1;
+    const std::string next = noun < tokens.size() ? tokens[noun] : "";
+    // "the warm ones", "warm colours": blocks, the objects colour classes sort.
+    static const std::set<std::string> colour_nouns{"ones",   "colours", "colors", "tones",
+                                                    "shades", "hues",    "tints"};
+    const std::string next_kind = next.empty()              ? ""
+                                  : colour_nouns.count(next) ? "block"
+                                                             : lexicon.kind_of(next);
     if (!next_kind.empty()) {
       // "the warm blocks", and with a quantifier also in the singular: "every cool block".
       const auto colours = lexicon.colour_class(base);
@@ -1116,7 +1160,7 @@ std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
         // "the warm ones" -> "the red block and the yellow block".
         if (!result.empty() && (result.back() == "the" || quantified)) result.pop_back();
         result.push_back(spelled_list(colours, next_kind));
-        ++i;
+        i = noun;
         continue;
       }
     }
@@ -1211,6 +1255,24 @@ std::string resolve_area_pronouns(std::string s) {
     done = at + static_cast<std::size_t>(it->length(0));
   }
   return out + s.substr(done);
+}
+
+/// A sentence that asks for what the sentences before it describe ("Arrange the four blocks that
+/// way.", "Set them out like that, one block per corner."): dropped, as it asks for nothing
+/// more; its "one per corner (side)" only after a text that places on several corners (sides).
+/// Left as it is (not understood) at the start of the text or after no such place.
+std::string without_restatements(std::string s) {
+  if (!contains_any(s, {" way", " like th", "accordingly", "as described", "as said"})) return s;
+  static const Regex restatement(
+      R"([.;] (?:now |so |then )?(?:arrange|put|place|set|position|lay|do|have) (?:the (?:two |three |four )?blocks|all (?:the |four |three |two )?blocks|the (?:red|blue|yellow|green) block(?:(?:,| and|, and) the (?:red|blue|yellow|green) block)+|them|them all|all of them|everything|it|this|things)(?: out| up)? (?:that way|this way|like that|like this|accordingly|as described|as said|in that way|in this way)(?:,? (?:with )?one (?:block )?(?:per|on each|in each|to each|on every) (corner|side))?(?=[.;]|$))");
+  std::smatch m;
+  for (int guard = 0; guard < 4 && std::regex_search(s, m, restatement); ++guard) {
+    const std::string before = m.prefix().str();
+    const std::string each = m[1].str();
+    if (!each.empty() && before.find(" " + each + "s") == std::string::npos) break;
+    s = before + m.suffix().str();
+  }
+  return s;
 }
 
 /// "there is a tower on S; put its top block on X and its bottom block on Y": the stack is
@@ -1356,7 +1418,33 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
       "the $1 blocks",
       {"warm", "cool"}};
   s = rewritten(s, with_temperature);
+  // "that table's corner", "the same counter": the area named before.
+  static const Rewrite demonstrative_area{
+      Regex(R"(\b(?:that|this|the same) (table|counter)\b)"), "the $1", {"table", "counter"}};
+  s = rewritten(s, demonstrative_area);
+  // "everything else", "all the rest": the other blocks (was every block, the one named too).
+  static const Rewrite everything_else{
+      Regex(R"(\b(?:everything else|all else|every other thing|all the rest|the rest of them)\b)"),
+      "the other blocks",
+      {"else", "rest", "other thing"}};
+  s = rewritten(s, everything_else);
+  // "Also, somewhere on the table, stack ...": an added sentence, the area as its place.
+  static const Rewrite added_sentence{
+      Regex(R"((^|[.;:] *)(?:also|additionally|in addition|besides|plus),? )"),
+      "$1",
+      {"also", "addition", "besides", "plus"}};
+  static const Rewrite anywhere_on{
+      Regex(R"(\b(?:somewhere|anywhere) (on|in|at) the\b)"), "$1 the", {"where"}};
+  s = rewritten(rewritten(s, added_sentence), anywhere_on);
   for (const auto& rewrite : framing_words()) s = rewritten(s, rewrite);
+  // "the green bowl (should be) on S, holding the red and yellow blocks": with them in it (before
+  // the lexical pass, which reads "holding" after a comma as a verb of its own).
+  static const Rewrite bowl_holding{
+      Regex(
+          R"(\b((?:red |blue |yellow |green )?bowl\b[^.;,]*?),? (?:holding|containing|that holds|which holds|that contains|which contains) (the (?:red|blue|yellow|green)(?: block)?(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green)(?: block)?)*(?: blocks)?)(?= *(?:$|[.;,]| and\b)))"),
+      "$1 with $2 in it",
+      {"holding", "contain", "holds"}};
+  s = rewritten(s, bowl_holding);
   s = without_questions(lexical_pass(s, lexicon));
   s = resolve_ordinal_references(s);
   for (const auto& rewrite : split_place_lists()) s = rewritten(s, rewrite);
@@ -1365,6 +1453,7 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   for (const auto& rewrite : sentence_rewrites()) s = rewritten(s, rewrite);
   s = resolve_area_pronouns(s);
   s = resolve_introduced_stacks(s);
+  s = without_restatements(s);
   s = reorder_after_clauses(s, lexicon);
   // "put A and B on the top left corner and the top right corner": one each, in the order said.
   static const Rewrite paired_places{

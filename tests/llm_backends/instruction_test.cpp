@@ -1676,5 +1676,231 @@ TEST(InstructionReading, ALaterMoveOfItOrOfAStackToARoomReplacesItsPlace) {
                              "room."),
             "red block -> kitchen\nyellow block -> living room\n");
 }
+
+TEST(InstructionReading, ThemOfObjectsApartARoomBeforeItsSpotAndAFrontedRoomAfterThen) {
+  // "them" of objects on two spots names no one thing: not understood (was the one placed last).
+  EXPECT_TRUE(reading("Set the green block on the top side and the yellow block on the bottom "
+                      "side, and then put the red block on them.")
+                  .starts_with("error: I do not understand"));
+  EXPECT_TRUE(reading("Put the blue block on the left side and the red block on the middle. "
+                      "Afterwards shift them to the top side.")
+                  .starts_with("error: I do not understand"));
+  // Of a pair the reading stacked, "them" is that stack, as before.
+  EXPECT_EQ(reading("Place the green block and the yellow block on the right side, then slide them "
+                    "over to the left side."),
+            "yellow block -> green block\ngreen block -> left side\n");
+  // A support a dropped clause would have named: not understood (was an empty support).
+  EXPECT_TRUE(reading("Keep the yellow block where it is and stack the green block on it.")
+                  .starts_with("error: the model cannot tell what 'it' refers to"));
+  // Objects sent to a room, one of them then to a spot there (the others were stacked on it).
+  EXPECT_EQ(reading_in_areas("Carry the red block and the yellow block over to the kitchen, the "
+                             "yellow one on the middle."),
+            "red block -> kitchen\nyellow block -> kitchen counter, middle\n");
+  EXPECT_EQ(reading_in_areas("Bring the yellow block to the kitchen, on the left side."),
+            "yellow block -> kitchen counter, left side\n");
+  // "with B on top of it" after an area (B was sent to the room beside A).
+  EXPECT_EQ(reading_in_areas("Place the green block on the living room table, with the blue block "
+                             "on top of it."),
+            "green block -> living room\nblue block -> green block\n");
+  // A room fronted after "then," or after "and then" without commas (was the area before).
+  EXPECT_EQ(reading_in_areas("Put the yellow block on the counter and then, in the living room, "
+                             "set the green block on the bottom side."),
+            "yellow block -> kitchen\ngreen block -> living room table, bottom side\n");
+  EXPECT_EQ(
+      reading_in_areas("Move the green block to the living room and then in the kitchen place "
+                       "the red block on the top side."),
+      "green block -> living room\nred block -> kitchen counter, top side\n");
+  // Ordinary sentences these rules leave as they were.
+  EXPECT_EQ(reading_in_areas("Move the green block to the living room, then in the kitchen, put "
+                             "the red block on it."),
+            "green block -> living room\nred block -> green block\n");
+  EXPECT_EQ(reading_in_areas("Put the red block in the kitchen on the blue block."),
+            "red block -> blue block\n");
+  EXPECT_EQ(reading_in_areas("Stack the red block on the yellow block, then take them both to the "
+                             "kitchen."),
+            "red block -> yellow block\nyellow block -> kitchen\n");
+}
+
+TEST(InstructionReading, LevelsListedFromTheTopDownAndLevelsNamedWithoutAWordOfTheirOwn) {
+  // From the top down, a level after "then" is the next one down (was read upwards).
+  EXPECT_EQ(reading("Pile all four blocks on the left side: the green block uppermost, the yellow "
+                    "block beneath it, then the red block, and the blue block at the base."),
+            "blue block -> left side\nred block -> blue block\nyellow block -> red block\n"
+            "green block -> yellow block\n");
+  EXPECT_EQ(reading("Make a tower in the middle with the blue block at the top, then the red "
+                    "block, and the yellow block."),
+            "yellow block -> middle\nred block -> yellow block\nblue block -> red block\n");
+  // From the bottom up, as before, also with "with" between the levels.
+  EXPECT_EQ(reading("Make a tower on the right side with the red block at the bottom, then the "
+                    "green block, with the blue block on top."),
+            "red block -> right side\ngreen block -> red block\nblue block -> green block\n");
+  // Two levels, one without a word: the stack of the blocks the clause names, as before.
+  EXPECT_EQ(reading("Stack the yellow block, the green block and the red block on the top side, "
+                    "with the yellow block at the bottom, then the green block."),
+            "yellow block -> top side\ngreen block -> yellow block\nred block -> green block\n");
+}
+
+TEST(InstructionReading, ColourClassesAsTheSubjectAndASentenceThatAsksForWhatWasSaid) {
+  // "cool colours", "warm tones", "warm coloured blocks": the blocks of the class (were not read).
+  EXPECT_EQ(reading("Cool colours belong on the left side and warm tones on the right side."),
+            "blue block -> left side\ngreen block -> blue block\nred block -> right side\n"
+            "yellow block -> red block\n");
+  EXPECT_EQ(reading("Put the warm coloured blocks on the two top corners."),
+            "distinct: red block yellow block among top left corner top right corner\n");
+  // A later sentence asking for what was said adds nothing; "one per corner" after corners.
+  EXPECT_EQ(reading("The cool blocks take the bottom corners. Set all the blocks out like this, "
+                    "with one block on each corner."),
+            "distinct: blue block green block among bottom right corner bottom left corner\n");
+  EXPECT_EQ(reading("The red block belongs in the middle. Place them that way."),
+            "red block -> middle\n");
+  // Alone, or with "one per corner" after no corners, it is not understood; "move it that way"
+  // (a direction) is not such a sentence.
+  EXPECT_TRUE(reading("Lay the blocks out that way.").starts_with("error:"));
+  EXPECT_TRUE(
+      reading("The red block belongs in the middle. Place them that way, one block per corner.")
+          .starts_with("error:"));
+  EXPECT_TRUE(
+      reading("Put the green block on the top side. Then move it that way.").starts_with("error:"));
+}
+
+TEST(InstructionReading, AnAreaLeftWithOnlyOneObjectOnIt) {
+  // The others on that area must go elsewhere in the reading, else not understood (was read as
+  // the one object's place alone, the others left there).
+  EXPECT_EQ(reading_in_areas("Keep the counter with nothing but the green block on it, on the top "
+                             "left corner, and carry the blue block into the living room."),
+            "green block -> kitchen counter, top left corner\nblue block -> living room\n");
+  EXPECT_TRUE(reading_in_areas("Leave only the green block on the counter.")
+                  .starts_with("error: I do not understand 'leave only the green block"));
+  EXPECT_EQ(
+      reading_in_areas("Leave only the yellow block on the living room table and take the red "
+                       "one to the kitchen, on the middle."),
+      "yellow block -> living room\nred block -> kitchen counter, middle\n");
+  EXPECT_EQ(reading_in_areas("Leave only the blue block on the kitchen counter, and put the green "
+                             "block and the red block on different corners of the table."),
+            "blue block -> kitchen\ndistinct: green block red block of living room table\n");
+}
+
+TEST(InstructionReading,
+     BetweenTheObjectsOfEarlierClausesWhereAnObjectStartedAndThereAfterARelation) {
+  // "between them" past the commas of its own clause: the objects of the clauses before (was the
+  // clause's own two, not understood).
+  EXPECT_EQ(
+      reading("Set the green block on the top left corner and the red block on the top right "
+              "corner, then stack the yellow block on the blue block up there, between them."),
+      "green block -> top left corner\nred block -> top right corner\nblue block -> top "
+      "side\nyellow block -> blue block\n");
+  // Where an object started out: its spot in the world (was not understood).
+  EXPECT_EQ(reading("Move the red block to the middle and set the green block where the red block "
+                    "started out."),
+            "red block -> middle\ngreen block -> left side\n");
+  // "there" after a relative place is that place, not its landmark (was the landmark).
+  EXPECT_EQ(reading("Put the blue block on the corner counterclockwise from the top right corner "
+                    "and the yellow block there as well."),
+            "blue block -> top left corner\nyellow block -> blue block\n");
+  // A stack on a spot the reading already fills goes on what is there (were both on the spot).
+  EXPECT_EQ(reading("Put the green block on the right side, then stack the red block and the blue "
+                    "block there."),
+            "green block -> right side\nred block -> green block\nblue block -> red block\n");
+  // The block on a spot "now" after the text moved another one there: not read (not the moved one).
+  EXPECT_TRUE(reading("Move the red block to the corner opposite the bottom right corner, and put "
+                      "the block that is there now on the bottom side.",
+                      world(object("blue bowl", "top left corner")))
+                  .starts_with("error:"));
+}
+
+TEST(InstructionReading, AnAreasOwnSidesAfterItThatTableAnAddedSentenceWhoCarriesAndStacksCounted) {
+  // "its left side" just after an area, of the object it places: the area's side (was the spot
+  // left of that object).
+  EXPECT_EQ(reading_in_areas("Both the green and yellow blocks go on the living room table, the "
+                             "green one on its bottom side and the yellow one on its top side."),
+            "green block -> living room table, bottom side\nyellow block -> living room table, top "
+            "side\n");
+  EXPECT_EQ(reading("Set the red block on the bottom side and the green block on its right side."),
+            "red block -> bottom side\ngreen block -> bottom right corner\n");
+  // "that counter's corner": the counter named before (was not understood).
+  EXPECT_EQ(reading_in_areas("Take the blue block off the middle of the kitchen counter and put it "
+                             "on that counter's top right corner."),
+            "blue block -> kitchen counter, top right corner\n");
+  // "Also, somewhere on the table, ...": a sentence framed by its area.
+  EXPECT_EQ(reading_in_areas("Put the red block on the handover of the counter. Also, anywhere on "
+                             "the living room table, stack the blue block on the green block."),
+            "red block -> kitchen counter, handover\ngreen block -> living room\nblue block -> "
+            "green block\n");
+  // Who carries between the rooms, as a condition and a robot to use: asks for nothing more.
+  EXPECT_EQ(reading_in_areas("Move the yellow block to the kitchen. If any block needs to travel "
+                             "between rooms, have mobile1 take it."),
+            "yellow block -> kitchen\n");
+  // "Build two stacks." before the sentences that build them, counted (was not understood).
+  EXPECT_EQ(
+      reading_in_areas("Make two piles. In the kitchen, stack the red block on the blue "
+                       "block. In the living room, stack the yellow block on the green block."),
+      "blue block -> kitchen\nred block -> blue block\ngreen block -> living room\nyellow "
+      "block -> green block\n");
+  EXPECT_TRUE(reading_in_areas("Make three piles. Stack the red block on the blue block.")
+                  .starts_with("error: I do not understand 'make three piles'"));
+}
+
+TEST(InstructionReading, TheListingOrderBesideLevelsThatSayTheirPlaceAndEverythingElse) {
+  // Levels each with its word, listed "from the top": not reversed once more (was upside down).
+  EXPECT_EQ(reading("Build a tower on the top side, listing them top to bottom: the blue block "
+                    "highest, the red block under it, and the green block lowest."),
+            "green block -> top side\nred block -> green block\nblue block -> red block\n");
+  // A bare list "from the top" is still read downwards.
+  EXPECT_EQ(reading("Pile the blocks on the middle from the top down: yellow, green, red, blue."),
+            "blue block -> middle\nred block -> blue block\ngreen block -> red block\nyellow block "
+            "-> green block\n");
+  // "everything else": the blocks not named (was every block, the named one sent away too).
+  EXPECT_EQ(reading_in_areas("Keep the blue block on the top side of the kitchen counter and move "
+                             "everything else over to the living room."),
+            "blue block -> kitchen counter, top side\nred block -> living room\nyellow block -> "
+            "living room\ngreen block -> living room\n");
+}
+
+TEST(InstructionReading, AnAreaNamedByALastWordTwoAreasShare) {
+  // Two tables: "the table" names neither; each is named by its whole name.
+  std::string kitchen_table = kKitchenAndRobots;
+  for (auto at = kitchen_table.find("kitchen counter"); at != std::string::npos;
+       at = kitchen_table.find("kitchen counter", at))
+    kitchen_table.replace(at, 15, "kitchen table");
+  const std::string text = "Environment C.\nAreas:\n" + kTable + kitchen_table +
+                           object("red block", "left side") +
+                           "- blue block: on kitchen table, middle. Reachable by robot3; graspable "
+                           "by robot3.\n";
+  auto w = parse_world_text(text);
+  ASSERT_TRUE(w) << w.error().message;
+  Lexicon lexicon;
+  auto read = [&](const std::string& instruction) {
+    auto goal = parse_instruction(instruction, *w, lexicon);
+    if (!goal) return "error: " + goal.error().message;
+    std::string out;
+    for (const auto& p : goal->placements)
+      out += p.object + " -> " + p.target.area + ", " + p.target.name + "\n";
+    return out;
+  };
+  // Was the last such area, silently.
+  EXPECT_TRUE(read("Put the red block on the top left corner of the table.")
+                  .starts_with("error: I do not understand"));
+  EXPECT_EQ(read("Put the red block on the top left corner of the kitchen table."),
+            "red block -> kitchen table, top left corner\n");
+  EXPECT_EQ(read("Move the blue block to the living room table, in the middle."),
+            "blue block -> living room table, middle\n");
+  EXPECT_TRUE(read("Put the red block on the table.").starts_with("error:"));
+}
+
+TEST(InstructionReading, ABowlHoldingBlocksAtItsPlace) {
+  const TextWorld w = world(object("yellow bowl", "middle"));
+  // "holding X" after a bowl's place: X in the bowl (was not understood).
+  EXPECT_EQ(
+      reading("In the end the yellow bowl ought to sit on the top left corner, containing the "
+              "green and blue blocks.",
+              w),
+      "yellow bowl -> top left corner\ngreen block -> yellow bowl\nblue block -> yellow "
+      "bowl\n");
+  // A bowl described by what it holds and then moved, and "holding" of something else: as before.
+  EXPECT_EQ(reading("Move the yellow bowl holding the red block to the right side.", w),
+            "yellow bowl -> right side\nred block -> yellow bowl\n");
+  EXPECT_EQ(reading("The robot holding the green block should drop it into the bowl.", w),
+            "green block -> yellow bowl\n");
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
