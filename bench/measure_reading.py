@@ -33,6 +33,7 @@ SETS = {
     "dev-blind-6": {"experiments": ["dev", "dev-c"], "suites": {"DK", "DCK"}},
     "dev-blind-7": {"experiments": ["dev", "dev-c"], "suites": {"DM", "DCM"}},
     "dev-blind-8": {"experiments": ["dev", "dev-c"], "suites": {"DN", "DCN"}},
+    "dev-blind-9": {"experiments": ["dev", "dev-c"], "suites": {"DP", "DCP"}},
 }
 
 
