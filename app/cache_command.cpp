@@ -11,6 +11,7 @@
 #include "app/commands.h"
 #include "llm_cache/response_cache.h"
 #include "util/durations.h"
+#include "util/text_file.h"
 
 namespace lipbench::app {
 namespace {
@@ -71,11 +72,12 @@ void run_export(const CacheOptions& o) {
     n = cache->export_jsonl(std::cout);
     std::cout.flush();
   } else {
-    std::ofstream out(o.path, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + o.path);
-    n = cache->export_jsonl(out);
-    out.close();
-    if (n && !out) throw std::runtime_error("cannot write " + o.path);
+    // An export that fails half-way leaves an earlier export of the same name as it was.
+    const Status<> written = replace_file(o.path, [&](std::ostream& out) {
+      n = cache->export_jsonl(out);
+      if (!n) out.setstate(std::ios::failbit);
+    });
+    if (n && !written) throw std::runtime_error(written.error().message);
   }
   if (!n) throw std::runtime_error(n.error().message);
   std::cerr << "exported " << *n << " entries from " << o.file << "\n";

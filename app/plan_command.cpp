@@ -6,7 +6,6 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -19,6 +18,7 @@
 #include "report/html_report.h"
 #include "scenarios/scenario.h"
 #include "scenarios/trial_setup.h"
+#include "util/text_file.h"
 
 namespace lipbench::app {
 
@@ -271,9 +271,10 @@ void add_plan_command(CLI::App& program) {
       print_record(record);
     }
     if (!o->out.empty()) {
-      std::ofstream file(o->out + "/trial.json");
-      if (!file) throw std::runtime_error(o->out + "/trial.json: cannot write");
-      file << json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+      const Status<> written =
+          replace_file(o->out + "/trial.json",
+                       json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+      if (!written) throw std::runtime_error(written.error().message);
       auto view = report::parse_trial_view(json);
       if (!view) throw std::logic_error("trial record does not parse: " + view.error().message);
       const report::TrialContext context = report::trial_context(*trial);

@@ -16,6 +16,7 @@
 #include "experiments/run_directory.h"
 #include "experiments/run_files.h"
 #include "metrics/tables.h"
+#include "util/text_file.h"
 
 namespace lipbench::app {
 
@@ -120,11 +121,12 @@ void merge(const MergeOptions& o) {
     throw std::runtime_error(out.string() + " already holds a run (trials.jsonl)");
   }
   {
-    std::ofstream file(trials_path(out), std::ios::binary);
-    for (const auto& [key, record] : records) {
-      file << record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
-    }
-    if (!file) throw std::runtime_error(trials_path(out).string() + ": cannot be written");
+    const Status<> written = replace_file(trials_path(out), [&](std::ostream& file) {
+      for (const auto& [key, record] : records) {
+        file << record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+      }
+    });
+    if (!written) throw std::runtime_error(written.error().message);
   }
   nlohmann::json manifest = manifests.front();
   const bool complete =

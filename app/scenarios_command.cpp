@@ -240,10 +240,9 @@ void write_min_steps(const ScenarioCatalog& catalog, const std::vector<TrialVali
     std::cout << file << " unchanged: " << counts << "\n";
     return;
   }
-  std::ofstream out(file, std::ios::binary);
-  out << update->text;
-  out.close();
-  if (!out) throw std::runtime_error(file + ": cannot write");
+  // Through a temporary file and a rename: a full disk or a kill mid-write keeps every record.
+  const Status<> written = replace_file(file, update->text);
+  if (!written) throw std::runtime_error(written.error().message + " (the file is as it was)");
   std::cout << "wrote " << file << ": " << counts << "\n";
 }
 

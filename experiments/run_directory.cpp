@@ -12,6 +12,7 @@
 
 #include "harness/trial_runner.h"
 #include "llm_cache/response_cache.h"
+#include "util/text_file.h"
 
 namespace lipbench::experiments {
 
@@ -54,10 +55,8 @@ std::filesystem::path trials_path(const std::filesystem::path& dir) { return dir
 std::filesystem::path lock_path(const std::filesystem::path& dir) { return dir / ".lipbench.lock"; }
 
 void write_text(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error(path.string() + ": cannot be written");
+  const Status<> written = replace_file(path, text);
+  if (!written) throw std::runtime_error(written.error().message);
 }
 
 nlohmann::json read_manifest(const std::filesystem::path& dir) {
@@ -73,14 +72,8 @@ nlohmann::json read_manifest(const std::filesystem::path& dir) {
 }
 
 void write_manifest(const std::filesystem::path& dir, const nlohmann::json& manifest) {
-  const auto path = manifest_path(dir);
-  auto temporary = path;
-  temporary += ".tmp";
-  write_text(temporary,
+  write_text(manifest_path(dir),
              manifest.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) throw std::runtime_error(path.string() + ": cannot be written: " + ec.message());
 }
 
 std::vector<std::string> run_differences(const nlohmann::json& a, const nlohmann::json& b) {
@@ -124,14 +117,7 @@ ResumeState prepare_resume(const std::filesystem::path& dir, const std::set<Outc
     kept += record_line(file.records[i]);
     if (kept_records) kept_records->push_back(std::move(file.records[i]));
   }
-  if (state.torn_last_line || state.errored > 0) {
-    auto temporary = path;
-    temporary += ".tmp";
-    write_text(temporary, kept);
-    std::error_code ec;
-    std::filesystem::rename(temporary, path, ec);
-    if (ec) throw std::runtime_error(path.string() + ": cannot be rewritten: " + ec.message());
-  }
+  if (state.torn_last_line || state.errored > 0) write_text(path, kept);
   return state;
 }
 

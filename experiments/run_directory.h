@@ -38,7 +38,9 @@ void write_manifest(const std::filesystem::path& dir, const nlohmann::json& mani
 /// run must share), each with both values; empty when they agree.
 std::vector<std::string> run_differences(const nlohmann::json& a, const nlohmann::json& b);
 
-/// Writes a text file whole; throws std::runtime_error naming it when it cannot be written.
+/// Replaces a text file whole through a temporary file and a rename (util/text_file.h's
+/// replace_file), so that a failed or killed write leaves the previous file intact; throws
+/// std::runtime_error naming it when it cannot be written.
 void write_text(const std::filesystem::path& path, const std::string& text);
 
 /// The records of a trials.jsonl file, every one validated.

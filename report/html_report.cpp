@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <fstream>
 #include <set>
 
 #include "report/charts.h"
@@ -11,11 +10,18 @@
 #include "report/tables_html.h"
 #include "report/trial_graph.h"
 #include "util/parallel.h"
+#include "util/text_file.h"
 #include "util/xml.h"
 
 namespace lipbench::report {
 
 namespace {
+
+/// Replaces the file at `path` with `text` (util/text_file.h's replace_file); throws naming it.
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  const Status<> written = replace_file(path, text);
+  if (!written) throw std::runtime_error(written.error().message);
+}
 
 constexpr const char* kCss = R"(
 body { font-family: "DejaVu Sans", Arial, sans-serif; margin: 1.5em auto; max-width: 1200px;
@@ -250,13 +256,7 @@ void write_trial_files(const std::filesystem::path& dir, const TrialView& trial,
       {"gantt.svg", pictures.gantt_svg},
       {"trial.html", trial_page(trial, context, pictures)},
   };
-  for (const auto& [name, text] : files) {
-    const auto path = dir / name;
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) throw std::runtime_error(path.string() + ": cannot be written");
-  }
+  for (const auto& [name, text] : files) write_file(dir / name, text);
 }
 
 std::string run_report_html(const RunReportInput& input) {
@@ -366,17 +366,6 @@ std::string sections_page_html(const std::string& title, const std::string& desc
   out += "</nav>\n</header>\n" + sections_html(sections);
   return out + page_foot("lipbench report: " + title);
 }
-
-namespace {
-
-void write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error(path.string() + ": cannot be written");
-}
-
-}  // namespace
 
 void write_run_report(const std::filesystem::path& dir, const RunReportInput& input) {
   write_file(dir / "report.html", run_report_html(input));

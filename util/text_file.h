@@ -1,7 +1,8 @@
 #pragma once
 // Reading a whole input file (or standard input) into memory with a size bound, so that a
 // directory, /dev/zero or a huge file gives one clear error naming it instead of "unexpected end
-// of input" or an exhausted memory.
+// of input" or an exhausted memory; and replacing a file whole, so that a write that fails or is
+// killed half-way leaves the previous file as it was.
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -13,7 +14,11 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <functional>
+#include <ostream>
 #include <string>
+#include <system_error>
 
 #include "util/result.h"
 
@@ -90,6 +95,59 @@ inline Result<std::string> read_text_file(const std::filesystem::path& path,
   Result<std::string> text = read_bounded(fd, path.string(), max_bytes);
   ::close(fd);
   return text;
+}
+
+/// The temporary file `replace_file` writes beside `path` before renaming it over `path`:
+/// `path` with ".tmp" appended.
+inline std::filesystem::path replacement_path(const std::filesystem::path& path) {
+  auto temporary = path;
+  temporary += ".tmp";
+  return temporary;
+}
+
+/// Replaces the file at `path` with what `write` puts on the stream it is given: the text goes to
+/// `replacement_path(path)`, is flushed to the disk and then renamed over `path`, so that a reader
+/// sees the old file or the new one whole, never a part. A writer that sets the stream's failbit
+/// or badbit (or a write the system refuses: a full disk, a file-size limit) fails the
+/// replacement. On failure `path` is untouched, the temporary file is removed and the error names
+/// `path` with the system's reason. A process killed mid-write leaves `path` intact and at most
+/// the temporary file, which the next replacement overwrites.
+inline Status<> replace_file(const std::filesystem::path& path,
+                             const std::function<void(std::ostream&)>& write) {
+  const std::filesystem::path temporary = replacement_path(path);
+  const auto failed = [&](const std::string& reason) -> Status<> {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    return fail(path.string() + ": cannot be written: " + reason);
+  };
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) return failed(std::strerror(errno));
+    errno = 0;
+    write(out);
+    out.flush();
+    const int write_errno = errno;
+    out.close();
+    if (!out) return failed(write_errno != 0 ? std::strerror(write_errno) : "write error");
+  }
+  // The data reaches the disk before the rename makes it the file (a power cut then leaves the
+  // old file or the new one).
+  const int fd = ::open(temporary.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    const int sync_errno = errno;
+    if (fd >= 0) ::close(fd);
+    return failed(std::strerror(sync_errno));
+  }
+  ::close(fd);
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) return failed(error.message());
+  return Ok{};
+}
+
+/// Replaces the file at `path` with `text`, as `replace_file` above.
+inline Status<> replace_file(const std::filesystem::path& path, const std::string& text) {
+  return replace_file(path, [&](std::ostream& out) { out << text; });
 }
 
 }  // namespace lipbench
