@@ -4,7 +4,8 @@
 # the trials (each trial's page is written as it ends, on its worker thread), and the tables with
 # report.html (rendered at once at --jobs 2 and more) and the exit. Timestamps come from strace
 # (Debian's `strace`): the opening of trials.jsonl for appending, the first of tables.md and
-# report.html to be opened, and the exit.
+# report.html to be opened (or their PATH.tmp, which util/text_file.h's replace_file writes and
+# renames over them), and the exit.
 #
 # Usage: bench/run_phases.sh LIPBENCH JOBS [more run flags...]
 #   e.g. bench/run_phases.sh build/release/app/lipbench 1 --experiment exp1,exp2
@@ -22,7 +23,8 @@ def first(predicate):
     return min(stamp(l) for l in lines if predicate(l))
 start, end = stamp(lines[0]), max(stamp(l) for l in lines)
 trials = first(lambda l: f'{run}/trials.jsonl"' in l and "O_APPEND" in l)
-tables = first(lambda l: f'{run}/tables.md"' in l or f'{run}/report.html"' in l)
+tables = first(lambda l: any(f'{run}/{name}{tmp}"' in l for name in ("tables.md", "report.html")
+                             for tmp in ("", ".tmp")))
 phases = [("before the first trial", trials - start), ("trials and their pages", tables - trials),
           ("tables, report.html and exit", end - tables)]
 total = end - start
