@@ -18,8 +18,9 @@ namespace lipbench::report {
 namespace {
 
 /// Replaces the file at `path` with `text` (util/text_file.h's replace_file); throws naming it.
-void write_file(const std::filesystem::path& path, const std::string& text) {
-  const Status<> written = replace_file(path, text);
+void write_file(const std::filesystem::path& path, const std::string& text,
+                SyncToDisk sync = SyncToDisk::yes) {
+  const Status<> written = replace_file(path, text, sync);
   if (!written) throw std::runtime_error(written.error().message);
 }
 
@@ -256,7 +257,7 @@ void write_trial_files(const std::filesystem::path& dir, const TrialView& trial,
       {"gantt.svg", pictures.gantt_svg},
       {"trial.html", trial_page(trial, context, pictures)},
   };
-  for (const auto& [name, text] : files) write_file(dir / name, text);
+  for (const auto& [name, text] : files) write_file(dir / name, text, SyncToDisk::no);
 }
 
 std::string run_report_html(const RunReportInput& input) {
@@ -387,7 +388,8 @@ void write_trial_record_page(const std::filesystem::path& dir, const nlohmann::j
   const auto c = contexts.find(view->outcome.key.trial);
   const TrialContext* context = c == contexts.end() ? nullptr : &c->second;
   write_file(dir / trial_page_path(view->outcome.key),
-             trial_page(*view, context, trial_pictures(*view, context), "../report.html"));
+             trial_page(*view, context, trial_pictures(*view, context), "../report.html"),
+             SyncToDisk::no);
 }
 
 void write_trial_pages(const std::filesystem::path& dir, const std::vector<nlohmann::json>& records,

@@ -105,6 +105,12 @@ inline std::filesystem::path replacement_path(const std::filesystem::path& path)
   return temporary;
 }
 
+/// Whether `replace_file` flushes the new text to the disk before the rename. `yes` (the default)
+/// also keeps the old file or the new one whole through a power cut; `no` keeps it whole through a
+/// failed or killed write only and saves an fsync, for files regenerated from others (the report's
+/// per-trial pages, thousands in a run).
+enum class SyncToDisk { yes, no };
+
 /// Replaces the file at `path` with what `write` puts on the stream it is given: the text goes to
 /// `replacement_path(path)`, is flushed to the disk and then renamed over `path`, so that a reader
 /// sees the old file or the new one whole, never a part. A writer that sets the stream's failbit
@@ -113,7 +119,8 @@ inline std::filesystem::path replacement_path(const std::filesystem::path& path)
 /// `path` with the system's reason. A process killed mid-write leaves `path` intact and at most
 /// the temporary file, which the next replacement overwrites.
 inline Status<> replace_file(const std::filesystem::path& path,
-                             const std::function<void(std::ostream&)>& write) {
+                             const std::function<void(std::ostream&)>& write,
+                             SyncToDisk sync = SyncToDisk::yes) {
   const std::filesystem::path temporary = replacement_path(path);
   const auto failed = [&](const std::string& reason) -> Status<> {
     std::error_code ignored;
@@ -132,13 +139,15 @@ inline Status<> replace_file(const std::filesystem::path& path,
   }
   // The data reaches the disk before the rename makes it the file (a power cut then leaves the
   // old file or the new one).
-  const int fd = ::open(temporary.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0 || ::fsync(fd) != 0) {
-    const int sync_errno = errno;
-    if (fd >= 0) ::close(fd);
-    return failed(std::strerror(sync_errno));
+  if (sync == SyncToDisk::yes) {
+    const int fd = ::open(temporary.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0 || ::fsync(fd) != 0) {
+      const int sync_errno = errno;
+      if (fd >= 0) ::close(fd);
+      return failed(std::strerror(sync_errno));
+    }
+    ::close(fd);
   }
-  ::close(fd);
   std::error_code error;
   std::filesystem::rename(temporary, path, error);
   if (error) return failed(error.message());
@@ -146,8 +155,10 @@ inline Status<> replace_file(const std::filesystem::path& path,
 }
 
 /// Replaces the file at `path` with `text`, as `replace_file` above.
-inline Status<> replace_file(const std::filesystem::path& path, const std::string& text) {
-  return replace_file(path, [&](std::ostream& out) { out << text; });
+inline Status<> replace_file(const std::filesystem::path& path, const std::string& text,
+                             SyncToDisk sync = SyncToDisk::yes) {
+  return replace_file(
+      path, [&](std::ostream& out) { out << text; }, sync);
 }
 
 }  // namespace lipbench

@@ -40,6 +40,8 @@ TEST_F(ReplaceFile, ReplacesTheTextAndLeavesNoTemporaryFile) {
   ASSERT_TRUE(replace_file(file, std::string("old\n")));
   ASSERT_TRUE(replace_file(file, std::string("new\n")));
   EXPECT_EQ(read(file), "new\n");
+  ASSERT_TRUE(replace_file(file, std::string("newer\n"), SyncToDisk::no));
+  EXPECT_EQ(read(file), "newer\n");
   EXPECT_FALSE(fs::exists(replacement_path(file)));
 }
 
@@ -60,6 +62,8 @@ TEST_F(ReplaceFile, AStreamErrorHalfWayKeepsTheOldFile) {
     out.setstate(std::ios::badbit);
   });
   ASSERT_FALSE(written);
+  ASSERT_FALSE(replace_file(
+      file, [](std::ostream& out) { out.setstate(std::ios::failbit); }, SyncToDisk::no));
   EXPECT_NE(written.error().message.find(file.string() + ": cannot be written"), std::string::npos)
       << written.error().message;
   EXPECT_EQ(read(file), "record 1\nrecord 2\n");
