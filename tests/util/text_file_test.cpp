@@ -70,7 +70,7 @@ TEST_F(ReplaceFile, AStreamErrorHalfWayKeepsTheOldFile) {
   EXPECT_FALSE(fs::exists(replacement_path(file)));
 }
 
-/// The review's reproduction: a file-size limit stops the write part-way (with SIGXFSZ ignored the
+/// A file-size limit (`ulimit -f`) stops the write part-way (with SIGXFSZ ignored the
 /// system refuses the write with EFBIG instead of killing the process).
 TEST_F(ReplaceFile, AWriteRefusedPartWayByTheSystemKeepsTheOldFile) {
   const fs::path file = dir_ / "min_steps.json";
