@@ -14,7 +14,6 @@
 #include "experiments/calibration.h"
 #include "experiments/experiment_runner.h"
 #include "util/strings.h"
-#include "util/text_file.h"
 
 namespace lipbench::app {
 
@@ -67,9 +66,7 @@ void execute(const CalibrateFlags& flags) {
   result.profile.calibration["command_line"] = experiments::process_command_line();
   result.profile.calibration["lipbench_version"] = experiments::build_versions()["lipbench"];
   result.profile.calibration["git_revision"] = experiments::git_revision();
-  // Through a temporary file and a rename: a failed write keeps an earlier profile of that name.
-  const Status<> written = replace_file(out, llm::profile_json(result.profile).dump(2) + "\n");
-  if (!written) throw std::runtime_error(written.error().message);
+  llm::write_profile(out, result.profile);
   std::cout << fmt::format("wrote {} (objective {:.4f} after {} evaluations)\n", out.string(),
                            result.objective, result.evaluations);
 }

@@ -6,6 +6,7 @@
 
 #include "llm_backends/reference/error_channels.h"
 #include "util/install_paths.h"
+#include "util/text_file.h"
 
 #ifndef LIPBENCH_DEFAULT_PROFILES_DIR
 #define LIPBENCH_DEFAULT_PROFILES_DIR "llm_backends/reference/profiles"
@@ -114,9 +115,9 @@ nlohmann::json profile_json(const ModelProfile& profile) {
 }
 
 void write_profile(const std::filesystem::path& file, const ModelProfile& profile) {
-  std::ofstream out(file);
-  out << profile_json(profile).dump(2) << "\n";
-  if (!out) throw std::runtime_error(file.string() + ": cannot write the model profile");
+  // Through a temporary file and a rename: a failed write keeps an earlier profile of that name.
+  const Status<> written = replace_file(file, profile_json(profile).dump(2) + "\n");
+  if (!written) throw std::runtime_error(written.error().message);
 }
 
 }  // namespace lipbench::llm

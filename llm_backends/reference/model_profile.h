@@ -46,7 +46,8 @@ Result<ModelProfile> read_profile(const std::filesystem::path& file);
 /// The profile as its JSON document (every channel's rate, in the order of error_channels()).
 nlohmann::json profile_json(const ModelProfile& profile);
 
-/// Writes the profile to `file` (pretty-printed, a newline at the end); throws
+/// Writes the profile to `file` (pretty-printed, a newline at the end) through a temporary file
+/// and a rename (replace_file), so a failed write keeps the file as it was; throws
 /// std::runtime_error naming the file when it cannot be written.
 void write_profile(const std::filesystem::path& file, const ModelProfile& profile);
 
