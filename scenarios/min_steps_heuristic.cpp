@@ -153,7 +153,9 @@ int Heuristic::evaluate(const Code& c, int* work) const {
       if (w >= 0 && w != i) {
         need[static_cast<std::size_t>(w)] = true;
         earliest[static_cast<std::size_t>(i)] =
-            std::max(earliest[static_cast<std::size_t>(i)], above[static_cast<std::size_t>(w)] + 2);
+            std::max(earliest[static_cast<std::size_t>(i)],
+                     occupied_spot_round(c, i, d.fixed_spot, above[static_cast<std::size_t>(w)],
+                                         above[static_cast<std::size_t>(i)]));
       }
     }
     if (d.fixed_support >= 0 && code != kOnObject + d.fixed_support &&
@@ -278,6 +280,22 @@ int Heuristic::evaluate(const Code& c, int* work) const {
     bound = std::max(bound, (jobs + k - 1) / k);
   }
   return bound;
+}
+
+int Heuristic::occupied_spot_round(const Code& c, int i, int spot, int occupant_above,
+                                   int object_above) const {
+  // An arm places only onto a spot free at the round's start: the occupant left in an earlier
+  // round, at the earliest in round occupant_above + 1.
+  const int by_arm = occupant_above + 2;
+  if (!m_.spot(spot).handover || m_.mobiles() == 0) return by_arm;
+  // A transport's unload takes a handover spot free at its time: the occupant may leave in the
+  // same round. The object must stand on a tray, or on a handover spot of another area, when that
+  // round starts (one round for an arm to put it there at the earliest otherwise).
+  const int code = c[static_cast<std::size_t>(i)];
+  const bool ready = is_robot(code) || (is_spot(code) && m_.spot(code).handover &&
+                                        m_.spot(code).area != m_.spot(spot).area);
+  const int by_transport = std::max(occupant_above + 1, object_above + (ready ? 1 : 2));
+  return std::min(by_arm, by_transport);
 }
 
 int Heuristic::handover_bound(const Code& c, const std::array<bool, kSlots>& need,

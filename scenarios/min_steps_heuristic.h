@@ -65,6 +65,13 @@ class Heuristic {
   int evaluate(const Code& c, int* work) const;
 
  private:
+  /// A lower bound on the round in which object i ends on its fixed `spot`, which another object
+  /// holds now: an arm needs the spot free at the start of its round (the occupant, under
+  /// `occupant_above` objects, left in an earlier round), a transport's unload only at its time
+  /// (the occupant may leave in the same round), so handover spots allow one round less.
+  int occupied_spot_round(const Code& c, int i, int spot, int occupant_above,
+                          int object_above) const;
+
   /// Handover occupancy. Count "spot states" at round starts (a handover spot at the start of a
   /// round is free or holds one object). An object that leaves an area by transport stands on one
   /// of its handover spots at the start of the transport's round; if an arm must first put it

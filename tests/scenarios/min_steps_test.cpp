@@ -253,6 +253,44 @@ TEST(MinStepsLowerBound, IsAdmissibleAlongEveryReferencePlan) {
   }
 }
 
+// Environment C, two blocks trading rooms through the handover spots: round 1 puts red on the
+// living room table's handover spot and blue on the kitchen counter's, round 2's two transports
+// carry them past each other, each unloading onto the spot the other one has just left (a
+// transport loads before it unloads, so a target handover spot held by a block that leaves in the
+// same round is free in time).
+TEST(MinStepsLowerBound, LetsTwoBlocksTradeHandoverSpotsInOneRound) {
+  const Environment env =
+      environment("C", {"red block", "blue block", "yellow block", "green block"});
+  const std::string table = "living room table";
+  const std::string counter = "kitchen counter";
+  WorldState state;
+  state.mobile_area = {{"mobile1", table}, {"mobile2", counter}};
+  state.objects = {{"red block", OnSpot{table, "left side"}},
+                   {"blue block", OnSpot{counter, "top side"}},
+                   {"yellow block", OnSpot{table, "middle"}},
+                   {"green block", OnSpot{counter, "middle"}}};
+  const Goal goal = testing_cases::goal_of(env, R"([
+      {"on_spot": {"object": "red block", "area": "kitchen counter", "spot": "handover"}},
+      {"on_spot": {"object": "blue block", "area": "living room table", "spot": "handover"}}])");
+  WorldState traded = state;
+  traded.objects["red block"] = OnSpot{table, "handover"};
+  traded.objects["blue block"] = OnSpot{counter, "handover"};
+  const auto one_left = min_steps_lower_bound(env, traded, goal);
+  ASSERT_TRUE(one_left);
+  EXPECT_LE(*one_left, 1);
+
+  auto r = compute_min_steps(env, state, goal);
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r->steps, 2);
+  Simulator sim(env, state);
+  for (int k = 0; k < r->steps; ++k) {
+    const auto bound = min_steps_lower_bound(env, sim.state(), goal);
+    ASSERT_TRUE(bound);
+    EXPECT_LE(*bound, r->steps - k) << "after " << k << " steps";
+    sim.run_round(r->plan.steps[static_cast<std::size_t>(k)], k + 1);
+  }
+}
+
 // An object on a mobile robot's tray stands at a robot code, outside the spot and support codes
 // of a direct goal: it meets no direct atom (a sanitized build reported the out-of-range bit
 // read this used to make).
