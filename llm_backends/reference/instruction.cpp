@@ -522,6 +522,12 @@ class InstructionParser {
           for (const auto& o : resolve_all(m)) pending.push_back(o);
         }
         if (m.kind != Mention::Kind::room) continue;
+        // A second room for the same objects ("put A on the table, then on the counter"), not one
+        // framing what follows ("..., then in the kitchen, put B on it").
+        static const Regex onto(R"(\b(?:on|onto|to|into) (?:the )?$)");
+        if (pending.empty() && !last_room.empty() && m.value != last_room &&
+            std::regex_search(clause.substr(0, m.position), onto))
+          return fail("I do not understand '" + clause + "'");
         for (const auto& o : pending) place(o, {Target::Kind::room, "", m.value});
         pending.clear();
         last_room = m.value;

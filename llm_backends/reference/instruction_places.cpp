@@ -353,13 +353,21 @@ std::string resolve_between(std::string s, const TextWorld& world) {
   for (int guard = 0; guard < 2 && search(s, m, between_them, {"between"}); ++guard) {
     static const Regex named("\\b(?:" + kObjectAlternatives + ")\\b");
     // Not the objects of the clause of "between" ("then place the green block between them",
-    // "then stack A on B in the middle, between them"): the clause starts at the last sentence
-    // joiner, past the commas of its own phrases.
+    // ", with the yellow block between them"); a phrase naming no object after a comma ("then
+    // stack A on B in the middle, between them") is of the clause before the comma, which starts
+    // at the last sentence joiner.
+    static const Regex phrase_start(R"((?:^|[.;,]|\band\b|\bthen\b)[^.;,]*$)");
     static const Regex clause_start(
         R"((?:^|[.;]|\band\b|\bthen\b)(?:(?!\band\b|\bthen\b)[^.;])*$)");
-    std::string before = m.prefix().str();
+    const std::string prefix = m.prefix().str();
+    std::string before = prefix;
     std::smatch c;
-    if (std::regex_search(before, c, clause_start)) before = c.prefix().str();
+    if (std::regex_search(prefix, c, phrase_start)) {
+      const std::string phrase = c.str();
+      before = c.prefix().str();
+      if (!std::regex_search(phrase, named) && std::regex_search(prefix, c, clause_start))
+        before = c.prefix().str();
+    }
     std::vector<std::string> objects;
     for (RegexIterator it(before.begin(), before.end(), named), e; it != e; ++it) {
       std::erase(objects, it->str());
@@ -1989,10 +1997,11 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "",
       {"leave", "keep"}};
   s = rewritten(s, leave_list);
-  // "next to it on the top side", "beside the red block on the left side": the spot says where.
+  // "next to it on the top side", "beside the red block on the left side": the spot says where
+  // (an area or a room does not: "next to the green block on the counter").
   static const Rewrite beside_it{
       Regex(
-          R"(\b(?:beside|next to|alongside|adjacent to|close to|near|by) (?:it|them|that|the (?:(?:red|blue|yellow|green) )?(?:block|bowl)),? (on|at|in) )"),
+          R"(\b(?:beside|next to|alongside|adjacent to|close to|near|by) (?:it|them|that|the (?:(?:red|blue|yellow|green) )?(?:block|bowl)),? (on|at|in) (?!the (?:living room table|kitchen counter|living room|kitchen|table|counter)\b(?!'s| table\b| counter\b)))"),
       "$1 ",
       {"beside", "next to", "alongside", "adjacent", "close to", "near", "by "}};
   s = rewritten(s, leave);
@@ -2032,10 +2041,11 @@ std::string resolve_places(std::string s, const TextWorld& world) {
                       : " on the " + spot) +
         m.suffix().str();
   }
-  // Take-from phrases name where an object is, not where it goes.
+  // Take-from phrases name where an object is, not where it goes: also a room or an area
+  // ("move it from the table to the kitchen"), and a spot with the area it is of.
   static const Rewrite from{
       Regex(
-          R"(\b(?:from|out of|off) (?:it|them|the (?:(?:red|blue|yellow|green) )?(?:bowl|block|shelf)|the (?:top|bottom) (?:left|right) corner|the (?:top|bottom|left|right) side|the middle)\b)"),
+          R"(\b(?:from|out of|off) (?:it|them|the (?:(?:red|blue|yellow|green) )?(?:bowl|block|shelf)|(?:the (?:top|bottom) (?:left|right) corner|the (?:top|bottom|left|right) side|the middle)(?: of the (?:living room table|kitchen counter|table|counter))?|the (?:living room table|kitchen counter|living room|kitchen|table|counter)(?!'s| table\b| counter\b))\b)"),
       "",
       {"from", "out of", "off "}};
   static const Rewrite start_from{

@@ -1886,5 +1886,36 @@ TEST(InstructionReading, AnAreaNamedByALastWordTwoAreasShare) {
             "blue block -> living room table, middle\n");
   EXPECT_TRUE(read("Put the red block on the table.").starts_with("error:"));
 }
+
+TEST(InstructionReading, WhereABlockIsTakenFromIsNotItsTarget) {
+  // A room or an area after "from", "off", "out of" is where the block is; the target is the
+  // place after "to" (was the first room named, silently).
+  EXPECT_EQ(reading_in_areas("Carry the yellow block from the living room over to the kitchen."),
+            "yellow block -> kitchen\n");
+  EXPECT_EQ(reading_in_areas("Take the green block from the kitchen counter to the living room "
+                             "table."),
+            "green block -> living room\n");
+  EXPECT_EQ(reading_in_areas("Bring the blue block from the counter to the table."),
+            "blue block -> living room\n");
+  EXPECT_EQ(reading_in_areas("Lift the red block off the table and take it into the kitchen."),
+            "red block -> kitchen\n");
+  // Two rooms for one block, and a relation to a block with an area after it, not a spot: not
+  // understood (were the first room, and the area with the relation dropped, silently).
+  EXPECT_TRUE(reading_in_areas("Set the yellow block on the counter, then on the table.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading_in_areas("Place the yellow block beside the blue block on the counter.")
+                  .starts_with("error:"));
+}
+
+TEST(InstructionReading, BetweenThemAfterACommaPhraseWithAnObjectOfItsOwn) {
+  // ", with C between them" after two placements: between the two placed (was only one of them
+  // left, not understood).
+  EXPECT_EQ(reading("Set the yellow block on the top side and the green block on the bottom side, "
+                    "with the red block between them."),
+            "yellow block -> top side\ngreen block -> bottom side\nred block -> middle\n");
+  EXPECT_EQ(reading("Set the yellow block on the top side and the green block on the bottom side, "
+                    "place the blue block between them."),
+            "yellow block -> top side\ngreen block -> bottom side\nblue block -> middle\n");
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
