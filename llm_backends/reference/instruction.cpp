@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <map>
 #include <optional>
 #include <set>
 #include <utility>
@@ -743,6 +744,48 @@ class InstructionParser {
     return has(clause, grammar().tower_levels);
   }
 
+  /// The levels of a tower a clause's " with " list gives as pairs of one object on another
+  /// ("with A on B and C on A"), from the base up; empty unless every object after " with " is
+  /// in such a pair and the pairs make one tower of at least three levels.
+  static std::vector<std::string> chained_pairs(const std::string& clause,
+                                                const std::vector<Mention>& mentions) {
+    const auto at = clause.find(" with ");
+    if (at == std::string::npos || clause.find("order of") != std::string::npos) return {};
+    static const Regex on_word(R"(\b(?:on|onto) (?:the )?$)");
+    std::map<std::string, std::string> below;  // upper -> lower
+    std::set<std::string> lowers;
+    const Mention* upper = nullptr;
+    for (const auto& m : mentions) {
+      if (m.position < at) continue;
+      if (m.kind == Mention::Kind::pronoun) return {};
+      if (m.kind != Mention::Kind::object) continue;
+      if (!m.after_preposition) {
+        if (upper) return {};
+        upper = &m;
+        continue;
+      }
+      if (!upper || !std::regex_search(clause.substr(0, m.position), on_word) ||
+          below.count(upper->value) || lowers.count(m.value) || upper->value == m.value)
+        return {};
+      below[upper->value] = m.value;
+      lowers.insert(m.value);
+      upper = nullptr;
+    }
+    if (upper || below.size() < 2) return {};
+    std::vector<std::string> bases;
+    for (const auto& l : lowers) {
+      if (!below.count(l)) bases.push_back(l);
+    }
+    if (bases.size() != 1) return {};
+    std::map<std::string, std::string> above;
+    for (const auto& [u, l] : below) above[l] = u;
+    std::vector<std::string> tower{bases[0]};
+    while (above.count(tower.back()) && tower.size() <= below.size())
+      tower.push_back(above[tower.back()]);
+    if (tower.size() != below.size() + 1) return {};
+    return tower;
+  }
+
   /// Stacks: "stack A on B [on S]", "stack A and then C on B", "stack the blocks in the order of
   /// x, y on S", "build a tower on S with A at the bottom, then B, then C on top".
   Status<> interpret_stack(const std::string& clause, const std::vector<Mention>& mentions) {
@@ -767,8 +810,19 @@ class InstructionParser {
         for (const auto& o : resolve_all(m)) order.push_back(o);
       }
     }
+    // Levels said as pairs ("with the green block on top of the yellow block and the red block
+    // on the green block"): the tower the pairs chain into, from its base up.
+    std::vector<std::string> chained = chained_pairs(clause, mentions);
+    if (!chained.empty()) {
+      for (const auto& o : order) {
+        if (std::find(chained.begin(), chained.end(), o) == chained.end()) chained.push_back(o);
+      }
+      order = chained;
+      base_object.reset();
+    }
     auto at = clause.find("order of");
     if (at == std::string::npos) at = clause.find(" with ");
+    if (!chained.empty()) at = std::string::npos;
     if (at != std::string::npos) {
       std::vector<std::string> listed;
       for (const auto& m : mentions) {

@@ -1684,15 +1684,16 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // "put B under A": A goes on B.
   // Levels of a tower said as "red bottom, blue middle, yellow top", "the red one underneath".
   if (contains_any(s, {"stack", "tower", "pile", "heap", "column"})) {
-    // "with green under yellow", "with blue on red": two levels said by their relation.
+    // "with green under yellow", "with blue on red": two levels said by their relation (not the
+    // first pair of several: "with green on yellow and red on green", interpret_stack).
     static const Rewrite with_under{
         Regex(
-            R"(\bwith (?:the )?(red|blue|yellow|green)(?: block| one)? (?:under|beneath|underneath|below) (?:the )?(red|blue|yellow|green)(?: block| one)?\b)"),
+            R"(\bwith (?:the )?(red|blue|yellow|green)(?: block| one)? (?:under|beneath|underneath|below) (?:the )?(red|blue|yellow|green)(?: block| one)?\b(?! block\b| one\b)(?!,? (?:and )?(?:the )?(?:red|blue|yellow|green)\b))"),
         "with $1 at the bottom and $2 at the top",
         {"under", "beneath", "below"}};
     static const Rewrite with_over{
         Regex(
-            R"(\bwith (?:the )?(red|blue|yellow|green)(?: block| one)? (?:on top of|on|over|above) (?:the )?(red|blue|yellow|green)(?: block| one)?\b)"),
+            R"(\bwith (?:the )?(red|blue|yellow|green)(?: block| one)? (?:on top of|on|over|above) (?:the )?(red|blue|yellow|green)(?: block| one)?\b(?! block\b| one\b)(?!,? (?:and )?(?:the )?(?:red|blue|yellow|green)\b))"),
         "with $2 at the bottom and $1 at the top",
         {" on ", "over", "above"}};
     s = rewritten(rewritten(s, with_under), with_over);

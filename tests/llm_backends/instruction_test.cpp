@@ -1917,5 +1917,17 @@ TEST(InstructionReading, BetweenThemAfterACommaPhraseWithAnObjectOfItsOwn) {
                     "place the blue block between them."),
             "yellow block -> top side\ngreen block -> bottom side\nblue block -> middle\n");
 }
+
+TEST(InstructionReading, ATowerSaidAsPairsOfOneBlockOnAnother) {
+  // "with A on B and C on A": the tower the pairs chain into, from its base up (was the first pair
+  // upside down, A at the bottom).
+  EXPECT_EQ(reading("Build a tower on the bottom right corner with the blue block on top of the "
+                    "green block and the yellow block on the blue block."),
+            "green block -> bottom right corner\nblue block -> green block\nyellow block -> blue "
+            "block\n");
+  // One pair alone, as before.
+  EXPECT_EQ(reading("Make a pile on the middle with the red block on the blue block."),
+            "blue block -> middle\nred block -> blue block\n");
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
