@@ -828,12 +828,14 @@ std::string resolve_level_lists(std::string s) {
     if (std::smatch after; std::regex_search(rest, after, separate_placement))
       rest = "; " + after.suffix().str();
     // The levels say where each goes: the order they are listed in ("naming them from the
-    // top: ...") says nothing more, and is not read as a reversal of these levels.
+    // top: ...") says nothing more, and is not read as a reversal of these levels ("from the
+    // top right corner" is a spot).
     std::string before = m.prefix().str();
     const auto sentence_at = before.find_last_of(".;");
     static const Rewrite listing_order{
         Regex(
-            R"((?:,? (?:naming|listing|counting|going|said|named|listed|given) (?:them |the levels |the blocks )?)?\b(?:from the top(?: down)?|(?:from )?top to bottom)\b)"),
+            R"((?:,? (?:naming|listing|counting|going|said|named|listed|given) (?:them |the levels |the blocks )?)?\b(?:from the top(?: down)?|(?:from )?top to bottom)\b)" +
+            not_a_spot),
         "",
         {"top"}};
     if (sentence_at == std::string::npos)

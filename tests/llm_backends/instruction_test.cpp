@@ -1929,5 +1929,15 @@ TEST(InstructionReading, ATowerSaidAsPairsOfOneBlockOnAnother) {
   EXPECT_EQ(reading("Make a pile on the middle with the red block on the blue block."),
             "blue block -> middle\nred block -> blue block\n");
 }
+
+TEST(InstructionReading, ASpotFromTheTopBeforeALevelListIsKept) {
+  // "from the top left corner" in a sentence that also lists levels is a spot, not the order the
+  // levels are listed in (was cut to "from", not understood).
+  EXPECT_EQ(reading("Put the blue block on the corner clockwise from the top left corner, then "
+                    "pile the red block and the yellow block on the bottom side with the red block "
+                    "at the bottom and the yellow block on top."),
+            "blue block -> top right corner\nred block -> bottom side\nyellow block -> red "
+            "block\n");
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
