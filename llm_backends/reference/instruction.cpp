@@ -99,25 +99,40 @@ class InstructionParser {
     }
     if (!stacks_said.empty() && stacks_built() != stacks_wanted)
       return fail("I do not understand '" + stacks_said + "'");
-    // "leave only A on T": every other object on T goes elsewhere, else not understood (the
-    // reading cannot ask that they leave T).
+    // "leave only A on T": every other object on T goes elsewhere and none is put on a spot of T,
+    // else not understood (the reading cannot ask that they leave T).
     static const Regex only_on(
         R"(\b(?:leave|keep) only the ((?:red|blue|yellow|green) (?:block|bowl)) (?:on|in) the ([a-z ]+))");
     for (RegexIterator it(s.begin(), s.end(), only_on), e; it != e; ++it) {
       const std::string rest = (*it)[2];
       // The area the words after "the" name (its name, its unique last word), else its room's.
       const TextArea* area = nullptr;
+      std::size_t named_end = 0;  // the words of `rest` that name the area (or its room)
       for (std::size_t end = rest.size(); !area && end != std::string::npos && end > 0;
-           end = rest.rfind(' ', end - 1))
+           end = rest.rfind(' ', end - 1)) {
         area = world_.area(area_named(world_, rest.substr(0, end)));
+        if (area) named_end = end;
+      }
       for (const auto& a : world_.areas) {
-        if (!area && !a.room.empty() && whole_word_prefix(rest, a.room)) area = &a;
+        if (!area && !a.room.empty() && whole_word_prefix(rest, a.room)) {
+          area = &a;
+          named_end = a.room.size();
+        }
       }
       if (!area) return fail("I do not understand '" + it->str() + "'");
+      // The phrase itself, not the rest of the sentence its last words run into.
+      const std::string phrase =
+          it->str().substr(0, it->str().size() - rest.size()) + rest.substr(0, named_end);
       for (const auto& o : world_.objects) {
         if (o.name != (*it)[1].str() && on_area_in_world(o.name, area->name) &&
             !leaves_area(o.name, *area))
-          return fail("I do not understand '" + it->str() + "'");
+          return fail("I do not understand '" + phrase + "'");
+      }
+      // Nor may the text bring another object onto it.
+      for (const auto& p : goal_.placements) {
+        if (p.object != (*it)[1].str() && p.target.kind == Target::Kind::spot &&
+            (p.target.area == area->name || (p.target.area.empty() && world_.areas.size() == 1)))
+          return fail("I do not understand '" + phrase + "'");
       }
     }
     // A choice of places read without the objects it places is not understood either.

@@ -1273,7 +1273,8 @@ std::string resolve_shared_places(std::string s, const TextWorld& world) {
 /// Words that refer to the latest spot named before them: "that corner", "the same side",
 /// "this spot", "there" (not "there is", not "the table there"), rewritten to that spot. With
 /// `defer_landmarks`, one whose latest spot is the landmark of a relative place ("to the corner
-/// opposite the S, and ... there") is left for a later call, once that place is resolved.
+/// opposite the S, and ... there", "on S, B on the corner opposite it, and C there") is left for a
+/// later call, once that place is resolved.
 std::string resolve_spot_pronouns(std::string s, const TextWorld& world, bool defer_landmarks) {
   static const Regex pronoun(
       R"(\b(?:that|this|the same) (?:corner|side|spot|place|position|square)\b|\bthere\b)");
@@ -1299,7 +1300,13 @@ std::string resolve_spot_pronouns(std::string s, const TextWorld& world, bool de
     }
     static const Regex landmark(
         R"(\b(?:opposite|across from|next to|adjacent to|beside|clockwise|counterclockwise|left of|right of|above|below|diagonal to|nearest|closest|farthest|furthest)(?: to| from| of)? the $)");
-    if (defer_landmarks && !spot.empty() && has(before.substr(0, spot_at), landmark)) continue;
+    // Also a relative place said of "it" after the spot ("..., B on the corner opposite it, and C
+    // there"): its landmark is that spot's object.
+    static const Regex of_it(
+        R"(\b(?:opposite|across from|next to|adjacent to|beside|clockwise|counterclockwise|left of|right of|above|below|diagonal to|nearest|closest|farthest|furthest)(?: to| from| of)? it\b)");
+    if (defer_landmarks && !spot.empty() &&
+        (has(before.substr(0, spot_at), landmark) || has(before.substr(spot_at), of_it)))
+      continue;
     if (spot.empty() && m.str() == "there") {
       // No spot named before: where the latest object something goes on or in stands ("put A on
       // the B block, and C on the corner clockwise from there").

@@ -1939,5 +1939,23 @@ TEST(InstructionReading, ASpotFromTheTopBeforeALevelListIsKept) {
             "blue block -> top right corner\nred block -> bottom side\nyellow block -> red "
             "block\n");
 }
+
+TEST(InstructionReading, ThereAfterAPlaceRelativeToIt) {
+  // "there" after "the corner opposite it" is that corner, not the spot "it" stands on (was the
+  // landmark, silently).
+  EXPECT_EQ(reading("Put the yellow block on the bottom right corner, the red block on the corner "
+                    "opposite it, and the blue block there as well."),
+            "yellow block -> bottom right corner\nred block -> top left corner\nblue block -> red "
+            "block\n");
+}
+
+TEST(InstructionReading, LeaveOnlyOneBlockOnAnAreaTheTextPutsAnotherOn) {
+  // Another block the same text puts on a spot of that area: not understood (was read, the
+  // contradiction unseen); the error quotes the phrase, not the rest of the sentence.
+  EXPECT_EQ(reading_in_areas("Keep only the yellow block on the living room table, carry the red "
+                             "block to the kitchen and set the blue block on the left side of the "
+                             "table."),
+            "error: I do not understand 'keep only the yellow block on the living room table'");
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
