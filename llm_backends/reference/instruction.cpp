@@ -816,6 +816,9 @@ class InstructionParser {
     for (const auto& m : mentions) {
       if (m.kind == Mention::Kind::pronoun && incoming_held_.empty() && levels_at < m.position)
         continue;
+      // "stack them" after objects that make no stack ("move A and B to the kitchen, then stack
+      // them on S"): not read as the object placed last.
+      if (them_without_a_stack(m)) return fail("I do not understand '" + clause + "'");
       if (m.kind == Mention::Kind::spot) {
         base_spot = spot_target(m);
       } else if ((m.kind == Mention::Kind::object || m.kind == Mention::Kind::pronoun) &&

@@ -1957,5 +1957,17 @@ TEST(InstructionReading, LeaveOnlyOneBlockOnAnAreaTheTextPutsAnotherOn) {
                              "table."),
             "error: I do not understand 'keep only the yellow block on the living room table'");
 }
+
+TEST(InstructionReading, StackThemAfterBlocksThatMakeNoStack) {
+  // "stack them" after two blocks sent to a room: not understood (was the block placed last
+  // alone on the spot, no stack, silently).
+  EXPECT_TRUE(reading_in_areas("Carry the red block and the yellow block over to the kitchen, "
+                               "then stack them on the middle.")
+                  .starts_with("error:"));
+  // After a stack "them" is still that stack.
+  EXPECT_EQ(reading_in_areas("Stack the red block on the yellow block, then take them both to the "
+                             "kitchen."),
+            "red block -> yellow block\nyellow block -> kitchen\n");
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
