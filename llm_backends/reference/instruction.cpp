@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <map>
 #include <optional>
 #include <set>
 #include <utility>
@@ -98,25 +99,40 @@ class InstructionParser {
     }
     if (!stacks_said.empty() && stacks_built() != stacks_wanted)
       return fail("I do not understand '" + stacks_said + "'");
-    // "leave only A on T": every other object on T goes elsewhere, else not understood (the
-    // reading cannot ask that they leave T).
+    // "leave only A on T": every other object on T goes elsewhere and none is put on a spot of T,
+    // else not understood (the reading cannot ask that they leave T).
     static const Regex only_on(
         R"(\b(?:leave|keep) only the ((?:red|blue|yellow|green) (?:block|bowl)) (?:on|in) the ([a-z ]+))");
     for (RegexIterator it(s.begin(), s.end(), only_on), e; it != e; ++it) {
       const std::string rest = (*it)[2];
       // The area the words after "the" name (its name, its unique last word), else its room's.
       const TextArea* area = nullptr;
+      std::size_t named_end = 0;  // the words of `rest` that name the area (or its room)
       for (std::size_t end = rest.size(); !area && end != std::string::npos && end > 0;
-           end = rest.rfind(' ', end - 1))
+           end = rest.rfind(' ', end - 1)) {
         area = world_.area(area_named(world_, rest.substr(0, end)));
+        if (area) named_end = end;
+      }
       for (const auto& a : world_.areas) {
-        if (!area && !a.room.empty() && whole_word_prefix(rest, a.room)) area = &a;
+        if (!area && !a.room.empty() && whole_word_prefix(rest, a.room)) {
+          area = &a;
+          named_end = a.room.size();
+        }
       }
       if (!area) return fail("I do not understand '" + it->str() + "'");
+      // The phrase itself, not the rest of the sentence its last words run into.
+      const std::string phrase =
+          it->str().substr(0, it->str().size() - rest.size()) + rest.substr(0, named_end);
       for (const auto& o : world_.objects) {
         if (o.name != (*it)[1].str() && on_area_in_world(o.name, area->name) &&
             !leaves_area(o.name, *area))
-          return fail("I do not understand '" + it->str() + "'");
+          return fail("I do not understand '" + phrase + "'");
+      }
+      // Nor may the text bring another object onto it.
+      for (const auto& p : goal_.placements) {
+        if (p.object != (*it)[1].str() && p.target.kind == Target::Kind::spot &&
+            (p.target.area == area->name || (p.target.area.empty() && world_.areas.size() == 1)))
+          return fail("I do not understand '" + phrase + "'");
       }
     }
     // A choice of places read without the objects it places is not understood either.
@@ -522,6 +538,12 @@ class InstructionParser {
           for (const auto& o : resolve_all(m)) pending.push_back(o);
         }
         if (m.kind != Mention::Kind::room) continue;
+        // A second room for the same objects ("put A on the table, then on the counter"), not one
+        // framing what follows ("..., then in the kitchen, put B on it").
+        static const Regex onto(R"(\b(?:on|onto|to|into) (?:the )?$)");
+        if (pending.empty() && !last_room.empty() && m.value != last_room &&
+            std::regex_search(clause.substr(0, m.position), onto))
+          return fail("I do not understand '" + clause + "'");
         for (const auto& o : pending) place(o, {Target::Kind::room, "", m.value});
         pending.clear();
         last_room = m.value;
@@ -737,6 +759,48 @@ class InstructionParser {
     return has(clause, grammar().tower_levels);
   }
 
+  /// The levels of a tower a clause's " with " list gives as pairs of one object on another
+  /// ("with A on B and C on A"), from the base up; empty unless every object after " with " is
+  /// in such a pair and the pairs make one tower of at least three levels.
+  static std::vector<std::string> chained_pairs(const std::string& clause,
+                                                const std::vector<Mention>& mentions) {
+    const auto at = clause.find(" with ");
+    if (at == std::string::npos || clause.find("order of") != std::string::npos) return {};
+    static const Regex on_word(R"(\b(?:on|onto) (?:the )?$)");
+    std::map<std::string, std::string> below;  // upper -> lower
+    std::set<std::string> lowers;
+    const Mention* upper = nullptr;
+    for (const auto& m : mentions) {
+      if (m.position < at) continue;
+      if (m.kind == Mention::Kind::pronoun) return {};
+      if (m.kind != Mention::Kind::object) continue;
+      if (!m.after_preposition) {
+        if (upper) return {};
+        upper = &m;
+        continue;
+      }
+      if (!upper || !std::regex_search(clause.substr(0, m.position), on_word) ||
+          below.count(upper->value) || lowers.count(m.value) || upper->value == m.value)
+        return {};
+      below[upper->value] = m.value;
+      lowers.insert(m.value);
+      upper = nullptr;
+    }
+    if (upper || below.size() < 2) return {};
+    std::vector<std::string> bases;
+    for (const auto& l : lowers) {
+      if (!below.count(l)) bases.push_back(l);
+    }
+    if (bases.size() != 1) return {};
+    std::map<std::string, std::string> above;
+    for (const auto& [u, l] : below) above[l] = u;
+    std::vector<std::string> tower{bases[0]};
+    while (above.count(tower.back()) && tower.size() <= below.size())
+      tower.push_back(above[tower.back()]);
+    if (tower.size() != below.size() + 1) return {};
+    return tower;
+  }
+
   /// Stacks: "stack A on B [on S]", "stack A and then C on B", "stack the blocks in the order of
   /// x, y on S", "build a tower on S with A at the bottom, then B, then C on top".
   Status<> interpret_stack(const std::string& clause, const std::vector<Mention>& mentions) {
@@ -752,6 +816,9 @@ class InstructionParser {
     for (const auto& m : mentions) {
       if (m.kind == Mention::Kind::pronoun && incoming_held_.empty() && levels_at < m.position)
         continue;
+      // "stack them" after objects that make no stack ("move A and B to the kitchen, then stack
+      // them on S"): not read as the object placed last.
+      if (them_without_a_stack(m)) return fail("I do not understand '" + clause + "'");
       if (m.kind == Mention::Kind::spot) {
         base_spot = spot_target(m);
       } else if ((m.kind == Mention::Kind::object || m.kind == Mention::Kind::pronoun) &&
@@ -761,8 +828,19 @@ class InstructionParser {
         for (const auto& o : resolve_all(m)) order.push_back(o);
       }
     }
+    // Levels said as pairs ("with the green block on top of the yellow block and the red block
+    // on the green block"): the tower the pairs chain into, from its base up.
+    std::vector<std::string> chained = chained_pairs(clause, mentions);
+    if (!chained.empty()) {
+      for (const auto& o : order) {
+        if (std::find(chained.begin(), chained.end(), o) == chained.end()) chained.push_back(o);
+      }
+      order = chained;
+      base_object.reset();
+    }
     auto at = clause.find("order of");
     if (at == std::string::npos) at = clause.find(" with ");
+    if (!chained.empty()) at = std::string::npos;
     if (at != std::string::npos) {
       std::vector<std::string> listed;
       for (const auto& m : mentions) {

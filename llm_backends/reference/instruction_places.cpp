@@ -353,13 +353,21 @@ std::string resolve_between(std::string s, const TextWorld& world) {
   for (int guard = 0; guard < 2 && search(s, m, between_them, {"between"}); ++guard) {
     static const Regex named("\\b(?:" + kObjectAlternatives + ")\\b");
     // Not the objects of the clause of "between" ("then place the green block between them",
-    // "then stack A on B in the middle, between them"): the clause starts at the last sentence
-    // joiner, past the commas of its own phrases.
+    // ", with the yellow block between them"); a phrase naming no object after a comma ("then
+    // stack A on B in the middle, between them") is of the clause before the comma, which starts
+    // at the last sentence joiner.
+    static const Regex phrase_start(R"((?:^|[.;,]|\band\b|\bthen\b)[^.;,]*$)");
     static const Regex clause_start(
         R"((?:^|[.;]|\band\b|\bthen\b)(?:(?!\band\b|\bthen\b)[^.;])*$)");
-    std::string before = m.prefix().str();
+    const std::string prefix = m.prefix().str();
+    std::string before = prefix;
     std::smatch c;
-    if (std::regex_search(before, c, clause_start)) before = c.prefix().str();
+    if (std::regex_search(prefix, c, phrase_start)) {
+      const std::string phrase = c.str();
+      before = c.prefix().str();
+      if (!std::regex_search(phrase, named) && std::regex_search(prefix, c, clause_start))
+        before = c.prefix().str();
+    }
     std::vector<std::string> objects;
     for (RegexIterator it(before.begin(), before.end(), named), e; it != e; ++it) {
       std::erase(objects, it->str());
@@ -820,12 +828,14 @@ std::string resolve_level_lists(std::string s) {
     if (std::smatch after; std::regex_search(rest, after, separate_placement))
       rest = "; " + after.suffix().str();
     // The levels say where each goes: the order they are listed in ("naming them from the
-    // top: ...") says nothing more, and is not read as a reversal of these levels.
+    // top: ...") says nothing more, and is not read as a reversal of these levels ("from the
+    // top right corner" is a spot).
     std::string before = m.prefix().str();
     const auto sentence_at = before.find_last_of(".;");
     static const Rewrite listing_order{
         Regex(
-            R"((?:,? (?:naming|listing|counting|going|said|named|listed|given) (?:them |the levels |the blocks )?)?\b(?:from the top(?: down)?|(?:from )?top to bottom)\b)"),
+            R"((?:,? (?:naming|listing|counting|going|said|named|listed|given) (?:them |the levels |the blocks )?)?\b(?:from the top(?: down)?|(?:from )?top to bottom)\b)" +
+            not_a_spot),
         "",
         {"top"}};
     if (sentence_at == std::string::npos)
@@ -1263,7 +1273,8 @@ std::string resolve_shared_places(std::string s, const TextWorld& world) {
 /// Words that refer to the latest spot named before them: "that corner", "the same side",
 /// "this spot", "there" (not "there is", not "the table there"), rewritten to that spot. With
 /// `defer_landmarks`, one whose latest spot is the landmark of a relative place ("to the corner
-/// opposite the S, and ... there") is left for a later call, once that place is resolved.
+/// opposite the S, and ... there", "on S, B on the corner opposite it, and C there") is left for a
+/// later call, once that place is resolved.
 std::string resolve_spot_pronouns(std::string s, const TextWorld& world, bool defer_landmarks) {
   static const Regex pronoun(
       R"(\b(?:that|this|the same) (?:corner|side|spot|place|position|square)\b|\bthere\b)");
@@ -1289,7 +1300,13 @@ std::string resolve_spot_pronouns(std::string s, const TextWorld& world, bool de
     }
     static const Regex landmark(
         R"(\b(?:opposite|across from|next to|adjacent to|beside|clockwise|counterclockwise|left of|right of|above|below|diagonal to|nearest|closest|farthest|furthest)(?: to| from| of)? the $)");
-    if (defer_landmarks && !spot.empty() && has(before.substr(0, spot_at), landmark)) continue;
+    // Also a relative place said of "it" after the spot ("..., B on the corner opposite it, and C
+    // there"): its landmark is that spot's object.
+    static const Regex of_it(
+        R"(\b(?:opposite|across from|next to|adjacent to|beside|clockwise|counterclockwise|left of|right of|above|below|diagonal to|nearest|closest|farthest|furthest)(?: to| from| of)? it\b)");
+    if (defer_landmarks && !spot.empty() &&
+        (has(before.substr(0, spot_at), landmark) || has(before.substr(spot_at), of_it)))
+      continue;
     if (spot.empty() && m.str() == "there") {
       // No spot named before: where the latest object something goes on or in stands ("put A on
       // the B block, and C on the corner clockwise from there").
@@ -1676,15 +1693,16 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // "put B under A": A goes on B.
   // Levels of a tower said as "red bottom, blue middle, yellow top", "the red one underneath".
   if (contains_any(s, {"stack", "tower", "pile", "heap", "column"})) {
-    // "with green under yellow", "with blue on red": two levels said by their relation.
+    // "with green under yellow", "with blue on red": two levels said by their relation (not the
+    // first pair of several: "with green on yellow and red on green", interpret_stack).
     static const Rewrite with_under{
         Regex(
-            R"(\bwith (?:the )?(red|blue|yellow|green)(?: block| one)? (?:under|beneath|underneath|below) (?:the )?(red|blue|yellow|green)(?: block| one)?\b)"),
+            R"(\bwith (?:the )?(red|blue|yellow|green)(?: block| one)? (?:under|beneath|underneath|below) (?:the )?(red|blue|yellow|green)(?: block| one)?\b(?! block\b| one\b)(?!,? (?:and )?(?:the )?(?:red|blue|yellow|green)\b))"),
         "with $1 at the bottom and $2 at the top",
         {"under", "beneath", "below"}};
     static const Rewrite with_over{
         Regex(
-            R"(\bwith (?:the )?(red|blue|yellow|green)(?: block| one)? (?:on top of|on|over|above) (?:the )?(red|blue|yellow|green)(?: block| one)?\b)"),
+            R"(\bwith (?:the )?(red|blue|yellow|green)(?: block| one)? (?:on top of|on|over|above) (?:the )?(red|blue|yellow|green)(?: block| one)?\b(?! block\b| one\b)(?!,? (?:and )?(?:the )?(?:red|blue|yellow|green)\b))"),
         "with $2 at the bottom and $1 at the top",
         {" on ", "over", "above"}};
     s = rewritten(rewritten(s, with_under), with_over);
@@ -1989,10 +2007,11 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "",
       {"leave", "keep"}};
   s = rewritten(s, leave_list);
-  // "next to it on the top side", "beside the red block on the left side": the spot says where.
+  // "next to it on the top side", "beside the red block on the left side": the spot says where
+  // (an area or a room does not: "next to the green block on the counter").
   static const Rewrite beside_it{
       Regex(
-          R"(\b(?:beside|next to|alongside|adjacent to|close to|near|by) (?:it|them|that|the (?:(?:red|blue|yellow|green) )?(?:block|bowl)),? (on|at|in) )"),
+          R"(\b(?:beside|next to|alongside|adjacent to|close to|near|by) (?:it|them|that|the (?:(?:red|blue|yellow|green) )?(?:block|bowl)),? (on|at|in) (?!the (?:living room table|kitchen counter|living room|kitchen|table|counter)\b(?!'s| table\b| counter\b)))"),
       "$1 ",
       {"beside", "next to", "alongside", "adjacent", "close to", "near", "by "}};
   s = rewritten(s, leave);
@@ -2032,10 +2051,11 @@ std::string resolve_places(std::string s, const TextWorld& world) {
                       : " on the " + spot) +
         m.suffix().str();
   }
-  // Take-from phrases name where an object is, not where it goes.
+  // Take-from phrases name where an object is, not where it goes: also a room or an area
+  // ("move it from the table to the kitchen"), and a spot with the area it is of.
   static const Rewrite from{
       Regex(
-          R"(\b(?:from|out of|off) (?:it|them|the (?:(?:red|blue|yellow|green) )?(?:bowl|block|shelf)|the (?:top|bottom) (?:left|right) corner|the (?:top|bottom|left|right) side|the middle)\b)"),
+          R"(\b(?:from|out of|off) (?:it|them|the (?:(?:red|blue|yellow|green) )?(?:bowl|block|shelf)|(?:the (?:top|bottom) (?:left|right) corner|the (?:top|bottom|left|right) side|the middle)(?: of the (?:living room table|kitchen counter|table|counter))?|the (?:living room table|kitchen counter|living room|kitchen|table|counter)(?!'s| table\b| counter\b))\b)"),
       "",
       {"from", "out of", "off "}};
   static const Rewrite start_from{

@@ -1902,5 +1902,88 @@ TEST(InstructionReading, ABowlHoldingBlocksAtItsPlace) {
   EXPECT_EQ(reading("The robot holding the green block should drop it into the bowl.", w),
             "green block -> yellow bowl\n");
 }
+
+TEST(InstructionReading, WhereABlockIsTakenFromIsNotItsTarget) {
+  // A room or an area after "from", "off", "out of" is where the block is; the target is the
+  // place after "to" (was the first room named, silently).
+  EXPECT_EQ(reading_in_areas("Carry the yellow block from the living room over to the kitchen."),
+            "yellow block -> kitchen\n");
+  EXPECT_EQ(reading_in_areas("Take the green block from the kitchen counter to the living room "
+                             "table."),
+            "green block -> living room\n");
+  EXPECT_EQ(reading_in_areas("Bring the blue block from the counter to the table."),
+            "blue block -> living room\n");
+  EXPECT_EQ(reading_in_areas("Lift the red block off the table and take it into the kitchen."),
+            "red block -> kitchen\n");
+  // Two rooms for one block, and a relation to a block with an area after it, not a spot: not
+  // understood (were the first room, and the area with the relation dropped, silently).
+  EXPECT_TRUE(reading_in_areas("Set the yellow block on the counter, then on the table.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading_in_areas("Place the yellow block beside the blue block on the counter.")
+                  .starts_with("error:"));
+}
+
+TEST(InstructionReading, BetweenThemAfterACommaPhraseWithAnObjectOfItsOwn) {
+  // ", with C between them" after two placements: between the two placed (was only one of them
+  // left, not understood).
+  EXPECT_EQ(reading("Set the yellow block on the top side and the green block on the bottom side, "
+                    "with the red block between them."),
+            "yellow block -> top side\ngreen block -> bottom side\nred block -> middle\n");
+  EXPECT_EQ(reading("Set the yellow block on the top side and the green block on the bottom side, "
+                    "place the blue block between them."),
+            "yellow block -> top side\ngreen block -> bottom side\nblue block -> middle\n");
+}
+
+TEST(InstructionReading, ATowerSaidAsPairsOfOneBlockOnAnother) {
+  // "with A on B and C on A": the tower the pairs chain into, from its base up (was the first pair
+  // upside down, A at the bottom).
+  EXPECT_EQ(reading("Build a tower on the bottom right corner with the blue block on top of the "
+                    "green block and the yellow block on the blue block."),
+            "green block -> bottom right corner\nblue block -> green block\nyellow block -> blue "
+            "block\n");
+  // One pair alone, as before.
+  EXPECT_EQ(reading("Make a pile on the middle with the red block on the blue block."),
+            "blue block -> middle\nred block -> blue block\n");
+}
+
+TEST(InstructionReading, ASpotFromTheTopBeforeALevelListIsKept) {
+  // "from the top left corner" in a sentence that also lists levels is a spot, not the order the
+  // levels are listed in (was cut to "from", not understood).
+  EXPECT_EQ(reading("Put the blue block on the corner clockwise from the top left corner, then "
+                    "pile the red block and the yellow block on the bottom side with the red block "
+                    "at the bottom and the yellow block on top."),
+            "blue block -> top right corner\nred block -> bottom side\nyellow block -> red "
+            "block\n");
+}
+
+TEST(InstructionReading, ThereAfterAPlaceRelativeToIt) {
+  // "there" after "the corner opposite it" is that corner, not the spot "it" stands on (was the
+  // landmark, silently).
+  EXPECT_EQ(reading("Put the yellow block on the bottom right corner, the red block on the corner "
+                    "opposite it, and the blue block there as well."),
+            "yellow block -> bottom right corner\nred block -> top left corner\nblue block -> red "
+            "block\n");
+}
+
+TEST(InstructionReading, LeaveOnlyOneBlockOnAnAreaTheTextPutsAnotherOn) {
+  // Another block the same text puts on a spot of that area: not understood (was read, the
+  // contradiction unseen); the error quotes the phrase, not the rest of the sentence.
+  EXPECT_EQ(reading_in_areas("Keep only the yellow block on the living room table, carry the red "
+                             "block to the kitchen and set the blue block on the left side of the "
+                             "table."),
+            "error: I do not understand 'keep only the yellow block on the living room table'");
+}
+
+TEST(InstructionReading, StackThemAfterBlocksThatMakeNoStack) {
+  // "stack them" after two blocks sent to a room: not understood (was the block placed last
+  // alone on the spot, no stack, silently).
+  EXPECT_TRUE(reading_in_areas("Carry the red block and the yellow block over to the kitchen, "
+                               "then stack them on the middle.")
+                  .starts_with("error:"));
+  // After a stack "them" is still that stack.
+  EXPECT_EQ(reading_in_areas("Stack the red block on the yellow block, then take them both to the "
+                             "kitchen."),
+            "red block -> yellow block\nyellow block -> kitchen\n");
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
