@@ -6,3 +6,8 @@ add_test(NAME bench_scripts_test
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(bench_scripts_test PROPERTIES LABELS unit TIMEOUT 300)
 add_dependencies(unit_tests lipbench)
+# LeakSanitizer stops with a fatal error under ptrace, and the scripts run the sanitized lipbench
+# under strace: leaks are checked by every other sanitized test.
+if(LIPBENCH_SANITIZE)
+  set_tests_properties(bench_scripts_test PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endif()
