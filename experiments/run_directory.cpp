@@ -55,8 +55,7 @@ std::filesystem::path trials_path(const std::filesystem::path& dir) { return dir
 std::filesystem::path lock_path(const std::filesystem::path& dir) { return dir / ".lipbench.lock"; }
 
 void write_text(const std::filesystem::path& path, const std::string& text) {
-  const Status<> written = replace_file(path, text);
-  if (!written) throw std::runtime_error(written.error().message);
+  replace_file_or_throw(path, text);
 }
 
 nlohmann::json read_manifest(const std::filesystem::path& dir) {

@@ -17,13 +17,6 @@ namespace lipbench::report {
 
 namespace {
 
-/// Replaces the file at `path` with `text` (util/text_file.h's replace_file); throws naming it.
-void write_file(const std::filesystem::path& path, const std::string& text,
-                SyncToDisk sync = SyncToDisk::yes) {
-  const Status<> written = replace_file(path, text, sync);
-  if (!written) throw std::runtime_error(written.error().message);
-}
-
 constexpr const char* kCss = R"(
 body { font-family: "DejaVu Sans", Arial, sans-serif; margin: 1.5em auto; max-width: 1200px;
        padding: 0 1em; color: #222; line-height: 1.4; }
@@ -257,7 +250,7 @@ void write_trial_files(const std::filesystem::path& dir, const TrialView& trial,
       {"gantt.svg", pictures.gantt_svg},
       {"trial.html", trial_page(trial, context, pictures)},
   };
-  for (const auto& [name, text] : files) write_file(dir / name, text, SyncToDisk::no);
+  for (const auto& [name, text] : files) replace_file_or_throw(dir / name, text, SyncToDisk::no);
 }
 
 std::string run_report_html(const RunReportInput& input) {
@@ -369,7 +362,7 @@ std::string sections_page_html(const std::string& title, const std::string& desc
 }
 
 void write_run_report(const std::filesystem::path& dir, const RunReportInput& input) {
-  write_file(dir / "report.html", run_report_html(input));
+  replace_file_or_throw(dir / "report.html", run_report_html(input));
 }
 
 void reset_trial_pages(const std::filesystem::path& dir) {
@@ -387,9 +380,9 @@ void write_trial_record_page(const std::filesystem::path& dir, const nlohmann::j
   if (!view) return;
   const auto c = contexts.find(view->outcome.key.trial);
   const TrialContext* context = c == contexts.end() ? nullptr : &c->second;
-  write_file(dir / trial_page_path(view->outcome.key),
-             trial_page(*view, context, trial_pictures(*view, context), "../report.html"),
-             SyncToDisk::no);
+  replace_file_or_throw(
+      dir / trial_page_path(view->outcome.key),
+      trial_page(*view, context, trial_pictures(*view, context), "../report.html"), SyncToDisk::no);
 }
 
 void write_trial_pages(const std::filesystem::path& dir, const std::vector<nlohmann::json>& records,

@@ -17,6 +17,7 @@
 #include <fstream>
 #include <functional>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <system_error>
 
@@ -159,6 +160,15 @@ inline Status<> replace_file(const std::filesystem::path& path, const std::strin
                              SyncToDisk sync = SyncToDisk::yes) {
   return replace_file(
       path, [&](std::ostream& out) { out << text; }, sync);
+}
+
+/// Replaces the file at `path` with `text`, as `replace_file` above, for callers where a file
+/// that cannot be written is an error of the whole command; throws std::runtime_error with
+/// replace_file's message (naming `path`).
+inline void replace_file_or_throw(const std::filesystem::path& path, const std::string& text,
+                                  SyncToDisk sync = SyncToDisk::yes) {
+  const Status<> written = replace_file(path, text, sync);
+  if (!written) throw std::runtime_error(written.error().message);
 }
 
 }  // namespace lipbench

@@ -116,8 +116,7 @@ nlohmann::json profile_json(const ModelProfile& profile) {
 
 void write_profile(const std::filesystem::path& file, const ModelProfile& profile) {
   // Through a temporary file and a rename: a failed write keeps an earlier profile of that name.
-  const Status<> written = replace_file(file, profile_json(profile).dump(2) + "\n");
-  if (!written) throw std::runtime_error(written.error().message);
+  replace_file_or_throw(file, profile_json(profile).dump(2) + "\n");
 }
 
 }  // namespace lipbench::llm

@@ -8,6 +8,7 @@
 
 #include <csignal>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 namespace lipbench {
@@ -111,6 +112,19 @@ TEST_F(ReplaceFile, AMissingDirectoryIsAnErrorNamingTheFile) {
   EXPECT_NE(written.error().message.find(file.string()), std::string::npos);
   EXPECT_NE(written.error().message.find("No such file or directory"), std::string::npos)
       << written.error().message;
+}
+
+TEST_F(ReplaceFile, OrThrowThrowsTheErrorNamingTheFile) {
+  const fs::path file = dir_ / "absent" / "report.html";
+  try {
+    replace_file_or_throw(file, "text\n");
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(file.string() + ": cannot be written"), std::string::npos)
+        << e.what();
+  }
+  replace_file_or_throw(dir_ / "report.html", "text\n");
+  EXPECT_EQ(read_text_file(dir_ / "report.html").value(), "text\n");
 }
 
 }  // namespace
