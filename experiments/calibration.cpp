@@ -28,19 +28,20 @@ std::vector<llm::ModelAct> acts_asked_by(const std::string& planner) {
   using llm::ModelAct;
   const std::string type = planner_type(planner);
   if (type == "lip-llm") {
-    return {ModelAct::instruction_reading, ModelAct::world_memory, ModelAct::transfer_planning,
-            ModelAct::scoring, ModelAct::dependency_graph};
+    return {ModelAct::instruction_reading, ModelAct::world_memory,
+            ModelAct::transfer_planning,   ModelAct::scoring,
+            ModelAct::dependency_graph,    ModelAct::long_context};
   }
   if (type == "roco") {
-    return {ModelAct::instruction_reading, ModelAct::world_memory,
-            ModelAct::transfer_planning,   ModelAct::free_text_names,
-            ModelAct::free_text_plan,      ModelAct::free_text_allocation,
-            ModelAct::dialogue_turn,       ModelAct::feedback_reading};
+    return {
+        ModelAct::instruction_reading, ModelAct::world_memory,     ModelAct::transfer_planning,
+        ModelAct::free_text_names,     ModelAct::free_text_plan,   ModelAct::free_text_allocation,
+        ModelAct::dialogue_turn,       ModelAct::feedback_reading, ModelAct::long_context};
   }
   if (type == "smart-llm") {
-    return {ModelAct::instruction_reading, ModelAct::world_memory,
-            ModelAct::transfer_planning,   ModelAct::free_text_names,
-            ModelAct::free_text_plan,      ModelAct::free_text_allocation};
+    return {ModelAct::instruction_reading, ModelAct::world_memory,   ModelAct::transfer_planning,
+            ModelAct::free_text_names,     ModelAct::free_text_plan, ModelAct::free_text_allocation,
+            ModelAct::long_context};
   }
   throw std::invalid_argument("calibrate: the acts of planner " + planner +
                               " are not known; name the channels with --channels");

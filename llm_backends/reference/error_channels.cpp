@@ -36,6 +36,8 @@ std::string_view to_string(ModelAct act) {
       return "feedback reading";
     case ModelAct::scoring:
       return "scoring";
+    case ModelAct::long_context:
+      return "long context";
   }
   return "unknown";
 }
@@ -123,7 +125,7 @@ const std::vector<ErrorChannelInfo>& error_channels() {
       {"edge_spurious", ModelAct::dependency_graph, 1.0, "expected wrong edges per skill",
        "a wrong dependency edge is added (needless waiting, or a cycle that is regenerated)",
        "LiP-LLM paper, section V-B: challenges in dependency graph generation",
-       &ReferenceNoise::edge_spurious},
+       &ReferenceNoise::edge_spurious, ContextScaling::count},
       {"dialogue_contradiction", ModelAct::dialogue_turn, 1.0,
        "probability per turn that follows a proposal",
        "a turn contradicts the agreement so far (two robots' skills exchanged), so the round "
@@ -151,7 +153,7 @@ const std::vector<ErrorChannelInfo>& error_channels() {
        "refused assignment again",
        "RoCo (Zhao et al.): the environment's feedback on a refused plan is appended to the "
        "prompt and the agents re-plan, up to 5 times per step (prompting/feedback.py, "
-       "dialog_prompter.py), so re-planning is an act of the model that can fail; Chen et al. "
+       "dialog_prompter.py), so re-planning is an act of the model that can fail; Xie et al. "
        "(2024, TravelPlanner): LLM agents often fail to attend to crucial parts of a long context; "
        "LiP-LLM paper, Table II: RoCo falls from 0.50 "
        "in Environment A to 0.29 in B, where more of its errors are refused transfers",
@@ -161,7 +163,21 @@ const std::vector<ErrorChannelInfo>& error_channels() {
        "choice can win the arg-max",
        "LiP-LLM paper, section III-A: skills are selected by their likelihood under "
        "text-davinci-003, whose log-probabilities are not those of a planner",
-       &ReferenceNoise::score_temperature},
+       &ReferenceNoise::score_temperature, ContextScaling::none},
+      {"context_load", ModelAct::long_context, 4.0,
+       "exponent of the world description's size (spots, robots and objects, relative to "
+       "Environment A's 16 with four blocks)",
+       "every act errs more often the more the prompt's world description lists: each chance "
+       "to err of the other channels (a description, a place, a name, a step, a transfer, an "
+       "allocation, an edge, a turn, a feedback line) errs as (size / 16)^rate chances of the "
+       "reference world would, an expected count (wrong edges per skill) grows by that factor, "
+       "and the scoring temperature is kept (its chances, the candidates, already grow with "
+       "the world), so one profile errs more in a larger world",
+       "LiP-LLM paper, section V-B 2: the increase in environmental information input to the "
+       "LLM as the rooms increase complicates planning, and Environment C's success rates are "
+       "below A's and B's (Tables II and IV); Liu et al. (2024, Lost in the Middle): models use "
+       "the information of long contexts less reliably",
+       &ReferenceNoise::context_load, ContextScaling::none},
   };
   return channels;
 }
@@ -195,7 +211,34 @@ void set_channel_rate(ReferenceNoise& noise, std::string_view name, double rate)
   noise.*channel->field = rate;
 }
 
+ReferenceNoise noise_for_world_size(const ReferenceNoise& noise, std::size_t entities) {
+  if (noise.context_load <= 0) return noise;
+  const double factor =
+      std::pow(static_cast<double>(entities) / kContextReferenceEntities, noise.context_load);
+  ReferenceNoise scaled = noise;
+  for (const auto& c : error_channels()) {
+    const double rate = noise.*c.field;
+    switch (c.context_scaling) {
+      case ContextScaling::chances:
+        scaled.*c.field = std::min(1.0 - std::pow(1.0 - std::min(rate, 1.0), factor), c.maximum);
+        break;
+      case ContextScaling::count:
+        scaled.*c.field = std::min(rate * factor, c.maximum);
+        break;
+      case ContextScaling::none:
+        break;
+    }
+  }
+  return scaled;
+}
+
 namespace reference {
+
+std::size_t world_entities(const TextWorld& world) {
+  std::size_t count = world.robots.size() + world.objects.size();
+  for (const auto& area : world.areas) count += area.spots.size();
+  return count;
+}
 
 std::string unread_feedback(std::string_view text, double rate, std::mt19937_64& rng) {
   static constexpr std::string_view header = "[Environment Feedback]";

@@ -36,11 +36,20 @@ enum class ModelAct {
   dependency_graph,      ///< writing the dependency edges of a skill list
   dialogue_turn,         ///< speaking in a multi-agent dialogue
   feedback_reading,      ///< re-planning from the environment's feedback on a refused plan
-  scoring                ///< the log-probabilities of candidate continuations
+  scoring,               ///< the log-probabilities of candidate continuations
+  long_context           ///< every act of a prompt, as the prompt's world description grows
 };
 
 /// "instruction reading", "world memory", ... (the act's name in docs and reports).
 std::string_view to_string(ModelAct act);
+
+/// How context_load scales a channel's rate in a world of f times the reference world's
+/// information (noise_for_world_size).
+enum class ContextScaling {
+  chances,  ///< a probability p per chance to err acts as 1 - (1 - p)^f
+  count,    ///< an expected count of errors per chance grows to rate * f
+  none      ///< kept (score_temperature: its chances, the candidates, already grow; context_load)
+};
 
 /// One error channel: its spec key and profile field, the act it corrupts, its range and what it
 /// models.
@@ -52,6 +61,8 @@ struct ErrorChannelInfo {
   std::string_view failure_mode;  ///< the failure it models, one sentence
   std::string_view reported;      ///< where the failure mode is reported
   double ReferenceNoise::*field;  ///< where its rate lives
+  /// How context_load scales the rate (noise_for_world_size).
+  ContextScaling context_scaling = ContextScaling::chances;
 };
 
 /// Every channel, in a fixed order (the order of profiles, traces and reports).
@@ -67,10 +78,28 @@ bool has_errors(const ReferenceNoise& noise);
 /// the channel when there is no such channel or the rate is outside [0, maximum].
 void set_channel_rate(ReferenceNoise& noise, std::string_view name, double rate);
 
+/// The world size at which a profile's rates act as written: Environment A's world of four blocks
+/// (10 spots of the living-room table, 2 arms, 4 blocks; reference::world_entities), the world of
+/// most of Experiment 1's trials in A. Smaller worlds scale the rates down.
+inline constexpr double kContextReferenceEntities = 16;
+
+/// context_load: the rates as they act in a prompt whose world description lists `entities`
+/// things. With f = (entities / kContextReferenceEntities)^context_load, each rate is scaled as
+/// its channel's context_scaling says (a probability p per chance as 1 - (1 - p)^f, f chances to
+/// err where the reference world has one; a count r as r * f), clipped to its maximum; the
+/// scoring temperature and context_load are kept. Unchanged when context_load is 0. The draws are
+/// the model's own (seed, text, salt), so worlds of every size meet the same draws, against rates
+/// that grow with f (common random numbers).
+ReferenceNoise noise_for_world_size(const ReferenceNoise& noise, std::size_t entities);
+
 namespace reference {
 
 /// A generator seeded by the text, a salt and the seed (FNV-1a of the text).
 std::mt19937_64 seeded_rng(std::string_view text, std::uint64_t seed, std::uint64_t salt);
+
+/// The things a world description lists, the measure of its size for context_load: the spots of
+/// every area (its handover spots among them), the robots and the objects.
+std::size_t world_entities(const TextWorld& world);
 
 /// world memory: each object on a spot is believed, with probability `rate`, to be on another
 /// free spot of its area.

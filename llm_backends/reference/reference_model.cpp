@@ -44,7 +44,7 @@ class ReferenceModel : public LanguageModel {
     GenerateResponse response;
     for (int i = 0; i < request.n; ++i) {
       std::string text =
-          answer(context_for(request.sample_index), prompt, request.sample_index + i);
+          answer(context_for(request.sample_index, prompt), prompt, request.sample_index + i);
       for (const auto& stop : request.stop) {
         if (auto at = text.find(stop); at != std::string::npos) text.resize(at);
       }
@@ -65,11 +65,11 @@ class ReferenceModel : public LanguageModel {
   LlmResult<ScoreResponse> score(const ScoreRequest& request) override {
     validate(request);
     ScoreResponse response;
-    const ReferenceContext& context = context_for(request.sample_index);
+    const ReferenceContext& context = context_for(request.sample_index, request.prompt);
     const PromptFormat* format = format_of(request.prompt, true);
     std::string best =
         format && format->best_candidate ? format->best_candidate(context, request.prompt) : "";
-    const double temperature = options_.noise.score_temperature;
+    const double temperature = context.noise().score_temperature;
     const std::int64_t prompt_tokens = prompt_tokens_.count(request.prompt);
     // Each candidate's noise is drawn from the prompt, a separator and the candidate; the prompt
     // (the long part) is hashed once.
@@ -162,18 +162,32 @@ class ReferenceModel : public LanguageModel {
   }
 
   /// The context of a request: every repeat of an experiment (the episode, sample_index /
-  /// kRepeatSampleStride) draws its errors with a seed of its own; the noiseless model has one.
-  const ReferenceContext& context_for(int sample_index) const {
+  /// kRepeatSampleStride) draws its errors with a seed of its own, and with context_load the
+  /// rates are those of the size of the prompt's world (noise_for_world_size), one context per
+  /// episode and size; the noiseless model has one.
+  const ReferenceContext& context_for(int sample_index, const std::string& prompt) const {
     const int episode = sample_index / kRepeatSampleStride;
-    if (episode == 0 || !has_errors(options_.noise)) return context_;
+    if (!has_errors(options_.noise)) return context_;
+    const std::size_t entities = options_.noise.context_load > 0 ? world_size_of(prompt) : 0;
+    if (episode == 0 && entities == 0) return context_;
     std::lock_guard lock(episodes_mutex_);
-    auto& context = episodes_[episode];
+    auto& context = episodes_[{episode, entities}];
     if (!context) {
       ReferenceNoise noise = options_.noise;
-      noise.seed = hash_text(std::to_string(episode), options_.noise.seed ^ 0xE915D0DEull);
+      if (episode != 0)
+        noise.seed = hash_text(std::to_string(episode), options_.noise.seed ^ 0xE915D0DEull);
+      if (entities > 0) noise = noise_for_world_size(noise, entities);
       context = std::make_unique<ReferenceContext>(noise, *words_);
     }
     return *context;
+  }
+
+  /// The size of the prompt's world description (world_entities); 0 when it holds none.
+  std::size_t world_size_of(const std::string& prompt) const {
+    const std::string scene = context_.scene_of(prompt);
+    if (scene.empty()) return 0;
+    const std::optional<TextWorld> world = context_.remembered_world(scene);
+    return world ? world_entities(*world) : 0;
   }
 
   std::string answer(const ReferenceContext& context, const std::string& prompt, int sample) const {
@@ -189,7 +203,8 @@ class ReferenceModel : public LanguageModel {
   std::shared_ptr<const InstructionWords> words_;
   ReferenceContext context_;
   mutable std::mutex episodes_mutex_;
-  mutable std::map<int, std::unique_ptr<ReferenceContext>> episodes_;  ///< by episode > 0
+  /// by episode and world size, except (0, 0): context_
+  mutable std::map<std::pair<int, std::size_t>, std::unique_ptr<ReferenceContext>> episodes_;
   std::vector<PromptFormat> formats_;
   /// Prompts' token counts: a dialogue's prompts repeat their instructions and history.
   TokenCountMemo prompt_tokens_;

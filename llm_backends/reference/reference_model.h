@@ -33,6 +33,7 @@ struct ReferenceNoise {
   double dialogue_detour = 0;         ///< a dialogue turn sends an object to an intermediate place
   double feedback_unread = 0;         ///< a refusal in the feedback is not taken in on re-planning
   double score_temperature = 0;       ///< temperature on scoring log-probabilities (nats)
+  double context_load = 0;  ///< exponent: every other rate grows with the world description's size
   std::uint64_t seed = 0;
 };
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -462,6 +463,62 @@ TEST_F(ProfileFile, WrittenProfileReadsBackTheSameRates) {
   EXPECT_EQ(back->noise.misread, 0.25);
   EXPECT_EQ(back->noise.score_temperature, 3);
   EXPECT_EQ(back->noise.seed, 4u);
+}
+
+TEST(ErrorChannels, ContextLoadScalesEachRateByItsKindWithTheWorldsSize) {
+  ReferenceNoise noise;
+  noise.misread = 0.2;
+  noise.edge_spurious = 0.1;
+  noise.score_temperature = 1.5;
+  noise.context_load = 1;
+  // Twice the reference world's information: a probability per chance as two chances, a count
+  // doubled, the temperature and the exponent kept.
+  const ReferenceNoise twice = noise_for_world_size(noise, 32);
+  EXPECT_DOUBLE_EQ(twice.misread, 1 - 0.8 * 0.8);
+  EXPECT_DOUBLE_EQ(twice.edge_spurious, 0.2);
+  EXPECT_DOUBLE_EQ(twice.score_temperature, 1.5);
+  EXPECT_DOUBLE_EQ(twice.context_load, 1);
+  EXPECT_DOUBLE_EQ(twice.location_noise, 0);
+  // The reference world's size leaves the rates as written; a smaller world lowers them.
+  const ReferenceNoise same = noise_for_world_size(noise, 16);
+  EXPECT_DOUBLE_EQ(same.misread, 0.2);
+  EXPECT_DOUBLE_EQ(same.edge_spurious, 0.1);
+  const ReferenceNoise half = noise_for_world_size(noise, 8);
+  EXPECT_DOUBLE_EQ(half.misread, 1 - std::sqrt(0.8));
+  EXPECT_DOUBLE_EQ(half.edge_spurious, 0.05);
+  // The exponent: a squared factor at 2; a count is clipped to its channel's maximum.
+  noise.context_load = 2;
+  noise.edge_spurious = 0.5;
+  const ReferenceNoise squared = noise_for_world_size(noise, 32);
+  EXPECT_DOUBLE_EQ(squared.misread, 1 - std::pow(0.8, 4));
+  EXPECT_DOUBLE_EQ(squared.edge_spurious, 1.0);
+  // Without context_load every world has the rates as written.
+  noise.context_load = 0;
+  const ReferenceNoise off = noise_for_world_size(noise, 64);
+  EXPECT_DOUBLE_EQ(off.misread, 0.2);
+  EXPECT_DOUBLE_EQ(off.edge_spurious, 0.5);
+}
+
+TEST(ErrorChannels, ContextLoadScalesEveryChannelButTheTemperatureAndItself) {
+  for (const auto& c : error_channels()) {
+    ReferenceNoise noise;
+    noise.context_load = 1;
+    noise.*c.field = std::min(0.1, c.maximum);
+    const ReferenceNoise scaled = noise_for_world_size(noise, 32);
+    const bool kept = c.name == "score_temperature" || c.name == "context_load";
+    EXPECT_EQ(c.context_scaling == ContextScaling::none, kept) << c.name;
+    if (kept) {
+      EXPECT_DOUBLE_EQ(scaled.*c.field, noise.*c.field) << c.name;
+    } else {
+      EXPECT_GT(scaled.*c.field, noise.*c.field) << c.name;
+    }
+  }
+}
+
+TEST(ErrorChannels, WorldEntitiesCountsSpotsRobotsAndObjects) {
+  // two_rooms(): 3 + 3 spots (handovers among them), 3 robots, 2 objects.
+  EXPECT_EQ(reference::world_entities(two_rooms()), 11u);
+  EXPECT_EQ(reference::world_entities(reference::TextWorld{}), 0u);
 }
 
 }  // namespace

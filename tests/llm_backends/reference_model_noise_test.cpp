@@ -610,6 +610,34 @@ TEST(ReferenceModelNoise, LocationNoiseGroundsASharedSpotNameInTheOtherRoom) {
       << ::testing::PrintToString(grounded);
 }
 
+TEST(ReferenceModelNoise, ContextLoadErrsOnEveryDrawThatErredWithoutItAndOnMore) {
+  // Environment C's prompt lists more than the reference world's 16 things, so with context_load
+  // the shared "middle" is misgrounded more often; the draws are the same (common random
+  // numbers), so every seed that misgrounds without context_load misgrounds with it.
+  const auto candidates = skill_set({"red block", "green block"}, kTableSpots,
+                                    {"living room table", "kitchen counter"});
+  const std::string here = "Put the red block on the middle of the living room table.";
+  const std::string elsewhere = "transport(red block, kitchen counter)";
+  int without = 0, with = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    ReferenceOptions o;
+    o.noise.location_noise = 0.3;
+    o.noise.seed = seed;
+    auto plain = make_reference_model(o);
+    o.noise.context_load = 2;
+    auto loaded = make_reference_model(o);
+    const auto a = skill_list(*plain, env_c(), here, candidates);
+    const auto b = skill_list(*loaded, env_c(), here, candidates);
+    const bool erred = std::find(a.begin(), a.end(), elsewhere) != a.end();
+    const bool erred_loaded = std::find(b.begin(), b.end(), elsewhere) != b.end();
+    if (erred) EXPECT_TRUE(erred_loaded) << "seed " << seed;
+    without += erred;
+    with += erred_loaded;
+  }
+  EXPECT_GT(without, 0);
+  EXPECT_GT(with, without);
+}
+
 // robot2's last turn in Environment A with the blocks on the sides ("Put the red block on the
 // blue block."), with the refusals `reasons` of a round that gave robot1 the placement as its
 // environment feedback (none: no feedback), in repeat `repeat` of an experiment.
