@@ -234,12 +234,6 @@ ReferenceNoise noise_for_world_size(const ReferenceNoise& noise, std::size_t ent
 
 namespace reference {
 
-std::size_t world_entities(const TextWorld& world) {
-  std::size_t count = world.robots.size() + world.objects.size();
-  for (const auto& area : world.areas) count += area.spots.size();
-  return count;
-}
-
 std::string unread_feedback(std::string_view text, double rate, std::mt19937_64& rng) {
   static constexpr std::string_view header = "[Environment Feedback]";
   std::string read(text);

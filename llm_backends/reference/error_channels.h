@@ -48,7 +48,7 @@ std::string_view to_string(ModelAct act);
 enum class ContextScaling {
   chances,  ///< a probability p per chance to err acts as 1 - (1 - p)^f
   count,    ///< an expected count of errors per chance grows to rate * f
-  none      ///< kept (score_temperature: its chances, the candidates, already grow; context_load)
+  none      ///< kept (score_temperature, by choice: docs/reference-model.md; context_load)
 };
 
 /// One error channel: its spec key and profile field, the act it corrupts, its range and what it
@@ -84,12 +84,14 @@ void set_channel_rate(ReferenceNoise& noise, std::string_view name, double rate)
 inline constexpr double kContextReferenceEntities = 16;
 
 /// context_load: the rates as they act in a prompt whose world description lists `entities`
-/// things. With f = (entities / kContextReferenceEntities)^context_load, each rate is scaled as
-/// its channel's context_scaling says (a probability p per chance as 1 - (1 - p)^f, f chances to
-/// err where the reference world has one; a count r as r * f), clipped to its maximum; the
-/// scoring temperature and context_load are kept. Unchanged when context_load is 0. The draws are
-/// the model's own (seed, text, salt), so worlds of every size meet the same draws, against rates
-/// that grow with f (common random numbers).
+/// things (reference::world_entities). With f = (entities / kContextReferenceEntities)^context_load,
+/// each rate is scaled as its channel's context_scaling says (a probability p per chance as
+/// 1 - (1 - p)^f, f chances to err where the reference world has one; a count r as r * f),
+/// clipped to its maximum; the scoring temperature and context_load are kept. Unchanged when
+/// context_load is 0. The seed is kept, so a channel's generators start alike in every world:
+/// the first chance a generator decides errs in a larger world wherever it errs in a smaller
+/// one; a channel that draws more values after an error (which spot, which name) then meets its
+/// later chances with other values.
 ReferenceNoise noise_for_world_size(const ReferenceNoise& noise, std::size_t entities);
 
 namespace reference {
@@ -97,9 +99,6 @@ namespace reference {
 /// A generator seeded by the text, a salt and the seed (FNV-1a of the text).
 std::mt19937_64 seeded_rng(std::string_view text, std::uint64_t seed, std::uint64_t salt);
 
-/// The things a world description lists, the measure of its size for context_load: the spots of
-/// every area (its handover spots among them), the robots and the objects.
-std::size_t world_entities(const TextWorld& world);
 
 /// world memory: each object on a spot is believed, with probability `rate`, to be on another
 /// free spot of its area.

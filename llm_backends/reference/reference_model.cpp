@@ -182,12 +182,11 @@ class ReferenceModel : public LanguageModel {
     return *context;
   }
 
-  /// The size of the prompt's world description (world_entities); 0 when it holds none.
+  /// The size of the prompt's world description (world_entities of its observation); 0 when it
+  /// holds none.
   std::size_t world_size_of(const std::string& prompt) const {
     const std::string scene = context_.scene_of(prompt);
-    if (scene.empty()) return 0;
-    const std::optional<TextWorld> world = context_.remembered_world(scene);
-    return world ? world_entities(*world) : 0;
+    return scene.empty() ? 0 : world_entities(scene);
   }
 
   std::string answer(const ReferenceContext& context, const std::string& prompt, int sample) const {

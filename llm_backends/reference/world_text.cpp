@@ -245,6 +245,29 @@ bool TextWorld::area_has_arm(const std::string& name) const {
                      [&](const TextRobot& r) { return r.arm && r.area == name; });
 }
 
+std::size_t world_entities(std::string_view observation) {
+  enum class Section { none, areas, listed } section = Section::none;
+  std::size_t count = 0;
+  for (std::size_t begin = 0; begin < observation.size();) {
+    const std::size_t end = std::min(observation.find('\n', begin), observation.size());
+    std::string_view line = observation.substr(begin, end - begin);
+    begin = end + 1;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line == "Areas:") {
+      section = Section::areas;
+    } else if (line == "Robots:" || line == "Objects:") {
+      section = Section::listed;
+    } else if (!has_at(line, 0, "- ")) {
+      section = Section::none;
+    } else if (section == Section::listed) {
+      ++count;
+    } else if (section == Section::areas) {
+      if (const auto parts = area_line(line)) count += split_list(std::string((*parts)[2])).size();
+    }
+  }
+  return count;
+}
+
 Result<TextWorld> parse_world_text(const std::string& text) {
   TextWorld world;
   enum class Section { none, areas, robots, objects } section = Section::none;

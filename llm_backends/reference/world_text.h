@@ -95,4 +95,11 @@ std::optional<ArmLine> read_arm_line(std::string_view line, std::string_view aft
 /// "Objects:" section is an error.
 Result<TextWorld> parse_world_text(const std::string& text);
 
+/// The things an observation text lists, the measure of its size for context_load: the spots of
+/// every area line (its handover spots among them), the lines of its Robots section and those of
+/// its Objects section. Counted from the text, not from what parse_world_text understands of it:
+/// a RoCo speaker's private view, whose other arms' lines say no colours, lists as many things as
+/// the full observation of the same state.
+std::size_t world_entities(std::string_view observation);
+
 }  // namespace lipbench::llm::reference

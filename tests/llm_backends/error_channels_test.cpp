@@ -187,8 +187,7 @@ TEST(ErrorChannels, ContainmentMisreadingActsOnlyOnRelationsIntoABowl) {
 
 /// Two areas with handover spots (a living room table with robot1, a kitchen counter with
 /// robot3) and a mobile robot.
-reference::TextWorld two_rooms() {
-  auto world = reference::parse_world_text(
+const std::string kTwoRooms =
       "Environment C.\nAreas:\n- living room table (in the living room). Spots: top left corner, "
       "middle, handover (handover).\n- kitchen counter (in the kitchen). Spots: top left corner, "
       "middle, handover (handover).\nRobots:\n- robot1: robot arm at the living room table, base "
@@ -197,7 +196,10 @@ reference::TextWorld two_rooms() {
       "colour.\n- mobile1: mobile robot at the living room table, carries up to 2 objects, "
       "carrying nothing. It moves objects between areas' handover spots.\nObjects:\n- red block: "
       "on living room table, top left corner. Reachable by robot1; graspable by robot1.\n- green "
-      "block: on kitchen counter, middle. Reachable by robot3; graspable by robot3.\n");
+      "block: on kitchen counter, middle. Reachable by robot3; graspable by robot3.\n";
+
+reference::TextWorld two_rooms() {
+  auto world = reference::parse_world_text(kTwoRooms);
   EXPECT_TRUE(world) << (world ? "" : world.error().message);
   return *world;
 }
@@ -515,10 +517,20 @@ TEST(ErrorChannels, ContextLoadScalesEveryChannelButTheTemperatureAndItself) {
   }
 }
 
-TEST(ErrorChannels, WorldEntitiesCountsSpotsRobotsAndObjects) {
-  // two_rooms(): 3 + 3 spots (handovers among them), 3 robots, 2 objects.
-  EXPECT_EQ(reference::world_entities(two_rooms()), 11u);
-  EXPECT_EQ(reference::world_entities(reference::TextWorld{}), 0u);
+TEST(ErrorChannels, WorldEntitiesCountsTheSpotsRobotsAndObjectsTheTextLists) {
+  // kTwoRooms: 3 + 3 spots (handovers among them), 3 robots, 2 objects.
+  EXPECT_EQ(reference::world_entities(kTwoRooms), 11u);
+  EXPECT_EQ(reference::world_entities(""), 0u);
+  // A RoCo speaker's private view says no colours for the other arms, which the world reader
+  // then does not read as arms: the view lists as many things as the observation all the same.
+  std::string view = kTwoRooms;
+  const std::string grasp = " It can grasp objects of any colour.";
+  const auto at = view.rfind(grasp);
+  view.replace(at, grasp.size(), " It tells the others itself what it may grasp.");
+  EXPECT_LT(reference::parse_world_text(view)->robots.size(), two_rooms().robots.size());
+  EXPECT_EQ(reference::world_entities(view), 11u);
+  // Lines after the observation's sections are not counted.
+  EXPECT_EQ(reference::world_entities(kTwoRooms + "[Rules]\n- Use only skills of the set.\n"), 11u);
 }
 
 }  // namespace

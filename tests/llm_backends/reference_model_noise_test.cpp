@@ -612,8 +612,9 @@ TEST(ReferenceModelNoise, LocationNoiseGroundsASharedSpotNameInTheOtherRoom) {
 
 TEST(ReferenceModelNoise, ContextLoadErrsOnEveryDrawThatErredWithoutItAndOnMore) {
   // Environment C's prompt lists more than the reference world's 16 things, so with context_load
-  // the shared "middle" is misgrounded more often; the draws are the same (common random
-  // numbers), so every seed that misgrounds without context_load misgrounds with it.
+  // the shared "middle" is misgrounded more often. The seeds are the same, and the one shared
+  // place is the first chance its generator decides, so every seed that misgrounds without
+  // context_load misgrounds with it.
   const auto candidates = skill_set({"red block", "green block"}, kTableSpots,
                                     {"living room table", "kitchen counter"});
   const std::string here = "Put the red block on the middle of the living room table.";
