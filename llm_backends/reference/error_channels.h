@@ -84,21 +84,20 @@ void set_channel_rate(ReferenceNoise& noise, std::string_view name, double rate)
 inline constexpr double kContextReferenceEntities = 16;
 
 /// context_load: the rates as they act in a prompt whose world description lists `entities`
-/// things (reference::world_entities). With f = (entities / kContextReferenceEntities)^context_load,
-/// each rate is scaled as its channel's context_scaling says (a probability p per chance as
-/// 1 - (1 - p)^f, f chances to err where the reference world has one; a count r as r * f),
-/// clipped to its maximum; the scoring temperature and context_load are kept. Unchanged when
-/// context_load is 0. The seed is kept, so a channel's generators start alike in every world:
-/// the first chance a generator decides errs in a larger world wherever it errs in a smaller
-/// one; a channel that draws more values after an error (which spot, which name) then meets its
-/// later chances with other values.
+/// things (reference::world_entities). With f = (entities /
+/// kContextReferenceEntities)^context_load, each rate is scaled as its channel's context_scaling
+/// says (a probability p per chance as 1 - (1 - p)^f, f chances to err where the reference world
+/// has one; a count r as r * f), clipped to its maximum; the scoring temperature and context_load
+/// are kept. Unchanged when context_load is 0. The seed is kept, so a channel's generators start
+/// alike in every world: the first chance a generator decides errs in a larger world wherever it
+/// errs in a smaller one; a channel that draws more values after an error (which spot, which name)
+/// then meets its later chances with other values.
 ReferenceNoise noise_for_world_size(const ReferenceNoise& noise, std::size_t entities);
 
 namespace reference {
 
 /// A generator seeded by the text, a salt and the seed (FNV-1a of the text).
 std::mt19937_64 seeded_rng(std::string_view text, std::uint64_t seed, std::uint64_t salt);
-
 
 /// world memory: each object on a spot is believed, with probability `rate`, to be on another
 /// free spot of its area.

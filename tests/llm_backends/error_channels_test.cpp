@@ -188,15 +188,15 @@ TEST(ErrorChannels, ContainmentMisreadingActsOnlyOnRelationsIntoABowl) {
 /// Two areas with handover spots (a living room table with robot1, a kitchen counter with
 /// robot3) and a mobile robot.
 const std::string kTwoRooms =
-      "Environment C.\nAreas:\n- living room table (in the living room). Spots: top left corner, "
-      "middle, handover (handover).\n- kitchen counter (in the kitchen). Spots: top left corner, "
-      "middle, handover (handover).\nRobots:\n- robot1: robot arm at the living room table, base "
-      "at (0, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n- robot3: robot arm at "
-      "the kitchen counter, base at (6, -0.55) m, reach 1.10 m. It can grasp objects of any "
-      "colour.\n- mobile1: mobile robot at the living room table, carries up to 2 objects, "
-      "carrying nothing. It moves objects between areas' handover spots.\nObjects:\n- red block: "
-      "on living room table, top left corner. Reachable by robot1; graspable by robot1.\n- green "
-      "block: on kitchen counter, middle. Reachable by robot3; graspable by robot3.\n";
+    "Environment C.\nAreas:\n- living room table (in the living room). Spots: top left corner, "
+    "middle, handover (handover).\n- kitchen counter (in the kitchen). Spots: top left corner, "
+    "middle, handover (handover).\nRobots:\n- robot1: robot arm at the living room table, base "
+    "at (0, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n- robot3: robot arm at "
+    "the kitchen counter, base at (6, -0.55) m, reach 1.10 m. It can grasp objects of any "
+    "colour.\n- mobile1: mobile robot at the living room table, carries up to 2 objects, "
+    "carrying nothing. It moves objects between areas' handover spots.\nObjects:\n- red block: "
+    "on living room table, top left corner. Reachable by robot1; graspable by robot1.\n- green "
+    "block: on kitchen counter, middle. Reachable by robot3; graspable by robot3.\n";
 
 reference::TextWorld two_rooms() {
   auto world = reference::parse_world_text(kTwoRooms);
