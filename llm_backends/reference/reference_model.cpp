@@ -42,9 +42,9 @@ class ReferenceModel : public LanguageModel {
     // is the prompt it was made from.
     const std::string prompt = prompt_text(request);
     GenerateResponse response;
+    const ReferenceContext& context = context_for(request.sample_index, prompt);
     for (int i = 0; i < request.n; ++i) {
-      std::string text =
-          answer(context_for(request.sample_index, prompt), prompt, request.sample_index + i);
+      std::string text = answer(context, prompt, request.sample_index + i);
       for (const auto& stop : request.stop) {
         if (auto at = text.find(stop); at != std::string::npos) text.resize(at);
       }

@@ -639,6 +639,33 @@ TEST(ReferenceModelNoise, ContextLoadErrsOnEveryDrawThatErredWithoutItAndOnMore)
   EXPECT_GT(with, without);
 }
 
+TEST(ReferenceModelNoise, ContextLoadActsOnGeneratedAnswersOfALargerWorld) {
+  // A RoCo turn in Environment C (more than the reference world's 16 things): with context_load
+  // more seeds misremember or misground the red block, so more turns differ from the noiseless
+  // model's; in a world of the reference size nothing would change.
+  const std::string instruction = "Put the red block on the middle of the living room table.";
+  const auto turn = roco_turn("robot1", env_c(), instruction, "", true,
+                              "robot1, robot2, robot3, mobile1, mobile2");
+  auto clean = make_reference_model({});
+  auto reference = clean->generate(turn);
+  ASSERT_TRUE(reference.ok());
+  int differ_without = 0, differ_with = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    ReferenceOptions o;
+    o.noise.location_noise = 0.15;
+    o.noise.seed = seed;
+    auto plain = make_reference_model(o);
+    o.noise.context_load = 3;
+    auto loaded = make_reference_model(o);
+    auto a = plain->generate(turn);
+    auto b = loaded->generate(turn);
+    ASSERT_TRUE(a.ok() && b.ok());
+    differ_without += a->texts.at(0) != reference->texts.at(0);
+    differ_with += b->texts.at(0) != reference->texts.at(0);
+  }
+  EXPECT_GT(differ_with, differ_without);
+}
+
 // robot2's last turn in Environment A with the blocks on the sides ("Put the red block on the
 // blue block."), with the refusals `reasons` of a round that gave robot1 the placement as its
 // environment feedback (none: no feedback), in repeat `repeat` of an experiment.
