@@ -27,24 +27,24 @@ using Clock = std::chrono::steady_clock;
 std::vector<llm::ModelAct> acts_asked_by(const std::string& planner) {
   using llm::ModelAct;
   const std::string type = planner_type(planner);
+  std::vector<ModelAct> own;
   if (type == "lip-llm") {
-    return {ModelAct::instruction_reading, ModelAct::world_memory,
-            ModelAct::transfer_planning,   ModelAct::scoring,
-            ModelAct::dependency_graph,    ModelAct::long_context};
+    own = {ModelAct::scoring, ModelAct::dependency_graph};
+  } else if (type == "roco") {
+    own = {ModelAct::free_text_names, ModelAct::free_text_plan, ModelAct::free_text_allocation,
+           ModelAct::dialogue_turn, ModelAct::feedback_reading};
+  } else if (type == "smart-llm") {
+    own = {ModelAct::free_text_names, ModelAct::free_text_plan, ModelAct::free_text_allocation};
+  } else {
+    throw std::invalid_argument("calibrate: the acts of planner " + planner +
+                                " are not known; name the channels with --channels");
   }
-  if (type == "roco") {
-    return {
-        ModelAct::instruction_reading, ModelAct::world_memory,     ModelAct::transfer_planning,
-        ModelAct::free_text_names,     ModelAct::free_text_plan,   ModelAct::free_text_allocation,
-        ModelAct::dialogue_turn,       ModelAct::feedback_reading, ModelAct::long_context};
-  }
-  if (type == "smart-llm") {
-    return {ModelAct::instruction_reading, ModelAct::world_memory,   ModelAct::transfer_planning,
-            ModelAct::free_text_names,     ModelAct::free_text_plan, ModelAct::free_text_allocation,
-            ModelAct::long_context};
-  }
-  throw std::invalid_argument("calibrate: the acts of planner " + planner +
-                              " are not known; name the channels with --channels");
+  // Every built-in planner's prompts carry an instruction and a world description, and may plan
+  // transfers between areas.
+  std::vector<ModelAct> acts{ModelAct::instruction_reading, ModelAct::world_memory,
+                             ModelAct::transfer_planning, ModelAct::long_context};
+  acts.insert(acts.end(), own.begin(), own.end());
+  return acts;
 }
 
 nlopt::algorithm nlopt_algorithm(const std::string& name) {

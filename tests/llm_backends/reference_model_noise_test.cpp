@@ -1,8 +1,10 @@
 // Tests of the reference model's determinism, its answers' length limit like a server's, and
 // the seeded error channels (docs/reference-model.md, "Error channels").
 
+#include <memory>
 #include <set>
 #include <string_view>
+#include <utility>
 
 #include "llm_backends/reference/error_channels.h"
 #include "tests/llm_backends/reference_model_prompts.h"
@@ -610,6 +612,18 @@ TEST(ReferenceModelNoise, LocationNoiseGroundsASharedSpotNameInTheOtherRoom) {
       << ::testing::PrintToString(grounded);
 }
 
+/// Two reference models with location_noise `rate` and seed `seed`: without context_load and
+/// with context_load `load`.
+std::pair<std::unique_ptr<LanguageModel>, std::unique_ptr<LanguageModel>> without_and_with_load(
+    double rate, std::uint64_t seed, double load) {
+  ReferenceOptions o;
+  o.noise.location_noise = rate;
+  o.noise.seed = seed;
+  auto plain = make_reference_model(o);
+  o.noise.context_load = load;
+  return {std::move(plain), make_reference_model(o)};
+}
+
 TEST(ReferenceModelNoise, ContextLoadErrsOnEveryDrawThatErredWithoutItAndOnMore) {
   // Environment C's prompt lists more than the reference world's 16 things, so with context_load
   // the shared "middle" is misgrounded more often. The seeds are the same, and the one shared
@@ -621,12 +635,7 @@ TEST(ReferenceModelNoise, ContextLoadErrsOnEveryDrawThatErredWithoutItAndOnMore)
   const std::string elsewhere = "transport(red block, kitchen counter)";
   int without = 0, with = 0;
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
-    ReferenceOptions o;
-    o.noise.location_noise = 0.3;
-    o.noise.seed = seed;
-    auto plain = make_reference_model(o);
-    o.noise.context_load = 2;
-    auto loaded = make_reference_model(o);
+    const auto [plain, loaded] = without_and_with_load(0.3, seed, 2);
     const auto a = skill_list(*plain, env_c(), here, candidates);
     const auto b = skill_list(*loaded, env_c(), here, candidates);
     const bool erred = std::find(a.begin(), a.end(), elsewhere) != a.end();
@@ -651,12 +660,7 @@ TEST(ReferenceModelNoise, ContextLoadActsOnGeneratedAnswersOfALargerWorld) {
   ASSERT_TRUE(reference.ok());
   int differ_without = 0, differ_with = 0;
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
-    ReferenceOptions o;
-    o.noise.location_noise = 0.15;
-    o.noise.seed = seed;
-    auto plain = make_reference_model(o);
-    o.noise.context_load = 3;
-    auto loaded = make_reference_model(o);
+    const auto [plain, loaded] = without_and_with_load(0.15, seed, 3);
     auto a = plain->generate(turn);
     auto b = loaded->generate(turn);
     ASSERT_TRUE(a.ok() && b.ok());
