@@ -34,6 +34,7 @@ SETS = {
     "dev-blind-7": {"experiments": ["dev", "dev-c"], "suites": {"DM", "DCM"}},
     "dev-blind-8": {"experiments": ["dev", "dev-c"], "suites": {"DN", "DCN"}},
     "dev-blind-9": {"experiments": ["dev", "dev-c"], "suites": {"DP", "DCP"}},
+    "dev-blind-10": {"experiments": ["dev", "dev-c"], "suites": {"DS", "DCS"}},
 }
 
 
