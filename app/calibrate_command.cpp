@@ -6,6 +6,7 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "app/commands.h"
 #include "app/llm_options.h"
@@ -26,6 +27,8 @@ struct CalibrateFlags {
   std::string work;
   std::string scenarios, paper_file;
   std::uint64_t seed = 1;
+  std::optional<std::uint64_t> check_seed;  ///< empty: seed + 1
+  bool no_check = false;
 };
 
 void execute(const CalibrateFlags& flags) {
@@ -34,6 +37,7 @@ void execute(const CalibrateFlags& flags) {
   if (!start) throw std::invalid_argument(start.error().message);
   plan.start = *start;
   plan.seed = flags.seed;
+  if (!flags.no_check) plan.check_seed = flags.check_seed.value_or(flags.seed + 1);
   if (plan.planners.empty()) {
     for (const auto& [planner, model] : experiments::paper_model_pairing()) {
       if (model == plan.start.model) plan.planners.push_back(planner);
@@ -109,6 +113,11 @@ void add_calibrate_command(CLI::App& program) {
       ->check(whole_number_in(1, 1000))
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "the model's seed in every evaluation")->capture_default_str();
+  auto* check = cmd->add_option(
+      "--check-seed", o->check_seed,
+      "after the fit, score the fitted rates once more with this model seed, draws no evaluation "
+      "saw, recorded as calibration.check (default: --seed + 1)");
+  cmd->add_flag("--no-check", o->no_check, "skip that check")->excludes(check);
   cmd->add_option("--success-weight", o->plan.success_weight, "weight of success-rate errors")
       ->capture_default_str();
   cmd->add_option("--spl-weight", o->plan.spl_weight, "weight of SPL errors")

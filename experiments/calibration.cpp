@@ -119,6 +119,11 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const RunComponents& co
     throw std::invalid_argument("calibrate: --initial-step must be in (0, 1]");
   }
   if (plan.work_dir.empty()) throw std::invalid_argument("calibrate: a work directory is needed");
+  if (plan.check_seed && *plan.check_seed == plan.seed) {
+    throw std::invalid_argument(fmt::format(
+        "calibrate: the check seed {} is the fit's seed; a check needs draws the fit has not seen",
+        plan.seed));
+  }
   const std::vector<std::string> channels =
       plan.channels.empty() ? channels_asked_by(plan.planners) : plan.channels;
   std::vector<const llm::ErrorChannelInfo*> fitted;
@@ -166,12 +171,15 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const RunComponents& co
     return noise;
   };
 
-  // An evaluation that fails stops the optimiser; the evaluations before it are kept.
-  std::string failure;
-  std::function<double(const std::vector<double>&)> guarded;
-  std::function<double(const std::vector<double>&)> evaluate = [&](const std::vector<double>& x) {
-    const llm::ReferenceNoise noise = noise_at(x);
-    run.models.default_model = spec_of(noise, plan.seed, plan.start.latency);
+  // The fitted cells and their weighted squared error at `noise` with the model's seed `seed`.
+  struct Scored {
+    double objective = 0;
+    std::vector<CellResidual> cells;
+    nlohmann::json tables;
+  };
+  auto score = [&](llm::ReferenceNoise noise, std::uint64_t seed) {
+    noise.seed = seed;
+    run.models.default_model = spec_of(noise, seed, plan.start.latency);
     RunOutcome outcome;
     {
       SilencedStdout quiet;
@@ -183,11 +191,10 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const RunComponents& co
                                std::string(to_string(outcome.status)) + ") in " + run_dir.string() +
                                ": " + outcome.failure);
     }
+    Scored scored;
     std::ifstream in(run_dir / "tables.json");
-    const nlohmann::json tables = nlohmann::json::parse(in);
-    std::vector<CellResidual> cells;
-    double objective = 0;
-    for (const auto& table : tables.value("tables", nlohmann::json::array())) {
+    scored.tables = nlohmann::json::parse(in);
+    for (const auto& table : scored.tables.value("tables", nlohmann::json::array())) {
       const std::string id = table.value("id", std::string());
       if (std::find(kFittedTables.begin(), kFittedTables.end(), id) == kFittedTables.end())
         continue;
@@ -206,16 +213,26 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const RunComponents& co
                        *published->success_rate,
                        cell.value("spl", 0.0),
                        *published->spl};
-        objective += plan.success_weight * std::pow(r.success - r.paper_success, 2) +
-                     plan.spl_weight * std::pow(r.spl - r.paper_spl, 2);
-        cells.push_back(r);
+        scored.objective += plan.success_weight * std::pow(r.success - r.paper_success, 2) +
+                            plan.spl_weight * std::pow(r.spl - r.paper_spl, 2);
+        scored.cells.push_back(r);
       }
     }
-    if (cells.empty()) throw std::runtime_error("calibrate: no fitted cell has trials");
+    if (scored.cells.empty()) throw std::runtime_error("calibrate: no fitted cell has trials");
+    return scored;
+  };
+
+  // An evaluation that fails stops the optimiser; the evaluations before it are kept.
+  std::string failure;
+  std::function<double(const std::vector<double>&)> guarded;
+  std::function<double(const std::vector<double>&)> evaluate = [&](const std::vector<double>& x) {
+    const llm::ReferenceNoise noise = noise_at(x);
+    Scored scored = score(noise, plan.seed);
+    const double objective = scored.objective;
     ++evaluations;
     nlohmann::json rates = nlohmann::json::object();
     for (const auto* c : fitted) rates[std::string(c->name)] = noise.*c->field;
-    const std::vector<TableFidelity> fidelity = table_fidelity(tables, paper);
+    const std::vector<TableFidelity> fidelity = table_fidelity(scored.tables, paper);
     const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
     trace.push_back({{"evaluation", evaluations},
                      {"rates", rates},
@@ -231,7 +248,7 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const RunComponents& co
     if (objective < best_objective) {
       best_objective = objective;
       best_noise = noise;
-      best_cells = cells;
+      best_cells = std::move(scored.cells);
     }
     return objective;
   };
@@ -278,6 +295,28 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const RunComponents& co
                              (failure.empty() ? std::string() : ": " + failure));
   }
   if (!failure.empty()) log << "calibrate: stopped by an error: " << failure << "\n";
+
+  // The fitted rates on draws no evaluation saw: how much of the fit is its own seed's luck. A
+  // check that fails or is interrupted is recorded as such; the fit is kept.
+  nlohmann::json check = nullptr;
+  if (plan.check_seed && failure.empty() && !stop.load()) {
+    try {
+      const Scored checked = score(best_noise, *plan.check_seed);
+      check = {{"model_seed", *plan.check_seed},
+               {"repeats", plan.repeats},
+               {"objective", checked.objective},
+               {"fidelity", fidelity_to_json(table_fidelity(checked.tables, paper))}};
+      log << fmt::format("check on model seed {}: objective {:.4f} (fitted on seed {}: {:.4f})\n",
+                         *plan.check_seed, checked.objective, plan.seed, best_objective)
+          << std::flush;
+    } catch (const nlopt::forced_stop&) {
+      check = {{"model_seed", *plan.check_seed}, {"error", "interrupted"}};
+    } catch (const std::exception& e) {
+      check = {{"model_seed", *plan.check_seed}, {"error", e.what()}};
+      log << "calibrate: the check on model seed " << *plan.check_seed << " failed: " << e.what()
+          << "\n";
+    }
+  }
 
   CalibrationResult result;
   result.profile = plan.start;
@@ -328,6 +367,7 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const RunComponents& co
        }()},
       {"residuals", residuals},
       {"trace", trace},
+      {"check", check},
   };
   return result;
 }

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -45,9 +46,13 @@ struct CalibrationPlan {
   /// Wall-clock budget in seconds: no evaluation starts after it (0: none). The best point so
   /// far is the result.
   double max_time_s = 0;
-  double initial_step = 0.15;        ///< first step in the unit cube of the rates, (0, 1]
-  int repeats = 2;                   ///< repeats per trial and evaluation (common seeds), >= 1
-  std::uint64_t seed = 1;            ///< the model's seed in every evaluation
+  double initial_step = 0.15;  ///< first step in the unit cube of the rates, (0, 1]
+  int repeats = 2;             ///< repeats per trial and evaluation (common seeds), >= 1
+  std::uint64_t seed = 1;      ///< the model's seed in every evaluation
+  /// After the fit, the fitted rates are scored once more with this model seed (the same trials
+  /// and repeats, draws no evaluation saw) and the result is recorded as `calibration.check`
+  /// (null when absent or when the fit was stopped). Must differ from `seed`.
+  std::optional<std::uint64_t> check_seed;
   double success_weight = 1.0;       ///< weight of the squared success-rate error of a cell
   double spl_weight = 1.0;           ///< weight of the squared SPL error of a cell
   int jobs = 0;                      ///< trials in parallel (0: one per hardware thread)

@@ -138,5 +138,57 @@ TEST(Calibration, FitsTablesTwoAndThreeOnlyAndRecordsResidualsAndTrace) {
   fs::remove_all(dir);
 }
 
+TEST(Calibration, ChecksTheFittedRatesOnASeedTheFitDidNotSee) {
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("calibration_check_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  PlannerRegistry registry;
+  register_planners(registry);
+  llm::LanguageModelRegistry backends;
+  llm::register_reference_backend(backends);
+  RunComponents components{registry, {}, [&](const llm::BackendSpec& spec, const fs::path&) {
+                             return std::make_unique<llm::CachedLanguageModel>(
+                                 backends.create(spec), nullptr, llm::CacheMode::off);
+                           }};
+  CalibrationPlan plan;
+  plan.start.model = "test-model";
+  plan.start.noise.misread = 0.5;
+  plan.planners = {"lip-llm"};
+  plan.channels = {"misread"};
+  plan.groups = {"G3"};
+  plan.max_evaluations = 1;
+  plan.repeats = 2;
+  plan.seed = 5;
+  plan.check_seed = 6;
+  plan.jobs = 2;
+  plan.work_dir = dir;
+  std::atomic<bool> stop{false};
+  std::ostringstream log;
+  const CalibrationResult fitted = calibrate(plan, components, stop, log);
+  const auto& check = fitted.profile.calibration["check"];
+  ASSERT_TRUE(check.is_object()) << fitted.profile.calibration.dump();
+  EXPECT_EQ(check["model_seed"], 6);
+  EXPECT_EQ(check["repeats"], 2);
+  EXPECT_EQ(fitted.profile.noise.seed, 5u);  // the profile keeps the fit's seed
+  EXPECT_NE(log.str().find("check on model seed 6"), std::string::npos) << log.str();
+
+  // The check is what a fit on that seed scores at the same rates: the same trials, other draws.
+  CalibrationPlan on_check_seed = plan;
+  on_check_seed.start.noise = fitted.profile.noise;
+  on_check_seed.seed = 6;
+  on_check_seed.check_seed.reset();
+  std::ostringstream other_log;
+  const CalibrationResult direct = calibrate(on_check_seed, components, stop, other_log);
+  EXPECT_NEAR(check["objective"].get<double>(), direct.objective, 1e-12);
+  EXPECT_TRUE(direct.profile.calibration["check"].is_null());
+  // At misread 0.5 the G3 trials of seed 5 and seed 6 misread differently.
+  EXPECT_NE(check["objective"].get<double>(), fitted.objective);
+
+  CalibrationPlan same_seed = plan;
+  same_seed.check_seed = 5;
+  EXPECT_THROW(calibrate(same_seed, components, stop, other_log), std::invalid_argument);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace lipbench::experiments
