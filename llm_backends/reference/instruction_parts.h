@@ -183,6 +183,21 @@ std::string resolve_ones(const std::string& text, const TextWorld& world);
 /// relative places, bowls by place, exceptions and quantifiers, swaps, "where X is now", ....
 std::string resolve_places(std::string s, const TextWorld& world);
 
+// --- The scene around an order (instruction_scene.cpp) ---
+
+/// Phrases read before the semantic layer: places said by where the robots stand ("the edge
+/// nearest the robots"), a block introduced by its place ("there is a block on S. Move it ..."),
+/// "the left/right block" (the one block furthest that way), purpose clauses that restate a
+/// tower, "take over the corner that X is sitting on", and blocks left out of a tower ("the
+/// green block is not part of it", "a tower without the green block"). What cannot be grounded
+/// is marked ungrounded.
+std::string resolve_scene_phrases(std::string s, const TextWorld& world);
+
+/// After the semantic layer: lists of objects that stay where they are ("the yellow block and
+/// the green block can stay where they are", "the bowls themselves stay where they are"), which
+/// add nothing to the goal.
+std::string resolve_kept_in_place(std::string s, const TextWorld& world);
+
 // --- The clause grammar's pieces (instruction_clauses.cpp) ---
 
 /// A spot named in a text: where its mention ends and the area that qualifies it ("of the

@@ -1985,5 +1985,111 @@ TEST(InstructionReading, StackThemAfterBlocksThatMakeNoStack) {
                              "kitchen."),
             "red block -> yellow block\nyellow block -> kitchen\n");
 }
+
+TEST(InstructionReading, PlacesSaidByWhereTheRobotsStand) {
+  // The arms' bases are below the table (y < 0): the near edge is the bottom side, the one across
+  // from them the top side (were not understood).
+  EXPECT_EQ(reading("Put the yellow block on the edge closest to the robots."),
+            "yellow block -> bottom side\n");
+  EXPECT_EQ(reading("Set the red block down on the side facing away from the robots."),
+            "red block -> top side\n");
+  // Said again after the side it names: nothing more; a side it does not name is not understood.
+  EXPECT_EQ(reading("Stack the blue block on the green block on the top side of the table, "
+                    "opposite the robots."),
+            "green block -> top side\nblue block -> green block\n");
+  EXPECT_EQ(reading("Put the red block on the top side, nearest the robots."),
+            "error: I do not understand 'the top side, nearest the robots'");
+  // Other words about the robots are left as they were.
+  EXPECT_TRUE(reading("Move the green block next to the robots.").starts_with("error:"));
+}
+
+TEST(InstructionReading, ABlockIntroducedByItsPlaceAndThenReferredTo) {
+  // "there is a block on S. ... it": the block on S (was not understood).
+  EXPECT_EQ(reading("There is a block on the top side. Move it to the bottom left corner."),
+            "yellow block -> bottom left corner\n");
+  EXPECT_EQ(reading("There's a block on the right side, and the red block goes on it."),
+            "red block -> blue block\n");
+  // Nothing stands there: not understood.
+  EXPECT_EQ(reading("There is a block on the middle. Put it on the left side."),
+            "error: I do not understand 'the block on the middle'");
+}
+
+TEST(InstructionReading, TheLeftAndTheRightBlockAmongTheBlocksOfTheTable) {
+  // The one block furthest left (right) on the grid, a corner or a side (was not understood).
+  EXPECT_EQ(reading("Put the leftmost block on the rightmost one."), "red block -> blue block\n");
+  const TextWorld corner_left =
+      environment_a(object("red block", "bottom left corner") + object("blue block", "middle") +
+                    object("yellow block", "top right corner"));
+  EXPECT_EQ(reading("Stack the right-most block on the left-most block.", corner_left),
+            "yellow block -> red block\n");
+  // Two blocks in the left column: not understood.
+  const TextWorld two_left =
+      environment_a(object("red block", "top left corner") + object("blue block", "left side") +
+                    object("yellow block", "middle"));
+  EXPECT_TRUE(reading("Move the left block to the middle.", two_left).starts_with("error:"));
+}
+
+TEST(InstructionReading, APurposeClauseThatSaysWhatTheNextClausesBuild) {
+  EXPECT_EQ(reading("Place the green block in the middle so that it serves as the base of a stack, "
+                    "then put the red block on it."),
+            "green block -> middle\nred block -> green block\n");
+  // Other purpose clauses are read as before.
+  EXPECT_EQ(reading("Move the green block so that it is on the right side."),
+            "green block -> right side\n");
+}
+
+TEST(InstructionReading, TakingOverTheSpotAnObjectIsSittingOn) {
+  EXPECT_EQ(reading("Let the yellow block take over the side the red block is standing on at the "
+                    "moment."),
+            "yellow block -> left side\n");
+  // The red block stands on a side, not a corner: not understood.
+  EXPECT_TRUE(reading("The yellow block should occupy the corner that the red block is sitting on "
+                      "now.")
+                  .starts_with("error:"));
+}
+
+TEST(InstructionReading, ABlockLeftOutOfTheTower) {
+  // After "all the blocks": the others (was not understood).
+  EXPECT_EQ(reading("Pile all the blocks on the middle; the red block is not part of the tower."),
+            "blue block -> middle\nyellow block -> blue block\ngreen block -> yellow block\n");
+  EXPECT_EQ(reading("Build a stack on the bottom left corner without the blue one."),
+            "red block -> bottom left corner\nyellow block -> red block\ngreen block -> yellow "
+            "block\n");
+  EXPECT_EQ(
+      reading("Stack the yellow block on the green block, and leave the red block out of it."),
+      "yellow block -> green block\n");
+  // "the blocks" with the block left out: the others (was every block, silently).
+  EXPECT_EQ(reading("Stack the blocks on the top side, but leave the green block out of it."),
+            "red block -> top side\nblue block -> red block\nyellow block -> blue block\n");
+  // No tower, the block also placed, or a set that may hold it: not understood.
+  EXPECT_EQ(reading("Put the blue block on the middle. The red block is not part of it."),
+            "error: I do not understand 'the red block is not part of it'");
+  EXPECT_TRUE(reading("Stack the red block on the green block; the red block is not part of it.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("Stack the yellow block on the red block and the others on the middle. The "
+                      "green block is not part of it.")
+                  .starts_with("error:"));
+  // "without moving X" is no such exclusion.
+  EXPECT_EQ(reading("Stack the red block on the blue block without moving the green block."),
+            "red block -> blue block\n");
+}
+
+TEST(InstructionReading, ListsOfObjectsThatStayWhereTheyAre) {
+  EXPECT_EQ(reading("Move the red block to the top left corner; the blue and green blocks can "
+                    "remain where they are."),
+            "red block -> top left corner\n");
+  EXPECT_EQ(reading("Move the red block to the top left corner. The blue block and the green block "
+                    "should stay where they are."),
+            "red block -> top left corner\n");
+  EXPECT_EQ(reading("Put the red block on the middle and keep the blue and green blocks where they "
+                    "are."),
+            "red block -> middle\n");
+  // "the bowls themselves": the world's bowls.
+  const TextWorld w = bowls_world();
+  EXPECT_EQ(reading("Put the yellow block in the blue bowl. The bowls themselves remain where they "
+                    "are.",
+                    w),
+            "yellow block -> blue bowl\n");
+}
 }  // namespace
 }  // namespace lipbench::llm::reference

@@ -1,0 +1,331 @@
+// The scene around an order (docs/reference-model.md, "Fourteenth round, Environments A and B"):
+// places said by where the robots stand, a block introduced by its place ("there is a block on
+// S"), a block described by its position among the others ("the left block"), a purpose clause,
+// a place taken over from another object, and what stays out of a tower or where it is. Each
+// rewrite is grounded in the world or marks its phrase ungrounded.
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "llm_backends/reference/instruction_parts.h"
+
+namespace lipbench::llm::reference::reading {
+namespace {
+
+const std::string kObject = "the (?:red|blue|yellow|green) (?:block|bowl)";
+
+/// The side of the table the arms stand at ("bottom" when every arm's base is below the table's
+/// centre, y < 0, further from it in y than in x; mobile robots come and go and are not counted);
+/// empty when the world has no arm or arms on different sides.
+std::string robots_side(const TextWorld& world) {
+  std::string side;
+  for (const auto& r : world.robots) {
+    if (!r.arm) continue;
+    std::string own;
+    if (std::abs(r.base_y) > std::abs(r.base_x))
+      own = r.base_y < 0 ? "bottom" : "top";
+    else if (std::abs(r.base_x) > std::abs(r.base_y))
+      own = r.base_x < 0 ? "left" : "right";
+    if (own.empty() || (!side.empty() && own != side)) return "";
+    side = own;
+  }
+  return side;
+}
+
+/// The side across the table from a side.
+std::string opposite_side(const std::string& side) {
+  if (side == "bottom") return "top";
+  if (side == "top") return "bottom";
+  if (side == "left") return "right";
+  return side == "right" ? "left" : "";
+}
+
+/// Places said by where the robots stand: "the edge nearest the robots" (the side they stand
+/// at), "the side across from the robots" (the one opposite), and the same words as an
+/// apposition after a side that says it again (", across from the robots,"): dropped when it
+/// agrees, not understood when it does not.
+std::string resolve_robot_sides(std::string s, const TextWorld& world) {
+  if (!contains_any(s, {"robots"})) return s;
+  static const std::string near_words =
+      "(nearest(?: to)?|closest to|next to|by|beside|facing|in front of|on the side of)";
+  static const std::string far_words =
+      "(across from|opposite(?: to)?|furthest from|farthest from|away from|facing away from|"
+      "far from|on the far side from)";
+  static const Regex apposition(
+      "\\bthe (top|bottom|left|right) side((?: of the (?:living room "
+      "table|table))?),? (?:which is |that is |the one )?(?:" +
+      near_words + "|" + far_words + ") the robots\\b,?");
+  static const Regex place(
+      "\\bthe (?:side|edge)((?: of the (?:living room table|table))?),? "
+      "(?:that is |which is |the one )?(?:" +
+      near_words + "|" + far_words + ") the robots\\b");
+  static const Regex possessive(R"(\bthe robots ?'? ?(?:own )?(?:side|edge)\b)");
+  std::smatch m;
+  const std::string near = robots_side(world);
+  const std::string far = opposite_side(near);
+  for (int guard = 0; guard < 4 && std::regex_search(s, m, apposition); ++guard) {
+    const std::string said = m[3].matched ? near : far;
+    const std::string with =
+        said.empty() || said != m[1].str()
+            ? ungrounded(m.str())
+            : "the " + m[1].str() + " side" + m[2].str() + (m.str().back() == ',' ? "," : "");
+    s = m.prefix().str() + with + m.suffix().str();
+  }
+  for (int guard = 0; guard < 4 && std::regex_search(s, m, place); ++guard) {
+    const std::string said = m[2].matched ? near : far;
+    s = m.prefix().str() +
+        (said.empty() ? ungrounded(m.str()) : "the " + said + " side" + m[1].str()) +
+        m.suffix().str();
+  }
+  for (int guard = 0; guard < 4 && std::regex_search(s, m, possessive); ++guard)
+    s = m.prefix().str() + (near.empty() ? ungrounded(m.str()) : "the " + near + " side") +
+        m.suffix().str();
+  return s;
+}
+
+/// "There is a block on the left side. Carry it to ...": the block on that place, named where the
+/// next sentence refers to it ("it"); the sentence that introduces it adds nothing. Without such
+/// a reference it is left as it is (not understood).
+std::string resolve_introduced_objects(std::string s) {
+  if (!contains_any(s, {"there is", "there's"})) return s;
+  static const Regex introduced(
+      "(^|[.;] )there(?: is|'s) (?:a|one) (block|bowl) ((?:on|in|at) the (?:" + kSpotAlternatives +
+      ")(?: of the (?:living room table|table))?)(?: (?:now|at the moment|currently))?(?:[.;]|,? "
+      "and|,) ");
+  static const Regex it(R"(\bit\b)");
+  std::smatch m, r;
+  for (int guard = 0; guard < 2 && std::regex_search(s, m, introduced); ++guard) {
+    const std::string rest = m.suffix().str();
+    const auto end = rest.find_first_of(".;");
+    const std::string next = rest.substr(0, end);
+    if (!std::regex_search(next, r, it)) break;
+    s = m.prefix().str() + m[1].str() + r.prefix().str() + "the " + m[2].str() + " " + m[3].str() +
+        r.suffix().str() + (end == std::string::npos ? "" : rest.substr(end));
+  }
+  return s;
+}
+
+/// "the left block", "the rightmost one" (normalized to "the right block"): the one block of
+/// the world on a spot of the grid furthest in that direction; not understood when several
+/// share that column (or stand in one stack there), or when the blocks are on several areas and
+/// none is named.
+std::string resolve_extreme_blocks(std::string s, const TextWorld& world) {
+  if (!contains_any(s, {"left block", "right block"})) return s;
+  static const Regex extreme(
+      R"(\bthe (left|right) block\b((?: (?:on|of) the (?:living room table|kitchen counter|table|counter))?)(?! of\b))");
+  std::smatch m;
+  for (int guard = 0; guard < 4 && std::regex_search(s, m, extreme); ++guard) {
+    const std::string qualifier = m[2].str();
+    const std::string area =
+        qualifier.empty() ? "" : area_named(world, qualifier.substr(qualifier.rfind(" the ") + 5));
+    const int sign = m[1] == "left" ? -1 : 1;
+    std::vector<std::string> found;
+    std::vector<std::string> areas;
+    int best = -2;
+    for (const auto& o : world.objects) {
+      if (!o.name.ends_with(" block")) continue;
+      const TextObject* base = &o;
+      for (int depth = 0; depth < 8 && base && base->location.kind == TextLocation::Kind::object;
+           ++depth)
+        base = world.object(base->location.name);
+      if (!base || base->location.kind != TextLocation::Kind::spot) continue;
+      if (!area.empty() && base->location.area != area) continue;
+      const auto g = grid_of(base->location.name);
+      if (!g) continue;
+      if (std::find(areas.begin(), areas.end(), base->location.area) == areas.end())
+        areas.push_back(base->location.area);
+      const int x = sign * g->x;
+      if (x > best) {
+        best = x;
+        found.clear();
+      }
+      if (x == best) found.push_back(o.name);
+    }
+    const bool one = found.size() == 1 && areas.size() == 1;
+    s = m.prefix().str() + (one ? "the " + found.front() : ungrounded(m.str())) + m.suffix().str();
+  }
+  return s;
+}
+
+/// A purpose clause that says what the next clauses build ("so that it can be the base of a
+/// tower", "so it serves as the bottom of the stack"): it adds nothing to the order.
+std::string drop_purpose_clauses(std::string s) {
+  if (!contains_any(s, {"so "})) return s;
+  static const Rewrite purpose{
+      Regex(
+          "(?:,? (?:so that|so|in order that)) (?:it|" + kObject +
+          R"() (?:(?:can|will|could|would|may|is to|is going to) )?(?:be|is|become|becomes|serve as|serves as|act as|acts as|form|forms|make|makes) (?:the|a) (?:base|bottom|foundation|first level|lowest level|support) (?:of|for) (?:a|the|another|its) (?:tower|stack|pile|heap)\b)"),
+      "",
+      {"so "}};
+  return rewritten(s, purpose);
+}
+
+/// "take over the corner that the blue block is sitting on now": go to the spot it stands on,
+/// said in the words the grid reads ("the corner that the blue block is on"); a noun of another
+/// kind than that spot (a corner where the block stands on a side) is not understood.
+std::string resolve_taken_places(std::string s, const TextWorld& world) {
+  if (!contains_any(s, {" sitting ", " standing ", " resting ", " lying ", " sat ", " stood ",
+                        "take over", "takes over", "occupy", "claim"}))
+    return s;
+  static const Regex taken(
+      "\\b(?:(take over|takes over|take|takes|occupy|occupies|claim|claims|fill|fills) )?the "
+      "(corner|side|spot|place|position|square) (?:that |which )?(" +
+      kObject +
+      R"() (?:is|was) (?:sitting|standing|resting|lying|sat|stood|placed|located|positioned) (?:on|in|at)(?: (?:now|currently|right now|at the moment|at present|at the start))?\b)");
+  std::smatch m;
+  for (int guard = 0; guard < 4 && std::regex_search(s, m, taken); ++guard) {
+    const std::string spot = spot_in_world(world, m[3].str().substr(4));
+    const auto g = grid_of(spot);
+    const bool fits = g && is_kind(m[2].str(), *g);
+    const std::string verb =
+        m[1].matched ? (m[1].str().ends_with("s") ? "goes to " : "go to ") : "";
+    s = m.prefix().str() +
+        (fits ? verb + "the " + m[2].str() + " that " + m[3].str() + " is on"
+              : ungrounded(m.str())) +
+        m.suffix().str();
+  }
+  return s;
+}
+
+/// The colour of a "the X block/one" phrase's object.
+std::string colour_of(const std::string& phrase) {
+  for (const auto& c : kColours) {
+    if (phrase.find(c) != std::string::npos) return c;
+  }
+  return "";
+}
+
+/// True when `text` names the object as a whole phrase.
+bool names_object(const std::string& text, const std::string& object) {
+  for (auto at = text.find(object); at != std::string::npos; at = text.find(object, at + 1)) {
+    const std::size_t end = at + object.size();
+    if ((at == 0 || text[at - 1] == ' ') &&
+        (end == text.size() || !std::isalpha(static_cast<unsigned char>(text[end]))))
+      return true;
+  }
+  return false;
+}
+
+/// A block left out of the tower the text builds ("the green block is not part of it", "leave
+/// the red block out of the stack", "build a tower without the green block"). After "every block"
+/// or "all the blocks", or a tower that names no blocks, the tower is of the others; where the
+/// text names no block quantifier the sentence adds nothing; where it also places the block it is
+/// not understood.
+std::string resolve_left_out_blocks(std::string s, const TextWorld& world) {
+  if (!contains_any(s, {"part of", " out", "without", "included", "not in "})) return s;
+  static const Regex left_out(
+      "(^|[.;:] |,? (?:and |but |while )?)(?:(the (?:red|blue|yellow|green) block) (?:is not|isn't|"
+      "is no|will not be|won't be|should not be|must not be|does not form|doesn't form|is not to "
+      "be|"
+      "should stay|stays|is kept|is left|must stay|is to stay|has no) (?:a )?(?:part of|included "
+      "in|"
+      "used in|in|out of|place in|part in) |leave (the (?:red|blue|yellow|green) block) out of |"
+      "(?:and )?leave (the (?:red|blue|yellow|green) block) out)(it|this|that|the "
+      "(?:tower|stack|pile|"
+      "heap)|$|(?=[.;]))(?: at all)?(?= *(?:$|[.;]))");
+  static const Regex without(
+      R"(\b(build|make|stack|form|create|assemble|put together|erect|pile) (a|one|the) (tower|stack|pile|heap)((?: [^,.;]*?)?) without (?:using |including )?(the (?:red|blue|yellow|green) (?:block|one))\b)");
+  static const Regex quantifier(
+      R"(\b(?:(?:all|each|every|both)(?: of)?(?: the)?(?: other)? blocks?|the blocks)\b(?! (?:except|but|apart from|save|other than|besides|excluding)\b))");
+  // Words of sets the semantic layer expands later: with one of them the block left out is not
+  // known to be left out of the reading.
+  static const Regex other_sets(
+      R"(\b(?:others?|rest|remaining|leftover|all|every|each|both|blocks|everything|ones)\b)");
+  static const Regex stack_word(R"(\b(?:stack|stacked|tower|pile|piled|heap)\b)");
+  std::smatch m;
+  for (int guard = 0; guard < 4 && search(s, m, without, {"without"}); ++guard) {
+    const std::string block = colour_of(m[5].str()) + " block";
+    std::string built = m[4].str();
+    const std::string rest = m.suffix().str();
+    // The blocks of the tower named in its own clause ("a tower of the red and blue blocks"):
+    // the exclusion adds nothing, unless it names one of them.
+    const bool lists_blocks = has(built, Regex(R"(\b(?:red|blue|yellow|green)\b)"));
+    std::string with;
+    if (names_object(m.prefix().str() + built + rest, block) || !world.object(block) ||
+        has(built, Regex("\\b" + colour_of(block) + "\\b")))
+      with = ungrounded(m.str());
+    else if (lists_blocks)
+      with = m[1].str() + " " + m[2].str() + " " + m[3].str() + built;
+    else if (std::regex_search(built, quantifier))
+      with = m[1].str() + " " + m[2].str() + " " + m[3].str() +
+             std::regex_replace(built, quantifier, "$& except the " + colour_of(block));
+    else
+      with = m[1].str() + " " + m[2].str() + " " + m[3].str() + " of every block except the " +
+             colour_of(block) + built;
+    s = m.prefix().str() + with + rest;
+  }
+  for (int guard = 0;
+       guard < 4 && search(s, m, left_out, {"part of", " out", "included", "not in "}); ++guard) {
+    const std::string said = m[2].matched ? m[2].str() : m[3].matched ? m[3].str() : m[4].str();
+    const std::string block = said.substr(4);
+    const std::string before = m.prefix().str();
+    const std::string after = m.suffix().str();
+    const std::string what = m[5].str();
+    const bool of_a_stack = what.starts_with("the ") || std::regex_search(before, stack_word);
+    std::smatch q;
+    if (!of_a_stack || !world.object(block) || names_object(before + after, block)) {
+      s = before + m[1].str() + ungrounded(m.str().substr(m[1].length())) + after;
+    } else if (std::regex_search(before, q, quantifier)) {
+      const std::string all = q.str().starts_with("the ") ? "all " + q.str() : q.str();
+      s = q.prefix().str() + all + " except the " + colour_of(block) + q.suffix().str() +
+          m[1].str() + after;
+    } else if (has(before + after, other_sets)) {
+      s = before + m[1].str() + ungrounded(m.str().substr(m[1].length())) + after;
+    } else {
+      s = before + m[1].str() + after;
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string resolve_scene_phrases(std::string s, const TextWorld& world) {
+  s = resolve_robot_sides(std::move(s), world);
+  s = resolve_introduced_objects(std::move(s));
+  s = resolve_extreme_blocks(std::move(s), world);
+  s = drop_purpose_clauses(std::move(s));
+  s = resolve_taken_places(std::move(s), world);
+  return resolve_left_out_blocks(std::move(s), world);
+}
+
+std::string resolve_kept_in_place(std::string s, const TextWorld& world) {
+  if (!contains_any(s, {"stay", "remain", "left", "keep", "leave"})) return s;
+  // "the bowls (themselves)": every bowl of the world.
+  if (contains_any(s, {"the bowls"})) {
+    std::vector<std::string> bowls;
+    for (const auto& o : world.objects) {
+      if (o.name.ends_with(" bowl")) bowls.push_back(o.name.substr(0, o.name.size() - 5));
+    }
+    static const Regex the_bowls(
+        R"(\b(?:both |all )?the (?:two |three )?bowls(?: themselves)?(?= (?:both |all )?(?:stay|remain|can|should|must|are|will|keep)\b))");
+    s = std::regex_replace(
+        s, the_bowls, bowls.size() >= 2 ? spelled_list(bowls, "bowl") : ungrounded("the bowls"));
+  }
+  // "the yellow block and the green block (can) stay where they are": nothing to do for them.
+  static const Rewrite stay{
+      Regex(
+          "(^|[.;:] |,? (?:and |while |but )?)(?:both )?(?:" + kObject + "(?:,| and|, and) )+" +
+          kObject +
+          R"((?: both| themselves)? (?:stay|remain|can stay|can remain|should stay|should remain|must stay|must remain|are to stay|are to remain|will stay|will remain|can both stay|are left|can be left|should be left|are to be left|stay put|remain put|can stay put|keep their places|keep their place|can keep their places)(?: where they are| in place| as they are| where they stand| unmoved| untouched| alone| in their places| where they were| in their current places)?(?= *(?:$|[.;])))"),
+      "$1",
+      {"stay", "remain", "left", "keep"}};
+  s = rewritten(s, stay);
+  // "the red and blue blocks stay where they are", "keep the blue and green blocks where they
+  // are": the same for a list of colours.
+  static const Rewrite colours_stay{
+      Regex(
+          R"((^|[.;:] |,? (?:and |while |but )?)(?:both )?the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) (?:blocks|bowls)(?: both| themselves)? (?:stay|remain|can stay|can remain|should stay|should remain|must stay|must remain|are to stay|will stay|can both stay|are left|can be left|should be left|stay put|remain put|can stay put)(?: where they are| in place| as they are| where they stand| unmoved| untouched| alone| in their places| where they were)?(?= *(?:$|[.;])))"),
+      "$1",
+      {"stay", "remain", "left"}};
+  s = rewritten(s, colours_stay);
+  static const Rewrite keep_colours{
+      Regex(
+          R"(,? ?(?:and )?(?:leave|keep) (?:both )?the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) (?:blocks|bowls) (?:where they are|in place|where they stand|as they are|as is|untouched|alone|unmoved|where they were|in their places)\b)"),
+      "",
+      {"leave", "keep"}};
+  return rewritten(s, keep_colours);
+}
+
+}  // namespace lipbench::llm::reference::reading
