@@ -22,7 +22,9 @@ class InstructionParser {
 
   Result<GoalSpec> parse(const std::string& text) {
     std::string s = resolve_kept_in_place(
-        resolve_places(resolve_scene_phrases(resolve_ones(text, world_), world_), world_), world_);
+        resolve_implied_levels(
+            resolve_places(resolve_scene_phrases(resolve_ones(text, world_), world_), world_)),
+        world_);
     if (auto phrase = ungrounded_phrase(s); !phrase.empty())
       return fail("I do not understand '" + phrase + "'");
     if (auto unknown = unknown_objects(s); !unknown.empty())

@@ -279,6 +279,116 @@ std::string resolve_left_out_blocks(std::string s, const TextWorld& world) {
   return s;
 }
 
+/// The colours of a list's objects, in the order said.
+std::vector<std::string> colours_in(const std::string& list) {
+  static const Regex colour(R"(\b(?:red|blue|yellow|green)\b)");
+  std::vector<std::string> colours;
+  for (RegexIterator it(list.begin(), list.end(), colour), e; it != e; ++it)
+    colours.push_back(it->str());
+  return colours;
+}
+
+/// "Next to the bowl, on the top side, build ...": a fronted relation followed by the spot that
+/// says where; the spot alone (was not understood).
+std::string drop_fronted_relations_before_a_spot(std::string s) {
+  if (!contains_any(s, {"next to", "beside", "alongside", "near", "by "})) return s;
+  static const Rewrite fronted{
+      Regex("(^|[.;] )(?:right |just )?(?:next to|beside|alongside|near|by) (?:it|" + kObject +
+            "|the bowl), ((?:on|in|at) the (?:" + kSpotAlternatives +
+            ")(?: of the (?:living room table|table))?), "),
+      "$1$2, ",
+      {"next to", "beside", "alongside", "near", "by "}};
+  return rewritten(s, fronted);
+}
+
+/// "From the top down, the order should be green, yellow, red, blue." after a sentence that
+/// builds a stack with no order of its own: that stack's levels, from the bottom up.
+std::string attach_order_sentences(std::string s) {
+  if (!contains_any(s, {"the order"})) return s;
+  static const std::string direction =
+      "(from the top down|from top to bottom|top to bottom|from the top|top down|going down|"
+      "from the bottom up|from bottom to top|bottom to top|from the bottom|bottom up|going up)";
+  static const std::string list =
+      "((?:the )?(?:red|blue|yellow|green)(?: block)?(?:(?:,|, then| then| and|, and|, and then) "
+      "(?:the )?(?:red|blue|yellow|green)(?: block)?)+)";
+  static const Regex order_sentence(
+      "([.;]) (?:" + direction + ",? )?the order(?: of (?:the )?(?:blocks|colours|levels))?(?:,? " +
+      direction +
+      ",?)? (?:should be|must be|is|will be|has to be|needs to be|"
+      "is to be)(?: as follows)?:? " +
+      list + "(?:,? " + direction + ")?(?= *(?:$|[.;]))");
+  static const Regex stacking(R"(\b(?:stack|pile|tower|heap)\b)");
+  std::smatch m;
+  for (int guard = 0; guard < 2 && std::regex_search(s, m, order_sentence); ++guard) {
+    const std::string before = m.prefix().str();
+    const auto start = before.find_last_of(".;");
+    const std::string sentence = start == std::string::npos ? before : before.substr(start + 1);
+    const int said = m[2].matched + m[3].matched + m[5].matched;
+    const std::string dir = m[2].matched ? m[2].str() : m[3].matched ? m[3].str() : m[5].str();
+    std::vector<std::string> colours = colours_in(m[4].str());
+    if (said != 1 || !std::regex_search(sentence, stacking) ||
+        sentence.find("order") != std::string::npos)
+      break;
+    if (dir.find("top") < dir.find("bottom") || dir == "going down")
+      std::reverse(colours.begin(), colours.end());
+    std::string levels;
+    for (const auto& c : colours) levels += (levels.empty() ? "" : ", ") + c;
+    s = before + ", in the order of " + levels + m[1].str() + m.suffix().str();
+  }
+  return s;
+}
+
+/// "Stack every block except the yellow one on S, with the blue one at the bottom and the red
+/// one at the top": of a stack of three blocks whose bottom and top are said, the third is the
+/// level between (was left out, silently). The blocks are those the sentence names before the
+/// levels, or every block of the world but those it excepts; with another number the levels are
+/// left as they are.
+std::string complete_three_levels(std::string s, const TextWorld& world) {
+  if (!contains_any(s, {" with the "})) return s;
+  static const std::string bottom = "(?:at the bottom|at the base|on the bottom|lowest)";
+  static const std::string top = "(?:at the top|on top|at the very top|highest|on the top)";
+  static const Regex ends(",? with the ((?:red|blue|yellow|green) (?:block|one)) (" + bottom + "|" +
+                          top + ") and the ((?:red|blue|yellow|green) (?:block|one)) (" + bottom +
+                          "|" + top + ")(?= *(?:$|[.;]))");
+  static const Regex is_bottom("^" + bottom + "$");
+  static const Regex stacking(R"(\b(?:stack|stacked|pile|piled|tower|heap)\b)");
+  static const Regex excepted(
+      R"(\b(?:all|each|every)(?: of)?(?: the)?(?: other)? blocks?\b[^.;]*? (?:except|but|apart from|save|other than|besides|excluding) (?:for )?((?:the )?(?:red|blue|yellow|green)(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green))*))");
+  std::smatch m, q;
+  for (int guard = 0; guard < 2 && std::regex_search(s, m, ends); ++guard) {
+    const std::string before = m.prefix().str();
+    const auto start = before.find_last_of(".;");
+    std::string sentence = start == std::string::npos ? before : before.substr(start + 1);
+    // The clause of the levels: after the sentence's last "then".
+    if (const auto then = sentence.rfind("then "); then != std::string::npos)
+      sentence = sentence.substr(then);
+    if (!std::regex_search(sentence, stacking)) break;
+    std::vector<std::string> blocks;
+    if (std::regex_search(sentence, q, excepted)) {
+      const std::vector<std::string> out = colours_in(q[1].str());
+      for (const auto& c : kColours) {
+        if (world.object(c + " block") && std::find(out.begin(), out.end(), c) == out.end())
+          blocks.push_back(c);
+      }
+    } else {
+      for (const auto& c : colours_in(sentence)) {
+        if (std::find(blocks.begin(), blocks.end(), c) == blocks.end()) blocks.push_back(c);
+      }
+    }
+    const bool first_low = has(m[2].str(), is_bottom);
+    if (first_low == has(m[4].str(), is_bottom)) break;
+    const std::string low = colours_in(first_low ? m[1].str() : m[3].str()).front();
+    const std::string high = colours_in(first_low ? m[3].str() : m[1].str()).front();
+    std::vector<std::string> middle;
+    for (const auto& c : blocks) {
+      if (c != low && c != high) middle.push_back(c);
+    }
+    if (blocks.size() != 3 || middle.size() != 1 || low == high) break;
+    s = before + " in the order of " + low + ", " + middle.front() + ", " + high + m.suffix().str();
+  }
+  return s;
+}
+
 }  // namespace
 
 std::string resolve_scene_phrases(std::string s, const TextWorld& world) {
@@ -287,7 +397,27 @@ std::string resolve_scene_phrases(std::string s, const TextWorld& world) {
   s = resolve_extreme_blocks(std::move(s), world);
   s = drop_purpose_clauses(std::move(s));
   s = resolve_taken_places(std::move(s), world);
+  s = drop_fronted_relations_before_a_spot(std::move(s));
+  s = attach_order_sentences(std::move(s));
+  s = complete_three_levels(std::move(s), world);
   return resolve_left_out_blocks(std::move(s), world);
+}
+
+std::string resolve_implied_levels(std::string s) {
+  if (!contains_any(s, {"stack", "pile"})) return s;
+  static const std::string list =
+      "(the (?:red|blue|yellow|green) block(?:, the (?:red|blue|yellow|green) block)*,? and the "
+      "(?:red|blue|yellow|green) block)";
+  // "move A, B and C to S and stack them there": a stack of them on S.
+  static const Regex moved_then_stacked(
+      "\\b(?:move|put|bring|carry|take|place|set) " + list +
+      " (?:over )?(?:to|on|onto) (the (?:" + kSpotAlternatives +
+      ")(?: of the (?:living room table|table))?),? and (?:then )?(stack|pile) them(?: up)?(?: "
+      "there| on it| on top of each other| on one another)?\\b");
+  std::smatch m;
+  for (int guard = 0; guard < 2 && search(s, m, moved_then_stacked, {" them"}); ++guard)
+    s = m.prefix().str() + m[3].str() + " " + m[1].str() + " on " + m[2].str() + m.suffix().str();
+  return s;
 }
 
 std::string resolve_kept_in_place(std::string s, const TextWorld& world) {

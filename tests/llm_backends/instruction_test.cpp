@@ -2091,5 +2091,46 @@ TEST(InstructionReading, ListsOfObjectsThatStayWhereTheyAre) {
                     w),
             "yellow block -> blue bowl\n");
 }
+
+TEST(InstructionReading, TheLevelBetweenOfAStackOfThreeWhoseEndsAreSaid) {
+  // Three blocks, the bottom and the top said: the third is between (was left out, silently).
+  EXPECT_EQ(reading("Pile every block but the blue one on the top side with the green block on top "
+                    "and the red block at the bottom."),
+            "red block -> top side\nyellow block -> red block\ngreen block -> yellow block\n");
+  EXPECT_EQ(reading("Stack the red, blue and green blocks on the middle, with the red block at the "
+                    "bottom and the green block at the top."),
+            "red block -> middle\nblue block -> red block\ngreen block -> blue block\n");
+  // Two blocks: as before.
+  EXPECT_EQ(reading("Build a tower on the left side with the green block at the bottom and the "
+                    "yellow block on top."),
+            "green block -> left side\nyellow block -> green block\n");
+  // "move A, B and C to S and stack them there": a stack of them on S (was a cycle).
+  EXPECT_EQ(reading("Move the red block, the blue block and the green block to the top side and "
+                    "then pile them up."),
+            "red block -> top side\nblue block -> red block\ngreen block -> blue block\n");
+}
+
+TEST(InstructionReading, AnOrderSaidInASentenceOfItsOwn) {
+  EXPECT_EQ(reading("Stack the blocks on the middle. The order should be red, blue, yellow, green "
+                    "from top to bottom."),
+            "green block -> middle\nyellow block -> green block\nblue block -> yellow "
+            "block\nred block -> blue block\n");
+  // After a sentence that builds no stack, or one with an order of its own: not understood.
+  EXPECT_TRUE(reading("Put the red block on the middle. From the top down, the order should be "
+                      "green, yellow.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(
+      reading("Stack the blocks on the middle in the order of red, blue. From the top down, "
+              "the order should be green, yellow.")
+          .starts_with("error:"));
+}
+
+TEST(InstructionReading, AFrontedRelationBeforeTheSpotThatSaysWhere) {
+  // "next to X, on S, ...": S (was not understood).
+  EXPECT_EQ(reading("Next to the red block, on the top side, put the green block."),
+            "green block -> top side\n");
+  EXPECT_EQ(reading("Beside it, on the middle, set the yellow block down."),
+            "yellow block -> middle\n");
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
