@@ -215,7 +215,7 @@ bool names_object(const std::string& text, const std::string& object) {
 std::string resolve_left_out_blocks(std::string s, const TextWorld& world) {
   if (!contains_any(s, {"part of", " out", "without", "included", "not in "})) return s;
   static const Regex left_out(
-      "(^|[.;:] |,? (?:and |but |while )?)(?:(the (?:red|blue|yellow|green) block) (?:is not|isn't|"
+      "(^|[.;:] |,? (?:and|but|while) |, )(?:(the (?:red|blue|yellow|green) block) (?:is not|isn't|"
       "is no|will not be|won't be|should not be|must not be|does not form|doesn't form|is not to "
       "be|"
       "should stay|stays|is kept|is left|must stay|is to stay|has no) (?:a )?(?:part of|included "
@@ -399,8 +399,8 @@ std::string resolve_scene_phrases(std::string s, const TextWorld& world) {
   s = resolve_taken_places(std::move(s), world);
   s = drop_fronted_relations_before_a_spot(std::move(s));
   s = attach_order_sentences(std::move(s));
-  s = complete_three_levels(std::move(s), world);
-  return resolve_left_out_blocks(std::move(s), world);
+  s = resolve_left_out_blocks(std::move(s), world);
+  return complete_three_levels(std::move(s), world);
 }
 
 std::string resolve_implied_levels(std::string s) {
@@ -410,7 +410,8 @@ std::string resolve_implied_levels(std::string s) {
       "(?:red|blue|yellow|green) block)";
   // "move A, B and C to S and stack them there": a stack of them on S.
   static const Regex moved_then_stacked(
-      "\\b(?:move|put|bring|carry|take|place|set) " + list +
+      "\\b(?:move|put|bring|carry|take|place|set) (" + list.substr(1, list.size() - 2) +
+      "|the (?:(?:red|blue|yellow|green),? )+and (?:red|blue|yellow|green) blocks)" +
       " (?:over )?(?:to|on|onto) (the (?:" + kSpotAlternatives +
       ")(?: of the (?:living room table|table))?),? and (?:then )?(stack|pile) them(?: up)?(?: "
       "there| on it| on top of each other| on one another)?\\b");
@@ -423,7 +424,7 @@ std::string resolve_implied_levels(std::string s) {
 std::string resolve_kept_in_place(std::string s, const TextWorld& world) {
   if (!contains_any(s, {"stay", "remain", "left", "keep", "leave"})) return s;
   // "the bowls (themselves)": every bowl of the world.
-  if (contains_any(s, {"the bowls"})) {
+  if (contains_any(s, {"bowls"})) {
     std::vector<std::string> bowls;
     for (const auto& o : world.objects) {
       if (o.name.ends_with(" bowl")) bowls.push_back(o.name.substr(0, o.name.size() - 5));
@@ -436,7 +437,7 @@ std::string resolve_kept_in_place(std::string s, const TextWorld& world) {
   // "the yellow block and the green block (can) stay where they are": nothing to do for them.
   static const Rewrite stay{
       Regex(
-          "(^|[.;:] |,? (?:and |while |but )?)(?:both )?(?:" + kObject + "(?:,| and|, and) )+" +
+          "(^|[.;:] |,? (?:and|while|but) |, )(?:both )?(?:" + kObject + "(?:,| and|, and) )+" +
           kObject +
           R"((?: both| themselves)? (?:stay|remain|can stay|can remain|should stay|should remain|must stay|must remain|are to stay|are to remain|will stay|will remain|can both stay|are left|can be left|should be left|are to be left|stay put|remain put|can stay put|keep their places|keep their place|can keep their places)(?: where they are| in place| as they are| where they stand| unmoved| untouched| alone| in their places| where they were| in their current places)?(?= *(?:$|[.;])))"),
       "$1",
@@ -446,7 +447,7 @@ std::string resolve_kept_in_place(std::string s, const TextWorld& world) {
   // are": the same for a list of colours.
   static const Rewrite colours_stay{
       Regex(
-          R"((^|[.;:] |,? (?:and |while |but )?)(?:both )?the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) (?:blocks|bowls)(?: both| themselves)? (?:stay|remain|can stay|can remain|should stay|should remain|must stay|must remain|are to stay|will stay|can both stay|are left|can be left|should be left|stay put|remain put|can stay put)(?: where they are| in place| as they are| where they stand| unmoved| untouched| alone| in their places| where they were)?(?= *(?:$|[.;])))"),
+          R"((^|[.;:] |,? (?:and|while|but) |, )(?:both )?the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) (?:blocks|bowls)(?: both| themselves)? (?:stay|remain|can stay|can remain|should stay|should remain|must stay|must remain|are to stay|will stay|can both stay|are left|can be left|should be left|stay put|remain put|can stay put)(?: where they are| in place| as they are| where they stand| unmoved| untouched| alone| in their places| where they were)?(?= *(?:$|[.;])))"),
       "$1",
       {"stay", "remain", "left"}};
   s = rewritten(s, colours_stay);
