@@ -554,9 +554,11 @@ class UniqueBest {
 
 /// The one block whose stack stands on the spot of the grid that `score` rates highest; empty
 /// when two blocks share the best score, or a block stands off the grid or on another area
-/// (then their places cannot be compared).
+/// (then their places cannot be compared). `grid_only`: blocks off the grid (on a shelf) are left
+/// out instead.
 std::string block_by_grid_score(const TextWorld& world,
-                                const std::function<int(const GridSpot&)>& score) {
+                                const std::function<int(const GridSpot&)>& score,
+                                bool grid_only = false) {
   std::string area;
   UniqueBest best;
   for (const auto& o : world.objects) {
@@ -568,6 +570,7 @@ std::string block_by_grid_score(const TextWorld& world,
     const auto g = base && base->location.kind == TextLocation::Kind::spot
                        ? grid_of(base->location.name)
                        : std::nullopt;
+    if (!g && grid_only) continue;
     if (!g || (!area.empty() && base->location.area != area)) return "";
     area = base->location.area;
     best.offer(score(*g), o.name);
@@ -965,15 +968,20 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
   // "the leftmost block" (the lexical pass makes it "the left block"), "the block farthest to
   // the right": the one block whose stack stands in the outermost column; "the block nearest
   // (to) the top left corner": the one whose stack stands nearest that spot of the grid.
+  // "... on the table" counts the blocks on the table's grid only (a block on the shelf is not
+  // on it).
   static const Regex extreme_block(
-      R"(\bthe (?:(left|right) (?:block|cube)|(?:block|cube|one)(?: that is| which is)? (?:farthest|furthest|most) (?:to the )?(left|right)(?: side)?)\b)");
+      R"(\bthe (?:(left|right) (?:block|cube)|(?:block|cube|one)(?: that is| which is)? (?:farthest|furthest|most) (?:to the )?(left|right)(?: side)?)\b( (?:on|of) the (?:living room table|table)\b)?)");
+  bool on_table = false;
   for (int guard = 0; guard < 4 && search(s, m, extreme_block,
                                           {"left block", "right block", "left cube", "right cube",
                                            "left", "right"});
        ++guard) {
     const int sign = (m[1].matched ? m[1].str() : m[2].str()) == "left" ? -1 : 1;
-    const std::string best =
-        block_by_grid_score(world, [sign](const GridSpot& g) { return sign * g.x; });
+    // A later one ("..., and stack it on the rightmost one") is of the same blocks.
+    on_table = on_table || m[3].matched;
+    const std::string best = block_by_grid_score(
+        world, [sign](const GridSpot& g) { return sign * g.x; }, on_table);
     s = m.prefix().str() + (best.empty() ? ungrounded(m.str()) : "the " + best) + m.suffix().str();
   }
   static const Regex nearest_block(

@@ -1,8 +1,8 @@
 // The scene around an order (docs/reference-model.md, "Fourteenth round, Environments A and B"):
 // places said by where the robots stand, a block introduced by its place ("there is a block on
-// S"), a block described by its position among the others ("the left block"), a purpose clause,
-// a place taken over from another object, and what stays out of a tower or where it is. Each
-// rewrite is grounded in the world or marks its phrase ungrounded.
+// S"), a purpose clause, a place taken over from another object, what stays out of a tower or
+// where it is, an order said on its own and the level a stack's ends imply. Each rewrite is
+// grounded in the world or marks its phrase ungrounded.
 
 #include <cmath>
 #include <string>
@@ -102,48 +102,6 @@ std::string resolve_introduced_objects(std::string s) {
     if (!std::regex_search(next, r, it)) break;
     s = m.prefix().str() + m[1].str() + r.prefix().str() + "the " + m[2].str() + " " + m[3].str() +
         r.suffix().str() + (end == std::string::npos ? "" : rest.substr(end));
-  }
-  return s;
-}
-
-/// "the left block", "the rightmost one" (normalized to "the right block"): the one block of
-/// the world on a spot of the grid furthest in that direction; not understood when several
-/// share that column (or stand in one stack there), or when the blocks are on several areas and
-/// none is named.
-std::string resolve_extreme_blocks(std::string s, const TextWorld& world) {
-  if (!contains_any(s, {"left block", "right block"})) return s;
-  static const Regex extreme(
-      R"(\bthe (left|right) block\b((?: (?:on|of) the (?:living room table|kitchen counter|table|counter))?)(?! of\b))");
-  std::smatch m;
-  for (int guard = 0; guard < 4 && std::regex_search(s, m, extreme); ++guard) {
-    const std::string qualifier = m[2].str();
-    const std::string area =
-        qualifier.empty() ? "" : area_named(world, qualifier.substr(qualifier.rfind(" the ") + 5));
-    const int sign = m[1] == "left" ? -1 : 1;
-    std::vector<std::string> found;
-    std::vector<std::string> areas;
-    int best = -2;
-    for (const auto& o : world.objects) {
-      if (!o.name.ends_with(" block")) continue;
-      const TextObject* base = &o;
-      for (int depth = 0; depth < 8 && base && base->location.kind == TextLocation::Kind::object;
-           ++depth)
-        base = world.object(base->location.name);
-      if (!base || base->location.kind != TextLocation::Kind::spot) continue;
-      if (!area.empty() && base->location.area != area) continue;
-      const auto g = grid_of(base->location.name);
-      if (!g) continue;
-      if (std::find(areas.begin(), areas.end(), base->location.area) == areas.end())
-        areas.push_back(base->location.area);
-      const int x = sign * g->x;
-      if (x > best) {
-        best = x;
-        found.clear();
-      }
-      if (x == best) found.push_back(o.name);
-    }
-    const bool one = found.size() == 1 && areas.size() == 1;
-    s = m.prefix().str() + (one ? "the " + found.front() : ungrounded(m.str())) + m.suffix().str();
   }
   return s;
 }
@@ -394,7 +352,6 @@ std::string complete_three_levels(std::string s, const TextWorld& world) {
 std::string resolve_scene_phrases(std::string s, const TextWorld& world) {
   s = resolve_robot_sides(std::move(s), world);
   s = resolve_introduced_objects(std::move(s));
-  s = resolve_extreme_blocks(std::move(s), world);
   s = drop_purpose_clauses(std::move(s));
   s = resolve_taken_places(std::move(s), world);
   s = drop_fronted_relations_before_a_spot(std::move(s));

@@ -2014,19 +2014,26 @@ TEST(InstructionReading, ABlockIntroducedByItsPlaceAndThenReferredTo) {
             "error: I do not understand 'the block on the middle'");
 }
 
-TEST(InstructionReading, TheLeftAndTheRightBlockAmongTheBlocksOfTheTable) {
-  // The one block furthest left (right) on the grid, a corner or a side (was not understood).
-  EXPECT_EQ(reading("Put the leftmost block on the rightmost one."), "red block -> blue block\n");
-  const TextWorld corner_left =
-      environment_a(object("red block", "bottom left corner") + object("blue block", "middle") +
-                    object("yellow block", "top right corner"));
-  EXPECT_EQ(reading("Stack the right-most block on the left-most block.", corner_left),
-            "yellow block -> red block\n");
-  // Two blocks in the left column: not understood.
-  const TextWorld two_left =
-      environment_a(object("red block", "top left corner") + object("blue block", "left side") +
-                    object("yellow block", "middle"));
-  EXPECT_TRUE(reading("Move the left block to the middle.", two_left).starts_with("error:"));
+TEST(InstructionReading, TheRightmostBlockOnTheTableWithABlockOnTheShelf) {
+  // "... on the table": the blocks of the table's grid (was not understood while a block stood
+  // on the shelf).
+  const std::string text =
+      "Environment B.\nAreas:\n" + kTable +
+      "- shelf (in the living room). Spots: shelf left (handover), shelf middle (handover).\n"
+      "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
+      "1.10 m. It can grasp objects of any colour.\n- mobile1: mobile robot at the living room "
+      "table, carries up to 2 objects, carrying nothing. It moves objects between areas' handover "
+      "spots.\nObjects:\n" +
+      object("red block", "top left corner") + object("yellow block", "right side") +
+      "- blue block: on shelf, shelf left. No arm can reach it; a mobile robot must bring it.\n";
+  auto w = parse_world_text(text);
+  ASSERT_TRUE(w) << w.error().message;
+  EXPECT_EQ(reading("Take the rightmost block on the table and put it on the middle.", *w),
+            "yellow block -> middle\n");
+  EXPECT_EQ(reading("Put the leftmost block on the table onto the rightmost one.", *w),
+            "red block -> yellow block\n");
+  // Without "on the table" the shelf's block cannot be compared: not understood, as before.
+  EXPECT_TRUE(reading("Put the rightmost block on the middle.", *w).starts_with("error:"));
 }
 
 TEST(InstructionReading, APurposeClauseThatSaysWhatTheNextClausesBuild) {
