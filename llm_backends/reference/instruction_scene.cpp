@@ -378,6 +378,15 @@ std::string resolve_implied_levels(std::string s) {
   return s;
 }
 
+/// What a list of objects that stay says after it ("can stay where they are", "remain in
+/// place"), to the end of its sentence.
+const std::string kStay =
+    "(?:stay|remain|can stay|can remain|should stay|should remain|must stay|must remain|are to "
+    "stay|are to remain|will stay|will remain|can both stay|are left|can be left|should be left|"
+    "are to be left|stay put|remain put|can stay put|keep their places|keep their place|can keep "
+    "their places)(?: where they are| in place| as they are| where they stand| unmoved| untouched| "
+    "alone| in their places| where they were| in their current places)?(?= *(?:$|[.;]))";
+
 std::string resolve_kept_in_place(std::string s, const TextWorld& world) {
   if (!contains_any(s, {"stay", "remain", "left", "keep", "leave"})) return s;
   // "the bowls (themselves)": every bowl of the world.
@@ -393,10 +402,8 @@ std::string resolve_kept_in_place(std::string s, const TextWorld& world) {
   }
   // "the yellow block and the green block (can) stay where they are": nothing to do for them.
   static const Rewrite stay{
-      Regex(
-          "(^|[.;:] |,? (?:and|while|but) |, )(?:both )?(?:" + kObject + "(?:,| and|, and) )+" +
-          kObject +
-          R"((?: both| themselves)? (?:stay|remain|can stay|can remain|should stay|should remain|must stay|must remain|are to stay|are to remain|will stay|will remain|can both stay|are left|can be left|should be left|are to be left|stay put|remain put|can stay put|keep their places|keep their place|can keep their places)(?: where they are| in place| as they are| where they stand| unmoved| untouched| alone| in their places| where they were| in their current places)?(?= *(?:$|[.;])))"),
+      Regex("(^|[.;:] |,? (?:and|while|but) |, )(?:both )?(?:" + kObject + "(?:,| and|, and) )+" +
+            kObject + "(?: both| themselves)? " + kStay),
       "$1",
       {"stay", "remain", "left", "keep"}};
   s = rewritten(s, stay);
@@ -404,7 +411,8 @@ std::string resolve_kept_in_place(std::string s, const TextWorld& world) {
   // are": the same for a list of colours.
   static const Rewrite colours_stay{
       Regex(
-          R"((^|[.;:] |,? (?:and|while|but) |, )(?:both )?the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) (?:blocks|bowls)(?: both| themselves)? (?:stay|remain|can stay|can remain|should stay|should remain|must stay|must remain|are to stay|will stay|can both stay|are left|can be left|should be left|stay put|remain put|can stay put)(?: where they are| in place| as they are| where they stand| unmoved| untouched| alone| in their places| where they were)?(?= *(?:$|[.;])))"),
+          R"((^|[.;:] |,? (?:and|while|but) |, )(?:both )?the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) (?:blocks|bowls)(?: both| themselves)? )" +
+          kStay),
       "$1",
       {"stay", "remain", "left"}};
   s = rewritten(s, colours_stay);
