@@ -198,10 +198,14 @@ std::string resolve_left_out_blocks(std::string s, const TextWorld& world) {
     const std::string rest = m.suffix().str();
     // The blocks of the tower named in its own clause ("a tower of the red and blue blocks"):
     // the exclusion adds nothing, unless it names one of them.
-    const bool lists_blocks = has(built, Regex(R"(\b(?:red|blue|yellow|green)\b)"));
+    static const Regex of_blocks(R"(^ of (?:the )?(?:red|blue|yellow|green)\b)");
+    const bool lists_blocks = has(built, of_blocks);
     std::string with;
+    // A second exclusion after one already read ("without A and without B"): not understood.
+    static const Regex excepts(
+        R"(\b(?:except|but|apart from|other than|besides|excluding|without)\b)");
     if (names_object(m.prefix().str() + built + rest, block) || !world.object(block) ||
-        has(built, Regex("\\b" + colour_of(block) + "\\b")))
+        has(built, Regex("\\b" + colour_of(block) + "\\b")) || has(built, excepts))
       with = ungrounded(m.str());
     else if (lists_blocks)
       with = m[1].str() + " " + m[2].str() + " " + m[3].str() + built;
@@ -220,7 +224,7 @@ std::string resolve_left_out_blocks(std::string s, const TextWorld& world) {
     const std::string before = m.prefix().str();
     const std::string after = m.suffix().str();
     const std::string what = m[5].str();
-    const bool of_a_stack = what.starts_with("the ") || std::regex_search(before, stack_word);
+    const bool of_a_stack = std::regex_search(before + after, stack_word);
     std::smatch q;
     if (!of_a_stack || !world.object(block) || names_object(before + after, block)) {
       s = before + m[1].str() + ungrounded(m.str().substr(m[1].length())) + after;

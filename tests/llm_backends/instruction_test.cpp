@@ -2076,6 +2076,14 @@ TEST(InstructionReading, ABlockLeftOutOfTheTower) {
   EXPECT_TRUE(reading("Stack the yellow block on the red block and the others on the middle. The "
                       "green block is not part of it.")
                   .starts_with("error:"));
+  // Two exclusions, or one of a block the tower names: not understood (the first had dropped the
+  // second, silently); an exclusion said with no tower at all: not understood.
+  EXPECT_TRUE(reading("Make a stack without the red block and without the blue block.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("Build a tower of the red and blue blocks without the blue block.")
+                  .starts_with("error:"));
+  EXPECT_EQ(reading("The green block is not in the tower."),
+            "error: I do not understand 'the green block is not in the tower'");
   // "without moving X" is no such exclusion.
   EXPECT_EQ(reading("Stack the red block on the blue block without moving the green block."),
             "red block -> blue block\n");
