@@ -1388,6 +1388,66 @@ std::string without_questions(const std::string& s) {
   return out.find_first_of("abcdefghijklmnopqrstuvwxyz") == std::string::npos ? s : out;
 }
 
+/// True when a sentence only says which robots carry blocks between the rooms ("Use mobile1 for
+/// any carrying between the rooms.", "the mobile robots can carry blocks where needed",
+/// "whichever mobile robot is free can do the carrying"): it names a robot and a word of carrying,
+/// and no object, colour, place, target, order of placing or negation. The goal names no robot,
+/// so such a sentence asks for nothing the goal does not.
+bool only_says_who_carries(const std::string& sentence) {
+  bool robot = false, carrying = false;
+  static const std::set<std::string> carry_words{
+      "carry",        "carries",   "carrying",     "carried",    "transport", "transports",
+      "transporting", "ferry",     "ferries",      "ferrying",   "haul",      "hauling",
+      "deliver",      "delivers",  "delivering",   "deliveries", "shuttle",   "shuttling",
+      "transfer",     "transfers", "transferring", "transfering"};
+  static const std::set<std::string> content_words{
+      "red",     "blue",   "yellow",   "green",   "bowl",   "bowls",   "corner", "corners",
+      "side",    "sides",  "middle",   "top",     "bottom", "left",    "right",  "centre",
+      "center",  "table",  "counter",  "shelf",   "put",    "place",   "set",    "stack",
+      "pile",    "build",  "arrange",  "swap",    "line",   "order",   "there",  "here",
+      "not",     "never",  "no",       "nothing", "none",   "without", "except", "instead",
+      "kitchen", "living", "handover", "tower"};
+  const auto tokens = tokens_of(sentence);
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    const std::string& t = tokens[i];
+    if (content_words.contains(t) || t.ends_with("n't")) return false;
+    // A target: "to the kitchen", "into the other room" names a place ("to the other" does not).
+    if ((t == "to" || t == "into" || t == "onto") && i + 1 < tokens.size() &&
+        tokens[i + 1] == "the" && (i + 2 >= tokens.size() || tokens[i + 2] != "other"))
+      return false;
+    if (t == "robot" || t == "robots" ||
+        (t.starts_with("mobile") && t.size() > 6 &&
+         t.find_first_not_of("0123456789", 6) == std::string::npos))
+      robot = true;
+    if (carry_words.contains(t)) carrying = true;
+  }
+  return robot && carrying;
+}
+
+/// The text without its sentences (or clauses after ";") that only say who carries
+/// (only_says_who_carries); a text of such sentences alone is kept as it is (not understood).
+std::string without_carrier_sentences(const std::string& s) {
+  if (!contains_any(s, {"robot", "mobile"})) return s;
+  std::string out;
+  std::size_t start = 0;
+  bool dropped = false;
+  while (start < s.size()) {
+    std::size_t end = s.find_first_of(".;", start);
+    end = end == std::string::npos ? s.size() : end + 1;
+    const std::string piece = s.substr(start, end - start);
+    if (only_says_who_carries(piece)) {
+      dropped = true;
+      // The sentence's own end stays when it closes the text before (". ... ; who carries.").
+      if (!out.empty() && piece.back() == '.' && out.back() == ';') out.back() = '.';
+    } else {
+      out += piece;
+    }
+    start = end;
+  }
+  if (!dropped || out.find_first_of("abcdefghijklmnopqrstuvwxyz") == std::string::npos) return s;
+  return out;
+}
+
 }  // namespace
 
 std::string normalize_instruction(const std::string& text, const Lexicon& lexicon) {
@@ -1445,7 +1505,7 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
       "$1 with $2 in it",
       {"holding", "contain", "holds"}};
   s = rewritten(s, bowl_holding);
-  s = without_questions(lexical_pass(s, lexicon));
+  s = without_carrier_sentences(without_questions(lexical_pass(s, lexicon)));
   s = resolve_ordinal_references(s);
   for (const auto& rewrite : split_place_lists()) s = rewritten(s, rewrite);
   for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);

@@ -1985,5 +1985,29 @@ TEST(InstructionReading, StackThemAfterBlocksThatMakeNoStack) {
                              "kitchen."),
             "red block -> yellow block\nyellow block -> kitchen\n");
 }
+
+TEST(InstructionReading, ASentenceThatOnlySaysWhichRobotCarries) {
+  // A sentence (or a clause after ";") that names robots and carrying and nothing to place asks
+  // for nothing the goal does not (was not understood).
+  EXPECT_EQ(reading_in_areas("Set the green block on the left side of the kitchen counter. "
+                             "Mobile2 should handle any transport that is required."),
+            "green block -> kitchen counter, left side\n");
+  EXPECT_EQ(reading_in_areas("Put the blue block in the living room; any free robot may ferry "
+                             "blocks from one room to the other."),
+            "blue block -> living room\n");
+  EXPECT_EQ(reading_in_areas("Leave the red block where it is and bring the yellow block to the "
+                             "kitchen. Rely on mobile1 for carrying, if needed."),
+            "yellow block -> kitchen\n");
+  // A robot with an object, a target or a negation is an order or a constraint: not dropped.
+  EXPECT_EQ(reading_in_areas("Put the blue block in the living room. Then mobile1 should carry the "
+                             "green block to the living room."),
+            "blue block -> living room\ngreen block -> living room\n");
+  EXPECT_TRUE(reading_in_areas("Put the blue block in the living room. The robots must never carry "
+                               "anything between the rooms.")
+                  .starts_with("error:"));
+  // Alone it orders nothing: not understood.
+  EXPECT_TRUE(reading_in_areas("The mobile robots may carry blocks wherever it is needed.")
+                  .starts_with("error:"));
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
