@@ -128,6 +128,14 @@ std::string spot_in_world(const TextWorld& world, const std::string& object) {
   return o && o->location.kind == TextLocation::Kind::spot ? o->location.name : "";
 }
 
+std::string spot_phrase(const TextWorld& world, const std::string& object) {
+  const TextObject* o = world.object(object);
+  if (!o || o->location.kind != TextLocation::Kind::spot) return "";
+  std::string phrase = "the " + o->location.name;
+  if (world.areas.size() > 1 && !o->location.area.empty()) phrase += " of the " + o->location.area;
+  return phrase;
+}
+
 bool names_spot(const std::string& text, const std::string& spot) {
   for (auto at = text.find(spot); at != std::string::npos; at = text.find(spot, at + 1)) {
     const bool starts = at == 0 || text[at - 1] == ' ';
@@ -278,17 +286,17 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
     s = m.prefix().str() + "the " + spot_at(x, y) + m.suffix().str();
   }
   // The spot an object is on: "the corner the yellow block is on", "the side that the blue block
-  // stands on" (where it is in the world).
+  // stands on", "the spot the red block started out on" (where it is in the world, in its area).
   static const Regex spot_object_is_on(
       "\\bthe (?:corner|side|spot|place|position|square) (?:that |which )?the (" +
       kObjectAlternatives +
-      R"() (?:is|was|stands|stood|sits|sat|lies|lay|rests)(?: currently| now)? (?:on|in|at)\b)");
-  while (search(
-      s, m, spot_object_is_on,
-      {" is ", " was ", " stands ", " stood ", " sits ", " sat ", " lies ", " lay ", " rests "})) {
-    const std::string spot = spot_in_world(world, m[1] == "bowl" ? only_bowl(world) : m[1].str());
-    if (!grid_of(spot)) break;
-    s = m.prefix().str() + "the " + spot + m.suffix().str();
+      R"() (?:is|was|stands|stood|sits|sat|lies|lay|rests|started(?: out| off)?|began|used to be|first stood)(?: currently| now| originally| at first| at the start)? (?:on|in|at)\b)");
+  while (search(s, m, spot_object_is_on,
+                {" is ", " was ", " stands ", " stood ", " sits ", " sat ", " lies ", " lay ",
+                 " rests ", " started ", " began ", " used to be ", " first stood "})) {
+    const std::string object = m[1] == "bowl" ? only_bowl(world) : m[1].str();
+    if (!grid_of(spot_in_world(world, object))) break;
+    s = m.prefix().str() + spot_phrase(world, object) + m.suffix().str();
   }
   // A free place said on its own ("put the red block on the empty side", "an unoccupied
   // corner"): a spot of that kind where nothing stands now, the object's own spot included

@@ -1867,9 +1867,8 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       for (const auto& o : world.objects)
         if (o.name.ends_with(" bowl")) named = named == "bowl" ? o.name : "";
     }
-    const TextObject* o = world.object(named);
-    std::string place =
-        o && o->location.kind == TextLocation::Kind::spot ? "the " + o->location.name : "its place";
+    std::string place = spot_phrase(world, named);
+    if (place.empty()) place = "its place";
     s = m.prefix().str() + place + m.suffix().str();
   }
   s = resolve_object_references(s, world);
@@ -1890,8 +1889,8 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     if (!a || !b || a->location.kind != TextLocation::Kind::spot ||
         b->location.kind != TextLocation::Kind::spot)
       break;
-    s = m.prefix().str() + "put the " + m[1].str() + " on the " + b->location.name + " and the " +
-        m[2].str() + " on the " + a->location.name + m.suffix().str();
+    s = m.prefix().str() + "put the " + m[1].str() + " on " + spot_phrase(world, b->name) +
+        " and the " + m[2].str() + " on " + spot_phrase(world, a->name) + m.suffix().str();
   }
   // "whichever of them ends up in the middle" (after a swap or placements): the object the text
   // puts there.

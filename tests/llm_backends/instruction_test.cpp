@@ -2009,5 +2009,23 @@ TEST(InstructionReading, ASentenceThatOnlySaysWhichRobotCarries) {
   EXPECT_TRUE(reading_in_areas("The mobile robots may carry blocks wherever it is needed.")
                   .starts_with("error:"));
 }
+
+TEST(InstructionReading, WhereAnObjectWasInAWorldOfTwoAreasAndASwapAcrossThem) {
+  // "where X was" names X's spot in its own area (was the spot alone, which the plan filled in
+  // the area the moved block stood in).
+  EXPECT_EQ(reading_in_areas("Carry the blue block over to the living room, then set the green "
+                             "block down where the blue block used to be."),
+            "blue block -> living room\ngreen block -> kitchen counter, middle\n");
+  EXPECT_EQ(reading_in_areas("Take the yellow block to the kitchen and put the red block on the "
+                             "spot the yellow block started out on."),
+            "yellow block -> kitchen\nred block -> living room table, top side\n");
+  // Two blocks of two areas trade places: each to the other's spot in the other's area.
+  EXPECT_EQ(reading_in_areas("Exchange the red block and the green block."),
+            "red block -> kitchen counter, bottom side\ngreen block -> living room table, left "
+            "side\n");
+  // In a world of one area the spot alone, as before.
+  EXPECT_EQ(reading("Exchange the red block and the green block."),
+            "red block -> bottom side\ngreen block -> left side\n");
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
