@@ -79,13 +79,14 @@ std::string relation_of(const std::string& phrase) {
   return "opposite";
 }
 
-std::string spot_of_object(const std::string& text, std::size_t at, const std::string& object,
-                           const TextWorld& world) {
+std::string spot_put_in_text(const std::string& text, std::size_t at, const std::string& object,
+                             const TextWorld& world) {
   // "the blue block on S", also with a few words between that are not a clause's joiner ("the
-  // blue block goes on S", "move the blue block over to S").
+  // blue block goes on S", "move the blue block over to S") or an area ("on the table on S").
   static const Regex put_there(
       "\\bthe (" + kObjectAlternatives +
-      ")(?: (?!and\\b|then\\b|the\\b|it\\b|put\\b|place\\b)[a-z]+){0,3} (?:on|in|at|to) the (" +
+      ")(?: (?!and\\b|then\\b|the\\b|it\\b|put\\b|place\\b)[a-z]+){0,3}(?: (?:on|in|at|to) the "
+      "(?:living room table|kitchen counter|table|counter))? (?:on|in|at|to) the (" +
       kSpotAlternatives + ")\\b");
   // "the bowl" of a world with one bowl is that bowl.
   const bool the_bowl = object == only_bowl(world);
@@ -93,7 +94,12 @@ std::string spot_of_object(const std::string& text, std::size_t at, const std::s
   for (RegexIterator it(before.begin(), before.end(), put_there), e; it != e; ++it) {
     if ((*it)[1] == object || (the_bowl && (*it)[1] == "bowl")) spot = (*it)[2];
   }
-  if (!spot.empty()) return spot;
+  return spot;
+}
+
+std::string spot_of_object(const std::string& text, std::size_t at, const std::string& object,
+                           const TextWorld& world) {
+  if (std::string spot = spot_put_in_text(text, at, object, world); !spot.empty()) return spot;
   // Where it stands in the world; an object in a stack or a bowl is where the stack's base is.
   const TextObject* o = world.object(object);
   for (int depth = 0; o && o->location.kind == TextLocation::Kind::object && depth < 8; ++depth)

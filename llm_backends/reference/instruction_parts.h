@@ -124,6 +124,11 @@ std::optional<std::string> related_spot(const std::string& head, const std::stri
 /// counterclockwise.
 std::string relation_of(const std::string& phrase);
 
+/// The spot the text before `at` puts an object on ("the blue block on S", "the blue block goes
+/// on S"), or empty.
+std::string spot_put_in_text(const std::string& text, std::size_t at, const std::string& object,
+                             const TextWorld& world);
+
 /// Where an object is meant to be: the spot the text before `at` puts it on, else its spot in
 /// the world (an object in a stack or a bowl: that of the stack's base); empty when neither is
 /// known.

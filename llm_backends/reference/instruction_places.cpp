@@ -2070,6 +2070,49 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       {"clockwise"}};
   s = rewritten(s, around_from);
   s = rewritten(s, from);
+  // "the red block directly above it on the top side", after the text put "it" on a spot: a
+  // relation upwards or downwards with a spot after it is said in the plane of the table seen
+  // from above; the spot is the place when it lies in that direction from the landmark's spot,
+  // in its column ("above" the landmark's own spot: on the landmark); in any other direction the
+  // phrase is not understood (was a stack, the landmark on the object, silently). A landmark the
+  // text names and puts nowhere is stacked on: "the yellow block over the green block on the
+  // middle" is the yellow block on the green block, there (was upside down).
+  static const Regex relation_then_spot(
+      "\\b(the (?:" + kObjectAlternatives +
+      "))(,? (?:directly |right |just |immediately |straight )?(above|over|below|under|beneath|"
+      "underneath) (it|the (?:" +
+      kObjectAlternatives + ")),? )((?:on|in|at|onto) the (" + kSpotAlternatives + ")\\b)");
+  static const Regex stacking_verb(R"(\b(?:stack|pile|heap|build|tower)\b[^.;,]*$)");
+  {
+    std::string out;
+    std::string rest = s;
+    while (search(rest, m, relation_then_spot,
+                  {" above ", " over ", " below ", " under ", " beneath ", " underneath "})) {
+      const std::string before = out + m.prefix().str();
+      const std::string landmark =
+          m[4] == "it" ? latest_object(before, world) : m[4].str().substr(4);
+      const std::string said =
+          landmark.empty() ? "" : spot_put_in_text(before, before.size(), landmark, world);
+      const bool up = m[3] == "above" || m[3] == "over";
+      std::string with = m.str();
+      if (!said.empty() && !has(before, stacking_verb)) {
+        const auto from = grid_of(said);
+        const auto to = grid_of(m[6]);
+        const int dy = up ? 1 : -1;
+        if (from && to && to->x == from->x && (to->y - from->y) * dy > 0)
+          with = m[1].str() + " " + m[5].str();
+        else if (from && to && to->x == from->x && to->y == from->y && up)
+          with = m[1].str() + " on " + m[4].str() + " " + m[5].str();
+        else
+          with = m[1].str() + " " + ungrounded(trimmed(m[2].str()) + " " + m[5].str());
+      } else if (up && said.empty() && m[4] != "it" && world.object(landmark)) {
+        with = m[1].str() + " on " + m[4].str() + " " + m[5].str();
+      }
+      out += m.prefix().str() + with;
+      rest = m.suffix().str();
+    }
+    s = out + rest;
+  }
   // A place said again after a comma ("directly to its right, on the top side of the table",
   // once the relation is read; "on the top side, where the bowl was" once that is read as the
   // same spot): the same place once.

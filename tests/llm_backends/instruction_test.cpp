@@ -2027,5 +2027,29 @@ TEST(InstructionReading, WhereAnObjectWasInAWorldOfTwoAreasAndASwapAcrossThem) {
   EXPECT_EQ(reading("Exchange the red block and the green block."),
             "red block -> bottom side\ngreen block -> left side\n");
 }
+
+TEST(InstructionReading, AboveOrBelowWithASpotAfterIt) {
+  // After the text put the landmark on a spot, "above it on S" is S when S lies that way in the
+  // landmark's column (was the landmark stacked on the object, silently).
+  EXPECT_EQ(reading("Set the green block on the top side, then the yellow block right below it, "
+                    "on the middle."),
+            "green block -> top side\nyellow block -> middle\n");
+  EXPECT_EQ(reading("Place the red block in the middle and the blue block just over it on the top "
+                    "side."),
+            "red block -> middle\nblue block -> top side\n");
+  // S in another direction: not understood.
+  EXPECT_TRUE(reading("Place the red block in the middle and the blue block above it on the "
+                      "bottom right corner.")
+                  .starts_with("error: I do not understand 'above it on the bottom right corner'"));
+  // A landmark the text does not place: the object goes on it, and the landmark on S (was upside
+  // down).
+  EXPECT_EQ(reading("Set the red block over the green block at the top left corner."),
+            "red block -> green block\ngreen block -> top left corner\n");
+  EXPECT_EQ(reading("Heap the yellow block above the blue block on the right side."),
+            "blue block -> right side\nyellow block -> blue block\n");
+  // "on top of" keeps its reading.
+  EXPECT_EQ(reading("Put the yellow block on top of the red block on the bottom side."),
+            "yellow block -> red block\nred block -> bottom side\n");
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
