@@ -1388,6 +1388,43 @@ std::string without_questions(const std::string& s) {
   return out.find_first_of("abcdefghijklmnopqrstuvwxyz") == std::string::npos ? s : out;
 }
 
+/// "Pile the four blocks in the middle. From the top down, the order should be green, yellow,
+/// red, blue.": a sentence that gives the order of the levels with its direction, after a
+/// sentence that builds a stack, is that stack's list of levels ("... in the middle from the top
+/// down: green, yellow, red, blue"). Without a direction it is left as it is (not understood).
+std::string with_order_of_levels_said_after(const std::string& s) {
+  if (!contains_any(s, {"order", "sequence"})) return s;
+  static const std::string direction =
+      R"((?:(?:going|counting|reading|read|listed|listing|counted) )?(?:from (?:the )?(?:top|bottom|base)(?: (?:down|downwards|up|upwards|to (?:the )?(?:top|bottom)))?|(?:top|bottom) to (?:top|bottom)|top[- ]down|bottom[- ]up|going (?:up|down)|(?:starting|beginning) (?:at|from|with) the (?:top|bottom)|upwards|downwards))";
+  static const std::string level = R"((?:the )?(?:red|blue|yellow|green)(?: block| one)?)";
+  static const Regex order_said(
+      R"(\b((?:stack|pile|heap|tower|build)[a-z]*\b[^.;:]*)[.;] (?:()" + direction +
+      R"(),? )?(?:the|their|its) (?:order|sequence|ordering)(?: of the (?:blocks|levels))?(?:,? ()" +
+      direction +
+      R"())?,? (?:should be|must be|is|will be|has to be|needs to be|ought to be|shall be)(?: as follows)?:? ()" +
+      level + "(?:(?:,|, then| then|,? and(?: then| finally)?|, finally) " + level +
+      R"()+)(?:,? ()" + direction + R"())?(?= *(?:$|[.;])))");
+  std::smatch m;
+  std::string out = s;
+  for (int guard = 0; guard < 4 && std::regex_search(out, m, order_said); ++guard) {
+    std::string said;
+    for (int g : {2, 3, 5}) {
+      if (m[g].matched && said.empty()) said = m[g];
+    }
+    if (said.empty()) break;
+    const auto first_of = [&](std::initializer_list<const char*> words) {
+      std::size_t at = std::string::npos;
+      for (const char* w : words) at = std::min(at, said.find(w));
+      return at;
+    };
+    const bool downwards = first_of({"top", "down"}) < first_of({"bottom", "base", "up"});
+    out = m.prefix().str() + m[1].str() +
+          (downwards ? " from the top down: " : " from the bottom up: ") + m[4].str() +
+          m.suffix().str();
+  }
+  return out;
+}
+
 /// True when a sentence only says which robots carry blocks between the rooms ("Use mobile1 for
 /// any carrying between the rooms.", "the mobile robots can carry blocks where needed",
 /// "whichever mobile robot is free can do the carrying"): it names a robot and a word of carrying,
@@ -1511,6 +1548,7 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);
   s = resolve_pair_of_a_stack(s);
   for (const auto& rewrite : sentence_rewrites()) s = rewritten(s, rewrite);
+  s = with_order_of_levels_said_after(s);
   s = resolve_area_pronouns(s);
   s = resolve_introduced_stacks(s);
   s = without_restatements(s);

@@ -2051,5 +2051,22 @@ TEST(InstructionReading, AboveOrBelowWithASpotAfterIt) {
   EXPECT_EQ(reading("Put the yellow block on top of the red block on the bottom side."),
             "yellow block -> red block\nred block -> bottom side\n");
 }
+
+TEST(InstructionReading, TheOrderOfTheLevelsSaidInASentenceAfterTheStack) {
+  // A sentence with the order and its direction after the stack's sentence lists its levels
+  // (was not understood).
+  EXPECT_EQ(reading("Heap the blue, green and red blocks on the bottom side. Going from the top "
+                    "to the bottom, their order must be red, blue, green."),
+            "green block -> bottom side\nblue block -> green block\nred block -> blue block\n");
+  EXPECT_EQ(reading("Make one tower on the top side; the sequence has to be yellow, red, from the "
+                    "base up."),
+            "yellow block -> top side\nred block -> yellow block\n");
+  // Without a direction, or after no stack, it stays not understood.
+  EXPECT_TRUE(reading("Make one tower on the top side; the sequence has to be yellow, red.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("Move the yellow block to the top side. The order must be yellow, red, from "
+                      "the bottom up.")
+                  .starts_with("error:"));
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
