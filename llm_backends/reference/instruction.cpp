@@ -157,14 +157,19 @@ class InstructionParser {
     last_placed_ = object;
   }
 
-  /// place() on a spot the instruction names for the object (not one a pattern assigns).
-  void place_on_named_spot(const std::string& object, Target target) {
+  /// place() on a spot the instruction names for the object (not one a pattern assigns). The
+  /// objects of `restacked` (a stack being built of them) are not what is there.
+  void place_on_named_spot(const std::string& object, Target target,
+                           const std::vector<std::string>& restacked = {}) {
     auto& ps = goal_.placements;
     {
+      const auto moving = [&](const std::string& o) {
+        return o == object || std::find(restacked.begin(), restacked.end(), o) != restacked.end();
+      };
       // A spot the reading already puts another object on: on top of what goes there ("put A on
       // S and B there too", "A and B both on S").
       auto same_spot = [&](const Placement& p) {
-        return p.object != object && p.target.kind == Target::Kind::spot &&
+        return !moving(p.object) && p.target.kind == Target::Kind::spot &&
                p.target.name == target.name &&
                (p.target.area.empty() || target.area.empty() || p.target.area == target.area);
       };
@@ -173,7 +178,7 @@ class InstructionParser {
         for (std::size_t steps = 0, moved = 1; moved && steps <= ps.size(); ++steps) {
           moved = 0;
           for (const auto& p : ps) {
-            if (p.object != object && p.target.kind == Target::Kind::object &&
+            if (!moving(p.object) && p.target.kind == Target::Kind::object &&
                 p.target.name == top) {
               top = p.object;
               moved = 1;
@@ -190,9 +195,10 @@ class InstructionParser {
   void chain(const std::vector<std::string>& order, std::optional<Target> base) {
     if (order.empty()) return;
     // A spot the reading already puts another object on: the stack goes on top of it ("put A
-    // on S, then stack B and C there").
+    // on S, then stack B and C there"; not on its own blocks: "move A and B to S and stack them
+    // there").
     if (base && base->kind == Target::Kind::spot)
-      place_on_named_spot(order[0], *base);
+      place_on_named_spot(order[0], *base, order);
     else if (base)
       place(order[0], *base);
     for (std::size_t i = 1; i < order.size(); ++i)
@@ -912,6 +918,25 @@ class InstructionParser {
     }
     if (order.empty()) return fail("a stack without blocks in '" + clause + "'");
     if (!base_spot && order.size() < 2) return fail("a stack without a place in '" + clause + "'");
+    // A stack whose bottom level the clause names, on a spot the reading already puts another
+    // object on ("put A on S, then build a tower on S with B at the bottom"): which goes where
+    // is not said (was B on A).
+    if (base_spot && base_spot->kind == Target::Kind::spot) {
+      const bool filled =
+          std::any_of(goal_.placements.begin(), goal_.placements.end(), [&](const Placement& p) {
+            return std::find(order.begin(), order.end(), p.object) == order.end() &&
+                   p.target.kind == Target::Kind::spot && p.target.name == base_spot->name &&
+                   (p.target.area.empty() || base_spot->area.empty() ||
+                    p.target.area == base_spot->area);
+          });
+      if (filled) {
+        const Regex bottom("\\b(?:the )?" + order[0].substr(0, order[0].find(' ')) +
+                           "(?: block| one)? (?:at the (?:very )?(?:bottom|base)|on the bottom|"
+                           "lowest|bottommost|first)\\b|\\border of (?:the )?" +
+                           order[0].substr(0, order[0].find(' ')) + "\\b");
+        if (has(clause, bottom)) return fail("I do not understand '" + clause + "'");
+      }
+    }
     chain(order, base_spot);
     last_placed_ = order.back();
     return Ok{};

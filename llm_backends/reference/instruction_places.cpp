@@ -699,6 +699,61 @@ std::string resolve_related_objects(std::string s, const TextWorld& world, bool 
   return s;
 }
 
+/// The colours of the blocks a stack's clause names that its list of levels does not: `before` is
+/// the text up to the list, `after` the rest of its sentence; the blocks are those named after
+/// the clause's last verb of stacking ("stack the red, green and blue blocks on S"), or, when
+/// that verb takes "them", those named before it in its sentence ("move A, B and C to S and
+/// stack them there"); "all the blocks" are the world's. A block named again after the list
+/// ("..., and the blue one on top of them") is left to what says it there. Empty when a listed
+/// colour is not among them, or the clause names no block; nullopt when they are said with an
+/// exception not yet read ("every block but the red one").
+std::optional<std::vector<std::string>> unlisted_levels(const std::string& before,
+                                                        const std::string& after,
+                                                        const std::vector<std::string>& listed,
+                                                        const TextWorld& world) {
+  static const Regex stacking(R"(\b(?:stack|pile|heap|tower|build)[a-z]*\b)");
+  static const Regex colour_word(
+      R"(\b(red|blue|yellow|green)\b(?= (?:block|bowl|one)s?\b|,| and\b| or\b))");
+  const auto boundary = before.find_last_of(".;:");
+  const std::string sentence = before.substr(boundary == std::string::npos ? 0 : boundary + 1);
+  std::size_t verb = std::string::npos, verb_end = 0;
+  for (RegexIterator it(sentence.begin(), sentence.end(), stacking), e; it != e; ++it) {
+    verb = static_cast<std::size_t>(it->position(0));
+    verb_end = verb + static_cast<std::size_t>(it->length(0));
+  }
+  if (verb == std::string::npos) return std::vector<std::string>{};
+  std::string named = sentence.substr(verb_end);
+  static const Regex takes_them(R"(^ (?:them|those|these|all of them|them all)\b)");
+  if (has(named, takes_them)) named = sentence.substr(0, verb);
+  std::vector<std::string> colours;
+  static const Regex quantified(
+      R"(\b(?:all|every|each|both)\b(?: (?:the|of|of the|four|three|two))* blocks?\b)");
+  static const Regex exception(
+      R"(\b(?:except|but|apart from|save|other than|besides|excluding|not including|aside from|other)\b)");
+  if (has(named, quantified)) {
+    if (has(named, exception)) return std::nullopt;
+    for (const auto& c : kColours) {
+      if (world.object(c + " block")) colours.push_back(c);
+    }
+  }
+  for (RegexIterator it(named.begin(), named.end(), colour_word), e; it != e; ++it) {
+    if (std::find(colours.begin(), colours.end(), (*it)[1].str()) == colours.end())
+      colours.push_back((*it)[1]);
+  }
+  for (const auto& c : listed) {
+    if (std::find(colours.begin(), colours.end(), c) == colours.end())
+      return std::vector<std::string>{};
+  }
+  const std::string rest = after.substr(0, after.find_first_of(".;"));
+  std::vector<std::string> extra;
+  for (const auto& c : colours) {
+    const auto again = rest.find(c);
+    if (std::find(listed.begin(), listed.end(), c) == listed.end() && again == std::string::npos)
+      extra.push_back(c);
+  }
+  return extra;
+}
+
 /// The levels of a tower said as a list in any order, each with its level ("...: the blue block
 /// on top, the red block beneath it, and the yellow block at the very bottom", "with the green
 /// block at the top, the blue block in between and the red block at the bottom", "with the blue
@@ -706,8 +761,11 @@ std::string resolve_related_objects(std::string s, const TextWorld& world, bool 
 /// green is lowest, blue is above green and red is above blue", "red below, blue above"), and
 /// "from green at the base up through yellow and red to blue at the top": rewritten to "in the
 /// order of x, y, z" (bottom to top) when one order of the levels fits every level word; left as
-/// it is otherwise.
-std::string resolve_level_lists(std::string s) {
+/// it is otherwise. The blocks the stack's clause names besides the listed ones are levels too
+/// (unlisted_levels); when several orders fit them the list is not understood. Until
+/// `quantifiers_read` a list whose stack's blocks a quantifier with an exception names is left
+/// for later.
+std::string resolve_level_lists(std::string s, const TextWorld& world, bool quantifiers_read) {
   if (!contains_any(s, {"stack", "tower", "pile", "heap", "column"})) return s;
   std::smatch m;
   static const std::string colour = R"((?:the )?(?:red|blue|yellow|green)(?: block| one)?)";
@@ -778,29 +836,38 @@ std::string resolve_level_lists(std::string s) {
       refs[i] = static_cast<int>(at - colours.begin());
     }
     if (!grounded) break;  // a level said against a block the list does not name
+    // The blocks the stack's clause names besides the listed ones ("stack the red, green and
+    // blue blocks ... with blue at the bottom and red at the top", "... and stack them there"):
+    // levels too, each at a level the list leaves free.
+    const auto unlisted = unlisted_levels(m.prefix().str(), m.suffix().str(), colours, world);
+    if (!unlisted && !quantifiers_read) break;  // read once the quantifier names the blocks
+    const std::vector<std::string> extra = unlisted.value_or(std::vector<std::string>{});
+    const int all = n + static_cast<int>(extra.size());
     // After a bare comma the levels are the stack's own only when they are more than its ends
     // ("..., blue at the bottom and yellow at the top" may leave a block between them).
     const bool bare_comma = m[1].str() == ", ";
-    if (bare_comma && n < 3 && levels.find_first_of("Mud") == std::string::npos) break;
-    std::vector<int> order(colours.size());
+    if (extra.empty() && bare_comma && n < 3 && levels.find_first_of("Mud") == std::string::npos)
+      break;
+    std::vector<int> order(static_cast<std::size_t>(all));
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
     std::vector<int> found;
     int fits = 0;
     do {
-      // order[k] is the item at level k (0 = bottom); height[i] the level of item i.
+      // order[k] is the item at level k (0 = bottom); height[i] the level of item i (the
+      // unlisted blocks are the items from n on).
       std::vector<int> height(order.size());
-      for (int k = 0; k < n; ++k) height[order[k]] = k;
+      for (int k = 0; k < all; ++k) height[order[k]] = k;
       bool ok = true;
       for (int i = 0; i < n && ok; ++i) {
         switch (levels[i]) {
           case 'T':
-            ok = height[i] == n - 1;
+            ok = height[i] == all - 1;
             break;
           case 'B':
             ok = height[i] == 0;
             break;
           case 'M':
-            ok = height[i] != 0 && height[i] != n - 1;
+            ok = height[i] != 0 && height[i] != all - 1;
             break;
           case 'u':
             ok = refs[i] >= 0 && height[i] == height[refs[i]] + 1;
@@ -815,9 +882,18 @@ std::string resolve_level_lists(std::string s) {
         found = order;
       }
     } while (std::next_permutation(order.begin(), order.end()));
+    if (fits != 1 && !extra.empty()) {
+      // The named blocks fit several stacks: which is not said.
+      s = m.prefix().str() + m[1].str() + ungrounded(m[2].str()) + m.suffix().str();
+      break;
+    }
     if (fits != 1) break;  // left as it is
     std::string spelled;
-    for (std::size_t k = 0; k < found.size(); ++k) spelled += (k ? ", " : "") + colours[found[k]];
+    for (std::size_t k = 0; k < found.size(); ++k) {
+      const auto item = static_cast<std::size_t>(found[k]);
+      spelled +=
+          (k ? ", " : "") + (item < colours.size() ? colours[item] : extra[item - colours.size()]);
+    }
     // An object said after the levels with a place of its own ("...: red below, blue above, and
     // the green block on the left side") is a placement of its own, not another level; its own
     // first place phrase must be that place ("the blue one on them in the middle" is a level).
@@ -1664,7 +1740,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "stack $1 $2",
       {"the other", "another"}};
   s = rewritten(s, one_on_the_other);
-  s = resolve_level_lists(s);
+  s = resolve_level_lists(s, world, false);
   // "line up three blocks along the left edge, from top to bottom: red, then green, then blue":
   // the three spots along that side of the grid, in the order said.
   static const Regex along_an_edge(
@@ -1985,6 +2061,8 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       R"(\b(?:all|each|every one|both) (?:the |four |of the |of )*blocks\b|\b(?:every|each) (?:single )?block\b(?! (?:of|that|which)\b)|\bevery(?:thing| object| one of them)\b|\bthe blocks\b(?= (?:in|on) (?:the|it)\b))");
   if (contains_any(s, {"all", "each", "every", "both", "the blocks"}))
     s = std::regex_replace(s, all_blocks, blocks_except(world, {}));
+  // Levels of a stack whose blocks a quantifier named, now that they are the world's blocks.
+  s = resolve_level_lists(s, world, true);
   // "leave the red block where it is": nothing to do for it.
   // ", and leave the other two blocks where they are": nothing to do for them.
   static const Rewrite leave_others{

@@ -2068,5 +2068,30 @@ TEST(InstructionReading, TheOrderOfTheLevelsSaidInASentenceAfterTheStack) {
                       "the bottom up.")
                   .starts_with("error:"));
 }
+
+TEST(InstructionReading, LevelsThatLeaveOutSomeOfTheStacksBlocks) {
+  // The blocks the stack names besides the listed levels take the levels left free (was the
+  // listed two alone, the third left out, silently).
+  EXPECT_EQ(reading("Pile the yellow, red and green blocks on the top side, with the green block "
+                    "lowest and the yellow block highest."),
+            "green block -> top side\nred block -> green block\nyellow block -> red block\n");
+  // "them" after a clause that moves the blocks there, and an exception (was no plan: each block
+  // on another).
+  EXPECT_EQ(reading("Carry every block but the yellow one over to the left side and pile them up "
+                    "there, with the red block at the base and the green block on top."),
+            "red block -> left side\nblue block -> red block\ngreen block -> blue block\n");
+  // Several stacks fit the levels said: not understood (was the two named alone).
+  EXPECT_TRUE(reading("Make a tower of all four blocks on the right side, with the blue block at "
+                      "the top and the red block right below it.")
+                  .starts_with("error: I do not understand"));
+  // A tower with its bottom named on a spot the text fills already: not understood (was the
+  // bottom on the block already there).
+  EXPECT_TRUE(reading("Set the red block on the left side, then build a tower on the left side "
+                      "with the blue block at the base.")
+                  .starts_with("error: I do not understand"));
+  EXPECT_EQ(reading("Set the red block on the left side, then stack the blue block and the green "
+                    "block there."),
+            "red block -> left side\nblue block -> red block\ngreen block -> blue block\n");
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
