@@ -1388,6 +1388,63 @@ std::string without_questions(const std::string& s) {
   return out.find_first_of("abcdefghijklmnopqrstuvwxyz") == std::string::npos ? s : out;
 }
 
+/// A round around the corners said once for the corners after it: "put A on the bottom right
+/// corner, then, going counterclockwise from there, B on the next corner and C on the one after
+/// that" (also "... B on the next corner counterclockwise and C on the one after that"): each
+/// "next corner" and "the one after that" is the next corner that way from the corner before
+/// (from the round's own start when it names one). Left as it is without a direction.
+std::string with_round_of_corners(const std::string& s) {
+  if (!contains_any(s, {"next corner", "after that", "after it", "next one", "following"}))
+    return s;
+  static const Regex round(
+      R"(,? (?:going|moving|working|continuing|proceeding|heading|turning) (clockwise|counterclockwise)(?: (?:around|round)(?: the (?:table|counter))?)?(?: (?:from there|from it|from that corner|(?:starting |beginning )?(?:at|from|with) (the (?:top|bottom) (?:left|right) corner)))?(,?))");
+  static const Regex next_corner(
+      R"(\bthe next corner\b(?! (?:clockwise|counterclockwise|to the|on the|of|from)\b)|\bthe (?:one|corner) (?:after that|after it|following(?: that| it)?)\b|\bthe next one\b|\bthe following (?:one|corner)\b)");
+  static const Regex said_way(R"(\bthe next corner (clockwise|counterclockwise)\b)");
+  std::string out;
+  std::size_t start = 0;
+  while (start < s.size()) {
+    std::size_t end = s.find_first_of(".;", start);
+    end = end == std::string::npos ? s.size() : end + 1;
+    std::string sentence = s.substr(start, end - start);
+    start = end;
+    std::smatch m;
+    std::string way, from = "it";
+    if (!std::regex_search(sentence, next_corner)) {
+      out += sentence;
+      continue;
+    }
+    if (std::regex_search(sentence, m, round)) {
+      way = m[1];
+      if (m[2].matched) from = m[2];
+      sentence = m.prefix().str() + (m[3].length() > 0 ? "," : "") + m.suffix().str();
+    }
+    std::string rewritten_sentence;
+    std::string rest = sentence;
+    bool first = true;
+    while (std::regex_search(rest, m, next_corner)) {
+      std::string before = m.prefix().str();
+      std::string this_way = way;
+      if (this_way.empty()) {
+        // The way the latest "next corner" before it went.
+        const std::string said = rewritten_sentence + before;
+        for (RegexIterator it(said.begin(), said.end(), said_way), e; it != e; ++it)
+          this_way = (*it)[1];
+      }
+      if (this_way.empty()) {
+        rewritten_sentence += before + m.str();
+      } else {
+        rewritten_sentence += before + "the next corner " + this_way + " from " +
+                              (first && !way.empty() ? from : "it");
+        first = false;
+      }
+      rest = m.suffix().str();
+    }
+    out += rewritten_sentence + rest;
+  }
+  return out;
+}
+
 /// "Pile the four blocks in the middle. From the top down, the order should be green, yellow,
 /// red, blue.": a sentence that gives the order of the levels with its direction, after a
 /// sentence that builds a stack, is that stack's list of levels ("... in the middle from the top
@@ -1546,6 +1603,7 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   s = resolve_ordinal_references(s);
   for (const auto& rewrite : split_place_lists()) s = rewritten(s, rewrite);
   for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);
+  s = with_round_of_corners(s);
   s = resolve_pair_of_a_stack(s);
   for (const auto& rewrite : sentence_rewrites()) s = rewritten(s, rewrite);
   s = with_order_of_levels_said_after(s);

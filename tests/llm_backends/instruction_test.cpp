@@ -2093,5 +2093,24 @@ TEST(InstructionReading, LevelsThatLeaveOutSomeOfTheStacksBlocks) {
                     "block there."),
             "red block -> left side\nblue block -> red block\ngreen block -> blue block\n");
 }
+
+TEST(InstructionReading, ARoundOfCornersSaidOnceForTheCornersAfterIt) {
+  // "going clockwise from there, ... the next corner ... the one after that": each the next
+  // corner that way from the one before (was not understood).
+  EXPECT_EQ(reading("Place the blue block on the top right corner and then, moving clockwise from "
+                    "there, the yellow block on the next corner and the red block on the one "
+                    "after it."),
+            "blue block -> top right corner\nyellow block -> bottom right corner\nred block -> "
+            "bottom left corner\n");
+  // The way said with the first corner carries on to the next.
+  EXPECT_EQ(reading("Set the red block on the bottom left corner, the green block on the next "
+                    "corner clockwise, and the blue block on the following one."),
+            "red block -> bottom left corner\ngreen block -> top left corner\nblue block -> top "
+            "right corner\n");
+  // Without a way round: not understood.
+  EXPECT_TRUE(reading("Place the blue block on the top right corner and the yellow block on the "
+                      "next corner.")
+                  .starts_with("error:"));
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
