@@ -1008,6 +1008,72 @@ std::string resolve_objects_by_area(std::string s, const TextWorld& world) {
 /// (the world's one stack: its top after "on" or "onto", its base as a landmark: "opposite the
 /// stack"). A phrase that cannot be grounded (nothing stands there, two areas hold something
 /// there, no stack or several) is marked ungrounded: not understood.
+/// "the block on the top left corner", "whatever is in the middle", "the block that is on S now":
+/// the object standing there (the top of its stack), or the object the text put there before
+/// (not one it then sends back, nor one said "now" and sent on elsewhere); not grounded when
+/// nothing is there.
+std::string resolve_objects_on_spots(std::string s, const TextWorld& world) {
+  std::smatch m;
+  static const std::string where =
+      R"((?: (?:that|which))?(?: (?:sits|stands|is|lies|rests|sitting|standing|lying|resting|is sitting|is standing|now|currently|was|used to be|was sitting|was standing|was lying|had been|is still|still|originally|started|started out|starts|starts out|began))? (?:on|in|at) the ()" +
+      kSpotAlternatives + R"()\b(?: now| currently| at the moment| right now| at present)?)";
+  static const Regex on_spot(
+      R"(\b(?:(?:the|whichever|whatever) (?:top )?(?:block|cube|object|one|thing|stack|tower|pile|heap)(?: of blocks)?|whatever|what))" +
+      where);
+  std::size_t from = 0;
+  for (int guard = 0; guard < 8; ++guard) {
+    const std::string tail = s.substr(from);
+    if (!std::regex_search(tail, m, on_spot)) break;
+    std::string rest = m.suffix().str();
+    std::string top = top_at_spot(world, m[1], rest);
+    // "the one on the left side" after the text puts a bowl (block) there: that object, when
+    // the head does not say otherwise; what stands there now otherwise.
+    const std::string said = m.str();
+    const std::string head_kind = said.find("block") != std::string::npos ? "block" : "";
+    // Past forms ("the block that was in the middle") name what stood there when the
+    // instruction was given.
+    static const Regex past(R"(\b(?:was|used to be|had been|originally|started|began)\b)");
+    if ((said.starts_with("the one ") || said.starts_with("the block ")) &&
+        !std::regex_search(said, past)) {
+      static const Regex placed(
+          "\\bthe ((?:red|blue|yellow|green) (block|bowl)) (?:on|in|at|to) the (" +
+          kSpotAlternatives + ")\\b");
+      const std::string before = s.substr(0, from) + m.prefix().str();
+      std::string named;
+      for (RegexIterator it(before.begin(), before.end(), placed), e; it != e; ++it) {
+        if ((*it)[3] == m[1].str() && (head_kind.empty() || (*it)[2] == head_kind))
+          named = (*it)[1];
+      }
+      // A block the text moved there from a spot this clause sends it back to is not meant ("move
+      // the block on S to T, and the block on T to S": a swap): what stands there now is.
+      const TextObject* moved = named.empty() ? nullptr : world.object(named);
+      static const Regex sent_to(R"(^ (?:on|in|at|to|into|onto) the ([a-z ]+?)(?=$|[.;,]| and\b))");
+      std::smatch to;
+      const bool back = moved && head_kind == "block" && !top.empty() &&
+                        moved->location.kind == TextLocation::Kind::spot &&
+                        std::regex_search(rest, to, sent_to) && to[1] == moved->location.name;
+      // "the block that is there now" sent on elsewhere by its clause, after the text put another
+      // there ("move A to S, and put the block that is there now on T"): what stands there in
+      // the world is meant, not A taken on again.
+      static const Regex now_said(R"(\b(?:now|currently|at the moment|right now|at present)\b)");
+      // Without "now" which of the two is meant is not said: not grounded (was the block the text
+      // put there, taken on again).
+      const bool sent_on = moved && !back && top != named && std::regex_search(rest, to, sent_to) &&
+                           to[1] != m[1].str();
+      if (sent_on &&
+          ((!head_kind.empty() && !top.ends_with(" " + head_kind)) || !has(said, now_said)))
+        top.clear();
+      if (!named.empty() && !back && !sent_on && rest.size() == m.suffix().str().size())
+        top = named;
+    }
+    const std::string with = top.empty() ? ungrounded(m.str()) : "the " + top;
+    const std::string before = s.substr(0, from) + m.prefix().str();
+    s = before + with + rest;
+    from = before.size() + with.size();
+  }
+  return s;
+}
+
 std::string resolve_stacks(std::string s, const TextWorld& world) {
   if (!contains_any(s, {"the block ",   "the cube ",   "the object ",  "the one ",   "the thing ",
                         "whichever ",   "whatever ",   "what ",        "stack",      "tower",
@@ -1183,51 +1249,7 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
     s = m.prefix().str() + (above.size() == 1 ? "the " + above.front() : ungrounded(m.str())) +
         m.suffix().str();
   }
-  static const std::string where =
-      R"((?: (?:that|which))?(?: (?:sits|stands|is|lies|rests|sitting|standing|lying|resting|is sitting|is standing|now|currently|was|used to be|was sitting|was standing|was lying|had been|is still|still|originally|started|started out|starts|starts out|began))? (?:on|in|at) the ()" +
-      kSpotAlternatives + R"()\b)";
-  static const Regex on_spot(
-      R"(\b(?:(?:the|whichever|whatever) (?:top )?(?:block|cube|object|one|thing|stack|tower|pile|heap)(?: of blocks)?|whatever|what))" +
-      where);
-  std::size_t from = 0;
-  for (int guard = 0; guard < 8; ++guard) {
-    const std::string tail = s.substr(from);
-    if (!std::regex_search(tail, m, on_spot)) break;
-    std::string rest = m.suffix().str();
-    std::string top = top_at_spot(world, m[1], rest);
-    // "the one on the left side" after the text puts a bowl (block) there: that object, when
-    // the head does not say otherwise; what stands there now otherwise.
-    const std::string said = m.str();
-    const std::string head_kind = said.find("block") != std::string::npos ? "block" : "";
-    // Past forms ("the block that was in the middle") name what stood there when the
-    // instruction was given.
-    static const Regex past(R"(\b(?:was|used to be|had been|originally|started|began)\b)");
-    if ((said.starts_with("the one ") || said.starts_with("the block ")) &&
-        !std::regex_search(said, past)) {
-      static const Regex placed(
-          "\\bthe ((?:red|blue|yellow|green) (block|bowl)) (?:on|in|at|to) the (" +
-          kSpotAlternatives + ")\\b");
-      const std::string before = s.substr(0, from) + m.prefix().str();
-      std::string named;
-      for (RegexIterator it(before.begin(), before.end(), placed), e; it != e; ++it) {
-        if ((*it)[3] == m[1].str() && (head_kind.empty() || (*it)[2] == head_kind))
-          named = (*it)[1];
-      }
-      // A block the text moved there from a spot this clause sends it back to is not meant ("move
-      // the block on S to T, and the block on T to S": a swap): what stands there now is.
-      const TextObject* moved = named.empty() ? nullptr : world.object(named);
-      static const Regex sent_to(R"(^ (?:on|in|at|to|into|onto) the ([a-z ]+?)(?=$|[.;,]| and\b))");
-      std::smatch to;
-      const bool back = moved && head_kind == "block" && !top.empty() &&
-                        moved->location.kind == TextLocation::Kind::spot &&
-                        std::regex_search(rest, to, sent_to) && to[1] == moved->location.name;
-      if (!named.empty() && !back && rest.size() == m.suffix().str().size()) top = named;
-    }
-    const std::string with = top.empty() ? ungrounded(m.str()) : "the " + top;
-    const std::string before = s.substr(0, from) + m.prefix().str();
-    s = before + with + rest;
-    from = before.size() + with.size();
-  }
+  s = resolve_objects_on_spots(s, world);
   // "the top block of / off the red block": the top of the red block's stack.
   static const Regex top_block(
       R"(\bthe (?:top|uppermost|highest) (?:block|cube|one|object) (?:of|from|off|on) the ((?:red|blue|yellow|green) (?:block|bowl))\b)");
@@ -1948,11 +1970,15 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     s = m.prefix().str() + place + m.suffix().str();
   }
   s = resolve_object_references(s, world);
+  // "the block that is there (now)": "there" is its spot only once the pronouns are read.
+  const bool there = s.find(" there") != std::string::npos;
   s = resolve_spot_pronouns(s, world, true);
+  if (there) s = resolve_objects_on_spots(s, world);
   s = resolve_choices(s, world);
   s = resolve_moves(s, world);
   s = resolve_relative_places(s, world);
   s = resolve_spot_pronouns(s, world, false);
+  if (there) s = resolve_objects_on_spots(s, world);
   s = resolve_related_objects(s, world, false);
   // A fronted place the relative places above have just named ("in the corner across from X,
   // place A on B").

@@ -2112,5 +2112,17 @@ TEST(InstructionReading, ARoundOfCornersSaidOnceForTheCornersAfterIt) {
                       "next corner.")
                   .starts_with("error:"));
 }
+
+TEST(InstructionReading, TheBlockThatIsThereNowAfterTheTextMovedAnotherThere) {
+  // "the block that is there right now", sent on elsewhere after the text moved another block
+  // there: the block standing there in the world (was not understood).
+  EXPECT_EQ(reading("Move the red block to the side opposite the left side, and set the block that "
+                    "is there right now on the top left corner."),
+            "red block -> right side\nblue block -> top left corner\n");
+  // Without "now" the block the text put there, as before.
+  EXPECT_EQ(reading("Put the green block on the top right corner, then put the red block on the "
+                    "block that is on the top right corner."),
+            "green block -> top right corner\nred block -> green block\n");
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
