@@ -35,15 +35,16 @@ class InstructionParser {
         return fail("I do not understand '" + it->str() + "'");
     }
     // "Build two stacks." before the sentences that build them: their number, checked at the end.
+    // Also said as what is needed ("Two towers are needed.", "We need two stacks.").
     static const Regex stacks_to_build(
-        R"(^(?:build|make|create|form|set up|put together) (two|three) (?:separate |different |distinct )?(?:stacks|towers|piles|heaps)$)");
+        R"(^(?:(?:build|make|create|form|set up|put together|(?:we|you) (?:need|want|will need)(?: to (?:build|make))?|there (?:should|must|will) be) )?(two|three) (?:separate |different |distinct )?(?:stacks|towers|piles|heaps)$|^(two|three) (?:separate |different |distinct )?(?:stacks|towers|piles|heaps) (?:are|will be) (?:needed|required|wanted|called for)$)");
     std::string stacks_said;
     std::size_t stacks_wanted = 0;
     for (std::string sentence : split_sentences(s)) {
       if (std::smatch n; std::regex_match(sentence = trimmed(sentence), n, stacks_to_build) &&
                          stacks_said.empty()) {
         stacks_said = sentence;
-        stacks_wanted = n[1] == "two" ? 2 : 3;
+        stacks_wanted = (n[1].matched ? n[1] : n[2]) == "two" ? 2 : 3;
         continue;
       }
       std::string area;

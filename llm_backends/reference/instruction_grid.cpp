@@ -296,7 +296,7 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
   static const Regex spot_object_is_on(
       "\\bthe (?:corner|side|spot|place|position|square) (?:that |which )?the (" +
       kObjectAlternatives +
-      R"() (?:is|was|stands|stood|sits|sat|lies|lay|rests|started(?: out| off)?|began|used to be|first stood)(?: currently| now| originally| at first| at the start)? (?:on|in|at)\b)");
+      R"() (?:is|was|stands|stood|sits|sat|lies|lay|rests|(?:is|was) (?:sitting|standing|lying|resting)|started(?: out| off)?|began|used to be|first stood)(?: currently| now| originally| at first| at the start)? (?:on|in|at)(?: now| currently| at the moment| right now)?\b)");
   while (search(s, m, spot_object_is_on,
                 {" is ", " was ", " stands ", " stood ", " sits ", " sat ", " lies ", " lay ",
                  " rests ", " started ", " began ", " used to be ", " first stood "})) {

@@ -1305,6 +1305,19 @@ std::string resolve_introduced_stacks(std::string s) {
   return m.prefix().str() + m[1].str() + out + rest;
 }
 
+/// "There is a block on the left side of the table. Carry it to S ...": a block introduced by its
+/// place to be referred to; the first "it" of the next sentence is the block on that place, and
+/// the introducing sentence says nothing else. Left as it is (not understood) without such an
+/// "it".
+std::string resolve_introduced_blocks(std::string s) {
+  if (s.find("there ") == std::string::npos) return s;
+  static const Regex introduced(
+      R"((^|[.;:] )there (?:is|stands|sits|lies) (?:a|one) (?:block|cube|object) (?:standing |sitting |lying )?((?:on|in|at) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the (?:living room table|kitchen counter|table|counter))?)[.;:] ([^.;]*?)\bit\b)");
+  std::smatch m;
+  if (!std::regex_search(s, m, introduced)) return s;
+  return m.prefix().str() + m[1].str() + m[3].str() + "the block " + m[2].str() + m.suffix().str();
+}
+
 /// "find the blue block and the yellow block. put the first of them on S and the second on T":
 /// a pair the text introduces to be referred to by its order ("the first (one) of them", "the
 /// second", "the former", "the latter"); the introducing sentence says nothing else. Left as it
@@ -1518,8 +1531,9 @@ bool only_says_who_carries(const std::string& sentence) {
   return robot && carrying;
 }
 
-/// The text without its sentences (or clauses after ";") that only say who carries
-/// (only_says_who_carries); a text of such sentences alone is kept as it is (not understood).
+/// The text without its sentences (or clauses after ";") and leading phrases ("using mobile1 for
+/// the carrying, ...") that only say who carries (only_says_who_carries); a text of such
+/// sentences alone is kept as it is (not understood).
 std::string without_carrier_sentences(const std::string& s) {
   if (!contains_any(s, {"robot", "mobile"})) return s;
   std::string out;
@@ -1528,7 +1542,14 @@ std::string without_carrier_sentences(const std::string& s) {
   while (start < s.size()) {
     std::size_t end = s.find_first_of(".;", start);
     end = end == std::string::npos ? s.size() : end + 1;
-    const std::string piece = s.substr(start, end - start);
+    std::string piece = s.substr(start, end - start);
+    // "Using mobile1 for any carrying, get A onto S": a leading phrase that only says who
+    // carries, before the order.
+    static const Regex leading(R"(^ *(?:using|employing|with the help of|letting|having) [^,]+, )");
+    if (std::smatch m; std::regex_search(piece, m, leading) && only_says_who_carries(m.str())) {
+      piece = m.suffix().str();
+      dropped = true;
+    }
     if (only_says_who_carries(piece)) {
       dropped = true;
       // The sentence's own end stays when it closes the text before (". ... ; who carries.").
@@ -1607,8 +1628,17 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   s = resolve_pair_of_a_stack(s);
   for (const auto& rewrite : sentence_rewrites()) s = rewritten(s, rewrite);
   s = with_order_of_levels_said_after(s);
+  // "... so that the three make a tower. The green block is not part of it.": a block left out
+  // of the stack the text builds asks for nothing more.
+  static const Rewrite left_out_of_stack{
+      Regex(
+          R"([.;] the (?:red|blue|yellow|green) (?:block|bowl) (?:(?:is|should be|must be|will be) not (?:a )?(?:part of|in|used in|included in)|(?:stays|is left|should stay|is kept|should be left|should be kept) out of) (?:it|the tower|the stack|the pile|that|this)(?= *(?:$|[.;])))"),
+      "",
+      {"part of", " in ", "out of"}};
+  if (contains_any(s, {"tower", "stack", "pile"})) s = rewritten(s, left_out_of_stack);
   s = resolve_area_pronouns(s);
   s = resolve_introduced_stacks(s);
+  s = resolve_introduced_blocks(s);
   s = without_restatements(s);
   s = reorder_after_clauses(s, lexicon);
   // "put A and B on the top left corner and the top right corner": one each, in the order said.

@@ -2124,5 +2124,32 @@ TEST(InstructionReading, TheBlockThatIsThereNowAfterTheTextMovedAnotherThere) {
                     "block that is on the top right corner."),
             "green block -> top right corner\nred block -> green block\n");
 }
+
+TEST(InstructionReading, PhrasesAroundTheOrderThatAskForNothingMoreAndABlockIntroducedByItsPlace) {
+  // A leading phrase that only says who carries (was not understood).
+  EXPECT_EQ(reading_in_areas("With the help of mobile2 for the transport, bring the red block to "
+                             "the kitchen."),
+            "red block -> kitchen\n");
+  // The number of towers said as what is needed, then checked.
+  EXPECT_EQ(reading_in_areas("Two stacks are required. Stack the red block on the yellow block and "
+                             "the green block on the blue block."),
+            "red block -> yellow block\ngreen block -> blue block\n");
+  EXPECT_TRUE(reading_in_areas("Two stacks are required. Stack the red block on the yellow block.")
+                  .starts_with("error:"));
+  // Several objects that may stay, and a block left out of the tower: nothing more.
+  EXPECT_EQ(reading("Set the red block on the middle; the blue block and the green block may stay "
+                    "where they are."),
+            "red block -> middle\n");
+  EXPECT_EQ(reading("Stack the yellow block on the blue block. The red block should be left out of "
+                    "the tower."),
+            "yellow block -> blue block\n");
+  // The spot an object "is sitting on" (was not understood).
+  EXPECT_EQ(reading("Move the blue block to the top side and put the green block on the side the "
+                    "blue block is standing on now."),
+            "blue block -> top side\ngreen block -> right side\n");
+  // A block introduced by its place, then "it" (was not understood).
+  EXPECT_EQ(reading("There is a block on the top side. Move it to the bottom left corner."),
+            "yellow block -> bottom left corner\n");
+}
 }  // namespace
 }  // namespace lipbench::llm::reference
