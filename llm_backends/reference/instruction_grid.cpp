@@ -138,7 +138,12 @@ std::string spot_phrase(const TextWorld& world, const std::string& object) {
   const TextObject* o = world.object(object);
   if (!o || o->location.kind != TextLocation::Kind::spot) return "";
   std::string phrase = "the " + o->location.name;
-  if (world.areas.size() > 1 && !o->location.area.empty()) phrase += " of the " + o->location.area;
+  // Its area only where another area has a spot of that name.
+  const bool shared = std::any_of(world.areas.begin(), world.areas.end(), [&](const TextArea& a) {
+    return a.name != o->location.area &&
+           std::find(a.spots.begin(), a.spots.end(), o->location.name) != a.spots.end();
+  });
+  if (shared && !o->location.area.empty()) phrase += " of the " + o->location.area;
   return phrase;
 }
 

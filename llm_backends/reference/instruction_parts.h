@@ -143,8 +143,9 @@ std::string occupant_of(const TextWorld& world, const std::string& area, const s
 
 /// The spot the object stands on in the world, or empty.
 std::string spot_in_world(const TextWorld& world, const std::string& object);
-/// The spot an object stands on as a phrase ("the middle"), in a world of several areas with its
-/// area ("the middle of the living room table"); empty when it stands on no spot.
+/// The spot an object stands on as a phrase ("the middle"), with its area where another area of
+/// the world has a spot of that name ("the middle of the living room table"); empty when it
+/// stands on no spot.
 std::string spot_phrase(const TextWorld& world, const std::string& object);
 
 /// True when the text names the spot as a whole word.
