@@ -746,7 +746,7 @@ const std::vector<Rewrite>& sentence_rewrites() {
       // at the start of a sentence; not where the clause says "it" or "them" (what the clause
       // before names: no sentence break between).
       {Regex(
-           R"(,? (?:and |and then,? |then,? )((?:over )?(?:in|on|at) the (?:living room table|kitchen counter|living room|kitchen)),? (?=(?:put|place|set|stack|move|build|make|pile|arrange|bring|carry|take|get)\b(?![^.;]*\b(?:it|them)\b)))"),
+           R"(,? (?:and,? |and then,? |then,? )((?:over )?(?:in|on|at) the (?:living room table|kitchen counter|living room|kitchen)),? (?=(?:put|place|set|stack|move|build|make|pile|arrange|bring|carry|take|get)\b(?![^.;]*\b(?:it|them)\b)))"),
        ". $1, ",
        {"living room", "kitchen"}},
       // "do the same with the green block at the bottom and the yellow block on top": the levels

@@ -2150,6 +2150,12 @@ TEST(InstructionReading, PhrasesAroundTheOrderThatAskForNothingMoreAndABlockIntr
   // A block introduced by its place, then "it" (was not understood).
   EXPECT_EQ(reading("There is a block on the top side. Move it to the bottom left corner."),
             "yellow block -> bottom left corner\n");
+  // A room fronted after ", and," frames its own clause only (was the clause before sent there).
+  EXPECT_EQ(reading_in_areas("Put the yellow block on the left side of the kitchen counter, stack "
+                             "the green block on it, and, in the living room, put the blue block "
+                             "on the right side of the table."),
+            "yellow block -> kitchen counter, left side\ngreen block -> yellow block\nblue block "
+            "-> living room table, right side\n");
 }
 }  // namespace
 }  // namespace lipbench::llm::reference
