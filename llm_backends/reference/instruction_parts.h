@@ -124,6 +124,11 @@ std::optional<std::string> related_spot(const std::string& head, const std::stri
 /// counterclockwise.
 std::string relation_of(const std::string& phrase);
 
+/// The spot the text before `at` puts an object on ("the blue block on S", "the blue block goes
+/// on S"), or empty.
+std::string spot_put_in_text(const std::string& text, std::size_t at, const std::string& object,
+                             const TextWorld& world);
+
 /// Where an object is meant to be: the spot the text before `at` puts it on, else its spot in
 /// the world (an object in a stack or a bowl: that of the stack's base); empty when neither is
 /// known.
@@ -138,6 +143,10 @@ std::string occupant_of(const TextWorld& world, const std::string& area, const s
 
 /// The spot the object stands on in the world, or empty.
 std::string spot_in_world(const TextWorld& world, const std::string& object);
+/// The spot an object stands on as a phrase ("the middle"), with its area where another area of
+/// the world has a spot of that name ("the middle of the living room table"); empty when it
+/// stands on no spot.
+std::string spot_phrase(const TextWorld& world, const std::string& object);
 
 /// True when the text names the spot as a whole word.
 bool names_spot(const std::string& text, const std::string& spot);

@@ -2147,5 +2147,238 @@ TEST(InstructionReading, AFrontedRelationBeforeTheSpotThatSaysWhere) {
   EXPECT_EQ(reading("Beside it, on the middle, set the yellow block down."),
             "yellow block -> middle\n");
 }
+
+TEST(InstructionReading, ASentenceThatOnlySaysWhichRobotCarries) {
+  // A sentence (or a clause after ";") that names robots and carrying and nothing to place asks
+  // for nothing the goal does not (was not understood).
+  EXPECT_EQ(reading_in_areas("Set the green block on the left side of the kitchen counter. "
+                             "Mobile2 should handle any transport that is required."),
+            "green block -> kitchen counter, left side\n");
+  EXPECT_EQ(reading_in_areas("Put the blue block in the living room; any free robot may ferry "
+                             "blocks from one room to the other."),
+            "blue block -> living room\n");
+  EXPECT_EQ(reading_in_areas("Leave the red block where it is and bring the yellow block to the "
+                             "kitchen. Rely on mobile1 for carrying, if needed."),
+            "yellow block -> kitchen\n");
+  // A robot with an object, a target or a negation is an order or a constraint: not dropped.
+  EXPECT_EQ(reading_in_areas("Put the blue block in the living room. Then mobile1 should carry the "
+                             "green block to the living room."),
+            "blue block -> living room\ngreen block -> living room\n");
+  EXPECT_TRUE(reading_in_areas("Put the blue block in the living room. The robots must never carry "
+                               "anything between the rooms.")
+                  .starts_with("error:"));
+  // Alone it orders nothing: not understood.
+  EXPECT_TRUE(reading_in_areas("The mobile robots may carry blocks wherever it is needed.")
+                  .starts_with("error:"));
+}
+
+TEST(InstructionReading, WhereAnObjectWasInAWorldOfTwoAreasAndASwapAcrossThem) {
+  // "where X was" names X's spot in its own area (was the spot alone, which the plan filled in
+  // the area the moved block stood in).
+  EXPECT_EQ(reading_in_areas("Carry the blue block over to the living room, then set the green "
+                             "block down where the blue block used to be."),
+            "blue block -> living room\ngreen block -> kitchen counter, middle\n");
+  EXPECT_EQ(reading_in_areas("Take the yellow block to the kitchen and put the red block on the "
+                             "spot the yellow block started out on."),
+            "yellow block -> kitchen\nred block -> living room table, top side\n");
+  // Two blocks of two areas trade places: each to the other's spot in the other's area.
+  EXPECT_EQ(reading_in_areas("Exchange the red block and the green block."),
+            "red block -> kitchen counter, bottom side\ngreen block -> living room table, left "
+            "side\n");
+  // In a world of one area the spot alone, as before.
+  EXPECT_EQ(reading("Exchange the red block and the green block."),
+            "red block -> bottom side\ngreen block -> left side\n");
+}
+
+TEST(InstructionReading, AboveOrBelowWithASpotAfterIt) {
+  // After the text put the landmark on a spot, "above it on S" is S when S lies that way in the
+  // landmark's column (was the landmark stacked on the object, silently).
+  EXPECT_EQ(reading("Set the green block on the top side, then the yellow block right below it, "
+                    "on the middle."),
+            "green block -> top side\nyellow block -> middle\n");
+  EXPECT_EQ(reading("Place the red block in the middle and the blue block just over it on the top "
+                    "side."),
+            "red block -> middle\nblue block -> top side\n");
+  // S in another direction: not understood.
+  EXPECT_TRUE(reading("Place the red block in the middle and the blue block above it on the "
+                      "bottom right corner.")
+                  .starts_with("error: I do not understand 'above it on the bottom right corner'"));
+  // A landmark the text does not place: the object goes on it, and the landmark on S (was upside
+  // down).
+  EXPECT_EQ(reading("Set the red block over the green block at the top left corner."),
+            "red block -> green block\ngreen block -> top left corner\n");
+  EXPECT_EQ(reading("Heap the yellow block above the blue block on the right side."),
+            "blue block -> right side\nyellow block -> blue block\n");
+  // "on top of" keeps its reading.
+  EXPECT_EQ(reading("Put the yellow block on top of the red block on the bottom side."),
+            "yellow block -> red block\nred block -> bottom side\n");
+}
+
+TEST(InstructionReading, TheOrderOfTheLevelsSaidInASentenceAfterTheStack) {
+  // A sentence with the order and its direction after the stack's sentence lists its levels
+  // (was not understood).
+  EXPECT_EQ(reading("Heap the blue, green and red blocks on the bottom side. Going from the top "
+                    "to the bottom, their order must be red, blue, green."),
+            "green block -> bottom side\nblue block -> green block\nred block -> blue block\n");
+  EXPECT_EQ(reading("Make one tower on the top side; the sequence has to be yellow, red, from the "
+                    "base up."),
+            "yellow block -> top side\nred block -> yellow block\n");
+  // Without a direction, or after no stack, it stays not understood.
+  EXPECT_TRUE(reading("Make one tower on the top side; the sequence has to be yellow, red.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("Move the yellow block to the top side. The order must be yellow, red, from "
+                      "the bottom up.")
+                  .starts_with("error:"));
+}
+
+TEST(InstructionReading, LevelsThatLeaveOutSomeOfTheStacksBlocks) {
+  // The blocks the stack names besides the listed levels take the levels left free (was the
+  // listed two alone, the third left out, silently).
+  EXPECT_EQ(reading("Pile the yellow, red and green blocks on the top side, with the green block "
+                    "lowest and the yellow block highest."),
+            "green block -> top side\nred block -> green block\nyellow block -> red block\n");
+  // "them" after a clause that moves the blocks there, and an exception (was no plan: each block
+  // on another).
+  EXPECT_EQ(reading("Carry every block but the yellow one over to the left side and pile them up "
+                    "there, with the red block at the base and the green block on top."),
+            "red block -> left side\nblue block -> red block\ngreen block -> blue block\n");
+  // Several stacks fit the levels said: not understood (was the two named alone).
+  EXPECT_TRUE(reading("Make a tower of all four blocks on the right side, with the blue block at "
+                      "the top and the red block right below it.")
+                  .starts_with("error: I do not understand"));
+  // A tower with its bottom named on a spot the text fills already: not understood (was the
+  // bottom on the block already there).
+  EXPECT_TRUE(reading("Set the red block on the left side, then build a tower on the left side "
+                      "with the blue block at the base.")
+                  .starts_with("error: I do not understand"));
+  EXPECT_EQ(reading("Set the red block on the left side, then stack the blue block and the green "
+                    "block there."),
+            "red block -> left side\nblue block -> red block\ngreen block -> blue block\n");
+}
+
+TEST(InstructionReading, ARoundOfCornersSaidOnceForTheCornersAfterIt) {
+  // "going clockwise from there, ... the next corner ... the one after that": each the next
+  // corner that way from the one before (was not understood).
+  EXPECT_EQ(reading("Place the blue block on the top right corner and then, moving clockwise from "
+                    "there, the yellow block on the next corner and the red block on the one "
+                    "after it."),
+            "blue block -> top right corner\nyellow block -> bottom right corner\nred block -> "
+            "bottom left corner\n");
+  // The way said with the first corner carries on to the next.
+  EXPECT_EQ(reading("Set the red block on the bottom left corner, the green block on the next "
+                    "corner clockwise, and the blue block on the following one."),
+            "red block -> bottom left corner\ngreen block -> top left corner\nblue block -> top "
+            "right corner\n");
+  // Without a way round: not understood.
+  EXPECT_TRUE(reading("Place the blue block on the top right corner and the yellow block on the "
+                      "next corner.")
+                  .starts_with("error:"));
+}
+
+TEST(InstructionReading, TheBlockThatIsThereNowAfterTheTextMovedAnotherThere) {
+  // "the block that is there right now", sent on elsewhere after the text moved another block
+  // there: the block standing there in the world (was not understood).
+  EXPECT_EQ(reading("Move the red block to the side opposite the left side, and set the block that "
+                    "is there right now on the top left corner."),
+            "red block -> right side\nblue block -> top left corner\n");
+  // Without "now" the block the text put there, as before.
+  EXPECT_EQ(reading("Put the green block on the top right corner, then put the red block on the "
+                    "block that is on the top right corner."),
+            "green block -> top right corner\nred block -> green block\n");
+}
+
+TEST(InstructionReading, PhrasesAroundTheOrderThatAskForNothingMoreAndABlockIntroducedByItsPlace) {
+  // A leading phrase that only says who carries (was not understood).
+  EXPECT_EQ(reading_in_areas("With the help of mobile2 for the transport, bring the red block to "
+                             "the kitchen."),
+            "red block -> kitchen\n");
+  // The number of towers said as what is needed, then checked.
+  EXPECT_EQ(reading_in_areas("Two stacks are required. Stack the red block on the yellow block and "
+                             "the green block on the blue block."),
+            "red block -> yellow block\ngreen block -> blue block\n");
+  EXPECT_TRUE(reading_in_areas("Two stacks are required. Stack the red block on the yellow block.")
+                  .starts_with("error:"));
+  // Several objects that may stay, and a block left out of the tower: nothing more.
+  EXPECT_EQ(reading("Set the red block on the middle; the blue block and the green block may stay "
+                    "where they are."),
+            "red block -> middle\n");
+  EXPECT_EQ(reading("Stack the yellow block on the blue block. The red block should be left out of "
+                    "the tower."),
+            "yellow block -> blue block\n");
+  // The spot an object "is sitting on" (was not understood).
+  EXPECT_EQ(reading("Move the blue block to the top side and put the green block on the side the "
+                    "blue block is standing on now."),
+            "blue block -> top side\ngreen block -> right side\n");
+  // A block introduced by its place, then "it" (was not understood).
+  EXPECT_EQ(reading("There is a block on the top side. Move it to the bottom left corner."),
+            "yellow block -> bottom left corner\n");
+  // A room fronted after ", and," frames its own clause only (was the clause before sent there).
+  EXPECT_EQ(reading_in_areas("Put the yellow block on the left side of the kitchen counter, stack "
+                             "the green block on it, and, in the living room, put the blue block "
+                             "on the right side of the table."),
+            "yellow block -> kitchen counter, left side\ngreen block -> yellow block\nblue block "
+            "-> living room table, right side\n");
+}
+
+TEST(InstructionReading, ABlockPlacedElsewhereIsNoLevelOfTheStack) {
+  // The stack's blocks are those of its own clause: a block the sentence places elsewhere keeps
+  // its place (was made the level between, its own place lost).
+  EXPECT_EQ(reading("Put the green block on the top left corner and stack the red block on the "
+                    "blue block on the middle, with the blue block at the bottom and the red "
+                    "block at the top."),
+            "green block -> top left corner\nblue block -> middle\nred block -> blue block\n");
+  // A later clause's own placement is no level either (the blue block was the level between).
+  EXPECT_FALSE(reading("Stack the red block on the green block on the middle, and the blue block "
+                       "on the top left corner, with green at the bottom and red at the top.")
+                   .find("red block -> blue block") != std::string::npos);
+}
+
+TEST(InstructionReading, TheBowlsRewrittenOnlyInsideAWholeStayPhrase) {
+  // "The bowls can stay, but move ...": the bowls are not a list that stays (was a bowl moved
+  // into a bowl).
+  EXPECT_EQ(reading("Put the green block in the red bowl. The bowls can stay, but move the blue "
+                    "bowl to the top side.",
+                    bowls_world()),
+            "green block -> red bowl\nblue bowl -> top side\n");
+}
+
+TEST(InstructionReading, TheBlockOnASpotNowInALaterSentence) {
+  // In a later sentence "the block that is on S now" is the block the text put there (was not
+  // understood when nothing stood there in the world, or the world's block).
+  EXPECT_EQ(reading("Put the red block on the middle. Then move the block that is on the middle "
+                    "now to the top left corner."),
+            "red block -> top left corner\n");
+  EXPECT_EQ(reading("Put the red block on the top side. Then move the block that is on the top "
+                    "side now to the middle."),
+            "red block -> middle\n");
+}
+TEST(InstructionReading, AnOrderSentenceAfterAStackThatIsNotTheLastClauseOrSaysItsOwnLevels) {
+  // The order is the stack's only when its clause ends the sentence and says no levels of its
+  // own (was attached to the last clause: the stack built upside down, or the order ignored).
+  EXPECT_TRUE(reading("Stack the red and green blocks on the top right corner, and put the blue "
+                      "block on the top left corner. From the top down, the order should be red, "
+                      "green.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("Stack the red block on the green block on the top right corner. From the "
+                      "bottom up, the order is red, green.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("Stack the blocks on the middle with red at the bottom. From the top down, "
+                      "the order should be red, green, blue, yellow.")
+                  .starts_with("error:"));
+  EXPECT_EQ(reading("Stack the red and green blocks on the top right corner. From the top down, "
+                    "the order should be red, green."),
+            "green block -> top right corner\nred block -> green block\n");
+}
+
+TEST(InstructionReading, ABlockLeftOutOfATowerOfAllTheBlocks) {
+  // After "all the blocks" the block left out is not stacked (was stacked, the sentence
+  // dropped); a tower that names it is a contradiction: not understood.
+  EXPECT_EQ(reading("Stack all the blocks on the middle. The green block is not part of it."),
+            "red block -> middle\nblue block -> red block\nyellow block -> blue block\n");
+  EXPECT_TRUE(reading("Build a tower of the red, green and blue blocks on the middle. The green "
+                      "block is not part of it.")
+                  .starts_with("error:"));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
