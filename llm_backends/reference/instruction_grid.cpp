@@ -299,14 +299,20 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
   // The spot an object is on: "the corner the yellow block is on", "the side that the blue block
   // stands on", "the spot the red block started out on" (where it is in the world, in its area).
   static const Regex spot_object_is_on(
-      "\\bthe (?:corner|side|spot|place|position|square) (?:that |which )?the (" +
+      "\\bthe (corner|side|spot|place|position|square) (?:that |which )?the (" +
       kObjectAlternatives +
       R"() (?:is|was|stands|stood|sits|sat|lies|lay|rests|(?:is|was) (?:sitting|standing|lying|resting)|started(?: out| off)?|began|used to be|first stood)(?: currently| now| originally| at first| at the start)? (?:on|in|at)(?: now| currently| at the moment| right now)?\b)");
   while (search(s, m, spot_object_is_on,
                 {" is ", " was ", " stands ", " stood ", " sits ", " sat ", " lies ", " lay ",
                  " rests ", " started ", " began ", " used to be ", " first stood "})) {
-    const std::string object = m[1] == "bowl" ? only_bowl(world) : m[1].str();
-    if (!grid_of(spot_in_world(world, object))) break;
+    const std::string object = m[2] == "bowl" ? only_bowl(world) : m[2].str();
+    const auto grid = grid_of(spot_in_world(world, object));
+    if (!grid) break;
+    // "the corner that X is on" with X on a side names no spot: not understood.
+    if (!is_kind(m[1], *grid)) {
+      s = m.prefix().str() + ungrounded(m.str()) + m.suffix().str();
+      break;
+    }
     s = m.prefix().str() + spot_phrase(world, object) + m.suffix().str();
   }
   // A free place said on its own ("put the red block on the empty side", "an unoccupied

@@ -2145,14 +2145,6 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "$1",
       {"stay", "remain", "left"}};
   s = rewritten(s, stays);
-  // The same of several objects, or of all the bowls: "the yellow block and the green block can
-  // stay where they are", "the bowls themselves stay where they are".
-  static const Rewrite stay_several{
-      Regex(
-          R"((^|[.;:] |,? (?:and |while |but )?)(?:(?:the (?:red|blue|yellow|green) (?:block|bowl)(?:,| and|, and) )+the (?:red|blue|yellow|green) (?:block|bowl)|the (?:two )?bowls(?: themselves)?|both bowls) (?:stay|remain|should stay|should remain|must stay|must remain|are to stay|are to remain|will stay|can stay|can remain|may stay|are left|should be left|can be left|stay put|remain put)(?: where they are| in place| as they are| where they stand| unmoved| untouched| alone| in their places| where they were)?(?= *(?:$|[.;])))"),
-      "$1",
-      {"stay", "remain", "left"}};
-  s = rewritten(s, stay_several);
   s = rewritten(s, beside_it);
   // "put the green block next to the blue block" with no spot after it: a spot one step from
   // the landmark along a row or column, the model's choice among them (chosen_spot).

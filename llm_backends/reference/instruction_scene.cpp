@@ -84,44 +84,31 @@ std::string resolve_robot_sides(std::string s, const TextWorld& world) {
   return s;
 }
 
-/// "There is a block on the left side. Carry it to ...": the block on that place, named where the
-/// next sentence refers to it ("it"); the sentence that introduces it adds nothing. Without such
-/// a reference it is left as it is (not understood).
-std::string resolve_introduced_objects(std::string s) {
-  if (!contains_any(s, {"there is", "there's"})) return s;
-  static const Regex introduced(
-      "(^|[.;] )there(?: is|'s) (?:a|one) (block|bowl) ((?:on|in|at) the (?:" + kSpotAlternatives +
-      ")(?: of the (?:living room table|table))?)(?: (?:now|at the moment|currently))?(?:[.;]|,? "
-      "and|,) ");
-  static const Regex it(R"(\bit\b)");
-  std::smatch m, r;
-  for (int guard = 0; guard < 2 && std::regex_search(s, m, introduced); ++guard) {
-    const std::string rest = m.suffix().str();
-    const auto end = rest.find_first_of(".;");
-    const std::string next = rest.substr(0, end);
-    if (!std::regex_search(next, r, it)) break;
-    s = m.prefix().str() + m[1].str() + r.prefix().str() + "the " + m[2].str() + " " + m[3].str() +
-        r.suffix().str() + (end == std::string::npos ? "" : rest.substr(end));
-  }
-  return s;
-}
-
 /// A purpose clause that says what the next clauses build ("so that it can be the base of a
 /// tower", "so it serves as the bottom of the stack"): it adds nothing to the order.
 std::string drop_purpose_clauses(std::string s) {
   if (!contains_any(s, {"so "})) return s;
-  static const Rewrite purpose{
-      Regex(
-          "(?:,? (?:so that|so|in order that)) (?:it|" + kObject +
-          R"() (?:(?:can|will|could|would|may|is to|is going to) )?(?:be|is|become|becomes|serve as|serves as|act as|acts as|form|forms|make|makes) (?:the|a) (?:base|bottom|foundation|first level|lowest level|support) (?:of|for) (?:a|the|another|its) (?:tower|stack|pile|heap)\b)"),
-      "",
-      {"so "}};
-  return rewritten(s, purpose);
+  static const Regex purpose(
+      "(,? (?:so that|so|in order that)) (it|" + kObject +
+      R"() (?:(?:can|will|could|would|may|is to|is going to) )?(?:be|is|become|becomes|serve as|serves as|act as|acts as|form|forms|make|makes) (?:the|a) (?:base|bottom|foundation|first level|lowest level|support) (?:of|for) (?:a|the|another|its) (?:tower|stack|pile|heap)\b)");
+  std::smatch m;
+  for (int guard = 0; guard < 4 && std::regex_search(s, m, purpose); ++guard) {
+    // The subject is the object its clause places ("it", or that object by name); another object
+    // made the base says more than the order: not understood.
+    const std::string before = m.prefix().str();
+    const auto clause = before.find_last_of(".;");
+    const std::string own = before.substr(clause == std::string::npos ? 0 : clause + 1);
+    const bool placed = m[2] == "it" || own.find(m[2].str()) != std::string::npos;
+    const std::string with = placed ? "" : ungrounded(m.str().substr(m[1].length()));
+    s = before + with + m.suffix().str();
+    if (!placed) break;
+  }
+  return s;
 }
 
 /// "take over the corner that the blue block is sitting on now": go to the spot it stands on,
-/// said in the words the grid reads ("the corner that the blue block is on"); a noun of another
-/// kind than that spot (a corner where the block stands on a side) is not understood.
+/// said in the words the grid reads ("the corner that the blue block is on", which checks the
+/// noun's kind against that spot).
 std::string resolve_taken_places(std::string s, const TextWorld& world) {
   if (!contains_any(s, {" sitting ", " standing ", " resting ", " lying ", " sat ", " stood ",
                         "take over", "takes over", "occupy", "claim"}))
@@ -135,7 +122,8 @@ std::string resolve_taken_places(std::string s, const TextWorld& world) {
   for (int guard = 0; guard < 4 && std::regex_search(s, m, taken); ++guard) {
     const std::string spot = spot_in_world(world, m[3].str().substr(4));
     const auto g = grid_of(spot);
-    const bool fits = g && is_kind(m[2].str(), *g);
+    // The noun's kind is checked where the grid reads "the corner that X is on".
+    const bool fits = g.has_value();
     const std::string verb =
         m[1].matched ? (m[1].str().ends_with("s") ? "goes to " : "go to ") : "";
     s = m.prefix().str() +
@@ -184,7 +172,7 @@ std::string resolve_left_out_blocks(std::string s, const TextWorld& world) {
       "(?:tower|stack|pile|"
       "heap)|$|(?=[.;]))(?: at all)?(?= *(?:$|[.;]))");
   static const Regex without(
-      R"(\b(build|make|stack|form|create|assemble|put together|erect|pile) (a|one|the) (tower|stack|pile|heap)((?: [^,.;]*?)?) without (?:using |including )?(the (?:red|blue|yellow|green) (?:block|one))\b)");
+      R"(\b(build|make|stack|form|create|assemble|put together|erect|pile) (a|one|the) (tower|stack|pile|heap)((?: [^,.;]*?)?) without (?:using |including )?(the (?:red|blue|yellow|green) (?:block|one))(?= *(?:$|[.;,]| and\b)))");
   static const Regex quantifier(
       R"(\b(?:(?:all|each|every|both)(?: of)?(?: the)?(?: other)? blocks?|the blocks)\b(?! (?:except|but|apart from|save|other than|besides|excluding)\b))");
   // Words of sets the semantic layer expands later: with one of them the block left out is not
@@ -259,7 +247,6 @@ std::string drop_fronted_relations_before_a_spot(std::string s) {
 
 std::string resolve_scene_phrases(std::string s, const TextWorld& world) {
   s = resolve_robot_sides(std::move(s), world);
-  s = resolve_introduced_objects(std::move(s));
   s = drop_purpose_clauses(std::move(s));
   s = resolve_taken_places(std::move(s), world);
   s = drop_fronted_relations_before_a_spot(std::move(s));
@@ -277,7 +264,7 @@ std::string resolve_implied_levels(std::string s) {
       "|the (?:(?:red|blue|yellow|green),? )+and (?:red|blue|yellow|green) blocks)" +
       " (?:over )?(?:to|on|onto) (the (?:" + kSpotAlternatives +
       ")(?: of the (?:living room table|table))?),? and (?:then )?(stack|pile) them(?: up)?(?: "
-      "there| on it| on top of each other| on one another)?\\b");
+      "there| on it| on top of each other| on one another)?(?=$|[.;,]| and\\b| then\\b)");
   std::smatch m;
   for (int guard = 0; guard < 2 && search(s, m, moved_then_stacked, {" them"}); ++guard)
     s = m.prefix().str() + m[3].str() + " " + m[1].str() + " on " + m[2].str() + m.suffix().str();
@@ -287,11 +274,48 @@ std::string resolve_implied_levels(std::string s) {
 /// What a list of objects that stay says after it ("can stay where they are", "remain in
 /// place"), to the end of its sentence.
 const std::string kStay =
-    "(?:stay|remain|can stay|can remain|should stay|should remain|must stay|must remain|are to "
+    "(?:stay|remain|can stay|can remain|may stay|may remain|should stay|should remain|must "
+    "stay|must remain|are to "
     "stay|are to remain|will stay|will remain|can both stay|are left|can be left|should be left|"
     "are to be left|stay put|remain put|can stay put|keep their places|keep their place|can keep "
     "their places)(?: where they are| in place| as they are| where they stand| unmoved| untouched| "
     "alone| in their places| where they were| in their current places)?(?= *(?:$|[.;]))";
+
+namespace {
+
+/// The text without the lists of objects that stay (`stay`'s matches, its group 1 kept); a list
+/// one of whose colours the rest of the text names again (an object it moves, or may) is marked
+/// ungrounded: not understood.
+std::string without_stays(std::string s, const Rewrite& stay) {
+  if (!contains_any(s, stay.needles)) return s;
+  static const Regex colour(R"(\b(?:red|blue|yellow|green)\b)");
+  std::smatch m;
+  std::size_t from = 0;
+  for (int guard = 0; guard < 4; ++guard) {
+    const std::string tail = s.substr(from);
+    if (!std::regex_search(tail, m, stay.pattern)) break;
+    const std::string before = s.substr(0, from) + m.prefix().str();
+    const std::string other = before + " " + m.suffix().str();
+    const std::string list = m.str().substr(static_cast<std::size_t>(m.length(1)));
+    // A colour the rest names as an object, not after a preposition (a landmark, a target).
+    const std::string kind = list.find("bowl") != std::string::npos ? "bowl" : "block";
+    bool moved = false;
+    for (RegexIterator it(list.begin(), list.end(), colour), e; it != e && !moved; ++it) {
+      const Regex named(
+          "(?:^|[^a-z])(?:(in|on|onto|into|to|of|beside|by|near|from|under|above|"
+          "below|over|inside|atop|with) )?(?:the )?" +
+          it->str() + " (?:" + kind + "|one)\\b");
+      for (RegexIterator n(other.begin(), other.end(), named), e2; n != e2 && !moved; ++n)
+        moved = !(*n)[1].matched;
+    }
+    const std::string with = m[1].str() + (moved ? ungrounded(list) : "");
+    s = before + with + m.suffix().str();
+    from = before.size() + with.size();
+  }
+  return s;
+}
+
+}  // namespace
 
 std::string resolve_kept_in_place(std::string s, const TextWorld& world) {
   if (!contains_any(s, {"stay", "remain", "left", "keep", "leave"})) return s;
@@ -314,7 +338,7 @@ std::string resolve_kept_in_place(std::string s, const TextWorld& world) {
             kObject + "(?: both| themselves)? " + kStay),
       "$1",
       {"stay", "remain", "left", "keep"}};
-  s = rewritten(s, stay);
+  s = without_stays(std::move(s), stay);
   // "the red and blue blocks stay where they are", "keep the blue and green blocks where they
   // are": the same for a list of colours.
   static const Rewrite colours_stay{
@@ -323,7 +347,7 @@ std::string resolve_kept_in_place(std::string s, const TextWorld& world) {
           kStay),
       "$1",
       {"stay", "remain", "left"}};
-  s = rewritten(s, colours_stay);
+  s = without_stays(std::move(s), colours_stay);
   static const Rewrite keep_colours{
       Regex(
           R"(,? ?(?:and )?(?:leave|keep) (?:both )?the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) (?:blocks|bowls) (?:where they are|in place|where they stand|as they are|as is|untouched|alone|unmoved|where they were|in their places)\b)"),

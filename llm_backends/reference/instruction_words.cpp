@@ -1331,14 +1331,23 @@ std::string resolve_introduced_stacks(std::string s) {
 /// "There is a block on the left side of the table. Carry it to S ...": a block introduced by its
 /// place to be referred to; the first "it" of the next sentence is the block on that place, and
 /// the introducing sentence says nothing else. Left as it is (not understood) without such an
-/// "it".
+/// "it", or with two objects named before it in that sentence ("put the blue block on S and the
+/// green block on it": "it" may be the blue block).
 std::string resolve_introduced_blocks(std::string s) {
-  if (s.find("there ") == std::string::npos) return s;
+  if (!contains_any(s, {"there ", "there's"})) return s;
   static const Regex introduced(
-      R"((^|[.;:] )there (?:is|stands|sits|lies) (?:a|one) (?:block|cube|object) (?:standing |sitting |lying )?((?:on|in|at) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the (?:living room table|kitchen counter|table|counter))?)[.;:] ([^.;]*?)\bit\b)");
+      R"((^|[.;:] )there(?: is|'s| stands| sits| lies) (?:a|one) (block|cube|object|bowl) (?:standing |sitting |lying )?((?:on|in|at) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the (?:living room table|kitchen counter|table|counter))?)(?: (?:now|at the moment|currently))?(?:[.;:]|,? and|,) ([^.;]*?)\bit\b)");
+  // With two objects named before the "it" ("put the blue block on S and the green block on
+  // it") the first may be what it refers to: left as it is.
+  static const Regex named_before(R"(\b(?:block|bowl|cube|one)s?\b)");
   std::smatch m;
   if (!std::regex_search(s, m, introduced)) return s;
-  return m.prefix().str() + m[1].str() + m[3].str() + "the block " + m[2].str() + m.suffix().str();
+  const std::string between = m[4].str();
+  if (std::distance(RegexIterator(between.begin(), between.end(), named_before), RegexIterator()) >=
+      2)
+    return s;
+  const std::string noun = m[2] == "bowl" ? "the bowl " : "the block ";
+  return m.prefix().str() + m[1].str() + m[4].str() + noun + m[3].str() + m.suffix().str();
 }
 
 /// "find the blue block and the yellow block. put the first of them on S and the second on T":
@@ -1537,12 +1546,15 @@ bool only_says_who_carries(const std::string& sentence) {
       "deliver",      "delivers",  "delivering",   "deliveries", "shuttle",   "shuttling",
       "transfer",     "transfers", "transferring", "transfering"};
   static const std::set<std::string> content_words{
-      "red",     "blue",   "yellow",   "green",   "bowl",   "bowls",   "corner", "corners",
-      "side",    "sides",  "middle",   "top",     "bottom", "left",    "right",  "centre",
-      "center",  "table",  "counter",  "shelf",   "put",    "place",   "set",    "stack",
-      "pile",    "build",  "arrange",  "swap",    "line",   "order",   "there",  "here",
-      "not",     "never",  "no",       "nothing", "none",   "without", "except", "instead",
-      "kitchen", "living", "handover", "tower"};
+      "red", "blue", "yellow", "green", "bowl", "bowls", "corner", "corners", "side", "sides",
+      "middle", "top", "bottom", "left", "right", "centre", "center", "table", "counter", "shelf",
+      "put", "place", "set", "stack", "pile", "build", "arrange", "swap", "line", "order", "there",
+      "here", "not", "never", "no", "nothing", "none", "without", "except", "instead", "kitchen",
+      "living", "handover", "tower",
+      // Objects said by a quantifier or a pronoun, and places said by "across", "over",
+      // "its own (room)": the sentence may ask for more than who carries.
+      "every", "all", "both", "others", "rest", "everything", "them", "it", "those", "these",
+      "across", "over", "own"};
   const auto tokens = tokens_of(sentence);
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     const std::string& t = tokens[i];

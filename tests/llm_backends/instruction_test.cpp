@@ -2380,5 +2380,72 @@ TEST(InstructionReading, ABlockLeftOutOfATowerOfAllTheBlocks) {
                   .starts_with("error:"));
 }
 
+TEST(InstructionReading, AListThatStaysNamingAnObjectTheTextMoves) {
+  // A listed object the text moves: a contradiction, not understood (was the move, the list
+  // dropped); one named only as a landmark or target stays.
+  EXPECT_TRUE(reading("Put the red block on the middle; the blue block and the red block can stay "
+                      "where they are.")
+                  .starts_with("error:"));
+  EXPECT_EQ(reading("Stack the yellow block on the red block; the red block and the blue block "
+                    "stay where they are."),
+            "yellow block -> red block\n");
+}
+
+TEST(InstructionReading, TheSpotAnObjectIsOnIsOfTheKindItsNounSays) {
+  // The green block stands on the bottom side: "the corner" it is on names no corner (was the
+  // bottom side, silently, for the widened verbs).
+  EXPECT_TRUE(reading("Put the red block on the corner that the green block started out on.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("Put the red block on the corner that the green block is sitting on.")
+                  .starts_with("error:"));
+  EXPECT_EQ(reading("Put the red block on the side that the green block started out on."),
+            "red block -> bottom side\n");
+}
+
+TEST(InstructionReading, ABlockIntroducedByItsPlaceIsNotAnItAfterAnotherObject) {
+  // "it" after another object named in its sentence may be that object: not understood (was
+  // the introduced block, silently).
+  EXPECT_TRUE(reading("There is a block on the left side. Put the blue block on the middle and the "
+                      "green block on it.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("There is a block on the left side. Put the blue block on the middle and "
+                      "stack the green block on it.")
+                  .starts_with("error:"));
+}
+
+TEST(InstructionReading, AnExclusionOrAStackOfThemThatSaysMoreAfterTheBlock) {
+  // "without using X as the base" is no tower without X (was read so, silently).
+  EXPECT_TRUE(reading("Build a tower on the middle without using the green block as the base.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(
+      reading("Build a tower on the middle without the green block on top.").starts_with("error:"));
+  // "move A, B and C to S and stack them on D": D is not moved to S (was moved there).
+  EXPECT_EQ(reading("Move the red block, the blue block and the green block to the middle and "
+                    "stack them on the yellow block.")
+                .find("yellow block -> middle"),
+            std::string::npos);
+}
+
+TEST(InstructionReading, ASentenceOfCarryingThatNamesObjectsIsNotDropped) {
+  // Objects said by a quantifier or a pronoun, or a target said by "across" or "its own room":
+  // the sentence asks for more than who carries (was dropped, silently).
+  EXPECT_NE(reading_in_areas("Put the red block on the middle of the kitchen counter. Mobile1 "
+                             "should carry every other block over to its own room as well."),
+            "red block -> kitchen counter, middle\n");
+  EXPECT_NE(reading_in_areas("Put the red block on the middle of the kitchen counter. A mobile "
+                             "robot should deliver it and the rest too."),
+            "red block -> kitchen counter, middle\n");
+}
+
+TEST(InstructionReading, APurposeClauseAboutAnotherObject) {
+  // The clause makes another object the base: not understood (was dropped, silently).
+  EXPECT_TRUE(reading("Put the green block on the middle, so that the red block can be the base of "
+                      "a tower.")
+                  .starts_with("error:"));
+  EXPECT_EQ(reading("Put the green block on the middle, so that the green block can be the base "
+                    "of a tower."),
+            "green block -> middle\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
