@@ -66,10 +66,12 @@ std::string resolve_robot_sides(std::string s, const TextWorld& world) {
   const std::string far = opposite_side(near);
   for (int guard = 0; guard < 4 && std::regex_search(s, m, apposition); ++guard) {
     const std::string said = m[3].matched ? near : far;
-    const std::string with =
-        said.empty() || said != m[1].str()
-            ? ungrounded(m.str())
-            : "the " + m[1].str() + " side" + m[2].str() + (m.str().back() == ',' ? "," : "");
+    // Where the world does not say where the arms stand (a planner's prompt gives no bases), the
+    // apposition is left as it is, as before.
+    if (said.empty()) break;
+    const std::string with = said != m[1].str() ? ungrounded(m.str())
+                                                : "the " + m[1].str() + " side" + m[2].str() +
+                                                      (m.str().back() == ',' ? "," : "");
     s = m.prefix().str() + with + m.suffix().str();
   }
   for (int guard = 0; guard < 4 && std::regex_search(s, m, place); ++guard) {

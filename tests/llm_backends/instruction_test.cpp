@@ -2447,5 +2447,24 @@ TEST(InstructionReading, APurposeClauseAboutAnotherObject) {
             "green block -> middle\n");
 }
 
+TEST(InstructionReading, AnAppositionByTheRobotsWhereTheArmsShareNoSide) {
+  // The arms stand at two sides: which side is theirs is not known, and the apposition is left
+  // as it was before its rule (was not understood).
+  const std::string text =
+      "Environment A.\nAreas:\n" + kTable +
+      "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
+      "1.10 m. It can grasp objects of any colour.\n- robot2: robot arm at the living room "
+      "table, base at (0.35, 0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
+      "Objects:\n" +
+      object("red block", "left side") + object("green block", "bottom side");
+  auto w = parse_world_text(text);
+  ASSERT_TRUE(w);
+  EXPECT_EQ(reading("Put the green block in the middle of the top side of the table, away from "
+                    "the robots, and the red block in the middle of the bottom side.",
+                    *w),
+            reading("Put the green block in the middle of the top side of the table, away from "
+                    "the robots, and the red block in the middle of the bottom side."));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
