@@ -79,13 +79,14 @@ std::string relation_of(const std::string& phrase) {
   return "opposite";
 }
 
-std::string spot_of_object(const std::string& text, std::size_t at, const std::string& object,
-                           const TextWorld& world) {
+std::string spot_put_in_text(const std::string& text, std::size_t at, const std::string& object,
+                             const TextWorld& world) {
   // "the blue block on S", also with a few words between that are not a clause's joiner ("the
-  // blue block goes on S", "move the blue block over to S").
+  // blue block goes on S", "move the blue block over to S") or an area ("on the table on S").
   static const Regex put_there(
       "\\bthe (" + kObjectAlternatives +
-      ")(?: (?!and\\b|then\\b|the\\b|it\\b|put\\b|place\\b)[a-z]+){0,3} (?:on|in|at|to) the (" +
+      ")(?: (?!and\\b|then\\b|the\\b|it\\b|put\\b|place\\b)[a-z]+){0,3}(?: (?:on|in|at|to) the "
+      "(?:living room table|kitchen counter|table|counter))? (?:on|in|at|to) the (" +
       kSpotAlternatives + ")\\b");
   // "the bowl" of a world with one bowl is that bowl.
   const bool the_bowl = object == only_bowl(world);
@@ -93,7 +94,12 @@ std::string spot_of_object(const std::string& text, std::size_t at, const std::s
   for (RegexIterator it(before.begin(), before.end(), put_there), e; it != e; ++it) {
     if ((*it)[1] == object || (the_bowl && (*it)[1] == "bowl")) spot = (*it)[2];
   }
-  if (!spot.empty()) return spot;
+  return spot;
+}
+
+std::string spot_of_object(const std::string& text, std::size_t at, const std::string& object,
+                           const TextWorld& world) {
+  if (std::string spot = spot_put_in_text(text, at, object, world); !spot.empty()) return spot;
   // Where it stands in the world; an object in a stack or a bowl is where the stack's base is.
   const TextObject* o = world.object(object);
   for (int depth = 0; o && o->location.kind == TextLocation::Kind::object && depth < 8; ++depth)
@@ -126,6 +132,19 @@ std::string occupant_of(const TextWorld& world, const std::string& area, const s
 std::string spot_in_world(const TextWorld& world, const std::string& object) {
   const TextObject* o = world.object(object);
   return o && o->location.kind == TextLocation::Kind::spot ? o->location.name : "";
+}
+
+std::string spot_phrase(const TextWorld& world, const std::string& object) {
+  const TextObject* o = world.object(object);
+  if (!o || o->location.kind != TextLocation::Kind::spot) return "";
+  std::string phrase = "the " + o->location.name;
+  // Its area only where another area has a spot of that name.
+  const bool shared = std::any_of(world.areas.begin(), world.areas.end(), [&](const TextArea& a) {
+    return a.name != o->location.area &&
+           std::find(a.spots.begin(), a.spots.end(), o->location.name) != a.spots.end();
+  });
+  if (shared && !o->location.area.empty()) phrase += " of the " + o->location.area;
+  return phrase;
 }
 
 bool names_spot(const std::string& text, const std::string& spot) {
@@ -278,17 +297,23 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
     s = m.prefix().str() + "the " + spot_at(x, y) + m.suffix().str();
   }
   // The spot an object is on: "the corner the yellow block is on", "the side that the blue block
-  // stands on" (where it is in the world).
+  // stands on", "the spot the red block started out on" (where it is in the world, in its area).
   static const Regex spot_object_is_on(
-      "\\bthe (?:corner|side|spot|place|position|square) (?:that |which )?the (" +
+      "\\bthe (corner|side|spot|place|position|square) (?:that |which )?the (" +
       kObjectAlternatives +
-      R"() (?:is|was|stands|stood|sits|sat|lies|lay|rests)(?: currently| now)? (?:on|in|at)\b)");
-  while (search(
-      s, m, spot_object_is_on,
-      {" is ", " was ", " stands ", " stood ", " sits ", " sat ", " lies ", " lay ", " rests "})) {
-    const std::string spot = spot_in_world(world, m[1] == "bowl" ? only_bowl(world) : m[1].str());
-    if (!grid_of(spot)) break;
-    s = m.prefix().str() + "the " + spot + m.suffix().str();
+      R"() (?:is|was|stands|stood|sits|sat|lies|lay|rests|(?:is|was) (?:sitting|standing|lying|resting)|started(?: out| off)?|began|used to be|first stood)(?: currently| now| originally| at first| at the start)? (?:on|in|at)(?: now| currently| at the moment| right now)?\b)");
+  while (search(s, m, spot_object_is_on,
+                {" is ", " was ", " stands ", " stood ", " sits ", " sat ", " lies ", " lay ",
+                 " rests ", " started ", " began ", " used to be ", " first stood "})) {
+    const std::string object = m[2] == "bowl" ? only_bowl(world) : m[2].str();
+    const auto grid = grid_of(spot_in_world(world, object));
+    if (!grid) break;
+    // "the corner that X is on" with X on a side names no spot: not understood.
+    if (!is_kind(m[1], *grid)) {
+      s = m.prefix().str() + ungrounded(m.str()) + m.suffix().str();
+      break;
+    }
+    s = m.prefix().str() + spot_phrase(world, object) + m.suffix().str();
   }
   // A free place said on its own ("put the red block on the empty side", "an unoccupied
   // corner"): a spot of that kind where nothing stands now, the object's own spot included

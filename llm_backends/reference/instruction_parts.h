@@ -124,6 +124,11 @@ std::optional<std::string> related_spot(const std::string& head, const std::stri
 /// counterclockwise.
 std::string relation_of(const std::string& phrase);
 
+/// The spot the text before `at` puts an object on ("the blue block on S", "the blue block goes
+/// on S"), or empty.
+std::string spot_put_in_text(const std::string& text, std::size_t at, const std::string& object,
+                             const TextWorld& world);
+
 /// Where an object is meant to be: the spot the text before `at` puts it on, else its spot in
 /// the world (an object in a stack or a bowl: that of the stack's base); empty when neither is
 /// known.
@@ -138,6 +143,10 @@ std::string occupant_of(const TextWorld& world, const std::string& area, const s
 
 /// The spot the object stands on in the world, or empty.
 std::string spot_in_world(const TextWorld& world, const std::string& object);
+/// The spot an object stands on as a phrase ("the middle"), with its area where another area of
+/// the world has a spot of that name ("the middle of the living room table"); empty when it
+/// stands on no spot.
+std::string spot_phrase(const TextWorld& world, const std::string& object);
 
 /// True when the text names the spot as a whole word.
 bool names_spot(const std::string& text, const std::string& spot);
@@ -182,6 +191,26 @@ std::string resolve_ones(const std::string& text, const TextWorld& world);
 /// Relational descriptions of places and sets rewritten to what they denote in the world:
 /// relative places, bowls by place, exceptions and quantifiers, swaps, "where X is now", ....
 std::string resolve_places(std::string s, const TextWorld& world);
+
+// --- The scene around an order (instruction_scene.cpp) ---
+
+/// Phrases read before the semantic layer: places said by where the robots stand ("the edge
+/// nearest the robots"), a block introduced by its place ("there is a block on S. Move it ..."),
+/// purpose clauses that restate a tower, "take over the corner that X is sitting on", blocks left
+/// out of a tower ("the green block is not part of it", "a tower without the green block"), a
+/// fronted relation before the spot that says where ("next to the bowl, on the top side, ..."), an
+/// order said in a sentence of its own, and the level between of a stack of three whose bottom and
+/// top are said. What cannot be grounded is marked ungrounded.
+std::string resolve_scene_phrases(std::string s, const TextWorld& world);
+
+/// After the semantic layer: "move A, B and C to S and stack them there" as a stack of them on
+/// S (was read as C under A, a cycle).
+std::string resolve_implied_levels(std::string s);
+
+/// After the semantic layer: lists of objects that stay where they are ("the yellow block and
+/// the green block can stay where they are", "the bowls themselves stay where they are"), which
+/// add nothing to the goal.
+std::string resolve_kept_in_place(std::string s, const TextWorld& world);
 
 // --- The clause grammar's pieces (instruction_clauses.cpp) ---
 

@@ -554,9 +554,11 @@ class UniqueBest {
 
 /// The one block whose stack stands on the spot of the grid that `score` rates highest; empty
 /// when two blocks share the best score, or a block stands off the grid or on another area
-/// (then their places cannot be compared).
+/// (then their places cannot be compared). `grid_only`: blocks off the grid (on a shelf) are left
+/// out instead.
 std::string block_by_grid_score(const TextWorld& world,
-                                const std::function<int(const GridSpot&)>& score) {
+                                const std::function<int(const GridSpot&)>& score,
+                                bool grid_only = false) {
   std::string area;
   UniqueBest best;
   for (const auto& o : world.objects) {
@@ -568,6 +570,7 @@ std::string block_by_grid_score(const TextWorld& world,
     const auto g = base && base->location.kind == TextLocation::Kind::spot
                        ? grid_of(base->location.name)
                        : std::nullopt;
+    if (!g && grid_only) continue;
     if (!g || (!area.empty() && base->location.area != area)) return "";
     area = base->location.area;
     best.offer(score(*g), o.name);
@@ -699,6 +702,66 @@ std::string resolve_related_objects(std::string s, const TextWorld& world, bool 
   return s;
 }
 
+/// The colours of the blocks a stack's clause names that its list of levels does not: `before` is
+/// the text up to the list, `after` the rest of its sentence; the blocks are those named after
+/// the clause's last verb of stacking ("stack the red, green and blue blocks on S"), or, when
+/// that verb takes "them", those named before it in its sentence ("move A, B and C to S and
+/// stack them there"); "all the blocks" are the world's. A block named again after the list
+/// ("..., and the blue one on top of them") is left to what says it there. Empty when a listed
+/// colour is not among them, or the clause names no block; nullopt when they are said with an
+/// exception not yet read ("every block but the red one").
+std::optional<std::vector<std::string>> unlisted_levels(const std::string& before,
+                                                        const std::string& after,
+                                                        const std::vector<std::string>& listed,
+                                                        const TextWorld& world) {
+  static const Regex stacking(R"(\b(?:stack|pile|heap|tower|build)[a-z]*\b)");
+  static const Regex colour_word(
+      R"(\b(red|blue|yellow|green)\b(?= (?:block|bowl|one)s?\b|,| and\b| or\b))");
+  const auto boundary = before.find_last_of(".;:");
+  const std::string sentence = before.substr(boundary == std::string::npos ? 0 : boundary + 1);
+  std::size_t verb = std::string::npos, verb_end = 0;
+  for (RegexIterator it(sentence.begin(), sentence.end(), stacking), e; it != e; ++it) {
+    verb = static_cast<std::size_t>(it->position(0));
+    verb_end = verb + static_cast<std::size_t>(it->length(0));
+  }
+  if (verb == std::string::npos) return std::vector<std::string>{};
+  std::string named = sentence.substr(verb_end);
+  static const Regex takes_them(R"(^ (?:them|those|these|all of them|them all)\b)");
+  if (has(named, takes_them)) named = sentence.substr(0, verb);
+  // The stack's clause ends at the next clause joiner: a block a later clause places ("..., and
+  // the blue block on the top side") has a place of its own.
+  static const Regex joiner(R"((?:, and|, then| and then|, while|, but)\b)");
+  if (std::smatch j; std::regex_search(named, j, joiner))
+    named = named.substr(0, static_cast<std::size_t>(j.position(0)));
+  std::vector<std::string> colours;
+  static const Regex quantified(
+      R"(\b(?:all|every|each|both)\b(?: (?:the|of|of the|four|three|two))* blocks?\b)");
+  static const Regex exception(
+      R"(\b(?:except|but|apart from|save|other than|besides|excluding|not including|aside from|other)\b)");
+  if (has(named, quantified)) {
+    if (has(named, exception)) return std::nullopt;
+    for (const auto& c : kColours) {
+      if (world.object(c + " block")) colours.push_back(c);
+    }
+  }
+  for (RegexIterator it(named.begin(), named.end(), colour_word), e; it != e; ++it) {
+    if (std::find(colours.begin(), colours.end(), (*it)[1].str()) == colours.end())
+      colours.push_back((*it)[1]);
+  }
+  for (const auto& c : listed) {
+    if (std::find(colours.begin(), colours.end(), c) == colours.end())
+      return std::vector<std::string>{};
+  }
+  const std::string rest = after.substr(0, after.find_first_of(".;"));
+  std::vector<std::string> extra;
+  for (const auto& c : colours) {
+    const auto again = rest.find(c);
+    if (std::find(listed.begin(), listed.end(), c) == listed.end() && again == std::string::npos)
+      extra.push_back(c);
+  }
+  return extra;
+}
+
 /// The levels of a tower said as a list in any order, each with its level ("...: the blue block
 /// on top, the red block beneath it, and the yellow block at the very bottom", "with the green
 /// block at the top, the blue block in between and the red block at the bottom", "with the blue
@@ -706,8 +769,11 @@ std::string resolve_related_objects(std::string s, const TextWorld& world, bool 
 /// green is lowest, blue is above green and red is above blue", "red below, blue above"), and
 /// "from green at the base up through yellow and red to blue at the top": rewritten to "in the
 /// order of x, y, z" (bottom to top) when one order of the levels fits every level word; left as
-/// it is otherwise.
-std::string resolve_level_lists(std::string s) {
+/// it is otherwise. The blocks the stack's clause names besides the listed ones are levels too
+/// (unlisted_levels); when several orders fit them the list is not understood. Until
+/// `quantifiers_read` a list whose stack's blocks a quantifier with an exception names is left
+/// for later.
+std::string resolve_level_lists(std::string s, const TextWorld& world, bool quantifiers_read) {
   if (!contains_any(s, {"stack", "tower", "pile", "heap", "column"})) return s;
   std::smatch m;
   static const std::string colour = R"((?:the )?(?:red|blue|yellow|green)(?: block| one)?)";
@@ -756,7 +822,8 @@ std::string resolve_level_lists(std::string s) {
       const bool up =
           word.find("top") != std::string::npos || word.find("above") != std::string::npos ||
           word.find("over") != std::string::npos || word.find("upper") != std::string::npos ||
-          word.find("high") != std::string::npos || word.find(" on ") == 0;
+          word.find("high") != std::string::npos ||
+          (word.find(" on ") == 0 && word.find("bottom") == std::string::npos);
       const bool middle =
           word.find("between") != std::string::npos || word.find("middle") != std::string::npos;
       levels += middle ? 'M' : relative ? (up ? 'u' : 'd') : up ? 'T' : 'B';
@@ -778,29 +845,38 @@ std::string resolve_level_lists(std::string s) {
       refs[i] = static_cast<int>(at - colours.begin());
     }
     if (!grounded) break;  // a level said against a block the list does not name
+    // The blocks the stack's clause names besides the listed ones ("stack the red, green and
+    // blue blocks ... with blue at the bottom and red at the top", "... and stack them there"):
+    // levels too, each at a level the list leaves free.
+    const auto unlisted = unlisted_levels(m.prefix().str(), m.suffix().str(), colours, world);
+    if (!unlisted && !quantifiers_read) break;  // read once the quantifier names the blocks
+    const std::vector<std::string> extra = unlisted.value_or(std::vector<std::string>{});
+    const int all = n + static_cast<int>(extra.size());
     // After a bare comma the levels are the stack's own only when they are more than its ends
     // ("..., blue at the bottom and yellow at the top" may leave a block between them).
     const bool bare_comma = m[1].str() == ", ";
-    if (bare_comma && n < 3 && levels.find_first_of("Mud") == std::string::npos) break;
-    std::vector<int> order(colours.size());
+    if (extra.empty() && bare_comma && n < 3 && levels.find_first_of("Mud") == std::string::npos)
+      break;
+    std::vector<int> order(static_cast<std::size_t>(all));
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
     std::vector<int> found;
     int fits = 0;
     do {
-      // order[k] is the item at level k (0 = bottom); height[i] the level of item i.
+      // order[k] is the item at level k (0 = bottom); height[i] the level of item i (the
+      // unlisted blocks are the items from n on).
       std::vector<int> height(order.size());
-      for (int k = 0; k < n; ++k) height[order[k]] = k;
+      for (int k = 0; k < all; ++k) height[order[k]] = k;
       bool ok = true;
       for (int i = 0; i < n && ok; ++i) {
         switch (levels[i]) {
           case 'T':
-            ok = height[i] == n - 1;
+            ok = height[i] == all - 1;
             break;
           case 'B':
             ok = height[i] == 0;
             break;
           case 'M':
-            ok = height[i] != 0 && height[i] != n - 1;
+            ok = height[i] != 0 && height[i] != all - 1;
             break;
           case 'u':
             ok = refs[i] >= 0 && height[i] == height[refs[i]] + 1;
@@ -815,9 +891,18 @@ std::string resolve_level_lists(std::string s) {
         found = order;
       }
     } while (std::next_permutation(order.begin(), order.end()));
+    if (fits != 1 && !extra.empty()) {
+      // The named blocks fit several stacks: which is not said.
+      s = m.prefix().str() + m[1].str() + ungrounded(m[2].str()) + m.suffix().str();
+      break;
+    }
     if (fits != 1) break;  // left as it is
     std::string spelled;
-    for (std::size_t k = 0; k < found.size(); ++k) spelled += (k ? ", " : "") + colours[found[k]];
+    for (std::size_t k = 0; k < found.size(); ++k) {
+      const auto item = static_cast<std::size_t>(found[k]);
+      spelled +=
+          (k ? ", " : "") + (item < colours.size() ? colours[item] : extra[item - colours.size()]);
+    }
     // An object said after the levels with a place of its own ("...: red below, blue above, and
     // the green block on the left side") is a placement of its own, not another level; its own
     // first place phrase must be that place ("the blue one on them in the middle" is a level).
@@ -932,6 +1017,78 @@ std::string resolve_objects_by_area(std::string s, const TextWorld& world) {
 /// (the world's one stack: its top after "on" or "onto", its base as a landmark: "opposite the
 /// stack"). A phrase that cannot be grounded (nothing stands there, two areas hold something
 /// there, no stack or several) is marked ungrounded: not understood.
+/// "the block on the top left corner", "whatever is in the middle", "the block that is on S now":
+/// the object standing there (the top of its stack), or the object the text put there before
+/// (not one it then sends back, nor one said "now" and sent on elsewhere); not grounded when
+/// nothing is there.
+std::string resolve_objects_on_spots(std::string s, const TextWorld& world) {
+  std::smatch m;
+  static const std::string where =
+      R"((?: (?:that|which))?(?: (?:sits|stands|is|lies|rests|sitting|standing|lying|resting|is sitting|is standing|now|currently|was|used to be|was sitting|was standing|was lying|had been|is still|still|originally|started|started out|starts|starts out|began))? (?:on|in|at) the ()" +
+      kSpotAlternatives + R"()\b(?: now| currently| at the moment| right now| at present)?)";
+  static const Regex on_spot(
+      R"(\b(?:(?:the|whichever|whatever) (?:top )?(?:block|cube|object|one|thing|stack|tower|pile|heap)(?: of blocks)?|whatever|what))" +
+      where);
+  std::size_t from = 0;
+  for (int guard = 0; guard < 8; ++guard) {
+    const std::string tail = s.substr(from);
+    if (!std::regex_search(tail, m, on_spot)) break;
+    std::string rest = m.suffix().str();
+    std::string top = top_at_spot(world, m[1], rest);
+    // "the one on the left side" after the text puts a bowl (block) there: that object, when
+    // the head does not say otherwise; what stands there now otherwise.
+    const std::string said = m.str();
+    const std::string head_kind = said.find("block") != std::string::npos ? "block" : "";
+    // Past forms ("the block that was in the middle") name what stood there when the
+    // instruction was given.
+    static const Regex past(R"(\b(?:was|used to be|had been|originally|started|began)\b)");
+    if ((said.starts_with("the one ") || said.starts_with("the block ")) &&
+        !std::regex_search(said, past)) {
+      static const Regex placed(
+          "\\bthe ((?:red|blue|yellow|green) (block|bowl)) (?:on|in|at|to) the (" +
+          kSpotAlternatives + ")\\b");
+      const std::string before = s.substr(0, from) + m.prefix().str();
+      std::string named;
+      std::size_t named_end = 0;
+      for (RegexIterator it(before.begin(), before.end(), placed), e; it != e; ++it) {
+        if ((*it)[3] == m[1].str() && (head_kind.empty() || (*it)[2] == head_kind)) {
+          named = (*it)[1];
+          named_end = static_cast<std::size_t>(it->position(0) + it->length(0));
+        }
+      }
+      // A block the text moved there from a spot this clause sends it back to is not meant ("move
+      // the block on S to T, and the block on T to S": a swap): what stands there now is.
+      const TextObject* moved = named.empty() ? nullptr : world.object(named);
+      static const Regex sent_to(R"(^ (?:on|in|at|to|into|onto) the ([a-z ]+?)(?=$|[.;,]| and\b))");
+      std::smatch to;
+      const bool back = moved && head_kind == "block" && !top.empty() &&
+                        moved->location.kind == TextLocation::Kind::spot &&
+                        std::regex_search(rest, to, sent_to) && to[1] == moved->location.name;
+      // "the block that is there now" sent on elsewhere by its clause, after the text put another
+      // there ("move A to S, and put the block that is there now on T"): what stands there in
+      // the world is meant, not A taken on again.
+      static const Regex now_said(R"(\b(?:now|currently|at the moment|right now|at present)\b)");
+      // Without "now" which of the two is meant is not said: not grounded (was the block the text
+      // put there, taken on again). Only in the sentence of the placement and with a block there
+      // in the world; otherwise the block the text put there, as before.
+      const bool same_sentence =
+          before.find_first_of(".;", named_end) == std::string::npos && !top.empty();
+      const bool sent_on = moved && !back && same_sentence && top != named &&
+                           std::regex_search(rest, to, sent_to) && to[1] != m[1].str();
+      if (sent_on &&
+          ((!head_kind.empty() && !top.ends_with(" " + head_kind)) || !has(said, now_said)))
+        top.clear();
+      if (!named.empty() && !back && !sent_on && rest.size() == m.suffix().str().size())
+        top = named;
+    }
+    const std::string with = top.empty() ? ungrounded(m.str()) : "the " + top;
+    const std::string before = s.substr(0, from) + m.prefix().str();
+    s = before + with + rest;
+    from = before.size() + with.size();
+  }
+  return s;
+}
+
 std::string resolve_stacks(std::string s, const TextWorld& world) {
   if (!contains_any(s, {"the block ",   "the cube ",   "the object ",  "the one ",   "the thing ",
                         "whichever ",   "whatever ",   "what ",        "stack",      "tower",
@@ -965,15 +1122,20 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
   // "the leftmost block" (the lexical pass makes it "the left block"), "the block farthest to
   // the right": the one block whose stack stands in the outermost column; "the block nearest
   // (to) the top left corner": the one whose stack stands nearest that spot of the grid.
+  // "... on the table" counts the blocks on the table's grid only (a block on the shelf is not
+  // on it).
   static const Regex extreme_block(
-      R"(\bthe (?:(left|right) (?:block|cube)|(?:block|cube|one)(?: that is| which is)? (?:farthest|furthest|most) (?:to the )?(left|right)(?: side)?)\b)");
+      R"(\bthe (?:(left|right) (?:block|cube)|(?:block|cube|one)(?: that is| which is)? (?:farthest|furthest|most) (?:to the )?(left|right)(?: side)?)\b( (?:on|of) the (?:living room table|table)\b)?)");
+  bool on_table = false;
   for (int guard = 0; guard < 4 && search(s, m, extreme_block,
                                           {"left block", "right block", "left cube", "right cube",
                                            "left", "right"});
        ++guard) {
     const int sign = (m[1].matched ? m[1].str() : m[2].str()) == "left" ? -1 : 1;
-    const std::string best =
-        block_by_grid_score(world, [sign](const GridSpot& g) { return sign * g.x; });
+    // A later one ("..., and stack it on the rightmost one") is of the same blocks.
+    on_table = on_table || m[3].matched;
+    const std::string best = block_by_grid_score(
+        world, [sign](const GridSpot& g) { return sign * g.x; }, on_table);
     s = m.prefix().str() + (best.empty() ? ungrounded(m.str()) : "the " + best) + m.suffix().str();
   }
   static const Regex nearest_block(
@@ -1107,51 +1269,7 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
     s = m.prefix().str() + (above.size() == 1 ? "the " + above.front() : ungrounded(m.str())) +
         m.suffix().str();
   }
-  static const std::string where =
-      R"((?: (?:that|which))?(?: (?:sits|stands|is|lies|rests|sitting|standing|lying|resting|is sitting|is standing|now|currently|was|used to be|was sitting|was standing|was lying|had been|is still|still|originally|started|started out|starts|starts out|began))? (?:on|in|at) the ()" +
-      kSpotAlternatives + R"()\b)";
-  static const Regex on_spot(
-      R"(\b(?:(?:the|whichever|whatever) (?:top )?(?:block|cube|object|one|thing|stack|tower|pile|heap)(?: of blocks)?|whatever|what))" +
-      where);
-  std::size_t from = 0;
-  for (int guard = 0; guard < 8; ++guard) {
-    const std::string tail = s.substr(from);
-    if (!std::regex_search(tail, m, on_spot)) break;
-    std::string rest = m.suffix().str();
-    std::string top = top_at_spot(world, m[1], rest);
-    // "the one on the left side" after the text puts a bowl (block) there: that object, when
-    // the head does not say otherwise; what stands there now otherwise.
-    const std::string said = m.str();
-    const std::string head_kind = said.find("block") != std::string::npos ? "block" : "";
-    // Past forms ("the block that was in the middle") name what stood there when the
-    // instruction was given.
-    static const Regex past(R"(\b(?:was|used to be|had been|originally|started|began)\b)");
-    if ((said.starts_with("the one ") || said.starts_with("the block ")) &&
-        !std::regex_search(said, past)) {
-      static const Regex placed(
-          "\\bthe ((?:red|blue|yellow|green) (block|bowl)) (?:on|in|at|to) the (" +
-          kSpotAlternatives + ")\\b");
-      const std::string before = s.substr(0, from) + m.prefix().str();
-      std::string named;
-      for (RegexIterator it(before.begin(), before.end(), placed), e; it != e; ++it) {
-        if ((*it)[3] == m[1].str() && (head_kind.empty() || (*it)[2] == head_kind))
-          named = (*it)[1];
-      }
-      // A block the text moved there from a spot this clause sends it back to is not meant ("move
-      // the block on S to T, and the block on T to S": a swap): what stands there now is.
-      const TextObject* moved = named.empty() ? nullptr : world.object(named);
-      static const Regex sent_to(R"(^ (?:on|in|at|to|into|onto) the ([a-z ]+?)(?=$|[.;,]| and\b))");
-      std::smatch to;
-      const bool back = moved && head_kind == "block" && !top.empty() &&
-                        moved->location.kind == TextLocation::Kind::spot &&
-                        std::regex_search(rest, to, sent_to) && to[1] == moved->location.name;
-      if (!named.empty() && !back && rest.size() == m.suffix().str().size()) top = named;
-    }
-    const std::string with = top.empty() ? ungrounded(m.str()) : "the " + top;
-    const std::string before = s.substr(0, from) + m.prefix().str();
-    s = before + with + rest;
-    from = before.size() + with.size();
-  }
+  s = resolve_objects_on_spots(s, world);
   // "the top block of / off the red block": the top of the red block's stack.
   static const Regex top_block(
       R"(\bthe (?:top|uppermost|highest) (?:block|cube|one|object) (?:of|from|off|on) the ((?:red|blue|yellow|green) (?:block|bowl))\b)");
@@ -1664,7 +1782,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "stack $1 $2",
       {"the other", "another"}};
   s = rewritten(s, one_on_the_other);
-  s = resolve_level_lists(s);
+  s = resolve_level_lists(s, world, false);
   // "line up three blocks along the left edge, from top to bottom: red, then green, then blue":
   // the three spots along that side of the grid, in the order said.
   static const Regex along_an_edge(
@@ -1867,17 +1985,20 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       for (const auto& o : world.objects)
         if (o.name.ends_with(" bowl")) named = named == "bowl" ? o.name : "";
     }
-    const TextObject* o = world.object(named);
-    std::string place =
-        o && o->location.kind == TextLocation::Kind::spot ? "the " + o->location.name : "its place";
+    std::string place = spot_phrase(world, named);
+    if (place.empty()) place = "its place";
     s = m.prefix().str() + place + m.suffix().str();
   }
   s = resolve_object_references(s, world);
+  // "the block that is there (now)": "there" is its spot only once the pronouns are read.
+  const bool there = s.find(" there") != std::string::npos;
   s = resolve_spot_pronouns(s, world, true);
+  if (there) s = resolve_objects_on_spots(s, world);
   s = resolve_choices(s, world);
   s = resolve_moves(s, world);
   s = resolve_relative_places(s, world);
   s = resolve_spot_pronouns(s, world, false);
+  if (there) s = resolve_objects_on_spots(s, world);
   s = resolve_related_objects(s, world, false);
   // A fronted place the relative places above have just named ("in the corner across from X,
   // place A on B").
@@ -1890,8 +2011,8 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     if (!a || !b || a->location.kind != TextLocation::Kind::spot ||
         b->location.kind != TextLocation::Kind::spot)
       break;
-    s = m.prefix().str() + "put the " + m[1].str() + " on the " + b->location.name + " and the " +
-        m[2].str() + " on the " + a->location.name + m.suffix().str();
+    s = m.prefix().str() + "put the " + m[1].str() + " on " + spot_phrase(world, b->name) +
+        " and the " + m[2].str() + " on " + spot_phrase(world, a->name) + m.suffix().str();
   }
   // "whichever of them ends up in the middle" (after a swap or placements): the object the text
   // puts there.
@@ -1986,6 +2107,8 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       R"(\b(?:all|each|every one|both) (?:the |four |of the |of )*blocks\b|\b(?:every|each) (?:single )?block\b(?! (?:of|that|which)\b)|\bevery(?:thing| object| one of them)\b|\bthe blocks\b(?= (?:in|on) (?:the|it)\b))");
   if (contains_any(s, {"all", "each", "every", "both", "the blocks"}))
     s = std::regex_replace(s, all_blocks, blocks_except(world, {}));
+  // Levels of a stack whose blocks a quantifier named, now that they are the world's blocks.
+  s = resolve_level_lists(s, world, true);
   // "leave the red block where it is": nothing to do for it.
   // ", and leave the other two blocks where they are": nothing to do for them.
   static const Rewrite leave_others{
@@ -2071,6 +2194,49 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       {"clockwise"}};
   s = rewritten(s, around_from);
   s = rewritten(s, from);
+  // "the red block directly above it on the top side", after the text put "it" on a spot: a
+  // relation upwards or downwards with a spot after it is said in the plane of the table seen
+  // from above; the spot is the place when it lies in that direction from the landmark's spot,
+  // in its column ("above" the landmark's own spot: on the landmark); in any other direction the
+  // phrase is not understood (was a stack, the landmark on the object, silently). A landmark the
+  // text names and puts nowhere is stacked on: "the yellow block over the green block on the
+  // middle" is the yellow block on the green block, there (was upside down).
+  static const Regex relation_then_spot(
+      "\\b(the (?:" + kObjectAlternatives +
+      "))(,? (?:directly |right |just |immediately |straight )?(above|over|below|under|beneath|"
+      "underneath) (it|the (?:" +
+      kObjectAlternatives + ")),? )((?:on|in|at|onto) the (" + kSpotAlternatives + ")\\b)");
+  static const Regex stacking_verb(R"(\b(?:stack|pile|heap|build|tower)\b[^.;,]*$)");
+  {
+    std::string out;
+    std::string rest = s;
+    while (search(rest, m, relation_then_spot,
+                  {" above ", " over ", " below ", " under ", " beneath ", " underneath "})) {
+      const std::string before = out + m.prefix().str();
+      const std::string landmark =
+          m[4] == "it" ? latest_object(before, world) : m[4].str().substr(4);
+      const std::string said =
+          landmark.empty() ? "" : spot_put_in_text(before, before.size(), landmark, world);
+      const bool up = m[3] == "above" || m[3] == "over";
+      std::string with = m.str();
+      if (!said.empty() && !has(before, stacking_verb)) {
+        const auto from = grid_of(said);
+        const auto to = grid_of(m[6]);
+        const int dy = up ? 1 : -1;
+        if (from && to && to->x == from->x && (to->y - from->y) * dy > 0)
+          with = m[1].str() + " " + m[5].str();
+        else if (from && to && to->x == from->x && to->y == from->y && up)
+          with = m[1].str() + " on " + m[4].str() + " " + m[5].str();
+        else
+          with = m[1].str() + " " + ungrounded(trimmed(m[2].str()) + " " + m[5].str());
+      } else if (up && said.empty() && m[4] != "it" && world.object(landmark)) {
+        with = m[1].str() + " on " + m[4].str() + " " + m[5].str();
+      }
+      out += m.prefix().str() + with;
+      rest = m.suffix().str();
+    }
+    s = out + rest;
+  }
   // A place said again after a comma ("directly to its right, on the top side of the table",
   // once the relation is read; "on the top side, where the bowl was" once that is read as the
   // same spot): the same place once.
