@@ -23,6 +23,35 @@ bool has(const std::vector<std::string>& list, const std::string& item) {
   return std::find(list.begin(), list.end(), item) != list.end();
 }
 
+/// The built-in planners and the reference model without a cache: what a calibration runs.
+struct CalibrationComponents {
+  CalibrationComponents() {
+    register_planners(registry);
+    llm::register_reference_backend(backends);
+  }
+  CalibrationComponents(const CalibrationComponents&) = delete;
+  CalibrationComponents& operator=(const CalibrationComponents&) = delete;
+
+  PlannerRegistry registry;
+  llm::LanguageModelRegistry backends;
+  RunComponents components{registry, {}, [this](const llm::BackendSpec& spec, const fs::path&) {
+                             return std::make_unique<llm::CachedLanguageModel>(
+                                 backends.create(spec), nullptr, llm::CacheMode::off);
+                           }};
+};
+
+/// A small fit of LiP-LLM's G3 cells on `misread` (one evaluation's run takes about a second).
+CalibrationPlan small_plan(const fs::path& work_dir) {
+  CalibrationPlan plan;
+  plan.start.model = "test-model";
+  plan.planners = {"lip-llm"};
+  plan.channels = {"misread"};
+  plan.groups = {"G3"};
+  plan.jobs = 2;
+  plan.work_dir = work_dir;
+  return plan;
+}
+
 TEST(Calibration, ChannelsFollowTheActsThePlannersAskFor) {
   const auto lip = channels_asked_by({"lip-llm"});
   EXPECT_TRUE(has(lip, "score_temperature"));
@@ -94,26 +123,14 @@ TEST(Calibration, ItsScenarioCatalogHoldsExperimentOneOnly) {
 TEST(Calibration, FitsTablesTwoAndThreeOnlyAndRecordsResidualsAndTrace) {
   const fs::path dir = fs::path(::testing::TempDir()) / ("calibration_" + std::to_string(getpid()));
   fs::remove_all(dir);
-  PlannerRegistry registry;
-  register_planners(registry);
-  llm::LanguageModelRegistry backends;
-  llm::register_reference_backend(backends);
-  RunComponents components{registry, {}, [&](const llm::BackendSpec& spec, const fs::path&) {
-                             return std::make_unique<llm::CachedLanguageModel>(
-                                 backends.create(spec), nullptr, llm::CacheMode::off);
-                           }};
-  CalibrationPlan plan;
-  plan.start.model = "test-model";
+  const CalibrationComponents built_in;
+  const RunComponents& components = built_in.components;
+  CalibrationPlan plan = small_plan(dir);
   plan.start.noise.misread = 0.3;
   plan.start.noise.name_copy = 0.7;  // not fitted: kept
-  plan.planners = {"lip-llm"};
-  plan.channels = {"misread"};
-  plan.groups = {"G3"};
   plan.max_evaluations = 2;
   plan.repeats = 1;
   plan.seed = 5;
-  plan.jobs = 2;
-  plan.work_dir = dir;
   std::atomic<bool> stop{false};
   std::ostringstream log;
   const CalibrationResult result = calibrate(plan, components, stop, log);
@@ -142,26 +159,14 @@ TEST(Calibration, ChecksTheFittedRatesOnASeedTheFitDidNotSee) {
   const fs::path dir =
       fs::path(::testing::TempDir()) / ("calibration_check_" + std::to_string(getpid()));
   fs::remove_all(dir);
-  PlannerRegistry registry;
-  register_planners(registry);
-  llm::LanguageModelRegistry backends;
-  llm::register_reference_backend(backends);
-  RunComponents components{registry, {}, [&](const llm::BackendSpec& spec, const fs::path&) {
-                             return std::make_unique<llm::CachedLanguageModel>(
-                                 backends.create(spec), nullptr, llm::CacheMode::off);
-                           }};
-  CalibrationPlan plan;
-  plan.start.model = "test-model";
+  const CalibrationComponents built_in;
+  const RunComponents& components = built_in.components;
+  CalibrationPlan plan = small_plan(dir);
   plan.start.noise.misread = 0.5;
-  plan.planners = {"lip-llm"};
-  plan.channels = {"misread"};
-  plan.groups = {"G3"};
   plan.max_evaluations = 1;
   plan.repeats = 2;
   plan.seed = 5;
   plan.check_seed = 6;
-  plan.jobs = 2;
-  plan.work_dir = dir;
   std::atomic<bool> stop{false};
   std::ostringstream log;
   const CalibrationResult fitted = calibrate(plan, components, stop, log);
