@@ -177,8 +177,7 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const RunComponents& co
     std::vector<CellResidual> cells;
     nlohmann::json tables;
   };
-  auto score = [&](llm::ReferenceNoise noise, std::uint64_t seed) {
-    noise.seed = seed;
+  auto score = [&](const llm::ReferenceNoise& noise, std::uint64_t seed) {
     run.models.default_model = spec_of(noise, seed, plan.start.latency);
     RunOutcome outcome;
     {

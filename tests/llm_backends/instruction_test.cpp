@@ -24,6 +24,18 @@ std::string object(const std::string& name, const std::string& spot) {
          ". Reachable by robot1, robot2; graspable by robot1, robot2.\n";
 }
 
+/// The text of Environment B's table and shelf with one arm (robot1) and one mobile robot, and
+/// the objects of the given object lines.
+std::string environment_b_text(const std::string& objects) {
+  return "Environment B.\nAreas:\n" + kTable +
+         "- shelf (in the living room). Spots: shelf left (handover), shelf middle (handover).\n"
+         "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
+         "1.10 m. It can grasp objects of any colour.\n- mobile1: mobile robot at the living room "
+         "table, carries up to 2 objects, carrying nothing. It moves objects between areas' "
+         "handover spots.\nObjects:\n" +
+         objects;
+}
+
 /// Environment A (two arms) with the objects of the given object lines.
 TextWorld environment_a(const std::string& objects) {
   const std::string text =
@@ -749,16 +761,10 @@ TEST(InstructionReading, ReferencesToWhatTheTextPutsSomewhere) {
 }
 
 TEST(SymbolicPlan, ABowlOnAShelfNoArmReachesComesToTheTableAndOffItsHandoverBeforeItIsFilled) {
-  const std::string text =
-      "Environment B.\nAreas:\n" + kTable +
-      "- shelf (in the living room). Spots: shelf left (handover), shelf middle (handover).\n"
-      "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
-      "1.10 m. It can grasp objects of any colour.\n- mobile1: mobile robot at the living room "
-      "table, carries up to 2 objects, carrying nothing. It moves objects between areas' handover "
-      "spots.\nObjects:\n" +
+  const std::string text = environment_b_text(
       object("red block", "bottom right corner") +
       "- blue block: on shelf, shelf left. No arm can reach it; a mobile robot must bring it.\n"
-      "- red bowl: on shelf, shelf middle. No arm can reach it; a mobile robot must bring it.\n";
+      "- red bowl: on shelf, shelf middle. No arm can reach it; a mobile robot must bring it.\n");
   auto w = parse_world_text(text);
   ASSERT_TRUE(w) << w.error().message;
   Lexicon lexicon;
@@ -2017,15 +2023,9 @@ TEST(InstructionReading, ABlockIntroducedByItsPlaceAndThenReferredTo) {
 TEST(InstructionReading, TheRightmostBlockOnTheTableWithABlockOnTheShelf) {
   // "... on the table": the blocks of the table's grid (was not understood while a block stood
   // on the shelf).
-  const std::string text =
-      "Environment B.\nAreas:\n" + kTable +
-      "- shelf (in the living room). Spots: shelf left (handover), shelf middle (handover).\n"
-      "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
-      "1.10 m. It can grasp objects of any colour.\n- mobile1: mobile robot at the living room "
-      "table, carries up to 2 objects, carrying nothing. It moves objects between areas' handover "
-      "spots.\nObjects:\n" +
+  const std::string text = environment_b_text(
       object("red block", "top left corner") + object("yellow block", "right side") +
-      "- blue block: on shelf, shelf left. No arm can reach it; a mobile robot must bring it.\n";
+      "- blue block: on shelf, shelf left. No arm can reach it; a mobile robot must bring it.\n");
   auto w = parse_world_text(text);
   ASSERT_TRUE(w) << w.error().message;
   EXPECT_EQ(reading("Take the rightmost block on the table and put it on the middle.", *w),
