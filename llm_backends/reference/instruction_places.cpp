@@ -1457,6 +1457,67 @@ std::string unfronted_places(const std::string& s) {
   return std::regex_replace(s, fronted, "$1$5 $6 $2 the $3$4");
 }
 
+/// The spot of a landmark phrase of a relation ("it", "that", "the red block", "the bowl": the
+/// latest object of that kind named before `at`, else the world's only one), as
+/// referenced_spot finds it; empty when it is not known.
+std::string landmark_spot(const std::string& text, std::size_t at, const std::string& phrase,
+                          const TextWorld& world) {
+  std::string ref = phrase.starts_with("the ") ? phrase.substr(4) : phrase;
+  if (ref == "block" || ref == "bowl") {
+    const Regex kind("\\b(?:red|blue|yellow|green) " + ref + "\\b");
+    const std::string before = text.substr(0, at);
+    std::string latest;
+    for (RegexIterator it(before.begin(), before.end(), kind), e; it != e; ++it) latest = it->str();
+    if (latest.empty() && ref == "block") return "";
+    if (!latest.empty()) ref = latest;
+  }
+  // "the yellow block next to it": "it" is not the object the relation places.
+  if (ref == "it" || ref == "that") {
+    static const Regex placed("\\bthe (?:" + kObjectAlternatives +
+                              ")(?: (?!and\\b|then\\b|the\\b)[a-z]+){0,2} $");
+    std::smatch m;
+    const std::string before = text.substr(0, at);
+    if (std::regex_search(before, m, placed))
+      return referenced_spot(m.prefix().str(), static_cast<std::size_t>(m.position(0)), ref, world);
+  }
+  return referenced_spot(text, at, ref, world);
+}
+
+/// "next to it on the top side", "beside the red block on the left side": the spot says where,
+/// and the relation must agree with it: the spot one step along a row or column from the
+/// landmark's spot (where the text puts it, else where it stands); else, or where that spot is
+/// not known, the phrase is not understood (was the spot, whatever the landmark). "next to them"
+/// is dropped as before (`rewrite`), and so is a relation before something other than a spot of
+/// the grid.
+std::string beside_landmark_then_spot(const std::string& text, const TextWorld& world,
+                                      const Rewrite& rewrite) {
+  if (!contains_any(text, rewrite.needles)) return text;
+  static const Regex spot_after("^the (" + kSpotAlternatives + ")\\b");
+  static const Regex landmark_of(R"(^\S+(?: to)? (it|them|that|the [a-z ]+?),? (?:on|at|in) $)");
+  std::string out;
+  std::string rest = text;
+  std::smatch m;
+  while (std::regex_search(rest, m, rewrite.pattern)) {
+    const std::string before = out + m.prefix().str();
+    const std::string after = m.suffix().str();
+    std::smatch spot, landmark;
+    std::string with = m[1].str() + " ";
+    const std::string said = m.str();
+    if (std::regex_search(after, spot, spot_after) &&
+        std::regex_match(said, landmark, landmark_of) && landmark[1] != "them") {
+      const auto from =
+          grid_of(landmark_spot(before + said + after, before.size(), landmark[1].str(), world));
+      const auto to = grid_of(spot[1].str());
+      if (!from || !to || std::abs(from->x - to->x) + std::abs(from->y - to->y) != 1)
+        with = ungrounded(said + spot.str());
+    }
+    out = before + with;
+    rest =
+        with.starts_with("\x01") ? after.substr(static_cast<std::size_t>(spot.length(0))) : after;
+  }
+  return out + rest;
+}
+
 }  // namespace
 
 /// Relational descriptions of places and sets, rewritten to what they denote.
@@ -2145,7 +2206,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "$1",
       {"stay", "remain", "left"}};
   s = rewritten(s, stays);
-  s = rewritten(s, beside_it);
+  s = beside_landmark_then_spot(s, world, beside_it);
   // "put the green block next to the blue block" with no spot after it: a spot one step from
   // the landmark along a row or column, the model's choice among them (chosen_spot).
   static const Regex next_to_object(

@@ -233,14 +233,20 @@ std::string resolve_left_out_blocks(std::string s, const TextWorld& world) {
 }
 
 /// "Next to the bowl, on the top side, build ...": a fronted relation followed by the spot that
-/// says where; the spot alone (was not understood).
-std::string drop_fronted_relations_before_a_spot(std::string s) {
+/// says where, put after the order's object ("build ... next to the bowl on the top side"), where
+/// the semantic layer checks that the spot neighbours the landmark (was the spot alone, the
+/// relation dropped unchecked). Without an order's verb after the spot it is left as it is (not
+/// understood).
+std::string unfront_relations_before_a_spot(std::string s) {
   if (!contains_any(s, {"next to", "beside", "alongside", "near", "by "})) return s;
+  static const std::string verbs = "put|place|set|drop|stack|build|make|pile|erect|assemble";
   static const Rewrite fronted{
-      Regex("(^|[.;] )(?:right |just )?(?:next to|beside|alongside|near|by) (?:it|" + kObject +
-            "|the bowl), ((?:on|in|at) the (?:" + kSpotAlternatives +
-            ")(?: of the (?:living room table|table))?), "),
-      "$1$2, ",
+      Regex("(^|[.;] )(?:right |just )?((?:next to|beside|alongside|near|by) (?:it|" + kObject +
+            "|the bowl)),? ((?:on|in|at) the (?:" + kSpotAlternatives +
+            ")(?: of the (?:living room table|table))?),? (" + verbs +
+            ") ([^.;,]+?)(?=$|[.;,]| (?:and |and then |then )?(?:" + verbs +
+            "|move)\\b| with | so that | such that )"),
+      "$1$4 $5 $2 $3",
       {"next to", "beside", "alongside", "near", "by "}};
   return rewritten(s, fronted);
 }
@@ -251,7 +257,7 @@ std::string resolve_scene_phrases(std::string s, const TextWorld& world) {
   s = resolve_robot_sides(std::move(s), world);
   s = drop_purpose_clauses(std::move(s));
   s = resolve_taken_places(std::move(s), world);
-  s = drop_fronted_relations_before_a_spot(std::move(s));
+  s = unfront_relations_before_a_spot(std::move(s));
   return resolve_left_out_blocks(std::move(s), world);
 }
 

@@ -2141,11 +2141,12 @@ TEST(InstructionReading, AnOrderSaidInASentenceOfItsOwn) {
 }
 
 TEST(InstructionReading, AFrontedRelationBeforeTheSpotThatSaysWhere) {
-  // "next to X, on S, ...": S (was not understood).
-  EXPECT_EQ(reading("Next to the red block, on the top side, put the green block."),
-            "green block -> top side\n");
-  EXPECT_EQ(reading("Beside it, on the middle, set the yellow block down."),
-            "yellow block -> middle\n");
+  // "next to X, on S, ...": S, where it neighbours X (was not understood).
+  EXPECT_EQ(reading("Next to the red block, on the top left corner, put the green block."),
+            "green block -> top left corner\n");
+  EXPECT_EQ(reading("Put the red block on the left side. Beside it, on the middle, set the yellow "
+                    "block down."),
+            "red block -> left side\nyellow block -> middle\n");
 }
 
 TEST(InstructionReading, ASentenceThatOnlySaysWhichRobotCarries) {
@@ -2464,6 +2465,32 @@ TEST(InstructionReading, AnAppositionByTheRobotsWhereTheArmsShareNoSide) {
                     *w),
             reading("Put the green block in the middle of the top side of the table, away from "
                     "the robots, and the red block in the middle of the bottom side."));
+}
+
+TEST(InstructionReading, ARelationSaidWithItsSpotMustAgreeWithIt) {
+  // "beside X, on S", "A beside X on S", "A on S, beside X": S where it lies one step along a
+  // row or column from X's spot (where the text puts X, else where X is); elsewhere, or where X
+  // is not placed, not understood (was S, the relation dropped unchecked).
+  EXPECT_EQ(reading("Beside the blue block, on the top right corner, put the yellow block."),
+            "yellow block -> top right corner\n");
+  EXPECT_TRUE(reading("Beside the blue block, on the top left corner, put the yellow block.")
+                  .starts_with("error:"));
+  EXPECT_EQ(reading("Set the red block on the middle and the yellow block alongside it on the "
+                    "bottom side."),
+            "red block -> middle\nyellow block -> bottom side\n");
+  EXPECT_TRUE(reading("Set the red block on the middle and the yellow block alongside it on the "
+                      "bottom right corner.")
+                  .starts_with("error:"));
+  EXPECT_EQ(reading("Put the yellow block on the bottom left corner, next to the green block."),
+            "yellow block -> bottom left corner\n");
+  EXPECT_TRUE(reading("Put the yellow block on the bottom left corner, next to the blue block.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("Put the yellow block on the top side, next to it.").starts_with("error:"));
+  // The spot of the landmark where the text has put it: the blue block goes to the top right
+  // corner first.
+  EXPECT_EQ(reading("Move the blue block to the top right corner, then put the red block on the "
+                    "top side, beside it."),
+            "blue block -> top right corner\nred block -> top side\n");
 }
 
 }  // namespace
