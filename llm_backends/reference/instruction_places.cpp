@@ -2291,7 +2291,16 @@ std::string resolve_places(std::string s, const TextWorld& world) {
         else
           with = m[1].str() + " " + ungrounded(trimmed(m[2].str()) + " " + m[5].str());
       } else if (up && said.empty() && m[4] != "it" && world.object(landmark)) {
-        with = m[1].str() + " on " + m[4].str() + " " + m[5].str();
+        // Where the landmark stands below the spot in the plane of the table ("the red block
+        // above the blue block on the top side", the blue block on the bottom side), the plane's
+        // sense fits as well as the stack's: which is meant is not said (after a verb of
+        // stacking, the stack).
+        const auto from = grid_of(spot_of_object("", 0, landmark, world));
+        const auto to = grid_of(m[6]);
+        const bool plane =
+            from && to && to->x == from->x && to->y > from->y && !has(before, stacking_verb);
+        with = plane ? m[1].str() + " " + ungrounded(trimmed(m[2].str()) + " " + m[5].str())
+                     : m[1].str() + " on " + m[4].str() + " " + m[5].str();
       }
       out += m.prefix().str() + with;
       rest = m.suffix().str();

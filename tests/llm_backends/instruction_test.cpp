@@ -2493,5 +2493,20 @@ TEST(InstructionReading, ARelationSaidWithItsSpotMustAgreeWithIt) {
             "blue block -> top right corner\nred block -> top side\n");
 }
 
+TEST(InstructionReading, AboveALandmarkTheTextDoesNotPlaceWithASpotAfterIt) {
+  // The green block stands on the bottom side, below the middle in the table's plane: "over the
+  // green block on the middle" may be the middle (the plane) or a stack there (not understood;
+  // was the green block carried to the middle, silently).
+  EXPECT_TRUE(
+      reading("Set the yellow block over the green block on the middle.").starts_with("error:"));
+  // The landmark on that spot already, a spot off its column, or a verb of stacking: the stack.
+  EXPECT_EQ(reading("Set the yellow block over the green block on the bottom side."),
+            "yellow block -> green block\ngreen block -> bottom side\n");
+  EXPECT_EQ(reading("Set the yellow block over the green block on the left side."),
+            "yellow block -> green block\ngreen block -> left side\n");
+  EXPECT_EQ(reading("Pile the yellow block above the green block on the middle."),
+            "green block -> middle\nyellow block -> green block\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
