@@ -762,6 +762,48 @@ std::optional<std::vector<std::string>> unlisted_levels(const std::string& befor
   return extra;
 }
 
+/// A placement of its own coordinated with a stack whose levels are said ("stack the red block on
+/// the green block on S, and the blue block on T, with green at the bottom and red at the top";
+/// "stack the red and green blocks on S, with green at the bottom, and the blue block on T"):
+/// said as a sentence of its own after the levels, which are the stack's (were read as the levels
+/// of one stack of all three blocks on T, or on S). Only where the levels name the stack's blocks
+/// alone and the placed block is neither a level nor in the stack's clause.
+std::string placements_beside_levels(std::string s) {
+  if (!contains_any(s, {" with ", ", "})) return s;
+  // A clause of stacking that ends with its place.
+  static const std::string stack_clause =
+      "((?:^|[.;] )(?:stack|pile|heap|build|make|put together|erect|assemble)\\b[^.;]*? "
+      "(?:on|in|at|onto) the (?:" +
+      kSpotAlternatives + "|(?:(?:red|blue|yellow|green) )?(?:block|bowl))(?: of the [a-z ]+?)?)";
+  static const std::string placed =
+      "((?:,? and |, )(the (red|blue|yellow|green) (?:block|one)) (?:on|in|at|onto) the (?:" +
+      kSpotAlternatives + "|(?:(?:red|blue|yellow|green) )?bowl)(?: of the [a-z ]+?)?)";
+  static const std::string levels =
+      R"(((?:,? with |, )[^.;]*?\b(?:bottom|base|top|lowest|highest|first|last|underneath|beneath|under|below|above)\b[^.;]*?))";
+  // The placement before the levels, or after them.
+  static const Regex before_levels(stack_clause + placed + levels + "(?=$|[.;])");
+  static const Regex after_levels(stack_clause + levels + placed + "(?=$|[.;])");
+  static const Regex colour(R"(\b(?:red|blue|yellow|green)\b)");
+  std::smatch m;
+  for (int form = 0; form < 2; ++form) {
+    const Regex& pattern = form == 0 ? before_levels : after_levels;
+    if (!std::regex_search(s, m, pattern)) continue;
+    const std::string clause = m[1].str();
+    const std::string said = form == 0 ? m[5].str() : m[2].str();
+    const std::string own = form == 0 ? m[3].str() : m[4].str();
+    const std::string which = form == 0 ? m[4].str() : m[5].str();
+    const std::string placement = form == 0 ? m[2].str() : m[3].str();
+    bool levels_of_the_stack = has(said, colour);
+    for (RegexIterator it(said.begin(), said.end(), colour), e; it != e; ++it)
+      levels_of_the_stack = levels_of_the_stack && has(clause, Regex("\\b" + it->str() + "\\b"));
+    const Regex placed_colour("\\b" + which + "\\b");
+    if (!levels_of_the_stack || has(clause, placed_colour) || has(said, placed_colour)) continue;
+    const auto joiner = placement.find(own);
+    s = m.prefix().str() + clause + said + "; " + placement.substr(joiner) + m.suffix().str();
+  }
+  return s;
+}
+
 /// The levels of a tower said as a list in any order, each with its level ("...: the blue block
 /// on top, the red block beneath it, and the yellow block at the very bottom", "with the green
 /// block at the top, the blue block in between and the red block at the bottom", "with the blue
@@ -775,6 +817,7 @@ std::optional<std::vector<std::string>> unlisted_levels(const std::string& befor
 /// for later.
 std::string resolve_level_lists(std::string s, const TextWorld& world, bool quantifiers_read) {
   if (!contains_any(s, {"stack", "tower", "pile", "heap", "column"})) return s;
+  s = placements_beside_levels(std::move(s));
   std::smatch m;
   static const std::string colour = R"((?:the )?(?:red|blue|yellow|green)(?: block| one)?)";
   // "green is lowest", "the yellow one should be above the green one".

@@ -2508,5 +2508,26 @@ TEST(InstructionReading, AboveALandmarkTheTextDoesNotPlaceWithASpotAfterIt) {
             "green block -> middle\nyellow block -> green block\n");
 }
 
+TEST(InstructionReading, LevelsOfAStackBesideAPlacementOfItsOwn) {
+  // The levels name the stack's blocks: they are the stack's, and the block placed on its own
+  // goes where it is said, before the levels or after them (was one stack of all three blocks on
+  // that block's place, silently).
+  EXPECT_EQ(reading("Pile the yellow block on the blue block on the top right corner, and the red "
+                    "block on the bottom left corner, with the blue one at the bottom and the "
+                    "yellow one at the top."),
+            "blue block -> top right corner\nyellow block -> blue block\nred block -> bottom left "
+            "corner\n");
+  EXPECT_EQ(
+      reading("Build a tower of the yellow and blue blocks on the top right corner, with blue "
+              "lowest, and the red block on the bottom left corner."),
+      "blue block -> top right corner\nyellow block -> blue block\nred block -> bottom left "
+      "corner\n");
+  // A list of the stack's own blocks before the levels is no placement of its own.
+  EXPECT_EQ(reading("Stack the blue block, the yellow block and the red block on the top right "
+                    "corner, with blue at the bottom and red at the top."),
+            "blue block -> top right corner\nyellow block -> blue block\nred block -> yellow "
+            "block\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
