@@ -207,6 +207,12 @@ std::string resolve_scene_phrases(std::string s, const TextWorld& world);
 /// S (was read as C under A, a cycle).
 std::string resolve_implied_levels(std::string s);
 
+/// The text without the matches of a rewrite of objects that stay where they are ("leave the red
+/// and blue blocks where they are"; the match's group 1 kept); a match one of whose colours the
+/// rest of the text names as an object, not after a preposition (an object it moves, or may), is
+/// marked ungrounded: not understood.
+std::string without_stays(std::string s, const Rewrite& stay);
+
 /// After the semantic layer: lists of objects that stay where they are ("the yellow block and
 /// the green block can stay where they are", "the bowls themselves stay where they are"), which
 /// add nothing to the goal.

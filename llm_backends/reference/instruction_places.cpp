@@ -2223,17 +2223,17 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   s = rewritten(s, leave_others);
   static const Rewrite leave{
       Regex(
-          R"(,? ?(?:and )?(?:leave|keep) the (?:red|blue|yellow|green) (?:block|bowl) (?:where it is|in place|where it stands|as it is|as is|untouched|alone|be|unmoved|where it was)\b)"),
+          R"(()(?:,? ?(?:and )?)(?:leave|keep) the (?:red|blue|yellow|green) (?:block|bowl) (?:where it is|in place|where it stands|as it is|as is|untouched|alone|be|unmoved|where it was)\b)"),
       "",
       {"leave", "keep"}};
   // "leave the blue block and the yellow block where they are" (also what "the other two
   // blocks" above became): nothing to do for them.
   static const Rewrite leave_list{
       Regex(
-          R"(,? ?(?:and )?(?:leave|keep) (?:both )?(?:the (?:red|blue|yellow|green) (?:block|bowl)(?:,| and|, and) )+the (?:red|blue|yellow|green) (?:block|bowl) (?:where they are|in place|where they stand|as they are|as is|untouched|alone|unmoved|where they were|in their places)\b)"),
+          R"(()(?:,? ?(?:and )?)(?:leave|keep) (?:both )?(?:the (?:red|blue|yellow|green) (?:block|bowl)(?:,| and|, and) )+the (?:red|blue|yellow|green) (?:block|bowl) (?:where they are|in place|where they stand|as they are|as is|untouched|alone|unmoved|where they were|in their places)\b)"),
       "",
       {"leave", "keep"}};
-  s = rewritten(s, leave_list);
+  s = without_stays(s, leave_list);
   // "next to it on the top side", "beside the red block on the left side": the spot says where
   // (an area or a room does not: "next to the green block on the counter").
   static const Rewrite beside_it{
@@ -2241,14 +2241,14 @@ std::string resolve_places(std::string s, const TextWorld& world) {
           R"(\b(?:beside|next to|alongside|adjacent to|close to|near|by) (?:it|them|that|the (?:(?:red|blue|yellow|green) )?(?:block|bowl)),? (on|at|in) (?!the (?:living room table|kitchen counter|living room|kitchen|table|counter)\b(?!'s| table\b| counter\b)))"),
       "$1 ",
       {"beside", "next to", "alongside", "adjacent", "close to", "near", "by "}};
-  s = rewritten(s, leave);
+  s = without_stays(s, leave);
   // "the blue block stays where it is": nothing to do for it.
   static const Rewrite stays{
       Regex(
           R"((^|[.;:] |,? (?:and |while |but )?)the (?:red|blue|yellow|green) (?:block|bowl) (?:stays|remains|should stay|should remain|must stay|must remain|is to stay|is to remain|will stay|can stay|is left|should be left|must be left|is to be left|stays put|remains put)(?: where it is| in place| as it is| where it stands| unmoved| untouched| alone| in its place| where it was)?(?= *(?:$|[.;])))"),
       "$1",
       {"stay", "remain", "left"}};
-  s = rewritten(s, stays);
+  s = without_stays(s, stays);
   s = beside_landmark_then_spot(s, world, beside_it);
   // "put the green block next to the blue block" with no spot after it: a spot one step from
   // the landmark along a row or column, the model's choice among them (chosen_spot).

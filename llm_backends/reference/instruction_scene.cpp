@@ -289,11 +289,6 @@ const std::string kStay =
     "their places)(?: where they are| in place| as they are| where they stand| unmoved| untouched| "
     "alone| in their places| where they were| in their current places)?(?= *(?:$|[.;]))";
 
-namespace {
-
-/// The text without the lists of objects that stay (`stay`'s matches, its group 1 kept); a list
-/// one of whose colours the rest of the text names again (an object it moves, or may) is marked
-/// ungrounded: not understood.
 std::string without_stays(std::string s, const Rewrite& stay) {
   if (!contains_any(s, stay.needles)) return s;
   static const Regex colour(R"(\b(?:red|blue|yellow|green)\b)");
@@ -310,20 +305,21 @@ std::string without_stays(std::string s, const Rewrite& stay) {
     bool moved = false;
     for (RegexIterator it(list.begin(), list.end(), colour), e; it != e && !moved; ++it) {
       const Regex named(
-          "(?:^|[^a-z])(?:(in|on|onto|into|to|of|beside|by|near|from|under|above|"
+          "(?:^|[^a-z])(?:(in|on|onto|into|to|of|off|beside|by|near|from|under|above|"
           "below|over|inside|atop|with) )?(?:the )?" +
           it->str() + " (?:" + kind + "|one)\\b");
       for (RegexIterator n(other.begin(), other.end(), named), e2; n != e2 && !moved; ++n)
         moved = !(*n)[1].matched;
     }
-    const std::string with = m[1].str() + (moved ? ungrounded(list) : "");
+    // The words of the phrase, without the joiner before it (", and leave ...").
+    const std::string words = list.substr(std::min(list.size(), list.find_first_not_of(", ")));
+    const std::string with =
+        m[1].str() + (moved ? ungrounded(words.starts_with("and ") ? words.substr(4) : words) : "");
     s = before + with + m.suffix().str();
     from = before.size() + with.size();
   }
   return s;
 }
-
-}  // namespace
 
 std::string resolve_kept_in_place(std::string s, const TextWorld& world) {
   if (!contains_any(s, {"stay", "remain", "left", "keep", "leave"})) return s;
@@ -358,10 +354,10 @@ std::string resolve_kept_in_place(std::string s, const TextWorld& world) {
   s = without_stays(std::move(s), colours_stay);
   static const Rewrite keep_colours{
       Regex(
-          R"(,? ?(?:and )?(?:leave|keep) (?:both )?the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) (?:blocks|bowls) (?:where they are|in place|where they stand|as they are|as is|untouched|alone|unmoved|where they were|in their places)\b)"),
+          R"(()(?:,? ?(?:and )?)(?:leave|keep) (?:both )?the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) (?:blocks|bowls) (?:where they are|in place|where they stand|as they are|as is|untouched|alone|unmoved|where they were|in their places)\b)"),
       "",
       {"leave", "keep"}};
-  return rewritten(s, keep_colours);
+  return without_stays(std::move(s), keep_colours);
 }
 
 }  // namespace lipbench::llm::reference::reading

@@ -2529,5 +2529,24 @@ TEST(InstructionReading, LevelsOfAStackBesideAPlacementOfItsOwn) {
             "block\n");
 }
 
+TEST(InstructionReading, ObjectsLeftWhereTheyAreThatTheTextMoves) {
+  // "leave/keep ... where they are", "X remains where it is" of an object the text also moves:
+  // not understood (was the move, the stay dropped silently).
+  EXPECT_TRUE(reading("Set the yellow block on the bottom left corner, but keep the yellow and "
+                      "green blocks where they are.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("Slide the green block to the middle and leave the green block alone.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("The green block remains where it is; carry the green block to the top left "
+                      "corner.")
+                  .starts_with("error:"));
+  // The others stay, or the object that stays is a landmark: nothing to do for them.
+  EXPECT_EQ(reading("Set the yellow block on the bottom left corner, but keep the red and green "
+                    "blocks where they are."),
+            "yellow block -> bottom left corner\n");
+  EXPECT_EQ(reading("Leave the blue block where it is and set the red block on the blue block."),
+            "red block -> blue block\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
