@@ -35,6 +35,7 @@ SETS = {
     "dev-blind-8": {"experiments": ["dev", "dev-c"], "suites": {"DN", "DCN"}},
     "dev-blind-9": {"experiments": ["dev", "dev-c"], "suites": {"DP", "DCP"}},
     "dev-blind-10": {"experiments": ["dev", "dev-c"], "suites": {"DS", "DCS"}},
+    "dev-blind-11": {"experiments": ["dev", "dev-c"], "suites": {"DA", "DCA"}},
 }
 
 
