@@ -2233,6 +2233,19 @@ std::string resolve_places(std::string s, const TextWorld& world) {
           R"(()(?:,? ?(?:and )?)(?:leave|keep) (?:both )?(?:the (?:red|blue|yellow|green) (?:block|bowl)(?:,| and|, and) )+the (?:red|blue|yellow|green) (?:block|bowl) (?:where they are|in place|where they stand|as they are|as is|untouched|alone|unmoved|where they were|in their places)\b)"),
       "",
       {"leave", "keep"}};
+  // "leave both bowls where they are", "keep the bowls in place": the world's bowls (not
+  // understood in a world of fewer than two).
+  static const Regex leave_bowls(
+      R"(\b(leave|keep) (?:both |all )?(?:the )?(?:two |three )?bowls(?: themselves)?(?= (?:where they are|in place|where they stand|as they are|as is|untouched|alone|unmoved|where they were|in their places)\b))");
+  if (search(s, m, leave_bowls, {"bowls"})) {
+    std::vector<std::string> bowls;
+    for (const auto& o : world.objects) {
+      if (o.name.ends_with(" bowl")) bowls.push_back(o.name.substr(0, o.name.size() - 5));
+    }
+    s = m.prefix().str() + m[1].str() + " " +
+        (bowls.size() >= 2 ? spelled_list(bowls, "bowl") : ungrounded("the bowls")) +
+        m.suffix().str();
+  }
   s = without_stays(s, leave_list);
   // "next to it on the top side", "beside the red block on the left side": the spot says where
   // (an area or a room does not: "next to the green block on the counter").
@@ -2242,10 +2255,12 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "$1 ",
       {"beside", "next to", "alongside", "adjacent", "close to", "near", "by "}};
   s = without_stays(s, leave);
-  // "the blue block stays where it is": nothing to do for it.
+  // "the blue block stays where it is", also before the next clause (", and the yellow block
+  // goes ..."; was read as the blue block going where the next clause puts the yellow one):
+  // nothing to do for it.
   static const Rewrite stays{
       Regex(
-          R"((^|[.;:] |,? (?:and |while |but )?)the (?:red|blue|yellow|green) (?:block|bowl) (?:stays|remains|should stay|should remain|must stay|must remain|is to stay|is to remain|will stay|can stay|is left|should be left|must be left|is to be left|stays put|remains put)(?: where it is| in place| as it is| where it stands| unmoved| untouched| alone| in its place| where it was)?(?= *(?:$|[.;])))"),
+          R"((^|[.;:] |,? (?:and |while |but )?)the (?:red|blue|yellow|green) (?:block|bowl) (?:stays|remains|should stay|should remain|must stay|must remain|is to stay|is to remain|will stay|can stay|is left|should be left|must be left|is to be left|stays put|remains put|is staying|is remaining|is staying put|is fine where it is|is fine as it is)(?: where it is| in place| as it is| where it stands| unmoved| untouched| alone| in its place| where it was)?(?:(?= *(?:$|[.;]))|,? (?:and then|and|but|while|then) (?=[a-z])))"),
       "$1",
       {"stay", "remain", "left"}};
   s = without_stays(s, stays);

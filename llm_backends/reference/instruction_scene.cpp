@@ -280,14 +280,19 @@ std::string resolve_implied_levels(std::string s) {
 }
 
 /// What a list of objects that stay says after it ("can stay where they are", "remain in
-/// place"), to the end of its sentence.
-const std::string kStay =
+/// place"): kStayWords to the end of its sentence or to the joiner of the next clause, which it
+/// takes (", and the yellow block goes ...": was read as the list going where that clause puts
+/// it). "the bowls can stay, but move the blue bowl ..." is an exception, not a list that stays.
+const std::string kStayWords =
     "(?:stay|remain|can stay|can remain|may stay|may remain|should stay|should remain|must "
     "stay|must remain|are to "
     "stay|are to remain|will stay|will remain|can both stay|are left|can be left|should be left|"
     "are to be left|stay put|remain put|can stay put|keep their places|keep their place|can keep "
-    "their places)(?: where they are| in place| as they are| where they stand| unmoved| untouched| "
-    "alone| in their places| where they were| in their current places)?(?= *(?:$|[.;]))";
+    "their places|are staying|are remaining|are fine where they are|are fine as they are)(?: where "
+    "they are| in place| as they are| where they stand| unmoved| untouched| "
+    "alone| in their places| where they were| in their current places)?";
+const std::string kStay =
+    kStayWords + "(?:(?= *(?:$|[.;]))|,? (?:and then|and|but|while|then) (?=[a-z]))";
 
 std::string without_stays(std::string s, const Rewrite& stay) {
   if (!contains_any(s, stay.needles)) return s;
@@ -311,8 +316,10 @@ std::string without_stays(std::string s, const Rewrite& stay) {
       for (RegexIterator n(other.begin(), other.end(), named), e2; n != e2 && !moved; ++n)
         moved = !(*n)[1].matched;
     }
-    // The words of the phrase, without the joiner before it (", and leave ...").
-    const std::string words = list.substr(std::min(list.size(), list.find_first_not_of(", ")));
+    // The words of the phrase, without the joiners around it (", and leave ...", "..., and ").
+    static const Regex joiner_after(R"(,? (?:and then|and|but|while|then) $)");
+    const std::string words = std::regex_replace(
+        list.substr(std::min(list.size(), list.find_first_not_of(", "))), joiner_after, "");
     const std::string with =
         m[1].str() + (moved ? ungrounded(words.starts_with("and ") ? words.substr(4) : words) : "");
     s = before + with + m.suffix().str();
@@ -331,8 +338,8 @@ std::string resolve_kept_in_place(std::string s, const TextWorld& world) {
     }
     // Only where a whole stay phrase follows ("the bowls can stay, but move ..." is left as it is).
     static const Regex the_bowls(
-        R"(\b(?:both |all )?the (?:two |three )?bowls(?: themselves)?(?=(?: both| all)? )" + kStay +
-        ")");
+        R"(\b(?:both |all )?the (?:two |three )?bowls(?: themselves)?(?=(?: both| all)? )" +
+        kStayWords + "(?= *(?:$|[.;])|,? (?:and then|and|while|then) ))");
     s = std::regex_replace(
         s, the_bowls, bowls.size() >= 2 ? spelled_list(bowls, "bowl") : ungrounded("the bowls"));
   }

@@ -141,6 +141,11 @@ const std::vector<Rewrite>& place_words() {
            {"other than", "apart from", "besides", "except", "but not", "different from"}},
           // Contractions of "is" in relative clauses: "the block that's on the left side".
           {Regex(R"(\b(that|which|what|whatever|whichever|it|one)'s\b)"), "$1 is", {"'s"}},
+          // "the blue block's staying where it is": "is" after an object (not a possessive).
+          {Regex(
+               R"(\b(block|bowl|cube)'s (?=(?:staying|remaining|going|sitting|standing|resting|lying|fine|already|supposed to|meant to|to stay|to go|to be|not)\b))"),
+           "$1 is ",
+           {"'s "}},
           {Regex(R"(\b(anticlockwise|counter clockwise|counter-clockwise|widdershins)\b)"),
            "counterclockwise",
            {"anticlockwise", "counter"}},
@@ -953,6 +958,18 @@ const std::vector<Rewrite>& sentence_rewrites() {
                    R"(\b(?:please )?(?:don't|do not|dont|never) (?:move|touch|disturb|shift|displace|relocate|lift|pick up) (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
                "leave $1 where it is",
                {"n't", "not", "dont", "never"}},
+              // "don't touch the other two", "do not move the bowls", "never move the red and
+              // blue blocks": they stay, checked against the moves as any list that stays.
+              {Regex(
+                   R"(\b(?:please )?(?:don't|do not|dont|never) (?:move|touch|disturb|shift|displace|relocate|lift|pick up) ((?:the (?:red|blue|yellow|green) (?:block|bowl)(?:,| and|, and) )+the (?:red|blue|yellow|green) (?:block|bowl)|(?:both |all )?the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) (?:blocks|bowls)|(?:both |all )?(?:the )?(?:two |three )?bowls|both bowls|the other (?:two|three)(?: blocks| ones| bowls)?|the others|the rest)(?: at all)?\b)"),
+               "leave $1 where they are",
+               {"n't", "not", "dont", "never"}},
+              // "(they're fine where they are)", "- it's fine where it is" after what stays: it
+              // says the same again.
+              {Regex(
+                   R"(((?:leave|keep|stay|stays|staying|remain|remains|remaining|where (?:it is|they are))[^.;()]*?) *(?:\( *|-+ *|, *)(?:they're|they are|it's|it is) (?:fine|ok|okay|good|all right|alright|in place|already in place)(?: where (?:they are|it is)| as (?:they are|it is)| there)?(?: *\))?(?= *(?:$|[.;,)])))"),
+               "$1",
+               {"fine", "ok", "good", "right", "in place"}},
               {Regex(
                    R"(\b(?:don't|do not|dont|never|avoid) [a-z][^.;,]*|\b(?:must not|mustn't|should not|shouldn't|may not|cannot|can't) (?:be|go|end|stay|sit|stand|touch|move|rest|lie)\b[^.;,]*)"),
                "\x01$&\x02",

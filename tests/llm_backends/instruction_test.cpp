@@ -2548,5 +2548,38 @@ TEST(InstructionReading, ObjectsLeftWhereTheyAreThatTheTextMoves) {
             "red block -> blue block\n");
 }
 
+TEST(InstructionReading, WhatStaysSaidInOtherWays) {
+  // "never touch A and B", "do not disturb the bowls (they are fine as they are)", "keep both
+  // bowls where they are", "X's remaining where it is": nothing to do for them, checked against
+  // the moves (were not understood).
+  EXPECT_EQ(reading("Please never touch the yellow and green blocks, and put the red block on the "
+                    "middle."),
+            "red block -> middle\n");
+  EXPECT_TRUE(reading("Never touch the yellow and green blocks, and put the green block on the "
+                      "middle.")
+                  .starts_with("error:"));
+  const TextWorld bowls = world(
+      "- red bowl: on living room table, top left corner. Reachable by robot1, robot2; "
+      "graspable by robot1, robot2.\n- blue bowl: on living room table, middle. Reachable by "
+      "robot1, robot2; graspable by robot1, robot2.\n");
+  EXPECT_EQ(reading("Do not disturb the bowls (they are fine as they are), and put the red block "
+                    "in the blue bowl.",
+                    bowls),
+            "red block -> blue bowl\n");
+  EXPECT_EQ(
+      reading("Keep both bowls where they are and put the green block in the blue bowl.", bowls),
+      "green block -> blue bowl\n");
+  EXPECT_EQ(reading("The yellow block's remaining where it is; move the red block to the bottom "
+                    "right corner."),
+            "red block -> bottom right corner\n");
+  // Before the next clause: the object that stays does not go where that clause says (was read
+  // so, silently).
+  EXPECT_EQ(reading("The yellow block stays where it is, and the red block goes on the middle."),
+            "red block -> middle\n");
+  EXPECT_EQ(reading("The red and yellow blocks remain in place, and the blue block goes to the "
+                    "bottom left corner."),
+            "blue block -> bottom left corner\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
