@@ -37,6 +37,12 @@ class InstructionParser {
       if (area_named(world_, (*it)[1]).empty())
         return fail("I do not understand '" + it->str() + "'");
     }
+    // A spot of an area said by a possessive left unread ("the top right corner of its
+    // counter"): which area is not known (was the area of another spot of the sentence).
+    static const Regex possessed_area(
+        R"(\b(?:corner|side|middle|handover) of (?:its|their|his|her) (?!own\b)[a-z]+(?: [a-z]+)?\b)");
+    if (std::smatch p; std::regex_search(s, p, possessed_area))
+      return fail("I do not understand '" + p.str() + "'");
     // "Build two stacks." before the sentences that build them: their number, checked at the end.
     // Also said as what is needed ("Two towers are needed.", "We need two stacks.").
     static const Regex stacks_to_build(
@@ -505,7 +511,18 @@ class InstructionParser {
       }
       if (names.empty()) {
         for (const auto* o : objects) names.push_back(o->value);
-        goal_.choices.push_back({names, kRing, area});
+        // "each on a different bottom corner": the corners of that side (were all four).
+        static const Regex of_a_side(
+            R"(\b(?:different|separate|distinct|own) (top|bottom|left|right) corner\b)");
+        std::vector<std::string> corners = kRing;
+        if (std::smatch side; std::regex_search(clause, side, of_a_side)) {
+          corners.clear();
+          for (const auto& c : kRing) {
+            if (c.find(side[1].str()) != std::string::npos) corners.push_back(c);
+          }
+          if (names.size() > corners.size()) return fail("I do not understand '" + clause + "'");
+        }
+        goal_.choices.push_back({names, corners, area});
         from = clause.size();
       }
       if (!names.empty()) last_placed_ = names.back();

@@ -831,6 +831,12 @@ const std::vector<Rewrite>& sentence_rewrites() {
                    R"((^|[.;:] )(?:on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the (?:living room table|kitchen counter|table|counter))?), (the (?:red|blue|yellow|green) block) (?:should |must |will |is to |needs to |has to )?(?:sit|sits|be|go|goes|stand|stands|rest|rests|lie|lies|end up|ends up|be stacked|be placed|be put|is stacked|is placed) on (the (?:red|blue|yellow|green) block)\b)"),
                "$1stack $4 on $5 on the $2$3",
                {", the "}},
+              // The same without a verb, as a clause of its own ("...: on the top left corner,
+              // the red block on the green block; ..."; the place was dropped).
+              {Regex(
+                   R"((^|[.;:] )(?:on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the [a-z]+(?: [a-z]+)?)?), (the (?:red|blue|yellow|green) block) on (?:top of )?(the (?:red|blue|yellow|green) block)(?= *(?:$|[.;])))"),
+               "$1stack $4 on $5 on the $2$3",
+               {", the "}},
               // "the corner directly above that": above the place just named.
               {Regex(
                    R"(\b(above|below|beneath|under|beside|opposite|across from|left of|right of) that\b(?! (?:corner|side|spot|one|block|bowl|place)))"),
@@ -891,6 +897,12 @@ const std::vector<Rewrite>& sentence_rewrites() {
                    R"(\b((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle),? (?:which|that) is (?:the (?:corner|side|spot) )?(?:diagonally |directly |right |just )?(?:across from|opposite to|opposite|facing|next to|beside|above|below|left of|right of|to the left of|to the right of) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)\b,?)"),
                "$1",
                {"which is", "that is"}},
+              // "..., the green block first, after it the blue block, ...": "after it" before the
+              // next level named is "then" (was left out of the order, silently).
+              {Regex(
+                   R"(, (?:and )?(?:after it|after that one|after this one|right after it) (?=the (?:red|blue|yellow|green) (?:block|one)\b))"),
+               ", then ",
+               {"after"}},
               // "..., starting with green at the bottom, then blue, ...", "..., green first, then
               // blue":
               // the levels of the stack the clause builds.

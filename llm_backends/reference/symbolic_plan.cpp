@@ -121,6 +121,16 @@ bool apply_skill(TextWorld& world, const PlanSkill& skill) {
   return true;
 }
 
+namespace {
+
+/// True when the placements give the object a target.
+bool placed_somewhere(const std::vector<Placement>& placements, const std::string& object) {
+  return std::any_of(placements.begin(), placements.end(),
+                     [&](const Placement& p) { return p.object == object; });
+}
+
+}  // namespace
+
 std::vector<Placement> resolve_goal(const TextWorld& world, const GoalSpec& goal) {
   std::vector<Placement> placements = goal.placements;
   std::set<std::string> taken;
@@ -144,25 +154,34 @@ std::vector<Placement> resolve_goal(const TextWorld& world, const GoalSpec& goal
       if (!kept) unplaced.push_back(object);
     }
     for (const auto& object : unplaced) {
-      for (const auto& spot : choice.spots) {
-        if (taken.count(spot)) continue;
-        Target t{Target::Kind::spot, choice.area, spot};
-        auto occupant = world.at_spot(spot_area(world, object, t), spot);
-        // The occupant leaves when the goal moves it, or when it belongs to a choice that does
-        // not allow this spot.
-        bool occupant_leaves =
-            occupant &&
-            (std::any_of(placements.begin(), placements.end(),
-                         [&](const Placement& p) { return p.object == *occupant; }) ||
-             std::any_of(goal.choices.begin(), goal.choices.end(), [&](const DistinctChoice& c) {
-               return std::find(c.objects.begin(), c.objects.end(), *occupant) != c.objects.end() &&
-                      std::find(c.spots.begin(), c.spots.end(), spot) == c.spots.end();
-             }));
-        if (occupant && !occupant_leaves) continue;
-        taken.insert(spot);
-        placements.push_back({object, t});
-        break;
-      }
+      // A free spot first; else one an object the goal does not name stands on (the plan moves
+      // it aside), so that every object of the choice gets a spot (was left where it was).
+      for (int pass = 0; pass < 2 && !placed_somewhere(placements, object); ++pass)
+        for (const auto& spot : choice.spots) {
+          if (taken.count(spot)) continue;
+          Target t{Target::Kind::spot, choice.area, spot};
+          auto occupant = world.at_spot(spot_area(world, object, t), spot);
+          // The occupant leaves when the goal moves it, or when it belongs to a choice that does
+          // not allow this spot.
+          bool occupant_leaves =
+              occupant &&
+              (std::any_of(placements.begin(), placements.end(),
+                           [&](const Placement& p) { return p.object == *occupant; }) ||
+               std::any_of(goal.choices.begin(), goal.choices.end(), [&](const DistinctChoice& c) {
+                 return std::find(c.objects.begin(), c.objects.end(), *occupant) !=
+                            c.objects.end() &&
+                        std::find(c.spots.begin(), c.spots.end(), spot) == c.spots.end();
+               }));
+          const bool bystander =
+              occupant && pass == 1 &&
+              std::none_of(goal.choices.begin(), goal.choices.end(), [&](const DistinctChoice& c) {
+                return std::find(c.objects.begin(), c.objects.end(), *occupant) != c.objects.end();
+              });
+          if (occupant && !occupant_leaves && !bystander) continue;
+          taken.insert(spot);
+          placements.push_back({object, t});
+          break;
+        }
     }
   }
   return placements;

@@ -2581,5 +2581,54 @@ TEST(InstructionReading, WhatStaysSaidInOtherWays) {
             "blue block -> bottom left corner\n");
 }
 
+TEST(InstructionReading, AFrontedPlaceBeforeAStackWithoutAVerb) {
+  // "on S, A on B" as a clause of its own: the stack on S (was A on B where B stood, silently).
+  EXPECT_EQ(reading("Two stacks: on the bottom right corner, the yellow block on the red block; on "
+                    "the top left corner, the green block on the blue block."),
+            "red block -> bottom right corner\nyellow block -> red block\nblue block -> top left "
+            "corner\ngreen block -> blue block\n");
+}
+
+TEST(InstructionReading, EachOnADifferentCornerOfOneSide) {
+  // "a different left corner": the corners of that side (were all four, silently).
+  EXPECT_EQ(reading("The red block and the yellow block should each go to a different left "
+                    "corner."),
+            "distinct: red block yellow block among top left corner bottom left corner\n");
+  EXPECT_TRUE(reading("The red, yellow and green blocks should each go to a different left corner.")
+                  .starts_with("error:"));
+  // A corner of the choice held by a block the goal does not name: that block is moved aside
+  // and every block of the choice gets a corner (one was left where it was).
+  const TextWorld w =
+      environment_a(object("red block", "bottom right corner") + object("blue block", "top side") +
+                    object("yellow block", "bottom left corner"));
+  Lexicon lexicon;
+  auto goal =
+      parse_instruction("The red and blue blocks go on different bottom corners.", w, lexicon);
+  ASSERT_TRUE(goal) << goal.error().message;
+  const std::vector<Placement> placements = resolve_goal(w, *goal);
+  ASSERT_EQ(placements.size(), 2u);
+  EXPECT_EQ(placements[1].object, "blue block");
+  EXPECT_EQ(placements[1].target.name, "bottom left corner");
+}
+
+TEST(InstructionReading, AfterItBetweenTheLevelsOfAStack) {
+  // "A first, right after it B, then C, and D last": "after it" goes on up (B was left to the
+  // order the blocks were named in, silently).
+  EXPECT_EQ(reading("Pile every block on the middle, the blue block first, right after it the "
+                    "yellow block, then the green block, and the red block last."),
+            "blue block -> middle\nyellow block -> blue block\ngreen block -> yellow block\nred "
+            "block -> green block\n");
+}
+
+TEST(InstructionReading, ASpotOfAnAreaSaidByAPossessive) {
+  // "the left side of its table": which area is not known (was another spot's area).
+  EXPECT_TRUE(reading_in_areas("Put the green block on the middle of the kitchen counter and the "
+                               "red block on the left side of its table.")
+                  .starts_with("error:"));
+  // "a corner of its own" is no area.
+  EXPECT_FALSE(
+      reading("Put the red and blue blocks each on a corner of its own.").starts_with("error:"));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
