@@ -845,7 +845,7 @@ const std::vector<Rewrite>& sentence_rewrites() {
               // "on the top side, beside it", "on the middle next to the red block": the place is
               // said, and the relation before it, where the semantic layer checks that they agree.
               {Regex(
-                   R"(\b((?:on|in|at) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)),? ((?:beside|next to|alongside|adjacent to|by) (?:it|them|the (?:(?:red|blue|yellow|green) )?(?:block|bowl)))(?= *(?:$|[.;,]| and\b| then\b)))"),
+                   R"(\b((?:on|in|at) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)),? (?:right |just |directly |immediately )?((?:beside|next to|alongside|adjacent to|by) (?:it|them|the (?:(?:red|blue|yellow|green) )?(?:block|bowl)))(?= *(?:$|[.;,]| and\b| then\b)))"),
                "$2 $1",
                {"beside", "next to", "alongside", "adjacent", " by "}},
               // "the left bowl", "the top right bowl": the bowl on that spot (where the text puts
