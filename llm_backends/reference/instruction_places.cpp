@@ -1563,6 +1563,32 @@ std::string beside_landmark_then_spot(const std::string& text, const TextWorld& 
 
 }  // namespace
 
+/// "Gather all four blocks on the living room table, the red and blue ones stacked on S, and the
+/// others on T": a summary of the clauses after it, which place each of its blocks; read as the
+/// area framing them ("on the living room table, ...", its groups of corners or sides that
+/// area's; was one stack of all the blocks). Only
+/// where the area is the world's and every block of the summary is named again after it.
+std::string summaries_before_their_placements(std::string s, const TextWorld& world) {
+  if (!contains_any(s, {", the "})) return s;
+  static const Regex summary(
+      R"((^|[.;] )(?:gather|collect|bring|put|move|place|set|carry|take|get) ((?:the (?:red|blue|yellow|green) block(?:,| and|, and) )+the (?:red|blue|yellow|green) block) (?:together )?(?:on|onto|to|at|in) the ([a-z]+(?: [a-z]+){0,2}), (?=the ))");
+  static const Regex colour(R"(\b(?:red|blue|yellow|green)\b)");
+  std::smatch m;
+  if (!std::regex_search(s, m, summary) || area_named(world, m[3].str()).empty()) return s;
+  const std::string rest = m.suffix().str().substr(0, m.suffix().str().find_first_of(".;"));
+  const std::string list = m[2].str();
+  for (RegexIterator it(list.begin(), list.end(), colour), e; it != e; ++it) {
+    if (!has(rest, Regex("\\b" + it->str() + "\\b"))) return s;
+  }
+  // Groups of corners or sides named after it are the area's too ("on the two right corners").
+  static const Regex group(R"(\b(corners|sides)\b(?! of the\b))");
+  const std::string after = m.suffix().str();
+  const std::size_t end = std::min(after.size(), after.find_first_of(".;"));
+  return m.prefix().str() + m[1].str() + "on the " + m[3].str() + ", " +
+         std::regex_replace(after.substr(0, end), group, "$1 of the " + m[3].str()) +
+         after.substr(end);
+}
+
 /// Relational descriptions of places and sets, rewritten to what they denote.
 std::string resolve_places(std::string s, const TextWorld& world) {
   std::smatch m;
@@ -2375,7 +2401,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "$1$3",
       {", on the ", ", in the ", ", at the ", ", the "}};
   s = rewritten(s, said_again);
-  return s;
+  return summaries_before_their_placements(s, world);
 }
 
 /// "the green one(s)": the object of that colour the world has, when it has one; after "in" a

@@ -2630,5 +2630,15 @@ TEST(InstructionReading, ASpotOfAnAreaSaidByAPossessive) {
       reading("Put the red and blue blocks each on a corner of its own.").starts_with("error:"));
 }
 
+TEST(InstructionReading, ASummaryOfTheClausesAfterIt) {
+  // "bring all the blocks to AREA, A and B on ..., and C and D on ...": the area frames the
+  // placements after it, its groups of corners that area's (was one stack of every block).
+  EXPECT_EQ(reading_in_areas("Bring all the blocks to the kitchen counter, the green and yellow "
+                             "ones on the two bottom corners, one each, and the red and blue ones "
+                             "stacked in the middle with red at the bottom."),
+            "red block -> kitchen counter, middle\nblue block -> red block\ndistinct: green block "
+            "yellow block of kitchen counter\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
