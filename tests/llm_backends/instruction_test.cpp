@@ -2614,10 +2614,10 @@ TEST(InstructionReading, EachOnADifferentCornerOfOneSide) {
 TEST(InstructionReading, AfterItBetweenTheLevelsOfAStack) {
   // "A first, right after it B, then C, and D last": "after it" goes on up (B was left to the
   // order the blocks were named in, silently).
-  EXPECT_EQ(reading("Pile every block on the middle, the blue block first, right after it the "
-                    "yellow block, then the green block, and the red block last."),
-            "blue block -> middle\nyellow block -> blue block\ngreen block -> yellow block\nred "
-            "block -> green block\n");
+  EXPECT_EQ(reading("Pile every block on the middle, the yellow block first, right after it the "
+                    "green block, then the red block, and the blue block last."),
+            "yellow block -> middle\ngreen block -> yellow block\nred block -> green block\nblue "
+            "block -> red block\n");
 }
 
 TEST(InstructionReading, ASpotOfAnAreaSaidByAPossessive) {
