@@ -1551,7 +1551,28 @@ std::string beside_landmark_then_spot(const std::string& text, const TextWorld& 
       const auto from =
           grid_of(landmark_spot(before + said + after, before.size(), landmark[1].str(), world));
       const auto to = grid_of(spot[1].str());
-      if (!from || !to || std::abs(from->x - to->x) + std::abs(from->y - to->y) != 1)
+      // A landmark that stands on another area than the one the spot is said of ("beside the
+      // blue block on the top left corner of the kitchen counter", the blue block on the table).
+      static const Regex of_area(R"(^ of the ([a-z]+)(?: ([a-z]+))?(?: ([a-z]+))?)");
+      std::smatch area;
+      const std::string object =
+          landmark[1].str().starts_with("the ") ? landmark[1].str().substr(4) : std::string();
+      const TextObject* o = object.empty() ? nullptr : world.object(object);
+      const std::string tail = after.substr(static_cast<std::size_t>(spot.length(0)));
+      bool other_area = false;
+      if (o && o->location.kind == TextLocation::Kind::spot &&
+          spot_put_in_text(before, before.size(), object, world).empty() &&
+          std::regex_search(tail, area, of_area)) {
+        // The longest run of the words after "of the" that names an area of the world.
+        std::string named;
+        for (std::size_t n = 3; n >= 1 && named.empty(); --n) {
+          std::string words = area[1].str();
+          for (std::size_t k = 2; k <= n && area[k].matched; ++k) words += " " + area[k].str();
+          if (n == 1 || area[n].matched) named = area_named(world, words);
+        }
+        other_area = !named.empty() && named != o->location.area;
+      }
+      if (!from || !to || std::abs(from->x - to->x) + std::abs(from->y - to->y) != 1 || other_area)
         with = ungrounded(said + spot.str());
     }
     out = before + with;

@@ -2640,5 +2640,16 @@ TEST(InstructionReading, ASummaryOfTheClausesAfterIt) {
             "yellow block of kitchen counter\n");
 }
 
+TEST(InstructionReading, ARelationWithItsSpotOfAnotherArea) {
+  // The landmark stands on the living room table, the spot is said of the kitchen counter: they
+  // are not next to each other (was the counter's corner, silently).
+  EXPECT_TRUE(reading_in_areas("Set the yellow block next to the red block on the top left corner "
+                               "of the kitchen counter.")
+                  .starts_with("error:"));
+  EXPECT_EQ(reading_in_areas("Set the yellow block next to the blue block on the top side of the "
+                             "kitchen counter."),
+            "yellow block -> kitchen counter, top side\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
