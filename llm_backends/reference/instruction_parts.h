@@ -198,7 +198,8 @@ std::string resolve_places(std::string s, const TextWorld& world);
 /// nearest the robots"), a block introduced by its place ("there is a block on S. Move it ..."),
 /// purpose clauses that restate a tower, "take over the corner that X is sitting on", blocks left
 /// out of a tower ("the green block is not part of it", "a tower without the green block"), a
-/// fronted relation before the spot that says where ("next to the bowl, on the top side, ..."), an
+/// fronted relation before the spot that says where ("next to the bowl, on the top side, ...", put
+/// after the order's object for resolve_places to check), an
 /// order said in a sentence of its own, and the level between of a stack of three whose bottom and
 /// top are said. What cannot be grounded is marked ungrounded.
 std::string resolve_scene_phrases(std::string s, const TextWorld& world);
