@@ -155,12 +155,48 @@ bool names_object(const std::string& text, const std::string& object) {
   return false;
 }
 
+/// "it" after an exception ("a tower without the green block, and put it on S", "all the blocks
+/// except the green one ..., then move it to S", "the green block is not part of it; it goes on
+/// S"): the block the exception names, when no other object is named between them (was the last
+/// of the other blocks once the exception is spelled out, silently).
+std::string with_excepted_block_as_it(std::string s) {
+  if (!contains_any(s, {"without", "except", "but ", "apart from", "other than", "besides",
+                        "excluding", "save ", "part of", "included", " out"}))
+    return s;
+  static const std::string kBlock = "the (?:red|blue|yellow|green)(?: block| one)";
+  static const Regex exception(
+      "\\b(?:(?:tower|stack|pile|heap)\\b[^.;]*? without (?:using |including )?|(?:all|every|"
+      "each|other|remaining)\\b[^.;]*? (?:except(?: for)?|but(?: not)?|apart from|other than|"
+      "besides|excluding|save) )(" +
+      kBlock + ")|(?:^|[.;:] |,? (?:and|but|while) |, )(" + kBlock +
+      ") (?:is not|isn't|is no|will not be|won't be|should not be|must not be|is not to be) (?:a "
+      ")?(?:part of|included in|used in|in) (?:it|this|that|the (?:tower|stack|pile|heap))\\b");
+  // The rest up to the first "it", in a later clause, with no colour, "them" or "they" before
+  // it ("put all blocks except the green one in it", "with green on top, yellow under it": not
+  // the block left out).
+  static const Regex next_it(R"(^((?:(?!\b(?:red|blue|yellow|green|them|they|it)\b)[^])*?)\bit\b)");
+  static const Regex later_clause(R"([.;,]| and | then )");
+  std::smatch m;
+  std::string out;
+  while (search(s, m, exception, {" the "})) {
+    const std::string block = m[1].matched ? m[1].str() : m[2].str();
+    std::string rest = m.suffix().str();
+    std::smatch it;
+    if (std::regex_search(rest, it, next_it) && has(it[1].str(), later_clause))
+      rest = it[1].str() + "the " + colour_of(block) + " block" + it.suffix().str();
+    out += m.prefix().str() + m.str();
+    s = rest;
+  }
+  return out + s;
+}
+
 /// A block left out of the tower the text builds ("the green block is not part of it", "leave
 /// the red block out of the stack", "build a tower without the green block"). After "every block"
 /// or "all the blocks", or a tower that names no blocks, the tower is of the others; where the
 /// text names no block quantifier the sentence adds nothing; where it also places the block it is
 /// not understood.
 std::string resolve_left_out_blocks(std::string s, const TextWorld& world) {
+  s = with_excepted_block_as_it(std::move(s));
   if (!contains_any(s, {"part of", " out", "without", "included", "not in "})) return s;
   static const Regex left_out(
       "(^|[.;:] |,? (?:and|but|while) |, )(?:(the (?:red|blue|yellow|green) block) (?:is not|isn't|"
@@ -195,8 +231,28 @@ std::string resolve_left_out_blocks(std::string s, const TextWorld& world) {
     // A second exclusion after one already read ("without A and without B"): not understood.
     static const Regex excepts(
         R"(\b(?:except|but|apart from|other than|besides|excluding|without)\b)");
-    if (names_object(m.prefix().str() + built + rest, block) || !world.object(block) ||
-        has(built, Regex("\\b" + colour_of(block) + "\\b")) || has(built, excepts))
+    // The block left out placed on a spot of its own, not the tower's ("..., and put the green
+    // block on S"): that placement is the block's, read as it is.
+    const Regex placed_apart("\\b(?:(?:put|place|set|move|stand|carry|bring|take) )?the " +
+                             colour_of(block) +
+                             " block (?:(?:goes|should go|must go|belongs|is to go) )?(?:on|in|to|"
+                             "at|onto|into) the (" +
+                             kSpotAlternatives + ")\\b(?! of\\b)");
+    std::string placed_rest;
+    bool apart = true;
+    {
+      std::string tail = rest;
+      std::smatch p;
+      while (std::regex_search(tail, p, placed_apart)) {
+        if (names_spot(built, p[1].str())) apart = false;
+        placed_rest += p.prefix().str();
+        tail = p.suffix().str();
+      }
+      placed_rest += tail;
+    }
+    if (!apart || names_object(m.prefix().str() + built + placed_rest, block) ||
+        !world.object(block) || has(built, Regex("\\b" + colour_of(block) + "\\b")) ||
+        has(built, excepts))
       with = ungrounded(m.str());
     else if (lists_blocks)
       with = m[1].str() + " " + m[2].str() + " " + m[3].str() + built;

@@ -945,6 +945,16 @@ const std::vector<Rewrite>& sentence_rewrites() {
                    R"((^|[.;] )([^.;]*?\bon (the (?:red|blue|yellow|green) block)\b[^.;]*?),? with \3 (?:in|on|at) (the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle))\b)"),
                "$1put $3 on $4, then $2",
                {" with the "}},
+              // "stack A over B", "pile A above it": A goes on B (was read as the list A, B from
+              // the bottom up, upside down); "stack A under B": B goes on A.
+              {Regex(
+                   R"(\b((?:stack|pile|heap) (?:up )?(?:the (?:red|blue|yellow|green)(?: block| one)?(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green)(?: block| one)?)*(?: blocks)?|(?:red|blue|yellow|green))) (?:directly |right |just |straight )?(?:above|over|atop) ((?:it|that|the (?:red|blue|yellow|green)(?: block| one)?|(?:red|blue|yellow|green))\b)(?! (?:block|bowl|one)\b))"),
+               "$1 on $2",
+               {" above ", " over ", " atop "}},
+              {Regex(
+                   R"(\b(stack|pile|heap) (the (?:red|blue|yellow|green)(?: block| one)?|(?:red|blue|yellow|green)) (?:directly |right |just |straight )?(?:under|below|beneath|underneath) (the (?:red|blue|yellow|green)(?: block| one)?|(?:red|blue|yellow|green))\b(?! (?:block|bowl|one)\b))"),
+               "$1 $3 on $2",
+               {" under", " below ", " beneath "}},
               // "don't move the red block": it stays; any other negated order is not understood
               // (the
               // goal cannot say what must not happen).
@@ -1340,12 +1350,17 @@ std::string resolve_introduced_blocks(std::string s) {
   // With two objects named before the "it" ("put the blue block on S and the green block on
   // it") the first may be what it refers to: left as it is.
   static const Regex named_before(R"(\b(?:block|bowl|cube|one)s?\b)");
+  // With one object named before it, an "it" that is no landmark of a relation ("move the green
+  // block to S and leave it there") is that object: left as it is (was the introduced block,
+  // moved although never asked to).
+  static const Regex landmark_word(
+      R"(\b(?:on|onto|to|of|in|at|into|beside|by|near|next to|under|above|below|beneath|from|with|over|behind) (?:top of )?$)");
   std::smatch m;
   if (!std::regex_search(s, m, introduced)) return s;
   const std::string between = m[4].str();
-  if (std::distance(RegexIterator(between.begin(), between.end(), named_before), RegexIterator()) >=
-      2)
-    return s;
+  const auto named =
+      std::distance(RegexIterator(between.begin(), between.end(), named_before), RegexIterator());
+  if (named >= 2 || (named == 1 && !has(between, landmark_word))) return s;
   const std::string noun = m[2] == "bowl" ? "the bowl " : "the block ";
   return m.prefix().str() + m[1].str() + m[4].str() + noun + m[3].str() + m.suffix().str();
 }

@@ -2466,5 +2466,71 @@ TEST(InstructionReading, AnAppositionByTheRobotsWhereTheArmsShareNoSide) {
                     "the robots, and the red block in the middle of the bottom side."));
 }
 
+TEST(InstructionReading, AStackSaidOverOrAboveItsBaseIsBuiltTheRightWayUp) {
+  // "stack A over B", "pile A above it": A goes on B (was B on A, and the base's own place lost).
+  EXPECT_EQ(reading("Pile the yellow block over the green one."), "yellow block -> green block\n");
+  EXPECT_EQ(reading("Stack the red and yellow blocks atop the blue block."),
+            "red block -> blue block\nyellow block -> red block\n");
+  EXPECT_EQ(reading("Set the green block on the top side; then stack the blue block directly "
+                    "above it."),
+            "green block -> top side\nblue block -> green block\n");
+  EXPECT_EQ(reading("Move the red block to the middle and pile the yellow block over it on the "
+                    "middle."),
+            "red block -> middle\nyellow block -> red block\n");
+  // "under" the other way round, with or without the stack's place.
+  EXPECT_EQ(reading("Stack the green block below the yellow one."),
+            "yellow block -> green block\n");
+  EXPECT_EQ(reading("Stack the blue block underneath the red block on the bottom side."),
+            "blue block -> bottom side\nred block -> blue block\n");
+}
+
+TEST(InstructionReading, ItAfterAnExceptionIsTheBlockLeftOut) {
+  // The block an exception names is the antecedent of the next "it" (was the last of the other
+  // blocks, taken out of the tower, and the block left out never moved).
+  const std::string tower =
+      "red block -> middle\nblue block -> red block\nyellow block -> blue block\n";
+  EXPECT_EQ(reading("Make a stack on the middle without the green block; then move it to the top "
+                    "right corner."),
+            tower + "green block -> top right corner\n");
+  EXPECT_EQ(reading("Pile every block except the green one on the middle, and set it on the "
+                    "right side."),
+            tower + "green block -> right side\n");
+  EXPECT_EQ(reading("Put all the blocks but the blue one on the middle, then put it on the top "
+                    "side."),
+            "red block -> middle\nyellow block -> red block\ngreen block -> yellow block\n"
+            "blue block -> top side\n");
+  // The block left out placed on a spot of its own is read (was not understood); on the tower's
+  // own spot it is not understood.
+  EXPECT_EQ(reading("Build a tower on the middle without the green block and put the green block "
+                    "on the top right corner."),
+            tower + "green block -> top right corner\n");
+  EXPECT_TRUE(reading("Build a tower on the middle without the green block, then put it on the "
+                      "middle.")
+                  .starts_with("error:"));
+  // After "is not part of it" the next "it" is the block left out: never another block.
+  EXPECT_EQ(reading("Stack all the blocks on the middle. The green block is not part of it. "
+                    "Move it to the top right corner.")
+                .find("yellow block -> top right corner"),
+            std::string::npos);
+}
+
+TEST(InstructionReading, ItAfterAnObjectNamedBesideAnIntroducedBlock) {
+  // One object named before "it", the "it" no landmark: it may be that object, never silently
+  // the block the text introduced (was the yellow block put on the green one).
+  EXPECT_TRUE(reading("There's a block on the top side. Take the green block to the middle and "
+                      "keep it there.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("There is a block on the top side. If the red block is on the left side, "
+                      "take it to the middle.")
+                  .starts_with("error:"));
+  // As a landmark, or with no object before it, "it" is still the block introduced.
+  EXPECT_EQ(reading("There is a block on the top side. Set the red block beside it."),
+            "red block -> top left corner\n");
+  EXPECT_EQ(reading("There is a block on the top side. Stack the green block on it."),
+            "green block -> yellow block\n");
+  EXPECT_EQ(reading("There is a block on the top side. Take it to the middle."),
+            "yellow block -> middle\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
