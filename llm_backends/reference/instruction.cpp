@@ -913,6 +913,19 @@ class InstructionParser {
     if (base_object) {
       order.erase(std::remove(order.begin(), order.end(), *base_object), order.end());
       if (order.empty()) return fail("a stack without blocks in '" + clause + "'");
+      // "put A on S of the kitchen counter. In the kitchen, stack B on it": the room frames the
+      // clause; A keeps the spot the text gave it in that room (was the room alone, S lost), and
+      // one of another room is not understood.
+      const auto placed =
+          std::find_if(goal_.placements.begin(), goal_.placements.end(),
+                       [&](const Placement& p) { return p.object == *base_object; });
+      if (base_spot && base_spot->kind == Target::Kind::room && placed != goal_.placements.end() &&
+          placed->target.kind == Target::Kind::spot) {
+        const TextArea* area = world_.area(placed->target.area);
+        if (!area || area->room != base_spot->name)
+          return fail("I do not understand '" + clause + "'");
+        base_spot.reset();
+      }
       if (base_spot) place(*base_object, *base_spot);
       place(order[0], {Target::Kind::object, "", *base_object});
       for (std::size_t i = 1; i < order.size(); ++i)

@@ -760,11 +760,10 @@ const std::vector<Rewrite>& sentence_rewrites() {
               // "then in
               // the kitchen put ...": a room or an area fronted in a later clause frames that
               // clause, as
-              // at the start of a sentence; not where the clause says "it" or "them" (what the
-              // clause
-              // before names: no sentence break between).
+              // at the start of a sentence; not where the clause says "it" or "them" before any
+              // object of its own (what the clause before names: no sentence break between).
               {Regex(
-                   R"(,? (?:and,? |and then,? |then,? )((?:over )?(?:in|on|at) the (?:living room table|kitchen counter|living room|kitchen)),? (?=(?:put|place|set|stack|move|build|make|pile|arrange|bring|carry|take|get)\b(?![^.;]*\b(?:it|them)\b)))"),
+                   R"(,? (?:and,? |and then,? |then,? )((?:over )?(?:in|on|at) the (?:living room table|kitchen counter|living room|kitchen)),? (?=(?:put|place|set|stack|move|build|make|pile|arrange|bring|carry|take|get)\b(?!(?:(?!\b(?:the )?(?:red|blue|yellow|green)\b)[^.;])*\b(?:it|them)\b)))"),
                ". $1, ",
                {"living room", "kitchen"}},
               // "do the same with the green block at the bottom and the yellow block on top": the

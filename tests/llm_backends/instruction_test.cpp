@@ -2532,5 +2532,28 @@ TEST(InstructionReading, ItAfterAnObjectNamedBesideAnIntroducedBlock) {
             "yellow block -> middle\n");
 }
 
+TEST(InstructionReading, ARoomFrontedInALaterClauseFramesItsOwnPronouns) {
+  // "it" after the clause's own object: the room frames the clause (was the area of the clause
+  // before, silently).
+  EXPECT_EQ(reading_in_areas("Set the yellow block on the middle of the living room table, and "
+                             "over in the kitchen, place the green block on the right side and "
+                             "pile the blue block on it."),
+            "yellow block -> living room table, middle\ngreen block -> kitchen counter, right "
+            "side\nblue block -> green block\n");
+  EXPECT_EQ(reading_in_areas("Put the red block on the top side of the living room table, then in "
+                             "the kitchen move the green block to the top left corner and the "
+                             "blue block next to it."),
+            "red block -> living room table, top side\ngreen block -> kitchen counter, top left "
+            "corner\nblue block -> kitchen counter, left side\n");
+  // A room framing a stack on an object the text placed in it keeps that object's spot (was the
+  // room alone); placed in the other room, not understood.
+  EXPECT_EQ(reading_in_areas("Put the green block on the top side of the kitchen counter. In the "
+                             "kitchen, stack the red block on it."),
+            "green block -> kitchen counter, top side\nred block -> green block\n");
+  EXPECT_TRUE(reading_in_areas("Put the green block on the top side of the kitchen counter. In "
+                               "the living room, stack the red block on it.")
+                  .starts_with("error:"));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
