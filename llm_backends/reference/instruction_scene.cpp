@@ -108,6 +108,31 @@ std::string drop_purpose_clauses(std::string s) {
   return s;
 }
 
+/// "move the green block away (off S, out of the way) so that the red block can go on S": a move
+/// with no destination, said for a purpose; the goal cannot say "elsewhere": not understood (was
+/// the moved block on S and the other on it, silently).
+std::string mark_moves_out_of_the_way(std::string s) {
+  if (!contains_any(s, {"so ", "in order", "to make", "to free", "to clear"})) return s;
+  static const std::string purpose =
+      ",? (?:so that|so|in order that|in order for|to make (?:room|space)|to free|to clear)\\b";
+  static const Rewrite out_of_the_way{
+      Regex("\\b(?:move|take|shift|get|push|slide|lift|pick up|put|set|place) " + kObject +
+            "(?: up)? (?:away|aside|out of the way|elsewhere|off(?: of)? the (?:" +
+            kSpotAlternatives + ")|away from the (?:" + kSpotAlternatives + "))\\b" + purpose +
+            "[^.;]*"),
+      "\x01$&\x02",
+      {"away", "aside", "out of the way", "elsewhere", "off"}};
+  // The same with no direction at all ("lift the green block so that the red block can go on
+  // S", the verb read as "put"): the object says no place of its own, another object's follows.
+  static const Rewrite no_place{
+      Regex("\\b(?:put|move|take|gather up|pick up|lift|grab|remove) the (red|blue|yellow|green) "
+            "(?:block|bowl)(?: up)?,? (?:so that|so|in order that|in order for) the "
+            "(?!\\1\\b)(?:red|blue|yellow|green) (?:block|bowl)\\b[^.;]*"),
+      "\x01$&\x02",
+      {"so ", "in order"}};
+  return rewritten(rewritten(s, out_of_the_way), no_place);
+}
+
 /// "take over the corner that the blue block is sitting on now": go to the spot it stands on,
 /// said in the words the grid reads ("the corner that the blue block is on", which checks the
 /// noun's kind against that spot).
@@ -305,7 +330,7 @@ std::string drop_fronted_relations_before_a_spot(std::string s) {
 
 std::string resolve_scene_phrases(std::string s, const TextWorld& world) {
   s = resolve_robot_sides(std::move(s), world);
-  s = drop_purpose_clauses(std::move(s));
+  s = drop_purpose_clauses(mark_moves_out_of_the_way(std::move(s)));
   s = resolve_taken_places(std::move(s), world);
   s = drop_fronted_relations_before_a_spot(std::move(s));
   return resolve_left_out_blocks(std::move(s), world);

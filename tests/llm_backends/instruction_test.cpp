@@ -2555,5 +2555,21 @@ TEST(InstructionReading, ARoomFrontedInALaterClauseFramesItsOwnPronouns) {
                   .starts_with("error:"));
 }
 
+TEST(InstructionReading, AMoveOutOfTheWayForAnotherBlockIsNotReadAsAStack) {
+  // A move with no destination said for another block's sake: not understood (was the block
+  // moved away put on the spot and the other on it).
+  EXPECT_TRUE(reading("Shift the yellow block aside so that the blue block can go on the top "
+                      "side.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("Take the yellow block off the top side, so the red block can be put there.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("Lift the yellow block so the green block can go on the top side.")
+                  .starts_with("error:"));
+  // A move with its own destination, or a purpose about the same block, is read as before.
+  EXPECT_EQ(reading("Move the yellow block to the middle so that the red block can go on the top "
+                    "side."),
+            "yellow block -> middle\nred block -> top side\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
