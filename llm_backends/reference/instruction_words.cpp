@@ -1530,10 +1530,26 @@ std::string with_order_of_levels_said_after(const std::string& s) {
     if (said.empty()) break;
     // Only for a stack's clause that is the last of its sentence and says no order or levels of
     // its own (else the order may be another clause's, or contradict: not understood).
-    static const Regex other_clause(R"((?:, and|, then|\bthen|\band (?:put|place|set|move))\b)");
+    // Any other joiner of clauses too: "... on S and the green and yellow blocks on T", "... but
+    // put X on T", "..., the red block goes on T" (was the order of the sentence's last clause).
+    static const Regex other_clause(
+        R"((?:, and|, then|\bthen|\band (?:put|place|set|move|stack|pile|build|make|then)|\b(?:on|in|at|onto|to) the [^.;]*?(?:\band|,) the|\bbut|\bwhile|\bwhereas|, (?:put|place|set|move|stack|pile|build|make))\b)");
     static const Regex own_levels(
         R"(\b(?:order|(?:at|on) the (?:bottom|top|base)(?! (?:side|left|right))|on top|lowest|highest|from the (?:top|bottom)|with|(?:on|onto|atop|above|over|below|under|beneath) (?:top of )?the (?:red|blue|yellow|green))\b)");
     if (has(m[1].str(), other_clause) || has(m[1].str(), own_levels)) break;
+    // An order naming a block the stack's clause does not, where that clause names its blocks
+    // ("stack the red and blue blocks on S. From the bottom up, the order is red, blue, green"):
+    // not understood (was the third block added to the stack).
+    static const Regex colour(R"(\b(?:red|blue|yellow|green)\b)");
+    const std::string clause = m[1].str();
+    const std::string levels = m[4].str();
+    bool foreign = false;
+    if (has(clause, colour)) {
+      for (RegexIterator it(levels.begin(), levels.end(), colour), e; it != e; ++it) {
+        if (!has(clause, Regex("\\b" + it->str() + "\\b"))) foreign = true;
+      }
+    }
+    if (foreign) break;
     const auto first_of = [&](std::initializer_list<const char*> words) {
       std::size_t at = std::string::npos;
       for (const char* w : words) at = std::min(at, said.find(w));

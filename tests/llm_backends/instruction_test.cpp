@@ -2571,5 +2571,28 @@ TEST(InstructionReading, AMoveOutOfTheWayForAnotherBlockIsNotReadAsAStack) {
             "yellow block -> middle\nred block -> top side\n");
 }
 
+TEST(InstructionReading, AnOrderSaidAfterASentenceOfTwoClausesOrWithABlockOfItsOwn) {
+  // After a sentence of two clauses the order may be either's: not understood (was attached to
+  // the last clause, one tower of all the blocks or the order reversed).
+  EXPECT_TRUE(reading("Pile the green and yellow blocks on the top side and the red and blue "
+                      "blocks on the bottom side. Going from the bottom up, the order is yellow, "
+                      "green.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("Stack the red and yellow blocks on the middle, but set the blue block on "
+                      "the left side. From the top down the order should be red, yellow.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("Stack the red and yellow blocks on the middle, the green block goes on the "
+                      "right side. From the bottom up, the order is yellow, red.")
+                  .starts_with("error:"));
+  // A block in the order the stack's clause does not name: not understood (was added to it).
+  EXPECT_TRUE(reading("Stack the green and yellow blocks on the middle. From the top down, the "
+                      "order is yellow, green, red.")
+                  .starts_with("error:"));
+  // One clause, the order's blocks its own: read as before.
+  EXPECT_EQ(reading("Stack the green block and the yellow block on the middle. From the top down, "
+                    "the order is yellow, green."),
+            "green block -> middle\nyellow block -> green block\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
