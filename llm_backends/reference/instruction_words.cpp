@@ -1589,6 +1589,16 @@ bool only_says_who_carries(const std::string& sentence) {
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     const std::string& t = tokens[i];
     if (content_words.contains(t) || t.ends_with("n't")) return false;
+    // Objects said by a set or a count ("the remaining blocks", "two more blocks", "the other
+    // ones", "one block") or a room by its robot ("to its room"): more than who carries (was
+    // dropped, silently).
+    static const std::set<std::string> set_words{"remaining", "more", "leftover", "its"};
+    static const std::set<std::string> counted{"one", "a", "two", "three", "four", "other"};
+    static const std::set<std::string> objects{"block", "blocks", "cube",  "cubes",
+                                               "ones",  "two",    "three", "four"};
+    if (set_words.contains(t)) return false;
+    if (counted.contains(t) && i + 1 < tokens.size() && objects.contains(tokens[i + 1]))
+      return false;
     // A target: "to the kitchen", "into the other room" names a place ("to the other" does not).
     if ((t == "to" || t == "into" || t == "onto") && i + 1 < tokens.size() &&
         tokens[i + 1] == "the" && (i + 2 >= tokens.size() || tokens[i + 2] != "other"))

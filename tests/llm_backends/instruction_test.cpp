@@ -2594,5 +2594,24 @@ TEST(InstructionReading, AnOrderSaidAfterASentenceOfTwoClausesOrWithABlockOfItsO
             "green block -> middle\nyellow block -> green block\n");
 }
 
+TEST(InstructionReading, ASentenceOfCarryingThatCountsOrSetsItsBlocksIsNotDropped) {
+  // Blocks said by a set or a count, or a room by its robot: more than who carries (was dropped,
+  // the first sentence read alone, silently).
+  for (const char* second : {"Mobile2 should carry the remaining ones to the other room.",
+                             "Then mobile2 should carry two more blocks to the other room.",
+                             "Mobile1 should also carry one block to the other room.",
+                             "Mobile2 should carry the other ones to its room."}) {
+    EXPECT_TRUE(reading_in_areas(std::string("Put the yellow block on the top side of the kitchen "
+                                             "counter. ") +
+                                 second)
+                    .starts_with("error:"))
+        << second;
+  }
+  // Who carries alone is still dropped.
+  EXPECT_EQ(reading_in_areas("Put the yellow block on the top side of the kitchen counter. Let "
+                             "mobile1 carry blocks between the rooms."),
+            "yellow block -> kitchen counter, top side\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
