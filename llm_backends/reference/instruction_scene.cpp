@@ -101,9 +101,34 @@ std::string drop_purpose_clauses(std::string s) {
     const auto clause = before.find_last_of(".;");
     const std::string own = before.substr(clause == std::string::npos ? 0 : clause + 1);
     const bool placed = m[2] == "it" || own.find(m[2].str()) != std::string::npos;
-    const std::string with = placed ? "" : ungrounded(m.str().substr(m[1].length()));
+    // A later clause builds on it: on "it", on the object, or on its clause's spot ("so that it
+    // is the base of a tower of three blocks" with nothing stacked after it says more than the
+    // order: not understood; was dropped, the tower never built).
+    static const Regex object_in(R"(\bthe (?:red|blue|yellow|green) (?:block|bowl)\b)");
+    std::string base = m[2] == "it" ? "" : m[2].str();
+    for (RegexIterator it(own.begin(), own.end(), object_in), e; it != e; ++it) {
+      if (base.empty() || m[2] == "it") base = it->str();
+    }
+    std::smatch spot;
+    static const Regex spot_in("\\b(?:on|in|at|to) (the (?:" + kSpotAlternatives + "))\\b");
+    const bool has_spot = std::regex_search(own, spot, spot_in);
+    const std::string later = m.suffix().str();
+    static const Regex on_it(R"(\b(?:on|onto|atop|on top of) it\b|\bon top\b)");
+    const bool built_on = has(later, on_it) ||
+                          (!base.empty() && later.find("on " + base) != std::string::npos) ||
+                          (has_spot && later.find(spot[1].str()) != std::string::npos);
+    // "so that it can be the base of a tower" with no stack said later only makes the tower
+    // possible: dropped as before; with a stack built elsewhere later, which is the tower is not
+    // known.
+    static const Regex can(R"(^ (?:it|the [a-z]+ (?:block|bowl)) (?:can|could|may)\b)");
+    static const Regex stacks_later(
+        R"(\b(?:stack|stacks|pile|piles|build|tower)\b|\bon the (?:red|blue|yellow|green) (?:block|one)\b)");
+    const bool kept =
+        built_on || (has(m.str().substr(m[1].length()), can) && !has(later, stacks_later));
+    const std::string with =
+        placed && kept ? "" : ungrounded(trimmed(m.str().substr(m[1].length())));
     s = before + with + m.suffix().str();
-    if (!placed) break;
+    if (!placed || !kept) break;
   }
   return s;
 }

@@ -2613,5 +2613,22 @@ TEST(InstructionReading, ASentenceOfCarryingThatCountsOrSetsItsBlocksIsNotDroppe
             "yellow block -> kitchen counter, top side\n");
 }
 
+TEST(InstructionReading, APurposeClauseOfATowerThatNoLaterClauseBuilds) {
+  // A tower said to be built on the object, or a stack built elsewhere later: not understood
+  // (was dropped, the tower never built or built elsewhere, silently).
+  EXPECT_TRUE(reading("Set the blue block on the top side so that it becomes the bottom of a "
+                      "stack of three blocks.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("Put the blue block on the top side so it can be the base of a tower, then "
+                      "pile the red block on the green block.")
+                  .starts_with("error:"));
+  // Built on it later, or only made possible: dropped as before.
+  EXPECT_EQ(reading("Put the blue block on the top side so that it is the base of a tower, and "
+                    "stack the red block on it."),
+            "blue block -> top side\nred block -> blue block\n");
+  EXPECT_EQ(reading("Put the blue block on the top side so that it can be the base of a tower."),
+            "blue block -> top side\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
