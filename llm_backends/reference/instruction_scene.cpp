@@ -101,11 +101,61 @@ std::string drop_purpose_clauses(std::string s) {
     const auto clause = before.find_last_of(".;");
     const std::string own = before.substr(clause == std::string::npos ? 0 : clause + 1);
     const bool placed = m[2] == "it" || own.find(m[2].str()) != std::string::npos;
-    const std::string with = placed ? "" : ungrounded(m.str().substr(m[1].length()));
+    // A later clause builds on it: on "it", on the object, or on its clause's spot ("so that it
+    // is the base of a tower of three blocks" with nothing stacked after it says more than the
+    // order: not understood; was dropped, the tower never built).
+    static const Regex object_in(R"(\bthe (?:red|blue|yellow|green) (?:block|bowl)\b)");
+    std::string base = m[2] == "it" ? "" : m[2].str();
+    for (RegexIterator it(own.begin(), own.end(), object_in), e; it != e; ++it) {
+      if (base.empty() || m[2] == "it") base = it->str();
+    }
+    std::smatch spot;
+    static const Regex spot_in("\\b(?:on|in|at|to) (the (?:" + kSpotAlternatives + "))\\b");
+    const bool has_spot = std::regex_search(own, spot, spot_in);
+    const std::string later = m.suffix().str();
+    static const Regex on_it(R"(\b(?:on|onto|atop|on top of) it\b|\bon top\b)");
+    const bool built_on = has(later, on_it) ||
+                          (!base.empty() && later.find("on " + base) != std::string::npos) ||
+                          (has_spot && later.find(spot[1].str()) != std::string::npos);
+    // "so that it can be the base of a tower" with no stack said later only makes the tower
+    // possible: dropped as before; with a stack built elsewhere later, which is the tower is not
+    // known.
+    static const Regex can(R"(^ (?:it|the [a-z]+ (?:block|bowl)) (?:can|could|may)\b)");
+    static const Regex stacks_later(
+        R"(\b(?:stack|stacks|pile|piles|build|tower)\b|\bon the (?:red|blue|yellow|green) (?:block|one)\b)");
+    const bool kept =
+        built_on || (has(m.str().substr(m[1].length()), can) && !has(later, stacks_later));
+    const std::string with =
+        placed && kept ? "" : ungrounded(trimmed(m.str().substr(m[1].length())));
     s = before + with + m.suffix().str();
-    if (!placed) break;
+    if (!placed || !kept) break;
   }
   return s;
+}
+
+/// "move the green block away (off S, out of the way) so that the red block can go on S": a move
+/// with no destination, said for a purpose; the goal cannot say "elsewhere": not understood (was
+/// the moved block on S and the other on it, silently).
+std::string mark_moves_out_of_the_way(std::string s) {
+  if (!contains_any(s, {"so ", "in order", "to make", "to free", "to clear"})) return s;
+  static const std::string purpose =
+      ",? (?:so that|so|in order that|in order for|to make (?:room|space)|to free|to clear)\\b";
+  static const Rewrite out_of_the_way{
+      Regex("\\b(?:move|take|shift|get|push|slide|lift|pick up|put|set|place) " + kObject +
+            "(?: up)? (?:away|aside|out of the way|elsewhere|off(?: of)? the (?:" +
+            kSpotAlternatives + ")|away from the (?:" + kSpotAlternatives + "))\\b" + purpose +
+            "[^.;]*"),
+      "\x01$&\x02",
+      {"away", "aside", "out of the way", "elsewhere", "off"}};
+  // The same with no direction at all ("lift the green block so that the red block can go on
+  // S", the verb read as "put"): the object says no place of its own, another object's follows.
+  static const Rewrite no_place{
+      Regex("\\b(?:put|move|take|gather up|pick up|lift|grab|remove) the (red|blue|yellow|green) "
+            "(?:block|bowl)(?: up)?,? (?:so that|so|in order that|in order for) the "
+            "(?!\\1\\b)(?:red|blue|yellow|green) (?:block|bowl)\\b[^.;]*"),
+      "\x01$&\x02",
+      {"so ", "in order"}};
+  return rewritten(rewritten(s, out_of_the_way), no_place);
 }
 
 /// "take over the corner that the blue block is sitting on now": go to the spot it stands on,
@@ -155,12 +205,48 @@ bool names_object(const std::string& text, const std::string& object) {
   return false;
 }
 
+/// "it" after an exception ("a tower without the green block, and put it on S", "all the blocks
+/// except the green one ..., then move it to S", "the green block is not part of it; it goes on
+/// S"): the block the exception names, when no other object is named between them (was the last
+/// of the other blocks once the exception is spelled out, silently).
+std::string with_excepted_block_as_it(std::string s) {
+  if (!contains_any(s, {"without", "except", "but ", "apart from", "other than", "besides",
+                        "excluding", "save ", "part of", "included", " out"}))
+    return s;
+  static const std::string kBlock = "the (?:red|blue|yellow|green)(?: block| one)";
+  static const Regex exception(
+      "\\b(?:(?:tower|stack|pile|heap)\\b[^.;]*? without (?:using |including )?|(?:all|every|"
+      "each|other|remaining)\\b[^.;]*? (?:except(?: for)?|but(?: not)?|apart from|other than|"
+      "besides|excluding|save) )(" +
+      kBlock + ")|(?:^|[.;:] |,? (?:and|but|while) |, )(" + kBlock +
+      ") (?:is not|isn't|is no|will not be|won't be|should not be|must not be|is not to be) (?:a "
+      ")?(?:part of|included in|used in|in) (?:it|this|that|the (?:tower|stack|pile|heap))\\b");
+  // The rest up to the first "it", in a later clause, with no colour, "them" or "they" before
+  // it ("put all blocks except the green one in it", "with green on top, yellow under it": not
+  // the block left out).
+  static const Regex next_it(R"(^((?:(?!\b(?:red|blue|yellow|green|them|they|it)\b)[^])*?)\bit\b)");
+  static const Regex later_clause(R"([.;,]| and | then )");
+  std::smatch m;
+  std::string out;
+  while (search(s, m, exception, {" the "})) {
+    const std::string block = m[1].matched ? m[1].str() : m[2].str();
+    std::string rest = m.suffix().str();
+    std::smatch it;
+    if (std::regex_search(rest, it, next_it) && has(it[1].str(), later_clause))
+      rest = it[1].str() + "the " + colour_of(block) + " block" + it.suffix().str();
+    out += m.prefix().str() + m.str();
+    s = rest;
+  }
+  return out + s;
+}
+
 /// A block left out of the tower the text builds ("the green block is not part of it", "leave
 /// the red block out of the stack", "build a tower without the green block"). After "every block"
 /// or "all the blocks", or a tower that names no blocks, the tower is of the others; where the
 /// text names no block quantifier the sentence adds nothing; where it also places the block it is
 /// not understood.
 std::string resolve_left_out_blocks(std::string s, const TextWorld& world) {
+  s = with_excepted_block_as_it(std::move(s));
   if (!contains_any(s, {"part of", " out", "without", "included", "not in "})) return s;
   static const Regex left_out(
       "(^|[.;:] |,? (?:and|but|while) |, )(?:(the (?:red|blue|yellow|green) block) (?:is not|isn't|"
@@ -195,8 +281,28 @@ std::string resolve_left_out_blocks(std::string s, const TextWorld& world) {
     // A second exclusion after one already read ("without A and without B"): not understood.
     static const Regex excepts(
         R"(\b(?:except|but|apart from|other than|besides|excluding|without)\b)");
-    if (names_object(m.prefix().str() + built + rest, block) || !world.object(block) ||
-        has(built, Regex("\\b" + colour_of(block) + "\\b")) || has(built, excepts))
+    // The block left out placed on a spot of its own, not the tower's ("..., and put the green
+    // block on S"): that placement is the block's, read as it is.
+    const Regex placed_apart("\\b(?:(?:put|place|set|move|stand|carry|bring|take) )?the " +
+                             colour_of(block) +
+                             " block (?:(?:goes|should go|must go|belongs|is to go) )?(?:on|in|to|"
+                             "at|onto|into) the (" +
+                             kSpotAlternatives + ")\\b(?! of\\b)");
+    std::string placed_rest;
+    bool apart = true;
+    {
+      std::string tail = rest;
+      std::smatch p;
+      while (std::regex_search(tail, p, placed_apart)) {
+        if (names_spot(built, p[1].str())) apart = false;
+        placed_rest += p.prefix().str();
+        tail = p.suffix().str();
+      }
+      placed_rest += tail;
+    }
+    if (!apart || names_object(m.prefix().str() + built + placed_rest, block) ||
+        !world.object(block) || has(built, Regex("\\b" + colour_of(block) + "\\b")) ||
+        has(built, excepts))
       with = ungrounded(m.str());
     else if (lists_blocks)
       with = m[1].str() + " " + m[2].str() + " " + m[3].str() + built;
@@ -255,7 +361,7 @@ std::string unfront_relations_before_a_spot(std::string s) {
 
 std::string resolve_scene_phrases(std::string s, const TextWorld& world) {
   s = resolve_robot_sides(std::move(s), world);
-  s = drop_purpose_clauses(std::move(s));
+  s = drop_purpose_clauses(mark_moves_out_of_the_way(std::move(s)));
   s = resolve_taken_places(std::move(s), world);
   s = unfront_relations_before_a_spot(std::move(s));
   return resolve_left_out_blocks(std::move(s), world);

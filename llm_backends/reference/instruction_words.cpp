@@ -765,11 +765,10 @@ const std::vector<Rewrite>& sentence_rewrites() {
               // "then in
               // the kitchen put ...": a room or an area fronted in a later clause frames that
               // clause, as
-              // at the start of a sentence; not where the clause says "it" or "them" (what the
-              // clause
-              // before names: no sentence break between).
+              // at the start of a sentence; not where the clause says "it" or "them" before any
+              // object of its own (what the clause before names: no sentence break between).
               {Regex(
-                   R"(,? (?:and,? |and then,? |then,? )((?:over )?(?:in|on|at) the (?:living room table|kitchen counter|living room|kitchen)),? (?=(?:put|place|set|stack|move|build|make|pile|arrange|bring|carry|take|get)\b(?![^.;]*\b(?:it|them)\b)))"),
+                   R"(,? (?:and,? |and then,? |then,? )((?:over )?(?:in|on|at) the (?:living room table|kitchen counter|living room|kitchen)),? (?=(?:put|place|set|stack|move|build|make|pile|arrange|bring|carry|take|get)\b(?!(?:(?!\b(?:the )?(?:red|blue|yellow|green)\b)[^.;])*\b(?:it|them)\b)))"),
                ". $1, ",
                {"living room", "kitchen"}},
               // "do the same with the green block at the bottom and the yellow block on top": the
@@ -963,6 +962,16 @@ const std::vector<Rewrite>& sentence_rewrites() {
                    R"((^|[.;] )([^.;]*?\bon (the (?:red|blue|yellow|green) block)\b[^.;]*?),? with \3 (?:in|on|at) (the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle))\b)"),
                "$1put $3 on $4, then $2",
                {" with the "}},
+              // "stack A over B", "pile A above it": A goes on B (was read as the list A, B from
+              // the bottom up, upside down); "stack A under B": B goes on A.
+              {Regex(
+                   R"(\b((?:stack|pile|heap) (?:up )?(?:the (?:red|blue|yellow|green)(?: block| one)?(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green)(?: block| one)?)*(?: blocks)?|(?:red|blue|yellow|green))) (?:directly |right |just |straight )?(?:above|over|atop) ((?:it|that|the (?:red|blue|yellow|green)(?: block| one)?|(?:red|blue|yellow|green))\b)(?! (?:block|bowl|one)\b))"),
+               "$1 on $2",
+               {" above ", " over ", " atop "}},
+              {Regex(
+                   R"(\b(stack|pile|heap) (the (?:red|blue|yellow|green)(?: block| one)?|(?:red|blue|yellow|green)) (?:directly |right |just |straight )?(?:under|below|beneath|underneath) (the (?:red|blue|yellow|green)(?: block| one)?|(?:red|blue|yellow|green))\b(?! (?:block|bowl|one)\b))"),
+               "$1 $3 on $2",
+               {" under", " below ", " beneath "}},
               // "don't move the red block": it stays; any other negated order is not understood
               // (the
               // goal cannot say what must not happen).
@@ -1370,12 +1379,17 @@ std::string resolve_introduced_blocks(std::string s) {
   // With two objects named before the "it" ("put the blue block on S and the green block on
   // it") the first may be what it refers to: left as it is.
   static const Regex named_before(R"(\b(?:block|bowl|cube|one)s?\b)");
+  // With one object named before it, an "it" that is no landmark of a relation ("move the green
+  // block to S and leave it there") is that object: left as it is (was the introduced block,
+  // moved although never asked to).
+  static const Regex landmark_word(
+      R"(\b(?:on|onto|to|of|in|at|into|beside|by|near|next to|under|above|below|beneath|from|with|over|behind) (?:top of )?$)");
   std::smatch m;
   if (!std::regex_search(s, m, introduced)) return s;
   const std::string between = m[4].str();
-  if (std::distance(RegexIterator(between.begin(), between.end(), named_before), RegexIterator()) >=
-      2)
-    return s;
+  const auto named =
+      std::distance(RegexIterator(between.begin(), between.end(), named_before), RegexIterator());
+  if (named >= 2 || (named == 1 && !has(between, landmark_word))) return s;
   const std::string noun = m[2] == "bowl" ? "the bowl " : "the block ";
   return m.prefix().str() + m[1].str() + m[4].str() + noun + m[3].str() + m.suffix().str();
 }
@@ -1546,10 +1560,26 @@ std::string with_order_of_levels_said_after(const std::string& s) {
     if (said.empty()) break;
     // Only for a stack's clause that is the last of its sentence and says no order or levels of
     // its own (else the order may be another clause's, or contradict: not understood).
-    static const Regex other_clause(R"((?:, and|, then|\bthen|\band (?:put|place|set|move))\b)");
+    // Any other joiner of clauses too: "... on S and the green and yellow blocks on T", "... but
+    // put X on T", "..., the red block goes on T" (was the order of the sentence's last clause).
+    static const Regex other_clause(
+        R"((?:, and|, then|\bthen|\band (?:put|place|set|move|stack|pile|build|make|then)|\b(?:on|in|at|onto|to) the [^.;]*?(?:\band|,) the|\bbut|\bwhile|\bwhereas|, (?:put|place|set|move|stack|pile|build|make))\b)");
     static const Regex own_levels(
         R"(\b(?:order|(?:at|on) the (?:bottom|top|base)(?! (?:side|left|right))|on top|lowest|highest|from the (?:top|bottom)|with|(?:on|onto|atop|above|over|below|under|beneath) (?:top of )?the (?:red|blue|yellow|green))\b)");
     if (has(m[1].str(), other_clause) || has(m[1].str(), own_levels)) break;
+    // An order naming a block the stack's clause does not, where that clause names its blocks
+    // ("stack the red and blue blocks on S. From the bottom up, the order is red, blue, green"):
+    // not understood (was the third block added to the stack).
+    static const Regex colour(R"(\b(?:red|blue|yellow|green)\b)");
+    const std::string clause = m[1].str();
+    const std::string levels = m[4].str();
+    bool foreign = false;
+    if (has(clause, colour)) {
+      for (RegexIterator it(levels.begin(), levels.end(), colour), e; it != e; ++it) {
+        if (!has(clause, Regex("\\b" + it->str() + "\\b"))) foreign = true;
+      }
+    }
+    if (foreign) break;
     const auto first_of = [&](std::initializer_list<const char*> words) {
       std::size_t at = std::string::npos;
       for (const char* w : words) at = std::min(at, said.find(w));
@@ -1589,6 +1619,16 @@ bool only_says_who_carries(const std::string& sentence) {
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     const std::string& t = tokens[i];
     if (content_words.contains(t) || t.ends_with("n't")) return false;
+    // Objects said by a set or a count ("the remaining blocks", "two more blocks", "the other
+    // ones", "one block") or a room by its robot ("to its room"): more than who carries (was
+    // dropped, silently).
+    static const std::set<std::string> set_words{"remaining", "more", "leftover", "its"};
+    static const std::set<std::string> counted{"one", "a", "two", "three", "four", "other"};
+    static const std::set<std::string> objects{"block", "blocks", "cube",  "cubes",
+                                               "ones",  "two",    "three", "four"};
+    if (set_words.contains(t)) return false;
+    if (counted.contains(t) && i + 1 < tokens.size() && objects.contains(tokens[i + 1]))
+      return false;
     // A target: "to the kitchen", "into the other room" names a place ("to the other" does not).
     if ((t == "to" || t == "into" || t == "onto") && i + 1 < tokens.size() &&
         tokens[i + 1] == "the" && (i + 2 >= tokens.size() || tokens[i + 2] != "other"))

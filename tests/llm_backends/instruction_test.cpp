@@ -2651,5 +2651,169 @@ TEST(InstructionReading, ARelationWithItsSpotOfAnotherArea) {
             "yellow block -> kitchen counter, top side\n");
 }
 
+TEST(InstructionReading, AStackSaidOverOrAboveItsBaseIsBuiltTheRightWayUp) {
+  // "stack A over B", "pile A above it": A goes on B (was B on A, and the base's own place lost).
+  EXPECT_EQ(reading("Pile the yellow block over the green one."), "yellow block -> green block\n");
+  EXPECT_EQ(reading("Stack the red and yellow blocks atop the blue block."),
+            "red block -> blue block\nyellow block -> red block\n");
+  EXPECT_EQ(reading("Set the green block on the top side; then stack the blue block directly "
+                    "above it."),
+            "green block -> top side\nblue block -> green block\n");
+  EXPECT_EQ(reading("Move the red block to the middle and pile the yellow block over it on the "
+                    "middle."),
+            "red block -> middle\nyellow block -> red block\n");
+  // "under" the other way round, with or without the stack's place.
+  EXPECT_EQ(reading("Stack the green block below the yellow one."),
+            "yellow block -> green block\n");
+  EXPECT_EQ(reading("Stack the blue block underneath the red block on the bottom side."),
+            "blue block -> bottom side\nred block -> blue block\n");
+}
+
+TEST(InstructionReading, ItAfterAnExceptionIsTheBlockLeftOut) {
+  // The block an exception names is the antecedent of the next "it" (was the last of the other
+  // blocks, taken out of the tower, and the block left out never moved).
+  const std::string tower =
+      "red block -> middle\nblue block -> red block\nyellow block -> blue block\n";
+  EXPECT_EQ(reading("Make a stack on the middle without the green block; then move it to the top "
+                    "right corner."),
+            tower + "green block -> top right corner\n");
+  EXPECT_EQ(reading("Pile every block except the green one on the middle, and set it on the "
+                    "right side."),
+            tower + "green block -> right side\n");
+  EXPECT_EQ(reading("Put all the blocks but the blue one on the middle, then put it on the top "
+                    "side."),
+            "red block -> middle\nyellow block -> red block\ngreen block -> yellow block\n"
+            "blue block -> top side\n");
+  // The block left out placed on a spot of its own is read (was not understood); on the tower's
+  // own spot it is not understood.
+  EXPECT_EQ(reading("Build a tower on the middle without the green block and put the green block "
+                    "on the top right corner."),
+            tower + "green block -> top right corner\n");
+  EXPECT_TRUE(reading("Build a tower on the middle without the green block, then put it on the "
+                      "middle.")
+                  .starts_with("error:"));
+  // After "is not part of it" the next "it" is the block left out: never another block.
+  EXPECT_EQ(reading("Stack all the blocks on the middle. The green block is not part of it. "
+                    "Move it to the top right corner.")
+                .find("yellow block -> top right corner"),
+            std::string::npos);
+}
+
+TEST(InstructionReading, ItAfterAnObjectNamedBesideAnIntroducedBlock) {
+  // One object named before "it", the "it" no landmark: it may be that object, never silently
+  // the block the text introduced (was the yellow block put on the green one).
+  EXPECT_TRUE(reading("There's a block on the top side. Take the green block to the middle and "
+                      "keep it there.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("There is a block on the top side. If the red block is on the left side, "
+                      "take it to the middle.")
+                  .starts_with("error:"));
+  // As a landmark, or with no object before it, "it" is still the block introduced.
+  EXPECT_EQ(reading("There is a block on the top side. Set the red block beside it."),
+            "red block -> top left corner\n");
+  EXPECT_EQ(reading("There is a block on the top side. Stack the green block on it."),
+            "green block -> yellow block\n");
+  EXPECT_EQ(reading("There is a block on the top side. Take it to the middle."),
+            "yellow block -> middle\n");
+}
+
+TEST(InstructionReading, ARoomFrontedInALaterClauseFramesItsOwnPronouns) {
+  // "it" after the clause's own object: the room frames the clause (was the area of the clause
+  // before, silently).
+  EXPECT_EQ(reading_in_areas("Set the yellow block on the middle of the living room table, and "
+                             "over in the kitchen, place the green block on the right side and "
+                             "pile the blue block on it."),
+            "yellow block -> living room table, middle\ngreen block -> kitchen counter, right "
+            "side\nblue block -> green block\n");
+  EXPECT_EQ(reading_in_areas("Put the red block on the top side of the living room table, then in "
+                             "the kitchen move the green block to the top left corner and the "
+                             "blue block next to it."),
+            "red block -> living room table, top side\ngreen block -> kitchen counter, top left "
+            "corner\nblue block -> kitchen counter, left side\n");
+  // A room framing a stack on an object the text placed in it keeps that object's spot (was the
+  // room alone); placed in the other room, not understood.
+  EXPECT_EQ(reading_in_areas("Put the green block on the top side of the kitchen counter. In the "
+                             "kitchen, stack the red block on it."),
+            "green block -> kitchen counter, top side\nred block -> green block\n");
+  EXPECT_TRUE(reading_in_areas("Put the green block on the top side of the kitchen counter. In "
+                               "the living room, stack the red block on it.")
+                  .starts_with("error:"));
+}
+
+TEST(InstructionReading, AMoveOutOfTheWayForAnotherBlockIsNotReadAsAStack) {
+  // A move with no destination said for another block's sake: not understood (was the block
+  // moved away put on the spot and the other on it).
+  EXPECT_TRUE(reading("Shift the yellow block aside so that the blue block can go on the top "
+                      "side.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("Take the yellow block off the top side, so the red block can be put there.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("Lift the yellow block so the green block can go on the top side.")
+                  .starts_with("error:"));
+  // A move with its own destination, or a purpose about the same block, is read as before.
+  EXPECT_EQ(reading("Move the yellow block to the middle so that the red block can go on the top "
+                    "side."),
+            "yellow block -> middle\nred block -> top side\n");
+}
+
+TEST(InstructionReading, AnOrderSaidAfterASentenceOfTwoClausesOrWithABlockOfItsOwn) {
+  // After a sentence of two clauses the order may be either's: not understood (was attached to
+  // the last clause, one tower of all the blocks or the order reversed).
+  EXPECT_TRUE(reading("Pile the green and yellow blocks on the top side and the red and blue "
+                      "blocks on the bottom side. Going from the bottom up, the order is yellow, "
+                      "green.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("Stack the red and yellow blocks on the middle, but set the blue block on "
+                      "the left side. From the top down the order should be red, yellow.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("Stack the red and yellow blocks on the middle, the green block goes on the "
+                      "right side. From the bottom up, the order is yellow, red.")
+                  .starts_with("error:"));
+  // A block in the order the stack's clause does not name: not understood (was added to it).
+  EXPECT_TRUE(reading("Stack the green and yellow blocks on the middle. From the top down, the "
+                      "order is yellow, green, red.")
+                  .starts_with("error:"));
+  // One clause, the order's blocks its own: read as before.
+  EXPECT_EQ(reading("Stack the green block and the yellow block on the middle. From the top down, "
+                    "the order is yellow, green."),
+            "green block -> middle\nyellow block -> green block\n");
+}
+
+TEST(InstructionReading, ASentenceOfCarryingThatCountsOrSetsItsBlocksIsNotDropped) {
+  // Blocks said by a set or a count, or a room by its robot: more than who carries (was dropped,
+  // the first sentence read alone, silently).
+  for (const char* second : {"Mobile2 should carry the remaining ones to the other room.",
+                             "Then mobile2 should carry two more blocks to the other room.",
+                             "Mobile1 should also carry one block to the other room.",
+                             "Mobile2 should carry the other ones to its room."}) {
+    EXPECT_TRUE(reading_in_areas(std::string("Put the yellow block on the top side of the kitchen "
+                                             "counter. ") +
+                                 second)
+                    .starts_with("error:"))
+        << second;
+  }
+  // Who carries alone is still dropped.
+  EXPECT_EQ(reading_in_areas("Put the yellow block on the top side of the kitchen counter. Let "
+                             "mobile1 carry blocks between the rooms."),
+            "yellow block -> kitchen counter, top side\n");
+}
+
+TEST(InstructionReading, APurposeClauseOfATowerThatNoLaterClauseBuilds) {
+  // A tower said to be built on the object, or a stack built elsewhere later: not understood
+  // (was dropped, the tower never built or built elsewhere, silently).
+  EXPECT_TRUE(reading("Set the blue block on the top side so that it becomes the bottom of a "
+                      "stack of three blocks.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("Put the blue block on the top side so it can be the base of a tower, then "
+                      "pile the red block on the green block.")
+                  .starts_with("error:"));
+  // Built on it later, or only made possible: dropped as before.
+  EXPECT_EQ(reading("Put the blue block on the top side so that it is the base of a tower, and "
+                    "stack the red block on it."),
+            "blue block -> top side\nred block -> blue block\n");
+  EXPECT_EQ(reading("Put the blue block on the top side so that it can be the base of a tower."),
+            "blue block -> top side\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
