@@ -13,6 +13,7 @@ add_library(lipbench_llm_backends
   reference/instruction_words.cpp
   reference/instruction_places.cpp
   reference/instruction_grid.cpp
+  reference/instruction_names.cpp
   reference/instruction_scene.cpp
   reference/instruction_clauses.cpp
   reference/reference_model.cpp

@@ -8,6 +8,7 @@
 #include <set>
 #include <utility>
 
+#include "llm_backends/reference/instruction_names.h"
 #include "llm_backends/reference/instruction_parts.h"
 
 namespace lipbench::llm::reference {
@@ -21,6 +22,8 @@ class InstructionParser {
   explicit InstructionParser(const TextWorld& world) : world_(world), patterns_(world) {}
 
   Result<GoalSpec> parse(const std::string& text) {
+    if (auto phrase = absent_place_noun(text, world_); !phrase.empty())
+      return fail("I do not understand '" + phrase + "'");
     std::string s = resolve_kept_in_place(
         resolve_implied_levels(
             resolve_places(resolve_scene_phrases(resolve_ones(text, world_), world_), world_)),
@@ -31,12 +34,8 @@ class InstructionParser {
       return fail("I do not understand '" + unknown + "'");
     // A spot of an area the world does not have ("the top left corner of the kitchen counter"
     // in a world with one table) is not understood (was read as the spot of another area).
-    static const Regex area_of_spot(
-        R"(\b(?:corner|side|middle|handover) of the ((?:living room |kitchen )?(?:table|counter))\b)");
-    for (RegexIterator it(s.begin(), s.end(), area_of_spot), e; it != e; ++it) {
-      if (area_named(world_, (*it)[1]).empty())
-        return fail("I do not understand '" + it->str() + "'");
-    }
+    if (auto phrase = absent_area_phrase(s, world_); !phrase.empty())
+      return fail("I do not understand '" + phrase + "'");
     // "Build two stacks." before the sentences that build them: their number, checked at the end.
     // Also said as what is needed ("Two towers are needed.", "We need two stacks.").
     static const Regex stacks_to_build(

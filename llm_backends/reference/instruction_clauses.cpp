@@ -65,9 +65,14 @@ WorldPatterns::WorldPatterns(const TextWorld& world) {
   std::stable_sort(spots.begin(), spots.end(),
                    [](auto& a, auto& b) { return a.size() > b.size(); });
   spots.erase(std::unique(spots.begin(), spots.end()), spots.end());
+  // An area also by its last word where that names it alone ("the counter").
   qualifiers = areas;
-  qualifiers.push_back("table");
-  qualifiers.push_back("counter");
+  for (const auto& a : areas) {
+    const auto space = a.rfind(' ');
+    if (space == std::string::npos) continue;
+    const std::string last = a.substr(space + 1);
+    if (area_named(areas, last) == a) qualifiers.push_back(last);
+  }
   for (const auto& a : world.areas) {
     const auto in_room = std::count_if(world.areas.begin(), world.areas.end(),
                                        [&](const TextArea& o) { return o.room == a.room; });
@@ -265,10 +270,15 @@ std::vector<Mention> find_mentions(const std::string& clause, const TextWorld& w
         found.push_back({Mention::Kind::room, room, "", at, at + room.size()});
     }
   }
-  // "the counter", "the table" in a world of several rooms with one area each: the room of the
-  // one area whose name ends with that word.
-  if (patterns.room_areas.size() > 1) {
+  // "the counter", "the table" in a world of several rooms: the room of the one area whose name
+  // is that, or ends with that word, where it is its room's only area ("the sorting desk" of the
+  // office, as "the kitchen counter" names the kitchen).
+  if (rooms.size() > 1) {
     for (const auto& [room, area] : patterns.room_areas) {
+      for (auto at = clause.find(area); at != std::string::npos; at = clause.find(area, at + 1)) {
+        if (whole_word_at(clause, at, area) && claim(at, area.size()))
+          found.push_back({Mention::Kind::room, room, "", at, at + area.size()});
+      }
       const auto space = area.rfind(' ');
       if (space == std::string::npos) continue;
       const std::string last = area.substr(space + 1);

@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 
+#include "llm_backends/reference/instruction_names.h"
 #include "llm_backends/reference/instruction_parts.h"
 #include "util/regex.h"
 
@@ -83,11 +84,12 @@ std::string spot_put_in_text(const std::string& text, std::size_t at, const std:
                              const TextWorld& world) {
   // "the blue block on S", also with a few words between that are not a clause's joiner ("the
   // blue block goes on S", "move the blue block over to S") or an area ("on the table on S").
-  static const Regex put_there(
+  static const NamedPattern put_there_of(
       "\\bthe (" + kObjectAlternatives +
       ")(?: (?!and\\b|then\\b|the\\b|it\\b|put\\b|place\\b)[a-z]+){0,3}(?: (?:on|in|at|to) the "
-      "(?:living room table|kitchen counter|table|counter))? (?:on|in|at|to) the (" +
+      "(?:{areas}))? (?:on|in|at|to) the (" +
       kSpotAlternatives + ")\\b");
+  const Regex& put_there = put_there_of(world_names(world));
   // "the bowl" of a world with one bowl is that bowl.
   const bool the_bowl = object == only_bowl(world);
   std::string before = text.substr(0, at), spot;
@@ -251,15 +253,19 @@ std::string resolve_grid_descriptions(std::string s, const TextWorld& world) {
       R"((?: side| hand side| end| corner| spot| square| cell| position| one| place| point)?)";
   // An area between a place's head and its relation goes after the relation: "the corner of the
   // living room table farthest from X" is "the corner farthest from X of the living room table".
-  static const Regex area_first(
-      R"(\bthe (corner|side|spot|place|position|square) (?:of|on) the ((?:living room |kitchen )?(?:table|counter)) ((?:that is |which is )?(?:closest|nearest|farthest|furthest|most distant|opposite|across|facing|diagonally|directly|next|adjacent|left of|right of|above|below|behind|between)\b[^,;.]*?)(?=$|[,;.]| and ))");
+  static const NamedPattern area_first_of(
+      R"(\bthe (corner|side|spot|place|position|square) (?:of|on) the ({areas}) ((?:that is |which is )?(?:closest|nearest|farthest|furthest|most distant|opposite|across|facing|diagonally|directly|next|adjacent|left of|right of|above|below|behind|between)\b[^,;.]*?)(?=$|[,;.]| and ))");
   if (contains_any(s, {"corner of the", "side of the", "spot of the", "place of the",
                        "position of the", "square of the", "corner on the", "side on the",
                        "spot on the", "place on the", "position on the", "square on the"})) {
+    const Regex& area_first = area_first_of(world_names(world));
     for (int guard = 0; guard < 4 && std::regex_search(s, m, area_first); ++guard) {
-      // A bare "table"/"counter" is dropped, as the relation's own head reads it ("the side of
-      // the table opposite X"); a named area stays with the place.
-      const bool named = m[2] != "table" && m[2] != "counter";
+      // A bare last word ("table") is dropped, as the relation's own head reads it ("the side of
+      // the table opposite X"); an area named in full stays with the place (a name of one word
+      // where another area has the grid too).
+      const bool named =
+          m[2].str().find(' ') != std::string::npos ||
+          (world.area(m[2]) && world_names(world).last.find('|') != std::string::npos);
       s = m.prefix().str() + "the " + m[1].str() + " " + m[3].str() +
           (named ? " of the " + m[2].str() : "") + m.suffix().str();
     }

@@ -228,7 +228,8 @@ struct WorldPatterns {
   std::vector<std::string> spots;
   /// The names of the world's areas.
   std::vector<std::string> areas;
-  /// What may qualify a spot after "of the" / "on the": the areas' names, "table", "counter".
+  /// What may qualify a spot after "of the" / "on the": the areas' names, and each last word
+  /// that names one area alone ("counter").
   std::vector<std::string> qualifiers;
   /// Each room of exactly one area with that area ("kitchen", "kitchen counter").
   std::vector<std::pair<std::string, std::string>> room_areas;

@@ -11,6 +11,7 @@
 #include <optional>
 #include <set>
 
+#include "llm_backends/reference/instruction_names.h"
 #include "llm_backends/reference/instruction_parts.h"
 #include "util/regex.h"
 
@@ -105,22 +106,28 @@ std::string resolve_relative_places(std::string s, const TextWorld& world) {
 std::string resolve_choices(std::string s, const TextWorld& world) {
   std::smatch m;
   static const std::string opposite_corners =
-      R"((on|in|at|to) (?:two |a pair of |the |a |any )?(?:diagonally |mutually )?opposite corners\b(?: of the (?:table|counter))?)";
-  static const Regex pair_opposite("\\bthe (" + kObjectAlternatives + ") and (?:the )?(" +
-                                   kObjectAlternatives + ") " + opposite_corners);
-  static const Regex list_opposite(
+      R"((on|in|at|to) (?:two |a pair of |the |a |any )?(?:diagonally |mutually )?opposite corners\b( of the (?:{areas}))?)";
+  static const NamedPattern pair_opposite_of("\\bthe (" + kObjectAlternatives + ") and (?:the )?(" +
+                                             kObjectAlternatives + ") " + opposite_corners);
+  static const NamedPattern list_opposite_of(
       R"(\bthe (red|blue|yellow|green) and (?:the )?(red|blue|yellow|green) (block|bowl)s )" +
       opposite_corners);
+  const WorldNames names = world_names(world);
+  const Regex& pair_opposite = pair_opposite_of(names);
+  const Regex& list_opposite = list_opposite_of(names);
   for (int guard = 0; guard < 4; ++guard) {
-    std::string a, b, preposition;
+    // The area the corners are of, said after both ("... of the counter").
+    std::string a, b, preposition, of;
     if (search(s, m, pair_opposite, {"opposite corners"})) {
       a = m[1];
       b = m[2];
       preposition = m[3];
+      of = m[4];
     } else if (search(s, m, list_opposite, {"opposite corners"})) {
       a = m[1].str() + " " + m[3].str();
       b = m[2].str() + " " + m[3].str();
       preposition = m[4];
+      of = m[5];
     } else {
       break;
     }
@@ -142,14 +149,15 @@ std::string resolve_choices(std::string s, const TextWorld& world) {
       }
       first = chosen_spot(free.empty() ? kRing : free, a, s, world);
     }
-    s = m.prefix().str() + "the " + a + " " + preposition + " the " + first + " and the " + b +
-        " " + preposition + " the " + *opposite(first) + m.suffix().str();
+    s = m.prefix().str() + "the " + a + " " + preposition + " the " + first + of + " and the " + b +
+        " " + preposition + " the " + *opposite(first) + of + m.suffix().str();
   }
   // "the red block on a corner (and the blue block on the opposite corner)", "... on any corner
   // of the kitchen counter" (a spot of that area, chosen against what stands there).
-  static const Regex any_spot(
+  static const NamedPattern any_spot_of(
       "\\bthe (" + kObjectAlternatives +
-      R"() (on|in|at|to) (?:a|any|one|some|any one|one of the|any of the) (corner|side)s?\b( of the (?:living room |kitchen )?(?:table|counter)\b)?(?! of\b| (?:clockwise|counterclockwise|adjacent|next|beside|neighbouring|neighboring|bordering|touching|alongside|that|which|opposite|diagonal|diagonally|left|right|above|below|across)\b))");
+      R"() (on|in|at|to) (?:a|any|one|some|any one|one of the|any of the) (corner|side)s?\b( of the (?:{areas})\b)?(?! of\b| (?:clockwise|counterclockwise|adjacent|next|beside|neighbouring|neighboring|bordering|touching|alongside|that|which|opposite|diagonal|diagonally|left|right|above|below|across)\b))");
+  const Regex& any_spot = any_spot_of(names);
   for (int guard = 0; guard < 4 && search(s, m, any_spot, {" a ", " any ", " one ", " some "});
        ++guard) {
     std::vector<std::string> candidates;
@@ -956,8 +964,8 @@ std::string resolve_objects_by_area(std::string s, const TextWorld& world) {
       !contains_any(s, {"blocks ", "cubes ", "ones ", "the block ", "the cube ", "every", "each ",
                         "whatever ", "all of them "}))
     return s;
-  static const Regex by_area(
-      R"(\b(?:(all (?:of )?the|the|all|every|each|any) (blocks|cubes|ones|objects|things|block|cube|object|thing)|(everything|whatever|all of them))(?: (?:that|which) (?:are|is|sit|sits|stand|stands|lie|lies|rest|rests|are sitting|is sitting|are standing|is standing|are lying|is lying)| sitting| standing| lying| resting| placed| located)?(?: currently| now| right now| at the moment| at present)? (on|in|at|off|from|off of) the (living room table|kitchen counter|table|counter|kitchen|living room)\b(?!'s| (?:side|corner|handover|middle|top|bottom|left|right)\b))");
+  static const NamedPattern by_area_of(
+      R"(\b(?:(all (?:of )?the|the|all|every|each|any) (blocks|cubes|ones|objects|things|block|cube|object|thing)|(everything|whatever|all of them))(?: (?:that|which) (?:are|is|sit|sits|stand|stands|lie|lies|rest|rests|are sitting|is sitting|are standing|is standing|are lying|is lying)| sitting| standing| lying| resting| placed| located)?(?: currently| now| right now| at the moment| at present)? (on|in|at|off|from|off of) the ({areas}|{rooms})\b(?!'s| (?:side|corner|handover|middle|top|bottom|left|right)\b))");
   static const Regex placing_verb(
       R"(\b(?:put|place|set|position|arrange|lay|distribute|spread|stand|line up|move|bring|take|carry|transport|send|get|shift|transfer|gather|collect|stack|pile|keep|leave|have)(?: (?:all|both|each|every one))? $)");
   static const Regex later_target(
@@ -968,6 +976,7 @@ std::string resolve_objects_by_area(std::string s, const TextWorld& world) {
       R"(^,? and (?:then )?((?:put|place|set|move|bring|carry|stack|arrange|lay) )(?:them|it|those|these)\b)");
   std::smatch m;
   std::size_t next = 0;
+  const Regex& by_area = by_area_of(world_names(world));
   for (int guard = 0;
        guard < 4 && next < s.size() &&
        std::regex_search(s.cbegin() + static_cast<std::ptrdiff_t>(next), s.cend(), m, by_area);
@@ -979,7 +988,10 @@ std::string resolve_objects_by_area(std::string s, const TextWorld& world) {
       continue;
     }
     const std::string where = m[5];
-    const bool room = where == "kitchen" || where == "living room";
+    const bool room = std::none_of(world.areas.begin(), world.areas.end(),
+                                   [&](const TextArea& a) { return a.name == where; }) &&
+                      std::any_of(world.areas.begin(), world.areas.end(),
+                                  [&](const TextArea& a) { return a.room == where; });
     const std::string area = room ? "" : area_named(world, where);
     std::vector<std::string> colours;
     for (const auto& c : kColours) {
@@ -1124,8 +1136,10 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
   // (to) the top left corner": the one whose stack stands nearest that spot of the grid.
   // "... on the table" counts the blocks on the table's grid only (a block on the shelf is not
   // on it).
-  static const Regex extreme_block(
-      R"(\bthe (?:(left|right) (?:block|cube)|(?:block|cube|one)(?: that is| which is)? (?:farthest|furthest|most) (?:to the )?(left|right)(?: side)?)\b( (?:on|of) the (?:living room table|table)\b)?)");
+  static const NamedPattern extreme_block_of(
+      R"(\bthe (?:(left|right) (?:block|cube)|(?:block|cube|one)(?: that is| which is)? (?:farthest|furthest|most) (?:to the )?(left|right)(?: side)?)\b( (?:on|of) the (?:{areas})\b)?)");
+  const WorldNames names = world_names(world);
+  const Regex& extreme_block = extreme_block_of(names);
   bool on_table = false;
   for (int guard = 0; guard < 4 && search(s, m, extreme_block,
                                           {"left block", "right block", "left cube", "right cube",
@@ -1153,8 +1167,9 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
   }
   // "the only block that (currently) sits on a corner (of the table)": the one block standing on
   // a spot of that kind; not grounded when none or several do.
-  static const Regex only_block_at_kind(
-      R"(\bthe only (?:block|cube|one)(?: that| which)?(?: is)?(?: currently| now)?(?: (?:sits|sitting|stands|standing|lies|lying|rests|resting|is|placed))? (?:on|in|at) (?:a|any|one of the) (?:(top|bottom|left|right) )?(corner|side)s?(?: of the table)?\b)");
+  static const NamedPattern only_block_at_kind_of(
+      R"(\bthe only (?:block|cube|one)(?: that| which)?(?: is)?(?: currently| now)?(?: (?:sits|sitting|stands|standing|lies|lying|rests|resting|is|placed))? (?:on|in|at) (?:a|any|one of the) (?:(top|bottom|left|right) )?(corner|side)s?(?: of the (?:{last}))?\b)");
+  const Regex& only_block_at_kind = only_block_at_kind_of(names);
   for (int guard = 0; guard < 4 && search(s, m, only_block_at_kind, {"only "}); ++guard) {
     const std::string side = m[1].matched ? m[1].str() : "";
     std::vector<std::string> found;
@@ -1406,9 +1421,8 @@ std::string resolve_spot_pronouns(std::string s, const TextWorld& world, bool de
     const std::size_t end = at + static_cast<std::size_t>(m.length(0));
     const std::string before = s.substr(0, at), after = s.substr(end);
     from = end;
-    if (m.str() == "there" &&
-        (before.ends_with("table ") || before.ends_with("counter ") || before.ends_with("room ") ||
-         before.ends_with("kitchen ") || after.starts_with(" is") || after.starts_with(" are")))
+    if (m.str() == "there" && (ends_with_area_word(before, world) || after.starts_with(" is") ||
+                               after.starts_with(" are")))
       continue;
     std::string spot;
     std::size_t spot_at = 0;
@@ -1450,17 +1464,18 @@ std::string resolve_spot_pronouns(std::string s, const TextWorld& world, bool de
 /// bowl", "..., and on the left side stack A on B" -> "..., and stack A on B on the left side".
 /// The place goes after the objects of the first verb only: "in the middle, put A and stack B on
 /// it" puts A there; "..., put A with B on it" keeps the with-phrase after the place.
-std::string unfronted_places(const std::string& s) {
-  static const Regex fronted(
-      R"((^|[.;:] |, then |, and then |, and |, | and )(in|on|at) the ((?:red|blue|yellow|green) (?:block|bowl)|bowl|(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)( of the (?:living room table|kitchen counter|table|counter))?,? (put|place|set|drop|stack|build|make|pile|erect|assemble) ([^.;,]+?)(?=$|[.;,]| (?:and |and then |then )?(?:put|place|set|drop|stack|build|make|pile|erect|assemble|move)\b| with | so that | such that ))");
+std::string unfronted_places(const std::string& s, const WorldNames& names) {
+  static const NamedPattern fronted(
+      R"((^|[.;:] |, then |, and then |, and |, | and )(in|on|at) the ((?:red|blue|yellow|green) (?:block|bowl)|bowl|(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)( of the (?:{areas}))?,? (put|place|set|drop|stack|build|make|pile|erect|assemble) ([^.;,]+?)(?=$|[.;,]| (?:and |and then |then )?(?:put|place|set|drop|stack|build|make|pile|erect|assemble|move)\b| with | so that | such that ))");
   if (!contains_any(s, {"in the ", "on the ", "at the "})) return s;
-  return std::regex_replace(s, fronted, "$1$5 $6 $2 the $3$4");
+  return std::regex_replace(s, fronted(names), "$1$5 $6 $2 the $3$4");
 }
 
 }  // namespace
 
 /// Relational descriptions of places and sets, rewritten to what they denote.
 std::string resolve_places(std::string s, const TextWorld& world) {
+  const WorldNames names = world_names(world);
   std::smatch m;
   // "the block whose colour comes first in alphabetical order", "the one whose colour comes
   // last": of the world's blocks, by the names of their colours.
@@ -1560,17 +1575,19 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   }
   // "on the kitchen counter, on its two bottom corners": the corners of the counter; "the
   // kitchen counter should get the blue block on its bottom side": put it on the counter's.
-  static const std::string areas = R"((living room table|kitchen counter|table|counter))";
-  static const Regex its_spot_after_area(
+  static const std::string areas = R"(({areas}))";
+  static const NamedPattern its_spot_after_area_of(
       "\\b(?:on|in|at|to|onto) the " + areas +
       ",? (on|in|at|onto) its ([^,.;]+?)(?=,|[.;]| and\\b| in either\\b| in any\\b|$)");
+  const Regex& its_spot_after_area = its_spot_after_area_of(names);
   for (int guard = 0; guard < 4 && search(s, m, its_spot_after_area, {" its "}); ++guard)
     s = m.prefix().str() + m[2].str() + " the " + m[3].str() + " of the " + m[1].str() +
         m.suffix().str();
-  static const Regex area_as_subject(
+  static const NamedPattern area_as_subject_of(
       "(^|[.;:] |, )the " + areas +
       " (?:(?:should|must|needs to|has to|is to|will|ought to) "
       ")?(?:get|receive|hold|have|take|gets|receives|holds|takes|be given|end up with) ([^.;]*)");
+  const Regex& area_as_subject = area_as_subject_of(names);
   for (int guard = 0; guard < 4 && search(s, m, area_as_subject,
                                           {" get", " receive", " hold", " have", " take", " given",
                                            " end up with"});
@@ -1583,9 +1600,9 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   }
   // "bring all four blocks into the kitchen and put them on different corners of the counter":
   // the placement on an area of that room says where they go.
-  static const Regex into_room_and_put(
-      R"(\b(?:bring|move|take|carry|transport|get|send) ([^.;,]+?) (?:to|into|in) the (kitchen|living room),? and (?:then )?(put|place|set|arrange|lay|stack|line) (?:them|it) ([^.;]*))");
-  if (search(s, m, into_room_and_put, {" and "})) {
+  static const NamedPattern into_room_and_put_of(
+      R"(\b(?:bring|move|take|carry|transport|get|send) ([^.;,]+?) (?:to|into|in) the ({rooms}),? and (?:then )?(put|place|set|arrange|lay|stack|line) (?:them|it) ([^.;]*))");
+  if (search(s, m, into_room_and_put_of(names), {" and "})) {
     const std::string rest = m[4];
     bool names_area = false;
     for (const auto& a : world.areas) {
@@ -1695,7 +1712,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   s = resolve_shared_places(s, world);
   s = resolve_objects_by_area(s, world);
   s = resolve_stacks(s, world);
-  s = unfronted_places(s);
+  s = unfronted_places(s, names);
   // "fill the bowl with A and B" -> "put A and B in the bowl".
   static const Regex fill(
       R"(\bfill (the (?:(?:red|blue|yellow|green) )?bowl|it) (?:up )?with ([^.;]+?)(?=$|[.;]|, then |, and (?:put|stack|place|move|set)\b))");
@@ -1745,12 +1762,9 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       {" on it "}};
   s = rewritten(s, first_level_then_on_it);
   // "put A and B on the kitchen counter with B on A": A goes to the area, B on A.
-  static const Rewrite pair_on_area_with_stack{
-      Regex(
-          R"(\b(put|place|set|move|bring|take) (the (?:red|blue|yellow|green) block) and (the (?:red|blue|yellow|green) block) (on|to|onto|in) the (kitchen counter|living room table|counter|table),? with \3 (?:stacked |piled |placed |sitting )?on (?:top of )?\2)"),
-      "$1 $2 $4 the $5, and put $3 on $2",
-      {" with "}};
-  s = rewritten(s, pair_on_area_with_stack);
+  static const NamedPattern pair_on_area_with_stack(
+      R"(\b(put|place|set|move|bring|take) (the (?:red|blue|yellow|green) block) and (the (?:red|blue|yellow|green) block) (on|to|onto|in) the ({areas}),? with \3 (?:stacked |piled |placed |sitting )?on (?:top of )?\2)");
+  s = rewritten(s, pair_on_area_with_stack(names), "$1 $2 $4 the $5, and put $3 on $2", {" with "});
   // "put A in the middle, with B on top (of it)": B goes on A (one object placed; a stack's
   // "with B on top" orders its levels instead).
   static const Rewrite with_on_top{
@@ -2002,7 +2016,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   s = resolve_related_objects(s, world, false);
   // A fronted place the relative places above have just named ("in the corner across from X,
   // place A on B").
-  s = unfronted_places(s);
+  s = unfronted_places(s, names);
   static const Regex swap(
       R"(\b(?:swap|exchange|switch|trade|interchange)(?: the (?:positions|places|spots|locations) of)? the ((?:red|blue|yellow|green) (?:block|bowl)) (?:and|with) the ((?:red|blue|yellow|green) (?:block|bowl))(?:'s)?(?: (?:positions|places|spots|locations))?\b)");
   while (search(s, m, swap, {"swap", "exchange", "switch", "trade", "interchange"})) {
@@ -2132,11 +2146,8 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   s = rewritten(s, leave_list);
   // "next to it on the top side", "beside the red block on the left side": the spot says where
   // (an area or a room does not: "next to the green block on the counter").
-  static const Rewrite beside_it{
-      Regex(
-          R"(\b(?:beside|next to|alongside|adjacent to|close to|near|by) (?:it|them|that|the (?:(?:red|blue|yellow|green) )?(?:block|bowl)),? (on|at|in) (?!the (?:living room table|kitchen counter|living room|kitchen|table|counter)\b(?!'s| table\b| counter\b)))"),
-      "$1 ",
-      {"beside", "next to", "alongside", "adjacent", "close to", "near", "by "}};
+  static const NamedPattern beside_it(
+      R"(\b(?:beside|next to|alongside|adjacent to|close to|near|by) (?:it|them|that|the (?:(?:red|blue|yellow|green) )?(?:block|bowl)),? (on|at|in) (?!the (?:{all}|{rooms})\b(?!'s| (?:{last})\b)))");
   s = rewritten(s, leave);
   // "the blue block stays where it is": nothing to do for it.
   static const Rewrite stays{
@@ -2145,7 +2156,8 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "$1",
       {"stay", "remain", "left"}};
   s = rewritten(s, stays);
-  s = rewritten(s, beside_it);
+  s = rewritten(s, beside_it(names), "$1 ",
+                {"beside", "next to", "alongside", "adjacent", "close to", "near", "by "});
   // "put the green block next to the blue block" with no spot after it: a spot one step from
   // the landmark along a row or column, the model's choice among them (chosen_spot).
   static const Regex next_to_object(
@@ -2176,11 +2188,8 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   }
   // Take-from phrases name where an object is, not where it goes: also a room or an area
   // ("move it from the table to the kitchen"), and a spot with the area it is of.
-  static const Rewrite from{
-      Regex(
-          R"(\b(?:from|out of|off) (?:it|them|the (?:(?:red|blue|yellow|green) )?(?:bowl|block|shelf)|(?:the (?:top|bottom) (?:left|right) corner|the (?:top|bottom|left|right) side|the middle)(?: of the (?:living room table|kitchen counter|table|counter))?|the (?:living room table|kitchen counter|living room|kitchen|table|counter)(?!'s| table\b| counter\b))\b)"),
-      "",
-      {"from", "out of", "off "}};
+  static const NamedPattern from(
+      R"(\b(?:from|out of|off) (?:it|them|the (?:(?:red|blue|yellow|green) )?(?:bowl|block)|(?:the (?:top|bottom) (?:left|right) corner|the (?:top|bottom|left|right) side|the middle)(?: of the (?:{areas}))?|the (?:{all}|{rooms})(?!'s| (?:{last})\b))\b)");
   static const Rewrite start_from{
       Regex(R"(\b(starting|beginning|start|begin|counting|going) (?:from|at|with|on) )"),
       "$1 at ",
@@ -2193,7 +2202,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "$1 starting at $2",
       {"clockwise"}};
   s = rewritten(s, around_from);
-  s = rewritten(s, from);
+  s = rewritten(s, from(names), "", {"from", "out of", "off "});
   // "the red block directly above it on the top side", after the text put "it" on a spot: a
   // relation upwards or downwards with a spot after it is said in the plane of the table seen
   // from above; the spot is the place when it lies in that direction from the landmark's spot,
@@ -2240,13 +2249,10 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // A place said again after a comma ("directly to its right, on the top side of the table",
   // once the relation is read; "on the top side, where the bowl was" once that is read as the
   // same spot): the same place once.
-  static const Rewrite said_again{
-      Regex("\\b((?:on|in|at) the (" + kSpotAlternatives +
-            ")),? (?:(?:on|in|at) )?the \\2((?: of the (?:living room table|kitchen counter|table|"
-            "counter))?)\\b"),
-      "$1$3",
-      {", on the ", ", in the ", ", at the ", ", the "}};
-  s = rewritten(s, said_again);
+  static const NamedPattern said_again(
+      "\\b((?:on|in|at) the (" + kSpotAlternatives +
+      ")),? (?:(?:on|in|at) )?the \\2((?: of the (?:{areas}))?)\\b");
+  s = rewritten(s, said_again(names), "$1$3", {", on the ", ", in the ", ", at the ", ", the "});
   return s;
 }
 

@@ -4,34 +4,16 @@
 // where it is, an order said on its own and the level a stack's ends imply. Each rewrite is
 // grounded in the world or marks its phrase ungrounded.
 
-#include <cmath>
 #include <string>
 #include <vector>
 
+#include "llm_backends/reference/instruction_names.h"
 #include "llm_backends/reference/instruction_parts.h"
 
 namespace lipbench::llm::reference::reading {
 namespace {
 
 const std::string kObject = "the (?:red|blue|yellow|green) (?:block|bowl)";
-
-/// The side of the table the arms stand at ("bottom" when every arm's base is below the table's
-/// centre, y < 0, further from it in y than in x; mobile robots come and go and are not counted);
-/// empty when the world has no arm or arms on different sides.
-std::string robots_side(const TextWorld& world) {
-  std::string side;
-  for (const auto& r : world.robots) {
-    if (!r.arm) continue;
-    std::string own;
-    if (std::abs(r.base_y) > std::abs(r.base_x))
-      own = r.base_y < 0 ? "bottom" : "top";
-    else if (std::abs(r.base_x) > std::abs(r.base_y))
-      own = r.base_x < 0 ? "left" : "right";
-    if (own.empty() || (!side.empty() && own != side)) return "";
-    side = own;
-  }
-  return side;
-}
 
 /// The side across the table from a side.
 std::string opposite_side(const std::string& side) {
@@ -52,20 +34,24 @@ std::string resolve_robot_sides(std::string s, const TextWorld& world) {
   static const std::string far_words =
       "(across from|opposite(?: to)?|furthest from|farthest from|away from|facing away from|"
       "far from|on the far side from)";
-  static const Regex apposition(
-      "\\bthe (top|bottom|left|right) side((?: of the (?:living room "
-      "table|table))?),? (?:which is |that is |the one )?(?:" +
+  static const NamedPattern apposition(
+      "\\bthe (top|bottom|left|right) side((?: of the ({areas}))?),? "
+      "(?:which is |that is |the one )?(?:" +
       near_words + "|" + far_words + ") the robots\\b,?");
-  static const Regex place(
-      "\\bthe (?:side|edge)((?: of the (?:living room table|table))?),? "
+  static const NamedPattern place(
+      "\\bthe (?:side|edge)((?: of the ({areas}))?),? "
       "(?:that is |which is |the one )?(?:" +
       near_words + "|" + far_words + ") the robots\\b");
   static const Regex possessive(R"(\bthe robots ?'? ?(?:own )?(?:side|edge)\b)");
+  const WorldNames names = world_names(world);
+  // Where the robots of the area named stand, or those of every area when none is named.
+  const auto near_of = [&](const std::ssub_match& area) {
+    return area.matched ? arms_side(world, area_named(world, area.str())) : arms_side(world);
+  };
   std::smatch m;
-  const std::string near = robots_side(world);
-  const std::string far = opposite_side(near);
-  for (int guard = 0; guard < 4 && std::regex_search(s, m, apposition); ++guard) {
-    const std::string said = m[3].matched ? near : far;
+  for (int guard = 0; guard < 4 && std::regex_search(s, m, apposition(names)); ++guard) {
+    const std::string near = near_of(m[3]);
+    const std::string said = m[4].matched ? near : opposite_side(near);
     // Where the world does not say where the arms stand (a planner's prompt gives no bases), the
     // apposition is left as it is, as before.
     if (said.empty()) break;
@@ -74,12 +60,14 @@ std::string resolve_robot_sides(std::string s, const TextWorld& world) {
                                                       (m.str().back() == ',' ? "," : "");
     s = m.prefix().str() + with + m.suffix().str();
   }
-  for (int guard = 0; guard < 4 && std::regex_search(s, m, place); ++guard) {
-    const std::string said = m[2].matched ? near : far;
+  for (int guard = 0; guard < 4 && std::regex_search(s, m, place(names)); ++guard) {
+    const std::string near = near_of(m[2]);
+    const std::string said = m[3].matched ? near : opposite_side(near);
     s = m.prefix().str() +
         (said.empty() ? ungrounded(m.str()) : "the " + said + " side" + m[1].str()) +
         m.suffix().str();
   }
+  const std::string near = arms_side(world);
   for (int guard = 0; guard < 4 && std::regex_search(s, m, possessive); ++guard)
     s = m.prefix().str() + (near.empty() ? ungrounded(m.str()) : "the " + near + " side") +
         m.suffix().str();

@@ -75,9 +75,12 @@ std::optional<ArmLine> read_arm_line(std::string_view line, std::string_view aft
     const std::size_t d = y_end + 11, d_end = run_end(line, d, "0123456789.");
     if (d_end == d || !has_at(line, d_end, after_reach)) continue;
     if (!rest_reads(d_end + after_reach.size())) continue;
-    return ArmLine{named->first, line.substr(area_begin, at - area_begin),
-                   line.substr(x, x_end - x), line.substr(y, y_end - y),
-                   d_end + after_reach.size()};
+    return ArmLine{named->first,
+                   line.substr(area_begin, at - area_begin),
+                   line.substr(x, x_end - x),
+                   line.substr(y, y_end - y),
+                   d_end + after_reach.size(),
+                   line.substr(d, d_end - d)};
   }
   return std::nullopt;
 }

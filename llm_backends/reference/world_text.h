@@ -30,6 +30,7 @@ struct TextRobot {
   std::vector<std::string> allowed_colours;  ///< empty: any colour
   double base_x = 0, base_y = 0;
   int capacity = 0;
+  double reach = 0;  ///< an arm's reach [m]
 };
 
 /// Where an object is: on a spot of an area, on (or in) another object, or on a robot.
@@ -73,7 +74,9 @@ struct TextWorld {
 struct ArmLine {
   std::string_view name, area, base_x, base_y;
   std::size_t rest = 0;
-  /// The arm as a TextRobot (base in m; allowed colours left empty, for the caller to read).
+  std::string_view reach;
+  /// The arm as a TextRobot (base and reach in m; allowed colours left empty, for the caller to
+  /// read).
   TextRobot robot() const {
     return TextRobot{std::string(name),
                      true,
@@ -81,7 +84,8 @@ struct ArmLine {
                      {},
                      std::stod(std::string(base_x)),
                      std::stod(std::string(base_y)),
-                     0};
+                     0,
+                     std::stod(std::string(reach))};
   }
 };
 

@@ -8,6 +8,7 @@ lipbench_add_test(NAME llm_backends_tests
     reference_model_noise_test.cpp
     lexicon_test.cpp
     instruction_test.cpp
+    instruction_world_test.cpp
     error_channels_test.cpp
     reference_context_test.cpp
     prompt_reading_test.cpp

@@ -1588,7 +1588,7 @@ TEST(InstructionReading, CornersOfTheAreaTheClauseSendsToAndTheTwelfthRoundsOrdi
       "red bowl -> top left corner\ngreen block -> middle\n");
   // A spot of an area Environment A lacks (was the table's spot, silently).
   EXPECT_TRUE(reading("Set the green block down on the bottom right corner of the kitchen counter.")
-                  .starts_with("error: I do not understand 'corner of the kitchen counter'"));
+                  .starts_with("error: I do not understand 'the kitchen counter'"));
   EXPECT_EQ(reading("Set the green block down on the bottom right corner of the table."),
             "green block -> bottom right corner\n");
   // Sentences the round's rules must leave as they were.
@@ -2464,6 +2464,54 @@ TEST(InstructionReading, AnAppositionByTheRobotsWhereTheArmsShareNoSide) {
                     *w),
             reading("Put the green block in the middle of the top side of the table, away from "
                     "the robots, and the red block in the middle of the bottom side."));
+}
+
+TEST(InstructionReading, AnAreaOrRoomTheWorldLacksIsNotUnderstoodNotReadAsAnotherPlace) {
+  // Environment A has one table: the counter, the kitchen and a workbench name nothing there
+  // (the second placement was read as the bottom left corner, the middle as the table's).
+  for (const std::string instruction :
+       {"Set the red block on the top left corner, then the blue block on the top left corner of "
+        "the counter.",
+        "Stack the red block on the blue block on the middle of the workbench.",
+        "Fetch the red block from the kitchen and set it down in the middle."}) {
+    EXPECT_EQ(reading(instruction).rfind("error: I do not understand", 0), 0u) << instruction;
+  }
+  // Environment B's shelf has handover spots, no corners (was read as the shelf's corner); its
+  // blocks are not in a kitchen (were stacked in the middle).
+  auto b = parse_world_text(
+      environment_b_text(object("red block", "left side") + object("blue block", "right side")));
+  ASSERT_TRUE(b) << b.error().message;
+  for (const std::string instruction : {"Put the red block on the top left corner of the shelf.",
+                                        "Move all the blocks in the kitchen to the middle."}) {
+    EXPECT_EQ(reading(instruction, *b).rfind("error: I do not understand", 0), 0u) << instruction;
+  }
+}
+
+TEST(InstructionReading, TheRobotsSideOfEachAreaInAWorldOfTwoRooms) {
+  auto c = parse_world_text("Environment C.\nAreas:\n" + kTable + kKitchenAndRobots +
+                            object("red block", "left side") +
+                            "- blue block: on kitchen counter, middle. Reachable by robot3; "
+                            "graspable by robot3.\n");
+  ASSERT_TRUE(c) << c.error().message;
+  Lexicon lexicon;
+  // The living room's arm stands at the table's bottom side (was not understood: the kitchen's
+  // arm, at x = 6 m, was taken for one at the table's right).
+  auto goal = parse_instruction(
+      "Slide the red block to the edge of the living room table nearest the robots.", *c, lexicon);
+  ASSERT_TRUE(goal) << goal.error().message;
+  ASSERT_EQ(goal->placements.size(), 1u);
+  EXPECT_EQ(goal->placements[0].target.area, "living room table");
+  EXPECT_EQ(goal->placements[0].target.name, "bottom side");
+  // The counter stands off the origin: its robot's side is not said by the prompt.
+  EXPECT_FALSE(parse_instruction(
+      "Put the blue block on the side of the kitchen counter facing the robots.", *c, lexicon));
+  // Opposite corners of the counter are the counter's (were of no area).
+  goal = parse_instruction("Place the red and blue blocks on opposite corners of the counter.", *c,
+                           lexicon);
+  ASSERT_TRUE(goal) << goal.error().message;
+  ASSERT_EQ(goal->placements.size(), 2u);
+  EXPECT_EQ(goal->placements[0].target.area, "kitchen counter");
+  EXPECT_EQ(goal->placements[1].target.area, "kitchen counter");
 }
 
 }  // namespace
