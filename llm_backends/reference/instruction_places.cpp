@@ -60,12 +60,12 @@ std::string blocks_except(const TextWorld& world, const std::vector<std::string>
 /// latest spot named before) or an object (where the text puts it, else where it is).
 std::string resolve_relative_places(std::string s, const TextWorld& world) {
   static const std::string head =
-      R"((corner|side|spot|place|position|square|point)(?: of the table)?)";
+      R"((corner|side|spot|place|position|square|point)(?: of the (?:{last}))?)";
   static const std::string reference =
       "(?:the )?(" + kSpotAlternatives + "|" + kObjectAlternatives + "|it|that)";
-  static const Regex relative(
+  static const NamedPattern relative_of(
       R"(\bthe (?:next |adjacent |neighbouring |neighboring )?)" + head +
-      R"( (?:that is |which is |that lies |lying |that comes |which comes |that sits )?(?:directly |right |just |immediately |diagonally |one )?(?:next )?((?:to the |on the |at the )?(?:left|right) of|above|over|below|under|beneath|underneath|behind|in front of|(?:diagonally )?opposite(?: to| of| from)?|(?:diagonally )?across(?: the table)? from|facing|diagonal to|(?:counterclockwise|clockwise) (?:after|from|of|to)|(?:counterclockwise|clockwise)(?: next)? (?:after|from|of|to)) )" +
+      R"( (?:that is |which is |that lies |lying |that comes |which comes |that sits )?(?:directly |right |just |immediately |diagonally |one )?(?:next )?((?:to the |on the |at the )?(?:left|right) of|above|over|below|under|beneath|underneath|behind|in front of|(?:diagonally )?opposite(?: to| of| from)?|(?:diagonally )?across(?: the (?:{last}))? from|facing|diagonal to|(?:counterclockwise|clockwise) (?:after|from|of|to)|(?:counterclockwise|clockwise)(?: next)? (?:after|from|of|to)) )" +
       reference + R"(\b)");
   static const Regex follows(
       R"(\bthe (?:next )?(corner|side|spot) (?:that follows|following|after|that comes after|which follows) )" +
@@ -76,6 +76,7 @@ std::string resolve_relative_places(std::string s, const TextWorld& world) {
   auto referent = [&](const std::string& text, std::size_t at, const std::string& ref) {
     return referenced_spot(text, at, ref, world);
   };
+  const Regex& relative = relative_of(world_names(world));
   std::smatch m;
   for (int guard = 0; guard < 16; ++guard) {
     std::optional<std::string> spot;
@@ -1494,8 +1495,9 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // "line up the red, yellow and blue blocks from left to right along the top side": three
   // blocks on the three spots of that row (column), in the order said (left to right, top to
   // bottom unless said); another count or a direction across the row is not understood.
-  static const Regex along_edge(
-      R"(\b(?:put|place|set|arrange|lay|position|line)(?: up| out)? (the (?:(?:red|blue|yellow|green)(?: block)?(?:,|, and| and) (?:the )?)+(?:red|blue|yellow|green) blocks?)(?: (from (?:left to right|right to left|top to bottom|bottom to top)))? (?:along|across|down|on|in|at) the (top|bottom|left|right) (?:side|edge|row|column)(?: of the table)?(?: (from (?:left to right|right to left|top to bottom|bottom to top)))?)");
+  static const NamedPattern along_edge_of(
+      R"(\b(?:put|place|set|arrange|lay|position|line)(?: up| out)? (the (?:(?:red|blue|yellow|green)(?: block)?(?:,|, and| and) (?:the )?)+(?:red|blue|yellow|green) blocks?)(?: (from (?:left to right|right to left|top to bottom|bottom to top)))? (?:along|across|down|on|in|at) the (top|bottom|left|right) (?:side|edge|row|column)(?: of the (?:{last}))?(?: (from (?:left to right|right to left|top to bottom|bottom to top)))?)");
+  const Regex& along_edge = along_edge_of(names);
   for (int guard = 0; guard < 2 && search(s, m, along_edge, {"along", "across", "down", " from "});
        ++guard) {
     const std::string side = m[3], list = m[1];
@@ -1527,9 +1529,9 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // ... and the rightmost one ...": the blocks standing on that row (column) of the grid, by
   // their order along it (from the left, from the top unless said). The count must be the
   // world's; else the sentence is left as it is (not understood).
-  static const Regex row_of_blocks(
-      R"((^|[.;:] )(?:along|on|in|at) the (top|bottom|left|right) (?:side|row|column)(?: of the table)?,? there (?:are|stand|sit|lie) (two|three) blocks(?: in a (?:row|line|column))?(?:[.;]|$) ?)");
-  if (search(s, m, row_of_blocks, {"there "})) {
+  static const NamedPattern row_of_blocks(
+      R"((^|[.;:] )(?:along|on|in|at) the (top|bottom|left|right) (?:side|row|column)(?: of the (?:{last}))?,? there (?:are|stand|sit|lie) (two|three) blocks(?: in a (?:row|line|column))?(?:[.;]|$) ?)");
+  if (search(s, m, row_of_blocks(names), {"there "})) {
     const std::string side = m[2];
     const bool row = side == "top" || side == "bottom";
     const int fixed = side == "left" || side == "bottom" ? -1 : 1;
@@ -1696,7 +1698,8 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   }
   // "the other side (of the table)": the side opposite the latest side named, else opposite
   // the side the object just named stands on.
-  static const Regex other_side(R"(\bthe other side(?: of the table)?\b(?! of\b))");
+  static const NamedPattern other_side_of(R"(\bthe other side(?: of the (?:{last}))?\b(?! of\b))");
+  const Regex& other_side = other_side_of(names);
   for (int guard = 0; guard < 4 && search(s, m, other_side, {"other side"}); ++guard) {
     const std::string before = m.prefix().str();
     static const Regex side_named(R"(\b(top|bottom|left|right) side\b)");
@@ -1799,9 +1802,9 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   s = resolve_level_lists(s, world, false);
   // "line up three blocks along the left edge, from top to bottom: red, then green, then blue":
   // the three spots along that side of the grid, in the order said.
-  static const Regex along_an_edge(
-      R"(\b(?:arrange|put|place|set|lay|line)(?: up| out)? (?:the |all )?(?:three |3 )?(?:blocks|ones)(?: in a (?:row|line|column))? along the (left|right|top|bottom) side(?: of the table)?,? (?:going |running )?from (?:the )?(top|bottom|left|right) to (?:the )?(top|bottom|left|right)(?::|,)? (?:the )?(red|blue|yellow|green)(?: block| one)?(?:,? (?:then|and then|and|followed by) (?:the )?|, )(red|blue|yellow|green)(?: block| one)?(?:,? (?:then|and then|and|followed by) (?:the )?|, )(red|blue|yellow|green)(?: block| one)?\b)");
-  if (search(s, m, along_an_edge, {"along the "})) {
+  static const NamedPattern along_an_edge_of(
+      R"(\b(?:arrange|put|place|set|lay|line)(?: up| out)? (?:the |all )?(?:three |3 )?(?:blocks|ones)(?: in a (?:row|line|column))? along the (left|right|top|bottom) side(?: of the (?:{last}))?,? (?:going |running )?from (?:the )?(top|bottom|left|right) to (?:the )?(top|bottom|left|right)(?::|,)? (?:the )?(red|blue|yellow|green)(?: block| one)?(?:,? (?:then|and then|and|followed by) (?:the )?|, )(red|blue|yellow|green)(?: block| one)?(?:,? (?:then|and then|and|followed by) (?:the )?|, )(red|blue|yellow|green)(?: block| one)?\b)");
+  if (search(s, m, along_an_edge_of(names), {"along the "})) {
     const std::string side = m[1], from = m[2], to = m[3];
     const bool column = side == "left" || side == "right";
     const bool along = column
