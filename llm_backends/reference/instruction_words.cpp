@@ -1231,10 +1231,25 @@ std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
 /// introduced by after/once + gerund happen first; before + gerund keeps the order.
 std::string reorder_after_clauses(const std::string& text, const Lexicon& lexicon) {
   static const Regex after(R"(([^.;]+?),? (after|once|before) ([a-z]+ing) ([^.;]+))");
+  // Every match holds " after|once|before <letters>ing ": without one, the search (which tries
+  // every start of a clause) cannot match.
+  const auto may_match = [](const std::string& t) {
+    for (const std::string_view word : {" after ", " once ", " before "}) {
+      for (auto at = t.find(word); at != std::string::npos; at = t.find(word, at + 1)) {
+        const std::size_t begin = at + word.size();
+        std::size_t end = begin;
+        while (end < t.size() && t[end] >= 'a' && t[end] <= 'z') ++end;
+        if (end < t.size() && t[end] == ' ' && end >= begin + 4 &&
+            t.compare(end - 3, 3, "ing") == 0)
+          return true;
+      }
+    }
+    return false;
+  };
   std::smatch m;
   std::string s = text;
   std::string out;
-  while (std::regex_search(s, m, after)) {
+  while (may_match(s) && std::regex_search(s, m, after)) {
     const std::string verb = canonical_verb(lexicon.action_of(m[3]));
     out += m.prefix().str();
     if (verb.empty()) {
