@@ -120,10 +120,6 @@ std::string arms_side(const TextWorld& world) {
 
 std::string absent_area_phrase(const std::string& text, const TextWorld& world) {
   static const Regex of_the(R"(\b(corner|side|middle|handover) of the ([a-z]+)\b)");
-  // Words the grammar reads after "of the" other than an area: objects, grid spots, towers.
-  static const std::set<std::string> grammar_words{
-      "red",   "blue", "yellow", "green",  "block", "blocks", "bowl",   "bowls", "tower",
-      "stack", "pile", "top",    "bottom", "left",  "right",  "middle", "same",  "room"};
   // What may follow a room named on its own ("the left side of the kitchen, ...").
   static const std::set<std::string> after_room{
       "and",     "with",    "in",    "on",       "to",     "at",      "from",         "there",
@@ -151,27 +147,27 @@ std::string absent_area_phrase(const std::string& text, const TextWorld& world) 
     if (!area) area = world.area(area_named(world, first));
     // An area named, of the kind of spot said (a rack of handover spots has no corner).
     if (area) {
-      if ((*it)[1] == "handover" ? !area->handovers.empty() : is_grid_area(*area)) continue;
+      // (The reading's world keeps the spots' names, not their handover marks.)
+      const bool handover =
+          !area->handovers.empty() ||
+          std::find(area->spots.begin(), area->spots.end(), "handover") != area->spots.end();
+      if ((*it)[1] == "handover" ? handover : is_grid_area(*area)) continue;
       return it->str() + text.substr(at + first.size(), area->name.size() - first.size());
     }
-    if (grammar_words.count(first)) continue;
-    // A room on its own, not a room's words before another noun ("the kitchen table").
-    bool room = false;
+    // A room's name before another noun ("the kitchen table") names no area of the world; other
+    // words are left to the rest of the reading (in a world of one table, "the side of the
+    // board" is the table's).
     std::string noun;
     for (const auto& a : world.areas) {
       if (a.room.empty() || !whole_at(at, a.room)) continue;
       const std::size_t next = at + a.room.size();
       const std::string after = next < text.size() && text[next] == ' ' ? word_at(next + 1) : "";
-      if (after.empty() || after_room.count(after))
-        room = true;
-      else
-        noun = " " + after;
+      if (!after.empty() && !after_room.count(after)) noun = " " + after;
     }
-    if (room) continue;
-    return it->str() + (noun.empty() ? ""
-                                     : text.substr(it->position() + it->length(),
-                                                   text.find(noun, at) + noun.size() -
-                                                       it->position() - it->length()));
+    if (noun.empty()) continue;
+    const std::size_t end = text.find(noun, at) + noun.size();
+    return it->str() +
+           text.substr(it->position() + it->length(), end - it->position() - it->length());
   }
   return "";
 }

@@ -51,13 +51,11 @@ std::string arms_side(const TextWorld& world);
 /// ("... the table ", "... in the kitchen ").
 bool ends_with_area_word(const std::string& text, const TextWorld& world);
 
-/// The first "<corner|side|middle|handover> of the W" of the text whose W names nothing the world
-/// has in that place ("the top side of the counter" in a world of one table, "the middle of the
-/// kitchen table" where the kitchen has a counter, "the left side of the workbench" in a world
-/// without one), as "the top side of the counter"; empty when every such phrase names an area of
-/// the world (its name, or a last word that names one area alone), a room of it on its own, or
-/// words the grammar reads there (an object, a spot of the grid, a tower). An area without a spot
-/// of that kind ("the top left corner of the shelf" of handover spots) names nothing there.
+/// The first "<corner|side|middle|handover> of the W" of the text whose W names an area of the
+/// world without a spot of that kind ("the top left corner of the shelf" of handover spots), or
+/// a room of it before another noun ("the middle of the kitchen table" where the kitchen has a
+/// counter), as "corner of the shelf"; empty when there is none. Other words after "of the" are
+/// left to the rest of the reading (absent_place_noun refuses the nouns of other worlds' areas).
 std::string absent_area_phrase(const std::string& text, const TextWorld& world);
 
 /// The first "the [W] N" of the text whose N is a noun of furniture or rooms the reading's

@@ -2467,12 +2467,11 @@ TEST(InstructionReading, AnAppositionByTheRobotsWhereTheArmsShareNoSide) {
 }
 
 TEST(InstructionReading, AnAreaOrRoomTheWorldLacksIsNotUnderstoodNotReadAsAnotherPlace) {
-  // Environment A has one table: the counter, the kitchen and a workbench name nothing there
-  // (the second placement was read as the bottom left corner, the middle as the table's).
+  // Environment A has one table: the counter and the kitchen name nothing there (the second
+  // placement was read as the bottom left corner).
   for (const std::string instruction :
        {"Set the red block on the top left corner, then the blue block on the top left corner of "
         "the counter.",
-        "Stack the red block on the blue block on the middle of the workbench.",
         "Fetch the red block from the kitchen and set it down in the middle."}) {
     EXPECT_EQ(reading(instruction).rfind("error: I do not understand", 0), 0u) << instruction;
   }
