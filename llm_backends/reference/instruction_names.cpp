@@ -138,6 +138,17 @@ std::string absent_area_phrase(const std::string& text, const TextWorld& world) 
     return text.substr(at, end - at);
   };
   for (RegexIterator it(text.begin(), text.end(), of_the), e; it != e; ++it) {
+    // The head may end the name of a spot off the grid ("the shelf middle of the shelf").
+    const std::size_t head_end = static_cast<std::size_t>(it->position(1) + it->length(1));
+    const auto ends_spot_name = [&](const TextArea& a) {
+      return std::any_of(a.spots.begin(), a.spots.end(), [&](const std::string& spot) {
+        return !grid_of(spot) && spot.size() > (*it)[1].length() && head_end >= spot.size() &&
+               text.compare(head_end - spot.size(), spot.size(), spot) == 0 &&
+               (head_end == spot.size() ||
+                !std::isalpha(static_cast<unsigned char>(text[head_end - spot.size() - 1])));
+      });
+    };
+    if (std::any_of(world.areas.begin(), world.areas.end(), ends_spot_name)) continue;
     const std::size_t at = static_cast<std::size_t>(it->position(2));
     const std::string first = (*it)[2].str();
     const TextArea* area = nullptr;
@@ -147,11 +158,8 @@ std::string absent_area_phrase(const std::string& text, const TextWorld& world) 
     if (!area) area = world.area(area_named(world, first));
     // An area named, of the kind of spot said (a rack of handover spots has no corner).
     if (area) {
-      // (The reading's world keeps the spots' names, not their handover marks.)
-      const bool handover =
-          !area->handovers.empty() ||
-          std::find(area->spots.begin(), area->spots.end(), "handover") != area->spots.end();
-      if ((*it)[1] == "handover" ? handover : is_grid_area(*area)) continue;
+      // Any area may have handover spots (the reading's world keeps no handover marks).
+      if ((*it)[1] == "handover" || is_grid_area(*area)) continue;
       return it->str() + text.substr(at + first.size(), area->name.size() - first.size());
     }
     // A room's name before another noun ("the kitchen table") names no area of the world; other
