@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <set>
+#include <string_view>
 
 #include "llm_backends/reference/instruction_parts.h"
 
@@ -70,11 +71,7 @@ WorldNames world_names(const TextWorld& world) {
   for (const auto& l : every_last) add_once(every, l);
   names.all = alternatives(every);
   names.rooms = alternatives(rooms);
-  // Every mention of a grid area holds its last word (its whole name when it has one word).
-  for (const auto& a : world.areas) {
-    if (is_grid_area(a)) add_once(names.area_words, a.name.substr(a.name.rfind(' ') + 1));
-  }
-  names.room_words = rooms;
+  names.key = names.areas + '\n' + names.last + '\n' + names.all + '\n' + names.rooms;
   return names;
 }
 
@@ -221,9 +218,8 @@ std::string absent_place_noun(const std::string& text, const TextWorld& world) {
 }
 
 const Regex& NamedPattern::operator()(const WorldNames& names) const {
-  const std::string key = names.areas + '\n' + names.last + '\n' + names.all + '\n' + names.rooms;
   std::lock_guard lock(mutex_);
-  auto& compiled = compiled_[key];
+  auto& compiled = compiled_[names.key];
   if (!compiled) {
     std::string text = pattern_;
     for (const auto& [hole, with] :

@@ -1,8 +1,7 @@
 #pragma once
 // The world's own names in the reading's patterns (docs/reference-model.md, "Fifteenth round:
-// names from the world"): the areas, rooms and robots an instruction may name are those of the
-// world the prompt describes, never those of the shipped environments. Internal to
-// llm_backends/reference.
+// names from the world"): the areas and rooms an instruction may name are those of the world the
+// prompt describes, never those of the shipped environments. Internal to llm_backends/reference.
 
 #include <map>
 #include <memory>
@@ -28,8 +27,8 @@ struct WorldNames {
   std::string all;
   /// The rooms of the world's areas, longest first, escaped and joined (never matches when none).
   std::string rooms;
-  /// The literal words that every mention of a grid area (of a room) contains, for prefilters.
-  std::vector<std::string> area_words, room_words;
+  /// The alternatives above, joined: what a NamedPattern's compiled patterns are kept by.
+  std::string key;
 };
 
 /// The names of the world (WorldNames); cheap, a few strings per area.
@@ -47,12 +46,13 @@ std::string arms_side(const TextWorld& world, const std::string& area);
 /// none, or no grid area has arms: where the robots stand when the text names no area.
 std::string arms_side(const TextWorld& world);
 
-/// True when the text ends with the last word of a grid area's name or of a room's, and a space
+/// True when the text ends with the last word of a grid area's name or of its room's, and a space
 /// ("... the table ", "... in the kitchen ").
 bool ends_with_area_word(const std::string& text, const TextWorld& world);
 
 /// The first "<corner|side|middle|handover> of the W" of the text whose W names an area of the
-/// world without a spot of that kind ("the top left corner of the shelf" of handover spots), or
+/// world without spots of the grid ("the top left corner of the shelf" of handover spots; any
+/// area may have a handover), or
 /// a room of it before another noun ("the middle of the kitchen table" where the kitchen has a
 /// counter), as "corner of the shelf"; empty when there is none. Other words after "of the" are
 /// left to the rest of the reading (absent_place_noun refuses the nouns of other worlds' areas).

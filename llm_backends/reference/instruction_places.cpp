@@ -58,7 +58,8 @@ std::string blocks_except(const TextWorld& world, const std::vector<std::string>
 /// "the next corner clockwise from X", "the corner that follows X clockwise", "the corner
 /// opposite the bowl"), rewritten to the spot they denote. A reference may be a spot, "it" (the
 /// latest spot named before) or an object (where the text puts it, else where it is).
-std::string resolve_relative_places(std::string s, const TextWorld& world) {
+std::string resolve_relative_places(std::string s, const TextWorld& world,
+                                    const WorldNames& names) {
   static const std::string head =
       R"((corner|side|spot|place|position|square|point)(?: of the (?:{last}))?)";
   static const std::string reference =
@@ -76,7 +77,7 @@ std::string resolve_relative_places(std::string s, const TextWorld& world) {
   auto referent = [&](const std::string& text, std::size_t at, const std::string& ref) {
     return referenced_spot(text, at, ref, world);
   };
-  const Regex& relative = relative_of(world_names(world));
+  const Regex& relative = relative_of(names);
   std::smatch m;
   for (int guard = 0; guard < 16; ++guard) {
     std::optional<std::string> spot;
@@ -104,7 +105,7 @@ std::string resolve_relative_places(std::string s, const TextWorld& world) {
 /// "the red and blue blocks on opposite corners" (a pair of opposite corners), "the red block on
 /// a corner", "the side adjacent to the top left corner" (also "adjacent to both X and Y", "...
 /// on the top side").
-std::string resolve_choices(std::string s, const TextWorld& world) {
+std::string resolve_choices(std::string s, const TextWorld& world, const WorldNames& names) {
   std::smatch m;
   static const std::string opposite_corners =
       R"((on|in|at|to) (?:two |a pair of |the |a |any )?(?:diagonally |mutually )?opposite corners\b( of the (?:{areas}))?)";
@@ -113,7 +114,6 @@ std::string resolve_choices(std::string s, const TextWorld& world) {
   static const NamedPattern list_opposite_of(
       R"(\bthe (red|blue|yellow|green) and (?:the )?(red|blue|yellow|green) (block|bowl)s )" +
       opposite_corners);
-  const WorldNames names = world_names(world);
   const Regex& pair_opposite = pair_opposite_of(names);
   const Regex& list_opposite = list_opposite_of(names);
   for (int guard = 0; guard < 4; ++guard) {
@@ -960,7 +960,8 @@ std::string resolve_level_lists(std::string s, const TextWorld& world, bool quan
 /// Right after a verb of placing with no other place after it in the clause the place is the
 /// target ("move the blocks to the kitchen", "put all the blocks on the kitchen counter"). A
 /// phrase that finds no block there (or several for "the block") is marked ungrounded.
-std::string resolve_objects_by_area(std::string s, const TextWorld& world) {
+std::string resolve_objects_by_area(std::string s, const TextWorld& world,
+                                    const WorldNames& names) {
   if (world.areas.size() < 2 ||
       !contains_any(s, {"blocks ", "cubes ", "ones ", "the block ", "the cube ", "every", "each ",
                         "whatever ", "all of them "}))
@@ -977,7 +978,7 @@ std::string resolve_objects_by_area(std::string s, const TextWorld& world) {
       R"(^,? and (?:then )?((?:put|place|set|move|bring|carry|stack|arrange|lay) )(?:them|it|those|these)\b)");
   std::smatch m;
   std::size_t next = 0;
-  const Regex& by_area = by_area_of(world_names(world));
+  const Regex& by_area = by_area_of(names);
   for (int guard = 0;
        guard < 4 && next < s.size() &&
        std::regex_search(s.cbegin() + static_cast<std::ptrdiff_t>(next), s.cend(), m, by_area);
@@ -1102,7 +1103,7 @@ std::string resolve_objects_on_spots(std::string s, const TextWorld& world) {
   return s;
 }
 
-std::string resolve_stacks(std::string s, const TextWorld& world) {
+std::string resolve_stacks(std::string s, const TextWorld& world, const WorldNames& names) {
   if (!contains_any(s, {"the block ",   "the cube ",   "the object ",  "the one ",   "the thing ",
                         "whichever ",   "whatever ",   "what ",        "stack",      "tower",
                         "pile",         "heap",        "middle block", "middle one", "centre block",
@@ -1139,7 +1140,6 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
   // on it).
   static const NamedPattern extreme_block_of(
       R"(\bthe (?:(left|right) (?:block|cube)|(?:block|cube|one)(?: that is| which is)? (?:farthest|furthest|most) (?:to the )?(left|right)(?: side)?)\b( (?:on|of) the (?:{areas})\b)?)");
-  const WorldNames names = world_names(world);
   const Regex& extreme_block = extreme_block_of(names);
   bool on_table = false;
   for (int guard = 0; guard < 4 && search(s, m, extreme_block,
@@ -1713,8 +1713,8 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   }
   s = resolve_grid_descriptions(s, world);
   s = resolve_shared_places(s, world);
-  s = resolve_objects_by_area(s, world);
-  s = resolve_stacks(s, world);
+  s = resolve_objects_by_area(s, world, names);
+  s = resolve_stacks(s, world, names);
   s = unfronted_places(s, names);
   // "fill the bowl with A and B" -> "put A and B in the bowl".
   static const Regex fill(
@@ -2011,9 +2011,9 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   const bool there = s.find(" there") != std::string::npos;
   s = resolve_spot_pronouns(s, world, true);
   if (there) s = resolve_objects_on_spots(s, world);
-  s = resolve_choices(s, world);
+  s = resolve_choices(s, world, names);
   s = resolve_moves(s, world);
-  s = resolve_relative_places(s, world);
+  s = resolve_relative_places(s, world, names);
   s = resolve_spot_pronouns(s, world, false);
   if (there) s = resolve_objects_on_spots(s, world);
   s = resolve_related_objects(s, world, false);

@@ -84,6 +84,9 @@ TEST(InstructionInAnotherWorld, SpotsOfTheWorldsAreasByTheirNamesAndLastWords) {
   EXPECT_EQ(reading("Place the red and blue blocks on opposite corners of the desk."),
             "red block -> sorting desk, top left corner\n"
             "blue block -> sorting desk, bottom right corner\n");
+  // A corner of the workbench no block stands on.
+  EXPECT_EQ(reading("Put the yellow block on any corner of the workbench."),
+            "yellow block -> workbench, top right corner\n");
   EXPECT_EQ(reading("Take the yellow block off the desk and set it on the bottom side of the "
                     "workbench."),
             "yellow block -> workbench, bottom side\n");
