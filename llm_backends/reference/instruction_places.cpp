@@ -11,6 +11,7 @@
 #include <optional>
 #include <set>
 
+#include "llm_backends/reference/instruction_names.h"
 #include "llm_backends/reference/instruction_parts.h"
 #include "util/regex.h"
 
@@ -57,14 +58,15 @@ std::string blocks_except(const TextWorld& world, const std::vector<std::string>
 /// "the next corner clockwise from X", "the corner that follows X clockwise", "the corner
 /// opposite the bowl"), rewritten to the spot they denote. A reference may be a spot, "it" (the
 /// latest spot named before) or an object (where the text puts it, else where it is).
-std::string resolve_relative_places(std::string s, const TextWorld& world) {
+std::string resolve_relative_places(std::string s, const TextWorld& world,
+                                    const WorldNames& names) {
   static const std::string head =
-      R"((corner|side|spot|place|position|square|point)(?: of the table)?)";
+      R"((corner|side|spot|place|position|square|point)(?: of the (?:{last}))?)";
   static const std::string reference =
       "(?:the )?(" + kSpotAlternatives + "|" + kObjectAlternatives + "|it|that)";
-  static const Regex relative(
+  static const NamedPattern relative_of(
       R"(\bthe (?:next |adjacent |neighbouring |neighboring )?)" + head +
-      R"( (?:that is |which is |that lies |lying |that comes |which comes |that sits )?(?:directly |right |just |immediately |diagonally |one )?(?:next )?((?:to the |on the |at the )?(?:left|right) of|above|over|below|under|beneath|underneath|behind|in front of|(?:diagonally )?opposite(?: to| of| from)?|(?:diagonally )?across(?: the table)? from|facing|diagonal to|(?:counterclockwise|clockwise) (?:after|from|of|to)|(?:counterclockwise|clockwise)(?: next)? (?:after|from|of|to)) )" +
+      R"( (?:that is |which is |that lies |lying |that comes |which comes |that sits )?(?:directly |right |just |immediately |diagonally |one )?(?:next )?((?:to the |on the |at the )?(?:left|right) of|above|over|below|under|beneath|underneath|behind|in front of|(?:diagonally )?opposite(?: to| of| from)?|(?:diagonally )?across(?: the (?:{last}))? from|facing|diagonal to|(?:counterclockwise|clockwise) (?:after|from|of|to)|(?:counterclockwise|clockwise)(?: next)? (?:after|from|of|to)) )" +
       reference + R"(\b)");
   static const Regex follows(
       R"(\bthe (?:next )?(corner|side|spot) (?:that follows|following|after|that comes after|which follows) )" +
@@ -75,6 +77,7 @@ std::string resolve_relative_places(std::string s, const TextWorld& world) {
   auto referent = [&](const std::string& text, std::size_t at, const std::string& ref) {
     return referenced_spot(text, at, ref, world);
   };
+  const Regex& relative = relative_of(names);
   std::smatch m;
   for (int guard = 0; guard < 16; ++guard) {
     std::optional<std::string> spot;
@@ -102,25 +105,30 @@ std::string resolve_relative_places(std::string s, const TextWorld& world) {
 /// "the red and blue blocks on opposite corners" (a pair of opposite corners), "the red block on
 /// a corner", "the side adjacent to the top left corner" (also "adjacent to both X and Y", "...
 /// on the top side").
-std::string resolve_choices(std::string s, const TextWorld& world) {
+std::string resolve_choices(std::string s, const TextWorld& world, const WorldNames& names) {
   std::smatch m;
   static const std::string opposite_corners =
-      R"((on|in|at|to) (?:two |a pair of |the |a |any )?(?:diagonally |mutually )?opposite corners\b(?: of the (?:table|counter))?)";
-  static const Regex pair_opposite("\\bthe (" + kObjectAlternatives + ") and (?:the )?(" +
-                                   kObjectAlternatives + ") " + opposite_corners);
-  static const Regex list_opposite(
+      R"((on|in|at|to) (?:two |a pair of |the |a |any )?(?:diagonally |mutually )?opposite corners\b( of the (?:{areas}))?)";
+  static const NamedPattern pair_opposite_of("\\bthe (" + kObjectAlternatives + ") and (?:the )?(" +
+                                             kObjectAlternatives + ") " + opposite_corners);
+  static const NamedPattern list_opposite_of(
       R"(\bthe (red|blue|yellow|green) and (?:the )?(red|blue|yellow|green) (block|bowl)s )" +
       opposite_corners);
+  const Regex& pair_opposite = pair_opposite_of(names);
+  const Regex& list_opposite = list_opposite_of(names);
   for (int guard = 0; guard < 4; ++guard) {
-    std::string a, b, preposition;
+    // The area the corners are of, said after both ("... of the counter").
+    std::string a, b, preposition, of;
     if (search(s, m, pair_opposite, {"opposite corners"})) {
       a = m[1];
       b = m[2];
       preposition = m[3];
+      of = m[4];
     } else if (search(s, m, list_opposite, {"opposite corners"})) {
       a = m[1].str() + " " + m[3].str();
       b = m[2].str() + " " + m[3].str();
       preposition = m[4];
+      of = m[5];
     } else {
       break;
     }
@@ -142,14 +150,15 @@ std::string resolve_choices(std::string s, const TextWorld& world) {
       }
       first = chosen_spot(free.empty() ? kRing : free, a, s, world);
     }
-    s = m.prefix().str() + "the " + a + " " + preposition + " the " + first + " and the " + b +
-        " " + preposition + " the " + *opposite(first) + m.suffix().str();
+    s = m.prefix().str() + "the " + a + " " + preposition + " the " + first + of + " and the " + b +
+        " " + preposition + " the " + *opposite(first) + of + m.suffix().str();
   }
   // "the red block on a corner (and the blue block on the opposite corner)", "... on any corner
   // of the kitchen counter" (a spot of that area, chosen against what stands there).
-  static const Regex any_spot(
+  static const NamedPattern any_spot_of(
       "\\bthe (" + kObjectAlternatives +
-      R"() (on|in|at|to) (?:a|any|one|some|any one|one of the|any of the) (corner|side)s?\b( of the (?:living room |kitchen )?(?:table|counter)\b)?(?! of\b| (?:clockwise|counterclockwise|adjacent|next|beside|neighbouring|neighboring|bordering|touching|alongside|that|which|opposite|diagonal|diagonally|left|right|above|below|across)\b))");
+      R"() (on|in|at|to) (?:a|any|one|some|any one|one of the|any of the) (corner|side)s?\b( of the (?:{areas})\b)?(?! of\b| (?:clockwise|counterclockwise|adjacent|next|beside|neighbouring|neighboring|bordering|touching|alongside|that|which|opposite|diagonal|diagonally|left|right|above|below|across)\b))");
+  const Regex& any_spot = any_spot_of(names);
   for (int guard = 0; guard < 4 && search(s, m, any_spot, {" a ", " any ", " one ", " some "});
        ++guard) {
     std::vector<std::string> candidates;
@@ -994,13 +1003,14 @@ std::string resolve_level_lists(std::string s, const TextWorld& world, bool quan
 /// Right after a verb of placing with no other place after it in the clause the place is the
 /// target ("move the blocks to the kitchen", "put all the blocks on the kitchen counter"). A
 /// phrase that finds no block there (or several for "the block") is marked ungrounded.
-std::string resolve_objects_by_area(std::string s, const TextWorld& world) {
+std::string resolve_objects_by_area(std::string s, const TextWorld& world,
+                                    const WorldNames& names) {
   if (world.areas.size() < 2 ||
       !contains_any(s, {"blocks ", "cubes ", "ones ", "the block ", "the cube ", "every", "each ",
                         "whatever ", "all of them "}))
     return s;
-  static const Regex by_area(
-      R"(\b(?:(all (?:of )?the|the|all|every|each|any) (blocks|cubes|ones|objects|things|block|cube|object|thing)|(everything|whatever|all of them))(?: (?:that|which) (?:are|is|sit|sits|stand|stands|lie|lies|rest|rests|are sitting|is sitting|are standing|is standing|are lying|is lying)| sitting| standing| lying| resting| placed| located)?(?: currently| now| right now| at the moment| at present)? (on|in|at|off|from|off of) the (living room table|kitchen counter|table|counter|kitchen|living room)\b(?!'s| (?:side|corner|handover|middle|top|bottom|left|right)\b))");
+  static const NamedPattern by_area_of(
+      R"(\b(?:(all (?:of )?the|the|all|every|each|any) (blocks|cubes|ones|objects|things|block|cube|object|thing)|(everything|whatever|all of them))(?: (?:that|which) (?:are|is|sit|sits|stand|stands|lie|lies|rest|rests|are sitting|is sitting|are standing|is standing|are lying|is lying)| sitting| standing| lying| resting| placed| located)?(?: currently| now| right now| at the moment| at present)? (on|in|at|off|from|off of) the ({areas}|{rooms})\b(?!'s| (?:side|corner|handover|middle|top|bottom|left|right)\b))");
   static const Regex placing_verb(
       R"(\b(?:put|place|set|position|arrange|lay|distribute|spread|stand|line up|move|bring|take|carry|transport|send|get|shift|transfer|gather|collect|stack|pile|keep|leave|have)(?: (?:all|both|each|every one))? $)");
   static const Regex later_target(
@@ -1011,6 +1021,7 @@ std::string resolve_objects_by_area(std::string s, const TextWorld& world) {
       R"(^,? and (?:then )?((?:put|place|set|move|bring|carry|stack|arrange|lay) )(?:them|it|those|these)\b)");
   std::smatch m;
   std::size_t next = 0;
+  const Regex& by_area = by_area_of(names);
   for (int guard = 0;
        guard < 4 && next < s.size() &&
        std::regex_search(s.cbegin() + static_cast<std::ptrdiff_t>(next), s.cend(), m, by_area);
@@ -1022,7 +1033,10 @@ std::string resolve_objects_by_area(std::string s, const TextWorld& world) {
       continue;
     }
     const std::string where = m[5];
-    const bool room = where == "kitchen" || where == "living room";
+    const bool room = std::none_of(world.areas.begin(), world.areas.end(),
+                                   [&](const TextArea& a) { return a.name == where; }) &&
+                      std::any_of(world.areas.begin(), world.areas.end(),
+                                  [&](const TextArea& a) { return a.room == where; });
     const std::string area = room ? "" : area_named(world, where);
     std::vector<std::string> colours;
     for (const auto& c : kColours) {
@@ -1132,7 +1146,7 @@ std::string resolve_objects_on_spots(std::string s, const TextWorld& world) {
   return s;
 }
 
-std::string resolve_stacks(std::string s, const TextWorld& world) {
+std::string resolve_stacks(std::string s, const TextWorld& world, const WorldNames& names) {
   if (!contains_any(s, {"the block ",   "the cube ",   "the object ",  "the one ",   "the thing ",
                         "whichever ",   "whatever ",   "what ",        "stack",      "tower",
                         "pile",         "heap",        "middle block", "middle one", "centre block",
@@ -1167,8 +1181,9 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
   // (to) the top left corner": the one whose stack stands nearest that spot of the grid.
   // "... on the table" counts the blocks on the table's grid only (a block on the shelf is not
   // on it).
-  static const Regex extreme_block(
-      R"(\bthe (?:(left|right) (?:block|cube)|(?:block|cube|one)(?: that is| which is)? (?:farthest|furthest|most) (?:to the )?(left|right)(?: side)?)\b( (?:on|of) the (?:living room table|table)\b)?)");
+  static const NamedPattern extreme_block_of(
+      R"(\bthe (?:(left|right) (?:block|cube)|(?:block|cube|one)(?: that is| which is)? (?:farthest|furthest|most) (?:to the )?(left|right)(?: side)?)\b( (?:on|of) the (?:{areas})\b)?)");
+  const Regex& extreme_block = extreme_block_of(names);
   bool on_table = false;
   for (int guard = 0; guard < 4 && search(s, m, extreme_block,
                                           {"left block", "right block", "left cube", "right cube",
@@ -1196,8 +1211,9 @@ std::string resolve_stacks(std::string s, const TextWorld& world) {
   }
   // "the only block that (currently) sits on a corner (of the table)": the one block standing on
   // a spot of that kind; not grounded when none or several do.
-  static const Regex only_block_at_kind(
-      R"(\bthe only (?:block|cube|one)(?: that| which)?(?: is)?(?: currently| now)?(?: (?:sits|sitting|stands|standing|lies|lying|rests|resting|is|placed))? (?:on|in|at) (?:a|any|one of the) (?:(top|bottom|left|right) )?(corner|side)s?(?: of the table)?\b)");
+  static const NamedPattern only_block_at_kind_of(
+      R"(\bthe only (?:block|cube|one)(?: that| which)?(?: is)?(?: currently| now)?(?: (?:sits|sitting|stands|standing|lies|lying|rests|resting|is|placed))? (?:on|in|at) (?:a|any|one of the) (?:(top|bottom|left|right) )?(corner|side)s?(?: of the (?:{last}))?\b)");
+  const Regex& only_block_at_kind = only_block_at_kind_of(names);
   for (int guard = 0; guard < 4 && search(s, m, only_block_at_kind, {"only "}); ++guard) {
     const std::string side = m[1].matched ? m[1].str() : "";
     std::vector<std::string> found;
@@ -1449,9 +1465,8 @@ std::string resolve_spot_pronouns(std::string s, const TextWorld& world, bool de
     const std::size_t end = at + static_cast<std::size_t>(m.length(0));
     const std::string before = s.substr(0, at), after = s.substr(end);
     from = end;
-    if (m.str() == "there" &&
-        (before.ends_with("table ") || before.ends_with("counter ") || before.ends_with("room ") ||
-         before.ends_with("kitchen ") || after.starts_with(" is") || after.starts_with(" are")))
+    if (m.str() == "there" && (ends_with_area_word(before, world) || after.starts_with(" is") ||
+                               after.starts_with(" are")))
       continue;
     std::string spot;
     std::size_t spot_at = 0;
@@ -1493,11 +1508,11 @@ std::string resolve_spot_pronouns(std::string s, const TextWorld& world, bool de
 /// bowl", "..., and on the left side stack A on B" -> "..., and stack A on B on the left side".
 /// The place goes after the objects of the first verb only: "in the middle, put A and stack B on
 /// it" puts A there; "..., put A with B on it" keeps the with-phrase after the place.
-std::string unfronted_places(const std::string& s) {
-  static const Regex fronted(
-      R"((^|[.;:] |, then |, and then |, and |, | and )(in|on|at) the ((?:red|blue|yellow|green) (?:block|bowl)|bowl|(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)( of the (?:living room table|kitchen counter|table|counter))?,? (put|place|set|drop|stack|build|make|pile|erect|assemble) ([^.;,]+?)(?=$|[.;,]| (?:and |and then |then )?(?:put|place|set|drop|stack|build|make|pile|erect|assemble|move)\b| with | so that | such that ))");
+std::string unfronted_places(const std::string& s, const WorldNames& names) {
+  static const NamedPattern fronted(
+      R"((^|[.;:] |, then |, and then |, and |, | and )(in|on|at) the ((?:red|blue|yellow|green) (?:block|bowl)|bowl|(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)( of the (?:{areas}))?,? (put|place|set|drop|stack|build|make|pile|erect|assemble) ([^.;,]+?)(?=$|[.;,]| (?:and |and then |then )?(?:put|place|set|drop|stack|build|make|pile|erect|assemble|move)\b| with | so that | such that ))");
   if (!contains_any(s, {"in the ", "on the ", "at the "})) return s;
-  return std::regex_replace(s, fronted, "$1$5 $6 $2 the $3$4");
+  return std::regex_replace(s, fronted(names), "$1$5 $6 $2 the $3$4");
 }
 
 /// The spot of a landmark phrase of a relation ("it", "that", "the red block", "the bowl": the
@@ -1530,17 +1545,18 @@ std::string landmark_spot(const std::string& text, std::size_t at, const std::st
 /// and the relation must agree with it: the spot one step along a row or column from the
 /// landmark's spot (where the text puts it, else where it stands); else, or where that spot is
 /// not known, the phrase is not understood (was the spot, whatever the landmark). "next to them"
-/// is dropped as before (`rewrite`), and so is a relation before something other than a spot of
-/// the grid.
+/// is dropped as before (each match of `pattern`, tried where one of `needles` occurs), and so is
+/// a relation before something other than a spot of the grid.
 std::string beside_landmark_then_spot(const std::string& text, const TextWorld& world,
-                                      const Rewrite& rewrite) {
-  if (!contains_any(text, rewrite.needles)) return text;
+                                      const Regex& pattern,
+                                      const std::vector<std::string>& needles) {
+  if (!contains_any(text, needles)) return text;
   static const Regex spot_after("^the (" + kSpotAlternatives + ")\\b");
   static const Regex landmark_of(R"(^\S+(?: to)? (it|them|that|the [a-z ]+?),? (?:on|at|in) $)");
   std::string out;
   std::string rest = text;
   std::smatch m;
-  while (std::regex_search(rest, m, rewrite.pattern)) {
+  while (std::regex_search(rest, m, pattern)) {
     const std::string before = out + m.prefix().str();
     const std::string after = m.suffix().str();
     std::smatch spot, landmark;
@@ -1612,6 +1628,7 @@ std::string summaries_before_their_placements(std::string s, const TextWorld& wo
 
 /// Relational descriptions of places and sets, rewritten to what they denote.
 std::string resolve_places(std::string s, const TextWorld& world) {
+  const WorldNames names = world_names(world);
   std::smatch m;
   // "the block whose colour comes first in alphabetical order", "the one whose colour comes
   // last": of the world's blocks, by the names of their colours.
@@ -1630,8 +1647,9 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // "line up the red, yellow and blue blocks from left to right along the top side": three
   // blocks on the three spots of that row (column), in the order said (left to right, top to
   // bottom unless said); another count or a direction across the row is not understood.
-  static const Regex along_edge(
-      R"(\b(?:put|place|set|arrange|lay|position|line)(?: up| out)? (the (?:(?:red|blue|yellow|green)(?: block)?(?:,|, and| and) (?:the )?)+(?:red|blue|yellow|green) blocks?)(?: (from (?:left to right|right to left|top to bottom|bottom to top)))? (?:along|across|down|on|in|at) the (top|bottom|left|right) (?:side|edge|row|column)(?: of the table)?(?: (from (?:left to right|right to left|top to bottom|bottom to top)))?)");
+  static const NamedPattern along_edge_of(
+      R"(\b(?:put|place|set|arrange|lay|position|line)(?: up| out)? (the (?:(?:red|blue|yellow|green)(?: block)?(?:,|, and| and) (?:the )?)+(?:red|blue|yellow|green) blocks?)(?: (from (?:left to right|right to left|top to bottom|bottom to top)))? (?:along|across|down|on|in|at) the (top|bottom|left|right) (?:side|edge|row|column)(?: of the (?:{last}))?(?: (from (?:left to right|right to left|top to bottom|bottom to top)))?)");
+  const Regex& along_edge = along_edge_of(names);
   for (int guard = 0; guard < 2 && search(s, m, along_edge, {"along", "across", "down", " from "});
        ++guard) {
     const std::string side = m[3], list = m[1];
@@ -1663,9 +1681,9 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // ... and the rightmost one ...": the blocks standing on that row (column) of the grid, by
   // their order along it (from the left, from the top unless said). The count must be the
   // world's; else the sentence is left as it is (not understood).
-  static const Regex row_of_blocks(
-      R"((^|[.;:] )(?:along|on|in|at) the (top|bottom|left|right) (?:side|row|column)(?: of the table)?,? there (?:are|stand|sit|lie) (two|three) blocks(?: in a (?:row|line|column))?(?:[.;]|$) ?)");
-  if (search(s, m, row_of_blocks, {"there "})) {
+  static const NamedPattern row_of_blocks(
+      R"((^|[.;:] )(?:along|on|in|at) the (top|bottom|left|right) (?:side|row|column)(?: of the (?:{last}))?,? there (?:are|stand|sit|lie) (two|three) blocks(?: in a (?:row|line|column))?(?:[.;]|$) ?)");
+  if (search(s, m, row_of_blocks(names), {"there "})) {
     const std::string side = m[2];
     const bool row = side == "top" || side == "bottom";
     const int fixed = side == "left" || side == "bottom" ? -1 : 1;
@@ -1711,17 +1729,19 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   }
   // "on the kitchen counter, on its two bottom corners": the corners of the counter; "the
   // kitchen counter should get the blue block on its bottom side": put it on the counter's.
-  static const std::string areas = R"((living room table|kitchen counter|table|counter))";
-  static const Regex its_spot_after_area(
+  static const std::string areas = R"(({areas}))";
+  static const NamedPattern its_spot_after_area_of(
       "\\b(?:on|in|at|to|onto) the " + areas +
       ",? (on|in|at|onto) its ([^,.;]+?)(?=,|[.;]| and\\b| in either\\b| in any\\b|$)");
+  const Regex& its_spot_after_area = its_spot_after_area_of(names);
   for (int guard = 0; guard < 4 && search(s, m, its_spot_after_area, {" its "}); ++guard)
     s = m.prefix().str() + m[2].str() + " the " + m[3].str() + " of the " + m[1].str() +
         m.suffix().str();
-  static const Regex area_as_subject(
+  static const NamedPattern area_as_subject_of(
       "(^|[.;:] |, )the " + areas +
       " (?:(?:should|must|needs to|has to|is to|will|ought to) "
       ")?(?:get|receive|hold|have|take|gets|receives|holds|takes|be given|end up with) ([^.;]*)");
+  const Regex& area_as_subject = area_as_subject_of(names);
   for (int guard = 0; guard < 4 && search(s, m, area_as_subject,
                                           {" get", " receive", " hold", " have", " take", " given",
                                            " end up with"});
@@ -1734,9 +1754,9 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   }
   // "bring all four blocks into the kitchen and put them on different corners of the counter":
   // the placement on an area of that room says where they go.
-  static const Regex into_room_and_put(
-      R"(\b(?:bring|move|take|carry|transport|get|send) ([^.;,]+?) (?:to|into|in) the (kitchen|living room),? and (?:then )?(put|place|set|arrange|lay|stack|line) (?:them|it) ([^.;]*))");
-  if (search(s, m, into_room_and_put, {" and "})) {
+  static const NamedPattern into_room_and_put_of(
+      R"(\b(?:bring|move|take|carry|transport|get|send) ([^.;,]+?) (?:to|into|in) the ({rooms}),? and (?:then )?(put|place|set|arrange|lay|stack|line) (?:them|it) ([^.;]*))");
+  if (search(s, m, into_room_and_put_of(names), {" and "})) {
     const std::string rest = m[4];
     bool names_area = false;
     for (const auto& a : world.areas) {
@@ -1830,7 +1850,8 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   }
   // "the other side (of the table)": the side opposite the latest side named, else opposite
   // the side the object just named stands on.
-  static const Regex other_side(R"(\bthe other side(?: of the table)?\b(?! of\b))");
+  static const NamedPattern other_side_of(R"(\bthe other side(?: of the (?:{last}))?\b(?! of\b))");
+  const Regex& other_side = other_side_of(names);
   for (int guard = 0; guard < 4 && search(s, m, other_side, {"other side"}); ++guard) {
     const std::string before = m.prefix().str();
     static const Regex side_named(R"(\b(top|bottom|left|right) side\b)");
@@ -1844,9 +1865,9 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   }
   s = resolve_grid_descriptions(s, world);
   s = resolve_shared_places(s, world);
-  s = resolve_objects_by_area(s, world);
-  s = resolve_stacks(s, world);
-  s = unfronted_places(s);
+  s = resolve_objects_by_area(s, world, names);
+  s = resolve_stacks(s, world, names);
+  s = unfronted_places(s, names);
   // "fill the bowl with A and B" -> "put A and B in the bowl".
   static const Regex fill(
       R"(\bfill (the (?:(?:red|blue|yellow|green) )?bowl|it) (?:up )?with ([^.;]+?)(?=$|[.;]|, then |, and (?:put|stack|place|move|set)\b))");
@@ -1896,12 +1917,9 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       {" on it "}};
   s = rewritten(s, first_level_then_on_it);
   // "put A and B on the kitchen counter with B on A": A goes to the area, B on A.
-  static const Rewrite pair_on_area_with_stack{
-      Regex(
-          R"(\b(put|place|set|move|bring|take) (the (?:red|blue|yellow|green) block) and (the (?:red|blue|yellow|green) block) (on|to|onto|in) the (kitchen counter|living room table|counter|table),? with \3 (?:stacked |piled |placed |sitting )?on (?:top of )?\2)"),
-      "$1 $2 $4 the $5, and put $3 on $2",
-      {" with "}};
-  s = rewritten(s, pair_on_area_with_stack);
+  static const NamedPattern pair_on_area_with_stack(
+      R"(\b(put|place|set|move|bring|take) (the (?:red|blue|yellow|green) block) and (the (?:red|blue|yellow|green) block) (on|to|onto|in) the ({areas}),? with \3 (?:stacked |piled |placed |sitting )?on (?:top of )?\2)");
+  s = rewritten(s, pair_on_area_with_stack(names), "$1 $2 $4 the $5, and put $3 on $2", {" with "});
   // "put A in the middle, with B on top (of it)": B goes on A (one object placed; a stack's
   // "with B on top" orders its levels instead).
   static const Rewrite with_on_top{
@@ -1936,9 +1954,9 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   s = resolve_level_lists(s, world, false);
   // "line up three blocks along the left edge, from top to bottom: red, then green, then blue":
   // the three spots along that side of the grid, in the order said.
-  static const Regex along_an_edge(
-      R"(\b(?:arrange|put|place|set|lay|line)(?: up| out)? (?:the |all )?(?:three |3 )?(?:blocks|ones)(?: in a (?:row|line|column))? along the (left|right|top|bottom) side(?: of the table)?,? (?:going |running )?from (?:the )?(top|bottom|left|right) to (?:the )?(top|bottom|left|right)(?::|,)? (?:the )?(red|blue|yellow|green)(?: block| one)?(?:,? (?:then|and then|and|followed by) (?:the )?|, )(red|blue|yellow|green)(?: block| one)?(?:,? (?:then|and then|and|followed by) (?:the )?|, )(red|blue|yellow|green)(?: block| one)?\b)");
-  if (search(s, m, along_an_edge, {"along the "})) {
+  static const NamedPattern along_an_edge_of(
+      R"(\b(?:arrange|put|place|set|lay|line)(?: up| out)? (?:the |all )?(?:three |3 )?(?:blocks|ones)(?: in a (?:row|line|column))? along the (left|right|top|bottom) side(?: of the (?:{last}))?,? (?:going |running )?from (?:the )?(top|bottom|left|right) to (?:the )?(top|bottom|left|right)(?::|,)? (?:the )?(red|blue|yellow|green)(?: block| one)?(?:,? (?:then|and then|and|followed by) (?:the )?|, )(red|blue|yellow|green)(?: block| one)?(?:,? (?:then|and then|and|followed by) (?:the )?|, )(red|blue|yellow|green)(?: block| one)?\b)");
+  if (search(s, m, along_an_edge_of(names), {"along the "})) {
     const std::string side = m[1], from = m[2], to = m[3];
     const bool column = side == "left" || side == "right";
     const bool along = column
@@ -2145,15 +2163,15 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   const bool there = s.find(" there") != std::string::npos;
   s = resolve_spot_pronouns(s, world, true);
   if (there) s = resolve_objects_on_spots(s, world);
-  s = resolve_choices(s, world);
+  s = resolve_choices(s, world, names);
   s = resolve_moves(s, world);
-  s = resolve_relative_places(s, world);
+  s = resolve_relative_places(s, world, names);
   s = resolve_spot_pronouns(s, world, false);
   if (there) s = resolve_objects_on_spots(s, world);
   s = resolve_related_objects(s, world, false);
   // A fronted place the relative places above have just named ("in the corner across from X,
   // place A on B").
-  s = unfronted_places(s);
+  s = unfronted_places(s, names);
   static const Regex swap(
       R"(\b(?:swap|exchange|switch|trade|interchange)(?: the (?:positions|places|spots|locations) of)? the ((?:red|blue|yellow|green) (?:block|bowl)) (?:and|with) the ((?:red|blue|yellow|green) (?:block|bowl))(?:'s)?(?: (?:positions|places|spots|locations))?\b)");
   while (search(s, m, swap, {"swap", "exchange", "switch", "trade", "interchange"})) {
@@ -2296,11 +2314,8 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   s = without_stays(s, leave_list);
   // "next to it on the top side", "beside the red block on the left side": the spot says where
   // (an area or a room does not: "next to the green block on the counter").
-  static const Rewrite beside_it{
-      Regex(
-          R"(\b(?:beside|next to|alongside|adjacent to|close to|near|by) (?:it|them|that|the (?:(?:red|blue|yellow|green) )?(?:block|bowl)),? (on|at|in) (?!the (?:living room table|kitchen counter|living room|kitchen|table|counter)\b(?!'s| table\b| counter\b)))"),
-      "$1 ",
-      {"beside", "next to", "alongside", "adjacent", "close to", "near", "by "}};
+  static const NamedPattern beside_it(
+      R"(\b(?:beside|next to|alongside|adjacent to|close to|near|by) (?:it|them|that|the (?:(?:red|blue|yellow|green) )?(?:block|bowl)),? (on|at|in) (?!the (?:{all}|{rooms})\b(?!'s| (?:{last})\b)))");
   s = without_stays(s, leave);
   // "the blue block stays where it is", also before the next clause (", and the yellow block
   // goes ..."; was read as the blue block going where the next clause puts the yellow one):
@@ -2311,7 +2326,8 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "$1",
       {"stay", "remain", "left"}};
   s = without_stays(s, stays);
-  s = beside_landmark_then_spot(s, world, beside_it);
+  s = beside_landmark_then_spot(s, world, beside_it(names),
+                                {"beside", "next to", "alongside", "adjacent", "close to", "near", "by "});
   // "put the green block next to the blue block" with no spot after it: a spot one step from
   // the landmark along a row or column, the model's choice among them (chosen_spot).
   static const Regex next_to_object(
@@ -2342,11 +2358,8 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   }
   // Take-from phrases name where an object is, not where it goes: also a room or an area
   // ("move it from the table to the kitchen"), and a spot with the area it is of.
-  static const Rewrite from{
-      Regex(
-          R"(\b(?:from|out of|off) (?:it|them|the (?:(?:red|blue|yellow|green) )?(?:bowl|block|shelf)|(?:the (?:top|bottom) (?:left|right) corner|the (?:top|bottom|left|right) side|the middle)(?: of the (?:living room table|kitchen counter|table|counter))?|the (?:living room table|kitchen counter|living room|kitchen|table|counter)(?!'s| table\b| counter\b))\b)"),
-      "",
-      {"from", "out of", "off "}};
+  static const NamedPattern from(
+      R"(\b(?:from|out of|off) (?:it|them|the (?:(?:red|blue|yellow|green) )?(?:bowl|block)|(?:the (?:top|bottom) (?:left|right) corner|the (?:top|bottom|left|right) side|the middle)(?: of the (?:{areas}))?|the (?:{all}|{rooms})(?!'s| (?:{last})\b))\b)");
   static const Rewrite start_from{
       Regex(R"(\b(starting|beginning|start|begin|counting|going) (?:from|at|with|on) )"),
       "$1 at ",
@@ -2359,7 +2372,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "$1 starting at $2",
       {"clockwise"}};
   s = rewritten(s, around_from);
-  s = rewritten(s, from);
+  s = rewritten(s, from(names), "", {"from", "out of", "off "});
   // "the red block directly above it on the top side", after the text put "it" on a spot: a
   // relation upwards or downwards with a spot after it is said in the plane of the table seen
   // from above; the spot is the place when it lies in that direction from the landmark's spot,
@@ -2415,13 +2428,10 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // A place said again after a comma ("directly to its right, on the top side of the table",
   // once the relation is read; "on the top side, where the bowl was" once that is read as the
   // same spot): the same place once.
-  static const Rewrite said_again{
-      Regex("\\b((?:on|in|at) the (" + kSpotAlternatives +
-            ")),? (?:(?:on|in|at) )?the \\2((?: of the (?:living room table|kitchen counter|table|"
-            "counter))?)\\b"),
-      "$1$3",
-      {", on the ", ", in the ", ", at the ", ", the "}};
-  s = rewritten(s, said_again);
+  static const NamedPattern said_again(
+      "\\b((?:on|in|at) the (" + kSpotAlternatives +
+      ")),? (?:(?:on|in|at) )?the \\2((?: of the (?:{areas}))?)\\b");
+  s = rewritten(s, said_again(names), "$1$3", {", on the ", ", in the ", ", at the ", ", the "});
   return summaries_before_their_placements(s, world);
 }
 

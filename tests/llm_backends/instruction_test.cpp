@@ -1588,7 +1588,7 @@ TEST(InstructionReading, CornersOfTheAreaTheClauseSendsToAndTheTwelfthRoundsOrdi
       "red bowl -> top left corner\ngreen block -> middle\n");
   // A spot of an area Environment A lacks (was the table's spot, silently).
   EXPECT_TRUE(reading("Set the green block down on the bottom right corner of the kitchen counter.")
-                  .starts_with("error: I do not understand 'corner of the kitchen counter'"));
+                  .starts_with("error: I do not understand 'the kitchen counter'"));
   EXPECT_EQ(reading("Set the green block down on the bottom right corner of the table."),
             "green block -> bottom right corner\n");
   // Sentences the round's rules must leave as they were.
@@ -2813,6 +2813,52 @@ TEST(InstructionReading, APurposeClauseOfATowerThatNoLaterClauseBuilds) {
             "blue block -> top side\nred block -> blue block\n");
   EXPECT_EQ(reading("Put the blue block on the top side so that it can be the base of a tower."),
             "blue block -> top side\n");
+
+TEST(InstructionReading, AnAreaOrRoomTheWorldLacksIsNotUnderstoodNotReadAsAnotherPlace) {
+  // Environment A has one table: the counter and the kitchen name nothing there (the second
+  // placement was read as the bottom left corner).
+  for (const std::string instruction :
+       {"Set the red block on the top left corner, then the blue block on the top left corner of "
+        "the counter.",
+        "Fetch the red block from the kitchen and set it down in the middle."}) {
+    EXPECT_EQ(reading(instruction).rfind("error: I do not understand", 0), 0u) << instruction;
+  }
+  // Environment B's shelf has handover spots, no corners (was read as the shelf's corner); its
+  // blocks are not in a kitchen (were stacked in the middle).
+  auto b = parse_world_text(
+      environment_b_text(object("red block", "left side") + object("blue block", "right side")));
+  ASSERT_TRUE(b) << b.error().message;
+  for (const std::string instruction : {"Put the red block on the top left corner of the shelf.",
+                                        "Move all the blocks in the kitchen to the middle."}) {
+    EXPECT_EQ(reading(instruction, *b).rfind("error: I do not understand", 0), 0u) << instruction;
+  }
+}
+
+TEST(InstructionReading, TheRobotsSideOfEachAreaInAWorldOfTwoRooms) {
+  auto c = parse_world_text("Environment C.\nAreas:\n" + kTable + kKitchenAndRobots +
+                            object("red block", "left side") +
+                            "- blue block: on kitchen counter, middle. Reachable by robot3; "
+                            "graspable by robot3.\n");
+  ASSERT_TRUE(c) << c.error().message;
+  Lexicon lexicon;
+  // The living room's arm stands at the table's bottom side (was not understood: the kitchen's
+  // arm, at x = 6 m, was taken for one at the table's right).
+  auto goal = parse_instruction(
+      "Slide the red block to the edge of the living room table nearest the robots.", *c, lexicon);
+  ASSERT_TRUE(goal) << goal.error().message;
+  ASSERT_EQ(goal->placements.size(), 1u);
+  EXPECT_EQ(goal->placements[0].target.area, "living room table");
+  EXPECT_EQ(goal->placements[0].target.name, "bottom side");
+  // The counter stands off the origin: its robot's side is not said by the prompt.
+  EXPECT_FALSE(parse_instruction(
+      "Put the blue block on the side of the kitchen counter facing the robots.", *c, lexicon));
+  // Opposite corners of the counter are the counter's (were of no area).
+  goal = parse_instruction("Place the red and blue blocks on opposite corners of the counter.", *c,
+                           lexicon);
+  ASSERT_TRUE(goal) << goal.error().message;
+  ASSERT_EQ(goal->placements.size(), 2u);
+  EXPECT_EQ(goal->placements[0].target.area, "kitchen counter");
+  EXPECT_EQ(goal->placements[1].target.area, "kitchen counter");
 }
 
 }  // namespace
