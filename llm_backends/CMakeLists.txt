@@ -14,6 +14,7 @@ add_library(lipbench_llm_backends
   reference/instruction_places.cpp
   reference/instruction_grid.cpp
   reference/instruction_scene.cpp
+  reference/instruction_styles.cpp
   reference/instruction_clauses.cpp
   reference/reference_model.cpp
   reference/formats.cpp

@@ -312,4 +312,32 @@ const Grammar& grammar();
 /// the four, a size, a material), or empty.
 std::string unknown_objects(const std::string& text);
 
+// --- Writers' styles around an order (instruction_styles.cpp) ---
+
+/// The lower-case text with the wrappers and connectives of writers' styles in the grammar's words
+/// (before the lexical pass): wishes ("it would be great if X could ...", "I'd like X moved to
+/// S"), closings (", please", "if you don't mind"), a free choice of who goes where, passive
+/// swaps and placings ("A and B are to be swapped", "A is to be moved to S"), temporal
+/// connectives ("after which", "once that is done", "and only then", "to begin with"), a
+/// condition that restates the target ("if it is not there already"), "the counter there" and
+/// "the other two blocks". Words it does not know are left as they are.
+std::string without_writers_wrappers(std::string s);
+
+/// The text with a chain of levels after a clause that builds a stack ("so that green is under
+/// blue, which is under red") as that clause's list of levels ("from the bottom up: green, blue,
+/// red"); a chain whose links mix "under" and "on" is left as it is.
+std::string with_chained_levels(std::string s);
+
+/// The text with ", with A on S (and B on T)" after a clause as placements of their own ("and put
+/// A on S and B on T"); a "with" phrase that names no spot is left to the grammar.
+std::string with_placements_after_with(std::string s);
+
+/// The text with a round of corners said to go on "from there" after a clause that puts an object
+/// on that corner, and naming other objects, as a round that starts at the next corner that way.
+std::string with_round_from_there(std::string s);
+
+/// The text with "put them on the two left corners, red on the top one and blue on the bottom one"
+/// as each object on its corner; words that name no corner of those two are left as they are.
+std::string with_corners_of_a_pair(std::string s);
+
 }  // namespace lipbench::llm::reference::reading

@@ -1653,6 +1653,7 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
       Regex(R"(\b(?:somewhere|anywhere) (on|in|at) the\b)"), "$1 the", {"where"}};
   s = rewritten(rewritten(s, added_sentence), anywhere_on);
   for (const auto& rewrite : framing_words()) s = rewritten(s, rewrite);
+  s = without_writers_wrappers(s);
   // "the green bowl (should be) on S, holding the red and yellow blocks": with them in it (before
   // the lexical pass, which reads "holding" after a comma as a verb of its own).
   static const Rewrite bowl_holding{
@@ -1665,10 +1666,11 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   s = resolve_ordinal_references(s);
   for (const auto& rewrite : split_place_lists()) s = rewritten(s, rewrite);
   for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);
+  s = with_placements_after_with(with_round_from_there(with_chained_levels(s)));
   s = with_round_of_corners(s);
   s = resolve_pair_of_a_stack(s);
   for (const auto& rewrite : sentence_rewrites()) s = rewritten(s, rewrite);
-  s = with_order_of_levels_said_after(s);
+  s = with_corners_of_a_pair(with_order_of_levels_said_after(s));
   s = resolve_area_pronouns(s);
   s = resolve_introduced_stacks(s);
   s = resolve_introduced_blocks(s);
