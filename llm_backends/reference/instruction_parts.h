@@ -319,8 +319,8 @@ std::string unknown_objects(const std::string& text);
 /// S"), closings (", please", "if you don't mind"), a free choice of who goes where, passive
 /// swaps and placings ("A and B are to be swapped", "A is to be moved to S"), temporal
 /// connectives ("after which", "once that is done", "and only then", "to begin with"), a
-/// condition that restates the target ("if it is not there already"), "the counter there" and
-/// "the other two blocks". Words it does not know are left as they are.
+/// condition that restates the target ("if it is not there already") and "the counter there".
+/// Words it does not know are left as they are.
 std::string without_writers_wrappers(std::string s);
 
 /// The text with a chain of levels after a clause that builds a stack ("so that green is under

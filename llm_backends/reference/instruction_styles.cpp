@@ -4,7 +4,7 @@
 // passive obligations and temporal connectives ("A and B are to be swapped", "after which",
 // "as soon as that is done", "to begin with", "and only then"), conditions that restate the
 // target ("if it is not there already"), places and objects said by anaphora ("the counter
-// there", "the other two blocks"), chains of levels ("so that A is under B, which is under C")
+// there"), chains of levels ("so that A is under B, which is under C")
 // and a round of corners that goes on from the place just named. Each rewrite either gives the
 // words the grammar reads or leaves the text as it was (not understood).
 
@@ -19,13 +19,13 @@ namespace {
 /// Past participles of verbs of placing, as the grammar's verb: "moved" -> "move".
 std::string base_verb(const std::string& participle) {
   static const std::vector<std::pair<std::string, std::string>> verbs{
-      {"moved", "move"},       {"placed", "place"},     {"put", "put"},
-      {"set", "set"},          {"taken", "take"},       {"brought", "bring"},
-      {"carried", "carry"},    {"stacked", "stack"},    {"swapped", "swap"},
-      {"exchanged", "swap"},   {"switched", "swap"},    {"delivered", "move"},
-      {"transported", "move"}, {"shifted", "move"},     {"relocated", "move"},
-      {"positioned", "place"}, {"piled", "stack"},      {"transferred", "move"},
-      {"dropped", "put"},      {"sent", "move"},        {"returned", "move"}};
+      {"moved", "move"},       {"placed", "place"},  {"put", "put"},
+      {"set", "set"},          {"taken", "take"},    {"brought", "bring"},
+      {"carried", "carry"},    {"stacked", "stack"}, {"swapped", "swap"},
+      {"exchanged", "swap"},   {"switched", "swap"}, {"delivered", "move"},
+      {"transported", "move"}, {"shifted", "move"},  {"relocated", "move"},
+      {"positioned", "place"}, {"piled", "stack"},   {"transferred", "move"},
+      {"dropped", "put"},      {"sent", "move"},     {"returned", "move"}};
   for (const auto& [p, b] : verbs)
     if (p == participle) return b;
   return participle;
@@ -54,7 +54,8 @@ std::string replaced_each(const std::string& s, const Regex& pattern, F&& with) 
 std::string without_writers_wrappers(std::string s) {
   // "the block that's the colour of the sky": "that is", before the lexical pass reads the
   // description.
-  static const Rewrite relative_is{Regex(R"(\b(that|which)'s (?=the colou?r|colou?red)\b)"), "$1 is ", {"'s"}};
+  static const Rewrite relative_is{
+      Regex(R"(\b(that|which)'s (?=the colou?r|colou?red)\b)"), "$1 is ", {"'s"}};
   s = rewritten(s, relative_is);
   // Wishes said as a condition of a good outcome: "it would be great if the robots could place
   // A on S" (the order), "it would be nice if A could go on S" (A goes on S). What follows
@@ -66,13 +67,15 @@ std::string without_writers_wrappers(std::string s) {
       "thankful))|(?:i|we)'d (?:really )?(?:appreciate it|love it|like it|be (?:grateful|glad|"
       "happy|thankful))";
   static const Rewrite wish_of_the_robots{
-      Regex(R"((^|[.;:] *|, *)(?:)" + kPleased +
-            R"() (?:if|when) (?:you|the robots?|the arms?|the robot arms?|they|someone|somebody|we) (?:could|would|can|will) (?:please )?)"),
+      Regex(
+          R"((^|[.;:] *|, *)(?:)" + kPleased +
+          R"() (?:if|when) (?:you|the robots?|the arms?|the robot arms?|they|someone|somebody|we) (?:could|would|can|will) (?:please )?)"),
       "$1",
       {" if ", " when "}};
   static const Rewrite wish_of_an_object{
-      Regex(R"((^|[.;:] *|, *)(?:)" + kPleased +
-            R"() (?:if|when) ((?:the|both|all|each|every) [^.;:,]*?) (?:could|would|can|might) (go|end up|be|sit|stand|rest|get|move|land|wind up|finish)\b)"),
+      Regex(
+          R"((^|[.;:] *|, *)(?:)" + kPleased +
+          R"() (?:if|when) ((?:the|both|all|each|every) [^.;:,]*?) (?:could|would|can|might) (go|end up|be|sit|stand|rest|get|move|land|wind up|finish)\b)"),
       "$1$2 should $3",
       {" if ", " when "}};
   s = rewritten(rewritten(s, wish_of_the_robots), wish_of_an_object);
@@ -84,7 +87,8 @@ std::string without_writers_wrappers(std::string s) {
   if (contains_any(s, {"like", "love", "prefer", "want", "need"}))
     s = replaced_each(s, wish_of_a_state, [](const std::smatch& m) {
       std::string objects = m[2].str();
-      if (m[3].matched && objects != "it" && objects != "them") objects = m[3].str() + " " + objects;
+      if (m[3].matched && objects != "it" && objects != "them")
+        objects = m[3].str() + " " + objects;
       return m[1].str() + base_verb(m[4].str()) + " " + objects;
     });
   // Closings that ask for nothing: ", please", "if you don't mind", "if you would", "when you
@@ -100,7 +104,7 @@ std::string without_writers_wrappers(std::string s) {
   // open already.
   static const Rewrite free_choice{
       Regex(
-          R"([,;] *(?:and |but )?(?:(?:which|whichever) (?:block|one|bowl|colour|color)s? (?:goes|go|takes|take|gets|get|ends up|end up|lands|land|is|are|sits|sit)(?: on| in| at)? (?:which|what|where|whichever)(?: (?:corner|side|spot|place|position|one)s?)? (?:does not|doesn't|do not|don't) matter|(?:it )?(?:does not|doesn't) matter (?:which|whichever) (?:block|one|bowl)s? (?:goes|go|takes|take|gets|get|ends up|end up|is|are)(?: on| in| at)? (?:which|what|where)(?: (?:corner|side|spot|place|position|one)s?)?|(?:i|we) (?:do not|don't) (?:mind|care) which (?:block|one|bowl)s? (?:goes|go|takes|take|gets|get|ends up|end up|is|are)(?: on| in| at)? (?:which|what|where)(?: (?:corner|side|spot|place|position|one)s?)?|(?:either|any) (?:way|assignment) is (?:fine|ok|okay))(?= *(?:$|[.;])))"),
+          R"([,;] *(?:and |but )?(?:(?:which|whichever) (?:block|one|bowl|colour|color)s? (?:goes|go|takes|take|gets|get|ends up|end up|lands|land|is|are|sits|sit)(?: on| in| at)? (?:which|what|where|whichever)(?: (?:corner|side|spot|place|position|one)s?)? (?:does not|doesn't|do not|don't) matter|(?:it )?(?:does not|doesn't) matter (?:which|whichever) (?:block|one|bowl)s? (?:goes|go|takes|take|gets|get|ends up|end up|is|are)(?: on| in| at)? (?:which|what|where)(?: (?:corner|side|spot|place|position|one)s?)?|(?:i|we) (?:do not|don't) (?:mind|care) which (?:block|one|bowl)s? (?:goes|go|takes|take|gets|get|ends up|end up|is|are)(?: on| in| at)? (?:which|what|where)(?: (?:corner|side|spot|place|position|one)s?)?|(?:either|any) (?:way|assignment) is (?:fine|ok|okay)|(?:which|what) (?:exact )?(?:corner|side|spot|place|position|one) (?:does not|doesn't) matter)(?= *(?:$|[.;])))"),
       "",
       {"matter", "mind", "care", "fine", "ok"}};
   s = rewritten(s, free_choice);
@@ -138,11 +142,12 @@ std::string without_writers_wrappers(std::string s) {
       {"which", "whereupon", "after this"}};
   static const Rewrite when_done{
       Regex(
-          R"((^|[.;:] *|, *|\b(?:and) )(?:(?:and )?(?:as soon as|once|when|after|the moment) (?:that|this|it|that step|this step|that part|this part)(?:'s| is| has been| was| have been)? (?:done|finished|complete|completed|over|in place|through|ready)|(?:once|when|after) (?:you are|you're|you have|you've|they are|they're|the robots are|the robots have) (?:done|finished|through) (?:with )?(?:that|this|it)),? )"),
+          R"(([.;:] *|, *|\b(?:and) )(?:(?:and )?(?:as soon as|once|when|after|the moment) (?:that|this|it|that step|this step|that part|this part)(?:'s| is| has been| was| have been)? (?:done|finished|complete|completed|over|in place|through|ready)|(?:once|when|after) (?:you are|you're|you have|you've|they are|they're|the robots are|the robots have) (?:done|finished|through) (?:with )?(?:that|this|it)),? )"),
       "$1then ",
       {"done", "finish", "complete", "over", "in place", "through", "ready"}};
   static const Rewrite only_then{
-      Regex(R"(\b(?:and )?only (?:then|after that|afterwards|after this)\b,?)"), "and then",
+      Regex(R"(\b(?:and )?only (?:then|after that|afterwards|after this)\b,?)"),
+      "and then",
       {"only "}};
   static const Rewrite to_begin_with{
       Regex(
@@ -153,7 +158,8 @@ std::string without_writers_wrappers(std::string s) {
                 to_begin_with);
   // ", while the green block should go in the red bowl": a second order beside the first.
   static const Rewrite while_beside{
-      Regex(R"(,? \b(?:while|whilst|whereas)(?= (?:the|both|all|each) [a-z ]*?(?:block|bowl|one)s?\b))"),
+      Regex(
+          R"(,? \b(?:while|whilst|whereas)(?= (?:the|both|all|each) [a-z ]*?(?:block|bowl|one)s?\b))"),
       ", and",
       {"while", "whilst", "whereas"}};
   s = rewritten(s, while_beside);
@@ -161,23 +167,17 @@ std::string without_writers_wrappers(std::string s) {
   // "..., unless it is already there", "if needed"): the goal holds either way.
   static const Rewrite restated_condition{
       Regex(
-          R"(,? *\b(?:(?:only )?if (?:it|they|this|that) (?:is|are|'s) not (?:already |yet )?(?:there|in place)(?: already| yet)?|unless (?:it|they) (?:is|are|'s) (?:already )?(?:there|in place)(?: already)?|if (?:needed|necessary|required|need be))(?= *(?:$|[.;,])))"),
-      "",
+          R"((\b(?:to|on|onto|in|into|at) the [^.;:,]*?),? *\b(?:(?:only )?if (?:it|they|this|that) (?:is|are|'s) not (?:already |yet )?(?:there|in place)(?: already| yet)?|unless (?:it|they) (?:is|are|'s) (?:already )?(?:there|in place)(?: already)?|if (?:needed|necessary|required|need be))(?= *(?:$|[.;,])))"),
+      "$1",
       {"if ", "unless "}};
   s = rewritten(s, restated_condition);
   // "the counter there", "the table over there": the area of the room just named.
   static const Rewrite area_there{
-      Regex(R"(\b(the (?:[a-z]+ )?(?:counter|table))(?: (?:over |in )?there)(?= *(?:$|[.;,]| and\b)))"),
+      Regex(
+          R"(\b(the (?:[a-z]+ )?(?:counter|table))(?: (?:over |in )?there)(?= *(?:$|[.;,]| and\b)))"),
       "$1",
       {"there"}};
   s = rewritten(s, area_there);
-  // "the other two blocks", "the two other blocks", "the remaining two": the others.
-  static const Rewrite other_two{
-      Regex(
-          R"(\bthe (?:other (?:two|three)|(?:two|three) other|remaining (?:two|three)|(?:two|three) remaining)(?: (?:blocks|cubes|ones))?\b(?! (?:corners?|sides?|bowls?|spots?|places?|positions?)\b))"),
-      "the other blocks",
-      {"other", "remaining"}};
-  s = rewritten(s, other_two);
   return s;
 }
 
@@ -189,16 +189,18 @@ std::string with_chained_levels(std::string s) {
   static const std::string level = R"((?:the )?(red|blue|yellow|green)(?: block| one)?)";
   static const std::string under =
       "(?:under|below|beneath|underneath|lower than|supporting|holding up|beneath)";
-  static const std::string over = "(?:on top of|on|above|over|atop|resting on|sitting on|higher than)";
+  static const std::string over =
+      "(?:on top of|on|above|over|atop|resting on|sitting on|higher than)";
   static const std::string link = "(?:is|sits|stands|rests|goes|comes|ends up|lies)? ?";
   static const Regex chain(
       R"(\b((?:stack|pile|heap|build|make|tower|form|create|assemble)\b[^.;:]*?),? (?:so that|such that|so|with) )" +
       level + " " + link + "(" + under + "|" + over + ") " + level +
       R"(((?:,? (?:which|that|and that|and this|which in turn|that in turn) (?:is |sits |stands |rests |in turn is )?(?:)" +
-      under + "|" + over + R"() (?:the )?(?:red|blue|yellow|green)(?: block| one)?)*)(?= *(?:$|[.;,])))");
-  static const Regex next_link(R"((?:which|that)(?: in turn)? (?:is |sits |stands |rests |in turn is )?()" +
-                               under + "|" + over +
-                               R"() (?:the )?(red|blue|yellow|green)(?: block| one)?)");
+      under + "|" + over +
+      R"() (?:the )?(?:red|blue|yellow|green)(?: block| one)?)*)(?= *(?:$|[.;,])))");
+  static const Regex next_link(
+      R"((?:which|that)(?: in turn)? (?:is |sits |stands |rests |in turn is )?()" + under + "|" +
+      over + R"() (?:the )?(red|blue|yellow|green)(?: block| one)?)");
   static const Regex is_under("^" + under + "$");
   return replaced_each(s, chain, [&](const std::smatch& m) {
     const bool upwards = std::regex_match(m[3].str(), is_under);
@@ -219,15 +221,29 @@ std::string with_placements_after_with(std::string s) {
   // green block on its bottom right corner": placements of their own after the clause (a "with"
   // that names a spot; "with the red block on it" and "with the green block on the yellow one"
   // are levels, read by the grammar).
-  static const std::string spot = "(?:on|in|at) (?:its |the )(?:" + kSpotAlternatives + ")\\b[^.;,]*?";
+  static const std::string spot =
+      "(?:on|in|at) (?:its |the )(?:" + kSpotAlternatives + ")\\b[^.;,]*?";
   static const std::string object = "the (?:red|blue|yellow|green) (?:block|bowl|one)";
-  static const Rewrite placements{
-      Regex(", with (" + object + ") (" + spot + ")(?: and (" + object + ") (" + spot +
-            "))?(?= *(?:$|[.;,]))"),
-      ", and put $1 $2 and $3 $4",
-      {", with "}};
-  static const Rewrite tidy{Regex(R"( and  (?=[.;,]|$))"), "", {"and  "}};
-  return rewritten(rewritten(s, placements), tidy);
+  static const Regex placements(", with (" + object + ") (" + spot + ")(?: and (" + object + ") (" +
+                                spot + "))?(?= *(?:$|[.;,]))");
+  static const Regex colour(R"(\b(?:red|blue|yellow|green)\b)");
+  if (!contains_any(s, {", with "})) return s;
+  return replaced_each(s, placements, [&](const std::smatch& m) {
+    // An object its own clause names already ("stack A on B, with B on S": the base said last)
+    // is left to the grammar.
+    const std::string before = m.prefix().str();
+    const std::size_t clause_at = before.find_last_of(".;");
+    const std::string clause = clause_at == std::string::npos ? before : before.substr(clause_at);
+    for (int g : {1, 3}) {
+      if (!m[g].matched) continue;
+      std::smatch c;
+      const std::string named = m[g].str();
+      if (std::regex_search(named, c, colour) && clause.find(c.str()) != std::string::npos)
+        return m.str();
+    }
+    return ", and put " + m[1].str() + " " + m[2].str() +
+           (m[3].matched ? " and " + m[3].str() + " " + m[4].str() : "");
+  });
 }
 
 std::string with_round_from_there(std::string s) {
@@ -258,8 +274,8 @@ std::string with_round_from_there(std::string s) {
   const std::string round = s.substr(start == std::string::npos ? 0 : start,
                                      end == std::string::npos ? std::string::npos : end - start);
   if (round.find(placed) != std::string::npos) return s;
-  return before + " " + m[1].str() + " starting at the next corner " + m[1].str() +
-         " from there" + m[2].str() + m.suffix().str();
+  return before + " " + m[1].str() + " starting at the next corner " + m[1].str() + " from there" +
+         m[2].str() + m.suffix().str();
 }
 
 std::string with_corners_of_a_pair(std::string s) {

@@ -2466,5 +2466,141 @@ TEST(InstructionReading, AnAppositionByTheRobotsWhereTheArmsShareNoSide) {
                     "the robots, and the red block in the middle of the bottom side."));
 }
 
+TEST(InstructionReading, WishWrappersAndClosingsAroundAnOrder) {
+  EXPECT_EQ(reading("It would be lovely if the robots could stack the red block on the blue block "
+                    "on the middle."),
+            "blue block -> middle\nred block -> blue block\n");
+  EXPECT_EQ(reading("It would be nice if the green block could end up on the top left corner."),
+            "green block -> top left corner\n");
+  EXPECT_EQ(reading("We need the green block moved to the right side, please."),
+            "green block -> right side\n");
+  EXPECT_EQ(reading("I'd love the red block and the blue block placed on the two top corners, one "
+                    "on each."),
+            "distinct: red block blue block among top left corner top right corner\n");
+  EXPECT_EQ(reading("Put the red block on the left side, if you don't mind."),
+            "red block -> left side\n");
+  // A negation after the wrapper stays, and is not understood; a condition on the scene is no
+  // closing.
+  EXPECT_TRUE(reading("It would be great if the red block could not go on the middle.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(
+      reading("It would be great if you did not move the red block.").starts_with("error:"));
+  EXPECT_EQ(reading("Put the red block on the middle if the blue block is on the left side."),
+            "red block -> middle\nblue block -> left side\n");
+}
+
+TEST(InstructionReading, AFreeChoiceOfWhoGoesWhereSaidAfterThePlaces) {
+  EXPECT_EQ(reading("Put the red block and the blue block on the two left corners, one on each; I "
+                    "don't mind which one goes where."),
+            "distinct: red block blue block among top left corner bottom left corner\n");
+  EXPECT_EQ(reading("Put the red and yellow blocks on the two top corners, one on each, and it "
+                    "doesn't matter which block goes on which corner."),
+            "distinct: red block yellow block among top left corner top right corner\n");
+  EXPECT_EQ(reading("Put the green block on a corner; which corner does not matter.")
+                .starts_with("green block -> "),
+            true);
+  // Said before the places, it is not understood.
+  EXPECT_TRUE(reading("It doesn't matter which corner the red block goes on, but put it on a "
+                      "corner.")
+                  .starts_with("error:"));
+}
+
+TEST(InstructionReading, PassiveSwapsAndPlacings) {
+  EXPECT_EQ(reading("The blue block and the yellow block should be exchanged with one another."),
+            "blue block -> top side\nyellow block -> right side\n");
+  EXPECT_EQ(reading("The red block is to be swapped with the yellow block."),
+            "red block -> top side\nyellow block -> left side\n");
+  EXPECT_EQ(reading("The green block is to be placed on the bottom left corner, after which the "
+                    "red block should go on the top right corner."),
+            "green block -> bottom left corner\nred block -> top right corner\n");
+  // A negated swap, and a causative one, are as before.
+  EXPECT_TRUE(
+      reading("The red block and the green block should not be swapped.").starts_with("error:"));
+  EXPECT_EQ(reading("Have the red block and the green block trade places."),
+            "red block -> bottom side\ngreen block -> left side\n");
+}
+
+TEST(InstructionReading, TemporalConnectivesBetweenClauses) {
+  EXPECT_EQ(reading("Put the blue block on the middle; as soon as this is finished, put the red "
+                    "block on the top left corner."),
+            "blue block -> middle\nred block -> top left corner\n");
+  EXPECT_EQ(reading("Put the blue block on the middle; once you are done with that, stack the "
+                    "green block on it."),
+            "blue block -> middle\ngreen block -> blue block\n");
+  EXPECT_EQ(reading("First of all, put the red block on the bottom right corner, and only after "
+                    "that put the blue block on the top right corner."),
+            "red block -> bottom right corner\nblue block -> top right corner\n");
+  // "to begin with" of the scene stays a time of the scene.
+  EXPECT_EQ(reading("The red block is on the left side to begin with; move it to the middle."),
+            "red block -> middle\n");
+}
+
+TEST(InstructionReading, AConditionThatRestatesTheTarget) {
+  EXPECT_EQ(reading("Move the blue block to the top left corner unless it is already there."),
+            "blue block -> top left corner\n");
+  EXPECT_EQ(reading("Put the red block on the middle, if it is not there already."),
+            "red block -> middle\n");
+  // A condition before its clause, or on another place, is not understood.
+  EXPECT_TRUE(reading("If it is not there already, put the red block on the middle.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("Put the red block on the middle if it is not on the left side already.")
+                  .starts_with("error:"));
+}
+
+TEST(InstructionReading, ChainsOfLevelsAfterAClauseThatBuildsAStack) {
+  EXPECT_EQ(reading("Stack the blocks on the left side so that red is on top of blue, which is on "
+                    "top of green, which is on top of yellow."),
+            "yellow block -> left side\ngreen block -> yellow block\nblue block -> green "
+            "block\nred block -> blue block\n");
+  EXPECT_EQ(reading("Make a tower on the middle with yellow beneath green, which is beneath red."),
+            "yellow block -> middle\ngreen block -> yellow block\nred block -> green block\n");
+  EXPECT_EQ(reading("Build a stack in the bottom left corner such that the blue block is below the "
+                    "red block."),
+            "blue block -> bottom left corner\nred block -> blue block\n");
+  // Links of two relations are not one order.
+  EXPECT_TRUE(reading("Build a tower on the middle so that red is under blue, which is on top of "
+                      "green.")
+                  .starts_with("error:"));
+}
+
+TEST(InstructionReading, ARoundOfCornersThatGoesOnFromThere) {
+  EXPECT_EQ(reading("Put the green block on the bottom right corner. Then, going counterclockwise "
+                    "from there, put the blue block, the red block and the yellow block."),
+            "green block -> bottom right corner\nblue block -> top right corner\nred block -> top "
+            "left corner\nyellow block -> bottom left corner\n");
+  // A round that names the block already there starts with it, as before.
+  EXPECT_EQ(reading("Put the green block on the top left corner. Going clockwise from there, put "
+                    "the green block, the red block and the blue block."),
+            "green block -> top left corner\nred block -> top right corner\nblue block -> bottom "
+            "right corner\n");
+}
+
+TEST(InstructionReading, TheCornersOfAPairSaidByOneWordEach) {
+  EXPECT_EQ(
+      reading("Take the red block and the blue block and put them on the two top corners, "
+              "blue on the right one and red on the left one."),
+      "blue block -> top right corner\nred block -> top left corner\ndistinct: red block blue "
+      "block among top left corner top right corner\n");
+  // A word of the side's own axis names no corner of the two.
+  EXPECT_EQ(reading("Put them on the two left corners, red on the left one and blue on the bottom "
+                    "one.")
+                .find("red block -> top left corner"),
+            std::string::npos);
+}
+
+TEST(InstructionReading, PlacesAndObjectsSaidByAnaphoraAndPlacementsAfterWith) {
+  EXPECT_EQ(reading_in_areas("The blue block is to be carried to the living room and set on the "
+                             "top right corner of the table there."),
+            "blue block -> living room table, top right corner\n");
+  EXPECT_EQ(reading_in_areas("Take the red block to the kitchen counter, with the yellow block on "
+                             "its top side."),
+            "red block -> kitchen\nyellow block -> kitchen counter, top side\n");
+  // "with" and a block or "it" are levels of a stack, as before; "the other two corners" are no
+  // blocks.
+  EXPECT_EQ(reading("Put the red block on the top side, with the blue block on it."),
+            "red block -> top side\nblue block -> red block\n");
+  EXPECT_TRUE(reading("Put the other two corners free.").starts_with("error:"));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
