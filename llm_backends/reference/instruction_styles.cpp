@@ -167,7 +167,7 @@ std::string without_writers_wrappers(std::string s) {
   // "..., unless it is already there", "if needed"): the goal holds either way.
   static const Rewrite restated_condition{
       Regex(
-          R"((\b(?:to|on|onto|in|into|at) the [^.;:,]*?),? *\b(?:(?:only )?if (?:it|they|this|that) (?:is|are|'s) not (?:already |yet )?(?:there|in place)(?: already| yet)?|unless (?:it|they) (?:is|are|'s) (?:already )?(?:there|in place)(?: already)?|if (?:needed|necessary|required|need be))(?= *(?:$|[.;,])))"),
+          R"((\b(?:to|on|onto|in|into|at) the [^.;:,]*?),? *\b(?:(?:only )?if (?:it|they|this|that)(?: is| are|'s) not (?:already |yet )?(?:there|in place)(?: already| yet)?|unless (?:it|they)(?: is| are|'s) (?:already )?(?:there|in place)(?: already)?|if (?:needed|necessary|required|need be))(?= *(?:$|[.;,])))"),
       "$1",
       {"if ", "unless "}};
   s = rewritten(s, restated_condition);
