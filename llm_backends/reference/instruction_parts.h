@@ -328,6 +328,10 @@ std::string without_writers_wrappers(std::string s);
 /// red"); a chain whose links mix "under" and "on" is left as it is.
 std::string with_chained_levels(std::string s);
 
+/// The text with a condition on where an object is ("only if the blue block is on S") and a
+/// description by the colour of a thing that has none left marked ungrounded (not understood).
+std::string with_unread_conditions_marked(std::string s);
+
 /// The text with ", with A on S (and B on T)" after a clause as placements of their own ("and put
 /// A on S and B on T"); a "with" phrase that names no spot is left to the grammar.
 std::string with_placements_after_with(std::string s);

@@ -216,6 +216,21 @@ std::string with_chained_levels(std::string s) {
   });
 }
 
+std::string with_unread_conditions_marked(std::string s) {
+  // A condition on where an object is ("only if the blue block is on the left side", "unless it is
+  // in the bowl") is not read: marked, so that it is not read as a placement. A description of an
+  // object by the colour of a thing the lexicon gives no colour ("the block that is the colour of
+  // a chair") is not read either.
+  static const Regex condition(
+      R"(\b(?:only if|if|unless|provided that|as long as) (?:the (?:red|blue|yellow|green) (?:block|bowl)|it|they) (?:is|are) (?:not )?(?:already |still )?(?:on|in|at|there)\b[^.;,]*)");
+  static const Regex description(
+      R"(\b(?:the|a|an) [a-z]+ (?:that|which) (?:is|has|shares|matches|is in) (?:the )?colou?r of [^.;,]*)");
+  if (!contains_any(s, {"if ", "unless ", "provided ", "as long as ", "colour of", "color of"}))
+    return s;
+  const auto marked = [](const std::smatch& m) { return ungrounded(m.str()); };
+  return replaced_each(replaced_each(s, condition, marked), description, marked);
+}
+
 std::string with_placements_after_with(std::string s) {
   // "move them to the kitchen counter, with the yellow block on its bottom left corner and the
   // green block on its bottom right corner": placements of their own after the clause (a "with"

@@ -2485,8 +2485,9 @@ TEST(InstructionReading, WishWrappersAndClosingsAroundAnOrder) {
                   .starts_with("error:"));
   EXPECT_TRUE(
       reading("It would be great if you did not move the red block.").starts_with("error:"));
-  EXPECT_EQ(reading("Put the red block on the middle if the blue block is on the left side."),
-            "red block -> middle\nblue block -> left side\n");
+  EXPECT_TRUE(reading("Put the red block on the middle if the blue block is on the left side, "
+                      "please.")
+                  .starts_with("error:"));
 }
 
 TEST(InstructionReading, AFreeChoiceOfWhoGoesWhereSaidAfterThePlaces) {
@@ -2600,6 +2601,23 @@ TEST(InstructionReading, PlacesAndObjectsSaidByAnaphoraAndPlacementsAfterWith) {
   EXPECT_EQ(reading("Put the red block on the top side, with the blue block on it."),
             "red block -> top side\nblue block -> red block\n");
   EXPECT_TRUE(reading("Put the other two corners free.").starts_with("error:"));
+}
+
+TEST(InstructionReading, AConditionOnWhereAnObjectIsIsNotReadAsAPlacement) {
+  // Was the blue block placed on the left side, silently.
+  EXPECT_EQ(reading("I'd like the red block put on the middle only if the blue block is on the "
+                    "left side."),
+            "error: I do not understand 'only if the blue block is on the left side'");
+  EXPECT_TRUE(reading("Put the red block on the middle if the green block is not on the top side.")
+                  .starts_with("error:"));
+  // A description by the colour of a thing that has none leaves its clause not understood (the
+  // rest was read alone, silently).
+  EXPECT_TRUE(reading("It would be great if the block that is the colour of a chair could go on "
+                      "the top left corner, with the yellow block stacked on top of it.")
+                  .starts_with("error:"));
+  // A condition that restates the target, and one on who carries, are as before.
+  EXPECT_EQ(reading("Put the red block on the middle unless it is already there."),
+            "red block -> middle\n");
 }
 
 }  // namespace
