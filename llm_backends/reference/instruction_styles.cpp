@@ -308,7 +308,7 @@ std::string with_corners_of_a_pair(std::string s) {
     if (left_or_right != top_or_bottom) return "";
     return left_or_right ? word + " " + side + " corner" : side + " " + word + " corner";
   };
-  return replaced_each(s, pair, [&](const std::smatch& m) {
+  s = replaced_each(s, pair, [&](const std::smatch& m) {
     const std::string first = corner(m[4].str(), m[6].str());
     const std::string second = corner(m[4].str(), m[8].str());
     if (first.empty() || second.empty() || first == second) return m.str();
@@ -316,6 +316,11 @@ std::string with_corners_of_a_pair(std::string s) {
     return m[1].str() + " the " + m[5].str() + " block " + place + first + " and the " +
            m[7].str() + " block " + place + second;
   });
+  // Words that name no corner of the two, left as they were, are not understood (were read as
+  // the objects on any corners, silently).
+  static const Regex unread(
+      R"(\btwo (?:left|right|top|bottom) corners,? (?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on|at|in|takes|gets|goes on) the (?:top|bottom|left|right) one\b[^.;]*)");
+  return replaced_each(s, unread, [](const std::smatch& m) { return ungrounded(m.str()); });
 }
 
 }  // namespace lipbench::llm::reference::reading

@@ -2582,11 +2582,11 @@ TEST(InstructionReading, TheCornersOfAPairSaidByOneWordEach) {
               "blue on the right one and red on the left one."),
       "blue block -> top right corner\nred block -> top left corner\ndistinct: red block blue "
       "block among top left corner top right corner\n");
-  // A word of the side's own axis names no corner of the two.
-  EXPECT_EQ(reading("Put them on the two left corners, red on the left one and blue on the bottom "
-                    "one.")
-                .find("red block -> top left corner"),
-            std::string::npos);
+  // A word of the side's own axis names no corner of the two: not understood (was the two
+  // blocks on any corners, silently).
+  EXPECT_TRUE(reading("Put them on the two left corners, red on the left one and blue on the "
+                      "bottom one.")
+                  .starts_with("error:"));
 }
 
 TEST(InstructionReading, PlacesAndObjectsSaidByAnaphoraAndPlacementsAfterWith) {
