@@ -336,6 +336,10 @@ std::string with_unread_conditions_marked(std::string s);
 /// A on S and B on T"); a "with" phrase that names no spot is left to the grammar.
 std::string with_placements_after_with(std::string s);
 
+/// The text with "them" after a sentence of the scene that names a list of blocks ("the yellow and
+/// green blocks are on the table right now; move them to the counter") as that list.
+std::string with_them_of_a_described_list(std::string s);
+
 /// The text with a round of corners said to go on "from there" after a clause that puts an object
 /// on that corner, and naming other objects, as a round that starts at the next corner that way.
 std::string with_round_from_there(std::string s);

@@ -261,6 +261,35 @@ std::string with_placements_after_with(std::string s) {
   });
 }
 
+std::string with_them_of_a_described_list(std::string s) {
+  // "The yellow and green blocks are over on the living room table right now; move them to the
+  // counter": "them" of the next sentence, before it names another object, is the list the
+  // sentence of the scene names.
+  static const std::string colour = "(?:red|blue|yellow|green)";
+  static const Regex described(
+      R"((?:^|[.;] *)the ()" + colour + "(?: block)?(?:(?:,| and|, and) (?:the )?" + colour +
+      R"((?: block)?)+)(?: blocks)? (?:are|both are|are both) (?:(?:over|still|all|both|currently|now) )?(?:on|in|at) [^.;]*?\b(?:right now|at the moment|now|currently|at present|at the start|to begin with)[.;] *)");
+  static const Regex them(R"(\bthem\b)");
+  static const Regex object(R"(\bthe )" + colour + R"( (?:block|bowl|one)\b)");
+  static const Regex colour_word(R"(\b(?:red|blue|yellow|green)\b)");
+  std::smatch m;
+  if (!search(s, m, described,
+              {"right now", "at the moment", "now", "currently", "at present", "at the start",
+               "to begin with"}))
+    return s;
+  const std::string rest = m.suffix().str();
+  std::smatch t;
+  if (!std::regex_search(rest, t, them)) return s;
+  const std::string before = t.prefix().str();
+  if (before.find_first_of(".;") != std::string::npos || has(before, object)) return s;
+  std::vector<std::string> colours;
+  const std::string list = m[1].str();
+  for (RegexIterator it(list.begin(), list.end(), colour_word), e; it != e; ++it)
+    colours.push_back(it->str());
+  if (colours.size() < 2) return s;
+  return m.prefix().str() + m.str() + before + spelled_list(colours, "block") + t.suffix().str();
+}
+
 std::string with_round_from_there(std::string s) {
   // "Put Y on the top left corner. Then, working clockwise around the corners from there, put A,
   // B and C": the round goes on from the corner Y takes, so A takes the next corner that way.

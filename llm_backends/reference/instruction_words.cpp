@@ -1667,6 +1667,7 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   for (const auto& rewrite : split_place_lists()) s = rewritten(s, rewrite);
   for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);
   s = with_placements_after_with(with_round_from_there(with_chained_levels(s)));
+  s = with_them_of_a_described_list(s);
   s = with_unread_conditions_marked(s);
   s = with_round_of_corners(s);
   s = resolve_pair_of_a_stack(s);

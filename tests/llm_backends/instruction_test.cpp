@@ -2620,5 +2620,15 @@ TEST(InstructionReading, AConditionOnWhereAnObjectIsIsNotReadAsAPlacement) {
             "red block -> middle\n");
 }
 
+TEST(InstructionReading, ThemAfterASentenceThatSaysWhereAListOfBlocksIs) {
+  EXPECT_EQ(reading_in_areas("The red and yellow blocks are on the living room table at the "
+                             "moment. Carry them to the kitchen."),
+            "red block -> kitchen\nyellow block -> kitchen\n");
+  // "them" after another object of its sentence is not taken for the list (as before).
+  EXPECT_TRUE(reading_in_areas("The red and yellow blocks are on the table right now. Put the "
+                               "blue block on the middle of the counter and stack them on it.")
+                  .starts_with("error:"));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
