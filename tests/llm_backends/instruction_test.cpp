@@ -2814,6 +2814,8 @@ TEST(InstructionReading, APurposeClauseOfATowerThatNoLaterClauseBuilds) {
   EXPECT_EQ(reading("Put the blue block on the top side so that it can be the base of a tower."),
             "blue block -> top side\n");
 
+}
+
 TEST(InstructionReading, AnAreaOrRoomTheWorldLacksIsNotUnderstoodNotReadAsAnotherPlace) {
   // Environment A has one table: the counter and the kitchen name nothing there (the second
   // placement was read as the bottom left corner).
@@ -2859,6 +2861,8 @@ TEST(InstructionReading, TheRobotsSideOfEachAreaInAWorldOfTwoRooms) {
   ASSERT_EQ(goal->placements.size(), 2u);
   EXPECT_EQ(goal->placements[0].target.area, "kitchen counter");
   EXPECT_EQ(goal->placements[1].target.area, "kitchen counter");
+
+}
 
 TEST(InstructionReading, WishWrappersAndClosingsAroundAnOrder) {
   EXPECT_EQ(reading("It would be lovely if the robots could stack the red block on the blue block "
