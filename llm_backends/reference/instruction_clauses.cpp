@@ -334,7 +334,7 @@ std::vector<std::string> split_clauses(const std::string& sentence) {
       R"(^(?:(?:the )?(?:red|blue|yellow|green) (?:block|bowl)s?|(?:both )?the (?:(?:red|blue|yellow|green)(?: (?:block|bowl))?(?:,| and|, and) (?:the )?)+(?:red|blue|yellow|green) (?:block|bowl)s?|it) (?:goes|go|ends?|should|must|is|are|stays?|remains?|needs?|has|have|belongs?|sits?|will|can|shall|wants?|gets?|occup(?:y|ies)|rests?|stands?|lies|lie)\b)");
   static const Regex place_phrase(R"( (?:on|in|to|at) )");
   static const Regex joiner(
-      R"((?:,\s*|\s+)(?:and\s+then|then|and|after that|finally|also)\s+|,\s+)");
+      R"((?:,\s*|\s+)(?:and\s+then|then|and|after that|finally|also|but)\s+|,\s+)");
   std::vector<std::string> clauses;
   std::size_t start = 0;
   for (RegexIterator it(sentence.begin(), sentence.end(), joiner), end; it != end; ++it) {
@@ -346,7 +346,12 @@ std::vector<std::string> split_clauses(const std::string& sentence) {
     segment.append(sentence, start, static_cast<std::size_t>(it->position(0)) - start);
     segment += ' ';
     const bool has_place = std::regex_search(segment, place_phrase);
-    if (std::regex_search(rest, verbs) || (has_place && std::regex_search(rest, subject))) {
+    // "A is fine, but B goes to S": a clause of its own after "but" and a subject, also where the
+    // clause before has no place (was one clause, A taken with B to S); "..., but put ..." is not
+    // split (an exception to the clause before, read with it).
+    const bool but = it->str().find("but") != std::string::npos;
+    if ((!but && std::regex_search(rest, verbs)) ||
+        ((has_place || but) && std::regex_search(rest, subject))) {
       clauses.push_back(sentence.substr(start, static_cast<std::size_t>(it->position(0)) - start));
       start = after;
     }

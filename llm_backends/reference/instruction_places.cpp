@@ -2324,7 +2324,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       Regex(
           R"((^|[.;:] |,? (?:and |while |but )?)the (?:red|blue|yellow|green) (?:block|bowl) (?:stays|remains|should stay|should remain|must stay|must remain|is to stay|is to remain|will stay|can stay|is left|should be left|must be left|is to be left|stays put|remains put|is staying|is remaining|is staying put|is fine where it is|is fine as it is)(?: where it is| in place| as it is| where it stands| unmoved| untouched| alone| in its place| where it was)?(?:(?= *(?:$|[.;]))|,? (?:and then|and|but|while|then) (?=[a-z])))"),
       "$1",
-      {"stay", "remain", "left"}};
+      {"stay", "remain", "left", "fine"}};
   s = without_stays(s, stays);
   s = beside_landmark_then_spot(s, world, beside_it(names),
                                 {"beside", "next to", "alongside", "adjacent", "close to", "near", "by "});

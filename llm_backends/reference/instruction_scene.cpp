@@ -382,7 +382,8 @@ const std::string kStayWords =
     "stay|must remain|are to "
     "stay|are to remain|will stay|will remain|can both stay|are left|can be left|should be left|"
     "are to be left|stay put|remain put|can stay put|keep their places|keep their place|can keep "
-    "their places|are staying|are remaining|are fine where they are|are fine as they are)(?: where "
+    "their places|are staying put|are staying|are remaining|are fine where they are|are fine "
+    "as they are)(?: where "
     "they are| in place| as they are| where they stand| unmoved| untouched| "
     "alone| in their places| where they were| in their current places)?";
 const std::string kStay =
@@ -423,7 +424,7 @@ std::string without_stays(std::string s, const Rewrite& stay) {
 }
 
 std::string resolve_kept_in_place(std::string s, const TextWorld& world) {
-  if (!contains_any(s, {"stay", "remain", "left", "keep", "leave"})) return s;
+  if (!contains_any(s, {"stay", "remain", "left", "keep", "leave", "fine"})) return s;
   // "the bowls (themselves) stay ...": every bowl of the world.
   if (contains_any(s, {"bowls"})) {
     std::vector<std::string> bowls;
@@ -442,7 +443,7 @@ std::string resolve_kept_in_place(std::string s, const TextWorld& world) {
       Regex("(^|[.;:] |,? (?:and|while|but) |, )(?:both )?(?:" + kObject + "(?:,| and|, and) )+" +
             kObject + "(?: both| themselves)? " + kStay),
       "$1",
-      {"stay", "remain", "left", "keep"}};
+      {"stay", "remain", "left", "keep", "fine"}};
   s = without_stays(std::move(s), stay);
   // "the red and blue blocks stay where they are", "keep the blue and green blocks where they
   // are": the same for a list of colours.
@@ -451,7 +452,7 @@ std::string resolve_kept_in_place(std::string s, const TextWorld& world) {
           R"((^|[.;:] |,? (?:and|while|but) |, )(?:both )?the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) (?:blocks|bowls)(?: both| themselves)? )" +
           kStay),
       "$1",
-      {"stay", "remain", "left"}};
+      {"stay", "remain", "left", "fine"}};
   s = without_stays(std::move(s), colours_stay);
   static const Rewrite keep_colours{
       Regex(

@@ -3028,5 +3028,31 @@ TEST(InstructionReading, ThemAfterASentenceThatSaysWhereAListOfBlocksIs) {
                   .starts_with("error:"));
 }
 
+TEST(InstructionReading, AClauseAfterButWithASubjectOfItsOwnIsReadApart) {
+  // "A is fine / can be left, but B goes to S": B alone goes to S (was one clause, A taken to S
+  // and B stacked on it); a first clause the model does not read is not understood.
+  EXPECT_EQ(reading("The red block is fine where it is, but move the blue block to the middle."),
+            "blue block -> middle\n");
+  EXPECT_EQ(reading("The red and blue blocks are fine where they are; the green block goes to "
+                    "the middle."),
+            "green block -> middle\n");
+  EXPECT_EQ(reading("The red block and the blue block are fine where they are, and the green "
+                    "block goes to the middle."),
+            "green block -> middle\n");
+  EXPECT_EQ(reading("The red and blue blocks are staying put, and the green block goes to the "
+                    "middle."),
+            "green block -> middle\n");
+  EXPECT_TRUE(reading("The yellow block is fine, but the green block goes to the middle.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(reading("The red block doesn't need to move, but the blue block goes to the middle.")
+                  .starts_with("error:"));
+  // Read as before: two orders joined by "but", and an exception with "but".
+  EXPECT_EQ(reading("Put the red block on the left side, but the blue block goes on the right "
+                    "side."),
+            "red block -> left side\nblue block -> right side\n");
+  EXPECT_EQ(reading("Stack every block but the blue block on the middle."),
+            "red block -> middle\nyellow block -> red block\ngreen block -> yellow block\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
