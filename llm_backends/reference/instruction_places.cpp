@@ -2326,8 +2326,9 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "$1",
       {"stay", "remain", "left", "fine"}};
   s = without_stays(s, stays);
-  s = beside_landmark_then_spot(s, world, beside_it(names),
-                                {"beside", "next to", "alongside", "adjacent", "close to", "near", "by "});
+  s = beside_landmark_then_spot(
+      s, world, beside_it(names),
+      {"beside", "next to", "alongside", "adjacent", "close to", "near", "by "});
   // "put the green block next to the blue block" with no spot after it: a spot one step from
   // the landmark along a row or column, the model's choice among them (chosen_spot).
   static const Regex next_to_object(

@@ -2813,7 +2813,6 @@ TEST(InstructionReading, APurposeClauseOfATowerThatNoLaterClauseBuilds) {
             "blue block -> top side\nred block -> blue block\n");
   EXPECT_EQ(reading("Put the blue block on the top side so that it can be the base of a tower."),
             "blue block -> top side\n");
-
 }
 
 TEST(InstructionReading, AnAreaOrRoomTheWorldLacksIsNotUnderstoodNotReadAsAnotherPlace) {
@@ -2861,7 +2860,6 @@ TEST(InstructionReading, TheRobotsSideOfEachAreaInAWorldOfTwoRooms) {
   ASSERT_EQ(goal->placements.size(), 2u);
   EXPECT_EQ(goal->placements[0].target.area, "kitchen counter");
   EXPECT_EQ(goal->placements[1].target.area, "kitchen counter");
-
 }
 
 TEST(InstructionReading, WishWrappersAndClosingsAroundAnOrder) {
