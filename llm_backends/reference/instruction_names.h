@@ -7,7 +7,6 @@
 #include <memory>
 #include <mutex>
 #include <string>
-#include <vector>
 
 #include "llm_backends/reference/world_text.h"
 #include "util/regex.h"
@@ -80,15 +79,5 @@ class NamedPattern {
   mutable std::mutex mutex_;
   mutable std::map<std::string, std::unique_ptr<const Regex>> compiled_;
 };
-
-/// The text with every match of `pattern` replaced by `with` (std::regex_replace's format); the
-/// text as it is when it holds none of the needles (none: always tried).
-inline std::string rewritten(const std::string& text, const Regex& pattern, const std::string& with,
-                             const std::vector<std::string>& needles = {}) {
-  for (const auto& n : needles) {
-    if (text.find(n) != std::string::npos) return std::regex_replace(text, pattern, with);
-  }
-  return needles.empty() ? std::regex_replace(text, pattern, with) : text;
-}
 
 }  // namespace lipbench::llm::reference::reading

@@ -53,10 +53,17 @@ struct Rewrite {
   std::vector<std::string> needles = {};
 };
 
+/// The text with every match of `pattern` replaced by `with` (std::regex_replace's format); the
+/// text as it is when it holds none of the needles (none: always tried).
+inline std::string rewritten(const std::string& text, const Regex& pattern, const std::string& with,
+                             const std::vector<std::string>& needles = {}) {
+  if (!contains_any(text, needles)) return text;
+  return std::regex_replace(text, pattern, with);
+}
+
 /// The text with every match of the rewrite's pattern replaced.
 inline std::string rewritten(const std::string& text, const Rewrite& rewrite) {
-  if (!contains_any(text, rewrite.needles)) return text;
-  return std::regex_replace(text, rewrite.pattern, rewrite.with);
+  return rewritten(text, rewrite.pattern, rewrite.with, rewrite.needles);
 }
 
 /// True when the pattern matches somewhere in the text.
