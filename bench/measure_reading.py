@@ -7,8 +7,10 @@ the formal goal; docs/reference-model.md, "Measuring generality") and runs the p
 
   set        trials  read  claims_done  lip-llm  roco  smart-llm
 
-Sets: shipped (exp1 + exp2), dev-tune (suites DT, DU, DV, DR, DE, DF, DG, DCT, DCV, DCF, DCG), dev-test (DX, DCX). Success is computed from
-the run's trials.jsonl (mean of "success" per planner over the set's trials).
+Sets: shipped (exp1 + exp2), dev-tune (suites DT, DU, DV, DR, DE, DF, DG, DCT, DCV, DCF, DCG), dev-test (DX, DCX),
+and the blind sets dev-blind, dev-blind-2 .. dev-blind-12 (SETS below; dev-blind-12 is DH and DCH, the twelfth blind
+set: to be measured once blind, then a tuning aid). Success is computed from the run's trials.jsonl (mean of
+"success" per planner over the set's trials).
 
 Usage: bench/measure_reading.py [--build build/release] [--scenarios DIR] [--jobs 2] [--planners lip-llm,roco,smart-llm]
                                 [--sets shipped,dev-tune,dev-test] [--out DIR] [--json FILE]
@@ -36,6 +38,7 @@ SETS = {
     "dev-blind-9": {"experiments": ["dev", "dev-c"], "suites": {"DP", "DCP"}},
     "dev-blind-10": {"experiments": ["dev", "dev-c"], "suites": {"DS", "DCS"}},
     "dev-blind-11": {"experiments": ["dev", "dev-c"], "suites": {"DA", "DCA"}},
+    "dev-blind-12": {"experiments": ["dev", "dev-c"], "suites": {"DH", "DCH"}},
 }
 
 
