@@ -16,6 +16,7 @@ add_library(lipbench_llm_backends
   reference/instruction_names.cpp
   reference/instruction_scene.cpp
   reference/instruction_styles.cpp
+  reference/instruction_surface.cpp
   reference/instruction_clauses.cpp
   reference/reference_model.cpp
   reference/formats.cpp

@@ -1,0 +1,288 @@
+// Writers' surface forms (docs/reference-model.md, "Sixteenth round: writers' surface forms"):
+// what differs between writers before the meaning. Marks around words (quotes, asterisks,
+// underscores, emoticons), spellings of places ("left hand corner", "far-left"), abbreviations
+// of politeness ("pls"), sentences and phrases that only greet or thank ("Hi there!", "Many
+// thanks.", "(thanks in advance!)", "Much appreciated"), a contrast said as an aside ("the green
+// block, not the red one, ..."), lists of "object: place" pairs, a bare colour before an
+// elliptical "on top" and the object a second verb drops ("take A and put on S"). Each rewrite
+// either gives the words the grammar reads or leaves the text as it was (not understood).
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "llm_backends/reference/instruction_parts.h"
+
+namespace lipbench::llm::reference::reading {
+namespace {
+
+/// The text with every match of the pattern replaced by what `with` makes of the match.
+template <typename F>
+std::string each_replaced(const std::string& s, const Regex& pattern, F&& with) {
+  std::string out;
+  auto at = s.cbegin();
+  for (RegexIterator it(s.begin(), s.end(), pattern), e; it != e; ++it) {
+    out.append(at, (*it)[0].first);
+    out += with(*it);
+    at = (*it)[0].second;
+  }
+  out.append(at, s.cend());
+  return out;
+}
+
+/// The words of a piece of text (letters, inner apostrophes), punctuation left out.
+std::vector<std::string> words_of(const std::string& piece) {
+  static const Regex word(R"([a-z]+(?:'[a-z]+)?)");
+  std::vector<std::string> out;
+  for (RegexIterator it(piece.begin(), piece.end(), word), e; it != e; ++it)
+    out.push_back(it->str());
+  return out;
+}
+
+/// True when a piece of text only greets, thanks or wishes well ("hi there", "many thanks",
+/// "thanks a lot in advance", "much appreciated", "good luck", "hello robots", "have a nice
+/// day"): at least one word that does so, and no word but those and their fillers. Such a piece
+/// asks for nothing.
+bool only_social(const std::string& piece) {
+  static const std::set<std::string> anchors{
+      "thanks",  "thank", "thx",         "thnx",       "tnx",       "ty",       "tysm",
+      "cheers",  "ta",    "appreciated", "appreciate", "luck",      "fun",      "hi",
+      "hello",   "hey",   "hiya",        "howdy",      "greetings", "morning",  "afternoon",
+      "evening", "bye",   "goodbye",     "regards",    "kudos",     "grateful", "gracias"};
+  static const std::set<std::string> fillers{
+      "you",       "so",     "much",    "very",    "a",     "lot",   "lots",  "bunch",
+      "million",   "in",     "advance", "many",    "it",    "good",  "have",  "great",
+      "awesome",   "there",  "robots",  "robot",   "team",  "guys",  "folks", "everyone",
+      "everybody", "all",    "again",   "really",  "for",   "your",  "help",  "the",
+      "and",       "ok",     "okay",    "alright", "oh",    "well",  "dear",  "my",
+      "friends",   "friend", "kind",    "best",    "nice",  "day",   "i",     "we",
+      "buddy",     "mate",   "both",    "of",      "two",   "arms",  "bots",  "very",
+      "most",      "warm",   "kindly",  "would",   "be",    "will",  "am",    "lovely",
+      "wonderful", "heaps",  "tons",    "loads",   "super", "whole", "this",  "job"};
+  bool anchored = false;
+  const auto words = words_of(piece);
+  for (const auto& w : words) {
+    if (anchors.count(w)) {
+      anchored = true;
+    } else if (!fillers.count(w)) {
+      return false;
+    }
+  }
+  return anchored;
+}
+
+/// The piece without a leading phrase (up to its first comma) and a trailing phrase (after its
+/// last comma) that only greet or thank ("hello robots, put ...", "..., many thanks").
+std::string without_social_phrases(std::string piece) {
+  const auto comma = piece.find(',');
+  if (comma != std::string::npos && only_social(piece.substr(0, comma)))
+    piece = piece.substr(comma + 1);
+  const auto last = piece.rfind(',');
+  if (last != std::string::npos && only_social(piece.substr(last + 1))) piece.resize(last);
+  return piece;
+}
+
+}  // namespace
+
+std::string without_surface_marks(std::string s) {
+  // Typographic quotes as ASCII.
+  for (auto [from, to] : {std::pair<std::string, std::string>{"\xe2\x80\x9c", "\""},
+                          {"\xe2\x80\x9d", "\""},
+                          {"\xe2\x80\x98", "'"}}) {
+    for (auto at = s.find(from); at != std::string::npos; at = s.find(from, at))
+      s.replace(at, from.size(), to);
+  }
+  // Quotes and marks of emphasis around words: "the \"green\" block", "the 'top left' corner",
+  // "the *red* block", "the _blue_ one". A single quote only where it opens after a space and
+  // closes before one, around words without an apostrophe ("the robots' side" keeps its own).
+  static const Rewrite double_quotes{Regex(R"(")"), "", {"\""}};
+  static const Rewrite single_quotes{
+      Regex(R"((^|[\s(:,;])'([a-z][a-z -]{0,40}?[a-z])'(?=[\s.,;:!?)]|$))"), "$1$2", {"'"}};
+  static const Rewrite emphasis{
+      Regex(R"((^|[\s(:,;])[*_]+([a-z][a-z' -]{0,40}?[a-z])[*_]+(?=[\s.,;:!?)]|$))"),
+      "$1$2",
+      {"*", "_"}};
+  // Emoticons: ":)", ":-)", ";)", ":d" after a space or at the end.
+  static const Rewrite emoticons{
+      Regex(R"((^|\s)[:;=]-?[)(dp]+(?=[\s.,!]|$))"), "$1", {":", ";", "="}};
+  s = rewritten(rewritten(rewritten(rewritten(s, double_quotes), single_quotes), emphasis),
+                emoticons);
+  // Abbreviations of politeness: "pls move ...", "... plz" (what "please" is).
+  static const Rewrite please{Regex(R"(\b(?:pls|plz|plse|plox|pleas)\b)"), "please", {"pl"}};
+  // "asap", "as fast as possible" ask for nothing the plan does not do.
+  static const Rewrite hurry{
+      Regex(
+          R"(,? *\b(?:asap|a\.s\.a\.p\.?|as soon as possible|as fast as possible|as quickly as possible|no rush|no hurry)\b(?= *(?:$|[.,;!?)]| and\b| then\b)))"),
+      "",
+      {"asap", "a.s.a.p", "possible", "rush", "hurry"}};
+  s = rewritten(rewritten(s, please), hurry);
+  // "the top left hand corner", "the left-hand top corner", "the right hand side": the corner or
+  // side of that hand (before the place words, which order "left top" as "top left").
+  static const Rewrite hand{
+      Regex(
+          R"(\b(left|right)[ -]hand(?:ed)?\b(?= (?:(?:top|bottom|upper|lower|near|far) )?(?:side|corner|edge|end|border)s?\b))"),
+      "$1",
+      {"hand"}};
+  // "the far-left side", "the extreme-right corner": as said without the hyphen.
+  static const Rewrite far_hyphen{
+      Regex(R"(\b(far|extreme|very)-(left|right)\b)"), "$1 $2", {"far-", "extreme-", "very-"}};
+  s = rewritten(rewritten(s, hand), far_hyphen);
+  // A mark of exclamation or question inside parentheses: "(not the green one!)", "(thanks!)".
+  static const Rewrite marks_in_parentheses{Regex(R"([!?.]+ *\))"), ")", {")"}};
+  s = rewritten(s, marks_in_parentheses);
+  // Phrases in parentheses that only thank or greet: "(thanks in advance)".
+  static const Regex parenthesised(R"(\(([^()]*)\))");
+  if (contains_any(s, {"("}))
+    s = each_replaced(s, parenthesised, [](const std::smatch& m) {
+      return only_social(m[1].str()) ? std::string() : m.str();
+    });
+  // Openers that ask for nothing at the start of the text or a sentence: "ok so,", "okay,",
+  // "alright,", "right,", "so,", "well,".
+  static const Rewrite opener{
+      Regex(
+          R"((^|[.!?;] *)(?:ok|okay|alright|all right|right|so|well|now then|oh)(?:,? (?:so|then|now))?, +(?=[a-z]))"),
+      "$1",
+      {"ok", "alright", "all right", "right", "so", "well", "then", "oh"}};
+  s = rewritten(s, opener);
+  // Sentences, and phrases at the start or end of one, that only greet or thank ("Hi there!",
+  // "Many thanks.", "Much appreciated", "hello robots, put ...", "..., thanks a lot").
+  if (!contains_any(s, {"thank", "thx",       "thnx",      "tnx",      "ty",        "cheers",
+                        "ta",    "appreciat", "luck",      "fun",      "hi",        "hello",
+                        "hey",   "howdy",     "greetings", "morning",  "afternoon", "evening",
+                        "bye",   "regards",   "kudos",     "grateful", "gracias"}))
+    return s;
+  std::string out;
+  std::size_t start = 0;
+  bool dropped = false;
+  while (start < s.size()) {
+    std::size_t end = s.find_first_of(".!?", start);
+    if (end == std::string::npos) end = s.size();
+    std::size_t after = end;
+    while (after < s.size() && (s[after] == '.' || s[after] == '!' || s[after] == '?')) ++after;
+    const std::string piece = s.substr(start, end - start);
+    if (only_social(piece)) {
+      dropped = true;
+    } else {
+      const std::string kept = without_social_phrases(piece);
+      dropped = dropped || kept != piece;
+      out += kept + s.substr(end, after - end);
+    }
+    start = after;
+  }
+  if (!dropped || out.find_first_of("abcdefghijklmnopqrstuvwxyz") == std::string::npos) return s;
+  return out;
+}
+
+std::string with_surface_grammar(std::string s) {
+  static const std::string colour = "(red|blue|yellow|green)";
+  // A contrast said as an aside after a definite object: "the green block, not the red one, on
+  // S", "the yellow block (not the green one) on S", "the red block -- not the blue block --":
+  // the object named first (the other is not moved by it). Only for objects of different colours
+  // and of one kind; "not the blue ones" (a plural) is an exception, left to the grammar.
+  static const Regex aside(R"(\b(the )" + colour +
+                           R"( (block|bowl|one))(?:,| *\(| +(?:- *)+) *not the )" + colour +
+                           R"( (block|bowl|one)(?: *,| *\)| +(?:- *)+(?=[a-z])|(?= *(?:[.;]|$))))");
+  const auto same_kind = [](const std::string& a, const std::string& b) {
+    return a == b || a == "one" || b == "one";
+  };
+  if (contains_any(s, {"not the "}))
+    s = each_replaced(s, aside, [&](const std::smatch& m) {
+      if (m[2].str() == m[4].str() || !same_kind(m[3].str(), m[5].str())) return m.str();
+      return m[1].str();
+    });
+  // The same contrast at the end of a clause that names one object, by its colour: "put the red
+  // block on S, not the blue one." (no quantifier or plural object in the clause: "move the
+  // blocks to S, not the blue one" is an exception, left to the grammar).
+  static const Regex trailing(R"(,? *(?:-+ *)?not the )" + colour +
+                              R"( (?:block|bowl|one)(?= *(?:[.;]|$)))");
+  static const Regex definite(R"(\bthe )" + colour + R"( (?:block|bowl|one)\b)");
+  static const Regex plural(
+      R"(\b(?:all|every|each|both|blocks|bowls|ones|them|they|others|rest|except|but|apart|other|any)\b)");
+  if (contains_any(s, {"not the "}))
+    s = each_replaced(s, trailing, [&](const std::smatch& m) {
+      const std::string before = m.prefix().str();
+      const auto clause_at = before.find_last_of(".;");
+      const std::string clause =
+          clause_at == std::string::npos ? before : before.substr(clause_at + 1);
+      if (has(clause, plural)) return m.str();
+      std::vector<std::string> named;
+      for (RegexIterator it(clause.begin(), clause.end(), definite), e; it != e; ++it)
+        named.push_back((*it)[1].str());
+      if (named.size() != 1 || named.front() == m[1].str()) return m.str();
+      return std::string();
+    });
+  // A spot of an area said without the article: "the top left corner of counter", "middle of
+  // table" (was a spot of no area, silently): "of the counter", which names the area or is not
+  // understood.
+  static const Rewrite spot_of_bare_noun{
+      Regex(
+          R"(\b((?:corners?|sides?|middle|centre|center|edges?) of) (?!(?:the|a|an|its|their|his|her|our|your|my|this|that|these|those|each|every|all|both|either|it|them|one|two|three|four|red|blue|yellow|green)\b)(?=[a-z]))"),
+      "$1 the ",
+      {" of "}};
+  s = rewritten(s, spot_of_bare_noun);
+  // A list of "object: place" pairs: "red block: bottom left corner; green block: top right
+  // corner", "the blue block: living room table, top side": each object on its place. Only where
+  // the place names a spot and no verb or preposition follows the colon.
+  static const Regex pair(
+      R"((^|[.;] *)((?:the )?)" + colour +
+      R"( (?:block|bowl|one)) *: *(?!(?:on|onto|in|into|at|to|goes|go|should|must|is|it|put|place|move|stack|sits|stays)\b)(?:the )?(?=[^.;:]*\b(?:corners?|sides?|middle|centre|center|edges?)\b))");
+  if (contains_any(s, {":"}))
+    s = each_replaced(s, pair,
+                      [](const std::smatch& m) { return m[1].str() + m[2].str() + " on the "; });
+  // A bare colour before an elliptical "on top": "then blue on top", "put green on top" (the
+  // object of that colour, as "the blue one on top" is read).
+  static const Regex bare_on_top(
+      R"((^|[.;:,] *|\b(?:then|and|next|finally|put|place|set|stack|pile|add) ))" + colour +
+      R"( (?=on top\b))");
+  // Only after a clause that places an object it names ("put the green block on S, then yellow
+  // on top"); in a list of levels ("green at the bottom, then blue, and yellow on top", "a stack
+  // of the red and blue blocks, blue on top") the grammar reads the bare colours itself.
+  static const Regex placed_object(
+      R"(\b(?:the (?:red|blue|yellow|green) (?:block|bowl|one)|it)\b)");
+  static const Regex stack_of(R"(\b(?:stack|tower|pile|heap) (?:of|from|with)\b)");
+  static const Regex connectives(R"(^(?: |and|then|next|finally|now|after that|afterwards)*$)");
+  const auto previous_clause = [&](const std::string& before) {
+    std::string rest = before;
+    while (!rest.empty()) {
+      const auto at = rest.find_last_of(".;:,");
+      const std::string piece = at == std::string::npos ? rest : rest.substr(at + 1);
+      rest = at == std::string::npos ? "" : rest.substr(0, at);
+      if (!std::regex_match(piece, connectives)) return piece;
+    }
+    return std::string();
+  };
+  if (contains_any(s, {"on top"}))
+    s = each_replaced(s, bare_on_top, [&](const std::smatch& m) {
+      std::string before = m.prefix().str();
+      // The boundary the match begins with is part of the clause's start.
+      const std::string lead = m[1].str();
+      const bool boundary = !lead.empty() && std::string(".;:,").find(lead[0]) != std::string::npos;
+      if (!boundary) {
+        before += lead;
+        // "..., then blue on top": the words of the match's own clause before the colour.
+        const auto at = before.find_last_of(".;:,");
+        if (at != std::string::npos) before.resize(at);
+      }
+      const std::string clause = previous_clause(before);
+      if (!has(clause, placed_object) || has(clause, stack_of)) return m.str();
+      return lead + "the " + m[2].str() + " one ";
+    });
+  // The object a second verb drops: "take the red block and put on S", "carry A to the kitchen
+  // and place on the middle of the counter": "it", the object of the clause before (only where
+  // the rest of the clause names no object and the text names one before).
+  static const Regex dropped(
+      R"(\b(and|then|,) (put|place|set|drop|lay|leave|position|stand|rest) (?=(?:on|onto|in|into|at|to) ))");
+  static const Regex object(R"(\b(?:block|bowl|one|blocks|bowls|it|them)\b)");
+  if (contains_any(
+          s, {"put ", "place ", "set ", "drop ", "lay ", "leave ", "position ", "stand ", "rest "}))
+    s = each_replaced(s, dropped, [&](const std::smatch& m) {
+      const std::string rest = m.suffix().str();
+      std::string clause = rest.substr(0, rest.find_first_of(".;,"));
+      for (const char* joiner : {" and ", " then "}) clause = clause.substr(0, clause.find(joiner));
+      if (has(clause, object) || !has(m.prefix().str(), object)) return m.str();
+      return m[1].str() + " " + m[2].str() + " it ";
+    });
+  return s;
+}
+
+}  // namespace lipbench::llm::reference::reading

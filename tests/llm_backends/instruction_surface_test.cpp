@@ -1,0 +1,178 @@
+// Tests of the reference model's reading of writers' surface forms (llm_backends/reference/
+// instruction_surface.cpp; docs/reference-model.md, "Sixteenth round: writers' surface forms"):
+// quotes and marks of emphasis, greetings and thanks, spellings of places, a contrast said as an
+// aside, "object: place" pairs, a bare colour before "on top" and the object a second verb
+// drops. The sentences are written for the tests; none is one of the scenario suites'.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "llm_backends/reference/instruction.h"
+
+namespace lipbench::llm::reference {
+namespace {
+
+const std::string kSpots =
+    "Spots: top left corner, top right corner, bottom left corner, bottom right corner, middle, "
+    "top side, bottom side, left side, right side, handover (handover).\n";
+
+std::string on_table(const std::string& name, const std::string& spot) {
+  return "- " + name + ": on living room table, " + spot +
+         ". Reachable by robot1, robot2; graspable by robot1, robot2.\n";
+}
+
+/// Environment A (two arms at the living room table): red on the left side, blue on the right
+/// side, yellow on the top side, green on the bottom side.
+TextWorld table_world() {
+  const std::string text =
+      "Environment A.\nAreas:\n- living room table (in the living room). " + kSpots +
+      "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
+      "1.10 m. It can grasp objects of any colour.\n- robot2: robot arm at the living room "
+      "table, base at (0.35, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
+      "Objects:\n" +
+      on_table("red block", "left side") + on_table("blue block", "right side") +
+      on_table("yellow block", "top side") + on_table("green block", "bottom side");
+  auto parsed = parse_world_text(text);
+  EXPECT_TRUE(parsed) << (parsed ? "" : parsed.error().message);
+  return *parsed;
+}
+
+/// Environment C: red and yellow on the living room table, blue and green on the kitchen counter.
+TextWorld two_rooms() {
+  const auto on_counter = [](const std::string& name, const std::string& spot) {
+    return "- " + name + ": on kitchen counter, " + spot +
+           ". Reachable by robot3; graspable by robot3.\n";
+  };
+  const std::string text =
+      "Environment C.\nAreas:\n- living room table (in the living room). " + kSpots +
+      "- kitchen counter (in the kitchen). " + kSpots +
+      "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
+      "1.10 m. It can grasp objects of any colour.\n- robot3: robot arm at the kitchen counter, "
+      "base at (6.00, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\nObjects:\n" +
+      on_table("red block", "left side") + on_table("yellow block", "top side") +
+      on_counter("blue block", "middle") + on_counter("green block", "bottom side");
+  auto parsed = parse_world_text(text);
+  EXPECT_TRUE(parsed) << (parsed ? "" : parsed.error().message);
+  return *parsed;
+}
+
+/// The placements of a reading as "object -> area, target" lines (the area where the reading
+/// names one), in order.
+std::string reading(const std::string& instruction, const TextWorld& w = table_world()) {
+  Lexicon lexicon;
+  auto goal = parse_instruction(instruction, w, lexicon);
+  if (!goal) return "error: " + goal.error().message;
+  std::string out;
+  for (const auto& p : goal->placements)
+    out += p.object + " -> " + (p.target.area.empty() ? "" : p.target.area + ", ") + p.target.name +
+           "\n";
+  return out;
+}
+
+bool not_understood(const std::string& r) { return r.rfind("error:", 0) == 0; }
+
+TEST(InstructionSurface, QuotesAndMarksOfEmphasisAroundWords) {
+  EXPECT_EQ(reading("Move the \"blue\" block to the 'bottom right' corner."),
+            "blue block -> bottom right corner\n");
+  EXPECT_EQ(reading("Put the *green* block on the _middle_."), "green block -> middle\n");
+  EXPECT_EQ(reading("Set the \xe2\x80\x9cyellow\xe2\x80\x9d block on the \xe2\x80\x98top "
+                    "left\xe2\x80\x99 corner."),
+            "yellow block -> top left corner\n");
+}
+
+TEST(InstructionSurface, GreetingsAndThanksAskForNothing) {
+  EXPECT_EQ(reading("Hey team! Put the yellow block on the middle. Thanks so much for your help."),
+            "yellow block -> middle\n");
+  EXPECT_EQ(reading("Good morning, stack the blue block on the red one, much appreciated"),
+            "blue block -> red block\n");
+  EXPECT_EQ(reading("Put the green block on the top right corner (thank you!)"),
+            "green block -> top right corner\n");
+  EXPECT_EQ(reading("Okay, so, move the red block to the bottom side :-) Have a nice day!"),
+            "red block -> bottom side\n");
+  EXPECT_EQ(reading("Hello robots, set the blue block down on the bottom left corner. Many "
+                    "thanks in advance."),
+            "blue block -> bottom left corner\n");
+  // Thanks alone ask for nothing, and are not understood as an order.
+  EXPECT_TRUE(not_understood(reading("Thanks a lot, robots!")));
+  EXPECT_TRUE(not_understood(reading("Hi there.")));
+}
+
+TEST(InstructionSurface, AbbreviationsOfPolitenessAndHaste) {
+  EXPECT_EQ(reading("pls put the yellow block on the left side asap"),
+            "yellow block -> left side\n");
+  EXPECT_EQ(reading("Stack the green block on the blue one as quickly as possible, plz."),
+            "green block -> blue block\n");
+}
+
+TEST(InstructionSurface, HandsAndHyphensInThePlaces) {
+  EXPECT_EQ(reading("Put the blue block in the bottom left hand corner."),
+            "blue block -> bottom left corner\n");
+  EXPECT_EQ(reading("Set the green block on the right-hand top corner."),
+            "green block -> top right corner\n");
+  EXPECT_EQ(reading("Move the red block to the right hand side and the yellow block to the "
+                    "far-left side."),
+            "red block -> right side\nyellow block -> left side\n");
+}
+
+TEST(InstructionSurface, AContrastSaidAsAnAside) {
+  EXPECT_EQ(reading("Move the blue block, not the yellow one, to the top left corner."),
+            "blue block -> top left corner\n");
+  EXPECT_EQ(reading("Put the red block (not the green block) on the middle."),
+            "red block -> middle\n");
+  EXPECT_EQ(reading("Put the yellow block on the bottom right corner, not the red one."),
+            "yellow block -> bottom right corner\n");
+  EXPECT_EQ(reading("Carry the green block -- not the blue block -- to the top side of the "
+                    "living room table.",
+                    two_rooms()),
+            "green block -> living room table, top side\n");
+  // After a set of objects the contrast is an exception, left to the grammar: never the set with
+  // the contrasted block in it.
+  const std::string set = reading("Move the blocks to the left side, not the blue one.");
+  EXPECT_EQ(set.find("blue block ->"), std::string::npos) << set;
+}
+
+TEST(InstructionSurface, PairsOfAnObjectAndItsPlace) {
+  EXPECT_EQ(reading("yellow block: middle; blue block: top left corner"),
+            "yellow block -> middle\nblue block -> top left corner\n");
+  EXPECT_EQ(reading("The green block: the bottom right corner. The red block: the top side."),
+            "green block -> bottom right corner\nred block -> top side\n");
+  EXPECT_EQ(reading("red block: kitchen counter, right side; blue block: living room table, "
+                    "bottom side",
+                    two_rooms()),
+            "red block -> kitchen counter, right side\nblue block -> living room table, bottom "
+            "side\n");
+}
+
+TEST(InstructionSurface, ABareColourBeforeOnTop) {
+  EXPECT_EQ(reading("Put the green block on the top left corner, and then yellow on top."),
+            "green block -> top left corner\nyellow block -> green block\n");
+  EXPECT_EQ(reading("Place the red block in the middle; next, put blue on top."),
+            "red block -> middle\nblue block -> red block\n");
+}
+
+TEST(InstructionSurface, ASpotOfAnAreaSaidWithoutTheArticle) {
+  // Was the spot of no area, silently (the table's in C where the block stands there).
+  EXPECT_EQ(reading("Put the yellow block on the bottom right corner of counter.", two_rooms()),
+            "yellow block -> kitchen counter, bottom right corner\n");
+  EXPECT_EQ(reading("move green block to left side of table", two_rooms()),
+            "green block -> living room table, left side\n");
+  // A name the world lacks stays not understood.
+  EXPECT_TRUE(not_understood(reading("Put the red block on the top side of shelf.", two_rooms())));
+}
+
+TEST(InstructionSurface, TheObjectASecondVerbDrops) {
+  EXPECT_EQ(reading("Pick up the blue block and place on the bottom left corner."),
+            "blue block -> bottom left corner\n");
+  EXPECT_EQ(reading("Grab the yellow block, then set on the middle."), "yellow block -> middle\n");
+  EXPECT_EQ(reading("Take the red block to the kitchen and put on the top right corner of the "
+                    "counter.",
+                    two_rooms()),
+            "red block -> kitchen counter, top right corner\n");
+  // A clause that names its own object keeps it.
+  const std::string own = reading("Take the red block and put the green block on the middle.");
+  EXPECT_EQ(own.find("red block -> middle"), std::string::npos) << own;
+}
+
+}  // namespace
+}  // namespace lipbench::llm::reference
