@@ -45,10 +45,10 @@ std::vector<std::string> words_of(const std::string& piece) {
 /// asks for nothing.
 bool only_social(const std::string& piece) {
   static const std::set<std::string> anchors{
-      "thanks",  "thank", "thx",         "thnx",       "tnx",       "ty",       "tysm",
-      "cheers",  "ta",    "appreciated", "appreciate", "luck",      "fun",      "hi",
-      "hello",   "hey",   "hiya",        "howdy",      "greetings", "morning",  "afternoon",
-      "evening", "bye",   "goodbye",     "regards",    "kudos",     "grateful", "gracias"};
+      "thanks",  "thank",       "thx",        "thnx",    "tnx",       "ty",      "tysm",  "cheers",
+      "ta",      "appreciated", "appreciate", "luck",    "fun",       "hi",      "hello", "hey",
+      "hiya",    "howdy",       "greetings",  "morning", "afternoon", "evening", "bye",   "goodbye",
+      "regards", "kudos",       "grateful",   "gracias", "day",       "dear",    "yo"};
   static const std::set<std::string> fillers{
       "you",       "so",     "much",    "very",    "a",     "lot",   "lots",  "bunch",
       "million",   "in",     "advance", "many",    "it",    "good",  "have",  "great",
@@ -80,6 +80,20 @@ std::string without_social_phrases(std::string piece) {
   const auto last = piece.rfind(',');
   if (last != std::string::npos && only_social(piece.substr(last + 1))) piece.resize(last);
   return piece;
+}
+
+/// The clause before the end of `before`: its last piece after a boundary (".", ";", ":", ","),
+/// pieces of connectives alone ("and then", "next") skipped.
+std::string previous_clause(const std::string& before) {
+  static const Regex connectives(R"(^(?: |and|then|next|finally|now|after that|afterwards)*$)");
+  std::string rest = before;
+  while (!rest.empty()) {
+    const auto at = rest.find_last_of(".;:,");
+    const std::string piece = at == std::string::npos ? rest : rest.substr(at + 1);
+    rest = at == std::string::npos ? "" : rest.substr(0, at);
+    if (!std::regex_match(piece, connectives)) return piece;
+  }
+  return "";
 }
 
 }  // namespace
@@ -146,10 +160,10 @@ std::string without_surface_marks(std::string s) {
   s = rewritten(s, opener);
   // Sentences, and phrases at the start or end of one, that only greet or thank ("Hi there!",
   // "Many thanks.", "Much appreciated", "hello robots, put ...", "..., thanks a lot").
-  if (!contains_any(s, {"thank", "thx",       "thnx",      "tnx",      "ty",        "cheers",
-                        "ta",    "appreciat", "luck",      "fun",      "hi",        "hello",
-                        "hey",   "howdy",     "greetings", "morning",  "afternoon", "evening",
-                        "bye",   "regards",   "kudos",     "grateful", "gracias"}))
+  if (!contains_any(s, {"thank",     "thx",     "thnx",      "tnx",     "ty",    "cheers",  "ta",
+                        "appreciat", "luck",    "fun",       "hi",      "hello", "hey",     "howdy",
+                        "greetings", "morning", "afternoon", "evening", "bye",   "regards", "kudos",
+                        "grateful",  "gracias", "day",       "dear",    "yo"}))
     return s;
   std::string out;
   std::size_t start = 0;
@@ -224,7 +238,7 @@ std::string with_surface_grammar(std::string s) {
   // corner", "the blue block: living room table, top side": each object on its place. Only where
   // the place names a spot and no verb or preposition follows the colon.
   static const Regex pair(
-      R"((^|[.;] *)((?:the )?)" + colour +
+      R"((^|[.;,] *)((?:the )?)" + colour +
       R"( (?:block|bowl|one)) *: *(?!(?:on|onto|in|into|at|to|goes|go|should|must|is|it|put|place|move|stack|sits|stays)\b)(?:the )?(?=[^.;:]*\b(?:corners?|sides?|middle|centre|center|edges?)\b))");
   if (contains_any(s, {":"}))
     s = each_replaced(s, pair,
@@ -240,17 +254,9 @@ std::string with_surface_grammar(std::string s) {
   static const Regex placed_object(
       R"(\b(?:the (?:red|blue|yellow|green) (?:block|bowl|one)|it)\b)");
   static const Regex stack_of(R"(\b(?:stack|tower|pile|heap) (?:of|from|with)\b)");
-  static const Regex connectives(R"(^(?: |and|then|next|finally|now|after that|afterwards)*$)");
-  const auto previous_clause = [&](const std::string& before) {
-    std::string rest = before;
-    while (!rest.empty()) {
-      const auto at = rest.find_last_of(".;:,");
-      const std::string piece = at == std::string::npos ? rest : rest.substr(at + 1);
-      rest = at == std::string::npos ? "" : rest.substr(0, at);
-      if (!std::regex_match(piece, connectives)) return piece;
-    }
-    return std::string();
-  };
+  // A clause before that is itself an elliptical "on top" is left as it is: "then the green one on
+  // top, then the blue one on top" reads every level on the first block (silently wrong; the
+  // stack's grammar, another part's), so a bare colour after it stays not understood.
   if (contains_any(s, {"on top"}))
     s = each_replaced(s, bare_on_top, [&](const std::smatch& m) {
       std::string before = m.prefix().str();
@@ -264,9 +270,12 @@ std::string with_surface_grammar(std::string s) {
         if (at != std::string::npos) before.resize(at);
       }
       const std::string clause = previous_clause(before);
-      if (!has(clause, placed_object) || has(clause, stack_of)) return m.str();
+      if (!has(clause, placed_object) || has(clause, stack_of) ||
+          clause.find("on top") != std::string::npos)
+        return m.str();
       return lead + "the " + m[2].str() + " one ";
     });
+
   // The object a second verb drops: "take the red block and put on S", "carry A to the kitchen
   // and place on the middle of the counter": "it", the object of the clause before (only where
   // the rest of the clause names no object and the text names one before).
@@ -279,7 +288,15 @@ std::string with_surface_grammar(std::string s) {
       const std::string rest = m.suffix().str();
       std::string clause = rest.substr(0, rest.find_first_of(".;,"));
       for (const char* joiner : {" and ", " then "}) clause = clause.substr(0, clause.find(joiner));
-      if (has(clause, object) || !has(m.prefix().str(), object)) return m.str();
+      // An object said after the place ("put on the middle the red block") is the clause's own.
+      static const Regex inverted(
+          R"(\b(?:corners?|sides?|middle|centre|center|block|bowl|one|table|counter) (?:the|a|an)\b)");
+      // The clause before takes or carries its object and gives it no spot ("take A", "carry A
+      // to the kitchen"); after "put A on S and put on B" the second place is not A's.
+      static const Regex spot(
+          R"(\b(?:corners?|sides?|middle|centre|center|top|bottom|edges?|bowl|on it|on them)\b)");
+      const std::string previous = previous_clause(m.prefix().str() + (m[1] == "," ? "" : ","));
+      if (has(clause, inverted) || !has(previous, object) || has(previous, spot)) return m.str();
       return m[1].str() + " " + m[2].str() + " it ";
     });
   return s;

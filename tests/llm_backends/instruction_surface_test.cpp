@@ -135,6 +135,10 @@ TEST(InstructionSurface, AContrastSaidAsAnAside) {
 TEST(InstructionSurface, PairsOfAnObjectAndItsPlace) {
   EXPECT_EQ(reading("yellow block: middle; blue block: top left corner"),
             "yellow block -> middle\nblue block -> top left corner\n");
+  EXPECT_EQ(reading("green block: top side, red block: bottom side"),
+            "green block -> top side\nred block -> bottom side\n");
+  // A pair whose place is no spot is left to the grammar.
+  EXPECT_TRUE(not_understood(reading("blue block: on top of the green block")));
   EXPECT_EQ(reading("The green block: the bottom right corner. The red block: the top side."),
             "green block -> bottom right corner\nred block -> top side\n");
   EXPECT_EQ(reading("red block: kitchen counter, right side; blue block: living room table, "
@@ -149,6 +153,10 @@ TEST(InstructionSurface, ABareColourBeforeOnTop) {
             "green block -> top left corner\nyellow block -> green block\n");
   EXPECT_EQ(reading("Place the red block in the middle; next, put blue on top."),
             "red block -> middle\nblue block -> red block\n");
+  // After an elliptical "on top" the next bare colour is not read (the grammar would put it on
+  // the first block, silently).
+  EXPECT_TRUE(not_understood(
+      reading("Set the blue block on the bottom side, then red on top, then yellow on top.")));
 }
 
 TEST(InstructionSurface, ASpotOfAnAreaSaidWithoutTheArticle) {
@@ -169,6 +177,11 @@ TEST(InstructionSurface, TheObjectASecondVerbDrops) {
                     "counter.",
                     two_rooms()),
             "red block -> kitchen counter, top right corner\n");
+  EXPECT_EQ(reading("Lift the green block and put on top of the red one."),
+            "green block -> red block\n");
+  // A clause before that gives its object a spot: the second place is no place of that object.
+  EXPECT_TRUE(
+      not_understood(reading("Put the yellow block on the middle and set on the green block.")));
   // A clause that names its own object keeps it.
   const std::string own = reading("Take the red block and put the green block on the middle.");
   EXPECT_EQ(own.find("red block -> middle"), std::string::npos) << own;
