@@ -102,7 +102,8 @@ std::string without_surface_marks(std::string s) {
   // Typographic quotes as ASCII.
   for (auto [from, to] : {std::pair<std::string, std::string>{"\xe2\x80\x9c", "\""},
                           {"\xe2\x80\x9d", "\""},
-                          {"\xe2\x80\x98", "'"}}) {
+                          {"\xe2\x80\x98", "'"},
+                          {"\xe2\x86\x92", "->"}}) {
     for (auto at = s.find(from); at != std::string::npos; at = s.find(from, at))
       s.replace(at, from.size(), to);
   }
@@ -150,6 +151,11 @@ std::string without_surface_marks(std::string s) {
     s = each_replaced(s, parenthesised, [](const std::smatch& m) {
       return only_social(m[1].str()) ? std::string() : m.str();
     });
+  // List markers of a letter or a roman numeral with a full stop at the start of the text or of
+  // a sentence: "A. put ...", "b. stack ...", "ii. move ..." (an article never ends a sentence).
+  static const Rewrite lettered{
+      Regex(R"((^|[.;:!?] *)(?:[a-h]|i{1,3}|iv|vi{0,3})\. +(?=[a-z]))"), "$1", {". "}};
+  s = rewritten(s, lettered);
   // Openers that ask for nothing at the start of the text or a sentence: "ok so,", "okay,",
   // "alright,", "right,", "so,", "well,".
   static const Rewrite opener{
@@ -243,6 +249,30 @@ std::string with_surface_grammar(std::string s) {
   if (contains_any(s, {":"}))
     s = each_replaced(s, pair,
                       [](const std::smatch& m) { return m[1].str() + m[2].str() + " on the "; });
+  // The same pairs said place first: "middle: red block; left side: blue block", "on the top
+  // side: the green block", "bottom side - yellow block": the object on that place (only a place
+  // of a spot's word and one object of a colour, the pair ending there).
+  static const Regex place_first(
+      R"((^|[.;,] *)(?:(?:on|in|at) )?(?:the )?((?:[a-z-]+ ){0,2}(?:corner|side|middle|centre|center|edge)) *(?::|-+) *(?:the )?)" +
+      colour + R"( (block|bowl|one)(?= *(?:[.;,]|$)))");
+  if (contains_any(s, {":", "-"}))
+    s = each_replaced(s, place_first, [](const std::smatch& m) {
+      return m[1].str() + "the " + m[3].str() + " " + m[4].str() + " on the " + m[2].str();
+    });
+  // An arrow after a clause with its place and before the next order: "red block to middle ->
+  // blue block on top" ("then"; an arrow before a place, "red block -> middle", is "to", read
+  // by the grammar).
+  static const Regex arrow_then(
+      R"( *(?:-+ *>|= *>) *(?=(?:then\b|the |(?:red|blue|yellow|green)\b|put\b|place\b|move\b|stack\b|set\b|take\b|bring\b)))");
+  static const Regex place_said(R"(\b(?:to|on|onto|in|into|at)\b)");
+  if (contains_any(s, {">"}))
+    s = each_replaced(s, arrow_then, [&](const std::smatch& m) {
+      const std::string before = m.prefix().str();
+      const auto at = before.find_last_of(".;:,>");
+      const std::string clause = at == std::string::npos ? before : before.substr(at + 1);
+      if (!has(clause, place_said)) return m.str();
+      return std::string(m.suffix().str().starts_with("then") ? ", " : ", then ");
+    });
   // A bare colour before an elliptical "on top": "then blue on top", "put green on top" (the
   // object of that colour, as "the blue one on top" is read).
   static const Regex bare_on_top(

@@ -137,6 +137,11 @@ TEST(InstructionSurface, PairsOfAnObjectAndItsPlace) {
             "yellow block -> middle\nblue block -> top left corner\n");
   EXPECT_EQ(reading("green block: top side, red block: bottom side"),
             "green block -> top side\nred block -> bottom side\n");
+  // Place first.
+  EXPECT_EQ(reading("top right corner: yellow block; bottom side: red block"),
+            "yellow block -> top right corner\nred block -> bottom side\n");
+  EXPECT_EQ(reading("On the left side - the green one. In the centre - the blue one."),
+            "green block -> left side\nblue block -> middle\n");
   // A pair whose place is no spot is left to the grammar.
   EXPECT_TRUE(not_understood(reading("blue block: on top of the green block")));
   EXPECT_EQ(reading("The green block: the bottom right corner. The red block: the top side."),
@@ -146,6 +151,19 @@ TEST(InstructionSurface, PairsOfAnObjectAndItsPlace) {
                     two_rooms()),
             "red block -> kitchen counter, right side\nblue block -> living room table, bottom "
             "side\n");
+}
+
+TEST(InstructionSurface, ListMarkersOfLettersAndArrowsBetweenOrders) {
+  EXPECT_EQ(reading("A. Set the green block on the bottom left corner. B. Stack the red block on "
+                    "it."),
+            "green block -> bottom left corner\nred block -> green block\n");
+  EXPECT_EQ(reading("i. move the yellow block to the middle ii. move the blue block to the top "
+                    "side"),
+            "yellow block -> middle\nblue block -> top side\n");
+  EXPECT_EQ(reading("Move the blue block to the top side \xe2\x86\x92 then put the red one on it."),
+            "blue block -> top side\nred block -> blue block\n");
+  EXPECT_EQ(reading("put the yellow block on the middle -> the green block on the left side"),
+            "yellow block -> middle\ngreen block -> left side\n");
 }
 
 TEST(InstructionSurface, ABareColourBeforeOnTop) {
