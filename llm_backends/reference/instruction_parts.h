@@ -366,16 +366,17 @@ std::string with_corners_of_a_pair(std::string s);
 // --- Writers' surface forms (instruction_surface.cpp) ---
 
 /// The lower-case text without the marks and phrases of writers' surface forms that ask for
-/// nothing (before every other rewrite): quotes and marks of emphasis around words, emoticons,
-/// "pls" (please), "asap", "the left hand corner" (the left corner), "far-left", openers ("ok
-/// so,"), and sentences or phrases that only greet or thank ("Hi there!", "many thanks",
-/// "(thanks in advance)"). A text of such phrases alone is kept as it is (not understood).
+/// nothing (before every other rewrite): quotes around words, emoticons, "pls" (please), "the
+/// left hand corner" (the left corner), "far-left", lettered list markers ("A.", "ii."), openers
+/// ("ok so,", "please,"), and sentences or phrases that only greet or thank ("Hi there!", "many
+/// thanks", "(thanks in advance)"). A text of such phrases alone is kept as it is (not understood).
 std::string without_surface_marks(std::string s);
 
 /// The text (after the lexical pass) with a contrast said as an aside ("the green block, not the
-/// red one, on S") as the object named first, "object: place" pairs as placements, a bare colour
-/// before "on top" as that object ("then blue on top") and the object a second verb drops ("take
-/// A and put on S") as "it".
+/// red one, on S") as the object named first, "object: place" and "place: object" pairs as
+/// placements, an arrow between two orders as "then", a bare colour before "on top" as that
+/// object ("then blue on top"), the object a second verb drops ("take A and put on S") as "it"
+/// and "<spot> of counter" as "of the counter".
 std::string with_surface_grammar(std::string s);
 
 }  // namespace lipbench::llm::reference::reading

@@ -1,10 +1,11 @@
 // Writers' surface forms (docs/reference-model.md, "Sixteenth round: writers' surface forms"):
-// what differs between writers before the meaning. Marks around words (quotes, asterisks,
-// underscores, emoticons), spellings of places ("left hand corner", "far-left"), abbreviations
-// of politeness ("pls"), sentences and phrases that only greet or thank ("Hi there!", "Many
-// thanks.", "(thanks in advance!)", "Much appreciated"), a contrast said as an aside ("the green
-// block, not the red one, ..."), lists of "object: place" pairs, a bare colour before an
-// elliptical "on top" and the object a second verb drops ("take A and put on S"). Each rewrite
+// what differs between writers before the meaning. Marks around words (quotes, emoticons),
+// spellings of places ("left hand corner", "far-left"), openers ("ok so,", "please,", "pls,"),
+// lettered list markers ("A.", "ii."), sentences and phrases that only greet or thank ("Hi there!",
+// "Many thanks.", "(thanks in advance!)", "Much appreciated"), a contrast said as an aside ("the
+// green block, not the red one, ..."), lists of "object: place" and "place: object" pairs, an arrow
+// between two orders, a bare colour before an elliptical "on top", the object a second verb
+// drops ("take A and put on S") and a spot "of counter" without its article. Each rewrite
 // either gives the words the grammar reads or leaves the text as it was (not understood).
 
 #include <set>
@@ -107,30 +108,20 @@ std::string without_surface_marks(std::string s) {
     for (auto at = s.find(from); at != std::string::npos; at = s.find(from, at))
       s.replace(at, from.size(), to);
   }
-  // Quotes and marks of emphasis around words: "the \"green\" block", "the 'top left' corner",
-  // "the *red* block", "the _blue_ one". A single quote only where it opens after a space and
-  // closes before one, around words without an apostrophe ("the robots' side" keeps its own).
+  // Quotes around words: "the \"green\" block", "the 'top left' corner" (asterisks and
+  // underscores around a word were read already: the grammar skips them). A single quote only
+  // where it opens after a space and closes before one, around words without an apostrophe ("the
+  // robots' side" keeps its own).
   static const Rewrite double_quotes{Regex(R"(")"), "", {"\""}};
   static const Rewrite single_quotes{
       Regex(R"((^|[\s(:,;])'([a-z][a-z -]{0,40}?[a-z])'(?=[\s.,;:!?)]|$))"), "$1$2", {"'"}};
-  static const Rewrite emphasis{
-      Regex(R"((^|[\s(:,;])[*_]+([a-z][a-z' -]{0,40}?[a-z])[*_]+(?=[\s.,;:!?)]|$))"),
-      "$1$2",
-      {"*", "_"}};
   // Emoticons: ":)", ":-)", ";)", ":d" after a space or at the end.
   static const Rewrite emoticons{
       Regex(R"((^|\s)[:;=]-?[)(dp]+(?=[\s.,!]|$))"), "$1", {":", ";", "="}};
-  s = rewritten(rewritten(rewritten(rewritten(s, double_quotes), single_quotes), emphasis),
-                emoticons);
+  s = rewritten(rewritten(rewritten(s, double_quotes), single_quotes), emoticons);
   // Abbreviations of politeness: "pls move ...", "... plz" (what "please" is).
   static const Rewrite please{Regex(R"(\b(?:pls|plz|plse|plox|pleas)\b)"), "please", {"pl"}};
-  // "asap", "as fast as possible" ask for nothing the plan does not do.
-  static const Rewrite hurry{
-      Regex(
-          R"(,? *\b(?:asap|a\.s\.a\.p\.?|as soon as possible|as fast as possible|as quickly as possible|no rush|no hurry)\b(?= *(?:$|[.,;!?)]| and\b| then\b)))"),
-      "",
-      {"asap", "a.s.a.p", "possible", "rush", "hurry"}};
-  s = rewritten(rewritten(s, please), hurry);
+  s = rewritten(s, please);
   // "the top left hand corner", "the left-hand top corner", "the right hand side": the corner or
   // side of that hand (before the place words, which order "left top" as "top left").
   static const Rewrite hand{
@@ -160,9 +151,9 @@ std::string without_surface_marks(std::string s) {
   // "alright,", "right,", "so,", "well,".
   static const Rewrite opener{
       Regex(
-          R"((^|[.!?;] *)(?:ok|okay|alright|all right|right|so|well|now then|oh)(?:,? (?:so|then|now))?, +(?=[a-z]))"),
+          R"((^|[.!?;] *)(?:ok|okay|alright|all right|right|so|well|now then|oh|please)(?:,? (?:so|then|now|please))?, +(?=[a-z]))"),
       "$1",
-      {"ok", "alright", "all right", "right", "so", "well", "then", "oh"}};
+      {"ok", "alright", "all right", "right", "so", "well", "then", "oh", "please"}};
   s = rewritten(s, opener);
   // Sentences, and phrases at the start or end of one, that only greet or thank ("Hi there!",
   // "Many thanks.", "Much appreciated", "hello robots, put ...", "..., thanks a lot").

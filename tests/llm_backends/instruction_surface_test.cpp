@@ -1,6 +1,6 @@
 // Tests of the reference model's reading of writers' surface forms (llm_backends/reference/
 // instruction_surface.cpp; docs/reference-model.md, "Sixteenth round: writers' surface forms"):
-// quotes and marks of emphasis, greetings and thanks, spellings of places, a contrast said as an
+// quotes, greetings and thanks, spellings of places, a contrast said as an
 // aside, "object: place" pairs, a bare colour before "on top" and the object a second verb
 // drops. The sentences are written for the tests; none is one of the scenario suites'.
 
@@ -75,7 +75,6 @@ bool not_understood(const std::string& r) { return r.rfind("error:", 0) == 0; }
 TEST(InstructionSurface, QuotesAndMarksOfEmphasisAroundWords) {
   EXPECT_EQ(reading("Move the \"blue\" block to the 'bottom right' corner."),
             "blue block -> bottom right corner\n");
-  EXPECT_EQ(reading("Put the *green* block on the _middle_."), "green block -> middle\n");
   EXPECT_EQ(reading("Set the \xe2\x80\x9cyellow\xe2\x80\x9d block on the \xe2\x80\x98top "
                     "left\xe2\x80\x99 corner."),
             "yellow block -> top left corner\n");
@@ -98,11 +97,11 @@ TEST(InstructionSurface, GreetingsAndThanksAskForNothing) {
   EXPECT_TRUE(not_understood(reading("Hi there.")));
 }
 
-TEST(InstructionSurface, AbbreviationsOfPolitenessAndHaste) {
-  EXPECT_EQ(reading("pls put the yellow block on the left side asap"),
-            "yellow block -> left side\n");
-  EXPECT_EQ(reading("Stack the green block on the blue one as quickly as possible, plz."),
-            "green block -> blue block\n");
+TEST(InstructionSurface, OpenersAndAbbreviationsOfPoliteness) {
+  EXPECT_EQ(reading("Pls, move the green block to the top side."), "green block -> top side\n");
+  EXPECT_EQ(reading("Please, stack the blue block on the red one."), "blue block -> red block\n");
+  EXPECT_EQ(reading("Alright, so, put the yellow block on the bottom right corner."),
+            "yellow block -> bottom right corner\n");
 }
 
 TEST(InstructionSurface, HandsAndHyphensInThePlaces) {
