@@ -236,7 +236,7 @@ std::string with_surface_grammar(std::string s) {
   // the place names a spot and no verb or preposition follows the colon.
   static const Regex pair(
       R"((^|[.;,] *)((?:the )?)" + colour +
-      R"( (?:block|bowl|one)) *: *(?!(?:on|onto|in|into|at|to|goes|go|should|must|is|it|put|place|move|stack|sits|stays)\b)(?:the )?(?=[^.;:]*\b(?:corners?|sides?|middle|centre|center|edges?)\b))");
+      R"( (?:block|bowl|one)) *:(?! *(?:on|onto|in|into|at|to|goes|go|should|must|is|it|put|place|move|stack|sits|stays|any|not|no|either|every|each|one|a|an)\b) *(?:the )?(?=[^.;:]*\b(?:corners?|sides?|middle|centre|center|edges?)\b))");
   if (contains_any(s, {":"}))
     s = each_replaced(s, pair,
                       [](const std::smatch& m) { return m[1].str() + m[2].str() + " on the "; });
@@ -274,6 +274,7 @@ std::string with_surface_grammar(std::string s) {
   // of the red and blue blocks, blue on top") the grammar reads the bare colours itself.
   static const Regex placed_object(
       R"(\b(?:the (?:red|blue|yellow|green) (?:block|bowl|one)|it)\b)");
+  static const Regex place_of_order(R"(\b(?:on|onto|in|into|at|to)\b)");
   static const Regex stack_of(R"(\b(?:stack|tower|pile|heap) (?:of|from|with)\b)");
   // A clause before that is itself an elliptical "on top" is left as it is: "then the green one on
   // top, then the blue one on top" reads every level on the first block (silently wrong; the
@@ -291,8 +292,14 @@ std::string with_surface_grammar(std::string s) {
         if (at != std::string::npos) before.resize(at);
       }
       const std::string clause = previous_clause(before);
+      // The clause's last order must say its place ("put A on S and then B, then C on top" is
+      // left as it is: the grammar would put C on A).
+      std::string last = clause;
+      for (const char* joiner : {" and ", " then "})
+        if (const auto at = last.rfind(joiner); at != std::string::npos)
+          last = last.substr(at + std::string(joiner).size());
       if (!has(clause, placed_object) || has(clause, stack_of) ||
-          clause.find("on top") != std::string::npos)
+          clause.find("on top") != std::string::npos || !has(last, place_of_order))
         return m.str();
       return lead + "the " + m[2].str() + " one ";
     });
@@ -302,7 +309,9 @@ std::string with_surface_grammar(std::string s) {
   // the rest of the clause names no object and the text names one before).
   static const Regex dropped(
       R"(\b(and|then|,) (put|place|set|drop|lay|leave|position|stand|rest) (?=(?:on|onto|in|into|at|to) ))");
-  static const Regex object(R"(\b(?:block|bowl|one|blocks|bowls|it|them)\b)");
+  static const Regex single(R"(\b(?:(?:red|blue|yellow|green) (?:block|bowl|one)|it)\b)");
+  static const Regex plural_object(
+      R"(\b(?:blocks|bowls|ones|them|both|all|every|each|and (?:the )?(?:red|blue|yellow|green))\b)");
   if (contains_any(
           s, {"put ", "place ", "set ", "drop ", "lay ", "leave ", "position ", "stand ", "rest "}))
     s = each_replaced(s, dropped, [&](const std::smatch& m) {
@@ -311,13 +320,19 @@ std::string with_surface_grammar(std::string s) {
       for (const char* joiner : {" and ", " then "}) clause = clause.substr(0, clause.find(joiner));
       // An object said after the place ("put on the middle the red block") is the clause's own.
       static const Regex inverted(
-          R"(\b(?:corners?|sides?|middle|centre|center|block|bowl|one|table|counter) (?:the|a|an)\b)");
+          R"(\b(?:corners?|sides?|middle|centre|center|block|bowl|one|table|counter|it) (?:the|a|an)\b)");
       // The clause before takes or carries its object and gives it no spot ("take A", "carry A
       // to the kitchen"); after "put A on S and put on B" the second place is not A's.
       static const Regex spot(
           R"(\b(?:corners?|sides?|middle|centre|center|top|bottom|edges?|bowl|on it|on them)\b)");
       const std::string previous = previous_clause(m.prefix().str() + (m[1] == "," ? "" : ","));
-      if (has(clause, inverted) || !has(previous, object) || has(previous, spot)) return m.str();
+      // One object, named by its colour or "it": "take the red and blue blocks and put on S" or
+      // "take both blocks and put on S" is left as it is (not understood).
+      std::size_t named = 0;
+      for (RegexIterator it(previous.begin(), previous.end(), single), e; it != e; ++it) ++named;
+      if (has(clause, inverted) || named != 1 || has(previous, plural_object) ||
+          has(previous, spot))
+        return m.str();
       return m[1].str() + " " + m[2].str() + " it ";
     });
   return s;

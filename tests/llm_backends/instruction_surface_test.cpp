@@ -174,6 +174,9 @@ TEST(InstructionSurface, ABareColourBeforeOnTop) {
   // the first block, silently).
   EXPECT_TRUE(not_understood(
       reading("Set the blue block on the bottom side, then red on top, then yellow on top.")));
+  // Nor after a clause whose last order says no place.
+  EXPECT_TRUE(not_understood(
+      reading("Put the yellow block on the top side and then the red one, then green on top.")));
 }
 
 TEST(InstructionSurface, ASpotOfAnAreaSaidWithoutTheArticle) {
@@ -199,6 +202,10 @@ TEST(InstructionSurface, TheObjectASecondVerbDrops) {
   // A clause before that gives its object a spot: the second place is no place of that object.
   EXPECT_TRUE(
       not_understood(reading("Put the yellow block on the middle and set on the green block.")));
+  // More than one object before: not understood (was read as a stack of them by "it").
+  EXPECT_TRUE(not_understood(reading("Take both blocks and put on the middle.")));
+  EXPECT_TRUE(
+      not_understood(reading("Grab the green and yellow blocks, then set on the top side.")));
   // A clause that names its own object keeps it.
   const std::string own = reading("Take the red block and put the green block on the middle.");
   EXPECT_EQ(own.find("red block -> middle"), std::string::npos) << own;
