@@ -147,6 +147,16 @@ std::string without_surface_marks(std::string s) {
   static const Rewrite lettered{
       Regex(R"((^|[.;:!?] *)(?:[a-h]|i{1,3}|iv|vi{0,3})\. +(?=[a-z]))"), "$1", {". "}};
   s = rewritten(s, lettered);
+  // A heading of the final picture before its pairs or states: "Desired final configuration -
+  // blue block: middle, ...", "Goal state: ...", "The expected outcome: ...", "End result - ...":
+  // what follows is the goal (said as states, which the grammar reads).
+  static const Rewrite heading{
+      Regex(
+          R"((^|[.;!?] *)(?:the |my |our )?(?:(?:desired|expected|intended|wanted|target|final|end|goal|ideal|resulting|required|requested) )+(?:state|arrangement|configuration|layout|result|outcome|picture|setup|set-up|positions|situation|scene)(?: (?:at|in) the end)? *(?::|-+) *)"),
+      "$1",
+      {"state", "arrangement", "configuration", "layout", "result", "outcome", "picture", "setup",
+       "set-up", "positions", "situation", "scene"}};
+  s = rewritten(s, heading);
   // Openers that ask for nothing at the start of the text or a sentence: "ok so,", "okay,",
   // "alright,", "right,", "so,", "well,".
   static const Rewrite opener{
@@ -240,6 +250,14 @@ std::string with_surface_grammar(std::string s) {
   if (contains_any(s, {":"}))
     s = each_replaced(s, pair,
                       [](const std::smatch& m) { return m[1].str() + m[2].str() + " on the "; });
+  // A pair whose place is said with its preposition: "red block: on top of the blue block" (the
+  // colon dropped).
+  static const Regex pair_with_preposition(
+      R"((^|[.;,] *)((?:the )?)" + colour +
+      R"( (?:block|bowl|one)) *: *(?=(?:on|onto|in|into|at|under|below|beneath|above|over|next to|beside|between)\b))");
+  if (contains_any(s, {":"}))
+    s = each_replaced(s, pair_with_preposition,
+                      [](const std::smatch& m) { return m[1].str() + m[2].str() + " "; });
   // The same pairs said place first: "middle: red block; left side: blue block", "on the top
   // side: the green block", "bottom side - yellow block": the object on that place (only a place
   // of a spot's word and one object of a colour, the pair ending there).

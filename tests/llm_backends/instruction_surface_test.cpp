@@ -136,13 +136,22 @@ TEST(InstructionSurface, PairsOfAnObjectAndItsPlace) {
             "yellow block -> middle\nblue block -> top left corner\n");
   EXPECT_EQ(reading("green block: top side, red block: bottom side"),
             "green block -> top side\nred block -> bottom side\n");
+  // A pair with its preposition, and a heading of the final picture before the pairs (the first
+  // pair was dropped, silently).
+  EXPECT_EQ(reading("green block: bottom side, yellow block: on top of the green block"),
+            "green block -> bottom side\nyellow block -> green block\n");
+  EXPECT_EQ(reading("Intended end layout - red block: top right corner; blue block: on it."),
+            "red block -> top right corner\nblue block -> red block\n");
+  EXPECT_EQ(reading("The required final arrangement: yellow block: middle, green block: left side"),
+            "yellow block -> middle\ngreen block -> left side\n");
   // Place first.
   EXPECT_EQ(reading("top right corner: yellow block; bottom side: red block"),
             "yellow block -> top right corner\nred block -> bottom side\n");
   EXPECT_EQ(reading("On the left side - the green one. In the centre - the blue one."),
             "green block -> left side\nblue block -> middle\n");
-  // A pair whose place is no spot is left to the grammar.
-  EXPECT_TRUE(not_understood(reading("blue block: on top of the green block")));
+  // A pair whose place is a quantifier or a negation is left to the grammar.
+  EXPECT_TRUE(not_understood(reading("blue block: any corner")));
+  EXPECT_TRUE(not_understood(reading("green block: not the middle")));
   EXPECT_EQ(reading("The green block: the bottom right corner. The red block: the top side."),
             "green block -> bottom right corner\nred block -> top side\n");
   EXPECT_EQ(reading("red block: kitchen counter, right side; blue block: living room table, "
