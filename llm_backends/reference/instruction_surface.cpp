@@ -262,11 +262,21 @@ std::string with_surface_grammar(std::string s) {
   // side: the green block", "bottom side - yellow block": the object on that place (only a place
   // of a spot's word and one object of a colour, the pair ending there).
   static const Regex place_first(
-      R"((^|[.;,] *)(?:(?:on|in|at) )?(?:the )?((?:[a-z-]+ ){0,2}(?:corner|side|middle|centre|center|edge)) *(?::|-+) *(?:the )?)" +
+      R"((^|[.;,] *)(?:(?:on|in|at) )?(?:the )?((?:[a-z-]+ ){0,2}(?:corner|side|middle|centre|center|edge)) *(?::|-+|< *-+) *(?:the )?)" +
       colour + R"( (block|bowl|one)(?= *(?:[.;,]|$)))");
   if (contains_any(s, {":", "-"}))
     s = each_replaced(s, place_first, [](const std::smatch& m) {
       return m[1].str() + "the " + m[3].str() + " " + m[4].str() + " on the " + m[2].str();
+    });
+  // The object said after its place: "put on the middle the red block", "put to the top left
+  // corner the green one", "stack on the red block the blue block" (the order of other
+  // languages): the object first. Only where the object ends the clause.
+  static const Regex inverted_order(
+      R"(\b(put|place|set|move|stack|position|bring|take|pile) ((?:on|onto|in|into|at|to|on top of) (?:the )?(?:(?:red|blue|yellow|green) (?:block|bowl|one)|(?:[a-z-]+ ){0,2}(?:corner|side|middle|centre|center)(?: of (?:the )?[a-z]+(?: (?!the\b|a\b)[a-z]+)?)?)) ((?:the |a )?))" +
+      colour + R"( (block|bowl|one)(?= *(?:$|[.;,]| and\b| then\b)))");
+  if (contains_any(s, {" on ", " onto ", " in ", " into ", " at ", " to "}))
+    s = each_replaced(s, inverted_order, [](const std::smatch& m) {
+      return m[1].str() + " the " + m[4].str() + " " + m[5].str() + " " + m[2].str();
     });
   // An arrow after a clause with its place and before the next order: "red block to middle ->
   // blue block on top" ("then"; an arrow before a place, "red block -> middle", is "to", read

@@ -174,6 +174,18 @@ TEST(InstructionSurface, ListMarkersOfLettersAndArrowsBetweenOrders) {
             "yellow block -> middle\ngreen block -> left side\n");
 }
 
+TEST(InstructionSurface, TheObjectSaidAfterItsPlace) {
+  EXPECT_EQ(reading("Set onto the bottom right corner the yellow block."),
+            "yellow block -> bottom right corner\n");
+  EXPECT_EQ(reading("Move to top side green block, then put on the top left corner the blue one."),
+            "green block -> top side\nblue block -> top left corner\n");
+  // A place, then a list of objects: not understood (was, and is).
+  EXPECT_TRUE(not_understood(reading("Place on the middle the red block and the green block.")));
+  // A place said by an arrow pointing at it.
+  EXPECT_EQ(reading("bottom left corner <- yellow block; right side <- red block"),
+            "yellow block -> bottom left corner\nred block -> right side\n");
+}
+
 TEST(InstructionSurface, ABareColourBeforeOnTop) {
   EXPECT_EQ(reading("Put the green block on the top left corner, and then yellow on top."),
             "green block -> top left corner\nyellow block -> green block\n");
