@@ -268,6 +268,16 @@ std::string with_surface_grammar(std::string s) {
     s = each_replaced(s, place_first, [](const std::smatch& m) {
       return m[1].str() + "the " + m[3].str() + " " + m[4].str() + " on the " + m[2].str();
     });
+  // A fronted place with a colon before its clause: "In the middle: stack the blue block on the
+  // red block", "top side: build a tower of ..." (the place was dropped, silently): the fronted
+  // place with a comma, which the grammar reads.
+  static const Regex fronted_with_colon(
+      R"((^|[.;] *)(?:(on|in|at|onto) )?(?:the )?((?:[a-z-]+ ){0,2}(?:corner|side|middle|centre|center)(?: of the [a-z]+(?: [a-z]+)?)?) *: *(?=[a-z]))");
+  if (contains_any(s, {":"}))
+    s = each_replaced(s, fronted_with_colon, [](const std::smatch& m) {
+      return m[1].str() + (m[2].matched ? m[2].str() : std::string("on")) + " the " + m[3].str() +
+             ", ";
+    });
   // The object said after its place: "put on the middle the red block", "put to the top left
   // corner the green one", "stack on the red block the blue block" (the order of other
   // languages): the object first. Only where the object ends the clause.
@@ -278,6 +288,15 @@ std::string with_surface_grammar(std::string s) {
     s = each_replaced(s, inverted_order, [](const std::smatch& m) {
       return m[1].str() + " the " + m[4].str() + " " + m[5].str() + " " + m[2].str();
     });
+  // The same order with a second place after the object ("put on the middle the red block on
+  // the blue block": was the red block on the blue one, the middle dropped, silently): not
+  // understood.
+  static const Regex inverted_with_place(
+      R"(\b(?:put|place|set|move|stack|position) (?:on|onto|in|into|at|to) (?:the )?(?:[a-z-]+ ){0,2}(?:corner|side|middle|centre|center)(?: of the [a-z]+(?: (?!the\b|a\b)[a-z]+)?)? (?:the |a )?)" +
+      colour + R"( (?:block|bowl|one) (?:on|onto|in|into|at|to)\b[^.;]*)");
+  if (contains_any(s, {" on ", " onto ", " in ", " into ", " at ", " to "}))
+    s = each_replaced(s, inverted_with_place,
+                      [](const std::smatch& m) { return ungrounded(m.str()); });
   // An arrow after a clause with its place and before the next order: "red block to middle ->
   // blue block on top" ("then"; an arrow before a place, "red block -> middle", is "to", read
   // by the grammar).

@@ -161,6 +161,14 @@ TEST(InstructionSurface, PairsOfAnObjectAndItsPlace) {
             "side\n");
 }
 
+TEST(InstructionSurface, AFrontedPlaceWithAColon) {
+  // The place was dropped, silently: the stack stood where its base stood.
+  EXPECT_EQ(reading("On the bottom right corner: stack the green block on the blue block."),
+            "blue block -> bottom right corner\ngreen block -> blue block\n");
+  EXPECT_EQ(reading("top side: the yellow block on the red block"),
+            "red block -> top side\nyellow block -> red block\n");
+}
+
 TEST(InstructionSurface, ListMarkersOfLettersAndArrowsBetweenOrders) {
   EXPECT_EQ(reading("A. Set the green block on the bottom left corner. B. Stack the red block on "
                     "it."),
@@ -181,6 +189,8 @@ TEST(InstructionSurface, TheObjectSaidAfterItsPlace) {
             "green block -> top side\nblue block -> top left corner\n");
   // A place, then a list of objects: not understood (was, and is).
   EXPECT_TRUE(not_understood(reading("Place on the middle the red block and the green block.")));
+  // With a second place after the object: not understood (was that place alone, silently).
+  EXPECT_TRUE(not_understood(reading("Set on the top side the green block on the yellow block.")));
   // A place said by an arrow pointing at it.
   EXPECT_EQ(reading("bottom left corner <- yellow block; right side <- red block"),
             "yellow block -> bottom left corner\nred block -> right side\n");
