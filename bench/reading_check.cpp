@@ -1,6 +1,7 @@
 // Reading accuracy of the reference model (docs/reference-model.md, "Measuring generality"): for
 // every trial of the named experiments it renders the observation a planner would put into its
-// prompt, lets the model read the instruction (parse_instruction, resolve_goal) and plan for its
+// prompt, lets the model read the instruction in the part of the world a run's reading sees
+// (reading_world, parse_instruction; resolve_goal) and plan for its
 // reading (derive_skill_list), and checks the formal goal of the trial on the final state of that
 // plan. One JSON line per trial on stdout:
 //   {"trial", "reading": "right"|"wrong"|"not_understood"|"no_plan", "claims_done", "detail",
@@ -29,6 +30,7 @@
 
 #include "harness/goal.h"
 #include "harness/observation.h"
+#include "llm_backends/reference/formats.h"
 #include "llm_backends/reference/instruction.h"
 #include "llm_backends/reference/lexicon.h"
 #include "llm_backends/reference/symbolic_plan.h"
@@ -164,7 +166,8 @@ nlohmann::json check(const Trial& trial, const Lexicon& lexicon, LinkGrammarClau
                            std::chrono::steady_clock::now() - split_start)
                            .count();
   }
-  auto goal = parse_normalized_instruction(normalized, *world);
+  // The part of the world a planner run's reading sees (ReferenceContext::goal_for).
+  auto goal = parse_normalized_instruction(normalized, reading_world(*world));
   line["read_us"] = std::chrono::duration_cast<std::chrono::microseconds>(
                         std::chrono::steady_clock::now() - start)
                         .count();
@@ -196,7 +199,7 @@ std::string describe_reading(const std::string& text, const TextWorld& world,
                              const Lexicon& lexicon) {
   const std::string normalized = normalize_instruction(text, lexicon);
   std::string out = "  normalized: " + normalized + "\n";
-  auto goal = parse_normalized_instruction(normalized, world);
+  auto goal = parse_normalized_instruction(normalized, reading_world(world));
   if (!goal) return out + "  error: " + goal.error().message + "\n";
   for (const auto& p : goal->placements) {
     out += "  " + p.object + " -> " + (p.target.area.empty() ? "" : p.target.area + ", ") +

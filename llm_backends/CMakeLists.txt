@@ -15,6 +15,7 @@ add_library(lipbench_llm_backends
   reference/instruction_grid.cpp
   reference/instruction_names.cpp
   reference/instruction_scene.cpp
+  reference/instruction_robots.cpp
   reference/instruction_styles.cpp
   reference/instruction_clauses.cpp
   reference/reference_model.cpp

@@ -228,6 +228,7 @@ std::string world_key(const TextWorld& world) {
     number(r.base_x);
     number(r.base_y);
     number(r.capacity);
+    number(r.reach);
   }
   key += "\x1eO";
   for (const auto& o : world.objects) {
@@ -270,12 +271,18 @@ std::string InstructionWords::normalized(const std::string& instruction) const {
 TextWorld reading_world(const TextWorld& world) {
   TextWorld read;
   read.areas.reserve(world.areas.size());
-  for (const auto& a : world.areas) read.areas.push_back({a.name, a.room, a.spots, {}});
+  for (const auto& a : world.areas) read.areas.push_back({a.name, a.room, a.spots, a.handovers});
   read.robots.reserve(world.robots.size());
   for (const auto& r : world.robots) {
+    // Where the robots stand and what kind they are (places said by a robot: "the corner nearest
+    // robot2", "the robots' side"); not what each may grasp or carry.
     TextRobot robot;
     robot.name = r.name;
+    robot.arm = r.arm;
     robot.area = r.area;
+    robot.base_x = r.base_x;
+    robot.base_y = r.base_y;
+    robot.reach = r.reach;
     read.robots.push_back(std::move(robot));
   }
   read.objects.reserve(world.objects.size());

@@ -121,8 +121,9 @@ class Memo {
 
 /// A text that identifies a world completely (every area, robot and object field), for memo keys.
 std::string world_key(const TextWorld& world);
-/// The part of a world that reading an instruction looks at: areas (names, rooms, spots), robots
-/// (names and areas: where a held object is) and objects (names and locations). Goals are read
+/// The part of a world that reading an instruction looks at: areas (names, rooms, spots and
+/// handover marks), robots (names, kinds and areas: where a held object is; an arm's base and
+/// reach: where it stands) and objects (names and locations). Goals are read
 /// from it (ReferenceContext::goal_for) and memoised by its world_key, so a reading that looked
 /// at another field would see it empty.
 TextWorld reading_world(const TextWorld& world);

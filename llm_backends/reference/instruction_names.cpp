@@ -38,12 +38,12 @@ void add_once(std::vector<std::string>& names, const std::string& name) {
     names.push_back(name);
 }
 
+}  // namespace
+
 bool is_grid_area(const TextArea& area) {
   return std::any_of(area.spots.begin(), area.spots.end(),
                      [](const std::string& s) { return grid_of(s).has_value(); });
 }
-
-}  // namespace
 
 WorldNames world_names(const TextWorld& world) {
   std::vector<std::string> all_names;
@@ -71,7 +71,14 @@ WorldNames world_names(const TextWorld& world) {
   for (const auto& l : every_last) add_once(every, l);
   names.all = alternatives(every);
   names.rooms = alternatives(rooms);
-  names.key = names.areas + '\n' + names.last + '\n' + names.all + '\n' + names.rooms;
+  std::vector<std::string> robots;
+  for (const auto& r : world.robots) add_once(robots, r.name);
+  // In name order: the views of one world list its robots in different orders (a RoCo speaker's
+  // own line first), and share the compiled patterns.
+  std::sort(robots.begin(), robots.end());
+  names.robots = alternatives(robots);
+  names.key =
+      names.areas + '\n' + names.last + '\n' + names.all + '\n' + names.rooms + '\n' + names.robots;
   return names;
 }
 
@@ -155,7 +162,7 @@ std::string absent_area_phrase(const std::string& text, const TextWorld& world) 
     if (!area) area = world.area(area_named(world, first));
     // An area named, of the kind of spot said (a rack of handover spots has no corner).
     if (area) {
-      // Any area may have handover spots (the reading's world keeps no handover marks).
+      // Any area may have handover spots (a spot "handover" of a grid area is one too).
       if ((*it)[1] == "handover" || is_grid_area(*area)) continue;
       return it->str() + text.substr(at + first.size(), area->name.size() - first.size());
     }
@@ -226,7 +233,8 @@ const Regex& NamedPattern::operator()(const WorldNames& names) const {
          {std::pair<std::string, const std::string*>{"{areas}", &names.areas},
           {"{last}", &names.last},
           {"{all}", &names.all},
-          {"{rooms}", &names.rooms}}) {
+          {"{rooms}", &names.rooms},
+          {"{robots}", &names.robots}}) {
       for (auto at = text.find(hole); at != std::string::npos;
            at = text.find(hole, at + with->size()))
         text.replace(at, hole.size(), *with);

@@ -26,6 +26,8 @@ struct WorldNames {
   std::string all;
   /// The rooms of the world's areas, longest first, escaped and joined (never matches when none).
   std::string rooms;
+  /// The names of the world's robots, longest first, escaped and joined (never matches when none).
+  std::string robots;
   /// The alternatives above, joined: what a NamedPattern's compiled patterns are kept by.
   std::string key;
 };
@@ -44,6 +46,9 @@ std::string arms_side(const TextWorld& world, const std::string& area);
 /// The side every grid area with arms shares (arms_side), or empty when they differ, one has
 /// none, or no grid area has arms: where the robots stand when the text names no area.
 std::string arms_side(const TextWorld& world);
+
+/// True when the area has a spot of the 3 x 3 table grid (a shelf of handover spots has none).
+bool is_grid_area(const TextArea& area);
 
 /// True when the text ends with the last word of a grid area's name or of its room's, and a space
 /// ("... the table ", "... in the kitchen ").
@@ -64,9 +69,9 @@ std::string absent_area_phrase(const std::string& text, const TextWorld& world);
 /// phrase names nothing in the world: not understood, never read as some other place.
 std::string absent_place_noun(const std::string& text, const TextWorld& world);
 
-/// A pattern that holds the world's names: "{areas}", "{last}", "{all}" and "{rooms}" in its
-/// text stand for WorldNames' alternatives. Compiled once per distinct set of names, on first use
-/// (thread-safe; the compiled patterns live as long as this object).
+/// A pattern that holds the world's names: "{areas}", "{last}", "{all}", "{rooms}" and
+/// "{robots}" in its text stand for WorldNames' alternatives. Compiled once per distinct set of
+/// names, on first use (thread-safe; the compiled patterns live as long as this object).
 class NamedPattern {
  public:
   explicit NamedPattern(std::string pattern) : pattern_(std::move(pattern)) {}

@@ -211,6 +211,14 @@ std::string resolve_places(std::string s, const TextWorld& world);
 /// top are said. What cannot be grounded is marked ungrounded.
 std::string resolve_scene_phrases(std::string s, const TextWorld& world);
 
+/// Places, areas and robots said by the robots, from the arms' bases and the areas' grid
+/// (instruction_robots.cpp): "the corner nearest robot2", "the left corner, the one across the
+/// table from robot1", "the bottom side, right between the two arms", "where robot3 works",
+/// "robot3's area", "the table robot1 and robot2 share", "its counter" after a robot, "the kitchen
+/// robot", "robot1's side". A place that is not one spot (a tie, an arm off the grid, a mobile
+/// robot) is marked ungrounded. Run first by resolve_scene_phrases.
+std::string resolve_robot_places(std::string s, const TextWorld& world);
+
 /// After the semantic layer: "move A, B and C to S and stack them there" as a stack of them on
 /// S (was read as C under A, a cycle).
 std::string resolve_implied_levels(std::string s);

@@ -36,7 +36,7 @@ std::string resolve_robot_sides(std::string s, const TextWorld& world) {
       "far from|on the far side from)";
   static const NamedPattern apposition(
       "\\bthe (top|bottom|left|right) side((?: of the ({areas}))?),? "
-      "(?:which is |that is |the one )?(?:" +
+      "(?:which is |that is |the one |the side |the one that is |the side that is )?(?:" +
       near_words + "|" + far_words + ") the robots\\b,?");
   static const NamedPattern place(
       "\\bthe (?:side|edge)((?: of the ({areas}))?),? "
@@ -348,7 +348,7 @@ std::string unfront_relations_before_a_spot(std::string s) {
 }  // namespace
 
 std::string resolve_scene_phrases(std::string s, const TextWorld& world) {
-  s = resolve_robot_sides(std::move(s), world);
+  s = resolve_robot_sides(resolve_robot_places(std::move(s), world), world);
   s = drop_purpose_clauses(mark_moves_out_of_the_way(std::move(s)));
   s = resolve_taken_places(std::move(s), world);
   s = unfront_relations_before_a_spot(std::move(s));
