@@ -102,7 +102,7 @@ const std::string kAcrossRobot =
 /// said must be the robot's; otherwise, and where the place is not one spot, not understood.
 std::string resolve_spots_by_robot(std::string s, const TextWorld& world, const WorldNames& names) {
   static const NamedPattern place(
-      "\\bthe ((?:(?:top|bottom) )?(?:(?:left|right) )?)(corner|side|spot|place|position|one)"
+      "\\bthe ((?:(?:top|bottom) )?(?:(?:left|right) )?)(corner|side|edge|spot|place|position|one)"
       "((?: of the (?:{areas}))?),? (?:(?:the one|one|which is|that is|that lies|lying|that "
       "sits|sitting|the one that is) )?(?:right |just |directly |immediately |closest |nearest "
       ")?(" +
@@ -110,7 +110,7 @@ std::string resolve_spots_by_robot(std::string s, const TextWorld& world, const 
   std::smatch m;
   for (int guard = 0; guard < 6 && std::regex_search(s, m, place(names)); ++guard) {
     const TextRobot* robot = standing_arm(world, m[5].str());
-    std::string kind = m[2].str();
+    std::string kind = m[2].str() == "edge" ? "side" : m[2].str();
     // "the one", "the spot": a corner or a side as the words before say; none said: not known.
     const std::string said = trimmed(m[1].str());
     if (kind != "corner" && kind != "side") {
@@ -150,6 +150,22 @@ std::vector<const TextRobot*> arms_between(const TextWorld& world, const std::ss
   return arms;
 }
 
+/// The spot of the grid between two arms: the side both stand at, where the middle of their
+/// bases lies on the axis through that side ("the bottom side" between arms at the bottom left
+/// and the bottom right); the middle, where they stand at opposite sides on one line through the
+/// origin; empty otherwise (which spot of the side is not known without the grid's size).
+std::string spot_between(const TextRobot& a, const TextRobot& b) {
+  const std::string side_a = spot_by_robot(a, "side", Toward::nearest);
+  const std::string side_b = spot_by_robot(b, "side", Toward::nearest);
+  const auto ga = grid_of(side_a), gb = grid_of(side_b);
+  if (!ga || !gb) return "";
+  const double mx = (a.base_x + b.base_x) / 2, my = (a.base_y + b.base_y) / 2;
+  if (side_a == side_b) return sign_of(ga->x != 0 ? my : mx) == 0 ? side_a : "";
+  if (ga->x == -gb->x && ga->y == -gb->y)
+    return sign_of(mx) == 0 && sign_of(my) == 0 ? "middle" : "";
+  return "";
+}
+
 /// "the bottom side, right between the two arms", "the spot between robot1 and robot2", "put it
 /// right between the arms": the spot of the grid at the middle of the two arms' bases (the bottom
 /// side where both stand at the bottom; the middle where they face each other). A kind said
@@ -171,13 +187,12 @@ std::string resolve_between_arms(std::string s, const TextWorld& world, const Wo
     const auto arms = arms_between(world, m[6], m[7], area_said);
     std::string spot;
     if (!arms.empty() && (area_said.empty() || area_said == arms[0]->area)) {
-      const int x = sign_of((arms[0]->base_x + arms[1]->base_x) / 2);
-      const int y = sign_of((arms[0]->base_y + arms[1]->base_y) / 2);
-      spot = spot_at(x, y);
+      spot = spot_between(*arms[0], *arms[1]);
       const std::string kind = m[2].str();
-      if ((kind == "corner" || kind == "side") && !is_kind(kind, {x, y})) spot.clear();
-      if (kind == "middle" && spot != "middle") spot.clear();
-      if (!says_part_of(m[1].str(), spot)) spot.clear();
+      if (const auto g = grid_of(spot);
+          g && (((kind == "corner" || kind == "side") && !is_kind(kind, *g)) ||
+                (kind == "middle" && spot != "middle") || !says_part_of(m[1].str(), spot)))
+        spot.clear();
     }
     const std::string with =
         spot.empty()   ? ungrounded(m.str())
@@ -324,7 +339,8 @@ std::string resolve_areas_by_robot(std::string s, const TextWorld& world, const 
   s = std::move(out);
   // "the table robot1 and robot2 share", "the counter that robot3 works at".
   static const NamedPattern shared(
-      "\\bthe ([a-z]+(?: [a-z]+)?) (?:that |which )?(({robots})(?:(?:,| and|, and) (?:{robots}))*) "
+      "\\bthe ([a-z]+(?: (?!that\\b|which\\b)[a-z]+)?) (?:that |which )?(({robots})(?:(?:,| and|, "
+      "and) (?:{robots}))*) "
       "(?:share|shares|use|uses|work at|works at|work on|works on|stand at|stands at|operate "
       "at|operates at|serve|serves|are at|is at)\\b");
   for (int guard = 0; guard < 4 && std::regex_search(s, m, shared(names)); ++guard) {
@@ -399,11 +415,27 @@ std::string without_robots_addressed(std::string s, const WorldNames& names) {
   return std::regex_replace(s, closing(names), "");
 }
 
+/// A robot's name of a word and a number written apart ("robot 1", "Robot-2", "mobile #1"), as
+/// the world writes it ("robot1").
+std::string with_robot_names_joined(std::string s, const TextWorld& world) {
+  static const Regex numbered(R"(^([a-z]+)([0-9]+)$)");
+  for (const auto& r : world.robots) {
+    std::smatch n;
+    if (!std::regex_match(r.name, n, numbered) ||
+        !contains_any(s, {n[1].str() + " ", n[1].str() + "-"}))
+      continue;
+    const Regex apart("\\b" + n[1].str() + "(?: |-| #|#| number )" + n[2].str() + "\\b");
+    s = std::regex_replace(s, apart, r.name);
+  }
+  return s;
+}
+
 }  // namespace
 
 std::string resolve_robot_places(std::string s, const TextWorld& world) {
   if (world.robots.empty()) return s;
   const WorldNames names = world_names(world);
+  s = with_robot_names_joined(std::move(s), world);
   s = resolve_robots_by_room(std::move(s), world, names);
   s = resolve_between_arms(std::move(s), world, names);
   static const NamedPattern any_robot("\\b(?:{robots})\\b");

@@ -66,12 +66,12 @@ std::string environment_c(const std::string& objects) {
          objects;
 }
 
-/// A table whose two arms stand at its left and right sides (facing each other), and a third
-/// arm on the bottom axis.
+/// A bench whose arms stand at its left and right sides, facing each other across its middle,
+/// and a third on the axis below its bottom side.
 std::string facing_arms(const std::string& objects) {
   return "Environment F.\nAreas:\n- bench (in the lab). " + kGrid + "Robots:\n" +
-         arm("left_arm", "bench", "-0.60", "0.10") + arm("right_arm", "bench", "0.60", "0.10") +
-         arm("front_arm", "bench", "0.00", "-0.60") + "Objects:\n" + objects;
+         arm("unit1", "bench", "-0.60", "0.00") + arm("unit2", "bench", "0.60", "0.00") +
+         arm("unit3", "bench", "0.00", "-0.60") + "Objects:\n" + objects;
 }
 
 const std::string kTable = "living room table";
@@ -116,6 +116,137 @@ TEST(InstructionRobots, ARunsReadingSeesWhereTheArmsStand) {
   EXPECT_EQ(reading("Put the blue block on the robots' side.",
                     environment_b(object("blue block", kTable, "middle", kBoth))),
             "blue block -> bottom side\n");
+}
+
+std::string in_c(const std::string& instruction) {
+  return reading(instruction,
+                 environment_c(object("red block", kTable, "top side", kBoth) +
+                               object("blue block", "kitchen counter", "middle", "robot3") +
+                               object("yellow block", "kitchen counter", "left side", "robot3") +
+                               object("green block", kTable, "middle", kBoth)));
+}
+
+std::string on_bench(const std::string& instruction) {
+  const std::string all = "unit1, unit2, unit3";
+  return reading(instruction, facing_arms(object("red block", "bench", "top side", all) +
+                                          object("blue block", "bench", "middle", all)));
+}
+
+TEST(InstructionRobots, TheCornerOrSideNearestARobotFromItsBase) {
+  // robot1 stands at the bottom left of A's table, robot2 at the bottom right.
+  EXPECT_EQ(in_a("Set the blue block down on the corner closest to robot1."),
+            "blue block -> living room table, bottom left corner\n");
+  EXPECT_EQ(in_a("Place the green block in the corner directly in front of robot2."),
+            "green block -> living room table, bottom right corner\n");
+  EXPECT_EQ(in_a("Move the red block to the corner near robot2."),
+            "red block -> living room table, bottom right corner\n");
+  EXPECT_EQ(in_a("Push the yellow block to the side nearest to robot1."),
+            "yellow block -> living room table, bottom side\n");
+  // With the area said: it must be the robot's.
+  EXPECT_EQ(in_a("Put the blue block on the corner of the table that is closest to robot2."),
+            "blue block -> living room table, bottom right corner\n");
+  // On the bench, the arms stand at its left and right sides.
+  EXPECT_EQ(on_bench("Put the blue block on the side nearest unit2."),
+            "blue block -> bench, right side\n");
+  EXPECT_EQ(on_bench("Put the red block on the edge right in front of unit3."),
+            "red block -> bench, bottom side\n");
+}
+
+TEST(InstructionRobots, ThePlaceAcrossTheTableFromARobotOrFarthestFromIt) {
+  EXPECT_EQ(in_a("Take the green block to the corner across the table from robot2."),
+            "green block -> living room table, top right corner\n");
+  EXPECT_EQ(in_a("Put the blue block on the corner farthest from robot1."),
+            "blue block -> living room table, top right corner\n");
+  EXPECT_EQ(in_a("Put the yellow block on the side opposite robot1."),
+            "yellow block -> living room table, top side\n");
+  // Words said before the corner must fit it ("right" is no part of the corner across from
+  // robot1); the one said again as an apposition is checked, not read twice.
+  EXPECT_EQ(in_a("Put the blue block in the left corner, the one across the table from robot1."),
+            "blue block -> living room table, top left corner\n");
+  EXPECT_EQ(in_a("Put the blue block in the right corner, the one across the table from robot1."),
+            "error: I do not understand 'the top right corner, the one across the table from "
+            "robot1'");
+  EXPECT_EQ(on_bench("Slide the blue block to the side across from unit1."),
+            "blue block -> bench, right side\n");
+}
+
+TEST(InstructionRobots, APlaceByARobotThatIsNotOneSpotIsNotUnderstood) {
+  // unit3 stands on the bench's axis: no corner is nearer to it than another.
+  EXPECT_EQ(on_bench("Put the blue block on the corner nearest unit3."),
+            "error: I do not understand 'the corner nearest unit3'");
+  // robot3 stands at a counter off the origin, whose position the prompt does not give.
+  EXPECT_EQ(in_c("Put the yellow block on the corner nearest robot3."),
+            "error: I do not understand 'the corner nearest robot3'");
+  // A mobile robot stands at no side of an area.
+  EXPECT_EQ(in_c("Put the red block on the side closest to mobile1."),
+            "error: I do not understand 'the side closest to mobile1'");
+  // Another area than the robot's.
+  EXPECT_EQ(in_c("Put the red block on the corner of the counter nearest robot1."),
+            "error: I do not understand 'the corner of the counter nearest robot1'");
+  // No corner or side said: which spot is not known.
+  EXPECT_EQ(in_a("Put the blue block right in front of robot1."),
+            "error: I do not understand 'right below robot1'");
+  // A robot's side where another arm stands at it too (both arms stand at A's bottom side).
+  EXPECT_EQ(in_a("Put the blue block on robot1's side."),
+            "error: I do not understand 'robot1's side'");
+}
+
+TEST(InstructionRobots, TheSpotBetweenTwoArms) {
+  // A's arms stand at the bottom, left and right of its axis: the bottom side is between them.
+  EXPECT_EQ(in_a("Put the green block on the near edge, right between the two arms."),
+            "green block -> living room table, bottom side\n");
+  EXPECT_EQ(in_a("Set the red block down between robot1 and robot2."),
+            "red block -> living room table, bottom side\n");
+  // Facing each other across the bench, the middle is between them.
+  EXPECT_EQ(on_bench("Place the red block midway between unit1 and unit2."),
+            "red block -> bench, middle\n");
+  // A kind said that is not that spot, or arms not at one side or on one line: not understood.
+  EXPECT_EQ(in_a("Put the green block on the corner between the two arms."),
+            "error: I do not understand 'the corner between the two'");
+  EXPECT_EQ(on_bench("Put the red block between unit1 and unit3."),
+            "error: I do not understand 'between unit1 and unit3'");
+}
+
+TEST(InstructionRobots, TheAreaARobotWorksAt) {
+  EXPECT_EQ(in_c("Stack the red block on the blue block where robot3 works."),
+            "blue block -> kitchen\nred block -> blue block\n");
+  EXPECT_EQ(in_c("Take the green block over to robot3's area."), "green block -> kitchen\n");
+  EXPECT_EQ(in_c("Put the green block on the middle of robot3's counter."),
+            "green block -> kitchen counter, middle\n");
+  EXPECT_EQ(in_c("Bring the yellow block to the table that robot1 and robot2 share and put it on "
+                 "its top side."),
+            "yellow block -> living room table, top side\n");
+  // The possessive after a robot is named: its area.
+  EXPECT_EQ(in_c("robot3 should set the red block on the bottom left corner of its counter."),
+            "red block -> kitchen counter, bottom left corner\n");
+  EXPECT_EQ(in_c("Put the yellow block where the kitchen robot works, on the right side of its "
+                 "counter."),
+            "yellow block -> kitchen counter, right side\n");
+  // A robot of another area, a mobile robot, robots of two areas: not understood.
+  EXPECT_EQ(in_c("Put the red block on the middle of robot1's counter."),
+            "error: I do not understand 'robot1's counter'");
+  EXPECT_EQ(in_c("Put the red block where mobile1 works."),
+            "error: I do not understand 'where mobile1 works'");
+  EXPECT_EQ(in_c("Put the red block on the middle of the table robot1 and robot3 share."),
+            "error: I do not understand 'the table robot1 and robot3 share'");
+}
+
+TEST(InstructionRobots, ARobotAddressedIsReadAsTheOrderItIsGiven) {
+  EXPECT_EQ(in_a("robot1, put the red block on the middle."),
+            in_a("Put the red block on the middle."));
+  EXPECT_EQ(in_a("Robot2: stack the green block on the blue block."),
+            "green block -> blue block\n");
+  EXPECT_EQ(in_a("Hey robot2 and robot1, move the yellow block to the top right corner."),
+            "yellow block -> top right corner\n");
+  EXPECT_EQ(in_a("Swap the red and green blocks, robot2."), in_a("Swap the red and green blocks."));
+  // A robot's name written apart ("Robot 1", "robot-2") is the world's name.
+  EXPECT_EQ(in_a("Robot 1, put the red block on the middle."),
+            in_a("Put the red block on the middle."));
+  EXPECT_EQ(in_a("Put the blue block on the corner nearest Robot-2."),
+            "blue block -> living room table, bottom right corner\n");
+  // A robot as the subject of its own verb is no address.
+  EXPECT_EQ(in_a("robot1 should put the red block on the middle."),
+            in_a("Put the red block on the middle."));
 }
 
 }  // namespace
