@@ -131,6 +131,51 @@ std::string resolve_spots_by_robot(std::string s, const TextWorld& world, const 
   return s;
 }
 
+/// "the corner nearest the robots", "the left corner nearest the robots", "the corner across from
+/// the arm": the one corner that the arms of the area said (else of every grid area) give and the
+/// words before it fit, where each arm stands at the origin; "the robot", "the arm" only where
+/// there is one. Arms that give different corners (A's two arms at the bottom left and bottom
+/// right), an arm off the origin, none: not understood. (Sides by "the robots"
+/// are resolve_robot_sides'.)
+std::string resolve_corners_by_the_robots(std::string s, const TextWorld& world,
+                                          const WorldNames& names) {
+  if (!contains_any(s, {" robot", " arm"})) return s;
+  static const NamedPattern place(
+      "\\bthe ((?:(?:top|bottom) )?(?:(?:left|right) )?)corner((?: of the ({areas}))?),? "
+      "(?:(?:the one|one|which is|that is|the one that is) )?(?:right |just |directly "
+      "|immediately )?(" +
+      kNearRobot + "|" + kAcrossRobot + ") the (robots|arms|robot arms|robot|arm)\\b");
+  std::smatch m;
+  for (int guard = 0; guard < 4 && std::regex_search(s, m, place(names)); ++guard) {
+    const std::string area = m[3].matched ? area_named(world, m[3].str()) : "";
+    std::set<std::string> corners;
+    std::string at;
+    int arms = 0;
+    bool all_stand = true;
+    for (const auto& r : world.robots) {
+      const TextArea* a = world.area(r.area);
+      if (!r.arm || !a || !is_grid_area(*a) || (!area.empty() && r.area != area)) continue;
+      ++arms;
+      const TextRobot* standing = standing_arm(world, r.name);
+      if (!standing) {
+        all_stand = false;
+        continue;
+      }
+      // The words said before the corner narrow it ("the left corner nearest the robots").
+      const std::string corner = spot_by_robot(*standing, "corner", toward_of(m[4].str()));
+      if (corner.empty()) all_stand = false;
+      if (says_part_of(m[1].str(), corner)) corners.insert(corner);
+      at = r.area;
+    }
+    const bool one = m[5] == "robot" || m[5] == "arm";
+    const std::string spot =
+        all_stand && corners.size() == 1 && (!one || arms == 1) ? *corners.begin() : "";
+    s = m.prefix().str() + (spot.empty() ? ungrounded(m.str()) : spot_of_area(spot, at)) +
+        m.suffix().str();
+  }
+  return s;
+}
+
 /// The arms a phrase of "between" names: two robots by name, or "the two arms" (the world's two
 /// standing arms, or those of the area said); empty unless they are two arms that stand at one
 /// grid area centred at the origin.
@@ -438,6 +483,7 @@ std::string resolve_robot_places(std::string s, const TextWorld& world) {
   s = with_robot_names_joined(std::move(s), world);
   s = resolve_robots_by_room(std::move(s), world, names);
   s = resolve_between_arms(std::move(s), world, names);
+  s = resolve_corners_by_the_robots(std::move(s), world, names);
   static const NamedPattern any_robot("\\b(?:{robots})\\b");
   if (!has(s, any_robot(names))) return s;
   s = without_robots_addressed(std::move(s), names);

@@ -191,6 +191,26 @@ TEST(InstructionRobots, APlaceByARobotThatIsNotOneSpotIsNotUnderstood) {
             "error: I do not understand 'robot1's side'");
 }
 
+TEST(InstructionRobots, TheCornerByTheRobotsWhereTheirArmsAgreeOnIt) {
+  // A's two arms give two corners: the words before the corner must choose one.
+  EXPECT_EQ(in_a("Put the yellow block on the corner closest to the robots."),
+            "error: I do not understand 'the corner closest to the robots'");
+  EXPECT_EQ(in_a("Put the yellow block on the left corner nearest the robots."),
+            "yellow block -> living room table, bottom left corner\n");
+  EXPECT_EQ(in_a("Move the green block to the right corner across the table from the arms."),
+            "green block -> living room table, top right corner\n");
+  // One arm: "the robot" is it.
+  const std::string desk = "Environment S.\nAreas:\n- desk (in the study). " + kGrid + "Robots:\n" +
+                           arm("solo", "desk", "0.30", "-0.60") + "Objects:\n" +
+                           object("red block", "desk", "middle", "solo");
+  EXPECT_EQ(reading("Put the red block on the corner nearest the robot.", desk),
+            "red block -> desk, bottom right corner\n");
+  EXPECT_EQ(reading("Put the red block in the corner farthest from the arm.", desk),
+            "red block -> desk, top left corner\n");
+  EXPECT_EQ(in_a("Put the red block on the corner nearest the robot."),
+            "error: I do not understand 'the corner nearest the robot'");
+}
+
 TEST(InstructionRobots, TheSpotBetweenTwoArms) {
   // A's arms stand at the bottom, left and right of its axis: the bottom side is between them.
   EXPECT_EQ(in_a("Put the green block on the near edge, right between the two arms."),
