@@ -315,9 +315,9 @@ std::string resolve_areas_by_robot(std::string s, const TextWorld& world, const 
       const std::string area = area_of_arm(world, latest);
       std::string word = (*it)[2].str();
       if (area.empty()) continue;
-      if (area_named(world, word) != area) {
+      if (!names_work_area(world, word, area)) {
         word = word.substr(0, word.find(' '));
-        if (area_named(world, word) != area) continue;
+        if (!names_work_area(world, word, area)) continue;
       }
       out += s.substr(from, at - from) + "the " + area;
       from = at + (*it)[1].length() + 1 + word.size();
@@ -328,8 +328,8 @@ std::string resolve_areas_by_robot(std::string s, const TextWorld& world, const 
   // "where robot3 works[, in the middle of its counter]".
   static const NamedPattern where_works(
       "\\b(?:(?:over|right|up|out|back|down) )?(?:(?:at|to|on|in|onto|into|by) )?where "
-      "({robots}) (?:works|is working|operates|stands|sits|is stationed|is|lives|does its "
-      "work|is based)\\b(?:,? (?:on|in|at) the (" +
+      "({robots}) (?:works|is working|operates|stands|sits|is stationed|is(?! [a-z]+ing\\b)|lives|"
+      "does its work|is based)\\b(?:,? (?:on|in|at) the (" +
       kSpotAlternatives + ")(?: of (?:its|the|the robot's) ([a-z]+(?: [a-z]+)?))?\\b)?");
   std::smatch m;
   for (int guard = 0; guard < 4 && std::regex_search(s, m, where_works(names)); ++guard) {
@@ -388,7 +388,13 @@ std::string resolve_areas_by_robot(std::string s, const TextWorld& world, const 
       "and) (?:{robots}))*) "
       "(?:share|shares|use|uses|work at|works at|work on|works on|stand at|stands at|operate "
       "at|operates at|serve|serves|are at|is at)\\b");
-  for (int guard = 0; guard < 4 && std::regex_search(s, m, shared(names)); ++guard) {
+  for (auto start = s.cbegin(); std::regex_search(start, s.cend(), m, shared(names));) {
+    // Words that name no place of work ("the red block robot1 uses") are left to the reading.
+    const std::string word = m[1].str();
+    if (!kWorkWords.count(word) && area_named(world, word).empty()) {
+      start = m[0].second;
+      continue;
+    }
     std::string area;
     bool one = true;
     static const Regex robot_name(R"([a-z_]+[0-9]*)");
@@ -398,8 +404,11 @@ std::string resolve_areas_by_robot(std::string s, const TextWorld& world, const 
       if (own.empty() || (!area.empty() && own != area)) one = false;
       area = own;
     }
-    const bool fits = one && !area.empty() && names_work_area(world, m[1].str(), area);
-    s = m.prefix().str() + (fits ? "the " + area : ungrounded(m.str())) + m.suffix().str();
+    const bool fits = one && !area.empty() && names_work_area(world, word, area);
+    const std::string with = fits ? "the " + area : ungrounded(m.str());
+    const auto at = m[0].first - s.cbegin();
+    s = std::string(s.cbegin(), m[0].first) + with + std::string(m[0].second, s.cend());
+    start = s.cbegin() + at + static_cast<long>(with.size());
   }
   return s;
 }
