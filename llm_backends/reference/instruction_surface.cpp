@@ -234,10 +234,10 @@ std::string with_surface_grammar(std::string s) {
     });
   // A spot of an area said without the article: "the top left corner of counter", "middle of
   // table" (was a spot of no area, silently): "of the counter", which names the area or is not
-  // understood.
+  // understood. A possessive ("the middle of robot1's counter") has its determiner.
   static const Rewrite spot_of_bare_noun{
       Regex(
-          R"(\b((?:corners?|sides?|middle|centre|center|edges?) of) (?!(?:the|a|an|its|their|his|her|our|your|my|this|that|these|those|each|every|all|both|either|it|them|one|two|three|four|red|blue|yellow|green)\b)(?=[a-z]))"),
+          R"(\b((?:corners?|sides?|middle|centre|center|edges?) of) (?!(?:the|a|an|its|their|his|her|our|your|my|this|that|these|those|each|every|all|both|either|it|them|one|two|three|four|red|blue|yellow|green)\b)(?![a-z0-9]+'s\b)(?=[a-z]))"),
       "$1 the ",
       {" of "}};
   s = rewritten(s, spot_of_bare_noun);
