@@ -2220,6 +2220,60 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     s = m.prefix().str() + (one && left != 1 ? ungrounded(said) : blocks_except(world, excluded)) +
         m.suffix().str();
   }
+  // An exception said after the clause's place, behind a comma ("stack the blocks on S, apart
+  // from the yellow one", "move the other blocks to the kitchen, except the red one"): the blocks
+  // that quantifier names without it (the excepted block was read as one of them, silently). "the
+  // other blocks" are those not named before either. Not "but" alone (", but the red one goes on
+  // T" is a clause of its own, below).
+  static const Regex late_exception(
+      R"(\b((?:all|each|every|both)(?: of)?(?: the)?(?: four)?( other| remaining)? blocks?|the( other| remaining)? blocks)\b([^,.;]*?),? (?:except|apart from|save|other than|besides|excluding|not including|aside from|but not) (?:for )?(?:the )?((?:red|blue|yellow|green)(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green))*)(?: (?:block|blocks|one|ones))?\b(,? (?:which|that|who) )?(?=$|[.;,]))");
+  while (search(s, m, late_exception,
+                {"except", "apart", "save", "other than", "besides", "excluding", "not including",
+                 "aside", "but not"})) {
+    std::vector<std::string> excluded;
+    const std::string listed = m[5];
+    for (RegexIterator it(listed.begin(), listed.end(), colour_word), e; it != e; ++it)
+      excluded.push_back(it->str());
+    if (m[2].matched || m[3].matched) {
+      static const Regex named_before(
+          R"(\b((?:(?:red|blue|yellow|green)(?:, and |, | and | ))*(?:red|blue|yellow|green)) (?:blocks?|ones?)\b)");
+      const std::string before = m.prefix().str();
+      for (RegexIterator it(before.begin(), before.end(), named_before), e; it != e; ++it) {
+        const std::string list = (*it)[1];
+        for (RegexIterator c(list.begin(), list.end(), colour_word), ce; c != ce; ++c)
+          excluded.push_back(c->str());
+      }
+    }
+    std::vector<std::string> excepted;
+    for (RegexIterator it(listed.begin(), listed.end(), colour_word), e; it != e; ++it)
+      excepted.push_back(it->str());
+    const std::string rest = m[6].matched ? ", and " + spelled_blocks(excepted) + " " : "";
+    s = m.prefix().str() + blocks_except(world, excluded) + m[4].str() + rest + m.suffix().str();
+  }
+  // "stack all the blocks on S, but put the red one on top": a level of the stack (was the red
+  // block kept at the bottom, silently), said as one ("with the red block on top").
+  static const Regex but_level(
+      R"(\b((?:stack|pile|heap|tower|build)[^.;]*?),? but (?:(?:put|place|set|have|keep) )?(the (?:red|blue|yellow|green) block) (?:(?:goes|should go|is|should be|sits|ends up|should end up|must be|must go) )?(on top|on it|at the top|on the top|at the very top|at the bottom|at the very bottom|at the base|on the bottom|lowest|highest)\b(?! (?:side|left|right|corner|of)\b))");
+  // ("on top" is "on it" here, the stack's top.)
+  for (int guard = 0; guard < 2 && search(s, m, but_level, {"but "}); ++guard)
+    s = m.prefix().str() + m[1].str() + ", with " + m[2].str() + " " +
+        (m[3] == "on it" ? std::string("on top") : m[3].str()) + m.suffix().str();
+  // "stack the blocks on S, but put the red one on T", "move all the blocks to the kitchen, but
+  // the green block goes on S": the block the clause after "but" places is an exception to the
+  // quantifier before it (was one of its blocks, and the others stacked on it, silently).
+  static const Regex but_places(
+      R"(\b((?:all|each|every|both)(?: of)?(?: the)?(?: four)? blocks?|the blocks)\b([^,.;]*?),? but (?:(?:then |please )?(?:put|place|set|move|bring|take|carry|leave|keep|stack|lay|stand) )?the (red|blue|yellow|green) block\b(?=(?: (?:goes|should go|must go|will go|is to go|can go|belongs|ends up|should end up|stays|should stay|can stay|remains))? (?:(?:on|onto|in|into|to|at) the (?!(?:red|blue|yellow|green) (?:block|one)|top(?! (?:side|left|right))|bottom(?! (?:side|left|right))|base)|where it is|alone|in place|aside|out of)))");
+  for (int guard = 0; guard < 2 && search(s, m, but_places, {"but "}); ++guard) {
+    const std::string clause = m[2];
+    // Only after a clause that says where the blocks go.
+    static const Regex place_said(R"(\b(?:on|onto|in|into|to|at) (?:the|it)\b)");
+    if (!has(clause, place_said)) break;
+    const std::string tail =
+        m.str().substr(static_cast<std::size_t>(m.position(2) - m.position(0)) + clause.size());
+    const auto comma = tail.find("but ");
+    s = m.prefix().str() + blocks_except(world, {m[3]}) + clause + ", and " +
+        tail.substr(comma + 4) + m.suffix().str();
+  }
   // Exceptions: "all the blocks except the blue one", "every block but the red block", also with
   // words between ("bring all the blocks to the kitchen except the green one, which ...").
   static const Regex except(

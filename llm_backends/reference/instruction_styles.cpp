@@ -8,6 +8,7 @@
 // and a round of corners that goes on from the place just named. Each rewrite either gives the
 // words the grammar reads or leaves the text as it was (not understood).
 
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -281,12 +282,24 @@ std::string with_them_of_a_described_list(std::string s) {
   std::smatch t;
   if (!std::regex_search(rest, t, them)) return s;
   const std::string before = t.prefix().str();
-  if (before.find_first_of(".;") != std::string::npos || has(before, object)) return s;
   std::vector<std::string> colours;
   const std::string list = m[1].str();
   for (RegexIterator it(list.begin(), list.end(), colour_word), e; it != e; ++it)
     colours.push_back(it->str());
   if (colours.size() < 2) return s;
+  // "move the red block and them to the kitchen": "them" in a conjunction with the one object
+  // named before it, one the list does not name, is the list too (was the red block alone, the
+  // list read as placed where it already is, silently).
+  static const Regex conjunct(R"(\bthe (red|blue|yellow|green) (?:block|bowl|one),? and $)");
+  bool in_conjunction = false;
+  if (std::smatch c; std::regex_search(before, c, conjunct)) {
+    const auto objects =
+        std::distance(RegexIterator(before.begin(), before.end(), object), RegexIterator());
+    in_conjunction =
+        objects == 1 && std::find(colours.begin(), colours.end(), c[1].str()) == colours.end();
+  }
+  if (before.find_first_of(".;") != std::string::npos || (has(before, object) && !in_conjunction))
+    return s;
   return m.prefix().str() + m.str() + before + spelled_list(colours, "block") + t.suffix().str();
 }
 

@@ -9,6 +9,7 @@ lipbench_add_test(NAME llm_backends_tests
     lexicon_test.cpp
     instruction_test.cpp
     instruction_world_test.cpp
+    instruction_misreadings_test.cpp
     error_channels_test.cpp
     reference_context_test.cpp
     prompt_reading_test.cpp

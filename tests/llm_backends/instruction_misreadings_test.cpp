@@ -1,0 +1,149 @@
+// Tests of the reference model's reading of instructions (llm_backends/reference/instruction.h):
+// sentences about stacks, levels, exceptions, pronouns, chains, conditions and choices that an
+// earlier model read silently as another goal, or refused where a reading is plain. Each is now
+// read right or refused with a clear error. The sentences are written for the tests; none is one
+// of the scenario suites'.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "llm_backends/reference/instruction.h"
+
+namespace lipbench::llm::reference {
+namespace {
+
+const std::string kTable =
+    "- living room table (in the living room). Spots: top left corner, top right corner, bottom "
+    "left corner, bottom right corner, middle, top side, bottom side, left side, right side, "
+    "handover (handover).\n";
+
+const std::string kKitchenAndRobots =
+    "- kitchen counter (in the kitchen). Spots: top left corner, top right corner, bottom left "
+    "corner, bottom right corner, middle, top side, bottom side, left side, right side, handover "
+    "(handover).\nRobots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) "
+    "m, reach 1.10 m. It can grasp objects of any colour.\n- robot3: robot arm at the kitchen "
+    "counter, base at (6.00, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
+    "Objects:\n";
+
+std::string object(const std::string& name, const std::string& spot) {
+  return "- " + name + ": on living room table, " + spot +
+         ". Reachable by robot1, robot2; graspable by robot1, robot2.\n";
+}
+
+/// Environment A (two arms) with the four blocks on the sides.
+TextWorld world() {
+  const std::string text =
+      "Environment A.\nAreas:\n" + kTable +
+      "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
+      "1.10 m. It can grasp objects of any colour.\n- robot2: robot arm at the living room "
+      "table, base at (0.35, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
+      "Objects:\n" +
+      object("red block", "left side") + object("blue block", "right side") +
+      object("yellow block", "top side") + object("green block", "bottom side");
+  auto parsed = parse_world_text(text);
+  EXPECT_TRUE(parsed) << (parsed ? "" : parsed.error().message);
+  return *parsed;
+}
+
+/// Environment C: the living room table (red and yellow blocks) and the kitchen counter (blue and
+/// green blocks).
+TextWorld two_rooms() {
+  auto on_counter = [](const std::string& name, const std::string& spot) {
+    return "- " + name + ": on kitchen counter, " + spot +
+           ". Reachable by robot3; graspable by robot3.\n";
+  };
+  const std::string text = "Environment C.\nAreas:\n" + kTable + kKitchenAndRobots +
+                           object("red block", "left side") + object("yellow block", "top side") +
+                           on_counter("blue block", "middle") +
+                           on_counter("green block", "bottom side");
+  auto parsed = parse_world_text(text);
+  EXPECT_TRUE(parsed) << (parsed ? "" : parsed.error().message);
+  return *parsed;
+}
+
+/// The placements of a reading as "object -> [area, ]target" lines, in order, and its choices.
+std::string reading(const std::string& instruction, const TextWorld& w = world()) {
+  Lexicon lexicon;
+  auto goal = parse_instruction(instruction, w, lexicon);
+  if (!goal) return "error: " + goal.error().message;
+  std::string out;
+  for (const auto& p : goal->placements)
+    out += p.object + " -> " + (p.target.area.empty() ? "" : p.target.area + ", ") + p.target.name +
+           "\n";
+  for (const auto& c : goal->choices) {
+    out += "distinct:";
+    for (const auto& o : c.objects) out += " " + o;
+    out += " among";
+    for (const auto& s : c.spots) out += " " + s;
+    out += c.area.empty() ? "\n" : " of " + c.area + "\n";
+  }
+  return out;
+}
+
+std::string reading_in_areas(const std::string& instruction) {
+  return reading(instruction, two_rooms());
+}
+
+bool refused(const std::string& instruction, const TextWorld& w = world()) {
+  return reading(instruction, w).starts_with("error:");
+}
+
+TEST(InstructionMisreadings, AnExceptionSaidAfterThePlaceOfTheClause) {
+  // "stack the (other) blocks on S, apart from the yellow one": the exception after the place,
+  // behind a comma (was the yellow block stacked with the others, silently).
+  EXPECT_EQ(reading("Pile the blocks up on the bottom side, except for the blue one."),
+            "red block -> bottom side\nyellow block -> red block\ngreen block -> yellow block\n");
+  EXPECT_EQ(reading("Move all the blocks to the top right corner, other than the red and "
+                    "green ones."),
+            "blue block -> top right corner\nyellow block -> blue block\n");
+  // "the other blocks" are also those named before.
+  EXPECT_EQ(reading("Put the green block on the left side. Stack the remaining blocks on the "
+                    "middle, besides the blue one."),
+            "green block -> left side\nred block -> middle\nyellow block -> red block\n");
+  // The excepted block placed by a relative clause after it.
+  EXPECT_EQ(reading("Heap the blocks on the middle, aside from the red one, which goes on the top "
+                    "side."),
+            "blue block -> middle\nyellow block -> blue block\ngreen block -> yellow block\n"
+            "red block -> top side\n");
+}
+
+TEST(InstructionMisreadings, AClauseAfterButThatPlacesOneOfTheBlocksOfAQuantifier) {
+  // "stack the blocks on S, but put the red one on T": the red block is an exception to the
+  // blocks (was the base of the others' stack, on T, silently).
+  EXPECT_EQ(reading("Stack all of the blocks on the top side, but set the yellow one on the bottom "
+                    "left corner."),
+            "red block -> top side\nblue block -> red block\ngreen block -> blue block\n"
+            "yellow block -> bottom left corner\n");
+  EXPECT_EQ(reading("Pile every block on the middle, but the red block should go to the right "
+                    "side."),
+            "blue block -> middle\nyellow block -> blue block\ngreen block -> yellow block\n"
+            "red block -> right side\n");
+  EXPECT_EQ(reading("Put every block on the middle, but keep the green block where it is."),
+            "red block -> middle\nblue block -> red block\nyellow block -> blue block\n");
+  EXPECT_EQ(reading_in_areas("Stack the blocks on the middle of the counter, but carry the red one "
+                             "to the top side of the table."),
+            "blue block -> kitchen counter, middle\nyellow block -> blue block\n"
+            "green block -> yellow block\nred block -> living room table, top side\n");
+  // A level said after "but" is a level of the stack (was the red block left at the bottom).
+  EXPECT_EQ(reading("Stack all the blocks on the left side, but place the red block on top."),
+            "blue block -> left side\nyellow block -> blue block\ngreen block -> yellow block\n"
+            "red block -> green block\n");
+  EXPECT_EQ(reading("Heap the red, blue and yellow blocks on the middle, but the yellow block "
+                    "should be at the bottom."),
+            "yellow block -> middle\nred block -> yellow block\nblue block -> red block\n");
+}
+
+TEST(InstructionMisreadings, ThemInAConjunctionAfterASentenceThatSaysWhereAListIs) {
+  // "move the red block and them to the kitchen": "them" is the list the scene sentence names
+  // (was the red block alone, the list read as staying in its room, silently).
+  EXPECT_EQ(reading_in_areas("The red and yellow blocks are on the table right now; take the "
+                             "green block and them to the kitchen."),
+            "green block -> kitchen\nred block -> kitchen\nyellow block -> kitchen\n");
+  EXPECT_EQ(reading_in_areas("The blue and green blocks are on the counter at the moment. "
+                             "Bring the yellow one and them to the living room."),
+            "yellow block -> living room\nblue block -> living room\ngreen block -> living room\n");
+}
+
+}  // namespace
+}  // namespace lipbench::llm::reference
