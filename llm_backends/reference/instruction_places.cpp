@@ -716,9 +716,9 @@ std::string resolve_related_objects(std::string s, const TextWorld& world, bool 
 /// the clause's last verb of stacking ("stack the red, green and blue blocks on S"), or, when
 /// that verb takes "them", those named before it in its sentence ("move A, B and C to S and
 /// stack them there"); "all the blocks" are the world's. A block named again after the list
-/// ("..., and the blue one on top of them") is left to what says it there. Empty when a listed
-/// colour is not among them, or the clause names no block; nullopt when they are said with an
-/// exception not yet read ("every block but the red one").
+/// ("..., and the blue one on top of them") is left to what says it there. A listed colour the
+/// clause does not name is a level the list adds. Empty when the clause names no block; nullopt
+/// when they are said with an exception not yet read ("every block but the red one").
 std::optional<std::vector<std::string>> unlisted_levels(const std::string& before,
                                                         const std::string& after,
                                                         const std::vector<std::string>& listed,
@@ -757,10 +757,9 @@ std::optional<std::vector<std::string>> unlisted_levels(const std::string& befor
     if (std::find(colours.begin(), colours.end(), (*it)[1].str()) == colours.end())
       colours.push_back((*it)[1]);
   }
-  for (const auto& c : listed) {
-    if (std::find(colours.begin(), colours.end(), c) == colours.end())
-      return std::vector<std::string>{};
-  }
+  // A listed level the clause does not name ("stack the red and green blocks on S, with green at
+  // the bottom, and the blue block on top") is a block the levels add: the clause's blocks are
+  // levels still (the red block was left out, silently).
   const std::string rest = after.substr(0, after.find_first_of(".;"));
   std::vector<std::string> extra;
   for (const auto& c : colours) {
@@ -805,6 +804,17 @@ std::string placements_beside_levels(std::string s) {
     bool levels_of_the_stack = has(said, colour);
     for (RegexIterator it(said.begin(), said.end(), colour), e; it != e; ++it)
       levels_of_the_stack = levels_of_the_stack && has(clause, Regex("\\b" + it->str() + "\\b"));
+    // A level of a block neither the stack's clause nor the placement names ("stack A on B on S,
+    // and C on T, with D on top"): which stack it tops is not said (was one stack of all four).
+    bool outside = false;
+    for (RegexIterator it(said.begin(), said.end(), colour), e; it != e; ++it) {
+      const Regex named("\\b" + it->str() + "\\b");
+      outside = outside || (!has(clause, named) && !has(placement, named));
+    }
+    if (form == 0 && outside) {
+      s = m.prefix().str() + clause + placement + ungrounded(said) + m.suffix().str();
+      continue;
+    }
     const Regex placed_colour("\\b" + which + "\\b");
     if (!levels_of_the_stack || has(clause, placed_colour) || has(said, placed_colour)) continue;
     const auto joiner = placement.find(own);

@@ -145,5 +145,35 @@ TEST(InstructionMisreadings, ThemInAConjunctionAfterASentenceThatSaysWhereAListI
             "yellow block -> living room\nblue block -> living room\ngreen block -> living room\n");
 }
 
+TEST(InstructionMisreadings, LevelsThatAddABlockToTheStacksClause) {
+  // "stack A and B on S, with B at the bottom, and C on top": A is a level too (was left out,
+  // silently).
+  EXPECT_EQ(reading("Stack the red and green blocks on the left side, with green at the bottom, "
+                    "and the blue block on top."),
+            "green block -> left side\nred block -> green block\nblue block -> red block\n");
+  EXPECT_EQ(reading("Build a tower of the yellow and blue blocks on the middle, with the red "
+                    "block lowest and the yellow block at the top."),
+            "red block -> middle\nblue block -> red block\nyellow block -> blue block\n");
+  // Two blocks the levels leave between them: which order is not said.
+  EXPECT_TRUE(
+      refused("Pile the yellow and blue blocks on the middle, with the red block at the "
+              "bottom and the green block on top."));
+}
+
+TEST(InstructionMisreadings, ALevelOfABlockNeitherStackNorPlacementNames) {
+  // "stack A on B on S, and C on T, with D on top": which of the two it tops is not said (was one
+  // stack of all four on T, silently).
+  EXPECT_TRUE(
+      refused("Stack the red block on the blue block on the left side, and the yellow "
+              "block on the right side, with the green block on top."));
+  EXPECT_TRUE(
+      refused("Pile the green block on the yellow block on the middle, and the red block "
+              "on the top side, with the blue block at the bottom."));
+  // A level of a block of the stack's clause is that stack's (as before).
+  EXPECT_EQ(reading("Stack the red block on the blue block on the left side, and the yellow block "
+                    "on the right side, with the blue block at the bottom."),
+            "blue block -> left side\nred block -> blue block\nyellow block -> right side\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
