@@ -358,10 +358,27 @@ std::string with_corners_of_a_pair(std::string s) {
     return m[1].str() + " the " + m[5].str() + " block " + place + first + " and the " +
            m[7].str() + " block " + place + second;
   });
+  // "put them on the two top corners, the blue block on the top right corner and the red block on
+  // the top left corner" (also as the rewrite above says it): each on its corner, when the two are
+  // named before and their corners are two of that side (was a free choice of any corner, their
+  // earlier place kept, silently).
+  static const Regex spelled(
+      R"(\b(put|place|set|move) (?:them|both|the two|both of them) (?:on|onto|in|at) (?:its |their |the )?two (?:(left|right|top|bottom) )?corners,? the (red|blue|yellow|green) block (?:on|at|in|onto) the ((?:top|bottom) (?:left|right) corner),? and the (red|blue|yellow|green) block (?:on|at|in|onto) the ((?:top|bottom) (?:left|right) corner)\b)");
+  s = replaced_each(s, spelled, [&](const std::smatch& m) {
+    const std::string side = m[2].matched ? m[2].str() : "";
+    const std::string before = m.prefix().str();
+    const bool named = before.find(m[3].str()) != std::string::npos &&
+                       before.find(m[5].str()) != std::string::npos;
+    const bool of_side = side.empty() || (m[4].str().find(side) != std::string::npos &&
+                                          m[6].str().find(side) != std::string::npos);
+    if (!named || !of_side || m[3] == m[5] || m[4] == m[6]) return m.str();
+    return m[1].str() + " the " + m[3].str() + " block on the " + m[4].str() + " and the " +
+           m[5].str() + " block on the " + m[6].str();
+  });
   // Words that name no corner of the two, left as they were, are not understood (were read as
   // the objects on any corners, silently).
   static const Regex unread(
-      R"(\btwo (?:left|right|top|bottom) corners,? (?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on|at|in|takes|gets|goes on) the (?:top|bottom|left|right) one\b[^.;]*)");
+      R"(\btwo (?:left|right|top|bottom) corners,? (?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on|at|in|takes|gets|goes on) the (?:top|bottom|left|right) one\b[^.;]*|\b(?:them|both|the two|both of them) (?:on|onto|in|at) (?:its |their |the )?two (?:(?:left|right|top|bottom) )?corners,? the (?:red|blue|yellow|green) block (?:on|at|in|onto) the [^.;]*)");
   return replaced_each(s, unread, [](const std::smatch& m) { return ungrounded(m.str()); });
 }
 

@@ -175,5 +175,22 @@ TEST(InstructionMisreadings, ALevelOfABlockNeitherStackNorPlacementNames) {
             "blue block -> left side\nred block -> blue block\nyellow block -> right side\n");
 }
 
+TEST(InstructionMisreadings, ALaterClauseThatPutsEachOfTheTwoOnItsCorner) {
+  // "move A and B to S and then put them on the two top corners, B on the right one and A on the
+  // left one": each on its corner (was A and B stacked on S and a free choice of any corners).
+  EXPECT_EQ(reading("Stack the green block on the yellow block, then place them on the two left "
+                    "corners, the yellow block on the top left corner and the green block on the "
+                    "bottom left corner."),
+            "yellow block -> top left corner\ngreen block -> bottom left corner\n");
+  EXPECT_EQ(reading("Put the red and blue blocks on the left side, then move both onto the two "
+                    "bottom corners, red on the left one and blue on the right one."),
+            "red block -> bottom left corner\nblue block -> bottom right corner\n");
+  // A corner off the side said is left to the grammar: not understood.
+  EXPECT_TRUE(
+      refused("Put the red and blue blocks on the left side, then move them onto the two "
+              "bottom corners, the red block on the top left corner and the blue block "
+              "on the bottom right corner."));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
