@@ -747,6 +747,12 @@ std::optional<std::vector<std::string>> unlisted_levels(const std::string& befor
       R"(\b(?:all|every|each|both)\b(?: (?:the|of|of the|four|three|two))* blocks?\b)");
   static const Regex exception(
       R"(\b(?:except|but|apart from|save|other than|besides|excluding|not including|aside from|other)\b)");
+  // "stack the blocks (the other blocks, the rest) on S, with green at the bottom and red on
+  // top": the blocks are the world's, or those not named before, once the quantifiers are read
+  // (were the listed levels alone, the others dropped, silently).
+  static const Regex set_not_read(
+      R"(\bthe (?:(?:other|remaining|leftover) )?(?:(?:two|three|four) )?blocks\b|\bthe (?:others|rest)\b|\bthe (?:other|remaining) ones\b)");
+  if (has(named, set_not_read)) return std::nullopt;
   if (has(named, quantified)) {
     if (has(named, exception)) return std::nullopt;
     for (const auto& c : kColours) {
@@ -1091,7 +1097,7 @@ std::string resolve_objects_by_area(std::string s, const TextWorld& world,
 std::string resolve_objects_on_spots(std::string s, const TextWorld& world) {
   std::smatch m;
   static const std::string where =
-      R"((?: (?:that|which))?(?: (?:sits|stands|is|lies|rests|sitting|standing|lying|resting|is sitting|is standing|now|currently|was|used to be|was sitting|was standing|was lying|had been|is still|still|originally|started|started out|starts|starts out|began))? (?:on|in|at) the ()" +
+      R"((?: (?:that|which))?(?: (?:sits|stands|is|lies|rests|sitting|standing|lying|resting|is sitting|is standing|is currently|is now|now|currently|was|used to be|was sitting|was standing|was lying|had been|is still|still|originally|started|started out|starts|starts out|began))? (?:on|in|at) the ()" +
       kSpotAlternatives + R"()\b(?: now| currently| at the moment| right now| at present)?)";
   static const Regex on_spot(
       R"(\b(?:(?:the|whichever|whatever) (?:top )?(?:block|cube|object|one|thing|stack|tower|pile|heap)(?: of blocks)?|whatever|what))" +
@@ -1145,7 +1151,17 @@ std::string resolve_objects_on_spots(std::string s, const TextWorld& world) {
       if (sent_on &&
           ((!head_kind.empty() && !top.ends_with(" " + head_kind)) || !has(said, now_said)))
         top.clear();
-      if (!named.empty() && !back && !sent_on && rest.size() == m.suffix().str().size())
+      // "move A to S, then put the block that is there now on it": what stands on S in the world
+      // goes on A (was A on itself, the clause lost, silently); said without "now", or with
+      // nothing there in the world, not grounded.
+      static const Regex onto_it(R"(^ (?:on|onto|on top of|atop|upon) (?:it|that)\b)");
+      const bool onto_placed = moved && !back && !sent_on && std::regex_search(rest, onto_it) &&
+                               before.find_first_of(".;", named_end) == std::string::npos;
+      if (onto_placed && (top.empty() || top == named || !has(said, now_said) ||
+                          (!head_kind.empty() && !top.ends_with(" " + head_kind))))
+        top.clear();
+      if (!named.empty() && !back && !sent_on && !onto_placed &&
+          rest.size() == m.suffix().str().size())
         top = named;
     }
     const std::string with = top.empty() ? ungrounded(m.str()) : "the " + top;

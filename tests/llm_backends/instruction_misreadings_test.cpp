@@ -192,5 +192,39 @@ TEST(InstructionMisreadings, ALaterClauseThatPutsEachOfTheTwoOnItsCorner) {
               "on the bottom right corner."));
 }
 
+TEST(InstructionMisreadings, LevelsOfAStackOfASetTheQuantifiersName) {
+  // "stack the other blocks on S, with green at the bottom and red on top": the set's blocks are
+  // levels too (were the listed two alone, the others dropped, silently).
+  EXPECT_EQ(reading("Leave the blue block where it is and stack the other blocks on the middle, "
+                    "with green at the bottom and red on top."),
+            "green block -> middle\nyellow block -> green block\nred block -> yellow block\n");
+  EXPECT_EQ(reading("Set the yellow block on the bottom right corner. Pile the rest on the left "
+                    "side, with the blue block lowest and the green block at the very top."),
+            "yellow block -> bottom right corner\nblue block -> left side\n"
+            "red block -> blue block\ngreen block -> red block\n");
+  // Two blocks between the ends: which order is not said.
+  EXPECT_TRUE(
+      refused("Heap the blocks on the top side, with the yellow block at the bottom and "
+              "the blue block on top."));
+}
+
+TEST(InstructionMisreadings, TheBlockThatIsThereNowPutOnTheBlockMovedThere) {
+  // "move A to S, then put the block that is there now on it": what stands on S in the world goes
+  // on A (was A on itself, the clause lost, silently).
+  EXPECT_EQ(reading("Move the green block to the right side, then place the block that is there "
+                    "now on top of it."),
+            "green block -> right side\nblue block -> green block\n");
+  EXPECT_EQ(reading("Put the yellow block on the left side and stack the block that is currently "
+                    "there on it."),
+            "yellow block -> left side\nred block -> yellow block\n");
+  // Nothing there in the world, or said without "now": not understood.
+  EXPECT_TRUE(
+      refused("Move the blue block to the middle, then put the block that is there now on "
+              "top of it."));
+  EXPECT_TRUE(
+      refused("Move the green block to the right side, then put the block that is there "
+              "on it."));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
