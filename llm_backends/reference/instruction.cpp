@@ -234,6 +234,19 @@ class InstructionParser {
     return object;
   }
 
+  /// The highest object of the stack whose lowest object is `object` (none on it: itself).
+  std::string top_of(std::string object) const {
+    for (std::size_t steps = 0; steps < goal_.placements.size(); ++steps) {
+      auto it =
+          std::find_if(goal_.placements.begin(), goal_.placements.end(), [&](const Placement& p) {
+            return p.target.kind == Target::Kind::object && p.target.name == object;
+          });
+      if (it == goal_.placements.end() || object.ends_with("bowl")) break;
+      object = it->object;
+    }
+    return object;
+  }
+
   /// The number of stacks the reading builds: the objects something goes on that go on no
   /// object themselves (bowls hold, they are no stack).
   std::size_t stacks_built() const {
@@ -718,6 +731,10 @@ class InstructionParser {
         last_placed_ = pending[0];
       } else {
         std::string support = resolve(m);
+        // "then put the blue block on (top of) them" after a stack: on its top (was on its lowest
+        // object, beside the block already there, silently).
+        if (m.kind == Mention::Kind::pronoun && m.value == "them" && incoming_held_.empty())
+          support = top_of(support);
         for (const auto& p : pending) {
           if (p != support) place(p, {Target::Kind::object, "", support});
         }

@@ -226,5 +226,16 @@ TEST(InstructionMisreadings, TheBlockThatIsThereNowPutOnTheBlockMovedThere) {
               "on it."));
 }
 
+TEST(InstructionMisreadings, OnThemAfterAStackIsOnItsTop) {
+  // "..., then put C on top of them" after a stack of A and B: C on its top (was on its lowest
+  // block, beside the one already there, silently).
+  EXPECT_EQ(reading("Stack the red and green blocks on the middle, green at the bottom, then put "
+                    "the blue block on top of them."),
+            "green block -> middle\nred block -> green block\nblue block -> red block\n");
+  EXPECT_EQ(reading("Place the yellow block on the top side and the blue block on it; afterwards "
+                    "set the red block on them."),
+            "yellow block -> top side\nblue block -> yellow block\nred block -> blue block\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
