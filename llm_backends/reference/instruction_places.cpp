@@ -2276,6 +2276,17 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     const std::string rest = m[6].matched ? ", and " + spelled_blocks(excepted) + " " : "";
     s = m.prefix().str() + blocks_except(world, excluded) + m[4].str() + rest + m.suffix().str();
   }
+  // "put A on S with B under it": B on S and A on B (was not understood).
+  static const Regex with_under_it(
+      "\\b(put|place|set|move|stack|stand|bring) (the (?:red|blue|yellow|green) block) "
+      "((?:on|onto|in|"
+      "at|to) the (?:" +
+      kSpotAlternatives +
+      ")(?: of the [a-z ]+?)?),? with (the (?:red|blue|yellow|green) block) (?:right |directly "
+      "|just )?(?:under|beneath|underneath|below) it\\b(?=$|[.;,]| and\\b| then\\b)");
+  for (int guard = 0; guard < 2 && search(s, m, with_under_it, {" it"}); ++guard)
+    s = m.prefix().str() + m[1].str() + " " + m[4].str() + " " + m[3].str() + " and " + m[2].str() +
+        " on it" + m.suffix().str();
   // "stack all the blocks on S, but put the red one on top": a level of the stack (was the red
   // block kept at the bottom, silently), said as one ("with the red block on top").
   static const Regex but_level(

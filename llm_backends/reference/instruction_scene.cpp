@@ -311,7 +311,28 @@ std::string resolve_left_out_blocks(std::string s, const TextWorld& world) {
     const std::string what = m[5].str();
     const bool of_a_stack = std::regex_search(before + after, stack_word);
     std::smatch q;
-    if (!of_a_stack || !world.object(block) || names_object(before + after, block)) {
+    // "the green block is not part of it; it goes on S": a placement of the block left out on a
+    // spot the stack's text does not name is the block's own (was not understood), after a
+    // quantifier of the stack's blocks only.
+    bool named_apart = false;
+    if (names_object(before + after, block) && !names_object(before, block) &&
+        std::regex_search(before, q, quantifier)) {
+      const Regex placed_apart("\\b(?:(?:put|place|set|move|stand|carry|bring|take) )?the " +
+                               colour_of(block) +
+                               " block (?:(?:goes|should go|must go|belongs|is to go|will go) )?"
+                               "(?:on|in|to|at|onto|into) the (" +
+                               kSpotAlternatives + ")\\b(?! of\\b)");
+      std::string tail = after, other;
+      bool apart = true, any = false;
+      for (std::smatch p; std::regex_search(tail, p, placed_apart); tail = p.suffix().str()) {
+        apart = apart && !names_spot(before, p[1].str());
+        any = true;
+        other += p.prefix().str();
+      }
+      named_apart = any && apart && !names_object(other + tail, block);
+    }
+    if (!of_a_stack || !world.object(block) ||
+        (names_object(before + after, block) && !named_apart)) {
       s = before + m[1].str() + ungrounded(m.str().substr(m[1].length())) + after;
     } else if (std::regex_search(before, q, quantifier)) {
       const std::string all = q.str().starts_with("the ") ? "all " + q.str() : q.str();

@@ -237,5 +237,46 @@ TEST(InstructionMisreadings, OnThemAfterAStackIsOnItsTop) {
             "yellow block -> top side\nblue block -> yellow block\nred block -> blue block\n");
 }
 
+TEST(InstructionMisreadings, APlacementWithTheBlockUnderIt) {
+  // "put A on S with B under it": B on S, A on B (was not understood).
+  EXPECT_EQ(reading("Set the yellow block on the bottom right corner, with the red block "
+                    "directly beneath it."),
+            "red block -> bottom right corner\nyellow block -> red block\n");
+  EXPECT_EQ(reading_in_areas("Stand the green block on the left side of the table with the blue "
+                             "block underneath it."),
+            "blue block -> living room table, left side\ngreen block -> blue block\n");
+}
+
+TEST(InstructionMisreadings, AnIntroducedBlockLeftWhereItIs) {
+  // "There is a block on S. Move A to T and leave it there.": whichever block "it" is, it stays;
+  // the order alone (was not understood).
+  EXPECT_EQ(reading("There is a block on the top side. Put the red block on the bottom left corner "
+                    "and keep it there."),
+            "red block -> bottom left corner\n");
+  EXPECT_EQ(reading("There's a block on the left side. Carry the blue block to the middle, then "
+                    "leave it where it is."),
+            "blue block -> middle\n");
+  // An "it" after a preposition is the introduced block, as before.
+  EXPECT_EQ(reading("There is a block on the right side. Move it to the middle."),
+            "blue block -> middle\n");
+}
+
+TEST(InstructionMisreadings, ABlockNotPartOfTheStackPlacedApart) {
+  // "stack all the blocks on S; the green block is not part of it; it goes on T": the others on S
+  // and the green block on T (was not understood).
+  EXPECT_EQ(reading("Pile up every block on the bottom side. The yellow block is not part of the "
+                    "pile; it goes on the top right corner."),
+            "red block -> bottom side\nblue block -> red block\ngreen block -> blue block\n"
+            "yellow block -> top right corner\n");
+  EXPECT_EQ(reading("Stack the blocks on the middle. The red block isn't part of it; put it on the "
+                    "left side."),
+            "blue block -> middle\nyellow block -> blue block\ngreen block -> yellow block\n"
+            "red block -> left side\n");
+  // Placed on the stack's own spot: not understood, as before.
+  EXPECT_TRUE(
+      refused("Stack the blocks on the middle. The red block is not part of it; it goes on "
+              "the middle."));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
