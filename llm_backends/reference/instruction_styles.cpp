@@ -109,6 +109,14 @@ std::string without_writers_wrappers(std::string s) {
       "",
       {"matter", "mind", "care", "fine", "ok"}};
   s = rewritten(s, free_choice);
+  // Said before the places ("I don't mind which goes where; put A and B on different corners",
+  // "it does not matter which block ends up where, just put ..."): the same (was not understood).
+  static const Rewrite free_choice_before{
+      Regex(
+          R"((^|[.;:] *)(?:(?:i|we) (?:do not|don't) (?:mind|care)|(?:it )?(?:does not|doesn't) matter(?: to (?:me|us))?) which (?:(?:block|one|bowl)s? )?(?:goes|go|takes|take|gets|get|ends up|end up|is|are)(?: on| in| at)? (?:which|what|where)(?: (?:corner|side|spot|place|position|one)s?)? *[,;:.] *(?:just |simply )?)"),
+      "$1",
+      {"matter", "mind", "care"}};
+  s = rewritten(s, free_choice_before);
   // Passive obligations of a swap: "A and B are to be swapped (with each other)", "A is to be
   // exchanged with B", "A and B should trade places".
   static const Regex passive_swap(

@@ -278,5 +278,32 @@ TEST(InstructionMisreadings, ABlockNotPartOfTheStackPlacedApart) {
               "the middle."));
 }
 
+TEST(InstructionMisreadings, AFreeChoiceSaidBeforeThePlaces) {
+  // "I don't mind which goes where; put A and B on different corners": the choice the places
+  // leave open already (was not understood).
+  EXPECT_EQ(reading("We don't care which one ends up where. Set the yellow and green blocks on "
+                    "separate sides."),
+            "distinct: yellow block green block among top side right side bottom side left side\n");
+  EXPECT_EQ(reading("It does not matter which block goes where, just place the red and blue "
+                    "blocks on the two top corners, one each."),
+            "distinct: red block blue block among top left corner top right corner\n");
+}
+
+TEST(InstructionMisreadings, ANegatedWishTheNextClauseAnswers) {
+  // "I don't want the red block on the left side; move it to the middle": the placement (was not
+  // understood).
+  EXPECT_EQ(reading("I don't want the green block on the bottom side any more; carry it to the top "
+                    "right corner."),
+            "green block -> top right corner\n");
+  EXPECT_EQ(reading("We do not want the yellow block on the top side, so set it on the middle "
+                    "instead."),
+            "yellow block -> middle\n");
+  // Alone, or answered by the same spot: not understood (the goal cannot say what must not be).
+  EXPECT_TRUE(refused("I don't want the green block on the bottom side."));
+  EXPECT_TRUE(
+      refused("I don't want the green block on the bottom side; move it to the bottom "
+              "side."));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
