@@ -1656,6 +1656,11 @@ std::string summaries_before_their_placements(std::string s, const TextWorld& wo
 std::string resolve_places(std::string s, const TextWorld& world) {
   const WorldNames names = world_names(world);
   std::smatch m;
+  // A placement said without a verb of placing ("red block in the middle, with the yellow one on
+  // top", "the red block goes on S with the yellow block at the top"): "put" (was not understood).
+  static const Regex verbless_with_top(
+      R"((^|[.;:] )(?:the )?((?:red|blue|yellow|green) block) (?:(?:goes|should go|must go|is to go|will go) )?((?:in|on|at|onto|to) the [^.;,]*?,? with the (?:red|blue|yellow|green) block (?:on top|at the top|on the top|at the very top)\b)(?=$|[.;]))");
+  s = std::regex_replace(s, verbless_with_top, "$1put the $2 $3");
   // "the block whose colour comes first in alphabetical order", "the one whose colour comes
   // last": of the world's blocks, by the names of their colours.
   if (contains_any(s, {"alphabetical"})) {

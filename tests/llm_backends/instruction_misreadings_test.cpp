@@ -305,5 +305,15 @@ TEST(InstructionMisreadings, ANegatedWishTheNextClauseAnswers) {
               "side."));
 }
 
+TEST(InstructionMisreadings, AVerblessPlacementWithALevelOnTop) {
+  // "red block in the middle, with the yellow one on top": put (was not understood).
+  EXPECT_EQ(reading("Green block on the top left corner with the blue one on top."),
+            "green block -> top left corner\nblue block -> green block\n");
+  EXPECT_EQ(reading_in_areas("The yellow block goes on the middle of the counter, with the red "
+                             "block on top; the blue block on the left side of the table."),
+            "yellow block -> kitchen counter, middle\nred block -> yellow block\n"
+            "blue block -> living room table, left side\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
