@@ -2281,6 +2281,27 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     const std::string rest = m[6].matched ? ", and " + spelled_blocks(excepted) + " " : "";
     s = m.prefix().str() + blocks_except(world, excluded) + m[4].str() + rest + m.suffix().str();
   }
+  // A sentence of levels alone after the sentence that builds the stack ("... in one tower on S.
+  // The blue one is at the base and the green one is on top; between them, the yellow block sits
+  // on the red one."): that stack's levels, said after it (was not understood). "between them, A
+  // sits on B" is B between the two and A right on it.
+  static const std::string level_item =
+      "the (?:red|blue|yellow|green) block (?:is|sits|stands|rests|goes|should be|will be|must be) "
+      "(?:at the (?:very )?(?:base|bottom|top)|on (?:the )?top|on the bottom|lowest|highest|in "
+      "between|in the middle|(?:right |directly )?(?:above|on|under|below|beneath) (?:the "
+      "(?:red|blue|yellow|green) block|it|that))(?! (?:side|left|right|corner|of)\\b)";
+  static const Regex levels_after(
+      "(\\b(?:tower|stack|pile|heap)\\b[^.;]*?)\\. (" + level_item + "(?:(?:,? and |, |; )" +
+      level_item +
+      ")*)(?:(?:; |,? and |, )between (?:them|the (?:red|blue|yellow|green) block and "
+      "the (?:red|blue|yellow|green) block),? (the (?:red|blue|yellow|green) block) (?:sits|is|"
+      "stands|rests|goes) on (?:top of )?(the (?:red|blue|yellow|green) block))?(?=$|\\.)");
+  if (search(s, m, levels_after, {" block is ", " block sits ", " block stands "})) {
+    std::string items = std::regex_replace(m[2].str(), Regex("; "), ", ");
+    if (m[3].matched)
+      items += ", " + m[4].str() + " is in between and " + m[3].str() + " is on " + m[4].str();
+    s = m.prefix().str() + m[1].str() + ", " + items + m.suffix().str();
+  }
   // "put A on S with B under it": B on S and A on B (was not understood).
   static const Regex with_under_it(
       "\\b(put|place|set|move|stack|stand|bring) (the (?:red|blue|yellow|green) block) "

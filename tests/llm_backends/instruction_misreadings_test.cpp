@@ -315,5 +315,22 @@ TEST(InstructionMisreadings, AVerblessPlacementWithALevelOnTop) {
             "blue block -> living room table, left side\n");
 }
 
+TEST(InstructionMisreadings, ASentenceOfLevelsAfterTheSentenceThatBuildsTheStack) {
+  // "... in one tower on S. The blue one is at the base and the green one is on top; between
+  // them, the yellow block sits on the red one.": the stack's levels (was not understood).
+  EXPECT_EQ(reading("Build one pile of all the blocks on the bottom side. The red block is at the "
+                    "bottom and the yellow block is on top; between them, the green block sits on "
+                    "the blue block."),
+            "red block -> bottom side\nblue block -> red block\ngreen block -> blue block\n"
+            "yellow block -> green block\n");
+  EXPECT_EQ(reading("Stack the red, blue and green blocks on the left side. The green block is at "
+                    "the bottom, and the red block is on top."),
+            "green block -> left side\nblue block -> green block\nred block -> blue block\n");
+  // Levels that leave the order of two blocks open: not understood.
+  EXPECT_TRUE(
+      refused("Build one pile of all the blocks on the bottom side. The red block is at the "
+              "bottom and the yellow block is on top."));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
