@@ -2281,6 +2281,39 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     const std::string rest = m[6].matched ? ", and " + spelled_blocks(excepted) + " " : "";
     s = m.prefix().str() + blocks_except(world, excluded) + m[4].str() + rest + m.suffix().str();
   }
+  // "the block (waiting) on the handover of the living room table": the one object standing on
+  // that area's handover spot in the world (was not understood); none or several: not grounded.
+  if (contains_any(s, {" handover of the "})) {
+    static const Regex on_handover(
+        R"(\bthe (?:block|one|object|thing|cube) (?:on|at|in) the handover(?: spot| point)? of the ([a-z]+(?: [a-z]+)*))");
+    std::size_t from = 0;
+    for (int guard = 0; guard < 4 && std::regex_search(s.cbegin() + static_cast<long>(from),
+                                                       s.cend(), m, on_handover);
+         ++guard) {
+      const std::string said = m[1];
+      const TextArea* area = nullptr;
+      std::size_t named_end = 0;
+      for (const auto& a : world.areas) {
+        if ((said == a.name || said.starts_with(a.name + " ")) && a.name.size() > named_end) {
+          area = &a;
+          named_end = a.name.size();
+        }
+      }
+      if (!area) break;
+      std::vector<std::string> there;
+      for (const auto& o : world.objects) {
+        if (o.location.kind == TextLocation::Kind::spot && o.location.area == area->name &&
+            o.location.name == "handover")
+          there.push_back(o.name);
+      }
+      const auto start = from + static_cast<std::size_t>(m.position(0));
+      const std::size_t length = static_cast<std::size_t>(m.length(0)) - (said.size() - named_end);
+      const std::string phrase = s.substr(start, length);
+      const std::string with = there.size() == 1 ? "the " + there[0] : ungrounded(phrase);
+      s = s.substr(0, start) + with + s.substr(start + length);
+      from = start + with.size();
+    }
+  }
   // A sentence of levels alone after the sentence that builds the stack ("... in one tower on S.
   // The blue one is at the base and the green one is on top; between them, the yellow block sits
   // on the red one."): that stack's levels, said after it (was not understood). "between them, A

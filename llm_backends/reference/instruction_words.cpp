@@ -570,10 +570,10 @@ const std::vector<Rewrite>& place_words() {
           // An object by what it is on now: "the block currently on S", "the block that is now
           // lying on S", "the block you see on S", "the block located on S".
           {Regex(
-               R"(\b(the (?:block|one|object|thing|stack|tower|pile)|whichever block|whatever block|whatever)(?: (?:that|which))?(?: (?:is|are)(?= (?:now|currently|presently|still|already|right now|at the moment|at present)\b))?(?: (?:you (?:can )?see|is located|is found|is positioned|located|found|positioned|is placed|placed|you find))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))?(?: (?:is|sits|stands|lies|rests|is sitting|is standing|is lying|is resting|sitting|standing|lying|resting))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))? (on|in|at) the\b)"),
+               R"(\b(the (?:block|one|object|thing|stack|tower|pile)|whichever block|whatever block|whatever)(?: (?:that|which))?(?: (?:is|are)(?= (?:now|currently|presently|still|already|right now|at the moment|at present)\b))?(?: (?:you (?:can )?see|is located|is found|is positioned|located|found|positioned|is placed|placed|you find))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))?(?: (?:is|sits|stands|lies|rests|waits|is sitting|is standing|is lying|is resting|is waiting|sitting|standing|lying|resting|waiting))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))? (on|in|at) the\b)"),
            "$1 $2 the",
            {"now", "currently", "presently", "still", "already", "moment", "present", "see",
-            "located", "found", "positioned", "placed", "find"}},
+            "located", "found", "positioned", "placed", "find", "waiting", "waits"}},
           // "on top of that", "on that" (the object last placed): on it.
           {Regex(
                R"(\bon (?:that|this)(?= *(?:$|[.;,]| and\b| then\b))(?! (?:corner|side|spot|one)))"),

@@ -332,5 +332,29 @@ TEST(InstructionMisreadings, ASentenceOfLevelsAfterTheSentenceThatBuildsTheStack
               "bottom and the yellow block is on top."));
 }
 
+TEST(InstructionMisreadings, TheBlockOnTheHandoverOfAnArea) {
+  // "the block waiting on the living room table's handover spot": the one object standing there
+  // (was not understood).
+  auto w = parse_world_text(
+      "Environment C.\nAreas:\n" + kTable + kKitchenAndRobots +
+      "- green block: on living room table, handover. Reachable by robot1; graspable by robot1.\n" +
+      object("yellow block", "top side") +
+      "- blue block: on kitchen counter, middle. Reachable by robot3; graspable by robot3.\n");
+  ASSERT_TRUE(w) << w.error().message;
+  EXPECT_EQ(reading("Take the block waiting on the handover of the living room table to the left "
+                    "side of the counter.",
+                    *w),
+            "green block -> kitchen counter, left side\n");
+  EXPECT_EQ(reading("The block at the living room table's handover point should be placed on the "
+                    "middle of the table.",
+                    *w),
+            "green block -> living room table, middle\n");
+  // Nothing on that handover: not understood.
+  EXPECT_TRUE(
+      refused("Move the block on the handover of the kitchen counter to the middle of the "
+              "table.",
+              *w));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
