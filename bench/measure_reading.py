@@ -7,7 +7,7 @@ the formal goal; docs/reference-model.md, "Measuring generality") and runs the p
 
   set        trials  read  claims_done  lip-llm  roco  smart-llm
 
-Sets: shipped (exp1 + exp2), dev-tune (suites DT, DU, DV, DR, DE, DF, DG, DCT, DCV, DCF, DCG), dev-test (DX, DCX). Success is computed from
+Sets: shipped (exp1 + exp2), dev-tune (suites DT, DU, DV, DR, DE, DF, DG, DJ, DCT, DCV, DCF, DCG, DCJ), dev-test (DX, DCX). Success is computed from
 the run's trials.jsonl (mean of "success" per planner over the set's trials).
 
 Usage: bench/measure_reading.py [--build build/release] [--scenarios DIR] [--jobs 2] [--planners lip-llm,roco,smart-llm]
@@ -23,7 +23,7 @@ import tempfile
 
 SETS = {
     "shipped": {"experiments": ["exp1", "exp2"], "suites": None},
-    "dev-tune": {"experiments": ["dev", "dev-c"], "suites": {"DT", "DU", "DV", "DR", "DE", "DF", "DG", "DCT", "DCV", "DCF", "DCG"}},
+    "dev-tune": {"experiments": ["dev", "dev-c"], "suites": {"DT", "DU", "DV", "DR", "DE", "DF", "DG", "DJ", "DCT", "DCV", "DCF", "DCG", "DCJ"}},
     "dev-test": {"experiments": ["dev", "dev-c"], "suites": {"DX", "DCX"}},
     "dev-blind": {"experiments": ["dev", "dev-c"], "suites": {"DB", "DCB"}},
     "dev-blind-2": {"experiments": ["dev", "dev-c"], "suites": {"DY", "DCY"}},
