@@ -1643,6 +1643,23 @@ std::string summaries_before_their_placements(std::string s, const TextWorld& wo
   for (RegexIterator it(list.begin(), list.end(), colour), e; it != e; ++it) {
     if (!has(rest, Regex("\\b" + it->str() + "\\b"))) return s;
   }
+  // A later clause's spot of another area ("gather all four blocks on the living room table, ...,
+  // and the yellow and green ones on the two right corners of the kitchen counter"): the summary
+  // and that clause disagree; not understood (was the later clause's area, silently).
+  const std::string area = area_named(world, m[3].str());
+  static const Regex of_area(R"(\bof the ([a-z]+(?: [a-z]+){0,2}))");
+  for (RegexIterator it(rest.begin(), rest.end(), of_area), e; it != e; ++it) {
+    const std::string named = (*it)[1];
+    for (std::size_t end = named.size(); end != std::string::npos && end > 0;
+         end = named.rfind(' ', end - 1)) {
+      const std::string other = area_named(world, named.substr(0, end));
+      if (other.empty()) continue;
+      if (other != area)
+        return m.prefix().str() + m[1].str() + ungrounded(m.str().substr(m[1].length())) +
+               m.suffix().str();
+      break;
+    }
+  }
   // Groups of corners or sides named after it are the area's too ("on the two right corners").
   static const Regex group(R"(\b(corners|sides)\b(?! of the\b))");
   const std::string after = m.suffix().str();

@@ -375,18 +375,26 @@ std::string with_corners_of_a_pair(std::string s) {
   s = replaced_each(s, spelled, [&](const std::smatch& m) {
     const std::string side = m[2].matched ? m[2].str() : "";
     const std::string before = m.prefix().str();
-    const bool named = before.find(m[3].str()) != std::string::npos &&
-                       before.find(m[5].str()) != std::string::npos;
+    // Named before, in a clause that placed them ("take A and B and put them ..." only takes them
+    // up: left as it is).
+    static const Regex placed(R"(\b(?:on|onto|to|in|into|at) the\b)");
+    const std::string sentence = before.substr(
+        before.find_last_of(".;") == std::string::npos ? 0 : before.find_last_of(".;") + 1);
+    const bool named = sentence.find(m[3].str()) != std::string::npos &&
+                       sentence.find(m[5].str()) != std::string::npos && has(sentence, placed);
     const bool of_side = side.empty() || (m[4].str().find(side) != std::string::npos &&
                                           m[6].str().find(side) != std::string::npos);
-    if (!named || !of_side || m[3] == m[5] || m[4] == m[6]) return m.str();
+    if (!named || m[3] == m[5]) return m.str();
+    // A corner off the side said, or the same corner twice: not understood (was a free choice of
+    // any corner).
+    if (!of_side || m[4] == m[6]) return ungrounded(m.str());
     return m[1].str() + " the " + m[3].str() + " block on the " + m[4].str() + " and the " +
            m[5].str() + " block on the " + m[6].str();
   });
   // Words that name no corner of the two, left as they were, are not understood (were read as
   // the objects on any corners, silently).
   static const Regex unread(
-      R"(\btwo (?:left|right|top|bottom) corners,? (?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on|at|in|takes|gets|goes on) the (?:top|bottom|left|right) one\b[^.;]*|\b(?:them|both|the two|both of them) (?:on|onto|in|at) (?:its |their |the )?two (?:(?:left|right|top|bottom) )?corners,? the (?:red|blue|yellow|green) block (?:on|at|in|onto) the [^.;]*)");
+      R"(\btwo (?:left|right|top|bottom) corners,? (?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on|at|in|takes|gets|goes on) the (?:top|bottom|left|right) one\b[^.;]*)");
   return replaced_each(s, unread, [](const std::smatch& m) { return ungrounded(m.str()); });
 }
 

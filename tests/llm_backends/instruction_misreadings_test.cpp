@@ -356,5 +356,20 @@ TEST(InstructionMisreadings, TheBlockOnTheHandoverOfAnArea) {
               *w));
 }
 
+TEST(InstructionMisreadings, ASummarysAreaAgainstALaterClausesArea) {
+  // "gather all four blocks on the table, ..., and C and D on the two right corners of the
+  // counter": the summary and the later clause disagree (was the later clause's area, silently).
+  EXPECT_TRUE(
+      refused("Bring all the blocks to the living room table, the yellow and blue ones "
+              "stacked on the middle with blue on top, and the red and green ones on the "
+              "two left corners of the kitchen counter, one each.",
+              two_rooms()));
+  EXPECT_TRUE(
+      refused("Gather all four blocks on the kitchen counter, the red and green ones on "
+              "the two top corners of the living room table, one each, and the yellow and "
+              "blue ones stacked on the middle.",
+              two_rooms()));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference

@@ -2702,9 +2702,11 @@ TEST(InstructionReading, ItAfterAnExceptionIsTheBlockLeftOut) {
 TEST(InstructionReading, ItAfterAnObjectNamedBesideAnIntroducedBlock) {
   // One object named before "it", the "it" no landmark: it may be that object, never silently
   // the block the text introduced (was the yellow block put on the green one).
-  EXPECT_TRUE(reading("There's a block on the top side. Take the green block to the middle and "
-                      "keep it there.")
-                  .starts_with("error:"));
+  // "... and keep it there": whichever block "it" is, it stays; the order alone (sixteenth
+  // round, instruction_misreadings_test.cpp; was not understood).
+  EXPECT_EQ(reading("There's a block on the top side. Take the green block to the middle and "
+                    "keep it there."),
+            "green block -> middle\n");
   EXPECT_TRUE(reading("There is a block on the top side. If the red block is on the left side, "
                       "take it to the middle.")
                   .starts_with("error:"));
