@@ -387,7 +387,8 @@ std::string resolve_implied_levels(std::string s) {
       "|the (?:(?:red|blue|yellow|green),? )+and (?:red|blue|yellow|green) blocks)" +
       " (?:over )?(?:to|on|onto) (the (?:" + kSpotAlternatives +
       ")(?: of the (?:living room table|table))?),? and (?:then )?(stack|pile) them(?: up)?(?: "
-      "there| on it| on top of each other| on one another)?(?=$|[.;,]| and\\b| then\\b)");
+      "there| on it| on top of each other| on each other| on one another)?(?=$|[.;,]| and\\b| "
+      "then\\b)");
   std::smatch m;
   for (int guard = 0; guard < 2 && search(s, m, moved_then_stacked, {" them"}); ++guard)
     s = m.prefix().str() + m[3].str() + " " + m[1].str() + " on " + m[2].str() + m.suffix().str();

@@ -371,5 +371,16 @@ TEST(InstructionMisreadings, ASummarysAreaAgainstALaterClausesArea) {
               two_rooms()));
 }
 
+TEST(InstructionMisreadings, StackThemOnTopOfEachOtherAfterAMove) {
+  // "put A, B and C on S and stack them on top of each other" ("on each other" once normalized):
+  // a stack of them on S (was not understood).
+  EXPECT_EQ(reading("Put the red block, the blue block and the yellow block on the left side and "
+                    "stack them on top of each other."),
+            "red block -> left side\nblue block -> red block\nyellow block -> blue block\n");
+  EXPECT_EQ(reading("Move the green and yellow blocks to the bottom right corner and pile them on "
+                    "each other."),
+            "green block -> bottom right corner\nyellow block -> green block\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
