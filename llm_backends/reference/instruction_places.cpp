@@ -716,9 +716,9 @@ std::string resolve_related_objects(std::string s, const TextWorld& world, bool 
 /// the clause's last verb of stacking ("stack the red, green and blue blocks on S"), or, when
 /// that verb takes "them", those named before it in its sentence ("move A, B and C to S and
 /// stack them there"); "all the blocks" are the world's. A block named again after the list
-/// ("..., and the blue one on top of them") is left to what says it there. Empty when a listed
-/// colour is not among them, or the clause names no block; nullopt when they are said with an
-/// exception not yet read ("every block but the red one").
+/// ("..., and the blue one on top of them") is left to what says it there. A listed colour the
+/// clause does not name is a level the list adds. Empty when the clause names no block; nullopt
+/// when they are said with an exception not yet read ("every block but the red one").
 std::optional<std::vector<std::string>> unlisted_levels(const std::string& before,
                                                         const std::string& after,
                                                         const std::vector<std::string>& listed,
@@ -747,6 +747,12 @@ std::optional<std::vector<std::string>> unlisted_levels(const std::string& befor
       R"(\b(?:all|every|each|both)\b(?: (?:the|of|of the|four|three|two))* blocks?\b)");
   static const Regex exception(
       R"(\b(?:except|but|apart from|save|other than|besides|excluding|not including|aside from|other)\b)");
+  // "stack the blocks (the other blocks, the rest) on S, with green at the bottom and red on
+  // top": the blocks are the world's, or those not named before, once the quantifiers are read
+  // (were the listed levels alone, the others dropped, silently).
+  static const Regex set_not_read(
+      R"(\bthe (?:(?:other|remaining|leftover) )?(?:(?:two|three|four) )?blocks\b|\bthe (?:others|rest)\b|\bthe (?:other|remaining) ones\b)");
+  if (has(named, set_not_read)) return std::nullopt;
   if (has(named, quantified)) {
     if (has(named, exception)) return std::nullopt;
     for (const auto& c : kColours) {
@@ -757,10 +763,9 @@ std::optional<std::vector<std::string>> unlisted_levels(const std::string& befor
     if (std::find(colours.begin(), colours.end(), (*it)[1].str()) == colours.end())
       colours.push_back((*it)[1]);
   }
-  for (const auto& c : listed) {
-    if (std::find(colours.begin(), colours.end(), c) == colours.end())
-      return std::vector<std::string>{};
-  }
+  // A listed level the clause does not name ("stack the red and green blocks on S, with green at
+  // the bottom, and the blue block on top") is a block the levels add: the clause's blocks are
+  // levels still (the red block was left out, silently).
   const std::string rest = after.substr(0, after.find_first_of(".;"));
   std::vector<std::string> extra;
   for (const auto& c : colours) {
@@ -805,6 +810,17 @@ std::string placements_beside_levels(std::string s) {
     bool levels_of_the_stack = has(said, colour);
     for (RegexIterator it(said.begin(), said.end(), colour), e; it != e; ++it)
       levels_of_the_stack = levels_of_the_stack && has(clause, Regex("\\b" + it->str() + "\\b"));
+    // A level of a block neither the stack's clause nor the placement names ("stack A on B on S,
+    // and C on T, with D on top"): which stack it tops is not said (was one stack of all four).
+    bool outside = false;
+    for (RegexIterator it(said.begin(), said.end(), colour), e; it != e; ++it) {
+      const Regex named("\\b" + it->str() + "\\b");
+      outside = outside || (!has(clause, named) && !has(placement, named));
+    }
+    if (form == 0 && outside) {
+      s = m.prefix().str() + clause + placement + ungrounded(said) + m.suffix().str();
+      continue;
+    }
     const Regex placed_colour("\\b" + which + "\\b");
     if (!levels_of_the_stack || has(clause, placed_colour) || has(said, placed_colour)) continue;
     const auto joiner = placement.find(own);
@@ -1081,7 +1097,7 @@ std::string resolve_objects_by_area(std::string s, const TextWorld& world,
 std::string resolve_objects_on_spots(std::string s, const TextWorld& world) {
   std::smatch m;
   static const std::string where =
-      R"((?: (?:that|which))?(?: (?:sits|stands|is|lies|rests|sitting|standing|lying|resting|is sitting|is standing|now|currently|was|used to be|was sitting|was standing|was lying|had been|is still|still|originally|started|started out|starts|starts out|began))? (?:on|in|at) the ()" +
+      R"((?: (?:that|which))?(?: (?:sits|stands|is|lies|rests|sitting|standing|lying|resting|is sitting|is standing|is currently|is now|now|currently|was|used to be|was sitting|was standing|was lying|had been|is still|still|originally|started|started out|starts|starts out|began))? (?:on|in|at) the ()" +
       kSpotAlternatives + R"()\b(?: now| currently| at the moment| right now| at present)?)";
   static const Regex on_spot(
       R"(\b(?:(?:the|whichever|whatever) (?:top )?(?:block|cube|object|one|thing|stack|tower|pile|heap)(?: of blocks)?|whatever|what))" +
@@ -1135,7 +1151,17 @@ std::string resolve_objects_on_spots(std::string s, const TextWorld& world) {
       if (sent_on &&
           ((!head_kind.empty() && !top.ends_with(" " + head_kind)) || !has(said, now_said)))
         top.clear();
-      if (!named.empty() && !back && !sent_on && rest.size() == m.suffix().str().size())
+      // "move A to S, then put the block that is there now on it": what stands on S in the world
+      // goes on A (was A on itself, the clause lost, silently); said without "now", or with
+      // nothing there in the world, not grounded.
+      static const Regex onto_it(R"(^ (?:on|onto|on top of|atop|upon) (?:it|that)\b)");
+      const bool onto_placed = moved && !back && !sent_on && std::regex_search(rest, onto_it) &&
+                               before.find_first_of(".;", named_end) == std::string::npos;
+      if (onto_placed && (top.empty() || top == named || !has(said, now_said) ||
+                          (!head_kind.empty() && !top.ends_with(" " + head_kind))))
+        top.clear();
+      if (!named.empty() && !back && !sent_on && !onto_placed &&
+          rest.size() == m.suffix().str().size())
         top = named;
     }
     const std::string with = top.empty() ? ungrounded(m.str()) : "the " + top;
@@ -1617,6 +1643,23 @@ std::string summaries_before_their_placements(std::string s, const TextWorld& wo
   for (RegexIterator it(list.begin(), list.end(), colour), e; it != e; ++it) {
     if (!has(rest, Regex("\\b" + it->str() + "\\b"))) return s;
   }
+  // A later clause's spot of another area ("gather all four blocks on the living room table, ...,
+  // and the yellow and green ones on the two right corners of the kitchen counter"): the summary
+  // and that clause disagree; not understood (was the later clause's area, silently).
+  const std::string area = area_named(world, m[3].str());
+  static const Regex of_area(R"(\bof the ([a-z]+(?: [a-z]+){0,2}))");
+  for (RegexIterator it(rest.begin(), rest.end(), of_area), e; it != e; ++it) {
+    const std::string named = (*it)[1];
+    for (std::size_t end = named.size(); end != std::string::npos && end > 0;
+         end = named.rfind(' ', end - 1)) {
+      const std::string other = area_named(world, named.substr(0, end));
+      if (other.empty()) continue;
+      if (other != area)
+        return m.prefix().str() + m[1].str() + ungrounded(m.str().substr(m[1].length())) +
+               m.suffix().str();
+      break;
+    }
+  }
   // Groups of corners or sides named after it are the area's too ("on the two right corners").
   static const Regex group(R"(\b(corners|sides)\b(?! of the\b))");
   const std::string after = m.suffix().str();
@@ -1630,6 +1673,11 @@ std::string summaries_before_their_placements(std::string s, const TextWorld& wo
 std::string resolve_places(std::string s, const TextWorld& world) {
   const WorldNames names = world_names(world);
   std::smatch m;
+  // A placement said without a verb of placing ("red block in the middle, with the yellow one on
+  // top", "the red block goes on S with the yellow block at the top"): "put" (was not understood).
+  static const Regex verbless_with_top(
+      R"((^|[.;:] )(?:the )?((?:red|blue|yellow|green) block) (?:(?:goes|should go|must go|is to go|will go) )?((?:in|on|at|onto|to) the [^.;,]*?,? with the (?:red|blue|yellow|green) block (?:on top|at the top|on the top|at the very top)\b)(?=$|[.;]))");
+  s = std::regex_replace(s, verbless_with_top, "$1put the $2 $3");
   // "the block whose colour comes first in alphabetical order", "the one whose colour comes
   // last": of the world's blocks, by the names of their colours.
   if (contains_any(s, {"alphabetical"})) {
@@ -2219,6 +2267,125 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     }
     s = m.prefix().str() + (one && left != 1 ? ungrounded(said) : blocks_except(world, excluded)) +
         m.suffix().str();
+  }
+  // An exception said after the clause's place, behind a comma ("stack the blocks on S, apart
+  // from the yellow one", "move the other blocks to the kitchen, except the red one"): the blocks
+  // that quantifier names without it (the excepted block was read as one of them, silently). "the
+  // other blocks" are those not named before either. Not "but" alone (", but the red one goes on
+  // T" is a clause of its own, below).
+  static const Regex late_exception(
+      R"(\b((?:all|each|every|both)(?: of)?(?: the)?(?: four)?( other| remaining)? blocks?|the( other| remaining)? blocks)\b([^,.;]*?),? (?:except|apart from|save|other than|besides|excluding|not including|aside from|but not) (?:for )?(?:the )?((?:red|blue|yellow|green)(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green))*)(?: (?:block|blocks|one|ones))?\b(,? (?:which|that|who) )?(?=$|[.;,]))");
+  while (search(s, m, late_exception,
+                {"except", "apart", "save", "other than", "besides", "excluding", "not including",
+                 "aside", "but not"})) {
+    std::vector<std::string> excluded;
+    const std::string listed = m[5];
+    for (RegexIterator it(listed.begin(), listed.end(), colour_word), e; it != e; ++it)
+      excluded.push_back(it->str());
+    if (m[2].matched || m[3].matched) {
+      static const Regex named_before(
+          R"(\b((?:(?:red|blue|yellow|green)(?:, and |, | and | ))*(?:red|blue|yellow|green)) (?:blocks?|ones?)\b)");
+      const std::string before = m.prefix().str();
+      for (RegexIterator it(before.begin(), before.end(), named_before), e; it != e; ++it) {
+        const std::string list = (*it)[1];
+        for (RegexIterator c(list.begin(), list.end(), colour_word), ce; c != ce; ++c)
+          excluded.push_back(c->str());
+      }
+    }
+    std::vector<std::string> excepted;
+    for (RegexIterator it(listed.begin(), listed.end(), colour_word), e; it != e; ++it)
+      excepted.push_back(it->str());
+    const std::string rest = m[6].matched ? ", and " + spelled_blocks(excepted) + " " : "";
+    s = m.prefix().str() + blocks_except(world, excluded) + m[4].str() + rest + m.suffix().str();
+  }
+  // "the block (waiting) on the handover of the living room table": the one object standing on
+  // that area's handover spot in the world (was not understood); none or several: not grounded.
+  if (contains_any(s, {" handover of the "})) {
+    static const Regex on_handover(
+        R"(\bthe (?:block|one|object|thing|cube) (?:on|at|in) the handover(?: spot| point)? of the ([a-z]+(?: [a-z]+)*))");
+    std::size_t from = 0;
+    for (int guard = 0; guard < 4 && std::regex_search(s.cbegin() + static_cast<long>(from),
+                                                       s.cend(), m, on_handover);
+         ++guard) {
+      const std::string said = m[1];
+      const TextArea* area = nullptr;
+      std::size_t named_end = 0;
+      for (const auto& a : world.areas) {
+        if ((said == a.name || said.starts_with(a.name + " ")) && a.name.size() > named_end) {
+          area = &a;
+          named_end = a.name.size();
+        }
+      }
+      if (!area) break;
+      std::vector<std::string> there;
+      for (const auto& o : world.objects) {
+        if (o.location.kind == TextLocation::Kind::spot && o.location.area == area->name &&
+            o.location.name == "handover")
+          there.push_back(o.name);
+      }
+      const auto start = from + static_cast<std::size_t>(m.position(0));
+      const std::size_t length = static_cast<std::size_t>(m.length(0)) - (said.size() - named_end);
+      const std::string phrase = s.substr(start, length);
+      const std::string with = there.size() == 1 ? "the " + there[0] : ungrounded(phrase);
+      s = s.substr(0, start) + with + s.substr(start + length);
+      from = start + with.size();
+    }
+  }
+  // A sentence of levels alone after the sentence that builds the stack ("... in one tower on S.
+  // The blue one is at the base and the green one is on top; between them, the yellow block sits
+  // on the red one."): that stack's levels, said after it (was not understood). "between them, A
+  // sits on B" is B between the two and A right on it.
+  static const std::string level_item =
+      "the (?:red|blue|yellow|green) block (?:is|sits|stands|rests|goes|should be|will be|must be) "
+      "(?:at the (?:very )?(?:base|bottom|top)|on (?:the )?top|on the bottom|lowest|highest|in "
+      "between|in the middle|(?:right |directly )?(?:above|on|under|below|beneath) (?:the "
+      "(?:red|blue|yellow|green) block|it|that))(?! (?:side|left|right|corner|of)\\b)";
+  static const Regex levels_after(
+      "(\\b(?:tower|stack|pile|heap)\\b[^.;]*?)\\. (" + level_item + "(?:(?:,? and |, |; )" +
+      level_item +
+      ")*)(?:(?:; |,? and |, )between (?:them|the (?:red|blue|yellow|green) block and "
+      "the (?:red|blue|yellow|green) block),? (the (?:red|blue|yellow|green) block) (?:sits|is|"
+      "stands|rests|goes) on (?:top of )?(the (?:red|blue|yellow|green) block))?(?=$|\\.)");
+  if (search(s, m, levels_after, {" block is ", " block sits ", " block stands "})) {
+    std::string items = std::regex_replace(m[2].str(), Regex("; "), ", ");
+    if (m[3].matched)
+      items += ", " + m[4].str() + " is in between and " + m[3].str() + " is on " + m[4].str();
+    s = m.prefix().str() + m[1].str() + ", " + items + m.suffix().str();
+  }
+  // "put A on S with B under it": B on S and A on B (was not understood).
+  static const Regex with_under_it(
+      "\\b(put|place|set|move|stack|stand|bring) (the (?:red|blue|yellow|green) block) "
+      "((?:on|onto|in|"
+      "at|to) the (?:" +
+      kSpotAlternatives +
+      ")(?: of the [a-z ]+?)?),? with (the (?:red|blue|yellow|green) block) (?:right |directly "
+      "|just )?(?:under|beneath|underneath|below) it\\b(?=$|[.;,]| and\\b| then\\b)");
+  for (int guard = 0; guard < 2 && search(s, m, with_under_it, {" it"}); ++guard)
+    s = m.prefix().str() + m[1].str() + " " + m[4].str() + " " + m[3].str() + " and " + m[2].str() +
+        " on it" + m.suffix().str();
+  // "stack all the blocks on S, but put the red one on top": a level of the stack (was the red
+  // block kept at the bottom, silently), said as one ("with the red block on top").
+  static const Regex but_level(
+      R"(\b((?:stack|pile|heap|tower|build)[^.;]*?),? but (?:(?:put|place|set|have|keep) )?(the (?:red|blue|yellow|green) block) (?:(?:goes|should go|is|should be|sits|ends up|should end up|must be|must go) )?(on top|on it|at the top|on the top|at the very top|at the bottom|at the very bottom|at the base|on the bottom|lowest|highest)\b(?! (?:side|left|right|corner|of)\b))");
+  // ("on top" is "on it" here, the stack's top.)
+  for (int guard = 0; guard < 2 && search(s, m, but_level, {"but "}); ++guard)
+    s = m.prefix().str() + m[1].str() + ", with " + m[2].str() + " " +
+        (m[3] == "on it" ? std::string("on top") : m[3].str()) + m.suffix().str();
+  // "stack the blocks on S, but put the red one on T", "move all the blocks to the kitchen, but
+  // the green block goes on S": the block the clause after "but" places is an exception to the
+  // quantifier before it (was one of its blocks, and the others stacked on it, silently).
+  static const Regex but_places(
+      R"(\b((?:all|each|every|both)(?: of)?(?: the)?(?: four)? blocks?|the blocks)\b([^,.;]*?),? but (?:(?:then |please )?(?:put|place|set|move|bring|take|carry|leave|keep|stack|lay|stand) )?the (red|blue|yellow|green) block\b(?=(?: (?:goes|should go|must go|will go|is to go|can go|belongs|ends up|should end up|stays|should stay|can stay|remains))? (?:(?:on|onto|in|into|to|at) the (?!(?:red|blue|yellow|green) (?:block|one)|top(?! (?:side|left|right))|bottom(?! (?:side|left|right))|base)|where it is|alone|in place|aside|out of)))");
+  for (int guard = 0; guard < 2 && search(s, m, but_places, {"but "}); ++guard) {
+    const std::string clause = m[2];
+    // Only after a clause that says where the blocks go.
+    static const Regex place_said(R"(\b(?:on|onto|in|into|to|at) (?:the|it)\b)");
+    if (!has(clause, place_said)) break;
+    const std::string tail =
+        m.str().substr(static_cast<std::size_t>(m.position(2) - m.position(0)) + clause.size());
+    const auto comma = tail.find("but ");
+    s = m.prefix().str() + blocks_except(world, {m[3]}) + clause + ", and " +
+        tail.substr(comma + 4) + m.suffix().str();
   }
   // Exceptions: "all the blocks except the blue one", "every block but the red block", also with
   // words between ("bring all the blocks to the kitchen except the green one, which ...").

@@ -8,6 +8,7 @@
 // and a round of corners that goes on from the place just named. Each rewrite either gives the
 // words the grammar reads or leaves the text as it was (not understood).
 
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -108,6 +109,14 @@ std::string without_writers_wrappers(std::string s) {
       "",
       {"matter", "mind", "care", "fine", "ok"}};
   s = rewritten(s, free_choice);
+  // Said before the places ("I don't mind which goes where; put A and B on different corners",
+  // "it does not matter which block ends up where, just put ..."): the same (was not understood).
+  static const Rewrite free_choice_before{
+      Regex(
+          R"((^|[.;:] *)(?:(?:i|we) (?:do not|don't) (?:mind|care)|(?:it )?(?:does not|doesn't) matter(?: to (?:me|us))?) which (?:(?:block|one|bowl)s? )?(?:goes|go|takes|take|gets|get|ends up|end up|is|are)(?: on| in| at)? (?:which|what|where)(?: (?:corner|side|spot|place|position|one)s?)? *[,;:.] *(?:just |simply )?)"),
+      "$1",
+      {"matter", "mind", "care"}};
+  s = rewritten(s, free_choice_before);
   // Passive obligations of a swap: "A and B are to be swapped (with each other)", "A is to be
   // exchanged with B", "A and B should trade places".
   static const Regex passive_swap(
@@ -281,12 +290,24 @@ std::string with_them_of_a_described_list(std::string s) {
   std::smatch t;
   if (!std::regex_search(rest, t, them)) return s;
   const std::string before = t.prefix().str();
-  if (before.find_first_of(".;") != std::string::npos || has(before, object)) return s;
   std::vector<std::string> colours;
   const std::string list = m[1].str();
   for (RegexIterator it(list.begin(), list.end(), colour_word), e; it != e; ++it)
     colours.push_back(it->str());
   if (colours.size() < 2) return s;
+  // "move the red block and them to the kitchen": "them" in a conjunction with the one object
+  // named before it, one the list does not name, is the list too (was the red block alone, the
+  // list read as placed where it already is, silently).
+  static const Regex conjunct(R"(\bthe (red|blue|yellow|green) (?:block|bowl|one),? and $)");
+  bool in_conjunction = false;
+  if (std::smatch c; std::regex_search(before, c, conjunct)) {
+    const auto objects =
+        std::distance(RegexIterator(before.begin(), before.end(), object), RegexIterator());
+    in_conjunction =
+        objects == 1 && std::find(colours.begin(), colours.end(), c[1].str()) == colours.end();
+  }
+  if (before.find_first_of(".;") != std::string::npos || (has(before, object) && !in_conjunction))
+    return s;
   return m.prefix().str() + m.str() + before + spelled_list(colours, "block") + t.suffix().str();
 }
 
@@ -344,6 +365,31 @@ std::string with_corners_of_a_pair(std::string s) {
     const std::string place = m[2].str() + " " + m[3].str() + " ";
     return m[1].str() + " the " + m[5].str() + " block " + place + first + " and the " +
            m[7].str() + " block " + place + second;
+  });
+  // "put them on the two top corners, the blue block on the top right corner and the red block on
+  // the top left corner" (also as the rewrite above says it): each on its corner, when the two are
+  // named before and their corners are two of that side (was a free choice of any corner, their
+  // earlier place kept, silently).
+  static const Regex spelled(
+      R"(\b(put|place|set|move) (?:them|both|the two|both of them) (?:on|onto|in|at) (?:its |their |the )?two (?:(left|right|top|bottom) )?corners,? the (red|blue|yellow|green) block (?:on|at|in|onto) the ((?:top|bottom) (?:left|right) corner),? and the (red|blue|yellow|green) block (?:on|at|in|onto) the ((?:top|bottom) (?:left|right) corner)\b)");
+  s = replaced_each(s, spelled, [&](const std::smatch& m) {
+    const std::string side = m[2].matched ? m[2].str() : "";
+    const std::string before = m.prefix().str();
+    // Named before, in a clause that placed them ("take A and B and put them ..." only takes them
+    // up: left as it is).
+    static const Regex placed(R"(\b(?:on|onto|to|in|into|at) the\b)");
+    const std::string sentence = before.substr(
+        before.find_last_of(".;") == std::string::npos ? 0 : before.find_last_of(".;") + 1);
+    const bool named = sentence.find(m[3].str()) != std::string::npos &&
+                       sentence.find(m[5].str()) != std::string::npos && has(sentence, placed);
+    const bool of_side = side.empty() || (m[4].str().find(side) != std::string::npos &&
+                                          m[6].str().find(side) != std::string::npos);
+    if (!named || m[3] == m[5]) return m.str();
+    // A corner off the side said, or the same corner twice: not understood (was a free choice of
+    // any corner).
+    if (!of_side || m[4] == m[6]) return ungrounded(m.str());
+    return m[1].str() + " the " + m[3].str() + " block on the " + m[4].str() + " and the " +
+           m[5].str() + " block on the " + m[6].str();
   });
   // Words that name no corner of the two, left as they were, are not understood (were read as
   // the objects on any corners, silently).

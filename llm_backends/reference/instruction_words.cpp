@@ -570,10 +570,10 @@ const std::vector<Rewrite>& place_words() {
           // An object by what it is on now: "the block currently on S", "the block that is now
           // lying on S", "the block you see on S", "the block located on S".
           {Regex(
-               R"(\b(the (?:block|one|object|thing|stack|tower|pile)|whichever block|whatever block|whatever)(?: (?:that|which))?(?: (?:is|are)(?= (?:now|currently|presently|still|already|right now|at the moment|at present)\b))?(?: (?:you (?:can )?see|is located|is found|is positioned|located|found|positioned|is placed|placed|you find))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))?(?: (?:is|sits|stands|lies|rests|is sitting|is standing|is lying|is resting|sitting|standing|lying|resting))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))? (on|in|at) the\b)"),
+               R"(\b(the (?:block|one|object|thing|stack|tower|pile)|whichever block|whatever block|whatever)(?: (?:that|which))?(?: (?:is|are)(?= (?:now|currently|presently|still|already|right now|at the moment|at present)\b))?(?: (?:you (?:can )?see|is located|is found|is positioned|located|found|positioned|is placed|placed|you find))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))?(?: (?:is|sits|stands|lies|rests|waits|is sitting|is standing|is lying|is resting|is waiting|sitting|standing|lying|resting|waiting))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))? (on|in|at) the\b)"),
            "$1 $2 the",
            {"now", "currently", "presently", "still", "already", "moment", "present", "see",
-            "located", "found", "positioned", "placed", "find"}},
+            "located", "found", "positioned", "placed", "find", "waiting", "waits"}},
           // "on top of that", "on that" (the object last placed): on it.
           {Regex(
                R"(\bon (?:that|this)(?= *(?:$|[.;,]| and\b| then\b))(?! (?:corner|side|spot|one)))"),
@@ -991,6 +991,13 @@ const std::vector<Rewrite>& sentence_rewrites() {
                    R"(((?:leave|keep|stay|stays|staying|remain|remains|remaining|where (?:it is|they are))[^.;()]*?) *(?:\( *|-+ *|, *)(?:they're|they are|it's|it is) (?:fine|ok|okay|good|all right|alright|in place|already in place)(?: where (?:they are|it is)| as (?:they are|it is)| there)?(?: *\))?(?= *(?:$|[.;,)])))"),
                "$1",
                {"fine", "ok", "good", "right", "in place"}},
+              // "I don't want the red block on the left side; move it to the middle": a negated
+              // wish the next clause answers by placing that block on another spot says nothing
+              // more (was not understood); any other is not understood, below.
+              {Regex(
+                   R"((^|[.;:] |, )(?:i|we) (?:do not|don't|no longer) (?:want|need|like) (the (?:red|blue|yellow|green) block) (?:to (?:be|go|stay|sit|end up) )?(?:on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the [a-z ]+?)?(?: any more| anymore| there)?(?:[,;.:] *|,? so )(?:so |instead,? )?((?:please )?(?:put|place|set|move|bring|take|carry|stand) )(?:it|\2) ((?:instead )?(?:on|onto|to|in|into|at) the )(?!\3\b))"),
+               "$1$4$2 $5",
+               {"n't", "not", "no longer"}},
               {Regex(
                    R"(\b(?:don't|do not|dont|never|avoid) [a-z][^.;,]*|\b(?:must not|mustn't|should not|shouldn't|may not|cannot|can't) (?:be|go|end|stay|sit|stand|touch|move|rest|lie)\b[^.;,]*)"),
                "\x01$&\x02",
@@ -1404,6 +1411,19 @@ std::string resolve_introduced_blocks(std::string s) {
   const std::string between = m[4].str();
   const auto named =
       std::distance(RegexIterator(between.begin(), between.end(), named_before), RegexIterator());
+  // "There is a block on S. Move the green block to T and leave it there.": whichever block "it"
+  // is, it stays where the order leaves it; the sentence introduces nothing the order uses (was
+  // not understood).
+  static const Regex left_there(R"((?:,? and(?: then)?|, then|,) (?:leave|keep) $)");
+  static const Regex there_after(R"(^ (?:there|where it is|in place|alone|as it is)(?=$|[.;]))");
+  const std::string after = m.suffix().str();
+  if (std::smatch l, t;
+      named == 1 && !has(between, landmark_word) && std::regex_search(between, l, left_there) &&
+      std::regex_search(after, t, there_after)) {
+    static const Regex target(R"(\b(?:on|onto|to|in|into|at) the\b)");
+    if (has(l.prefix().str(), target))
+      return m.prefix().str() + m[1].str() + l.prefix().str() + t.suffix().str();
+  }
   if (named >= 2 || (named == 1 && !has(between, landmark_word))) return s;
   const std::string noun = m[2] == "bowl" ? "the bowl " : "the block ";
   return m.prefix().str() + m[1].str() + m[4].str() + noun + m[3].str() + m.suffix().str();
