@@ -46,20 +46,24 @@ std::vector<std::string> words_of(const std::string& piece) {
 /// asks for nothing.
 bool only_social(const std::string& piece) {
   static const std::set<std::string> anchors{
-      "thanks",  "thank",       "thx",        "thnx",    "tnx",       "ty",      "tysm",  "cheers",
-      "ta",      "appreciated", "appreciate", "luck",    "fun",       "hi",      "hello", "hey",
-      "hiya",    "howdy",       "greetings",  "morning", "afternoon", "evening", "bye",   "goodbye",
-      "regards", "kudos",       "grateful",   "gracias", "day",       "dear",    "yo"};
+      "thanks",  "thank", "thx",         "thnx",       "tnx",         "ty",       "tysm",
+      "cheers",  "ta",    "appreciated", "appreciate", "luck",        "fun",      "hi",
+      "hello",   "hey",   "hiya",        "howdy",      "greetings",   "morning",  "afternoon",
+      "evening", "bye",   "goodbye",     "regards",    "kudos",       "grateful", "gracias",
+      "day",     "dear",  "yo",          "asap",       "pronto",      "urgent",   "urgently",
+      "quickly", "hurry", "quick",       "fast",       "immediately", "promptly"};
   static const std::set<std::string> fillers{
-      "you",       "so",     "much",    "very",    "a",     "lot",   "lots",  "bunch",
-      "million",   "in",     "advance", "many",    "it",    "good",  "have",  "great",
-      "awesome",   "there",  "robots",  "robot",   "team",  "guys",  "folks", "everyone",
-      "everybody", "all",    "again",   "really",  "for",   "your",  "help",  "the",
-      "and",       "ok",     "okay",    "alright", "oh",    "well",  "dear",  "my",
-      "friends",   "friend", "kind",    "best",    "nice",  "day",   "i",     "we",
-      "buddy",     "mate",   "both",    "of",      "two",   "arms",  "bots",  "very",
-      "most",      "warm",   "kindly",  "would",   "be",    "will",  "am",    "lovely",
-      "wonderful", "heaps",  "tons",    "loads",   "super", "whole", "this",  "job"};
+      "you",       "so",     "much",    "very",     "a",     "lot",   "lots",  "bunch",
+      "million",   "in",     "advance", "many",     "it",    "good",  "have",  "great",
+      "awesome",   "there",  "robots",  "robot",    "team",  "guys",  "folks", "everyone",
+      "everybody", "all",    "again",   "really",   "for",   "your",  "help",  "the",
+      "and",       "ok",     "okay",    "alright",  "oh",    "well",  "dear",  "my",
+      "friends",   "friend", "kind",    "best",     "nice",  "day",   "i",     "we",
+      "buddy",     "mate",   "both",    "of",       "two",   "arms",  "bots",  "very",
+      "most",      "warm",   "kindly",  "would",    "be",    "will",  "am",    "lovely",
+      "wonderful", "heaps",  "tons",    "loads",    "super", "whole", "this",  "job",
+      "please",    "as",     "soon",    "possible", "now",   "right", "away",  "up",
+      "it's",      "is",     "if",      "can",      "please"};
   bool anchored = false;
   const auto words = words_of(piece);
   for (const auto& w : words) {
@@ -167,10 +171,12 @@ std::string without_surface_marks(std::string s) {
   s = rewritten(s, opener);
   // Sentences, and phrases at the start or end of one, that only greet or thank ("Hi there!",
   // "Many thanks.", "Much appreciated", "hello robots, put ...", "..., thanks a lot").
-  if (!contains_any(s, {"thank",     "thx",     "thnx",      "tnx",     "ty",    "cheers",  "ta",
-                        "appreciat", "luck",    "fun",       "hi",      "hello", "hey",     "howdy",
-                        "greetings", "morning", "afternoon", "evening", "bye",   "regards", "kudos",
-                        "grateful",  "gracias", "day",       "dear",    "yo"}))
+  if (!contains_any(
+          s, {"thank",     "thx",     "thnx",      "tnx",     "ty",          "cheers",  "ta",
+              "appreciat", "luck",    "fun",       "hi",      "hello",       "hey",     "howdy",
+              "greetings", "morning", "afternoon", "evening", "bye",         "regards", "kudos",
+              "grateful",  "gracias", "day",       "dear",    "yo",          "asap",    "pronto",
+              "urgent",    "quick",   "hurry",     "fast",    "immediately", "promptly"}))
     return s;
   std::string out;
   std::size_t start = 0;
@@ -270,9 +276,11 @@ std::string with_surface_grammar(std::string s) {
     });
   // A fronted place with a colon before its clause: "In the middle: stack the blue block on the
   // red block", "top side: build a tower of ..." (the place was dropped, silently): the fronted
-  // place with a comma, which the grammar reads.
+  // place with a comma, which the grammar reads. A heading that is itself a stack at a place
+  // ("Tower at centre: blue bottom, red, green top", "pile on the left side: ...") is not a
+  // fronted place: the levels after it are the stack's, which the grammar reads.
   static const Regex fronted_with_colon(
-      R"((^|[.;] *)(?:(on|in|at|onto) )?(?:the )?((?:[a-z-]+ ){0,2}(?:corner|side|middle|centre|center)(?: of the [a-z]+(?: [a-z]+)?)?) *: *(?=[a-z]))");
+      R"((^|[.;] *)(?!(?:(?:a|the|one|my|our) )?(?:(?:[a-z-]+ ){0,2})?(?:tower|stack|pile|heap|column)s? (?:at|on|in|onto)\b)(?:(on|in|at|onto) )?(?:the )?((?:[a-z-]+ ){0,2}(?:corner|side|middle|centre|center)(?: of the [a-z]+(?: [a-z]+)?)?) *: *(?=[a-z]))");
   if (contains_any(s, {":"}))
     s = each_replaced(s, fronted_with_colon, [](const std::smatch& m) {
       return m[1].str() + (m[2].matched ? m[2].str() : std::string("on")) + " the " + m[3].str() +
@@ -350,6 +358,74 @@ std::string with_surface_grammar(std::string s) {
         return m.str();
       return lead + "the " + m[2].str() + " one ";
     });
+
+  // What stays where it is, said in the writers' other forms (docs/reference-model.md, "What
+  // stays, what must not move"). An adverb before the phrase that says it stays: "leave the
+  // other three blocks exactly where they are", "keep the red block just as it is".
+  static const Rewrite adverb_of_stay{
+      Regex(
+          R"(\b(?:exactly|just|precisely|right|simply) (?=(?:where (?:it is|they are|it stands|they stand|it was|they were)|as (?:it is|they are)|in (?:place|its place|their places))\b))"),
+      "",
+      {"exactly", "just", "precisely", "right", "simply"}};
+  s = rewritten(s, adverb_of_stay);
+  // A negated move said of what stays: "the green block should not move", "the red one must not
+  // be moved", "the blue block itself shouldn't be touched": it stays where it is (was not
+  // understood); a list of objects stays where they are.
+  static const std::string must_not =
+      "(?:should not|must not|shouldn't|mustn't|may not|cannot|can't|is not to|are not to|will "
+      "not|won't|does not|doesn't|do not|don't|need not|needn't|should never|must never|is never "
+      "to|are never to|never) (?:be )?(?:move|moved|touched|touch|disturbed|disturb|shifted|shift|"
+      "budge|relocated|change place|change places|change position)(?: at all)?(?= *(?:$|[.;,!]| "
+      "and\\b| but\\b| while\\b))";
+  static const Regex negated_move_one(
+      R"(\b(the (?:red|blue|yellow|green) (?:block|bowl|one))(?: itself)? )" + must_not);
+  if (contains_any(s, {"not", "n't", "never"}))
+    s = each_replaced(s, negated_move_one,
+                      [](const std::smatch& m) { return m[1].str() + " stays where it is"; });
+  static const Regex negated_move_list(
+      R"(\b((?:the (?:red|blue|yellow|green) (?:block|bowl|one)(?:,| and|, and) )+the (?:red|blue|yellow|green) (?:block|bowl|one)|the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) (?:blocks|bowls|ones))(?: themselves)? )" +
+      must_not);
+  if (contains_any(s, {"not", "n't", "never"}))
+    s = each_replaced(s, negated_move_list,
+                      [](const std::smatch& m) { return m[1].str() + " stay where they are"; });
+  // The others said so: "the other blocks should not move", "the rest must not be moved", "no
+  // other block should move", "nothing else should move", "don't move anything else": nothing to
+  // do for them (the goal moves only what the rest of the text places). A sentence of its own is
+  // dropped with its full stop; a clause after a joiner with the joiner.
+  static const std::string others_stay =
+      "(?:(?:the other (?:two |three )?(?:blocks|ones|bowls|objects)|the others|the rest(?: of the "
+      "blocks)?|the remaining (?:two |three )?(?:blocks|ones))(?: themselves)? " +
+      must_not +
+      "|(?:nothing else|no other (?:blocks?|objects?|bowls?|ones?)|none of the other "
+      "(?:blocks|ones)"
+      "|none of the others|nothing other than that) (?:should |must |may |is to |will |shall |can "
+      "|needs to |has to |ought to |gets to |is going to )?(?:move|moves|be moved|is moved|get "
+      "moved|gets moved|change|changes|be touched|is touched|budge|budges|shift|shifts|be "
+      "disturbed)\\b|(?:please )?(?:don't|do not|dont|never) (?:move|touch|disturb|shift) "
+      "(?:anything else|any other (?:blocks?|objects?|bowls?|ones?)|anything other than that))"
+      "(?: at all)?";
+  static const Regex others_sentence("(^|[.;!?]) *" + others_stay + " *[.;!]*(?= *$| +[a-z])");
+  static const Regex others_clause(",? (?:and|but|while) " + others_stay + "(?= *(?:$|[.;!]))");
+  if (contains_any(s, {"not", "n't", "never", "nothing", "no other", "none"})) {
+    s = std::regex_replace(s, others_sentence, "$1");
+    s = std::regex_replace(s, others_clause, "");
+  }
+  // A bare colour that stays: "green stays where it is", "blue remains in place", "leave green
+  // where it is", "keep red as it is", "don't move yellow." (the object of that colour, as "the
+  // green one" is read).
+  static const Regex bare_stays(
+      R"((^|[.;:!?] *|,? (?:and|while|but|then) ))" + colour +
+      R"( (?=(?:stays|remains|should stay|should remain|must stay|must remain|is to stay|is to remain|will stay|can stay|stays put|remains put|is fine where it is|is fine as it is|is left|should be left|must be left|is to be left)\b))");
+  s = std::regex_replace(s, bare_stays, "$1the $2 one ");
+  static const Regex bare_left(
+      R"(\b(leave|keep) )" + colour +
+      R"( (?=(?:where it is|in place|in its place|where it stands|as it is|as is|untouched|alone|unmoved|where it was)\b))");
+  if (contains_any(s, {"leave", "keep"})) s = std::regex_replace(s, bare_left, "$1 the $2 one ");
+  static const Regex bare_not_moved(
+      R"(\b((?:please )?(?:don't|do not|dont|never) (?:move|touch|disturb|shift)) )" + colour +
+      R"((?= *(?:$|[.;!,])))");
+  if (contains_any(s, {"not", "n't", "never"}))
+    s = std::regex_replace(s, bare_not_moved, "$1 the $2 one");
 
   // The object a second verb drops: "take the red block and put on S", "carry A to the kitchen
   // and place on the middle of the counter": "it", the object of the clause before (only where
