@@ -51,19 +51,19 @@ bool only_social(const std::string& piece) {
       "hello",   "hey",   "hiya",        "howdy",      "greetings",   "morning",  "afternoon",
       "evening", "bye",   "goodbye",     "regards",    "kudos",       "grateful", "gracias",
       "day",     "dear",  "yo",          "asap",       "pronto",      "urgent",   "urgently",
-      "quickly", "hurry", "quick",       "fast",       "immediately", "promptly"};
+      "quickly", "hurry", "quick",       "fast",       "immediately", "promptly", "possible"};
   static const std::set<std::string> fillers{
-      "you",       "so",     "much",    "very",     "a",     "lot",   "lots",  "bunch",
-      "million",   "in",     "advance", "many",     "it",    "good",  "have",  "great",
-      "awesome",   "there",  "robots",  "robot",    "team",  "guys",  "folks", "everyone",
-      "everybody", "all",    "again",   "really",   "for",   "your",  "help",  "the",
-      "and",       "ok",     "okay",    "alright",  "oh",    "well",  "dear",  "my",
-      "friends",   "friend", "kind",    "best",     "nice",  "day",   "i",     "we",
-      "buddy",     "mate",   "both",    "of",       "two",   "arms",  "bots",  "very",
-      "most",      "warm",   "kindly",  "would",    "be",    "will",  "am",    "lovely",
-      "wonderful", "heaps",  "tons",    "loads",    "super", "whole", "this",  "job",
-      "please",    "as",     "soon",    "possible", "now",   "right", "away",  "up",
-      "it's",      "is",     "if",      "can",      "please"};
+      "you",       "so",     "much",    "very",    "a",     "lot",   "lots",  "bunch",
+      "million",   "in",     "advance", "many",    "it",    "good",  "have",  "great",
+      "awesome",   "there",  "robots",  "robot",   "team",  "guys",  "folks", "everyone",
+      "everybody", "all",    "again",   "really",  "for",   "your",  "help",  "the",
+      "and",       "ok",     "okay",    "alright", "oh",    "well",  "dear",  "my",
+      "friends",   "friend", "kind",    "best",    "nice",  "day",   "i",     "we",
+      "buddy",     "mate",   "both",    "of",      "two",   "arms",  "bots",  "very",
+      "most",      "warm",   "kindly",  "would",   "be",    "will",  "am",    "lovely",
+      "wonderful", "heaps",  "tons",    "loads",   "super", "whole", "this",  "job",
+      "please",    "as",     "soon",    "now",     "right", "away",  "up",    "it's",
+      "is",        "if",     "can",     "please"};
   bool anchored = false;
   const auto words = words_of(piece);
   for (const auto& w : words) {
@@ -171,12 +171,12 @@ std::string without_surface_marks(std::string s) {
   s = rewritten(s, opener);
   // Sentences, and phrases at the start or end of one, that only greet or thank ("Hi there!",
   // "Many thanks.", "Much appreciated", "hello robots, put ...", "..., thanks a lot").
-  if (!contains_any(
-          s, {"thank",     "thx",     "thnx",      "tnx",     "ty",          "cheers",  "ta",
-              "appreciat", "luck",    "fun",       "hi",      "hello",       "hey",     "howdy",
-              "greetings", "morning", "afternoon", "evening", "bye",         "regards", "kudos",
-              "grateful",  "gracias", "day",       "dear",    "yo",          "asap",    "pronto",
-              "urgent",    "quick",   "hurry",     "fast",    "immediately", "promptly"}))
+  if (!contains_any(s, {"thank", "thx",       "thnx",        "tnx",      "ty",        "cheers",
+                        "ta",    "appreciat", "luck",        "fun",      "hi",        "hello",
+                        "hey",   "howdy",     "greetings",   "morning",  "afternoon", "evening",
+                        "bye",   "regards",   "kudos",       "grateful", "gracias",   "day",
+                        "dear",  "yo",        "asap",        "pronto",   "urgent",    "quick",
+                        "hurry", "fast",      "immediately", "promptly", "possible"}))
     return s;
   std::string out;
   std::size_t start = 0;
@@ -422,10 +422,10 @@ std::string with_surface_grammar(std::string s) {
       R"( (?=(?:where it is|in place|in its place|where it stands|as it is|as is|untouched|alone|unmoved|where it was)\b))");
   if (contains_any(s, {"leave", "keep"})) s = std::regex_replace(s, bare_left, "$1 the $2 one ");
   static const Regex bare_not_moved(
-      R"(\b((?:please )?(?:don't|do not|dont|never) (?:move|touch|disturb|shift)) )" + colour +
+      R"(\b(?:please )?(?:don't|do not|dont|never) (?:move|touch|disturb|shift) )" + colour +
       R"((?= *(?:$|[.;!,])))");
   if (contains_any(s, {"not", "n't", "never"}))
-    s = std::regex_replace(s, bare_not_moved, "$1 the $2 one");
+    s = std::regex_replace(s, bare_not_moved, "leave the $1 one where it is");
 
   // The object a second verb drops: "take the red block and put on S", "carry A to the kitchen
   // and place on the middle of the counter": "it", the object of the clause before (only where

@@ -242,5 +242,71 @@ TEST(InstructionSurface, TheObjectASecondVerbDrops) {
   EXPECT_EQ(own.find("red block -> middle"), std::string::npos) << own;
 }
 
+// What stays, what must not move, and remarks that urge (docs/reference-model.md, "What stays,
+// what must not move, and trailing remarks").
+TEST(InstructionSurface, ABareColourThatStays) {
+  EXPECT_EQ(reading("Put the red block on the middle. Blue remains where it is."),
+            "red block -> middle\n");
+  EXPECT_EQ(reading("Keep yellow in place and move the green block to the top left corner."),
+            "green block -> top left corner\n");
+  EXPECT_EQ(reading("Put the yellow block on the middle; don't move blue."),
+            "yellow block -> middle\n");
+  EXPECT_EQ(reading("Never touch green, and put the red block on the top side."),
+            "red block -> top side\n");
+  // A colour that stays and is placed too: not understood.
+  EXPECT_TRUE(
+      not_understood(reading("Leave red where it is and put the red block on the middle.")));
+}
+
+TEST(InstructionSurface, ANegatedMoveOfWhatStays) {
+  EXPECT_EQ(reading("The yellow block must not be moved; put the blue block on the middle."),
+            "blue block -> middle\n");
+  EXPECT_EQ(reading("Put the red block in the top right corner. The green and blue blocks "
+                    "shouldn't move."),
+            "red block -> top right corner\n");
+  // The object is placed too, or the negation says where it must not go: not understood.
+  EXPECT_TRUE(
+      not_understood(reading("The red block should not move. Put the red block on the middle.")));
+  EXPECT_TRUE(not_understood(reading("The red block should not be moved onto the blue block.")));
+}
+
+TEST(InstructionSurface, TheOthersMustNotMove) {
+  EXPECT_EQ(reading("Put the green block on the top left corner. No other block may be moved."),
+            "green block -> top left corner\n");
+  EXPECT_EQ(reading("Move the red block to the middle, and don't move anything else."),
+            "red block -> middle\n");
+  EXPECT_EQ(reading("Set the blue block on the bottom left corner. The rest should not be "
+                    "touched."),
+            "blue block -> bottom left corner\n");
+  EXPECT_EQ(reading("Move the blue block to the middle and keep the others precisely where they "
+                    "are."),
+            "blue block -> middle\n");
+  EXPECT_EQ(reading("Put the yellow block on the middle and leave the red block just as it is."),
+            "yellow block -> middle\n");
+}
+
+TEST(InstructionSurface, RemarksThatOnlyUrge) {
+  EXPECT_EQ(reading("Put the yellow block on the middle, quickly please."),
+            "yellow block -> middle\n");
+  EXPECT_EQ(reading("Stack the red block on the blue one. As soon as possible!"),
+            "red block -> blue block\n");
+  EXPECT_EQ(reading("green -> top right corner. Urgent."), "green block -> top right corner\n");
+  // Urging alone asks for nothing.
+  EXPECT_TRUE(not_understood(reading("ASAP please!")));
+}
+
+TEST(InstructionSurface, AStackHeadingWithAColon) {
+  // Not a fronted place ("on the tower at S, ..."): the levels after it are the stack's.
+  EXPECT_EQ(reading("A pile in the bottom left corner: yellow at the bottom, then red, blue on "
+                    "top."),
+            "yellow block -> bottom left corner\nred block -> yellow block\nblue block -> red "
+            "block\n");
+  EXPECT_EQ(reading("Stack at the middle: green bottom, red top."),
+            "green block -> middle\nred block -> green block\n");
+  // A fronted place with a colon is still one.
+  EXPECT_EQ(reading("In the middle: stack the blue block on the red block."),
+            "red block -> middle\nblue block -> red block\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
