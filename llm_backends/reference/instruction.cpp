@@ -495,7 +495,21 @@ class InstructionParser {
       last_placed_ = names.back();
       return Ok{};
     }
-    if ((has(clause, grammar().distinct) || (several && has(clause, grammar().plural_corners))) &&
+    // "put A, B and C on the corners and D in the middle": several objects before a plural
+    // "corners" with no spot before it are the corners' objects; the spots after it are the
+    // coordinated placement's (was read as one tower on the later spot, silently).
+    const bool several_before_corners = [&] {
+      std::smatch c;
+      if (!std::regex_search(clause, c, grammar().plural_corners)) return false;
+      const auto at = static_cast<std::size_t>(c.position(0));
+      const auto before = std::count_if(objects.begin(), objects.end(),
+                                        [&](const Mention* o) { return o->position < at; });
+      const bool spot_before = std::any_of(spots.begin(), spots.end(),
+                                           [&](const Mention* p) { return p->position < at; });
+      return before >= 2 && !spot_before;
+    }();
+    if ((has(clause, grammar().distinct) ||
+         ((several || several_before_corners) && has(clause, grammar().plural_corners))) &&
         has(clause, grammar().corners)) {
       const std::string area = area_of_spots();
       // Each "corners" phrase takes the objects named before it (and after the previous one):

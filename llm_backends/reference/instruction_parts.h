@@ -297,7 +297,7 @@ struct Grammar {
   const Regex around{R"(\b(counterclockwise|clockwise)\b)"};
   const Regex counterclockwise{R"(\bcounterclockwise\b)"};
   const Regex distinct{
-      R"(\b(different|separate|distinct|own|two|one on each|one in each|one per|one each)\b)"};
+      R"(\b(different|separate|distinct|own|two|one on each|one in each|one (?:block |cube |object )?per|one each)\b)"};
   const Regex corners{R"(\bcorners?\b)"};
   const Regex plural_corners{R"(\bcorners\b)"};
   const Regex sides{
