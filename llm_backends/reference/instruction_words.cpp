@@ -1773,6 +1773,16 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   s = resolve_ordinal_references(s);
   for (const auto& rewrite : split_place_lists()) s = rewritten(s, rewrite);
   for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);
+  // "Clockwise from the top right corner: red, blue, yellow, green (- one block per corner)": a
+  // round headed by its start, its list of blocks after the colon (the list was read alone, as
+  // blocks on distinct corners, the round lost).
+  static const std::string colour = R"((?:the )?(?:red|blue|yellow|green)(?: block| one)?)";
+  static const Rewrite headed_round{
+      Regex(R"((^|[.;] *)(clockwise|counterclockwise),? (?:starting |beginning )?(?:from|at) (the (?:top|bottom) (?:left|right) corner)(?: of the (?:living room table|kitchen counter|table|counter))?,? *: *()" +
+            colour + "(?:(?:,|, and| and) " + colour + R"(){1,3})(?:,? *-* *(?:one (?:block |cube )?(?:per|on each|in each|to each|for each) corner|one each))?(?= *(?:$|[.;])))"),
+      "$1put $4 going $2 from $3",
+      {"clockwise"}};
+  s = rewritten(s, headed_round);
   s = with_placements_after_with(with_round_from_there(with_chained_levels(s)));
   s = with_them_of_a_described_list(s);
   s = with_unread_conditions_marked(s);
