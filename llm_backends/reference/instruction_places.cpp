@@ -2426,11 +2426,49 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     for (const auto& c : kColours)
       left += world.object(c + " block") != nullptr &&
               std::find(named.begin(), named.end(), c) == named.end();
-    if (!count.empty() && left != (count == "two" ? 2u : 3u)) {
-      s = m.prefix().str() + ungrounded(m.str()) + m.suffix().str();
-      break;
+    const std::size_t wanted = count == "two" ? 2u : 3u;
+    if (!count.empty() && left != wanted) {
+      // A count that the blocks named by bare colours match ("yellow on blue ...; the other two
+      // blocks", "bring the red and the blue ones ...; leave the other two"): those are the
+      // ones named (a colour said of a bowl is not).
+      static const Regex bare_colour(R"(\b(red|blue|yellow|green)\b(?! bowls?\b|, (?:red|blue|yellow|green) bowls?\b))");
+      std::vector<std::string> said = named;
+      for (RegexIterator it(before.begin(), before.end(), bare_colour), e; it != e; ++it)
+        said.push_back((*it)[1].str());
+      std::size_t unsaid = 0;
+      for (const auto& c : kColours)
+        unsaid += world.object(c + " block") != nullptr &&
+                  std::find(said.begin(), said.end(), c) == said.end();
+      if (unsaid != wanted) {
+        s = m.prefix().str() + ungrounded(m.str()) + m.suffix().str();
+        break;
+      }
+      named = said;
     }
-    s = m.prefix().str() + blocks_except(world, named) + m.suffix().str();
+    // "the other two blocks (red, green)": the colours said again in brackets are the same
+    // blocks (were read as two more).
+    std::string after = m.suffix().str();
+    static const Regex restated(
+        R"(^ *\( *((?:red|blue|yellow|green)(?:(?: *,| and|, and) (?:red|blue|yellow|green))*) *\))");
+    if (std::smatch r; std::regex_search(after, r, restated)) {
+      std::vector<std::string> colours;
+      const std::string list = r[1];
+      for (RegexIterator c(list.begin(), list.end(), colour_word), ce; c != ce; ++c)
+        colours.push_back(c->str());
+      std::vector<std::string> others;
+      for (const auto& c : kColours) {
+        if (world.object(c + " block") && std::find(named.begin(), named.end(), c) == named.end())
+          others.push_back(c);
+      }
+      std::sort(colours.begin(), colours.end());
+      std::sort(others.begin(), others.end());
+      if (colours != others) {  // other blocks than those left: not understood
+        s = m.prefix().str() + ungrounded(m.str()) + m.suffix().str();
+        break;
+      }
+      after = r.suffix().str();
+    }
+    s = m.prefix().str() + blocks_except(world, named) + after;
   }
   // "each of the red block, the blue block and ..." (after "each of the others"): the list.
   static const Rewrite each_of_list{
