@@ -45,14 +45,16 @@ class InstructionParser {
     // "Build two stacks." before the sentences that build them: their number, checked at the end.
     // Also said as what is needed ("Two towers are needed.", "We need two stacks.").
     static const Regex stacks_to_build(
-        R"(^(?:(?:build|make|create|form|set up|put together|(?:we|you) (?:need|want|will need)(?: to (?:build|make))?|there (?:should|must|will) be) )?(two|three) (?:separate |different |distinct )?(?:stacks|towers|piles|heaps)$|^(two|three) (?:separate |different |distinct )?(?:stacks|towers|piles|heaps) (?:are|will be) (?:needed|required|wanted|called for)$)");
+        R"(^(?:(?:build|make|create|form|set up|put together|(?:we|you) (?:need|want|will need)(?: to (?:build|make))?|there (?:should|must|will) be) )?(two|three) (?:separate |different |distinct )?(?:stacks|towers|piles|heaps)(?: of (two|three)(?: blocks?)?(?: each)?)?$|^(two|three) (?:separate |different |distinct )?(?:stacks|towers|piles|heaps) (?:are|will be) (?:needed|required|wanted|called for)$)");
     std::string stacks_said;
-    std::size_t stacks_wanted = 0;
+    std::size_t stacks_wanted = 0, height_wanted = 0;
     for (std::string sentence : split_sentences(s)) {
       if (std::smatch n; std::regex_match(sentence = trimmed(sentence), n, stacks_to_build) &&
                          stacks_said.empty()) {
         stacks_said = sentence;
-        stacks_wanted = (n[1].matched ? n[1] : n[2]) == "two" ? 2 : 3;
+        stacks_wanted = (n[1].matched ? n[1] : n[3]) == "two" ? 2 : 3;
+        // "two towers of two": each that many blocks high, also checked at the end.
+        if (n[2].matched) height_wanted = n[2] == "two" ? 2 : 3;
         continue;
       }
       std::string area;
@@ -106,7 +108,8 @@ class InstructionParser {
       if (p.target.kind == Target::Kind::object && p.target.name.empty())
         return fail("the model cannot tell what 'it' refers to in '" + trimmed(text) + "'");
     }
-    if (!stacks_said.empty() && stacks_built() != stacks_wanted)
+    if (!stacks_said.empty() && (stacks_built() != stacks_wanted ||
+                                 (height_wanted != 0 && !stacks_are_high(height_wanted))))
       return fail("I do not understand '" + stacks_said + "'");
     // "leave only A on T": every other object on T goes elsewhere and none is put on a spot of T,
     // else not understood (the reading cannot ask that they leave T).
@@ -249,6 +252,20 @@ class InstructionParser {
 
   /// The number of stacks the reading builds: the objects something goes on that go on no
   /// object themselves (bowls hold, they are no stack).
+  /// True when every stack the reading builds is `height` blocks high.
+  bool stacks_are_high(std::size_t height) const {
+    std::map<std::string, std::set<std::string>> levels;
+    for (const auto& p : goal_.placements) {
+      if (p.target.kind != Target::Kind::object || p.target.name.ends_with("bowl")) continue;
+      const std::string base = base_of(p.object);
+      if (base.empty()) continue;
+      levels[base].insert(base);
+      levels[base].insert(p.object);
+    }
+    return std::all_of(levels.begin(), levels.end(),
+                       [&](const auto& l) { return l.second.size() == height; });
+  }
+
   std::size_t stacks_built() const {
     std::set<std::string> bases;
     for (const auto& p : goal_.placements) {

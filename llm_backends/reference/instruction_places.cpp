@@ -1999,6 +1999,14 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "stack $1 $2",
       {"the other", "another"}};
   s = rewritten(s, one_on_the_other);
+  // "put A and B on top of each other (on S)": a stack of them (on S); its order is said apart
+  // ("red at the bottom") or is the order named.
+  static const Rewrite on_each_other{
+      Regex(
+          R"(\b(?:put|place|set|move|stand|stack|pile|arrange) ((?:the (?:red|blue|yellow|green) block(?:,| and|, and) )+the (?:red|blue|yellow|green) block|the (?:red|blue|yellow|green)(?:(?:,| and|, and) (?:red|blue|yellow|green))+ blocks) (?:on|onto|upon) (?:top of )?(?:each other|one another)\b)"),
+      "stack $1",
+      {"each other", "one another"}};
+  s = rewritten(s, on_each_other);
   s = resolve_level_lists(s, world, false);
   // "line up three blocks along the left edge, from top to bottom: red, then green, then blue":
   // the three spots along that side of the grid, in the order said.
@@ -2477,6 +2485,26 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "$1",
       {" of the "}};
   s = rewritten(s, each_of_list);
+  // "the blue block and the green block go on the top side and the bottom side, blue on the top
+  // side": the block said with one of the two spots takes it, the other block the other spot.
+  static const std::string spot =
+      R"(the (?:(?:top|bottom|left|right) side|(?:top|bottom) (?:left|right) corner|middle))";
+  static const Regex two_on_two(
+      R"(\b(?:(put|place|set|move|stand) )?the (red|blue|yellow|green) block and the (red|blue|yellow|green) block (?:(?:should |must |will |can )?(?:go|goes|be|are|belong)(?: on| in| at| to)?|on|in|at|to|onto) ()" +
+      spot + ") and (" + spot + R"(),? (?:with )?(?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|in|at|goes on|goes to|going on|takes|gets) ()" +
+      spot + R"()(?= *(?:$|[.;])))");
+  while (search(s, m, two_on_two, {" and the "})) {
+    const std::string first = m[2], second = m[3], said = m[6];
+    const std::string a = m[4], b = m[5], at = m[7];
+    if ((said != first && said != second) || (at != a && at != b) || a == b) {
+      s = m.prefix().str() + ungrounded(m.str()) + m.suffix().str();
+      break;
+    }
+    const std::string other = said == first ? second : first;
+    const std::string other_spot = at == a ? b : a;
+    s = m.prefix().str() + "put the " + said + " block on " + at + " and the " + other +
+        " block on " + other_spot + m.suffix().str();
+  }
   static const Regex all_blocks(
       R"(\b(?:all|each|every one|both) (?:the |four |of the |of )*blocks\b|\b(?:every|each) (?:single )?block\b(?! (?:of|that|which)\b)|\bevery(?:thing| object| one of them)\b|\bthe blocks\b(?= (?:in|on) (?:the|it)\b))");
   if (contains_any(s, {"all", "each", "every", "both", "the blocks"}))
