@@ -1783,6 +1783,14 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
       "$1put $4 going $2 from $3",
       {"clockwise"}};
   s = rewritten(s, headed_round);
+  // "On the top side of the table, blue with red on top": a fronted spot of a stack said as its
+  // base with its top, the stack's place (was not understood).
+  static const Rewrite fronted_stack{
+      Regex(
+          R"((^|[.;] *)((?:on|at|in) the (?:(?:top|bottom|left|right) side|(?:top|bottom) (?:left|right) corner|middle)(?: of the [a-z]+(?: [a-z]+){0,2})?),? ((?:the )?(?:red|blue|yellow|green)(?: block)? with (?:the )?(?:red|blue|yellow|green)(?: block)? on (?:top|top of it))(?= *(?:$|[.;])))"),
+      "$1$3 $2",
+      {" with "}};
+  s = rewritten(s, fronted_stack);
   s = with_placements_after_with(with_round_from_there(with_chained_levels(s)));
   s = with_them_of_a_described_list(s);
   s = with_unread_conditions_marked(s);
