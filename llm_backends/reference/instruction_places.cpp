@@ -2439,7 +2439,8 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       // A count that the blocks named by bare colours match ("yellow on blue ...; the other two
       // blocks", "bring the red and the blue ones ...; leave the other two"): those are the
       // ones named (a colour said of a bowl is not).
-      static const Regex bare_colour(R"(\b(red|blue|yellow|green)\b(?! bowls?\b|, (?:red|blue|yellow|green) bowls?\b))");
+      static const Regex bare_colour(
+          R"(\b(red|blue|yellow|green)\b(?! bowls?\b|, (?:red|blue|yellow|green) bowls?\b))");
       std::vector<std::string> said = named;
       for (RegexIterator it(before.begin(), before.end(), bare_colour), e; it != e; ++it)
         said.push_back((*it)[1].str());
@@ -2491,7 +2492,8 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       R"(the (?:(?:top|bottom|left|right) side|(?:top|bottom) (?:left|right) corner|middle))";
   static const Regex two_on_two(
       R"(\b(?:(put|place|set|move|stand) )?the (red|blue|yellow|green) block and the (red|blue|yellow|green) block (?:(?:should |must |will |can )?(?:go|goes|be|are|belong)(?: on| in| at| to)?|on|in|at|to|onto) ()" +
-      spot + ") and (" + spot + R"(),? (?:with )?(?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|in|at|goes on|goes to|going on|takes|gets) ()" +
+      spot + ") and (" + spot +
+      R"(),? (?:with )?(?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|in|at|goes on|goes to|going on|takes|gets) ()" +
       spot + R"()(?= *(?:$|[.;])))");
   while (search(s, m, two_on_two, {" and the "})) {
     const std::string first = m[2], second = m[3], said = m[6];

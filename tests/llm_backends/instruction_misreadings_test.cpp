@@ -382,5 +382,83 @@ TEST(InstructionMisreadings, StackThemOnTopOfEachOtherAfterAMove) {
             "green block -> bottom right corner\nyellow block -> green block\n");
 }
 
+TEST(InstructionMisreadings, BlocksOnTheCornersAndAnotherOnASpot) {
+  // "put A, B and C on the corners and D on S": the blocks before "corners" take the corners, one
+  // each; the one after takes S (was one tower of all on S, silently).
+  EXPECT_EQ(reading("Set every block but the blue one on the corners and the blue block on the "
+                    "middle."),
+            "blue block -> middle\ndistinct: red block yellow block green block among top left "
+            "corner top right corner bottom right corner bottom left corner\n");
+  EXPECT_EQ(reading("Put the red and green blocks in the corners, one block per corner, and the "
+                    "yellow block on the right side."),
+            "yellow block -> right side\ndistinct: red block green block among top left corner "
+            "top right corner bottom right corner bottom left corner\n");
+}
+
+TEST(InstructionMisreadings, ARoundHeadedByItsStart) {
+  // "Clockwise from X: A, B, C": the round from X (was not understood, or distinct corners once
+  // "one block per corner" is read).
+  EXPECT_EQ(reading("Counterclockwise starting at the bottom left corner: the green block, the "
+                    "red block and the blue block."),
+            "green block -> bottom left corner\nred block -> bottom right corner\nblue block -> "
+            "top right corner\n");
+  EXPECT_EQ(reading("Clockwise from the top left corner: yellow, green, red, blue, one per "
+                    "corner."),
+            "yellow block -> top left corner\ngreen block -> top right corner\nred block -> "
+            "bottom right corner\nblue block -> bottom left corner\n");
+}
+
+TEST(InstructionMisreadings, TheOtherTwoAfterBareColours) {
+  // "the other two" after blocks named by bare colours: the two not named (was not understood);
+  // their colours said again in brackets are the same blocks, other colours are not understood.
+  EXPECT_EQ(reading("Green on red on the middle. The other two blocks (blue, yellow) go to the "
+                    "two bottom corners, one each."),
+            "green block -> red block\nred block -> middle\ndistinct: blue block yellow block "
+            "among bottom right corner bottom left corner\n");
+  EXPECT_EQ(reading("Put blue on yellow on the right side; put the other two on the bottom "
+                    "corners, one each."),
+            "blue block -> yellow block\nyellow block -> right side\ndistinct: red block green "
+            "block among bottom right corner bottom left corner\n");
+  EXPECT_TRUE(
+      refused("Red on the middle and green on the top side. The other two blocks (blue, "
+              "red) go on the bottom corners, one each."));
+}
+
+TEST(InstructionMisreadings, OnEachOtherAndTwoBlocksOnTwoSpots) {
+  // "put A and B on top of each other on S": a stack on S; "A and B go on S and T, A on T": A on
+  // T and B on S (both were not understood); a block or spot said that is not one of the two is
+  // not understood.
+  EXPECT_EQ(reading("Pile the blue block and the green block on top of one another on the left "
+                    "side, green at the bottom. The other two blocks should go to the top right "
+                    "corner and the middle, with yellow in the middle."),
+            "green block -> left side\nblue block -> green block\nyellow block -> middle\nred "
+            "block -> top right corner\n");
+  EXPECT_EQ(reading("Place the red and yellow blocks on each other in the bottom left corner. "
+                    "The blue block and the green block go on the top side and the right side, "
+                    "green on the top side."),
+            "red block -> bottom left corner\nyellow block -> red block\ngreen block -> top "
+            "side\nblue block -> right side\n");
+  EXPECT_TRUE(
+      refused("The red block and the blue block go on the top side and the left side, "
+              "green on the top side."));
+}
+
+TEST(InstructionMisreadings, TowersOfACountAndAFrontedSpotOfAStack) {
+  // "two towers of two": the number of stacks and each one's height, checked at the end; "on S,
+  // A with B on top": the stack on S (was not understood).
+  EXPECT_EQ(reading_in_areas("Two towers of two blocks. Stack red on blue on the left side of the "
+                             "table and green on yellow on the right side of the counter."),
+            "red block -> blue block\nblue block -> living room table, left side\ngreen block -> "
+            "yellow block\nyellow block -> kitchen counter, right side\n");
+  EXPECT_EQ(reading_in_areas("We need two towers of two. At the middle of the counter, red with "
+                             "green on top; on the table's top side, yellow with blue on top."),
+            "red block -> kitchen counter, middle\ngreen block -> red block\nyellow block -> "
+            "living room table, top side\nblue block -> yellow block\n");
+  EXPECT_TRUE(
+      refused("Two towers of three. At the middle of the counter, the green block with "
+              "the yellow block on top.",
+              two_rooms()));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
