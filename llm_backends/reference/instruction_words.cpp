@@ -1778,8 +1778,10 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   // blocks on distinct corners, the round lost).
   static const std::string colour = R"((?:the )?(?:red|blue|yellow|green)(?: block| one)?)";
   static const Rewrite headed_round{
-      Regex(R"((^|[.;] *)(clockwise|counterclockwise),? (?:starting |beginning )?(?:from|at) (the (?:top|bottom) (?:left|right) corner)(?: of the (?:living room table|kitchen counter|table|counter))?,? *: *()" +
-            colour + "(?:(?:,|, and| and) " + colour + R"(){1,3})(?:,? *-* *(?:one (?:block |cube )?(?:per|on each|in each|to each|for each) corner|one each))?(?= *(?:$|[.;])))"),
+      Regex(
+          R"((^|[.;] *)(clockwise|counterclockwise),? (?:starting |beginning )?(?:from|at) (the (?:top|bottom) (?:left|right) corner)(?: of the (?:living room table|kitchen counter|table|counter))?,? *: *()" +
+          colour + "(?:(?:,|, and| and) " + colour +
+          R"(){1,3})(?:,? *-* *(?:one (?:block |cube )?(?:per|on each|in each|to each|for each) corner|one each))?(?= *(?:$|[.;])))"),
       "$1put $4 going $2 from $3",
       {"clockwise"}};
   s = rewritten(s, headed_round);
