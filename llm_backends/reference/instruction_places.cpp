@@ -1999,6 +1999,14 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "stack $1 $2",
       {"the other", "another"}};
   s = rewritten(s, one_on_the_other);
+  // "put A and B on top of each other (on S)": a stack of them (on S); its order is said apart
+  // ("red at the bottom") or is the order named.
+  static const Rewrite on_each_other{
+      Regex(
+          R"(\b(?:put|place|set|move|stand|stack|pile|arrange) ((?:the (?:red|blue|yellow|green) block(?:,| and|, and) )+the (?:red|blue|yellow|green) block|the (?:red|blue|yellow|green)(?:(?:,| and|, and) (?:red|blue|yellow|green))+ blocks) (?:on|onto|upon) (?:top of )?(?:each other|one another)\b)"),
+      "stack $1",
+      {"each other", "one another"}};
+  s = rewritten(s, on_each_other);
   s = resolve_level_lists(s, world, false);
   // "line up three blocks along the left edge, from top to bottom: red, then green, then blue":
   // the three spots along that side of the grid, in the order said.
@@ -2426,11 +2434,50 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     for (const auto& c : kColours)
       left += world.object(c + " block") != nullptr &&
               std::find(named.begin(), named.end(), c) == named.end();
-    if (!count.empty() && left != (count == "two" ? 2u : 3u)) {
-      s = m.prefix().str() + ungrounded(m.str()) + m.suffix().str();
-      break;
+    const std::size_t wanted = count == "two" ? 2u : 3u;
+    if (!count.empty() && left != wanted) {
+      // A count that the blocks named by bare colours match ("yellow on blue ...; the other two
+      // blocks", "bring the red and the blue ones ...; leave the other two"): those are the
+      // ones named (a colour said of a bowl is not).
+      static const Regex bare_colour(
+          R"(\b(red|blue|yellow|green)\b(?! bowls?\b|, (?:red|blue|yellow|green) bowls?\b))");
+      std::vector<std::string> said = named;
+      for (RegexIterator it(before.begin(), before.end(), bare_colour), e; it != e; ++it)
+        said.push_back((*it)[1].str());
+      std::size_t unsaid = 0;
+      for (const auto& c : kColours)
+        unsaid += world.object(c + " block") != nullptr &&
+                  std::find(said.begin(), said.end(), c) == said.end();
+      if (unsaid != wanted) {
+        s = m.prefix().str() + ungrounded(m.str()) + m.suffix().str();
+        break;
+      }
+      named = said;
     }
-    s = m.prefix().str() + blocks_except(world, named) + m.suffix().str();
+    // "the other two blocks (red, green)": the colours said again in brackets are the same
+    // blocks (were read as two more).
+    std::string after = m.suffix().str();
+    static const Regex restated(
+        R"(^ *\( *((?:red|blue|yellow|green)(?:(?: *,| and|, and) (?:red|blue|yellow|green))*) *\))");
+    if (std::smatch r; std::regex_search(after, r, restated)) {
+      std::vector<std::string> colours;
+      const std::string list = r[1];
+      for (RegexIterator c(list.begin(), list.end(), colour_word), ce; c != ce; ++c)
+        colours.push_back(c->str());
+      std::vector<std::string> others;
+      for (const auto& c : kColours) {
+        if (world.object(c + " block") && std::find(named.begin(), named.end(), c) == named.end())
+          others.push_back(c);
+      }
+      std::sort(colours.begin(), colours.end());
+      std::sort(others.begin(), others.end());
+      if (colours != others) {  // other blocks than those left: not understood
+        s = m.prefix().str() + ungrounded(m.str()) + m.suffix().str();
+        break;
+      }
+      after = r.suffix().str();
+    }
+    s = m.prefix().str() + blocks_except(world, named) + after;
   }
   // "each of the red block, the blue block and ..." (after "each of the others"): the list.
   static const Rewrite each_of_list{
@@ -2439,6 +2486,27 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "$1",
       {" of the "}};
   s = rewritten(s, each_of_list);
+  // "the blue block and the green block go on the top side and the bottom side, blue on the top
+  // side": the block said with one of the two spots takes it, the other block the other spot.
+  static const std::string spot =
+      R"(the (?:(?:top|bottom|left|right) side|(?:top|bottom) (?:left|right) corner|middle))";
+  static const Regex two_on_two(
+      R"(\b(?:(put|place|set|move|stand) )?the (red|blue|yellow|green) block and the (red|blue|yellow|green) block (?:(?:should |must |will |can )?(?:go|goes|be|are|belong)(?: on| in| at| to)?|on|in|at|to|onto) ()" +
+      spot + ") and (" + spot +
+      R"(),? (?:with )?(?:the )?(red|blue|yellow|green)(?: block| one)? (?:on|in|at|goes on|goes to|going on|takes|gets) ()" +
+      spot + R"()(?= *(?:$|[.;])))");
+  while (search(s, m, two_on_two, {" and the "})) {
+    const std::string first = m[2], second = m[3], said = m[6];
+    const std::string a = m[4], b = m[5], at = m[7];
+    if ((said != first && said != second) || (at != a && at != b) || a == b) {
+      s = m.prefix().str() + ungrounded(m.str()) + m.suffix().str();
+      break;
+    }
+    const std::string other = said == first ? second : first;
+    const std::string other_spot = at == a ? b : a;
+    s = m.prefix().str() + "put the " + said + " block on " + at + " and the " + other +
+        " block on " + other_spot + m.suffix().str();
+  }
   static const Regex all_blocks(
       R"(\b(?:all|each|every one|both) (?:the |four |of the |of )*blocks\b|\b(?:every|each) (?:single )?block\b(?! (?:of|that|which)\b)|\bevery(?:thing| object| one of them)\b|\bthe blocks\b(?= (?:in|on) (?:the|it)\b))");
   if (contains_any(s, {"all", "each", "every", "both", "the blocks"}))
