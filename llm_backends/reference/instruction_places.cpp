@@ -526,6 +526,26 @@ std::string top_at_spot(const TextWorld& world, const std::string& spot, std::st
   return top_of(world, base);
 }
 
+/// A verb of moving just before "the " at the end of a text ("... move the ", "take off the ").
+const Regex& taking_verb() {
+  static const Regex verb(
+      R"(\b(?:take|lift|remove|move|put|place|set|pick up|grab|get|shift|transfer|carry|bring|unstack) (?:off )?the $)");
+  return verb;
+}
+
+/// True when `before` takes `object` away with a verb of moving ("move the yellow block",
+/// "take off the yellow block"): the object is no longer where the world has it.
+bool taken_before(const std::string& before, const std::string& object) {
+  const std::string named = "the " + object;
+  for (std::size_t at = before.find(named); at != std::string::npos;
+       at = before.find(named, at + 1)) {
+    const std::size_t end = at + named.size();
+    if (end < before.size() && std::isalpha(static_cast<unsigned char>(before[end]))) continue;
+    if (has(before.substr(0, at + 4), taking_verb())) return true;
+  }
+  return false;
+}
+
 /// The one stack of the world (an object on a spot with another resting on it): its base, or
 /// empty when there is none or more than one.
 std::string only_stack_base(const TextWorld& world) {
@@ -1405,10 +1425,18 @@ std::string resolve_stacks(std::string s, const TextWorld& world, const WorldNam
       continue;
     }
     const std::string base = only_stack_base(world);
-    s = before +
-        (base.empty() ? ungrounded(m.str())
-                      : (target ? "on" : on) + " the " + (target ? top_of(world, base) : base)) +
-        m.suffix().str();
+    // As a target, the top of what is left of the tower: a top the text has already taken away
+    // ("move the top block of the tower to S, and put A on the tower": on the block below it).
+    std::string top = base.empty() ? "" : top_of(world, base);
+    while (!top.empty() && taken_before(before, top)) {
+      const TextObject* block = world.object(top);
+      top = block && block->location.kind == TextLocation::Kind::object ? block->location.name : "";
+    }
+    if (base.empty() || (target && top.empty())) {
+      s = before + ungrounded(m.str()) + m.suffix().str();
+      continue;
+    }
+    s = before + (target ? "on" : on) + " the " + (target ? top : base) + m.suffix().str();
   }
   // "the block that is now on top of that tower" after the text took the tower's top away: what
   // the object the text moved last before it stood on (not grounded when the object named last
@@ -1416,8 +1444,6 @@ std::string resolve_stacks(std::string s, const TextWorld& world, const WorldNam
   static const Regex now_on_top(
       R"(\b(?:the|whatever|whichever) (?:block|cube|one)(?: (?:that|which))?(?: now)?(?: (?:is|sits|stands|rests|lies|put))?(?: now)? (?:on|at the top of) (?:that|this) (?:tower|stack|pile|heap)\b)");
   static const Regex named_object(R"(\b(?:red|blue|yellow|green) (?:block|bowl)\b)");
-  static const Regex taking_verb(
-      R"(\b(?:take|lift|remove|move|put|place|set|pick up|grab|get|shift|transfer|carry|bring|unstack) (?:off )?the $)");
   for (int guard = 0; guard < 4 && search(s, m, now_on_top,
                                           {"that tower", "that stack", "that pile", "that heap",
                                            "this tower", "this stack", "this pile", "this heap"});
@@ -1427,7 +1453,7 @@ std::string resolve_stacks(std::string s, const TextWorld& world, const WorldNam
     bool moved = false;
     for (RegexIterator it(before.begin(), before.end(), named_object), e; it != e; ++it) {
       last = it->str();
-      moved = has(before.substr(0, static_cast<std::size_t>(it->position(0))), taking_verb);
+      moved = has(before.substr(0, static_cast<std::size_t>(it->position(0))), taking_verb());
     }
     const TextObject* taken = last.empty() ? nullptr : world.object(last);
     const bool stood_on = moved && taken && taken->location.kind == TextLocation::Kind::object;

@@ -460,5 +460,32 @@ TEST(InstructionMisreadings, TowersOfACountAndAFrontedSpotOfAStack) {
               two_rooms()));
 }
 
+TEST(InstructionMisreadings, TheTowerAfterItsTopWasTakenAway) {
+  // A tower of green, blue and yellow on the bottom right corner, red on the left side. "The
+  // tower" as a target after the text moved its top: the block now on top (was on the block just
+  // moved, silently).
+  const std::string text =
+      "Environment A.\nAreas:\n" + kTable +
+      "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
+      "1.10 m. It can grasp objects of any colour.\n- robot2: robot arm at the living room "
+      "table, base at (0.35, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
+      "Objects:\n" +
+      object("red block", "left side") + object("green block", "bottom right corner") +
+      "- blue block: on green block. Reachable by robot1, robot2; graspable by robot1, robot2.\n"
+      "- yellow block: on blue block. Reachable by robot1, robot2; graspable by robot1, robot2.\n";
+  auto tower = parse_world_text(text);
+  ASSERT_TRUE(tower) << tower.error().message;
+  EXPECT_EQ(reading("Move the top block of the tower to the top left corner, and put the red "
+                    "block on the tower.",
+                    *tower),
+            "yellow block -> top left corner\nred block -> blue block\n");
+  EXPECT_EQ(reading("Take the yellow block off and place it on the middle; then set the red block "
+                    "onto the tower.",
+                    *tower),
+            "yellow block -> middle\nred block -> blue block\n");
+  // With its top still there, the tower's top is the yellow block.
+  EXPECT_EQ(reading("Put the red block on the tower.", *tower), "red block -> yellow block\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
