@@ -2193,8 +2193,9 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "the spot where the $1 is",
       {"'s "}};
   s = rewritten(s, possessive_spot);
+  // The article may be missing (a non-native writer): "where blue block is now".
   static const Regex where_now(
-      R"(\b(?:(?:to |on |at |in )?the (?:one|corner|side|spot|place|position|square) )?(?:where|in which|on which|at which) the ((?:red|blue|yellow|green) (?:block|bowl)|bowl) (?:is|sits|stands|lies|used to be|used to stand|stood|was standing|was sitting|originally was|originally stood|was|currently is|currently sits|currently stands|is now|is right now|is at the moment|is standing|is sitting|started out|started off|started|starts|began|first stood|first was)(?: now| currently| right now| at the moment| at present| before| originally| at first| at the start| out| off)?\b)");
+      R"(\b(?:(?:to |on |at |in )?the (?:one|corner|side|spot|place|position|square) )?(?:where|in which|on which|at which) (?:the |(?=(?:red|blue|yellow|green) (?:block|bowl)\b))((?:red|blue|yellow|green) (?:block|bowl)|bowl) (?:is|sits|stands|lies|used to be|used to stand|stood|was standing|was sitting|originally was|originally stood|was|currently is|currently sits|currently stands|is now|is right now|is at the moment|is standing|is sitting|started out|started off|started|starts|began|first stood|first was)(?: now| currently| right now| at the moment| at present| before| originally| at first| at the start| out| off)?\b)");
   while (search(s, m, where_now, {"where", "which"})) {
     // "where the bowl used to be": the world's one bowl.
     std::string named = m[1];

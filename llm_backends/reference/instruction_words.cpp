@@ -459,13 +459,14 @@ const std::vector<Rewrite>& place_words() {
            "$1 them",
            {"both", "two of them", "pair", "stack", "tower", "pile", "all of them"}},
           {Regex(R"(\bboth (on|in|at) )"), "$1 ", {"both "}},
-          // Possessives of areas: "the kitchen counter's top right corner".
+          // Possessives of areas: "the kitchen counter's top right corner", "counter's left side"
+          // (terse, without the article).
           {Regex(
-               R"(\bthe ((?:living room |kitchen )?(?:table|counter))'s ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)\b)"),
+               R"(\b(?:the )?((?:living room |kitchen )?(?:table|counter))'s ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)\b)"),
            "the $2 of the $1",
            {"'s "}},
           {Regex(
-               R"(\bthe ((?:living room |kitchen )?(?:table|counter))'s (top|bottom|left|right)\b(?! (?:side|corner|left|right)\b))"),
+               R"(\b(?:the )?((?:living room |kitchen )?(?:table|counter))'s (top|bottom|left|right)\b(?! (?:side|corner|left|right)\b))"),
            "the $2 side of the $1",
            {"'s "}},
           // "the yellow block needs to finish in the kitchen": where it ends up.
@@ -540,6 +541,29 @@ const std::vector<Rewrite>& place_words() {
            "$1put $4 on the $2$3",
            {"hold", "get", "receive", "take", "have", "has", "contain", "carr", "host", "occupied",
             "taken", "given"}},
+          // An area as the subject: "..., and the kitchen counter should have the red block in
+          // the middle": that area's spot (not the area named last).
+          {Regex(
+               R"((^|[.;:] |, then |, and |, | and )the ((?:living room |kitchen )?(?:table|counter)) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|host|receive|end up with)|holds|has|gets|contains|carries) (the (?:red|blue|yellow|green) (?:block|bowl)) (on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the \2)?\b(?! of\b))"),
+           "$1put $3 $4 the $5 of the $2",
+           {"hold", "have", "get", "has", "contain", "carr", "host", "receive"}},
+          // "put X over Y": X on top of Y (a block over a block or "it"; not a bowl).
+          {Regex(
+               R"(\b(put|place|set|stack|move|drop|lay|pile|position|sit|stand) ((?:the )?(?:red|blue|yellow|green)(?: block| one)?|it) (?:right |directly |just )?over (?=(?:the )?(?:red|blue|yellow|green)\b(?! bowl\b)|it\b))"),
+           "$1 $2 on ",
+           {" over "}},
+          // The same in a later item of a list the verb began: "put red on the middle, and
+          // yellow over green on the left side".
+          {Regex(
+               R"(((?:^|[.;:] )(?:put|place|set|stack|move|lay|position)\b[^.;:]*?(?:,|\band)) ((?:the )?(?:red|blue|yellow|green)(?: block| one)?) (?:right |directly |just )?over (?=(?:the )?(?:red|blue|yellow|green)\b(?! bowl\b)))"),
+           "$1 $2 on ",
+           {" over "}},
+          // The object before its verb (a non-native order): "..., and the blue block put to the
+          // middle": put the blue block to the middle.
+          {Regex(
+               R"((^|[.;:] |, and |, then |, and then | and then | and | then )the ((?:red|blue|yellow|green) (?:block|one)) (put|place|set|move|bring|carry|take|stack) (?=(?:to|on|onto|in|into|at)\b))"),
+           "$1$3 the $2 ",
+           {" put ", " place ", " set ", " move ", " bring ", " carry ", " take ", " stack "}},
           // Negated colours joined: "neither red nor blue", "not red and not blue", "non-red".
           {Regex(R"(\bneither (red|blue|yellow|green) nor (red|blue|yellow|green)\b)"),
            "not $1 or $2",
