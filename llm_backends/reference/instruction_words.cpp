@@ -293,6 +293,12 @@ const std::vector<Rewrite>& place_words() {
                R"((\bof the ((?:living room |kitchen )?(?:table|counter))\b[^.;]*?\b(?:to|on|at|in|against|by|along)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
            "$1 the $3 side of the $2",
            {"its ", "their "}},
+          // "the kitchen counter should have the red block on its left side": the area's side
+          // (the subject's, not the block's just before "its").
+          {Regex(
+               R"(((?:^|[.;:] |, then |, and |, | and )the ((?:living room |kitchen )?(?:table|counter)) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|host|receive|end up with)|holds|has|gets|contains|carries) the (?:red|blue|yellow|green) (?:block|bowl) (?:on|at|in)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
+           "$1 the $3 side of the $2",
+           {"its ", "their "}},
           // "to its right", "on their left": the spot beside the object just named.
           {Regex(R"(\b(?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
            "on the spot to the $1 of it",

@@ -1,0 +1,150 @@
+// Tests of the reference model's reading of instructions (llm_backends/reference/instruction.h):
+// prepositions, word order and areas (docs/reference-model.md, "Sixteenth round: places and people
+// relative to robots", its last part): "put X over Y", an object said before its verb, an area as
+// the subject of "should have", an area's possessive without the article. Each was read silently
+// as another goal (or refused where a reading is plain). The sentences are written for the tests;
+// none is one of the scenario suites'.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "llm_backends/reference/instruction.h"
+
+namespace lipbench::llm::reference {
+namespace {
+
+const std::string kTable =
+    "- living room table (in the living room). Spots: top left corner, top right corner, bottom "
+    "left corner, bottom right corner, middle, top side, bottom side, left side, right side, "
+    "handover (handover).\n";
+
+const std::string kKitchenAndRobots =
+    "- kitchen counter (in the kitchen). Spots: top left corner, top right corner, bottom left "
+    "corner, bottom right corner, middle, top side, bottom side, left side, right side, handover "
+    "(handover).\nRobots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) "
+    "m, reach 1.10 m. It can grasp objects of any colour.\n- robot3: robot arm at the kitchen "
+    "counter, base at (6.00, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
+    "Objects:\n";
+
+std::string object(const std::string& name, const std::string& spot) {
+  return "- " + name + ": on living room table, " + spot +
+         ". Reachable by robot1, robot2; graspable by robot1, robot2.\n";
+}
+
+/// Environment A (two arms) with the four blocks on the sides.
+TextWorld world() {
+  const std::string text =
+      "Environment A.\nAreas:\n" + kTable +
+      "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
+      "1.10 m. It can grasp objects of any colour.\n- robot2: robot arm at the living room "
+      "table, base at (0.35, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
+      "Objects:\n" +
+      object("red block", "left side") + object("blue block", "right side") +
+      object("yellow block", "top side") + object("green block", "bottom side");
+  auto parsed = parse_world_text(text);
+  EXPECT_TRUE(parsed) << (parsed ? "" : parsed.error().message);
+  return *parsed;
+}
+
+/// Environment C: the living room table (red and yellow blocks) and the kitchen counter (blue and
+/// green blocks).
+TextWorld two_rooms() {
+  auto on_counter = [](const std::string& name, const std::string& spot) {
+    return "- " + name + ": on kitchen counter, " + spot +
+           ". Reachable by robot3; graspable by robot3.\n";
+  };
+  const std::string text = "Environment C.\nAreas:\n" + kTable + kKitchenAndRobots +
+                           object("red block", "left side") + object("yellow block", "top side") +
+                           on_counter("blue block", "middle") +
+                           on_counter("green block", "bottom side");
+  auto parsed = parse_world_text(text);
+  EXPECT_TRUE(parsed) << (parsed ? "" : parsed.error().message);
+  return *parsed;
+}
+
+/// The placements of a reading as "object -> [area, ]target" lines, in order, and its choices.
+std::string reading(const std::string& instruction, const TextWorld& w = world()) {
+  Lexicon lexicon;
+  auto goal = parse_instruction(instruction, w, lexicon);
+  if (!goal) return "error: " + goal.error().message;
+  std::string out;
+  for (const auto& p : goal->placements)
+    out += p.object + " -> " + (p.target.area.empty() ? "" : p.target.area + ", ") + p.target.name +
+           "\n";
+  for (const auto& c : goal->choices) {
+    out += "distinct:";
+    for (const auto& o : c.objects) out += " " + o;
+    out += " among";
+    for (const auto& s : c.spots) out += " " + s;
+    out += c.area.empty() ? "\n" : " of " + c.area + "\n";
+  }
+  return out;
+}
+
+std::string reading_in_areas(const std::string& instruction) {
+  return reading(instruction, two_rooms());
+}
+
+bool refused(const std::string& instruction, const TextWorld& w = world()) {
+  return reading(instruction, w).starts_with("error:");
+}
+
+TEST(InstructionPrepositions, PutOneBlockOverAnotherIsOnTopOfIt) {
+  // "put X over Y": X on Y, with the verb just before or earlier in a list (was refused, or with
+  // a spot after it the two upside down).
+  EXPECT_EQ(reading("Set the blue block over the red one."), "blue block -> red block\n");
+  EXPECT_EQ(reading("Put green over yellow."), "green block -> yellow block\n");
+  EXPECT_EQ(reading("Move the red block to the top right corner, then place the green block "
+                    "right over it."),
+            "red block -> top right corner\ngreen block -> red block\n");
+  EXPECT_EQ(reading("Put blue over red in the middle."),
+            "blue block -> red block\nred block -> middle\n");
+  EXPECT_EQ(reading("Place the red block on the left side, and green over the yellow one on the "
+                    "bottom left corner."),
+            "red block -> left side\ngreen block -> yellow block\nyellow block -> bottom left "
+            "corner\n");
+  // Not a block under it ("over to", a bowl): as before.
+  EXPECT_EQ(reading("Move the red block over to the middle."), "red block -> middle\n");
+}
+
+TEST(InstructionPrepositions, AnObjectSaidBeforeItsVerb) {
+  // "..., and the blue block put to the middle": the block put there (was the blocks swapped).
+  EXPECT_EQ(reading("Put the red block on the top left corner, and the green block move to the "
+                    "right side."),
+            "red block -> top left corner\ngreen block -> right side\n");
+  EXPECT_EQ(reading("Stack the yellow block on the blue block, then the red one place on the "
+                    "bottom right corner."),
+            "yellow block -> blue block\nred block -> bottom right corner\n");
+  // Without its article: "where green block stands".
+  EXPECT_EQ(reading("Move yellow block to the place where red block is now, and the red block "
+                    "put to middle of table."),
+            "yellow block -> left side\nred block -> living room table, middle\n");
+}
+
+TEST(InstructionPrepositions, AnAreaAsTheSubjectOfShouldHave) {
+  // "..., and the living room table should have X in the middle": that area's middle (was the
+  // area named before).
+  EXPECT_EQ(reading_in_areas("Put the blue block on the top side of the kitchen counter, and the "
+                             "living room table should have the red block in the middle."),
+            "blue block -> kitchen counter, top side\nred block -> living room table, middle\n");
+  EXPECT_EQ(reading_in_areas("The living room table should have the yellow block on its right "
+                             "side; the kitchen counter must hold the green block at the bottom "
+                             "left corner."),
+            "yellow block -> living room table, right side\ngreen block -> kitchen counter, "
+            "bottom left corner\n");
+}
+
+TEST(InstructionPrepositions, AnAreasPossessiveWithoutItsArticle) {
+  // "counter's left side" (terse): the counter's, not the area of the clause before.
+  EXPECT_EQ(reading_in_areas("red on yellow in the living room; blue -> counter's top side"),
+            "red block -> yellow block\nyellow block -> living room\nblue block -> kitchen "
+            "counter, top side\n");
+  EXPECT_EQ(reading_in_areas("Keep the yellow block in the living room and move green to "
+                             "counter's bottom right corner."),
+            reading_in_areas("Keep the yellow block in the living room and move green to the "
+                             "bottom right corner of the kitchen counter."));
+}
+
+}  // namespace
+}  // namespace lipbench::llm::reference
