@@ -2133,25 +2133,49 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   static const Regex beside_place(
       "\\b(?:to|on|at) the (left|right) (?:hand side )?of (?:it|them|that|(the (?:" +
       kSpotAlternatives + ")))\\b");
-  for (int guard = 0;
-       guard < 4 && search(s, m, beside_place, {"left of", "right of", "hand side of"}); ++guard) {
+  // Each phrase once, from where the one before ended ("on the spot to the left of it" holds "to
+  // the left of it" again: searched from the start, the first was rewritten four times and a
+  // second, "and B to the right of it", never).
+  std::size_t beside_from = 0;
+  std::string beside_it_side;
+  for (int guard = 0; guard < 4; ++guard) {
+    const std::string beside_rest = s.substr(beside_from);
+    if (!search(beside_rest, m, beside_place, {"left of", "right of", "hand side of"})) break;
+    const std::string beside_before = s.substr(0, beside_from) + m.prefix().str();
     // "two spots to the left of X" is not the spot beside X: left as it is (not understood).
     static const Regex counted(R"((?:two|three|2|3) (?:spots|places|positions|squares|steps) $)");
-    if (std::regex_search(m.prefix().str(), counted)) break;
+    if (std::regex_search(beside_before, counted)) break;
     // "A to the right of the bowl and B to the left of it": "it" may be the bowl or A; with no
     // spot named since the place beside an object, left as it is (not understood).
     if (!m[2].matched) {
       static const Regex beside_an_object(
           "\\bon the spot to the (?:left|right) of the (?:" + kObjectAlternatives + ")\\b");
       static const Regex spot_named("\\b(?:" + kSpotAlternatives + ")\\b");
-      const std::string before = m.prefix().str();
+      const std::string& before = beside_before;
       std::size_t after = std::string::npos;
       for (RegexIterator it(before.begin(), before.end(), beside_an_object), e; it != e; ++it)
         after = static_cast<std::size_t>(it->position(0) + it->length(0));
       if (after != std::string::npos && !std::regex_search(before.substr(after), spot_named)) break;
     }
-    s = m.prefix().str() + "on the spot to the " + m[1].str() + " of " +
-        (m[2].matched ? m[2].str() : "it") + m.suffix().str();
+    // "A to the left of it and B to the right of it": both beside the same place, and "it" is
+    // the latest place named, A's: B two spots over from A's, the other way (the same way
+    // again, or more than one step, is not understood).
+    static const Regex next_item(
+        R"(^(?:,|,? and)(?: then)? (?:(?:put|place|set|move|stand) )?(?:the )?(?:red|blue|yellow|green)(?: block| one)?(?: (?:directly|just|immediately|right|exactly))? $)");
+    std::string with =
+        "on the spot to the " + m[1].str() + " of " + (m[2].matched ? m[2].str() : "it");
+    if (!m[2].matched && !beside_it_side.empty() && beside_from <= beside_before.size() &&
+        std::regex_search(beside_before.substr(beside_from), next_item)) {
+      with = beside_it_side == m[1].str()
+                 ? ungrounded(m.str())
+                 : "on the spot to the " + m[1].str() + " of the spot to the " + m[1].str() +
+                       " of it";
+      beside_it_side.clear();
+    } else {
+      beside_it_side = m[2].matched ? "" : m[1].str();
+    }
+    s = beside_before + with + m.suffix().str();
+    beside_from = beside_before.size() + with.size();
   }
   s = resolve_between(s, world);
   // "do not move the red block", "leave the blue block alone": nothing to do for it.

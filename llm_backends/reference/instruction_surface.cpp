@@ -241,6 +241,13 @@ std::string with_surface_grammar(std::string s) {
       "$1 the ",
       {" of "}};
   s = rewritten(s, spot_of_bare_noun);
+  // A room or its area said without the article after a preposition (a non-native writer):
+  // "bring the green block from kitchen to living room", "on kitchen counter".
+  static const Rewrite room_of_bare_noun{
+      Regex(R"(\b(from|to|into|in|inside|out of|on|onto|at) (?=(?:kitchen|living room)\b))"),
+      "$1 the ",
+      {"kitchen", "living room"}};
+  s = rewritten(s, room_of_bare_noun);
   // A list of "object: place" pairs: "red block: bottom left corner; green block: top right
   // corner", "the blue block: living room table, top side": each object on its place. Only where
   // the place names a spot and no verb or preposition follows the colon.

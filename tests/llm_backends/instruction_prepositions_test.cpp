@@ -146,5 +146,29 @@ TEST(InstructionPrepositions, AnAreasPossessiveWithoutItsArticle) {
                              "bottom right corner of the kitchen counter."));
 }
 
+TEST(InstructionPrepositions, ARoomWithoutItsArticle) {
+  // "from kitchen to living room" (a non-native writer): the rooms (was not understood).
+  EXPECT_EQ(reading_in_areas("Carry blue block from kitchen to living room and set it on the "
+                             "bottom side of the table."),
+            "blue block -> living room table, bottom side\n");
+  EXPECT_EQ(reading_in_areas("Take the red block into kitchen."), "red block -> kitchen\n");
+}
+
+TEST(InstructionPrepositions, TwoBlocksEitherSideOfOnePlace) {
+  // "A to the left of it and B to the right of it": both beside the same place (was not
+  // understood; "it" for B is not A's spot).
+  EXPECT_EQ(reading("The blue block stays on the top side. Set the red block just to the left of "
+                    "it and the green one to the right of it."),
+            "blue block -> top side\nred block -> top left corner\ngreen block -> top right "
+            "corner\n");
+  EXPECT_EQ(reading("Put the yellow block on the bottom side, the blue block to the right of it, "
+                    "and the red block directly to the left of it."),
+            "yellow block -> bottom side\nblue block -> bottom right corner\nred block -> bottom "
+            "left corner\n");
+  // Both on the same side of it: not understood.
+  EXPECT_TRUE(refused("Put the yellow block on the middle, the blue block to the left of it and "
+                      "the red block to the left of it."));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
