@@ -865,7 +865,7 @@ class InstructionParser {
       if (m.kind == Mention::Kind::spot) {
         base_spot = spot_target(m);
       } else if ((m.kind == Mention::Kind::object || m.kind == Mention::Kind::pronoun) &&
-                 m.after_preposition && !has(clause.substr(m.end, 14), grammar().level_word)) {
+                 m.after_preposition && !has(clause.substr(m.end, 24), grammar().level_word)) {
         base_object = resolve(m);
       } else if (m.kind == Mention::Kind::object || m.kind == Mention::Kind::pronoun) {
         for (const auto& o : resolve_all(m)) order.push_back(o);

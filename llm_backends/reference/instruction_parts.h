@@ -310,7 +310,10 @@ struct Grammar {
   const Regex respectively{R"(\brespectively\b)"};
   const Regex tower_levels{
       R"(\b(order of|at the (base|bottom)|with the|with (red|blue|yellow|green)|(red|blue|yellow|green) (block )?(first|lowest|last|at the bottom|at the base|on the bottom))\b(?! (?:side|left|right|corner)))"};
-  const Regex level_word{R"(^ (at|on) (the )?(bottom|base|top)\b)"};
+  // A level after an object ("blue on the top"), not a spot ("red on blue on the top side": blue
+  // is the base, the stack on the top side; was red under blue).
+  const Regex level_word{
+      R"(^ (at|on) (the )?(bottom|base|top)\b(?! (?:left|right|side|corner|edge|of)\b))"};
   const Regex alphabetical{R"(\balphabetical\b)"};
   const Regex reverse{
       R"(\b(?:reverse|reversed|inverse|inverted|backward|backwards) order\b|\bopposite order\b)"};

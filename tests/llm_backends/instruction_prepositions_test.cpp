@@ -170,5 +170,14 @@ TEST(InstructionPrepositions, TwoBlocksEitherSideOfOnePlace) {
                       "the red block to the left of it."));
 }
 
+TEST(InstructionPrepositions, AStackOnASpotWhoseNameHasTopOrBottom) {
+  // "stack A on B on the top side": B the base on that spot ("on the top" there is no level;
+  // was A under B, silently).
+  EXPECT_EQ(reading("Stack green on yellow on the top side."),
+            "yellow block -> top side\ngreen block -> yellow block\n");
+  EXPECT_EQ(reading("Pile blue on red at the bottom right corner."),
+            "red block -> bottom right corner\nblue block -> red block\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
