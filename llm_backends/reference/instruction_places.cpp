@@ -1530,6 +1530,29 @@ std::string resolve_spot_pronouns(std::string s, const TextWorld& world, bool de
   return s;
 }
 
+/// "... to the left of the bowl along the bottom edge" once the relation is read: a spot on that
+/// side is that spot; another (the middle, a spot of another side) is not understood.
+std::string along_a_side(std::string s) {
+  static const Regex along_side("\\b((?:on|in|at) the (" + kSpotAlternatives +
+                                "))( of the [a-z ]+?)? along the (top|bottom|left|right) "
+                                "(?:side|edge)\\b(?! of\\b)");
+  if (contains_any(s, {"along the "})) {
+    std::string out;
+    std::size_t from = 0;
+    for (RegexIterator it(s.begin(), s.end(), along_side), e; it != e; ++it) {
+      const auto& m = *it;
+      const std::string spot = m[2].str();
+      const std::string side = m[4].str();
+      const bool on_it = spot.find(side + " ") != std::string::npos;
+      out += s.substr(from, static_cast<std::size_t>(m.position(0)) - from) +
+             (on_it ? m[1].str() + m[3].str() : ungrounded(m.str()));
+      from = static_cast<std::size_t>(m.position(0) + m.length(0));
+    }
+    s = out + s.substr(from);
+  }
+  return s;
+}
+
 /// Fronted places: "into the green bowl put the blue block" -> "put the blue block in the green
 /// bowl", "..., and on the left side stack A on B" -> "..., and stack A on B on the left side".
 /// The place goes after the objects of the first verb only: "in the middle, put A and stack B on
@@ -1915,7 +1938,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   s = resolve_shared_places(s, world);
   s = resolve_objects_by_area(s, world, names);
   s = resolve_stacks(s, world, names);
-  s = unfronted_places(s, names);
+  s = unfronted_places(along_a_side(std::move(s)), names);
   // "fill the bowl with A and B" -> "put A and B in the bowl".
   static const Regex fill(
       R"(\bfill (the (?:(?:red|blue|yellow|green) )?bowl|it) (?:up )?with ([^.;]+?)(?=$|[.;]|, then |, and (?:put|stack|place|move|set)\b))");
@@ -2131,7 +2154,8 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   s = rewritten(s, beside_object);
   // "to the right of it", "to the left of the middle": the spot beside that place.
   static const Regex beside_place(
-      "\\b(?:to|on|at) the (left|right) (?:hand side )?of (?:it|them|that|(the (?:" +
+      "\\b(?:(?:directly|just|immediately|right) )?(?:to|on|at) the (left|right) (?:hand side )?of "
+      "(?:it|them|that|(the (?:" +
       kSpotAlternatives + ")))\\b");
   // Each phrase once, from where the one before ended ("on the spot to the left of it" holds "to
   // the left of it" again: searched from the start, the first was rewritten four times and a
@@ -2244,7 +2268,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   s = resolve_related_objects(s, world, false);
   // A fronted place the relative places above have just named ("in the corner across from X,
   // place A on B").
-  s = unfronted_places(s, names);
+  s = unfronted_places(along_a_side(std::move(s)), names);
   static const Regex swap(
       R"(\b(?:swap|exchange|switch|trade|interchange)(?: the (?:positions|places|spots|locations) of)? the ((?:red|blue|yellow|green) (?:block|bowl)) (?:and|with) the ((?:red|blue|yellow|green) (?:block|bowl))(?:'s)?(?: (?:positions|places|spots|locations))?\b)");
   while (search(s, m, swap, {"swap", "exchange", "switch", "trade", "interchange"})) {
@@ -2625,6 +2649,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "\\b((?:on|in|at) the (" + kSpotAlternatives +
       ")),? (?:(?:on|in|at) )?the \\2((?: of the (?:{areas}))?)\\b");
   s = rewritten(s, said_again(names), "$1$3", {", on the ", ", in the ", ", at the ", ", the "});
+  s = along_a_side(std::move(s));
   return summaries_before_their_placements(s, world);
 }
 

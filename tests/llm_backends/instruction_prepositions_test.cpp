@@ -179,5 +179,19 @@ TEST(InstructionPrepositions, AStackOnASpotWhoseNameHasTopOrBottom) {
             "red block -> bottom right corner\nblue block -> red block\n");
 }
 
+TEST(InstructionPrepositions, ASpotBesideSomethingAlongASide) {
+  // "directly to the right of the red block along the top edge": the spot beside it, which lies
+  // on that side (was not understood); a spot off that side is not understood.
+  const std::string red = "Put the red block on the top left corner. ";
+  EXPECT_EQ(reading(red + "Set the blue block just to the right of the red block along the top "
+                          "edge."),
+            "red block -> top left corner\nblue block -> top side\n");
+  EXPECT_EQ(reading("Move the red block to the bottom side. Then, directly to the left of it along "
+                    "the bottom edge, stack yellow on green."),
+            "red block -> bottom side\ngreen block -> bottom left corner\nyellow block -> green "
+            "block\n");
+  EXPECT_TRUE(refused(red + "Put the green block right below the red block along the top side."));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
