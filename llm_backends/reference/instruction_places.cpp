@@ -2092,10 +2092,11 @@ std::string resolve_places(std::string s, const TextWorld& world) {
         Regex(R"(\b(red|blue|yellow|green)(?: one)? middle\b(?! of\b))"), "$1"};
     s = rewritten(rewritten(rewritten(s, bottom_level), top_level), middle_level);
   }
-  // "put B under A": A goes on B; "B below A": the spot below A's.
+  // "put B under A", "B directly beneath A" (also without the article): A goes on B; "B below
+  // A": the spot below A's.
   static const Rewrite under_object{
       Regex(
-          R"(\bthe ((?:red|blue|yellow|green) (?:block|bowl)) (?:under|beneath|underneath) the ((?:red|blue|yellow|green) block)\b)"),
+          R"(\b(?:the )?((?:red|blue|yellow|green) (?:block|bowl)) (?:(?:directly|right|just|immediately) )?(?:under|beneath|underneath) the ((?:red|blue|yellow|green) block)\b)"),
       "the $2 on the $1",
       {"under", "beneath"}};
   s = rewritten(s, under_object);

@@ -282,10 +282,10 @@ const std::vector<Rewrite>& place_words() {
                R"(, (?:stacked|stack|piled|pile|heaped|heap|stacking them|piling them)(?: up)? with )"),
            " in a stack with ",
            {"stack", "pile", "heap", "piling"}},
-          // "on the kitchen counter, the red one on its left side": the counter's side (not
-          // the object's just before "its", which the phrase places).
+          // "on the kitchen counter, the red one on its left side", "..., red on its left side":
+          // the counter's side (not the object's just before "its", which the phrase places).
           {Regex(
-               R"(\b((?:on|onto|to|in|at) the ((?:living room |kitchen )?(?:table|counter)),(?: the (?:red|blue|yellow|green) (?:one|block))? (?:on|at|to|in)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
+               R"(\b((?:on|onto|to|in|at) the ((?:living room |kitchen )?(?:table|counter)),(?: (?:the )?(?:red|blue|yellow|green)(?: one| block)?)? (?:on|at|to|in)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
            "$1 the $3 side of the $2",
            {"its ", "their "}},
           // "the left side of the table and ... to its right side": the table's side.
@@ -303,6 +303,12 @@ const std::vector<Rewrite>& place_words() {
           {Regex(R"(\b(?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
            "on the spot to the $1 of it",
            {"its ", "their "}},
+          // "set them on the counter, red on the left side of the counter and yellow on its
+          // right side": each on its spot of that area (the area said first is theirs).
+          {Regex(
+               R"(\b(put|set|place|move|stand|lay) them (?:on|onto|in|at) the (?:(?:living room |kitchen )?(?:table|counter)),? (?=(?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on|at|in) the [a-z ]+? of the [a-z ]+?,? and (?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on|at|in) the ))"),
+           "$1 ",
+           {"them "}},
           // A place by its direction from the latest place named: "the next corner to the left"
           // (of it), "one corner clockwise", "the next corner counterclockwise" (from it).
           {Regex(

@@ -193,5 +193,28 @@ TEST(InstructionPrepositions, ASpotBesideSomethingAlongASide) {
   EXPECT_TRUE(refused(red + "Put the green block right below the red block along the top side."));
 }
 
+TEST(InstructionPrepositions, ABlockDirectlyBeneathAnother) {
+  // "green block directly beneath the yellow one, in the middle": yellow on green there (was not
+  // understood with "directly" or without the article).
+  EXPECT_EQ(reading("Put the blue block right under the red block, on the top side."),
+            "red block -> blue block\nblue block -> top side\n");
+  EXPECT_EQ(reading("On the table: yellow block on the left side, and green block just beneath "
+                    "the blue one, in the middle."),
+            "yellow block -> left side\nblue block -> green block\ngreen block -> middle\n");
+}
+
+TEST(InstructionPrepositions, ThemOnAnAreaThenEachOnItsSide) {
+  // "set them on the counter, red on its left side and yellow on its right side": each on that
+  // area's spot (was not understood).
+  EXPECT_EQ(reading_in_areas("Bring the blue and green blocks to the living room and place them "
+                             "on the table, green on its top side and blue on its bottom side."),
+            "green block -> living room table, top side\nblue block -> living room table, bottom "
+            "side\n");
+  EXPECT_EQ(reading_in_areas("Take the red and yellow blocks to the kitchen, then put them on the "
+                             "counter, the yellow one on its right side and red on its left side."),
+            "yellow block -> kitchen counter, right side\nred block -> kitchen counter, left "
+            "side\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
