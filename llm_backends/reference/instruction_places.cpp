@@ -2591,6 +2591,13 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       {"clockwise"}};
   s = rewritten(s, around_from);
   s = rewritten(s, from(names), "", {"from", "out of", "off "});
+  // "yellow over green one in middle": the objects and the spot with their articles, read below.
+  static const Regex bare_over_then_spot(
+      "\\b(?:the )?(red|blue|yellow|green)(?: block)? ((?:right |directly |just |immediately "
+      "|straight )?over) (?:the )?(red|blue|yellow|green)(?: block)?,? (on|in|at|onto) (?:the )?(" +
+      kSpotAlternatives + ")\\b");
+  if (contains_any(s, {" over "}))
+    s = std::regex_replace(s, bare_over_then_spot, "the $1 block $2 the $3 block $4 the $5");
   // "the red block directly above it on the top side", after the text put "it" on a spot: a
   // relation upwards or downwards with a spot after it is said in the plane of the table seen
   // from above; the spot is the place when it lies in that direction from the landmark's spot,

@@ -559,15 +559,17 @@ const std::vector<Rewrite>& place_words() {
                R"((^|[.;:] |, then |, and |, | and )the ((?:living room |kitchen )?(?:table|counter)) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|host|receive|end up with)|holds|has|gets|contains|carries) (the (?:red|blue|yellow|green) (?:block|bowl)) (on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the \2)?\b(?! of\b))"),
            "$1put $3 $4 the $5 of the $2",
            {"hold", "have", "get", "has", "contain", "carr", "host", "receive"}},
-          // "put X over Y": X on top of Y (a block over a block or "it"; not a bowl).
+          // "put X over Y": X on top of Y (a block over a block or "it"; not a bowl). With a spot
+          // after Y ("over the green block on the middle") the plane's sense may be meant: read
+          // with the world (resolve_places).
           {Regex(
-               R"(\b(put|place|set|stack|move|drop|lay|pile|position|sit|stand) ((?:the )?(?:red|blue|yellow|green)(?: block| one)?|it) (?:right |directly |just )?over (?=(?:the )?(?:red|blue|yellow|green)\b(?! bowl\b)|it\b))"),
+               R"(\b(put|place|set|stack|move|drop|lay|pile|position|sit|stand) ((?:the )?(?:red|blue|yellow|green)(?: block| one)?|it) (?:right |directly |just )?over (?=(?:the )?(?:red|blue|yellow|green)\b(?! bowl\b)(?!(?: block| one)?,? (?:on|in|at|onto) (?:the )?(?:top|bottom|left|right|middle|centre|center|handover)\b)|it\b(?!,? (?:on|in|at|onto) (?:the )?(?:top|bottom|left|right|middle|centre|center|handover)\b)))"),
            "$1 $2 on ",
            {" over "}},
           // The same in a later item of a list the verb began: "put red on the middle, and
           // yellow over green on the left side".
           {Regex(
-               R"(((?:^|[.;:] )(?:put|place|set|stack|move|lay|position)\b[^.;:]*?(?:,|\band)) ((?:the )?(?:red|blue|yellow|green)(?: block| one)?) (?:right |directly |just )?over (?=(?:the )?(?:red|blue|yellow|green)\b(?! bowl\b)))"),
+               R"(((?:^|[.;:] )(?:put|place|set|stack|move|lay|position)\b[^.;:]*?(?:,|\band)) ((?:the )?(?:red|blue|yellow|green)(?: block| one)?) (?:right |directly |just )?over (?=(?:the )?(?:red|blue|yellow|green)\b(?! bowl\b)(?!(?: block| one)?,? (?:on|in|at|onto) (?:the )?(?:top|bottom|left|right|middle|centre|center|handover)\b)))"),
            "$1 $2 on ",
            {" over "}},
           // The object before its verb (a non-native order): "..., and the blue block put to the

@@ -104,6 +104,10 @@ TEST(InstructionPrepositions, PutOneBlockOverAnotherIsOnTopOfIt) {
                     "bottom left corner."),
             "red block -> left side\ngreen block -> yellow block\nyellow block -> bottom left "
             "corner\n");
+  // With a spot after it, where the world's landmark stands below that spot in the table's
+  // plane ("over" may be the plane's): not understood, as with the articles.
+  EXPECT_TRUE(refused("Set yellow over green one in the middle."));
+  EXPECT_TRUE(refused("Set the yellow block over the green block on the middle."));
   // Not a block under it ("over to", a bowl): as before.
   EXPECT_EQ(reading("Move the red block over to the middle."), "red block -> middle\n");
 }
@@ -166,8 +170,9 @@ TEST(InstructionPrepositions, TwoBlocksEitherSideOfOnePlace) {
             "yellow block -> bottom side\nblue block -> bottom right corner\nred block -> bottom "
             "left corner\n");
   // Both on the same side of it: not understood.
-  EXPECT_TRUE(refused("Put the yellow block on the middle, the blue block to the left of it and "
-                      "the red block to the left of it."));
+  EXPECT_TRUE(
+      refused("Put the yellow block on the middle, the blue block to the left of it and "
+              "the red block to the left of it."));
 }
 
 TEST(InstructionPrepositions, AStackOnASpotWhoseNameHasTopOrBottom) {
