@@ -1556,6 +1556,29 @@ std::string resolve_spot_pronouns(std::string s, const TextWorld& world, bool de
   return s;
 }
 
+/// "... to the left of the bowl along the bottom edge" once the relation is read: a spot on that
+/// side is that spot; another (the middle, a spot of another side) is not understood.
+std::string along_a_side(std::string s) {
+  static const Regex along_side("\\b((?:on|in|at) the (" + kSpotAlternatives +
+                                "))( of the [a-z ]+?)? along the (top|bottom|left|right) "
+                                "(?:side|edge)\\b(?! of\\b)");
+  if (contains_any(s, {"along the "})) {
+    std::string out;
+    std::size_t from = 0;
+    for (RegexIterator it(s.begin(), s.end(), along_side), e; it != e; ++it) {
+      const auto& m = *it;
+      const std::string spot = m[2].str();
+      const std::string side = m[4].str();
+      const bool on_it = spot.find(side + " ") != std::string::npos;
+      out += s.substr(from, static_cast<std::size_t>(m.position(0)) - from) +
+             (on_it ? m[1].str() + m[3].str() : ungrounded(m.str()));
+      from = static_cast<std::size_t>(m.position(0) + m.length(0));
+    }
+    s = out + s.substr(from);
+  }
+  return s;
+}
+
 /// Fronted places: "into the green bowl put the blue block" -> "put the blue block in the green
 /// bowl", "..., and on the left side stack A on B" -> "..., and stack A on B on the left side".
 /// The place goes after the objects of the first verb only: "in the middle, put A and stack B on
@@ -1941,7 +1964,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   s = resolve_shared_places(s, world);
   s = resolve_objects_by_area(s, world, names);
   s = resolve_stacks(s, world, names);
-  s = unfronted_places(s, names);
+  s = unfronted_places(along_a_side(std::move(s)), names);
   // "fill the bowl with A and B" -> "put A and B in the bowl".
   static const Regex fill(
       R"(\bfill (the (?:(?:red|blue|yellow|green) )?bowl|it) (?:up )?with ([^.;]+?)(?=$|[.;]|, then |, and (?:put|stack|place|move|set)\b))");
@@ -2103,10 +2126,11 @@ std::string resolve_places(std::string s, const TextWorld& world) {
         Regex(R"(\b(red|blue|yellow|green)(?: one)? middle\b(?! of\b))"), "$1"};
     s = rewritten(rewritten(rewritten(s, bottom_level), top_level), middle_level);
   }
-  // "put B under A": A goes on B; "B below A": the spot below A's.
+  // "put B under A", "B directly beneath A" (also without the article): A goes on B; "B below
+  // A": the spot below A's.
   static const Rewrite under_object{
       Regex(
-          R"(\bthe ((?:red|blue|yellow|green) (?:block|bowl)) (?:under|beneath|underneath) the ((?:red|blue|yellow|green) block)\b)"),
+          R"(\b(?:the )?((?:red|blue|yellow|green) (?:block|bowl)) (?:(?:directly|right|just|immediately) )?(?:under|beneath|underneath) the ((?:red|blue|yellow|green) block)\b)"),
       "the $2 on the $1",
       {"under", "beneath"}};
   s = rewritten(s, under_object);
@@ -2165,27 +2189,52 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   s = rewritten(s, beside_object);
   // "to the right of it", "to the left of the middle": the spot beside that place.
   static const Regex beside_place(
-      "\\b(?:to|on|at) the (left|right) (?:hand side )?of (?:it|them|that|(the (?:" +
+      "\\b(?:(?:directly|just|immediately|right) )?(?:to|on|at) the (left|right) (?:hand side )?of "
+      "(?:it|them|that|(the (?:" +
       kSpotAlternatives + ")))\\b");
-  for (int guard = 0;
-       guard < 4 && search(s, m, beside_place, {"left of", "right of", "hand side of"}); ++guard) {
+  // Each phrase once, from where the one before ended ("on the spot to the left of it" holds "to
+  // the left of it" again: searched from the start, the first was rewritten four times and a
+  // second, "and B to the right of it", never).
+  std::size_t beside_from = 0;
+  std::string beside_it_side;
+  for (int guard = 0; guard < 4; ++guard) {
+    const std::string beside_rest = s.substr(beside_from);
+    if (!search(beside_rest, m, beside_place, {"left of", "right of", "hand side of"})) break;
+    const std::string beside_before = s.substr(0, beside_from) + m.prefix().str();
     // "two spots to the left of X" is not the spot beside X: left as it is (not understood).
     static const Regex counted(R"((?:two|three|2|3) (?:spots|places|positions|squares|steps) $)");
-    if (std::regex_search(m.prefix().str(), counted)) break;
+    if (std::regex_search(beside_before, counted)) break;
     // "A to the right of the bowl and B to the left of it": "it" may be the bowl or A; with no
     // spot named since the place beside an object, left as it is (not understood).
     if (!m[2].matched) {
       static const Regex beside_an_object(
           "\\bon the spot to the (?:left|right) of the (?:" + kObjectAlternatives + ")\\b");
       static const Regex spot_named("\\b(?:" + kSpotAlternatives + ")\\b");
-      const std::string before = m.prefix().str();
+      const std::string& before = beside_before;
       std::size_t after = std::string::npos;
       for (RegexIterator it(before.begin(), before.end(), beside_an_object), e; it != e; ++it)
         after = static_cast<std::size_t>(it->position(0) + it->length(0));
       if (after != std::string::npos && !std::regex_search(before.substr(after), spot_named)) break;
     }
-    s = m.prefix().str() + "on the spot to the " + m[1].str() + " of " +
-        (m[2].matched ? m[2].str() : "it") + m.suffix().str();
+    // "A to the left of it and B to the right of it": both beside the same place, and "it" is
+    // the latest place named, A's: B two spots over from A's, the other way (the same way
+    // again, or more than one step, is not understood).
+    static const Regex next_item(
+        R"(^(?:,|,? and)(?: then)? (?:(?:put|place|set|move|stand) )?(?:the )?(?:red|blue|yellow|green)(?: block| one)?(?: (?:directly|just|immediately|right|exactly))? $)");
+    std::string with =
+        "on the spot to the " + m[1].str() + " of " + (m[2].matched ? m[2].str() : "it");
+    if (!m[2].matched && !beside_it_side.empty() && beside_from <= beside_before.size() &&
+        std::regex_search(beside_before.substr(beside_from), next_item)) {
+      with = beside_it_side == m[1].str()
+                 ? ungrounded(m.str())
+                 : "on the spot to the " + m[1].str() + " of the spot to the " + m[1].str() +
+                       " of it";
+      beside_it_side.clear();
+    } else {
+      beside_it_side = m[2].matched ? "" : m[1].str();
+    }
+    s = beside_before + with + m.suffix().str();
+    beside_from = beside_before.size() + with.size();
   }
   s = resolve_between(s, world);
   // "do not move the red block", "leave the blue block alone": nothing to do for it.
@@ -2227,8 +2276,9 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "the spot where the $1 is",
       {"'s "}};
   s = rewritten(s, possessive_spot);
+  // The article may be missing (a non-native writer): "where blue block is now".
   static const Regex where_now(
-      R"(\b(?:(?:to |on |at |in )?the (?:one|corner|side|spot|place|position|square) )?(?:where|in which|on which|at which) the ((?:red|blue|yellow|green) (?:block|bowl)|bowl) (?:is|sits|stands|lies|used to be|used to stand|stood|was standing|was sitting|originally was|originally stood|was|currently is|currently sits|currently stands|is now|is right now|is at the moment|is standing|is sitting|started out|started off|started|starts|began|first stood|first was)(?: now| currently| right now| at the moment| at present| before| originally| at first| at the start| out| off)?\b)");
+      R"(\b(?:(?:to |on |at |in )?the (?:one|corner|side|spot|place|position|square) )?(?:where|in which|on which|at which) (?:the |(?=(?:red|blue|yellow|green) (?:block|bowl)\b))((?:red|blue|yellow|green) (?:block|bowl)|bowl) (?:is|sits|stands|lies|used to be|used to stand|stood|was standing|was sitting|originally was|originally stood|was|currently is|currently sits|currently stands|is now|is right now|is at the moment|is standing|is sitting|started out|started off|started|starts|began|first stood|first was)(?: now| currently| right now| at the moment| at present| before| originally| at first| at the start| out| off)?\b)");
   while (search(s, m, where_now, {"where", "which"})) {
     // "where the bowl used to be": the world's one bowl.
     std::string named = m[1];
@@ -2253,7 +2303,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   s = resolve_related_objects(s, world, false);
   // A fronted place the relative places above have just named ("in the corner across from X,
   // place A on B").
-  s = unfronted_places(s, names);
+  s = unfronted_places(along_a_side(std::move(s)), names);
   static const Regex swap(
       R"(\b(?:swap|exchange|switch|trade|interchange)(?: the (?:positions|places|spots|locations) of)? the ((?:red|blue|yellow|green) (?:block|bowl)) (?:and|with) the ((?:red|blue|yellow|green) (?:block|bowl))(?:'s)?(?: (?:positions|places|spots|locations))?\b)");
   while (search(s, m, swap, {"swap", "exchange", "switch", "trade", "interchange"})) {
@@ -2635,6 +2685,13 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       {"clockwise"}};
   s = rewritten(s, around_from);
   s = rewritten(s, from(names), "", {"from", "out of", "off "});
+  // "yellow over green one in middle": the objects and the spot with their articles, read below.
+  static const Regex bare_over_then_spot(
+      "\\b(?:the )?(red|blue|yellow|green)(?: block)? ((?:right |directly |just |immediately "
+      "|straight )?over) (?:the )?(red|blue|yellow|green)(?: block)?,? (on|in|at|onto) (?:the )?(" +
+      kSpotAlternatives + ")\\b");
+  if (contains_any(s, {" over "}))
+    s = std::regex_replace(s, bare_over_then_spot, "the $1 block $2 the $3 block $4 the $5");
   // "the red block directly above it on the top side", after the text put "it" on a spot: a
   // relation upwards or downwards with a spot after it is said in the plane of the table seen
   // from above; the spot is the place when it lies in that direction from the landmark's spot,
@@ -2694,6 +2751,7 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "\\b((?:on|in|at) the (" + kSpotAlternatives +
       ")),? (?:(?:on|in|at) )?the \\2((?: of the (?:{areas}))?)\\b");
   s = rewritten(s, said_again(names), "$1$3", {", on the ", ", in the ", ", at the ", ", the "});
+  s = along_a_side(std::move(s));
   return summaries_before_their_placements(s, world);
 }
 
