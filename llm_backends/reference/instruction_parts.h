@@ -66,6 +66,21 @@ inline std::string rewritten(const std::string& text, const Rewrite& rewrite) {
   return rewritten(text, rewrite.pattern, rewrite.with, rewrite.needles);
 }
 
+/// The text with every match of the pattern replaced by what `with` makes of the match (one
+/// pass, left to right: a replacement is never searched again).
+template <typename F>
+std::string replaced_each(const std::string& s, const Regex& pattern, F&& with) {
+  std::string out;
+  auto at = s.cbegin();
+  for (RegexIterator it(s.begin(), s.end(), pattern), e; it != e; ++it) {
+    out.append(at, (*it)[0].first);
+    out += with(*it);
+    at = (*it)[0].second;
+  }
+  out.append(at, s.cend());
+  return out;
+}
+
 /// True when the pattern matches somewhere in the text.
 inline bool has(const std::string& text, const Regex& pattern) {
   return std::regex_search(text, pattern);

@@ -36,20 +36,6 @@ const std::string kParticiples =
     "moved|placed|put|set|taken|brought|carried|stacked|swapped|exchanged|switched|delivered|"
     "transported|shifted|relocated|positioned|piled|transferred|dropped|sent|returned";
 
-/// The text with every match of the pattern replaced by what `with` makes of the match.
-template <typename F>
-std::string replaced_each(const std::string& s, const Regex& pattern, F&& with) {
-  std::string out;
-  auto at = s.cbegin();
-  for (RegexIterator it(s.begin(), s.end(), pattern), e; it != e; ++it) {
-    out.append(at, (*it)[0].first);
-    out += with(*it);
-    at = (*it)[0].second;
-  }
-  out.append(at, s.cend());
-  return out;
-}
-
 }  // namespace
 
 std::string without_writers_wrappers(std::string s) {

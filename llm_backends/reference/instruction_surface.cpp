@@ -17,20 +17,6 @@
 namespace lipbench::llm::reference::reading {
 namespace {
 
-/// The text with every match of the pattern replaced by what `with` makes of the match.
-template <typename F>
-std::string each_replaced(const std::string& s, const Regex& pattern, F&& with) {
-  std::string out;
-  auto at = s.cbegin();
-  for (RegexIterator it(s.begin(), s.end(), pattern), e; it != e; ++it) {
-    out.append(at, (*it)[0].first);
-    out += with(*it);
-    at = (*it)[0].second;
-  }
-  out.append(at, s.cend());
-  return out;
-}
-
 /// The words of a piece of text (letters, inner apostrophes), punctuation left out.
 std::vector<std::string> words_of(const std::string& piece) {
   static const Regex word(R"([a-z]+(?:'[a-z]+)?)");
@@ -143,7 +129,7 @@ std::string without_surface_marks(std::string s) {
   // Phrases in parentheses that only thank or greet: "(thanks in advance)".
   static const Regex parenthesised(R"(\(([^()]*)\))");
   if (contains_any(s, {"("}))
-    s = each_replaced(s, parenthesised, [](const std::smatch& m) {
+    s = replaced_each(s, parenthesised, [](const std::smatch& m) {
       return only_social(m[1].str()) ? std::string() : m.str();
     });
   // List markers of a letter or a roman numeral with a full stop at the start of the text or of
@@ -213,7 +199,7 @@ std::string with_surface_grammar(std::string s) {
     return a == b || a == "one" || b == "one";
   };
   if (contains_any(s, {"not the "}))
-    s = each_replaced(s, aside, [&](const std::smatch& m) {
+    s = replaced_each(s, aside, [&](const std::smatch& m) {
       if (m[2].str() == m[4].str() || !same_kind(m[3].str(), m[5].str())) return m.str();
       return m[1].str();
     });
@@ -226,7 +212,7 @@ std::string with_surface_grammar(std::string s) {
   static const Regex plural(
       R"(\b(?:all|every|each|both|blocks|bowls|ones|them|they|others|rest|except|but|apart|other|any)\b)");
   if (contains_any(s, {"not the "}))
-    s = each_replaced(s, trailing, [&](const std::smatch& m) {
+    s = replaced_each(s, trailing, [&](const std::smatch& m) {
       const std::string before = m.prefix().str();
       const auto clause_at = before.find_last_of(".;");
       const std::string clause =
@@ -261,7 +247,7 @@ std::string with_surface_grammar(std::string s) {
       R"((^|[.;,] *)((?:the )?)" + colour +
       R"( (?:block|bowl|one)) *:(?! *(?:on|onto|in|into|at|to|goes|go|should|must|is|it|put|place|move|stack|sits|stays|any|not|no|either|every|each|one|a|an)\b) *(?:the )?(?=[^.;:]*\b(?:corners?|sides?|middle|centre|center|edges?)\b))");
   if (contains_any(s, {":"}))
-    s = each_replaced(s, pair,
+    s = replaced_each(s, pair,
                       [](const std::smatch& m) { return m[1].str() + m[2].str() + " on the "; });
   // A pair whose place is said with its preposition: "red block: on top of the blue block" (the
   // colon dropped).
@@ -269,7 +255,7 @@ std::string with_surface_grammar(std::string s) {
       R"((^|[.;,] *)((?:the )?)" + colour +
       R"( (?:block|bowl|one)) *: *(?=(?:on|onto|in|into|at|under|below|beneath|above|over|next to|beside|between)\b))");
   if (contains_any(s, {":"}))
-    s = each_replaced(s, pair_with_preposition,
+    s = replaced_each(s, pair_with_preposition,
                       [](const std::smatch& m) { return m[1].str() + m[2].str() + " "; });
   // The same pairs said place first: "middle: red block; left side: blue block", "on the top
   // side: the green block", "bottom side - yellow block": the object on that place (only a place
@@ -278,7 +264,7 @@ std::string with_surface_grammar(std::string s) {
       R"((^|[.;,] *)(?:(?:on|in|at) )?(?:the )?((?:[a-z-]+ ){0,2}(?:corner|side|middle|centre|center|edge)) *(?::|-+|< *-+) *(?:the )?)" +
       colour + R"( (block|bowl|one)(?= *(?:[.;,]|$)))");
   if (contains_any(s, {":", "-"}))
-    s = each_replaced(s, place_first, [](const std::smatch& m) {
+    s = replaced_each(s, place_first, [](const std::smatch& m) {
       return m[1].str() + "the " + m[3].str() + " " + m[4].str() + " on the " + m[2].str();
     });
   // A fronted place with a colon before its clause: "In the middle: stack the blue block on the
@@ -289,7 +275,7 @@ std::string with_surface_grammar(std::string s) {
   static const Regex fronted_with_colon(
       R"((^|[.;] *)(?!(?:(?:a|the|one|my|our) )?(?:(?:[a-z-]+ ){0,2})?(?:tower|stack|pile|heap|column)s? (?:at|on|in|onto)\b)(?:(on|in|at|onto) )?(?:the )?((?:[a-z-]+ ){0,2}(?:corner|side|middle|centre|center)(?: of the [a-z]+(?: [a-z]+)?)?) *: *(?=[a-z]))");
   if (contains_any(s, {":"}))
-    s = each_replaced(s, fronted_with_colon, [](const std::smatch& m) {
+    s = replaced_each(s, fronted_with_colon, [](const std::smatch& m) {
       return m[1].str() + (m[2].matched ? m[2].str() : std::string("on")) + " the " + m[3].str() +
              ", ";
     });
@@ -300,7 +286,7 @@ std::string with_surface_grammar(std::string s) {
       R"(\b(put|place|set|move|stack|position|bring|take|pile) ((?:on|onto|in|into|at|to|on top of) (?:the )?(?:(?:red|blue|yellow|green) (?:block|bowl|one)|(?:[a-z-]+ ){0,2}(?:corner|side|middle|centre|center)(?: of (?:the )?[a-z]+(?: (?!the\b|a\b)[a-z]+)?)?)) ((?:the |a )?))" +
       colour + R"( (block|bowl|one)(?= *(?:$|[.;,]| and\b| then\b)))");
   if (contains_any(s, {" on ", " onto ", " in ", " into ", " at ", " to "}))
-    s = each_replaced(s, inverted_order, [](const std::smatch& m) {
+    s = replaced_each(s, inverted_order, [](const std::smatch& m) {
       return m[1].str() + " the " + m[4].str() + " " + m[5].str() + " " + m[2].str();
     });
   // The same order with a second place after the object ("put on the middle the red block on
@@ -310,7 +296,7 @@ std::string with_surface_grammar(std::string s) {
       R"(\b(?:put|place|set|move|stack|position) (?:on|onto|in|into|at|to) (?:the )?(?:[a-z-]+ ){0,2}(?:corner|side|middle|centre|center)(?: of the [a-z]+(?: (?!the\b|a\b)[a-z]+)?)? (?:the |a )?)" +
       colour + R"( (?:block|bowl|one) (?:on|onto|in|into|at|to)\b[^.;]*)");
   if (contains_any(s, {" on ", " onto ", " in ", " into ", " at ", " to "}))
-    s = each_replaced(s, inverted_with_place,
+    s = replaced_each(s, inverted_with_place,
                       [](const std::smatch& m) { return ungrounded(m.str()); });
   // An arrow after a clause with its place and before the next order: "red block to middle ->
   // blue block on top" ("then"; an arrow before a place, "red block -> middle", is "to", read
@@ -319,7 +305,7 @@ std::string with_surface_grammar(std::string s) {
       R"( *(?:-+ *>|= *>) *(?=(?:then\b|the |(?:red|blue|yellow|green)\b|put\b|place\b|move\b|stack\b|set\b|take\b|bring\b)))");
   static const Regex place_said(R"(\b(?:to|on|onto|in|into|at)\b)");
   if (contains_any(s, {">"}))
-    s = each_replaced(s, arrow_then, [&](const std::smatch& m) {
+    s = replaced_each(s, arrow_then, [&](const std::smatch& m) {
       const std::string before = m.prefix().str();
       const auto at = before.find_last_of(".;:,>");
       const std::string clause = at == std::string::npos ? before : before.substr(at + 1);
@@ -342,7 +328,7 @@ std::string with_surface_grammar(std::string s) {
   // top, then the blue one on top" reads every level on the first block (silently wrong; the
   // stack's grammar, another part's), so a bare colour after it stays not understood.
   if (contains_any(s, {"on top"}))
-    s = each_replaced(s, bare_on_top, [&](const std::smatch& m) {
+    s = replaced_each(s, bare_on_top, [&](const std::smatch& m) {
       std::string before = m.prefix().str();
       // The boundary the match begins with is part of the clause's start.
       const std::string lead = m[1].str();
@@ -387,13 +373,13 @@ std::string with_surface_grammar(std::string s) {
   static const Regex negated_move_one(
       R"(\b(the (?:red|blue|yellow|green) (?:block|bowl|one))(?: itself)? )" + must_not);
   if (contains_any(s, {"not", "n't", "never"}))
-    s = each_replaced(s, negated_move_one,
+    s = replaced_each(s, negated_move_one,
                       [](const std::smatch& m) { return m[1].str() + " stays where it is"; });
   static const Regex negated_move_list(
       R"(\b((?:the (?:red|blue|yellow|green) (?:block|bowl|one)(?:,| and|, and) )+the (?:red|blue|yellow|green) (?:block|bowl|one)|the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) (?:blocks|bowls|ones))(?: themselves)? )" +
       must_not);
   if (contains_any(s, {"not", "n't", "never"}))
-    s = each_replaced(s, negated_move_list,
+    s = replaced_each(s, negated_move_list,
                       [](const std::smatch& m) { return m[1].str() + " stay where they are"; });
   // The others said so: "the other blocks should not move", "the rest must not be moved", "no
   // other block should move", "nothing else should move", "don't move anything else": nothing to
@@ -444,7 +430,7 @@ std::string with_surface_grammar(std::string s) {
       R"(\b(?:blocks|bowls|ones|them|both|all|every|each|and (?:the )?(?:red|blue|yellow|green))\b)");
   if (contains_any(
           s, {"put ", "place ", "set ", "drop ", "lay ", "leave ", "position ", "stand ", "rest "}))
-    s = each_replaced(s, dropped, [&](const std::smatch& m) {
+    s = replaced_each(s, dropped, [&](const std::smatch& m) {
       const std::string rest = m.suffix().str();
       std::string clause = rest.substr(0, rest.find_first_of(".;,"));
       for (const char* joiner : {" and ", " then "}) clause = clause.substr(0, clause.find(joiner));
