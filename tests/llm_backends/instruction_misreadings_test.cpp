@@ -9,76 +9,26 @@
 #include <string>
 
 #include "llm_backends/reference/instruction.h"
+#include "tests/llm_backends/instruction_worlds.h"
 
 namespace lipbench::llm::reference {
 namespace {
 
-const std::string kTable =
-    "- living room table (in the living room). Spots: top left corner, top right corner, bottom "
-    "left corner, bottom right corner, middle, top side, bottom side, left side, right side, "
-    "handover (handover).\n";
+using test_worlds::kKitchenAndRobots;
+using test_worlds::kTable;
+using test_worlds::two_rooms;
 
-const std::string kKitchenAndRobots =
-    "- kitchen counter (in the kitchen). Spots: top left corner, top right corner, bottom left "
-    "corner, bottom right corner, middle, top side, bottom side, left side, right side, handover "
-    "(handover).\nRobots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) "
-    "m, reach 1.10 m. It can grasp objects of any colour.\n- robot3: robot arm at the kitchen "
-    "counter, base at (6.00, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
-    "Objects:\n";
-
+/// An object line on the living room table.
 std::string object(const std::string& name, const std::string& spot) {
-  return "- " + name + ": on living room table, " + spot +
-         ". Reachable by robot1, robot2; graspable by robot1, robot2.\n";
+  return test_worlds::on_table(name, spot);
 }
 
-/// Environment A (two arms) with the four blocks on the sides.
-TextWorld world() {
-  const std::string text =
-      "Environment A.\nAreas:\n" + kTable +
-      "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
-      "1.10 m. It can grasp objects of any colour.\n- robot2: robot arm at the living room "
-      "table, base at (0.35, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
-      "Objects:\n" +
-      object("red block", "left side") + object("blue block", "right side") +
-      object("yellow block", "top side") + object("green block", "bottom side");
-  auto parsed = parse_world_text(text);
-  EXPECT_TRUE(parsed) << (parsed ? "" : parsed.error().message);
-  return *parsed;
-}
-
-/// Environment C: the living room table (red and yellow blocks) and the kitchen counter (blue and
-/// green blocks).
-TextWorld two_rooms() {
-  auto on_counter = [](const std::string& name, const std::string& spot) {
-    return "- " + name + ": on kitchen counter, " + spot +
-           ". Reachable by robot3; graspable by robot3.\n";
-  };
-  const std::string text = "Environment C.\nAreas:\n" + kTable + kKitchenAndRobots +
-                           object("red block", "left side") + object("yellow block", "top side") +
-                           on_counter("blue block", "middle") +
-                           on_counter("green block", "bottom side");
-  auto parsed = parse_world_text(text);
-  EXPECT_TRUE(parsed) << (parsed ? "" : parsed.error().message);
-  return *parsed;
-}
+/// Environment A with the four blocks on the sides.
+TextWorld world() { return test_worlds::table_world(); }
 
 /// The placements of a reading as "object -> [area, ]target" lines, in order, and its choices.
 std::string reading(const std::string& instruction, const TextWorld& w = world()) {
-  Lexicon lexicon;
-  auto goal = parse_instruction(instruction, w, lexicon);
-  if (!goal) return "error: " + goal.error().message;
-  std::string out;
-  for (const auto& p : goal->placements)
-    out += p.object + " -> " + (p.target.area.empty() ? "" : p.target.area + ", ") + p.target.name +
-           "\n";
-  for (const auto& c : goal->choices) {
-    out += "distinct:";
-    for (const auto& o : c.objects) out += " " + o;
-    out += " among";
-    for (const auto& s : c.spots) out += " " + s;
-    out += c.area.empty() ? "\n" : " of " + c.area + "\n";
-  }
-  return out;
+  return test_worlds::reading_text(instruction, w);
 }
 
 std::string reading_in_areas(const std::string& instruction) {

@@ -9,65 +9,19 @@
 #include <string>
 
 #include "llm_backends/reference/instruction.h"
+#include "tests/llm_backends/instruction_worlds.h"
 
 namespace lipbench::llm::reference {
 namespace {
 
-const std::string kSpots =
-    "Spots: top left corner, top right corner, bottom left corner, bottom right corner, middle, "
-    "top side, bottom side, left side, right side, handover (handover).\n";
+using test_worlds::on_table;
+using test_worlds::table_world;
+using test_worlds::two_rooms;
 
-std::string on_table(const std::string& name, const std::string& spot) {
-  return "- " + name + ": on living room table, " + spot +
-         ". Reachable by robot1, robot2; graspable by robot1, robot2.\n";
-}
-
-/// Environment A (two arms at the living room table): red on the left side, blue on the right
-/// side, yellow on the top side, green on the bottom side.
-TextWorld table_world() {
-  const std::string text =
-      "Environment A.\nAreas:\n- living room table (in the living room). " + kSpots +
-      "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
-      "1.10 m. It can grasp objects of any colour.\n- robot2: robot arm at the living room "
-      "table, base at (0.35, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
-      "Objects:\n" +
-      on_table("red block", "left side") + on_table("blue block", "right side") +
-      on_table("yellow block", "top side") + on_table("green block", "bottom side");
-  auto parsed = parse_world_text(text);
-  EXPECT_TRUE(parsed) << (parsed ? "" : parsed.error().message);
-  return *parsed;
-}
-
-/// Environment C: red and yellow on the living room table, blue and green on the kitchen counter.
-TextWorld two_rooms() {
-  const auto on_counter = [](const std::string& name, const std::string& spot) {
-    return "- " + name + ": on kitchen counter, " + spot +
-           ". Reachable by robot3; graspable by robot3.\n";
-  };
-  const std::string text =
-      "Environment C.\nAreas:\n- living room table (in the living room). " + kSpots +
-      "- kitchen counter (in the kitchen). " + kSpots +
-      "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
-      "1.10 m. It can grasp objects of any colour.\n- robot3: robot arm at the kitchen counter, "
-      "base at (6.00, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\nObjects:\n" +
-      on_table("red block", "left side") + on_table("yellow block", "top side") +
-      on_counter("blue block", "middle") + on_counter("green block", "bottom side");
-  auto parsed = parse_world_text(text);
-  EXPECT_TRUE(parsed) << (parsed ? "" : parsed.error().message);
-  return *parsed;
-}
-
-/// The placements of a reading as "object -> area, target" lines (the area where the reading
-/// names one), in order.
+/// A reading as "object -> area, target" lines (the area where the reading names one), in order,
+/// then its choices.
 std::string reading(const std::string& instruction, const TextWorld& w = table_world()) {
-  Lexicon lexicon;
-  auto goal = parse_instruction(instruction, w, lexicon);
-  if (!goal) return "error: " + goal.error().message;
-  std::string out;
-  for (const auto& p : goal->placements)
-    out += p.object + " -> " + (p.target.area.empty() ? "" : p.target.area + ", ") + p.target.name +
-           "\n";
-  return out;
+  return test_worlds::reading_text(instruction, w);
 }
 
 bool not_understood(const std::string& r) { return r.rfind("error:", 0) == 0; }
