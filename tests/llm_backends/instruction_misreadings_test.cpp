@@ -16,26 +16,16 @@ namespace {
 
 using test_worlds::kKitchenAndRobots;
 using test_worlds::kTable;
+using test_worlds::on_table;
+using test_worlds::reading;
+using test_worlds::table_world;
 using test_worlds::two_rooms;
-
-/// An object line on the living room table.
-std::string object(const std::string& name, const std::string& spot) {
-  return test_worlds::on_table(name, spot);
-}
-
-/// Environment A with the four blocks on the sides.
-TextWorld world() { return test_worlds::table_world(); }
-
-/// The placements of a reading as "object -> [area, ]target" lines, in order, and its choices.
-std::string reading(const std::string& instruction, const TextWorld& w = world()) {
-  return test_worlds::reading_text(instruction, w);
-}
 
 std::string reading_in_areas(const std::string& instruction) {
   return reading(instruction, two_rooms());
 }
 
-bool refused(const std::string& instruction, const TextWorld& w = world()) {
+bool refused(const std::string& instruction, const TextWorld& w = table_world()) {
   return reading(instruction, w).starts_with("error:");
 }
 
@@ -288,7 +278,7 @@ TEST(InstructionMisreadings, TheBlockOnTheHandoverOfAnArea) {
   auto w = parse_world_text(
       "Environment C.\nAreas:\n" + kTable + kKitchenAndRobots +
       "- green block: on living room table, handover. Reachable by robot1; graspable by robot1.\n" +
-      object("yellow block", "top side") +
+      on_table("yellow block", "top side") +
       "- blue block: on kitchen counter, middle. Reachable by robot3; graspable by robot3.\n");
   ASSERT_TRUE(w) << w.error().message;
   EXPECT_EQ(reading("Take the block waiting on the handover of the living room table to the left "
@@ -420,7 +410,7 @@ TEST(InstructionMisreadings, TheTowerAfterItsTopWasTakenAway) {
       "1.10 m. It can grasp objects of any colour.\n- robot2: robot arm at the living room "
       "table, base at (0.35, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
       "Objects:\n" +
-      object("red block", "left side") + object("green block", "bottom right corner") +
+      on_table("red block", "left side") + on_table("green block", "bottom right corner") +
       "- blue block: on green block. Reachable by robot1, robot2; graspable by robot1, robot2.\n"
       "- yellow block: on blue block. Reachable by robot1, robot2; graspable by robot1, robot2.\n";
   auto tower = parse_world_text(text);

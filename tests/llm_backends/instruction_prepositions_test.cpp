@@ -15,28 +15,15 @@
 namespace lipbench::llm::reference {
 namespace {
 
-using test_worlds::kKitchenAndRobots;
-using test_worlds::kTable;
+using test_worlds::reading;
+using test_worlds::table_world;
 using test_worlds::two_rooms;
-
-/// An object line on the living room table.
-std::string object(const std::string& name, const std::string& spot) {
-  return test_worlds::on_table(name, spot);
-}
-
-/// Environment A with the four blocks on the sides.
-TextWorld world() { return test_worlds::table_world(); }
-
-/// The placements of a reading as "object -> [area, ]target" lines, in order, and its choices.
-std::string reading(const std::string& instruction, const TextWorld& w = world()) {
-  return test_worlds::reading_text(instruction, w);
-}
 
 std::string reading_in_areas(const std::string& instruction) {
   return reading(instruction, two_rooms());
 }
 
-bool refused(const std::string& instruction, const TextWorld& w = world()) {
+bool refused(const std::string& instruction, const TextWorld& w = table_world()) {
   return reading(instruction, w).starts_with("error:");
 }
 

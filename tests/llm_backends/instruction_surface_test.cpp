@@ -14,15 +14,8 @@
 namespace lipbench::llm::reference {
 namespace {
 
-using test_worlds::on_table;
-using test_worlds::table_world;
+using test_worlds::reading;
 using test_worlds::two_rooms;
-
-/// A reading as "object -> area, target" lines (the area where the reading names one), in order,
-/// then its choices.
-std::string reading(const std::string& instruction, const TextWorld& w = table_world()) {
-  return test_worlds::reading_text(instruction, w);
-}
 
 bool not_understood(const std::string& r) { return r.rfind("error:", 0) == 0; }
 

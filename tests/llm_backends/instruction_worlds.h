@@ -70,7 +70,7 @@ inline TextWorld two_rooms() {
 
 /// A reading as "object -> [area, ]target" lines in order, then its choices as "distinct: A B
 /// among S T [of AREA]" lines; "error: MESSAGE" when the instruction is not read.
-inline std::string reading_text(const std::string& instruction, const TextWorld& world) {
+inline std::string reading(const std::string& instruction, const TextWorld& world = table_world()) {
   Lexicon lexicon;
   auto goal = parse_instruction(instruction, world, lexicon);
   if (!goal) return "error: " + goal.error().message;
