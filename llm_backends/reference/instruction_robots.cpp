@@ -12,6 +12,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "llm_backends/reference/instruction_names.h"
@@ -271,6 +272,19 @@ std::string resolve_robots_by_room(std::string s, const TextWorld& world, const 
   return s;
 }
 
+/// True when every arm of the world stands at one area: there a robot's area as a whole place
+/// ("where robot2 is", "in robot2's area") is where every block already is, and the writer means
+/// a spot by the robot, which the phrase does not name.
+bool one_work_area(const TextWorld& world) {
+  std::string area;
+  for (const auto& r : world.robots) {
+    if (!r.arm) continue;
+    if (!area.empty() && r.area != area) return false;
+    area = r.area;
+  }
+  return true;
+}
+
 /// The area a robot works at where it is an arm at a grid area; empty otherwise.
 std::string area_of_arm(const TextWorld& world, const std::string& name) {
   const TextRobot* robot = world.robot(name);
@@ -334,7 +348,9 @@ std::string resolve_areas_by_robot(std::string s, const TextWorld& world, const 
   std::smatch m;
   for (int guard = 0; guard < 4 && std::regex_search(s, m, where_works(names)); ++guard) {
     const std::string area = area_of_arm(world, m[1].str());
-    const bool fits = !area.empty() && (!m[3].matched || names_work_area(world, m[3].str(), area));
+    const bool fits = !area.empty() &&
+                      (!m[3].matched || names_work_area(world, m[3].str(), area)) &&
+                      (m[2].matched || !one_work_area(world));
     const std::string with = !fits          ? ungrounded(m.str())
                              : m[2].matched ? "on " + spot_of_area(m[2].str(), area)
                                             : "on the " + area;
@@ -375,7 +391,11 @@ std::string resolve_areas_by_robot(std::string s, const TextWorld& world, const 
     const std::string robot = p[1].matched ? p[1].str() : p[2].str();
     const std::string area = area_of_arm(world, robot);
     out += s.substr(from, at - from);
-    out += !area.empty() && (word.empty() || names_work_area(world, word, area))
+    // The area as a whole place, not the area of a spot said before it ("the middle of robot1's
+    // table"), in a world with one work area: not understood (one_work_area).
+    const bool whole_place = !std::string_view(s).substr(0, at).ends_with("of ");
+    out += !area.empty() && (word.empty() || names_work_area(world, word, area)) &&
+                   !(whole_place && one_work_area(world))
                ? "the " + area
                : ungrounded(s.substr(at, end - at));
     from = end;

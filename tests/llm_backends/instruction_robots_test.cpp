@@ -275,5 +275,19 @@ TEST(InstructionRobots, ARobotAddressedIsReadAsTheOrderItIsGiven) {
             in_a("Put the red block on the middle."));
 }
 
+TEST(InstructionRobots, ARobotsAreaAsAWholePlaceWhereEveryArmSharesItIsNotUnderstood) {
+  // In Environment A both arms stand at the living room table: "where robot2 is" or "robot2's
+  // area" as a place is where every block already is (was the living room, a goal met by doing
+  // nothing); the spot by the robot is not said.
+  EXPECT_TRUE(in_a("Put the red block where robot2 is.").starts_with("error:"));
+  EXPECT_TRUE(in_a("Move the green block over to where robot1 stands.").starts_with("error:"));
+  EXPECT_TRUE(in_a("Place the blue block in robot2's area.").starts_with("error:"));
+  // A spot of that area is still read, and in Environment C the area of one robot of two is.
+  EXPECT_EQ(in_a("Put the red block on the top left corner of robot1's table."),
+            in_a("Put the red block on the top left corner of the living room table."));
+  EXPECT_EQ(in_c("Stack the red block on the blue block where robot3 works."),
+            in_c("Stack the red block on the blue block on the kitchen counter."));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
