@@ -113,16 +113,23 @@ std::string without_surface_marks(std::string s) {
   static const Rewrite please{Regex(R"(\b(?:pls|plz|plse|plox|pleas)\b)"), "please", {"pl"}};
   s = rewritten(s, please);
   // "the top left hand corner", "the left-hand top corner", "the right hand side": the corner or
-  // side of that hand (before the place words, which order "left top" as "top left").
-  static const Rewrite hand{
-      Regex(
-          R"(\b(left|right)[ -]hand(?:ed)?\b(?= (?:(?:top|bottom|upper|lower|near|far) )?(?:side|corner|edge|end|border)s?\b))"),
-      "$1",
-      {"hand"}};
+  // side of that hand (before the place words, which order "left top" as "top left"). Not a
+  // side of an object, which "hand" keeps apart from the area's side: "the blue block's left hand
+  // side", "the left hand side of the blue block" (else read as on the block, or the area's
+  // side, silently).
+  static const Regex hand(
+      R"(\b(left|right)[ -]hand(?:ed)?\b(?= (?:(?:top|bottom|upper|lower|near|far) )?(?:side|corner|edge|end|border)s?\b))");
+  static const Regex side_of(
+      R"(^ (?:(?:top|bottom|upper|lower|near|far) )?(?:side|corner|edge|end|border)s? of\b)");
+  if (contains_any(s, {"hand"}))
+    s = replaced_each(s, hand, [](const std::smatch& m) {
+      const bool of_an_object = m.prefix().str().ends_with("'s ") || has(m.suffix().str(), side_of);
+      return of_an_object ? m.str() : m[1].str();
+    });
   // "the far-left side", "the extreme-right corner": as said without the hyphen.
   static const Rewrite far_hyphen{
       Regex(R"(\b(far|extreme|very)-(left|right)\b)"), "$1 $2", {"far-", "extreme-", "very-"}};
-  s = rewritten(rewritten(s, hand), far_hyphen);
+  s = rewritten(s, far_hyphen);
   // A mark of exclamation or question inside parentheses: "(not the green one!)", "(thanks!)".
   static const Rewrite marks_in_parentheses{Regex(R"([!?.]+ *\))"), ")", {")"}};
   s = rewritten(s, marks_in_parentheses);
@@ -298,6 +305,13 @@ std::string with_surface_grammar(std::string s) {
   if (contains_any(s, {" on ", " onto ", " in ", " into ", " at ", " to "}))
     s = replaced_each(s, inverted_with_place,
                       [](const std::smatch& m) { return ungrounded(m.str()); });
+  // A side or corner of an object said by its possessive: "to the yellow block's right side",
+  // "on the blue block's left hand side" (was the moved block on that block and that block on
+  // the area's side, silently): not understood.
+  static const Regex objects_side(
+      R"(\bthe (?:red|blue|yellow|green) (?:block|bowl|one)'s (?:(?:top|bottom|upper|lower) )?(?:(?:left|right|top|bottom|near|far|front|back)(?:[ -]hand)? )?(?:side|corner|edge|end)\b)");
+  if (contains_any(s, {"'s "}))
+    s = replaced_each(s, objects_side, [](const std::smatch& m) { return ungrounded(m.str()); });
   // An arrow after a clause with its place and before the next order: "red block to middle ->
   // blue block on top" ("then"; an arrow before a place, "red block -> middle", is "to", read
   // by the grammar).

@@ -255,5 +255,18 @@ TEST(InstructionSurface, AStackHeadingWithAColon) {
             "red block -> middle\nblue block -> red block\n");
 }
 
+TEST(InstructionSurface, AHandOfAnObjectsSideIsNotTheAreasSide) {
+  // "hand" is dropped before a side or corner of the area, not before one of an object: there the
+  // reading stays as it was without the rule (was on the block, or the area's side, silently).
+  EXPECT_EQ(reading("Set the yellow block on the bottom right hand corner."),
+            reading("Set the yellow block on the bottom right corner."));
+  EXPECT_EQ(reading("Put the red block on the blue block's left hand side.").substr(0, 6),
+            "error:");
+  EXPECT_EQ(reading("Move the green block to the yellow block's right-hand side.").substr(0, 6),
+            "error:");
+  EXPECT_NE(reading("Put the red block on the right hand side of the blue block."),
+            reading("Put the red block on the right side."));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
