@@ -559,6 +559,12 @@ const std::vector<Rewrite>& place_words() {
                R"((^|[.;:] |, then |, and |, | and )the ((?:living room |kitchen )?(?:table|counter)) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|host|receive|end up with)|holds|has|gets|contains|carries) (the (?:red|blue|yellow|green) (?:block|bowl)) (on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the \2)?\b(?! of\b))"),
            "$1put $3 $4 the $5 of the $2",
            {"hold", "have", "get", "has", "contain", "carr", "host", "receive"}},
+          // "move X over Y to S", "... over Y, a little to the left": over in the plane's sense
+          // with a place after it (was X on Y and Y moved to S, silently): not understood.
+          {Regex(
+               R"(\b(?:put|place|set|stack|move|drop|lay|pile|position|slide|shift|carry|bring|take) (?:(?:the )?(?:red|blue|yellow|green)(?: block| one)?|it) (?:right |directly |just )?over (?:the )?(?:red|blue|yellow|green)(?: block| one)?,? (?:(?:and )?(?:to|into|onto|towards|toward|a little|a bit|slightly)|and (?:then )?(?:on|in|at))\b[^.;]*)"),
+           "\x01$&\x02",
+           {" over "}},
           // "put X over Y": X on top of Y (a block over a block or "it"; not a bowl). With a spot
           // after Y ("over the green block on the middle") the plane's sense may be meant: read
           // with the world (resolve_places).

@@ -158,5 +158,17 @@ TEST(InstructionPrepositions, ThemOnAnAreaThenEachOnItsSide) {
             "side\n");
 }
 
+TEST(InstructionPrepositions, OverABlockWithAPlaceAfterItIsNotUnderstood) {
+  // "over Y" followed by where to go is over in the plane's sense (was X on Y and Y moved there,
+  // silently); "put X over Y" alone stays X on Y.
+  EXPECT_TRUE(reading("Slide the green block over the yellow block to the bottom side.")
+                  .starts_with("error:"));
+  EXPECT_TRUE(
+      reading("Move the red block over the blue block and onto the middle.").starts_with("error:"));
+  EXPECT_TRUE(reading("Carry the yellow one over the green one, a bit to the right.")
+                  .starts_with("error:"));
+  EXPECT_EQ(reading("Put the red block over the blue block."), "red block -> blue block\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
