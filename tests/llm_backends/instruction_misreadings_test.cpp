@@ -18,16 +18,9 @@ using test_worlds::kKitchenAndRobots;
 using test_worlds::kTable;
 using test_worlds::on_table;
 using test_worlds::reading;
-using test_worlds::table_world;
+using test_worlds::reading_in_areas;
+using test_worlds::refused;
 using test_worlds::two_rooms;
-
-std::string reading_in_areas(const std::string& instruction) {
-  return reading(instruction, two_rooms());
-}
-
-bool refused(const std::string& instruction, const TextWorld& w = table_world()) {
-  return reading(instruction, w).starts_with("error:");
-}
 
 TEST(InstructionMisreadings, AnExceptionSaidAfterThePlaceOfTheClause) {
   // "stack the (other) blocks on S, apart from the yellow one": the exception after the place,

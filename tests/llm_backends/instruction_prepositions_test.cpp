@@ -16,16 +16,8 @@ namespace lipbench::llm::reference {
 namespace {
 
 using test_worlds::reading;
-using test_worlds::table_world;
-using test_worlds::two_rooms;
-
-std::string reading_in_areas(const std::string& instruction) {
-  return reading(instruction, two_rooms());
-}
-
-bool refused(const std::string& instruction, const TextWorld& w = table_world()) {
-  return reading(instruction, w).starts_with("error:");
-}
+using test_worlds::reading_in_areas;
+using test_worlds::refused;
 
 TEST(InstructionPrepositions, PutOneBlockOverAnotherIsOnTopOfIt) {
   // "put X over Y": X on Y, with the verb just before or earlier in a list (was refused, or with

@@ -88,4 +88,14 @@ inline std::string reading(const std::string& instruction, const TextWorld& worl
   return out;
 }
 
+/// The reading of an instruction in Environment C (two_rooms).
+inline std::string reading_in_areas(const std::string& instruction) {
+  return reading(instruction, two_rooms());
+}
+
+/// True when the instruction is not read in the world.
+inline bool refused(const std::string& instruction, const TextWorld& world = table_world()) {
+  return reading(instruction, world).starts_with("error:");
+}
+
 }  // namespace lipbench::llm::reference::test_worlds
