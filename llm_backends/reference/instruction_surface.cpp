@@ -8,6 +8,7 @@
 // drops ("take A and put on S") and a spot "of counter" without its article. Each rewrite
 // either gives the words the grammar reads or leaves the text as it was (not understood).
 
+#include <algorithm>
 #include <set>
 #include <string>
 #include <vector>
@@ -26,11 +27,8 @@ std::vector<std::string> words_of(const std::string& piece) {
   return out;
 }
 
-/// True when a piece of text only greets, thanks or wishes well ("hi there", "many thanks",
-/// "thanks a lot in advance", "much appreciated", "good luck", "hello robots", "have a nice
-/// day"): at least one word that does so, and no word but those and their fillers. Such a piece
-/// asks for nothing.
-bool only_social(const std::string& piece) {
+/// The words that greet, thank, wish well or urge: a piece that only_social drops has one.
+const std::set<std::string>& social_anchors() {
   static const std::set<std::string> anchors{
       "thanks",  "thank", "thx",         "thnx",       "tnx",         "ty",       "tysm",
       "cheers",  "ta",    "appreciated", "appreciate", "luck",        "fun",      "hi",
@@ -38,6 +36,15 @@ bool only_social(const std::string& piece) {
       "evening", "bye",   "goodbye",     "regards",    "kudos",       "grateful", "gracias",
       "day",     "dear",  "yo",          "asap",       "pronto",      "urgent",   "urgently",
       "quickly", "hurry", "quick",       "fast",       "immediately", "promptly", "possible"};
+  return anchors;
+}
+
+/// True when a piece of text only greets, thanks or wishes well ("hi there", "many thanks",
+/// "thanks a lot in advance", "much appreciated", "good luck", "hello robots", "have a nice
+/// day"): at least one word that does so, and no word but those and their fillers. Such a piece
+/// asks for nothing.
+bool only_social(const std::string& piece) {
+  const auto& anchors = social_anchors();
   static const std::set<std::string> fillers{
       "you",       "so",     "much",    "very",    "a",     "lot",   "lots",  "bunch",
       "million",   "in",     "advance", "many",    "it",    "good",  "have",  "great",
@@ -164,12 +171,11 @@ std::string without_surface_marks(std::string s) {
   s = rewritten(s, opener);
   // Sentences, and phrases at the start or end of one, that only greet or thank ("Hi there!",
   // "Many thanks.", "Much appreciated", "hello robots, put ...", "..., thanks a lot").
-  if (!contains_any(s, {"thank", "thx",       "thnx",        "tnx",      "ty",        "cheers",
-                        "ta",    "appreciat", "luck",        "fun",      "hi",        "hello",
-                        "hey",   "howdy",     "greetings",   "morning",  "afternoon", "evening",
-                        "bye",   "regards",   "kudos",       "grateful", "gracias",   "day",
-                        "dear",  "yo",        "asap",        "pronto",   "urgent",    "quick",
-                        "hurry", "fast",      "immediately", "promptly", "possible"}))
+  // Only a text with a word of those can have such a piece (substrings would pass nearly every
+  // text: "ta" in "table", "hi" in "this").
+  const auto words = words_of(s);
+  if (std::none_of(words.begin(), words.end(),
+                   [](const std::string& w) { return social_anchors().count(w) > 0; }))
     return s;
   std::string out;
   std::size_t start = 0;
