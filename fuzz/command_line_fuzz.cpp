@@ -62,6 +62,14 @@ void resolve(const lipbench::experiments::RunPlan& plan) {
 
 }  // namespace
 
+// Loads the shipped scenarios once before the first input: the catalog holds every experiment's
+// trials (thousands), and under the sanitizers its loading takes seconds that libFuzzer's
+// per-input timeout must not count against the first input.
+extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
+  (void)shipped_catalog();
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::vector<std::string> arguments{"run"};
   const std::string text = lipbench::fuzz::text_of(data, size);
