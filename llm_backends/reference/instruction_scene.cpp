@@ -235,6 +235,15 @@ std::string with_excepted_block_as_it(std::string s) {
 /// not understood.
 std::string resolve_left_out_blocks(std::string s, const TextWorld& world) {
   s = with_excepted_block_as_it(std::move(s));
+  // "the green block is not part of it, it goes on S": the block's own place said after a comma,
+  // as after a semicolon (was not understood). The clause after the comma is one whose subject is
+  // the block ("it", once read as the block, or the block named) and whose verb is one of going,
+  // or an order to place it.
+  static const std::string kOwnPlaceAfterComma =
+      ", (?:and |but |so |instead )?(?:(?:it|the (?:red|blue|yellow|green) (?:block|one)) "
+      "(?:instead )?(?:goes|should go|must go|belongs|is to go|will go|needs to go|has to go|can "
+      "go|should be put|should be placed|is to be put)|(?:put|place|set|move|carry|bring|take) "
+      "(?:it|the (?:red|blue|yellow|green) (?:block|one)))\\b";
   if (!contains_any(s, {"part of", " out", "without", "included", "not in "})) return s;
   static const Regex left_out(
       "(^|[.;:] |,? (?:and|but|while) |, )(?:(the (?:red|blue|yellow|green) block) (?:is not|isn't|"
@@ -246,7 +255,8 @@ std::string resolve_left_out_blocks(std::string s, const TextWorld& world) {
       "used in|in|out of|place in|part in) |leave (the (?:red|blue|yellow|green) block) out of |"
       "(?:and )?leave (the (?:red|blue|yellow|green) block) out)(it|this|that|the "
       "(?:tower|stack|pile|"
-      "heap)|$|(?=[.;]))(?: at all)?(?= *(?:$|[.;]))");
+      "heap)|$|(?=[.;]))(?: at all)?(?= *(?:$|[.;]|" +
+      kOwnPlaceAfterComma + "))");
   static const Regex without(
       R"(\b(build|make|stack|form|create|assemble|put together|erect|pile) (a|one|the) (tower|stack|pile|heap)((?: [^,.;]*?)?) without (?:using |including )?(the (?:red|blue|yellow|green) (?:block|one))(?= *(?:$|[.;,]| and\b)))");
   static const Regex quantifier(

@@ -329,20 +329,31 @@ std::string with_surface_grammar(std::string s) {
       const std::string before = m.prefix().str();
       const auto at = before.find_last_of(".;:,>");
       const std::string clause = at == std::string::npos ? before : before.substr(at + 1);
-      if (!has(clause, place_said)) return m.str();
+      // An arrow before it that is itself the clause's "to" ("red -> middle -> blue on top").
+      const auto stop = before.find_last_of(".;:,");
+      const std::string whole = stop == std::string::npos ? before : before.substr(stop + 1);
+      static const Regex arrow_to(
+          R"((?:^|[.;:,] *)(?:the )?(?:red|blue|yellow|green)(?: block| one)? *(?:-+ *>|= *>) *(?:the )?[a-z]+(?: [a-z]+)? *$)");
+      if (!has(clause, place_said) && !has(whole, arrow_to)) return m.str();
       return std::string(m.suffix().str().starts_with("then") ? ", " : ", then ");
     });
   // A bare colour before an elliptical "on top": "then blue on top", "put green on top" (the
   // object of that colour, as "the blue one on top" is read).
   static const Regex bare_on_top(
       R"((^|[.;:,] *|\b(?:then|and|next|finally|put|place|set|stack|pile|add) ))" + colour +
-      R"( (?=on top\b))");
+      R"((?: block(?= on top\b(?! of\b)))? (?=on top\b))");
   // Only after a clause that places an object it names ("put the green block on S, then yellow
   // on top"); in a list of levels ("green at the bottom, then blue, and yellow on top", "a stack
   // of the red and blue blocks, blue on top") the grammar reads the bare colours itself.
+  // A verbless first clause names its object bare ("red block to middle, then blue on top",
+  // "red on the middle -> blue block on top"): a colour at the clause's start before a place
+  // that is a spot, not a level ("green at the bottom, then blue, and yellow on top" is a list of
+  // levels).
   static const Regex placed_object(
       R"(\b(?:the (?:red|blue|yellow|green) (?:block|bowl|one)|it)\b)");
-  static const Regex place_of_order(R"(\b(?:on|onto|in|into|at|to)\b)");
+  static const Regex bare_first_clause(
+      R"(^ *(?:(?:put|place|set|move|drop|bring|take) )?(?:red|blue|yellow|green)(?: block)? (?:(?:to|on|onto|in|into|at) (?!(?:the )?(?:top|bottom|base)\b(?! (?:left|right|side|corner)\b))(?:the )?|- *> *)[a-z])");
+  static const Regex place_of_order(R"(\b(?:on|onto|in|into|at|to)\b|- *>)");
   static const Regex stack_of(R"(\b(?:stack|tower|pile|heap) (?:of|from|with)\b)");
   // A clause before that is itself an elliptical "on top" is left as it is: "then the green one on
   // top, then the blue one on top" reads every level on the first block (silently wrong; the
@@ -366,7 +377,19 @@ std::string with_surface_grammar(std::string s) {
       for (const char* joiner : {" and ", " then "})
         if (const auto at = last.rfind(joiner); at != std::string::npos)
           last = last.substr(at + std::string(joiner).size());
-      if (!has(clause, placed_object) || has(clause, stack_of) ||
+      // The bare object only in the sentence's first clause (a list of levels after a heading
+      // or a comma, "..., blue at the bottom, green in the middle and red on top", is the
+      // grammar's).
+      const auto clause_at = before.rfind(clause);
+      const auto ends_before = clause_at == std::string::npos || clause_at == 0
+                                   ? std::string::npos
+                                   : before.find_last_not_of(' ', clause_at - 1);
+      const bool first_of_sentence =
+          clause_at != std::string::npos &&
+          (ends_before == std::string::npos ||
+           std::string(".;!").find(before[ends_before]) != std::string::npos);
+      const bool bare = first_of_sentence && has(clause, bare_first_clause);
+      if (!(has(clause, placed_object) || bare) || has(clause, stack_of) ||
           clause.find("on top") != std::string::npos || !has(last, place_of_order))
         return m.str();
       return lead + "the " + m[2].str() + " one ";

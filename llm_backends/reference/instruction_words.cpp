@@ -141,6 +141,13 @@ const std::vector<Rewrite>& place_words() {
            {"other than", "apart from", "besides", "except", "but not", "different from"}},
           // Contractions of "is" in relative clauses: "the block that's on the left side".
           {Regex(R"(\b(that|which|what|whatever|whichever|it|one)'s\b)"), "$1 is", {"'s"}},
+          // A particle of a verb of placing before its object ("drop off the red block at S", "set
+          // down the blocks on S"): after it, where the grammar reads it ("drop the red block off
+          // at S" read; "drop off ..." was not understood).
+          {Regex(
+               R"(\b(drop|set|put|lay|place|plop|plonk|leave) (?:off|down) (?=(?:the|it|them|both|all|each|every|red|blue|yellow|green)\b))"),
+           "$1 ",
+           {" off ", " down "}},
           // "the blue block's staying where it is": "is" after an object (not a possessive).
           {Regex(
                R"(\b(block|bowl|cube)'s (?=(?:staying|remaining|going|sitting|standing|resting|lying|fine|already|supposed to|meant to|to stay|to go|to be|not)\b))"),
@@ -1240,6 +1247,18 @@ std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
                                                   "around", "round"};
     const bool gerund_of_direction =
         t.ends_with("ing") && i + 1 < tokens.size() && directions.count(tokens[i + 1]);
+    // Words of exception before what they except ("excluding the red one", "barring the green
+    // block") are "except", not verbs of placing: the lexicon reads "excluding" and "barring" as
+    // verbs of placing ("..., excluding the red one, on S" was "..., put the red one, on S"), and
+    // the exception rules did not know "excepting" or "omitting" (the block was stacked too).
+    static const std::set<std::string> exception_words{"excluding", "excepting", "barring",
+                                                       "omitting"};
+    if (exception_words.count(t) && i + 1 < tokens.size() &&
+        (tokens[i + 1] == "the" || tokens[i + 1] == "for" ||
+         !lexicon.colour_of(tokens[i + 1]).empty())) {
+      result.push_back("except");
+      continue;
+    }
     if (clause_start && !grammar_verbs().count(t) && !gerund_of_direction) {
       if (std::string verb = canonical_verb(lexicon.action_of(t)); !verb.empty()) {
         result.push_back(verb);
