@@ -147,6 +147,17 @@ class InstructionParser {
           return fail("I do not understand '" + phrase + "'");
       }
     }
+    // A condition on a handover between robots ("once mobile1 has handed the blue block over to
+    // robot3 (in the kitchen), ...", "after the red block has been passed to robot1, ..."): a
+    // step of the plan, not a place, so it was dropped unchecked. It is kept only where the
+    // reading agrees with it: the block starts off the area of the robot (or room) it is handed
+    // to, on no other mobile robot than the one named, and the reading puts it on that area.
+    // Otherwise (a handover the goal does not need or contradicts, to a mobile robot, of "it"):
+    // not understood.
+    if (contains_any(text, {"hand", "pass", "give", "gave", "deliver"})) {
+      if (auto phrase = unchecked_handover(text); !phrase.empty())
+        return fail("I do not understand '" + phrase + "'");
+    }
     // A choice of places read without the objects it places is not understood either.
     for (const auto& c : goal_.choices) {
       if (c.objects.empty()) return fail("I do not understand '" + trimmed(text) + "'");
@@ -279,6 +290,48 @@ class InstructionParser {
   /// True when `rest` starts with `name` as a whole word.
   static bool whole_word_prefix(const std::string& rest, const std::string& name) {
     return rest.starts_with(name) && (rest.size() == name.size() || rest[name.size()] == ' ');
+  }
+
+  /// The first handover condition in `s` the reading and the world do not bear out (see
+  /// parse()), or empty.
+  std::string unchecked_handover(const std::string& s) const {
+    static const Regex handover(
+        R"(\b(?:once|after|when|as soon as|the moment|by the time) (?:(mobile\d+|robot\d+|the mobile robot|a mobile robot|the mobile)|(the (?:red|blue|yellow|green) block|it)) (?:has |have |had |is |was )?(?:been |being )?(?:handed|hands|hand|passed|passes|given|gives|gave|delivered|delivers)(?: over)?(?: (the (?:red|blue|yellow|green) block|it|them|both))?(?: over)? (?:on )?to (?:the )?(robot\d+|mobile\d+|[a-z]+(?: [a-z]+)??)(?: (?:in|at|on) the ([a-z]+(?: [a-z]+)??))?(?= *(?:$|[.;,]| and\b| then\b| so\b)))");
+    for (RegexIterator it(s.begin(), s.end(), handover), e; it != e; ++it) {
+      const std::smatch& m = *it;
+      const std::string phrase = m.str();
+      const std::string said = m[3].matched ? m[3].str() : m[2].str();
+      if (!said.starts_with("the ") || (m[2].matched && m[3].matched)) return phrase;
+      const std::string block = said.substr(4);
+      const TextObject* o = world_.object(block);
+      if (!o) return phrase;
+      // The area it is handed to: an arm's, or one the words name (an area or a room).
+      const auto area_of = [&](const std::string& words) -> const TextArea* {
+        if (const TextRobot* r = world_.robot(words))
+          return r->arm ? world_.area(r->area) : nullptr;
+        if (const TextArea* a = world_.area(area_named(world_, words))) return a;
+        for (const auto& a : world_.areas)
+          if (!a.room.empty() && (words == a.room || words.starts_with(a.room + " "))) return &a;
+        return nullptr;
+      };
+      const TextArea* area = area_of(m[4].str());
+      if (!area || (m[5].matched && area_of(m[5].str()) != area)) return phrase;
+      // Handed by a mobile robot other than the one that carries it in the world.
+      const std::string by = m[1].str();
+      if (const TextRobot* r = world_.robot(by); r && r->arm) return phrase;
+      if (o->location.kind == TextLocation::Kind::robot && by.starts_with("mobile") &&
+          o->location.name != by)
+        return phrase;
+      if (on_area_in_world(block, area->name)) return phrase;
+      const bool placed =
+          std::any_of(goal_.placements.begin(), goal_.placements.end(),
+                      [&](const Placement& p) { return p.object == block; }) ||
+          std::any_of(goal_.choices.begin(), goal_.choices.end(), [&](const auto& c) {
+            return std::find(c.objects.begin(), c.objects.end(), block) != c.objects.end();
+          });
+      if (!placed || leaves_area(block, *area)) return phrase;
+    }
+    return "";
   }
 
   /// True when the object stands on the area in the world (on a spot of it or on a stack there,
