@@ -818,6 +818,13 @@ std::string placements_beside_levels(std::string s) {
   static const Regex before_levels(stack_clause + placed + levels + "(?=$|[.;])");
   static const Regex after_levels(stack_clause + levels + placed + "(?=$|[.;])");
   static const Regex colour(R"(\b(?:red|blue|yellow|green)\b)");
+  // Each colour as a whole word, built once (was a regex per colour per match).
+  static const std::map<std::string, Regex> colour_word = [] {
+    std::map<std::string, Regex> words;
+    for (const char* c : {"red", "blue", "yellow", "green"})
+      words.emplace(c, Regex(std::string("\\b") + c + "\\b"));
+    return words;
+  }();
   std::smatch m;
   for (int form = 0; form < 2; ++form) {
     const Regex& pattern = form == 0 ? before_levels : after_levels;
@@ -829,19 +836,19 @@ std::string placements_beside_levels(std::string s) {
     const std::string placement = form == 0 ? m[2].str() : m[3].str();
     bool levels_of_the_stack = has(said, colour);
     for (RegexIterator it(said.begin(), said.end(), colour), e; it != e; ++it)
-      levels_of_the_stack = levels_of_the_stack && has(clause, Regex("\\b" + it->str() + "\\b"));
+      levels_of_the_stack = levels_of_the_stack && has(clause, colour_word.at(it->str()));
     // A level of a block neither the stack's clause nor the placement names ("stack A on B on S,
     // and C on T, with D on top"): which stack it tops is not said (was one stack of all four).
     bool outside = false;
     for (RegexIterator it(said.begin(), said.end(), colour), e; it != e; ++it) {
-      const Regex named("\\b" + it->str() + "\\b");
+      const Regex& named = colour_word.at(it->str());
       outside = outside || (!has(clause, named) && !has(placement, named));
     }
     if (form == 0 && outside) {
       s = m.prefix().str() + clause + placement + ungrounded(said) + m.suffix().str();
       continue;
     }
-    const Regex placed_colour("\\b" + which + "\\b");
+    const Regex& placed_colour = colour_word.at(which);
     if (!levels_of_the_stack || has(clause, placed_colour) || has(said, placed_colour)) continue;
     const auto joiner = placement.find(own);
     s = m.prefix().str() + clause + said + "; " + placement.substr(joiner) + m.suffix().str();
@@ -1726,7 +1733,8 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // top", "the red block goes on S with the yellow block at the top"): "put" (was not understood).
   static const Regex verbless_with_top(
       R"((^|[.;:] )(?:the )?((?:red|blue|yellow|green) block) (?:(?:goes|should go|must go|is to go|will go) )?((?:in|on|at|onto|to) the [^.;,]*?,? with the (?:red|blue|yellow|green) block (?:on top|at the top|on the top|at the very top)\b)(?=$|[.;]))");
-  s = std::regex_replace(s, verbless_with_top, "$1put the $2 $3");
+  if (contains_any(s, {" with the "}))
+    s = std::regex_replace(s, verbless_with_top, "$1put the $2 $3");
   // "the block whose colour comes first in alphabetical order", "the one whose colour comes
   // last": of the world's blocks, by the names of their colours.
   if (contains_any(s, {"alphabetical"})) {
@@ -2225,10 +2233,9 @@ std::string resolve_places(std::string s, const TextWorld& world) {
         "on the spot to the " + m[1].str() + " of " + (m[2].matched ? m[2].str() : "it");
     if (!m[2].matched && !beside_it_side.empty() && beside_from <= beside_before.size() &&
         std::regex_search(beside_before.substr(beside_from), next_item)) {
-      with = beside_it_side == m[1].str()
-                 ? ungrounded(m.str())
-                 : "on the spot to the " + m[1].str() + " of the spot to the " + m[1].str() +
-                       " of it";
+      with = beside_it_side == m[1].str() ? ungrounded(m.str())
+                                          : "on the spot to the " + m[1].str() +
+                                                " of the spot to the " + m[1].str() + " of it";
       beside_it_side.clear();
     } else {
       beside_it_side = m[2].matched ? "" : m[1].str();

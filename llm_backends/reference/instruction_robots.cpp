@@ -492,16 +492,23 @@ std::string without_robots_addressed(std::string s, const WorldNames& names) {
 /// A robot's name of a word and a number written apart ("robot 1", "Robot-2", "mobile #1"), as
 /// the world writes it ("robot1").
 std::string with_robot_names_joined(std::string s, const TextWorld& world) {
-  static const Regex numbered(R"(^([a-z]+)([0-9]+)$)");
+  // One pattern for every name, built once (was a regex per robot per call): a word and a number
+  // written apart, joined where the world has a robot of that name.
+  static const Regex apart(R"(\b([a-z]+)(?: |-| #|#| number )([0-9]+)\b)");
+  bool any = false;
   for (const auto& r : world.robots) {
-    std::smatch n;
-    if (!std::regex_match(r.name, n, numbered) ||
-        !contains_any(s, {n[1].str() + " ", n[1].str() + "-"}))
+    const auto digits = r.name.find_first_of("0123456789");
+    if (digits == std::string::npos || digits == 0 ||
+        r.name.find_first_not_of("0123456789", digits) != std::string::npos)
       continue;
-    const Regex apart("\\b" + n[1].str() + "(?: |-| #|#| number )" + n[2].str() + "\\b");
-    s = std::regex_replace(s, apart, r.name);
+    const std::string word = r.name.substr(0, digits);
+    if (contains_any(s, {word + " ", word + "-"})) any = true;
   }
-  return s;
+  if (!any) return s;
+  return replaced_each(s, apart, [&](const std::smatch& m) {
+    const std::string name = m[1].str() + m[2].str();
+    return world.robot(name) ? name : m.str();
+  });
 }
 
 }  // namespace

@@ -452,7 +452,8 @@ std::string with_surface_grammar(std::string s) {
   static const Regex bare_stays(
       R"((^|[.;:!?] *|,? (?:and|while|but|then) ))" + colour +
       R"( (?=(?:stays|remains|should stay|should remain|must stay|must remain|is to stay|is to remain|will stay|can stay|stays put|remains put|is fine where it is|is fine as it is|is left|should be left|must be left|is to be left)\b))");
-  s = std::regex_replace(s, bare_stays, "$1the $2 one ");
+  if (contains_any(s, {"stay", "remain", "fine", " left"}))
+    s = std::regex_replace(s, bare_stays, "$1the $2 one ");
   static const Regex bare_left(
       R"(\b(leave|keep) )" + colour +
       R"( (?=(?:where it is|in place|in its place|where it stands|as it is|as is|untouched|alone|unmoved|where it was)\b))");
