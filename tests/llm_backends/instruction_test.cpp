@@ -11,17 +11,19 @@
 #include <string>
 #include <vector>
 
+#include "tests/llm_backends/instruction_worlds.h"
+
 namespace lipbench::llm::reference {
 namespace {
 
-const std::string kTable =
-    "- living room table (in the living room). Spots: top left corner, top right corner, bottom "
-    "left corner, bottom right corner, middle, top side, bottom side, left side, right side, "
-    "handover (handover).\n";
+using test_worlds::environment_a;
+using test_worlds::kKitchenAndRobots;
+using test_worlds::kTable;
+using test_worlds::two_rooms;
 
+/// An object line on a spot of the living room table (test_worlds::on_table).
 std::string object(const std::string& name, const std::string& spot) {
-  return "- " + name + ": on living room table, " + spot +
-         ". Reachable by robot1, robot2; graspable by robot1, robot2.\n";
+  return test_worlds::on_table(name, spot);
 }
 
 /// The text of Environment B's table and shelf with one arm (robot1) and one mobile robot, and
@@ -34,20 +36,6 @@ std::string environment_b_text(const std::string& objects) {
          "table, carries up to 2 objects, carrying nothing. It moves objects between areas' "
          "handover spots.\nObjects:\n" +
          objects;
-}
-
-/// Environment A (two arms) with the objects of the given object lines.
-TextWorld environment_a(const std::string& objects) {
-  const std::string text =
-      "Environment A.\nAreas:\n" + kTable +
-      "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
-      "1.10 m. It can grasp objects of any colour.\n- robot2: robot arm at the living room "
-      "table, base at (0.35, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
-      "Objects:\n" +
-      objects;
-  auto parsed = parse_world_text(text);
-  EXPECT_TRUE(parsed) << (parsed ? "" : parsed.error().message);
-  return *parsed;
 }
 
 /// Environment A with the four blocks on the sides and optionally a bowl.
@@ -556,15 +544,6 @@ TEST(InstructionReading, AStackOrSupportThatCannotBeGroundedIsNotUnderstood) {
       reading("Put the green block on top of the tower.").rfind("error: I do not understand", 0),
       0u);
 }
-
-/// The kitchen counter of Environment C and an arm at each area, up to the objects' heading.
-const std::string kKitchenAndRobots =
-    "- kitchen counter (in the kitchen). Spots: top left corner, top right corner, bottom left "
-    "corner, bottom right corner, middle, top side, bottom side, left side, right side, handover "
-    "(handover).\nRobots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) "
-    "m, reach 1.10 m. It can grasp objects of any colour.\n- robot3: robot arm at the kitchen "
-    "counter, base at (6.00, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
-    "Objects:\n";
 
 TEST(InstructionReading, OnePlaceSharedByTargetsInTwoAreas) {
   const std::string text =
@@ -1325,22 +1304,6 @@ TEST(InstructionReading, WhoCarriesIsDroppedButNeverAnOrderAnObjectOrAPlaceWithI
             "green block -> middle\n");
   EXPECT_EQ(reading("Put the yellow block on the left side; use the mobile robots if needed."),
             "yellow block -> left side\n");
-}
-
-/// Environment C: the living room table (red and yellow blocks) and the kitchen counter (blue and
-/// green blocks).
-TextWorld two_rooms() {
-  auto on_counter = [](const std::string& name, const std::string& spot) {
-    return "- " + name + ": on kitchen counter, " + spot +
-           ". Reachable by robot3; graspable by robot3.\n";
-  };
-  const std::string text = "Environment C.\nAreas:\n" + kTable + kKitchenAndRobots +
-                           object("red block", "left side") + object("yellow block", "top side") +
-                           on_counter("blue block", "middle") +
-                           on_counter("green block", "bottom side");
-  auto parsed = parse_world_text(text);
-  EXPECT_TRUE(parsed) << (parsed ? "" : parsed.error().message);
-  return *parsed;
 }
 
 /// The placements of a reading with their areas ("object -> area, spot"), and its choices.

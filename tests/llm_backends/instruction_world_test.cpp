@@ -10,6 +10,7 @@
 #include <string>
 
 #include "llm_backends/reference/instruction.h"
+#include "tests/llm_backends/instruction_worlds.h"
 
 namespace lipbench::llm::reference {
 namespace {
@@ -39,9 +40,7 @@ TextWorld workshop(const std::string& objects) {
       "- cart: mobile robot at the workbench, carries up to 2 objects, carrying nothing. It moves "
       "objects between areas' handover spots.\nObjects:\n" +
       objects;
-  auto parsed = parse_world_text(text);
-  EXPECT_TRUE(parsed) << (parsed ? "" : parsed.error().message);
-  return *parsed;
+  return test_worlds::parsed_world(text);
 }
 
 /// The four blocks: red and blue on the workbench's corners, yellow on the desk, green on the
@@ -53,23 +52,9 @@ TextWorld world() {
                   object("green block", "workbench", "middle", "arm_a, arm_b"));
 }
 
-/// The placements of a reading as "object -> area, target" lines, in order.
+/// The reading of an instruction in the workshop (test_worlds::reading).
 std::string reading(const std::string& instruction, const TextWorld& w = world()) {
-  Lexicon lexicon;
-  auto goal = parse_instruction(instruction, w, lexicon);
-  if (!goal) return "error: " + goal.error().message;
-  std::string out;
-  for (const auto& p : goal->placements)
-    out += p.object + " -> " + (p.target.area.empty() ? "" : p.target.area + ", ") + p.target.name +
-           "\n";
-  for (const auto& c : goal->choices) {
-    out += "distinct:";
-    for (const auto& o : c.objects) out += " " + o;
-    out += " among";
-    for (const auto& s : c.spots) out += " " + s;
-    out += " of " + c.area + "\n";
-  }
-  return out;
+  return test_worlds::reading(instruction, w);
 }
 
 TEST(InstructionInAnotherWorld, SpotsOfTheWorldsAreasByTheirNamesAndLastWords) {

@@ -46,17 +46,23 @@ inline TextWorld parsed_world(const std::string& text) {
   return parsed ? *parsed : TextWorld{};
 }
 
-/// Environment A: red on the left side, blue on the right side, yellow on the top side, green on
-/// the bottom side.
-inline TextWorld table_world() {
+/// Environment A (two arms at the living room table) with the objects of the given object lines.
+inline TextWorld environment_a(const std::string& objects) {
   return parsed_world(
       "Environment A.\nAreas:\n" + kTable +
       "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
       "1.10 m. It can grasp objects of any colour.\n- robot2: robot arm at the living room "
       "table, base at (0.35, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
       "Objects:\n" +
-      on_table("red block", "left side") + on_table("blue block", "right side") +
-      on_table("yellow block", "top side") + on_table("green block", "bottom side"));
+      objects);
+}
+
+/// Environment A: red on the left side, blue on the right side, yellow on the top side, green on
+/// the bottom side.
+inline TextWorld table_world() {
+  return environment_a(on_table("red block", "left side") + on_table("blue block", "right side") +
+                       on_table("yellow block", "top side") +
+                       on_table("green block", "bottom side"));
 }
 
 /// Environment C: red and yellow on the living room table (left and top side), blue and green on
