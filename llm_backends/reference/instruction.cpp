@@ -147,6 +147,22 @@ class InstructionParser {
           return fail("I do not understand '" + phrase + "'");
       }
     }
+    // A spot no area qualifies, in a world where several areas have a spot of that name ("put
+    // the red block on the left side" with a table and a counter): which area is not said (was
+    // the area the object starts in, chosen by the planner, silently).
+    for (const auto& p : goal_.placements) {
+      if (p.target.kind == Target::Kind::spot && p.target.area.empty() &&
+          areas_with_spot(p.target.name) >= 2)
+        return fail("the model cannot tell which area's " + p.target.name + " is meant in '" +
+                    trimmed(text) + "'");
+    }
+    // Likewise a choice of spots no area qualifies ("put A and B on different corners" with a
+    // table and a counter).
+    for (const auto& c : goal_.choices) {
+      if (c.area.empty() && !c.spots.empty() && areas_with_spot(c.spots.front()) >= 2)
+        return fail("the model cannot tell which area's " + c.spots.front() + " is meant in '" +
+                    trimmed(text) + "'");
+    }
     // A choice of places read without the objects it places is not understood either.
     for (const auto& c : goal_.choices) {
       if (c.objects.empty()) return fail("I do not understand '" + trimmed(text) + "'");
@@ -162,11 +178,58 @@ class InstructionParser {
  private:
   void place(const std::string& object, Target target) {
     auto& ps = goal_.placements;
+    // A spot no area qualifies, for an object the text already sent to one area ("take A to the
+    // living room table. put it on the left side"): that area's spot (was the area the object
+    // starts in, which the planner chose later).
+    if (target.kind == Target::Kind::spot && target.area.empty() && world_.areas.size() >= 2) {
+      for (const auto& p : ps) {
+        if (p.object != object) continue;
+        const std::string area = area_said(p.target);
+        if (const TextArea* a = world_.area(area); a && has_spot_named(*a, target.name))
+          target.area = area;
+      }
+    }
     ps.erase(std::remove_if(ps.begin(), ps.end(),
                             [&](const Placement& p) { return p.object == object; }),
              ps.end());
     ps.push_back({object, target});
     last_placed_ = object;
+  }
+
+  /// The one area a target puts its object in: a spot's area, the only area of a room; empty
+  /// when the target says none.
+  std::string area_said(const Target& target) const {
+    if (target.kind == Target::Kind::spot) return target.area;
+    if (target.kind != Target::Kind::room) return "";
+    std::string only;
+    for (const auto& a : world_.areas) {
+      if (a.room != target.name) continue;
+      if (!only.empty()) return "";
+      only = a.name;
+    }
+    return only;
+  }
+
+  /// True when `phrase` occurs in `text` as whole words.
+  static bool has_phrase(const std::string& text, const std::string& phrase) {
+    const auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0; };
+    for (auto at = text.find(phrase); at != std::string::npos; at = text.find(phrase, at + 1)) {
+      const std::size_t end = at + phrase.size();
+      if ((at == 0 || !word(text[at - 1])) && (end >= text.size() || !word(text[end]))) return true;
+    }
+    return false;
+  }
+
+  static bool has_spot_named(const TextArea& area, const std::string& spot) {
+    return std::find(area.spots.begin(), area.spots.end(), spot) != area.spots.end() ||
+           std::find(area.handovers.begin(), area.handovers.end(), spot) != area.handovers.end();
+  }
+
+  /// The areas of the world that have a spot of this name.
+  std::size_t areas_with_spot(const std::string& spot) const {
+    return static_cast<std::size_t>(
+        std::count_if(world_.areas.begin(), world_.areas.end(),
+                      [&](const TextArea& a) { return has_spot_named(a, spot); }));
   }
 
   /// place() on a spot the instruction names for the object (not one a pattern assigns). The
@@ -344,7 +407,16 @@ class InstructionParser {
       if (!sentence.starts_with(preposition)) continue;
       const std::string rest = sentence.substr(std::strlen(preposition));
       for (const auto& a : world_.areas) {
-        for (const std::string& name : {a.name, a.room}) {
+        // Also the last word of the area's name when it names that area alone ("on the
+        // counter, ..."), said as a whole word.
+        const std::string last = a.name.substr(a.name.rfind(' ') + 1);
+        const std::string alone = world_.areas.size() >= 2 && last != a.name &&
+                                          area_named(world_, last) == a.name &&
+                                          (rest.compare(last.size(), 1, ",") == 0 ||
+                                           rest.compare(last.size(), 1, " ") == 0)
+                                      ? last
+                                      : "";
+        for (const std::string& name : {a.name, a.room, alone}) {
           if (name.empty() || !rest.starts_with(name)) continue;
           std::size_t end = name.size();
           if (rest.compare(end, 1, ",") == 0) ++end;
@@ -357,7 +429,7 @@ class InstructionParser {
           std::string only;
           int count = 0;
           for (const auto& other : world_.areas) {
-            if (name == a.name ? other.name == a.name : other.room == a.room) {
+            if (name != a.room ? other.name == a.name : other.room == a.room) {
               only = other.name;
               ++count;
             }
@@ -489,12 +561,23 @@ class InstructionParser {
       // Else the one area the clause sends them to, when it names no other ("carry A and B to
       // the living room table, each to a different corner").
       static const Regex sent_to(R"(\b(?:to|onto|on|into) the ([a-z ]+?)(?=,| each\b))");
+      // The area also by the last word of its name when that names it alone ("to the
+      // counter").
+      const auto alone = [&](const TextArea& a) {
+        const std::string last = a.name.substr(a.name.rfind(' ') + 1);
+        return world_.areas.size() >= 2 && last != a.name && area_named(world_, last) == a.name
+                   ? last
+                   : std::string();
+      };
       const auto named =
-          std::count_if(world_.areas.begin(), world_.areas.end(),
-                        [&](const auto& a) { return clause.find(a.name) != std::string::npos; });
+          std::count_if(world_.areas.begin(), world_.areas.end(), [&](const auto& a) {
+            return clause.find(a.name) != std::string::npos ||
+                   (!alone(a).empty() && has_phrase(clause, "the " + alone(a)));
+          });
       if (std::smatch to; area.empty() && named == 1 && std::regex_search(clause, to, sent_to)) {
         for (const auto& a : world_.areas) {
-          if (a.name == to[1].str()) area = a.name;
+          if (a.name == to[1].str() || (!alone(a).empty() && alone(a) == to[1].str()))
+            area = a.name;
         }
       }
       return area;
