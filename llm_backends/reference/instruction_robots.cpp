@@ -442,7 +442,17 @@ std::string resolve_sides_of_a_robot(std::string s, const TextWorld& world,
       "\\b(?:the )?({robots}) ?'s? (?:own )?(side|edge|corner|end)\\b|\\bthe "
       "(side|edge|corner|end) "
       "of ({robots})\\b");
+  // A side or corner of a robot said with a direction ("robot2's left side", "the right side
+  // of robot1", "robot1's top left corner"): the robot's own left or the table's is not known,
+  // nor which spot is near that side of the robot (was the table's side, silently).
+  static const NamedPattern directed(
+      "\\b(?:the )?(?:{robots}) ?'s? (?:own )?(?:(?:very|far|top|bottom|left|right|front|back|"
+      "near|upper|lower)[ -])+(?:hand )?(?:side|edge|corner|end|half|part)s?\\b|\\bthe "
+      "(?:(?:very|far|top|bottom|left|right|front|back|near|upper|lower)[ -])+(?:hand )?(?:side|"
+      "edge|corner|end|half|part)s? of (?:the )?(?:{robots})\\b");
   std::smatch m;
+  if (std::regex_search(s, m, directed(names)))
+    s = m.prefix().str() + ungrounded(m.str()) + m.suffix().str();
   for (int guard = 0; guard < 4 && std::regex_search(s, m, side_of(names)); ++guard) {
     const std::string name = m[1].matched ? m[1].str() : m[4].str();
     const std::string head = m[1].matched ? m[2].str() : m[3].str();
