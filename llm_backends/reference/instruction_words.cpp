@@ -125,502 +125,515 @@ const std::vector<Rewrite>& framing_words() {
 /// Place words and spellings (upper/lower, edge, centre, onto, ...), applied in order after the
 /// lexical pass.
 const std::vector<Rewrite>& place_words() {
-  static const std::vector<Rewrite> table{
-      // "the upper left-hand corner", "the two right-hand corners": the corner of that
-      // side.
-      {Regex(R"(\b(left|right)-hand (corners?)\b)"), "$1 $2", {"-hand"}},
-      // Counts as digits: "all 4 blocks", "2 different corners", "a 3-level tower".
-      {Regex(R"(\b1(?=[ -][a-z]))"), "one", {"1"}},
-      {Regex(R"(\b2(?=[ -][a-z]))"), "two", {"2"}},
-      {Regex(R"(\b3(?=[ -][a-z]))"), "three", {"3"}},
-      {Regex(R"(\b4(?=[ -][a-z]))"), "four", {"4"}},
-      // "the bottom corner other than the bottom right one": the one that is not it.
+  static const std::vector<Rewrite>
+      table{
+          // "the upper left-hand corner", "the two right-hand corners": the corner of that
+          // side.
+          {Regex(R"(\b(left|right)-hand (corners?)\b)"), "$1 $2", {"-hand"}},
+          // Counts as digits: "all 4 blocks", "2 different corners", "a 3-level tower".
+          {Regex(R"(\b1(?=[ -][a-z]))"), "one", {"1"}},
+          {Regex(R"(\b2(?=[ -][a-z]))"), "two", {"2"}},
+          {Regex(R"(\b3(?=[ -][a-z]))"), "three", {"3"}},
+          {Regex(R"(\b4(?=[ -][a-z]))"), "four", {"4"}},
+          // "the bottom corner other than the bottom right one": the one that is not it.
+          {Regex(
+               R"(\bthe (top|bottom|left|right) (corner|side) (?:other than|apart from|besides|except|but not|different from) the )"),
+           "the $1 $2 that is not the ",
+           {"other than", "apart from", "besides", "except", "but not", "different from"}},
+          // Contractions of "is" in relative clauses: "the block that's on the left side".
+          {Regex(R"(\b(that|which|what|whatever|whichever|it|one)'s\b)"), "$1 is", {"'s"}},
+          // "the blue block's staying where it is": "is" after an object (not a possessive).
+          {Regex(
+               R"(\b(block|bowl|cube)'s (?=(?:staying|remaining|going|sitting|standing|resting|lying|fine|already|supposed to|meant to|to stay|to go|to be|not)\b))"),
+           "$1 is ",
+           {"'s "}},
+          {Regex(R"(\b(anticlockwise|counter clockwise|counter-clockwise|widdershins)\b)"),
+           "counterclockwise",
+           {"anticlockwise", "counter"}},
+          // Compass points as seen on the table's plan (north is the far side) and -most forms.
+          {Regex(R"(\b(?:north|northern)[- ]?(?:west|western)\b)"), "top left", {"north"}},
+          {Regex(R"(\b(?:north|northern)[- ]?(?:east|eastern)\b)"), "top right", {"north"}},
+          {Regex(R"(\b(?:south|southern)[- ]?(?:west|western)\b)"), "bottom left", {"south"}},
+          {Regex(R"(\b(?:south|southern)[- ]?(?:east|eastern)\b)"), "bottom right", {"south"}},
+          {Regex(R"(\b(?:north|northern|northmost)\b)"), "top", {"north"}},
+          {Regex(R"(\b(?:south|southern|southmost)\b)"), "bottom", {"south"}},
+          {Regex(R"(\b(?:west|western|westmost|leftmost|left-most)\b)"),
+           "left",
+           {"west", "leftmost", "left-most"}},
+          {Regex(R"(\b(?:east|eastern|eastmost|rightmost|right-most)\b)"),
+           "right",
+           {"east", "rightmost", "right-most"}},
+          // A move by one spot in a direction: "one place to the left", "a square up".
+          {Regex(
+               R"(\b(?:one|a|1|a single) (?:spot|place|position|square|step|space|cell)(?: over)? (?:to the |towards the |in the direction of the )?(left|right|up|down|upward|upwards|downward|downwards|forward|forwards|back|backward|backwards)\b)"),
+           "one step $1",
+           {"one ", "a ", "1 "}},
+          {Regex(R"(\bcolou?r(ed|s)?\b)"), "colour$1", {"colo"}},
+          // "the very right corner", "the extreme left corner" with nothing after it that says
+      // which: the writer means one corner of the two on that side, which the text does not
+      // tell (was the model's choice of the two, silently). An apposition or relative after it
+      // ("..., the one across the table from robot1") is read as before. ("the far left
+      // corner" is the top one, as before.)
       {Regex(
-           R"(\bthe (top|bottom|left|right) (corner|side) (?:other than|apart from|besides|except|but not|different from) the )"),
-       "the $1 $2 that is not the ",
-       {"other than", "apart from", "besides", "except", "but not", "different from"}},
-      // Contractions of "is" in relative clauses: "the block that's on the left side".
-      {Regex(R"(\b(that|which|what|whatever|whichever|it|one)'s\b)"), "$1 is", {"'s"}},
-      // "the blue block's staying where it is": "is" after an object (not a possessive).
-      {Regex(
-           R"(\b(block|bowl|cube)'s (?=(?:staying|remaining|going|sitting|standing|resting|lying|fine|already|supposed to|meant to|to stay|to go|to be|not)\b))"),
-       "$1 is ",
-       {"'s "}},
-      {Regex(R"(\b(anticlockwise|counter clockwise|counter-clockwise|widdershins)\b)"),
-       "counterclockwise",
-       {"anticlockwise", "counter"}},
-      // Compass points as seen on the table's plan (north is the far side) and -most forms.
-      {Regex(R"(\b(?:north|northern)[- ]?(?:west|western)\b)"), "top left", {"north"}},
-      {Regex(R"(\b(?:north|northern)[- ]?(?:east|eastern)\b)"), "top right", {"north"}},
-      {Regex(R"(\b(?:south|southern)[- ]?(?:west|western)\b)"), "bottom left", {"south"}},
-      {Regex(R"(\b(?:south|southern)[- ]?(?:east|eastern)\b)"), "bottom right", {"south"}},
-      {Regex(R"(\b(?:north|northern|northmost)\b)"), "top", {"north"}},
-      {Regex(R"(\b(?:south|southern|southmost)\b)"), "bottom", {"south"}},
-      {Regex(R"(\b(?:west|western|westmost|leftmost|left-most)\b)"),
-       "left",
-       {"west", "leftmost", "left-most"}},
-      {Regex(R"(\b(?:east|eastern|eastmost|rightmost|right-most)\b)"),
-       "right",
-       {"east", "rightmost", "right-most"}},
-      // A move by one spot in a direction: "one place to the left", "a square up".
-      {Regex(
-           R"(\b(?:one|a|1|a single) (?:spot|place|position|square|step|space|cell)(?: over)? (?:to the |towards the |in the direction of the )?(left|right|up|down|upward|upwards|downward|downwards|forward|forwards|back|backward|backwards)\b)"),
-       "one step $1",
-       {"one ", "a ", "1 "}},
-      {Regex(R"(\bcolou?r(ed|s)?\b)"), "colour$1", {"colo"}},
+           R"(\bthe (very|extreme|outermost) (left|right|top|bottom) corner\b(?!,? (?:the one|the corner|that|which|other than|across|opposite|diagonally|nearest|closest|farthest|furthest|next|beside|by|near|away|from|of|on|at)\b))"),
+       "\x01the $1-$2 corner\x02",
+       {"extreme ", "very ", "outermost "}},
       {Regex(R"(\b(?:far|extreme|very) (left|right)\b)"), "$1", {"far ", "extreme ", "very "}},
-      // "a two-block tower": a tower (its count is in its levels; "two" is no count of
-      // corners).
-      {Regex(
-           R"(\b(?:two|three|four|2|3|4)[- ](?:block|cube|box|level|storey|story|tier|piece|high) (tower|stack|pile|heap)\b)"),
-       "$1",
-       {"-", "two ", "three ", "four "}},
-      // "a tower of two blocks": a tower, as "a two-block tower" ("two" counts no corners).
-      {Regex(
-           R"(\b(tower|stack|pile|heap) of (?:two|three|four|2|3|4) (?:blocks|cubes|boxes|bricks|pieces|levels)\b)"),
-       "$1",
-       {" of two", " of three", " of four", " of 2", " of 3", " of 4"}},
-      // "the opposite side from X": the side opposite X.
-      {Regex(R"(\bthe opposite (side|corner|spot) (?:from|to) )"),
-       "the $1 opposite ",
-       {"opposite "}},
-      {Regex(R"(\bback (to|in|into|on|onto|at|where)\b)"), "$1", {"back "}},
-      {Regex(
-           R"(,? (?:in any order|in whatever order|in no particular order|in any sequence|in either order|either way round|either way around|whichever way round|in either arrangement)\b)"),
-       "",
-       {" order", " sequence", " round", " around", " arrangement"}},
-      // "; the order does not matter", ", it doesn't matter which order": what "in any
-      // order"
-      // says.
-      {Regex(
-           R"([,;] (?:and )?(?:(?:the )?(?:order|sequence|arrangement) (?:does not|doesn't|do not|don't|need not|needn't|will not|won't) matter|(?:it )?(?:does not|doesn't) matter (?:in )?(?:which|what) (?:order|way round|sequence))\b)"),
-       "",
-       {"matter"}},
-      // "whichever bottom corner is not the bottom right one": the corner that is not it.
-      {Regex(R"(\bwhichever ((?:[a-z]+ )?(?:corner|side|spot|block|bowl)s?) (is|are)\b)"),
-       "the $1 that $2",
-       {"whichever "}},
-      // A fronted exception: "except for the green block, stack the blocks ..." -> "stack
-      // all
-      // the blocks except the green block ...".
-      {Regex(
-           R"((^|[.;] )(?:except for|except|apart from|other than|besides|excluding|with the exception of|but for|leaving out|leaving aside|setting aside) (the (?:red|blue|yellow|green) (?:block|one)),? ([a-z]+) (?:all )?(?:of )?the (?:other )?blocks\b)"),
-       "$1$3 all the blocks except $2",
-       {"except", "apart", "other than", "besides", "excluding", "but for", "leaving", "setting"}},
-      // "using all four blocks, build a tower: ..." -> "build a tower: ...": the levels
-      // name
-      // the
-      // blocks (also "use all 4 blocks to build ...", "with all the blocks, make ...").
-      {Regex(
-           R"(\b(?:using|with|from|use|take) (?:all )?(?:of )?(?:the )?(?:four |4 )?blocks,? (?:to )?(build|make|stack|pile|erect|assemble|form|construct)\b)"),
-       "$1",
-       {"using", "with", "from", "use", "take"}},
-      {Regex(R"(\b(?:top|upper|far)most\b)"), "top", {"most"}},
-      {Regex(R"(\b(?:bottom|lower|near)most\b)"), "bottom", {"most"}},
-      // Before far/near/front name the top and bottom of the table: relations to a landmark
-      // ("in front of the green block" is the spot nearer the bottom, "near the bowl"
-      // beside
-      // it, "far from the bowl" the spot farthest from it).
-      {Regex(R"(\bin front of\b)"), "below", {"front of"}},
-      {Regex(R"(\bnear(?: to)? (the|it|them|that)\b)"), "next to $1", {"near"}},
-      {Regex(R"(\bfar (?:away )?from\b)"), "farthest from", {"far "}},
-      {Regex(R"(\b(upper|far|rear|back)\b)"), "top", {"upper", "far", "rear", "back"}},
-      {Regex(R"(\b(lower|near|front)\b)"), "bottom", {"lower", "near", "front"}},
-      {Regex(R"(\b(top|bottom)-(left|right)\b)"), "$1 $2", {"top-", "bottom-"}},
-      {Regex(R"(\b(left|right) (top|bottom)\b)"),
-       "$2 $1",
-       {"left top", "left bottom", "right top", "right bottom"}},
-      {Regex(R"(\b(top|bottom) (left|right) (edge|corners?|angle|spot|end)\b)"),
-       "$1 $2 corner",
-       {"top left", "top right", "bottom left", "bottom right"}},
-      {Regex(R"(\b(top|bottom) (left|right)\b(?! corner))"),
-       "$1 $2 corner",
-       {"top left", "top right", "bottom left", "bottom right"}},
-      {Regex(R"(\b(top|bottom|left|right) (edge|end|border)\b)"),
-       "$1 side",
-       {" edge", " end", " border"}},
-      {Regex(R"(\b(top|bottom|left|right)-hand (?:side|edge|end|border)\b)"),
-       "$1 side",
-       {"-hand "}},
-      {Regex(R"(\b(left|right)-hand\b)"), "$1", {"-hand"}},
-      {Regex(R"(\b(centre|center|central|centered|centred)\b)"), "middle", {"cent"}},
-      // An area by its room: "the table in the living room", "the counter in the
-      // kitchen", "the living-room table"; "the handover spot".
-      {Regex(R"(\bliving-room\b)"), "living room", {"living-room"}},
-      // Other names of the rooms and the counter: "the lounge", "the sitting room
-      // table", "the worktop".
-      {Regex(R"(\b(?:lounge|sitting[- ]room|front room|family room|parlou?r|drawing room)\b)"),
-       "living room",
-       {"lounge", "sitting", "front room", "family room", "parlo", "drawing room"}},
-      // "the counter top left corner" keeps its spot's "top".
-      {Regex(
-           R"(\b(?:worktop|countertop|work surface|(?:work|counter) top(?! (?:left|right|side|sides|corners?)\b))\b)"),
-       "counter",
-       {"work", "counter top", "countertop"}},
-      {Regex(R"(\bthe (table|counter) (?:in|of) the (living room|kitchen)\b)"),
-       "the $2 $1",
-       {" in the ", " of the "}},
-      {Regex(R"(\bhand-?over (?:spot|point|place|position|area|zone|location)\b)"),
-       "handover",
-       {"over "}},
-      {Regex(R"(\b(onto|on to|on top of|atop|upon)\b)"),
-       "on",
-       {"onto", "on to", "on top of", "atop", "upon"}},
-      // "the top of the table", "the left of the kitchen counter": its sides.
-      {Regex(
-           R"(\bthe (top|bottom|left|right) of the ((?:living room |kitchen )?(?:table|counter))\b)"),
-       "the $1 side of the $2",
-       {" of the table", " of the counter", " of the living", " of the kitchen"}},
-      // "the corner to its right": the corner beside the place just named.
-      {Regex(
-           R"(\bthe (corner|side|spot) (?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
-       "the $1 to the $2 of it",
-       {"its ", "their "}},
-      // "..., stacked with green on top": the clause is a stack.
-      {Regex(
-           R"(, (?:stacked|stack|piled|pile|heaped|heap|stacking them|piling them)(?: up)? with )"),
-       " in a stack with ",
-       {"stack", "pile", "heap", "piling"}},
-      // "on the kitchen counter, the red one on its left side", "..., red on its left side":
-      // the counter's side (not the object's just before "its", which the phrase places).
-      {Regex(
-           R"(\b((?:on|onto|to|in|at) the ((?:living room |kitchen )?(?:table|counter)),(?: (?:the )?(?:red|blue|yellow|green)(?: one| block)?)? (?:on|at|to|in)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
-       "$1 the $3 side of the $2",
-       {"its ", "their "}},
-      // "the left side of the table and ... to its right side": the table's side.
-      {Regex(
-           R"((\bof the ((?:living room |kitchen )?(?:table|counter))\b[^.;]*?\b(?:to|on|at|in|against|by|along)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
-       "$1 the $3 side of the $2",
-       {"its ", "their "}},
-      // "the kitchen counter should have the red block on its left side": the area's side
-      // (the subject's, not the block's just before "its").
-      {Regex(
-           R"(((?:^|[.;:] |, then |, and |, | and )the ((?:living room |kitchen )?(?:table|counter)) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|host|receive|end up with)|holds|has|gets|contains|carries) the (?:red|blue|yellow|green) (?:block|bowl) (?:on|at|in)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
-       "$1 the $3 side of the $2",
-       {"its ", "their "}},
-      // "to its right", "on their left": the spot beside the object just named.
-      {Regex(R"(\b(?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
-       "on the spot to the $1 of it",
-       {"its ", "their "}},
-      // "set them on the counter, red on the left side of the counter and yellow on its
-      // right side": each on its spot of that area (the area said first is theirs).
-      {Regex(
-           R"(\b(put|set|place|move|stand|lay) them (?:on|onto|in|at) the (?:(?:living room |kitchen )?(?:table|counter)),? (?=(?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on|at|in) the [a-z ]+? of the [a-z ]+?,? and (?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on|at|in) the ))"),
-       "$1 ",
-       {"them "}},
-      // A place by its direction from the latest place named: "the next corner to the left"
-      // (of it), "one corner clockwise", "the next corner counterclockwise" (from it).
-      {Regex(
-           R"(\bthe (?:next |adjacent |neighbouring |neighboring )?(corner|side|spot) (?:to|on) the (left|right)\b(?!(?: |-)(?:side|corner|hand|of)\b))"),
-       "the $1 to the $2 of it",
-       {"to the left", "to the right", "on the left", "on the right"}},
-      // "one corner clockwise from X", "one corner to the left of X": from X.
-      {Regex(
-           R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |more )?(clockwise|counterclockwise) (?:from|of|after) )"),
-       "to the next corner $1 from ",
-       {"one corner", "a corner"}},
-      {Regex(
-           R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |over )?(?:to the |towards the )?(left|right) of )"),
-       "on the corner to the $1 of ",
-       {"one corner", "a corner"}},
-      {Regex(
-           R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |more )?(clockwise|counterclockwise)\b)"),
-       "to the next corner $1 from it",
-       {"one corner", "a corner"}},
-      // A corner or spots away in a direction from the latest place named: "one corner to
-      // the
-      // right", "two spots down" (the spot below the spot below it); "two corners away from
-      // X"
-      // (either way round: the opposite corner), "one corner away from X" (a neighbouring
-      // one).
-      {Regex(
-           R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |over )?(?:to the |towards the )?(left|right)\b(?! (?:of|side|corner)\b))"),
-       "on the corner to the $1 of it",
-       {"one corner", "a corner"}},
-      {Regex(
-           R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:over )?(?:to the |towards the )?(left|right)\b(?! (?:of|side|corner)\b))"),
-       "on the spot to the $1 of the spot to the $1 of it",
-       {"two ", "2 "}},
-      {Regex(
-           R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:over )?(?:to the |towards the )?(left|right) of\b)"),
-       "on the spot to the $1 of the spot to the $1 of",
-       {"two ", "2 "}},
-      {Regex(
-           R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:further )?(up|upwards|down|downwards) from\b)"),
-       "on the spot $1 the spot $1",
-       {"two ", "2 "}},
-      {Regex(
-           R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:further )?(up|upwards|down|downwards)\b)"),
-       "on the spot $1 the spot $1 it",
-       {"two ", "2 "}},
-      {Regex(R"(\bthe spot (?:up|upwards) )"), "the spot above ", {"spot up"}},
-      {Regex(R"(\bthe spot (?:down|downwards) )"), "the spot below ", {"spot down"}},
-      {Regex(R"(\b(?:(?:to|on|at) )?(?:the )?(?:two|2) corners away from\b)"),
-       "on the corner opposite",
-       {"corners away"}},
-      {Regex(R"(\b(?:(?:to|on|at) )?(?:the )?(?:one|a) corner away from\b)"),
-       "on the corner adjacent to",
-       {"corner away"}},
-      // The middle of a half of the table is that side's spot.
-      {Regex(
-           R"(\bthe (?:middle|centre|center) of the (left|right|top|bottom|upper|lower|far|near) half\b(?: of the (?:table|counter))?)"),
-       "the $1 side",
-       {" half"}},
-      // Counted steps around the corners: "the second corner clockwise from X", "the corner
-      // two steps counterclockwise from X", "two corners further clockwise" (from it): the
-      // next corner of the next corner.
-      {Regex(
-           R"(\bthe (?:second|2nd) corner (?:going |moving |when going )?(clockwise|counterclockwise) (?:from|after|of)\b|\bthe corner (?:two|2) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?(clockwise|counterclockwise) (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:two|2) corners (?:further |farther |more |over |along |around )?(clockwise|counterclockwise) (?:from|after|of)\b)"),
-       "the next corner $1$2$3 from the next corner $1$2$3 from",
-       {"second", "2nd", "two", "2 "}},
-      // Three corners one way are the next corner the other way.
-      {Regex(
-           R"(\bthe (?:third|3rd) corner (?:going |moving |when going )?clockwise (?:from|after|of)\b|\bthe corner (?:three|3) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?clockwise (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?clockwise (?:from|after|of)\b)"),
-       "the next corner counterclockwise from",
-       {"third", "3rd", "three", "3 "}},
-      {Regex(
-           R"(\bthe (?:third|3rd) corner (?:going |moving |when going )?counterclockwise (?:from|after|of)\b|\bthe corner (?:three|3) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?counterclockwise (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?counterclockwise (?:from|after|of)\b)"),
-       "the next corner clockwise from",
-       {"third", "3rd", "three", "3 "}},
-      {Regex(
-           R"(\b(?:(?:to|on|at) )?(?:two|2) corners (?:further |farther |more |over |along |around )?(clockwise|counterclockwise)\b)"),
-       "to the next corner $1 from the next corner $1 from it",
-       {"two corners", "2 corners"}},
-      {Regex(
-           R"(\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?clockwise\b)"),
-       "to the next corner counterclockwise from it",
-       {"three corners", "3 corners"}},
-      {Regex(
-           R"(\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?counterclockwise\b)"),
-       "to the next corner clockwise from it",
-       {"three corners", "3 corners"}},
-      {Regex(
-           R"(\bthe first corner (?:going |moving |when going )?(clockwise|counterclockwise) (from|after|of)\b)"),
-       "the next corner $1 $2",
-       {"first corner"}},
-      {Regex(
-           R"(\bthe (?:next|following|adjacent) (corner|side) (clockwise|counterclockwise)\b(?! (?:after|from|of|to)\b))"),
-       "the next $1 $2 from it",
-       {"next", "following", "adjacent"}},
-      // "the corner to the left of X": the relation of the place, not the spot beside X.
-      {Regex(
-           R"(\b(corner|side|spot|place|position|square|point) (that is |which is |lying )?(directly |just |immediately )?(?:to|on|at) the (left|right) of\b)"),
-       "$1 $2$3$4 of",
-       {"left of", "right of"}},
-      // A bare side: "on the left", "to the right" (not "to the left of", "the left
-      // corner").
-      {Regex(
-           R"(\b(on|at|to|in|towards|toward) the (left|right)\b(?!(?: |-)(?:side|corner|corners|hand|of|edge|end|border|bottom|top|bowls?|blocks?|ones?)\b)(?!-))"),
-       "$1 the $2 side",
-       {"the left", "the right"}},
-      // A corner by the side it is on and its end: "the left end of the bottom side", "the
-      // right corner of the top side", "the bottom side, to the right", "the bottom corner
-      // on the left".
-      {Regex(R"(\b(left|right) (?:end|corner|part|half|side) of the (top|bottom) side\b)"),
-       "$2 $1 corner",
-       {" of the top side", " of the bottom side"}},
-      {Regex(R"(\b(top|bottom) (?:end|corner|part|half|side) of the (left|right) side\b)"),
-       "$1 $2 corner",
-       {" of the left side", " of the right side"}},
-      // A side followed by another whole spot is two places, not one corner: "move it from
-      // the top side to the left side", "the block on the left side onto the top right
-      // corner" (only "the bottom side, to the right side", with its comma, is a corner).
-      {Regex(
-           R"(\b((?:the|a|an|one|any|either|each|that|this|its|other|same) )(top|bottom) (?:corner,? (?:to|on|at|towards|toward) the (left|right)(?: side| end)?|side(?:,? (?:to|on|at|towards|toward) the (left|right)(?: end)?|, (?:to|on|at|towards|toward) the (left|right) side))\b(?! of\b)(?! (?:side|corner)\b))"),
-       "$1$2 $3$4$5 corner",
-       {"the left", "the right"}},
-      {Regex(
-           R"(\b((?:the|a|an|one|any|either|each|that|this|its|other|same) )(left|right) (?:corner,? (?:to|on|at|towards|toward) the (top|bottom)(?! (?:left|right)\b)(?: side| end)?|side(?:,? (?:to|on|at|towards|toward) the (top|bottom)(?! (?:left|right)\b)(?: end)?|, (?:to|on|at|towards|toward) the (top|bottom) side))\b(?! of\b)(?! (?:side|corner)\b))"),
-       "$1$3$4$5 $2 corner",
-       {"the top", "the bottom"}},
-      {Regex(
-           R"(\b(the |a |any |one )corner (?:at|on|in) the ((?:top|bottom) (?:left|right) corner)\b)"),
-       "$1$2",
-       {"corner at", "corner on", "corner in"}},
-      // A cell of the grid by its row and its column word: "the top middle", "the middle
-      // left spot", "the bottom-centre square" (the middle of a side is that side).
-      {Regex(
-           R"(\b(top|bottom|left|right)[- ]middle\b(?! of\b(?! the (?:living room |kitchen )?(?:table|counter)\b))(?: (?:spot|place|position|square|cell|point))?)"),
-       "$1 side",
-       {" middle", "-middle"}},
-      {Regex(
-           R"(\bmiddle[- ](top|bottom|left|right)\b(?! (?:corner|side|of|next|by|beside|above|below|hand)\b)(?!-)(?: (?:spot|place|position|square|cell|point))?)"),
-       "$1 side",
-       {"middle ", "middle-"}},
-      {Regex(R"(\b(inside|into|within)\b)"), "in", {"inside", "into", "within"}},
-      // Wishes and checks are the instruction itself: "make sure that A is on S", "I want A
-      // on S".
-      {Regex(
-           R"((^|[.;:] |, then |, and |, )(?:please )?(?:make sure|ensure|see to it|i want|i would like|i'd like|we want|we need|i need|arrange it so|arrange things so)(?: that)? )"),
-       "$1",
-       {"sure", "ensure", "see to it", "want", "like", "need", "arrange it", "arrange things"}},
-      // "both" before a place: the objects go there together ("A and B both on the top
-      // side").
-      {Regex(
-           R"(\b(?:the )?(?:two )?corners,? (?:that are |which are |that lie |lying )?(?:both )?(?:on|at|along|of) the (top|bottom|left|right) (?:side|edge)\b)"),
-       "the two $1 corners",
-       {"corners"}},
-      {Regex(R"(\b(corners?),? both (?:on|at|along) the (top|bottom|left|right) side\b)"),
-       "$2 $1",
-       {"both"}},
-      // The objects just named together: "put both of them on the middle", "stack both on
-      // X".
-      {Regex(
-           R"(\b(put|place|stack|move|set|pile|bring|carry|take) (?:both of them|the two of them|both(?! (?:the|of the|red|blue|yellow|green|blocks|bowls)\b)|the pair|the stack|the tower|the pile|the whole stack|the whole tower|all of them)\b)"),
-       "$1 them",
-       {"both", "two of them", "pair", "stack", "tower", "pile", "all of them"}},
-      {Regex(R"(\bboth (on|in|at) )"), "$1 ", {"both "}},
-      // Possessives of areas: "the kitchen counter's top right corner", "counter's left side"
-      // (terse, without the article).
-      {Regex(
-           R"(\b(?:the )?((?:living room |kitchen )?(?:table|counter))'s ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)\b)"),
-       "the $2 of the $1",
-       {"'s "}},
-      {Regex(
-           R"(\b(?:the )?((?:living room |kitchen )?(?:table|counter))'s (top|bottom|left|right)\b(?! (?:side|corner|left|right)\b))"),
-       "the $2 side of the $1",
-       {"'s "}},
-      // "the yellow block needs to finish in the kitchen": where it ends up.
-      {Regex(
-           R"(\b(?:needs|has|ought|is going|is supposed) to (?:finish|end|end up|wind up|be left)(?= (?:in|on|at)\b))"),
-       "should end up",
-       {"finish", "end", "wind", "left"}},
-      // Sequence words are clause joiners: "first", "next", "finally", "after that".
-      {Regex(
-           R"((^|[.;:] )(?:first|firstly|first of all|second|secondly|third|thirdly|fourth|next(?! to\b)|finally|lastly|last|then|afterwards|after that|after this|subsequently|to begin|to begin with|to start|to start with|start by|begin by|(?:finish|end) by(?= [a-z]+ing\b)|in the end|to finish|at last)(?:,)? )"),
-       "$1",
-       {"first", "second", "third", "fourth", "next", "final", "last", "then", "after",
-        "subsequently", "to begin", "to start", "start by", "begin by", "finish by", "end by",
-        "in the end", "to finish"}},
-      {Regex(
-           R"(,? (?:and )?(?:next(?! to\b)(?! (?:corner|side|spot|one|place|position|square)\b)|finally|lastly|afterwards|after that|after this|subsequently|once that is done|when that is done|once you have done that|once this is done|when you are done|having done that|after doing that|in the end|to finish|(?:finish|end) by(?= [a-z]+ing\b)|second(?! (?:corner|side|spot|one|place|position|square|row|column)\b)|secondly|third(?! (?:corner|side|spot|one|place|position|square|row|column)\b)|thirdly),? )"),
-       ", then ",
-       {"next", "final", "last", "after", "subsequently", "once", "when", "having", "in the end",
-        "to finish", "finish by", "end by", "second", "third"}},
-      // "the top right one" (after corners are named): that corner.
-      {Regex(R"(\b((?:top|bottom) (?:left|right) corner) one\b)"), "$1", {" one"}},
-      // "the side (directly) opposite" said last: the opposite side of where the object is.
-      {Regex(
-           R"(\bthe (corner|side) (?:directly |diagonally |exactly |right |just )?opposite(?= *(?:$|[.;,]| and\b| then\b))(?! (?:to|of|from|the|it|that)\b))"),
-       "the opposite $1",
-       {"opposite"}},
-      // A fronted participial phrase of a sequence ("going around the corners
-      // counterclockwise
-      // from the top right corner, place A, B, C and D in that order") goes after its
-      // clause.
-      {Regex(
-           R"((^|[.;:] )((?:going|moving|starting|beginning|working|travelling|traveling|counting|proceeding) [^,.;]+), ([^.;]+))"),
-       "$1$3 $2",
-       {"going", "moving", "starting", "beginning", "working", "travel", "counting", "proceeding"}},
-      // "there is a block in the green bowl; take it out and ...": take the block in it.
-      {Regex(
-           R"((^|[.;:] |, )there (?:is|are) (?:a|an|one) (block|cube|object|thing) (in|on|inside|underneath|under|below|beneath|on top of|next to|beside) the ([^,.;]+?)[;,.]? (?:and )?(take|lift|remove|pick|grab|get|put|move|place|set|stack|bring) (?:it|that (?:block|cube|one)|this (?:block|cube|one))(?: out| off| up)?(?: of (?:it|there|the [a-z ]+?))?(?= and\b| then\b| to\b| on\b| onto\b| in\b| into\b|,|;|\.|$))"),
-       "$1$5 the $2 $3 the $4",
-       {"there "}},
-      // Two objects as the subject of an exchange: "the red and yellow blocks (should)
-      // change
-      // places", "have the red block and the blue block trade positions", "let A swap
-      // places with B".
-      {Regex(
-           R"(\b(?:have |let |make )?the (red|blue|yellow|green) and (?:the )?(red|blue|yellow|green) (block|bowl)s (?:should |must |need to |have to |are to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:their )?(?:places|positions|spots|locations|sides|corners)(?: with each other| with one another)?\b)"),
-       "swap the $1 and the $2 $3s",
-       {"places", "positions", "spots", "locations", "sides", "corners"}},
-      {Regex(
-           R"(\b(?:have |let |make )?(the (?:red|blue|yellow|green) (?:block|bowl)) and (the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |need to |have to |are to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:their )?(?:places|positions|spots|locations|sides|corners)(?: with each other| with one another)?\b)"),
-       "swap $1 and $2",
-       {"places", "positions", "spots", "locations", "sides", "corners"}},
-      {Regex(
-           R"(\b(?:have |let |make )?(the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |needs to |has to |is to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:its )?(?:places|positions|spots|locations|place|position|spot|location) with (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
-       "swap $1 and $2",
-       {" with "}},
-      // The final scene said of a place: "the bottom right corner should have a stack of
-      // three blocks, blue at the bottom, ...", "the middle should hold a tower with ...",
-      // "the right side should have the yellow block at the bottom, the red block above it
-      // ...": a stack built there.
-      {Regex(
-           R"((^|[.;:] |, then |, and |, | and )the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the (?:living room table|kitchen counter|table|counter))?) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|host|receive|end up with)|holds|has|gets|contains|carries) (?:a|one) ((?:[a-z]+ )?(?:tower|stack|pile|heap))\b)"),
-       "$1build a $4 on the $2$3",
-       {"hold", "have", "get", "has", "contain", "carr", "host", "receive"}},
-      {Regex(
-           R"((^|[.;:] |, then |, and |, | and )the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the (?:living room table|kitchen counter|table|counter))?) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|host|receive|end up with)|holds|has|gets|contains|carries) (?=the (?:red|blue|yellow|green) block (?:at the bottom|at the base|lowest|on the bottom|first)\b))"),
-       "$1build a stack on the $2$3 with ",
-       {"hold", "have", "get", "has", "contain", "carr", "host", "receive"}},
-      // A place as the subject: "the top left corner should hold / get the red block".
-      {Regex(
-           R"((^|[.;:] |, then |, and |, | and )the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)( of the (?:living room table|kitchen counter|table|counter))? (?:(?:should |must |will |is to |needs to |has to |ought to )(?:hold|get|receive|take|have|contain|carry|host|be occupied by|be taken by|be given)|holds|gets|receives|is given) (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
-       "$1put $4 on the $2$3",
-       {"hold", "get", "receive", "take", "have", "has", "contain", "carr", "host", "occupied",
-        "taken", "given"}},
-      // An area as the subject: "..., and the kitchen counter should have the red block in
-      // the middle": that area's spot (not the area named last).
-      {Regex(
-           R"((^|[.;:] |, then |, and |, | and )the ((?:living room |kitchen )?(?:table|counter)) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|host|receive|end up with)|holds|has|gets|contains|carries) (the (?:red|blue|yellow|green) (?:block|bowl)) (on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the \2)?\b(?! of\b))"),
-       "$1put $3 $4 the $5 of the $2",
-       {"hold", "have", "get", "has", "contain", "carr", "host", "receive"}},
-      // "move X over Y to S", "... over Y, a little to the left": over in the plane's sense
-      // with a place after it (was X on Y and Y moved to S, silently): not understood.
-      {Regex(
-           R"(\b(?:put|place|set|stack|move|drop|lay|pile|position|slide|shift|carry|bring|take) (?:(?:the )?(?:red|blue|yellow|green)(?: block| one)?|it) (?:right |directly |just )?over (?:the )?(?:red|blue|yellow|green)(?: block| one)?,? (?:(?:and )?(?:to|into|onto|towards|toward|a little|a bit|slightly)|and (?:then )?(?:on|in|at))\b[^.;]*)"),
-       "\x01$&\x02",
-       {" over "}},
-      // "put X over Y": X on top of Y (a block over a block or "it"; not a bowl). With a spot
-      // after Y ("over the green block on the middle") the plane's sense may be meant: read
-      // with the world (resolve_places).
-      {Regex(
-           R"(\b(put|place|set|stack|move|drop|lay|pile|position|sit|stand) ((?:the )?(?:red|blue|yellow|green)(?: block| one)?|it) (?:right |directly |just )?over (?=(?:the )?(?:red|blue|yellow|green)\b(?! bowl\b)(?!(?: block| one)?,? (?:on|in|at|onto) (?:the )?(?:top|bottom|left|right|middle|centre|center|handover)\b)|it\b(?!,? (?:on|in|at|onto) (?:the )?(?:top|bottom|left|right|middle|centre|center|handover)\b)))"),
-       "$1 $2 on ",
-       {" over "}},
-      // The same in a later item of a list the verb began: "put red on the middle, and
-      // yellow over green on the left side".
-      {Regex(
-           R"(((?:^|[.;:] )(?:put|place|set|stack|move|lay|position)\b[^.;:]*?(?:,|\band)) ((?:the )?(?:red|blue|yellow|green)(?: block| one)?) (?:right |directly |just )?over (?=(?:the )?(?:red|blue|yellow|green)\b(?! bowl\b)(?!(?: block| one)?,? (?:on|in|at|onto) (?:the )?(?:top|bottom|left|right|middle|centre|center|handover)\b)))"),
-       "$1 $2 on ",
-       {" over "}},
-      // The object before its verb (a non-native order): "..., and the blue block put to the
-      // middle": put the blue block to the middle.
-      {Regex(
-           R"((^|[.;:] |, and |, then |, and then | and then | and | then )the ((?:red|blue|yellow|green) (?:block|one)) (put|place|set|move|bring|carry|take|stack) (?=(?:to|on|onto|in|into|at)\b))"),
-       "$1$3 the $2 ",
-       {" put ", " place ", " set ", " move ", " bring ", " carry ", " take ", " stack "}},
-      // Negated colours joined: "neither red nor blue", "not red and not blue", "non-red".
-      {Regex(R"(\bneither (red|blue|yellow|green) nor (red|blue|yellow|green)\b)"),
-       "not $1 or $2",
-       {"neither"}},
-      {Regex(
-           R"(\bnot (red|blue|yellow|green),? (?:and|or|nor) (?:not |also not )?(red|blue|yellow|green)\b)"),
-       "not $1 or $2",
-       {"not "}},
-      // The places the text leaves after the others it names: "the others on the remaining
-      // corners", "each of the rest on one of the other sides" (separate ones, not those
-      // taken).
-      {Regex(
-           R"(\b(on|in|at|to) (?:one of )?the (?:remaining|other|free|empty|unused|leftover|rest of the|three other|other three|three remaining|remaining three|two other|other two|two remaining|remaining two) (corners|sides)\b)"),
-       "$1 separate $2",
-       {"remaining", "other", "free", "empty", "unused", "leftover", "rest of"}},
-      // Everything but one object: "all but the green block", "everything except the red
-      // one".
-      {Regex(
-           R"(\b(?:all|everything|every one) (?:but|except|except for|save|apart from|other than|besides|bar) (?=the (?:red|blue|yellow|green)\b))"),
-       "all the blocks except ",
-       {"all ", "every"}},
-      // What stays where it is, said as a participle: ", leaving the others where they
-      // are".
-      {Regex(
-           R"(,? (?:and |while |but )?(?:leaving|keeping|leave|keep) (?:all )?(?:the other (?:blocks|ones|objects)|the others|the rest(?: of the blocks)?|everything else|every other block|all other blocks|the remaining blocks)(?: (?:where they are|where they stand|in place|in their places|as they are|alone|untouched|unmoved|where they were|be))\b)"),
-       "",
-       {"leav", "keep"}},
-      // An object by what it is on now: "the block currently on S", "the block that is now
-      // lying on S", "the block you see on S", "the block located on S".
-      {Regex(
-           R"(\b(the (?:block|one|object|thing|stack|tower|pile)|whichever block|whatever block|whatever)(?: (?:that|which))?(?: (?:is|are)(?= (?:now|currently|presently|still|already|right now|at the moment|at present)\b))?(?: (?:you (?:can )?see|is located|is found|is positioned|located|found|positioned|is placed|placed|you find))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))?(?: (?:is|sits|stands|lies|rests|waits|is sitting|is standing|is lying|is resting|is waiting|sitting|standing|lying|resting|waiting))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))? (on|in|at) the\b)"),
-       "$1 $2 the",
-       {"now", "currently", "presently", "still", "already", "moment", "present", "see", "located",
-        "found", "positioned", "placed", "find", "waiting", "waits"}},
-      // "on top of that", "on that" (the object last placed): on it.
-      {Regex(R"(\bon (?:that|this)(?= *(?:$|[.;,]| and\b| then\b))(?! (?:corner|side|spot|one)))"),
-       "on it",
-       {"on that", "on this"}},
-  };
+          // "a two-block tower": a tower (its count is in its levels; "two" is no count of
+          // corners).
+          {Regex(
+               R"(\b(?:two|three|four|2|3|4)[- ](?:block|cube|box|level|storey|story|tier|piece|high) (tower|stack|pile|heap)\b)"),
+           "$1",
+           {"-", "two ", "three ", "four "}},
+          // "a tower of two blocks": a tower, as "a two-block tower" ("two" counts no corners).
+          {Regex(
+               R"(\b(tower|stack|pile|heap) of (?:two|three|four|2|3|4) (?:blocks|cubes|boxes|bricks|pieces|levels)\b)"),
+           "$1",
+           {" of two", " of three", " of four", " of 2", " of 3", " of 4"}},
+          // "the opposite side from X": the side opposite X.
+          {Regex(R"(\bthe opposite (side|corner|spot) (?:from|to) )"),
+           "the $1 opposite ",
+           {"opposite "}},
+          {Regex(R"(\bback (to|in|into|on|onto|at|where)\b)"), "$1", {"back "}},
+          {Regex(
+               R"(,? (?:in any order|in whatever order|in no particular order|in any sequence|in either order|either way round|either way around|whichever way round|in either arrangement)\b)"),
+           "",
+           {" order", " sequence", " round", " around", " arrangement"}},
+          // "; the order does not matter", ", it doesn't matter which order": what "in any
+          // order"
+          // says.
+          {Regex(
+               R"([,;] (?:and )?(?:(?:the )?(?:order|sequence|arrangement) (?:does not|doesn't|do not|don't|need not|needn't|will not|won't) matter|(?:it )?(?:does not|doesn't) matter (?:in )?(?:which|what) (?:order|way round|sequence))\b)"),
+           "",
+           {"matter"}},
+          // "whichever bottom corner is not the bottom right one": the corner that is not it.
+          {Regex(R"(\bwhichever ((?:[a-z]+ )?(?:corner|side|spot|block|bowl)s?) (is|are)\b)"),
+           "the $1 that $2",
+           {"whichever "}},
+          // A fronted exception: "except for the green block, stack the blocks ..." -> "stack
+          // all
+          // the blocks except the green block ...".
+          {Regex(
+               R"((^|[.;] )(?:except for|except|apart from|other than|besides|excluding|with the exception of|but for|leaving out|leaving aside|setting aside) (the (?:red|blue|yellow|green) (?:block|one)),? ([a-z]+) (?:all )?(?:of )?the (?:other )?blocks\b)"),
+           "$1$3 all the blocks except $2",
+           {"except", "apart", "other than", "besides", "excluding", "but for", "leaving",
+            "setting"}},
+          // "using all four blocks, build a tower: ..." -> "build a tower: ...": the levels
+          // name
+          // the
+          // blocks (also "use all 4 blocks to build ...", "with all the blocks, make ...").
+          {Regex(
+               R"(\b(?:using|with|from|use|take) (?:all )?(?:of )?(?:the )?(?:four |4 )?blocks,? (?:to )?(build|make|stack|pile|erect|assemble|form|construct)\b)"),
+           "$1",
+           {"using", "with", "from", "use", "take"}},
+          {Regex(R"(\b(?:top|upper|far)most\b)"), "top", {"most"}},
+          {Regex(R"(\b(?:bottom|lower|near)most\b)"), "bottom", {"most"}},
+          // Before far/near/front name the top and bottom of the table: relations to a landmark
+          // ("in front of the green block" is the spot nearer the bottom, "near the bowl"
+          // beside
+          // it, "far from the bowl" the spot farthest from it).
+          {Regex(R"(\bin front of\b)"), "below", {"front of"}},
+          {Regex(R"(\bnear(?: to)? (the|it|them|that)\b)"), "next to $1", {"near"}},
+          {Regex(R"(\bfar (?:away )?from\b)"), "farthest from", {"far "}},
+          {Regex(R"(\b(upper|far|rear|back)\b)"), "top", {"upper", "far", "rear", "back"}},
+          {Regex(R"(\b(lower|near|front)\b)"), "bottom", {"lower", "near", "front"}},
+          {Regex(R"(\b(top|bottom)-(left|right)\b)"), "$1 $2", {"top-", "bottom-"}},
+          {Regex(R"(\b(left|right) (top|bottom)\b)"),
+           "$2 $1",
+           {"left top", "left bottom", "right top", "right bottom"}},
+          {Regex(R"(\b(top|bottom) (left|right) (edge|corners?|angle|spot|end)\b)"),
+           "$1 $2 corner",
+           {"top left", "top right", "bottom left", "bottom right"}},
+          {Regex(R"(\b(top|bottom) (left|right)\b(?! corner))"),
+           "$1 $2 corner",
+           {"top left", "top right", "bottom left", "bottom right"}},
+          {Regex(R"(\b(top|bottom|left|right) (edge|end|border)\b)"),
+           "$1 side",
+           {" edge", " end", " border"}},
+          {Regex(R"(\b(top|bottom|left|right)-hand (?:side|edge|end|border)\b)"),
+           "$1 side",
+           {"-hand "}},
+          {Regex(R"(\b(left|right)-hand\b)"), "$1", {"-hand"}},
+          {Regex(R"(\b(centre|center|central|centered|centred)\b)"), "middle", {"cent"}},
+          // An area by its room: "the table in the living room", "the counter in the
+          // kitchen", "the living-room table"; "the handover spot".
+          {Regex(R"(\bliving-room\b)"), "living room", {"living-room"}},
+          // Other names of the rooms and the counter: "the lounge", "the sitting room
+          // table", "the worktop".
+          {Regex(R"(\b(?:lounge|sitting[- ]room|front room|family room|parlou?r|drawing room)\b)"),
+           "living room",
+           {"lounge", "sitting", "front room", "family room", "parlo", "drawing room"}},
+          // "the counter top left corner" keeps its spot's "top".
+          {Regex(
+               R"(\b(?:worktop|countertop|work surface|(?:work|counter) top(?! (?:left|right|side|sides|corners?)\b))\b)"),
+           "counter",
+           {"work", "counter top", "countertop"}},
+          {Regex(R"(\bthe (table|counter) (?:in|of) the (living room|kitchen)\b)"),
+           "the $2 $1",
+           {" in the ", " of the "}},
+          {Regex(R"(\bhand-?over (?:spot|point|place|position|area|zone|location)\b)"),
+           "handover",
+           {"over "}},
+          {Regex(R"(\b(onto|on to|on top of|atop|upon)\b)"),
+           "on",
+           {"onto", "on to", "on top of", "atop", "upon"}},
+          // "the top of the table", "the left of the kitchen counter": its sides.
+          {Regex(
+               R"(\bthe (top|bottom|left|right) of the ((?:living room |kitchen )?(?:table|counter))\b)"),
+           "the $1 side of the $2",
+           {" of the table", " of the counter", " of the living", " of the kitchen"}},
+          // "the corner to its right": the corner beside the place just named.
+          {Regex(
+               R"(\bthe (corner|side|spot) (?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
+           "the $1 to the $2 of it",
+           {"its ", "their "}},
+          // "..., stacked with green on top": the clause is a stack.
+          {Regex(
+               R"(, (?:stacked|stack|piled|pile|heaped|heap|stacking them|piling them)(?: up)? with )"),
+           " in a stack with ",
+           {"stack", "pile", "heap", "piling"}},
+          // "on the kitchen counter, the red one on its left side", "..., red on its left side":
+          // the counter's side (not the object's just before "its", which the phrase places).
+          {Regex(
+               R"(\b((?:on|onto|to|in|at) the ((?:living room |kitchen )?(?:table|counter)),(?: (?:the )?(?:red|blue|yellow|green)(?: one| block)?)? (?:on|at|to|in)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
+           "$1 the $3 side of the $2",
+           {"its ", "their "}},
+          // "the left side of the table and ... to its right side": the table's side.
+          {Regex(
+               R"((\bof the ((?:living room |kitchen )?(?:table|counter))\b[^.;]*?\b(?:to|on|at|in|against|by|along)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
+           "$1 the $3 side of the $2",
+           {"its ", "their "}},
+          // "the kitchen counter should have the red block on its left side": the area's side
+          // (the subject's, not the block's just before "its").
+          {Regex(
+               R"(((?:^|[.;:] |, then |, and |, | and )the ((?:living room |kitchen )?(?:table|counter)) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|host|receive|end up with)|holds|has|gets|contains|carries) the (?:red|blue|yellow|green) (?:block|bowl) (?:on|at|in)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
+           "$1 the $3 side of the $2",
+           {"its ", "their "}},
+          // "to its right", "on their left": the spot beside the object just named.
+          {Regex(R"(\b(?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
+           "on the spot to the $1 of it",
+           {"its ", "their "}},
+          // "set them on the counter, red on the left side of the counter and yellow on its
+          // right side": each on its spot of that area (the area said first is theirs).
+          {Regex(
+               R"(\b(put|set|place|move|stand|lay) them (?:on|onto|in|at) the (?:(?:living room |kitchen )?(?:table|counter)),? (?=(?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on|at|in) the [a-z ]+? of the [a-z ]+?,? and (?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on|at|in) the ))"),
+           "$1 ",
+           {"them "}},
+          // A place by its direction from the latest place named: "the next corner to the left"
+          // (of it), "one corner clockwise", "the next corner counterclockwise" (from it).
+          {Regex(
+               R"(\bthe (?:next |adjacent |neighbouring |neighboring )?(corner|side|spot) (?:to|on) the (left|right)\b(?!(?: |-)(?:side|corner|hand|of)\b))"),
+           "the $1 to the $2 of it",
+           {"to the left", "to the right", "on the left", "on the right"}},
+          // "one corner clockwise from X", "one corner to the left of X": from X.
+          {Regex(
+               R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |more )?(clockwise|counterclockwise) (?:from|of|after) )"),
+           "to the next corner $1 from ",
+           {"one corner", "a corner"}},
+          {Regex(
+               R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |over )?(?:to the |towards the )?(left|right) of )"),
+           "on the corner to the $1 of ",
+           {"one corner", "a corner"}},
+          {Regex(
+               R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |more )?(clockwise|counterclockwise)\b)"),
+           "to the next corner $1 from it",
+           {"one corner", "a corner"}},
+          // A corner or spots away in a direction from the latest place named: "one corner to
+          // the
+          // right", "two spots down" (the spot below the spot below it); "two corners away from
+          // X"
+          // (either way round: the opposite corner), "one corner away from X" (a neighbouring
+          // one).
+          {Regex(
+               R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |over )?(?:to the |towards the )?(left|right)\b(?! (?:of|side|corner)\b))"),
+           "on the corner to the $1 of it",
+           {"one corner", "a corner"}},
+          {Regex(
+               R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:over )?(?:to the |towards the )?(left|right)\b(?! (?:of|side|corner)\b))"),
+           "on the spot to the $1 of the spot to the $1 of it",
+           {"two ", "2 "}},
+          {Regex(
+               R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:over )?(?:to the |towards the )?(left|right) of\b)"),
+           "on the spot to the $1 of the spot to the $1 of",
+           {"two ", "2 "}},
+          {Regex(
+               R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:further )?(up|upwards|down|downwards) from\b)"),
+           "on the spot $1 the spot $1",
+           {"two ", "2 "}},
+          {Regex(
+               R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:further )?(up|upwards|down|downwards)\b)"),
+           "on the spot $1 the spot $1 it",
+           {"two ", "2 "}},
+          {Regex(R"(\bthe spot (?:up|upwards) )"), "the spot above ", {"spot up"}},
+          {Regex(R"(\bthe spot (?:down|downwards) )"), "the spot below ", {"spot down"}},
+          {Regex(R"(\b(?:(?:to|on|at) )?(?:the )?(?:two|2) corners away from\b)"),
+           "on the corner opposite",
+           {"corners away"}},
+          {Regex(R"(\b(?:(?:to|on|at) )?(?:the )?(?:one|a) corner away from\b)"),
+           "on the corner adjacent to",
+           {"corner away"}},
+          // The middle of a half of the table is that side's spot.
+          {Regex(
+               R"(\bthe (?:middle|centre|center) of the (left|right|top|bottom|upper|lower|far|near) half\b(?: of the (?:table|counter))?)"),
+           "the $1 side",
+           {" half"}},
+          // Counted steps around the corners: "the second corner clockwise from X", "the corner
+          // two steps counterclockwise from X", "two corners further clockwise" (from it): the
+          // next corner of the next corner.
+          {Regex(
+               R"(\bthe (?:second|2nd) corner (?:going |moving |when going )?(clockwise|counterclockwise) (?:from|after|of)\b|\bthe corner (?:two|2) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?(clockwise|counterclockwise) (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:two|2) corners (?:further |farther |more |over |along |around )?(clockwise|counterclockwise) (?:from|after|of)\b)"),
+           "the next corner $1$2$3 from the next corner $1$2$3 from",
+           {"second", "2nd", "two", "2 "}},
+          // Three corners one way are the next corner the other way.
+          {Regex(
+               R"(\bthe (?:third|3rd) corner (?:going |moving |when going )?clockwise (?:from|after|of)\b|\bthe corner (?:three|3) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?clockwise (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?clockwise (?:from|after|of)\b)"),
+           "the next corner counterclockwise from",
+           {"third", "3rd", "three", "3 "}},
+          {Regex(
+               R"(\bthe (?:third|3rd) corner (?:going |moving |when going )?counterclockwise (?:from|after|of)\b|\bthe corner (?:three|3) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?counterclockwise (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?counterclockwise (?:from|after|of)\b)"),
+           "the next corner clockwise from",
+           {"third", "3rd", "three", "3 "}},
+          {Regex(
+               R"(\b(?:(?:to|on|at) )?(?:two|2) corners (?:further |farther |more |over |along |around )?(clockwise|counterclockwise)\b)"),
+           "to the next corner $1 from the next corner $1 from it",
+           {"two corners", "2 corners"}},
+          {Regex(
+               R"(\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?clockwise\b)"),
+           "to the next corner counterclockwise from it",
+           {"three corners", "3 corners"}},
+          {Regex(
+               R"(\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?counterclockwise\b)"),
+           "to the next corner clockwise from it",
+           {"three corners", "3 corners"}},
+          {Regex(
+               R"(\bthe first corner (?:going |moving |when going )?(clockwise|counterclockwise) (from|after|of)\b)"),
+           "the next corner $1 $2",
+           {"first corner"}},
+          {Regex(
+               R"(\bthe (?:next|following|adjacent) (corner|side) (clockwise|counterclockwise)\b(?! (?:after|from|of|to)\b))"),
+           "the next $1 $2 from it",
+           {"next", "following", "adjacent"}},
+          // "the corner to the left of X": the relation of the place, not the spot beside X.
+          {Regex(
+               R"(\b(corner|side|spot|place|position|square|point) (that is |which is |lying )?(directly |just |immediately )?(?:to|on|at) the (left|right) of\b)"),
+           "$1 $2$3$4 of",
+           {"left of", "right of"}},
+          // A bare side: "on the left", "to the right" (not "to the left of", "the left
+          // corner").
+          {Regex(
+               R"(\b(on|at|to|in|towards|toward) the (left|right)\b(?!(?: |-)(?:side|corner|corners|hand|of|edge|end|border|bottom|top|bowls?|blocks?|ones?)\b)(?!-))"),
+           "$1 the $2 side",
+           {"the left", "the right"}},
+          // A corner by the side it is on and its end: "the left end of the bottom side", "the
+          // right corner of the top side", "the bottom side, to the right", "the bottom corner
+          // on the left".
+          {Regex(R"(\b(left|right) (?:end|corner|part|half|side) of the (top|bottom) side\b)"),
+           "$2 $1 corner",
+           {" of the top side", " of the bottom side"}},
+          {Regex(R"(\b(top|bottom) (?:end|corner|part|half|side) of the (left|right) side\b)"),
+           "$1 $2 corner",
+           {" of the left side", " of the right side"}},
+          // A side followed by another whole spot is two places, not one corner: "move it from
+          // the top side to the left side", "the block on the left side onto the top right
+          // corner" (only "the bottom side, to the right side", with its comma, is a corner).
+          {Regex(
+               R"(\b((?:the|a|an|one|any|either|each|that|this|its|other|same) )(top|bottom) (?:corner,? (?:to|on|at|towards|toward) the (left|right)(?: side| end)?|side(?:,? (?:to|on|at|towards|toward) the (left|right)(?: end)?|, (?:to|on|at|towards|toward) the (left|right) side))\b(?! of\b)(?! (?:side|corner)\b))"),
+           "$1$2 $3$4$5 corner",
+           {"the left", "the right"}},
+          {Regex(
+               R"(\b((?:the|a|an|one|any|either|each|that|this|its|other|same) )(left|right) (?:corner,? (?:to|on|at|towards|toward) the (top|bottom)(?! (?:left|right)\b)(?: side| end)?|side(?:,? (?:to|on|at|towards|toward) the (top|bottom)(?! (?:left|right)\b)(?: end)?|, (?:to|on|at|towards|toward) the (top|bottom) side))\b(?! of\b)(?! (?:side|corner)\b))"),
+           "$1$3$4$5 $2 corner",
+           {"the top", "the bottom"}},
+          {Regex(
+               R"(\b(the |a |any |one )corner (?:at|on|in) the ((?:top|bottom) (?:left|right) corner)\b)"),
+           "$1$2",
+           {"corner at", "corner on", "corner in"}},
+          // A cell of the grid by its row and its column word: "the top middle", "the middle
+          // left spot", "the bottom-centre square" (the middle of a side is that side).
+          {Regex(
+               R"(\b(top|bottom|left|right)[- ]middle\b(?! of\b(?! the (?:living room |kitchen )?(?:table|counter)\b))(?: (?:spot|place|position|square|cell|point))?)"),
+           "$1 side",
+           {" middle", "-middle"}},
+          {Regex(
+               R"(\bmiddle[- ](top|bottom|left|right)\b(?! (?:corner|side|of|next|by|beside|above|below|hand)\b)(?!-)(?: (?:spot|place|position|square|cell|point))?)"),
+           "$1 side",
+           {"middle ", "middle-"}},
+          {Regex(R"(\b(inside|into|within)\b)"), "in", {"inside", "into", "within"}},
+          // Wishes and checks are the instruction itself: "make sure that A is on S", "I want A
+          // on S".
+          {Regex(
+               R"((^|[.;:] |, then |, and |, )(?:please )?(?:make sure|ensure|see to it|i want|i would like|i'd like|we want|we need|i need|arrange it so|arrange things so)(?: that)? )"),
+           "$1",
+           {"sure", "ensure", "see to it", "want", "like", "need", "arrange it", "arrange things"}},
+          // "both" before a place: the objects go there together ("A and B both on the top
+          // side").
+          {Regex(
+               R"(\b(?:the )?(?:two )?corners,? (?:that are |which are |that lie |lying )?(?:both )?(?:on|at|along|of) the (top|bottom|left|right) (?:side|edge)\b)"),
+           "the two $1 corners",
+           {"corners"}},
+          {Regex(R"(\b(corners?),? both (?:on|at|along) the (top|bottom|left|right) side\b)"),
+           "$2 $1",
+           {"both"}},
+          // The objects just named together: "put both of them on the middle", "stack both on
+          // X".
+          {Regex(
+               R"(\b(put|place|stack|move|set|pile|bring|carry|take) (?:both of them|the two of them|both(?! (?:the|of the|red|blue|yellow|green|blocks|bowls)\b)|the pair|the stack|the tower|the pile|the whole stack|the whole tower|all of them)\b)"),
+           "$1 them",
+           {"both", "two of them", "pair", "stack", "tower", "pile", "all of them"}},
+          {Regex(R"(\bboth (on|in|at) )"), "$1 ", {"both "}},
+          // Possessives of areas: "the kitchen counter's top right corner", "counter's left side"
+          // (terse, without the article).
+          {Regex(
+               R"(\b(?:the )?((?:living room |kitchen )?(?:table|counter))'s ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)\b)"),
+           "the $2 of the $1",
+           {"'s "}},
+          {Regex(
+               R"(\b(?:the )?((?:living room |kitchen )?(?:table|counter))'s (top|bottom|left|right)\b(?! (?:side|corner|left|right)\b))"),
+           "the $2 side of the $1",
+           {"'s "}},
+          // "the yellow block needs to finish in the kitchen": where it ends up.
+          {Regex(
+               R"(\b(?:needs|has|ought|is going|is supposed) to (?:finish|end|end up|wind up|be left)(?= (?:in|on|at)\b))"),
+           "should end up",
+           {"finish", "end", "wind", "left"}},
+          // Sequence words are clause joiners: "first", "next", "finally", "after that".
+          {Regex(
+               R"((^|[.;:] )(?:first|firstly|first of all|second|secondly|third|thirdly|fourth|next(?! to\b)|finally|lastly|last|then|afterwards|after that|after this|subsequently|to begin|to begin with|to start|to start with|start by|begin by|(?:finish|end) by(?= [a-z]+ing\b)|in the end|to finish|at last)(?:,)? )"),
+           "$1",
+           {"first", "second", "third", "fourth", "next", "final", "last", "then", "after",
+            "subsequently", "to begin", "to start", "start by", "begin by", "finish by", "end by",
+            "in the end", "to finish"}},
+          {Regex(
+               R"(,? (?:and )?(?:next(?! to\b)(?! (?:corner|side|spot|one|place|position|square)\b)|finally|lastly|afterwards|after that|after this|subsequently|once that is done|when that is done|once you have done that|once this is done|when you are done|having done that|after doing that|in the end|to finish|(?:finish|end) by(?= [a-z]+ing\b)|second(?! (?:corner|side|spot|one|place|position|square|row|column)\b)|secondly|third(?! (?:corner|side|spot|one|place|position|square|row|column)\b)|thirdly),? )"),
+           ", then ",
+           {"next", "final", "last", "after", "subsequently", "once", "when", "having",
+            "in the end", "to finish", "finish by", "end by", "second", "third"}},
+          // "the top right one" (after corners are named): that corner.
+          {Regex(R"(\b((?:top|bottom) (?:left|right) corner) one\b)"), "$1", {" one"}},
+          // "the side (directly) opposite" said last: the opposite side of where the object is.
+          {Regex(
+               R"(\bthe (corner|side) (?:directly |diagonally |exactly |right |just )?opposite(?= *(?:$|[.;,]| and\b| then\b))(?! (?:to|of|from|the|it|that)\b))"),
+           "the opposite $1",
+           {"opposite"}},
+          // A fronted participial phrase of a sequence ("going around the corners
+          // counterclockwise
+          // from the top right corner, place A, B, C and D in that order") goes after its
+          // clause.
+          {Regex(
+               R"((^|[.;:] )((?:going|moving|starting|beginning|working|travelling|traveling|counting|proceeding) [^,.;]+), ([^.;]+))"),
+           "$1$3 $2",
+           {"going", "moving", "starting", "beginning", "working", "travel", "counting",
+            "proceeding"}},
+          // "there is a block in the green bowl; take it out and ...": take the block in it.
+          {Regex(
+               R"((^|[.;:] |, )there (?:is|are) (?:a|an|one) (block|cube|object|thing) (in|on|inside|underneath|under|below|beneath|on top of|next to|beside) the ([^,.;]+?)[;,.]? (?:and )?(take|lift|remove|pick|grab|get|put|move|place|set|stack|bring) (?:it|that (?:block|cube|one)|this (?:block|cube|one))(?: out| off| up)?(?: of (?:it|there|the [a-z ]+?))?(?= and\b| then\b| to\b| on\b| onto\b| in\b| into\b|,|;|\.|$))"),
+           "$1$5 the $2 $3 the $4",
+           {"there "}},
+          // Two objects as the subject of an exchange: "the red and yellow blocks (should)
+          // change
+          // places", "have the red block and the blue block trade positions", "let A swap
+          // places with B".
+          {Regex(
+               R"(\b(?:have |let |make )?the (red|blue|yellow|green) and (?:the )?(red|blue|yellow|green) (block|bowl)s (?:should |must |need to |have to |are to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:their )?(?:places|positions|spots|locations|sides|corners)(?: with each other| with one another)?\b)"),
+           "swap the $1 and the $2 $3s",
+           {"places", "positions", "spots", "locations", "sides", "corners"}},
+          {Regex(
+               R"(\b(?:have |let |make )?(the (?:red|blue|yellow|green) (?:block|bowl)) and (the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |need to |have to |are to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:their )?(?:places|positions|spots|locations|sides|corners)(?: with each other| with one another)?\b)"),
+           "swap $1 and $2",
+           {"places", "positions", "spots", "locations", "sides", "corners"}},
+          {Regex(
+               R"(\b(?:have |let |make )?(the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |needs to |has to |is to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:its )?(?:places|positions|spots|locations|place|position|spot|location) with (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
+           "swap $1 and $2",
+           {" with "}},
+          // The final scene said of a place: "the bottom right corner should have a stack of
+          // three blocks, blue at the bottom, ...", "the middle should hold a tower with ...",
+          // "the right side should have the yellow block at the bottom, the red block above it
+          // ...": a stack built there.
+          {Regex(
+               R"((^|[.;:] |, then |, and |, | and )the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the (?:living room table|kitchen counter|table|counter))?) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|host|receive|end up with)|holds|has|gets|contains|carries) (?:a|one) ((?:[a-z]+ )?(?:tower|stack|pile|heap))\b)"),
+           "$1build a $4 on the $2$3",
+           {"hold", "have", "get", "has", "contain", "carr", "host", "receive"}},
+          {Regex(
+               R"((^|[.;:] |, then |, and |, | and )the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the (?:living room table|kitchen counter|table|counter))?) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|host|receive|end up with)|holds|has|gets|contains|carries) (?=the (?:red|blue|yellow|green) block (?:at the bottom|at the base|lowest|on the bottom|first)\b))"),
+           "$1build a stack on the $2$3 with ",
+           {"hold", "have", "get", "has", "contain", "carr", "host", "receive"}},
+          // A place as the subject: "the top left corner should hold / get the red block".
+          {Regex(
+               R"((^|[.;:] |, then |, and |, | and )the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)( of the (?:living room table|kitchen counter|table|counter))? (?:(?:should |must |will |is to |needs to |has to |ought to )(?:hold|get|receive|take|have|contain|carry|host|be occupied by|be taken by|be given)|holds|gets|receives|is given) (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
+           "$1put $4 on the $2$3",
+           {"hold", "get", "receive", "take", "have", "has", "contain", "carr", "host", "occupied",
+            "taken", "given"}},
+          // An area as the subject: "..., and the kitchen counter should have the red block in
+          // the middle": that area's spot (not the area named last).
+          {Regex(
+               R"((^|[.;:] |, then |, and |, | and )the ((?:living room |kitchen )?(?:table|counter)) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|host|receive|end up with)|holds|has|gets|contains|carries) (the (?:red|blue|yellow|green) (?:block|bowl)) (on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the \2)?\b(?! of\b))"),
+           "$1put $3 $4 the $5 of the $2",
+           {"hold", "have", "get", "has", "contain", "carr", "host", "receive"}},
+          // "move X over Y to S", "... over Y, a little to the left": over in the plane's sense
+          // with a place after it (was X on Y and Y moved to S, silently): not understood.
+          {Regex(
+               R"(\b(?:put|place|set|stack|move|drop|lay|pile|position|slide|shift|carry|bring|take) (?:(?:the )?(?:red|blue|yellow|green)(?: block| one)?|it) (?:right |directly |just )?over (?:the )?(?:red|blue|yellow|green)(?: block| one)?,? (?:(?:and )?(?:to|into|onto|towards|toward|a little|a bit|slightly)|and (?:then )?(?:on|in|at))\b[^.;]*)"),
+           "\x01$&\x02",
+           {" over "}},
+          // "put X over Y": X on top of Y (a block over a block or "it"; not a bowl). With a spot
+          // after Y ("over the green block on the middle") the plane's sense may be meant: read
+          // with the world (resolve_places).
+          {Regex(
+               R"(\b(put|place|set|stack|move|drop|lay|pile|position|sit|stand) ((?:the )?(?:red|blue|yellow|green)(?: block| one)?|it) (?:right |directly |just )?over (?=(?:the )?(?:red|blue|yellow|green)\b(?! bowl\b)(?!(?: block| one)?,? (?:on|in|at|onto) (?:the )?(?:top|bottom|left|right|middle|centre|center|handover)\b)|it\b(?!,? (?:on|in|at|onto) (?:the )?(?:top|bottom|left|right|middle|centre|center|handover)\b)))"),
+           "$1 $2 on ",
+           {" over "}},
+          // The same in a later item of a list the verb began: "put red on the middle, and
+          // yellow over green on the left side".
+          {Regex(
+               R"(((?:^|[.;:] )(?:put|place|set|stack|move|lay|position)\b[^.;:]*?(?:,|\band)) ((?:the )?(?:red|blue|yellow|green)(?: block| one)?) (?:right |directly |just )?over (?=(?:the )?(?:red|blue|yellow|green)\b(?! bowl\b)(?!(?: block| one)?,? (?:on|in|at|onto) (?:the )?(?:top|bottom|left|right|middle|centre|center|handover)\b)))"),
+           "$1 $2 on ",
+           {" over "}},
+          // The object before its verb (a non-native order): "..., and the blue block put to the
+          // middle": put the blue block to the middle.
+          {Regex(
+               R"((^|[.;:] |, and |, then |, and then | and then | and | then )the ((?:red|blue|yellow|green) (?:block|one)) (put|place|set|move|bring|carry|take|stack) (?=(?:to|on|onto|in|into|at)\b))"),
+           "$1$3 the $2 ",
+           {" put ", " place ", " set ", " move ", " bring ", " carry ", " take ", " stack "}},
+          // Negated colours joined: "neither red nor blue", "not red and not blue", "non-red".
+          {Regex(R"(\bneither (red|blue|yellow|green) nor (red|blue|yellow|green)\b)"),
+           "not $1 or $2",
+           {"neither"}},
+          {Regex(
+               R"(\bnot (red|blue|yellow|green),? (?:and|or|nor) (?:not |also not )?(red|blue|yellow|green)\b)"),
+           "not $1 or $2",
+           {"not "}},
+          // The places the text leaves after the others it names: "the others on the remaining
+          // corners", "each of the rest on one of the other sides" (separate ones, not those
+          // taken).
+          {Regex(
+               R"(\b(on|in|at|to) (?:one of )?the (?:remaining|other|free|empty|unused|leftover|rest of the|three other|other three|three remaining|remaining three|two other|other two|two remaining|remaining two) (corners|sides)\b)"),
+           "$1 separate $2",
+           {"remaining", "other", "free", "empty", "unused", "leftover", "rest of"}},
+          // Everything but one object: "all but the green block", "everything except the red
+          // one".
+          {Regex(
+               R"(\b(?:all|everything|every one) (?:but|except|except for|save|apart from|other than|besides|bar) (?=the (?:red|blue|yellow|green)\b))"),
+           "all the blocks except ",
+           {"all ", "every"}},
+          // What stays where it is, said as a participle: ", leaving the others where they
+          // are".
+          {Regex(
+               R"(,? (?:and |while |but )?(?:leaving|keeping|leave|keep) (?:all )?(?:the other (?:blocks|ones|objects)|the others|the rest(?: of the blocks)?|everything else|every other block|all other blocks|the remaining blocks)(?: (?:where they are|where they stand|in place|in their places|as they are|alone|untouched|unmoved|where they were|be))\b)"),
+           "",
+           {"leav", "keep"}},
+          // An object by what it is on now: "the block currently on S", "the block that is now
+          // lying on S", "the block you see on S", "the block located on S".
+          {Regex(
+               R"(\b(the (?:block|one|object|thing|stack|tower|pile)|whichever block|whatever block|whatever)(?: (?:that|which))?(?: (?:is|are)(?= (?:now|currently|presently|still|already|right now|at the moment|at present)\b))?(?: (?:you (?:can )?see|is located|is found|is positioned|located|found|positioned|is placed|placed|you find))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))?(?: (?:is|sits|stands|lies|rests|waits|is sitting|is standing|is lying|is resting|is waiting|sitting|standing|lying|resting|waiting))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))? (on|in|at) the\b)"),
+           "$1 $2 the",
+           {"now", "currently", "presently", "still", "already", "moment", "present", "see",
+            "located", "found", "positioned", "placed", "find", "waiting", "waits"}},
+          // "on top of that", "on that" (the object last placed): on it.
+          {Regex(
+               R"(\bon (?:that|this)(?= *(?:$|[.;,]| and\b| then\b))(?! (?:corner|side|spot|one)))"),
+           "on it",
+           {"on that", "on this"}},
+      };
   return table;
 }
 
@@ -653,390 +666,397 @@ const std::vector<Rewrite>& sentence_rewrites() {
       "takes up|is taking up|holds|has)";
   static const std::string kNow =
       "(?: (?:now|currently|right now|at the moment|at present|to begin with|at the start))?";
-  static const std::vector<Rewrite> table{
-      // A stack said without a verb ("(I need) a stack on the bottom side, blue on the
-      // bottom and green on top", "the yellow block at the bottom and the green block on
-      // it on the left side"): it is built.
-      {Regex(R"((^|[.;:] )(?:a|one) ((?:[a-z]+ )?(?:tower|stack|pile|heap))\b)"),
-       "$1build a $2",
-       {"tower", "stack", "pile", "heap"}},
-      {Regex(
-           R"((^|[.;] )(?=the (?:red|blue|yellow|green) block (?:at the bottom|at the base|lowest|on the bottom)(?:,| and)))"),
-       "$1build a stack with ",
-       {"bottom", "base", "lowest"}},
-      // "the two stacks can go anywhere": a freedom the goal already leaves.
-      {Regex(
-           R"((^|[.;:] |,? and |, )(?:the |both |these |those )?(?:two |three |four )?(?:stacks?|towers?|piles?|blocks?|bowls?|ones?|of them|them|it|they) (?:can|may|could|are free to|is free to) (?:go|be|stand|sit|end up|be placed|be put) (?:anywhere|wherever you (?:like|want|wish)|where you (?:like|want))(?: on the table| you like| you want)?(?= *(?:$|[.;])))"),
-       "$1",
-       {"anywhere", "wherever", "where you"}},
-      // "build a stack on S, with the green block on the yellow one": the stack's levels.
-      {Regex(
-           R"(\b(?:build|make|form|create|erect|assemble) (?:a|one) (?:[a-z]+ )?(?:tower|stack|pile|heap) ((?:on|in|at) the [^,.;]+?),? with (the (?:red|blue|yellow|green) block) (?:(?:stacked|piled|placed|sitting|resting|standing|lying|set) )?on (the (?:red|blue|yellow|green) (?:block|one))(?= *(?:$|[.;])))"),
-       "stack $2 on $3 $1",
-       {" with "}},
-      // "make a stack on S, the red block under the green block": the stack's two levels
-      // said
-      // one against the other after its place.
-      {Regex(
-           R"(\b(?:build|make|form|create|erect|assemble) (?:a|one) (?:[a-z]+ )?(?:tower|stack|pile|heap) ((?:on|in|at) the [^,.;]+?), (the (?:red|blue|yellow|green) block) (?:under|below|beneath|underneath) (the (?:red|blue|yellow|green) block)(?= *(?:$|[.;]|, and\b|, then\b)))"),
-       "stack $3 on $2 $1",
-       {" under ", " below ", " beneath "}},
-      {Regex(
-           R"(\b(?:build|make|form|create|erect|assemble) (?:a|one) (?:[a-z]+ )?(?:tower|stack|pile|heap) ((?:on|in|at) the [^,.;]+?), (the (?:red|blue|yellow|green) block) (?:on|above|over) (the (?:red|blue|yellow|green) block)(?= *(?:$|[.;]|, and\b|, then\b)))"),
-       "stack $2 on $3 $1",
-       {" on ", " above ", " over "}},
-      // "the top left corner of the counter should end up with the green block sitting on
-      // the blue
-      // block": that stack on that place.
-      {Regex(
-           R"((^|[.;:] |, then |, and |, | and )the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the (?:living room table|kitchen counter|table|counter))?) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|receive|end up with)|holds|has|gets|contains|carries) (the (?:red|blue|yellow|green) block) (?:(?:sitting|standing|resting|lying|stacked|placed|piled) )?on (the (?:red|blue|yellow|green) block)\b)"),
-       "$1stack $4 on $5 on the $2$3",
-       {"hold", "have", "get", "has", "contain", "carr", "receive", "end up"}},
-      // Who carries, as a sentence of its own: "let the mobile robots do any carrying
-      // between the
-      // two rooms", "if either of them has to change rooms, mobile2 can carry it", "if a
-      // block
-      // has to go from one room to the other, use mobile1 for it".
-      {Regex(
-           R"((^|[.;:] )(?:please )?(?:(?:let|have|get|make) )?(?:the )?(?:mobile robots?|mobile[0-9]+|robots?)(?: (?:can|may|should|will|could|must|are to|is to))? (?:do|handle|take care of|manage|perform) (?:any|all|the|whatever|all the|any of the)? ?(?:carrying|transport|transporting|ferrying|moving|transfers?|hauling|deliveries|delivering|shuttling)\b)" + kCarrierTail),
-       "$1",
-       {"robot", "mobile"}},
-      {Regex(
-           R"((^|[.;:] )if (?:either|any|one|both|some|each|neither|a|an)(?: of them| of the blocks| block| one| object)? (?:has|have|needs|need|must) to (?:(?:change|switch|cross|move between|go between|travel between) (?:the )?rooms?|(?:go|move|travel|be carried|be moved|be taken) (?:from one room to the other|between (?:the )?rooms|to the other room|across (?:the )?rooms)), (?:then )?(?:(?:the )?(?:mobile robots?|mobile[0-9]+|robots?) (?:can|may|should|will|could|must) (?:carry|take|bring|move|ferry|transport|handle) (?:it|them|that|those)(?: (?:over|across|there))?|(?:use|let|have|get) (?:the )?(?:mobile robots?|mobile[0-9]+|robots?)(?: for (?:it|that|them|this)| to (?:carry|take|move|do) (?:it|that|them|this)| (?:carry|take|move|do) (?:it|that|them|this)))(?= *(?:$|[.;])))"),
-       "$1",
-       {"room"}},
-      // "gather the blocks in the kitchen, with the blue block on S": a placement of its
-      // own.
-      {Regex(
-           R"(\b((?:in|to|into) the (?:kitchen|living room)), with (the (?:red|blue|yellow|green) (?:block|bowl)) ((?:on|in|at) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)\b))"),
-       "$1, and put $2 $3",
-       {" with "}},
-      // Who carries what asks for nothing the goal does not: "; use the mobile robots for
-      // any
-      // that are in the living room", ", passing blocks between the rooms with the robots".
-      // Only
-      // a phrase that names no object, no place and no order is dropped ("and use the robot
-      // arm
-      // to put the green block on S" is an order; "so that the blue block ends on S" is
-      // left).
-      {Regex(
-           R"([,;] (?:and )?(?:use|using|employ|employing|with the help of) (?:the )?(?:mobile )?robots?\b)" +
-           kCarrierTail),
-       "",
-       {"robot"}},
-      {Regex(
-           R"(,? (?:and )?(?:passing|handing|moving|carrying|ferrying|bringing|transferring|shuttling|pass|hand|put|move|carry|bring) (?:the )?(?:blocks|them|objects|things)? ?(?:between|across) (?:the )?rooms\b)" +
-           kCarrierTail),
-       "",
-       {"rooms"}},
-      // "..., with the yellow block stacked on the green one" said last: a stack of its own
-      // (the clause before may send the two to a room).
-      {Regex(
-           R"(, with (the (?:red|blue|yellow|green) block) (?:(?:stacked|piled|placed|sitting|resting|standing|lying|set) )?on (the (?:red|blue|yellow|green) (?:block|one))(?= *(?:$|[.;])))"),
-       ", and stack $1 on $2",
-       {", with "}},
-      // "build a tower on S. green at the base, then red, ...": a sentence of levels alone
-      // describes the stack the sentence before builds (a tower named as a noun, not the
-      // verb
-      // "stack"), as after a colon; "at the bottom side/right corner" is a place, not a
-      // level.
-      {Regex(
-           R"(\b((?:a|an|one|the|that|this|your|its) (?:[a-z]+ )?(?:tower|stack|pile|heap)\b[^.;:]*)[.;] ((?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:at the (?:base|bottom)|on the bottom|lowest)\b(?! (?:left|right|side|corner|edge|of)\b)))"),
-       "$1: $2",
-       {"tower", "stack", "pile", "heap"}},
-      // Levels in parentheses after a stack ("a tower on S (blue at the bottom, red in the
-      // middle, green on top)"): a list after a comma.
-      {
-          Regex(R"( ?\( ?((?:the )?(?:red|blue|yellow|green)(?: block| one)? [^()]*?\b(?:bottom|base|top|lowest|highest|below|above|under|beneath|underneath)\b[^()]*?) ?\) ?)"),
-          ", $1, ",
-          {"("}},
-      // Levels listed from one end in a clause of their own: "make one tower on S; read
-      // from
-      // top to bottom it should be yellow, red, blue, green", "... so that, from bottom to
-      // top, they read green, blue, ...".
-      {Regex(
-           R"(\b((?:tower|stack|pile|heap|stack [a-z ]+?|pile [a-z ]+?)\b[^.;:]*?)(?:[;,.:]|,? and|,? so that,?) (?:when |if )?(?:(?:read|reading|going|counted|counting|listed|seen|looking|looked at) )?from (?:the )?(top|bottom) (?:to (?:the )?(?:top|bottom)|down|downwards|up|upwards),? (?:it|the (?:tower|stack|pile)|they|the blocks|the colours|its levels)? ?(?:should be|should read|reads|read|is|are|goes|go|must be|will be|runs?|should go)[:,]? ((?:red|blue|yellow|green)(?:(?:,|, and| and|, then| then) (?:red|blue|yellow|green)){1,3})\b)"),
-       "$1 in the order of $3 from the $2",
-       {"top", "bottom"}},
-      // "..., plus the red block on the top side": another placement (without the comma,
-      // "the red block plus the blue block" joins two objects, as "and").
-      {Regex(R"(, plus (the (?:red|blue|yellow|green) (?:block|bowl)s?)\b)"),
-       ", and put $1",
-       {"plus "}},
-      // "start with the red block: it goes in ...": the block is the subject.
-      {Regex(
-           R"((^|[.;:] )(?:start|begin) with (the (?:red|blue|yellow|green) (?:block|bowl))[:,] (?:it|this one|that one) )"),
-       "$1$2 ",
-       {"start with", "begin with"}},
-      // Taking the place of another object: "have the yellow block take the spot that the
-      // blue
-      // block occupies (at the moment)", "the red block should take over the place of the
-      // green
-      // block", "let the blue block take the green block's position": where the other is
-      // now.
-      {Regex(
-           R"(\b(?:(?:have|let|make|get) )?(the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |will |is to |needs to |has to |can )?(?:take over|takes over|take|takes|occupy|occupies|fill|fills|move into|moves into|move to|moves to|go to|goes to|get|gets) (?:the )" +
-           kSpotNoun + R"((?: (?:that|which))? (the (?:red|blue|yellow|green) (?:block|bowl)) )" +
-           kOccupies + R"(|the )" + kSpotNoun +
-           R"( (?:of|held by|occupied by|taken by) (the (?:red|blue|yellow|green) (?:block|bowl))|(the (?:red|blue|yellow|green) (?:block|bowl))'s )" +
-           kSpotNoun + ")" + kNow + R"(\b)"),
-       "put $1 where $2$3$4 is now",
-       {"spot", "place", "position", "location", "square"}},
-      // "on the spot that the blue block occupies": where it is now.
-      {Regex(R"(\b(?:on|in|at|to|into|onto) the )" + kSpotNoun +
-             R"( (?:that|which) (the (?:red|blue|yellow|green) (?:block|bowl)) )" + kOccupies +
-             kNow + R"(\b)"),
-       "where $1 is now",
-       {"spot", "place", "position", "location", "square"}},
-      // "on the two bottom corners, green on the left and red on the right": each on the
-      // corner
-      // of that end ("the two left corners, red at the top and blue at the bottom").
-      two_corners_each("top|bottom", "left|right", true),
-      two_corners_each("left|right", "top|bottom", false),
-      // "leave the table with only the red block on it": only the red block on the table.
-      {Regex(
-           R"(\b(leave|keep) the (living room table|kitchen counter|table|counter) with (?:only|just|nothing but|nothing except|nothing other than) (the (?:red|blue|yellow|green) (?:block|bowl)) (?:on|in) it\b)"),
-       "$1 only $3 on the $2",
-       {" with "}},
-      // "..., and in the living room, put ...", "and then, in the kitchen, stack ...",
-      // "then in
-      // the kitchen put ...": a room or an area fronted in a later clause frames that
-      // clause, as
-      // at the start of a sentence; not where the clause says "it" or "them" before any
-      // object of its own (what the clause before names: no sentence break between).
-      {Regex(
-           R"(,? (?:and,? |and then,? |then,? )((?:over )?(?:in|on|at) the (?:living room table|kitchen counter|living room|kitchen)),? (?=(?:put|place|set|stack|move|build|make|pile|arrange|bring|carry|take|get)\b(?!(?:(?!\b(?:the )?(?:red|blue|yellow|green)\b)[^.;])*\b(?:it|them)\b)))"),
-       ". $1, ",
-       {"living room", "kitchen"}},
-      // "do the same with the green block at the bottom and the yellow block on top": the
-      // levels
-      // say the stack; any other "do the same" (what is the same is not read) is not
-      // understood,
-      // but for one object and its place ("and do the same with the blue block on S").
-      {Regex(
-           R"(\b(?:do|repeat) (?:the same|this|that|likewise)(?: thing)?(?: again)? (?:with|using|for) ((?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:at the bottom|at the base|on the bottom|below|first|lowest)(?:,? and|,)(?: then)? (?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on top|at the top|above|on it|last|highest))\b)"),
-       "build a stack with $1",
-       {"same", "repeat"}},
-      {Regex(
-           R"(\b(?:(?:do|repeat) (?:the same|this|that|likewise)(?: thing)?(?: again)?|the same goes|likewise) (?:with|using|for)\b(?! (?:the )?(?:red|blue|yellow|green)(?: block| bowl| one)? (?:on|in|at|to) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)(?: of the (?:living room table|kitchen counter|table|counter))? *(?:$|[.;]))[^.;]*)"),
-       "\x01$&\x02",
-       {"same", "repeat", "likewise"}},
-      // "the left bowl ... the right one": the noun of the place-named object before it.
-      {Regex(
-           R"(\b(the (?:left|right|top|bottom) (bowl|block)\b[^.;]*?\bthe (?:left|right|top|bottom)) one\b)"),
-       "$1 $2",
-       {" one"}},
-      // "and have the blue block end up in the living room": the block as the subject.
-      {Regex(
-           R"(\b(?:have|let|make|get) (the (?:red|blue|yellow|green) (?:block|bowl)) (end up|stay|remain) (in|on|at) the\b)"),
-       "$1 should $2 $3 the",
-       {"end up", "stay", "remain"}},
-      // "the other two" without a noun: the other blocks, counted.
-      {Regex(
-           R"(\bthe (other|remaining) (two|three)\b(?! (?:blocks?|bowls?|corners?|sides?|ones?|spots?)\b))"),
-       "the $1 $2 blocks",
-       {"other", "remaining"}},
-      // "the corner that comes before X going clockwise": the one after X the other way.
-      {Regex(
-           R"(\b(comes|is|lies|sits|one|corner) (?:just |right |immediately )?before (the (?:top|bottom) (?:left|right) corner),? ((?:going |moving |when going |when moving |if going |if you go )?)clockwise\b)"),
-       "$1 after $2 $3counterclockwise",
-       {"before"}},
-      {Regex(
-           R"(\b(comes|is|lies|sits|one|corner) (?:just |right |immediately )?before (the (?:top|bottom) (?:left|right) corner),? ((?:going |moving |when going |when moving |if going |if you go )?)counterclockwise\b)"),
-       "$1 after $2 $3clockwise",
-       {"before"}},
-      // "swap the red and green blocks around, so that each ends up where the other was":
-      // the swap.
-      {Regex(R"(\b(swap (?:the|both) [a-z ]+?(?:blocks?|bowls?)) (?:around|round|over)\b)"),
-       "$1",
-       {"around", "round", "over"}},
-      {Regex(
-           R"(,? (?:so that|so) (?:each|they|each one|each of them|both) (?:ends? up|is|are|goes|go|sits?|stands?|takes?|lands?) (?:in |on |at )?(?:where the other(?: one)? (?:was|is|stood|used to be|had been|started)|the other(?: one)?'s (?:place|spot|position))\b)"),
-       "",
-       {"other"}},
-      // "into the blue bowl go the red block and the yellow block": the subjects after
-      // their verb.
-      {Regex(
-           R"((^|[.;:] |, |and )(?:in|on) (the (?:red|blue|yellow|green) bowl|the bowl) (?:go|goes|belong|belongs|should go|must go|come|comes|should be put|are to go) (the (?:red|blue|yellow|green) block(?:(?:,|, and| and) the (?:red|blue|yellow|green) block)*|the (?:red|blue|yellow|green)(?:(?:,|, and| and) (?:red|blue|yellow|green))+ blocks)\b)"),
-       "$1put $3 in $2",
-       {" bowl "}},
-      // A fronted place with a subject clause: "on the bottom left corner of the counter,
-      // the
-      // yellow block should sit on the blue block".
-      {Regex(
-           R"((^|[.;:] )(?:on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the (?:living room table|kitchen counter|table|counter))?), (the (?:red|blue|yellow|green) block) (?:should |must |will |is to |needs to |has to )?(?:sit|sits|be|go|goes|stand|stands|rest|rests|lie|lies|end up|ends up|be stacked|be placed|be put|is stacked|is placed) on (the (?:red|blue|yellow|green) block)\b)"),
-       "$1stack $4 on $5 on the $2$3",
-       {", the "}},
-      // The same without a verb, as a clause of its own ("...: on the top left corner,
-      // the red block on the green block; ..."; the place was dropped).
-      {Regex(
-           R"((^|[.;:] )(?:on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the [a-z]+(?: [a-z]+)?)?), (the (?:red|blue|yellow|green) block) on (?:top of )?(the (?:red|blue|yellow|green) block)(?= *(?:$|[.;])))"),
-       "$1stack $4 on $5 on the $2$3",
-       {", the "}},
-      // "the corner directly above that": above the place just named.
-      {Regex(
-           R"(\b(above|below|beneath|under|beside|opposite|across from|left of|right of) that\b(?! (?:corner|side|spot|one|block|bowl|place)))"),
-       "$1 it",
-       {" that"}},
-      // "on the top side, beside it", "on the middle next to the red block": the place is
-      // said, and the relation before it, where the semantic layer checks that they agree.
-      {Regex(
-           R"(\b((?:on|in|at) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)),? (?:right |just |directly |immediately )?((?:beside|next to|alongside|adjacent to|by) (?:it|them|the (?:(?:red|blue|yellow|green) )?(?:block|bowl)))(?= *(?:$|[.;,]| and\b| then\b)))"),
-       "$2 $1",
-       {"beside", "next to", "alongside", "adjacent", " by "}},
-      // "the left bowl", "the top right bowl": the bowl on that spot (where the text puts
-      // one,
-      // else where one stands).
-      {Regex(R"(\bthe (top|bottom|left|right) bowl\b)"), "the bowl on the $1 side", {" bowl"}},
-      {Regex(R"(\bthe ((?:top|bottom) (?:left|right) corner|middle) bowl\b)"),
-       "the bowl on the $1",
-       {" bowl"}},
-      // "ordered alphabetically by colour": in alphabetical order of the colours.
-      {Regex(
-           R"(,? (?:(?:ordered|sorted|arranged|put|placed|stacked|piled) )?alphabetically(?: by (?:their |the )?(?:names of their )?colou?rs?)?\b)"),
-       " in alphabetical order of their colours",
-       {"alphabetically"}},
-      // "put the blocks ..., in this order: red, blue, ...": the order of the blocks.
-      {Regex(
-           R"(\b(put|arrange|place|set|position|stack|pile) (?:all )?the (?:four )?blocks\b([^.;:]*?),? in (?:this|the following|that|the) order:? ((?:red|blue|yellow|green)(?:(?:,|, and| and) (?:red|blue|yellow|green))+)\b)"),
-       "$1 the blocks in the order of $3$2",
-       {" order"}},
-      // "the yellow block should be at the bottom of a stack with ...": a stack with it at
-      // the
-      // bottom.
-      {Regex(
-           R"(\b(the (?:red|blue|yellow|green) block) (?:should|must|needs to|has to|is to|will) (?:be|go|sit|stand|end up) (?:at the bottom|at the base|lowest) of (?:a|the|one) (stack|tower|pile),? with )"),
-       "build a $2 with $1 at the bottom, ",
-       {"bottom of", "base of", "lowest of"}},
-      // "drop the red and blue blocks in": into the container just named.
-      {Regex(
-           R"(\b((?:drop|put|place|toss|throw|pop|tip|set|lay) (?:them|it|(?:all )?the (?:(?:red|blue|yellow|green)(?:,| and|, and)? )+(?:blocks?|ones?))) in(?= *(?:$|[.;,]| and\b| then\b)))"),
-       "$1 in it",
-       {" in"}},
-      // "on the bottom left corner goes the red block, on the bottom right corner the
-      // yellow
-      // block": the subject after its verb.
-      {Regex(
-           R"((^|[.;:] |, |and )(on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle) (?:goes|go|comes|belongs|sits|stands|should go|must go|should be|must be) (the (?:red|blue|yellow|green) (?:block|bowl)))"),
-       "$1put $4 $2 the $3",
-       {"goes", "go ", "comes", "belongs", "sits", "stands", "be "}},
-      {Regex(
-           R"((\bput the (?:red|blue|yellow|green) (?:block|bowl) (?:on|in|at) the [a-z ]+?), (on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle) (the (?:red|blue|yellow|green) (?:block|bowl))(?=,| and\b| then\b| *$|[.;]))"),
-       "$1, $4 $2 the $3",
-       {"put the "}},
-      // "to the bottom right corner, which is diagonally across from the top left corner,":
-      // the
-      // place is named; the relative clause explains it.
-      {Regex(
-           R"(\b((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle),? (?:which|that) is (?:the (?:corner|side|spot) )?(?:diagonally |directly |right |just )?(?:across from|opposite to|opposite|facing|next to|beside|above|below|left of|right of|to the left of|to the right of) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)\b,?)"),
-       "$1",
-       {"which is", "that is"}},
-      // "..., the green block first, after it the blue block, ...": "after it" before the
-      // next level named is "then" (was left out of the order, silently).
-      {Regex(
-           R"(, (?:and )?(?:after it|after that one|after this one|right after it) (?=the (?:red|blue|yellow|green) (?:block|one)\b))"),
-       ", then ",
-       {"after"}},
-      // "..., starting with green at the bottom, then blue, ...", "..., green first, then
-      // blue":
-      // the levels of the stack the clause builds.
-      {Regex(
-           R"((?:, (?:starting with |beginning with |with )?| (?:starting with |beginning with ))((?:the )?(?:red|blue|yellow|green)(?: block)? (?:at the bottom|at the base|first|lowest|on the bottom))(?=,? (?:then|and then|next|followed by) ))"),
-       " with $1",
-       {"bottom", "base", "first", "lowest"}},
-      // "line up the red, yellow and blue blocks" (the lexical pass reads "line" as
-      // arrange).
-      {Regex(R"(\barrange up\b)"), "arrange", {"arrange up"}},
-      // "which one goes on which corner doesn't matter": either way round.
-      {Regex(
-           R"([,;] (?:and )?which (?:one|block|of them) goes (?:on|in|to|onto|into) which (?:one|corner|side|spot|bowl) (?:does not|doesn't|do not|don't) matter\b)"),
-       "",
-       {"matter"}},
-      // "the blue and yellow blocks go to S1 and S2, in that order": one each, in that
-      // order.
-      {Regex(R"(,? in (?:that|this|the same|the given|the said) order(?= *(?:$|[.;,])))"),
-       ", respectively",
-       {" order"}},
-      // "sort the blocks into the bowls by colour (, so that each ends up in the bowl that
-      // matches
-      // it)": each block into the bowl of its colour.
-      {Regex(
-           R"(\b(?:sort|put|place|distribute|arrange|separate|drop) (the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) blocks) (?:in|into|between|among) the (?:two )?bowls (?:by|according to|based on) (?:their )?colou?rs?\b(?:,? so that [^.;]*)?)"),
-       "put each of $1 in the bowl of the same colour",
-       {"bowls"}},
-      {Regex(
-           R"(\b(?:sort|put|place|distribute|arrange|separate|drop) (?:the blocks|all the blocks|all blocks|every block|each block|the four blocks) (?:in|into|between|among) the (?:two )?bowls (?:by|according to|based on) (?:their )?colou?rs?\b(?:,? so that [^.;]*)?)"),
-       "put each block in the bowl of the same colour",
-       {"bowls"}},
-      // "leaving the green block out, build ...": the green block takes no part.
-      {Regex(
-           R"((^|[.;] )(?:leaving|leave|keeping|keep|setting|set|putting|put) (the (?:red|blue|yellow|green) (?:block|one)) (?:out|aside|apart)(?: of it)?,? (?:and )?([^.;]*?)\bthe other (?:two |three )?blocks\b)"),
-       "$1$3the blocks other than $2",
-       {"leav", "keep", "set", "put"}},
-      {Regex(R"(\bin alphabetical order of (?:their |the )?colou?rs?(?: names| name|'s? names?)?)"),
-       "in alphabetical order of their colours",
-       {"alphabetical"}},
-      // "build a tower in the middle from the other three blocks": a stack of those blocks.
-      {Regex(
-           R"(\b(?:build|make|form|assemble|erect|create) (?:a|one) (?:tower|stack|pile)((?: (?:in|on|at) the [^,.;]+?)?) (?:out of|from|using) (the blocks other than the (?:red|blue|yellow|green) (?:block|one)|the other (?:two |three )?blocks|all (?:four |of )?the blocks|the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) blocks)\b)"),
-       "stack $2$1",
-       {"out of", "from", "using"}},
-      // "..., while the blue block goes ...": another clause.
-      {Regex(
-           R"(,? (?:while|whereas|and meanwhile|meanwhile) (?=the |put |place |move |set |stack ))"),
-       ", and ",
-       {"while", "whereas", "meanwhile"}},
-      // "make a pile of the red block with the blue block on it": B on A.
-      {Regex(
-           R"(\b(?:make|build|form|create|erect|assemble) (?:a|one) (?:pile|stack|tower|heap) (?:out )?of (the (?:red|blue|yellow|green) block) with (the (?:red|blue|yellow|green) block) on (?:top of it|top|it)\b)"),
-       "stack $2 on $1",
-       {" of the "}},
-      // "stack A on B and C on A, with B in the bottom right corner": B goes there first.
-      {Regex(
-           R"((^|[.;] )([^.;]*?\bon (the (?:red|blue|yellow|green) block)\b[^.;]*?),? with \3 (?:in|on|at) (the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle))\b)"),
-       "$1put $3 on $4, then $2",
-       {" with the "}},
-      // "stack A over B", "pile A above it": A goes on B (was read as the list A, B from
-      // the bottom up, upside down); "stack A under B": B goes on A.
-      {Regex(
-           R"(\b((?:stack|pile|heap) (?:up )?(?:the (?:red|blue|yellow|green)(?: block| one)?(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green)(?: block| one)?)*(?: blocks)?|(?:red|blue|yellow|green))) (?:directly |right |just |straight )?(?:above|over|atop) ((?:it|that|the (?:red|blue|yellow|green)(?: block| one)?|(?:red|blue|yellow|green))\b)(?! (?:block|bowl|one)\b))"),
-       "$1 on $2",
-       {" above ", " over ", " atop "}},
-      {Regex(
-           R"(\b(stack|pile|heap) (the (?:red|blue|yellow|green)(?: block| one)?|(?:red|blue|yellow|green)) (?:directly |right |just |straight )?(?:under|below|beneath|underneath) (the (?:red|blue|yellow|green)(?: block| one)?|(?:red|blue|yellow|green))\b(?! (?:block|bowl|one)\b))"),
-       "$1 $3 on $2",
-       {" under", " below ", " beneath "}},
-      // "don't move the red block": it stays; any other negated order is not understood
-      // (the
-      // goal cannot say what must not happen).
-      {Regex(
-           R"(\b(?:please )?(?:don't|do not|dont|never) (?:move|touch|disturb|shift|displace|relocate|lift|pick up) (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
-       "leave $1 where it is",
-       {"n't", "not", "dont", "never"}},
-      // "don't touch the other two", "do not move the bowls", "never move the red and
-      // blue blocks": they stay, checked against the moves as any list that stays.
-      {Regex(
-           R"(\b(?:please )?(?:don't|do not|dont|never) (?:move|touch|disturb|shift|displace|relocate|lift|pick up) ((?:the (?:red|blue|yellow|green) (?:block|bowl)(?:,| and|, and) )+the (?:red|blue|yellow|green) (?:block|bowl)|(?:both |all )?the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) (?:blocks|bowls)|(?:both |all )?(?:the )?(?:two |three )?bowls|both bowls|the other (?:two|three)(?: blocks| ones| bowls)?|the others|the rest)(?: at all)?\b)"),
-       "leave $1 where they are",
-       {"n't", "not", "dont", "never"}},
-      // "(they're fine where they are)", "- it's fine where it is" after what stays: it
-      // says the same again.
-      {Regex(
-           R"(((?:leave|keep|stay|stays|staying|remain|remains|remaining|where (?:it is|they are))[^.;()]*?) *(?:\( *|-+ *|, *)(?:they're|they are|it's|it is) (?:fine|ok|okay|good|all right|alright|in place|already in place)(?: where (?:they are|it is)| as (?:they are|it is)| there)?(?: *\))?(?= *(?:$|[.;,)])))"),
-       "$1",
-       {"fine", "ok", "good", "right", "in place"}},
-      // "I don't want the red block on the left side; move it to the middle": a negated
-      // wish the next clause answers by placing that block on another spot says nothing
-      // more (was not understood); any other is not understood, below.
-      {Regex(
-           R"((^|[.;:] |, )(?:i|we) (?:do not|don't|no longer) (?:want|need|like) (the (?:red|blue|yellow|green) block) (?:to (?:be|go|stay|sit|end up) )?(?:on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the [a-z ]+?)?(?: any more| anymore| there)?(?:[,;.:] *|,? so )(?:so |instead,? )?((?:please )?(?:put|place|set|move|bring|take|carry|stand) )(?:it|\2) ((?:instead )?(?:on|onto|to|in|into|at) the )(?!\3\b))"),
-       "$1$4$2 $5",
-       {"n't", "not", "no longer"}},
-      {Regex(
-           R"(\b(?:don't|do not|dont|never|avoid) [a-z][^.;,]*|\b(?:must not|mustn't|should not|shouldn't|may not|cannot|can't) (?:be|go|end|stay|sit|stand|touch|move|rest|lie)\b[^.;,]*)"),
-       "\x01$&\x02",
-       {"n't", "not", "dont", "never", "avoid"}},
-  };
+  static const std::
+      vector<Rewrite>
+          table{
+              // A stack said without a verb ("(I need) a stack on the bottom side, blue on the
+              // bottom and green on top", "the yellow block at the bottom and the green block on
+              // it on the left side"): it is built.
+              {Regex(R"((^|[.;:] )(?:a|one) ((?:[a-z]+ )?(?:tower|stack|pile|heap))\b)"),
+               "$1build a $2",
+               {"tower", "stack", "pile", "heap"}},
+              {Regex(
+                   R"((^|[.;] )(?=the (?:red|blue|yellow|green) block (?:at the bottom|at the base|lowest|on the bottom)(?:,| and)))"),
+               "$1build a stack with ",
+               {"bottom", "base", "lowest"}},
+              // "the two stacks can go anywhere": a freedom the goal already leaves.
+              {Regex(
+                   R"((^|[.;:] |,? and |, )(?:the |both |these |those )?(?:two |three |four )?(?:stacks?|towers?|piles?|blocks?|bowls?|ones?|of them|them|it|they) (?:can|may|could|are free to|is free to) (?:go|be|stand|sit|end up|be placed|be put) (?:anywhere|wherever you (?:like|want|wish)|where you (?:like|want))(?: on the table| you like| you want)?(?= *(?:$|[.;])))"),
+               "$1",
+               {"anywhere", "wherever", "where you"}},
+              // "build a stack on S, with the green block on the yellow one": the stack's levels.
+              {Regex(
+                   R"(\b(?:build|make|form|create|erect|assemble) (?:a|one) (?:[a-z]+ )?(?:tower|stack|pile|heap) ((?:on|in|at) the [^,.;]+?),? with (the (?:red|blue|yellow|green) block) (?:(?:stacked|piled|placed|sitting|resting|standing|lying|set) )?on (the (?:red|blue|yellow|green) (?:block|one))(?= *(?:$|[.;])))"),
+               "stack $2 on $3 $1",
+               {" with "}},
+              // "make a stack on S, the red block under the green block": the stack's two levels
+              // said
+              // one against the other after its place.
+              {Regex(
+                   R"(\b(?:build|make|form|create|erect|assemble) (?:a|one) (?:[a-z]+ )?(?:tower|stack|pile|heap) ((?:on|in|at) the [^,.;]+?), (the (?:red|blue|yellow|green) block) (?:under|below|beneath|underneath) (the (?:red|blue|yellow|green) block)(?= *(?:$|[.;]|, and\b|, then\b)))"),
+               "stack $3 on $2 $1",
+               {" under ", " below ", " beneath "}},
+              {Regex(
+                   R"(\b(?:build|make|form|create|erect|assemble) (?:a|one) (?:[a-z]+ )?(?:tower|stack|pile|heap) ((?:on|in|at) the [^,.;]+?), (the (?:red|blue|yellow|green) block) (?:on|above|over) (the (?:red|blue|yellow|green) block)(?= *(?:$|[.;]|, and\b|, then\b)))"),
+               "stack $2 on $3 $1",
+               {" on ", " above ", " over "}},
+              // "the top left corner of the counter should end up with the green block sitting on
+              // the blue
+              // block": that stack on that place.
+              {Regex(
+                   R"((^|[.;:] |, then |, and |, | and )the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the (?:living room table|kitchen counter|table|counter))?) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|receive|end up with)|holds|has|gets|contains|carries) (the (?:red|blue|yellow|green) block) (?:(?:sitting|standing|resting|lying|stacked|placed|piled) )?on (the (?:red|blue|yellow|green) block)\b)"),
+               "$1stack $4 on $5 on the $2$3",
+               {"hold", "have", "get", "has", "contain", "carr", "receive", "end up"}},
+              // Who carries, as a sentence of its own: "let the mobile robots do any carrying
+              // between the
+              // two rooms", "if either of them has to change rooms, mobile2 can carry it", "if a
+              // block
+              // has to go from one room to the other, use mobile1 for it".
+              {Regex(
+                   R"((^|[.;:] )(?:please )?(?:(?:let|have|get|make) )?(?:the )?(?:mobile robots?|mobile[0-9]+|robots?)(?: (?:can|may|should|will|could|must|are to|is to))? (?:do|handle|take care of|manage|perform) (?:any|all|the|whatever|all the|any of the)? ?(?:carrying|transport|transporting|ferrying|moving|transfers?|hauling|deliveries|delivering|shuttling)\b)" +
+                   kCarrierTail),
+               "$1",
+               {"robot", "mobile"}},
+              {Regex(
+                   R"((^|[.;:] )if (?:either|any|one|both|some|each|neither|a|an)(?: of them| of the blocks| block| one| object)? (?:has|have|needs|need|must) to (?:(?:change|switch|cross|move between|go between|travel between) (?:the )?rooms?|(?:go|move|travel|be carried|be moved|be taken) (?:from one room to the other|between (?:the )?rooms|to the other room|across (?:the )?rooms)), (?:then )?(?:(?:the )?(?:mobile robots?|mobile[0-9]+|robots?) (?:can|may|should|will|could|must) (?:carry|take|bring|move|ferry|transport|handle) (?:it|them|that|those)(?: (?:over|across|there))?|(?:use|let|have|get) (?:the )?(?:mobile robots?|mobile[0-9]+|robots?)(?: for (?:it|that|them|this)| to (?:carry|take|move|do) (?:it|that|them|this)| (?:carry|take|move|do) (?:it|that|them|this)))(?= *(?:$|[.;])))"),
+               "$1",
+               {"room"}},
+              // "gather the blocks in the kitchen, with the blue block on S": a placement of its
+              // own.
+              {Regex(
+                   R"(\b((?:in|to|into) the (?:kitchen|living room)), with (the (?:red|blue|yellow|green) (?:block|bowl)) ((?:on|in|at) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)\b))"),
+               "$1, and put $2 $3",
+               {" with "}},
+              // Who carries what asks for nothing the goal does not: "; use the mobile robots for
+              // any
+              // that are in the living room", ", passing blocks between the rooms with the robots".
+              // Only
+              // a phrase that names no object, no place and no order is dropped ("and use the robot
+              // arm
+              // to put the green block on S" is an order; "so that the blue block ends on S" is
+              // left).
+              {Regex(
+                   R"([,;] (?:and )?(?:use|using|employ|employing|with the help of) (?:the )?(?:mobile )?robots?\b)" +
+                   kCarrierTail),
+               "",
+               {"robot"}},
+              {Regex(
+                   R"(,? (?:and )?(?:passing|handing|moving|carrying|ferrying|bringing|transferring|shuttling|pass|hand|put|move|carry|bring) (?:the )?(?:blocks|them|objects|things)? ?(?:between|across) (?:the )?rooms\b)" +
+                   kCarrierTail),
+               "",
+               {"rooms"}},
+              // "..., with the yellow block stacked on the green one" said last: a stack of its own
+              // (the clause before may send the two to a room).
+              {Regex(
+                   R"(, with (the (?:red|blue|yellow|green) block) (?:(?:stacked|piled|placed|sitting|resting|standing|lying|set) )?on (the (?:red|blue|yellow|green) (?:block|one))(?= *(?:$|[.;])))"),
+               ", and stack $1 on $2",
+               {", with "}},
+              // "build a tower on S. green at the base, then red, ...": a sentence of levels alone
+              // describes the stack the sentence before builds (a tower named as a noun, not the
+              // verb
+              // "stack"), as after a colon; "at the bottom side/right corner" is a place, not a
+              // level.
+              {Regex(
+                   R"(\b((?:a|an|one|the|that|this|your|its) (?:[a-z]+ )?(?:tower|stack|pile|heap)\b[^.;:]*)[.;] ((?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:at the (?:base|bottom)|on the bottom|lowest)\b(?! (?:left|right|side|corner|edge|of)\b)))"),
+               "$1: $2",
+               {"tower", "stack", "pile", "heap"}},
+              // Levels in parentheses after a stack ("a tower on S (blue at the bottom, red in the
+              // middle, green on top)"): a list after a comma.
+              {Regex(
+                   R"( ?\( ?((?:the )?(?:red|blue|yellow|green)(?: block| one)? [^()]*?\b(?:bottom|base|top|lowest|highest|below|above|under|beneath|underneath)\b[^()]*?) ?\) ?)"),
+               ", $1, ",
+               {"("}},
+              // Levels listed from one end in a clause of their own: "make one tower on S; read
+              // from
+              // top to bottom it should be yellow, red, blue, green", "... so that, from bottom to
+              // top, they read green, blue, ...".
+              {Regex(
+                   R"(\b((?:tower|stack|pile|heap|stack [a-z ]+?|pile [a-z ]+?)\b[^.;:]*?)(?:[;,.:]|,? and|,? so that,?) (?:when |if )?(?:(?:read|reading|going|counted|counting|listed|seen|looking|looked at) )?from (?:the )?(top|bottom) (?:to (?:the )?(?:top|bottom)|down|downwards|up|upwards),? (?:it|the (?:tower|stack|pile)|they|the blocks|the colours|its levels)? ?(?:should be|should read|reads|read|is|are|goes|go|must be|will be|runs?|should go)[:,]? ((?:red|blue|yellow|green)(?:(?:,|, and| and|, then| then) (?:red|blue|yellow|green)){1,3})\b)"),
+               "$1 in the order of $3 from the $2",
+               {"top", "bottom"}},
+              // "..., plus the red block on the top side": another placement (without the comma,
+              // "the red block plus the blue block" joins two objects, as "and").
+              {Regex(R"(, plus (the (?:red|blue|yellow|green) (?:block|bowl)s?)\b)"),
+               ", and put $1",
+               {"plus "}},
+              // "start with the red block: it goes in ...": the block is the subject.
+              {Regex(
+                   R"((^|[.;:] )(?:start|begin) with (the (?:red|blue|yellow|green) (?:block|bowl))[:,] (?:it|this one|that one) )"),
+               "$1$2 ",
+               {"start with", "begin with"}},
+              // Taking the place of another object: "have the yellow block take the spot that the
+              // blue
+              // block occupies (at the moment)", "the red block should take over the place of the
+              // green
+              // block", "let the blue block take the green block's position": where the other is
+              // now.
+              {Regex(
+                   R"(\b(?:(?:have|let|make|get) )?(the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |will |is to |needs to |has to |can )?(?:take over|takes over|take|takes|occupy|occupies|fill|fills|move into|moves into|move to|moves to|go to|goes to|get|gets) (?:the )" +
+                   kSpotNoun +
+                   R"((?: (?:that|which))? (the (?:red|blue|yellow|green) (?:block|bowl)) )" +
+                   kOccupies + R"(|the )" + kSpotNoun +
+                   R"( (?:of|held by|occupied by|taken by) (the (?:red|blue|yellow|green) (?:block|bowl))|(the (?:red|blue|yellow|green) (?:block|bowl))'s )" +
+                   kSpotNoun + ")" + kNow + R"(\b)"),
+               "put $1 where $2$3$4 is now",
+               {"spot", "place", "position", "location", "square"}},
+              // "on the spot that the blue block occupies": where it is now.
+              {Regex(R"(\b(?:on|in|at|to|into|onto) the )" + kSpotNoun +
+                     R"( (?:that|which) (the (?:red|blue|yellow|green) (?:block|bowl)) )" +
+                     kOccupies + kNow + R"(\b)"),
+               "where $1 is now",
+               {"spot", "place", "position", "location", "square"}},
+              // "on the two bottom corners, green on the left and red on the right": each on the
+              // corner
+              // of that end ("the two left corners, red at the top and blue at the bottom").
+              two_corners_each("top|bottom", "left|right", true),
+              two_corners_each("left|right", "top|bottom", false),
+              // "leave the table with only the red block on it": only the red block on the table.
+              {Regex(
+                   R"(\b(leave|keep) the (living room table|kitchen counter|table|counter) with (?:only|just|nothing but|nothing except|nothing other than) (the (?:red|blue|yellow|green) (?:block|bowl)) (?:on|in) it\b)"),
+               "$1 only $3 on the $2",
+               {" with "}},
+              // "..., and in the living room, put ...", "and then, in the kitchen, stack ...",
+              // "then in
+              // the kitchen put ...": a room or an area fronted in a later clause frames that
+              // clause, as
+              // at the start of a sentence; not where the clause says "it" or "them" before any
+              // object of its own (what the clause before names: no sentence break between).
+              {Regex(
+                   R"(,? (?:and,? |and then,? |then,? )((?:over )?(?:in|on|at) the (?:living room table|kitchen counter|living room|kitchen)),? (?=(?:put|place|set|stack|move|build|make|pile|arrange|bring|carry|take|get)\b(?!(?:(?!\b(?:the )?(?:red|blue|yellow|green)\b)[^.;])*\b(?:it|them)\b)))"),
+               ". $1, ",
+               {"living room", "kitchen"}},
+              // "do the same with the green block at the bottom and the yellow block on top": the
+              // levels
+              // say the stack; any other "do the same" (what is the same is not read) is not
+              // understood,
+              // but for one object and its place ("and do the same with the blue block on S").
+              {Regex(
+                   R"(\b(?:do|repeat) (?:the same|this|that|likewise)(?: thing)?(?: again)? (?:with|using|for) ((?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:at the bottom|at the base|on the bottom|below|first|lowest)(?:,? and|,)(?: then)? (?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on top|at the top|above|on it|last|highest))\b)"),
+               "build a stack with $1",
+               {"same", "repeat"}},
+              {Regex(
+                   R"(\b(?:(?:do|repeat) (?:the same|this|that|likewise)(?: thing)?(?: again)?|the same goes|likewise) (?:with|using|for)\b(?! (?:the )?(?:red|blue|yellow|green)(?: block| bowl| one)? (?:on|in|at|to) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)(?: of the (?:living room table|kitchen counter|table|counter))? *(?:$|[.;]))[^.;]*)"),
+               "\x01$&\x02",
+               {"same", "repeat", "likewise"}},
+              // "the left bowl ... the right one": the noun of the place-named object before it.
+              {Regex(
+                   R"(\b(the (?:left|right|top|bottom) (bowl|block)\b[^.;]*?\bthe (?:left|right|top|bottom)) one\b)"),
+               "$1 $2",
+               {" one"}},
+              // "and have the blue block end up in the living room": the block as the subject.
+              {Regex(
+                   R"(\b(?:have|let|make|get) (the (?:red|blue|yellow|green) (?:block|bowl)) (end up|stay|remain) (in|on|at) the\b)"),
+               "$1 should $2 $3 the",
+               {"end up", "stay", "remain"}},
+              // "the other two" without a noun: the other blocks, counted.
+              {Regex(
+                   R"(\bthe (other|remaining) (two|three)\b(?! (?:blocks?|bowls?|corners?|sides?|ones?|spots?)\b))"),
+               "the $1 $2 blocks",
+               {"other", "remaining"}},
+              // "the corner that comes before X going clockwise": the one after X the other way.
+              {Regex(
+                   R"(\b(comes|is|lies|sits|one|corner) (?:just |right |immediately )?before (the (?:top|bottom) (?:left|right) corner),? ((?:going |moving |when going |when moving |if going |if you go )?)clockwise\b)"),
+               "$1 after $2 $3counterclockwise",
+               {"before"}},
+              {Regex(
+                   R"(\b(comes|is|lies|sits|one|corner) (?:just |right |immediately )?before (the (?:top|bottom) (?:left|right) corner),? ((?:going |moving |when going |when moving |if going |if you go )?)counterclockwise\b)"),
+               "$1 after $2 $3clockwise",
+               {"before"}},
+              // "swap the red and green blocks around, so that each ends up where the other was":
+              // the swap.
+              {Regex(R"(\b(swap (?:the|both) [a-z ]+?(?:blocks?|bowls?)) (?:around|round|over)\b)"),
+               "$1",
+               {"around", "round", "over"}},
+              {Regex(
+                   R"(,? (?:so that|so) (?:each|they|each one|each of them|both) (?:ends? up|is|are|goes|go|sits?|stands?|takes?|lands?) (?:in |on |at )?(?:where the other(?: one)? (?:was|is|stood|used to be|had been|started)|the other(?: one)?'s (?:place|spot|position))\b)"),
+               "",
+               {"other"}},
+              // "into the blue bowl go the red block and the yellow block": the subjects after
+              // their verb.
+              {Regex(
+                   R"((^|[.;:] |, |and )(?:in|on) (the (?:red|blue|yellow|green) bowl|the bowl) (?:go|goes|belong|belongs|should go|must go|come|comes|should be put|are to go) (the (?:red|blue|yellow|green) block(?:(?:,|, and| and) the (?:red|blue|yellow|green) block)*|the (?:red|blue|yellow|green)(?:(?:,|, and| and) (?:red|blue|yellow|green))+ blocks)\b)"),
+               "$1put $3 in $2",
+               {" bowl "}},
+              // A fronted place with a subject clause: "on the bottom left corner of the counter,
+              // the
+              // yellow block should sit on the blue block".
+              {Regex(
+                   R"((^|[.;:] )(?:on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the (?:living room table|kitchen counter|table|counter))?), (the (?:red|blue|yellow|green) block) (?:should |must |will |is to |needs to |has to )?(?:sit|sits|be|go|goes|stand|stands|rest|rests|lie|lies|end up|ends up|be stacked|be placed|be put|is stacked|is placed) on (the (?:red|blue|yellow|green) block)\b)"),
+               "$1stack $4 on $5 on the $2$3",
+               {", the "}},
+              // The same without a verb, as a clause of its own ("...: on the top left corner,
+              // the red block on the green block; ..."; the place was dropped).
+              {Regex(
+                   R"((^|[.;:] )(?:on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the [a-z]+(?: [a-z]+)?)?), (the (?:red|blue|yellow|green) block) on (?:top of )?(the (?:red|blue|yellow|green) block)(?= *(?:$|[.;])))"),
+               "$1stack $4 on $5 on the $2$3",
+               {", the "}},
+              // "the corner directly above that": above the place just named.
+              {Regex(
+                   R"(\b(above|below|beneath|under|beside|opposite|across from|left of|right of) that\b(?! (?:corner|side|spot|one|block|bowl|place)))"),
+               "$1 it",
+               {" that"}},
+              // "on the top side, beside it", "on the middle next to the red block": the place is
+              // said, and the relation before it, where the semantic layer checks that they agree.
+              {Regex(
+                   R"(\b((?:on|in|at) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)),? (?:right |just |directly |immediately )?((?:beside|next to|alongside|adjacent to|by) (?:it|them|the (?:(?:red|blue|yellow|green) )?(?:block|bowl)))(?= *(?:$|[.;,]| and\b| then\b)))"),
+               "$2 $1",
+               {"beside", "next to", "alongside", "adjacent", " by "}},
+              // "the left bowl", "the top right bowl": the bowl on that spot (where the text puts
+              // one,
+              // else where one stands).
+              {Regex(R"(\bthe (top|bottom|left|right) bowl\b)"),
+               "the bowl on the $1 side",
+               {" bowl"}},
+              {Regex(R"(\bthe ((?:top|bottom) (?:left|right) corner|middle) bowl\b)"),
+               "the bowl on the $1",
+               {" bowl"}},
+              // "ordered alphabetically by colour": in alphabetical order of the colours.
+              {Regex(
+                   R"(,? (?:(?:ordered|sorted|arranged|put|placed|stacked|piled) )?alphabetically(?: by (?:their |the )?(?:names of their )?colou?rs?)?\b)"),
+               " in alphabetical order of their colours",
+               {"alphabetically"}},
+              // "put the blocks ..., in this order: red, blue, ...": the order of the blocks.
+              {Regex(
+                   R"(\b(put|arrange|place|set|position|stack|pile) (?:all )?the (?:four )?blocks\b([^.;:]*?),? in (?:this|the following|that|the) order:? ((?:red|blue|yellow|green)(?:(?:,|, and| and) (?:red|blue|yellow|green))+)\b)"),
+               "$1 the blocks in the order of $3$2",
+               {" order"}},
+              // "the yellow block should be at the bottom of a stack with ...": a stack with it at
+              // the
+              // bottom.
+              {Regex(
+                   R"(\b(the (?:red|blue|yellow|green) block) (?:should|must|needs to|has to|is to|will) (?:be|go|sit|stand|end up) (?:at the bottom|at the base|lowest) of (?:a|the|one) (stack|tower|pile),? with )"),
+               "build a $2 with $1 at the bottom, ",
+               {"bottom of", "base of", "lowest of"}},
+              // "drop the red and blue blocks in": into the container just named.
+              {Regex(
+                   R"(\b((?:drop|put|place|toss|throw|pop|tip|set|lay) (?:them|it|(?:all )?the (?:(?:red|blue|yellow|green)(?:,| and|, and)? )+(?:blocks?|ones?))) in(?= *(?:$|[.;,]| and\b| then\b)))"),
+               "$1 in it",
+               {" in"}},
+              // "on the bottom left corner goes the red block, on the bottom right corner the
+              // yellow
+              // block": the subject after its verb.
+              {Regex(
+                   R"((^|[.;:] |, |and )(on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle) (?:goes|go|comes|belongs|sits|stands|should go|must go|should be|must be) (the (?:red|blue|yellow|green) (?:block|bowl)))"),
+               "$1put $4 $2 the $3",
+               {"goes", "go ", "comes", "belongs", "sits", "stands", "be "}},
+              {Regex(
+                   R"((\bput the (?:red|blue|yellow|green) (?:block|bowl) (?:on|in|at) the [a-z ]+?), (on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle) (the (?:red|blue|yellow|green) (?:block|bowl))(?=,| and\b| then\b| *$|[.;]))"),
+               "$1, $4 $2 the $3",
+               {"put the "}},
+              // "to the bottom right corner, which is diagonally across from the top left corner,":
+              // the
+              // place is named; the relative clause explains it.
+              {Regex(
+                   R"(\b((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle),? (?:which|that) is (?:the (?:corner|side|spot) )?(?:diagonally |directly |right |just )?(?:across from|opposite to|opposite|facing|next to|beside|above|below|left of|right of|to the left of|to the right of) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)\b,?)"),
+               "$1",
+               {"which is", "that is"}},
+              // "..., the green block first, after it the blue block, ...": "after it" before the
+              // next level named is "then" (was left out of the order, silently).
+              {Regex(
+                   R"(, (?:and )?(?:after it|after that one|after this one|right after it) (?=the (?:red|blue|yellow|green) (?:block|one)\b))"),
+               ", then ",
+               {"after"}},
+              // "..., starting with green at the bottom, then blue, ...", "..., green first, then
+              // blue":
+              // the levels of the stack the clause builds.
+              {Regex(
+                   R"((?:, (?:starting with |beginning with |with )?| (?:starting with |beginning with ))((?:the )?(?:red|blue|yellow|green)(?: block)? (?:at the bottom|at the base|first|lowest|on the bottom))(?=,? (?:then|and then|next|followed by) ))"),
+               " with $1",
+               {"bottom", "base", "first", "lowest"}},
+              // "line up the red, yellow and blue blocks" (the lexical pass reads "line" as
+              // arrange).
+              {Regex(R"(\barrange up\b)"), "arrange", {"arrange up"}},
+              // "which one goes on which corner doesn't matter": either way round.
+              {Regex(
+                   R"([,;] (?:and )?which (?:one|block|of them) goes (?:on|in|to|onto|into) which (?:one|corner|side|spot|bowl) (?:does not|doesn't|do not|don't) matter\b)"),
+               "",
+               {"matter"}},
+              // "the blue and yellow blocks go to S1 and S2, in that order": one each, in that
+              // order.
+              {Regex(R"(,? in (?:that|this|the same|the given|the said) order(?= *(?:$|[.;,])))"),
+               ", respectively",
+               {" order"}},
+              // "sort the blocks into the bowls by colour (, so that each ends up in the bowl that
+              // matches
+              // it)": each block into the bowl of its colour.
+              {Regex(
+                   R"(\b(?:sort|put|place|distribute|arrange|separate|drop) (the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) blocks) (?:in|into|between|among) the (?:two )?bowls (?:by|according to|based on) (?:their )?colou?rs?\b(?:,? so that [^.;]*)?)"),
+               "put each of $1 in the bowl of the same colour",
+               {"bowls"}},
+              {Regex(
+                   R"(\b(?:sort|put|place|distribute|arrange|separate|drop) (?:the blocks|all the blocks|all blocks|every block|each block|the four blocks) (?:in|into|between|among) the (?:two )?bowls (?:by|according to|based on) (?:their )?colou?rs?\b(?:,? so that [^.;]*)?)"),
+               "put each block in the bowl of the same colour",
+               {"bowls"}},
+              // "leaving the green block out, build ...": the green block takes no part.
+              {Regex(
+                   R"((^|[.;] )(?:leaving|leave|keeping|keep|setting|set|putting|put) (the (?:red|blue|yellow|green) (?:block|one)) (?:out|aside|apart)(?: of it)?,? (?:and )?([^.;]*?)\bthe other (?:two |three )?blocks\b)"),
+               "$1$3the blocks other than $2",
+               {"leav", "keep", "set", "put"}},
+              {Regex(
+                   R"(\bin alphabetical order of (?:their |the )?colou?rs?(?: names| name|'s? names?)?)"),
+               "in alphabetical order of their colours",
+               {"alphabetical"}},
+              // "build a tower in the middle from the other three blocks": a stack of those blocks.
+              {Regex(
+                   R"(\b(?:build|make|form|assemble|erect|create) (?:a|one) (?:tower|stack|pile)((?: (?:in|on|at) the [^,.;]+?)?) (?:out of|from|using) (the blocks other than the (?:red|blue|yellow|green) (?:block|one)|the other (?:two |three )?blocks|all (?:four |of )?the blocks|the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) blocks)\b)"),
+               "stack $2$1",
+               {"out of", "from", "using"}},
+              // "..., while the blue block goes ...": another clause.
+              {Regex(
+                   R"(,? (?:while|whereas|and meanwhile|meanwhile) (?=the |put |place |move |set |stack ))"),
+               ", and ",
+               {"while", "whereas", "meanwhile"}},
+              // "make a pile of the red block with the blue block on it": B on A.
+              {Regex(
+                   R"(\b(?:make|build|form|create|erect|assemble) (?:a|one) (?:pile|stack|tower|heap) (?:out )?of (the (?:red|blue|yellow|green) block) with (the (?:red|blue|yellow|green) block) on (?:top of it|top|it)\b)"),
+               "stack $2 on $1",
+               {" of the "}},
+              // "stack A on B and C on A, with B in the bottom right corner": B goes there first.
+              {Regex(
+                   R"((^|[.;] )([^.;]*?\bon (the (?:red|blue|yellow|green) block)\b[^.;]*?),? with \3 (?:in|on|at) (the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle))\b)"),
+               "$1put $3 on $4, then $2",
+               {" with the "}},
+              // "stack A over B", "pile A above it": A goes on B (was read as the list A, B from
+              // the bottom up, upside down); "stack A under B": B goes on A.
+              {Regex(
+                   R"(\b((?:stack|pile|heap) (?:up )?(?:the (?:red|blue|yellow|green)(?: block| one)?(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green)(?: block| one)?)*(?: blocks)?|(?:red|blue|yellow|green))) (?:directly |right |just |straight )?(?:above|over|atop) ((?:it|that|the (?:red|blue|yellow|green)(?: block| one)?|(?:red|blue|yellow|green))\b)(?! (?:block|bowl|one)\b))"),
+               "$1 on $2",
+               {" above ", " over ", " atop "}},
+              {Regex(
+                   R"(\b(stack|pile|heap) (the (?:red|blue|yellow|green)(?: block| one)?|(?:red|blue|yellow|green)) (?:directly |right |just |straight )?(?:under|below|beneath|underneath) (the (?:red|blue|yellow|green)(?: block| one)?|(?:red|blue|yellow|green))\b(?! (?:block|bowl|one)\b))"),
+               "$1 $3 on $2",
+               {" under", " below ", " beneath "}},
+              // "don't move the red block": it stays; any other negated order is not understood
+              // (the
+              // goal cannot say what must not happen).
+              {Regex(
+                   R"(\b(?:please )?(?:don't|do not|dont|never) (?:move|touch|disturb|shift|displace|relocate|lift|pick up) (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
+               "leave $1 where it is",
+               {"n't", "not", "dont", "never"}},
+              // "don't touch the other two", "do not move the bowls", "never move the red and
+              // blue blocks": they stay, checked against the moves as any list that stays.
+              {Regex(
+                   R"(\b(?:please )?(?:don't|do not|dont|never) (?:move|touch|disturb|shift|displace|relocate|lift|pick up) ((?:the (?:red|blue|yellow|green) (?:block|bowl)(?:,| and|, and) )+the (?:red|blue|yellow|green) (?:block|bowl)|(?:both |all )?the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) (?:blocks|bowls)|(?:both |all )?(?:the )?(?:two |three )?bowls|both bowls|the other (?:two|three)(?: blocks| ones| bowls)?|the others|the rest)(?: at all)?\b)"),
+               "leave $1 where they are",
+               {"n't", "not", "dont", "never"}},
+              // "(they're fine where they are)", "- it's fine where it is" after what stays: it
+              // says the same again.
+              {Regex(
+                   R"(((?:leave|keep|stay|stays|staying|remain|remains|remaining|where (?:it is|they are))[^.;()]*?) *(?:\( *|-+ *|, *)(?:they're|they are|it's|it is) (?:fine|ok|okay|good|all right|alright|in place|already in place)(?: where (?:they are|it is)| as (?:they are|it is)| there)?(?: *\))?(?= *(?:$|[.;,)])))"),
+               "$1",
+               {"fine", "ok", "good", "right", "in place"}},
+              // "I don't want the red block on the left side; move it to the middle": a negated
+              // wish the next clause answers by placing that block on another spot says nothing
+              // more (was not understood); any other is not understood, below.
+              {Regex(
+                   R"((^|[.;:] |, )(?:i|we) (?:do not|don't|no longer) (?:want|need|like) (the (?:red|blue|yellow|green) block) (?:to (?:be|go|stay|sit|end up) )?(?:on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the [a-z ]+?)?(?: any more| anymore| there)?(?:[,;.:] *|,? so )(?:so |instead,? )?((?:please )?(?:put|place|set|move|bring|take|carry|stand) )(?:it|\2) ((?:instead )?(?:on|onto|to|in|into|at) the )(?!\3\b))"),
+               "$1$4$2 $5",
+               {"n't", "not", "no longer"}},
+              {Regex(
+                   R"(\b(?:don't|do not|dont|never|avoid) [a-z][^.;,]*|\b(?:must not|mustn't|should not|shouldn't|may not|cannot|can't) (?:be|go|end|stay|sit|stand|touch|move|rest|lie)\b[^.;,]*)"),
+               "\x01$&\x02",
+               {"n't", "not", "dont", "never", "avoid"}},
+          };
   return table;
 }
 
@@ -1499,9 +1519,9 @@ std::string resolve_introduced_blocks(std::string s) {
   static const Regex left_there(R"((?:,? and(?: then)?|, then|,) (?:leave|keep) $)");
   static const Regex there_after(R"(^ (?:there|where it is|in place|alone|as it is)(?=$|[.;]))");
   const std::string after = m.suffix().str();
-  if (std::smatch l, t; named == 1 && !has(between, landmark_word) &&
-                        std::regex_search(between, l, left_there) &&
-                        std::regex_search(after, t, there_after)) {
+  if (std::smatch l, t;
+      named == 1 && !has(between, landmark_word) && std::regex_search(between, l, left_there) &&
+      std::regex_search(after, t, there_after)) {
     static const Regex target(R"(\b(?:on|onto|to|in|into|at) the\b)");
     if (has(l.prefix().str(), target))
       return m.prefix().str() + m[1].str() + l.prefix().str() + t.suffix().str();
