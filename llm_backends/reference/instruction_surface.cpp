@@ -417,7 +417,10 @@ std::string with_surface_grammar(std::string s) {
       "disturbed)\\b|(?:please )?(?:don't|do not|dont|never) (?:move|touch|disturb|shift) "
       "(?:anything else|any other (?:blocks?|objects?|bowls?|ones?)|anything other than that))"
       "(?: at all)?";
-  static const Regex others_sentence("(^|[.;!?]) *" + others_stay + " *[.;!]*(?= *$| +[a-z])");
+  // A sentence of its own: its full stop, or the end of the text, right after the phrase (was any
+  // word: "Nothing else should move until A is there." lost "nothing else should move").
+  static const Regex others_sentence("(^|[.;!?]) *" + others_stay +
+                                     "(?: *[.;!]+(?= *$| +[a-z])| *$)");
   static const Regex others_clause(",? (?:and|but|while) " + others_stay + "(?= *(?:$|[.;!]))");
   if (contains_any(s, {"not", "n't", "never", "nothing", "no other", "none"})) {
     s = std::regex_replace(s, others_sentence, "$1");
@@ -434,6 +437,29 @@ std::string with_surface_grammar(std::string s) {
       R"(\b(leave|keep) )" + colour +
       R"( (?=(?:where it is|in place|in its place|where it stands|as it is|as is|untouched|alone|unmoved|where it was)\b))");
   if (contains_any(s, {"leave", "keep"})) s = std::regex_replace(s, bare_left, "$1 the $2 one ");
+  // A list of objects not to move: "don't move red, blue or green", "do not touch the red, blue
+  // or green blocks", "leave red, blue and green alone": each stays (was the first colour alone,
+  // the rest of the list left unread).
+  static const std::string listed =
+      R"((?:the )?(?:red|blue|yellow|green)(?: block| one)?(?:(?:,|, and|, or|, nor| and| or| nor) (?:the )?(?:red|blue|yellow|green)(?: block| one)?)+(?: blocks| ones)?)";
+  static const Regex not_moved_list(
+      R"(\b(?:please )?(?:(?:don't|do not|dont|never) (?:move|touch|disturb|shift) |(?:leave|keep) (?=)" +
+      listed +
+      R"( (?:where they are|in place|in their places|as they are|alone|untouched|unmoved)\b))()" +
+      listed +
+      R"()(?: at all)?(?: (?:where they are|in place|in their places|as they are|alone|untouched|unmoved))?(?= *(?:$|[.;!])))");
+  if (contains_any(s, {"not", "n't", "never", "leave", "keep"}))
+    s = replaced_each(s, not_moved_list, [](const std::smatch& m) {
+      static const Regex one(R"(\b(?:red|blue|yellow|green)\b)");
+      const std::string list = m[1];
+      std::vector<std::string> names;
+      for (RegexIterator it(list.begin(), list.end(), one), e; it != e; ++it)
+        names.push_back("the " + it->str() + " block");
+      std::string out;
+      for (std::size_t i = 0; i < names.size(); ++i)
+        out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+      return out + " stay where they are";
+    });
   static const Regex bare_not_moved(
       R"(\b(?:please )?(?:don't|do not|dont|never) (?:move|touch|disturb|shift) )" + colour +
       R"((?= *(?:$|[.;!,])))");
