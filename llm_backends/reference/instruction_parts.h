@@ -224,6 +224,10 @@ std::string resolve_places(std::string s, const TextWorld& world);
 /// after the order's object for resolve_places to check), an
 /// order said in a sentence of its own, and the level between of a stack of three whose bottom and
 /// top are said. What cannot be grounded is marked ungrounded.
+/// A statement of the present state ("Now: A: S, ...", "Currently A is on S."): dropped when the
+/// world agrees, not understood when it does not. Run first by the parser.
+std::string resolve_present_state(std::string s, const TextWorld& world);
+
 std::string resolve_scene_phrases(std::string s, const TextWorld& world);
 
 /// Places, areas and robots said by the robots, from the arms' bases and the areas' grid

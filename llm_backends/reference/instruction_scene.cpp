@@ -366,7 +366,88 @@ std::string unfront_relations_before_a_spot(std::string s) {
   return rewritten(s, fronted);
 }
 
+/// True when the world has the object on that spot (of that area, when one is said).
+bool stands_on(const TextWorld& world, const std::string& object, const std::string& spot,
+               const std::string& area) {
+  const TextObject* o = world.object(object);
+  if (!o || o->location.kind != TextLocation::Kind::spot || o->location.name != spot) return false;
+  return area.empty() || area_named(world, area) == o->location.area;
+}
+
 }  // namespace
+
+/// A statement of the present state: a heading of pairs ("Now: red block: right side, blue block
+/// on the bottom side."), or a sentence with a word of the present ("Currently the red block is
+/// on the top side.", "the blue block is on the left side of the table now, so ...", as the words
+/// pass writes "the table has the blue block on its left side, so ..."). It describes the world;
+/// it is no order (docs/reference-model.md, "Seventeenth round: areas, sides and statements of
+/// state"). False in the world, which state the text means is not known: not understood (was an
+/// order to make it so, and "where B is" read from it, silently). True: a heading is dropped (it
+/// asks for nothing; read as an order it made "move A to where B is" put A on B), and so is a
+/// sentence unless a pronoun after it may refer to its object (then it stays, as an order the
+/// world already meets). A statement with no word of the present ("The red block is on the top
+/// side.") is a picture of the goal, as before.
+std::string resolve_present_state(std::string s, const TextWorld& world) {
+  if (!contains_any(s, {"now", "currently", "at the moment", "at present", "current ", "present "}))
+    return s;
+  static const std::string spot =
+      "((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)";
+  static const std::string pair =
+      "(?:the )?(red|blue|yellow|green)(?: block| one)?(?:: *| on the "
+      "| at the | in the | is on the | is at the | is in the )" +
+      spot + "(?: of the ((?:living room |kitchen )?(?:table|counter)))?";
+  static const Regex one_pair(pair);
+  static const Regex heading(
+      "(^|[.;] *)(?:now|currently|right now|at the moment|at present|(?:the )?(?:current|present) "
+      "(?:state|arrangement|configuration|layout|situation|setup|positions|picture|scene)) *: *(" +
+      std::regex_replace(pair, Regex(R"(\((?!\?))"), "(?:") + "(?:(?:,|, and| and) " +
+      std::regex_replace(pair, Regex(R"(\((?!\?))"), "(?:") + ")*) *([.;] *|$)");
+  static const Regex sentence(
+      "(^|[.;] *)((?:(now|currently|right now|at the moment|at present),? )?the "
+      "(red|blue|yellow|green) (block|bowl) (?:is|sits|stands|lies|rests|is sitting|is "
+      "standing|is lying|is resting)(?: (now|currently|right now|at the moment|at present|still))? "
+      "(?:on|in|at) the " +
+      spot +
+      "(?: of the ((?:living room |kitchen )?(?:table|counter)))?(?: (now|currently|right now|at "
+      "the moment|at "
+      "present))?)( *[.;] *|, so | *$)");
+  static const Regex pronoun(R"(\b(?:it|its|them|they|their)\b)");
+  std::smatch m;
+  for (int guard = 0; guard < 4 && std::regex_search(s, m, heading); ++guard) {
+    const std::string pairs = m[2];
+    bool true_now = true;
+    for (RegexIterator it(pairs.begin(), pairs.end(), one_pair), e; it != e; ++it)
+      true_now = true_now && stands_on(world, (*it)[1].str() + " block", (*it)[2], (*it)[3]);
+    if (!true_now) {
+      const auto said = static_cast<std::size_t>(m.length(0) - m.length(1) - m.length(3));
+      return m.prefix().str() + m[1].str() +
+             ungrounded(m.str().substr(static_cast<std::size_t>(m.length(1)), said)) + m[3].str() +
+             m.suffix().str();
+    }
+    s = m.prefix().str() + m[1].str() + m.suffix().str();
+  }
+  std::size_t from = 0;
+  for (int guard = 0; guard < 4; ++guard) {
+    const std::string rest = s.substr(from);
+    if (!std::regex_search(rest, m, sentence)) break;
+    const bool so = m[10].str() == ", so ";
+    if (!so && !m[3].matched && !m[9].matched && (!m[6].matched || m[6] == "still")) {
+      from += static_cast<std::size_t>(m.position(0) + m.length(0));
+      continue;
+    }
+    const std::string before = s.substr(0, from) + m.prefix().str() + m[1].str();
+    if (!stands_on(world, m[4].str() + " " + m[5].str(), m[7], m[8]))
+      return before + ungrounded(m[2].str()) + m[10].str() + m.suffix().str();
+    const std::string after = m.suffix().str();
+    if (std::regex_search(after, pronoun)) {
+      from += static_cast<std::size_t>(m.position(0) + m.length(0));
+      continue;
+    }
+    s = before + after;
+    from = before.size();
+  }
+  return s;
+}
 
 std::string resolve_scene_phrases(std::string s, const TextWorld& world) {
   s = resolve_robot_sides(resolve_robot_places(std::move(s), world), world);
