@@ -304,6 +304,23 @@ bool names_work_area(const TextWorld& world, const std::string& word, const std:
   return kWorkWords.count(word) || area_named(world, word) == area;
 }
 
+/// A part of an area said by a robot: "robot1's half of the table", "the part of the table where
+/// robot1 is", "the half nearest robot2". A half (part, section, quarter) holds several spots,
+/// and which is not said: not understood (was the robot's whole area, silently).
+std::string mark_parts_by_robot(std::string s, const WorldNames& names) {
+  if (!contains_any(s,
+                    {"half", "halves", "part", "portion", "section", "quarter", "region", "zone"}))
+    return s;
+  static const NamedPattern part(
+      "\\b(?:the )?(?:{robots}) ?'s? (?:own )?(?:half|halves|part|portion|section|quarter|region|"
+      "zone)\\b(?: of the [a-z]+(?: [a-z]+){0,2})?|\\bthe (?:[a-z]+ )?(?:half|part|portion|"
+      "section|quarter|region|zone)\\b[^.;,]*?\\b(?:{robots})\\b");
+  std::smatch m;
+  if (std::regex_search(s, m, part(names)))
+    s = m.prefix().str() + ungrounded(m.str()) + m.suffix().str();
+  return s;
+}
+
 /// Areas said by their robots: "where robot3 works" (on that area; with the spot said after it,
 /// "where robot3 works, in the middle of its counter", that spot of the area), "robot3's area",
 /// "robot1's table", "the area of robot3", "the table robot1 and robot2 share", and "its
@@ -526,6 +543,7 @@ std::string resolve_robot_places(std::string s, const TextWorld& world) {
   static const NamedPattern any_robot("\\b(?:{robots})\\b");
   if (!has(s, any_robot(names))) return s;
   s = without_robots_addressed(std::move(s), names);
+  s = mark_parts_by_robot(std::move(s), names);
   s = resolve_areas_by_robot(std::move(s), world, names);
   s = resolve_sides_of_a_robot(std::move(s), world, names);
   s = resolve_spots_by_robot(std::move(s), world, names);
