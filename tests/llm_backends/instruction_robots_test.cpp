@@ -246,8 +246,8 @@ TEST(InstructionRobots, TheAreaARobotWorksAt) {
   EXPECT_EQ(in_c("Put the green block on the middle of the counter that robot3 works at."),
             "green block -> kitchen counter, middle\n");
   // Words before the robots that name no place are not an area ("the red block robot1 uses").
-  EXPECT_EQ(in_c("Put the red block robot1 uses on the middle."),
-            in_c("Put the red block on the middle."));
+  EXPECT_EQ(in_c("Put the red block robot1 uses on the middle of the counter."),
+            in_c("Put the red block on the middle of the counter."));
   // A robot of another area, a mobile robot, robots of two areas: not understood.
   EXPECT_EQ(in_c("Put the red block on the middle of robot1's counter."),
             "error: I do not understand 'robot1's counter'");

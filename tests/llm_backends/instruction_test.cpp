@@ -1623,8 +1623,10 @@ TEST(InstructionReading, SidesOfAnAreaTheOneBowlWhereTheTextPutsItAndItAfterAFro
             "distinct: red block yellow block of kitchen counter\n");
   EXPECT_EQ(reading_in_areas("Put each block on a different corner of the living room table."),
             "distinct: red block blue block yellow block green block of living room table\n");
-  EXPECT_EQ(reading_in_areas("Put the red and yellow blocks on different sides."),
-            "distinct: red block yellow block of \n");
+  // Sides no area qualifies, in a world of two areas: which area's is not said (was each
+  // block's own area, chosen by the planner; instruction_areas_test.cpp).
+  EXPECT_TRUE(reading_in_areas("Put the red and yellow blocks on different sides.")
+                  .starts_with("error:"));
   // "the bowl" where the text puts it (was where it stands).
   const TextWorld w = world(object("blue bowl", "middle"));
   EXPECT_EQ(reading("Move the bowl to the top left corner, then put the red block to the right of "
