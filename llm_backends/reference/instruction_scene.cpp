@@ -413,25 +413,37 @@ std::string resolve_present_state(std::string s, const TextWorld& world) {
       "present))?)( *[.;] *|, so | *$)");
   static const Regex pronoun(R"(\b(?:it|its|them|they|their)\b)");
   std::smatch m;
-  for (int guard = 0; guard < 4 && std::regex_search(s, m, heading); ++guard) {
+  for (std::size_t from = 0, guard = 0; guard < 4; ++guard) {
+    const std::string rest = s.substr(from);
+    if (!std::regex_search(rest, m, heading)) break;
     const std::string pairs = m[2];
     bool true_now = true;
     for (RegexIterator it(pairs.begin(), pairs.end(), one_pair), e; it != e; ++it)
       true_now = true_now && stands_on(world, (*it)[1].str() + " block", (*it)[2], (*it)[3]);
     if (!true_now) {
       const auto said = static_cast<std::size_t>(m.length(0) - m.length(1) - m.length(3));
-      return m.prefix().str() + m[1].str() +
+      return s.substr(0, from) + m.prefix().str() + m[1].str() +
              ungrounded(m.str().substr(static_cast<std::size_t>(m.length(1)), said)) + m[3].str() +
              m.suffix().str();
     }
-    s = m.prefix().str() + m[1].str() + m.suffix().str();
+    // Kept where a pronoun after it may refer to one of its objects ("Right now: A on S, B on
+    // T. Swap them.").
+    if (std::regex_search(m.suffix().str(), pronoun)) {
+      from += static_cast<std::size_t>(m.position(0) + m.length(0));
+      continue;
+    }
+    s = s.substr(0, from) + m.prefix().str() + m[1].str() + m.suffix().str();
+    from += static_cast<std::size_t>(m.position(0) + m.length(1));
   }
   std::size_t from = 0;
   for (int guard = 0; guard < 4; ++guard) {
     const std::string rest = s.substr(from);
     if (!std::regex_search(rest, m, sentence)) break;
+    // A word of the present; "now" alone may be the time of an order or of a result ("make
+    // sure the red block is on S now", "the red block is now on S"): no mark of a description.
+    const auto present = [&](int g) { return m[g].matched && m[g] != "now" && m[g] != "still"; };
     const bool so = m[10].str() == ", so ";
-    if (!so && !m[3].matched && !m[9].matched && (!m[6].matched || m[6] == "still")) {
+    if (!so && !present(3) && !present(6) && !present(9)) {
       from += static_cast<std::size_t>(m.position(0) + m.length(0));
       continue;
     }

@@ -447,7 +447,7 @@ std::string with_surface_grammar(std::string s) {
       listed +
       R"( (?:where they are|in place|in their places|as they are|alone|untouched|unmoved)\b))()" +
       listed +
-      R"()(?: at all)?(?: (?:where they are|in place|in their places|as they are|alone|untouched|unmoved))?(?= *(?:$|[.;!])))");
+      R"()(?: at all)?(?: (?:where they are|in place|in their places|as they are|alone|untouched|unmoved))?(?= *(?:$|[.;!]|,? (?:and|but|then|while)\b)))");
   if (contains_any(s, {"not", "n't", "never", "leave", "keep"}))
     s = replaced_each(s, not_moved_list, [](const std::smatch& m) {
       static const Regex one(R"(\b(?:red|blue|yellow|green)\b)");

@@ -569,12 +569,12 @@ const std::vector<Rewrite>& place_words() {
           // a statement of state, which resolve_present_state checks against the world (was an
           // order).
           {Regex(
-               R"((^|[.;:] |, then |, and |, | and )the ((?:living room |kitchen )?(?:table|counter)) (?:currently|now|right now|at the moment|at present) (?:holds|has|contains|carries) (the (?:red|blue|yellow|green) (?:block|bowl)) (on|in|at) (?:the|its) ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the \2)?\b(?! of\b))"),
-           "$1$3 is $4 the $5 of the $2 now",
-           {"currently", "now", "at the moment", "at present"}},
+               R"((^|[.;:] |, then |, and |, | and )the ((?:living room |kitchen )?(?:table|counter)) (?:currently|right now|at the moment|at present) (?:holds|has|contains|carries) (the (?:red|blue|yellow|green) (?:block|bowl)) (on|in|at) (?:the|its) ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the \2)?\b(?! of\b))"),
+           "$1$3 is $4 the $5 of the $2 currently",
+           {"currently", "right now", "at the moment", "at present"}},
           {Regex(
-               R"((^|[.;:] |, then |, and |, | and )the ((?:living room |kitchen )?(?:table|counter)) (?:holds|has|contains|carries) (the (?:red|blue|yellow|green) (?:block|bowl)) (on|in|at) (?:the|its) ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the \2)?(?: (?:currently|now|right now|at the moment|at present))?(?=,? so\b))"),
-           "$1$3 is $4 the $5 of the $2 now",
+               R"((^|[.;:] |, then |, and |, | and )the ((?:living room |kitchen )?(?:table|counter)) (?:holds|has|contains|carries) (the (?:red|blue|yellow|green) (?:block|bowl)) (on|in|at) (?:the|its) ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the \2)?(?: (?:currently|right now|at the moment|at present))?(?=,? so\b))"),
+           "$1$3 is $4 the $5 of the $2 currently",
            {" so"}},
           // An area as the subject: "..., and the kitchen counter should have the red block in
           // the middle": that area's spot (not the area named last).

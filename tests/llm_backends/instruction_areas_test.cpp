@@ -94,6 +94,11 @@ TEST(InstructionAreas, AListOfObjectsNotToMoveStays) {
   EXPECT_EQ(reading("Set the green block on the top left corner. Never touch the red or blue "
                     "blocks."),
             "green block -> top left corner\n");
+  // Before the next clause too.
+  EXPECT_EQ(reading("Keep red and blue in place, and put yellow on the middle."),
+            "yellow block -> middle\n");
+  EXPECT_EQ(reading("Don't move green or yellow, but set the red block on the top left corner."),
+            "red block -> top left corner\n");
   // A list that stays and a move of one of its objects is not understood.
   EXPECT_TRUE(
       refused("Move the red block to the middle. Do not touch the red, blue or green "
@@ -136,6 +141,11 @@ TEST(InstructionAreas, AStatementOfThePresentStateIsADescription) {
   EXPECT_TRUE(
       refused("The table has the blue block on its left side, so put the red block on "
               "top of it."));
+  // "now" alone may be the time of an order or of its result: an order, as before.
+  EXPECT_EQ(reading("Make sure the yellow block is on the middle now."),
+            "yellow block -> middle\n");
+  EXPECT_EQ(reading("The green block is now on the top right corner."),
+            "green block -> top right corner\n");
   // No word of the present: a picture of the goal, as before.
   EXPECT_EQ(reading("The red block is on the top side. Put the yellow block on it."),
             "red block -> top side\nyellow block -> red block\n");
