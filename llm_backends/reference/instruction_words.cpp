@@ -2,6 +2,7 @@
 // instruction.h): words looked up in the lexicon, place words and sequence words made canonical,
 // clauses introduced by after/once reordered.
 
+#include <cstring>
 #include <set>
 
 #include "llm_backends/reference/instruction.h"
@@ -175,7 +176,16 @@ const std::vector<Rewrite>& place_words() {
            "one step $1",
            {"one ", "a ", "1 "}},
           {Regex(R"(\bcolou?r(ed|s)?\b)"), "colour$1", {"colo"}},
-          {Regex(R"(\b(?:far|extreme|very) (left|right)\b)"), "$1", {"far ", "extreme ", "very "}},
+          // "the very right corner", "the extreme left corner" with nothing after it that says
+      // which: the writer means one corner of the two on that side, which the text does not
+      // tell (was the model's choice of the two, silently). An apposition or relative after it
+      // ("..., the one across the table from robot1") is read as before. ("the far left
+      // corner" is the top one, as before.)
+      {Regex(
+           R"(\bthe (very|extreme|outermost) (left|right|top|bottom) corner\b(?!,? (?:the one|the corner|that|which|other than|across|opposite|diagonally|nearest|closest|farthest|furthest|next|beside|by|near|away|from|of|on|at)\b))"),
+       "\x01the $1-$2 corner\x02",
+       {"extreme ", "very ", "outermost "}},
+      {Regex(R"(\b(?:far|extreme|very) (left|right)\b)"), "$1", {"far ", "extreme ", "very "}},
           // "a two-block tower": a tower (its count is in its levels; "two" is no count of
           // corners).
           {Regex(
@@ -560,6 +570,19 @@ const std::vector<Rewrite>& place_words() {
            "$1put $4 on the $2$3",
            {"hold", "get", "receive", "take", "have", "has", "contain", "carr", "host", "occupied",
             "taken", "given"}},
+          // An area with an object on a spot said as the present state, with a word of the
+          // present or as the premise of "so" ("the kitchen counter currently has the red block
+          // on its top left corner", "the table has the blue block on its left side, so ..."):
+          // a statement of state, which resolve_present_state checks against the world (was an
+          // order).
+          {Regex(
+               R"((^|[.;:] |, then |, and |, | and )the ((?:living room |kitchen )?(?:table|counter)) (?:currently|right now|at the moment|at present) (?:holds|has|contains|carries) (the (?:red|blue|yellow|green) (?:block|bowl)) (on|in|at) (?:the|its) ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the \2)?\b(?! of\b))"),
+           "$1$3 is $4 the $5 of the $2 currently",
+           {"currently", "right now", "at the moment", "at present"}},
+          {Regex(
+               R"((^|[.;:] |, then |, and |, | and )the ((?:living room |kitchen )?(?:table|counter)) (?:holds|has|contains|carries) (the (?:red|blue|yellow|green) (?:block|bowl)) (on|in|at) (?:the|its) ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the \2)?(?: (?:currently|right now|at the moment|at present))?(?=,? so\b))"),
+           "$1$3 is $4 the $5 of the $2 currently",
+           {" so"}},
           // An area as the subject: "..., and the kitchen counter should have the red block in
           // the middle": that area's spot (not the area named last).
           {Regex(
@@ -1383,6 +1406,54 @@ std::string reorder_after_clauses(const std::string& text, const Lexicon& lexico
   return out + s;
 }
 
+/// "its left (right) side" after the very object the verb moves ("... the kitchen counter ...;
+/// put it on its right side", "move the red block to its left side"): the object cannot go on
+/// its own side, so "its" is the area the text named last before it, that area's side (was the
+/// spot beside the object, silently); with no area named before it, or another object named
+/// before that "its" may be, not understood. "move it to its right" (no "side") is a direction
+/// from where it is, as before; "its top right corner" is the area's, as before
+/// (resolve_area_pronouns).
+std::string resolve_its_side_of_the_moved(std::string s) {
+  if (s.find("its ") == std::string::npos && s.find("their ") == std::string::npos) return s;
+  static const Regex moved_beside_itself(
+      R"(\b(?:put|place|set|move|lay|stand|slide|shift|push|bring|take|carry|drop|position|get) (?:it|them|the (?:red|blue|yellow|green) (?:block|bowl|one))(?: (?:down|back|over))? (?:on|onto|on to|to|at|in|into|over to) (?:the )?(?:its|their) (?:((?:left|right) side)|(left|right) hand side)\b(?! of\b)(?!(?: |-)(?:corner|edge|half|part|end)\b))");
+  static const Regex area(R"(\b(?:living room table|kitchen counter|table|counter)\b)");
+  std::string out;
+  std::size_t done = 0;
+  for (RegexIterator it(s.begin(), s.end(), moved_beside_itself), e; it != e; ++it) {
+    const auto at = static_cast<std::size_t>(it->position(0));
+    const std::string before = s.substr(0, at);
+    std::string named;
+    for (RegexIterator a(before.begin(), before.end(), area), ae; a != ae; ++a) named = a->str();
+    // Another object named before may be what "its" is ("put A on the counter. Put B on its
+    // right side"): which is not known.
+    static const Regex colour(R"(\b(?:red|blue|yellow|green)\b)");
+    std::set<std::string> colours;
+    for (RegexIterator c(before.begin(), before.end(), colour), ce; c != ce; ++c)
+      colours.insert(c->str());
+    const std::string moved = it->str();
+    if (std::smatch own; std::regex_search(moved, own, colour)) {
+      colours.erase(own.str());
+      if (!colours.empty()) named.clear();
+    } else if (colours.size() > 1) {
+      named.clear();
+    }
+    const std::string spot = (*it)[1].matched ? (*it)[1].str() : (*it)[2].str() + " side";
+    const std::string phrase = it->str();
+    const auto its = phrase.rfind((*it)[1].matched ? (*it)[1].str() : (*it)[2].str());
+    // The phrase up to "its"/"their" (and "the" before it), then the area's spot.
+    std::string head = phrase.substr(0, its);
+    for (const char* word : {"its ", "their "}) {
+      if (head.ends_with(word)) head.erase(head.size() - std::strlen(word));
+    }
+    if (head.ends_with("the ")) head.erase(head.size() - 4);
+    out += s.substr(done, at - done);
+    out += named.empty() ? ungrounded(phrase) : head + "the " + spot + " of the " + named;
+    done = at + static_cast<std::size_t>(it->length(0));
+  }
+  return out + s.substr(done);
+}
+
 /// "its" before a spot that no object has ("... on the kitchen counter. Then put the yellow
 /// block on its top right corner"): the spot of the area the text named last before it.
 std::string resolve_area_pronouns(std::string s) {
@@ -1835,6 +1906,7 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   s = with_surface_grammar(s);
   s = resolve_ordinal_references(s);
   for (const auto& rewrite : split_place_lists()) s = rewritten(s, rewrite);
+  s = resolve_its_side_of_the_moved(s);
   for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);
   // "Clockwise from the top right corner: red, blue, yellow, green (- one block per corner)": a
   // round headed by its start, its list of blocks after the colon (the list was read alone, as
