@@ -74,6 +74,7 @@ class InstructionParser {
         } else {
           GoalSpec before = goal_;
           std::string before_last = last_placed_;
+          const std::string before_moved = moved_middle_;
           const std::size_t before_mentioned = mentioned_.size();
           bool read = true;
           for (const auto& clause : split_clauses(head))
@@ -83,6 +84,7 @@ class InstructionParser {
           if (!read) {
             goal_ = before;
             last_placed_ = before_last;
+            moved_middle_ = before_moved;
             mentioned_.resize(before_mentioned);
           }
           sentence = body;
@@ -153,15 +155,45 @@ class InstructionParser {
     }
     if (!unused_hold_clause_.empty())
       return fail("the model did not understand '" + unused_hold_clause_ + "'");
+    if (!moved_middle_.empty())
+      return fail("I do not understand where the " + moved_middle_ + " goes in '" + trimmed(text) +
+                  "'");
     if (goal_.placements.empty() && goal_.choices.empty()) {
       return fail("the instruction asks for nothing the model understood");
     }
+    // A block of a choice that a placement puts on one of the choice's spots ("put the blocks in
+    // the corners, red in the top left one"): that spot is its own, the others share the rest.
+    for (auto& c : goal_.choices) {
+      for (const auto& p : goal_.placements) {
+        auto object = std::find(c.objects.begin(), c.objects.end(), p.object);
+        auto spot = std::find(c.spots.begin(), c.spots.end(), p.target.name);
+        if (object == c.objects.end() || p.target.kind != Target::Kind::spot ||
+            spot == c.spots.end() ||
+            (!c.area.empty() && !p.target.area.empty() && c.area != p.target.area))
+          continue;
+        c.objects.erase(object);
+        c.spots.erase(spot);
+      }
+    }
+    std::erase_if(goal_.choices, [](const DistinctChoice& c) { return c.objects.empty(); });
     return goal_;
   }
 
  private:
   void place(const std::string& object, Target target) {
     auto& ps = goal_.placements;
+    // A block a clause put on another block, with something put on it, placed again on a spot
+    // ("put A on S, then B on top, then C on top, and B on T"): whether what is on it goes along
+    // is not said (was B moved with C on it and A left, silently); the reading fails. Only in a
+    // clause's placements: the orders of levels place their blocks again by design.
+    if (auto before = std::find_if(ps.begin(), ps.end(),
+                                   [&](const Placement& p) { return p.object == object; });
+        in_puts_ && before != ps.end() && before->target.kind == Target::Kind::object &&
+        !before->target.name.ends_with("bowl") && target.kind != Target::Kind::object &&
+        std::any_of(ps.begin(), ps.end(), [&](const Placement& p) {
+          return p.target.kind == Target::Kind::object && p.target.name == object;
+        }))
+      moved_middle_ = object;
     ps.erase(std::remove_if(ps.begin(), ps.end(),
                             [&](const Placement& p) { return p.object == object; }),
              ps.end());
@@ -432,6 +464,13 @@ class InstructionParser {
       if (auto st = interpret_clause(head); !st) return st;
       return interpret_clause(head.substr(0, head.find(' ')) + " " + tail);
     }
+    // "stack red on blue on the top (at the top, on top)": a level said of the block the chain
+    // puts another on. Whether the chain is the stack's order or "the top" is a place is not
+    // said (was blue read as the top level, on red, silently): not understood.
+    static const Regex level_of_a_support(
+        R"(\b(?:on|onto|on top of|atop) (?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on top|on the top|at the top|at the very top)\b(?! (?:side|left|right|corner|of)\b))");
+    if (has(clause, grammar().stacking) && has(clause, level_of_a_support))
+      return fail("I do not understand '" + clause + "'");
     incoming_held_ = std::exchange(held_, {});
     // Relations and quantifiers left over (not resolved to places or objects): not understood.
     const std::string residue = std::regex_replace(clause, grammar().tower_words, "");
@@ -686,7 +725,17 @@ class InstructionParser {
 
   /// "put A on S1 and B on S2", "put A and B in the bowl", "put B in it", "set A on S, place B on
   /// it".
+  /// interpret_puts_of_clause, with place() checking what it places again (moved_middle_).
   Status<> interpret_puts(const std::string& clause, const std::vector<Mention>& mentions) {
+    const bool outer = !in_puts_;
+    in_puts_ = true;
+    auto st = interpret_puts_of_clause(clause, mentions);
+    if (outer) in_puts_ = false;
+    return st;
+  }
+
+  Status<> interpret_puts_of_clause(const std::string& clause,
+                                    const std::vector<Mention>& mentions) {
     std::vector<std::string> pending;
     // Objects this clause sent to a room, no spot named for them yet.
     std::vector<std::string> in_room;
@@ -1027,6 +1076,10 @@ class InstructionParser {
   WorldPatterns patterns_;
   GoalSpec goal_;
   std::string last_placed_;
+  /// A block in the middle of a stack the reading placed again elsewhere (place()).
+  std::string moved_middle_;
+  /// True while interpret_puts reads a clause's placements.
+  bool in_puts_ = false;
   std::string support_;  ///< the object the latest target of interpret_puts named, if it was one
   std::vector<std::string> held_;           ///< objects the latest clause took up, unplaced
   std::vector<std::string> incoming_held_;  ///< held_ of the clause before the current one

@@ -1284,13 +1284,19 @@ std::string resolve_stacks(std::string s, const TextWorld& world, const WorldNam
   static const Regex placing_verb(
       R"(\b(?:put|place|set|position|arrange|lay|distribute|spread|stand|line up) $)");
   static const Regex later_target(R"(^[^.;]*?\b(?:on|in|to|into|onto|at) the\b)");
+  // A place after a comma and a block or a word of distribution is that block's own ("put the
+  // blocks in the corners, one block per corner, red in the top left one"): not a later target of
+  // the blocks (was the blocks read as those standing on corners, silently).
+  static const Regex own_placement(
+      R"(, *(?:(?:one (?:block |cube )?(?:per|on each|in each|to each|for each) (?:corner|side)|each (?:one )?(?:on|in) (?:a |its own |their own )?(?:different |separate )?(?:corner|side)),? *)?(?:the )?(?:red|blue|yellow|green)\b.*)");
   std::size_t next = 0;
   for (int guard = 0; guard < 4 && next < s.size() && contains_any(s, {"corners", "sides"}) &&
                       std::regex_search(s.cbegin() + static_cast<std::ptrdiff_t>(next), s.cend(), m,
                                         blocks_at_kind);
        ++guard) {
     const std::size_t at = next + static_cast<std::size_t>(m.position(0));
-    if (has(s.substr(0, at), placing_verb) && !has(m.suffix().str(), later_target)) {
+    if (has(s.substr(0, at), placing_verb) &&
+        !has(std::regex_replace(m.suffix().str(), own_placement, ""), later_target)) {
       next = at + static_cast<std::size_t>(m.length(0));
       continue;
     }
@@ -1724,9 +1730,35 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   std::smatch m;
   // A placement said without a verb of placing ("red block in the middle, with the yellow one on
   // top", "the red block goes on S with the yellow block at the top"): "put" (was not understood).
+  // Also before a coordinated placement ("..., with the yellow one on top, and the blue block on
+  // T": was the yellow block on T and the blue one on it, silently).
   static const Regex verbless_with_top(
-      R"((^|[.;:] )(?:the )?((?:red|blue|yellow|green) block) (?:(?:goes|should go|must go|is to go|will go) )?((?:in|on|at|onto|to) the [^.;,]*?,? with the (?:red|blue|yellow|green) block (?:on top|at the top|on the top|at the very top)\b)(?=$|[.;]))");
+      R"((^|[.;:] )(?:the )?((?:red|blue|yellow|green) block) (?:(?:goes|should go|must go|is to go|will go) )?((?:in|on|at|onto|to) the [^.;,]*?,? with the (?:red|blue|yellow|green) block (?:on top|at the top|on the top|at the very top)\b)(?=$|[.;]|,? (?:and|then)\b))");
   s = std::regex_replace(s, verbless_with_top, "$1put the $2 $3");
+  // "the red block on the middle with the green block on top should end up on the left side": a
+  // stack that is to move, said by where its base stands and what is on top. Where the world has
+  // the block on that place, the place describes it: the stack moves (was the green block moved
+  // alone, the red one put on the first place, silently); elsewhere not understood. Two places for
+  // one stack after a verb ("put A on S with B on top on T") are not understood either.
+  static const Regex moving_stack(
+      R"((^|[.;:,] )((?:the )?(?:red|blue|yellow|green) block) (?:(?:that is|which is|now|currently|standing|sitting) )?(?:on|in|at) the ([^.;,]+?),? (with the (?:red|blue|yellow|green) block (?:on top|on it|on top of it|(?:stacked|sitting|standing|resting) on (?:top of )?it)) ((?:(?:should|must|will|needs to|has to|is to|ought to) )?(?:end up|ends up|go|goes|be moved|be put|be placed|be set|move|moves|be) (?:on|in|at|to|onto|into) the ))");
+  if (contains_any(s, {" with "}))
+    s = replaced_each(s, moving_stack, [&](const std::smatch& m) {
+      const std::string object = m[2].str().starts_with("the ") ? m[2].str().substr(4) : m[2].str();
+      const std::string place = m[3].str();
+      const TextObject* o = world.object(object);
+      const bool there =
+          o && o->location.kind == TextLocation::Kind::spot &&
+          (place == o->location.name || place.starts_with(o->location.name + " of the "));
+      if (!there) return m[1].str() + ungrounded(m.str().substr(m[1].length()));
+      static const Regex level(R"(^(with the [a-z]+ block) .*$)");
+      return m[1].str() + "the " + object + " " +
+             std::regex_replace(m[4].str(), level, "$1 on top") + " " + m[5].str();
+    });
+  static const Regex stack_between_places(
+      R"(\b(?:put|place|set|move|stack|stand) the (?:red|blue|yellow|green) block (?:on|in|at) the [^.;,]+?,? with the (?:red|blue|yellow|green) block (?:on top|on it|on top of it),? (?:on|in|at|to|onto|into) the [a-z ]+)");
+  if (std::smatch two; search(s, two, stack_between_places, {" with "}))
+    s = two.prefix().str() + ungrounded(two.str()) + two.suffix().str();
   // "the block whose colour comes first in alphabetical order", "the one whose colour comes
   // last": of the world's blocks, by the names of their colours.
   if (contains_any(s, {"alphabetical"})) {
@@ -1976,9 +2008,12 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "put $2 on $1",
       {" with "}};
   s = rewritten(s, top_with);
-  // "put A on S, and B on top": B goes on what the clause before put there.
+  // "put A on S, and B on top": B goes on what the clause before put there. Also before a
+  // coordinated clause: "then B on top, then C on top" is C on B (each elliptical "on top" is on
+  // the block placed just before; was every level on A, silently), and "..., and B on top, and C
+  // on T" is B on A and C on T (was B on T and C on B).
   static const Rewrite and_on_top{Regex("(,? (?:and|then|and then) the (?:" + kObjectAlternatives +
-                                        ")) on top(?= *(?:$|[.;]))"),
+                                        ")) on top(?= *(?:$|[.;,])| (?:and|then)\\b)"),
                                   "$1 on it",
                                   {" on top"}};
   if (!contains_any(s, {"stack", "tower", "pile", "heap", "column", " with "}))

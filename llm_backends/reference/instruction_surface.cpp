@@ -344,11 +344,14 @@ std::string with_surface_grammar(std::string s) {
       R"(\b(?:the (?:red|blue|yellow|green) (?:block|bowl|one)|it)\b)");
   static const Regex place_of_order(R"(\b(?:on|onto|in|into|at|to)\b)");
   static const Regex stack_of(R"(\b(?:stack|tower|pile|heap) (?:of|from|with)\b)");
-  // A clause before that is itself an elliptical "on top" is left as it is: "then the green one on
-  // top, then the blue one on top" reads every level on the first block (silently wrong; the
-  // stack's grammar, another part's), so a bare colour after it stays not understood.
+  // A clause before that is itself an elliptical "on top" counts too: "then green on top, then
+  // blue on top" is each on the block placed just before ("and_on_top" in resolve_places).
+  static const Regex bare_on_top_clause(
+      R"(^ *(?:(?:and|then|and then|next|finally|put|place|set|stack|pile|add) )?(?:(?:red|blue|yellow|green) )?on top *$)");
+  bool converted = false;  // the match before was read as "the COLOUR one on top"
   if (contains_any(s, {"on top"}))
     s = replaced_each(s, bare_on_top, [&](const std::smatch& m) {
+      const bool after_converted = std::exchange(converted, false);
       std::string before = m.prefix().str();
       // The boundary the match begins with is part of the clause's start.
       const std::string lead = m[1].str();
@@ -366,9 +369,11 @@ std::string with_surface_grammar(std::string s) {
       for (const char* joiner : {" and ", " then "})
         if (const auto at = last.rfind(joiner); at != std::string::npos)
           last = last.substr(at + std::string(joiner).size());
-      if (!has(clause, placed_object) || has(clause, stack_of) ||
-          clause.find("on top") != std::string::npos || !has(last, place_of_order))
+      const bool chained = after_converted && has(clause, bare_on_top_clause);
+      if (!chained &&
+          (!has(clause, placed_object) || has(clause, stack_of) || !has(last, place_of_order)))
         return m.str();
+      converted = true;
       return lead + "the " + m[2].str() + " one ";
     });
 

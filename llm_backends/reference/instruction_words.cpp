@@ -1837,6 +1837,15 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
       "$1$3 $2",
       {" with "}};
   s = rewritten(s, fronted_stack);
+  // "On the top side, red on blue." as a sentence of its own: a fronted place of a stack said as
+  // a chain of two (bare colours too), the stack's place (was red on blue, the place dropped,
+  // silently), also after a heading ("Two stacks: on S, red on blue; on T, ...").
+  static const Rewrite fronted_chain{
+      Regex(
+          R"((^|[.;:] *)((?:on|at|in) the (?:(?:top|bottom|left|right) side|(?:top|bottom) (?:left|right) corner|middle|centre|center)(?: of the [a-z]+(?: [a-z]+){0,2})?),? ((?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on|on top of|onto|atop) (?:the )?(?:red|blue|yellow|green)(?: block| one)?)(?= *(?:$|[.;])))"),
+      "$1stack $3 $2",
+      {", "}};
+  s = rewritten(s, fronted_chain);
   s = with_placements_after_with(with_round_from_there(with_chained_levels(s)));
   s = with_them_of_a_described_list(s);
   s = with_unread_conditions_marked(s);

@@ -1,0 +1,157 @@
+// Tests of the reference model's reading of instructions (llm_backends/reference/instruction.h):
+// elliptical chains, stacks, towers and corners that an earlier model read silently as another
+// goal, or refused where a reading is plain. Each is now read right or refused with a clear
+// error. The sentences are written for the tests; none is one of the scenario suites'.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "llm_backends/reference/instruction.h"
+#include "tests/llm_backends/instruction_worlds.h"
+
+namespace lipbench::llm::reference {
+namespace {
+
+using test_worlds::kTable;
+using test_worlds::on_table;
+using test_worlds::parsed_world;
+using test_worlds::reading;
+using test_worlds::reading_in_areas;
+using test_worlds::refused;
+
+/// Environment A with the yellow block on the top left corner (red on the left side, blue on the
+/// right side, green on the bottom side).
+TextWorld yellow_in_a_corner() {
+  return parsed_world(
+      "Environment A.\nAreas:\n" + kTable +
+      "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
+      "1.10 m. It can grasp objects of any colour.\n- robot2: robot arm at the living room "
+      "table, base at (0.35, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
+      "Objects:\n" +
+      on_table("red block", "left side") + on_table("blue block", "right side") +
+      on_table("yellow block", "top left corner") + on_table("green block", "bottom side"));
+}
+
+TEST(InstructionChains, AFrontedPlaceBeforeAChainOfTwo) {
+  // "On S, red on blue." as a sentence of its own: the stack's place (was red on blue, the place
+  // dropped, silently).
+  EXPECT_EQ(reading("On the bottom side, yellow on red."),
+            "red block -> bottom side\nyellow block -> red block\n");
+  EXPECT_EQ(reading("At the top right corner, the green one on top of the blue one."),
+            "blue block -> top right corner\ngreen block -> blue block\n");
+  // Two such sentences after a heading: each stack on its own place.
+  EXPECT_EQ(reading("Two stacks: on the middle, blue on green; on the left side, red on yellow."),
+            "green block -> middle\nblue block -> green block\nyellow block -> left side\n"
+            "red block -> yellow block\n");
+  // With a verb it was read, and stays so.
+  EXPECT_EQ(reading("On the top side, put green on red."),
+            "green block -> red block\nred block -> top side\n");
+}
+
+TEST(InstructionChains, EachEllipticalOnTopIsOnTheBlockPlacedJustBefore) {
+  // "then B on top, then C on top": C on B (was every level on the first block, silently).
+  EXPECT_EQ(reading("Set the yellow block on the bottom left corner, then the red one on top, then "
+                    "the green one on top."),
+            "yellow block -> bottom left corner\nred block -> yellow block\n"
+            "green block -> red block\n");
+  EXPECT_EQ(
+      reading(
+          "Put the blue block in the middle, then yellow on top, then red on top, then green on "
+          "top."),
+      "blue block -> middle\nyellow block -> blue block\nred block -> yellow block\n"
+      "green block -> red block\n");
+  // "..., and B on top, and C on T": B on A and C on T (was B on T and C on B).
+  EXPECT_EQ(reading("Place the green block on the right side, and the blue one on top, and the red "
+                    "block on the top side."),
+            "green block -> right side\nblue block -> green block\nred block -> top side\n");
+  // A block of the chain with another on it, placed again elsewhere: whether what is on it goes
+  // along is not said (was it moved with it, silently).
+  EXPECT_EQ(reading("Put the red block on the middle, then the blue one on top, then the green one "
+                    "on top, and the blue one on the top side."),
+            "error: I do not understand where the blue block goes in 'put the red block on the "
+            "middle, then the blue one on top, then the green one on top, and the blue one on the "
+            "top side.'");
+  EXPECT_TRUE(
+      refused("Put the yellow block on the left side, then the green one on top, then the "
+              "red one on top, and the green one on the right side."));
+  // A block placed after the chain, not one of it, is read as before.
+  EXPECT_EQ(reading("Put the red block on the middle, then the blue one on top, then the green one "
+                    "on top, and the yellow one on the top side."),
+            "red block -> middle\nblue block -> red block\ngreen block -> blue block\n"
+            "yellow block -> top side\n");
+}
+
+TEST(InstructionChains, ALevelSaidOfTheBlockAChainPutsAnotherOnIsNotUnderstood) {
+  // "stack red on blue on the top": whether "the top" is a level or a place is not said (was blue
+  // read as the top level, on red, silently).
+  EXPECT_TRUE(refused("stack yellow on green on the top"));
+  EXPECT_TRUE(refused("Stack the blue block on the red block on top."));
+  EXPECT_TRUE(refused("Pile green on yellow at the top."));
+  // With the side said it is a place, as before.
+  EXPECT_EQ(reading("Stack yellow on green on the top side."),
+            "green block -> top side\nyellow block -> green block\n");
+  EXPECT_EQ(reading("Stack the blue block on the red block on the left side."),
+            "red block -> left side\nblue block -> red block\n");
+}
+
+TEST(InstructionChains, ACoordinatedPlacementAfterAVerblessWithOnTop) {
+  // "A in S, with B on top, and C on T" (was B on T and C on B, silently).
+  EXPECT_EQ(
+      reading("The red block in the middle, with the yellow one on top, and the blue block on "
+              "the left side."),
+      "red block -> middle\nyellow block -> red block\nblue block -> left side\n");
+  EXPECT_EQ(
+      reading("The green block on the top right corner, with the blue block on top, then the "
+              "red block on the bottom side."),
+      "green block -> top right corner\nblue block -> green block\nred block -> bottom side\n");
+}
+
+TEST(InstructionChains, AStackThatIsToMove) {
+  // "the blue block on the right side with the green block on top should end up on S": where the
+  // world has the blue block there, the stack moves (was the green block moved alone, silently).
+  EXPECT_EQ(reading("The blue block on the right side with the green block on top should end up on "
+                    "the left side."),
+            "blue block -> left side\ngreen block -> blue block\n");
+  EXPECT_EQ(reading("The red block on the left side with the yellow block on it must go to the top "
+                    "right corner."),
+            "red block -> top right corner\nyellow block -> red block\n");
+  // Elsewhere, the first place is not a description: not understood.
+  EXPECT_TRUE(
+      refused("The red block on the middle with the green block on top should end up on the "
+              "left side."));
+  EXPECT_TRUE(
+      refused("The yellow block in the bottom left corner with the blue block on top should "
+              "go to the middle."));
+  // Two places for one stack after a verb: not understood.
+  EXPECT_TRUE(
+      refused("Put the red block on the middle with the green block on top on the left "
+              "side."));
+  EXPECT_TRUE(
+      refused("Place the blue block in the top left corner, with the yellow block on it, "
+              "on the bottom side."));
+}
+
+TEST(InstructionChains, TheBlocksOnTheCornersWithOneOfThemNamed) {
+  // "put the blocks in the corners, one block per corner, red in the top left one": every block on
+  // its own corner, red's the one named (was the blocks read as those standing on corners, the
+  // others dropped, silently).
+  EXPECT_EQ(reading("Put the blocks in the corners, one block per corner, red in the top left one.",
+                    yellow_in_a_corner()),
+            "red block -> top left corner\ndistinct: blue block yellow block green block among top "
+            "right corner bottom right corner bottom left corner\n");
+  EXPECT_EQ(reading("Place the blocks on the corners, the green one on the bottom right corner.",
+                    yellow_in_a_corner()),
+            "green block -> bottom right corner\ndistinct: red block blue block yellow block among "
+            "top left corner top right corner bottom left corner\n");
+  EXPECT_EQ(
+      reading("Put the blocks in the corners, one block per corner, red in the top left one."),
+      "red block -> top left corner\ndistinct: blue block yellow block green block among top "
+      "right corner bottom right corner bottom left corner\n");
+  // The blocks standing on corners, with a target of their own, are read as before.
+  EXPECT_EQ(reading("Put the blocks in the corners on the middle.", yellow_in_a_corner()),
+            "yellow block -> middle\n");
+}
+
+}  // namespace
+}  // namespace lipbench::llm::reference
