@@ -1444,6 +1444,46 @@ std::string resolve_stacks(std::string s, const TextWorld& world, const WorldNam
     }
     s = before + (target ? "on" : on) + " the " + (target ? top : base) + m.suffix().str();
   }
+  // "the tower (itself) should not move", "the tower stays where it is" as the subject of its
+  // clause: the world's one tower, what is left of it where the text took its top away, stays,
+  // which asks nothing; the first "it" after it, before any other block is named, is that tower's
+  // top ("..., and the red block goes on top of it"; was the block taken away). No one tower in
+  // the world: not grounded.
+  static const Regex tower_stays(
+      R"((^|[.;] |, |,? and )the (?:stack|tower|pile|heap)(?: itself)? (?:(?:should|must|will|is to|has to|needs to|ought to|can) )?(?:(?:(?:should|must|will|does|do) not|(?:should|must)n't|doesn't|won't|never) (?:move|be moved|be touched|change)|(?:stay|stays|remain|remains)(?: (?:where it is|where it stands|in place|put|as it is|there|unchanged|untouched))?)(?:,? (?:and|but|while|then) (?=[a-z])|(?=$|[.;])))");
+  static const Regex on_it(R"(\b(?:on top of|onto|on|atop) it\b)");
+  for (int guard = 0; guard < 4 && search(s, m, tower_stays, {"stack", "tower", "pile", "heap"});
+       ++guard) {
+    const std::string before = m.prefix().str();
+    // The text's own stack ("stack A on B; the stack stays there"): left as it is.
+    if (std::regex_search(before, built)) break;
+    const std::string base = only_stack_base(world);
+    std::string top = base.empty() ? "" : top_of(world, base);
+    while (!top.empty() && taken_before(before, top)) {
+      const TextObject* block = world.object(top);
+      top = block && block->location.kind == TextLocation::Kind::object ? block->location.name : "";
+    }
+    if (top.empty()) {
+      s = before + m[1].str() + ungrounded(m.str().substr(m[1].length())) + m.suffix().str();
+      continue;
+    }
+    // The first "it" after the phrase, where it is "on (top of) it".
+    std::string after = m.suffix().str();
+    static const Regex it(R"(\bit\b)");
+    std::smatch first, on;
+    static const Regex object(R"(\b(?:red|blue|yellow|green) (?:block|bowl|one)\b)");
+    const auto objects_before = [&](const std::smatch& at) {
+      const std::string head = at.prefix().str();
+      return std::distance(RegexIterator(head.begin(), head.end(), object), RegexIterator());
+    };
+    // Only the block put on it named before it ("..., put A on S and B on it": "it" is A).
+    if (std::regex_search(after, first, it) && std::regex_search(after, on, on_it) &&
+        on.position(0) + on.length(0) == first.position(0) + first.length(0) &&
+        objects_before(on) <= 1)
+      after = on.prefix().str() + "on the " + top + on.suffix().str();
+    const std::string lead = m[1].str() == ", " || m[1].str().ends_with("and ") ? "" : m[1].str();
+    s = before + lead + after;
+  }
   // "the block that is now on top of that tower" after the text took the tower's top away: what
   // the object the text moved last before it stood on (not grounded when the object named last
   // is not taken by a verb of moving, or stood on nothing).

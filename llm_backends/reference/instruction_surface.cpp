@@ -387,8 +387,8 @@ std::string with_surface_grammar(std::string s) {
       {"exactly", "just", "precisely", "right", "simply"}};
   s = rewritten(s, adverb_of_stay);
   // A negated move said of what stays: "the green block should not move", "the red one must not
-  // be moved", "the blue block itself shouldn't be touched": it stays where it is (was not
-  // understood); a list of objects stays where they are.
+  // be moved", "the blue block itself shouldn't be touched", "the tower itself should not move":
+  // it stays where it is (was not understood); a list of objects stays where they are.
   static const std::string must_not =
       "(?:should not|must not|shouldn't|mustn't|may not|cannot|can't|is not to|are not to|will "
       "not|won't|does not|doesn't|do not|don't|need not|needn't|should never|must never|is never "
@@ -396,7 +396,8 @@ std::string with_surface_grammar(std::string s) {
       "budge|relocated|change place|change places|change position)(?: at all)?(?= *(?:$|[.;,!]| "
       "and\\b| but\\b| while\\b))";
   static const Regex negated_move_one(
-      R"(\b(the (?:red|blue|yellow|green) (?:block|bowl|one))(?: itself)? )" + must_not);
+      R"(\b(the (?:red|blue|yellow|green) (?:block|bowl|one)|the (?:stack|tower|pile|heap))(?: itself)? )" +
+      must_not);
   if (contains_any(s, {"not", "n't", "never"}))
     s = replaced_each(s, negated_move_one,
                       [](const std::smatch& m) { return m[1].str() + " stays where it is"; });

@@ -1143,7 +1143,9 @@ const std::set<std::string>& relation_words_read() {
       "sits",         "follows",     "following",  "the",       "and",
       "neighbouring", "neighboring", "nearest",    "first",     "second",
       "third",        "fourth",      "last",       "final",     "lowest",
-      "highest"};
+      "highest",
+      // Particles of taking ("take the top one off the tower"; "off" was read as "below").
+      "off",          "out",         "away"};
   return words;
 }
 

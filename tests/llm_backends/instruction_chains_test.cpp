@@ -153,5 +153,46 @@ TEST(InstructionChains, TheBlocksOnTheCornersWithOneOfThemNamed) {
             "yellow block -> middle\n");
 }
 
+/// Environment A with a tower of green, blue and yellow (from the bottom) on the bottom right
+/// corner and the red block on the top side.
+TextWorld a_tower() {
+  return parsed_world(
+      "Environment A.\nAreas:\n" + kTable +
+      "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
+      "1.10 m. It can grasp objects of any colour.\n- robot2: robot arm at the living room "
+      "table, base at (0.35, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
+      "Objects:\n" +
+      on_table("green block", "bottom right corner") +
+      "- blue block: on green block. Reachable by robot1, robot2; graspable by robot1, robot2.\n"
+      "- yellow block: on blue block. Reachable by robot1, robot2; graspable by robot1, robot2.\n" +
+      on_table("red block", "top side"));
+}
+
+TEST(InstructionChains, ATowerThatStaysAfterItsTopWasTakenOff) {
+  // "take the top one off the tower" ("off" was read as "below"), then "the tower (itself) should
+  // not move / stays where it is": what is left of it stays, and "it" after it is its top now
+  // (was not understood).
+  EXPECT_EQ(reading("Lift the top one off the tower and set it on the middle. The tower itself "
+                    "must not be moved, and the red block goes on top of it.",
+                    a_tower()),
+            "yellow block -> middle\nred block -> blue block\n");
+  EXPECT_EQ(reading("Remove the top block from the stack and put it on the left side; the stack "
+                    "remains where it is. Place the red block on it.",
+                    a_tower()),
+            "yellow block -> left side\nred block -> blue block\n");
+  // "it" after another block was named is that block, as before.
+  EXPECT_EQ(reading("The tower should not move. Put the red block on the left side and the "
+                    "yellow block on it.",
+                    a_tower()),
+            "red block -> left side\nyellow block -> red block\n");
+  // The text's own stack, or no tower in the world: not understood.
+  EXPECT_TRUE(
+      refused("Stack the green block on the red block. The stack must not move; put the "
+              "blue block on it."));
+  EXPECT_TRUE(
+      refused("Take the top one off the tower and put it on the middle. The tower stays "
+              "where it is, and the green block goes on it."));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
