@@ -148,10 +148,10 @@ TEST(InstructionSurface, ABareColourBeforeOnTop) {
             "green block -> top left corner\nyellow block -> green block\n");
   EXPECT_EQ(reading("Place the red block in the middle; next, put blue on top."),
             "red block -> middle\nblue block -> red block\n");
-  // After an elliptical "on top" the next bare colour is not read (the grammar would put it on
-  // the first block, silently).
-  EXPECT_TRUE(not_understood(
-      reading("Set the blue block on the bottom side, then red on top, then yellow on top.")));
+  // After an elliptical "on top" the next bare colour is read too, on the block placed just
+  // before (InstructionChains.EachEllipticalOnTopIsOnTheBlockPlacedJustBefore).
+  EXPECT_EQ(reading("Set the blue block on the bottom side, then red on top, then yellow on top."),
+            "blue block -> bottom side\nred block -> blue block\nyellow block -> red block\n");
   // Nor after a clause whose last order says no place.
   EXPECT_TRUE(not_understood(
       reading("Put the yellow block on the top side and then the red one, then green on top.")));

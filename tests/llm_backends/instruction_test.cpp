@@ -1298,8 +1298,7 @@ TEST(InstructionReading, AlphabeticalOrderOfColoursAndTheBlocksAsTheTargetOfAPla
 TEST(InstructionReading, CornersNamedByTheirEndAndOrdersThatSayWhoCarries) {
   EXPECT_EQ(reading("Put the red and yellow blocks on the two right corners, yellow at the top and "
                     "red at the bottom."),
-            "yellow block -> top right corner\nred block -> bottom right corner\ndistinct: red "
-            "block yellow block among top right corner bottom right corner\n");
+            "yellow block -> top right corner\nred block -> bottom right corner\n");
   EXPECT_EQ(reading("Put the blue block on the middle, on the middle of the table."),
             "blue block -> middle\n");
   EXPECT_EQ(reading("Move the green block to the top side; use the robots for whatever is needed."),
@@ -2975,11 +2974,9 @@ TEST(InstructionReading, ARoundOfCornersThatGoesOnFromThere) {
 }
 
 TEST(InstructionReading, TheCornersOfAPairSaidByOneWordEach) {
-  EXPECT_EQ(
-      reading("Take the red block and the blue block and put them on the two top corners, "
-              "blue on the right one and red on the left one."),
-      "blue block -> top right corner\nred block -> top left corner\ndistinct: red block blue "
-      "block among top left corner top right corner\n");
+  EXPECT_EQ(reading("Take the red block and the blue block and put them on the two top corners, "
+                    "blue on the right one and red on the left one."),
+            "blue block -> top right corner\nred block -> top left corner\n");
   // A word of the side's own axis names no corner of the two: not understood (was the two
   // blocks on any corners, silently).
   EXPECT_TRUE(reading("Put them on the two left corners, red on the left one and blue on the "
