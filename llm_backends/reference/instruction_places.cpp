@@ -1288,7 +1288,7 @@ std::string resolve_stacks(std::string s, const TextWorld& world, const WorldNam
   // blocks in the corners, one block per corner, red in the top left one"): not a later target of
   // the blocks (was the blocks read as those standing on corners, silently).
   static const Regex own_placement(
-      R"(, *(?:(?:one (?:block |cube )?(?:per|on each|in each|to each|for each) (?:corner|side)|each (?:one )?(?:on|in) (?:a |its own |their own )?(?:different |separate )?(?:corner|side)),? *)?(?:the )?(?:red|blue|yellow|green)\b.*)");
+      R"(, *(?:(?:one (?:block |cube )?(?:per|on each|in each|to each|for each) (?:corner|side)|each (?:one )?(?:on|in) (?:a |its own |their own )?(?:different |separate )?(?:corner|side)),? *)?(?:with |and )?(?:the )?(?:red|blue|yellow|green)\b.*)");
   std::size_t next = 0;
   for (int guard = 0; guard < 4 && next < s.size() && contains_any(s, {"corners", "sides"}) &&
                       std::regex_search(s.cbegin() + static_cast<std::ptrdiff_t>(next), s.cend(), m,

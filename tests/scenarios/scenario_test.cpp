@@ -64,9 +64,9 @@ TEST(ShippedScenarios, LoadWithTheTrialCountsOfThePaper) {
   EXPECT_EQ(b, 189);
   EXPECT_EQ(c.trials_of("exp2").size(), 135u);
   // Besides the paper's 513: the generality dev set (docs/reference-model.md).
-  EXPECT_EQ(c.trials_of("dev").size(), 5022u);
-  EXPECT_EQ(c.trials_of("dev-c").size(), 2853u);
-  EXPECT_EQ(c.trials().size(), 513u + 5022u + 2853u);
+  EXPECT_EQ(c.trials_of("dev").size(), 5070u);
+  EXPECT_EQ(c.trials_of("dev-c").size(), 2880u);
+  EXPECT_EQ(c.trials().size(), 513u + 5070u + 2880u);
 }
 
 TEST(ShippedScenarios, GroupsHaveTheirSizesAndTrialIdsTheirForm) {
@@ -451,7 +451,7 @@ TEST_F(ScratchScenarios, OverrideFileReplacesTheSuiteOfTheSameId) {
   auto c = ScenarioCatalog::load(dir_.string(), {file});
   ASSERT_TRUE(c) << c.error().message;
   EXPECT_EQ(c->find("exp2:C:E2-01:L1:C1")->text, "Changed text.");
-  EXPECT_EQ(c->trials().size(), 513u + 5022u + 2853u);
+  EXPECT_EQ(c->trials().size(), 513u + 5070u + 2880u);
 }
 
 TEST_F(ScratchScenarios, ReferencePlansAreExecutedByTheValidator) {
