@@ -546,6 +546,11 @@ class InstructionParser {
       if (objects.empty()) return fail("I do not understand '" + clause + "'");
       std::vector<std::string> names;
       for (const auto* o : objects) names.push_back(o->value);
+      // A block named again after the list ("put the blocks on the sides, red on the left one"):
+      // its own place is not read here, not understood (was the block twice in the choice, its
+      // place dropped, silently).
+      if (std::set<std::string>(names.begin(), names.end()).size() != names.size())
+        return fail("I do not understand '" + clause + "'");
       goal_.choices.push_back(
           {names, {"top side", "right side", "bottom side", "left side"}, area_of_spots()});
       last_placed_ = names.back();

@@ -1848,6 +1848,14 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
       "$1stack $3 $2",
       {", "}};
   s = rewritten(s, fronted_chain);
+  // Two chains after one fronted place ("On the top side, red on blue and green on yellow."):
+  // which of them stands there is not said, not understood (was both chains without the place).
+  static const Rewrite fronted_chains{
+      Regex(
+          R"((^|[.;:] *)((?:on|at|in) the (?:(?:top|bottom|left|right) side|(?:top|bottom) (?:left|right) corner|middle|centre|center)(?: of the [a-z]+(?: [a-z]+){0,2})?,? (?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on|on top of|onto|atop) (?:the )?(?:red|blue|yellow|green)(?: block| one)?,? and (?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on|on top of|onto|atop) (?:the )?(?:red|blue|yellow|green)(?: block| one)?)(?= *(?:$|[.;])))"),
+      "$1\x01$2\x02",
+      {", "}};
+  s = rewritten(s, fronted_chains);
   s = with_placements_after_with(with_round_from_there(with_chained_levels(s)));
   s = with_them_of_a_described_list(s);
   s = with_unread_conditions_marked(s);

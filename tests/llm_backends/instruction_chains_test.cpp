@@ -44,6 +44,12 @@ TEST(InstructionChains, AFrontedPlaceBeforeAChainOfTwo) {
   EXPECT_EQ(reading("Two stacks: on the middle, blue on green; on the left side, red on yellow."),
             "green block -> middle\nblue block -> green block\nyellow block -> left side\n"
             "red block -> yellow block\n");
+  // Two chains after one fronted place: which stands there is not said (was both chains without
+  // the place, silently).
+  EXPECT_TRUE(refused("On the bottom side, red on yellow and blue on green."));
+  EXPECT_TRUE(
+      refused("In the middle, the green block on the red block and the blue one on the "
+              "yellow one."));
   // With a verb it was read, and stays so.
   EXPECT_EQ(reading("On the top side, put green on red."),
             "green block -> red block\nred block -> top side\n");
@@ -148,6 +154,12 @@ TEST(InstructionChains, TheBlocksOnTheCornersWithOneOfThemNamed) {
       reading("Put the blocks in the corners, one block per corner, red in the top left one."),
       "red block -> top left corner\ndistinct: blue block yellow block green block among top "
       "right corner bottom right corner bottom left corner\n");
+  // A block named again after the blocks on the sides: not understood (was the block twice in the
+  // choice, its place dropped, silently).
+  EXPECT_TRUE(refused("Put the blocks on the sides, red on the left one."));
+  EXPECT_TRUE(
+      refused("Spread the yellow, green, blue and red blocks over the sides, blue on the top "
+              "one."));
   // The blocks standing on corners, with a target of their own, are read as before.
   EXPECT_EQ(reading("Put the blocks in the corners on the middle.", yellow_in_a_corner()),
             "yellow block -> middle\n");
