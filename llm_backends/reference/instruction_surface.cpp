@@ -355,11 +355,14 @@ std::string with_surface_grammar(std::string s) {
       R"(^ *(?:(?:put|place|set|move|drop|bring|take) )?(?:red|blue|yellow|green)(?: block)? (?:(?:to|on|onto|in|into|at) (?!(?:the )?(?:top|bottom|base)\b(?! (?:left|right|side|corner)\b))(?:the )?|- *> *)[a-z])");
   static const Regex place_of_order(R"(\b(?:on|onto|in|into|at|to)\b|- *>)");
   static const Regex stack_of(R"(\b(?:stack|tower|pile|heap) (?:of|from|with)\b)");
-  // A clause before that is itself an elliptical "on top" is left as it is: "then the green one on
-  // top, then the blue one on top" reads every level on the first block (silently wrong; the
-  // stack's grammar, another part's), so a bare colour after it stays not understood.
+  // A clause before that is itself an elliptical "on top" counts too: "then green on top, then
+  // blue on top" is each on the block placed just before ("and_on_top" in resolve_places).
+  static const Regex bare_on_top_clause(
+      R"(^ *(?:(?:and|then|and then|next|finally|put|place|set|stack|pile|add) )?(?:(?:red|blue|yellow|green) )?on top *$)");
+  bool converted = false;  // the match before was read as "the COLOUR one on top"
   if (contains_any(s, {"on top"}))
     s = replaced_each(s, bare_on_top, [&](const std::smatch& m) {
+      const bool after_converted = std::exchange(converted, false);
       std::string before = m.prefix().str();
       // The boundary the match begins with is part of the clause's start.
       const std::string lead = m[1].str();
@@ -389,9 +392,11 @@ std::string with_surface_grammar(std::string s) {
           (ends_before == std::string::npos ||
            std::string(".;!").find(before[ends_before]) != std::string::npos);
       const bool bare = first_of_sentence && has(clause, bare_first_clause);
-      if (!(has(clause, placed_object) || bare) || has(clause, stack_of) ||
-          clause.find("on top") != std::string::npos || !has(last, place_of_order))
+      const bool chained = after_converted && has(clause, bare_on_top_clause);
+      if (!chained && (!(has(clause, placed_object) || bare) || has(clause, stack_of) ||
+                       !has(last, place_of_order)))
         return m.str();
+      converted = true;
       return lead + "the " + m[2].str() + " one ";
     });
 
@@ -405,8 +410,8 @@ std::string with_surface_grammar(std::string s) {
       {"exactly", "just", "precisely", "right", "simply"}};
   s = rewritten(s, adverb_of_stay);
   // A negated move said of what stays: "the green block should not move", "the red one must not
-  // be moved", "the blue block itself shouldn't be touched": it stays where it is (was not
-  // understood); a list of objects stays where they are.
+  // be moved", "the blue block itself shouldn't be touched", "the tower itself should not move":
+  // it stays where it is (was not understood); a list of objects stays where they are.
   static const std::string must_not =
       "(?:should not|must not|shouldn't|mustn't|may not|cannot|can't|is not to|are not to|will "
       "not|won't|does not|doesn't|do not|don't|need not|needn't|should never|must never|is never "
@@ -414,7 +419,8 @@ std::string with_surface_grammar(std::string s) {
       "budge|relocated|change place|change places|change position)(?: at all)?(?= *(?:$|[.;,!]| "
       "and\\b| but\\b| while\\b))";
   static const Regex negated_move_one(
-      R"(\b(the (?:red|blue|yellow|green) (?:block|bowl|one))(?: itself)? )" + must_not);
+      R"(\b(the (?:red|blue|yellow|green) (?:block|bowl|one)|the (?:stack|tower|pile|heap))(?: itself)? )" +
+      must_not);
   if (contains_any(s, {"not", "n't", "never"}))
     s = replaced_each(s, negated_move_one,
                       [](const std::smatch& m) { return m[1].str() + " stays where it is"; });

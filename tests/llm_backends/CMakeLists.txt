@@ -15,6 +15,7 @@ lipbench_add_test(NAME llm_backends_tests
     instruction_prepositions_test.cpp
     instruction_clauses_test.cpp
     instruction_areas_test.cpp
+    instruction_chains_test.cpp
     error_channels_test.cpp
     reference_context_test.cpp
     prompt_reading_test.cpp
