@@ -18,6 +18,7 @@ add_library(lipbench_llm_backends
   reference/instruction_robots.cpp
   reference/instruction_styles.cpp
   reference/instruction_surface.cpp
+  reference/instruction_discourse.cpp
   reference/instruction_clauses.cpp
   reference/reference_model.cpp
   reference/formats.cpp

@@ -389,6 +389,23 @@ std::string with_round_from_there(std::string s);
 /// as each object on its corner; words that name no corner of those two are left as they are.
 std::string with_corners_of_a_pair(std::string s);
 
+// --- Discourse around the task (instruction_discourse.cpp) ---
+
+/// The lower-case text (before every other rewrite) without what writers say around the orders:
+/// a title line before the line that heads the goal, sentences of context that name nothing to
+/// place, corrections of a place or object said just before ("- sorry, i mean S", "actually
+/// make that S", "no wait, the other way round") as the corrected text, time clauses that ask
+/// nothing ("before you build anything,", "once both are down," as "then") and purposes the
+/// places already say ("so that the middle is free"). What a correction cannot replace is marked
+/// ungrounded by with_unresolved_corrections (not understood).
+std::string without_discourse(std::string s);
+
+/// The text (after the lexical pass) with the markers of a correction that without_discourse left
+/// unresolved ("- sorry, i mean ...", "make that ...", "no wait, ...") and a purpose of a free
+/// spot whose clause gives no place ("move A so that the middle is free") marked ungrounded: not
+/// understood, naming the phrase.
+std::string with_unresolved_corrections(std::string s);
+
 // --- Writers' surface forms (instruction_surface.cpp) ---
 
 /// The lower-case text without the marks and phrases of writers' surface forms that ask for

@@ -1765,7 +1765,7 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
     for (auto at = s.find(from); at != std::string::npos; at = s.find(from, at))
       s.replace(at, from.size(), to);
   }
-  s = without_surface_marks(s);
+  s = without_surface_marks(without_discourse(s));
   // "the non-red blocks", "every non-crimson cube": the objects not of that colour (before the
   // lexical pass, which would read the compound "non-red" by its head, red).
   static const Rewrite non_colour_plural{
@@ -1813,7 +1813,7 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
       {"holding", "contain", "holds"}};
   s = rewritten(s, bowl_holding);
   s = without_carrier_sentences(without_questions(lexical_pass(s, lexicon)));
-  s = with_surface_grammar(s);
+  s = with_unresolved_corrections(with_surface_grammar(s));
   s = resolve_ordinal_references(s);
   for (const auto& rewrite : split_place_lists()) s = rewritten(s, rewrite);
   for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);

@@ -1,0 +1,328 @@
+// Discourse around the task (docs/reference-model.md, "Seventeenth round: discourse around the
+// task"): what writers say around the orders. Corrections and afterthoughts ("- sorry, I mean the
+// right side", "actually make that the bottom corner", "no wait, the other way round"), context
+// and digressions that ask nothing ("we're resetting the table after yesterday's run"), purposes
+// that the places already say ("so that the middle is free"), time order said as clauses that
+// ask nothing themselves ("before you build anything, ...", "once both are down, ...", "before
+// any block goes in the green bowl, move that bowl ..."), and a title line before the line that
+// states the goal ("Task: ...\nGoal state: ..."). Each rewrite either gives the words the grammar
+// reads or marks the phrase it cannot resolve (not understood); run on the lower-case text
+// before every other rewrite.
+
+#include <algorithm>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "llm_backends/reference/instruction_parts.h"
+
+namespace lipbench::llm::reference::reading {
+namespace {
+
+/// A spot of an area as writers say it, with the area it is of ("the top right corner of the
+/// kitchen counter", "the right side of it"): group 1 the spot, group 2 its " of ..." tail.
+const std::string& spot_phrase() {
+  static const std::string p =
+      R"(((?:(?:top|bottom|upper|lower|far|near)[ -](?:left|right)(?:[ -]hand)? (?:corner|edge)|(?:top|bottom|left|right|upper|lower|far|near)(?:[ -]hand)? (?:side|edge)|middle|centre|center))((?: of (?:it|the (?:[a-z-]+ ){0,2}(?:table|counter|worktop|shelf|surface|bench|desk|kitchenette|kitchen|lounge)))?))";
+  return p;
+}
+
+/// An object said by its colour ("the red block", "the blue one", "the green bowl"): group 1 its
+/// noun.
+const std::string& object_phrase() {
+  static const std::string p = R"(the (?:red|blue|yellow|green) (block|bowl|cube|box|brick|one))";
+  return p;
+}
+
+/// The start of the sentence or clause `at` is in (after ".", "!", "?", ";" or a line break).
+std::size_t clause_start(const std::string& s, std::size_t at) {
+  const auto b = s.find_last_of(".!?;\n", at == 0 ? 0 : at - 1);
+  return b == std::string::npos || at == 0 ? 0 : b + 1;
+}
+
+/// Markers of a correction before the words that replace what was said: "sorry, i mean", "no
+/// wait,", "actually make that", "or rather", "i mean".
+const std::string& correction_marker() {
+  static const std::string m =
+      R"((?:(?:sorry|oops|whoops|no wait|wait|correction|my mistake|my bad|no)[,:!]* *(?:(?:i mean|i meant|make (?:that|it)|rather|that should be|it should be|i should say)[,:]* *)?|(?:actually|or rather)[,]* *(?:(?:make (?:that|it)|i mean|i meant)[,:]* *)?|(?:i mean|i meant|make that)[,:]* *))";
+  return m;
+}
+
+/// Corrections of a place or an object said just before: "put A on the top left corner - sorry,
+/// i mean the top right corner", "on the left side of the counter - sorry, the right side of it
+/// -", "on S of the counter, actually make that the bottom right corner", "the red block - sorry,
+/// the blue one - on S". The correction replaces exactly the phrase before it (a spot keeps the
+/// area it was of); where the phrase before is not of the correction's kind, the correction is
+/// not understood.
+std::string with_corrections(std::string s) {
+  if (!contains_any(s, {"sorry", "oops", "wait", "correction", "mistake", "my bad", "actually",
+                        "rather", "i mean", "i meant", "make that", "no,", "no "}))
+    return s;
+  static const Regex correction(R"((?:,|;| -+|\.\.\.) *)" + correction_marker() +
+                                R"(((?:(?:on|onto|to|in|into|at) )?(?:(?:the )?)" + spot_phrase() +
+                                "|" + object_phrase() + R"()) *(?:-+ *(?=[a-z])|(?=[.,;!?\n]|$)))");
+  static const Regex spot_at_end("(?:the )?" + spot_phrase() + " *$");
+  static const Regex object_at_end(object_phrase() + " *$");
+  static const Regex spot_alone("^(?:(?:on|onto|to|in|into|at) )?(?:the )?" + spot_phrase() + "$");
+  static const Regex object_alone("^" + object_phrase() + "$");
+  for (int guard = 0; guard < 4; ++guard) {
+    std::smatch m;
+    if (!std::regex_search(s, m, correction)) break;
+    const std::string before = m.prefix().str();
+    std::string said = trimmed(m[1].str());
+    std::smatch b, a;
+    std::string replaced;
+    bool done = false;
+    if (std::regex_match(said, b, spot_alone) && std::regex_search(before, a, spot_at_end)) {
+      // The spot of the correction, the area of the phrase it corrects unless it names its own.
+      const std::string tail =
+          b[2].str().empty() || b[2].str() == " of it" ? a[2].str() : b[2].str();
+      replaced =
+          before.substr(0, static_cast<std::size_t>(a.position(0))) + "the " + b[1].str() + tail;
+      done = true;
+    } else if (std::regex_match(said, b, object_alone) &&
+               std::regex_search(before, a, object_at_end)) {
+      const std::string was = a[1].str(), now = b[1].str();
+      const bool bowl_was = was == "bowl", bowl_now = now == "bowl";
+      if (was == "one" || now == "one" || bowl_was == bowl_now) {
+        replaced = before.substr(0, static_cast<std::size_t>(a.position(0))) + said;
+        done = true;
+      }
+    }
+    // Not of the kind of the phrase before: left as it is, for with_unresolved_corrections.
+    if (!done) return s;
+    // A closing dash before a joiner ("... - sorry, the right side of it - and ..."): a space.
+    std::string after = m.suffix().str();
+    s = replaced +
+        (after.empty() || after[0] == ' ' ||
+                 std::string(".,;!?\n").find(after[0]) != std::string::npos
+             ? ""
+             : " ") +
+        after;
+  }
+  return s;
+}
+
+/// "put the red bowl on the left side and the blue bowl on the right side - no wait, the other
+/// way round (: red bowl right, blue bowl left)": the two places of the clause before swapped. A
+/// restatement after a colon must agree with the swap (each object's place holds its words), else
+/// the correction is not understood; so is one after a clause of other than two places.
+std::string with_the_other_way_round(std::string s) {
+  if (!contains_any(s, {"other way"})) return s;
+  static const Regex reversal(
+      R"((?:,|;| -+|\.\.\.) *(?:(?:no wait|wait|sorry|oops|whoops|actually|no|correction|my mistake)[,:!]* *)+(?:(?:make it|i mean|i meant) )?the other way (?:round|around)(?: *(?::|-+) *([^.;!?\n]*))? *)");
+  static const Regex spot("(?:the )?" + spot_phrase());
+  std::smatch m;
+  if (!std::regex_search(s, m, reversal)) return s;
+  const auto at = static_cast<std::size_t>(m.position(0));
+  const auto start = clause_start(s, at);
+  const std::string clause = s.substr(start, at - start);
+  std::vector<std::pair<std::size_t, std::size_t>> spots;
+  std::vector<std::string> names;
+  for (RegexIterator it(clause.begin(), clause.end(), spot), e; it != e; ++it) {
+    spots.emplace_back(it->position(0), it->length(0));
+    names.push_back(it->str());
+  }
+  // Not resolved: left as it is, for with_unresolved_corrections.
+  const auto refused = [&] { return s; };
+  if (spots.size() != 2 || names[0] == names[1]) return refused();
+  std::string swapped = clause.substr(0, spots[0].first) + names[1] +
+                        clause.substr(spots[0].first + spots[0].second,
+                                      spots[1].first - spots[0].first - spots[0].second) +
+                        names[0] + clause.substr(spots[1].first + spots[1].second);
+  if (m[1].matched && !trimmed(m[1].str()).empty()) {
+    // Each piece of the restatement: an object by its colour and words of its place.
+    static const Regex piece(
+        R"(^(?:the )?(red|blue|yellow|green)(?: (?:block|bowl|cube|box|one))? *(?::|-+|->)? *(?:(?:on|onto|to|in|into|at|goes (?:on|to)) )?(?:the )?([a-z -]+?)$)");
+    std::string rest = m[1].str();
+    std::vector<std::string> pieces;
+    static const Regex joiner(R"( *(?:,|;| and |, and ) *)");
+    std::size_t from = 0;
+    for (RegexIterator it(rest.begin(), rest.end(), joiner), e; it != e; ++it) {
+      pieces.push_back(
+          trimmed(rest.substr(from, static_cast<std::size_t>(it->position(0)) - from)));
+      from = static_cast<std::size_t>(it->position(0) + it->length(0));
+    }
+    pieces.push_back(trimmed(rest.substr(from)));
+    pieces.erase(std::remove(pieces.begin(), pieces.end(), std::string()), pieces.end());
+    for (const auto& p : pieces) {
+      std::smatch pm;
+      if (!std::regex_match(p, pm, piece)) return refused();
+      // The place the swapped clause gives the object: the first spot after its colour.
+      const auto object_at = swapped.find(pm[1].str() + " ");
+      if (object_at == std::string::npos) return refused();
+      std::smatch sm;
+      const std::string after = swapped.substr(object_at);
+      if (!std::regex_search(after, sm, spot)) return refused();
+      const std::string place = sm.str();
+      std::istringstream words(pm[2].str());
+      for (std::string w; words >> w;)
+        if (w != "the" && place.find(w) == std::string::npos) return refused();
+    }
+  }
+  return s.substr(0, start) + swapped + m.suffix().str();
+}
+
+/// True when a sentence names an object, a colour, a spot or an object by a pronoun of an order:
+/// it can place something.
+bool names_something(const std::string& sentence) {
+  static const Regex thing(
+      R"(\b(?:red|blue|yellow|green|crimson|scarlet|azure|navy|golden|lemon|emerald|lime|colou?r|colou?red|[a-z]+-colou?red|blocks?|bowls?|cubes?|box|boxes|bricks?|pieces?|objects?|items?|towers?|stacks?|piles?|corners?|sides?|middle|centre|center|edges?|spots?|places?|positions?|where|them|they|both|each|all|others|rest|everything|anything|ones?|those|these)\b)");
+  static const Regex order_it(
+      R"(\b(?:put|move|place|set|stack|bring|take|leave|keep|swap|lift|carry|drop|get|pick|turn|slide|shift|push) it\b)");
+  return has(sentence, thing) || has(sentence, order_it);
+}
+
+/// True when a sentence tells of the writer's circumstances: a subject of the writers or others
+/// than the robots, a time of the story, a word of background.
+bool tells_context(const std::string& sentence) {
+  static const Regex narration(
+      R"(\b(?:we|we're|we've|we'd|i'm|i've|i was|i had|somebody|someone|anybody|nobody|yesterday|yesterday's|today|tonight|this (?:morning|afternoon|evening|week)|earlier|last (?:time|run|night|week|session|trial|round)|background|context|fyi|by the way|annoying|unfortunately|got|was|were|is being|are being|has been|have been|had)\b)");
+  return has(sentence, narration);
+}
+
+/// The text without its sentences of context or digression: each names no object, colour, spot
+/// or object by a pronoun of an order (names_something) and tells of the writer's circumstances
+/// (tells_context) — "we're resetting the table after yesterday's run, which left a mess.", "quick
+/// context: we are testing ... between the two rooms", "until somebody fixes it, let's keep the
+/// action on the right". A text of such sentences alone is kept (not understood).
+std::string without_context_sentences(const std::string& s) {
+  static const Regex any_context(
+      R"(\b(?:we|we're|we've|we'd|i'm|i've|i was|i had|somebody|someone|anybody|nobody|yesterday|yesterday's|today|tonight|morning|afternoon|evening|week|earlier|last|background|context|fyi|annoying|unfortunately|got|was|were|has been|have been|had)\b)");
+  if (!has(s, any_context)) return s;
+  std::string out;
+  std::size_t start = 0;
+  bool dropped = false;
+  bool kept_any = false;
+  while (start < s.size()) {
+    std::size_t end = s.find_first_of(".!?\n", start);
+    // A full stop inside a word ("e.g") or a number does not end a sentence.
+    while (end != std::string::npos && s[end] == '.' && end + 1 < s.size() && s[end + 1] != ' ' &&
+           s[end + 1] != '\n')
+      end = s.find_first_of(".!?\n", end + 1);
+    end = end == std::string::npos ? s.size() : end;
+    std::size_t after = end;
+    while (after < s.size() && std::string(".!? \n").find(s[after]) != std::string::npos &&
+           (s[after] != '\n' || after == end))
+      ++after;
+    const std::string piece = s.substr(start, end - start);
+    if (!trimmed(piece).empty() && !names_something(piece) && tells_context(piece)) {
+      dropped = true;
+    } else {
+      out += s.substr(start, after - start);
+      kept_any = kept_any || !trimmed(piece).empty();
+    }
+    start = after;
+  }
+  if (!dropped || !kept_any) return s;
+  return out;
+}
+
+/// A first line of a title ("Task: ...", "Title - ...", "Experiment 3: ...") before a line that
+/// heads the goal ("Goal state: ...", "Target: ...", "Objective: ..."): the goal line says the
+/// task; the title (a summary in other words) is dropped.
+std::string without_title_line(const std::string& s) {
+  const auto nl = s.find('\n');
+  if (nl == std::string::npos) return s;
+  static const Regex title(
+      R"(^ *(?:task|title|name|subject|experiment|trial|exercise|job|run|test)(?: (?:name|no\.?|number|#)?\s*[0-9a-z]{0,3})? *(?::|-+) *[^\n]*$)");
+  static const Regex goal_line(
+      R"((?:^|\n) *(?:(?:the )?(?:goal|target|final|desired|end|expected|required)(?: (?:state|arrangement|configuration|layout|result|picture|setup|positions))?|objective|outcome|result) *(?::|-+))");
+  const std::string first = s.substr(0, nl);
+  const std::string rest = s.substr(nl + 1);
+  static const Regex own_goal(R"((?:goal|target|objective)\b)");
+  if (!std::regex_match(first, title) || has(first, own_goal) || !has(rest, goal_line)) return s;
+  return rest;
+}
+
+/// Time order said as a clause that asks nothing itself: "before you build anything, A" (A),
+/// "before any block goes into the green bowl, move that bowl to S" (move the green bowl to S),
+/// "once both are down, A" / "once they are in place, A" (then A).
+std::string with_time_clauses(std::string s) {
+  if (!contains_any(s, {"before", "once", "when", "after"})) return s;
+  static const Rewrite before_anything{
+      Regex(
+          R"((^|[.;:!?\n] *)(?:but )?before (?:you|we|they|the robots?) (?:build|start|begin|do|make|stack|move|touch|place|put|arrange|go on)(?: (?:anything|any of (?:this|that|it)|anything else|the rest))?(?: at all)?(?: else)?,? *)"),
+      "$1",
+      {"before"}};
+  s = rewritten(s, before_anything);
+  // "before any block goes into the green bowl, move that bowl to S": the clause only says when;
+  // "that bowl" of its main clause is the bowl it names.
+  static const Regex before_any(
+      R"((^|[.;:!?\n] *)before (?:any|a|anything|any of the|one of the) ?(?:blocks?|cubes?|bowls?|objects?)? (?:goes|go|is put|gets put|is placed|gets placed|lands|is set|is dropped) (?:into|in|on|onto|on top of) (the (?:red|blue|yellow|green) (block|bowl|cube|box)),? *)");
+  std::smatch m;
+  if (search(s, m, before_any, {"before"})) {
+    std::string main = m.suffix().str();
+    const auto end = main.find_first_of(".;!?\n");
+    std::string clause = main.substr(0, end);
+    const std::string rest = end == std::string::npos ? "" : main.substr(end);
+    const Regex that_noun(R"(\bthat )" + m[3].str() + R"(\b)");
+    clause = std::regex_replace(clause, that_noun, m[2].str());
+    s = m.prefix().str() + m[1].str() + clause + rest;
+  }
+  // "once both are down, A", "when they are in place, A", "after both of them are placed, A":
+  // the objects just placed; then A.
+  static const Rewrite once_placed{
+      Regex(
+          R"((^|[.;:!?\n] *|,? )(?:once|when|after|as soon as) (?:both|both of them|they|they're|all|all of them|the two|the two of them|those|these|those two|these two|all three|the three|that|this|it|that one)(?: are| is| have been| has been|'s| both are| are both| are all)? (?:down|done|placed|in place|there|set|set down|positioned|finished|in position|put down|on the table)(?: (?:then|now))?, *)"),
+      "$1then ",
+      {"once", "when", "after", "as soon"}};
+  s = rewritten(s, once_placed);
+  return s;
+}
+
+/// A purpose the places already say: "move A to S, so that the middle is free" (A's place is
+/// S), and a later "that freed-up spot" the spot it names.
+std::string without_said_purposes(std::string s) {
+  if (!contains_any(s, {"so that", "so the", "in order"})) return s;
+  static const Regex purpose(
+      R"(,? (?:so that|so|in order that) (?:the )?)" + spot_phrase() +
+      R"( (?:is|are|stays|remains|will be|becomes|gets|can be|would be) (?:left )?(?:free|clear|empty|open|available|vacant|cleared|freed|freed up|emptied|uncovered)(?= *(?:[.;!?,\n]|$)))");
+  static const Regex destination(R"(\b(?:to|onto|on|in|into|at) the\b)");
+  std::smatch m;
+  if (!search(s, m, purpose, {"so"})) return s;
+  const std::string before = m.prefix().str();
+  const std::string clause = before.substr(clause_start(before, before.size()));
+  if (!has(clause, destination)) return s;
+  const std::string spot = "the " + m[1].str() + m[2].str();
+  std::string after = m.suffix().str();
+  static const Regex freed(
+      R"(\b(?:that|the|this) (?:freed-up|freed up|freed|now-free|now free|free|cleared|emptied|vacated|empty)(?: (?:middle|centre|center|corner|side|edge))? (?:spot|place|position|square|space|middle|centre|center|corner|side|edge)\b)");
+  after = std::regex_replace(after, freed, spot);
+  return before + after;
+}
+
+}  // namespace
+
+std::string with_unresolved_corrections(std::string s) {
+  // A marker of a correction that without_discourse could not resolve ("..., i mean the one over
+  // there", "- sorry, the other one", "no wait, the other way round" after a clause of three
+  // places): not understood, naming the phrase, rather than read without it (the later rewrites
+  // drop some of these words, and the grammar reads the rest silently).
+  static const Regex left_marker(
+      R"((?:,|;| -+|\.\.\.) *(?:(?:sorry|oops|whoops|no wait|my mistake|my bad|correction)[,:!]* *(?:(?:i mean|i meant|make (?:that|it)|rather)\b)?|(?:actually,? )?(?:make that|i mean|i meant)\b|or rather\b|(?:no,? )?wait,)[^.;!?\n]*)");
+  if (contains_any(s, {"sorry", "oops", "wait", "mistake", "my bad", "correction", "make that",
+                       "i mean", "rather"}))
+    s = replaced_each(s, left_marker, [](const std::smatch& m) { return ungrounded(m.str()); });
+  // A purpose of a free spot left by without_discourse, the clause giving its object no place of
+  // its own ("move the red block so that the middle is free": was the red block on the middle,
+  // silently): not understood.
+  static const Regex unsaid_purpose(
+      R"(,? (?:so that|so|in order that) (?:the )?)" + spot_phrase() +
+      R"( (?:is|are|stays|remains|will be|becomes|gets|can be|would be) (?:left )?(?:free|clear|empty|open|available|vacant|cleared|freed|freed up|emptied|uncovered)\b)");
+  if (contains_any(s, {"so"}))
+    s = replaced_each(s, unsaid_purpose, [](const std::smatch& m) { return ungrounded(m.str()); });
+  return s;
+}
+
+std::string without_discourse(std::string s) {
+  s = without_title_line(s);
+  s = without_context_sentences(s);
+  s = with_corrections(s);
+  s = with_the_other_way_round(s);
+  s = with_time_clauses(s);
+  s = without_said_purposes(s);
+  return s;
+}
+
+}  // namespace lipbench::llm::reference::reading
