@@ -163,14 +163,18 @@ std::string with_the_other_way_round(std::string s) {
   return s.substr(0, start) + swapped + m.suffix().str();
 }
 
-/// True when a sentence names an object, a colour, a spot or an object by a pronoun of an order:
-/// it can place something.
+/// True when a sentence names an object, a colour, a spot, an object by a pronoun of an order or
+/// has a verb of an order: it can place something.
 bool names_something(const std::string& sentence) {
   static const Regex thing(
       R"(\b(?:red|blue|yellow|green|crimson|scarlet|azure|navy|golden|lemon|emerald|lime|colou?r|colou?red|[a-z]+-colou?red|blocks?|bowls?|cubes?|box|boxes|bricks?|pieces?|objects?|items?|towers?|stacks?|piles?|corners?|sides?|middle|centre|center|edges?|spots?|places?|positions?|where|them|they|both|each|all|others|rest|everything|anything|ones?|those|these)\b)");
   static const Regex order_it(
       R"(\b(?:put|move|place|set|stack|bring|take|leave|keep|swap|lift|carry|drop|get|pick|turn|slide|shift|push) it\b)");
-  return has(sentence, thing) || has(sentence, order_it);
+  // A verb of an order in its base form ("then undo what was done earlier", "reverse what we
+  // did yesterday"): an order that names nothing, not context.
+  static const Regex order_verb(
+      R"(\b(?:put|place|move|set|stack|build|make|undo|reverse|repeat|redo|restore|return|swap|switch|exchange|rearrange|arrange|sort|clear|tidy|bring|take|carry|pile|do|finish|continue)\b)");
+  return has(sentence, thing) || has(sentence, order_it) || has(sentence, order_verb);
 }
 
 /// True when a sentence tells of the writer's circumstances: a subject of the writers or others

@@ -88,8 +88,10 @@ TEST(InstructionDiscourse, SentencesOfContextAskNothing) {
   EXPECT_EQ(reading("Move the yellow block to the top left corner. Somebody spilled coffee on "
                     "the table earlier, which was annoying."),
             "yellow block -> top left corner\n");
-  // Context alone asks for nothing and is not understood.
+  // Context alone asks for nothing and is not understood; an order that names nothing is not
+  // context ("undo what we did earlier" is not dropped).
   EXPECT_TRUE(refused("We had a long day yesterday."));
+  EXPECT_TRUE(refused("Put the red block on the middle. Then undo what we did earlier."));
 }
 
 TEST(InstructionDiscourse, ATitleLineBeforeTheGoalLine) {
