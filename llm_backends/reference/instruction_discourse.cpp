@@ -59,11 +59,13 @@ std::string with_corrections(std::string s) {
                         "rather", "i mean", "i meant", "make that", "no,", "no "}))
     return s;
   static const Regex correction(R"((?:,|;| -+|\.\.\.) *)" + correction_marker() +
-                                R"(((?:(?:on|onto|to|in|into|at) )?(?:(?:the )?)" + spot_phrase() +
-                                "|" + object_phrase() + R"()) *(?:-+ *(?=[a-z])|(?=[.,;!?\n]|$)))");
+                                R"(((?:(?:on|onto|to|in|into|at|from|off) )?(?:(?:the )?)" +
+                                spot_phrase() + "|" + object_phrase() +
+                                R"()) *(?:-+ *(?=[a-z])|(?=[.,;!?\n]|$)))");
   static const Regex spot_at_end("(?:the )?" + spot_phrase() + " *$");
   static const Regex object_at_end(object_phrase() + " *$");
-  static const Regex spot_alone("^(?:(?:on|onto|to|in|into|at) )?(?:the )?" + spot_phrase() + "$");
+  static const Regex spot_alone("^(?:(?:on|onto|to|in|into|at|from|off) )?(?:the )?" +
+                                spot_phrase() + "$");
   static const Regex object_alone("^" + object_phrase() + "$");
   for (int guard = 0; guard < 4; ++guard) {
     std::smatch m;
@@ -304,9 +306,9 @@ std::string with_unresolved_corrections(std::string s) {
   // places): not understood, naming the phrase, rather than read without it (the later rewrites
   // drop some of these words, and the grammar reads the rest silently).
   static const Regex left_marker(
-      R"((?:,|;| -+|\.\.\.) *(?:(?:sorry|oops|whoops|no wait|my mistake|my bad|correction)[,:!]* *(?:(?:i mean|i meant|make (?:that|it)|rather)\b)?|(?:actually,? )?(?:make that|i mean|i meant)\b|or rather\b|(?:no,? )?wait,)[^.;!?\n]*)");
+      R"((?:,|;| -+|\.\.\.) *(?:(?:sorry|oops|whoops|no wait|my mistake|my bad|correction)[,:!]* *(?:(?:i mean|i meant|make (?:that|it)|rather)\b)?|(?:actually,? )?(?:make that|i mean|i meant)\b|or rather\b|(?:no,? )?wait,|actually,)[^.;!?\n]*)");
   if (contains_any(s, {"sorry", "oops", "wait", "mistake", "my bad", "correction", "make that",
-                       "i mean", "rather"}))
+                       "i mean", "rather", "actually,"}))
     s = replaced_each(s, left_marker, [](const std::smatch& m) { return ungrounded(m.str()); });
   // A purpose of a free spot left by without_discourse, the clause giving its object no place of
   // its own ("move the red block so that the middle is free": was the red block on the middle,

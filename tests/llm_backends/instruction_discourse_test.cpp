@@ -53,6 +53,13 @@ TEST(InstructionDiscourse, ACorrectionReplacesTheObjectBeforeIt) {
             "red block -> right side\n");
   EXPECT_EQ(reading("Move the green block, sorry, I mean the yellow block, to the middle."),
             "yellow block -> middle\n");
+  // The place an object leaves is corrected as well ("from S - sorry, from T -").
+  EXPECT_EQ(reading("Move the red block from the middle - sorry, from the left side - to the top "
+                    "side."),
+            "red block -> top side\n");
+  EXPECT_EQ(reading("Slide the yellow block from the bottom side, no, from the top side, to the "
+                    "middle."),
+            "yellow block -> middle\n");
 }
 
 TEST(InstructionDiscourse, ACorrectionThatCannotBeToldIsNotUnderstood) {
@@ -60,6 +67,12 @@ TEST(InstructionDiscourse, ACorrectionThatCannotBeToldIsNotUnderstood) {
   EXPECT_TRUE(refused("Stack the blue block on the red one - sorry, I mean the other way."));
   EXPECT_TRUE(refused("Put the red block on the middle, i mean the one near the window."));
   EXPECT_TRUE(refused("Move the green block to the top side, sorry, the blue block."));
+  // "actually," before a clause of its own: what it corrects is not said (was the blue block on
+  // the yellow one, silently).
+  EXPECT_TRUE(
+      refused("Put the yellow block on the left side, actually, the blue block on the left "
+              "side."));
+  EXPECT_TRUE(refused("Set the green block on the middle, actually, put the red one there."));
 }
 
 TEST(InstructionDiscourse, TheOtherWayRoundSwapsTheTwoPlacesBefore) {
