@@ -121,6 +121,14 @@ std::string qualify_areas(const std::string& sentence, const WorldPatterns& patt
   for (std::size_t i = hits.size(); i-- > 0;) {
     if (!hits[i].area.empty()) continue;
     std::string area = default_area;
+    // An area named as the spot's modifier ("the counter middle", "the kitchen counter top
+    // side"): that area (was the area of the object's own place).
+    for (const auto& q : patterns.qualifiers) {
+      const std::string named = "the " + q + " ";
+      if (area.empty() && hits[i].start >= named.size() &&
+          sentence.compare(hits[i].start - named.size(), named.size(), named) == 0)
+        area = area_named(patterns.areas, q);
+    }
     // An area named just before the spot ("move it to the kitchen counter, on the top side"),
     // also by the last word of its name alone ("and the blue block on the table, in the middle").
     for (const auto& a : patterns.areas) {

@@ -803,20 +803,24 @@ std::optional<std::vector<std::string>> unlisted_levels(const std::string& befor
 /// of one stack of all three blocks on T, or on S). Only where the levels name the stack's blocks
 /// alone and the placed block is neither a level nor in the stack's clause.
 std::string placements_beside_levels(std::string s) {
-  if (!contains_any(s, {" with ", ", "})) return s;
+  if (!contains_any(s, {" with ", ", ", " - "})) return s;
   // A clause of stacking that ends with its place.
   static const std::string stack_clause =
-      "((?:^|[.;] )(?:stack|pile|heap|build|make|put together|erect|assemble)\\b[^.;]*? "
+      "((?:^|[.;] )(?:[^.;]*? )?(?:stack|pile|heap|build|make|put together|erect|assemble)"
+      "\\b[^.;]*? "
       "(?:on|in|at|onto) the (?:" +
       kSpotAlternatives + "|(?:(?:red|blue|yellow|green) )?(?:block|bowl))(?: of the [a-z ]+?)?)";
   static const std::string placed =
-      "((?:,? and |, )(the (red|blue|yellow|green) (?:block|one)) (?:on|in|at|onto) the (?:" +
+      "((?:,? and |, | - and | -,? and )(the (red|blue|yellow|green) (?:block|one)) "
+      "(?:on|in|at|onto) the (?:" +
       kSpotAlternatives + "|(?:(?:red|blue|yellow|green) )?bowl)(?: of the [a-z ]+?)?)";
   static const std::string levels =
-      R"(((?:,? with |, )[^.;]*?\b(?:bottom|base|top|lowest|highest|first|last|underneath|beneath|under|below|above)\b[^.;]*?))";
+      R"(((?:,? with |, | - )[^.;]*?\b(?:bottom|base|top|lowest|highest|first|last|underneath|beneath|under|below|above)\b[^.;]*?))";
   // The placement before the levels, or after them.
   static const Regex before_levels(stack_clause + placed + levels + "(?=$|[.;])");
-  static const Regex after_levels(stack_clause + levels + placed + "(?=$|[.;])");
+  // After the levels, the placement may end with a clause of its own ("..., where it is seen").
+  static const Regex after_levels(stack_clause + levels + placed +
+                                  "(?=$|[.;]|, (?:where|so|which|as)\\b)");
   static const Regex colour(R"(\b(?:red|blue|yellow|green)\b)");
   std::smatch m;
   for (int form = 0; form < 2; ++form) {
@@ -828,8 +832,12 @@ std::string placements_beside_levels(std::string s) {
     const std::string which = form == 0 ? m[4].str() : m[5].str();
     const std::string placement = form == 0 ? m[2].str() : m[3].str();
     bool levels_of_the_stack = has(said, colour);
+    // A stack whose clause names no block ("build a two-block stack on S - blue below, green
+    // above - and the red block on T"): the levels name its blocks.
+    const bool unnamed_stack = !has(clause, colour);
     for (RegexIterator it(said.begin(), said.end(), colour), e; it != e; ++it)
-      levels_of_the_stack = levels_of_the_stack && has(clause, Regex("\\b" + it->str() + "\\b"));
+      levels_of_the_stack =
+          levels_of_the_stack && (unnamed_stack || has(clause, Regex("\\b" + it->str() + "\\b")));
     // A level of a block neither the stack's clause nor the placement names ("stack A on B on S,
     // and C on T, with D on top"): which stack it tops is not said (was one stack of all four).
     bool outside = false;

@@ -519,6 +519,16 @@ const std::vector<Rewrite>& place_words() {
                R"((^|[.;:] |, )there (?:is|are) (?:a|an|one) (block|cube|object|thing) (in|on|inside|underneath|under|below|beneath|on top of|next to|beside) the ([^,.;]+?)[;,.]? (?:and )?(take|lift|remove|pick|grab|get|put|move|place|set|stack|bring) (?:it|that (?:block|cube|one)|this (?:block|cube|one))(?: out| off| up)?(?: of (?:it|there|the [a-z ]+?))?(?= and\b| then\b| to\b| on\b| onto\b| in\b| into\b|,|;|\.|$))"),
            "$1$5 the $2 $3 the $4",
            {"there "}},
+          // A swap of two blocks named by their colours alone: "swap red and green", "red and
+          // green should switch places" (was not understood).
+          {Regex(
+               R"(\b(swap|switch|exchange|trade|interchange)((?: the (?:positions|places|spots|locations) of)?) (red|blue|yellow|green) (?:and|with) (red|blue|yellow|green)\b(?! (?:block|bowl|one|cube|brick)s?\b))"),
+           "$1$2 the $3 block and the $4 block",
+           {"swap", "switch", "exchange", "trade", "interchange"}},
+          {Regex(
+               R"((^|[.;:] |, )(red|blue|yellow|green) and (red|blue|yellow|green) (?=(?:should |must |need to |have to |are to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:their )?(?:places|positions|spots|locations)\b))"),
+           "$1the $2 block and the $3 block ",
+           {" and "}},
           // Two objects as the subject of an exchange: "the red and yellow blocks (should)
           // change
           // places", "have the red block and the blue block trade positions", "let A swap
@@ -1228,6 +1238,24 @@ std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
       result.push_back(t);
       continue;
     }
+    // A noun before a spot that names a kind of room ("kitchenette centre", "the kitchenette top
+    // side"): the room, whose area the spot is of (was a spot of no area, the object's own).
+    if (i + 1 < tokens.size() && t.size() > 3 && lexicon.kind_of(t).empty()) {
+      static const std::set<std::string> spot_starts{"middle", "centre", "center", "top",
+                                                     "bottom", "left",   "right",  "corner",
+                                                     "side",   "edge",   "upper",  "lower"};
+      std::string room;
+      if (spot_starts.count(tokens[i + 1])) {
+        for (const char* r : {"kitchen", "living room"}) {
+          if (room.empty() && lexicon.is_kind_of(t, r)) room = r;
+        }
+      }
+      if (!room.empty()) {
+        if (!result.empty() && result.back() == "the") result.pop_back();
+        result.push_back("the " + room);
+        continue;
+      }
+    }
     const bool clause_start = result.empty() || is_boundary(result.back());
     // A manner adverb before the verb of a clause ("carefully stack ...", "then quickly put
     // ..."): the clause starts at the verb.
@@ -1400,6 +1428,20 @@ std::string without_restatements(std::string s) {
     if (!each.empty() && before.find(" " + each + "s") == std::string::npos) break;
     s = before + m.suffix().str();
   }
+  return s;
+}
+
+/// A swap's gloss said after it ("swap A and B - each one ends up exactly where the other one
+/// started", "... around. Each should end up where the other one is now."): dropped, as it asks
+/// for what the swap of two objects does. Only right after a swap of two named objects; any other
+/// such sentence is left as it is (not understood).
+std::string without_swap_glosses(std::string s) {
+  if (!contains_any(s, {"swap "}) || !contains_any(s, {" other"})) return s;
+  static const Regex gloss(
+      R"(((?:^|[.;:] )swap the (?:red|blue|yellow|green) (?:block|bowl) and the (?:red|blue|yellow|green) (?:block|bowl))(?:,? -+|,|[.;:])? (?:so that |so |that is,? |i\.e\.,? |meaning |which means )?(?:each|each one|each of them|both|both of them|they each|each block|each bowl) (?:should |must |will |is to |are to |has to |have to |needs to |need to |shall |can |then )?(?:end up|ends up|go|goes|move|moves|land|lands|sit|sits|be|is|are|finish|finishes|wind up|winds up)(?: exactly| precisely| just| right)? (?:where|in the place where|in the spot where|on the spot where|at the spot where|at the place where) the other(?: one| block| bowl)? (?:started|starts|was|is now|is|sits now|sits|sat|stood|stands|began|was before|was at first|is at the moment|is right now|currently is|is currently|was originally|originally was)(?: now| at first| before| originally| at the start)?(?=[.;]|$))");
+  std::smatch m;
+  for (int guard = 0; guard < 2 && std::regex_search(s, m, gloss); ++guard)
+    s = m.prefix().str() + m[1].str() + m.suffix().str();
   return s;
 }
 
@@ -1848,6 +1890,7 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   s = resolve_introduced_stacks(s);
   s = resolve_introduced_blocks(s);
   s = without_restatements(s);
+  s = without_swap_glosses(s);
   s = reorder_after_clauses(s, lexicon);
   // "put A and B on the top left corner and the top right corner": one each, in the order said.
   static const Rewrite paired_places{

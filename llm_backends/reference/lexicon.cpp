@@ -766,6 +766,17 @@ std::string Lexicon::colour_by_stem(const std::string& raw) const {
   return colours.size() == 1 ? *colours.begin() : "";
 }
 
+bool Lexicon::is_kind_of(const std::string& raw, const std::string& ancestor) const {
+  const std::string noun = lower(raw);
+  std::lock_guard lock(wordnet_lock());
+  WordNet wn;
+  std::lock_guard caches_lock(caches_->mutex);
+  const auto senses = wn.senses(noun, NOUN);
+  const auto roots = wn.senses(lower(ancestor), NOUN);
+  if (senses.empty() || roots.empty()) return false;
+  return caches_->closure(wn, senses.front()).count(roots.front()) > 0;
+}
+
 std::string Lexicon::relation_of(const std::string& raw) const {
   const std::string word = lower(raw);
   // The relation words the semantic layer reads, with the relation each names.

@@ -89,6 +89,11 @@ class Lexicon {
   /// True when WordNet knows the word in some part of speech (or it is a word of the domain).
   bool known(const std::string& word) const;
 
+  /// True when the most frequent noun sense of `noun` is `ancestor`'s most frequent noun sense or
+  /// below it (hypernym closure): "kitchenette" is a kind of "kitchen". False for words WordNet
+  /// does not know as nouns.
+  bool is_kind_of(const std::string& noun, const std::string& ancestor) const;
+
  private:
   /// colour_of_thing, or (modifier) colour_of_modifier: a colour named early in a definition.
   std::string thing_colour(const std::string& noun, bool earliest_sense) const;
