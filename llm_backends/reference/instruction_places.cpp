@@ -2284,6 +2284,29 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       "the spot where the $1 is",
       {"'s "}};
   s = rewritten(s, possessive_spot);
+  // "move A to S and put B where that block (it) was": where the object named before B was (a
+  // place said by an object's earlier place, which where_now reads; was not understood).
+  static const Regex where_that_was(
+      R"(\b(?:where|in the (?:spot|place|position) where) (?:that block|that one|that cube|it|this block|the first block|the first one) (?:was|stood|used to be|used to stand|sat|started|started out|began|was before|was at first|originally was|had been)\b)");
+  for (int guard = 0; guard < 2 && search(s, m, where_that_was, {"where"}); ++guard) {
+    const std::string before = m.prefix().str();
+    std::vector<std::string> named;
+    for (RegexIterator it(before.begin(), before.end(), named_object), e; it != e; ++it)
+      named.push_back(it->str());
+    std::string referent;
+    for (std::size_t i = named.size(); i-- > 0 && !named.empty();) {
+      if (named[i] != named.back()) {
+        referent = named[i];
+        break;
+      }
+    }
+    const std::string said = m.str();
+    const std::string verb = said.substr(said.rfind(' ') + 1);
+    s = before +
+        (referent.empty() ? ungrounded(said) : "where the " + referent + " " + verb) +
+        m.suffix().str();
+    if (referent.empty()) break;
+  }
   // The article may be missing (a non-native writer): "where blue block is now".
   static const Regex where_now(
       R"(\b(?:(?:to |on |at |in )?the (?:one|corner|side|spot|place|position|square) )?(?:where|in which|on which|at which) (?:the |(?=(?:red|blue|yellow|green) (?:block|bowl)\b))((?:red|blue|yellow|green) (?:block|bowl)|bowl) (?:is|sits|stands|lies|used to be|used to stand|stood|was standing|was sitting|originally was|originally stood|was|currently is|currently sits|currently stands|is now|is right now|is at the moment|is standing|is sitting|started out|started off|started|starts|began|first stood|first was)(?: now| currently| right now| at the moment| at present| before| originally| at first| at the start| out| off)?\b)");
@@ -2482,16 +2505,30 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // Exceptions: "all the blocks except the blue one", "every block but the red block", also with
   // words between ("bring all the blocks to the kitchen except the green one, which ...").
   static const Regex except(
-      R"(\b(?:all|each|every|both)(?: of)?(?: the)?(?: four| other)? blocks?((?: [^,.;]*?)?) (?:except|but|apart from|save|other than|besides|excluding|not including|aside from) (?:for )?(?:the )?((?:red|blue|yellow|green)(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green))*)(?: (?:block|blocks|one|ones))?\b(,? (?:which|that|who) )?)");
+      R"(\b(?:all|each|every|both)(?: of)?(?: the)?(?: (four|three|two)| other)? blocks?((?: [^,.;]*?)?) (?:except|but|apart from|save|other than|besides|excluding|not including|aside from) (?:for )?(?:the )?((?:red|blue|yellow|green)(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green))*)(?: (?:block|blocks|one|ones))?\b(,? (?:which|that|who) )?)");
   while (search(s, m, except,
                 {"except", "but", "apart", "save", "other than", "besides", "excluding",
                  "not including", "aside"})) {
     std::vector<std::string> excluded;
-    const std::string listed = m[2];
+    const std::string listed = m[3];
     for (RegexIterator it(listed.begin(), listed.end(), colour_word), e; it != e; ++it)
       excluded.push_back(it->str());
-    std::string rest = m[3].matched ? ", and " + spelled_blocks(excluded) + " " : "";
-    s = m.prefix().str() + blocks_except(world, excluded) + m[1].str() + rest + m.suffix().str();
+    // A count said with the blocks ("all three blocks other than the blue one") counts those left
+    // ("both ... except" two); a count the world does not give is not understood.
+    std::size_t left = 0;
+    for (const auto& c : kColours) {
+      if (world.object(c + " block") &&
+          std::find(excluded.begin(), excluded.end(), c) == excluded.end())
+        ++left;
+    }
+    const std::string count = m[1];
+    const std::size_t said = count == "four" ? 4 : count == "three" ? 3 : count == "two" ? 2 : 0;
+    if (said != 0 && said != left && !(count == "four" && left + excluded.size() == 4)) {
+      s = m.prefix().str() + ungrounded(m.str()) + m.suffix().str();
+      break;
+    }
+    std::string rest = m[4].matched ? ", and " + spelled_blocks(excluded) + " " : "";
+    s = m.prefix().str() + blocks_except(world, excluded) + m[2].str() + rest + m.suffix().str();
   }
   static const Regex other_than(
       R"(\bthe (?:three |two )?blocks other than the (red|blue|yellow|green) (?:one|block)\b)");

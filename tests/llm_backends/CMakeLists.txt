@@ -13,6 +13,7 @@ lipbench_add_test(NAME llm_backends_tests
     instruction_robots_test.cpp
     instruction_misreadings_test.cpp
     instruction_prepositions_test.cpp
+    instruction_relative_test.cpp
     error_channels_test.cpp
     reference_context_test.cpp
     prompt_reading_test.cpp
