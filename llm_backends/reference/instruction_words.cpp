@@ -486,6 +486,12 @@ const std::vector<Rewrite>& place_words() {
                R"(\b(?:needs|has|ought|is going|is supposed) to (?:finish|end|end up|wind up|be left)(?= (?:in|on|at)\b))"),
            "should end up",
            {"finish", "end", "wind", "left"}},
+          // "the next experiment", "our next test": an adjective of the noun, not a joiner (was
+          // "the, then experiment"); "the next corner" and the like are relative places.
+          {Regex(
+               R"(\b(the|our|your|my|this|a) next (?!(?:corner|side|spot|one|place|position|square|block|bowl|cube|ones|corners|sides|spots|to|step|thing)\b)(?=[a-z]+\b))"),
+           "$1 following ",
+           {" next "}},
           // Sequence words are clause joiners: "first", "next", "finally", "after that".
           {Regex(
                R"((^|[.;:] )(?:first|firstly|first of all|second|secondly|third|thirdly|fourth|next(?! to\b)|finally|lastly|last|then|afterwards|after that|after this|subsequently|to begin|to begin with|to start|to start with|start by|begin by|(?:finish|end) by(?= [a-z]+ing\b)|in the end|to finish|at last)(?:,)? )"),
@@ -519,6 +525,17 @@ const std::vector<Rewrite>& place_words() {
                R"((^|[.;:] |, )there (?:is|are) (?:a|an|one) (block|cube|object|thing) (in|on|inside|underneath|under|below|beneath|on top of|next to|beside) the ([^,.;]+?)[;,.]? (?:and )?(take|lift|remove|pick|grab|get|put|move|place|set|stack|bring) (?:it|that (?:block|cube|one)|this (?:block|cube|one))(?: out| off| up)?(?: of (?:it|there|the [a-z ]+?))?(?= and\b| then\b| to\b| on\b| onto\b| in\b| into\b|,|;|\.|$))"),
            "$1$5 the $2 $3 the $4",
            {"there "}},
+          // Verbless placements to a side said by its word alone, in a list ("red bowl right,
+          // blue bowl left", "the green block left and the yellow block right"): each on that
+          // side (was not understood).
+          {Regex(
+               R"((^|[.;:] |, |,? and )((?:the )?(?:red|blue|yellow|green) (?:block|bowl|cube)) (left|right|top|bottom)(?=(?:,| and) (?:the )?(?:red|blue|yellow|green) (?:block|bowl|cube) (?:left|right|top|bottom)(?: *(?:$|[.;,]| and\b))))"),
+           "$1put $2 on the $3 side",
+           {" left", " right", " top", " bottom"}},
+          {Regex(
+               R"((, |,? and )((?:the )?(?:red|blue|yellow|green) (?:block|bowl|cube)) (left|right|top|bottom)(?= *(?:$|[.;])))"),
+           "$1$2 on the $3 side",
+           {" left", " right", " top", " bottom"}},
           // A swap of two blocks named by their colours alone: "swap red and green", "red and
           // green should switch places" (was not understood).
           {Regex(

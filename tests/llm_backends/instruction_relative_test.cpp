@@ -101,5 +101,16 @@ TEST(InstructionRelative, WhichOfItsTwoCornersIsFree) {
             "distinct: yellow block blue block among top right corner bottom right corner\n");
 }
 
+TEST(InstructionRelative, VerblessPlacementsToASideSaidByItsWord) {
+  // "red bowl right, blue bowl left": each on that side, in a list of two or more (was not
+  // understood); a side word after a verb of motion alone is not read as a side.
+  EXPECT_EQ(reading("Yellow block left, green block right."),
+            "yellow block -> left side\ngreen block -> right side\n");
+  EXPECT_EQ(
+      reading("Put the blue block in the middle, the red cube top and the green cube bottom."),
+      "blue block -> middle\nred block -> top side\ngreen block -> bottom side\n");
+  EXPECT_TRUE(refused("Move the yellow block left."));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
