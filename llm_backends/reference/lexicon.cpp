@@ -389,6 +389,7 @@ struct Lexicon::Caches {
   std::map<std::string, Action> action;
   std::map<std::string, bool> known, colour_term;
   std::map<std::string, std::string> relation;
+  std::map<std::string, bool> kind_below;  // "noun|ancestor" -> is_kind_of
   /// Every single word of a synset below one of the four colours (hyponym closure), with its
   /// colour: the stems that colour words WordNet lacks are matched against (built on first use).
   std::optional<std::vector<std::pair<std::string, std::string>>> colour_words;
@@ -768,13 +769,25 @@ std::string Lexicon::colour_by_stem(const std::string& raw) const {
 
 bool Lexicon::is_kind_of(const std::string& raw, const std::string& ancestor) const {
   const std::string noun = lower(raw);
-  std::lock_guard lock(wordnet_lock());
-  WordNet wn;
-  std::lock_guard caches_lock(caches_->mutex);
-  const auto senses = wn.senses(noun, NOUN);
-  const auto roots = wn.senses(lower(ancestor), NOUN);
-  if (senses.empty() || roots.empty()) return false;
-  return caches_->closure(wn, senses.front()).count(roots.front()) > 0;
+  const std::string key = noun + "|" + lower(ancestor);
+  {
+    std::lock_guard lock(caches_->mutex);
+    if (auto it = caches_->kind_below.find(key); it != caches_->kind_below.end())
+      return it->second;
+  }
+  bool below = false;
+  {
+    std::lock_guard lock(wordnet_lock());
+    WordNet wn;
+    std::lock_guard caches_lock(caches_->mutex);
+    const auto senses = wn.senses(noun, NOUN);
+    const auto roots = wn.senses(lower(ancestor), NOUN);
+    below = !senses.empty() && !roots.empty() &&
+            caches_->closure(wn, senses.front()).count(roots.front()) > 0;
+  }
+  std::lock_guard lock(caches_->mutex);
+  caches_->kind_below[key] = below;
+  return below;
 }
 
 std::string Lexicon::relation_of(const std::string& raw) const {

@@ -112,5 +112,17 @@ TEST(InstructionRelative, VerblessPlacementsToASideSaidByItsWord) {
   EXPECT_TRUE(refused("Move the yellow block left."));
 }
 
+TEST(InstructionRelative, NextBeforeANounIsNotAJoiner) {
+  // "the next experiment": an adjective (was "the, then experiment"); "the next corner" keeps its
+  // relative reading and "..., next the green block on it" is still a joiner.
+  Lexicon lexicon;
+  EXPECT_EQ(normalize_instruction("For the next experiment, put red on the middle.", lexicon),
+            "for the following experiment, put red on the middle.");
+  EXPECT_EQ(normalize_instruction("Our next trial needs blue on the top side.", lexicon),
+            "our following trial needs blue on the top side.");
+  EXPECT_EQ(reading("Put the red block on the middle, next the green block on it."),
+            "red block -> middle\ngreen block -> red block\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
