@@ -13,7 +13,7 @@
 namespace lipbench::llm::reference {
 namespace {
 
-using test_worlds::kTable;
+using test_worlds::environment_a;
 using test_worlds::on_table;
 using test_worlds::parsed_world;
 using test_worlds::reading;
@@ -23,14 +23,9 @@ using test_worlds::refused;
 /// Environment A with the yellow block on the top left corner (red on the left side, blue on the
 /// right side, green on the bottom side).
 TextWorld yellow_in_a_corner() {
-  return parsed_world(
-      "Environment A.\nAreas:\n" + kTable +
-      "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
-      "1.10 m. It can grasp objects of any colour.\n- robot2: robot arm at the living room "
-      "table, base at (0.35, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
-      "Objects:\n" +
-      on_table("red block", "left side") + on_table("blue block", "right side") +
-      on_table("yellow block", "top left corner") + on_table("green block", "bottom side"));
+  return environment_a(on_table("red block", "left side") + on_table("blue block", "right side") +
+                       on_table("yellow block", "top left corner") +
+                       on_table("green block", "bottom side"));
 }
 
 TEST(InstructionChains, AFrontedPlaceBeforeAChainOfTwo) {
@@ -168,12 +163,7 @@ TEST(InstructionChains, TheBlocksOnTheCornersWithOneOfThemNamed) {
 /// Environment A with a tower of green, blue and yellow (from the bottom) on the bottom right
 /// corner and the red block on the top side.
 TextWorld a_tower() {
-  return parsed_world(
-      "Environment A.\nAreas:\n" + kTable +
-      "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
-      "1.10 m. It can grasp objects of any colour.\n- robot2: robot arm at the living room "
-      "table, base at (0.35, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
-      "Objects:\n" +
+  return environment_a(
       on_table("green block", "bottom right corner") +
       "- blue block: on green block. Reachable by robot1, robot2; graspable by robot1, robot2.\n"
       "- yellow block: on blue block. Reachable by robot1, robot2; graspable by robot1, robot2.\n" +
