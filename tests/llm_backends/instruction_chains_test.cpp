@@ -15,7 +15,6 @@ namespace {
 
 using test_worlds::environment_a;
 using test_worlds::on_table;
-using test_worlds::parsed_world;
 using test_worlds::reading;
 using test_worlds::reading_in_areas;
 using test_worlds::refused;
