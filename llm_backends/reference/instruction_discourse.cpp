@@ -75,14 +75,24 @@ std::string with_corrections(std::string s) {
     std::smatch b, a;
     std::string replaced;
     bool done = false;
-    if (std::regex_match(said, b, spot_alone) && std::regex_search(before, a, spot_at_end)) {
+    // A correction of where an object comes from ("from S - sorry, from T") replaces only a
+    // place said with "from" or "off" ("... to the middle - sorry, from the left side" names no
+    // place to correct: left for with_unresolved_corrections; was the destination replaced,
+    // silently). A correction without "from" replaces the place before it either way.
+    const bool of_a_source = said.starts_with("from ") || said.starts_with("off ");
+    const auto said_as_source = [&](const std::smatch& at_end) {
+      const std::string lead = before.substr(0, static_cast<std::size_t>(at_end.position(0)));
+      return lead.ends_with("from ") || lead.ends_with("off ");
+    };
+    if (std::regex_match(said, b, spot_alone) && std::regex_search(before, a, spot_at_end) &&
+        (!of_a_source || said_as_source(a))) {
       // The spot of the correction, the area of the phrase it corrects unless it names its own.
       const std::string tail =
           b[2].str().empty() || b[2].str() == " of it" ? a[2].str() : b[2].str();
       replaced =
           before.substr(0, static_cast<std::size_t>(a.position(0))) + "the " + b[1].str() + tail;
       done = true;
-    } else if (std::regex_match(said, b, object_alone) &&
+    } else if (!of_a_source && std::regex_match(said, b, object_alone) &&
                std::regex_search(before, a, object_at_end)) {
       const std::string was = a[1].str(), now = b[1].str();
       const bool bowl_was = was == "bowl", bowl_now = now == "bowl";
@@ -292,6 +302,11 @@ std::string without_said_purposes(std::string s) {
   if (!has(clause, destination)) return s;
   const std::string spot = "the " + m[1].str() + m[2].str();
   std::string after = m.suffix().str();
+  // A later "there" may be the freed spot or the place just said ("..., so the right side is
+  // clear, and put the blue block there"): left for with_unresolved_corrections, which refuses
+  // the purpose (was the place just said, silently).
+  static const Regex there(R"(\bthere\b)");
+  if (has(after, there)) return s;
   static const Regex freed(
       R"(\b(?:that|the|this) (?:freed-up|freed up|freed|now-free|now free|free|cleared|emptied|vacated|empty)(?: (?:middle|centre|center|corner|side|edge))? (?:spot|place|position|square|space|middle|centre|center|corner|side|edge)\b)");
   after = std::regex_replace(after, freed, spot);

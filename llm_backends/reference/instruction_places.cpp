@@ -2067,11 +2067,13 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // "put A on S, and B on top": B goes on what the clause before put there. Also before a
   // coordinated clause: "then B on top, then C on top" is C on B (each elliptical "on top" is on
   // the block placed just before; was every level on A, silently), and "..., and B on top, and C
-  // on T" is B on A and C on T (was B on T and C on B).
-  static const Rewrite and_on_top{Regex("(,? (?:and|then|and then) the (?:" + kObjectAlternatives +
-                                        ")) on top(?= *(?:$|[.;,])| (?:and|then)\\b)"),
-                                  "$1 on it",
-                                  {" on top"}};
+  // on T" is B on A and C on T (was B on T and C on B). A bare comma joins the same way ("put A
+  // on S, B on top, then C on top": C on B, was C on A, silently).
+  static const Rewrite and_on_top{
+      Regex("((?:,? (?:and|then|and then)|,) the (?:" + kObjectAlternatives +
+            ")) on top(?= *(?:$|[.;,])| (?:and|then)\\b)"),
+      "$1 on it",
+      {" on top"}};
   if (!contains_any(s, {"stack", "tower", "pile", "heap", "column", " with "}))
     s = rewritten(s, and_on_top);
   // "the blue block should end up on the left side, with the green block stacked on it": the
@@ -2367,7 +2369,8 @@ std::string resolve_places(std::string s, const TextWorld& world) {
       {"'s "}};
   s = rewritten(s, possessive_spot);
   // "move A to S and put B where that block (it) was": where the object named before B was (a
-  // place said by an object's earlier place, which where_now reads; was not understood).
+  // place said by an object's earlier place, which where_now reads; was not understood), when
+  // exactly one other object is named before B.
   static const Regex where_that_was(
       R"(\b(?:where|in the (?:spot|place|position) where) (?:that block|that one|that cube|it|this block|the first block|the first one) (?:was|stood|used to be|used to stand|sat|started|started out|began|was before|was at first|originally was|had been)\b)");
   for (int guard = 0; guard < 2 && search(s, m, where_that_was, {"where"}); ++guard) {
@@ -2375,17 +2378,21 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     std::vector<std::string> named;
     for (RegexIterator it(before.begin(), before.end(), named_object), e; it != e; ++it)
       named.push_back(it->str());
+    // The one other object named before B; with two or more ("move A onto C and put B where
+    // that block was") which one is meant is not said (was the last named, silently, even where
+    // that one had not moved).
     std::string referent;
-    for (std::size_t i = named.size(); i-- > 0 && !named.empty();) {
-      if (named[i] != named.back()) {
-        referent = named[i];
+    for (const auto& name : named) {
+      if (name == named.back() || name == referent) continue;
+      if (!referent.empty()) {
+        referent.clear();
         break;
       }
+      referent = name;
     }
     const std::string said = m.str();
     const std::string verb = said.substr(said.rfind(' ') + 1);
-    s = before +
-        (referent.empty() ? ungrounded(said) : "where the " + referent + " " + verb) +
+    s = before + (referent.empty() ? ungrounded(said) : "where the " + referent + " " + verb) +
         m.suffix().str();
     if (referent.empty()) break;
   }

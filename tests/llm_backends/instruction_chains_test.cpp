@@ -61,6 +61,13 @@ TEST(InstructionChains, EachEllipticalOnTopIsOnTheBlockPlacedJustBefore) {
           "top."),
       "blue block -> middle\nyellow block -> blue block\nred block -> yellow block\n"
       "green block -> red block\n");
+  // A bare comma joins the same way: "put A on S, B on top, then C on top" is C on B (was C on
+  // A, silently).
+  EXPECT_EQ(reading("Put the green block on the top side, red on top, then blue on top."),
+            "green block -> top side\nred block -> green block\nblue block -> red block\n");
+  EXPECT_EQ(reading("Place the yellow block on the right side, the blue one on top, the red one on "
+                    "top."),
+            "yellow block -> right side\nblue block -> yellow block\nred block -> blue block\n");
   // "..., and B on top, and C on T": B on A and C on T (was B on T and C on B).
   EXPECT_EQ(reading("Place the green block on the right side, and the blue one on top, and the red "
                     "block on the top side."),

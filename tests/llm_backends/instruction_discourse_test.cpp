@@ -63,6 +63,14 @@ TEST(InstructionDiscourse, ACorrectionReplacesTheObjectBeforeIt) {
 }
 
 TEST(InstructionDiscourse, ACorrectionThatCannotBeToldIsNotUnderstood) {
+  // A correction of where an object comes from after its destination: no place of the goal to
+  // correct (was the destination replaced, silently).
+  EXPECT_TRUE(
+      refused("Move the red block from the right side to the middle - sorry, from the left "
+              "side."));
+  EXPECT_TRUE(
+      refused("Put the blue block from the right side onto the middle, oops, from the top "
+              "side."));
   // What is corrected is not said just before, or the correction is not of its kind.
   EXPECT_TRUE(refused("Stack the blue block on the red one - sorry, I mean the other way."));
   EXPECT_TRUE(refused("Put the red block on the middle, i mean the one near the window."));
@@ -133,6 +141,14 @@ TEST(InstructionDiscourse, TimeClausesThatAskNothing) {
 }
 
 TEST(InstructionDiscourse, APurposeThePlacesAlreadySay) {
+  // A later "there" may be the freed spot or the place just said: not understood (was the place
+  // just said, silently).
+  EXPECT_TRUE(
+      refused("Move the red block to the middle so the right side is clear, and put the "
+              "blue block there."));
+  EXPECT_TRUE(
+      refused("Shift the yellow block to the bottom side so that the top side is free, "
+              "then set the green block there."));
   EXPECT_EQ(reading("Move the red block to the bottom side, so that the top right corner is "
                     "free."),
             "red block -> bottom side\n");

@@ -88,6 +88,14 @@ TEST(InstructionRelative, APlaceSaidByWhereAnotherObjectWas) {
             "blue block -> top left corner\nyellow block -> right side\n");
   // No other object named before: not understood.
   EXPECT_TRUE(refused("Put the green block where it was."));
+  // Two other objects named before: which one is meant is not said (was the last named, even
+  // one that had not moved).
+  EXPECT_TRUE(
+      refused("Move the red block onto the blue block and put the yellow block where that "
+              "block was."));
+  EXPECT_TRUE(
+      refused("Stack the green block on the yellow one, then put the blue block where it "
+              "stood."));
 }
 
 TEST(InstructionRelative, WhichOfItsTwoCornersIsFree) {
