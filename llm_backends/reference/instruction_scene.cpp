@@ -468,6 +468,38 @@ std::string resolve_present_state(std::string s, const TextWorld& world) {
     s = before + after;
     from = before.size();
   }
+  // A statement with a word of the present of an object on another object, or a second
+  // statement after "and" ("The red block is currently on the blue block.", "Currently red is on
+  // the right side and blue is on the middle."): which of them holds in the world is not checked,
+  // so it is not understood (was an order, silently, where the world disagreed). The forms above
+  // that it kept (true, with a pronoun after) are left; so are statements of objects in an area,
+  // which the reading of "them" checks.
+  static const std::string colour = "(?:the )?(?:red|blue|yellow|green)";
+  static const std::string being = "(?:is|are|sits|sit|stands|stand|lies|lie|rests|rest)";
+  static const Regex statement(
+      "(^|[.;] *)((?:(?:now|currently|right now|at the moment|at "
+      "present),? )?" +
+      colour + "(?: blocks?| bowls?| ones?)?(?: and " + colour + "(?: blocks?| bowls?| ones?)?)? " +
+      being + "\\b[^.;]*)");
+  static const Regex present_word(R"(\b(?:currently|right now|at the moment|at present)\b)");
+  static const Regex on_an_object("\\b(?:on|under|beneath|below|next to|beside)(?: top of)? " +
+                                  colour + " (?:block|bowl|one)\\b");
+  static const Regex second_statement("\\band " + colour + "(?: block| bowl| one)? " + being +
+                                      "\\b");
+  for (std::size_t at = 0, guard = 0; guard < 4; ++guard) {
+    const std::string rest = s.substr(at);
+    if (!std::regex_search(rest, m, statement)) break;
+    const auto start = at + static_cast<std::size_t>(m.position(0));
+    const std::string said = m[2].str();
+    const bool kept =
+        std::regex_search(s.substr(start), sentence, std::regex_constants::match_continuous);
+    if (kept || !has(said, present_word) ||
+        !(has(said, on_an_object) || has(said, second_statement))) {
+      at = start + static_cast<std::size_t>(m.length(0));
+      continue;
+    }
+    return s.substr(0, start) + m[1].str() + ungrounded(said) + m.suffix().str();
+  }
   return s;
 }
 

@@ -141,6 +141,17 @@ TEST(InstructionAreas, AStatementOfThePresentStateIsADescription) {
   EXPECT_TRUE(
       refused("The table has the blue block on its left side, so put the red block on "
               "top of it."));
+  // Statements of other forms (an object on or by another, a second one after "and") are not
+  // checked against the world: not understood (were orders, silently, where the world disagreed).
+  EXPECT_TRUE(
+      refused("The green block is currently on top of the red block. Move the blue block "
+              "to the middle."));
+  EXPECT_TRUE(
+      refused("Right now red is on the top side and blue is on the middle. Put the yellow "
+              "block on the bottom side."));
+  EXPECT_TRUE(
+      refused("At the moment the yellow block sits next to the blue block. Move the red "
+              "block to the left side."));
   // "now" alone may be the time of an order or of its result: an order, as before.
   EXPECT_EQ(reading("Make sure the yellow block is on the middle now."),
             "yellow block -> middle\n");
