@@ -2717,6 +2717,15 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     s = m.prefix().str() + "put the " + said + " block on " + at + " and the " + other +
         " block on " + other_spot + m.suffix().str();
   }
+  // "both blocks", "both of the blocks": the world's blocks only where it has two (in a world of
+  // four they were all four, silently, whatever the writer counted); else not understood.
+  static const Regex both_blocks(R"(\bboth (?:the |of the |of )*blocks\b)");
+  if (contains_any(s, {"both"})) {
+    std::size_t blocks = 0;
+    for (const auto& c : kColours) blocks += world.object(c + " block") ? 1 : 0;
+    if (blocks != 2)
+      s = replaced_each(s, both_blocks, [](const std::smatch& b) { return ungrounded(b.str()); });
+  }
   static const Regex all_blocks(
       R"(\b(?:all|each|every one|both) (?:the |four |of the |of )*blocks\b|\b(?:every|each) (?:single )?block\b(?! (?:of|that|which)\b)|\bevery(?:thing| object| one of them)\b|\bthe blocks\b(?= (?:in|on) (?:the|it)\b))");
   if (contains_any(s, {"all", "each", "every", "both", "the blocks"}))

@@ -201,6 +201,15 @@ std::string without_surface_marks(std::string s) {
 
 std::string with_surface_grammar(std::string s) {
   static const std::string colour = "(red|blue|yellow|green)";
+  // "put one block in each corner (, red in the top right one)": every block on its own corner,
+  // as "the blocks in the corners, one block per corner" reads it (was the clause dropped before a
+  // placement after it, the other blocks left, silently; alone not understood).
+  static const Rewrite one_in_each{
+      Regex(
+          R"(\b(put|place|set|move|arrange|distribute) (?:one|a|a single) (?:block|cube) (?:in|on|into|onto|at|to) (?:each|every) (corner|side)\b(?! of))"),
+      "$1 the blocks on the $2s, one block per $2",
+      {"each", "every"}};
+  s = rewritten(s, one_in_each);
   // A contrast said as an aside after a definite object: "the green block, not the red one, on
   // S", "the yellow block (not the green one) on S", "the red block -- not the blue block --":
   // the object named first (the other is not moved by it). Only for objects of different colours

@@ -140,6 +140,13 @@ TEST(InstructionChains, AStackThatIsToMove) {
 }
 
 TEST(InstructionChains, TheBlocksOnTheCornersWithOneOfThemNamed) {
+  // "one block in each corner (side)" is every block on its own corner (side) (was the clause
+  // dropped before a placement after it, silently, and not understood alone).
+  EXPECT_EQ(reading("Put one block in each corner, red in the top right corner."),
+            reading("Put the blocks in the corners, one block per corner, red in the top right "
+                    "one."));
+  EXPECT_EQ(reading("Place a block on every side."),
+            reading("Put the blocks on the sides, one block per side."));
   // "put the blocks in the corners, one block per corner, red in the top left one": every block on
   // its own corner, red's the one named (was the blocks read as those standing on corners, the
   // others dropped, silently).

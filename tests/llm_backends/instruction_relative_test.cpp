@@ -66,6 +66,9 @@ TEST(InstructionRelative, SwapsOfBareColoursAndTheirGlosses) {
 }
 
 TEST(InstructionRelative, CountedExceptions) {
+  // "both blocks" in a world of four: which two is not said (were all four, silently).
+  EXPECT_TRUE(refused("Move both blocks to the top side."));
+  EXPECT_TRUE(refused("Put both of the blocks on the left side, the red one first."));
   // "all three blocks other than X": the blocks but X, where the count is theirs; another count is
   // not understood (was not understood, or the count ignored).
   EXPECT_EQ(reading_in_areas("All three blocks other than the yellow one need to end up in the "
