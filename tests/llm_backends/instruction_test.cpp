@@ -1310,10 +1310,7 @@ std::string reading_in_areas(const std::string& instruction) {
   Lexicon lexicon;
   auto goal = parse_instruction(instruction, two_rooms(), lexicon);
   if (!goal) return "error: " + goal.error().message;
-  std::string out;
-  for (const auto& p : goal->placements)
-    out += p.object + " -> " + (p.target.area.empty() ? "" : p.target.area + ", ") + p.target.name +
-           "\n";
+  std::string out = test_worlds::placement_lines(*goal);
   for (const auto& c : goal->choices) {
     out += "distinct:";
     for (const auto& o : c.objects) out += " " + o;
@@ -1587,8 +1584,8 @@ TEST(InstructionReading, SidesOfAnAreaTheOneBowlWhereTheTextPutsItAndItAfterAFro
             "distinct: red block blue block yellow block green block of living room table\n");
   // Sides no area qualifies, in a world of two areas: which area's is not said (was each
   // block's own area, chosen by the planner; instruction_areas_test.cpp).
-  EXPECT_TRUE(reading_in_areas("Put the red and yellow blocks on different sides.")
-                  .starts_with("error:"));
+  EXPECT_TRUE(
+      reading_in_areas("Put the red and yellow blocks on different sides.").starts_with("error:"));
   // "the bowl" where the text puts it (was where it stands).
   const TextWorld w = world(object("blue bowl", "middle"));
   EXPECT_EQ(reading("Move the bowl to the top left corner, then put the red block to the right of "

@@ -74,16 +74,22 @@ inline TextWorld two_rooms() {
                       on_counter("green block", "bottom side"));
 }
 
+/// A goal's placements as "object -> [area, ]target" lines, in order.
+inline std::string placement_lines(const GoalSpec& goal) {
+  std::string out;
+  for (const auto& p : goal.placements)
+    out += p.object + " -> " + (p.target.area.empty() ? "" : p.target.area + ", ") + p.target.name +
+           "\n";
+  return out;
+}
+
 /// A reading as "object -> [area, ]target" lines in order, then its choices as "distinct: A B
 /// among S T [of AREA]" lines; "error: MESSAGE" when the instruction is not read.
 inline std::string reading(const std::string& instruction, const TextWorld& world = table_world()) {
   Lexicon lexicon;
   auto goal = parse_instruction(instruction, world, lexicon);
   if (!goal) return "error: " + goal.error().message;
-  std::string out;
-  for (const auto& p : goal->placements)
-    out += p.object + " -> " + (p.target.area.empty() ? "" : p.target.area + ", ") + p.target.name +
-           "\n";
+  std::string out = placement_lines(*goal);
   for (const auto& c : goal->choices) {
     out += "distinct:";
     for (const auto& o : c.objects) out += " " + o;
