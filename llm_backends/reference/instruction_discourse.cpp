@@ -92,7 +92,7 @@ std::string with_corrections(std::string s) {
       replaced =
           before.substr(0, static_cast<std::size_t>(a.position(0))) + "the " + b[1].str() + tail;
       done = true;
-    } else if (!of_a_source && std::regex_match(said, b, object_alone) &&
+    } else if (std::regex_match(said, b, object_alone) &&
                std::regex_search(before, a, object_at_end)) {
       const std::string was = a[1].str(), now = b[1].str();
       const bool bowl_was = was == "bowl", bowl_now = now == "bowl";
