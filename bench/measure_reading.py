@@ -9,7 +9,8 @@ the formal goal; docs/reference-model.md, "Measuring generality") and runs the p
 
 Sets: shipped (exp1 + exp2), dev-tune (suites DT, DU, DV, DR, DE, DF, DG, DJ, DO, DL, DCT, DCV, DCF, DCG, DCJ, DCO, DCL), dev-test (DX, DCX),
 and the blind sets dev-blind, dev-blind-2 .. dev-blind-13 (SETS below; dev-blind-12 is DH and DCH, the twelfth blind
-set; dev-blind-13 is DI and DCI, the thirteenth blind set: to be measured once blind, then a tuning aid). Success is computed from the run's trials.jsonl (mean of
+set; dev-blind-13 is DI and DCI, the thirteenth blind set: to be measured once blind, then a tuning aid;
+dev-blind-15 is EA and ECA, the fifteenth blind set: to be measured once blind, then a tuning aid). Success is computed from the run's trials.jsonl (mean of
 "success" per planner over the set's trials).
 
 Usage: bench/measure_reading.py [--build build/release] [--scenarios DIR] [--jobs 2] [--planners lip-llm,roco,smart-llm]
@@ -40,6 +41,7 @@ SETS = {
     "dev-blind-11": {"experiments": ["dev", "dev-c"], "suites": {"DA", "DCA"}},
     "dev-blind-12": {"experiments": ["dev", "dev-c"], "suites": {"DH", "DCH"}},
     "dev-blind-13": {"experiments": ["dev", "dev-c"], "suites": {"DI", "DCI"}},
+    "dev-blind-15": {"experiments": ["dev", "dev-c"], "suites": {"EA", "ECA"}},
 }
 
 
