@@ -25,10 +25,9 @@ class InstructionParser {
     if (auto phrase = absent_place_noun(text, world_); !phrase.empty())
       return fail("I do not understand '" + phrase + "'");
     std::string s = resolve_kept_in_place(
-        resolve_implied_levels(
-            resolve_places(resolve_scene_phrases(
-                               resolve_ones(resolve_present_state(text, world_), world_), world_),
-                           world_)),
+        resolve_places(resolve_scene_phrases(
+                           resolve_ones(resolve_present_state(text, world_), world_), world_),
+                       world_),
         world_);
     if (auto phrase = ungrounded_phrase(s); !phrase.empty())
       return fail("I do not understand '" + phrase + "'");
@@ -1166,6 +1165,12 @@ class InstructionParser {
       if (m.kind == Mention::Kind::room) room = &m;
     }
     if (!base_spot && room) base_spot = Target{Target::Kind::room, "", room->value};
+    // A stack on a place that is no spot ("stack A, B and C on the shelf", "stack A on B on
+    // the shelf"): which spot is not said (was the place dropped, the stack left where its base
+    // stands).
+    static const Regex unread_place(R"(\b(?:on|onto|to|in|into|at|atop) the shelf\b)");
+    if (!base_spot && has(clause, unread_place))
+      return fail("I do not understand '" + clause + "'");
     if (base_object) {
       order.erase(std::remove(order.begin(), order.end(), *base_object), order.end());
       if (order.empty()) return fail("a stack without blocks in '" + clause + "'");

@@ -238,10 +238,6 @@ std::string resolve_scene_phrases(std::string s, const TextWorld& world);
 /// robot) is marked ungrounded. Run first by resolve_scene_phrases.
 std::string resolve_robot_places(std::string s, const TextWorld& world);
 
-/// After the semantic layer: "move A, B and C to S and stack them there" as a stack of them on
-/// S (was read as C under A, a cycle).
-std::string resolve_implied_levels(std::string s);
-
 /// The text without the matches of a rewrite of objects that stay where they are ("leave the red
 /// and blue blocks where they are"; the match's group 1 kept); a match one of whose colours the
 /// rest of the text names as an object, not after a preposition (an object it moves, or may), is

@@ -511,25 +511,6 @@ std::string resolve_scene_phrases(std::string s, const TextWorld& world) {
   return resolve_left_out_blocks(std::move(s), world);
 }
 
-std::string resolve_implied_levels(std::string s) {
-  if (!contains_any(s, {"stack", "pile"})) return s;
-  static const std::string list =
-      "(the (?:red|blue|yellow|green) block(?:, the (?:red|blue|yellow|green) block)*,? and the "
-      "(?:red|blue|yellow|green) block)";
-  // "move A, B and C to S and stack them there": a stack of them on S.
-  static const Regex moved_then_stacked(
-      "\\b(?:move|put|bring|carry|take|place|set) (" + list.substr(1, list.size() - 2) +
-      "|the (?:(?:red|blue|yellow|green),? )+and (?:red|blue|yellow|green) blocks)" +
-      " (?:over )?(?:to|on|onto) (the (?:" + kSpotAlternatives +
-      ")(?: of the (?:living room table|table))?),? and (?:then )?(stack|pile) them(?: up)?(?: "
-      "there| on it| on top of each other| on each other| on one another)?(?=$|[.;,]| and\\b| "
-      "then\\b)");
-  std::smatch m;
-  for (int guard = 0; guard < 2 && search(s, m, moved_then_stacked, {" them"}); ++guard)
-    s = m.prefix().str() + m[3].str() + " " + m[1].str() + " on " + m[2].str() + m.suffix().str();
-  return s;
-}
-
 /// What a list of objects that stay says after it ("can stay where they are", "remain in
 /// place"): kStayWords to the end of its sentence or to the joiner of the next clause, which it
 /// takes (", and the yellow block goes ...": was read as the list going where that clause puts

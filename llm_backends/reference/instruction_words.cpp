@@ -1906,6 +1906,39 @@ std::string without_carrier_sentences(const std::string& s) {
 
 }  // namespace
 
+/// "move A, B and C to S and stack them there" (also "..., then stack them (up) on it / on top of
+/// each other", "... to S. Stack them there."): one stack of them on S, "stack A, B and C on S",
+/// whatever S is (a spot, a spot of an area, an area, a block), so that what follows ("in that
+/// order", "with A at the bottom", "with B on top") is the stack's own order, read as for any
+/// stack. Was read by two rules (a rewrite for a spot of the table, the clause grammar's chain for
+/// the rest): "..., with the yellow block on top" put it and the second block both on the first,
+/// "move A and B onto C and stack them there" put both on C, silently.
+static std::string with_moved_blocks_stacked(const std::string& s) {
+  static const std::string colour = "(?:red|blue|yellow|green)";
+  static const std::string item = "(?:the )?" + colour + "(?: block| one)?";
+  static const std::string list =
+      "the " + colour + "(?: block| one)?(?:(?:,|, and| and) " + item + ")+(?: blocks)?";
+  static const std::string every =
+      "(?:all (?:of )?the (?:(?:two|three|four) )?blocks|all (?:two|three|four) blocks|the "
+      "(?:two|three|four) blocks)(?: (?:except|but|apart from|other than|besides) (?:for )?the " +
+      colour + " (?:block|one))?";
+  static const std::string place =
+      "the (?:(?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) "
+      "side|middle|centre|center)(?: of the [a-z]+(?: [a-z]+)?)?|" +
+      colour + " (?:block|one)|shelf|table|counter|kitchen counter|living room table)";
+  static const Rewrite moved_then_stacked{
+      Regex("\\b(?:move|put|bring|carry|take|place|set|get) (" + list + "|" + every +
+            ") (?:over )?(?:to|on|onto|on top of|at) (" + place +
+            "),? ?(?:,? and(?: then)?|,? then|[.;] (?:then )?(?:now )?) ?(?:stack|pile|heap) "
+            "them(?: all)?(?: up)?(?: there| on it|(?: on top of| on) (?:each other|one another)| "
+            "together)?(?= *(?:$|[.;,]|and\\b|then\\b|with\\b|in (?:that|this|the same|the "
+            "given|the listed) order\\b|(?:from the )?(?:bottom|base|top)\\b|" +
+            colour + "\\b))"),
+      "stack $1 on $2",
+      {" them"}};
+  return rewritten(s, moved_then_stacked);
+}
+
 std::string normalize_instruction(const std::string& text, const Lexicon& lexicon) {
   std::string s;
   for (char c : text) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -1966,6 +1999,7 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   s = without_carrier_sentences(without_questions(lexical_pass(s, lexicon)));
   s = with_unresolved_corrections(with_surface_grammar(s));
   s = resolve_ordinal_references(s);
+  s = with_moved_blocks_stacked(s);
   for (const auto& rewrite : split_place_lists()) s = rewritten(s, rewrite);
   s = resolve_its_side_of_the_moved(s);
   for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);
