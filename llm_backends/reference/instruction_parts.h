@@ -227,6 +227,9 @@ std::string resolve_places(std::string s, const TextWorld& world);
 /// A statement of the present state ("Now: A: S, ...", "Currently A is on S."): dropped when the
 /// world agrees, not understood when it does not. Run first by the parser.
 std::string resolve_present_state(std::string s, const TextWorld& world);
+/// A relative clause after an object that says where it is now ("the red block, which is under
+/// the blue block, ..."), checked against the world: dropped, or not understood where false.
+std::string resolve_describing_clauses(std::string s, const TextWorld& world);
 
 std::string resolve_scene_phrases(std::string s, const TextWorld& world);
 

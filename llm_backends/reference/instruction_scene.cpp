@@ -386,6 +386,55 @@ bool stands_on(const TextWorld& world, const std::string& object, const std::str
 
 }  // namespace
 
+/// A non-restrictive relative clause that says where an object is now, between the object and
+/// the rest of its clause ("put the red block, which is under the blue block, on the yellow
+/// block", "move the blue block (which sits on top of the red one) to the middle", "..., which is
+/// currently on the left side, ..."): a description, checked against the world. True, it is
+/// dropped; false, which object or state the text means is not known: not understood. Was not
+/// understood, or the relation read as an order ("the blue block, which is on the red block, on
+/// S" put the red block on S and the blue one on it, silently).
+std::string resolve_describing_clauses(std::string s, const TextWorld& world) {
+  if (!contains_any(s, {"which", "that is", "that sits", "that stands"})) return s;
+  static const std::string colour = "(red|blue|yellow|green)";
+  static const Regex describing(
+      "\\bthe " + colour +
+      " (block|bowl)(, | \\( ?)(?:which|that) (?:is |are )?(?:(?:now|currently|still|at the "
+      "moment|right now) )?(?:is |sits|stands|rests|lies|sitting|standing|resting|lying)? ?"
+      "(?:(?:now|currently|still) )?(on top of|on|under|beneath|below|underneath|in|inside|at) "
+      "the (?:" +
+      colour +
+      " (block|one|bowl)|((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) "
+      "side|middle)(?: of the ([a-z]+(?: [a-z]+){0,2}))?)( ?\\)|,)");
+  return replaced_each(s, describing, [&](const std::smatch& m) {
+    const std::string object = m[1].str() + " " + m[2].str();
+    const std::string relation = m[4].str();
+    const TextObject* o = world.object(object);
+    const bool paren = m[3].str().find('(') != std::string::npos;
+    if (paren != (m[9].str().find(')') != std::string::npos))
+      return m.str();  // a comma and a parenthesis do not close each other
+    bool holds = false;
+    if (o && m[5].matched) {
+      const std::string other = m[5].str() + " " + (m[6] == "bowl" ? "bowl" : "block");
+      const bool below = relation != "on top of" && relation != "on" && relation != "in" &&
+                         relation != "inside" && relation != "at";
+      if (below) {
+        const TextObject* b = world.object(other);
+        holds = b && b->location.kind == TextLocation::Kind::object &&
+                b->location.name == object;
+      } else {
+        holds = o->location.kind == TextLocation::Kind::object && o->location.name == other;
+      }
+    } else if (o && m[7].matched) {
+      const bool on = relation == "on" || relation == "at" || relation == "in";
+      holds = on && o->location.kind == TextLocation::Kind::spot &&
+              o->location.name == m[7].str() &&
+              (!m[8].matched || area_named(world, m[8].str()) == o->location.area);
+    }
+    // True: the object alone (the clause and its closing comma or parenthesis dropped).
+    return holds ? "the " + object : ungrounded(m.str());
+  });
+}
+
 /// A statement of the present state: a heading of pairs ("Now: red block: right side, blue block
 /// on the bottom side."), or a sentence with a word of the present ("Currently the red block is
 /// on the top side.", "the blue block is on the left side of the table now, so ...", as the words

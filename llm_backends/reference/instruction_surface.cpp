@@ -381,6 +381,11 @@ std::string with_surface_grammar(std::string s) {
         // "..., then blue on top": the words of the match's own clause before the colour.
         const auto at = before.find_last_of(".;:,");
         if (at != std::string::npos) before.resize(at);
+        // The joiners before the match's own clause are not the clause before ("put yellow on S
+        // and red on top", "..., then red on top and then blue on top": was that clause taken
+        // as "S and", "on top and then", and the bare colour left unread).
+        static const Regex joiners_at_end(R"((?: +(?:and|then))+ *$)");
+        before = std::regex_replace(before, joiners_at_end, "");
       }
       const std::string clause = previous_clause(before);
       // The clause's last order must say its place ("put A on S and then B, then C on top" is
