@@ -26,7 +26,10 @@ class InstructionParser {
       return fail("I do not understand '" + phrase + "'");
     std::string s = resolve_kept_in_place(
         resolve_places(resolve_scene_phrases(
-                           resolve_ones(resolve_present_state(resolve_describing_clauses(text, world_), world_), world_), world_),
+                           resolve_ones(resolve_present_state(
+                                            resolve_describing_clauses(text, world_), world_),
+                                        world_),
+                           world_),
                        world_),
         world_);
     if (auto phrase = ungrounded_phrase(s); !phrase.empty())

@@ -419,8 +419,7 @@ std::string resolve_describing_clauses(std::string s, const TextWorld& world) {
                          relation != "inside" && relation != "at";
       if (below) {
         const TextObject* b = world.object(other);
-        holds = b && b->location.kind == TextLocation::Kind::object &&
-                b->location.name == object;
+        holds = b && b->location.kind == TextLocation::Kind::object && b->location.name == object;
       } else {
         holds = o->location.kind == TextLocation::Kind::object && o->location.name == other;
       }
