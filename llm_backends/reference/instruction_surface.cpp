@@ -271,6 +271,16 @@ std::string with_surface_grammar(std::string s) {
   if (contains_any(s, {":"}))
     s = replaced_each(s, pair,
                       [](const std::smatch& m) { return m[1].str() + m[2].str() + " on the "; });
+  // The same pair keyed by a bare colour, in a list of such pairs or a sentence of its own ("Red:
+  // counter's left side. Blue: counter's right side.", "red: left side, blue: top side"): the
+  // object of that colour (was not understood). Only before a spot's word and at a sentence's or
+  // a pair's start.
+  static const Regex bare_pair(
+      R"((^|[.;] *|, *(?=(?:red|blue|yellow|green) *:))(red|blue|yellow|green) *:(?! *(?:on|onto|in|into|at|to|goes|go|should|must|is|it|put|place|move|stack|sits|stays|any|not|no|either|every|each|one|a|an)\b) *(?:the )?(?=[^.;:,]*\b(?:corner|side|middle|centre|center)\b[^.;:]*(?:$|[.;]|, *(?:red|blue|yellow|green) *:)))");
+  if (contains_any(s, {":"}))
+    s = replaced_each(s, bare_pair, [](const std::smatch& m) {
+      return m[1].str() + "the " + m[2].str() + " one on the ";
+    });
   // A pair whose place is said with its preposition: "red block: on top of the blue block" (the
   // colon dropped).
   static const Regex pair_with_preposition(

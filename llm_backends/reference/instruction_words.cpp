@@ -1906,6 +1906,79 @@ std::string without_carrier_sentences(const std::string& s) {
 
 }  // namespace
 
+/// A statement that leaves an object free ("where the blue block ends up doesn't matter", "it
+/// does not matter where red goes", "the green block can go anywhere", "the yellow block can stay
+/// wherever it is", "the blue block isn't part of this, ignore it", "ignore the red block"): it
+/// asks nothing of the object, said as what stays where it is ("X can stay where it is"), which
+/// the reading drops where nothing else in the text moves X and does not understand where
+/// something does (the statement would contradict the rest). "X is not part of this" keeps its
+/// words in a text that builds a stack (read with the stack's blocks); elsewhere it is the same
+/// statement. Was not understood.
+static std::string with_free_objects_as_stays(const std::string& s) {
+  static const std::string object = "((?:the )?(?:red|blue|yellow|green)(?: block| bowl| one)?)";
+  static const std::string start = "(^|[.;:!] *|,? (?:and|but|while) |, )";
+  static const std::string end = "(?= *(?:$|[.;!]))";
+  static const std::string no_matter =
+      "(?:doesn't|does not|don't|do not|won't|will not|shouldn't|should not) matter";
+  static const std::string ends_up =
+      "(?:ends up|end up|goes|lands|is put|is placed|winds up|will end up|should go|is|sits|gets "
+      "put)";
+  static const std::vector<Rewrite> free_forms{
+      {Regex(start + "where " + object + " " + ends_up + " " + no_matter + "(?: at all)?" + end),
+       "$1$2 can stay where it is",
+       {"matter"}},
+      {Regex(start + "it " + no_matter + " where " + object + " " + ends_up + end),
+       "$1$2 can stay where it is",
+       {"matter"}},
+      {Regex(start + object +
+             " can (?:go|be|end up|be put|be placed|sit|stay|remain|be left) "
+             "(?:anywhere|wherever)(?: (?:it is|it happens to be|it likes|it stands|you like|you "
+             "want|is convenient))?" +
+             end),
+       "$1$2 can stay where it is",
+       {"anywhere", "wherever"}},
+      {Regex(start + object +
+             " (?:is not|is no|isn't) (?:a )?part of (?:this|the task|the job|it)(?:,| -|;|,? and) "
+             "(?:so |just |please )?(?:ignore|leave|skip) (?:it|the (?:red|blue|yellow|green) "
+             "(?:block|bowl|one))(?: alone| be| out)?" +
+             end),
+       "$1$2 is not part of this",
+       {"part of"}},
+      {Regex(start + "(?:just |please |simply )?(?:ignore|disregard) " + object + end),
+       "$1$2 can stay where it is",
+       {"ignore", "disregard"}},
+      {Regex(start + object + " can be (?:ignored|disregarded)" + end),
+       "$1$2 can stay where it is",
+       {"ignored", "disregarded"}},
+      // A list that may stay wherever it is ("the other blocks can stay wherever they are").
+      {Regex("\\b(can|may) (?:stay|remain|be left) wherever (?:they are|they happen to be|they "
+             "stand|they like)" +
+             end),
+       "$1 stay where they are",
+       {"wherever"}},
+  };
+  std::string out = s;
+  for (const auto& rewrite : free_forms) out = rewritten(out, rewrite);
+  // A bare colour as the subject of such a statement: the object of that colour ("red can stay
+  // where it is" is read only at a sentence's start).
+  static const Rewrite bare_subject{
+      Regex(
+          R"((^|[.;:!] *|,? (?:and|but|while) |, )(red|blue|yellow|green) (?=can stay where it is\b))"),
+      "$1the $2 one ",
+      {"can stay where it is"}};
+  out = rewritten(out, bare_subject);
+  static const Regex stack_word(R"(\b(?:stack|stacked|tower|pile|piled|heap)\b)");
+  if (!has(out, stack_word)) {
+    static const Rewrite not_part{
+        Regex(start + object + " (?:is not|is no|isn't) (?:a )?part of (?:this|the task|the job)" +
+              end),
+        "$1$2 can stay where it is",
+        {"part of"}};
+    out = rewritten(out, not_part);
+  }
+  return out;
+}
+
 /// "move A, B and C to S and stack them there" (also "..., then stack them (up) on it / on top of
 /// each other", "... to S. Stack them there."): one stack of them on S, "stack A, B and C on S",
 /// whatever S is (a spot, a spot of an area, an area, a block), so that what follows ("in that
@@ -1950,6 +2023,15 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
       s.replace(at, from.size(), to);
   }
   s = without_surface_marks(without_discourse(s));
+  // A clause that opens with an object's bare noun before its place ("Bowl to top side, out of
+  // the way.", "block onto the middle"): that object, not a verb (the lexical pass read "bowl" as
+  // one, "put to top side").
+  static const Rewrite bare_noun_first{
+      Regex(
+          R"((^|[.;:!?] *|, then |, and |; then )(bowl|block|cube|box|brick) (?=(?:to|onto|into|on|in|at|over to) (?:the )?[a-z]))"),
+      "$1the $2 ",
+      {"bowl", "block", "cube", "box", "brick"}};
+  s = rewritten(s, bare_noun_first);
   // "the non-red blocks", "every non-crimson cube": the objects not of that colour (before the
   // lexical pass, which would read the compound "non-red" by its head, red).
   static const Rewrite non_colour_plural{
@@ -2000,6 +2082,16 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   s = with_unresolved_corrections(with_surface_grammar(s));
   s = resolve_ordinal_references(s);
   s = with_moved_blocks_stacked(s);
+  s = with_free_objects_as_stays(s);
+  // "with the green block as its base (as the bottom, as its foundation)": that level at the
+  // base, as "at the base" is read (was not understood before a second level, "..., the yellow
+  // block on it, and the red block on top").
+  static const Rewrite as_its_base{
+      Regex(
+          R"(\b(with (?:the )?(?:red|blue|yellow|green)(?: block| one)?) as (?:its|the|their) (?:base|bottom|foundation|bottom level|lowest level)\b)"),
+      "$1 at the base",
+      {" as "}};
+  s = rewritten(s, as_its_base);
   for (const auto& rewrite : split_place_lists()) s = rewritten(s, rewrite);
   s = resolve_its_side_of_the_moved(s);
   for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);
