@@ -678,6 +678,47 @@ class InstructionParser {
       }
       return area;
     };
+    // "put the blocks on the sides, red on the left side (the left one), blue on the top one":
+    // the group on the sides, one per side, and each block named after it on its own side (was a
+    // stack of the group on the first side named, silently). Every place after the group must
+    // be a side said right after a block of the group, each side once.
+    std::vector<std::pair<std::string, Target>> pinned;
+    if (std::smatch g; !spots.empty() && objects.size() >= 2 &&
+                       std::regex_search(clause, g, grammar().sides) &&
+                       !has(clause, grammar().corners)) {
+      const auto at = static_cast<std::size_t>(g.position(0));
+      std::vector<std::string> group;
+      for (const auto* o : objects)
+        if (o->position < at) group.push_back(o->value);
+      bool fits = group.size() >= 2 && spots.front()->position > at;
+      std::set<std::string> sides_used, pinned_objects;
+      for (const auto* p : spots) {
+        if (!fits) break;
+        const Mention* before = nullptr;
+        for (const auto* o : objects)
+          if (o->position > at && o->position < p->position) before = o;
+        fits = before && p->value.ends_with(" side") && p->value != "side" &&
+               std::find(group.begin(), group.end(), before->value) != group.end() &&
+               sides_used.insert(p->value).second &&
+               pinned_objects.insert(before->value).second;
+        if (fits) pinned.emplace_back(before->value, spot_target(*p));
+      }
+      // Every block named after the group has its side.
+      for (const auto* o : objects)
+        if (fits && o->position > at) fits = pinned_objects.count(o->value) == 1;
+      // A group on the sides with places after it that are not its blocks' own sides ("..., red
+      // on the middle", "..., green on the left one" of a group without green, one side twice):
+      // not understood (was a stack of the group on the first place, silently).
+      if (!fits && group.size() >= 2 && spots.front()->position > at)
+        return fail("I do not understand '" + clause + "'");
+      if (!fits) pinned.clear();
+      if (fits) {
+        objects.erase(std::remove_if(objects.begin(), objects.end(),
+                                     [&](const Mention* o) { return o->position > at; }),
+                      objects.end());
+        spots.clear();
+      }
+    }
     const bool several = objects.size() >= 2 && spots.empty();
     if ((has(clause, grammar().distinct) || several) && has(clause, grammar().sides) &&
         !has(clause, grammar().corners)) {
@@ -693,6 +734,8 @@ class InstructionParser {
         return fail("I do not understand '" + clause + "'");
       goal_.choices.push_back(
           {names, {"top side", "right side", "bottom side", "left side"}, area_of_spots()});
+      // The pinned blocks on their sides (parse() takes each out of the choice with its side).
+      for (const auto& [object, target] : pinned) place(object, target);
       last_placed_ = names.back();
       return Ok{};
     }

@@ -1917,7 +1917,7 @@ std::string without_carrier_sentences(const std::string& s) {
 static std::string with_free_objects_as_stays(const std::string& s) {
   static const std::string object = "((?:the )?(?:red|blue|yellow|green)(?: block| bowl| one)?)";
   static const std::string start = "(^|[.;:!] *|,? (?:and|but|while) |, )";
-  static const std::string end = "(?= *(?:$|[.;!]))";
+  static const std::string end = "(?= *(?:$|[.;!]|,? (?:and|but|while|then) ))";
   static const std::string no_matter =
       "(?:doesn't|does not|don't|do not|won't|will not|shouldn't|should not) matter";
   static const std::string ends_up =
@@ -2083,6 +2083,15 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   s = resolve_ordinal_references(s);
   s = with_moved_blocks_stacked(s);
   s = with_free_objects_as_stays(s);
+  // "the blocks on the sides, red on the left one": "the left one" after "sides" in its sentence
+  // is that side (as "the top left one" after "corners").
+  static const Rewrite side_one{
+      Regex(R"(\b(sides\b[^.;]*?\bthe (?:left|right|top|bottom)) one\b)"), "$1 side", {"sides"}};
+  for (int guard = 0; guard < 4; ++guard) {
+    const std::string before = s;
+    s = rewritten(s, side_one);
+    if (s == before) break;
+  }
   // "with the green block as its base (as the bottom, as its foundation)": that level at the
   // base, as "at the base" is read (was not understood before a second level, "..., the yellow
   // block on it, and the red block on top").
