@@ -699,8 +699,7 @@ class InstructionParser {
           if (o->position > at && o->position < p->position) before = o;
         fits = before && p->value.ends_with(" side") && p->value != "side" &&
                std::find(group.begin(), group.end(), before->value) != group.end() &&
-               sides_used.insert(p->value).second &&
-               pinned_objects.insert(before->value).second;
+               sides_used.insert(p->value).second && pinned_objects.insert(before->value).second;
         if (fits) pinned.emplace_back(before->value, spot_target(*p));
       }
       // Every block named after the group has its side.

@@ -48,9 +48,10 @@ TEST(InstructionLists, MovedThenStackedIsOneStack) {
                     "there with the blue one on top."),
             "red block -> bottom left corner\nyellow block -> red block\n"
             "blue block -> yellow block\n");
-  EXPECT_EQ(reading("Move the red, blue and yellow blocks to the middle. Stack them there, from the "
-                    "bottom: yellow, red, blue."),
-            "yellow block -> middle\nred block -> yellow block\nblue block -> red block\n");
+  EXPECT_EQ(
+      reading("Move the red, blue and yellow blocks to the middle. Stack them there, from the "
+              "bottom: yellow, red, blue."),
+      "yellow block -> middle\nred block -> yellow block\nblue block -> red block\n");
   // A block as the place (was every block put on it, silently).
   EXPECT_EQ(reading("Move the red and yellow blocks onto the green block and stack them there."),
             "red block -> green block\nyellow block -> red block\n");
@@ -110,10 +111,11 @@ TEST(InstructionLists, TheBlocksOnTheSidesWithSomeOfThemNamed) {
   EXPECT_EQ(reading("Put the blocks on the sides, green on the right one."),
             "green block -> right side\n"
             "distinct: red block blue block yellow block among top side bottom side left side\n");
-  EXPECT_EQ(reading("Arrange the red, blue, yellow and green blocks on the four sides, with blue on "
-                    "the bottom side and yellow on the left one."),
-            "blue block -> bottom side\nyellow block -> left side\n"
-            "distinct: red block green block among top side right side\n");
+  EXPECT_EQ(
+      reading("Arrange the red, blue, yellow and green blocks on the four sides, with blue on "
+              "the bottom side and yellow on the left one."),
+      "blue block -> bottom side\nyellow block -> left side\n"
+      "distinct: red block green block among top side right side\n");
   // A place that is not a side of the group's block, or a side twice: not understood.
   EXPECT_TRUE(refused("Put the blocks on the sides, red on the middle."));
   EXPECT_TRUE(refused("Put the blocks on the sides, red on the top one, blue on the top one."));
@@ -143,12 +145,15 @@ TEST(InstructionLists, AStatementThatLeavesAnObjectFree) {
                     "ignore it."),
             "green block -> yellow block\n");
   // The statement contradicts the rest: not understood.
-  EXPECT_TRUE(refused("Put the yellow block on the middle. Where the yellow block ends up doesn't "
-                      "matter."));
-  EXPECT_TRUE(refused("Put the red block on the middle. The blue block is not part of this. Then "
-                      "put the blue block on the left side."));
-  EXPECT_TRUE(refused("Put the red block on the middle, then stack the blue block on it. The blue "
-                      "block is not part of this, ignore it."));
+  EXPECT_TRUE(
+      refused("Put the yellow block on the middle. Where the yellow block ends up doesn't "
+              "matter."));
+  EXPECT_TRUE(
+      refused("Put the red block on the middle. The blue block is not part of this. Then "
+              "put the blue block on the left side."));
+  EXPECT_TRUE(
+      refused("Put the red block on the middle, then stack the blue block on it. The blue "
+              "block is not part of this, ignore it."));
 }
 
 TEST(InstructionLists, PairsKeyedByABareColour) {
@@ -178,7 +183,8 @@ TEST(InstructionLists, AnObjectsBareNounOpensAClause) {
       on_table("red bowl", "middle") + on_table("red block", "left side") +
       on_table("blue block", "right side") + on_table("yellow block", "top left corner") +
       on_table("green block", "bottom side"));
-  EXPECT_EQ(reading("Bowl to the bottom right corner.", world), "red bowl -> bottom right corner\n");
+  EXPECT_EQ(reading("Bowl to the bottom right corner.", world),
+            "red bowl -> bottom right corner\n");
   EXPECT_EQ(reading("Bowl onto the top side, then the yellow block into it.", world),
             "red bowl -> top side\nyellow block -> red bowl\n");
   // Without a bowl in the world: not understood.
