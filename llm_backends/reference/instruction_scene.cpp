@@ -404,7 +404,7 @@ std::string resolve_describing_clauses(std::string s, const TextWorld& world) {
       "the (?:" +
       colour +
       " (block|one|bowl)|((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) "
-      "side|middle)(?: of the ([a-z]+(?: [a-z]+){0,2}))?)( ?\\)|,)");
+      "side|middle)(?: of the ([a-z]+(?: [a-z]+){0,2}))?)( ?\\)|,|(?= *(?:$|[.;])))");
   return replaced_each(s, describing, [&](const std::smatch& m) {
     const std::string object = m[1].str() + " " + m[2].str();
     const std::string relation = m[4].str();

@@ -2005,7 +2005,8 @@ static std::string with_moved_blocks_stacked(const std::string& s) {
             "),? ?(?:,? and(?: then)?|,? then|[.;] (?:then )?(?:now )?) ?(?:stack|pile|heap) "
             "them(?: all)?(?: up)?(?: there| on it|(?: on top of| on) (?:each other|one another)| "
             "together)?(?= *(?:$|[.;,]|and\\b|then\\b|with\\b|in (?:that|this|the same|the "
-            "given|the listed) order\\b|(?:from the )?(?:bottom|base|top)\\b|" +
+            "given|the listed|(?:the )?reverse|the opposite|reversed) order\\b|(?:from the "
+            ")?(?:bottom|base|top)\\b|" +
             colour + "\\b))"),
       "stack $1 on $2",
       {" them"}};

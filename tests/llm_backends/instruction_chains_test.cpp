@@ -162,12 +162,16 @@ TEST(InstructionChains, TheBlocksOnTheCornersWithOneOfThemNamed) {
       reading("Put the blocks in the corners, one block per corner, red in the top left one."),
       "red block -> top left corner\ndistinct: blue block yellow block green block among top "
       "right corner bottom right corner bottom left corner\n");
-  // A block named again after the blocks on the sides: not understood (was the block twice in the
-  // choice, its place dropped, silently).
-  EXPECT_TRUE(refused("Put the blocks on the sides, red on the left one."));
-  EXPECT_TRUE(
-      refused("Spread the yellow, green, blue and red blocks over the sides, blue on the top "
-              "one."));
+  // A block named again after the blocks on the sides: on that side, the others one per side
+  // (was the block twice in the choice, its place dropped, silently; then not understood; now
+  // read, InstructionLists.TheBlocksOnTheSidesWithSomeOfThemNamed).
+  EXPECT_EQ(reading("Put the blocks on the sides, red on the left one."),
+            "red block -> left side\ndistinct: blue block yellow block green block among top "
+            "side right side bottom side\n");
+  EXPECT_EQ(reading("Spread the yellow, green, blue and red blocks over the sides, blue on the top "
+                    "one."),
+            "blue block -> top side\ndistinct: yellow block green block red block among right side "
+            "bottom side left side\n");
   // The blocks standing on corners, with a target of their own, are read as before.
   EXPECT_EQ(reading("Put the blocks in the corners on the middle.", yellow_in_a_corner()),
             "yellow block -> middle\n");

@@ -52,6 +52,10 @@ TEST(InstructionLists, MovedThenStackedIsOneStack) {
       reading("Move the red, blue and yellow blocks to the middle. Stack them there, from the "
               "bottom: yellow, red, blue."),
       "yellow block -> middle\nred block -> yellow block\nblue block -> red block\n");
+  // "in reverse order": from the last listed up (was the order listed, silently).
+  EXPECT_EQ(reading("Move the green, blue and red blocks to the left side and stack them there in "
+                    "reverse order."),
+            "red block -> left side\nblue block -> red block\ngreen block -> blue block\n");
   // A block as the place (was every block put on it, silently).
   EXPECT_EQ(reading("Move the red and yellow blocks onto the green block and stack them there."),
             "red block -> green block\nyellow block -> red block\n");
@@ -85,6 +89,12 @@ TEST(InstructionLists, ARelativeClauseSaysWhereTheObjectIsNow) {
   EXPECT_EQ(reading("Put the yellow block, which is on the top side of the table, on the green "
                     "block, and the red block on the middle."),
             "yellow block -> green block\nred block -> middle\n");
+  // At the end of the sentence too ("..., on the green block, which is in the bottom right
+  // corner."); false there, it was read as an order to put that block there, silently.
+  EXPECT_EQ(reading("Put the yellow block on the green block, which is in the bottom right corner.",
+                    blue_on_red()),
+            "yellow block -> green block\n");
+  EXPECT_TRUE(refused("Stack the red block on the green block, which is on the middle."));
   // False: which object or state is meant is not known.
   EXPECT_TRUE(refused("Put the yellow block, which is under the blue block, on the middle.",
                       blue_on_red()));
