@@ -1968,7 +1968,7 @@ static std::string with_free_objects_as_stays(const std::string& s) {
       {"can stay where it is"}};
   out = rewritten(out, bare_subject);
   static const Regex stack_word(R"(\b(?:stack|stacked|tower|pile|piled|heap)\b)");
-  if (!has(out, stack_word)) {
+  if (contains_any(out, {"part of"}) && !has(out, stack_word)) {
     static const Rewrite not_part{
         Regex(start + object + " (?:is not|is no|isn't) (?:a )?part of (?:this|the task|the job)" +
               end),
@@ -2025,13 +2025,13 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   }
   s = without_surface_marks(without_discourse(s));
   // A clause that opens with an object's bare noun before its place ("Bowl to top side, out of
-  // the way.", "block onto the middle"): that object, not a verb (the lexical pass read "bowl" as
+  // the way.", "cube onto the middle"): that object, not a verb (the lexical pass read "bowl" as
   // one, "put to top side").
   static const Rewrite bare_noun_first{
       Regex(
-          R"((^|[.;:!?] *|, then |, and |; then )(bowl|block|cube|box|brick) (?=(?:to|onto|into|on|in|at|over to) (?:the )?[a-z]))"),
+          R"((^|[.;:!?] *|, then |, and |; then )(bowl|cube|box|brick) (?=(?:to|onto|into|on|in|at|over to) (?:the )?[a-z]))"),
       "$1the $2 ",
-      {"bowl", "block", "cube", "box", "brick"}};
+      {"bowl", "cube", "box", "brick"}};
   s = rewritten(s, bare_noun_first);
   // "the non-red blocks", "every non-crimson cube": the objects not of that colour (before the
   // lexical pass, which would read the compound "non-red" by its head, red).
