@@ -1950,6 +1950,16 @@ static std::string with_free_objects_as_stays(const std::string& s) {
       {Regex(start + object + " can be (?:ignored|disregarded)" + end),
        "$1$2 can stay where it is",
        {"ignored", "disregarded"}},
+      {Regex(start + object + " (?:" + no_matter + "|is not important|isn't important)" + end),
+       "$1$2 can stay where it is",
+       {"matter", "important"}},
+      // A set that may go anywhere ("the other blocks can go anywhere", "the rest can be
+      // anywhere").
+      {Regex("\\b((?:blocks|bowls|ones|others|rest)(?: both| all)?) (?:can|may) (?:go|be|end "
+             "up|be put|be placed) (?:anywhere|wherever)(?: (?:they like|you like|you want))?" +
+             end),
+       "$1 can stay where they are",
+       {"anywhere", "wherever"}},
       // A list that may stay wherever it is ("the other blocks can stay wherever they are").
       {Regex("\\b(can|may) (?:stay|remain|be left) wherever (?:they are|they happen to be|they "
              "stand|they like)" +

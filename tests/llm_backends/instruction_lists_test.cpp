@@ -150,11 +150,20 @@ TEST(InstructionLists, AStatementThatLeavesAnObjectFree) {
             "red block -> middle\n");
   EXPECT_EQ(reading("Put the green block on the top side. Ignore the yellow block."),
             "green block -> top side\n");
+  // "X doesn't matter", "the other blocks (the rest) can go anywhere".
+  EXPECT_EQ(reading("Move the yellow block to the right side; the green one does not matter."),
+            "yellow block -> right side\n");
+  EXPECT_EQ(reading("Put the green block on the top left corner, and the other blocks can go "
+                    "anywhere."),
+            "green block -> top left corner\n");
+  EXPECT_EQ(reading("Put the blue block on the middle. The rest can be anywhere you like."),
+            "blue block -> middle\n");
   // A stack's text keeps "not part of this" for the stack's blocks.
   EXPECT_EQ(reading("Stack the green block on the yellow block. The red block isn't part of this, "
                     "ignore it."),
             "green block -> yellow block\n");
   // The statement contradicts the rest: not understood.
+  EXPECT_TRUE(refused("Put the green block on the middle. All the blocks can go anywhere."));
   EXPECT_TRUE(
       refused("Put the yellow block on the middle. Where the yellow block ends up doesn't "
               "matter."));
