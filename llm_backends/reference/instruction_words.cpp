@@ -2152,6 +2152,21 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
       "$1\x01$2\x02",
       {", "}};
   s = rewritten(s, fronted_chains);
+  // "put yellow in the middle with red on top": bare colours of a placement with its top level
+  // said by "with", the objects of those colours ("the yellow one", "the red one"), as they are
+  // read when said so (was not understood).
+  static const Rewrite bare_with_on_top{
+      Regex(
+          R"(\b((?:put|place|set|move|stand) (?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on|in|onto|into|to|at) the [^.;,]*? with )(red|blue|yellow|green) (?=on top\b(?! of\b)))"),
+      "$1the $2 one ",
+      {"with "}};
+  s = rewritten(s, bare_with_on_top);
+  static const Rewrite bare_before_with_on_top{
+      Regex(
+          R"((^|[.;:] *|, then |, and |\bthen )(put|place|set|move|stand) (red|blue|yellow|green) (?=(?:on|in|onto|into|to|at) the [^.;,]*? with the (?:red|blue|yellow|green) (?:one|block) on top\b))"),
+      "$1$2 the $3 one ",
+      {"with the "}};
+  s = rewritten(s, bare_before_with_on_top);
   s = with_placements_after_with(with_round_from_there(with_chained_levels(s)));
   s = with_them_of_a_described_list(s);
   s = with_unread_conditions_marked(s);

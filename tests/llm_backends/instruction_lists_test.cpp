@@ -111,6 +111,13 @@ TEST(InstructionLists, ABareColourBeforeOnTopAfterAnd) {
             "red block -> bottom side\nyellow block -> red block\ngreen block -> yellow block\n");
   EXPECT_EQ(reading("Put the blue block on the middle, then green on top and red on top."),
             "blue block -> middle\ngreen block -> blue block\nred block -> green block\n");
+  // Bare colours with the top said by "with" ("put yellow in the middle with red on top"; was not
+  // understood).
+  EXPECT_EQ(reading("Place green on the top right corner with blue on top, and red on the left "
+                    "side."),
+            "green block -> top right corner\nblue block -> green block\nred block -> left side\n");
+  EXPECT_EQ(reading("Set the yellow block on the bottom side with green on top."),
+            "yellow block -> bottom side\ngreen block -> yellow block\n");
   // A clause before it that says no place is still left alone.
   EXPECT_TRUE(refused("Put the red block on the middle and then blue, then green on top."));
 }
