@@ -227,6 +227,9 @@ std::string resolve_places(std::string s, const TextWorld& world);
 /// A statement of the present state ("Now: A: S, ...", "Currently A is on S."): dropped when the
 /// world agrees, not understood when it does not. Run first by the parser.
 std::string resolve_present_state(std::string s, const TextWorld& world);
+/// A relative clause after an object that says where it is now ("the red block, which is under
+/// the blue block, ..."), checked against the world: dropped, or not understood where false.
+std::string resolve_describing_clauses(std::string s, const TextWorld& world);
 
 std::string resolve_scene_phrases(std::string s, const TextWorld& world);
 
@@ -237,10 +240,6 @@ std::string resolve_scene_phrases(std::string s, const TextWorld& world);
 /// robot", "robot1's side". A place that is not one spot (a tie, an arm off the grid, a mobile
 /// robot) is marked ungrounded. Run first by resolve_scene_phrases.
 std::string resolve_robot_places(std::string s, const TextWorld& world);
-
-/// After the semantic layer: "move A, B and C to S and stack them there" as a stack of them on
-/// S (was read as C under A, a cycle).
-std::string resolve_implied_levels(std::string s);
 
 /// The text without the matches of a rewrite of objects that stay where they are ("leave the red
 /// and blue blocks where they are"; the match's group 1 kept); a match one of whose colours the

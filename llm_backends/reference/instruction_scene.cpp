@@ -386,6 +386,54 @@ bool stands_on(const TextWorld& world, const std::string& object, const std::str
 
 }  // namespace
 
+/// A non-restrictive relative clause that says where an object is now, between the object and
+/// the rest of its clause ("put the red block, which is under the blue block, on the yellow
+/// block", "move the blue block (which sits on top of the red one) to the middle", "..., which is
+/// currently on the left side, ..."): a description, checked against the world. True, it is
+/// dropped; false, which object or state the text means is not known: not understood. Was not
+/// understood, or the relation read as an order ("the blue block, which is on the red block, on
+/// S" put the red block on S and the blue one on it, silently).
+std::string resolve_describing_clauses(std::string s, const TextWorld& world) {
+  if (!contains_any(s, {"which", "that is", "that sits", "that stands"})) return s;
+  static const std::string colour = "(red|blue|yellow|green)";
+  static const Regex describing(
+      "\\bthe " + colour +
+      " (block|bowl)(, | \\( ?)(?:which|that) (?:is |are )?(?:(?:now|currently|still|at the "
+      "moment|right now) )?(?:is |sits|stands|rests|lies|sitting|standing|resting|lying)? ?"
+      "(?:(?:now|currently|still) )?(on top of|on|under|beneath|below|underneath|in|inside|at) "
+      "the (?:" +
+      colour +
+      " (block|one|bowl)|((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) "
+      "side|middle)(?: of the ([a-z]+(?: [a-z]+){0,2}))?)( ?\\)|,|(?= *(?:$|[.;])))");
+  return replaced_each(s, describing, [&](const std::smatch& m) {
+    const std::string object = m[1].str() + " " + m[2].str();
+    const std::string relation = m[4].str();
+    const TextObject* o = world.object(object);
+    const bool paren = m[3].str().find('(') != std::string::npos;
+    if (paren != (m[9].str().find(')') != std::string::npos))
+      return m.str();  // a comma and a parenthesis do not close each other
+    bool holds = false;
+    if (o && m[5].matched) {
+      const std::string other = m[5].str() + " " + (m[6] == "bowl" ? "bowl" : "block");
+      const bool below = relation != "on top of" && relation != "on" && relation != "in" &&
+                         relation != "inside" && relation != "at";
+      if (below) {
+        const TextObject* b = world.object(other);
+        holds = b && b->location.kind == TextLocation::Kind::object && b->location.name == object;
+      } else {
+        holds = o->location.kind == TextLocation::Kind::object && o->location.name == other;
+      }
+    } else if (o && m[7].matched) {
+      const bool on = relation == "on" || relation == "at" || relation == "in";
+      holds = on && o->location.kind == TextLocation::Kind::spot &&
+              o->location.name == m[7].str() &&
+              (!m[8].matched || area_named(world, m[8].str()) == o->location.area);
+    }
+    // True: the object alone (the clause and its closing comma or parenthesis dropped).
+    return holds ? "the " + object : ungrounded(m.str());
+  });
+}
+
 /// A statement of the present state: a heading of pairs ("Now: red block: right side, blue block
 /// on the bottom side."), or a sentence with a word of the present ("Currently the red block is
 /// on the top side.", "the blue block is on the left side of the table now, so ...", as the words
@@ -509,25 +557,6 @@ std::string resolve_scene_phrases(std::string s, const TextWorld& world) {
   s = resolve_taken_places(std::move(s), world);
   s = unfront_relations_before_a_spot(std::move(s));
   return resolve_left_out_blocks(std::move(s), world);
-}
-
-std::string resolve_implied_levels(std::string s) {
-  if (!contains_any(s, {"stack", "pile"})) return s;
-  static const std::string list =
-      "(the (?:red|blue|yellow|green) block(?:, the (?:red|blue|yellow|green) block)*,? and the "
-      "(?:red|blue|yellow|green) block)";
-  // "move A, B and C to S and stack them there": a stack of them on S.
-  static const Regex moved_then_stacked(
-      "\\b(?:move|put|bring|carry|take|place|set) (" + list.substr(1, list.size() - 2) +
-      "|the (?:(?:red|blue|yellow|green),? )+and (?:red|blue|yellow|green) blocks)" +
-      " (?:over )?(?:to|on|onto) (the (?:" + kSpotAlternatives +
-      ")(?: of the (?:living room table|table))?),? and (?:then )?(stack|pile) them(?: up)?(?: "
-      "there| on it| on top of each other| on each other| on one another)?(?=$|[.;,]| and\\b| "
-      "then\\b)");
-  std::smatch m;
-  for (int guard = 0; guard < 2 && search(s, m, moved_then_stacked, {" them"}); ++guard)
-    s = m.prefix().str() + m[3].str() + " " + m[1].str() + " on " + m[2].str() + m.suffix().str();
-  return s;
 }
 
 /// What a list of objects that stay says after it ("can stay where they are", "remain in

@@ -271,6 +271,16 @@ std::string with_surface_grammar(std::string s) {
   if (contains_any(s, {":"}))
     s = replaced_each(s, pair,
                       [](const std::smatch& m) { return m[1].str() + m[2].str() + " on the "; });
+  // The same pair keyed by a bare colour, in a list of such pairs or a sentence of its own ("Red:
+  // counter's left side. Blue: counter's right side.", "red: left side, blue: top side"): the
+  // object of that colour (was not understood). Only before a spot's word and at a sentence's or
+  // a pair's start.
+  static const Regex bare_pair(
+      R"((^|[.;] *|, *(?=(?:red|blue|yellow|green) *:))(red|blue|yellow|green) *:(?! *(?:on|onto|in|into|at|to|goes|go|should|must|is|it|put|place|move|stack|sits|stays|any|not|no|either|every|each|one|a|an)\b) *(?:the )?(?=[^.;:,]*\b(?:corner|side|middle|centre|center)\b[^.;:]*(?:$|[.;]|, *(?:red|blue|yellow|green) *:)))");
+  if (contains_any(s, {":"}))
+    s = replaced_each(s, bare_pair, [](const std::smatch& m) {
+      return m[1].str() + "the " + m[2].str() + " one on the ";
+    });
   // A pair whose place is said with its preposition: "red block: on top of the blue block" (the
   // colon dropped).
   static const Regex pair_with_preposition(
@@ -381,6 +391,11 @@ std::string with_surface_grammar(std::string s) {
         // "..., then blue on top": the words of the match's own clause before the colour.
         const auto at = before.find_last_of(".;:,");
         if (at != std::string::npos) before.resize(at);
+        // The joiners before the match's own clause are not the clause before ("put yellow on S
+        // and red on top", "..., then red on top and then blue on top": was that clause taken
+        // as "S and", "on top and then", and the bare colour left unread).
+        static const Regex joiners_at_end(R"((?: +(?:and|then))+ *$)");
+        before = std::regex_replace(before, joiners_at_end, "");
       }
       const std::string clause = previous_clause(before);
       // The clause's last order must say its place ("put A on S and then B, then C on top" is
