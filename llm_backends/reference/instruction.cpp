@@ -50,6 +50,8 @@ class InstructionParser {
         R"(^(?:(?:build|make|create|form|set up|put together|(?:we|you) (?:need|want|will need)(?: to (?:build|make))?|there (?:should|must|will) be) )?(two|three) (?:separate |different |distinct )?(?:stacks|towers|piles|heaps)(?: of (two|three)(?: blocks?)?(?: each)?)?$|^(two|three) (?:separate |different |distinct )?(?:stacks|towers|piles|heaps) (?:are|will be) (?:needed|required|wanted|called for)$)");
     std::string stacks_said;
     std::size_t stacks_wanted = 0, height_wanted = 0;
+    std::string free_order_said;
+    bool free_order_pairs = false;
     for (std::string sentence : split_sentences(s)) {
       if (std::smatch n; std::regex_match(sentence = trimmed(sentence), n, stacks_to_build) &&
                          stacks_said.empty()) {
@@ -57,6 +59,15 @@ class InstructionParser {
         stacks_wanted = (n[1].matched ? n[1] : n[3]) == "two" ? 2 : 3;
         // "two towers of two": each that many blocks high, also checked at the end.
         if (n[2].matched) height_wanted = n[2] == "two" ? 2 : 3;
+        continue;
+      }
+      // "Either order is fine." / "either order in each pair is fine" (normalize_instruction's form
+      // of "Any order within each pair is fine.", "The order doesn't matter."): a freedom the goal
+      // must already leave, checked at the end.
+      static const Regex free_order(R"(^either order(?: in each (pair|group))? is fine$)");
+      if (std::smatch f; std::regex_match(sentence = trimmed(sentence), f, free_order)) {
+        free_order_said = sentence;
+        free_order_pairs = f[1] == "pair";
         continue;
       }
       std::string area;
@@ -112,6 +123,11 @@ class InstructionParser {
       if (p.target.kind == Target::Kind::object && p.target.name.empty())
         return fail("the model cannot tell what 'it' refers to in '" + trimmed(text) + "'");
     }
+    // A sentence granting a free order: the goal must leave one (objects on distinct spots of a
+    // choice, or two or more in one bowl or room), each group a pair where it says pairs; a free
+    // order of what the goal orders (a stack, a placement each) is not understood.
+    if (!free_order_said.empty() && !leaves_order_free(free_order_pairs))
+      return fail("I do not understand '" + free_order_said + "'");
     if (!stacks_said.empty() && (stacks_built() != stacks_wanted ||
                                  (height_wanted != 0 && !stacks_are_high(height_wanted))))
       return fail("I do not understand '" + stacks_said + "'");
@@ -486,6 +502,27 @@ class InstructionParser {
 
   Target spot_target(const Mention& m) const { return {Target::Kind::spot, m.area, m.value}; }
 
+  /// True when the goal leaves some order free: a choice of distinct spots for two or more
+  /// objects, or two or more objects in one bowl or room; with `pairs`, every such group is two.
+  bool leaves_order_free(bool pairs) const {
+    std::vector<std::size_t> groups;
+    for (const auto& c : goal_.choices) {
+      if (c.objects.size() >= 2) groups.push_back(c.objects.size());
+    }
+    std::map<std::string, std::size_t> in_one;
+    for (const auto& p : goal_.placements) {
+      if (p.target.kind == Target::Kind::room ||
+          (p.target.kind == Target::Kind::object && p.target.name.ends_with("bowl")))
+        ++in_one[p.target.name];
+    }
+    for (const auto& [target, count] : in_one) {
+      if (count >= 2) groups.push_back(count);
+    }
+    if (groups.empty()) return false;
+    return !pairs ||
+           std::all_of(groups.begin(), groups.end(), [](std::size_t n) { return n == 2; });
+  }
+
   /// A sentence that starts with the area or room it is about ("On the living room table, put
   /// ...", "In the kitchen, ..."): the sentence without it, and in `area` the area its spots
   /// are of. A sentence that names no spot gets the place at its end ("..., in the kitchen").
@@ -736,6 +773,11 @@ class InstructionParser {
       }
       if (names.empty()) {
         for (const auto* o : objects) names.push_back(o->value);
+        // An object named twice ("one in each bottom corner, and the blue and green blocks on
+        // the table with green on blue"): the clause says more than one choice of corners (was
+        // every object named on distinct corners, silently).
+        if (std::set<std::string>(names.begin(), names.end()).size() != names.size())
+          return fail("I do not understand '" + clause + "'");
         // "each on a different bottom corner": the corners of that side (were all four).
         static const Regex of_a_side(
             R"(\b(?:different|separate|distinct|own) (top|bottom|left|right) corner\b)");
@@ -958,9 +1000,43 @@ class InstructionParser {
         // object, beside the block already there, silently).
         if (m.kind == Mention::Kind::pronoun && m.value == "them" && incoming_held_.empty())
           support = top_of(support);
+        std::vector<std::string> movers;
         for (const auto& p : pending) {
-          if (p != support) place(p, {Target::Kind::object, "", support});
+          if (p != support) movers.push_back(p);
         }
+        // Several objects put on one block ("put green and then red on top of it", "put A and B
+        // on the blue block"): a block holds one block, so they form a stack on it, in the order
+        // said where the clause says one ("then", "followed by", "in that order"); where it says
+        // none, which goes on top is not said and matters: not understood (was each on the
+        // block, which no plan reaches).
+        if (movers.size() >= 2 && !support.ends_with("bowl") && world_.object(support)) {
+          static const Regex order_said(R"(\b(?:then|followed by|after (?:it|that))\b)");
+          // Between the first of them and the block, or after the block ("..., in that order").
+          std::size_t first = 0;
+          for (std::size_t k = i; k-- > 0;) {
+            if (mentions[k].kind == Mention::Kind::object && mentions[k].value == movers[0]) {
+              first = mentions[k].position;
+              break;
+            }
+          }
+          static const Regex order_after(
+              R"(^[^,;]*?\b(?:in (?:that|this|the same|the given) order|in order)\b)");
+          const std::string said = clause.substr(first, m.position - first);
+          if (!has(said, order_said) && !has(clause.substr(m.position), order_after))
+            return fail("which of the blocks put on the " + support +
+                        " goes on top is not said in '" + clause + "'");
+          std::string below = support;
+          for (const auto& p : movers) {
+            place(p, {Target::Kind::object, "", below});
+            below = p;
+          }
+          support_ = support;
+          last_placed_ = movers.back();
+          placed_any = true;
+          pending.clear();
+          continue;
+        }
+        for (const auto& p : movers) place(p, {Target::Kind::object, "", support});
         support_ = support;
         last_placed_ = support.ends_with("bowl") ? support : pending.back();
       }

@@ -152,47 +152,98 @@ std::string qualify_areas(const std::string& sentence, const WorldPatterns& patt
           area = room_area;
       }
     }
-    for (std::size_t j = i + 1; j < hits.size() && area.empty(); ++j) area = hits[j].area;
-    for (std::size_t j = i; j-- > 0 && area.empty();) area = hits[j].area;
-    // Else the area the sentence names on its own, the nearest before the spot, else after it
-    // ("move the green block to the kitchen counter and put it on the middle").
-    std::size_t best_before = std::string::npos, best_after = std::string::npos;
-    std::string before_area, after_area;
-    for (const auto& a : patterns.areas) {
-      if (!area.empty()) break;
-      for (auto at = sentence.find(a); at != std::string::npos; at = sentence.find(a, at + 1)) {
-        if (at < hits[i].end && (best_before == std::string::npos || at > best_before)) {
+    // The area of another spot of the sentence, unless an area (or a room of one area) is named
+    // between the two: "..., one in the bottom left corner of the counter and the other in the
+    // bottom right corner, and the blue block on the living room table in the middle" puts the
+    // middle on the table, the area named for its own clause (was the counter's, silently).
+    auto area_named_between = [&](std::size_t from, std::size_t to) {
+      if (from >= to) return false;
+      const std::string between = sentence.substr(from, to - from);
+      for (const auto& a : patterns.areas) {
+        const std::string last = a.substr(a.rfind(' ') + 1);
+        if (between.find(a) != std::string::npos) return true;
+        if (area_named(patterns.areas, last) == a) {
+          for (auto at = between.find("the " + last); at != std::string::npos;
+               at = between.find("the " + last, at + 1))
+            if (whole_word_at(between, at, "the " + last)) return true;
+        }
+      }
+      for (const auto& [room, room_area] : patterns.room_areas) {
+        if (between.find("the " + room) != std::string::npos) return true;
+      }
+      return false;
+    };
+    for (std::size_t j = i + 1; j < hits.size() && area.empty(); ++j) {
+      if (area_named_between(hits[i].end, hits[j].start)) break;
+      area = hits[j].area;
+    }
+    for (std::size_t j = i; j-- > 0 && area.empty();) {
+      if (area_named_between(hits[j].end, hits[i].start)) break;
+      area = hits[j].area;
+    }
+    // Else the area the sentence names on its own: the nearest named before the spot, by its
+    // name, by its unique last word or by a room of one area ("... of the counter, and the blue
+    // block on the table in the middle": the table, not the counter or the kitchen said before
+    // it); a room only where no room follows the spot ("the top side in the living room") and no
+    // area is named after it; else the area named after it ("move the green block to the
+    // kitchen counter and put it on the middle").
+    if (area.empty()) {
+      std::size_t best_before = std::string::npos, best_after = std::string::npos;
+      std::string before_area, after_area;
+      bool before_is_room = false;
+      auto nearer_before = [&](std::size_t at, const std::string& a, bool room) {
+        if (at < hits[i].start && (best_before == std::string::npos || at > best_before)) {
           best_before = at;
           before_area = a;
-        } else if (at >= hits[i].end && at < best_after) {
-          best_after = at;
-          after_area = a;
+          before_is_room = room;
+        }
+      };
+      for (const auto& a : patterns.areas) {
+        for (auto at = sentence.find(a); at != std::string::npos; at = sentence.find(a, at + 1)) {
+          if (at < hits[i].end)
+            nearer_before(at, a, false);
+          else if (at < best_after) {
+            best_after = at;
+            after_area = a;
+          }
+        }
+        const std::string last = "the " + a.substr(a.rfind(' ') + 1);
+        if (last.size() == a.size() + 4 || area_named(patterns.areas, last.substr(4)) != a)
+          continue;
+        for (auto at = sentence.find(last); at != std::string::npos;
+             at = sentence.find(last, at + 1))
+          if (whole_word_at(sentence, at, last)) nearer_before(at + 4, a, false);
+      }
+      std::size_t room_after = std::string::npos;
+      std::string room_after_area;
+      for (const auto& [room, room_area] : patterns.room_areas) {
+        for (auto at = sentence.find("the " + room); at != std::string::npos;
+             at = sentence.find("the " + room, at + 1)) {
+          if (at < hits[i].end)
+            nearer_before(at, room_area, true);
+          else if (at < room_after) {
+            room_after = at;
+            room_after_area = room_area;
+          }
         }
       }
-    }
-    if (area.empty()) area = before_area.empty() ? after_area : before_area;
-    // Else the only area of the room the sentence names: right after the spot ("the top side in
-    // the kitchen"), else the nearest before it, else after.
-    for (const auto& [room, room_area] : patterns.room_areas) {
-      if (area.empty() && sentence.compare(hits[i].end, room.size() + 8, " in the " + room) == 0)
-        area = room_area;
-    }
-    best_before = std::string::npos;
-    best_after = std::string::npos;
-    for (const auto& [room, room_area] : patterns.room_areas) {
-      if (!area.empty()) break;
-      for (auto at = sentence.find("the " + room); at != std::string::npos;
-           at = sentence.find("the " + room, at + 1)) {
-        if (at < hits[i].end && (best_before == std::string::npos || at > best_before)) {
-          best_before = at;
-          before_area = room_area;
-        } else if (at >= hits[i].end && at < best_after) {
-          best_after = at;
-          after_area = room_area;
-        }
+      // The only area of the room named right after the spot ("the top side in the kitchen").
+      std::string room_right_after;
+      for (const auto& [room, room_area] : patterns.room_areas) {
+        if (sentence.compare(hits[i].end, room.size() + 8, " in the " + room) == 0)
+          room_right_after = room_area;
       }
+      if (!before_area.empty() && !before_is_room)
+        area = before_area;
+      else if (!after_area.empty())
+        area = after_area;
+      else if (!room_right_after.empty())
+        area = room_right_after;
+      else if (!before_area.empty())
+        area = before_area;
+      else
+        area = room_after_area;
     }
-    if (area.empty()) area = before_area.empty() ? after_area : before_area;
     if (!area.empty()) out.insert(hits[i].end, " of the " + area);
   }
   return out;

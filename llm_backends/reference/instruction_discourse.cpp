@@ -10,6 +10,8 @@
 // before every other rewrite.
 
 #include <algorithm>
+#include <cctype>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -251,6 +253,52 @@ std::string without_title_line(const std::string& s) {
   return rest;
 }
 
+/// Leading sentences that only announce a task and ask nothing ("Next setup, please.", "New
+/// task!", "Another round.", "Here is the next one.", "Task two, please."): every word is one of
+/// a closed set of words of tasks, their numbers and fillers, at least one of them a noun of a
+/// task or a word of the next one, and no word names an object, a colour or a place. Dropped
+/// when an instruction follows (was not understood, "setup"). A colon ends no such sentence (a
+/// head before its body is the parser's).
+std::string without_task_openers(const std::string& s) {
+  static const std::set<std::string> anchors{
+      "next",        "new",   "another", "fresh",    "task",       "tasks",         "setup",
+      "set-up",      "round", "scene",   "exercise", "job",        "puzzle",        "challenge",
+      "problem",     "trial", "episode", "stage",    "assignment", "configuration", "layout",
+      "arrangement", "part",  "step",    "level",    "scenario"};
+  static const std::set<std::string> fillers{
+      "please", "the",    "a",       "an",    "our",      "your",  "this",   "that",    "is",
+      "it's",   "here",   "we",      "go",    "goes",     "ok",    "okay",   "alright", "right",
+      "so",     "now",    "then",    "time",  "for",      "up",    "number", "no",      "one",
+      "two",    "three",  "four",    "five",  "six",      "seven", "eight",  "nine",    "ten",
+      "first",  "second", "third",   "last",  "final",    "and",   "let's",  "start",   "begin",
+      "with",   "hi",     "hello",   "hey",   "everyone", "team",  "robots", "coming",  "on",
+      "next",   "of",     "today's", "today", "another",  "set",   "thanks", "cheers"};
+  static const Regex sentence(R"(^ *([a-z0-9'#, -]+?) *[.!]+ +(?=[a-z]))");
+  static const Regex word(R"([a-z0-9'#-]+)");
+  std::string out = s;
+  // Leading sentences of fillers alone ("Hello team.") are passed over (later rewrites drop
+  // those that greet), kept as they are.
+  std::string kept;
+  for (std::smatch m; std::regex_search(out, m, sentence);) {
+    const std::string words = m[1].str();
+    bool anchored = false, other = false;
+    for (RegexIterator it(words.begin(), words.end(), word), e; it != e; ++it) {
+      const std::string w = it->str();
+      const bool number = std::all_of(w.begin(), w.end(), [](char c) {
+        return std::isdigit(static_cast<unsigned char>(c)) || c == '#';
+      });
+      if (anchors.count(w))
+        anchored = true;
+      else if (!fillers.count(w) && !number)
+        other = true;
+    }
+    if (other) break;
+    if (!anchored) kept += m.str();
+    out = m.suffix().str();
+  }
+  return kept + out;
+}
+
 /// Time order said as a clause that asks nothing itself: "before you build anything, A" (A),
 /// "before any block goes into the green bowl, move that bowl to S" (move the green bowl to S),
 /// "once both are down, A" / "once they are in place, A" (then A).
@@ -338,6 +386,7 @@ std::string with_unresolved_corrections(std::string s) {
 
 std::string without_discourse(std::string s) {
   s = without_title_line(s);
+  s = without_task_openers(s);
   s = without_context_sentences(s);
   s = with_corrections(s);
   s = with_the_other_way_round(s);

@@ -1917,6 +1917,22 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
       s.replace(at, from.size(), to);
   }
   s = without_surface_marks(without_discourse(s));
+  // A sentence that grants a free order ("Any order within each pair is fine.", "Either way round
+  // is fine.", "The order within each pair doesn't matter.", "The order is up to you."): one form,
+  // which the parser checks against the goal (the groups it speaks of must leave their order free).
+  static const Rewrite free_order_sentence{
+      Regex(
+          R"((^|[.;!?] *)(?:(?:any|either|whichever|whatever) (?:order|way round|way around|arrangement|sequence)|(?:either|both) ways?(?: round| around)?)(?: (?:within|in|inside|for) (?:each|every|both|the|either) (pair|group|couple|two)s?)? (?:is|are|will be|would be|works) (?:fine|ok|okay|alright|all right|good|acceptable)(?: (?:with|by|for) me)? *(?=[.;!?]|$)|(^|[.;!?] *)(?:the )?(?:order|sequence|arrangement)(?: (?:within|in|inside|for) (?:each|every|the|either) (pair|group|couple)s?)? (?:does not|doesn't|do not|don't|won't|will not) matter *(?=[.;!?]|$)|(^|[.;!?] *)(?:the )?(?:order|sequence)(?: (?:within|in|inside|for) (?:each|every|the|either) (pair|group|couple)s?)? (?:is )?up to you *(?=[.;!?]|$))"),
+      "$1$3$5either order in each $2$4$6 is fine",
+      {"order", "way", "arrangement", "sequence"}};
+  s = rewritten(s, free_order_sentence);
+  static const Rewrite free_order_unsaid{
+      Regex(R"(\beither order in each  is fine\b)"), "either order is fine", {"each  is"}};
+  s = rewritten(s, free_order_unsaid);
+  static const Rewrite free_order_group{Regex(R"(\beither order in each (?:couple|two) is fine\b)"),
+                                        "either order in each pair is fine",
+                                        {"each couple", "each two"}};
+  s = rewritten(s, free_order_group);
   // "the non-red blocks", "every non-crimson cube": the objects not of that colour (before the
   // lexical pass, which would read the compound "non-red" by its head, red).
   static const Rewrite non_colour_plural{
@@ -1975,7 +1991,7 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   static const std::string colour = R"((?:the )?(?:red|blue|yellow|green)(?: block| one)?)";
   static const Rewrite headed_round{
       Regex(
-          R"((^|[.;] *)(clockwise|counterclockwise),? (?:starting |beginning )?(?:from|at) (the (?:top|bottom) (?:left|right) corner)(?: of the (?:living room table|kitchen counter|table|counter))?,? *: *()" +
+          R"((^|[.;] *)(clockwise|counterclockwise),? (?:starting |beginning )?(?:from|at) (the (?:top|bottom) (?:left|right) corner(?: of the (?:living room table|kitchen counter|table|counter))?),? *: *()" +
           colour + "(?:(?:,|, and| and) " + colour +
           R"(){1,3})(?:,? *-* *(?:one (?:block |cube )?(?:per|on each|in each|to each|for each) corner|one each))?(?= *(?:$|[.;])))"),
       "$1put $4 going $2 from $3",
@@ -2014,11 +2030,52 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   for (const auto& rewrite : sentence_rewrites()) s = rewritten(s, rewrite);
   s = with_corners_of_a_pair(with_order_of_levels_said_after(s));
   s = resolve_area_pronouns(s);
+  // "going clockwise around the kitchen counter from its top left corner": the round from that
+  // corner of the area it goes around (the area and the start were read as two places, the start
+  // lost: "clockwise placement without a start").
+  static const Rewrite round_around_area{
+      Regex(
+          R"(\b(clockwise|counterclockwise) (?:around|round|along the edge of|about) the ((?:living room |kitchen )?(?:table|counter))(?:'s corners)?,? (?:starting |beginning )?(?:from|at) the ((?:top|bottom) (?:left|right) corner)(?: of the (?:living room table|kitchen counter|table|counter))?)"),
+      "$1 from the $3 of the $2",
+      {"around", "round", "edge", "about"}};
+  s = rewritten(s, round_around_area);
+  // "A and B ..., one in the bottom left corner (of the counter) and the other in the bottom
+  // right corner": one each on the two corners of that side, either way round (was not
+  // understood). Two corners of no one side ("one in the top left corner and the other in the
+  // bottom right corner") are left as they were (not understood).
+  static const Regex one_and_the_other(
+      R"(,? one (?:in|on|at|goes (?:in|on|to)|should go (?:in|on|to)) the ((?:top|bottom) (?:left|right) corner)( of the (?:living room table|kitchen counter|table|counter))? and the other (?:one )?(?:in|on|at|goes (?:in|on|to)|should go (?:in|on|to)) the ((?:top|bottom) (?:left|right) corner)( of the (?:living room table|kitchen counter|table|counter))?(?= *(?:$|[.;,])))");
+  if (contains_any(s, {"the other"}))
+    s = replaced_each(s, one_and_the_other, [](const std::smatch& m) {
+      const std::string a = m[1].str(), b = m[3].str();
+      const auto words = [](const std::string& c) {
+        return std::pair{c.substr(0, c.find(' ')),
+                         c.substr(c.find(' ') + 1, c.rfind(' ') - c.find(' ') - 1)};
+      };
+      const auto [a_row, a_col] = words(a);
+      const auto [b_row, b_col] = words(b);
+      std::string side;
+      if (a_row == b_row && a_col != b_col) side = a_row;
+      if (a_col == b_col && a_row != b_row) side = a_col;
+      if (side.empty()) return m.str();
+      // The area said with either corner; two different ones are left as they were.
+      const std::string of_a = m[2].str(), of_b = m[4].str();
+      if (!of_a.empty() && !of_b.empty() && of_a != of_b) return m.str();
+      return ", on the " + side + " corners" + (of_a.empty() ? of_b : of_a);
+    });
   s = resolve_introduced_stacks(s);
   s = resolve_introduced_blocks(s);
   s = without_restatements(s);
   s = without_swap_glosses(s);
   s = reorder_after_clauses(s, lexicon);
+  // "place the red block followed by the yellow block on it": the second after the first, as
+  // "and then" (the parser read "by the yellow block" as a landmark and dropped it, silently).
+  static const Rewrite followed_by{
+      Regex(
+          R"(\b((?:the )?(?:red|blue|yellow|green)(?: block| one)?),? followed by ((?:the )?(?:red|blue|yellow|green)(?: block| one)?)\b)"),
+      "$1 and then $2",
+      {"followed by"}};
+  s = rewritten(s, followed_by);
   // "put A and B on the top left corner and the top right corner": one each, in the order said.
   static const Rewrite paired_places{
       Regex(
