@@ -1022,9 +1022,13 @@ class InstructionParser {
           static const Regex order_after(
               R"(^[^,;]*?\b(?:in (?:that|this|the same|the given) order|in order)\b)");
           const std::string said = clause.substr(first, m.position - first);
-          if (!has(said, order_said) && !has(clause.substr(m.position), order_after))
+          // A level named ("red first", "blue at the bottom", "green on top") says it too.
+          const bool levels_named = !top_levels(clause).empty() || !bottom_levels(clause).empty();
+          if (!has(said, order_said) && !has(clause.substr(m.position), order_after) &&
+              !levels_named)
             return fail("which of the blocks put on the " + support +
                         " goes on top is not said in '" + clause + "'");
+          if (levels_named) movers = with_explicit_ends(clause, movers);
           std::string below = support;
           for (const auto& p : movers) {
             place(p, {Target::Kind::object, "", below});

@@ -2,6 +2,7 @@
 // instruction.h): words looked up in the lexicon, place words and sequence words made canonical,
 // clauses introduced by after/once reordered.
 
+#include <algorithm>
 #include <cstring>
 #include <set>
 
@@ -1984,6 +1985,35 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   s = resolve_ordinal_references(s);
   for (const auto& rewrite : split_place_lists()) s = rewritten(s, rewrite);
   s = resolve_its_side_of_the_moved(s);
+  // A free order said after a clause that stacks ("stack red on blue on the middle, in any
+  // order", "put the blocks in a tower, either way round"): a stack has no order the goal leaves
+  // free, not understood (the remark was dropped and the stack read in the order said,
+  // silently). After a clause of distinct places ("..., and put the warm blocks in the two right
+  // corners, either way round") it is dropped later, as before.
+  static const Regex free_order_clause(
+      R"(,? (?:in any order|in whatever order|in no particular order|in any sequence|in either order|either way round|either way around|whichever way round|in either arrangement)\b)");
+  static const Regex stacks(
+      R"(\b(?:stack|stacked|stacking|pile|piled|heap|tower|on top|(?:on|onto|atop|on top of) (?:the )?(?:red|blue|yellow|green)\b(?! (?:bowl|one's|block's)))\b)");
+  static const Regex spread(
+      R"(\b(?:corners|sides|spots|places|positions|each|other|bowl|kitchen|room|living room|different|separate|distinct)\b)");
+  if (contains_any(s, {" order", " round", " around", " sequence", " arrangement"}))
+    s = replaced_each(s, free_order_clause, [](const std::smatch& m) {
+      const std::string before = m.prefix().str();
+      std::size_t start = 0;
+      for (const char* joint :
+           {".", ";", ":", "!", "?", ", and ", ", then ", ", but ", " and then "}) {
+        const auto at = before.rfind(joint);
+        if (at != std::string::npos) start = std::max(start, at + std::strlen(joint));
+      }
+      const std::string clause = before.substr(start);
+      // Marked inside its leading space, which the later drop of the remark needs.
+      if (has(clause, stacks) && !has(clause, spread)) {
+        const std::string phrase = m.str();
+        const auto word = phrase.find_first_not_of(", ");
+        return phrase.substr(0, word) + ungrounded(phrase.substr(word));
+      }
+      return m.str();
+    });
   for (const auto& rewrite : place_words()) s = rewritten(s, rewrite);
   // "Clockwise from the top right corner: red, blue, yellow, green (- one block per corner)": a
   // round headed by its start, its list of blocks after the colon (the list was read alone, as

@@ -127,5 +127,24 @@ TEST(InstructionOrdinary, ARoundOfTheCornersAroundAnArea) {
             "yellow block -> living room table, top left corner\n");
 }
 
+TEST(InstructionOrdinary, AFreeOrderClauseAfterAStackIsNotUnderstood) {
+  EXPECT_TRUE(refused("Stack red on blue on the middle, in any order."));
+  EXPECT_TRUE(
+      refused("Build a tower of the red and blue blocks on the left side, either way "
+              "round."));
+  // After a clause of distinct places it is dropped, as before.
+  EXPECT_EQ(reading("Stack the blue block on the yellow block on the left side, and put red and "
+                    "green in the right corners, in either order."),
+            "yellow block -> left side\nblue block -> yellow block\n"
+            "distinct: red block green block among top right corner bottom right corner\n");
+}
+
+TEST(InstructionOrdinary, BlocksPutOnOneBlockWithALevelNamed) {
+  EXPECT_EQ(reading("Put blue on the middle and then red and green on it, red first."),
+            "blue block -> middle\nred block -> blue block\ngreen block -> red block\n");
+  EXPECT_EQ(reading("Put the yellow and blue blocks on the green block, blue at the bottom."),
+            "blue block -> green block\nyellow block -> blue block\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
