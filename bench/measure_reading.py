@@ -7,7 +7,7 @@ the formal goal; docs/reference-model.md, "Measuring generality") and runs the p
 
   set        trials  read  claims_done  lip-llm  roco  smart-llm
 
-Sets: shipped (exp1 + exp2), dev-tune (suites DT, DU, DV, DR, DE, DF, DG, DJ, DO, DL, DCT, DCV, DCF, DCG, DCJ, DCO, DCL), dev-test (DX, DCX),
+Sets: shipped (exp1 + exp2), dev-tune (suites DT, DU, DV, DR, DE, DF, DG, DJ, DO, DL, FA, DCT, DCV, DCF, DCG, DCJ, DCO, DCL, FCA), dev-test (DX, DCX),
 and the blind sets dev-blind, dev-blind-2 .. dev-blind-14 (SETS below; dev-blind-12 is DH and DCH, the twelfth blind
 set; dev-blind-13 is DI and DCI, the thirteenth blind set; dev-blind-14 is DD and DCD, the fourteenth
 blind set: to be measured once blind, then a tuning aid). Success is computed from the run's trials.jsonl (mean of
@@ -26,7 +26,7 @@ import tempfile
 
 SETS = {
     "shipped": {"experiments": ["exp1", "exp2"], "suites": None},
-    "dev-tune": {"experiments": ["dev", "dev-c"], "suites": {"DT", "DU", "DV", "DR", "DE", "DF", "DG", "DJ", "DO", "DL", "DCT", "DCV", "DCF", "DCG", "DCJ", "DCO", "DCL"}},
+    "dev-tune": {"experiments": ["dev", "dev-c"], "suites": {"DT", "DU", "DV", "DR", "DE", "DF", "DG", "DJ", "DO", "DL", "FA", "DCT", "DCV", "DCF", "DCG", "DCJ", "DCO", "DCL", "FCA"}},
     "dev-test": {"experiments": ["dev", "dev-c"], "suites": {"DX", "DCX"}},
     "dev-blind": {"experiments": ["dev", "dev-c"], "suites": {"DB", "DCB"}},
     "dev-blind-2": {"experiments": ["dev", "dev-c"], "suites": {"DY", "DCY"}},

@@ -120,7 +120,7 @@ TEST_F(RunCommand, TrialCountsOfTheExperiments) {
   EXPECT_TRUE(per_planner.count("lip-llm"));
   for (const auto& [planner, count] : per_planner) {
     // Experiments 1 and 2, and the generality dev set (dev, dev-c).
-    EXPECT_EQ(count, 378 + 135 + 5430 + 3240) << planner;
+    EXPECT_EQ(count, 378 + 135 + 5646 + 3456) << planner;
     const ProgramRun exp1 = lipbench("run --experiment exp1 --list --planners " + planner);
     EXPECT_EQ(lines_of(exp1.out).size(), 378u) << planner;
     const ProgramRun exp2 = lipbench("run --experiment exp2 --list --planners " + planner);

@@ -64,9 +64,9 @@ TEST(ShippedScenarios, LoadWithTheTrialCountsOfThePaper) {
   EXPECT_EQ(b, 189);
   EXPECT_EQ(c.trials_of("exp2").size(), 135u);
   // Besides the paper's 513: the generality dev set (docs/reference-model.md).
-  EXPECT_EQ(c.trials_of("dev").size(), 5430u);
-  EXPECT_EQ(c.trials_of("dev-c").size(), 3240u);
-  EXPECT_EQ(c.trials().size(), 513u + 5430u + 3240u);
+  EXPECT_EQ(c.trials_of("dev").size(), 5646u);
+  EXPECT_EQ(c.trials_of("dev-c").size(), 3456u);
+  EXPECT_EQ(c.trials().size(), 513u + 5646u + 3456u);
 }
 
 TEST(ShippedScenarios, GroupsHaveTheirSizesAndTrialIdsTheirForm) {
@@ -451,7 +451,7 @@ TEST_F(ScratchScenarios, OverrideFileReplacesTheSuiteOfTheSameId) {
   auto c = ScenarioCatalog::load(dir_.string(), {file});
   ASSERT_TRUE(c) << c.error().message;
   EXPECT_EQ(c->find("exp2:C:E2-01:L1:C1")->text, "Changed text.");
-  EXPECT_EQ(c->trials().size(), 513u + 5430u + 3240u);
+  EXPECT_EQ(c->trials().size(), 513u + 5646u + 3456u);
 }
 
 TEST_F(ScratchScenarios, ReferencePlansAreExecutedByTheValidator) {
