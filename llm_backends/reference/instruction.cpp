@@ -66,10 +66,22 @@ class InstructionParser {
       // middle: the blue one at the base, ..."); otherwise the head is a summary ("empty the
       // bowl: put ...", "line up the blocks: ...") that counts only when the model reads it.
       if (auto colon = sentence.find(':'); colon != std::string::npos) {
-        const std::string head = trimmed(sentence.substr(0, colon));
+        std::string head = trimmed(sentence.substr(0, colon));
         const std::string body = trimmed(sentence.substr(colon + 1));
         // Several stacks ("two stacks: red on blue on S, and ...") are the body's clauses.
         static const Regex several_stacks(R"(\b(?:stacks|towers|piles|heaps)\b)");
+        // Several blocks put on one block, their levels after the colon ("put the other three
+        // blocks on it: yellow, then red, then green", "place the red and green blocks on the
+        // blue one: green first"): a block holds one, so they are stacked on it in that order
+        // (was not understood). Only a body of nothing but levels.
+        static const Regex put_several_on_one(
+            R"(\b(?:put|place|set|move)( (?:(?:(?:the|all(?: the)?|all of the) )?(?:(?:other|remaining) )?(?:(?:two|three|four) )?(?:(?:red|blue|yellow|green)(?:, |,? and ))*(?:(?:red|blue|yellow|green) )?(?:blocks|ones)|the (?:red|blue|yellow|green) block(?:, the (?:red|blue|yellow|green) block)*,? and the (?:red|blue|yellow|green) block) (?:on|onto|atop) (?:it|the (?:red|blue|yellow|green) (?:block|one)))$)");
+        static const Regex only_levels(
+            R"(^(?:(?:first|firstly|then|next|finally|last|lastly|and|the|red|blue|yellow|green|block|one|at|on|top|bottom|base|from|up|down|to|upwards|downwards)(?:,? |\.?$))+$)");
+        if (std::smatch several; !has(head, grammar().stacking) &&
+                                 std::regex_search(head, several, put_several_on_one) &&
+                                 std::regex_match(body, only_levels))
+          head = several.prefix().str() + "stack" + several[1].str();
         if (has(head, grammar().stacking) && !has(body, grammar().stacking) &&
             !has(head, several_stacks)) {
           sentence = head + " with " + body;
@@ -181,6 +193,18 @@ class InstructionParser {
     // A choice of places read without the objects it places is not understood either.
     for (const auto& c : goal_.choices) {
       if (c.objects.empty()) return fail("I do not understand '" + trimmed(text) + "'");
+    }
+    // Two objects put directly on one block ("put the red and green blocks on the blue block",
+    // "put the other three blocks on it"): a block holds one, and which goes on top is not said
+    // (was a goal no state satisfies, silently). A bowl holds several.
+    for (auto p = goal_.placements.begin(); p != goal_.placements.end(); ++p) {
+      if (p->target.kind != Target::Kind::object || p->target.name.ends_with("bowl")) continue;
+      for (auto q = std::next(p); q != goal_.placements.end(); ++q) {
+        if (q->target.kind == Target::Kind::object && q->target.name == p->target.name)
+          return fail("the model cannot put both the " + p->object + " and the " + q->object +
+                      " directly on the " + p->target.name +
+                      ": which goes on top is not said in '" + trimmed(text) + "'");
+      }
     }
     if (!unused_hold_clause_.empty())
       return fail("the model did not understand '" + unused_hold_clause_ + "'");

@@ -1768,8 +1768,9 @@ std::string with_round_of_corners(const std::string& s) {
 /// red, blue.": a sentence that gives the order of the levels with its direction, after a
 /// sentence that builds a stack, is that stack's list of levels ("... in the middle from the top
 /// down: green, yellow, red, blue"). Without a direction it is left as it is (not understood).
-std::string with_order_of_levels_said_after(const std::string& s) {
-  if (!contains_any(s, {"order", "sequence"})) return s;
+std::string with_order_of_levels_said_after(const std::string& text) {
+  if (!contains_any(text, {"order", "sequence", "top", "bottom", "base", "up", "down"}))
+    return text;
   static const std::string direction =
       R"((?:(?:going|counting|reading|read|listed|listing|counted) )?(?:from (?:the )?(?:top|bottom|base)(?: (?:down|downwards|up|upwards|to (?:the )?(?:top|bottom)))?|(?:top|bottom) to (?:top|bottom)|top[- ]down|bottom[- ]up|going (?:up|down)|(?:starting|beginning) (?:at|from|with) the (?:top|bottom)|upwards|downwards))";
   static const std::string level = R"((?:the )?(?:red|blue|yellow|green)(?: block| one)?)";
@@ -1780,6 +1781,35 @@ std::string with_order_of_levels_said_after(const std::string& s) {
       R"())?,? (?:should be|must be|is|will be|has to be|needs to be|ought to be|shall be)(?: as follows)?:? ()" +
       level + "(?:(?:,|, then| then|,? and(?: then| finally)?|, finally) " + level +
       R"()+)(?:,? ()" + direction + R"())?(?= *(?:$|[.;])))");
+  // The direction as the heading of the list ("Stack all four blocks on S. From the bottom up:
+  // green, blue, red, yellow.", "... Bottom to top - red, blue."): the order said with its
+  // direction, as above (was not understood). Only a sentence of the direction and the levels.
+  static const Regex order_headed(
+      R"(\b((?:stack|pile|heap|tower|build)[a-z]*\b[^.;:]*[.;]) (?:(?:the |in )?(?:order|sequence),? )?()" +
+      direction + R"()(?::| -|,) ()" + level +
+      "(?:(?:,|, then| then|,? and(?: then| finally)?|, finally) " + level +
+      R"()+)(?= *(?:$|[.;])))");
+  std::string s = text;
+  for (int guard = 0; guard < 4; ++guard) {
+    std::smatch h;
+    if (!std::regex_search(s, h, order_headed)) break;
+    // The list names every block of the stack's clause: as many as its count ("all four
+    // blocks", "the three blocks"), the colours it names, or the four blocks of "the blocks"
+    // (else which blocks the others are, and where, is not said: left as written).
+    static const Regex colour(R"(\b(?:red|blue|yellow|green)\b)");
+    const std::string clause = h[1].str(), levels = h[3].str();
+    std::set<std::string> in_clause, in_levels;
+    for (RegexIterator it(clause.begin(), clause.end(), colour), e; it != e; ++it)
+      in_clause.insert(it->str());
+    for (RegexIterator it(levels.begin(), levels.end(), colour), e; it != e; ++it)
+      in_levels.insert(it->str());
+    static const Regex two(R"(\b(?:two|both|pair)\b)"), three(R"(\bthree\b)");
+    const std::size_t wanted = has(clause, two) ? 2 : has(clause, three) ? 3 : 4;
+    if (in_clause.empty() ? in_levels.size() != wanted : in_levels != in_clause) break;
+    s = h.prefix().str() + h[1].str() + " " + h[2].str() + ", the order is " + h[3].str() +
+        h.suffix().str();
+  }
+  if (!contains_any(s, {"order", "sequence"})) return s;
   std::smatch m;
   std::string out = s;
   for (int guard = 0; guard < 4 && std::regex_search(out, m, order_said); ++guard) {
@@ -1820,6 +1850,8 @@ std::string with_order_of_levels_said_after(const std::string& s) {
           (downwards ? " from the top down: " : " from the bottom up: ") + m[4].str() +
           m.suffix().str();
   }
+  // A heading rewritten above that no order of levels took stays as it was written.
+  if (out == s && s != text) return text;
   return out;
 }
 
