@@ -1359,7 +1359,13 @@ std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
       static const std::set<std::string> quantifiers{"every", "each", "all", "both", "any"};
       const bool quantified = !result.empty() && quantifiers.count(result.back());
       if (!colours.empty() && (next.ends_with("s") || quantified)) {
-        // "the warm ones" -> "the red block and the yellow block".
+        // "the warm ones" -> "the red block and the yellow block". A count that is the class's
+        // size goes with the article ("the two warm-coloured blocks": was "the two the red
+        // block and the yellow block", not understood).
+        static const std::vector<std::string> counts{"", "one", "two", "three", "four"};
+        if (result.size() >= 2 && colours.size() < counts.size() &&
+            result.back() == counts[colours.size()] && result[result.size() - 2] == "the")
+          result.pop_back();
         if (!result.empty() && (result.back() == "the" || quantified)) result.pop_back();
         result.push_back(spelled_list(colours, next_kind));
         i = noun;
