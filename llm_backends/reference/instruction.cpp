@@ -850,19 +850,39 @@ class InstructionParser {
       });
       // "stack A on B, and C on the top side": an object after a target, then its own target.
       bool coordinated = false;
+      // Where the first target, the object after it and that object's own target start.
+      std::size_t first_at = 0, second_at = 0, second_target_at = 0;
+      bool second_on_spot = false;
       for (std::size_t i = 0, state = 0; i < mentions.size() && !coordinated; ++i) {
         const Mention& m = mentions[i];
         if (m.kind == Mention::Kind::room) continue;
         const bool target = m.kind == Mention::Kind::spot || m.after_preposition;
-        if (state == 0 && target)
+        if (state == 0 && target) {
           state = 1;
-        else if (state == 1 && !target && m.kind == Mention::Kind::object)
+          first_at = m.position;
+        } else if (state == 1 && !target && m.kind == Mention::Kind::object) {
           state = 2;
-        else if (state == 2 && target)
+          second_at = m.position;
+        } else if (state == 2 && target) {
           coordinated = true;
+          second_on_spot = m.kind == Mention::Kind::spot;
+          second_target_at = m.position;
+        }
       }
       if ((targets >= 2 || coordinated) && !describes_tower(clause))
         return interpret_puts(clause, mentions);
+      // "put A on S and the remaining blocks on T, stacked with C at the bottom": the tower is
+      // the second part's; A keeps S (was A stacked into the tower, S dropped, silently). The
+      // clause is read as its two parts; without an "and" between them it is not understood.
+      if (std::smatch w; coordinated && second_on_spot &&
+                         std::regex_search(clause, w, grammar().stacking) &&
+                         static_cast<std::size_t>(w.position(0)) > second_target_at) {
+        const auto and_at = clause.rfind(" and ", second_at);
+        if (and_at == std::string::npos || and_at < first_at)
+          return fail("I do not understand '" + clause + "'");
+        if (auto st = interpret(clause.substr(0, and_at)); !st) return st;
+        return interpret("put " + clause.substr(and_at + 5));
+      }
       return interpret_stack(clause, mentions);
     }
 
