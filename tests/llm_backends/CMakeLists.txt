@@ -18,6 +18,7 @@ lipbench_add_test(NAME llm_backends_tests
     instruction_areas_test.cpp
     instruction_chains_test.cpp
     instruction_relative_test.cpp
+    instruction_everyday_test.cpp
     error_channels_test.cpp
     reference_context_test.cpp
     prompt_reading_test.cpp

@@ -1,0 +1,99 @@
+// Tests of the reference model's reading of instructions (llm_backends/reference/instruction.h):
+// ordinary task instructions of the kinds a lab colleague writes (eighteenth round, read20d):
+// several blocks put on one block, the order of a stack said after it, colour classes with their
+// count, and a block placed beside a stacked group. Each is read right or refused with a clear
+// error. The sentences are written for the tests; none is one of the scenario suites'.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "llm_backends/reference/instruction.h"
+#include "tests/llm_backends/instruction_worlds.h"
+
+namespace lipbench::llm::reference {
+namespace {
+
+using test_worlds::environment_a;
+using test_worlds::on_table;
+using test_worlds::reading;
+using test_worlds::refused;
+
+/// Environment A with the four blocks (as table_world) and the green bowl on the middle.
+TextWorld with_a_bowl() {
+  return environment_a(on_table("red block", "left side") + on_table("blue block", "right side") +
+                       on_table("yellow block", "top side") +
+                       on_table("green block", "bottom side") + on_table("green bowl", "middle"));
+}
+
+TEST(InstructionEveryday, SeveralBlocksDirectlyOnOneBlockAreRefused) {
+  // A block holds one block: which of two goes on top is not said (was a goal no state
+  // satisfies, silently).
+  EXPECT_TRUE(refused("Put the yellow and green blocks on the red block."));
+  EXPECT_TRUE(refused("Place the blue block and the red block on top of the green block."));
+  EXPECT_TRUE(
+      refused("Set the green block on the left side and put the other three blocks on it."));
+  // A bowl holds several.
+  EXPECT_EQ(reading("Put the yellow and red blocks in the bowl.", with_a_bowl()),
+            "yellow block -> green bowl\nred block -> green bowl\n");
+}
+
+TEST(InstructionEveryday, SeveralBlocksPutOnOneWithTheirLevelsAfterAColon) {
+  // "put <blocks> on <block>: <levels>": stacked on it in that order (was not understood).
+  EXPECT_EQ(reading("Set the green block on the left side and put the other three blocks on it: "
+                    "blue, then yellow, then red."),
+            "green block -> left side\nblue block -> green block\nyellow block -> blue block\n"
+            "red block -> yellow block\n");
+  EXPECT_EQ(reading("Put the yellow and blue blocks on the red one: blue first, then yellow."),
+            "blue block -> red block\nyellow block -> blue block\n");
+  EXPECT_EQ(reading("Move the red block to the top side. Place the remaining blocks on top of it: "
+                    "first green, then blue, then yellow."),
+            "red block -> top side\ngreen block -> red block\nblue block -> green block\n"
+            "yellow block -> blue block\n");
+}
+
+TEST(InstructionEveryday, ADirectionHeadingTheLevelsAfterAStacksSentence) {
+  // "Stack ... . From the bottom up: A, B, C, D.": that stack's order (was not understood).
+  EXPECT_EQ(reading("Pile the four blocks on the bottom side. Bottom to top: yellow, red, green, "
+                    "blue."),
+            "yellow block -> bottom side\nred block -> yellow block\ngreen block -> red block\n"
+            "blue block -> green block\n");
+  EXPECT_EQ(reading("Build a tower in the top left corner. From the top down: red, green, blue, "
+                    "yellow."),
+            "yellow block -> top left corner\nblue block -> yellow block\n"
+            "green block -> blue block\nred block -> green block\n");
+  EXPECT_EQ(reading("Stack the red and green blocks on the right side. From the bottom up: green, "
+                    "red."),
+            "green block -> right side\nred block -> green block\n");
+  // A list that leaves out blocks of the stack, or after no stack: not understood.
+  EXPECT_TRUE(refused("Stack the blocks on the right side. From the bottom up: red, blue."));
+  EXPECT_TRUE(refused("Put the green block in the middle. From the bottom up: red, blue."));
+}
+
+TEST(InstructionEveryday, AColourClassWithItsCount) {
+  // "the two warm-coloured blocks": the class's blocks (was "the two the red block and the
+  // yellow block", not understood in a put).
+  EXPECT_EQ(reading("Put the two cool-coloured blocks on the two right corners."),
+            "distinct: blue block green block among top right corner bottom right corner\n");
+  EXPECT_EQ(reading("Put the two warm blocks in the bowl.", with_a_bowl()),
+            "red block -> green bowl\nyellow block -> green bowl\n");
+}
+
+TEST(InstructionEveryday, ABlockPlacedBesideAStackedGroup) {
+  // "put A on S and <blocks> on T, stacked with C at the bottom": A keeps S, the tower is the
+  // other blocks' (was A stacked into the tower and S dropped, silently).
+  EXPECT_EQ(reading("Put the red block on the top side and the other blocks on the bottom side, "
+                    "stacked with green at the bottom."),
+            "red block -> top side\n"
+            "green block -> bottom side\nblue block -> green block\nyellow block -> blue block\n");
+  EXPECT_EQ(reading("Place the yellow block in the middle and the red and blue blocks on the left "
+                    "side, stacked with blue on top."),
+            "yellow block -> middle\nred block -> left side\nblue block -> red block\n");
+  // Without an "and" between the two parts: not understood.
+  EXPECT_TRUE(
+      refused("Put the red block on the top side, the other blocks on the bottom side, "
+              "stacked with green at the bottom."));
+}
+
+}  // namespace
+}  // namespace lipbench::llm::reference
