@@ -2068,10 +2068,11 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // coordinated clause: "then B on top, then C on top" is C on B (each elliptical "on top" is on
   // the block placed just before; was every level on A, silently), and "..., and B on top, and C
   // on T" is B on A and C on T (was B on T and C on B). A bare comma joins the same way ("put A
-  // on S, B on top, then C on top": C on B, was C on A, silently).
+  // on S, B on top, then C on top": C on B, was C on A, silently). With its verb too ("..., then
+  // put B on top, then C on B": B on A; was B dropped, silently, or not understood).
   static const Rewrite and_on_top{
-      Regex("((?:,? (?:and|then|and then)|,) the (?:" + kObjectAlternatives +
-            ")) on top(?= *(?:$|[.;,])| (?:and|then)\\b)"),
+      Regex("((?:,? (?:and|then|and then)|,) (?:(?:put|place|set|move) )?the (?:" +
+            kObjectAlternatives + ")) on top(?= *(?:$|[.;,])| (?:and|then)\\b)"),
       "$1 on it",
       {" on top"}};
   if (!contains_any(s, {"stack", "tower", "pile", "heap", "column", " with "}))

@@ -95,5 +95,29 @@ TEST(InstructionEveryday, ABlockPlacedBesideAStackedGroup) {
               "stacked with green at the bottom."));
 }
 
+TEST(InstructionEveryday, TheFarCornersAreTheTopOnes) {
+  // "the far right corner": the table's far side is its top (was "the right corner", one of
+  // two, chosen silently).
+  EXPECT_EQ(reading("Set the green block in the far right corner."),
+            "green block -> top right corner\n");
+  EXPECT_EQ(reading("Move the red block to the far-left corner and the blue block to the back "
+                    "right corner."),
+            "red block -> top left corner\nblue block -> top right corner\n");
+  EXPECT_EQ(reading("Put the yellow and green blocks on the two far corners."),
+            "distinct: yellow block green block among top left corner top right corner\n");
+}
+
+TEST(InstructionEveryday, AnEllipticalOnTopWithItsVerbBeforeAnotherClause) {
+  // "..., then put B on top, then C on B": B on the block placed just before (was B dropped,
+  // silently, or not understood).
+  EXPECT_EQ(reading("Put the yellow block on the left side, then place the green block on top, "
+                    "and finally the red block on top of the green one."),
+            "yellow block -> left side\ngreen block -> yellow block\nred block -> green block\n");
+  EXPECT_EQ(
+      reading("Put the blue block on the bottom right corner, and then set the red block on "
+              "top, then move the yellow block to the top side."),
+      "blue block -> bottom right corner\nred block -> blue block\nyellow block -> top side\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
