@@ -197,6 +197,17 @@ const std::vector<Rewrite>& place_words() {
               {Regex(R"(\b(?:far|extreme|very) (left|right)\b)"),
                "$1",
                {"far ", "extreme ", "very "}},
+              // "the right corner", "the top corner" with nothing after it that says which: one
+              // of the two corners on that side, which the text does not tell (was one of them,
+              // chosen silently): not understood. "a right corner" is either of the two.
+              {Regex(
+                   R"(\bthe (left|right|top|bottom) corner\b(?!,? (?:the one|the corner|that|which|other than|across|opposite|diagonally|nearest|closest|farthest|furthest|next|beside|by|near|away|from|of|on|at)\b))"),
+               "\x01the $1-side corner\x02",
+               {" corner"}},
+              {Regex(
+                   R"(\b(?:an?|one of the) (left|right|top|bottom)(?:-hand)? (?:corner|corners)\b(?!,? (?:the one|the corner|that|which|other than|across|opposite|diagonally|nearest|closest|farthest|furthest|next|beside|by|near|away|from|of|on|at)\b))"),
+               "either of the two $1 corners",
+               {" corner"}},
               // "a two-block tower": a tower (its count is in its levels; "two" is no count of
               // corners).
               {Regex(
@@ -560,7 +571,8 @@ const std::vector<Rewrite>& place_words() {
               // Verbless placements to a side said by its word alone, in a list ("red bowl right,
               // blue bowl left", "the green block left and the yellow block right"): each on that
               // side (was not understood).
-              {Regex(R"((^|[.;:] |, |,? and )((?:the )?(?:red|blue|yellow|green) (?:block|bowl|cube)) (left|right|top|bottom)(?=(?:,| and) (?:the )?(?:red|blue|yellow|green) (?:block|bowl|cube) (?:left|right|top|bottom)(?: *(?:$|[.;,]| and\b))))"),
+              {Regex(
+                   R"((^|[.;:] |, |,? and )((?:the )?(?:red|blue|yellow|green) (?:block|bowl|cube)) (left|right|top|bottom)(?=(?:,| and) (?:the )?(?:red|blue|yellow|green) (?:block|bowl|cube) (?:left|right|top|bottom)(?: *(?:$|[.;,]| and\b))))"),
                "$1put $2 on the $3 side",
                {" left", " right", " top", " bottom"}},
               {Regex(

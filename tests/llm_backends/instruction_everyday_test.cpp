@@ -119,5 +119,19 @@ TEST(InstructionEveryday, AnEllipticalOnTopWithItsVerbBeforeAnotherClause) {
       "blue block -> bottom right corner\nred block -> blue block\nyellow block -> top side\n");
 }
 
+TEST(InstructionEveryday, ACornerNamedByOneSideOnly) {
+  // "the right corner": one of two, the text does not say which (was one of them, chosen
+  // silently): not understood. "a right corner", "one of the bottom corners": either of them.
+  EXPECT_TRUE(refused("Move the yellow block to the left corner."));
+  EXPECT_TRUE(refused("Put the red block on the green one and both in the bottom corner."));
+  EXPECT_EQ(reading("Set the blue block on a left corner."),
+            "distinct: blue block among top left corner bottom left corner\n");
+  EXPECT_EQ(reading("Place the green block in one of the top corners."),
+            "distinct: green block among top left corner top right corner\n");
+  // With what says which, as before.
+  EXPECT_EQ(reading("Put the red block on the top corner that is not the top left corner."),
+            "red block -> top right corner\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
