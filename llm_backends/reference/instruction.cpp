@@ -206,6 +206,21 @@ class InstructionParser {
                       ": which goes on top is not said in '" + trimmed(text) + "'");
       }
     }
+    // Objects on each other in a ring ("put the green and blue blocks on S, the green one on the
+    // blue one" read as blue on green and green on blue): no state has them (was a goal no plan
+    // reaches, silently).
+    for (const auto& start : goal_.placements) {
+      std::string at = start.object;
+      for (std::size_t steps = 0; steps <= goal_.placements.size(); ++steps) {
+        auto next = std::find_if(goal_.placements.begin(), goal_.placements.end(),
+                                 [&](const Placement& p) { return p.object == at; });
+        if (next == goal_.placements.end() || next->target.kind != Target::Kind::object) break;
+        at = next->target.name;
+        if (at == start.object)
+          return fail("the model cannot put the " + start.object + " and the " + start.target.name +
+                      " each on the other in '" + trimmed(text) + "'");
+      }
+    }
     if (!unused_hold_clause_.empty())
       return fail("the model did not understand '" + unused_hold_clause_ + "'");
     if (!moved_middle_.empty())
@@ -258,6 +273,17 @@ class InstructionParser {
           return p.target.kind == Target::Kind::object && p.target.name == object;
         }))
       moved_middle_ = object;
+    // A on B where B was put on A ("put the green and blue blocks on S, the green one on the
+    // blue one"): B takes A's place, A goes on it (was each on the other, silently).
+    if (target.kind == Target::Kind::object) {
+      auto mine = std::find_if(ps.begin(), ps.end(),
+                               [&](const Placement& p) { return p.object == object; });
+      auto below = std::find_if(ps.begin(), ps.end(), [&](const Placement& p) {
+        return p.object == target.name && p.target.kind == Target::Kind::object &&
+               p.target.name == object;
+      });
+      if (mine != ps.end() && below != ps.end()) below->target = mine->target;
+    }
     ps.erase(std::remove_if(ps.begin(), ps.end(),
                             [&](const Placement& p) { return p.object == object; }),
              ps.end());

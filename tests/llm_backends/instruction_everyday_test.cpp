@@ -133,5 +133,16 @@ TEST(InstructionEveryday, ACornerNamedByOneSideOnly) {
             "red block -> top right corner\n");
 }
 
+TEST(InstructionEveryday, TheFirstNamedOfAPairOnTopOfTheOther) {
+  // "put A and B on S, the A one on the B one": B on S, A on B (was each on the other, a goal no
+  // plan reaches, silently).
+  EXPECT_EQ(
+      reading("Put the green and blue blocks on the left side, the green one on the blue one."),
+      "blue block -> left side\ngreen block -> blue block\n");
+  EXPECT_EQ(reading("Set the red and yellow blocks on the top side, with the red one on top of the "
+                    "yellow one."),
+            "yellow block -> top side\nred block -> yellow block\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
