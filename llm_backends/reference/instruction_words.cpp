@@ -125,590 +125,581 @@ const std::vector<Rewrite>& framing_words() {
 /// Place words and spellings (upper/lower, edge, centre, onto, ...), applied in order after the
 /// lexical pass.
 const std::vector<Rewrite>& place_words() {
-  static const std::
-      vector<Rewrite>
-          table{
-              // "the upper left-hand corner", "the two right-hand corners": the corner of that
-              // side.
-              {Regex(R"(\b(left|right)-hand (corners?)\b)"), "$1 $2", {"-hand"}},
-              // Counts as digits: "all 4 blocks", "2 different corners", "a 3-level tower".
-              {Regex(R"(\b1(?=[ -][a-z]))"), "one", {"1"}},
-              {Regex(R"(\b2(?=[ -][a-z]))"), "two", {"2"}},
-              {Regex(R"(\b3(?=[ -][a-z]))"), "three", {"3"}},
-              {Regex(R"(\b4(?=[ -][a-z]))"), "four", {"4"}},
-              // "the bottom corner other than the bottom right one": the one that is not it.
-              {Regex(
-                   R"(\bthe (top|bottom|left|right) (corner|side) (?:other than|apart from|besides|except|but not|different from) the )"),
-               "the $1 $2 that is not the ",
-               {"other than", "apart from", "besides", "except", "but not", "different from"}},
-              // Contractions of "is" in relative clauses: "the block that's on the left side".
-              {Regex(R"(\b(that|which|what|whatever|whichever|it|one)'s\b)"), "$1 is", {"'s"}},
-              // A particle of a verb of placing before its object ("drop off the red block at S",
-              // "set
-              // down the blocks on S"): after it, where the grammar reads it ("drop the red block
-              // off
-              // at S" read; "drop off ..." was not understood).
-              {Regex(
-                   R"(\b(drop|set|put|lay|place|plop|plonk|leave) (?:off|down) (?=(?:the|it|them|both|all|each|every|red|blue|yellow|green)\b))"),
-               "$1 ",
-               {" off ", " down "}},
-              // "the blue block's staying where it is": "is" after an object (not a possessive).
-              {Regex(
-                   R"(\b(block|bowl|cube)'s (?=(?:staying|remaining|going|sitting|standing|resting|lying|fine|already|supposed to|meant to|to stay|to go|to be|not)\b))"),
-               "$1 is ",
-               {"'s "}},
-              {Regex(R"(\b(anticlockwise|counter clockwise|counter-clockwise|widdershins)\b)"),
-               "counterclockwise",
-               {"anticlockwise", "counter"}},
-              // Compass points as seen on the table's plan (north is the far side) and -most forms.
-              {Regex(R"(\b(?:north|northern)[- ]?(?:west|western)\b)"), "top left", {"north"}},
-              {Regex(R"(\b(?:north|northern)[- ]?(?:east|eastern)\b)"), "top right", {"north"}},
-              {Regex(R"(\b(?:south|southern)[- ]?(?:west|western)\b)"), "bottom left", {"south"}},
-              {Regex(R"(\b(?:south|southern)[- ]?(?:east|eastern)\b)"), "bottom right", {"south"}},
-              {Regex(R"(\b(?:north|northern|northmost)\b)"), "top", {"north"}},
-              {Regex(R"(\b(?:south|southern|southmost)\b)"), "bottom", {"south"}},
-              {Regex(R"(\b(?:west|western|westmost|leftmost|left-most)\b)"),
-               "left",
-               {"west", "leftmost", "left-most"}},
-              {Regex(R"(\b(?:east|eastern|eastmost|rightmost|right-most)\b)"),
-               "right",
-               {"east", "rightmost", "right-most"}},
-              // A move by one spot in a direction: "one place to the left", "a square up".
-              {Regex(
-                   R"(\b(?:one|a|1|a single) (?:spot|place|position|square|step|space|cell)(?: over)? (?:to the |towards the |in the direction of the )?(left|right|up|down|upward|upwards|downward|downwards|forward|forwards|back|backward|backwards)\b)"),
-               "one step $1",
-               {"one ", "a ", "1 "}},
-              {Regex(R"(\bcolou?r(ed|s)?\b)"), "colour$1", {"colo"}},
-              // "the very right corner", "the extreme left corner" with nothing after it that says
-              // which: the writer means one corner of the two on that side, which the text does not
-              // tell (was the model's choice of the two, silently). An apposition or relative after
-              // it
-              // ("..., the one across the table from robot1") is read as before. ("the far left
-              // corner" is the top one, as before.)
-              {Regex(
-                   R"(\bthe (very|extreme|outermost) (left|right|top|bottom) corner\b(?!,? (?:the one|the corner|that|which|other than|across|opposite|diagonally|nearest|closest|farthest|furthest|next|beside|by|near|away|from|of|on|at)\b))"),
-               "\x01the $1-$2 corner\x02",
-               {"extreme ", "very ", "outermost "}},
-              // "the far right corner", "the far-left corners": the corners on the far side of the
-              // table, the top ones (was "the right corner", one of two, chosen silently).
-              {Regex(R"(\b(?:far|back|rear) (left|right) (corners?)\b)"),
-               "top $1 $2",
-               {"far ", "back ", "rear "}},
-              {Regex(R"(\b(?:far|extreme|very) (left|right)\b)"),
-               "$1",
-               {"far ", "extreme ", "very "}},
-              // "the right corner", "the top corner" with nothing after it that says which: one
-              // of the two corners on that side, which the text does not tell (was one of them,
-              // chosen silently): not understood. "a right corner" is either of the two.
-              {Regex(
-                   R"(\bthe (left|right|top|bottom) corner\b(?!,? (?:the one|the corner|that|which|other than|across|opposite|diagonally|nearest|closest|farthest|furthest|next|beside|by|near|away|from|of|on|at)\b))"),
-               "\x01the $1-side corner\x02",
-               {" corner"}},
-              {Regex(
-                   R"(\b(?:an?|one of the) (left|right|top|bottom)(?:-hand)? (?:corner|corners)\b(?!,? (?:the one|the corner|that|which|other than|across|opposite|diagonally|nearest|closest|farthest|furthest|next|beside|by|near|away|from|of|on|at)\b))"),
-               "either of the two $1 corners",
-               {" corner"}},
-              // "a two-block tower": a tower (its count is in its levels; "two" is no count of
-              // corners).
-              {Regex(
-                   R"(\b(?:two|three|four|2|3|4)[- ](?:block|cube|box|level|storey|story|tier|piece|high) (tower|stack|pile|heap)\b)"),
-               "$1",
-               {"-", "two ", "three ", "four "}},
-              // "a tower of two blocks": a tower, as "a two-block tower" ("two" counts no corners).
-              {Regex(
-                   R"(\b(tower|stack|pile|heap) of (?:two|three|four|2|3|4) (?:blocks|cubes|boxes|bricks|pieces|levels)\b)"),
-               "$1",
-               {" of two", " of three", " of four", " of 2", " of 3", " of 4"}},
-              // "the opposite side from X": the side opposite X.
-              {Regex(R"(\bthe opposite (side|corner|spot) (?:from|to) )"),
-               "the $1 opposite ",
-               {"opposite "}},
-              {Regex(R"(\bback (to|in|into|on|onto|at|where)\b)"), "$1", {"back "}},
-              {Regex(
-                   R"(,? (?:in any order|in whatever order|in no particular order|in any sequence|in either order|either way round|either way around|whichever way round|in either arrangement)\b)"),
-               "",
-               {" order", " sequence", " round", " around", " arrangement"}},
-              // "; the order does not matter", ", it doesn't matter which order": what "in any
-              // order"
-              // says.
-              {Regex(
-                   R"([,;] (?:and )?(?:(?:the )?(?:order|sequence|arrangement) (?:does not|doesn't|do not|don't|need not|needn't|will not|won't) matter|(?:it )?(?:does not|doesn't) matter (?:in )?(?:which|what) (?:order|way round|sequence))\b)"),
-               "",
-               {"matter"}},
-              // "whichever bottom corner is not the bottom right one": the corner that is not it.
-              {Regex(R"(\bwhichever ((?:[a-z]+ )?(?:corner|side|spot|block|bowl)s?) (is|are)\b)"),
-               "the $1 that $2",
-               {"whichever "}},
-              // A fronted exception: "except for the green block, stack the blocks ..." -> "stack
-              // all
-              // the blocks except the green block ...".
-              {Regex(
-                   R"((^|[.;] )(?:except for|except|apart from|other than|besides|excluding|with the exception of|but for|leaving out|leaving aside|setting aside) (the (?:red|blue|yellow|green) (?:block|one)),? ([a-z]+) (?:all )?(?:of )?the (?:other )?blocks\b)"),
-               "$1$3 all the blocks except $2",
-               {"except", "apart", "other than", "besides", "excluding", "but for", "leaving",
-                "setting"}},
-              // "using all four blocks, build a tower: ..." -> "build a tower: ...": the levels
-              // name
-              // the
-              // blocks (also "use all 4 blocks to build ...", "with all the blocks, make ...").
-              {Regex(
-                   R"(\b(?:using|with|from|use|take) (?:all )?(?:of )?(?:the )?(?:four |4 )?blocks,? (?:to )?(build|make|stack|pile|erect|assemble|form|construct)\b)"),
-               "$1",
-               {"using", "with", "from", "use", "take"}},
-              {Regex(R"(\b(?:top|upper|far)most\b)"), "top", {"most"}},
-              {Regex(R"(\b(?:bottom|lower|near)most\b)"), "bottom", {"most"}},
-              // Before far/near/front name the top and bottom of the table: relations to a landmark
-              // ("in front of the green block" is the spot nearer the bottom, "near the bowl"
-              // beside
-              // it, "far from the bowl" the spot farthest from it).
-              {Regex(R"(\bin front of\b)"), "below", {"front of"}},
-              {Regex(R"(\bnear(?: to)? (the|it|them|that)\b)"), "next to $1", {"near"}},
-              {Regex(R"(\bfar (?:away )?from\b)"), "farthest from", {"far "}},
-              {Regex(R"(\b(upper|far|rear|back)\b)"), "top", {"upper", "far", "rear", "back"}},
-              {Regex(R"(\b(lower|near|front)\b)"), "bottom", {"lower", "near", "front"}},
-              {Regex(R"(\b(top|bottom)-(left|right)\b)"), "$1 $2", {"top-", "bottom-"}},
-              {Regex(R"(\b(left|right) (top|bottom)\b)"),
-               "$2 $1",
-               {"left top", "left bottom", "right top", "right bottom"}},
-              {Regex(R"(\b(top|bottom) (left|right) (edge|corners?|angle|spot|end)\b)"),
-               "$1 $2 corner",
-               {"top left", "top right", "bottom left", "bottom right"}},
-              {Regex(R"(\b(top|bottom) (left|right)\b(?! corner))"),
-               "$1 $2 corner",
-               {"top left", "top right", "bottom left", "bottom right"}},
-              {Regex(R"(\b(top|bottom|left|right) (edge|end|border)\b)"),
-               "$1 side",
-               {" edge", " end", " border"}},
-              {Regex(R"(\b(top|bottom|left|right)-hand (?:side|edge|end|border)\b)"),
-               "$1 side",
-               {"-hand "}},
-              {Regex(R"(\b(left|right)-hand\b)"), "$1", {"-hand"}},
-              {Regex(R"(\b(centre|center|central|centered|centred)\b)"), "middle", {"cent"}},
-              // An area by its room: "the table in the living room", "the counter in the
-              // kitchen", "the living-room table"; "the handover spot".
-              {Regex(R"(\bliving-room\b)"), "living room", {"living-room"}},
-              // Other names of the rooms and the counter: "the lounge", "the sitting room
-              // table", "the worktop".
-              {Regex(
-                   R"(\b(?:lounge|sitting[- ]room|front room|family room|parlou?r|drawing room)\b)"),
-               "living room",
-               {"lounge", "sitting", "front room", "family room", "parlo", "drawing room"}},
-              // "the counter top left corner" keeps its spot's "top".
-              {Regex(
-                   R"(\b(?:worktop|countertop|work surface|(?:work|counter) top(?! (?:left|right|side|sides|corners?)\b))\b)"),
-               "counter",
-               {"work", "counter top", "countertop"}},
-              {Regex(R"(\bthe (table|counter) (?:in|of) the (living room|kitchen)\b)"),
-               "the $2 $1",
-               {" in the ", " of the "}},
-              {Regex(R"(\bhand-?over (?:spot|point|place|position|area|zone|location)\b)"),
-               "handover",
-               {"over "}},
-              {Regex(R"(\b(onto|on to|on top of|atop|upon)\b)"),
-               "on",
-               {"onto", "on to", "on top of", "atop", "upon"}},
-              // "the top of the table", "the left of the kitchen counter": its sides.
-              {Regex(
-                   R"(\bthe (top|bottom|left|right) of the ((?:living room |kitchen )?(?:table|counter))\b)"),
-               "the $1 side of the $2",
-               {" of the table", " of the counter", " of the living", " of the kitchen"}},
-              // "the corner to its right": the corner beside the place just named.
-              {Regex(
-                   R"(\bthe (corner|side|spot) (?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
-               "the $1 to the $2 of it",
-               {"its ", "their "}},
-              // "..., stacked with green on top": the clause is a stack.
-              {Regex(
-                   R"(, (?:stacked|stack|piled|pile|heaped|heap|stacking them|piling them)(?: up)? with )"),
-               " in a stack with ",
-               {"stack", "pile", "heap", "piling"}},
-              // "on the kitchen counter, the red one on its left side", "..., red on its left
-              // side":
-              // the counter's side (not the object's just before "its", which the phrase places).
-              {Regex(
-                   R"(\b((?:on|onto|to|in|at) the ((?:living room |kitchen )?(?:table|counter)),(?: (?:the )?(?:red|blue|yellow|green)(?: one| block)?)? (?:on|at|to|in)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
-               "$1 the $3 side of the $2",
-               {"its ", "their "}},
-              // "the left side of the table and ... to its right side": the table's side.
-              {Regex(
-                   R"((\bof the ((?:living room |kitchen )?(?:table|counter))\b[^.;]*?\b(?:to|on|at|in|against|by|along)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
-               "$1 the $3 side of the $2",
-               {"its ", "their "}},
-              // "the kitchen counter should have the red block on its left side": the area's side
-              // (the subject's, not the block's just before "its").
-              {Regex(
-                   R"(((?:^|[.;:] |, then |, and |, | and )the ((?:living room |kitchen )?(?:table|counter)) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|host|receive|end up with)|holds|has|gets|contains|carries) the (?:red|blue|yellow|green) (?:block|bowl) (?:on|at|in)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
-               "$1 the $3 side of the $2",
-               {"its ", "their "}},
-              // "to its right", "on their left": the spot beside the object just named.
-              {Regex(R"(\b(?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
-               "on the spot to the $1 of it",
-               {"its ", "their "}},
-              // "set them on the counter, red on the left side of the counter and yellow on its
-              // right side": each on its spot of that area (the area said first is theirs).
-              {Regex(
-                   R"(\b(put|set|place|move|stand|lay) them (?:on|onto|in|at) the (?:(?:living room |kitchen )?(?:table|counter)),? (?=(?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on|at|in) the [a-z ]+? of the [a-z ]+?,? and (?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on|at|in) the ))"),
-               "$1 ",
-               {"them "}},
-              // A place by its direction from the latest place named: "the next corner to the left"
-              // (of it), "one corner clockwise", "the next corner counterclockwise" (from it).
-              {Regex(
-                   R"(\bthe (?:next |adjacent |neighbouring |neighboring )?(corner|side|spot) (?:to|on) the (left|right)\b(?!(?: |-)(?:side|corner|hand|of)\b))"),
-               "the $1 to the $2 of it",
-               {"to the left", "to the right", "on the left", "on the right"}},
-              // "one corner clockwise from X", "one corner to the left of X": from X.
-              {Regex(
-                   R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |more )?(clockwise|counterclockwise) (?:from|of|after) )"),
-               "to the next corner $1 from ",
-               {"one corner", "a corner"}},
-              {Regex(
-                   R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |over )?(?:to the |towards the )?(left|right) of )"),
-               "on the corner to the $1 of ",
-               {"one corner", "a corner"}},
-              {Regex(
-                   R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |more )?(clockwise|counterclockwise)\b)"),
-               "to the next corner $1 from it",
-               {"one corner", "a corner"}},
-              // A corner or spots away in a direction from the latest place named: "one corner to
-              // the
-              // right", "two spots down" (the spot below the spot below it); "two corners away from
-              // X"
-              // (either way round: the opposite corner), "one corner away from X" (a neighbouring
-              // one).
-              {Regex(
-                   R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |over )?(?:to the |towards the )?(left|right)\b(?! (?:of|side|corner)\b))"),
-               "on the corner to the $1 of it",
-               {"one corner", "a corner"}},
-              {Regex(
-                   R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:over )?(?:to the |towards the )?(left|right)\b(?! (?:of|side|corner)\b))"),
-               "on the spot to the $1 of the spot to the $1 of it",
-               {"two ", "2 "}},
-              {Regex(
-                   R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:over )?(?:to the |towards the )?(left|right) of\b)"),
-               "on the spot to the $1 of the spot to the $1 of",
-               {"two ", "2 "}},
-              {Regex(
-                   R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:further )?(up|upwards|down|downwards) from\b)"),
-               "on the spot $1 the spot $1",
-               {"two ", "2 "}},
-              {Regex(
-                   R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:further )?(up|upwards|down|downwards)\b)"),
-               "on the spot $1 the spot $1 it",
-               {"two ", "2 "}},
-              {Regex(R"(\bthe spot (?:up|upwards) )"), "the spot above ", {"spot up"}},
-              {Regex(R"(\bthe spot (?:down|downwards) )"), "the spot below ", {"spot down"}},
-              {Regex(R"(\b(?:(?:to|on|at) )?(?:the )?(?:two|2) corners away from\b)"),
-               "on the corner opposite",
-               {"corners away"}},
-              {Regex(R"(\b(?:(?:to|on|at) )?(?:the )?(?:one|a) corner away from\b)"),
-               "on the corner adjacent to",
-               {"corner away"}},
-              // The middle of a half of the table is that side's spot.
-              {Regex(
-                   R"(\bthe (?:middle|centre|center) of the (left|right|top|bottom|upper|lower|far|near) half\b(?: of the (?:table|counter))?)"),
-               "the $1 side",
-               {" half"}},
-              // Counted steps around the corners: "the second corner clockwise from X", "the corner
-              // two steps counterclockwise from X", "two corners further clockwise" (from it): the
-              // next corner of the next corner.
-              {Regex(
-                   R"(\bthe (?:second|2nd) corner (?:going |moving |when going )?(clockwise|counterclockwise) (?:from|after|of)\b|\bthe corner (?:two|2) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?(clockwise|counterclockwise) (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:two|2) corners (?:further |farther |more |over |along |around )?(clockwise|counterclockwise) (?:from|after|of)\b)"),
-               "the next corner $1$2$3 from the next corner $1$2$3 from",
-               {"second", "2nd", "two", "2 "}},
-              // Three corners one way are the next corner the other way.
-              {Regex(
-                   R"(\bthe (?:third|3rd) corner (?:going |moving |when going )?clockwise (?:from|after|of)\b|\bthe corner (?:three|3) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?clockwise (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?clockwise (?:from|after|of)\b)"),
-               "the next corner counterclockwise from",
-               {"third", "3rd", "three", "3 "}},
-              {Regex(
-                   R"(\bthe (?:third|3rd) corner (?:going |moving |when going )?counterclockwise (?:from|after|of)\b|\bthe corner (?:three|3) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?counterclockwise (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?counterclockwise (?:from|after|of)\b)"),
-               "the next corner clockwise from",
-               {"third", "3rd", "three", "3 "}},
-              {Regex(
-                   R"(\b(?:(?:to|on|at) )?(?:two|2) corners (?:further |farther |more |over |along |around )?(clockwise|counterclockwise)\b)"),
-               "to the next corner $1 from the next corner $1 from it",
-               {"two corners", "2 corners"}},
-              {Regex(
-                   R"(\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?clockwise\b)"),
-               "to the next corner counterclockwise from it",
-               {"three corners", "3 corners"}},
-              {Regex(
-                   R"(\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?counterclockwise\b)"),
-               "to the next corner clockwise from it",
-               {"three corners", "3 corners"}},
-              {Regex(
-                   R"(\bthe first corner (?:going |moving |when going )?(clockwise|counterclockwise) (from|after|of)\b)"),
-               "the next corner $1 $2",
-               {"first corner"}},
-              {Regex(
-                   R"(\bthe (?:next|following|adjacent) (corner|side) (clockwise|counterclockwise)\b(?! (?:after|from|of|to)\b))"),
-               "the next $1 $2 from it",
-               {"next", "following", "adjacent"}},
-              // "the corner to the left of X": the relation of the place, not the spot beside X.
-              {Regex(
-                   R"(\b(corner|side|spot|place|position|square|point) (that is |which is |lying )?(directly |just |immediately )?(?:to|on|at) the (left|right) of\b)"),
-               "$1 $2$3$4 of",
-               {"left of", "right of"}},
-              // A bare side: "on the left", "to the right" (not "to the left of", "the left
-              // corner").
-              {Regex(
-                   R"(\b(on|at|to|in|towards|toward) the (left|right)\b(?!(?: |-)(?:side|corner|corners|hand|of|edge|end|border|bottom|top|bowls?|blocks?|ones?)\b)(?!-))"),
-               "$1 the $2 side",
-               {"the left", "the right"}},
-              // A corner by the side it is on and its end: "the left end of the bottom side", "the
-              // right corner of the top side", "the bottom side, to the right", "the bottom corner
-              // on the left".
-              {Regex(R"(\b(left|right) (?:end|corner|part|half|side) of the (top|bottom) side\b)"),
-               "$2 $1 corner",
-               {" of the top side", " of the bottom side"}},
-              {Regex(R"(\b(top|bottom) (?:end|corner|part|half|side) of the (left|right) side\b)"),
-               "$1 $2 corner",
-               {" of the left side", " of the right side"}},
-              // A side followed by another whole spot is two places, not one corner: "move it from
-              // the top side to the left side", "the block on the left side onto the top right
-              // corner" (only "the bottom side, to the right side", with its comma, is a corner).
-              {Regex(
-                   R"(\b((?:the|a|an|one|any|either|each|that|this|its|other|same) )(top|bottom) (?:corner,? (?:to|on|at|towards|toward) the (left|right)(?: side| end)?|side(?:,? (?:to|on|at|towards|toward) the (left|right)(?: end)?|, (?:to|on|at|towards|toward) the (left|right) side))\b(?! of\b)(?! (?:side|corner)\b))"),
-               "$1$2 $3$4$5 corner",
-               {"the left", "the right"}},
-              {Regex(
-                   R"(\b((?:the|a|an|one|any|either|each|that|this|its|other|same) )(left|right) (?:corner,? (?:to|on|at|towards|toward) the (top|bottom)(?! (?:left|right)\b)(?: side| end)?|side(?:,? (?:to|on|at|towards|toward) the (top|bottom)(?! (?:left|right)\b)(?: end)?|, (?:to|on|at|towards|toward) the (top|bottom) side))\b(?! of\b)(?! (?:side|corner)\b))"),
-               "$1$3$4$5 $2 corner",
-               {"the top", "the bottom"}},
-              {Regex(
-                   R"(\b(the |a |any |one )corner (?:at|on|in) the ((?:top|bottom) (?:left|right) corner)\b)"),
-               "$1$2",
-               {"corner at", "corner on", "corner in"}},
-              // A cell of the grid by its row and its column word: "the top middle", "the middle
-              // left spot", "the bottom-centre square" (the middle of a side is that side).
-              {Regex(
-                   R"(\b(top|bottom|left|right)[- ]middle\b(?! of\b(?! the (?:living room |kitchen )?(?:table|counter)\b))(?: (?:spot|place|position|square|cell|point))?)"),
-               "$1 side",
-               {" middle", "-middle"}},
-              {Regex(
-                   R"(\bmiddle[- ](top|bottom|left|right)\b(?! (?:corner|side|of|next|by|beside|above|below|hand)\b)(?!-)(?: (?:spot|place|position|square|cell|point))?)"),
-               "$1 side",
-               {"middle ", "middle-"}},
-              {Regex(R"(\b(inside|into|within)\b)"), "in", {"inside", "into", "within"}},
-              // Wishes and checks are the instruction itself: "make sure that A is on S", "I want A
-              // on S".
-              {Regex(
-                   R"((^|[.;:] |, then |, and |, )(?:please )?(?:make sure|ensure|see to it|i want|i would like|i'd like|we want|we need|i need|arrange it so|arrange things so)(?: that)? )"),
-               "$1",
-               {"sure", "ensure", "see to it", "want", "like", "need", "arrange it",
-                "arrange things"}},
-              // "both" before a place: the objects go there together ("A and B both on the top
-              // side").
-              {Regex(
-                   R"(\b(?:the )?(?:two )?corners,? (?:that are |which are |that lie |lying )?(?:both )?(?:on|at|along|of) the (top|bottom|left|right) (?:side|edge)\b)"),
-               "the two $1 corners",
-               {"corners"}},
-              {Regex(R"(\b(corners?),? both (?:on|at|along) the (top|bottom|left|right) side\b)"),
-               "$2 $1",
-               {"both"}},
-              // The objects just named together: "put both of them on the middle", "stack both on
-              // X".
-              {Regex(
-                   R"(\b(put|place|stack|move|set|pile|bring|carry|take) (?:both of them|the two of them|both(?! (?:the|of the|red|blue|yellow|green|blocks|bowls)\b)|the pair|the stack|the tower|the pile|the whole stack|the whole tower|all of them)\b)"),
-               "$1 them",
-               {"both", "two of them", "pair", "stack", "tower", "pile", "all of them"}},
-              {Regex(R"(\bboth (on|in|at) )"), "$1 ", {"both "}},
-              // Possessives of areas: "the kitchen counter's top right corner", "counter's left
-              // side"
-              // (terse, without the article).
-              {Regex(
-                   R"(\b(?:the )?((?:living room |kitchen )?(?:table|counter))'s ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)\b)"),
-               "the $2 of the $1",
-               {"'s "}},
-              {Regex(
-                   R"(\b(?:the )?((?:living room |kitchen )?(?:table|counter))'s (top|bottom|left|right)\b(?! (?:side|corner|left|right)\b))"),
-               "the $2 side of the $1",
-               {"'s "}},
-              // "the yellow block needs to finish in the kitchen": where it ends up.
-              {Regex(
-                   R"(\b(?:needs|has|ought|is going|is supposed) to (?:finish|end|end up|wind up|be left)(?= (?:in|on|at)\b))"),
-               "should end up",
-               {"finish", "end", "wind", "left"}},
-              // "the next experiment", "our next test": an adjective of the noun, not a joiner (was
-              // "the, then experiment"); "the next corner" and the like are relative places.
-              {Regex(
-                   R"(\b(the|our|your|my|this|a) next (?!(?:corner|side|spot|one|place|position|square|block|bowl|cube|ones|corners|sides|spots|to|step|thing)\b)(?=[a-z]+\b))"),
-               "$1 following ",
-               {" next "}},
-              // Sequence words are clause joiners: "first", "next", "finally", "after that".
-              {Regex(
-                   R"((^|[.;:] )(?:first|firstly|first of all|second|secondly|third|thirdly|fourth|next(?! to\b)|finally|lastly|last|then|afterwards|after that|after this|subsequently|to begin|to begin with|to start|to start with|start by|begin by|(?:finish|end) by(?= [a-z]+ing\b)|in the end|to finish|at last)(?:,)? )"),
-               "$1",
-               {"first", "second", "third", "fourth", "next", "final", "last", "then", "after",
-                "subsequently", "to begin", "to start", "start by", "begin by", "finish by",
-                "end by", "in the end", "to finish"}},
-              {Regex(
-                   R"(,? (?:and )?(?:next(?! to\b)(?! (?:corner|side|spot|one|place|position|square)\b)|finally|lastly|afterwards|after that|after this|subsequently|once that is done|when that is done|once you have done that|once this is done|when you are done|having done that|after doing that|in the end|to finish|(?:finish|end) by(?= [a-z]+ing\b)|second(?! (?:corner|side|spot|one|place|position|square|row|column)\b)|secondly|third(?! (?:corner|side|spot|one|place|position|square|row|column)\b)|thirdly),? )"),
-               ", then ",
-               {"next", "final", "last", "after", "subsequently", "once", "when", "having",
-                "in the end", "to finish", "finish by", "end by", "second", "third"}},
-              // "the top right one" (after corners are named): that corner.
-              {Regex(R"(\b((?:top|bottom) (?:left|right) corner) one\b)"), "$1", {" one"}},
-              // "the side (directly) opposite" said last: the opposite side of where the object is.
-              {Regex(
-                   R"(\bthe (corner|side) (?:directly |diagonally |exactly |right |just )?opposite(?= *(?:$|[.;,]| and\b| then\b))(?! (?:to|of|from|the|it|that)\b))"),
-               "the opposite $1",
-               {"opposite"}},
-              // A fronted participial phrase of a sequence ("going around the corners
-              // counterclockwise
-              // from the top right corner, place A, B, C and D in that order") goes after its
-              // clause.
-              {Regex(
-                   R"((^|[.;:] )((?:going|moving|starting|beginning|working|travelling|traveling|counting|proceeding) [^,.;]+), ([^.;]+))"),
-               "$1$3 $2",
-               {"going", "moving", "starting", "beginning", "working", "travel", "counting",
-                "proceeding"}},
-              // "there is a block in the green bowl; take it out and ...": take the block in it.
-              {Regex(
-                   R"((^|[.;:] |, )there (?:is|are) (?:a|an|one) (block|cube|object|thing) (in|on|inside|underneath|under|below|beneath|on top of|next to|beside) the ([^,.;]+?)[;,.]? (?:and )?(take|lift|remove|pick|grab|get|put|move|place|set|stack|bring) (?:it|that (?:block|cube|one)|this (?:block|cube|one))(?: out| off| up)?(?: of (?:it|there|the [a-z ]+?))?(?= and\b| then\b| to\b| on\b| onto\b| in\b| into\b|,|;|\.|$))"),
-               "$1$5 the $2 $3 the $4",
-               {"there "}},
-              // Verbless placements to a side said by its word alone, in a list ("red bowl right,
-              // blue bowl left", "the green block left and the yellow block right"): each on that
-              // side (was not understood).
-              {Regex(
-                   R"((^|[.;:] |, |,? and )((?:the )?(?:red|blue|yellow|green) (?:block|bowl|cube)) (left|right|top|bottom)(?=(?:,| and) (?:the )?(?:red|blue|yellow|green) (?:block|bowl|cube) (?:left|right|top|bottom)(?: *(?:$|[.;,]| and\b))))"),
-               "$1put $2 on the $3 side",
-               {" left", " right", " top", " bottom"}},
-              {Regex(
-                   R"((, |,? and )((?:the )?(?:red|blue|yellow|green) (?:block|bowl|cube)) (left|right|top|bottom)(?= *(?:$|[.;])))"),
-               "$1$2 on the $3 side",
-               {" left", " right", " top", " bottom"}},
-              // A swap of two blocks named by their colours alone: "swap red and green", "red and
-              // green should switch places" (was not understood).
-              {Regex(
-                   R"(\b(swap|switch|exchange|trade|interchange)((?: the (?:positions|places|spots|locations) of)?) (red|blue|yellow|green) (?:and|with) (red|blue|yellow|green)\b(?! (?:block|bowl|one|cube|brick)s?\b))"),
-               "$1$2 the $3 block and the $4 block",
-               {"swap", "switch", "exchange", "trade", "interchange"}},
-              {Regex(
-                   R"((^|[.;:] |, )(red|blue|yellow|green) and (red|blue|yellow|green) (?=(?:should |must |need to |have to |are to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:their )?(?:places|positions|spots|locations)\b))"),
-               "$1the $2 block and the $3 block ",
-               {" and "}},
-              // Two objects as the subject of an exchange: "the red and yellow blocks (should)
-              // change
-              // places", "have the red block and the blue block trade positions", "let A swap
-              // places with B".
-              {Regex(
-                   R"(\b(?:have |let |make )?the (red|blue|yellow|green) and (?:the )?(red|blue|yellow|green) (block|bowl)s (?:should |must |need to |have to |are to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:their )?(?:places|positions|spots|locations|sides|corners)(?: with each other| with one another)?\b)"),
-               "swap the $1 and the $2 $3s",
-               {"places", "positions", "spots", "locations", "sides", "corners"}},
-              {Regex(
-                   R"(\b(?:have |let |make )?(the (?:red|blue|yellow|green) (?:block|bowl)) and (the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |need to |have to |are to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:their )?(?:places|positions|spots|locations|sides|corners)(?: with each other| with one another)?\b)"),
-               "swap $1 and $2",
-               {"places", "positions", "spots", "locations", "sides", "corners"}},
-              {Regex(
-                   R"(\b(?:have |let |make )?(the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |needs to |has to |is to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:its )?(?:places|positions|spots|locations|place|position|spot|location) with (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
-               "swap $1 and $2",
-               {" with "}},
-              // The final scene said of a place: "the bottom right corner should have a stack of
-              // three blocks, blue at the bottom, ...", "the middle should hold a tower with ...",
-              // "the right side should have the yellow block at the bottom, the red block above it
-              // ...": a stack built there.
-              {Regex(
-                   R"((^|[.;:] |, then |, and |, | and )the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the (?:living room table|kitchen counter|table|counter))?) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|host|receive|end up with)|holds|has|gets|contains|carries) (?:a|one) ((?:[a-z]+ )?(?:tower|stack|pile|heap))\b)"),
-               "$1build a $4 on the $2$3",
-               {"hold", "have", "get", "has", "contain", "carr", "host", "receive"}},
-              {Regex(
-                   R"((^|[.;:] |, then |, and |, | and )the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the (?:living room table|kitchen counter|table|counter))?) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|host|receive|end up with)|holds|has|gets|contains|carries) (?=the (?:red|blue|yellow|green) block (?:at the bottom|at the base|lowest|on the bottom|first)\b))"),
-               "$1build a stack on the $2$3 with ",
-               {"hold", "have", "get", "has", "contain", "carr", "host", "receive"}},
-              // A place as the subject: "the top left corner should hold / get the red block".
-              {Regex(
-                   R"((^|[.;:] |, then |, and |, | and )the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)( of the (?:living room table|kitchen counter|table|counter))? (?:(?:should |must |will |is to |needs to |has to |ought to )(?:hold|get|receive|take|have|contain|carry|host|be occupied by|be taken by|be given)|holds|gets|receives|is given) (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
-               "$1put $4 on the $2$3",
-               {"hold", "get", "receive", "take", "have", "has", "contain", "carr", "host",
-                "occupied", "taken", "given"}},
-              // An area with an object on a spot said as the present state, with a word of the
-              // present or as the premise of "so" ("the kitchen counter currently has the red block
-              // on its top left corner", "the table has the blue block on its left side, so ..."):
-              // a statement of state, which resolve_present_state checks against the world (was an
-              // order).
-              {Regex(
-                   R"((^|[.;:] |, then |, and |, | and )the ((?:living room |kitchen )?(?:table|counter)) (?:currently|right now|at the moment|at present) (?:holds|has|contains|carries) (the (?:red|blue|yellow|green) (?:block|bowl)) (on|in|at) (?:the|its) ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the \2)?\b(?! of\b))"),
-               "$1$3 is $4 the $5 of the $2 currently",
-               {"currently", "right now", "at the moment", "at present"}},
-              {Regex(
-                   R"((^|[.;:] |, then |, and |, | and )the ((?:living room |kitchen )?(?:table|counter)) (?:holds|has|contains|carries) (the (?:red|blue|yellow|green) (?:block|bowl)) (on|in|at) (?:the|its) ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the \2)?(?: (?:currently|right now|at the moment|at present))?(?=,? so\b))"),
-               "$1$3 is $4 the $5 of the $2 currently",
-               {" so"}},
-              // An area as the subject: "..., and the kitchen counter should have the red block in
-              // the middle": that area's spot (not the area named last).
-              {Regex(
-                   R"((^|[.;:] |, then |, and |, | and )the ((?:living room |kitchen )?(?:table|counter)) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|host|receive|end up with)|holds|has|gets|contains|carries) (the (?:red|blue|yellow|green) (?:block|bowl)) (on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the \2)?\b(?! of\b))"),
-               "$1put $3 $4 the $5 of the $2",
-               {"hold", "have", "get", "has", "contain", "carr", "host", "receive"}},
-              // "move X over Y to S", "... over Y, a little to the left": over in the plane's sense
-              // with a place after it (was X on Y and Y moved to S, silently): not understood.
-              {Regex(
-                   R"(\b(?:put|place|set|stack|move|drop|lay|pile|position|slide|shift|carry|bring|take) (?:(?:the )?(?:red|blue|yellow|green)(?: block| one)?|it) (?:right |directly |just )?over (?:the )?(?:red|blue|yellow|green)(?: block| one)?,? (?:(?:and )?(?:to|into|onto|towards|toward|a little|a bit|slightly)|and (?:then )?(?:on|in|at))\b[^.;]*)"),
-               "\x01$&\x02",
-               {" over "}},
-              // "put X over Y": X on top of Y (a block over a block or "it"; not a bowl). With a
-              // spot
-              // after Y ("over the green block on the middle") the plane's sense may be meant: read
-              // with the world (resolve_places).
-              {Regex(
-                   R"(\b(put|place|set|stack|move|drop|lay|pile|position|sit|stand) ((?:the )?(?:red|blue|yellow|green)(?: block| one)?|it) (?:right |directly |just )?over (?=(?:the )?(?:red|blue|yellow|green)\b(?! bowl\b)(?!(?: block| one)?,? (?:on|in|at|onto) (?:the )?(?:top|bottom|left|right|middle|centre|center|handover)\b)|it\b(?!,? (?:on|in|at|onto) (?:the )?(?:top|bottom|left|right|middle|centre|center|handover)\b)))"),
-               "$1 $2 on ",
-               {" over "}},
-              // The same in a later item of a list the verb began: "put red on the middle, and
-              // yellow over green on the left side".
-              {Regex(
-                   R"(((?:^|[.;:] )(?:put|place|set|stack|move|lay|position)\b[^.;:]*?(?:,|\band)) ((?:the )?(?:red|blue|yellow|green)(?: block| one)?) (?:right |directly |just )?over (?=(?:the )?(?:red|blue|yellow|green)\b(?! bowl\b)(?!(?: block| one)?,? (?:on|in|at|onto) (?:the )?(?:top|bottom|left|right|middle|centre|center|handover)\b)))"),
-               "$1 $2 on ",
-               {" over "}},
-              // The object before its verb (a non-native order): "..., and the blue block put to
-              // the
-              // middle": put the blue block to the middle.
-              {Regex(
-                   R"((^|[.;:] |, and |, then |, and then | and then | and | then )the ((?:red|blue|yellow|green) (?:block|one)) (put|place|set|move|bring|carry|take|stack) (?=(?:to|on|onto|in|into|at)\b))"),
-               "$1$3 the $2 ",
-               {" put ", " place ", " set ", " move ", " bring ", " carry ", " take ", " stack "}},
-              // Negated colours joined: "neither red nor blue", "not red and not blue", "non-red".
-              {Regex(R"(\bneither (red|blue|yellow|green) nor (red|blue|yellow|green)\b)"),
-               "not $1 or $2",
-               {"neither"}},
-              {Regex(
-                   R"(\bnot (red|blue|yellow|green),? (?:and|or|nor) (?:not |also not )?(red|blue|yellow|green)\b)"),
-               "not $1 or $2",
-               {"not "}},
-              // The places the text leaves after the others it names: "the others on the remaining
-              // corners", "each of the rest on one of the other sides" (separate ones, not those
-              // taken).
-              {Regex(
-                   R"(\b(on|in|at|to) (?:one of )?the (?:remaining|other|free|empty|unused|leftover|rest of the|three other|other three|three remaining|remaining three|two other|other two|two remaining|remaining two) (corners|sides)\b)"),
-               "$1 separate $2",
-               {"remaining", "other", "free", "empty", "unused", "leftover", "rest of"}},
-              // Everything but one object: "all but the green block", "everything except the red
-              // one".
-              {Regex(
-                   R"(\b(?:all|everything|every one) (?:but|except|except for|save|apart from|other than|besides|bar) (?=the (?:red|blue|yellow|green)\b))"),
-               "all the blocks except ",
-               {"all ", "every"}},
-              // What stays where it is, said as a participle: ", leaving the others where they
-              // are".
-              {Regex(
-                   R"(,? (?:and |while |but )?(?:leaving|keeping|leave|keep) (?:all )?(?:the other (?:blocks|ones|objects)|the others|the rest(?: of the blocks)?|everything else|every other block|all other blocks|the remaining blocks)(?: (?:where they are|where they stand|in place|in their places|as they are|alone|untouched|unmoved|where they were|be))\b)"),
-               "",
-               {"leav", "keep"}},
-              // An object by what it is on now: "the block currently on S", "the block that is now
-              // lying on S", "the block you see on S", "the block located on S".
-              {Regex(
-                   R"(\b(the (?:block|one|object|thing|stack|tower|pile)|whichever block|whatever block|whatever)(?: (?:that|which))?(?: (?:is|are)(?= (?:now|currently|presently|still|already|right now|at the moment|at present)\b))?(?: (?:you (?:can )?see|is located|is found|is positioned|located|found|positioned|is placed|placed|you find))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))?(?: (?:is|sits|stands|lies|rests|waits|is sitting|is standing|is lying|is resting|is waiting|sitting|standing|lying|resting|waiting))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))? (on|in|at) the\b)"),
-               "$1 $2 the",
-               {"now", "currently", "presently", "still", "already", "moment", "present", "see",
-                "located", "found", "positioned", "placed", "find", "waiting", "waits"}},
-              // "on top of that", "on that" (the object last placed): on it.
-              {Regex(
-                   R"(\bon (?:that|this)(?= *(?:$|[.;,]| and\b| then\b))(?! (?:corner|side|spot|one)))"),
-               "on it",
-               {"on that", "on this"}},
-          };
+  static const std::vector<Rewrite> table{
+      // "the upper left-hand corner", "the two right-hand corners": the corner of that
+      // side.
+      {Regex(R"(\b(left|right)-hand (corners?)\b)"), "$1 $2", {"-hand"}},
+      // Counts as digits: "all 4 blocks", "2 different corners", "a 3-level tower".
+      {Regex(R"(\b1(?=[ -][a-z]))"), "one", {"1"}},
+      {Regex(R"(\b2(?=[ -][a-z]))"), "two", {"2"}},
+      {Regex(R"(\b3(?=[ -][a-z]))"), "three", {"3"}},
+      {Regex(R"(\b4(?=[ -][a-z]))"), "four", {"4"}},
+      // "the bottom corner other than the bottom right one": the one that is not it.
+      {Regex(
+           R"(\bthe (top|bottom|left|right) (corner|side) (?:other than|apart from|besides|except|but not|different from) the )"),
+       "the $1 $2 that is not the ",
+       {"other than", "apart from", "besides", "except", "but not", "different from"}},
+      // Contractions of "is" in relative clauses: "the block that's on the left side".
+      {Regex(R"(\b(that|which|what|whatever|whichever|it|one)'s\b)"), "$1 is", {"'s"}},
+      // A particle of a verb of placing before its object ("drop off the red block at S",
+      // "set
+      // down the blocks on S"): after it, where the grammar reads it ("drop the red block
+      // off
+      // at S" read; "drop off ..." was not understood).
+      {Regex(
+           R"(\b(drop|set|put|lay|place|plop|plonk|leave) (?:off|down) (?=(?:the|it|them|both|all|each|every|red|blue|yellow|green)\b))"),
+       "$1 ",
+       {" off ", " down "}},
+      // "the blue block's staying where it is": "is" after an object (not a possessive).
+      {Regex(
+           R"(\b(block|bowl|cube)'s (?=(?:staying|remaining|going|sitting|standing|resting|lying|fine|already|supposed to|meant to|to stay|to go|to be|not)\b))"),
+       "$1 is ",
+       {"'s "}},
+      {Regex(R"(\b(anticlockwise|counter clockwise|counter-clockwise|widdershins)\b)"),
+       "counterclockwise",
+       {"anticlockwise", "counter"}},
+      // Compass points as seen on the table's plan (north is the far side) and -most forms.
+      {Regex(R"(\b(?:north|northern)[- ]?(?:west|western)\b)"), "top left", {"north"}},
+      {Regex(R"(\b(?:north|northern)[- ]?(?:east|eastern)\b)"), "top right", {"north"}},
+      {Regex(R"(\b(?:south|southern)[- ]?(?:west|western)\b)"), "bottom left", {"south"}},
+      {Regex(R"(\b(?:south|southern)[- ]?(?:east|eastern)\b)"), "bottom right", {"south"}},
+      {Regex(R"(\b(?:north|northern|northmost)\b)"), "top", {"north"}},
+      {Regex(R"(\b(?:south|southern|southmost)\b)"), "bottom", {"south"}},
+      {Regex(R"(\b(?:west|western|westmost|leftmost|left-most)\b)"),
+       "left",
+       {"west", "leftmost", "left-most"}},
+      {Regex(R"(\b(?:east|eastern|eastmost|rightmost|right-most)\b)"),
+       "right",
+       {"east", "rightmost", "right-most"}},
+      // A move by one spot in a direction: "one place to the left", "a square up".
+      {Regex(
+           R"(\b(?:one|a|1|a single) (?:spot|place|position|square|step|space|cell)(?: over)? (?:to the |towards the |in the direction of the )?(left|right|up|down|upward|upwards|downward|downwards|forward|forwards|back|backward|backwards)\b)"),
+       "one step $1",
+       {"one ", "a ", "1 "}},
+      {Regex(R"(\bcolou?r(ed|s)?\b)"), "colour$1", {"colo"}},
+      // "the very right corner", "the extreme left corner" with nothing after it that says
+      // which: the writer means one corner of the two on that side, which the text does not
+      // tell (was the model's choice of the two, silently). An apposition or relative after
+      // it
+      // ("..., the one across the table from robot1") is read as before. ("the far left
+      // corner" is the top one, as before.)
+      {Regex(
+           R"(\bthe (very|extreme|outermost) (left|right|top|bottom) corner\b(?!,? (?:the one|the corner|that|which|other than|across|opposite|diagonally|nearest|closest|farthest|furthest|next|beside|by|near|away|from|of|on|at)\b))"),
+       "\x01the $1-$2 corner\x02",
+       {"extreme ", "very ", "outermost "}},
+      // "the far right corner", "the far-left corners": the corners on the far side of the
+      // table, the top ones (was "the right corner", one of two, chosen silently).
+      {Regex(R"(\b(?:far|back|rear) (left|right) (corners?)\b)"),
+       "top $1 $2",
+       {"far ", "back ", "rear "}},
+      {Regex(R"(\b(?:far|extreme|very) (left|right)\b)"), "$1", {"far ", "extreme ", "very "}},
+      // "the right corner", "the top corner" with nothing after it that says which: one
+      // of the two corners on that side, which the text does not tell (was one of them,
+      // chosen silently): not understood. "a right corner" is either of the two.
+      {Regex(
+           R"(\bthe (left|right|top|bottom) corner\b(?!,? (?:the one|the corner|that|which|other than|across|opposite|diagonally|nearest|closest|farthest|furthest|next|beside|by|near|away|from|of|on|at)\b))"),
+       "\x01the $1-side corner\x02",
+       {" corner"}},
+      {Regex(
+           R"(\b(?:an?|one of the) (left|right|top|bottom)(?:-hand)? (?:corner|corners)\b(?!,? (?:the one|the corner|that|which|other than|across|opposite|diagonally|nearest|closest|farthest|furthest|next|beside|by|near|away|from|of|on|at)\b))"),
+       "either of the two $1 corners",
+       {" corner"}},
+      // "a two-block tower": a tower (its count is in its levels; "two" is no count of
+      // corners).
+      {Regex(
+           R"(\b(?:two|three|four|2|3|4)[- ](?:block|cube|box|level|storey|story|tier|piece|high) (tower|stack|pile|heap)\b)"),
+       "$1",
+       {"-", "two ", "three ", "four "}},
+      // "a tower of two blocks": a tower, as "a two-block tower" ("two" counts no corners).
+      {Regex(
+           R"(\b(tower|stack|pile|heap) of (?:two|three|four|2|3|4) (?:blocks|cubes|boxes|bricks|pieces|levels)\b)"),
+       "$1",
+       {" of two", " of three", " of four", " of 2", " of 3", " of 4"}},
+      // "the opposite side from X": the side opposite X.
+      {Regex(R"(\bthe opposite (side|corner|spot) (?:from|to) )"),
+       "the $1 opposite ",
+       {"opposite "}},
+      {Regex(R"(\bback (to|in|into|on|onto|at|where)\b)"), "$1", {"back "}},
+      {Regex(
+           R"(,? (?:in any order|in whatever order|in no particular order|in any sequence|in either order|either way round|either way around|whichever way round|in either arrangement)\b)"),
+       "",
+       {" order", " sequence", " round", " around", " arrangement"}},
+      // "; the order does not matter", ", it doesn't matter which order": what "in any
+      // order"
+      // says.
+      {Regex(
+           R"([,;] (?:and )?(?:(?:the )?(?:order|sequence|arrangement) (?:does not|doesn't|do not|don't|need not|needn't|will not|won't) matter|(?:it )?(?:does not|doesn't) matter (?:in )?(?:which|what) (?:order|way round|sequence))\b)"),
+       "",
+       {"matter"}},
+      // "whichever bottom corner is not the bottom right one": the corner that is not it.
+      {Regex(R"(\bwhichever ((?:[a-z]+ )?(?:corner|side|spot|block|bowl)s?) (is|are)\b)"),
+       "the $1 that $2",
+       {"whichever "}},
+      // A fronted exception: "except for the green block, stack the blocks ..." -> "stack
+      // all
+      // the blocks except the green block ...".
+      {Regex(
+           R"((^|[.;] )(?:except for|except|apart from|other than|besides|excluding|with the exception of|but for|leaving out|leaving aside|setting aside) (the (?:red|blue|yellow|green) (?:block|one)),? ([a-z]+) (?:all )?(?:of )?the (?:other )?blocks\b)"),
+       "$1$3 all the blocks except $2",
+       {"except", "apart", "other than", "besides", "excluding", "but for", "leaving", "setting"}},
+      // "using all four blocks, build a tower: ..." -> "build a tower: ...": the levels
+      // name
+      // the
+      // blocks (also "use all 4 blocks to build ...", "with all the blocks, make ...").
+      {Regex(
+           R"(\b(?:using|with|from|use|take) (?:all )?(?:of )?(?:the )?(?:four |4 )?blocks,? (?:to )?(build|make|stack|pile|erect|assemble|form|construct)\b)"),
+       "$1",
+       {"using", "with", "from", "use", "take"}},
+      {Regex(R"(\b(?:top|upper|far)most\b)"), "top", {"most"}},
+      {Regex(R"(\b(?:bottom|lower|near)most\b)"), "bottom", {"most"}},
+      // Before far/near/front name the top and bottom of the table: relations to a landmark
+      // ("in front of the green block" is the spot nearer the bottom, "near the bowl"
+      // beside
+      // it, "far from the bowl" the spot farthest from it).
+      {Regex(R"(\bin front of\b)"), "below", {"front of"}},
+      {Regex(R"(\bnear(?: to)? (the|it|them|that)\b)"), "next to $1", {"near"}},
+      {Regex(R"(\bfar (?:away )?from\b)"), "farthest from", {"far "}},
+      {Regex(R"(\b(upper|far|rear|back)\b)"), "top", {"upper", "far", "rear", "back"}},
+      {Regex(R"(\b(lower|near|front)\b)"), "bottom", {"lower", "near", "front"}},
+      {Regex(R"(\b(top|bottom)-(left|right)\b)"), "$1 $2", {"top-", "bottom-"}},
+      {Regex(R"(\b(left|right) (top|bottom)\b)"),
+       "$2 $1",
+       {"left top", "left bottom", "right top", "right bottom"}},
+      {Regex(R"(\b(top|bottom) (left|right) (edge|corners?|angle|spot|end)\b)"),
+       "$1 $2 corner",
+       {"top left", "top right", "bottom left", "bottom right"}},
+      {Regex(R"(\b(top|bottom) (left|right)\b(?! corner))"),
+       "$1 $2 corner",
+       {"top left", "top right", "bottom left", "bottom right"}},
+      {Regex(R"(\b(top|bottom|left|right) (edge|end|border)\b)"),
+       "$1 side",
+       {" edge", " end", " border"}},
+      {Regex(R"(\b(top|bottom|left|right)-hand (?:side|edge|end|border)\b)"),
+       "$1 side",
+       {"-hand "}},
+      {Regex(R"(\b(left|right)-hand\b)"), "$1", {"-hand"}},
+      {Regex(R"(\b(centre|center|central|centered|centred)\b)"), "middle", {"cent"}},
+      // An area by its room: "the table in the living room", "the counter in the
+      // kitchen", "the living-room table"; "the handover spot".
+      {Regex(R"(\bliving-room\b)"), "living room", {"living-room"}},
+      // Other names of the rooms and the counter: "the lounge", "the sitting room
+      // table", "the worktop".
+      {Regex(R"(\b(?:lounge|sitting[- ]room|front room|family room|parlou?r|drawing room)\b)"),
+       "living room",
+       {"lounge", "sitting", "front room", "family room", "parlo", "drawing room"}},
+      // "the counter top left corner" keeps its spot's "top".
+      {Regex(
+           R"(\b(?:worktop|countertop|work surface|(?:work|counter) top(?! (?:left|right|side|sides|corners?)\b))\b)"),
+       "counter",
+       {"work", "counter top", "countertop"}},
+      {Regex(R"(\bthe (table|counter) (?:in|of) the (living room|kitchen)\b)"),
+       "the $2 $1",
+       {" in the ", " of the "}},
+      {Regex(R"(\bhand-?over (?:spot|point|place|position|area|zone|location)\b)"),
+       "handover",
+       {"over "}},
+      {Regex(R"(\b(onto|on to|on top of|atop|upon)\b)"),
+       "on",
+       {"onto", "on to", "on top of", "atop", "upon"}},
+      // "the top of the table", "the left of the kitchen counter": its sides.
+      {Regex(
+           R"(\bthe (top|bottom|left|right) of the ((?:living room |kitchen )?(?:table|counter))\b)"),
+       "the $1 side of the $2",
+       {" of the table", " of the counter", " of the living", " of the kitchen"}},
+      // "the corner to its right": the corner beside the place just named.
+      {Regex(
+           R"(\bthe (corner|side|spot) (?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
+       "the $1 to the $2 of it",
+       {"its ", "their "}},
+      // "..., stacked with green on top": the clause is a stack.
+      {Regex(
+           R"(, (?:stacked|stack|piled|pile|heaped|heap|stacking them|piling them)(?: up)? with )"),
+       " in a stack with ",
+       {"stack", "pile", "heap", "piling"}},
+      // "on the kitchen counter, the red one on its left side", "..., red on its left
+      // side":
+      // the counter's side (not the object's just before "its", which the phrase places).
+      {Regex(
+           R"(\b((?:on|onto|to|in|at) the ((?:living room |kitchen )?(?:table|counter)),(?: (?:the )?(?:red|blue|yellow|green)(?: one| block)?)? (?:on|at|to|in)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
+       "$1 the $3 side of the $2",
+       {"its ", "their "}},
+      // "the left side of the table and ... to its right side": the table's side.
+      {Regex(
+           R"((\bof the ((?:living room |kitchen )?(?:table|counter))\b[^.;]*?\b(?:to|on|at|in|against|by|along)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
+       "$1 the $3 side of the $2",
+       {"its ", "their "}},
+      // "the kitchen counter should have the red block on its left side": the area's side
+      // (the subject's, not the block's just before "its").
+      {Regex(
+           R"(((?:^|[.;:] |, then |, and |, | and )the ((?:living room |kitchen )?(?:table|counter)) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|host|receive|end up with)|holds|has|gets|contains|carries) the (?:red|blue|yellow|green) (?:block|bowl) (?:on|at|in)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
+       "$1 the $3 side of the $2",
+       {"its ", "their "}},
+      // "to its right", "on their left": the spot beside the object just named.
+      {Regex(R"(\b(?:to|on|at) (?:the )?(?:its|their) (left|right)(?: side)?\b)"),
+       "on the spot to the $1 of it",
+       {"its ", "their "}},
+      // "set them on the counter, red on the left side of the counter and yellow on its
+      // right side": each on its spot of that area (the area said first is theirs).
+      {Regex(
+           R"(\b(put|set|place|move|stand|lay) them (?:on|onto|in|at) the (?:(?:living room |kitchen )?(?:table|counter)),? (?=(?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on|at|in) the [a-z ]+? of the [a-z ]+?,? and (?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on|at|in) the ))"),
+       "$1 ",
+       {"them "}},
+      // A place by its direction from the latest place named: "the next corner to the left"
+      // (of it), "one corner clockwise", "the next corner counterclockwise" (from it).
+      {Regex(
+           R"(\bthe (?:next |adjacent |neighbouring |neighboring )?(corner|side|spot) (?:to|on) the (left|right)\b(?!(?: |-)(?:side|corner|hand|of)\b))"),
+       "the $1 to the $2 of it",
+       {"to the left", "to the right", "on the left", "on the right"}},
+      // "one corner clockwise from X", "one corner to the left of X": from X.
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |more )?(clockwise|counterclockwise) (?:from|of|after) )"),
+       "to the next corner $1 from ",
+       {"one corner", "a corner"}},
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |over )?(?:to the |towards the )?(left|right) of )"),
+       "on the corner to the $1 of ",
+       {"one corner", "a corner"}},
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |more )?(clockwise|counterclockwise)\b)"),
+       "to the next corner $1 from it",
+       {"one corner", "a corner"}},
+      // A corner or spots away in a direction from the latest place named: "one corner to
+      // the
+      // right", "two spots down" (the spot below the spot below it); "two corners away from
+      // X"
+      // (either way round: the opposite corner), "one corner away from X" (a neighbouring
+      // one).
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:one|a) corner (?:further |farther |over )?(?:to the |towards the )?(left|right)\b(?! (?:of|side|corner)\b))"),
+       "on the corner to the $1 of it",
+       {"one corner", "a corner"}},
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:over )?(?:to the |towards the )?(left|right)\b(?! (?:of|side|corner)\b))"),
+       "on the spot to the $1 of the spot to the $1 of it",
+       {"two ", "2 "}},
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:over )?(?:to the |towards the )?(left|right) of\b)"),
+       "on the spot to the $1 of the spot to the $1 of",
+       {"two ", "2 "}},
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:further )?(up|upwards|down|downwards) from\b)"),
+       "on the spot $1 the spot $1",
+       {"two ", "2 "}},
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:two|2) (?:spots|places|positions|squares|steps|cells) (?:further )?(up|upwards|down|downwards)\b)"),
+       "on the spot $1 the spot $1 it",
+       {"two ", "2 "}},
+      {Regex(R"(\bthe spot (?:up|upwards) )"), "the spot above ", {"spot up"}},
+      {Regex(R"(\bthe spot (?:down|downwards) )"), "the spot below ", {"spot down"}},
+      {Regex(R"(\b(?:(?:to|on|at) )?(?:the )?(?:two|2) corners away from\b)"),
+       "on the corner opposite",
+       {"corners away"}},
+      {Regex(R"(\b(?:(?:to|on|at) )?(?:the )?(?:one|a) corner away from\b)"),
+       "on the corner adjacent to",
+       {"corner away"}},
+      // The middle of a half of the table is that side's spot.
+      {Regex(
+           R"(\bthe (?:middle|centre|center) of the (left|right|top|bottom|upper|lower|far|near) half\b(?: of the (?:table|counter))?)"),
+       "the $1 side",
+       {" half"}},
+      // Counted steps around the corners: "the second corner clockwise from X", "the corner
+      // two steps counterclockwise from X", "two corners further clockwise" (from it): the
+      // next corner of the next corner.
+      {Regex(
+           R"(\bthe (?:second|2nd) corner (?:going |moving |when going )?(clockwise|counterclockwise) (?:from|after|of)\b|\bthe corner (?:two|2) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?(clockwise|counterclockwise) (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:two|2) corners (?:further |farther |more |over |along |around )?(clockwise|counterclockwise) (?:from|after|of)\b)"),
+       "the next corner $1$2$3 from the next corner $1$2$3 from",
+       {"second", "2nd", "two", "2 "}},
+      // Three corners one way are the next corner the other way.
+      {Regex(
+           R"(\bthe (?:third|3rd) corner (?:going |moving |when going )?clockwise (?:from|after|of)\b|\bthe corner (?:three|3) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?clockwise (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?clockwise (?:from|after|of)\b)"),
+       "the next corner counterclockwise from",
+       {"third", "3rd", "three", "3 "}},
+      {Regex(
+           R"(\bthe (?:third|3rd) corner (?:going |moving |when going )?counterclockwise (?:from|after|of)\b|\bthe corner (?:three|3) (?:steps|corners|places|positions|spots) (?:further |farther |more |away |over )?(?:going |moving )?counterclockwise (?:from|after|of)\b|\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?counterclockwise (?:from|after|of)\b)"),
+       "the next corner clockwise from",
+       {"third", "3rd", "three", "3 "}},
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:two|2) corners (?:further |farther |more |over |along |around )?(clockwise|counterclockwise)\b)"),
+       "to the next corner $1 from the next corner $1 from it",
+       {"two corners", "2 corners"}},
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?clockwise\b)"),
+       "to the next corner counterclockwise from it",
+       {"three corners", "3 corners"}},
+      {Regex(
+           R"(\b(?:(?:to|on|at) )?(?:three|3) corners (?:further |farther |more |over |along |around )?counterclockwise\b)"),
+       "to the next corner clockwise from it",
+       {"three corners", "3 corners"}},
+      {Regex(
+           R"(\bthe first corner (?:going |moving |when going )?(clockwise|counterclockwise) (from|after|of)\b)"),
+       "the next corner $1 $2",
+       {"first corner"}},
+      {Regex(
+           R"(\bthe (?:next|following|adjacent) (corner|side) (clockwise|counterclockwise)\b(?! (?:after|from|of|to)\b))"),
+       "the next $1 $2 from it",
+       {"next", "following", "adjacent"}},
+      // "the corner to the left of X": the relation of the place, not the spot beside X.
+      {Regex(
+           R"(\b(corner|side|spot|place|position|square|point) (that is |which is |lying )?(directly |just |immediately )?(?:to|on|at) the (left|right) of\b)"),
+       "$1 $2$3$4 of",
+       {"left of", "right of"}},
+      // A bare side: "on the left", "to the right" (not "to the left of", "the left
+      // corner").
+      {Regex(
+           R"(\b(on|at|to|in|towards|toward) the (left|right)\b(?!(?: |-)(?:side|corner|corners|hand|of|edge|end|border|bottom|top|bowls?|blocks?|ones?)\b)(?!-))"),
+       "$1 the $2 side",
+       {"the left", "the right"}},
+      // A corner by the side it is on and its end: "the left end of the bottom side", "the
+      // right corner of the top side", "the bottom side, to the right", "the bottom corner
+      // on the left".
+      {Regex(R"(\b(left|right) (?:end|corner|part|half|side) of the (top|bottom) side\b)"),
+       "$2 $1 corner",
+       {" of the top side", " of the bottom side"}},
+      {Regex(R"(\b(top|bottom) (?:end|corner|part|half|side) of the (left|right) side\b)"),
+       "$1 $2 corner",
+       {" of the left side", " of the right side"}},
+      // A side followed by another whole spot is two places, not one corner: "move it from
+      // the top side to the left side", "the block on the left side onto the top right
+      // corner" (only "the bottom side, to the right side", with its comma, is a corner).
+      {Regex(
+           R"(\b((?:the|a|an|one|any|either|each|that|this|its|other|same) )(top|bottom) (?:corner,? (?:to|on|at|towards|toward) the (left|right)(?: side| end)?|side(?:,? (?:to|on|at|towards|toward) the (left|right)(?: end)?|, (?:to|on|at|towards|toward) the (left|right) side))\b(?! of\b)(?! (?:side|corner)\b))"),
+       "$1$2 $3$4$5 corner",
+       {"the left", "the right"}},
+      {Regex(
+           R"(\b((?:the|a|an|one|any|either|each|that|this|its|other|same) )(left|right) (?:corner,? (?:to|on|at|towards|toward) the (top|bottom)(?! (?:left|right)\b)(?: side| end)?|side(?:,? (?:to|on|at|towards|toward) the (top|bottom)(?! (?:left|right)\b)(?: end)?|, (?:to|on|at|towards|toward) the (top|bottom) side))\b(?! of\b)(?! (?:side|corner)\b))"),
+       "$1$3$4$5 $2 corner",
+       {"the top", "the bottom"}},
+      {Regex(
+           R"(\b(the |a |any |one )corner (?:at|on|in) the ((?:top|bottom) (?:left|right) corner)\b)"),
+       "$1$2",
+       {"corner at", "corner on", "corner in"}},
+      // A cell of the grid by its row and its column word: "the top middle", "the middle
+      // left spot", "the bottom-centre square" (the middle of a side is that side).
+      {Regex(
+           R"(\b(top|bottom|left|right)[- ]middle\b(?! of\b(?! the (?:living room |kitchen )?(?:table|counter)\b))(?: (?:spot|place|position|square|cell|point))?)"),
+       "$1 side",
+       {" middle", "-middle"}},
+      {Regex(
+           R"(\bmiddle[- ](top|bottom|left|right)\b(?! (?:corner|side|of|next|by|beside|above|below|hand)\b)(?!-)(?: (?:spot|place|position|square|cell|point))?)"),
+       "$1 side",
+       {"middle ", "middle-"}},
+      {Regex(R"(\b(inside|into|within)\b)"), "in", {"inside", "into", "within"}},
+      // Wishes and checks are the instruction itself: "make sure that A is on S", "I want A
+      // on S".
+      {Regex(
+           R"((^|[.;:] |, then |, and |, )(?:please )?(?:make sure|ensure|see to it|i want|i would like|i'd like|we want|we need|i need|arrange it so|arrange things so)(?: that)? )"),
+       "$1",
+       {"sure", "ensure", "see to it", "want", "like", "need", "arrange it", "arrange things"}},
+      // "both" before a place: the objects go there together ("A and B both on the top
+      // side").
+      {Regex(
+           R"(\b(?:the )?(?:two )?corners,? (?:that are |which are |that lie |lying )?(?:both )?(?:on|at|along|of) the (top|bottom|left|right) (?:side|edge)\b)"),
+       "the two $1 corners",
+       {"corners"}},
+      {Regex(R"(\b(corners?),? both (?:on|at|along) the (top|bottom|left|right) side\b)"),
+       "$2 $1",
+       {"both"}},
+      // The objects just named together: "put both of them on the middle", "stack both on
+      // X".
+      {Regex(
+           R"(\b(put|place|stack|move|set|pile|bring|carry|take) (?:both of them|the two of them|both(?! (?:the|of the|red|blue|yellow|green|blocks|bowls)\b)|the pair|the stack|the tower|the pile|the whole stack|the whole tower|all of them)\b)"),
+       "$1 them",
+       {"both", "two of them", "pair", "stack", "tower", "pile", "all of them"}},
+      {Regex(R"(\bboth (on|in|at) )"), "$1 ", {"both "}},
+      // Possessives of areas: "the kitchen counter's top right corner", "counter's left
+      // side", "the table's two top corners" (was "the top side of the table corners")
+      // (terse, without the article).
+      {Regex(
+           R"(\b(?:the )?((?:living room |kitchen )?(?:table|counter))'s ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover|(?:(?:two|four) )?(?:(?:top|bottom|left|right) )?corners)\b)"),
+       "the $2 of the $1",
+       {"'s "}},
+      {Regex(
+           R"(\b(?:the )?((?:living room |kitchen )?(?:table|counter))'s (top|bottom|left|right)\b(?! (?:sides?|corners?|left|right)\b))"),
+       "the $2 side of the $1",
+       {"'s "}},
+      // "the yellow block needs to finish in the kitchen": where it ends up.
+      {Regex(
+           R"(\b(?:needs|has|ought|is going|is supposed) to (?:finish|end|end up|wind up|be left)(?= (?:in|on|at)\b))"),
+       "should end up",
+       {"finish", "end", "wind", "left"}},
+      // "the next experiment", "our next test": an adjective of the noun, not a joiner (was
+      // "the, then experiment"); "the next corner" and the like are relative places.
+      {Regex(
+           R"(\b(the|our|your|my|this|a) next (?!(?:corner|side|spot|one|place|position|square|block|bowl|cube|ones|corners|sides|spots|to|step|thing)\b)(?=[a-z]+\b))"),
+       "$1 following ",
+       {" next "}},
+      // Sequence words are clause joiners: "first", "next", "finally", "after that".
+      {Regex(
+           R"((^|[.;:] )(?:first|firstly|first of all|second|secondly|third|thirdly|fourth|next(?! to\b)|finally|lastly|last|then|afterwards|after that|after this|subsequently|to begin|to begin with|to start|to start with|start by|begin by|(?:finish|end) by(?= [a-z]+ing\b)|in the end|to finish|at last)(?:,)? )"),
+       "$1",
+       {"first", "second", "third", "fourth", "next", "final", "last", "then", "after",
+        "subsequently", "to begin", "to start", "start by", "begin by", "finish by", "end by",
+        "in the end", "to finish"}},
+      {Regex(
+           R"(,? (?:and )?(?:next(?! to\b)(?! (?:corner|side|spot|one|place|position|square)\b)|finally|lastly|afterwards|after that|after this|subsequently|once that is done|when that is done|once you have done that|once this is done|when you are done|having done that|after doing that|in the end|to finish|(?:finish|end) by(?= [a-z]+ing\b)|second(?! (?:corner|side|spot|one|place|position|square|row|column)\b)|secondly|third(?! (?:corner|side|spot|one|place|position|square|row|column)\b)|thirdly),? )"),
+       ", then ",
+       {"next", "final", "last", "after", "subsequently", "once", "when", "having", "in the end",
+        "to finish", "finish by", "end by", "second", "third"}},
+      // "the top right one" (after corners are named): that corner.
+      {Regex(R"(\b((?:top|bottom) (?:left|right) corner) one\b)"), "$1", {" one"}},
+      // "the side (directly) opposite" said last: the opposite side of where the object is.
+      {Regex(
+           R"(\bthe (corner|side) (?:directly |diagonally |exactly |right |just )?opposite(?= *(?:$|[.;,]| and\b| then\b))(?! (?:to|of|from|the|it|that)\b))"),
+       "the opposite $1",
+       {"opposite"}},
+      // A fronted participial phrase of a sequence ("going around the corners
+      // counterclockwise
+      // from the top right corner, place A, B, C and D in that order") goes after its
+      // clause.
+      {Regex(
+           R"((^|[.;:] )((?:going|moving|starting|beginning|working|travelling|traveling|counting|proceeding) [^,.;]+), ([^.;]+))"),
+       "$1$3 $2",
+       {"going", "moving", "starting", "beginning", "working", "travel", "counting", "proceeding"}},
+      // "there is a block in the green bowl; take it out and ...": take the block in it.
+      {Regex(
+           R"((^|[.;:] |, )there (?:is|are) (?:a|an|one) (block|cube|object|thing) (in|on|inside|underneath|under|below|beneath|on top of|next to|beside) the ([^,.;]+?)[;,.]? (?:and )?(take|lift|remove|pick|grab|get|put|move|place|set|stack|bring) (?:it|that (?:block|cube|one)|this (?:block|cube|one))(?: out| off| up)?(?: of (?:it|there|the [a-z ]+?))?(?= and\b| then\b| to\b| on\b| onto\b| in\b| into\b|,|;|\.|$))"),
+       "$1$5 the $2 $3 the $4",
+       {"there "}},
+      // Verbless placements to a side said by its word alone, in a list ("red bowl right,
+      // blue bowl left", "the green block left and the yellow block right"): each on that
+      // side (was not understood).
+      {Regex(
+           R"((^|[.;:] |, |,? and )((?:the )?(?:red|blue|yellow|green) (?:block|bowl|cube)) (left|right|top|bottom)(?=(?:,| and) (?:the )?(?:red|blue|yellow|green) (?:block|bowl|cube) (?:left|right|top|bottom)(?: *(?:$|[.;,]| and\b))))"),
+       "$1put $2 on the $3 side",
+       {" left", " right", " top", " bottom"}},
+      {Regex(
+           R"((, |,? and )((?:the )?(?:red|blue|yellow|green) (?:block|bowl|cube)) (left|right|top|bottom)(?= *(?:$|[.;])))"),
+       "$1$2 on the $3 side",
+       {" left", " right", " top", " bottom"}},
+      // A swap of two blocks named by their colours alone: "swap red and green", "red and
+      // green should switch places" (was not understood).
+      {Regex(
+           R"(\b(swap|switch|exchange|trade|interchange)((?: the (?:positions|places|spots|locations) of)?) (red|blue|yellow|green) (?:and|with) (red|blue|yellow|green)\b(?! (?:block|bowl|one|cube|brick)s?\b))"),
+       "$1$2 the $3 block and the $4 block",
+       {"swap", "switch", "exchange", "trade", "interchange"}},
+      {Regex(
+           R"((^|[.;:] |, )(red|blue|yellow|green) and (red|blue|yellow|green) (?=(?:should |must |need to |have to |are to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:their )?(?:places|positions|spots|locations)\b))"),
+       "$1the $2 block and the $3 block ",
+       {" and "}},
+      // Two objects as the subject of an exchange: "the red and yellow blocks (should)
+      // change
+      // places", "have the red block and the blue block trade positions", "let A swap
+      // places with B".
+      {Regex(
+           R"(\b(?:have |let |make )?the (red|blue|yellow|green) and (?:the )?(red|blue|yellow|green) (block|bowl)s (?:should |must |need to |have to |are to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:their )?(?:places|positions|spots|locations|sides|corners)(?: with each other| with one another)?\b)"),
+       "swap the $1 and the $2 $3s",
+       {"places", "positions", "spots", "locations", "sides", "corners"}},
+      {Regex(
+           R"(\b(?:have |let |make )?(the (?:red|blue|yellow|green) (?:block|bowl)) and (the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |need to |have to |are to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:their )?(?:places|positions|spots|locations|sides|corners)(?: with each other| with one another)?\b)"),
+       "swap $1 and $2",
+       {"places", "positions", "spots", "locations", "sides", "corners"}},
+      {Regex(
+           R"(\b(?:have |let |make )?(the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |needs to |has to |is to |will )?(?:swap|switch|exchange|trade|change|interchange) (?:its )?(?:places|positions|spots|locations|place|position|spot|location) with (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
+       "swap $1 and $2",
+       {" with "}},
+      // The final scene said of a place: "the bottom right corner should have a stack of
+      // three blocks, blue at the bottom, ...", "the middle should hold a tower with ...",
+      // "the right side should have the yellow block at the bottom, the red block above it
+      // ...": a stack built there.
+      {Regex(
+           R"((^|[.;:] |, then |, and |, | and )the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the (?:living room table|kitchen counter|table|counter))?) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|host|receive|end up with)|holds|has|gets|contains|carries) (?:a|one) ((?:[a-z]+ )?(?:tower|stack|pile|heap))\b)"),
+       "$1build a $4 on the $2$3",
+       {"hold", "have", "get", "has", "contain", "carr", "host", "receive"}},
+      {Regex(
+           R"((^|[.;:] |, then |, and |, | and )the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the (?:living room table|kitchen counter|table|counter))?) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|host|receive|end up with)|holds|has|gets|contains|carries) (?=the (?:red|blue|yellow|green) block (?:at the bottom|at the base|lowest|on the bottom|first)\b))"),
+       "$1build a stack on the $2$3 with ",
+       {"hold", "have", "get", "has", "contain", "carr", "host", "receive"}},
+      // A place as the subject: "the top left corner should hold / get the red block".
+      {Regex(
+           R"((^|[.;:] |, then |, and |, | and )the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)( of the (?:living room table|kitchen counter|table|counter))? (?:(?:should |must |will |is to |needs to |has to |ought to )(?:hold|get|receive|take|have|contain|carry|host|be occupied by|be taken by|be given)|holds|gets|receives|is given) (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
+       "$1put $4 on the $2$3",
+       {"hold", "get", "receive", "take", "have", "has", "contain", "carr", "host", "occupied",
+        "taken", "given"}},
+      // An area with an object on a spot said as the present state, with a word of the
+      // present or as the premise of "so" ("the kitchen counter currently has the red block
+      // on its top left corner", "the table has the blue block on its left side, so ..."):
+      // a statement of state, which resolve_present_state checks against the world (was an
+      // order).
+      {Regex(
+           R"((^|[.;:] |, then |, and |, | and )the ((?:living room |kitchen )?(?:table|counter)) (?:currently|right now|at the moment|at present) (?:holds|has|contains|carries) (the (?:red|blue|yellow|green) (?:block|bowl)) (on|in|at) (?:the|its) ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the \2)?\b(?! of\b))"),
+       "$1$3 is $4 the $5 of the $2 currently",
+       {"currently", "right now", "at the moment", "at present"}},
+      {Regex(
+           R"((^|[.;:] |, then |, and |, | and )the ((?:living room |kitchen )?(?:table|counter)) (?:holds|has|contains|carries) (the (?:red|blue|yellow|green) (?:block|bowl)) (on|in|at) (?:the|its) ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the \2)?(?: (?:currently|right now|at the moment|at present))?(?=,? so\b))"),
+       "$1$3 is $4 the $5 of the $2 currently",
+       {" so"}},
+      // An area as the subject: "..., and the kitchen counter should have the red block in
+      // the middle": that area's spot (not the area named last).
+      {Regex(
+           R"((^|[.;:] |, then |, and |, | and )the ((?:living room |kitchen )?(?:table|counter)) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|host|receive|end up with)|holds|has|gets|contains|carries) (the (?:red|blue|yellow|green) (?:block|bowl)) (on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the \2)?\b(?! of\b))"),
+       "$1put $3 $4 the $5 of the $2",
+       {"hold", "have", "get", "has", "contain", "carr", "host", "receive"}},
+      // "move X over Y to S", "... over Y, a little to the left": over in the plane's sense
+      // with a place after it (was X on Y and Y moved to S, silently): not understood.
+      {Regex(
+           R"(\b(?:put|place|set|stack|move|drop|lay|pile|position|slide|shift|carry|bring|take) (?:(?:the )?(?:red|blue|yellow|green)(?: block| one)?|it) (?:right |directly |just )?over (?:the )?(?:red|blue|yellow|green)(?: block| one)?,? (?:(?:and )?(?:to|into|onto|towards|toward|a little|a bit|slightly)|and (?:then )?(?:on|in|at))\b[^.;]*)"),
+       "\x01$&\x02",
+       {" over "}},
+      // "put X over Y": X on top of Y (a block over a block or "it"; not a bowl). With a
+      // spot
+      // after Y ("over the green block on the middle") the plane's sense may be meant: read
+      // with the world (resolve_places).
+      {Regex(
+           R"(\b(put|place|set|stack|move|drop|lay|pile|position|sit|stand) ((?:the )?(?:red|blue|yellow|green)(?: block| one)?|it) (?:right |directly |just )?over (?=(?:the )?(?:red|blue|yellow|green)\b(?! bowl\b)(?!(?: block| one)?,? (?:on|in|at|onto) (?:the )?(?:top|bottom|left|right|middle|centre|center|handover)\b)|it\b(?!,? (?:on|in|at|onto) (?:the )?(?:top|bottom|left|right|middle|centre|center|handover)\b)))"),
+       "$1 $2 on ",
+       {" over "}},
+      // The same in a later item of a list the verb began: "put red on the middle, and
+      // yellow over green on the left side".
+      {Regex(
+           R"(((?:^|[.;:] )(?:put|place|set|stack|move|lay|position)\b[^.;:]*?(?:,|\band)) ((?:the )?(?:red|blue|yellow|green)(?: block| one)?) (?:right |directly |just )?over (?=(?:the )?(?:red|blue|yellow|green)\b(?! bowl\b)(?!(?: block| one)?,? (?:on|in|at|onto) (?:the )?(?:top|bottom|left|right|middle|centre|center|handover)\b)))"),
+       "$1 $2 on ",
+       {" over "}},
+      // The object before its verb (a non-native order): "..., and the blue block put to
+      // the
+      // middle": put the blue block to the middle.
+      {Regex(
+           R"((^|[.;:] |, and |, then |, and then | and then | and | then )the ((?:red|blue|yellow|green) (?:block|one)) (put|place|set|move|bring|carry|take|stack) (?=(?:to|on|onto|in|into|at)\b))"),
+       "$1$3 the $2 ",
+       {" put ", " place ", " set ", " move ", " bring ", " carry ", " take ", " stack "}},
+      // Negated colours joined: "neither red nor blue", "not red and not blue", "non-red".
+      {Regex(R"(\bneither (red|blue|yellow|green) nor (red|blue|yellow|green)\b)"),
+       "not $1 or $2",
+       {"neither"}},
+      {Regex(
+           R"(\bnot (red|blue|yellow|green),? (?:and|or|nor) (?:not |also not )?(red|blue|yellow|green)\b)"),
+       "not $1 or $2",
+       {"not "}},
+      // The places the text leaves after the others it names: "the others on the remaining
+      // corners", "each of the rest on one of the other sides" (separate ones, not those
+      // taken).
+      {Regex(
+           R"(\b(on|in|at|to) (?:one of )?the (?:remaining|other|free|empty|unused|leftover|rest of the|three other|other three|three remaining|remaining three|two other|other two|two remaining|remaining two) (corners|sides)\b)"),
+       "$1 separate $2",
+       {"remaining", "other", "free", "empty", "unused", "leftover", "rest of"}},
+      // Everything but one object: "all but the green block", "everything except the red
+      // one".
+      {Regex(
+           R"(\b(?:all|everything|every one) (?:but|except|except for|save|apart from|other than|besides|bar) (?=the (?:red|blue|yellow|green)\b))"),
+       "all the blocks except ",
+       {"all ", "every"}},
+      // What stays where it is, said as a participle: ", leaving the others where they
+      // are".
+      {Regex(
+           R"(,? (?:and |while |but )?(?:leaving|keeping|leave|keep) (?:all )?(?:the other (?:blocks|ones|objects)|the others|the rest(?: of the blocks)?|everything else|every other block|all other blocks|the remaining blocks)(?: (?:where they are|where they stand|in place|in their places|as they are|alone|untouched|unmoved|where they were|be))\b)"),
+       "",
+       {"leav", "keep"}},
+      // An object by what it is on now: "the block currently on S", "the block that is now
+      // lying on S", "the block you see on S", "the block located on S".
+      {Regex(
+           R"(\b(the (?:block|one|object|thing|stack|tower|pile)|whichever block|whatever block|whatever)(?: (?:that|which))?(?: (?:is|are)(?= (?:now|currently|presently|still|already|right now|at the moment|at present)\b))?(?: (?:you (?:can )?see|is located|is found|is positioned|located|found|positioned|is placed|placed|you find))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))?(?: (?:is|sits|stands|lies|rests|waits|is sitting|is standing|is lying|is resting|is waiting|sitting|standing|lying|resting|waiting))?(?: (?:now|currently|presently|still|already|right now|at the moment|at present))? (on|in|at) the\b)"),
+       "$1 $2 the",
+       {"now", "currently", "presently", "still", "already", "moment", "present", "see", "located",
+        "found", "positioned", "placed", "find", "waiting", "waits"}},
+      // "on top of that", "on that" (the object last placed): on it.
+      {Regex(R"(\bon (?:that|this)(?= *(?:$|[.;,]| and\b| then\b))(?! (?:corner|side|spot|one)))"),
+       "on it",
+       {"on that", "on this"}},
+  };
   return table;
 }
 
