@@ -877,7 +877,7 @@ class InstructionParser {
       // "stack A on B, and C on the top side": an object after a target, then its own target.
       bool coordinated = false;
       // Where the first target, the object after it and that object's own target start.
-      std::size_t first_at = 0, second_at = 0, second_target_at = 0;
+      std::size_t first_at = 0, second_at = 0, second_target_at = 0, last_object_at = 0;
       bool second_on_spot = false;
       for (std::size_t i = 0, state = 0; i < mentions.size() && !coordinated; ++i) {
         const Mention& m = mentions[i];
@@ -888,7 +888,9 @@ class InstructionParser {
           first_at = m.position;
         } else if (state == 1 && !target && m.kind == Mention::Kind::object) {
           state = 2;
-          second_at = m.position;
+          second_at = last_object_at = m.position;
+        } else if (state == 2 && !target && m.kind == Mention::Kind::object) {
+          last_object_at = m.position;
         } else if (state == 2 && target) {
           coordinated = true;
           second_on_spot = m.kind == Mention::Kind::spot;
@@ -907,6 +909,21 @@ class InstructionParser {
         if (and_at == std::string::npos || and_at < first_at)
           return fail("I do not understand '" + clause + "'");
         if (auto st = interpret(clause.substr(0, and_at)); !st) return st;
+        return interpret("put " + clause.substr(and_at + 5));
+      }
+      // "the red and yellow blocks on S, stacked with red at the bottom, and blue on T": the
+      // tower is the first part's (was every block in one tower on T, silently). Split before the
+      // last object, at an "and" after the word of stacking.
+      if (std::smatch w; coordinated && second_on_spot &&
+                         std::regex_search(clause, w, grammar().stacking) &&
+                         static_cast<std::size_t>(w.position(0)) > first_at) {
+        const auto and_at = clause.rfind(" and ", last_object_at);
+        if (and_at == std::string::npos || and_at < static_cast<std::size_t>(w.position(0)))
+          return fail("I do not understand '" + clause + "'");
+        std::string first = trimmed(clause.substr(0, and_at));
+        if (first.ends_with(",")) first.pop_back();
+        if (first.starts_with("the ")) first = "put " + first;
+        if (auto st = interpret(first); !st) return st;
         return interpret("put " + clause.substr(and_at + 5));
       }
       return interpret_stack(clause, mentions);

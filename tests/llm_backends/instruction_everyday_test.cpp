@@ -89,6 +89,14 @@ TEST(InstructionEveryday, ABlockPlacedBesideAStackedGroup) {
   EXPECT_EQ(reading("Place the yellow block in the middle and the red and blue blocks on the left "
                     "side, stacked with blue on top."),
             "yellow block -> middle\nred block -> left side\nblue block -> red block\n");
+  // The stacked group first: "A and B on S, stacked with A at the bottom, and C on T" (was
+  // every block in one tower on T, silently).
+  EXPECT_EQ(reading("Set the blue and green blocks on the top side, stacked with green at the "
+                    "bottom, and the yellow block on the left side."),
+            "green block -> top side\nblue block -> green block\nyellow block -> left side\n");
+  EXPECT_EQ(reading("Move the red and yellow blocks to the right side in a stack with yellow on "
+                    "top and the green block to the left side."),
+            "red block -> right side\nyellow block -> red block\ngreen block -> left side\n");
   // Without an "and" between the two parts: not understood.
   EXPECT_TRUE(
       refused("Put the red block on the top side, the other blocks on the bottom side, "
@@ -142,6 +150,18 @@ TEST(InstructionEveryday, TheFirstNamedOfAPairOnTopOfTheOther) {
   EXPECT_EQ(reading("Set the red and yellow blocks on the top side, with the red one on top of the "
                     "yellow one."),
             "yellow block -> top side\nred block -> yellow block\n");
+}
+
+TEST(InstructionEveryday, AnAreasPossessiveBeforeItsCorners) {
+  // "the kitchen counter's top corners": those corners of the counter (was "the top side of the
+  // kitchen counter corners", a stack on the top side, silently).
+  EXPECT_EQ(test_worlds::reading_in_areas(
+                "Put the red and yellow blocks on the kitchen counter's two bottom corners."),
+            "distinct: red block yellow block among bottom right corner bottom left corner of "
+            "kitchen counter\n");
+  EXPECT_EQ(test_worlds::reading_in_areas("Move the blue and green blocks to the table's corners."),
+            "distinct: blue block green block among top left corner top right corner bottom right "
+            "corner bottom left corner of living room table\n");
 }
 
 }  // namespace
