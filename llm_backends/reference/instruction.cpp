@@ -79,10 +79,22 @@ class InstructionParser {
       // middle: the blue one at the base, ..."); otherwise the head is a summary ("empty the
       // bowl: put ...", "line up the blocks: ...") that counts only when the model reads it.
       if (auto colon = sentence.find(':'); colon != std::string::npos) {
-        const std::string head = trimmed(sentence.substr(0, colon));
+        std::string head = trimmed(sentence.substr(0, colon));
         const std::string body = trimmed(sentence.substr(colon + 1));
         // Several stacks ("two stacks: red on blue on S, and ...") are the body's clauses.
         static const Regex several_stacks(R"(\b(?:stacks|towers|piles|heaps)\b)");
+        // Several blocks put on one block, their levels after the colon ("put the other three
+        // blocks on it: yellow, then red, then green", "place the red and green blocks on the
+        // blue one: green first"): a block holds one, so they are stacked on it in that order
+        // (was not understood). Only a body of nothing but levels.
+        static const Regex put_several_on_one(
+            R"(\b(?:put|place|set|move)( (?:(?:(?:the|all(?: the)?|all of the) )?(?:(?:other|remaining) )?(?:(?:two|three|four) )?(?:(?:red|blue|yellow|green)(?:, |,? and ))*(?:(?:red|blue|yellow|green) )?(?:blocks|ones)|the (?:red|blue|yellow|green) block(?:, the (?:red|blue|yellow|green) block)*,? and the (?:red|blue|yellow|green) block) (?:on|onto|atop) (?:it|the (?:red|blue|yellow|green) (?:block|one)))$)");
+        static const Regex only_levels(
+            R"(^(?:(?:first|firstly|then|next|finally|last|lastly|and|the|red|blue|yellow|green|block|one|at|on|top|bottom|base|from|up|down|to|upwards|downwards)(?:,? |\.?$))+$)");
+        if (std::smatch several; !has(head, grammar().stacking) &&
+                                 std::regex_search(head, several, put_several_on_one) &&
+                                 std::regex_match(body, only_levels))
+          head = several.prefix().str() + "stack" + several[1].str();
         if (has(head, grammar().stacking) && !has(body, grammar().stacking) &&
             !has(head, several_stacks)) {
           sentence = head + " with " + body;
@@ -200,6 +212,33 @@ class InstructionParser {
     for (const auto& c : goal_.choices) {
       if (c.objects.empty()) return fail("I do not understand '" + trimmed(text) + "'");
     }
+    // Two objects put directly on one block ("put the red and green blocks on the blue block",
+    // "put the other three blocks on it"): a block holds one, and which goes on top is not said
+    // (was a goal no state satisfies, silently). A bowl holds several.
+    for (auto p = goal_.placements.begin(); p != goal_.placements.end(); ++p) {
+      if (p->target.kind != Target::Kind::object || p->target.name.ends_with("bowl")) continue;
+      for (auto q = std::next(p); q != goal_.placements.end(); ++q) {
+        if (q->target.kind == Target::Kind::object && q->target.name == p->target.name)
+          return fail("the model cannot put both the " + p->object + " and the " + q->object +
+                      " directly on the " + p->target.name +
+                      ": which goes on top is not said in '" + trimmed(text) + "'");
+      }
+    }
+    // Objects on each other in a ring ("put the green and blue blocks on S, the green one on the
+    // blue one" read as blue on green and green on blue): no state has them (was a goal no plan
+    // reaches, silently).
+    for (const auto& start : goal_.placements) {
+      std::string at = start.object;
+      for (std::size_t steps = 0; steps <= goal_.placements.size(); ++steps) {
+        auto next = std::find_if(goal_.placements.begin(), goal_.placements.end(),
+                                 [&](const Placement& p) { return p.object == at; });
+        if (next == goal_.placements.end() || next->target.kind != Target::Kind::object) break;
+        at = next->target.name;
+        if (at == start.object)
+          return fail("the model cannot put the " + start.object + " and the " + start.target.name +
+                      " each on the other in '" + trimmed(text) + "'");
+      }
+    }
     if (!unused_hold_clause_.empty())
       return fail("the model did not understand '" + unused_hold_clause_ + "'");
     if (!moved_middle_.empty())
@@ -252,6 +291,17 @@ class InstructionParser {
           return p.target.kind == Target::Kind::object && p.target.name == object;
         }))
       moved_middle_ = object;
+    // A on B where B was put on A ("put the green and blue blocks on S, the green one on the
+    // blue one"): B takes A's place, A goes on it (was each on the other, silently).
+    if (target.kind == Target::Kind::object) {
+      auto mine = std::find_if(ps.begin(), ps.end(),
+                               [&](const Placement& p) { return p.object == object; });
+      auto below = std::find_if(ps.begin(), ps.end(), [&](const Placement& p) {
+        return p.object == target.name && p.target.kind == Target::Kind::object &&
+               p.target.name == object;
+      });
+      if (mine != ps.end() && below != ps.end()) below->target = mine->target;
+    }
     ps.erase(std::remove_if(ps.begin(), ps.end(),
                             [&](const Placement& p) { return p.object == object; }),
              ps.end());
@@ -912,19 +962,56 @@ class InstructionParser {
       });
       // "stack A on B, and C on the top side": an object after a target, then its own target.
       bool coordinated = false;
+      // Where the first target, the object after it and that object's own target start.
+      std::size_t first_at = 0, second_at = 0, second_target_at = 0, last_object_at = 0;
+      bool second_on_spot = false;
       for (std::size_t i = 0, state = 0; i < mentions.size() && !coordinated; ++i) {
         const Mention& m = mentions[i];
         if (m.kind == Mention::Kind::room) continue;
         const bool target = m.kind == Mention::Kind::spot || m.after_preposition;
-        if (state == 0 && target)
+        if (state == 0 && target) {
           state = 1;
-        else if (state == 1 && !target && m.kind == Mention::Kind::object)
+          first_at = m.position;
+        } else if (state == 1 && !target && m.kind == Mention::Kind::object) {
           state = 2;
-        else if (state == 2 && target)
+          second_at = last_object_at = m.position;
+        } else if (state == 2 && !target && m.kind == Mention::Kind::object) {
+          last_object_at = m.position;
+        } else if (state == 2 && target) {
           coordinated = true;
+          second_on_spot = m.kind == Mention::Kind::spot;
+          second_target_at = m.position;
+        }
       }
       if ((targets >= 2 || coordinated) && !describes_tower(clause))
         return interpret_puts(clause, mentions);
+      // "put A on S and the remaining blocks on T, stacked with C at the bottom": the tower is
+      // the second part's; A keeps S (was A stacked into the tower, S dropped, silently). The
+      // clause is read as its two parts; without an "and" between them it is not understood.
+      if (std::smatch w; coordinated && second_on_spot &&
+                         std::regex_search(clause, w, grammar().stacking) &&
+                         static_cast<std::size_t>(w.position(0)) > second_target_at) {
+        const auto and_at = clause.rfind(" and ", second_at);
+        if (and_at == std::string::npos || and_at < first_at)
+          return fail("I do not understand '" + clause + "'");
+        if (auto st = interpret(clause.substr(0, and_at)); !st) return st;
+        return interpret("put " + clause.substr(and_at + 5));
+      }
+      // "the red and yellow blocks on S, stacked with red at the bottom, and blue on T": the
+      // tower is the first part's (was every block in one tower on T, silently). Split before the
+      // last object, at an "and" after the word of stacking.
+      if (std::smatch w; coordinated && second_on_spot &&
+                         std::regex_search(clause, w, grammar().stacking) &&
+                         static_cast<std::size_t>(w.position(0)) > first_at) {
+        const auto and_at = clause.rfind(" and ", last_object_at);
+        if (and_at == std::string::npos || and_at < static_cast<std::size_t>(w.position(0)))
+          return fail("I do not understand '" + clause + "'");
+        std::string first = trimmed(clause.substr(0, and_at));
+        if (first.ends_with(",")) first.pop_back();
+        if (first.starts_with("the ")) first = "put " + first;
+        if (auto st = interpret(first); !st) return st;
+        return interpret("put " + clause.substr(and_at + 5));
+      }
       return interpret_stack(clause, mentions);
     }
 
