@@ -234,6 +234,122 @@ std::string without_context_sentences(const std::string& s) {
   return out;
 }
 
+/// Past narration: a sentence (or its first clause, before ", but ...") that tells what someone
+/// did — a subject of the writers or others ("we", "i", "someone", "the robots", "robot2") and a
+/// verb of placing in the past ("moved", "stacked", "left", "had put"; "put" and "set", which may
+/// be present or past, with a singular subject or a time of the past), an intention that was not
+/// carried out ("we were going to put ..."), a past state ("i had the green block there last
+/// time"), or the passive of an object ("the red block was moved to the middle yesterday"). It
+/// asks nothing (was an order, silently):
+/// - with a time of the past ("yesterday", "last week", "earlier"), an intention or a past state,
+///   it is context: dropped when another sentence asks something, not understood when none does;
+///   what follows its ", but" is kept when it names something of the task ("..., but this time
+///   put it on S"), else dropped with it ("..., but the robot broke");
+/// - without one, it tells how things stand now ("someone left the green block in the bottom
+///   left corner"): one object on a spot is rewritten as a statement of the present
+///   ("currently the green block is on ..."), which the reading checks against the world
+///   (resolve_present_state: dropped where true, not understood where false); any other
+///   narration of the present (an object on another, several objects) is not understood.
+std::string without_narration(const std::string& s) {
+  static const Regex any_subject(
+      R"(\b(?:we|i|someone|somebody|they|you|robots?|robot\d+|mobile\d+|he|she|team|colleague|was|were|got)\b)");
+  if (!has(s, any_subject)) return s;
+  static const std::string time =
+      R"((?:yesterday|earlier(?: today| on)?|previously|before|last (?:time|night|week|session|run|trial|round|month|year|friday|monday)|this (?:morning|afternoon)|the other day|(?:a|an|one|two|three|a few|some) (?:minutes?|hours?|days?|weeks?|moment|while) ago))";
+  static const std::string subject =
+      R"((we|i|someone|somebody|they|you|the robots|the robot|the arms?|the mobile robot|robot\d+|mobile\d+|he|she|the (?:other )?team|my colleague|a colleague|the last (?:person|user|group|team)))";
+  static const std::string adverb =
+      R"((?:(?:also|just|already|then|previously|originally|first|accidentally|mistakenly|once) )?)";
+  static const std::string past =
+      R"((?:(?:had|have|has) )?(?:moved|placed|stacked|left|took|brought|carried|dropped|piled|arranged|positioned|built|shifted|swapped|switched|returned|lined up|knocked(?: over)?|stood|parked))";
+  static const std::string present_or_past = R"((?:(?:had|have|has) )?(?:put|set))";
+  static const std::string intention =
+      R"((?:was|were) (?:going|supposed|about) to|(?:had )?(?:wanted|tried|planned|meant|intended) to)";
+  static const Regex narration(
+      "^((?:(?:so|and|well|ok|okay|also|fyi|oh),? )?(?:" + time + ",? )?" + subject + " " + adverb +
+      R"((?:()" + past + ")|(" + present_or_past + ")|(" + intention +
+      R"()|(had) (?:the|a|an|all|both|every|each|two|three|four|one))\b[^]*)$)");
+  static const Regex passive(
+      "^((?:(?:so|and|well|ok|okay|also|fyi|oh),? )?(?:" + time +
+      R"(,? )?the (?:red|blue|yellow|green) (?:block|bowl|cube|one) (?:was|got|had been) (?:moved|put|placed|stacked|left|taken|brought|carried|dropped|set|shifted|knocked|positioned)\b[^]*)$)");
+  static const Regex time_word(R"(\b)" + time + R"(\b)");
+  static const Regex singular(
+      R"(^(?:someone|somebody|the robot|the mobile robot|robot\d+|mobile\d+|he|she|my colleague|a colleague|the (?:other )?team|the last (?:person|user|group|team))$)");
+  static const Regex connector(
+      R"(,? (?:but|and so|so|and now|and this time|now|this time|and then|then) )");
+  static const Regex rest_opening(
+      R"(^(?:(?:this time|now|today|instead|for today|then|please),? )+)");
+  // One object on a spot: a statement of the present, which resolve_present_state checks.
+  static const Regex one_on_a_spot(
+      R"((?:^|,? )(?:(?:so|and|well|ok|okay|also|fyi|oh),? )?(?:[a-z0-9]+ ){1,3}?(the (?:red|blue|yellow|green) (?:block|bowl)) (?:(?:over|down|back) )?(?:on|onto|to|in|into|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|centre|center)((?: of the (?:living room table|kitchen counter|table|counter))?)$)");
+  struct Piece {
+    std::string text, end;  // the sentence and what ends it
+  };
+  std::vector<Piece> pieces;
+  for (std::size_t start = 0; start < s.size();) {
+    std::size_t end = s.find_first_of(".!?;\n", start);
+    while (end != std::string::npos && s[end] == '.' && end + 1 < s.size() && s[end + 1] != ' ' &&
+           s[end + 1] != '\n')
+      end = s.find_first_of(".!?;\n", end + 1);
+    end = end == std::string::npos ? s.size() : end;
+    std::size_t after = end;
+    while (after < s.size() && std::string(".!?; \n").find(s[after]) != std::string::npos) ++after;
+    pieces.push_back({s.substr(start, end - start), s.substr(end, after - end)});
+    start = after;
+  }
+  bool changed = false;
+  std::vector<std::string> context;  // the narration clauses dropped as context
+  for (auto& piece : pieces) {
+    const std::string sentence = trimmed(piece.text);
+    std::smatch m;
+    const bool active = std::regex_match(sentence, m, narration);
+    std::smatch pm;
+    if (!active && !std::regex_match(sentence, pm, passive)) continue;
+    // The narration's clause, and what follows its ", but ...".
+    std::string clause = sentence, rest;
+    if (std::smatch c; std::regex_search(sentence, c, connector)) {
+      clause = c.prefix().str();
+      rest = std::regex_replace(c.suffix().str(), rest_opening, "");
+    }
+    const bool timed = has(clause, time_word);
+    if (active && m[4].matched && !timed && !std::regex_match(m[2].str(), singular)) continue;
+    const bool is_context = timed || (active && (m[5].matched || m[6].matched));
+    std::string kept = !rest.empty() && names_something(rest) ? rest : "";
+    // "it" after ", but" is the one object the narration names ("..., but this time put it on
+    // S", "i had the green block there, but this time it stays put").
+    static const Regex object(R"(\bthe (?:red|blue|yellow|green) (?:block|bowl)\b)");
+    static const Regex first_it(R"(^([^.;]*?)\bit\b(?!'))");
+    if (RegexIterator o(clause.begin(), clause.end(), object);
+        !kept.empty() && std::distance(o, RegexIterator()) == 1)
+      kept = std::regex_replace(kept, first_it, "$1" + o->str(),
+                                std::regex_constants::format_first_only);
+    changed = true;
+    if (is_context) {
+      context.push_back(clause);
+      piece.text = kept;
+      continue;
+    }
+    std::smatch o;
+    if (std::regex_search(clause, o, one_on_a_spot)) {
+      piece.text = "currently " + o[1].str() + " is on the " + o[2].str() + o[3].str() +
+                   (kept.empty() ? "" : ". " + kept);
+    } else {
+      piece.text = ungrounded_later(clause) + (kept.empty() ? "" : ", " + kept);
+    }
+  }
+  if (!changed) return s;
+  // Nothing else asks anything: the narration is not understood.
+  bool asks = false;
+  for (const auto& piece : pieces) asks = asks || names_something(piece.text);
+  if (!asks && !context.empty()) return ungrounded_later(context.front());
+  std::string out;
+  for (const auto& piece : pieces) {
+    if (trimmed(piece.text).empty()) continue;
+    out += piece.text + (piece.end.empty() ? "" : piece.end);
+  }
+  return out;
+}
+
 /// A first line of a title ("Task: ...", "Title - ...", "Experiment 3: ...") before a line that
 /// heads the goal ("Goal state: ...", "Target: ...", "Objective: ..."): the goal line says the
 /// task; the title (a summary in other words) is dropped.
@@ -316,6 +432,11 @@ std::string without_said_purposes(std::string s) {
 }  // namespace
 
 std::string with_unresolved_corrections(std::string s) {
+  // Phrases without_discourse found not understood (ungrounded_later), now marked ungrounded.
+  if (s.find('\x03') != std::string::npos) {
+    static const Regex later(R"(\x03 *([^\x03\x04]*?) *\x04)");
+    s = replaced_each(s, later, [](const std::smatch& m) { return ungrounded(m[1].str()); });
+  }
   // A marker of a correction that without_discourse could not resolve ("..., i mean the one over
   // there", "- sorry, the other one", "no wait, the other way round" after a clause of three
   // places): not understood, naming the phrase, rather than read without it (the later rewrites
@@ -339,6 +460,7 @@ std::string with_unresolved_corrections(std::string s) {
 std::string without_discourse(std::string s) {
   s = without_title_line(s);
   s = without_context_sentences(s);
+  s = without_narration(s);
   s = with_corrections(s);
   s = with_the_other_way_round(s);
   s = with_time_clauses(s);

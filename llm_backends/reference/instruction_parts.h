@@ -97,6 +97,11 @@ inline bool search(const std::string& text, std::smatch& match, const Regex& pat
 /// '<phrase>'" instead of reading the words some other way.
 inline std::string ungrounded(const std::string& phrase) { return "\x01" + phrase + "\x02"; }
 
+/// A phrase the discourse rewrites (run before the lexical pass, whose questions are phrases
+/// marked ungrounded and dropped) find not understood: marked with other bytes, which
+/// with_unresolved_corrections turns into ungrounded marks after the lexical pass.
+inline std::string ungrounded_later(const std::string& phrase) { return "\x03" + phrase + "\x04"; }
+
 /// The first phrase of the text marked ungrounded, or empty.
 inline std::string ungrounded_phrase(const std::string& text) {
   const auto open = text.find('\x01');
