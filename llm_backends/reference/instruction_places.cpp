@@ -1061,7 +1061,7 @@ std::string resolve_objects_by_area(std::string s, const TextWorld& world,
                         "whatever ", "all of them "}))
     return s;
   static const NamedPattern by_area_of(
-      R"(\b(?:(all (?:of )?the|the|all|every|each|any) (blocks|cubes|ones|objects|things|block|cube|object|thing)|(everything|whatever|all of them))(?: (?:that|which) (?:are|is|sit|sits|stand|stands|lie|lies|rest|rests|are sitting|is sitting|are standing|is standing|are lying|is lying)| sitting| standing| lying| resting| placed| located)?(?: currently| now| right now| at the moment| at present)? (on|in|at|off|from|off of) the ({areas}|{rooms})\b(?!'s| (?:side|corner|handover|middle|top|bottom|left|right)\b))");
+      R"(\b(?:(all (?:of )?the|the|all|every|each|any|both(?: of)?(?: the)?) (blocks|cubes|ones|objects|things|block|cube|object|thing)|(everything|whatever|all of them))(?: (?:that|which) (?:are|is|sit|sits|stand|stands|lie|lies|rest|rests|are sitting|is sitting|are standing|is standing|are lying|is lying)| sitting| standing| lying| resting| placed| located)?(?: currently| now| right now| at the moment| at present)? (on|in|at|off|from|off of) the ({areas}|{rooms})\b(?!'s| (?:side|corner|handover|middle|top|bottom|left|right)\b))");
   static const Regex placing_verb(
       R"(\b(?:put|place|set|position|arrange|lay|distribute|spread|stand|line up|move|bring|take|carry|transport|send|get|shift|transfer|gather|collect|stack|pile|keep|leave|have)(?: (?:all|both|each|every one))? $)");
   static const Regex later_target(
@@ -1103,8 +1103,10 @@ std::string resolve_objects_by_area(std::string s, const TextWorld& world,
       }
     }
     const bool one = m[1] == "the" && !m[2].str().ends_with("s");
-    const bool grounded =
-        !colours.empty() && (room || !area.empty()) && (!one || colours.size() == 1);
+    // "both blocks on the table": the blocks there, which must be exactly two.
+    const bool both = m[1].str().starts_with("both");
+    const bool grounded = !colours.empty() && (room || !area.empty()) &&
+                          (!one || colours.size() == 1) && (!both || colours.size() == 2);
     const std::string with = grounded ? spelled_blocks(colours) : ungrounded(m.str());
     std::string before = s.substr(0, at), after = m.suffix().str();
     if (std::smatch put;
@@ -2717,18 +2719,24 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     s = m.prefix().str() + "put the " + said + " block on " + at + " and the " + other +
         " block on " + other_spot + m.suffix().str();
   }
-  // "both blocks", "both of the blocks": the world's blocks only where it has two (in a world of
-  // four they were all four, silently, whatever the writer counted); else not understood.
-  static const Regex both_blocks(R"(\bboth (?:the |of the |of )*blocks\b)");
+  // "both blocks", "both of the blocks": "the blocks", which must be exactly two: the world's
+  // blocks where it has two (in a world of four they were all four, silently, whatever the
+  // writer counted); else not understood, in the writer's words. ("both blocks on the table" in
+  // a world of several areas is the blocks there, two of them: resolve_objects_by_area.)
+  // (One already marked, by resolve_objects_by_area, is left as it is.)
+  static const Regex both_blocks(R"((\x01?)\bboth (?:the |of the |of )*(?:two )?blocks\b)");
   if (contains_any(s, {"both"})) {
     std::size_t blocks = 0;
     for (const auto& c : kColours) blocks += world.object(c + " block") ? 1 : 0;
-    if (blocks != 2)
-      s = replaced_each(s, both_blocks, [](const std::smatch& b) { return ungrounded(b.str()); });
+    const std::string all = blocks_except(world, {});
+    s = replaced_each(s, both_blocks, [&](const std::smatch& b) {
+      if (b[1].length() > 0) return b.str();
+      return blocks == 2 ? all : ungrounded(b.str());
+    });
   }
   static const Regex all_blocks(
-      R"(\b(?:all|each|every one|both) (?:the |four |of the |of )*blocks\b|\b(?:every|each) (?:single )?block\b(?! (?:of|that|which)\b)|\bevery(?:thing| object| one of them)\b|\bthe blocks\b(?= (?:in|on) (?:the|it)\b))");
-  if (contains_any(s, {"all", "each", "every", "both", "the blocks"}))
+      R"(\b(?:all|each|every one) (?:the |four |of the |of )*blocks\b|\b(?:every|each) (?:single )?block\b(?! (?:of|that|which)\b)|\bevery(?:thing| object| one of them)\b|\bthe blocks\b(?= (?:in|on) (?:the|it)\b))");
+  if (contains_any(s, {"all", "each", "every", "the blocks"}))
     s = std::regex_replace(s, all_blocks, blocks_except(world, {}));
   // Levels of a stack whose blocks a quantifier named, now that they are the world's blocks.
   s = resolve_level_lists(s, world, true);

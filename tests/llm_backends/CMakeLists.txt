@@ -11,6 +11,7 @@ lipbench_add_test(NAME llm_backends_tests
     instruction_world_test.cpp
     instruction_surface_test.cpp
     instruction_discourse_test.cpp
+    instruction_narration_test.cpp
     instruction_robots_test.cpp
     instruction_misreadings_test.cpp
     instruction_prepositions_test.cpp

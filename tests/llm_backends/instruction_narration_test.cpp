@@ -1,0 +1,111 @@
+// Tests of the reference model's reading of past narration, "both", the shelf's sides, names of
+// rooms and areas said as whole words, discourse openers and corrections, an area carried from an
+// earlier sentence and handover conditions (docs/reference-model.md, "Eighteenth round: silent
+// misreadings and discourse around the task"). The sentences are written for the tests; none is
+// one of the scenario suites'.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "llm_backends/reference/instruction.h"
+#include "tests/llm_backends/instruction_worlds.h"
+
+namespace lipbench::llm::reference {
+namespace {
+
+using test_worlds::environment_a;
+using test_worlds::on_table;
+using test_worlds::reading;
+using test_worlds::reading_in_areas;
+using test_worlds::refused;
+
+/// True when the reading fails with an error that holds `words`.
+::testing::AssertionResult refused_naming(const std::string& reading, const std::string& words) {
+  if (reading.starts_with("error:") && reading.find(words) != std::string::npos)
+    return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "reading: " << reading;
+}
+
+// Past narration asks nothing: with a time of the past it is context (dropped when another
+// sentence asks something), without one it tells how things stand now (checked against the
+// world); alone it is not understood.
+TEST(InstructionNarration, PastNarrationAsksNothing) {
+  // table_world: red left side, blue right side, yellow top side, green bottom side.
+  EXPECT_EQ(reading("Yesterday we put the red block on the middle. Now put the blue block on the "
+                    "top side."),
+            "blue block -> top side\n");
+  EXPECT_EQ(reading("Last week somebody stacked everything in the top left corner. Move the "
+                    "green block to the middle."),
+            "green block -> middle\n");
+  EXPECT_EQ(reading("I moved the yellow block to the bottom right corner earlier. Put the red "
+                    "block on the middle."),
+            "red block -> middle\n");
+  EXPECT_EQ(reading("We were going to stack the blue block on the green one this morning, but the "
+                    "arm jammed. Put the blue block in the top right corner."),
+            "blue block -> top right corner\n");
+  EXPECT_EQ(reading("The green block was carried to the middle a few minutes ago. Put the red "
+                    "block on the top side."),
+            "red block -> top side\n");
+  // What follows ", but" is kept, "it" the one object the narration names.
+  EXPECT_EQ(reading("Last time we left the yellow block on the left side, but this time put it on "
+                    "the bottom right corner."),
+            "yellow block -> bottom right corner\n");
+  EXPECT_EQ(reading("Put the red block on the middle. I had the green block there last time, but "
+                    "this time it stays where it is."),
+            "red block -> middle\n");
+  // Without a time: how things stand now, true (dropped) or false (not understood).
+  EXPECT_EQ(reading("Someone left the green block on the bottom side. Put the blue block on the "
+                    "middle."),
+            "blue block -> middle\n");
+  EXPECT_EQ(reading("Robot2 placed the yellow block on the top side. Move the red block to the "
+                    "top left corner."),
+            "red block -> top left corner\n");
+  EXPECT_TRUE(
+      refused("The robots moved the red block to the middle. Put the blue block on the "
+              "top side."));
+  EXPECT_TRUE(
+      refused("We stacked the blue block on the red block. Put the green block on the "
+              "middle."));
+  // Alone, nothing is asked.
+  EXPECT_TRUE(refused_naming(reading("Yesterday we put the red block on the middle."),
+                             "yesterday we put the red block on the middle"));
+  EXPECT_TRUE(refused("Earlier, robot1 set the blue block in the top left corner."));
+  // Not narration: "we put" with no time of the past is a plan, "after you have moved" a clause.
+  EXPECT_EQ(reading("We put the red block on the middle and then the blue block on top of it."),
+            "red block -> middle\nblue block -> red block\n");
+}
+
+/// Environment A with two blocks only: red on the left side, blue on the right side.
+TextWorld two_blocks() {
+  return environment_a(on_table("red block", "left side") + on_table("blue block", "right side"));
+}
+
+// "both X" is the X, which must be exactly two; refused in the writer's words.
+TEST(InstructionNarration, BothIsTheTwoOfThem) {
+  EXPECT_EQ(reading("Put both blocks in the top right corner.", two_blocks()),
+            "red block -> top right corner\nblue block -> red block\n");
+  EXPECT_EQ(reading("Stack both of the blocks on the top side.", two_blocks()),
+            "red block -> top side\nblue block -> red block\n");
+  EXPECT_TRUE(refused_naming(reading("Stack both blocks on the middle."), "both blocks"));
+  EXPECT_TRUE(
+      refused_naming(reading("Move both of the blocks to the top side."), "both of the blocks"));
+  // In Environment C: the blocks on the table (red and yellow) or on the counter (blue, green).
+  EXPECT_EQ(
+      reading_in_areas("Move both blocks on the table to the kitchen counter, the red one to "
+                       "its left side and the yellow one to its right side."),
+      "red block -> kitchen counter, left side\nyellow block -> kitchen counter, right side\n");
+  EXPECT_EQ(reading_in_areas("Stack both blocks on the counter on the middle of the table."),
+            "blue block -> living room table, middle\ngreen block -> blue block\n");
+  // Three blocks there: not understood, in the writer's words.
+  const auto three_on_the_table = test_worlds::parsed_world(
+      "Environment C.\nAreas:\n" + test_worlds::kTable + test_worlds::kKitchenAndRobots +
+      on_table("red block", "left side") + on_table("yellow block", "top side") +
+      on_table("blue block", "middle") + test_worlds::on_counter("green block", "bottom side"));
+  EXPECT_TRUE(
+      refused_naming(reading("Move both blocks on the table to the counter.", three_on_the_table),
+                     "'both blocks on the table'"));
+}
+
+}  // namespace
+}  // namespace lipbench::llm::reference
