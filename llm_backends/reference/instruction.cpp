@@ -386,7 +386,8 @@ class InstructionParser {
 
   /// True when `rest` starts with `name` as a whole word.
   static bool whole_word_prefix(const std::string& rest, const std::string& name) {
-    return rest.starts_with(name) && (rest.size() == name.size() || rest[name.size()] == ' ');
+    return rest.starts_with(name) && (rest.size() == name.size() ||
+                                      !std::isalnum(static_cast<unsigned char>(rest[name.size()])));
   }
 
   /// The first handover condition in `s` the reading and the world do not bear out (see
@@ -504,7 +505,7 @@ class InstructionParser {
                                       ? last
                                       : "";
         for (const std::string& name : {a.name, a.room, alone}) {
-          if (name.empty() || !rest.starts_with(name)) continue;
+          if (name.empty() || !whole_word_prefix(rest, name)) continue;
           std::size_t end = name.size();
           if (rest.compare(end, 1, ",") == 0) ++end;
           std::string body = trimmed(rest.substr(end));

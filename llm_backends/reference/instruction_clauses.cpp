@@ -87,7 +87,7 @@ std::optional<SpotMatch> WorldPatterns::spot_at(const std::string& text, std::si
   for (std::string_view link : {" of the ", " on the "}) {
     if (text.compare(match.end, link.size(), link) != 0) continue;
     for (const auto& q : qualifiers) {
-      if (text.compare(match.end + link.size(), q.size(), q) == 0) {
+      if (whole_word_at(text, match.end + link.size(), q)) {
         match.area = q;
         match.end += link.size() + q.size();
         return match;
@@ -161,6 +161,7 @@ std::string qualify_areas(const std::string& sentence, const WorldPatterns& patt
     for (const auto& a : patterns.areas) {
       if (!area.empty()) break;
       for (auto at = sentence.find(a); at != std::string::npos; at = sentence.find(a, at + 1)) {
+        if (!whole_word_at(sentence, at, a)) continue;
         if (at < hits[i].end && (best_before == std::string::npos || at > best_before)) {
           best_before = at;
           before_area = a;
@@ -183,6 +184,7 @@ std::string qualify_areas(const std::string& sentence, const WorldPatterns& patt
       if (!area.empty()) break;
       for (auto at = sentence.find("the " + room); at != std::string::npos;
            at = sentence.find("the " + room, at + 1)) {
+        if (!whole_word_at(sentence, at, "the " + room)) continue;
         if (at < hits[i].end && (best_before == std::string::npos || at > best_before)) {
           best_before = at;
           before_area = room_area;
@@ -274,7 +276,7 @@ std::vector<Mention> find_mentions(const std::string& clause, const TextWorld& w
   }
   for (const auto& room : rooms) {
     for (auto at = clause.find(room); at != std::string::npos; at = clause.find(room, at + 1)) {
-      if (claim(at, room.size()))
+      if (whole_word_at(clause, at, room) && claim(at, room.size()))
         found.push_back({Mention::Kind::room, room, "", at, at + room.size()});
     }
   }

@@ -107,5 +107,61 @@ TEST(InstructionNarration, BothIsTheTwoOfThem) {
                      "'both blocks on the table'"));
 }
 
+/// Environment B: the living room table with its two arms, the shelf and mobile1; red on the
+/// table's left side, blue on the shelf's right, yellow on the table's top side.
+TextWorld environment_b() {
+  const std::string arm =
+      " arm at the living room table, base at (ARM, -0.55) m, reach 1.10 m. It can grasp objects "
+      "of any colour.\n";
+  std::string robots = "- robot1: robot" + arm + "- robot2: robot" + arm;
+  robots.replace(robots.find("ARM"), 3, "-0.35");
+  robots.replace(robots.find("ARM"), 3, "0.35");
+  return test_worlds::parsed_world(
+      "Environment B.\nAreas:\n" + test_worlds::kTable +
+      "- shelf (in the living room). Spots: shelf left (handover), shelf middle (handover), "
+      "shelf right (handover), shelf bottom (handover).\nRobots:\n" +
+      robots +
+      "- mobile1: mobile robot at the living room table, carries up to 2 objects, carrying "
+      "nothing. It moves objects between areas' handover spots.\nObjects:\n" +
+      on_table("red block", "left side") +
+      "- blue block: on shelf, shelf right. Reachable by mobile1.\n" +
+      on_table("yellow block", "top side"));
+}
+
+// "on the shelf, on its right side": the shelf's side, as "on the shelf, on the right side" (was
+// the spot right of the block, which the shelf does not have: its middle, silently).
+TEST(InstructionNarration, TheShelfsOwnSide) {
+  const TextWorld b = environment_b();
+  EXPECT_EQ(reading("Put the red block on the shelf, on its left side.", b),
+            reading("Put the red block on the shelf, on the left side.", b));
+  EXPECT_EQ(reading("Put the red block on the shelf, on its left side.", b),
+            "red block -> shelf, left side\n");
+  EXPECT_EQ(reading("Move the yellow block onto the shelf at its right end.", b),
+            "yellow block -> shelf, right side\n");
+  EXPECT_EQ(reading("Take the yellow block to the shelf, to its right.", b),
+            "yellow block -> shelf, right side\n");
+}
+
+// A name of a room or area matches as a whole word or a lexicon synonym: "the kitchenette" is
+// the kitchen (WordNet: a kind of kitchen); "the kitchenfoo", "the tablexyz" are not understood
+// (were the kitchen and the table, silently).
+TEST(InstructionNarration, NamesMatchAsWholeWords) {
+  EXPECT_TRUE(
+      refused_naming(reading_in_areas("Put the red block in the kitchenfoo."), "'kitchenfoo'"));
+  EXPECT_TRUE(refused_naming(reading_in_areas("Move the yellow block to the middle of the "
+                                              "countertopx."),
+                             "'countertopx'"));
+  EXPECT_TRUE(refused_naming(reading_in_areas("Put the blue block on the tablexyz top side."),
+                             "'tablexyz'"));
+  EXPECT_TRUE(
+      refused_naming(reading("Put the red block on the middle of the tablezz."), "'tablezz'"));
+  EXPECT_EQ(reading_in_areas("Move the red block to the kitchenette."), "red block -> kitchen\n");
+  EXPECT_EQ(reading_in_areas("Put the yellow block on the top side of the counter in the "
+                             "kitchenette."),
+            "yellow block -> kitchen counter, top side\n");
+  // Words WordNet knows that start with a name are left to the reading, not read as it.
+  EXPECT_TRUE(refused("Put the red block on the tablecloth.", test_worlds::two_rooms()));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
