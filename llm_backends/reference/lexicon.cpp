@@ -772,7 +772,8 @@ bool Lexicon::is_kind_of(const std::string& raw, const std::string& ancestor) co
   const std::string key = noun + "|" + lower(ancestor);
   {
     std::lock_guard lock(caches_->mutex);
-    if (auto it = caches_->kind_below.find(key); it != caches_->kind_below.end()) return it->second;
+    if (auto it = caches_->kind_below.find(key); it != caches_->kind_below.end())
+      return it->second;
   }
   bool below = false;
   {
