@@ -58,6 +58,24 @@ std::string with_corrections(std::string s) {
   if (!contains_any(s, {"sorry", "oops", "wait", "correction", "mistake", "my bad", "actually",
                         "rather", "i mean", "i meant", "make that", "no,", "no "}))
     return s;
+  // A corner said without its noun ("- sorry, top right", "..., sorry, the bottom left one"):
+  // the corner; a side's direction alone ("- sorry, the right one", "..., no, left") after a
+  // side: that side (were not understood).
+  static const Regex bare_corner(
+      R"(((?:,|;| -+|\.\.\.) *)" + correction_marker() +
+      R"()((?:(?:on|onto|to|in|into|at) )?(?:the )?)((?:top|bottom|upper|lower)[ -](?:left|right))(?: one)?(?= *(?:-+ *[a-z]|[.,;!?\n]|$)))");
+  s = rewritten(s, bare_corner, "$1$2$3 corner", {"top", "bottom", "upper", "lower"});
+  static const Regex bare_side(
+      R"(((?:,|;| -+|\.\.\.) *)" + correction_marker() +
+      R"()((?:(?:on|onto|to|in|into|at) )?(?:the )?)(left|right|top|bottom)(?: one)?(?= *(?:-+ *[a-z]|[.,;!?\n]|$)))");
+  for (int guard = 0; guard < 4; ++guard) {
+    std::smatch m;
+    if (!std::regex_search(s, m, bare_side)) break;
+    static const Regex side_before(
+        R"(\b(?:left|right|top|bottom) side(?: of (?:it|the [a-z]+(?: [a-z]+){0,2}))? *$)");
+    if (!has(m.prefix().str(), side_before)) break;
+    s = m.prefix().str() + m[1].str() + m[2].str() + m[3].str() + " side" + m.suffix().str();
+  }
   static const Regex correction(R"((?:,|;| -+|\.\.\.) *)" + correction_marker() +
                                 R"(((?:(?:on|onto|to|in|into|at|from|off) )?(?:(?:the )?)" +
                                 spot_phrase() + "|" + object_phrase() +
@@ -173,6 +191,52 @@ std::string with_the_other_way_round(std::string s) {
     }
   }
   return s.substr(0, start) + swapped + m.suffix().str();
+}
+
+/// A sentence or clause of an order that opens with a marker of a correction or an opener
+/// ("Actually, put it on the middle.", "No, put the red block on S.", "put A on S - sorry, put it
+/// on T"): the order said again, whose placement the reading takes as the last word on the
+/// objects it places. At the start of the text the marker is dropped (it corrects nothing said
+/// here); after an order, only where every object the new order names by its colour was named
+/// before ("it" is the object just named): it then stands as a sentence of its own. An order that
+/// names another object may mean it instead of the one before, or beside it: not understood.
+std::string with_restated_orders(std::string s) {
+  if (!contains_any(s, {"actually", "no", "sorry", "oops", "wait", "correction", "mistake",
+                        "my bad", "scratch", "second thought"}))
+    return s;
+  static const Regex restated(
+      R"((^|[.!?;\n] *|,? +-+ *|, *)(?:actually|no|no wait|wait|sorry|oops|whoops|correction|my mistake|my bad|scratch that|on second thought)(?:[,:!]+| -+) *(?:(?:actually|no|sorry|wait)[,:!]+ *)?(?=(?:(?:could|can|would|will) you )?(?:please )?(?:put|place|move|set|stack|take|bring|leave|keep|make|carry|drop|slide|shift|position|get|use)\b))");
+  static const Regex colour(R"(\b(?:red|blue|yellow|green)\b)");
+  std::string out;
+  std::size_t done = 0;
+  for (RegexIterator it(s.begin(), s.end(), restated), e; it != e; ++it) {
+    const auto at = static_cast<std::size_t>(it->position(0));
+    const auto after = at + static_cast<std::size_t>(it->length(0));
+    if (at < done) continue;  // inside an order already marked
+    const std::string before = s.substr(0, at);
+    const bool first = trimmed(before).empty();
+    if (!first) {
+      const auto end = s.find_first_of(".!?;\n", after);
+      const std::string clause = s.substr(after, end == std::string::npos ? end : end - after);
+      bool named_before = true;
+      for (RegexIterator c(clause.begin(), clause.end(), colour), ce; c != ce; ++c)
+        named_before = named_before && has(before, Regex(R"(\b)" + c->str() + R"(\b)"));
+      if (!named_before) {
+        // Not understood, naming the marker and its order (", no, move B there" was read
+        // without "no", B added, silently).
+        const auto lead = static_cast<std::size_t>((*it)[1].length());
+        out += s.substr(done, at - done) + (*it)[1].str() +
+               ungrounded_later(trimmed(s.substr(at + lead, after - at - lead) + clause));
+        done = end == std::string::npos ? s.size() : end;
+        continue;
+      }
+    }
+    const std::string lead = (*it)[1].str();
+    const bool sentence_start = first || lead.find_first_of(".!?;\n") != std::string::npos;
+    out += s.substr(done, at - done) + (sentence_start ? lead : ". ");
+    done = after;
+  }
+  return out + s.substr(done);
 }
 
 /// True when a sentence names an object, a colour, a spot, an object by a pronoun of an order or
@@ -463,6 +527,7 @@ std::string without_discourse(std::string s) {
   s = without_narration(s);
   s = with_corrections(s);
   s = with_the_other_way_round(s);
+  s = with_restated_orders(s);
   s = with_time_clauses(s);
   s = without_said_purposes(s);
   return s;

@@ -163,5 +163,52 @@ TEST(InstructionNarration, NamesMatchAsWholeWords) {
   EXPECT_TRUE(refused("Put the red block on the tablecloth.", test_worlds::two_rooms()));
 }
 
+// An order opening with a marker of a correction or an opener ("Actually, ...", "No, ..."): at
+// the start of the text the marker is dropped; after an order, the order said again stands as a
+// sentence of its own where it names no object the text did not name (the later placement is
+// the last word); one naming another object is not understood.
+TEST(InstructionNarration, OrdersOpeningWithActuallyOrNo) {
+  EXPECT_EQ(reading("Actually, move the green block to the top right corner."),
+            "green block -> top right corner\n");
+  EXPECT_EQ(reading("No, put the yellow block on the middle."), "yellow block -> middle\n");
+  EXPECT_EQ(reading("Sorry, could you stack the blue block on the red block?"),
+            "blue block -> red block\n");
+  EXPECT_EQ(reading("Move the yellow block to the bottom right corner. Actually, move it to the "
+                    "middle."),
+            "yellow block -> middle\n");
+  EXPECT_EQ(reading("Set the green block on the top left corner. No, put it in the top right "
+                    "corner."),
+            "green block -> top right corner\n");
+  EXPECT_EQ(reading("Put the red block on the middle and the blue block on the top side, "
+                    "actually, put the blue block on the bottom right corner."),
+            "red block -> middle\nblue block -> bottom right corner\n");
+  EXPECT_EQ(reading("Put the green block on the middle - sorry, put it on the top side."),
+            "green block -> top side\n");
+  // Another object: instead of the one before, or beside it, is not said.
+  EXPECT_TRUE(refused_naming(
+      reading("Put the red block on the top side. Actually, put the blue block on the middle."),
+      "actually"));
+  EXPECT_TRUE(refused("Move the green block to the middle, no, move the yellow block there."));
+  // "no" that is no marker stays as it was.
+  EXPECT_EQ(reading("Put the red block on the middle with no block on top."),
+            reading("Put the red block on the middle."));
+}
+
+// A corner corrected without its noun ("- sorry, top right", ", sorry, the bottom left one"),
+// and a side by its direction alone after a side ("- sorry, the right one").
+TEST(InstructionNarration, CorrectionsWithoutTheirNoun) {
+  EXPECT_EQ(reading("Put the red block on the top left corner - sorry, top right."),
+            "red block -> top right corner\n");
+  EXPECT_EQ(reading("Move the blue block to the bottom right corner, sorry, the bottom left one, "
+                    "and put the red block on it."),
+            "blue block -> bottom left corner\nred block -> blue block\n");
+  EXPECT_EQ(reading("Set the yellow block on the left side - oops, the right one."),
+            "yellow block -> right side\n");
+  EXPECT_EQ(reading("Put the green block on the top side of the table, no, bottom."),
+            "green block -> living room table, bottom side\n");
+  // A direction alone after a corner is not a corner: not understood.
+  EXPECT_TRUE(refused("Put the red block on the top left corner - sorry, right."));
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
