@@ -50,6 +50,7 @@ class InstructionParser {
         R"(^(?:(?:build|make|create|form|set up|put together|(?:we|you) (?:need|want|will need)(?: to (?:build|make))?|there (?:should|must|will) be) )?(two|three) (?:separate |different |distinct )?(?:stacks|towers|piles|heaps)(?: of (two|three)(?: blocks?)?(?: each)?)?$|^(two|three) (?:separate |different |distinct )?(?:stacks|towers|piles|heaps) (?:are|will be) (?:needed|required|wanted|called for)$)");
     std::string stacks_said;
     std::size_t stacks_wanted = 0, height_wanted = 0;
+    std::string carried_area;  // the one area the spots of the sentences so far were of
     for (std::string sentence : split_sentences(s)) {
       if (std::smatch n; std::regex_match(sentence = trimmed(sentence), n, stacks_to_build) &&
                          stacks_said.empty()) {
@@ -61,7 +62,13 @@ class InstructionParser {
       }
       std::string area;
       sentence = without_fronted_area(trimmed(sentence), area);
+      // A sentence that names no area or room, after sentences whose spots were all of one area
+      // ("Put A on the left side of the table. Then move B to the middle."): its spots are of
+      // that area, as a careful reader takes them (was not understood: which area's middle).
+      const bool names_area = !area.empty() || names_an_area(sentence);
+      if (!names_area) area = carried_area;
       sentence = qualify_areas(sentence, patterns_, area);
+      if (names_area) carried_area = only_area_of_spots(sentence);
       // "HEAD: BODY". A stack's levels after a colon describe the stack ("heap the blocks in the
       // middle: the blue one at the base, ..."); otherwise the head is a summary ("empty the
       // bowl: put ...", "line up the blocks: ...") that counts only when the model reads it.
@@ -382,6 +389,48 @@ class InstructionParser {
       if (!base.empty()) bases.insert(base);
     }
     return bases.size();
+  }
+
+  /// True when the sentence names an area of the world (by its name, or the last word that names
+  /// it alone) or a room, as a whole word.
+  bool names_an_area(const std::string& sentence) const {
+    if (world_.areas.size() < 2) return false;
+    const auto whole = [&](const std::string& name) {
+      if (name.empty()) return false;
+      for (auto at = sentence.find(name); at != std::string::npos;
+           at = sentence.find(name, at + 1)) {
+        const bool starts = at == 0 || !std::isalnum(static_cast<unsigned char>(sentence[at - 1]));
+        const auto end = at + name.size();
+        if (starts &&
+            (end == sentence.size() || !std::isalnum(static_cast<unsigned char>(sentence[end]))))
+          return true;
+      }
+      return false;
+    };
+    for (const auto& q : patterns_.qualifiers) {
+      if (whole(q)) return true;
+    }
+    for (const auto& a : world_.areas) {
+      if (whole(a.room)) return true;
+    }
+    return false;
+  }
+
+  /// The one area the spots of a qualified sentence are of (" of the AREA" after each), or empty
+  /// when they are of none or of several.
+  std::string only_area_of_spots(const std::string& sentence) const {
+    if (world_.areas.size() < 2) return "";
+    std::set<std::string> named;
+    for (const auto& q : patterns_.qualifiers) {
+      const std::string of = " of the " + q;
+      for (auto at = sentence.find(of); at != std::string::npos; at = sentence.find(of, at + 1)) {
+        const auto end = at + of.size();
+        if (end == sentence.size() || !std::isalnum(static_cast<unsigned char>(sentence[end])))
+          named.insert(area_named(patterns_.areas, q));
+      }
+    }
+    named.erase("");
+    return named.size() == 1 ? *named.begin() : "";
   }
 
   /// True when `rest` starts with `name` as a whole word.

@@ -210,5 +210,33 @@ TEST(InstructionNarration, CorrectionsWithoutTheirNoun) {
   EXPECT_TRUE(refused("Put the red block on the top left corner - sorry, right."));
 }
 
+// In a world of two areas, a sentence that names no area or room takes the area of the sentences
+// before it when their spots were all of one area; refused where none was named or several were.
+TEST(InstructionNarration, AnAreaCarriedFromTheSentenceBefore) {
+  // two_rooms: red and yellow on the table (left, top side), blue and green on the counter.
+  EXPECT_EQ(reading_in_areas("Put the red block on the left side of the table. Then move the "
+                             "green block to the middle."),
+            "red block -> living room table, left side\ngreen block -> living room table, "
+            "middle\n");
+  EXPECT_EQ(reading_in_areas("Set the blue block in the top right corner of the kitchen counter. "
+                             "Stack the green block on the red block. After that, put the yellow "
+                             "block on the bottom side."),
+            "blue block -> kitchen counter, top right corner\ngreen block -> red block\nyellow "
+            "block -> kitchen counter, bottom side\n");
+  // No area named, or two: which area is not said.
+  EXPECT_TRUE(refused_naming(reading_in_areas("Put the red block on the middle. Then move the "
+                                              "green block to the left side."),
+                             "cannot tell which area"));
+  EXPECT_TRUE(refused_naming(
+      reading_in_areas("Put the red block on the left side of the table and the blue block on "
+                       "the middle of the counter. Then move the green block to the right side."),
+      "cannot tell which area"));
+  // A sentence naming a room sets the area anew.
+  EXPECT_EQ(reading_in_areas("Put the red block on the left side of the table. Move the yellow "
+                             "block to the kitchen. Put it on the middle."),
+            "red block -> living room table, left side\nyellow block -> kitchen counter, "
+            "middle\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
