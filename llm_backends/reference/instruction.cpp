@@ -165,7 +165,8 @@ class InstructionParser {
     // to, on no other mobile robot than the one named, and the reading puts it on that area.
     // Otherwise (a handover the goal does not need or contradicts, to a mobile robot, of "it"):
     // not understood.
-    if (contains_any(text, {"hand", "pass", "give", "gave", "deliver"})) {
+    if (contains_any(text, {"hand", "pass", "give", "gave", "deliver", "brought", "bring", "carr",
+                            "take", "took", "transport", "move"})) {
       if (auto phrase = unchecked_handover(text); !phrase.empty())
         return fail("I do not understand '" + phrase + "'");
     }
@@ -443,15 +444,9 @@ class InstructionParser {
   /// parse()), or empty.
   std::string unchecked_handover(const std::string& s) const {
     static const Regex handover(
-        R"(\b(?:once|after|when|as soon as|the moment|by the time) (?:(mobile\d+|robot\d+|the mobile robot|a mobile robot|the mobile)|(the (?:red|blue|yellow|green) block|it)) (?:has |have |had |is |was )?(?:been |being )?(?:handed|hands|hand|passed|passes|given|gives|gave|delivered|delivers)(?: over)?(?: (the (?:red|blue|yellow|green) block|it|them|both))?(?: over)? (?:on )?to (?:the )?(robot\d+|mobile\d+|[a-z]+(?: [a-z]+)??)(?: (?:in|at|on) the ([a-z]+(?: [a-z]+)??))?(?= *(?:$|[.;,]| and\b| then\b| so\b)))");
+        R"(\b(?:once|after|when|as soon as|the moment|by the time) (?:(mobile\d+|robot\d+|the mobile robot|a mobile robot|the mobile)|(the (?:red|blue|yellow|green) block|it)|you|we|they|the robots) (?:has |have |had |is |was |are |were |'ve )?(?:been |being )?(handed|hands|hand|passed|passes|pass|given|gives|give|gave|delivered|delivers|deliver|(brought|brings|bring|carried|carries|carry|taken|takes|take|took|transported|transports|transport|moved|moves|move))(?: over| across)?(?: (the (?:red|blue|yellow|green) block|it|them|both))?(?: over)? (?:on )?to (?:the )?(robot\d+|mobile\d+|[a-z]+(?: [a-z]+)??)(?: (?:in|at|on) the ([a-z]+(?: [a-z]+)??))?(?= *(?:$|[.;,]| and\b| then\b| so\b)))");
     for (RegexIterator it(s.begin(), s.end(), handover), e; it != e; ++it) {
       const std::smatch& m = *it;
-      const std::string phrase = m.str();
-      const std::string said = m[3].matched ? m[3].str() : m[2].str();
-      if (!said.starts_with("the ") || (m[2].matched && m[3].matched)) return phrase;
-      const std::string block = said.substr(4);
-      const TextObject* o = world_.object(block);
-      if (!o) return phrase;
       // The area it is handed to: an arm's, or one the words name (an area or a room).
       const auto area_of = [&](const std::string& words) -> const TextArea* {
         if (const TextRobot* r = world_.robot(words))
@@ -461,8 +456,30 @@ class InstructionParser {
           if (!a.room.empty() && (words == a.room || words.starts_with(a.room + " "))) return &a;
         return nullptr;
       };
-      const TextArea* area = area_of(m[4].str());
-      if (!area || (m[5].matched && area_of(m[5].str()) != area)) return phrase;
+      const TextArea* area = area_of(m[6].str());
+      // "once the blue block has been moved to the middle": a verb of carrying to a place that is
+      // no robot's, area or room, or in a world of one area, is no handover (left to the rest of
+      // the reading).
+      if (m[4].matched && ((!area && !world_.robot(m[6].str())) || world_.areas.size() < 2))
+        continue;
+      const std::string phrase = m.str();
+      std::string said = m[5].matched ? m[5].str() : m[2].str();
+      // "put A on S once mobile1 has handed it to robot3": "it" after the clause it ends is the
+      // one object that clause names (at the start of a sentence, or after several: not known).
+      if (said == "it" && m[5].matched) {
+        const std::string before = m.prefix().str();
+        const auto start = before.find_last_of(".;");
+        const std::string clause = start == std::string::npos ? before : before.substr(start + 1);
+        static const Regex object(R"(\bthe (?:red|blue|yellow|green) block\b)");
+        if (RegexIterator o(clause.begin(), clause.end(), object);
+            std::distance(o, RegexIterator()) == 1)
+          said = o->str();
+      }
+      if (!said.starts_with("the ") || (m[2].matched && m[5].matched)) return phrase;
+      const std::string block = said.substr(4);
+      const TextObject* o = world_.object(block);
+      if (!o) return phrase;
+      if (!area || (m[7].matched && area_of(m[7].str()) != area)) return phrase;
       // Handed by a mobile robot other than the one that carries it in the world.
       const std::string by = m[1].str();
       if (const TextRobot* r = world_.robot(by); r && r->arm) return phrase;

@@ -238,5 +238,42 @@ TEST(InstructionNarration, AnAreaCarriedFromTheSentenceBefore) {
             "middle\n");
 }
 
+// A handover condition with "you", "we" or "the robots" as its subject, or said with a verb of
+// carrying ("brought", "carried", "taken to robot3"), is checked as the named robots' are: kept
+// where the block starts off the recipient's area and the reading puts it there, else not
+// understood (was dropped unchecked). "it" after the clause it ends is that clause's one object.
+TEST(InstructionNarration, HandoverConditionsOfAnySubject) {
+  // two_rooms: red and yellow on the table (robot1), blue and green on the counter (robot3).
+  EXPECT_EQ(reading_in_areas("Once you have handed the red block to robot3, put it on the "
+                             "middle of the counter."),
+            "red block -> kitchen counter, middle\n");
+  EXPECT_TRUE(refused_naming(reading_in_areas("Once you have handed the red block to robot1, put "
+                                              "it on the middle of the counter."),
+                             "once you have handed the red block to robot1"));
+  EXPECT_EQ(reading_in_areas("After mobile1 has brought the yellow block to robot3, set it on the "
+                             "top side of the kitchen counter."),
+            "yellow block -> kitchen counter, top side\n");
+  EXPECT_TRUE(
+      refused("Once the green block has been carried to robot3, put it on the left side "
+              "of the counter.",
+              test_worlds::two_rooms()));
+  EXPECT_TRUE(
+      refused("When we have taken the yellow block to the kitchen, put it on the bottom "
+              "side of the table.",
+              test_worlds::two_rooms()));
+  EXPECT_EQ(reading_in_areas("Put the red block on the bottom side of the counter once mobile1 "
+                             "has handed it to robot3."),
+            "red block -> kitchen counter, bottom side\n");
+  EXPECT_TRUE(
+      refused("Put the red block and the yellow block on the counter once you have "
+              "carried it to robot3.",
+              test_worlds::two_rooms()));
+  // A verb of carrying to a spot is no handover: read as before.
+  EXPECT_EQ(reading_in_areas("Once the red block has been moved to the middle of the table, put "
+                             "the yellow block on the top right corner of the table."),
+            "red block -> living room table, middle\nyellow block -> living room table, top "
+            "right corner\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
