@@ -22,7 +22,7 @@ using namespace reference;
 
 /// Part of every cache key (ModelIdentity::version): raise it with any change to an answer, so
 /// that caches recorded by an older model are not replayed.
-constexpr std::string_view kVersion = "reference-28";
+constexpr std::string_view kVersion = "reference-29";
 
 class ReferenceModel : public LanguageModel {
  public:
