@@ -345,7 +345,7 @@ std::string without_narration(const std::string& s) {
       R"(^(?:(?:this time|now|today|instead|for today|then|please),? )+)");
   // One object on a spot: a statement of the present, which resolve_present_state checks.
   static const Regex one_on_a_spot(
-      R"((?:^|,? )(?:(?:so|and|well|ok|okay|also|fyi|oh),? )?(?:[a-z0-9]+ ){1,3}?(the (?:red|blue|yellow|green) (?:block|bowl)) (?:(?:over|down|back) )?(?:on|onto|to|in|into|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|centre|center)((?: of the (?:living room table|kitchen counter|table|counter))?)$)");
+      R"((?:^|,? )(?:(?:so|and|well|ok|okay|also|fyi|oh),? )?(?:[a-z0-9]+ ){0,3}?(the (?:red|blue|yellow|green) (?:block|bowl)) (?:(?:was|got|had been) [a-z]+ )?(?:(?:over|down|back) )?(?:on|onto|to|in|into|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|centre|center)((?: of the (?:living room table|kitchen counter|table|counter))?)$)");
   struct Piece {
     std::string text, end;  // the sentence and what ends it
   };
