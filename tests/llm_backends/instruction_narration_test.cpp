@@ -67,6 +67,12 @@ TEST(InstructionNarration, PastNarrationAsksNothing) {
   EXPECT_TRUE(
       refused("We stacked the blue block on the red block. Put the green block on the "
               "middle."));
+  EXPECT_EQ(reading("The yellow block was moved to the top side. Put the green block on the "
+                    "middle."),
+            "green block -> middle\n");
+  EXPECT_TRUE(
+      refused("The blue block got pushed to the middle. Put the red block on the top "
+              "side."));
   // Alone, nothing is asked.
   EXPECT_TRUE(refused_naming(reading("Yesterday we put the red block on the middle."),
                              "yesterday we put the red block on the middle"));
