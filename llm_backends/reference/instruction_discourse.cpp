@@ -325,7 +325,7 @@ std::string without_narration(const std::string& s) {
   static const std::string adverb =
       R"((?:(?:also|just|already|then|previously|originally|first|accidentally|mistakenly|once) )?)";
   static const std::string past =
-      R"((?:(?:had|have|has) )?(?:moved|placed|stacked|left|took|brought|carried|dropped|piled|arranged|positioned|built|shifted|swapped|switched|returned|lined up|knocked(?: over)?|stood|parked))";
+      R"((?:(?:had|have|has) )?(?:moved|placed|stacked|left|took|brought|carried|dropped|piled|arranged|positioned|built|shifted|swapped|switched|returned|lined up|knocked(?: over)?|stood|parked|pushed|slid|bumped|nudged|pulled))";
   static const std::string present_or_past = R"((?:(?:had|have|has) )?(?:put|set))";
   static const std::string intention =
       R"((?:was|were) (?:going|supposed|about) to|(?:had )?(?:wanted|tried|planned|meant|intended) to)";
@@ -335,7 +335,7 @@ std::string without_narration(const std::string& s) {
       R"()|(had) (?:the|a|an|all|both|every|each|two|three|four|one))\b[^]*)$)");
   static const Regex passive(
       "^((?:(?:so|and|well|ok|okay|also|fyi|oh),? )?(?:" + time +
-      R"(,? )?the (?:red|blue|yellow|green) (?:block|bowl|cube|one) (?:was|got|had been) (?:moved|put|placed|stacked|left|taken|brought|carried|dropped|set|shifted|knocked|positioned)\b[^]*)$)");
+      R"(,? )?the (?:red|blue|yellow|green) (?:block|bowl|cube|one) (?:was|got|had been) (?:moved|put|placed|stacked|left|taken|brought|carried|dropped|set|shifted|knocked|positioned|pushed|slid|bumped|nudged|pulled)\b[^]*)$)");
   static const Regex time_word(R"(\b)" + time + R"(\b)");
   static const Regex singular(
       R"(^(?:someone|somebody|the robot|the mobile robot|robot\d+|mobile\d+|he|she|my colleague|a colleague|the (?:other )?team|the last (?:person|user|group|team))$)");
