@@ -377,7 +377,11 @@ std::string without_narration(const std::string& s) {
     }
     const bool timed = has(clause, time_word);
     if (active && m[4].matched && !timed && !std::regex_match(m[2].str(), singular)) continue;
-    const bool is_context = timed || (active && (m[5].matched || m[6].matched));
+    // "we left the blue block where it is": it stays, which asks nothing either.
+    static const Regex stays(
+        R"(\b(?:where (?:it|they) (?:is|are|was|were|stands?|stood)|in place|alone|untouched|as (?:it|they) (?:is|are|was|were))\b)");
+    const bool is_context =
+        timed || (active && (m[5].matched || m[6].matched)) || has(clause, stays);
     std::string kept = !rest.empty() && names_something(rest) ? rest : "";
     // "it" after ", but" is the one object the narration names ("..., but this time put it on
     // S", "i had the green block there, but this time it stays put").

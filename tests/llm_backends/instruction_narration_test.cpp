@@ -73,6 +73,8 @@ TEST(InstructionNarration, PastNarrationAsksNothing) {
   EXPECT_TRUE(
       refused("The blue block got pushed to the middle. Put the red block on the top "
               "side."));
+  EXPECT_EQ(reading("We left the blue block where it is. Put the red block on the middle."),
+            "red block -> middle\n");
   // Alone, nothing is asked.
   EXPECT_TRUE(refused_naming(reading("Yesterday we put the red block on the middle."),
                              "yesterday we put the red block on the middle"));
