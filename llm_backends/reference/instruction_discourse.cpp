@@ -363,12 +363,24 @@ std::string without_narration(const std::string& s) {
   }
   bool changed = false;
   std::vector<std::string> context;  // the narration clauses dropped as context
+  static const Regex object(R"(\bthe (?:red|blue|yellow|green) (?:block|bowl)\b)");
+  static const Regex first_it(R"(^([^.;]*?)\bit\b(?!'))");
+  // The one object of the narration just dropped, for an "it" of the sentence after it ("Earlier
+  // i moved the red block to S. Now move it to T.": the red block), where no object comes first.
+  std::string dropped_object;
   for (auto& piece : pieces) {
     const std::string sentence = trimmed(piece.text);
     std::smatch m;
     const bool active = std::regex_match(sentence, m, narration);
     std::smatch pm;
-    if (!active && !std::regex_match(sentence, pm, passive)) continue;
+    if (!active && !std::regex_match(sentence, pm, passive)) {
+      if (std::smatch i; !dropped_object.empty() && !sentence.empty() &&
+                         std::regex_search(piece.text, i, first_it) && !has(i[1].str(), object))
+        piece.text = i[1].str() + dropped_object + i.suffix().str();
+      if (!sentence.empty()) dropped_object.clear();
+      continue;
+    }
+    dropped_object.clear();
     // The narration's clause, and what follows its ", but ...".
     std::string clause = sentence, rest;
     if (std::smatch c; std::regex_search(sentence, c, connector)) {
@@ -385,16 +397,16 @@ std::string without_narration(const std::string& s) {
     std::string kept = !rest.empty() && names_something(rest) ? rest : "";
     // "it" after ", but" is the one object the narration names ("..., but this time put it on
     // S", "i had the green block there, but this time it stays put").
-    static const Regex object(R"(\bthe (?:red|blue|yellow|green) (?:block|bowl)\b)");
-    static const Regex first_it(R"(^([^.;]*?)\bit\b(?!'))");
-    if (RegexIterator o(clause.begin(), clause.end(), object);
-        !kept.empty() && std::distance(o, RegexIterator()) == 1)
-      kept = std::regex_replace(kept, first_it, "$1" + o->str(),
+    RegexIterator named(clause.begin(), clause.end(), object);
+    const std::string one_object = std::distance(named, RegexIterator()) == 1 ? named->str() : "";
+    if (!kept.empty() && !one_object.empty())
+      kept = std::regex_replace(kept, first_it, "$1" + one_object,
                                 std::regex_constants::format_first_only);
     changed = true;
     if (is_context) {
       context.push_back(clause);
       piece.text = kept;
+      if (kept.empty()) dropped_object = one_object;
       continue;
     }
     std::smatch o;

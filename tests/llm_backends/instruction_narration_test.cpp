@@ -75,6 +75,16 @@ TEST(InstructionNarration, PastNarrationAsksNothing) {
               "side."));
   EXPECT_EQ(reading("We left the blue block where it is. Put the red block on the middle."),
             "red block -> middle\n");
+  // "it" of the sentence after a narration dropped is the narration's one object.
+  EXPECT_EQ(reading("Earlier I moved the yellow block to the left side. Now move it to the "
+                    "bottom right corner."),
+            "yellow block -> bottom right corner\n");
+  EXPECT_EQ(reading("Last week we moved the green block to the middle. It should go on the top "
+                    "side now."),
+            "green block -> top side\n");
+  EXPECT_TRUE(
+      refused("Yesterday we stacked the blue block on the red block. Put the green block "
+              "on it."));
   // Alone, nothing is asked.
   EXPECT_TRUE(refused_naming(reading("Yesterday we put the red block on the middle."),
                              "yesterday we put the red block on the middle"));
