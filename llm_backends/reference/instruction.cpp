@@ -431,7 +431,12 @@ class InstructionParser {
       }
     }
     named.erase("");
-    return named.size() == 1 ? *named.begin() : "";
+    // Only between areas of the same spots (a table and a counter): in Environment B "the
+    // middle" after a spot of the shelf is the table's, whose spot names the shelf does not have.
+    const auto grids = std::count_if(world_.areas.begin(), world_.areas.end(),
+                                     [](const TextArea& a) { return is_grid_area(a); });
+    const TextArea* only = named.size() == 1 ? world_.area(*named.begin()) : nullptr;
+    return grids >= 2 && only && is_grid_area(*only) ? only->name : "";
   }
 
   /// True when `rest` starts with `name` as a whole word.

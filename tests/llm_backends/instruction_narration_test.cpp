@@ -249,6 +249,11 @@ TEST(InstructionNarration, AnAreaCarriedFromTheSentenceBefore) {
       reading_in_areas("Put the red block on the left side of the table and the blue block on "
                        "the middle of the counter. Then move the green block to the right side."),
       "cannot tell which area"));
+  // In Environment B the shelf's spots are its own: "the middle" after one is the table's.
+  EXPECT_EQ(reading("Put the red block on the shelf, on its right side. Then move the yellow block "
+                    "to the middle.",
+                    environment_b()),
+            "red block -> shelf, right side\nyellow block -> middle\n");
   // A sentence naming a room sets the area anew.
   EXPECT_EQ(reading_in_areas("Put the red block on the left side of the table. Move the yellow "
                              "block to the kitchen. Put it on the middle."),
