@@ -54,6 +54,7 @@ class InstructionParser {
     std::size_t stacks_wanted = 0, height_wanted = 0;
     std::string free_order_said;
     bool free_order_pairs = false;
+    std::string carried_area;  // the one area the spots of the sentences so far were of
     for (std::string sentence : split_sentences(s)) {
       if (std::smatch n; std::regex_match(sentence = trimmed(sentence), n, stacks_to_build) &&
                          stacks_said.empty()) {
@@ -74,7 +75,13 @@ class InstructionParser {
       }
       std::string area;
       sentence = without_fronted_area(trimmed(sentence), area);
+      // A sentence that names no area or room, after sentences whose spots were all of one area
+      // ("Put A on the left side of the table. Then move B to the middle."): its spots are of
+      // that area, as a careful reader takes them (was not understood: which area's middle).
+      const bool names_area = !area.empty() || names_an_area(sentence);
+      if (!names_area) area = carried_area;
       sentence = qualify_areas(sentence, patterns_, area);
+      if (names_area) carried_area = only_area_of_spots(sentence);
       // "HEAD: BODY". A stack's levels after a colon describe the stack ("heap the blocks in the
       // middle: the blue one at the base, ..."); otherwise the head is a summary ("empty the
       // bowl: put ...", "line up the blocks: ...") that counts only when the model reads it.
@@ -188,7 +195,8 @@ class InstructionParser {
     // to, on no other mobile robot than the one named, and the reading puts it on that area.
     // Otherwise (a handover the goal does not need or contradicts, to a mobile robot, of "it"):
     // not understood.
-    if (contains_any(text, {"hand", "pass", "give", "gave", "deliver"})) {
+    if (contains_any(text, {"hand", "pass", "give", "gave", "deliver", "brought", "bring", "carr",
+                            "take", "took", "transport", "move"})) {
       if (auto phrase = unchecked_handover(text); !phrase.empty())
         return fail("I do not understand '" + phrase + "'");
     }
@@ -452,24 +460,66 @@ class InstructionParser {
     return bases.size();
   }
 
+  /// True when the sentence names an area of the world (by its name, or the last word that names
+  /// it alone) or a room, as a whole word.
+  bool names_an_area(const std::string& sentence) const {
+    if (world_.areas.size() < 2) return false;
+    const auto whole = [&](const std::string& name) {
+      if (name.empty()) return false;
+      for (auto at = sentence.find(name); at != std::string::npos;
+           at = sentence.find(name, at + 1)) {
+        const bool starts = at == 0 || !std::isalnum(static_cast<unsigned char>(sentence[at - 1]));
+        const auto end = at + name.size();
+        if (starts &&
+            (end == sentence.size() || !std::isalnum(static_cast<unsigned char>(sentence[end]))))
+          return true;
+      }
+      return false;
+    };
+    for (const auto& q : patterns_.qualifiers) {
+      if (whole(q)) return true;
+    }
+    for (const auto& a : world_.areas) {
+      if (whole(a.room)) return true;
+    }
+    return false;
+  }
+
+  /// The one area the spots of a qualified sentence are of (" of the AREA" after each), or empty
+  /// when they are of none or of several.
+  std::string only_area_of_spots(const std::string& sentence) const {
+    if (world_.areas.size() < 2) return "";
+    std::set<std::string> named;
+    for (const auto& q : patterns_.qualifiers) {
+      const std::string of = " of the " + q;
+      for (auto at = sentence.find(of); at != std::string::npos; at = sentence.find(of, at + 1)) {
+        const auto end = at + of.size();
+        if (end == sentence.size() || !std::isalnum(static_cast<unsigned char>(sentence[end])))
+          named.insert(area_named(patterns_.areas, q));
+      }
+    }
+    named.erase("");
+    // Only between areas of the same spots (a table and a counter): in Environment B "the
+    // middle" after a spot of the shelf is the table's, whose spot names the shelf does not have.
+    const auto grids = std::count_if(world_.areas.begin(), world_.areas.end(),
+                                     [](const TextArea& a) { return is_grid_area(a); });
+    const TextArea* only = named.size() == 1 ? world_.area(*named.begin()) : nullptr;
+    return grids >= 2 && only && is_grid_area(*only) ? only->name : "";
+  }
+
   /// True when `rest` starts with `name` as a whole word.
   static bool whole_word_prefix(const std::string& rest, const std::string& name) {
-    return rest.starts_with(name) && (rest.size() == name.size() || rest[name.size()] == ' ');
+    return rest.starts_with(name) && (rest.size() == name.size() ||
+                                      !std::isalnum(static_cast<unsigned char>(rest[name.size()])));
   }
 
   /// The first handover condition in `s` the reading and the world do not bear out (see
   /// parse()), or empty.
   std::string unchecked_handover(const std::string& s) const {
     static const Regex handover(
-        R"(\b(?:once|after|when|as soon as|the moment|by the time) (?:(mobile\d+|robot\d+|the mobile robot|a mobile robot|the mobile)|(the (?:red|blue|yellow|green) block|it)) (?:has |have |had |is |was )?(?:been |being )?(?:handed|hands|hand|passed|passes|given|gives|gave|delivered|delivers)(?: over)?(?: (the (?:red|blue|yellow|green) block|it|them|both))?(?: over)? (?:on )?to (?:the )?(robot\d+|mobile\d+|[a-z]+(?: [a-z]+)??)(?: (?:in|at|on) the ([a-z]+(?: [a-z]+)??))?(?= *(?:$|[.;,]| and\b| then\b| so\b)))");
+        R"(\b(?:once|after|when|as soon as|the moment|by the time) (?:(mobile\d+|robot\d+|the mobile robot|a mobile robot|the mobile)|(the (?:red|blue|yellow|green) block|it)|you|we|they|the robots) (?:has |have |had |is |was |are |were |'ve )?(?:been |being )?(handed|hands|hand|passed|passes|pass|given|gives|give|gave|delivered|delivers|deliver|(brought|brings|bring|carried|carries|carry|taken|takes|take|took|transported|transports|transport|moved|moves|move))(?: over| across)?(?: (the (?:red|blue|yellow|green) block|it|them|both))?(?: over)? (?:on )?to (?:the )?(robot\d+|mobile\d+|[a-z]+(?: [a-z]+)??)(?: (?:in|at|on) the ([a-z]+(?: [a-z]+)??))?(?= *(?:$|[.;,]| and\b| then\b| so\b)))");
     for (RegexIterator it(s.begin(), s.end(), handover), e; it != e; ++it) {
       const std::smatch& m = *it;
-      const std::string phrase = m.str();
-      const std::string said = m[3].matched ? m[3].str() : m[2].str();
-      if (!said.starts_with("the ") || (m[2].matched && m[3].matched)) return phrase;
-      const std::string block = said.substr(4);
-      const TextObject* o = world_.object(block);
-      if (!o) return phrase;
       // The area it is handed to: an arm's, or one the words name (an area or a room).
       const auto area_of = [&](const std::string& words) -> const TextArea* {
         if (const TextRobot* r = world_.robot(words))
@@ -479,8 +529,30 @@ class InstructionParser {
           if (!a.room.empty() && (words == a.room || words.starts_with(a.room + " "))) return &a;
         return nullptr;
       };
-      const TextArea* area = area_of(m[4].str());
-      if (!area || (m[5].matched && area_of(m[5].str()) != area)) return phrase;
+      const TextArea* area = area_of(m[6].str());
+      // "once the blue block has been moved to the middle": a verb of carrying to a place that is
+      // no robot's, area or room, or in a world of one area, is no handover (left to the rest of
+      // the reading).
+      if (m[4].matched && ((!area && !world_.robot(m[6].str())) || world_.areas.size() < 2))
+        continue;
+      const std::string phrase = m.str();
+      std::string said = m[5].matched ? m[5].str() : m[2].str();
+      // "put A on S once mobile1 has handed it to robot3": "it" after the clause it ends is the
+      // one object that clause names (at the start of a sentence, or after several: not known).
+      if (said == "it" && m[5].matched) {
+        const std::string before = m.prefix().str();
+        const auto start = before.find_last_of(".;");
+        const std::string clause = start == std::string::npos ? before : before.substr(start + 1);
+        static const Regex object(R"(\bthe (?:red|blue|yellow|green) block\b)");
+        if (RegexIterator o(clause.begin(), clause.end(), object);
+            std::distance(o, RegexIterator()) == 1)
+          said = o->str();
+      }
+      if (!said.starts_with("the ") || (m[2].matched && m[5].matched)) return phrase;
+      const std::string block = said.substr(4);
+      const TextObject* o = world_.object(block);
+      if (!o) return phrase;
+      if (!area || (m[7].matched && area_of(m[7].str()) != area)) return phrase;
       // Handed by a mobile robot other than the one that carries it in the world.
       const std::string by = m[1].str();
       if (const TextRobot* r = world_.robot(by); r && r->arm) return phrase;
@@ -593,7 +665,7 @@ class InstructionParser {
                                       ? last
                                       : "";
         for (const std::string& name : {a.name, a.room, alone}) {
-          if (name.empty() || !rest.starts_with(name)) continue;
+          if (name.empty() || !whole_word_prefix(rest, name)) continue;
           std::size_t end = name.size();
           if (rest.compare(end, 1, ",") == 0) ++end;
           std::string body = trimmed(rest.substr(end));

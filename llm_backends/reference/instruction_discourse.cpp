@@ -60,6 +60,24 @@ std::string with_corrections(std::string s) {
   if (!contains_any(s, {"sorry", "oops", "wait", "correction", "mistake", "my bad", "actually",
                         "rather", "i mean", "i meant", "make that", "no,", "no "}))
     return s;
+  // A corner said without its noun ("- sorry, top right", "..., sorry, the bottom left one"):
+  // the corner; a side's direction alone ("- sorry, the right one", "..., no, left") after a
+  // side: that side (were not understood).
+  static const Regex bare_corner(
+      R"(((?:,|;| -+|\.\.\.) *)" + correction_marker() +
+      R"()((?:(?:on|onto|to|in|into|at) )?(?:the )?)((?:top|bottom|upper|lower)[ -](?:left|right))(?: one)?(?= *(?:-+ *[a-z]|[.,;!?\n]|$)))");
+  s = rewritten(s, bare_corner, "$1$2$3 corner", {"top", "bottom", "upper", "lower"});
+  static const Regex bare_side(
+      R"(((?:,|;| -+|\.\.\.) *)" + correction_marker() +
+      R"()((?:(?:on|onto|to|in|into|at) )?(?:the )?)(left|right|top|bottom)(?: one)?(?= *(?:-+ *[a-z]|[.,;!?\n]|$)))");
+  for (int guard = 0; guard < 4; ++guard) {
+    std::smatch m;
+    if (!std::regex_search(s, m, bare_side)) break;
+    static const Regex side_before(
+        R"(\b(?:left|right|top|bottom) side(?: of (?:it|the [a-z]+(?: [a-z]+){0,2}))? *$)");
+    if (!has(m.prefix().str(), side_before)) break;
+    s = m.prefix().str() + m[1].str() + m[2].str() + m[3].str() + " side" + m.suffix().str();
+  }
   static const Regex correction(R"((?:,|;| -+|\.\.\.) *)" + correction_marker() +
                                 R"(((?:(?:on|onto|to|in|into|at|from|off) )?(?:(?:the )?)" +
                                 spot_phrase() + "|" + object_phrase() +
@@ -177,6 +195,52 @@ std::string with_the_other_way_round(std::string s) {
   return s.substr(0, start) + swapped + m.suffix().str();
 }
 
+/// A sentence or clause of an order that opens with a marker of a correction or an opener
+/// ("Actually, put it on the middle.", "No, put the red block on S.", "put A on S - sorry, put it
+/// on T"): the order said again, whose placement the reading takes as the last word on the
+/// objects it places. At the start of the text the marker is dropped (it corrects nothing said
+/// here); after an order, only where every object the new order names by its colour was named
+/// before ("it" is the object just named): it then stands as a sentence of its own. An order that
+/// names another object may mean it instead of the one before, or beside it: not understood.
+std::string with_restated_orders(std::string s) {
+  if (!contains_any(s, {"actually", "no", "sorry", "oops", "wait", "correction", "mistake",
+                        "my bad", "scratch", "second thought"}))
+    return s;
+  static const Regex restated(
+      R"((^|[.!?;\n] *|,? +-+ *|, *)(?:actually|no|no wait|wait|sorry|oops|whoops|correction|my mistake|my bad|scratch that|on second thought)(?:[,:!]+| -+) *(?:(?:actually|no|sorry|wait)[,:!]+ *)?(?=(?:(?:could|can|would|will) you )?(?:please )?(?:put|place|move|set|stack|take|bring|leave|keep|make|carry|drop|slide|shift|position|get|use)\b))");
+  static const Regex colour(R"(\b(?:red|blue|yellow|green)\b)");
+  std::string out;
+  std::size_t done = 0;
+  for (RegexIterator it(s.begin(), s.end(), restated), e; it != e; ++it) {
+    const auto at = static_cast<std::size_t>(it->position(0));
+    const auto after = at + static_cast<std::size_t>(it->length(0));
+    if (at < done) continue;  // inside an order already marked
+    const std::string before = s.substr(0, at);
+    const bool first = trimmed(before).empty();
+    if (!first) {
+      const auto end = s.find_first_of(".!?;\n", after);
+      const std::string clause = s.substr(after, end == std::string::npos ? end : end - after);
+      bool named_before = true;
+      for (RegexIterator c(clause.begin(), clause.end(), colour), ce; c != ce; ++c)
+        named_before = named_before && has(before, Regex(R"(\b)" + c->str() + R"(\b)"));
+      if (!named_before) {
+        // Not understood, naming the marker and its order (", no, move B there" was read
+        // without "no", B added, silently).
+        const auto lead = static_cast<std::size_t>((*it)[1].length());
+        out += s.substr(done, at - done) + (*it)[1].str() +
+               ungrounded_later(trimmed(s.substr(at + lead, after - at - lead) + clause));
+        done = end == std::string::npos ? s.size() : end;
+        continue;
+      }
+    }
+    const std::string lead = (*it)[1].str();
+    const bool sentence_start = first || lead.find_first_of(".!?;\n") != std::string::npos;
+    out += s.substr(done, at - done) + (sentence_start ? lead : ". ");
+    done = after;
+  }
+  return out + s.substr(done);
+}
+
 /// True when a sentence names an object, a colour, a spot, an object by a pronoun of an order or
 /// has a verb of an order: it can place something.
 bool names_something(const std::string& sentence) {
@@ -233,6 +297,138 @@ std::string without_context_sentences(const std::string& s) {
     start = after;
   }
   if (!dropped || !kept_any) return s;
+  return out;
+}
+
+/// Past narration: a sentence (or its first clause, before ", but ...") that tells what someone
+/// did — a subject of the writers or others ("we", "i", "someone", "the robots", "robot2") and a
+/// verb of placing in the past ("moved", "stacked", "left", "had put"; "put" and "set", which may
+/// be present or past, with a singular subject or a time of the past), an intention that was not
+/// carried out ("we were going to put ..."), a past state ("i had the green block there last
+/// time"), or the passive of an object ("the red block was moved to the middle yesterday"). It
+/// asks nothing (was an order, silently):
+/// - with a time of the past ("yesterday", "last week", "earlier"), an intention or a past state,
+///   it is context: dropped when another sentence asks something, not understood when none does;
+///   what follows its ", but" is kept when it names something of the task ("..., but this time
+///   put it on S"), else dropped with it ("..., but the robot broke");
+/// - without one, it tells how things stand now ("someone left the green block in the bottom
+///   left corner"): one object on a spot is rewritten as a statement of the present
+///   ("currently the green block is on ..."), which the reading checks against the world
+///   (resolve_present_state: dropped where true, not understood where false); any other
+///   narration of the present (an object on another, several objects) is not understood.
+std::string without_narration(const std::string& s) {
+  static const Regex any_subject(
+      R"(\b(?:we|i|someone|somebody|they|you|robots?|robot\d+|mobile\d+|he|she|team|colleague|was|were|got)\b)");
+  if (!has(s, any_subject)) return s;
+  static const std::string time =
+      R"((?:yesterday|earlier(?: today| on)?|previously|before|last (?:time|night|week|session|run|trial|round|month|year|friday|monday)|this (?:morning|afternoon)|the other day|(?:a|an|one|two|three|a few|some) (?:minutes?|hours?|days?|weeks?|moment|while) ago))";
+  static const std::string subject =
+      R"((we|i|someone|somebody|they|you|the robots|the robot|the arms?|the mobile robot|robot\d+|mobile\d+|he|she|the (?:other )?team|my colleague|a colleague|the last (?:person|user|group|team)))";
+  static const std::string adverb =
+      R"((?:(?:also|just|already|then|previously|originally|first|accidentally|mistakenly|once) )?)";
+  static const std::string past =
+      R"((?:(?:had|have|has) )?(?:moved|placed|stacked|left|took|brought|carried|dropped|piled|arranged|positioned|built|shifted|swapped|switched|returned|lined up|knocked(?: over)?|stood|parked|pushed|slid|bumped|nudged|pulled))";
+  static const std::string present_or_past = R"((?:(?:had|have|has) )?(?:put|set))";
+  static const std::string intention =
+      R"((?:was|were) (?:going|supposed|about) to|(?:had )?(?:wanted|tried|planned|meant|intended) to)";
+  static const Regex narration(
+      "^((?:(?:so|and|well|ok|okay|also|fyi|oh),? )?(?:" + time + ",? )?" + subject + " " + adverb +
+      R"((?:()" + past + ")|(" + present_or_past + ")|(" + intention +
+      R"()|(had) (?:the|a|an|all|both|every|each|two|three|four|one))\b[^]*)$)");
+  static const Regex passive(
+      "^((?:(?:so|and|well|ok|okay|also|fyi|oh),? )?(?:" + time +
+      R"(,? )?the (?:red|blue|yellow|green) (?:block|bowl|cube|one) (?:was|got|had been) (?:moved|put|placed|stacked|left|taken|brought|carried|dropped|set|shifted|knocked|positioned|pushed|slid|bumped|nudged|pulled)\b[^]*)$)");
+  static const Regex time_word(R"(\b)" + time + R"(\b)");
+  static const Regex singular(
+      R"(^(?:someone|somebody|the robot|the mobile robot|robot\d+|mobile\d+|he|she|my colleague|a colleague|the (?:other )?team|the last (?:person|user|group|team))$)");
+  static const Regex connector(
+      R"(,? (?:but|and so|so|and now|and this time|now|this time|and then|then) )");
+  static const Regex rest_opening(
+      R"(^(?:(?:this time|now|today|instead|for today|then|please),? )+)");
+  // One object on a spot: a statement of the present, which resolve_present_state checks.
+  static const Regex one_on_a_spot(
+      R"((?:^|,? )(?:(?:so|and|well|ok|okay|also|fyi|oh),? )?(?:[a-z0-9]+ ){0,3}?(the (?:red|blue|yellow|green) (?:block|bowl)) (?:(?:was|got|had been) [a-z]+ )?(?:(?:over|down|back) )?(?:on|onto|to|in|into|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|centre|center)((?: of the (?:living room table|kitchen counter|table|counter))?)$)");
+  struct Piece {
+    std::string text, end;  // the sentence and what ends it
+  };
+  std::vector<Piece> pieces;
+  for (std::size_t start = 0; start < s.size();) {
+    std::size_t end = s.find_first_of(".!?;\n", start);
+    while (end != std::string::npos && s[end] == '.' && end + 1 < s.size() && s[end + 1] != ' ' &&
+           s[end + 1] != '\n')
+      end = s.find_first_of(".!?;\n", end + 1);
+    end = end == std::string::npos ? s.size() : end;
+    std::size_t after = end;
+    while (after < s.size() && std::string(".!?; \n").find(s[after]) != std::string::npos) ++after;
+    pieces.push_back({s.substr(start, end - start), s.substr(end, after - end)});
+    start = after;
+  }
+  bool changed = false;
+  std::vector<std::string> context;  // the narration clauses dropped as context
+  static const Regex object(R"(\bthe (?:red|blue|yellow|green) (?:block|bowl)\b)");
+  static const Regex first_it(R"(^([^.;]*?)\bit\b(?!'))");
+  // The one object of the narration just dropped, for an "it" of the sentence after it ("Earlier
+  // i moved the red block to S. Now move it to T.": the red block), where no object comes first.
+  std::string dropped_object;
+  for (auto& piece : pieces) {
+    const std::string sentence = trimmed(piece.text);
+    std::smatch m;
+    const bool active = std::regex_match(sentence, m, narration);
+    std::smatch pm;
+    if (!active && !std::regex_match(sentence, pm, passive)) {
+      if (std::smatch i; !dropped_object.empty() && !sentence.empty() &&
+                         std::regex_search(piece.text, i, first_it) && !has(i[1].str(), object))
+        piece.text = i[1].str() + dropped_object + i.suffix().str();
+      if (!sentence.empty()) dropped_object.clear();
+      continue;
+    }
+    dropped_object.clear();
+    // The narration's clause, and what follows its ", but ...".
+    std::string clause = sentence, rest;
+    if (std::smatch c; std::regex_search(sentence, c, connector)) {
+      clause = c.prefix().str();
+      rest = std::regex_replace(c.suffix().str(), rest_opening, "");
+    }
+    const bool timed = has(clause, time_word);
+    if (active && m[4].matched && !timed && !std::regex_match(m[2].str(), singular)) continue;
+    // "we left the blue block where it is": it stays, which asks nothing either.
+    static const Regex stays(
+        R"(\b(?:where (?:it|they) (?:is|are|was|were|stands?|stood)|in place|alone|untouched|as (?:it|they) (?:is|are|was|were))\b)");
+    const bool is_context =
+        timed || (active && (m[5].matched || m[6].matched)) || has(clause, stays);
+    std::string kept = !rest.empty() && names_something(rest) ? rest : "";
+    // "it" after ", but" is the one object the narration names ("..., but this time put it on
+    // S", "i had the green block there, but this time it stays put").
+    RegexIterator named(clause.begin(), clause.end(), object);
+    const std::string one_object = std::distance(named, RegexIterator()) == 1 ? named->str() : "";
+    if (!kept.empty() && !one_object.empty())
+      kept = std::regex_replace(kept, first_it, "$1" + one_object,
+                                std::regex_constants::format_first_only);
+    changed = true;
+    if (is_context) {
+      context.push_back(clause);
+      piece.text = kept;
+      if (kept.empty()) dropped_object = one_object;
+      continue;
+    }
+    std::smatch o;
+    if (std::regex_search(clause, o, one_on_a_spot)) {
+      piece.text = "currently " + o[1].str() + " is on the " + o[2].str() + o[3].str() +
+                   (kept.empty() ? "" : ". " + kept);
+    } else {
+      piece.text = ungrounded_later(clause) + (kept.empty() ? "" : ", " + kept);
+    }
+  }
+  if (!changed) return s;
+  // Nothing else asks anything: the narration is not understood.
+  bool asks = false;
+  for (const auto& piece : pieces) asks = asks || names_something(piece.text);
+  if (!asks && !context.empty()) return ungrounded_later(context.front());
+  std::string out;
+  for (const auto& piece : pieces) {
+    if (trimmed(piece.text).empty()) continue;
+    out += piece.text + (piece.end.empty() ? "" : piece.end);
+  }
   return out;
 }
 
@@ -364,6 +560,11 @@ std::string without_said_purposes(std::string s) {
 }  // namespace
 
 std::string with_unresolved_corrections(std::string s) {
+  // Phrases without_discourse found not understood (ungrounded_later), now marked ungrounded.
+  if (s.find('\x03') != std::string::npos) {
+    static const Regex later(R"(\x03 *([^\x03\x04]*?) *\x04)");
+    s = replaced_each(s, later, [](const std::smatch& m) { return ungrounded(m[1].str()); });
+  }
   // A marker of a correction that without_discourse could not resolve ("..., i mean the one over
   // there", "- sorry, the other one", "no wait, the other way round" after a clause of three
   // places): not understood, naming the phrase, rather than read without it (the later rewrites
@@ -388,8 +589,10 @@ std::string without_discourse(std::string s) {
   s = without_title_line(s);
   s = without_task_openers(s);
   s = without_context_sentences(s);
+  s = without_narration(s);
   s = with_corrections(s);
   s = with_the_other_way_round(s);
+  s = with_restated_orders(s);
   s = with_time_clauses(s);
   s = without_said_purposes(s);
   return s;

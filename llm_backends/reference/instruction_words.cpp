@@ -324,6 +324,13 @@ const std::vector<Rewrite>& place_words() {
            R"(\b((?:on|onto|to|in|at) the ((?:living room |kitchen )?(?:table|counter)),(?: (?:the )?(?:red|blue|yellow|green)(?: one| block)?)? (?:on|at|to|in)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
        "$1 the $3 side of the $2",
        {"its ", "their "}},
+      // "on the shelf, on its right side" (Environment B): the shelf's side, said as the
+      // shelf's spots are ("on the shelf, on the right side"; was the spot right of the
+      // object, which the shelf does not have: its middle, silently).
+      {Regex(
+           R"(\b((?:on|onto|to|in|at) the shelf,? (?:on|at|to|in)) (?:the )?(?:its|their) (left|right)(?: (?:side|edge|end|hand side))?\b)"),
+       "$1 the $2 side",
+       {"its ", "their "}},
       // "the left side of the table and ... to its right side": the table's side.
       {Regex(
            R"((\bof the ((?:living room |kitchen )?(?:table|counter))\b[^.;]*?\b(?:to|on|at|in|against|by|along)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
@@ -1305,6 +1312,30 @@ std::string lexical_pass(const std::string& lowered, const Lexicon& lexicon) {
         "end",    "kitchen", "living",  "room",  "shelf", "handover"};
     if (place_words_kept.count(t)) {
       result.push_back(t);
+      continue;
+    }
+    // A word that starts with a noun of the domain's places but is none of them ("kitchenette",
+    // "kitchenfoo", "tablefoo"): a kind of a room WordNet knows is that room ("the kitchenette"
+    // is the kitchen); a word it does not know is not understood (was the place whose name it
+    // starts with, silently: names are matched as whole words). Plurals, possessives and other
+    // words it knows ("counters", "counter's", "counterclockwise") are left to the reading.
+    const auto place_word = [&]() -> std::string {
+      static const std::vector<std::string> place_nouns{"kitchen", "living",  "room",
+                                                        "table",   "counter", "shelf"};
+      if (t.size() <= 4 || t.find_first_of("'-") != std::string::npos ||
+          !lexicon.kind_of(t).empty())
+        return "";
+      for (const auto& noun : place_nouns) {
+        if (!t.starts_with(noun) || t == noun || t == noun + "s" || t == noun + "es") continue;
+        for (const char* room : {"kitchen", "living room"}) {
+          if (lexicon.is_kind_of(t, room)) return room;
+        }
+        return lexicon.known(t) ? "" : ungrounded_later(t);
+      }
+      return "";
+    };
+    if (const std::string place = place_word(); !place.empty()) {
+      result.push_back(place);
       continue;
     }
     // A noun before a spot that names a kind of room ("kitchenette centre", "the kitchenette top
