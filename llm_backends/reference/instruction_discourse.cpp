@@ -263,15 +263,36 @@ bool tells_context(const std::string& sentence) {
   return has(sentence, narration);
 }
 
+/// True when a sentence is a remark that can change no goal: besides naming nothing
+/// (names_something), it has no word of a place, an area or a room, of a robot, of an action in
+/// any form, and no operator that could act on another sentence (negation, exception, condition,
+/// time order, count, correction, quantity) — "the task is simple.", "hope your day is going
+/// well!", "i am new to this system.", "the students will watch this demo.". Conservative by
+/// design: "that is all for now." ("all"), "safety first." ("first") and "hi there!" ("there")
+/// are not remarks.
+bool is_remark(const std::string& sentence) {
+  static const Regex world_or_operator(
+      R"(\b(?:top|bottom|left|right|above|below|under|underneath|beneath|beside|next|between|across|opposite|near|far|there|here|table|tables|counter|counters|shelf|shelves|kitchen|kitchenette|living|lounge|room|rooms|floor|area|areas|robots?|arms?|mobile[a-z0-9]*|robot[0-9]+|hand|hands|handover|gripper|grippers|not|no|never|don't|dont|doesn't|didn't|won't|can't|cannot|shouldn't|mustn't|only|except|unless|if|instead|rather|again|twice|once|before|after|until|till|while|during|when|first|second|third|last|then|finally|later|reverse|undo|same|other|another|order|wait|sorry|actually|mean|cancel|scratch|forget|ignore|mind|stop|change|changed|swap|both|either|neither|nor|or|also|too|more|less|fewer|every|each|any|none|nothing|everything|anything|something|one|two|three|four|five|half|pairs?|[0-9]+|(?:put|plac|mov|set|stack|build|built|mak|made|pil|arrang|sort|clear|tidy|bring|brought|tak|took|carr|lift|drop|pick|push|slid|shift|switch|exchang|return|restor|leav|kept|keep|stay|fill|empt|gather|line|group|distribut|spread|rotat|turn|flip|hold|held|grab|fetch|transfer|deliver|hand|pass|load|unload|sit|sat|rest|stand|stood|lay|lie|end|belong)[a-z]*)\b)");
+  // A piece without a word (the ")" after "(thanks in advance!") is no sentence.
+  const bool has_word = std::any_of(sentence.begin(), sentence.end(),
+                                    [](unsigned char c) { return std::isalpha(c) != 0; });
+  return has_word && !names_something(sentence) && !has(sentence, world_or_operator);
+}
+
 /// The text without its sentences of context or digression: each names no object, colour, spot
 /// or object by a pronoun of an order (names_something) and tells of the writer's circumstances
-/// (tells_context) — "we're resetting the table after yesterday's run, which left a mess.", "quick
-/// context: we are testing ... between the two rooms", "until somebody fixes it, let's keep the
-/// action on the right". A text of such sentences alone is kept (not understood).
+/// (tells_context) or is a remark (is_remark) — "we're resetting the table after yesterday's run,
+/// which left a mess.", "quick context: we are testing ... between the two rooms", "until somebody
+/// fixes it, let's keep the action on the right", "the task is simple.". A text of such sentences
+/// alone is kept (not understood).
 std::string without_context_sentences(const std::string& s) {
   static const Regex any_context(
       R"(\b(?:we|we're|we've|we'd|i'm|i've|i was|i had|somebody|someone|anybody|nobody|yesterday|yesterday's|today|tonight|morning|afternoon|evening|week|earlier|last|background|context|fyi|annoying|unfortunately|got|was|were|has been|have been|had)\b)");
-  if (!has(s, any_context)) return s;
+  // A remark needs a second sentence to be dropped beside: a sentence end before the last one.
+  const std::size_t last_end = s.find_last_not_of(".!? \n");
+  const bool several_sentences = last_end != std::string::npos &&
+                                 s.substr(0, last_end).find_first_of(".!?\n") != std::string::npos;
+  if (!several_sentences && !has(s, any_context)) return s;
   std::string out;
   std::size_t start = 0;
   bool dropped = false;
@@ -288,7 +309,8 @@ std::string without_context_sentences(const std::string& s) {
            (s[after] != '\n' || after == end))
       ++after;
     const std::string piece = s.substr(start, end - start);
-    if (!trimmed(piece).empty() && !names_something(piece) && tells_context(piece)) {
+    if (!trimmed(piece).empty() && !names_something(piece) &&
+        (tells_context(piece) || is_remark(piece))) {
       dropped = true;
     } else {
       out += s.substr(start, after - start);

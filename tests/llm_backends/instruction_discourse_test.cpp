@@ -115,6 +115,26 @@ TEST(InstructionDiscourse, SentencesOfContextAskNothing) {
   EXPECT_TRUE(refused("Put the red block on the middle. Then undo what we did earlier."));
 }
 
+TEST(InstructionDiscourse, RemarksThatNameNothingAskNothing) {
+  // A remark with no word of the world, of an action or of an operator, before or after an
+  // order, is dropped like context.
+  EXPECT_EQ(reading("This is for the demo video. Put the green block on the top side."),
+            "green block -> top side\n");
+  EXPECT_EQ(reading("Move the blue block to the bottom left corner. Much appreciated, cheers!"),
+            "blue block -> bottom left corner\n");
+  EXPECT_EQ(reading_in_areas("Hope the weather is nice for you today! The red block goes on the "
+                             "middle of the kitchen counter."),
+            "red block -> kitchen counter, middle\n");
+  // A remark alone asks for nothing; a sentence with an operator, a place or an action word is
+  // no remark, even where it names no object ("safety first", "hold on", "start with the
+  // table").
+  EXPECT_TRUE(refused("Good morning, everybody."));
+  EXPECT_TRUE(refused("Safety first. Put the red block on the middle."));
+  EXPECT_TRUE(refused("Put the red block on the middle. Hold on a moment."));
+  EXPECT_TRUE(refused("Start with the table. Put the red block on the middle."));
+  EXPECT_TRUE(refused("Put the red block on the middle. Not yet though."));
+}
+
 TEST(InstructionDiscourse, ATitleLineBeforeTheGoalLine) {
   EXPECT_EQ(reading("Task: tidy corner\nGoal state: the blue block on the bottom left corner; "
                     "the red block on the middle."),
