@@ -2783,9 +2783,24 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // "the blue block stays where it is", also before the next clause (", and the yellow block
   // goes ..."; was read as the blue block going where the next clause puts the yellow one):
   // nothing to do for it.
+  // "the bowl (itself) stays where it is" after an order that named one bowl: that bowl (the
+  // colour of the one object of its kind the text named before; else left, not understood).
+  static const Regex bare_stays(
+      R"((^|[.;:] |,? (?:and |while |but )?)the (block|bowl)(?= itself| (?:stays|remains|should stay|should remain|must stay|must remain|is to stay|will stay|can stay|stays put|is staying)\b))");
+  if (contains_any(s, {"stay", "remain"})) {
+    s = replaced_each(s, bare_stays, [&](const std::smatch& b) {
+      const std::string before(s.cbegin(), b[0].first);
+      const Regex named("\\b(red|blue|yellow|green) " + b[2].str() + "\\b");
+      std::set<std::string> colours;
+      for (RegexIterator it(before.begin(), before.end(), named), e; it != e; ++it)
+        colours.insert((*it)[1].str());
+      if (colours.size() != 1 || !world.object(*colours.begin() + " " + b[2].str())) return b.str();
+      return b[1].str() + "the " + *colours.begin() + " " + b[2].str();
+    });
+  }
   static const Rewrite stays{
       Regex(
-          R"((^|[.;:] |,? (?:and |while |but )?)the (?:red|blue|yellow|green) (?:block|bowl) (?:stays|remains|should stay|should remain|must stay|must remain|is to stay|is to remain|will stay|can stay|is left|should be left|must be left|is to be left|stays put|remains put|is staying|is remaining|is staying put|is fine where it is|is fine as it is)(?: where it is| in place| as it is| where it stands| unmoved| untouched| alone| in its place| where it was)?(?:(?= *(?:$|[.;]))|,? (?:and then|and|but|while|then) (?=[a-z])))"),
+          R"((^|[.;:] |,? (?:and |while |but )?)the (?:red|blue|yellow|green) (?:block|bowl)(?: itself)? (?:stays|remains|should stay|should remain|must stay|must remain|is to stay|is to remain|will stay|can stay|is left|should be left|must be left|is to be left|stays put|remains put|is staying|is remaining|is staying put|is fine where it is|is fine as it is)(?: where it is| in place| as it is| where it stands| unmoved| untouched| alone| in its place| where it was)?(?: (?:right )?now| for now| at the moment| at present| currently)?(?:(?= *(?:$|[.;]))|,? (?:and then|and|but|while|then) (?=[a-z])))"),
       "$1",
       {"stay", "remain", "left", "fine"}};
   s = without_stays(s, stays);

@@ -69,9 +69,13 @@ bool only_social(const std::string& piece) {
   return anchored;
 }
 
-/// The piece without a leading phrase (up to its first comma) and a trailing phrase (after its
-/// last comma) that only greet or thank ("hello robots, put ...", "..., many thanks").
+/// The piece without a leading phrase (up to its first comma, or a dash: "hi team - ...") and a
+/// trailing phrase (after its last comma) that only greet or thank ("hello robots, put ...",
+/// "..., many thanks").
 std::string without_social_phrases(std::string piece) {
+  const auto dash = piece.find(" - ");
+  if (dash != std::string::npos && only_social(piece.substr(0, dash)))
+    piece = piece.substr(dash + 3);
   const auto comma = piece.find(',');
   if (comma != std::string::npos && only_social(piece.substr(0, comma)))
     piece = piece.substr(comma + 1);
@@ -165,9 +169,9 @@ std::string without_surface_marks(std::string s) {
   // "alright,", "right,", "so,", "well,".
   static const Rewrite opener{
       Regex(
-          R"((^|[.!?;] *)(?:ok|okay|alright|all right|right|so|well|now then|oh|please)(?:,? (?:so|then|now|please))?, +(?=[a-z]))"),
+          R"((^ *|[.!?;] *)(?:ok|okay|alright|all right|right|so|well|now then|oh|please|for this (?:one|task|round|trial|run|episode|exercise|job))(?:,? (?:so|then|now|please))?, +(?=[a-z]))"),
       "$1",
-      {"ok", "alright", "all right", "right", "so", "well", "then", "oh", "please"}};
+      {"ok", "alright", "all right", "right", "so", "well", "then", "oh", "please", "for this"}};
   s = rewritten(s, opener);
   // Sentences, and phrases at the start or end of one, that only greet or thank ("Hi there!",
   // "Many thanks.", "Much appreciated", "hello robots, put ...", "..., thanks a lot").
@@ -196,7 +200,8 @@ std::string without_surface_marks(std::string s) {
     start = after;
   }
   if (!dropped || out.find_first_of("abcdefghijklmnopqrstuvwxyz") == std::string::npos) return s;
-  return out;
+  // An opener after the greeting dropped ("hi team - for this one, move ...").
+  return rewritten(out, opener);
 }
 
 std::string with_surface_grammar(std::string s) {
