@@ -445,7 +445,50 @@ std::string resolve_describing_clauses(std::string s, const TextWorld& world) {
 /// sentence unless a pronoun after it may refer to its object (then it stays, as an order the
 /// world already meets). A statement with no word of the present ("The red block is on the top
 /// side.") is a picture of the goal, as before.
+/// "There are two bowls on the table.", "There is a red bowl on the counter.": a sentence that
+/// counts the world's objects of a kind (a colour too, where said; in an area, where said). It
+/// describes the world. True, it asks for nothing and is dropped (kept where a pronoun after it
+/// may refer to what it counts: "... Put a block in each of them."); false, or an area the model
+/// cannot name, which world the text means is not known: not understood.
+static std::string without_true_counts(std::string s, const TextWorld& world) {
+  if (!contains_any(s, {"there are ", "there is ", "there's "})) return s;
+  static const Regex count(
+      R"((^|[.;] *)(there(?: are| is|'s) (a|an|one|two|three|four|five|six) (?:(red|blue|yellow|green) )?(block|bowl)s?(?: (?:on|in|at) the ([a-z]+(?: [a-z]+)?))?(?: (?:right )?now| currently| at the moment| at present)?)( *[.;] *|$))");
+  static const Regex pronoun(R"((?:them|they|their|these|those))");
+  static const std::map<std::string, std::size_t> numbers{{"a", 1},    {"an", 1},    {"one", 1},
+                                                          {"two", 2},  {"three", 3}, {"four", 4},
+                                                          {"five", 5}, {"six", 6}};
+  std::smatch m;
+  std::size_t from = 0;
+  for (int guard = 0; guard < 4; ++guard) {
+    const std::string rest = s.substr(from);
+    if (!std::regex_search(rest, m, count)) break;
+    const std::string before = s.substr(0, from) + m.prefix().str() + m[1].str();
+    const std::string area = m[6].matched ? area_named(world, m[6].str()) : "";
+    if (m[6].matched && area.empty())
+      return before + ungrounded(m[2].str()) + m[7].str() + m.suffix().str();
+    std::size_t found = 0;
+    for (const auto& o : world.objects) {
+      const std::string kind = " " + m[5].str();
+      if (!o.name.ends_with(kind)) continue;
+      if (m[4].matched && o.name != m[4].str() + kind) continue;
+      if (!area.empty() && world.area_of(o.name) != area) continue;
+      ++found;
+    }
+    if (found != numbers.at(m[3].str()))
+      return before + ungrounded(m[2].str()) + m[7].str() + m.suffix().str();
+    if (std::regex_search(m.suffix().str(), pronoun)) {
+      from += static_cast<std::size_t>(m.position(0) + m.length(0));
+      continue;
+    }
+    s = before + m.suffix().str();
+    from = before.size();
+  }
+  return s;
+}
+
 std::string resolve_present_state(std::string s, const TextWorld& world) {
+  s = without_true_counts(std::move(s), world);
   if (!contains_any(s, {"now", "currently", "at the moment", "at present", "current ", "present "}))
     return s;
   static const std::string spot =

@@ -2181,10 +2181,9 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   // order too (an exception needs a list to leave out of: "all but the red block" is not these).
   static const Rewrite added_sentence{
       Regex(
-          R"((^|[.;:] *)(?:also|additionally|in addition|(?:apart from|aside from|besides|other than|beyond|on top of) (?:that|this)|besides|plus),? )"),
+          R"((^|[.;:] *)(?:also|additionally|in addition|(?:apart from|aside from|besides|other than) (?:that|this)|besides|plus),? )"),
       "$1",
-      {"also", "addition", "besides", "plus", "apart from", "aside from", "other than", "beyond",
-       "on top of"}};
+      {"also", "addition", "besides", "plus", "apart from", "aside from", "other than"}};
   static const Rewrite anywhere_on{
       Regex(R"(\b(?:somewhere|anywhere) (on|in|at) the\b)"), "$1 the", {"where"}};
   s = rewritten(rewritten(s, added_sentence), anywhere_on);
