@@ -1708,6 +1708,37 @@ std::string resolve_ordinal_references(std::string s) {
   return m.prefix().str() + m[1].str() + out + rest;
 }
 
+/// "the bottom right corner, the one diagonally across from the top left corner", "the left
+/// side, which is opposite the right side": a spot named, then described by its relation to
+/// another spot of the grid. The description is checked: where the relation gives the spot named,
+/// it says nothing more and is dropped; else which spot the text means is not known: not
+/// understood (the phrase marked). Relations the grid cannot compute (next to, beside) are left.
+static std::string without_checked_appositions(const std::string& s) {
+  if (!contains_any(s, {"the one", "which is", "that is", "the corner", "the side"})) return s;
+  static const std::string spot =
+      "((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side)";
+  static const Regex apposition(
+      "\\b" + spot +
+      "(,? (?:the one|the corner|the side|the spot|which is|that is)(?: that is| which is| "
+      "lying| sitting)? (?:(diagonally) |directly |right |just |straight )?((?:across|opposite)(?: "
+      "to| from| of)?|facing|(?:to the )?(?:left|right) of|above|below) the " +
+      spot +
+      "(?: of the (?:living room |kitchen )?(?:table|counter))?)\\b(?=,|[.;]| *$| and\\b| "
+      "then\\b)");
+  return replaced_each(s, apposition, [](const std::smatch& m) {
+    const std::string named = m[1].str(), from = m[5].str();
+    const std::string head = named.ends_with("corner") ? "corner" : "side";
+    const std::string relation = relation_of(m[4].str());
+    // "diagonally" is said of corners; "opposite"/"across" between corners is the diagonal.
+    const bool fits = !(m[3].matched && head != "corner");
+    const auto related = related_spot(head, relation, from);
+    if (fits && related && *related == named) return named;
+    const std::string said = m[2].str();
+    const std::size_t words = said.find_first_not_of(", ");
+    return named + said.substr(0, words) + ungrounded(said.substr(words));
+  });
+}
+
 /// "put the green block on the red block and make sure the pair ends up in the kitchen": a pair
 /// (stack, tower) that ends up somewhere is where its base goes, the block the latest "put/stack
 /// A on B" before it names as B. Left as it is (not understood) without such a clause.
@@ -2309,6 +2340,7 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   s = with_unread_conditions_marked(s);
   s = with_round_of_corners(s);
   s = resolve_pair_of_a_stack(s);
+  s = without_checked_appositions(s);
   for (const auto& rewrite : sentence_rewrites()) s = rewritten(s, rewrite);
   s = with_corners_of_a_pair(with_order_of_levels_said_after(s));
   s = resolve_area_pronouns(s);
