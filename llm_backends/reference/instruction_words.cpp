@@ -1739,6 +1739,49 @@ static std::string without_checked_appositions(const std::string& s) {
   });
 }
 
+/// "put the blocks in the four corners going clockwise, starting with red in the bottom right
+/// corner, then blue, yellow and green": a round whose start is said with its first block, the
+/// order of the rest after it. Read as the list in that order round the corners from that start
+/// ("put the red block, the blue block, ... in the four corners going clockwise, starting at the
+/// bottom right corner"). Four different colours, and where the text named the blocks as a list,
+/// the same four; else left as it is (not understood).
+static std::string with_round_started_with_a_block(const std::string& s) {
+  if (!contains_any(s, {"clockwise"})) return s;
+  static const std::string colour = "(red|blue|yellow|green)(?: block| one)?";
+  static const std::string listed = "the (?:red|blue|yellow|green) block";
+  static const Regex round(
+      "\\b(put|place|set|arrange|move|position) ((?:all )?(?:the )?(?:four )?blocks|all four of "
+      "the "
+      "blocks|(?:" +
+      listed + "(?:,| and|, and) ){3}" + listed +
+      ") (in|on|at|into|onto|to) (the four corners(?: of the (?:table|counter|[a-z]+ "
+      "(?:table|counter)))?),? "
+      "(?:going |moving |working |running |arranged )?(clockwise|counterclockwise|anticlockwise),? "
+      "(?:starting|beginning) with (?:the )?" +
+      colour +
+      " (?:in|on|at) (the (?:top|bottom) (?:left|right) corner),? (?:and )?(?:then|followed "
+      "by|next) (?:the )?" +
+      colour + ",? (?:then )?(?:the )?" + colour + ",? (?:and |then |and then )(?:the )?" + colour +
+      "(?= *(?:$|[.;]))");
+  std::smatch m;
+  if (!std::regex_search(s, m, round)) return s;
+  const std::vector<std::string> order{m[6], m[8], m[9], m[10]};
+  const std::set<std::string> distinct(order.begin(), order.end());
+  if (distinct.size() != 4) return s;
+  const std::string list = m[2].str();
+  if (list.find(',') != std::string::npos) {
+    static const Regex named(R"(\b(red|blue|yellow|green) block\b)");
+    std::set<std::string> said;
+    for (RegexIterator it(list.begin(), list.end(), named), e; it != e; ++it)
+      said.insert((*it)[1].str());
+    if (said != distinct) return s;
+  }
+  const std::string way = m[5] == "anticlockwise" ? "counterclockwise" : m[5].str();
+  return m.prefix().str() + m[1].str() + " the " + order[0] + " block, the " + order[1] +
+         " block, the " + order[2] + " block and the " + order[3] + " block " + m[3].str() + " " +
+         m[4].str() + " going " + way + ", starting at " + m[7].str() + m.suffix().str();
+}
+
 /// "put the green block on the red block and make sure the pair ends up in the kitchen": a pair
 /// (stack, tower) that ends up somewhere is where its base goes, the block the latest "put/stack
 /// A on B" before it names as B. Left as it is (not understood) without such a clause.
@@ -2340,7 +2383,7 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   s = with_unread_conditions_marked(s);
   s = with_round_of_corners(s);
   s = resolve_pair_of_a_stack(s);
-  s = without_checked_appositions(s);
+  s = with_round_started_with_a_block(without_checked_appositions(s));
   for (const auto& rewrite : sentence_rewrites()) s = rewritten(s, rewrite);
   s = with_corners_of_a_pair(with_order_of_levels_said_after(s));
   s = resolve_area_pronouns(s);
