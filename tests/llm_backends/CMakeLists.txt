@@ -18,6 +18,7 @@ lipbench_add_test(NAME llm_backends_tests
     instruction_clauses_test.cpp
     instruction_areas_test.cpp
     instruction_chains_test.cpp
+    instruction_remarks_test.cpp
     instruction_relative_test.cpp
     instruction_lists_test.cpp
     instruction_ordinary_test.cpp
