@@ -895,12 +895,14 @@ std::string resolve_level_lists(std::string s, const TextWorld& world, bool quan
   static const std::string list_goes_on = R"((?=,|$| and\b| then\b))";
   static const std::string bare = colour + list_goes_on;
   static const std::string joiner = R"((?:,? and then |, then |,? and |,? with |, | then ))";
-  static const Regex level_list("(: |,? with |,? so that |,? such that |, )(" + item +
+  // A dash opens the list as a colon does ("stack them on S - green at the bottom, then blue,
+  // then red, and yellow on top"; the levels between its ends were in the colours' own order).
+  static const Regex level_list("(: | - |,? with |,? so that |,? such that |, )(" + item +
                                 "(?:" + joiner + "(?:" + item + "|" + bare + ")){1,3})\\b");
   static const Regex one_item("(?:the )?(red|blue|yellow|green)(?: block| one)?(?: " + copula +
                               "(" + level + ")" + not_a_spot + "|" + list_goes_on + ")");
-  for (int guard = 0; guard < 4 && search(s, m, level_list, {" with ", ": ", " that ", ", "});
-       ++guard) {
+  for (int guard = 0;
+       guard < 4 && search(s, m, level_list, {" with ", ": ", " - ", " that ", ", "}); ++guard) {
     // Each item's colour and what its level word says: 'T' top, 'B' bottom, 'M' between, 'u'
     // right above the item `refs` names (the item before, or the one of the colour named), 'd'
     // right below it.
@@ -2081,9 +2083,11 @@ std::string resolve_places(std::string s, const TextWorld& world) {
     s = rewritten(s, and_on_top);
   // "the blue block should end up on the left side, with the green block stacked on it": the
   // green block goes on the blue one (also where the text says "stack").
+  // Verbless and without its article too ("blue block in the top left corner with the green block
+  // stacked on it, and ...": was the green block on the corner and the blue one on it).
   static const Rewrite with_stacked_on_it{
       Regex("\\b((?:(?:put|place|set|move|stand|leave) the (?:" + kObjectAlternatives +
-            ")|the (?:" + kObjectAlternatives +
+            ")|(?:the )?(?:" + kObjectAlternatives +
             ")(?: (?:should|must|needs to|has to|will|is to|ought to))?(?: (?:end "
             "up|ends up|be|is|go|goes|stand|stands|sit|sits|rest|rests|belong|belongs|be "
             "placed|be put|be set|is placed|is put|is set))?) (?:on|in|at|to) the [^,.;]+?),? with "

@@ -289,6 +289,18 @@ std::string with_surface_grammar(std::string s) {
   if (contains_any(s, {":"}))
     s = replaced_each(s, pair_with_preposition,
                       [](const std::smatch& m) { return m[1].str() + m[2].str() + " "; });
+  // A stack under a heading of its area and spot: "Kitchen counter, top right corner: green with
+  // red on top", "on the table, left side: the blue block, with the yellow one stacked on it"
+  // (was not understood): the first block on that spot of that area, the second on it.
+  static const Regex area_spot_stack(
+      R"((^|[.;] *)(?:(?:on|in|at) )?(?:the )?((?:living room |kitchen )?(?:table|counter)),? (?:(?:on|in|at) )?(?:the )?((?:(?:top|bottom) (?:left|right) corner)|(?:(?:top|bottom|left|right) side)|middle|centre|center) *: *(?:the )?)" +
+      colour + R"((?: block| one)?,? with (?:the )?)" + colour +
+      R"((?: block| one)? (?:(?:stacked|sitting|resting|standing|placed|set|put|piled) )?on (?:top(?: of it)?|it)(?= *(?:$|[.;])))");
+  if (contains_any(s, {":"}) && contains_any(s, {" with "}))
+    s = replaced_each(s, area_spot_stack, [](const std::smatch& m) {
+      return m[1].str() + "put the " + m[4].str() + " block on the " + m[3].str() + " of the " +
+             m[2].str() + ", and the " + m[5].str() + " block on it";
+    });
   // The same pairs said place first: "middle: red block; left side: blue block", "on the top
   // side: the green block", "bottom side - yellow block": the object on that place (only a place
   // of a spot's word and one object of a colour, the pair ending there).
