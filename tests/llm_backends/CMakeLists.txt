@@ -22,6 +22,7 @@ lipbench_add_test(NAME llm_backends_tests
     instruction_lists_test.cpp
     instruction_ordinary_test.cpp
     instruction_everyday_test.cpp
+    instruction_levels_test.cpp
     error_channels_test.cpp
     reference_context_test.cpp
     prompt_reading_test.cpp
