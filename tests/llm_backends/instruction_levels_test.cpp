@@ -24,7 +24,7 @@ TEST(InstructionLevels, AVerblessPlacementWithoutItsArticleWithABlockStackedOnIt
                     "and the green block in the top left corner."),
             "yellow block -> bottom right corner\nred block -> yellow block\n"
             "green block -> top left corner\n");
-  EXPECT_EQ(reading("Green block on the middle with the blue block sitting on it."),
+  EXPECT_EQ(reading("Green block in the middle with the blue block stacked on it."),
             "green block -> middle\nblue block -> green block\n");
   // With its article, as before.
   EXPECT_EQ(reading("The red block on the left side with the yellow block resting on top of it."),
@@ -48,21 +48,31 @@ TEST(InstructionLevels, ADashOpensAListOfLevels) {
 }
 
 TEST(InstructionLevels, ItsSideAfterAColonThatNamesTheArea) {
-  // "go to AREA: X on its left side": the area's side (was the spot beside an object).
-  EXPECT_EQ(reading_in_areas("The blue and green blocks go to the living room table: blue on its "
-                             "right side and green on its left side."),
-            "blue block -> living room table, right side\n"
-            "green block -> living room table, left side\n");
+  // "go to AREA: X on its left side": the area's side (was the spot beside an object: the
+  // middle, silently, or not understood).
   EXPECT_EQ(
       reading_in_areas("Move the red block and the yellow block to the kitchen counter: "
-                       "yellow on its top side and red on its bottom side."),
-      "yellow block -> kitchen counter, top side\nred block -> kitchen counter, bottom side\n");
+                       "yellow on its right side and red on its left side."),
+      "yellow block -> kitchen counter, right side\nred block -> kitchen counter, left side\n");
+  EXPECT_EQ(reading_in_areas("The green and blue blocks go onto the living room table: blue on its "
+                             "left side, green on its right side."),
+            "blue block -> living room table, left side\n"
+            "green block -> living room table, right side\n");
+  // Its top and bottom sides, as before.
+  EXPECT_EQ(reading_in_areas("The blue and green blocks go to the living room table: blue on its "
+                             "top side and green on its bottom side."),
+            "blue block -> living room table, top side\n"
+            "green block -> living room table, bottom side\n");
 }
 
 TEST(InstructionLevels, AStackUnderAHeadingOfItsAreaAndSpot) {
   // "AREA, SPOT: X with Y on top": X on that spot of that area, Y on X (was not understood).
   EXPECT_EQ(reading_in_areas("Living room table, bottom left corner: yellow with blue on top."),
             "yellow block -> living room table, bottom left corner\nblue block -> yellow block\n");
+  EXPECT_EQ(reading_in_areas("Kitchen counter, left side: blue with yellow on top."),
+            "blue block -> kitchen counter, left side\nyellow block -> blue block\n");
+  EXPECT_EQ(reading_in_areas("Living room table, middle: the green block with the red one on it."),
+            "green block -> living room table, middle\nred block -> green block\n");
   EXPECT_EQ(reading_in_areas("On the kitchen counter, middle: the red block, with the green one "
                              "stacked on it. Blue block to the top side of the living room table."),
             "red block -> kitchen counter, middle\ngreen block -> red block\n"
