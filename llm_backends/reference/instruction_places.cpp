@@ -892,7 +892,8 @@ std::string resolve_level_lists(std::string s, const TextWorld& world, bool quan
   static const std::string item = colour + " " + copula + level + not_a_spot;
   // A later level named without a word of its own ("..., the red block under it, then the blue
   // block, and ..."): the next level on in the direction the list goes.
-  static const std::string list_goes_on = R"((?=,|$| and\b| then\b))";
+  // A closing dash ends the list too ("on S - red at the bottom, then green, then blue - and ...").
+  static const std::string list_goes_on = R"((?=,|$| and\b| then\b| - ))";
   static const std::string bare = colour + list_goes_on;
   static const std::string joiner = R"((?:,? and then |, then |,? and |,? with |, | then ))";
   // A dash opens the list as a colon does ("stack them on S - green at the bottom, then blue,

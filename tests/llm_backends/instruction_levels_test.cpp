@@ -42,6 +42,11 @@ TEST(InstructionLevels, ADashOpensAListOfLevels) {
                              "red at the bottom, then green, then yellow, and blue on top."),
             "red block -> kitchen counter, bottom side\ngreen block -> red block\n"
             "yellow block -> green block\nblue block -> yellow block\n");
+  // A closing dash ends the list before the next clause.
+  EXPECT_EQ(reading("Stack the red, blue and green blocks on the left side - red at the bottom, "
+                    "then green, then blue - and put the yellow block in the middle."),
+            "red block -> left side\ngreen block -> red block\nblue block -> green block\n"
+            "yellow block -> middle\n");
   EXPECT_EQ(reading("Pile the red, blue and yellow blocks on the top side - yellow at the bottom, "
                     "blue in the middle and red at the top."),
             "yellow block -> top side\nblue block -> yellow block\nred block -> blue block\n");
