@@ -1389,6 +1389,9 @@ class InstructionParser {
     }
     auto at = clause.find("order of");
     if (at == std::string::npos) at = clause.find(" with ");
+    // A dash opens the levels as "with" does ("stack A, B and C on S - A at the bottom, then C":
+    // the levels were in the order the clause named the blocks, silently).
+    if (at == std::string::npos) at = clause.find(" - ");
     if (!chained.empty()) at = std::string::npos;
     if (at != std::string::npos) {
       std::vector<std::string> listed;

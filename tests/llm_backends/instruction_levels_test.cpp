@@ -47,6 +47,15 @@ TEST(InstructionLevels, ADashOpensAListOfLevels) {
                     "then green, then blue - and put the yellow block in the middle."),
             "red block -> left side\ngreen block -> red block\nblue block -> green block\n"
             "yellow block -> middle\n");
+  // A partial list after a dash names the lowest levels, the others follow (were in the order
+  // the clause named the blocks, silently).
+  EXPECT_EQ(reading("Stack the red, blue and green blocks on the left side - red at the bottom, "
+                    "then green."),
+            "red block -> left side\ngreen block -> red block\nblue block -> green block\n");
+  EXPECT_EQ(reading("Pile the yellow, green and red blocks in the middle - green at the bottom, "
+                    "then red - and put the blue block on the top side."),
+            "green block -> middle\nred block -> green block\nyellow block -> red block\n"
+            "blue block -> top side\n");
   EXPECT_EQ(reading("Pile the red, blue and yellow blocks on the top side - yellow at the bottom, "
                     "blue in the middle and red at the top."),
             "yellow block -> top side\nblue block -> yellow block\nred block -> blue block\n");
