@@ -740,390 +740,397 @@ const std::vector<Rewrite>& sentence_rewrites() {
       "takes up|is taking up|holds|has)";
   static const std::string kNow =
       "(?: (?:now|currently|right now|at the moment|at present|to begin with|at the start))?";
-  static const std::vector<Rewrite> table{
-      // A stack said without a verb ("(I need) a stack on the bottom side, blue on the
-      // bottom and green on top", "the yellow block at the bottom and the green block on
-      // it on the left side"): it is built.
-      {Regex(R"((^|[.;:] )(?:a|one) ((?:[a-z]+ )?(?:tower|stack|pile|heap))\b)"),
-       "$1build a $2",
-       {"tower", "stack", "pile", "heap"}},
-      {Regex(
-           R"((^|[.;] )(?=the (?:red|blue|yellow|green) block (?:at the bottom|at the base|lowest|on the bottom)(?:,| and)))"),
-       "$1build a stack with ",
-       {"bottom", "base", "lowest"}},
-      // "the two stacks can go anywhere": a freedom the goal already leaves.
-      {Regex(
-           R"((^|[.;:] |,? and |, )(?:the |both |these |those )?(?:two |three |four )?(?:stacks?|towers?|piles?|blocks?|bowls?|ones?|of them|them|it|they) (?:can|may|could|are free to|is free to) (?:go|be|stand|sit|end up|be placed|be put) (?:anywhere|wherever you (?:like|want|wish)|where you (?:like|want))(?: on the table| you like| you want)?(?= *(?:$|[.;])))"),
-       "$1",
-       {"anywhere", "wherever", "where you"}},
-      // "build a stack on S, with the green block on the yellow one": the stack's levels.
-      {Regex(
-           R"(\b(?:build|make|form|create|erect|assemble) (?:a|one) (?:[a-z]+ )?(?:tower|stack|pile|heap) ((?:on|in|at) the [^,.;]+?),? with (the (?:red|blue|yellow|green) block) (?:(?:stacked|piled|placed|sitting|resting|standing|lying|set) )?on (the (?:red|blue|yellow|green) (?:block|one))(?= *(?:$|[.;])))"),
-       "stack $2 on $3 $1",
-       {" with "}},
-      // "make a stack on S, the red block under the green block": the stack's two levels
-      // said
-      // one against the other after its place.
-      {Regex(
-           R"(\b(?:build|make|form|create|erect|assemble) (?:a|one) (?:[a-z]+ )?(?:tower|stack|pile|heap) ((?:on|in|at) the [^,.;]+?), (the (?:red|blue|yellow|green) block) (?:under|below|beneath|underneath) (the (?:red|blue|yellow|green) block)(?= *(?:$|[.;]|, and\b|, then\b)))"),
-       "stack $3 on $2 $1",
-       {" under ", " below ", " beneath "}},
-      {Regex(
-           R"(\b(?:build|make|form|create|erect|assemble) (?:a|one) (?:[a-z]+ )?(?:tower|stack|pile|heap) ((?:on|in|at) the [^,.;]+?), (the (?:red|blue|yellow|green) block) (?:on|above|over) (the (?:red|blue|yellow|green) block)(?= *(?:$|[.;]|, and\b|, then\b)))"),
-       "stack $2 on $3 $1",
-       {" on ", " above ", " over "}},
-      // "the top left corner of the counter should end up with the green block sitting on
-      // the blue
-      // block": that stack on that place.
-      {Regex(
-           R"((^|[.;:] |, then |, and |, | and )the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the (?:living room table|kitchen counter|table|counter))?) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|receive|end up with)|holds|has|gets|contains|carries) (the (?:red|blue|yellow|green) block) (?:(?:sitting|standing|resting|lying|stacked|placed|piled) )?on (the (?:red|blue|yellow|green) block)\b)"),
-       "$1stack $4 on $5 on the $2$3",
-       {"hold", "have", "get", "has", "contain", "carr", "receive", "end up"}},
-      // Who carries, as a sentence of its own: "let the mobile robots do any carrying
-      // between the
-      // two rooms", "if either of them has to change rooms, mobile2 can carry it", "if a
-      // block
-      // has to go from one room to the other, use mobile1 for it".
-      {Regex(
-           R"((^|[.;:] )(?:please )?(?:(?:let|have|get|make) )?(?:the )?(?:mobile robots?|mobile[0-9]+|robots?)(?: (?:can|may|should|will|could|must|are to|is to))? (?:do|handle|take care of|manage|perform) (?:any|all|the|whatever|all the|any of the)? ?(?:carrying|transport|transporting|ferrying|moving|transfers?|hauling|deliveries|delivering|shuttling)\b)" + kCarrierTail),
-       "$1",
-       {"robot", "mobile"}},
-      {Regex(
-           R"((^|[.;:] )if (?:either|any|one|both|some|each|neither|a|an)(?: of them| of the blocks| block| one| object)? (?:has|have|needs|need|must) to (?:(?:change|switch|cross|move between|go between|travel between) (?:the )?rooms?|(?:go|move|travel|be carried|be moved|be taken) (?:from one room to the other|between (?:the )?rooms|to the other room|across (?:the )?rooms)), (?:then )?(?:(?:the )?(?:mobile robots?|mobile[0-9]+|robots?) (?:can|may|should|will|could|must) (?:carry|take|bring|move|ferry|transport|handle) (?:it|them|that|those)(?: (?:over|across|there))?|(?:use|let|have|get) (?:the )?(?:mobile robots?|mobile[0-9]+|robots?)(?: for (?:it|that|them|this)| to (?:carry|take|move|do) (?:it|that|them|this)| (?:carry|take|move|do) (?:it|that|them|this)))(?= *(?:$|[.;])))"),
-       "$1",
-       {"room"}},
-      // "gather the blocks in the kitchen, with the blue block on S": a placement of its
-      // own.
-      {Regex(
-           R"(\b((?:in|to|into) the (?:kitchen|living room)), with (the (?:red|blue|yellow|green) (?:block|bowl)) ((?:on|in|at) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)\b))"),
-       "$1, and put $2 $3",
-       {" with "}},
-      // Who carries what asks for nothing the goal does not: "; use the mobile robots for
-      // any
-      // that are in the living room", ", passing blocks between the rooms with the robots".
-      // Only
-      // a phrase that names no object, no place and no order is dropped ("and use the robot
-      // arm
-      // to put the green block on S" is an order; "so that the blue block ends on S" is
-      // left).
-      {Regex(
-           R"([,;] (?:and )?(?:use|using|employ|employing|with the help of) (?:the )?(?:mobile )?robots?\b)" +
-           kCarrierTail),
-       "",
-       {"robot"}},
-      {Regex(
-           R"(,? (?:and )?(?:passing|handing|moving|carrying|ferrying|bringing|transferring|shuttling|pass|hand|put|move|carry|bring) (?:the )?(?:blocks|them|objects|things)? ?(?:between|across) (?:the )?rooms\b)" +
-           kCarrierTail),
-       "",
-       {"rooms"}},
-      // "..., with the yellow block stacked on the green one" said last: a stack of its own
-      // (the clause before may send the two to a room).
-      {Regex(
-           R"(, with (the (?:red|blue|yellow|green) block) (?:(?:stacked|piled|placed|sitting|resting|standing|lying|set) )?on (the (?:red|blue|yellow|green) (?:block|one))(?= *(?:$|[.;])))"),
-       ", and stack $1 on $2",
-       {", with "}},
-      // "build a tower on S. green at the base, then red, ...": a sentence of levels alone
-      // describes the stack the sentence before builds (a tower named as a noun, not the
-      // verb
-      // "stack"), as after a colon; "at the bottom side/right corner" is a place, not a
-      // level.
-      {Regex(
-           R"(\b((?:a|an|one|the|that|this|your|its) (?:[a-z]+ )?(?:tower|stack|pile|heap)\b[^.;:]*)[.;] ((?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:at the (?:base|bottom)|on the bottom|lowest)\b(?! (?:left|right|side|corner|edge|of)\b)))"),
-       "$1: $2",
-       {"tower", "stack", "pile", "heap"}},
-      // Levels in parentheses after a stack ("a tower on S (blue at the bottom, red in the
-      // middle, green on top)"): a list after a comma.
-      {
-          Regex(R"( ?\( ?((?:the )?(?:red|blue|yellow|green)(?: block| one)? [^()]*?\b(?:bottom|base|top|lowest|highest|below|above|under|beneath|underneath)\b[^()]*?) ?\) ?)"),
-          ", $1, ",
-          {"("}},
-      // Levels listed from one end in a clause of their own: "make one tower on S; read
-      // from
-      // top to bottom it should be yellow, red, blue, green", "... so that, from bottom to
-      // top, they read green, blue, ...".
-      {Regex(
-           R"(\b((?:tower|stack|pile|heap|stack [a-z ]+?|pile [a-z ]+?)\b[^.;:]*?)(?:[;,.:]|,? and|,? so that,?) (?:when |if )?(?:(?:read|reading|going|counted|counting|listed|seen|looking|looked at) )?from (?:the )?(top|bottom) (?:to (?:the )?(?:top|bottom)|down|downwards|up|upwards),? (?:it|the (?:tower|stack|pile)|they|the blocks|the colours|its levels)? ?(?:should be|should read|reads|read|is|are|goes|go|must be|will be|runs?|should go)[:,]? ((?:red|blue|yellow|green)(?:(?:,|, and| and|, then| then) (?:red|blue|yellow|green)){1,3})\b)"),
-       "$1 in the order of $3 from the $2",
-       {"top", "bottom"}},
-      // "..., plus the red block on the top side": another placement (without the comma,
-      // "the red block plus the blue block" joins two objects, as "and").
-      {Regex(R"(, plus (the (?:red|blue|yellow|green) (?:block|bowl)s?)\b)"),
-       ", and put $1",
-       {"plus "}},
-      // "start with the red block: it goes in ...": the block is the subject.
-      {Regex(
-           R"((^|[.;:] )(?:start|begin) with (the (?:red|blue|yellow|green) (?:block|bowl))[:,] (?:it|this one|that one) )"),
-       "$1$2 ",
-       {"start with", "begin with"}},
-      // Taking the place of another object: "have the yellow block take the spot that the
-      // blue
-      // block occupies (at the moment)", "the red block should take over the place of the
-      // green
-      // block", "let the blue block take the green block's position": where the other is
-      // now.
-      {Regex(
-           R"(\b(?:(?:have|let|make|get) )?(the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |will |is to |needs to |has to |can )?(?:take over|takes over|take|takes|occupy|occupies|fill|fills|move into|moves into|move to|moves to|go to|goes to|get|gets) (?:the )" +
-           kSpotNoun + R"((?: (?:that|which))? (the (?:red|blue|yellow|green) (?:block|bowl)) )" +
-           kOccupies + R"(|the )" + kSpotNoun +
-           R"( (?:of|held by|occupied by|taken by) (the (?:red|blue|yellow|green) (?:block|bowl))|(the (?:red|blue|yellow|green) (?:block|bowl))'s )" +
-           kSpotNoun + ")" + kNow + R"(\b)"),
-       "put $1 where $2$3$4 is now",
-       {"spot", "place", "position", "location", "square"}},
-      // "on the spot that the blue block occupies": where it is now.
-      {Regex(R"(\b(?:on|in|at|to|into|onto) the )" + kSpotNoun +
-             R"( (?:that|which) (the (?:red|blue|yellow|green) (?:block|bowl)) )" + kOccupies +
-             kNow + R"(\b)"),
-       "where $1 is now",
-       {"spot", "place", "position", "location", "square"}},
-      // "on the two bottom corners, green on the left and red on the right": each on the
-      // corner
-      // of that end ("the two left corners, red at the top and blue at the bottom").
-      two_corners_each("top|bottom", "left|right", true),
-      two_corners_each("left|right", "top|bottom", false),
-      // "leave the table with only the red block on it": only the red block on the table.
-      {Regex(
-           R"(\b(leave|keep) the (living room table|kitchen counter|table|counter) with (?:only|just|nothing but|nothing except|nothing other than) (the (?:red|blue|yellow|green) (?:block|bowl)) (?:on|in) it\b)"),
-       "$1 only $3 on the $2",
-       {" with "}},
-      // "..., and in the living room, put ...", "and then, in the kitchen, stack ...",
-      // "then in
-      // the kitchen put ...": a room or an area fronted in a later clause frames that
-      // clause, as
-      // at the start of a sentence; not where the clause says "it" or "them" before any
-      // object of its own (what the clause before names: no sentence break between).
-      {Regex(
-           R"(,? (?:and,? |and then,? |then,? )((?:over )?(?:in|on|at) the (?:living room table|kitchen counter|living room|kitchen)),? (?=(?:put|place|set|stack|move|build|make|pile|arrange|bring|carry|take|get)\b(?!(?:(?!\b(?:the )?(?:red|blue|yellow|green)\b)[^.;])*\b(?:it|them)\b)))"),
-       ". $1, ",
-       {"living room", "kitchen"}},
-      // "do the same with the green block at the bottom and the yellow block on top": the
-      // levels
-      // say the stack; any other "do the same" (what is the same is not read) is not
-      // understood,
-      // but for one object and its place ("and do the same with the blue block on S").
-      {Regex(
-           R"(\b(?:do|repeat) (?:the same|this|that|likewise)(?: thing)?(?: again)? (?:with|using|for) ((?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:at the bottom|at the base|on the bottom|below|first|lowest)(?:,? and|,)(?: then)? (?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on top|at the top|above|on it|last|highest))\b)"),
-       "build a stack with $1",
-       {"same", "repeat"}},
-      {Regex(
-           R"(\b(?:(?:do|repeat) (?:the same|this|that|likewise)(?: thing)?(?: again)?|the same goes|likewise) (?:with|using|for)\b(?! (?:the )?(?:red|blue|yellow|green)(?: block| bowl| one)? (?:on|in|at|to) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)(?: of the (?:living room table|kitchen counter|table|counter))? *(?:$|[.;]))[^.;]*)"),
-       "\x01$&\x02",
-       {"same", "repeat", "likewise"}},
-      // "the left bowl ... the right one": the noun of the place-named object before it.
-      {Regex(
-           R"(\b(the (?:left|right|top|bottom) (bowl|block)\b[^.;]*?\bthe (?:left|right|top|bottom)) one\b)"),
-       "$1 $2",
-       {" one"}},
-      // "and have the blue block end up in the living room": the block as the subject.
-      {Regex(
-           R"(\b(?:have|let|make|get) (the (?:red|blue|yellow|green) (?:block|bowl)) (end up|stay|remain) (in|on|at) the\b)"),
-       "$1 should $2 $3 the",
-       {"end up", "stay", "remain"}},
-      // "the other two" without a noun: the other blocks, counted.
-      {Regex(
-           R"(\bthe (other|remaining) (two|three)\b(?! (?:blocks?|bowls?|corners?|sides?|ones?|spots?)\b))"),
-       "the $1 $2 blocks",
-       {"other", "remaining"}},
-      // "the corner that comes before X going clockwise": the one after X the other way.
-      {Regex(
-           R"(\b(comes|is|lies|sits|one|corner) (?:just |right |immediately )?before (the (?:top|bottom) (?:left|right) corner),? ((?:going |moving |when going |when moving |if going |if you go )?)clockwise\b)"),
-       "$1 after $2 $3counterclockwise",
-       {"before"}},
-      {Regex(
-           R"(\b(comes|is|lies|sits|one|corner) (?:just |right |immediately )?before (the (?:top|bottom) (?:left|right) corner),? ((?:going |moving |when going |when moving |if going |if you go )?)counterclockwise\b)"),
-       "$1 after $2 $3clockwise",
-       {"before"}},
-      // "swap the red and green blocks around, so that each ends up where the other was":
-      // the swap.
-      {Regex(R"(\b(swap (?:the|both) [a-z ]+?(?:blocks?|bowls?)) (?:around|round|over)\b)"),
-       "$1",
-       {"around", "round", "over"}},
-      {Regex(
-           R"(,? (?:so that|so) (?:each|they|each one|each of them|both) (?:ends? up|is|are|goes|go|sits?|stands?|takes?|lands?) (?:in |on |at )?(?:where the other(?: one)? (?:was|is|stood|used to be|had been|started)|the other(?: one)?'s (?:place|spot|position))\b)"),
-       "",
-       {"other"}},
-      // "into the blue bowl go the red block and the yellow block": the subjects after
-      // their verb.
-      {Regex(
-           R"((^|[.;:] |, |and )(?:in|on) (the (?:red|blue|yellow|green) bowl|the bowl) (?:go|goes|belong|belongs|should go|must go|come|comes|should be put|are to go) (the (?:red|blue|yellow|green) block(?:(?:,|, and| and) the (?:red|blue|yellow|green) block)*|the (?:red|blue|yellow|green)(?:(?:,|, and| and) (?:red|blue|yellow|green))+ blocks)\b)"),
-       "$1put $3 in $2",
-       {" bowl "}},
-      // A fronted place with a subject clause: "on the bottom left corner of the counter,
-      // the
-      // yellow block should sit on the blue block".
-      {Regex(
-           R"((^|[.;:] )(?:on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the (?:living room table|kitchen counter|table|counter))?), (the (?:red|blue|yellow|green) block) (?:should |must |will |is to |needs to |has to )?(?:sit|sits|be|go|goes|stand|stands|rest|rests|lie|lies|end up|ends up|be stacked|be placed|be put|is stacked|is placed) on (the (?:red|blue|yellow|green) block)\b)"),
-       "$1stack $4 on $5 on the $2$3",
-       {", the "}},
-      // The same without a verb, as a clause of its own ("...: on the top left corner,
-      // the red block on the green block; ..."; the place was dropped).
-      {Regex(
-           R"((^|[.;:] )(?:on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the [a-z]+(?: [a-z]+)?)?), (the (?:red|blue|yellow|green) block) on (?:top of )?(the (?:red|blue|yellow|green) block)(?= *(?:$|[.;])))"),
-       "$1stack $4 on $5 on the $2$3",
-       {", the "}},
-      // "the corner directly above that": above the place just named.
-      {Regex(
-           R"(\b(above|below|beneath|under|beside|opposite|across from|left of|right of) that\b(?! (?:corner|side|spot|one|block|bowl|place)))"),
-       "$1 it",
-       {" that"}},
-      // "on the top side, beside it", "on the middle next to the red block": the place is
-      // said, and the relation before it, where the semantic layer checks that they agree.
-      {Regex(
-           R"(\b((?:on|in|at) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)),? (?:right |just |directly |immediately )?((?:beside|next to|alongside|adjacent to|by) (?:it|them|the (?:(?:red|blue|yellow|green) )?(?:block|bowl)))(?= *(?:$|[.;,]| and\b| then\b)))"),
-       "$2 $1",
-       {"beside", "next to", "alongside", "adjacent", " by "}},
-      // "the left bowl", "the top right bowl": the bowl on that spot (where the text puts
-      // one,
-      // else where one stands).
-      {Regex(R"(\bthe (top|bottom|left|right) bowl\b)"), "the bowl on the $1 side", {" bowl"}},
-      {Regex(R"(\bthe ((?:top|bottom) (?:left|right) corner|middle) bowl\b)"),
-       "the bowl on the $1",
-       {" bowl"}},
-      // "ordered alphabetically by colour": in alphabetical order of the colours.
-      {Regex(
-           R"(,? (?:(?:ordered|sorted|arranged|put|placed|stacked|piled) )?alphabetically(?: by (?:their |the )?(?:names of their )?colou?rs?)?\b)"),
-       " in alphabetical order of their colours",
-       {"alphabetically"}},
-      // "put the blocks ..., in this order: red, blue, ...": the order of the blocks.
-      {Regex(
-           R"(\b(put|arrange|place|set|position|stack|pile) (?:all )?the (?:four )?blocks\b([^.;:]*?),? in (?:this|the following|that|the) order:? ((?:red|blue|yellow|green)(?:(?:,|, and| and) (?:red|blue|yellow|green))+)\b)"),
-       "$1 the blocks in the order of $3$2",
-       {" order"}},
-      // "the yellow block should be at the bottom of a stack with ...": a stack with it at
-      // the
-      // bottom.
-      {Regex(
-           R"(\b(the (?:red|blue|yellow|green) block) (?:should|must|needs to|has to|is to|will) (?:be|go|sit|stand|end up) (?:at the bottom|at the base|lowest) of (?:a|the|one) (stack|tower|pile),? with )"),
-       "build a $2 with $1 at the bottom, ",
-       {"bottom of", "base of", "lowest of"}},
-      // "drop the red and blue blocks in": into the container just named.
-      {Regex(
-           R"(\b((?:drop|put|place|toss|throw|pop|tip|set|lay) (?:them|it|(?:all )?the (?:(?:red|blue|yellow|green)(?:,| and|, and)? )+(?:blocks?|ones?))) in(?= *(?:$|[.;,]| and\b| then\b)))"),
-       "$1 in it",
-       {" in"}},
-      // "on the bottom left corner goes the red block, on the bottom right corner the
-      // yellow
-      // block": the subject after its verb.
-      {Regex(
-           R"((^|[.;:] |, |and )(on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle) (?:goes|go|comes|belongs|sits|stands|should go|must go|should be|must be) (the (?:red|blue|yellow|green) (?:block|bowl)))"),
-       "$1put $4 $2 the $3",
-       {"goes", "go ", "comes", "belongs", "sits", "stands", "be "}},
-      {Regex(
-           R"((\bput the (?:red|blue|yellow|green) (?:block|bowl) (?:on|in|at) the [a-z ]+?), (on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle) (the (?:red|blue|yellow|green) (?:block|bowl))(?=,| and\b| then\b| *$|[.;]))"),
-       "$1, $4 $2 the $3",
-       {"put the "}},
-      // "to the bottom right corner, which is diagonally across from the top left corner,":
-      // the
-      // place is named; the relative clause explains it.
-      {Regex(
-           R"(\b((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle),? (?:which|that) is (?:the (?:corner|side|spot) )?(?:diagonally |directly |right |just )?(?:across from|opposite to|opposite|facing|next to|beside|above|below|left of|right of|to the left of|to the right of) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)\b,?)"),
-       "$1",
-       {"which is", "that is"}},
-      // "..., the green block first, after it the blue block, ...": "after it" before the
-      // next level named is "then" (was left out of the order, silently).
-      {Regex(
-           R"(, (?:and )?(?:after it|after that one|after this one|right after it) (?=the (?:red|blue|yellow|green) (?:block|one)\b))"),
-       ", then ",
-       {"after"}},
-      // "..., starting with green at the bottom, then blue, ...", "..., green first, then
-      // blue":
-      // the levels of the stack the clause builds.
-      {Regex(
-           R"((?:, (?:starting with |beginning with |with )?| (?:starting with |beginning with ))((?:the )?(?:red|blue|yellow|green)(?: block)? (?:at the bottom|at the base|first|lowest|on the bottom))(?=,? (?:then|and then|next|followed by) ))"),
-       " with $1",
-       {"bottom", "base", "first", "lowest"}},
-      // "line up the red, yellow and blue blocks" (the lexical pass reads "line" as
-      // arrange).
-      {Regex(R"(\barrange up\b)"), "arrange", {"arrange up"}},
-      // "which one goes on which corner doesn't matter": either way round.
-      {Regex(
-           R"([,;] (?:and )?which (?:one|block|of them) goes (?:on|in|to|onto|into) which (?:one|corner|side|spot|bowl) (?:does not|doesn't|do not|don't) matter\b)"),
-       "",
-       {"matter"}},
-      // "the blue and yellow blocks go to S1 and S2, in that order": one each, in that
-      // order.
-      {Regex(R"(,? in (?:that|this|the same|the given|the said) order(?= *(?:$|[.;,])))"),
-       ", respectively",
-       {" order"}},
-      // "sort the blocks into the bowls by colour (, so that each ends up in the bowl that
-      // matches
-      // it)": each block into the bowl of its colour.
-      {Regex(
-           R"(\b(?:sort|put|place|distribute|arrange|separate|drop) (the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) blocks) (?:in|into|between|among) the (?:two )?bowls (?:by|according to|based on) (?:their )?colou?rs?\b(?:,? so that [^.;]*)?)"),
-       "put each of $1 in the bowl of the same colour",
-       {"bowls"}},
-      {Regex(
-           R"(\b(?:sort|put|place|distribute|arrange|separate|drop) (?:the blocks|all the blocks|all blocks|every block|each block|the four blocks) (?:in|into|between|among) the (?:two )?bowls (?:by|according to|based on) (?:their )?colou?rs?\b(?:,? so that [^.;]*)?)"),
-       "put each block in the bowl of the same colour",
-       {"bowls"}},
-      // "leaving the green block out, build ...": the green block takes no part.
-      {Regex(
-           R"((^|[.;] )(?:leaving|leave|keeping|keep|setting|set|putting|put) (the (?:red|blue|yellow|green) (?:block|one)) (?:out|aside|apart)(?: of it)?,? (?:and )?([^.;]*?)\bthe other (?:two |three )?blocks\b)"),
-       "$1$3the blocks other than $2",
-       {"leav", "keep", "set", "put"}},
-      {Regex(R"(\bin alphabetical order of (?:their |the )?colou?rs?(?: names| name|'s? names?)?)"),
-       "in alphabetical order of their colours",
-       {"alphabetical"}},
-      // "build a tower in the middle from the other three blocks": a stack of those blocks.
-      {Regex(
-           R"(\b(?:build|make|form|assemble|erect|create) (?:a|one) (?:tower|stack|pile)((?: (?:in|on|at) the [^,.;]+?)?) (?:out of|from|using) (the blocks other than the (?:red|blue|yellow|green) (?:block|one)|the other (?:two |three )?blocks|all (?:four |of )?the blocks|the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) blocks)\b)"),
-       "stack $2$1",
-       {"out of", "from", "using"}},
-      // "..., while the blue block goes ...": another clause.
-      {Regex(
-           R"(,? (?:while|whereas|and meanwhile|meanwhile) (?=the |put |place |move |set |stack ))"),
-       ", and ",
-       {"while", "whereas", "meanwhile"}},
-      // "make a pile of the red block with the blue block on it": B on A.
-      {Regex(
-           R"(\b(?:make|build|form|create|erect|assemble) (?:a|one) (?:pile|stack|tower|heap) (?:out )?of (the (?:red|blue|yellow|green) block) with (the (?:red|blue|yellow|green) block) on (?:top of it|top|it)\b)"),
-       "stack $2 on $1",
-       {" of the "}},
-      // "stack A on B and C on A, with B in the bottom right corner": B goes there first.
-      {Regex(
-           R"((^|[.;] )([^.;]*?\bon (the (?:red|blue|yellow|green) block)\b[^.;]*?),? with \3 (?:in|on|at) (the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle))\b)"),
-       "$1put $3 on $4, then $2",
-       {" with the "}},
-      // "stack A over B", "pile A above it": A goes on B (was read as the list A, B from
-      // the bottom up, upside down); "stack A under B": B goes on A.
-      {Regex(
-           R"(\b((?:stack|pile|heap) (?:up )?(?:the (?:red|blue|yellow|green)(?: block| one)?(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green)(?: block| one)?)*(?: blocks)?|(?:red|blue|yellow|green))) (?:directly |right |just |straight )?(?:above|over|atop) ((?:it|that|the (?:red|blue|yellow|green)(?: block| one)?|(?:red|blue|yellow|green))\b)(?! (?:block|bowl|one)\b))"),
-       "$1 on $2",
-       {" above ", " over ", " atop "}},
-      {Regex(
-           R"(\b(stack|pile|heap) (the (?:red|blue|yellow|green)(?: block| one)?|(?:red|blue|yellow|green)) (?:directly |right |just |straight )?(?:under|below|beneath|underneath) (the (?:red|blue|yellow|green)(?: block| one)?|(?:red|blue|yellow|green))\b(?! (?:block|bowl|one)\b))"),
-       "$1 $3 on $2",
-       {" under", " below ", " beneath "}},
-      // "don't move the red block": it stays; any other negated order is not understood
-      // (the
-      // goal cannot say what must not happen).
-      {Regex(
-           R"(\b(?:please )?(?:don't|do not|dont|never) (?:move|touch|disturb|shift|displace|relocate|lift|pick up) (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
-       "leave $1 where it is",
-       {"n't", "not", "dont", "never"}},
-      // "don't touch the other two", "do not move the bowls", "never move the red and
-      // blue blocks": they stay, checked against the moves as any list that stays.
-      {Regex(
-           R"(\b(?:please )?(?:don't|do not|dont|never) (?:move|touch|disturb|shift|displace|relocate|lift|pick up) ((?:the (?:red|blue|yellow|green) (?:block|bowl)(?:,| and|, and) )+the (?:red|blue|yellow|green) (?:block|bowl)|(?:both |all )?the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) (?:blocks|bowls)|(?:both |all )?(?:the )?(?:two |three )?bowls|both bowls|the other (?:two|three)(?: blocks| ones| bowls)?|the others|the rest)(?: at all)?\b)"),
-       "leave $1 where they are",
-       {"n't", "not", "dont", "never"}},
-      // "(they're fine where they are)", "- it's fine where it is" after what stays: it
-      // says the same again.
-      {Regex(
-           R"(((?:leave|keep|stay|stays|staying|remain|remains|remaining|where (?:it is|they are))[^.;()]*?) *(?:\( *|-+ *|, *)(?:they're|they are|it's|it is) (?:fine|ok|okay|good|all right|alright|in place|already in place)(?: where (?:they are|it is)| as (?:they are|it is)| there)?(?: *\))?(?= *(?:$|[.;,)])))"),
-       "$1",
-       {"fine", "ok", "good", "right", "in place"}},
-      // "I don't want the red block on the left side; move it to the middle": a negated
-      // wish the next clause answers by placing that block on another spot says nothing
-      // more (was not understood); any other is not understood, below.
-      {Regex(
-           R"((^|[.;:] |, )(?:i|we) (?:do not|don't|no longer) (?:want|need|like) (the (?:red|blue|yellow|green) block) (?:to (?:be|go|stay|sit|end up) )?(?:on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the [a-z ]+?)?(?: any more| anymore| there)?(?:[,;.:] *|,? so )(?:so |instead,? )?((?:please )?(?:put|place|set|move|bring|take|carry|stand) )(?:it|\2) ((?:instead )?(?:on|onto|to|in|into|at) the )(?!\3\b))"),
-       "$1$4$2 $5",
-       {"n't", "not", "no longer"}},
-      {Regex(
-           R"(\b(?:don't|do not|dont|never|avoid) [a-z][^.;,]*|\b(?:must not|mustn't|should not|shouldn't|may not|cannot|can't) (?:be|go|end|stay|sit|stand|touch|move|rest|lie)\b[^.;,]*)"),
-       "\x01$&\x02",
-       {"n't", "not", "dont", "never", "avoid"}},
-  };
+  static const std::
+      vector<Rewrite>
+          table{
+              // A stack said without a verb ("(I need) a stack on the bottom side, blue on the
+              // bottom and green on top", "the yellow block at the bottom and the green block on
+              // it on the left side"): it is built.
+              {Regex(R"((^|[.;:] )(?:a|one) ((?:[a-z]+ )?(?:tower|stack|pile|heap))\b)"),
+               "$1build a $2",
+               {"tower", "stack", "pile", "heap"}},
+              {Regex(
+                   R"((^|[.;] )(?=the (?:red|blue|yellow|green) block (?:at the bottom|at the base|lowest|on the bottom)(?:,| and)))"),
+               "$1build a stack with ",
+               {"bottom", "base", "lowest"}},
+              // "the two stacks can go anywhere": a freedom the goal already leaves.
+              {Regex(
+                   R"((^|[.;:] |,? and |, )(?:the |both |these |those )?(?:two |three |four )?(?:stacks?|towers?|piles?|blocks?|bowls?|ones?|of them|them|it|they) (?:can|may|could|are free to|is free to) (?:go|be|stand|sit|end up|be placed|be put) (?:anywhere|wherever you (?:like|want|wish)|where you (?:like|want))(?: on the table| you like| you want)?(?= *(?:$|[.;])))"),
+               "$1",
+               {"anywhere", "wherever", "where you"}},
+              // "build a stack on S, with the green block on the yellow one": the stack's levels.
+              {Regex(
+                   R"(\b(?:build|make|form|create|erect|assemble) (?:a|one) (?:[a-z]+ )?(?:tower|stack|pile|heap) ((?:on|in|at) the [^,.;]+?),? with (the (?:red|blue|yellow|green) block) (?:(?:stacked|piled|placed|sitting|resting|standing|lying|set) )?on (the (?:red|blue|yellow|green) (?:block|one))(?= *(?:$|[.;])))"),
+               "stack $2 on $3 $1",
+               {" with "}},
+              // "make a stack on S, the red block under the green block": the stack's two levels
+              // said
+              // one against the other after its place.
+              {Regex(
+                   R"(\b(?:build|make|form|create|erect|assemble) (?:a|one) (?:[a-z]+ )?(?:tower|stack|pile|heap) ((?:on|in|at) the [^,.;]+?), (the (?:red|blue|yellow|green) block) (?:under|below|beneath|underneath) (the (?:red|blue|yellow|green) block)(?= *(?:$|[.;]|, and\b|, then\b)))"),
+               "stack $3 on $2 $1",
+               {" under ", " below ", " beneath "}},
+              {Regex(
+                   R"(\b(?:build|make|form|create|erect|assemble) (?:a|one) (?:[a-z]+ )?(?:tower|stack|pile|heap) ((?:on|in|at) the [^,.;]+?), (the (?:red|blue|yellow|green) block) (?:on|above|over) (the (?:red|blue|yellow|green) block)(?= *(?:$|[.;]|, and\b|, then\b)))"),
+               "stack $2 on $3 $1",
+               {" on ", " above ", " over "}},
+              // "the top left corner of the counter should end up with the green block sitting on
+              // the blue
+              // block": that stack on that place.
+              {Regex(
+                   R"((^|[.;:] |, then |, and |, | and )the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the (?:living room table|kitchen counter|table|counter))?) (?:(?:should|must|will|is to|needs to|has to|ought to) (?:hold|have|get|contain|carry|receive|end up with)|holds|has|gets|contains|carries) (the (?:red|blue|yellow|green) block) (?:(?:sitting|standing|resting|lying|stacked|placed|piled) )?on (the (?:red|blue|yellow|green) block)\b)"),
+               "$1stack $4 on $5 on the $2$3",
+               {"hold", "have", "get", "has", "contain", "carr", "receive", "end up"}},
+              // Who carries, as a sentence of its own: "let the mobile robots do any carrying
+              // between the
+              // two rooms", "if either of them has to change rooms, mobile2 can carry it", "if a
+              // block
+              // has to go from one room to the other, use mobile1 for it".
+              {Regex(
+                   R"((^|[.;:] )(?:please )?(?:(?:let|have|get|make) )?(?:the )?(?:mobile robots?|mobile[0-9]+|robots?)(?: (?:can|may|should|will|could|must|are to|is to))? (?:do|handle|take care of|manage|perform) (?:any|all|the|whatever|all the|any of the)? ?(?:carrying|transport|transporting|ferrying|moving|transfers?|hauling|deliveries|delivering|shuttling)\b)" +
+                   kCarrierTail),
+               "$1",
+               {"robot", "mobile"}},
+              {Regex(
+                   R"((^|[.;:] )if (?:either|any|one|both|some|each|neither|a|an)(?: of them| of the blocks| block| one| object)? (?:has|have|needs|need|must) to (?:(?:change|switch|cross|move between|go between|travel between) (?:the )?rooms?|(?:go|move|travel|be carried|be moved|be taken) (?:from one room to the other|between (?:the )?rooms|to the other room|across (?:the )?rooms)), (?:then )?(?:(?:the )?(?:mobile robots?|mobile[0-9]+|robots?) (?:can|may|should|will|could|must) (?:carry|take|bring|move|ferry|transport|handle) (?:it|them|that|those)(?: (?:over|across|there))?|(?:use|let|have|get) (?:the )?(?:mobile robots?|mobile[0-9]+|robots?)(?: for (?:it|that|them|this)| to (?:carry|take|move|do) (?:it|that|them|this)| (?:carry|take|move|do) (?:it|that|them|this)))(?= *(?:$|[.;])))"),
+               "$1",
+               {"room"}},
+              // "gather the blocks in the kitchen, with the blue block on S": a placement of its
+              // own.
+              {Regex(
+                   R"(\b((?:in|to|into) the (?:kitchen|living room)), with (the (?:red|blue|yellow|green) (?:block|bowl)) ((?:on|in|at) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)\b))"),
+               "$1, and put $2 $3",
+               {" with "}},
+              // Who carries what asks for nothing the goal does not: "; use the mobile robots for
+              // any
+              // that are in the living room", ", passing blocks between the rooms with the robots".
+              // Only
+              // a phrase that names no object, no place and no order is dropped ("and use the robot
+              // arm
+              // to put the green block on S" is an order; "so that the blue block ends on S" is
+              // left).
+              {Regex(
+                   R"([,;] (?:and )?(?:use|using|employ|employing|with the help of) (?:the )?(?:mobile )?robots?\b)" +
+                   kCarrierTail),
+               "",
+               {"robot"}},
+              {Regex(
+                   R"(,? (?:and )?(?:passing|handing|moving|carrying|ferrying|bringing|transferring|shuttling|pass|hand|put|move|carry|bring) (?:the )?(?:blocks|them|objects|things)? ?(?:between|across) (?:the )?rooms\b)" +
+                   kCarrierTail),
+               "",
+               {"rooms"}},
+              // "..., with the yellow block stacked on the green one" said last: a stack of its own
+              // (the clause before may send the two to a room).
+              {Regex(
+                   R"(, with (the (?:red|blue|yellow|green) block) (?:(?:stacked|piled|placed|sitting|resting|standing|lying|set) )?on (the (?:red|blue|yellow|green) (?:block|one))(?= *(?:$|[.;])))"),
+               ", and stack $1 on $2",
+               {", with "}},
+              // "build a tower on S. green at the base, then red, ...": a sentence of levels alone
+              // describes the stack the sentence before builds (a tower named as a noun, not the
+              // verb
+              // "stack"), as after a colon; "at the bottom side/right corner" is a place, not a
+              // level.
+              {Regex(
+                   R"(\b((?:a|an|one|the|that|this|your|its) (?:[a-z]+ )?(?:tower|stack|pile|heap)\b[^.;:]*)[.;] ((?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:at the (?:base|bottom)|on the bottom|lowest)\b(?! (?:left|right|side|corner|edge|of)\b)))"),
+               "$1: $2",
+               {"tower", "stack", "pile", "heap"}},
+              // Levels in parentheses after a stack ("a tower on S (blue at the bottom, red in the
+              // middle, green on top)"): a list after a comma.
+              {Regex(
+                   R"( ?\( ?((?:the )?(?:red|blue|yellow|green)(?: block| one)? [^()]*?\b(?:bottom|base|top|lowest|highest|below|above|under|beneath|underneath)\b[^()]*?) ?\) ?)"),
+               ", $1, ",
+               {"("}},
+              // Levels listed from one end in a clause of their own: "make one tower on S; read
+              // from
+              // top to bottom it should be yellow, red, blue, green", "... so that, from bottom to
+              // top, they read green, blue, ...".
+              {Regex(
+                   R"(\b((?:tower|stack|pile|heap|stack [a-z ]+?|pile [a-z ]+?)\b[^.;:]*?)(?:[;,.:]|,? and|,? so that,?) (?:when |if )?(?:(?:read|reading|going|counted|counting|listed|seen|looking|looked at) )?from (?:the )?(top|bottom) (?:to (?:the )?(?:top|bottom)|down|downwards|up|upwards),? (?:it|the (?:tower|stack|pile)|they|the blocks|the colours|its levels)? ?(?:should be|should read|reads|read|is|are|goes|go|must be|will be|runs?|should go)[:,]? ((?:red|blue|yellow|green)(?:(?:,|, and| and|, then| then) (?:red|blue|yellow|green)){1,3})\b)"),
+               "$1 in the order of $3 from the $2",
+               {"top", "bottom"}},
+              // "..., plus the red block on the top side": another placement (without the comma,
+              // "the red block plus the blue block" joins two objects, as "and").
+              {Regex(R"(, plus (the (?:red|blue|yellow|green) (?:block|bowl)s?)\b)"),
+               ", and put $1",
+               {"plus "}},
+              // "start with the red block: it goes in ...": the block is the subject.
+              {Regex(
+                   R"((^|[.;:] )(?:start|begin) with (the (?:red|blue|yellow|green) (?:block|bowl))[:,] (?:it|this one|that one) )"),
+               "$1$2 ",
+               {"start with", "begin with"}},
+              // Taking the place of another object: "have the yellow block take the spot that the
+              // blue
+              // block occupies (at the moment)", "the red block should take over the place of the
+              // green
+              // block", "let the blue block take the green block's position": where the other is
+              // now.
+              {Regex(
+                   R"(\b(?:(?:have|let|make|get) )?(the (?:red|blue|yellow|green) (?:block|bowl)) (?:should |must |will |is to |needs to |has to |can )?(?:take over|takes over|take|takes|occupy|occupies|fill|fills|move into|moves into|move to|moves to|go to|goes to|get|gets) (?:the )" +
+                   kSpotNoun +
+                   R"((?: (?:that|which))? (the (?:red|blue|yellow|green) (?:block|bowl)) )" +
+                   kOccupies + R"(|the )" + kSpotNoun +
+                   R"( (?:of|held by|occupied by|taken by) (the (?:red|blue|yellow|green) (?:block|bowl))|(the (?:red|blue|yellow|green) (?:block|bowl))'s )" +
+                   kSpotNoun + ")" + kNow + R"(\b)"),
+               "put $1 where $2$3$4 is now",
+               {"spot", "place", "position", "location", "square"}},
+              // "on the spot that the blue block occupies": where it is now.
+              {Regex(R"(\b(?:on|in|at|to|into|onto) the )" + kSpotNoun +
+                     R"( (?:that|which) (the (?:red|blue|yellow|green) (?:block|bowl)) )" +
+                     kOccupies + kNow + R"(\b)"),
+               "where $1 is now",
+               {"spot", "place", "position", "location", "square"}},
+              // "on the two bottom corners, green on the left and red on the right": each on the
+              // corner
+              // of that end ("the two left corners, red at the top and blue at the bottom").
+              two_corners_each("top|bottom", "left|right", true),
+              two_corners_each("left|right", "top|bottom", false),
+              // "leave the table with only the red block on it": only the red block on the table.
+              {Regex(
+                   R"(\b(leave|keep) the (living room table|kitchen counter|table|counter) with (?:only|just|nothing but|nothing except|nothing other than) (the (?:red|blue|yellow|green) (?:block|bowl)) (?:on|in) it\b)"),
+               "$1 only $3 on the $2",
+               {" with "}},
+              // "..., and in the living room, put ...", "and then, in the kitchen, stack ...",
+              // "then in
+              // the kitchen put ...": a room or an area fronted in a later clause frames that
+              // clause, as
+              // at the start of a sentence; not where the clause says "it" or "them" before any
+              // object of its own (what the clause before names: no sentence break between).
+              {Regex(
+                   R"(,? (?:and,? |and then,? |then,? )((?:over )?(?:in|on|at) the (?:living room table|kitchen counter|living room|kitchen)),? (?=(?:put|place|set|stack|move|build|make|pile|arrange|bring|carry|take|get)\b(?!(?:(?!\b(?:the )?(?:red|blue|yellow|green)\b)[^.;])*\b(?:it|them)\b)))"),
+               ". $1, ",
+               {"living room", "kitchen"}},
+              // "do the same with the green block at the bottom and the yellow block on top": the
+              // levels
+              // say the stack; any other "do the same" (what is the same is not read) is not
+              // understood,
+              // but for one object and its place ("and do the same with the blue block on S").
+              {Regex(
+                   R"(\b(?:do|repeat) (?:the same|this|that|likewise)(?: thing)?(?: again)? (?:with|using|for) ((?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:at the bottom|at the base|on the bottom|below|first|lowest)(?:,? and|,)(?: then)? (?:the )?(?:red|blue|yellow|green)(?: block| one)? (?:on top|at the top|above|on it|last|highest))\b)"),
+               "build a stack with $1",
+               {"same", "repeat"}},
+              {Regex(
+                   R"(\b(?:(?:do|repeat) (?:the same|this|that|likewise)(?: thing)?(?: again)?|the same goes|likewise) (?:with|using|for)\b(?! (?:the )?(?:red|blue|yellow|green)(?: block| bowl| one)? (?:on|in|at|to) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle|handover)(?: of the (?:living room table|kitchen counter|table|counter))? *(?:$|[.;]))[^.;]*)"),
+               "\x01$&\x02",
+               {"same", "repeat", "likewise"}},
+              // "the left bowl ... the right one": the noun of the place-named object before it.
+              {Regex(
+                   R"(\b(the (?:left|right|top|bottom) (bowl|block)\b[^.;]*?\bthe (?:left|right|top|bottom)) one\b)"),
+               "$1 $2",
+               {" one"}},
+              // "and have the blue block end up in the living room": the block as the subject.
+              {Regex(
+                   R"(\b(?:have|let|make|get) (the (?:red|blue|yellow|green) (?:block|bowl)) (end up|stay|remain) (in|on|at) the\b)"),
+               "$1 should $2 $3 the",
+               {"end up", "stay", "remain"}},
+              // "the other two" without a noun: the other blocks, counted.
+              {Regex(
+                   R"(\bthe (other|remaining) (two|three)\b(?! (?:blocks?|bowls?|corners?|sides?|ones?|spots?)\b))"),
+               "the $1 $2 blocks",
+               {"other", "remaining"}},
+              // "the corner that comes before X going clockwise": the one after X the other way.
+              {Regex(
+                   R"(\b(comes|is|lies|sits|one|corner) (?:just |right |immediately )?before (the (?:top|bottom) (?:left|right) corner),? ((?:going |moving |when going |when moving |if going |if you go )?)clockwise\b)"),
+               "$1 after $2 $3counterclockwise",
+               {"before"}},
+              {Regex(
+                   R"(\b(comes|is|lies|sits|one|corner) (?:just |right |immediately )?before (the (?:top|bottom) (?:left|right) corner),? ((?:going |moving |when going |when moving |if going |if you go )?)counterclockwise\b)"),
+               "$1 after $2 $3clockwise",
+               {"before"}},
+              // "swap the red and green blocks around, so that each ends up where the other was":
+              // the swap.
+              {Regex(R"(\b(swap (?:the|both) [a-z ]+?(?:blocks?|bowls?)) (?:around|round|over)\b)"),
+               "$1",
+               {"around", "round", "over"}},
+              {Regex(
+                   R"(,? (?:so that|so) (?:each|they|each one|each of them|both) (?:ends? up|is|are|goes|go|sits?|stands?|takes?|lands?) (?:in |on |at )?(?:where the other(?: one)? (?:was|is|stood|used to be|had been|started)|the other(?: one)?'s (?:place|spot|position))\b)"),
+               "",
+               {"other"}},
+              // "into the blue bowl go the red block and the yellow block": the subjects after
+              // their verb.
+              {Regex(
+                   R"((^|[.;:] |, |and )(?:in|on) (the (?:red|blue|yellow|green) bowl|the bowl) (?:go|goes|belong|belongs|should go|must go|come|comes|should be put|are to go) (the (?:red|blue|yellow|green) block(?:(?:,|, and| and) the (?:red|blue|yellow|green) block)*|the (?:red|blue|yellow|green)(?:(?:,|, and| and) (?:red|blue|yellow|green))+ blocks)\b)"),
+               "$1put $3 in $2",
+               {" bowl "}},
+              // A fronted place with a subject clause: "on the bottom left corner of the counter,
+              // the
+              // yellow block should sit on the blue block".
+              {Regex(
+                   R"((^|[.;:] )(?:on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the (?:living room table|kitchen counter|table|counter))?), (the (?:red|blue|yellow|green) block) (?:should |must |will |is to |needs to |has to )?(?:sit|sits|be|go|goes|stand|stands|rest|rests|lie|lies|end up|ends up|be stacked|be placed|be put|is stacked|is placed) on (the (?:red|blue|yellow|green) block)\b)"),
+               "$1stack $4 on $5 on the $2$3",
+               {", the "}},
+              // The same without a verb, as a clause of its own ("...: on the top left corner,
+              // the red block on the green block; ..."; the place was dropped).
+              {Regex(
+                   R"((^|[.;:] )(?:on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)((?: of the [a-z]+(?: [a-z]+)?)?), (the (?:red|blue|yellow|green) block) on (?:top of )?(the (?:red|blue|yellow|green) block)(?= *(?:$|[.;])))"),
+               "$1stack $4 on $5 on the $2$3",
+               {", the "}},
+              // "the corner directly above that": above the place just named.
+              {Regex(
+                   R"(\b(above|below|beneath|under|beside|opposite|across from|left of|right of) that\b(?! (?:corner|side|spot|one|block|bowl|place)))"),
+               "$1 it",
+               {" that"}},
+              // "on the top side, beside it", "on the middle next to the red block": the place is
+              // said, and the relation before it, where the semantic layer checks that they agree.
+              {Regex(
+                   R"(\b((?:on|in|at) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)),? (?:right |just |directly |immediately )?((?:beside|next to|alongside|adjacent to|by) (?:it|them|the (?:(?:red|blue|yellow|green) )?(?:block|bowl)))(?= *(?:$|[.;,]| and\b| then\b)))"),
+               "$2 $1",
+               {"beside", "next to", "alongside", "adjacent", " by "}},
+              // "the left bowl", "the top right bowl": the bowl on that spot (where the text puts
+              // one,
+              // else where one stands).
+              {Regex(R"(\bthe (top|bottom|left|right) bowl\b)"),
+               "the bowl on the $1 side",
+               {" bowl"}},
+              {Regex(R"(\bthe ((?:top|bottom) (?:left|right) corner|middle) bowl\b)"),
+               "the bowl on the $1",
+               {" bowl"}},
+              // "ordered alphabetically by colour": in alphabetical order of the colours.
+              {Regex(
+                   R"(,? (?:(?:ordered|sorted|arranged|put|placed|stacked|piled) )?alphabetically(?: by (?:their |the )?(?:names of their )?colou?rs?)?\b)"),
+               " in alphabetical order of their colours",
+               {"alphabetically"}},
+              // "put the blocks ..., in this order: red, blue, ...": the order of the blocks.
+              {Regex(
+                   R"(\b(put|arrange|place|set|position|stack|pile) (?:all )?the (?:four )?blocks\b([^.;:]*?),? in (?:this|the following|that|the) order:? ((?:red|blue|yellow|green)(?:(?:,|, and| and) (?:red|blue|yellow|green))+)\b)"),
+               "$1 the blocks in the order of $3$2",
+               {" order"}},
+              // "the yellow block should be at the bottom of a stack with ...": a stack with it at
+              // the
+              // bottom.
+              {Regex(
+                   R"(\b(the (?:red|blue|yellow|green) block) (?:should|must|needs to|has to|is to|will) (?:be|go|sit|stand|end up) (?:at the bottom|at the base|lowest) of (?:a|the|one) (stack|tower|pile),? with )"),
+               "build a $2 with $1 at the bottom, ",
+               {"bottom of", "base of", "lowest of"}},
+              // "drop the red and blue blocks in": into the container just named.
+              {Regex(
+                   R"(\b((?:drop|put|place|toss|throw|pop|tip|set|lay) (?:them|it|(?:all )?the (?:(?:red|blue|yellow|green)(?:,| and|, and)? )+(?:blocks?|ones?))) in(?= *(?:$|[.;,]| and\b| then\b)))"),
+               "$1 in it",
+               {" in"}},
+              // "on the bottom left corner goes the red block, on the bottom right corner the
+              // yellow
+              // block": the subject after its verb.
+              {Regex(
+                   R"((^|[.;:] |, |and )(on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle) (?:goes|go|comes|belongs|sits|stands|should go|must go|should be|must be) (the (?:red|blue|yellow|green) (?:block|bowl)))"),
+               "$1put $4 $2 the $3",
+               {"goes", "go ", "comes", "belongs", "sits", "stands", "be "}},
+              {Regex(
+                   R"((\bput the (?:red|blue|yellow|green) (?:block|bowl) (?:on|in|at) the [a-z ]+?), (on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle) (the (?:red|blue|yellow|green) (?:block|bowl))(?=,| and\b| then\b| *$|[.;]))"),
+               "$1, $4 $2 the $3",
+               {"put the "}},
+              // "to the bottom right corner, which is diagonally across from the top left corner,":
+              // the
+              // place is named; the relative clause explains it.
+              {Regex(
+                   R"(\b((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle),? (?:which|that) is (?:the (?:corner|side|spot) )?(?:diagonally |directly |right |just )?(?:across from|opposite to|opposite|facing|next to|beside|above|below|left of|right of|to the left of|to the right of) the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)\b,?)"),
+               "$1",
+               {"which is", "that is"}},
+              // "..., the green block first, after it the blue block, ...": "after it" before the
+              // next level named is "then" (was left out of the order, silently).
+              {Regex(
+                   R"(, (?:and )?(?:after it|after that one|after this one|right after it) (?=the (?:red|blue|yellow|green) (?:block|one)\b))"),
+               ", then ",
+               {"after"}},
+              // "..., starting with green at the bottom, then blue, ...", "..., green first, then
+              // blue":
+              // the levels of the stack the clause builds.
+              {Regex(
+                   R"((?:, (?:starting with |beginning with |with )?| (?:starting with |beginning with ))((?:the )?(?:red|blue|yellow|green)(?: block)? (?:at the bottom|at the base|first|lowest|on the bottom))(?=,? (?:then|and then|next|followed by) ))"),
+               " with $1",
+               {"bottom", "base", "first", "lowest"}},
+              // "line up the red, yellow and blue blocks" (the lexical pass reads "line" as
+              // arrange).
+              {Regex(R"(\barrange up\b)"), "arrange", {"arrange up"}},
+              // "which one goes on which corner doesn't matter": either way round.
+              {Regex(
+                   R"([,;] (?:and )?which (?:one|block|of them) goes (?:on|in|to|onto|into) which (?:one|corner|side|spot|bowl) (?:does not|doesn't|do not|don't) matter\b)"),
+               "",
+               {"matter"}},
+              // "the blue and yellow blocks go to S1 and S2, in that order": one each, in that
+              // order.
+              {Regex(R"(,? in (?:that|this|the same|the given|the said) order(?= *(?:$|[.;,])))"),
+               ", respectively",
+               {" order"}},
+              // "sort the blocks into the bowls by colour (, so that each ends up in the bowl that
+              // matches
+              // it)": each block into the bowl of its colour.
+              {Regex(
+                   R"(\b(?:sort|put|place|distribute|arrange|separate|drop) (the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) blocks) (?:in|into|between|among) the (?:two )?bowls (?:by|according to|based on) (?:their )?colou?rs?\b(?:,? so that [^.;]*)?)"),
+               "put each of $1 in the bowl of the same colour",
+               {"bowls"}},
+              {Regex(
+                   R"(\b(?:sort|put|place|distribute|arrange|separate|drop) (?:the blocks|all the blocks|all blocks|every block|each block|the four blocks) (?:in|into|between|among) the (?:two )?bowls (?:by|according to|based on) (?:their )?colou?rs?\b(?:,? so that [^.;]*)?)"),
+               "put each block in the bowl of the same colour",
+               {"bowls"}},
+              // "leaving the green block out, build ...": the green block takes no part.
+              {Regex(
+                   R"((^|[.;] )(?:leaving|leave|keeping|keep|setting|set|putting|put) (the (?:red|blue|yellow|green) (?:block|one)) (?:out|aside|apart)(?: of it)?,? (?:and )?([^.;]*?)\bthe other (?:two |three )?blocks\b)"),
+               "$1$3the blocks other than $2",
+               {"leav", "keep", "set", "put"}},
+              {Regex(
+                   R"(\bin alphabetical order of (?:their |the )?colou?rs?(?: names| name|'s? names?)?)"),
+               "in alphabetical order of their colours",
+               {"alphabetical"}},
+              // "build a tower in the middle from the other three blocks": a stack of those blocks.
+              {Regex(
+                   R"(\b(?:build|make|form|assemble|erect|create) (?:a|one) (?:tower|stack|pile)((?: (?:in|on|at) the [^,.;]+?)?) (?:out of|from|using) (the blocks other than the (?:red|blue|yellow|green) (?:block|one)|the other (?:two |three )?blocks|all (?:four |of )?the blocks|the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) blocks)\b)"),
+               "stack $2$1",
+               {"out of", "from", "using"}},
+              // "..., while the blue block goes ...": another clause.
+              {Regex(
+                   R"(,? (?:while|whereas|and meanwhile|meanwhile) (?=the |put |place |move |set |stack ))"),
+               ", and ",
+               {"while", "whereas", "meanwhile"}},
+              // "make a pile of the red block with the blue block on it": B on A.
+              {Regex(
+                   R"(\b(?:make|build|form|create|erect|assemble) (?:a|one) (?:pile|stack|tower|heap) (?:out )?of (the (?:red|blue|yellow|green) block) with (the (?:red|blue|yellow|green) block) on (?:top of it|top|it)\b)"),
+               "stack $2 on $1",
+               {" of the "}},
+              // "stack A on B and C on A, with B in the bottom right corner": B goes there first.
+              {Regex(
+                   R"((^|[.;] )([^.;]*?\bon (the (?:red|blue|yellow|green) block)\b[^.;]*?),? with \3 (?:in|on|at) (the (?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle))\b)"),
+               "$1put $3 on $4, then $2",
+               {" with the "}},
+              // "stack A over B", "pile A above it": A goes on B (was read as the list A, B from
+              // the bottom up, upside down); "stack A under B": B goes on A.
+              {Regex(
+                   R"(\b((?:stack|pile|heap) (?:up )?(?:the (?:red|blue|yellow|green)(?: block| one)?(?:(?:,| and|, and) (?:the )?(?:red|blue|yellow|green)(?: block| one)?)*(?: blocks)?|(?:red|blue|yellow|green))) (?:directly |right |just |straight )?(?:above|over|atop) ((?:it|that|the (?:red|blue|yellow|green)(?: block| one)?|(?:red|blue|yellow|green))\b)(?! (?:block|bowl|one)\b))"),
+               "$1 on $2",
+               {" above ", " over ", " atop "}},
+              {Regex(
+                   R"(\b(stack|pile|heap) (the (?:red|blue|yellow|green)(?: block| one)?|(?:red|blue|yellow|green)) (?:directly |right |just |straight )?(?:under|below|beneath|underneath) (the (?:red|blue|yellow|green)(?: block| one)?|(?:red|blue|yellow|green))\b(?! (?:block|bowl|one)\b))"),
+               "$1 $3 on $2",
+               {" under", " below ", " beneath "}},
+              // "don't move the red block": it stays; any other negated order is not understood
+              // (the
+              // goal cannot say what must not happen).
+              {Regex(
+                   R"(\b(?:please )?(?:don't|do not|dont|never) (?:move|touch|disturb|shift|displace|relocate|lift|pick up) (the (?:red|blue|yellow|green) (?:block|bowl))\b)"),
+               "leave $1 where it is",
+               {"n't", "not", "dont", "never"}},
+              // "don't touch the other two", "do not move the bowls", "never move the red and
+              // blue blocks": they stay, checked against the moves as any list that stays.
+              {Regex(
+                   R"(\b(?:please )?(?:don't|do not|dont|never) (?:move|touch|disturb|shift|displace|relocate|lift|pick up) ((?:the (?:red|blue|yellow|green) (?:block|bowl)(?:,| and|, and) )+the (?:red|blue|yellow|green) (?:block|bowl)|(?:both |all )?the (?:(?:red|blue|yellow|green)(?:,| and|, and) )+(?:red|blue|yellow|green) (?:blocks|bowls)|(?:both |all )?(?:the )?(?:two |three )?bowls|both bowls|the other (?:two|three)(?: blocks| ones| bowls)?|the others|the rest)(?: at all)?\b)"),
+               "leave $1 where they are",
+               {"n't", "not", "dont", "never"}},
+              // "(they're fine where they are)", "- it's fine where it is" after what stays: it
+              // says the same again.
+              {Regex(
+                   R"(((?:leave|keep|stay|stays|staying|remain|remains|remaining|where (?:it is|they are))[^.;()]*?) *(?:\( *|-+ *|, *)(?:they're|they are|it's|it is) (?:fine|ok|okay|good|all right|alright|in place|already in place)(?: where (?:they are|it is)| as (?:they are|it is)| there)?(?: *\))?(?= *(?:$|[.;,)])))"),
+               "$1",
+               {"fine", "ok", "good", "right", "in place"}},
+              // "I don't want the red block on the left side; move it to the middle": a negated
+              // wish the next clause answers by placing that block on another spot says nothing
+              // more (was not understood); any other is not understood, below.
+              {Regex(
+                   R"((^|[.;:] |, )(?:i|we) (?:do not|don't|no longer) (?:want|need|like) (the (?:red|blue|yellow|green) block) (?:to (?:be|go|stay|sit|end up) )?(?:on|in|at) the ((?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)(?: of the [a-z ]+?)?(?: any more| anymore| there)?(?:[,;.:] *|,? so )(?:so |instead,? )?((?:please )?(?:put|place|set|move|bring|take|carry|stand) )(?:it|\2) ((?:instead )?(?:on|onto|to|in|into|at) the )(?!\3\b))"),
+               "$1$4$2 $5",
+               {"n't", "not", "no longer"}},
+              {Regex(
+                   R"(\b(?:don't|do not|dont|never|avoid) [a-z][^.;,]*|\b(?:must not|mustn't|should not|shouldn't|may not|cannot|can't) (?:be|go|end|stay|sit|stand|touch|move|rest|lie)\b[^.;,]*)"),
+               "\x01$&\x02",
+               {"n't", "not", "dont", "never", "avoid"}},
+          };
   return table;
 }
 
@@ -1209,15 +1216,20 @@ bool is_place_head(const std::string& token) {
 /// The relation words the semantic layer reads as they are (not rewritten from WordNet).
 const std::set<std::string>& relation_words_read() {
   static const std::set<std::string> words{
-      "opposite", "diagonal", "diagonally", "below", "under", "beneath", "underneath", "above",
-      "over", "behind", "left", "right", "across", "adjacent", "next", "beside", "alongside",
-      "near", "front", "top", "bottom", "up", "down", "clockwise", "counterclockwise", "after",
-      "before", "that", "which", "directly", "immediately", "just", "to", "of", "from", "on", "in",
-      "at", "is", "lies", "sits", "follows", "following", "the", "and", "neighbouring",
-      "neighboring", "nearest", "first", "second", "third", "fourth", "last", "final", "lowest",
+      "opposite",     "diagonal",    "diagonally", "below",     "under",
+      "beneath",      "underneath",  "above",      "over",      "behind",
+      "left",         "right",       "across",     "adjacent",  "next",
+      "beside",       "alongside",   "near",       "front",     "top",
+      "bottom",       "up",          "down",       "clockwise", "counterclockwise",
+      "after",        "before",      "that",       "which",     "directly",
+      "immediately",  "just",        "to",         "of",        "from",
+      "on",           "in",          "at",         "is",        "lies",
+      "sits",         "follows",     "following",  "the",       "and",
+      "neighbouring", "neighboring", "nearest",    "first",     "second",
+      "third",        "fourth",      "last",       "final",     "lowest",
       "highest",
       // Particles of taking ("take the top one off the tower"; "off" was read as "below").
-      "off", "out", "away"};
+      "off",          "out",         "away"};
   return words;
 }
 
@@ -1657,9 +1669,9 @@ std::string resolve_introduced_blocks(std::string s) {
   static const Regex left_there(R"((?:,? and(?: then)?|, then|,) (?:leave|keep) $)");
   static const Regex there_after(R"(^ (?:there|where it is|in place|alone|as it is)(?=$|[.;]))");
   const std::string after = m.suffix().str();
-  if (std::smatch l, t; named == 1 && !has(between, landmark_word) &&
-                        std::regex_search(between, l, left_there) &&
-                        std::regex_search(after, t, there_after)) {
+  if (std::smatch l, t;
+      named == 1 && !has(between, landmark_word) && std::regex_search(between, l, left_there) &&
+      std::regex_search(after, t, there_after)) {
     static const Regex target(R"(\b(?:on|onto|to|in|into|at) the\b)");
     if (has(l.prefix().str(), target))
       return m.prefix().str() + m[1].str() + l.prefix().str() + t.suffix().str();
