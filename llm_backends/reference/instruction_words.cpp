@@ -318,10 +318,10 @@ const std::vector<Rewrite>& place_words() {
        " in a stack with ",
        {"stack", "pile", "heap", "piling"}},
       // "on the kitchen counter, the red one on its left side", "..., red on its left
-      // side":
+      // side", "go to the kitchen counter: red on its left side":
       // the counter's side (not the object's just before "its", which the phrase places).
       {Regex(
-           R"(\b((?:on|onto|to|in|at) the ((?:living room |kitchen )?(?:table|counter)),(?: (?:the )?(?:red|blue|yellow|green)(?: one| block)?)? (?:on|at|to|in)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
+           R"(\b((?:on|onto|to|in|at) the ((?:living room |kitchen )?(?:table|counter))[,:](?: (?:the )?(?:red|blue|yellow|green)(?: one| block)?)? (?:on|at|to|in)) (?:its|their) (top|bottom|left|right) (?:side|edge)\b)"),
        "$1 the $3 side of the $2",
        {"its ", "their "}},
       // "on the shelf, on its right side" (Environment B): the shelf's side, said as the
