@@ -16,19 +16,13 @@ namespace lipbench::llm::reference {
 namespace {
 
 using test_worlds::on_table;
-using test_worlds::parsed_world;
 using test_worlds::reading;
 using test_worlds::refused;
 
 /// Environment A's blocks with a red bowl on the top left corner and a blue bowl on the bottom
 /// right corner.
 TextWorld bowls_world() {
-  return parsed_world(
-      "Environment A.\nAreas:\n" + test_worlds::kTable +
-      "Robots:\n- robot1: robot arm at the living room table, base at (-0.35, -0.55) m, reach "
-      "1.10 m. It can grasp objects of any colour.\n- robot2: robot arm at the living room "
-      "table, base at (0.35, -0.55) m, reach 1.10 m. It can grasp objects of any colour.\n"
-      "Objects:\n" +
+  return test_worlds::environment_a(
       on_table("red block", "left side") + on_table("blue block", "right side") +
       on_table("yellow block", "top side") + on_table("green block", "bottom side") +
       on_table("red bowl", "top left corner") + on_table("blue bowl", "bottom right corner"));
