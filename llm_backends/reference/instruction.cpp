@@ -55,6 +55,7 @@ class InstructionParser {
     std::string free_order_said;
     bool free_order_pairs = false;
     std::string carried_area;  // the one area the spots of the sentences so far were of
+    bool areas_differ = false;  // the sentences so far named two areas, or spots of none
     for (std::string sentence : split_sentences(s)) {
       if (std::smatch n; std::regex_match(sentence = trimmed(sentence), n, stacks_to_build) &&
                          stacks_said.empty()) {
@@ -78,10 +79,18 @@ class InstructionParser {
       // A sentence that names no area or room, after sentences whose spots were all of one area
       // ("Put A on the left side of the table. Then move B to the middle."): its spots are of
       // that area, as a careful reader takes them (was not understood: which area's middle).
+      // After sentences of two areas ("... of the table. ... of the counter. Then put C on the
+      // middle.") nothing is carried: which one is meant is not said.
       const bool names_area = !area.empty() || names_an_area(sentence);
-      if (!names_area) area = carried_area;
+      if (!names_area && !areas_differ) area = carried_area;
       sentence = qualify_areas(sentence, patterns_, area);
-      if (names_area) carried_area = only_area_of_spots(sentence);
+      if (names_area) {
+        const std::string only = only_area_of_spots(sentence);
+        if (only.empty() || (!carried_area.empty() && only != carried_area))
+          areas_differ = true;
+        else
+          carried_area = only;
+      }
       // "HEAD: BODY". A stack's levels after a colon describe the stack ("heap the blocks in the
       // middle: the blue one at the base, ..."); otherwise the head is a summary ("empty the
       // bowl: put ...", "line up the blocks: ...") that counts only when the model reads it.

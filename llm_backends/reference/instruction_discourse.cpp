@@ -223,7 +223,24 @@ std::string with_restated_orders(std::string s) {
       bool named_before = true;
       for (RegexIterator c(clause.begin(), clause.end(), colour), ce; c != ce; ++c)
         named_before = named_before && has(before, Regex(R"(\b)" + c->str() + R"(\b)"));
-      if (!named_before) {
+      // The restated order must not collide with the rest: a spot the text gave before (to
+      // another object: "put red on S and blue on T. actually, put red on T" was red on blue),
+      // or an object placed before as one of a group ("put red and blue on the top corners.
+      // actually, put red on the middle" placed red twice).
+      static const Regex spot(
+          R"(\b(?:(?:top|bottom) (?:left|right) corner|(?:top|bottom|left|right) side|middle)\b)");
+      bool collides = false;
+      if (std::smatch m; std::regex_search(clause, m, spot))
+        collides = has(before, Regex(R"(\b)" + m.str() + R"(\b)"));
+      for (RegexIterator c(clause.begin(), clause.end(), colour), ce; c != ce && !collides; ++c) {
+        const std::string name = c->str();
+        collides =
+            has(before,
+                Regex(R"(\b(?:red|blue|yellow|green)(?: block| one)?(?:,| and| or) (?:the )?)" +
+                      name + R"(\b|\b)" + name +
+                      R"((?: block| one)?(?:,| and| or) (?:the )?(?:red|blue|yellow|green)\b)"));
+      }
+      if (!named_before || collides) {
         // Not understood, naming the marker and its order (", no, move B there" was read
         // without "no", B added, silently).
         const auto lead = static_cast<std::size_t>((*it)[1].length());

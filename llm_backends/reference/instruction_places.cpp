@@ -2087,17 +2087,29 @@ std::string resolve_places(std::string s, const TextWorld& world) {
   // Verbless and without its article too ("blue block in the top left corner with the green block
   // stacked on it, and ...": was the green block on the corner and the blue one on it).
   static const Rewrite with_stacked_on_it{
-      Regex("\\b((?:(?:put|place|set|move|stand|leave) the (?:" + kObjectAlternatives +
-            ")|(?:the )?(?:" + kObjectAlternatives +
-            ")(?: (?:should|must|needs to|has to|will|is to|ought to))?(?: (?:end "
+      Regex("\\b((?:(?:put|place|set|move|stand|leave) (?:the )?(?:" + kObjectAlternatives +
+            "|red|blue|yellow|green)|(?:the )?(?:" + kObjectAlternatives +
+            "|red|blue|yellow|green)(?: (?:should|must|needs to|has to|will|is to|ought to))?(?: (?:end "
             "up|ends up|be|is|go|goes|stand|stands|sit|sits|rest|rests|belong|belongs|be "
             "placed|be put|be set|is placed|is put|is set))?) (?:on|in|at|to) the [^,.;]+?),? with "
-            "(the (?:red|blue|yellow|green) block) "
+            "((?:the )?(?:red|blue|yellow|green)(?: block| one)?) "
             "(?:stacked|piled|placed|sitting|resting|standing|set|put|lying) on (?:top of "
             ")?(?:it|that)\\b"),
       "$1, and $2 on it",
       {" with "}};
   s = rewritten(s, with_stacked_on_it);
+  // "... with the green and red blocks stacked on it": each on the one before, in the order said
+  // (was the first of them on the place and the object on the last, silently).
+  static const Rewrite with_two_stacked_on_it{
+      Regex("\\b((?:(?:put|place|set|move|stand|leave) (?:the )?(?:" + kObjectAlternatives +
+            "|red|blue|yellow|green)|(?:the )?(?:" + kObjectAlternatives +
+            "|red|blue|yellow|green)) (?:on|in|at|to) the [^,.;]+?),? with (?:the )?"
+            "(red|blue|yellow|green)(?: block| one)? and (?:then )?(?:the )?(red|blue|yellow|green)"
+            "(?: block| one)?(?: blocks| ones)? (?:stacked|piled|placed|sitting|resting|standing|set|"
+            "put) on (?:top of )?(?:it|that)\\b"),
+      "$1, and the $2 block on it, and the $3 block on it",
+      {" with "}};
+  s = rewritten(s, with_two_stacked_on_it);
   // "put A on B so that the two of them form a tower on S", ", forming a tower on S": a stack of
   // A on B on S.
   static const Rewrite form_a_tower{

@@ -1739,7 +1739,7 @@ static std::string without_checked_appositions(const std::string& s) {
   });
 }
 
-/// "put the blocks in the four corners going clockwise, starting with red in the bottom right
+/// "put the blocks in the (four) corners going clockwise, starting with red in the bottom right
 /// corner, then blue, yellow and green": a round whose start is said with its first block, the
 /// order of the rest after it. Read as the list in that order round the corners from that start
 /// ("put the red block, the blue block, ... in the four corners going clockwise, starting at the
@@ -1754,12 +1754,12 @@ static std::string with_round_started_with_a_block(const std::string& s) {
       "the "
       "blocks|(?:" +
       listed + "(?:,| and|, and) ){3}" + listed +
-      ") (in|on|at|into|onto|to) (the four corners(?: of the (?:table|counter|[a-z]+ "
+      ") (in|on|at|into|onto|to) (the (?:four )?corners(?: of the (?:table|counter|[a-z]+ "
       "(?:table|counter)))?),? "
       "(?:going |moving |working |running |arranged )?(clockwise|counterclockwise|anticlockwise),? "
       "(?:starting|beginning) with (?:the )?" +
       colour +
-      " (?:in|on|at) (the (?:top|bottom) (?:left|right) corner),? (?:and )?(?:then|followed "
+      " (?:in|on|at) (the (?:top|bottom) (?:left|right))(?: corner)?,? (?:and )?(?:then|followed "
       "by|next) (?:the )?" +
       colour + ",? (?:then )?(?:the )?" + colour + ",? (?:and |then |and then )(?:the )?" + colour +
       "(?= *(?:$|[.;]))");
@@ -1779,7 +1779,7 @@ static std::string with_round_started_with_a_block(const std::string& s) {
   const std::string way = m[5] == "anticlockwise" ? "counterclockwise" : m[5].str();
   return m.prefix().str() + m[1].str() + " the " + order[0] + " block, the " + order[1] +
          " block, the " + order[2] + " block and the " + order[3] + " block " + m[3].str() + " " +
-         m[4].str() + " going " + way + ", starting at " + m[7].str() + m.suffix().str();
+         m[4].str() + " going " + way + ", starting at " + m[7].str() + " corner" + m.suffix().str();
 }
 
 /// "put the green block on the red block and make sure the pair ends up in the kitchen": a pair

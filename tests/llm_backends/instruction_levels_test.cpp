@@ -31,6 +31,20 @@ TEST(InstructionLevels, AVerblessPlacementWithoutItsArticleWithABlockStackedOnIt
             "red block -> left side\nyellow block -> red block\n");
 }
 
+TEST(InstructionLevels, BareColoursWithBlocksStackedOnIt) {
+  // Bare colours, a verb, no article on the stacked block (each was the tower upside down).
+  EXPECT_EQ(reading("Yellow in the bottom right corner with red stacked on it."),
+            "yellow block -> bottom right corner\nred block -> yellow block\n");
+  EXPECT_EQ(reading("Place green on the middle with blue block resting on it."),
+            "green block -> middle\nblue block -> green block\n");
+  // Two blocks stacked on it: each on the one before, in the order said.
+  EXPECT_EQ(reading("The yellow block on the top side with the blue and green blocks stacked on "
+                    "it."),
+            "yellow block -> top side\nblue block -> yellow block\ngreen block -> blue block\n");
+  EXPECT_EQ(reading("Put red on the left side with green and then yellow piled on top of it."),
+            "red block -> left side\ngreen block -> red block\nyellow block -> green block\n");
+}
+
 TEST(InstructionLevels, ADashOpensAListOfLevels) {
   // The levels between the ends are in the order said (were in the colours' own order,
   // silently).

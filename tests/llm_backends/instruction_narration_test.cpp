@@ -261,6 +261,36 @@ TEST(InstructionNarration, AnAreaCarriedFromTheSentenceBefore) {
             "middle\n");
 }
 
+TEST(InstructionNarration, NoAreaIsCarriedAfterSentencesOfTwoAreas) {
+  // The sentences before named the table and the counter: which one a later spot is of is not
+  // said (was the latest one's, silently).
+  EXPECT_TRUE(refused_naming(
+      reading_in_areas("Set the yellow block on the top side of the table. Put the blue block on "
+                       "the left side of the counter. Then put the green block on the middle."),
+      "cannot tell which area"));
+  // Sentences of one area carry it, however many.
+  EXPECT_EQ(reading_in_areas("Put the blue block on the bottom side of the counter. Put the green "
+                             "block on the top side of the counter. Then put the yellow block "
+                             "on the middle."),
+            "blue block -> kitchen counter, bottom side\ngreen block -> kitchen counter, top "
+            "side\nyellow block -> kitchen counter, middle\n");
+}
+
+TEST(InstructionNarration, ACorrectionThatCollidesWithTheRestIsNotUnderstood) {
+  // The corrected place is another object's ("... and blue on the top right corner. Actually,
+  // put red on the top right corner." was red stacked on blue), or the object was placed as one of
+  // a group ("red and blue on the top corners. Actually, red on the middle" placed red twice).
+  EXPECT_TRUE(
+      refused("Put yellow on the bottom left corner and green on the middle. Actually, "
+              "put yellow on the middle."));
+  EXPECT_TRUE(
+      refused("Move the yellow and green blocks to the two bottom corners. No, put the "
+              "green block on the top side."));
+  // A correction of the object's own place stands.
+  EXPECT_EQ(reading("Put yellow on the bottom left corner. Actually, put yellow on the top side."),
+            "yellow block -> top side\n");
+}
+
 // A handover condition with "you", "we" or "the robots" as its subject, or said with a verb of
 // carrying ("brought", "carried", "taken to robot3"), is checked as the named robots' are: kept
 // where the block starts off the recipient's area and the reading puts it there, else not

@@ -112,5 +112,18 @@ TEST(InstructionRemarks, ARoundOfTheCornersStartedWithItsFirstBlock) {
               "the top left corner, then red, green and blue."));
 }
 
+TEST(InstructionRemarks, ARoundStartedWithABlockWithoutFourOrCorner) {
+  // "the corners" without "four", "the top left" without "corner" (was the round started one
+  // corner after it, silently).
+  EXPECT_EQ(reading("Put the blocks in the corners going clockwise, starting with green in the "
+                    "bottom left corner, then yellow, red and blue."),
+            "green block -> bottom left corner\nyellow block -> top left corner\nred block -> "
+            "top right corner\nblue block -> bottom right corner\n");
+  EXPECT_EQ(reading("Set the blocks in the corners counterclockwise, starting with red in the top "
+                    "right, then blue, then green, then yellow."),
+            "red block -> top right corner\nblue block -> top left corner\ngreen block -> "
+            "bottom left corner\nyellow block -> bottom right corner\n");
+}
+
 }  // namespace
 }  // namespace lipbench::llm::reference
