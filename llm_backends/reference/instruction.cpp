@@ -652,7 +652,14 @@ class InstructionParser {
       if (count >= 2) groups.push_back(count);
     }
     if (groups.empty()) return false;
-    return !pairs ||
+    if (!pairs) return true;
+    // "each pair" grants every pair of the text its order: a block the goal stacks on another
+    // is a pair it fixes ("... and stack green on yellow. Any order within each pair is fine.").
+    const bool fixes_a_pair =
+        std::any_of(goal_.placements.begin(), goal_.placements.end(), [](const Placement& p) {
+          return p.target.kind == Target::Kind::object && !p.target.name.ends_with("bowl");
+        });
+    return !fixes_a_pair &&
            std::all_of(groups.begin(), groups.end(), [](std::size_t n) { return n == 2; });
   }
 

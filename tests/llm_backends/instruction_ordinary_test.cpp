@@ -46,6 +46,10 @@ TEST(InstructionOrdinary, AFreeOrderTheGoalDoesNotLeaveIsNotUnderstood) {
   EXPECT_TRUE(
       refused("Put red, blue and yellow on different corners. The order within each pair "
               "is up to you."));
+  // "each pair" where the goal stacks one pair: that pair's order is fixed, not free.
+  EXPECT_TRUE(
+      refused("Put yellow and green on the bottom corners and put red on blue on the top side. "
+              "Either way round within each pair is fine."));
 }
 
 TEST(InstructionOrdinary, ALineThatOnlyAnnouncesATask) {
