@@ -280,11 +280,11 @@ bool tells_context(const std::string& sentence) {
   return has(sentence, narration);
 }
 
-/// True when a sentence is a remark that can change no goal: besides naming nothing
-/// (names_something), it has no word of a place, an area or a room, of a robot, of an action in
-/// any form, and no operator that could act on another sentence (negation, exception, condition,
-/// time order, count, correction, quantity) — "the task is simple.", "hope your day is going
-/// well!", "i am new to this system.", "the students will watch this demo.". Conservative by
+/// True when a sentence that names nothing (names_something, which the caller checks) is a remark
+/// that can change no goal: it has no word of a place, an area or a room, of a robot, of an
+/// action in any form, and no operator that could act on another sentence (negation, exception,
+/// condition, time order, count, correction, quantity) — "the task is simple.", "hope your day is
+/// going well!", "i am new to this system.", "the students will watch this demo.". Conservative by
 /// design: "that is all for now." ("all"), "safety first." ("first") and "hi there!" ("there")
 /// are not remarks.
 bool is_remark(const std::string& sentence) {
@@ -293,7 +293,7 @@ bool is_remark(const std::string& sentence) {
   // A piece without a word (the ")" after "(thanks in advance!") is no sentence.
   const bool has_word = std::any_of(sentence.begin(), sentence.end(),
                                     [](unsigned char c) { return std::isalpha(c) != 0; });
-  return has_word && !names_something(sentence) && !has(sentence, world_or_operator);
+  return has_word && !has(sentence, world_or_operator);
 }
 
 /// The text without its sentences of context or digression: each names no object, colour, spot

@@ -2209,19 +2209,15 @@ std::string normalize_instruction(const std::string& text, const Lexicon& lexico
   // A sentence that grants a free order ("Any order within each pair is fine.", "Either way round
   // is fine.", "The order within each pair doesn't matter.", "The order is up to you."): one form,
   // which the parser checks against the goal (the groups it speaks of must leave their order free).
-  static const Rewrite free_order_sentence{
-      Regex(
-          R"((^|[.;!?] *)(?:(?:any|either|whichever|whatever) (?:order|way round|way around|arrangement|sequence)|(?:either|both) ways?(?: round| around)?)(?: (?:within|in|inside|for) (?:each|every|both|the|either) (pair|group|couple|two)s?)? (?:is|are|will be|would be|works) (?:fine|ok|okay|alright|all right|good|acceptable)(?: (?:with|by|for) me)? *(?=[.;!?]|$)|(^|[.;!?] *)(?:the )?(?:order|sequence|arrangement)(?: (?:within|in|inside|for) (?:each|every|the|either) (pair|group|couple)s?)? (?:does not|doesn't|do not|don't|won't|will not) matter *(?=[.;!?]|$)|(^|[.;!?] *)(?:the )?(?:order|sequence)(?: (?:within|in|inside|for) (?:each|every|the|either) (pair|group|couple)s?)? (?:is )?up to you *(?=[.;!?]|$))"),
-      "$1$3$5either order in each $2$4$6 is fine",
-      {"order", "way", "arrangement", "sequence"}};
-  s = rewritten(s, free_order_sentence);
-  static const Rewrite free_order_unsaid{
-      Regex(R"(\beither order in each  is fine\b)"), "either order is fine", {"each  is"}};
-  s = rewritten(s, free_order_unsaid);
-  static const Rewrite free_order_group{Regex(R"(\beither order in each (?:couple|two) is fine\b)"),
-                                        "either order in each pair is fine",
-                                        {"each couple", "each two"}};
-  s = rewritten(s, free_order_group);
+  static const Regex free_order_sentence(
+      R"((^|[.;!?] *)(?:(?:any|either|whichever|whatever) (?:order|way round|way around|arrangement|sequence)|(?:either|both) ways?(?: round| around)?)(?: (?:within|in|inside|for) (?:each|every|both|the|either) (pair|group|couple|two)s?)? (?:is|are|will be|would be|works) (?:fine|ok|okay|alright|all right|good|acceptable)(?: (?:with|by|for) me)? *(?=[.;!?]|$)|(^|[.;!?] *)(?:the )?(?:order|sequence|arrangement)(?: (?:within|in|inside|for) (?:each|every|the|either) (pair|group|couple)s?)? (?:does not|doesn't|do not|don't|won't|will not) matter *(?=[.;!?]|$)|(^|[.;!?] *)(?:the )?(?:order|sequence)(?: (?:within|in|inside|for) (?:each|every|the|either) (pair|group|couple)s?)? (?:is )?up to you *(?=[.;!?]|$))");
+  if (contains_any(s, {"order", "way", "arrangement", "sequence"}))
+    s = replaced_each(s, free_order_sentence, [](const std::smatch& m) {
+      const std::string lead = m[1].str() + m[3].str() + m[5].str();
+      const std::string group = m[2].str() + m[4].str() + m[6].str();
+      if (group.empty()) return lead + "either order is fine";
+      return lead + "either order in each " + (group == "group" ? "group" : "pair") + " is fine";
+    });
   // "the non-red blocks", "every non-crimson cube": the objects not of that colour (before the
   // lexical pass, which would read the compound "non-red" by its head, red).
   static const Rewrite non_colour_plural{
